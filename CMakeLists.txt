@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.21)
+project(MotionSketch VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Sketch-based motion retrieval and generation for animators")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(MOTIONSKETCH_BUILD_TESTS "Build the Qt Test suite" ON)
+option(MOTIONSKETCH_BUILD_BENCHMARKS "Build the benchmark executables" ON)
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Sql Gui Widgets Test)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)
+
+set(CMAKE_AUTOMOC ON)
+set(CMAKE_AUTORCC ON)
+
+# Warnings are errors-in-waiting: keep the build clean.
+add_library(motionsketch_warnings INTERFACE)
+target_compile_options(motionsketch_warnings INTERFACE
+    $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+    -Wold-style-cast -Woverloaded-virtual>)
+target_compile_definitions(motionsketch_warnings INTERFACE
+    QT_NO_CAST_FROM_ASCII QT_NO_URL_CAST_FROM_STRING QT_DISABLE_DEPRECATED_UP_TO=0x060400)
+
+add_subdirectory(core)
+add_subdirectory(widgets)
+add_subdirectory(app)
+
+if(MOTIONSKETCH_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+if(MOTIONSKETCH_BUILD_BENCHMARKS)
+    add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,56 @@
+#include "cli/Cli.h"
+
+#include <QCoreApplication>
+#include <QJsonDocument>
+
+#include <cstdio>
+
+namespace ms {
+
+Cli::Cli() : m_out(stdout), m_err(stderr) {}
+
+int Cli::fail(const QString &message)
+{
+    m_err << "motionsketch-cli: " << QString(message).replace(u'\n', u' ') << Qt::endl;
+    return 1;
+}
+
+void Cli::printJson(const QJsonObject &object)
+{
+    m_out << QJsonDocument(object).toJson(QJsonDocument::Indented);
+    m_out.flush();
+}
+
+int Cli::usage()
+{
+    m_err << QCoreApplication::translate("Cli",
+                                         "usage: motionsketch-cli [--json] COMMAND ...\n"
+                                         "  info FILE              skeleton, frames, frame rate, humanoid mapping\n"
+                                         "  convert IN OUT         convert between motion formats (BVH, FBX, GLB)\n"
+                                         "        [--take N] [--fps F]\n"
+                                         "  --version              print the version\n");
+    m_err.flush();
+    return 1;
+}
+
+int Cli::run(const QStringList &arguments)
+{
+    QStringList args = arguments.mid(1);
+    m_json = args.removeAll(QStringLiteral("--json")) > 0;
+    if (args.contains(QStringLiteral("--version"))) {
+        m_out << "motionsketch-cli " << QCoreApplication::applicationVersion() << Qt::endl;
+        return 0;
+    }
+    if (args.isEmpty() || args.front() == u"--help" || args.front() == u"-h" || args.front() == u"help") {
+        usage();
+        return args.isEmpty() ? 1 : 0;
+    }
+    const QString verb = args.takeFirst();
+    if (verb == u"info")
+        return info(args);
+    if (verb == u"convert")
+        return convert(args);
+    return fail(QCoreApplication::translate("Cli", "unknown command \"%1\" (see --help)").arg(verb));
+}
+
+} // namespace ms

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <QJsonObject>
+#include <QStringList>
+#include <QTextStream>
+
+namespace ms {
+
+// motionsketch-cli: one verb per command, JSON on stdout with --json, messages on stderr,
+// exit status 0 on success and 1 on a user error with a one-line message (DESIGN.md).
+class Cli
+{
+public:
+    Cli();
+    int run(const QStringList &arguments);
+
+    // Each command gets its arguments after the verb.
+    int info(const QStringList &args);
+    int convert(const QStringList &args);
+
+    // Helpers shared by the commands.
+    int fail(const QString &message);
+    void printJson(const QJsonObject &object);
+    QTextStream &out() { return m_out; }
+    QTextStream &err() { return m_err; }
+    bool json() const { return m_json; }
+
+private:
+    int usage();
+
+    QTextStream m_out;
+    QTextStream m_err;
+    bool m_json = false;
+};
+
+} // namespace ms

@@ -1,0 +1,83 @@
+#include "cli/Cli.h"
+
+#include "humanoid/HumanoidMap.h"
+#include "io/MotionFile.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+
+namespace ms {
+
+namespace {
+
+QJsonObject describe(const Motion &motion)
+{
+    QJsonObject o;
+    o[u"name"_qs] = motion.name();
+    o[u"joints"_qs] = motion.jointCount();
+    o[u"frames"_qs] = motion.frameCount();
+    o[u"fps"_qs] = motion.fps();
+    o[u"duration"_qs] = motion.duration();
+    QJsonArray joints;
+    for (const Joint &j : motion.skeleton().joints()) {
+        QJsonObject joint{{u"name"_qs, j.name}, {u"parent"_qs, j.parent}};
+        if (j.endSite)
+            joint[u"end_site"_qs] = true;
+        joints.append(joint);
+    }
+    o[u"skeleton"_qs] = joints;
+    o[u"signature"_qs] = motion.skeleton().signature();
+    const Result<HumanoidMap> map = HumanoidMap::detect(motion);
+    QJsonObject humanoid{{u"ok"_qs, map.ok()}};
+    if (map) {
+        humanoid[u"source"_qs] = map->sourceName();
+        QJsonObject joints2;
+        for (int i = 0; i < kStickJointCount; ++i)
+            joints2[stickJointName(StickJoint(i))] = motion.skeleton().joint(map->joint(StickJoint(i))).name;
+        humanoid[u"map"_qs] = joints2;
+    } else {
+        humanoid[u"error"_qs] = map.error();
+    }
+    o[u"humanoid"_qs] = humanoid;
+    return o;
+}
+
+} // namespace
+
+int Cli::info(const QStringList &args)
+{
+    if (args.size() != 1)
+        return fail(QCoreApplication::translate("Cli", "info takes one FILE"));
+    const Result<std::vector<Motion>> motions = MotionFile::load(args.front());
+    if (!motions)
+        return fail(motions.error());
+    QJsonArray list;
+    for (const Motion &m : *motions)
+        list.append(describe(m));
+    if (json()) {
+        printJson({{u"path"_qs, args.front()}, {u"motions"_qs, list}});
+        return 0;
+    }
+    for (const QJsonValue &v : list) {
+        const QJsonObject m = v.toObject();
+        out() << m[u"name"_qs].toString() << ": " << m[u"joints"_qs].toInt() << " joints, "
+              << m[u"frames"_qs].toInt() << " frames at " << m[u"fps"_qs].toDouble() << " fps ("
+              << QString::number(m[u"duration"_qs].toDouble(), 'f', 2) << " s)\n";
+        const QJsonObject h = m[u"humanoid"_qs].toObject();
+        if (h[u"ok"_qs].toBool()) {
+            out() << "  humanoid (by " << h[u"source"_qs].toString() << "):";
+            const QJsonObject map = h[u"map"_qs].toObject();
+            for (int i = 0; i < kStickJointCount; ++i) {
+                const QString stick = stickJointName(StickJoint(i));
+                out() << (i % 5 == 0 ? "\n    " : ", ") << stick << "=" << map[stick].toString();
+            }
+            out() << "\n";
+        } else {
+            out() << "  " << h[u"error"_qs].toString() << "\n";
+        }
+    }
+    out().flush();
+    return 0;
+}
+
+} // namespace ms

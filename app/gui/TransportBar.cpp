@@ -1,0 +1,80 @@
+#include "gui/TransportBar.h"
+
+#include "playback/Playback.h"
+
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSlider>
+#include <QStyle>
+#include <QToolButton>
+
+namespace ms {
+
+TransportBar::TransportBar(Playback *playback, QWidget *parent) : QWidget(parent), m_playback(playback)
+{
+    auto *layout = new QHBoxLayout(this);
+    layout->setContentsMargins(6, 2, 6, 2);
+
+    auto button = [&](QStyle::StandardPixmap icon, const QString &tip) {
+        auto *b = new QToolButton(this);
+        b->setIcon(style()->standardIcon(icon));
+        b->setToolTip(tip);
+        b->setAutoRaise(true);
+        layout->addWidget(b);
+        return b;
+    };
+    QToolButton *back = button(QStyle::SP_MediaSkipBackward, tr("Previous frame (,)"));
+    m_play = button(QStyle::SP_MediaPlay, tr("Play / pause (Space)"));
+    QToolButton *forward = button(QStyle::SP_MediaSkipForward, tr("Next frame (.)"));
+    auto *loop = button(QStyle::SP_BrowserReload, tr("Loop"));
+    loop->setCheckable(true);
+    loop->setChecked(playback->loops());
+    m_loop = loop;
+
+    m_slider = new QSlider(Qt::Horizontal, this);
+    m_slider->setToolTip(tr("Drag to scrub"));
+    layout->addWidget(m_slider, 1);
+    m_counter = new QLabel(this);
+    m_counter->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("00000 / 00000  00.00 s")));
+    layout->addWidget(m_counter);
+    m_speed = new QDoubleSpinBox(this);
+    m_speed->setRange(0.05, 4.0);
+    m_speed->setSingleStep(0.25);
+    m_speed->setValue(playback->speed());
+    m_speed->setSuffix(QStringLiteral("×"));
+    m_speed->setToolTip(tr("Playback speed"));
+    layout->addWidget(m_speed);
+
+    connect(back, &QToolButton::clicked, playback, &Playback::stepBackward);
+    connect(forward, &QToolButton::clicked, playback, &Playback::stepForward);
+    connect(m_play, &QToolButton::clicked, playback, &Playback::togglePlaying);
+    connect(loop, &QToolButton::toggled, playback, &Playback::setLoop);
+    connect(m_speed, &QDoubleSpinBox::valueChanged, playback, &Playback::setSpeed);
+    connect(m_slider, &QSlider::valueChanged, playback, &Playback::setFrame);
+    connect(playback, &Playback::frameChanged, this, &TransportBar::updateFrame);
+    connect(playback, &Playback::playingChanged, this, [this](bool playing) {
+        m_play->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+    });
+    updateClip();
+}
+
+void TransportBar::updateClip()
+{
+    m_slider->setRange(0, std::max(0, m_playback->frameCount() - 1));
+    updateFrame(m_playback->frame());
+}
+
+void TransportBar::updateFrame(int frame)
+{
+    if (m_slider->maximum() != std::max(0, m_playback->frameCount() - 1))
+        m_slider->setRange(0, std::max(0, m_playback->frameCount() - 1));
+    const QSignalBlocker blocker(m_slider);
+    m_slider->setValue(frame);
+    m_counter->setText(tr("%1 / %2  %3 s")
+                           .arg(frame + 1)
+                           .arg(m_playback->frameCount())
+                           .arg(QLocale().toString(frame / m_playback->fps(), 'f', 2)));
+}
+
+} // namespace ms

@@ -1,0 +1,35 @@
+#include "gui/MainWindow.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QTimer>
+
+#include "playback/Playback.h"
+
+int main(int argc, char *argv[])
+{
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("MotionSketch"));
+    QApplication::setApplicationName(QStringLiteral("MotionSketch"));
+    QApplication::setApplicationVersion(QStringLiteral(MOTIONSKETCH_VERSION));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QApplication::translate("main", "Sketch-based motion search and editing"));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("file"), QApplication::translate("main", "A motion file to open"));
+    QCommandLineOption quitAfter(QStringLiteral("quit-after"),
+                                 QApplication::translate("main", "Quit after <ms> milliseconds (for smoke tests)"),
+                                 QStringLiteral("ms"));
+    parser.addOption(quitAfter);
+    parser.process(app);
+
+    ms::MainWindow window;
+    window.resize(1100, 720);
+    window.show();
+    if (!parser.positionalArguments().isEmpty() && window.openMotion(parser.positionalArguments().constFirst()))
+        window.playback()->play();
+    if (parser.isSet(quitAfter))
+        QTimer::singleShot(parser.value(quitAfter).toInt(), &app, &QApplication::quit);
+    return app.exec();
+}

@@ -1,0 +1,26 @@
+# The logic of MotionSketch: no QtWidgets here, so that everything is testable headless and
+# usable from the CLI.
+add_library(motionsketch_core STATIC
+    Result.h
+    motion/Skeleton.h motion/Skeleton.cpp
+    motion/Motion.h motion/Motion.cpp
+    motion/ForwardKinematics.h motion/ForwardKinematics.cpp
+    motion/Resample.h motion/Resample.cpp
+    motion/EulerAngles.h motion/EulerAngles.cpp
+    humanoid/StickFigure.h humanoid/StickFigure.cpp
+    humanoid/HumanoidMap.h humanoid/HumanoidMap.cpp
+    humanoid/HumanoidDetection.h humanoid/HumanoidNames.cpp humanoid/HumanoidTopology.cpp
+    io/BvhReader.h io/BvhReader.cpp
+    io/BvhWriter.h io/BvhWriter.cpp
+    io/AsfAmcReader.h io/AsfAmcReader.cpp
+    io/AssimpImporter.h io/AssimpImporter.cpp
+    io/GltfExporter.h io/GltfExporter.cpp
+    io/FbxWriter.h io/FbxWriter.cpp
+    io/MotionFile.h io/MotionFile.cpp
+    playback/Playback.h playback/Playback.cpp
+)
+target_include_directories(motionsketch_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(motionsketch_core
+    PUBLIC Qt6::Core Qt6::Concurrent Qt6::Sql Eigen3::Eigen
+    PRIVATE assimp::assimp motionsketch_warnings)
+set_target_properties(motionsketch_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,119 @@
+#include "humanoid/HumanoidMap.h"
+
+#include "humanoid/HumanoidDetection.h"
+#include "motion/ForwardKinematics.h"
+#include "motion/Motion.h"
+
+#include <QCoreApplication>
+
+namespace ms {
+
+namespace {
+bool isAncestor(const Skeleton &s, int ancestor, int joint)
+{
+    for (int p = s.joint(joint).parent; p >= 0; p = s.joint(p).parent)
+        if (p == ancestor)
+            return true;
+    return false;
+}
+} // namespace
+
+QString HumanoidMap::checkStructure(const Skeleton &s, const std::array<int, kStickJointCount> &j)
+{
+    for (int i = 0; i < kStickJointCount; ++i) {
+        if (j[i] < 0 || j[i] >= s.jointCount())
+            return QCoreApplication::translate("HumanoidMap", "no joint for %1")
+                .arg(stickJointName(static_cast<StickJoint>(i)));
+    }
+    using S = StickJoint;
+    const std::pair<S, S> chains[] = {
+        {S::LeftShoulder, S::LeftElbow}, {S::LeftElbow, S::LeftWrist},
+        {S::RightShoulder, S::RightElbow}, {S::RightElbow, S::RightWrist},
+        {S::LeftHip, S::LeftKnee}, {S::LeftKnee, S::LeftAnkle},
+        {S::RightHip, S::RightKnee}, {S::RightKnee, S::RightAnkle},
+    };
+    for (auto [upper, lower] : chains) {
+        if (!isAncestor(s, j[toIndex(upper)], j[toIndex(lower)]))
+            return QCoreApplication::translate("HumanoidMap", "%1 (%2) is not below %3 (%4)")
+                .arg(stickJointName(lower), s.joint(j[toIndex(lower)]).name, stickJointName(upper),
+                     s.joint(j[toIndex(upper)]).name);
+    }
+    if (j[toIndex(S::LeftWrist)] == j[toIndex(S::RightWrist)] ||
+        j[toIndex(S::LeftAnkle)] == j[toIndex(S::RightAnkle)])
+        return QCoreApplication::translate("HumanoidMap", "left and right limbs are the same joints");
+    return {};
+}
+
+Result<HumanoidMap> HumanoidMap::detect(const Skeleton &skeleton,
+                                        const std::vector<Eigen::Vector3d> &referencePose)
+{
+    const detail::StickJointIndices byName = detail::matchJointNames(skeleton);
+    if (checkStructure(skeleton, byName).isEmpty())
+        return HumanoidMap(byName, Source::Names);
+    QString why;
+    if (auto byShape = detail::matchTopology(skeleton, referencePose, &why)) {
+        if (checkStructure(skeleton, *byShape).isEmpty())
+            return HumanoidMap(*byShape, Source::Topology);
+    }
+    return Result<HumanoidMap>::failure(
+        QCoreApplication::translate("HumanoidMap", "not a humanoid: %1").arg(why));
+}
+
+Result<HumanoidMap> HumanoidMap::detect(const Motion &motion)
+{
+    if (motion.frameCount() == 0)
+        return detect(motion.skeleton(), motion.skeleton().restPositions());
+    return detect(motion.skeleton(), worldPositions(motion, 0));
+}
+
+Result<HumanoidMap> HumanoidMap::fromJointNames(const Skeleton &skeleton, const QStringList &names)
+{
+    if (names.size() != kStickJointCount)
+        return Result<HumanoidMap>::failure(
+            QCoreApplication::translate("HumanoidMap", "a humanoid map names %1 joints, not %2")
+                .arg(kStickJointCount)
+                .arg(names.size()));
+    std::array<int, kStickJointCount> joints{};
+    for (int i = 0; i < kStickJointCount; ++i) {
+        joints[i] = skeleton.indexOf(names[i]);
+        if (joints[i] < 0)
+            return Result<HumanoidMap>::failure(
+                QCoreApplication::translate("HumanoidMap", "the skeleton has no joint \"%1\"")
+                    .arg(names[i]));
+    }
+    const QString problem = checkStructure(skeleton, joints);
+    if (!problem.isEmpty())
+        return Result<HumanoidMap>::failure(problem);
+    return HumanoidMap(joints, Source::User);
+}
+
+QString HumanoidMap::sourceName() const
+{
+    switch (m_source) {
+    case Source::Names:
+        return QStringLiteral("names");
+    case Source::Topology:
+        return QStringLiteral("topology");
+    case Source::User:
+        return QStringLiteral("user");
+    }
+    return {};
+}
+
+QStringList HumanoidMap::jointNames(const Skeleton &skeleton) const
+{
+    QStringList names;
+    for (int j : m_joints)
+        names << skeleton.joint(j).name;
+    return names;
+}
+
+StickPose HumanoidMap::stickPose(const std::vector<Eigen::Vector3d> &worldPositions) const
+{
+    StickPose pose;
+    for (int i = 0; i < kStickJointCount; ++i)
+        pose[i] = worldPositions[m_joints[i]];
+    return pose;
+}
+
+} // namespace ms

@@ -1,0 +1,126 @@
+// Recognises stick joints by the joint names that animation packages and mocap databases use.
+
+#include "humanoid/HumanoidDetection.h"
+
+#include <QRegularExpression>
+
+#include <climits>
+
+namespace ms::detail {
+
+namespace {
+
+enum class Side { None, Left, Right };
+
+struct ParsedName
+{
+    Side side = Side::None;
+    QString base; // lower case, side and separators and numbers removed: "upperarm"
+};
+
+// ASF bone names glue the side to the bone: "lhumerus", "rfemur".
+const QStringList &asfBones()
+{
+    static const QStringList bones = {u"hipjoint"_qs, u"femur"_qs,    u"tibia"_qs,  u"foot"_qs,
+                                      u"toes"_qs,     u"clavicle"_qs, u"humerus"_qs, u"radius"_qs,
+                                      u"wrist"_qs,    u"hand"_qs,     u"fingers"_qs, u"thumb"_qs};
+    return bones;
+}
+
+ParsedName parse(QString name)
+{
+    // Namespaces ("mixamorig:Hips", "Character1:LeftArm") and Biped's "Bip01 " prefix say
+    // nothing about the joint.
+    name = name.mid(name.lastIndexOf(u':') + 1);
+    static const QRegularExpression biped(u"^bip0*1\\s*"_qs,
+                                          QRegularExpression::CaseInsensitiveOption);
+    name.remove(biped);
+    // Split camelCase and letter/digit boundaries, then on separators.
+    static const QRegularExpression camel(u"([a-z])([A-Z])"_qs);
+    static const QRegularExpression digits(u"([A-Za-z])([0-9])"_qs);
+    name.replace(camel, u"\\1 \\2"_qs);
+    name.replace(digits, u"\\1 \\2"_qs);
+    static const QRegularExpression separators(u"[\\s_.\\-|]+"_qs);
+    const QStringList tokens = name.toLower().split(separators, Qt::SkipEmptyParts);
+
+    ParsedName parsed;
+    for (const QString &token : tokens) {
+        if (token == u"left" || token == u"l" || token == u"lf") {
+            parsed.side = Side::Left;
+        } else if (token == u"right" || token == u"r" || token == u"rt") {
+            parsed.side = Side::Right;
+        } else if (token.front().isDigit()) {
+            continue;
+        } else if (tokens.size() == 1 && token.size() > 1 && (token[0] == u'l' || token[0] == u'r') &&
+                   asfBones().contains(token.mid(1))) {
+            parsed.side = token[0] == u'l' ? Side::Left : Side::Right;
+            parsed.base = token.mid(1);
+        } else {
+            parsed.base += token;
+        }
+    }
+    return parsed;
+}
+
+struct Rule
+{
+    StickJoint left;  // the joint for Side::Left (or the only joint, for the centre line)
+    StickJoint right; // the joint for Side::Right
+    bool sided;
+    QStringList bases; // in order of preference
+};
+
+const std::vector<Rule> &rules()
+{
+    using S = StickJoint;
+    static const std::vector<Rule> table = {
+        {S::Pelvis, S::Pelvis, false, {u"hips"_qs, u"pelvis"_qs, u"hip"_qs, u"root"_qs}},
+        {S::Neck, S::Neck, false, {u"neck"_qs, u"lowerneck"_qs, u"neckbase"_qs}},
+        {S::Head, S::Head, false, {u"head"_qs}},
+        {S::LeftShoulder, S::RightShoulder, true,
+         {u"upperarm"_qs, u"arm"_qs, u"humerus"_qs, u"uparm"_qs, u"shoulder"_qs}},
+        {S::LeftElbow, S::RightElbow, true,
+         {u"forearm"_qs, u"lowerarm"_qs, u"radius"_qs, u"elbow"_qs}},
+        {S::LeftWrist, S::RightWrist, true, {u"wrist"_qs, u"hand"_qs}},
+        {S::LeftHip, S::RightHip, true,
+         {u"upleg"_qs, u"upperleg"_qs, u"thigh"_qs, u"femur"_qs, u"hip"_qs}},
+        {S::LeftKnee, S::RightKnee, true,
+         {u"leg"_qs, u"lowerleg"_qs, u"calf"_qs, u"shin"_qs, u"tibia"_qs, u"knee"_qs}},
+        {S::LeftAnkle, S::RightAnkle, true, {u"foot"_qs, u"ankle"_qs}},
+    };
+    return table;
+}
+
+} // namespace
+
+StickJointIndices matchJointNames(const Skeleton &skeleton)
+{
+    StickJointIndices result;
+    result.fill(-1);
+    // Best (preference, depth) so far per stick joint: an earlier base wins, then the joint
+    // nearest the root ("Neck" before "Neck1", "Hand" before a finger called "HandIndex").
+    std::array<std::pair<int, int>, kStickJointCount> best;
+    best.fill({INT_MAX, INT_MAX});
+
+    for (int j = 0; j < skeleton.jointCount(); ++j) {
+        if (skeleton.joint(j).endSite)
+            continue;
+        const ParsedName name = parse(skeleton.joint(j).name);
+        for (const Rule &rule : rules()) {
+            const int preference = rule.bases.indexOf(name.base);
+            if (preference < 0)
+                continue;
+            if (rule.sided == (name.side == Side::None))
+                continue;
+            const StickJoint target = name.side == Side::Right ? rule.right : rule.left;
+            const std::pair<int, int> rank{preference, skeleton.depth(j)};
+            if (rank < best[toIndex(target)]) {
+                best[toIndex(target)] = rank;
+                result[toIndex(target)] = j;
+            }
+        }
+    }
+    return result;
+}
+
+} // namespace ms::detail

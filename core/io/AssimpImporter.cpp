@@ -1,0 +1,344 @@
+#include "io/AssimpImporter.h"
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QFileInfo>
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+
+namespace ms {
+
+namespace {
+
+constexpr qint64 kMaxSamples = 200'000'000; // frames x joints: bounds memory for absurd files
+
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("AssimpImporter", text);
+}
+
+QString nameOf(const aiNode *node)
+{
+    return QString::fromUtf8(node->mName.C_Str());
+}
+
+Eigen::Vector3d toEigen(const aiVector3D &v)
+{
+    return {v.x, v.y, v.z};
+}
+
+Eigen::Quaterniond toEigen(const aiQuaternion &q)
+{
+    return Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized();
+}
+
+void decompose(const aiMatrix4x4 &m, Eigen::Vector3d &t, Eigen::Quaterniond &r, double &scale)
+{
+    aiVector3D s, p;
+    aiQuaternion q;
+    m.Decompose(s, q, p);
+    t = toEigen(p);
+    r = toEigen(q);
+    scale = (std::abs(s.x) + std::abs(s.y) + std::abs(s.z)) / 3.0;
+}
+
+aiMatrix4x4 globalTransform(const aiNode *node)
+{
+    aiMatrix4x4 m;
+    for (; node; node = node->mParent)
+        m = node->mTransformation * m;
+    return m;
+}
+
+// Frame rates are whole numbers (or NTSC's) in practice: snap an estimate to a common one.
+double snapFrameRate(double fps)
+{
+    for (double common : {24.0, 25.0, 30.0, 48.0, 50.0, 60.0, 90.0, 100.0, 120.0, 240.0,
+                          23.976, 29.97, 59.94})
+        if (std::abs(fps - common) < 0.005 * common)
+            return common;
+    return std::max(1.0, std::round(fps));
+}
+
+const aiNode *lowestCommonAncestor(const std::vector<const aiNode *> &nodes)
+{
+    if (nodes.empty())
+        return nullptr;
+    std::vector<const aiNode *> path;
+    for (const aiNode *n = nodes.front(); n; n = n->mParent)
+        path.push_back(n);
+    std::reverse(path.begin(), path.end()); // root first
+    size_t common = path.size();
+    for (const aiNode *node : nodes) {
+        std::vector<const aiNode *> other;
+        for (const aiNode *n = node; n; n = n->mParent)
+            other.push_back(n);
+        std::reverse(other.begin(), other.end());
+        size_t k = 0;
+        while (k < common && k < other.size() && other[k] == path[k])
+            ++k;
+        common = k;
+    }
+    return common ? path[common - 1] : nullptr;
+}
+
+template <typename Key>
+size_t keyBefore(const Key *keys, unsigned count, double time)
+{
+    // Last key whose time is <= time (0 if none).
+    const Key *end = keys + count;
+    const Key *it = std::upper_bound(keys, end, time, [](double t, const Key &k) { return t < k.mTime; });
+    return it == keys ? 0 : size_t(it - keys - 1);
+}
+
+Eigen::Vector3d samplePosition(const aiNodeAnim *channel, double time)
+{
+    const size_t a = keyBefore(channel->mPositionKeys, channel->mNumPositionKeys, time);
+    const size_t b = std::min<size_t>(a + 1, channel->mNumPositionKeys - 1);
+    const aiVectorKey &ka = channel->mPositionKeys[a], &kb = channel->mPositionKeys[b];
+    if (b == a || kb.mTime <= ka.mTime || time <= ka.mTime)
+        return toEigen(ka.mValue);
+    const double t = std::min(1.0, (time - ka.mTime) / (kb.mTime - ka.mTime));
+    return (1 - t) * toEigen(ka.mValue) + t * toEigen(kb.mValue);
+}
+
+Eigen::Quaterniond sampleRotation(const aiNodeAnim *channel, double time)
+{
+    const size_t a = keyBefore(channel->mRotationKeys, channel->mNumRotationKeys, time);
+    const size_t b = std::min<size_t>(a + 1, channel->mNumRotationKeys - 1);
+    const aiQuatKey &ka = channel->mRotationKeys[a], &kb = channel->mRotationKeys[b];
+    if (b == a || kb.mTime <= ka.mTime || time <= ka.mTime)
+        return toEigen(ka.mValue);
+    const double t = std::min(1.0, (time - ka.mTime) / (kb.mTime - ka.mTime));
+    return toEigen(ka.mValue).slerp(t, toEigen(kb.mValue));
+}
+
+struct Rig
+{
+    Skeleton skeleton;
+    std::vector<const aiNode *> nodes; // per joint
+    aiMatrix4x4 above;                 // global transform of the root's parent
+};
+
+// The joints: the smallest subtree holding every driven node, without mesh-only leaves.
+Rig buildRig(const aiScene *scene, const std::set<const aiNode *> &driven)
+{
+    Rig rig;
+    const aiNode *root = lowestCommonAncestor({driven.begin(), driven.end()});
+    if (!root)
+        return rig;
+    if (root->mParent)
+        rig.above = globalTransform(root->mParent);
+    Q_UNUSED(scene);
+
+    std::map<const aiNode *, bool> keep;
+    // Post-order: a node is kept if it or a descendant is driven; leaves without meshes under a
+    // kept parent are kept too (end sites carry the head top and finger tips).
+    std::function<bool(const aiNode *)> mark = [&](const aiNode *node) {
+        bool any = driven.count(node) > 0;
+        for (unsigned c = 0; c < node->mNumChildren; ++c)
+            any = mark(node->mChildren[c]) || any;
+        keep[node] = any;
+        return any;
+    };
+    mark(root);
+
+    double scale;
+    Eigen::Vector3d aboveT;
+    Eigen::Quaterniond aboveR;
+    decompose(rig.above, aboveT, aboveR, scale);
+    std::vector<std::pair<const aiNode *, int>> stack{{root, -1}};
+    while (!stack.empty()) {
+        auto [node, parent] = stack.back();
+        stack.pop_back();
+        Joint joint;
+        joint.name = nameOf(node);
+        joint.parent = parent;
+        double nodeScale;
+        decompose(node->mTransformation, joint.offset, joint.restRotation, nodeScale);
+        joint.endSite = !driven.count(node) && node->mNumChildren == 0;
+        const int index = rig.skeleton.addJoint(joint);
+        rig.nodes.push_back(node);
+        for (unsigned c = node->mNumChildren; c-- > 0;) {
+            const aiNode *child = node->mChildren[c];
+            const bool leafMarker = child->mNumChildren == 0 && child->mNumMeshes == 0;
+            if (keep[child] || leafMarker)
+                stack.push_back({child, index});
+        }
+    }
+    return rig;
+}
+
+// Puts the transform above the rig's root into the root, and its scale into every length, so
+// that world positions are those assimp's scene gives.
+void applyAbove(Motion &motion, const aiMatrix4x4 &above)
+{
+    Eigen::Vector3d t;
+    Eigen::Quaterniond r;
+    double s;
+    decompose(above, t, r, s);
+    Skeleton &skeleton = motion.skeleton();
+    for (int j = 0; j < skeleton.jointCount(); ++j)
+        skeleton.joint(j).offset *= s;
+    skeleton.joint(0).offset = t + r * skeleton.joint(0).offset;
+    skeleton.joint(0).restRotation = r * skeleton.joint(0).restRotation;
+    for (int f = 0; f < motion.frameCount(); ++f) {
+        for (int j = 1; j < skeleton.jointCount(); ++j)
+            motion.translation(f, j) *= s;
+        motion.translation(f, 0) = t + r * (s * motion.translation(f, 0));
+        motion.rotation(f, 0) = r * motion.rotation(f, 0);
+    }
+}
+
+Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animation, const QString &name)
+{
+    std::set<const aiNode *> driven;
+    std::map<const aiNode *, const aiNodeAnim *> channels;
+    std::vector<double> times;
+    for (unsigned c = 0; c < animation->mNumChannels; ++c) {
+        const aiNodeAnim *channel = animation->mChannels[c];
+        const aiNode *node = scene->mRootNode->FindNode(channel->mNodeName);
+        if (!node || (!channel->mNumPositionKeys && !channel->mNumRotationKeys))
+            continue;
+        driven.insert(node);
+        channels[node] = channel;
+        for (unsigned k = 0; k < channel->mNumRotationKeys; ++k)
+            times.push_back(channel->mRotationKeys[k].mTime);
+        for (unsigned k = 0; k < channel->mNumPositionKeys; ++k)
+            times.push_back(channel->mPositionKeys[k].mTime);
+    }
+    if (driven.empty())
+        return Result<Motion>::failure(tr("%1: the animation drives no node of the scene").arg(name));
+    for (double t : times)
+        if (!std::isfinite(t))
+            return Result<Motion>::failure(tr("%1: a key time is not finite").arg(name));
+
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end(),
+                            [](double a, double b) { return std::abs(a - b) < 1e-9; }),
+                times.end());
+    const double ticksPerSecond = animation->mTicksPerSecond > 0 ? animation->mTicksPerSecond : 25.0;
+    // The file's frame rate: the typical spacing of its keys. Frames are sampled at that
+    // spacing in ticks (not at 1/fps seconds) so that keys stay exact when the rate was
+    // snapped, as for a BVH frame time of 0.0083333 s.
+    double ticksPerFrame = ticksPerSecond / 30.0;
+    if (times.size() > 1) {
+        std::vector<double> gaps;
+        for (size_t i = 1; i < times.size(); ++i)
+            gaps.push_back(times[i] - times[i - 1]);
+        std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+        ticksPerFrame = gaps[gaps.size() / 2];
+    }
+    const double fps = snapFrameRate(ticksPerSecond / ticksPerFrame);
+    const double start = times.front(), end = times.back();
+    const double frames = std::floor((end - start) / ticksPerFrame + 0.5) + 1;
+
+    Rig rig = buildRig(scene, driven);
+    if (rig.skeleton.jointCount() == 0)
+        return Result<Motion>::failure(tr("%1: no skeleton found").arg(name));
+    if (frames * rig.skeleton.jointCount() > kMaxSamples)
+        return Result<Motion>::failure(tr("%1: %2 frames is more than can be loaded").arg(name).arg(frames));
+
+    const aiMatrix4x4 above = rig.above;
+    Motion motion(std::move(rig.skeleton), fps, int(frames));
+    for (int j = 0; j < motion.jointCount(); ++j) {
+        const auto found = channels.find(rig.nodes[j]);
+        if (found == channels.end())
+            continue;
+        const aiNodeAnim *channel = found->second;
+        for (int f = 0; f < motion.frameCount(); ++f) {
+            const double time = start + f * ticksPerFrame;
+            if (channel->mNumPositionKeys)
+                motion.translation(f, j) = samplePosition(channel, time);
+            if (channel->mNumRotationKeys)
+                motion.rotation(f, j) = sampleRotation(channel, time);
+        }
+    }
+    applyAbove(motion, above);
+    return motion;
+}
+
+// A file without animation, in its rest pose: the nodes that meshes use as bones, or, for a
+// model without skinning (a rigid-part model), its whole node hierarchy, so that `info` can
+// still say what the file holds and whether it is a body.
+Result<Motion> restPoseOf(const aiScene *scene, const QString &name)
+{
+    std::set<const aiNode *> bones;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+        for (unsigned b = 0; b < scene->mMeshes[m]->mNumBones; ++b)
+            if (const aiNode *node = scene->mRootNode->FindNode(scene->mMeshes[m]->mBones[b]->mName))
+                bones.insert(node);
+    if (bones.empty()) {
+        std::vector<const aiNode *> stack{scene->mRootNode};
+        while (!stack.empty()) {
+            const aiNode *node = stack.back();
+            stack.pop_back();
+            if (node->mNumChildren == 0)
+                bones.insert(node);
+            for (unsigned c = 0; c < node->mNumChildren; ++c)
+                stack.push_back(node->mChildren[c]);
+        }
+    }
+    if (bones.size() < 2)
+        return Result<Motion>::failure(tr("%1: the file holds neither an animation nor a skeleton").arg(name));
+    Rig rig = buildRig(scene, bones);
+    const aiMatrix4x4 above = rig.above;
+    Motion motion(std::move(rig.skeleton), 30.0, 1);
+    applyAbove(motion, above);
+    return motion;
+}
+
+} // namespace
+
+Result<std::vector<Motion>> AssimpImporter::readFile(const QString &path)
+{
+    using R = Result<std::vector<Motion>>;
+    const QString name = QFileInfo(path).fileName();
+    if (!QFileInfo(path).isFile())
+        return R::failure(tr("%1: no such file").arg(path));
+    Assimp::Importer importer;
+    // Pivot helper nodes ("Hips_$AssimpFbx$_Rotation") would become joints; fold them.
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
+    const aiScene *scene = importer.ReadFile(QFile::encodeName(path).constData(), 0);
+    if (!scene || !scene->mRootNode)
+        return R::failure(tr("%1: %2").arg(name, QString::fromUtf8(importer.GetErrorString())));
+
+    std::vector<Motion> motions;
+    if (scene->mNumAnimations == 0) {
+        Result<Motion> rest = restPoseOf(scene, name);
+        if (!rest)
+            return R::failure(rest.error());
+        rest->setName(QFileInfo(path).completeBaseName());
+        motions.push_back(std::move(*rest));
+        return motions;
+    }
+    QString firstError;
+    for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
+        const aiAnimation *animation = scene->mAnimations[a];
+        Result<Motion> motion = convertAnimation(scene, animation, name);
+        if (!motion) {
+            if (firstError.isEmpty())
+                firstError = motion.error();
+            continue;
+        }
+        QString take = QString::fromUtf8(animation->mName.C_Str());
+        take.remove(QStringLiteral("AnimStack::"));
+        motion->setName(scene->mNumAnimations == 1 || take.isEmpty()
+                            ? QFileInfo(path).completeBaseName()
+                            : QFileInfo(path).completeBaseName() + u':' + take);
+        motions.push_back(std::move(*motion));
+    }
+    if (motions.empty())
+        return R::failure(firstError);
+    return motions;
+}
+
+} // namespace ms

@@ -1,0 +1,30 @@
+#pragma once
+
+#include "Result.h"
+#include "motion/Motion.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <vector>
+
+namespace ms {
+
+// The one entry point for reading and writing motion files; picks the reader or writer from
+// the file name's extension.
+class MotionFile
+{
+public:
+    // Lower-case extensions without the dot.
+    static QStringList importSuffixes();
+    static QStringList exportSuffixes();
+    static bool canImport(const QString &path);
+
+    // Every motion in the file (FBX and glTF may hold several takes).
+    static Result<std::vector<Motion>> load(const QString &path);
+    // The first motion of the file, for the common one-take case.
+    static Result<Motion> loadFirst(const QString &path);
+    static Status save(const Motion &motion, const QString &path);
+};
+
+} // namespace ms

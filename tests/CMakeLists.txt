@@ -1,0 +1,36 @@
+# Qt Test executables, one per area, registered with CTest. Tests that need the real motion
+# data find it through MOTIONSKETCH_DATA (scripts/test.sh unpacks ../shared/data there) and
+# skip with a message when it is absent.
+add_library(motionsketch_testsupport STATIC support/TestData.h support/TestData.cpp)
+target_include_directories(motionsketch_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(motionsketch_testsupport PUBLIC motionsketch_core Qt6::Test PRIVATE motionsketch_warnings)
+
+function(motionsketch_test name)
+    cmake_parse_arguments(T "WIDGETS" "TIMEOUT" "LIBS;ENV" ${ARGN})
+    add_executable(${name} ${name}.cpp)
+    target_link_libraries(${name} PRIVATE motionsketch_testsupport motionsketch_warnings ${T_LIBS})
+    if(T_WIDGETS)
+        target_link_libraries(${name} PRIVATE motionsketch_widgets)
+    endif()
+    add_test(NAME ${name} COMMAND ${name})
+    if(NOT T_TIMEOUT)
+        set(T_TIMEOUT 600)
+    endif()
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT}
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;MOTIONSKETCH_CLI=$<TARGET_FILE:motionsketch-cli>;MOTIONSKETCH_SOURCE=${PROJECT_SOURCE_DIR};${T_ENV}")
+endfunction()
+
+motionsketch_test(test_motion)
+motionsketch_test(test_humanoid)
+motionsketch_test(test_bvh)
+motionsketch_test(test_asfamc)
+motionsketch_test(test_assimp_import LIBS assimp::assimp)
+motionsketch_test(test_export LIBS assimp::assimp)
+#motionsketch_test(test_blender_interop TIMEOUT 1200)
+motionsketch_test(test_cli)
+motionsketch_test(test_mainwindow WIDGETS)
+target_sources(test_mainwindow PRIVATE
+    ${PROJECT_SOURCE_DIR}/app/gui/MainWindow.cpp ${PROJECT_SOURCE_DIR}/app/gui/TransportBar.cpp)
+target_include_directories(test_mainwindow PRIVATE ${PROJECT_SOURCE_DIR}/app)
+add_dependencies(test_cli motionsketch-cli)
+#add_dependencies(test_blender_interop motionsketch-cli)

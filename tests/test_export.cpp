@@ -1,0 +1,99 @@
+// Export round trips: BVH -> BVH, BVH -> FBX -> import, BVH -> GLB -> import, checked on world
+// joint positions to 1e-3 of body height.
+
+#include "TestData.h"
+#include "humanoid/HumanoidMap.h"
+#include "io/AssimpImporter.h"
+#include "io/MotionFile.h"
+
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace ms;
+
+class TestExport : public QObject
+{
+    Q_OBJECT
+private slots:
+    void roundTrip_data();
+    void roundTrip();
+    void unknownFormatIsRefused();
+    void failedExportKeepsTheOldFile();
+};
+
+void TestExport::roundTrip_data()
+{
+    QTest::addColumn<QString>("source");
+    QTest::addColumn<QString>("suffix");
+    const QStringList sources = {u"synthetic"_qs, u"assimp-samples/01_01.bvh"_qs,
+                                 u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_kick_active_001.bvh"_qs,
+                                 u"cmu-asfamc/subjects/02/02_05.amc"_qs};
+    for (const QString &source : sources)
+        for (const char *suffix : {"bvh", "fbx", "glb"})
+            QTest::addRow("%s -> %s", qPrintable(source.section(u'/', -1)), suffix) << source << QString::fromLatin1(suffix);
+}
+
+void TestExport::roundTrip()
+{
+    QFETCH(QString, source);
+    QFETCH(QString, suffix);
+    Motion original;
+    if (source == u"synthetic") {
+        original = test::syntheticWalk(90, 30);
+    } else {
+        const QString path = test::dataFile(source);
+        MS_REQUIRE_DATA(path);
+        Result<Motion> loaded = MotionFile::loadFirst(path);
+        QVERIFY2(loaded.ok(), qPrintable(loaded.error()));
+        original = std::move(*loaded);
+    }
+    QTemporaryDir dir;
+    const QString out = dir.filePath(u"out."_qs + suffix);
+    const Status saved = MotionFile::save(original, out);
+    QVERIFY2(saved.ok(), qPrintable(saved.error()));
+    // Read back with assimp for FBX and glTF (an importer we did not write); BVH with ours.
+    const Result<std::vector<Motion>> back = suffix == u"bvh" ? MotionFile::load(out) : AssimpImporter::readFile(out);
+    QVERIFY2(back.ok(), qPrintable(back.error()));
+    const Motion &copy = back->front();
+    QCOMPARE(copy.frameCount(), original.frameCount());
+    QCOMPARE(copy.fps(), original.fps());
+    int frame = 0;
+    QString joint;
+    const double error = test::maxJointError(original, copy, &frame, &joint);
+    QVERIFY2(error >= 0 && error < 1e-3,
+             qPrintable(QStringLiteral("%1 of body height at frame %2, joint %3").arg(error).arg(frame).arg(joint)));
+    // Every joint survives, by name (BVH does not store end-site names, only the sites).
+    QCOMPARE(copy.jointCount(), original.jointCount());
+    for (const Joint &j : original.skeleton().joints())
+        if (!(j.endSite && suffix == u"bvh"))
+            QVERIFY2(copy.skeleton().indexOf(j.name) >= 0, qPrintable(j.name));
+    QVERIFY(HumanoidMap::detect(copy).ok());
+}
+
+void TestExport::unknownFormatIsRefused()
+{
+    QTemporaryDir dir;
+    const Status s = MotionFile::save(test::syntheticWalk(3), dir.filePath(u"x.obj"_qs));
+    QVERIFY(!s.ok());
+    QVERIFY2(s.error().contains(u"cannot write"_qs), qPrintable(s.error()));
+}
+
+void TestExport::failedExportKeepsTheOldFile()
+{
+    QTemporaryDir dir;
+    for (const char *suffix : {"bvh", "fbx", "glb"}) {
+        const QString path = dir.filePath(u"keep."_qs + QString::fromLatin1(suffix));
+        QVERIFY(MotionFile::save(test::syntheticWalk(4), path).ok());
+        QFile before(path);
+        QVERIFY(before.open(QIODevice::ReadOnly));
+        const QByteArray content = before.readAll();
+        before.close();
+        QVERIFY(!MotionFile::save(Motion(), path).ok());
+        QFile after(path);
+        QVERIFY(after.open(QIODevice::ReadOnly));
+        QCOMPARE(after.readAll(), content);
+    }
+}
+
+QTEST_GUILESS_MAIN(TestExport)
+#include "test_export.moc"

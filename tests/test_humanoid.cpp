@@ -1,0 +1,214 @@
+// The humanoid map: names of every major rig convention, the topology fallback, and refusal
+// of skeletons that are not bodies.
+
+#include "TestData.h"
+#include "humanoid/HumanoidMap.h"
+#include "io/MotionFile.h"
+#include "motion/ForwardKinematics.h"
+
+#include <QTest>
+
+using namespace ms;
+using S = StickJoint;
+
+namespace {
+
+// A skeleton with the walk's shape and the names given (in the syntheticWalk joint order).
+Motion renamed(const Motion &source, const QStringList &names)
+{
+    Motion m = source;
+    for (int j = 0; j < m.jointCount() && j < names.size(); ++j)
+        m.skeleton().joint(j).name = names[j];
+    return m;
+}
+
+// syntheticWalk's joint order: Hips Spine Neck Head Head_End, then per side (left, right):
+// Arm ForeArm Hand UpLeg Leg Foot Toe_End.
+QStringList namesFor(const QString &centre, const QStringList &left, const QStringList &right)
+{
+    QStringList names = centre.split(u',');
+    for (const QStringList *side : {&left, &right})
+        names << *side;
+    return names;
+}
+
+} // namespace
+
+class TestHumanoid : public QObject
+{
+    Q_OBJECT
+private slots:
+    void conventions_data();
+    void conventions();
+    void topologyFindsAnonymousRig();
+    void topologyMatchesNamesOnRealRigs_data();
+    void topologyMatchesNamesOnRealRigs();
+    void userOverride();
+    void refusesNonHumanoids();
+    void mirroredAndHeight();
+};
+
+void TestHumanoid::conventions_data()
+{
+    QTest::addColumn<QStringList>("names");
+    QTest::newRow("CMU BVH / HumanIK")
+        << namesFor(u"Hips,Spine,Neck,Head,Head_End"_qs,
+                    {u"LeftArm"_qs, u"LeftForeArm"_qs, u"LeftHand"_qs, u"LeftUpLeg"_qs, u"LeftLeg"_qs, u"LeftFoot"_qs, u"LeftToe_End"_qs},
+                    {u"RightArm"_qs, u"RightForeArm"_qs, u"RightHand"_qs, u"RightUpLeg"_qs, u"RightLeg"_qs, u"RightFoot"_qs, u"RightToe_End"_qs});
+    QTest::newRow("Mixamo")
+        << namesFor(u"mixamorig:Hips,mixamorig:Spine,mixamorig:Neck,mixamorig:Head,mixamorig:HeadTop_End"_qs,
+                    {u"mixamorig:LeftArm"_qs, u"mixamorig:LeftForeArm"_qs, u"mixamorig:LeftHand"_qs, u"mixamorig:LeftUpLeg"_qs,
+                     u"mixamorig:LeftLeg"_qs, u"mixamorig:LeftFoot"_qs, u"mixamorig:LeftToe_End"_qs},
+                    {u"mixamorig:RightArm"_qs, u"mixamorig:RightForeArm"_qs, u"mixamorig:RightHand"_qs, u"mixamorig:RightUpLeg"_qs,
+                     u"mixamorig:RightLeg"_qs, u"mixamorig:RightFoot"_qs, u"mixamorig:RightToe_End"_qs});
+    QTest::newRow("3ds Max Biped")
+        << namesFor(u"Bip01 Pelvis,Bip01 Spine,Bip01 Neck,Bip01 Head,Bip01 HeadNub"_qs,
+                    {u"Bip01 L UpperArm"_qs, u"Bip01 L Forearm"_qs, u"Bip01 L Hand"_qs, u"Bip01 L Thigh"_qs, u"Bip01 L Calf"_qs,
+                     u"Bip01 L Foot"_qs, u"Bip01 L Toe0Nub"_qs},
+                    {u"Bip01 R UpperArm"_qs, u"Bip01 R Forearm"_qs, u"Bip01 R Hand"_qs, u"Bip01 R Thigh"_qs, u"Bip01 R Calf"_qs,
+                     u"Bip01 R Foot"_qs, u"Bip01 R Toe0Nub"_qs});
+    QTest::newRow("Unreal mannequin")
+        << namesFor(u"pelvis,spine_01,neck_01,head,head_end"_qs,
+                    {u"upperarm_l"_qs, u"lowerarm_l"_qs, u"hand_l"_qs, u"thigh_l"_qs, u"calf_l"_qs, u"foot_l"_qs, u"ball_l"_qs},
+                    {u"upperarm_r"_qs, u"lowerarm_r"_qs, u"hand_r"_qs, u"thigh_r"_qs, u"calf_r"_qs, u"foot_r"_qs, u"ball_r"_qs});
+    QTest::newRow("Bandai Namco")
+        << namesFor(u"Hips,Spine,Neck,Head,Head_End"_qs,
+                    {u"UpperArm_L"_qs, u"LowerArm_L"_qs, u"Hand_L"_qs, u"UpperLeg_L"_qs, u"LowerLeg_L"_qs, u"Foot_L"_qs, u"Toes_L"_qs},
+                    {u"UpperArm_R"_qs, u"LowerArm_R"_qs, u"Hand_R"_qs, u"UpperLeg_R"_qs, u"LowerLeg_R"_qs, u"Foot_R"_qs, u"Toes_R"_qs});
+    QTest::newRow("CMU ASF")
+        << namesFor(u"root,lowerback,lowerneck,head,head_end"_qs,
+                    {u"lhumerus"_qs, u"lradius"_qs, u"lwrist"_qs, u"lfemur"_qs, u"ltibia"_qs, u"lfoot"_qs, u"ltoes"_qs},
+                    {u"rhumerus"_qs, u"rradius"_qs, u"rwrist"_qs, u"rfemur"_qs, u"rtibia"_qs, u"rfoot"_qs, u"rtoes"_qs});
+}
+
+void TestHumanoid::conventions()
+{
+    QFETCH(QStringList, names);
+    const Motion m = renamed(test::syntheticWalk(2), names);
+    const Result<HumanoidMap> map = HumanoidMap::detect(m);
+    QVERIFY2(map.ok(), qPrintable(map.error()));
+    QCOMPARE(map->source(), HumanoidMap::Source::Names);
+    // The walk's joint indices: 0 Hips, 2 Neck, 3 Head, left 5.. right 12..
+    const int expected[kStickJointCount] = {3, 2, 0, 5, 12, 6, 13, 7, 14, 8, 15, 9, 16, 10, 17};
+    for (int i = 0; i < kStickJointCount; ++i)
+        QVERIFY2(map->joint(StickJoint(i)) == expected[i],
+                 qPrintable(stickJointName(StickJoint(i)) + u" -> "_qs + m.skeleton().joint(map->joint(StickJoint(i))).name));
+}
+
+void TestHumanoid::topologyFindsAnonymousRig()
+{
+    Motion m = test::syntheticWalk(2);
+    for (int j = 0; j < m.jointCount(); ++j)
+        m.skeleton().joint(j).name = QStringLiteral("joint%1").arg(j);
+    const Result<HumanoidMap> map = HumanoidMap::detect(m);
+    QVERIFY2(map.ok(), qPrintable(map.error()));
+    QCOMPARE(map->source(), HumanoidMap::Source::Topology);
+    for (int i = 0; i < kStickJointCount; ++i)
+        qInfo("%s -> %d", qPrintable(stickJointName(StickJoint(i))), map->joint(StickJoint(i)));
+    QCOMPARE(map->joint(S::Pelvis), 0);
+    QCOMPARE(map->joint(S::Neck), 2);
+    QCOMPARE(map->joint(S::Head), 3);
+    QCOMPARE(map->joint(S::LeftWrist), 7);
+    QCOMPARE(map->joint(S::RightAnkle), 17);
+    QCOMPARE(map->joint(S::LeftKnee), 9);
+}
+
+void TestHumanoid::topologyMatchesNamesOnRealRigs_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::newRow("CMU BVH") << u"assimp-samples/01_01.bvh"_qs;
+    QTest::newRow("Boxing") << u"assimp-samples/Boxing_Toes.bvh"_qs;
+    QTest::newRow("Bandai") << u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_walk_normal_001.bvh"_qs;
+    QTest::newRow("CMU ASF") << u"cmu-asfamc/subjects/02/02_01.amc"_qs;
+}
+
+void TestHumanoid::topologyMatchesNamesOnRealRigs()
+{
+    QFETCH(QString, file);
+    const QString path = test::dataFile(file);
+    MS_REQUIRE_DATA(path);
+    Result<Motion> m = MotionFile::loadFirst(path);
+    QVERIFY2(m.ok(), qPrintable(m.error()));
+    const Result<HumanoidMap> byName = HumanoidMap::detect(*m);
+    QVERIFY2(byName.ok(), qPrintable(byName.error()));
+    const StickPose named = byName->stickPose(worldPositions(*m, 0));
+    const QStringList originalNames = byName->jointNames(m->skeleton());
+    QStringList all;
+    for (const Joint &joint : m->skeleton().joints())
+        all << joint.name;
+    for (int j = 0; j < m->jointCount(); ++j)
+        m->skeleton().joint(j).name = QStringLiteral("j%1").arg(j);
+    const Result<HumanoidMap> byShape = HumanoidMap::detect(*m);
+    QVERIFY2(byShape.ok(), qPrintable(byShape.error()));
+    QCOMPARE(byShape->source(), HumanoidMap::Source::Topology);
+    const StickPose shaped = byShape->stickPose(worldPositions(*m, 0));
+    // Rigs differ in where helper joints sit (a clavicle, a zero-length hip joint): the stick
+    // joints found by shape must lie within a few percent of body height of those found by name.
+    const double height = bodyHeight(named);
+    for (int i = 0; i < kStickJointCount; ++i) {
+        const double error = (named[i] - shaped[i]).norm() / height;
+        QVERIFY2(error < 0.06, qPrintable(QStringLiteral("%1: %2 of body height (%3 by name, %4 by shape)")
+                                              .arg(stickJointName(StickJoint(i)))
+                                              .arg(error)
+                                              .arg(originalNames[i], all[byShape->joint(StickJoint(i))])));
+    }
+}
+
+void TestHumanoid::userOverride()
+{
+    const Motion m = test::syntheticWalk(2);
+    QStringList names = HumanoidMap::detect(m)->jointNames(m.skeleton());
+    QCOMPARE(names.size(), kStickJointCount);
+    names[toIndex(S::Head)] = u"Head_End"_qs;
+    const Result<HumanoidMap> user = HumanoidMap::fromJointNames(m.skeleton(), names);
+    QVERIFY2(user.ok(), qPrintable(user.error()));
+    QCOMPARE(user->source(), HumanoidMap::Source::User);
+    QCOMPARE(user->joint(S::Head), 4);
+    names[toIndex(S::Head)] = u"NoSuchJoint"_qs;
+    QVERIFY(!HumanoidMap::fromJointNames(m.skeleton(), names).ok());
+    // A swapped arm chain is refused: the elbow must be below the shoulder.
+    names = HumanoidMap::detect(m)->jointNames(m.skeleton());
+    names.swapItemsAt(toIndex(S::LeftShoulder), toIndex(S::LeftWrist));
+    const Result<HumanoidMap> wrong = HumanoidMap::fromJointNames(m.skeleton(), names);
+    QVERIFY(!wrong.ok());
+    QVERIFY2(wrong.error().contains(u"not below"_qs), qPrintable(wrong.error()));
+}
+
+void TestHumanoid::refusesNonHumanoids()
+{
+    // A chain, a star of eight legs (a spider), a single joint.
+    Skeleton chain;
+    chain.addJoint({u"a"_qs, -1, {0, 0, 0}});
+    for (int i = 1; i < 20; ++i)
+        chain.addJoint({QStringLiteral("c%1").arg(i), i - 1, {0, 5, 0}});
+    const Result<HumanoidMap> c = HumanoidMap::detect(chain, chain.restPositions());
+    QVERIFY(!c.ok());
+    QVERIFY2(c.error().startsWith(u"not a humanoid"_qs), qPrintable(c.error()));
+
+    Skeleton spider;
+    spider.addJoint({u"body"_qs, -1, {0, 10, 0}});
+    for (int leg = 0; leg < 8; ++leg) {
+        const double a = leg * 0.785;
+        int parent = spider.addJoint({QStringLiteral("leg%1_a").arg(leg), 0, {std::cos(a) * 3, 0, std::sin(a) * 3}});
+        parent = spider.addJoint({QStringLiteral("leg%1_b").arg(leg), parent, {std::cos(a) * 8, 4, std::sin(a) * 8}});
+        spider.addJoint({QStringLiteral("leg%1_c").arg(leg), parent, {std::cos(a) * 6, -12, std::sin(a) * 6}});
+    }
+    const Result<HumanoidMap> s = HumanoidMap::detect(spider, spider.restPositions());
+    QVERIFY(!s.ok());
+    QVERIFY2(s.error().contains(u"8 long limbs"_qs), qPrintable(s.error()));
+}
+
+void TestHumanoid::mirroredAndHeight()
+{
+    QCOMPARE(mirrored(S::LeftElbow), S::RightElbow);
+    QCOMPARE(mirrored(S::RightAnkle), S::LeftAnkle);
+    QCOMPARE(mirrored(S::Neck), S::Neck);
+    for (int i = 0; i < kStickJointCount; ++i)
+        QCOMPARE(mirrored(mirrored(StickJoint(i))), StickJoint(i));
+    const Motion m = test::syntheticWalk(1);
+    // Legs 42 + 42, trunk 50 (spine 20 + neck 30), neck to head 10.
+    QVERIFY(std::abs(test::motionBodyHeight(m) - (84 + 50 + 10)) < 1e-9);
+}
+
+QTEST_GUILESS_MAIN(TestHumanoid)
+#include "test_humanoid.moc"
