@@ -14,7 +14,7 @@ packages=(
     xvfb xauth xz-utils
 )
 if [[ " $* " == *" --interop "* ]]; then
-    packages+=(blender)
+    packages+=(blender python3-numpy)
 fi
 
 missing=()

@@ -5,6 +5,7 @@
 #include "io/AsfAmcReader.h"
 #include "io/BvhReader.h"
 #include "io/MotionFile.h"
+#include "motion/ForwardKinematics.h"
 
 #include <QDirIterator>
 #include <QTemporaryDir>
@@ -66,31 +67,57 @@ void TestAsfAmc::sameCaptureAsBvh()
     QVERIFY2(fromBvh.ok(), qPrintable(fromBvh.error()));
     const std::vector<StickPose> a = test::stickTrajectory(*fromAsf);
     const std::vector<StickPose> b = test::stickTrajectory(*fromBvh);
-    QVERIFY(!a.empty() && !b.empty());
-    // The BVH conversion may drop or add a frame at the end; compare what both have.
-    QVERIFY2(std::abs(int(a.size()) - int(b.size())) <= 1, qPrintable(QStringLiteral("%1 vs %2").arg(a.size()).arg(b.size())));
-    const size_t frames = std::min(a.size(), b.size());
+    // CMU's BVH conversion starts with one extra frame, the skeleton's T pose.
+    QCOMPARE(b.size(), a.size() + 1);
+    const size_t frames = a.size();
 
-    // Unit scale from body heights, then the rigid alignment that best fits all frames (the two
-    // files may place the world origin differently).
-    const double scale = bodyHeight(b.front()) / bodyHeight(a.front());
+    // The conversion also left out the thorax bone: its Neck and shoulders sit where the ASF
+    // thorax starts, so the whole upper body is shifted by the thorax vector (7.45% of body
+    // height). The expected BVH position of an upper-body joint is the ASF one minus that
+    // vector; the lower body is compared as it is.
+    const Skeleton &asf = fromAsf->skeleton();
+    const int thorax = asf.indexOf(u"thorax"_qs), lowerneck = asf.indexOf(u"lowerneck"_qs);
+    QVERIFY(thorax >= 0 && lowerneck >= 0);
+    using S = StickJoint;
+    const S upperBody[] = {S::Head, S::Neck, S::LeftShoulder, S::RightShoulder, S::LeftElbow, S::RightElbow,
+                           S::LeftWrist, S::RightWrist};
+    std::vector<StickPose> expected = a;
+    for (size_t f = 0; f < frames; ++f) {
+        const std::vector<Eigen::Vector3d> p = worldPositions(*fromAsf, int(f));
+        const Eigen::Vector3d shift = p[lowerneck] - p[thorax];
+        for (S joint : upperBody)
+            expected[f][toIndex(joint)] -= shift;
+    }
+
+    // Unit scale from the legs (the same numbers in both files, so about 1), then the rigid
+    // alignment that best fits all frames.
+    auto legs = [](const StickPose &p) {
+        return (p[toIndex(S::LeftHip)] - p[toIndex(S::LeftKnee)]).norm() +
+               (p[toIndex(S::LeftKnee)] - p[toIndex(S::LeftAnkle)]).norm();
+    };
+    const double scale = legs(b[1]) / legs(a[0]);
+    QVERIFY2(std::abs(scale - 1) < 0.01, qPrintable(QString::number(scale)));
     Eigen::Matrix3Xd pa(3, frames * kStickJointCount), pb(3, frames * kStickJointCount);
     for (size_t f = 0; f < frames; ++f)
         for (int j = 0; j < kStickJointCount; ++j) {
-            pa.col(f * kStickJointCount + j) = scale * a[f][j];
-            pb.col(f * kStickJointCount + j) = b[f][j];
+            pa.col(f * kStickJointCount + j) = scale * expected[f][j];
+            pb.col(f * kStickJointCount + j) = b[f + 1][j];
         }
     const Eigen::Matrix4d align = Eigen::umeyama(pa, pb, false);
-    const double height = bodyHeight(b.front());
-    double worst = 0, sum = 0;
+    const double height = bodyHeight(b[1]);
+    double worst = 0, sum = 0, worstRaw = 0;
     for (Eigen::Index i = 0; i < pa.cols(); ++i) {
         const Eigen::Vector3d p = (align * pa.col(i).homogeneous()).head<3>();
         const double e = (p - pb.col(i)).norm() / height;
         worst = std::max(worst, e);
         sum += e;
+        const size_t f = size_t(i) / kStickJointCount;
+        const int j = int(i % kStickJointCount);
+        worstRaw = std::max(worstRaw, (scale * a[f][j] - b[f + 1][j]).norm() / height);
     }
-    qInfo("%s: %zu frames, unit scale %.4f, joint error mean %.3f%% max %.3f%% of body height", qPrintable(take),
-          frames, scale, 100 * sum / pa.cols(), 100 * worst);
+    qInfo("%s: %zu frames, unit scale %.5f, stick joint error mean %.4f%% max %.4f%% of body height "
+          "(%.2f%% before the thorax correction)",
+          qPrintable(take), frames, scale, 100 * sum / pa.cols(), 100 * worst, 100 * worstRaw);
     QVERIFY2(worst <= 0.02, qPrintable(QStringLiteral("max error %1% of body height").arg(100 * worst)));
 }
 

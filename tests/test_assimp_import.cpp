@@ -7,11 +7,10 @@
 #include "motion/ForwardKinematics.h"
 
 #include <QTemporaryDir>
+
+#include <functional>
 #include <QTest>
 
-#include <assimp/Exporter.hpp>
-#include <assimp/Importer.hpp>
-#include <assimp/scene.h>
 
 using namespace ms;
 
@@ -72,27 +71,80 @@ void TestAssimpImport::spiderIsNotAHumanoid()
     QVERIFY2(map.error().startsWith(u"not a humanoid"_qs), qPrintable(map.error()));
 }
 
+namespace {
+
+// A Collada document of the motion with one matrix animation per joint, written here because
+// assimp's own Collada exporter leaves out the animation sources its importer then asks for.
+QByteArray colladaOf(const Motion &m)
+{
+    QByteArray animations, nodes;
+    const Skeleton &s = m.skeleton();
+    auto matrix = [](const Eigen::Vector3d &t, const Eigen::Quaterniond &r) {
+        Eigen::Matrix4d x = Eigen::Matrix4d::Identity();
+        x.topLeftCorner<3, 3>() = r.toRotationMatrix();
+        x.topRightCorner<3, 1>() = t;
+        QByteArray text;
+        for (int row = 0; row < 4; ++row)
+            for (int col = 0; col < 4; ++col)
+                text += QByteArray::number(x(row, col), 'g', 17) + ' ';
+        return text;
+    };
+    for (int j = 0; j < s.jointCount(); ++j) {
+        const QByteArray id = s.joint(j).name.toUtf8();
+        QByteArray times, values;
+        for (int f = 0; f < m.frameCount(); ++f) {
+            times += QByteArray::number(f / m.fps(), 'g', 17) + ' ';
+            values += matrix(m.translation(f, j), m.rotation(f, j));
+        }
+        const QByteArray n = QByteArray::number(m.frameCount());
+        animations += "<animation id=\"" + id + "-anim\"><source id=\"" + id + "-in\"><float_array id=\"" + id +
+                      "-in-a\" count=\"" + n + "\">" + times + "</float_array><technique_common><accessor source=\"#" + id +
+                      "-in-a\" count=\"" + n + "\" stride=\"1\"><param name=\"TIME\" type=\"float\"/></accessor>"
+                      "</technique_common></source><source id=\"" + id + "-out\"><float_array id=\"" + id +
+                      "-out-a\" count=\"" + QByteArray::number(16 * m.frameCount()) + "\">" + values +
+                      "</float_array><technique_common><accessor source=\"#" + id + "-out-a\" count=\"" + n +
+                      "\" stride=\"16\"><param name=\"TRANSFORM\" type=\"float4x4\"/></accessor></technique_common>"
+                      "</source><sampler id=\"" + id + "-s\"><input semantic=\"INPUT\" source=\"#" + id +
+                      "-in\"/><input semantic=\"OUTPUT\" source=\"#" + id + "-out\"/></sampler><channel source=\"#" +
+                      id + "-s\" target=\"" + id + "/matrix\"/></animation>\n";
+    }
+    // Nested nodes, depth first (joint order is parent-first but not depth-first).
+    std::function<void(int)> writeNode = [&](int j) {
+        const QByteArray name = s.joint(j).name.toUtf8();
+        nodes += "<node id=\"" + name + "\" sid=\"" + name + "\" name=\"" + name + "\" type=\"JOINT\"><matrix sid=\"matrix\">" +
+                 matrix(s.joint(j).offset, s.joint(j).restRotation) + "</matrix>";
+        for (int c : s.children(j))
+            writeNode(c);
+        nodes += "</node>";
+    };
+    writeNode(0);
+    return "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
+           "version=\"1.4.1\"><asset><up_axis>Y_UP</up_axis></asset><library_animations>" +
+           animations + "</library_animations><library_visual_scenes><visual_scene id=\"Scene\">" + nodes +
+           "</visual_scene></library_visual_scenes><scene><instance_visual_scene url=\"#Scene\"/></scene></COLLADA>\n";
+}
+
+} // namespace
+
 void TestAssimpImport::colladaMatchesItsSource()
 {
-    // assimp reads a BVH and writes it as Collada; our import of that .dae must give the
-    // BVH's joint positions.
-    const QString path = test::dataFile(u"assimp-samples/Boxing_Toes.bvh"_qs);
-    MS_REQUIRE_DATA(path);
-    Assimp::Importer importer;
-    const aiScene *scene = importer.ReadFile(path.toStdString(), 0);
-    QVERIFY(scene);
+    Motion source = test::syntheticWalk(48, 24);
     QTemporaryDir dir;
-    const QString dae = dir.filePath(u"boxing.dae"_qs);
-    Assimp::Exporter exporter;
-    QCOMPARE(exporter.Export(scene, "collada", dae.toStdString()), AI_SUCCESS);
-    const Result<Motion> fromDae = MotionFile::loadFirst(dae);
+    QFile dae(dir.filePath(u"walk.dae"_qs));
+    QVERIFY(dae.open(QIODevice::WriteOnly));
+    dae.write(colladaOf(source));
+    dae.close();
+    const Result<Motion> fromDae = MotionFile::loadFirst(dae.fileName());
     QVERIFY2(fromDae.ok(), qPrintable(fromDae.error()));
-    const Result<Motion> fromBvh = MotionFile::loadFirst(path);
-    QVERIFY(fromBvh.ok());
-    QCOMPARE(fromDae->frameCount(), fromBvh->frameCount());
-    const double error = test::maxJointError(*fromBvh, *fromDae);
-    QVERIFY2(error >= 0 && error < 1e-3, qPrintable(QString::number(error)));
-    QVERIFY(HumanoidMap::detect(*fromDae).ok());
+    QCOMPARE(fromDae->frameCount(), source.frameCount());
+    QCOMPARE(fromDae->fps(), 24.0);
+    int frame = 0;
+    QString joint;
+    const double error = test::maxJointError(source, *fromDae, &frame, &joint);
+    QVERIFY2(error >= 0 && error < 1e-4, qPrintable(QStringLiteral("%1 at frame %2, %3").arg(error).arg(frame).arg(joint)));
+    QCOMPARE(fromDae->jointCount(), source.jointCount());
+    const Result<HumanoidMap> map = HumanoidMap::detect(*fromDae);
+    QVERIFY2(map.ok(), qPrintable(map.error()));
 }
 
 void TestAssimpImport::badFilesGiveClearErrors_data()

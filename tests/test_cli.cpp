@@ -22,7 +22,7 @@ struct Run
 Run cli(const QStringList &args)
 {
     QProcess p;
-    p.start(qEnvironmentVariable("MOTIONSKETCH_CLI"), args);
+    p.start(QStringLiteral(MOTIONSKETCH_CLI_PATH), args);
     p.waitForFinished(120000);
     Run r;
     r.status = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
@@ -51,7 +51,7 @@ private:
 
 void TestCli::initTestCase()
 {
-    QVERIFY(QFileInfo(qEnvironmentVariable("MOTIONSKETCH_CLI")).isExecutable());
+    QVERIFY(QFileInfo(QStringLiteral(MOTIONSKETCH_CLI_PATH)).isExecutable());
     m_walk = m_dir.filePath(u"walk.bvh"_qs);
     QVERIFY(BvhWriter::writeFile(test::syntheticWalk(45, 30), m_walk).ok());
 }

@@ -26,7 +26,7 @@ void TestExport::roundTrip_data()
     QTest::addColumn<QString>("source");
     QTest::addColumn<QString>("suffix");
     const QStringList sources = {u"synthetic"_qs, u"assimp-samples/01_01.bvh"_qs,
-                                 u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_kick_active_001.bvh"_qs,
+                                 u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_kick_normal_001.bvh"_qs,
                                  u"cmu-asfamc/subjects/02/02_05.amc"_qs};
     for (const QString &source : sources)
         for (const char *suffix : {"bvh", "fbx", "glb"})

@@ -59,7 +59,8 @@ bool number(std::string_view s, double &out, bool allowInfinite = false)
     const auto [ptr, ec] = std::from_chars(s.data(), end, out);
     if (ptr != end || (ec != std::errc() && ec != std::errc::result_out_of_range))
         return false;
-    // from_chars refuses denormals such as "3.6e-315", which exporters do write; strtod rounds.
+    // Out of range is an underflow such as "1e-400", which strtod rounds to zero, or an overflow,
+    // which it makes infinite.
     if (ec == std::errc::result_out_of_range)
         out = std::strtod(std::string(s).c_str(), nullptr);
     return std::isfinite(out) || (allowInfinite && std::isinf(out));
@@ -327,7 +328,7 @@ private:
                 return m_in->fail(tr("%1 limits for %2 dofs").arg(b.limits).arg(b.dofs.size()));
             m_bone = -1;
         } else if (same(t[0], "name")) {
-            if (t.size() != 2 || same(t[1], "root") || find(t[1], m_key) >= 0)
+            if (t.size() != 2 || !b.name.empty() || same(t[1], "root") || find(t[1], m_key) >= 0)
                 return m_in->fail(tr("missing or repeated bone name"));
             b.name = std::string(t[1]);
             m_index.emplace(m_key, m_bone);
@@ -447,11 +448,11 @@ bool parseAmc(LineReader &in, const Asf &asf, std::vector<double> &values, int &
     frames = 0;
     while (in.next()) {
         const Tokens &t = in.tokens();
-        long long frameNumber = 0;
-        const char *end = t.empty() ? nullptr : t[0].data() + t[0].size();
-        if (t.empty()) {
+        if (t.empty())
             continue;
-        } else if (t[0].front() == ':') { // also :FULLY-SPECIFIED and vendor keywords
+        long long frameNumber = 0;
+        const char *end = t[0].data() + t[0].size();
+        if (t[0].front() == ':') { // also :FULLY-SPECIFIED and vendor keywords
             if (same(t[0], ":DEGREES") || same(t[0], ":RADIANS"))
                 toRadians = same(t[0], ":DEGREES") ? std::numbers::pi / 180.0 : 1.0;
         } else if (t.size() == 1 && std::from_chars(t[0].data(), end, frameNumber).ptr == end) {

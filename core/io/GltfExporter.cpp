@@ -7,6 +7,7 @@
 #include <QSaveFile>
 
 #include <assimp/Exporter.hpp>
+#include <assimp/material.h>
 #include <assimp/scene.h>
 
 #include <memory>
@@ -23,6 +24,71 @@ aiVector3D toAssimp(const Eigen::Vector3d &v)
 aiQuaternion toAssimp(const Eigen::Quaterniond &q)
 {
     return aiQuaternion(ai_real(q.w()), ai_real(q.x()), ai_real(q.y()), ai_real(q.z()));
+}
+
+// A small triangle at every joint, skinned to that joint. glTF has no skeleton without a skin,
+// and a skin needs a mesh: with it Blender, Unity and Unreal import an armature (skeleton)
+// with bones rather than loose animated empties.
+void addJointMarkers(aiScene &scene, const Motion &motion)
+{
+    const Skeleton &skeleton = motion.skeleton();
+    const int n = skeleton.jointCount();
+    std::vector<Eigen::Vector3d> positions(n);
+    std::vector<Eigen::Quaterniond> rotations(n);
+    for (int j = 0; j < n; ++j) {
+        const Joint &joint = skeleton.joint(j);
+        positions[j] = joint.parent < 0 ? joint.offset : positions[joint.parent] + rotations[joint.parent] * joint.offset;
+        rotations[j] = joint.parent < 0 ? joint.restRotation : rotations[joint.parent] * joint.restRotation;
+    }
+    double extent = 0;
+    for (int j = 1; j < n; ++j)
+        extent = std::max(extent, (positions[j] - positions[0]).norm());
+    const double size = std::max(1e-6, 0.01 * extent);
+
+    auto *mesh = new aiMesh;
+    mesh->mName = aiString(std::string("JointMarkers"));
+    mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+    mesh->mNumVertices = unsigned(3 * n);
+    mesh->mVertices = new aiVector3D[3 * n];
+    mesh->mNumFaces = unsigned(n);
+    mesh->mFaces = new aiFace[n];
+    mesh->mNumBones = unsigned(n);
+    mesh->mBones = new aiBone *[n];
+    const Eigen::Vector3d corners[3] = {{size, 0, 0}, {-size, 0, size}, {-size, 0, -size}};
+    for (int j = 0; j < n; ++j) {
+        aiFace &face = mesh->mFaces[j];
+        face.mNumIndices = 3;
+        face.mIndices = new unsigned[3];
+        auto *bone = new aiBone;
+        bone->mName = aiString(skeleton.joint(j).name.toStdString());
+        // The inverse of the joint's rest transform: it maps the bind pose into the joint's space.
+        const Eigen::Quaterniond inverse = rotations[j].conjugate();
+        bone->mOffsetMatrix = aiMatrix4x4(aiVector3D(1, 1, 1), toAssimp(inverse), toAssimp(-(inverse * positions[j])));
+        bone->mNumWeights = 3;
+        bone->mWeights = new aiVertexWeight[3];
+        for (int k = 0; k < 3; ++k) {
+            const unsigned v = unsigned(3 * j + k);
+            mesh->mVertices[v] = toAssimp(positions[j] + corners[k]);
+            face.mIndices[k] = v;
+            bone->mWeights[k] = aiVertexWeight(v, 1.0f);
+        }
+        mesh->mBones[j] = bone;
+    }
+    scene.mNumMeshes = 1;
+    scene.mMeshes = new aiMesh *[1]{mesh};
+    scene.mNumMaterials = 1;
+    scene.mMaterials = new aiMaterial *[1]{new aiMaterial};
+
+    auto *node = new aiNode("JointMarkers");
+    node->mNumMeshes = 1;
+    node->mMeshes = new unsigned[1]{0};
+    node->mParent = scene.mRootNode;
+    aiNode **children = new aiNode *[scene.mRootNode->mNumChildren + 1];
+    std::copy(scene.mRootNode->mChildren, scene.mRootNode->mChildren + scene.mRootNode->mNumChildren, children);
+    children[scene.mRootNode->mNumChildren] = node;
+    delete[] scene.mRootNode->mChildren;
+    scene.mRootNode->mChildren = children;
+    ++scene.mRootNode->mNumChildren;
 }
 
 std::unique_ptr<aiScene> buildScene(const Motion &motion)
@@ -86,8 +152,7 @@ std::unique_ptr<aiScene> buildScene(const Motion &motion)
     std::copy(channels.begin(), channels.end(), animation->mChannels);
     scene->mNumAnimations = 1;
     scene->mAnimations = new aiAnimation *[1]{animation};
-    // A skeleton-only scene has no meshes; the flag keeps assimp's validation from refusing it.
-    scene->mFlags |= AI_SCENE_FLAGS_INCOMPLETE;
+    addJointMarkers(*scene, motion);
     return scene;
 }
 

@@ -1,7 +1,10 @@
 # Imports a motion file into an empty Blender scene and reports what Blender made of it, so that
 # exported files can be checked against the importer users actually have.
 #
-#   blender -b --factory-startup --python check_import.py -- FILE.{fbx,bvh,glb,gltf}
+#   blender -b --factory-startup --python check_import.py -- FILE.{fbx,bvh,glb,gltf} [FPS]
+#
+# glTF stores seconds, not frames: Blender places its keys at the scene's frame rate, so FPS
+# (the motion's rate) is set on the scene first, as an animator would before importing.
 #
 # Prints one JSON line:
 #   {"bones": N, "frames": F, "frame_start": a, "frame_end": b, "middle_frame": m,
@@ -86,8 +89,8 @@ def report(bpy):
 
 def main():
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-    if len(argv) != 1:
-        print("usage: blender -b --factory-startup --python check_import.py -- FILE",
+    if len(argv) not in (1, 2):
+        print("usage: blender -b --factory-startup --python check_import.py -- FILE [FPS]",
               file=sys.stderr)
         return 2
     path = os.path.abspath(argv[0])
@@ -100,6 +103,10 @@ def main():
     try:
         # The factory scene's cube, camera and light would otherwise be counted and framed.
         bpy.ops.wm.read_factory_settings(use_empty=True)
+        if len(argv) == 2:
+            fps = float(argv[1])
+            bpy.context.scene.render.fps = int(round(fps))
+            bpy.context.scene.render.fps_base = round(fps) / fps
         import_file(bpy, path)
         result = report(bpy)
     except Exception:
