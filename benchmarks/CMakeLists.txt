@@ -1,1 +1,4 @@
-# benchmarks
+# Benchmarks print tables; they are not tests and assert nothing about time.
+# Run: build/benchmarks/bench_import [DATA_DIR]   (default: $MOTIONSKETCH_DATA)
+add_executable(bench_import bench_import.cpp)
+target_link_libraries(bench_import PRIVATE motionsketch_core motionsketch_warnings)

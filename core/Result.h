@@ -9,8 +9,7 @@ namespace ms {
 
 // A value or a message for the user. Parsers and exporters return this instead of throwing so
 // that a bad file becomes one clear line in the UI or the CLI and the program goes on.
-template <typename T>
-class Result
+template <typename T> class Result
 {
 public:
     Result(T value) : m_value(std::move(value)) {}

@@ -79,8 +79,8 @@ void TestAsfAmc::sameCaptureAsBvh()
     const int thorax = asf.indexOf(u"thorax"_qs), lowerneck = asf.indexOf(u"lowerneck"_qs);
     QVERIFY(thorax >= 0 && lowerneck >= 0);
     using S = StickJoint;
-    const S upperBody[] = {S::Head, S::Neck, S::LeftShoulder, S::RightShoulder, S::LeftElbow, S::RightElbow,
-                           S::LeftWrist, S::RightWrist};
+    const S upperBody[] = {S::Head,      S::Neck,       S::LeftShoulder, S::RightShoulder,
+                           S::LeftElbow, S::RightElbow, S::LeftWrist,    S::RightWrist};
     std::vector<StickPose> expected = a;
     for (size_t f = 0; f < frames; ++f) {
         const std::vector<Eigen::Vector3d> p = worldPositions(*fromAsf, int(f));
@@ -115,10 +115,12 @@ void TestAsfAmc::sameCaptureAsBvh()
         const int j = int(i % kStickJointCount);
         worstRaw = std::max(worstRaw, (scale * a[f][j] - b[f + 1][j]).norm() / height);
     }
-    qInfo("%s: %zu frames, unit scale %.5f, stick joint error mean %.4f%% max %.4f%% of body height "
-          "(%.2f%% before the thorax correction)",
-          qPrintable(take), frames, scale, 100 * sum / pa.cols(), 100 * worst, 100 * worstRaw);
-    QVERIFY2(worst <= 0.02, qPrintable(QStringLiteral("max error %1% of body height").arg(100 * worst)));
+    qInfo(
+        "%s: %zu frames, unit scale %.5f, stick joint error mean %.4f%% max %.4f%% of body height "
+        "(%.2f%% before the thorax correction)",
+        qPrintable(take), frames, scale, 100 * sum / pa.cols(), 100 * worst, 100 * worstRaw);
+    QVERIFY2(worst <= 0.02,
+             qPrintable(QStringLiteral("max error %1% of body height").arg(100 * worst)));
 }
 
 void TestAsfAmc::findsTheSkeletonFile()
@@ -141,11 +143,15 @@ void TestAsfAmc::hostileFiles_data()
 {
     QTest::addColumn<QByteArray>("asf");
     QTest::addColumn<QByteArray>("amc");
-    const QByteArray goodAsf = ":version 1.10\n:name t\n:units\n  length 1\n  angle deg\n:root\n  order TX TY TZ RX RY RZ\n"
-                               "  axis XYZ\n  position 0 0 0\n  orientation 0 0 0\n:bonedata\n  begin\n    id 1\n    name a\n"
-                               "    direction 0 1 0\n    length 2\n    axis 0 0 0 XYZ\n    dof rx ry rz\n  end\n"
-                               ":hierarchy\n  begin\n    root a\n  end\n";
-    const QByteArray goodAmc = ":FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 0 0 0\na 1 2 3\n2\nroot 0 1 0 0 0 0\na 1 2 3\n";
+    const QByteArray goodAsf =
+        ":version 1.10\n:name t\n:units\n  length 1\n  angle deg\n:root\n  order TX TY TZ RX RY "
+        "RZ\n"
+        "  axis XYZ\n  position 0 0 0\n  orientation 0 0 0\n:bonedata\n  begin\n    id 1\n    name "
+        "a\n"
+        "    direction 0 1 0\n    length 2\n    axis 0 0 0 XYZ\n    dof rx ry rz\n  end\n"
+        ":hierarchy\n  begin\n    root a\n  end\n";
+    const QByteArray goodAmc =
+        ":FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 0 0 0\na 1 2 3\n2\nroot 0 1 0 0 0 0\na 1 2 3\n";
     QTest::newRow("empty asf") << QByteArray() << goodAmc;
     QTest::newRow("empty amc") << goodAsf << QByteArray();
     QTest::newRow("garbage asf") << QByteArray("\xff\xfe\x00garbage", 10) << goodAmc;

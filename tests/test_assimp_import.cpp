@@ -8,9 +8,8 @@
 
 #include <QTemporaryDir>
 
-#include <functional>
 #include <QTest>
-
+#include <functional>
 
 using namespace ms;
 
@@ -52,7 +51,8 @@ void TestAssimpImport::animatedFbxSamples()
         QVERIFY2(moved > 0, qPrintable(m.name()));
         for (const auto &p : first)
             QVERIFY(p.allFinite());
-        qInfo("%s: %d joints, %d frames at %g fps", qPrintable(m.name()), m.jointCount(), m.frameCount(), m.fps());
+        qInfo("%s: %d joints, %d frames at %g fps", qPrintable(m.name()), m.jointCount(),
+              m.frameCount(), m.fps());
     }
 }
 
@@ -63,7 +63,8 @@ void TestAssimpImport::spiderIsNotAHumanoid()
     const Result<std::vector<Motion>> motions = MotionFile::load(path);
     if (!motions.ok()) {
         // A file with no rig at all is also a clear answer.
-        QVERIFY2(motions.error().contains(u"neither an animation nor a skeleton"_qs), qPrintable(motions.error()));
+        QVERIFY2(motions.error().contains(u"neither an animation nor a skeleton"_qs),
+                 qPrintable(motions.error()));
         return;
     }
     const Result<HumanoidMap> map = HumanoidMap::detect(motions->front());
@@ -97,31 +98,41 @@ QByteArray colladaOf(const Motion &m)
             values += matrix(m.translation(f, j), m.rotation(f, j));
         }
         const QByteArray n = QByteArray::number(m.frameCount());
-        animations += "<animation id=\"" + id + "-anim\"><source id=\"" + id + "-in\"><float_array id=\"" + id +
-                      "-in-a\" count=\"" + n + "\">" + times + "</float_array><technique_common><accessor source=\"#" + id +
-                      "-in-a\" count=\"" + n + "\" stride=\"1\"><param name=\"TIME\" type=\"float\"/></accessor>"
-                      "</technique_common></source><source id=\"" + id + "-out\"><float_array id=\"" + id +
-                      "-out-a\" count=\"" + QByteArray::number(16 * m.frameCount()) + "\">" + values +
-                      "</float_array><technique_common><accessor source=\"#" + id + "-out-a\" count=\"" + n +
-                      "\" stride=\"16\"><param name=\"TRANSFORM\" type=\"float4x4\"/></accessor></technique_common>"
-                      "</source><sampler id=\"" + id + "-s\"><input semantic=\"INPUT\" source=\"#" + id +
-                      "-in\"/><input semantic=\"OUTPUT\" source=\"#" + id + "-out\"/></sampler><channel source=\"#" +
-                      id + "-s\" target=\"" + id + "/matrix\"/></animation>\n";
+        animations +=
+            "<animation id=\"" + id + "-anim\"><source id=\"" + id + "-in\"><float_array id=\"" +
+            id + "-in-a\" count=\"" + n + "\">" + times +
+            "</float_array><technique_common><accessor source=\"#" + id + "-in-a\" count=\"" + n +
+            "\" stride=\"1\"><param name=\"TIME\" type=\"float\"/></accessor>"
+            "</technique_common></source><source id=\"" +
+            id + "-out\"><float_array id=\"" + id + "-out-a\" count=\"" +
+            QByteArray::number(16 * m.frameCount()) + "\">" + values +
+            "</float_array><technique_common><accessor source=\"#" + id + "-out-a\" count=\"" + n +
+            "\" stride=\"16\"><param name=\"TRANSFORM\" "
+            "type=\"float4x4\"/></accessor></technique_common>"
+            "</source><sampler id=\"" +
+            id + "-s\"><input semantic=\"INPUT\" source=\"#" + id +
+            "-in\"/><input semantic=\"OUTPUT\" source=\"#" + id +
+            "-out\"/></sampler><channel source=\"#" + id + "-s\" target=\"" + id +
+            "/matrix\"/></animation>\n";
     }
     // Nested nodes, depth first (joint order is parent-first but not depth-first).
     std::function<void(int)> writeNode = [&](int j) {
         const QByteArray name = s.joint(j).name.toUtf8();
-        nodes += "<node id=\"" + name + "\" sid=\"" + name + "\" name=\"" + name + "\" type=\"JOINT\"><matrix sid=\"matrix\">" +
+        nodes += "<node id=\"" + name + "\" sid=\"" + name + "\" name=\"" + name +
+                 "\" type=\"JOINT\"><matrix sid=\"matrix\">" +
                  matrix(s.joint(j).offset, s.joint(j).restRotation) + "</matrix>";
         for (int c : s.children(j))
             writeNode(c);
         nodes += "</node>";
     };
     writeNode(0);
-    return "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
+    return "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<COLLADA "
+           "xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
            "version=\"1.4.1\"><asset><up_axis>Y_UP</up_axis></asset><library_animations>" +
-           animations + "</library_animations><library_visual_scenes><visual_scene id=\"Scene\">" + nodes +
-           "</visual_scene></library_visual_scenes><scene><instance_visual_scene url=\"#Scene\"/></scene></COLLADA>\n";
+           animations + "</library_animations><library_visual_scenes><visual_scene id=\"Scene\">" +
+           nodes +
+           "</visual_scene></library_visual_scenes><scene><instance_visual_scene "
+           "url=\"#Scene\"/></scene></COLLADA>\n";
 }
 
 } // namespace
@@ -141,7 +152,8 @@ void TestAssimpImport::colladaMatchesItsSource()
     int frame = 0;
     QString joint;
     const double error = test::maxJointError(source, *fromDae, &frame, &joint);
-    QVERIFY2(error >= 0 && error < 1e-4, qPrintable(QStringLiteral("%1 at frame %2, %3").arg(error).arg(frame).arg(joint)));
+    QVERIFY2(error >= 0 && error < 1e-4,
+             qPrintable(QStringLiteral("%1 at frame %2, %3").arg(error).arg(frame).arg(joint)));
     QCOMPARE(fromDae->jointCount(), source.jointCount());
     const Result<HumanoidMap> map = HumanoidMap::detect(*fromDae);
     QVERIFY2(map.ok(), qPrintable(map.error()));
@@ -153,9 +165,11 @@ void TestAssimpImport::badFilesGiveClearErrors_data()
     QTest::addColumn<QByteArray>("content");
     QTest::newRow("empty fbx") << u"empty.fbx"_qs << QByteArray();
     QTest::newRow("garbage fbx") << u"garbage.fbx"_qs << QByteArray(4096, '\x7f');
-    QTest::newRow("truncated binary fbx") << u"cut.fbx"_qs << QByteArray("Kaydara FBX Binary  \x00\x1a\x00", 23);
+    QTest::newRow("truncated binary fbx")
+        << u"cut.fbx"_qs << QByteArray("Kaydara FBX Binary  \x00\x1a\x00", 23);
     QTest::newRow("glb garbage") << u"bad.glb"_qs << QByteArray("glTF\x02\x00\x00\x00garbage", 15);
-    QTest::newRow("gltf bad json") << u"bad.gltf"_qs << QByteArray("{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [");
+    QTest::newRow("gltf bad json")
+        << u"bad.gltf"_qs << QByteArray("{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [");
     QTest::newRow("wrong extension") << u"text.dae"_qs << QByteArray("this is not collada");
 }
 

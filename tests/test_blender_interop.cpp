@@ -40,7 +40,8 @@ void TestBlenderInterop::opensInBlender_data()
     QTest::addColumn<QString>("suffix");
     for (const char *suffix : {"fbx", "glb", "bvh"}) {
         QTest::addRow("synthetic -> %s", suffix) << u"synthetic"_qs << QString::fromLatin1(suffix);
-        QTest::addRow("01_01 -> %s", suffix) << u"assimp-samples/01_01.bvh"_qs << QString::fromLatin1(suffix);
+        QTest::addRow("01_01 -> %s", suffix)
+            << u"assimp-samples/01_01.bvh"_qs << QString::fromLatin1(suffix);
         QTest::addRow("bandai -> %s", suffix)
             << u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-2/data/dataset-2_walk_normal_001.bvh"_qs
             << QString::fromLatin1(suffix);
@@ -51,16 +52,12 @@ void TestBlenderInterop::opensInBlender()
 {
     QFETCH(QString, source);
     QFETCH(QString, suffix);
-    Motion motion;
-    if (source == u"synthetic") {
-        motion = test::syntheticWalk(75, 30);
-    } else {
-        const QString path = test::dataFile(source);
-        MS_REQUIRE_DATA(path);
-        Result<Motion> loaded = MotionFile::loadFirst(path);
-        QVERIFY2(loaded.ok(), qPrintable(loaded.error()));
-        motion = std::move(*loaded);
-    }
+    bool missing = false;
+    Result<Motion> loaded = test::sampleMotion(source, &missing);
+    if (missing)
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    QVERIFY2(loaded.ok(), qPrintable(loaded.error()));
+    const Motion motion = std::move(*loaded);
     QTemporaryDir dir;
     const QString out = dir.filePath(u"export."_qs + suffix);
     const Status saved = MotionFile::save(motion, out);
@@ -69,11 +66,13 @@ void TestBlenderInterop::opensInBlender()
     QProcess blender;
     blender.setWorkingDirectory(dir.path());
     const QString script = QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/blender/check_import.py");
-    blender.start(m_blender, {u"-b"_qs, u"--factory-startup"_qs, u"--python-exit-code"_qs, u"1"_qs,
-                              u"--python"_qs, script, u"--"_qs, out, QString::number(motion.fps())});
+    blender.start(m_blender,
+                  {u"-b"_qs, u"--factory-startup"_qs, u"--python-exit-code"_qs, u"1"_qs,
+                   u"--python"_qs, script, u"--"_qs, out, QString::number(motion.fps())});
     QVERIFY(blender.waitForFinished(300000));
     const QByteArray output = blender.readAllStandardOutput();
-    QVERIFY2(blender.exitCode() == 0, (output.right(2000) + blender.readAllStandardError().right(2000)).constData());
+    QVERIFY2(blender.exitCode() == 0,
+             (output.right(2000) + blender.readAllStandardError().right(2000)).constData());
     QJsonObject report;
     for (const QByteArray &line : output.split('\n'))
         if (line.startsWith('{'))
@@ -90,7 +89,8 @@ void TestBlenderInterop::opensInBlender()
 
     // Where Blender puts the bones at the middle frame: ours turned to Blender's Z up
     // (x, -z, y), in metres for FBX (declared centimetres) and as they are for BVH and glTF.
-    const int frame = report[u"middle_frame"_qs].toInt() - int(report[u"frame_start"_qs].toDouble());
+    const int frame =
+        report[u"middle_frame"_qs].toInt() - int(report[u"frame_start"_qs].toDouble());
     const double scale = suffix == u"fbx" ? 0.01 : 1.0;
     const std::vector<Eigen::Vector3d> ours = worldPositions(motion, frame);
     const QJsonObject theirs = report[u"positions"_qs].toObject();
@@ -101,16 +101,18 @@ void TestBlenderInterop::opensInBlender()
         const QJsonArray p = theirs[motion.skeleton().joint(j).name].toArray();
         if (p.size() != 3)
             continue;
-        const Eigen::Vector3d expected = scale * Eigen::Vector3d(ours[j].x(), -ours[j].z(), ours[j].y());
+        const Eigen::Vector3d expected =
+            scale * Eigen::Vector3d(ours[j].x(), -ours[j].z(), ours[j].y());
         const Eigen::Vector3d got(p[0].toDouble(), p[1].toDouble(), p[2].toDouble());
         worst = std::max(worst, (expected - got).norm() / (scale * height));
         ++compared;
     }
     QVERIFY2(compared >= expectedBones - 1, qPrintable(QString::number(compared)));
-    QVERIFY2(worst < 1e-3, qPrintable(QStringLiteral("%1 of body height at frame %2").arg(worst).arg(frame)));
+    QVERIFY2(worst < 1e-3,
+             qPrintable(QStringLiteral("%1 of body height at frame %2").arg(worst).arg(frame)));
     qInfo("%s: %d bones, frames %g-%g, positions at frame %d within %.1e of body height",
-          qPrintable(out.section(u'/', -1)), report[u"bones"_qs].toInt(), report[u"frame_start"_qs].toDouble(),
-          report[u"frame_end"_qs].toDouble(), frame, worst);
+          qPrintable(out.section(u'/', -1)), report[u"bones"_qs].toInt(),
+          report[u"frame_start"_qs].toDouble(), report[u"frame_end"_qs].toDouble(), frame, worst);
 }
 
 QTEST_GUILESS_MAIN(TestBlenderInterop)

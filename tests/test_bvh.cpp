@@ -73,7 +73,8 @@ void TestBvh::hostileFilesGiveClearErrors_data()
     QTest::newRow("empty") << QByteArray() << u"not a BVH file"_qs;
     QTest::newRow("garbage") << QByteArray("\x01\x02garbage\xff", 11) << u"not a BVH file"_qs;
     QTest::newRow("truncated hierarchy") << kSmall.left(120) << u"ends too early"_qs;
-    QTest::newRow("truncated frames") << kSmall.left(kSmall.size() - 4) << u"frame 2 of 2: the file ends too early"_qs;
+    QTest::newRow("truncated frames")
+        << kSmall.left(kSmall.size() - 4) << u"frame 2 of 2: the file ends too early"_qs;
     QByteArray nan = kSmall;
     nan.replace("90 0 0", "nan 0 0");
     QTest::newRow("NaN") << nan << u"not finite"_qs;
@@ -84,10 +85,12 @@ void TestBvh::hostileFilesGiveClearErrors_data()
     negative.replace("Frames: 2", "Frames: -5");
     QTest::newRow("negative frames") << negative << u"no frames"_qs;
     QByteArray badChannel = kSmall;
-    badChannel.replace("Zrotation Xrotation Yrotation\n    End", "Wrotation Xrotation Yrotation\n    End");
+    badChannel.replace("Zrotation Xrotation Yrotation\n    End",
+                       "Wrotation Xrotation Yrotation\n    End");
     QTest::newRow("bad channel") << badChannel << u"unknown channel"_qs;
     QByteArray noRootChannels = kSmall;
-    noRootChannels.replace("  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n", "");
+    noRootChannels.replace(
+        "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n", "");
     QTest::newRow("root without channels") << noRootChannels << u"no CHANNELS"_qs;
     QByteArray badTime = kSmall;
     badTime.replace("0.0333333", "0");
@@ -138,13 +141,18 @@ void TestBvh::writerIsAtomic()
     QTemporaryDir dir;
     const QString path = dir.filePath(u"keep.bvh"_qs);
     QVERIFY(BvhWriter::writeFile(test::syntheticWalk(5), path).ok());
-    const QByteArray before = [&] { QFile f(path); f.open(QIODevice::ReadOnly); return f.readAll(); }();
+    const QByteArray before = [&] {
+        QFile f(path);
+        f.open(QIODevice::ReadOnly);
+        return f.readAll();
+    }();
     // An empty motion is refused and the file that was there stays as it was.
     QVERIFY(!BvhWriter::writeFile(Motion(), path).ok());
     QFile f(path);
     QVERIFY(f.open(QIODevice::ReadOnly));
     QCOMPARE(f.readAll(), before);
-    QVERIFY(!BvhWriter::writeFile(test::syntheticWalk(5), dir.filePath(u"no/such/folder/x.bvh"_qs)).ok());
+    QVERIFY(!BvhWriter::writeFile(test::syntheticWalk(5), dir.filePath(u"no/such/folder/x.bvh"_qs))
+                 .ok());
 }
 
 void TestBvh::cmuTakeMatchesAssimp_data()
@@ -169,8 +177,10 @@ void TestBvh::cmuTakeMatchesAssimp()
     int frame = 0;
     QString joint;
     const double error = test::maxJointError(*native, reference, &frame, &joint);
-    QVERIFY2(error >= 0 && error < 1e-4,
-             qPrintable(QStringLiteral("%1 of body height at frame %2, %3").arg(error).arg(frame).arg(joint)));
+    QVERIFY2(
+        error >= 0 && error < 1e-4,
+        qPrintable(
+            QStringLiteral("%1 of body height at frame %2, %3").arg(error).arg(frame).arg(joint)));
     QVERIFY(HumanoidMap::detect(*native).ok());
 }
 
@@ -194,7 +204,8 @@ void TestBvh::allBandaiFilesImportAndMapLikeAssimp()
             const Result<std::vector<Motion>> reference = AssimpImporter::readFile(files[i]);
             QVERIFY2(reference.ok(), qPrintable(reference.error()));
             const double error = test::maxJointError(*native, reference->front());
-            QVERIFY2(error >= 0 && error < 1e-4, qPrintable(files[i] + u": "_qs + QString::number(error)));
+            QVERIFY2(error >= 0 && error < 1e-4,
+                     qPrintable(files[i] + u": "_qs + QString::number(error)));
             worst = std::max(worst, error);
             ++compared;
         }

@@ -93,7 +93,8 @@ void TestCli::infoOnRealFiles()
     MS_REQUIRE_DATA(path);
     const Run r = cli({u"--json"_qs, u"info"_qs, path});
     QCOMPARE(r.status, 0);
-    const QJsonObject m = QJsonDocument::fromJson(r.out).object()[u"motions"_qs].toArray().first().toObject();
+    const QJsonObject m =
+        QJsonDocument::fromJson(r.out).object()[u"motions"_qs].toArray().first().toObject();
     QVERIFY(m[u"joints"_qs].toInt() > 0);
     const QJsonObject h = m[u"humanoid"_qs].toObject();
     if (humanoid)
@@ -111,13 +112,15 @@ void TestCli::convertRoundTrip()
         QCOMPARE(QJsonDocument::fromJson(r.out).object()[u"frames"_qs].toInt(), 45);
         const Run info = cli({u"info"_qs, out, u"--json"_qs});
         QVERIFY2(info.status == 0, info.err.constData());
-        const QJsonObject m = QJsonDocument::fromJson(info.out).object()[u"motions"_qs].toArray().first().toObject();
+        const QJsonObject m =
+            QJsonDocument::fromJson(info.out).object()[u"motions"_qs].toArray().first().toObject();
         QCOMPARE(m[u"frames"_qs].toInt(), 45);
     }
     const QString resampled = m_dir.filePath(u"60.bvh"_qs);
     QCOMPARE(cli({u"convert"_qs, m_walk, resampled, u"--fps"_qs, u"60"_qs}).status, 0);
     const Run info = cli({u"info"_qs, resampled, u"--json"_qs});
-    const QJsonObject m = QJsonDocument::fromJson(info.out).object()[u"motions"_qs].toArray().first().toObject();
+    const QJsonObject m =
+        QJsonDocument::fromJson(info.out).object()[u"motions"_qs].toArray().first().toObject();
     QCOMPARE(m[u"frames"_qs].toInt(), 89);
     QCOMPARE(m[u"fps"_qs].toDouble(), 60.0);
 }
@@ -128,11 +131,16 @@ void TestCli::userErrors_data()
     QTest::addColumn<QString>("message");
     QTest::newRow("no command") << QStringList() << u"usage"_qs;
     QTest::newRow("unknown command") << QStringList{u"fly"_qs} << u"unknown command"_qs;
-    QTest::newRow("missing file") << QStringList{u"info"_qs, u"/no/such/file.bvh"_qs} << u"no such file"_qs;
+    QTest::newRow("missing file") << QStringList{u"info"_qs, u"/no/such/file.bvh"_qs}
+                                  << u"no such file"_qs;
     QTest::newRow("info without file") << QStringList{u"info"_qs} << u"info takes one FILE"_qs;
-    QTest::newRow("bad output format") << QStringList{u"convert"_qs, u"in.bvh"_qs, u"out.xyz"_qs} << u"cannot write"_qs;
-    QTest::newRow("bad fps") << QStringList{u"convert"_qs, u"a.bvh"_qs, u"b.bvh"_qs, u"--fps"_qs, u"-3"_qs} << u"--fps"_qs;
-    QTest::newRow("unreadable format") << QStringList{u"info"_qs, u"/etc/hostname"_qs} << u"hostname"_qs;
+    QTest::newRow("bad output format")
+        << QStringList{u"convert"_qs, u"in.bvh"_qs, u"out.xyz"_qs} << u"cannot write"_qs;
+    QTest::newRow("bad fps") << QStringList{u"convert"_qs, u"a.bvh"_qs, u"b.bvh"_qs, u"--fps"_qs,
+                                            u"-3"_qs}
+                             << u"--fps"_qs;
+    QTest::newRow("unreadable format")
+        << QStringList{u"info"_qs, u"/etc/hostname"_qs} << u"hostname"_qs;
 }
 
 void TestCli::userErrors()

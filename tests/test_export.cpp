@@ -25,34 +25,33 @@ void TestExport::roundTrip_data()
 {
     QTest::addColumn<QString>("source");
     QTest::addColumn<QString>("suffix");
-    const QStringList sources = {u"synthetic"_qs, u"assimp-samples/01_01.bvh"_qs,
-                                 u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_kick_normal_001.bvh"_qs,
-                                 u"cmu-asfamc/subjects/02/02_05.amc"_qs};
+    const QStringList sources = {
+        u"synthetic"_qs, u"assimp-samples/01_01.bvh"_qs,
+        u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_kick_normal_001.bvh"_qs,
+        u"cmu-asfamc/subjects/02/02_05.amc"_qs};
     for (const QString &source : sources)
         for (const char *suffix : {"bvh", "fbx", "glb"})
-            QTest::addRow("%s -> %s", qPrintable(source.section(u'/', -1)), suffix) << source << QString::fromLatin1(suffix);
+            QTest::addRow("%s -> %s", qPrintable(source.section(u'/', -1)), suffix)
+                << source << QString::fromLatin1(suffix);
 }
 
 void TestExport::roundTrip()
 {
     QFETCH(QString, source);
     QFETCH(QString, suffix);
-    Motion original;
-    if (source == u"synthetic") {
-        original = test::syntheticWalk(90, 30);
-    } else {
-        const QString path = test::dataFile(source);
-        MS_REQUIRE_DATA(path);
-        Result<Motion> loaded = MotionFile::loadFirst(path);
-        QVERIFY2(loaded.ok(), qPrintable(loaded.error()));
-        original = std::move(*loaded);
-    }
+    bool missing = false;
+    Result<Motion> loaded = test::sampleMotion(source, &missing);
+    if (missing)
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    QVERIFY2(loaded.ok(), qPrintable(loaded.error()));
+    const Motion original = std::move(*loaded);
     QTemporaryDir dir;
     const QString out = dir.filePath(u"out."_qs + suffix);
     const Status saved = MotionFile::save(original, out);
     QVERIFY2(saved.ok(), qPrintable(saved.error()));
     // Read back with assimp for FBX and glTF (an importer we did not write); BVH with ours.
-    const Result<std::vector<Motion>> back = suffix == u"bvh" ? MotionFile::load(out) : AssimpImporter::readFile(out);
+    const Result<std::vector<Motion>> back =
+        suffix == u"bvh" ? MotionFile::load(out) : AssimpImporter::readFile(out);
     QVERIFY2(back.ok(), qPrintable(back.error()));
     const Motion &copy = back->front();
     QCOMPARE(copy.frameCount(), original.frameCount());
@@ -61,7 +60,10 @@ void TestExport::roundTrip()
     QString joint;
     const double error = test::maxJointError(original, copy, &frame, &joint);
     QVERIFY2(error >= 0 && error < 1e-3,
-             qPrintable(QStringLiteral("%1 of body height at frame %2, joint %3").arg(error).arg(frame).arg(joint)));
+             qPrintable(QStringLiteral("%1 of body height at frame %2, joint %3")
+                            .arg(error)
+                            .arg(frame)
+                            .arg(joint)));
     // Every joint survives, by name (BVH does not store end-site names, only the sites).
     QCOMPARE(copy.jointCount(), original.jointCount());
     for (const Joint &j : original.skeleton().joints())

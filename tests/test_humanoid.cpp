@@ -53,32 +53,41 @@ void TestHumanoid::conventions_data()
     QTest::addColumn<QStringList>("names");
     QTest::newRow("CMU BVH / HumanIK")
         << namesFor(u"Hips,Spine,Neck,Head,Head_End"_qs,
-                    {u"LeftArm"_qs, u"LeftForeArm"_qs, u"LeftHand"_qs, u"LeftUpLeg"_qs, u"LeftLeg"_qs, u"LeftFoot"_qs, u"LeftToe_End"_qs},
-                    {u"RightArm"_qs, u"RightForeArm"_qs, u"RightHand"_qs, u"RightUpLeg"_qs, u"RightLeg"_qs, u"RightFoot"_qs, u"RightToe_End"_qs});
-    QTest::newRow("Mixamo")
-        << namesFor(u"mixamorig:Hips,mixamorig:Spine,mixamorig:Neck,mixamorig:Head,mixamorig:HeadTop_End"_qs,
-                    {u"mixamorig:LeftArm"_qs, u"mixamorig:LeftForeArm"_qs, u"mixamorig:LeftHand"_qs, u"mixamorig:LeftUpLeg"_qs,
-                     u"mixamorig:LeftLeg"_qs, u"mixamorig:LeftFoot"_qs, u"mixamorig:LeftToe_End"_qs},
-                    {u"mixamorig:RightArm"_qs, u"mixamorig:RightForeArm"_qs, u"mixamorig:RightHand"_qs, u"mixamorig:RightUpLeg"_qs,
-                     u"mixamorig:RightLeg"_qs, u"mixamorig:RightFoot"_qs, u"mixamorig:RightToe_End"_qs});
-    QTest::newRow("3ds Max Biped")
-        << namesFor(u"Bip01 Pelvis,Bip01 Spine,Bip01 Neck,Bip01 Head,Bip01 HeadNub"_qs,
-                    {u"Bip01 L UpperArm"_qs, u"Bip01 L Forearm"_qs, u"Bip01 L Hand"_qs, u"Bip01 L Thigh"_qs, u"Bip01 L Calf"_qs,
-                     u"Bip01 L Foot"_qs, u"Bip01 L Toe0Nub"_qs},
-                    {u"Bip01 R UpperArm"_qs, u"Bip01 R Forearm"_qs, u"Bip01 R Hand"_qs, u"Bip01 R Thigh"_qs, u"Bip01 R Calf"_qs,
-                     u"Bip01 R Foot"_qs, u"Bip01 R Toe0Nub"_qs});
+                    {u"LeftArm"_qs, u"LeftForeArm"_qs, u"LeftHand"_qs, u"LeftUpLeg"_qs,
+                     u"LeftLeg"_qs, u"LeftFoot"_qs, u"LeftToe_End"_qs},
+                    {u"RightArm"_qs, u"RightForeArm"_qs, u"RightHand"_qs, u"RightUpLeg"_qs,
+                     u"RightLeg"_qs, u"RightFoot"_qs, u"RightToe_End"_qs});
+    QTest::newRow("Mixamo") << namesFor(
+        u"mixamorig:Hips,mixamorig:Spine,mixamorig:Neck,mixamorig:Head,mixamorig:HeadTop_End"_qs,
+        {u"mixamorig:LeftArm"_qs, u"mixamorig:LeftForeArm"_qs, u"mixamorig:LeftHand"_qs,
+         u"mixamorig:LeftUpLeg"_qs, u"mixamorig:LeftLeg"_qs, u"mixamorig:LeftFoot"_qs,
+         u"mixamorig:LeftToe_End"_qs},
+        {u"mixamorig:RightArm"_qs, u"mixamorig:RightForeArm"_qs, u"mixamorig:RightHand"_qs,
+         u"mixamorig:RightUpLeg"_qs, u"mixamorig:RightLeg"_qs, u"mixamorig:RightFoot"_qs,
+         u"mixamorig:RightToe_End"_qs});
+    QTest::newRow("3ds Max Biped") << namesFor(
+        u"Bip01 Pelvis,Bip01 Spine,Bip01 Neck,Bip01 Head,Bip01 HeadNub"_qs,
+        {u"Bip01 L UpperArm"_qs, u"Bip01 L Forearm"_qs, u"Bip01 L Hand"_qs, u"Bip01 L Thigh"_qs,
+         u"Bip01 L Calf"_qs, u"Bip01 L Foot"_qs, u"Bip01 L Toe0Nub"_qs},
+        {u"Bip01 R UpperArm"_qs, u"Bip01 R Forearm"_qs, u"Bip01 R Hand"_qs, u"Bip01 R Thigh"_qs,
+         u"Bip01 R Calf"_qs, u"Bip01 R Foot"_qs, u"Bip01 R Toe0Nub"_qs});
     QTest::newRow("Unreal mannequin")
         << namesFor(u"pelvis,spine_01,neck_01,head,head_end"_qs,
-                    {u"upperarm_l"_qs, u"lowerarm_l"_qs, u"hand_l"_qs, u"thigh_l"_qs, u"calf_l"_qs, u"foot_l"_qs, u"ball_l"_qs},
-                    {u"upperarm_r"_qs, u"lowerarm_r"_qs, u"hand_r"_qs, u"thigh_r"_qs, u"calf_r"_qs, u"foot_r"_qs, u"ball_r"_qs});
-    QTest::newRow("Bandai Namco")
-        << namesFor(u"Hips,Spine,Neck,Head,Head_End"_qs,
-                    {u"UpperArm_L"_qs, u"LowerArm_L"_qs, u"Hand_L"_qs, u"UpperLeg_L"_qs, u"LowerLeg_L"_qs, u"Foot_L"_qs, u"Toes_L"_qs},
-                    {u"UpperArm_R"_qs, u"LowerArm_R"_qs, u"Hand_R"_qs, u"UpperLeg_R"_qs, u"LowerLeg_R"_qs, u"Foot_R"_qs, u"Toes_R"_qs});
-    QTest::newRow("CMU ASF")
-        << namesFor(u"root,lowerback,lowerneck,head,head_end"_qs,
-                    {u"lhumerus"_qs, u"lradius"_qs, u"lwrist"_qs, u"lfemur"_qs, u"ltibia"_qs, u"lfoot"_qs, u"ltoes"_qs},
-                    {u"rhumerus"_qs, u"rradius"_qs, u"rwrist"_qs, u"rfemur"_qs, u"rtibia"_qs, u"rfoot"_qs, u"rtoes"_qs});
+                    {u"upperarm_l"_qs, u"lowerarm_l"_qs, u"hand_l"_qs, u"thigh_l"_qs, u"calf_l"_qs,
+                     u"foot_l"_qs, u"ball_l"_qs},
+                    {u"upperarm_r"_qs, u"lowerarm_r"_qs, u"hand_r"_qs, u"thigh_r"_qs, u"calf_r"_qs,
+                     u"foot_r"_qs, u"ball_r"_qs});
+    QTest::newRow("Bandai Namco") << namesFor(
+        u"Hips,Spine,Neck,Head,Head_End"_qs,
+        {u"UpperArm_L"_qs, u"LowerArm_L"_qs, u"Hand_L"_qs, u"UpperLeg_L"_qs, u"LowerLeg_L"_qs,
+         u"Foot_L"_qs, u"Toes_L"_qs},
+        {u"UpperArm_R"_qs, u"LowerArm_R"_qs, u"Hand_R"_qs, u"UpperLeg_R"_qs, u"LowerLeg_R"_qs,
+         u"Foot_R"_qs, u"Toes_R"_qs});
+    QTest::newRow("CMU ASF") << namesFor(u"root,lowerback,lowerneck,head,head_end"_qs,
+                                         {u"lhumerus"_qs, u"lradius"_qs, u"lwrist"_qs, u"lfemur"_qs,
+                                          u"ltibia"_qs, u"lfoot"_qs, u"ltoes"_qs},
+                                         {u"rhumerus"_qs, u"rradius"_qs, u"rwrist"_qs, u"rfemur"_qs,
+                                          u"rtibia"_qs, u"rfoot"_qs, u"rtoes"_qs});
 }
 
 void TestHumanoid::conventions()
@@ -92,7 +101,8 @@ void TestHumanoid::conventions()
     const int expected[kStickJointCount] = {3, 2, 0, 5, 12, 6, 13, 7, 14, 8, 15, 9, 16, 10, 17};
     for (int i = 0; i < kStickJointCount; ++i)
         QVERIFY2(map->joint(StickJoint(i)) == expected[i],
-                 qPrintable(stickJointName(StickJoint(i)) + u" -> "_qs + m.skeleton().joint(map->joint(StickJoint(i))).name));
+                 qPrintable(stickJointName(StickJoint(i)) + u" -> "_qs +
+                            m.skeleton().joint(map->joint(StickJoint(i))).name));
 }
 
 void TestHumanoid::topologyFindsAnonymousRig()
@@ -118,7 +128,8 @@ void TestHumanoid::topologyMatchesNamesOnRealRigs_data()
     QTest::addColumn<QString>("file");
     QTest::newRow("CMU BVH") << u"assimp-samples/01_01.bvh"_qs;
     QTest::newRow("Boxing") << u"assimp-samples/Boxing_Toes.bvh"_qs;
-    QTest::newRow("Bandai") << u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_walk_normal_001.bvh"_qs;
+    QTest::newRow("Bandai")
+        << u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_walk_normal_001.bvh"_qs;
     QTest::newRow("CMU ASF") << u"cmu-asfamc/subjects/02/02_01.amc"_qs;
 }
 
@@ -147,10 +158,11 @@ void TestHumanoid::topologyMatchesNamesOnRealRigs()
     const double height = bodyHeight(named);
     for (int i = 0; i < kStickJointCount; ++i) {
         const double error = (named[i] - shaped[i]).norm() / height;
-        QVERIFY2(error < 0.06, qPrintable(QStringLiteral("%1: %2 of body height (%3 by name, %4 by shape)")
-                                              .arg(stickJointName(StickJoint(i)))
-                                              .arg(error)
-                                              .arg(originalNames[i], all[byShape->joint(StickJoint(i))])));
+        QVERIFY2(error < 0.06,
+                 qPrintable(QStringLiteral("%1: %2 of body height (%3 by name, %4 by shape)")
+                                .arg(stickJointName(StickJoint(i)))
+                                .arg(error)
+                                .arg(originalNames[i], all[byShape->joint(StickJoint(i))])));
     }
 }
 
@@ -189,9 +201,12 @@ void TestHumanoid::refusesNonHumanoids()
     spider.addJoint({u"body"_qs, -1, {0, 10, 0}});
     for (int leg = 0; leg < 8; ++leg) {
         const double a = leg * 0.785;
-        int parent = spider.addJoint({QStringLiteral("leg%1_a").arg(leg), 0, {std::cos(a) * 3, 0, std::sin(a) * 3}});
-        parent = spider.addJoint({QStringLiteral("leg%1_b").arg(leg), parent, {std::cos(a) * 8, 4, std::sin(a) * 8}});
-        spider.addJoint({QStringLiteral("leg%1_c").arg(leg), parent, {std::cos(a) * 6, -12, std::sin(a) * 6}});
+        int parent = spider.addJoint(
+            {QStringLiteral("leg%1_a").arg(leg), 0, {std::cos(a) * 3, 0, std::sin(a) * 3}});
+        parent = spider.addJoint(
+            {QStringLiteral("leg%1_b").arg(leg), parent, {std::cos(a) * 8, 4, std::sin(a) * 8}});
+        spider.addJoint(
+            {QStringLiteral("leg%1_c").arg(leg), parent, {std::cos(a) * 6, -12, std::sin(a) * 6}});
     }
     const Result<HumanoidMap> s = HumanoidMap::detect(spider, spider.restPositions());
     QVERIFY(!s.ok());

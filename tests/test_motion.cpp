@@ -42,7 +42,8 @@ void TestMotion::eulerRoundTripsEveryOrder()
     QCOMPARE(eo.toString(), order);
     QRandomGenerator rng(42);
     for (int i = 0; i < 500; ++i) {
-        const Eigen::Vector3d angles(rng.bounded(360.0) - 180, rng.bounded(178.0) - 89, rng.bounded(360.0) - 180);
+        const Eigen::Vector3d angles(rng.bounded(360.0) - 180, rng.bounded(178.0) - 89,
+                                     rng.bounded(360.0) - 180);
         const Eigen::Quaterniond q = quaternionFromEulerDegrees(eo, angles);
         const Eigen::Vector3d back = eulerDegreesFromQuaternion(eo, q);
         QVERIFY2(quaternionFromEulerDegrees(eo, back).angularDistance(q) < 1e-9, qPrintable(order));
@@ -50,7 +51,8 @@ void TestMotion::eulerRoundTripsEveryOrder()
     // The BVH convention: the first listed axis is the outermost rotation.
     const Eigen::Quaterniond q = quaternionFromEulerDegrees(eo, {90, 0, 0});
     const Eigen::Vector3d axis = Eigen::Vector3d::Unit(eo.axes[0]);
-    QVERIFY(q.angularDistance(Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, axis))) < 1e-12);
+    QVERIFY(q.angularDistance(Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, axis))) <
+            1e-12);
 }
 
 void TestMotion::eulerStaysContinuous()
@@ -61,10 +63,11 @@ void TestMotion::eulerStaysContinuous()
     Eigen::Vector3d previous = Eigen::Vector3d::Zero();
     for (int f = 0; f <= 720; f += 5) {
         const Eigen::Vector3d truth(f, 20, 10);
-        const Eigen::Vector3d angles =
-            eulerDegreesFromQuaternion(zxy, quaternionFromEulerDegrees(zxy, truth), f ? &previous : nullptr);
+        const Eigen::Vector3d angles = eulerDegreesFromQuaternion(
+            zxy, quaternionFromEulerDegrees(zxy, truth), f ? &previous : nullptr);
         if (f)
-            QVERIFY2((angles - previous).cwiseAbs().maxCoeff() < 10, qPrintable(QString::number(f)));
+            QVERIFY2((angles - previous).cwiseAbs().maxCoeff() < 10,
+                     qPrintable(QString::number(f)));
         QVERIFY((angles - truth).norm() < 1e-6);
         previous = angles;
     }
@@ -92,7 +95,7 @@ void TestMotion::forwardKinematicsOfAChain()
     m.translation(0, 0) = {5, 0, 0};
     const std::vector<Eigen::Vector3d> p = worldPositions(m, 0);
     QVERIFY((p[0] - Eigen::Vector3d(5, 0, 0)).norm() < 1e-12);
-    QVERIFY((p[1] - Eigen::Vector3d(-5, 0, 0)).norm() < 1e-12);  // root turned 90° about z
+    QVERIFY((p[1] - Eigen::Vector3d(-5, 0, 0)).norm() < 1e-12);   // root turned 90° about z
     QVERIFY((p[2] - Eigen::Vector3d(-5, -10, 0)).norm() < 1e-12); // and a turned another 90°
     QCOMPARE(s.depth(2), 2);
     QCOMPARE(s.children(0), std::vector<int>{1});

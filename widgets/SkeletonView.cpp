@@ -86,9 +86,9 @@ void SkeletonView::frameMotion()
 Eigen::Vector3d SkeletonView::toCamera(const Eigen::Vector3d &world) const
 {
     const double yaw = m_yaw * std::numbers::pi / 180, pitch = m_pitch * std::numbers::pi / 180;
-    const Eigen::Matrix3d rotation =
-        (Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitY()))
-            .toRotationMatrix();
+    const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitX()) *
+                                      Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitY()))
+                                         .toRotationMatrix();
     Eigen::Vector3d c = rotation * (world - m_target);
     c.z() -= m_distance; // camera looks down -z
     return c;
@@ -113,7 +113,8 @@ void SkeletonView::drawGrid(QPainter &painter) const
         const double z = std::round(m_target.z() / spacing) * spacing + i * spacing;
         const double x0 = m_target.x() - extent, x1 = m_target.x() + extent;
         const double z0 = m_target.z() - extent, z1 = m_target.z() + extent;
-        const Eigen::Vector3d a(x, m_floor, z0), b(x, m_floor, z1), c(x0, m_floor, z), d(x1, m_floor, z);
+        const Eigen::Vector3d a(x, m_floor, z0), b(x, m_floor, z1), c(x0, m_floor, z),
+            d(x1, m_floor, z);
         if (toCamera(a).z() < 0 && toCamera(b).z() < 0)
             painter.drawLine(project(a), project(b));
         if (toCamera(c).z() < 0 && toCamera(d).z() < 0)
@@ -152,18 +153,26 @@ void SkeletonView::paintEvent(QPaintEvent *)
     const Skeleton &skeleton = m_motion->skeleton();
     const double focal = 0.5 * height() / std::tan(kFieldOfView * std::numbers::pi / 360.0);
     const double thickness = 0.025 * m_distance * 0.35;
-    struct Bone { int joint; double depth; };
+    struct Bone
+    {
+        int joint;
+        double depth;
+    };
     std::vector<Bone> bones;
     for (int j = 0; j < skeleton.jointCount(); ++j)
         if (skeleton.joint(j).parent >= 0)
-            bones.push_back({j, toCamera(0.5 * (m_pose.positions[j] + m_pose.positions[skeleton.joint(j).parent])).z()});
+            bones.push_back({j, toCamera(0.5 * (m_pose.positions[j] +
+                                                m_pose.positions[skeleton.joint(j).parent]))
+                                    .z()});
     // Painter's algorithm: far bones first.
-    std::sort(bones.begin(), bones.end(), [](const Bone &a, const Bone &b) { return a.depth < b.depth; });
+    std::sort(bones.begin(), bones.end(),
+              [](const Bone &a, const Bone &b) { return a.depth < b.depth; });
 
     // Shadows: the bones flattened onto the floor.
     painter.setPen(QPen(QColor(0, 0, 0, 70), 3, Qt::SolidLine, Qt::RoundCap));
     for (const Bone &bone : bones) {
-        Eigen::Vector3d a = m_pose.positions[bone.joint], b = m_pose.positions[skeleton.joint(bone.joint).parent];
+        Eigen::Vector3d a = m_pose.positions[bone.joint],
+                        b = m_pose.positions[skeleton.joint(bone.joint).parent];
         a.y() = b.y() = m_floor;
         painter.drawLine(project(a), project(b));
     }
@@ -179,8 +188,9 @@ void SkeletonView::paintEvent(QPaintEvent *)
         painter.drawLine(project(a), project(b));
     }
     painter.setPen(palette().color(QPalette::BrightText));
-    painter.drawText(rect().adjusted(8, 6, -8, -6), Qt::AlignTop | Qt::AlignLeft,
-                     tr("%1  frame %2 / %3").arg(m_motion->name()).arg(m_frame + 1).arg(m_motion->frameCount()));
+    painter.drawText(
+        rect().adjusted(8, 6, -8, -6), Qt::AlignTop | Qt::AlignLeft,
+        tr("%1  frame %2 / %3").arg(m_motion->name()).arg(m_frame + 1).arg(m_motion->frameCount()));
 }
 
 void SkeletonView::mousePressEvent(QMouseEvent *event)

@@ -23,12 +23,12 @@ void Cli::printJson(const QJsonObject &object)
 
 int Cli::usage()
 {
-    m_err << QCoreApplication::translate("Cli",
-                                         "usage: motionsketch-cli [--json] COMMAND ...\n"
-                                         "  info FILE              skeleton, frames, frame rate, humanoid mapping\n"
-                                         "  convert IN OUT         convert between motion formats (BVH, FBX, GLB)\n"
-                                         "        [--take N] [--fps F]\n"
-                                         "  --version              print the version\n");
+    m_err << QCoreApplication::translate(
+        "Cli", "usage: motionsketch-cli [--json] COMMAND ...\n"
+               "  info FILE              skeleton, frames, frame rate, humanoid mapping\n"
+               "  convert IN OUT         convert between motion formats (BVH, FBX, GLB)\n"
+               "        [--take N] [--fps F]\n"
+               "  --version              print the version\n");
     m_err.flush();
     return 1;
 }
@@ -41,7 +41,8 @@ int Cli::run(const QStringList &arguments)
         m_out << "motionsketch-cli " << QCoreApplication::applicationVersion() << Qt::endl;
         return 0;
     }
-    if (args.isEmpty() || args.front() == u"--help" || args.front() == u"-h" || args.front() == u"help") {
+    if (args.isEmpty() || args.front() == u"--help" || args.front() == u"-h" ||
+        args.front() == u"help") {
         usage();
         return args.isEmpty() ? 1 : 0;
     }
@@ -50,7 +51,8 @@ int Cli::run(const QStringList &arguments)
         return info(args);
     if (verb == u"convert")
         return convert(args);
-    return fail(QCoreApplication::translate("Cli", "unknown command \"%1\" (see --help)").arg(verb));
+    return fail(
+        QCoreApplication::translate("Cli", "unknown command \"%1\" (see --help)").arg(verb));
 }
 
 } // namespace ms

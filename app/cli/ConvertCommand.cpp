@@ -30,7 +30,8 @@ int Cli::convert(const QStringList &arguments)
     if (!takeText.isEmpty() && ((take = takeText.toInt(&ok) - 1) < 0 || !ok))
         return fail(QCoreApplication::translate("Cli", "--take counts from 1"));
     if (!fpsText.isEmpty() && (!(fps = fpsText.toDouble(&ok)) || !ok || fps <= 0 || fps > 1000))
-        return fail(QCoreApplication::translate("Cli", "--fps must be a frame rate between 0 and 1000"));
+        return fail(
+            QCoreApplication::translate("Cli", "--fps must be a frame rate between 0 and 1000"));
     if (args.size() != 2)
         return fail(QCoreApplication::translate("Cli", "convert takes IN and OUT"));
     const QString in = args[0], outPath = args[1];
@@ -42,7 +43,8 @@ int Cli::convert(const QStringList &arguments)
     if (!motions)
         return fail(motions.error());
     if (take >= int(motions->size()))
-        return fail(QCoreApplication::translate("Cli", "%1 holds %2 takes").arg(in).arg(motions->size()));
+        return fail(
+            QCoreApplication::translate("Cli", "%1 holds %2 takes").arg(in).arg(motions->size()));
     Motion motion = std::move((*motions)[take]);
     if (fps > 0)
         motion = resampled(motion, fps);
@@ -50,8 +52,11 @@ int Cli::convert(const QStringList &arguments)
     if (!status)
         return fail(status.error());
     if (json())
-        printJson({{u"input"_qs, in}, {u"output"_qs, outPath}, {u"frames"_qs, motion.frameCount()},
-                   {u"fps"_qs, motion.fps()}, {u"joints"_qs, motion.jointCount()}});
+        printJson({{u"input"_qs, in},
+                   {u"output"_qs, outPath},
+                   {u"frames"_qs, motion.frameCount()},
+                   {u"fps"_qs, motion.fps()},
+                   {u"joints"_qs, motion.jointCount()}});
     else
         err() << QCoreApplication::translate("Cli", "wrote %1: %2 frames at %3 fps, %4 joints")
                      .arg(outPath)

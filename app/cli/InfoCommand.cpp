@@ -33,7 +33,8 @@ QJsonObject describe(const Motion &motion)
         humanoid[u"source"_qs] = map->sourceName();
         QJsonObject joints2;
         for (int i = 0; i < kStickJointCount; ++i)
-            joints2[stickJointName(StickJoint(i))] = motion.skeleton().joint(map->joint(StickJoint(i))).name;
+            joints2[stickJointName(StickJoint(i))] =
+                motion.skeleton().joint(map->joint(StickJoint(i))).name;
         humanoid[u"map"_qs] = joints2;
     } else {
         humanoid[u"error"_qs] = map.error();

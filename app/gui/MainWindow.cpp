@@ -50,9 +50,12 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), m_playback(new Pl
     QMenu *playMenu = menuBar()->addMenu(tr("&Playback"));
     QAction *play = playMenu->addAction(tr("&Play / Pause"), m_playback, &Playback::togglePlaying);
     play->setShortcut(Qt::Key_Space);
-    playMenu->addAction(tr("&Next Frame"), QKeySequence(Qt::Key_Period), m_playback, &Playback::stepForward);
-    playMenu->addAction(tr("P&revious Frame"), QKeySequence(Qt::Key_Comma), m_playback, &Playback::stepBackward);
-    playMenu->addAction(tr("&Frame All"), QKeySequence(Qt::Key_F), m_view, &SkeletonView::frameMotion);
+    playMenu->addAction(tr("&Next Frame"), QKeySequence(Qt::Key_Period), m_playback,
+                        &Playback::stepForward);
+    playMenu->addAction(tr("P&revious Frame"), QKeySequence(Qt::Key_Comma), m_playback,
+                        &Playback::stepBackward);
+    playMenu->addAction(tr("&Frame All"), QKeySequence(Qt::Key_F), m_view,
+                        &SkeletonView::frameMotion);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About MotionSketch"), this, &MainWindow::showAbout);
@@ -109,10 +112,10 @@ void MainWindow::exportMotion()
 {
     if (!m_motion)
         return;
-    const QString suggested = QFileInfo(m_path).absolutePath() + u'/' + QFileInfo(m_path).completeBaseName() +
-                              QStringLiteral("_export.fbx");
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Motion"), suggested,
-                                                      tr("FBX (*.fbx);;BVH (*.bvh);;glTF binary (*.glb)"));
+    const QString suggested = QFileInfo(m_path).absolutePath() + u'/' +
+                              QFileInfo(m_path).completeBaseName() + QStringLiteral("_export.fbx");
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export Motion"), suggested, tr("FBX (*.fbx);;BVH (*.bvh);;glTF binary (*.glb)"));
     if (path.isEmpty())
         return;
     const Status status = MotionFile::save(*m_motion, path);
@@ -139,17 +142,19 @@ void MainWindow::updateRecentMenu()
     m_recentMenu->clear();
     const QStringList recent = QSettings().value(QStringLiteral("files/recent")).toStringList();
     for (const QString &path : recent)
-        m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] { openMotion(path); })
+        m_recentMenu
+            ->addAction(QFileInfo(path).fileName(), this, [this, path] { openMotion(path); })
             ->setToolTip(path);
     m_recentMenu->setEnabled(!recent.isEmpty());
 }
 
 void MainWindow::showAbout()
 {
-    QMessageBox::about(this, tr("About MotionSketch"),
-                       tr("<b>MotionSketch %1</b><p>Draw a few stick-figure keyframes, find matching "
-                          "motion capture, and assemble it into new motion.</p>")
-                           .arg(QApplication::applicationVersion()));
+    QMessageBox::about(
+        this, tr("About MotionSketch"),
+        tr("<b>MotionSketch %1</b><p>Draw a few stick-figure keyframes, find matching "
+           "motion capture, and assemble it into new motion.</p>")
+            .arg(QApplication::applicationVersion()));
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)

@@ -11,7 +11,8 @@
 
 namespace ms {
 
-TransportBar::TransportBar(Playback *playback, QWidget *parent) : QWidget(parent), m_playback(playback)
+TransportBar::TransportBar(Playback *playback, QWidget *parent)
+    : QWidget(parent), m_playback(playback)
 {
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(6, 2, 6, 2);
@@ -36,7 +37,8 @@ TransportBar::TransportBar(Playback *playback, QWidget *parent) : QWidget(parent
     m_slider->setToolTip(tr("Drag to scrub"));
     layout->addWidget(m_slider, 1);
     m_counter = new QLabel(this);
-    m_counter->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("00000 / 00000  00.00 s")));
+    m_counter->setMinimumWidth(
+        fontMetrics().horizontalAdvance(QStringLiteral("00000 / 00000  00.00 s")));
     layout->addWidget(m_counter);
     m_speed = new QDoubleSpinBox(this);
     m_speed->setRange(0.05, 4.0);
@@ -54,7 +56,8 @@ TransportBar::TransportBar(Playback *playback, QWidget *parent) : QWidget(parent
     connect(m_slider, &QSlider::valueChanged, playback, &Playback::setFrame);
     connect(playback, &Playback::frameChanged, this, &TransportBar::updateFrame);
     connect(playback, &Playback::playingChanged, this, [this](bool playing) {
-        m_play->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+        m_play->setIcon(
+            style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
     });
     updateClip();
 }

@@ -14,20 +14,24 @@ int main(int argc, char *argv[])
     QApplication::setApplicationVersion(QStringLiteral(MOTIONSKETCH_VERSION));
 
     QCommandLineParser parser;
-    parser.setApplicationDescription(QApplication::translate("main", "Sketch-based motion search and editing"));
+    parser.setApplicationDescription(
+        QApplication::translate("main", "Sketch-based motion search and editing"));
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument(QStringLiteral("file"), QApplication::translate("main", "A motion file to open"));
-    QCommandLineOption quitAfter(QStringLiteral("quit-after"),
-                                 QApplication::translate("main", "Quit after <ms> milliseconds (for smoke tests)"),
-                                 QStringLiteral("ms"));
+    parser.addPositionalArgument(QStringLiteral("file"),
+                                 QApplication::translate("main", "A motion file to open"));
+    QCommandLineOption quitAfter(
+        QStringLiteral("quit-after"),
+        QApplication::translate("main", "Quit after <ms> milliseconds (for smoke tests)"),
+        QStringLiteral("ms"));
     parser.addOption(quitAfter);
     parser.process(app);
 
     ms::MainWindow window;
     window.resize(1100, 720);
     window.show();
-    if (!parser.positionalArguments().isEmpty() && window.openMotion(parser.positionalArguments().constFirst()))
+    if (!parser.positionalArguments().isEmpty() &&
+        window.openMotion(parser.positionalArguments().constFirst()))
         window.playback()->play();
     if (parser.isSet(quitAfter))
         QTimer::singleShot(parser.value(quitAfter).toInt(), &app, &QApplication::quit);

@@ -18,8 +18,7 @@ StickJointIndices matchJointNames(const Skeleton &skeleton);
 
 // Finds pelvis, chest, limbs by the shape of the hierarchy and the reference pose; on failure
 // returns nothing and says why.
-std::optional<StickJointIndices> matchTopology(const Skeleton &skeleton,
-                                               const std::vector<Eigen::Vector3d> &pose,
-                                               QString *why);
+std::optional<StickJointIndices>
+matchTopology(const Skeleton &skeleton, const std::vector<Eigen::Vector3d> &pose, QString *why);
 
 } // namespace ms::detail

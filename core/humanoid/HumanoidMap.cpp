@@ -27,10 +27,10 @@ QString HumanoidMap::checkStructure(const Skeleton &s, const std::array<int, kSt
     }
     using S = StickJoint;
     const std::pair<S, S> chains[] = {
-        {S::LeftShoulder, S::LeftElbow}, {S::LeftElbow, S::LeftWrist},
+        {S::LeftShoulder, S::LeftElbow},   {S::LeftElbow, S::LeftWrist},
         {S::RightShoulder, S::RightElbow}, {S::RightElbow, S::RightWrist},
-        {S::LeftHip, S::LeftKnee}, {S::LeftKnee, S::LeftAnkle},
-        {S::RightHip, S::RightKnee}, {S::RightKnee, S::RightAnkle},
+        {S::LeftHip, S::LeftKnee},         {S::LeftKnee, S::LeftAnkle},
+        {S::RightHip, S::RightKnee},       {S::RightKnee, S::RightAnkle},
     };
     for (auto [upper, lower] : chains) {
         if (!isAncestor(s, j[toIndex(upper)], j[toIndex(lower)]))
@@ -40,7 +40,8 @@ QString HumanoidMap::checkStructure(const Skeleton &s, const std::array<int, kSt
     }
     if (j[toIndex(S::LeftWrist)] == j[toIndex(S::RightWrist)] ||
         j[toIndex(S::LeftAnkle)] == j[toIndex(S::RightAnkle)])
-        return QCoreApplication::translate("HumanoidMap", "left and right limbs are the same joints");
+        return QCoreApplication::translate("HumanoidMap",
+                                           "left and right limbs are the same joints");
     return {};
 }
 

@@ -38,11 +38,14 @@ public:
     StickPose stickPose(const std::vector<Eigen::Vector3d> &worldPositions) const;
 
     // Checks that the limbs are chains in the hierarchy (elbow below shoulder, ...).
-    static QString checkStructure(const Skeleton &skeleton, const std::array<int, kStickJointCount> &j);
+    static QString checkStructure(const Skeleton &skeleton,
+                                  const std::array<int, kStickJointCount> &j);
 
 private:
     HumanoidMap(std::array<int, kStickJointCount> joints, Source source)
-        : m_joints(joints), m_source(source) {}
+        : m_joints(joints), m_source(source)
+    {
+    }
 
     std::array<int, kStickJointCount> m_joints{};
     Source m_source = Source::Names;

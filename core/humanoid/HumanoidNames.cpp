@@ -21,7 +21,7 @@ struct ParsedName
 // ASF bone names glue the side to the bone: "lhumerus", "rfemur".
 const QStringList &asfBones()
 {
-    static const QStringList bones = {u"hipjoint"_qs, u"femur"_qs,    u"tibia"_qs,  u"foot"_qs,
+    static const QStringList bones = {u"hipjoint"_qs, u"femur"_qs,    u"tibia"_qs,   u"foot"_qs,
                                       u"toes"_qs,     u"clavicle"_qs, u"humerus"_qs, u"radius"_qs,
                                       u"wrist"_qs,    u"hand"_qs,     u"fingers"_qs, u"thumb"_qs};
     return bones;
@@ -51,8 +51,8 @@ ParsedName parse(QString name)
             parsed.side = Side::Right;
         } else if (token.front().isDigit()) {
             continue;
-        } else if (tokens.size() == 1 && token.size() > 1 && (token[0] == u'l' || token[0] == u'r') &&
-                   asfBones().contains(token.mid(1))) {
+        } else if (tokens.size() == 1 && token.size() > 1 &&
+                   (token[0] == u'l' || token[0] == u'r') && asfBones().contains(token.mid(1))) {
             parsed.side = token[0] == u'l' ? Side::Left : Side::Right;
             parsed.base = token.mid(1);
         } else {
@@ -77,14 +77,22 @@ const std::vector<Rule> &rules()
         {S::Pelvis, S::Pelvis, false, {u"hips"_qs, u"pelvis"_qs, u"hip"_qs, u"root"_qs}},
         {S::Neck, S::Neck, false, {u"neck"_qs, u"lowerneck"_qs, u"neckbase"_qs}},
         {S::Head, S::Head, false, {u"head"_qs}},
-        {S::LeftShoulder, S::RightShoulder, true,
+        {S::LeftShoulder,
+         S::RightShoulder,
+         true,
          {u"upperarm"_qs, u"arm"_qs, u"humerus"_qs, u"uparm"_qs, u"shoulder"_qs}},
-        {S::LeftElbow, S::RightElbow, true,
+        {S::LeftElbow,
+         S::RightElbow,
+         true,
          {u"forearm"_qs, u"lowerarm"_qs, u"radius"_qs, u"elbow"_qs}},
         {S::LeftWrist, S::RightWrist, true, {u"wrist"_qs, u"hand"_qs}},
-        {S::LeftHip, S::RightHip, true,
+        {S::LeftHip,
+         S::RightHip,
+         true,
          {u"upleg"_qs, u"upperleg"_qs, u"thigh"_qs, u"femur"_qs, u"hip"_qs}},
-        {S::LeftKnee, S::RightKnee, true,
+        {S::LeftKnee,
+         S::RightKnee,
+         true,
          {u"leg"_qs, u"lowerleg"_qs, u"calf"_qs, u"shin"_qs, u"tibia"_qs, u"knee"_qs}},
         {S::LeftAnkle, S::RightAnkle, true, {u"foot"_qs, u"ankle"_qs}},
     };

@@ -38,7 +38,10 @@ struct Shape
                 reach[j] = std::max(reach[j], reach[c] + bone(c));
     }
 
-    double bone(int child) const { return (pose[child] - pose[skeleton.joint(child).parent]).norm(); }
+    double bone(int child) const
+    {
+        return (pose[child] - pose[skeleton.joint(child).parent]).norm();
+    }
     double branchReach(int child) const { return bone(child) + reach[child]; }
 
     // The joints of a branch, from its first joint down the longest path to a leaf.
@@ -46,9 +49,8 @@ struct Shape
     {
         std::vector<int> joints{first};
         for (int j = first; !children[j].empty();) {
-            j = *std::max_element(children[j].begin(), children[j].end(), [&](int a, int b) {
-                return branchReach(a) < branchReach(b);
-            });
+            j = *std::max_element(children[j].begin(), children[j].end(),
+                                  [&](int a, int b) { return branchReach(a) < branchReach(b); });
             joints.push_back(j);
         }
         return joints;
@@ -70,8 +72,8 @@ struct Shape
 // proportions (upper arm and thigh about as long as forearm and shin, neither short against
 // the limb's longest bone) with a remainder (hand or foot) shorter than the lower bone. This
 // skips a clavicle or hip joint before the limb and a hand or foot after it.
-bool limbJoints(const Shape &shape, const std::vector<int> &chainJoints, double minBone,
-                int &upper, int &middle, int &lower)
+bool limbJoints(const Shape &shape, const std::vector<int> &chainJoints, double minBone, int &upper,
+                int &middle, int &lower)
 {
     const std::vector<int> c = shape.corners(chainJoints, minBone);
     auto length = [&](size_t a, size_t b) { return (shape.pose[c[b]] - shape.pose[c[a]]).norm(); };
@@ -134,9 +136,8 @@ bool isBelow(const Skeleton &s, int ancestor, int joint)
 
 } // namespace
 
-std::optional<StickJointIndices> matchTopology(const Skeleton &skeleton,
-                                               const std::vector<Eigen::Vector3d> &pose,
-                                               QString *why)
+std::optional<StickJointIndices>
+matchTopology(const Skeleton &skeleton, const std::vector<Eigen::Vector3d> &pose, QString *why)
 {
     if (skeleton.jointCount() < kStickJointCount) {
         *why = tr("%1 joints are too few for a body").arg(skeleton.jointCount());
@@ -225,7 +226,8 @@ std::optional<StickJointIndices> matchTopology(const Skeleton &skeleton,
 
     // The neck is the base of the neck branch; where the arms leave from the neck itself (the
     // branch holds only the head), it is the hub.
-    j[toIndex(S::Neck)] = neckChain.front() != j[toIndex(S::Head)] ? neckChain.front() : chest->joint;
+    j[toIndex(S::Neck)] =
+        neckChain.front() != j[toIndex(S::Head)] ? neckChain.front() : chest->joint;
 
     // Left is up x forward. Up is taken as the direction from the pelvis to the neck; forward
     // as the way the feet point (ankle to toe tip), or where there are no feet, the side the
@@ -248,7 +250,8 @@ std::optional<StickJointIndices> matchTopology(const Skeleton &skeleton,
     // whatever the arms do.
     const Eigen::Vector3d hipSide = pose[limbs[0][0][0]] - pose[limbs[0][1][0]];
     const double legSide = hipSide.dot(left);
-    const double armSide = (pose[limbs[1][0][0]] - pose[limbs[1][1][0]]).dot(legSide >= 0 ? hipSide : -hipSide);
+    const double armSide =
+        (pose[limbs[1][0][0]] - pose[limbs[1][1][0]]).dot(legSide >= 0 ? hipSide : -hipSide);
     const StickJoint leftJoints[2][3] = {{S::LeftHip, S::LeftKnee, S::LeftAnkle},
                                          {S::LeftShoulder, S::LeftElbow, S::LeftWrist}};
     for (int h = 0; h < 2; ++h) {

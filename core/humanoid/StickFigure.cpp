@@ -5,9 +5,9 @@ namespace ms {
 QString stickJointName(StickJoint joint)
 {
     static const char16_t *const names[kStickJointCount] = {
-        u"Head",      u"Neck",       u"Pelvis",        u"LeftShoulder", u"RightShoulder",
-        u"LeftElbow", u"RightElbow", u"LeftWrist",     u"RightWrist",   u"LeftHip",
-        u"RightHip",  u"LeftKnee",   u"RightKnee",     u"LeftAnkle",    u"RightAnkle"};
+        u"Head",      u"Neck",       u"Pelvis",    u"LeftShoulder", u"RightShoulder",
+        u"LeftElbow", u"RightElbow", u"LeftWrist", u"RightWrist",   u"LeftHip",
+        u"RightHip",  u"LeftKnee",   u"RightKnee", u"LeftAnkle",    u"RightAnkle"};
     return QString::fromUtf16(names[toIndex(joint)]);
 }
 
@@ -22,7 +22,9 @@ StickJoint mirrored(StickJoint joint)
 
 double bodyHeight(const StickPose &p)
 {
-    auto length = [&](StickJoint a, StickJoint b) { return (p[toIndex(a)] - p[toIndex(b)]).norm(); };
+    auto length = [&](StickJoint a, StickJoint b) {
+        return (p[toIndex(a)] - p[toIndex(b)]).norm();
+    };
     const double leftLeg = length(StickJoint::LeftHip, StickJoint::LeftKnee) +
                            length(StickJoint::LeftKnee, StickJoint::LeftAnkle);
     const double rightLeg = length(StickJoint::RightHip, StickJoint::RightKnee) +

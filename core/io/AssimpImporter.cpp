@@ -61,8 +61,8 @@ aiMatrix4x4 globalTransform(const aiNode *node)
 // Frame rates are whole numbers (or NTSC's) in practice: snap an estimate to a common one.
 double snapFrameRate(double fps)
 {
-    for (double common : {24.0, 25.0, 30.0, 48.0, 50.0, 60.0, 90.0, 100.0, 120.0, 240.0,
-                          23.976, 29.97, 59.94})
+    for (double common :
+         {24.0, 25.0, 30.0, 48.0, 50.0, 60.0, 90.0, 100.0, 120.0, 240.0, 23.976, 29.97, 59.94})
         if (std::abs(fps - common) < 0.005 * common)
             return common;
     return std::max(1.0, std::round(fps));
@@ -90,35 +90,29 @@ const aiNode *lowestCommonAncestor(const std::vector<const aiNode *> &nodes)
     return common ? path[common - 1] : nullptr;
 }
 
-template <typename Key>
-size_t keyBefore(const Key *keys, unsigned count, double time)
+Eigen::Vector3d interpolate(const aiVector3D &a, const aiVector3D &b, double t)
 {
-    // Last key whose time is <= time (0 if none).
-    const Key *end = keys + count;
-    const Key *it = std::upper_bound(keys, end, time, [](double t, const Key &k) { return t < k.mTime; });
-    return it == keys ? 0 : size_t(it - keys - 1);
+    return (1 - t) * toEigen(a) + t * toEigen(b);
 }
 
-Eigen::Vector3d samplePosition(const aiNodeAnim *channel, double time)
+Eigen::Quaterniond interpolate(const aiQuaternion &a, const aiQuaternion &b, double t)
 {
-    const size_t a = keyBefore(channel->mPositionKeys, channel->mNumPositionKeys, time);
-    const size_t b = std::min<size_t>(a + 1, channel->mNumPositionKeys - 1);
-    const aiVectorKey &ka = channel->mPositionKeys[a], &kb = channel->mPositionKeys[b];
-    if (b == a || kb.mTime <= ka.mTime || time <= ka.mTime)
-        return toEigen(ka.mValue);
-    const double t = std::min(1.0, (time - ka.mTime) / (kb.mTime - ka.mTime));
-    return (1 - t) * toEigen(ka.mValue) + t * toEigen(kb.mValue);
+    return toEigen(a).slerp(t, toEigen(b));
 }
 
-Eigen::Quaterniond sampleRotation(const aiNodeAnim *channel, double time)
+// The channel's value at time: linear between the keys around it, held before the first and
+// after the last.
+template <typename Key> auto sample(const Key *keys, unsigned count, double time)
 {
-    const size_t a = keyBefore(channel->mRotationKeys, channel->mNumRotationKeys, time);
-    const size_t b = std::min<size_t>(a + 1, channel->mNumRotationKeys - 1);
-    const aiQuatKey &ka = channel->mRotationKeys[a], &kb = channel->mRotationKeys[b];
-    if (b == a || kb.mTime <= ka.mTime || time <= ka.mTime)
-        return toEigen(ka.mValue);
-    const double t = std::min(1.0, (time - ka.mTime) / (kb.mTime - ka.mTime));
-    return toEigen(ka.mValue).slerp(t, toEigen(kb.mValue));
+    const Key *it = std::upper_bound(keys, keys + count, time,
+                                     [](double t, const Key &k) { return t < k.mTime; });
+    const size_t a = it == keys ? 0 : size_t(it - keys - 1);
+    const size_t b = std::min<size_t>(a + 1, count - 1);
+    const Key &ka = keys[a], &kb = keys[b];
+    const double t = (b == a || kb.mTime <= ka.mTime || time <= ka.mTime)
+                         ? 0.0
+                         : std::min(1.0, (time - ka.mTime) / (kb.mTime - ka.mTime));
+    return interpolate(ka.mValue, kb.mValue, t);
 }
 
 struct Rig
@@ -198,7 +192,8 @@ void applyAbove(Motion &motion, const aiMatrix4x4 &above)
     }
 }
 
-Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animation, const QString &name)
+Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animation,
+                                const QString &name)
 {
     std::set<const aiNode *> driven;
     std::map<const aiNode *, const aiNodeAnim *> channels;
@@ -216,7 +211,8 @@ Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animati
             times.push_back(channel->mPositionKeys[k].mTime);
     }
     if (driven.empty())
-        return Result<Motion>::failure(tr("%1: the animation drives no node of the scene").arg(name));
+        return Result<Motion>::failure(
+            tr("%1: the animation drives no node of the scene").arg(name));
     for (double t : times)
         if (!std::isfinite(t))
             return Result<Motion>::failure(tr("%1: a key time is not finite").arg(name));
@@ -225,7 +221,8 @@ Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animati
     times.erase(std::unique(times.begin(), times.end(),
                             [](double a, double b) { return std::abs(a - b) < 1e-9; }),
                 times.end());
-    const double ticksPerSecond = animation->mTicksPerSecond > 0 ? animation->mTicksPerSecond : 25.0;
+    const double ticksPerSecond =
+        animation->mTicksPerSecond > 0 ? animation->mTicksPerSecond : 25.0;
     // The file's frame rate: the typical spacing of its keys. Frames are sampled at that
     // spacing in ticks (not at 1/fps seconds) so that keys stay exact when the rate was
     // snapped, as for a BVH frame time of 0.0083333 s.
@@ -245,7 +242,8 @@ Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animati
     if (rig.skeleton.jointCount() == 0)
         return Result<Motion>::failure(tr("%1: no skeleton found").arg(name));
     if (frames * rig.skeleton.jointCount() > kMaxSamples)
-        return Result<Motion>::failure(tr("%1: %2 frames is more than can be loaded").arg(name).arg(frames));
+        return Result<Motion>::failure(
+            tr("%1: %2 frames is more than can be loaded").arg(name).arg(frames));
 
     const aiMatrix4x4 above = rig.above;
     Motion motion(std::move(rig.skeleton), fps, int(frames));
@@ -257,9 +255,11 @@ Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animati
         for (int f = 0; f < motion.frameCount(); ++f) {
             const double time = start + f * ticksPerFrame;
             if (channel->mNumPositionKeys)
-                motion.translation(f, j) = samplePosition(channel, time);
+                motion.translation(f, j) =
+                    sample(channel->mPositionKeys, channel->mNumPositionKeys, time);
             if (channel->mNumRotationKeys)
-                motion.rotation(f, j) = sampleRotation(channel, time);
+                motion.rotation(f, j) =
+                    sample(channel->mRotationKeys, channel->mNumRotationKeys, time);
         }
     }
     applyAbove(motion, above);
@@ -274,7 +274,8 @@ Result<Motion> restPoseOf(const aiScene *scene, const QString &name)
     std::set<const aiNode *> bones;
     for (unsigned m = 0; m < scene->mNumMeshes; ++m)
         for (unsigned b = 0; b < scene->mMeshes[m]->mNumBones; ++b)
-            if (const aiNode *node = scene->mRootNode->FindNode(scene->mMeshes[m]->mBones[b]->mName))
+            if (const aiNode *node =
+                    scene->mRootNode->FindNode(scene->mMeshes[m]->mBones[b]->mName))
                 bones.insert(node);
     if (bones.empty()) {
         std::vector<const aiNode *> stack{scene->mRootNode};
@@ -288,7 +289,8 @@ Result<Motion> restPoseOf(const aiScene *scene, const QString &name)
         }
     }
     if (bones.size() < 2)
-        return Result<Motion>::failure(tr("%1: the file holds neither an animation nor a skeleton").arg(name));
+        return Result<Motion>::failure(
+            tr("%1: the file holds neither an animation nor a skeleton").arg(name));
     Rig rig = buildRig(scene, bones);
     const aiMatrix4x4 above = rig.above;
     Motion motion(std::move(rig.skeleton), 30.0, 1);

@@ -7,8 +7,8 @@
 #include <QFileInfo>
 
 #include <charconv>
-#include <numbers>
 #include <cmath>
+#include <numbers>
 #include <string_view>
 
 namespace ms {
@@ -35,7 +35,10 @@ struct JointChannels
 class Parser
 {
 public:
-    Parser(const QByteArray &text, const QString &name) : m_text(text.constData(), text.size()), m_name(name) {}
+    Parser(const QByteArray &text, const QString &name)
+        : m_text(text.constData(), text.size()), m_name(name)
+    {
+    }
 
     Result<Motion> run();
 
@@ -76,7 +79,7 @@ std::string_view Parser::token()
     while (m_pos < n && static_cast<unsigned char>(m_text[m_pos]) <= ' ')
         ++m_pos;
     const size_t start = m_pos;
-    while (m_pos < n && static_cast<unsigned char>(m_text[m_pos]) > ' ')
+    while (m_pos<n &&static_cast<unsigned char>(m_text[m_pos])> ' ')
         ++m_pos;
     return m_text.substr(start, m_pos - start);
 }
@@ -105,9 +108,11 @@ bool Parser::number(double &value)
         ++first;
     const auto [end, ec] = std::from_chars(first, last, value);
     if (ec != std::errc() || end != last || t.empty()) {
-        m_error = t.empty() ? tr("the file ends too early")
-                            : tr("\"%1\" is not a number")
-                                  .arg(QString::fromUtf8(t.data(), qsizetype(std::min<size_t>(t.size(), 40))));
+        m_error =
+            t.empty()
+                ? tr("the file ends too early")
+                : tr("\"%1\" is not a number")
+                      .arg(QString::fromUtf8(t.data(), qsizetype(std::min<size_t>(t.size(), 40))));
         return false;
     }
     if (!std::isfinite(value)) {
@@ -166,7 +171,8 @@ bool Parser::parseJoint(int parent, bool isRoot)
                 if (ch == names[k])
                     found = k;
             if (found < 0) {
-                m_error = tr("unknown channel \"%1\"").arg(QString::fromUtf8(ch.data(), qsizetype(ch.size())));
+                m_error = tr("unknown channel \"%1\"")
+                              .arg(QString::fromUtf8(ch.data(), qsizetype(ch.size())));
                 return false;
             }
             jc.channels.push_back(static_cast<Channel>(found));
@@ -199,7 +205,9 @@ bool Parser::parseJoint(int parent, bool isRoot)
         } else {
             m_error = t.empty() ? tr("the hierarchy ends too early")
                                 : tr("unexpected \"%1\" in joint \"%2\"")
-                                      .arg(QString::fromUtf8(t.data(), qsizetype(std::min<size_t>(t.size(), 40))), joint.name);
+                                      .arg(QString::fromUtf8(
+                                               t.data(), qsizetype(std::min<size_t>(t.size(), 40))),
+                                           joint.name);
             return false;
         }
         t = token();
@@ -236,7 +244,8 @@ Result<Motion> Parser::run()
     const long long values = frames * std::max(1, m_channelCount);
     const long long remaining = static_cast<long long>(m_text.size() - m_pos);
     if (values > kMaxValues || values > remaining / 2 + 1)
-        return fail(tr("the header declares %1 frames but the file is too short for them").arg(frames));
+        return fail(
+            tr("the header declares %1 frames but the file is too short for them").arg(frames));
 
     const int frameCount = int(frames);
     Motion motion(std::move(m_skeleton), 1.0 / frameTime, frameCount);

@@ -48,7 +48,11 @@ QByteArray BvhWriter::write(const Motion &motion)
     }();
 
     // Iterative depth-first walk so that a deep hierarchy cannot overflow the stack.
-    struct Item { int joint; bool close; };
+    struct Item
+    {
+        int joint;
+        bool close;
+    };
     std::vector<Item> stack{{0, false}};
     std::vector<int> channelOrder; // joints in the order their channels appear
     while (!stack.empty()) {
@@ -66,7 +70,9 @@ QByteArray BvhWriter::write(const Motion &motion)
         if (joint.endSite)
             out.append("End Site\n");
         else
-            out.append(joint.parent < 0 ? "ROOT " : "JOINT ").append(joint.name.toUtf8()).append('\n');
+            out.append(joint.parent < 0 ? "ROOT " : "JOINT ")
+                .append(joint.name.toUtf8())
+                .append('\n');
         indent(out, depth);
         out.append("{\n");
         indent(out, depth + 1);
@@ -78,8 +84,10 @@ QByteArray BvhWriter::write(const Motion &motion)
         out.append('\n');
         if (!joint.endSite) {
             indent(out, depth + 1);
-            out.append(positions[j] ? "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-                                    : "CHANNELS 3 Zrotation Xrotation Yrotation\n");
+            out.append(
+                positions[j]
+                    ? "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+                    : "CHANNELS 3 Zrotation Xrotation Yrotation\n");
             channelOrder.push_back(j);
         }
         stack.push_back({j, true});
@@ -106,8 +114,8 @@ QByteArray BvhWriter::write(const Motion &motion)
             if (positions[j])
                 for (int k = 0; k < 3; ++k)
                     value(motion.translation(f, j)[k]);
-            const Eigen::Vector3d angles =
-                eulerDegreesFromQuaternion(zxy, motion.rotation(f, j), f > 0 ? &previous[j] : nullptr);
+            const Eigen::Vector3d angles = eulerDegreesFromQuaternion(
+                zxy, motion.rotation(f, j), f > 0 ? &previous[j] : nullptr);
             previous[j] = angles;
             for (int k = 0; k < 3; ++k)
                 value(angles[k]);
@@ -120,11 +128,12 @@ QByteArray BvhWriter::write(const Motion &motion)
 Status BvhWriter::writeFile(const Motion &motion, const QString &path)
 {
     if (motion.jointCount() == 0 || motion.frameCount() == 0)
-        return Status::failure(QCoreApplication::translate("BvhWriter", "nothing to write: the motion is empty"));
+        return Status::failure(
+            QCoreApplication::translate("BvhWriter", "nothing to write: the motion is empty"));
     for (int j = 1; j < motion.jointCount(); ++j)
         if (motion.skeleton().joint(j).parent < 0)
-            return Status::failure(
-                QCoreApplication::translate("BvhWriter", "BVH holds one skeleton; this motion has several roots"));
+            return Status::failure(QCoreApplication::translate(
+                "BvhWriter", "BVH holds one skeleton; this motion has several roots"));
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
         return Status::failure(QStringLiteral("%1: %2").arg(path, file.errorString()));

@@ -37,8 +37,11 @@ void addJointMarkers(aiScene &scene, const Motion &motion)
     std::vector<Eigen::Quaterniond> rotations(n);
     for (int j = 0; j < n; ++j) {
         const Joint &joint = skeleton.joint(j);
-        positions[j] = joint.parent < 0 ? joint.offset : positions[joint.parent] + rotations[joint.parent] * joint.offset;
-        rotations[j] = joint.parent < 0 ? joint.restRotation : rotations[joint.parent] * joint.restRotation;
+        positions[j] = joint.parent < 0
+                           ? joint.offset
+                           : positions[joint.parent] + rotations[joint.parent] * joint.offset;
+        rotations[j] =
+            joint.parent < 0 ? joint.restRotation : rotations[joint.parent] * joint.restRotation;
     }
     double extent = 0;
     for (int j = 1; j < n; ++j)
@@ -63,7 +66,8 @@ void addJointMarkers(aiScene &scene, const Motion &motion)
         bone->mName = aiString(skeleton.joint(j).name.toStdString());
         // The inverse of the joint's rest transform: it maps the bind pose into the joint's space.
         const Eigen::Quaterniond inverse = rotations[j].conjugate();
-        bone->mOffsetMatrix = aiMatrix4x4(aiVector3D(1, 1, 1), toAssimp(inverse), toAssimp(-(inverse * positions[j])));
+        bone->mOffsetMatrix = aiMatrix4x4(aiVector3D(1, 1, 1), toAssimp(inverse),
+                                          toAssimp(-(inverse * positions[j])));
         bone->mNumWeights = 3;
         bone->mWeights = new aiVertexWeight[3];
         for (int k = 0; k < 3; ++k) {
@@ -75,16 +79,17 @@ void addJointMarkers(aiScene &scene, const Motion &motion)
         mesh->mBones[j] = bone;
     }
     scene.mNumMeshes = 1;
-    scene.mMeshes = new aiMesh *[1]{mesh};
+    scene.mMeshes = new aiMesh *[1] { mesh };
     scene.mNumMaterials = 1;
-    scene.mMaterials = new aiMaterial *[1]{new aiMaterial};
+    scene.mMaterials = new aiMaterial *[1] { new aiMaterial };
 
     auto *node = new aiNode("JointMarkers");
     node->mNumMeshes = 1;
     node->mMeshes = new unsigned[1]{0};
     node->mParent = scene.mRootNode;
     aiNode **children = new aiNode *[scene.mRootNode->mNumChildren + 1];
-    std::copy(scene.mRootNode->mChildren, scene.mRootNode->mChildren + scene.mRootNode->mNumChildren, children);
+    std::copy(scene.mRootNode->mChildren,
+              scene.mRootNode->mChildren + scene.mRootNode->mNumChildren, children);
     children[scene.mRootNode->mNumChildren] = node;
     delete[] scene.mRootNode->mChildren;
     scene.mRootNode->mChildren = children;
@@ -123,7 +128,8 @@ std::unique_ptr<aiScene> buildScene(const Motion &motion)
         attach(nodes[j], children[j + 1]);
 
     auto *animation = new aiAnimation;
-    animation->mName = aiString(motion.name().isEmpty() ? std::string("Take") : motion.name().toStdString());
+    animation->mName =
+        aiString(motion.name().isEmpty() ? std::string("Take") : motion.name().toStdString());
     animation->mTicksPerSecond = motion.fps();
     animation->mDuration = std::max(0, motion.frameCount() - 1);
     std::vector<aiNodeAnim *> channels;
@@ -151,7 +157,7 @@ std::unique_ptr<aiScene> buildScene(const Motion &motion)
     animation->mChannels = new aiNodeAnim *[channels.size()];
     std::copy(channels.begin(), channels.end(), animation->mChannels);
     scene->mNumAnimations = 1;
-    scene->mAnimations = new aiAnimation *[1]{animation};
+    scene->mAnimations = new aiAnimation *[1] { animation };
     addJointMarkers(*scene, motion);
     return scene;
 }
@@ -161,7 +167,8 @@ std::unique_ptr<aiScene> buildScene(const Motion &motion)
 Status GltfExporter::writeFile(const Motion &motion, const QString &path)
 {
     if (motion.jointCount() == 0 || motion.frameCount() == 0)
-        return Status::failure(QCoreApplication::translate("GltfExporter", "nothing to write: the motion is empty"));
+        return Status::failure(
+            QCoreApplication::translate("GltfExporter", "nothing to write: the motion is empty"));
     const QString suffix = QFileInfo(path).suffix().toLower();
     const char *format = suffix == u"gltf" ? "gltf2" : "glb2";
     std::unique_ptr<aiScene> scene = buildScene(motion);
@@ -169,15 +176,18 @@ Status GltfExporter::writeFile(const Motion &motion, const QString &path)
     Assimp::Exporter exporter;
     if (suffix == u"gltf") {
         // JSON glTF comes with a separate .bin buffer that assimp names and writes itself.
-        if (exporter.Export(scene.get(), format, QFile::encodeName(path).toStdString()) != AI_SUCCESS)
-            return Status::failure(QStringLiteral("%1: %2").arg(path, QString::fromUtf8(exporter.GetErrorString())));
+        if (exporter.Export(scene.get(), format, QFile::encodeName(path).toStdString()) !=
+            AI_SUCCESS)
+            return Status::failure(
+                QStringLiteral("%1: %2").arg(path, QString::fromUtf8(exporter.GetErrorString())));
         return {};
     }
     // One binary blob: written through QSaveFile, so a failed export never leaves half a file
     // where the user's was.
     const aiExportDataBlob *blob = exporter.ExportToBlob(scene.get(), format);
     if (!blob)
-        return Status::failure(QStringLiteral("%1: %2").arg(path, QString::fromUtf8(exporter.GetErrorString())));
+        return Status::failure(
+            QStringLiteral("%1: %2").arg(path, QString::fromUtf8(exporter.GetErrorString())));
     QSaveFile target(path);
     if (!target.open(QIODevice::WriteOnly))
         return Status::failure(QStringLiteral("%1: %2").arg(path, target.errorString()));

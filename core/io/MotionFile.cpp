@@ -59,7 +59,8 @@ Result<std::vector<Motion>> MotionFile::load(const QString &path)
         return one(readAsfAmc(asf, path));
     }
     if (suffix == u"asf")
-        return R::failure(tr("%1 is a skeleton without motion: open one of its .amc files").arg(info.fileName()));
+        return R::failure(
+            tr("%1 is a skeleton without motion: open one of its .amc files").arg(info.fileName()));
     return AssimpImporter::readFile(path);
 }
 
@@ -80,9 +81,9 @@ Status MotionFile::save(const Motion &motion, const QString &path)
         return writeFbx(motion, path);
     if (suffix == u"glb" || suffix == u"gltf")
         return GltfExporter::writeFile(motion, path);
-    return Status::failure(tr("%1: cannot write .%2 files (use %3)")
-                               .arg(QFileInfo(path).fileName(), suffix,
-                                    exportSuffixes().join(QStringLiteral(", "))));
+    return Status::failure(
+        tr("%1: cannot write .%2 files (use %3)")
+            .arg(QFileInfo(path).fileName(), suffix, exportSuffixes().join(QStringLiteral(", "))));
 }
 
 } // namespace ms

@@ -36,7 +36,10 @@ public:
     {
         return m_rotations[index(frame, joint)];
     }
-    Eigen::Vector3d &translation(int frame, int joint) { return m_translations[index(frame, joint)]; }
+    Eigen::Vector3d &translation(int frame, int joint)
+    {
+        return m_translations[index(frame, joint)];
+    }
     const Eigen::Vector3d &translation(int frame, int joint) const
     {
         return m_translations[index(frame, joint)];

@@ -1,6 +1,7 @@
 #include "TestData.h"
 
 #include "humanoid/HumanoidMap.h"
+#include "io/MotionFile.h"
 #include "motion/EulerAngles.h"
 #include "motion/ForwardKinematics.h"
 
@@ -68,8 +69,9 @@ Motion syntheticWalk(int frames, double fps)
     int arm[2], fore[2], hand[2], up[2], leg[2], foot[2];
     for (int side = 0; side < 2; ++side) {
         const double x = side == 0 ? 1 : -1;
-        const char *names[2][6] = {{"LeftArm", "LeftForeArm", "LeftHand", "LeftUpLeg", "LeftLeg", "LeftFoot"},
-                                   {"RightArm", "RightForeArm", "RightHand", "RightUpLeg", "RightLeg", "RightFoot"}};
+        const char *names[2][6] = {
+            {"LeftArm", "LeftForeArm", "LeftHand", "LeftUpLeg", "LeftLeg", "LeftFoot"},
+            {"RightArm", "RightForeArm", "RightHand", "RightUpLeg", "RightLeg", "RightFoot"}};
         arm[side] = add(names[side][0], neck, 18 * x, -3, 0);
         fore[side] = add(names[side][1], arm[side], 28 * x, 0, 0);
         hand[side] = add(names[side][2], fore[side], 25 * x, 0, 0);
@@ -84,19 +86,37 @@ Motion syntheticWalk(int frames, double fps)
     for (int f = 0; f < frames; ++f) {
         const double phase = 2 * std::numbers::pi * f / 30.0;
         m.translation(f, hips) = Eigen::Vector3d(0, 95 + 2 * std::sin(2 * phase), 120.0 * f / fps);
-        m.rotation(f, hips) = quaternionFromEulerDegrees(zxy, {3 * std::sin(phase), 2, 10 * std::sin(phase)});
+        m.rotation(f, hips) =
+            quaternionFromEulerDegrees(zxy, {3 * std::sin(phase), 2, 10 * std::sin(phase)});
         for (int side = 0; side < 2; ++side) {
             const double sign = side == 0 ? 1 : -1;
-            m.rotation(f, up[side]) = quaternionFromEulerDegrees(zxy, {0, 30 * sign * std::sin(phase), 0});
-            m.rotation(f, leg[side]) = quaternionFromEulerDegrees(zxy, {0, 25 + 25 * std::cos(phase), 0});
-            m.rotation(f, arm[side]) = quaternionFromEulerDegrees(zxy, {-70 * sign, -25 * sign * std::sin(phase), 5});
-            m.rotation(f, fore[side]) = quaternionFromEulerDegrees(zxy, {0, 20 + 10 * std::sin(phase), 30 * sign});
+            m.rotation(f, up[side]) =
+                quaternionFromEulerDegrees(zxy, {0, 30 * sign * std::sin(phase), 0});
+            m.rotation(f, leg[side]) =
+                quaternionFromEulerDegrees(zxy, {0, 25 + 25 * std::cos(phase), 0});
+            m.rotation(f, arm[side]) =
+                quaternionFromEulerDegrees(zxy, {-70 * sign, -25 * sign * std::sin(phase), 5});
+            m.rotation(f, fore[side]) =
+                quaternionFromEulerDegrees(zxy, {0, 20 + 10 * std::sin(phase), 30 * sign});
             m.rotation(f, hand[side]) = quaternionFromEulerDegrees(zxy, {5, 0, 0});
             Q_UNUSED(foot);
         }
         m.rotation(f, head) = quaternionFromEulerDegrees(zxy, {0, 0, 15 * std::sin(phase)});
     }
     return m;
+}
+
+Result<Motion> sampleMotion(const QString &source, bool *missing)
+{
+    *missing = false;
+    if (source == u"synthetic")
+        return syntheticWalk(90, 30);
+    const QString path = dataFile(source);
+    if (path.isEmpty()) {
+        *missing = true;
+        return Result<Motion>::failure(source + u": not found"_qs);
+    }
+    return MotionFile::loadFirst(path);
 }
 
 std::vector<StickPose> stickTrajectory(const Motion &motion)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "Result.h"
 #include "humanoid/StickFigure.h"
 #include "motion/Motion.h"
 
@@ -22,12 +23,17 @@ QStringList bandaiFiles();
 // A small humanoid motion built in code (CMU-like names), for tests that need no data.
 Motion syntheticWalk(int frames = 40, double fps = 30.0);
 
+// "synthetic" (syntheticWalk(90)) or a file under the data folder. *missing is set when the
+// data is not there, so that the caller can skip.
+Result<Motion> sampleMotion(const QString &source, bool *missing);
+
 // Stick poses of every frame (through the motion's humanoid map).
 std::vector<StickPose> stickTrajectory(const Motion &motion);
 
 // The largest distance between joints of the same name, over every frame, divided by the
 // body height of a. Joints missing from b are skipped; returns -1 when frame counts differ.
-double maxJointError(const Motion &a, const Motion &b, int *worstFrame = nullptr, QString *worstJoint = nullptr);
+double maxJointError(const Motion &a, const Motion &b, int *worstFrame = nullptr,
+                     QString *worstJoint = nullptr);
 
 double motionBodyHeight(const Motion &motion);
 
