@@ -16,6 +16,8 @@ option(MOTIONSKETCH_BUILD_BENCHMARKS "Build the benchmark executables" ON)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Sql Gui Widgets Test)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)

@@ -11,6 +11,7 @@ add_executable(motionsketch-cli
     cli/Cli.h cli/Cli.cpp
     cli/InfoCommand.cpp
     cli/ConvertCommand.cpp
+    cli/IndexCommand.cpp
 )
 target_link_libraries(motionsketch-cli PRIVATE motionsketch_core motionsketch_warnings)
 target_compile_definitions(motionsketch-cli PRIVATE MOTIONSKETCH_VERSION="${PROJECT_VERSION}")

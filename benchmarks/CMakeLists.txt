@@ -2,3 +2,7 @@
 # Run: build/benchmarks/bench_import [DATA_DIR]   (default: $MOTIONSKETCH_DATA)
 add_executable(bench_import bench_import.cpp)
 target_link_libraries(bench_import PRIVATE motionsketch_core motionsketch_warnings)
+
+# Run: build/benchmarks/bench_index [DATA_DIR]
+add_executable(bench_index bench_index.cpp)
+target_link_libraries(bench_index PRIVATE motionsketch_core motionsketch_warnings)

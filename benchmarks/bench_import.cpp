@@ -1,6 +1,7 @@
 // Import speed on the real data: the native BVH reader against assimp's on the same files,
 // one core and both cores, plus the ASF/AMC reader and the humanoid map. Prints a table.
 
+#include "analysis/MotionAnalysis.h"
 #include "humanoid/HumanoidMap.h"
 #include "io/AssimpImporter.h"
 #include "io/BvhReader.h"
@@ -117,6 +118,14 @@ int main(int argc, char *argv[])
     print(nativeN, assimp1.seconds);
     const Row mapped = measure("native BVH + humanoid map, all cores", bandai, cores, nativeAndMap);
     print(mapped, assimp1.seconds);
+    auto analysed = [](const QString &p) {
+        const Result<Motion> m = BvhReader::readFile(p);
+        return m.ok() && analyseMotion(*m).ok();
+    };
+    print(measure("native BVH + keyframes + features, 1 core", bandai, 1, analysed),
+          assimp1.seconds);
+    print(measure("native BVH + keyframes + features, all cores", bandai, cores, analysed),
+          assimp1.seconds);
     if (!amc.isEmpty()) {
         const Row asf = measure("native ASF/AMC (CMU 01-03), 1 core", amc, 1,
                                 [](const QString &p) { return MotionFile::loadFirst(p).ok(); });

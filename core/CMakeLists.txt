@@ -18,9 +18,17 @@ add_library(motionsketch_core STATIC
     io/FbxWriter.h io/FbxWriter.cpp
     io/MotionFile.h io/MotionFile.cpp
     playback/Playback.h playback/Playback.cpp
+    analysis/BodyFrame.h analysis/BodyFrame.cpp
+    analysis/PoseFeatures.h analysis/PoseFeatures.cpp
+    analysis/KeyframeExtractor.h analysis/KeyframeExtractor.cpp
+    analysis/MotionAnalysis.h analysis/MotionAnalysis.cpp
+    database/Catalog.h database/Catalog.cpp
+    database/LabelRule.h database/LabelRule.cpp
+    database/MotionIndexer.h database/MotionIndexer.cpp
+    database/MotionDatabase.h database/MotionDatabase.cpp
 )
 target_include_directories(motionsketch_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motionsketch_core
     PUBLIC Qt6::Core Qt6::Concurrent Qt6::Sql Eigen3::Eigen
-    PRIVATE assimp::assimp motionsketch_warnings)
+    PRIVATE assimp::assimp PkgConfig::XXHASH motionsketch_warnings)
 set_target_properties(motionsketch_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -10,7 +10,7 @@ packages=(
     qt6-base-dev qt6-base-dev-tools libqt6sql6-sqlite libqt6opengl6-dev
     qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-translations-l10n
     libgl-dev libgl1-mesa-dri libglx-mesa0
-    libassimp-dev libeigen3-dev
+    libassimp-dev libeigen3-dev libxxhash-dev
     xvfb xauth xz-utils
 )
 if [[ " $* " == *" --interop "* ]]; then

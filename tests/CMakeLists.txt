@@ -36,3 +36,7 @@ target_sources(test_mainwindow PRIVATE
 target_include_directories(test_mainwindow PRIVATE ${PROJECT_SOURCE_DIR}/app)
 add_dependencies(test_cli motionsketch-cli)
 add_dependencies(test_blender_interop motionsketch-cli)
+motionsketch_test(test_features)
+motionsketch_test(test_keyframes)
+motionsketch_test(test_database)
+add_dependencies(test_database motionsketch-cli)

@@ -158,9 +158,12 @@ void SkeletonView::paintEvent(QPaintEvent *)
         int joint;
         double depth;
     };
+    // A root with a single child is a placement node (a ground projection such as Bandai
+    // Namco's joint_Root), not a body part: its "bone" would be a line down to the floor.
+    const bool placementRoot = skeleton.children(0).size() == 1;
     std::vector<Bone> bones;
     for (int j = 0; j < skeleton.jointCount(); ++j)
-        if (skeleton.joint(j).parent >= 0)
+        if (skeleton.joint(j).parent > 0 || (skeleton.joint(j).parent == 0 && !placementRoot))
             bones.push_back({j, toCamera(0.5 * (m_pose.positions[j] +
                                                 m_pose.positions[skeleton.joint(j).parent]))
                                     .z()});

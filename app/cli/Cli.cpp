@@ -21,6 +21,18 @@ void Cli::printJson(const QJsonObject &object)
     m_out.flush();
 }
 
+bool Cli::takeOption(QStringList &args, const QString &name, QString &value)
+{
+    const qsizetype i = args.indexOf(name);
+    if (i < 0)
+        return true;
+    if (i + 1 >= args.size())
+        return false;
+    value = args[i + 1];
+    args.remove(i, 2);
+    return true;
+}
+
 int Cli::usage()
 {
     m_err << QCoreApplication::translate(
@@ -51,6 +63,8 @@ int Cli::run(const QStringList &arguments)
         return info(args);
     if (verb == u"convert")
         return convert(args);
+    if (verb == u"index")
+        return index(args);
     return fail(
         QCoreApplication::translate("Cli", "unknown command \"%1\" (see --help)").arg(verb));
 }

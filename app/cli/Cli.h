@@ -17,6 +17,10 @@ public:
     // Each command gets its arguments after the verb.
     int info(const QStringList &args);
     int convert(const QStringList &args);
+    int index(const QStringList &args);
+
+    // Removes "--name value" from args into value; false when the value is missing.
+    static bool takeOption(QStringList &args, const QString &name, QString &value);
 
     // Helpers shared by the commands.
     int fail(const QString &message);

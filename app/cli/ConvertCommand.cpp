@@ -13,18 +13,8 @@ int Cli::convert(const QStringList &arguments)
     QStringList args = arguments;
     int take = 0;
     double fps = 0;
-    auto option = [&](const QString &name, QString &value) {
-        const qsizetype i = args.indexOf(name);
-        if (i < 0)
-            return true;
-        if (i + 1 >= args.size())
-            return false;
-        value = args[i + 1];
-        args.remove(i, 2);
-        return true;
-    };
     QString takeText, fpsText;
-    if (!option(QStringLiteral("--take"), takeText) || !option(QStringLiteral("--fps"), fpsText))
+    if (!takeOption(args, u"--take"_qs, takeText) || !takeOption(args, u"--fps"_qs, fpsText))
         return fail(QCoreApplication::translate("Cli", "--take and --fps need a value"));
     bool ok = true;
     if (!takeText.isEmpty() && ((take = takeText.toInt(&ok) - 1) < 0 || !ok))

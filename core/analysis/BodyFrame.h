@@ -1,0 +1,19 @@
+#pragma once
+
+#include "humanoid/StickFigure.h"
+
+#include <Eigen/Geometry>
+
+namespace ms {
+
+// A pose seen from the body: origin at the pelvis, x to the body's left, y world up, z the
+// body's forward (horizontal, perpendicular to the hip line, or to the shoulder line where
+// the hips have no width), lengths in body heights. Position, heading and size of the
+// performer drop out, so poses compare across clips, rigs and views.
+StickPose toBodyFrame(const StickPose &world, double bodyHeight);
+
+// The body's forward direction in the world (horizontal unit vector), from the hip line or,
+// where the hips have no width (a sketch), the shoulder line; +z when neither tells.
+Eigen::Vector3d bodyForward(const StickPose &world);
+
+} // namespace ms

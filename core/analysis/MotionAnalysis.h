@@ -1,0 +1,35 @@
+#pragma once
+
+#include "Result.h"
+#include "analysis/KeyframeExtractor.h"
+#include "analysis/PoseFeatures.h"
+#include "motion/Motion.h"
+
+#include <QStringList>
+
+#include <vector>
+
+namespace ms {
+
+// What the database keeps of one motion: its keyframes and their raw (unnormalised) pose
+// features, plus what identifies the rig.
+struct MotionSummary
+{
+    QString name;
+    int frames = 0;
+    double fps = 0;
+    QString skeletonSignature;
+    QStringList humanoidMap; // skeleton joint names in StickJoint order
+    std::vector<int> keyframes;
+    std::vector<FeatureVector> features; // one per keyframe
+};
+
+// Maps the motion onto the stick figure, extracts its keyframes and their features. Fails
+// with the humanoid map's reason for skeletons that are not bodies.
+Result<MotionSummary> analyseMotion(const Motion &motion,
+                                    const KeyframeParameters &parameters = {});
+
+// Body-frame stick poses of every frame of a mapped motion.
+std::vector<StickPose> bodyFramePoses(const Motion &motion, const class HumanoidMap &map);
+
+} // namespace ms

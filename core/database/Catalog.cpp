@@ -1,0 +1,269 @@
+#include "database/Catalog.h"
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QFileInfo>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QUuid>
+
+namespace ms {
+
+namespace {
+
+constexpr const char *kFormat = "motionsketch-catalog";
+constexpr int kVersion = 1;
+
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("Catalog", text);
+}
+
+QByteArray intBlob(const std::vector<int> &values)
+{
+    std::vector<qint32> v(values.begin(), values.end());
+    return QByteArray(reinterpret_cast<const char *>(v.data()),
+                      qsizetype(v.size() * sizeof(qint32)));
+}
+
+std::vector<int> intsFrom(const QByteArray &blob)
+{
+    std::vector<qint32> v(size_t(blob.size()) / sizeof(qint32));
+    memcpy(v.data(), blob.constData(), v.size() * sizeof(qint32));
+    return {v.begin(), v.end()};
+}
+
+QByteArray featureBlob(const std::vector<FeatureVector> &features)
+{
+    return QByteArray(reinterpret_cast<const char *>(features.data()),
+                      qsizetype(features.size() * sizeof(FeatureVector)));
+}
+
+std::vector<FeatureVector> featuresFrom(const QByteArray &blob)
+{
+    std::vector<FeatureVector> v(size_t(blob.size()) / sizeof(FeatureVector));
+    memcpy(v.data(), blob.constData(), v.size() * sizeof(FeatureVector));
+    return v;
+}
+
+} // namespace
+
+Catalog::Catalog() : m_connection(QUuid::createUuid().toString(QUuid::WithoutBraces)) {}
+
+Catalog::~Catalog()
+{
+    close();
+}
+
+bool Catalog::isOpen() const
+{
+    return QSqlDatabase::contains(m_connection) &&
+           QSqlDatabase::database(m_connection, false).isOpen();
+}
+
+void Catalog::close()
+{
+    if (!QSqlDatabase::contains(m_connection))
+        return;
+    {
+        QSqlDatabase db = QSqlDatabase::database(m_connection, false);
+        db.close();
+    }
+    QSqlDatabase::removeDatabase(m_connection);
+}
+
+Status Catalog::open(const QString &path)
+{
+    close();
+    const bool existed = QFileInfo(path).exists() && QFileInfo(path).size() > 0;
+    QSqlDatabase db = QSqlDatabase::addDatabase(u"QSQLITE"_qs, m_connection);
+    db.setDatabaseName(path);
+    if (!db.open())
+        return Status::failure(tr("%1: %2").arg(path, db.lastError().text()));
+    QSqlQuery q(db);
+    // WAL keeps the last committed batch whatever happens to the process.
+    q.exec(u"PRAGMA journal_mode=WAL"_qs);
+    q.exec(u"PRAGMA synchronous=NORMAL"_qs);
+    q.exec(u"PRAGMA foreign_keys=ON"_qs);
+    if (existed) {
+        // A foreign or damaged file fails one of these; it is then rebuilt, never trusted.
+        if (!q.exec(u"PRAGMA quick_check"_qs) || !q.next() || q.value(0).toString() != u"ok")
+            return Status::failure(tr("%1 is damaged").arg(path));
+        if (meta(u"format"_qs) != QLatin1String(kFormat))
+            return Status::failure(tr("%1 is not a MotionSketch catalog").arg(path));
+        if (meta(u"version"_qs) != QString::number(kVersion))
+            return Status::failure(tr("%1 is a catalog of another version").arg(path));
+        return {};
+    }
+    const char *schema[] = {
+        "CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT)",
+        "CREATE TABLE IF NOT EXISTS files(id INTEGER PRIMARY KEY, path TEXT UNIQUE NOT NULL, size "
+        "INTEGER, "
+        "mtime INTEGER, hash TEXT, error TEXT)",
+        "CREATE TABLE IF NOT EXISTS motions(id INTEGER PRIMARY KEY, file_id INTEGER NOT NULL "
+        "REFERENCES "
+        "files(id) ON DELETE CASCADE, take INTEGER, name TEXT, label TEXT, frames INTEGER, fps "
+        "REAL, "
+        "signature TEXT, humanoid TEXT, keyframes BLOB, features BLOB)",
+        "CREATE INDEX IF NOT EXISTS motions_file ON motions(file_id)",
+    };
+    for (const char *statement : schema)
+        if (!q.exec(QString::fromLatin1(statement)))
+            return Status::failure(tr("%1: %2").arg(path, q.lastError().text()));
+    if (Status s = setMeta(u"format"_qs, QString::fromLatin1(kFormat)); !s)
+        return s;
+    return setMeta(u"version"_qs, QString::number(kVersion));
+}
+
+Status Catalog::recreate(const QString &path)
+{
+    close();
+    for (const QString &suffix : {QString(), u"-wal"_qs, u"-shm"_qs, u"-journal"_qs})
+        if (QFile::exists(path + suffix) && !QFile::remove(path + suffix))
+            return Status::failure(tr("cannot replace %1").arg(path + suffix));
+    return open(path);
+}
+
+QString Catalog::meta(const QString &key) const
+{
+    QSqlQuery q(QSqlDatabase::database(m_connection, false));
+    q.prepare(u"SELECT value FROM meta WHERE key = ?"_qs);
+    q.addBindValue(key);
+    if (!q.exec() || !q.next())
+        return {};
+    return q.value(0).toString();
+}
+
+Status Catalog::setMeta(const QString &key, const QString &value)
+{
+    QSqlQuery q(QSqlDatabase::database(m_connection, false));
+    q.prepare(u"INSERT OR REPLACE INTO meta(key, value) VALUES(?, ?)"_qs);
+    q.addBindValue(key);
+    q.addBindValue(value);
+    if (!q.exec())
+        return Status::failure(q.lastError().text());
+    return {};
+}
+
+QHash<QString, Catalog::FileRecord> Catalog::files() const
+{
+    QHash<QString, FileRecord> files;
+    QSqlQuery q(QSqlDatabase::database(m_connection, false));
+    q.setForwardOnly(true);
+    q.exec(u"SELECT id, path, size, mtime, hash, error FROM files"_qs);
+    while (q.next())
+        files.insert(q.value(1).toString(),
+                     {q.value(0).toLongLong(), q.value(2).toLongLong(), q.value(3).toLongLong(),
+                      q.value(4).toString(), q.value(5).toString()});
+    return files;
+}
+
+Status Catalog::removeFile(const QString &path)
+{
+    QSqlQuery q(QSqlDatabase::database(m_connection, false));
+    q.prepare(u"DELETE FROM files WHERE path = ?"_qs);
+    q.addBindValue(path);
+    if (!q.exec())
+        return Status::failure(q.lastError().text());
+    return {};
+}
+
+Status Catalog::touchFile(const QString &path, qint64 size, qint64 mtime)
+{
+    QSqlQuery q(QSqlDatabase::database(m_connection, false));
+    q.prepare(u"UPDATE files SET size = ?, mtime = ? WHERE path = ?"_qs);
+    q.addBindValue(size);
+    q.addBindValue(mtime);
+    q.addBindValue(path);
+    if (!q.exec())
+        return Status::failure(q.lastError().text());
+    return {};
+}
+
+Status Catalog::clearAll()
+{
+    QSqlQuery q(QSqlDatabase::database(m_connection, false));
+    if (!q.exec(u"DELETE FROM motions"_qs) || !q.exec(u"DELETE FROM files"_qs))
+        return Status::failure(q.lastError().text());
+    return {};
+}
+
+Status Catalog::storeFile(const QString &path, const FileRecord &file,
+                          const std::vector<MotionRecord> &motions)
+{
+    if (Status s = removeFile(path); !s)
+        return s;
+    QSqlDatabase db = QSqlDatabase::database(m_connection, false);
+    QSqlQuery q(db);
+    q.prepare(u"INSERT INTO files(path, size, mtime, hash, error) VALUES(?, ?, ?, ?, ?)"_qs);
+    q.addBindValue(path);
+    q.addBindValue(file.size);
+    q.addBindValue(file.mtime);
+    q.addBindValue(file.hash);
+    q.addBindValue(file.error.isEmpty() ? QVariant() : QVariant(file.error));
+    if (!q.exec())
+        return Status::failure(q.lastError().text());
+    const qint64 fileId = q.lastInsertId().toLongLong();
+    QSqlQuery m(db);
+    m.prepare(u"INSERT INTO motions(file_id, take, name, label, frames, fps, signature, humanoid, "
+              u"keyframes, features) "
+              "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_qs);
+    for (const MotionRecord &r : motions) {
+        m.addBindValue(fileId);
+        m.addBindValue(r.take);
+        m.addBindValue(r.summary.name);
+        m.addBindValue(r.label.isEmpty() ? QVariant() : QVariant(r.label));
+        m.addBindValue(r.summary.frames);
+        m.addBindValue(r.summary.fps);
+        m.addBindValue(r.summary.skeletonSignature);
+        m.addBindValue(r.summary.humanoidMap.join(u'\t'));
+        m.addBindValue(intBlob(r.summary.keyframes));
+        m.addBindValue(featureBlob(r.summary.features));
+        if (!m.exec())
+            return Status::failure(m.lastError().text());
+    }
+    return {};
+}
+
+std::vector<Catalog::MotionRecord> Catalog::motions() const
+{
+    std::vector<MotionRecord> records;
+    QSqlQuery q(QSqlDatabase::database(m_connection, false));
+    q.setForwardOnly(true);
+    q.exec(u"SELECT f.path, m.take, m.name, m.label, m.frames, m.fps, m.signature, m.humanoid, "
+           u"m.keyframes, "
+           "m.features FROM motions m JOIN files f ON f.id = m.file_id ORDER BY f.path, m.take"_qs);
+    while (q.next()) {
+        MotionRecord r;
+        r.path = q.value(0).toString();
+        r.take = q.value(1).toInt();
+        r.summary.name = q.value(2).toString();
+        r.label = q.value(3).toString();
+        r.summary.frames = q.value(4).toInt();
+        r.summary.fps = q.value(5).toDouble();
+        r.summary.skeletonSignature = q.value(6).toString();
+        r.summary.humanoidMap = q.value(7).toString().split(u'\t');
+        r.summary.keyframes = intsFrom(q.value(8).toByteArray());
+        r.summary.features = featuresFrom(q.value(9).toByteArray());
+        // A row whose blobs disagree is damage; skip it rather than misread it.
+        if (r.summary.keyframes.size() != r.summary.features.size())
+            continue;
+        records.push_back(std::move(r));
+    }
+    return records;
+}
+
+bool Catalog::begin()
+{
+    return QSqlDatabase::database(m_connection, false).transaction();
+}
+
+Status Catalog::commit()
+{
+    QSqlDatabase db = QSqlDatabase::database(m_connection, false);
+    if (!db.commit())
+        return Status::failure(db.lastError().text());
+    return {};
+}
+
+} // namespace ms

@@ -1,0 +1,72 @@
+#pragma once
+
+#include "Result.h"
+#include "analysis/MotionAnalysis.h"
+
+#include <QHash>
+#include <QJsonObject>
+#include <QSqlDatabase>
+#include <QString>
+
+#include <vector>
+
+namespace ms {
+
+// The SQLite file that remembers what was indexed: one row per motion file (path relative to
+// the database folder, size, mtime, content hash, error) and one per motion in it (keyframes
+// and raw features as blobs). Every write is a transaction, so a killed indexer leaves the
+// file as of its last batch. A file that is not a catalog of this version is never trusted:
+// open() reports it and the caller rebuilds.
+class Catalog
+{
+public:
+    struct FileRecord
+    {
+        qint64 id = -1;
+        qint64 size = 0;
+        qint64 mtime = 0;
+        QString hash;
+        QString error;
+    };
+    struct MotionRecord
+    {
+        QString path; // of its file, relative to the database folder
+        int take = 0;
+        QString label;
+        MotionSummary summary;
+    };
+
+    Catalog();
+    ~Catalog();
+    Catalog(const Catalog &) = delete;
+    Catalog &operator=(const Catalog &) = delete;
+
+    // Opens (creating if absent) the catalog at path. Fails for a file that exists but is not
+    // a sound catalog of this version; recreate() then replaces it.
+    Status open(const QString &path);
+    Status recreate(const QString &path);
+    void close();
+    bool isOpen() const;
+
+    QString meta(const QString &key) const;
+    Status setMeta(const QString &key, const QString &value);
+
+    QHash<QString, FileRecord> files() const;
+    // Replaces what is stored for a file (its row and its motions), in the current transaction.
+    Status storeFile(const QString &path, const FileRecord &file,
+                     const std::vector<MotionRecord> &motions);
+    Status removeFile(const QString &path);
+    // A file whose content did not change though its time stamp did.
+    Status touchFile(const QString &path, qint64 size, qint64 mtime);
+    Status clearAll();
+
+    std::vector<MotionRecord> motions() const;
+
+    bool begin();
+    Status commit();
+
+private:
+    QString m_connection;
+};
+
+} // namespace ms

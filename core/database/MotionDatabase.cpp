@@ -1,0 +1,85 @@
+#include "database/MotionDatabase.h"
+
+#include "database/Catalog.h"
+
+#include <QCoreApplication>
+#include <QCryptographicHash>
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QStandardPaths>
+#include <QTemporaryFile>
+
+namespace ms {
+
+QString MotionDatabase::defaultCatalogPath(const QString &folder)
+{
+    const QString absolute = QFileInfo(folder).absoluteFilePath();
+    const QString beside = absolute + u"/.motionsketch"_qs;
+    // Writable means we can really create a file there, not what the permission bits claim.
+    if (QDir().mkpath(beside)) {
+        QTemporaryFile probe(beside + u"/probe-XXXXXX"_qs);
+        if (probe.open())
+            return beside + u"/catalog.sqlite"_qs;
+    }
+    QString cache = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
+    if (cache.isEmpty())
+        cache = QDir::tempPath() + u"/motionsketch"_qs;
+    const QByteArray key =
+        QCryptographicHash::hash(absolute.toUtf8(), QCryptographicHash::Sha1).toHex().left(16);
+    return cache + u"/catalogs/"_qs + QFileInfo(absolute).fileName() + u'-' +
+           QString::fromLatin1(key) + u".sqlite"_qs;
+}
+
+Result<MotionDatabase> MotionDatabase::open(const QString &folder, const QString &catalogPath)
+{
+    using R = Result<MotionDatabase>;
+    const QString path = catalogPath.isEmpty() ? defaultCatalogPath(folder) : catalogPath;
+    if (!QFileInfo::exists(path))
+        return R::failure(
+            QCoreApplication::translate("MotionDatabase", "%1 is not indexed yet (no %2)")
+                .arg(QDir::toNativeSeparators(folder), QDir::toNativeSeparators(path)));
+    Catalog catalog;
+    if (Status s = catalog.open(path); !s)
+        return R::failure(s.error());
+    MotionDatabase db;
+    db.m_folder = QFileInfo(folder).absoluteFilePath();
+    db.m_complete = catalog.meta(u"complete"_qs) == u"1";
+    std::vector<Catalog::MotionRecord> records = catalog.motions();
+    std::vector<FeatureVector> raw;
+    for (Catalog::MotionRecord &r : records) {
+        DatabaseMotion m;
+        m.path = r.path;
+        m.take = r.take;
+        m.name = r.summary.name;
+        m.label = r.label;
+        m.frames = r.summary.frames;
+        m.fps = r.summary.fps;
+        m.skeletonSignature = r.summary.skeletonSignature;
+        m.keyframes = std::move(r.summary.keyframes);
+        m.firstKeyframe = int(raw.size());
+        raw.insert(raw.end(), r.summary.features.begin(), r.summary.features.end());
+        db.m_motions.push_back(std::move(m));
+    }
+    // A stopped index run may not have stored the normaliser yet: derive it from what is here.
+    const QJsonObject stored =
+        QJsonDocument::fromJson(catalog.meta(u"normalizer"_qs).toUtf8()).object();
+    if (!FeatureNormalizer::fromJson(stored, db.m_normalizer))
+        db.m_normalizer = FeatureNormalizer::fromSamples(raw);
+    db.m_features.resize(raw.size() * kFeatureCount);
+    for (size_t i = 0; i < raw.size(); ++i) {
+        const FeatureVector n = db.m_normalizer.apply(raw[i]);
+        std::copy(n.begin(), n.end(), db.m_features.begin() + i * kFeatureCount);
+    }
+    return db;
+}
+
+int MotionDatabase::indexOf(const QString &path, int take) const
+{
+    for (int i = 0; i < motionCount(); ++i)
+        if (m_motions[i].path == path && m_motions[i].take == take)
+            return i;
+    return -1;
+}
+
+} // namespace ms

@@ -1,0 +1,63 @@
+#pragma once
+
+#include "Result.h"
+#include "analysis/PoseFeatures.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <vector>
+
+namespace ms {
+
+// One indexed motion: where it is and where its keyframes sit in the feature matrix.
+struct DatabaseMotion
+{
+    QString path; // relative to the database folder
+    int take = 0;
+    QString name;
+    QString label;
+    int frames = 0;
+    double fps = 0;
+    QString skeletonSignature;
+    std::vector<int> keyframes; // frame numbers
+    int firstKeyframe = 0;      // row of keyframes[0] in the feature matrix
+};
+
+// An indexed folder of motions, loaded for searching: every keyframe's normalised features in
+// one contiguous row-major matrix (keyframeCount() x kFeatureCount floats), which is what an
+// exhaustive search streams through. Several databases can be open at once.
+class MotionDatabase
+{
+public:
+    // Opens the catalog that MotionIndexer built for folder. An incomplete catalog (an index
+    // run that was stopped) opens with what it holds.
+    static Result<MotionDatabase> open(const QString &folder, const QString &catalogPath = {});
+
+    // Next to the data (folder/.motionsketch/catalog.sqlite) when the folder is writable,
+    // else in the user's cache folder, named after the folder's absolute path.
+    static QString defaultCatalogPath(const QString &folder);
+
+    const QString &folder() const { return m_folder; }
+    bool isComplete() const { return m_complete; }
+    int motionCount() const { return int(m_motions.size()); }
+    int keyframeCount() const { return int(m_features.size() / kFeatureCount); }
+    const DatabaseMotion &motion(int index) const { return m_motions[index]; }
+    const std::vector<DatabaseMotion> &motions() const { return m_motions; }
+    const float *features() const { return m_features.data(); }
+    const float *keyframeFeatures(int row) const
+    {
+        return m_features.data() + size_t(row) * kFeatureCount;
+    }
+    const FeatureNormalizer &normalizer() const { return m_normalizer; }
+    int indexOf(const QString &path, int take = 0) const;
+
+private:
+    QString m_folder;
+    bool m_complete = false;
+    std::vector<DatabaseMotion> m_motions;
+    std::vector<float> m_features;
+    FeatureNormalizer m_normalizer;
+};
+
+} // namespace ms

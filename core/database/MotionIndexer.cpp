@@ -1,0 +1,282 @@
+#include "database/MotionIndexer.h"
+
+#include "analysis/MotionAnalysis.h"
+#include "database/Catalog.h"
+#include "database/LabelRule.h"
+#include "database/MotionDatabase.h"
+#include "io/BvhReader.h"
+#include "io/MotionFile.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QDirIterator>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QThreadPool>
+#include <QtConcurrent>
+
+#include <xxhash.h>
+
+namespace ms {
+
+namespace {
+
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("MotionIndexer", text);
+}
+
+struct Job
+{
+    QString relative;
+    QString absolute;
+    qint64 size = 0;
+    qint64 mtime = 0;
+    QString previousHash;
+};
+
+struct Outcome
+{
+    Job job;
+    Catalog::FileRecord record;
+    std::vector<Catalog::MotionRecord> motions;
+    bool sameContent = false; // the hash matched: only the time stamp changed
+};
+
+Outcome process(const Job &job, const LabelRule &labels, const KeyframeParameters &parameters)
+{
+    Outcome out;
+    out.job = job;
+    out.record.size = job.size;
+    out.record.mtime = job.mtime;
+    QFile file(job.absolute);
+    if (!file.open(QIODevice::ReadOnly)) {
+        out.record.error = file.errorString();
+        return out;
+    }
+    // XXH3 rather than a cryptographic hash: it only tells a changed file from a touched one,
+    // and at memory speed it adds nothing to a cold index (MD5 took a third of it).
+    const QByteArray bytes = file.readAll();
+    out.record.hash = QString::number(XXH3_64bits(bytes.constData(), size_t(bytes.size())), 16);
+    if (!job.previousHash.isEmpty() && job.previousHash == out.record.hash) {
+        out.sameContent = true;
+        return out;
+    }
+    Result<std::vector<Motion>> motions = Result<std::vector<Motion>>::failure({});
+    if (QFileInfo(job.absolute).suffix().compare(u"bvh"_qs, Qt::CaseInsensitive) == 0) {
+        Result<Motion> m = BvhReader::read(bytes, QFileInfo(job.absolute).fileName());
+        if (m) {
+            m->setName(QFileInfo(job.absolute).completeBaseName());
+            std::vector<Motion> one;
+            one.push_back(std::move(*m));
+            motions = std::move(one);
+        } else {
+            motions = Result<std::vector<Motion>>::failure(m.error());
+        }
+    } else {
+        motions = MotionFile::load(job.absolute);
+    }
+    if (!motions) {
+        out.record.error = motions.error();
+        return out;
+    }
+    const QString label = labels.labelFor(job.absolute);
+    QStringList errors;
+    for (size_t take = 0; take < motions->size(); ++take) {
+        Result<MotionSummary> summary = analyseMotion((*motions)[take], parameters);
+        if (!summary) {
+            errors << summary.error();
+            continue;
+        }
+        out.motions.push_back({job.relative, int(take), label, std::move(*summary)});
+    }
+    if (out.motions.empty())
+        out.record.error = errors.isEmpty() ? tr("no motion in the file") : errors.join(u"; "_qs);
+    return out;
+}
+
+QString parametersKey(const IndexOptions &o)
+{
+    return QString::fromUtf8(
+        QJsonDocument(QJsonObject{{u"smoothing"_qs, o.keyframes.smoothingSeconds},
+                                  {u"min_spacing"_qs, o.keyframes.minSpacing},
+                                  {u"max_spacing"_qs, o.keyframes.maxSpacing},
+                                  {u"extremes"_qs, o.keyframes.extremePoses},
+                                  {u"label_pattern"_qs, o.labelPattern}})
+            .toJson(QJsonDocument::Compact));
+}
+
+} // namespace
+
+QJsonObject IndexSummary::toJson() const
+{
+    QJsonArray failed;
+    for (const auto &[path, reason] : failures)
+        failed.append(QJsonObject{{u"path"_qs, path}, {u"reason"_qs, reason}});
+    return {{u"catalog"_qs, catalogPath},
+            {u"files"_qs, files},
+            {u"read"_qs, read},
+            {u"unchanged"_qs, unchanged},
+            {u"removed"_qs, removed},
+            {u"motions"_qs, motions},
+            {u"keyframes"_qs, keyframes},
+            {u"keyframes_per_motion"_qs, keyframesPerMotion()},
+            {u"megabytes_read"_qs, megabytes},
+            {u"seconds"_qs, seconds},
+            {u"cancelled"_qs, cancelled},
+            {u"failures"_qs, failed}};
+}
+
+QStringList MotionIndexer::motionFiles(const QString &folder)
+{
+    QStringList files;
+    const QDir root(folder);
+    QStringList patterns;
+    for (const QString &suffix : MotionFile::importSuffixes())
+        patterns << u"*."_qs + suffix << u"*."_qs + suffix.toUpper();
+    QDirIterator it(folder, patterns, QDir::Files | QDir::Readable, QDirIterator::Subdirectories);
+    while (it.hasNext()) {
+        const QString relative = root.relativeFilePath(it.next());
+        if (!relative.startsWith(u".motionsketch/"_qs))
+            files << relative;
+    }
+    files.sort();
+    return files;
+}
+
+Result<IndexSummary> MotionIndexer::index(const QString &folder, const IndexOptions &options,
+                                          const ProgressCallback &progress,
+                                          const std::atomic<bool> *cancel)
+{
+    using R = Result<IndexSummary>;
+    QElapsedTimer timer;
+    timer.start();
+    if (!QFileInfo(folder).isDir())
+        return R::failure(tr("%1: no such folder").arg(folder));
+    LabelRule labels;
+    QString patternError;
+    if (!labels.setPattern(options.labelPattern, &patternError))
+        return R::failure(tr("label pattern: %1").arg(patternError));
+
+    IndexSummary summary;
+    summary.catalogPath = options.catalogPath.isEmpty() ? MotionDatabase::defaultCatalogPath(folder)
+                                                        : options.catalogPath;
+    QDir().mkpath(QFileInfo(summary.catalogPath).absolutePath());
+    Catalog catalog;
+    if (Status opened = catalog.open(summary.catalogPath); !opened) {
+        // Damaged, foreign or of another version: rebuilt from the motion files.
+        if (Status rebuilt = catalog.recreate(summary.catalogPath); !rebuilt)
+            return R::failure(rebuilt.error());
+    }
+    // Different keyframe settings or labels make every stored entry stale.
+    if (catalog.meta(u"parameters"_qs) != parametersKey(options)) {
+        catalog.begin();
+        catalog.clearAll();
+        catalog.setMeta(u"parameters"_qs, parametersKey(options));
+        catalog.setMeta(u"normalizer"_qs, {});
+        if (Status s = catalog.commit(); !s)
+            return R::failure(s.error());
+    }
+
+    const QStringList files = motionFiles(folder);
+    summary.files = int(files.size());
+    QHash<QString, Catalog::FileRecord> known = catalog.files();
+    std::vector<Job> jobs;
+    const QDir root(folder);
+    for (const QString &relative : files) {
+        const QFileInfo info(root.filePath(relative));
+        Job job{relative,
+                info.absoluteFilePath(),
+                info.size(),
+                info.lastModified().toMSecsSinceEpoch(),
+                {}};
+        const auto it = known.constFind(relative);
+        if (it != known.constEnd()) {
+            if (it->size == job.size && it->mtime == job.mtime) {
+                ++summary.unchanged;
+                if (!it->error.isEmpty())
+                    summary.failures.emplace_back(relative, it->error);
+                known.erase(it);
+                continue;
+            }
+            job.previousHash = it->hash;
+            known.erase(it);
+        }
+        jobs.push_back(job);
+    }
+    catalog.begin();
+    for (auto it = known.constBegin(); it != known.constEnd(); ++it) {
+        catalog.removeFile(it.key());
+        ++summary.removed;
+    }
+    catalog.setMeta(u"complete"_qs, u"0"_qs);
+    if (Status s = catalog.commit(); !s)
+        return R::failure(s.error());
+
+    // Workers read and analyse continuously; this thread stores their results in order, one
+    // transaction per batch, so a kill loses at most the batch being stored.
+    QThreadPool pool;
+    pool.setMaxThreadCount(options.threads > 0 ? options.threads : QThread::idealThreadCount());
+    QFuture<Outcome> future = QtConcurrent::mapped(
+        &pool, jobs, [&](const Job &job) { return process(job, labels, options.keyframes); });
+    constexpr int kBatch = 64;
+    IndexProgress state{0, int(jobs.size()), {}};
+    Status stored;
+    for (int i = 0; i < int(jobs.size()) && stored; i += kBatch) {
+        if (cancel && cancel->load()) {
+            summary.cancelled = true;
+            break;
+        }
+        catalog.begin();
+        const int end = std::min(int(jobs.size()), i + kBatch);
+        for (int k = i; k < end && stored; ++k) {
+            const Outcome o = future.resultAt(k);
+            ++summary.read;
+            summary.megabytes += o.job.size / 1e6;
+            if (o.sameContent) {
+                stored = catalog.touchFile(o.job.relative, o.job.size, o.job.mtime);
+                continue;
+            }
+            if (!o.record.error.isEmpty())
+                summary.failures.emplace_back(o.job.relative, o.record.error);
+            stored = catalog.storeFile(o.job.relative, o.record, o.motions);
+        }
+        if (stored)
+            stored = catalog.commit();
+        state.done = end;
+        state.current = jobs[end - 1].relative;
+        if (progress && stored)
+            progress(state);
+    }
+    future.cancel();
+    future.waitForFinished();
+    if (!stored)
+        return R::failure(tr("%1: %2").arg(summary.catalogPath, stored.error()));
+
+    const std::vector<Catalog::MotionRecord> motions = catalog.motions();
+    summary.motions = int(motions.size());
+    std::vector<FeatureVector> samples;
+    for (const Catalog::MotionRecord &m : motions) {
+        summary.keyframes += int(m.summary.keyframes.size());
+        samples.insert(samples.end(), m.summary.features.begin(), m.summary.features.end());
+    }
+    if (!summary.cancelled) {
+        // Normalisation depends on the whole database, so it is redone whenever it changed.
+        catalog.begin();
+        catalog.setMeta(
+            u"normalizer"_qs,
+            QString::fromUtf8(QJsonDocument(FeatureNormalizer::fromSamples(samples).toJson())
+                                  .toJson(QJsonDocument::Compact)));
+        catalog.setMeta(u"complete"_qs, u"1"_qs);
+        if (Status s = catalog.commit(); !s)
+            return R::failure(s.error());
+    }
+    std::sort(summary.failures.begin(), summary.failures.end());
+    summary.seconds = timer.nsecsElapsed() * 1e-9;
+    return summary;
+}
+
+} // namespace ms
