@@ -1,6 +1,7 @@
 // Import speed on the real data: the native BVH reader against assimp's on the same files,
 // one core and both cores, plus the ASF/AMC reader and the humanoid map. Prints a table.
 
+#include "BenchData.h"
 #include "analysis/MotionAnalysis.h"
 #include "humanoid/HumanoidMap.h"
 #include "io/AssimpImporter.h"
@@ -81,10 +82,7 @@ void print(const Row &row, double baseline = 0)
 int main(int argc, char *argv[])
 {
     QCoreApplication app(argc, argv);
-    QString root =
-        argc > 1 ? QString::fromLocal8Bit(argv[1]) : qEnvironmentVariable("MOTIONSKETCH_DATA");
-    if (root.isEmpty())
-        root = QDir::homePath() + u"/.cache/motionsketch-data"_qs;
+    const QString root = benchDataRoot(argc, argv);
     const QStringList bandai = find(root + u"/bandai-namco"_qs, u"*.bvh"_qs);
     const QStringList amc = find(root + u"/cmu-asfamc"_qs, u"*.amc"_qs);
     if (bandai.isEmpty()) {

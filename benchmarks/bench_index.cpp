@@ -1,6 +1,7 @@
 // Indexing the Bandai Namco data: cold index on one core and on all, the incremental run that
 // finds nothing to do, and opening the indexed database. Prints a table.
 
+#include "BenchData.h"
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
 
@@ -40,10 +41,7 @@ void row(const char *what, const IndexSummary &s)
 int main(int argc, char *argv[])
 {
     QCoreApplication app(argc, argv);
-    QString root =
-        argc > 1 ? QString::fromLocal8Bit(argv[1]) : qEnvironmentVariable("MOTIONSKETCH_DATA");
-    if (root.isEmpty())
-        root = QDir::homePath() + u"/.cache/motionsketch-data"_qs;
+    const QString root = benchDataRoot(argc, argv);
     const QString folder = root + u"/bandai-namco"_qs;
     if (!QFileInfo(folder).isDir()) {
         std::fprintf(stderr, "bench_index: no %s (run ../shared/data/unpack.sh)\n",
