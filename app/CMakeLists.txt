@@ -12,6 +12,7 @@ add_executable(motionsketch-cli
     cli/InfoCommand.cpp
     cli/ConvertCommand.cpp
     cli/IndexCommand.cpp
+    cli/SearchCommand.cpp
 )
 target_link_libraries(motionsketch-cli PRIVATE motionsketch_core motionsketch_warnings)
 target_compile_definitions(motionsketch-cli PRIVATE MOTIONSKETCH_VERSION="${PROJECT_VERSION}")

@@ -26,6 +26,9 @@ add_library(motionsketch_core STATIC
     database/LabelRule.h database/LabelRule.cpp
     database/MotionIndexer.h database/MotionIndexer.cpp
     database/MotionDatabase.h database/MotionDatabase.cpp
+    search/Query.h search/Query.cpp
+    search/Matcher.h search/Matcher.cpp
+    search/SearchEngine.h search/SearchEngine.cpp
 )
 target_include_directories(motionsketch_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motionsketch_core

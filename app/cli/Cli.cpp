@@ -65,6 +65,8 @@ int Cli::run(const QStringList &arguments)
         return convert(args);
     if (verb == u"index")
         return index(args);
+    if (verb == u"search")
+        return search(args);
     return fail(
         QCoreApplication::translate("Cli", "unknown command \"%1\" (see --help)").arg(verb));
 }

@@ -18,6 +18,7 @@ public:
     int info(const QStringList &args);
     int convert(const QStringList &args);
     int index(const QStringList &args);
+    int search(const QStringList &args);
 
     // Removes "--name value" from args into value; false when the value is missing.
     static bool takeOption(QStringList &args, const QString &name, QString &value);

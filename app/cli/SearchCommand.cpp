@@ -1,0 +1,95 @@
+#include "cli/Cli.h"
+
+#include "database/MotionDatabase.h"
+#include "io/MotionFile.h"
+#include "search/SearchEngine.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QJsonArray>
+
+namespace ms {
+
+int Cli::search(const QStringList &arguments)
+{
+    QStringList args = arguments;
+    QString folder, catalog, example, framesText, topText, sketch;
+    QStringList excluded;
+    for (QString value; takeOption(args, u"--exclude"_qs, value) && !value.isEmpty(); value.clear())
+        excluded << value;
+    if (!takeOption(args, u"--db"_qs, folder) || !takeOption(args, u"--catalog"_qs, catalog) ||
+        !takeOption(args, u"--example"_qs, example) ||
+        !takeOption(args, u"--frames"_qs, framesText) || !takeOption(args, u"--top"_qs, topText) ||
+        !takeOption(args, u"--sketch"_qs, sketch))
+        return fail(QCoreApplication::translate("Cli", "an option is missing its value"));
+    if (!sketch.isEmpty())
+        return fail(QCoreApplication::translate(
+            "Cli", "search --sketch is not available yet; use --example FILE "
+                   "--frames a,b,c"));
+    if (folder.isEmpty() || example.isEmpty() || framesText.isEmpty() || !args.isEmpty())
+        return fail(QCoreApplication::translate(
+            "Cli", "usage: search --db DIR --example FILE --frames a,b,c [--top K] "
+                   "[--exclude PATH] [--catalog FILE]"));
+    SearchOptions options;
+    bool ok = true;
+    if (!topText.isEmpty() && ((options.top = topText.toInt(&ok)) < 1 || !ok))
+        return fail(QCoreApplication::translate("Cli", "--top takes a positive number"));
+    std::vector<int> frames;
+    for (const QString &f : framesText.split(u',')) {
+        frames.push_back(f.trimmed().toInt(&ok));
+        if (!ok)
+            return fail(
+                QCoreApplication::translate("Cli", "--frames takes frame numbers like 10,40,80"));
+    }
+
+    const Result<MotionDatabase> db = MotionDatabase::open(folder, catalog);
+    if (!db)
+        return fail(db.error());
+    const Result<Motion> motion = MotionFile::loadFirst(example);
+    if (!motion)
+        return fail(motion.error());
+    const Result<Query> query = Query::fromMotion(*motion, frames);
+    if (!query)
+        return fail(QStringLiteral("%1: %2").arg(example, query.error()));
+    // Paths are given as the user sees them; the database speaks relative to its folder.
+    const QDir root(db->folder());
+    for (const QString &path : excluded)
+        options.exclude.insert(QFileInfo(path).isAbsolute() || QFileInfo::exists(path)
+                                   ? root.relativeFilePath(QFileInfo(path).absoluteFilePath())
+                                   : path);
+
+    QElapsedTimer timer;
+    timer.start();
+    const std::vector<SearchResult> results = SearchEngine::search(*db, *query, options);
+    const double elapsed = timer.nsecsElapsed() * 1e-6;
+    QJsonArray keyframes;
+    for (int f : frames)
+        keyframes.append(f);
+    const QJsonArray list = SearchEngine::toJson(*db, results);
+    if (json()) {
+        printJson({{u"elapsed_ms"_qs, elapsed},
+                   {u"segments"_qs,
+                    QJsonArray{QJsonObject{{u"keyframes"_qs, keyframes}, {u"results"_qs, list}}}}});
+        return 0;
+    }
+    for (const QJsonValue &v : list) {
+        const QJsonObject r = v.toObject();
+        out() << QStringLiteral("%1. %2  cost %3  frames %4-%5%6\n")
+                     .arg(r[u"rank"_qs].toInt(), 2)
+                     .arg(r[u"path"_qs].toString())
+                     .arg(r[u"cost"_qs].toDouble(), 0, 'f', 4)
+                     .arg(r[u"start_frame"_qs].toInt())
+                     .arg(r[u"end_frame"_qs].toInt())
+                     .arg(r.contains(u"label"_qs) ? u"  ["_qs + r[u"label"_qs].toString() + u']'
+                                                  : QString());
+    }
+    out() << QCoreApplication::translate("Cli", "%1 motions searched in %2 ms\n")
+                 .arg(db->motionCount())
+                 .arg(elapsed, 0, 'f', 1);
+    out().flush();
+    return 0;
+}
+
+} // namespace ms

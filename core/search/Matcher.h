@@ -1,0 +1,54 @@
+#pragma once
+
+#include "analysis/PoseFeatures.h"
+#include "search/Query.h"
+
+#include <vector>
+
+namespace ms {
+
+// The costs of the matching DP (DESIGN.md, "Matching").
+struct MatchCosts
+{
+    double skipQuery = 2.0;     // a query keyframe left unmatched (the vertical step)
+    double skipKeyframe = 0.02; // each motion keyframe passed over between two matches
+    double timing = 0.1;        // times |log(motion interval / sketch interval)| per transition
+    double weightFloor = 0.5;   // uniform part of the per-feature weights
+    bool ordered = true;        // false: every query keyframe takes its best keyframe, in any order
+    bool varianceWeights = true;
+};
+
+struct Match
+{
+    double cost = 0;
+    std::vector<int> keyframeOfQuery; // index into the motion's keyframes, -1 when skipped
+    int first = -1, last = -1;        // first and last matched motion keyframe
+};
+
+// Scores motions against one query: weighted L1 distance between normalised features (the
+// weight of a feature grows with its spread across the query's keyframes), then a DP over
+// (query keyframe x motion keyframe) that keeps the query's order, prices skips and compares
+// the motion's timing with the sketch's. Motion keyframes before the first and after the last
+// match are free, so a short query finds its part of a long clip.
+class Matcher
+{
+public:
+    Matcher(const Query &query, const FeatureNormalizer &normalizer, const MatchCosts &costs = {});
+
+    int queryLength() const { return int(m_times.size()); }
+    const std::vector<float> &weights() const { return m_weights; }
+
+    // features: n rows of kFeatureCount normalised floats; frames: the keyframes' frame numbers.
+    Match match(const float *features, const int *frames, int n, double fps) const;
+
+    // The weighted distance of query keyframe i (best hypothesis) to one normalised row.
+    double distance(int i, const float *row) const;
+
+private:
+    MatchCosts m_costs;
+    std::vector<double> m_times;
+    std::vector<std::vector<FeatureVector>> m_hypotheses; // normalised
+    std::vector<float> m_weights;
+};
+
+} // namespace ms

@@ -1,0 +1,154 @@
+// The matching DP on small hand-made cases: order, timing, the matched span, free ends.
+
+#include "database/MotionDatabase.h"
+#include "search/Matcher.h"
+
+#include <QTest>
+
+using namespace ms;
+
+namespace {
+
+// A pose whose features are all v: poses A=0, B=1, C=2, D=3 and X=9 (unlike any of them).
+FeatureVector pose(float v)
+{
+    FeatureVector f;
+    f.fill(v);
+    f[0] = 2 * v; // some spread across features, so weights are not all equal
+    return f;
+}
+
+Query queryOf(const std::vector<float> &poses, const std::vector<double> &times)
+{
+    Query q;
+    for (size_t i = 0; i < poses.size(); ++i)
+        q.keyframes.push_back({times[i], {pose(poses[i])}});
+    return q;
+}
+
+struct ClipKeys
+{
+    std::vector<float> rows;
+    std::vector<int> frames;
+};
+
+ClipKeys clip(const std::vector<float> &poses, const std::vector<int> &frames)
+{
+    ClipKeys c;
+    for (float p : poses) {
+        const FeatureVector f = pose(p);
+        c.rows.insert(c.rows.end(), f.begin(), f.end());
+    }
+    c.frames = frames;
+    return c;
+}
+
+Match run(const Query &q, const ClipKeys &c, const MatchCosts &costs = {})
+{
+    const FeatureNormalizer identity; // low 0, high 1: features as they are
+    return Matcher(q, identity, costs)
+        .match(c.rows.data(), c.frames.data(), int(c.frames.size()), 30.0);
+}
+
+} // namespace
+
+class TestMatcher : public QObject
+{
+    Q_OBJECT
+private slots:
+    void exactMatchCostsNothing();
+    void orderIsRespected();
+    void timingIsRespected();
+    void spanInsideALongerMotion();
+    void freeEndsAreFree();
+    void skippedQueryKeyframe();
+    void bestHypothesisCounts();
+    void orderFreeIgnoresOrder();
+};
+
+void TestMatcher::exactMatchCostsNothing()
+{
+    const Match m = run(queryOf({0, 1, 2}, {0, 1, 2}), clip({0, 1, 2}, {0, 30, 60}));
+    QVERIFY(m.cost < 1e-9);
+    QCOMPARE(m.keyframeOfQuery, (std::vector<int>{0, 1, 2}));
+}
+
+void TestMatcher::orderIsRespected()
+{
+    const ClipKeys c = clip({0, 1, 2, 3}, {0, 30, 60, 90});
+    const Match forward = run(queryOf({0, 1, 2, 3}, {0, 1, 2, 3}), c);
+    const Match reversed = run(queryOf({3, 2, 1, 0}, {0, 1, 2, 3}), c);
+    QVERIFY2(reversed.cost > forward.cost + 0.5,
+             qPrintable(QStringLiteral("%1 vs %2").arg(reversed.cost).arg(forward.cost)));
+    // Matches never run backwards in the motion.
+    int previous = -1;
+    for (int j : reversed.keyframeOfQuery)
+        if (j >= 0) {
+            QVERIFY(j > previous);
+            previous = j;
+        }
+}
+
+void TestMatcher::timingIsRespected()
+{
+    // Sketched two seconds apart: the slow performance (2 s between poses) fits better than
+    // the fast one (a third of a second).
+    const Query wide = queryOf({0, 1, 2}, {0, 2, 4});
+    const Match slow = run(wide, clip({0, 1, 2}, {0, 60, 120}));
+    const Match fast = run(wide, clip({0, 1, 2}, {0, 10, 20}));
+    QVERIFY(slow.cost < fast.cost);
+    // And the other way round for a quick sketch.
+    const Query narrow = queryOf({0, 1, 2}, {0, 0.33, 0.67});
+    QVERIFY(run(narrow, clip({0, 1, 2}, {0, 10, 20})).cost <
+            run(narrow, clip({0, 1, 2}, {0, 60, 120})).cost);
+}
+
+void TestMatcher::spanInsideALongerMotion()
+{
+    const Match m =
+        run(queryOf({0, 1, 2}, {0, 1, 2}), clip({9, 9, 0, 1, 2, 9}, {0, 30, 60, 90, 120, 150}));
+    QCOMPARE(m.first, 2);
+    QCOMPARE(m.last, 4);
+    QCOMPARE(m.keyframeOfQuery, (std::vector<int>{2, 3, 4}));
+}
+
+void TestMatcher::freeEndsAreFree()
+{
+    const Query q = queryOf({0, 1, 2}, {0, 1, 2});
+    const Match alone = run(q, clip({0, 1, 2}, {0, 30, 60}));
+    const Match padded =
+        run(q, clip({9, 9, 9, 0, 1, 2, 9, 9}, {0, 30, 60, 90, 120, 150, 180, 210}));
+    QVERIFY(std::abs(alone.cost - padded.cost) < 1e-9);
+    // Keyframes passed over between matches are not free.
+    const Match gapped = run(q, clip({0, 9, 1, 9, 2}, {0, 15, 30, 45, 60}));
+    QVERIFY(gapped.cost > alone.cost);
+}
+
+void TestMatcher::skippedQueryKeyframe()
+{
+    // A query pose the motion never reaches is skipped at the vertical cost, not forced.
+    MatchCosts costs;
+    costs.skipQuery = 0.5;
+    const Match m = run(queryOf({0, 9, 2}, {0, 1, 2}), clip({0, 1, 2}, {0, 30, 60}), costs);
+    QCOMPARE(m.keyframeOfQuery[1], -1);
+    QVERIFY(std::abs(m.cost - costs.skipQuery) < 0.2);
+}
+
+void TestMatcher::bestHypothesisCounts()
+{
+    Query q = queryOf({5, 1}, {0, 1});
+    q.keyframes[0].hypotheses.push_back(pose(0)); // a second reading of the first drawing
+    const Match m = run(q, clip({0, 1}, {0, 30}));
+    QVERIFY(m.cost < 1e-9);
+}
+
+void TestMatcher::orderFreeIgnoresOrder()
+{
+    MatchCosts costs;
+    costs.ordered = false;
+    const ClipKeys c = clip({0, 1, 2}, {0, 30, 60});
+    QVERIFY(run(queryOf({2, 1, 0}, {0, 1, 2}), c, costs).cost < 1e-9);
+}
+
+QTEST_GUILESS_MAIN(TestMatcher)
+#include "test_matcher.moc"
