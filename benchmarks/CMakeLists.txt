@@ -6,3 +6,7 @@ target_link_libraries(bench_import PRIVATE motionsketch_core motionsketch_warnin
 # Run: build/benchmarks/bench_index [DATA_DIR]
 add_executable(bench_index bench_index.cpp)
 target_link_libraries(bench_index PRIVATE motionsketch_core motionsketch_warnings)
+
+# Run: build/benchmarks/bench_retrieval [DATA_DIR]
+add_executable(bench_retrieval bench_retrieval.cpp)
+target_link_libraries(bench_retrieval PRIVATE motionsketch_core motionsketch_warnings)

@@ -1,0 +1,204 @@
+// Retrieval quality by example on the labelled Bandai Namco data (leave-one-out): the query is
+// three keyframes of a clip (at 20/50/80% of its keyframes, true 3D poses), searched within
+// the clip's dataset with the clip excluded. Prints precision@1/5/10 and mean average
+// precision per class and overall, with strict and merged labels, for the DP and for
+// order-free matching, uniform weights and no timing cost on the same queries.
+
+#include "BenchData.h"
+#include "database/MotionDatabase.h"
+#include "database/MotionIndexer.h"
+#include "io/MotionFile.h"
+#include "search/SearchEngine.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QMap>
+#include <QTemporaryDir>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
+using namespace ms;
+
+namespace {
+
+// Labels that mean the same across the two datasets, and mirror-image variants.
+QString merged(const QString &label)
+{
+    static const QMap<QString, QString> map = {
+        {u"dash"_qs, u"run"_qs},
+        {u"bye"_qs, u"wave"_qs},
+        {u"byebye"_qs, u"wave"_qs},
+        {u"wave-both-hand"_qs, u"wave"_qs},
+        {u"wave-left-hand"_qs, u"wave"_qs},
+        {u"wave-right-hand"_qs, u"wave"_qs},
+        {u"walk-left"_qs, u"walk-side"_qs},
+        {u"walk-right"_qs, u"walk-side"_qs},
+        {u"walk-turn-left"_qs, u"walk-turn"_qs},
+        {u"walk-turn-right"_qs, u"walk-turn"_qs},
+        {u"raise-up-left-hand"_qs, u"raise-up-one-hand"_qs},
+        {u"raise-up-right-hand"_qs, u"raise-up-one-hand"_qs},
+    };
+    return map.value(label, label);
+}
+
+struct Scores
+{
+    double p1 = 0, p5 = 0, p10 = 0, ap = 0;
+    int queries = 0;
+    void add(const std::vector<bool> &relevant, int totalRelevant)
+    {
+        auto precision = [&](int k) {
+            int hits = 0;
+            for (int i = 0; i < k && i < int(relevant.size()); ++i)
+                hits += relevant[i];
+            return double(hits) / k;
+        };
+        p1 += precision(1);
+        p5 += precision(5);
+        p10 += precision(10);
+        double sum = 0;
+        int hits = 0;
+        for (int i = 0; i < int(relevant.size()); ++i)
+            if (relevant[i])
+                sum += double(++hits) / (i + 1);
+        ap += totalRelevant ? sum / totalRelevant : 0;
+        ++queries;
+    }
+    void print(const QString &name) const
+    {
+        const double n = std::max(1, queries);
+        std::printf("| %-28s | %4d | %5.3f | %5.3f | %5.3f | %5.3f |\n", qPrintable(name), queries,
+                    p1 / n, p5 / n, p10 / n, ap / n);
+    }
+};
+
+void header(const char *title)
+{
+    std::printf("\n%s\n\n| %-28s | %4s | %5s | %5s | %5s | %5s "
+                "|\n|%s|------|-------|-------|-------|-------|\n",
+                title, "class", "n", "P@1", "P@5", "P@10", "mAP", std::string(30, '-').c_str());
+}
+
+} // namespace
+
+int main(int argc, char *argv[])
+{
+    QCoreApplication app(argc, argv);
+    // Keyframe parameters to try: bench_retrieval [DATA_DIR] [MIN_SPACING MAX_SPACING SMOOTHING]
+    const QString folder = benchDataRoot(std::min(argc, 2), argv) + u"/bandai-namco"_qs;
+    QTemporaryDir dir;
+    IndexOptions index;
+    if (argc == 5) {
+        index.keyframes.minSpacing = std::atof(argv[2]);
+        index.keyframes.maxSpacing = std::atof(argv[3]);
+        index.keyframes.smoothingSeconds = std::atof(argv[4]);
+    }
+    index.catalogPath = dir.filePath(u"catalog.sqlite"_qs);
+    index.labelPattern = u"^dataset-\\d+_(?<label>[^_]+)_"_qs;
+    const Result<IndexSummary> indexed = MotionIndexer::index(folder, index);
+    if (!indexed) {
+        std::fprintf(stderr, "bench_retrieval: %s\n", qPrintable(indexed.error()));
+        return 1;
+    }
+    const Result<MotionDatabase> db = MotionDatabase::open(folder, index.catalogPath);
+    if (!db || db->motionCount() == 0) {
+        std::fprintf(stderr, "bench_retrieval: no Bandai Namco data under %s\n",
+                     qPrintable(folder));
+        return 1;
+    }
+    auto datasetOf = [](const DatabaseMotion &m) {
+        return m.path.contains(u"dataset-1_"_qs) ? 1 : 2;
+    };
+
+    struct Variant
+    {
+        const char *name;
+        MatchCosts costs;
+    };
+    std::vector<Variant> variants(4);
+    variants[0].name = "DP (default costs)";
+    variants[1].name = "order-free";
+    variants[1].costs.ordered = false;
+    variants[2].name = "DP, uniform weights";
+    variants[2].costs.varianceWeights = false;
+    variants[3].name = "DP, no timing cost";
+    variants[3].costs.timing = 0;
+
+    // 15 queries per class and dataset, spread over the class's clips.
+    std::vector<int> queries;
+    QMap<QPair<int, QString>, std::vector<int>> byClass;
+    for (int i = 0; i < db->motionCount(); ++i)
+        byClass[{datasetOf(db->motion(i)), db->motion(i).label}].push_back(i);
+    for (const std::vector<int> &members : byClass)
+        for (int k = 0; k < 15 && k < int(members.size()); ++k)
+            queries.push_back(
+                members[size_t(k) * members.size() / std::min<size_t>(15, members.size())]);
+
+    std::printf("Keyframes: spacing %.2f-%.2f s, smoothing %.3f s: %.2f per motion\n",
+                index.keyframes.minSpacing, index.keyframes.maxSpacing,
+                index.keyframes.smoothingSeconds, indexed->keyframesPerMotion());
+    std::printf("Retrieval by example: %d motions, %lld queries (3 keyframes at 20/50/80%%, source "
+                "excluded, "
+                "searched within its dataset)\n",
+                db->motionCount(), qlonglong(queries.size()));
+    for (const Variant &variant : variants) {
+        QMap<QString, Scores> strict, loose;
+        Scores all[3], allMerged[3];
+        std::vector<double> times;
+        for (int qi : queries) {
+            const DatabaseMotion &source = db->motion(qi);
+            const Result<Motion> motion = MotionFile::loadFirst(db->folder() + u'/' + source.path);
+            if (!motion)
+                continue;
+            const int n = int(source.keyframes.size());
+            const std::vector<int> frames = {source.keyframes[n * 20 / 100],
+                                             source.keyframes[n * 50 / 100],
+                                             source.keyframes[std::min(n - 1, n * 80 / 100)]};
+            const Result<Query> query = Query::fromMotion(*motion, frames);
+            if (!query)
+                continue;
+            SearchOptions options;
+            options.costs = variant.costs;
+            options.exclude = {source.path};
+            const int dataset = datasetOf(source);
+            options.accept = [&](const DatabaseMotion &m) { return datasetOf(m) == dataset; };
+            options.top = db->motionCount();
+            QElapsedTimer timer;
+            timer.start();
+            const std::vector<SearchResult> results = SearchEngine::search(*db, *query, options);
+            times.push_back(timer.nsecsElapsed() * 1e-6);
+            std::vector<bool> same, sameMerged;
+            for (const SearchResult &r : results) {
+                same.push_back(db->motion(r.motion).label == source.label);
+                sameMerged.push_back(merged(db->motion(r.motion).label) == merged(source.label));
+            }
+            const int relevant = int(std::count(same.begin(), same.end(), true));
+            const int relevantMerged = int(std::count(sameMerged.begin(), sameMerged.end(), true));
+            const QString cls = QStringLiteral("%1 %2").arg(dataset).arg(source.label);
+            strict[cls].add(same, relevant);
+            loose[QStringLiteral("%1 %2").arg(dataset).arg(merged(source.label))].add(
+                sameMerged, relevantMerged);
+            for (int d : {0, dataset}) {
+                all[d].add(same, relevant);
+                allMerged[d].add(sameMerged, relevantMerged);
+            }
+        }
+        std::sort(times.begin(), times.end());
+        header(qPrintable(QStringLiteral("### %1 (median query %2 ms)")
+                              .arg(QString::fromLatin1(variant.name))
+                              .arg(times.empty() ? 0.0 : times[times.size() / 2], 0, 'f', 2)));
+        if (&variant == &variants.front())
+            for (auto it = strict.cbegin(); it != strict.cend(); ++it)
+                it.value().print(it.key());
+        all[1].print(u"dataset 1, strict labels"_qs);
+        all[2].print(u"dataset 2, strict labels"_qs);
+        all[0].print(u"all, strict labels"_qs);
+        allMerged[1].print(u"dataset 1, merged labels"_qs);
+        allMerged[2].print(u"dataset 2, merged labels"_qs);
+        allMerged[0].print(u"all, merged labels"_qs);
+    }
+    return 0;
+}
