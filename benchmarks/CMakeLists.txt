@@ -10,3 +10,7 @@ target_link_libraries(bench_index PRIVATE motionsketch_core motionsketch_warning
 # Run: build/benchmarks/bench_retrieval [DATA_DIR]
 add_executable(bench_retrieval bench_retrieval.cpp)
 target_link_libraries(bench_retrieval PRIVATE motionsketch_core motionsketch_warnings)
+
+# Run: build/benchmarks/bench_search [DATA_DIR]
+add_executable(bench_search bench_search.cpp)
+target_link_libraries(bench_search PRIVATE motionsketch_core motionsketch_warnings)

@@ -29,6 +29,7 @@ add_library(motionsketch_core STATIC
     search/Query.h search/Query.cpp
     search/Matcher.h search/Matcher.cpp
     search/SearchEngine.h search/SearchEngine.cpp
+    search/LiveSearch.h search/LiveSearch.cpp
 )
 target_include_directories(motionsketch_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motionsketch_core

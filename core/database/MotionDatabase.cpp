@@ -10,6 +10,8 @@
 #include <QStandardPaths>
 #include <QTemporaryFile>
 
+#include <stdexcept>
+
 namespace ms {
 
 QString MotionDatabase::defaultCatalogPath(const QString &folder)
@@ -71,6 +73,26 @@ Result<MotionDatabase> MotionDatabase::open(const QString &folder, const QString
         const FeatureVector n = db.m_normalizer.apply(raw[i]);
         std::copy(n.begin(), n.end(), db.m_features.begin() + i * kFeatureCount);
     }
+    return db;
+}
+
+MotionDatabase MotionDatabase::fromMemory(std::vector<DatabaseMotion> motions,
+                                          std::vector<float> features,
+                                          const FeatureNormalizer &normalizer)
+{
+    MotionDatabase db;
+    db.m_complete = true;
+    int row = 0;
+    for (DatabaseMotion &m : motions) {
+        m.firstKeyframe = row;
+        row += int(m.keyframes.size());
+    }
+    if (size_t(row) * kFeatureCount != features.size())
+        throw std::invalid_argument(
+            "MotionDatabase::fromMemory: features do not match the keyframes");
+    db.m_motions = std::move(motions);
+    db.m_features = std::move(features);
+    db.m_normalizer = normalizer;
     return db;
 }
 

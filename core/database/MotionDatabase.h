@@ -34,6 +34,12 @@ public:
     // run that was stopped) opens with what it holds.
     static Result<MotionDatabase> open(const QString &folder, const QString &catalogPath = {});
 
+    // A database held only in memory (synthetic data for benchmarks and tests): motions with
+    // their keyframes, and kFeatureCount normalised floats per keyframe in motion order.
+    static MotionDatabase fromMemory(std::vector<DatabaseMotion> motions,
+                                     std::vector<float> features,
+                                     const FeatureNormalizer &normalizer);
+
     // Next to the data (folder/.motionsketch/catalog.sqlite) when the folder is writable,
     // else in the user's cache folder, named after the folder's absolute path.
     static QString defaultCatalogPath(const QString &folder);

@@ -1,5 +1,7 @@
 #include "search/Matcher.h"
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,6 +18,9 @@ Matcher::Matcher(const Query &query, const FeatureNormalizer &normalizer, const 
             normalised.push_back(normalizer.apply(h));
         m_hypotheses.push_back(std::move(normalised));
     }
+    for (size_t a = 0; a < m_times.size(); ++a)
+        for (size_t b = 0; b < m_times.size(); ++b)
+            m_logInterval.push_back(std::log(std::max(1e-3, m_times[b] - m_times[a])));
     // Features that change across the query's keyframes are what the user is drawing: they
     // weigh more. The floor keeps single-keyframe queries (no spread at all) uniform.
     m_weights.assign(kFeatureCount, 1.0f);
@@ -40,17 +45,71 @@ Matcher::Matcher(const Query &query, const FeatureNormalizer &normalizer, const 
 
 double Matcher::distance(int i, const float *row) const
 {
-    double best = std::numeric_limits<double>::infinity();
-    for (const FeatureVector &h : m_hypotheses[i]) {
-        double d = 0;
-        for (int k = 0; k < kFeatureCount; ++k)
-            d += m_weights[k] * std::abs(h[k] - row[k]);
-        best = std::min(best, d);
-    }
-    return best / kFeatureCount;
+    // The search's inner loop. Eigen's fixed-size arrays make it SIMD (21 floats are five
+    // 4-wide packets and one more), which plain loops of odd length do not get at -O2.
+    using Row = Eigen::Array<float, kFeatureCount, 1>;
+    const Eigen::Map<const Row> r(row);
+    const Eigen::Map<const Row> w(m_weights.data());
+    float best = std::numeric_limits<float>::infinity();
+    for (const FeatureVector &h : m_hypotheses[i])
+        best = std::min(best, (w * (Eigen::Map<const Row>(h.data()) - r).abs()).sum());
+    return double(best) / kFeatureCount;
 }
 
-Match Matcher::match(const float *features, const int *frames, int n, double fps) const
+namespace {
+
+// log(frames) for the intervals between keyframes, looked up rather than computed: the
+// timing term is evaluated for every pair of keyframes of every motion.
+double logFrames(int frames)
+{
+    static const std::vector<double> table = [] {
+        std::vector<double> t(4096);
+        t[0] = std::log(0.5); // coincident keyframes count as half a frame apart
+        for (size_t k = 1; k < t.size(); ++k)
+            t[k] = std::log(double(k));
+        return t;
+    }();
+    return frames < int(table.size()) ? table[std::max(0, frames)] : std::log(double(frames));
+}
+
+// Scratch space reused across the motions one thread scores.
+struct Workspace
+{
+    std::vector<double> distance, best, logMotion;
+    std::vector<int> from;
+};
+
+} // namespace
+
+double Matcher::lowerBound(const double *d, int n) const
+{
+    // The same DP without the timing term, which is never negative: prefix minima over the
+    // motion keyframes make it O(m^2 n) instead of O(m^2 n^2).
+    const int m = queryLength();
+    thread_local std::vector<double> best, prefix;
+    best.resize(size_t(m) * n);
+    prefix.resize(size_t(m) * (n + 1));
+    const double skipKeyframe = m_costs.skipKeyframe, inf = std::numeric_limits<double>::infinity();
+    double result = m * m_costs.skipQuery;
+    for (int i = 0; i < m; ++i) {
+        double *p = &prefix[size_t(i) * (n + 1)];
+        p[0] = inf; // p[j]: min over j0 < j of best[i][j0] - j0 * skipKeyframe
+        for (int j = 0; j < n; ++j) {
+            double cost = i * m_costs.skipQuery;
+            for (int i0 = 0; i0 < i; ++i0)
+                cost = std::min(cost, prefix[size_t(i0) * (n + 1) + j] + (j - 1) * skipKeyframe +
+                                          (i - i0 - 1) * m_costs.skipQuery);
+            const double b = cost + d[size_t(i) * n + j];
+            best[size_t(i) * n + j] = b;
+            p[j + 1] = std::min(p[j], b - j * skipKeyframe);
+            result = std::min(result, b + (m - 1 - i) * m_costs.skipQuery);
+        }
+    }
+    return result;
+}
+
+Match Matcher::match(const float *features, const int *frames, int n, double fps,
+                     double pruneAbove) const
 {
     const int m = queryLength();
     Match result;
@@ -59,11 +118,21 @@ Match Matcher::match(const float *features, const int *frames, int n, double fps
         result.cost = m * m_costs.skipQuery;
         return result;
     }
-    std::vector<double> d(size_t(m) * n);
+    thread_local Workspace work;
+    std::vector<double> &d = work.distance;
+    d.resize(size_t(m) * n);
     for (int i = 0; i < m; ++i)
         for (int j = 0; j < n; ++j)
             d[size_t(i) * n + j] = distance(i, features + size_t(j) * kFeatureCount);
 
+    if (m_costs.ordered && pruneAbove < std::numeric_limits<double>::infinity()) {
+        const double bound = lowerBound(d.data(), n);
+        if (bound >= pruneAbove) {
+            result.cost = bound;
+            result.pruned = true;
+            return result;
+        }
+    }
     if (!m_costs.ordered) {
         // Order-free: each query keyframe takes its nearest motion keyframe.
         for (int i = 0; i < m; ++i) {
@@ -82,30 +151,37 @@ Match Matcher::match(const float *features, const int *frames, int n, double fps
     // best[i][j]: cheapest path whose latest match is query keyframe i on motion keyframe j.
     // Query keyframes before i may be skipped (vertical steps); motion keyframes between two
     // matches are passed over (horizontal steps) at a small cost plus the timing mismatch.
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    std::vector<double> best(size_t(m) * n, inf);
-    std::vector<int> from(size_t(m) * n, -1); // previous (i * n + j), or -1 for a start
-    auto transition = [&](int i0, int j0, int i1, int j1) {
-        const double sketch = std::max(1e-3, m_times[i1] - m_times[i0]);
-        const double motion = std::max(0.5, double(frames[j1] - frames[j0])) / fps;
-        return (i1 - i0 - 1) * m_costs.skipQuery + (j1 - j0 - 1) * m_costs.skipKeyframe +
-               m_costs.timing * std::abs(std::log(motion / sketch));
-    };
+    std::vector<double> &best = work.best;
+    std::vector<int> &from = work.from; // previous (i * n + j), or -1 for a start
+    best.resize(size_t(m) * n);
+    from.resize(size_t(m) * n);
+    // The motion's side of the timing term, once per motion: log of the time between keyframes
+    // j0 and j, stored by j so that the inner loop over j0 reads contiguous memory.
+    std::vector<double> &logMotion = work.logMotion;
+    logMotion.resize(size_t(n) * n);
+    const double logFps = std::log(fps);
+    for (int j = 0; j < n; ++j)
+        for (int j0 = 0; j0 < j; ++j0)
+            logMotion[size_t(j) * n + j0] = logFrames(frames[j] - frames[j0]) - logFps;
+    const double skipKeyframe = m_costs.skipKeyframe, timing = m_costs.timing;
     for (int i = 0; i < m; ++i) {
         for (int j = 0; j < n; ++j) {
             double cost = i * m_costs.skipQuery; // start here, skipping the query keyframes before
             int previous = -1;
-            for (int i0 = 0; i0 < i; ++i0)
+            const double *lm = &logMotion[size_t(j) * n];
+            for (int i0 = 0; i0 < i; ++i0) {
+                const double fixed = (i - i0 - 1) * m_costs.skipQuery + (j - 1) * skipKeyframe;
+                const double logSketch = m_logInterval[size_t(i0) * m + i];
+                const double *b = &best[size_t(i0) * n];
                 for (int j0 = 0; j0 < j; ++j0) {
-                    const double c = best[size_t(i0) * n + j0];
-                    if (c == inf)
-                        continue;
-                    const double total = c + transition(i0, j0, i, j);
+                    const double total =
+                        b[j0] + fixed - j0 * skipKeyframe + timing * std::abs(lm[j0] - logSketch);
                     if (total < cost) {
                         cost = total;
                         previous = i0 * n + j0;
                     }
                 }
+            }
             best[size_t(i) * n + j] = cost + d[size_t(i) * n + j];
             from[size_t(i) * n + j] = previous;
         }

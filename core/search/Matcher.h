@@ -3,6 +3,7 @@
 #include "analysis/PoseFeatures.h"
 #include "search/Query.h"
 
+#include <limits>
 #include <vector>
 
 namespace ms {
@@ -23,6 +24,7 @@ struct Match
     double cost = 0;
     std::vector<int> keyframeOfQuery; // index into the motion's keyframes, -1 when skipped
     int first = -1, last = -1;        // first and last matched motion keyframe
+    bool pruned = false;              // the cost is only a lower bound above the threshold
 };
 
 // Scores motions against one query: weighted L1 distance between normalised features (the
@@ -39,14 +41,23 @@ public:
     const std::vector<float> &weights() const { return m_weights; }
 
     // features: n rows of kFeatureCount normalised floats; frames: the keyframes' frame numbers.
-    Match match(const float *features, const int *frames, int n, double fps) const;
+    // A motion whose cost cannot come below pruneAbove is not matched in full: the result is
+    // then marked pruned and carries a lower bound (every query keyframe at its nearest motion
+    // keyframe or skipped, transitions free), which is what keeps top-K searches near memory
+    // speed.
+    Match match(const float *features, const int *frames, int n, double fps,
+                double pruneAbove = std::numeric_limits<double>::infinity()) const;
 
     // The weighted distance of query keyframe i (best hypothesis) to one normalised row.
     double distance(int i, const float *row) const;
 
 private:
+    // A cost no full match of this distance matrix (m x n) can undercut.
+    double lowerBound(const double *distances, int n) const;
+
     MatchCosts m_costs;
     std::vector<double> m_times;
+    std::vector<double> m_logInterval; // log of the sketch time from keyframe a to b, [a * m + b]
     std::vector<std::vector<FeatureVector>> m_hypotheses; // normalised
     std::vector<float> m_weights;
 };
