@@ -126,16 +126,35 @@ int main(int argc, char *argv[])
     variants[2].costs.varianceWeights = false;
     variants[3].name = "DP, no timing cost";
     variants[3].costs.timing = 0;
+    // MOTIONSKETCH_SWEEP=1 adds the cost settings the defaults were chosen from.
+    if (qEnvironmentVariableIntValue("MOTIONSKETCH_SWEEP")) {
+        const MatchCosts base;
+        auto add = [&](const char *name, auto change) {
+            Variant v{name, base};
+            change(v.costs);
+            variants.push_back(v);
+        };
+        add("timing 0.05", [](MatchCosts &c) { c.timing = 0.05; });
+        add("timing 0.2", [](MatchCosts &c) { c.timing = 0.2; });
+        add("timing 0.4", [](MatchCosts &c) { c.timing = 0.4; });
+        add("skip keyframe 0", [](MatchCosts &c) { c.skipKeyframe = 0; });
+        add("skip keyframe 0.05", [](MatchCosts &c) { c.skipKeyframe = 0.05; });
+        add("weight floor 0.25", [](MatchCosts &c) { c.weightFloor = 0.25; });
+        add("weight floor 1", [](MatchCosts &c) { c.weightFloor = 1; });
+        add("skip query 0.5", [](MatchCosts &c) { c.skipQuery = 0.5; });
+    }
 
-    // 15 queries per class and dataset, spread over the class's clips.
+    // 15 queries per class and dataset, spread over the class's clips; classes with a single
+    // clip (dataset 1's kick, dance-short, respond: long takes) have nothing to retrieve.
     std::vector<int> queries;
     QMap<QPair<int, QString>, std::vector<int>> byClass;
     for (int i = 0; i < db->motionCount(); ++i)
         byClass[{datasetOf(db->motion(i)), db->motion(i).label}].push_back(i);
     for (const std::vector<int> &members : byClass)
-        for (int k = 0; k < 15 && k < int(members.size()); ++k)
-            queries.push_back(
-                members[size_t(k) * members.size() / std::min<size_t>(15, members.size())]);
+        if (members.size() > 1)
+            for (int k = 0; k < 15 && k < int(members.size()); ++k)
+                queries.push_back(
+                    members[size_t(k) * members.size() / std::min<size_t>(15, members.size())]);
 
     std::printf("Keyframes: spacing %.2f-%.2f s, smoothing %.3f s: %.2f per motion\n",
                 index.keyframes.minSpacing, index.keyframes.maxSpacing,

@@ -119,9 +119,11 @@ void TestMatcher::freeEndsAreFree()
     const Match padded =
         run(q, clip({9, 9, 9, 0, 1, 2, 9, 9}, {0, 30, 60, 90, 120, 150, 180, 210}));
     QVERIFY(std::abs(alone.cost - padded.cost) < 1e-9);
-    // Keyframes passed over between matches are not free.
-    const Match gapped = run(q, clip({0, 9, 1, 9, 2}, {0, 15, 30, 45, 60}));
-    QVERIFY(gapped.cost > alone.cost);
+    // Keyframes passed over between matches cost what skipKeyframe says.
+    MatchCosts costs;
+    costs.skipKeyframe = 0.02;
+    const Match gapped = run(q, clip({0, 9, 1, 9, 2}, {0, 15, 30, 45, 60}), costs);
+    QVERIFY(std::abs(gapped.cost - alone.cost - 2 * costs.skipKeyframe) < 1e-9);
 }
 
 void TestMatcher::skippedQueryKeyframe()

@@ -7,11 +7,11 @@
 namespace ms {
 
 // How keyframes are picked (DESIGN.md, "Keyframes"). The defaults were chosen with
-// benchmarks/bench_retrieval (leave-one-out on the Bandai Namco data, all-class P@10 / mAP):
-// spacing 0.25-1.0 s, sigma 0.05 s: 10.1 keyframes per clip, 0.648 / 0.449; 0.15-1.0 s: 11.7,
-// 0.645 / 0.446; 0.25-0.75 s: 11.0, 0.645 / 0.447; 0.35-1.5 s: 8.4, 0.640 / 0.439; sigma
-// 0.1 s: 10.1, 0.644 / 0.445. Retrieval is flat around the defaults; fewer keyframes search
-// faster, more do not help.
+// benchmarks/bench_retrieval (leave-one-out on the Bandai Namco data; keyframes per clip,
+// all-class P@10, mAP): spacing 0.25-1.0 s, sigma 0.05 s: 10.1, 0.667, 0.471; 0.15-1.0 s:
+// 11.7, 0.666, 0.471; 0.25-0.75 s: 11.0, 0.663, 0.467; 0.35-1.5 s: 8.4, 0.652, 0.459;
+// sigma 0.1 s: 10.1, 0.662, 0.468. Retrieval is flat around the defaults, and fewer
+// keyframes search faster.
 struct KeyframeParameters
 {
     double smoothingSeconds = 0.05; // Gaussian sigma of the joint-speed curve

@@ -8,13 +8,16 @@
 
 namespace ms {
 
-// The costs of the matching DP (DESIGN.md, "Matching").
+// The costs of the matching DP (DESIGN.md, "Matching"), chosen with bench_retrieval
+// (MOTIONSKETCH_SWEEP=1 prints the alternatives). Passing over motion keyframes costs nothing
+// by default: the timing term already prices the time they take, and charging them as well
+// lowered P@10 from 0.654 to 0.648 (0.02) and 0.632 (0.05).
 struct MatchCosts
 {
     double skipQuery = 2.0;     // a query keyframe left unmatched (the vertical step)
-    double skipKeyframe = 0.02; // each motion keyframe passed over between two matches
+    double skipKeyframe = 0.0;  // each motion keyframe passed over between two matches
     double timing = 0.1;        // times |log(motion interval / sketch interval)| per transition
-    double weightFloor = 0.5;   // uniform part of the per-feature weights
+    double weightFloor = 0.25;  // uniform part of the per-feature weights
     bool ordered = true;        // false: every query keyframe takes its best keyframe, in any order
     bool varianceWeights = true;
 };
