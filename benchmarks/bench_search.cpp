@@ -7,6 +7,7 @@
 #include "database/MotionIndexer.h"
 #include "search/SearchEngine.h"
 
+#include <Eigen/Core>
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QRandomGenerator>
@@ -36,7 +37,8 @@ double streamSeconds(const MotionDatabase &db, int threads)
             workers.emplace_back([&, t] {
                 const float *f = db.features() + n * t / threads;
                 const float *end = db.features() + n * (t + 1) / threads;
-                partial[t] = std::accumulate(f, end, 0.0);
+                // Eigen's sum is vectorised, so this runs at memory speed, not adder latency.
+                partial[t] = double(Eigen::Map<const Eigen::ArrayXf>(f, end - f).sum());
             });
         for (std::thread &w : workers)
             w.join();

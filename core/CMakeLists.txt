@@ -36,3 +36,5 @@ target_link_libraries(motionsketch_core
     PUBLIC Qt6::Core Qt6::Concurrent Qt6::Sql Eigen3::Eigen
     PRIVATE assimp::assimp PkgConfig::XXHASH motionsketch_warnings)
 set_target_properties(motionsketch_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The matcher's inner loops are the search: -O3 lets GCC vectorise them (bench_search).
+set_source_files_properties(search/Matcher.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O3>")

@@ -75,8 +75,8 @@ double logFrames(int frames)
 // Scratch space reused across the motions one thread scores.
 struct Workspace
 {
-    std::vector<double> distance, best, logMotion;
-    std::vector<int> from;
+    std::vector<double> distance;
+    std::vector<float> best, logMotion;
 };
 
 } // namespace
@@ -108,8 +108,8 @@ double Matcher::lowerBound(const double *d, int n) const
     return result;
 }
 
-Match Matcher::match(const float *features, const int *frames, int n, double fps,
-                     double pruneAbove) const
+Match Matcher::match(const float *features, const int *frames, int n, double fps, double pruneAbove,
+                     bool withPath) const
 {
     const int m = queryLength();
     Match result;
@@ -151,54 +151,75 @@ Match Matcher::match(const float *features, const int *frames, int n, double fps
     // best[i][j]: cheapest path whose latest match is query keyframe i on motion keyframe j.
     // Query keyframes before i may be skipped (vertical steps); motion keyframes between two
     // matches are passed over (horizontal steps) at a small cost plus the timing mismatch.
-    std::vector<double> &best = work.best;
-    std::vector<int> &from = work.from; // previous (i * n + j), or -1 for a start
+    // The forward pass keeps costs only, in floats, with a branch-free minimum so that the
+    // compiler can vectorise the inner loop; the path is recovered afterwards for the few
+    // cells on it.
+    std::vector<float> &best = work.best;
     best.resize(size_t(m) * n);
-    from.resize(size_t(m) * n);
     // The motion's side of the timing term, once per motion: log of the time between keyframes
     // j0 and j, stored by j so that the inner loop over j0 reads contiguous memory.
-    std::vector<double> &logMotion = work.logMotion;
+    std::vector<float> &logMotion = work.logMotion;
     logMotion.resize(size_t(n) * n);
     const double logFps = std::log(fps);
     for (int j = 0; j < n; ++j)
         for (int j0 = 0; j0 < j; ++j0)
-            logMotion[size_t(j) * n + j0] = logFrames(frames[j] - frames[j0]) - logFps;
-    const double skipKeyframe = m_costs.skipKeyframe, timing = m_costs.timing;
+            logMotion[size_t(j) * n + j0] = float(logFrames(frames[j] - frames[j0]) - logFps);
+    const float skipKeyframe = float(m_costs.skipKeyframe), timing = float(m_costs.timing);
+    const float skipQuery = float(m_costs.skipQuery);
+    auto step = [&](int i0, int i, int j) {
+        return float(i - i0 - 1) * skipQuery + float(j - 1) * skipKeyframe;
+    };
     for (int i = 0; i < m; ++i) {
         for (int j = 0; j < n; ++j) {
-            double cost = i * m_costs.skipQuery; // start here, skipping the query keyframes before
-            int previous = -1;
-            const double *lm = &logMotion[size_t(j) * n];
+            float cost = float(i) * skipQuery; // start here, skipping the query keyframes before
+            const float *lm = &logMotion[size_t(j) * n];
             for (int i0 = 0; i0 < i; ++i0) {
-                const double fixed = (i - i0 - 1) * m_costs.skipQuery + (j - 1) * skipKeyframe;
-                const double logSketch = m_logInterval[size_t(i0) * m + i];
-                const double *b = &best[size_t(i0) * n];
+                const float fixed = step(i0, i, j);
+                const float logSketch = float(m_logInterval[size_t(i0) * m + i]);
+                const float *b = &best[size_t(i0) * n];
                 for (int j0 = 0; j0 < j; ++j0) {
-                    const double total =
-                        b[j0] + fixed - j0 * skipKeyframe + timing * std::abs(lm[j0] - logSketch);
-                    if (total < cost) {
-                        cost = total;
-                        previous = i0 * n + j0;
-                    }
+                    const float total = b[j0] + fixed - float(j0) * skipKeyframe +
+                                        timing * std::abs(lm[j0] - logSketch);
+                    cost = total < cost ? total : cost;
                 }
             }
-            best[size_t(i) * n + j] = cost + d[size_t(i) * n + j];
-            from[size_t(i) * n + j] = previous;
+            best[size_t(i) * n + j] = cost + float(d[size_t(i) * n + j]);
         }
     }
-    double bestCost = m * m_costs.skipQuery; // matching nothing at all
-    int end = -1;
+    float bestCost = float(m) * skipQuery; // matching nothing at all
+    int endI = -1, endJ = -1;
     for (int i = 0; i < m; ++i)
         for (int j = 0; j < n; ++j) {
-            const double c = best[size_t(i) * n + j] + (m - 1 - i) * m_costs.skipQuery;
+            const float c = best[size_t(i) * n + j] + float(m - 1 - i) * skipQuery;
             if (c < bestCost) {
                 bestCost = c;
-                end = i * n + j;
+                endI = i;
+                endJ = j;
             }
         }
     result.cost = bestCost;
-    for (int cell = end; cell >= 0; cell = from[cell])
-        result.keyframeOfQuery[cell / n] = cell % n;
+    if (!withPath)
+        return result;
+    // Walk back: the predecessor of a cell is the one whose cost plus transition gives it.
+    for (int i = endI, j = endJ; i >= 0;) {
+        result.keyframeOfQuery[i] = j;
+        int pi = -1, pj = -1;
+        float found = float(i) * skipQuery;
+        for (int i0 = 0; i0 < i; ++i0)
+            for (int j0 = 0; j0 < j; ++j0) {
+                const float total = best[size_t(i0) * n + j0] + step(i0, i, j) -
+                                    float(j0) * skipKeyframe +
+                                    timing * std::abs(logMotion[size_t(j) * n + j0] -
+                                                      float(m_logInterval[size_t(i0) * m + i]));
+                if (total < found) {
+                    found = total;
+                    pi = i0;
+                    pj = j0;
+                }
+            }
+        i = pi;
+        j = pj;
+    }
     for (int j : result.keyframeOfQuery)
         if (j >= 0) {
             result.first = result.first < 0 ? j : std::min(result.first, j);

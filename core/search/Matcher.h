@@ -14,11 +14,11 @@ namespace ms {
 // lowered P@10 from 0.654 to 0.648 (0.02) and 0.632 (0.05).
 struct MatchCosts
 {
-    double skipQuery = 2.0;     // a query keyframe left unmatched (the vertical step)
-    double skipKeyframe = 0.0;  // each motion keyframe passed over between two matches
-    double timing = 0.1;        // times |log(motion interval / sketch interval)| per transition
-    double weightFloor = 0.25;  // uniform part of the per-feature weights
-    bool ordered = true;        // false: every query keyframe takes its best keyframe, in any order
+    double skipQuery = 2.0;    // a query keyframe left unmatched (the vertical step)
+    double skipKeyframe = 0.0; // each motion keyframe passed over between two matches
+    double timing = 0.1;       // times |log(motion interval / sketch interval)| per transition
+    double weightFloor = 0.25; // uniform part of the per-feature weights
+    bool ordered = true;       // false: every query keyframe takes its best keyframe, in any order
     bool varianceWeights = true;
 };
 
@@ -48,8 +48,10 @@ public:
     // then marked pruned and carries a lower bound (every query keyframe at its nearest motion
     // keyframe or skipped, transitions free), which is what keeps top-K searches near memory
     // speed.
+    // Without withPath only the cost is computed (the search's first pass over every motion).
     Match match(const float *features, const int *frames, int n, double fps,
-                double pruneAbove = std::numeric_limits<double>::infinity()) const;
+                double pruneAbove = std::numeric_limits<double>::infinity(),
+                bool withPath = true) const;
 
     // The weighted distance of query keyframe i (best hypothesis) to one normalised row.
     double distance(int i, const float *row) const;

@@ -28,7 +28,11 @@ std::vector<SearchResult> SearchEngine::search(const MotionDatabase &db, const Q
     const int top = std::max(1, options.top);
     const int motions = db.motionCount();
     // Blocks of motions, a few per core so that the cores finish together.
-    const int threads = options.threads > 0 ? options.threads : QThread::idealThreadCount();
+    // A small database is searched faster than threads start: below ~50k keyframes one core.
+    const int threads =
+        options.threads > 0
+            ? options.threads
+            : std::max(1, std::min(QThread::idealThreadCount(), db.keyframeCount() / 50000 + 1));
     const int blockSize = std::max(64, motions / (8 * threads) + 1);
     std::vector<std::pair<int, int>> blocks;
     for (int start = 0; start < motions; start += blockSize)
@@ -42,13 +46,23 @@ std::vector<SearchResult> SearchEngine::search(const MotionDatabase &db, const Q
             const DatabaseMotion &m = db.motion(i);
             if (options.exclude.contains(m.path) || (options.accept && !options.accept(m)))
                 continue;
-            const Match match = matcher.match(db.keyframeFeatures(m.firstKeyframe),
-                                              m.keyframes.data(), int(m.keyframes.size()), m.fps);
+            // Once the block has its top K, motions that cannot beat the K-th are only bounded.
+            const double threshold = int(best.size()) == top
+                                         ? best.back().cost
+                                         : std::numeric_limits<double>::infinity();
+            const float *features = db.keyframeFeatures(m.firstKeyframe);
+            const int n = int(m.keyframes.size());
+            const Match cost =
+                matcher.match(features, m.keyframes.data(), n, m.fps, threshold, false);
+            if (cost.pruned)
+                continue;
             SearchResult r;
             r.motion = i;
-            r.cost = match.cost;
+            r.cost = cost.cost;
             if (int(best.size()) == top && !cheaper(r, best.back()))
                 continue;
+            // Only motions that enter the list pay for recovering their matched keyframes.
+            const Match match = matcher.match(features, m.keyframes.data(), n, m.fps);
             if (match.first >= 0) {
                 r.startFrame = m.keyframes[match.first];
                 r.endFrame = m.keyframes[match.last];
