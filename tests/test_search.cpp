@@ -161,6 +161,17 @@ void TestSearch::cliSearchJson()
     QVERIFY(best[u"end_frame"_qs].toInt() >= best[u"start_frame"_qs].toInt());
     QVERIFY(best[u"fps"_qs].toDouble() > 0);
     QCOMPARE(best[u"matches"_qs].toArray().size(), 2);
+    // Two segments, two ranked lists.
+    const QString two = frames + u'/' + QString::number(m.keyframes[0]);
+    cli.start(QStringLiteral(MOTIONSKETCH_CLI_PATH),
+              {u"search"_qs, u"--db"_qs, m_folder, u"--example"_qs, m_folder + u'/' + m_source,
+               u"--frames"_qs, two, u"--json"_qs});
+    QVERIFY(cli.waitForFinished(60000));
+    const QJsonArray segments =
+        QJsonDocument::fromJson(cli.readAllStandardOutput()).object()[u"segments"_qs].toArray();
+    QCOMPARE(segments.size(), 2);
+    QCOMPARE(segments[1].toObject()[u"keyframes"_qs].toArray().size(), 1);
+    QVERIFY(!segments[1].toObject()[u"results"_qs].toArray().isEmpty());
     // A bad frame is a user error with one line.
     cli.start(QStringLiteral(MOTIONSKETCH_CLI_PATH),
               {u"search"_qs, u"--db"_qs, m_folder, u"--example"_qs, m_folder + u'/' + m_source,

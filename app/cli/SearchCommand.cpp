@@ -30,18 +30,22 @@ int Cli::search(const QStringList &arguments)
                    "--frames a,b,c"));
     if (folder.isEmpty() || example.isEmpty() || framesText.isEmpty() || !args.isEmpty())
         return fail(QCoreApplication::translate(
-            "Cli", "usage: search --db DIR --example FILE --frames a,b,c [--top K] "
+            "Cli", "usage: search --db DIR --example FILE --frames a,b,c[/d,e] [--top K] "
                    "[--exclude PATH] [--catalog FILE]"));
     SearchOptions options;
     bool ok = true;
     if (!topText.isEmpty() && ((options.top = topText.toInt(&ok)) < 1 || !ok))
         return fail(QCoreApplication::translate("Cli", "--top takes a positive number"));
-    std::vector<int> frames;
-    for (const QString &f : framesText.split(u',')) {
-        frames.push_back(f.trimmed().toInt(&ok));
-        if (!ok)
-            return fail(
-                QCoreApplication::translate("Cli", "--frames takes frame numbers like 10,40,80"));
+    // "10,40,80/120,150": each '/' starts another segment, searched as a query of its own.
+    std::vector<std::vector<int>> segments;
+    for (const QString &segment : framesText.split(u'/')) {
+        segments.emplace_back();
+        for (const QString &f : segment.split(u',')) {
+            segments.back().push_back(f.trimmed().toInt(&ok));
+            if (!ok)
+                return fail(QCoreApplication::translate(
+                    "Cli", "--frames takes frame numbers like 10,40,80 (and / between segments)"));
+        }
     }
 
     const Result<MotionDatabase> db = MotionDatabase::open(folder, catalog);
@@ -50,9 +54,13 @@ int Cli::search(const QStringList &arguments)
     const Result<Motion> motion = MotionFile::loadFirst(example);
     if (!motion)
         return fail(motion.error());
-    const Result<Query> query = Query::fromMotion(*motion, frames);
-    if (!query)
-        return fail(QStringLiteral("%1: %2").arg(example, query.error()));
+    std::vector<Query> queries;
+    for (const std::vector<int> &frames : segments) {
+        Result<Query> query = Query::fromMotion(*motion, frames);
+        if (!query)
+            return fail(QStringLiteral("%1: %2").arg(example, query.error()));
+        queries.push_back(std::move(*query));
+    }
     // Paths are given as the user sees them; the database speaks relative to its folder.
     const QDir root(db->folder());
     for (const QString &path : excluded)
@@ -62,28 +70,35 @@ int Cli::search(const QStringList &arguments)
 
     QElapsedTimer timer;
     timer.start();
-    const std::vector<SearchResult> results = SearchEngine::search(*db, *query, options);
+    QJsonArray segmentsJson;
+    for (size_t k = 0; k < queries.size(); ++k) {
+        QJsonArray keyframes;
+        for (int f : segments[k])
+            keyframes.append(f);
+        segmentsJson.append(QJsonObject{
+            {u"keyframes"_qs, keyframes},
+            {u"results"_qs,
+             SearchEngine::toJson(*db, SearchEngine::search(*db, queries[k], options))}});
+    }
     const double elapsed = timer.nsecsElapsed() * 1e-6;
-    QJsonArray keyframes;
-    for (int f : frames)
-        keyframes.append(f);
-    const QJsonArray list = SearchEngine::toJson(*db, results);
     if (json()) {
-        printJson({{u"elapsed_ms"_qs, elapsed},
-                   {u"segments"_qs,
-                    QJsonArray{QJsonObject{{u"keyframes"_qs, keyframes}, {u"results"_qs, list}}}}});
+        printJson({{u"elapsed_ms"_qs, elapsed}, {u"segments"_qs, segmentsJson}});
         return 0;
     }
-    for (const QJsonValue &v : list) {
-        const QJsonObject r = v.toObject();
-        out() << QStringLiteral("%1. %2  cost %3  frames %4-%5%6\n")
-                     .arg(r[u"rank"_qs].toInt(), 2)
-                     .arg(r[u"path"_qs].toString())
-                     .arg(r[u"cost"_qs].toDouble(), 0, 'f', 4)
-                     .arg(r[u"start_frame"_qs].toInt())
-                     .arg(r[u"end_frame"_qs].toInt())
-                     .arg(r.contains(u"label"_qs) ? u"  ["_qs + r[u"label"_qs].toString() + u']'
-                                                  : QString());
+    for (qsizetype k = 0; k < segmentsJson.size(); ++k) {
+        if (segmentsJson.size() > 1)
+            out() << QCoreApplication::translate("Cli", "segment %1:\n").arg(k + 1);
+        for (const QJsonValue &v : segmentsJson[k].toObject()[u"results"_qs].toArray()) {
+            const QJsonObject r = v.toObject();
+            out() << QStringLiteral("%1. %2  cost %3  frames %4-%5%6\n")
+                         .arg(r[u"rank"_qs].toInt(), 2)
+                         .arg(r[u"path"_qs].toString())
+                         .arg(r[u"cost"_qs].toDouble(), 0, 'f', 4)
+                         .arg(r[u"start_frame"_qs].toInt())
+                         .arg(r[u"end_frame"_qs].toInt())
+                         .arg(r.contains(u"label"_qs) ? u"  ["_qs + r[u"label"_qs].toString() + u']'
+                                                      : QString());
+        }
     }
     out() << QCoreApplication::translate("Cli", "%1 motions searched in %2 ms\n")
                  .arg(db->motionCount())
