@@ -12,6 +12,8 @@ endif()
 
 option(MOTIONSKETCH_BUILD_TESTS "Build the Qt Test suite" ON)
 option(MOTIONSKETCH_BUILD_BENCHMARKS "Build the benchmark executables" ON)
+option(MOTIONSKETCH_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+option(MOTIONSKETCH_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Sql Gui Widgets Test)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -30,6 +32,14 @@ target_compile_options(motionsketch_warnings INTERFACE
 target_compile_definitions(motionsketch_warnings INTERFACE
     QT_NO_CAST_FROM_ASCII QT_NO_URL_CAST_FROM_STRING QT_DISABLE_DEPRECATED_UP_TO=0x060400)
 
+if(MOTIONSKETCH_SANITIZE OR MOTIONSKETCH_FUZZ)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+if(MOTIONSKETCH_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)
@@ -40,4 +50,7 @@ if(MOTIONSKETCH_BUILD_TESTS)
 endif()
 if(MOTIONSKETCH_BUILD_BENCHMARKS)
     add_subdirectory(benchmarks)
+endif()
+if(MOTIONSKETCH_FUZZ)
+    add_subdirectory(fuzz)
 endif()

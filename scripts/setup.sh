@@ -3,6 +3,7 @@
 # Works as root or through sudo; does nothing when everything is already there.
 #   scripts/setup.sh            build and run packages
 #   scripts/setup.sh --interop  also Blender, the independent reader the interop tests use
+#   scripts/setup.sh --fuzz     also clang and its sanitizer runtimes, for scripts/fuzz.sh
 set -euo pipefail
 
 packages=(
@@ -15,6 +16,9 @@ packages=(
 )
 if [[ " $* " == *" --interop "* ]]; then
     packages+=(blender python3-numpy)
+fi
+if [[ " $* " == *" --fuzz "* ]]; then
+    packages+=(clang libclang-rt-14-dev)
 fi
 
 missing=()

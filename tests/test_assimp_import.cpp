@@ -21,6 +21,7 @@ private slots:
     void animatedFbxSamples();
     void spiderIsNotAHumanoid();
     void colladaMatchesItsSource();
+    void absurdDurationIsRefused();
     void badFilesGiveClearErrors_data();
     void badFilesGiveClearErrors();
 };
@@ -171,6 +172,16 @@ void TestAssimpImport::badFilesGiveClearErrors_data()
     QTest::newRow("gltf bad json")
         << u"bad.gltf"_qs << QByteArray("{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [");
     QTest::newRow("wrong extension") << u"text.dae"_qs << QByteArray("this is not collada");
+}
+
+void TestAssimpImport::absurdDurationIsRefused()
+{
+    // Found by fuzz_assimp: a glTF whose key times make a 3.8-million-frame take.
+    const QString path =
+        QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/hostile/absurd-duration.glb");
+    const Result<std::vector<Motion>> motions = MotionFile::load(path);
+    QVERIFY(!motions.ok());
+    QVERIFY2(motions.error().contains(u"hours"_qs), qPrintable(motions.error()));
 }
 
 void TestAssimpImport::badFilesGiveClearErrors()

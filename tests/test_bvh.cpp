@@ -95,6 +95,9 @@ void TestBvh::hostileFilesGiveClearErrors_data()
     QByteArray badTime = kSmall;
     badTime.replace("0.0333333", "0");
     QTest::newRow("zero frame time") << badTime << u"frame time"_qs;
+    QByteArray hours = kSmall;
+    hours.replace("Frames: 2\nFrame Time: 0.0333333", "Frames: 20000\nFrame Time: 1");
+    QTest::newRow("absurd duration") << hours << u"would last"_qs;
     QByteArray word = kSmall;
     word.replace("1 2 3 90", "1 2 x 90");
     QTest::newRow("word in data") << word << u"not a number"_qs;
@@ -116,7 +119,12 @@ void TestBvh::absurdFrameCountAllocatesNothing()
     huge.replace("Frames: 2", "Frames: 1000000000");
     const Result<Motion> m = BvhReader::read(huge, u"huge.bvh"_qs);
     QVERIFY(!m.ok());
-    QVERIFY2(m.error().contains(u"too short"_qs), qPrintable(m.error()));
+    QVERIFY2(m.error().contains(u"would last"_qs), qPrintable(m.error()));
+    // At a frame rate that makes it a plausible length, the file's size gives it away.
+    huge.replace("Frame Time: 0.0333333", "Frame Time: 0.00001");
+    const Result<Motion> fast = BvhReader::read(huge, u"huge.bvh"_qs);
+    QVERIFY(!fast.ok());
+    QVERIFY2(fast.error().contains(u"too short"_qs), qPrintable(fast.error()));
 }
 
 void TestBvh::writerRoundTrip()

@@ -18,8 +18,6 @@ namespace ms {
 
 namespace {
 
-constexpr qint64 kMaxSamples = 200'000'000; // frames x joints: bounds memory for absurd files
-
 QString tr(const char *text)
 {
     return QCoreApplication::translate("AssimpImporter", text);
@@ -241,7 +239,11 @@ Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animati
     Rig rig = buildRig(scene, driven);
     if (rig.skeleton.jointCount() == 0)
         return Result<Motion>::failure(tr("%1: no skeleton found").arg(name));
-    if (frames * rig.skeleton.jointCount() > kMaxSamples)
+    if ((frames - 1) / fps > Motion::kMaxDuration)
+        return Result<Motion>::failure(tr("%1: the animation would last %2 hours")
+                                           .arg(name)
+                                           .arg((frames - 1) / fps / 3600, 0, 'f', 1));
+    if (frames * rig.skeleton.jointCount() > Motion::kMaxSamples)
         return Result<Motion>::failure(
             tr("%1: %2 frames is more than can be loaded").arg(name).arg(frames));
 

@@ -239,11 +239,17 @@ Result<Motion> Parser::run()
         return fail(tr("the motion has no frames"));
     if (frameTime <= 0 || frameTime > 10)
         return fail(tr("frame time %1 s is not usable").arg(frameTime));
+    if (frames * frameTime > Motion::kMaxDuration)
+        return fail(tr("%1 frames of %2 s would last %3 hours")
+                        .arg(frames)
+                        .arg(frameTime)
+                        .arg(frames * frameTime / 3600, 0, 'f', 1));
     // Every value takes at least two bytes ("0 "): a count beyond that is a lie, and we say so
     // before allocating anything for it.
     const long long values = frames * std::max(1, m_channelCount);
     const long long remaining = static_cast<long long>(m_text.size() - m_pos);
-    if (values > kMaxValues || values > remaining / 2 + 1)
+    if (values > kMaxValues || values > remaining / 2 + 1 ||
+        frames * m_skeleton.jointCount() > Motion::kMaxSamples)
         return fail(
             tr("the header declares %1 frames but the file is too short for them").arg(frames));
 

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <QString>
+#include <QtGlobal>
 
 #include <vector>
 
@@ -15,6 +16,13 @@ namespace ms {
 class Motion
 {
 public:
+    // The most frames x joints a reader will load (about 900 MB): an hour at 120 fps on a
+    // 35-joint rig. Larger declared sizes are hostile or broken files, refused before any
+    // allocation.
+    static constexpr qint64 kMaxSamples = 16'000'000;
+    // Nor a take longer than this many seconds (a broken key time, not a capture session).
+    static constexpr double kMaxDuration = 3 * 3600.0;
+
     Motion() = default;
     // A motion of frameCount frames, every frame in the rest pose.
     Motion(Skeleton skeleton, double fps, int frameCount);
