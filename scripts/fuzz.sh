@@ -21,6 +21,7 @@ data=${MOTIONSKETCH_DATA:-$HOME/.cache/motionsketch-data}
 corpus="$build/corpus"
 mkdir -p "$corpus"/{fuzz_bvh,fuzz_asfamc,fuzz_catalog,fuzz_assimp}
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
+export LSAN_OPTIONS=suppressions=$root/fuzz/lsan.supp
 # Seeds: a small BVH of our own, its conversions, and sample files cut to size.
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

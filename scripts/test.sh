@@ -2,6 +2,8 @@
 # Install what is missing, build, and run every test. The real motion data in ../shared/data is
 # unpacked once into $MOTIONSKETCH_DATA (default ~/.cache/motionsketch-data); tests that need it
 # skip with a message when it is absent. Tests that need a display get a private Xvfb.
+# With MOTIONSKETCH_SANITIZE=1 (CI sets it) the suite then runs again built with AddressSanitizer,
+# LeakSanitizer and UBSan, in build-asan/.
 #   scripts/test.sh [ctest arguments...]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -31,5 +33,13 @@ if [ -z "${DISPLAY:-}" ] && command -v Xvfb >/dev/null; then
 fi
 trap '[ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true' EXIT
 
-cd "$build"
-ctest --output-on-failure --timeout 1500 "$@"
+(cd "$build" && ctest --output-on-failure --timeout 1500 "$@")
+
+if [ -n "${MOTIONSKETCH_SANITIZE:-}" ]; then
+    echo "test: the same tests under AddressSanitizer + UBSan" >&2
+    MOTIONSKETCH_BUILD_DIR="$root/build-asan" "$root/scripts/build.sh" \
+        -DMOTIONSKETCH_SANITIZE=ON -DMOTIONSKETCH_BUILD_BENCHMARKS=OFF
+    export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp"
+    export ASAN_OPTIONS=detect_leaks=1
+    (cd "$root/build-asan" && ctest --output-on-failure --timeout 1500 "$@")
+fi
