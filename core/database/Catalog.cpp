@@ -150,11 +150,10 @@ QHash<QString, Catalog::FileRecord> Catalog::files() const
     QHash<QString, FileRecord> files;
     QSqlQuery q(QSqlDatabase::database(m_connection, false));
     q.setForwardOnly(true);
-    q.exec(u"SELECT id, path, size, mtime, hash, error FROM files"_qs);
+    q.exec(u"SELECT path, size, mtime, hash, error FROM files"_qs);
     while (q.next())
-        files.insert(q.value(1).toString(),
-                     {q.value(0).toLongLong(), q.value(2).toLongLong(), q.value(3).toLongLong(),
-                      q.value(4).toString(), q.value(5).toString()});
+        files.insert(q.value(0).toString(), {q.value(1).toLongLong(), q.value(2).toLongLong(),
+                                             q.value(3).toString(), q.value(4).toString()});
     return files;
 }
 

@@ -22,7 +22,6 @@ class Catalog
 public:
     struct FileRecord
     {
-        qint64 id = -1;
         qint64 size = 0;
         qint64 mtime = 0;
         QString hash;
