@@ -25,28 +25,7 @@ export LSAN_OPTIONS=suppressions=$root/fuzz/lsan.supp
 # Seeds: a small BVH of our own, its conversions, and sample files cut to size.
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-cat > "$tmp/seed.bvh" <<'BVH'
-HIERARCHY
-ROOT Hips
-{
-  OFFSET 0 0 0
-  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-  JOINT Chest
-  {
-    OFFSET 0 10 0
-    CHANNELS 3 Zrotation Xrotation Yrotation
-    End Site
-    {
-      OFFSET 0 5 0
-    }
-  }
-}
-MOTION
-Frames: 2
-Frame Time: 0.0333333
-1 2 3 0 0 0 0 0 0
-1 2 3 90 0 0 0 0 0
-BVH
+cp "$root/tests/data/small.bvh" "$tmp/seed.bvh"
 cp "$tmp/seed.bvh" "$corpus/fuzz_bvh/"
 for f in "$data"/assimp-samples/*.bvh; do [ -f "$f" ] && head -c 20000 "$f" > "$corpus/fuzz_bvh/$(basename "$f")"; done
 for s in 01 02; do

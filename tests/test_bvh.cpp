@@ -13,27 +13,11 @@
 using namespace ms;
 
 namespace {
-const QByteArray kSmall = R"(HIERARCHY
-ROOT Hips
-{
-  OFFSET 0 0 0
-  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-  JOINT Chest
-  {
-    OFFSET 0 10 0
-    CHANNELS 3 Zrotation Xrotation Yrotation
-    End Site
-    {
-      OFFSET 0 5 0
-    }
-  }
-}
-MOTION
-Frames: 2
-Frame Time: 0.0333333
-1 2 3 0 0 0 0 0 0
-1 2 3 90 0 0 0 0 0
-)";
+// Also a seed of scripts/fuzz.sh.
+const QByteArray kSmall = [] {
+    QFile f(QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/small.bvh"));
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}();
 } // namespace
 
 class TestBvh : public QObject
