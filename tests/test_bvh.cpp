@@ -190,9 +190,8 @@ void TestBvh::allBandaiFilesImportAndMapLikeAssimp()
         const Result<HumanoidMap> map = HumanoidMap::detect(*native);
         QVERIFY2(map.ok(), qPrintable(files[i] + u": "_qs + map.error()));
         QCOMPARE(map->source(), HumanoidMap::Source::Names);
-        // assimp is the slow reference: check every 8th file against it, which still covers
-        // every content and style of both datasets.
-        if (i % 8 == 0) {
+        // Every file against assimp, the reference (the slow part of this test).
+        {
             const Result<std::vector<Motion>> reference = AssimpImporter::readFile(files[i]);
             QVERIFY2(reference.ok(), qPrintable(reference.error()));
             const double error = test::maxJointError(*native, reference->front());
@@ -202,7 +201,7 @@ void TestBvh::allBandaiFilesImportAndMapLikeAssimp()
             ++compared;
         }
     }
-    qInfo("3076 files read natively and mapped; %d compared with assimp, worst %.2g of body height",
+    qInfo("3076 files read natively and mapped, %d compared with assimp: worst %.2g of body height",
           compared, worst);
 }
 

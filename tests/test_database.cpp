@@ -52,6 +52,7 @@ private slots:
     void catalogGoesToCacheWhenFolderIsNotWritable();
     void severalDatabasesOpenAtOnce();
     void killedIndexerIsCompletedByTheNextRun();
+    void cancelledIndexKeepsWhatItStored();
 
 private:
     IndexOptions options() const;
@@ -325,6 +326,33 @@ void TestDatabase::killedIndexerIsCompletedByTheNextRun()
     }
     QVERIFY(std::equal(a->features(), a->features() + a->keyframeCount() * kFeatureCount,
                        b->features()));
+}
+
+void TestDatabase::cancelledIndexKeepsWhatItStored()
+{
+    const QString bandai = test::bandaiFolder();
+    MS_REQUIRE_DATA(bandai);
+    QTemporaryDir dir;
+    IndexOptions o;
+    o.catalogPath = dir.filePath(u"c.sqlite"_qs);
+    std::atomic<bool> cancel = false;
+    int reports = 0;
+    const Result<IndexSummary> stopped = MotionIndexer::index(
+        bandai, o,
+        [&](const IndexProgress &p) {
+            QVERIFY(p.done > 0 && p.done <= p.total && !p.current.isEmpty());
+            if (++reports == 3)
+                cancel = true;
+        },
+        &cancel);
+    QVERIFY(stopped.ok());
+    QVERIFY(stopped->cancelled);
+    QVERIFY2(stopped->read > 0 && stopped->read < 3076, qPrintable(QString::number(stopped->read)));
+    const Result<IndexSummary> resumed = MotionIndexer::index(bandai, o);
+    QVERIFY(resumed.ok());
+    QVERIFY(!resumed->cancelled);
+    QCOMPARE(resumed->unchanged, stopped->read);
+    QCOMPARE(resumed->motions, 3076);
 }
 
 QTEST_GUILESS_MAIN(TestDatabase)
