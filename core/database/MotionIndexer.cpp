@@ -4,7 +4,6 @@
 #include "database/Catalog.h"
 #include "database/LabelRule.h"
 #include "database/MotionDatabase.h"
-#include "io/BvhReader.h"
 #include "io/MotionFile.h"
 
 #include <QCoreApplication>
@@ -65,20 +64,7 @@ Outcome process(const Job &job, const LabelRule &labels, const KeyframeParameter
         out.sameContent = true;
         return out;
     }
-    Result<std::vector<Motion>> motions = Result<std::vector<Motion>>::failure({});
-    if (QFileInfo(job.absolute).suffix().compare(u"bvh"_qs, Qt::CaseInsensitive) == 0) {
-        Result<Motion> m = BvhReader::read(bytes, QFileInfo(job.absolute).fileName());
-        if (m) {
-            m->setName(QFileInfo(job.absolute).completeBaseName());
-            std::vector<Motion> one;
-            one.push_back(std::move(*m));
-            motions = std::move(one);
-        } else {
-            motions = Result<std::vector<Motion>>::failure(m.error());
-        }
-    } else {
-        motions = MotionFile::load(job.absolute);
-    }
+    Result<std::vector<Motion>> motions = MotionFile::load(job.absolute, bytes);
     if (!motions) {
         out.record.error = motions.error();
         return out;

@@ -290,17 +290,16 @@ Result<Motion> BvhReader::readFile(const QString &path)
         return Result<Motion>::failure(tr("%1: %2").arg(path, file.errorString()));
     if (file.size() > (qint64(2) << 30))
         return Result<Motion>::failure(tr("%1: larger than 2 GB").arg(path));
-    const QByteArray text = file.readAll();
-    Result<Motion> motion = read(text, QFileInfo(path).fileName());
-    if (motion)
-        motion->setName(QFileInfo(path).completeBaseName());
-    return motion;
+    return read(file.readAll(), QFileInfo(path).fileName());
 }
 
 Result<Motion> BvhReader::read(const QByteArray &text, const QString &name)
 {
     Parser parser(text, name);
-    return parser.run();
+    Result<Motion> motion = parser.run();
+    if (motion)
+        motion->setName(QFileInfo(name).completeBaseName());
+    return motion;
 }
 
 } // namespace ms

@@ -15,7 +15,8 @@ class BvhReader
 {
 public:
     static Result<Motion> readFile(const QString &path);
-    // name is used for the Motion and in messages.
+    // name is the file name: messages cite it and the Motion is named after it ("walk.bvh"
+    // gives "walk").
     static Result<Motion> read(const QByteArray &text, const QString &name);
 };
 

@@ -36,6 +36,11 @@ bool MotionFile::canImport(const QString &path)
 
 Result<std::vector<Motion>> MotionFile::load(const QString &path)
 {
+    return load(path, {});
+}
+
+Result<std::vector<Motion>> MotionFile::load(const QString &path, const QByteArray &contents)
+{
     using R = Result<std::vector<Motion>>;
     const QFileInfo info(path);
     if (!info.exists())
@@ -51,7 +56,8 @@ Result<std::vector<Motion>> MotionFile::load(const QString &path)
         return motions;
     };
     if (suffix == u"bvh")
-        return one(BvhReader::readFile(path));
+        return one(contents.isEmpty() ? BvhReader::readFile(path)
+                                      : BvhReader::read(contents, info.fileName()));
     if (suffix == u"amc") {
         const QString asf = findAsfForAmc(path);
         if (asf.isEmpty())

@@ -22,6 +22,9 @@ public:
 
     // Every motion in the file (FBX and glTF may hold several takes).
     static Result<std::vector<Motion>> load(const QString &path);
+    // The same for a file whose bytes the caller has already read (the indexer hashes them):
+    // formats we parse ourselves use them instead of reading the file again.
+    static Result<std::vector<Motion>> load(const QString &path, const QByteArray &contents);
     // The first motion of the file, for the common one-take case.
     static Result<Motion> loadFirst(const QString &path);
     static Status save(const Motion &motion, const QString &path);
