@@ -13,6 +13,7 @@ add_executable(motionsketch-cli
     cli/ConvertCommand.cpp
     cli/IndexCommand.cpp
     cli/SearchCommand.cpp
+    cli/RecognizeCommand.cpp
 )
 target_link_libraries(motionsketch-cli PRIVATE motionsketch_core motionsketch_warnings)
 target_compile_definitions(motionsketch-cli PRIVATE MOTIONSKETCH_VERSION="${PROJECT_VERSION}")

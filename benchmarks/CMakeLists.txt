@@ -14,3 +14,8 @@ target_link_libraries(bench_retrieval PRIVATE motionsketch_core motionsketch_war
 # Run: build/benchmarks/bench_search [DATA_DIR]
 add_executable(bench_search bench_search.cpp)
 target_link_libraries(bench_search PRIVATE motionsketch_core motionsketch_warnings)
+
+# The retrieval benchmark of DESIGN.md: synthesised sketch queries over the Bandai data.
+# Run: build/benchmarks/bench_sketch [DATA_DIR] [QUERIES_PER_CLASS]
+add_executable(bench_sketch bench_sketch.cpp)
+target_link_libraries(bench_sketch PRIVATE motionsketch_core motionsketch_warnings)

@@ -5,6 +5,7 @@
 // order-free matching, uniform weights and no timing cost on the same queries.
 
 #include "BenchData.h"
+#include "Retrieval.h"
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
 #include "io/MotionFile.h"
@@ -24,49 +25,8 @@ using namespace ms;
 
 namespace {
 
-// Labels that mean the same across the two datasets, and mirror-image variants.
-QString merged(const QString &label)
+struct Scores : RankingScores
 {
-    static const QMap<QString, QString> map = {
-        {u"dash"_qs, u"run"_qs},
-        {u"bye"_qs, u"wave"_qs},
-        {u"byebye"_qs, u"wave"_qs},
-        {u"wave-both-hand"_qs, u"wave"_qs},
-        {u"wave-left-hand"_qs, u"wave"_qs},
-        {u"wave-right-hand"_qs, u"wave"_qs},
-        {u"walk-left"_qs, u"walk-side"_qs},
-        {u"walk-right"_qs, u"walk-side"_qs},
-        {u"walk-turn-left"_qs, u"walk-turn"_qs},
-        {u"walk-turn-right"_qs, u"walk-turn"_qs},
-        {u"raise-up-left-hand"_qs, u"raise-up-one-hand"_qs},
-        {u"raise-up-right-hand"_qs, u"raise-up-one-hand"_qs},
-    };
-    return map.value(label, label);
-}
-
-struct Scores
-{
-    double p1 = 0, p5 = 0, p10 = 0, ap = 0;
-    int queries = 0;
-    void add(const std::vector<bool> &relevant, int totalRelevant)
-    {
-        auto precision = [&](int k) {
-            int hits = 0;
-            for (int i = 0; i < k && i < int(relevant.size()); ++i)
-                hits += relevant[i];
-            return double(hits) / k;
-        };
-        p1 += precision(1);
-        p5 += precision(5);
-        p10 += precision(10);
-        double sum = 0;
-        int hits = 0;
-        for (int i = 0; i < int(relevant.size()); ++i)
-            if (relevant[i])
-                sum += double(++hits) / (i + 1);
-        ap += totalRelevant ? sum / totalRelevant : 0;
-        ++queries;
-    }
     void print(const QString &name) const
     {
         const double n = std::max(1, queries);
@@ -192,17 +152,16 @@ int main(int argc, char *argv[])
             std::vector<bool> same, sameMerged;
             for (const SearchResult &r : results) {
                 same.push_back(db->motion(r.motion).label == source.label);
-                sameMerged.push_back(merged(db->motion(r.motion).label) == merged(source.label));
+                sameMerged.push_back(mergedLabel(db->motion(r.motion).label) ==
+                                     mergedLabel(source.label));
             }
-            const int relevant = int(std::count(same.begin(), same.end(), true));
-            const int relevantMerged = int(std::count(sameMerged.begin(), sameMerged.end(), true));
             const QString cls = QStringLiteral("%1 %2").arg(dataset).arg(source.label);
-            strict[cls].add(same, relevant);
-            loose[QStringLiteral("%1 %2").arg(dataset).arg(merged(source.label))].add(
-                sameMerged, relevantMerged);
+            strict[cls].add(same);
+            loose[QStringLiteral("%1 %2").arg(dataset).arg(mergedLabel(source.label))].add(
+                sameMerged);
             for (int d : {0, dataset}) {
-                all[d].add(same, relevant);
-                allMerged[d].add(sameMerged, relevantMerged);
+                all[d].add(same);
+                allMerged[d].add(sameMerged);
             }
         }
         std::sort(times.begin(), times.end());

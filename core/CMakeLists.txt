@@ -30,6 +30,13 @@ add_library(motionsketch_core STATIC
     search/Matcher.h search/Matcher.cpp
     search/SearchEngine.h search/SearchEngine.cpp
     search/LiveSearch.h search/LiveSearch.cpp
+    sketch/Sketch.h sketch/Sketch.cpp
+    sketch/SketchFile.h sketch/SketchFile.cpp
+    sketch/SketchSynthesiser.h sketch/SketchSynthesiser.cpp
+    sketch/StrokeGraph.h sketch/StrokeGraph.cpp
+    sketch/SketchRecogniser.h sketch/SketchRecogniser.cpp
+    sketch/PoseLifter.h sketch/PoseLifter.cpp
+    sketch/SketchQuery.h sketch/SketchQuery.cpp
 )
 target_include_directories(motionsketch_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motionsketch_core

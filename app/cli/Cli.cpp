@@ -40,6 +40,11 @@ int Cli::usage()
                "  info FILE              skeleton, frames, frame rate, humanoid mapping\n"
                "  convert IN OUT         convert between motion formats (BVH, FBX, GLB)\n"
                "        [--take N] [--fps F]\n"
+               "  index --db DIR         scan DIR for motions, build or update its index\n"
+               "  search --db DIR --sketch FILE        rank clips for each segment of a sketch\n"
+               "  search --db DIR --example FILE --frames a,b,c   query by example poses\n"
+               "        [--top K] [--exclude PATH]\n"
+               "  recognize --sketch FILE [--db DIR]   stick figures and 3D readings per keyframe\n"
                "  --version              print the version\n");
     m_err.flush();
     return 1;
@@ -67,6 +72,8 @@ int Cli::run(const QStringList &arguments)
         return index(args);
     if (verb == u"search")
         return search(args);
+    if (verb == u"recognize" || verb == u"recognise")
+        return recognize(args);
     return fail(
         QCoreApplication::translate("Cli", "unknown command \"%1\" (see --help)").arg(verb));
 }

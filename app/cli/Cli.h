@@ -19,6 +19,7 @@ public:
     int convert(const QStringList &args);
     int index(const QStringList &args);
     int search(const QStringList &args);
+    int recognize(const QStringList &args);
 
     // Removes "--name value" from args into value; false when the value is missing.
     static bool takeOption(QStringList &args, const QString &name, QString &value);

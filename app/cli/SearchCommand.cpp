@@ -3,6 +3,8 @@
 #include "database/MotionDatabase.h"
 #include "io/MotionFile.h"
 #include "search/SearchEngine.h"
+#include "sketch/SketchFile.h"
+#include "sketch/SketchQuery.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -24,21 +26,19 @@ int Cli::search(const QStringList &arguments)
         !takeOption(args, u"--frames"_qs, framesText) || !takeOption(args, u"--top"_qs, topText) ||
         !takeOption(args, u"--sketch"_qs, sketch))
         return fail(QCoreApplication::translate("Cli", "an option is missing its value"));
-    if (!sketch.isEmpty())
+    const bool byExample = !example.isEmpty() || !framesText.isEmpty();
+    if (folder.isEmpty() || !args.isEmpty() || byExample == !sketch.isEmpty() ||
+        (byExample && (example.isEmpty() || framesText.isEmpty())))
         return fail(QCoreApplication::translate(
-            "Cli", "search --sketch is not available yet; use --example FILE "
-                   "--frames a,b,c"));
-    if (folder.isEmpty() || example.isEmpty() || framesText.isEmpty() || !args.isEmpty())
-        return fail(QCoreApplication::translate(
-            "Cli", "usage: search --db DIR --example FILE --frames a,b,c[/d,e] [--top K] "
-                   "[--exclude PATH] [--catalog FILE]"));
+            "Cli", "usage: search --db DIR (--sketch FILE | --example FILE --frames a,b,c[/d,e]) "
+                   "[--top K] [--exclude PATH] [--catalog FILE]"));
     SearchOptions options;
     bool ok = true;
     if (!topText.isEmpty() && ((options.top = topText.toInt(&ok)) < 1 || !ok))
         return fail(QCoreApplication::translate("Cli", "--top takes a positive number"));
     // "10,40,80/120,150": each '/' starts another segment, searched as a query of its own.
     std::vector<std::vector<int>> segments;
-    for (const QString &segment : framesText.split(u'/')) {
+    for (const QString &segment : byExample ? framesText.split(u'/') : QStringList()) {
         segments.emplace_back();
         for (const QString &f : segment.split(u',')) {
             segments.back().push_back(f.trimmed().toInt(&ok));
@@ -51,15 +51,45 @@ int Cli::search(const QStringList &arguments)
     const Result<MotionDatabase> db = MotionDatabase::open(folder, catalog);
     if (!db)
         return fail(db.error());
-    const Result<Motion> motion = MotionFile::loadFirst(example);
-    if (!motion)
-        return fail(motion.error());
     std::vector<Query> queries;
-    for (const std::vector<int> &frames : segments) {
-        Result<Query> query = Query::fromMotion(*motion, frames);
-        if (!query)
-            return fail(QStringLiteral("%1: %2").arg(example, query.error()));
-        queries.push_back(std::move(*query));
+    if (byExample) {
+        const Result<Motion> motion = MotionFile::loadFirst(example);
+        if (!motion)
+            return fail(motion.error());
+        for (const std::vector<int> &frames : segments) {
+            Result<Query> query = Query::fromMotion(*motion, frames);
+            if (!query)
+                return fail(QStringLiteral("%1: %2").arg(example, query.error()));
+            queries.push_back(std::move(*query));
+        }
+    } else {
+        const Result<Sketch> drawing = SketchFile::read(sketch);
+        if (!drawing)
+            return fail(drawing.error());
+        if (!db->hasPoses())
+            return fail(
+                QCoreApplication::translate(
+                    "Cli", "the index of %1 holds no poses to read sketches with; run index again")
+                    .arg(folder));
+        const PoseLifter lifter(*db);
+        std::vector<KeyframeReading> readings;
+        Result<std::vector<Query>> fromSketch =
+            SketchQuery::queries(*drawing, lifter, {}, &readings);
+        for (size_t k = 0; k < readings.size(); ++k)
+            if (readings[k].hypotheses.empty())
+                err() << QCoreApplication::translate("Cli", "keyframe %1 left out: %2\n")
+                             .arg(k + 1)
+                             .arg(readings[k].reason);
+        err().flush();
+        if (!fromSketch)
+            return fail(QStringLiteral("%1: %2").arg(sketch, fromSketch.error()));
+        queries = std::move(*fromSketch);
+        for (const std::vector<int> &segment : drawing->effectiveSegments()) {
+            segments.emplace_back();
+            for (int k : segment)
+                if (k >= 0 && k < int(readings.size()) && !readings[size_t(k)].hypotheses.empty())
+                    segments.back().push_back(k);
+        }
     }
     // Paths are given as the user sees them; the database speaks relative to its folder.
     const QDir root(db->folder());

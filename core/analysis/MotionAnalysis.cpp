@@ -47,8 +47,10 @@ Result<MotionSummary> analyseMotion(const Motion &motion, const KeyframeParamete
     summary.humanoidMap = map->jointNames(motion.skeleton());
     const std::vector<StickPose> poses = bodyFramePoses(motion, *map);
     summary.keyframes = extractKeyframes(poses, motion.fps(), parameters);
-    for (int k : summary.keyframes)
+    for (int k : summary.keyframes) {
         summary.features.push_back(poseFeatures(poses[k]));
+        summary.poses.push_back(poses[k]);
+    }
     return summary;
 }
 

@@ -22,6 +22,8 @@ struct MotionSummary
     QStringList humanoidMap; // skeleton joint names in StickJoint order
     std::vector<int> keyframes;
     std::vector<FeatureVector> features; // one per keyframe
+    // The body-frame pose at each keyframe: the examples a sketch is lifted against.
+    std::vector<StickPose> poses;
 };
 
 // Maps the motion onto the stick figure, extracts its keyframes and their features. Fails

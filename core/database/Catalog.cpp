@@ -12,7 +12,8 @@ namespace ms {
 namespace {
 
 constexpr const char *kFormat = "motionsketch-catalog";
-constexpr int kVersion = 1;
+// 2: keyframe poses stored beside the features.
+constexpr int kVersion = 2;
 
 QString tr(const char *text)
 {
@@ -44,6 +45,31 @@ std::vector<FeatureVector> featuresFrom(const QByteArray &blob)
     std::vector<FeatureVector> v(size_t(blob.size()) / sizeof(FeatureVector));
     memcpy(v.data(), blob.constData(), v.size() * sizeof(FeatureVector));
     return v;
+}
+
+// Poses are kept as floats: 45 per keyframe, ample precision for body-height units.
+QByteArray poseBlob(const std::vector<StickPose> &poses)
+{
+    std::vector<float> v;
+    v.reserve(poses.size() * kStickJointCount * 3);
+    for (const StickPose &pose : poses)
+        for (const Eigen::Vector3d &joint : pose)
+            for (int axis = 0; axis < 3; ++axis)
+                v.push_back(float(joint[axis]));
+    return QByteArray(reinterpret_cast<const char *>(v.data()),
+                      qsizetype(v.size() * sizeof(float)));
+}
+
+std::vector<StickPose> posesFrom(const QByteArray &blob)
+{
+    constexpr size_t perPose = kStickJointCount * 3;
+    std::vector<float> v(size_t(blob.size()) / sizeof(float) / perPose * perPose);
+    memcpy(v.data(), blob.constData(), v.size() * sizeof(float));
+    std::vector<StickPose> poses(v.size() / perPose);
+    for (size_t i = 0; i < poses.size(); ++i)
+        for (int j = 0; j < kStickJointCount; ++j)
+            poses[i][j] = Eigen::Vector3f(&v[i * perPose + size_t(j) * 3]).cast<double>();
+    return poses;
 }
 
 } // namespace
@@ -104,7 +130,7 @@ Status Catalog::open(const QString &path)
         "REFERENCES "
         "files(id) ON DELETE CASCADE, take INTEGER, name TEXT, label TEXT, frames INTEGER, fps "
         "REAL, "
-        "signature TEXT, humanoid TEXT, keyframes BLOB, features BLOB)",
+        "signature TEXT, humanoid TEXT, keyframes BLOB, features BLOB, poses BLOB)",
         "CREATE INDEX IF NOT EXISTS motions_file ON motions(file_id)",
     };
     for (const char *statement : schema)
@@ -205,8 +231,8 @@ Status Catalog::storeFile(const QString &path, const FileRecord &file,
     const qint64 fileId = q.lastInsertId().toLongLong();
     QSqlQuery m(db);
     m.prepare(u"INSERT INTO motions(file_id, take, name, label, frames, fps, signature, humanoid, "
-              u"keyframes, features) "
-              "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_qs);
+              u"keyframes, features, poses) "
+              "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_qs);
     for (const MotionRecord &r : motions) {
         m.addBindValue(fileId);
         m.addBindValue(r.take);
@@ -218,6 +244,7 @@ Status Catalog::storeFile(const QString &path, const FileRecord &file,
         m.addBindValue(r.summary.humanoidMap.join(u'\t'));
         m.addBindValue(intBlob(r.summary.keyframes));
         m.addBindValue(featureBlob(r.summary.features));
+        m.addBindValue(poseBlob(r.summary.poses));
         if (!m.exec())
             return Status::failure(m.lastError().text());
     }
@@ -229,9 +256,10 @@ std::vector<Catalog::MotionRecord> Catalog::motions() const
     std::vector<MotionRecord> records;
     QSqlQuery q(QSqlDatabase::database(m_connection, false));
     q.setForwardOnly(true);
-    q.exec(u"SELECT f.path, m.take, m.name, m.label, m.frames, m.fps, m.signature, m.humanoid, "
-           u"m.keyframes, "
-           "m.features FROM motions m JOIN files f ON f.id = m.file_id ORDER BY f.path, m.take"_qs);
+    q.exec(
+        u"SELECT f.path, m.take, m.name, m.label, m.frames, m.fps, m.signature, m.humanoid, "
+        u"m.keyframes, "
+        "m.features, m.poses FROM motions m JOIN files f ON f.id = m.file_id ORDER BY f.path, m.take"_qs);
     while (q.next()) {
         MotionRecord r;
         r.path = q.value(0).toString();
@@ -244,8 +272,10 @@ std::vector<Catalog::MotionRecord> Catalog::motions() const
         r.summary.humanoidMap = q.value(7).toString().split(u'\t');
         r.summary.keyframes = intsFrom(q.value(8).toByteArray());
         r.summary.features = featuresFrom(q.value(9).toByteArray());
+        r.summary.poses = posesFrom(q.value(10).toByteArray());
         // A row whose blobs disagree is damage; skip it rather than misread it.
-        if (r.summary.keyframes.size() != r.summary.features.size())
+        if (r.summary.keyframes.size() != r.summary.features.size() ||
+            r.summary.keyframes.size() != r.summary.poses.size())
             continue;
         records.push_back(std::move(r));
     }

@@ -10,6 +10,7 @@
 #include <QStandardPaths>
 #include <QTemporaryFile>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace ms {
@@ -61,6 +62,10 @@ Result<MotionDatabase> MotionDatabase::open(const QString &folder, const QString
         m.keyframes = std::move(r.summary.keyframes);
         m.firstKeyframe = int(raw.size());
         raw.insert(raw.end(), r.summary.features.begin(), r.summary.features.end());
+        for (const StickPose &pose : r.summary.poses)
+            for (const Eigen::Vector3d &joint : pose)
+                db.m_poses.insert(db.m_poses.end(),
+                                  {float(joint.x()), float(joint.y()), float(joint.z())});
         db.m_motions.push_back(std::move(m));
     }
     // A stopped index run may not have stored the normaliser yet: derive it from what is here.
@@ -94,6 +99,23 @@ MotionDatabase MotionDatabase::fromMemory(std::vector<DatabaseMotion> motions,
     db.m_features = std::move(features);
     db.m_normalizer = normalizer;
     return db;
+}
+
+StickPose MotionDatabase::keyframePose(int row) const
+{
+    StickPose pose;
+    const float *p = m_poses.data() + size_t(row) * kStickJointCount * 3;
+    for (int j = 0; j < kStickJointCount; ++j)
+        pose[j] = Eigen::Vector3d(p[3 * j], p[3 * j + 1], p[3 * j + 2]);
+    return pose;
+}
+
+int MotionDatabase::motionOfKeyframe(int row) const
+{
+    const auto after =
+        std::upper_bound(m_motions.begin(), m_motions.end(), row,
+                         [](int r, const DatabaseMotion &m) { return r < m.firstKeyframe; });
+    return int(after - m_motions.begin()) - 1;
 }
 
 int MotionDatabase::indexOf(const QString &path, int take) const

@@ -55,6 +55,11 @@ public:
     {
         return m_features.data() + size_t(row) * kFeatureCount;
     }
+    // Body-frame stick poses of the keyframes (what sketches are lifted against); databases
+    // made fromMemory have none.
+    bool hasPoses() const { return !m_poses.empty(); }
+    StickPose keyframePose(int row) const;
+    int motionOfKeyframe(int row) const;
     const FeatureNormalizer &normalizer() const { return m_normalizer; }
     int indexOf(const QString &path, int take = 0) const;
 
@@ -63,6 +68,7 @@ private:
     bool m_complete = false;
     std::vector<DatabaseMotion> m_motions;
     std::vector<float> m_features;
+    std::vector<float> m_poses; // kStickJointCount x 3 per keyframe
     FeatureNormalizer m_normalizer;
 };
 

@@ -1,0 +1,267 @@
+// The retrieval benchmark of DESIGN.md: queries drawn from labelled Bandai Namco clips. For
+// each query clip, 2 to 4 of its keyframe poses are drawn by the synthesiser from one random
+// view (yaw 0-360 deg, pitch -20..30 deg) and searched within the clip's dataset with the clip
+// excluded (and its poses kept out of the lifter). Side by side on the same queries:
+//   (a) true 3D poses, the upper bound;
+//   (b) the sketch pipeline: recognise, lift, search;
+//   (c) the sketch pipeline without lifting: 2D features of the flat drawing.
+// Prints precision@1/5/10, mAP, recognition failures, 2D joint error and median query time,
+// per class and overall, strict and merged labels, and P@10 by view (front, side, back).
+//   bench_sketch [DATA_DIR] [QUERIES_PER_CLASS]
+
+#include "BenchData.h"
+#include "Retrieval.h"
+#include "analysis/PoseFeatures.h"
+#include "database/MotionDatabase.h"
+#include "database/MotionIndexer.h"
+#include "search/SearchEngine.h"
+#include "sketch/SketchQuery.h"
+#include "sketch/SketchSynthesiser.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QMap>
+#include <QTemporaryDir>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+using namespace ms;
+
+namespace {
+
+struct Scores : RankingScores
+{
+    int keyframes = 0, failures = 0;
+    double jointError = 0;
+    int measured = 0;
+    std::vector<double> times;
+
+    double medianTime() const
+    {
+        if (times.empty())
+            return 0;
+        std::vector<double> t = times;
+        std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
+        return t[t.size() / 2];
+    }
+    void print(const QString &name) const
+    {
+        const double n = std::max(1, queries);
+        std::printf("| %-30s | %4d | %5.3f | %5.3f | %5.3f | %5.3f | %6.2f%% | %6.2f%% | %8.1f |\n",
+                    qPrintable(name), queries, p1 / n, p5 / n, p10 / n, ap / n,
+                    keyframes ? 100.0 * failures / keyframes : 0.0,
+                    measured ? 100.0 * jointError / measured : 0.0, medianTime());
+    }
+};
+
+void header(const char *title)
+{
+    std::printf("\n%s\n\n| %-30s | %4s | %5s | %5s | %5s | %5s | %7s | %7s | %8s |\n"
+                "|%s|------|-------|-------|-------|-------|---------|---------|----------|\n",
+                title, "class", "n", "P@1", "P@5", "P@10", "mAP", "failed", "2D err", "ms/query",
+                std::string(32, '-').c_str());
+}
+
+// Mean distance of the recognised joints to the drawn ones, in figure heights, under the best
+// left/right reading (the recogniser cannot know which drawn arm is the left one).
+double jointError(const RecognisedFigure &figure, const SketchJoints &truth, double height)
+{
+    static constexpr StickJoint drawn[] = {
+        StickJoint::Head,       StickJoint::Neck,       StickJoint::Pelvis,
+        StickJoint::LeftElbow,  StickJoint::RightElbow, StickJoint::LeftWrist,
+        StickJoint::RightWrist, StickJoint::LeftKnee,   StickJoint::RightKnee,
+        StickJoint::LeftAnkle,  StickJoint::RightAnkle};
+    double best = 1e9;
+    for (int swapArms = 0; swapArms < 2; ++swapArms)
+        for (int swapLegs = 0; swapLegs < 2; ++swapLegs) {
+            double sum = 0;
+            for (StickJoint j : drawn) {
+                const bool arm = j == StickJoint::LeftElbow || j == StickJoint::RightElbow ||
+                                 j == StickJoint::LeftWrist || j == StickJoint::RightWrist;
+                const bool leg = j == StickJoint::LeftKnee || j == StickJoint::RightKnee ||
+                                 j == StickJoint::LeftAnkle || j == StickJoint::RightAnkle;
+                const StickJoint other = (arm && swapArms) || (leg && swapLegs) ? mirrored(j) : j;
+                sum += (figure.joints[toIndex(other)] - truth[toIndex(j)]).norm();
+            }
+            best = std::min(best, sum / std::size(drawn));
+        }
+    return best / height;
+}
+
+enum Mode { TruePoses, Sketched, Flat, ModeCount };
+const char *const kModeNames[] = {"(a) true 3D poses", "(b) sketch, lifted",
+                                  "(c) sketch, 2D features"};
+
+} // namespace
+
+int main(int argc, char *argv[])
+{
+    QCoreApplication app(argc, argv);
+    const QString folder = benchDataRoot(std::min(argc, 2), argv) + u"/bandai-namco"_qs;
+    const int perClass = argc > 2 ? std::max(1, std::atoi(argv[2])) : 15;
+    QTemporaryDir dir;
+    IndexOptions index;
+    index.catalogPath = dir.filePath(u"catalog.sqlite"_qs);
+    index.labelPattern = u"^dataset-\\d+_(?<label>[^_]+)_"_qs;
+    const Result<IndexSummary> indexed = MotionIndexer::index(folder, index);
+    if (!indexed) {
+        std::fprintf(stderr, "bench_sketch: %s\n", qPrintable(indexed.error()));
+        return 1;
+    }
+    const Result<MotionDatabase> db = MotionDatabase::open(folder, index.catalogPath);
+    if (!db || db->motionCount() == 0 || !db->hasPoses()) {
+        std::fprintf(stderr, "bench_sketch: no Bandai Namco data under %s\n", qPrintable(folder));
+        return 1;
+    }
+    auto datasetOf = [](const DatabaseMotion &m) {
+        return m.path.contains(u"dataset-1_"_qs) ? 1 : 2;
+    };
+    QElapsedTimer timer;
+    timer.start();
+    const PoseLifter lifter(*db);
+    std::printf("Lifter: %d example poses (with mirrors) in %.0f ms\n", lifter.exampleCount(),
+                timer.nsecsElapsed() * 1e-6);
+
+    std::vector<int> queries;
+    QMap<QPair<int, QString>, std::vector<int>> byClass;
+    for (int i = 0; i < db->motionCount(); ++i)
+        byClass[{datasetOf(db->motion(i)), db->motion(i).label}].push_back(i);
+    for (const std::vector<int> &members : byClass)
+        if (members.size() > 1)
+            for (int k = 0; k < perClass && k < int(members.size()); ++k)
+                queries.push_back(members[size_t(k) * members.size() /
+                                          std::min<size_t>(size_t(perClass), members.size())]);
+    std::printf("%d motions, %lld queries of 2-4 keyframes drawn from one random view each, "
+                "source excluded, searched within its dataset\n",
+                db->motionCount(), qlonglong(queries.size()));
+
+    QMap<QString, Scores> strict[ModeCount];
+    Scores all[ModeCount][3], allMerged[ModeCount][3];
+    Scores byView[ModeCount][3]; // front, side, back
+    std::vector<double> recogniseTimes, liftTimes;
+    std::mt19937 random(2027);
+    for (int qi : queries) {
+        const DatabaseMotion &source = db->motion(qi);
+        const int n = int(source.keyframes.size());
+        const int count = 2 + int(random() % 3);
+        std::uniform_real_distribution<double> yawPick(0, 2 * std::numbers::pi);
+        std::uniform_real_distribution<double> pitchPick(-20, 30);
+        SketchCamera camera;
+        camera.yaw = yawPick(random);
+        camera.pitch = pitchPick(random) * std::numbers::pi / 180;
+        const double facing = std::abs(std::remainder(camera.yaw, 2 * std::numbers::pi));
+        const int view = facing < std::numbers::pi / 4       ? 0
+                         : facing < 3 * std::numbers::pi / 4 ? 1
+                                                             : 2;
+        SketchSynthesiser synthesiser{quint32(random())};
+        Query queriesByMode[ModeCount];
+        int failures = 0;
+        double errorSum = 0;
+        int measured = 0;
+        double sketchMs[ModeCount] = {0, 0, 0};
+        for (int c = 0; c < count; ++c) {
+            const int k = std::min(n - 1, (c + 1) * n / (count + 1));
+            const int row = source.firstKeyframe + k;
+            const StickPose pose = db->keyframePose(row);
+            const double time = source.keyframes[size_t(k)] / std::max(1.0, source.fps);
+            queriesByMode[TruePoses].keyframes.push_back({time, {poseFeatures(pose)}});
+            SketchKeyframe keyframe;
+            keyframe.time = time;
+            const SynthesisedKeyframe drawn = synthesiser.draw(pose, camera);
+            keyframe.strokes = drawn.strokes;
+            timer.start();
+            const Result<RecognisedFigure> figure = SketchRecogniser::recognise(keyframe.strokes);
+            const double recogniseMs = timer.nsecsElapsed() * 1e-6;
+            recogniseTimes.push_back(recogniseMs);
+            if (!figure) {
+                ++failures;
+                continue;
+            }
+            errorSum += jointError(*figure, drawn.joints, camera.figureHeight);
+            ++measured;
+            timer.start();
+            const std::vector<LiftedPose> lifts = lifter.lift(*figure, 4, qi);
+            const double liftMs = timer.nsecsElapsed() * 1e-6;
+            liftTimes.push_back(liftMs);
+            QueryKeyframe lifted{time, {}};
+            for (const LiftedPose &l : lifts)
+                lifted.hypotheses.push_back(l.features);
+            if (!lifted.hypotheses.empty())
+                queriesByMode[Sketched].keyframes.push_back(lifted);
+            queriesByMode[Flat].keyframes.push_back({time, PoseLifter::flatFeatures(*figure)});
+            sketchMs[Sketched] += recogniseMs + liftMs;
+            sketchMs[Flat] += recogniseMs;
+        }
+        for (int mode = 0; mode < ModeCount; ++mode) {
+            std::vector<bool> same, sameMerged;
+            double ms = sketchMs[mode];
+            if (!queriesByMode[mode].keyframes.empty()) {
+                SearchOptions options;
+                options.exclude = {source.path};
+                const int dataset = datasetOf(source);
+                options.accept = [&](const DatabaseMotion &m) { return datasetOf(m) == dataset; };
+                options.top = db->motionCount();
+                timer.start();
+                const std::vector<SearchResult> results =
+                    SearchEngine::search(*db, queriesByMode[mode], options);
+                ms += timer.nsecsElapsed() * 1e-6;
+                for (const SearchResult &r : results) {
+                    same.push_back(db->motion(r.motion).label == source.label);
+                    sameMerged.push_back(mergedLabel(db->motion(r.motion).label) ==
+                                         mergedLabel(source.label));
+                }
+            }
+            const int dataset = datasetOf(source);
+            Scores &cls = strict[mode][QStringLiteral("%1 %2").arg(dataset).arg(source.label)];
+            for (Scores *s : {&cls, &all[mode][0], &all[mode][dataset], &byView[mode][view]}) {
+                s->add(same);
+                s->times.push_back(ms);
+                if (mode != TruePoses) {
+                    s->keyframes += count;
+                    s->failures += failures;
+                    s->jointError += errorSum;
+                    s->measured += measured;
+                }
+            }
+            for (Scores *s : {&allMerged[mode][0], &allMerged[mode][dataset]}) {
+                s->add(sameMerged);
+                s->times.push_back(ms);
+            }
+        }
+    }
+
+    for (int mode = 0; mode < ModeCount; ++mode) {
+        header(qPrintable(QStringLiteral("### %1").arg(QString::fromLatin1(kModeNames[mode]))));
+        for (auto it = strict[mode].cbegin(); it != strict[mode].cend(); ++it)
+            it.value().print(it.key());
+        all[mode][1].print(u"dataset 1, strict labels"_qs);
+        all[mode][2].print(u"dataset 2, strict labels"_qs);
+        all[mode][0].print(u"all, strict labels"_qs);
+        allMerged[mode][1].print(u"dataset 1, merged labels"_qs);
+        allMerged[mode][2].print(u"dataset 2, merged labels"_qs);
+        allMerged[mode][0].print(u"all, merged labels"_qs);
+    }
+    header("### By view (all, strict labels)");
+    const char *views[] = {"front (yaw within 45 deg)", "side", "back (within 45 deg)"};
+    for (int mode = 0; mode < ModeCount; ++mode)
+        for (int v = 0; v < 3; ++v)
+            byView[mode][v].print(QStringLiteral("%1: %2")
+                                      .arg(QString::fromLatin1(kModeNames[mode]).left(3))
+                                      .arg(QString::fromLatin1(views[v])));
+    auto median = [](std::vector<double> v) {
+        if (v.empty())
+            return 0.0;
+        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+        return v[v.size() / 2];
+    };
+    std::printf("\nPer keyframe: recognition %.2f ms median, lifting %.2f ms median\n",
+                median(recogniseTimes), median(liftTimes));
+    std::printf("Sketch-pipeline P@10 / true-3D P@10 (all, strict): %.3f; merged: %.3f\n",
+                all[Sketched][0].p10 / std::max(1e-9, all[TruePoses][0].p10),
+                allMerged[Sketched][0].p10 / std::max(1e-9, allMerged[TruePoses][0].p10));
+    return 0;
+}

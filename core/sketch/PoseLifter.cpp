@@ -1,0 +1,290 @@
+#include "sketch/PoseLifter.h"
+
+#include "database/MotionDatabase.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace ms {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+namespace {
+
+// The joints a drawing gives (shoulders and hips coincide with Neck and Pelvis).
+constexpr StickJoint kDrawn[] = {
+    StickJoint::Head,       StickJoint::Neck,      StickJoint::Pelvis,     StickJoint::LeftElbow,
+    StickJoint::RightElbow, StickJoint::LeftWrist, StickJoint::RightWrist, StickJoint::LeftKnee,
+    StickJoint::RightKnee,  StickJoint::LeftAnkle, StickJoint::RightAnkle};
+constexpr int kDrawnCount = 11;
+
+// Bones of the drawn figure, parents first.
+constexpr std::pair<StickJoint, StickJoint> kBones[] = {
+    {StickJoint::Pelvis, StickJoint::Neck},      {StickJoint::Neck, StickJoint::Head},
+    {StickJoint::Neck, StickJoint::LeftElbow},   {StickJoint::LeftElbow, StickJoint::LeftWrist},
+    {StickJoint::Neck, StickJoint::RightElbow},  {StickJoint::RightElbow, StickJoint::RightWrist},
+    {StickJoint::Pelvis, StickJoint::LeftKnee},  {StickJoint::LeftKnee, StickJoint::LeftAnkle},
+    {StickJoint::Pelvis, StickJoint::RightKnee}, {StickJoint::RightKnee, StickJoint::RightAnkle},
+};
+
+int at(StickJoint j)
+{
+    return toIndex(j);
+}
+
+// A pose as drawn: shoulders at the neck, hips at the pelvis, the head at a drawn head's centre.
+StickPose asDrawn(const StickPose &pose)
+{
+    StickPose d = pose;
+    d[at(StickJoint::LeftShoulder)] = d[at(StickJoint::RightShoulder)] = pose[at(StickJoint::Neck)];
+    d[at(StickJoint::LeftHip)] = d[at(StickJoint::RightHip)] = pose[at(StickJoint::Pelvis)];
+    const Vector3d up = pose[at(StickJoint::Head)] - pose[at(StickJoint::Neck)];
+    d[at(StickJoint::Head)] =
+        pose[at(StickJoint::Neck)] +
+        (up.norm() > 1e-9 ? Vector3d(up.normalized()) : Vector3d::UnitY()) * kDrawnHeadDistance;
+    return d;
+}
+
+// The head joint where the database has it: the drawn head's direction, the rig's length.
+void placeHead(StickPose &pose, double headLength)
+{
+    const Vector3d neck = pose[at(StickJoint::Neck)];
+    const Vector3d up = pose[at(StickJoint::Head)] - neck;
+    pose[at(StickJoint::Head)] =
+        neck + (up.norm() > 1e-9 ? Vector3d(up.normalized()) : Vector3d::UnitY()) * headLength;
+}
+
+constexpr double kRigHeadLength = 0.05; // Bandai and CMU rigs: neck to head joint
+
+// Left/right readings of a drawing: which drawn limb of each pair is the left one.
+std::vector<std::array<int, kStickJointCount>> readings(const RecognisedFigure &figure)
+{
+    std::vector<std::array<int, kStickJointCount>> out;
+    for (int arms = 0; arms < (figure.armSidesKnown ? 1 : 2); ++arms)
+        for (int legs = 0; legs < (figure.legSidesKnown ? 1 : 2); ++legs) {
+            std::array<int, kStickJointCount> map;
+            for (int j = 0; j < kStickJointCount; ++j) {
+                const StickJoint joint = static_cast<StickJoint>(j);
+                const bool arm = joint == StickJoint::LeftElbow ||
+                                 joint == StickJoint::RightElbow ||
+                                 joint == StickJoint::LeftWrist || joint == StickJoint::RightWrist;
+                const bool leg = joint == StickJoint::LeftKnee || joint == StickJoint::RightKnee ||
+                                 joint == StickJoint::LeftAnkle || joint == StickJoint::RightAnkle;
+                map[j] = (arm && arms) || (leg && legs) ? toIndex(mirrored(joint)) : j;
+            }
+            out.push_back(map);
+        }
+    return out;
+}
+
+struct View
+{
+    double yaw, pitch;
+    Vector3d right, up, toward; // camera axes in body coordinates
+};
+
+std::vector<View> views()
+{
+    std::vector<View> out;
+    for (double pitch : {-0.05, 0.3})
+        for (int k = 0; k < 16; ++k) {
+            const double yaw = k * std::numbers::pi / 8;
+            View v{yaw, pitch, {}, {}, {}};
+            v.toward = {std::sin(yaw) * std::cos(pitch), std::sin(pitch),
+                        std::cos(yaw) * std::cos(pitch)};
+            v.right = {std::cos(yaw), 0, -std::sin(yaw)};
+            v.up = v.toward.cross(v.right);
+            out.push_back(v);
+        }
+    return out;
+}
+
+struct Fit
+{
+    double residual;
+    int example, view, reading;
+    double scale;
+};
+
+} // namespace
+
+PoseLifter::PoseLifter(const MotionDatabase &database, int maxExamples)
+{
+    if (!database.hasPoses() || database.keyframeCount() == 0)
+        return;
+    const int rows = database.keyframeCount();
+    const double stride = std::max(1.0, double(rows) / std::max(1, maxExamples));
+    for (double r = 0; r < rows; r += stride) {
+        const int row = int(r);
+        addExample(database.keyframePose(row), database.motionOfKeyframe(row));
+    }
+}
+
+PoseLifter::PoseLifter(std::vector<StickPose> examples, std::vector<int> motions)
+{
+    for (size_t i = 0; i < examples.size(); ++i)
+        addExample(examples[i], i < motions.size() ? motions[i] : -1);
+}
+
+void PoseLifter::addExample(const StickPose &pose, int motion)
+{
+    // Its mirror image too: a drawing can be read with left and right swapped, and the
+    // database may hold only one side of a gesture.
+    StickPose mirror;
+    for (int j = 0; j < kStickJointCount; ++j) {
+        Vector3d p = pose[toIndex(mirrored(static_cast<StickJoint>(j)))];
+        p.x() = -p.x();
+        mirror[j] = p;
+    }
+    for (const StickPose &p : {pose, mirror}) {
+        m_examples.push_back(asDrawn(p));
+        m_headLengths.push_back((p[at(StickJoint::Head)] - p[at(StickJoint::Neck)]).norm());
+        m_motions.push_back(motion);
+    }
+}
+
+std::vector<LiftedPose> PoseLifter::lift(const RecognisedFigure &figure, int maxHypotheses,
+                                         int excludeMotion) const
+{
+    const Vector2d pelvis2d = figure.joints[at(StickJoint::Pelvis)];
+    auto drawn = [&](int joint) {
+        const Vector2d p = figure.joints[joint] - pelvis2d;
+        return Vector2d(p.x(), -p.y()); // y up, like the camera
+    };
+    const std::vector<std::array<int, kStickJointCount>> maps = readings(figure);
+    // The drawing under each reading, in the order of kDrawn.
+    std::vector<std::array<Vector2d, kDrawnCount>> drawings(maps.size());
+    double drawnNorm = 0;
+    for (size_t r = 0; r < maps.size(); ++r)
+        for (int k = 0; k < kDrawnCount; ++k)
+            drawings[r][k] = drawn(maps[r][at(kDrawn[k])]);
+    for (int k = 0; k < kDrawnCount; ++k)
+        drawnNorm += drawings[0][k].squaredNorm();
+    if (drawnNorm <= 0)
+        return {};
+
+    const std::vector<View> cameras = views();
+    // The best few fits, kept sorted; they are then lifted and thinned out.
+    const size_t keep = size_t(std::max(8, 6 * maxHypotheses));
+    std::vector<Fit> best;
+    double worstKept = 1;
+    const std::vector<StickPose> &examples = m_examples;
+    for (size_t e = 0; e < examples.size(); ++e) {
+        if (excludeMotion >= 0 && m_motions[e] == excludeMotion)
+            continue;
+        const StickPose &pose = examples[e];
+        for (size_t v = 0; v < cameras.size(); ++v) {
+            const View &view = cameras[v];
+            std::array<Vector2d, kDrawnCount> projected;
+            double norm = 0;
+            for (int k = 0; k < kDrawnCount; ++k) {
+                const Vector3d &p = pose[at(kDrawn[k])];
+                projected[k] = {view.right.dot(p), view.up.dot(p)};
+                norm += projected[k].squaredNorm();
+            }
+            if (norm <= 1e-12)
+                continue;
+            for (size_t r = 0; r < drawings.size(); ++r) {
+                double dot = 0;
+                for (int k = 0; k < kDrawnCount; ++k)
+                    dot += drawings[r][k].dot(projected[k]);
+                if (dot <= 0)
+                    continue;
+                // 1 - cos^2 of the angle between drawing and projection: scale-free shape error.
+                const double residual = 1 - dot * dot / (drawnNorm * norm);
+                if (best.size() >= keep && residual >= worstKept)
+                    continue;
+                const Fit fit{residual, int(e), int(v), int(r), dot / norm};
+                best.insert(std::upper_bound(
+                                best.begin(), best.end(), fit,
+                                [](const Fit &a, const Fit &b) { return a.residual < b.residual; }),
+                            fit);
+                if (best.size() > keep)
+                    best.pop_back();
+                worstKept = best.back().residual;
+            }
+        }
+    }
+
+    std::vector<LiftedPose> out;
+    for (const Fit &fit : best) {
+        const View &view = cameras[size_t(fit.view)];
+        const StickPose &example = examples[size_t(fit.example)];
+        const std::array<int, kStickJointCount> &map = maps[size_t(fit.reading)];
+        // The drawing in body heights on the picture plane, then each bone given the depth
+        // the example's bone has, with the example's length where the drawing is shorter.
+        std::array<Vector2d, kStickJointCount> plane;
+        for (int j = 0; j < kStickJointCount; ++j)
+            plane[j] = drawn(map[j]) / fit.scale;
+        std::array<double, kStickJointCount> depth{};
+        for (const auto &[parent, child] : kBones) {
+            const Vector3d bone = example[at(child)] - example[at(parent)];
+            const double drawnLength = (plane[at(child)] - plane[at(parent)]).norm();
+            const double length = bone.norm();
+            const double dz = std::sqrt(std::max(0.0, length * length - drawnLength * drawnLength));
+            depth[at(child)] = depth[at(parent)] + (bone.dot(view.toward) >= 0 ? dz : -dz);
+        }
+        LiftedPose lifted;
+        for (int j = 0; j < kStickJointCount; ++j) {
+            const StickJoint joint = static_cast<StickJoint>(j);
+            const int from = joint == StickJoint::LeftShoulder || joint == StickJoint::RightShoulder
+                                 ? at(StickJoint::Neck)
+                             : joint == StickJoint::LeftHip || joint == StickJoint::RightHip
+                                 ? at(StickJoint::Pelvis)
+                                 : j;
+            lifted.pose[j] = plane[from].x() * view.right + plane[from].y() * view.up +
+                             depth[from] * view.toward;
+        }
+        placeHead(lifted.pose, m_headLengths[size_t(fit.example)]);
+        const double height = bodyHeight(lifted.pose);
+        if (!(height > 1e-6))
+            continue;
+        for (Vector3d &p : lifted.pose)
+            p /= height;
+        // Readings that differ by less than this are one hypothesis.
+        bool distinct = true;
+        for (const LiftedPose &kept : out) {
+            double difference = 0;
+            for (int j = 0; j < kStickJointCount; ++j)
+                difference += (kept.pose[j] - lifted.pose[j]).norm();
+            if (difference / kStickJointCount < 0.06) {
+                distinct = false;
+                break;
+            }
+        }
+        if (!distinct)
+            continue;
+        lifted.features = poseFeatures(lifted.pose);
+        lifted.residual = fit.residual;
+        lifted.yaw = view.yaw;
+        lifted.pitch = view.pitch;
+        out.push_back(lifted);
+        if (int(out.size()) >= maxHypotheses)
+            break;
+    }
+    return out;
+}
+
+std::vector<FeatureVector> PoseLifter::flatFeatures(const RecognisedFigure &figure)
+{
+    std::vector<FeatureVector> out;
+    const Vector2d pelvis = figure.joints[at(StickJoint::Pelvis)];
+    const double height = std::max(figure.figureHeight, 1e-6);
+    for (const std::array<int, kStickJointCount> &map : readings(figure)) {
+        StickPose pose;
+        for (int j = 0; j < kStickJointCount; ++j) {
+            const Vector2d p = (figure.joints[map[j]] - pelvis) / height;
+            // Facing the viewer: the figure's left is the viewer's right.
+            pose[j] = Vector3d(p.x(), -p.y(), 0);
+        }
+        placeHead(pose, kRigHeadLength);
+        out.push_back(poseFeatures(pose));
+    }
+    return out;
+}
+
+} // namespace ms

@@ -1,0 +1,54 @@
+#pragma once
+
+#include "analysis/PoseFeatures.h"
+#include "sketch/SketchRecogniser.h"
+
+#include <vector>
+
+namespace ms {
+
+class MotionDatabase;
+
+// One 3D reading of a drawn figure.
+struct LiftedPose
+{
+    StickPose pose{}; // body frame (x left, y up, z forward), body height 1
+    FeatureVector features{};
+    double residual = 0;       // how far the drawing is from the example pose seen this way, 0..1
+    double yaw = 0, pitch = 0; // the view the drawing is read as (SketchCamera's convention)
+};
+
+// 2D stick joints -> ranked 3D pose hypotheses (DESIGN.md, "Sketch understanding").
+// Each bone's depth is ambiguous in a drawing; what settles it is the database: the drawing is
+// compared, under a scaled-orthographic camera from every view around the figure, with example
+// poses from the database (and their mirror images). The closest examples give the view, the
+// depth order of each bone and the bone lengths; the drawing's own 2D joints are then lifted
+// with those, so the hypothesis keeps what the user drew rather than the example.
+class PoseLifter
+{
+public:
+    // Examples: up to maxExamples keyframe poses spread over the database, plus mirrors.
+    explicit PoseLifter(const MotionDatabase &database, int maxExamples = 4096);
+    // Examples given directly (tests); motions[i] names the motion example i comes from.
+    PoseLifter(std::vector<StickPose> examples, std::vector<int> motions);
+
+    // Up to maxHypotheses readings, most likely first, mutually distinct. Examples from
+    // excludeMotion are not used (leave-one-out evaluation).
+    std::vector<LiftedPose> lift(const RecognisedFigure &figure, int maxHypotheses = 4,
+                                 int excludeMotion = -1) const;
+
+    // The drawing read flat, as if the figure stood in the picture plane facing the viewer:
+    // features of each left/right reading. The baseline that lifting has to beat.
+    static std::vector<FeatureVector> flatFeatures(const RecognisedFigure &figure);
+
+    int exampleCount() const { return int(m_examples.size()); }
+
+private:
+    void addExample(const StickPose &pose, int motion);
+
+    std::vector<StickPose> m_examples; // as drawn (asDrawn), body frame, body height 1
+    std::vector<double> m_headLengths; // the rig's neck-to-head length of each example
+    std::vector<int> m_motions;
+};
+
+} // namespace ms

@@ -1,0 +1,63 @@
+#pragma once
+
+#include "humanoid/StickFigure.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <optional>
+#include <vector>
+
+namespace ms {
+
+// What a pen stroke is for. A user who wants to tell left from right draws the figure's left
+// limbs with the left-limb pen; everything else is Body (DESIGN.md: left and right cannot be
+// told apart in a plain drawing).
+enum class Pen { Body, Left };
+
+struct StrokePoint
+{
+    Eigen::Vector2d position{0, 0}; // canvas pixels, y down
+    double time = -1;               // milliseconds since the stroke began; < 0 when unknown
+    double pressure = -1;           // 0..1; < 0 when the device gave none
+};
+
+struct Stroke
+{
+    std::vector<StrokePoint> points;
+    Pen pen = Pen::Body;
+};
+
+// People draw the head as a circle sitting on the neck. Its centre is the sketch's Head: this
+// many body heights from the neck, along the rig's neck-to-head direction (a rig's head joint
+// sits at the base of the skull, about 0.05 from the neck in the Bandai and CMU rigs).
+inline constexpr double kDrawnHeadDistance = 0.09;
+
+// The 2D joints of a stick figure on the canvas (pixels, y down), in StickJoint order. A
+// sketch has no shoulder or hip width: the shoulders are the Neck and the hips the Pelvis.
+using SketchJoints = std::array<Eigen::Vector2d, kStickJointCount>;
+
+struct SketchKeyframe
+{
+    double time = 0; // seconds on the sketch timeline
+    std::vector<Stroke> strokes;
+    // Joints the user placed by hand (dragged after recognition). When present they are what
+    // the search uses, and the strokes are only the picture.
+    std::optional<SketchJoints> joints;
+};
+
+// A storyboard of keyframe drawings (DESIGN.md, "Sketch file").
+struct Sketch
+{
+    double canvasWidth = 400;
+    double canvasHeight = 400;
+    std::vector<SketchKeyframe> keyframes;
+    // Keyframe indices searched as separate queries; empty means one segment of everything.
+    std::vector<std::vector<int>> segments;
+
+    // segments, or the single segment of all keyframes when none are given.
+    std::vector<std::vector<int>> effectiveSegments() const;
+    int pointCount() const;
+};
+
+} // namespace ms

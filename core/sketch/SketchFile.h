@@ -1,0 +1,30 @@
+#pragma once
+
+#include "Result.h"
+#include "sketch/Sketch.h"
+
+#include <QByteArray>
+#include <QString>
+
+namespace ms {
+
+// The sketch file of DESIGN.md ("Sketch file"): UTF-8 JSON, canvas pixels with y down.
+// Reading validates everything and names the first problem it finds ("keyframe 2, stroke 5,
+// point 17: not a number"); it never crashes and never allocates in proportion to what a file
+// merely claims. Writing goes through QSaveFile, so a crash mid-save leaves the old file.
+class SketchFile
+{
+public:
+    static constexpr qint64 kMaxBytes = 64 * 1024 * 1024;
+    static constexpr int kMaxPoints = 1'000'000; // in the whole sketch
+    static constexpr int kMaxKeyframes = 1000;
+
+    static Result<Sketch> read(const QString &path);
+    // name is used in messages (the file name, or "clipboard").
+    static Result<Sketch> parse(const QByteArray &json, const QString &name = {});
+
+    static QByteArray toJson(const Sketch &sketch);
+    static Status write(const Sketch &sketch, const QString &path);
+};
+
+} // namespace ms

@@ -1,0 +1,93 @@
+#include "sketch/SketchQuery.h"
+
+#include <QCoreApplication>
+
+namespace ms {
+
+namespace {
+
+// Joints the user placed by hand, as a figure the lifter can take.
+RecognisedFigure placedFigure(const SketchJoints &joints)
+{
+    RecognisedFigure figure;
+    figure.joints = joints;
+    figure.confidence = 1;
+    figure.headDrawn = true;
+    auto length = [&](StickJoint a, StickJoint b) {
+        return (joints[toIndex(a)] - joints[toIndex(b)]).norm();
+    };
+    figure.figureHeight = 0.5 * (length(StickJoint::Pelvis, StickJoint::LeftKnee) +
+                                 length(StickJoint::LeftKnee, StickJoint::LeftAnkle) +
+                                 length(StickJoint::Pelvis, StickJoint::RightKnee) +
+                                 length(StickJoint::RightKnee, StickJoint::RightAnkle)) +
+                          length(StickJoint::Neck, StickJoint::Pelvis) +
+                          length(StickJoint::Neck, StickJoint::Head);
+    return figure;
+}
+
+} // namespace
+
+KeyframeReading SketchQuery::read(const SketchKeyframe &keyframe, const PoseLifter &lifter,
+                                  const SketchQueryOptions &options)
+{
+    KeyframeReading reading;
+    if (keyframe.joints) {
+        reading.figure = placedFigure(*keyframe.joints);
+    } else {
+        Result<RecognisedFigure> figure = SketchRecogniser::recognise(keyframe.strokes);
+        if (!figure) {
+            reading.reason = figure.error();
+            return reading;
+        }
+        reading.figure = std::move(*figure);
+    }
+    if (options.lift) {
+        reading.lifts = lifter.lift(*reading.figure, options.hypotheses, options.excludeMotion);
+        for (const LiftedPose &lifted : reading.lifts)
+            reading.hypotheses.push_back(lifted.features);
+        if (reading.hypotheses.empty())
+            reading.reason = QCoreApplication::translate("SketchQuery",
+                                                         "no example pose to lift the figure with");
+    } else {
+        reading.hypotheses = PoseLifter::flatFeatures(*reading.figure);
+    }
+    return reading;
+}
+
+Result<std::vector<Query>> SketchQuery::queries(const Sketch &sketch, const PoseLifter &lifter,
+                                                const SketchQueryOptions &options,
+                                                std::vector<KeyframeReading> *readings)
+{
+    using R = Result<std::vector<Query>>;
+    std::vector<KeyframeReading> all;
+    for (const SketchKeyframe &keyframe : sketch.keyframes)
+        all.push_back(read(keyframe, lifter, options));
+    std::vector<Query> queries;
+    const std::vector<std::vector<int>> segments = sketch.effectiveSegments();
+    for (size_t s = 0; s < segments.size(); ++s) {
+        Query query;
+        for (int k : segments[s]) {
+            if (k < 0 || k >= int(all.size()) || all[size_t(k)].hypotheses.empty())
+                continue;
+            query.keyframes.push_back(
+                {sketch.keyframes[size_t(k)].time, all[size_t(k)].hypotheses});
+        }
+        if (query.keyframes.empty()) {
+            QString why;
+            if (!segments[s].empty() && segments[s][0] >= 0 && segments[s][0] < int(all.size()))
+                why = all[size_t(segments[s][0])].reason;
+            if (readings)
+                *readings = std::move(all);
+            return R::failure(QCoreApplication::translate(
+                                  "SketchQuery", "segment %1: no keyframe could be read (%2)")
+                                  .arg(s + 1)
+                                  .arg(why));
+        }
+        queries.push_back(std::move(query));
+    }
+    if (readings)
+        *readings = std::move(all);
+    return queries;
+}
+
+} // namespace ms

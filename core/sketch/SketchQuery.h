@@ -1,0 +1,44 @@
+#pragma once
+
+#include "Result.h"
+#include "search/Query.h"
+#include "sketch/PoseLifter.h"
+#include "sketch/Sketch.h"
+
+#include <optional>
+#include <vector>
+
+namespace ms {
+
+// What the search makes of one keyframe drawing.
+struct KeyframeReading
+{
+    std::optional<RecognisedFigure> figure; // absent when the drawing could not be read
+    QString reason;                         // why not
+    std::vector<LiftedPose> lifts;
+    std::vector<FeatureVector> hypotheses; // the features the query uses
+};
+
+struct SketchQueryOptions
+{
+    int hypotheses = 4;     // 3D readings kept per keyframe
+    bool lift = true;       // false: 2D features of the flat drawing (the benchmark's baseline)
+    int excludeMotion = -1; // keep this motion's poses out of the lifter (leave-one-out)
+};
+
+// Sketch -> search queries: every keyframe recognised (or taken from the joints the user
+// placed), lifted to 3D hypotheses, and grouped by segment with the sketch's timing.
+class SketchQuery
+{
+public:
+    static KeyframeReading read(const SketchKeyframe &keyframe, const PoseLifter &lifter,
+                                const SketchQueryOptions &options = {});
+
+    // One query per segment of the sketch. A keyframe that cannot be read is left out of its
+    // segment (readings says why); a segment left with no keyframe is an error.
+    static Result<std::vector<Query>> queries(const Sketch &sketch, const PoseLifter &lifter,
+                                              const SketchQueryOptions &options = {},
+                                              std::vector<KeyframeReading> *readings = nullptr);
+};
+
+} // namespace ms

@@ -1,0 +1,593 @@
+#include "sketch/SketchRecogniser.h"
+
+#include "sketch/StrokeGraph.h"
+
+#include <Eigen/Geometry>
+
+#include <QCoreApplication>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+namespace ms {
+
+using Eigen::Vector2d;
+
+namespace {
+
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("SketchRecogniser", text);
+}
+
+// Proportions of the drawn stick figure, measured on the Bandai Namco keyframe poses with
+// the shoulders at the neck and the hips at the pelvis: neck-elbow 0.25, elbow-wrist 0.175,
+// pelvis-knee 0.33, knee-ankle 0.32, pelvis-neck 0.32 body heights.
+constexpr double kElbowAlongArm = 0.59;
+constexpr double kKneeAlongLeg = 0.51;
+// Where a head that was not drawn is assumed: its centre this many trunk lengths above the neck.
+constexpr double kHeadAboveNeck = 0.3;
+
+struct Head
+{
+    Vector2d centre{0, 0};
+    double radius = 0;
+};
+
+// A least-squares circle through the points (Kasa's fit): the centre of a loop drawn
+// open or closed, where the bounding box of a partial loop would be off.
+std::optional<Head> fitCircle(const std::vector<Vector2d> &points)
+{
+    Eigen::MatrixXd a(points.size(), 3);
+    Eigen::VectorXd b(points.size());
+    for (size_t i = 0; i < points.size(); ++i) {
+        a(Eigen::Index(i), 0) = points[i].x();
+        a(Eigen::Index(i), 1) = points[i].y();
+        a(Eigen::Index(i), 2) = 1;
+        b(Eigen::Index(i)) = points[i].squaredNorm();
+    }
+    const Eigen::Vector3d x = a.colPivHouseholderQr().solve(b);
+    const Vector2d centre(0.5 * x(0), 0.5 * x(1));
+    const double r2 = x(2) + centre.squaredNorm();
+    if (!std::isfinite(r2) || r2 <= 0)
+        return std::nullopt;
+    return Head{centre, std::sqrt(r2)};
+}
+
+// How much a stroke looks like a head: closed or nearly closed loops (winding close to a
+// full turn) and scribbles (much more ink than the area it covers) that are small against
+// the whole figure. 0 means "not a head".
+double headLikeness(const std::vector<Vector2d> &points, double scale, Head &head)
+{
+    const double length = ink::length(points);
+    Eigen::AlignedBox2d box;
+    for (const Vector2d &p : points)
+        box.extend(p);
+    const double extent = box.diagonal().norm();
+    if (points.size() < 5 || extent > 0.45 * scale || extent < 0.03 * scale)
+        return 0;
+    const std::vector<Vector2d> coarse = ink::resampled(points, 0.02 * scale);
+    double winding = 0;
+    for (size_t i = 2; i < coarse.size(); ++i) {
+        const Vector2d a = coarse[i - 1] - coarse[i - 2], b = coarse[i] - coarse[i - 1];
+        winding += std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+    }
+    const double loop = std::abs(winding) / (2 * std::numbers::pi); // 1 for a closed circle
+    const double density = length / extent; // 2.2 for a circle, 1 for a line
+    if (loop > 0.7) {
+        if (std::optional<Head> circle = fitCircle(coarse);
+            circle && circle->radius < 0.4 * scale &&
+            (circle->centre - box.center()).norm() < 0.5 * extent) {
+            head = *circle;
+            return std::min(loop, 1.2);
+        }
+    }
+    if (density > 2.6) {
+        head = {box.center(), 0.5 * std::max(box.sizes().x(), box.sizes().y())};
+        return std::min(density / 3.0, 1.2);
+    }
+    return 0;
+}
+
+// A limb or the trunk read off the graph: the nodes it passes, from the body outwards.
+struct Branch
+{
+    std::vector<int> nodes;
+    std::vector<int> edges;
+    double length = 0;
+    double leftInk = 0; // drawn with the left-limb pen
+    int end() const { return nodes.back(); }
+};
+
+class FigureFit
+{
+public:
+    FigureFit(const StrokeGraph &graph, double scale, const std::optional<Head> &head)
+        : m_graph(graph), m_scale(scale), m_head(head)
+    {
+    }
+
+    struct Candidate
+    {
+        double cost = 0;
+        Branch trunk, neck;
+        std::vector<Branch> arms, legs;
+        int neckNode = -1, pelvisNode = -1;
+    };
+
+    // The best reading of the graph as a stick figure, or the most telling reason why not.
+    std::optional<Candidate> best(QString &reason) const
+    {
+        std::optional<Candidate> best;
+        int bestLimbs = -1; // for the reason: the most complete failed reading
+        for (int n = 0; n < int(m_graph.nodes().size()); ++n)
+            for (int e : m_graph.nodes()[n].edges) {
+                QString why;
+                int limbs = 0;
+                read(n, e, best, why, limbs);
+                // Reasons from upright readings first: an upside-down reading that takes the
+                // arms for legs explains nothing to the user.
+                const Vector2d towards = m_graph.direction(e, n);
+                if (towards.y() > 0)
+                    limbs += 10;
+                if (limbs > bestLimbs && !why.isEmpty()) {
+                    bestLimbs = limbs;
+                    reason = why;
+                }
+            }
+        return best;
+    }
+
+private:
+    Branch follow(int start, int edge, const std::vector<char> &used, bool stopAtJunction) const
+    {
+        Branch b;
+        b.nodes.push_back(start);
+        int node = start;
+        std::vector<char> mine(m_graph.edges().size(), 0);
+        while (edge >= 0 && !used[edge] && !mine[edge]) {
+            const StrokeGraph::Edge &e = m_graph.edges()[edge];
+            mine[edge] = 1;
+            b.edges.push_back(edge);
+            b.length += e.length;
+            if (e.pen == Pen::Left)
+                b.leftInk += e.length;
+            const int next = e.other(node);
+            const bool revisit = std::find(b.nodes.begin(), b.nodes.end(), next) != b.nodes.end();
+            b.nodes.push_back(next);
+            if (revisit)
+                break;
+            const Vector2d incoming = -m_graph.direction(edge, next);
+            int continuation = -1;
+            double straightest = std::cos(0.6); // up to ~35 degrees off straight at a crossing
+            const int degree = m_graph.degree(next);
+            if (degree == 2) {
+                for (int c : m_graph.nodes()[next].edges)
+                    if (c != edge)
+                        continuation = c;
+            } else if (degree > 2 && !stopAtJunction) {
+                for (int c : m_graph.nodes()[next].edges) {
+                    if (c == edge || used[c] || mine[c])
+                        continue;
+                    const double d = m_graph.direction(c, next).dot(incoming);
+                    if (d > straightest) {
+                        straightest = d;
+                        continuation = c;
+                    }
+                }
+            }
+            node = next;
+            edge = continuation;
+        }
+        return b;
+    }
+
+    void markUsed(const Branch &b, std::vector<char> &used) const
+    {
+        for (int e : b.edges)
+            used[e] = 1;
+    }
+
+    // The branches leaving node over edges not yet used, longest first. Nothing is marked
+    // used: which of them are limbs is for the caller to try.
+    std::vector<Branch> branchesFrom(int node, const std::vector<char> &used) const
+    {
+        std::vector<Branch> out;
+        std::vector<char> taken = used;
+        for (int e : m_graph.nodes()[node].edges) {
+            if (taken[e])
+                continue;
+            Branch b = follow(node, e, taken, false);
+            markUsed(b, taken);
+            // Two limbs that meet at their ends (hands together) come back as one loop: cut
+            // it in two where the ink is halfway round.
+            if (b.end() == node && b.edges.size() >= 2) {
+                double walked = 0;
+                size_t cut = 1;
+                for (size_t k = 0; k + 1 < b.edges.size(); ++k) {
+                    walked += m_graph.edges()[b.edges[k]].length;
+                    cut = k + 1;
+                    if (walked >= 0.5 * b.length)
+                        break;
+                }
+                Branch first, second;
+                first.nodes.assign(b.nodes.begin(), b.nodes.begin() + cut + 1);
+                first.edges.assign(b.edges.begin(), b.edges.begin() + cut);
+                second.nodes.assign(b.nodes.rbegin(), b.nodes.rend() - cut);
+                second.edges.assign(b.edges.rbegin(), b.edges.rend() - cut);
+                for (Branch *part : {&first, &second})
+                    for (int pe : part->edges) {
+                        part->length += m_graph.edges()[pe].length;
+                        if (m_graph.edges()[pe].pen == Pen::Left)
+                            part->leftInk += m_graph.edges()[pe].length;
+                    }
+                out.push_back(std::move(first));
+                out.push_back(std::move(second));
+                continue;
+            }
+            out.push_back(std::move(b));
+        }
+        std::sort(out.begin(), out.end(),
+                  [](const Branch &a, const Branch &b) { return a.length > b.length; });
+        if (out.size() > 5)
+            out.resize(5);
+        return out;
+    }
+
+    // Outside [low, high] times the trunk, a limb's length costs quadratically in log ratio.
+    static double lengthCost(double length, double trunk, double low, double high)
+    {
+        const double r = length / std::max(trunk, 1e-9);
+        const double below = std::max(0.0, std::log(low / std::max(r, 1e-9)));
+        const double above = std::max(0.0, std::log(r / high));
+        return 2.0 * (below * below + above * above);
+    }
+
+    // Every reading with the neck at neckNode and the trunk leaving over trunkEdge: the trunk
+    // may end at any junction on its straight course (a hand that touches the trunk is not
+    // the pelvis), and any two branches at each end may be the limbs (a hand near the hip
+    // joins the ink there). The cheapest goes into best.
+    void read(int neckNode, int trunkEdge, std::optional<Candidate> &best, QString &why,
+              int &limbs) const
+    {
+        const std::vector<char> none(m_graph.edges().size(), 0);
+        const Branch straight = follow(neckNode, trunkEdge, none, false);
+        for (size_t stop = 1; stop < straight.nodes.size(); ++stop) {
+            const int pelvisNode = straight.nodes[stop];
+            if (pelvisNode == neckNode)
+                break;
+            Branch trunk;
+            trunk.nodes.assign(straight.nodes.begin(), straight.nodes.begin() + stop + 1);
+            trunk.edges.assign(straight.edges.begin(), straight.edges.begin() + stop);
+            for (int e : trunk.edges)
+                trunk.length += m_graph.edges()[e].length;
+            readWithTrunk(neckNode, trunk, best, why, limbs);
+        }
+    }
+
+    void readWithTrunk(int neckNode, const Branch &trunkBranch, std::optional<Candidate> &best,
+                       QString &why, int &limbs) const
+    {
+        const int pelvisNode = trunkBranch.end();
+        const Vector2d neck = m_graph.nodes()[neckNode].position;
+        const Vector2d pelvis = m_graph.nodes()[pelvisNode].position;
+        const double trunk = (pelvis - neck).norm();
+        if (trunk < 0.05 * m_scale) {
+            why = tr("no body line found");
+            return;
+        }
+        std::vector<char> used(m_graph.edges().size(), 0);
+        markUsed(trunkBranch, used);
+        const std::vector<Branch> legs = branchesFrom(pelvisNode, used);
+        if (legs.size() < 2) {
+            if (int(legs.size()) >= limbs) {
+                limbs = int(legs.size());
+                why = legs.empty() ? tr("no legs found below the body line")
+                                   : tr("no second leg found");
+            }
+            return;
+        }
+        limbs = std::max(limbs, 2);
+        const double total = m_graph.totalLength();
+        for (size_t a = 0; a < legs.size(); ++a)
+            for (size_t b = a + 1; b < legs.size(); ++b) {
+                std::vector<char> withLegs = used;
+                markUsed(legs[a], withLegs);
+                markUsed(legs[b], withLegs);
+                const std::vector<Branch> up = branchesFrom(neckNode, withLegs);
+                if (up.size() < 2) {
+                    if (limbs <= 2 + int(up.size())) {
+                        limbs = 2 + int(up.size());
+                        why = up.empty() ? tr("no arms found") : tr("no second arm found");
+                    }
+                    continue;
+                }
+                limbs = 4;
+                // Which branch at the neck is the neck line (none, or one), which two the arms.
+                for (int n = -1; n < int(up.size()); ++n)
+                    for (int x = 0; x < int(up.size()); ++x)
+                        for (int y = x + 1; y < int(up.size()); ++y) {
+                            if (x == n || y == n)
+                                continue;
+                            Candidate c;
+                            c.neckNode = neckNode;
+                            c.pelvisNode = pelvisNode;
+                            c.trunk = trunkBranch;
+                            c.legs = {legs[a], legs[b]};
+                            c.arms = {up[size_t(x)], up[size_t(y)]};
+                            if (n >= 0)
+                                c.neck = up[size_t(n)];
+                            c.cost = cost(c, trunk, total);
+                            if (!best || c.cost < best->cost)
+                                best = std::move(c);
+                        }
+            }
+    }
+
+    double cost(const Candidate &c, double trunk, double total) const
+    {
+        const Vector2d neck = m_graph.nodes()[c.neckNode].position;
+        const Vector2d pelvis = m_graph.nodes()[c.pelvisNode].position;
+        std::vector<char> inked(m_graph.edges().size(), 0);
+        for (const Branch *b : {&c.trunk, &c.neck, &c.arms[0], &c.arms[1], &c.legs[0], &c.legs[1]})
+            markUsed(*b, inked);
+        double usedInk = 0;
+        for (size_t e = 0; e < inked.size(); ++e)
+            if (inked[e])
+                usedInk += m_graph.edges()[e].length;
+        double cost = 3.0 * std::max(0.0, total - usedInk) / std::max(total, 1e-9);
+        for (size_t k = 0; k < 2; ++k) {
+            cost += lengthCost(c.legs[k].length, trunk, 0.45, 2.8);
+            cost += lengthCost(c.arms[k].length, trunk, 0.3, 2.4);
+        }
+        // Legs hang below the body and arms do not outgrow them, in most poses.
+        cost += 0.6 * std::max(0.0, (neck.y() - pelvis.y()) / trunk);
+        const double arms = c.arms[0].length + c.arms[1].length;
+        const double legs = c.legs[0].length + c.legs[1].length;
+        cost += 0.5 * std::max(0.0, std::log(arms / std::max(legs, 1e-9)));
+        if (!c.neck.edges.empty()) {
+            // A neck line is short and leaves the trunk upwards.
+            cost += lengthCost(c.neck.length, trunk, 0.0001, 0.6);
+            const Vector2d d = (m_graph.nodes()[c.neck.end()].position - neck).normalized();
+            cost += 0.3 * (1 + d.dot((pelvis - neck).normalized()));
+        }
+        if (m_head) {
+            const Vector2d top =
+                c.neck.edges.empty() ? neck : m_graph.nodes()[c.neck.end()].position;
+            const double gap =
+                std::max(0.0, (top - m_head->centre).norm() - m_head->radius) / m_scale;
+            cost += 4.0 * std::max(0.0, gap - 0.5 * StrokeGraph::kJoinDistance);
+        }
+        return cost;
+    }
+
+    const StrokeGraph &m_graph;
+    double m_scale;
+    std::optional<Head> m_head;
+};
+
+// The ink of a branch from its root to its end.
+std::vector<Vector2d> branchInk(const StrokeGraph &graph, const Branch &b)
+{
+    std::vector<Vector2d> points;
+    for (size_t k = 0; k < b.edges.size(); ++k) {
+        const StrokeGraph::Edge &e = graph.edges()[b.edges[k]];
+        std::vector<Vector2d> p = e.points;
+        if (e.from != b.nodes[k])
+            std::reverse(p.begin(), p.end());
+        points.insert(points.end(), p.begin() + (points.empty() ? 0 : 1), p.end());
+    }
+    return points;
+}
+
+Vector2d alongInk(const std::vector<Vector2d> &points, double fraction)
+{
+    const double target = fraction * ink::length(points);
+    double walked = 0;
+    for (size_t i = 1; i < points.size(); ++i) {
+        const double step = (points[i] - points[i - 1]).norm();
+        if (walked + step >= target && step > 0)
+            return points[i - 1] + (target - walked) / step * (points[i] - points[i - 1]);
+        walked += step;
+    }
+    return points.back();
+}
+
+// The middle joint of a limb: its sharpest bend away from the ends, or, for a limb drawn
+// straight, the place the body's proportions put it.
+Vector2d middleJoint(const StrokeGraph &graph, const Branch &b, double proportion, double scale,
+                     bool &guessed)
+{
+    const std::vector<Vector2d> points = branchInk(graph, b);
+    const double length = ink::length(points);
+    guessed = false;
+    // Bends are read from the ink itself, so a corner inside one stroke and two strokes
+    // meeting at an angle count alike.
+    const std::vector<int> corners =
+        ink::simplified(points, StrokeGraph::kSimplifyDistance * scale);
+    double sharpest = StrokeGraph::kCornerAngle;
+    Vector2d joint(0, 0);
+    std::vector<double> arc{0};
+    for (size_t i = 1; i < points.size(); ++i)
+        arc.push_back(arc.back() + (points[i] - points[i - 1]).norm());
+    for (size_t k = 1; k + 1 < corners.size(); ++k) {
+        const int i = corners[k];
+        const double walkedTo = arc[size_t(i)];
+        if (walkedTo < 0.2 * length || walkedTo > 0.85 * length)
+            continue;
+        const Vector2d in = (points[size_t(i)] - points[size_t(corners[k - 1])]).normalized();
+        const Vector2d out = (points[size_t(corners[k + 1])] - points[size_t(i)]).normalized();
+        const double turn = std::acos(std::clamp(in.dot(out), -1.0, 1.0));
+        if (turn > sharpest) {
+            sharpest = turn;
+            joint = points[size_t(i)];
+        }
+    }
+    if (sharpest > StrokeGraph::kCornerAngle)
+        return joint;
+    guessed = true;
+    return alongInk(points, proportion);
+}
+
+} // namespace
+
+Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &strokes)
+{
+    using R = Result<RecognisedFigure>;
+    Eigen::AlignedBox2d box;
+    for (const Stroke &s : strokes)
+        for (const StrokePoint &p : s.points)
+            if (p.position.allFinite())
+                box.extend(p.position);
+    if (box.isEmpty())
+        return R::failure(tr("nothing is drawn"));
+    const double scale = std::max(box.sizes().x(), box.sizes().y());
+    if (scale < 10)
+        return R::failure(tr("the drawing is too small to read"));
+
+    struct Ink
+    {
+        std::vector<Vector2d> points;
+        Pen pen;
+        double length;
+    };
+    std::vector<Ink> inks;
+    for (const Stroke &s : strokes) {
+        std::vector<Vector2d> raw;
+        for (const StrokePoint &p : s.points)
+            if (p.position.allFinite() && (raw.empty() || (p.position - raw.back()).norm() > 1e-6))
+                raw.push_back(p.position);
+        if (raw.size() < 2)
+            continue;
+        std::vector<Vector2d> points = ink::resampled(raw, scale / 120);
+        const double length = ink::length(points);
+        if (length < 0.025 * scale) // a dot: an eye, a slip of the pen
+            continue;
+        inks.push_back({std::move(points), s.pen, length});
+    }
+
+    // The head: the most head-like stroke.
+    std::optional<Head> head;
+    int headInk = -1;
+    double likeliest = 0;
+    for (int k = 0; k < int(inks.size()); ++k) {
+        Head h;
+        const double likeness = headLikeness(inks[k].points, scale, h);
+        if (likeness > likeliest) {
+            likeliest = likeness;
+            head = h;
+            headInk = k;
+        }
+    }
+    // A nose: a short straight tick leaving the head's outline, which tells where the face is.
+    int facing = 0;
+    int tickInk = -1;
+    if (head) {
+        for (int k = 0; k < int(inks.size()); ++k) {
+            const Ink &t = inks[k];
+            if (k == headInk || t.length > 0.15 * scale || t.length > 1.5 * head->radius)
+                continue;
+            const Vector2d a = t.points.front(), b = t.points.back();
+            if ((b - a).norm() < 0.8 * t.length)
+                continue;
+            const double ra = (a - head->centre).norm(), rb = (b - head->centre).norm();
+            const Vector2d inner = ra < rb ? a : b, outer = ra < rb ? b : a;
+            const double rIn = std::min(ra, rb), rOut = std::max(ra, rb);
+            if (rIn > 1.35 * head->radius || rIn < 0.5 * head->radius || rOut < 1.15 * head->radius)
+                continue;
+            const Vector2d out = (outer - inner).normalized();
+            if (std::abs(out.x()) < 0.5)
+                continue;
+            facing = out.x() > 0 ? 1 : -1;
+            tickInk = k;
+            break;
+        }
+    }
+
+    std::vector<std::vector<Vector2d>> lines;
+    std::vector<Pen> pens;
+    for (int k = 0; k < int(inks.size()); ++k)
+        if (k != headInk && k != tickInk) {
+            lines.push_back(inks[k].points);
+            pens.push_back(inks[k].pen);
+        }
+    if (lines.empty())
+        return R::failure(head ? tr("only a head is drawn") : tr("no lines for a body found"));
+    const StrokeGraph graph(lines, pens, scale);
+    FigureFit fit(graph, scale, head);
+    QString reason = tr("the strokes do not make a stick figure");
+    const std::optional<FigureFit::Candidate> best = fit.best(reason);
+    if (!best)
+        return R::failure(reason);
+
+    RecognisedFigure figure;
+    figure.facing = facing;
+    figure.headDrawn = head.has_value();
+    auto set = [&](StickJoint j, const Vector2d &p) { figure.joints[toIndex(j)] = p; };
+    const Vector2d neck = graph.nodes()[best->neckNode].position;
+    const Vector2d pelvis = graph.nodes()[best->pelvisNode].position;
+    set(StickJoint::Neck, neck);
+    set(StickJoint::LeftShoulder, neck);
+    set(StickJoint::RightShoulder, neck);
+    set(StickJoint::Pelvis, pelvis);
+    set(StickJoint::LeftHip, pelvis);
+    set(StickJoint::RightHip, pelvis);
+    if (head) {
+        set(StickJoint::Head, head->centre);
+    } else if (!best->neck.edges.empty()) {
+        set(StickJoint::Head, graph.nodes()[best->neck.end()].position);
+        figure.guesses << tr("head (not drawn): at the end of the neck line");
+    } else {
+        set(StickJoint::Head, neck + kHeadAboveNeck * (neck - pelvis));
+        figure.guesses << tr("head (not drawn): above the neck");
+    }
+
+    // Which drawn limb of a pair is the figure's left: the left-limb pen says so; without
+    // it the choice is arbitrary (the lifter tries both), made as a front view would show it.
+    auto assign = [&](const std::vector<Branch> &pair, StickJoint leftMiddle,
+                      StickJoint rightMiddle, StickJoint leftEnd, StickJoint rightEnd,
+                      double proportion, const QString &leftName, const QString &rightName,
+                      bool &known) {
+        int left =
+            graph.nodes()[pair[0].end()].position.x() >= graph.nodes()[pair[1].end()].position.x()
+                ? 0
+                : 1;
+        known = false;
+        const double l0 = pair[0].leftInk / std::max(pair[0].length, 1e-9);
+        const double l1 = pair[1].leftInk / std::max(pair[1].length, 1e-9);
+        if (std::max(l0, l1) > 0.5 && std::min(l0, l1) < 0.5) {
+            left = l0 > l1 ? 0 : 1;
+            known = true;
+        }
+        for (int side = 0; side < 2; ++side) {
+            const Branch &b = pair[size_t(side == 0 ? left : 1 - left)];
+            bool guessed = false;
+            set(side == 0 ? leftMiddle : rightMiddle,
+                middleJoint(graph, b, proportion, scale, guessed));
+            set(side == 0 ? leftEnd : rightEnd, graph.edges()[b.edges.back()].inkAt(b.end()));
+            if (guessed)
+                figure.guesses << (side == 0 ? leftName : rightName);
+        }
+    };
+    assign(best->arms, StickJoint::LeftElbow, StickJoint::RightElbow, StickJoint::LeftWrist,
+           StickJoint::RightWrist, kElbowAlongArm,
+           tr("left elbow (straight arm): placed by proportion"),
+           tr("right elbow (straight arm): placed by proportion"), figure.armSidesKnown);
+    assign(best->legs, StickJoint::LeftKnee, StickJoint::RightKnee, StickJoint::LeftAnkle,
+           StickJoint::RightAnkle, kKneeAlongLeg,
+           tr("left knee (straight leg): placed by proportion"),
+           tr("right knee (straight leg): placed by proportion"), figure.legSidesKnown);
+
+    auto at = [&](StickJoint j) { return figure.joints[toIndex(j)]; };
+    const double legs = 0.5 * ((at(StickJoint::LeftKnee) - pelvis).norm() +
+                               (at(StickJoint::LeftAnkle) - at(StickJoint::LeftKnee)).norm() +
+                               (at(StickJoint::RightKnee) - pelvis).norm() +
+                               (at(StickJoint::RightAnkle) - at(StickJoint::RightKnee)).norm());
+    figure.figureHeight = legs + (neck - pelvis).norm() + (at(StickJoint::Head) - neck).norm();
+    figure.confidence = std::exp(-best->cost);
+    return figure;
+}
+
+} // namespace ms

@@ -1,0 +1,40 @@
+#pragma once
+
+#include "Result.h"
+#include "sketch/Sketch.h"
+
+#include <QStringList>
+
+#include <vector>
+
+namespace ms {
+
+// A stick figure read from a drawing.
+struct RecognisedFigure
+{
+    SketchJoints joints{}; // canvas pixels; shoulders at the Neck, hips at the Pelvis
+    double confidence = 0; // 0..1: how well the strokes fit a stick figure
+    // Whether "Left" joints are really the figure's left (from the left-limb pen); otherwise
+    // the left/right labels of each limb pair are arbitrary and the lifter tries both.
+    bool armSidesKnown = false;
+    bool legSidesKnown = false;
+    // The image direction the face points, from a nose tick on the head: -1 left, +1 right,
+    // 0 not drawn.
+    int facing = 0;
+    bool headDrawn = false;
+    double figureHeight = 0; // pixels: legs + trunk + neck, as bodyHeight() measures
+    QStringList guesses;     // what was placed by proportion rather than read ("left elbow")
+};
+
+// Strokes -> labelled 2D stick joints, whatever the stroke order and direction, however the
+// limbs are split over strokes or merged into one, with gaps, overshoots and wobble, with a
+// head drawn as a circle, an open loop, a scribble or not at all (DESIGN.md, "Sketch
+// understanding"). Fails with the reason ("no second leg found") when the strokes are not a
+// stick figure.
+class SketchRecogniser
+{
+public:
+    static Result<RecognisedFigure> recognise(const std::vector<Stroke> &strokes);
+};
+
+} // namespace ms

@@ -1,0 +1,402 @@
+#include "sketch/SketchSynthesiser.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace ms {
+
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+using S = StickJoint;
+
+constexpr double kPi = std::numbers::pi;
+// Of the figure height. Stick figures get a head a little larger than a real one.
+constexpr double kHeadRadius = 0.06;
+// Lines shorter than this (pixels) have no direction a pen could follow: they become dots.
+constexpr double kDotLength = 0.5;
+// Vertices closer than this are one: a zero-length bone inside a stroke has no direction.
+constexpr double kSameVertex = 0.25;
+// A line this long (of the figure height) wobbles fully; shorter ones proportionally less,
+// or a tiny forearm seen end-on would be all wobble.
+constexpr double kFullWobbleLength = 0.15;
+// Bounds the work a pathological camera (a huge figureHeight) can cause.
+constexpr int kMaxSamplesPerLine = 20000;
+
+// A line the hand means to draw through joint positions, before its imperfections.
+struct PlannedLine
+{
+    std::vector<Vec2> vertices;
+    // Whether another stroke meets the first / last vertex: there the pen stops short or runs
+    // past. An extremity (wrist, ankle) has nothing to aim at but itself.
+    bool joinsAtStart = true;
+    bool joinsAtEnd = true;
+
+    void reverse()
+    {
+        std::reverse(vertices.begin(), vertices.end());
+        std::swap(joinsAtStart, joinsAtEnd);
+    }
+};
+
+struct Sample
+{
+    Vec2 position;
+    double time; // ms
+};
+
+// The drawing hand: turns intended lines and curves into recorded pen strokes.
+class Hand
+{
+public:
+    Hand(std::mt19937 &random, const DrawingStyle &style, double figureHeight)
+        : m_random(random), m_style(style), m_height(std::abs(figureHeight)),
+          m_spacing(std::max(0.5, style.pointSpacing))
+    {
+    }
+
+    // Not std::uniform_real_distribution and friends: their output differs between standard
+    // libraries, and the benchmark's queries should be the same on every platform.
+    double uniform(double lo = 0, double hi = 1)
+    {
+        return lo + (hi - lo) * (static_cast<double>(m_random()) / 4294967296.0);
+    }
+    bool chance(double p) { return uniform() < p; }
+    int index(int n) { return std::min(n - 1, static_cast<int>(uniform() * n)); }
+    double gaussian()
+    {
+        const double u = 1.0 - uniform(); // (0, 1]: the log stays finite
+        return std::sqrt(-2.0 * std::log(u)) * std::cos(2 * kPi * uniform());
+    }
+    template <typename T> void shuffle(std::vector<T> &items)
+    {
+        for (int i = static_cast<int>(items.size()) - 1; i > 0; --i)
+            std::swap(items[static_cast<size_t>(i)], items[static_cast<size_t>(index(i + 1))]);
+    }
+
+    Stroke line(const PlannedLine &plan)
+    {
+        std::vector<Vec2> points;
+        for (const Vec2 &v : plan.vertices)
+            if (points.empty() || (v - points.back()).norm() > kSameVertex)
+                points.push_back(v);
+        // A collapsed last bone still ends where it was meant to.
+        if (points.size() > 1 && (plan.vertices.back() - points.back()).norm() > 0)
+            points.back() = plan.vertices.back();
+        double length = 0;
+        for (size_t i = 1; i < points.size(); ++i)
+            length += (points[i] - points[i - 1]).norm();
+        if (points.size() < 2 || length < kDotLength)
+            return dot(plan.vertices.front());
+
+        // Where strokes meet, the pen stops short of the joint or runs past it. The gap never
+        // eats more than a third of the bone, so a short bone keeps some ink.
+        const auto adjustEnd = [&](Vec2 &end, const Vec2 &next) {
+            const double boneLength = (next - end).norm();
+            const Vec2 inward = (next - end) / boneLength;
+            if (chance(0.5))
+                end += inward * std::min(uniform() * m_style.gap * m_height, boneLength / 3);
+            else
+                end -= inward * uniform() * m_style.overshoot * m_height;
+        };
+        const Vec2 second = points[1], secondLast = points[points.size() - 2];
+        if (plan.joinsAtStart)
+            adjustEnd(points.front(), second);
+        if (plan.joinsAtEnd)
+            adjustEnd(points.back(), secondLast);
+        return finish(trace(points));
+    }
+
+    Stroke circle(const Vec2 &centre, double radius, double sweep)
+    {
+        const double start = uniform(0, 2 * kPi), turn = chance(0.5) ? 1 : -1;
+        // A hand-drawn circle is a little oval, and does not come back to its own radius.
+        const double oval = uniform(0, 0.07), ovalAngle = uniform(0, kPi);
+        const double spiral = uniform(-0.06, 0.06);
+        const double arc = radius * sweep;
+        const int count =
+            std::clamp(static_cast<int>(std::lround(arc / m_spacing)), 8, kMaxSamplesPerLine);
+        const double duration = std::max(arc / speed(), 30.0), evenness = uniform(0.45, 0.75);
+        std::vector<Sample> samples;
+        for (int k = 0; k <= count; ++k) {
+            const double t = static_cast<double>(k) / count, s = ease(t, evenness);
+            const double angle = start + turn * sweep * s;
+            const double r = radius * (1 + oval * std::cos(2 * (angle - ovalAngle)) + spiral * s);
+            samples.push_back({centre + r * Vec2(std::cos(angle), std::sin(angle)), duration * t});
+        }
+        return finish(samples);
+    }
+
+    // Back-and-forth passes across the head disc, as one fills a head in.
+    Stroke scribble(const Vec2 &centre, double radius)
+    {
+        const double angle = uniform(0, kPi);
+        const Vec2 along(std::cos(angle), std::sin(angle)), across(-along.y(), along.x());
+        const double fill = 0.9 * radius;
+        if (fill < kDotLength)
+            return dot(centre);
+        const int passes = 6 + index(5);
+        std::vector<Vec2> points;
+        for (int k = 0; k < passes; ++k) {
+            const double offset =
+                fill * std::clamp(-0.8 + 1.6 * k / (passes - 1) + uniform(-0.08, 0.08), -0.9, 0.9);
+            const double half =
+                std::sqrt(std::max(0.0, fill * fill - offset * offset)) * uniform(0.8, 1.0);
+            const double side = k % 2 == 0 ? 1 : -1;
+            points.push_back(centre + across * offset - side * half * along);
+            points.push_back(centre + across * offset + side * half * along);
+        }
+        return finish(trace(points));
+    }
+
+    Stroke dot(const Vec2 &at)
+    {
+        const int count = 3 + index(3);
+        const double radius = uniform(0.2, 0.8), start = uniform(0, 2 * kPi);
+        std::vector<Sample> samples;
+        double time = 0;
+        for (int k = 0; k < count; ++k) {
+            const double angle = start + 2.3 * k;
+            samples.push_back({at + radius * Vec2(std::cos(angle), std::sin(angle)), time});
+            time += uniform(6, 10);
+        }
+        return finish(samples);
+    }
+
+private:
+    // Pixels per millisecond: a pen at 300-800 px/s.
+    double speed() { return uniform(0.3, 0.8); }
+
+    // Progress along a movement over its time: slow at both ends, fastest in the middle
+    // (minimum jerk), mixed with constant speed so the middle samples stay close together.
+    static double ease(double t, double evenness)
+    {
+        const double jerk = t * t * t * (10 - 15 * t + 6 * t * t);
+        return evenness * t + (1 - evenness) * jerk;
+    }
+
+    // Samples a polyline, each segment one movement that slows into the next vertex, with a
+    // smooth sideways wobble that is zero at bends (the pen turns at the joint) but may leave
+    // the stroke's two ends a little off the line's axis.
+    std::vector<Sample> trace(const std::vector<Vec2> &points)
+    {
+        const double amplitude = m_style.wobble * m_height;
+        const double pixelsPerMs = speed(), evenness = uniform(0.35, 0.65);
+        const double startOffset = uniform(-0.35, 0.35), endOffset = uniform(-0.35, 0.35);
+        std::vector<Sample> samples;
+        double time = 0;
+        const size_t last = points.size() - 2;
+        for (size_t i = 0; i + 1 < points.size(); ++i) {
+            const Vec2 a = points[i], b = points[i + 1];
+            const double length = (b - a).norm();
+            if (length <= 0)
+                continue;
+            const Vec2 direction = (b - a) / length, normal(-direction.y(), direction.x());
+            const double scale =
+                amplitude * std::min(1.0, length / (kFullWobbleLength * m_height + 1e-9));
+            // Low sine harmonics pinned at both ends: a bow, an S and a ripple. With the end
+            // offsets their weights add up to at most 1, so the wobble stays within amplitude.
+            const double bow = uniform(-0.35, 0.35), s = uniform(-0.2, 0.2),
+                         ripple = uniform(-0.1, 0.1);
+            const double e0 = i == 0 ? startOffset : 0, e1 = i == last ? endOffset : 0;
+            const auto at = [&](double u) -> Vec2 {
+                const double w = e0 * (1 - u) + e1 * u + bow * std::sin(kPi * u) +
+                                 s * std::sin(2 * kPi * u) + ripple * std::sin(3 * kPi * u);
+                return a + direction * (length * u) + normal * (scale * w);
+            };
+            const int count = std::clamp(static_cast<int>(std::lround(length / m_spacing)), 1,
+                                         kMaxSamplesPerLine);
+            const double step = std::max(length / pixelsPerMs / count, 1.0);
+            if (samples.empty())
+                samples.push_back({at(0), 0});
+            for (int k = 1; k <= count; ++k) {
+                time += step;
+                samples.push_back({at(ease(static_cast<double>(k) / count, evenness)), time});
+            }
+        }
+        if (samples.empty()) // only zero-length segments: the pen touched down once
+            samples.push_back({points.front(), 0});
+        return samples;
+    }
+
+    // Adds the hand's tremor (small, but correlated from point to point, not white noise) and
+    // the pen's pressure, which rises at the start of a stroke and lifts at its end.
+    Stroke finish(const std::vector<Sample> &samples)
+    {
+        const double limit = m_style.jitter * m_height;
+        const double base = uniform(0.5, 0.85), drift = uniform(-0.08, 0.08);
+        const double duration = samples.empty() ? 0 : samples.back().time;
+        Stroke stroke;
+        stroke.points.reserve(samples.size());
+        Vec2 tremor(0, 0);
+        for (const Sample &sample : samples) {
+            tremor = 0.8 * tremor + 0.3 * limit * Vec2(gaussian(), gaussian());
+            if (tremor.norm() > limit)
+                tremor *= limit / tremor.norm();
+            const double t = duration > 0 ? sample.time / duration : 0.5;
+            StrokePoint point;
+            point.position = sample.position + tremor;
+            point.time = sample.time;
+            point.pressure =
+                std::clamp(base * (0.65 + 0.35 * std::sin(kPi * t)) + drift * t, 0.3, 1.0);
+            stroke.points.push_back(point);
+        }
+        return stroke;
+    }
+
+    std::mt19937 &m_random;
+    const DrawingStyle &m_style;
+    double m_height;
+    double m_spacing;
+};
+
+HeadStyle pickHead(Hand &hand, const std::array<double, 4> &weights)
+{
+    double total = 0;
+    for (double w : weights)
+        total += std::max(0.0, w);
+    if (!(total > 0))
+        return HeadStyle::Circle;
+    double pick = hand.uniform(0, total);
+    for (int k = 0; k < 4; ++k) {
+        pick -= std::max(0.0, weights[static_cast<size_t>(k)]);
+        if (pick < 0)
+            return static_cast<HeadStyle>(k);
+    }
+    return HeadStyle::Circle; // rounding left pick at exactly 0
+}
+
+} // namespace
+
+SketchSynthesiser::SketchSynthesiser(quint32 seed, DrawingStyle style)
+    : m_style(style), m_random(seed)
+{
+}
+
+SketchJoints SketchSynthesiser::project(const StickPose &bodyPose, const SketchCamera &camera)
+{
+    const double cy = std::cos(camera.yaw), sy = std::sin(camera.yaw);
+    const double cp = std::cos(camera.pitch), sp = std::sin(camera.pitch);
+    // The camera sits at d = (sy cp, sp, cy cp) looking back at the figure; right = up x d
+    // keeps the image un-mirrored, and up is world up tilted towards the viewer by the pitch.
+    const Eigen::Vector3d right(cy, 0, -sy);
+    const Eigen::Vector3d up(-sy * sp, cp, -cy * sp);
+    const Eigen::Vector3d pelvis = bodyPose[toIndex(S::Pelvis)];
+    SketchJoints joints;
+    StickPose drawn = bodyPose;
+    const Eigen::Vector3d neck = bodyPose[toIndex(S::Neck)];
+    const Eigen::Vector3d towardsHead = bodyPose[toIndex(S::Head)] - neck;
+    if (towardsHead.norm() > 1e-9)
+        drawn[toIndex(S::Head)] = neck + towardsHead.normalized() * kDrawnHeadDistance;
+    for (int k = 0; k < kStickJointCount; ++k) {
+        const Eigen::Vector3d p = drawn[static_cast<size_t>(k)] - pelvis;
+        joints[static_cast<size_t>(k)] =
+            camera.centre + camera.figureHeight * Vec2(p.dot(right), -p.dot(up));
+    }
+    joints[toIndex(S::LeftShoulder)] = joints[toIndex(S::RightShoulder)] = joints[toIndex(S::Neck)];
+    joints[toIndex(S::LeftHip)] = joints[toIndex(S::RightHip)] = joints[toIndex(S::Pelvis)];
+    return joints;
+}
+
+SynthesisedKeyframe SketchSynthesiser::draw(const StickPose &bodyPose, const SketchCamera &camera)
+{
+    SynthesisedKeyframe out;
+    out.joints = project(bodyPose, camera);
+    const auto j = [&](S joint) { return out.joints[toIndex(joint)]; };
+    const double height = std::abs(camera.figureHeight);
+    Hand hand(m_random, m_style, height);
+
+    out.head = pickHead(hand, m_style.headStyles);
+    const double radius = kHeadRadius * height * hand.uniform(0.85, 1.15);
+    // Nobody centres a head circle exactly on the neck's line.
+    const double slip = 0.3 * m_style.wobble * height, slipAngle = hand.uniform(0, 2 * kPi);
+    const Vec2 headCentre = j(S::Head) + slip * Vec2(std::cos(slipAngle), std::sin(slipAngle));
+    const Vec2 towardsNeck = j(S::Neck) - headCentre;
+    const bool neckLine =
+        out.head != HeadStyle::None && towardsNeck.norm() > radius + std::max(1.0, 0.015 * height);
+    const Vec2 neckEdge =
+        neckLine ? Vec2(headCentre + towardsNeck.normalized() * radius) : j(S::Neck);
+
+    std::vector<PlannedLine> lines;
+    const double split = m_style.splitChance, merge = m_style.mergeChance;
+    // From the limb's root (Neck or Pelvis) through the elbow/knee to the extremity: one
+    // stroke, or two broken at the middle joint.
+    const auto limb = [&](const Vec2 &root, S middle, S end) -> std::vector<PlannedLine> {
+        if (hand.chance(split))
+            return {{{root, j(middle)}, true, true}, {{j(middle), j(end)}, true, false}};
+        return {{{root, j(middle), j(end)}, true, false}};
+    };
+    const auto append = [&](const std::vector<PlannedLine> &more) {
+        lines.insert(lines.end(), more.begin(), more.end());
+    };
+
+    if (hand.chance(merge)) {
+        lines.push_back(
+            {{j(S::LeftWrist), j(S::LeftElbow), j(S::Neck), j(S::RightElbow), j(S::RightWrist)},
+             false,
+             false});
+    } else {
+        append(limb(j(S::Neck), S::LeftElbow, S::LeftWrist));
+        append(limb(j(S::Neck), S::RightElbow, S::RightWrist));
+    }
+
+    // Every line that carries the trunk starts at the neck, so the neck line can be put in
+    // front of it.
+    const PlannedLine trunk{{j(S::Neck), j(S::Pelvis)}, true, true};
+    size_t trunkLine = 0;
+    if (hand.chance(merge)) {
+        lines.push_back(
+            {{j(S::LeftAnkle), j(S::LeftKnee), j(S::Pelvis), j(S::RightKnee), j(S::RightAnkle)},
+             false,
+             false});
+        trunkLine = lines.size();
+        lines.push_back(trunk);
+    } else {
+        std::vector<PlannedLine> legs[2] = {limb(j(S::Pelvis), S::LeftKnee, S::LeftAnkle),
+                                            limb(j(S::Pelvis), S::RightKnee, S::RightAnkle)};
+        if (hand.chance(merge)) {
+            const int side = hand.index(2);
+            auto &upper = legs[side].front().vertices;
+            upper.insert(upper.begin(), j(S::Neck));
+            trunkLine = lines.size() + (side == 1 ? legs[0].size() : 0);
+        } else {
+            trunkLine = lines.size();
+            lines.push_back(trunk);
+        }
+        append(legs[0]);
+        append(legs[1]);
+    }
+    if (neckLine) {
+        if (hand.chance(merge)) {
+            auto &up = lines[trunkLine].vertices;
+            up.insert(up.begin(), neckEdge);
+        } else {
+            lines.push_back({{j(S::Neck), neckEdge}, true, true});
+        }
+    }
+
+    for (PlannedLine &line : lines) {
+        if (hand.chance(0.5))
+            line.reverse();
+        out.strokes.push_back(hand.line(line));
+    }
+    switch (out.head) {
+    case HeadStyle::Circle:
+        out.strokes.push_back(
+            hand.circle(headCentre, radius, 2 * kPi + hand.uniform(10, 40) * kPi / 180));
+        break;
+    case HeadStyle::OpenLoop:
+        out.strokes.push_back(hand.circle(headCentre, radius, hand.uniform(280, 320) * kPi / 180));
+        break;
+    case HeadStyle::Scribble:
+        out.strokes.push_back(hand.scribble(headCentre, radius));
+        break;
+    case HeadStyle::None:
+        break;
+    }
+    hand.shuffle(out.strokes);
+    return out;
+}
+
+} // namespace ms

@@ -1,0 +1,68 @@
+#pragma once
+
+#include "sketch/Sketch.h"
+
+#include <QtGlobal>
+
+#include <random>
+
+namespace ms {
+
+// Where the drawer stands. yaw 0 looks at the figure's front, yaw pi/2 at its left side
+// (the camera sits on the body's +x), pi at its back; pitch > 0 looks down from above.
+// Projection is orthographic: the figure is drawn figureHeight pixels tall (its body height)
+// with the pelvis at `centre`.
+struct SketchCamera
+{
+    double yaw = 0;   // radians
+    double pitch = 0; // radians
+    double figureHeight = 300;
+    Eigen::Vector2d centre{200, 220};
+};
+
+enum class HeadStyle { Circle, OpenLoop, Scribble, None };
+
+// How messy the hand is. Lengths are fractions of the figure height; chances are 0..1.
+struct DrawingStyle
+{
+    double jitter = 0.006;     // high-frequency noise of each point
+    double wobble = 0.012;     // slow sideways drift along a line
+    double gap = 0.03;         // at most this far short of a joint
+    double overshoot = 0.03;   // at most this far past a joint
+    double splitChance = 0.3;  // a limb drawn as two strokes, broken at the elbow or knee
+    double mergeChance = 0.35; // both legs as one inverted V, both arms as one line, ...
+    // Relative likelihoods of the head styles, in HeadStyle order.
+    std::array<double, 4> headStyles{0.55, 0.2, 0.15, 0.1};
+    double pointSpacing = 4; // pixels between recorded points
+};
+
+// One drawn keyframe and the truth it was drawn from.
+struct SynthesisedKeyframe
+{
+    std::vector<Stroke> strokes;
+    SketchJoints joints; // projected stick joints (shoulders at the Neck, hips at the Pelvis)
+    HeadStyle head = HeadStyle::Circle;
+};
+
+// Draws a 3D pose as a person would: random stroke order and direction, limbs split or
+// merged into one stroke, wobble, jitter, gaps and overshoot at the joints, several head
+// styles. Used by tests and the retrieval benchmark; the same seed draws the same strokes.
+class SketchSynthesiser
+{
+public:
+    explicit SketchSynthesiser(quint32 seed, DrawingStyle style = {});
+
+    // bodyPose: body frame (x left, y up, z forward, pelvis at the origin, body height 1),
+    // as MotionDatabase keeps keyframe poses.
+    SynthesisedKeyframe draw(const StickPose &bodyPose, const SketchCamera &camera);
+
+    // The canvas position of every stick joint, shoulders at the Neck and hips at the Pelvis,
+    // the Head where a drawn head's centre goes (kDrawnHeadDistance from the neck).
+    static SketchJoints project(const StickPose &bodyPose, const SketchCamera &camera);
+
+private:
+    DrawingStyle m_style;
+    std::mt19937 m_random;
+};
+
+} // namespace ms

@@ -1,0 +1,401 @@
+#include "sketch/StrokeGraph.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace ms {
+
+using Eigen::Vector2d;
+
+namespace ink {
+
+double length(const std::vector<Vector2d> &points)
+{
+    double total = 0;
+    for (size_t i = 1; i < points.size(); ++i)
+        total += (points[i] - points[i - 1]).norm();
+    return total;
+}
+
+std::vector<Vector2d> resampled(const std::vector<Vector2d> &points, double spacing)
+{
+    if (points.size() < 2 || spacing <= 0)
+        return points;
+    std::vector<Vector2d> even{points.front()};
+    double carried = 0; // ink since the last emitted point
+    for (size_t i = 1; i < points.size(); ++i) {
+        Vector2d a = points[i - 1];
+        const Vector2d b = points[i];
+        double step = (b - a).norm();
+        while (carried + step >= spacing) {
+            const double t = (spacing - carried) / step;
+            a = a + t * (b - a);
+            even.push_back(a);
+            step = (b - a).norm();
+            carried = 0;
+        }
+        carried += step;
+    }
+    if ((even.back() - points.back()).norm() > 0.25 * spacing)
+        even.push_back(points.back());
+    // A short moving average takes out the tremor; the ends stay where the pen went down
+    // and came up, since those are where joints are.
+    std::vector<Vector2d> smooth = even;
+    const int radius = 2;
+    for (int i = 1; i + 1 < int(even.size()); ++i) {
+        const int r = std::min({radius, i, int(even.size()) - 1 - i});
+        Vector2d sum = Vector2d::Zero();
+        for (int k = -r; k <= r; ++k)
+            sum += even[i + k];
+        smooth[i] = sum / (2 * r + 1);
+    }
+    return smooth;
+}
+
+std::vector<int> simplified(const std::vector<Vector2d> &points, double tolerance)
+{
+    const int n = int(points.size());
+    if (n <= 2) {
+        std::vector<int> all(n);
+        std::iota(all.begin(), all.end(), 0);
+        return all;
+    }
+    std::vector<char> keep(n, 0);
+    keep[0] = keep[n - 1] = 1;
+    std::vector<std::pair<int, int>> stack{{0, n - 1}};
+    while (!stack.empty()) {
+        const auto [a, b] = stack.back();
+        stack.pop_back();
+        const Vector2d ab = points[b] - points[a];
+        const double abLength = ab.norm();
+        double worst = 0;
+        int at = -1;
+        for (int i = a + 1; i < b; ++i) {
+            const Vector2d ap = points[i] - points[a];
+            const double d = abLength > 1e-9
+                                 ? std::abs(ab.x() * ap.y() - ab.y() * ap.x()) / abLength
+                                 : ap.norm();
+            if (d > worst) {
+                worst = d;
+                at = i;
+            }
+        }
+        if (at >= 0 && worst > tolerance) {
+            keep[at] = 1;
+            stack.push_back({a, at});
+            stack.push_back({at, b});
+        }
+    }
+    std::vector<int> kept;
+    for (int i = 0; i < n; ++i)
+        if (keep[i])
+            kept.push_back(i);
+    return kept;
+}
+
+} // namespace ink
+
+namespace {
+
+struct Line
+{
+    std::vector<Vector2d> points; // simplified
+    std::vector<double> arc;      // arc length at each point
+    Pen pen = Pen::Body;
+    double length() const { return arc.empty() ? 0 : arc.back(); }
+
+    Vector2d at(double s) const
+    {
+        if (s <= 0)
+            return points.front();
+        if (s >= length())
+            return points.back();
+        const size_t i = size_t(std::upper_bound(arc.begin(), arc.end(), s) - arc.begin());
+        const double t = (s - arc[i - 1]) / std::max(1e-12, arc[i] - arc[i - 1]);
+        return points[i - 1] + t * (points[i] - points[i - 1]);
+    }
+
+    // Arc position and distance of the point of the line nearest to q.
+    std::pair<double, double> nearest(const Vector2d &q) const
+    {
+        double bestS = 0, best = (q - points.front()).norm();
+        for (size_t i = 1; i < points.size(); ++i) {
+            const Vector2d d = points[i] - points[i - 1];
+            const double len2 = d.squaredNorm();
+            const double t = len2 > 0 ? std::clamp((q - points[i - 1]).dot(d) / len2, 0.0, 1.0) : 0;
+            const double dist = (q - (points[i - 1] + t * d)).norm();
+            if (dist < best) {
+                best = dist;
+                bestS = arc[i - 1] + t * (arc[i] - arc[i - 1]);
+            }
+        }
+        return {bestS, best};
+    }
+};
+
+struct Cut
+{
+    int line = 0;
+    double arc = 0;
+    Vector2d position{0, 0};
+    bool end = false; // where the pen went down or came up
+    double turn = 0;  // corner angle, 0 for crossings and ends
+};
+
+class Cuts
+{
+public:
+    int add(const std::vector<Line> &lines, int line, double arc, bool end, double reuseWithin,
+            double turn = 0)
+    {
+        for (int id : m_byLine[line])
+            if (std::abs(m_cuts[id].arc - arc) <= reuseWithin) {
+                m_cuts[id].turn = std::max(m_cuts[id].turn, turn);
+                return id;
+            }
+        m_cuts.push_back({line, arc, lines[line].at(arc), end, turn});
+        m_parent.push_back(int(m_parent.size()));
+        m_byLine[line].push_back(int(m_cuts.size()) - 1);
+        return int(m_cuts.size()) - 1;
+    }
+    void join(int a, int b) { m_parent[root(a)] = root(b); }
+    int root(int a)
+    {
+        while (m_parent[a] != a)
+            a = m_parent[a] = m_parent[m_parent[a]];
+        return a;
+    }
+    void resize(size_t lines) { m_byLine.resize(lines); }
+    const std::vector<int> &onLine(int line) const { return m_byLine[line]; }
+    const Cut &operator[](int id) const { return m_cuts[id]; }
+    int size() const { return int(m_cuts.size()); }
+
+private:
+    std::vector<Cut> m_cuts;
+    std::vector<int> m_parent;
+    std::vector<std::vector<int>> m_byLine;
+};
+
+bool segmentsCross(const Vector2d &a, const Vector2d &b, const Vector2d &c, const Vector2d &d,
+                   double &t, double &u)
+{
+    const Vector2d r = b - a, s = d - c;
+    const double denominator = r.x() * s.y() - r.y() * s.x();
+    if (std::abs(denominator) < 1e-12)
+        return false;
+    const Vector2d ac = c - a;
+    t = (ac.x() * s.y() - ac.y() * s.x()) / denominator;
+    u = (ac.x() * r.y() - ac.y() * r.x()) / denominator;
+    return t >= 0 && t <= 1 && u >= 0 && u <= 1;
+}
+
+} // namespace
+
+StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
+                         const std::vector<Pen> &pens, double scale)
+{
+    const double join = kJoinDistance * scale;
+    std::vector<Line> lines;
+    for (size_t k = 0; k < input.size(); ++k) {
+        if (input[k].size() < 2)
+            continue;
+        Line line;
+        for (int i : ink::simplified(input[k], kSimplifyDistance * scale))
+            line.points.push_back(input[k][i]);
+        line.arc.push_back(0);
+        for (size_t i = 1; i < line.points.size(); ++i)
+            line.arc.push_back(line.arc.back() + (line.points[i] - line.points[i - 1]).norm());
+        line.pen = k < pens.size() ? pens[k] : Pen::Body;
+        if (line.length() > 0)
+            lines.push_back(std::move(line));
+    }
+
+    Cuts cuts;
+    cuts.resize(lines.size());
+    std::vector<int> ends;
+    for (int l = 0; l < int(lines.size()); ++l) {
+        const Line &line = lines[l];
+        ends.push_back(cuts.add(lines, l, 0, true, 0));
+        ends.push_back(cuts.add(lines, l, line.length(), true, 0));
+        for (size_t i = 1; i + 1 < line.points.size(); ++i) {
+            const Vector2d in = (line.points[i] - line.points[i - 1]).normalized();
+            const Vector2d out = (line.points[i + 1] - line.points[i]).normalized();
+            const double turn = std::acos(std::clamp(in.dot(out), -1.0, 1.0));
+            if (turn > kCornerAngle)
+                cuts.add(lines, l, line.arc[i], false, 0, turn);
+        }
+    }
+
+    // Crossings: both arms drawn as one line over the trunk, a neck line through the arms.
+    for (int l = 0; l < int(lines.size()); ++l)
+        for (int m = l; m < int(lines.size()); ++m)
+            for (size_t i = 1; i < lines[l].points.size(); ++i)
+                for (size_t j = (l == m ? i + 2 : 1); j < lines[m].points.size(); ++j) {
+                    double t = 0, u = 0;
+                    if (!segmentsCross(lines[l].points[i - 1], lines[l].points[i],
+                                       lines[m].points[j - 1], lines[m].points[j], t, u))
+                        continue;
+                    const double s1 =
+                        lines[l].arc[i - 1] + t * (lines[l].arc[i] - lines[l].arc[i - 1]);
+                    const double s2 =
+                        lines[m].arc[j - 1] + u * (lines[m].arc[j] - lines[m].arc[j - 1]);
+                    cuts.join(cuts.add(lines, l, s1, false, 0.5 * join),
+                              cuts.add(lines, m, s2, false, 0.5 * join));
+                }
+
+    // Ends that stop near other ink: a gap or an overshoot at a joint, or a limb that starts
+    // on the trunk. Each end joins the nearest ink of another line.
+    for (int id : ends) {
+        const Cut end = cuts[id];
+        int bestLine = -1;
+        double bestArc = 0, bestDistance = join;
+        for (int m = 0; m < int(lines.size()); ++m) {
+            if (m == end.line)
+                continue;
+            const auto [arc, distance] = lines[m].nearest(end.position);
+            if (distance < bestDistance) {
+                bestDistance = distance;
+                bestLine = m;
+                bestArc = arc;
+            }
+        }
+        if (bestLine < 0)
+            continue;
+        // Ends meet ends across a wider gap than an end meets the side of a line: a hand
+        // next to the hip is not a limb starting there.
+        const Line &target = lines[bestLine];
+        const bool nearEnd = bestArc < join || bestArc > target.length() - join;
+        if (!nearEnd && bestDistance > kTouchDistance * scale)
+            continue;
+        // Snap to a line end or corner that is close, rather than splitting next to it.
+        int snap = -1;
+        double snapDistance = join;
+        for (int other : cuts.onLine(bestLine)) {
+            const double d = (cuts[other].position - end.position).norm();
+            if (d < snapDistance && std::abs(cuts[other].arc - bestArc) < join) {
+                snapDistance = d;
+                snap = other;
+            }
+        }
+        if (snap < 0)
+            snap = cuts.add(lines, bestLine, bestArc, false, 0.25 * join);
+        cuts.join(id, snap);
+    }
+
+    // One node per group of cuts. It sits where lines really meet (a crossing, the point an
+    // end was joined to) rather than at a loose end that stopped short.
+    std::vector<int> nodeOfRoot(size_t(cuts.size()), -1);
+    std::vector<int> nodeOfCut(size_t(cuts.size()));
+    std::vector<Vector2d> innerSum, endSum;
+    std::vector<int> innerCount, endCount;
+    for (int id = 0; id < cuts.size(); ++id) {
+        const int r = cuts.root(id);
+        if (nodeOfRoot[r] < 0) {
+            nodeOfRoot[r] = int(m_nodes.size());
+            m_nodes.emplace_back();
+            innerSum.push_back(Vector2d::Zero());
+            endSum.push_back(Vector2d::Zero());
+            innerCount.push_back(0);
+            endCount.push_back(0);
+        }
+        const int n = nodeOfCut[id] = nodeOfRoot[r];
+        if (cuts[id].end) {
+            endSum[n] += cuts[id].position;
+            ++endCount[n];
+        } else {
+            innerSum[n] += cuts[id].position;
+            ++innerCount[n];
+        }
+        m_nodes[n].turn = std::max(m_nodes[n].turn, cuts[id].turn);
+    }
+    for (size_t n = 0; n < m_nodes.size(); ++n)
+        m_nodes[n].position = innerCount[n] ? Vector2d(innerSum[n] / innerCount[n])
+                                            : Vector2d(endSum[n] / std::max(1, endCount[n]));
+
+    for (int l = 0; l < int(lines.size()); ++l) {
+        std::vector<int> onLine = cuts.onLine(l);
+        std::sort(onLine.begin(), onLine.end(),
+                  [&](int a, int b) { return cuts[a].arc < cuts[b].arc; });
+        for (size_t k = 1; k < onLine.size(); ++k) {
+            const Cut &a = cuts[onLine[k - 1]], &b = cuts[onLine[k]];
+            Edge edge;
+            edge.from = nodeOfCut[onLine[k - 1]];
+            edge.to = nodeOfCut[onLine[k]];
+            edge.pen = lines[l].pen;
+            edge.inkFrom = a.position;
+            edge.inkTo = b.position;
+            edge.points.push_back(m_nodes[edge.from].position);
+            for (size_t i = 0; i < lines[l].points.size(); ++i)
+                if (lines[l].arc[i] > a.arc && lines[l].arc[i] < b.arc)
+                    edge.points.push_back(lines[l].points[i]);
+            edge.points.push_back(m_nodes[edge.to].position);
+            edge.length = ink::length(edge.points);
+            // A stub between two cuts of one node is an overshoot past the joint.
+            if (edge.from == edge.to && edge.length < 0.25 * scale)
+                continue;
+            if (edge.length < 1e-9)
+                continue;
+            m_edges.push_back(std::move(edge));
+        }
+    }
+
+    // Overshoot stubs: short dead ends off a junction that carries the real lines.
+    auto rebuild = [this] {
+        for (Node &node : m_nodes)
+            node.edges.clear();
+        for (int e = 0; e < int(m_edges.size()); ++e) {
+            m_nodes[m_edges[e].from].edges.push_back(e);
+            if (m_edges[e].to != m_edges[e].from)
+                m_nodes[m_edges[e].to].edges.push_back(e);
+        }
+    };
+    rebuild();
+    for (bool removed = true; removed;) {
+        removed = false;
+        for (int e = 0; e < int(m_edges.size()); ++e) {
+            const Edge &edge = m_edges[e];
+            const int leaf = degree(edge.from) == 1 ? edge.from
+                             : degree(edge.to) == 1 ? edge.to
+                                                    : -1;
+            if (leaf < 0 || edge.length > kOvershootStub * scale || degree(edge.other(leaf)) < 3)
+                continue;
+            m_edges.erase(m_edges.begin() + e);
+            rebuild();
+            removed = true;
+            break;
+        }
+    }
+}
+
+double StrokeGraph::totalLength() const
+{
+    double total = 0;
+    for (const Edge &edge : m_edges)
+        total += edge.length;
+    return total;
+}
+
+Vector2d StrokeGraph::direction(int e, int node) const
+{
+    const Edge &edge = m_edges[e];
+    const bool forward = edge.from == node;
+    const Vector2d start = forward ? edge.points.front() : edge.points.back();
+    // Far enough along to be past a joint's untidy start, near enough to be this bone.
+    const double reach = 0.5 * edge.length;
+    double walked = 0;
+    Vector2d previous = start;
+    for (size_t k = 1; k < edge.points.size(); ++k) {
+        const Vector2d p = forward ? edge.points[k] : edge.points[edge.points.size() - 1 - k];
+        walked += (p - previous).norm();
+        previous = p;
+        if (walked >= reach)
+            break;
+    }
+    const Vector2d d = previous - start;
+    return d.norm() > 1e-9 ? Vector2d(d.normalized()) : Vector2d(0, 1);
+}
+
+} // namespace ms
