@@ -143,6 +143,7 @@ int main(int argc, char *argv[])
     Scores all[ModeCount][3], allMerged[ModeCount][3];
     Scores byView[ModeCount][3]; // front, side, back
     std::vector<double> recogniseTimes, liftTimes;
+    QMap<QString, int> failureReasons;
     std::mt19937 random(2027);
     for (int qi : queries) {
         const DatabaseMotion &source = db->motion(qi);
@@ -179,6 +180,7 @@ int main(int argc, char *argv[])
             recogniseTimes.push_back(recogniseMs);
             if (!figure) {
                 ++failures;
+                ++failureReasons[figure.error()];
                 continue;
             }
             errorSum += jointError(*figure, drawn.joints, camera.figureHeight);
@@ -260,6 +262,8 @@ int main(int argc, char *argv[])
     };
     std::printf("\nPer keyframe: recognition %.2f ms median, lifting %.2f ms median\n",
                 median(recogniseTimes), median(liftTimes));
+    for (auto it = failureReasons.cbegin(); it != failureReasons.cend(); ++it)
+        std::printf("Not recognised %d times: %s\n", it.value(), qPrintable(it.key()));
     std::printf("Sketch-pipeline P@10 / true-3D P@10 (all, strict): %.3f; merged: %.3f\n",
                 all[Sketched][0].p10 / std::max(1e-9, all[TruePoses][0].p10),
                 allMerged[Sketched][0].p10 / std::max(1e-9, allMerged[TruePoses][0].p10));

@@ -1,11 +1,846 @@
+// The recogniser reads stick figures as people draw them: the hand-drawn files of every
+// drawing style land on their expected joints, the stroke order and direction do not matter,
+// non-figures fail with a reason, and figures synthesised from many poses and views are read
+// back within a few percent of their height. Hostile input returns instead of crashing.
+
+#include "TestData.h"
+#include "database/MotionDatabase.h"
+#include "database/MotionIndexer.h"
+#include "sketch/SketchFile.h"
+#include "sketch/SketchRecogniser.h"
+#include "sketch/SketchSynthesiser.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
 #include <QTest>
 
-class Placeholder : public QObject
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+
+using namespace ms;
+using S = StickJoint;
+using Vec2 = Eigen::Vector2d;
+using Vec3 = Eigen::Vector3d;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+const QString kSketchDir = QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/sketches");
+
+// The joints a drawing has; shoulders and hips coincide with the Neck and the Pelvis.
+constexpr S kDrawn[] = {S::Head,       S::Neck,      S::Pelvis,     S::LeftElbow,
+                        S::RightElbow, S::LeftWrist, S::RightWrist, S::LeftKnee,
+                        S::RightKnee,  S::LeftAnkle, S::RightAnkle};
+
+// The tolerances, in figure heights.
+constexpr double kJointTolerance = 0.05;
+constexpr double kOrderTolerance = 0.01;
+
+Vec2 at(const SketchJoints &j, S joint)
+{
+    return j[toIndex(joint)];
+}
+
+// The figure height of DESIGN.md measured on 2D joints, as bodyHeight() does in 3D: the mean
+// leg, the trunk and the neck-to-head line.
+double figureHeight(const SketchJoints &j)
+{
+    auto length = [&](S a, S b) { return (at(j, a) - at(j, b)).norm(); };
+    return 0.5 * (length(S::Pelvis, S::LeftKnee) + length(S::LeftKnee, S::LeftAnkle) +
+                  length(S::Pelvis, S::RightKnee) + length(S::RightKnee, S::RightAnkle)) +
+           length(S::Pelvis, S::Neck) + length(S::Neck, S::Head);
+}
+
+SketchJoints swapped(SketchJoints j, bool arms, bool legs)
+{
+    if (arms) {
+        std::swap(j[toIndex(S::LeftElbow)], j[toIndex(S::RightElbow)]);
+        std::swap(j[toIndex(S::LeftWrist)], j[toIndex(S::RightWrist)]);
+    }
+    if (legs) {
+        std::swap(j[toIndex(S::LeftKnee)], j[toIndex(S::RightKnee)]);
+        std::swap(j[toIndex(S::LeftAnkle)], j[toIndex(S::RightAnkle)]);
+    }
+    return j;
+}
+
+struct JointError
+{
+    double worst = std::numeric_limits<double>::infinity(); // pixels
+    S joint = S::Head;
+};
+
+// The largest distance of a drawn joint from its truth. A plain drawing does not tell left
+// from right (DESIGN.md), so unless the left pen said which is which, each limb pair may come
+// out swapped: the best of those readings counts.
+JointError jointError(const SketchJoints &found, const SketchJoints &truth, bool sidesKnown)
+{
+    JointError best;
+    for (int arms = 0; arms < (sidesKnown ? 1 : 2); ++arms)
+        for (int legs = 0; legs < (sidesKnown ? 1 : 2); ++legs) {
+            const SketchJoints reading = swapped(found, arms, legs);
+            JointError e;
+            e.worst = 0;
+            for (S joint : kDrawn) {
+                const double d = (at(reading, joint) - at(truth, joint)).norm();
+                if (!(d <= e.worst)) { // NaN counts as the worst
+                    e.worst = std::isnan(d) ? std::numeric_limits<double>::infinity() : d;
+                    e.joint = joint;
+                }
+            }
+            if (e.worst < best.worst)
+                best = e;
+        }
+    return best;
+}
+
+struct HandDrawn
+{
+    Sketch sketch;
+    QJsonArray expected; // one per keyframe: the joints, or {"reason": ...}
+};
+
+HandDrawn load(const QString &name)
+{
+    HandDrawn out;
+    const Result<Sketch> sketch = SketchFile::read(kSketchDir + u'/' + name);
+    if (!sketch)
+        qFatal("%s", qPrintable(sketch.error()));
+    out.sketch = *sketch;
+    QFile f(kSketchDir + u'/' + name);
+    if (!f.open(QIODevice::ReadOnly))
+        qFatal("cannot open %s", qPrintable(name));
+    out.expected = QJsonDocument::fromJson(f.readAll()).object().value(u"expected"_qs).toArray();
+    return out;
+}
+
+QStringList sketchNames()
+{
+    return QDir(kSketchDir).entryList({u"*.json"_qs}, QDir::Files, QDir::Name);
+}
+
+SketchJoints expectedJoints(const QJsonObject &o)
+{
+    SketchJoints j;
+    for (S joint : kDrawn) {
+        const QJsonArray xy = o.value(stickJointName(joint)).toArray();
+        j[toIndex(joint)] = {xy.at(0).toDouble(), xy.at(1).toDouble()};
+    }
+    j[toIndex(S::LeftShoulder)] = j[toIndex(S::RightShoulder)] = at(j, S::Neck);
+    j[toIndex(S::LeftHip)] = j[toIndex(S::RightHip)] = at(j, S::Pelvis);
+    return j;
+}
+
+// The same drawing made in another order: strokes shuffled and some drawn the other way
+// round (the times stay increasing, as a pen records them).
+std::vector<Stroke> reordered(std::vector<Stroke> strokes, quint32 seed)
+{
+    std::mt19937 random(seed);
+    std::shuffle(strokes.begin(), strokes.end(), random);
+    for (Stroke &s : strokes) {
+        if (random() % 2 == 0)
+            continue;
+        std::vector<StrokePoint> reversed(s.points.rbegin(), s.points.rend());
+        for (size_t k = 0; k < reversed.size(); ++k)
+            reversed[k].time = s.points[k].time;
+        s.points = std::move(reversed);
+    }
+    return strokes;
+}
+
+QString describe(const RecognisedFigure &f)
+{
+    QStringList joints;
+    for (S joint : kDrawn)
+        joints << u"%1 (%2, %3)"_qs.arg(stickJointName(joint))
+                      .arg(at(f.joints, joint).x(), 0, 'f', 1)
+                      .arg(at(f.joints, joint).y(), 0, 'f', 1);
+    return joints.join(u", "_qs);
+}
+
+// ---- Poses for the synthesiser, built bone by bone so that every pose has the same bone
+// lengths (body heights, about those of the Bandai rigs). Directions are in the body frame:
+// x the figure's left, y up, z forward.
+
+struct Limbs
+{
+    Vec3 trunk{0, 1, 0};
+    Vec3 upperArm[2]{{0.15, -1, 0}, {-0.15, -1, 0}}; // left, right
+    Vec3 forearm[2]{{0.05, -1, 0.15}, {-0.05, -1, 0.15}};
+    Vec3 thigh[2]{{0.04, -1, 0.02}, {-0.04, -1, 0.02}};
+    Vec3 shin[2]{{0, -1, -0.04}, {0, -1, -0.04}};
+};
+
+StickPose build(const Limbs &l)
+{
+    StickPose p;
+    auto set = [&](S joint, const Vec3 &v) { p[toIndex(joint)] = v; };
+    const Vec3 neck = 0.32 * l.trunk.normalized();
+    set(S::Pelvis, Vec3::Zero());
+    set(S::Neck, neck);
+    set(S::Head, neck + 0.06 * l.trunk.normalized());
+    const S shoulders[2] = {S::LeftShoulder, S::RightShoulder},
+            elbows[2] = {S::LeftElbow, S::RightElbow}, wrists[2] = {S::LeftWrist, S::RightWrist},
+            hips[2] = {S::LeftHip, S::RightHip}, knees[2] = {S::LeftKnee, S::RightKnee},
+            ankles[2] = {S::LeftAnkle, S::RightAnkle};
+    for (int side = 0; side < 2; ++side) {
+        const double x = side == 0 ? 1 : -1;
+        const Vec3 shoulder = neck + Vec3(0.1 * x, -0.02, 0);
+        const Vec3 elbow = shoulder + 0.18 * l.upperArm[side].normalized();
+        const Vec3 hip(0.06 * x, -0.05, 0);
+        const Vec3 knee = hip + 0.26 * l.thigh[side].normalized();
+        set(shoulders[side], shoulder);
+        set(elbows[side], elbow);
+        set(wrists[side], elbow + 0.17 * l.forearm[side].normalized());
+        set(hips[side], hip);
+        set(knees[side], knee);
+        set(ankles[side], knee + 0.25 * l.shin[side].normalized());
+    }
+    // Body height 1, as the database keeps its poses.
+    const double height = bodyHeight(p);
+    for (Vec3 &v : p)
+        v /= height;
+    return p;
+}
+
+struct NamedPose
+{
+    const char *name;
+    StickPose pose;
+};
+
+std::vector<NamedPose> madePoses()
+{
+    std::vector<NamedPose> out;
+    out.push_back({"standing", build({})});
+    Limbs l;
+    l.trunk = {0, 1, 0.05};
+    l.upperArm[0] = {0.1, -1, -0.35};
+    l.forearm[0] = {0.05, -1, -0.1};
+    l.upperArm[1] = {-0.1, -1, 0.35};
+    l.forearm[1] = {-0.05, -0.6, 1};
+    l.thigh[0] = {0.03, -1, 0.45};
+    l.shin[0] = {0, -1, 0.15};
+    l.thigh[1] = {-0.03, -1, -0.35};
+    l.shin[1] = {0, -1, -0.7};
+    out.push_back({"walking", build(l)});
+    l = {};
+    l.upperArm[0] = l.forearm[0] = {1, 0, 0};
+    l.upperArm[1] = l.forearm[1] = {-1, 0, 0};
+    out.push_back({"t-pose", build(l)});
+    l = {};
+    l.trunk = {0, 1, 0.1};
+    l.upperArm[1] = l.forearm[1] = {-0.1, 0.05, 1};
+    l.upperArm[0] = {0.3, -1, 0.6};
+    l.forearm[0] = {-0.2, 1, 0.5};
+    l.thigh[0] = {0.15, -1, 0.3};
+    l.shin[0] = {0, -1, 0};
+    l.thigh[1] = {-0.1, -1, -0.3};
+    l.shin[1] = {0, -1, -0.3};
+    out.push_back({"punch", build(l)});
+    l = {};
+    l.trunk = {0, 1, -0.3};
+    l.thigh[1] = {0, 0.2, 1};
+    l.shin[1] = {0, 0.3, 1};
+    l.upperArm[0] = {0.8, -0.6, 0};
+    l.forearm[0] = {0.6, -0.2, 0.5};
+    l.upperArm[1] = {-0.8, -0.6, -0.1};
+    l.forearm[1] = {-0.5, -0.8, 0.3};
+    out.push_back({"kick", build(l)});
+    l = {};
+    l.trunk = {0, 1, 0.5};
+    l.thigh[0] = {0.25, -0.15, 1};
+    l.thigh[1] = {-0.25, -0.15, 1};
+    l.shin[0] = {0.05, -1, -0.25};
+    l.shin[1] = {-0.05, -1, -0.25};
+    l.upperArm[0] = {0.1, 0, 1};
+    l.upperArm[1] = {-0.1, 0, 1};
+    l.forearm[0] = l.forearm[1] = {0, 0, 1};
+    out.push_back({"squat", build(l)});
+    l = {};
+    l.upperArm[0] = {0.25, 1, 0};
+    l.upperArm[1] = {-0.25, 1, 0};
+    l.forearm[0] = {0.1, 1, 0.05};
+    l.forearm[1] = {-0.1, 1, 0.05};
+    out.push_back({"arms up", build(l)});
+    l = {};
+    l.trunk = {0, 0.5, 0.85};
+    l.upperArm[0] = {0.1, -1, 0.1};
+    l.upperArm[1] = {-0.1, -1, 0.1};
+    l.forearm[0] = {0.05, -1, 0.2};
+    l.forearm[1] = {-0.05, -1, 0.2};
+    l.shin[0] = l.shin[1] = {0, -1, -0.05};
+    out.push_back({"bow", build(l)});
+    l = {};
+    l.thigh[0] = {0.05, -0.1, 1};
+    l.shin[0] = {0, -1, 0.1};
+    l.upperArm[0] = {0.2, -1, 0};
+    l.upperArm[1] = {-0.2, -1, 0};
+    l.forearm[0] = {0.1, 0.2, 1};
+    l.forearm[1] = {-0.1, 0.2, 1};
+    out.push_back({"knee raise", build(l)});
+    l = {};
+    l.upperArm[0] = {0.8, 0.6, 0};
+    l.upperArm[1] = {-0.8, 0.6, 0};
+    l.forearm[0] = {0.5, 1, 0};
+    l.forearm[1] = {-0.5, 1, 0};
+    l.thigh[0] = l.shin[0] = {0.35, -1, 0};
+    l.thigh[1] = l.shin[1] = {-0.35, -1, 0};
+    out.push_back({"jumping jack", build(l)});
+    l = {};
+    l.upperArm[0] = {0.7, -0.7, -0.15};
+    l.upperArm[1] = {-0.7, -0.7, -0.15};
+    l.forearm[0] = {-0.8, -0.5, 0.2};
+    l.forearm[1] = {0.8, -0.5, 0.2};
+    out.push_back({"hands on hips", build(l)});
+    l = {};
+    l.trunk = {0, 0.35, 1};
+    l.upperArm[0] = {0.05, -1, 0.2};
+    l.upperArm[1] = {-0.05, -1, 0.2};
+    l.forearm[0] = l.forearm[1] = {0, -1, 0.1};
+    l.thigh[0] = {0.1, -1, 0.5};
+    l.thigh[1] = {-0.1, -1, 0.5};
+    l.shin[0] = l.shin[1] = {0, -1, -0.3};
+    out.push_back({"pick up", build(l)});
+    l = {};
+    l.trunk = {0, 1, 0.25};
+    l.thigh[0] = {0.02, -0.3, 1};
+    l.shin[0] = {0, -1, -0.1};
+    l.thigh[1] = {-0.02, -1, -0.4};
+    l.shin[1] = {0, -0.3, -1};
+    l.upperArm[0] = {0.1, -1, -0.6};
+    l.forearm[0] = {0, -0.3, 1};
+    l.upperArm[1] = {-0.1, -1, 0.5};
+    l.forearm[1] = {0, 0.6, 1};
+    out.push_back({"running", build(l)});
+    l = {};
+    l.upperArm[1] = {-0.9, 0.3, 0};
+    l.forearm[1] = {-0.1, 1, 0};
+    out.push_back({"wave", build(l)});
+    l = {};
+    l.thigh[0] = {0.15, 0, 1};
+    l.thigh[1] = {-0.15, 0, 1};
+    l.shin[0] = l.shin[1] = {0, -1, 0};
+    l.upperArm[0] = {0.1, -1, 0.3};
+    l.upperArm[1] = {-0.1, -1, 0.3};
+    l.forearm[0] = {0, -0.2, 1};
+    l.forearm[1] = {0, -0.2, 1};
+    out.push_back({"sitting", build(l)});
+    l = {};
+    l.thigh[0] = {0.1, -0.5, 1};
+    l.shin[0] = {0, -1, 0};
+    l.thigh[1] = {-0.05, -1, -0.6};
+    l.shin[1] = {0, -0.3, -1};
+    l.upperArm[0] = {0.3, -1, 0.2};
+    l.upperArm[1] = {-0.3, -1, 0.2};
+    out.push_back({"lunge", build(l)});
+    return out;
+}
+
+// The benchmark's views (DESIGN.md): yaw 0-360 deg, pitch -20..30 deg, figures of varied size.
+SketchCamera randomView(std::mt19937 &random)
+{
+    std::uniform_real_distribution<double> yaw(0, 2 * kPi), pitch(-20 * kPi / 180, 30 * kPi / 180),
+        height(180, 360);
+    SketchCamera camera;
+    camera.yaw = yaw(random);
+    camera.pitch = pitch(random);
+    camera.figureHeight = height(random);
+    return camera;
+}
+
+// What a set of synthesised drawings measured.
+struct Measured
+{
+    int drawn = 0, failed = 0;
+    std::vector<double> errors; // worst joint of each recognised figure, figure heights
+    double milliseconds = 0;
+    QStringList worstCases, failures;
+
+    int within(double tolerance) const
+    {
+        return int(
+            std::count_if(errors.begin(), errors.end(), [&](double e) { return e <= tolerance; }));
+    }
+    double percentile(double q) const
+    {
+        if (errors.empty())
+            return 0;
+        std::vector<double> e = errors;
+        std::sort(e.begin(), e.end());
+        return e[std::min(e.size() - 1, size_t(q * double(e.size())))];
+    }
+    void report(const char *what) const
+    {
+        qInfo("%s: %d drawn, %d not recognised (%.2f%%); worst joint within 5%% of figure height "
+              "in %d of %d (%.1f%%); worst-joint error median %.2f%%, 90th %.2f%%, 95th %.2f%%, "
+              "max %.2f%%; %.3f ms per keyframe",
+              what, drawn, failed, 100.0 * failed / std::max(1, drawn), within(kJointTolerance),
+              int(errors.size()),
+              100.0 * within(kJointTolerance) / std::max<size_t>(1, errors.size()),
+              100 * percentile(0.5), 100 * percentile(0.9), 100 * percentile(0.95),
+              100 * percentile(1.0), milliseconds / std::max(1, drawn));
+        for (const QString &f : failures.mid(0, 10))
+            qInfo("  not recognised: %s", qPrintable(f));
+        for (const QString &w : worstCases.mid(0, 10))
+            qInfo("  off by more than 5%%: %s", qPrintable(w));
+    }
+};
+
+void drawAndRead(const char *name, const StickPose &pose, const SketchCamera &camera,
+                 SketchSynthesiser &synthesiser, Measured &m)
+{
+    const SynthesisedKeyframe drawn = synthesiser.draw(pose, camera);
+    QElapsedTimer timer;
+    timer.start();
+    const Result<RecognisedFigure> figure = SketchRecogniser::recognise(drawn.strokes);
+    m.milliseconds += double(timer.nsecsElapsed()) * 1e-6;
+    ++m.drawn;
+    const QString where = u"%1 yaw %2 pitch %3 head %4"_qs.arg(QString::fromUtf8(name))
+                              .arg(camera.yaw * 180 / kPi, 0, 'f', 0)
+                              .arg(camera.pitch * 180 / kPi, 0, 'f', 0)
+                              .arg(int(drawn.head));
+    if (!figure) {
+        ++m.failed;
+        m.failures << where + u": "_qs + figure.error();
+        return;
+    }
+    const double height = camera.figureHeight * bodyHeight(pose);
+    const JointError e = jointError(figure->joints, drawn.joints, false);
+    m.errors.push_back(e.worst / height);
+    if (e.worst > kJointTolerance * height)
+        m.worstCases << where + u": %1 off by %2%"_qs.arg(stickJointName(e.joint))
+                                    .arg(100 * e.worst / height, 0, 'f', 1);
+}
+
+// Points along a polyline, spacing pixels apart.
+std::vector<StrokePoint> along(const std::vector<Vec2> &corners, double spacing)
+{
+    std::vector<StrokePoint> out;
+    for (size_t k = 1; k < corners.size(); ++k) {
+        const Vec2 d = corners[k] - corners[k - 1];
+        const int n = std::max(1, int(d.norm() / spacing));
+        for (int i = k == 1 ? 0 : 1; i <= n; ++i) {
+            StrokePoint p;
+            p.position = corners[k - 1] + d * (double(i) / n);
+            out.push_back(p);
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+Q_DECLARE_METATYPE(std::vector<ms::Stroke>)
+
+class TestRecogniser : public QObject
 {
     Q_OBJECT
 private slots:
-    void notYet() { QSKIP("being written"); }
+    void handDrawn_data();
+    void handDrawn();
+    void leftPenGivesTheSides();
+    void strokeOrderDoesNotMatter_data();
+    void strokeOrderDoesNotMatter();
+    void nonFiguresGiveAReason();
+    void noseTickGivesFacing();
+    void headStyles();
+    void straightLimbsAreGuessed();
+    void synthesisedPoses();
+    void databasePoses();
+    void hostileInput_data();
+    void hostileInput();
 };
 
-QTEST_GUILESS_MAIN(Placeholder)
+void TestRecogniser::handDrawn_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<int>("keyframe");
+    for (const QString &name : sketchNames()) {
+        const HandDrawn h = load(name);
+        for (qsizetype k = 0; k < h.expected.size(); ++k)
+            if (!h.expected[k].toObject().contains(u"reason"_qs))
+                QTest::addRow("%s #%d", qPrintable(name), int(k)) << name << int(k);
+    }
+}
+
+// Every drawing style of tests/data/sketches lands on the joints its author marked.
+void TestRecogniser::handDrawn()
+{
+    QFETCH(QString, file);
+    QFETCH(int, keyframe);
+    const HandDrawn h = load(file);
+    const SketchJoints truth = expectedJoints(h.expected[keyframe].toObject());
+    const Result<RecognisedFigure> figure =
+        SketchRecogniser::recognise(h.sketch.keyframes[size_t(keyframe)].strokes);
+    QVERIFY2(figure.ok(), qPrintable(figure.error()));
+    QVERIFY(figure->confidence > 0 && figure->confidence <= 1);
+    const bool leftPen = file == u"left_pen.json"_qs;
+    const double height = figureHeight(truth);
+    const JointError e = jointError(figure->joints, truth, leftPen);
+    qInfo("%s #%d: worst joint %s off by %.2f%% of the figure height (%.0f px), confidence %.2f",
+          qPrintable(file), keyframe, qPrintable(stickJointName(e.joint)), 100 * e.worst / height,
+          height, figure->confidence);
+    QVERIFY2(e.worst <= kJointTolerance * height,
+             qPrintable(u"%1 off by %2 px (%3% of %4 px); read %5"_qs.arg(stickJointName(e.joint))
+                            .arg(e.worst, 0, 'f', 1)
+                            .arg(100 * e.worst / height, 0, 'f', 1)
+                            .arg(height, 0, 'f', 0)
+                            .arg(describe(*figure))));
+    // A sketch has no shoulder or hip width.
+    QCOMPARE(at(figure->joints, S::LeftShoulder), at(figure->joints, S::Neck));
+    QCOMPARE(at(figure->joints, S::RightShoulder), at(figure->joints, S::Neck));
+    QCOMPARE(at(figure->joints, S::LeftHip), at(figure->joints, S::Pelvis));
+    QCOMPARE(at(figure->joints, S::RightHip), at(figure->joints, S::Pelvis));
+    // The reported height is the one the lifter scales by: close to the drawn one.
+    QVERIFY2(std::abs(figure->figureHeight - height) < 0.1 * height,
+             qPrintable(u"figureHeight %1, drawn %2"_qs.arg(figure->figureHeight).arg(height)));
+    if (!leftPen) {
+        QVERIFY(!figure->armSidesKnown);
+        QVERIFY(!figure->legSidesKnown);
+    }
+}
+
+// With the left-limb pen the labels are the figure's own: no swap is allowed.
+void TestRecogniser::leftPenGivesTheSides()
+{
+    const HandDrawn h = load(u"left_pen.json"_qs);
+    const Result<RecognisedFigure> figure =
+        SketchRecogniser::recognise(h.sketch.keyframes[0].strokes);
+    QVERIFY2(figure.ok(), qPrintable(figure.error()));
+    QVERIFY(figure->armSidesKnown);
+    QVERIFY(figure->legSidesKnown);
+    const SketchJoints truth = expectedJoints(h.expected[0].toObject());
+    const double height = figureHeight(truth);
+    for (S joint : kDrawn)
+        QVERIFY2((at(figure->joints, joint) - at(truth, joint)).norm() <= kJointTolerance * height,
+                 qPrintable(stickJointName(joint)));
+    // The pen, not the place on the canvas, decides: the same strokes mirrored on the canvas
+    // keep the labels on the left-pen limbs, now on the image left.
+    std::vector<Stroke> mirrored = h.sketch.keyframes[0].strokes;
+    for (Stroke &s : mirrored)
+        for (StrokePoint &p : s.points)
+            p.position.x() = 400 - p.position.x();
+    const Result<RecognisedFigure> m = SketchRecogniser::recognise(mirrored);
+    QVERIFY2(m.ok(), qPrintable(m.error()));
+    QVERIFY(m->armSidesKnown && m->legSidesKnown);
+    for (S joint : kDrawn) {
+        const Vec2 t(400 - at(truth, joint).x(), at(truth, joint).y());
+        QVERIFY2((at(m->joints, joint) - t).norm() <= kJointTolerance * height,
+                 qPrintable(u"mirrored: "_qs + stickJointName(joint)));
+    }
+    // Without the pen, the same strokes know no sides.
+    std::vector<Stroke> plain = h.sketch.keyframes[0].strokes;
+    for (Stroke &s : plain)
+        s.pen = Pen::Body;
+    const Result<RecognisedFigure> p = SketchRecogniser::recognise(plain);
+    QVERIFY2(p.ok(), qPrintable(p.error()));
+    QVERIFY(!p->armSidesKnown && !p->legSidesKnown);
+}
+
+void TestRecogniser::strokeOrderDoesNotMatter_data()
+{
+    QTest::addColumn<QString>("file");
+    for (const QString &name : sketchNames())
+        QTest::newRow(qPrintable(name)) << name;
+}
+
+// People draw in any order and direction: shuffled and partly reversed strokes give the same
+// joints (or the same failure).
+void TestRecogniser::strokeOrderDoesNotMatter()
+{
+    QFETCH(QString, file);
+    const HandDrawn h = load(file);
+    const bool leftPen = file == u"left_pen.json"_qs;
+    double worst = 0;
+    for (size_t k = 0; k < h.sketch.keyframes.size(); ++k) {
+        const std::vector<Stroke> &strokes = h.sketch.keyframes[k].strokes;
+        const Result<RecognisedFigure> original = SketchRecogniser::recognise(strokes);
+        for (quint32 seed = 1; seed <= 8; ++seed) {
+            const Result<RecognisedFigure> other =
+                SketchRecogniser::recognise(reordered(strokes, seed));
+            const QString where = u"keyframe %1, seed %2"_qs.arg(k).arg(seed);
+            QCOMPARE(other.ok(), original.ok());
+            if (!original)
+                continue;
+            QCOMPARE(other->armSidesKnown, original->armSidesKnown);
+            QCOMPARE(other->legSidesKnown, original->legSidesKnown);
+            QCOMPARE(other->facing, original->facing);
+            QCOMPARE(other->headDrawn, original->headDrawn);
+            const double height = figureHeight(original->joints);
+            const JointError e = jointError(other->joints, original->joints, leftPen);
+            worst = std::max(worst, e.worst / height);
+            QVERIFY2(e.worst <= kOrderTolerance * height,
+                     qPrintable(where + u": %1 moved %2% of the figure height"_qs
+                                            .arg(stickJointName(e.joint))
+                                            .arg(100 * e.worst / height, 0, 'f', 2)));
+        }
+    }
+    qInfo("%s: joints move at most %.3f%% of the figure height with the stroke order",
+          qPrintable(file), 100 * worst);
+}
+
+void TestRecogniser::nonFiguresGiveAReason()
+{
+    const HandDrawn leg = load(u"not_figure_one_leg.json"_qs);
+    const Result<RecognisedFigure> one =
+        SketchRecogniser::recognise(leg.sketch.keyframes[0].strokes);
+    QVERIFY(!one.ok());
+    qInfo("one leg: %s", qPrintable(one.error()));
+    QVERIFY2(one.error().contains(u"leg"_qs), qPrintable(one.error()));
+    const HandDrawn scribble = load(u"not_figure_scribble.json"_qs);
+    const Result<RecognisedFigure> s =
+        SketchRecogniser::recognise(scribble.sketch.keyframes[0].strokes);
+    QVERIFY(!s.ok());
+    qInfo("scribble: %s", qPrintable(s.error()));
+    QVERIFY(!s.error().isEmpty());
+    // Only a head, or only a body line, are not figures either.
+    const std::vector<Stroke> strokes = leg.sketch.keyframes[0].strokes;
+    for (const Stroke &stroke : strokes) {
+        const Result<RecognisedFigure> alone = SketchRecogniser::recognise({stroke});
+        QVERIFY(!alone.ok());
+        QVERIFY(!alone.error().isEmpty());
+    }
+}
+
+void TestRecogniser::noseTickGivesFacing()
+{
+    for (const QString &name : sketchNames()) {
+        const HandDrawn h = load(name);
+        for (size_t k = 0; k < h.sketch.keyframes.size(); ++k) {
+            const Result<RecognisedFigure> f =
+                SketchRecogniser::recognise(h.sketch.keyframes[k].strokes);
+            if (!f)
+                continue;
+            QVERIFY2(f->facing == (name == u"nose_tick.json"_qs ? 1 : 0),
+                     qPrintable(u"%1 #%2: facing %3"_qs.arg(name).arg(k).arg(f->facing)));
+        }
+    }
+    // Mirrored, the nose points left.
+    std::vector<Stroke> strokes = load(u"nose_tick.json"_qs).sketch.keyframes[0].strokes;
+    for (Stroke &s : strokes)
+        for (StrokePoint &p : s.points)
+            p.position.x() = 400 - p.position.x();
+    const Result<RecognisedFigure> f = SketchRecogniser::recognise(strokes);
+    QVERIFY2(f.ok(), qPrintable(f.error()));
+    QCOMPARE(f->facing, -1);
+}
+
+// Circles, open loops and scribbles are heads; a figure without one still gets its Head
+// (checked against the expected place in handDrawn), and says that it was guessed.
+void TestRecogniser::headStyles()
+{
+    for (const QString &name : sketchNames()) {
+        const HandDrawn h = load(name);
+        for (size_t k = 0; k < h.sketch.keyframes.size(); ++k) {
+            const Result<RecognisedFigure> f =
+                SketchRecogniser::recognise(h.sketch.keyframes[k].strokes);
+            if (!f)
+                continue;
+            const QString where = u"%1 #%2"_qs.arg(name).arg(k);
+            const bool headGuessed =
+                std::any_of(f->guesses.begin(), f->guesses.end(),
+                            [](const QString &g) { return g.contains(u"head"_qs); });
+            if (name == u"no_head.json"_qs) {
+                QVERIFY2(!f->headDrawn, qPrintable(where));
+                QVERIFY2(headGuessed, qPrintable(where + u": "_qs + f->guesses.join(u"; "_qs)));
+                QVERIFY(at(f->joints, S::Head).allFinite());
+                // Above the neck, where a head goes.
+                QVERIFY(at(f->joints, S::Head).y() < at(f->joints, S::Neck).y());
+            } else {
+                QVERIFY2(f->headDrawn, qPrintable(where));
+                QVERIFY2(!headGuessed, qPrintable(where + u": "_qs + f->guesses.join(u"; "_qs)));
+            }
+        }
+    }
+}
+
+// A limb drawn as one straight line has no visible elbow or knee: it is placed by proportion
+// and the figure says so.
+void TestRecogniser::straightLimbsAreGuessed()
+{
+    const HandDrawn star = load(u"star_straight.json"_qs);
+    const Result<RecognisedFigure> f =
+        SketchRecogniser::recognise(star.sketch.keyframes[0].strokes);
+    QVERIFY2(f.ok(), qPrintable(f.error()));
+    qInfo("star_straight guesses: %s", qPrintable(f->guesses.join(u"; "_qs)));
+    for (const QString &part :
+         {u"left elbow"_qs, u"right elbow"_qs, u"left knee"_qs, u"right knee"_qs})
+        QVERIFY2(std::any_of(f->guesses.begin(), f->guesses.end(),
+                             [&](const QString &g) { return g.contains(part); }),
+                 qPrintable(part));
+    // The punch's straight arm and the raised straight leg of the kick (their second
+    // keyframes) are guessed; the bent elbows of walking_bent are read, not guessed.
+    for (const QString &name : {u"punch.json"_qs, u"kick.json"_qs}) {
+        const Result<RecognisedFigure> straight =
+            SketchRecogniser::recognise(load(name).sketch.keyframes[1].strokes);
+        QVERIFY2(straight.ok(), qPrintable(straight.error()));
+        const QString limb = name == u"punch.json"_qs ? u"elbow"_qs : u"knee"_qs;
+        QVERIFY2(std::any_of(straight->guesses.begin(), straight->guesses.end(),
+                             [&](const QString &g) { return g.contains(limb); }),
+                 qPrintable(name + u": "_qs + straight->guesses.join(u"; "_qs)));
+    }
+    const HandDrawn walk = load(u"walking_bent.json"_qs);
+    for (size_t k = 0; k < walk.sketch.keyframes.size(); ++k) {
+        const Result<RecognisedFigure> bent =
+            SketchRecogniser::recognise(walk.sketch.keyframes[k].strokes);
+        QVERIFY2(bent.ok(), qPrintable(bent.error()));
+        QVERIFY2(std::none_of(bent->guesses.begin(), bent->guesses.end(),
+                              [&](const QString &g) { return g.contains(u"elbow"_qs); }),
+                 qPrintable(bent->guesses.join(u"; "_qs)));
+    }
+}
+
+// Poses made here, each drawn from many random views: the synthesiser's truth comes back.
+void TestRecogniser::synthesisedPoses()
+{
+    const std::vector<NamedPose> poses = madePoses();
+    std::mt19937 views(20240612);
+    Measured m;
+    for (size_t p = 0; p < poses.size(); ++p) {
+        SketchSynthesiser synthesiser(quint32(1000 + p));
+        for (int v = 0; v < 40; ++v)
+            drawAndRead(poses[p].name, poses[p].pose, randomView(views), synthesiser, m);
+    }
+    m.report("made-up poses");
+    QVERIFY2(m.failed < 0.02 * m.drawn, qPrintable(m.failures.join(u"\n"_qs)));
+    QVERIFY2(m.within(kJointTolerance) >= 0.95 * double(m.errors.size()),
+             qPrintable(m.worstCases.mid(0, 20).join(u"\n"_qs)));
+}
+
+// Real keyframe poses of the Bandai Namco data, from an index of part of it.
+void TestRecogniser::databasePoses()
+{
+    const QStringList bandai = test::bandaiFiles();
+    if (bandai.isEmpty())
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    QTemporaryDir dir;
+    const QString folder = dir.filePath(u"library"_qs);
+    QVERIFY(QDir().mkpath(folder));
+    for (qsizetype i = 0; i < bandai.size(); i += 25)
+        QVERIFY(QFile::copy(bandai[i], folder + u'/' + QFileInfo(bandai[i]).fileName()));
+    QElapsedTimer timer;
+    timer.start();
+    const Result<IndexSummary> s = MotionIndexer::index(folder, {});
+    QVERIFY2(s.ok(), qPrintable(s.error()));
+    const Result<MotionDatabase> db = MotionDatabase::open(folder);
+    QVERIFY2(db.ok(), qPrintable(db.error()));
+    QVERIFY(db->hasPoses());
+    qInfo("indexed %d motions, %d keyframes in %.1f s", db->motionCount(), db->keyframeCount(),
+          double(timer.elapsed()) / 1000);
+    constexpr int kPoses = 300;
+    const int rows = db->keyframeCount();
+    QVERIFY(rows >= kPoses);
+    SketchSynthesiser synthesiser(77);
+    std::mt19937 views(424242);
+    Measured m;
+    for (int k = 0; k < kPoses; ++k) {
+        const int row = int(qint64(k) * rows / kPoses);
+        const QByteArray name =
+            db->motion(db->motionOfKeyframe(row)).name.toUtf8() + " row " + QByteArray::number(row);
+        drawAndRead(name.constData(), db->keyframePose(row), randomView(views), synthesiser, m);
+    }
+    m.report("Bandai keyframe poses");
+    QVERIFY2(m.failed < 0.02 * m.drawn, qPrintable(m.failures.join(u"\n"_qs)));
+    QVERIFY2(m.within(kJointTolerance) >= 0.95 * double(m.errors.size()),
+             qPrintable(m.worstCases.mid(0, 20).join(u"\n"_qs)));
+}
+
+void TestRecogniser::hostileInput_data()
+{
+    QTest::addColumn<std::vector<Stroke>>("strokes");
+    QTest::addColumn<bool>("figure"); // whether a figure must still be found
+    const std::vector<Stroke> standing =
+        load(u"standing_circle_head.json"_qs).sketch.keyframes[0].strokes;
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    constexpr double inf = std::numeric_limits<double>::infinity();
+
+    QTest::newRow("no strokes") << std::vector<Stroke>{} << false;
+    QTest::newRow("empty strokes") << std::vector<Stroke>(3) << false;
+    Stroke dot;
+    dot.points.push_back(StrokePoint{{120, 130}, 0, 0.5});
+    QTest::newRow("one dot") << std::vector<Stroke>{dot} << false;
+    Stroke still;
+    still.points.assign(50, StrokePoint{{120, 130}, 0, 0.5});
+    QTest::newRow("one point many times") << std::vector<Stroke>{still} << false;
+
+    Stroke nans;
+    nans.points.assign(20, StrokePoint{{nan, nan}, 0, 0.5});
+    QTest::newRow("only NaN") << std::vector<Stroke>{nans, nans} << false;
+    // A figure with a few bad samples in its strokes (a tablet glitch) is still a figure.
+    std::vector<Stroke> glitched = standing;
+    for (Stroke &s : glitched) {
+        s.points.insert(s.points.begin() + qsizetype(s.points.size() / 2),
+                        StrokePoint{{nan, 100}, 0, 0.5});
+        s.points.push_back(StrokePoint{{inf, -inf}, 0, 0.5});
+    }
+    glitched.push_back(nans);
+    QTest::newRow("NaN and inf points in a figure") << glitched << true;
+    std::vector<Stroke> huge = standing;
+    huge.push_back(Stroke{
+        {StrokePoint{{1e300, -1e300}, 0, 0.5}, StrokePoint{{-1e300, 1e300}, 0, 0.5}}, Pen::Body});
+    QTest::newRow("coordinates near the double limit") << huge << false;
+
+    // 100,000 points in one stroke: a spiral scribble of tiny steps.
+    Stroke spiral;
+    for (int i = 0; i < 100000; ++i) {
+        const double a = i * 0.01, r = 20 + 150.0 * i / 100000;
+        spiral.points.push_back(
+            StrokePoint{{200 + r * std::cos(a), 200 + r * std::sin(a)}, double(i), 0.5});
+    }
+    QTest::newRow("100000 points in one stroke") << std::vector<Stroke>{spiral} << false;
+    // The standing figure with its trunk recorded at 100,000 points.
+    std::vector<Stroke> dense = standing;
+    dense[1].points = along({{200, 100}, {200, 210}}, 110.0 / 100000);
+    QTest::newRow("100000-point trunk") << dense << true;
+
+    // 2,000 short strokes hatched over the canvas.
+    std::vector<Stroke> hatching;
+    std::mt19937 random(9);
+    std::uniform_real_distribution<double> place(0, 400), step(-15, 15);
+    for (int i = 0; i < 2000; ++i) {
+        const Vec2 a(place(random), place(random));
+        Stroke s;
+        s.points = along({a, a + Vec2(step(random), step(random))}, 3);
+        hatching.push_back(s);
+    }
+    QTest::newRow("2000 strokes") << hatching << false;
+    // 2,000 strokes that are the figure drawn over and over.
+    std::vector<Stroke> overdrawn;
+    for (int i = 0; i < 2000 / int(standing.size()); ++i)
+        overdrawn.insert(overdrawn.end(), standing.begin(), standing.end());
+    QTest::newRow("figure drawn 333 times") << overdrawn << false;
+}
+
+// Whatever comes in, recognise returns: a figure or a reason, never a crash or a hang.
+void TestRecogniser::hostileInput()
+{
+    QFETCH(std::vector<Stroke>, strokes);
+    QFETCH(bool, figure);
+    QElapsedTimer timer;
+    timer.start();
+    const Result<RecognisedFigure> f = SketchRecogniser::recognise(strokes);
+    const double ms = double(timer.nsecsElapsed()) * 1e-6;
+    qInfo("%s in %.1f ms: %s", QTest::currentDataTag(), ms, f ? "a figure" : qPrintable(f.error()));
+    if (f) {
+        for (const Vec2 &p : f->joints)
+            QVERIFY(p.allFinite());
+        QVERIFY(std::isfinite(f->figureHeight) && f->figureHeight > 0);
+    } else {
+        QVERIFY(!f.error().isEmpty());
+    }
+    if (figure)
+        QVERIFY2(f.ok(), qPrintable(f.error()));
+}
+
+QTEST_GUILESS_MAIN(TestRecogniser)
 #include "test_recogniser.moc"

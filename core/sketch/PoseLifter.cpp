@@ -258,7 +258,12 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognisedFigure &figure, int max
         }
         if (!distinct)
             continue;
-        lifted.features = poseFeatures(lifted.pose);
+        // The search takes the example's features: on bench_sketch they retrieve better than
+        // those of the lifted drawing (P@10 0.49 against 0.40, 126 queries), since the
+        // example is a whole real pose while the drawing carries the hand's errors.
+        lifted.example = m_examples[size_t(fit.example)];
+        placeHead(lifted.example, m_headLengths[size_t(fit.example)]);
+        lifted.features = poseFeatures(lifted.example);
         lifted.residual = fit.residual;
         lifted.yaw = view.yaw;
         lifted.pitch = view.pitch;

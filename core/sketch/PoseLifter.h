@@ -12,8 +12,9 @@ class MotionDatabase;
 // One 3D reading of a drawn figure.
 struct LiftedPose
 {
-    StickPose pose{}; // body frame (x left, y up, z forward), body height 1
-    FeatureVector features{};
+    StickPose pose{};          // the drawing lifted: body frame (x left, y up, z forward), height 1
+    StickPose example{};       // the database pose it was read against, in the same frame
+    FeatureVector features{};  // of the example: what the search uses
     double residual = 0;       // how far the drawing is from the example pose seen this way, 0..1
     double yaw = 0, pitch = 0; // the view the drawing is read as (SketchCamera's convention)
 };
@@ -23,7 +24,7 @@ struct LiftedPose
 // compared, under a scaled-orthographic camera from every view around the figure, with example
 // poses from the database (and their mirror images). The closest examples give the view, the
 // depth order of each bone and the bone lengths; the drawing's own 2D joints are then lifted
-// with those, so the hypothesis keeps what the user drew rather than the example.
+// with those (LiftedPose::pose), so what the user drew can be shown in 3D.
 class PoseLifter
 {
 public:

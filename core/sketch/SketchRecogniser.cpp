@@ -27,6 +27,14 @@ QString tr(const char *text)
 // pelvis-knee 0.33, knee-ankle 0.32, pelvis-neck 0.32 body heights.
 constexpr double kElbowAlongArm = 0.59;
 constexpr double kKneeAlongLeg = 0.51;
+// What reading an arm as hidden (over the trunk, behind the other arm) costs against a drawn one.
+constexpr double kHiddenArmCost = 1.5;
+// The cost above which the best reading is refused (confidence below about 0.1).
+constexpr double kWorstReading = 2.3;
+// A hanging arm along the trunk, in trunk lengths from the neck (elbow 0.25, wrist 0.42 body
+// heights below the shoulder, trunk 0.32).
+constexpr double kHangingElbow = 0.78;
+constexpr double kHangingWrist = 1.3;
 // Where a head that was not drawn is assumed: its centre this many trunk lengths above the neck.
 constexpr double kHeadAboveNeck = 0.3;
 
@@ -298,9 +306,20 @@ private:
                 markUsed(legs[b], withLegs);
                 const std::vector<Branch> up = branchesFrom(neckNode, withLegs);
                 if (up.size() < 2) {
-                    if (limbs <= 2 + int(up.size())) {
-                        limbs = 2 + int(up.size());
-                        why = up.empty() ? tr("no arms found") : tr("no second arm found");
+                    // Arms drawn over the trunk (a side view) or one arm hiding the other
+                    // leave fewer than two branches: a reading, but a costlier one.
+                    limbs = std::max(limbs, 2 + int(up.size()));
+                    for (int n = -1; n < int(up.size()); ++n) {
+                        Candidate c;
+                        c.neckNode = neckNode;
+                        c.pelvisNode = pelvisNode;
+                        c.trunk = trunkBranch;
+                        c.legs = {legs[a], legs[b]};
+                        for (int k = 0; k < int(up.size()); ++k)
+                            (k == n ? c.neck : c.arms.emplace_back()) = up[size_t(k)];
+                        c.cost = cost(c, trunk, total);
+                        if (!best || c.cost < best->cost)
+                            best = std::move(c);
                     }
                     continue;
                 }
@@ -331,22 +350,29 @@ private:
         const Vector2d neck = m_graph.nodes()[c.neckNode].position;
         const Vector2d pelvis = m_graph.nodes()[c.pelvisNode].position;
         std::vector<char> inked(m_graph.edges().size(), 0);
-        for (const Branch *b : {&c.trunk, &c.neck, &c.arms[0], &c.arms[1], &c.legs[0], &c.legs[1]})
-            markUsed(*b, inked);
+        markUsed(c.trunk, inked);
+        markUsed(c.neck, inked);
+        for (const std::vector<Branch> *limbs : {&c.arms, &c.legs})
+            for (const Branch &b : *limbs)
+                markUsed(b, inked);
         double usedInk = 0;
         for (size_t e = 0; e < inked.size(); ++e)
             if (inked[e])
                 usedInk += m_graph.edges()[e].length;
         double cost = 3.0 * std::max(0.0, total - usedInk) / std::max(total, 1e-9);
-        for (size_t k = 0; k < 2; ++k) {
-            cost += lengthCost(c.legs[k].length, trunk, 0.45, 2.8);
-            cost += lengthCost(c.arms[k].length, trunk, 0.3, 2.4);
-        }
+        for (const Branch &leg : c.legs)
+            cost += lengthCost(leg.length, trunk, 0.45, 2.8);
+        for (const Branch &arm : c.arms)
+            cost += lengthCost(arm.length, trunk, 0.3, 2.4);
+        cost += kHiddenArmCost * double(2 - c.arms.size());
         // Legs hang below the body and arms do not outgrow them, in most poses.
         cost += 0.6 * std::max(0.0, (neck.y() - pelvis.y()) / trunk);
-        const double arms = c.arms[0].length + c.arms[1].length;
+        double arms = 0;
+        for (const Branch &arm : c.arms)
+            arms += arm.length * 2 / double(c.arms.size());
         const double legs = c.legs[0].length + c.legs[1].length;
-        cost += 0.5 * std::max(0.0, std::log(arms / std::max(legs, 1e-9)));
+        if (!c.arms.empty())
+            cost += 0.5 * std::max(0.0, std::log(arms / std::max(legs, 1e-9)));
         if (!c.neck.edges.empty()) {
             // A neck line is short and leaves the trunk upwards.
             cost += lengthCost(c.neck.length, trunk, 0.0001, 0.6);
@@ -519,7 +545,9 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
     FigureFit fit(graph, scale, head);
     QString reason = tr("the strokes do not make a stick figure");
     const std::optional<FigureFit::Candidate> best = fit.best(reason);
-    if (!best)
+    // A reading this poor (an arm taken for a leg, most of the ink unexplained) is no
+    // figure: better the reason than a wrong skeleton.
+    if (!best || best->cost > kWorstReading)
         return R::failure(reason);
 
     RecognisedFigure figure;
@@ -571,10 +599,31 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
                 figure.guesses << (side == 0 ? leftName : rightName);
         }
     };
-    assign(best->arms, StickJoint::LeftElbow, StickJoint::RightElbow, StickJoint::LeftWrist,
-           StickJoint::RightWrist, kElbowAlongArm,
-           tr("left elbow (straight arm): placed by proportion"),
-           tr("right elbow (straight arm): placed by proportion"), figure.armSidesKnown);
+    if (best->arms.size() == 2) {
+        assign(best->arms, StickJoint::LeftElbow, StickJoint::RightElbow, StickJoint::LeftWrist,
+               StickJoint::RightWrist, kElbowAlongArm,
+               tr("left elbow (straight arm): placed by proportion"),
+               tr("right elbow (straight arm): placed by proportion"), figure.armSidesKnown);
+    } else if (best->arms.size() == 1) {
+        // One arm drawn: in a side view the other is behind it.
+        bool guessed = false;
+        const Branch &arm = best->arms[0];
+        const Vector2d elbow = middleJoint(graph, arm, kElbowAlongArm, scale, guessed);
+        const Vector2d wrist = graph.edges()[arm.edges.back()].inkAt(arm.end());
+        set(StickJoint::LeftElbow, elbow);
+        set(StickJoint::RightElbow, elbow);
+        set(StickJoint::LeftWrist, wrist);
+        set(StickJoint::RightWrist, wrist);
+        figure.guesses << tr("one arm drawn: the other is taken to be behind it");
+    } else {
+        // No arm apart from the trunk: they hang along it, as a side view draws them.
+        const Vector2d down = pelvis - neck;
+        for (StickJoint j : {StickJoint::LeftElbow, StickJoint::RightElbow})
+            set(j, neck + kHangingElbow * down);
+        for (StickJoint j : {StickJoint::LeftWrist, StickJoint::RightWrist})
+            set(j, neck + kHangingWrist * down);
+        figure.guesses << tr("no arms drawn: they are taken to hang along the body");
+    }
     assign(best->legs, StickJoint::LeftKnee, StickJoint::RightKnee, StickJoint::LeftAnkle,
            StickJoint::RightAnkle, kKneeAlongLeg,
            tr("left knee (straight leg): placed by proportion"),

@@ -230,6 +230,12 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
     }
 
     // Crossings: both arms drawn as one line over the trunk, a neck line through the arms.
+    struct Crossing
+    {
+        int line, other;
+        double arc; // on line
+    };
+    std::vector<Crossing> crossings;
     for (int l = 0; l < int(lines.size()); ++l)
         for (int m = l; m < int(lines.size()); ++m)
             for (size_t i = 1; i < lines[l].points.size(); ++i)
@@ -244,6 +250,8 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
                         lines[m].arc[j - 1] + u * (lines[m].arc[j] - lines[m].arc[j - 1]);
                     cuts.join(cuts.add(lines, l, s1, false, 0.5 * join),
                               cuts.add(lines, m, s2, false, 0.5 * join));
+                    crossings.push_back({l, m, s1});
+                    crossings.push_back({m, l, s2});
                 }
 
     // Ends that stop near other ink: a gap or an overshoot at a joint, or a limb that starts
@@ -269,6 +277,15 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
         const Line &target = lines[bestLine];
         const bool nearEnd = bestArc < join || bestArc > target.length() - join;
         if (!nearEnd && bestDistance > kTouchDistance * scale)
+            continue;
+        // An end that has just crossed that line is past it already (an overshoot, or a
+        // fist in front of the chest): the crossing is the joint, not a second one here.
+        const bool crossedJustBefore =
+            std::any_of(crossings.begin(), crossings.end(), [&](const Crossing &c) {
+                return c.line == end.line && c.other == bestLine &&
+                       std::abs(c.arc - end.arc) < join;
+            });
+        if (crossedJustBefore)
             continue;
         // Snap to a line end or corner that is close, rather than splitting next to it.
         int snap = -1;
