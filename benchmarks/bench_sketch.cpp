@@ -15,6 +15,7 @@
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
 #include "search/SearchEngine.h"
+#include "sketch/SketchFile.h"
 #include "sketch/SketchQuery.h"
 #include "sketch/SketchSynthesiser.h"
 
@@ -181,6 +182,14 @@ int main(int argc, char *argv[])
             if (!figure) {
                 ++failures;
                 ++failureReasons[figure.error()];
+                // For a look at what could not be read: MOTIONSKETCH_FAILURES=DIR keeps them.
+                if (const QString keep = qEnvironmentVariable("MOTIONSKETCH_FAILURES");
+                    !keep.isEmpty()) {
+                    Sketch failed;
+                    failed.keyframes.push_back(keyframe);
+                    SketchFile::write(failed,
+                                      QStringLiteral("%1/%2-%3.json").arg(keep).arg(qi).arg(c));
+                }
                 continue;
             }
             errorSum += jointError(*figure, drawn.joints, camera.figureHeight);

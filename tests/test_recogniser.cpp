@@ -167,9 +167,10 @@ QString describe(const RecognisedFigure &f)
     return joints.join(u", "_qs);
 }
 
-// ---- Poses for the synthesiser, built bone by bone so that every pose has the same bone
-// lengths (body heights, about those of the Bandai rigs). Directions are in the body frame:
-// x the figure's left, y up, z forward.
+// ---- Poses for the synthesiser, built bone by bone with the mean bone lengths of the Bandai
+// Namco keyframe poses (body heights; they add up to a body height of 1), so that limbs drawn
+// straight have their elbows and knees where the recogniser's proportions put them.
+// Directions are in the body frame: x the figure's left, y up, z forward.
 
 struct Limbs
 {
@@ -187,25 +188,25 @@ StickPose build(const Limbs &l)
     const Vec3 neck = 0.32 * l.trunk.normalized();
     set(S::Pelvis, Vec3::Zero());
     set(S::Neck, neck);
-    set(S::Head, neck + 0.06 * l.trunk.normalized());
+    set(S::Head, neck + 0.05 * l.trunk.normalized());
     const S shoulders[2] = {S::LeftShoulder, S::RightShoulder},
             elbows[2] = {S::LeftElbow, S::RightElbow}, wrists[2] = {S::LeftWrist, S::RightWrist},
             hips[2] = {S::LeftHip, S::RightHip}, knees[2] = {S::LeftKnee, S::RightKnee},
             ankles[2] = {S::LeftAnkle, S::RightAnkle};
     for (int side = 0; side < 2; ++side) {
         const double x = side == 0 ? 1 : -1;
-        const Vec3 shoulder = neck + Vec3(0.1 * x, -0.02, 0);
-        const Vec3 elbow = shoulder + 0.18 * l.upperArm[side].normalized();
-        const Vec3 hip(0.06 * x, -0.05, 0);
-        const Vec3 knee = hip + 0.26 * l.thigh[side].normalized();
+        const Vec3 shoulder = neck + Vec3(0.08 * x, -0.03, 0);
+        const Vec3 elbow = shoulder + 0.19 * l.upperArm[side].normalized();
+        const Vec3 hip(0.05 * x, -0.02, 0);
+        const Vec3 knee = hip + 0.31 * l.thigh[side].normalized();
         set(shoulders[side], shoulder);
         set(elbows[side], elbow);
-        set(wrists[side], elbow + 0.17 * l.forearm[side].normalized());
+        set(wrists[side], elbow + 0.175 * l.forearm[side].normalized());
         set(hips[side], hip);
         set(knees[side], knee);
-        set(ankles[side], knee + 0.25 * l.shin[side].normalized());
+        set(ankles[side], knee + 0.32 * l.shin[side].normalized());
     }
-    // Body height 1, as the database keeps its poses.
+    // Exactly body height 1, as the database keeps its poses.
     const double height = bodyHeight(p);
     for (Vec3 &v : p)
         v /= height;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace ms {
@@ -141,8 +142,9 @@ struct Cut
     int line = 0;
     double arc = 0;
     Vector2d position{0, 0};
-    bool end = false; // where the pen went down or came up
-    double turn = 0;  // corner angle, 0 for crossings and ends
+    bool end = false;      // where the pen went down or came up
+    double turn = 0;       // corner angle, 0 for crossings and ends
+    bool crossing = false; // two lines cross here
 };
 
 class Cuts
@@ -162,6 +164,7 @@ public:
         return int(m_cuts.size()) - 1;
     }
     void join(int a, int b) { m_parent[root(a)] = root(b); }
+    void markCrossing(int id) { m_cuts[id].crossing = true; }
     int root(int a)
     {
         while (m_parent[a] != a)
@@ -248,89 +251,105 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
                         lines[l].arc[i - 1] + t * (lines[l].arc[i] - lines[l].arc[i - 1]);
                     const double s2 =
                         lines[m].arc[j - 1] + u * (lines[m].arc[j] - lines[m].arc[j - 1]);
-                    cuts.join(cuts.add(lines, l, s1, false, 0.5 * join),
-                              cuts.add(lines, m, s2, false, 0.5 * join));
+                    const int a = cuts.add(lines, l, s1, false, 0.5 * join);
+                    const int b = cuts.add(lines, m, s2, false, 0.5 * join);
+                    cuts.markCrossing(a);
+                    cuts.markCrossing(b);
+                    cuts.join(a, b);
                     crossings.push_back({l, m, s1});
                     crossings.push_back({m, l, s2});
                 }
 
     // Ends that stop near other ink: a gap or an overshoot at a joint, or a limb that starts
-    // on the trunk. Each end joins the nearest ink of another line.
+    // on the trunk. An end joins every line it nearly touches, since three or four lines
+    // meet at a neck or a pelvis and the nearest alone may be another loose end.
     for (int id : ends) {
         const Cut end = cuts[id];
-        int bestLine = -1;
-        double bestArc = 0, bestDistance = join;
         for (int m = 0; m < int(lines.size()); ++m) {
             if (m == end.line)
                 continue;
             const auto [arc, distance] = lines[m].nearest(end.position);
-            if (distance < bestDistance) {
-                bestDistance = distance;
-                bestLine = m;
-                bestArc = arc;
+            if (distance >= join)
+                continue;
+            // Ends meet ends across a wider gap than an end meets the side of a line: a hand
+            // next to the hip is not a limb starting there.
+            const bool nearEnd = arc < join || arc > lines[m].length() - join;
+            if (!nearEnd && distance > kTouchDistance * scale)
+                continue;
+            // An end that has just crossed that line is past it already (an overshoot, or a
+            // fist in front of the chest): the crossing is the joint, not a second one here.
+            const bool crossedJustBefore =
+                std::any_of(crossings.begin(), crossings.end(), [&](const Crossing &c) {
+                    return c.line == end.line && c.other == m && std::abs(c.arc - end.arc) < join;
+                });
+            if (crossedJustBefore)
+                continue;
+            // Snap to a line end or corner that is close, rather than splitting next to it.
+            int snap = -1;
+            double snapDistance = join;
+            for (int other : cuts.onLine(m)) {
+                const double d = (cuts[other].position - end.position).norm();
+                if (d < snapDistance && std::abs(cuts[other].arc - arc) < join) {
+                    snapDistance = d;
+                    snap = other;
+                }
             }
+            if (snap < 0)
+                snap = cuts.add(lines, m, arc, false, 0.25 * join);
+            cuts.join(id, snap);
         }
-        if (bestLine < 0)
-            continue;
-        // Ends meet ends across a wider gap than an end meets the side of a line: a hand
-        // next to the hip is not a limb starting there.
-        const Line &target = lines[bestLine];
-        const bool nearEnd = bestArc < join || bestArc > target.length() - join;
-        if (!nearEnd && bestDistance > kTouchDistance * scale)
-            continue;
-        // An end that has just crossed that line is past it already (an overshoot, or a
-        // fist in front of the chest): the crossing is the joint, not a second one here.
-        const bool crossedJustBefore =
-            std::any_of(crossings.begin(), crossings.end(), [&](const Crossing &c) {
-                return c.line == end.line && c.other == bestLine &&
-                       std::abs(c.arc - end.arc) < join;
-            });
-        if (crossedJustBefore)
-            continue;
-        // Snap to a line end or corner that is close, rather than splitting next to it.
-        int snap = -1;
-        double snapDistance = join;
-        for (int other : cuts.onLine(bestLine)) {
-            const double d = (cuts[other].position - end.position).norm();
-            if (d < snapDistance && std::abs(cuts[other].arc - bestArc) < join) {
-                snapDistance = d;
-                snap = other;
-            }
-        }
-        if (snap < 0)
-            snap = cuts.add(lines, bestLine, bestArc, false, 0.25 * join);
-        cuts.join(id, snap);
     }
 
-    // One node per group of cuts. It sits where lines really meet (a crossing, the point an
-    // end was joined to) rather than at a loose end that stopped short.
+    // One node per group of cuts. It sits where the ink itself says the joint is: where
+    // lines cross or a stroke bends; else at the cut nearest all the others (their medoid),
+    // so that a hand that stops near the hip does not drag the pelvis towards it.
     std::vector<int> nodeOfRoot(size_t(cuts.size()), -1);
     std::vector<int> nodeOfCut(size_t(cuts.size()));
-    std::vector<Vector2d> innerSum, endSum;
-    std::vector<int> innerCount, endCount;
+    std::vector<std::vector<int>> members;
     for (int id = 0; id < cuts.size(); ++id) {
         const int r = cuts.root(id);
         if (nodeOfRoot[r] < 0) {
             nodeOfRoot[r] = int(m_nodes.size());
             m_nodes.emplace_back();
-            innerSum.push_back(Vector2d::Zero());
-            endSum.push_back(Vector2d::Zero());
-            innerCount.push_back(0);
-            endCount.push_back(0);
+            members.emplace_back();
         }
         const int n = nodeOfCut[id] = nodeOfRoot[r];
-        if (cuts[id].end) {
-            endSum[n] += cuts[id].position;
-            ++endCount[n];
-        } else {
-            innerSum[n] += cuts[id].position;
-            ++innerCount[n];
-        }
+        members[size_t(n)].push_back(id);
         m_nodes[n].turn = std::max(m_nodes[n].turn, cuts[id].turn);
     }
-    for (size_t n = 0; n < m_nodes.size(); ++n)
-        m_nodes[n].position = innerCount[n] ? Vector2d(innerSum[n] / innerCount[n])
-                                            : Vector2d(endSum[n] / std::max(1, endCount[n]));
+    for (size_t n = 0; n < m_nodes.size(); ++n) {
+        Vector2d exact = Vector2d::Zero();
+        int exactCount = 0;
+        for (int id : members[n])
+            if (cuts[id].crossing || cuts[id].turn > 0) {
+                exact += cuts[id].position;
+                ++exactCount;
+            }
+        if (exactCount) {
+            m_nodes[n].position = exact / exactCount;
+            continue;
+        }
+        double best = std::numeric_limits<double>::infinity();
+        Vector2d medoid(0, 0);
+        for (int id : members[n]) {
+            double sum = 0;
+            for (int other : members[n])
+                sum += (cuts[id].position - cuts[other].position).norm();
+            if (sum < best) {
+                best = sum;
+                medoid = cuts[id].position;
+            }
+        }
+        // The cuts that agree with the medoid, averaged: the two sides of a gap.
+        Vector2d sum = Vector2d::Zero();
+        int count = 0;
+        for (int id : members[n])
+            if ((cuts[id].position - medoid).norm() <= 0.5 * join) {
+                sum += cuts[id].position;
+                ++count;
+            }
+        m_nodes[n].position = sum / std::max(1, count);
+    }
 
     for (int l = 0; l < int(lines.size()); ++l) {
         std::vector<int> onLine = cuts.onLine(l);
