@@ -4,7 +4,8 @@
 // excluded (and its poses kept out of the lifter). Side by side on the same queries:
 //   (a) true 3D poses, the upper bound;
 //   (b) the sketch pipeline: recognise, lift, search;
-//   (c) the sketch pipeline without lifting: 2D features of the flat drawing.
+//   (c) the sketch pipeline without lifting: 2D features of the flat drawing;
+//   (d) the drawn joints exactly, lifted: what a perfect recogniser would give.
 // Prints precision@1/5/10, mAP, recognition failures, 2D joint error and median query time,
 // per class and overall, strict and merged labels, and P@10 by view (front, side, back).
 //   bench_sketch [DATA_DIR] [QUERIES_PER_CLASS]
@@ -93,9 +94,9 @@ double jointError(const RecognisedFigure &figure, const SketchJoints &truth, dou
     return best / height;
 }
 
-enum Mode { TruePoses, Sketched, Flat, ModeCount };
+enum Mode { TruePoses, Sketched, Flat, TrueJoints, ModeCount };
 const char *const kModeNames[] = {"(a) true 3D poses", "(b) sketch, lifted",
-                                  "(c) sketch, 2D features"};
+                                  "(c) sketch, 2D features", "(d) true 2D joints, lifted"};
 
 } // namespace
 
@@ -164,7 +165,8 @@ int main(int argc, char *argv[])
         int failures = 0;
         double errorSum = 0;
         int measured = 0;
-        double sketchMs[ModeCount] = {0, 0, 0};
+        double sketchMs[ModeCount] = {};
+        Sketch drawing, exactDrawing;
         for (int c = 0; c < count; ++c) {
             const int k = std::min(n - 1, (c + 1) * n / (count + 1));
             const int row = source.firstKeyframe + k;
@@ -175,8 +177,12 @@ int main(int argc, char *argv[])
             keyframe.time = time;
             const SynthesisedKeyframe drawn = synthesiser.draw(pose, camera);
             keyframe.strokes = drawn.strokes;
+            drawing.keyframes.push_back(keyframe);
+            // (d) isolates the lifter: the drawn joints exactly, as if recognition were perfect.
+            keyframe.joints = drawn.joints;
+            exactDrawing.keyframes.push_back(keyframe);
             timer.start();
-            const Result<RecognisedFigure> figure = SketchRecogniser::recognise(keyframe.strokes);
+            const Result<RecognisedFigure> figure = SketchRecogniser::recognise(drawn.strokes);
             const double recogniseMs = timer.nsecsElapsed() * 1e-6;
             recogniseTimes.push_back(recogniseMs);
             if (!figure) {
@@ -186,7 +192,7 @@ int main(int argc, char *argv[])
                 if (const QString keep = qEnvironmentVariable("MOTIONSKETCH_FAILURES");
                     !keep.isEmpty()) {
                     Sketch failed;
-                    failed.keyframes.push_back(keyframe);
+                    failed.keyframes.push_back(drawing.keyframes.back());
                     SketchFile::write(failed,
                                       QStringLiteral("%1/%2-%3.json").arg(keep).arg(qi).arg(c));
                 }
@@ -194,19 +200,22 @@ int main(int argc, char *argv[])
             }
             errorSum += jointError(*figure, drawn.joints, camera.figureHeight);
             ++measured;
-            timer.start();
-            const std::vector<LiftedPose> lifts = lifter.lift(*figure, 4, qi);
-            const double liftMs = timer.nsecsElapsed() * 1e-6;
-            liftTimes.push_back(liftMs);
-            QueryKeyframe lifted{time, {}};
-            for (const LiftedPose &l : lifts)
-                lifted.hypotheses.push_back(l.features);
-            if (!lifted.hypotheses.empty())
-                queriesByMode[Sketched].keyframes.push_back(lifted);
-            queriesByMode[Flat].keyframes.push_back({time, PoseLifter::flatFeatures(*figure)});
-            sketchMs[Sketched] += recogniseMs + liftMs;
-            sketchMs[Flat] += recogniseMs;
         }
+        // The pipelines as the application runs them: the whole sketch through SketchQuery.
+        auto run = [&](Mode mode, const Sketch &sketch, const SketchQueryOptions &options) {
+            timer.start();
+            const Result<std::vector<Query>> built = SketchQuery::queries(sketch, lifter, options);
+            sketchMs[mode] = timer.nsecsElapsed() * 1e-6;
+            if (built)
+                queriesByMode[mode] = built->front();
+        };
+        SketchQueryOptions pipeline;
+        pipeline.excludeMotion = qi;
+        run(Sketched, drawing, pipeline);
+        run(TrueJoints, exactDrawing, pipeline);
+        pipeline.lift = false;
+        run(Flat, drawing, pipeline);
+        liftTimes.push_back((sketchMs[Sketched] - sketchMs[Flat]) / count);
         for (int mode = 0; mode < ModeCount; ++mode) {
             std::vector<bool> same, sameMerged;
             double ms = sketchMs[mode];
@@ -231,7 +240,7 @@ int main(int argc, char *argv[])
             for (Scores *s : {&cls, &all[mode][0], &all[mode][dataset], &byView[mode][view]}) {
                 s->add(same);
                 s->times.push_back(ms);
-                if (mode != TruePoses) {
+                if (mode == Sketched || mode == Flat) {
                     s->keyframes += count;
                     s->failures += failures;
                     s->jointError += errorSum;

@@ -1,0 +1,761 @@
+// The lifter reads a drawn figure as a 3D pose by comparing it with example poses seen from
+// every view: a figure drawn from a pose among the examples comes back as that pose, seen from
+// the right direction (up to what a drawing cannot tell); excluded motions stay out; the flat
+// baseline has one reading per left/right assignment. SketchQuery turns a sketch into one
+// query per segment with the sketch's timing, prefers joints the user placed, and names the
+// segment it cannot read.
+
+#include "TestData.h"
+#include "database/MotionDatabase.h"
+#include "database/MotionIndexer.h"
+#include "sketch/PoseLifter.h"
+#include "sketch/SketchFile.h"
+#include "sketch/SketchQuery.h"
+#include "sketch/SketchSynthesiser.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+using namespace ms;
+using S = StickJoint;
+using F = Feature;
+using Vec2 = Eigen::Vector2d;
+using Vec3 = Eigen::Vector3d;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+const QString kSketchDir = QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/sketches");
+
+Vec2 at(const SketchJoints &j, S joint)
+{
+    return j[toIndex(joint)];
+}
+
+// ---- Example poses, built bone by bone with the mean bone lengths of the Bandai Namco
+// keyframe poses (body heights, adding up to 1). Directions in the body frame: x the figure's
+// left, y up, z forward.
+
+struct Limbs
+{
+    Vec3 trunk{0, 1, 0};
+    Vec3 upperArm[2]{{0.15, -1, 0}, {-0.15, -1, 0}}; // left, right
+    Vec3 forearm[2]{{0.05, -1, 0.15}, {-0.05, -1, 0.15}};
+    Vec3 thigh[2]{{0.04, -1, 0.02}, {-0.04, -1, 0.02}};
+    Vec3 shin[2]{{0, -1, -0.04}, {0, -1, -0.04}};
+};
+
+StickPose build(const Limbs &l)
+{
+    StickPose p;
+    auto set = [&](S joint, const Vec3 &v) { p[toIndex(joint)] = v; };
+    const Vec3 neck = 0.32 * l.trunk.normalized();
+    set(S::Pelvis, Vec3::Zero());
+    set(S::Neck, neck);
+    set(S::Head, neck + 0.05 * l.trunk.normalized());
+    const S shoulders[2] = {S::LeftShoulder, S::RightShoulder},
+            elbows[2] = {S::LeftElbow, S::RightElbow}, wrists[2] = {S::LeftWrist, S::RightWrist},
+            hips[2] = {S::LeftHip, S::RightHip}, knees[2] = {S::LeftKnee, S::RightKnee},
+            ankles[2] = {S::LeftAnkle, S::RightAnkle};
+    for (int side = 0; side < 2; ++side) {
+        const double x = side == 0 ? 1 : -1;
+        const Vec3 shoulder = neck + Vec3(0.08 * x, -0.03, 0);
+        const Vec3 elbow = shoulder + 0.19 * l.upperArm[side].normalized();
+        const Vec3 hip(0.05 * x, -0.02, 0);
+        const Vec3 knee = hip + 0.31 * l.thigh[side].normalized();
+        set(shoulders[side], shoulder);
+        set(elbows[side], elbow);
+        set(wrists[side], elbow + 0.175 * l.forearm[side].normalized());
+        set(hips[side], hip);
+        set(knees[side], knee);
+        set(ankles[side], knee + 0.32 * l.shin[side].normalized());
+    }
+    const double height = bodyHeight(p);
+    for (Vec3 &v : p)
+        v /= height;
+    return p;
+}
+
+struct NamedPose
+{
+    const char *name;
+    StickPose pose;
+};
+
+std::vector<NamedPose> madePoses()
+{
+    std::vector<NamedPose> out;
+    out.push_back({"standing", build({})});
+    Limbs l;
+    l.trunk = {0, 1, 0.05};
+    l.upperArm[0] = {0.1, -1, -0.35};
+    l.forearm[0] = {0.05, -1, -0.1};
+    l.upperArm[1] = {-0.1, -1, 0.35};
+    l.forearm[1] = {-0.05, -0.6, 1};
+    l.thigh[0] = {0.03, -1, 0.45};
+    l.shin[0] = {0, -1, 0.15};
+    l.thigh[1] = {-0.03, -1, -0.35};
+    l.shin[1] = {0, -1, -0.7};
+    out.push_back({"walking", build(l)});
+    l = {};
+    l.upperArm[0] = l.forearm[0] = {1, 0, 0};
+    l.upperArm[1] = l.forearm[1] = {-1, 0, 0};
+    out.push_back({"t-pose", build(l)});
+    l = {};
+    l.trunk = {0, 1, 0.1};
+    l.upperArm[1] = l.forearm[1] = {-0.1, 0.05, 1};
+    l.upperArm[0] = {0.3, -1, 0.6};
+    l.forearm[0] = {-0.2, 1, 0.5};
+    l.thigh[0] = {0.15, -1, 0.3};
+    l.shin[0] = {0, -1, 0};
+    l.thigh[1] = {-0.1, -1, -0.3};
+    l.shin[1] = {0, -1, -0.3};
+    out.push_back({"punch", build(l)});
+    l = {};
+    l.trunk = {0, 1, -0.3};
+    l.thigh[1] = {0, 0.2, 1};
+    l.shin[1] = {0, 0.3, 1};
+    l.upperArm[0] = {0.8, -0.6, 0};
+    l.forearm[0] = {0.6, -0.2, 0.5};
+    l.upperArm[1] = {-0.8, -0.6, -0.1};
+    l.forearm[1] = {-0.5, -0.8, 0.3};
+    out.push_back({"kick", build(l)});
+    l = {};
+    l.trunk = {0, 1, 0.5};
+    l.thigh[0] = {0.25, -0.15, 1};
+    l.thigh[1] = {-0.25, -0.15, 1};
+    l.shin[0] = {0.05, -1, -0.25};
+    l.shin[1] = {-0.05, -1, -0.25};
+    l.upperArm[0] = {0.1, 0, 1};
+    l.upperArm[1] = {-0.1, 0, 1};
+    l.forearm[0] = l.forearm[1] = {0, 0, 1};
+    out.push_back({"squat", build(l)});
+    l = {};
+    l.upperArm[0] = {0.25, 1, 0};
+    l.upperArm[1] = {-0.25, 1, 0};
+    l.forearm[0] = {0.1, 1, 0.05};
+    l.forearm[1] = {-0.1, 1, 0.05};
+    out.push_back({"arms up", build(l)});
+    l = {};
+    l.trunk = {0, 0.5, 0.85};
+    l.upperArm[0] = {0.1, -1, 0.1};
+    l.upperArm[1] = {-0.1, -1, 0.1};
+    l.forearm[0] = {0.05, -1, 0.2};
+    l.forearm[1] = {-0.05, -1, 0.2};
+    l.shin[0] = l.shin[1] = {0, -1, -0.05};
+    out.push_back({"bow", build(l)});
+    l = {};
+    l.thigh[0] = {0.05, -0.1, 1};
+    l.shin[0] = {0, -1, 0.1};
+    l.upperArm[0] = {0.2, -1, 0};
+    l.upperArm[1] = {-0.2, -1, 0};
+    l.forearm[0] = {0.1, 0.2, 1};
+    l.forearm[1] = {-0.1, 0.2, 1};
+    out.push_back({"knee raise", build(l)});
+    l = {};
+    l.upperArm[0] = {0.8, 0.6, 0};
+    l.upperArm[1] = {-0.8, 0.6, 0};
+    l.forearm[0] = {0.5, 1, 0};
+    l.forearm[1] = {-0.5, 1, 0};
+    l.thigh[0] = l.shin[0] = {0.35, -1, 0};
+    l.thigh[1] = l.shin[1] = {-0.35, -1, 0};
+    out.push_back({"jumping jack", build(l)});
+    l = {};
+    l.upperArm[0] = {0.7, -0.7, -0.15};
+    l.upperArm[1] = {-0.7, -0.7, -0.15};
+    l.forearm[0] = {-0.8, -0.5, 0.2};
+    l.forearm[1] = {0.8, -0.5, 0.2};
+    out.push_back({"hands on hips", build(l)});
+    l = {};
+    l.trunk = {0, 0.35, 1};
+    l.upperArm[0] = {0.05, -1, 0.2};
+    l.upperArm[1] = {-0.05, -1, 0.2};
+    l.forearm[0] = l.forearm[1] = {0, -1, 0.1};
+    l.thigh[0] = {0.1, -1, 0.5};
+    l.thigh[1] = {-0.1, -1, 0.5};
+    l.shin[0] = l.shin[1] = {0, -1, -0.3};
+    out.push_back({"pick up", build(l)});
+    l = {};
+    l.trunk = {0, 1, 0.25};
+    l.thigh[0] = {0.02, -0.3, 1};
+    l.shin[0] = {0, -1, -0.1};
+    l.thigh[1] = {-0.02, -1, -0.4};
+    l.shin[1] = {0, -0.3, -1};
+    l.upperArm[0] = {0.1, -1, -0.6};
+    l.forearm[0] = {0, -0.3, 1};
+    l.upperArm[1] = {-0.1, -1, 0.5};
+    l.forearm[1] = {0, 0.6, 1};
+    out.push_back({"running", build(l)});
+    l = {};
+    l.upperArm[1] = {-0.9, 0.3, 0};
+    l.forearm[1] = {-0.1, 1, 0};
+    out.push_back({"wave", build(l)});
+    l = {};
+    l.thigh[0] = {0.15, 0, 1};
+    l.thigh[1] = {-0.15, 0, 1};
+    l.shin[0] = l.shin[1] = {0, -1, 0};
+    l.upperArm[0] = {0.1, -1, 0.3};
+    l.upperArm[1] = {-0.1, -1, 0.3};
+    l.forearm[0] = {0, -0.2, 1};
+    l.forearm[1] = {0, -0.2, 1};
+    out.push_back({"sitting", build(l)});
+    l = {};
+    l.thigh[0] = {0.1, -0.5, 1};
+    l.shin[0] = {0, -1, 0};
+    l.thigh[1] = {-0.05, -1, -0.6};
+    l.shin[1] = {0, -0.3, -1};
+    l.upperArm[0] = {0.3, -1, 0.2};
+    l.upperArm[1] = {-0.3, -1, 0.2};
+    out.push_back({"lunge", build(l)});
+    return out;
+}
+
+// The pose with left and right exchanged (as in a mirror).
+StickPose mirrorImage(const StickPose &pose)
+{
+    StickPose m;
+    for (int j = 0; j < kStickJointCount; ++j) {
+        Vec3 p = pose[toIndex(mirrored(static_cast<S>(j)))];
+        p.x() = -p.x();
+        m[j] = p;
+    }
+    return m;
+}
+
+SketchCamera view(double yawDegrees, double pitchDegrees)
+{
+    SketchCamera camera;
+    camera.yaw = yawDegrees * kPi / 180;
+    camera.pitch = pitchDegrees * kPi / 180;
+    return camera;
+}
+
+// The figure a perfect drawing of the pose gives the lifter: its projection, with sides
+// unknown (no left pen) and the figure height the recogniser measures.
+RecognisedFigure drawnFigure(const StickPose &pose, const SketchCamera &camera)
+{
+    RecognisedFigure f;
+    f.joints = SketchSynthesiser::project(pose, camera);
+    f.confidence = 1;
+    f.headDrawn = true;
+    auto length = [&](S a, S b) { return (at(f.joints, a) - at(f.joints, b)).norm(); };
+    f.figureHeight = 0.5 * (length(S::Pelvis, S::LeftKnee) + length(S::LeftKnee, S::LeftAnkle) +
+                            length(S::Pelvis, S::RightKnee) + length(S::RightKnee, S::RightAnkle)) +
+                     length(S::Pelvis, S::Neck) + length(S::Neck, S::Head);
+    return f;
+}
+
+// Mean absolute difference of the normalised features: the search's keyframe distance with
+// uniform weights, divided by the feature count (about 0..1).
+double featureDistance(const FeatureNormalizer &n, const FeatureVector &a, const FeatureVector &b)
+{
+    const FeatureVector x = n.apply(a), y = n.apply(b);
+    double sum = 0;
+    for (int k = 0; k < kFeatureCount; ++k)
+        sum += std::abs(double(x[k]) - double(y[k]));
+    return sum / kFeatureCount;
+}
+
+// A drawing does not tell left from right, so a hypothesis may be the mirror image of the
+// truth; the search compares with both (DESIGN.md).
+double distanceToPose(const FeatureNormalizer &n, const FeatureVector &f, const StickPose &truth)
+{
+    return std::min(featureDistance(n, f, poseFeatures(truth)),
+                    featureDistance(n, f, poseFeatures(mirrorImage(truth))));
+}
+
+double angleBetween(double a, double b)
+{
+    const double d = std::remainder(a - b, 2 * kPi);
+    return std::abs(d);
+}
+
+// How different two drawings are in shape, 0 for the same (the lifter's residual: 1 - cos^2
+// of the angle between the pelvis-centred joint vectors). Each limb pair may be swapped.
+double shapeDifference(const SketchJoints &a, const SketchJoints &b)
+{
+    static constexpr S drawn[] = {S::Head,       S::Neck,      S::Pelvis,     S::LeftElbow,
+                                  S::RightElbow, S::LeftWrist, S::RightWrist, S::LeftKnee,
+                                  S::RightKnee,  S::LeftAnkle, S::RightAnkle};
+    double best = 1;
+    for (int arms = 0; arms < 2; ++arms)
+        for (int legs = 0; legs < 2; ++legs) {
+            double dot = 0, na = 0, nb = 0;
+            for (S joint : drawn) {
+                S other = joint;
+                const bool arm = joint == S::LeftElbow || joint == S::RightElbow ||
+                                 joint == S::LeftWrist || joint == S::RightWrist;
+                const bool leg = joint == S::LeftKnee || joint == S::RightKnee ||
+                                 joint == S::LeftAnkle || joint == S::RightAnkle;
+                if ((arm && arms) || (leg && legs))
+                    other = mirrored(joint);
+                const Vec2 p = at(a, joint) - at(a, S::Pelvis), q = at(b, other) - at(b, S::Pelvis);
+                dot += p.dot(q);
+                na += p.squaredNorm();
+                nb += q.squaredNorm();
+            }
+            if (na > 0 && nb > 0)
+                best = std::min(best, 1 - dot * dot / (na * nb));
+        }
+    return best;
+}
+
+struct LiftCase
+{
+    QString name;
+    StickPose pose;
+    std::vector<double> others; // feature distances from the pose to the other examples, sorted
+    double allowed = 0;         // how far the best hypothesis may be from the truth
+};
+
+// The share of the other examples that are nearer the truth than d.
+double rank(const LiftCase &c, double d)
+{
+    return double(std::lower_bound(c.others.begin(), c.others.end(), d) - c.others.begin()) /
+           double(std::max<size_t>(1, c.others.size()));
+}
+
+struct LiftMeasure
+{
+    int cases = 0, featureMisses = 0, yawMisses = 0;
+    int yawAmbiguous = 0; // read from another view that draws the same figure
+    std::vector<double> distances, margins;
+    QStringList misses;
+    double milliseconds = 0;
+};
+
+// Draws every case from each view, lifts it and checks the best hypothesis: features close
+// to the truth's (closer than the case allows), and the view within 30 deg of the truth, of its
+// mirror (-yaw: the same drawing with left and right exchanged), or of a view from which the
+// true pose draws the same figure (front and back of a flat pose).
+LiftMeasure liftAll(const PoseLifter &lifter, const FeatureNormalizer &normalizer,
+                    const std::vector<LiftCase> &cases)
+{
+    static constexpr double views[][2] = {{0, 0},    {45, 0},   {90, 0},    {150, 0},
+                                          {180, 0},  {270, 0},  {0, 20},    {90, 20},
+                                          {135, 20}, {180, 20}, {230, -15}, {315, 25}};
+    LiftMeasure m;
+    for (const LiftCase &c : cases) {
+        const double allowed = c.allowed;
+        for (const auto &v : views) {
+            const SketchCamera camera = view(v[0], v[1]);
+            const RecognisedFigure figure = drawnFigure(c.pose, camera);
+            QElapsedTimer timer;
+            timer.start();
+            const std::vector<LiftedPose> lifts = lifter.lift(figure);
+            m.milliseconds += double(timer.nsecsElapsed()) * 1e-6;
+            ++m.cases;
+            const QString where = u"%1 from yaw %2 pitch %3"_qs.arg(c.name).arg(v[0]).arg(v[1]);
+            if (lifts.empty()) {
+                ++m.featureMisses;
+                m.misses << where + u": no hypothesis"_qs;
+                continue;
+            }
+            const LiftedPose &best = lifts.front();
+            const double d = distanceToPose(normalizer, best.features, c.pose);
+            m.distances.push_back(d);
+            m.margins.push_back(d / allowed);
+            if (!(d < allowed)) {
+                ++m.featureMisses;
+                m.misses << where + u": features %1 from the truth (allowed %2; %3% of the other "
+                                    u"examples are nearer), read as yaw %4 pitch %5, residual %6"_qs
+                                        .arg(d, 0, 'f', 3)
+                                        .arg(allowed, 0, 'f', 3)
+                                        .arg(100 * rank(c, d), 0, 'f', 1)
+                                        .arg(best.yaw * 180 / kPi, 0, 'f', 1)
+                                        .arg(best.pitch * 180 / kPi, 0, 'f', 1)
+                                        .arg(best.residual, 0, 'g', 3);
+            }
+            const double off =
+                std::min(angleBetween(best.yaw, camera.yaw), angleBetween(best.yaw, -camera.yaw));
+            SketchCamera seen = camera;
+            seen.yaw = best.yaw;
+            seen.pitch = best.pitch;
+            const double sameDrawing =
+                std::min(shapeDifference(figure.joints, SketchSynthesiser::project(c.pose, seen)),
+                         shapeDifference(figure.joints,
+                                         SketchSynthesiser::project(mirrorImage(c.pose), seen)));
+            if (off > 30 * kPi / 180 && sameDrawing <= 0.01) {
+                ++m.yawAmbiguous;
+                qInfo("AMBIG %s: read as yaw %.1f, pitch %.1f, same drawing %.5f", qPrintable(where), best.yaw * 180 / kPi, best.pitch * 180 / kPi, sameDrawing);
+            }
+            if (off > 30 * kPi / 180 && sameDrawing > 0.01) {
+                ++m.yawMisses;
+                m.misses << where + u": read as yaw %1 (residual %2)"_qs
+                                        .arg(best.yaw * 180 / kPi, 0, 'f', 0)
+                                        .arg(best.residual, 0, 'g', 3);
+            }
+        }
+    }
+    return m;
+}
+
+double percentile(std::vector<double> v, double q)
+{
+    if (v.empty())
+        return 0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, size_t(q * double(v.size())))];
+}
+
+void report(const char *what, const LiftMeasure &m)
+{
+    qInfo("%s: %d lifts; best hypothesis features from the truth: median %.4f, 95th %.4f, max "
+          "%.4f (as a share of the allowed distance: median %.2f, max %.2f); %d feature misses, "
+          "%d view misses (%d read from another view that draws the same figure); %.2f ms per lift",
+          what, m.cases, percentile(m.distances, 0.5), percentile(m.distances, 0.95),
+          percentile(m.distances, 1), percentile(m.margins, 0.5), percentile(m.margins, 1),
+          m.featureMisses, m.yawMisses, m.yawAmbiguous, m.milliseconds / std::max(1, m.cases));
+    for (const QString &miss : m.misses.mid(0, 15))
+        qInfo("  %s", qPrintable(miss));
+}
+
+SketchKeyframe keyframeOf(const QString &file, int index)
+{
+    const Result<Sketch> s = SketchFile::read(kSketchDir + u'/' + file);
+    if (!s)
+        qFatal("%s", qPrintable(s.error()));
+    return s->keyframes[size_t(index)];
+}
+
+} // namespace
+
+class TestLifter : public QObject
+{
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void madeUpPosesComeBack();
+    void databasePosesComeBack();
+    void excludedMotionsStayOut();
+    void flatFeaturesHaveOneReadingPerAssignment();
+    void queriesFollowTheSegments();
+    void placedJointsWin();
+    void unreadableSegmentIsNamed();
+
+private:
+    std::vector<NamedPose> m_poses;
+    std::unique_ptr<PoseLifter> m_lifter; // the made-up poses, motion i = pose i
+    FeatureNormalizer m_normalizer;       // over the made-up poses and their mirrors
+};
+
+void TestLifter::initTestCase()
+{
+    m_poses = madePoses();
+    std::vector<StickPose> examples;
+    std::vector<int> motions;
+    std::vector<FeatureVector> samples;
+    for (size_t i = 0; i < m_poses.size(); ++i) {
+        examples.push_back(m_poses[i].pose);
+        motions.push_back(int(i));
+        samples.push_back(poseFeatures(m_poses[i].pose));
+        samples.push_back(poseFeatures(mirrorImage(m_poses[i].pose)));
+    }
+    m_lifter = std::make_unique<PoseLifter>(examples, motions);
+    // Every example is kept with its mirror image.
+    QCOMPARE(m_lifter->exampleCount(), 2 * int(m_poses.size()));
+    m_normalizer = FeatureNormalizer::fromSamples(samples);
+}
+
+// A pose among the examples, drawn from the front, the sides, the back and from above and
+// below, is read as itself. What "close" means is set by the examples themselves: the best
+// hypothesis must be nearer the truth than half the distance from the truth to the nearest
+// other example pose (or its mirror), so that it can only be the right pose.
+void TestLifter::madeUpPosesComeBack()
+{
+    std::vector<LiftCase> cases;
+    std::vector<double> nearest;
+    for (size_t i = 0; i < m_poses.size(); ++i) {
+        LiftCase c{QString::fromUtf8(m_poses[i].name), m_poses[i].pose, {}, 0};
+        for (size_t k = 0; k < m_poses.size(); ++k)
+            if (k != i)
+                c.others.push_back(
+                    distanceToPose(m_normalizer, poseFeatures(m_poses[k].pose), c.pose));
+        std::sort(c.others.begin(), c.others.end());
+        c.allowed = 0.5 * c.others.front();
+        nearest.push_back(c.others.front());
+        cases.push_back(std::move(c));
+    }
+    qInfo("distance from each pose to the nearest other one: min %.3f, median %.3f",
+          percentile(nearest, 0), percentile(nearest, 0.5));
+    const LiftMeasure m = liftAll(*m_lifter, m_normalizer, cases);
+    report("made-up poses", m);
+    QVERIFY2(m.featureMisses == 0 && m.yawMisses == 0, qPrintable(m.misses.join(u"\n"_qs)));
+}
+
+// The same with real keyframe poses lifted against an index of part of the Bandai data. With
+// many similar poses (consecutive walking keyframes) the nearest other pose can be almost the
+// same; the bar is then relative to the database: the best hypothesis must be nearer the truth
+// than 98% of the database's keyframe poses are.
+void TestLifter::databasePosesComeBack()
+{
+    const QStringList bandai = test::bandaiFiles();
+    if (bandai.isEmpty())
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    QTemporaryDir dir;
+    const QString folder = dir.filePath(u"library"_qs);
+    QVERIFY(QDir().mkpath(folder));
+    for (qsizetype i = 0; i < bandai.size(); i += 25)
+        QVERIFY(QFile::copy(bandai[i], folder + u'/' + QFileInfo(bandai[i]).fileName()));
+    const Result<IndexSummary> s = MotionIndexer::index(folder, {});
+    QVERIFY2(s.ok(), qPrintable(s.error()));
+    const Result<MotionDatabase> db = MotionDatabase::open(folder);
+    QVERIFY2(db.ok(), qPrintable(db.error()));
+    QVERIFY(db->hasPoses());
+    const int rows = db->keyframeCount();
+    // Every keyframe is an example, so the drawn pose is among them.
+    const PoseLifter lifter(*db, rows);
+    QCOMPARE(lifter.exampleCount(), 2 * rows);
+    std::vector<FeatureVector> all;
+    for (int r = 0; r < rows; ++r)
+        all.push_back(poseFeatures(db->keyframePose(r)));
+    const FeatureNormalizer &normalizer = db->normalizer();
+
+    std::vector<LiftCase> cases;
+    std::vector<double> bars;
+    constexpr int kCases = 30;
+    for (int k = 0; k < kCases; ++k) {
+        const int row = int(qint64(k) * rows / kCases + 3) % rows;
+        LiftCase c{db->motion(db->motionOfKeyframe(row)).name + u" row "_qs + QString::number(row),
+                   db->keyframePose(row),
+                   {},
+                   0};
+        for (int r = 0; r < rows; ++r)
+            if (r != row)
+                c.others.push_back(distanceToPose(normalizer, all[size_t(r)], c.pose));
+        std::sort(c.others.begin(), c.others.end());
+        c.allowed = c.others[c.others.size() / 50];
+        bars.push_back(c.allowed);
+        cases.push_back(std::move(c));
+    }
+    qInfo("allowed distances (2nd percentile of the database around each pose): min %.3f, "
+          "median %.3f",
+          percentile(bars, 0), percentile(bars, 0.5));
+    const LiftMeasure m = liftAll(lifter, normalizer, cases);
+    report("Bandai keyframe poses", m);
+    QVERIFY2(m.featureMisses == 0 && m.yawMisses == 0, qPrintable(m.misses.join(u"\n"_qs)));
+}
+
+// Leave-one-out: with its motion excluded, the example the figure was drawn from is not what
+// the figure is read against. Drawn from a view on the lifter's grid, the example itself fits
+// exactly (residual 0); excluded, nothing fits exactly.
+void TestLifter::excludedMotionsStayOut()
+{
+    // yaw 90 deg and pitch 0.3 rad are among the 32 views the lifter compares from.
+    SketchCamera camera;
+    camera.yaw = kPi / 2;
+    camera.pitch = 0.3;
+    for (size_t i = 0; i < m_poses.size(); ++i) {
+        const RecognisedFigure figure = drawnFigure(m_poses[i].pose, camera);
+        const std::vector<LiftedPose> in = m_lifter->lift(figure);
+        QVERIFY(!in.empty());
+        QVERIFY2(in.front().residual < 1e-9,
+                 qPrintable(u"%1: residual %2"_qs.arg(QString::fromUtf8(m_poses[i].name))
+                                .arg(in.front().residual)));
+        const std::vector<LiftedPose> out = m_lifter->lift(figure, 4, int(i));
+        QVERIFY(!out.empty());
+        for (const LiftedPose &h : out)
+            QVERIFY2(h.residual > 1e-6, qPrintable(u"%1 excluded, still read with residual %2"_qs
+                                                       .arg(QString::fromUtf8(m_poses[i].name))
+                                                       .arg(h.residual)));
+        // The hypotheses are ranked and there are at most as many as asked for.
+        QVERIFY(out.size() <= 4);
+        for (size_t k = 1; k < out.size(); ++k)
+            QVERIFY(out[k - 1].residual <= out[k].residual);
+    }
+    // A lifter whose only motion is excluded has nothing to read the figure with, and a
+    // query reading says so.
+    const PoseLifter one({m_poses[0].pose}, {7});
+    const RecognisedFigure figure = drawnFigure(m_poses[0].pose, camera);
+    QVERIFY(!one.lift(figure).empty());
+    QVERIFY(one.lift(figure, 4, 7).empty());
+    QVERIFY(!one.lift(figure, 4, 8).empty());
+    SketchKeyframe keyframe;
+    keyframe.joints = figure.joints;
+    SketchQueryOptions options;
+    options.excludeMotion = 7;
+    const KeyframeReading reading = SketchQuery::read(keyframe, one, options);
+    QVERIFY(reading.figure.has_value());
+    QVERIFY(reading.hypotheses.empty());
+    QVERIFY(!reading.reason.isEmpty());
+}
+
+// The 2D baseline reads the figure flat, once per left/right assignment the drawing leaves
+// open: four without the left pen, two with one pair known, one with both.
+void TestLifter::flatFeaturesHaveOneReadingPerAssignment()
+{
+    // The T-pose from the front, labels as drawn: the figure's left hand on the image right.
+    RecognisedFigure figure = drawnFigure(m_poses[2].pose, view(0, 0));
+    const std::vector<FeatureVector> four = PoseLifter::flatFeatures(figure);
+    QCOMPARE(int(four.size()), 4);
+    const auto value = [](const FeatureVector &f, F feature) {
+        return f[static_cast<int>(feature)];
+    };
+    int handsCrossed = 0, feetCrossed = 0;
+    for (const FeatureVector &f : four) {
+        handsCrossed += value(f, F::HandOrder) < 0;
+        feetCrossed += value(f, F::FootOrder) < 0;
+        // Read flat, a T-pose has its hands at neck height and far apart, whatever the labels.
+        QVERIFY(std::abs(value(f, F::LeftHandHeight)) < 0.05);
+        QVERIFY(value(f, F::HandDistance) > 0.5);
+    }
+    // Each pair is read both ways round.
+    QCOMPARE(handsCrossed, 2);
+    QCOMPARE(feetCrossed, 2);
+    for (size_t a = 0; a < four.size(); ++a)
+        for (size_t b = a + 1; b < four.size(); ++b)
+            QVERIFY(four[a] != four[b]);
+
+    figure.armSidesKnown = true;
+    const std::vector<FeatureVector> two = PoseLifter::flatFeatures(figure);
+    QCOMPARE(int(two.size()), 2);
+    for (const FeatureVector &f : two)
+        QVERIFY(value(f, F::HandOrder) > 0); // as labelled: not crossed
+    figure.legSidesKnown = true;
+    const std::vector<FeatureVector> one = PoseLifter::flatFeatures(figure);
+    QCOMPARE(int(one.size()), 1);
+    QVERIFY(value(one[0], F::HandOrder) > 0 && value(one[0], F::FootOrder) > 0);
+    QVERIFY(std::find(four.begin(), four.end(), one[0]) != four.end());
+
+    // A recognised left-pen drawing knows both sides, so it has one reading.
+    const Result<RecognisedFigure> pen =
+        SketchRecogniser::recognise(keyframeOf(u"left_pen.json"_qs, 0).strokes);
+    QVERIFY2(pen.ok(), qPrintable(pen.error()));
+    QCOMPARE(int(PoseLifter::flatFeatures(*pen).size()), 1);
+    const Result<RecognisedFigure> plain =
+        SketchRecogniser::recognise(keyframeOf(u"standing_circle_head.json"_qs, 0).strokes);
+    QVERIFY2(plain.ok(), qPrintable(plain.error()));
+    QCOMPARE(int(PoseLifter::flatFeatures(*plain).size()), 4);
+}
+
+// The paper's scenario: a walk then a guard and a punch, in two segments.
+void TestLifter::queriesFollowTheSegments()
+{
+    const Result<Sketch> sketch = SketchFile::read(kSketchDir + u"/walk_then_punch.json"_qs);
+    QVERIFY2(sketch.ok(), qPrintable(sketch.error()));
+    for (bool lift : {true, false}) {
+        SketchQueryOptions options;
+        options.lift = lift;
+        std::vector<KeyframeReading> readings;
+        const Result<std::vector<Query>> queries =
+            SketchQuery::queries(*sketch, *m_lifter, options, &readings);
+        QVERIFY2(queries.ok(), qPrintable(queries.error()));
+        QCOMPARE(int(readings.size()), 5);
+        for (const KeyframeReading &r : readings) {
+            QVERIFY2(r.figure.has_value(), qPrintable(r.reason));
+            QVERIFY(!r.hypotheses.empty());
+            QVERIFY(int(r.hypotheses.size()) <= (lift ? options.hypotheses : 4));
+        }
+        QCOMPARE(int(queries->size()), 2);
+        const std::vector<std::vector<int>> segments{{0, 1, 2}, {3, 4}};
+        for (size_t s = 0; s < 2; ++s) {
+            const Query &q = (*queries)[s];
+            QCOMPARE(q.keyframes.size(), segments[s].size());
+            for (size_t k = 0; k < q.keyframes.size(); ++k) {
+                const int index = segments[s][k];
+                QCOMPARE(q.keyframes[k].time, sketch->keyframes[size_t(index)].time);
+                QCOMPARE(q.keyframes[k].hypotheses, readings[size_t(index)].hypotheses);
+            }
+        }
+        // The sketch's own times: 0, 0.5, 1 s for the walk, 2 and 2.3 s for guard and punch.
+        QCOMPARE((*queries)[0].keyframes[2].time, 1.0);
+        QCOMPARE((*queries)[1].keyframes[0].time, 2.0);
+        QCOMPARE((*queries)[1].keyframes[1].time, 2.3);
+    }
+    // Without segments the whole sketch is one query.
+    Sketch whole = *sketch;
+    whole.segments.clear();
+    const Result<std::vector<Query>> one = SketchQuery::queries(whole, *m_lifter);
+    QVERIFY2(one.ok(), qPrintable(one.error()));
+    QCOMPARE(int(one->size()), 1);
+    QCOMPARE(int(one->front().keyframes.size()), 5);
+}
+
+// Joints the user dragged into place are what the search reads; the strokes are then only
+// the picture.
+void TestLifter::placedJointsWin()
+{
+    SketchKeyframe keyframe = keyframeOf(u"walking_bent.json"_qs, 0);
+    const KeyframeReading fromStrokes = SketchQuery::read(keyframe, *m_lifter);
+    QVERIFY2(fromStrokes.figure.has_value(), qPrintable(fromStrokes.reason));
+    // A T-pose from the front, placed over the walking strokes.
+    const SketchJoints placed = SketchSynthesiser::project(m_poses[2].pose, view(0, 0));
+    keyframe.joints = placed;
+    const KeyframeReading reading = SketchQuery::read(keyframe, *m_lifter);
+    QVERIFY2(reading.figure.has_value(), qPrintable(reading.reason));
+    for (int j = 0; j < kStickJointCount; ++j)
+        QCOMPARE(reading.figure->joints[size_t(j)], placed[size_t(j)]);
+    QVERIFY(!reading.hypotheses.empty());
+    QVERIFY(reading.hypotheses != fromStrokes.hypotheses);
+    // Read as the T-pose it is, not as the walk the strokes show.
+    const double toT = distanceToPose(m_normalizer, reading.hypotheses.front(), m_poses[2].pose);
+    const double toWalk = distanceToPose(m_normalizer, reading.hypotheses.front(), m_poses[1].pose);
+    QVERIFY2(toT < toWalk, qPrintable(u"%1 against %2"_qs.arg(toT).arg(toWalk)));
+    // The flat baseline reads the placed joints too.
+    SketchQueryOptions flat;
+    flat.lift = false;
+    const KeyframeReading flatReading = SketchQuery::read(keyframe, *m_lifter, flat);
+    QVERIFY(flatReading.figure.has_value());
+    QCOMPARE(flatReading.hypotheses, PoseLifter::flatFeatures(*flatReading.figure));
+    // Placed joints need no strokes at all.
+    SketchKeyframe bare;
+    bare.joints = placed;
+    const KeyframeReading bareReading = SketchQuery::read(bare, *m_lifter);
+    QVERIFY(bareReading.figure.has_value());
+    QCOMPARE(bareReading.hypotheses, reading.hypotheses);
+}
+
+// A segment with no readable keyframe is an error that names it; an unreadable keyframe in a
+// segment with others is left out, and its reading says why.
+void TestLifter::unreadableSegmentIsNamed()
+{
+    Sketch sketch;
+    sketch.keyframes = {keyframeOf(u"standing_circle_head.json"_qs, 0),
+                        keyframeOf(u"walking_bent.json"_qs, 1),
+                        keyframeOf(u"not_figure_scribble.json"_qs, 0)};
+    sketch.keyframes[1].time = 0.5;
+    sketch.keyframes[2].time = 1.0;
+    sketch.segments = {{0, 1}, {2}};
+    std::vector<KeyframeReading> readings;
+    const Result<std::vector<Query>> failed =
+        SketchQuery::queries(sketch, *m_lifter, {}, &readings);
+    QVERIFY(!failed.ok());
+    qInfo("%s", qPrintable(failed.error()));
+    QVERIFY2(failed.error().contains(u"segment 2"_qs), qPrintable(failed.error()));
+    QCOMPARE(int(readings.size()), 3);
+    QVERIFY(!readings[2].figure.has_value());
+    QVERIFY(!readings[2].reason.isEmpty());
+    // The reason of the keyframe is part of the message.
+    QVERIFY2(failed.error().contains(readings[2].reason), qPrintable(failed.error()));
+
+    sketch.segments = {{0, 2}, {1}};
+    const Result<std::vector<Query>> partly = SketchQuery::queries(sketch, *m_lifter);
+    QVERIFY2(partly.ok(), qPrintable(partly.error()));
+    QCOMPARE(int(partly->size()), 2);
+    QCOMPARE(int((*partly)[0].keyframes.size()), 1);
+    QCOMPARE((*partly)[0].keyframes[0].time, sketch.keyframes[0].time);
+    QCOMPARE(int((*partly)[1].keyframes.size()), 1);
+    QCOMPARE((*partly)[1].keyframes[0].time, 0.5);
+
+    // The first segment fails first; a lifter without examples cannot read any keyframe.
+    sketch.segments = {{2}, {0}};
+    const Result<std::vector<Query>> first = SketchQuery::queries(sketch, *m_lifter);
+    QVERIFY(!first.ok());
+    QVERIFY2(first.error().contains(u"segment 1"_qs), qPrintable(first.error()));
+    const PoseLifter empty(std::vector<StickPose>{}, std::vector<int>{});
+    sketch.segments = {{0, 1}};
+    const Result<std::vector<Query>> none = SketchQuery::queries(sketch, empty);
+    QVERIFY(!none.ok());
+    QVERIFY2(none.error().contains(u"segment 1"_qs), qPrintable(none.error()));
+}
+
+QTEST_GUILESS_MAIN(TestLifter)
+#include "test_lifter.moc"
