@@ -2,6 +2,7 @@ add_executable(motionsketch
     gui/main.cpp
     gui/MainWindow.h gui/MainWindow.cpp
     gui/TransportBar.h gui/TransportBar.cpp
+    gui/SketchSearch.h gui/SketchSearch.cpp
 )
 target_link_libraries(motionsketch PRIVATE motionsketch_widgets motionsketch_warnings)
 target_compile_definitions(motionsketch PRIVATE MOTIONSKETCH_VERSION="${PROJECT_VERSION}")

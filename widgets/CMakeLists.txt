@@ -1,6 +1,9 @@
 # Widgets draw core's models and turn gestures into core calls.
 add_library(motionsketch_widgets STATIC
     SkeletonView.h SkeletonView.cpp
+    SketchCanvas.h SketchCanvas.cpp
+    StoryboardPanel.h StoryboardPanel.cpp
+    SketchCommands.h SketchCommands.cpp
 )
 target_include_directories(motionsketch_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motionsketch_widgets PUBLIC motionsketch_core Qt6::Widgets PRIVATE motionsketch_warnings)

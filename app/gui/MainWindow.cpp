@@ -1,27 +1,41 @@
 #include "gui/MainWindow.h"
 
 #include "SkeletonView.h"
+#include "StoryboardPanel.h"
+#include "database/MotionDatabase.h"
+#include "database/MotionIndexer.h"
+#include "gui/SketchSearch.h"
 #include "gui/TransportBar.h"
 #include "humanoid/HumanoidMap.h"
 #include "io/MotionFile.h"
 #include "motion/Motion.h"
 #include "playback/Playback.h"
+#include "sketch/SketchFile.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFutureWatcher>
 #include <QLabel>
+#include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
+#include <QUndoGroup>
 #include <QVBoxLayout>
+#include <QtConcurrent>
 
 namespace ms {
 
-MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), m_playback(new Playback(this))
+MainWindow::MainWindow(QWidget *parent)
+    : QMainWindow(parent), m_playback(new Playback(this)), m_storyboard(new StoryboardPanel(this)),
+      m_results(new QListWidget(this)), m_sketchSearch(new SketchSearch(this))
 {
     setWindowTitle(tr("MotionSketch"));
     auto *central = new QWidget(this);
@@ -37,7 +51,32 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), m_playback(new Pl
     statusBar()->addPermanentWidget(m_info);
     connect(m_playback, &Playback::frameChanged, m_view, &SkeletonView::setFrame);
 
+    auto *storyboardDock = new QDockWidget(tr("Storyboard"), this);
+    storyboardDock->setObjectName(QStringLiteral("storyboard"));
+    storyboardDock->setWidget(m_storyboard);
+    addDockWidget(Qt::LeftDockWidgetArea, storyboardDock);
+    auto *resultsDock = new QDockWidget(tr("Matching clips"), this);
+    resultsDock->setObjectName(QStringLiteral("results"));
+    resultsDock->setWidget(m_results);
+    m_results->setMinimumWidth(300);
+    m_results->setToolTip(tr("Clips matching the sketch's first segment, best first; choose "
+                             "one to play its matched part"));
+    addDockWidget(Qt::RightDockWidgetArea, resultsDock);
+    connect(m_storyboard, &StoryboardPanel::sketchChanged, this,
+            [this] { m_sketchSearch->sketchChanged(m_storyboard->sketch()); });
+    connect(m_sketchSearch, &SketchSearch::resultsReady, this, &MainWindow::showResults);
+    connect(m_sketchSearch, &SketchSearch::message, this, [this](const QString &text) {
+        if (!text.isEmpty())
+            statusBar()->showMessage(text);
+    });
+    connect(m_results, &QListWidget::currentRowChanged, this, &MainWindow::playResult);
+
     QMenu *file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("Open &Database…"), this, &MainWindow::chooseDatabaseFolder);
+    file->addAction(tr("Open &Sketch…"), this, &MainWindow::chooseSketchFile);
+    file->addAction(tr("Save Sketch &As…"), this, &MainWindow::saveSketch)
+        ->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
     QAction *open = file->addAction(tr("&Open Motion…"), this, &MainWindow::chooseMotionFile);
     open->setShortcut(QKeySequence::Open);
     m_recentMenu = file->addMenu(tr("Open &Recent"));
@@ -46,6 +85,14 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), m_playback(new Pl
     file->addSeparator();
     QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
+
+    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
+    QAction *undo = m_storyboard->undoGroup()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction *redo = m_storyboard->undoGroup()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
 
     QMenu *playMenu = menuBar()->addMenu(tr("&Playback"));
     QAction *play = playMenu->addAction(tr("&Play / Pause"), m_playback, &Playback::togglePlaying);
@@ -62,8 +109,22 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), m_playback(new Pl
 
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     updateRecentMenu();
-    statusBar()->showMessage(tr("Open a BVH, FBX, glTF, Collada or ASF/AMC file (Ctrl+O)"));
+    statusBar()->showMessage(tr("Open a motion database (File ▸ Open Database), then draw a "
+                                "stick figure in the storyboard"));
+    // The database of last time opens again, without indexing when its index is there.
+    const QString last = settings.value(QStringLiteral("database/folder")).toString();
+    if (!last.isEmpty() && QFileInfo::exists(MotionDatabase::defaultCatalogPath(last)))
+        QTimer::singleShot(0, this, [this, last] {
+            if (Result<MotionDatabase> db = MotionDatabase::open(last)) {
+                m_database = std::make_shared<const MotionDatabase>(std::move(*db));
+                m_sketchSearch->setDatabase(m_database);
+                statusBar()->showMessage(tr("%1: %2 clips")
+                                             .arg(QDir::toNativeSeparators(last))
+                                             .arg(m_database->motionCount()));
+            }
+        });
 }
 
 MainWindow::~MainWindow() = default;
@@ -157,9 +218,133 @@ void MainWindow::showAbout()
             .arg(QApplication::applicationVersion()));
 }
 
+bool MainWindow::openDatabase(const QString &folder)
+{
+    QProgressDialog progress(tr("Indexing %1…").arg(QDir::toNativeSeparators(folder)), tr("Cancel"),
+                             0, 0, this);
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(500);
+    std::atomic<bool> cancel = false;
+    QFutureWatcher<Result<IndexSummary>> watcher;
+    connect(&progress, &QProgressDialog::canceled, this, [&cancel] { cancel = true; });
+    QEventLoop wait;
+    connect(&watcher, &QFutureWatcher<Result<IndexSummary>>::finished, &wait, &QEventLoop::quit);
+    watcher.setFuture(QtConcurrent::run([&] {
+        return MotionIndexer::index(
+            folder, {},
+            [&progress](const IndexProgress &p) {
+                QMetaObject::invokeMethod(&progress, [&progress, p] {
+                    progress.setMaximum(p.total);
+                    progress.setValue(p.done);
+                });
+            },
+            &cancel);
+    }));
+    wait.exec();
+    const Result<IndexSummary> indexed = watcher.result();
+    progress.close();
+    if (!indexed) {
+        QMessageBox::warning(this, tr("Cannot index the folder"), indexed.error());
+        return false;
+    }
+    Result<MotionDatabase> db = MotionDatabase::open(folder, indexed->catalogPath);
+    if (!db) {
+        QMessageBox::warning(this, tr("Cannot open the database"), db.error());
+        return false;
+    }
+    m_database = std::make_shared<const MotionDatabase>(std::move(*db));
+    m_sketchSearch->setDatabase(m_database);
+    QSettings().setValue(QStringLiteral("database/folder"), folder);
+    statusBar()->showMessage(tr("%1: %2 clips, %3 could not be read%4")
+                                 .arg(QDir::toNativeSeparators(folder))
+                                 .arg(m_database->motionCount())
+                                 .arg(indexed->failures.size())
+                                 .arg(indexed->cancelled ? tr(" (indexing stopped)") : QString()));
+    return true;
+}
+
+void MainWindow::chooseDatabaseFolder()
+{
+    const QString folder = QFileDialog::getExistingDirectory(
+        this, tr("Open Motion Database"),
+        QSettings().value(QStringLiteral("database/folder")).toString());
+    if (!folder.isEmpty())
+        openDatabase(folder);
+}
+
+bool MainWindow::openSketch(const QString &path)
+{
+    const Result<Sketch> sketch = SketchFile::read(path);
+    if (!sketch) {
+        statusBar()->showMessage(sketch.error());
+        if (isVisible())
+            QMessageBox::warning(this, tr("Cannot open sketch"), sketch.error());
+        return false;
+    }
+    m_storyboard->setSketch(*sketch);
+    m_sketchSearch->sketchChanged(m_storyboard->sketch());
+    m_sketchSearch->searchNow();
+    return true;
+}
+
+void MainWindow::chooseSketchFile()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open Sketch"), {},
+                                                      tr("Sketches (*.json);;All files (*)"));
+    if (!path.isEmpty())
+        openSketch(path);
+}
+
+void MainWindow::saveSketch()
+{
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save Sketch"), {}, tr("Sketches (*.json)"));
+    if (path.isEmpty())
+        return;
+    if (const Status saved = SketchFile::write(m_storyboard->sketch(), path); !saved)
+        QMessageBox::warning(this, tr("Cannot save sketch"), saved.error());
+    else
+        statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
+}
+
+void MainWindow::showResults(const std::vector<SearchResult> &results)
+{
+    m_shownResults = results;
+    const QSignalBlocker blocker(m_results);
+    m_results->clear();
+    if (!m_database)
+        return;
+    for (size_t r = 0; r < results.size(); ++r) {
+        const DatabaseMotion &clip = m_database->motion(results[r].motion);
+        auto *item = new QListWidgetItem(
+            tr("%1. %2%3\ncost %4 · frames %5–%6")
+                .arg(r + 1)
+                .arg(QFileInfo(clip.path).completeBaseName())
+                .arg(clip.label.isEmpty() ? QString() : tr("  [%1]").arg(clip.label))
+                .arg(results[r].cost, 0, 'f', 3)
+                .arg(results[r].startFrame)
+                .arg(results[r].endFrame),
+            m_results);
+        item->setToolTip(QDir::toNativeSeparators(clip.path));
+    }
+}
+
+void MainWindow::playResult(int row)
+{
+    if (!m_database || row < 0 || row >= int(m_shownResults.size()))
+        return;
+    const SearchResult &result = m_shownResults[size_t(row)];
+    const DatabaseMotion &clip = m_database->motion(result.motion);
+    if (openMotion(m_database->folder() + u'/' + clip.path)) {
+        m_playback->setFrame(result.startFrame);
+        m_playback->play();
+    }
+}
+
 void MainWindow::closeEvent(QCloseEvent *event)
 {
     QSettings().setValue(QStringLiteral("window/geometry"), saveGeometry());
+    QSettings().setValue(QStringLiteral("window/state"), saveState());
     event->accept();
 }
 

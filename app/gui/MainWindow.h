@@ -5,16 +5,22 @@
 #include <memory>
 
 class QLabel;
+class QListWidget;
 
 namespace ms {
 
 class Motion;
+class MotionDatabase;
 class Playback;
 class SkeletonView;
+class SketchSearch;
+class StoryboardPanel;
 class TransportBar;
+struct SearchResult;
 
-// For now: open a motion file and play it. The sketch storyboard, search and composition
-// windows of DESIGN.md grow from here.
+// The search window of the paper: the storyboard of keyframe sketches (left), the clips that
+// match it (right), and the chosen clip played on the skeleton (centre). Composition windows
+// of DESIGN.md grow from here.
 class MainWindow : public QMainWindow
 {
     Q_OBJECT
@@ -24,6 +30,14 @@ public:
 
     // Loads the first motion of a file; a bad file is reported and the current one stays.
     bool openMotion(const QString &path);
+    // Indexes the folder (new or changed files only, with a progress dialog that can cancel)
+    // and searches it from then on; remembered for the next start.
+    bool openDatabase(const QString &folder);
+    bool openSketch(const QString &path);
+
+    StoryboardPanel *storyboard() const { return m_storyboard; }
+    QListWidget *results() const { return m_results; }
+    SketchSearch *sketchSearch() const { return m_sketchSearch; }
 
     Playback *playback() const { return m_playback; }
     SkeletonView *view() const { return m_view; }
@@ -38,6 +52,11 @@ private:
     void addRecentFile(const QString &path);
     void updateRecentMenu();
     void showAbout();
+    void chooseDatabaseFolder();
+    void chooseSketchFile();
+    void saveSketch();
+    void showResults(const std::vector<SearchResult> &results);
+    void playResult(int row);
 
     std::shared_ptr<Motion> m_motion;
     QString m_path;
@@ -46,6 +65,11 @@ private:
     TransportBar *m_transport;
     QLabel *m_info;
     class QMenu *m_recentMenu = nullptr;
+    StoryboardPanel *m_storyboard;
+    QListWidget *m_results;
+    SketchSearch *m_sketchSearch;
+    std::shared_ptr<const MotionDatabase> m_database;
+    std::vector<SearchResult> m_shownResults;
 };
 
 } // namespace ms

@@ -18,8 +18,14 @@ int main(int argc, char *argv[])
         QApplication::translate("main", "Sketch-based motion search and editing"));
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument(QStringLiteral("file"),
-                                 QApplication::translate("main", "A motion file to open"));
+    parser.addPositionalArgument(
+        QStringLiteral("file"),
+        QApplication::translate("main", "A motion file or a sketch (.json) to open"));
+    QCommandLineOption database(
+        QStringLiteral("db"),
+        QApplication::translate("main", "A folder of motion files to index and search"),
+        QStringLiteral("folder"));
+    parser.addOption(database);
     QCommandLineOption quitAfter(
         QStringLiteral("quit-after"),
         QApplication::translate("main", "Quit after <ms> milliseconds (for smoke tests)"),
@@ -30,9 +36,15 @@ int main(int argc, char *argv[])
     ms::MainWindow window;
     window.resize(1100, 720);
     window.show();
-    if (!parser.positionalArguments().isEmpty() &&
-        window.openMotion(parser.positionalArguments().constFirst()))
-        window.playback()->play();
+    if (parser.isSet(database))
+        window.openDatabase(parser.value(database));
+    if (!parser.positionalArguments().isEmpty()) {
+        const QString file = parser.positionalArguments().constFirst();
+        if (file.endsWith(u".json"_qs, Qt::CaseInsensitive))
+            window.openSketch(file);
+        else if (window.openMotion(file))
+            window.playback()->play();
+    }
     if (parser.isSet(quitAfter))
         QTimer::singleShot(parser.value(quitAfter).toInt(), &app, &QApplication::quit);
     return app.exec();

@@ -1,0 +1,143 @@
+#pragma once
+
+#include "Result.h"
+#include "sketch/Sketch.h"
+#include "sketch/SketchRecogniser.h"
+
+#include <QGraphicsView>
+#include <QPointer>
+#include <QUndoStack>
+
+#include <functional>
+#include <optional>
+
+class QAction;
+class QSinglePointEvent;
+class QUndoCommand;
+
+namespace ms {
+
+class StrokesItem;
+
+// The drawing canvas of one storyboard keyframe: a 400 x 400 sheet (scene coordinates are the
+// sketch's canvas pixels, y down) scaled to fit the widget. Mouse, pen or tablet draws
+// strokes; right-click, the eraser tool or a pen's eraser end removes the stroke under the
+// cursor. After every edit the strokes are recognised and the stick figure read from them is
+// laid over the drawing, so the animator sees at once what the search will see; a misread
+// joint can be dragged into place with the joints tool.
+//
+// Every edit is one command on the undo stack given with setUndoStack(). The commands edit
+// whatever keyframe the canvas shows: an owner that shows several keyframes in turn should
+// give each its own stack (a QUndoGroup) and switch stacks together with setKeyframe().
+class SketchCanvas : public QGraphicsView
+{
+    Q_OBJECT
+public:
+    enum class Tool { Draw, Erase, Joints };
+    Q_ENUM(Tool)
+
+    explicit SketchCanvas(QWidget *parent = nullptr);
+    ~SketchCanvas() override;
+
+    static QRectF canvasRect() { return {0, 0, 400, 400}; }
+
+    const SketchKeyframe &keyframe() const { return m_keyframe; }
+    // Replaces the keyframe without an undo entry and without keyframeChanged().
+    void setKeyframe(const SketchKeyframe &keyframe);
+    // Draws previous's strokes faintly under the drawing (a copy is kept); nullptr for none.
+    void setOnionSkin(const SketchKeyframe *previous);
+
+    // Not owned; nullptr applies edits without undo.
+    void setUndoStack(QUndoStack *stack) { m_undoStack = stack; }
+    QUndoStack *undoStack() const { return m_undoStack; }
+
+    Tool tool() const { return m_tool; }
+    bool leftPen() const { return m_leftPen; }
+
+    // The last recognition of the strokes (it runs after every edit).
+    const Result<RecognisedFigure> &recognition() const { return m_recognition; }
+    // The joints the overlay shows: the placed ones when the keyframe has them, else the
+    // recognised ones; nothing when neither exists.
+    std::optional<SketchJoints> shownJoints() const;
+    // The line at the top of the canvas: why recognition failed, or that joints were placed.
+    QString statusText() const;
+    // The small note under the drawing: what the recogniser placed by proportion.
+    QString guessText() const;
+
+    // Ready-made actions for toolbars and menus; their shortcuts work while the canvas has
+    // focus (B draw, E erase, J joints, L left-limb pen).
+    QAction *drawAction() const { return m_drawAction; }
+    QAction *eraseAction() const { return m_eraseAction; }
+    QAction *jointsAction() const { return m_jointsAction; }
+    QAction *leftPenAction() const { return m_leftPenAction; }
+    QAction *clearAction() const { return m_clearAction; }
+    QAction *resetJointsAction() const { return m_resetJointsAction; }
+
+    QSize sizeHint() const override { return {480, 480}; }
+
+public slots:
+    void setTool(ms::SketchCanvas::Tool tool);
+    void setLeftPen(bool left);
+    void clear();       // all strokes and placed joints, one undo step
+    void resetJoints(); // back to the recognised joints, one undo step
+
+signals:
+    void keyframeChanged();
+    void toolChanged(ms::SketchCanvas::Tool tool);
+    void leftPenChanged(bool left);
+
+protected:
+    bool viewportEvent(QEvent *event) override;
+    void mousePressEvent(QMouseEvent *event) override;
+    void mouseDoubleClickEvent(QMouseEvent *event) override;
+    void mouseMoveEvent(QMouseEvent *event) override;
+    void mouseReleaseEvent(QMouseEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
+    void drawBackground(QPainter *painter, const QRectF &rect) override;
+    void drawForeground(QPainter *painter, const QRectF &rect) override;
+
+private:
+    friend class SketchCommand; // commands change the keyframe through edit()
+
+    enum class Gesture { None, Draw, Erase, DragJoint };
+
+    // Applies change to the keyframe, then re-reads the drawing and tells the world.
+    void edit(const std::function<void(SketchKeyframe &)> &change);
+    void push(QUndoCommand *command);
+    void refresh();
+
+    void press(const QSinglePointEvent &event, bool erase);
+    void move(const QSinglePointEvent &event);
+    void release(const QSinglePointEvent &event);
+    void addPoint(const QSinglePointEvent &event);
+    void eraseAt(QPointF scenePos);
+    int jointAt(QPointF viewportPos) const;
+    QPointF toScene(QPointF viewportPos) const;
+    QPointF toViewport(const Eigen::Vector2d &scenePos) const;
+
+    SketchKeyframe m_keyframe;
+    Result<RecognisedFigure> m_recognition;
+    QPointer<QUndoStack> m_undoStack;
+    Tool m_tool = Tool::Draw;
+    bool m_leftPen = false;
+
+    Gesture m_gesture = Gesture::None;
+    Qt::MouseButton m_gestureButton = Qt::NoButton; // the button whose release ends it
+    Stroke m_live;                                  // the stroke being drawn
+    quint64 m_liveStart = 0;                        // event timestamp of its first point
+    int m_dragJoint = -1;                           // StickJoint index being dragged
+    QPointF m_dragPos;                              // where it is, scene coordinates
+
+    StrokesItem *m_onionItem = nullptr;
+    StrokesItem *m_strokesItem = nullptr;
+    StrokesItem *m_liveItem = nullptr;
+
+    QAction *m_drawAction = nullptr;
+    QAction *m_eraseAction = nullptr;
+    QAction *m_jointsAction = nullptr;
+    QAction *m_leftPenAction = nullptr;
+    QAction *m_clearAction = nullptr;
+    QAction *m_resetJointsAction = nullptr;
+};
+
+} // namespace ms

@@ -1,0 +1,180 @@
+#include "StoryboardPanel.h"
+
+#include "SketchCanvas.h"
+
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QSignalBlocker>
+#include <QToolButton>
+#include <QUndoGroup>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+namespace ms {
+
+namespace {
+
+constexpr double kDefaultSpacing = 0.5; // seconds between keyframes, as DESIGN.md's default
+
+} // namespace
+
+StoryboardPanel::StoryboardPanel(QWidget *parent)
+    : QWidget(parent), m_strip(new QListWidget(this)), m_canvas(new SketchCanvas(this)),
+      m_time(new QDoubleSpinBox(this)), m_undo(new QUndoGroup(this))
+{
+    m_strip->setFlow(QListView::LeftToRight);
+    m_strip->setWrapping(false);
+    m_strip->setMaximumHeight(56);
+    m_strip->setToolTip(tr("The keyframes in the order of the sketch's timeline"));
+    m_time->setRange(0, 3600);
+    m_time->setDecimals(2);
+    m_time->setSingleStep(0.1);
+    m_time->setSuffix(tr(" s"));
+    m_time->setToolTip(tr("When this keyframe happens: the spacing of keyframes is the timing "
+                          "the search looks for"));
+
+    auto button = [this](const QString &text, const QString &tip, auto slot) {
+        auto *b = new QToolButton(this);
+        b->setText(text);
+        b->setToolTip(tip);
+        connect(b, &QToolButton::clicked, this, slot);
+        return b;
+    };
+    auto *bar = new QHBoxLayout;
+    bar->addWidget(
+        button(tr("Add"), tr("Add a keyframe after the last one"), &StoryboardPanel::addKeyframe));
+    bar->addWidget(button(tr("Duplicate"), tr("Copy this keyframe's drawing to a new keyframe"),
+                          &StoryboardPanel::duplicateKeyframe));
+    bar->addWidget(
+        button(tr("Remove"), tr("Remove this keyframe"), &StoryboardPanel::removeKeyframe));
+    bar->addStretch(1);
+    bar->addWidget(new QLabel(tr("Time:"), this));
+    bar->addWidget(m_time);
+    for (QAction *a : {m_canvas->drawAction(), m_canvas->eraseAction(), m_canvas->jointsAction(),
+                       m_canvas->leftPenAction(), m_canvas->clearAction()}) {
+        auto *b = new QToolButton(this);
+        b->setDefaultAction(a);
+        bar->addWidget(b);
+    }
+
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(m_strip);
+    layout->addLayout(bar);
+    layout->addWidget(m_canvas, 1);
+
+    connect(m_strip, &QListWidget::currentRowChanged, this, &StoryboardPanel::setCurrentKeyframe);
+    connect(m_canvas, &SketchCanvas::keyframeChanged, this, [this] {
+        storeCanvas();
+        emit sketchChanged();
+    });
+    connect(m_time, &QDoubleSpinBox::valueChanged, this, [this](double t) {
+        if (m_current < int(m_sketch.keyframes.size()) && m_sketch.keyframes[m_current].time != t) {
+            m_sketch.keyframes[m_current].time = t;
+            rebuildStrip();
+            emit sketchChanged();
+        }
+    });
+    setSketch({});
+}
+
+StoryboardPanel::~StoryboardPanel() = default;
+
+QUndoStack *StoryboardPanel::stackFor(int index)
+{
+    while (int(m_stacks.size()) <= index) {
+        auto *stack = new QUndoStack(m_undo);
+        m_stacks.push_back(stack);
+    }
+    return m_stacks[size_t(index)];
+}
+
+void StoryboardPanel::setSketch(const Sketch &sketch)
+{
+    m_sketch = sketch;
+    if (m_sketch.keyframes.empty())
+        m_sketch.keyframes.emplace_back();
+    for (QUndoStack *stack : m_stacks)
+        delete stack;
+    m_stacks.clear();
+    m_current = -1;
+    rebuildStrip();
+    setCurrentKeyframe(0);
+}
+
+void StoryboardPanel::rebuildStrip()
+{
+    const QSignalBlocker blocker(m_strip);
+    m_strip->clear();
+    for (size_t k = 0; k < m_sketch.keyframes.size(); ++k)
+        m_strip->addItem(tr("%1 · %2 s").arg(k + 1).arg(m_sketch.keyframes[k].time, 0, 'f', 2));
+    m_strip->setCurrentRow(m_current);
+}
+
+void StoryboardPanel::storeCanvas()
+{
+    if (m_current >= 0 && m_current < int(m_sketch.keyframes.size())) {
+        const double time = m_sketch.keyframes[m_current].time;
+        m_sketch.keyframes[m_current] = m_canvas->keyframe();
+        m_sketch.keyframes[m_current].time = time;
+    }
+}
+
+void StoryboardPanel::setCurrentKeyframe(int index)
+{
+    if (index < 0 || index >= int(m_sketch.keyframes.size()) || index == m_current)
+        return;
+    storeCanvas();
+    m_current = index;
+    m_canvas->setUndoStack(stackFor(index));
+    m_undo->setActiveStack(stackFor(index));
+    m_canvas->setKeyframe(m_sketch.keyframes[index]);
+    m_canvas->setOnionSkin(index > 0 ? &m_sketch.keyframes[index - 1] : nullptr);
+    const QSignalBlocker blocker(m_time);
+    m_time->setValue(m_sketch.keyframes[index].time);
+    const QSignalBlocker stripBlocker(m_strip);
+    m_strip->setCurrentRow(index);
+}
+
+void StoryboardPanel::addKeyframe()
+{
+    storeCanvas();
+    SketchKeyframe next;
+    next.time = m_sketch.keyframes.back().time + kDefaultSpacing;
+    m_sketch.keyframes.push_back(next);
+    rebuildStrip();
+    setCurrentKeyframe(int(m_sketch.keyframes.size()) - 1);
+    emit sketchChanged();
+}
+
+void StoryboardPanel::duplicateKeyframe()
+{
+    storeCanvas();
+    SketchKeyframe copy = m_sketch.keyframes[m_current];
+    copy.time = m_sketch.keyframes.back().time + kDefaultSpacing;
+    m_sketch.keyframes.push_back(copy);
+    rebuildStrip();
+    setCurrentKeyframe(int(m_sketch.keyframes.size()) - 1);
+    emit sketchChanged();
+}
+
+void StoryboardPanel::removeKeyframe()
+{
+    if (m_sketch.keyframes.size() <= 1) {
+        m_canvas->clear();
+        return;
+    }
+    const int removed = m_current;
+    m_sketch.keyframes.erase(m_sketch.keyframes.begin() + removed);
+    delete m_stacks[size_t(removed)];
+    m_stacks.erase(m_stacks.begin() + removed);
+    m_sketch.segments.clear(); // indices moved: one segment again
+    m_current = -1;
+    rebuildStrip();
+    setCurrentKeyframe(std::min(removed, int(m_sketch.keyframes.size()) - 1));
+    emit sketchChanged();
+}
+
+} // namespace ms

@@ -1,0 +1,60 @@
+#pragma once
+
+#include "sketch/Sketch.h"
+
+#include <QWidget>
+
+#include <memory>
+#include <vector>
+
+class QDoubleSpinBox;
+class QListWidget;
+class QUndoGroup;
+class QUndoStack;
+
+namespace ms {
+
+class SketchCanvas;
+
+// The storyboard: a strip of keyframes along the sketch's timeline and the canvas of the one
+// being drawn. Each keyframe keeps its own undo history (one stack per keyframe in a
+// QUndoGroup), so undo after switching keyframes never edits the wrong drawing.
+class StoryboardPanel : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit StoryboardPanel(QWidget *parent = nullptr);
+    ~StoryboardPanel() override;
+
+    const Sketch &sketch() const { return m_sketch; }
+    // Replaces the whole storyboard (opening a file); the undo histories start afresh.
+    void setSketch(const Sketch &sketch);
+    int currentKeyframe() const { return m_current; }
+    void setCurrentKeyframe(int index);
+    QUndoGroup *undoGroup() const { return m_undo; }
+    SketchCanvas *canvas() const { return m_canvas; }
+
+public slots:
+    void addKeyframe();
+    void duplicateKeyframe();
+    void removeKeyframe();
+
+signals:
+    // After any edit: a stroke, a joint, a keyframe added, removed or moved in time.
+    void sketchChanged();
+
+private:
+    void rebuildStrip();
+    void storeCanvas();
+    QUndoStack *stackFor(int index);
+
+    Sketch m_sketch;
+    int m_current = 0;
+    QListWidget *m_strip;
+    SketchCanvas *m_canvas;
+    QDoubleSpinBox *m_time;
+    QUndoGroup *m_undo;
+    std::vector<QUndoStack *> m_stacks; // owned by m_undo, one per keyframe
+};
+
+} // namespace ms
