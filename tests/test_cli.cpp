@@ -43,6 +43,11 @@ private slots:
     void convertRoundTrip();
     void userErrors_data();
     void userErrors();
+    void recognizeFigure();
+    void recognizeNonFigure();
+    void recognizeBrokenSketch_data();
+    void recognizeBrokenSketch();
+    void searchBySketch();
 
 private:
     QTemporaryDir m_dir;
@@ -153,6 +158,173 @@ void TestCli::userErrors()
     QVERIFY(r.out.isEmpty());
     if (!args.isEmpty())
         QCOMPARE(r.err.count('\n'), 1); // one line, for scripts and logs
+}
+
+namespace {
+// The hand-drawn sketches the recogniser is tested with.
+QString sketchFile(const char *name)
+{
+    return QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/sketches/") +
+           QString::fromLatin1(name);
+}
+} // namespace
+
+void TestCli::recognizeFigure()
+{
+    const Run r = cli(
+        {u"recognize"_qs, u"--sketch"_qs, sketchFile("standing_circle_head.json"), u"--json"_qs});
+    QVERIFY2(r.status == 0, r.err.constData());
+    const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+    const QJsonArray keyframes = o[u"keyframes"_qs].toArray();
+    QCOMPARE(keyframes.size(), 1);
+    const QJsonObject k = keyframes.first().toObject();
+    QVERIFY2(k[u"recognised"_qs].toBool(), r.out.constData());
+    QCOMPARE(k[u"index"_qs].toInt(), 0);
+    // The 11 joints a drawing has (shoulders and hips are the Neck and the Pelvis), on the
+    // canvas: the figure stands between y 50 and 350.
+    const QJsonObject joints = k[u"joints"_qs].toObject();
+    QCOMPARE(joints.size(), 11);
+    for (const QString &name : joints.keys()) {
+        const QJsonArray xy = joints[name].toArray();
+        QVERIFY2(xy.size() == 2 && xy[0].isDouble() && xy[1].isDouble(), qPrintable(name));
+        QVERIFY2(xy[1].toDouble() >= 40 && xy[1].toDouble() <= 360, qPrintable(name));
+    }
+    QVERIFY(joints.contains(u"Head"_qs) && joints.contains(u"RightAnkle"_qs));
+    QVERIFY(!joints.contains(u"LeftShoulder"_qs));
+    QVERIFY(k[u"confidence"_qs].toDouble() > 0 && k[u"confidence"_qs].toDouble() <= 1);
+    QVERIFY(k[u"head_drawn"_qs].toBool());
+    QCOMPARE(k[u"facing"_qs].toString(), u"unknown"_qs);
+    QVERIFY(k[u"guesses"_qs].isArray());
+    // Without a database there are no 3D readings, and it says how to get them.
+    QVERIFY(!k.contains(u"hypotheses"_qs));
+    QVERIFY2(k[u"lift"_qs].toString().contains(u"--db"_qs), r.out.constData());
+    QVERIFY(o[u"recognise_ms_per_keyframe"_qs].toDouble() >= 0);
+}
+
+void TestCli::recognizeNonFigure()
+{
+    const Run r =
+        cli({u"--json"_qs, u"recognize"_qs, u"--sketch"_qs, sketchFile("not_figure_one_leg.json")});
+    // Not a figure is an answer, not an error.
+    QVERIFY2(r.status == 0, r.err.constData());
+    const QJsonObject k =
+        QJsonDocument::fromJson(r.out).object()[u"keyframes"_qs].toArray().first().toObject();
+    QVERIFY2(!k[u"recognised"_qs].toBool(true), r.out.constData());
+    QVERIFY2(k[u"reason"_qs].toString().contains(u"leg"_qs), r.out.constData());
+    QVERIFY(!k.contains(u"joints"_qs));
+    // Without --json a person reads it.
+    const Run text = cli({u"recognize"_qs, u"--sketch"_qs, sketchFile("not_figure_scribble.json")});
+    QCOMPARE(text.status, 0);
+    QVERIFY2(text.out.contains("not recognised"), text.out.constData());
+}
+
+void TestCli::recognizeBrokenSketch_data()
+{
+    QTest::addColumn<QByteArray>("content");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("cut short") << QByteArray(R"({"format":"motionsketch-sketch","version":1,)"
+                                             R"("keyframes":[{"strokes":[{"points":[[1,)")
+                               << u"not JSON"_qs;
+    QTest::newRow("not a sketch") << QByteArray(R"({"format":"something-else","keyframes":[]})")
+                                  << u"broken.json"_qs;
+    QTest::newRow("bad point") << QByteArray(R"({"format":"motionsketch-sketch","version":1,)"
+                                             R"("keyframes":[{"strokes":[{"points":[[1,"x"]]}]}]})")
+                               << u"point"_qs;
+}
+
+void TestCli::recognizeBrokenSketch()
+{
+    QFETCH(QByteArray, content);
+    QFETCH(QString, message);
+    const QString path = m_dir.filePath(u"broken.json"_qs);
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    f.write(content);
+    f.close();
+    const Run r = cli({u"recognize"_qs, u"--sketch"_qs, path, u"--json"_qs});
+    QCOMPARE(r.status, 1);
+    QVERIFY2(QString::fromUtf8(r.err).contains(message), r.err.constData());
+    QCOMPARE(r.err.count('\n'), 1);
+    QVERIFY(r.out.isEmpty());
+}
+
+// The paper's scenario against the whole Bandai Namco data: a walk, then a guard and a punch.
+void TestCli::searchBySketch()
+{
+    const QString bandai = test::bandaiFolder();
+    MS_REQUIRE_DATA(bandai);
+    // A catalog of its own, so that the data folder is left as it is.
+    const QString catalog = m_dir.filePath(u"bandai.sqlite"_qs);
+    const Run index =
+        cli({u"index"_qs, u"--db"_qs, bandai, u"--catalog"_qs, catalog, u"--label-pattern"_qs,
+             u"^dataset-\\d+_(?<label>[^_]+)_"_qs, u"--json"_qs});
+    QVERIFY2(index.status == 0, index.err.constData());
+    QCOMPARE(QJsonDocument::fromJson(index.out).object()[u"motions"_qs].toInt(), 3076);
+
+    const Run r = cli({u"search"_qs, u"--db"_qs, bandai, u"--catalog"_qs, catalog, u"--sketch"_qs,
+                       sketchFile("walk_then_punch.json"), u"--json"_qs, u"--top"_qs, u"10"_qs});
+    QVERIFY2(r.status == 0, r.err.constData());
+    const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+    QVERIFY(o[u"elapsed_ms"_qs].toDouble() >= 0);
+    const QJsonArray segments = o[u"segments"_qs].toArray();
+    QCOMPARE(segments.size(), 2);
+    const QList<QJsonArray> keyframes = {QJsonArray{0, 1, 2}, QJsonArray{3, 4}};
+    for (qsizetype s = 0; s < segments.size(); ++s) {
+        const QJsonObject segment = segments[s].toObject();
+        QCOMPARE(segment[u"keyframes"_qs].toArray(), keyframes[s]);
+        const QJsonArray results = segment[u"results"_qs].toArray();
+        QCOMPARE(results.size(), 10);
+        QStringList top;
+        double previous = -1;
+        for (qsizetype i = 0; i < results.size(); ++i) {
+            const QJsonObject x = results[i].toObject();
+            const QString where = u"segment %1, result %2"_qs.arg(s).arg(i);
+            QCOMPARE(x[u"rank"_qs].toInt(), int(i) + 1);
+            const QString path = x[u"path"_qs].toString();
+            // Relative to the database folder, and there.
+            QVERIFY2(QFileInfo(path).isRelative() && QFileInfo::exists(bandai + u'/' + path),
+                     qPrintable(where + u": "_qs + path));
+            QVERIFY2(x[u"cost"_qs].isDouble() && x[u"cost"_qs].toDouble() >= previous,
+                     qPrintable(where));
+            previous = x[u"cost"_qs].toDouble();
+            const int start = x[u"start_frame"_qs].toInt(-1), end = x[u"end_frame"_qs].toInt(-1);
+            QVERIFY2(start >= 0 && end >= start, qPrintable(where));
+            QCOMPARE(x[u"fps"_qs].toDouble(), 30.0);
+            const QJsonArray matches = x[u"matches"_qs].toArray();
+            QVERIFY2(!matches.isEmpty() && matches.size() <= keyframes[s].size(),
+                     qPrintable(where));
+            int lastQuery = -1, lastFrame = -1;
+            for (const QJsonValue &m : matches) {
+                const int q = m[u"query"_qs].toInt(-1), frame = m[u"frame"_qs].toInt(-1);
+                QVERIFY2(q > lastQuery && q < keyframes[s].size(), qPrintable(where));
+                QVERIFY2(frame >= lastFrame && frame >= start && frame <= end, qPrintable(where));
+                lastQuery = q;
+                lastFrame = frame;
+            }
+            if (i < 5)
+                top << x[u"label"_qs].toString() + u" ("_qs + QFileInfo(path).baseName() + u')';
+        }
+        // Which clips come first is being tuned; for now the report shows them.
+        qInfo("segment %d top 5: %s", int(s) + 1, qPrintable(top.join(u", "_qs)));
+    }
+
+    // With the database the recogniser's figures get ranked 3D readings.
+    const Run lifted = cli({u"recognize"_qs, u"--sketch"_qs, sketchFile("walk_then_punch.json"),
+                            u"--db"_qs, bandai, u"--catalog"_qs, catalog, u"--json"_qs});
+    QVERIFY2(lifted.status == 0, lifted.err.constData());
+    const QJsonArray frames =
+        QJsonDocument::fromJson(lifted.out).object()[u"keyframes"_qs].toArray();
+    QCOMPARE(frames.size(), 5);
+    for (const QJsonValue &k : frames) {
+        QVERIFY(k[u"recognised"_qs].toBool());
+        const QJsonArray hypotheses = k[u"hypotheses"_qs].toArray();
+        QVERIFY2(!hypotheses.isEmpty() && hypotheses.size() <= 4, lifted.out.constData());
+        const QJsonObject best = hypotheses.first().toObject();
+        QCOMPARE(best[u"rank"_qs].toInt(), 1);
+        QCOMPARE(best[u"pose"_qs].toObject().size(), 15);
+        QVERIFY(best[u"view"_qs].toObject().contains(u"yaw_deg"_qs));
+        QVERIFY(best[u"residual"_qs].toDouble() >= 0);
+    }
 }
 
 QTEST_GUILESS_MAIN(TestCli)

@@ -678,7 +678,8 @@ void TestSketchFile::handDrawnSketches()
         QVERIFY2(s.ok(), qPrintable(s.error()));
         QCOMPARE(s->canvasWidth, 400.0);
         QCOMPARE(s->canvasHeight, 400.0);
-        QVERIFY2(!s->keyframes.empty() && s->keyframes.size() <= 3, qPrintable(name));
+        // Small by design: one drawing style per file (walk_then_punch chains two of them).
+        QVERIFY2(!s->keyframes.empty() && s->keyframes.size() <= 5, qPrintable(name));
         QFile f(path);
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();

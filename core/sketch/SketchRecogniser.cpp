@@ -360,6 +360,9 @@ private:
             if (inked[e])
                 usedInk += m_graph.edges()[e].length;
         double cost = 3.0 * std::max(0.0, total - usedInk) / std::max(total, 1e-9);
+        // A trunk is drawn straight: a bent "trunk" is an arm that ends at the hip, and the
+        // trunk is then the straight line beside it.
+        cost += 2.0 * std::max(0.0, c.trunk.length / std::max(trunk, 1e-9) - 1.0);
         for (const Branch &leg : c.legs)
             cost += lengthCost(leg.length, trunk, 0.45, 2.8);
         for (const Branch &arm : c.arms)
@@ -525,6 +528,21 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
                 continue;
             const Vector2d out = (outer - inner).normalized();
             if (std::abs(out.x()) < 0.5)
+                continue;
+            // A nose touches only the head: a short piece of a line that goes on (a neck or
+            // an arm drawn in two strokes) has other ink at one of its ends.
+            const double reach = StrokeGraph::kJoinDistance * scale;
+            bool touches = false;
+            for (int other = 0; other < int(inks.size()) && !touches; ++other) {
+                if (other == k || other == headInk)
+                    continue;
+                for (const Vector2d &p : inks[other].points)
+                    if ((p - a).norm() < reach || (p - b).norm() < reach) {
+                        touches = true;
+                        break;
+                    }
+            }
+            if (touches)
                 continue;
             facing = out.x() > 0 ? 1 : -1;
             tickInk = k;

@@ -23,8 +23,12 @@ double length(const std::vector<Vector2d> &points)
 
 std::vector<Vector2d> resampled(const std::vector<Vector2d> &points, double spacing)
 {
-    if (points.size() < 2 || spacing <= 0)
+    if (points.size() < 2 || !(spacing > 0))
         return points;
+    // Ink so long (or so far out) that evenly spaced points would not fit in memory is not
+    // a drawing; its ends are all that is kept.
+    if (!std::isfinite(length(points)) || length(points) / spacing > 1e6)
+        return {points.front(), points.back()};
     std::vector<Vector2d> even{points.front()};
     double carried = 0; // ink since the last emitted point
     for (size_t i = 1; i < points.size(); ++i) {
