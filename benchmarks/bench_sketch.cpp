@@ -94,6 +94,30 @@ double jointError(const RecognisedFigure &figure, const SketchJoints &truth, dou
     return best / height;
 }
 
+// The largest distance of a recognised joint to the drawn one, under the best left/right
+// reading, in pixels.
+double worstJointError(const RecognisedFigure &figure, const SketchJoints &truth)
+{
+    double best = 1e18;
+    for (int swapArms = 0; swapArms < 2; ++swapArms)
+        for (int swapLegs = 0; swapLegs < 2; ++swapLegs) {
+            double worst = 0;
+            for (int j = 0; j < kStickJointCount; ++j) {
+                const StickJoint joint = static_cast<StickJoint>(j);
+                const bool arm = joint == StickJoint::LeftElbow ||
+                                 joint == StickJoint::RightElbow ||
+                                 joint == StickJoint::LeftWrist || joint == StickJoint::RightWrist;
+                const bool leg = joint == StickJoint::LeftKnee || joint == StickJoint::RightKnee ||
+                                 joint == StickJoint::LeftAnkle || joint == StickJoint::RightAnkle;
+                const StickJoint other =
+                    (arm && swapArms) || (leg && swapLegs) ? mirrored(joint) : joint;
+                worst = std::max(worst, (figure.joints[toIndex(other)] - truth[j]).norm());
+            }
+            best = std::min(best, worst);
+        }
+    return best;
+}
+
 enum Mode { TruePoses, Sketched, Flat, TrueJoints, ModeCount };
 const char *const kModeNames[] = {"(a) true 3D poses", "(b) sketch, lifted",
                                   "(c) sketch, 2D features", "(d) true 2D joints, lifted"};
@@ -200,6 +224,19 @@ int main(int argc, char *argv[])
             }
             errorSum += jointError(*figure, drawn.joints, camera.figureHeight);
             ++measured;
+            // Badly read drawings are kept too, with the truth as the placed joints.
+            if (const QString keep = qEnvironmentVariable("MOTIONSKETCH_FAILURES");
+                !keep.isEmpty() &&
+                worstJointError(*figure, drawn.joints) > 0.15 * camera.figureHeight) {
+                Sketch misread;
+                misread.keyframes.push_back(drawing.keyframes.back());
+                misread.keyframes.back().joints = drawn.joints;
+                SketchKeyframe found;
+                found.joints = figure->joints;
+                misread.keyframes.push_back(found);
+                SketchFile::write(misread,
+                                  QStringLiteral("%1/misread-%2-%3.json").arg(keep).arg(qi).arg(c));
+            }
         }
         // The pipelines as the application runs them: the whole sketch through SketchQuery.
         auto run = [&](Mode mode, const Sketch &sketch, const SketchQueryOptions &options) {

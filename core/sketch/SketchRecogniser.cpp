@@ -398,15 +398,24 @@ private:
 };
 
 // The ink of a branch from its root to its end.
+// The ink of a branch from its root to its end. Where the branch passes a junction, the ink's
+// own points are used rather than the junction's: a hand that touches a leg moves the node a
+// little, and that must not read as a bend of the leg.
 std::vector<Vector2d> branchInk(const StrokeGraph &graph, const Branch &b)
 {
     std::vector<Vector2d> points;
     for (size_t k = 0; k < b.edges.size(); ++k) {
         const StrokeGraph::Edge &e = graph.edges()[b.edges[k]];
+        const bool forward = e.from == b.nodes[k];
         std::vector<Vector2d> p = e.points;
-        if (e.from != b.nodes[k])
+        p.front() = e.inkFrom;
+        p.back() = e.inkTo;
+        if (!forward)
             std::reverse(p.begin(), p.end());
-        points.insert(points.end(), p.begin() + (points.empty() ? 0 : 1), p.end());
+        if (k == 0) // the root joint (neck or pelvis) is where the limbs meet
+            p.front() = graph.nodes()[b.nodes[0]].position;
+        const bool joins = !points.empty() && (points.back() - p.front()).norm() < 1;
+        points.insert(points.end(), p.begin() + (joins ? 1 : 0), p.end());
     }
     return points;
 }
