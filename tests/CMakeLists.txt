@@ -1,7 +1,8 @@
 # Qt Test executables, one per area, registered with CTest. Tests that need the real motion
 # data find it through MOTIONSKETCH_DATA (scripts/test.sh unpacks ../shared/data there) and
 # skip with a message when it is absent.
-add_library(motionsketch_testsupport STATIC support/TestData.h support/TestData.cpp)
+add_library(motionsketch_testsupport STATIC support/TestData.h support/TestData.cpp
+    support/TestPoses.h support/TestPoses.cpp)
 target_include_directories(motionsketch_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(motionsketch_testsupport PUBLIC motionsketch_core Qt6::Test PRIVATE motionsketch_warnings)
 
