@@ -2,6 +2,7 @@
 
 #include "SketchCanvas.h"
 
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -11,6 +12,8 @@
 #include <QUndoGroup>
 #include <QUndoStack>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace ms {
 
@@ -22,7 +25,8 @@ constexpr double kDefaultSpacing = 0.5; // seconds between keyframes, as DESIGN.
 
 StoryboardPanel::StoryboardPanel(QWidget *parent)
     : QWidget(parent), m_strip(new QListWidget(this)), m_canvas(new SketchCanvas(this)),
-      m_time(new QDoubleSpinBox(this)), m_undo(new QUndoGroup(this))
+      m_time(new QDoubleSpinBox(this)), m_newSegment(new QCheckBox(tr("New segment"), this)),
+      m_undo(new QUndoGroup(this))
 {
     m_strip->setFlow(QListView::LeftToRight);
     m_strip->setWrapping(false);
@@ -52,6 +56,9 @@ StoryboardPanel::StoryboardPanel(QWidget *parent)
     bar->addStretch(1);
     bar->addWidget(new QLabel(tr("Time:"), this));
     bar->addWidget(m_time);
+    m_newSegment->setToolTip(tr("Start a new segment at this keyframe: each segment is searched "
+                                "on its own (walk… then punch)"));
+    bar->addWidget(m_newSegment);
     for (QAction *a : {m_canvas->drawAction(), m_canvas->eraseAction(), m_canvas->jointsAction(),
                        m_canvas->leftPenAction(), m_canvas->clearAction()}) {
         auto *b = new QToolButton(this);
@@ -66,6 +73,14 @@ StoryboardPanel::StoryboardPanel(QWidget *parent)
     layout->addWidget(m_canvas, 1);
 
     connect(m_strip, &QListWidget::currentRowChanged, this, &StoryboardPanel::setCurrentKeyframe);
+    connect(m_newSegment, &QCheckBox::toggled, this, [this](bool starts) {
+        if (m_current <= 0 || startsSegment(m_current) == starts)
+            return;
+        m_segmentStarts[size_t(m_current)] = starts;
+        updateSegments();
+        rebuildStrip();
+        emit sketchChanged();
+    });
     connect(m_canvas, &SketchCanvas::keyframeChanged, this, [this] {
         storeCanvas();
         emit sketchChanged();
@@ -99,9 +114,39 @@ void StoryboardPanel::setSketch(const Sketch &sketch)
     for (QUndoStack *stack : m_stacks)
         delete stack;
     m_stacks.clear();
+    // Segments that follow each other from the first keyframe become segment starts; other
+    // layouts (a file's own) are kept as they are until the user changes them.
+    m_segmentStarts.assign(m_sketch.keyframes.size(), 0);
+    int next = 0;
+    bool contiguous = !m_sketch.segments.empty();
+    for (const std::vector<int> &segment : m_sketch.segments) {
+        for (int k : segment)
+            contiguous = contiguous && k == next++;
+        if (contiguous && !segment.empty() && segment.front() > 0)
+            m_segmentStarts[size_t(segment.front())] = 1;
+    }
     m_current = -1;
     rebuildStrip();
     setCurrentKeyframe(0);
+}
+
+bool StoryboardPanel::startsSegment(int index) const
+{
+    return index > 0 && index < int(m_segmentStarts.size()) && m_segmentStarts[size_t(index)];
+}
+
+void StoryboardPanel::updateSegments()
+{
+    m_segmentStarts.resize(m_sketch.keyframes.size(), 0);
+    m_sketch.segments.clear();
+    if (std::none_of(m_segmentStarts.begin(), m_segmentStarts.end(), [](char c) { return c; }))
+        return;
+    m_sketch.segments.emplace_back();
+    for (int k = 0; k < int(m_sketch.keyframes.size()); ++k) {
+        if (startsSegment(k))
+            m_sketch.segments.emplace_back();
+        m_sketch.segments.back().push_back(k);
+    }
 }
 
 void StoryboardPanel::rebuildStrip()
@@ -109,7 +154,10 @@ void StoryboardPanel::rebuildStrip()
     const QSignalBlocker blocker(m_strip);
     m_strip->clear();
     for (size_t k = 0; k < m_sketch.keyframes.size(); ++k)
-        m_strip->addItem(tr("%1 · %2 s").arg(k + 1).arg(m_sketch.keyframes[k].time, 0, 'f', 2));
+        m_strip->addItem(tr("%1%2 · %3 s")
+                             .arg(startsSegment(int(k)) ? u"┃ "_qs : QString())
+                             .arg(k + 1)
+                             .arg(m_sketch.keyframes[k].time, 0, 'f', 2));
     m_strip->setCurrentRow(m_current);
 }
 
@@ -134,6 +182,9 @@ void StoryboardPanel::setCurrentKeyframe(int index)
     m_canvas->setOnionSkin(index > 0 ? &m_sketch.keyframes[index - 1] : nullptr);
     const QSignalBlocker blocker(m_time);
     m_time->setValue(m_sketch.keyframes[index].time);
+    const QSignalBlocker segmentBlocker(m_newSegment);
+    m_newSegment->setChecked(startsSegment(index));
+    m_newSegment->setEnabled(index > 0);
     const QSignalBlocker stripBlocker(m_strip);
     m_strip->setCurrentRow(index);
 }
@@ -144,6 +195,7 @@ void StoryboardPanel::addKeyframe()
     SketchKeyframe next;
     next.time = m_sketch.keyframes.back().time + kDefaultSpacing;
     m_sketch.keyframes.push_back(next);
+    updateSegments();
     rebuildStrip();
     setCurrentKeyframe(int(m_sketch.keyframes.size()) - 1);
     emit sketchChanged();
@@ -155,6 +207,7 @@ void StoryboardPanel::duplicateKeyframe()
     SketchKeyframe copy = m_sketch.keyframes[m_current];
     copy.time = m_sketch.keyframes.back().time + kDefaultSpacing;
     m_sketch.keyframes.push_back(copy);
+    updateSegments();
     rebuildStrip();
     setCurrentKeyframe(int(m_sketch.keyframes.size()) - 1);
     emit sketchChanged();
@@ -170,7 +223,9 @@ void StoryboardPanel::removeKeyframe()
     m_sketch.keyframes.erase(m_sketch.keyframes.begin() + removed);
     delete m_stacks[size_t(removed)];
     m_stacks.erase(m_stacks.begin() + removed);
-    m_sketch.segments.clear(); // indices moved: one segment again
+    if (removed < int(m_segmentStarts.size()))
+        m_segmentStarts.erase(m_segmentStarts.begin() + removed);
+    updateSegments();
     m_current = -1;
     rebuildStrip();
     setCurrentKeyframe(std::min(removed, int(m_sketch.keyframes.size()) - 1));

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+class QCheckBox;
 class QDoubleSpinBox;
 class QListWidget;
 class QUndoGroup;
@@ -45,6 +46,9 @@ signals:
 
 private:
     void rebuildStrip();
+    // segments from the keyframes that start one (none: the whole sketch is one segment).
+    void updateSegments();
+    bool startsSegment(int index) const;
     void storeCanvas();
     QUndoStack *stackFor(int index);
 
@@ -53,6 +57,8 @@ private:
     QListWidget *m_strip;
     SketchCanvas *m_canvas;
     QDoubleSpinBox *m_time;
+    QCheckBox *m_newSegment;
+    std::vector<char> m_segmentStarts; // per keyframe: a segment starts here
     QUndoGroup *m_undo;
     std::vector<QUndoStack *> m_stacks; // owned by m_undo, one per keyframe
 };

@@ -15,6 +15,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -35,7 +36,8 @@ namespace ms {
 
 MainWindow::MainWindow(QWidget *parent)
     : QMainWindow(parent), m_playback(new Playback(this)), m_storyboard(new StoryboardPanel(this)),
-      m_results(new QListWidget(this)), m_sketchSearch(new SketchSearch(this))
+      m_results(new QListWidget(this)), m_sketchSearch(new SketchSearch(this)),
+      m_segmentChoice(new QComboBox(this))
 {
     setWindowTitle(tr("MotionSketch"));
     auto *central = new QWidget(this);
@@ -57,7 +59,13 @@ MainWindow::MainWindow(QWidget *parent)
     addDockWidget(Qt::LeftDockWidgetArea, storyboardDock);
     auto *resultsDock = new QDockWidget(tr("Matching clips"), this);
     resultsDock->setObjectName(QStringLiteral("results"));
-    resultsDock->setWidget(m_results);
+    auto *resultsPanel = new QWidget(this);
+    auto *resultsLayout = new QVBoxLayout(resultsPanel);
+    resultsLayout->setContentsMargins(4, 4, 4, 4);
+    m_segmentChoice->setToolTip(tr("Each segment of the storyboard has its own matching clips"));
+    resultsLayout->addWidget(m_segmentChoice);
+    resultsLayout->addWidget(m_results, 1);
+    resultsDock->setWidget(resultsPanel);
     m_results->setMinimumWidth(300);
     m_results->setToolTip(tr("Clips matching the sketch's first segment, best first; choose "
                              "one to play its matched part"));
@@ -70,6 +78,9 @@ MainWindow::MainWindow(QWidget *parent)
             statusBar()->showMessage(text);
     });
     connect(m_results, &QListWidget::currentRowChanged, this, &MainWindow::playResult);
+    connect(m_sketchSearch, &SketchSearch::segmentsChanged, this, &MainWindow::updateSegmentChoice);
+    connect(m_segmentChoice, &QComboBox::currentIndexChanged, this, &MainWindow::showSegment);
+    updateSegmentChoice();
 
     QMenu *file = menuBar()->addMenu(tr("&File"));
     file->addAction(tr("Open &Database…"), this, &MainWindow::chooseDatabaseFolder);
@@ -307,8 +318,46 @@ void MainWindow::saveSketch()
         statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
 }
 
-void MainWindow::showResults(const std::vector<SearchResult> &results)
+void MainWindow::updateSegmentChoice()
 {
+    const QSignalBlocker blocker(m_segmentChoice);
+    const int current = m_segmentChoice->currentIndex();
+    m_segmentChoice->clear();
+    const std::vector<std::vector<int>> &segments = m_sketchSearch->segments();
+    for (size_t s = 0; s < segments.size(); ++s) {
+        const std::vector<int> &k = segments[s];
+        m_segmentChoice->addItem(k.empty() ? tr("Segment %1").arg(s + 1)
+                                 : k.size() == 1
+                                     ? tr("Segment %1: keyframe %2").arg(s + 1).arg(k.front() + 1)
+                                     : tr("Segment %1: keyframes %2–%3")
+                                           .arg(s + 1)
+                                           .arg(k.front() + 1)
+                                           .arg(k.back() + 1));
+    }
+    if (segments.empty())
+        m_segmentChoice->addItem(tr("Segment 1"));
+    m_segmentResults.resize(std::max<size_t>(1, segments.size()));
+    m_segmentChoice->setCurrentIndex(std::clamp(current, 0, m_segmentChoice->count() - 1));
+    m_segmentChoice->setEnabled(segments.size() > 1);
+    showSegment(m_segmentChoice->currentIndex());
+}
+
+void MainWindow::showResults(int segment, const std::vector<SearchResult> &results)
+{
+    if (segment < 0)
+        return;
+    if (size_t(segment) >= m_segmentResults.size())
+        m_segmentResults.resize(size_t(segment) + 1);
+    m_segmentResults[size_t(segment)] = results;
+    if (segment == m_segmentChoice->currentIndex())
+        showSegment(segment);
+}
+
+void MainWindow::showSegment(int segment)
+{
+    if (segment < 0 || size_t(segment) >= m_segmentResults.size())
+        return;
+    const std::vector<SearchResult> &results = m_segmentResults[size_t(segment)];
     m_shownResults = results;
     const QSignalBlocker blocker(m_results);
     m_results->clear();

@@ -4,6 +4,7 @@
 
 #include <memory>
 
+class QComboBox;
 class QLabel;
 class QListWidget;
 
@@ -55,7 +56,9 @@ private:
     void chooseDatabaseFolder();
     void chooseSketchFile();
     void saveSketch();
-    void showResults(const std::vector<SearchResult> &results);
+    void showResults(int segment, const std::vector<SearchResult> &results);
+    void showSegment(int segment);
+    void updateSegmentChoice();
     void playResult(int row);
 
     std::shared_ptr<Motion> m_motion;
@@ -69,6 +72,8 @@ private:
     QListWidget *m_results;
     SketchSearch *m_sketchSearch;
     std::shared_ptr<const MotionDatabase> m_database;
+    QComboBox *m_segmentChoice;
+    std::vector<std::vector<SearchResult>> m_segmentResults; // per segment of the sketch
     std::vector<SearchResult> m_shownResults;
 };
 

@@ -3,6 +3,8 @@
 #include "database/MotionDatabase.h"
 #include "sketch/SketchQuery.h"
 
+#include <algorithm>
+
 namespace ms {
 
 namespace {
@@ -17,11 +19,33 @@ SketchSearch::SketchSearch(QObject *parent) : QObject(parent)
     m_debounce.setSingleShot(true);
     m_debounce.setInterval(kDebounceMs);
     connect(&m_debounce, &QTimer::timeout, this, &SketchSearch::searchNow);
-    connect(&m_search, &LiveSearch::finished, this,
-            [this](int ticket, const std::vector<SearchResult> &results) {
-                if (ticket == m_search.latestTicket())
-                    emit resultsReady(results);
-            });
+}
+
+LiveSearch *SketchSearch::searchOf(size_t segment)
+{
+    while (m_searches.size() <= segment) {
+        auto search = std::make_unique<LiveSearch>();
+        search->setDatabase(m_database);
+        LiveSearch *raw = search.get();
+        const int index = int(m_searches.size());
+        connect(raw, &LiveSearch::finished, this,
+                [this, raw, index](int ticket, const std::vector<SearchResult> &results) {
+                    if (ticket == raw->latestTicket())
+                        emit resultsReady(index, results);
+                });
+        m_searches.push_back(std::move(search));
+    }
+    return m_searches[segment].get();
+}
+
+void SketchSearch::setSegments(const std::vector<std::vector<int>> &segments)
+{
+    if (segments == m_segments)
+        return;
+    m_segments = segments;
+    for (size_t s = m_segments.size(); s < m_searches.size(); ++s)
+        m_searches[s]->cancel();
+    emit segmentsChanged();
 }
 
 SketchSearch::~SketchSearch() = default;
@@ -30,7 +54,8 @@ void SketchSearch::setDatabase(std::shared_ptr<const MotionDatabase> database)
 {
     m_database = std::move(database);
     m_lifter = m_database ? std::make_unique<PoseLifter>(*m_database) : nullptr;
-    m_search.setDatabase(m_database);
+    for (const std::unique_ptr<LiveSearch> &search : m_searches)
+        search->setDatabase(m_database);
     searchNow();
 }
 
@@ -47,9 +72,17 @@ void SketchSearch::searchNow()
         emit message(tr("Open a motion database to search (File ▸ Open Database)"));
         return;
     }
-    if (m_sketch.pointCount() == 0) {
-        m_search.cancel();
-        emit resultsReady({});
+    setSegments(m_sketch.effectiveSegments());
+    auto clear = [this] {
+        for (size_t s = 0; s < m_segments.size(); ++s) {
+            searchOf(s)->cancel();
+            emit resultsReady(int(s), {});
+        }
+    };
+    if (m_sketch.pointCount() == 0 &&
+        std::none_of(m_sketch.keyframes.begin(), m_sketch.keyframes.end(),
+                     [](const SketchKeyframe &k) { return k.joints.has_value(); })) {
+        clear();
         emit message(tr("Draw a stick figure to search"));
         return;
     }
@@ -61,15 +94,15 @@ void SketchSearch::searchNow()
         if (readings[k].hypotheses.empty() && !m_sketch.keyframes[k].strokes.empty())
             problems << tr("keyframe %1: %2").arg(k + 1).arg(readings[k].reason);
     if (!queries) {
-        m_search.cancel();
-        emit resultsReady({});
+        clear();
         emit message(problems.isEmpty() ? queries.error() : problems.join(u"; "_qs));
         return;
     }
     emit message(problems.join(u"; "_qs));
     SearchOptions options;
     options.top = m_top;
-    m_search.submit(queries->front(), options);
+    for (size_t s = 0; s < queries->size(); ++s)
+        searchOf(s)->submit((*queries)[s], options);
 }
 
 } // namespace ms

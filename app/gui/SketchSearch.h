@@ -14,8 +14,9 @@ class MotionDatabase;
 class PoseLifter;
 
 // Keeps the search up to date with the storyboard: a change waits a moment (more strokes
-// usually follow), then the sketch is read and its first segment searched in the background;
-// a newer change cancels the older search, so results never lag behind the drawing.
+// usually follow), then the sketch is read and each of its segments searched in the
+// background, each with its own LiveSearch; a newer change cancels the older searches, so
+// results never lag behind the drawing.
 class SketchSearch : public QObject
 {
     Q_OBJECT
@@ -32,15 +33,25 @@ public slots:
     // Searches now, without waiting.
     void searchNow();
 
+    int segmentCount() const { return int(m_segments.size()); }
+    // The keyframes of each segment, as last searched.
+    const std::vector<std::vector<int>> &segments() const { return m_segments; }
+
 signals:
-    void resultsReady(const std::vector<ms::SearchResult> &results);
+    // segments() changed (a keyframe was split off, or joined back).
+    void segmentsChanged();
+    void resultsReady(int segment, const std::vector<ms::SearchResult> &results);
     // Why there are no results ("draw a figure", "keyframe 2: no second leg found").
     void message(const QString &text);
 
 private:
     std::shared_ptr<const MotionDatabase> m_database;
     std::unique_ptr<PoseLifter> m_lifter;
-    LiveSearch m_search;
+    void setSegments(const std::vector<std::vector<int>> &segments);
+    LiveSearch *searchOf(size_t segment);
+
+    std::vector<std::unique_ptr<LiveSearch>> m_searches; // one per segment
+    std::vector<std::vector<int>> m_segments;
     QTimer m_debounce;
     Sketch m_sketch;
     int m_top = 20;

@@ -17,6 +17,9 @@ namespace {
 
 // Hard limits so that a hostile header cannot make us allocate gigabytes.
 constexpr int kMaxJoints = 4096;
+// Joints are read recursively; a body is a few dozen deep. A hostile file nested thousands
+// deep would overflow the stack of a worker thread first.
+constexpr int kMaxDepth = 256;
 constexpr qint64 kMaxValues = 400'000'000;
 
 QString tr(const char *text)
@@ -49,7 +52,7 @@ private:
     bool integer(long long &value);
     Result<Motion> fail(const QString &message) const;
     int line() const;
-    bool parseJoint(int parent, bool isRoot);
+    bool parseJoint(int parent, bool isRoot, int depth = 0);
 
     std::string_view m_text;
     size_t m_pos = 0;
@@ -133,7 +136,7 @@ bool Parser::integer(long long &value)
     return true;
 }
 
-bool Parser::parseJoint(int parent, bool isRoot)
+bool Parser::parseJoint(int parent, bool isRoot, int depth)
 {
     Joint joint;
     joint.parent = parent;
@@ -142,6 +145,10 @@ bool Parser::parseJoint(int parent, bool isRoot)
     joint.name = QString::fromUtf8(nameToken.data(), qsizetype(nameToken.size()));
     if (m_skeleton.jointCount() >= kMaxJoints) {
         m_error = tr("more than %1 joints").arg(kMaxJoints);
+        return false;
+    }
+    if (depth > kMaxDepth) {
+        m_error = tr("joints nested more than %1 deep").arg(kMaxDepth);
         return false;
     }
     if (!expect("{") || !expect("OFFSET"))
@@ -187,7 +194,7 @@ bool Parser::parseJoint(int parent, bool isRoot)
 
     while (t != "}") {
         if (t == "JOINT") {
-            if (!parseJoint(index, false))
+            if (!parseJoint(index, false, depth + 1))
                 return false;
         } else if (t == "End") {
             if (!expect("Site") || !expect("{") || !expect("OFFSET"))
