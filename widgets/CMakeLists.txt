@@ -3,6 +3,7 @@ add_library(motionsketch_widgets STATIC
     SkeletonView.h SkeletonView.cpp
     SketchCanvas.h SketchCanvas.cpp
     StoryboardPanel.h StoryboardPanel.cpp
+    MotionBeltDelegate.h MotionBeltDelegate.cpp
     SketchCommands.h SketchCommands.cpp
 )
 target_include_directories(motionsketch_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -59,17 +59,21 @@ StoryboardPanel::StoryboardPanel(QWidget *parent)
     m_newSegment->setToolTip(tr("Start a new segment at this keyframe: each segment is searched "
                                 "on its own (walk… then punch)"));
     bar->addWidget(m_newSegment);
+    // The drawing tools get their own row, so the panel stays narrow beside the viewer.
+    auto *tools = new QHBoxLayout;
     for (QAction *a : {m_canvas->drawAction(), m_canvas->eraseAction(), m_canvas->jointsAction(),
                        m_canvas->leftPenAction(), m_canvas->clearAction()}) {
         auto *b = new QToolButton(this);
         b->setDefaultAction(a);
-        bar->addWidget(b);
+        tools->addWidget(b);
     }
+    tools->addStretch(1);
 
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(m_strip);
     layout->addLayout(bar);
+    layout->addLayout(tools);
     layout->addWidget(m_canvas, 1);
 
     connect(m_strip, &QListWidget::currentRowChanged, this, &StoryboardPanel::setCurrentKeyframe);

@@ -1,5 +1,6 @@
 #include "gui/MainWindow.h"
 
+#include "MotionBeltDelegate.h"
 #include "SkeletonView.h"
 #include "StoryboardPanel.h"
 #include "database/MotionDatabase.h"
@@ -66,7 +67,8 @@ MainWindow::MainWindow(QWidget *parent)
     resultsLayout->addWidget(m_segmentChoice);
     resultsLayout->addWidget(m_results, 1);
     resultsDock->setWidget(resultsPanel);
-    m_results->setMinimumWidth(300);
+    m_results->setMinimumWidth(320);
+    m_results->setItemDelegate(new MotionBeltDelegate(m_results));
     m_results->setToolTip(tr("Clips matching the sketch's first segment, best first; choose "
                              "one to play its matched part"));
     addDockWidget(Qt::RightDockWidgetArea, resultsDock);
@@ -375,6 +377,16 @@ void MainWindow::showSegment(int segment)
                 .arg(results[r].endFrame),
             m_results);
         item->setToolTip(QDir::toNativeSeparators(clip.path));
+        if (m_database->hasPoses()) {
+            MotionBelt belt;
+            for (size_t k = 0; k < clip.keyframes.size(); ++k)
+                belt.poses.push_back(m_database->keyframePose(clip.firstKeyframe + int(k)));
+            belt.frames = clip.keyframes;
+            belt.frameCount = clip.frames;
+            belt.spanStart = results[r].startFrame;
+            belt.spanEnd = results[r].endFrame;
+            item->setData(Qt::UserRole, QVariant::fromValue(belt));
+        }
     }
 }
 
