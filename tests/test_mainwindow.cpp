@@ -1,13 +1,20 @@
 // The main window as an animator uses it: open a file, play it, see it, survive a bad file.
 
+#include "MotionBeltDelegate.h"
 #include "SkeletonView.h"
+#include "StoryboardPanel.h"
 #include "TestData.h"
 #include "gui/MainWindow.h"
+#include "gui/SketchSearch.h"
 #include "io/BvhWriter.h"
 #include "playback/Playback.h"
 
 #include <QApplication>
+#include <QComboBox>
+#include <QFile>
+#include <QFileInfo>
 #include <QImage>
+#include <QListWidget>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -23,6 +30,7 @@ private slots:
     void badFileKeepsTheCurrentMotion();
     void viewDrawsTheSkeleton();
     void playbackStopsAtTheEndWithoutLoop();
+    void sketchIsSearchedPerSegment();
 
 private:
     QTemporaryDir m_dir;
@@ -107,6 +115,58 @@ void TestMainWindow::playbackStopsAtTheEndWithoutLoop()
     QCOMPARE(playback.frame(), 0);
     playback.stepBackward();
     QCOMPARE(playback.frame(), 9);
+}
+
+// The paper's scenario in the window: a storyboard of a walk, then a punch, in two segments,
+// searched as the window searches (in the background, a list per segment, Motion Belts).
+void TestMainWindow::sketchIsSearchedPerSegment()
+{
+    const QStringList bandai = test::bandaiFiles();
+    if (bandai.isEmpty())
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    // A small library: every punch, and walks and runs to tell them from.
+    QTemporaryDir library;
+    int copied = 0;
+    for (const QString &file : bandai) {
+        const QString name = QFileInfo(file).fileName();
+        const bool wanted = name.contains(u"_punch_"_qs) ||
+                            (name.startsWith(u"dataset-2_walk_"_qs) && copied % 3 == 0) ||
+                            (name.startsWith(u"dataset-2_run_"_qs) && copied % 3 == 1) ||
+                            name.startsWith(u"dataset-2_wave-both-hands_"_qs);
+        ++copied;
+        if (wanted)
+            QVERIFY(QFile::copy(file, library.filePath(name)));
+    }
+    MainWindow window;
+    window.show();
+    QVERIFY(window.openDatabase(library.path()));
+    QVERIFY(window.openSketch(
+        QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/sketches/walk_then_punch.json")));
+    QCOMPARE(window.storyboard()->sketch().keyframes.size(), size_t(5));
+    QCOMPARE(window.storyboard()->sketch().segments,
+             (std::vector<std::vector<int>>{{0, 1, 2}, {3, 4}}));
+    QTRY_COMPARE_WITH_TIMEOUT(window.sketchSearch()->segmentCount(), 2, 10000);
+    auto *segments = window.findChild<QComboBox *>();
+    QVERIFY(segments);
+    QCOMPARE(segments->count(), 2);
+    QTRY_VERIFY_WITH_TIMEOUT(window.results()->count() > 0, 20000);
+    QVERIFY(window.results()->item(0)->data(Qt::UserRole).canConvert<MotionBelt>());
+    const MotionBelt belt = window.results()->item(0)->data(Qt::UserRole).value<MotionBelt>();
+    QVERIFY(!belt.poses.empty() && belt.poses.size() == belt.frames.size());
+    QVERIFY(belt.spanStart >= 0 && belt.spanEnd >= belt.spanStart &&
+            belt.spanEnd < belt.frameCount);
+    const QString walkTop = window.results()->item(0)->text();
+    qInfo("segment 1, first result: %s", qPrintable(walkTop.section(u'\n', 0, 0)));
+    QVERIFY2(walkTop.contains(u"_walk_"_qs) || walkTop.contains(u"_run_"_qs), qPrintable(walkTop));
+    segments->setCurrentIndex(1);
+    QTRY_VERIFY_WITH_TIMEOUT(window.results()->count() > 0, 20000);
+    const QString punchTop = window.results()->item(0)->text();
+    qInfo("segment 2, first result: %s", qPrintable(punchTop.section(u'\n', 0, 0)));
+    QVERIFY2(punchTop.contains(u"_punch_"_qs), qPrintable(punchTop));
+    // Choosing a result plays its matched span.
+    window.results()->setCurrentRow(0);
+    QVERIFY(window.motion());
+    QVERIFY(window.playback()->isPlaying());
 }
 
 QTEST_MAIN(TestMainWindow)
