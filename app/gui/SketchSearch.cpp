@@ -3,6 +3,9 @@
 #include "database/MotionDatabase.h"
 #include "sketch/SketchQuery.h"
 
+#include <QFutureWatcher>
+#include <QtConcurrent>
+
 #include <algorithm>
 
 namespace ms {
@@ -53,7 +56,7 @@ SketchSearch::~SketchSearch() = default;
 void SketchSearch::setDatabase(std::shared_ptr<const MotionDatabase> database)
 {
     m_database = std::move(database);
-    m_lifter = m_database ? std::make_unique<PoseLifter>(*m_database) : nullptr;
+    m_lifter = m_database ? std::make_shared<const PoseLifter>(*m_database) : nullptr;
     for (const std::unique_ptr<LiveSearch> &search : m_searches)
         search->setDatabase(m_database);
     searchNow();
@@ -86,23 +89,39 @@ void SketchSearch::searchNow()
         emit message(tr("Draw a stick figure to search"));
         return;
     }
-    std::vector<KeyframeReading> readings;
-    const Result<std::vector<Query>> queries =
-        SketchQuery::queries(m_sketch, *m_lifter, {}, &readings);
-    QStringList problems;
-    for (size_t k = 0; k < readings.size(); ++k)
-        if (readings[k].hypotheses.empty() && !m_sketch.keyframes[k].strokes.empty())
-            problems << tr("keyframe %1: %2").arg(k + 1).arg(readings[k].reason);
-    if (!queries) {
-        clear();
-        emit message(problems.isEmpty() ? queries.error() : problems.join(u"; "_qs));
-        return;
-    }
-    emit message(problems.join(u"; "_qs));
-    SearchOptions options;
-    options.top = m_top;
-    for (size_t s = 0; s < queries->size(); ++s)
-        searchOf(s)->submit((*queries)[s], options);
+    struct Reading
+    {
+        Result<std::vector<Query>> queries = Result<std::vector<Query>>::failure({});
+        std::vector<KeyframeReading> keyframes;
+    };
+    const int reading = ++m_reading;
+    auto *watcher = new QFutureWatcher<std::shared_ptr<Reading>>(this);
+    connect(watcher, &QFutureWatcher<std::shared_ptr<Reading>>::finished, this,
+            [this, watcher, reading, clear, sketch = m_sketch] {
+                watcher->deleteLater();
+                if (reading != m_reading)
+                    return; // the sketch changed again meanwhile
+                const std::shared_ptr<Reading> r = watcher->result();
+                QStringList problems;
+                for (size_t k = 0; k < r->keyframes.size(); ++k)
+                    if (r->keyframes[k].hypotheses.empty() && !sketch.keyframes[k].strokes.empty())
+                        problems << tr("keyframe %1: %2").arg(k + 1).arg(r->keyframes[k].reason);
+                if (!r->queries) {
+                    clear();
+                    emit message(problems.isEmpty() ? r->queries.error() : problems.join(u"; "_qs));
+                    return;
+                }
+                emit message(problems.join(u"; "_qs));
+                SearchOptions options;
+                options.top = m_top;
+                for (size_t s = 0; s < r->queries->size(); ++s)
+                    searchOf(s)->submit((*r->queries)[s], options);
+            });
+    watcher->setFuture(QtConcurrent::run([lifter = m_lifter, sketch = m_sketch] {
+        auto r = std::make_shared<Reading>();
+        r->queries = SketchQuery::queries(sketch, *lifter, {}, &r->keyframes);
+        return r;
+    }));
 }
 
 } // namespace ms

@@ -14,9 +14,10 @@ class MotionDatabase;
 class PoseLifter;
 
 // Keeps the search up to date with the storyboard: a change waits a moment (more strokes
-// usually follow), then the sketch is read and each of its segments searched in the
-// background, each with its own LiveSearch; a newer change cancels the older searches, so
-// results never lag behind the drawing.
+// usually follow), then the sketch is read (recognised and lifted, ~17 ms a keyframe) on a
+// worker thread and each of its segments searched in the background with its own LiveSearch;
+// a newer change supersedes the older reading and cancels the older searches, so the window
+// never waits and results never lag behind the drawing.
 class SketchSearch : public QObject
 {
     Q_OBJECT
@@ -46,7 +47,9 @@ signals:
 
 private:
     std::shared_ptr<const MotionDatabase> m_database;
-    std::unique_ptr<PoseLifter> m_lifter;
+    // Shared with the reading running in the background, which may outlive a database change.
+    std::shared_ptr<const PoseLifter> m_lifter;
+    int m_reading = 0; // the newest reading of the sketch; older ones are dropped on arrival
     void setSegments(const std::vector<std::vector<int>> &segments);
     LiveSearch *searchOf(size_t segment);
 
