@@ -382,6 +382,7 @@ private slots:
     void databasePoses();
     void hostileInput_data();
     void hostileInput();
+    void strayDotsDoNotSpoilTheFigure();
 };
 
 void TestRecogniser::handDrawn_data()
@@ -853,6 +854,25 @@ void TestRecogniser::hostileInput()
         QVERIFY2(f.ok(), qPrintable(f.error()));
     if (expect == NoFigure)
         QVERIFY2(!f.ok(), "read as a figure");
+}
+
+// A slip of the pen far from the figure (a dot, a short dash) is a fraction of the ink: the
+// figure is still read, as if it were not there.
+void TestRecogniser::strayDotsDoNotSpoilTheFigure()
+{
+    const HandDrawn h = load(u"standing_circle_head.json"_qs);
+    const SketchJoints truth = expectedJoints(h.expected[0].toObject());
+    for (const Vec2 &far : {Vec2(2000, 2000), Vec2(-900, 150), Vec2(1e5, -1e5)}) {
+        std::vector<Stroke> strokes = h.sketch.keyframes[0].strokes;
+        Stroke dash;
+        dash.points = {{far, -1, -1}, {far + Vec2(3, 1), -1, -1}};
+        strokes.push_back(dash);
+        const Result<RecognisedFigure> figure = SketchRecogniser::recognise(strokes);
+        QVERIFY2(figure, qPrintable(figure ? QString() : figure.error()));
+        const JointError e = jointError(figure->joints, truth, false);
+        QVERIFY2(e.worst <= kJointTolerance * figureHeight(truth),
+                 qPrintable(stickJointName(e.joint)));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestRecogniser)

@@ -474,11 +474,26 @@ Vector2d middleJoint(const StrokeGraph &graph, const Branch &b, double proportio
 Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &strokes)
 {
     using R = Result<RecognisedFigure>;
+    // The figure's size sets every tolerance. It is measured on the strokes that carry the
+    // drawing: a dot or a slip far away (a fraction of the ink) must not stretch it.
+    std::vector<double> inkLengths;
+    double totalInk = 0;
+    for (const Stroke &s : strokes) {
+        double length = 0;
+        for (size_t i = 1; i < s.points.size(); ++i) {
+            const Vector2d step = s.points[i].position - s.points[i - 1].position;
+            if (step.allFinite())
+                length += std::min(step.norm(), 1e7);
+        }
+        inkLengths.push_back(length);
+        totalInk += length;
+    }
     Eigen::AlignedBox2d box;
-    for (const Stroke &s : strokes)
-        for (const StrokePoint &p : s.points)
-            if (p.position.allFinite())
-                box.extend(p.position);
+    for (size_t k = 0; k < strokes.size(); ++k)
+        if (inkLengths[k] >= 0.02 * totalInk || totalInk <= 0)
+            for (const StrokePoint &p : strokes[k].points)
+                if (p.position.allFinite())
+                    box.extend(p.position);
     if (box.isEmpty())
         return R::failure(tr("nothing is drawn"));
     const double scale = std::max(box.sizes().x(), box.sizes().y());
