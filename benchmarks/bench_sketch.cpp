@@ -68,52 +68,28 @@ void header(const char *title)
                 std::string(32, '-').c_str());
 }
 
-// Mean distance of the recognised joints to the drawn ones, in figure heights, under the best
+// Distances of the recognised joints to the drawn ones, in pixels, each under its best
 // left/right reading (the recogniser cannot know which drawn arm is the left one).
-double jointError(const RecognisedFigure &figure, const SketchJoints &truth, double height)
+struct JointErrors
 {
-    static constexpr StickJoint drawn[] = {
-        StickJoint::Head,       StickJoint::Neck,       StickJoint::Pelvis,
-        StickJoint::LeftElbow,  StickJoint::RightElbow, StickJoint::LeftWrist,
-        StickJoint::RightWrist, StickJoint::LeftKnee,   StickJoint::RightKnee,
-        StickJoint::LeftAnkle,  StickJoint::RightAnkle};
-    double best = 1e9;
-    for (int swapArms = 0; swapArms < 2; ++swapArms)
-        for (int swapLegs = 0; swapLegs < 2; ++swapLegs) {
-            double sum = 0;
-            for (StickJoint j : drawn) {
-                const bool arm = j == StickJoint::LeftElbow || j == StickJoint::RightElbow ||
-                                 j == StickJoint::LeftWrist || j == StickJoint::RightWrist;
-                const bool leg = j == StickJoint::LeftKnee || j == StickJoint::RightKnee ||
-                                 j == StickJoint::LeftAnkle || j == StickJoint::RightAnkle;
-                const StickJoint other = (arm && swapArms) || (leg && swapLegs) ? mirrored(j) : j;
-                sum += (figure.joints[toIndex(other)] - truth[toIndex(j)]).norm();
-            }
-            best = std::min(best, sum / std::size(drawn));
-        }
-    return best / height;
-}
+    double mean = 1e18, worst = 1e18;
+};
 
-// The largest distance of a recognised joint to the drawn one, under the best left/right
-// reading, in pixels.
-double worstJointError(const RecognisedFigure &figure, const SketchJoints &truth)
+JointErrors jointErrors(const RecognisedFigure &figure, const SketchJoints &truth)
 {
-    double best = 1e18;
+    JointErrors best;
     for (int swapArms = 0; swapArms < 2; ++swapArms)
         for (int swapLegs = 0; swapLegs < 2; ++swapLegs) {
-            double worst = 0;
-            for (int j = 0; j < kStickJointCount; ++j) {
-                const StickJoint joint = static_cast<StickJoint>(j);
-                const bool arm = joint == StickJoint::LeftElbow ||
-                                 joint == StickJoint::RightElbow ||
-                                 joint == StickJoint::LeftWrist || joint == StickJoint::RightWrist;
-                const bool leg = joint == StickJoint::LeftKnee || joint == StickJoint::RightKnee ||
-                                 joint == StickJoint::LeftAnkle || joint == StickJoint::RightAnkle;
-                const StickJoint other =
-                    (arm && swapArms) || (leg && swapLegs) ? mirrored(joint) : joint;
-                worst = std::max(worst, (figure.joints[toIndex(other)] - truth[j]).norm());
+            double sum = 0, worst = 0;
+            for (StickJoint j : kSketchJoints) {
+                const double d =
+                    (figure.joints[toIndex(readingOf(j, swapArms, swapLegs))] - truth[toIndex(j)])
+                        .norm();
+                sum += d;
+                worst = std::max(worst, d);
             }
-            best = std::min(best, worst);
+            best.mean = std::min(best.mean, sum / kSketchJointCount);
+            best.worst = std::min(best.worst, worst);
         }
     return best;
 }
@@ -222,12 +198,12 @@ int main(int argc, char *argv[])
                 }
                 continue;
             }
-            errorSum += jointError(*figure, drawn.joints, camera.figureHeight);
+            const JointErrors errors = jointErrors(*figure, drawn.joints);
+            errorSum += errors.mean / camera.figureHeight;
             ++measured;
             // Badly read drawings are kept too, with the truth as the placed joints.
             if (const QString keep = qEnvironmentVariable("MOTIONSKETCH_FAILURES");
-                !keep.isEmpty() &&
-                worstJointError(*figure, drawn.joints) > 0.15 * camera.figureHeight) {
+                !keep.isEmpty() && errors.worst > 0.15 * camera.figureHeight) {
                 Sketch misread;
                 misread.keyframes.push_back(drawing.keyframes.back());
                 misread.keyframes.back().joints = drawn.joints;

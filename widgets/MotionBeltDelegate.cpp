@@ -1,5 +1,7 @@
 #include "MotionBeltDelegate.h"
 
+#include "sketch/Sketch.h"
+
 #include <QApplication>
 #include <QPainter>
 #include <QPainterPath>
@@ -13,14 +15,6 @@ namespace {
 
 constexpr int kTextHeight = 34; // two lines of the row's text above the belt
 constexpr int kBeltHeight = 64;
-
-constexpr std::pair<StickJoint, StickJoint> kBones[] = {
-    {StickJoint::Pelvis, StickJoint::Neck},      {StickJoint::Neck, StickJoint::Head},
-    {StickJoint::Neck, StickJoint::LeftElbow},   {StickJoint::LeftElbow, StickJoint::LeftWrist},
-    {StickJoint::Neck, StickJoint::RightElbow},  {StickJoint::RightElbow, StickJoint::RightWrist},
-    {StickJoint::Pelvis, StickJoint::LeftKnee},  {StickJoint::LeftKnee, StickJoint::LeftAnkle},
-    {StickJoint::Pelvis, StickJoint::RightKnee}, {StickJoint::RightKnee, StickJoint::RightAnkle},
-};
 
 // Body-frame point seen from yaw: x to the viewer's right, y up.
 QPointF seen(const Eigen::Vector3d &p, double yaw)
@@ -54,7 +48,7 @@ void drawPose(QPainter &painter, const StickPose &pose, const QPointF &at, doubl
         const QPointF p = seen(pose[toIndex(j)], yaw);
         return at + QPointF(p.x() * height, -p.y() * height);
     };
-    for (const auto &[from, to] : kBones) {
+    for (const auto &[from, to] : kSketchBones) {
         painter.setPen(QPen(sideColour(to), 1.6, Qt::SolidLine, Qt::RoundCap));
         painter.drawLine(place(from), place(to));
     }
@@ -71,7 +65,7 @@ double MotionBeltDelegate::bestView(const StickPose &pose)
     for (int k = 0; k < 8; ++k) {
         const double yaw = k * std::numbers::pi / 8; // a view and its opposite show the same spread
         double spread = 0;
-        for (const auto &[from, to] : kBones) {
+        for (const auto &[from, to] : kSketchBones) {
             const QPointF d = seen(pose[toIndex(to)], yaw) - seen(pose[toIndex(from)], yaw);
             spread += std::hypot(d.x(), d.y());
         }

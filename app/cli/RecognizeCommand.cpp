@@ -16,12 +16,6 @@ namespace ms {
 
 namespace {
 
-// The joints a drawing has: shoulders and hips are the neck and the pelvis.
-constexpr StickJoint kSketchJoints[] = {
-    StickJoint::Head,       StickJoint::Neck,      StickJoint::Pelvis,     StickJoint::LeftElbow,
-    StickJoint::RightElbow, StickJoint::LeftWrist, StickJoint::RightWrist, StickJoint::LeftKnee,
-    StickJoint::RightKnee,  StickJoint::LeftAnkle, StickJoint::RightAnkle};
-
 // Dividing by a power of ten (rather than multiplying by its inverse) gives the double that
 // prints as the short decimal.
 double rounded(double v, double unit)

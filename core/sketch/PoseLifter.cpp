@@ -15,22 +15,6 @@ using Eigen::Vector3d;
 
 namespace {
 
-// The joints a drawing gives (shoulders and hips coincide with Neck and Pelvis).
-constexpr StickJoint kDrawn[] = {
-    StickJoint::Head,       StickJoint::Neck,      StickJoint::Pelvis,     StickJoint::LeftElbow,
-    StickJoint::RightElbow, StickJoint::LeftWrist, StickJoint::RightWrist, StickJoint::LeftKnee,
-    StickJoint::RightKnee,  StickJoint::LeftAnkle, StickJoint::RightAnkle};
-constexpr int kDrawnCount = 11;
-
-// Bones of the drawn figure, parents first.
-constexpr std::pair<StickJoint, StickJoint> kBones[] = {
-    {StickJoint::Pelvis, StickJoint::Neck},      {StickJoint::Neck, StickJoint::Head},
-    {StickJoint::Neck, StickJoint::LeftElbow},   {StickJoint::LeftElbow, StickJoint::LeftWrist},
-    {StickJoint::Neck, StickJoint::RightElbow},  {StickJoint::RightElbow, StickJoint::RightWrist},
-    {StickJoint::Pelvis, StickJoint::LeftKnee},  {StickJoint::LeftKnee, StickJoint::LeftAnkle},
-    {StickJoint::Pelvis, StickJoint::RightKnee}, {StickJoint::RightKnee, StickJoint::RightAnkle},
-};
-
 int at(StickJoint j)
 {
     return toIndex(j);
@@ -67,15 +51,8 @@ std::vector<std::array<int, kStickJointCount>> readings(const RecognisedFigure &
     for (int arms = 0; arms < (figure.armSidesKnown ? 1 : 2); ++arms)
         for (int legs = 0; legs < (figure.legSidesKnown ? 1 : 2); ++legs) {
             std::array<int, kStickJointCount> map;
-            for (int j = 0; j < kStickJointCount; ++j) {
-                const StickJoint joint = static_cast<StickJoint>(j);
-                const bool arm = joint == StickJoint::LeftElbow ||
-                                 joint == StickJoint::RightElbow ||
-                                 joint == StickJoint::LeftWrist || joint == StickJoint::RightWrist;
-                const bool leg = joint == StickJoint::LeftKnee || joint == StickJoint::RightKnee ||
-                                 joint == StickJoint::LeftAnkle || joint == StickJoint::RightAnkle;
-                map[j] = (arm && arms) || (leg && legs) ? toIndex(mirrored(joint)) : j;
-            }
+            for (int j = 0; j < kStickJointCount; ++j)
+                map[j] = toIndex(readingOf(static_cast<StickJoint>(j), arms, legs));
             out.push_back(map);
         }
     return out;
@@ -156,13 +133,13 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognisedFigure &figure, int max
         return Vector2d(p.x(), -p.y()); // y up, like the camera
     };
     const std::vector<std::array<int, kStickJointCount>> maps = readings(figure);
-    // The drawing under each reading, in the order of kDrawn.
-    std::vector<std::array<Vector2d, kDrawnCount>> drawings(maps.size());
+    // The drawing under each reading, in the order of kSketchJoints.
+    std::vector<std::array<Vector2d, kSketchJointCount>> drawings(maps.size());
     double drawnNorm = 0;
     for (size_t r = 0; r < maps.size(); ++r)
-        for (int k = 0; k < kDrawnCount; ++k)
-            drawings[r][k] = drawn(maps[r][at(kDrawn[k])]);
-    for (int k = 0; k < kDrawnCount; ++k)
+        for (int k = 0; k < kSketchJointCount; ++k)
+            drawings[r][k] = drawn(maps[r][at(kSketchJoints[k])]);
+    for (int k = 0; k < kSketchJointCount; ++k)
         drawnNorm += drawings[0][k].squaredNorm();
     if (drawnNorm <= 0)
         return {};
@@ -179,10 +156,10 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognisedFigure &figure, int max
         const StickPose &pose = examples[e];
         for (size_t v = 0; v < cameras.size(); ++v) {
             const View &view = cameras[v];
-            std::array<Vector2d, kDrawnCount> projected;
+            std::array<Vector2d, kSketchJointCount> projected;
             double norm = 0;
-            for (int k = 0; k < kDrawnCount; ++k) {
-                const Vector3d &p = pose[at(kDrawn[k])];
+            for (int k = 0; k < kSketchJointCount; ++k) {
+                const Vector3d &p = pose[at(kSketchJoints[k])];
                 projected[k] = {view.right.dot(p), view.up.dot(p)};
                 norm += projected[k].squaredNorm();
             }
@@ -190,7 +167,7 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognisedFigure &figure, int max
                 continue;
             for (size_t r = 0; r < drawings.size(); ++r) {
                 double dot = 0;
-                for (int k = 0; k < kDrawnCount; ++k)
+                for (int k = 0; k < kSketchJointCount; ++k)
                     dot += drawings[r][k].dot(projected[k]);
                 if (dot <= 0)
                     continue;
@@ -221,7 +198,7 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognisedFigure &figure, int max
         for (int j = 0; j < kStickJointCount; ++j)
             plane[j] = drawn(map[j]) / fit.scale;
         std::array<double, kStickJointCount> depth{};
-        for (const auto &[parent, child] : kBones) {
+        for (const auto &[parent, child] : kSketchBones) {
             const Vector3d bone = example[at(child)] - example[at(parent)];
             const double drawnLength = (plane[at(child)] - plane[at(parent)]).norm();
             const double length = bone.norm();

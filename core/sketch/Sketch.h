@@ -6,6 +6,7 @@
 
 #include <array>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace ms {
@@ -36,6 +37,30 @@ inline constexpr double kDrawnHeadDistance = 0.09;
 // The 2D joints of a stick figure on the canvas (pixels, y down), in StickJoint order. A
 // sketch has no shoulder or hip width: the shoulders are the Neck and the hips the Pelvis.
 using SketchJoints = std::array<Eigen::Vector2d, kStickJointCount>;
+
+// The joints a drawing has (the shoulders and hips coincide with the Neck and the Pelvis).
+inline constexpr StickJoint kSketchJoints[] = {
+    StickJoint::Head,       StickJoint::Neck,      StickJoint::Pelvis,     StickJoint::LeftElbow,
+    StickJoint::RightElbow, StickJoint::LeftWrist, StickJoint::RightWrist, StickJoint::LeftKnee,
+    StickJoint::RightKnee,  StickJoint::LeftAnkle, StickJoint::RightAnkle};
+inline constexpr int kSketchJointCount = 11;
+
+// The bones of a drawn figure, parents first.
+inline constexpr std::pair<StickJoint, StickJoint> kSketchBones[] = {
+    {StickJoint::Pelvis, StickJoint::Neck},      {StickJoint::Neck, StickJoint::Head},
+    {StickJoint::Neck, StickJoint::LeftElbow},   {StickJoint::LeftElbow, StickJoint::LeftWrist},
+    {StickJoint::Neck, StickJoint::RightElbow},  {StickJoint::RightElbow, StickJoint::RightWrist},
+    {StickJoint::Pelvis, StickJoint::LeftKnee},  {StickJoint::LeftKnee, StickJoint::LeftAnkle},
+    {StickJoint::Pelvis, StickJoint::RightKnee}, {StickJoint::RightKnee, StickJoint::RightAnkle},
+};
+
+// A drawn figure's size in pixels, measured as bodyHeight() measures a pose: legs (their
+// mean), trunk and neck.
+double sketchFigureHeight(const SketchJoints &joints);
+
+// The joint a left/right reading puts in joint's place: the other side's elbows and wrists
+// when the arms are swapped, knees and ankles when the legs are.
+StickJoint readingOf(StickJoint joint, bool swapArms, bool swapLegs);
 
 struct SketchKeyframe
 {

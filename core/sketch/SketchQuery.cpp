@@ -13,15 +13,7 @@ RecognisedFigure placedFigure(const SketchJoints &joints)
     figure.joints = joints;
     figure.confidence = 1;
     figure.headDrawn = true;
-    auto length = [&](StickJoint a, StickJoint b) {
-        return (joints[toIndex(a)] - joints[toIndex(b)]).norm();
-    };
-    figure.figureHeight = 0.5 * (length(StickJoint::Pelvis, StickJoint::LeftKnee) +
-                                 length(StickJoint::LeftKnee, StickJoint::LeftAnkle) +
-                                 length(StickJoint::Pelvis, StickJoint::RightKnee) +
-                                 length(StickJoint::RightKnee, StickJoint::RightAnkle)) +
-                          length(StickJoint::Neck, StickJoint::Pelvis) +
-                          length(StickJoint::Neck, StickJoint::Head);
+    figure.figureHeight = sketchFigureHeight(joints);
     return figure;
 }
 

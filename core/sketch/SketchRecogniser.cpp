@@ -671,12 +671,7 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
            tr("left knee (straight leg): placed by proportion"),
            tr("right knee (straight leg): placed by proportion"), figure.legSidesKnown);
 
-    auto at = [&](StickJoint j) { return figure.joints[toIndex(j)]; };
-    const double legs = 0.5 * ((at(StickJoint::LeftKnee) - pelvis).norm() +
-                               (at(StickJoint::LeftAnkle) - at(StickJoint::LeftKnee)).norm() +
-                               (at(StickJoint::RightKnee) - pelvis).norm() +
-                               (at(StickJoint::RightAnkle) - at(StickJoint::RightKnee)).norm());
-    figure.figureHeight = legs + (neck - pelvis).norm() + (at(StickJoint::Head) - neck).norm();
+    figure.figureHeight = sketchFigureHeight(figure.joints);
     figure.confidence = std::exp(-best->cost);
     return figure;
 }
