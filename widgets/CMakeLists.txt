@@ -4,6 +4,8 @@ add_library(motionsketch_widgets STATIC
     SketchCanvas.h SketchCanvas.cpp
     StoryboardPanel.h StoryboardPanel.cpp
     MotionBeltDelegate.h MotionBeltDelegate.cpp
+    MotionBeltPainter.h MotionBeltPainter.cpp
+    MotionBeltWidget.h MotionBeltWidget.cpp
     SketchCommands.h SketchCommands.cpp
 )
 target_include_directories(motionsketch_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,144 @@
+#pragma once
+
+#include "MotionBeltPainter.h"
+
+#include <QCache>
+#include <QImage>
+#include <QSet>
+#include <QWidget>
+
+class QScrollBar;
+class QThreadPool;
+
+namespace ms {
+
+// One clip as a timeline: a ruler in seconds or frames, the key poses as thumbnails at their
+// frames (each from its own best view, as Motion Belts draw them), the matched span of the
+// search, a range selection and a playhead.
+//
+// Mouse: click or drag on the ruler or the playhead scrubs (frameRequested); drag on the strip
+// selects a range (rangeSelected), a click there moves the playhead; wheel scrolls, Ctrl+wheel
+// zooms around the cursor. Keys: Left/Right step the playhead, Ctrl+Left/Right jump to the
+// previous/next key pose, Home/End, Shift+arrows extend the selection, Escape clears it, +/-
+// zoom, 0 fits the clip.
+//
+// Thumbnails are rendered on a worker thread into images at the screen's device pixel ratio
+// and cached by clip, key pose, size and ratio; until one is ready a placeholder is drawn.
+class MotionBeltWidget : public QWidget
+{
+    Q_OBJECT
+public:
+    enum class TimeUnit { Seconds, Frames };
+
+    explicit MotionBeltWidget(QWidget *parent = nullptr);
+    ~MotionBeltWidget() override;
+
+    // Shows a clip. clipId names it in the thumbnail cache (a path, say); an empty id gives the
+    // belt a fresh one. The zoom fits the clip, the selection is cleared, the playhead kept.
+    void setBelt(const MotionBelt &belt, const QString &clipId = {});
+    void clear();
+    const MotionBelt &belt() const { return m_belt; }
+    int frameCount() const { return m_belt.frameCount; }
+
+    int playhead() const { return m_playhead; }
+    // The selected range (first <= last), or -1, -1.
+    int selectionFirst() const { return m_selFirst; }
+    int selectionLast() const { return m_selLast; }
+    bool hasSelection() const { return m_selFirst >= 0; }
+
+    TimeUnit timeUnit() const { return m_unit; }
+    void setTimeUnit(TimeUnit unit);
+
+    // The timeline's geometry, in widget coordinates.
+    double pixelsPerFrame() const { return m_pixelsPerFrame; }
+    double minimumPixelsPerFrame() const;
+    double maximumPixelsPerFrame() const { return 48; }
+    int scrollOffset() const;
+    void setScrollOffset(int pixels);
+    double xForFrame(double frame) const;
+    double frameAtX(double x) const; // continuous
+    int frameAt(double x) const;     // nearest frame of the clip
+    // Zoom to pixelsPerFrame (clamped) keeping the frame under x where it is.
+    void zoomAt(double pixelsPerFrame, double x);
+    QRect rulerRect() const;
+    QRect stripRect() const;
+    // Where key pose k's thumbnail is drawn, or an empty rect where it is hidden (too close to
+    // a neighbour at this zoom, or scrolled away).
+    QRect thumbnailRect(int keyframe) const;
+
+    // For tests and the status of the cache: thumbnails started on the worker so far, those
+    // still rendering, and whether key pose k of the current clip is cached.
+    int thumbnailsRequested() const { return m_requested; }
+    int thumbnailsPending() const { return int(m_pending.size()); }
+    bool isThumbnailCached(int keyframe) const;
+
+    QSize sizeHint() const override { return {800, 150}; }
+    QSize minimumSizeHint() const override { return {200, 120}; }
+
+public slots:
+    void setPlayhead(int frame);
+    void setSelection(int first, int last);
+    void clearSelection();
+    void zoomIn();
+    void zoomOut();
+    void zoomToFit();
+
+signals:
+    // The user moved the playhead (click, drag, keys); setPlayhead does not emit.
+    void frameRequested(int frame);
+    // The user chose a range (drag, Shift+arrows), first <= last; -1, -1 when cleared.
+    void rangeSelected(int first, int last);
+    // A thumbnail of the current clip arrived from the worker.
+    void thumbnailReady(int keyframe);
+
+protected:
+    void paintEvent(QPaintEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
+    void mousePressEvent(QMouseEvent *event) override;
+    void mouseMoveEvent(QMouseEvent *event) override;
+    void mouseReleaseEvent(QMouseEvent *event) override;
+    void wheelEvent(QWheelEvent *event) override;
+    void keyPressEvent(QKeyEvent *event) override;
+    void contextMenuEvent(QContextMenuEvent *event) override;
+
+private:
+    enum class Drag { None, Playhead, Select };
+
+    double margin() const;
+    void layoutThumbnails();
+    QSize thumbnailSize() const;
+    QString cacheKey(int keyframe) const;
+    void requestThumbnail(int keyframe, const QString &key);
+    void updateScrollBar();
+    void ensureVisible(int frame);
+    void extendSelection(int frame);
+    void requestFrame(int frame);
+    void emitSelection();
+    int tickStep(double minPixels) const;
+    QString timeLabel(int frame) const;
+    void drawRuler(QPainter &painter, const QRect &ruler) const;
+    void drawStrip(QPainter &painter, const QRect &strip);
+
+    MotionBelt m_belt;
+    QString m_clipId;
+    std::vector<int> m_shown; // key poses whose thumbnails fit at this zoom, in order
+    double m_pixelsPerFrame = 1;
+    double m_offset = 0; // pixels scrolled; the scroll bar shows it rounded
+    bool m_fit = true;   // the zoom follows the width
+    int m_playhead = 0;
+    int m_selFirst = -1, m_selLast = -1;
+    int m_anchor = -1; // the fixed end of a selection being dragged or extended
+    TimeUnit m_unit = TimeUnit::Seconds;
+    Drag m_drag = Drag::None;
+    QPoint m_pressPos;
+    int m_pressFrame = 0;
+    double m_grabOffset = 0; // where on the playhead line the user holds it
+    QScrollBar *m_scrollBar;
+
+    QThreadPool *m_pool;
+    QCache<QString, QImage> m_cache;
+    QSet<QString> m_pending;
+    int m_requested = 0;
+};
+
+} // namespace ms
