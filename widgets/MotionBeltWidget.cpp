@@ -600,8 +600,10 @@ void MotionBeltWidget::drawStrip(QPainter &painter, const QRect &strip)
     }
     const double clipLeft = xForFrame(0) - 0.5 * m_pixelsPerFrame;
     const double clipRight = xForFrame(m_belt.frameCount - 1) + 0.5 * m_pixelsPerFrame;
-    const QRectF clip(QPointF(clipLeft, strip.top() + 2.0),
-                      QPointF(clipRight, strip.bottom() - 1.0));
+    // The clip's body reaches past its first and last frames by half a thumbnail.
+    const QRectF clip(
+        QPointF(xForFrame(0) - margin() + 2, strip.top() + 2.0),
+        QPointF(xForFrame(m_belt.frameCount - 1) + margin() - 2, strip.bottom() - 1.0));
     painter.fillRect(clip, background.lighter(104));
     const QRectF lane(QPointF(clipLeft, strip.bottom() - kLaneHeight - 1.0),
                       QPointF(clipRight, strip.bottom() - 1.0));
@@ -670,16 +672,6 @@ void MotionBeltWidget::drawStrip(QPainter &painter, const QRect &strip)
         painter.drawLine(QPointF(x, card.bottom() + 1), QPointF(x, lane.top() + 1));
     }
     painter.setBrush(Qt::NoBrush);
-
-    // Outside the clip the strip is dimmed.
-    QColor outside = pal.color(QPalette::Window);
-    outside.setAlphaF(0.6);
-    painter.fillRect(
-        QRectF(QPointF(strip.left(), strip.top()), QPointF(clipLeft, strip.bottom() + 1.0)),
-        outside);
-    painter.fillRect(
-        QRectF(QPointF(clipRight, strip.top()), QPointF(strip.right() + 1.0, strip.bottom() + 1.0)),
-        outside);
 }
 
 void MotionBeltWidget::paintEvent(QPaintEvent *)

@@ -1,8 +1,10 @@
 #include "gui/MainWindow.h"
 
 #include "MotionBeltDelegate.h"
+#include "MotionBeltWidget.h"
 #include "SkeletonView.h"
 #include "StoryboardPanel.h"
+#include "analysis/MotionAnalysis.h"
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
 #include "gui/SketchSearch.h"
@@ -72,6 +74,15 @@ MainWindow::MainWindow(QWidget *parent)
     m_results->setToolTip(tr("Clips matching the sketch's first segment, best first; choose "
                              "one to play its matched part"));
     addDockWidget(Qt::RightDockWidgetArea, resultsDock);
+    // The shown clip's Motion Belt under the 3D view, its playhead the player's.
+    m_belt = new MotionBeltWidget(this);
+    auto *beltDock = new QDockWidget(tr("Motion Belt"), this);
+    beltDock->setObjectName(QStringLiteral("motionBelt"));
+    beltDock->setWidget(m_belt);
+    addDockWidget(Qt::BottomDockWidgetArea, beltDock);
+    connect(m_playback, &Playback::frameChanged, m_belt, &MotionBeltWidget::setPlayhead);
+    connect(m_belt, &MotionBeltWidget::frameRequested, m_playback, &Playback::setFrame);
+    connect(m_belt, &MotionBeltWidget::rangeSelected, this, &MainWindow::showSelectedRange);
     connect(m_storyboard, &StoryboardPanel::sketchChanged, this,
             [this] { m_sketchSearch->sketchChanged(m_storyboard->sketch()); });
     connect(m_sketchSearch, &SketchSearch::resultsReady, this, &MainWindow::showResults);
@@ -123,6 +134,9 @@ MainWindow::MainWindow(QWidget *parent)
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    // The side panels run the window's height; the belt sits under the 3D view alone.
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     updateRecentMenu();
     statusBar()->showMessage(tr("Open a motion database (File ▸ Open Database), then draw a "
                                 "stick figure in the storyboard"));
@@ -155,6 +169,7 @@ bool MainWindow::openMotion(const QString &path)
     m_path = path;
     m_view->setMotion(m_motion);
     m_playback->setClip(m_motion->frameCount(), m_motion->fps());
+    showBeltOf(m_motion, path);
     const Result<HumanoidMap> map = HumanoidMap::detect(*m_motion);
     m_info->setText(tr("%1 joints · %2 frames · %3 fps · %4")
                         .arg(m_motion->jointCount())
@@ -397,9 +412,51 @@ void MainWindow::playResult(int row)
     const SearchResult &result = m_shownResults[size_t(row)];
     const DatabaseMotion &clip = m_database->motion(result.motion);
     if (openMotion(m_database->folder() + u'/' + clip.path)) {
+        // The belt of the list row, with its matched span, instead of analysing the file again.
+        const QVariant belt = m_results->item(row)->data(Qt::UserRole);
+        if (belt.canConvert<MotionBelt>()) {
+            ++m_beltGeneration;
+            m_belt->setBelt(belt.value<MotionBelt>(),
+                            u"db:"_qs + m_database->folder() + u'/' + clip.path);
+        }
         m_playback->setFrame(result.startFrame);
         m_playback->play();
     }
+}
+
+// Keyframes and poses of a motion file are found on a worker thread; the belt shows them when
+// they are ready, unless another clip has been shown meanwhile.
+void MainWindow::showBeltOf(std::shared_ptr<const Motion> motion, const QString &path)
+{
+    const int generation = ++m_beltGeneration;
+    m_belt->clear();
+    auto *watcher = new QFutureWatcher<MotionBelt>(this);
+    connect(watcher, &QFutureWatcher<MotionBelt>::finished, this,
+            [this, watcher, generation, path] {
+                watcher->deleteLater();
+                if (generation != m_beltGeneration)
+                    return;
+                m_belt->setBelt(watcher->result(), path);
+                m_belt->setPlayhead(m_playback->frame());
+            });
+    watcher->setFuture(QtConcurrent::run([motion = std::move(motion)] {
+        const Result<MotionSummary> summary = analyseMotion(*motion);
+        return summary ? MotionBelt::fromSummary(*summary) : MotionBelt();
+    }));
+}
+
+void MainWindow::showSelectedRange(int first, int last)
+{
+    if (first < 0) {
+        statusBar()->clearMessage();
+        return;
+    }
+    const double fps = m_playback->fps();
+    statusBar()->showMessage(tr("Frames %1–%2 selected (%3 frames, %4 s)")
+                                 .arg(first)
+                                 .arg(last)
+                                 .arg(last - first + 1)
+                                 .arg((last - first + 1) / fps, 0, 'f', 2));
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)

@@ -11,6 +11,7 @@ class QListWidget;
 namespace ms {
 
 class Motion;
+class MotionBeltWidget;
 class MotionDatabase;
 class Playback;
 class SkeletonView;
@@ -42,6 +43,7 @@ public:
 
     Playback *playback() const { return m_playback; }
     SkeletonView *view() const { return m_view; }
+    MotionBeltWidget *motionBelt() const { return m_belt; }
     const Motion *motion() const { return m_motion.get(); }
 
 protected:
@@ -60,11 +62,15 @@ private:
     void showSegment(int segment);
     void updateSegmentChoice();
     void playResult(int row);
+    void showBeltOf(std::shared_ptr<const Motion> motion, const QString &path);
+    void showSelectedRange(int first, int last);
 
     std::shared_ptr<Motion> m_motion;
     QString m_path;
     Playback *m_playback;
     SkeletonView *m_view;
+    MotionBeltWidget *m_belt;
+    int m_beltGeneration = 0; // a newer clip supersedes a belt still being analysed
     TransportBar *m_transport;
     QLabel *m_info;
     class QMenu *m_recentMenu = nullptr;
