@@ -1,6 +1,7 @@
 // The main window as an animator uses it: open a file, play it, see it, survive a bad file.
 
 #include "MotionBeltDelegate.h"
+#include "MotionBeltWidget.h"
 #include "SkeletonView.h"
 #include "StoryboardPanel.h"
 #include "TestData.h"
@@ -16,6 +17,7 @@
 #include <QImage>
 #include <QListWidget>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -31,6 +33,7 @@ private slots:
     void viewDrawsTheSkeleton();
     void playbackStopsAtTheEndWithoutLoop();
     void sketchIsSearchedPerSegment();
+    void motionBeltFollowsAndScrubsPlayback();
 
 private:
     QTemporaryDir m_dir;
@@ -167,6 +170,43 @@ void TestMainWindow::sketchIsSearchedPerSegment()
     window.results()->setCurrentRow(0);
     QVERIFY(window.motion());
     QVERIFY(window.playback()->isPlaying());
+}
+
+// The opened clip's Motion Belt: its keyframes arrive from the worker, its playhead is the
+// player's both ways, and a selected range is reported in the status bar.
+void TestMainWindow::motionBeltFollowsAndScrubsPlayback()
+{
+    MainWindow window;
+    window.resize(1000, 700);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openMotion(m_walk));
+    MotionBeltWidget *belt = window.motionBelt();
+    QVERIFY(belt && belt->isVisible());
+    QTRY_COMPARE_WITH_TIMEOUT(belt->frameCount(), 60, 5000);
+    QVERIFY(belt->belt().frames.size() >= 2);
+    QCOMPARE(belt->belt().frames.front(), 0);
+    window.playback()->setFrame(30);
+    QCOMPARE(belt->playhead(), 30);
+    const int ruler = belt->rulerRect().center().y();
+    QTest::mouseClick(belt, Qt::LeftButton, {}, QPoint(int(belt->xForFrame(12)), ruler));
+    QCOMPARE(window.playback()->frame(), 12);
+    QCOMPARE(window.view()->frame(), 12);
+    belt->setFocus();
+    QTest::keyClick(belt, Qt::Key_Right);
+    QCOMPARE(window.playback()->frame(), 13);
+    const int strip = belt->stripRect().center().y();
+    QTest::mousePress(belt, Qt::LeftButton, {}, QPoint(int(belt->xForFrame(20)), strip));
+    QTest::mouseMove(belt, QPoint(int(belt->xForFrame(35)), strip));
+    QTest::mouseRelease(belt, Qt::LeftButton, {}, QPoint(int(belt->xForFrame(40)), strip));
+    QVERIFY2(window.statusBar()->currentMessage().contains(u"20–40"_qs),
+             qPrintable(window.statusBar()->currentMessage()));
+    // Playing moves the playhead.
+    QSignalSpy frames(window.playback(), &Playback::frameChanged);
+    window.playback()->play();
+    QTRY_VERIFY_WITH_TIMEOUT(frames.count() >= 3, 5000);
+    window.playback()->pause();
+    QCOMPARE(belt->playhead(), window.playback()->frame());
 }
 
 QTEST_MAIN(TestMainWindow)
