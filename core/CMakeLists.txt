@@ -37,6 +37,14 @@ add_library(motionsketch_core STATIC
     sketch/SketchRecogniser.h sketch/SketchRecogniser.cpp
     sketch/PoseLifter.h sketch/PoseLifter.cpp
     sketch/SketchQuery.h sketch/SketchQuery.cpp
+    compose/MotionCut.h compose/MotionCut.cpp
+    compose/MotionAlign.h compose/MotionAlign.cpp
+    compose/MotionBlend.h compose/MotionBlend.cpp
+    compose/MotionSequence.h compose/MotionSequence.cpp
+    compose/MotionMirror.h compose/MotionMirror.cpp
+    compose/MotionSpeed.h compose/MotionSpeed.cpp
+    compose/Retarget.h compose/Retarget.cpp
+    compose/TransitionQuality.h compose/TransitionQuality.cpp
 )
 target_include_directories(motionsketch_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motionsketch_core

@@ -210,16 +210,31 @@ void TestMotionBelt::draggingSelectsARange()
     QCOMPARE(ranges.count(), 2);
     QCOMPARE(ranges.at(1).at(0).toInt(), 30);
     QCOMPARE(ranges.at(1).at(1).toInt(), 120);
-    // A click (a pixel's wobble) clears the selection and moves the playhead there.
-    QTest::mousePress(w.get(), Qt::LeftButton, {}, at(*w, 80, y));
-    QTest::mouseMove(w.get(), at(*w, 80, y) + QPoint(1, 0));
-    QTest::mouseRelease(w.get(), Qt::LeftButton, {}, at(*w, 80, y) + QPoint(1, 0));
+    // A click (a pixel's wobble) beside the thumbnails clears the selection and moves the
+    // playhead there.
+    const int lane = w->stripRect().bottom() - 4;
+    QVERIFY(w->thumbnailAt(at(*w, 80, lane)) < 0);
+    QTest::mousePress(w.get(), Qt::LeftButton, {}, at(*w, 80, lane));
+    QTest::mouseMove(w.get(), at(*w, 80, lane) + QPoint(1, 0));
+    QTest::mouseRelease(w.get(), Qt::LeftButton, {}, at(*w, 80, lane) + QPoint(1, 0));
     QCOMPARE(ranges.count(), 3);
     QCOMPARE(ranges.at(2).at(0).toInt(), -1);
     QVERIFY(!w->hasSelection());
     QCOMPARE(frames.count(), 1);
     QCOMPARE(frames.at(0).at(0).toInt(), 80);
     QCOMPARE(w->playhead(), 80);
+    // A click on a thumbnail, off its own frame, goes to its key pose.
+    int k = 1;
+    while (k < int(m_belt.frames.size()) && w->thumbnailRect(k).isEmpty())
+        ++k;
+    QVERIFY(k < int(m_belt.frames.size()));
+    const QRect thumb = w->thumbnailRect(k);
+    const QPoint offFrame(thumb.left() + 3, thumb.center().y());
+    QVERIFY(w->frameAt(offFrame.x()) != m_belt.frames[k]);
+    QTest::mouseClick(w.get(), Qt::LeftButton, {}, offFrame);
+    QCOMPARE(w->playhead(), m_belt.frames[k]);
+    QCOMPARE(frames.last().at(0).toInt(), m_belt.frames[k]);
+    QCOMPARE(ranges.count(), 3);
 }
 
 void TestMotionBelt::rulerAndPlayheadScrub()

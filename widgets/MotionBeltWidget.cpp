@@ -7,6 +7,7 @@
 #include <QPainterPath>
 #include <QScrollBar>
 #include <QThreadPool>
+#include <QToolTip>
 #include <QWheelEvent>
 #include <QtConcurrent>
 
@@ -41,8 +42,6 @@ MotionBeltWidget::MotionBeltWidget(QWidget *parent)
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);
     setAttribute(Qt::WA_OpaquePaintEvent);
-    setToolTip(tr("Drag on the ruler to scrub, drag on the poses to select frames; "
-                  "Ctrl+wheel zooms"));
     m_pool->setMaxThreadCount(1); // a stick figure renders in well under a millisecond
     m_scrollBar->setSingleStep(20);
     connect(m_scrollBar, &QScrollBar::valueChanged, this, [this](int value) {
@@ -211,6 +210,14 @@ QRect MotionBeltWidget::thumbnailRect(int keyframe) const
     return rect.intersects(strip) ? rect : QRect();
 }
 
+int MotionBeltWidget::thumbnailAt(const QPoint &pos) const
+{
+    for (const int k : m_shown)
+        if (thumbnailRect(k).contains(pos))
+            return k;
+    return -1;
+}
+
 void MotionBeltWidget::resizeEvent(QResizeEvent *event)
 {
     QWidget::resizeEvent(event);
@@ -367,12 +374,14 @@ void MotionBeltWidget::mouseReleaseEvent(QMouseEvent *event)
         setSelection(m_anchor, frameAt(pos.x()));
         emitSelection();
     } else {
-        // A click on the strip: the playhead goes there and the selection goes away.
+        // A click on the strip: the playhead goes to the key pose clicked, or to the frame
+        // there, and the selection goes away.
         const bool had = hasSelection();
         clearSelection();
         if (had)
             emitSelection();
-        requestFrame(frameAt(pos.x()));
+        const int k = thumbnailAt(pos.toPoint());
+        requestFrame(k >= 0 ? m_belt.frames[size_t(k)] : frameAt(pos.x()));
     }
 }
 
@@ -445,6 +454,26 @@ void MotionBeltWidget::keyPressEvent(QKeyEvent *event)
         extendSelection(target);
     else
         requestFrame(target);
+}
+
+bool MotionBeltWidget::event(QEvent *event)
+{
+    if (event->type() == QEvent::ToolTip && m_belt.frameCount > 0) {
+        const QPoint pos = static_cast<QHelpEvent *>(event)->pos();
+        const int k = thumbnailAt(pos);
+        const int frame = k >= 0 ? m_belt.frames[size_t(k)] : frameAt(pos.x());
+        const double fps = m_belt.fps > 0 ? m_belt.fps : 30;
+        const QString where = tr("frame %1 (%2 s)").arg(frame).arg(frame / fps, 0, 'f', 2);
+        QToolTip::showText(static_cast<QHelpEvent *>(event)->globalPos(),
+                           k >= 0 ? tr("Key pose %1 of %2, %3; click to go there")
+                                        .arg(k + 1)
+                                        .arg(m_belt.frames.size())
+                                        .arg(where)
+                                  : where,
+                           this);
+        return true;
+    }
+    return QWidget::event(event);
 }
 
 void MotionBeltWidget::contextMenuEvent(QContextMenuEvent *event)
@@ -639,10 +668,11 @@ void MotionBeltWidget::drawStrip(QPainter &painter, const QRect &strip)
     }
 
     // The thumbnails: cached images, or a placeholder while the worker renders them.
-    const int current = [&] {
-        const auto it = std::upper_bound(m_belt.frames.begin(), m_belt.frames.end(), m_playhead);
-        return int(std::distance(m_belt.frames.begin(), it)) - 1;
-    }();
+    // The pose the playhead is in: the last thumbnail shown at or before it.
+    int current = -1;
+    for (const int k : m_shown)
+        if (m_belt.frames[size_t(k)] <= m_playhead)
+            current = k;
     QFont font = painter.font();
     font.setPointSizeF(std::max(6.0, font.pointSizeF() * 0.75));
     painter.setFont(font);

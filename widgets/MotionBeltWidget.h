@@ -17,10 +17,10 @@ namespace ms {
 // search, a range selection and a playhead.
 //
 // Mouse: click or drag on the ruler or the playhead scrubs (frameRequested); drag on the strip
-// selects a range (rangeSelected), a click there moves the playhead; wheel scrolls, Ctrl+wheel
-// zooms around the cursor. Keys: Left/Right step the playhead, Ctrl+Left/Right jump to the
-// previous/next key pose, Home/End, Shift+arrows extend the selection, Escape clears it, +/-
-// zoom, 0 fits the clip.
+// selects a range (rangeSelected), a click there moves the playhead (to a key pose's frame when
+// on its thumbnail); wheel scrolls, Ctrl+wheel zooms around the cursor. Keys: Left/Right step
+// the playhead, Ctrl+Left/Right jump to the previous/next key pose, Home/End, Shift+arrows
+// extend the selection, Escape clears it, +/- zoom, 0 fits the clip.
 //
 // Thumbnails are rendered on a worker thread into images at the screen's device pixel ratio
 // and cached by clip, key pose, size and ratio; until one is ready a placeholder is drawn.
@@ -65,6 +65,7 @@ public:
     // Where key pose k's thumbnail is drawn, or an empty rect where it is hidden (too close to
     // a neighbour at this zoom, or scrolled away).
     QRect thumbnailRect(int keyframe) const;
+    int thumbnailAt(const QPoint &pos) const; // the key pose drawn there, or -1
 
     // For tests and the status of the cache: thumbnails started on the worker so far, those
     // still rendering, and whether key pose k of the current clip is cached.
@@ -100,6 +101,7 @@ protected:
     void wheelEvent(QWheelEvent *event) override;
     void keyPressEvent(QKeyEvent *event) override;
     void contextMenuEvent(QContextMenuEvent *event) override;
+    bool event(QEvent *event) override;
 
 private:
     enum class Drag { None, Playhead, Select };

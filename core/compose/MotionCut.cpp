@@ -1,0 +1,23 @@
+#include "compose/MotionCut.h"
+
+namespace ms {
+
+Result<Motion> cut(const Motion &motion, int first, int last)
+{
+    const QString name = motion.name().isEmpty() ? u"the motion"_qs : motion.name();
+    if (motion.frameCount() == 0)
+        return Result<Motion>::failure(u"cannot cut %1: it has no frames"_qs.arg(name));
+    if (first < 0 || last >= motion.frameCount() || first > last)
+        return Result<Motion>::failure(
+            u"cannot cut frames %1 to %2 of %3: it has frames 0 to %4"_qs.arg(first)
+                .arg(last)
+                .arg(name)
+                .arg(motion.frameCount() - 1));
+    Motion out(motion.skeleton(), motion.fps(), 0);
+    out.setName(motion.name());
+    for (int f = first; f <= last; ++f)
+        out.appendFrame(motion, f);
+    return out;
+}
+
+} // namespace ms

@@ -1,0 +1,32 @@
+#pragma once
+
+#include "Result.h"
+#include "motion/Motion.h"
+
+#include <vector>
+
+namespace ms {
+
+// Where two clips meet in a composed motion: the blended frames [start, start + length), or,
+// for a hard cut (length 0), the cut between frames start - 1 and start.
+struct Transition
+{
+    int start = 0;
+    int length = 0;
+};
+
+// A sequence of clips played as one motion, with what the timeline needs to mark it.
+struct ComposedMotion
+{
+    Motion motion;
+    std::vector<int> clipStarts;         // the output frame where each clip's first frame plays
+    std::vector<Transition> transitions; // between clip i and clip i + 1
+};
+
+// The clips one after another, each aligned to where the previous one ends, joined by blends
+// of blendFrames[i] frames between clip i and clip i + 1 (0: a hard cut). Clips must share one
+// skeleton (retarget first); a blend may not reach into the previous one's frames.
+Result<ComposedMotion> concatenated(const std::vector<Motion> &clips,
+                                    const std::vector<int> &blendFrames);
+
+} // namespace ms

@@ -1,0 +1,28 @@
+#include "compose/MotionSpeed.h"
+
+#include "motion/Resample.h"
+
+#include <cmath>
+
+namespace ms {
+
+Result<Motion> speedChanged(const Motion &motion, double factor)
+{
+    // Beyond these a clip is a still frame or a frame-rate bomb, not a faster or slower take.
+    constexpr double kSlowest = 1.0 / 64;
+    constexpr double kFastest = 64;
+    if (!std::isfinite(factor) || factor < kSlowest || factor > kFastest)
+        return Result<Motion>::failure(
+            u"a speed of %1x is outside %2x to %3x"_qs.arg(factor).arg(kSlowest).arg(kFastest));
+    const double frames = motion.duration() / factor * motion.fps() * motion.jointCount();
+    if (frames > double(Motion::kMaxSamples))
+        return Result<Motion>::failure(
+            u"slowing \"%1\" down %2 times makes it too long"_qs.arg(motion.name())
+                .arg(1 / factor));
+    Motion fast = motion;
+    fast.setFps(motion.fps() * factor);
+    Motion out = resampled(fast, motion.fps());
+    return out;
+}
+
+} // namespace ms

@@ -1,0 +1,585 @@
+// Motion operations for composition: cut, align, blend, concatenate, mirror, speed, retarget and
+// the transition measures, on the Bandai Namco and CMU data.
+
+#include "TestData.h"
+#include "compose/MotionAlign.h"
+#include "compose/MotionBlend.h"
+#include "compose/MotionCut.h"
+#include "compose/MotionMirror.h"
+#include "compose/MotionSequence.h"
+#include "compose/MotionSpeed.h"
+#include "compose/Retarget.h"
+#include "compose/TransitionQuality.h"
+#include "humanoid/HumanoidMap.h"
+#include "io/MotionFile.h"
+#include "motion/ForwardKinematics.h"
+
+#include <QRegularExpression>
+#include <QTest>
+
+#include <cmath>
+#include <numbers>
+
+using namespace ms;
+using S = StickJoint;
+
+namespace {
+
+const QString kWalk =
+    u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_walk_normal_001.bvh"_qs;
+const QString kPunch =
+    u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_punch_normal_001.bvh"_qs;
+const QString kCmuWalk = u"cmu-asfamc/subjects/02/02_01.amc"_qs;
+
+#define LOAD(var, source)                                                                          \
+    bool var##Missing = false;                                                                     \
+    Result<Motion> var##Loaded = test::sampleMotion(source, &var##Missing);                        \
+    if (var##Missing)                                                                              \
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");     \
+    QVERIFY2(var##Loaded.ok(), qPrintable(var##Loaded.error()));                                   \
+    const Motion &var = *var##Loaded
+
+double headingGap(double a, double b)
+{
+    return std::abs(std::remainder(a - b, 2 * std::numbers::pi));
+}
+
+Eigen::Vector3d joint(const Motion &m, int frame, S j)
+{
+    const HumanoidMap map = *HumanoidMap::detect(m);
+    return worldPositions(m, frame)[map.joint(j)];
+}
+
+// The largest difference between two motions' channels: rotation angle and translation.
+std::pair<double, double> channelGap(const Motion &a, const Motion &b)
+{
+    double angle = 0, distance = 0;
+    for (int f = 0; f < a.frameCount(); ++f) {
+        for (int j = 0; j < a.jointCount(); ++j) {
+            angle = std::max(angle, a.rotation(f, j).angularDistance(b.rotation(f, j)));
+            distance = std::max(distance, (a.translation(f, j) - b.translation(f, j)).norm());
+        }
+    }
+    return {angle, distance};
+}
+
+// The largest distance of every joint from the pelvis, compared frame by frame: zero when b is
+// a rigidly moved a.
+double shapeGap(const Motion &a, const Motion &b)
+{
+    const int pelvis = HumanoidMap::detect(a)->joint(S::Pelvis);
+    double gap = 0;
+    for (int f = 0; f < a.frameCount(); ++f) {
+        const auto pa = worldPositions(a, f);
+        const auto pb = worldPositions(b, f);
+        for (int j = 0; j < a.jointCount(); ++j)
+            gap =
+                std::max(gap, std::abs((pa[j] - pa[pelvis]).norm() - (pb[j] - pb[pelvis]).norm()));
+    }
+    return gap;
+}
+
+} // namespace
+
+class TestCompose : public QObject
+{
+    Q_OBJECT
+private slots:
+    void cutKeepsTheRange();
+    void cutRefusesBadRanges();
+    void alignContinuesWherePreviousEnds();
+    void blendWeightIsSmooth();
+    void walkThenPunchIsContinuous();
+    void hardCutIsAlignedButJumps();
+    void concatenateRefusesOtherSkeletonsAndLongBlends();
+    void mirrorTwiceIsIdentity_data();
+    void mirrorTwiceIsIdentity();
+    void mirrorSwapsSides_data();
+    void mirrorSwapsSides();
+    void mirrorPairsTheWholeRig();
+    void speedTwiceTakesEveryOtherFrame();
+    void speedHalfSlerpsBetweenFrames();
+    void speedRefusesAbsurdFactors();
+    void retargetCmuOntoBandai_data();
+    void retargetCmuOntoBandai();
+    void retargetRefusesNonHumanoids();
+    void transitionTable();
+};
+
+void TestCompose::cutKeepsTheRange()
+{
+    LOAD(walk, kWalk);
+    const Result<Motion> piece = cut(walk, 10, 49);
+    QVERIFY2(piece.ok(), qPrintable(piece.error()));
+    QCOMPARE(piece->frameCount(), 40);
+    QCOMPARE(piece->fps(), walk.fps());
+    for (int f = 0; f < 40; ++f) {
+        for (int j = 0; j < walk.jointCount(); ++j) {
+            QCOMPARE(piece->rotation(f, j).coeffs(), walk.rotation(f + 10, j).coeffs());
+            QCOMPARE(piece->translation(f, j), walk.translation(f + 10, j));
+        }
+    }
+    const Result<Motion> one = cut(walk, walk.frameCount() - 1, walk.frameCount() - 1);
+    QVERIFY(one.ok());
+    QCOMPARE(one->frameCount(), 1);
+}
+
+void TestCompose::cutRefusesBadRanges()
+{
+    const Motion walk = test::syntheticWalk(40);
+    for (const auto &[first, last] : {std::pair{-1, 10}, {0, 40}, {20, 10}, {-5, -1}}) {
+        const Result<Motion> r = cut(walk, first, last);
+        QVERIFY(!r.ok());
+        QVERIFY2(r.error().contains(u"frames 0 to 39"_qs), qPrintable(r.error()));
+    }
+    QVERIFY(!cut(Motion(walk.skeleton(), 30, 0), 0, 0).ok());
+}
+
+void TestCompose::alignContinuesWherePreviousEnds()
+{
+    LOAD(walk, kWalk);
+    LOAD(punch, kPunch);
+    const PlacementReader reader(walk);
+    const Placement end = reader.at(walk, walk.frameCount() - 1);
+    const Placement before = PlacementReader(punch).at(punch, 0);
+    // Otherwise the test would prove nothing.
+    QVERIFY((before.position - end.position).norm() > 50 ||
+            headingGap(before.heading, end.heading) > 0.3);
+
+    const Motion moved = alignedAfter(walk, punch);
+    const Placement start = PlacementReader(moved).at(moved, 0);
+    QVERIFY2((start.position - end.position).norm() < 1e-6,
+             qPrintable(u"%1 cm apart"_qs.arg((start.position - end.position).norm())));
+    QVERIFY(headingGap(start.heading, end.heading) < 1e-9);
+    // Heights and the body's own shape stay as they were; only the place on the ground moves.
+    for (int f = 0; f < punch.frameCount(); f += 7) {
+        QVERIFY(std::abs(joint(moved, f, S::Pelvis).y() - joint(punch, f, S::Pelvis).y()) < 1e-9);
+        QVERIFY(std::abs(joint(moved, f, S::RightWrist).y() - joint(punch, f, S::RightWrist).y()) <
+                1e-9);
+    }
+    QVERIFY(shapeGap(punch, moved) < 1e-9);
+}
+
+void TestCompose::blendWeightIsSmooth()
+{
+    for (const int n : {1, 2, 10, 30}) {
+        double previous = 0;
+        for (int i = 0; i < n; ++i) {
+            const double w = blendWeight(i, n);
+            QVERIFY(w > previous && w < 1);
+            QVERIFY(std::abs(w + blendWeight(n - 1 - i, n) - 1) < 1e-12);
+            previous = w;
+        }
+    }
+}
+
+void TestCompose::walkThenPunchIsContinuous()
+{
+    LOAD(walk, kWalk);
+    LOAD(punch, kPunch);
+    const double ownStep = std::max(largestStep(walk), largestStep(punch));
+    for (const int frames : {10, 15}) {
+        const Result<ComposedMotion> c = concatenated({walk, punch}, {frames});
+        QVERIFY2(c.ok(), qPrintable(c.error()));
+        const TransitionQuality q = transitionQuality(*c)[0];
+        qInfo("walk -> punch, %d-frame blend: largest jump %.2f cm at frame %d (sources' own "
+              "largest step %.2f), foot sliding %.2f cm in %d planted foot-steps (%.3f cm/frame)",
+              frames, q.largestJump, q.jumpFrame, ownStep, q.footSliding, q.contactSteps,
+              q.footSlidingPerFrame);
+    }
+    // The walk ends with the right arm swung forward, the punch starts in guard: the hand has
+    // 58 cm to cover, which a 10-frame fade cannot do within the clips' own pace.
+    const int needed = shortestContinuousBlend(walk, punch, 30);
+    qInfo("shortest continuous blend: %d frames", needed);
+    QVERIFY(needed > 10 && needed <= 15);
+
+    const Result<ComposedMotion> composed = concatenated({walk, punch}, {15});
+    QVERIFY2(composed.ok(), qPrintable(composed.error()));
+    const Motion &m = composed->motion;
+    QCOMPARE(m.frameCount(), walk.frameCount() + punch.frameCount() - 15);
+    QCOMPARE(composed->transitions.size(), size_t(1));
+    const Transition t = composed->transitions[0];
+    QCOMPARE(t.start, walk.frameCount() - 15);
+    QCOMPARE(t.length, 15);
+    QCOMPARE(composed->clipStarts, (std::vector<int>{0, t.start}));
+    const double whole = measureTransition(m, 0, m.frameCount() - 1).largestJump;
+    QVERIFY2(whole <= ownStep, qPrintable(u"jump %1 > %2"_qs.arg(whole).arg(ownStep)));
+
+    // The walk plays untouched up to the blend; after it the punch plays as itself, moved.
+    for (int f = 0; f < t.start; ++f)
+        for (int j = 0; j < m.jointCount(); ++j)
+            QCOMPARE(m.rotation(f, j).coeffs(), walk.rotation(f, j).coeffs());
+    const int pelvis = HumanoidMap::detect(m)->joint(S::Pelvis);
+    const Motion after = *cut(m, t.start + t.length, m.frameCount() - 1);
+    const Motion punchAfter = *cut(punch, t.length, punch.frameCount() - 1);
+    QVERIFY(shapeGap(punchAfter, after) < 1e-6);
+    for (int f = 0; f < after.frameCount(); f += 5)
+        QVERIFY(std::abs(worldPositions(after, f)[pelvis].y() -
+                         worldPositions(punchAfter, f)[pelvis].y()) < 1e-6);
+    // After the blend the punch moves over the ground as it did on its own.
+    const PlacementReader composedReader(m);
+    const PlacementReader punchReader(punch);
+    const Placement blendEnd = composedReader.at(m, t.start + t.length);
+    const Placement punchAtEnd = punchReader.at(punch, t.length);
+    for (int f = t.length + 1; f < punch.frameCount(); f += 9) {
+        const Placement own = punchAtEnd.stepTo(punchReader.at(punch, f));
+        const Placement here = blendEnd.stepTo(composedReader.at(m, t.start + f));
+        QVERIFY((own.position - here.position).norm() < 1e-6);
+        QVERIFY(headingGap(own.heading, here.heading) < 1e-9);
+    }
+    // Nor does the heading turn faster in the blend than in either clip.
+    auto fastestTurn = [](const Motion &motion, int first, int last) {
+        const PlacementReader reader(motion);
+        double turn = 0;
+        for (int f = first + 1; f <= last; ++f)
+            turn = std::max(
+                turn, headingGap(reader.at(motion, f).heading, reader.at(motion, f - 1).heading));
+        return turn;
+    };
+    QVERIFY(fastestTurn(m, t.start - 1, t.start + t.length) <=
+            std::max(fastestTurn(walk, 0, walk.frameCount() - 1),
+                     fastestTurn(punch, 0, punch.frameCount() - 1)));
+
+    // The body neither slides back nor leaps: its ground speed through the blend stays within
+    // the two clips' own.
+    auto groundStep = [&](const Motion &motion, int f) {
+        Eigen::Vector3d d =
+            worldPositions(motion, f)[pelvis] - worldPositions(motion, f - 1)[pelvis];
+        d.y() = 0;
+        return d.norm();
+    };
+    double fastest = 0;
+    for (const Motion *clip : {&walk, &punch})
+        for (int f = 1; f < clip->frameCount(); ++f)
+            fastest = std::max(fastest, groundStep(*clip, f));
+    for (int f = t.start; f <= t.start + t.length; ++f)
+        QVERIFY2(groundStep(m, f) <= fastest + 1e-9,
+                 qPrintable(u"frame %1: %2 > %3"_qs.arg(f).arg(groundStep(m, f)).arg(fastest)));
+}
+
+void TestCompose::hardCutIsAlignedButJumps()
+{
+    LOAD(walk, kWalk);
+    LOAD(punch, kPunch);
+    const Result<ComposedMotion> composed = concatenated({walk, punch}, {0});
+    QVERIFY2(composed.ok(), qPrintable(composed.error()));
+    QCOMPARE(composed->motion.frameCount(), walk.frameCount() + punch.frameCount());
+    const Transition t = composed->transitions[0];
+    QCOMPARE(t.start, walk.frameCount());
+    QCOMPARE(t.length, 0);
+    // The punch starts one walking step on from where the walk ends, facing the same way.
+    const Motion punchPart = *cut(composed->motion, t.start, composed->motion.frameCount() - 1);
+    const PlacementReader reader(walk);
+    const Placement end = reader.at(walk, walk.frameCount() - 1);
+    const Placement pace = reader.at(walk, walk.frameCount() - 2).stepTo(end);
+    const Placement start = PlacementReader(punchPart).at(punchPart, 0);
+    QVERIFY((start.position - end.advanced(pace).position).norm() < 1e-6);
+    QVERIFY(headingGap(start.heading, end.heading + pace.heading) < 1e-9);
+    QVERIFY(shapeGap(punch, punchPart) < 1e-6);
+
+    const TransitionQuality cutQuality = transitionQuality(*composed)[0];
+    const TransitionQuality blendQuality = transitionQuality(*concatenated({walk, punch}, {10}))[0];
+    qInfo("walk -> punch, hard cut: jump %.2f; 10-frame blend: %.2f", cutQuality.largestJump,
+          blendQuality.largestJump);
+    QVERIFY(cutQuality.largestJump > 2 * blendQuality.largestJump);
+}
+
+void TestCompose::concatenateRefusesOtherSkeletonsAndLongBlends()
+{
+    LOAD(walk, kWalk);
+    LOAD(cmu, kCmuWalk);
+    const Result<ComposedMotion> mixed = concatenated({walk, cmu}, {10});
+    QVERIFY(!mixed.ok());
+    QVERIFY2(mixed.error().contains(u"retarget"_qs), qPrintable(mixed.error()));
+    QVERIFY(!blended(walk, cmu, 0).ok());
+
+    const Motion shortWalk = *cut(walk, 0, 14);
+    QVERIFY(!blended(walk, shortWalk, 20).ok());
+    QVERIFY(!blended(walk, walk, -1).ok());
+    // Two blends of 10 frames cannot share a 15-frame clip in the middle.
+    const Result<ComposedMotion> squeezed = concatenated({walk, shortWalk, walk}, {10, 10});
+    QVERIFY(!squeezed.ok());
+    QVERIFY2(squeezed.error().contains(u"clip 3"_qs), qPrintable(squeezed.error()));
+    QVERIFY(concatenated({walk, shortWalk, walk}, {8, 7}).ok());
+    QVERIFY(!concatenated({walk, walk}, {}).ok());
+}
+
+void TestCompose::mirrorTwiceIsIdentity_data()
+{
+    QTest::addColumn<QString>("source");
+    QTest::newRow("synthetic") << u"synthetic"_qs;
+    QTest::newRow("bandai walk") << kWalk;
+    QTest::newRow("bandai punch") << kPunch;
+    QTest::newRow("cmu bvh") << u"assimp-samples/01_01.bvh"_qs;
+    QTest::newRow("cmu asf/amc") << kCmuWalk;
+}
+
+void TestCompose::mirrorTwiceIsIdentity()
+{
+    QFETCH(QString, source);
+    LOAD(motion, source);
+    const Result<Motion> once = mirrored(motion);
+    QVERIFY2(once.ok(), qPrintable(once.error()));
+    const Result<Motion> twice = mirrored(*once);
+    QVERIFY2(twice.ok(), qPrintable(twice.error()));
+    const auto [angle, distance] = channelGap(motion, *twice);
+    QVERIFY2(angle < 1e-9 && distance < 1e-9,
+             qPrintable(u"%1 rad, %2 apart"_qs.arg(angle).arg(distance)));
+    // And once is not the identity.
+    QVERIFY(channelGap(motion, *once).first > 0.1);
+}
+
+void TestCompose::mirrorSwapsSides_data()
+{
+    mirrorTwiceIsIdentity_data();
+}
+
+void TestCompose::mirrorSwapsSides()
+{
+    QFETCH(QString, source);
+    LOAD(motion, source);
+    const MirrorPlane plane = *sagittalPlane(motion);
+    const Result<Motion> flipped = mirrored(motion, plane);
+    QVERIFY2(flipped.ok(), qPrintable(flipped.error()));
+    const HumanoidMap map = *HumanoidMap::detect(motion);
+    const std::vector<int> partner = *leftRightPartners(motion.skeleton(), map);
+    const double height = test::motionBodyHeight(motion);
+    double worst = 0, moved = 0;
+    for (int f = 0; f < motion.frameCount(); ++f) {
+        const auto original = worldPositions(motion, f);
+        const auto mirror = worldPositions(*flipped, f);
+        for (int j = 0; j < motion.jointCount(); ++j)
+            worst = std::max(worst, (mirror[j] - plane.reflect(original[partner[j]])).norm());
+        const int left = map.joint(S::LeftWrist);
+        moved = std::max(moved, (mirror[left] - original[left]).norm());
+    }
+    QVERIFY2(worst < 1e-6 * height, qPrintable(u"%1 off"_qs.arg(worst)));
+    // The left hand really does something else than before.
+    QVERIFY(moved > 0.05 * height);
+    // The mirrored rig is the rig with its sides swapped: the same bones where the rig is
+    // symmetric, and fixed bones stay fixed (no translation channel needed to hold them).
+    double offsetDrift = 0, unheld = 0;
+    const Skeleton &rig = flipped->skeleton();
+    for (int j = 0; j < motion.jointCount(); ++j) {
+        const Eigen::Vector3d own = motion.skeleton().joint(j).offset;
+        const Eigen::Vector3d other = motion.skeleton().joint(partner[j]).offset;
+        if (rig.joint(j).parent < 0)
+            continue;
+        QVERIFY(std::abs(rig.joint(j).offset.norm() - other.norm()) < 1e-9);
+        // Beyond the difference in length of the rig's two sides.
+        offsetDrift = std::max(offsetDrift, (rig.joint(j).offset - own).norm() -
+                                                std::abs(own.norm() - other.norm()));
+        if (!motion.hasAnimatedTranslation(partner[j], 1e-9))
+            for (int f = 0; f < motion.frameCount(); ++f)
+                unheld =
+                    std::max(unheld, (flipped->translation(f, j) - rig.joint(j).offset).norm());
+    }
+    qInfo("mirrored rig's bones point at most %.4f away from the rig's (body height %.1f)",
+          offsetDrift, height);
+    QVERIFY(unheld < 1e-9);
+    QVERIFY(offsetDrift < (source == u"synthetic" ? 1e-9 : 0.01 * height));
+    // The mirrored clip starts where the original does, facing the same way.
+    const Placement a = PlacementReader(motion).at(motion, 0);
+    const Placement b = PlacementReader(*flipped).at(*flipped, 0);
+    QVERIFY((a.position - b.position).norm() < 1e-6 * height);
+    QVERIFY(headingGap(a.heading, b.heading) < 1e-6);
+}
+
+void TestCompose::mirrorPairsTheWholeRig()
+{
+    LOAD(walk, kWalk);
+    const Skeleton &s = walk.skeleton();
+    const std::vector<int> partner = *leftRightPartners(s, *HumanoidMap::detect(walk));
+    for (int j = 0; j < s.jointCount(); ++j) {
+        static const QRegularExpression side(u"_([LR])(?=_|$)"_qs);
+        QString name = s.joint(j).name;
+        const QRegularExpressionMatch m = side.match(name);
+        if (m.hasMatch())
+            name.replace(m.capturedStart(1), 1, m.captured(1) == u"L" ? u"R"_qs : u"L"_qs);
+        // End sites are named after their joint by the reader, so they pair by name too.
+        QCOMPARE(s.joint(partner[j]).name, name);
+    }
+    // A rig whose sides differ cannot be mirrored, and says so.
+    Motion lopsided = test::syntheticWalk(10);
+    Joint extra;
+    extra.name = u"LeftThumb"_qs;
+    extra.parent = lopsided.skeleton().indexOf(u"LeftHand"_qs);
+    Skeleton skeleton = lopsided.skeleton();
+    skeleton.addJoint(extra);
+    const Result<Motion> refused = mirrored(Motion(skeleton, 30, 10));
+    QVERIFY(!refused.ok());
+    QVERIFY2(refused.error().contains(u"sides"_qs), qPrintable(refused.error()));
+}
+
+void TestCompose::speedTwiceTakesEveryOtherFrame()
+{
+    LOAD(walk, kWalk);
+    const Result<Motion> fast = speedChanged(walk, 2);
+    QVERIFY2(fast.ok(), qPrintable(fast.error()));
+    QCOMPARE(fast->fps(), walk.fps());
+    QCOMPARE(fast->frameCount(), (walk.frameCount() - 1) / 2 + 1);
+    for (int f = 0; f < fast->frameCount(); ++f) {
+        for (int j = 0; j < walk.jointCount(); ++j) {
+            QVERIFY(fast->rotation(f, j).angularDistance(walk.rotation(2 * f, j)) < 1e-9);
+            QVERIFY((fast->translation(f, j) - walk.translation(2 * f, j)).norm() < 1e-9);
+        }
+    }
+    QVERIFY(std::abs(fast->duration() - walk.duration() / 2) <= 1 / walk.fps());
+}
+
+void TestCompose::speedHalfSlerpsBetweenFrames()
+{
+    LOAD(walk, kWalk);
+    const Result<Motion> slow = speedChanged(walk, 0.5);
+    QVERIFY2(slow.ok(), qPrintable(slow.error()));
+    QCOMPARE(slow->frameCount(), 2 * walk.frameCount() - 1);
+    for (int f = 0; f + 1 < walk.frameCount(); ++f) {
+        for (int j = 0; j < walk.jointCount(); ++j) {
+            QVERIFY(slow->rotation(2 * f, j).angularDistance(walk.rotation(f, j)) < 1e-9);
+            const Eigen::Quaterniond half = walk.rotation(f, j).slerp(0.5, walk.rotation(f + 1, j));
+            QVERIFY(slow->rotation(2 * f + 1, j).angularDistance(half) < 1e-9);
+        }
+    }
+}
+
+void TestCompose::speedRefusesAbsurdFactors()
+{
+    const Motion walk = test::syntheticWalk(40);
+    for (const double factor : {0.0, -1.0, std::nan(""), 1000.0})
+        QVERIFY(!speedChanged(walk, factor).ok());
+    QCOMPARE(speedChanged(walk, 1)->frameCount(), walk.frameCount());
+}
+
+void TestCompose::retargetCmuOntoBandai_data()
+{
+    QTest::addColumn<QString>("source");
+    QTest::newRow("asf/amc walk") << kCmuWalk;
+    QTest::newRow("bvh") << u"assimp-samples/01_01.bvh"_qs;
+}
+
+void TestCompose::retargetCmuOntoBandai()
+{
+    QFETCH(QString, source);
+    LOAD(cmu, source);
+    LOAD(bandai, kWalk);
+    const Result<Motion> moved = retargeted(cmu, bandai);
+    QVERIFY2(moved.ok(), qPrintable(moved.error()));
+    QCOMPARE(moved->skeleton().signature(), bandai.skeleton().signature());
+    QCOMPARE(moved->frameCount(), cmu.frameCount());
+    QVERIFY(skeletonMismatch(*moved, bandai).isEmpty());
+
+    const HumanoidMap from = *HumanoidMap::detect(cmu);
+    const HumanoidMap to = *HumanoidMap::detect(*moved);
+    const double height = test::motionBodyHeight(bandai);
+    // Limbs point where the source's do.
+    const std::pair<S, S> limbs[] = {{S::LeftShoulder, S::LeftElbow}, {S::LeftElbow, S::LeftWrist},
+                                     {S::RightHip, S::RightKnee},     {S::RightKnee, S::RightAnkle},
+                                     {S::LeftHip, S::LeftKnee},       {S::LeftKnee, S::LeftAnkle}};
+    double worstAngle = 0;
+    // Feet: the lower ankle of each frame, against Bandai's own walk.
+    auto lowerAnkle = [](const Motion &m, const HumanoidMap &map, int f) {
+        const auto p = worldPositions(m, f);
+        return std::min(p[map.joint(S::LeftAnkle)].y(), p[map.joint(S::RightAnkle)].y());
+    };
+    std::vector<double> planted, own;
+    double highest = 0;
+    for (int f = 0; f < cmu.frameCount(); ++f) {
+        const auto a = worldPositions(cmu, f);
+        const auto b = worldPositions(*moved, f);
+        for (const auto &[p, c] : limbs) {
+            const Eigen::Vector3d da = a[from.joint(c)] - a[from.joint(p)];
+            const Eigen::Vector3d db = b[to.joint(c)] - b[to.joint(p)];
+            worstAngle = std::max(
+                worstAngle, std::acos(std::clamp(da.normalized().dot(db.normalized()), -1.0, 1.0)));
+        }
+        planted.push_back(lowerAnkle(*moved, to, f));
+        highest =
+            std::max({highest, b[to.joint(S::LeftAnkle)].y(), b[to.joint(S::RightAnkle)].y()});
+    }
+    for (int f = 0; f < bandai.frameCount(); ++f)
+        own.push_back(lowerAnkle(bandai, to, f));
+    std::sort(planted.begin(), planted.end());
+    std::sort(own.begin(), own.end());
+    // The planted level: most frames have a foot on the floor, jumps included.
+    const double median = planted[planted.size() / 10];
+    const double ownMedian = own[own.size() / 10];
+    qInfo("retargeted %s: limb directions within %.2g rad; lower ankle min %.1f planted %.1f "
+          "(Bandai's own walk %.1f, %.1f), highest ankle %.1f, body height %.1f",
+          qPrintable(source), worstAngle, planted.front(), median, own.front(), ownMedian, highest,
+          height);
+    QVERIFY(worstAngle < 1e-6);
+    // Feet neither float nor sink: planted where Bandai's own feet are, within 3% of the body.
+    QVERIFY2(std::abs(median - ownMedian) < 0.03 * height,
+             qPrintable(u"planted ankle %1 against %2"_qs.arg(median).arg(ownMedian)));
+    QVERIFY(planted.front() > own.front() - 0.03 * height);
+    QVERIFY(highest < 0.5 * height);
+
+    // Now it joins Bandai clips.
+    LOAD(punch, kPunch);
+    QVERIFY(concatenated({*moved, punch}, {15}).ok());
+}
+
+void TestCompose::retargetRefusesNonHumanoids()
+{
+    LOAD(bandai, kWalk);
+    LOAD(spider, u"assimp-samples/spider.fbx"_qs);
+    const Result<Motion> from = retargeted(spider, bandai);
+    QVERIFY(!from.ok());
+    QVERIFY2(from.error().contains(u"not a humanoid"_qs), qPrintable(from.error()));
+    const Result<Motion> onto = retargeted(bandai, spider);
+    QVERIFY(!onto.ok());
+    QVERIFY2(onto.error().contains(u"onto"_qs) && onto.error().contains(u"not a humanoid"_qs),
+             qPrintable(onto.error()));
+}
+
+// The table of the issue: per pair of Bandai clips, the largest joint jump and the foot sliding
+// around the junction, blend against hard cut.
+void TestCompose::transitionTable()
+{
+    if (test::dataRoot().isEmpty())
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    const QString data =
+        test::dataRoot() +
+        u"/bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_"_qs;
+    const std::pair<const char *, const char *> pairs[] = {
+        {"walk_normal_001", "punch_normal_001"}, {"walk_normal_002", "punch_normal_002"},
+        {"walk_normal_001", "kick_normal_001"},  {"walk_normal_001", "slash_normal_001"},
+        {"walk_normal_001", "bow_normal_001"},   {"walk_normal_001", "bye_normal_001"},
+        {"run_normal_001", "walk_normal_001"},   {"walk_normal_001", "run_normal_001"},
+        {"dash_normal_001", "punch_normal_001"}, {"walk-left_normal_001", "walk_normal_001"},
+        {"guide_normal_001", "walk_normal_001"}, {"walk-back_normal_001", "kick_normal_001"}};
+    constexpr int kBlend = 10;
+    int continuous = 0, smoother = 0;
+    qInfo("| A -> B | own step | cut jump | blend jump | shortest continuous blend | "
+          "sliding cut | sliding blend |");
+    for (const auto &[first, second] : pairs) {
+        const Result<Motion> a =
+            MotionFile::loadFirst(data + QString::fromLatin1(first) + u".bvh"_qs);
+        const Result<Motion> b =
+            MotionFile::loadFirst(data + QString::fromLatin1(second) + u".bvh"_qs);
+        QVERIFY2(a.ok() && b.ok(), first);
+        const double own = std::max(largestStep(*a), largestStep(*b));
+        const Result<ComposedMotion> hard = concatenated({*a, *b}, {0});
+        const Result<ComposedMotion> soft = concatenated({*a, *b}, {kBlend});
+        QVERIFY(hard.ok() && soft.ok());
+        // Both measured over the same number of frames around the junction.
+        const int cutAt = hard->transitions[0].start;
+        const TransitionQuality cutQ =
+            measureTransition(hard->motion, cutAt - kBlend / 2 - 1, cutAt + kBlend / 2);
+        const TransitionQuality blendQ = transitionQuality(*soft)[0];
+        const int shortest = shortestContinuousBlend(*a, *b, 30);
+        qInfo("| %s -> %s | %.1f | %.1f | %.1f | %d | %.2f | %.2f |", first, second, own,
+              cutQ.largestJump, blendQ.largestJump, shortest, cutQ.footSlidingPerFrame,
+              blendQ.footSlidingPerFrame);
+        if (blendQ.largestJump < cutQ.largestJump)
+            ++smoother;
+        if (shortest > 0)
+            ++continuous;
+    }
+    // Two walks cut in step can jump less than a blend that mixes their steps; the rest gain.
+    QVERIFY(smoother >= 10);
+    QVERIFY(continuous == int(std::size(pairs)));
+}
+
+QTEST_GUILESS_MAIN(TestCompose)
+#include "test_compose.moc"
