@@ -124,7 +124,8 @@ Result<std::vector<int>> leftRightPartners(const Skeleton &skeleton, const Human
     for (const auto &[left, right] : limbs) {
         int a = map.joint(left);
         int b = map.joint(right);
-        while (a != b) {
+        // Both sides must meet in one joint (the chest, the pelvis) before the root.
+        while (a != b || a < 0) {
             if (a < 0 || b < 0 || skeleton.depth(a) != skeleton.depth(b) || !link(a, b))
                 return asymmetric(map.joint(left), map.joint(right));
             a = skeleton.joint(a).parent;

@@ -21,8 +21,7 @@ Result<Motion> speedChanged(const Motion &motion, double factor)
                 .arg(1 / factor));
     Motion fast = motion;
     fast.setFps(motion.fps() * factor);
-    Motion out = resampled(fast, motion.fps());
-    return out;
+    return resampled(fast, motion.fps());
 }
 
 } // namespace ms
