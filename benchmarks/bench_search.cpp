@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <numeric>
+#include <string>
 #include <thread>
 
 using namespace ms;
@@ -88,6 +89,37 @@ void measure(const char *name, const MotionDatabase &db, int threads, double str
     }
 }
 
+// The distance kernels alone over the whole matrix, one core: what the search costs before
+// any matching, and what the AVX2 kernel gains over the portable one.
+void measureKernels(const MotionDatabase &db, double stream)
+{
+    QRandomGenerator rng(3);
+    const Query q = randomQuery(db, 3, rng);
+    std::vector<float> out(size_t(3) * db.keyframeCount());
+    for (FeatureDistance::Kernel kernel :
+         {FeatureDistance::Kernel::Portable, FeatureDistance::Kernel::Avx2}) {
+        const Matcher matcher(q, db.normalizer(), {}, kernel);
+        if (matcher.kernel() != kernel)
+            continue;
+        double best = 1e300;
+        Matcher::Scratch scratch;
+        for (int repeat = 0; repeat < 5; ++repeat) {
+            QElapsedTimer timer;
+            timer.start();
+            // In runs of 512 rows, as the search computes them (the run stays in cache).
+            for (int row = 0; row < db.keyframeCount(); row += 512) {
+                const int rows = std::min(512, db.keyframeCount() - row);
+                matcher.distances(db.keyframeFeatures(row), rows, out.data() + size_t(3) * row,
+                                  size_t(rows), scratch);
+            }
+            best = std::min(best, timer.nsecsElapsed() * 1e-6);
+        }
+        std::printf("| %-22s | %8d | %5d | %2d | %9.2f | %9s | %9.3f | %6.1fx |\n",
+                    (std::string("distances, ") + FeatureDistance::kernelName(kernel)).c_str(),
+                    db.keyframeCount(), 1, 3, best, "", stream * 1e3, best / (stream * 1e3));
+    }
+}
+
 MotionDatabase synthetic(int keyframes)
 {
     // Motions of 10 keyframes with random normalised features in the database's usual range.
@@ -132,6 +164,7 @@ int main(int argc, char *argv[])
         }
     }
     const MotionDatabase big = synthetic(1'000'000);
+    measureKernels(big, streamSeconds(big, 1));
     measure("synthetic", big, 1, streamSeconds(big, 1));
     measure("synthetic", big, cores, streamSeconds(big, cores));
     std::printf("\npaper: 2227 motions x 18.6 keyframes (41,422), 3 query keyframes: about 2000 ms "

@@ -27,6 +27,7 @@ add_library(motionsketch_core STATIC
     database/MotionIndexer.h database/MotionIndexer.cpp
     database/MotionDatabase.h database/MotionDatabase.cpp
     search/Query.h search/Query.cpp
+    search/FeatureDistance.h search/FeatureDistance.cpp
     search/Matcher.h search/Matcher.cpp
     search/SearchEngine.h search/SearchEngine.cpp
     search/LiveSearch.h search/LiveSearch.cpp
@@ -52,4 +53,13 @@ target_link_libraries(motionsketch_core
     PRIVATE assimp::assimp PkgConfig::XXHASH motionsketch_warnings)
 set_target_properties(motionsketch_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The matcher's inner loops are the search: -O3 lets GCC vectorise them (bench_search).
-set_source_files_properties(search/Matcher.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O3>")
+set_source_files_properties(search/Matcher.cpp search/FeatureDistance.cpp
+    PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O3>")
+# On x86-64 the distance kernel also has an AVX2 version, picked at run time when the CPU has
+# it; the rest of the program stays at the baseline instruction set.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_sources(motionsketch_core PRIVATE search/FeatureDistanceAvx2.cpp)
+    target_compile_definitions(motionsketch_core PRIVATE MOTIONSKETCH_HAVE_AVX2_KERNEL)
+    set_source_files_properties(search/FeatureDistanceAvx2.cpp
+        PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O3>")
+endif()

@@ -3,6 +3,7 @@
 #include "database/MotionDatabase.h"
 #include "search/Matcher.h"
 
+#include <QRandomGenerator>
 #include <QTest>
 
 using namespace ms;
@@ -64,6 +65,7 @@ private slots:
     void skippedQueryKeyframe();
     void bestHypothesisCounts();
     void orderFreeIgnoresOrder();
+    void kernelsAgreeWithTheDefinition();
 };
 
 void TestMatcher::exactMatchCostsNothing()
@@ -150,6 +152,79 @@ void TestMatcher::orderFreeIgnoresOrder()
     costs.ordered = false;
     const ClipKeys c = clip({0, 1, 2}, {0, 30, 60});
     QVERIFY(run(queryOf({2, 1, 0}, {0, 1, 2}), c, costs).cost < 1e-9);
+}
+
+void TestMatcher::kernelsAgreeWithTheDefinition()
+{
+    // Every kernel against the weighted L1 distance written out in doubles, on rows of every
+    // length a motion run can have (vector blocks and tails), with one and several hypotheses.
+    QRandomGenerator rng(11);
+    auto randomPose = [&] {
+        FeatureVector f;
+        for (float &v : f)
+            v = float(rng.generateDouble() * 2.0 - 0.5);
+        return f;
+    };
+    const int rows = 203;
+    std::vector<float> features;
+    for (int j = 0; j < rows; ++j) {
+        const FeatureVector f = randomPose();
+        features.insert(features.end(), f.begin(), f.end());
+    }
+    Query q;
+    for (int i = 0; i < 4; ++i) {
+        q.keyframes.push_back({0.5 * i, {randomPose()}});
+        for (int h = 0; h < i; ++h) // keyframe i has i + 1 hypotheses
+            q.keyframes.back().hypotheses.push_back(randomPose());
+    }
+    // One query pose is a database row exactly: its distance must be zero.
+    std::copy(features.begin() + 7 * kFeatureCount, features.begin() + 8 * kFeatureCount,
+              q.keyframes[2].hypotheses[1].begin());
+    const FeatureNormalizer identity;
+    int kernels = 0;
+    for (FeatureDistance::Kernel kernel :
+         {FeatureDistance::Kernel::Portable, FeatureDistance::Kernel::Avx2}) {
+        const Matcher matcher(q, identity, {}, kernel);
+        if (matcher.kernel() != kernel)
+            continue; // not on this CPU
+        ++kernels;
+        const std::vector<float> &w = matcher.weights();
+        for (int count : {1, 7, 8, 9, 16, 203}) {
+            std::vector<float> out(size_t(4) * count);
+            Matcher::Scratch scratch;
+            matcher.distances(features.data(), count, out.data(), size_t(count), scratch);
+            for (int i = 0; i < 4; ++i)
+                for (int j = 0; j < count; ++j) {
+                    double expected = 1e300;
+                    for (const FeatureVector &h : q.keyframes[i].hypotheses) {
+                        double d = 0;
+                        for (int k = 0; k < kFeatureCount; ++k)
+                            d += w[k] * std::abs(double(h[k]) -
+                                                 double(features[size_t(j) * kFeatureCount + k]));
+                        expected = std::min(expected, d / kFeatureCount);
+                    }
+                    const double got = out[size_t(i) * count + j];
+                    QVERIFY2(std::abs(got - expected) <= 1e-5 * (1 + expected),
+                             qPrintable(
+                                 QStringLiteral("%1 kernel, %2 rows, keyframe %3, row %4: "
+                                                "%5 instead of %6")
+                                     .arg(QString::fromLatin1(FeatureDistance::kernelName(kernel)))
+                                     .arg(count)
+                                     .arg(i)
+                                     .arg(j)
+                                     .arg(got)
+                                     .arg(expected)));
+                    // The one-row distance (used outside the search) is the same definition.
+                    QVERIFY(std::abs(matcher.distance(i, &features[size_t(j) * kFeatureCount]) -
+                                     expected) <= 1e-5 * (1 + expected));
+                }
+            if (count > 7)
+                QCOMPARE(out[size_t(2) * count + 7], 0.0f);
+        }
+    }
+    QVERIFY(kernels >= 1);
+    if (kernels == 1)
+        qInfo("this CPU has no AVX2: only the portable kernel was checked");
 }
 
 QTEST_GUILESS_MAIN(TestMatcher)

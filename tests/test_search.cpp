@@ -12,6 +12,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QProcess>
+#include <QRandomGenerator>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -29,6 +30,8 @@ private slots:
     void cancelledSearchReturnsNothing();
     void newerQueryCancelsOlder();
     void cliSearchJson();
+    void prunedSearchEqualsExhaustive_data();
+    void prunedSearchEqualsExhaustive();
 
 private:
     Query exampleQuery() const;
@@ -57,6 +60,117 @@ void TestSearch::initTestCase()
     Result<MotionDatabase> db = MotionDatabase::open(m_folder);
     QVERIFY(db.ok());
     m_db = std::make_shared<MotionDatabase>(std::move(*db));
+}
+
+namespace {
+
+// Motions of 0 to 40 keyframes: random poses, and every second one a noisy performance of the
+// query's poses, so that the top of the list is contested and every bound
+// of the search (nearest keyframe, timeless DP, shared K-th cost) prunes somewhere.
+MotionDatabase contestedDatabase(const Query &q, QRandomGenerator &rng)
+{
+    std::vector<DatabaseMotion> motions;
+    std::vector<float> features;
+    for (int i = 0; i < 3000; ++i) {
+        DatabaseMotion m;
+        m.path = QStringLiteral("m%1.bvh").arg(i);
+        m.fps = i % 3 ? 30 : 120;
+        const int n = int(rng.bounded(41));
+        // Every fourth is timed as the sketch, so that its cost is its bounds' and the top K
+        // is decided by the distances alone: any bound above the true cost shows.
+        const bool timedAsSketch = i % 4 == 0;
+        int frame = 0;
+        for (int k = 0; k < n; ++k) {
+            m.keyframes.push_back(frame);
+            const int next = (k + 1) % int(q.keyframes.size());
+            frame += timedAsSketch && next > 0
+                         ? int(std::lround((q.keyframes[next].time - q.keyframes[next - 1].time) *
+                                           m.fps))
+                         : 1 + int(rng.bounded(int(m.fps)));
+            FeatureVector f;
+            const FeatureVector &near = q.keyframes[k % q.keyframes.size()].hypotheses.front();
+            for (int c = 0; c < kFeatureCount; ++c)
+                f[c] = i % 2 == 0 ? near[c] + float(rng.generateDouble() * 0.2 - 0.1)
+                                  : float(rng.generateDouble() * 1.2 - 0.1);
+            features.insert(features.end(), f.begin(), f.end());
+        }
+        m.frames = frame;
+        motions.push_back(std::move(m));
+    }
+    return MotionDatabase::fromMemory(std::move(motions), std::move(features), FeatureNormalizer());
+}
+
+} // namespace
+
+void TestSearch::prunedSearchEqualsExhaustive_data()
+{
+    QTest::addColumn<int>("keyframes");
+    QTest::addColumn<int>("hypotheses");
+    QTest::addColumn<int>("kernel");
+    for (int kernel : {0, 1})
+        for (int keyframes : {1, 3, 6})
+            for (int hypotheses : {1, 3})
+                QTest::addRow("%d keyframes, %d hypotheses, %s", keyframes, hypotheses,
+                              FeatureDistance::kernelName(FeatureDistance::Kernel(kernel)))
+                    << keyframes << hypotheses << kernel;
+}
+
+void TestSearch::prunedSearchEqualsExhaustive()
+{
+    // The search prunes most motions on lower bounds; its top K must be exactly what matching
+    // every motion in full and sorting gives.
+    QFETCH(int, keyframes);
+    QFETCH(int, hypotheses);
+    QFETCH(int, kernel);
+    if (FeatureDistance::Kernel(kernel) != FeatureDistance::Kernel::Portable &&
+        FeatureDistance::bestKernel() != FeatureDistance::Kernel(kernel))
+        QSKIP("this CPU lacks the kernel's instruction set");
+    QRandomGenerator rng(quint32(100 * keyframes + hypotheses));
+    Query q;
+    for (int k = 0; k < keyframes; ++k) {
+        q.keyframes.push_back({0.4 * k + rng.generateDouble() * 0.3, {}});
+        for (int h = 0; h < hypotheses; ++h) {
+            FeatureVector f;
+            for (float &v : f)
+                v = float(rng.generateDouble());
+            q.keyframes.back().hypotheses.push_back(f);
+        }
+    }
+    const MotionDatabase db = contestedDatabase(q, rng);
+    SearchOptions options;
+    options.top = 25;
+    options.kernel = FeatureDistance::Kernel(kernel);
+    options.exclude = {u"m5.bvh"_qs};
+    const std::vector<SearchResult> found = SearchEngine::search(db, q, options);
+
+    const Matcher matcher(q, db.normalizer(), options.costs, options.kernel);
+    std::vector<std::pair<double, int>> all;
+    for (int i = 0; i < db.motionCount(); ++i) {
+        const DatabaseMotion &m = db.motion(i);
+        if (m.path == u"m5.bvh")
+            continue;
+        const Match match = matcher.match(db.keyframeFeatures(m.firstKeyframe), m.keyframes.data(),
+                                          int(m.keyframes.size()), m.fps);
+        all.emplace_back(match.cost, i);
+    }
+    std::sort(all.begin(), all.end());
+    QCOMPARE(int(found.size()), options.top);
+    for (int r = 0; r < options.top; ++r) {
+        QVERIFY2(found[r].motion == all[r].second && std::abs(found[r].cost - all[r].first) < 1e-6,
+                 qPrintable(QStringLiteral("rank %1: motion %2 (%3) instead of %4 (%5)")
+                                .arg(r + 1)
+                                .arg(found[r].motion)
+                                .arg(found[r].cost)
+                                .arg(all[r].second)
+                                .arg(all[r].first)));
+        const DatabaseMotion &m = db.motion(found[r].motion);
+        const Match match = matcher.match(db.keyframeFeatures(m.firstKeyframe), m.keyframes.data(),
+                                          int(m.keyframes.size()), m.fps);
+        QCOMPARE(found[r].startFrame, m.keyframes[match.first]);
+        QCOMPARE(found[r].endFrame, m.keyframes[match.last]);
+    }
+    // The planted performances are what it finds.
+    QCOMPARE(found.front().motion % 2, 0);
 }
 
 Query TestSearch::exampleQuery() const

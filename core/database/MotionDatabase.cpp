@@ -78,6 +78,7 @@ Result<MotionDatabase> MotionDatabase::open(const QString &folder, const QString
         const FeatureVector n = db.m_normalizer.apply(raw[i]);
         std::copy(n.begin(), n.end(), db.m_features.begin() + i * kFeatureCount);
     }
+    db.indexKeyframes();
     return db;
 }
 
@@ -98,7 +99,20 @@ MotionDatabase MotionDatabase::fromMemory(std::vector<DatabaseMotion> motions,
     db.m_motions = std::move(motions);
     db.m_features = std::move(features);
     db.m_normalizer = normalizer;
+    db.indexKeyframes();
     return db;
+}
+
+void MotionDatabase::indexKeyframes()
+{
+    m_spans.clear();
+    m_frames.clear();
+    m_spans.reserve(m_motions.size());
+    m_frames.reserve(m_features.size() / kFeatureCount);
+    for (const DatabaseMotion &m : m_motions) {
+        m_spans.push_back({m.firstKeyframe, int(m.keyframes.size()), m.fps});
+        m_frames.insert(m_frames.end(), m.keyframes.begin(), m.keyframes.end());
+    }
 }
 
 StickPose MotionDatabase::keyframePose(int row) const

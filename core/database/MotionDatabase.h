@@ -24,6 +24,15 @@ struct DatabaseMotion
     int firstKeyframe = 0;      // row of keyframes[0] in the feature matrix
 };
 
+// Where one motion's keyframes sit, in a compact array the search streams through instead of
+// the DatabaseMotion records (a few cache lines each, strings and all).
+struct KeyframeSpan
+{
+    int first = 0; // row in the feature matrix
+    int count = 0;
+    double fps = 0;
+};
+
 // An indexed folder of motions, loaded for searching: every keyframe's normalised features in
 // one contiguous row-major matrix (keyframeCount() x kFeatureCount floats), which is what an
 // exhaustive search streams through. Several databases can be open at once.
@@ -55,6 +64,9 @@ public:
     {
         return m_features.data() + size_t(row) * kFeatureCount;
     }
+    const KeyframeSpan &keyframeSpan(int motion) const { return m_spans[motion]; }
+    // The frame numbers of every keyframe, in matrix order (motion(i).keyframes, contiguous).
+    const int *keyframeFrames(int row) const { return m_frames.data() + row; }
     // Body-frame stick poses of the keyframes (what sketches are lifted against); databases
     // made fromMemory have none.
     bool hasPoses() const { return !m_poses.empty(); }
@@ -67,7 +79,12 @@ private:
     QString m_folder;
     bool m_complete = false;
     std::vector<DatabaseMotion> m_motions;
+    // Fills the search's compact copies of the motions' keyframe spans and frame numbers.
+    void indexKeyframes();
+
     std::vector<float> m_features;
+    std::vector<KeyframeSpan> m_spans;
+    std::vector<int> m_frames;
     std::vector<float> m_poses; // kStickJointCount x 3 per keyframe
     FeatureNormalizer m_normalizer;
 };

@@ -8,135 +8,192 @@
 
 namespace ms {
 
-Matcher::Matcher(const Query &query, const FeatureNormalizer &normalizer, const MatchCosts &costs)
-    : m_costs(costs)
+namespace {
+
+std::vector<std::vector<FeatureVector>> normalised(const Query &query,
+                                                   const FeatureNormalizer &normalizer)
 {
+    std::vector<std::vector<FeatureVector>> result;
     for (const QueryKeyframe &k : query.keyframes) {
-        m_times.push_back(k.time);
-        std::vector<FeatureVector> normalised;
+        std::vector<FeatureVector> poses;
         for (const FeatureVector &h : k.hypotheses)
-            normalised.push_back(normalizer.apply(h));
-        m_hypotheses.push_back(std::move(normalised));
+            poses.push_back(normalizer.apply(h));
+        result.push_back(std::move(poses));
     }
+    return result;
+}
+
+// Features that change across the query's keyframes are what the user is drawing: they weigh
+// more. The floor keeps single-keyframe queries (no spread at all) uniform.
+std::vector<float> featureWeights(const std::vector<std::vector<FeatureVector>> &hypotheses,
+                                  const MatchCosts &costs)
+{
+    std::vector<float> weights(kFeatureCount, 1.0f);
+    const int m = int(hypotheses.size());
+    if (!costs.varianceWeights || m < 2)
+        return weights;
+    double total = 0;
+    for (int k = 0; k < kFeatureCount; ++k) {
+        double mean = 0, square = 0;
+        for (int i = 0; i < m; ++i) {
+            const double v = hypotheses[i].empty() ? 0.0 : hypotheses[i].front()[k];
+            mean += v / m;
+            square += v * v / m;
+        }
+        weights[k] = float(costs.weightFloor + std::sqrt(std::max(0.0, square - mean * mean)));
+        total += weights[k];
+    }
+    for (float &w : weights)
+        w = float(w * kFeatureCount / total);
+    return weights;
+}
+
+} // namespace
+
+Matcher::Matcher(const Query &query, const FeatureNormalizer &normalizer, const MatchCosts &costs,
+                 FeatureDistance::Kernel kernel)
+    : m_costs(costs), m_hypotheses(normalised(query, normalizer)),
+      m_weights(featureWeights(m_hypotheses, costs)), m_distance(m_hypotheses, m_weights, kernel)
+{
+    for (const QueryKeyframe &k : query.keyframes)
+        m_times.push_back(k.time);
     for (size_t a = 0; a < m_times.size(); ++a)
         for (size_t b = 0; b < m_times.size(); ++b)
             m_logInterval.push_back(std::log(std::max(1e-3, m_times[b] - m_times[a])));
-    // Features that change across the query's keyframes are what the user is drawing: they
-    // weigh more. The floor keeps single-keyframe queries (no spread at all) uniform.
-    m_weights.assign(kFeatureCount, 1.0f);
-    const int m = queryLength();
-    if (costs.varianceWeights && m > 1) {
-        double total = 0;
-        for (int k = 0; k < kFeatureCount; ++k) {
-            double mean = 0, square = 0;
-            for (int i = 0; i < m; ++i) {
-                const double v = m_hypotheses[i].empty() ? 0.0 : m_hypotheses[i].front()[k];
-                mean += v / m;
-                square += v * v / m;
-            }
-            m_weights[k] =
-                float(costs.weightFloor + std::sqrt(std::max(0.0, square - mean * mean)));
-            total += m_weights[k];
-        }
-        for (float &w : m_weights)
-            w = float(w * kFeatureCount / total);
-    }
 }
 
 double Matcher::distance(int i, const float *row) const
 {
-    // The search's inner loop. Eigen's fixed-size arrays make it SIMD (21 floats are five
-    // 4-wide packets and one more), which plain loops of odd length do not get at -O2.
-    using Row = Eigen::Array<float, kFeatureCount, 1>;
-    const Eigen::Map<const Row> r(row);
-    const Eigen::Map<const Row> w(m_weights.data());
-    float best = std::numeric_limits<float>::infinity();
-    for (const FeatureVector &h : m_hypotheses[i])
-        best = std::min(best, (w * (Eigen::Map<const Row>(h.data()) - r).abs()).sum());
-    return double(best) / kFeatureCount;
+    return double(m_distance.distance(i, row));
 }
 
 namespace {
 
 // log(frames) for the intervals between keyframes, looked up rather than computed: the
-// timing term is evaluated for every pair of keyframes of every motion.
-double logFrames(int frames)
+// timing term is evaluated for every pair of keyframes of the motions that reach the full DP.
+// Filled before main, so a lookup is a plain load (no guard of a function-local static).
+const std::vector<float> kLogFrames = [] {
+    std::vector<float> t(4096);
+    t[0] = float(std::log(0.5)); // coincident keyframes count as half a frame apart
+    for (size_t k = 1; k < t.size(); ++k)
+        t[k] = float(std::log(double(k)));
+    return t;
+}();
+
+float logFrames(int frames)
 {
-    static const std::vector<double> table = [] {
-        std::vector<double> t(4096);
-        t[0] = std::log(0.5); // coincident keyframes count as half a frame apart
-        for (size_t k = 1; k < t.size(); ++k)
-            t[k] = std::log(double(k));
-        return t;
-    }();
-    return frames < int(table.size()) ? table[std::max(0, frames)] : std::log(double(frames));
+    return frames < int(kLogFrames.size()) ? kLogFrames[size_t(std::max(0, frames))]
+                                           : float(std::log(double(frames)));
 }
 
-// Scratch space reused across the motions one thread scores.
-struct Workspace
+// The smallest of n values: four independent minima, which the compiler turns into one
+// vector minimum per four values, where a single running minimum is a chain of dependent
+// scalar instructions as slow as the distances themselves.
+float minimum(const float *v, int n)
 {
-    std::vector<double> distance;
-    std::vector<float> best, logMotion;
-};
+    const float inf = std::numeric_limits<float>::infinity();
+    float a = inf, b = inf, c = inf, e = inf;
+    int j = 0;
+    for (; j + 4 <= n; j += 4) {
+        a = std::min(a, v[j]);
+        b = std::min(b, v[j + 1]);
+        c = std::min(c, v[j + 2]);
+        e = std::min(e, v[j + 3]);
+    }
+    for (; j < n; ++j)
+        a = std::min(a, v[j]);
+    return std::min(std::min(a, b), std::min(c, e));
+}
 
 } // namespace
 
-double Matcher::lowerBound(const double *d, int n) const
+float Matcher::timelessRow(int i, const float *d, int n, float *prefix, float *cost) const
 {
-    // The same DP without the timing term, which is never negative: prefix minima over the
-    // motion keyframes make it O(m^2 n) instead of O(m^2 n^2).
-    const int m = queryLength();
-    thread_local std::vector<double> best, prefix;
-    best.resize(size_t(m) * n);
-    prefix.resize(size_t(m) * (n + 1));
-    const double skipKeyframe = m_costs.skipKeyframe, inf = std::numeric_limits<double>::infinity();
-    double result = m * m_costs.skipQuery;
-    for (int i = 0; i < m; ++i) {
-        double *p = &prefix[size_t(i) * (n + 1)];
-        p[0] = inf; // p[j]: min over j0 < j of best[i][j0] - j0 * skipKeyframe
-        for (int j = 0; j < n; ++j) {
-            double cost = i * m_costs.skipQuery;
-            for (int i0 = 0; i0 < i; ++i0)
-                cost = std::min(cost, prefix[size_t(i0) * (n + 1) + j] + (j - 1) * skipKeyframe +
-                                          (i - i0 - 1) * m_costs.skipQuery);
-            const double b = cost + d[size_t(i) * n + j];
-            best[size_t(i) * n + j] = b;
-            p[j + 1] = std::min(p[j], b - j * skipKeyframe);
-            result = std::min(result, b + (m - 1 - i) * m_costs.skipQuery);
-        }
+    // The matching DP without the timing term (never negative), one query keyframe at a time:
+    // prefix[i0 * (n + 1) + j] is the cheapest timeless path ending on query keyframe i0 at a
+    // motion keyframe before j (minus the passing costs), so each row is O(i n) rather than
+    // the full DP's O(i n^2), and the inner loops over j vectorise.
+    const float skipKeyframe = float(m_costs.skipKeyframe), skipQuery = float(m_costs.skipQuery);
+    std::fill(cost, cost + n, float(i) * skipQuery); // start here, skipping the query before
+    for (int i0 = 0; i0 < i; ++i0) {
+        const float *p = prefix + size_t(i0) * (n + 1);
+        const float skips = float(i - i0 - 1) * skipQuery - skipKeyframe;
+        for (int j = 0; j < n; ++j)
+            cost[j] = std::min(cost[j], p[j] + float(j) * skipKeyframe + skips);
     }
-    return result;
+    float *p = prefix + size_t(i) * (n + 1);
+    p[0] = std::numeric_limits<float>::infinity();
+    float cheapest = p[0];
+    for (int j = 0; j < n; ++j) {
+        const float b = cost[j] + d[j];
+        cheapest = std::min(cheapest, b);
+        p[j + 1] = std::min(p[j], b - float(j) * skipKeyframe);
+    }
+    return cheapest;
+}
+
+void Matcher::distances(const float *rows, int rowCount, float *out, size_t stride,
+                        Scratch &scratch) const
+{
+    m_distance.matrix(rows, rowCount, out, stride, scratch.hypotheses);
 }
 
 Match Matcher::match(const float *features, const int *frames, int n, double fps, double pruneAbove,
                      bool withPath) const
 {
+    thread_local Scratch scratch;
+    std::vector<float> &d = scratch.distances;
+    d.resize(size_t(queryLength()) * std::max(1, n));
+    distances(features, n, d.data(), size_t(n), scratch);
+    return matchDistances(d.data(), size_t(n), frames, n, fps, pruneAbove, withPath, scratch);
+}
+
+Match Matcher::matchDistances(const float *d, size_t stride, const int *frames, int n, double fps,
+                              double pruneAbove, bool withPath, Scratch &work) const
+{
     const int m = queryLength();
     Match result;
-    result.keyframeOfQuery.assign(m, -1);
+    if (withPath)
+        result.keyframeOfQuery.assign(m, -1);
     if (m == 0 || n == 0) {
         result.cost = m * m_costs.skipQuery;
         return result;
     }
-    thread_local Workspace work;
-    std::vector<double> &d = work.distance;
-    d.resize(size_t(m) * n);
-    for (int i = 0; i < m; ++i)
-        for (int j = 0; j < n; ++j)
-            d[size_t(i) * n + j] = distance(i, features + size_t(j) * kFeatureCount);
-
-    if (m_costs.ordered && pruneAbove < std::numeric_limits<double>::infinity()) {
-        const double bound = lowerBound(d.data(), n);
-        if (bound >= pruneAbove) {
-            result.cost = bound;
+    const bool prune = m_costs.ordered && pruneAbove < std::numeric_limits<double>::infinity();
+    const float skipQuery = float(m_costs.skipQuery);
+    if (prune) {
+        // First the cheapest bound: each query keyframe at its nearest motion keyframe, or
+        // skipped. On a synthetic million keyframes it leaves 85% of the motions.
+        float nearest = 0;
+        for (int i = 0; i < m; ++i) {
+            nearest += std::min(skipQuery, minimum(d + size_t(i) * stride, n));
+        }
+        if (nearest >= pruneAbove) {
+            result.cost = nearest;
             result.pruned = true;
             return result;
+        }
+        // Then the cheapest timeless path over the query keyframes so far, ending anywhere, the
+        // rest of them skipped or not: a lower bound of the full cost that only grows with
+        // each query keyframe, so most motions are left before the full DP, many early.
+        work.prefix.resize(size_t(m) * (n + 1));
+        work.cost.resize(size_t(n));
+        float bound = 0;
+        for (int i = 0; i < m; ++i) {
+            bound = std::min(bound + skipQuery, timelessRow(i, d + size_t(i) * stride, n,
+                                                            work.prefix.data(), work.cost.data()));
+            if (bound >= pruneAbove) {
+                result.cost = bound;
+                result.pruned = true;
+                return result;
+            }
         }
     }
     if (!m_costs.ordered) {
         // Order-free: each query keyframe takes its nearest motion keyframe.
+        result.keyframeOfQuery.assign(m, -1);
         for (int i = 0; i < m; ++i) {
-            const double *row = &d[size_t(i) * n];
+            const float *row = d + size_t(i) * stride;
             const int j = int(std::min_element(row, row + n) - row);
             result.cost += row[j];
             result.keyframeOfQuery[i] = j;
@@ -145,6 +202,8 @@ Match Matcher::match(const float *features, const int *frames, int n, double fps
             std::minmax_element(result.keyframeOfQuery.begin(), result.keyframeOfQuery.end());
         result.first = *lo;
         result.last = *hi;
+        if (!withPath)
+            result.keyframeOfQuery.clear();
         return result;
     }
 
@@ -160,12 +219,11 @@ Match Matcher::match(const float *features, const int *frames, int n, double fps
     // j0 and j, stored by j so that the inner loop over j0 reads contiguous memory.
     std::vector<float> &logMotion = work.logMotion;
     logMotion.resize(size_t(n) * n);
-    const double logFps = std::log(fps);
+    const float logFps = float(std::log(fps));
     for (int j = 0; j < n; ++j)
         for (int j0 = 0; j0 < j; ++j0)
-            logMotion[size_t(j) * n + j0] = float(logFrames(frames[j] - frames[j0]) - logFps);
+            logMotion[size_t(j) * n + j0] = logFrames(frames[j] - frames[j0]) - logFps;
     const float skipKeyframe = float(m_costs.skipKeyframe), timing = float(m_costs.timing);
-    const float skipQuery = float(m_costs.skipQuery);
     auto step = [&](int i0, int i, int j) {
         return float(i - i0 - 1) * skipQuery + float(j - 1) * skipKeyframe;
     };
@@ -183,7 +241,7 @@ Match Matcher::match(const float *features, const int *frames, int n, double fps
                     cost = total < cost ? total : cost;
                 }
             }
-            best[size_t(i) * n + j] = cost + float(d[size_t(i) * n + j]);
+            best[size_t(i) * n + j] = cost + d[size_t(i) * stride + j];
         }
     }
     float bestCost = float(m) * skipQuery; // matching nothing at all

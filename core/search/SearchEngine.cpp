@@ -7,11 +7,16 @@
 #include <QtConcurrent>
 
 #include <algorithm>
+#include <atomic>
 #include <limits>
 
 namespace ms {
 
 namespace {
+
+// Rows of distances computed in one pass: a few hundred keyframes stay in the L1/L2 cache
+// between computing them and matching them.
+constexpr int kRunRows = 512;
 
 bool cheaper(const SearchResult &a, const SearchResult &b)
 {
@@ -24,7 +29,7 @@ std::vector<SearchResult> SearchEngine::search(const MotionDatabase &db, const Q
                                                const SearchOptions &options,
                                                const std::atomic<bool> *cancel)
 {
-    const Matcher matcher(query, db.normalizer(), options.costs);
+    const Matcher matcher(query, db.normalizer(), options.costs, options.kernel);
     const int top = std::max(1, options.top);
     const int motions = db.motionCount();
     // Blocks of motions, a few per core so that the cores finish together.
@@ -38,41 +43,83 @@ std::vector<SearchResult> SearchEngine::search(const MotionDatabase &db, const Q
     for (int start = 0; start < motions; start += blockSize)
         blocks.emplace_back(start, std::min(motions, start + blockSize));
 
+    const bool filtered = !options.exclude.isEmpty() || options.accept;
+    auto scored = [&](int motion) {
+        if (!filtered)
+            return true;
+        const DatabaseMotion &m = db.motion(motion);
+        return !options.exclude.contains(m.path) && (!options.accept || options.accept(m));
+    };
+    // The cheapest K-th cost any block has found: the global top K can only be cheaper, so
+    // every block prunes against it, not only against its own list.
+    std::atomic<double> kthBest{std::numeric_limits<double>::infinity()};
+    auto lowerKthBest = [&](double cost) {
+        double current = kthBest.load(std::memory_order_relaxed);
+        while (cost < current && !kthBest.compare_exchange_weak(current, cost))
+            ;
+    };
     auto scoreBlock = [&](const std::pair<int, int> &block) {
         std::vector<SearchResult> best;
-        if (cancel && cancel->load())
-            return best;
-        for (int i = block.first; i < block.second; ++i) {
-            const DatabaseMotion &m = db.motion(i);
-            if (options.exclude.contains(m.path) || (options.accept && !options.accept(m)))
+        std::vector<float> distances;
+        Matcher::Scratch scratch;
+        for (int start = block.first; start < block.second;) {
+            if (cancel && cancel->load())
+                return std::vector<SearchResult>{};
+            if (!scored(start)) {
+                ++start;
                 continue;
-            // Once the block has its top K, motions that cannot beat the K-th are only bounded.
-            const double threshold = int(best.size()) == top
-                                         ? best.back().cost
-                                         : std::numeric_limits<double>::infinity();
-            const float *features = db.keyframeFeatures(m.firstKeyframe);
-            const int n = int(m.keyframes.size());
-            const Match cost =
-                matcher.match(features, m.keyframes.data(), n, m.fps, threshold, false);
-            if (cost.pruned)
-                continue;
-            SearchResult r;
-            r.motion = i;
-            r.cost = cost.cost;
-            if (int(best.size()) == top && !cheaper(r, best.back()))
-                continue;
-            // Only motions that enter the list pay for recovering their matched keyframes.
-            const Match match = matcher.match(features, m.keyframes.data(), n, m.fps);
-            if (match.first >= 0) {
-                r.startFrame = m.keyframes[match.first];
-                r.endFrame = m.keyframes[match.last];
             }
-            for (int q = 0; q < int(match.keyframeOfQuery.size()); ++q)
-                if (match.keyframeOfQuery[q] >= 0)
-                    r.matches.emplace_back(q, m.keyframes[match.keyframeOfQuery[q]]);
-            best.insert(std::upper_bound(best.begin(), best.end(), r, cheaper), std::move(r));
-            if (int(best.size()) > top)
-                best.pop_back();
+            // A run of scored motions whose keyframe rows follow each other: their distances
+            // are computed in one pass, then each motion is matched on its slice.
+            const int firstRow = db.keyframeSpan(start).first;
+            int end = start, rows = 0;
+            while (end < block.second) {
+                const KeyframeSpan &span = db.keyframeSpan(end);
+                if (span.first != firstRow + rows || (rows > 0 && rows + span.count > kRunRows) ||
+                    !scored(end))
+                    break;
+                rows += span.count;
+                ++end;
+            }
+            distances.resize(size_t(matcher.queryLength()) * size_t(std::max(1, rows)));
+            matcher.distances(db.keyframeFeatures(firstRow), rows, distances.data(), size_t(rows),
+                              scratch);
+            for (int i = start; i < end; ++i) {
+                const KeyframeSpan &span = db.keyframeSpan(i);
+                // Once the block (or any other) has its top K, motions that cannot beat the
+                // K-th are only bounded.
+                const double threshold =
+                    std::min(int(best.size()) == top ? best.back().cost
+                                                     : std::numeric_limits<double>::infinity(),
+                             kthBest.load(std::memory_order_relaxed));
+                const int *frames = db.keyframeFrames(span.first);
+                const Match cost =
+                    matcher.matchDistances(distances.data() + (span.first - firstRow), size_t(rows),
+                                           frames, span.count, span.fps, threshold, false, scratch);
+                if (cost.pruned)
+                    continue;
+                SearchResult r;
+                r.motion = i;
+                r.cost = cost.cost;
+                if (int(best.size()) == top && !cheaper(r, best.back()))
+                    continue;
+                // Only motions that enter the list pay for recovering their matched keyframes.
+                const Match match =
+                    matcher.match(db.keyframeFeatures(span.first), frames, span.count, span.fps);
+                if (match.first >= 0) {
+                    r.startFrame = frames[match.first];
+                    r.endFrame = frames[match.last];
+                }
+                for (int q = 0; q < int(match.keyframeOfQuery.size()); ++q)
+                    if (match.keyframeOfQuery[q] >= 0)
+                        r.matches.emplace_back(q, frames[match.keyframeOfQuery[q]]);
+                best.insert(std::upper_bound(best.begin(), best.end(), r, cheaper), std::move(r));
+                if (int(best.size()) > top)
+                    best.pop_back();
+                if (int(best.size()) == top)
+                    lowerKthBest(best.back().cost);
+            }
+            start = end;
         }
         return best;
     };

@@ -32,6 +32,8 @@ struct SearchOptions
     std::function<bool(const DatabaseMotion &)> accept;
     MatchCosts costs;
     int threads = 0; // 0: every core
+    // The distance kernel; the best the CPU has unless a test or benchmark compares them.
+    FeatureDistance::Kernel kernel = FeatureDistance::bestKernel();
 };
 
 // Scores every motion of a database against a query, in parallel, and returns the best
