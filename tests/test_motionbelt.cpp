@@ -91,6 +91,7 @@ private slots:
     void thumbnailsArriveAsynchronouslyAndAreCached();
     void posesSpanAndSelectionAreDrawn();
     void thumbnailsFollowTheDevicePixelRatio();
+    void matchedPosesAreShownFirst();
 };
 
 void TestMotionBelt::initTestCase()
@@ -429,6 +430,36 @@ void TestMotionBelt::thumbnailsFollowTheDevicePixelRatio()
     const int h1 = drawnRows(one), h2 = drawnRows(two);
     QVERIFY2(h1 > 80 * 0.6 && h1 <= 80, qPrintable(QString::number(h1)));
     QVERIFY2(std::abs(h2 - 2 * h1) <= 3, qPrintable(u"%1 vs %2"_qs.arg(h2).arg(h1)));
+}
+
+// Where thumbnails would overlap some are left out, never the ones of the matched span.
+void TestMotionBelt::matchedPosesAreShownFirst()
+{
+    MotionBelt belt = m_belt;
+    belt.spanStart = belt.spanEnd = -1;
+    auto w = makeWidget(600);
+    w->setBelt(belt);
+    int hidden = -1;
+    for (int k = 1; k + 1 < int(belt.frames.size()) && hidden < 0; ++k)
+        if (w->thumbnailRect(k).isEmpty())
+            hidden = k;
+    QVERIFY2(hidden > 0, "at this width some key poses should not fit");
+    belt.spanStart = belt.frames[size_t(hidden)] - 2;
+    belt.spanEnd = belt.frames[size_t(hidden)] + 2;
+    w->setBelt(belt);
+    QVERIFY(!w->thumbnailRect(hidden).isEmpty());
+    // Still no two thumbnails overlap.
+    QRect previous;
+    int shown = 0;
+    for (int k = 0; k < int(belt.frames.size()); ++k) {
+        const QRect rect = w->thumbnailRect(k);
+        if (rect.isEmpty())
+            continue;
+        ++shown;
+        QVERIFY(!rect.intersects(previous));
+        previous = rect;
+    }
+    QVERIFY(shown >= 4);
 }
 
 QTEST_MAIN(TestMotionBelt)

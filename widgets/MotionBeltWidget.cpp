@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <numeric>
 
 namespace ms {
 
@@ -181,20 +182,29 @@ void MotionBeltWidget::updateScrollBar()
     m_scrollBar->setEnabled(range > 0);
 }
 
-// The thumbnails that fit side by side at this zoom: from the first key pose on, each one that
-// does not overlap the last one kept. They do not depend on the scroll, so nothing pops in or
-// out while scrolling.
+// The thumbnails that fit side by side at this zoom: the key poses of the matched span first,
+// then the others from the first on, each kept when it overlaps none kept before. They do not
+// depend on the scroll, so nothing pops in or out while scrolling.
 void MotionBeltWidget::layoutThumbnails()
 {
     m_shown.clear();
+    const int count = int(std::min(m_belt.frames.size(), m_belt.poses.size()));
     const double needed = thumbnailSize().width() + kThumbnailGap;
-    double last = -1e300;
-    for (size_t k = 0; k < m_belt.frames.size() && k < m_belt.poses.size(); ++k) {
-        const double x = m_belt.frames[k] * m_pixelsPerFrame;
-        if (x - last >= needed) {
-            m_shown.push_back(int(k));
-            last = x;
-        }
+    auto inSpan = [this](int k) {
+        const int frame = m_belt.frames[size_t(k)];
+        return frame >= m_belt.spanStart && frame <= m_belt.spanEnd;
+    };
+    std::vector<int> order(static_cast<size_t>(count));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_partition(order.begin(), order.end(), inSpan);
+    for (const int k : order) {
+        const double x = m_belt.frames[size_t(k)] * m_pixelsPerFrame;
+        const auto next = std::lower_bound(m_shown.begin(), m_shown.end(), k);
+        auto xOf = [&](int j) { return m_belt.frames[size_t(j)] * m_pixelsPerFrame; };
+        if ((next != m_shown.end() && xOf(*next) - x < needed) ||
+            (next != m_shown.begin() && x - xOf(*std::prev(next)) < needed))
+            continue;
+        m_shown.insert(next, k);
     }
 }
 
@@ -684,10 +694,16 @@ void MotionBeltWidget::drawStrip(QPainter &painter, const QRect &strip)
         const QString key = cacheKey(k);
         const QImage *image = m_cache.object(key);
         painter.setBrush(image ? kCard : kCard.darker(103));
-        const bool isCurrent = k == current;
-        painter.setPen(isCurrent ? QPen(kPlayhead, 1.5)
-                                 : QPen(image ? QColor(0, 0, 0, 60) : QColor(0, 0, 0, 30), 1,
-                                        image ? Qt::SolidLine : Qt::DashLine));
+        // The pose the playhead is in has a red frame, a matched pose an amber one.
+        const int frame = m_belt.frames[size_t(k)];
+        const bool matched = frame >= m_belt.spanStart && frame <= m_belt.spanEnd;
+        if (k == current)
+            painter.setPen(QPen(kPlayhead, 1.5));
+        else if (matched)
+            painter.setPen(QPen(kSpan, 2));
+        else
+            painter.setPen(QPen(image ? QColor(0, 0, 0, 60) : QColor(0, 0, 0, 30), 1,
+                                image ? Qt::SolidLine : Qt::DashLine));
         painter.drawRoundedRect(card, 3, 3);
         if (image)
             painter.drawImage(rect.topLeft(), *image);
