@@ -167,7 +167,7 @@ void TestMotionBelt::ctrlWheelZoomsAroundTheCursor()
     QVERIFY2(std::abs(w->pixelsPerFrame() - fit * 1.25 * 1.25 * 1.25) < 1e-9,
              qPrintable(QString::number(w->pixelsPerFrame() / fit)));
     QVERIFY(w->scrollOffset() > 0);
-    // The frame under the cursor stays under it (to the half pixel of the scroll bar's step).
+    // The frame under the cursor stays under it (the scroll is kept in fractions of a pixel).
     QVERIFY2(std::abs(w->frameAtX(400) - before) < 1e-9,
              qPrintable(u"%1 -> %2"_qs.arg(before).arg(w->frameAtX(400))));
     const double under = w->frameAtX(650);
