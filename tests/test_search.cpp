@@ -32,6 +32,7 @@ private slots:
     void cliSearchJson();
     void prunedSearchEqualsExhaustive_data();
     void prunedSearchEqualsExhaustive();
+    void furtherSpansOfALongTake();
 
 private:
     Query exampleQuery() const;
@@ -171,6 +172,62 @@ void TestSearch::prunedSearchEqualsExhaustive()
     }
     // The planted performances are what it finds.
     QCOMPARE(found.front().motion % 2, 0);
+}
+
+void TestSearch::furtherSpansOfALongTake()
+{
+    // A long take performs the query twice (keyframes 10-12 and 30-32, among random poses);
+    // with two spans per motion both places are results of their own, cheapest first.
+    QRandomGenerator rng(5);
+    auto randomPose = [&] {
+        FeatureVector f;
+        for (float &v : f)
+            v = float(rng.generateDouble());
+        return f;
+    };
+    Query q;
+    for (int k = 0; k < 3; ++k)
+        q.keyframes.push_back({0.5 * k, {randomPose()}});
+    std::vector<DatabaseMotion> motions;
+    std::vector<float> features;
+    for (int i = 0; i < 20; ++i) {
+        DatabaseMotion m;
+        m.path = QStringLiteral("take%1.bvh").arg(i);
+        m.fps = 30;
+        for (int k = 0; k < 40; ++k) {
+            m.keyframes.push_back(15 * k);
+            const bool performed = i == 7 && ((k >= 10 && k < 13) || (k >= 30 && k < 33));
+            FeatureVector f = performed ? q.keyframes[k % 10].hypotheses.front() : randomPose();
+            if (performed && k >= 30)
+                f[0] += 0.05f; // the second performance is a little less exact
+            features.insert(features.end(), f.begin(), f.end());
+        }
+        m.frames = 15 * 40;
+        motions.push_back(std::move(m));
+    }
+    const MotionDatabase db =
+        MotionDatabase::fromMemory(std::move(motions), std::move(features), FeatureNormalizer());
+    SearchOptions options;
+    options.top = 5;
+    const std::vector<SearchResult> one = SearchEngine::search(db, q, options);
+    QCOMPARE(one.front().motion, 7);
+    QCOMPARE(one.front().startFrame, 150);
+    QCOMPARE(one.front().endFrame, 180);
+    QVERIFY(std::count_if(one.begin(), one.end(),
+                          [](const SearchResult &r) { return r.motion == 7; }) == 1);
+    options.spansPerMotion = 3;
+    const std::vector<SearchResult> spans = SearchEngine::search(db, q, options);
+    QCOMPARE(spans[0].motion, 7);
+    QCOMPARE(spans[0].startFrame, 150);
+    QCOMPARE(spans[1].motion, 7);
+    QCOMPARE(spans[1].startFrame, 450);
+    QCOMPARE(spans[1].endFrame, 480);
+    QVERIFY(spans[1].cost > spans[0].cost);
+    // Spans of one motion never overlap.
+    for (const SearchResult &a : spans)
+        for (const SearchResult &b : spans)
+            if (&a != &b && a.motion == b.motion)
+                QVERIFY(a.endFrame < b.startFrame || b.endFrame < a.startFrame);
 }
 
 Query TestSearch::exampleQuery() const

@@ -43,7 +43,7 @@ int Cli::usage()
                "  index --db DIR         scan DIR for motions, build or update its index\n"
                "  search --db DIR --sketch FILE        rank clips for each segment of a sketch\n"
                "  search --db DIR --example FILE --frames a,b,c   query by example poses\n"
-               "        [--top K] [--exclude PATH]\n"
+               "        [--top K] [--spans N] [--exclude PATH]\n"
                "  recognize --sketch FILE [--db DIR]   stick figures and 3D readings per keyframe\n"
                "  --version              print the version\n");
     m_err.flush();

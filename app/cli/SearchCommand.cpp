@@ -17,25 +17,27 @@ namespace ms {
 int Cli::search(const QStringList &arguments)
 {
     QStringList args = arguments;
-    QString folder, catalog, example, framesText, topText, sketch;
+    QString folder, catalog, example, framesText, topText, spansText, sketch;
     QStringList excluded;
     for (QString value; takeOption(args, u"--exclude"_qs, value) && !value.isEmpty(); value.clear())
         excluded << value;
     if (!takeOption(args, u"--db"_qs, folder) || !takeOption(args, u"--catalog"_qs, catalog) ||
         !takeOption(args, u"--example"_qs, example) ||
         !takeOption(args, u"--frames"_qs, framesText) || !takeOption(args, u"--top"_qs, topText) ||
-        !takeOption(args, u"--sketch"_qs, sketch))
+        !takeOption(args, u"--sketch"_qs, sketch) || !takeOption(args, u"--spans"_qs, spansText))
         return fail(QCoreApplication::translate("Cli", "an option is missing its value"));
     const bool byExample = !example.isEmpty() || !framesText.isEmpty();
     if (folder.isEmpty() || !args.isEmpty() || byExample == !sketch.isEmpty() ||
         (byExample && (example.isEmpty() || framesText.isEmpty())))
         return fail(QCoreApplication::translate(
             "Cli", "usage: search --db DIR (--sketch FILE | --example FILE --frames a,b,c[/d,e]) "
-                   "[--top K] [--exclude PATH] [--catalog FILE]"));
+                   "[--top K] [--spans N] [--exclude PATH] [--catalog FILE]"));
     SearchOptions options;
     bool ok = true;
     if (!topText.isEmpty() && ((options.top = topText.toInt(&ok)) < 1 || !ok))
         return fail(QCoreApplication::translate("Cli", "--top takes a positive number"));
+    if (!spansText.isEmpty() && ((options.spansPerMotion = spansText.toInt(&ok)) < 1 || !ok))
+        return fail(QCoreApplication::translate("Cli", "--spans takes a positive number"));
     // "10,40,80/120,150": each '/' starts another segment, searched as a query of its own.
     std::vector<std::vector<int>> segments;
     for (const QString &segment : byExample ? framesText.split(u'/') : QStringList()) {

@@ -20,7 +20,9 @@ constexpr int kRunRows = 512;
 
 bool cheaper(const SearchResult &a, const SearchResult &b)
 {
-    return a.cost < b.cost || (a.cost == b.cost && a.motion < b.motion);
+    if (a.cost != b.cost)
+        return a.cost < b.cost;
+    return a.motion != b.motion ? a.motion < b.motion : a.startFrame < b.startFrame;
 }
 
 } // namespace
@@ -57,6 +59,58 @@ std::vector<SearchResult> SearchEngine::search(const MotionDatabase &db, const Q
         double current = kthBest.load(std::memory_order_relaxed);
         while (cost < current && !kthBest.compare_exchange_weak(current, cost))
             ;
+    };
+    auto offer = [&](SearchResult r, std::vector<SearchResult> &best) {
+        if (int(best.size()) == top && !cheaper(r, best.back()))
+            return false;
+        best.insert(std::upper_bound(best.begin(), best.end(), r, cheaper), std::move(r));
+        if (int(best.size()) > top)
+            best.pop_back();
+        if (int(best.size()) == top)
+            lowerKthBest(best.back().cost);
+        return true;
+    };
+    // The best span of motion i, then (spansPerMotion > 1) the best of the keyframes before
+    // and after each span found, so that a long take offers each place the query happens.
+    auto addSpans = [&](int i, std::vector<SearchResult> &best) {
+        const KeyframeSpan &span = db.keyframeSpan(i);
+        const int *frames = db.keyframeFrames(span.first);
+        std::vector<std::pair<int, int>> ranges{{0, span.count}}; // keyframes [begin, end)
+        for (int found = 0; found < std::max(1, options.spansPerMotion) && !ranges.empty();
+             ++found) {
+            SearchResult cheapest;
+            cheapest.cost = std::numeric_limits<double>::infinity();
+            int from = -1, first = 0, last = 0;
+            for (int k = 0; k < int(ranges.size()); ++k) {
+                const auto [begin, end] = ranges[k];
+                const Match match = matcher.match(db.keyframeFeatures(span.first + begin),
+                                                  frames + begin, end - begin, span.fps);
+                if (match.first < 0 || match.cost >= cheapest.cost)
+                    continue;
+                cheapest = {
+                    i, match.cost, frames[begin + match.first], frames[begin + match.last], {}};
+                for (int q = 0; q < int(match.keyframeOfQuery.size()); ++q)
+                    if (match.keyframeOfQuery[q] >= 0)
+                        cheapest.matches.emplace_back(q, frames[begin + match.keyframeOfQuery[q]]);
+                from = k;
+                first = begin + match.first;
+                last = begin + match.last;
+            }
+            if (from < 0) {
+                // Nothing matched at all (every query keyframe skipped): one result, no span.
+                if (found == 0)
+                    offer({i, matcher.queryLength() * options.costs.skipQuery, 0, 0, {}}, best);
+                return;
+            }
+            if (!offer(std::move(cheapest), best))
+                return;
+            const auto [begin, end] = ranges[from];
+            ranges.erase(ranges.begin() + from);
+            if (first > begin)
+                ranges.emplace_back(begin, first);
+            if (end > last + 1)
+                ranges.emplace_back(last + 1, end);
+        }
     };
     auto scoreBlock = [&](const std::pair<int, int> &block) {
         std::vector<SearchResult> best;
@@ -98,26 +152,11 @@ std::vector<SearchResult> SearchEngine::search(const MotionDatabase &db, const Q
                                            frames, span.count, span.fps, threshold, false, scratch);
                 if (cost.pruned)
                     continue;
-                SearchResult r;
-                r.motion = i;
-                r.cost = cost.cost;
-                if (int(best.size()) == top && !cheaper(r, best.back()))
+                if (int(best.size()) == top && !cheaper({i, cost.cost, 0, 0, {}}, best.back()))
                     continue;
-                // Only motions that enter the list pay for recovering their matched keyframes.
-                const Match match =
-                    matcher.match(db.keyframeFeatures(span.first), frames, span.count, span.fps);
-                if (match.first >= 0) {
-                    r.startFrame = frames[match.first];
-                    r.endFrame = frames[match.last];
-                }
-                for (int q = 0; q < int(match.keyframeOfQuery.size()); ++q)
-                    if (match.keyframeOfQuery[q] >= 0)
-                        r.matches.emplace_back(q, frames[match.keyframeOfQuery[q]]);
-                best.insert(std::upper_bound(best.begin(), best.end(), r, cheaper), std::move(r));
-                if (int(best.size()) > top)
-                    best.pop_back();
-                if (int(best.size()) == top)
-                    lowerKthBest(best.back().cost);
+                // Only motions that enter the list pay for recovering their matched keyframes,
+                // and for looking for further spans elsewhere in the clip.
+                addSpans(i, best);
             }
             start = end;
         }

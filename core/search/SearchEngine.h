@@ -32,6 +32,9 @@ struct SearchOptions
     std::function<bool(const DatabaseMotion &)> accept;
     MatchCosts costs;
     int threads = 0; // 0: every core
+    // Up to this many non-overlapping matched spans per motion, each its own result (a long
+    // take where the query happens more than once).
+    int spansPerMotion = 1;
     // The distance kernel; the best the CPU has unless a test or benchmark compares them.
     FeatureDistance::Kernel kernel = FeatureDistance::bestKernel();
 };
