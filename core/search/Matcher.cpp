@@ -173,6 +173,10 @@ Match Matcher::matchDistances(const float *d, size_t stride, const int *frames, 
             result.pruned = true;
             return result;
         }
+        if (m == 1 && !withPath) {
+            result.cost = nearest; // one keyframe has no transitions: the bound is the cost
+            return result;
+        }
         // Then the cheapest timeless path over the query keyframes so far, ending anywhere, the
         // rest of them skipped or not: a lower bound of the full cost that only grows with
         // each query keyframe, so most motions are left before the full DP, many early.
