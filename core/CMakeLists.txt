@@ -46,6 +46,13 @@ add_library(motionsketch_core STATIC
     compose/MotionSpeed.h compose/MotionSpeed.cpp
     compose/Retarget.h compose/Retarget.cpp
     compose/TransitionQuality.h compose/TransitionQuality.cpp
+    compose/TransitionCost.h compose/TransitionCost.cpp
+    graph/GraphNode.h graph/GraphNode.cpp
+    graph/ClipLoader.h graph/ClipLoader.cpp
+    graph/NodeEvaluator.h graph/NodeEvaluator.cpp
+    graph/MotionGraph.h graph/MotionGraph.cpp
+    graph/GraphJson.h graph/GraphJson.cpp
+    graph/AutoComposer.h graph/AutoComposer.cpp
 )
 target_include_directories(motionsketch_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motionsketch_core

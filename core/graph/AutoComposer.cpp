@@ -1,0 +1,259 @@
+#include "graph/AutoComposer.h"
+
+#include "compose/MotionBlend.h"
+#include "compose/MotionCut.h"
+#include "database/MotionDatabase.h"
+#include "graph/GraphJson.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+
+#include <cmath>
+#include <limits>
+
+namespace ms {
+
+namespace {
+
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("AutoComposer", text);
+}
+
+constexpr double kImpossible = std::numeric_limits<double>::infinity();
+
+// A candidate as the composer weighs it: its clip cut to the widened span and the body's state
+// where the clip starts and ends.
+struct Candidate
+{
+    int index = 0;
+    const SearchResult *result = nullptr;
+    Motion clip;
+    int first = 0, last = 0;
+    BodyState start, end;
+};
+
+Result<Candidate> readCandidate(const MotionDatabase &database, const SearchResult &result,
+                                const ClipLoader &loader, double marginSeconds)
+{
+    using R = Result<Candidate>;
+    if (result.motion < 0 || result.motion >= database.motionCount())
+        return R::failure(
+            tr("result for motion %1, which the database does not hold").arg(result.motion));
+    const DatabaseMotion &entry = database.motion(result.motion);
+    const Result<Motion> source = loader(entry.path, entry.take);
+    if (!source)
+        return R::failure(source.error());
+    Candidate c;
+    c.result = &result;
+    const int margin = int(std::lround(marginSeconds * source->fps()));
+    c.first = std::max(0, result.startFrame - margin);
+    c.last = std::min(source->frameCount() - 1, result.endFrame + margin);
+    Result<Motion> clip = cut(*source, c.first, c.last);
+    if (!clip)
+        return R::failure(clip.error());
+    c.clip = std::move(*clip);
+    const Result<BodyState> start = bodyStateAt(c.clip, 0);
+    const Result<BodyState> end = bodyStateAt(c.clip, c.clip.frameCount() - 1);
+    if (!start || !end)
+        return R::failure(start ? end.error() : start.error());
+    c.start = *start;
+    c.end = *end;
+    return c;
+}
+
+// The candidates of one segment that could be read, or why none could.
+Result<std::vector<Candidate>> readSegment(const MotionDatabase &database,
+                                           const std::vector<SearchResult> &results,
+                                           const ClipLoader &loader,
+                                           const AutoComposeOptions &options, int segment)
+{
+    std::vector<Candidate> read;
+    QString firstError = tr("the search found nothing");
+    for (size_t k = 0; k < results.size() && int(k) < options.top; ++k) {
+        Result<Candidate> c = readCandidate(database, results[k], loader, options.marginSeconds);
+        if (!c) {
+            if (read.empty())
+                firstError = c.error();
+            continue;
+        }
+        c->index = int(k);
+        read.push_back(std::move(*c));
+    }
+    if (read.empty())
+        return Result<std::vector<Candidate>>::failure(
+            tr("segment %1 has no clip to use: %2").arg(segment + 1).arg(firstError));
+    return read;
+}
+
+double junctionCost(const Candidate &a, const Candidate &b, TransitionCost *parts)
+{
+    if (!skeletonMismatch(a.clip, b.clip).isEmpty())
+        return kImpossible;
+    *parts = transitionCost(a.end, b.start);
+    return parts->total();
+}
+
+// The blend into `b`: the shortest continuous one in the bounds, else the longest allowed,
+// never more than `available` frames of a (what a's own blend in left) or b's length.
+JunctionChoice chooseBlend(const Motion &a, const Motion &b, int available,
+                           const AutoComposeOptions &options)
+{
+    JunctionChoice j;
+    const int shortest = int(std::lround(options.shortestBlendSeconds * a.fps()));
+    const int longest = std::min(
+        {int(std::lround(options.longestBlendSeconds * a.fps())), available, b.frameCount()});
+    const int continuous = shortestContinuousBlend(a, b, longest);
+    j.continuous = continuous >= 0;
+    j.blendFrames = std::clamp(j.continuous ? std::max(continuous, shortest) : longest, 0,
+                               std::max(longest, 0));
+    j.ownStep = std::max(largestStep(a), largestStep(b));
+    if (const Result<Motion> cutHard = blended(a, b, 0))
+        j.hardCutJump = measureTransition(*cutHard, a.frameCount() - 1, a.frameCount()).largestJump;
+    return j;
+}
+
+} // namespace
+
+Result<Composition> AutoComposer::compose(const MotionDatabase &database,
+                                          const std::vector<std::vector<SearchResult>> &candidates,
+                                          ClipLoader loader, const AutoComposeOptions &options)
+{
+    using R = Result<Composition>;
+    if (candidates.empty())
+        return R::failure(tr("nothing to compose: the sketch has no segments"));
+    if (!loader)
+        return R::failure(tr("no way to read the clips (no loader)"));
+    const int segments = int(candidates.size());
+    const size_t count = candidates.size();
+    std::vector<std::vector<Candidate>> pool;
+    for (int s = 0; s < segments; ++s) {
+        Result<std::vector<Candidate>> read =
+            readSegment(database, candidates[size_t(s)], loader, options, s);
+        if (!read)
+            return R::failure(read.error());
+        pool.push_back(std::move(*read));
+    }
+
+    // Viterbi over the segments: best[s][c] is the cheapest way to end segment s on
+    // candidate c, back[s][c] the previous segment's candidate on that way.
+    std::vector<std::vector<double>> best(count);
+    std::vector<std::vector<int>> back(count);
+    std::vector<std::vector<std::vector<TransitionCost>>> parts(count);
+    for (const Candidate &c : pool[0])
+        best[0].push_back(c.result->cost);
+    for (size_t s = 1; s < size_t(segments); ++s) {
+        parts[s].assign(pool[s - 1].size(), std::vector<TransitionCost>(pool[s].size()));
+        for (size_t c = 0; c < pool[s].size(); ++c) {
+            double cheapest = kImpossible;
+            int from = -1;
+            for (size_t p = 0; p < pool[s - 1].size(); ++p) {
+                const double cost =
+                    best[s - 1][p] + options.transitionWeight *
+                                         junctionCost(pool[s - 1][p], pool[s][c], &parts[s][p][c]);
+                if (cost < cheapest) {
+                    cheapest = cost;
+                    from = int(p);
+                }
+            }
+            best[s].push_back(cheapest + pool[s][c].result->cost);
+            back[s].push_back(from);
+        }
+    }
+    const auto last = std::min_element(best.back().begin(), best.back().end());
+    if (*last == kImpossible)
+        return R::failure(tr("the segments' candidates share no skeleton, so none can follow "
+                             "another: retarget the clips first"));
+    std::vector<int> chosen(count);
+    chosen.back() = int(last - best.back().begin());
+    for (size_t s = size_t(segments) - 1; s > 0; --s)
+        chosen[s - 1] = back[s][size_t(chosen[s])];
+
+    Composition out{MotionGraph(loader), {}, {}, 0, 0, nullptr};
+    QList<int> blends;
+    int available = 0;
+    for (size_t s = 0; s < size_t(segments); ++s) {
+        const Candidate &c = pool[s][size_t(chosen[s])];
+        const DatabaseMotion &entry = database.motion(c.result->motion);
+        SegmentChoice choice{c.index,     *c.result, entry.path, entry.take,
+                             entry.label, c.first,   c.last,     0};
+        choice.clipNode = *out.graph.addNode(NodeKind::Clip, QPointF(0, 140.0 * double(s)),
+                                             {{u"path"_qs, entry.path},
+                                              {u"take"_qs, entry.take},
+                                              {u"in"_qs, c.first},
+                                              {u"out"_qs, c.last}});
+        out.searchCost += c.result->cost;
+        if (s > 0) {
+            const Candidate &previous = pool[s - 1][size_t(chosen[s - 1])];
+            JunctionChoice j = chooseBlend(previous.clip, c.clip, available, options);
+            j.cost = parts[s][size_t(chosen[s - 1])][size_t(chosen[s])];
+            out.transitionCost += j.cost.total();
+            blends << j.blendFrames;
+            available = c.clip.frameCount() - j.blendFrames;
+            out.junctions.push_back(j);
+        } else {
+            available = c.clip.frameCount();
+        }
+        out.segments.push_back(std::move(choice));
+    }
+
+    const double middle = 70.0 * (segments - 1);
+    const int output = *out.graph.addNode(NodeKind::Output, QPointF(560, middle));
+    if (segments == 1) {
+        out.graph.connect({out.segments[0].clipNode, output, 0});
+    } else {
+        const int join = *out.graph.addNode(
+            NodeKind::Concatenate, QPointF(300, middle),
+            {{u"inputs"_qs, segments}, {u"blends"_qs, QVariant::fromValue(blends)}});
+        for (int s = 0; s < segments; ++s)
+            out.graph.connect({out.segments[size_t(s)].clipNode, join, s});
+        out.graph.connect({join, output, 0});
+    }
+    const GraphEvaluation evaluated = out.graph.evaluate();
+    if (!evaluated.ok())
+        return R::failure(evaluated.error);
+    out.motion = evaluated.result;
+    const std::vector<TransitionQuality> quality = transitionQuality(*out.motion);
+    for (size_t j = 0; j < out.junctions.size() && j < quality.size(); ++j)
+        out.junctions[j].quality = quality[j];
+    return out;
+}
+
+QJsonObject Composition::toJson() const
+{
+    QJsonArray segmentsJson, junctionsJson;
+    for (const SegmentChoice &s : segments)
+        segmentsJson.append(QJsonObject{{u"path"_qs, s.path},
+                                        {u"take"_qs, s.take},
+                                        {u"label"_qs, s.label},
+                                        {u"rank"_qs, s.candidate + 1},
+                                        {u"cost"_qs, s.result.cost},
+                                        {u"start_frame"_qs, s.result.startFrame},
+                                        {u"end_frame"_qs, s.result.endFrame},
+                                        {u"clip_first"_qs, s.first},
+                                        {u"clip_last"_qs, s.last},
+                                        {u"node"_qs, s.clipNode}});
+    for (const JunctionChoice &j : junctions)
+        junctionsJson.append(
+            QJsonObject{{u"blend_frames"_qs, j.blendFrames},
+                        {u"continuous"_qs, j.continuous},
+                        {u"pose_cost"_qs, j.cost.pose},
+                        {u"velocity_cost"_qs, j.cost.velocity},
+                        {u"largest_jump"_qs, j.quality.largestJump},
+                        {u"jump_frame"_qs, j.quality.jumpFrame},
+                        {u"own_step"_qs, j.ownStep},
+                        {u"hard_cut_jump"_qs, j.hardCutJump},
+                        {u"foot_sliding_per_frame"_qs, j.quality.footSlidingPerFrame}});
+    QJsonObject json{{u"segments"_qs, segmentsJson},
+                     {u"junctions"_qs, junctionsJson},
+                     {u"search_cost"_qs, searchCost},
+                     {u"transition_cost"_qs, transitionCost},
+                     {u"graph"_qs, GraphJson::write(graph)}};
+    if (motion) {
+        json[u"frames"_qs] = motion->motion.frameCount();
+        json[u"fps"_qs] = motion->motion.fps();
+    }
+    return json;
+}
+
+} // namespace ms

@@ -1,0 +1,81 @@
+#pragma once
+
+#include "Result.h"
+#include "compose/TransitionCost.h"
+#include "compose/TransitionQuality.h"
+#include "graph/MotionGraph.h"
+#include "search/SearchEngine.h"
+
+#include <QJsonObject>
+
+#include <memory>
+#include <vector>
+
+namespace ms {
+
+class MotionDatabase;
+
+struct AutoComposeOptions
+{
+    int top = 5;                 // candidates per segment, from the top of its results
+    double transitionWeight = 1; // λ: transition cost against search cost
+    // Each matched span is widened by this much on both sides (where the clip has frames) so
+    // that blends fade through material around the span rather than eating into it.
+    double marginSeconds = 0.5;
+    // Bounds of a junction's blend; within them the shortest that looks continuous.
+    double shortestBlendSeconds = 0.2;
+    double longestBlendSeconds = 1.0;
+};
+
+// The clip chosen for one segment.
+struct SegmentChoice
+{
+    int candidate = 0; // index in the segment's results (rank - 1)
+    SearchResult result;
+    QString path; // relative to the database folder, as the Clip node has it
+    int take = 0;
+    QString label;
+    int first = 0, last = 0; // the frames of the source the clip plays: the widened span
+    int clipNode = 0;
+};
+
+// How two consecutive segments were joined.
+struct JunctionChoice
+{
+    int blendFrames = 0;
+    bool continuous = false; // a blend within the bounds keeps every step within ownStep
+    TransitionCost cost;     // at the cut points, before blending
+    // Measured on the composed motion from the last frame before the blend to the first after.
+    TransitionQuality quality;
+    double ownStep = 0;     // the larger of the two clips' own largest frame-to-frame step
+    double hardCutJump = 0; // the largest step the same junction has as a hard cut
+};
+
+struct Composition
+{
+    MotionGraph graph; // Clips -> Concatenate (with two or more segments) -> Output
+    std::vector<SegmentChoice> segments;
+    std::vector<JunctionChoice> junctions;
+    double searchCost = 0;                        // summed over the chosen candidates
+    double transitionCost = 0;                    // summed TransitionCost::total(), before λ
+    std::shared_ptr<const ComposedMotion> motion; // the graph's output
+    QJsonObject toJson() const;
+};
+
+// Automatic composition (issue 7, part 5): one candidate per segment from each segment's top
+// results, minimising Σ search cost + λ Σ transition cost by dynamic programming over the
+// segments (Viterbi: the best path to each candidate of a segment only depends on the best
+// paths to the previous segment's), then the graph that plays them: each clip cut to its
+// widened matched span, consecutive clips blended over the shortest continuous blend in the
+// bounds. Candidates are read through `loader` with their database paths, and the graph keeps
+// it for evaluation. Candidates of another skeleton than their neighbours cannot follow each
+// other; a segment with no usable candidate is an error that names it.
+class AutoComposer
+{
+public:
+    static Result<Composition> compose(const MotionDatabase &database,
+                                       const std::vector<std::vector<SearchResult>> &candidates,
+                                       ClipLoader loader, const AutoComposeOptions &options = {});
+};
+
+} // namespace ms

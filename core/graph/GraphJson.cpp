@@ -1,0 +1,115 @@
+#include "graph/GraphJson.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+
+namespace ms {
+
+namespace {
+
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("MotionGraph", text);
+}
+
+// More than a user would ever wire: a hostile file is refused before it costs anything.
+constexpr int kMaxNodes = 10000;
+constexpr int kMaxEdges = 4 * kMaxNodes;
+
+QJsonValue parameterToJson(const QVariant &value)
+{
+    if (value.typeId() == qMetaTypeId<QList<int>>()) {
+        QJsonArray list;
+        for (const int n : value.value<QList<int>>())
+            list.append(n);
+        return list;
+    }
+    return QJsonValue::fromVariant(value);
+}
+
+std::optional<int> intField(const QJsonObject &o, const QString &key)
+{
+    const QJsonValue v = o.value(key);
+    if (!v.isDouble() || v.toDouble() != double(v.toInt()))
+        return std::nullopt;
+    return v.toInt();
+}
+
+} // namespace
+
+QJsonObject GraphJson::write(const MotionGraph &graph)
+{
+    QJsonArray nodes, edges;
+    for (const GraphNode &n : graph.nodes()) {
+        QJsonObject parameters;
+        for (auto it = n.parameters.begin(); it != n.parameters.end(); ++it)
+            parameters.insert(it.key(), parameterToJson(it.value()));
+        nodes.append(QJsonObject{{u"id"_qs, n.id},
+                                 {u"kind"_qs, nodeKindName(n.kind)},
+                                 {u"x"_qs, n.position.x()},
+                                 {u"y"_qs, n.position.y()},
+                                 {u"parameters"_qs, parameters}});
+    }
+    for (const GraphEdge &e : graph.edges())
+        edges.append(QJsonObject{{u"from"_qs, e.from}, {u"to"_qs, e.to}, {u"port"_qs, e.port}});
+    return {{u"format"_qs, u"motionsketch-graph"_qs},
+            {u"version"_qs, 1},
+            {u"nodes"_qs, nodes},
+            {u"edges"_qs, edges}};
+}
+
+Result<MotionGraph> GraphJson::read(const QJsonObject &json, ClipLoader loader)
+{
+    using R = Result<MotionGraph>;
+    auto fail = [](const QString &why) { return R::failure(tr("graph: %1").arg(why)); };
+    if (json.value(u"format"_qs).toString() != u"motionsketch-graph")
+        return fail(tr("not a motionsketch-graph"));
+    if (json.value(u"version"_qs).toInt() != 1)
+        return fail(tr("version %1 is not one this program reads")
+                        .arg(json.value(u"version"_qs).toVariant().toString()));
+    if (!json.value(u"nodes"_qs).isArray() || !json.value(u"edges"_qs).isArray())
+        return fail(tr("\"nodes\" and \"edges\" must be lists"));
+    const QJsonArray nodes = json.value(u"nodes"_qs).toArray();
+    const QJsonArray edges = json.value(u"edges"_qs).toArray();
+    if (nodes.size() > kMaxNodes || edges.size() > kMaxEdges)
+        return fail(tr("%1 nodes and %2 edges are more than a graph can hold")
+                        .arg(nodes.size())
+                        .arg(edges.size()));
+
+    MotionGraph graph(std::move(loader));
+    for (qsizetype i = 0; i < nodes.size(); ++i) {
+        const QJsonObject o = nodes[i].toObject();
+        const QString where = tr("node %1 in the list").arg(i + 1);
+        const std::optional<int> id = intField(o, u"id"_qs);
+        if (!id || *id <= 0)
+            return fail(tr("%1 has no positive whole \"id\"").arg(where));
+        const std::optional<NodeKind> kind = nodeKindFromName(o.value(u"kind"_qs).toString());
+        if (!kind)
+            return fail(tr("node %1 is of no known kind (\"%2\")")
+                            .arg(*id)
+                            .arg(o.value(u"kind"_qs).toString()));
+        const QJsonValue x = o.value(u"x"_qs), y = o.value(u"y"_qs);
+        if (!(x.isDouble() || x.isUndefined()) || !(y.isDouble() || y.isUndefined()))
+            return fail(tr("node %1: \"x\" and \"y\" must be numbers").arg(*id));
+        if (!o.value(u"parameters"_qs).isObject() && !o.value(u"parameters"_qs).isUndefined())
+            return fail(tr("node %1: \"parameters\" must be an object").arg(*id));
+        const Result<int> added =
+            graph.addNode(*kind, QPointF(x.toDouble(), y.toDouble()),
+                          o.value(u"parameters"_qs).toObject().toVariantMap(), *id);
+        if (!added)
+            return fail(added.error());
+    }
+    for (qsizetype i = 0; i < edges.size(); ++i) {
+        const QJsonObject o = edges[i].toObject();
+        const std::optional<int> from = intField(o, u"from"_qs), to = intField(o, u"to"_qs),
+                                 port = intField(o, u"port"_qs);
+        if (!from || !to || !port)
+            return fail(tr("edge %1 needs whole numbers \"from\", \"to\" and \"port\"").arg(i + 1));
+        const Status connected = graph.connect({*from, *to, *port});
+        if (!connected)
+            return fail(tr("edge %1: %2").arg(i + 1).arg(connected.error()));
+    }
+    return graph;
+}
+
+} // namespace ms

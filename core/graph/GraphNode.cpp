@@ -1,0 +1,199 @@
+#include "graph/GraphNode.h"
+
+#include <QCoreApplication>
+
+#include <cmath>
+
+namespace ms {
+
+namespace {
+
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("MotionGraph", text);
+}
+
+struct KindInfo
+{
+    NodeKind kind;
+    const char16_t *name;
+};
+constexpr KindInfo kKinds[] = {
+    {NodeKind::Clip, u"clip"},     {NodeKind::Cut, u"cut"},
+    {NodeKind::Blend, u"blend"},   {NodeKind::Concatenate, u"concatenate"},
+    {NodeKind::Mirror, u"mirror"}, {NodeKind::Speed, u"speed"},
+    {NodeKind::Output, u"output"},
+};
+
+std::optional<int> wholeNumber(const QVariant &value)
+{
+    bool ok = false;
+    const double d = value.toDouble(&ok);
+    if (!ok || value.typeId() == QMetaType::QString || !std::isfinite(d) || d != std::floor(d) ||
+        std::abs(d) > 1e9)
+        return std::nullopt;
+    return int(d);
+}
+
+} // namespace
+
+int GraphNode::inputCount() const
+{
+    switch (kind) {
+    case NodeKind::Clip:
+        return 0;
+    case NodeKind::Blend:
+        return 2;
+    case NodeKind::Concatenate:
+        return intParameter(u"inputs"_qs);
+    default:
+        return 1;
+    }
+}
+
+QString GraphNode::inputName(int port) const
+{
+    if (kind == NodeKind::Blend)
+        return port == 0 ? tr("from") : tr("into");
+    if (kind == NodeKind::Concatenate)
+        return tr("clip %1").arg(port + 1);
+    return tr("motion");
+}
+
+QString GraphNode::describe() const
+{
+    return tr("node %1 (%2)").arg(id).arg(nodeKindName(kind));
+}
+
+QString nodeKindName(NodeKind kind)
+{
+    for (const KindInfo &k : kKinds)
+        if (k.kind == kind)
+            return QString::fromUtf16(k.name);
+    return {};
+}
+
+std::optional<NodeKind> nodeKindFromName(const QString &name)
+{
+    for (const KindInfo &k : kKinds)
+        if (name == QString::fromUtf16(k.name))
+            return k.kind;
+    return std::nullopt;
+}
+
+std::vector<NodeKind> allNodeKinds()
+{
+    std::vector<NodeKind> kinds;
+    for (const KindInfo &k : kKinds)
+        kinds.push_back(k.kind);
+    return kinds;
+}
+
+const std::vector<ParameterSpec> &parameterSpecs(NodeKind kind)
+{
+    using T = ParameterType;
+    static const std::vector<ParameterSpec> clip = {{u"path"_qs, T::String, QString(), 0},
+                                                    {u"take"_qs, T::Int, 0, 0},
+                                                    {u"in"_qs, T::Int, 0, 0},
+                                                    {u"out"_qs, T::Int, -1, -1}};
+    static const std::vector<ParameterSpec> cutSpecs = {{u"first"_qs, T::Int, 0, 0},
+                                                        {u"last"_qs, T::Int, -1, -1}};
+    static const std::vector<ParameterSpec> blend = {{u"frames"_qs, T::Int, 10, 0}};
+    static const std::vector<ParameterSpec> concatenate = {
+        {u"inputs"_qs, T::Int, 2, 1},
+        {u"blends"_qs, T::IntList, QVariant::fromValue(QList{10}), 0}};
+    static const std::vector<ParameterSpec> speed = {{u"factor"_qs, T::Double, 1.0, 0}};
+    static const std::vector<ParameterSpec> none;
+    switch (kind) {
+    case NodeKind::Clip:
+        return clip;
+    case NodeKind::Cut:
+        return cutSpecs;
+    case NodeKind::Blend:
+        return blend;
+    case NodeKind::Concatenate:
+        return concatenate;
+    case NodeKind::Speed:
+        return speed;
+    default:
+        return none;
+    }
+}
+
+const ParameterSpec *parameterSpec(NodeKind kind, const QString &name)
+{
+    for (const ParameterSpec &spec : parameterSpecs(kind))
+        if (spec.name == name)
+            return &spec;
+    return nullptr;
+}
+
+std::optional<QVariant> normalisedParameter(NodeKind kind, const QString &name,
+                                            const QVariant &value, QString *why)
+{
+    const ParameterSpec *spec = parameterSpec(kind, name);
+    auto refuse = [&](const QString &reason) -> std::optional<QVariant> {
+        if (why)
+            *why = reason;
+        return std::nullopt;
+    };
+    if (!spec)
+        return refuse(tr("a %1 node has no parameter \"%2\"").arg(nodeKindName(kind), name));
+    auto message = [&](const char *text) { return tr(text).arg(name); };
+    const QString tooSmall = tr("\"%1\" must be at least %2").arg(name).arg(spec->minimum);
+    switch (spec->type) {
+    case ParameterType::String:
+        if (value.typeId() != QMetaType::QString)
+            return refuse(message("\"%1\" must be text"));
+        return value;
+    case ParameterType::Int: {
+        const std::optional<int> n = wholeNumber(value);
+        if (!n)
+            return refuse(message("\"%1\" must be a whole number"));
+        if (*n < spec->minimum)
+            return refuse(tooSmall);
+        return QVariant(*n);
+    }
+    case ParameterType::Double: {
+        bool ok = false;
+        const double d = value.toDouble(&ok);
+        if (!ok || value.typeId() == QMetaType::QString || !std::isfinite(d))
+            return refuse(message("\"%1\" must be a number"));
+        if (d < spec->minimum)
+            return refuse(tooSmall);
+        return QVariant(d);
+    }
+    case ParameterType::IntList: {
+        QVariantList items;
+        if (value.typeId() == qMetaTypeId<QList<int>>())
+            for (const int n : value.value<QList<int>>())
+                items << n;
+        else if (value.typeId() == QMetaType::QVariantList)
+            items = value.toList();
+        else
+            return refuse(message("\"%1\" must be a list of whole numbers"));
+        QList<int> list;
+        for (const QVariant &item : items) {
+            const std::optional<int> n = wholeNumber(item);
+            if (!n)
+                return refuse(message("\"%1\" must be a list of whole numbers"));
+            if (*n < spec->minimum)
+                return refuse(tooSmall);
+            list << *n;
+        }
+        return QVariant::fromValue(list);
+    }
+    }
+    return std::nullopt;
+}
+
+GraphNode defaultNode(NodeKind kind)
+{
+    GraphNode node;
+    node.kind = kind;
+    for (const ParameterSpec &spec : parameterSpecs(kind))
+        node.parameters.insert(spec.name, spec.defaultValue);
+    return node;
+}
+
+} // namespace ms

@@ -1,0 +1,315 @@
+#include "graph/MotionGraph.h"
+
+#include "graph/NodeEvaluator.h"
+
+#include <QCoreApplication>
+#include <QSet>
+
+#include <algorithm>
+
+namespace ms {
+
+namespace {
+
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("MotionGraph", text);
+}
+
+// A Concatenate node's blend lengths made one per junction: new junctions take the last length.
+void fitBlends(GraphNode &node)
+{
+    QList<int> blends = node.intListParameter(u"blends"_qs);
+    const int junctions = std::max(node.intParameter(u"inputs"_qs) - 1, 0);
+    const int fill = blends.isEmpty() ? 0 : blends.back();
+    blends.resize(junctions, fill);
+    node.parameters[u"blends"_qs] = QVariant::fromValue(blends);
+}
+
+} // namespace
+
+MotionGraph::MotionGraph(ClipLoader loader) : m_loader(std::move(loader)) {}
+
+void MotionGraph::setLoader(ClipLoader loader)
+{
+    m_loader = std::move(loader);
+    for (const GraphNode &n : m_nodes)
+        if (n.kind == NodeKind::Clip)
+            touch(n.id);
+}
+
+GraphNode *MotionGraph::findNode(int id)
+{
+    auto it = std::find_if(m_nodes.begin(), m_nodes.end(),
+                           [id](const GraphNode &n) { return n.id == id; });
+    return it == m_nodes.end() ? nullptr : &*it;
+}
+
+const GraphNode *MotionGraph::node(int id) const
+{
+    return const_cast<MotionGraph *>(this)->findNode(id);
+}
+
+std::optional<int> MotionGraph::outputNode() const
+{
+    for (const GraphNode &n : m_nodes)
+        if (n.kind == NodeKind::Output)
+            return n.id;
+    return std::nullopt;
+}
+
+Result<int> MotionGraph::addNode(NodeKind kind, QPointF position, const QVariantMap &parameters,
+                                 int id)
+{
+    using R = Result<int>;
+    if (kind == NodeKind::Output && outputNode())
+        return R::failure(tr("the graph already has an Output node (node %1)").arg(*outputNode()));
+    if (id < 0)
+        return R::failure(tr("node ids are positive, not %1").arg(id));
+    if (id > 0 && node(id))
+        return R::failure(tr("there already is a node %1").arg(id));
+    if (id == 0) {
+        for (const GraphNode &n : m_nodes)
+            id = std::max(id, n.id);
+        ++id;
+    }
+    GraphNode created = defaultNode(kind);
+    created.id = id;
+    created.position = position;
+    for (auto it = parameters.begin(); it != parameters.end(); ++it) {
+        QString why;
+        const std::optional<QVariant> value = normalisedParameter(kind, it.key(), it.value(), &why);
+        if (!value)
+            return R::failure(created.describe() + u": "_qs + why);
+        created.parameters[it.key()] = *value;
+    }
+    if (kind == NodeKind::Concatenate && !parameters.contains(u"blends"_qs))
+        fitBlends(created);
+    m_nodes.push_back(std::move(created));
+    m_entries[id] = Entry();
+    return id;
+}
+
+Status MotionGraph::removeNode(int id)
+{
+    if (!node(id))
+        return Status::failure(tr("there is no node %1").arg(id));
+    for (const GraphEdge &e : m_edges)
+        if (e.from == id)
+            touch(e.to);
+    std::erase_if(m_edges, [id](const GraphEdge &e) { return e.from == id || e.to == id; });
+    std::erase_if(m_nodes, [id](const GraphNode &n) { return n.id == id; });
+    m_entries.remove(id);
+    return {};
+}
+
+Status MotionGraph::setParameter(int id, const QString &name, const QVariant &value)
+{
+    GraphNode *n = findNode(id);
+    if (!n)
+        return Status::failure(tr("there is no node %1").arg(id));
+    QString why;
+    const std::optional<QVariant> normalised = normalisedParameter(n->kind, name, value, &why);
+    if (!normalised)
+        return Status::failure(n->describe() + u": "_qs + why);
+    if (n->parameters.value(name) == *normalised)
+        return {};
+    n->parameters[name] = *normalised;
+    if (n->kind == NodeKind::Concatenate && name == u"inputs") {
+        fitBlends(*n);
+        std::erase_if(m_edges,
+                      [&](const GraphEdge &e) { return e.to == id && e.port >= n->inputCount(); });
+    }
+    touch(id);
+    return {};
+}
+
+Status MotionGraph::setPosition(int id, QPointF position)
+{
+    GraphNode *n = findNode(id);
+    if (!n)
+        return Status::failure(tr("there is no node %1").arg(id));
+    n->position = position;
+    return {};
+}
+
+std::optional<GraphEdge> MotionGraph::edgeInto(int id, int port) const
+{
+    for (const GraphEdge &e : m_edges)
+        if (e.to == id && e.port == port)
+            return e;
+    return std::nullopt;
+}
+
+bool MotionGraph::reaches(int from, int to) const
+{
+    std::vector<int> pending = {from};
+    QSet<int> seen;
+    while (!pending.empty()) {
+        const int id = pending.back();
+        pending.pop_back();
+        if (id == to)
+            return true;
+        if (seen.contains(id))
+            continue;
+        seen.insert(id);
+        for (const GraphEdge &e : m_edges)
+            if (e.from == id)
+                pending.push_back(e.to);
+    }
+    return false;
+}
+
+Status MotionGraph::connect(const GraphEdge &edge)
+{
+    const GraphNode *from = node(edge.from), *to = node(edge.to);
+    if (!from || !to)
+        return Status::failure(tr("there is no node %1").arg(from ? edge.to : edge.from));
+    if (from->outputCount() == 0)
+        return Status::failure(tr("%1 has no output to connect").arg(from->describe()));
+    if (edge.port < 0 || edge.port >= to->inputCount())
+        return Status::failure(tr("%1 has no input %2 (it has %3)")
+                                   .arg(to->describe())
+                                   .arg(edge.port + 1)
+                                   .arg(to->inputCount()));
+    if (from->outputType(0) != to->inputType(edge.port))
+        return Status::failure(
+            tr("the output of %1 does not fit input \"%2\" of %3")
+                .arg(from->describe(), to->inputName(edge.port), to->describe()));
+    if (const std::optional<GraphEdge> taken = edgeInto(edge.to, edge.port))
+        return Status::failure(tr("input \"%1\" of %2 is already fed by node %3")
+                                   .arg(to->inputName(edge.port), to->describe())
+                                   .arg(taken->from));
+    if (reaches(edge.to, edge.from))
+        return Status::failure(
+            tr("connecting %1 to %2 would make a cycle").arg(from->describe(), to->describe()));
+    m_edges.push_back(edge);
+    touch(edge.to);
+    return {};
+}
+
+Status MotionGraph::disconnect(const GraphEdge &edge)
+{
+    const auto it = std::find(m_edges.begin(), m_edges.end(), edge);
+    if (it == m_edges.end())
+        return Status::failure(tr("node %1 does not feed input %2 of node %3")
+                                   .arg(edge.from)
+                                   .arg(edge.port + 1)
+                                   .arg(edge.to));
+    m_edges.erase(it);
+    touch(edge.to);
+    return {};
+}
+
+std::vector<int> MotionGraph::upstreamOrder(int id) const
+{
+    // Depth first without recursion (a graph read from a file may be a long chain): a node goes
+    // out after everything it reads from, which is an order to evaluate in.
+    std::vector<int> order;
+    QSet<int> done;
+    std::vector<std::pair<int, bool>> stack = {{id, false}};
+    while (!stack.empty()) {
+        const auto [n, expanded] = stack.back();
+        stack.pop_back();
+        if (done.contains(n))
+            continue;
+        if (expanded) {
+            done.insert(n);
+            order.push_back(n);
+            continue;
+        }
+        stack.push_back({n, true});
+        for (const GraphEdge &e : m_edges)
+            if (e.to == n && !done.contains(e.from))
+                stack.push_back({e.from, false});
+    }
+    return order;
+}
+
+void MotionGraph::evaluateOne(const GraphNode &n)
+{
+    Entry &e = m_entries[n.id];
+    std::vector<quint64> stamps;
+    std::vector<const Cache *> inputs;
+    for (int port = 0; port < n.inputCount(); ++port) {
+        const std::optional<GraphEdge> edge = edgeInto(n.id, port);
+        inputs.push_back(edge ? &m_entries[edge->from].cache : nullptr);
+        stamps.push_back(edge ? inputs.back()->stamp : 0);
+    }
+    if (e.cache.stamp != 0 && e.cache.version == e.version && e.cache.inputStamps == stamps)
+        return;
+
+    Cache c;
+    c.evaluations = e.cache.evaluations;
+    c.version = e.version;
+    c.inputStamps = std::move(stamps);
+    c.stamp = m_nextStamp++;
+    std::vector<const ComposedMotion *> motions;
+    for (size_t port = 0; port < inputs.size() && c.errorNode < 0; ++port) {
+        if (!inputs[port]) {
+            c.errorNode = n.id;
+            c.error = n.describe() + u": "_qs +
+                      tr("input \"%1\" is not connected").arg(n.inputName(int(port)));
+        } else if (!inputs[port]->result) {
+            c.errorNode = inputs[port]->errorNode;
+            c.error = inputs[port]->error;
+        } else {
+            motions.push_back(inputs[port]->result.get());
+        }
+    }
+    if (c.errorNode < 0) {
+        ++c.evaluations;
+        Result<ComposedMotion> result = evaluateNode(n, motions, m_loader);
+        if (result) {
+            c.result = std::make_shared<const ComposedMotion>(std::move(*result));
+        } else {
+            c.errorNode = n.id;
+            c.error = n.describe() + u": "_qs + result.error();
+        }
+    }
+    e.cache = std::move(c);
+}
+
+GraphEvaluation MotionGraph::evaluate()
+{
+    const std::optional<int> output = outputNode();
+    if (!output)
+        return {nullptr, -1, tr("the graph has no Output node")};
+    return evaluate(*output);
+}
+
+GraphEvaluation MotionGraph::evaluate(int id)
+{
+    if (!node(id))
+        return {nullptr, -1, tr("there is no node %1").arg(id)};
+    for (const int n : upstreamOrder(id))
+        evaluateOne(*node(n));
+    const Cache &c = m_entries[id].cache;
+    return {c.result, c.errorNode, c.error};
+}
+
+QString MotionGraph::nodeError(int id) const
+{
+    const auto it = m_entries.constFind(id);
+    return it != m_entries.constEnd() && it->cache.errorNode == id ? it->cache.error : QString();
+}
+
+int MotionGraph::evaluationCount(int id) const
+{
+    const auto it = m_entries.constFind(id);
+    return it == m_entries.constEnd() ? 0 : it->cache.evaluations;
+}
+
+void MotionGraph::invalidate(int id)
+{
+    if (m_entries.contains(id))
+        touch(id);
+}
+
+void MotionGraph::invalidateAll()
+{
+    for (const GraphNode &n : m_nodes)
+        touch(n.id);
+}
+
+} // namespace ms

@@ -1,0 +1,110 @@
+#pragma once
+
+#include "Result.h"
+#include "compose/MotionSequence.h"
+#include "graph/ClipLoader.h"
+#include "graph/GraphNode.h"
+
+#include <QHash>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace ms {
+
+// The output of node `from` into input `port` of node `to`.
+struct GraphEdge
+{
+    int from = 0;
+    int to = 0;
+    int port = 0;
+    bool operator==(const GraphEdge &) const = default;
+};
+
+// What evaluating a node gave: its motion with the composition's marks, or the first error
+// upstream of it and the node that raised it.
+struct GraphEvaluation
+{
+    std::shared_ptr<const ComposedMotion> result; // null on failure
+    int errorNode = -1;
+    QString error; // "node 3 (blend): ..."
+    bool ok() const { return result != nullptr; }
+};
+
+// A node graph that evaluates to a motion (DESIGN.md, "Editing and generation"). Edits are
+// checked as they are made: an edge that would close a cycle, join ports of other types or
+// feed an input that is already fed is refused with the reason, so a graph is always a DAG
+// with at most one edge per input. Evaluation pulls from the Output node; every node keeps its
+// last result, stamped, and is evaluated again only when its parameters changed or an input's
+// stamp did, so editing one clip leaves the rest of the graph's work alone.
+class MotionGraph
+{
+public:
+    explicit MotionGraph(ClipLoader loader = {});
+
+    // Clip nodes read through this; setting it forgets every Clip node's result.
+    void setLoader(ClipLoader loader);
+
+    // A node with the kind's default parameters overridden by `parameters`; its id, or why not
+    // (a bad parameter, a second Output node). id 0 picks the next free one.
+    Result<int> addNode(NodeKind kind, QPointF position = {}, const QVariantMap &parameters = {},
+                        int id = 0);
+    Status removeNode(int id); // and its edges
+    // Setting Concatenate's "inputs" fits its "blends" to the new count (new junctions take the
+    // last length) and drops the edges into ports that are gone.
+    Status setParameter(int id, const QString &name, const QVariant &value);
+    Status setPosition(int id, QPointF position);
+
+    Status connect(const GraphEdge &edge);
+    Status disconnect(const GraphEdge &edge);
+
+    const std::vector<GraphNode> &nodes() const { return m_nodes; }
+    const GraphNode *node(int id) const;
+    const std::vector<GraphEdge> &edges() const { return m_edges; }
+    std::optional<GraphEdge> edgeInto(int node, int port) const;
+    std::optional<int> outputNode() const;
+    // Whether `to` can be reached from `from` along edges (a node reaches itself).
+    bool reaches(int from, int to) const;
+
+    // Evaluates the Output node (or any node) and what it needs.
+    GraphEvaluation evaluate();
+    GraphEvaluation evaluate(int id);
+    // The node's own error in its last evaluation (not one it only passed on), or empty.
+    QString nodeError(int id) const;
+    // How many times the node has been computed: what the caching tests count.
+    int evaluationCount(int id) const;
+    // Forgets a node's result (its file changed on disk), or every result.
+    void invalidate(int id);
+    void invalidateAll();
+
+private:
+    struct Cache
+    {
+        quint64 stamp = 0; // 0: never evaluated
+        int version = -1;  // of the parameters it was computed with
+        std::vector<quint64> inputStamps;
+        std::shared_ptr<const ComposedMotion> result;
+        int errorNode = -1;
+        QString error;
+        int evaluations = 0;
+    };
+    struct Entry
+    {
+        int version = 0;
+        Cache cache;
+    };
+
+    GraphNode *findNode(int id);
+    void touch(int id) { ++m_entries[id].version; }
+    std::vector<int> upstreamOrder(int id) const;
+    void evaluateOne(const GraphNode &node);
+
+    ClipLoader m_loader;
+    std::vector<GraphNode> m_nodes;
+    std::vector<GraphEdge> m_edges;
+    QHash<int, Entry> m_entries;
+    quint64 m_nextStamp = 1;
+};
+
+} // namespace ms

@@ -1,0 +1,484 @@
+// The node graph: typed ports, cycles refused, evaluation cached per node, errors on the node
+// that caused them, JSON round trips, and results equal to the core/compose operations called
+// directly, on Bandai Namco and CMU clips.
+
+#include "TestData.h"
+#include "compose/MotionCut.h"
+#include "compose/MotionMirror.h"
+#include "compose/MotionSequence.h"
+#include "compose/MotionSpeed.h"
+#include "graph/ClipLoader.h"
+#include "graph/GraphJson.h"
+#include "graph/MotionGraph.h"
+#include "io/MotionFile.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace ms;
+
+namespace {
+
+const QString kWalk =
+    u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_walk_normal_001.bvh"_qs;
+const QString kPunch =
+    u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_punch_normal_001.bvh"_qs;
+const QString kKick =
+    u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_kick_normal_001.bvh"_qs;
+const QString kCmuWalk = u"cmu-asfamc/subjects/02/02_01.amc"_qs;
+
+// Motions by name, counting how often the graph asks for each.
+struct FakeLibrary
+{
+    QHash<QString, Motion> motions;
+    QHash<QString, int> reads;
+    ClipLoader loader()
+    {
+        return [this](const QString &path, int take) -> Result<Motion> {
+            ++reads[path];
+            if (!motions.contains(path) || take != 0)
+                return Result<Motion>::failure(u"%1: no such file"_qs.arg(path));
+            return motions[path];
+        };
+    }
+};
+
+bool sameMotion(const Motion &a, const Motion &b)
+{
+    if (a.frameCount() != b.frameCount() || a.jointCount() != b.jointCount() ||
+        a.fps() != b.fps() || a.skeleton().signature() != b.skeleton().signature())
+        return false;
+    for (int f = 0; f < a.frameCount(); ++f)
+        for (int j = 0; j < a.jointCount(); ++j)
+            if (!a.rotation(f, j).coeffs().isApprox(b.rotation(f, j).coeffs(), 1e-12) ||
+                (a.translation(f, j) - b.translation(f, j)).norm() > 1e-9)
+                return false;
+    return true;
+}
+
+int add(MotionGraph &graph, NodeKind kind, const QVariantMap &parameters = {})
+{
+    const Result<int> id = graph.addNode(kind, {}, parameters);
+    if (!id)
+        qFatal("%s", qPrintable(id.error()));
+    return *id;
+}
+
+void wire(MotionGraph &graph, int from, int to, int port = 0)
+{
+    const Status s = graph.connect({from, to, port});
+    if (!s)
+        qFatal("%s", qPrintable(s.error()));
+}
+
+} // namespace
+
+class TestGraph : public QObject
+{
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void cyclesAreRefused();
+    void portsAreTyped();
+    void parametersAreChecked();
+    void evaluationIsCached();
+    void errorsStayOnTheirNode();
+    void evaluationEqualsComposeOperations();
+    void marksFollowTheComposition();
+    void jsonRoundTrip();
+    void jsonProblemsAreNamed_data();
+    void jsonProblemsAreNamed();
+    void clipCacheReadsEachFileOnce();
+
+private:
+    FakeLibrary m_library;
+};
+
+void TestGraph::initTestCase()
+{
+    for (const QString &name : {kWalk, kPunch, kKick, kCmuWalk}) {
+        const QString path = test::dataFile(name);
+        MS_REQUIRE_DATA(path);
+        Result<Motion> motion = MotionFile::loadFirst(path);
+        QVERIFY2(motion.ok(), qPrintable(motion.error()));
+        m_library.motions.insert(QFileInfo(name).fileName(), *motion);
+    }
+}
+
+void TestGraph::cyclesAreRefused()
+{
+    MotionGraph graph;
+    const int speed = add(graph, NodeKind::Speed), mirror = add(graph, NodeKind::Mirror);
+    const int cutNode = add(graph, NodeKind::Cut);
+    wire(graph, speed, mirror);
+    wire(graph, mirror, cutNode);
+    const Status loop = graph.connect({cutNode, speed, 0});
+    QVERIFY(!loop);
+    QVERIFY2(loop.error().contains(u"cycle"_qs), qPrintable(loop.error()));
+    const Status self = graph.connect({speed, speed, 0});
+    QVERIFY(!self);
+    QVERIFY2(self.error().contains(u"cycle"_qs), qPrintable(self.error()));
+    QCOMPARE(graph.edges().size(), size_t(2));
+    QVERIFY(graph.reaches(speed, cutNode) && !graph.reaches(cutNode, speed));
+    // Without the edge in the way, the same connection is fine.
+    QVERIFY(graph.disconnect({speed, mirror, 0}));
+    QVERIFY(graph.connect({cutNode, speed, 0}));
+}
+
+void TestGraph::portsAreTyped()
+{
+    MotionGraph graph;
+    const int clip = add(graph, NodeKind::Clip), blend = add(graph, NodeKind::Blend);
+    const int output = add(graph, NodeKind::Output), join = add(graph, NodeKind::Concatenate);
+    QCOMPARE(graph.node(clip)->inputCount(), 0);
+    QCOMPARE(graph.node(blend)->inputCount(), 2);
+    QCOMPARE(graph.node(output)->outputCount(), 0);
+    QCOMPARE(graph.node(blend)->inputType(1), graph.node(clip)->outputType(0));
+
+    const Status fromOutput = graph.connect({output, blend, 0});
+    QVERIFY2(!fromOutput && fromOutput.error().contains(u"no output"_qs),
+             qPrintable(fromOutput.error()));
+    const Status intoClip = graph.connect({blend, clip, 0});
+    QVERIFY2(!intoClip && intoClip.error().contains(u"no input"_qs), qPrintable(intoClip.error()));
+    const Status pastPorts = graph.connect({clip, blend, 2});
+    QVERIFY2(!pastPorts && pastPorts.error().contains(u"no input 3"_qs),
+             qPrintable(pastPorts.error()));
+    QVERIFY(!graph.connect({clip, 99, 0}));
+    wire(graph, clip, blend, 0);
+    const Status twice = graph.connect({clip, blend, 0});
+    QVERIFY2(!twice && twice.error().contains(u"already fed"_qs), qPrintable(twice.error()));
+    wire(graph, clip, blend, 1); // one output may feed many inputs
+
+    // A Concatenate node has as many ports as it is told, and a blend length per junction.
+    QVERIFY(graph.setParameter(join, u"inputs"_qs, 4));
+    QCOMPARE(graph.node(join)->intListParameter(u"blends"_qs), (QList<int>{10, 10, 10}));
+    wire(graph, clip, join, 3);
+    QVERIFY(graph.setParameter(join, u"inputs"_qs, 2));
+    QCOMPARE(graph.node(join)->intListParameter(u"blends"_qs), QList<int>{10});
+    QVERIFY(!graph.edgeInto(join, 3));
+    QCOMPARE(graph.node(join)->inputName(1), u"clip 2"_qs);
+}
+
+void TestGraph::parametersAreChecked()
+{
+    MotionGraph graph;
+    const int blend = add(graph, NodeKind::Blend);
+    QCOMPARE(graph.node(blend)->intParameter(u"frames"_qs), 10);
+    for (const QVariant &bad : {QVariant(-1), QVariant(2.5), QVariant(u"ten"_qs)}) {
+        const Status s = graph.setParameter(blend, u"frames"_qs, bad);
+        QVERIFY(!s);
+        QVERIFY2(s.error().contains(u"frames"_qs), qPrintable(s.error()));
+    }
+    QVERIFY(graph.setParameter(blend, u"frames"_qs, 12.0)); // a whole number as a double is fine
+    QCOMPARE(graph.node(blend)->parameters.value(u"frames"_qs).typeId(), int(QMetaType::Int));
+    const Status unknown = graph.setParameter(blend, u"speed"_qs, 2);
+    QVERIFY2(!unknown && unknown.error().contains(u"no parameter"_qs), qPrintable(unknown.error()));
+    QVERIFY(!graph.addNode(NodeKind::Speed, {}, {{u"factor"_qs, u"fast"_qs}}));
+    QVERIFY(graph.addNode(NodeKind::Output));
+    const Result<int> second = graph.addNode(NodeKind::Output);
+    QVERIFY2(!second && second.error().contains(u"already has an Output"_qs),
+             qPrintable(second.error()));
+    QVERIFY(!graph.addNode(NodeKind::Mirror, {}, {}, blend)); // ids are unique
+    QVERIFY(graph.removeNode(blend));
+    QVERIFY(!graph.node(blend));
+}
+
+void TestGraph::evaluationIsCached()
+{
+    m_library.reads.clear();
+    MotionGraph graph(m_library.loader());
+    const int walk =
+        add(graph, NodeKind::Clip,
+            {{u"path"_qs, QFileInfo(kWalk).fileName()}, {u"in"_qs, 0}, {u"out"_qs, 80}});
+    const int punch = add(graph, NodeKind::Clip, {{u"path"_qs, QFileInfo(kPunch).fileName()}});
+    const int blend = add(graph, NodeKind::Blend, {{u"frames"_qs, 10}});
+    const int mirror = add(graph, NodeKind::Mirror), output = add(graph, NodeKind::Output);
+    wire(graph, walk, blend, 0);
+    wire(graph, punch, blend, 1);
+    wire(graph, blend, mirror);
+    wire(graph, mirror, output);
+    auto counts = [&] {
+        return QList<int>{graph.evaluationCount(walk), graph.evaluationCount(punch),
+                          graph.evaluationCount(blend), graph.evaluationCount(mirror),
+                          graph.evaluationCount(output)};
+    };
+
+    const GraphEvaluation first = graph.evaluate();
+    QVERIFY2(first.ok(), qPrintable(first.error));
+    QCOMPARE(counts(), (QList<int>{1, 1, 1, 1, 1}));
+    QVERIFY(graph.evaluate().result == first.result); // the very same result, not recomputed
+    QCOMPARE(counts(), (QList<int>{1, 1, 1, 1, 1}));
+    QCOMPARE(m_library.reads.value(QFileInfo(kWalk).fileName()), 1);
+
+    // Moving a node or setting a parameter to the value it has changes nothing.
+    QVERIFY(graph.setPosition(blend, {100, 40}));
+    QVERIFY(graph.setParameter(blend, u"frames"_qs, 10));
+    graph.evaluate();
+    QCOMPARE(counts(), (QList<int>{1, 1, 1, 1, 1}));
+
+    QVERIFY(graph.setParameter(blend, u"frames"_qs, 20));
+    graph.evaluate();
+    QCOMPARE(counts(), (QList<int>{1, 1, 2, 2, 2}));
+    QVERIFY(graph.setParameter(walk, u"out"_qs, 70));
+    graph.evaluate();
+    QCOMPARE(counts(), (QList<int>{2, 1, 3, 3, 3}));
+    QCOMPARE(m_library.reads.value(QFileInfo(kPunch).fileName()), 1);
+    // Evaluating a node upstream does not touch what is downstream of it.
+    graph.evaluate(walk);
+    QCOMPARE(counts(), (QList<int>{2, 1, 3, 3, 3}));
+    // Rewiring counts as a change of the node's inputs.
+    QVERIFY(graph.disconnect({mirror, output, 0}));
+    wire(graph, blend, output);
+    graph.evaluate();
+    QCOMPARE(counts(), (QList<int>{2, 1, 3, 3, 4}));
+    graph.invalidate(punch);
+    graph.evaluate();
+    QCOMPARE(counts(), (QList<int>{2, 2, 4, 3, 5}));
+}
+
+void TestGraph::errorsStayOnTheirNode()
+{
+    MotionGraph graph(m_library.loader());
+    const int missing = add(graph, NodeKind::Clip, {{u"path"_qs, u"gone.bvh"_qs}});
+    const int walk = add(graph, NodeKind::Clip, {{u"path"_qs, QFileInfo(kWalk).fileName()}});
+    const int blend = add(graph, NodeKind::Blend), output = add(graph, NodeKind::Output);
+    wire(graph, missing, blend, 0);
+    wire(graph, walk, blend, 1);
+    wire(graph, blend, output);
+
+    GraphEvaluation e = graph.evaluate();
+    QVERIFY(!e.ok());
+    QCOMPARE(e.errorNode, missing);
+    QVERIFY2(e.error.contains(u"node %1 (clip)"_qs.arg(missing)) &&
+                 e.error.contains(u"no such file"_qs),
+             qPrintable(e.error));
+    QVERIFY(!graph.nodeError(missing).isEmpty());
+    QVERIFY(graph.nodeError(blend).isEmpty() && graph.nodeError(walk).isEmpty());
+    QCOMPARE(graph.evaluationCount(blend), 0); // it waits for its input, it does not run
+
+    // A range the clip does not have.
+    QVERIFY(graph.setParameter(missing, u"path"_qs, QFileInfo(kPunch).fileName()));
+    QVERIFY(graph.setParameter(missing, u"out"_qs, 100000));
+    e = graph.evaluate();
+    QCOMPARE(e.errorNode, missing);
+    QVERIFY2(e.error.contains(u"cannot cut"_qs), qPrintable(e.error));
+
+    // Clips of two skeletons: the blend is where it fails.
+    QVERIFY(graph.setParameter(missing, u"out"_qs, -1));
+    QVERIFY(graph.setParameter(walk, u"path"_qs, QFileInfo(kCmuWalk).fileName()));
+    e = graph.evaluate();
+    QCOMPARE(e.errorNode, blend);
+    QVERIFY2(e.error.contains(u"different skeletons"_qs), qPrintable(e.error));
+    QVERIFY(graph.nodeError(missing).isEmpty());
+
+    // An input left open, a speed the resampler refuses, no Output, a clip with no path.
+    QVERIFY(graph.disconnect({walk, blend, 1}));
+    e = graph.evaluate();
+    QCOMPARE(e.errorNode, blend);
+    QVERIFY2(e.error.contains(u"not connected"_qs), qPrintable(e.error));
+    MotionGraph other(m_library.loader());
+    const int clip = add(other, NodeKind::Clip, {{u"path"_qs, QFileInfo(kWalk).fileName()}});
+    const int speed = add(other, NodeKind::Speed, {{u"factor"_qs, 0.0}});
+    wire(other, clip, speed);
+    QVERIFY(!other.evaluate().ok() && other.evaluate().error.contains(u"Output"_qs));
+    QCOMPARE(other.evaluate(speed).errorNode, speed);
+    QVERIFY(graph.evaluate(add(graph, NodeKind::Clip)).error.contains(u"no clip"_qs));
+    QVERIFY(!MotionGraph().evaluate(clip).ok()); // no loader: a message, not a crash
+}
+
+void TestGraph::evaluationEqualsComposeOperations()
+{
+    MotionGraph graph(m_library.loader());
+    const QString walkName = QFileInfo(kWalk).fileName(), kickName = QFileInfo(kKick).fileName(),
+                  punchName = QFileInfo(kPunch).fileName();
+    const int walk =
+        add(graph, NodeKind::Clip, {{u"path"_qs, walkName}, {u"in"_qs, 20}, {u"out"_qs, 120}});
+    const int run = add(graph, NodeKind::Clip, {{u"path"_qs, kickName}, {u"in"_qs, 10}});
+    const int punch = add(graph, NodeKind::Clip, {{u"path"_qs, punchName}, {u"out"_qs, 150}});
+    const int trim = add(graph, NodeKind::Cut, {{u"first"_qs, 5}, {u"last"_qs, 60}});
+    const int fast = add(graph, NodeKind::Speed, {{u"factor"_qs, 1.5}});
+    const int flip = add(graph, NodeKind::Mirror);
+    const int join =
+        add(graph, NodeKind::Concatenate, {{u"inputs"_qs, 3}, {u"blends"_qs, QVariantList{12, 6}}});
+    const int output = add(graph, NodeKind::Output);
+    wire(graph, run, trim);
+    wire(graph, trim, fast);
+    wire(graph, fast, flip);
+    wire(graph, walk, join, 0);
+    wire(graph, flip, join, 1);
+    wire(graph, punch, join, 2);
+    wire(graph, join, output);
+    const GraphEvaluation e = graph.evaluate();
+    QVERIFY2(e.ok(), qPrintable(e.error));
+
+    const Motion walkClip = *cut(m_library.motions[walkName], 20, 120);
+    const Motion &runSource = m_library.motions[kickName];
+    const Motion runClip = *cut(runSource, 10, runSource.frameCount() - 1);
+    const Motion middle = *mirrored(*speedChanged(*cut(runClip, 5, 60), 1.5));
+    const Motion punchClip = *cut(m_library.motions[punchName], 0, 150);
+    const GraphEvaluation flipped = graph.evaluate(flip);
+    QVERIFY(flipped.ok() && sameMotion(flipped.result->motion, middle));
+    const Result<ComposedMotion> direct = concatenated({walkClip, middle, punchClip}, {12, 6});
+    QVERIFY(direct.ok());
+    QVERIFY(sameMotion(e.result->motion, direct->motion));
+    QCOMPARE(e.result->clipStarts, direct->clipStarts);
+    QCOMPARE(e.result->transitions.size(), direct->transitions.size());
+    for (size_t i = 0; i < direct->transitions.size(); ++i) {
+        QCOMPARE(e.result->transitions[i].start, direct->transitions[i].start);
+        QCOMPARE(e.result->transitions[i].length, direct->transitions[i].length);
+    }
+}
+
+// A blend inside a concatenation still shows on the output's timeline, where it plays.
+void TestGraph::marksFollowTheComposition()
+{
+    MotionGraph graph(m_library.loader());
+    const int a =
+        add(graph, NodeKind::Clip, {{u"path"_qs, QFileInfo(kWalk).fileName()}, {u"out"_qs, 59}});
+    const int b =
+        add(graph, NodeKind::Clip, {{u"path"_qs, QFileInfo(kKick).fileName()}, {u"out"_qs, 59}});
+    const int c =
+        add(graph, NodeKind::Clip, {{u"path"_qs, QFileInfo(kPunch).fileName()}, {u"out"_qs, 59}});
+    const int blend = add(graph, NodeKind::Blend, {{u"frames"_qs, 10}});
+    const int join = add(graph, NodeKind::Concatenate, {{u"blends"_qs, QVariantList{5}}});
+    wire(graph, a, blend, 0);
+    wire(graph, b, blend, 1);
+    wire(graph, c, join, 1);
+    wire(graph, blend, join, 0);
+    const GraphEvaluation e = graph.evaluate(join);
+    QVERIFY2(e.ok(), qPrintable(e.error));
+    QCOMPARE(e.result->motion.frameCount(), 60 + 60 + 60 - 10 - 5);
+    QCOMPARE(e.result->clipStarts, (std::vector<int>{0, 50, 105}));
+    QCOMPARE(e.result->transitions.size(), size_t(2));
+    QCOMPARE(e.result->transitions[0].start, 50);
+    QCOMPARE(e.result->transitions[0].length, 10);
+    QCOMPARE(e.result->transitions[1].start, 105);
+    QCOMPARE(e.result->transitions[1].length, 5);
+}
+
+void TestGraph::jsonRoundTrip()
+{
+    MotionGraph graph(m_library.loader());
+    int previous = add(graph, NodeKind::Clip,
+                       {{u"path"_qs, QFileInfo(kWalk).fileName()}, {u"in"_qs, 3}, {u"out"_qs, 90}});
+    for (NodeKind kind : {NodeKind::Cut, NodeKind::Speed, NodeKind::Mirror}) {
+        const int n = add(graph, kind);
+        wire(graph, previous, n);
+        previous = n;
+    }
+    QVERIFY(graph.setParameter(previous - 1, u"factor"_qs, 0.75));
+    const int punch = add(graph, NodeKind::Clip, {{u"path"_qs, QFileInfo(kPunch).fileName()}});
+    const int blend = add(graph, NodeKind::Blend, {{u"frames"_qs, 8}});
+    const int join =
+        add(graph, NodeKind::Concatenate, {{u"inputs"_qs, 3}, {u"blends"_qs, QVariantList{4, 9}}});
+    const int output = add(graph, NodeKind::Output);
+    wire(graph, previous, blend, 0);
+    wire(graph, punch, blend, 1);
+    wire(graph, blend, join, 0);
+    wire(graph, punch, join, 1);
+    wire(graph, previous, join, 2);
+    wire(graph, join, output);
+    for (const GraphNode &n : graph.nodes())
+        QVERIFY(graph.setPosition(n.id, {n.id * 37.5, -n.id * 12.25}));
+
+    const QJsonObject json = GraphJson::write(graph);
+    // Through the bytes a project file would hold.
+    const QJsonObject reread = QJsonDocument::fromJson(QJsonDocument(json).toJson()).object();
+    Result<MotionGraph> read = GraphJson::read(reread, m_library.loader());
+    QVERIFY2(read.ok(), qPrintable(read.error()));
+    QCOMPARE(GraphJson::write(*read), json);
+    QCOMPARE(read->edges(), graph.edges());
+    QCOMPARE(read->nodes().size(), graph.nodes().size());
+    for (const GraphNode &n : graph.nodes()) {
+        const GraphNode *m = read->node(n.id);
+        QVERIFY(m);
+        QCOMPARE(int(m->kind), int(n.kind));
+        QCOMPARE(m->position, n.position);
+        QCOMPARE(m->parameters, n.parameters);
+    }
+    const GraphEvaluation a = graph.evaluate(), b = read->evaluate();
+    QVERIFY2(a.ok() && b.ok(), qPrintable(a.error + b.error));
+    QVERIFY(sameMotion(a.result->motion, b.result->motion));
+}
+
+void TestGraph::jsonProblemsAreNamed_data()
+{
+    QTest::addColumn<QByteArray>("json");
+    QTest::addColumn<QString>("message");
+    const QByteArray head = R"({"format":"motionsketch-graph","version":1,)";
+    QTest::newRow("not a graph") << QByteArray(R"({"format":"motionsketch-sketch"})")
+                                 << u"not a motionsketch-graph"_qs;
+    QTest::newRow("future version")
+        << QByteArray(R"({"format":"motionsketch-graph","version":7,"nodes":[],"edges":[]})")
+        << u"version 7"_qs;
+    QTest::newRow("no lists") << head + R"("nodes":{}})" << u"must be lists"_qs;
+    QTest::newRow("unknown kind") << head + R"("nodes":[{"id":4,"kind":"teleport"}],"edges":[]})"
+                                  << u"node 4 is of no known kind"_qs;
+    QTest::newRow("no id") << head + R"("nodes":[{"kind":"mirror"}],"edges":[]})"
+                           << u"node 1 in the list"_qs;
+    QTest::newRow("duplicate id")
+        << head + R"("nodes":[{"id":2,"kind":"mirror"},{"id":2,"kind":"cut"}],"edges":[]})"
+        << u"already is a node 2"_qs;
+    QTest::newRow("bad parameter")
+        << head + R"("nodes":[{"id":3,"kind":"blend","parameters":{"frames":"many"}}],"edges":[]})"
+        << u"node 3 (blend): \"frames\" must be a whole number"_qs;
+    QTest::newRow("unknown parameter")
+        << head + R"("nodes":[{"id":3,"kind":"mirror","parameters":{"axis":1}}],"edges":[]})"
+        << u"no parameter \"axis\""_qs;
+    QTest::newRow("bad position") << head +
+                                         R"("nodes":[{"id":1,"kind":"cut","x":"left"}],"edges":[]})"
+                                  << u"\"x\" and \"y\""_qs;
+    const QByteArray two = head + R"("nodes":[{"id":1,"kind":"mirror"},{"id":2,"kind":"cut"}],)";
+    QTest::newRow("edge to nowhere")
+        << two + R"("edges":[{"from":1,"to":9,"port":0}]})" << u"edge 1: there is no node 9"_qs;
+    QTest::newRow("edge port") << two + R"("edges":[{"from":1,"to":2,"port":1}]})"
+                               << u"no input 2"_qs;
+    QTest::newRow("edge fields") << two + R"("edges":[{"from":1,"to":2}]})" << u"edge 1 needs"_qs;
+    QTest::newRow("cycle")
+        << two + R"("edges":[{"from":1,"to":2,"port":0},{"from":2,"to":1,"port":0}]})"
+        << u"edge 2: connecting node 2 (cut) to node 1 (mirror) would make a cycle"_qs;
+    QTest::newRow("two outputs")
+        << head + R"("nodes":[{"id":1,"kind":"output"},{"id":2,"kind":"output"}],"edges":[]})"
+        << u"already has an Output"_qs;
+}
+
+void TestGraph::jsonProblemsAreNamed()
+{
+    QFETCH(QByteArray, json);
+    QFETCH(QString, message);
+    const QJsonDocument doc = QJsonDocument::fromJson(json);
+    QVERIFY2(doc.isObject(), json.constData());
+    const Result<MotionGraph> read = GraphJson::read(doc.object());
+    QVERIFY(!read);
+    QVERIFY2(read.error().contains(message), qPrintable(read.error()));
+    QVERIFY(read.error().startsWith(u"graph: "_qs));
+}
+
+void TestGraph::clipCacheReadsEachFileOnce()
+{
+    const QString walk = test::dataFile(kWalk);
+    MS_REQUIRE_DATA(walk);
+    ClipCache cache(QFileInfo(walk).absolutePath());
+    MotionGraph graph(cache.loader());
+    const QString name = QFileInfo(walk).fileName();
+    const int a = add(graph, NodeKind::Clip, {{u"path"_qs, name}, {u"out"_qs, 40}});
+    const int b = add(graph, NodeKind::Clip, {{u"path"_qs, walk}, {u"in"_qs, 41}});
+    const int join = add(graph, NodeKind::Concatenate, {{u"blends"_qs, QVariantList{0}}});
+    wire(graph, a, join, 0);
+    wire(graph, b, join, 1);
+    const GraphEvaluation e = graph.evaluate(join);
+    QVERIFY2(e.ok(), qPrintable(e.error));
+    QCOMPARE(cache.filesRead(), 1); // a relative and an absolute path to one file
+    QCOMPARE(e.result->motion.frameCount(), m_library.motions[name].frameCount());
+    const Result<Motion> noTake = cache.load(name, 3);
+    QVERIFY2(!noTake && noTake.error().contains(u"no take 4"_qs), qPrintable(noTake.error()));
+    QVERIFY(!cache.load(u"nowhere.bvh"_qs, 0));
+    cache.forget(name);
+    QVERIFY(cache.load(name, 0));
+    QCOMPARE(cache.filesRead(), 2);
+}
+
+QTEST_GUILESS_MAIN(TestGraph)
+#include "test_graph.moc"
