@@ -15,6 +15,8 @@ add_executable(motionsketch-cli
     cli/IndexCommand.cpp
     cli/SearchCommand.cpp
     cli/RecognizeCommand.cpp
+    cli/SketchInput.h cli/SketchInput.cpp
+    cli/ComposeCommand.cpp
 )
 target_link_libraries(motionsketch-cli PRIVATE motionsketch_core motionsketch_warnings)
 target_compile_definitions(motionsketch-cli PRIVATE MOTIONSKETCH_VERSION="${PROJECT_VERSION}")

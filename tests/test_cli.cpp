@@ -1,35 +1,20 @@
 // motionsketch-cli as a user and a pipeline script run it: JSON out, one-line errors, exit codes.
 
+#include "CliRun.h"
 #include "TestData.h"
 #include "io/BvhWriter.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
 using namespace ms;
 
 namespace {
-struct Run
-{
-    int status = -1;
-    QByteArray out, err;
-};
-
-Run cli(const QStringList &args)
-{
-    QProcess p;
-    p.start(QStringLiteral(MOTIONSKETCH_CLI_PATH), args);
-    p.waitForFinished(120000);
-    Run r;
-    r.status = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-}
+using Run = test::CliRun;
+constexpr auto cli = test::runCli;
 } // namespace
 
 class TestCli : public QObject

@@ -1,6 +1,9 @@
 #include "cli/Cli.h"
 
+#include "io/MotionFile.h"
+
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QJsonDocument>
 
 #include <cstdio>
@@ -33,6 +36,14 @@ bool Cli::takeOption(QStringList &args, const QString &name, QString &value)
     return true;
 }
 
+QString Cli::exportProblem(const QString &path)
+{
+    if (MotionFile::exportSuffixes().contains(QFileInfo(path).suffix().toLower()))
+        return {};
+    return QCoreApplication::translate("Cli", "%1: cannot write this format (use %2)")
+        .arg(path, MotionFile::exportSuffixes().join(QStringLiteral(", ")));
+}
+
 int Cli::usage()
 {
     m_err << QCoreApplication::translate(
@@ -45,6 +56,8 @@ int Cli::usage()
                "  search --db DIR --example FILE --frames a,b,c   query by example poses\n"
                "        [--top K] [--spans N] [--exclude PATH]\n"
                "  recognize --sketch FILE [--db DIR]   stick figures and 3D readings per keyframe\n"
+               "  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb)   a new motion from the\n"
+               "        [--top K]        sketch: a clip per segment, blended one into the next\n"
                "  --version              print the version\n");
     m_err.flush();
     return 1;
@@ -74,6 +87,8 @@ int Cli::run(const QStringList &arguments)
         return search(args);
     if (verb == u"recognize" || verb == u"recognise")
         return recognize(args);
+    if (verb == u"compose")
+        return compose(args);
     return fail(
         QCoreApplication::translate("Cli", "unknown command \"%1\" (see --help)").arg(verb));
 }

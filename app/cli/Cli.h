@@ -20,9 +20,12 @@ public:
     int index(const QStringList &args);
     int search(const QStringList &args);
     int recognize(const QStringList &args);
+    int compose(const QStringList &args);
 
     // Removes "--name value" from args into value; false when the value is missing.
     static bool takeOption(QStringList &args, const QString &name, QString &value);
+    // Why a motion cannot be written to path (a format no exporter writes), or empty.
+    static QString exportProblem(const QString &path);
 
     // Helpers shared by the commands.
     int fail(const QString &message);

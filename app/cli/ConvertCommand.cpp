@@ -4,7 +4,6 @@
 #include "motion/Resample.h"
 
 #include <QCoreApplication>
-#include <QFileInfo>
 
 namespace ms {
 
@@ -25,9 +24,8 @@ int Cli::convert(const QStringList &arguments)
     if (args.size() != 2)
         return fail(QCoreApplication::translate("Cli", "convert takes IN and OUT"));
     const QString in = args[0], outPath = args[1];
-    if (!MotionFile::exportSuffixes().contains(QFileInfo(outPath).suffix().toLower()))
-        return fail(QCoreApplication::translate("Cli", "%1: cannot write this format (use %2)")
-                        .arg(outPath, MotionFile::exportSuffixes().join(QStringLiteral(", "))));
+    if (const QString why = exportProblem(outPath); !why.isEmpty())
+        return fail(why);
 
     Result<std::vector<Motion>> motions = MotionFile::load(in);
     if (!motions)

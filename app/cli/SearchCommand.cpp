@@ -1,10 +1,9 @@
 #include "cli/Cli.h"
+#include "cli/SketchInput.h"
 
 #include "database/MotionDatabase.h"
 #include "io/MotionFile.h"
 #include "search/SearchEngine.h"
-#include "sketch/SketchFile.h"
-#include "sketch/SketchQuery.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -65,33 +64,11 @@ int Cli::search(const QStringList &arguments)
             queries.push_back(std::move(*query));
         }
     } else {
-        const Result<Sketch> drawing = SketchFile::read(sketch);
-        if (!drawing)
-            return fail(drawing.error());
-        if (!db->hasPoses())
-            return fail(
-                QCoreApplication::translate(
-                    "Cli", "the index of %1 holds no poses to read sketches with; run index again")
-                    .arg(folder));
-        const PoseLifter lifter(*db);
-        std::vector<KeyframeReading> readings;
-        Result<std::vector<Query>> fromSketch =
-            SketchQuery::queries(*drawing, lifter, {}, &readings);
-        for (size_t k = 0; k < readings.size(); ++k)
-            if (readings[k].hypotheses.empty())
-                err() << QCoreApplication::translate("Cli", "keyframe %1 left out: %2\n")
-                             .arg(k + 1)
-                             .arg(readings[k].reason);
-        err().flush();
-        if (!fromSketch)
-            return fail(QStringLiteral("%1: %2").arg(sketch, fromSketch.error()));
-        queries = std::move(*fromSketch);
-        for (const std::vector<int> &segment : drawing->effectiveSegments()) {
-            segments.emplace_back();
-            for (int k : segment)
-                if (k >= 0 && k < int(readings.size()) && !readings[size_t(k)].hypotheses.empty())
-                    segments.back().push_back(k);
-        }
+        Result<SketchInput> input = SketchInput::read(sketch, *db, err());
+        if (!input)
+            return fail(input.error());
+        queries = std::move(input->queries);
+        segments = std::move(input->segments);
     }
     // Paths are given as the user sees them; the database speaks relative to its folder.
     const QDir root(db->folder());

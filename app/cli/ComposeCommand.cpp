@@ -1,0 +1,124 @@
+#include "cli/Cli.h"
+#include "cli/SketchInput.h"
+
+#include "database/MotionDatabase.h"
+#include "graph/AutoComposer.h"
+#include "io/MotionFile.h"
+#include "search/SearchEngine.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QJsonArray>
+
+namespace ms {
+
+namespace {
+
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("Cli", text);
+}
+
+void printText(QTextStream &out, const Composition &composition)
+{
+    for (size_t s = 0; s < composition.segments.size(); ++s) {
+        const SegmentChoice &c = composition.segments[s];
+        out << tr("segment %1: %2%3, result %4, cost %5, matched frames %6-%7, plays %8-%9\n")
+                   .arg(s + 1)
+                   .arg(c.path, c.label.isEmpty() ? QString() : u" ["_qs + c.label + u']')
+                   .arg(c.candidate + 1)
+                   .arg(c.result.cost, 0, 'f', 4)
+                   .arg(c.result.startFrame)
+                   .arg(c.result.endFrame)
+                   .arg(c.first)
+                   .arg(c.last);
+        if (s + 1 >= composition.segments.size())
+            continue;
+        const JunctionChoice &j = composition.junctions[s];
+        out << tr("  then a blend of %1 frames%2: largest jump %3 (the clips' own largest step "
+                  "%4, a hard cut's %5), foot sliding %6 per frame\n")
+                   .arg(j.blendFrames)
+                   .arg(j.continuous ? QString() : tr(" (not continuous)"))
+                   .arg(j.quality.largestJump, 0, 'f', 2)
+                   .arg(j.ownStep, 0, 'f', 2)
+                   .arg(j.hardCutJump, 0, 'f', 2)
+                   .arg(j.quality.footSlidingPerFrame, 0, 'f', 2);
+    }
+}
+
+} // namespace
+
+int Cli::compose(const QStringList &arguments)
+{
+    QStringList args = arguments;
+    QString folder, catalog, sketch, outPath, topText;
+    if (!takeOption(args, u"--db"_qs, folder) || !takeOption(args, u"--catalog"_qs, catalog) ||
+        !takeOption(args, u"--sketch"_qs, sketch) || !takeOption(args, u"--out"_qs, outPath) ||
+        !takeOption(args, u"--top"_qs, topText))
+        return fail(tr("an option is missing its value"));
+    if (folder.isEmpty() || sketch.isEmpty() || outPath.isEmpty() || !args.isEmpty())
+        return fail(tr("usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] "
+                       "[--catalog FILE]"));
+    AutoComposeOptions options;
+    bool ok = true;
+    if (!topText.isEmpty() && ((options.top = topText.toInt(&ok)) < 1 || !ok))
+        return fail(tr("--top takes a positive number"));
+    if (const QString why = exportProblem(outPath); !why.isEmpty())
+        return fail(why);
+
+    const Result<MotionDatabase> db = MotionDatabase::open(folder, catalog);
+    if (!db)
+        return fail(db.error());
+    const Result<SketchInput> input = SketchInput::read(sketch, *db, err());
+    if (!input)
+        return fail(input.error());
+
+    QElapsedTimer timer;
+    timer.start();
+    SearchOptions search;
+    search.top = options.top;
+    std::vector<std::vector<SearchResult>> results;
+    for (const Query &query : input->queries)
+        results.push_back(SearchEngine::search(*db, query, search));
+    const double searchMs = timer.nsecsElapsed() * 1e-6;
+    ClipCache clips(db->folder());
+    Result<Composition> composition = AutoComposer::compose(*db, results, clips.loader(), options);
+    if (!composition)
+        return fail(composition.error());
+    const double composeMs = timer.nsecsElapsed() * 1e-6 - searchMs;
+    Motion motion = composition->motion->motion;
+    motion.setName(QFileInfo(outPath).completeBaseName());
+    if (const Status saved = MotionFile::save(motion, outPath); !saved)
+        return fail(saved.error());
+
+    if (json()) {
+        QJsonObject o = composition->toJson();
+        QJsonArray segments = o[u"segments"_qs].toArray();
+        for (qsizetype s = 0; s < segments.size(); ++s) {
+            QJsonObject segment = segments[s].toObject();
+            QJsonArray keyframes;
+            for (const int k : input->segments[size_t(s)])
+                keyframes.append(k);
+            segment[u"keyframes"_qs] = keyframes;
+            segments[s] = segment;
+        }
+        o[u"segments"_qs] = segments;
+        o[u"output"_qs] = outPath;
+        o[u"search_ms"_qs] = searchMs;
+        o[u"compose_ms"_qs] = composeMs;
+        printJson(o);
+        return 0;
+    }
+    printText(out(), *composition);
+    out() << tr("wrote %1: %2 frames at %3 fps (search %4 ms, composition %5 ms)\n")
+                 .arg(outPath)
+                 .arg(motion.frameCount())
+                 .arg(motion.fps())
+                 .arg(searchMs, 0, 'f', 1)
+                 .arg(composeMs, 0, 'f', 1);
+    out().flush();
+    return 0;
+}
+
+} // namespace ms

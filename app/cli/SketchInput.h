@@ -1,0 +1,26 @@
+#pragma once
+
+#include "Result.h"
+#include "search/Query.h"
+
+#include <QString>
+#include <QTextStream>
+
+#include <vector>
+
+namespace ms {
+
+class MotionDatabase;
+
+// A sketch file read as the search reads it: one query per segment and the keyframes each
+// kept (a keyframe that could not be read is left out, with a line on `log` saying why).
+struct SketchInput
+{
+    std::vector<Query> queries;
+    std::vector<std::vector<int>> segments;
+
+    static Result<SketchInput> read(const QString &path, const MotionDatabase &database,
+                                    QTextStream &log);
+};
+
+} // namespace ms
