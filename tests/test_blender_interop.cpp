@@ -1,6 +1,7 @@
 // Exported files opened by an independent reader: Blender, as animators have it. Runs when
 // `blender` is installed (scripts/setup.sh --interop, which CI uses) and skips otherwise.
 
+#include "CliRun.h"
 #include "TestData.h"
 #include "io/MotionFile.h"
 #include "motion/ForwardKinematics.h"
@@ -14,6 +15,31 @@
 #include <QTest>
 
 using namespace ms;
+
+namespace {
+
+// The paper's scenario as motionsketch-cli composes it: a walk, then a punch, from the Bandai
+// data, through an index of this test's own.
+Result<Motion> composedWalkThenPunch(const QString &folder, bool *missing)
+{
+    const QString bandai = test::bandaiFolder();
+    *missing = bandai.isEmpty();
+    if (*missing)
+        return Result<Motion>::failure(u"no data"_qs);
+    const QString catalog = folder + u"/bandai.sqlite"_qs, out = folder + u"/composed.bvh"_qs;
+    const test::CliRun index =
+        test::runCli({u"index"_qs, u"--db"_qs, bandai, u"--catalog"_qs, catalog,
+                      u"--label-pattern"_qs, u"^dataset-\\d+_(?<label>[^_]+)_"_qs});
+    const test::CliRun composed = test::runCli(
+        {u"compose"_qs, u"--db"_qs, bandai, u"--catalog"_qs, catalog, u"--sketch"_qs,
+         QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/sketches/walk_then_punch.json"),
+         u"--out"_qs, out});
+    if (index.status != 0 || composed.status != 0)
+        return Result<Motion>::failure(QString::fromUtf8(index.err + composed.err));
+    return MotionFile::loadFirst(out);
+}
+
+} // namespace
 
 class TestBlenderInterop : public QObject
 {
@@ -46,6 +72,7 @@ void TestBlenderInterop::opensInBlender_data()
             << u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-2/data/dataset-2_walk_normal_001.bvh"_qs
             << QString::fromLatin1(suffix);
     }
+    QTest::addRow("walk then punch composed -> bvh") << u"composed"_qs << u"bvh"_qs;
 }
 
 void TestBlenderInterop::opensInBlender()
@@ -53,7 +80,9 @@ void TestBlenderInterop::opensInBlender()
     QFETCH(QString, source);
     QFETCH(QString, suffix);
     bool missing = false;
-    Result<Motion> loaded = test::sampleMotion(source, &missing);
+    QTemporaryDir sources;
+    Result<Motion> loaded = source == u"composed" ? composedWalkThenPunch(sources.path(), &missing)
+                                                  : test::sampleMotion(source, &missing);
     if (missing)
         QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
     QVERIFY2(loaded.ok(), qPrintable(loaded.error()));
