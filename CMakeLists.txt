@@ -43,6 +43,7 @@ endif()
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)
+include(packaging/Packaging.cmake)
 
 if(MOTIONSKETCH_BUILD_TESTS)
     enable_testing()

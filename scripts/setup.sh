@@ -13,6 +13,7 @@ packages=(
     libgl-dev libgl1-mesa-dri libglx-mesa0
     libassimp-dev libeigen3-dev libxxhash-dev
     xvfb xauth xz-utils
+    librsvg2-bin dpkg-dev file desktop-file-utils appstream shared-mime-info
 )
 if [[ " $* " == *" --interop "* ]]; then
     packages+=(blender python3-numpy)
