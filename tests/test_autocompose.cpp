@@ -187,6 +187,12 @@ void TestAutoCompose::skeletonsThatCannotFollowAreAvoided()
     const Result<Composition> c = AutoComposer::compose(m_small, candidates, m_files.loader());
     QVERIFY2(c.ok(), qPrintable(c.error()));
     QCOMPARE(c->segments[0].result.motion, 0);
+    AutoComposeOptions searchOnly;
+    searchOnly.transitionWeight = 0; // even when junctions cost nothing
+    const Result<Composition> unweighted =
+        AutoComposer::compose(m_small, candidates, m_files.loader(), searchOnly);
+    QVERIFY2(unweighted.ok(), qPrintable(unweighted.error()));
+    QCOMPARE(unweighted->segments[0].result.motion, 0);
     const Result<Composition> none = AutoComposer::compose(
         m_small, {{result(cmu, 0.05, 40, 120)}, {result(3, 0.1, 120, 150)}}, m_files.loader());
     QVERIFY(!none);

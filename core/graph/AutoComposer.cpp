@@ -148,9 +148,12 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
             double cheapest = kImpossible;
             int from = -1;
             for (size_t p = 0; p < pool[s - 1].size(); ++p) {
-                const double cost =
-                    best[s - 1][p] + options.transitionWeight *
-                                         junctionCost(pool[s - 1][p], pool[s][c], &parts[s][p][c]);
+                // Tested apart from the weight: with λ = 0 an impossible junction would weigh
+                // 0 · ∞, which is no number at all.
+                const double junction = junctionCost(pool[s - 1][p], pool[s][c], &parts[s][p][c]);
+                if (junction == kImpossible)
+                    continue;
+                const double cost = best[s - 1][p] + options.transitionWeight * junction;
                 if (cost < cheapest) {
                     cheapest = cost;
                     from = int(p);
