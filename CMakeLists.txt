@@ -40,6 +40,7 @@ if(MOTIONSKETCH_FUZZ)
     add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+include(GNUInstallDirs)  # install folders for app/ and packaging/
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)

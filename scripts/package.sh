@@ -153,6 +153,7 @@ desktop-file-validate "$desktop" || fail "desktop-file-validate $app_id.desktop"
 say "desktop-file-validate: ok"
 appstreamcli validate --no-net --no-color "$sysroot/usr/share/metainfo/$app_id.metainfo.xml" ||
     fail "appstreamcli validate $app_id.metainfo.xml"
+say "appstreamcli validate --no-net: ok"
 
 # The MIME types compile into a database, and the desktop entry's types are the ones defined.
 mkdir -p "$tmp/mime/packages"
