@@ -17,10 +17,23 @@ add_executable(motionsketch-cli
     cli/RecognizeCommand.cpp
     cli/SketchInput.h cli/SketchInput.cpp
     cli/ComposeCommand.cpp
+    cli/DemoCommand.cpp
 )
 target_link_libraries(motionsketch-cli PRIVATE motionsketch_core motionsketch_warnings)
 target_compile_definitions(motionsketch-cli PRIVATE MOTIONSKETCH_VERSION="${PROJECT_VERSION}")
 
 install(TARGETS motionsketch motionsketch-cli RUNTIME DESTINATION bin)
+
+# The demo library is made by the project's own code at build time (nothing fetched is
+# shipped): build/demo-library, installed as share/motionsketch/demo-library, which is where
+# the app looks for it beside its executable.
+set(MOTIONSKETCH_DEMO_DIR ${CMAKE_BINARY_DIR}/demo-library CACHE INTERNAL "the demo library")
+add_custom_command(OUTPUT ${MOTIONSKETCH_DEMO_DIR}/walk_normal.bvh
+    COMMAND motionsketch-cli demo-library ${MOTIONSKETCH_DEMO_DIR}
+    DEPENDS motionsketch-cli
+    COMMENT "Making the demo motion library")
+add_custom_target(demo_library ALL DEPENDS ${MOTIONSKETCH_DEMO_DIR}/walk_normal.bvh)
+install(DIRECTORY ${MOTIONSKETCH_DEMO_DIR}/ DESTINATION share/motionsketch/demo-library
+    FILES_MATCHING PATTERN "*.bvh" PATTERN "*.json")
 target_include_directories(motionsketch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(motionsketch-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -38,6 +38,9 @@ add_library(motionsketch_core STATIC
     sketch/SketchRecogniser.h sketch/SketchRecogniser.cpp
     sketch/PoseLifter.h sketch/PoseLifter.cpp
     sketch/SketchQuery.h sketch/SketchQuery.cpp
+    demo/Puppet.h demo/Puppet.cpp
+    demo/DemoPerformances.h demo/DemoPerformances.cpp
+    demo/DemoLibrary.h demo/DemoLibrary.cpp
     compose/MotionCut.h compose/MotionCut.cpp
     compose/MotionAlign.h compose/MotionAlign.cpp
     compose/MotionBlend.h compose/MotionBlend.cpp

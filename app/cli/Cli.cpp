@@ -58,6 +58,7 @@ int Cli::usage()
                "  recognize --sketch FILE [--db DIR]   stick figures and 3D readings per keyframe\n"
                "  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb)   a new motion from the\n"
                "        [--top K]        sketch: a clip per segment, blended one into the next\n"
+               "  demo-library DIR       write the built-in demo motions (BVH, labelled) to DIR\n"
                "  --version              print the version\n");
     m_err.flush();
     return 1;
@@ -89,6 +90,8 @@ int Cli::run(const QStringList &arguments)
         return recognize(args);
     if (verb == u"compose")
         return compose(args);
+    if (verb == u"demo-library")
+        return demoLibrary(args);
     return fail(
         QCoreApplication::translate("Cli", "unknown command \"%1\" (see --help)").arg(verb));
 }
