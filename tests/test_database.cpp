@@ -53,6 +53,7 @@ private slots:
     void severalDatabasesOpenAtOnce();
     void killedIndexerIsCompletedByTheNextRun();
     void cancelledIndexKeepsWhatItStored();
+    void relativeFolderIndexes();
 
 private:
     IndexOptions options() const;
@@ -353,6 +354,28 @@ void TestDatabase::cancelledIndexKeepsWhatItStored()
     QVERIFY(!resumed->cancelled);
     QCOMPARE(resumed->unchanged, stopped->read);
     QCOMPARE(resumed->motions, 3076);
+}
+
+void TestDatabase::relativeFolderIndexes()
+{
+    // A folder given relative to the working folder (motionsketch-cli index --db lib) reads
+    // the same files as its absolute path.
+    QTemporaryDir dir;
+    QVERIFY(QDir(dir.path()).mkpath(u"lib/sub"_qs));
+    QVERIFY(BvhWriter::writeFile(test::syntheticWalk(60, 30), dir.filePath(u"lib/sub/take.bvh"_qs))
+                .ok());
+    const QString previous = QDir::currentPath();
+    QVERIFY(QDir::setCurrent(dir.path()));
+    const QStringList files = MotionIndexer::motionFiles(u"lib"_qs);
+    IndexOptions o;
+    o.catalogPath = dir.filePath(u"catalog.sqlite"_qs);
+    const Result<IndexSummary> s = MotionIndexer::index(u"lib"_qs, o);
+    QDir::setCurrent(previous);
+    QCOMPARE(files, QStringList{u"sub/take.bvh"_qs});
+    QVERIFY2(s.ok(), qPrintable(s.error()));
+    QCOMPARE(s->read, 1);
+    for (const auto &[path, reason] : s->failures)
+        QFAIL(qPrintable(path + u": "_qs + reason));
 }
 
 QTEST_GUILESS_MAIN(TestDatabase)

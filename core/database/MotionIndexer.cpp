@@ -119,11 +119,14 @@ QJsonObject IndexSummary::toJson() const
 QStringList MotionIndexer::motionFiles(const QString &folder)
 {
     QStringList files;
-    const QDir root(folder);
+    // Absolute, or a relative folder's files would come out relative to the working folder
+    // and then be looked for inside the folder.
+    const QString absolute = QFileInfo(folder).absoluteFilePath();
+    const QDir root(absolute);
     QStringList patterns;
     for (const QString &suffix : MotionFile::importSuffixes())
         patterns << u"*."_qs + suffix << u"*."_qs + suffix.toUpper();
-    QDirIterator it(folder, patterns, QDir::Files | QDir::Readable, QDirIterator::Subdirectories);
+    QDirIterator it(absolute, patterns, QDir::Files | QDir::Readable, QDirIterator::Subdirectories);
     while (it.hasNext()) {
         const QString relative = root.relativeFilePath(it.next());
         if (!relative.startsWith(u".motionsketch/"_qs))
