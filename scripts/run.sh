@@ -7,13 +7,19 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh"
 build=${MOTIONSKETCH_BUILD_DIR:-$root/build}
 if [ -z "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
-    echo "run: there is no display here, so the window cannot open. The command-line tool works:" >&2
-    "$build/app/motionsketch-cli" --help || true
-    sample="$root/../shared/data/assimp-samples/01_01.bvh"
-    if [ -f "$sample" ]; then
-        echo "run: for example, motionsketch-cli info $sample" >&2
-        "$build/app/motionsketch-cli" info "$sample"
-    fi
+    # No window here: show what the app does, headless, on the built-in demo library.
+    cli="$build/app/motionsketch-cli"
+    demo="$build/demo-library"
+    sketch="$root/tests/data/sketches/walk_then_punch.json"
+    out="${MOTIONSKETCH_DEMO_OUT:-$build/demo-output}"
+    echo "run: there is no display here, so the window cannot open; running the headless demo." >&2
+    echo "run: the sample sketch (a walk, then a punch) searched over the demo library:" >&2
+    "$cli" index --db "$demo" >/dev/null
+    "$cli" search --db "$demo" --sketch "$sketch" --top 5
+    mkdir -p "$out"
+    echo "run: composed into one motion (a clip per segment, blended):" >&2
+    "$cli" compose --db "$demo" --sketch "$sketch" --out "$out/walk_then_punch.bvh"
+    echo "run: wrote $out/walk_then_punch.bvh; open it in Blender, Maya or MotionBuilder." >&2
     exit 0
 fi
 exec "$build/app/motionsketch" "$@"
