@@ -9,6 +9,9 @@
 #include <algorithm>
 #include <atomic>
 #include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
 
 namespace ms {
 
@@ -17,6 +20,23 @@ namespace {
 // Rows of distances computed in one pass: a few hundred keyframes stay in the L1/L2 cache
 // between computing them and matching them.
 constexpr int kRunRows = 512;
+
+// The search's own pools, one per thread count, kept between searches: starting threads for
+// every search costs about a millisecond, a fifth of a search over a million keyframes. Not
+// the global pool, whose threads run the searches themselves (LiveSearch) and would wait on
+// their own blocks.
+QThreadPool *poolOf(int threads)
+{
+    static std::mutex mutex;
+    static std::map<int, std::unique_ptr<QThreadPool>> pools;
+    const std::lock_guard lock(mutex);
+    std::unique_ptr<QThreadPool> &pool = pools[threads];
+    if (!pool) {
+        pool = std::make_unique<QThreadPool>();
+        pool->setMaxThreadCount(threads);
+    }
+    return pool.get();
+}
 
 bool cheaper(const SearchResult &a, const SearchResult &b)
 {
@@ -162,10 +182,15 @@ std::vector<SearchResult> SearchEngine::search(const MotionDatabase &db, const Q
         }
         return best;
     };
-    QThreadPool pool;
-    pool.setMaxThreadCount(threads);
-    const QList<std::vector<SearchResult>> parts =
-        QtConcurrent::blockingMapped<QList<std::vector<SearchResult>>>(&pool, blocks, scoreBlock);
+    QList<std::vector<SearchResult>> parts;
+    if (threads == 1) {
+        // A small database: on the calling thread, no thread to start or wake.
+        for (const std::pair<int, int> &block : blocks)
+            parts.append(scoreBlock(block));
+    } else {
+        parts = QtConcurrent::blockingMapped<QList<std::vector<SearchResult>>>(poolOf(threads),
+                                                                               blocks, scoreBlock);
+    }
     if (cancel && cancel->load())
         return {};
     std::vector<SearchResult> all;
