@@ -3,6 +3,10 @@ add_executable(motionsketch
     gui/MainWindow.h gui/MainWindow.cpp
     gui/TransportBar.h gui/TransportBar.cpp
     gui/SketchSearch.h gui/SketchSearch.cpp
+    gui/AppSettings.h gui/AppSettings.cpp
+    gui/RecentDatabases.h gui/RecentDatabases.cpp
+    gui/SettingsDialog.h gui/SettingsDialog.cpp
+    gui/ShortcutsDialog.h gui/ShortcutsDialog.cpp
 )
 target_link_libraries(motionsketch PRIVATE motionsketch_widgets motionsketch_warnings)
 target_compile_definitions(motionsketch PRIVATE MOTIONSKETCH_VERSION="${PROJECT_VERSION}")

@@ -49,6 +49,16 @@ add_library(motionsketch_core STATIC
     compose/MotionSpeed.h compose/MotionSpeed.cpp
     compose/Retarget.h compose/Retarget.cpp
     compose/TransitionQuality.h compose/TransitionQuality.cpp
+    models/ModelRoles.h
+    models/FrameNumbering.h models/FrameNumbering.cpp
+    models/FrameReference.h models/FrameReference.cpp
+    models/MotionBelt.h models/MotionBelt.cpp
+    models/PoseKeyframe.h models/PoseKeyframe.cpp
+    models/ClipTableModel.h models/ClipTableModel.cpp
+    models/MotionLibraryModel.h models/MotionLibraryModel.cpp
+    models/SearchResultsModel.h models/SearchResultsModel.cpp
+    models/SegmentsModel.h models/SegmentsModel.cpp
+    models/ClipFilterModel.h models/ClipFilterModel.cpp
     compose/TransitionCost.h compose/TransitionCost.cpp
     graph/GraphNode.h graph/GraphNode.cpp
     graph/ClipLoader.h graph/ClipLoader.cpp

@@ -34,7 +34,9 @@ motionsketch_test(test_cli)
 motionsketch_test(test_mainwindow WIDGETS)
 target_sources(test_mainwindow PRIVATE
     ${PROJECT_SOURCE_DIR}/app/gui/MainWindow.cpp ${PROJECT_SOURCE_DIR}/app/gui/TransportBar.cpp
-    ${PROJECT_SOURCE_DIR}/app/gui/SketchSearch.cpp)
+    ${PROJECT_SOURCE_DIR}/app/gui/SketchSearch.cpp ${PROJECT_SOURCE_DIR}/app/gui/AppSettings.cpp
+    ${PROJECT_SOURCE_DIR}/app/gui/RecentDatabases.cpp ${PROJECT_SOURCE_DIR}/app/gui/SettingsDialog.cpp
+    ${PROJECT_SOURCE_DIR}/app/gui/ShortcutsDialog.cpp)
 target_include_directories(test_mainwindow PRIVATE ${PROJECT_SOURCE_DIR}/app)
 add_dependencies(test_cli motionsketch-cli)
 add_dependencies(test_blender_interop motionsketch-cli)
@@ -55,6 +57,7 @@ motionsketch_test(test_sketchcanvas WIDGETS)
 motionsketch_test(test_motionbelt WIDGETS)
 motionsketch_test(test_compose)
 motionsketch_test(test_demo)
+motionsketch_test(test_models)
 motionsketch_test(test_graph)
 motionsketch_test(test_autocompose)
 add_dependencies(test_autocompose motionsketch-cli)

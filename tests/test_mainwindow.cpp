@@ -1,25 +1,47 @@
 // The main window as an animator uses it: open a file, play it, see it, survive a bad file.
 
+#include "ClipListView.h"
+#include "DatabaseBrowser.h"
 #include "MotionBeltDelegate.h"
 #include "MotionBeltWidget.h"
 #include "SkeletonView.h"
+#include "SketchCanvas.h"
 #include "StoryboardPanel.h"
 #include "TestData.h"
+#include "database/MotionDatabase.h"
+#include "gui/AppSettings.h"
 #include "gui/MainWindow.h"
+#include "gui/RecentDatabases.h"
+#include "gui/SettingsDialog.h"
+#include "gui/ShortcutsDialog.h"
 #include "gui/SketchSearch.h"
 #include "io/BvhWriter.h"
+#include "models/ClipFilterModel.h"
+#include "models/FrameNumbering.h"
+#include "models/ModelRoles.h"
+#include "models/MotionLibraryModel.h"
+#include "models/SearchResultsModel.h"
+#include "models/SegmentsModel.h"
 #include "playback/Playback.h"
 
 #include <QApplication>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
-#include <QListWidget>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QMimeData>
+#include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStatusBar>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QUndoGroup>
 
 using namespace ms;
 
@@ -34,14 +56,30 @@ private slots:
     void playbackStopsAtTheEndWithoutLoop();
     void sketchIsSearchedPerSegment();
     void motionBeltFollowsAndScrubsPlayback();
+    void browserListsFiltersAndPreviews();
+    void droppedFrameBecomesASearchedKeyframe();
+    void viewMenuTogglesDocksAndLayoutIsRestored();
+    void recentDatabasesListUpdates();
+    void settingsPersistAndApply();
 
 private:
+    // A small Bandai library (every punch, some walks, runs and waves), or empty without data.
+    QString bandaiLibrary();
+    // Synthetic walks in a folder of their own: a database without the data.
+    QString syntheticLibrary();
+    QAction *menuAction(const MainWindow &window, const QString &text) const;
+
     QTemporaryDir m_dir;
     QString m_walk;
+    QTemporaryDir m_bandai;
+    bool m_bandaiCopied = false;
 };
 
 void TestMainWindow::initTestCase()
 {
+    // Settings of this run only: no window layout, database or recent list of an earlier one.
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_dir.filePath(u"settings"_qs));
     QCoreApplication::setOrganizationName(u"MotionSketchTest"_qs);
     m_walk = m_dir.filePath(u"walk.bvh"_qs);
     QVERIFY(BvhWriter::writeFile(test::syntheticWalk(60, 30), m_walk).ok());
@@ -124,52 +162,47 @@ void TestMainWindow::playbackStopsAtTheEndWithoutLoop()
 // searched as the window searches (in the background, a list per segment, Motion Belts).
 void TestMainWindow::sketchIsSearchedPerSegment()
 {
-    const QStringList bandai = test::bandaiFiles();
-    if (bandai.isEmpty())
-        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
-    // A small library: every punch, and walks and runs to tell them from.
-    QTemporaryDir library;
-    int copied = 0;
-    for (const QString &file : bandai) {
-        const QString name = QFileInfo(file).fileName();
-        const bool wanted = name.contains(u"_punch_"_qs) ||
-                            (name.startsWith(u"dataset-2_walk_"_qs) && copied % 3 == 0) ||
-                            (name.startsWith(u"dataset-2_run_"_qs) && copied % 3 == 1) ||
-                            name.startsWith(u"dataset-2_wave-both-hands_"_qs);
-        ++copied;
-        if (wanted)
-            QVERIFY(QFile::copy(file, library.filePath(name)));
-    }
+    const QString library = bandaiLibrary();
+    MS_REQUIRE_DATA(library);
     MainWindow window;
     window.show();
-    QVERIFY(window.openDatabase(library.path()));
+    QVERIFY(window.openDatabase(library));
     QVERIFY(window.openSketch(
         QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/sketches/walk_then_punch.json")));
     QCOMPARE(window.storyboard()->sketch().keyframes.size(), size_t(5));
     QCOMPARE(window.storyboard()->sketch().segments,
              (std::vector<std::vector<int>>{{0, 1, 2}, {3, 4}}));
     QTRY_COMPARE_WITH_TIMEOUT(window.sketchSearch()->segmentCount(), 2, 10000);
-    auto *segments = window.findChild<QComboBox *>();
+    QComboBox *segments = nullptr;
+    for (QComboBox *combo : window.findChildren<QComboBox *>())
+        if (combo->model() == window.segments())
+            segments = combo;
     QVERIFY(segments);
     QCOMPARE(segments->count(), 2);
-    QTRY_VERIFY_WITH_TIMEOUT(window.results()->count() > 0, 20000);
-    QVERIFY(window.results()->item(0)->data(Qt::UserRole).canConvert<MotionBelt>());
-    const MotionBelt belt = window.results()->item(0)->data(Qt::UserRole).value<MotionBelt>();
+    SearchResultsModel *results = window.resultsModel();
+    QCOMPARE(window.results()->model(), results);
+    QTRY_VERIFY_WITH_TIMEOUT(results->rowCount() > 0, 20000);
+    QVERIFY(results->index(0, 0).data(BeltRole).canConvert<MotionBelt>());
+    const MotionBelt belt = results->index(0, 0).data(BeltRole).value<MotionBelt>();
     QVERIFY(!belt.poses.empty() && belt.poses.size() == belt.frames.size());
     QVERIFY(belt.spanStart >= 0 && belt.spanEnd >= belt.spanStart &&
             belt.spanEnd < belt.frameCount);
-    const QString walkTop = window.results()->item(0)->text();
+    const QString walkTop = results->index(0, 0).data(SummaryRole).toString();
     qInfo("segment 1, first result: %s", qPrintable(walkTop.section(u'\n', 0, 0)));
     QVERIFY2(walkTop.contains(u"_walk_"_qs) || walkTop.contains(u"_run_"_qs), qPrintable(walkTop));
     segments->setCurrentIndex(1);
-    QTRY_VERIFY_WITH_TIMEOUT(window.results()->count() > 0, 20000);
-    const QString punchTop = window.results()->item(0)->text();
+    QTRY_VERIFY_WITH_TIMEOUT(results->rowCount() > 0 &&
+                                 results->index(0, 0).data(SummaryRole).toString() != walkTop,
+                             20000);
+    const QString punchTop = results->index(0, SearchResultsModel::Name).data().toString();
     qInfo("segment 2, first result: %s", qPrintable(punchTop.section(u'\n', 0, 0)));
     QVERIFY2(punchTop.contains(u"_punch_"_qs), qPrintable(punchTop));
     // Choosing a result plays its matched span.
-    window.results()->setCurrentRow(0);
+    window.results()->setCurrentIndex(results->index(0, 0));
     QVERIFY(window.motion());
     QVERIFY(window.playback()->isPlaying());
+    QCOMPARE(window.playback()->frame(), results->result(0).startFrame);
+    QCOMPARE(window.motionBelt()->belt().spanStart, results->result(0).startFrame);
 }
 
 // The opened clip's Motion Belt: its keyframes arrive from the worker, its playhead is the
@@ -207,6 +240,336 @@ void TestMainWindow::motionBeltFollowsAndScrubsPlayback()
     QTRY_VERIFY_WITH_TIMEOUT(frames.count() >= 3, 5000);
     window.playback()->pause();
     QCOMPARE(belt->playhead(), window.playback()->frame());
+}
+
+QString TestMainWindow::bandaiLibrary()
+{
+    const QStringList bandai = test::bandaiFiles();
+    if (bandai.isEmpty())
+        return {};
+    if (!m_bandaiCopied) {
+        int copied = 0;
+        for (const QString &file : bandai) {
+            const QString name = QFileInfo(file).fileName();
+            const bool wanted = name.contains(u"_punch_"_qs) ||
+                                (name.startsWith(u"dataset-2_walk_"_qs) && copied % 3 == 0) ||
+                                (name.startsWith(u"dataset-2_run_"_qs) && copied % 3 == 1) ||
+                                name.startsWith(u"dataset-2_wave-both-hands_"_qs);
+            ++copied;
+            if (wanted && !QFile::copy(file, m_bandai.filePath(name)))
+                return {};
+        }
+        m_bandaiCopied = true;
+    }
+    return m_bandai.path();
+}
+
+QString TestMainWindow::syntheticLibrary()
+{
+    const QString folder = m_dir.filePath(u"synthetic-library"_qs);
+    QDir().mkpath(folder);
+    for (int frames : {40, 60, 90})
+        BvhWriter::writeFile(test::syntheticWalk(frames, 30),
+                             folder + u"/walk_%1.bvh"_qs.arg(frames));
+    return folder;
+}
+
+QAction *TestMainWindow::menuAction(const MainWindow &window, const QString &text) const
+{
+    for (QAction *action : window.findChildren<QAction *>())
+        if (action->text().remove(u'&') == text)
+            return action;
+    return nullptr;
+}
+
+// Every clip of the database in the browser, filtered by what is typed, sorted; choosing one
+// shows it in the 3D view and the belt dock.
+void TestMainWindow::browserListsFiltersAndPreviews()
+{
+    const QString library = bandaiLibrary();
+    MS_REQUIRE_DATA(library);
+    MainWindow window;
+    window.resize(1366, 768);
+    window.show();
+    QVERIFY(window.openDatabase(library));
+    const MotionDatabase *db = window.database();
+    QVERIFY(db && db->motionCount() > 10);
+    DatabaseBrowser *browser = window.browser();
+    ClipFilterModel *proxy = browser->proxy();
+    QCOMPARE(proxy->rowCount(), db->motionCount());
+    // Sorted by name by default.
+    for (int r = 1; r < proxy->rowCount(); ++r)
+        QVERIFY(proxy->index(r - 1, 0).data().toString().toLower() <=
+                proxy->index(r, 0).data().toString().toLower());
+    int punches = 0;
+    for (const DatabaseMotion &m : db->motions())
+        punches += m.path.contains(u"punch"_qs);
+    QVERIFY(punches > 0 && punches < db->motionCount());
+    QTest::keyClicks(browser->filterField(), u"punch"_qs);
+    QCOMPARE(proxy->rowCount(), punches);
+    browser->sortBy(2 /* duration */, Qt::DescendingOrder);
+    for (int r = 1; r < proxy->rowCount(); ++r)
+        QVERIFY(proxy->index(r - 1, 2).data(SortRole).toDouble() >=
+                proxy->index(r, 2).data(SortRole).toDouble());
+    // Rows are tall enough for their belt.
+    const QModelIndex first = proxy->index(0, 0);
+    QVERIFY(browser->view()->visualRect(first).height() >
+            browser->view()->beltDelegate()->beltHeight());
+
+    const int motion = first.data(MotionIndexRole).toInt();
+    const DatabaseMotion &clip = db->motion(motion);
+    browser->view()->setCurrentIndex(first);
+    QVERIFY(window.motion());
+    QCOMPARE(window.motion()->frameCount(), clip.frames);
+    QCOMPARE(window.motionBelt()->belt().frames, clip.keyframes);
+    QCOMPARE(window.motionBelt()->belt().spanStart, -1);
+    QVERIFY(window.playback()->isPlaying());
+    QVERIFY(window.windowTitle().contains(QFileInfo(clip.path).fileName()));
+    // The belt dock offers the clip's frames to drag: a thumbnail's is its key pose.
+    MotionBeltWidget *belt = window.motionBelt();
+    QTRY_VERIFY(belt->thumbnailRect(0).isValid());
+    int shown = int(clip.keyframes.size()) - 1; // a thumbnail shown at this zoom, not the first
+    while (shown > 0 && !belt->thumbnailRect(shown).isValid())
+        --shown;
+    QVERIFY(shown > 0);
+    const std::optional<FrameReference> dragged =
+        belt->frameReferenceAt(belt->thumbnailRect(shown).center());
+    QVERIFY(dragged);
+    QCOMPARE(dragged->frame, clip.keyframes[size_t(shown)]);
+    QCOMPARE(dragged->motion, clip.path);
+    QCOMPARE(dragged->database, db->folder());
+    // So does the browser's row: the key pose drawn nearest the cursor.
+    const QRectF area =
+        browser->view()->beltDelegate()->beltArea(browser->view()->visualRect(first));
+    const int k = int(clip.keyframes.size()) - 1;
+    const double x = area.left() + area.width() * clip.keyframes[size_t(k)] / (clip.frames - 1);
+    const std::optional<FrameReference> fromRow =
+        browser->view()->frameAt(QPoint(int(x) - 1, int(area.center().y())));
+    QVERIFY(fromRow);
+    QCOMPARE(fromRow->frame, clip.keyframes[size_t(k)]);
+    browser->filterField()->clear();
+    QCOMPARE(proxy->rowCount(), db->motionCount());
+}
+
+// Query by example: a frame dropped on the storyboard becomes a keyframe drawn as its stick
+// figure, with its joints placed, and is searched; its own clip is found.
+void TestMainWindow::droppedFrameBecomesASearchedKeyframe()
+{
+    const QString library = bandaiLibrary();
+    MS_REQUIRE_DATA(library);
+    MainWindow window;
+    window.show();
+    QVERIFY(window.openDatabase(library));
+    const MotionDatabase *db = window.database();
+    int punch = -1;
+    for (int m = 0; m < db->motionCount() && punch < 0; ++m)
+        if (db->motion(m).path.contains(u"_punch_"_qs) && db->motion(m).keyframes.size() > 6)
+            punch = m;
+    QVERIFY(punch >= 0);
+    const DatabaseMotion &clip = db->motion(punch);
+    const int frame = clip.keyframes[clip.keyframes.size() / 2];
+    StoryboardPanel *storyboard = window.storyboard();
+    QCOMPARE(storyboard->sketch().keyframes.size(), size_t(1));
+
+    std::unique_ptr<QMimeData> mime(FrameReference{db->folder(), clip.path, 0, frame}.toMimeData());
+    const QPoint at = storyboard->canvas()->geometry().center();
+    QDragEnterEvent enter(at, Qt::CopyAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(storyboard, &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(at, Qt::CopyAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(storyboard, &drop);
+    QVERIFY(drop.isAccepted());
+    // The empty first keyframe takes it.
+    QCOMPARE(storyboard->sketch().keyframes.size(), size_t(1));
+    const SketchKeyframe &keyframe = storyboard->sketch().keyframes.front();
+    QVERIFY(keyframe.joints);
+    QVERIFY(!keyframe.strokes.empty());
+    QVERIFY(storyboard->canvas()->shownJoints());
+    QTRY_VERIFY_WITH_TIMEOUT(window.resultsModel()->rowCount() > 0, 20000);
+    bool found = false;
+    for (const SearchResult &r : window.resultsModel()->results())
+        found = found || r.motion == punch;
+    QVERIFY2(found, qPrintable(window.resultsModel()->index(0, 1).data().toString()));
+    QVERIFY(window.resultsModel()->index(0, 1).data().toString().contains(u"punch"_qs));
+
+    // A drop on a drawn keyframe adds one; it is undone as one step.
+    // (Qt delivers a drop to the widget that accepted the drag's entry.)
+    QDragEnterEvent again(at, Qt::CopyAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(storyboard, &again);
+    QDropEvent second(at, Qt::CopyAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(storyboard, &second);
+    QVERIFY(second.isAccepted());
+    QCOMPARE(storyboard->sketch().keyframes.size(), size_t(2));
+    QCOMPARE(storyboard->currentKeyframe(), 1);
+    QVERIFY(storyboard->sketch().keyframes[1].joints);
+    storyboard->undoGroup()->undo();
+    QVERIFY(!storyboard->canvas()->keyframe().joints);
+    QVERIFY(storyboard->canvas()->keyframe().strokes.empty());
+    storyboard->undoGroup()->redo();
+    QVERIFY(storyboard->canvas()->keyframe().joints);
+    // Other mime data is refused.
+    QMimeData text;
+    text.setText(u"hello"_qs);
+    QDragEnterEvent refused(at, Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
+    refused.ignore();
+    QCoreApplication::sendEvent(storyboard, &refused);
+    QVERIFY(!refused.isAccepted());
+    // "Use This Pose as Keyframe" does the same; a frame between key poses is read from the file.
+    QVERIFY(window.usePose({db->folder(), clip.path, 0, frame + 1}));
+    QCOMPARE(storyboard->sketch().keyframes.size(), size_t(3));
+    window.hide(); // a visible window asks with a message box
+    QVERIFY(!window.usePose({db->folder(), u"gone.bvh"_qs, 0, 0}));
+    QVERIFY2(window.statusBar()->currentMessage().contains(u"gone.bvh"_qs),
+             qPrintable(window.statusBar()->currentMessage()));
+    QCOMPARE(storyboard->sketch().keyframes.size(), size_t(3));
+}
+
+void TestMainWindow::viewMenuTogglesDocksAndLayoutIsRestored()
+{
+    QDockWidget *belt = nullptr;
+    {
+        MainWindow window;
+        window.resize(1366, 768);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        const QList<QDockWidget *> docks = window.findChildren<QDockWidget *>();
+        QCOMPARE(docks.size(), 4);
+        const QList<QAction *> listed = window.viewMenu()->actions();
+        for (QDockWidget *dock : docks) {
+            QVERIFY2(listed.contains(dock->toggleViewAction()), qPrintable(dock->windowTitle()));
+            QVERIFY(!dock->toggleViewAction()->shortcut().isEmpty());
+            if (dock->objectName() == u"motionBelt"_qs)
+                belt = dock;
+        }
+        QVERIFY(belt && belt->isVisible());
+        belt->toggleViewAction()->trigger();
+        QVERIFY(!belt->isVisible());
+        window.resetLayout();
+        QVERIFY(belt->isVisible());
+        // Hidden when the window closes: hidden when it opens again.
+        belt->toggleViewAction()->trigger();
+        QVERIFY(window.close());
+    }
+    MainWindow again;
+    again.show();
+    QDockWidget *restored = again.findChild<QDockWidget *>(u"motionBelt"_qs);
+    QVERIFY(restored && !restored->isVisible());
+    QVERIFY(!restored->toggleViewAction()->isChecked());
+    again.resetLayout();
+    QVERIFY(restored->isVisible());
+    again.close();
+
+    // The common commands have their keys, and Help lists them.
+    QCOMPARE(menuAction(again, u"Play / Pause"_qs)->shortcut(), QKeySequence(Qt::Key_Space));
+    QCOMPARE(menuAction(again, u"Undo"_qs)->shortcut(), QKeySequence(QKeySequence::Undo));
+    QVERIFY(!menuAction(again, u"New Keyframe"_qs)->shortcut().isEmpty());
+    QVERIFY(!menuAction(again, u"Next Keyframe"_qs)->shortcut().isEmpty());
+    QVERIFY(!menuAction(again, u"Open Database…"_qs)->shortcut().isEmpty());
+    QVERIFY(menuAction(again, u"Keyboard Shortcuts"_qs));
+    QVERIFY(menuAction(again, u"About MotionSketch"_qs));
+    ShortcutsDialog shortcuts(again.menuBar());
+    QList<QTableWidgetItem *> play =
+        shortcuts.table()->findItems(u"Play / Pause"_qs, Qt::MatchExactly);
+    QCOMPARE(play.size(), 1);
+    QCOMPARE(shortcuts.table()->item(play.front()->row(), 2)->text(),
+             QKeySequence(Qt::Key_Space).toString(QKeySequence::NativeText));
+    // Next keyframe moves through the storyboard.
+    again.storyboard()->addKeyframe();
+    again.storyboard()->setCurrentKeyframe(0);
+    menuAction(again, u"Next Keyframe"_qs)->trigger();
+    QCOMPARE(again.storyboard()->currentKeyframe(), 1);
+    menuAction(again, u"Previous Keyframe"_qs)->trigger();
+    QCOMPARE(again.storyboard()->currentKeyframe(), 0);
+}
+
+void TestMainWindow::recentDatabasesListUpdates()
+{
+    RecentDatabases::clear();
+    MainWindow window;
+    window.show();
+    const QString library = syntheticLibrary();
+    QVERIFY(window.openDatabase(library));
+    QCOMPARE(window.library()->rowCount(), 3);
+    QCOMPARE(RecentDatabases::list(), QStringList{QDir(library).absolutePath()});
+    // A folder that went away is greyed and can be removed.
+    const QString gone = m_dir.filePath(u"gone-library"_qs);
+    RecentDatabases::add(gone);
+    emit window.recentDatabasesMenu()->aboutToShow();
+    QAction *present = nullptr, *missing = nullptr, *removeMissing = nullptr;
+    for (QAction *a : window.recentDatabasesMenu()->actions()) {
+        if (a->text() == QDir::toNativeSeparators(QDir(library).absolutePath()))
+            present = a;
+        else if (a->text().contains(u"gone-library"_qs))
+            missing = a;
+        else if (a->text() == u"Remove Missing Folders"_qs)
+            removeMissing = a;
+    }
+    QVERIFY(present && missing && removeMissing);
+    QVERIFY(present->isEnabled());
+    QVERIFY(!missing->isEnabled());
+    QVERIFY(missing->text().contains(u"missing"_qs));
+    QCOMPARE(window.recentDatabasesMenu()->actions().indexOf(missing), 0); // newest first
+    removeMissing->trigger();
+    QCOMPARE(RecentDatabases::list(), QStringList{QDir(library).absolutePath()});
+    // At most eight, newest first; reopening one moves it to the front.
+    for (int i = 0; i < 10; ++i)
+        RecentDatabases::add(m_dir.filePath(u"db%1"_qs.arg(i)));
+    QCOMPARE(RecentDatabases::list().size(), RecentDatabases::kMax);
+    QCOMPARE(RecentDatabases::list().front(), m_dir.filePath(u"db9"_qs));
+    QVERIFY(!RecentDatabases::list().contains(QDir(library).absolutePath()));
+    QVERIFY(window.openDatabase(library));
+    QCOMPARE(RecentDatabases::list().front(), QDir(library).absolutePath());
+    QCOMPARE(RecentDatabases::list().size(), RecentDatabases::kMax);
+    // Opening the other database resets the browser to it.
+    const QString bandai = bandaiLibrary();
+    if (!bandai.isEmpty()) {
+        QVERIFY(window.openDatabase(bandai));
+        QCOMPARE(window.library()->rowCount(), window.database()->motionCount());
+        QVERIFY(window.library()->rowCount() != 3);
+    }
+}
+
+void TestMainWindow::settingsPersistAndApply()
+{
+    {
+        SettingsDialog dialog;
+        QCOMPARE(dialog.topField()->value(), AppSettings::kDefaultSearchTop);
+        QCOMPARE(dialog.frameBaseField()->currentData().toInt(), 0);
+        dialog.topField()->setValue(7);
+        dialog.beltHeightField()->setValue(96);
+        dialog.frameBaseField()->setCurrentIndex(1);
+        dialog.accept();
+    }
+    QCOMPARE(AppSettings::searchTop(), 7);
+    QCOMPARE(AppSettings::beltHeight(), 96);
+    QCOMPARE(AppSettings::frameBase(), 1);
+    {
+        MainWindow window;
+        window.show();
+        QCOMPARE(window.sketchSearch()->top(), 7);
+        QCOMPARE(window.results()->beltDelegate()->beltHeight(), 96);
+        QCOMPARE(window.browser()->view()->beltDelegate()->beltHeight(), 96);
+        QCOMPARE(FrameNumbering::base(), 1);
+        QVERIFY(window.openMotion(m_walk));
+        window.playback()->setFrame(0);
+        bool counted = false; // the transport bar counts from 1 now: "1 / 60"
+        for (QLabel *label : window.findChildren<QLabel *>())
+            counted = counted || label->text().startsWith(u"1 / 60"_qs);
+        QVERIFY(counted);
+        SettingsDialog back(&window);
+        QCOMPARE(back.topField()->value(), 7);
+        QCOMPARE(back.frameBaseField()->currentData().toInt(), 1);
+        back.topField()->setValue(AppSettings::kDefaultSearchTop);
+        back.beltHeightField()->setValue(AppSettings::kDefaultBeltHeight);
+        back.frameBaseField()->setCurrentIndex(0);
+        back.accept();
+        window.applySettings();
+        QCOMPARE(FrameNumbering::base(), 0);
+        counted = false;
+        for (QLabel *label : window.findChildren<QLabel *>())
+            counted = counted || label->text().startsWith(u"0 / 59"_qs);
+        QVERIFY(counted);
+    }
 }
 
 QTEST_MAIN(TestMainWindow)

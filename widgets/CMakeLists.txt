@@ -7,6 +7,8 @@ add_library(motionsketch_widgets STATIC
     MotionBeltPainter.h MotionBeltPainter.cpp
     MotionBeltWidget.h MotionBeltWidget.cpp
     SketchCommands.h SketchCommands.cpp
+    ClipListView.h ClipListView.cpp
+    DatabaseBrowser.h DatabaseBrowser.cpp
 )
 target_include_directories(motionsketch_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motionsketch_widgets PUBLIC motionsketch_core Qt6::Widgets PRIVATE motionsketch_warnings)

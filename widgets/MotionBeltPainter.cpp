@@ -1,6 +1,6 @@
 #include "MotionBeltPainter.h"
 
-#include "analysis/MotionAnalysis.h"
+#include "models/PoseKeyframe.h"
 #include "sketch/Sketch.h"
 
 #include <QPainter>
@@ -10,16 +10,6 @@
 #include <numbers>
 
 namespace ms {
-
-MotionBelt MotionBelt::fromSummary(const MotionSummary &summary)
-{
-    MotionBelt belt;
-    belt.poses = summary.poses;
-    belt.frames = summary.keyframes;
-    belt.frameCount = summary.frames;
-    belt.fps = summary.fps > 0 ? summary.fps : 30;
-    return belt;
-}
 
 namespace {
 
@@ -53,20 +43,7 @@ constexpr double kHeadRadius = 0.05; // body heights
 
 double MotionBeltPainter::bestView(const StickPose &pose)
 {
-    double best = 0, bestYaw = 0;
-    for (int k = 0; k < 8; ++k) {
-        const double yaw = k * std::numbers::pi / 8; // a view and its opposite show the same spread
-        double spread = 0;
-        for (const auto &[from, to] : kSketchBones) {
-            const QPointF d = seen(pose[toIndex(to)], yaw) - seen(pose[toIndex(from)], yaw);
-            spread += std::hypot(d.x(), d.y());
-        }
-        if (spread > best + 1e-9) {
-            best = spread;
-            bestYaw = yaw;
-        }
-    }
-    return bestYaw;
+    return PoseKeyframe::bestView(pose); // the view a pose dropped on the storyboard is drawn from
 }
 
 QRectF MotionBeltPainter::poseBounds(const StickPose &pose)
@@ -146,6 +123,21 @@ void MotionBeltPainter::drawBelt(QPainter &painter, const MotionBelt &belt, cons
         drawPose(painter, belt.poses[k],
                  QPointF(xOf(belt.frames[k]), area.top() + 0.57 * area.height()), height);
     painter.restore();
+}
+
+int MotionBeltPainter::keyPoseAt(const MotionBelt &belt, const QRectF &area, double x)
+{
+    const double frames = std::max(1, belt.frameCount - 1);
+    int best = -1;
+    double bestDistance = 0;
+    for (size_t k = 0; k < belt.poses.size() && k < belt.frames.size(); ++k) {
+        const double d = std::abs(area.left() + area.width() * belt.frames[k] / frames - x);
+        if (best < 0 || d < bestDistance) {
+            best = int(k);
+            bestDistance = d;
+        }
+    }
+    return best;
 }
 
 } // namespace ms

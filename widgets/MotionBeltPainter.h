@@ -1,9 +1,9 @@
 #pragma once
 
 #include "humanoid/StickFigure.h"
+#include "models/MotionBelt.h"
 
 #include <QImage>
-#include <QMetaType>
 #include <QRectF>
 
 #include <vector>
@@ -11,22 +11,6 @@
 class QPainter;
 
 namespace ms {
-
-struct MotionSummary;
-
-// What a Motion Belt shows of a clip: its key poses (body frame) at their frames, and the part
-// of the clip that matched the sketch.
-struct MotionBelt
-{
-    std::vector<StickPose> poses;
-    std::vector<int> frames;
-    int frameCount = 0;
-    double fps = 30;
-    int spanStart = -1, spanEnd = -1; // the matched frames; -1: none
-
-    // The belt of an analysed motion (its keyframes and their poses), with no matched span.
-    static MotionBelt fromSummary(const MotionSummary &summary);
-};
 
 // How Motion Belts draw a key pose, shared by the result list's belts and the belt widget:
 // the stick figure seen from the side that shows it best (the view in which its limbs spread
@@ -52,8 +36,9 @@ QImage renderPose(const StickPose &pose, const QSize &size, qreal devicePixelRat
 // band, the matched span shaded.
 void drawBelt(QPainter &painter, const MotionBelt &belt, const QRectF &area);
 
+// The key pose drawBelt draws nearest to x in area (an index into belt.frames), or -1.
+int keyPoseAt(const MotionBelt &belt, const QRectF &area, double x);
+
 } // namespace MotionBeltPainter
 
 } // namespace ms
-
-Q_DECLARE_METATYPE(ms::MotionBelt)

@@ -1,6 +1,9 @@
 #include "MotionBeltWidget.h"
 
+#include "models/FrameNumbering.h"
+
 #include <QContextMenuEvent>
+#include <QDrag>
 #include <QFutureWatcher>
 #include <QMenu>
 #include <QPainter>
@@ -340,7 +343,43 @@ void MotionBeltWidget::mousePressEvent(QMouseEvent *event)
     } else if (stripRect().contains(m_pressPos)) {
         m_drag = Drag::Select;
         m_anchor = m_pressFrame;
+        m_oldFirst = m_selFirst;
+        m_oldLast = m_selLast;
     }
+}
+
+std::optional<FrameReference> MotionBeltWidget::frameReferenceAt(const QPoint &pos) const
+{
+    if (!m_source.isValid() || m_belt.frameCount == 0)
+        return std::nullopt;
+    FrameReference frame = m_source;
+    const int k = thumbnailAt(pos);
+    frame.frame = k >= 0 ? m_belt.frames[size_t(k)] : frameAt(pos.x());
+    return frame;
+}
+
+// The pose pressed leaves the widget: the range being dragged was not what the user meant,
+// so the selection of before the press comes back.
+void MotionBeltWidget::dragFrameOut()
+{
+    const std::optional<FrameReference> frame = frameReferenceAt(m_pressPos);
+    if (!frame)
+        return;
+    m_drag = Drag::None;
+    if (m_oldFirst >= 0)
+        setSelection(m_oldFirst, m_oldLast);
+    else
+        clearSelection();
+    auto *drag = new QDrag(this);
+    drag->setMimeData(frame->toMimeData());
+    const int k = thumbnailAt(m_pressPos);
+    if (k >= 0) {
+        const QSize size = thumbnailSize();
+        drag->setPixmap(QPixmap::fromImage(
+            MotionBeltPainter::renderPose(m_belt.poses[size_t(k)], size, devicePixelRatioF())));
+        drag->setHotSpot(QPoint(size.width() / 2, size.height() / 2));
+    }
+    drag->exec(Qt::CopyAction, Qt::CopyAction);
 }
 
 void MotionBeltWidget::mouseMoveEvent(QMouseEvent *event)
@@ -361,6 +400,10 @@ void MotionBeltWidget::mouseMoveEvent(QMouseEvent *event)
         requestFrame(frameAt(pos.x() - m_grabOffset));
         break;
     case Drag::Select:
+        if ((pos.y() < 0 || pos.y() > height()) && m_source.isValid()) {
+            dragFrameOut();
+            break;
+        }
         if (std::abs(pos.x() - m_pressPos.x()) >= kDragThreshold || hasSelection()) {
             setSelection(m_anchor, frameAt(pos.x()));
             ensureVisible(frameAt(pos.x()));
@@ -473,9 +516,11 @@ bool MotionBeltWidget::event(QEvent *event)
         const int k = thumbnailAt(pos);
         const int frame = k >= 0 ? m_belt.frames[size_t(k)] : frameAt(pos.x());
         const double fps = m_belt.fps > 0 ? m_belt.fps : 30;
-        const QString where = tr("frame %1 (%2 s)").arg(frame).arg(frame / fps, 0, 'f', 2);
+        const QString where =
+            tr("frame %1 (%2 s)").arg(FrameNumbering::text(frame)).arg(frame / fps, 0, 'f', 2);
         QToolTip::showText(static_cast<QHelpEvent *>(event)->globalPos(),
-                           k >= 0 ? tr("Key pose %1 of %2, %3; click to go there")
+                           k >= 0 ? tr("Key pose %1 of %2, %3; click to go there, drag it "
+                                       "out to the storyboard to search for it")
                                         .arg(k + 1)
                                         .arg(m_belt.frames.size())
                                         .arg(where)
@@ -503,6 +548,14 @@ void MotionBeltWidget::contextMenuEvent(QContextMenuEvent *event)
         emitSelection();
     });
     clearAction->setEnabled(hasSelection());
+    const QPoint at = event->reason() == QContextMenuEvent::Mouse
+                          ? event->pos()
+                          : QPoint(int(xForFrame(m_playhead)), stripRect().center().y());
+    if (const std::optional<FrameReference> frame = frameReferenceAt(at)) {
+        menu.addSeparator();
+        menu.addAction(tr("&Use Frame %1 as Keyframe").arg(FrameNumbering::text(frame->frame)),
+                       this, [this, f = *frame] { emit poseRequested(f); });
+    }
     menu.exec(event->globalPos());
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "MotionBeltPainter.h"
+#include "models/FrameReference.h"
 
 #include <QCache>
 #include <QImage>
@@ -20,7 +21,10 @@ namespace ms {
 // selects a range (rangeSelected), a click there moves the playhead (to a key pose's frame when
 // on its thumbnail); wheel scrolls, Ctrl+wheel zooms around the cursor. Keys: Left/Right step
 // the playhead, Ctrl+Left/Right jump to the previous/next key pose, Home/End, Shift+arrows
-// extend the selection, Escape clears it, +/- zoom, 0 fits the clip.
+// extend the selection, Escape clears it, +/- zoom, 0 fits the clip. A drag that starts on
+// the strip and leaves the widget above or below carries the pose pressed (a key pose's
+// thumbnail or the frame there) out as a FrameReference, to drop on the storyboard; the
+// context menu offers the same as "Use Frame … as Keyframe".
 //
 // Thumbnails are rendered on a worker thread into images at the screen's device pixel ratio
 // and cached by clip, key pose, size and ratio; until one is ready a placeholder is drawn.
@@ -38,6 +42,11 @@ public:
     void setBelt(const MotionBelt &belt, const QString &clipId = {});
     void clear();
     const MotionBelt &belt() const { return m_belt; }
+    // Where the shown clip comes from (its frame is not used), so that its frames can be
+    // dragged out; an invalid reference (the default) offers none.
+    void setFrameSource(const FrameReference &clip) { m_source = clip; }
+    // The frame a drag or the context menu at pos would offer, if any.
+    std::optional<FrameReference> frameReferenceAt(const QPoint &pos) const;
     int frameCount() const { return m_belt.frameCount; }
 
     int playhead() const { return m_playhead; }
@@ -91,6 +100,8 @@ signals:
     void rangeSelected(int first, int last);
     // A thumbnail of the current clip arrived from the worker.
     void thumbnailReady(int keyframe);
+    // The user asked for a frame's pose as a storyboard keyframe (context menu).
+    void poseRequested(const ms::FrameReference &frame);
 
 protected:
     void paintEvent(QPaintEvent *event) override;
@@ -116,6 +127,7 @@ private:
     void extendSelection(int frame);
     void requestFrame(int frame);
     void emitSelection();
+    void dragFrameOut();
     int tickStep(double minPixels) const;
     QString timeLabel(int frame) const;
     void drawRuler(QPainter &painter, const QRect &ruler) const;
@@ -136,6 +148,8 @@ private:
     int m_pressFrame = 0;
     double m_grabOffset = 0; // where on the playhead line the user holds it
     QScrollBar *m_scrollBar;
+    FrameReference m_source;
+    int m_oldFirst = -1, m_oldLast = -1;
 
     QThreadPool *m_pool;
     QCache<QString, QImage> m_cache;

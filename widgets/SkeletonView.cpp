@@ -1,5 +1,7 @@
 #include "SkeletonView.h"
 
+#include "models/FrameNumbering.h"
+
 #include "humanoid/HumanoidMap.h"
 
 #include <QKeyEvent>
@@ -193,7 +195,10 @@ void SkeletonView::paintEvent(QPaintEvent *)
     painter.setPen(palette().color(QPalette::BrightText));
     painter.drawText(
         rect().adjusted(8, 6, -8, -6), Qt::AlignTop | Qt::AlignLeft,
-        tr("%1  frame %2 / %3").arg(m_motion->name()).arg(m_frame + 1).arg(m_motion->frameCount()));
+        tr("%1  frame %2 / %3")
+            .arg(m_motion->name())
+            .arg(FrameNumbering::shown(m_frame))
+            .arg(FrameNumbering::shown(m_motion->frameCount() - 1))); // the last frame's number
 }
 
 void SkeletonView::mousePressEvent(QMouseEvent *event)

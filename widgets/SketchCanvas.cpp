@@ -329,6 +329,11 @@ void SketchCanvas::resetJoints()
         push(new SetJointsCommand(this, tr("Reset joints"), m_keyframe.joints, std::nullopt));
 }
 
+void SketchCanvas::replaceDrawing(const SketchKeyframe &drawing, const QString &undoText)
+{
+    push(new ReplaceDrawingCommand(this, undoText, m_keyframe, drawing));
+}
+
 void SketchCanvas::edit(const std::function<void(SketchKeyframe &)> &change)
 {
     change(m_keyframe);

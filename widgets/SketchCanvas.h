@@ -80,6 +80,8 @@ public slots:
     void setLeftPen(bool left);
     void clear();       // all strokes and placed joints, one undo step
     void resetJoints(); // back to the recognised joints, one undo step
+    // The drawing (strokes and placed joints, not the time) becomes drawing's, one undo step.
+    void replaceDrawing(const ms::SketchKeyframe &drawing, const QString &undoText);
 
 signals:
     void keyframeChanged();

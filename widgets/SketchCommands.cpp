@@ -94,4 +94,26 @@ void SetJointsCommand::undo()
     edit([this](SketchKeyframe &k) { k.joints = m_before; });
 }
 
+ReplaceDrawingCommand::ReplaceDrawingCommand(SketchCanvas *canvas, const QString &text,
+                                             SketchKeyframe before, SketchKeyframe after)
+    : SketchCommand(canvas, text), m_before(std::move(before)), m_after(std::move(after))
+{
+}
+
+void ReplaceDrawingCommand::redo()
+{
+    edit([this](SketchKeyframe &k) {
+        k.strokes = m_after.strokes;
+        k.joints = m_after.joints;
+    });
+}
+
+void ReplaceDrawingCommand::undo()
+{
+    edit([this](SketchKeyframe &k) {
+        k.strokes = m_before.strokes;
+        k.joints = m_before.joints;
+    });
+}
+
 } // namespace ms

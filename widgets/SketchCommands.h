@@ -74,4 +74,17 @@ private:
     std::optional<SketchJoints> m_before, m_after;
 };
 
+// The whole drawing replaced (a clip's pose dropped on the keyframe): strokes and joints.
+class ReplaceDrawingCommand : public SketchCommand
+{
+public:
+    ReplaceDrawingCommand(SketchCanvas *canvas, const QString &text, SketchKeyframe before,
+                          SketchKeyframe after);
+    void redo() override;
+    void undo() override;
+
+private:
+    SketchKeyframe m_before, m_after;
+};
+
 } // namespace ms

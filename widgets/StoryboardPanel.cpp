@@ -4,9 +4,11 @@
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
+#include <QDropEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QMimeData>
 #include <QSignalBlocker>
 #include <QToolButton>
 #include <QUndoGroup>
@@ -96,7 +98,56 @@ StoryboardPanel::StoryboardPanel(QWidget *parent)
             emit sketchChanged();
         }
     });
+    // Drops land on the panel whichever part is under the cursor; the canvas's scene would
+    // take them and refuse.
+    setAcceptDrops(true);
+    m_canvas->setAcceptDrops(false);
     setSketch({});
+}
+
+void StoryboardPanel::dragEnterEvent(QDragEnterEvent *event)
+{
+    if (FrameReference::fromMimeData(event->mimeData())) {
+        event->setDropAction(Qt::CopyAction);
+        event->accept();
+    }
+}
+
+void StoryboardPanel::dragMoveEvent(QDragMoveEvent *event)
+{
+    if (FrameReference::fromMimeData(event->mimeData())) {
+        event->setDropAction(Qt::CopyAction);
+        event->accept();
+    }
+}
+
+void StoryboardPanel::dropEvent(QDropEvent *event)
+{
+    if (const std::optional<FrameReference> frame =
+            FrameReference::fromMimeData(event->mimeData())) {
+        event->setDropAction(Qt::CopyAction);
+        event->accept();
+        emit frameDropped(*frame);
+    }
+}
+
+void StoryboardPanel::insertKeyframe(const SketchKeyframe &drawing, const QString &undoText)
+{
+    storeCanvas();
+    const SketchKeyframe &current = m_sketch.keyframes[size_t(m_current)];
+    if (!current.strokes.empty() || current.joints)
+        addKeyframe();
+    m_canvas->replaceDrawing(drawing, undoText); // stored and announced by keyframeChanged
+}
+
+void StoryboardPanel::nextKeyframe()
+{
+    setCurrentKeyframe(m_current + 1);
+}
+
+void StoryboardPanel::previousKeyframe()
+{
+    setCurrentKeyframe(m_current - 1);
 }
 
 StoryboardPanel::~StoryboardPanel() = default;

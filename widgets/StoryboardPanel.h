@@ -1,5 +1,6 @@
 #pragma once
 
+#include "models/FrameReference.h"
 #include "sketch/Sketch.h"
 
 #include <QWidget>
@@ -19,7 +20,9 @@ class SketchCanvas;
 
 // The storyboard: a strip of keyframes along the sketch's timeline and the canvas of the one
 // being drawn. Each keyframe keeps its own undo history (one stack per keyframe in a
-// QUndoGroup), so undo after switching keyframes never edits the wrong drawing.
+// QUndoGroup), so undo after switching keyframes never edits the wrong drawing. A frame of a
+// clip dropped on the panel (FrameReference's mime type) is announced with frameDropped; the
+// owner turns it into a drawing and gives it to insertKeyframe (query by example).
 class StoryboardPanel : public QWidget
 {
     Q_OBJECT
@@ -34,15 +37,27 @@ public:
     void setCurrentKeyframe(int index);
     QUndoGroup *undoGroup() const { return m_undo; }
     SketchCanvas *canvas() const { return m_canvas; }
+    // A drawing for the storyboard: it fills the current keyframe when that is empty, else it
+    // becomes a new keyframe after the last. One undo step on that keyframe.
+    void insertKeyframe(const SketchKeyframe &drawing, const QString &undoText);
 
 public slots:
     void addKeyframe();
     void duplicateKeyframe();
     void removeKeyframe();
+    void nextKeyframe();
+    void previousKeyframe();
 
 signals:
     // After any edit: a stroke, a joint, a keyframe added, removed or moved in time.
     void sketchChanged();
+    // A clip's frame was dropped on the storyboard.
+    void frameDropped(const ms::FrameReference &frame);
+
+protected:
+    void dragEnterEvent(QDragEnterEvent *event) override;
+    void dragMoveEvent(QDragMoveEvent *event) override;
+    void dropEvent(QDropEvent *event) override;
 
 private:
     void rebuildStrip();

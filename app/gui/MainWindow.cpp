@@ -1,16 +1,28 @@
 #include "gui/MainWindow.h"
 
+#include "ClipListView.h"
+#include "DatabaseBrowser.h"
 #include "MotionBeltDelegate.h"
 #include "MotionBeltWidget.h"
 #include "SkeletonView.h"
+#include "SketchCanvas.h"
 #include "StoryboardPanel.h"
 #include "analysis/MotionAnalysis.h"
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
+#include "gui/AppSettings.h"
+#include "gui/RecentDatabases.h"
+#include "gui/SettingsDialog.h"
+#include "gui/ShortcutsDialog.h"
 #include "gui/SketchSearch.h"
 #include "gui/TransportBar.h"
 #include "humanoid/HumanoidMap.h"
 #include "io/MotionFile.h"
+#include "models/FrameNumbering.h"
+#include "models/MotionLibraryModel.h"
+#include "models/PoseKeyframe.h"
+#include "models/SearchResultsModel.h"
+#include "models/SegmentsModel.h"
 #include "motion/Motion.h"
 #include "playback/Playback.h"
 #include "sketch/SketchFile.h"
@@ -24,10 +36,11 @@
 #include <QFileInfo>
 #include <QFutureWatcher>
 #include <QLabel>
-#include <QListWidget>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -39,7 +52,9 @@ namespace ms {
 
 MainWindow::MainWindow(QWidget *parent)
     : QMainWindow(parent), m_playback(new Playback(this)), m_storyboard(new StoryboardPanel(this)),
-      m_results(new QListWidget(this)), m_sketchSearch(new SketchSearch(this)),
+      m_results(new ClipListView(this)), m_resultsModel(new SearchResultsModel(this)),
+      m_segments(new SegmentsModel(this)), m_sketchSearch(new SketchSearch(this)),
+      m_library(new MotionLibraryModel(this)), m_browser(new DatabaseBrowser(m_library, this)),
       m_segmentChoice(new QComboBox(this))
 {
     setWindowTitle(tr("MotionSketch"));
@@ -56,97 +71,30 @@ MainWindow::MainWindow(QWidget *parent)
     statusBar()->addPermanentWidget(m_info);
     connect(m_playback, &Playback::frameChanged, m_view, &SkeletonView::setFrame);
 
-    auto *storyboardDock = new QDockWidget(tr("Storyboard"), this);
-    storyboardDock->setObjectName(QStringLiteral("storyboard"));
-    storyboardDock->setWidget(m_storyboard);
-    addDockWidget(Qt::LeftDockWidgetArea, storyboardDock);
-    auto *resultsDock = new QDockWidget(tr("Matching clips"), this);
-    resultsDock->setObjectName(QStringLiteral("results"));
-    auto *resultsPanel = new QWidget(this);
-    auto *resultsLayout = new QVBoxLayout(resultsPanel);
-    resultsLayout->setContentsMargins(4, 4, 4, 4);
-    m_segmentChoice->setToolTip(tr("Each segment of the storyboard has its own matching clips"));
-    resultsLayout->addWidget(m_segmentChoice);
-    resultsLayout->addWidget(m_results, 1);
-    resultsDock->setWidget(resultsPanel);
-    m_results->setMinimumWidth(320);
-    m_results->setItemDelegate(new MotionBeltDelegate(m_results));
-    m_results->setToolTip(tr("Clips matching the sketch's first segment, best first; choose "
-                             "one to play its matched part"));
-    addDockWidget(Qt::RightDockWidgetArea, resultsDock);
-    // The shown clip's Motion Belt under the 3D view, its playhead the player's.
-    m_belt = new MotionBeltWidget(this);
-    auto *beltDock = new QDockWidget(tr("Motion Belt"), this);
-    beltDock->setObjectName(QStringLiteral("motionBelt"));
-    beltDock->setWidget(m_belt);
-    addDockWidget(Qt::BottomDockWidgetArea, beltDock);
-    connect(m_playback, &Playback::frameChanged, m_belt, &MotionBeltWidget::setPlayhead);
-    connect(m_belt, &MotionBeltWidget::frameRequested, m_playback, &Playback::setFrame);
-    connect(m_belt, &MotionBeltWidget::rangeSelected, this, &MainWindow::showSelectedRange);
-    connect(m_storyboard, &StoryboardPanel::sketchChanged, this,
-            [this] { m_sketchSearch->sketchChanged(m_storyboard->sketch()); });
-    connect(m_sketchSearch, &SketchSearch::resultsReady, this, &MainWindow::showResults);
-    connect(m_sketchSearch, &SketchSearch::message, this, [this](const QString &text) {
-        if (!text.isEmpty())
-            statusBar()->showMessage(text);
-    });
-    connect(m_results, &QListWidget::currentRowChanged, this, &MainWindow::playResult);
-    connect(m_sketchSearch, &SketchSearch::segmentsChanged, this, &MainWindow::updateSegmentChoice);
-    connect(m_segmentChoice, &QComboBox::currentIndexChanged, this, &MainWindow::showSegment);
-    updateSegmentChoice();
-
-    QMenu *file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("Open &Database…"), this, &MainWindow::chooseDatabaseFolder);
-    file->addAction(tr("Open &Sketch…"), this, &MainWindow::chooseSketchFile);
-    file->addAction(tr("Save Sketch &As…"), this, &MainWindow::saveSketch)
-        ->setShortcut(QKeySequence::SaveAs);
-    file->addSeparator();
-    QAction *open = file->addAction(tr("&Open Motion…"), this, &MainWindow::chooseMotionFile);
-    open->setShortcut(QKeySequence::Open);
-    m_recentMenu = file->addMenu(tr("Open &Recent"));
-    QAction *exportAction = file->addAction(tr("&Export Motion…"), this, &MainWindow::exportMotion);
-    exportAction->setShortcut(QKeySequence(tr("Ctrl+E")));
-    file->addSeparator();
-    QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
-
-    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
-    QAction *undo = m_storyboard->undoGroup()->createUndoAction(this, tr("&Undo"));
-    undo->setShortcut(QKeySequence::Undo);
-    QAction *redo = m_storyboard->undoGroup()->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
-    edit->addAction(undo);
-    edit->addAction(redo);
-
-    QMenu *playMenu = menuBar()->addMenu(tr("&Playback"));
-    QAction *play = playMenu->addAction(tr("&Play / Pause"), m_playback, &Playback::togglePlaying);
-    play->setShortcut(Qt::Key_Space);
-    playMenu->addAction(tr("&Next Frame"), QKeySequence(Qt::Key_Period), m_playback,
-                        &Playback::stepForward);
-    playMenu->addAction(tr("P&revious Frame"), QKeySequence(Qt::Key_Comma), m_playback,
-                        &Playback::stepBackward);
-    playMenu->addAction(tr("&Frame All"), QKeySequence(Qt::Key_F), m_view,
-                        &SkeletonView::frameMotion);
-
-    QMenu *help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About MotionSketch"), this, &MainWindow::showAbout);
+    createDocks();
+    createMenus();
+    applySettings();
 
     QSettings settings;
-    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    m_defaultLayout = saveState();
+    if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray())) {
+        // First start: most of the screen, and never more than a 1366 x 768 laptop's.
+        const QRect screen = QGuiApplication::primaryScreen()->availableGeometry();
+        resize(std::min(1280, screen.width() * 9 / 10), std::min(800, screen.height() * 9 / 10));
+    }
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
-    // The side panels run the window's height; the belt sits under the 3D view alone.
-    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
-    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     updateRecentMenu();
+    updateRecentDatabasesMenu();
     statusBar()->showMessage(tr("Open a motion database (File ▸ Open Database), then draw a "
-                                "stick figure in the storyboard"));
+                                "stick figure in the storyboard or drop a clip's pose on it"));
     // The database of last time opens again, without indexing when its index is there.
     const QString last = settings.value(QStringLiteral("database/folder")).toString();
     if (!last.isEmpty() && QFileInfo::exists(MotionDatabase::defaultCatalogPath(last)))
         QTimer::singleShot(0, this, [this, last] {
+            if (m_databaseChosen)
+                return; // one is being opened (the command line)
             if (Result<MotionDatabase> db = MotionDatabase::open(last)) {
-                m_database = std::make_shared<const MotionDatabase>(std::move(*db));
-                m_sketchSearch->setDatabase(m_database);
+                setDatabase(std::make_shared<const MotionDatabase>(std::move(*db)));
                 statusBar()->showMessage(tr("%1: %2 clips")
                                              .arg(QDir::toNativeSeparators(last))
                                              .arg(m_database->motionCount()));
@@ -156,20 +104,212 @@ MainWindow::MainWindow(QWidget *parent)
 
 MainWindow::~MainWindow() = default;
 
-bool MainWindow::openMotion(const QString &path)
+QDockWidget *MainWindow::addDock(const QString &title, const QString &name, QWidget *widget,
+                                 Qt::DockWidgetArea area)
 {
-    Result<Motion> loaded = MotionFile::loadFirst(path);
+    auto *dock = new QDockWidget(title, this);
+    dock->setObjectName(name);
+    dock->setWidget(widget);
+    addDockWidget(area, dock);
+    m_docks.push_back(dock);
+    return dock;
+}
+
+void MainWindow::createDocks()
+{
+    addDock(tr("Storyboard"), QStringLiteral("storyboard"), m_storyboard, Qt::LeftDockWidgetArea);
+    auto *resultsPanel = new QWidget(this);
+    auto *resultsLayout = new QVBoxLayout(resultsPanel);
+    resultsLayout->setContentsMargins(4, 4, 4, 4);
+    m_segmentChoice->setModel(m_segments);
+    m_segmentChoice->setToolTip(tr("Each segment of the storyboard has its own matching clips"));
+    resultsLayout->addWidget(m_segmentChoice);
+    resultsLayout->addWidget(m_results, 1);
+    m_results->setModel(m_resultsModel);
+    m_results->setMinimumWidth(260);
+    m_results->setToolTip(tr("Clips matching the segment, best first; choose one to play its "
+                             "matched part, drag a key pose into the storyboard"));
+    QDockWidget *results = addDock(tr("Matching Clips"), QStringLiteral("results"), resultsPanel,
+                                   Qt::RightDockWidgetArea);
+    QDockWidget *browser =
+        addDock(tr("Database"), QStringLiteral("database"), m_browser, Qt::RightDockWidgetArea);
+    tabifyDockWidget(results, browser);
+    results->raise();
+    // The shown clip's Motion Belt under the 3D view, its playhead the player's.
+    m_belt = new MotionBeltWidget(this);
+    addDock(tr("Motion Belt"), QStringLiteral("motionBelt"), m_belt, Qt::BottomDockWidgetArea);
+    // The side panels run the window's height; the belt sits under the 3D view alone.
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+
+    connect(m_playback, &Playback::frameChanged, m_belt, &MotionBeltWidget::setPlayhead);
+    connect(m_belt, &MotionBeltWidget::frameRequested, m_playback, &Playback::setFrame);
+    connect(m_belt, &MotionBeltWidget::rangeSelected, this, &MainWindow::showSelectedRange);
+    connect(m_belt, &MotionBeltWidget::poseRequested, this, &MainWindow::usePose);
+    connect(m_storyboard, &StoryboardPanel::sketchChanged, this,
+            [this] { m_sketchSearch->sketchChanged(m_storyboard->sketch()); });
+    connect(m_storyboard, &StoryboardPanel::frameDropped, this, &MainWindow::usePose);
+    connect(m_sketchSearch, &SketchSearch::resultsReady, this, &MainWindow::showResults);
+    connect(m_sketchSearch, &SketchSearch::message, this, [this](const QString &text) {
+        if (!text.isEmpty())
+            statusBar()->showMessage(text);
+    });
+    connect(m_results->selectionModel(), &QItemSelectionModel::currentChanged, this,
+            &MainWindow::playResult);
+    connect(m_results, &ClipListView::poseRequested, this, &MainWindow::usePose);
+    connect(m_browser, &DatabaseBrowser::clipChosen, this,
+            [this](int motion) { previewClip(motion); });
+    connect(m_browser, &DatabaseBrowser::poseRequested, this, &MainWindow::usePose);
+    connect(m_sketchSearch, &SketchSearch::segmentsChanged, this, &MainWindow::updateSegmentChoice);
+    connect(m_segmentChoice, &QComboBox::currentIndexChanged, this, &MainWindow::showSegment);
+    updateSegmentChoice();
+}
+
+void MainWindow::createMenus()
+{
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("Open &Database…"), QKeySequence(tr("Ctrl+Shift+O")), this,
+                    &MainWindow::chooseDatabaseFolder);
+    m_recentDatabasesMenu = file->addMenu(tr("Recent Data&bases"));
+    connect(m_recentDatabasesMenu, &QMenu::aboutToShow, this,
+            &MainWindow::updateRecentDatabasesMenu);
+    file->addSeparator();
+    file->addAction(tr("Open &Sketch…"), this, &MainWindow::chooseSketchFile);
+    file->addAction(tr("Save Sketch &As…"), QKeySequence::SaveAs, this, &MainWindow::saveSketch);
+    file->addSeparator();
+    file->addAction(tr("&Import Motion…"), QKeySequence::Open, this, &MainWindow::chooseMotionFile);
+    m_recentMenu = file->addMenu(tr("Recent &Motions"));
+    file->addAction(tr("&Export Motion…"), QKeySequence(tr("Ctrl+E")), this,
+                    &MainWindow::exportMotion);
+    file->addSeparator();
+    file->addAction(tr("Se&ttings…"), QKeySequence(tr("Ctrl+,")), this, &MainWindow::showSettings)
+        ->setMenuRole(QAction::PreferencesRole);
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
+    QAction *undo = m_storyboard->undoGroup()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction *redo = m_storyboard->undoGroup()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    edit->addAction(tr("&Find Clip…"), QKeySequence::Find, this, [this] {
+        for (QDockWidget *dock : m_docks)
+            if (dock->widget() == m_browser) {
+                dock->show();
+                dock->raise();
+            }
+        m_browser->filterField()->setFocus();
+        m_browser->filterField()->selectAll();
+    });
+
+    QMenu *sketch = menuBar()->addMenu(tr("&Storyboard"));
+    sketch->addAction(tr("&New Keyframe"), QKeySequence(tr("Ctrl+K")), m_storyboard,
+                      &StoryboardPanel::addKeyframe);
+    sketch->addAction(tr("&Duplicate Keyframe"), QKeySequence(tr("Ctrl+D")), m_storyboard,
+                      &StoryboardPanel::duplicateKeyframe);
+    sketch->addAction(tr("&Remove Keyframe"), QKeySequence(tr("Ctrl+Del")), m_storyboard,
+                      &StoryboardPanel::removeKeyframe);
+    sketch->addSeparator();
+    sketch->addAction(tr("Ne&xt Keyframe"), QKeySequence(tr("Alt+Right")), m_storyboard,
+                      &StoryboardPanel::nextKeyframe);
+    sketch->addAction(tr("&Previous Keyframe"), QKeySequence(tr("Alt+Left")), m_storyboard,
+                      &StoryboardPanel::previousKeyframe);
+    sketch->addSeparator();
+    sketch->addAction(tr("&Search Now"), QKeySequence::Refresh, m_sketchSearch,
+                      &SketchSearch::searchNow);
+
+    QMenu *playMenu = menuBar()->addMenu(tr("&Playback"));
+    playMenu->addAction(tr("&Play / Pause"), QKeySequence(Qt::Key_Space), m_playback,
+                        &Playback::togglePlaying);
+    playMenu->addAction(tr("&Next Frame"), QKeySequence(Qt::Key_Period), m_playback,
+                        &Playback::stepForward);
+    playMenu->addAction(tr("P&revious Frame"), QKeySequence(Qt::Key_Comma), m_playback,
+                        &Playback::stepBackward);
+    playMenu->addAction(tr("Next &Key Pose"), QKeySequence(Qt::Key_BracketRight), this,
+                        [this] { stepKeyPose(+1); });
+    playMenu->addAction(tr("Previous K&ey Pose"), QKeySequence(Qt::Key_BracketLeft), this,
+                        [this] { stepKeyPose(-1); });
+    playMenu->addAction(tr("&Frame All"), QKeySequence(Qt::Key_F), m_view,
+                        &SkeletonView::frameMotion);
+
+    m_viewMenu = menuBar()->addMenu(tr("&View"));
+    int number = 1;
+    for (QDockWidget *dock : m_docks) {
+        QAction *toggle = dock->toggleViewAction();
+        toggle->setShortcut(QKeySequence(tr("Ctrl+%1").arg(number++)));
+        m_viewMenu->addAction(toggle);
+    }
+    m_viewMenu->addSeparator();
+    m_viewMenu->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
+
+    QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Keyboard Shortcuts"), QKeySequence::HelpContents, this,
+                    &MainWindow::showShortcuts);
+    help->addAction(tr("&About MotionSketch"), this, &MainWindow::showAbout)
+        ->setMenuRole(QAction::AboutRole);
+}
+
+void MainWindow::applySettings()
+{
+    m_sketchSearch->setTop(AppSettings::searchTop());
+    m_results->setBeltHeight(AppSettings::beltHeight());
+    m_browser->view()->setBeltHeight(AppSettings::beltHeight());
+    if (FrameNumbering::base() != AppSettings::frameBase()) {
+        FrameNumbering::setBase(AppSettings::frameBase());
+        m_resultsModel->refreshText();
+        m_transport->refresh();
+        m_view->update();
+        m_belt->update();
+    }
+}
+
+void MainWindow::showSettings()
+{
+    SettingsDialog dialog(this);
+    const int top = AppSettings::searchTop();
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    applySettings();
+    if (AppSettings::searchTop() != top)
+        m_sketchSearch->searchNow();
+    statusBar()->showMessage(tr("Settings saved"), 3000);
+}
+
+void MainWindow::showShortcuts()
+{
+    ShortcutsDialog dialog(menuBar(), this);
+    dialog.exec();
+}
+
+void MainWindow::resetLayout()
+{
+    restoreState(m_defaultLayout);
+    for (QDockWidget *dock : m_docks) {
+        dock->setFloating(false);
+        dock->show();
+    }
+    statusBar()->showMessage(tr("Panels back in their places"), 3000);
+}
+
+bool MainWindow::loadMotion(const QString &path, bool remember, int take)
+{
+    Result<std::vector<Motion>> loaded = MotionFile::load(path);
+    if (loaded && (take < 0 || take >= int(loaded->size())))
+        loaded = Result<std::vector<Motion>>::failure(
+            tr("%1 has no take %2").arg(QDir::toNativeSeparators(path)).arg(take + 1));
     if (!loaded) {
         statusBar()->showMessage(loaded.error());
         if (isVisible())
             QMessageBox::warning(this, tr("Cannot open motion"), loaded.error());
         return false;
     }
-    m_motion = std::make_shared<Motion>(std::move(*loaded));
+    m_motion = std::make_shared<Motion>(std::move((*loaded)[size_t(take)]));
     m_path = path;
     m_view->setMotion(m_motion);
     m_playback->setClip(m_motion->frameCount(), m_motion->fps());
-    showBeltOf(m_motion, path);
     const Result<HumanoidMap> map = HumanoidMap::detect(*m_motion);
     m_info->setText(tr("%1 joints · %2 frames · %3 fps · %4")
                         .arg(m_motion->jointCount())
@@ -177,8 +317,19 @@ bool MainWindow::openMotion(const QString &path)
                         .arg(m_motion->fps())
                         .arg(map ? tr("humanoid (%1)").arg(map->sourceName()) : map.error()));
     setWindowTitle(tr("%1 — MotionSketch").arg(QFileInfo(path).fileName()));
-    statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
-    addRecentFile(path);
+    if (remember) {
+        statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
+        addRecentFile(path);
+    }
+    return true;
+}
+
+bool MainWindow::openMotion(const QString &path)
+{
+    if (!loadMotion(path, true, 0))
+        return false;
+    showBeltOf(m_motion, path);
+    m_belt->setFrameSource({QString(), QFileInfo(path).absoluteFilePath(), 0, 0});
     return true;
 }
 
@@ -189,7 +340,7 @@ void MainWindow::chooseMotionFile()
     for (const QString &suffix : MotionFile::importSuffixes())
         patterns << QStringLiteral("*.") + suffix;
     const QString path = QFileDialog::getOpenFileName(
-        this, tr("Open Motion"), settings.value(QStringLiteral("files/lastFolder")).toString(),
+        this, tr("Import Motion"), settings.value(QStringLiteral("files/lastFolder")).toString(),
         tr("Motion files (%1);;All files (*)").arg(patterns.join(u' ')));
     if (path.isEmpty())
         return;
@@ -199,8 +350,11 @@ void MainWindow::chooseMotionFile()
 
 void MainWindow::exportMotion()
 {
-    if (!m_motion)
+    if (!m_motion) {
+        statusBar()->showMessage(tr("Nothing to export: choose a clip or import a motion first"),
+                                 5000);
         return;
+    }
     const QString suggested = QFileInfo(m_path).absolutePath() + u'/' +
                               QFileInfo(m_path).completeBaseName() + QStringLiteral("_export.fbx");
     const QString path = QFileDialog::getSaveFileName(
@@ -237,17 +391,87 @@ void MainWindow::updateRecentMenu()
     m_recentMenu->setEnabled(!recent.isEmpty());
 }
 
+// Folders that are gone stay listed, greyed, until the user removes them: a disconnected
+// drive comes back.
+void MainWindow::updateRecentDatabasesMenu()
+{
+    m_recentDatabasesMenu->clear();
+    m_recentDatabasesMenu->setToolTipsVisible(true);
+    const QStringList folders = RecentDatabases::list();
+    bool missing = false;
+    for (const QString &folder : folders) {
+        const bool there = QFileInfo(folder).isDir();
+        missing = missing || !there;
+        QAction *action = m_recentDatabasesMenu->addAction(
+            there ? QDir::toNativeSeparators(folder)
+                  : tr("%1 (missing)").arg(QDir::toNativeSeparators(folder)),
+            this, [this, folder] {
+                if (QFileInfo(folder).isDir()) {
+                    openDatabase(folder);
+                    return;
+                }
+                QMessageBox::information(this, tr("Database missing"),
+                                         tr("%1 is no longer there; it is removed from the "
+                                            "recent databases.")
+                                             .arg(QDir::toNativeSeparators(folder)));
+                RecentDatabases::remove(folder);
+                updateRecentDatabasesMenu();
+            });
+        action->setEnabled(there);
+        action->setToolTip(there ? folder : tr("This folder cannot be found"));
+    }
+    m_recentDatabasesMenu->addSeparator();
+    m_recentDatabasesMenu
+        ->addAction(tr("Remove Missing Folders"), this,
+                    [this] {
+                        for (const QString &folder : RecentDatabases::list())
+                            if (!QFileInfo(folder).isDir())
+                                RecentDatabases::remove(folder);
+                        updateRecentDatabasesMenu();
+                    })
+        ->setEnabled(missing);
+    m_recentDatabasesMenu
+        ->addAction(tr("Clear Menu"), this,
+                    [this] {
+                        RecentDatabases::clear();
+                        updateRecentDatabasesMenu();
+                    })
+        ->setEnabled(!folders.isEmpty());
+}
+
 void MainWindow::showAbout()
 {
     QMessageBox::about(
         this, tr("About MotionSketch"),
-        tr("<b>MotionSketch %1</b><p>Draw a few stick-figure keyframes, find matching "
-           "motion capture, and assemble it into new motion.</p>")
-            .arg(QApplication::applicationVersion()));
+        tr("<b>MotionSketch %1</b><p>Draw a few stick-figure keyframes, find matching motion "
+           "capture, and assemble it into new motion. After Kaihara, Taki, Saito and "
+           "Nakajima, <i>Motion Data Generation from Database Using Sketch Interface</i>, and "
+           "Yasuda et al.'s Motion Belts.</p><p>Built with Qt %2 (running on Qt %3).</p>"
+           "<p>No licence has been chosen for MotionSketch itself yet. Qt is used under the "
+           "LGPL v3. Motion databases keep their own licences: the Bandai Namco Research "
+           "datasets are CC BY-NC 4.0, for non-commercial use only.</p>")
+            .arg(QCoreApplication::applicationVersion(), QStringLiteral(QT_VERSION_STR),
+                 QString::fromLatin1(qVersion())));
+}
+
+void MainWindow::setDatabase(std::shared_ptr<const MotionDatabase> database)
+{
+    m_database = std::move(database);
+    m_resultsModel->clear();
+    m_segments->clearResults();
+    m_library->setDatabase(m_database);
+    m_sketchSearch->setDatabase(m_database);
+    if (!m_database)
+        return;
+    QSettings().setValue(QStringLiteral("database/folder"), m_database->folder());
+    RecentDatabases::add(m_database->folder());
+    updateRecentDatabasesMenu();
+    setWindowTitle(tr("%1 — MotionSketch").arg(QDir(m_database->folder()).dirName()));
 }
 
 bool MainWindow::openDatabase(const QString &folder)
 {
+    m_databaseChosen = true;
     QProgressDialog progress(tr("Indexing %1…").arg(QDir::toNativeSeparators(folder)), tr("Cancel"),
                              0, 0, this);
     progress.setWindowModality(Qt::WindowModal);
@@ -280,9 +504,7 @@ bool MainWindow::openDatabase(const QString &folder)
         QMessageBox::warning(this, tr("Cannot open the database"), db.error());
         return false;
     }
-    m_database = std::make_shared<const MotionDatabase>(std::move(*db));
-    m_sketchSearch->setDatabase(m_database);
-    QSettings().setValue(QStringLiteral("database/folder"), folder);
+    setDatabase(std::make_shared<const MotionDatabase>(std::move(*db)));
     statusBar()->showMessage(tr("%1: %2 clips, %3 could not be read%4")
                                  .arg(QDir::toNativeSeparators(folder))
                                  .arg(m_database->motionCount())
@@ -337,25 +559,8 @@ void MainWindow::saveSketch()
 
 void MainWindow::updateSegmentChoice()
 {
-    const QSignalBlocker blocker(m_segmentChoice);
-    const int current = m_segmentChoice->currentIndex();
-    m_segmentChoice->clear();
-    const std::vector<std::vector<int>> &segments = m_sketchSearch->segments();
-    for (size_t s = 0; s < segments.size(); ++s) {
-        const std::vector<int> &k = segments[s];
-        m_segmentChoice->addItem(k.empty() ? tr("Segment %1").arg(s + 1)
-                                 : k.size() == 1
-                                     ? tr("Segment %1: keyframe %2").arg(s + 1).arg(k.front() + 1)
-                                     : tr("Segment %1: keyframes %2–%3")
-                                           .arg(s + 1)
-                                           .arg(k.front() + 1)
-                                           .arg(k.back() + 1));
-    }
-    if (segments.empty())
-        m_segmentChoice->addItem(tr("Segment 1"));
-    m_segmentResults.resize(std::max<size_t>(1, segments.size()));
-    m_segmentChoice->setCurrentIndex(std::clamp(current, 0, m_segmentChoice->count() - 1));
-    m_segmentChoice->setEnabled(segments.size() > 1);
+    m_segments->setSegments(m_sketchSearch->segments());
+    m_segmentChoice->setEnabled(m_segments->rowCount() > 1);
     showSegment(m_segmentChoice->currentIndex());
 }
 
@@ -363,64 +568,84 @@ void MainWindow::showResults(int segment, const std::vector<SearchResult> &resul
 {
     if (segment < 0)
         return;
-    if (size_t(segment) >= m_segmentResults.size())
-        m_segmentResults.resize(size_t(segment) + 1);
-    m_segmentResults[size_t(segment)] = results;
+    m_segments->setResults(segment, results);
     if (segment == m_segmentChoice->currentIndex())
         showSegment(segment);
 }
 
 void MainWindow::showSegment(int segment)
 {
-    if (segment < 0 || size_t(segment) >= m_segmentResults.size())
+    if (segment < 0 || segment >= m_segments->rowCount())
         return;
-    const std::vector<SearchResult> &results = m_segmentResults[size_t(segment)];
-    m_shownResults = results;
-    const QSignalBlocker blocker(m_results);
-    m_results->clear();
-    if (!m_database)
-        return;
-    for (size_t r = 0; r < results.size(); ++r) {
-        const DatabaseMotion &clip = m_database->motion(results[r].motion);
-        auto *item = new QListWidgetItem(
-            tr("%1. %2%3\ncost %4 · frames %5–%6")
-                .arg(r + 1)
-                .arg(QFileInfo(clip.path).completeBaseName())
-                .arg(clip.label.isEmpty() ? QString() : tr("  [%1]").arg(clip.label))
-                .arg(results[r].cost, 0, 'f', 3)
-                .arg(results[r].startFrame)
-                .arg(results[r].endFrame),
-            m_results);
-        item->setToolTip(QDir::toNativeSeparators(clip.path));
-        if (m_database->hasPoses()) {
-            MotionBelt belt;
-            for (size_t k = 0; k < clip.keyframes.size(); ++k)
-                belt.poses.push_back(m_database->keyframePose(clip.firstKeyframe + int(k)));
-            belt.frames = clip.keyframes;
-            belt.frameCount = clip.frames;
-            belt.spanStart = results[r].startFrame;
-            belt.spanEnd = results[r].endFrame;
-            item->setData(Qt::UserRole, QVariant::fromValue(belt));
-        }
-    }
+    const QSignalBlocker blocker(m_results->selectionModel());
+    m_resultsModel->setResults(m_database, m_segments->results(segment));
 }
 
-void MainWindow::playResult(int row)
+void MainWindow::playResult(const QModelIndex &index)
 {
-    if (!m_database || row < 0 || row >= int(m_shownResults.size()))
+    if (!index.isValid() || !m_database)
         return;
-    const SearchResult &result = m_shownResults[size_t(row)];
-    const DatabaseMotion &clip = m_database->motion(result.motion);
-    if (openMotion(m_database->folder() + u'/' + clip.path)) {
-        // The belt of the list row, with its matched span, instead of analysing the file again.
-        const QVariant belt = m_results->item(row)->data(Qt::UserRole);
-        if (belt.canConvert<MotionBelt>()) {
-            ++m_beltGeneration;
-            m_belt->setBelt(belt.value<MotionBelt>(),
-                            u"db:"_qs + m_database->folder() + u'/' + clip.path);
-        }
-        m_playback->setFrame(result.startFrame);
-        m_playback->play();
+    const SearchResult &result = m_resultsModel->result(index.row());
+    previewClip(result.motion, result.startFrame, result.startFrame, result.endFrame);
+}
+
+void MainWindow::previewClip(int motion, int startFrame, int spanStart, int spanEnd)
+{
+    if (!m_database || motion < 0 || motion >= m_database->motionCount())
+        return;
+    const DatabaseMotion &clip = m_database->motion(motion);
+    if (!loadMotion(m_database->folder() + u'/' + clip.path, false, clip.take))
+        return;
+    // The belt from the database's key poses, instead of analysing the file again.
+    ++m_beltGeneration;
+    MotionBelt belt = MotionBelt::ofDatabaseMotion(*m_database, motion);
+    belt.spanStart = spanStart;
+    belt.spanEnd = spanEnd;
+    m_belt->setBelt(belt, u"db:"_qs + m_database->folder() + u'/' + clip.path);
+    m_belt->setFrameSource({m_database->folder(), clip.path, clip.take, 0});
+    m_playback->setFrame(startFrame);
+    m_playback->play();
+    statusBar()->showMessage(
+        tr("%1%2: drag a key pose from its Motion Belt into the storyboard "
+           "to search for it")
+            .arg(QFileInfo(clip.path).completeBaseName())
+            .arg(clip.label.isEmpty() ? QString() : tr(" [%1]").arg(clip.label)),
+        8000);
+}
+
+bool MainWindow::usePose(const FrameReference &frame)
+{
+    const Result<StickPose> pose = PoseKeyframe::poseOf(frame, m_database.get());
+    if (!pose) {
+        statusBar()->showMessage(pose.error());
+        if (isVisible())
+            QMessageBox::warning(this, tr("Cannot use this pose"), pose.error());
+        return false;
+    }
+    const QString name = QFileInfo(frame.motion).completeBaseName();
+    const QString frameText = FrameNumbering::text(frame.frame);
+    m_storyboard->insertKeyframe(PoseKeyframe::fromPose(*pose, SketchCanvas::canvasRect().size()),
+                                 tr("Pose of %1, frame %2").arg(name, frameText));
+    statusBar()->showMessage(tr("Keyframe %1 is the pose of %2 at frame %3: edit it like a "
+                                "drawing, the search follows")
+                                 .arg(m_storyboard->currentKeyframe() + 1)
+                                 .arg(name, frameText),
+                             8000);
+    return true;
+}
+
+void MainWindow::stepKeyPose(int direction)
+{
+    const std::vector<int> &frames = m_belt->belt().frames;
+    const int now = m_playback->frame();
+    if (direction > 0) {
+        const auto next = std::upper_bound(frames.begin(), frames.end(), now);
+        if (next != frames.end())
+            m_playback->setFrame(*next);
+    } else {
+        const auto next = std::lower_bound(frames.begin(), frames.end(), now);
+        if (next != frames.begin())
+            m_playback->setFrame(*(next - 1));
     }
 }
 
@@ -453,8 +678,8 @@ void MainWindow::showSelectedRange(int first, int last)
     }
     const double fps = m_playback->fps();
     statusBar()->showMessage(tr("Frames %1–%2 selected (%3 frames, %4 s)")
-                                 .arg(first)
-                                 .arg(last)
+                                 .arg(FrameNumbering::shown(first))
+                                 .arg(FrameNumbering::shown(last))
                                  .arg(last - first + 1)
                                  .arg((last - first + 1) / fps, 0, 'f', 2));
 }

@@ -1,19 +1,27 @@
 #pragma once
 
+#include "models/FrameReference.h"
+
 #include <QMainWindow>
 
 #include <memory>
 
 class QComboBox;
+class QDockWidget;
 class QLabel;
-class QListWidget;
+class QMenu;
 
 namespace ms {
 
+class ClipListView;
+class DatabaseBrowser;
 class Motion;
 class MotionBeltWidget;
 class MotionDatabase;
+class MotionLibraryModel;
 class Playback;
+class SearchResultsModel;
+class SegmentsModel;
 class SkeletonView;
 class SketchSearch;
 class StoryboardPanel;
@@ -21,8 +29,8 @@ class TransportBar;
 struct SearchResult;
 
 // The search window of the paper: the storyboard of keyframe sketches (left), the clips that
-// match it (right), and the chosen clip played on the skeleton (centre). Composition windows
-// of DESIGN.md grow from here.
+// match it and the database browser (right), the chosen clip played on the skeleton (centre)
+// over its Motion Belt. Composition windows of DESIGN.md grow from here.
 class MainWindow : public QMainWindow
 {
     Q_OBJECT
@@ -33,27 +41,54 @@ public:
     // Loads the first motion of a file; a bad file is reported and the current one stays.
     bool openMotion(const QString &path);
     // Indexes the folder (new or changed files only, with a progress dialog that can cancel)
-    // and searches it from then on; remembered for the next start.
+    // and searches it from then on; remembered for the next start and in Recent Databases.
     bool openDatabase(const QString &folder);
     bool openSketch(const QString &path);
+    // A clip's frame as a new storyboard keyframe (query by example), drawn as its stick
+    // figure; what a drop on the storyboard and "Use This Pose as Keyframe" do.
+    bool usePose(const FrameReference &frame);
+    // Shows database clip `motion` in the 3D view and the belt dock and plays it from
+    // startFrame; a search result passes its matched span.
+    void previewClip(int motion, int startFrame = 0, int spanStart = -1, int spanEnd = -1);
+    // Applies the settings (AppSettings) to the window.
+    void applySettings();
 
     StoryboardPanel *storyboard() const { return m_storyboard; }
-    QListWidget *results() const { return m_results; }
+    ClipListView *results() const { return m_results; }
+    SearchResultsModel *resultsModel() const { return m_resultsModel; }
+    SegmentsModel *segments() const { return m_segments; }
     SketchSearch *sketchSearch() const { return m_sketchSearch; }
+    DatabaseBrowser *browser() const { return m_browser; }
+    MotionLibraryModel *library() const { return m_library; }
+    const MotionDatabase *database() const { return m_database.get(); }
 
     Playback *playback() const { return m_playback; }
     SkeletonView *view() const { return m_view; }
     MotionBeltWidget *motionBelt() const { return m_belt; }
     const Motion *motion() const { return m_motion.get(); }
+    QMenu *viewMenu() const { return m_viewMenu; }
+    QMenu *recentDatabasesMenu() const { return m_recentDatabasesMenu; }
+
+public slots:
+    void resetLayout();
+    void showSettings();
+    void showShortcuts();
 
 protected:
     void closeEvent(QCloseEvent *event) override;
 
 private:
+    void createDocks();
+    void createMenus();
+    QDockWidget *addDock(const QString &title, const QString &name, QWidget *widget,
+                         Qt::DockWidgetArea area);
+    bool loadMotion(const QString &path, bool remember, int take);
+    void setDatabase(std::shared_ptr<const MotionDatabase> database);
     void chooseMotionFile();
     void exportMotion();
     void addRecentFile(const QString &path);
     void updateRecentMenu();
+    void updateRecentDatabasesMenu();
     void showAbout();
     void chooseDatabaseFolder();
     void chooseSketchFile();
@@ -61,7 +96,8 @@ private:
     void showResults(int segment, const std::vector<SearchResult> &results);
     void showSegment(int segment);
     void updateSegmentChoice();
-    void playResult(int row);
+    void playResult(const QModelIndex &index);
+    void stepKeyPose(int direction);
     void showBeltOf(std::shared_ptr<const Motion> motion, const QString &path);
     void showSelectedRange(int first, int last);
 
@@ -73,14 +109,21 @@ private:
     int m_beltGeneration = 0; // a newer clip supersedes a belt still being analysed
     TransportBar *m_transport;
     QLabel *m_info;
-    class QMenu *m_recentMenu = nullptr;
+    QMenu *m_recentMenu = nullptr;
+    QMenu *m_recentDatabasesMenu = nullptr;
+    QMenu *m_viewMenu = nullptr;
     StoryboardPanel *m_storyboard;
-    QListWidget *m_results;
+    ClipListView *m_results;
+    SearchResultsModel *m_resultsModel;
+    SegmentsModel *m_segments;
     SketchSearch *m_sketchSearch;
+    MotionLibraryModel *m_library;
+    DatabaseBrowser *m_browser;
     std::shared_ptr<const MotionDatabase> m_database;
     QComboBox *m_segmentChoice;
-    std::vector<std::vector<SearchResult>> m_segmentResults; // per segment of the sketch
-    std::vector<SearchResult> m_shownResults;
+    std::vector<QDockWidget *> m_docks;
+    bool m_databaseChosen = false; // the database of last time is not reopened over it
+    QByteArray m_defaultLayout;    // the docks as built, for View ▸ Reset Layout
 };
 
 } // namespace ms

@@ -28,6 +28,7 @@ public:
     void setDatabase(std::shared_ptr<const MotionDatabase> database);
     const MotionDatabase *database() const { return m_database.get(); }
     void setTop(int top) { m_top = top; }
+    int top() const { return m_top; }
 
 public slots:
     void sketchChanged(const ms::Sketch &sketch);

@@ -1,5 +1,6 @@
 #include "gui/TransportBar.h"
 
+#include "models/FrameNumbering.h"
 #include "playback/Playback.h"
 
 #include <QDoubleSpinBox>
@@ -74,9 +75,10 @@ void TransportBar::updateFrame(int frame)
         m_slider->setRange(0, std::max(0, m_playback->frameCount() - 1));
     const QSignalBlocker blocker(m_slider);
     m_slider->setValue(frame);
+    // "frame / last frame", numbered as the settings say (FrameNumbering).
     m_counter->setText(tr("%1 / %2  %3 s")
-                           .arg(frame + 1)
-                           .arg(m_playback->frameCount())
+                           .arg(FrameNumbering::shown(frame))
+                           .arg(FrameNumbering::shown(std::max(0, m_playback->frameCount() - 1)))
                            .arg(QLocale().toString(frame / m_playback->fps(), 'f', 2)));
 }
 

@@ -20,6 +20,8 @@ public:
 
     QSlider *slider() const { return m_slider; }
     QAbstractButton *playButton() const { return m_play; }
+    // Shows the counter again (the frame numbering changed).
+    void refresh() { updateClip(); }
 
 private:
     void updateFrame(int frame);

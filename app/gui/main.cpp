@@ -34,7 +34,6 @@ int main(int argc, char *argv[])
     parser.process(app);
 
     ms::MainWindow window;
-    window.resize(1100, 720);
     window.show();
     if (parser.isSet(database))
         window.openDatabase(parser.value(database));

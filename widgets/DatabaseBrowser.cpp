@@ -1,0 +1,94 @@
+#include "DatabaseBrowser.h"
+
+#include "ClipListView.h"
+#include "models/ClipFilterModel.h"
+#include "models/ModelRoles.h"
+#include "models/MotionLibraryModel.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace ms {
+
+DatabaseBrowser::DatabaseBrowser(MotionLibraryModel *library, QWidget *parent)
+    : QWidget(parent), m_library(library), m_proxy(new ClipFilterModel(this)),
+      m_view(new ClipListView(this)), m_filter(new QLineEdit(this)), m_sortKey(new QComboBox(this)),
+      m_order(new QToolButton(this)), m_count(new QLabel(this))
+{
+    m_proxy->setSourceModel(library);
+    m_proxy->setFilterColumns(MotionLibraryModel::Name, MotionLibraryModel::Label);
+    m_view->setModel(m_proxy);
+    m_view->setToolTip(tr("Every clip of the database; choose one to preview it, drag a key "
+                          "pose into the storyboard to search for it"));
+    m_filter->setPlaceholderText(tr("Filter by name or label"));
+    m_filter->setClearButtonEnabled(true);
+    m_filter->setToolTip(tr("Clips whose name or label contains every word typed"));
+    for (int c : {MotionLibraryModel::Name, MotionLibraryModel::Label, MotionLibraryModel::Duration,
+                  MotionLibraryModel::Frames, MotionLibraryModel::Fps, MotionLibraryModel::Path})
+        m_sortKey->addItem(library->headerData(c, Qt::Horizontal).toString(), c);
+    m_sortKey->setToolTip(tr("Sort the clips by"));
+    m_order->setCheckable(true);
+    m_order->setAutoRaise(true);
+    m_order->setText(QStringLiteral("↑"));
+    m_order->setToolTip(tr("Ascending or descending"));
+
+    auto *bar = new QHBoxLayout;
+    bar->addWidget(m_filter, 1);
+    bar->addWidget(m_sortKey);
+    bar->addWidget(m_order);
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addLayout(bar);
+    layout->addWidget(m_view, 1);
+    layout->addWidget(m_count);
+
+    auto resort = [this] {
+        m_order->setText(m_order->isChecked() ? QStringLiteral("↓") : QStringLiteral("↑"));
+        m_proxy->sort(m_sortKey->currentData().toInt(),
+                      m_order->isChecked() ? Qt::DescendingOrder : Qt::AscendingOrder);
+    };
+    connect(m_sortKey, &QComboBox::currentIndexChanged, this, resort);
+    connect(m_order, &QToolButton::toggled, this, resort);
+    connect(m_filter, &QLineEdit::textChanged, m_proxy, &ClipFilterModel::setFilterText);
+    connect(m_view->selectionModel(), &QItemSelectionModel::currentChanged, this,
+            [this](const QModelIndex &current) {
+                if (current.isValid())
+                    emit clipChosen(current.data(MotionIndexRole).toInt());
+            });
+    connect(m_view, &ClipListView::poseRequested, this, &DatabaseBrowser::poseRequested);
+    connect(m_proxy, &QAbstractItemModel::modelReset, this, &DatabaseBrowser::updateCount);
+    connect(m_proxy, &QAbstractItemModel::rowsInserted, this, &DatabaseBrowser::updateCount);
+    connect(m_proxy, &QAbstractItemModel::rowsRemoved, this, &DatabaseBrowser::updateCount);
+    resort();
+    updateCount();
+}
+
+void DatabaseBrowser::sortBy(int column, Qt::SortOrder order)
+{
+    const QSignalBlocker blocker(m_order);
+    m_order->setChecked(order == Qt::DescendingOrder);
+    const int index = m_sortKey->findData(column);
+    if (index == m_sortKey->currentIndex() || index < 0) {
+        m_order->setText(order == Qt::DescendingOrder ? QStringLiteral("↓") : QStringLiteral("↑"));
+        m_proxy->sort(column, order);
+    } else {
+        m_sortKey->setCurrentIndex(index); // resorts
+    }
+}
+
+void DatabaseBrowser::updateCount()
+{
+    const int all = m_library->rowCount();
+    if (!m_library->database())
+        m_count->setText(tr("No database open (File ▸ Open Database)"));
+    else if (m_proxy->rowCount() == all)
+        m_count->setText(tr("%n clip(s)", nullptr, all));
+    else
+        m_count->setText(tr("%1 of %n clip(s)", nullptr, all).arg(m_proxy->rowCount()));
+}
+
+} // namespace ms
