@@ -5,6 +5,7 @@
 #include "BenchData.h"
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
+#include "database/SyntheticDatabase.h"
 #include "search/SearchEngine.h"
 
 #include <Eigen/Core>
@@ -120,26 +121,6 @@ void measureKernels(const MotionDatabase &db, double stream)
     }
 }
 
-MotionDatabase synthetic(int keyframes)
-{
-    // Motions of 10 keyframes with random normalised features in the database's usual range.
-    QRandomGenerator rng(7);
-    std::vector<DatabaseMotion> motions;
-    std::vector<float> features(size_t(keyframes) * kFeatureCount);
-    for (float &f : features)
-        f = float(rng.generateDouble() * 1.2 - 0.1);
-    for (int i = 0; i < keyframes / 10; ++i) {
-        DatabaseMotion m;
-        m.path = QStringLiteral("synthetic/%1.bvh").arg(i);
-        m.frames = 135;
-        m.fps = 30;
-        for (int k = 0; k < 10; ++k)
-            m.keyframes.push_back(k * 15);
-        motions.push_back(std::move(m));
-    }
-    return MotionDatabase::fromMemory(std::move(motions), std::move(features), FeatureNormalizer());
-}
-
 } // namespace
 
 int main(int argc, char *argv[])
@@ -163,7 +144,7 @@ int main(int argc, char *argv[])
             measure("Bandai Namco", *bandai, cores, streamSeconds(*bandai, cores));
         }
     }
-    const MotionDatabase big = synthetic(1'000'000);
+    const MotionDatabase big = syntheticDatabase(1'000'000);
     measureKernels(big, streamSeconds(big, 1));
     measure("synthetic", big, 1, streamSeconds(big, 1));
     measure("synthetic", big, cores, streamSeconds(big, cores));
