@@ -21,6 +21,9 @@ ClipListView::ClipListView(QWidget *parent)
     setDragDropMode(QAbstractItemView::DragOnly);
     setSelectionMode(QAbstractItemView::SingleSelection);
     setVerticalScrollMode(QAbstractItemView::ScrollPerPixel);
+    // Rows are as wide as the list: long names are elided, the belt fits the width.
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    setTextElideMode(Qt::ElideMiddle);
 }
 
 void ClipListView::setBeltHeight(int height)

@@ -24,7 +24,7 @@ DatabaseBrowser::DatabaseBrowser(MotionLibraryModel *library, QWidget *parent)
     m_view->setModel(m_proxy);
     m_view->setToolTip(tr("Every clip of the database; choose one to preview it, drag a key "
                           "pose into the storyboard to search for it"));
-    m_filter->setPlaceholderText(tr("Filter by name or label"));
+    m_filter->setPlaceholderText(tr("Filter clips"));
     m_filter->setClearButtonEnabled(true);
     m_filter->setToolTip(tr("Clips whose name or label contains every word typed"));
     for (int c : {MotionLibraryModel::Name, MotionLibraryModel::Label, MotionLibraryModel::Duration,

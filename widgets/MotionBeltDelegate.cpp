@@ -29,7 +29,7 @@ void MotionBeltDelegate::initStyleOption(QStyleOptionViewItem *option,
     QStyledItemDelegate::initStyleOption(option, index);
     const QVariant summary = index.data(SummaryRole);
     if (summary.isValid())
-        option->text = summary.toString();
+        option->text = displayText(summary, option->locale); // line breaks as the view shows them
 }
 
 QSize MotionBeltDelegate::sizeHint(const QStyleOptionViewItem &option,
