@@ -7,6 +7,7 @@ add_executable(motionsketch
     gui/RecentDatabases.h gui/RecentDatabases.cpp
     gui/SettingsDialog.h gui/SettingsDialog.cpp
     gui/ShortcutsDialog.h gui/ShortcutsDialog.cpp
+    resources/samples.qrc
 )
 target_link_libraries(motionsketch PRIVATE motionsketch_widgets motionsketch_warnings)
 target_compile_definitions(motionsketch PRIVATE MOTIONSKETCH_VERSION="${PROJECT_VERSION}")

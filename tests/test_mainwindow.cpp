@@ -61,6 +61,7 @@ private slots:
     void viewMenuTogglesDocksAndLayoutIsRestored();
     void recentDatabasesListUpdates();
     void settingsPersistAndApply();
+    void welcomeSearchesTheSampleOverTheDemo();
 
 private:
     // A small Bandai library (every punch, some walks, runs and waves), or empty without data.
@@ -570,6 +571,23 @@ void TestMainWindow::settingsPersistAndApply()
             counted = counted || label->text().startsWith(u"0 / 59"_qs);
         QVERIFY(counted);
     }
+}
+
+// The first minute of a new user: the demo library opens, the sample sketch is searched
+// over it and the first result plays, with no data of their own.
+void TestMainWindow::welcomeSearchesTheSampleOverTheDemo()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(window.openDemo(true));
+    QVERIFY(window.database());
+    QCOMPARE(window.database()->motionCount(), 24);
+    QCOMPARE(window.storyboard()->sketch().keyframes.size(), size_t(5));
+    QTRY_VERIFY_WITH_TIMEOUT(window.motion() && window.playback()->isPlaying(), 20000);
+    const QString first = window.resultsModel()->index(0, 0).data(SummaryRole).toString();
+    QVERIFY2(first.contains(u"[walk]"_qs), qPrintable(first));
+    QCOMPARE(window.results()->currentIndex().row(), 0);
+    QVERIFY(!MainWindow::isFirstStart()); // the next start reopens the demo library
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -10,6 +10,7 @@
 #include "analysis/MotionAnalysis.h"
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
+#include "demo/DemoLibrary.h"
 #include "gui/AppSettings.h"
 #include "gui/RecentDatabases.h"
 #include "gui/SettingsDialog.h"
@@ -246,6 +247,9 @@ void MainWindow::createMenus()
     m_viewMenu->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("Open the &Demo Library"), this, [this] { openDemo(false); });
+    help->addAction(tr("Try the &Sample Sketch"), this, [this] { openDemo(true); });
+    help->addSeparator();
     help->addAction(tr("&Keyboard Shortcuts"), QKeySequence::HelpContents, this,
                     &MainWindow::showShortcuts);
     help->addAction(tr("&About MotionSketch"), this, &MainWindow::showAbout)
@@ -571,6 +575,39 @@ void MainWindow::showResults(int segment, const std::vector<SearchResult> &resul
     m_segments->setResults(segment, results);
     if (segment == m_segmentChoice->currentIndex())
         showSegment(segment);
+    if (m_playFirstResult && segment == m_segmentChoice->currentIndex() && !results.empty()) {
+        m_playFirstResult = false;
+        m_results->setCurrentIndex(m_resultsModel->index(0, 0)); // which plays it
+    }
+}
+
+bool MainWindow::isFirstStart()
+{
+    return QSettings().value(QStringLiteral("database/folder")).toString().isEmpty();
+}
+
+bool MainWindow::openDemo(bool withSample)
+{
+    QString error;
+    const QString folder = DemoLibrary::find(&error);
+    if (folder.isEmpty()) {
+        statusBar()->showMessage(tr("The demo library cannot be made: %1").arg(error));
+        return false;
+    }
+    if (!openDatabase(folder))
+        return false;
+    if (!withSample)
+        return true;
+    m_playFirstResult = true;
+    if (!openSketch(QStringLiteral(":/samples/walk_then_punch.json"))) {
+        m_playFirstResult = false;
+        return false;
+    }
+    statusBar()->showMessage(
+        tr("A sample sketch, a walk then a punch, searched over the demo library: choose a "
+           "clip to play it, draw your own keyframes, or open your motion database (File ▸ "
+           "Open Database)"));
+    return true;
 }
 
 void MainWindow::showSegment(int segment)

@@ -44,6 +44,12 @@ public:
     // and searches it from then on; remembered for the next start and in Recent Databases.
     bool openDatabase(const QString &folder);
     bool openSketch(const QString &path);
+    // The built-in demo library (made on first use when the app has none beside it), and with
+    // withSample the sample sketch of a walk then a punch searched over it, its first result
+    // playing: a new user's first minute.
+    bool openDemo(bool withSample);
+    // Whether no database was ever opened (the first start).
+    static bool isFirstStart();
     // A clip's frame as a new storyboard keyframe (query by example), drawn as its stick
     // figure; what a drop on the storyboard and "Use This Pose as Keyframe" do.
     bool usePose(const FrameReference &frame);
@@ -122,8 +128,9 @@ private:
     std::shared_ptr<const MotionDatabase> m_database;
     QComboBox *m_segmentChoice;
     std::vector<QDockWidget *> m_docks;
-    bool m_databaseChosen = false; // the database of last time is not reopened over it
-    QByteArray m_defaultLayout;    // the docks as built, for View ▸ Reset Layout
+    bool m_databaseChosen = false;  // the database of last time is not reopened over it
+    bool m_playFirstResult = false; // the welcome plays the sample's first result when it comes
+    QByteArray m_defaultLayout;     // the docks as built, for View ▸ Reset Layout
 };
 
 } // namespace ms

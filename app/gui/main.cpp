@@ -33,10 +33,14 @@ int main(int argc, char *argv[])
     parser.addOption(quitAfter);
     parser.process(app);
 
+    const bool firstStart = ms::MainWindow::isFirstStart();
     ms::MainWindow window;
     window.show();
     if (parser.isSet(database))
         window.openDatabase(parser.value(database));
+    else if (firstStart && parser.positionalArguments().isEmpty())
+        // A new user lands on a result: the demo library and the sample sketch, searched.
+        QTimer::singleShot(0, &window, [&window] { window.openDemo(true); });
     if (!parser.positionalArguments().isEmpty()) {
         const QString file = parser.positionalArguments().constFirst();
         if (file.endsWith(u".json"_qs, Qt::CaseInsensitive))
