@@ -9,6 +9,7 @@
 #include "StoryboardPanel.h"
 #include "TestData.h"
 #include "database/MotionDatabase.h"
+#include "graph/AutoComposer.h"
 #include "gui/AppSettings.h"
 #include "gui/MainWindow.h"
 #include "gui/RecentDatabases.h"
@@ -16,6 +17,7 @@
 #include "gui/ShortcutsDialog.h"
 #include "gui/SketchSearch.h"
 #include "io/BvhWriter.h"
+#include "io/MotionFile.h"
 #include "models/ClipFilterModel.h"
 #include "models/FrameNumbering.h"
 #include "models/ModelRoles.h"
@@ -62,6 +64,7 @@ private slots:
     void recentDatabasesListUpdates();
     void settingsPersistAndApply();
     void welcomeSearchesTheSampleOverTheDemo();
+    void generateComposesAndExports();
 
 private:
     // A small Bandai library (every punch, some walks, runs and waves), or empty without data.
@@ -588,6 +591,41 @@ void TestMainWindow::welcomeSearchesTheSampleOverTheDemo()
     QVERIFY2(first.contains(u"[walk]"_qs), qPrintable(first));
     QCOMPARE(window.results()->currentIndex().row(), 0);
     QVERIFY(!MainWindow::isFirstStart()); // the next start reopens the demo library
+}
+
+// The paper's scenario in the window: the sample's walk then punch searched over the demo
+// library, Compose ▸ Generate blends a walk into a punch (or the clip the user chose), and the
+// exported BVH reads back with every frame.
+void TestMainWindow::generateComposesAndExports()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(window.openDemo(true));
+    QTRY_VERIFY_WITH_TIMEOUT(window.segments()->rowCount() == 2 &&
+                                 !window.segments()->results(0).empty() &&
+                                 !window.segments()->results(1).empty(),
+                             20000);
+    QVERIFY(window.generate());
+    const Composition *c = window.composition();
+    QVERIFY(c);
+    QCOMPARE(int(c->segments.size()), 2);
+    QCOMPARE(c->segments[0].label, u"walk"_qs);
+    QCOMPARE(c->segments[1].label, u"punch"_qs);
+    QVERIFY(window.motion());
+    QCOMPARE(window.motion()->frameCount(), c->motion->motion.frameCount());
+    QVERIFY(window.playback()->isPlaying());
+    // Choosing another walk for segment 1 makes it the one composed.
+    const std::vector<SearchResult> walks = window.segments()->results(0);
+    QVERIFY(walks.size() > 1);
+    window.results()->setCurrentIndex(window.resultsModel()->index(1, 0));
+    QVERIFY(window.generate());
+    QCOMPARE(window.composition()->segments[0].result.motion, walks[1].motion);
+    // And what File ▸ Export writes reads back.
+    const QString path = m_dir.filePath(u"composed.bvh"_qs);
+    QVERIFY(MotionFile::save(*window.motion(), path).ok());
+    const Result<Motion> back = MotionFile::loadFirst(path);
+    QVERIFY2(back.ok(), qPrintable(back.error()));
+    QCOMPARE(back->frameCount(), window.motion()->frameCount());
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -11,6 +11,8 @@
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
 #include "demo/DemoLibrary.h"
+#include "graph/AutoComposer.h"
+#include "graph/ClipLoader.h"
 #include "gui/AppSettings.h"
 #include "gui/RecentDatabases.h"
 #include "gui/SettingsDialog.h"
@@ -222,6 +224,18 @@ void MainWindow::createMenus()
     sketch->addAction(tr("&Search Now"), QKeySequence::Refresh, m_sketchSearch,
                       &SketchSearch::searchNow);
 
+    QMenu *compose = menuBar()->addMenu(tr("&Compose"));
+    compose
+        ->addAction(tr("&Generate Motion"), QKeySequence(tr("Ctrl+G")), this, &MainWindow::generate)
+        ->setToolTip(tr("A clip per segment (the one you chose, or the best fit), blended one "
+                        "into the next"));
+    compose->addAction(tr("&Export Composed Motion…"), this, [this] {
+        if (!m_composition)
+            generate();
+        if (m_composition)
+            exportMotion();
+    });
+
     QMenu *playMenu = menuBar()->addMenu(tr("&Playback"));
     playMenu->addAction(tr("&Play / Pause"), QKeySequence(Qt::Key_Space), m_playback,
                         &Playback::togglePlaying);
@@ -310,21 +324,75 @@ bool MainWindow::loadMotion(const QString &path, bool remember, int take)
             QMessageBox::warning(this, tr("Cannot open motion"), loaded.error());
         return false;
     }
-    m_motion = std::make_shared<Motion>(std::move((*loaded)[size_t(take)]));
     m_path = path;
-    m_view->setMotion(m_motion);
-    m_playback->setClip(m_motion->frameCount(), m_motion->fps());
-    const Result<HumanoidMap> map = HumanoidMap::detect(*m_motion);
-    m_info->setText(tr("%1 joints · %2 frames · %3 fps · %4")
-                        .arg(m_motion->jointCount())
-                        .arg(m_motion->frameCount())
-                        .arg(m_motion->fps())
-                        .arg(map ? tr("humanoid (%1)").arg(map->sourceName()) : map.error()));
-    setWindowTitle(tr("%1 — MotionSketch").arg(QFileInfo(path).fileName()));
+    showMotion(std::make_shared<Motion>(std::move((*loaded)[size_t(take)])),
+               QFileInfo(path).fileName());
     if (remember) {
         statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
         addRecentFile(path);
     }
+    return true;
+}
+
+void MainWindow::showMotion(std::shared_ptr<Motion> motion, const QString &title)
+{
+    m_motion = std::move(motion);
+    m_view->setMotion(m_motion);
+    m_playback->setClip(m_motion->frameCount(), m_motion->fps());
+    const Result<HumanoidMap> map = HumanoidMap::detect(*m_motion);
+    m_info->setText(tr("%L1 joints · %L2 frames · %L3 fps · %4")
+                        .arg(m_motion->jointCount())
+                        .arg(m_motion->frameCount())
+                        .arg(m_motion->fps())
+                        .arg(map ? tr("humanoid (%1)").arg(map->sourceName()) : map.error()));
+    setWindowTitle(tr("%1 — MotionSketch").arg(title));
+}
+
+bool MainWindow::generate()
+{
+    if (!m_database || m_segments->rowCount() == 0) {
+        statusBar()->showMessage(tr("Nothing to compose: open a database and draw a sketch"));
+        return false;
+    }
+    std::vector<std::vector<SearchResult>> candidates;
+    for (int s = 0; s < m_segments->rowCount(); ++s) {
+        std::vector<SearchResult> results = m_segments->results(s);
+        // The user's choice is kept; elsewhere the composer picks among the best.
+        if (const auto chosen = m_chosen.find(s);
+            chosen != m_chosen.end() && chosen->second < int(results.size()))
+            results = {results[size_t(chosen->second)]};
+        if (results.empty()) {
+            statusBar()->showMessage(
+                tr("Segment %1 has no matching clip yet: draw it, or wait for its search")
+                    .arg(s + 1));
+            return false;
+        }
+        candidates.push_back(std::move(results));
+    }
+    if (!m_clips)
+        m_clips = std::make_unique<ClipCache>(m_database->folder());
+    Result<Composition> composed =
+        AutoComposer::compose(*m_database, candidates, m_clips->loader());
+    if (!composed) {
+        statusBar()->showMessage(composed.error());
+        if (isVisible())
+            QMessageBox::warning(this, tr("Cannot compose"), composed.error());
+        return false;
+    }
+    m_composition = std::make_shared<const Composition>(std::move(*composed));
+    auto motion = std::make_shared<Motion>(m_composition->motion->motion);
+    motion->setName(tr("composed"));
+    m_path = QDir(m_database->folder()).filePath(u"composed.bvh"_qs);
+    showMotion(motion, tr("Composed motion"));
+    showBeltOf(m_motion, QString());
+    m_playback->setFrame(0);
+    m_playback->play();
+    QStringList parts;
+    for (const SegmentChoice &c : m_composition->segments)
+        parts << QFileInfo(c.path).completeBaseName();
+    statusBar()->showMessage(
+        tr("Composed %1 (%n frames); File ▸ Export Motion writes it", "", m_motion->frameCount())
+            .arg(parts.join(u" → "_qs)));
     return true;
 }
 
@@ -461,6 +529,8 @@ void MainWindow::showAbout()
 void MainWindow::setDatabase(std::shared_ptr<const MotionDatabase> database)
 {
     m_database = std::move(database);
+    m_clips.reset();
+    m_chosen.clear();
     m_resultsModel->clear();
     m_segments->clearResults();
     m_library->setDatabase(m_database);
@@ -572,6 +642,7 @@ void MainWindow::showResults(int segment, const std::vector<SearchResult> &resul
 {
     if (segment < 0)
         return;
+    m_chosen.erase(segment); // a choice among the old results is no choice among the new
     m_segments->setResults(segment, results);
     if (segment == m_segmentChoice->currentIndex())
         showSegment(segment);
@@ -623,6 +694,7 @@ void MainWindow::playResult(const QModelIndex &index)
     if (!index.isValid() || !m_database)
         return;
     const SearchResult &result = m_resultsModel->result(index.row());
+    m_chosen[m_segmentChoice->currentIndex()] = index.row();
     previewClip(result.motion, result.startFrame, result.startFrame, result.endFrame);
 }
 

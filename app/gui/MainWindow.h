@@ -4,6 +4,7 @@
 
 #include <QMainWindow>
 
+#include <map>
 #include <memory>
 
 class QComboBox;
@@ -13,7 +14,9 @@ class QMenu;
 
 namespace ms {
 
+class ClipCache;
 class ClipListView;
+struct Composition;
 class DatabaseBrowser;
 class Motion;
 class MotionBeltWidget;
@@ -48,6 +51,11 @@ public:
     // withSample the sample sketch of a walk then a punch searched over it, its first result
     // playing: a new user's first minute.
     bool openDemo(bool withSample);
+    // Composes a new motion from the sketch's segments: the result chosen in each segment, or
+    // for segments with none chosen the best of their top results for the transitions
+    // (AutoComposer), blended one into the next; it then plays and File ▸ Export writes it.
+    bool generate();
+    const Composition *composition() const { return m_composition.get(); }
     // Whether no database was ever opened (the first start).
     static bool isFirstStart();
     // A clip's frame as a new storyboard keyframe (query by example), drawn as its stick
@@ -88,6 +96,8 @@ private:
     void createMenus();
     QDockWidget *addDock(const QString &title, const QString &name, QWidget *widget,
                          Qt::DockWidgetArea area);
+    // Shows a motion in the 3D view and the transport (not the belt).
+    void showMotion(std::shared_ptr<Motion> motion, const QString &title);
     bool loadMotion(const QString &path, bool remember, int take);
     void setDatabase(std::shared_ptr<const MotionDatabase> database);
     void chooseMotionFile();
@@ -109,6 +119,9 @@ private:
 
     std::shared_ptr<Motion> m_motion;
     QString m_path;
+    std::shared_ptr<const Composition> m_composition;
+    std::unique_ptr<ClipCache> m_clips; // the open database's clips, read once for composing
+    std::map<int, int> m_chosen;        // per segment, the row of the result the user chose
     Playback *m_playback;
     SkeletonView *m_view;
     MotionBeltWidget *m_belt;
