@@ -67,6 +67,9 @@ add_library(motionsketch_core STATIC
     graph/MotionGraph.h graph/MotionGraph.cpp
     graph/GraphJson.h graph/GraphJson.cpp
     graph/AutoComposer.h graph/AutoComposer.cpp
+    project/Project.h project/Project.cpp
+    project/ProjectFile.h project/ProjectFile.cpp
+    project/ProjectRecovery.h project/ProjectRecovery.cpp
 )
 target_include_directories(motionsketch_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motionsketch_core

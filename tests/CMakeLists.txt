@@ -62,3 +62,17 @@ motionsketch_test(test_models)
 motionsketch_test(test_graph)
 motionsketch_test(test_autocompose)
 add_dependencies(test_autocompose motionsketch-cli)
+motionsketch_test(test_project)
+target_sources(test_project PRIVATE support/ProjectSamples.h support/ProjectSamples.cpp
+    support/JsonMutation.h)
+add_dependencies(test_project motionsketch-cli)
+# The kill test's child: autosaves a project in a loop until test_recovery SIGKILLs it.
+add_executable(autosave_child support/autosave_child.cpp support/ProjectSamples.h
+    support/ProjectSamples.cpp)
+target_include_directories(autosave_child PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(autosave_child PRIVATE motionsketch_core motionsketch_warnings)
+target_compile_definitions(autosave_child PRIVATE MOTIONSKETCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+motionsketch_test(test_recovery)
+target_sources(test_recovery PRIVATE support/ProjectSamples.h support/ProjectSamples.cpp)
+target_compile_definitions(test_recovery PRIVATE AUTOSAVE_CHILD_PATH="$<TARGET_FILE:autosave_child>")
+add_dependencies(test_recovery autosave_child)

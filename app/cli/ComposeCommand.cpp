@@ -4,7 +4,9 @@
 #include "database/MotionDatabase.h"
 #include "graph/AutoComposer.h"
 #include "io/MotionFile.h"
+#include "project/ProjectFile.h"
 #include "search/SearchEngine.h"
+#include "sketch/SketchFile.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -52,14 +54,14 @@ void printText(QTextStream &out, const Composition &composition)
 int Cli::compose(const QStringList &arguments)
 {
     QStringList args = arguments;
-    QString folder, catalog, sketch, outPath, topText;
+    QString folder, catalog, sketch, outPath, topText, projectPath;
     if (!takeOption(args, u"--db"_qs, folder) || !takeOption(args, u"--catalog"_qs, catalog) ||
         !takeOption(args, u"--sketch"_qs, sketch) || !takeOption(args, u"--out"_qs, outPath) ||
-        !takeOption(args, u"--top"_qs, topText))
+        !takeOption(args, u"--top"_qs, topText) || !takeOption(args, u"--project"_qs, projectPath))
         return fail(tr("an option is missing its value"));
     if (folder.isEmpty() || sketch.isEmpty() || outPath.isEmpty() || !args.isEmpty())
         return fail(tr("usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] "
-                       "[--catalog FILE]"));
+                       "[--catalog FILE] [--project OUT.msproj]"));
     AutoComposeOptions options;
     bool ok = true;
     if (!topText.isEmpty() && ((options.top = topText.toInt(&ok)) < 1 || !ok))
@@ -91,6 +93,21 @@ int Cli::compose(const QStringList &arguments)
     motion.setName(QFileInfo(outPath).completeBaseName());
     if (const Status saved = MotionFile::save(motion, outPath); !saved)
         return fail(saved.error());
+    if (!projectPath.isEmpty()) {
+        // What the app's "Generate" leaves: the sketch, each segment's results and choice, the
+        // graph, the database; opened in the app it plays the motion just written.
+        const Result<Sketch> drawing = SketchFile::read(sketch);
+        if (!drawing)
+            return fail(drawing.error());
+        Project project;
+        project.setSketch(*drawing);
+        project.setDatabase(db->folder(), catalog);
+        for (size_t s = 0; s < results.size(); ++s)
+            project.setResults(int(s), *db, results[s]);
+        project.applyComposition(*db, *composition);
+        if (const Status saved = ProjectFile::write(project, projectPath); !saved)
+            return fail(saved.error());
+    }
 
     if (json()) {
         QJsonObject o = composition->toJson();
@@ -105,6 +122,8 @@ int Cli::compose(const QStringList &arguments)
         }
         o[u"segments"_qs] = segments;
         o[u"output"_qs] = outPath;
+        if (!projectPath.isEmpty())
+            o[u"project"_qs] = projectPath;
         o[u"search_ms"_qs] = searchMs;
         o[u"compose_ms"_qs] = composeMs;
         printJson(o);
