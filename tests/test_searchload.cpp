@@ -127,8 +127,14 @@ void TestSearchLoad::thousandSearchesWithCancellations()
           "memory %.1f MB after 100 searches, %.1f MB at the end",
           completed, cancelled, warm, end);
     QVERIFY(completed > 250 && cancelled > 20);
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer keeps freed memory in quarantine (256 MB by default): resident memory
+    // says nothing there, LeakSanitizer at exit does.
+    Q_UNUSED(end);
+#else
     if (warm > 0)
         QVERIFY2(end - warm < 16, qPrintable(QStringLiteral("grew by %1 MB").arg(end - warm)));
+#endif
 }
 
 QTEST_GUILESS_MAIN(TestSearchLoad)

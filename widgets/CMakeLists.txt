@@ -3,6 +3,7 @@ add_library(motionsketch_widgets STATIC
     SkeletonView.h SkeletonView.cpp
     SketchCanvas.h SketchCanvas.cpp
     StoryboardPanel.h StoryboardPanel.cpp
+    KeyframeTimeline.h KeyframeTimeline.cpp
     MotionBeltDelegate.h MotionBeltDelegate.cpp
     MotionBeltPainter.h MotionBeltPainter.cpp
     MotionBeltWidget.h MotionBeltWidget.cpp

@@ -1,5 +1,6 @@
 #include "StoryboardPanel.h"
 
+#include "KeyframeTimeline.h"
 #include "SketchCanvas.h"
 
 #include <QCheckBox>
@@ -7,7 +8,6 @@
 #include <QDropEvent>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QListWidget>
 #include <QMimeData>
 #include <QSignalBlocker>
 #include <QToolButton>
@@ -26,14 +26,10 @@ constexpr double kDefaultSpacing = 0.5; // seconds between keyframes, as DESIGN.
 } // namespace
 
 StoryboardPanel::StoryboardPanel(QWidget *parent)
-    : QWidget(parent), m_strip(new QListWidget(this)), m_canvas(new SketchCanvas(this)),
+    : QWidget(parent), m_strip(new KeyframeTimeline(this)), m_canvas(new SketchCanvas(this)),
       m_time(new QDoubleSpinBox(this)), m_newSegment(new QCheckBox(tr("New segment"), this)),
       m_undo(new QUndoGroup(this))
 {
-    m_strip->setFlow(QListView::LeftToRight);
-    m_strip->setWrapping(false);
-    m_strip->setMaximumHeight(56);
-    m_strip->setToolTip(tr("The keyframes in the order of the sketch's timeline"));
     m_time->setRange(0, 3600);
     m_time->setDecimals(2);
     m_time->setSingleStep(0.1);
@@ -78,7 +74,14 @@ StoryboardPanel::StoryboardPanel(QWidget *parent)
     layout->addLayout(tools);
     layout->addWidget(m_canvas, 1);
 
-    connect(m_strip, &QListWidget::currentRowChanged, this, &StoryboardPanel::setCurrentKeyframe);
+    connect(m_strip, &KeyframeTimeline::currentChanged, this, &StoryboardPanel::setCurrentKeyframe);
+    connect(m_strip, &KeyframeTimeline::timeDragged, this, [this](int index, double t) {
+        if (index == m_current) {
+            const QSignalBlocker blocker(m_time);
+            m_time->setValue(t);
+        }
+    });
+    connect(m_strip, &KeyframeTimeline::timeChosen, this, &StoryboardPanel::retime);
     connect(m_newSegment, &QCheckBox::toggled, this, [this](bool starts) {
         if (m_current <= 0 || startsSegment(m_current) == starts)
             return;
@@ -92,11 +95,8 @@ StoryboardPanel::StoryboardPanel(QWidget *parent)
         emit sketchChanged();
     });
     connect(m_time, &QDoubleSpinBox::valueChanged, this, [this](double t) {
-        if (m_current < int(m_sketch.keyframes.size()) && m_sketch.keyframes[m_current].time != t) {
-            m_sketch.keyframes[m_current].time = t;
-            rebuildStrip();
-            emit sketchChanged();
-        }
+        if (m_current < int(m_sketch.keyframes.size()) && m_sketch.keyframes[m_current].time != t)
+            retime(m_current, t);
     });
     // Drops land on the panel whichever part is under the cursor; the canvas's scene would
     // take them and refuse.
@@ -207,13 +207,41 @@ void StoryboardPanel::updateSegments()
 void StoryboardPanel::rebuildStrip()
 {
     const QSignalBlocker blocker(m_strip);
-    m_strip->clear();
-    for (size_t k = 0; k < m_sketch.keyframes.size(); ++k)
-        m_strip->addItem(tr("%1%2 · %3 s")
-                             .arg(startsSegment(int(k)) ? u"┃ "_qs : QString())
-                             .arg(k + 1)
-                             .arg(m_sketch.keyframes[k].time, 0, 'f', 2));
-    m_strip->setCurrentRow(m_current);
+    m_strip->setKeyframes(m_sketch.keyframes, m_segmentStarts, m_current);
+}
+
+void StoryboardPanel::retime(int index, double time)
+{
+    storeCanvas();
+    m_sketch.keyframes[size_t(index)].time = time;
+    m_segmentStarts.resize(m_sketch.keyframes.size(), 0);
+    // Sorted by time, ties kept in their order; drawings, histories and segment starts move
+    // with their keyframes.
+    std::vector<int> order(m_sketch.keyframes.size());
+    for (size_t k = 0; k < order.size(); ++k)
+        order[k] = int(k);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return m_sketch.keyframes[size_t(a)].time < m_sketch.keyframes[size_t(b)].time;
+    });
+    std::vector<SketchKeyframe> keyframes;
+    std::vector<QUndoStack *> stacks;
+    std::vector<char> starts;
+    int current = 0;
+    for (int k : order) {
+        keyframes.push_back(m_sketch.keyframes[size_t(k)]);
+        stacks.push_back(stackFor(k));
+        starts.push_back(m_segmentStarts[size_t(k)]);
+        if (k == index)
+            current = int(keyframes.size()) - 1;
+    }
+    m_sketch.keyframes = std::move(keyframes);
+    m_stacks = std::move(stacks);
+    m_segmentStarts = std::move(starts);
+    updateSegments();
+    m_current = -1; // the canvas already holds the keyframe's drawing, stored above
+    rebuildStrip();
+    setCurrentKeyframe(current);
+    emit sketchChanged();
 }
 
 void StoryboardPanel::storeCanvas()
@@ -240,8 +268,7 @@ void StoryboardPanel::setCurrentKeyframe(int index)
     const QSignalBlocker segmentBlocker(m_newSegment);
     m_newSegment->setChecked(startsSegment(index));
     m_newSegment->setEnabled(index > 0);
-    const QSignalBlocker stripBlocker(m_strip);
-    m_strip->setCurrentRow(index);
+    rebuildStrip();
 }
 
 void StoryboardPanel::addKeyframe()

@@ -10,12 +10,12 @@
 
 class QCheckBox;
 class QDoubleSpinBox;
-class QListWidget;
 class QUndoGroup;
 class QUndoStack;
 
 namespace ms {
 
+class KeyframeTimeline;
 class SketchCanvas;
 
 // The storyboard: a strip of keyframes along the sketch's timeline and the canvas of the one
@@ -34,6 +34,7 @@ public:
     // Replaces the whole storyboard (opening a file); the undo histories start afresh.
     void setSketch(const Sketch &sketch);
     int currentKeyframe() const { return m_current; }
+    KeyframeTimeline *timeline() const { return m_strip; }
     void setCurrentKeyframe(int index);
     QUndoGroup *undoGroup() const { return m_undo; }
     SketchCanvas *canvas() const { return m_canvas; }
@@ -66,10 +67,13 @@ private:
     bool startsSegment(int index) const;
     void storeCanvas();
     QUndoStack *stackFor(int index);
+    // Keyframe index's new time; the keyframes are put back in the order of their times, each
+    // with its drawing, undo history and segment start.
+    void retime(int index, double time);
 
     Sketch m_sketch;
     int m_current = 0;
-    QListWidget *m_strip;
+    KeyframeTimeline *m_strip;
     SketchCanvas *m_canvas;
     QDoubleSpinBox *m_time;
     QCheckBox *m_newSegment;

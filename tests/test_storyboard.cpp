@@ -1,0 +1,150 @@
+// The storyboard's timeline: keyframes sit at their times, a drag moves one in time (snapped,
+// or not with Shift), past a neighbour it reorders them with their drawings and undo
+// histories, a click picks the keyframe, and segment starts move with their keyframes.
+
+#include "KeyframeTimeline.h"
+#include "SketchCanvas.h"
+#include "StoryboardPanel.h"
+#include "sketch/SketchFile.h"
+
+#include <QSignalSpy>
+#include <QTest>
+#include <QUndoGroup>
+#include <QUndoStack>
+
+using namespace ms;
+
+namespace {
+
+// A press, moves and a release on the timeline, as the user drags.
+void drag(KeyframeTimeline *t, QPointF from, QPointF to, Qt::KeyboardModifiers modifiers = {})
+{
+    QTest::mousePress(t, Qt::LeftButton, modifiers, from.toPoint());
+    for (int step = 1; step <= 5; ++step)
+        QTest::mouseMove(t, (from + (to - from) * step / 5.0).toPoint());
+    QTest::mouseRelease(t, Qt::LeftButton, modifiers, to.toPoint());
+}
+
+Sketch sample()
+{
+    const Result<Sketch> s = SketchFile::read(QFINDTESTDATA("data/sketches/walk_then_punch.json"));
+    return s ? *s : Sketch{};
+}
+
+} // namespace
+
+class TestStoryboard : public QObject
+{
+    Q_OBJECT
+private slots:
+    void keyframesSitAtTheirTimes();
+    void dragMovesAKeyframeInTime();
+    void dragPastANeighbourReorders();
+    void clickPicksTheKeyframe();
+};
+
+void TestStoryboard::keyframesSitAtTheirTimes()
+{
+    StoryboardPanel panel;
+    panel.resize(600, 500);
+    panel.setSketch(sample());
+    panel.show();
+    KeyframeTimeline *t = panel.timeline();
+    QCOMPARE(panel.sketch().keyframes.size(), size_t(5));
+    for (int k = 0; k < 5; ++k)
+        QVERIFY(std::abs(t->cardRect(k).center().x() -
+                         t->xForTime(panel.sketch().keyframes[k].time)) < 1e-6);
+    // Later keyframes further right, and all of them inside the widget.
+    for (int k = 1; k < 5; ++k)
+        QVERIFY(t->cardRect(k).center().x() > t->cardRect(k - 1).center().x());
+    QVERIFY(t->rect().contains(t->cardRect(4).toRect()));
+    // The drawn cards show the drawings: dark ink inside each card.
+    const QImage image = t->grab().toImage();
+    for (int k = 0; k < 5; ++k) {
+        int ink = 0;
+        const QRect card = t->cardRect(k).toRect().adjusted(4, 4, -4, -14);
+        for (int y = card.top(); y <= card.bottom(); ++y)
+            for (int x = card.left(); x <= card.right(); ++x)
+                ink += qGray(image.pixel(x * image.width() / t->width(),
+                                         y * image.height() / t->height())) < 120;
+        QVERIFY2(ink > 10,
+                 qPrintable(QStringLiteral("keyframe %1: %2 ink pixels").arg(k + 1).arg(ink)));
+    }
+}
+
+void TestStoryboard::dragMovesAKeyframeInTime()
+{
+    StoryboardPanel panel;
+    panel.resize(600, 500);
+    panel.setSketch(sample());
+    panel.show();
+    KeyframeTimeline *t = panel.timeline();
+    QSignalSpy changed(&panel, &StoryboardPanel::sketchChanged);
+    const double before = panel.sketch().keyframes[1].time; // 0.5 s
+    const QPointF from = t->cardRect(1).center();
+    // A third of the way to keyframe 3: snapped to a twentieth of a second.
+    const double target = before + 0.17;
+    drag(t, from, QPointF(t->xForTime(target), from.y()));
+    QCOMPARE(changed.count(), 1);
+    const double after = panel.sketch().keyframes[1].time;
+    QVERIFY2(std::abs(after - 0.65) < 1e-9 || std::abs(after - 0.7) < 1e-9,
+             qPrintable(QString::number(after)));
+    QCOMPARE(panel.currentKeyframe(), 1);
+    // With Shift, no snapping.
+    drag(t, t->cardRect(1).center(), QPointF(t->xForTime(0.83), from.y()), Qt::ShiftModifier);
+    QVERIFY(std::abs(panel.sketch().keyframes[1].time - 0.83) < 0.02);
+    QVERIFY(std::abs(std::fmod(panel.sketch().keyframes[1].time, 0.05)) > 1e-6);
+}
+
+void TestStoryboard::dragPastANeighbourReorders()
+{
+    StoryboardPanel panel;
+    panel.resize(600, 500);
+    Sketch sketch = sample();
+    panel.setSketch(sketch);
+    panel.show();
+    KeyframeTimeline *t = panel.timeline();
+    // Keyframe 1 (the first stride) dragged past keyframe 2 (0.5 s) to 0.75 s.
+    panel.setCurrentKeyframe(0);
+    const size_t strokes0 = sketch.keyframes[0].strokes.size();
+    const size_t strokes1 = sketch.keyframes[1].strokes.size();
+    panel.canvas()->clear(); // an undoable edit in keyframe 1's history
+    QVERIFY(panel.undoGroup()->activeStack()->canUndo());
+    const QPointF from = t->cardRect(0).center();
+    drag(t, from, QPointF(t->xForTime(0.75), from.y()));
+    const Sketch &now = panel.sketch();
+    QCOMPARE(now.keyframes[0].time, 0.5);
+    QCOMPARE(now.keyframes[0].strokes.size(), strokes1); // the old second keyframe comes first
+    QCOMPARE(now.keyframes[1].time, 0.75);
+    QCOMPARE(now.keyframes[1].strokes.size(), size_t(0)); // the cleared one, now second
+    QCOMPARE(panel.currentKeyframe(), 1); // the dragged keyframe stays the current one
+    // Its history went with it: undo brings its drawing back, in its new place.
+    panel.undoGroup()->undo();
+    QCOMPARE(panel.sketch().keyframes[1].strokes.size(), strokes0);
+    // The segments keep their keyframes: the punch still starts at the fourth.
+    QCOMPARE(panel.sketch().segments, (std::vector<std::vector<int>>{{0, 1, 2}, {3, 4}}));
+    // Dragging the punch's first keyframe before the walk's last moves the boundary with it.
+    drag(t, t->cardRect(3).center(), QPointF(t->xForTime(0.9), from.y()));
+    QCOMPARE(panel.sketch().keyframes[2].time, 0.9);
+    QCOMPARE(panel.sketch().segments, (std::vector<std::vector<int>>{{0, 1}, {2, 3, 4}}));
+}
+
+void TestStoryboard::clickPicksTheKeyframe()
+{
+    StoryboardPanel panel;
+    panel.resize(600, 500);
+    panel.setSketch(sample());
+    panel.show();
+    KeyframeTimeline *t = panel.timeline();
+    QSignalSpy changed(&panel, &StoryboardPanel::sketchChanged);
+    QTest::mouseClick(t, Qt::LeftButton, {}, t->cardRect(3).center().toPoint());
+    QCOMPARE(panel.currentKeyframe(), 3);
+    QCOMPARE(t->current(), 3);
+    QCOMPARE(changed.count(), 0); // picking is not an edit
+    // And the other way: the panel's choice shows on the timeline.
+    panel.setCurrentKeyframe(1);
+    QCOMPARE(t->current(), 1);
+}
+
+QTEST_MAIN(TestStoryboard)
+#include "test_storyboard.moc"
