@@ -27,6 +27,8 @@ add_executable(motionsketch-cli
 target_link_libraries(motionsketch-cli PRIVATE motionsketch_core motionsketch_warnings)
 target_compile_definitions(motionsketch-cli PRIVATE MOTIONSKETCH_VERSION="${PROJECT_VERSION}")
 
+include(${PROJECT_SOURCE_DIR}/translations/Translations.cmake)
+
 install(TARGETS motionsketch motionsketch-cli RUNTIME DESTINATION bin)
 
 # The demo library is made by the project's own code at build time (nothing fetched is

@@ -14,6 +14,7 @@ packages=(
     libassimp-dev libeigen3-dev libxxhash-dev
     xvfb xauth xz-utils
     librsvg2-bin dpkg-dev file desktop-file-utils appstream shared-mime-info
+    fonts-noto-cjk  # the Japanese interface needs a font with kana and kanji (and its screenshots)
 )
 if [[ " $* " == *" --interop "* ]]; then
     packages+=(blender python3-numpy)

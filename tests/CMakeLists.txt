@@ -77,3 +77,11 @@ motionsketch_test(test_recovery)
 target_sources(test_recovery PRIVATE support/ProjectSamples.h support/ProjectSamples.cpp)
 target_compile_definitions(test_recovery PRIVATE AUTOSAVE_CHILD_PATH="$<TARGET_FILE:autosave_child>")
 add_dependencies(test_recovery autosave_child)
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+# Every source string has a finished Japanese translation (and English its plural forms);
+# scripts/check-translations.sh names the missing ones and how to add them.
+add_test(NAME translations_complete COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-translations.sh
+    $<TARGET_FILE:Qt6::lupdate> ${MOTIONSKETCH_LUPDATE_PROJECT}
+    ${_Qt6_LINGUIST_TOOLS_DIR}/GenerateLUpdateProject.cmake ${PROJECT_SOURCE_DIR}/translations)
+set_tests_properties(translations_complete PROPERTIES TIMEOUT 60
+    ENVIRONMENT "CMAKE=${CMAKE_COMMAND}")

@@ -517,7 +517,7 @@ bool MotionBeltWidget::event(QEvent *event)
         const int frame = k >= 0 ? m_belt.frames[size_t(k)] : frameAt(pos.x());
         const double fps = m_belt.fps > 0 ? m_belt.fps : 30;
         const QString where =
-            tr("frame %1 (%2 s)").arg(FrameNumbering::text(frame)).arg(frame / fps, 0, 'f', 2);
+            tr("frame %1 (%L2 s)").arg(FrameNumbering::text(frame)).arg(frame / fps, 0, 'f', 2);
         QToolTip::showText(static_cast<QHelpEvent *>(event)->globalPos(),
                            k >= 0 ? tr("Key pose %1 of %2, %3; click to go there, drag it "
                                        "out to the storyboard to search for it")

@@ -17,8 +17,10 @@ void SketchCommand::edit(const std::function<void(SketchKeyframe &)> &change)
         m_canvas->edit(change);
 }
 
+// SketchCommand::tr, spelt out: lupdate does not give a subclass its base's
+// Q_DECLARE_TR_FUNCTIONS context, and would file these strings under the subclass.
 AddStrokeCommand::AddStrokeCommand(SketchCanvas *canvas, Stroke stroke)
-    : SketchCommand(canvas, tr("Draw stroke")), m_stroke(std::move(stroke))
+    : SketchCommand(canvas, SketchCommand::tr("Draw stroke")), m_stroke(std::move(stroke))
 {
 }
 
@@ -36,7 +38,8 @@ void AddStrokeCommand::undo()
 }
 
 EraseStrokeCommand::EraseStrokeCommand(SketchCanvas *canvas, int index, Stroke stroke)
-    : SketchCommand(canvas, tr("Erase stroke")), m_index(index), m_stroke(std::move(stroke))
+    : SketchCommand(canvas, SketchCommand::tr("Erase stroke")), m_index(index),
+      m_stroke(std::move(stroke))
 {
 }
 
@@ -56,7 +59,7 @@ void EraseStrokeCommand::undo()
 }
 
 ClearSketchCommand::ClearSketchCommand(SketchCanvas *canvas, SketchKeyframe before)
-    : SketchCommand(canvas, tr("Clear drawing")), m_before(std::move(before))
+    : SketchCommand(canvas, SketchCommand::tr("Clear drawing")), m_before(std::move(before))
 {
 }
 

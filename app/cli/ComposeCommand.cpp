@@ -17,16 +17,18 @@ namespace ms {
 
 namespace {
 
-QString tr(const char *text)
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
 {
-    return QCoreApplication::translate("Cli", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(Cli)
+};
 
 void printText(QTextStream &out, const Composition &composition)
 {
     for (size_t s = 0; s < composition.segments.size(); ++s) {
         const SegmentChoice &c = composition.segments[s];
-        out << tr("segment %1: %2%3, result %4, cost %5, matched frames %6-%7, plays %8-%9\n")
+        out << Tr::tr("segment %1: %2%3, result %4, cost %5, matched frames %6-%7, plays %8-%9\n")
                    .arg(s + 1)
                    .arg(c.path, c.label.isEmpty() ? QString() : u" ["_qs + c.label + u']')
                    .arg(c.candidate + 1)
@@ -38,10 +40,10 @@ void printText(QTextStream &out, const Composition &composition)
         if (s + 1 >= composition.segments.size())
             continue;
         const JunctionChoice &j = composition.junctions[s];
-        out << tr("  then a blend of %1 frames%2: largest jump %3 (the clips' own largest step "
-                  "%4, a hard cut's %5), foot sliding %6 per frame\n")
+        out << Tr::tr("  then a blend of %1 frames%2: largest jump %3 (the clips' own largest step "
+                      "%4, a hard cut's %5), foot sliding %6 per frame\n")
                    .arg(j.blendFrames)
-                   .arg(j.continuous ? QString() : tr(" (not continuous)"))
+                   .arg(j.continuous ? QString() : Tr::tr(" (not continuous)"))
                    .arg(j.quality.largestJump, 0, 'f', 2)
                    .arg(j.ownStep, 0, 'f', 2)
                    .arg(j.hardCutJump, 0, 'f', 2)
@@ -58,14 +60,15 @@ int Cli::compose(const QStringList &arguments)
     if (!takeOption(args, u"--db"_qs, folder) || !takeOption(args, u"--catalog"_qs, catalog) ||
         !takeOption(args, u"--sketch"_qs, sketch) || !takeOption(args, u"--out"_qs, outPath) ||
         !takeOption(args, u"--top"_qs, topText) || !takeOption(args, u"--project"_qs, projectPath))
-        return fail(tr("an option is missing its value"));
+        return fail(Tr::tr("an option is missing its value"));
     if (folder.isEmpty() || sketch.isEmpty() || outPath.isEmpty() || !args.isEmpty())
-        return fail(tr("usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] "
-                       "[--catalog FILE] [--project OUT.msproj]"));
+        return fail(
+            Tr::tr("usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] "
+                   "[--catalog FILE] [--project OUT.msproj]"));
     AutoComposeOptions options;
     bool ok = true;
     if (!topText.isEmpty() && ((options.top = topText.toInt(&ok)) < 1 || !ok))
-        return fail(tr("--top takes a positive number"));
+        return fail(Tr::tr("--top takes a positive number"));
     if (const QString why = exportProblem(outPath); !why.isEmpty())
         return fail(why);
 
@@ -130,7 +133,7 @@ int Cli::compose(const QStringList &arguments)
         return 0;
     }
     printText(out(), *composition);
-    out() << tr("wrote %1: %2 frames at %3 fps (search %4 ms, composition %5 ms)\n")
+    out() << Tr::tr("wrote %1: %2 frames at %3 fps (search %4 ms, composition %5 ms)\n")
                  .arg(outPath)
                  .arg(motion.frameCount())
                  .arg(motion.fps())

@@ -1,4 +1,5 @@
 #include "cli/Cli.h"
+#include "i18n/Translations.h"
 
 #include <QCoreApplication>
 
@@ -8,6 +9,8 @@ int main(int argc, char *argv[])
     QCoreApplication::setOrganizationName(QStringLiteral("MotionSketch"));
     QCoreApplication::setApplicationName(QStringLiteral("MotionSketch"));
     QCoreApplication::setApplicationVersion(QStringLiteral(MOTIONSKETCH_VERSION));
+    // Messages in the system's language (LANG, LANGUAGE); the JSON output is not translated.
+    ms::Translations::apply(QString());
     ms::Cli cli;
     return cli.run(QCoreApplication::arguments());
 }

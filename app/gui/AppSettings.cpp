@@ -1,5 +1,7 @@
 #include "gui/AppSettings.h"
 
+#include "i18n/Translations.h"
+
 #include <QSettings>
 
 #include <algorithm>
@@ -11,6 +13,7 @@ namespace {
 const QString kTop = QStringLiteral("search/top");
 const QString kBeltHeight = QStringLiteral("view/beltHeight");
 const QString kFrameBase = QStringLiteral("view/frameBase");
+const QString kLanguage = QStringLiteral("view/language");
 
 } // namespace
 
@@ -42,6 +45,18 @@ int AppSettings::frameBase()
 void AppSettings::setFrameBase(int base)
 {
     QSettings().setValue(kFrameBase, base == 1 ? 1 : 0);
+}
+
+QString AppSettings::language()
+{
+    const QString language = QSettings().value(kLanguage).toString();
+    return Translations::available().contains(language) ? language : QString();
+}
+
+void AppSettings::setLanguage(const QString &language)
+{
+    QSettings().setValue(kLanguage,
+                         Translations::available().contains(language) ? language : QString());
 }
 
 } // namespace ms

@@ -20,6 +20,10 @@ public:
     // Frames are shown counted from 0 (default, as the search JSON) or 1 (FrameNumbering).
     static int frameBase();
     static void setFrameBase(int base);
+    // The interface language: empty for the system's locale, else a code of
+    // Translations::available() ("en", "ja").
+    static QString language();
+    static void setLanguage(const QString &language);
 };
 
 } // namespace ms

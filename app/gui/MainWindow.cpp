@@ -20,6 +20,7 @@
 #include "gui/SketchSearch.h"
 #include "gui/TransportBar.h"
 #include "humanoid/HumanoidMap.h"
+#include "i18n/Translations.h"
 #include "io/MotionFile.h"
 #include "models/FrameNumbering.h"
 #include "models/MotionLibraryModel.h"
@@ -98,7 +99,7 @@ MainWindow::MainWindow(QWidget *parent)
                 return; // one is being opened (the command line)
             if (Result<MotionDatabase> db = MotionDatabase::open(last)) {
                 setDatabase(std::make_shared<const MotionDatabase>(std::move(*db)));
-                statusBar()->showMessage(tr("%1: %2 clips")
+                statusBar()->showMessage(tr("%1: %L2 clips")
                                              .arg(QDir::toNativeSeparators(last))
                                              .arg(m_database->motionCount()));
             }
@@ -118,29 +119,62 @@ QDockWidget *MainWindow::addDock(const QString &title, const QString &name, QWid
     return dock;
 }
 
+QDockWidget *MainWindow::addDock(const char *title, const QString &name, QWidget *widget,
+                                 Qt::DockWidgetArea area)
+{
+    QDockWidget *dock = addDock(tr(title), name, widget, area);
+    m_dockTitles.emplace_back(dock, title);
+    return dock;
+}
+
+void MainWindow::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange && !m_docks.empty())
+        retranslateUi();
+    QMainWindow::changeEvent(event);
+}
+
+void MainWindow::retranslateUi()
+{
+    for (const auto &[dock, title] : m_dockTitles)
+        dock->setWindowTitle(tr(title));
+    m_segmentChoice->setToolTip(tr("Each segment of the storyboard has its own matching clips"));
+    m_results->setToolTip(tr("Clips matching the segment, best first; choose one to play its "
+                             "matched part, drag a key pose into the storyboard"));
+    if (menuBar()->actions().isEmpty())
+        return; // the first call, from createDocks(): the menus are not there yet
+    const QList<QAction *> menus = menuBar()->actions();
+    menuBar()->clear();
+    for (QAction *menu : menus)
+        if (menu->menu())
+            menu->menu()->deleteLater(); // and with it the actions it owns
+    createMenus();
+    updateRecentMenu();
+    updateRecentDatabasesMenu();
+}
+
 void MainWindow::createDocks()
 {
-    addDock(tr("Storyboard"), QStringLiteral("storyboard"), m_storyboard, Qt::LeftDockWidgetArea);
+    addDock(QT_TR_NOOP("Storyboard"), QStringLiteral("storyboard"), m_storyboard,
+            Qt::LeftDockWidgetArea);
     auto *resultsPanel = new QWidget(this);
     auto *resultsLayout = new QVBoxLayout(resultsPanel);
     resultsLayout->setContentsMargins(4, 4, 4, 4);
     m_segmentChoice->setModel(m_segments);
-    m_segmentChoice->setToolTip(tr("Each segment of the storyboard has its own matching clips"));
     resultsLayout->addWidget(m_segmentChoice);
     resultsLayout->addWidget(m_results, 1);
     m_results->setModel(m_resultsModel);
     m_results->setMinimumWidth(260);
-    m_results->setToolTip(tr("Clips matching the segment, best first; choose one to play its "
-                             "matched part, drag a key pose into the storyboard"));
-    QDockWidget *results = addDock(tr("Matching Clips"), QStringLiteral("results"), resultsPanel,
+    QDockWidget *results = addDock(QT_TR_NOOP("Matching Clips"), QStringLiteral("results"),
+                                   resultsPanel, Qt::RightDockWidgetArea);
+    QDockWidget *browser = addDock(QT_TR_NOOP("Database"), QStringLiteral("database"), m_browser,
                                    Qt::RightDockWidgetArea);
-    QDockWidget *browser =
-        addDock(tr("Database"), QStringLiteral("database"), m_browser, Qt::RightDockWidgetArea);
     tabifyDockWidget(results, browser);
     results->raise();
     // The shown clip's Motion Belt under the 3D view, its playhead the player's.
     m_belt = new MotionBeltWidget(this);
-    addDock(tr("Motion Belt"), QStringLiteral("motionBelt"), m_belt, Qt::BottomDockWidgetArea);
+    addDock(QT_TR_NOOP("Motion Belt"), QStringLiteral("motionBelt"), m_belt,
+            Qt::BottomDockWidgetArea);
     // The side panels run the window's height; the belt sits under the 3D view alone.
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
@@ -166,6 +200,7 @@ void MainWindow::createDocks()
     connect(m_sketchSearch, &SketchSearch::segmentsChanged, this, &MainWindow::updateSegmentChoice);
     connect(m_segmentChoice, &QComboBox::currentIndexChanged, this, &MainWindow::showSegment);
     updateSegmentChoice();
+    retranslateUi();
 }
 
 void MainWindow::createMenus()
@@ -191,9 +226,10 @@ void MainWindow::createMenus()
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
     QMenu *edit = menuBar()->addMenu(tr("&Edit"));
-    QAction *undo = m_storyboard->undoGroup()->createUndoAction(this, tr("&Undo"));
+    // Owned by the menu, so that retranslateUi() removes them with it.
+    QAction *undo = m_storyboard->undoGroup()->createUndoAction(edit, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
-    QAction *redo = m_storyboard->undoGroup()->createRedoAction(this, tr("&Redo"));
+    QAction *redo = m_storyboard->undoGroup()->createRedoAction(edit, tr("&Redo"));
     redo->setShortcut(QKeySequence::Redo);
     edit->addAction(undo);
     edit->addAction(redo);
@@ -288,8 +324,11 @@ void MainWindow::showSettings()
 {
     SettingsDialog dialog(this);
     const int top = AppSettings::searchTop();
+    const QString language = AppSettings::language();
     if (dialog.exec() != QDialog::Accepted)
         return;
+    if (AppSettings::language() != language)
+        Translations::apply(AppSettings::language()); // every window retranslates itself
     applySettings();
     if (AppSettings::searchTop() != top)
         m_sketchSearch->searchNow();
@@ -579,7 +618,7 @@ bool MainWindow::openDatabase(const QString &folder)
         return false;
     }
     setDatabase(std::make_shared<const MotionDatabase>(std::move(*db)));
-    statusBar()->showMessage(tr("%1: %2 clips, %3 could not be read%4")
+    statusBar()->showMessage(tr("%1: %L2 clips, %L3 could not be read%4")
                                  .arg(QDir::toNativeSeparators(folder))
                                  .arg(m_database->motionCount())
                                  .arg(indexed->failures.size())
@@ -786,7 +825,7 @@ void MainWindow::showSelectedRange(int first, int last)
         return;
     }
     const double fps = m_playback->fps();
-    statusBar()->showMessage(tr("Frames %1–%2 selected (%3 frames, %4 s)")
+    statusBar()->showMessage(tr("Frames %1–%2 selected (%L3 frames, %L4 s)")
                                  .arg(FrameNumbering::shown(first))
                                  .arg(FrameNumbering::shown(last))
                                  .arg(last - first + 1)

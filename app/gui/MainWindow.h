@@ -90,10 +90,19 @@ public slots:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
+    // QEvent::LanguageChange (Settings ▸ Language): the texts built once are set again.
+    void changeEvent(QEvent *event) override;
 
 private:
     void createDocks();
     void createMenus();
+    // The texts of the window in the current language: dock titles and tool tips; the menus
+    // are built again, createMenus() being the one place that writes their texts and keys.
+    void retranslateUi();
+    // title is a source text marked with QT_TR_NOOP, translated again on a language change;
+    // a QString title stays as given.
+    QDockWidget *addDock(const char *title, const QString &name, QWidget *widget,
+                         Qt::DockWidgetArea area);
     QDockWidget *addDock(const QString &title, const QString &name, QWidget *widget,
                          Qt::DockWidgetArea area);
     // Shows a motion in the 3D view and the transport (not the belt).
@@ -141,6 +150,7 @@ private:
     std::shared_ptr<const MotionDatabase> m_database;
     QComboBox *m_segmentChoice;
     std::vector<QDockWidget *> m_docks;
+    std::vector<std::pair<QDockWidget *, const char *>> m_dockTitles; // for retranslateUi
     bool m_databaseChosen = false;  // the database of last time is not reopened over it
     bool m_playFirstResult = false; // the welcome plays the sample's first result when it comes
     QByteArray m_defaultLayout;     // the docks as built, for View ▸ Reset Layout

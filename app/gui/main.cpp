@@ -1,4 +1,6 @@
+#include "gui/AppSettings.h"
 #include "gui/MainWindow.h"
+#include "i18n/Translations.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -12,6 +14,8 @@ int main(int argc, char *argv[])
     QApplication::setOrganizationName(QStringLiteral("MotionSketch"));
     QApplication::setApplicationName(QStringLiteral("MotionSketch"));
     QApplication::setApplicationVersion(QStringLiteral(MOTIONSKETCH_VERSION));
+    // Before any text is made: the language chosen in Settings, or else the system's.
+    ms::Translations::apply(ms::AppSettings::language());
 
     QCommandLineParser parser;
     parser.setApplicationDescription(

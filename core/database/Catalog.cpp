@@ -15,10 +15,12 @@ constexpr const char *kFormat = "motionsketch-catalog";
 // 2: keyframe poses stored beside the features.
 constexpr int kVersion = 2;
 
-QString tr(const char *text)
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
 {
-    return QCoreApplication::translate("Catalog", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(Catalog)
+};
 
 QByteArray intBlob(const std::vector<int> &values)
 {
@@ -105,7 +107,7 @@ Status Catalog::open(const QString &path)
     QSqlDatabase db = QSqlDatabase::addDatabase(u"QSQLITE"_qs, m_connection);
     db.setDatabaseName(path);
     if (!db.open())
-        return Status::failure(tr("%1: %2").arg(path, db.lastError().text()));
+        return Status::failure(Tr::tr("%1: %2").arg(path, db.lastError().text()));
     QSqlQuery q(db);
     // WAL keeps the last committed batch whatever happens to the process.
     q.exec(u"PRAGMA journal_mode=WAL"_qs);
@@ -114,11 +116,11 @@ Status Catalog::open(const QString &path)
     if (existed) {
         // A foreign or damaged file fails one of these; it is then rebuilt, never trusted.
         if (!q.exec(u"PRAGMA quick_check"_qs) || !q.next() || q.value(0).toString() != u"ok")
-            return Status::failure(tr("%1 is damaged").arg(path));
+            return Status::failure(Tr::tr("%1 is damaged").arg(path));
         if (meta(u"format"_qs) != QLatin1String(kFormat))
-            return Status::failure(tr("%1 is not a MotionSketch catalog").arg(path));
+            return Status::failure(Tr::tr("%1 is not a MotionSketch catalog").arg(path));
         if (meta(u"version"_qs) != QString::number(kVersion))
-            return Status::failure(tr("%1 is a catalog of another version").arg(path));
+            return Status::failure(Tr::tr("%1 is a catalog of another version").arg(path));
         return {};
     }
     const char *schema[] = {
@@ -135,7 +137,7 @@ Status Catalog::open(const QString &path)
     };
     for (const char *statement : schema)
         if (!q.exec(QString::fromLatin1(statement)))
-            return Status::failure(tr("%1: %2").arg(path, q.lastError().text()));
+            return Status::failure(Tr::tr("%1: %2").arg(path, q.lastError().text()));
     if (Status s = setMeta(u"format"_qs, QString::fromLatin1(kFormat)); !s)
         return s;
     return setMeta(u"version"_qs, QString::number(kVersion));
@@ -146,7 +148,7 @@ Status Catalog::recreate(const QString &path)
     close();
     for (const QString &suffix : {QString(), u"-wal"_qs, u"-shm"_qs, u"-journal"_qs})
         if (QFile::exists(path + suffix) && !QFile::remove(path + suffix))
-            return Status::failure(tr("cannot replace %1").arg(path + suffix));
+            return Status::failure(Tr::tr("cannot replace %1").arg(path + suffix));
     return open(path);
 }
 

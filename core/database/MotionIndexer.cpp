@@ -23,10 +23,12 @@ namespace ms {
 
 namespace {
 
-QString tr(const char *text)
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
 {
-    return QCoreApplication::translate("MotionIndexer", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(MotionIndexer)
+};
 
 struct Job
 {
@@ -80,7 +82,8 @@ Outcome process(const Job &job, const LabelRule &labels, const KeyframeParameter
         out.motions.push_back({job.relative, int(take), label, std::move(*summary)});
     }
     if (out.motions.empty())
-        out.record.error = errors.isEmpty() ? tr("no motion in the file") : errors.join(u"; "_qs);
+        out.record.error =
+            errors.isEmpty() ? Tr::tr("no motion in the file") : errors.join(u"; "_qs);
     return out;
 }
 
@@ -144,11 +147,11 @@ Result<IndexSummary> MotionIndexer::index(const QString &folder, const IndexOpti
     QElapsedTimer timer;
     timer.start();
     if (!QFileInfo(folder).isDir())
-        return R::failure(tr("%1: no such folder").arg(folder));
+        return R::failure(Tr::tr("%1: no such folder").arg(folder));
     LabelRule labels;
     QString patternError;
     if (!labels.setPattern(options.labelPattern, &patternError))
-        return R::failure(tr("label pattern: %1").arg(patternError));
+        return R::failure(Tr::tr("label pattern: %1").arg(patternError));
 
     IndexSummary summary;
     summary.catalogPath = options.catalogPath.isEmpty() ? MotionDatabase::defaultCatalogPath(folder)
@@ -243,7 +246,7 @@ Result<IndexSummary> MotionIndexer::index(const QString &folder, const IndexOpti
     future.cancel();
     future.waitForFinished();
     if (!stored)
-        return R::failure(tr("%1: %2").arg(summary.catalogPath, stored.error()));
+        return R::failure(Tr::tr("%1: %2").arg(summary.catalogPath, stored.error()));
 
     const std::vector<Catalog::MotionRecord> motions = catalog.motions();
     summary.motions = int(motions.size());

@@ -15,10 +15,12 @@ namespace ms {
 
 namespace {
 
-QString tr(const char *text)
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
 {
-    return QCoreApplication::translate("AutoComposer", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(AutoComposer)
+};
 
 constexpr double kImpossible = std::numeric_limits<double>::infinity();
 
@@ -39,7 +41,7 @@ Result<Candidate> readCandidate(const MotionDatabase &database, const SearchResu
     using R = Result<Candidate>;
     if (result.motion < 0 || result.motion >= database.motionCount())
         return R::failure(
-            tr("result for motion %1, which the database does not hold").arg(result.motion));
+            Tr::tr("result for motion %1, which the database does not hold").arg(result.motion));
     const DatabaseMotion &entry = database.motion(result.motion);
     const Result<Motion> source = loader(entry.path, entry.take);
     if (!source)
@@ -69,7 +71,7 @@ Result<std::vector<Candidate>> readSegment(const MotionDatabase &database,
                                            const AutoComposeOptions &options, int segment)
 {
     std::vector<Candidate> read;
-    QString firstError = tr("the search found nothing");
+    QString firstError = Tr::tr("the search found nothing");
     for (size_t k = 0; k < results.size() && int(k) < options.top; ++k) {
         Result<Candidate> c = readCandidate(database, results[k], loader, options.marginSeconds);
         if (!c) {
@@ -82,7 +84,7 @@ Result<std::vector<Candidate>> readSegment(const MotionDatabase &database,
     }
     if (read.empty())
         return Result<std::vector<Candidate>>::failure(
-            tr("segment %1 has no clip to use: %2").arg(segment + 1).arg(firstError));
+            Tr::tr("segment %1 has no clip to use: %2").arg(segment + 1).arg(firstError));
     return read;
 }
 
@@ -121,9 +123,9 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
 {
     using R = Result<Composition>;
     if (candidates.empty())
-        return R::failure(tr("nothing to compose: the sketch has no segments"));
+        return R::failure(Tr::tr("nothing to compose: the sketch has no segments"));
     if (!loader)
-        return R::failure(tr("no way to read the clips (no loader)"));
+        return R::failure(Tr::tr("no way to read the clips (no loader)"));
     const int segments = int(candidates.size());
     const size_t count = candidates.size();
     std::vector<std::vector<Candidate>> pool;
@@ -165,8 +167,8 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
     }
     const auto last = std::min_element(best.back().begin(), best.back().end());
     if (*last == kImpossible)
-        return R::failure(tr("the segments' candidates share no skeleton, so none can follow "
-                             "another: retarget the clips first"));
+        return R::failure(Tr::tr("the segments' candidates share no skeleton, so none can follow "
+                                 "another: retarget the clips first"));
     std::vector<int> chosen(count);
     chosen.back() = int(last - best.back().begin());
     for (size_t s = size_t(segments) - 1; s > 0; --s)

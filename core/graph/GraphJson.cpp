@@ -7,10 +7,12 @@ namespace ms {
 
 namespace {
 
-QString tr(const char *text)
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
 {
-    return QCoreApplication::translate("MotionGraph", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(MotionGraph)
+};
 
 // More than a user would ever wire: a hostile file is refused before it costs anything.
 constexpr int kMaxNodes = 10000;
@@ -61,38 +63,38 @@ QJsonObject GraphJson::write(const MotionGraph &graph)
 Result<MotionGraph> GraphJson::read(const QJsonObject &json, ClipLoader loader)
 {
     using R = Result<MotionGraph>;
-    auto fail = [](const QString &why) { return R::failure(tr("graph: %1").arg(why)); };
+    auto fail = [](const QString &why) { return R::failure(Tr::tr("graph: %1").arg(why)); };
     if (json.value(u"format"_qs).toString() != u"motionsketch-graph")
-        return fail(tr("not a motionsketch-graph"));
+        return fail(Tr::tr("not a motionsketch-graph"));
     if (json.value(u"version"_qs).toInt() != 1)
-        return fail(tr("version %1 is not one this program reads")
+        return fail(Tr::tr("version %1 is not one this program reads")
                         .arg(json.value(u"version"_qs).toVariant().toString()));
     if (!json.value(u"nodes"_qs).isArray() || !json.value(u"edges"_qs).isArray())
-        return fail(tr("\"nodes\" and \"edges\" must be lists"));
+        return fail(Tr::tr("\"nodes\" and \"edges\" must be lists"));
     const QJsonArray nodes = json.value(u"nodes"_qs).toArray();
     const QJsonArray edges = json.value(u"edges"_qs).toArray();
     if (nodes.size() > kMaxNodes || edges.size() > kMaxEdges)
-        return fail(tr("%1 nodes and %2 edges are more than a graph can hold")
+        return fail(Tr::tr("%1 nodes and %2 edges are more than a graph can hold")
                         .arg(nodes.size())
                         .arg(edges.size()));
 
     MotionGraph graph(std::move(loader));
     for (qsizetype i = 0; i < nodes.size(); ++i) {
         const QJsonObject o = nodes[i].toObject();
-        const QString where = tr("node %1 in the list").arg(i + 1);
+        const QString where = Tr::tr("node %1 in the list").arg(i + 1);
         const std::optional<int> id = intField(o, u"id"_qs);
         if (!id || *id <= 0)
-            return fail(tr("%1 has no positive whole \"id\"").arg(where));
+            return fail(Tr::tr("%1 has no positive whole \"id\"").arg(where));
         const std::optional<NodeKind> kind = nodeKindFromName(o.value(u"kind"_qs).toString());
         if (!kind)
-            return fail(tr("node %1 is of no known kind (\"%2\")")
+            return fail(Tr::tr("node %1 is of no known kind (\"%2\")")
                             .arg(*id)
                             .arg(o.value(u"kind"_qs).toString()));
         const QJsonValue x = o.value(u"x"_qs), y = o.value(u"y"_qs);
         if (!(x.isDouble() || x.isUndefined()) || !(y.isDouble() || y.isUndefined()))
-            return fail(tr("node %1: \"x\" and \"y\" must be numbers").arg(*id));
+            return fail(Tr::tr("node %1: \"x\" and \"y\" must be numbers").arg(*id));
         if (!o.value(u"parameters"_qs).isObject() && !o.value(u"parameters"_qs).isUndefined())
-            return fail(tr("node %1: \"parameters\" must be an object").arg(*id));
+            return fail(Tr::tr("node %1: \"parameters\" must be an object").arg(*id));
         const Result<int> added =
             graph.addNode(*kind, QPointF(x.toDouble(), y.toDouble()),
                           o.value(u"parameters"_qs).toObject().toVariantMap(), *id);
@@ -104,10 +106,11 @@ Result<MotionGraph> GraphJson::read(const QJsonObject &json, ClipLoader loader)
         const std::optional<int> from = intField(o, u"from"_qs), to = intField(o, u"to"_qs),
                                  port = intField(o, u"port"_qs);
         if (!from || !to || !port)
-            return fail(tr("edge %1 needs whole numbers \"from\", \"to\" and \"port\"").arg(i + 1));
+            return fail(
+                Tr::tr("edge %1 needs whole numbers \"from\", \"to\" and \"port\"").arg(i + 1));
         const Status connected = graph.connect({*from, *to, *port});
         if (!connected)
-            return fail(tr("edge %1: %2").arg(i + 1).arg(connected.error()));
+            return fail(Tr::tr("edge %1: %2").arg(i + 1).arg(connected.error()));
     }
     return graph;
 }

@@ -8,10 +8,12 @@ namespace ms {
 
 namespace {
 
-QString tr(const char *text)
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
 {
-    return QCoreApplication::translate("MotionGraph", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(MotionGraph)
+};
 
 struct KindInfo
 {
@@ -54,15 +56,15 @@ int GraphNode::inputCount() const
 QString GraphNode::inputName(int port) const
 {
     if (kind == NodeKind::Blend)
-        return port == 0 ? tr("from") : tr("into");
+        return port == 0 ? Tr::tr("from") : Tr::tr("into");
     if (kind == NodeKind::Concatenate)
-        return tr("clip %1").arg(port + 1);
-    return tr("motion");
+        return Tr::tr("clip %1").arg(port + 1);
+    return Tr::tr("motion");
 }
 
 QString GraphNode::describe() const
 {
-    return tr("node %1 (%2)").arg(id).arg(nodeKindName(kind));
+    return Tr::tr("node %1 (%2)").arg(id).arg(nodeKindName(kind));
 }
 
 QString nodeKindName(NodeKind kind)
@@ -138,9 +140,9 @@ std::optional<QVariant> normalisedParameter(NodeKind kind, const QString &name,
         return std::nullopt;
     };
     if (!spec)
-        return refuse(tr("a %1 node has no parameter \"%2\"").arg(nodeKindName(kind), name));
-    auto message = [&](const char *text) { return tr(text).arg(name); };
-    const QString tooSmall = tr("\"%1\" must be at least %2").arg(name).arg(spec->minimum);
+        return refuse(Tr::tr("a %1 node has no parameter \"%2\"").arg(nodeKindName(kind), name));
+    auto message = [&](const char *text) { return Tr::tr(text).arg(name); };
+    const QString tooSmall = Tr::tr("\"%1\" must be at least %2").arg(name).arg(spec->minimum);
     switch (spec->type) {
     case ParameterType::String:
         if (value.typeId() != QMetaType::QString)

@@ -11,10 +11,12 @@ namespace ms {
 
 namespace {
 
-QString tr(const char *text)
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
 {
-    return QCoreApplication::translate("MotionGraph", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(MotionGraph)
+};
 
 // A Concatenate node's blend lengths made one per junction: new junctions take the last length.
 void fitBlends(GraphNode &node)
@@ -63,11 +65,12 @@ Result<int> MotionGraph::addNode(NodeKind kind, QPointF position, const QVariant
 {
     using R = Result<int>;
     if (kind == NodeKind::Output && outputNode())
-        return R::failure(tr("the graph already has an Output node (node %1)").arg(*outputNode()));
+        return R::failure(
+            Tr::tr("the graph already has an Output node (node %1)").arg(*outputNode()));
     if (id < 0)
-        return R::failure(tr("node ids are positive, not %1").arg(id));
+        return R::failure(Tr::tr("node ids are positive, not %1").arg(id));
     if (id > 0 && node(id))
-        return R::failure(tr("there already is a node %1").arg(id));
+        return R::failure(Tr::tr("there already is a node %1").arg(id));
     if (id == 0) {
         for (const GraphNode &n : m_nodes)
             id = std::max(id, n.id);
@@ -93,7 +96,7 @@ Result<int> MotionGraph::addNode(NodeKind kind, QPointF position, const QVariant
 Status MotionGraph::removeNode(int id)
 {
     if (!node(id))
-        return Status::failure(tr("there is no node %1").arg(id));
+        return Status::failure(Tr::tr("there is no node %1").arg(id));
     for (const GraphEdge &e : m_edges)
         if (e.from == id)
             touch(e.to);
@@ -107,7 +110,7 @@ Status MotionGraph::setParameter(int id, const QString &name, const QVariant &va
 {
     GraphNode *n = findNode(id);
     if (!n)
-        return Status::failure(tr("there is no node %1").arg(id));
+        return Status::failure(Tr::tr("there is no node %1").arg(id));
     QString why;
     const std::optional<QVariant> normalised = normalisedParameter(n->kind, name, value, &why);
     if (!normalised)
@@ -128,7 +131,7 @@ Status MotionGraph::setPosition(int id, QPointF position)
 {
     GraphNode *n = findNode(id);
     if (!n)
-        return Status::failure(tr("there is no node %1").arg(id));
+        return Status::failure(Tr::tr("there is no node %1").arg(id));
     n->position = position;
     return {};
 }
@@ -164,25 +167,25 @@ Status MotionGraph::connect(const GraphEdge &edge)
 {
     const GraphNode *from = node(edge.from), *to = node(edge.to);
     if (!from || !to)
-        return Status::failure(tr("there is no node %1").arg(from ? edge.to : edge.from));
+        return Status::failure(Tr::tr("there is no node %1").arg(from ? edge.to : edge.from));
     if (from->outputCount() == 0)
-        return Status::failure(tr("%1 has no output to connect").arg(from->describe()));
+        return Status::failure(Tr::tr("%1 has no output to connect").arg(from->describe()));
     if (edge.port < 0 || edge.port >= to->inputCount())
-        return Status::failure(tr("%1 has no input %2 (it has %3)")
+        return Status::failure(Tr::tr("%1 has no input %2 (it has %3)")
                                    .arg(to->describe())
                                    .arg(edge.port + 1)
                                    .arg(to->inputCount()));
     if (from->outputType(0) != to->inputType(edge.port))
         return Status::failure(
-            tr("the output of %1 does not fit input \"%2\" of %3")
+            Tr::tr("the output of %1 does not fit input \"%2\" of %3")
                 .arg(from->describe(), to->inputName(edge.port), to->describe()));
     if (const std::optional<GraphEdge> taken = edgeInto(edge.to, edge.port))
-        return Status::failure(tr("input \"%1\" of %2 is already fed by node %3")
+        return Status::failure(Tr::tr("input \"%1\" of %2 is already fed by node %3")
                                    .arg(to->inputName(edge.port), to->describe())
                                    .arg(taken->from));
     if (reaches(edge.to, edge.from))
         return Status::failure(
-            tr("connecting %1 to %2 would make a cycle").arg(from->describe(), to->describe()));
+            Tr::tr("connecting %1 to %2 would make a cycle").arg(from->describe(), to->describe()));
     m_edges.push_back(edge);
     touch(edge.to);
     return {};
@@ -192,7 +195,7 @@ Status MotionGraph::disconnect(const GraphEdge &edge)
 {
     const auto it = std::find(m_edges.begin(), m_edges.end(), edge);
     if (it == m_edges.end())
-        return Status::failure(tr("node %1 does not feed input %2 of node %3")
+        return Status::failure(Tr::tr("node %1 does not feed input %2 of node %3")
                                    .arg(edge.from)
                                    .arg(edge.port + 1)
                                    .arg(edge.to));
@@ -249,7 +252,7 @@ void MotionGraph::evaluateOne(const GraphNode &n)
         if (!inputs[port]) {
             c.errorNode = n.id;
             c.error = n.describe() + u": "_qs +
-                      tr("input \"%1\" is not connected").arg(n.inputName(int(port)));
+                      Tr::tr("input \"%1\" is not connected").arg(n.inputName(int(port)));
         } else if (!inputs[port]->result) {
             c.errorNode = inputs[port]->errorNode;
             c.error = inputs[port]->error;
@@ -274,14 +277,14 @@ GraphEvaluation MotionGraph::evaluate()
 {
     const std::optional<int> output = outputNode();
     if (!output)
-        return {nullptr, -1, tr("the graph has no Output node")};
+        return {nullptr, -1, Tr::tr("the graph has no Output node")};
     return evaluate(*output);
 }
 
 GraphEvaluation MotionGraph::evaluate(int id)
 {
     if (!node(id))
-        return {nullptr, -1, tr("there is no node %1").arg(id)};
+        return {nullptr, -1, Tr::tr("there is no node %1").arg(id)};
     for (const int n : upstreamOrder(id))
         evaluateOne(*node(n));
     const Cache &c = m_entries[id].cache;

@@ -16,10 +16,12 @@ namespace {
 
 using R = Result<ComposedMotion>;
 
-QString tr(const char *text)
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
 {
-    return QCoreApplication::translate("MotionGraph", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(MotionGraph)
+};
 
 ComposedMotion single(Motion motion)
 {
@@ -72,9 +74,9 @@ R clipNode(const GraphNode &node, const ClipLoader &loader)
 {
     const QString path = node.stringParameter(u"path"_qs);
     if (path.isEmpty())
-        return R::failure(tr("no clip chosen"));
+        return R::failure(Tr::tr("no clip chosen"));
     if (!loader)
-        return R::failure(tr("clips cannot be read here (no loader)"));
+        return R::failure(Tr::tr("clips cannot be read here (no loader)"));
     Result<Motion> motion = loader(path, node.intParameter(u"take"_qs));
     if (!motion)
         return R::failure(motion.error());
@@ -85,10 +87,11 @@ R clipNode(const GraphNode &node, const ClipLoader &loader)
 R blendNode(const ComposedMotion &a, const ComposedMotion &b, int frames)
 {
     if (frames > a.motion.frameCount() || frames > b.motion.frameCount())
-        return R::failure(tr("a blend of %1 frames is longer than its inputs (%2 and %3 frames)")
-                              .arg(frames)
-                              .arg(a.motion.frameCount())
-                              .arg(b.motion.frameCount()));
+        return R::failure(
+            Tr::tr("a blend of %1 frames is longer than its inputs (%2 and %3 frames)")
+                .arg(frames)
+                .arg(a.motion.frameCount())
+                .arg(b.motion.frameCount()));
     Result<Motion> joined = blended(a.motion, b.motion, frames);
     if (!joined)
         return R::failure(joined.error());
@@ -107,7 +110,7 @@ R concatenateNode(const GraphNode &node, const std::vector<const ComposedMotion 
 {
     const QList<int> blends = node.intListParameter(u"blends"_qs);
     if (blends.size() + 1 != qsizetype(inputs.size()))
-        return R::failure(tr("%1 inputs need %2 blend lengths, not %3")
+        return R::failure(Tr::tr("%1 inputs need %2 blend lengths, not %3")
                               .arg(inputs.size())
                               .arg(inputs.size() - 1)
                               .arg(blends.size()));
@@ -164,7 +167,7 @@ Result<ComposedMotion> evaluateNode(const GraphNode &node,
     case NodeKind::Output:
         return *inputs[0];
     }
-    return R::failure(tr("unknown node kind"));
+    return R::failure(Tr::tr("unknown node kind"));
 }
 
 } // namespace ms

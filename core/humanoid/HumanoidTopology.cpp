@@ -13,10 +13,12 @@ namespace ms::detail {
 
 namespace {
 
-QString tr(const char *text)
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
 {
-    return QCoreApplication::translate("HumanoidMap", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(HumanoidMap)
+};
 
 struct Shape
 {
@@ -140,7 +142,7 @@ std::optional<StickJointIndices>
 matchTopology(const Skeleton &skeleton, const std::vector<Eigen::Vector3d> &pose, QString *why)
 {
     if (skeleton.jointCount() < kStickJointCount) {
-        *why = tr("%1 joints are too few for a body").arg(skeleton.jointCount());
+        *why = Tr::tr("%1 joints are too few for a body").arg(skeleton.jointCount());
         return std::nullopt;
     }
     const Shape shape(skeleton, pose);
@@ -151,7 +153,7 @@ matchTopology(const Skeleton &skeleton, const std::vector<Eigen::Vector3d> &pose
     }
     const double size = (high - low).norm();
     if (size <= 0) {
-        *why = tr("every joint sits at the same place");
+        *why = Tr::tr("every joint sits at the same place");
         return std::nullopt;
     }
     const double longBranch = 0.15 * size;
@@ -160,7 +162,9 @@ matchTopology(const Skeleton &skeleton, const std::vector<Eigen::Vector3d> &pose
         for (int c : shape.children[joint])
             longOnes += shape.branchReach(c) > longBranch;
         if (longOnes > 3) {
-            *why = tr("%1 long limbs meet at \"%2\"").arg(longOnes).arg(skeleton.joint(joint).name);
+            *why = Tr::tr("%1 long limbs meet at \"%2\"")
+                       .arg(longOnes)
+                       .arg(skeleton.joint(joint).name);
             return std::nullopt;
         }
     }
@@ -196,7 +200,7 @@ matchTopology(const Skeleton &skeleton, const std::vector<Eigen::Vector3d> &pose
         }
     }
     if (pelvisHub.joint < 0) {
-        *why = tr("no pelvis with two legs below a chest with two arms and a head");
+        *why = Tr::tr("no pelvis with two legs below a chest with two arms and a head");
         return std::nullopt;
     }
     const Hub *pelvis = &pelvisHub, *chest = &chestHub;
@@ -220,7 +224,7 @@ matchTopology(const Skeleton &skeleton, const std::vector<Eigen::Vector3d> &pose
         for (int b = 0; b < 2; ++b)
             if (!limbJoints(shape, shape.chain(hub[h]->pair[b]), minBone, limbs[h][b][0],
                             limbs[h][b][1], limbs[h][b][2])) {
-                *why = tr("a limb has fewer than two bones");
+                *why = Tr::tr("a limb has fewer than two bones");
                 return std::nullopt;
             }
 

@@ -29,10 +29,12 @@ constexpr qint64 kMaxFrameJoints = 10'000'000;
 
 using Tokens = std::vector<std::string_view>;
 
-QString tr(const char *text)
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
 {
-    return QCoreApplication::translate("AsfAmcReader", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(AsfAmcReader)
+};
 
 QString shown(std::string_view s)
 {
@@ -67,8 +69,9 @@ bool number(std::string_view s, double &out, bool allowInfinite = false)
 }
 
 // The channels of the root "order" and of a bone "dof"; an axis is the value modulo 3, and
-// Stretch ("l") lengthens the bone.
-enum Dof : int { RX, RY, RZ, TX, TY, TZ, Stretch };
+// Stretch ("l") lengthens the bone. No fixed underlying type: lupdate loses track of the
+// classes after an unscoped enum that has one, and files their strings under wrong contexts.
+enum Dof { RX, RY, RZ, TX, TY, TZ, Stretch };
 
 int parseDof(std::string_view s)
 {
@@ -129,7 +132,7 @@ public:
     bool open()
     {
         if (!m_file.open(QIODevice::ReadOnly))
-            m_error = tr("%1: %2").arg(m_name, m_file.errorString());
+            m_error = Tr::tr("%1: %2").arg(m_name, m_file.errorString());
         return m_error.isEmpty();
     }
 
@@ -142,7 +145,7 @@ public:
             return n < 0 && !m_file.atEnd() ? fail(m_file.errorString()) : false;
         ++m_line;
         if (m_buffer[n - 1] != '\n' && !m_file.atEnd())
-            return fail(tr("line longer than %1 bytes").arg(kMaxLineLength));
+            return fail(Tr::tr("line longer than %1 bytes").arg(kMaxLineLength));
         const char *p = m_buffer.data();
         auto separator = [](char c) {
             return static_cast<unsigned char>(c) <= ' ' || c == ',' || c == '(' || c == ')';
@@ -166,8 +169,8 @@ public:
     bool fail(const QString &message, int line = -1)
     {
         line = line < 0 ? m_line : line;
-        m_error = line == 0 ? tr("%1: %2").arg(m_name, message)
-                            : tr("%1, line %2: %3").arg(m_name).arg(line).arg(message);
+        m_error = line == 0 ? Tr::tr("%1: %2").arg(m_name, message)
+                            : Tr::tr("%1, line %2: %3").arg(m_name).arg(line).arg(message);
         return false;
     }
 
@@ -229,7 +232,7 @@ public:
                 continue;
             if (t[0].front() == ':') {
                 if (m_bone >= 0)
-                    return in.fail(tr("bone definition without \"end\""));
+                    return in.fail(Tr::tr("bone definition without \"end\""));
                 m_section = same(t[0], ":units")       ? Section::Units
                             : same(t[0], ":root")      ? Section::Root
                             : same(t[0], ":bonedata")  ? Section::BoneData
@@ -244,7 +247,7 @@ public:
             }
         }
         if (m_bone >= 0 && in.error().isEmpty())
-            in.fail(tr("the file ends inside a bone definition"));
+            in.fail(Tr::tr("the file ends inside a bone definition"));
         return in.error().isEmpty() && finish();
     }
 
@@ -254,10 +257,10 @@ private:
     bool vector(const Tokens &t, Eigen::Vector3d &v)
     {
         if (t.size() < 4)
-            return m_in->fail(tr("%1 needs three numbers").arg(shown(t[0])));
+            return m_in->fail(Tr::tr("%1 needs three numbers").arg(shown(t[0])));
         for (int i = 0; i < 3; ++i)
             if (!number(t[1 + i], v[i]))
-                return m_in->fail(tr("%1 is not a number").arg(shown(t[1 + i])));
+                return m_in->fail(Tr::tr("%1 is not a number").arg(shown(t[1 + i])));
         return true;
     }
 
@@ -267,7 +270,7 @@ private:
         for (size_t i = 1; i < t.size(); ++i) {
             const int dof = parseDof(t[i]);
             if (dof < 0 || (isRoot && dof == Stretch) || std::ranges::count(dofs, dof))
-                return m_in->fail(tr("bad channel %1").arg(shown(t[i])));
+                return m_in->fail(Tr::tr("bad channel %1").arg(shown(t[i])));
             dofs.push_back(dof);
         }
         return true;
@@ -277,13 +280,13 @@ private:
     {
         double value = 0.0;
         if (t.size() != 2)
-            return m_in->fail(tr("%1 needs one value").arg(shown(t[0])));
+            return m_in->fail(Tr::tr("%1 needs one value").arg(shown(t[0])));
         if (same(t[0], "angle") && !same(t[1], "deg") && !same(t[1], "rad"))
-            return m_in->fail(tr("unknown angle unit %1").arg(shown(t[1])));
+            return m_in->fail(Tr::tr("unknown angle unit %1").arg(shown(t[1])));
         if (same(t[0], "angle"))
             degrees = same(t[1], "deg");
         else if (!number(t[1], value) || value <= 0) // length and mass are only validated
-            return m_in->fail(tr("%1 is not a usable unit").arg(shown(t[1])));
+            return m_in->fail(Tr::tr("%1 is not a usable unit").arg(shown(t[1])));
         return true;
     }
 
@@ -292,7 +295,7 @@ private:
         if (same(t[0], "order"))
             return dofList(t, rootOrder, true);
         if (same(t[0], "axis") && (t.size() != 2 || !parseOrder(t[1], m_rootAxis)))
-            return m_in->fail(tr("bad root axis order"));
+            return m_in->fail(Tr::tr("bad root axis order"));
         if (same(t[0], "position") || same(t[0], "orientation"))
             return vector(t, same(t[0], "position") ? position : m_orientationAngles);
         return true;
@@ -302,13 +305,14 @@ private:
     {
         if (same(t[0], "begin")) {
             if (m_bone >= 0 || bones.size() >= size_t(kMaxBones))
-                return m_in->fail(tr("\"begin\" inside a bone, or over %1 bones").arg(kMaxBones));
+                return m_in->fail(
+                    Tr::tr("\"begin\" inside a bone, or over %1 bones").arg(kMaxBones));
             m_bone = int(bones.size());
             bones.emplace_back().line = m_in->line();
             return true;
         }
         if (m_bone < 0)
-            return m_in->fail(tr("%1 outside begin/end").arg(shown(t[0])));
+            return m_in->fail(Tr::tr("%1 outside begin/end").arg(shown(t[0])));
         Bone &b = bones[m_bone];
         double value = 0.0;
         // Limits continue on the following lines, one (min max) pair per dof.
@@ -317,31 +321,31 @@ private:
             const size_t first = same(t[0], "limits") ? 1 : 0;
             for (size_t i = first; i < t.size(); ++i)
                 if (!number(t[i], value, true) || (t.size() - first) % 2 != 0)
-                    return m_in->fail(tr("limits must be (min max) pairs of numbers"));
+                    return m_in->fail(Tr::tr("limits must be (min max) pairs of numbers"));
             b.limits += (t.size() - first) / 2;
             if (b.limits > b.dofs.size())
-                return m_in->fail(tr("more limits than dofs"));
+                return m_in->fail(Tr::tr("more limits than dofs"));
         } else if (same(t[0], "end")) {
             if (b.name.empty() || b.direction.hasNaN() || b.length < 0)
-                return m_in->fail(tr("bone without name, direction or length"));
+                return m_in->fail(Tr::tr("bone without name, direction or length"));
             if (b.limits != 0 && b.limits != b.dofs.size())
-                return m_in->fail(tr("%1 limits for %2 dofs").arg(b.limits).arg(b.dofs.size()));
+                return m_in->fail(Tr::tr("%1 limits for %2 dofs").arg(b.limits).arg(b.dofs.size()));
             m_bone = -1;
         } else if (same(t[0], "name")) {
             if (t.size() != 2 || !b.name.empty() || same(t[1], "root") || find(t[1], m_key) >= 0)
-                return m_in->fail(tr("missing or repeated bone name"));
+                return m_in->fail(Tr::tr("missing or repeated bone name"));
             b.name = std::string(t[1]);
             m_index.emplace(m_key, m_bone);
         } else if (same(t[0], "direction")) {
             return vector(t, b.direction);
         } else if (same(t[0], "length")) {
             if (t.size() != 2 || !number(t[1], b.length) || b.length < 0)
-                return m_in->fail(tr("bad bone length"));
+                return m_in->fail(Tr::tr("bad bone length"));
         } else if (same(t[0], "axis")) {
             if (!vector(t, b.axisAngles))
                 return false;
             if (t.size() > 5 || (t.size() == 5 && !parseOrder(t[4], b.axisOrder)))
-                return m_in->fail(tr("bad axis order"));
+                return m_in->fail(Tr::tr("bad axis order"));
         } else if (same(t[0], "dof")) {
             return dofList(t, b.dofs, false);
         } // id, bodymass, cofmass and vendor keys do not affect the motion
@@ -355,13 +359,13 @@ private:
         const bool isRoot = same(t[0], "root");
         const int parent = isRoot ? -1 : find(t[0], m_key);
         if (!isRoot && parent < 0)
-            return m_in->fail(tr("unknown bone %1").arg(shown(t[0])));
+            return m_in->fail(Tr::tr("unknown bone %1").arg(shown(t[0])));
         for (size_t i = 1; i < t.size(); ++i) {
             const int child = find(t[i], m_key);
             if (child < 0)
-                return m_in->fail(tr("unknown bone %1").arg(shown(t[i])));
+                return m_in->fail(Tr::tr("unknown bone %1").arg(shown(t[i])));
             if (bones[child].parent != -2 || child == parent)
-                return m_in->fail(tr("bone %1 has two parents").arg(shown(t[i])));
+                return m_in->fail(Tr::tr("bone %1 has two parents").arg(shown(t[i])));
             bones[child].parent = parent;
             bones[child].parentLine = m_in->line();
             (isRoot ? m_rootChildren : bones[parent].children).push_back(child);
@@ -376,11 +380,12 @@ private:
         valuesPerFrame = int(rootOrder.size());
         for (Bone &b : bones) {
             if (b.parent == -2)
-                return m_in->fail(tr("bone %1 is not in the hierarchy").arg(shown(b.name)), b.line);
+                return m_in->fail(Tr::tr("bone %1 is not in the hierarchy").arg(shown(b.name)),
+                                  b.line);
             // The spec calls direction a unit vector; six-digit exports are slightly off.
             const double norm = b.direction.norm();
             if (norm < 1e-12 && b.length > 0)
-                return m_in->fail(tr("bone %1 has no direction").arg(shown(b.name)), b.line);
+                return m_in->fail(Tr::tr("bone %1 has no direction").arg(shown(b.name)), b.line);
             b.direction =
                 norm < 1e-12 ? Eigen::Vector3d::Zero().eval() : (b.direction / norm).eval();
             b.axis = fixedAxes(b.axisOrder, b.axisAngles * toRadians);
@@ -418,7 +423,7 @@ private:
         }
         for (const Bone &b : bones) // every bone has one parent: the unreached form cycles
             if (b.joint < 0)
-                return m_in->fail(tr("bone %1 is in a cycle").arg(shown(b.name)), b.parentLine);
+                return m_in->fail(Tr::tr("bone %1 is in a cycle").arg(shown(b.name)), b.parentLine);
         return true;
     }
 
@@ -457,7 +462,7 @@ bool parseAmc(LineReader &in, const Asf &asf, std::vector<double> &values, int &
                 toRadians = same(t[0], ":DEGREES") ? std::numbers::pi / 180.0 : 1.0;
         } else if (t.size() == 1 && std::from_chars(t[0].data(), end, frameNumber).ptr == end) {
             if (qint64(frames + 1) * std::max(joints, perFrame) > kMaxFrameJoints)
-                return in.fail(tr("more than %1 joint-frames").arg(kMaxFrameJoints));
+                return in.fail(Tr::tr("more than %1 joint-frames").arg(kMaxFrameJoints));
             if (frames > 0)
                 fewestBones = std::min(fewestBones, bonesInFrame);
             values.resize(values.size() + size_t(perFrame), 0.0);
@@ -466,24 +471,24 @@ bool parseAmc(LineReader &in, const Asf &asf, std::vector<double> &values, int &
         } else {
             const int slot = same(t[0], "root") ? rootSlot : asf.find(t[0], key);
             if (slot < 0)
-                return in.fail(tr("unknown bone %1").arg(shown(t[0])));
+                return in.fail(Tr::tr("unknown bone %1").arg(shown(t[0])));
             if (frames == 0)
-                return in.fail(tr("bone values before the first frame number"));
+                return in.fail(Tr::tr("bone values before the first frame number"));
             const std::vector<int> &dofs = slot == rootSlot ? asf.rootOrder : asf.bones[slot].dofs;
             if (t.size() - 1 != dofs.size())
-                return in.fail(tr("%1 has %2 values, expected %3")
+                return in.fail(Tr::tr("%1 has %2 values, expected %3")
                                    .arg(shown(t[0]))
                                    .arg(t.size() - 1)
                                    .arg(dofs.size()));
             if (seenInFrame[slot] == frames)
-                return in.fail(tr("%1 appears twice in one frame").arg(shown(t[0])));
+                return in.fail(Tr::tr("%1 appears twice in one frame").arg(shown(t[0])));
             seenInFrame[slot] = frames;
             ++bonesInFrame;
             double *out = values.data() + size_t(frames - 1) * perFrame +
                           (slot == rootSlot ? 0 : asf.bones[slot].firstValue);
             for (size_t i = 0; i < dofs.size(); ++i) {
                 if (!number(t[i + 1], out[i]))
-                    return in.fail(tr("%1 is not a finite number").arg(shown(t[i + 1])));
+                    return in.fail(Tr::tr("%1 is not a finite number").arg(shown(t[i + 1])));
                 out[i] *= dofs[i] <= RZ ? toRadians : 1.0;
             }
         }
@@ -491,12 +496,13 @@ bool parseAmc(LineReader &in, const Asf &asf, std::vector<double> &values, int &
     if (!in.error().isEmpty())
         return false;
     if (frames == 0)
-        return in.fail(tr("no frames"));
+        return in.fail(Tr::tr("no frames"));
     // Bones may be left out of a frame, but a last frame shorter than all others is a cut file.
     if (frames > 1 && bonesInFrame < fewestBones)
-        return in.fail(tr("the last frame has %1 bones, the others at least %2: truncated file?")
-                           .arg(bonesInFrame)
-                           .arg(fewestBones));
+        return in.fail(
+            Tr::tr("the last frame has %1 bones, the others at least %2: truncated file?")
+                .arg(bonesInFrame)
+                .arg(fewestBones));
     return true;
 }
 
@@ -519,7 +525,7 @@ Result<Motion> readAsfAmc(const QString &asfPath, const QString &amcPath, double
 {
     if (!std::isfinite(fps) || fps <= 0 || fps > 1e6)
         return Result<Motion>::failure(
-            tr("%1: frame rate %2 is not usable").arg(QFileInfo(amcPath).fileName()).arg(fps));
+            Tr::tr("%1: frame rate %2 is not usable").arg(QFileInfo(amcPath).fileName()).arg(fps));
     Asf asf;
     LineReader asfIn(asfPath);
     if (!asfIn.open() || !asf.parse(asfIn))

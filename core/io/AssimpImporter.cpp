@@ -18,10 +18,12 @@ namespace ms {
 
 namespace {
 
-QString tr(const char *text)
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
 {
-    return QCoreApplication::translate("AssimpImporter", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(AssimpImporter)
+};
 
 QString nameOf(const aiNode *node)
 {
@@ -210,10 +212,10 @@ Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animati
     }
     if (driven.empty())
         return Result<Motion>::failure(
-            tr("%1: the animation drives no node of the scene").arg(name));
+            Tr::tr("%1: the animation drives no node of the scene").arg(name));
     for (double t : times)
         if (!std::isfinite(t))
-            return Result<Motion>::failure(tr("%1: a key time is not finite").arg(name));
+            return Result<Motion>::failure(Tr::tr("%1: a key time is not finite").arg(name));
 
     std::sort(times.begin(), times.end());
     times.erase(std::unique(times.begin(), times.end(),
@@ -238,14 +240,14 @@ Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animati
 
     Rig rig = buildRig(scene, driven);
     if (rig.skeleton.jointCount() == 0)
-        return Result<Motion>::failure(tr("%1: no skeleton found").arg(name));
+        return Result<Motion>::failure(Tr::tr("%1: no skeleton found").arg(name));
     if ((frames - 1) / fps > Motion::kMaxDuration)
-        return Result<Motion>::failure(tr("%1: the animation would last %2 hours")
+        return Result<Motion>::failure(Tr::tr("%1: the animation would last %2 hours")
                                            .arg(name)
                                            .arg((frames - 1) / fps / 3600, 0, 'f', 1));
     if (frames * rig.skeleton.jointCount() > Motion::kMaxSamples)
         return Result<Motion>::failure(
-            tr("%1: %2 frames is more than can be loaded").arg(name).arg(frames));
+            Tr::tr("%1: %2 frames is more than can be loaded").arg(name).arg(frames));
 
     const aiMatrix4x4 above = rig.above;
     Motion motion(std::move(rig.skeleton), fps, int(frames));
@@ -292,7 +294,7 @@ Result<Motion> restPoseOf(const aiScene *scene, const QString &name)
     }
     if (bones.size() < 2)
         return Result<Motion>::failure(
-            tr("%1: the file holds neither an animation nor a skeleton").arg(name));
+            Tr::tr("%1: the file holds neither an animation nor a skeleton").arg(name));
     Rig rig = buildRig(scene, bones);
     const aiMatrix4x4 above = rig.above;
     Motion motion(std::move(rig.skeleton), 30.0, 1);
@@ -307,13 +309,13 @@ Result<std::vector<Motion>> AssimpImporter::readFile(const QString &path)
     using R = Result<std::vector<Motion>>;
     const QString name = QFileInfo(path).fileName();
     if (!QFileInfo(path).isFile())
-        return R::failure(tr("%1: no such file").arg(path));
+        return R::failure(Tr::tr("%1: no such file").arg(path));
     Assimp::Importer importer;
     // Pivot helper nodes ("Hips_$AssimpFbx$_Rotation") would become joints; fold them.
     importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
     const aiScene *scene = importer.ReadFile(QFile::encodeName(path).constData(), 0);
     if (!scene || !scene->mRootNode)
-        return R::failure(tr("%1: %2").arg(name, QString::fromUtf8(importer.GetErrorString())));
+        return R::failure(Tr::tr("%1: %2").arg(name, QString::fromUtf8(importer.GetErrorString())));
 
     std::vector<Motion> motions;
     if (scene->mNumAnimations == 0) {

@@ -22,12 +22,16 @@ constexpr int kMaxJoints = 4096;
 constexpr int kMaxDepth = 256;
 constexpr qint64 kMaxValues = 400'000'000;
 
-QString tr(const char *text)
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
 {
-    return QCoreApplication::translate("BvhReader", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(BvhReader)
+};
 
-enum Channel : unsigned char { Xpos, Ypos, Zpos, Xrot, Yrot, Zrot };
+// No fixed underlying type: lupdate loses track of the classes after an unscoped enum that
+// has one, and files their strings under wrong contexts.
+enum Channel { Xpos, Ypos, Zpos, Xrot, Yrot, Zrot };
 
 struct JointChannels
 {
@@ -73,7 +77,7 @@ int Parser::line() const
 
 Result<Motion> Parser::fail(const QString &message) const
 {
-    return Result<Motion>::failure(tr("%1, line %2: %3").arg(m_name).arg(line()).arg(message));
+    return Result<Motion>::failure(Tr::tr("%1, line %2: %3").arg(m_name).arg(line()).arg(message));
 }
 
 std::string_view Parser::token()
@@ -93,10 +97,10 @@ bool Parser::expect(std::string_view word)
     if (t == word)
         return true;
     if (t.empty()) {
-        m_error = tr("the file ends too early");
+        m_error = Tr::tr("the file ends too early");
         return false;
     }
-    m_error = tr("expected \"%1\", found \"%2\"")
+    m_error = Tr::tr("expected \"%1\", found \"%2\"")
                   .arg(QString::fromLatin1(word.data(), qsizetype(word.size())),
                        QString::fromUtf8(t.data(), qsizetype(std::min<size_t>(t.size(), 40))));
     return false;
@@ -113,13 +117,13 @@ bool Parser::number(double &value)
     if (ec != std::errc() || end != last || t.empty()) {
         m_error =
             t.empty()
-                ? tr("the file ends too early")
-                : tr("\"%1\" is not a number")
+                ? Tr::tr("the file ends too early")
+                : Tr::tr("\"%1\" is not a number")
                       .arg(QString::fromUtf8(t.data(), qsizetype(std::min<size_t>(t.size(), 40))));
         return false;
     }
     if (!std::isfinite(value)) {
-        m_error = tr("a value is not finite (NaN or infinity)");
+        m_error = Tr::tr("a value is not finite (NaN or infinity)");
         return false;
     }
     return true;
@@ -130,7 +134,7 @@ bool Parser::integer(long long &value)
     const std::string_view t = token();
     const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
     if (ec != std::errc() || end != t.data() + t.size() || t.empty()) {
-        m_error = tr("expected a whole number");
+        m_error = Tr::tr("expected a whole number");
         return false;
     }
     return true;
@@ -144,11 +148,11 @@ bool Parser::parseJoint(int parent, bool isRoot, int depth)
     const std::string_view nameToken = token();
     joint.name = QString::fromUtf8(nameToken.data(), qsizetype(nameToken.size()));
     if (m_skeleton.jointCount() >= kMaxJoints) {
-        m_error = tr("more than %1 joints").arg(kMaxJoints);
+        m_error = Tr::tr("more than %1 joints").arg(kMaxJoints);
         return false;
     }
     if (depth > kMaxDepth) {
-        m_error = tr("joints nested more than %1 deep").arg(kMaxDepth);
+        m_error = Tr::tr("joints nested more than %1 deep").arg(kMaxDepth);
         return false;
     }
     if (!expect("{") || !expect("OFFSET"))
@@ -164,7 +168,7 @@ bool Parser::parseJoint(int parent, bool isRoot, int depth)
         if (!integer(count))
             return false;
         if (count < 0 || count > 6) {
-            m_error = tr("joint \"%1\" has %2 channels").arg(joint.name).arg(count);
+            m_error = Tr::tr("joint \"%1\" has %2 channels").arg(joint.name).arg(count);
             return false;
         }
         JointChannels jc;
@@ -178,7 +182,7 @@ bool Parser::parseJoint(int parent, bool isRoot, int depth)
                 if (ch == names[k])
                     found = k;
             if (found < 0) {
-                m_error = tr("unknown channel \"%1\"")
+                m_error = Tr::tr("unknown channel \"%1\"")
                               .arg(QString::fromUtf8(ch.data(), qsizetype(ch.size())));
                 return false;
             }
@@ -188,7 +192,7 @@ bool Parser::parseJoint(int parent, bool isRoot, int depth)
         m_channels.push_back(std::move(jc));
         t = token();
     } else if (isRoot) {
-        m_error = tr("the root has no CHANNELS");
+        m_error = Tr::tr("the root has no CHANNELS");
         return false;
     }
 
@@ -210,8 +214,8 @@ bool Parser::parseJoint(int parent, bool isRoot, int depth)
                 return false;
             m_skeleton.addJoint(end);
         } else {
-            m_error = t.empty() ? tr("the hierarchy ends too early")
-                                : tr("unexpected \"%1\" in joint \"%2\"")
+            m_error = t.empty() ? Tr::tr("the hierarchy ends too early")
+                                : Tr::tr("unexpected \"%1\" in joint \"%2\"")
                                       .arg(QString::fromUtf8(
                                                t.data(), qsizetype(std::min<size_t>(t.size(), 40))),
                                            joint.name);
@@ -225,7 +229,7 @@ bool Parser::parseJoint(int parent, bool isRoot, int depth)
 Result<Motion> Parser::run()
 {
     if (!expect("HIERARCHY"))
-        return fail(tr("not a BVH file: %1").arg(m_error));
+        return fail(Tr::tr("not a BVH file: %1").arg(m_error));
     if (!expect("ROOT"))
         return fail(m_error);
     if (!parseJoint(-1, true))
@@ -233,9 +237,9 @@ Result<Motion> Parser::run()
     std::string_view t = token();
     // Multiple roots are legal BVH but rare; we keep the first skeleton only.
     if (t == "ROOT")
-        return fail(tr("files with several ROOT skeletons are not supported"));
+        return fail(Tr::tr("files with several ROOT skeletons are not supported"));
     if (t != "MOTION")
-        return fail(tr("expected MOTION after the hierarchy"));
+        return fail(Tr::tr("expected MOTION after the hierarchy"));
     long long frames = 0;
     if (!expect("Frames:") || !integer(frames))
         return fail(m_error);
@@ -243,11 +247,11 @@ Result<Motion> Parser::run()
     if (!expect("Frame") || !expect("Time:") || !number(frameTime))
         return fail(m_error);
     if (frames <= 0)
-        return fail(tr("the motion has no frames"));
+        return fail(Tr::tr("the motion has no frames"));
     if (frameTime <= 0 || frameTime > 10)
-        return fail(tr("frame time %1 s is not usable").arg(frameTime));
+        return fail(Tr::tr("frame time %1 s is not usable").arg(frameTime));
     if (frames * frameTime > Motion::kMaxDuration)
-        return fail(tr("%1 frames of %2 s would last %3 hours")
+        return fail(Tr::tr("%1 frames of %2 s would last %3 hours")
                         .arg(frames)
                         .arg(frameTime)
                         .arg(frames * frameTime / 3600, 0, 'f', 1));
@@ -258,7 +262,7 @@ Result<Motion> Parser::run()
     if (values > kMaxValues || values > remaining / 2 + 1 ||
         frames * m_skeleton.jointCount() > Motion::kMaxSamples)
         return fail(
-            tr("the header declares %1 frames but the file is too short for them").arg(frames));
+            Tr::tr("the header declares %1 frames but the file is too short for them").arg(frames));
 
     const int frameCount = int(frames);
     Motion motion(std::move(m_skeleton), 1.0 / frameTime, frameCount);
@@ -274,7 +278,8 @@ Result<Motion> Parser::run()
             for (Channel c : jc.channels) {
                 double v;
                 if (!number(v))
-                    return fail(tr("frame %1 of %2: %3").arg(f + 1).arg(frameCount).arg(m_error));
+                    return fail(
+                        Tr::tr("frame %1 of %2: %3").arg(f + 1).arg(frameCount).arg(m_error));
                 if (c <= Zpos) {
                     translation[c] = v;
                 } else {
@@ -294,9 +299,9 @@ Result<Motion> BvhReader::readFile(const QString &path)
 {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
-        return Result<Motion>::failure(tr("%1: %2").arg(path, file.errorString()));
+        return Result<Motion>::failure(Tr::tr("%1: %2").arg(path, file.errorString()));
     if (file.size() > (qint64(2) << 30))
-        return Result<Motion>::failure(tr("%1: larger than 2 GB").arg(path));
+        return Result<Motion>::failure(Tr::tr("%1: larger than 2 GB").arg(path));
     return read(file.readAll(), QFileInfo(path).fileName());
 }
 

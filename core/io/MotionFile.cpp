@@ -13,10 +13,12 @@
 namespace ms {
 
 namespace {
-QString tr(const char *text)
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
 {
-    return QCoreApplication::translate("MotionFile", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(MotionFile)
+};
 } // namespace
 
 QStringList MotionFile::importSuffixes()
@@ -44,9 +46,9 @@ Result<std::vector<Motion>> MotionFile::load(const QString &path, const QByteArr
     using R = Result<std::vector<Motion>>;
     const QFileInfo info(path);
     if (!info.exists())
-        return R::failure(tr("%1: no such file").arg(path));
+        return R::failure(Tr::tr("%1: no such file").arg(path));
     if (!info.isFile())
-        return R::failure(tr("%1: not a file").arg(path));
+        return R::failure(Tr::tr("%1: not a file").arg(path));
     const QString suffix = info.suffix().toLower();
     auto one = [](Result<Motion> motion) -> R {
         if (!motion)
@@ -61,12 +63,13 @@ Result<std::vector<Motion>> MotionFile::load(const QString &path, const QByteArr
     if (suffix == u"amc") {
         const QString asf = findAsfForAmc(path);
         if (asf.isEmpty())
-            return R::failure(tr("%1: no .asf skeleton file found beside it").arg(info.fileName()));
+            return R::failure(
+                Tr::tr("%1: no .asf skeleton file found beside it").arg(info.fileName()));
         return one(readAsfAmc(asf, path));
     }
     if (suffix == u"asf")
-        return R::failure(
-            tr("%1 is a skeleton without motion: open one of its .amc files").arg(info.fileName()));
+        return R::failure(Tr::tr("%1 is a skeleton without motion: open one of its .amc files")
+                              .arg(info.fileName()));
     return AssimpImporter::readFile(path);
 }
 
@@ -88,7 +91,7 @@ Status MotionFile::save(const Motion &motion, const QString &path)
     if (suffix == u"glb" || suffix == u"gltf")
         return GltfExporter::writeFile(motion, path);
     return Status::failure(
-        tr("%1: cannot write .%2 files (use %3)")
+        Tr::tr("%1: cannot write .%2 files (use %3)")
             .arg(QFileInfo(path).fileName(), suffix, exportSuffixes().join(QStringLiteral(", "))));
 }
 

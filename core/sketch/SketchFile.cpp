@@ -43,10 +43,12 @@ constexpr int kPressureDecimals = 3;
 
 const QString kFormatTag = u"motionsketch-sketch"_qs;
 
-QString tr(const char *text)
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
 {
-    return QCoreApplication::translate("SketchFile", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(SketchFile)
+};
 
 // Joints a file may leave out, and where they then sit: a sketch has no shoulder or hip
 // width (DESIGN.md, "Canonical stick figure").
@@ -223,7 +225,7 @@ QString describeParseError(const QByteArray &json, const QJsonParseError &error)
             lineStart = i + 1;
         }
     const QString where =
-        tr("line %1, column %2 (offset %3)").arg(line).arg(offset - lineStart + 1).arg(offset);
+        Tr::tr("line %1, column %2 (offset %3)").arg(line).arg(offset - lineStart + 1).arg(offset);
     if (error.error == QJsonParseError::IllegalNumber) {
         auto numeric = [&](qsizetype i) {
             const char c = json[i];
@@ -246,11 +248,11 @@ QString describeParseError(const QByteArray &json, const QJsonParseError &error)
             const auto parsed = std::from_chars(first, token.constData() + token.size(), v);
             if (parsed.ec == std::errc::result_out_of_range || lower.contains("nan") ||
                 lower.contains("inf"))
-                return tr("not JSON: %1: %2 is not a finite number")
+                return Tr::tr("not JSON: %1: %2 is not a finite number")
                     .arg(where, QString::fromLatin1(token));
         }
     }
-    return tr("not JSON: %1: %2").arg(where, error.errorString());
+    return Tr::tr("not JSON: %1: %2").arg(where, error.errorString());
 }
 
 QString number(double v)
@@ -272,12 +274,12 @@ struct Location
     QString text() const
     {
         if (!joint.isEmpty())
-            return tr("keyframe %1, joint %2").arg(keyframe).arg(joint);
+            return Tr::tr("keyframe %1, joint %2").arg(keyframe).arg(joint);
         if (point >= 0)
-            return tr("keyframe %1, stroke %2, point %3").arg(keyframe).arg(stroke).arg(point);
+            return Tr::tr("keyframe %1, stroke %2, point %3").arg(keyframe).arg(stroke).arg(point);
         if (stroke >= 0)
-            return tr("keyframe %1, stroke %2").arg(keyframe).arg(stroke);
-        return tr("keyframe %1").arg(keyframe);
+            return Tr::tr("keyframe %1, stroke %2").arg(keyframe).arg(stroke);
+        return Tr::tr("keyframe %1").arg(keyframe);
     }
 };
 
@@ -308,9 +310,9 @@ private:
 bool Parser::coordinate(double v, const Location &at)
 {
     if (!std::isfinite(v))
-        return fail(tr("%1: coordinate %2 is not finite").arg(at.text(), number(v)));
+        return fail(Tr::tr("%1: coordinate %2 is not finite").arg(at.text(), number(v)));
     if (std::abs(v) > kMaxCoordinate)
-        return fail(tr("%1: coordinate %2 is out of range (at most %3 pixels from the origin)")
+        return fail(Tr::tr("%1: coordinate %2 is out of range (at most %3 pixels from the origin)")
                         .arg(at.text(), number(v), number(kMaxCoordinate)));
     return true;
 }
@@ -319,23 +321,24 @@ bool Parser::readHeader(const QJsonObject &root)
 {
     const QJsonValue format = root.value(u"format"_qs);
     if (format.isUndefined())
-        return fail(tr("not a MotionSketch sketch: no \"format\" tag"));
+        return fail(Tr::tr("not a MotionSketch sketch: no \"format\" tag"));
     if (format.toString() != kFormatTag) {
-        const QString shown =
-            format.isString() ? u"\""_qs + format.toString().left(40) + u"\""_qs : tr("not text");
-        return fail(
-            tr("not a MotionSketch sketch: \"format\" is %1, not \"%2\"").arg(shown, kFormatTag));
+        const QString shown = format.isString() ? u"\""_qs + format.toString().left(40) + u"\""_qs
+                                                : Tr::tr("not text");
+        return fail(Tr::tr("not a MotionSketch sketch: \"format\" is %1, not \"%2\"")
+                        .arg(shown, kFormatTag));
     }
     const QJsonValue version = root.value(u"version"_qs);
     if (version.isUndefined())
-        return fail(tr("no \"version\""));
+        return fail(Tr::tr("no \"version\""));
     const double v = version.toDouble(-1);
     if (!version.isDouble() || v < 1 || v != std::floor(v))
-        return fail(tr("\"version\" must be a whole number from 1"));
+        return fail(Tr::tr("\"version\" must be a whole number from 1"));
     if (v > kVersion)
-        return fail(tr("version %1: written by a newer MotionSketch (this one reads version %2)")
-                        .arg(number(v))
-                        .arg(kVersion));
+        return fail(
+            Tr::tr("version %1: written by a newer MotionSketch (this one reads version %2)")
+                .arg(number(v))
+                .arg(kVersion));
     return true;
 }
 
@@ -345,7 +348,7 @@ bool Parser::readCanvas(const QJsonObject &root)
     if (canvas.isUndefined())
         return true;
     if (!canvas.isObject())
-        return fail(tr("\"canvas\" is not an object"));
+        return fail(Tr::tr("\"canvas\" is not an object"));
     const QJsonObject object = canvas.toObject();
     for (const auto &[name, target] : {std::pair{u"width"_qs, &m_sketch.canvasWidth},
                                        std::pair{u"height"_qs, &m_sketch.canvasHeight}}) {
@@ -354,8 +357,8 @@ bool Parser::readCanvas(const QJsonObject &root)
             continue;
         const double v = size.toDouble(-1);
         if (!size.isDouble() || !(v >= 1 && v <= kMaxCanvas))
-            return fail(
-                tr("canvas: \"%1\" must be a number from 1 to %2").arg(name, number(kMaxCanvas)));
+            return fail(Tr::tr("canvas: \"%1\" must be a number from 1 to %2")
+                            .arg(name, number(kMaxCanvas)));
         *target = v;
     }
     return true;
@@ -368,8 +371,8 @@ bool Parser::readPoint(const QJsonValue &value, const Location &at, StrokePoint 
     for (qsizetype i = 0; numbers && i < array.size(); ++i)
         numbers = array.at(i).isDouble();
     if (!numbers)
-        return fail(tr("%1: not an array of 2 to 4 numbers ([x, y], [x, y, milliseconds] or "
-                       "[x, y, milliseconds, pressure])")
+        return fail(Tr::tr("%1: not an array of 2 to 4 numbers ([x, y], [x, y, milliseconds] or "
+                           "[x, y, milliseconds, pressure])")
                         .arg(at.text()));
     point.position = {array.at(0).toDouble(), array.at(1).toDouble()};
     if (!coordinate(point.position.x(), at) || !coordinate(point.position.y(), at))
@@ -379,14 +382,15 @@ bool Parser::readPoint(const QJsonValue &value, const Location &at, StrokePoint 
     if (array.size() >= 3) {
         const double t = array.at(2).toDouble();
         if (!std::isfinite(t) || t > kMaxPointTime)
-            return fail(tr("%1: time %2 ms is out of range (at most %3)")
+            return fail(Tr::tr("%1: time %2 ms is out of range (at most %3)")
                             .arg(at.text(), number(t), number(kMaxPointTime)));
         point.time = t >= 0 ? t : -1;
     }
     if (array.size() == 4) {
         const double p = array.at(3).toDouble();
         if (!std::isfinite(p) || p > 1)
-            return fail(tr("%1: pressure %2 is out of range (0 to 1)").arg(at.text(), number(p)));
+            return fail(
+                Tr::tr("%1: pressure %2 is out of range (0 to 1)").arg(at.text(), number(p)));
         point.pressure = p >= 0 ? p : -1;
     }
     return true;
@@ -396,7 +400,7 @@ bool Parser::readStroke(const QJsonValue &value, Location at, Stroke &stroke)
 {
     const auto where = [&] { return at.text(); };
     if (!value.isObject())
-        return fail(tr("%1: not an object").arg(where()));
+        return fail(Tr::tr("%1: not an object").arg(where()));
     const QJsonObject object = value.toObject();
     const QJsonValue pen = object.value(u"pen"_qs);
     if (pen == QJsonValue(u"left"_qs))
@@ -404,15 +408,15 @@ bool Parser::readStroke(const QJsonValue &value, Location at, Stroke &stroke)
     else if (pen.isUndefined() || pen == QJsonValue(u"body"_qs))
         stroke.pen = Pen::Body;
     else
-        return fail(tr("%1: unknown pen %2 (\"body\" or \"left\")")
+        return fail(Tr::tr("%1: unknown pen %2 (\"body\" or \"left\")")
                         .arg(where(), pen.isString() ? u"\""_qs + pen.toString().left(40) + u"\""_qs
-                                                     : tr("(not text)")));
+                                                     : Tr::tr("(not text)")));
     const QJsonValue points = object.value(u"points"_qs);
     if (!points.isArray())
-        return fail(tr("%1: no \"points\" list").arg(where()));
+        return fail(Tr::tr("%1: no \"points\" list").arg(where()));
     const QJsonArray array = points.toArray();
     if (array.isEmpty())
-        return fail(tr("%1: a stroke with no points").arg(where()));
+        return fail(Tr::tr("%1: a stroke with no points").arg(where()));
     // The census has bounded the total, so this reserves only what is really there.
     stroke.points.resize(size_t(array.size()));
     for (qsizetype i = 0; i < array.size(); ++i) {
@@ -426,7 +430,7 @@ bool Parser::readStroke(const QJsonValue &value, Location at, Stroke &stroke)
 bool Parser::readJoints(const QJsonValue &value, int keyframe, SketchJoints &joints)
 {
     if (!value.isObject())
-        return fail(tr("keyframe %1: \"joints\" is not an object").arg(keyframe));
+        return fail(Tr::tr("keyframe %1: \"joints\" is not an object").arg(keyframe));
     const QJsonObject object = value.toObject();
     std::array<bool, kStickJointCount> given{};
     for (auto it = object.begin(); it != object.end(); ++it) {
@@ -435,14 +439,14 @@ bool Parser::readJoints(const QJsonValue &value, int keyframe, SketchJoints &joi
             if (stickJointName(static_cast<StickJoint>(j)) == it.key())
                 index = j;
         if (index < 0)
-            return fail(tr("keyframe %1, joints: unknown joint \"%2\"")
+            return fail(Tr::tr("keyframe %1, joints: unknown joint \"%2\"")
                             .arg(keyframe)
                             .arg(it.key().left(40)));
         Location at(keyframe);
         at.joint = it.key();
         const QJsonArray xy = it.value().toArray();
         if (!it.value().isArray() || xy.size() != 2 || !xy.at(0).isDouble() || !xy.at(1).isDouble())
-            return fail(tr("%1: not an array of 2 numbers").arg(at.text()));
+            return fail(Tr::tr("%1: not an array of 2 numbers").arg(at.text()));
         joints[size_t(index)] = {xy.at(0).toDouble(), xy.at(1).toDouble()};
         if (!coordinate(joints[size_t(index)].x(), at) ||
             !coordinate(joints[size_t(index)].y(), at))
@@ -455,7 +459,8 @@ bool Parser::readJoints(const QJsonValue &value, int keyframe, SketchJoints &joi
         const StickJoint joint = static_cast<StickJoint>(j);
         const StickJoint source = derivedFrom(joint);
         if (source == joint || !given[size_t(toIndex(source))])
-            return fail(tr("keyframe %1, joints: no %2").arg(keyframe).arg(stickJointName(joint)));
+            return fail(
+                Tr::tr("keyframe %1, joints: no %2").arg(keyframe).arg(stickJointName(joint)));
         joints[size_t(j)] = joints[size_t(toIndex(source))];
     }
     return true;
@@ -465,24 +470,24 @@ bool Parser::readKeyframe(const QJsonValue &value, int index, SketchKeyframe &ke
 {
     const QString where = Location(index).text();
     if (!value.isObject())
-        return fail(tr("%1: not an object").arg(where));
+        return fail(Tr::tr("%1: not an object").arg(where));
     const QJsonObject object = value.toObject();
     const QJsonValue time = object.value(u"time"_qs);
     keyframe.time = index * kDefaultKeyframeSpacing;
     if (!time.isUndefined()) {
         if (!time.isDouble())
-            return fail(tr("%1: \"time\" is not a number").arg(where));
+            return fail(Tr::tr("%1: \"time\" is not a number").arg(where));
         const double t = time.toDouble();
         if (!std::isfinite(t))
-            return fail(tr("%1: time %2 is not finite").arg(where, number(t)));
+            return fail(Tr::tr("%1: time %2 is not finite").arg(where, number(t)));
         if (std::abs(t) > kMaxKeyframeTime)
-            return fail(tr("%1: time %2 s is out of range (at most %3)")
+            return fail(Tr::tr("%1: time %2 s is out of range (at most %3)")
                             .arg(where, number(t), number(kMaxKeyframeTime)));
         keyframe.time = t;
     }
     const QJsonValue strokes = object.value(u"strokes"_qs);
     if (!strokes.isArray())
-        return fail(tr("%1: no \"strokes\" list").arg(where));
+        return fail(Tr::tr("%1: no \"strokes\" list").arg(where));
     const QJsonArray array = strokes.toArray();
     keyframe.strokes.resize(size_t(array.size()));
     for (qsizetype s = 0; s < array.size(); ++s)
@@ -502,18 +507,18 @@ bool Parser::readSegments(const QJsonValue &value)
     if (value.isUndefined())
         return true;
     if (!value.isArray())
-        return fail(tr("\"segments\" is not a list of lists of keyframe numbers"));
+        return fail(Tr::tr("\"segments\" is not a list of lists of keyframe numbers"));
     const QJsonArray segments = value.toArray();
     const int keyframes = int(m_sketch.keyframes.size());
     std::vector<int> owner(size_t(keyframes), -1);
     for (qsizetype s = 0; s < segments.size(); ++s) {
         if (!segments.at(s).isArray())
-            return fail(tr("segment %1: not a list of keyframe numbers").arg(s));
+            return fail(Tr::tr("segment %1: not a list of keyframe numbers").arg(s));
         const QJsonArray members = segments.at(s).toArray();
         if (members.isEmpty())
-            return fail(tr("segment %1 is empty").arg(s));
+            return fail(Tr::tr("segment %1 is empty").arg(s));
         if (members.size() > keyframes)
-            return fail(tr("segment %1: %2 entries, but the sketch has %3 keyframes")
+            return fail(Tr::tr("segment %1: %2 entries, but the sketch has %3 keyframes")
                             .arg(s)
                             .arg(members.size())
                             .arg(keyframes));
@@ -522,18 +527,18 @@ bool Parser::readSegments(const QJsonValue &value)
         for (const QJsonValue &member : members) {
             const double k = member.toDouble(-1);
             if (!member.isDouble() || k != std::floor(k))
-                return fail(tr("segment %1: an entry is not a keyframe number").arg(s));
+                return fail(Tr::tr("segment %1: an entry is not a keyframe number").arg(s));
             if (k < 0 || k >= keyframes)
-                return fail(tr("segment %1: keyframe %2 does not exist (the sketch has %3 "
-                               "keyframes, numbered from 0)")
+                return fail(Tr::tr("segment %1: keyframe %2 does not exist (the sketch has %3 "
+                                   "keyframes, numbered from 0)")
                                 .arg(s)
                                 .arg(number(k))
                                 .arg(keyframes));
             const int index = int(k);
             if (owner[size_t(index)] == int(s))
-                return fail(tr("segment %1: keyframe %2 appears twice").arg(s).arg(index));
+                return fail(Tr::tr("segment %1: keyframe %2 appears twice").arg(s).arg(index));
             if (owner[size_t(index)] >= 0)
-                return fail(tr("segment %1: keyframe %2 is already in segment %3")
+                return fail(Tr::tr("segment %1: keyframe %2 is already in segment %3")
                                 .arg(s)
                                 .arg(index)
                                 .arg(owner[size_t(index)]));
@@ -548,18 +553,18 @@ bool Parser::readSegments(const QJsonValue &value)
 Result<Sketch> Parser::run(const QByteArray &json)
 {
     if (json.size() > SketchFile::kMaxBytes)
-        return Result<Sketch>::failure(tr("%1 bytes: a sketch file holds at most %2")
+        return Result<Sketch>::failure(Tr::tr("%1 bytes: a sketch file holds at most %2")
                                            .arg(json.size())
                                            .arg(SketchFile::kMaxBytes));
     if (json.trimmed().isEmpty())
-        return Result<Sketch>::failure(tr("the file is empty"));
+        return Result<Sketch>::failure(Tr::tr("the file is empty"));
     const Census census = takeCensus(json);
     if (census.points > SketchFile::kMaxPoints)
-        return Result<Sketch>::failure(tr("%1 points: a sketch holds at most %2")
+        return Result<Sketch>::failure(Tr::tr("%1 points: a sketch holds at most %2")
                                            .arg(census.points)
                                            .arg(SketchFile::kMaxPoints));
     if (census.values > kMaxValues)
-        return Result<Sketch>::failure(tr("%1 values: more than a sketch of %2 points holds")
+        return Result<Sketch>::failure(Tr::tr("%1 values: more than a sketch of %2 points holds")
                                            .arg(census.values)
                                            .arg(SketchFile::kMaxPoints));
 
@@ -568,17 +573,17 @@ Result<Sketch> Parser::run(const QByteArray &json)
     if (error.error != QJsonParseError::NoError)
         return Result<Sketch>::failure(describeParseError(json, error));
     if (!doc.isObject())
-        return Result<Sketch>::failure(tr("not a sketch file: the top level is not an object"));
+        return Result<Sketch>::failure(Tr::tr("not a sketch file: the top level is not an object"));
     const QJsonObject root = doc.object();
     if (!readHeader(root) || !readCanvas(root))
         return Result<Sketch>::failure(m_error);
 
     const QJsonValue keyframes = root.value(u"keyframes"_qs);
     if (!keyframes.isArray())
-        return Result<Sketch>::failure(tr("no \"keyframes\" list"));
+        return Result<Sketch>::failure(Tr::tr("no \"keyframes\" list"));
     const QJsonArray array = keyframes.toArray();
     if (array.size() > SketchFile::kMaxKeyframes)
-        return Result<Sketch>::failure(tr("%1 keyframes: a sketch holds at most %2")
+        return Result<Sketch>::failure(Tr::tr("%1 keyframes: a sketch holds at most %2")
                                            .arg(array.size())
                                            .arg(SketchFile::kMaxKeyframes));
     m_sketch.keyframes.resize(size_t(array.size()));
@@ -635,22 +640,22 @@ Result<Sketch> SketchFile::read(const QString &path)
 {
     const QFileInfo info(path);
     if (!info.exists())
-        return Result<Sketch>::failure(tr("%1: no such file").arg(path));
+        return Result<Sketch>::failure(Tr::tr("%1: no such file").arg(path));
     if (info.isDir())
-        return Result<Sketch>::failure(tr("%1: a folder, not a sketch file").arg(path));
+        return Result<Sketch>::failure(Tr::tr("%1: a folder, not a sketch file").arg(path));
     if (info.size() > kMaxBytes)
-        return Result<Sketch>::failure(tr("%1: %2 MB: a sketch file holds at most %3 MB")
+        return Result<Sketch>::failure(Tr::tr("%1: %2 MB: a sketch file holds at most %3 MB")
                                            .arg(path)
                                            .arg(QString::number(info.size() / 1048576.0, 'f', 1))
                                            .arg(kMaxBytes / 1048576));
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
-        return Result<Sketch>::failure(tr("%1: %2").arg(path, file.errorString()));
+        return Result<Sketch>::failure(Tr::tr("%1: %2").arg(path, file.errorString()));
     // Read no more than the limit even if the file grew since it was measured.
     const QByteArray json = file.read(kMaxBytes + 1);
     if (json.size() > kMaxBytes)
         return Result<Sketch>::failure(
-            tr("%1: larger than %2 MB").arg(path).arg(kMaxBytes / 1048576));
+            Tr::tr("%1: larger than %2 MB").arg(path).arg(kMaxBytes / 1048576));
     return parse(json, info.fileName());
 }
 
@@ -658,7 +663,7 @@ Result<Sketch> SketchFile::parse(const QByteArray &json, const QString &name)
 {
     Result<Sketch> sketch = Parser().run(json);
     if (!sketch && !name.isEmpty())
-        return Result<Sketch>::failure(tr("%1: %2").arg(name, sketch.error()));
+        return Result<Sketch>::failure(Tr::tr("%1: %2").arg(name, sketch.error()));
     return sketch;
 }
 
@@ -755,10 +760,10 @@ Status SketchFile::write(const Sketch &sketch, const QString &path)
 {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
-        return Status::failure(tr("%1: %2").arg(path, file.errorString()));
+        return Status::failure(Tr::tr("%1: %2").arg(path, file.errorString()));
     file.write(toJson(sketch));
     if (!file.commit())
-        return Status::failure(tr("%1: %2").arg(path, file.errorString()));
+        return Status::failure(Tr::tr("%1: %2").arg(path, file.errorString()));
     return {};
 }
 

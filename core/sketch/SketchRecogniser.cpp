@@ -17,10 +17,12 @@ using Eigen::Vector2d;
 
 namespace {
 
-QString tr(const char *text)
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
 {
-    return QCoreApplication::translate("SketchRecogniser", text);
-}
+    Q_DECLARE_TR_FUNCTIONS(SketchRecogniser)
+};
 
 // Proportions of the drawn stick figure, measured on the Bandai Namco keyframe poses with
 // the shoulders at the neck and the hips at the pelvis: neck-elbow 0.25, elbow-wrist 0.175,
@@ -283,7 +285,7 @@ private:
         const Vector2d pelvis = m_graph.nodes()[pelvisNode].position;
         const double trunk = (pelvis - neck).norm();
         if (trunk < 0.05 * m_scale) {
-            why = tr("no body line found");
+            why = Tr::tr("no body line found");
             return;
         }
         std::vector<char> used(m_graph.edges().size(), 0);
@@ -292,8 +294,8 @@ private:
         if (legs.size() < 2) {
             if (int(legs.size()) >= limbs) {
                 limbs = int(legs.size());
-                why = legs.empty() ? tr("no legs found below the body line")
-                                   : tr("no second leg found");
+                why = legs.empty() ? Tr::tr("no legs found below the body line")
+                                   : Tr::tr("no second leg found");
             }
             return;
         }
@@ -495,10 +497,10 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
                 if (p.position.allFinite())
                     box.extend(p.position);
     if (box.isEmpty())
-        return R::failure(tr("nothing is drawn"));
+        return R::failure(Tr::tr("nothing is drawn"));
     const double scale = std::max(box.sizes().x(), box.sizes().y());
     if (scale < 10)
-        return R::failure(tr("the drawing is too small to read"));
+        return R::failure(Tr::tr("the drawing is too small to read"));
 
     struct Ink
     {
@@ -582,10 +584,11 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
             pens.push_back(inks[k].pen);
         }
     if (lines.empty())
-        return R::failure(head ? tr("only a head is drawn") : tr("no lines for a body found"));
+        return R::failure(head ? Tr::tr("only a head is drawn")
+                               : Tr::tr("no lines for a body found"));
     const StrokeGraph graph(lines, pens, scale);
     FigureFit fit(graph, scale, head);
-    QString reason = tr("the strokes do not make a stick figure");
+    QString reason = Tr::tr("the strokes do not make a stick figure");
     const std::optional<FigureFit::Candidate> best = fit.best(reason);
     // A reading this poor (an arm taken for a leg, most of the ink unexplained) is no
     // figure: better the reason than a wrong skeleton.
@@ -608,10 +611,10 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
         set(StickJoint::Head, head->centre);
     } else if (!best->neck.edges.empty()) {
         set(StickJoint::Head, graph.nodes()[best->neck.end()].position);
-        figure.guesses << tr("head (not drawn): at the end of the neck line");
+        figure.guesses << Tr::tr("head (not drawn): at the end of the neck line");
     } else {
         set(StickJoint::Head, neck + kHeadAboveNeck * (neck - pelvis));
-        figure.guesses << tr("head (not drawn): above the neck");
+        figure.guesses << Tr::tr("head (not drawn): above the neck");
     }
 
     // Which drawn limb of a pair is the figure's left: the left-limb pen says so; without
@@ -644,8 +647,8 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
     if (best->arms.size() == 2) {
         assign(best->arms, StickJoint::LeftElbow, StickJoint::RightElbow, StickJoint::LeftWrist,
                StickJoint::RightWrist, kElbowAlongArm,
-               tr("left elbow (straight arm): placed by proportion"),
-               tr("right elbow (straight arm): placed by proportion"), figure.armSidesKnown);
+               Tr::tr("left elbow (straight arm): placed by proportion"),
+               Tr::tr("right elbow (straight arm): placed by proportion"), figure.armSidesKnown);
     } else if (best->arms.size() == 1) {
         // One arm drawn: in a side view the other is behind it.
         bool guessed = false;
@@ -656,7 +659,7 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
         set(StickJoint::RightElbow, elbow);
         set(StickJoint::LeftWrist, wrist);
         set(StickJoint::RightWrist, wrist);
-        figure.guesses << tr("one arm drawn: the other is taken to be behind it");
+        figure.guesses << Tr::tr("one arm drawn: the other is taken to be behind it");
     } else {
         // No arm apart from the trunk: they hang along it, as a side view draws them.
         const Vector2d down = pelvis - neck;
@@ -664,12 +667,12 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
             set(j, neck + kHangingElbow * down);
         for (StickJoint j : {StickJoint::LeftWrist, StickJoint::RightWrist})
             set(j, neck + kHangingWrist * down);
-        figure.guesses << tr("no arms drawn: they are taken to hang along the body");
+        figure.guesses << Tr::tr("no arms drawn: they are taken to hang along the body");
     }
     assign(best->legs, StickJoint::LeftKnee, StickJoint::RightKnee, StickJoint::LeftAnkle,
            StickJoint::RightAnkle, kKneeAlongLeg,
-           tr("left knee (straight leg): placed by proportion"),
-           tr("right knee (straight leg): placed by proportion"), figure.legSidesKnown);
+           Tr::tr("left knee (straight leg): placed by proportion"),
+           Tr::tr("right knee (straight leg): placed by proportion"), figure.legSidesKnown);
 
     figure.figureHeight = sketchFigureHeight(figure.joints);
     figure.confidence = std::exp(-best->cost);

@@ -1,0 +1,2741 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="ja_JP" sourcelanguage="en">
+<context>
+    <name>AsfAmcReader</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>line longer than %1 bytes</source>
+        <translation>行が %1 バイトを超えています</translation>
+    </message>
+    <message>
+        <source>%1, line %2: %3</source>
+        <translation>%1、%2 行目: %3</translation>
+    </message>
+    <message>
+        <source>bone definition without &quot;end&quot;</source>
+        <translation>ボーンの定義に &quot;end&quot; がありません</translation>
+    </message>
+    <message>
+        <source>the file ends inside a bone definition</source>
+        <translation>ボーンの定義の途中でファイルが終わっています</translation>
+    </message>
+    <message>
+        <source>%1 needs three numbers</source>
+        <translation>%1 には数値が 3 つ必要です</translation>
+    </message>
+    <message>
+        <source>%1 is not a number</source>
+        <translation>%1 は数値ではありません</translation>
+    </message>
+    <message>
+        <source>bad channel %1</source>
+        <translation>不正なチャンネル %1</translation>
+    </message>
+    <message>
+        <source>%1 needs one value</source>
+        <translation>%1 には値が 1 つ必要です</translation>
+    </message>
+    <message>
+        <source>unknown angle unit %1</source>
+        <translation>不明な角度の単位 %1</translation>
+    </message>
+    <message>
+        <source>%1 is not a usable unit</source>
+        <translation>%1 は使用できる単位ではありません</translation>
+    </message>
+    <message>
+        <source>bad root axis order</source>
+        <translation>ルートの軸の順序が不正です</translation>
+    </message>
+    <message>
+        <source>&quot;begin&quot; inside a bone, or over %1 bones</source>
+        <translation>ボーンの中に &quot;begin&quot; があるか、ボーンが %1 個を超えています</translation>
+    </message>
+    <message>
+        <source>%1 outside begin/end</source>
+        <translation>%1 が begin/end の外にあります</translation>
+    </message>
+    <message>
+        <source>limits must be (min max) pairs of numbers</source>
+        <translation>limits は (最小 最大) の数値の組で指定してください</translation>
+    </message>
+    <message>
+        <source>more limits than dofs</source>
+        <translation>limits の数が自由度 (dof) より多くなっています</translation>
+    </message>
+    <message>
+        <source>bone without name, direction or length</source>
+        <translation>名前・方向・長さのいずれかがないボーンがあります</translation>
+    </message>
+    <message>
+        <source>%1 limits for %2 dofs</source>
+        <translation>自由度 %2 に対して limits が %1 個あります</translation>
+    </message>
+    <message>
+        <source>missing or repeated bone name</source>
+        <translation>ボーン名がないか、重複しています</translation>
+    </message>
+    <message>
+        <source>bad bone length</source>
+        <translation>ボーンの長さが不正です</translation>
+    </message>
+    <message>
+        <source>bad axis order</source>
+        <translation>軸の順序が不正です</translation>
+    </message>
+    <message>
+        <source>unknown bone %1</source>
+        <translation>不明なボーン %1</translation>
+    </message>
+    <message>
+        <source>bone %1 has two parents</source>
+        <translation>ボーン %1 に親が 2 つあります</translation>
+    </message>
+    <message>
+        <source>bone %1 is not in the hierarchy</source>
+        <translation>ボーン %1 が階層に含まれていません</translation>
+    </message>
+    <message>
+        <source>bone %1 has no direction</source>
+        <translation>ボーン %1 に方向がありません</translation>
+    </message>
+    <message>
+        <source>bone %1 is in a cycle</source>
+        <translation>ボーン %1 が循環参照になっています</translation>
+    </message>
+    <message>
+        <source>more than %1 joint-frames</source>
+        <translation>関節×フレームが %1 を超えています</translation>
+    </message>
+    <message>
+        <source>bone values before the first frame number</source>
+        <translation>最初のフレーム番号より前にボーンの値があります</translation>
+    </message>
+    <message>
+        <source>%1 has %2 values, expected %3</source>
+        <translation>%1 の値が %2 個あります (%3 個のはずです)</translation>
+    </message>
+    <message>
+        <source>%1 appears twice in one frame</source>
+        <translation>%1 が 1 フレームに 2 回現れます</translation>
+    </message>
+    <message>
+        <source>%1 is not a finite number</source>
+        <translation>%1 は有限の数値ではありません</translation>
+    </message>
+    <message>
+        <source>no frames</source>
+        <translation>フレームがありません</translation>
+    </message>
+    <message>
+        <source>the last frame has %1 bones, the others at least %2: truncated file?</source>
+        <translation>最後のフレームのボーンは %1 個ですが、ほかのフレームには %2 個以上あります。ファイルが途中で切れていませんか?</translation>
+    </message>
+    <message>
+        <source>%1: frame rate %2 is not usable</source>
+        <translation>%1: フレームレート %2 は使用できません</translation>
+    </message>
+</context>
+<context>
+    <name>AssimpImporter</name>
+    <message>
+        <source>%1: the animation drives no node of the scene</source>
+        <translation>%1: アニメーションがシーンのどのノードも動かしていません</translation>
+    </message>
+    <message>
+        <source>%1: a key time is not finite</source>
+        <translation>%1: キーの時刻が有限の値ではありません</translation>
+    </message>
+    <message>
+        <source>%1: no skeleton found</source>
+        <translation>%1: スケルトンが見つかりません</translation>
+    </message>
+    <message>
+        <source>%1: the animation would last %2 hours</source>
+        <translation>%1: アニメーションの長さが %2 時間になってしまいます</translation>
+    </message>
+    <message>
+        <source>%1: %2 frames is more than can be loaded</source>
+        <translation>%1: %2 フレームは読み込める量を超えています</translation>
+    </message>
+    <message>
+        <source>%1: the file holds neither an animation nor a skeleton</source>
+        <translation>%1: ファイルにアニメーションもスケルトンも含まれていません</translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1: ファイルがありません</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>AutoComposer</name>
+    <message>
+        <source>result for motion %1, which the database does not hold</source>
+        <translation>データベースにないモーション %1 の結果です</translation>
+    </message>
+    <message>
+        <source>the search found nothing</source>
+        <translation>検索結果がありません</translation>
+    </message>
+    <message>
+        <source>segment %1 has no clip to use: %2</source>
+        <translation>セグメント %1 に使えるクリップがありません: %2</translation>
+    </message>
+    <message>
+        <source>nothing to compose: the sketch has no segments</source>
+        <translation>合成するものがありません: スケッチにセグメントがありません</translation>
+    </message>
+    <message>
+        <source>no way to read the clips (no loader)</source>
+        <translation>クリップを読み込む手段がありません (ローダーなし)</translation>
+    </message>
+    <message>
+        <source>the segments&apos; candidates share no skeleton, so none can follow another: retarget the clips first</source>
+        <translation>セグメントの候補に共通のスケルトンがないため、つなげられません。先にクリップをリターゲットしてください</translation>
+    </message>
+</context>
+<context>
+    <name>BvhReader</name>
+    <message>
+        <source>%1, line %2: %3</source>
+        <translation>%1、%2 行目: %3</translation>
+    </message>
+    <message>
+        <source>the file ends too early</source>
+        <translation>ファイルが途中で終わっています</translation>
+    </message>
+    <message>
+        <source>expected &quot;%1&quot;, found &quot;%2&quot;</source>
+        <translation>&quot;%1&quot; があるはずの場所に &quot;%2&quot; があります</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not a number</source>
+        <translation>&quot;%1&quot; は数値ではありません</translation>
+    </message>
+    <message>
+        <source>a value is not finite (NaN or infinity)</source>
+        <translation>有限でない値 (NaN または無限大) があります</translation>
+    </message>
+    <message>
+        <source>expected a whole number</source>
+        <translation>整数が必要です</translation>
+    </message>
+    <message>
+        <source>more than %1 joints</source>
+        <translation>関節が %1 個を超えています</translation>
+    </message>
+    <message>
+        <source>joints nested more than %1 deep</source>
+        <translation>関節の入れ子が %1 段を超えています</translation>
+    </message>
+    <message>
+        <source>joint &quot;%1&quot; has %2 channels</source>
+        <translation>関節 &quot;%1&quot; のチャンネル数が %2 です</translation>
+    </message>
+    <message>
+        <source>unknown channel &quot;%1&quot;</source>
+        <translation>不明なチャンネル &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>the root has no CHANNELS</source>
+        <translation>ルートに CHANNELS がありません</translation>
+    </message>
+    <message>
+        <source>the hierarchy ends too early</source>
+        <translation>階層 (HIERARCHY) が途中で終わっています</translation>
+    </message>
+    <message>
+        <source>unexpected &quot;%1&quot; in joint &quot;%2&quot;</source>
+        <translation>関節 &quot;%2&quot; に予期しない &quot;%1&quot; があります</translation>
+    </message>
+    <message>
+        <source>not a BVH file: %1</source>
+        <translation>BVH ファイルではありません: %1</translation>
+    </message>
+    <message>
+        <source>files with several ROOT skeletons are not supported</source>
+        <translation>ROOT スケルトンが複数あるファイルには対応していません</translation>
+    </message>
+    <message>
+        <source>expected MOTION after the hierarchy</source>
+        <translation>階層の後に MOTION が必要です</translation>
+    </message>
+    <message>
+        <source>the motion has no frames</source>
+        <translation>モーションにフレームがありません</translation>
+    </message>
+    <message>
+        <source>frame time %1 s is not usable</source>
+        <translation>フレーム時間 %1 秒は使用できません</translation>
+    </message>
+    <message>
+        <source>%1 frames of %2 s would last %3 hours</source>
+        <translation>%2 秒のフレームが %1 個では %3 時間になってしまいます</translation>
+    </message>
+    <message>
+        <source>the header declares %1 frames but the file is too short for them</source>
+        <translation>ヘッダーには %1 フレームとありますが、ファイルがそれより短くなっています</translation>
+    </message>
+    <message>
+        <source>frame %1 of %2: %3</source>
+        <translation>フレーム %1 / %2: %3</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: larger than 2 GB</source>
+        <translation>%1: 2 GB を超えています</translation>
+    </message>
+</context>
+<context>
+    <name>BvhWriter</name>
+    <message>
+        <source>nothing to write: the motion is empty</source>
+        <translation>書き出すものがありません: モーションが空です</translation>
+    </message>
+    <message>
+        <source>BVH holds one skeleton; this motion has several roots</source>
+        <translation>BVH に入るスケルトンは 1 つですが、このモーションにはルートが複数あります</translation>
+    </message>
+</context>
+<context>
+    <name>Catalog</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1 is damaged</source>
+        <translation>%1 は壊れています</translation>
+    </message>
+    <message>
+        <source>%1 is not a MotionSketch catalog</source>
+        <translation>%1 は MotionSketch のカタログではありません</translation>
+    </message>
+    <message>
+        <source>%1 is a catalog of another version</source>
+        <translation>%1 は別のバージョンのカタログです</translation>
+    </message>
+    <message>
+        <source>cannot replace %1</source>
+        <translation>%1 を置き換えられません</translation>
+    </message>
+</context>
+<context>
+    <name>Cli</name>
+    <message>
+        <source>%1: cannot write this format (use %2)</source>
+        <translation>%1: この形式では書き出せません (%2 を使ってください)</translation>
+    </message>
+    <message>
+        <source>usage: motionsketch-cli [--json] COMMAND ...
+  info FILE              skeleton, frames, frame rate, humanoid mapping
+  convert IN OUT         convert between motion formats (BVH, FBX, GLB)
+        [--take N] [--fps F]
+  index --db DIR         scan DIR for motions, build or update its index
+  search --db DIR --sketch FILE        rank clips for each segment of a sketch
+  search --db DIR --example FILE --frames a,b,c   query by example poses
+        [--top K] [--spans N] [--exclude PATH]
+  recognize --sketch FILE [--db DIR]   stick figures and 3D readings per keyframe
+  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb)   a new motion from the
+        [--top K]        sketch: a clip per segment, blended one into the next
+  demo-library DIR       write the built-in demo motions (BVH, labelled) to DIR
+  --version              print the version
+</source>
+        <translation>使い方: motionsketch-cli [--json] コマンド ...
+  info FILE              スケルトン、フレーム数、フレームレート、人型への対応付け
+  convert IN OUT         モーション形式の変換 (BVH、FBX、GLB)
+        [--take N] [--fps F]
+  index --db DIR         DIR のモーションを走査し、インデックスを作成・更新
+  search --db DIR --sketch FILE        スケッチの各セグメントに合うクリップを順位付け
+  search --db DIR --example FILE --frames a,b,c   例のポーズで検索
+        [--top K] [--spans N] [--exclude PATH]
+  recognize --sketch FILE [--db DIR]   キーフレームごとの棒人間と 3D の読み取り
+  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb)   スケッチから新しい
+        [--top K]        モーションを生成: セグメントごとのクリップをブレンドでつなぐ
+  demo-library DIR       内蔵のデモモーション (BVH、ラベル付き) を DIR に書き出す
+  --version              バージョンを表示
+</translation>
+    </message>
+    <message>
+        <source>unknown command &quot;%1&quot; (see --help)</source>
+        <translation>不明なコマンド &quot;%1&quot; (--help を参照)</translation>
+    </message>
+    <message>
+        <source>segment %1: %2%3, result %4, cost %5, matched frames %6-%7, plays %8-%9
+</source>
+        <translation>セグメント %1: %2%3、結果 %4、コスト %5、一致フレーム %6-%7、再生 %8-%9
+</translation>
+    </message>
+    <message>
+        <source>  then a blend of %1 frames%2: largest jump %3 (the clips&apos; own largest step %4, a hard cut&apos;s %5), foot sliding %6 per frame
+</source>
+        <translation>  続いて %1 フレームのブレンド%2: 最大の跳び %3 (クリップ自体の最大の動き %4、単純なカットでは %5)、足の滑り 1 フレームあたり %6
+</translation>
+    </message>
+    <message>
+        <source> (not continuous)</source>
+        <translation> (連続していません)</translation>
+    </message>
+    <message>
+        <source>an option is missing its value</source>
+        <translation>オプションに値がありません</translation>
+    </message>
+    <message>
+        <source>--top takes a positive number</source>
+        <translation>--top には正の数を指定してください</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2 frames at %3 fps (search %4 ms, composition %5 ms)
+</source>
+        <translation>%1 を書き出しました: %2 フレーム、%3 fps (検索 %4 ms、合成 %5 ms)
+</translation>
+    </message>
+    <message>
+        <source>--take and --fps need a value</source>
+        <translation>--take と --fps には値が必要です</translation>
+    </message>
+    <message>
+        <source>--take counts from 1</source>
+        <translation>--take は 1 から数えます</translation>
+    </message>
+    <message>
+        <source>--fps must be a frame rate between 0 and 1000</source>
+        <translation>--fps には 0〜1000 のフレームレートを指定してください</translation>
+    </message>
+    <message>
+        <source>convert takes IN and OUT</source>
+        <translation>convert には IN と OUT を指定してください</translation>
+    </message>
+    <message>
+        <source>%1 holds %2 takes</source>
+        <translation>%1 にはテイクが %2 個あります</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2 frames at %3 fps, %4 joints</source>
+        <translation>%1 を書き出しました: %2 フレーム、%3 fps、関節 %4 個</translation>
+    </message>
+    <message>
+        <source>usage: demo-library DIR</source>
+        <translation>使い方: demo-library DIR</translation>
+    </message>
+    <message>
+        <source>%1 demo clips written to %2</source>
+        <translation>デモクリップ %1 個を %2 に書き出しました</translation>
+    </message>
+    <message>
+        <source>%1 needs a value</source>
+        <translation>%1 には値が必要です</translation>
+    </message>
+    <message>
+        <source>usage: index --db DIR [--catalog FILE] [--label-pattern RE] [--threads N]</source>
+        <translation>使い方: index --db DIR [--catalog FILE] [--label-pattern RE] [--threads N]</translation>
+    </message>
+    <message>
+        <source>indexing %1/%2 (%3%) %4</source>
+        <translation>インデックス作成中 %1/%2 (%3%) %4</translation>
+    </message>
+    <message>
+        <source>%1 files (%2 read, %3 unchanged, %4 removed), %5 motions, %6 keyframes (%7 per motion), %8 failed, %9 s
+</source>
+        <translation>ファイル %1 個 (読み込み %2、変更なし %3、削除 %4)、モーション %5 個、キーフレーム %6 個 (モーションあたり %7)、失敗 %8、%9 秒
+</translation>
+    </message>
+    <message>
+        <source>info takes one FILE</source>
+        <translation>info には FILE を 1 つ指定してください</translation>
+    </message>
+    <message>
+        <source>usage: recognize --sketch FILE [--db DIR] (3D hypotheses need a database)</source>
+        <translation>使い方: recognize --sketch FILE [--db DIR] (3D の仮説にはデータベースが必要です)</translation>
+    </message>
+    <message>
+        <source>give --db DIR for 3D hypotheses</source>
+        <translation>3D の仮説には --db DIR を指定してください</translation>
+    </message>
+    <message>
+        <source>keyframe %1: </source>
+        <translation>キーフレーム %1: </translation>
+    </message>
+    <message>
+        <source>not recognised: %1
+</source>
+        <translation>認識できません: %1
+</translation>
+    </message>
+    <message>
+        <source>stick figure (confidence %1), %2 3D readings
+</source>
+        <translation>棒人間 (信頼度 %1)、3D の読み取り %2 通り
+</translation>
+    </message>
+    <message>
+        <source>guessed: %1
+</source>
+        <translation>推定: %1
+</translation>
+    </message>
+    <message>
+        <source>%1 ms to recognise and %2 ms to lift per keyframe
+</source>
+        <translation>キーフレームあたり 認識 %1 ms、3D 化 %2 ms
+</translation>
+    </message>
+    <message>
+        <source>usage: search --db DIR (--sketch FILE | --example FILE --frames a,b,c[/d,e]) [--top K] [--spans N] [--exclude PATH] [--catalog FILE]</source>
+        <translation>使い方: search --db DIR (--sketch FILE | --example FILE --frames a,b,c[/d,e]) [--top K] [--spans N] [--exclude PATH] [--catalog FILE]</translation>
+    </message>
+    <message>
+        <source>--spans takes a positive number</source>
+        <translation>--spans には正の数を指定してください</translation>
+    </message>
+    <message>
+        <source>--frames takes frame numbers like 10,40,80 (and / between segments)</source>
+        <translation>--frames には 10,40,80 のようにフレーム番号を指定してください (セグメントの区切りは /)</translation>
+    </message>
+    <message>
+        <source>segment %1:
+</source>
+        <translation>セグメント %1:
+</translation>
+    </message>
+    <message>
+        <source>%1 motions searched in %2 ms
+</source>
+        <translation>モーション %1 個を %2 ms で検索しました
+</translation>
+    </message>
+    <message>
+        <source>the index of %1 holds no poses to read sketches with; run index again</source>
+        <translation>%1 のインデックスにはスケッチを読み取るためのポーズがありません。index をもう一度実行してください</translation>
+    </message>
+    <message>
+        <source>keyframe %1 left out: %2
+</source>
+        <translation>キーフレーム %1 を除外: %2
+</translation>
+    </message>
+    <message>
+        <source>usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--catalog FILE] [--project OUT.msproj]</source>
+        <translation>使い方: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--catalog FILE] [--project OUT.msproj]</translation>
+    </message>
+</context>
+<context>
+    <name>DemoLibrary</name>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation>フォルダー %1 を作成できません</translation>
+    </message>
+    <message>
+        <source>cannot write %1</source>
+        <translation>%1 に書き込めません</translation>
+    </message>
+</context>
+<context>
+    <name>GltfExporter</name>
+    <message>
+        <source>nothing to write: the motion is empty</source>
+        <translation>書き出すものがありません: モーションが空です</translation>
+    </message>
+</context>
+<context>
+    <name>GraphCommand</name>
+    <message>
+        <source>Clip</source>
+        <translation>クリップ</translation>
+    </message>
+    <message>
+        <source>Cut</source>
+        <translation>カット</translation>
+    </message>
+    <message>
+        <source>Blend</source>
+        <translation>ブレンド</translation>
+    </message>
+    <message>
+        <source>Concatenate</source>
+        <translation>連結</translation>
+    </message>
+    <message>
+        <source>Mirror</source>
+        <translation>ミラー</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <source>Output</source>
+        <translation>出力</translation>
+    </message>
+    <message>
+        <source>Add %1 node</source>
+        <translation>%1 ノードを追加</translation>
+    </message>
+    <message>
+        <source>Delete connection</source>
+        <translation>接続を削除</translation>
+    </message>
+    <message>
+        <source>Delete nodes</source>
+        <translation>ノードを削除</translation>
+    </message>
+    <message>
+        <source>Delete %1 node</source>
+        <translation>%1 ノードを削除</translation>
+    </message>
+    <message>
+        <source>Move node</source>
+        <translation>ノードを移動</translation>
+    </message>
+    <message>
+        <source>Move nodes</source>
+        <translation>ノードを移動</translation>
+    </message>
+    <message>
+        <source>Set %1</source>
+        <translation>%1 を設定</translation>
+    </message>
+    <message>
+        <source>Set %1 of %2 node %3</source>
+        <translation>%2 ノード %3 の %1 を設定</translation>
+    </message>
+    <message>
+        <source>Connect nodes</source>
+        <translation>ノードを接続</translation>
+    </message>
+    <message>
+        <source>Disconnect nodes</source>
+        <translation>ノードの接続を解除</translation>
+    </message>
+</context>
+<context>
+    <name>HumanoidMap</name>
+    <message>
+        <source>no joint for %1</source>
+        <translation>%1 に当たる関節がありません</translation>
+    </message>
+    <message>
+        <source>%1 (%2) is not below %3 (%4)</source>
+        <translation>%1 (%2) が %3 (%4) より下にありません</translation>
+    </message>
+    <message>
+        <source>left and right limbs are the same joints</source>
+        <translation>左右の手足が同じ関節になっています</translation>
+    </message>
+    <message>
+        <source>not a humanoid: %1</source>
+        <translation>人型ではありません: %1</translation>
+    </message>
+    <message>
+        <source>a humanoid map names %1 joints, not %2</source>
+        <translation>人型マップの関節は %1 個で、%2 個ではありません</translation>
+    </message>
+    <message>
+        <source>the skeleton has no joint &quot;%1&quot;</source>
+        <translation>スケルトンに関節 &quot;%1&quot; がありません</translation>
+    </message>
+    <message>
+        <source>%1 joints are too few for a body</source>
+        <translation>関節 %1 個では体になりません</translation>
+    </message>
+    <message>
+        <source>every joint sits at the same place</source>
+        <translation>すべての関節が同じ位置にあります</translation>
+    </message>
+    <message>
+        <source>%1 long limbs meet at &quot;%2&quot;</source>
+        <translation>長い手足 %1 本が &quot;%2&quot; に集まっています</translation>
+    </message>
+    <message>
+        <source>no pelvis with two legs below a chest with two arms and a head</source>
+        <translation>両腕と頭のある胸の下に、両脚のある骨盤が見つかりません</translation>
+    </message>
+    <message>
+        <source>a limb has fewer than two bones</source>
+        <translation>ボーンが 2 本未満の手足があります</translation>
+    </message>
+</context>
+<context>
+    <name>MotionDatabase</name>
+    <message>
+        <source>%1 is not indexed yet (no %2)</source>
+        <translation>%1 はまだインデックスされていません (%2 がありません)</translation>
+    </message>
+</context>
+<context>
+    <name>MotionFile</name>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1: ファイルがありません</translation>
+    </message>
+    <message>
+        <source>%1: not a file</source>
+        <translation>%1: ファイルではありません</translation>
+    </message>
+    <message>
+        <source>%1: no .asf skeleton file found beside it</source>
+        <translation>%1: 同じ場所に .asf スケルトンファイルが見つかりません</translation>
+    </message>
+    <message>
+        <source>%1 is a skeleton without motion: open one of its .amc files</source>
+        <translation>%1 はモーションのないスケルトンです。対応する .amc ファイルを開いてください</translation>
+    </message>
+    <message>
+        <source>%1: cannot write .%2 files (use %3)</source>
+        <translation>%1: .%2 ファイルは書き出せません (%3 を使ってください)</translation>
+    </message>
+</context>
+<context>
+    <name>MotionGraph</name>
+    <message>
+        <source>%1 has no take %2 (it holds %3)</source>
+        <translation>%1 にテイク %2 はありません (テイク数 %3)</translation>
+    </message>
+    <message>
+        <source>graph: %1</source>
+        <translation>グラフ: %1</translation>
+    </message>
+    <message>
+        <source>not a motionsketch-graph</source>
+        <translation>motionsketch-graph ではありません</translation>
+    </message>
+    <message>
+        <source>version %1 is not one this program reads</source>
+        <translation>バージョン %1 はこのプログラムでは読めません</translation>
+    </message>
+    <message>
+        <source>&quot;nodes&quot; and &quot;edges&quot; must be lists</source>
+        <translation>&quot;nodes&quot; と &quot;edges&quot; はリストでなければなりません</translation>
+    </message>
+    <message>
+        <source>%1 nodes and %2 edges are more than a graph can hold</source>
+        <translation>ノード %1 個とエッジ %2 本は、グラフに収まる量を超えています</translation>
+    </message>
+    <message>
+        <source>node %1 in the list</source>
+        <translation>リスト中のノード %1</translation>
+    </message>
+    <message>
+        <source>%1 has no positive whole &quot;id&quot;</source>
+        <translation>%1 に正の整数の &quot;id&quot; がありません</translation>
+    </message>
+    <message>
+        <source>node %1 is of no known kind (&quot;%2&quot;)</source>
+        <translation>ノード %1 の種類が不明です (&quot;%2&quot;)</translation>
+    </message>
+    <message>
+        <source>node %1: &quot;x&quot; and &quot;y&quot; must be numbers</source>
+        <translation>ノード %1: &quot;x&quot; と &quot;y&quot; は数値でなければなりません</translation>
+    </message>
+    <message>
+        <source>node %1: &quot;parameters&quot; must be an object</source>
+        <translation>ノード %1: &quot;parameters&quot; はオブジェクトでなければなりません</translation>
+    </message>
+    <message>
+        <source>edge %1 needs whole numbers &quot;from&quot;, &quot;to&quot; and &quot;port&quot;</source>
+        <translation>エッジ %1 には整数の &quot;from&quot;、&quot;to&quot;、&quot;port&quot; が必要です</translation>
+    </message>
+    <message>
+        <source>edge %1: %2</source>
+        <translation>エッジ %1: %2</translation>
+    </message>
+    <message>
+        <source>from</source>
+        <translation>接続元</translation>
+    </message>
+    <message>
+        <source>into</source>
+        <translation>接続先</translation>
+    </message>
+    <message>
+        <source>clip %1</source>
+        <translation>クリップ %1</translation>
+    </message>
+    <message>
+        <source>motion</source>
+        <translation>モーション</translation>
+    </message>
+    <message>
+        <source>node %1 (%2)</source>
+        <translation>ノード %1 (%2)</translation>
+    </message>
+    <message>
+        <source>a %1 node has no parameter &quot;%2&quot;</source>
+        <translation>%1 ノードにパラメーター &quot;%2&quot; はありません</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be at least %2</source>
+        <translation>&quot;%1&quot; は %2 以上でなければなりません</translation>
+    </message>
+    <message>
+        <source>the graph already has an Output node (node %1)</source>
+        <translation>グラフにはすでに出力ノードがあります (ノード %1)</translation>
+    </message>
+    <message>
+        <source>node ids are positive, not %1</source>
+        <translation>ノード ID は正の数です (%1 は使えません)</translation>
+    </message>
+    <message>
+        <source>there already is a node %1</source>
+        <translation>ノード %1 はすでにあります</translation>
+    </message>
+    <message>
+        <source>there is no node %1</source>
+        <translation>ノード %1 はありません</translation>
+    </message>
+    <message>
+        <source>%1 has no output to connect</source>
+        <translation>%1 には接続できる出力がありません</translation>
+    </message>
+    <message>
+        <source>%1 has no input %2 (it has %3)</source>
+        <translation>%1 に入力 %2 はありません (入力数 %3)</translation>
+    </message>
+    <message>
+        <source>the output of %1 does not fit input &quot;%2&quot; of %3</source>
+        <translation>%1 の出力は %3 の入力 &quot;%2&quot; に合いません</translation>
+    </message>
+    <message>
+        <source>input &quot;%1&quot; of %2 is already fed by node %3</source>
+        <translation>%2 の入力 &quot;%1&quot; にはすでにノード %3 がつながっています</translation>
+    </message>
+    <message>
+        <source>connecting %1 to %2 would make a cycle</source>
+        <translation>%1 を %2 につなぐと循環ができてしまいます</translation>
+    </message>
+    <message>
+        <source>node %1 does not feed input %2 of node %3</source>
+        <translation>ノード %1 はノード %3 の入力 %2 につながっていません</translation>
+    </message>
+    <message>
+        <source>input &quot;%1&quot; is not connected</source>
+        <translation>入力 &quot;%1&quot; が接続されていません</translation>
+    </message>
+    <message>
+        <source>the graph has no Output node</source>
+        <translation>グラフに出力ノードがありません</translation>
+    </message>
+    <message>
+        <source>no clip chosen</source>
+        <translation>クリップが選ばれていません</translation>
+    </message>
+    <message>
+        <source>clips cannot be read here (no loader)</source>
+        <translation>ここではクリップを読み込めません (ローダーなし)</translation>
+    </message>
+    <message>
+        <source>a blend of %1 frames is longer than its inputs (%2 and %3 frames)</source>
+        <translation>%1 フレームのブレンドは入力 (%2 フレームと %3 フレーム) より長くなっています</translation>
+    </message>
+    <message>
+        <source>%1 inputs need %2 blend lengths, not %3</source>
+        <translation>入力 %1 個にはブレンド長が %2 個必要です (%3 個ではありません)</translation>
+    </message>
+    <message>
+        <source>unknown node kind</source>
+        <translation>不明なノードの種類</translation>
+    </message>
+</context>
+<context>
+    <name>MotionIndexer</name>
+    <message>
+        <source>no motion in the file</source>
+        <translation>ファイルにモーションがありません</translation>
+    </message>
+    <message>
+        <source>%1: no such folder</source>
+        <translation>%1: フォルダーがありません</translation>
+    </message>
+    <message>
+        <source>label pattern: %1</source>
+        <translation>ラベルのパターン: %1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>NodeItem</name>
+    <message>
+        <source>end</source>
+        <translation>終端</translation>
+    </message>
+    <message>
+        <source>Evaluates: %1</source>
+        <translation>評価済み: %1</translation>
+    </message>
+    <message>
+        <source>Not evaluated yet</source>
+        <translation>まだ評価されていません</translation>
+    </message>
+    <message>
+        <source>no clip chosen</source>
+        <translation>クリップが選ばれていません</translation>
+    </message>
+    <message>
+        <source>frames %1–%2</source>
+        <translation>フレーム %1–%2</translation>
+    </message>
+    <message>
+        <source>blends %1</source>
+        <translation>ブレンド %1</translation>
+    </message>
+    <message>
+        <source>left ↔ right</source>
+        <translation>左 ↔ 右</translation>
+    </message>
+    <message>
+        <source>×%1 speed</source>
+        <translation>速度 ×%1</translation>
+    </message>
+    <message>
+        <source>motion</source>
+        <translation>モーション</translation>
+    </message>
+    <message>
+        <source>%1 frames cross-fade</source>
+        <translation>%1 フレームのクロスフェード</translation>
+    </message>
+</context>
+<context>
+    <name>PoseKeyframe</name>
+    <message>
+        <source>%1 has no take %2</source>
+        <translation>%1 にテイク %2 はありません</translation>
+    </message>
+    <message>
+        <source>%1 has no frame %2</source>
+        <translation>%1 にフレーム %2 はありません</translation>
+    </message>
+</context>
+<context>
+    <name>ProjectFile</name>
+    <message>
+        <source>%1: &quot;%2&quot; is not a text</source>
+        <translation>%1: &quot;%2&quot; はテキストではありません</translation>
+    </message>
+    <message>
+        <source>%1: &quot;%2&quot; is %3 characters long (at most %4)</source>
+        <translation>%1: &quot;%2&quot; は %3 文字あります (最大 %4 文字)</translation>
+    </message>
+    <message>
+        <source>%1: &quot;%2&quot; holds a NUL character</source>
+        <translation>%1: &quot;%2&quot; に NUL 文字が含まれています</translation>
+    </message>
+    <message>
+        <source>&quot;database&quot; is not an object</source>
+        <translation>&quot;database&quot; がオブジェクトではありません</translation>
+    </message>
+    <message>
+        <source>database</source>
+        <translation>データベース</translation>
+    </message>
+    <message>
+        <source>database: an &quot;absolute_&quot; path is relative</source>
+        <translation>データベース: &quot;absolute_&quot; のパスが相対パスになっています</translation>
+    </message>
+    <message>
+        <source>database: a catalog but no folder</source>
+        <translation>データベース: カタログはありますがフォルダーがありません</translation>
+    </message>
+    <message>
+        <source>%1: not an object</source>
+        <translation>%1: オブジェクトではありません</translation>
+    </message>
+    <message>
+        <source>%1: no &quot;path&quot;</source>
+        <translation>%1: &quot;path&quot; がありません</translation>
+    </message>
+    <message>
+        <source>%1: &quot;%2&quot; is not a whole number of at least %3</source>
+        <translation>%1: &quot;%2&quot; が %3 以上の整数ではありません</translation>
+    </message>
+    <message>
+        <source>%1: the matched span ends (frame %2) before it starts (frame %3)</source>
+        <translation>%1: 一致区間の終わり (フレーム %2) が始まり (フレーム %3) より前です</translation>
+    </message>
+    <message>
+        <source>%1: &quot;cost&quot; is not a finite number</source>
+        <translation>%1: &quot;cost&quot; が有限の数値ではありません</translation>
+    </message>
+    <message>
+        <source>%1: &quot;matches&quot; is not a list</source>
+        <translation>%1: &quot;matches&quot; がリストではありません</translation>
+    </message>
+    <message>
+        <source>%1: %2 matches (at most %3)</source>
+        <translation>%1: 対応が %2 個あります (最大 %3 個)</translation>
+    </message>
+    <message>
+        <source>%1, match %2: not a pair of a keyframe and a frame number</source>
+        <translation>%1、対応 %2: キーフレームとフレーム番号の組ではありません</translation>
+    </message>
+    <message>
+        <source>&quot;segments&quot; is not a list</source>
+        <translation>&quot;segments&quot; がリストではありません</translation>
+    </message>
+    <message>
+        <source>%1 segments of choices, but the sketch has %2 segments</source>
+        <translation>選択は %1 セグメント分ありますが、スケッチのセグメントは %2 個です</translation>
+    </message>
+    <message>
+        <source>segment %1</source>
+        <translation>セグメント %1</translation>
+    </message>
+    <message>
+        <source>%1, chosen result</source>
+        <translation>%1、選んだ結果</translation>
+    </message>
+    <message>
+        <source>%1: &quot;results&quot; is not a list</source>
+        <translation>%1: &quot;results&quot; がリストではありません</translation>
+    </message>
+    <message>
+        <source>%1: %2 results (at most %3)</source>
+        <translation>%1: 結果が %2 個あります (最大 %3 個)</translation>
+    </message>
+    <message>
+        <source>%1, result %2</source>
+        <translation>%1、結果 %2</translation>
+    </message>
+    <message>
+        <source>&quot;ui&quot; is not an object</source>
+        <translation>&quot;ui&quot; がオブジェクトではありません</translation>
+    </message>
+    <message>
+        <source>ui: current segment %1 does not exist (the sketch has %2, numbered from 0)</source>
+        <translation>ui: 現在のセグメント %1 がありません (スケッチのセグメントは %2 個、0 から番号付け)</translation>
+    </message>
+    <message>
+        <source>ui: the playhead frame is not a whole number of at least 0</source>
+        <translation>ui: 再生ヘッドのフレームが 0 以上の整数ではありません</translation>
+    </message>
+    <message>
+        <source>not a MotionSketch project (no &quot;format&quot;: &quot;%1&quot;)</source>
+        <translation>MotionSketch のプロジェクトではありません (&quot;format&quot;: &quot;%1&quot; がありません)</translation>
+    </message>
+    <message>
+        <source>project version %1 is not one this program reads (it reads %2)</source>
+        <translation>プロジェクトのバージョン %1 はこのプログラムでは読めません (読めるのは %2)</translation>
+    </message>
+    <message>
+        <source>no &quot;sketch&quot; object</source>
+        <translation>&quot;sketch&quot; オブジェクトがありません</translation>
+    </message>
+    <message>
+        <source>sketch: %1</source>
+        <translation>スケッチ: %1</translation>
+    </message>
+    <message>
+        <source>&quot;graph&quot; is not an object</source>
+        <translation>&quot;graph&quot; がオブジェクトではありません</translation>
+    </message>
+    <message>
+        <source>%1 bytes: a project file holds at most %2</source>
+        <translation>%1 バイト: プロジェクトファイルは最大 %2 バイトです</translation>
+    </message>
+    <message>
+        <source>the file is empty</source>
+        <translation>ファイルが空です</translation>
+    </message>
+    <message>
+        <source>%1 values in %2 lists and objects: more than a project holds</source>
+        <translation>リストとオブジェクト %2 個に値が %1 個: プロジェクトに収まる量を超えています</translation>
+    </message>
+    <message>
+        <source>not JSON: line %1 (offset %2): %3</source>
+        <translation>JSON ではありません: %1 行目 (オフセット %2): %3</translation>
+    </message>
+    <message>
+        <source>not a project file: the top level is not an object</source>
+        <translation>プロジェクトファイルではありません: 最上位がオブジェクトではありません</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1: ファイルがありません</translation>
+    </message>
+    <message>
+        <source>%1: a folder, not a project file</source>
+        <translation>%1: プロジェクトファイルではなくフォルダーです</translation>
+    </message>
+    <message>
+        <source>%1: %2 MB: a project file holds at most %3 MB</source>
+        <translation>%1: %2 MB: プロジェクトファイルは最大 %3 MB です</translation>
+    </message>
+</context>
+<context>
+    <name>ProjectRecovery</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: not a recovery file this program reads</source>
+        <translation>%1: このプログラムで読める復元用ファイルではありません</translation>
+    </message>
+    <message>
+        <source>cannot create the recovery folder %1</source>
+        <translation>復元用フォルダー %1 を作成できません</translation>
+    </message>
+    <message>
+        <source>cannot lock the recovery file %1 (error %2)</source>
+        <translation>復元用ファイル %1 をロックできません (エラー %2)</translation>
+    </message>
+</context>
+<context>
+    <name>Query</name>
+    <message>
+        <source>no frames given</source>
+        <translation>フレームが指定されていません</translation>
+    </message>
+    <message>
+        <source>frame %1 is outside 0-%2</source>
+        <translation>フレーム %1 は 0〜%2 の範囲外です</translation>
+    </message>
+</context>
+<context>
+    <name>SketchCommand</name>
+    <message>
+        <source>Draw stroke</source>
+        <translation>ストロークを描く</translation>
+    </message>
+    <message>
+        <source>Erase stroke</source>
+        <translation>ストロークを消す</translation>
+    </message>
+    <message>
+        <source>Clear drawing</source>
+        <translation>絵を消去</translation>
+    </message>
+</context>
+<context>
+    <name>SketchFile</name>
+    <message>
+        <source>line %1, column %2 (offset %3)</source>
+        <translation>%1 行 %2 列 (オフセット %3)</translation>
+    </message>
+    <message>
+        <source>not JSON: %1: %2 is not a finite number</source>
+        <translation>JSON ではありません: %1: %2 は有限の数値ではありません</translation>
+    </message>
+    <message>
+        <source>not JSON: %1: %2</source>
+        <translation>JSON ではありません: %1: %2</translation>
+    </message>
+    <message>
+        <source>keyframe %1, joint %2</source>
+        <translation>キーフレーム %1、関節 %2</translation>
+    </message>
+    <message>
+        <source>keyframe %1, stroke %2, point %3</source>
+        <translation>キーフレーム %1、ストローク %2、点 %3</translation>
+    </message>
+    <message>
+        <source>keyframe %1, stroke %2</source>
+        <translation>キーフレーム %1、ストローク %2</translation>
+    </message>
+    <message>
+        <source>keyframe %1</source>
+        <translation>キーフレーム %1</translation>
+    </message>
+    <message>
+        <source>%1: coordinate %2 is not finite</source>
+        <translation>%1: 座標 %2 が有限の値ではありません</translation>
+    </message>
+    <message>
+        <source>%1: coordinate %2 is out of range (at most %3 pixels from the origin)</source>
+        <translation>%1: 座標 %2 が範囲外です (原点から最大 %3 ピクセル)</translation>
+    </message>
+    <message>
+        <source>not a MotionSketch sketch: no &quot;format&quot; tag</source>
+        <translation>MotionSketch のスケッチではありません: &quot;format&quot; タグがありません</translation>
+    </message>
+    <message>
+        <source>not text</source>
+        <translation>テキストではありません</translation>
+    </message>
+    <message>
+        <source>not a MotionSketch sketch: &quot;format&quot; is %1, not &quot;%2&quot;</source>
+        <translation>MotionSketch のスケッチではありません: &quot;format&quot; が &quot;%2&quot; ではなく %1 です</translation>
+    </message>
+    <message>
+        <source>no &quot;version&quot;</source>
+        <translation>&quot;version&quot; がありません</translation>
+    </message>
+    <message>
+        <source>&quot;version&quot; must be a whole number from 1</source>
+        <translation>&quot;version&quot; は 1 以上の整数でなければなりません</translation>
+    </message>
+    <message>
+        <source>version %1: written by a newer MotionSketch (this one reads version %2)</source>
+        <translation>バージョン %1: 新しい MotionSketch で書かれています (このバージョンで読めるのはバージョン %2)</translation>
+    </message>
+    <message>
+        <source>&quot;canvas&quot; is not an object</source>
+        <translation>&quot;canvas&quot; がオブジェクトではありません</translation>
+    </message>
+    <message>
+        <source>canvas: &quot;%1&quot; must be a number from 1 to %2</source>
+        <translation>canvas: &quot;%1&quot; は 1〜%2 の数値でなければなりません</translation>
+    </message>
+    <message>
+        <source>%1: not an array of 2 to 4 numbers ([x, y], [x, y, milliseconds] or [x, y, milliseconds, pressure])</source>
+        <translation>%1: 2〜4 個の数値の配列 ([x, y]、[x, y, ミリ秒]、[x, y, ミリ秒, 筆圧]) ではありません</translation>
+    </message>
+    <message>
+        <source>%1: time %2 ms is out of range (at most %3)</source>
+        <translation>%1: 時刻 %2 ms が範囲外です (最大 %3)</translation>
+    </message>
+    <message>
+        <source>%1: pressure %2 is out of range (0 to 1)</source>
+        <translation>%1: 筆圧 %2 が範囲外です (0〜1)</translation>
+    </message>
+    <message>
+        <source>%1: not an object</source>
+        <translation>%1: オブジェクトではありません</translation>
+    </message>
+    <message>
+        <source>%1: unknown pen %2 (&quot;body&quot; or &quot;left&quot;)</source>
+        <translation>%1: 不明なペン %2 (&quot;body&quot; または &quot;left&quot;)</translation>
+    </message>
+    <message>
+        <source>(not text)</source>
+        <translation>(テキストではありません)</translation>
+    </message>
+    <message>
+        <source>%1: no &quot;points&quot; list</source>
+        <translation>%1: &quot;points&quot; リストがありません</translation>
+    </message>
+    <message>
+        <source>%1: a stroke with no points</source>
+        <translation>%1: 点のないストロークです</translation>
+    </message>
+    <message>
+        <source>keyframe %1: &quot;joints&quot; is not an object</source>
+        <translation>キーフレーム %1: &quot;joints&quot; がオブジェクトではありません</translation>
+    </message>
+    <message>
+        <source>keyframe %1, joints: unknown joint &quot;%2&quot;</source>
+        <translation>キーフレーム %1、joints: 不明な関節 &quot;%2&quot;</translation>
+    </message>
+    <message>
+        <source>%1: not an array of 2 numbers</source>
+        <translation>%1: 2 個の数値の配列ではありません</translation>
+    </message>
+    <message>
+        <source>keyframe %1, joints: no %2</source>
+        <translation>キーフレーム %1、joints: %2 がありません</translation>
+    </message>
+    <message>
+        <source>%1: &quot;time&quot; is not a number</source>
+        <translation>%1: &quot;time&quot; が数値ではありません</translation>
+    </message>
+    <message>
+        <source>%1: time %2 is not finite</source>
+        <translation>%1: 時刻 %2 が有限の値ではありません</translation>
+    </message>
+    <message>
+        <source>%1: time %2 s is out of range (at most %3)</source>
+        <translation>%1: 時刻 %2 秒が範囲外です (最大 %3)</translation>
+    </message>
+    <message>
+        <source>%1: no &quot;strokes&quot; list</source>
+        <translation>%1: &quot;strokes&quot; リストがありません</translation>
+    </message>
+    <message>
+        <source>&quot;segments&quot; is not a list of lists of keyframe numbers</source>
+        <translation>&quot;segments&quot; がキーフレーム番号のリストのリストではありません</translation>
+    </message>
+    <message>
+        <source>segment %1: not a list of keyframe numbers</source>
+        <translation>セグメント %1: キーフレーム番号のリストではありません</translation>
+    </message>
+    <message>
+        <source>segment %1 is empty</source>
+        <translation>セグメント %1 が空です</translation>
+    </message>
+    <message>
+        <source>segment %1: %2 entries, but the sketch has %3 keyframes</source>
+        <translation>セグメント %1: 要素が %2 個ありますが、スケッチのキーフレームは %3 個です</translation>
+    </message>
+    <message>
+        <source>segment %1: an entry is not a keyframe number</source>
+        <translation>セグメント %1: キーフレーム番号でない要素があります</translation>
+    </message>
+    <message>
+        <source>segment %1: keyframe %2 does not exist (the sketch has %3 keyframes, numbered from 0)</source>
+        <translation>セグメント %1: キーフレーム %2 がありません (スケッチのキーフレームは %3 個、0 から番号付け)</translation>
+    </message>
+    <message>
+        <source>segment %1: keyframe %2 appears twice</source>
+        <translation>セグメント %1: キーフレーム %2 が 2 回現れます</translation>
+    </message>
+    <message>
+        <source>segment %1: keyframe %2 is already in segment %3</source>
+        <translation>セグメント %1: キーフレーム %2 はすでにセグメント %3 に入っています</translation>
+    </message>
+    <message>
+        <source>%1 bytes: a sketch file holds at most %2</source>
+        <translation>%1 バイト: スケッチファイルは最大 %2 バイトです</translation>
+    </message>
+    <message>
+        <source>the file is empty</source>
+        <translation>ファイルが空です</translation>
+    </message>
+    <message>
+        <source>%1 points: a sketch holds at most %2</source>
+        <translation>点 %1 個: スケッチに入る点は最大 %2 個です</translation>
+    </message>
+    <message>
+        <source>%1 values: more than a sketch of %2 points holds</source>
+        <translation>値 %1 個: 点 %2 個のスケッチに収まる量を超えています</translation>
+    </message>
+    <message>
+        <source>not a sketch file: the top level is not an object</source>
+        <translation>スケッチファイルではありません: 最上位がオブジェクトではありません</translation>
+    </message>
+    <message>
+        <source>no &quot;keyframes&quot; list</source>
+        <translation>&quot;keyframes&quot; リストがありません</translation>
+    </message>
+    <message>
+        <source>%1 keyframes: a sketch holds at most %2</source>
+        <translation>キーフレーム %1 個: スケッチに入るキーフレームは最大 %2 個です</translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1: ファイルがありません</translation>
+    </message>
+    <message>
+        <source>%1: a folder, not a sketch file</source>
+        <translation>%1: スケッチファイルではなくフォルダーです</translation>
+    </message>
+    <message>
+        <source>%1: %2 MB: a sketch file holds at most %3 MB</source>
+        <translation>%1: %2 MB: スケッチファイルは最大 %3 MB です</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: larger than %2 MB</source>
+        <translation>%1: %2 MB を超えています</translation>
+    </message>
+</context>
+<context>
+    <name>SketchQuery</name>
+    <message>
+        <source>no example pose to lift the figure with</source>
+        <translation>人物を 3D にするための例のポーズがありません</translation>
+    </message>
+    <message>
+        <source>segment %1: no keyframe could be read (%2)</source>
+        <translation>セグメント %1: 読み取れたキーフレームがありません (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>SketchRecogniser</name>
+    <message>
+        <source>no body line found</source>
+        <translation>胴体の線が見つかりません</translation>
+    </message>
+    <message>
+        <source>no legs found below the body line</source>
+        <translation>胴体の線の下に脚が見つかりません</translation>
+    </message>
+    <message>
+        <source>no second leg found</source>
+        <translation>もう一方の脚が見つかりません</translation>
+    </message>
+    <message>
+        <source>nothing is drawn</source>
+        <translation>何も描かれていません</translation>
+    </message>
+    <message>
+        <source>the drawing is too small to read</source>
+        <translation>絵が小さすぎて読み取れません</translation>
+    </message>
+    <message>
+        <source>only a head is drawn</source>
+        <translation>頭しか描かれていません</translation>
+    </message>
+    <message>
+        <source>no lines for a body found</source>
+        <translation>体になる線が見つかりません</translation>
+    </message>
+    <message>
+        <source>the strokes do not make a stick figure</source>
+        <translation>ストロークが棒人間になっていません</translation>
+    </message>
+    <message>
+        <source>head (not drawn): at the end of the neck line</source>
+        <translation>頭 (描かれていません): 首の線の先にあるものとしました</translation>
+    </message>
+    <message>
+        <source>head (not drawn): above the neck</source>
+        <translation>頭 (描かれていません): 首の上にあるものとしました</translation>
+    </message>
+    <message>
+        <source>left elbow (straight arm): placed by proportion</source>
+        <translation>左肘 (腕がまっすぐ): 体の比率から配置しました</translation>
+    </message>
+    <message>
+        <source>right elbow (straight arm): placed by proportion</source>
+        <translation>右肘 (腕がまっすぐ): 体の比率から配置しました</translation>
+    </message>
+    <message>
+        <source>one arm drawn: the other is taken to be behind it</source>
+        <translation>腕が 1 本だけ描かれています: もう一方はその後ろにあるものとしました</translation>
+    </message>
+    <message>
+        <source>no arms drawn: they are taken to hang along the body</source>
+        <translation>腕が描かれていません: 体の横に下ろしているものとしました</translation>
+    </message>
+    <message>
+        <source>left knee (straight leg): placed by proportion</source>
+        <translation>左膝 (脚がまっすぐ): 体の比率から配置しました</translation>
+    </message>
+    <message>
+        <source>right knee (straight leg): placed by proportion</source>
+        <translation>右膝 (脚がまっすぐ): 体の比率から配置しました</translation>
+    </message>
+</context>
+<context>
+    <name>TransitionCost</name>
+    <message>
+        <source>%1 is not a humanoid</source>
+        <translation>%1 は人型ではありません</translation>
+    </message>
+    <message>
+        <source>%1 has no frame %2 to join at</source>
+        <translation>%1 につなぎ目のフレーム %2 がありません</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>Sketch-based motion search and editing</source>
+        <translation>スケッチによるモーション検索と編集</translation>
+    </message>
+    <message>
+        <source>A motion file or a sketch (.json) to open</source>
+        <translation>開くモーションファイルまたはスケッチ (.json)</translation>
+    </message>
+    <message>
+        <source>A folder of motion files to index and search</source>
+        <translation>インデックスを作成して検索するモーションファイルのフォルダー</translation>
+    </message>
+    <message>
+        <source>Quit after &lt;ms&gt; milliseconds (for smoke tests)</source>
+        <translation>&lt;ms&gt; ミリ秒後に終了 (スモークテスト用)</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ClipListView</name>
+    <message>
+        <source>&amp;Use This Pose as Keyframe (frame %1)</source>
+        <translation>このポーズをキーフレームにする(&amp;U) (フレーム %1)</translation>
+    </message>
+</context>
+<context>
+    <name>ms::DatabaseBrowser</name>
+    <message>
+        <source>Every clip of the database; choose one to preview it, drag a key pose into the storyboard to search for it</source>
+        <translation>データベースのすべてのクリップ。選ぶとプレビューし、キーポーズをストーリーボードにドラッグするとそのポーズで検索します</translation>
+    </message>
+    <message>
+        <source>Filter clips</source>
+        <translation>クリップを絞り込み</translation>
+    </message>
+    <message>
+        <source>Clips whose name or label contains every word typed</source>
+        <translation>入力したすべての語を名前かラベルに含むクリップ</translation>
+    </message>
+    <message>
+        <source>Sort the clips by</source>
+        <translation>クリップの並べ替え</translation>
+    </message>
+    <message>
+        <source>Ascending or descending</source>
+        <translation>昇順または降順</translation>
+    </message>
+    <message>
+        <source>No database open (File ▸ Open Database)</source>
+        <translation>データベースが開かれていません (ファイル ▸ データベースを開く)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n clip(s)</source>
+        <translation>
+            <numerusform>クリップ %n 個</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 of %n clip(s)</source>
+        <translation>
+            <numerusform>クリップ %n 個中 %1 個</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ms::GlSkeletonView</name>
+    <message>
+        <source>&amp;Frame Clip</source>
+        <translation>クリップ全体を表示(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Reset View</source>
+        <translation>ビューをリセット(&amp;R)</translation>
+    </message>
+    <message>
+        <source>F&amp;ollow Root</source>
+        <translation>ルートを追従(&amp;O)</translation>
+    </message>
+    <message>
+        <source>Show &amp;Grid</source>
+        <translation>グリッドを表示(&amp;G)</translation>
+    </message>
+    <message>
+        <source>Open a motion file to see it here</source>
+        <translation>モーションファイルを開くとここに表示されます</translation>
+    </message>
+    <message>
+        <source>%1  frame %2 / %3</source>
+        <translation>%1  フレーム %2 / %3</translation>
+    </message>
+</context>
+<context>
+    <name>ms::GlSkeletonViewport</name>
+    <message>
+        <source>&amp;Side by Side with Sketch</source>
+        <translation>スケッチと並べて表示(&amp;S)</translation>
+    </message>
+    <message>
+        <source>The selected keyframe&apos;s sketch beside the matched pose, seen as the sketch was read</source>
+        <translation>選んだキーフレームのスケッチを、一致したポーズと並べて、スケッチを読み取ったときの向きで表示します</translation>
+    </message>
+</context>
+<context>
+    <name>ms::KeyframeTimeline</name>
+    <message>
+        <source>The keyframes on the sketch&apos;s timeline: click one to draw it, drag it sideways to change when it happens (Shift: without snapping)</source>
+        <translation>スケッチのタイムライン上のキーフレーム。クリックで描画、左右にドラッグでタイミングを変更 (Shift: スナップなし)</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+</context>
+<context>
+    <name>ms::MainWindow</name>
+    <message>
+        <source>MotionSketch</source>
+        <translation>MotionSketch</translation>
+    </message>
+    <message>
+        <source>Open a motion database (File ▸ Open Database), then draw a stick figure in the storyboard or drop a clip&apos;s pose on it</source>
+        <translation>モーションデータベースを開き (ファイル ▸ データベースを開く)、ストーリーボードに棒人間を描くか、クリップのポーズをドロップしてください</translation>
+    </message>
+    <message>
+        <source>%1: %L2 clips</source>
+        <translation>%1: クリップ %L2 個</translation>
+    </message>
+    <message>
+        <source>Each segment of the storyboard has its own matching clips</source>
+        <translation>ストーリーボードのセグメントごとに一致するクリップがあります</translation>
+    </message>
+    <message>
+        <source>Clips matching the segment, best first; choose one to play its matched part, drag a key pose into the storyboard</source>
+        <translation>セグメントに一致するクリップ (よく合う順)。選ぶと一致した部分を再生し、キーポーズはストーリーボードにドラッグできます</translation>
+    </message>
+    <message>
+        <source>Storyboard</source>
+        <translation>ストーリーボード</translation>
+    </message>
+    <message>
+        <source>Matching Clips</source>
+        <translation>一致するクリップ</translation>
+    </message>
+    <message>
+        <source>Database</source>
+        <translation>データベース</translation>
+    </message>
+    <message>
+        <source>Motion Belt</source>
+        <translation>モーションベルト</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>ファイル(&amp;F)</translation>
+    </message>
+    <message>
+        <source>Open &amp;Database…</source>
+        <translation>データベースを開く(&amp;D)…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+O</source>
+        <translation>Ctrl+Shift+O</translation>
+    </message>
+    <message>
+        <source>Recent Data&amp;bases</source>
+        <translation>最近使ったデータベース(&amp;B)</translation>
+    </message>
+    <message>
+        <source>Open &amp;Sketch…</source>
+        <translation>スケッチを開く(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>Save Sketch &amp;As…</source>
+        <translation>スケッチに名前を付けて保存(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>&amp;Import Motion…</source>
+        <translation>モーションの読み込み(&amp;I)…</translation>
+    </message>
+    <message>
+        <source>Recent &amp;Motions</source>
+        <translation>最近使ったモーション(&amp;M)</translation>
+    </message>
+    <message>
+        <source>&amp;Export Motion…</source>
+        <translation>モーションの書き出し(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <source>Se&amp;ttings…</source>
+        <translation>設定(&amp;T)…</translation>
+    </message>
+    <message>
+        <source>Ctrl+,</source>
+        <translation>Ctrl+,</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>終了(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>編集(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>元に戻す(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>やり直し(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Find Clip…</source>
+        <translation>クリップを検索(&amp;F)…</translation>
+    </message>
+    <message>
+        <source>&amp;Storyboard</source>
+        <translation>ストーリーボード(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;New Keyframe</source>
+        <translation>新しいキーフレーム(&amp;N)</translation>
+    </message>
+    <message>
+        <source>Ctrl+K</source>
+        <translation>Ctrl+K</translation>
+    </message>
+    <message>
+        <source>&amp;Duplicate Keyframe</source>
+        <translation>キーフレームを複製(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Ctrl+D</source>
+        <translation>Ctrl+D</translation>
+    </message>
+    <message>
+        <source>&amp;Remove Keyframe</source>
+        <translation>キーフレームを削除(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Ctrl+Del</source>
+        <translation>Ctrl+Del</translation>
+    </message>
+    <message>
+        <source>Ne&amp;xt Keyframe</source>
+        <translation>次のキーフレーム(&amp;X)</translation>
+    </message>
+    <message>
+        <source>Alt+Right</source>
+        <translation>Alt+Right</translation>
+    </message>
+    <message>
+        <source>&amp;Previous Keyframe</source>
+        <translation>前のキーフレーム(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Alt+Left</source>
+        <translation>Alt+Left</translation>
+    </message>
+    <message>
+        <source>&amp;Search Now</source>
+        <translation>今すぐ検索(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Compose</source>
+        <translation>合成(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Generate Motion</source>
+        <translation>モーションを生成(&amp;G)</translation>
+    </message>
+    <message>
+        <source>Ctrl+G</source>
+        <translation>Ctrl+G</translation>
+    </message>
+    <message>
+        <source>A clip per segment (the one you chose, or the best fit), blended one into the next</source>
+        <translation>セグメントごとに 1 つのクリップ (選んだもの、または最も合うもの) をブレンドでつなぎます</translation>
+    </message>
+    <message>
+        <source>&amp;Export Composed Motion…</source>
+        <translation>合成したモーションの書き出し(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>&amp;Playback</source>
+        <translation>再生(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Play / Pause</source>
+        <translation>再生 / 一時停止(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Next Frame</source>
+        <translation>次のフレーム(&amp;N)</translation>
+    </message>
+    <message>
+        <source>P&amp;revious Frame</source>
+        <translation>前のフレーム(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Next &amp;Key Pose</source>
+        <translation>次のキーポーズ(&amp;K)</translation>
+    </message>
+    <message>
+        <source>Previous K&amp;ey Pose</source>
+        <translation>前のキーポーズ(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Frame All</source>
+        <translation>全体を表示(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>表示(&amp;V)</translation>
+    </message>
+    <message>
+        <source>Ctrl+%1</source>
+        <translation>Ctrl+%1</translation>
+    </message>
+    <message>
+        <source>&amp;Reset Layout</source>
+        <translation>レイアウトをリセット(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>ヘルプ(&amp;H)</translation>
+    </message>
+    <message>
+        <source>Open the &amp;Demo Library</source>
+        <translation>デモライブラリを開く(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Try the &amp;Sample Sketch</source>
+        <translation>サンプルスケッチを試す(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>キーボードショートカット(&amp;K)</translation>
+    </message>
+    <message>
+        <source>&amp;About MotionSketch</source>
+        <translation>MotionSketch について(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Settings saved</source>
+        <translation>設定を保存しました</translation>
+    </message>
+    <message>
+        <source>Panels back in their places</source>
+        <translation>パネルを元の位置に戻しました</translation>
+    </message>
+    <message>
+        <source>%1 has no take %2</source>
+        <translation>%1 にテイク %2 はありません</translation>
+    </message>
+    <message>
+        <source>Cannot open motion</source>
+        <translation>モーションを開けません</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 を開きました</translation>
+    </message>
+    <message>
+        <source>%L1 joints · %L2 frames · %L3 fps · %4</source>
+        <translation>関節 %L1 · %L2 フレーム · %L3 fps · %4</translation>
+    </message>
+    <message>
+        <source>humanoid (%1)</source>
+        <translation>人型 (%1)</translation>
+    </message>
+    <message>
+        <source>%1 — MotionSketch</source>
+        <translation>%1 — MotionSketch</translation>
+    </message>
+    <message>
+        <source>Nothing to compose: open a database and draw a sketch</source>
+        <translation>合成するものがありません: データベースを開いてスケッチを描いてください</translation>
+    </message>
+    <message>
+        <source>Segment %1 has no matching clip yet: draw it, or wait for its search</source>
+        <translation>セグメント %1 にはまだ一致するクリップがありません。描くか、検索が終わるのを待ってください</translation>
+    </message>
+    <message>
+        <source>Cannot compose</source>
+        <translation>合成できません</translation>
+    </message>
+    <message>
+        <source>composed</source>
+        <translation>合成</translation>
+    </message>
+    <message>
+        <source>Composed motion</source>
+        <translation>合成したモーション</translation>
+    </message>
+    <message numerus="yes">
+        <source>Composed %1 (%n frames); File ▸ Export Motion writes it</source>
+        <translation>
+            <numerusform>%1 を合成しました (%n フレーム)。ファイル ▸ モーションの書き出し で保存できます</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Import Motion</source>
+        <translation>モーションの読み込み</translation>
+    </message>
+    <message>
+        <source>Motion files (%1);;All files (*)</source>
+        <translation>モーションファイル (%1);;すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <source>Nothing to export: choose a clip or import a motion first</source>
+        <translation>書き出すものがありません: 先にクリップを選ぶかモーションを読み込んでください</translation>
+    </message>
+    <message>
+        <source>Export Motion</source>
+        <translation>モーションの書き出し</translation>
+    </message>
+    <message>
+        <source>FBX (*.fbx);;BVH (*.bvh);;glTF binary (*.glb)</source>
+        <translation>FBX (*.fbx);;BVH (*.bvh);;glTF バイナリ (*.glb)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>書き出しに失敗しました</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 を書き出しました</translation>
+    </message>
+    <message>
+        <source>%1 (missing)</source>
+        <translation>%1 (見つかりません)</translation>
+    </message>
+    <message>
+        <source>Database missing</source>
+        <translation>データベースが見つかりません</translation>
+    </message>
+    <message>
+        <source>%1 is no longer there; it is removed from the recent databases.</source>
+        <translation>%1 はもうありません。最近使ったデータベースから削除します。</translation>
+    </message>
+    <message>
+        <source>This folder cannot be found</source>
+        <translation>このフォルダーが見つかりません</translation>
+    </message>
+    <message>
+        <source>Remove Missing Folders</source>
+        <translation>見つからないフォルダーを削除</translation>
+    </message>
+    <message>
+        <source>Clear Menu</source>
+        <translation>メニューを消去</translation>
+    </message>
+    <message>
+        <source>About MotionSketch</source>
+        <translation>MotionSketch について</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;MotionSketch %1&lt;/b&gt;&lt;p&gt;Draw a few stick-figure keyframes, find matching motion capture, and assemble it into new motion. After Kaihara, Taki, Saito and Nakajima, &lt;i&gt;Motion Data Generation from Database Using Sketch Interface&lt;/i&gt;, and Yasuda et al.&apos;s Motion Belts.&lt;/p&gt;&lt;p&gt;Built with Qt %2 (running on Qt %3).&lt;/p&gt;&lt;p&gt;No licence has been chosen for MotionSketch itself yet. Qt is used under the LGPL v3. Motion databases keep their own licences: the Bandai Namco Research datasets are CC BY-NC 4.0, for non-commercial use only.&lt;/p&gt;</source>
+        <translation>&lt;b&gt;MotionSketch %1&lt;/b&gt;&lt;p&gt;棒人間のキーフレームを何枚か描くと、一致するモーションキャプチャを見つけ、新しいモーションに組み立てます。貝原・瀧・齋藤・中嶋「スケッチインタフェースを用いたデータベースからのモーションデータ生成」(&lt;i&gt;Motion Data Generation from Database Using Sketch Interface&lt;/i&gt;) と、安田らの Motion Belts に基づいています。&lt;/p&gt;&lt;p&gt;Qt %2 でビルド (Qt %3 で実行中)。&lt;/p&gt;&lt;p&gt;MotionSketch 自体のライセンスはまだ決まっていません。Qt は LGPL v3 のもとで使用しています。モーションデータベースにはそれぞれのライセンスがあります: バンダイナムコ研究所のデータセットは CC BY-NC 4.0 で、非商用に限り使用できます。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Indexing %1…</source>
+        <translation>%1 のインデックスを作成中…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>キャンセル</translation>
+    </message>
+    <message>
+        <source>Cannot index the folder</source>
+        <translation>フォルダーのインデックスを作成できません</translation>
+    </message>
+    <message>
+        <source>Cannot open the database</source>
+        <translation>データベースを開けません</translation>
+    </message>
+    <message>
+        <source>%1: %L2 clips, %L3 could not be read%4</source>
+        <translation>%1: クリップ %L2 個、読み込めなかったもの %L3 個%4</translation>
+    </message>
+    <message>
+        <source> (indexing stopped)</source>
+        <translation> (インデックス作成を中止)</translation>
+    </message>
+    <message>
+        <source>Open Motion Database</source>
+        <translation>モーションデータベースを開く</translation>
+    </message>
+    <message>
+        <source>Cannot open sketch</source>
+        <translation>スケッチを開けません</translation>
+    </message>
+    <message>
+        <source>Open Sketch</source>
+        <translation>スケッチを開く</translation>
+    </message>
+    <message>
+        <source>Sketches (*.json);;All files (*)</source>
+        <translation>スケッチ (*.json);;すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <source>Save Sketch</source>
+        <translation>スケッチを保存</translation>
+    </message>
+    <message>
+        <source>Sketches (*.json)</source>
+        <translation>スケッチ (*.json)</translation>
+    </message>
+    <message>
+        <source>Cannot save sketch</source>
+        <translation>スケッチを保存できません</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 を保存しました</translation>
+    </message>
+    <message>
+        <source>The demo library cannot be made: %1</source>
+        <translation>デモライブラリを作成できません: %1</translation>
+    </message>
+    <message>
+        <source>A sample sketch, a walk then a punch, searched over the demo library: choose a clip to play it, draw your own keyframes, or open your motion database (File ▸ Open Database)</source>
+        <translation>サンプルスケッチ (歩いてからパンチ) でデモライブラリを検索しました。クリップを選ぶと再生します。自分でキーフレームを描いたり、お手持ちのモーションデータベースを開いたり (ファイル ▸ データベースを開く) してみてください</translation>
+    </message>
+    <message>
+        <source>%1%2: drag a key pose from its Motion Belt into the storyboard to search for it</source>
+        <translation>%1%2: モーションベルトのキーポーズをストーリーボードにドラッグすると、そのポーズで検索します</translation>
+    </message>
+    <message>
+        <source> [%1]</source>
+        <translation> [%1]</translation>
+    </message>
+    <message>
+        <source>Cannot use this pose</source>
+        <translation>このポーズは使えません</translation>
+    </message>
+    <message>
+        <source>Pose of %1, frame %2</source>
+        <translation>%1 のポーズ、フレーム %2</translation>
+    </message>
+    <message>
+        <source>Keyframe %1 is the pose of %2 at frame %3: edit it like a drawing, the search follows</source>
+        <translation>キーフレーム %1 は %2 のフレーム %3 のポーズです。絵と同じように編集でき、検索も追従します</translation>
+    </message>
+    <message>
+        <source>Frames %1–%2 selected (%L3 frames, %L4 s)</source>
+        <translation>フレーム %1–%2 を選択 (%L3 フレーム、%L4 秒)</translation>
+    </message>
+</context>
+<context>
+    <name>ms::MotionBeltWidget</name>
+    <message>
+        <source>frame %1 (%L2 s)</source>
+        <translation>フレーム %1 (%L2 秒)</translation>
+    </message>
+    <message>
+        <source>Key pose %1 of %2, %3; click to go there, drag it out to the storyboard to search for it</source>
+        <translation>キーポーズ %1 / %2、%3。クリックでそこへ移動、ストーリーボードへドラッグするとそのポーズで検索します</translation>
+    </message>
+    <message>
+        <source>Time in &amp;Seconds</source>
+        <translation>時間を秒で表示(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;In</source>
+        <translation>拡大(&amp;I)</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;Out</source>
+        <translation>縮小(&amp;O)</translation>
+    </message>
+    <message>
+        <source>&amp;Fit Clip</source>
+        <translation>クリップ全体に合わせる(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Clear Selection</source>
+        <translation>選択を解除(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Use Frame %1 as Keyframe</source>
+        <translation>フレーム %1 をキーフレームにする(&amp;U)</translation>
+    </message>
+    <message>
+        <source>%1s</source>
+        <translation>%1秒</translation>
+    </message>
+    <message>
+        <source>%1s %2f</source>
+        <translation>%1秒 %2f</translation>
+    </message>
+    <message>
+        <source>Choose a matching clip or open a motion to see its Motion Belt</source>
+        <translation>一致するクリップを選ぶかモーションを開くと、モーションベルトが表示されます</translation>
+    </message>
+</context>
+<context>
+    <name>ms::MotionLibraryModel</name>
+    <message>
+        <source>Name</source>
+        <translation>名前</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>ラベル</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>長さ</translation>
+    </message>
+    <message>
+        <source>Frames</source>
+        <translation>フレーム数</translation>
+    </message>
+    <message>
+        <source>FPS</source>
+        <translation>FPS</translation>
+    </message>
+    <message>
+        <source>Path</source>
+        <translation>パス</translation>
+    </message>
+    <message>
+        <source>%1 (take %2)</source>
+        <translation>%1 (テイク %2)</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>%1%2
+%3 s · %4 frames · %5 fps</source>
+        <translation>%1%2
+%3 秒 · %4 フレーム · %5 fps</translation>
+    </message>
+    <message>
+        <source>  [%1]</source>
+        <translation>  [%1]</translation>
+    </message>
+</context>
+<context>
+    <name>ms::NodeEditor</name>
+    <message>
+        <source>Add a %1 node</source>
+        <translation>%1 ノードを追加</translation>
+    </message>
+    <message>
+        <source>Waits on node %1: %2</source>
+        <translation>ノード %1 待ち: %2</translation>
+    </message>
+    <message>
+        <source>waits on node %1</source>
+        <translation>ノード %1 待ち</translation>
+    </message>
+    <message>
+        <source>Cannot connect: %1</source>
+        <translation>接続できません: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Add</source>
+        <translation>追加(&amp;A)</translation>
+    </message>
+    <message>
+        <source>&amp;Delete</source>
+        <translation>削除(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Select &amp;All</source>
+        <translation>すべて選択(&amp;A)</translation>
+    </message>
+    <message>
+        <source>&amp;Frame All</source>
+        <translation>全体を表示(&amp;F)</translation>
+    </message>
+    <message>
+        <source>Reconnect nodes</source>
+        <translation>ノードをつなぎ直す</translation>
+    </message>
+    <message>
+        <source>%1 frames, %2 s</source>
+        <translation>%1 フレーム、%2 秒</translation>
+    </message>
+</context>
+<context>
+    <name>ms::NodeEditorPanel</name>
+    <message>
+        <source>Add:</source>
+        <translation>追加:</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>元に戻す</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>やり直し</translation>
+    </message>
+    <message>
+        <source>Frame All</source>
+        <translation>全体を表示</translation>
+    </message>
+    <message>
+        <source>Show the whole graph (Home)</source>
+        <translation>グラフ全体を表示 (Home)</translation>
+    </message>
+    <message>
+        <source>Undo %1</source>
+        <translation>元に戻す: %1</translation>
+    </message>
+    <message>
+        <source>Redo %1</source>
+        <translation>やり直し: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ms::NodeInspector</name>
+    <message>
+        <source>Clip file</source>
+        <translation>クリップファイル</translation>
+    </message>
+    <message>
+        <source>Take</source>
+        <translation>テイク</translation>
+    </message>
+    <message>
+        <source>In frame</source>
+        <translation>開始フレーム</translation>
+    </message>
+    <message>
+        <source>Out frame</source>
+        <translation>終了フレーム</translation>
+    </message>
+    <message>
+        <source>First frame</source>
+        <translation>最初のフレーム</translation>
+    </message>
+    <message>
+        <source>Last frame</source>
+        <translation>最後のフレーム</translation>
+    </message>
+    <message>
+        <source>Blend length</source>
+        <translation>ブレンドの長さ</translation>
+    </message>
+    <message>
+        <source>Inputs</source>
+        <translation>入力</translation>
+    </message>
+    <message>
+        <source>Blend lengths</source>
+        <translation>ブレンドの長さ</translation>
+    </message>
+    <message>
+        <source>Speed factor</source>
+        <translation>速度の倍率</translation>
+    </message>
+    <message>
+        <source>Select a node to edit its parameters.</source>
+        <translation>ノードを選ぶとパラメーターを編集できます。</translation>
+    </message>
+    <message>
+        <source>last frame</source>
+        <translation>最後のフレーム</translation>
+    </message>
+    <message>
+        <source>a motion file or database clip</source>
+        <translation>モーションファイルまたはデータベースのクリップ</translation>
+    </message>
+    <message>
+        <source>…</source>
+        <translation>…</translation>
+    </message>
+    <message>
+        <source>Choose a motion file</source>
+        <translation>モーションファイルを選ぶ</translation>
+    </message>
+    <message>
+        <source>frames per junction, e.g. 10, 12</source>
+        <translation>つなぎ目ごとのフレーム数 (例: 10, 12)</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not a whole number</source>
+        <translation>&quot;%1&quot; は整数ではありません</translation>
+    </message>
+    <message>
+        <source>%1 node #%2</source>
+        <translation>%1 ノード #%2</translation>
+    </message>
+    <message>
+        <source>This node has no parameters.</source>
+        <translation>このノードにはパラメーターがありません。</translation>
+    </message>
+    <message>
+        <source>Refused: </source>
+        <translation>拒否されました: </translation>
+    </message>
+    <message>
+        <source>Does not evaluate</source>
+        <translation>評価できません</translation>
+    </message>
+    <message>
+        <source>Waits on node %1</source>
+        <translation>ノード %1 待ち</translation>
+    </message>
+    <message>
+        <source>Refused: %1</source>
+        <translation>拒否されました: %1</translation>
+    </message>
+    <message>
+        <source>Choose a Motion Clip</source>
+        <translation>モーションクリップを選ぶ</translation>
+    </message>
+    <message>
+        <source>Motion files (*.bvh *.amc *.fbx *.glb *.gltf *.dae);;All files (*)</source>
+        <translation>モーションファイル (*.bvh *.amc *.fbx *.glb *.gltf *.dae);;すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <source>Makes %1 frames (%2 s at %3 fps)</source>
+        <translation>%1 フレームを生成 (%3 fps で %2 秒)</translation>
+    </message>
+</context>
+<context>
+    <name>ms::OutputTimeline</name>
+    <message>
+        <source>%1  #%2</source>
+        <translation>%1  #%2</translation>
+    </message>
+    <message>
+        <source>clip</source>
+        <translation>クリップ</translation>
+    </message>
+    <message>
+        <source>No output: %1</source>
+        <translation>出力なし: %1</translation>
+    </message>
+    <message>
+        <source>No motion graph</source>
+        <translation>モーショングラフがありません</translation>
+    </message>
+    <message>
+        <source>Output: %1 frames, %2 s · clips: %3 · blends: %4</source>
+        <translation>出力: %1 フレーム、%2 秒 · クリップ: %3 · ブレンド: %4</translation>
+    </message>
+</context>
+<context>
+    <name>ms::SearchResultsModel</name>
+    <message>
+        <source>Rank</source>
+        <translation>順位</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>名前</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>ラベル</translation>
+    </message>
+    <message>
+        <source>Cost</source>
+        <translation>コスト</translation>
+    </message>
+    <message>
+        <source>Matched frames</source>
+        <translation>一致フレーム</translation>
+    </message>
+    <message>
+        <source>%1–%2</source>
+        <translation>%1–%2</translation>
+    </message>
+    <message>
+        <source>%1. %2%3
+cost %4 · frames %5</source>
+        <translation>%1. %2%3
+コスト %4 · フレーム %5</translation>
+    </message>
+    <message>
+        <source>  [%1]</source>
+        <translation>  [%1]</translation>
+    </message>
+</context>
+<context>
+    <name>ms::SegmentsModel</name>
+    <message>
+        <source>Segment %1</source>
+        <translation>セグメント %1</translation>
+    </message>
+    <message>
+        <source>Segment %1: keyframe %2</source>
+        <translation>セグメント %1: キーフレーム %2</translation>
+    </message>
+    <message>
+        <source>Segment %1: keyframes %2–%3</source>
+        <translation>セグメント %1: キーフレーム %2–%3</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n matching clip(s)</source>
+        <translation>
+            <numerusform>一致するクリップ %n 個</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Not searched yet</source>
+        <translation>まだ検索していません</translation>
+    </message>
+</context>
+<context>
+    <name>ms::SettingsDialog</name>
+    <message>
+        <source>Settings</source>
+        <translation>設定</translation>
+    </message>
+    <message>
+        <source>How many matching clips each segment&apos;s search lists</source>
+        <translation>各セグメントの検索で一覧にする一致クリップの数</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>Height of the Motion Belts in the result and database lists</source>
+        <translation>検索結果とデータベースの一覧に出すモーションベルトの高さ</translation>
+    </message>
+    <message>
+        <source>From 0 (as files and the search JSON count)</source>
+        <translation>0 から (ファイルや検索 JSON と同じ)</translation>
+    </message>
+    <message>
+        <source>From 1</source>
+        <translation>1 から</translation>
+    </message>
+    <message>
+        <source>How frames are numbered everywhere in the window</source>
+        <translation>ウィンドウ全体でのフレーム番号の数え方</translation>
+    </message>
+    <message>
+        <source>System</source>
+        <translation>システム</translation>
+    </message>
+    <message>
+        <source>The language of the window; System follows the computer&apos;s</source>
+        <translation>ウィンドウの言語。「システム」はコンピューターの設定に従います</translation>
+    </message>
+    <message>
+        <source>Matching clips per segment:</source>
+        <translation>セグメントごとの一致クリップ数:</translation>
+    </message>
+    <message>
+        <source>Motion Belt size in lists:</source>
+        <translation>一覧のモーションベルトの大きさ:</translation>
+    </message>
+    <message>
+        <source>Number frames:</source>
+        <translation>フレーム番号:</translation>
+    </message>
+    <message>
+        <source>Language:</source>
+        <translation>言語:</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ShortcutsDialog</name>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation>キーボードショートカット</translation>
+    </message>
+    <message>
+        <source>Where</source>
+        <translation>場所</translation>
+    </message>
+    <message>
+        <source>Command</source>
+        <translation>コマンド</translation>
+    </message>
+    <message>
+        <source>Keys</source>
+        <translation>キー</translation>
+    </message>
+    <message>
+        <source>Sketch canvas</source>
+        <translation>スケッチキャンバス</translation>
+    </message>
+    <message>
+        <source>Draw / erase / move joints</source>
+        <translation>描く / 消す / 関節を動かす</translation>
+    </message>
+    <message>
+        <source>B / E / J</source>
+        <translation>B / E / J</translation>
+    </message>
+    <message>
+        <source>Left-limb pen</source>
+        <translation>左手足ペン</translation>
+    </message>
+    <message>
+        <source>L</source>
+        <translation>L</translation>
+    </message>
+    <message>
+        <source>Erase a stroke</source>
+        <translation>ストロークを消す</translation>
+    </message>
+    <message>
+        <source>Right button</source>
+        <translation>右ボタン</translation>
+    </message>
+    <message>
+        <source>Motion Belt</source>
+        <translation>モーションベルト</translation>
+    </message>
+    <message>
+        <source>Step the playhead</source>
+        <translation>再生ヘッドを 1 フレーム移動</translation>
+    </message>
+    <message>
+        <source>Left / Right</source>
+        <translation>← / →</translation>
+    </message>
+    <message>
+        <source>Previous / next key pose</source>
+        <translation>前 / 次のキーポーズ</translation>
+    </message>
+    <message>
+        <source>Ctrl+Left / Ctrl+Right</source>
+        <translation>Ctrl+← / Ctrl+→</translation>
+    </message>
+    <message>
+        <source>Extend the selection</source>
+        <translation>選択範囲を広げる</translation>
+    </message>
+    <message>
+        <source>Shift+Left / Shift+Right</source>
+        <translation>Shift+← / Shift+→</translation>
+    </message>
+    <message>
+        <source>Zoom in / out / fit</source>
+        <translation>拡大 / 縮小 / 全体表示</translation>
+    </message>
+    <message>
+        <source>+ / - / 0</source>
+        <translation>+ / - / 0</translation>
+    </message>
+    <message>
+        <source>Zoom around the cursor</source>
+        <translation>カーソルを中心に拡大縮小</translation>
+    </message>
+    <message>
+        <source>Ctrl+Wheel</source>
+        <translation>Ctrl+ホイール</translation>
+    </message>
+</context>
+<context>
+    <name>ms::SkeletonView</name>
+    <message>
+        <source>Open a motion file to see it here</source>
+        <translation>モーションファイルを開くとここに表示されます</translation>
+    </message>
+    <message>
+        <source>%1  frame %2 / %3</source>
+        <translation>%1  フレーム %2 / %3</translation>
+    </message>
+</context>
+<context>
+    <name>ms::SketchCanvas</name>
+    <message>
+        <source>head</source>
+        <translation>頭</translation>
+    </message>
+    <message>
+        <source>neck</source>
+        <translation>首</translation>
+    </message>
+    <message>
+        <source>pelvis</source>
+        <translation>骨盤</translation>
+    </message>
+    <message>
+        <source>shoulder</source>
+        <translation>肩</translation>
+    </message>
+    <message>
+        <source>elbow</source>
+        <translation>肘</translation>
+    </message>
+    <message>
+        <source>wrist</source>
+        <translation>手首</translation>
+    </message>
+    <message>
+        <source>hip</source>
+        <translation>股関節</translation>
+    </message>
+    <message>
+        <source>knee</source>
+        <translation>膝</translation>
+    </message>
+    <message>
+        <source>ankle</source>
+        <translation>足首</translation>
+    </message>
+    <message>
+        <source>left %1</source>
+        <translation>左%1</translation>
+    </message>
+    <message>
+        <source>right %1</source>
+        <translation>右%1</translation>
+    </message>
+    <message>
+        <source>Draw</source>
+        <translation>描く</translation>
+    </message>
+    <message>
+        <source>Draw strokes</source>
+        <translation>ストロークを描きます</translation>
+    </message>
+    <message>
+        <source>Erase</source>
+        <translation>消す</translation>
+    </message>
+    <message>
+        <source>Erase the stroke under the cursor (also: right button)</source>
+        <translation>カーソルの下のストロークを消します (右ボタンでも可)</translation>
+    </message>
+    <message>
+        <source>Adjust joints</source>
+        <translation>関節を調整</translation>
+    </message>
+    <message>
+        <source>Drag a recognised joint into place</source>
+        <translation>認識された関節をドラッグして位置を直します</translation>
+    </message>
+    <message>
+        <source>Left-limb pen</source>
+        <translation>左手足ペン</translation>
+    </message>
+    <message>
+        <source>Draw the figure&apos;s left arm and leg with this pen, so that left and right are known</source>
+        <translation>このペンで人物の左腕と左脚を描くと、左右が区別できます</translation>
+    </message>
+    <message>
+        <source>Clear drawing</source>
+        <translation>絵を消去</translation>
+    </message>
+    <message>
+        <source>Reset joints</source>
+        <translation>関節をリセット</translation>
+    </message>
+    <message>
+        <source>Forget the joints placed by hand and read the drawing again</source>
+        <translation>手で置いた関節を取り消し、絵を読み取り直します</translation>
+    </message>
+    <message>
+        <source>Joints placed by hand: reset joints to read the drawing again</source>
+        <translation>関節は手で置かれています。絵を読み取り直すには関節をリセットしてください</translation>
+    </message>
+    <message>
+        <source>Not read as a stick figure: %1</source>
+        <translation>棒人間として読み取れません: %1</translation>
+    </message>
+    <message>
+        <source>Move %1</source>
+        <translation>%1 を移動</translation>
+    </message>
+    <message>
+        <source>Draw a stick figure: head, body, arms and legs</source>
+        <translation>棒人間を描いてください: 頭、胴体、腕、脚</translation>
+    </message>
+</context>
+<context>
+    <name>ms::SketchPoseView</name>
+    <message>
+        <source>No sketch for this pose</source>
+        <translation>このポーズのスケッチはありません</translation>
+    </message>
+    <message>
+        <source>Sketch</source>
+        <translation>スケッチ</translation>
+    </message>
+    <message>
+        <source>%1 · read from yaw %2°, pitch %3°</source>
+        <translation>%1 · ヨー %2°、ピッチ %3° から読み取り</translation>
+    </message>
+</context>
+<context>
+    <name>ms::SketchSearch</name>
+    <message>
+        <source>Open a motion database to search (File ▸ Open Database)</source>
+        <translation>検索するにはモーションデータベースを開いてください (ファイル ▸ データベースを開く)</translation>
+    </message>
+    <message>
+        <source>Draw a stick figure to search</source>
+        <translation>検索するには棒人間を描いてください</translation>
+    </message>
+    <message>
+        <source>keyframe %1: %2</source>
+        <translation>キーフレーム %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ms::StoryboardPanel</name>
+    <message>
+        <source>New segment</source>
+        <translation>新しいセグメント</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> 秒</translation>
+    </message>
+    <message>
+        <source>When this keyframe happens: the spacing of keyframes is the timing the search looks for</source>
+        <translation>このキーフレームの時刻。キーフレームの間隔が、検索で探すタイミングになります</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>追加</translation>
+    </message>
+    <message>
+        <source>Add a keyframe after the last one</source>
+        <translation>最後のキーフレームの後に追加します</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>複製</translation>
+    </message>
+    <message>
+        <source>Copy this keyframe&apos;s drawing to a new keyframe</source>
+        <translation>このキーフレームの絵を新しいキーフレームにコピーします</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>削除</translation>
+    </message>
+    <message>
+        <source>Remove this keyframe</source>
+        <translation>このキーフレームを削除します</translation>
+    </message>
+    <message>
+        <source>Time:</source>
+        <translation>時刻:</translation>
+    </message>
+    <message>
+        <source>Start a new segment at this keyframe: each segment is searched on its own (walk… then punch)</source>
+        <translation>このキーフレームから新しいセグメントを始めます。セグメントはそれぞれ別に検索されます (歩く… それからパンチ)</translation>
+    </message>
+</context>
+<context>
+    <name>ms::TimelineTrack</name>
+    <message>
+        <source>Drag to change the blend&apos;s length</source>
+        <translation>ドラッグでブレンドの長さを変更</translation>
+    </message>
+    <message>
+        <source>Drag to trim the clip</source>
+        <translation>ドラッグでクリップをトリミング</translation>
+    </message>
+    <message>
+        <source>node %1, %2 = %3</source>
+        <translation>ノード %1、%2 = %3</translation>
+    </message>
+    <message>
+        <source>%1 (Clip node %2)
+plays output frames %3–%4</source>
+        <translation>%1 (クリップノード %2)
+出力のフレーム %3–%4 を再生</translation>
+    </message>
+    <message>
+        <source>%1 f</source>
+        <translation>%1 f</translation>
+    </message>
+</context>
+<context>
+    <name>ms::TransportBar</name>
+    <message>
+        <source>Previous frame (,)</source>
+        <translation>前のフレーム (,)</translation>
+    </message>
+    <message>
+        <source>Play / pause (Space)</source>
+        <translation>再生 / 一時停止 (Space)</translation>
+    </message>
+    <message>
+        <source>Next frame (.)</source>
+        <translation>次のフレーム (.)</translation>
+    </message>
+    <message>
+        <source>Loop</source>
+        <translation>ループ</translation>
+    </message>
+    <message>
+        <source>Drag to scrub</source>
+        <translation>ドラッグでスクラブ</translation>
+    </message>
+    <message>
+        <source>Playback speed</source>
+        <translation>再生速度</translation>
+    </message>
+    <message>
+        <source>%1 / %2  %3 s</source>
+        <translation>%1 / %2  %3 秒</translation>
+    </message>
+</context>
+</TS>
