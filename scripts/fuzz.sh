@@ -8,7 +8,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_bvh fuzz_asfamc fuzz_catalog fuzz_assimp fuzz_sketch)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_bvh fuzz_asfamc fuzz_catalog fuzz_assimp fuzz_sketch fuzz_project)
 "$root/scripts/setup.sh" --fuzz
 build="$root/build-fuzz"
 if [ ! -f "$build/build.ninja" ]; then
@@ -19,7 +19,7 @@ cmake --build "$build" --parallel "$(nproc)" --target "${targets[@]}" motionsket
 
 data=${MOTIONSKETCH_DATA:-$HOME/.cache/motionsketch-data}
 corpus="$build/corpus"
-mkdir -p "$corpus"/{fuzz_bvh,fuzz_asfamc,fuzz_catalog,fuzz_assimp,fuzz_sketch}
+mkdir -p "$corpus"/{fuzz_bvh,fuzz_asfamc,fuzz_catalog,fuzz_assimp,fuzz_sketch,fuzz_project}
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
 export LSAN_OPTIONS=suppressions=$root/fuzz/lsan.supp
 # Seeds: a small BVH of our own, its conversions, and sample files cut to size.
@@ -38,6 +38,7 @@ cp "$tmp/seed.bvh" "$tmp/lib/a.bvh"
 "$build/app/motionsketch-cli" index --db "$tmp/lib" --catalog "$tmp/catalog.sqlite" >/dev/null 2>&1 || true
 [ -f "$tmp/catalog.sqlite" ] && cp "$tmp/catalog.sqlite" "$corpus/fuzz_catalog/seed.sqlite"
 cp "$root"/tests/data/sketches/*.json "$corpus/fuzz_sketch/"
+cp "$root"/tests/data/projects/*.msproj "$corpus/fuzz_project/"
 for f in "$data"/assimp-samples/*.fbx; do [ -f "$f" ] && { printf '\0'; cat "$f"; } > "$corpus/fuzz_assimp/$(basename "$f")"; done
 if "$build/app/motionsketch-cli" convert "$tmp/seed.bvh" "$tmp/seed.glb" >/dev/null 2>&1; then
     { printf '\1'; cat "$tmp/seed.glb"; } > "$corpus/fuzz_assimp/seed.glb"

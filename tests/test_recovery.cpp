@@ -11,6 +11,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
+#include <QLockFile>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
@@ -18,6 +19,8 @@
 
 #include <random>
 #include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace ms;
 
@@ -67,6 +70,7 @@ private slots:
     void aCleanCloseLeavesNothing();
     void twoProjectsTwoFiles();
     void problemsAreReported();
+    void orphanLocksAreCleared();
     void aChildThatExitsCleanlyLeavesNothing();
     void killAndRestore();
 
@@ -215,6 +219,27 @@ void TestRecovery::problemsAreReported()
     QVERIFY2(broken.error().startsWith(u"1-abc.msrecovery: "_qs), qPrintable(broken.error()));
     ProjectRecovery::discard(entries[0]);
     QVERIFY(ProjectRecovery::pendingRecoveries(folder.path()).empty());
+}
+
+// A session killed after taking its lock and before its first write leaves only the lock.
+void TestRecovery::orphanLocksAreCleared()
+{
+    QTemporaryDir folder;
+    const QString lockPath = folder.filePath(u"4242-0123456789ab.lock"_qs);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        QLockFile lock(lockPath);
+        _exit(lock.tryLock(0) ? 0 : 1); // no destructor: the lock stays, as after a kill
+    }
+    int status = 0;
+    QCOMPARE(waitpid(pid, &status, 0), pid);
+    QCOMPARE(WEXITSTATUS(status), 0);
+    QVERIFY(QFileInfo::exists(lockPath));
+    // A live session's lock alone (between its lock and its first write) stays.
+    QLockFile live(folder.filePath(u"1-live.lock"_qs));
+    QVERIFY(live.tryLock(0));
+    QVERIFY(ProjectRecovery::pendingRecoveries(folder.path()).empty());
+    QCOMPARE(filesIn(folder.path()), QStringList{u"1-live.lock"_qs});
 }
 
 void TestRecovery::aChildThatExitsCleanlyLeavesNothing()

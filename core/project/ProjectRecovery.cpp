@@ -176,6 +176,16 @@ std::vector<RecoveryEntry> ProjectRecovery::pendingRecoveries(const QString &fol
         }
         entries.push_back(std::move(entry));
     }
+    // A session killed between taking its lock and its first write leaves a lock alone; taking
+    // and dropping it removes it.
+    for (const QString &name : dir.entryList({u"*.lock"_qs}, QDir::Files)) {
+        const QString file = dir.filePath(name);
+        if (QFileInfo::exists(file.chopped(5) + kSuffix))
+            continue;
+        QLockFile orphan(file);
+        orphan.setStaleLockTime(0);
+        (void)orphan.tryLock(0);
+    }
     std::sort(entries.begin(), entries.end(),
               [](const RecoveryEntry &a, const RecoveryEntry &b) { return a.savedAt > b.savedAt; });
     return entries;
