@@ -77,6 +77,11 @@ motionsketch_test(test_recovery)
 target_sources(test_recovery PRIVATE support/ProjectSamples.h support/ProjectSamples.cpp)
 target_compile_definitions(test_recovery PRIVATE AUTOSAVE_CHILD_PATH="$<TARGET_FILE:autosave_child>")
 add_dependencies(test_recovery autosave_child)
+# The OpenGL viewport needs a real display (scripts/test.sh starts Xvfb and passes DISPLAY);
+# without one it skips. The second run checks the QPainter fallback on the offscreen platform.
+motionsketch_test(test_glview WIDGETS ENV QT_QPA_PLATFORM=xcb)
+add_test(NAME test_glview_offscreen COMMAND test_glview factoryChoosesByPlatform)
+set_tests_properties(test_glview_offscreen PROPERTIES TIMEOUT 120
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 # Every source string has a finished Japanese translation (and English its plural forms);
 # scripts/check-translations.sh names the missing ones and how to add them.

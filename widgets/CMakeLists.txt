@@ -13,3 +13,14 @@ add_library(motionsketch_widgets STATIC
 )
 target_include_directories(motionsketch_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motionsketch_widgets PUBLIC motionsketch_core Qt6::Widgets PRIVATE motionsketch_warnings)
+
+# The OpenGL 3D viewport; SkeletonViewFactory falls back to the QPainter SkeletonView where no
+# GL context can be had.
+find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets)
+target_sources(motionsketch_widgets PRIVATE
+    SkeletonViewport.h SketchComparison.h BodySides.h BodySides.cpp MotionBounds.h MotionBounds.cpp
+    OrbitCamera.h OrbitCamera.cpp LimbMeshes.h LimbMeshes.cpp
+    GlSkeletonShaders.h GlSkeletonShaders.cpp GlSkeletonView.h GlSkeletonView.cpp
+    SketchPoseView.h SketchPoseView.cpp GlSkeletonViewport.h GlSkeletonViewport.cpp
+    SkeletonViewFactory.h SkeletonViewFactory.cpp)
+target_link_libraries(motionsketch_widgets PUBLIC Qt6::OpenGL Qt6::OpenGLWidgets)

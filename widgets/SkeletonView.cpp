@@ -1,5 +1,8 @@
 #include "SkeletonView.h"
 
+#include "BodySides.h"
+#include "MotionBounds.h"
+
 #include "models/FrameNumbering.h"
 
 #include "humanoid/HumanoidMap.h"
@@ -18,26 +21,9 @@ namespace ms {
 
 namespace {
 constexpr double kFieldOfView = 40.0; // degrees, vertical
-
-// Which side of the body each joint is on: the limbs below the humanoid map's shoulders and
-// hips. A skeleton that is not a humanoid is drawn in one colour.
-std::vector<int> bodySides(const Motion &motion)
-{
-    const Skeleton &skeleton = motion.skeleton();
-    std::vector<int> side(skeleton.jointCount(), 0);
-    const Result<HumanoidMap> map = HumanoidMap::detect(motion);
-    if (!map)
-        return side;
-    side[map->joint(StickJoint::LeftShoulder)] = side[map->joint(StickJoint::LeftHip)] = 1;
-    side[map->joint(StickJoint::RightShoulder)] = side[map->joint(StickJoint::RightHip)] = -1;
-    for (int j = 0; j < skeleton.jointCount(); ++j)
-        if (side[j] == 0 && skeleton.joint(j).parent >= 0)
-            side[j] = side[skeleton.joint(j).parent];
-    return side;
-}
 } // namespace
 
-SkeletonView::SkeletonView(QWidget *parent) : QWidget(parent)
+SkeletonView::SkeletonView(QWidget *parent) : SkeletonViewport(parent)
 {
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(200, 150);
@@ -47,7 +33,11 @@ SkeletonView::SkeletonView(QWidget *parent) : QWidget(parent)
 void SkeletonView::setMotion(std::shared_ptr<const Motion> motion)
 {
     m_motion = std::move(motion);
-    m_side = m_motion ? bodySides(*m_motion) : std::vector<int>();
+    m_side.clear();
+    if (m_motion) {
+        const Result<HumanoidMap> map = HumanoidMap::detect(*m_motion);
+        m_side = bodySides(m_motion->skeleton(), map ? &*map : nullptr);
+    }
     m_frame = 0;
     frameMotion();
 }
@@ -68,16 +58,8 @@ void SkeletonView::frameMotion()
         return;
     }
     // Bounds over a sample of frames: the whole path of the motion should be in view.
-    Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
-    const int step = std::max(1, m_motion->frameCount() / 60);
-    WorldPose pose;
-    for (int f = 0; f < m_motion->frameCount(); f += step) {
-        computeWorldPose(*m_motion, f, pose);
-        for (const Eigen::Vector3d &p : pose.positions) {
-            low = low.cwiseMin(p);
-            high = high.cwiseMax(p);
-        }
-    }
+    const Eigen::AlignedBox3d bounds = motionBounds(*m_motion, 60);
+    const Eigen::Vector3d low = bounds.min(), high = bounds.max();
     m_floor = low.y();
     m_target = 0.5 * (low + high);
     const double radius = std::max(1e-6, 0.5 * (high - low).norm());

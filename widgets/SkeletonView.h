@@ -1,9 +1,8 @@
 #pragma once
 
+#include "SkeletonViewport.h"
 #include "motion/ForwardKinematics.h"
 #include "motion/Motion.h"
-
-#include <QWidget>
 
 #include <memory>
 #include <optional>
@@ -14,27 +13,27 @@ namespace ms {
 // grid, with a shadow so that contacts read. Drawn with QPainter so it also works where there
 // is no OpenGL (the offscreen platform of the tests, remote desktops).
 // Mouse: left drag orbits, right or middle drag pans, wheel zooms; F frames the motion.
-class SkeletonView : public QWidget
+// The OpenGL viewport (GlSkeletonView) replaces it where a GL context can be had.
+class SkeletonView : public SkeletonViewport
 {
     Q_OBJECT
 public:
     explicit SkeletonView(QWidget *parent = nullptr);
 
     // The view keeps a shared reference; the motion must not change while shown.
-    void setMotion(std::shared_ptr<const Motion> motion);
-    const Motion *motion() const { return m_motion.get(); }
-    int frame() const { return m_frame; }
+    void setMotion(std::shared_ptr<const Motion> motion) override;
+    const Motion *motion() const override { return m_motion.get(); }
+    int frame() const override { return m_frame; }
 
-    double yaw() const { return m_yaw; }
-    double pitch() const { return m_pitch; }
-    // Where a world point lands in widget coordinates (for tests and overlays).
-    QPointF project(const Eigen::Vector3d &world) const;
+    double yaw() const override { return m_yaw; }
+    double pitch() const override { return m_pitch; }
+    QPointF project(const Eigen::Vector3d &world) const override;
 
     QSize sizeHint() const override { return {640, 480}; }
 
 public slots:
-    void setFrame(int frame);
-    void frameMotion();
+    void setFrame(int frame) override;
+    void frameMotion() override;
 
 protected:
     void paintEvent(QPaintEvent *event) override;

@@ -4,7 +4,8 @@
 #include "DatabaseBrowser.h"
 #include "MotionBeltDelegate.h"
 #include "MotionBeltWidget.h"
-#include "SkeletonView.h"
+#include "SkeletonViewFactory.h"
+#include "SkeletonViewport.h"
 #include "SketchCanvas.h"
 #include "StoryboardPanel.h"
 #include "analysis/MotionAnalysis.h"
@@ -66,14 +67,14 @@ MainWindow::MainWindow(QWidget *parent)
     auto *layout = new QVBoxLayout(central);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
-    m_view = new SkeletonView(central);
+    m_view = createSkeletonView(central);
     m_transport = new TransportBar(m_playback, central);
     layout->addWidget(m_view, 1);
     layout->addWidget(m_transport);
     setCentralWidget(central);
     m_info = new QLabel(this);
     statusBar()->addPermanentWidget(m_info);
-    connect(m_playback, &Playback::frameChanged, m_view, &SkeletonView::setFrame);
+    connect(m_playback, &Playback::frameChanged, m_view, &SkeletonViewport::setFrame);
 
     createDocks();
     createMenus();
@@ -284,7 +285,7 @@ void MainWindow::createMenus()
     playMenu->addAction(tr("Previous K&ey Pose"), QKeySequence(Qt::Key_BracketLeft), this,
                         [this] { stepKeyPose(-1); });
     playMenu->addAction(tr("&Frame All"), QKeySequence(Qt::Key_F), m_view,
-                        &SkeletonView::frameMotion);
+                        &SkeletonViewport::frameMotion);
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     int number = 1;

@@ -25,7 +25,7 @@ class MotionLibraryModel;
 class Playback;
 class SearchResultsModel;
 class SegmentsModel;
-class SkeletonView;
+class SkeletonViewport;
 class SketchSearch;
 class StoryboardPanel;
 class TransportBar;
@@ -77,7 +77,7 @@ public:
     const MotionDatabase *database() const { return m_database.get(); }
 
     Playback *playback() const { return m_playback; }
-    SkeletonView *view() const { return m_view; }
+    SkeletonViewport *view() const { return m_view; }
     MotionBeltWidget *motionBelt() const { return m_belt; }
     const Motion *motion() const { return m_motion.get(); }
     QMenu *viewMenu() const { return m_viewMenu; }
@@ -132,7 +132,7 @@ private:
     std::unique_ptr<ClipCache> m_clips; // the open database's clips, read once for composing
     std::map<int, int> m_chosen;        // per segment, the row of the result the user chose
     Playback *m_playback;
-    SkeletonView *m_view;
+    SkeletonViewport *m_view;
     MotionBeltWidget *m_belt;
     int m_beltGeneration = 0; // a newer clip supersedes a belt still being analysed
     TransportBar *m_transport;

@@ -1,0 +1,44 @@
+#pragma once
+
+#include "SketchComparison.h"
+
+#include <Eigen/Core>
+#include <QWidget>
+
+#include <memory>
+#include <optional>
+
+namespace ms {
+
+class Motion;
+
+// What the main window asks of a 3D view of a motion, whichever draws it: the OpenGL viewport
+// where a GL context can be had, the QPainter SkeletonView where not (SkeletonViewFactory
+// chooses). One frame of one motion, seen from an orbiting camera.
+class SkeletonViewport : public QWidget
+{
+    Q_OBJECT
+public:
+    using QWidget::QWidget;
+
+    // The view keeps a shared reference; the motion must not change while shown.
+    virtual void setMotion(std::shared_ptr<const Motion> motion) = 0;
+    virtual const Motion *motion() const = 0;
+    virtual int frame() const = 0;
+    // The camera's heading and elevation in degrees (each view documents its convention).
+    virtual double yaw() const = 0;
+    virtual double pitch() const = 0;
+    // Where a world point lands in widget coordinates (for tests and overlays).
+    virtual QPointF project(const Eigen::Vector3d &world) const = 0;
+
+    // Side by side with a keyframe sketch; views that cannot show it ignore it.
+    virtual bool supportsComparison() const { return false; }
+    virtual void setComparison(std::optional<SketchComparison> comparison) { (void)comparison; }
+
+public slots:
+    virtual void setFrame(int frame) = 0;
+    // Fits the whole motion in view.
+    virtual void frameMotion() = 0;
+};
+
+} // namespace ms
