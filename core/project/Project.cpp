@@ -133,13 +133,11 @@ void Project::relocateDatabase(const QString &newFolder)
 void Project::setCurrentSegment(int segment)
 {
     m_currentSegment = std::clamp(segment, 0, segmentCount() - 1);
-    touch();
 }
 
 void Project::setPlayheadFrame(int frame)
 {
     m_playheadFrame = std::max(0, frame);
-    touch();
 }
 
 void Project::markSaved(const QString &path)

@@ -45,7 +45,8 @@ struct ProjectSegment
 // Everything a .msproj holds (DESIGN.md, "Editing and generation"): the sketch, per segment
 // the chosen result and the last results, the node graph, the database and the UI state worth
 // reopening with. Paths are held absolute; ProjectFile makes them relative to the project file
-// where it can. Every change goes through a setter and bumps revision(), so the app can tell
+// where it can. Every change of content goes through a setter and bumps revision() (the UI
+// state does not), so the app can tell
 // when to autosave (ProjectRecovery) and whether closing loses anything (isModified()).
 class Project
 {
@@ -83,6 +84,8 @@ public:
     // catalog or Clip node file inside the old folder moves with it.
     void relocateDatabase(const QString &newFolder);
 
+    // Where the user was: saved with the project, but not a change of it (playback moves the
+    // playhead all the time; that must neither ask "save changes?" nor wake the autosave).
     int currentSegment() const { return m_currentSegment; }
     void setCurrentSegment(int segment);
     int playheadFrame() const { return m_playheadFrame; }
