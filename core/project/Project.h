@@ -46,8 +46,8 @@ struct ProjectSegment
 // the chosen result and the last results, the node graph, the database and the UI state worth
 // reopening with. Paths are held absolute; ProjectFile makes them relative to the project file
 // where it can. Every change of content goes through a setter and bumps revision() (the UI
-// state does not), so the app can tell
-// when to autosave (ProjectRecovery) and whether closing loses anything (isModified()).
+// state does not), so the app can tell when to autosave (ProjectRecovery) and whether closing
+// loses anything (isModified()).
 class Project
 {
 public:
