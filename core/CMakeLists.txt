@@ -67,6 +67,7 @@ add_library(motionsketch_core STATIC
     graph/MotionGraph.h graph/MotionGraph.cpp
     graph/GraphJson.h graph/GraphJson.cpp
     graph/AutoComposer.h graph/AutoComposer.cpp
+    graph/OutputSegments.h graph/OutputSegments.cpp
     i18n/Translations.h i18n/Translations.cpp
     project/Project.h project/Project.cpp
     project/ProjectFile.h project/ProjectFile.cpp

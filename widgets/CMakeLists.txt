@@ -8,6 +8,14 @@ add_library(motionsketch_widgets STATIC
     MotionBeltPainter.h MotionBeltPainter.cpp
     MotionBeltWidget.h MotionBeltWidget.cpp
     SketchCommands.h SketchCommands.cpp
+    GraphCommands.h GraphCommands.cpp
+    NodeItem.h NodeItem.cpp
+    EdgeItem.h EdgeItem.cpp
+    NodeEditor.h NodeEditor.cpp
+    NodeInspector.h NodeInspector.cpp
+    NodeEditorPanel.h NodeEditorPanel.cpp
+    TimelineTrack.h TimelineTrack.cpp
+    OutputTimeline.h OutputTimeline.cpp
     ClipListView.h ClipListView.cpp
     DatabaseBrowser.h DatabaseBrowser.cpp
 )

@@ -3,6 +3,8 @@
 #include <QCoreApplication>
 #include <QJsonArray>
 
+#include <algorithm>
+
 namespace ms {
 
 namespace {
@@ -41,8 +43,20 @@ std::optional<int> intField(const QJsonObject &o, const QString &key)
 
 QJsonObject GraphJson::write(const MotionGraph &graph)
 {
+    // In a canonical order (nodes by id, edges by the input they feed), not the order of the
+    // edits: a graph edited and then undone writes the same file it wrote before.
+    std::vector<const GraphNode *> sortedNodes;
+    for (const GraphNode &n : graph.nodes())
+        sortedNodes.push_back(&n);
+    std::sort(sortedNodes.begin(), sortedNodes.end(),
+              [](const GraphNode *a, const GraphNode *b) { return a->id < b->id; });
+    std::vector<GraphEdge> sortedEdges = graph.edges();
+    std::sort(sortedEdges.begin(), sortedEdges.end(), [](const GraphEdge &a, const GraphEdge &b) {
+        return std::pair(a.to, a.port) < std::pair(b.to, b.port);
+    });
     QJsonArray nodes, edges;
-    for (const GraphNode &n : graph.nodes()) {
+    for (const GraphNode *node : sortedNodes) {
+        const GraphNode &n = *node;
         QJsonObject parameters;
         for (auto it = n.parameters.begin(); it != n.parameters.end(); ++it)
             parameters.insert(it.key(), parameterToJson(it.value()));
@@ -52,7 +66,7 @@ QJsonObject GraphJson::write(const MotionGraph &graph)
                                  {u"y"_qs, n.position.y()},
                                  {u"parameters"_qs, parameters}});
     }
-    for (const GraphEdge &e : graph.edges())
+    for (const GraphEdge &e : sortedEdges)
         edges.append(QJsonObject{{u"from"_qs, e.from}, {u"to"_qs, e.to}, {u"port"_qs, e.port}});
     return {{u"format"_qs, u"motionsketch-graph"_qs},
             {u"version"_qs, 1},

@@ -1,0 +1,256 @@
+#include "GraphCommands.h"
+
+#include <QUndoStack>
+
+#include <algorithm>
+
+namespace ms {
+
+GraphCommand::GraphCommand(MotionGraph *graph, const QString &text) : m_graph(graph)
+{
+    setText(text);
+}
+
+Status GraphCommand::apply()
+{
+    Status status = doRedo();
+    m_applied = status.ok();
+    return status;
+}
+
+void GraphCommand::redo()
+{
+    if (m_applied) {
+        m_applied = false;
+        return;
+    }
+    // Redoing what was done before on the same graph: it cannot be refused again.
+    (void)doRedo();
+}
+
+void GraphCommand::undo()
+{
+    doUndo();
+}
+
+Status pushGraphCommand(QUndoStack *stack, std::unique_ptr<GraphCommand> command)
+{
+    Status status = command->apply();
+    if (!status)
+        return status;
+    stack->push(command.release());
+    return {};
+}
+
+QString nodeKindTitle(NodeKind kind)
+{
+    switch (kind) {
+    case NodeKind::Clip:
+        return GraphCommand::tr("Clip");
+    case NodeKind::Cut:
+        return GraphCommand::tr("Cut");
+    case NodeKind::Blend:
+        return GraphCommand::tr("Blend");
+    case NodeKind::Concatenate:
+        return GraphCommand::tr("Concatenate");
+    case NodeKind::Mirror:
+        return GraphCommand::tr("Mirror");
+    case NodeKind::Speed:
+        return GraphCommand::tr("Speed");
+    case NodeKind::Output:
+        return GraphCommand::tr("Output");
+    }
+    return {};
+}
+
+// ---- add and remove -----------------------------------------------------------------------
+
+// GraphCommand::tr, spelt out: lupdate does not give a subclass its base's
+// Q_DECLARE_TR_FUNCTIONS context, and would file these strings under the subclass.
+
+AddNodeCommand::AddNodeCommand(MotionGraph *graph, NodeKind kind, QPointF position,
+                               const QVariantMap &parameters)
+    : GraphCommand(graph, GraphCommand::tr("Add %1 node").arg(nodeKindTitle(kind))), m_kind(kind),
+      m_position(position), m_parameters(parameters)
+{
+}
+
+Status AddNodeCommand::doRedo()
+{
+    Result<int> id = graph().addNode(m_kind, m_position, m_parameters, m_id);
+    if (!id)
+        return Status::failure(id.error());
+    m_id = *id;
+    return {};
+}
+
+void AddNodeCommand::doUndo()
+{
+    (void)graph().removeNode(m_id);
+}
+
+RemoveItemsCommand::RemoveItemsCommand(MotionGraph *graph, const QList<int> &nodes,
+                                       const std::vector<GraphEdge> &edges)
+    : GraphCommand(graph, nodes.isEmpty() ? GraphCommand::tr("Delete connection")
+                                          : GraphCommand::tr("Delete nodes"))
+{
+    for (const int id : nodes)
+        if (const GraphNode *node = graph->node(id))
+            m_nodes.push_back(*node);
+    for (const GraphEdge &e : graph->edges()) {
+        const bool touches = nodes.contains(e.from) || nodes.contains(e.to);
+        if (touches || std::find(edges.begin(), edges.end(), e) != edges.end())
+            m_edges.push_back(e);
+    }
+    if (m_nodes.size() == 1)
+        setText(GraphCommand::tr("Delete %1 node").arg(nodeKindTitle(m_nodes.front().kind)));
+}
+
+Status RemoveItemsCommand::doRedo()
+{
+    for (const GraphEdge &e : m_edges)
+        (void)graph().disconnect(e);
+    for (const GraphNode &n : m_nodes)
+        if (Status status = graph().removeNode(n.id); !status)
+            return status;
+    return {};
+}
+
+void RemoveItemsCommand::doUndo()
+{
+    for (const GraphNode &n : m_nodes)
+        (void)graph().addNode(n.kind, n.position, n.parameters, n.id);
+    for (const GraphEdge &e : m_edges)
+        (void)graph().connect(e);
+}
+
+// ---- move ---------------------------------------------------------------------------------
+
+MoveNodesCommand::MoveNodesCommand(MotionGraph *graph, int drag, const QHash<int, QPointF> &to)
+    : GraphCommand(graph,
+                   to.size() == 1 ? GraphCommand::tr("Move node") : GraphCommand::tr("Move nodes")),
+      m_drag(drag), m_to(to)
+{
+    for (auto it = to.begin(); it != to.end(); ++it)
+        if (const GraphNode *node = graph->node(it.key()))
+            m_from.insert(it.key(), node->position);
+}
+
+bool MoveNodesCommand::mergeWith(const QUndoCommand *other)
+{
+    const auto *move = dynamic_cast<const MoveNodesCommand *>(other);
+    if (!move || move->m_drag != m_drag)
+        return false;
+    for (auto it = move->m_to.begin(); it != move->m_to.end(); ++it) {
+        if (!m_from.contains(it.key()))
+            m_from.insert(it.key(), move->m_from.value(it.key()));
+        m_to.insert(it.key(), it.value());
+    }
+    setText(m_to.size() == 1 ? GraphCommand::tr("Move node") : GraphCommand::tr("Move nodes"));
+    // A drag that came back to where it started is no step at all.
+    setObsolete(m_from == m_to);
+    return true;
+}
+
+Status MoveNodesCommand::doRedo()
+{
+    for (auto it = m_to.begin(); it != m_to.end(); ++it)
+        if (Status status = graph().setPosition(it.key(), it.value()); !status)
+            return status;
+    return {};
+}
+
+void MoveNodesCommand::doUndo()
+{
+    for (auto it = m_from.begin(); it != m_from.end(); ++it)
+        (void)graph().setPosition(it.key(), it.value());
+}
+
+// ---- parameters ---------------------------------------------------------------------------
+
+SetParameterCommand::SetParameterCommand(MotionGraph *graph, int node, const QString &name,
+                                         const QVariant &value, bool mergeable)
+    : GraphCommand(graph, GraphCommand::tr("Set %1").arg(name)), m_node(node), m_name(name),
+      m_value(value), m_mergeable(mergeable)
+{
+    if (const GraphNode *n = graph->node(node)) {
+        m_before = n->parameters;
+        setText(
+            GraphCommand::tr("Set %1 of %2 node %3").arg(name, nodeKindTitle(n->kind)).arg(node));
+    }
+    for (const GraphEdge &e : graph->edges())
+        if (e.to == node)
+            m_edgesBefore.push_back(e);
+}
+
+bool SetParameterCommand::mergeWith(const QUndoCommand *other)
+{
+    const auto *set = dynamic_cast<const SetParameterCommand *>(other);
+    if (!set || !m_mergeable || !set->m_mergeable || set->m_node != m_node || set->m_name != m_name)
+        return false;
+    m_value = set->m_value;
+    const GraphNode *node = graph().node(m_node);
+    setObsolete(node && node->parameters == m_before);
+    return true;
+}
+
+Status SetParameterCommand::doRedo()
+{
+    return graph().setParameter(m_node, m_name, m_value);
+}
+
+void SetParameterCommand::doUndo()
+{
+    // "inputs" first: it refits "blends", which then gets its own old value back.
+    if (m_before.contains(u"inputs"_qs))
+        (void)graph().setParameter(m_node, u"inputs"_qs, m_before.value(u"inputs"_qs));
+    for (auto it = m_before.begin(); it != m_before.end(); ++it)
+        (void)graph().setParameter(m_node, it.key(), it.value());
+    for (const GraphEdge &e : m_edgesBefore)
+        if (graph().edgeInto(e.to, e.port) != e)
+            (void)graph().connect(e);
+}
+
+// ---- edges --------------------------------------------------------------------------------
+
+ConnectCommand::ConnectCommand(MotionGraph *graph, const GraphEdge &edge)
+    : GraphCommand(graph, GraphCommand::tr("Connect nodes")), m_edge(edge)
+{
+    m_replaced = graph->edgeInto(edge.to, edge.port);
+    if (m_replaced == edge)
+        m_replaced.reset();
+}
+
+Status ConnectCommand::doRedo()
+{
+    if (m_replaced)
+        (void)graph().disconnect(*m_replaced);
+    Status status = graph().connect(m_edge);
+    if (!status && m_replaced)
+        (void)graph().connect(*m_replaced);
+    return status;
+}
+
+void ConnectCommand::doUndo()
+{
+    (void)graph().disconnect(m_edge);
+    if (m_replaced)
+        (void)graph().connect(*m_replaced);
+}
+
+DisconnectCommand::DisconnectCommand(MotionGraph *graph, const GraphEdge &edge)
+    : GraphCommand(graph, GraphCommand::tr("Disconnect nodes")), m_edge(edge)
+{
+}
+
+Status DisconnectCommand::doRedo()
+{
+    return graph().disconnect(m_edge);
+}
+
+void DisconnectCommand::doUndo()
+{
+    (void)graph().connect(m_edge);
+}
+
+} // namespace ms

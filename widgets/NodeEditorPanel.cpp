@@ -1,0 +1,90 @@
+#include "NodeEditorPanel.h"
+
+#include "NodeEditor.h"
+#include "NodeInspector.h"
+
+#include <QAction>
+#include <QLabel>
+#include <QSplitter>
+#include <QToolBar>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+namespace ms {
+
+NodeEditorPanel::NodeEditorPanel(QWidget *parent)
+    : QWidget(parent), m_editor(new NodeEditor), m_inspector(new NodeInspector),
+      m_palette(new QToolBar(this))
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    m_palette->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    m_palette->setIconSize(QSize(16, 16));
+    auto *label = new QLabel(tr("Add:"), m_palette);
+    label->setContentsMargins(6, 0, 4, 0);
+    m_palette->addWidget(label);
+    m_palette->addActions(m_editor->addNodeActions());
+    layout->addWidget(m_palette);
+
+    auto *splitter = new QSplitter(Qt::Horizontal, this);
+    splitter->addWidget(m_editor);
+    splitter->addWidget(m_inspector);
+    splitter->setStretchFactor(0, 1);
+    splitter->setStretchFactor(1, 0);
+    splitter->setSizes({700, 260});
+    splitter->setChildrenCollapsible(false);
+    layout->addWidget(splitter, 1);
+
+    m_inspector->setUndoStack(m_editor->undoStack());
+    connect(m_editor, &NodeEditor::currentNodeChanged, m_inspector, &NodeInspector::setNode);
+    connect(m_editor, &NodeEditor::statusMessage, this, &NodeEditorPanel::statusMessage);
+    connect(m_inspector, &NodeInspector::statusMessage, this, &NodeEditorPanel::statusMessage);
+    updateUndoActions();
+}
+
+void NodeEditorPanel::setGraph(MotionGraph *graph)
+{
+    m_inspector->setGraph(graph);
+    m_editor->setGraph(graph);
+}
+
+void NodeEditorPanel::setUndoStack(QUndoStack *stack)
+{
+    m_editor->setUndoStack(stack);
+    m_inspector->setUndoStack(m_editor->undoStack());
+    updateUndoActions();
+}
+
+// Undo and redo of the stack in use, at the palette's end.
+void NodeEditorPanel::updateUndoActions()
+{
+    for (QAction *action : std::as_const(m_stackActions)) {
+        m_palette->removeAction(action);
+        delete action;
+    }
+    m_stackActions.clear();
+    QUndoStack *stack = m_editor->undoStack();
+    m_stackActions << m_palette->addSeparator();
+    // Short names in the bar; what they would undo or redo is in their tooltips.
+    auto *undo = new QAction(QIcon::fromTheme(u"edit-undo"_qs), tr("Undo"), m_palette);
+    auto *redo = new QAction(QIcon::fromTheme(u"edit-redo"_qs), tr("Redo"), m_palette);
+    connect(undo, &QAction::triggered, stack, &QUndoStack::undo);
+    connect(redo, &QAction::triggered, stack, &QUndoStack::redo);
+    auto update = [undo, redo, stack] {
+        undo->setEnabled(stack->canUndo());
+        redo->setEnabled(stack->canRedo());
+        undo->setToolTip(tr("Undo %1").arg(stack->undoText()));
+        redo->setToolTip(tr("Redo %1").arg(stack->redoText()));
+    };
+    connect(stack, &QUndoStack::indexChanged, undo, update);
+    connect(stack, &QUndoStack::cleanChanged, undo, update);
+    update();
+    m_palette->addAction(undo);
+    m_palette->addAction(redo);
+    QAction *frame = m_palette->addAction(tr("Frame All"), m_editor, &NodeEditor::frameAll);
+    frame->setToolTip(tr("Show the whole graph (Home)"));
+    m_stackActions << undo << redo << frame;
+}
+
+} // namespace ms

@@ -1,0 +1,280 @@
+#include "NodeInspector.h"
+
+#include "GraphCommands.h"
+#include "NodeItem.h"
+
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QRegularExpression>
+#include <QSpinBox>
+#include <QToolButton>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include <limits>
+
+namespace ms {
+
+namespace {
+
+constexpr int kLargestFrame = 10'000'000;
+
+QString parameterLabel(NodeKind kind, const QString &name)
+{
+    if (name == u"path")
+        return NodeInspector::tr("Clip file");
+    if (name == u"take")
+        return NodeInspector::tr("Take");
+    if (name == u"in")
+        return NodeInspector::tr("In frame");
+    if (name == u"out")
+        return NodeInspector::tr("Out frame");
+    if (name == u"first")
+        return NodeInspector::tr("First frame");
+    if (name == u"last")
+        return NodeInspector::tr("Last frame");
+    if (name == u"frames" && kind == NodeKind::Blend)
+        return NodeInspector::tr("Blend length");
+    if (name == u"inputs")
+        return NodeInspector::tr("Inputs");
+    if (name == u"blends")
+        return NodeInspector::tr("Blend lengths");
+    if (name == u"factor")
+        return NodeInspector::tr("Speed factor");
+    return name;
+}
+
+QString listText(const QList<int> &values)
+{
+    QStringList parts;
+    for (const int v : values)
+        parts << QString::number(v);
+    return parts.join(u", "_qs);
+}
+
+} // namespace
+
+NodeInspector::NodeInspector(QWidget *parent)
+    : QWidget(parent), m_title(new QLabel(this)), m_subtitle(new QLabel(this)),
+      m_form(new QWidget(this)), m_layout(new QFormLayout(m_form)), m_problem(new QLabel(this)),
+      m_placeholder(new QLabel(tr("Select a node to edit its parameters."), this))
+{
+    auto *layout = new QVBoxLayout(this);
+    QFont title = m_title->font();
+    title.setBold(true);
+    title.setPointSizeF(title.pointSizeF() * 1.15);
+    m_title->setFont(title);
+    m_subtitle->setForegroundRole(QPalette::PlaceholderText);
+    m_subtitle->setWordWrap(true);
+    m_problem->setWordWrap(true);
+    m_problem->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    QPalette problem = m_problem->palette();
+    problem.setColor(QPalette::WindowText, QColor(217, 54, 51));
+    m_problem->setPalette(problem);
+    m_placeholder->setAlignment(Qt::AlignCenter);
+    m_placeholder->setWordWrap(true);
+    m_placeholder->setForegroundRole(QPalette::PlaceholderText);
+    m_layout->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    m_layout->setContentsMargins(0, 6, 0, 0);
+    layout->addWidget(m_title);
+    layout->addWidget(m_subtitle);
+    layout->addWidget(m_form);
+    layout->addWidget(m_problem);
+    layout->addWidget(m_placeholder, 1);
+    layout->addStretch();
+    rebuild();
+}
+
+void NodeInspector::setGraph(MotionGraph *graph)
+{
+    m_graph = graph;
+    m_node = -1;
+    rebuild();
+}
+
+void NodeInspector::setUndoStack(QUndoStack *stack)
+{
+    if (m_stack)
+        disconnect(m_stack, nullptr, this, nullptr);
+    m_stack = stack;
+    if (stack)
+        connect(stack, &QUndoStack::indexChanged, this, &NodeInspector::refresh);
+}
+
+void NodeInspector::setNode(int id)
+{
+    m_node = m_graph && m_graph->node(id) ? id : -1;
+    m_problem->clear();
+    rebuild();
+}
+
+QWidget *NodeInspector::makeField(const ParameterSpec &spec)
+{
+    const QString name = spec.name;
+    switch (spec.type) {
+    case ParameterType::Int: {
+        auto *box = new QSpinBox(m_form);
+        box->setRange(int(spec.minimum), kLargestFrame);
+        if (spec.minimum < 0)
+            box->setSpecialValueText(tr("last frame"));
+        box->setKeyboardTracking(false);
+        connect(box, &QSpinBox::valueChanged, this,
+                [this, name](int value) { edit(name, value, true); });
+        return box;
+    }
+    case ParameterType::Double: {
+        auto *box = new QDoubleSpinBox(m_form);
+        box->setRange(spec.minimum, 1000);
+        box->setDecimals(3);
+        box->setSingleStep(0.1);
+        box->setKeyboardTracking(false);
+        connect(box, &QDoubleSpinBox::valueChanged, this,
+                [this, name](double value) { edit(name, value, true); });
+        return box;
+    }
+    case ParameterType::String: {
+        auto *row = new QWidget(m_form);
+        auto *layout = new QHBoxLayout(row);
+        layout->setContentsMargins(0, 0, 0, 0);
+        auto *line = new QLineEdit(row);
+        line->setObjectName(name);
+        line->setPlaceholderText(tr("a motion file or database clip"));
+        connect(line, &QLineEdit::editingFinished, this, [this, name, line] {
+            const GraphNode *n = m_graph ? m_graph->node(m_node) : nullptr;
+            if (n && n->stringParameter(name) != line->text())
+                edit(name, line->text(), false);
+        });
+        auto *button = new QToolButton(row);
+        button->setText(tr("\u2026"));
+        button->setToolTip(tr("Choose a motion file"));
+        connect(button, &QToolButton::clicked, this, [this, name] { browse(name); });
+        layout->addWidget(line, 1);
+        layout->addWidget(button);
+        return row;
+    }
+    case ParameterType::IntList: {
+        auto *line = new QLineEdit(m_form);
+        line->setPlaceholderText(tr("frames per junction, e.g. 10, 12"));
+        connect(line, &QLineEdit::editingFinished, this, [this, name, line] {
+            QList<int> values;
+            const QStringList parts =
+                line->text().split(QRegularExpression(u"[,;\\s]+"_qs), Qt::SkipEmptyParts);
+            for (const QString &part : parts) {
+                bool ok = false;
+                values << part.toInt(&ok);
+                if (!ok) {
+                    m_problem->setText(tr("\"%1\" is not a whole number").arg(part));
+                    return;
+                }
+            }
+            const GraphNode *n = m_graph ? m_graph->node(m_node) : nullptr;
+            if (n && values != n->intListParameter(name))
+                edit(name, QVariant::fromValue(values), false);
+        });
+        return line;
+    }
+    }
+    return nullptr;
+}
+
+void NodeInspector::rebuild()
+{
+    while (m_layout->rowCount() > 0)
+        m_layout->removeRow(0);
+    m_fields.clear();
+    const GraphNode *n = m_graph ? m_graph->node(m_node) : nullptr;
+    m_placeholder->setVisible(!n);
+    m_title->setVisible(n);
+    m_subtitle->setVisible(n);
+    m_form->setVisible(n);
+    if (!n)
+        return;
+    m_kind = n->kind;
+    m_title->setText(tr("%1 node #%2").arg(nodeKindTitle(n->kind)).arg(n->id));
+    const QColor colour = nodeKindColour(n->kind);
+    m_title->setStyleSheet(u"border-left: 4px solid %1; padding-left: 6px;"_qs.arg(colour.name()));
+    for (const ParameterSpec &spec : parameterSpecs(n->kind)) {
+        QWidget *field = makeField(spec);
+        m_fields.insert(spec.name, field);
+        m_layout->addRow(parameterLabel(n->kind, spec.name), field);
+    }
+    if (parameterSpecs(n->kind).empty())
+        m_layout->addRow(new QLabel(tr("This node has no parameters."), m_form));
+    refresh();
+}
+
+void NodeInspector::refresh()
+{
+    const GraphNode *n = m_graph ? m_graph->node(m_node) : nullptr;
+    if (!n || n->kind != m_kind) {
+        if (m_node >= 0 || !m_fields.isEmpty())
+            setNode(n ? m_node : -1);
+        return;
+    }
+    for (auto it = m_fields.begin(); it != m_fields.end(); ++it) {
+        const QSignalBlocker blocker(*it);
+        const QVariant value = n->parameters.value(it.key());
+        if (auto *box = qobject_cast<QSpinBox *>(*it))
+            box->setValue(value.toInt());
+        else if (auto *real = qobject_cast<QDoubleSpinBox *>(*it))
+            real->setValue(value.toDouble());
+        else if (auto *line = qobject_cast<QLineEdit *>(*it))
+            line->setText(listText(value.value<QList<int>>()));
+        else if (auto *path = (*it)->findChild<QLineEdit *>(it.key()))
+            path->setText(value.toString());
+    }
+    const GraphEvaluation result = m_graph->evaluate(m_node);
+    if (result.ok()) {
+        const Motion &motion = result.result->motion;
+        m_subtitle->setText(tr("Makes %1 frames (%2 s at %3 fps)")
+                                .arg(motion.frameCount())
+                                .arg(motion.frameCount() / std::max(1.0, motion.fps()), 0, 'f', 2)
+                                .arg(motion.fps()));
+        if (!m_problem->text().startsWith(tr("Refused: ")))
+            m_problem->clear();
+    } else {
+        m_subtitle->setText(result.errorNode == m_node
+                                ? tr("Does not evaluate")
+                                : tr("Waits on node %1").arg(result.errorNode));
+        m_problem->setText(result.error);
+    }
+}
+
+void NodeInspector::edit(const QString &name, const QVariant &value, bool mergeable)
+{
+    if (!m_graph || !m_stack || !m_graph->node(m_node))
+        return;
+    m_problem->clear();
+    if (Status status = pushGraphCommand(m_stack, std::make_unique<SetParameterCommand>(
+                                                      m_graph, m_node, name, value, mergeable));
+        !status) {
+        m_problem->setText(tr("Refused: %1").arg(status.error()));
+        emit statusMessage(status.error());
+        refresh();
+    }
+}
+
+void NodeInspector::browse(const QString &name)
+{
+    const GraphNode *n = m_graph ? m_graph->node(m_node) : nullptr;
+    if (!n)
+        return;
+    const QDir base(m_baseFolder.isEmpty() ? QDir::homePath() : m_baseFolder);
+    const QString current = n->stringParameter(name);
+    const QString chosen = QFileDialog::getOpenFileName(
+        this, tr("Choose a Motion Clip"),
+        current.isEmpty() ? base.path() : base.absoluteFilePath(current),
+        tr("Motion files (*.bvh *.amc *.fbx *.glb *.gltf *.dae);;All files (*)"));
+    if (chosen.isEmpty())
+        return;
+    const QString relative = base.relativeFilePath(chosen);
+    edit(name, !m_baseFolder.isEmpty() && !relative.startsWith(u"../"_qs) ? relative : chosen,
+         false);
+}
+
+} // namespace ms

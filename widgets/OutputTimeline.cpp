@@ -1,0 +1,218 @@
+#include "OutputTimeline.h"
+
+#include "GraphCommands.h"
+#include "MotionBeltWidget.h"
+#include "NodeItem.h"
+#include "TimelineTrack.h"
+#include "analysis/MotionAnalysis.h"
+
+#include <QEvent>
+#include <QFileInfo>
+#include <QLabel>
+#include <QPainter>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include <atomic>
+
+namespace ms {
+
+namespace {
+
+std::atomic<int> g_outputs = 0;
+
+// Drawn over the belt's poses, letting the mouse through to the belt: a line where each clip
+// starts and a hatched tint over each blend.
+class BeltMarks : public QWidget
+{
+public:
+    BeltMarks(MotionBeltWidget *belt, const TimelineTrack *track)
+        : QWidget(belt), m_belt(belt), m_track(track)
+    {
+        setAttribute(Qt::WA_TransparentForMouseEvents);
+        setAttribute(Qt::WA_NoSystemBackground);
+    }
+
+protected:
+    void paintEvent(QPaintEvent *) override
+    {
+        if (m_belt->frameCount() == 0)
+            return;
+        QPainter painter(this);
+        const QRect strip = m_belt->stripRect();
+        const double half = 0.5 * m_belt->pixelsPerFrame();
+        auto x = [&](double frame) { return m_belt->xForFrame(frame) - half; };
+        QColor tint = nodeKindColour(NodeKind::Blend);
+        tint.setAlphaF(0.18);
+        QColor hatch = tint;
+        hatch.setAlphaF(0.45);
+        for (const OutputBlend &b : m_track->segments().blends) {
+            const QRectF r(QPointF(x(b.start), strip.top()),
+                           QPointF(x(b.start + b.length), strip.bottom() + 1.0));
+            painter.fillRect(r, tint);
+            painter.fillRect(r, QBrush(hatch, Qt::BDiagPattern));
+        }
+        const QColor line = nodeKindColour(NodeKind::Clip).darker(120);
+        for (const OutputSegment &s : m_track->segments().segments) {
+            if (s.start <= 0)
+                continue;
+            const double at = std::round(x(s.start)) + 0.5;
+            painter.setPen(QPen(line, 2));
+            painter.drawLine(QPointF(at, m_belt->rulerRect().top()), QPointF(at, strip.bottom()));
+        }
+    }
+
+private:
+    MotionBeltWidget *m_belt;
+    const TimelineTrack *m_track;
+};
+
+QString clipLabel(const MotionGraph &graph, const OutputSegment &segment)
+{
+    const GraphNode *clip = graph.node(segment.clipNode);
+    const QString path = clip ? clip->stringParameter(u"path"_qs) : QString();
+    return OutputTimeline::tr("%1  #%2")
+        .arg(path.isEmpty() ? OutputTimeline::tr("clip") : QFileInfo(path).completeBaseName())
+        .arg(segment.clipNode);
+}
+
+} // namespace
+
+OutputTimeline::OutputTimeline(QWidget *parent)
+    : QWidget(parent), m_header(new QLabel(this)), m_belt(new MotionBeltWidget(this))
+{
+    m_track = new TimelineTrack(m_belt, this);
+    m_marks = new BeltMarks(m_belt, m_track);
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    m_header->setContentsMargins(8, 3, 8, 3);
+    m_header->setForegroundRole(QPalette::PlaceholderText);
+    layout->addWidget(m_header);
+    layout->addWidget(m_track);
+    layout->addWidget(m_belt, 1);
+    m_belt->installEventFilter(this);
+    connect(m_belt, &MotionBeltWidget::frameRequested, this, &OutputTimeline::frameRequested);
+    connect(m_track, &TimelineTrack::frameRequested, this, [this](int frame) {
+        m_belt->setPlayhead(frame);
+        m_track->update();
+        emit frameRequested(m_belt->playhead());
+    });
+    connect(m_track, &TimelineTrack::trimRequested, this, &OutputTimeline::trim);
+    refresh();
+}
+
+void OutputTimeline::setGraph(MotionGraph *graph)
+{
+    m_graph = graph;
+    refresh();
+}
+
+void OutputTimeline::setUndoStack(QUndoStack *stack)
+{
+    if (m_stack)
+        disconnect(m_stack, nullptr, this, nullptr);
+    m_stack = stack;
+    if (stack)
+        connect(stack, &QUndoStack::indexChanged, this, &OutputTimeline::refresh);
+}
+
+const OutputSegments &OutputTimeline::segments() const
+{
+    return m_track->segments();
+}
+
+int OutputTimeline::playhead() const
+{
+    return m_belt->playhead();
+}
+
+double OutputTimeline::boundaryX(int frame) const
+{
+    return m_belt->xForFrame(frame) - 0.5 * m_belt->pixelsPerFrame() + m_belt->x();
+}
+
+void OutputTimeline::setPlayhead(int frame)
+{
+    m_belt->setPlayhead(frame);
+    m_track->update();
+}
+
+void OutputTimeline::refresh()
+{
+    GraphEvaluation result;
+    std::optional<OutputSegments> segments;
+    if (m_graph) {
+        result = m_graph->evaluate();
+        if (result.ok())
+            segments = outputSegments(*m_graph);
+    }
+    QStringList labels;
+    if (segments)
+        for (const OutputSegment &s : segments->segments)
+            labels << clipLabel(*m_graph, s);
+    m_track->setSegments(segments.value_or(OutputSegments{}), labels);
+    if (result.result == m_composed) {
+        m_marks->update();
+        return;
+    }
+    // A new output: its key poses for the belt (the analysis finds them as it does for a
+    // database clip); a motion that is no body still shows its frames.
+    m_composed = result.result;
+    MotionBelt belt;
+    if (m_composed) {
+        const Motion &motion = m_composed->motion;
+        if (Result<MotionSummary> summary = analyseMotion(motion))
+            belt = MotionBelt::fromSummary(*summary);
+        belt.frameCount = motion.frameCount();
+        belt.fps = motion.fps();
+        m_header->setText(tr("Output: %1 frames, %2 s \u00b7 clips: %3 \u00b7 blends: %4")
+                              .arg(motion.frameCount())
+                              .arg(motion.frameCount() / std::max(1.0, motion.fps()), 0, 'f', 1)
+                              .arg(m_composed->clipStarts.size())
+                              .arg(m_composed->transitions.size()));
+    } else {
+        m_header->setText(m_graph ? tr("No output: %1").arg(result.error) : tr("No motion graph"));
+    }
+    m_belt->setBelt(belt, u"#output-%1"_qs.arg(++g_outputs));
+    m_marks->update();
+    emit outputChanged();
+}
+
+void OutputTimeline::trim(const TrimTarget &target, int value)
+{
+    const GraphNode *node = m_graph ? m_graph->node(target.node) : nullptr;
+    if (!node)
+        return;
+    QVariant parameter = value;
+    if (target.index >= 0) {
+        QList<int> list = node->intListParameter(target.parameter);
+        if (target.index >= list.size())
+            return;
+        list[target.index] = value;
+        parameter = QVariant::fromValue(list);
+    }
+    if (!m_stack) {
+        emit trimRequested(target.node, target.parameter, parameter);
+        return;
+    }
+    if (Status status =
+            pushGraphCommand(m_stack, std::make_unique<SetParameterCommand>(
+                                          m_graph, target.node, target.parameter, parameter));
+        !status)
+        emit statusMessage(status.error());
+}
+
+bool OutputTimeline::eventFilter(QObject *watched, QEvent *event)
+{
+    // The lanes follow the belt's zoom and scroll: whenever it repaints, so do they.
+    if (watched == m_belt) {
+        if (event->type() == QEvent::Resize)
+            m_marks->setGeometry(m_belt->rect());
+        else if (event->type() == QEvent::Paint)
+            m_track->update();
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+} // namespace ms
