@@ -108,12 +108,15 @@ void TestSearch::prunedSearchEqualsExhaustive_data()
     QTest::addColumn<int>("keyframes");
     QTest::addColumn<int>("hypotheses");
     QTest::addColumn<int>("kernel");
+    QTest::addColumn<bool>("cheapSkips"); // skips priced near the distances, passing costs
     for (int kernel : {0, 1})
         for (int keyframes : {1, 3, 6})
             for (int hypotheses : {1, 3})
-                QTest::addRow("%d keyframes, %d hypotheses, %s", keyframes, hypotheses,
-                              FeatureDistance::kernelName(FeatureDistance::Kernel(kernel)))
-                    << keyframes << hypotheses << kernel;
+                for (bool cheapSkips : {false, true})
+                    QTest::addRow("%d keyframes, %d hypotheses, %s%s", keyframes, hypotheses,
+                                  FeatureDistance::kernelName(FeatureDistance::Kernel(kernel)),
+                                  cheapSkips ? ", cheap skips" : "")
+                        << keyframes << hypotheses << kernel << cheapSkips;
 }
 
 void TestSearch::prunedSearchEqualsExhaustive()
@@ -123,6 +126,7 @@ void TestSearch::prunedSearchEqualsExhaustive()
     QFETCH(int, keyframes);
     QFETCH(int, hypotheses);
     QFETCH(int, kernel);
+    QFETCH(bool, cheapSkips);
     if (FeatureDistance::Kernel(kernel) != FeatureDistance::Kernel::Portable &&
         FeatureDistance::bestKernel() != FeatureDistance::Kernel(kernel))
         QSKIP("this CPU lacks the kernel's instruction set");
@@ -142,6 +146,10 @@ void TestSearch::prunedSearchEqualsExhaustive()
     options.top = 25;
     options.kernel = FeatureDistance::Kernel(kernel);
     options.exclude = {u"m5.bvh"_qs};
+    if (cheapSkips) {
+        options.costs.skipQuery = 0.3;
+        options.costs.skipKeyframe = 0.05;
+    }
     const std::vector<SearchResult> found = SearchEngine::search(db, q, options);
 
     const Matcher matcher(q, db.normalizer(), options.costs, options.kernel);

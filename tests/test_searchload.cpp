@@ -66,8 +66,8 @@ void TestSearchLoad::thousandSearchesWithCancellations()
     QRandomGenerator rng(42);
     double warm = -1;
     int completed = 0, cancelled = 0;
-    // Half of them straight through the engine, a third of those cancelled from another
-    // thread after a random moment.
+    // Half of them straight through the engine, a sixth of those cancelled from within and
+    // another sixth from another thread.
     for (int i = 0; i < 500; ++i) {
         if (i == 100)
             warm = residentMegabytes();
@@ -77,7 +77,17 @@ void TestSearchLoad::thousandSearchesWithCancellations()
         options.spansPerMotion = 1 + int(rng.bounded(2));
         std::atomic<bool> stop{false};
         std::thread canceller;
-        if (i % 3 == 0) {
+        std::atomic<int> scored{0};
+        if (i % 6 == 0) {
+            // Cancelled for certain, from inside the search, after a random number of motions.
+            const int after = 1 + int(rng.bounded(50000));
+            options.accept = [&scored, &stop, after](const DatabaseMotion &) {
+                if (++scored == after)
+                    stop = true;
+                return true;
+            };
+        } else if (i % 3 == 0) {
+            // Cancelled from another thread at a random moment, perhaps after it ended.
             const int delay = int(rng.bounded(8000));
             canceller = std::thread([&stop, delay] {
                 std::this_thread::sleep_for(std::chrono::microseconds(delay));
@@ -126,7 +136,7 @@ void TestSearchLoad::thousandSearchesWithCancellations()
     qInfo("%d searches completed, %d cancelled mid-search, 500 live in 100 bursts; resident "
           "memory %.1f MB after 100 searches, %.1f MB at the end",
           completed, cancelled, warm, end);
-    QVERIFY(completed > 250 && cancelled > 20);
+    QVERIFY(completed >= 333 && cancelled >= 84); // every sixth is cancelled for certain
 #if defined(__SANITIZE_ADDRESS__)
     // AddressSanitizer keeps freed memory in quarantine (256 MB by default): resident memory
     // says nothing there, LeakSanitizer at exit does.

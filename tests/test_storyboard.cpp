@@ -93,7 +93,8 @@ void TestStoryboard::dragMovesAKeyframeInTime()
     // With Shift, no snapping.
     drag(t, t->cardRect(1).center(), QPointF(t->xForTime(0.83), from.y()), Qt::ShiftModifier);
     QVERIFY(std::abs(panel.sketch().keyframes[1].time - 0.83) < 0.02);
-    QVERIFY(std::abs(std::fmod(panel.sketch().keyframes[1].time, 0.05)) > 1e-6);
+    const double steps = panel.sketch().keyframes[1].time / 0.05;
+    QVERIFY(std::abs(steps - std::round(steps)) > 1e-6); // not on the snapping grid
 }
 
 void TestStoryboard::dragPastANeighbourReorders()

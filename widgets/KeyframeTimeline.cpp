@@ -214,7 +214,8 @@ void KeyframeTimeline::paintEvent(QPaintEvent *)
             }
             painter.restore();
         }
-        painter.setPen(current ? pal.color(QPalette::Highlight) : pal.color(QPalette::Text));
+        // Cards are paper whatever the theme: their number in the ink's colour.
+        painter.setPen(current ? pal.color(QPalette::Highlight) : QColor(60, 60, 60));
         painter.drawText(card.adjusted(0, 0, 0, -1), Qt::AlignHCenter | Qt::AlignBottom,
                          QString::number(k + 1));
     }

@@ -1,7 +1,5 @@
 #include "search/Matcher.h"
 
-#include <Eigen/Core>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -160,6 +158,10 @@ Match Matcher::matchDistances(const float *d, size_t stride, const int *frames, 
         return result;
     }
     const bool prune = m_costs.ordered && pruneAbove < std::numeric_limits<double>::infinity();
+    // A motion is left only when its bound is above the K-th cost by more than float rounding
+    // (the bounds add and subtract the passing costs in another order than the DP): one that
+    // ties the K-th may still rank before it by index.
+    const double limit = pruneAbove + 1e-5 * (1 + std::abs(pruneAbove));
     const float skipQuery = float(m_costs.skipQuery);
     if (prune) {
         // First the cheapest bound: each query keyframe at its nearest motion keyframe, or
@@ -168,7 +170,7 @@ Match Matcher::matchDistances(const float *d, size_t stride, const int *frames, 
         for (int i = 0; i < m; ++i) {
             nearest += std::min(skipQuery, minimum(d + size_t(i) * stride, n));
         }
-        if (nearest >= pruneAbove) {
+        if (nearest > limit) {
             result.cost = nearest;
             result.pruned = true;
             return result;
@@ -186,7 +188,7 @@ Match Matcher::matchDistances(const float *d, size_t stride, const int *frames, 
         for (int i = 0; i < m; ++i) {
             bound = std::min(bound + skipQuery, timelessRow(i, d + size_t(i) * stride, n,
                                                             work.prefix.data(), work.cost.data()));
-            if (bound >= pruneAbove) {
+            if (bound > limit) {
                 result.cost = bound;
                 result.pruned = true;
                 return result;
