@@ -394,6 +394,7 @@ void TestGlView::sideBySideSeesThePoseAsTheSketchWasRead()
             error += (a[i] / std::sqrt(sa) - b[i] / std::sqrt(sb)).norm();
         return error / double(a.size());
     };
+    viewport.grab().save(QDir::temp().filePath(u"test_glview_side_by_side.png"_qs));
     const double error = shapeError(*view);
     QVERIFY2(error < 0.02, qPrintable(QString::number(error)));
     QCOMPARE(

@@ -432,7 +432,9 @@ void GlSkeletonView::drawFloor(const Eigen::Matrix4f &viewProjection)
     // simply cover it.
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // Colour blends, alpha stays opaque: the widget is composited into the window by its
+    // alpha, and a translucent floor would let the window show through.
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     m_quadVao.bind();
     if (m_showGrid) {
         m_grid.bind();
