@@ -92,3 +92,7 @@ add_test(NAME translations_complete COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/c
     ${_Qt6_LINGUIST_TOOLS_DIR}/GenerateLUpdateProject.cmake ${PROJECT_SOURCE_DIR}/translations)
 set_tests_properties(translations_complete PROPERTIES TIMEOUT 60
     ENVIRONMENT "CMAKE=${CMAKE_COMMAND}")
+# The window's language switch is tested on the translations the app embeds.
+qt_add_resources(test_mainwindow test_mainwindow_translations PREFIX /i18n
+    BASE ${CMAKE_BINARY_DIR}/app FILES ${MOTIONSKETCH_QM_FILES})
+add_dependencies(test_mainwindow motionsketch_lrelease)

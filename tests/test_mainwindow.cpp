@@ -16,6 +16,7 @@
 #include "gui/SettingsDialog.h"
 #include "gui/ShortcutsDialog.h"
 #include "gui/SketchSearch.h"
+#include "i18n/Translations.h"
 #include "io/BvhWriter.h"
 #include "io/MotionFile.h"
 #include "models/ClipFilterModel.h"
@@ -26,6 +27,7 @@
 #include "models/SegmentsModel.h"
 #include "playback/Playback.h"
 
+#include <QAbstractButton>
 #include <QApplication>
 #include <QComboBox>
 #include <QDockWidget>
@@ -35,6 +37,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
+#include <QMenuBar>
 #include <QMimeData>
 #include <QSettings>
 #include <QSignalSpy>
@@ -65,6 +68,7 @@ private slots:
     void settingsPersistAndApply();
     void welcomeSearchesTheSampleOverTheDemo();
     void generateComposesAndExports();
+    void languageSwitchesAtOnce();
 
 private:
     // A small Bandai library (every punch, some walks, runs and waves), or empty without data.
@@ -626,6 +630,57 @@ void TestMainWindow::generateComposesAndExports()
     const Result<Motion> back = MotionFile::loadFirst(path);
     QVERIFY2(back.ok(), qPrintable(back.error()));
     QCOMPARE(back->frameCount(), window.motion()->frameCount());
+}
+
+// Settings ▸ Language: the open window speaks Japanese at once (menus with their accelerators,
+// dock titles, panel buttons, tool tips, Qt's own texts) and English again after.
+void TestMainWindow::languageSwitchesAtOnce()
+{
+    MainWindow window;
+    window.show();
+    auto menuTitles = [&window] {
+        QStringList titles;
+        for (QAction *menu : window.menuBar()->actions())
+            titles << menu->text();
+        return titles;
+    };
+    auto dockTitle = [&window](const QString &name) {
+        return window.findChild<QDockWidget *>(name)->windowTitle();
+    };
+    auto hasButton = [&window](const QString &text) {
+        for (QAbstractButton *button : window.findChildren<QAbstractButton *>())
+            if (button->text() == text)
+                return true;
+        return false;
+    };
+    QCOMPARE(menuTitles().constFirst(), u"&File"_qs);
+    {
+        SettingsDialog dialog(&window);
+        QCOMPARE(dialog.languageField()->currentData().toString(), QString());
+        dialog.languageField()->setCurrentIndex(dialog.languageField()->findData(u"ja"_qs));
+        QCOMPARE(dialog.languageField()->currentText(), u"日本語"_qs);
+        dialog.accept();
+    }
+    QCOMPARE(AppSettings::language(), u"ja"_qs);
+    Translations::apply(AppSettings::language()); // what showSettings() does after accept
+    QCoreApplication::processEvents();            // LanguageChange is posted
+    QCOMPARE(menuTitles().constFirst(), u"ファイル(&F)"_qs);
+    QVERIFY(menuTitles().contains(u"ストーリーボード(&S)"_qs));
+    QCOMPARE(dockTitle(u"storyboard"_qs), u"ストーリーボード"_qs);
+    QCOMPARE(dockTitle(u"database"_qs), u"データベース"_qs);
+    QVERIFY(hasButton(u"複製"_qs));
+    QCOMPARE(window.browser()->filterField()->placeholderText(), u"クリップを絞り込み"_qs);
+    QCOMPARE(QLocale().language(), QLocale::Japanese);
+    // Qt's own strings come from qtbase_ja (Debian's qt6-translations-l10n).
+    QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), u"キャンセル"_qs);
+
+    Translations::apply(u"en"_qs);
+    QCoreApplication::processEvents();
+    QCOMPARE(menuTitles().constFirst(), u"&File"_qs);
+    QCOMPARE(dockTitle(u"storyboard"_qs), u"Storyboard"_qs);
+    QVERIFY(hasButton(u"Duplicate"_qs));
+    QCOMPARE(QLocale().language(), QLocale::English);
+    AppSettings::setLanguage(QString());
 }
 
 QTEST_MAIN(TestMainWindow)

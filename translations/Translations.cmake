@@ -53,6 +53,8 @@ foreach(target motionsketch motionsketch-cli)
         FILES ${MOTIONSKETCH_QM_FILES})
 endforeach()
 add_dependencies(motionsketch-cli motionsketch_lrelease)
+# For tests that switch languages (test_mainwindow).
+set(MOTIONSKETCH_QM_FILES ${MOTIONSKETCH_QM_FILES} CACHE INTERNAL "the compiled translations")
 
 # The lupdate project of the Japanese file, read by the completeness check.
 set(MOTIONSKETCH_LUPDATE_PROJECT ${CMAKE_CURRENT_BINARY_DIR}/.lupdate/motionsketch_project.cmake

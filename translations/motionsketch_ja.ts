@@ -1455,6 +1455,13 @@
     </message>
 </context>
 <context>
+    <name>ms::CompositionDocks</name>
+    <message>
+        <source>There is no composed motion to export</source>
+        <translation>書き出せる合成モーションがありません</translation>
+    </message>
+</context>
+<context>
     <name>ms::DatabaseBrowser</name>
     <message>
         <source>Every clip of the database; choose one to preview it, drag a key pose into the storyboard to search for it</source>
@@ -2680,6 +2687,10 @@ cost %4 · frames %5</source>
     <message>
         <source>Start a new segment at this keyframe: each segment is searched on its own (walk… then punch)</source>
         <translation>このキーフレームから新しいセグメントを始めます。セグメントはそれぞれ別に検索されます (歩く… それからパンチ)</translation>
+    </message>
+    <message>
+        <source>Move keyframe in time</source>
+        <translation>キーフレームのタイミングを移動</translation>
     </message>
 </context>
 <context>

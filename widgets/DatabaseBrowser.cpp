@@ -6,6 +6,7 @@
 #include "models/MotionLibraryModel.h"
 
 #include <QComboBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -22,19 +23,14 @@ DatabaseBrowser::DatabaseBrowser(MotionLibraryModel *library, QWidget *parent)
     m_proxy->setSourceModel(library);
     m_proxy->setFilterColumns(MotionLibraryModel::Name, MotionLibraryModel::Label);
     m_view->setModel(m_proxy);
-    m_view->setToolTip(tr("Every clip of the database; choose one to preview it, drag a key "
-                          "pose into the storyboard to search for it"));
-    m_filter->setPlaceholderText(tr("Filter clips"));
     m_filter->setClearButtonEnabled(true);
-    m_filter->setToolTip(tr("Clips whose name or label contains every word typed"));
     for (int c : {MotionLibraryModel::Name, MotionLibraryModel::Label, MotionLibraryModel::Duration,
                   MotionLibraryModel::Frames, MotionLibraryModel::Fps, MotionLibraryModel::Path})
         m_sortKey->addItem(library->headerData(c, Qt::Horizontal).toString(), c);
-    m_sortKey->setToolTip(tr("Sort the clips by"));
     m_order->setCheckable(true);
     m_order->setAutoRaise(true);
     m_order->setText(QStringLiteral("↑"));
-    m_order->setToolTip(tr("Ascending or descending"));
+    retranslateUi();
 
     auto *bar = new QHBoxLayout;
     bar->addWidget(m_filter, 1);
@@ -65,6 +61,29 @@ DatabaseBrowser::DatabaseBrowser(MotionLibraryModel *library, QWidget *parent)
     connect(m_proxy, &QAbstractItemModel::rowsRemoved, this, &DatabaseBrowser::updateCount);
     resort();
     updateCount();
+}
+
+void DatabaseBrowser::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange) {
+        retranslateUi();
+        updateCount();
+    }
+    QWidget::changeEvent(event);
+}
+
+void DatabaseBrowser::retranslateUi()
+{
+    m_view->setToolTip(tr("Every clip of the database; choose one to preview it, drag a key "
+                          "pose into the storyboard to search for it"));
+    m_filter->setPlaceholderText(tr("Filter clips"));
+    m_filter->setToolTip(tr("Clips whose name or label contains every word typed"));
+    // The sort keys are the library's column titles (MotionLibraryModel translates them).
+    for (int i = 0; i < m_sortKey->count(); ++i)
+        m_sortKey->setItemText(
+            i, m_library->headerData(m_sortKey->itemData(i).toInt(), Qt::Horizontal).toString());
+    m_sortKey->setToolTip(tr("Sort the clips by"));
+    m_order->setToolTip(tr("Ascending or descending"));
 }
 
 void DatabaseBrowser::sortBy(int column, Qt::SortOrder order)

@@ -35,7 +35,11 @@ signals:
     void clipChosen(int motion);
     void poseRequested(const ms::FrameReference &frame);
 
+protected:
+    void changeEvent(QEvent *event) override; // LanguageChange: retranslateUi()
+
 private:
+    void retranslateUi();
     void updateCount();
 
     MotionLibraryModel *m_library;

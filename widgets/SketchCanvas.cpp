@@ -4,6 +4,7 @@
 
 #include <QAction>
 #include <QActionGroup>
+#include <QEvent>
 #include <QGraphicsItem>
 #include <QGraphicsScene>
 #include <QMouseEvent>
@@ -215,19 +216,17 @@ SketchCanvas::SketchCanvas(QWidget *parent)
     setFocusPolicy(Qt::StrongFocus);
     viewport()->setCursor(Qt::CrossCursor);
 
-    auto makeAction = [this](const QString &text, Qt::Key key, const QString &tip) {
-        auto *action = new QAction(text, this);
+    // The actions' texts are set by retranslateUi(), again on a change of language.
+    auto makeAction = [this](Qt::Key key) {
+        auto *action = new QAction(this);
         action->setShortcut(key);
         action->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-        action->setToolTip(tip);
         addAction(action);
         return action;
     };
-    m_drawAction = makeAction(tr("Draw"), Qt::Key_B, tr("Draw strokes"));
-    m_eraseAction = makeAction(tr("Erase"), Qt::Key_E,
-                               tr("Erase the stroke under the cursor (also: right button)"));
-    m_jointsAction =
-        makeAction(tr("Adjust joints"), Qt::Key_J, tr("Drag a recognised joint into place"));
+    m_drawAction = makeAction(Qt::Key_B);
+    m_eraseAction = makeAction(Qt::Key_E);
+    m_jointsAction = makeAction(Qt::Key_J);
     auto *tools = new QActionGroup(this);
     for (auto [action, tool] :
          {std::pair{m_drawAction, Tool::Draw}, std::pair{m_eraseAction, Tool::Erase},
@@ -237,18 +236,41 @@ SketchCanvas::SketchCanvas(QWidget *parent)
         connect(action, &QAction::triggered, this, [this, t = tool] { setTool(t); });
     }
     m_drawAction->setChecked(true);
-    m_leftPenAction = makeAction(
-        tr("Left-limb pen"), Qt::Key_L,
-        tr("Draw the figure's left arm and leg with this pen, so that left and right are known"));
+    m_leftPenAction = makeAction(Qt::Key_L);
     m_leftPenAction->setCheckable(true);
     connect(m_leftPenAction, &QAction::toggled, this, &SketchCanvas::setLeftPen);
-    m_clearAction = new QAction(tr("Clear drawing"), this);
+    m_clearAction = new QAction(this);
     connect(m_clearAction, &QAction::triggered, this, &SketchCanvas::clear);
-    m_resetJointsAction = new QAction(tr("Reset joints"), this);
+    m_resetJointsAction = new QAction(this);
+    connect(m_resetJointsAction, &QAction::triggered, this, &SketchCanvas::resetJoints);
+    retranslateUi();
+    refresh();
+}
+
+void SketchCanvas::retranslateUi()
+{
+    m_drawAction->setText(tr("Draw"));
+    m_drawAction->setToolTip(tr("Draw strokes"));
+    m_eraseAction->setText(tr("Erase"));
+    m_eraseAction->setToolTip(tr("Erase the stroke under the cursor (also: right button)"));
+    m_jointsAction->setText(tr("Adjust joints"));
+    m_jointsAction->setToolTip(tr("Drag a recognised joint into place"));
+    m_leftPenAction->setText(tr("Left-limb pen"));
+    m_leftPenAction->setToolTip(
+        tr("Draw the figure's left arm and leg with this pen, so that left and right are known"));
+    m_clearAction->setText(tr("Clear drawing"));
+    m_resetJointsAction->setText(tr("Reset joints"));
     m_resetJointsAction->setToolTip(
         tr("Forget the joints placed by hand and read the drawing again"));
-    connect(m_resetJointsAction, &QAction::triggered, this, &SketchCanvas::resetJoints);
-    refresh();
+}
+
+void SketchCanvas::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange) {
+        retranslateUi();
+        refresh(); // the status text and the labels drawn over the figure
+    }
+    QGraphicsView::changeEvent(event);
 }
 
 SketchCanvas::~SketchCanvas() = default;

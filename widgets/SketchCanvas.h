@@ -97,8 +97,10 @@ protected:
     void resizeEvent(QResizeEvent *event) override;
     void drawBackground(QPainter *painter, const QRectF &rect) override;
     void drawForeground(QPainter *painter, const QRectF &rect) override;
+    void changeEvent(QEvent *event) override; // LanguageChange: retranslateUi()
 
 private:
+    void retranslateUi();
     friend class SketchCommand; // commands change the keyframe through edit()
 
     enum class Gesture { None, Draw, Erase, DragJoint };

@@ -27,36 +27,29 @@ constexpr double kDefaultSpacing = 0.5; // seconds between keyframes, as DESIGN.
 
 StoryboardPanel::StoryboardPanel(QWidget *parent)
     : QWidget(parent), m_strip(new KeyframeTimeline(this)), m_canvas(new SketchCanvas(this)),
-      m_time(new QDoubleSpinBox(this)), m_newSegment(new QCheckBox(tr("New segment"), this)),
+      m_time(new QDoubleSpinBox(this)), m_newSegment(new QCheckBox(this)),
       m_undo(new QUndoGroup(this))
 {
     m_time->setRange(0, 3600);
     m_time->setDecimals(2);
     m_time->setSingleStep(0.1);
-    m_time->setSuffix(tr(" s"));
-    m_time->setToolTip(tr("When this keyframe happens: the spacing of keyframes is the timing "
-                          "the search looks for"));
 
-    auto button = [this](const QString &text, const QString &tip, auto slot) {
-        auto *b = new QToolButton(this);
-        b->setText(text);
-        b->setToolTip(tip);
+    // The texts of these widgets are set by retranslateUi(), again on a change of language.
+    auto button = [this](QToolButton *&b, auto slot) {
+        b = new QToolButton(this);
         connect(b, &QToolButton::clicked, this, slot);
         return b;
     };
     auto *bar = new QHBoxLayout;
-    bar->addWidget(
-        button(tr("Add"), tr("Add a keyframe after the last one"), &StoryboardPanel::addKeyframe));
-    bar->addWidget(button(tr("Duplicate"), tr("Copy this keyframe's drawing to a new keyframe"),
-                          &StoryboardPanel::duplicateKeyframe));
-    bar->addWidget(
-        button(tr("Remove"), tr("Remove this keyframe"), &StoryboardPanel::removeKeyframe));
+    bar->addWidget(button(m_addButton, &StoryboardPanel::addKeyframe));
+    bar->addWidget(button(m_duplicateButton, &StoryboardPanel::duplicateKeyframe));
+    bar->addWidget(button(m_removeButton, &StoryboardPanel::removeKeyframe));
     bar->addStretch(1);
-    bar->addWidget(new QLabel(tr("Time:"), this));
+    m_timeLabel = new QLabel(this);
+    bar->addWidget(m_timeLabel);
     bar->addWidget(m_time);
-    m_newSegment->setToolTip(tr("Start a new segment at this keyframe: each segment is searched "
-                                "on its own (walk… then punch)"));
     bar->addWidget(m_newSegment);
+    retranslateUi();
     // The drawing tools get their own row, so the panel stays narrow beside the viewer.
     auto *tools = new QHBoxLayout;
     for (QAction *a : {m_canvas->drawAction(), m_canvas->eraseAction(), m_canvas->jointsAction(),
@@ -312,6 +305,30 @@ void StoryboardPanel::removeKeyframe()
     rebuildStrip();
     setCurrentKeyframe(std::min(removed, int(m_sketch.keyframes.size()) - 1));
     emit sketchChanged();
+}
+
+void StoryboardPanel::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QWidget::changeEvent(event);
+}
+
+void StoryboardPanel::retranslateUi()
+{
+    m_time->setSuffix(tr(" s"));
+    m_time->setToolTip(tr("When this keyframe happens: the spacing of keyframes is the timing "
+                          "the search looks for"));
+    m_addButton->setText(tr("Add"));
+    m_addButton->setToolTip(tr("Add a keyframe after the last one"));
+    m_duplicateButton->setText(tr("Duplicate"));
+    m_duplicateButton->setToolTip(tr("Copy this keyframe's drawing to a new keyframe"));
+    m_removeButton->setText(tr("Remove"));
+    m_removeButton->setToolTip(tr("Remove this keyframe"));
+    m_timeLabel->setText(tr("Time:"));
+    m_newSegment->setText(tr("New segment"));
+    m_newSegment->setToolTip(tr("Start a new segment at this keyframe: each segment is searched "
+                                "on its own (walk… then punch)"));
 }
 
 } // namespace ms

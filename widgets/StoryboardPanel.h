@@ -10,6 +10,8 @@
 
 class QCheckBox;
 class QDoubleSpinBox;
+class QLabel;
+class QToolButton;
 class QUndoGroup;
 class QUndoStack;
 
@@ -59,8 +61,10 @@ protected:
     void dragEnterEvent(QDragEnterEvent *event) override;
     void dragMoveEvent(QDragMoveEvent *event) override;
     void dropEvent(QDropEvent *event) override;
+    void changeEvent(QEvent *event) override; // LanguageChange: retranslateUi()
 
 private:
+    void retranslateUi();
     void rebuildStrip();
     // segments from the keyframes that start one (none: the whole sketch is one segment).
     void updateSegments();
@@ -77,6 +81,10 @@ private:
     SketchCanvas *m_canvas;
     QDoubleSpinBox *m_time;
     QCheckBox *m_newSegment;
+    QToolButton *m_addButton = nullptr;
+    QToolButton *m_duplicateButton = nullptr;
+    QToolButton *m_removeButton = nullptr;
+    QLabel *m_timeLabel = nullptr;
     std::vector<char> m_segmentStarts; // per keyframe: a segment starts here
     QUndoGroup *m_undo;
     std::vector<QUndoStack *> m_stacks; // owned by m_undo, one per keyframe

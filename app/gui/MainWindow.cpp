@@ -142,6 +142,9 @@ void MainWindow::retranslateUi()
     m_segmentChoice->setToolTip(tr("Each segment of the storyboard has its own matching clips"));
     m_results->setToolTip(tr("Clips matching the segment, best first; choose one to play its "
                              "matched part, drag a key pose into the storyboard"));
+    m_resultsModel->refreshText(); // the summaries in the result list
+    m_view->update();              // the texts the views paint
+    m_belt->update();
     if (menuBar()->actions().isEmpty())
         return; // the first call, from createDocks(): the menus are not there yet
     const QList<QAction *> menus = menuBar()->actions();

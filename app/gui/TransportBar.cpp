@@ -4,6 +4,7 @@
 #include "playback/Playback.h"
 
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSlider>
@@ -18,18 +19,19 @@ TransportBar::TransportBar(Playback *playback, QWidget *parent)
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(6, 2, 6, 2);
 
-    auto button = [&](QStyle::StandardPixmap icon, const QString &tip) {
+    auto button = [&](QStyle::StandardPixmap icon) {
         auto *b = new QToolButton(this);
         b->setIcon(style()->standardIcon(icon));
-        b->setToolTip(tip);
         b->setAutoRaise(true);
         layout->addWidget(b);
         return b;
     };
-    QToolButton *back = button(QStyle::SP_MediaSkipBackward, tr("Previous frame (,)"));
-    m_play = button(QStyle::SP_MediaPlay, tr("Play / pause (Space)"));
-    QToolButton *forward = button(QStyle::SP_MediaSkipForward, tr("Next frame (.)"));
-    auto *loop = button(QStyle::SP_BrowserReload, tr("Loop"));
+    QToolButton *back = button(QStyle::SP_MediaSkipBackward);
+    m_back = back;
+    m_play = button(QStyle::SP_MediaPlay);
+    QToolButton *forward = button(QStyle::SP_MediaSkipForward);
+    m_forward = forward;
+    auto *loop = button(QStyle::SP_BrowserReload);
     loop->setCheckable(true);
     loop->setChecked(playback->loops());
     m_loop = loop;
@@ -46,8 +48,8 @@ TransportBar::TransportBar(Playback *playback, QWidget *parent)
     m_speed->setSingleStep(0.25);
     m_speed->setValue(playback->speed());
     m_speed->setSuffix(QStringLiteral("×"));
-    m_speed->setToolTip(tr("Playback speed"));
     layout->addWidget(m_speed);
+    retranslateUi();
 
     connect(back, &QToolButton::clicked, playback, &Playback::stepBackward);
     connect(forward, &QToolButton::clicked, playback, &Playback::stepForward);
@@ -80,6 +82,25 @@ void TransportBar::updateFrame(int frame)
                            .arg(FrameNumbering::shown(frame))
                            .arg(FrameNumbering::shown(std::max(0, m_playback->frameCount() - 1)))
                            .arg(QLocale().toString(frame / m_playback->fps(), 'f', 2)));
+}
+
+void TransportBar::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange) {
+        retranslateUi();
+        updateClip();
+    }
+    QWidget::changeEvent(event);
+}
+
+void TransportBar::retranslateUi()
+{
+    m_back->setToolTip(tr("Previous frame (,)"));
+    m_play->setToolTip(tr("Play / pause (Space)"));
+    m_forward->setToolTip(tr("Next frame (.)"));
+    m_loop->setToolTip(tr("Loop"));
+    m_slider->setToolTip(tr("Drag to scrub"));
+    m_speed->setToolTip(tr("Playback speed"));
 }
 
 } // namespace ms

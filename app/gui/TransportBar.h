@@ -23,11 +23,17 @@ public:
     // Shows the counter again (the frame numbering changed).
     void refresh() { updateClip(); }
 
+protected:
+    void changeEvent(QEvent *event) override; // LanguageChange: retranslateUi()
+
 private:
+    void retranslateUi();
     void updateFrame(int frame);
     void updateClip();
 
     Playback *m_playback;
+    QAbstractButton *m_back;
+    QAbstractButton *m_forward;
     QAbstractButton *m_play;
     QAbstractButton *m_loop;
     QDoubleSpinBox *m_speed;
