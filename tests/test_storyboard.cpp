@@ -41,6 +41,8 @@ private slots:
     void dragMovesAKeyframeInTime();
     void dragPastANeighbourReorders();
     void clickPicksTheKeyframe();
+    void aFilesOwnSegmentsAreKept();
+    void segmentStartMovedFirstIsKept();
 };
 
 void TestStoryboard::keyframesSitAtTheirTimes()
@@ -119,8 +121,20 @@ void TestStoryboard::dragPastANeighbourReorders()
     QCOMPARE(now.keyframes[1].time, 0.75);
     QCOMPARE(now.keyframes[1].strokes.size(), size_t(0)); // the cleared one, now second
     QCOMPARE(panel.currentKeyframe(), 1); // the dragged keyframe stays the current one
-    // Its history went with it: undo brings its drawing back, in its new place.
+    // Its history went with it: undo moves it back in time and place, then brings back its
+    // drawing; redo does both again.
     panel.undoGroup()->undo();
+    QCOMPARE(panel.sketch().keyframes[0].time, 0.0);
+    QCOMPARE(panel.sketch().keyframes[0].strokes.size(), size_t(0));
+    QCOMPARE(panel.sketch().keyframes[1].strokes.size(), strokes1);
+    QCOMPARE(panel.currentKeyframe(), 0);
+    panel.undoGroup()->undo();
+    QCOMPARE(panel.sketch().keyframes[0].strokes.size(), strokes0);
+    panel.undoGroup()->redo();
+    panel.undoGroup()->redo();
+    QCOMPARE(panel.sketch().keyframes[1].time, 0.75);
+    QCOMPARE(panel.sketch().keyframes[1].strokes.size(), size_t(0));
+    panel.undoGroup()->undo(); // the cleared drawing back, still second
     QCOMPARE(panel.sketch().keyframes[1].strokes.size(), strokes0);
     // The segments keep their keyframes: the punch still starts at the fourth.
     QCOMPARE(panel.sketch().segments, (std::vector<std::vector<int>>{{0, 1, 2}, {3, 4}}));
@@ -145,6 +159,42 @@ void TestStoryboard::clickPicksTheKeyframe()
     // And the other way: the panel's choice shows on the timeline.
     panel.setCurrentKeyframe(1);
     QCOMPARE(t->current(), 1);
+}
+
+void TestStoryboard::aFilesOwnSegmentsAreKept()
+{
+    // Segments that are not consecutive runs (a file's own layout) follow their keyframes.
+    StoryboardPanel panel;
+    panel.resize(600, 500);
+    Sketch sketch = sample();
+    sketch.segments = {{0, 2}, {1, 3, 4}};
+    panel.setSketch(sketch);
+    panel.show();
+    KeyframeTimeline *t = panel.timeline();
+    const QPointF from = t->cardRect(1).center();
+    drag(t, from, QPointF(t->xForTime(0.6), from.y())); // in time only
+    QCOMPARE(panel.sketch().segments, (std::vector<std::vector<int>>{{0, 2}, {1, 3, 4}}));
+    drag(t, t->cardRect(0).center(), QPointF(t->xForTime(0.8), from.y())); // past keyframe 2
+    // Keyframe 0 is now second, keyframe 1 first: {0, 2} becomes {1, 2}, {1, 3, 4} {0, 3, 4}.
+    QCOMPARE(panel.sketch().segments, (std::vector<std::vector<int>>{{1, 2}, {0, 3, 4}}));
+}
+
+void TestStoryboard::segmentStartMovedFirstIsKept()
+{
+    // The punch's first keyframe dragged before everything: two segments remain.
+    StoryboardPanel panel;
+    panel.resize(600, 500);
+    Sketch sketch = sample();
+    sketch.keyframes[0].time = 0.2;
+    panel.setSketch(sketch);
+    panel.show();
+    KeyframeTimeline *t = panel.timeline();
+    const QPointF from = t->cardRect(3).center();
+    drag(t, from, QPointF(t->xForTime(0), from.y()));
+    QCOMPARE(panel.sketch().keyframes[0].time, 0.0);
+    QCOMPARE(panel.sketch().keyframes[1].time, 0.2);
+    QCOMPARE(panel.sketch().segments.size(), size_t(2));
+    QCOMPARE(panel.sketch().segments.front(), std::vector<int>{0});
 }
 
 QTEST_MAIN(TestStoryboard)

@@ -2665,6 +2665,10 @@ cost %4 · frames %5</source>
         <translation>最後のキーフレームの後に追加します</translation>
     </message>
     <message>
+        <source>Move keyframe in time</source>
+        <translation>キーフレームの時間を移動</translation>
+    </message>
+    <message>
         <source>Duplicate</source>
         <translation>複製</translation>
     </message>

@@ -173,6 +173,7 @@ void StoryboardPanel::setSketch(const Sketch &sketch)
         if (contiguous && !segment.empty() && segment.front() > 0)
             m_segmentStarts[size_t(segment.front())] = 1;
     }
+    m_ownSegmentLayout = !m_sketch.segments.empty() && !contiguous;
     m_current = -1;
     rebuildStrip();
     setCurrentKeyframe(0);
@@ -203,8 +204,51 @@ void StoryboardPanel::rebuildStrip()
     m_strip->setKeyframes(m_sketch.keyframes, m_segmentStarts, m_current);
 }
 
+// A keyframe's move in time, in the history of that keyframe (found by its stack, since the
+// move may change its place); spin-box steps on one keyframe merge into one step.
+class RetimeCommand : public QUndoCommand
+{
+public:
+    RetimeCommand(StoryboardPanel *panel, QUndoStack *stack, double from, double to)
+        : m_panel(panel), m_stack(stack), m_from(from), m_to(to)
+    {
+        setText(StoryboardPanel::tr("Move keyframe in time"));
+    }
+    void redo() override { m_panel->applyRetime(m_panel->indexOfStack(m_stack), m_to); }
+    void undo() override { m_panel->applyRetime(m_panel->indexOfStack(m_stack), m_from); }
+    int id() const override { return 0x7e71; }
+    bool mergeWith(const QUndoCommand *other) override
+    {
+        const auto *o = static_cast<const RetimeCommand *>(other);
+        if (o->m_stack != m_stack)
+            return false;
+        m_to = o->m_to;
+        return true;
+    }
+
+private:
+    StoryboardPanel *m_panel;
+    QUndoStack *m_stack;
+    double m_from, m_to;
+};
+
 void StoryboardPanel::retime(int index, double time)
 {
+    const double from = m_sketch.keyframes[size_t(index)].time;
+    if (from != time)
+        stackFor(index)->push(new RetimeCommand(this, stackFor(index), from, time));
+}
+
+int StoryboardPanel::indexOfStack(const QUndoStack *stack) const
+{
+    const auto it = std::find(m_stacks.begin(), m_stacks.end(), stack);
+    return it == m_stacks.end() ? -1 : int(it - m_stacks.begin());
+}
+
+void StoryboardPanel::applyRetime(int index, double time)
+{
+    if (index < 0 || index >= int(m_sketch.keyframes.size()))
+        return;
     storeCanvas();
     m_sketch.keyframes[size_t(index)].time = time;
     m_segmentStarts.resize(m_sketch.keyframes.size(), 0);
@@ -219,18 +263,35 @@ void StoryboardPanel::retime(int index, double time)
     std::vector<SketchKeyframe> keyframes;
     std::vector<QUndoStack *> stacks;
     std::vector<char> starts;
+    std::vector<int> placeOf(order.size());
     int current = 0;
     for (int k : order) {
+        placeOf[size_t(k)] = int(keyframes.size());
         keyframes.push_back(m_sketch.keyframes[size_t(k)]);
         stacks.push_back(stackFor(k));
         starts.push_back(m_segmentStarts[size_t(k)]);
         if (k == index)
             current = int(keyframes.size()) - 1;
     }
+    // A segment's first keyframe moved before all others: the segment now starts with the
+    // keyframe after it, rather than vanishing into the first.
+    if (starts.size() > 1 && starts[0]) {
+        starts[0] = 0;
+        starts[1] = 1;
+    }
     m_sketch.keyframes = std::move(keyframes);
     m_stacks = std::move(stacks);
     m_segmentStarts = std::move(starts);
-    updateSegments();
+    if (m_ownSegmentLayout) {
+        // The file's own layout keeps its keyframes wherever they now sit.
+        for (std::vector<int> &segment : m_sketch.segments) {
+            for (int &k : segment)
+                k = placeOf[size_t(k)];
+            std::sort(segment.begin(), segment.end());
+        }
+    } else {
+        updateSegments();
+    }
     m_current = -1; // the canvas already holds the keyframe's drawing, stored above
     rebuildStrip();
     setCurrentKeyframe(current);

@@ -71,9 +71,13 @@ private:
     bool startsSegment(int index) const;
     void storeCanvas();
     QUndoStack *stackFor(int index);
-    // Keyframe index's new time; the keyframes are put back in the order of their times, each
-    // with its drawing, undo history and segment start.
+    // Keyframe index's new time, as an undoable step in that keyframe's history (it travels
+    // with the keyframe); the keyframes are put back in the order of their times, each with
+    // its drawing, undo history and segment start.
     void retime(int index, double time);
+    void applyRetime(int index, double time);
+    int indexOfStack(const QUndoStack *stack) const;
+    friend class RetimeCommand;
 
     Sketch m_sketch;
     int m_current = 0;
@@ -86,6 +90,8 @@ private:
     QToolButton *m_removeButton = nullptr;
     QLabel *m_timeLabel = nullptr;
     std::vector<char> m_segmentStarts; // per keyframe: a segment starts here
+    // The segments are the file's own layout (not consecutive runs), kept through retiming.
+    bool m_ownSegmentLayout = false;
     QUndoGroup *m_undo;
     std::vector<QUndoStack *> m_stacks; // owned by m_undo, one per keyframe
 };
