@@ -529,6 +529,16 @@
         <source>usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--catalog FILE] [--project OUT.msproj]</source>
         <translation>使い方: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--catalog FILE] [--project OUT.msproj]</translation>
     </message>
+    <message>
+        <source>%1: %2 joints, %3 frames at %4 fps (%5 s)
+</source>
+        <translation>%1: 関節 %2 個、%3 フレーム、%4 fps (%5 秒)
+</translation>
+    </message>
+    <message>
+        <source>  humanoid (by %1):</source>
+        <translation>  人型 (%1 で対応付け):</translation>
+    </message>
 </context>
 <context>
     <name>DemoLibrary</name>
@@ -1436,7 +1446,7 @@
     </message>
     <message>
         <source>A motion file or a sketch (.json) to open</source>
-        <translation>開くモーションファイルまたはスケッチ (.json)</translation>
+        <translation type="vanished">開くモーションファイルまたはスケッチ (.json)</translation>
     </message>
     <message>
         <source>A folder of motion files to index and search</source>
@@ -1445,6 +1455,14 @@
     <message>
         <source>Quit after &lt;ms&gt; milliseconds (for smoke tests)</source>
         <translation>&lt;ms&gt; ミリ秒後に終了 (スモークテスト用)</translation>
+    </message>
+    <message>
+        <source>A project (.msproj), a motion file or a sketch (.json) to open</source>
+        <translation>開くプロジェクト (.msproj)、モーションファイル、またはスケッチ (.json)</translation>
+    </message>
+    <message>
+        <source>Autosave every &lt;ms&gt; milliseconds (10000 unless told)</source>
+        <translation>&lt;ms&gt; ミリ秒ごとに自動保存 (指定がなければ 10000)</translation>
     </message>
 </context>
 <context>
@@ -1459,6 +1477,22 @@
     <message>
         <source>There is no composed motion to export</source>
         <translation>書き出せる合成モーションがありません</translation>
+    </message>
+    <message>
+        <source>Export Composed Motion</source>
+        <translation>合成したモーションの書き出し</translation>
+    </message>
+    <message>
+        <source>FBX (*.fbx);;BVH (*.bvh);;glTF binary (*.glb)</source>
+        <translation>FBX (*.fbx);;BVH (*.bvh);;glTF バイナリ (*.glb)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>書き出しに失敗しました</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 を書き出しました</translation>
     </message>
 </context>
 <context>
@@ -1809,7 +1843,7 @@
     </message>
     <message>
         <source>humanoid (%1)</source>
-        <translation>人型 (%1)</translation>
+        <translation type="vanished">人型 (%1)</translation>
     </message>
     <message>
         <source>%1 — MotionSketch</source>
@@ -1988,6 +2022,26 @@
     <message>
         <source>Frames %1–%2 selected (%L3 frames, %L4 s)</source>
         <translation>フレーム %1–%2 を選択 (%L3 フレーム、%L4 秒)</translation>
+    </message>
+    <message>
+        <source>humanoid, by its joint names</source>
+        <translation>人型 (関節名から対応付け)</translation>
+    </message>
+    <message>
+        <source>humanoid, by the skeleton&apos;s shape</source>
+        <translation>人型 (骨格の形から対応付け)</translation>
+    </message>
+    <message>
+        <source>humanoid, as mapped by hand</source>
+        <translation>人型 (手動で対応付け)</translation>
+    </message>
+    <message>
+        <source>Node Graph</source>
+        <translation>ノードグラフ</translation>
+    </message>
+    <message>
+        <source>Output</source>
+        <translation>出力</translation>
     </message>
 </context>
 <context>
@@ -2284,6 +2338,133 @@
     <message>
         <source>Output: %1 frames, %2 s · clips: %3 · blends: %4</source>
         <translation>出力: %1 フレーム、%2 秒 · クリップ: %3 · ブレンド: %4</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ProjectController</name>
+    <message>
+        <source>&amp;New Project</source>
+        <translation>新規プロジェクト(&amp;N)</translation>
+    </message>
+    <message>
+        <source>&amp;Open Project…</source>
+        <translation>プロジェクトを開く(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Alt+O</source>
+        <translation>Ctrl+Alt+O</translation>
+    </message>
+    <message>
+        <source>Open Project</source>
+        <translation>プロジェクトを開く</translation>
+    </message>
+    <message>
+        <source>MotionSketch projects (*.msproj);;All files (*)</source>
+        <translation>MotionSketch プロジェクト (*.msproj);;すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <source>Save &amp;Project</source>
+        <translation>プロジェクトを保存(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Save Project As…</source>
+        <translation>プロジェクトに名前を付けて保存…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Alt+S</source>
+        <translation>Ctrl+Alt+S</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>無題</translation>
+    </message>
+    <message>
+        <source>%1[*] — %2</source>
+        <translation>%1[*] — %2</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>未保存の変更</translation>
+    </message>
+    <message>
+        <source>%1 has changes that are not saved.</source>
+        <translation>%1 には保存されていない変更があります。</translation>
+    </message>
+    <message>
+        <source>Save them before closing the project?</source>
+        <translation>プロジェクトを閉じる前に保存しますか?</translation>
+    </message>
+    <message>
+        <source>Cannot open project</source>
+        <translation>プロジェクトを開けません</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 を開きました</translation>
+    </message>
+    <message>
+        <source>Database moved</source>
+        <translation>データベースが移動されました</translation>
+    </message>
+    <message>
+        <source>The project&apos;s motion database is no longer at %1. Choose the folder it is in now.</source>
+        <translation>プロジェクトのモーションデータベースが %1 にありません。現在の場所のフォルダーを選んでください。</translation>
+    </message>
+    <message>
+        <source>Where Is the Database?</source>
+        <translation>データベースの場所</translation>
+    </message>
+    <message>
+        <source>Save Project</source>
+        <translation>プロジェクトを保存</translation>
+    </message>
+    <message>
+        <source>MotionSketch projects (*.msproj)</source>
+        <translation>MotionSketch プロジェクト (*.msproj)</translation>
+    </message>
+    <message>
+        <source>Cannot save project</source>
+        <translation>プロジェクトを保存できません</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 を保存しました</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>自動保存に失敗しました: %1</translation>
+    </message>
+    <message>
+        <source>an untitled project</source>
+        <translation>無題のプロジェクト</translation>
+    </message>
+    <message>
+        <source>Restore Project</source>
+        <translation>プロジェクトの復元</translation>
+    </message>
+    <message>
+        <source>MotionSketch closed unexpectedly while %1 was open.</source>
+        <translation>%1 を開いている間に MotionSketch が予期せず終了しました。</translation>
+    </message>
+    <message>
+        <source>Restore the changes autosaved at %1, or discard them?</source>
+        <translation>%1 に自動保存された変更を復元しますか、それとも破棄しますか?</translation>
+    </message>
+    <message>
+        <source>Restore</source>
+        <translation>復元</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>破棄</translation>
+    </message>
+    <message>
+        <source>Cannot restore project</source>
+        <translation>プロジェクトを復元できません</translation>
+    </message>
+    <message>
+        <source>Restored %1</source>
+        <translation>%1 を復元しました</translation>
     </message>
 </context>
 <context>
@@ -2691,10 +2872,6 @@ cost %4 · frames %5</source>
     <message>
         <source>Start a new segment at this keyframe: each segment is searched on its own (walk… then punch)</source>
         <translation>このキーフレームから新しいセグメントを始めます。セグメントはそれぞれ別に検索されます (歩く… それからパンチ)</translation>
-    </message>
-    <message>
-        <source>Move keyframe in time</source>
-        <translation>キーフレームのタイミングを移動</translation>
     </message>
 </context>
 <context>

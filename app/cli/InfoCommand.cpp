@@ -61,12 +61,16 @@ int Cli::info(const QStringList &args)
     }
     for (const QJsonValue &v : list) {
         const QJsonObject m = v.toObject();
-        out() << m[u"name"_qs].toString() << ": " << m[u"joints"_qs].toInt() << " joints, "
-              << m[u"frames"_qs].toInt() << " frames at " << m[u"fps"_qs].toDouble() << " fps ("
-              << QString::number(m[u"duration"_qs].toDouble(), 'f', 2) << " s)\n";
+        out() << QCoreApplication::translate("Cli", "%1: %2 joints, %3 frames at %4 fps (%5 s)\n")
+                     .arg(m[u"name"_qs].toString(), QString::number(m[u"joints"_qs].toInt()),
+                          QString::number(m[u"frames"_qs].toInt()),
+                          QString::number(m[u"fps"_qs].toDouble()),
+                          QString::number(m[u"duration"_qs].toDouble(), 'f', 2));
         const QJsonObject h = m[u"humanoid"_qs].toObject();
         if (h[u"ok"_qs].toBool()) {
-            out() << "  humanoid (by " << h[u"source"_qs].toString() << "):";
+            // The source stays the JSON's token (names, topology, user).
+            out() << QCoreApplication::translate("Cli", "  humanoid (by %1):")
+                         .arg(h[u"source"_qs].toString());
             const QJsonObject map = h[u"map"_qs].toObject();
             for (int i = 0; i < kStickJointCount; ++i) {
                 const QString stick = stickJointName(StickJoint(i));

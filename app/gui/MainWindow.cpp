@@ -55,6 +55,23 @@
 
 namespace ms {
 
+namespace {
+// How the skeleton was put on the stick figure, in words: sourceName() is the token of the
+// CLI's JSON.
+QString humanoidText(HumanoidMap::Source source)
+{
+    switch (source) {
+    case HumanoidMap::Source::Names:
+        return MainWindow::tr("humanoid, by its joint names");
+    case HumanoidMap::Source::Topology:
+        return MainWindow::tr("humanoid, by the skeleton's shape");
+    case HumanoidMap::Source::User:
+        return MainWindow::tr("humanoid, as mapped by hand");
+    }
+    return {};
+}
+} // namespace
+
 MainWindow::MainWindow(QWidget *parent)
     : QMainWindow(parent), m_playback(new Playback(this)), m_storyboard(new StoryboardPanel(this)),
       m_results(new ClipListView(this)), m_resultsModel(new SearchResultsModel(this)),
@@ -387,7 +404,7 @@ void MainWindow::showMotion(std::shared_ptr<Motion> motion, const QString &title
                         .arg(m_motion->jointCount())
                         .arg(m_motion->frameCount())
                         .arg(m_motion->fps())
-                        .arg(map ? tr("humanoid (%1)").arg(map->sourceName()) : map.error()));
+                        .arg(map ? humanoidText(map->source()) : map.error()));
     setWindowTitle(tr("%1 — MotionSketch").arg(title));
 }
 
