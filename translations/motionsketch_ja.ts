@@ -1,5 +1,4 @@
-<?xml version="1.0" encoding="utf-8"?>
-<!DOCTYPE TS>
+<?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="ja_JP" sourcelanguage="en">
 <context>
     <name>AsfAmcReader</name>
@@ -16,8 +15,8 @@
         <translation>%1、%2 行目: %3</translation>
     </message>
     <message>
-        <source>bone definition without &quot;end&quot;</source>
-        <translation>ボーンの定義に &quot;end&quot; がありません</translation>
+        <source>bone definition without "end"</source>
+        <translation>ボーンの定義に "end" がありません</translation>
     </message>
     <message>
         <source>the file ends inside a bone definition</source>
@@ -52,8 +51,8 @@
         <translation>ルートの軸の順序が不正です</translation>
     </message>
     <message>
-        <source>&quot;begin&quot; inside a bone, or over %1 bones</source>
-        <translation>ボーンの中に &quot;begin&quot; があるか、ボーンが %1 個を超えています</translation>
+        <source>"begin" inside a bone, or over %1 bones</source>
+        <translation>ボーンの中に "begin" があるか、ボーンが %1 個を超えています</translation>
     </message>
     <message>
         <source>%1 outside begin/end</source>
@@ -198,7 +197,7 @@
         <translation>クリップを読み込む手段がありません (ローダーなし)</translation>
     </message>
     <message>
-        <source>the segments&apos; candidates share no skeleton, so none can follow another: retarget the clips first</source>
+        <source>the segments' candidates share no skeleton, so none can follow another: retarget the clips first</source>
         <translation>セグメントの候補に共通のスケルトンがないため、つなげられません。先にクリップをリターゲットしてください</translation>
     </message>
 </context>
@@ -213,12 +212,12 @@
         <translation>ファイルが途中で終わっています</translation>
     </message>
     <message>
-        <source>expected &quot;%1&quot;, found &quot;%2&quot;</source>
-        <translation>&quot;%1&quot; があるはずの場所に &quot;%2&quot; があります</translation>
+        <source>expected "%1", found "%2"</source>
+        <translation>"%1" があるはずの場所に "%2" があります</translation>
     </message>
     <message>
-        <source>&quot;%1&quot; is not a number</source>
-        <translation>&quot;%1&quot; は数値ではありません</translation>
+        <source>"%1" is not a number</source>
+        <translation>"%1" は数値ではありません</translation>
     </message>
     <message>
         <source>a value is not finite (NaN or infinity)</source>
@@ -237,12 +236,12 @@
         <translation>関節の入れ子が %1 段を超えています</translation>
     </message>
     <message>
-        <source>joint &quot;%1&quot; has %2 channels</source>
-        <translation>関節 &quot;%1&quot; のチャンネル数が %2 です</translation>
+        <source>joint "%1" has %2 channels</source>
+        <translation>関節 "%1" のチャンネル数が %2 です</translation>
     </message>
     <message>
-        <source>unknown channel &quot;%1&quot;</source>
-        <translation>不明なチャンネル &quot;%1&quot;</translation>
+        <source>unknown channel "%1"</source>
+        <translation>不明なチャンネル "%1"</translation>
     </message>
     <message>
         <source>the root has no CHANNELS</source>
@@ -253,8 +252,8 @@
         <translation>階層 (HIERARCHY) が途中で終わっています</translation>
     </message>
     <message>
-        <source>unexpected &quot;%1&quot; in joint &quot;%2&quot;</source>
-        <translation>関節 &quot;%2&quot; に予期しない &quot;%1&quot; があります</translation>
+        <source>unexpected "%1" in joint "%2"</source>
+        <translation>関節 "%2" に予期しない "%1" があります</translation>
     </message>
     <message>
         <source>not a BVH file: %1</source>
@@ -368,8 +367,8 @@
 </translation>
     </message>
     <message>
-        <source>unknown command &quot;%1&quot; (see --help)</source>
-        <translation>不明なコマンド &quot;%1&quot; (--help を参照)</translation>
+        <source>unknown command "%1" (see --help)</source>
+        <translation>不明なコマンド "%1" (--help を参照)</translation>
     </message>
     <message>
         <source>segment %1: %2%3, result %4, cost %5, matched frames %6-%7, plays %8-%9
@@ -378,7 +377,7 @@
 </translation>
     </message>
     <message>
-        <source>  then a blend of %1 frames%2: largest jump %3 (the clips&apos; own largest step %4, a hard cut&apos;s %5), foot sliding %6 per frame
+        <source>  then a blend of %1 frames%2: largest jump %3 (the clips' own largest step %4, a hard cut's %5), foot sliding %6 per frame
 </source>
         <translation>  続いて %1 フレームのブレンド%2: 最大の跳び %3 (クリップ自体の最大の動き %4、単純なカットでは %5)、足の滑り 1 フレームあたり %6
 </translation>
@@ -652,8 +651,8 @@
         <translation>人型マップの関節は %1 個で、%2 個ではありません</translation>
     </message>
     <message>
-        <source>the skeleton has no joint &quot;%1&quot;</source>
-        <translation>スケルトンに関節 &quot;%1&quot; がありません</translation>
+        <source>the skeleton has no joint "%1"</source>
+        <translation>スケルトンに関節 "%1" がありません</translation>
     </message>
     <message>
         <source>%1 joints are too few for a body</source>
@@ -664,8 +663,8 @@
         <translation>すべての関節が同じ位置にあります</translation>
     </message>
     <message>
-        <source>%1 long limbs meet at &quot;%2&quot;</source>
-        <translation>長い手足 %1 本が &quot;%2&quot; に集まっています</translation>
+        <source>%1 long limbs meet at "%2"</source>
+        <translation>長い手足 %1 本が "%2" に集まっています</translation>
     </message>
     <message>
         <source>no pelvis with two legs below a chest with two arms and a head</source>
@@ -725,8 +724,8 @@
         <translation>バージョン %1 はこのプログラムでは読めません</translation>
     </message>
     <message>
-        <source>&quot;nodes&quot; and &quot;edges&quot; must be lists</source>
-        <translation>&quot;nodes&quot; と &quot;edges&quot; はリストでなければなりません</translation>
+        <source>"nodes" and "edges" must be lists</source>
+        <translation>"nodes" と "edges" はリストでなければなりません</translation>
     </message>
     <message>
         <source>%1 nodes and %2 edges are more than a graph can hold</source>
@@ -737,24 +736,24 @@
         <translation>リスト中のノード %1</translation>
     </message>
     <message>
-        <source>%1 has no positive whole &quot;id&quot;</source>
-        <translation>%1 に正の整数の &quot;id&quot; がありません</translation>
+        <source>%1 has no positive whole "id"</source>
+        <translation>%1 に正の整数の "id" がありません</translation>
     </message>
     <message>
-        <source>node %1 is of no known kind (&quot;%2&quot;)</source>
-        <translation>ノード %1 の種類が不明です (&quot;%2&quot;)</translation>
+        <source>node %1 is of no known kind ("%2")</source>
+        <translation>ノード %1 の種類が不明です ("%2")</translation>
     </message>
     <message>
-        <source>node %1: &quot;x&quot; and &quot;y&quot; must be numbers</source>
-        <translation>ノード %1: &quot;x&quot; と &quot;y&quot; は数値でなければなりません</translation>
+        <source>node %1: "x" and "y" must be numbers</source>
+        <translation>ノード %1: "x" と "y" は数値でなければなりません</translation>
     </message>
     <message>
-        <source>node %1: &quot;parameters&quot; must be an object</source>
-        <translation>ノード %1: &quot;parameters&quot; はオブジェクトでなければなりません</translation>
+        <source>node %1: "parameters" must be an object</source>
+        <translation>ノード %1: "parameters" はオブジェクトでなければなりません</translation>
     </message>
     <message>
-        <source>edge %1 needs whole numbers &quot;from&quot;, &quot;to&quot; and &quot;port&quot;</source>
-        <translation>エッジ %1 には整数の &quot;from&quot;、&quot;to&quot;、&quot;port&quot; が必要です</translation>
+        <source>edge %1 needs whole numbers "from", "to" and "port"</source>
+        <translation>エッジ %1 には整数の "from"、"to"、"port" が必要です</translation>
     </message>
     <message>
         <source>edge %1: %2</source>
@@ -781,12 +780,12 @@
         <translation>ノード %1 (%2)</translation>
     </message>
     <message>
-        <source>a %1 node has no parameter &quot;%2&quot;</source>
-        <translation>%1 ノードにパラメーター &quot;%2&quot; はありません</translation>
+        <source>a %1 node has no parameter "%2"</source>
+        <translation>%1 ノードにパラメーター "%2" はありません</translation>
     </message>
     <message>
-        <source>&quot;%1&quot; must be at least %2</source>
-        <translation>&quot;%1&quot; は %2 以上でなければなりません</translation>
+        <source>"%1" must be at least %2</source>
+        <translation>"%1" は %2 以上でなければなりません</translation>
     </message>
     <message>
         <source>the graph already has an Output node (node %1)</source>
@@ -813,12 +812,12 @@
         <translation>%1 に入力 %2 はありません (入力数 %3)</translation>
     </message>
     <message>
-        <source>the output of %1 does not fit input &quot;%2&quot; of %3</source>
-        <translation>%1 の出力は %3 の入力 &quot;%2&quot; に合いません</translation>
+        <source>the output of %1 does not fit input "%2" of %3</source>
+        <translation>%1 の出力は %3 の入力 "%2" に合いません</translation>
     </message>
     <message>
-        <source>input &quot;%1&quot; of %2 is already fed by node %3</source>
-        <translation>%2 の入力 &quot;%1&quot; にはすでにノード %3 がつながっています</translation>
+        <source>input "%1" of %2 is already fed by node %3</source>
+        <translation>%2 の入力 "%1" にはすでにノード %3 がつながっています</translation>
     </message>
     <message>
         <source>connecting %1 to %2 would make a cycle</source>
@@ -829,8 +828,8 @@
         <translation>ノード %1 はノード %3 の入力 %2 につながっていません</translation>
     </message>
     <message>
-        <source>input &quot;%1&quot; is not connected</source>
-        <translation>入力 &quot;%1&quot; が接続されていません</translation>
+        <source>input "%1" is not connected</source>
+        <translation>入力 "%1" が接続されていません</translation>
     </message>
     <message>
         <source>the graph has no Output node</source>
@@ -933,28 +932,28 @@
 <context>
     <name>ProjectFile</name>
     <message>
-        <source>%1: &quot;%2&quot; is not a text</source>
-        <translation>%1: &quot;%2&quot; はテキストではありません</translation>
+        <source>%1: "%2" is not a text</source>
+        <translation>%1: "%2" はテキストではありません</translation>
     </message>
     <message>
-        <source>%1: &quot;%2&quot; is %3 characters long (at most %4)</source>
-        <translation>%1: &quot;%2&quot; は %3 文字あります (最大 %4 文字)</translation>
+        <source>%1: "%2" is %3 characters long (at most %4)</source>
+        <translation>%1: "%2" は %3 文字あります (最大 %4 文字)</translation>
     </message>
     <message>
-        <source>%1: &quot;%2&quot; holds a NUL character</source>
-        <translation>%1: &quot;%2&quot; に NUL 文字が含まれています</translation>
+        <source>%1: "%2" holds a NUL character</source>
+        <translation>%1: "%2" に NUL 文字が含まれています</translation>
     </message>
     <message>
-        <source>&quot;database&quot; is not an object</source>
-        <translation>&quot;database&quot; がオブジェクトではありません</translation>
+        <source>"database" is not an object</source>
+        <translation>"database" がオブジェクトではありません</translation>
     </message>
     <message>
         <source>database</source>
         <translation>データベース</translation>
     </message>
     <message>
-        <source>database: an &quot;absolute_&quot; path is relative</source>
-        <translation>データベース: &quot;absolute_&quot; のパスが相対パスになっています</translation>
+        <source>database: an "absolute_" path is relative</source>
+        <translation>データベース: "absolute_" のパスが相対パスになっています</translation>
     </message>
     <message>
         <source>database: a catalog but no folder</source>
@@ -965,24 +964,24 @@
         <translation>%1: オブジェクトではありません</translation>
     </message>
     <message>
-        <source>%1: no &quot;path&quot;</source>
-        <translation>%1: &quot;path&quot; がありません</translation>
+        <source>%1: no "path"</source>
+        <translation>%1: "path" がありません</translation>
     </message>
     <message>
-        <source>%1: &quot;%2&quot; is not a whole number of at least %3</source>
-        <translation>%1: &quot;%2&quot; が %3 以上の整数ではありません</translation>
+        <source>%1: "%2" is not a whole number of at least %3</source>
+        <translation>%1: "%2" が %3 以上の整数ではありません</translation>
     </message>
     <message>
         <source>%1: the matched span ends (frame %2) before it starts (frame %3)</source>
         <translation>%1: 一致区間の終わり (フレーム %2) が始まり (フレーム %3) より前です</translation>
     </message>
     <message>
-        <source>%1: &quot;cost&quot; is not a finite number</source>
-        <translation>%1: &quot;cost&quot; が有限の数値ではありません</translation>
+        <source>%1: "cost" is not a finite number</source>
+        <translation>%1: "cost" が有限の数値ではありません</translation>
     </message>
     <message>
-        <source>%1: &quot;matches&quot; is not a list</source>
-        <translation>%1: &quot;matches&quot; がリストではありません</translation>
+        <source>%1: "matches" is not a list</source>
+        <translation>%1: "matches" がリストではありません</translation>
     </message>
     <message>
         <source>%1: %2 matches (at most %3)</source>
@@ -993,8 +992,8 @@
         <translation>%1、対応 %2: キーフレームとフレーム番号の組ではありません</translation>
     </message>
     <message>
-        <source>&quot;segments&quot; is not a list</source>
-        <translation>&quot;segments&quot; がリストではありません</translation>
+        <source>"segments" is not a list</source>
+        <translation>"segments" がリストではありません</translation>
     </message>
     <message>
         <source>%1 segments of choices, but the sketch has %2 segments</source>
@@ -1009,8 +1008,8 @@
         <translation>%1、選んだ結果</translation>
     </message>
     <message>
-        <source>%1: &quot;results&quot; is not a list</source>
-        <translation>%1: &quot;results&quot; がリストではありません</translation>
+        <source>%1: "results" is not a list</source>
+        <translation>%1: "results" がリストではありません</translation>
     </message>
     <message>
         <source>%1: %2 results (at most %3)</source>
@@ -1021,8 +1020,8 @@
         <translation>%1、結果 %2</translation>
     </message>
     <message>
-        <source>&quot;ui&quot; is not an object</source>
-        <translation>&quot;ui&quot; がオブジェクトではありません</translation>
+        <source>"ui" is not an object</source>
+        <translation>"ui" がオブジェクトではありません</translation>
     </message>
     <message>
         <source>ui: current segment %1 does not exist (the sketch has %2, numbered from 0)</source>
@@ -1033,24 +1032,24 @@
         <translation>ui: 再生ヘッドのフレームが 0 以上の整数ではありません</translation>
     </message>
     <message>
-        <source>not a MotionSketch project (no &quot;format&quot;: &quot;%1&quot;)</source>
-        <translation>MotionSketch のプロジェクトではありません (&quot;format&quot;: &quot;%1&quot; がありません)</translation>
+        <source>not a MotionSketch project (no "format": "%1")</source>
+        <translation>MotionSketch のプロジェクトではありません ("format": "%1" がありません)</translation>
     </message>
     <message>
         <source>project version %1 is not one this program reads (it reads %2)</source>
         <translation>プロジェクトのバージョン %1 はこのプログラムでは読めません (読めるのは %2)</translation>
     </message>
     <message>
-        <source>no &quot;sketch&quot; object</source>
-        <translation>&quot;sketch&quot; オブジェクトがありません</translation>
+        <source>no "sketch" object</source>
+        <translation>"sketch" オブジェクトがありません</translation>
     </message>
     <message>
         <source>sketch: %1</source>
         <translation>スケッチ: %1</translation>
     </message>
     <message>
-        <source>&quot;graph&quot; is not an object</source>
-        <translation>&quot;graph&quot; がオブジェクトではありません</translation>
+        <source>"graph" is not an object</source>
+        <translation>"graph" がオブジェクトではありません</translation>
     </message>
     <message>
         <source>%1 bytes: a project file holds at most %2</source>
@@ -1173,36 +1172,36 @@
         <translation>%1: 座標 %2 が範囲外です (原点から最大 %3 ピクセル)</translation>
     </message>
     <message>
-        <source>not a MotionSketch sketch: no &quot;format&quot; tag</source>
-        <translation>MotionSketch のスケッチではありません: &quot;format&quot; タグがありません</translation>
+        <source>not a MotionSketch sketch: no "format" tag</source>
+        <translation>MotionSketch のスケッチではありません: "format" タグがありません</translation>
     </message>
     <message>
         <source>not text</source>
         <translation>テキストではありません</translation>
     </message>
     <message>
-        <source>not a MotionSketch sketch: &quot;format&quot; is %1, not &quot;%2&quot;</source>
-        <translation>MotionSketch のスケッチではありません: &quot;format&quot; が &quot;%2&quot; ではなく %1 です</translation>
+        <source>not a MotionSketch sketch: "format" is %1, not "%2"</source>
+        <translation>MotionSketch のスケッチではありません: "format" が "%2" ではなく %1 です</translation>
     </message>
     <message>
-        <source>no &quot;version&quot;</source>
-        <translation>&quot;version&quot; がありません</translation>
+        <source>no "version"</source>
+        <translation>"version" がありません</translation>
     </message>
     <message>
-        <source>&quot;version&quot; must be a whole number from 1</source>
-        <translation>&quot;version&quot; は 1 以上の整数でなければなりません</translation>
+        <source>"version" must be a whole number from 1</source>
+        <translation>"version" は 1 以上の整数でなければなりません</translation>
     </message>
     <message>
         <source>version %1: written by a newer MotionSketch (this one reads version %2)</source>
         <translation>バージョン %1: 新しい MotionSketch で書かれています (このバージョンで読めるのはバージョン %2)</translation>
     </message>
     <message>
-        <source>&quot;canvas&quot; is not an object</source>
-        <translation>&quot;canvas&quot; がオブジェクトではありません</translation>
+        <source>"canvas" is not an object</source>
+        <translation>"canvas" がオブジェクトではありません</translation>
     </message>
     <message>
-        <source>canvas: &quot;%1&quot; must be a number from 1 to %2</source>
-        <translation>canvas: &quot;%1&quot; は 1〜%2 の数値でなければなりません</translation>
+        <source>canvas: "%1" must be a number from 1 to %2</source>
+        <translation>canvas: "%1" は 1〜%2 の数値でなければなりません</translation>
     </message>
     <message>
         <source>%1: not an array of 2 to 4 numbers ([x, y], [x, y, milliseconds] or [x, y, milliseconds, pressure])</source>
@@ -1221,28 +1220,28 @@
         <translation>%1: オブジェクトではありません</translation>
     </message>
     <message>
-        <source>%1: unknown pen %2 (&quot;body&quot; or &quot;left&quot;)</source>
-        <translation>%1: 不明なペン %2 (&quot;body&quot; または &quot;left&quot;)</translation>
+        <source>%1: unknown pen %2 ("body" or "left")</source>
+        <translation>%1: 不明なペン %2 ("body" または "left")</translation>
     </message>
     <message>
         <source>(not text)</source>
         <translation>(テキストではありません)</translation>
     </message>
     <message>
-        <source>%1: no &quot;points&quot; list</source>
-        <translation>%1: &quot;points&quot; リストがありません</translation>
+        <source>%1: no "points" list</source>
+        <translation>%1: "points" リストがありません</translation>
     </message>
     <message>
         <source>%1: a stroke with no points</source>
         <translation>%1: 点のないストロークです</translation>
     </message>
     <message>
-        <source>keyframe %1: &quot;joints&quot; is not an object</source>
-        <translation>キーフレーム %1: &quot;joints&quot; がオブジェクトではありません</translation>
+        <source>keyframe %1: "joints" is not an object</source>
+        <translation>キーフレーム %1: "joints" がオブジェクトではありません</translation>
     </message>
     <message>
-        <source>keyframe %1, joints: unknown joint &quot;%2&quot;</source>
-        <translation>キーフレーム %1、joints: 不明な関節 &quot;%2&quot;</translation>
+        <source>keyframe %1, joints: unknown joint "%2"</source>
+        <translation>キーフレーム %1、joints: 不明な関節 "%2"</translation>
     </message>
     <message>
         <source>%1: not an array of 2 numbers</source>
@@ -1253,8 +1252,8 @@
         <translation>キーフレーム %1、joints: %2 がありません</translation>
     </message>
     <message>
-        <source>%1: &quot;time&quot; is not a number</source>
-        <translation>%1: &quot;time&quot; が数値ではありません</translation>
+        <source>%1: "time" is not a number</source>
+        <translation>%1: "time" が数値ではありません</translation>
     </message>
     <message>
         <source>%1: time %2 is not finite</source>
@@ -1265,12 +1264,12 @@
         <translation>%1: 時刻 %2 秒が範囲外です (最大 %3)</translation>
     </message>
     <message>
-        <source>%1: no &quot;strokes&quot; list</source>
-        <translation>%1: &quot;strokes&quot; リストがありません</translation>
+        <source>%1: no "strokes" list</source>
+        <translation>%1: "strokes" リストがありません</translation>
     </message>
     <message>
-        <source>&quot;segments&quot; is not a list of lists of keyframe numbers</source>
-        <translation>&quot;segments&quot; がキーフレーム番号のリストのリストではありません</translation>
+        <source>"segments" is not a list of lists of keyframe numbers</source>
+        <translation>"segments" がキーフレーム番号のリストのリストではありません</translation>
     </message>
     <message>
         <source>segment %1: not a list of keyframe numbers</source>
@@ -1321,8 +1320,8 @@
         <translation>スケッチファイルではありません: 最上位がオブジェクトではありません</translation>
     </message>
     <message>
-        <source>no &quot;keyframes&quot; list</source>
-        <translation>&quot;keyframes&quot; リストがありません</translation>
+        <source>no "keyframes" list</source>
+        <translation>"keyframes" リストがありません</translation>
     </message>
     <message>
         <source>%1 keyframes: a sketch holds at most %2</source>
@@ -1568,14 +1567,14 @@
         <translation>スケッチと並べて表示(&amp;S)</translation>
     </message>
     <message>
-        <source>The selected keyframe&apos;s sketch beside the matched pose, seen as the sketch was read</source>
+        <source>The selected keyframe's sketch beside the matched pose, seen as the sketch was read</source>
         <translation>選んだキーフレームのスケッチを、一致したポーズと並べて、スケッチを読み取ったときの向きで表示します</translation>
     </message>
 </context>
 <context>
     <name>ms::KeyframeTimeline</name>
     <message>
-        <source>The keyframes on the sketch&apos;s timeline: click one to draw it, drag it sideways to change when it happens (Shift: without snapping)</source>
+        <source>The keyframes on the sketch's timeline: click one to draw it, drag it sideways to change when it happens (Shift: without snapping)</source>
         <translation>スケッチのタイムライン上のキーフレーム。クリックで描画、左右にドラッグでタイミングを変更 (Shift: スナップなし)</translation>
     </message>
     <message>
@@ -1590,7 +1589,7 @@
         <translation>MotionSketch</translation>
     </message>
     <message>
-        <source>Open a motion database (File ▸ Open Database), then draw a stick figure in the storyboard or drop a clip&apos;s pose on it</source>
+        <source>Open a motion database (File ▸ Open Database), then draw a stick figure in the storyboard or drop a clip's pose on it</source>
         <translation>モーションデータベースを開き (ファイル ▸ データベースを開く)、ストーリーボードに棒人間を描くか、クリップのポーズをドロップしてください</translation>
     </message>
     <message>
@@ -1932,7 +1931,7 @@
         <translation>MotionSketch について</translation>
     </message>
     <message>
-        <source>&lt;b&gt;MotionSketch %1&lt;/b&gt;&lt;p&gt;Draw a few stick-figure keyframes, find matching motion capture, and assemble it into new motion. After Kaihara, Taki, Saito and Nakajima, &lt;i&gt;Motion Data Generation from Database Using Sketch Interface&lt;/i&gt;, and Yasuda et al.&apos;s Motion Belts.&lt;/p&gt;&lt;p&gt;Built with Qt %2 (running on Qt %3).&lt;/p&gt;&lt;p&gt;No licence has been chosen for MotionSketch itself yet. Qt is used under the LGPL v3. Motion databases keep their own licences: the Bandai Namco Research datasets are CC BY-NC 4.0, for non-commercial use only.&lt;/p&gt;</source>
+        <source>&lt;b&gt;MotionSketch %1&lt;/b&gt;&lt;p&gt;Draw a few stick-figure keyframes, find matching motion capture, and assemble it into new motion. After Kaihara, Taki, Saito and Nakajima, &lt;i&gt;Motion Data Generation from Database Using Sketch Interface&lt;/i&gt;, and Yasuda et al.'s Motion Belts.&lt;/p&gt;&lt;p&gt;Built with Qt %2 (running on Qt %3).&lt;/p&gt;&lt;p&gt;No licence has been chosen for MotionSketch itself yet. Qt is used under the LGPL v3. Motion databases keep their own licences: the Bandai Namco Research datasets are CC BY-NC 4.0, for non-commercial use only.&lt;/p&gt;</source>
         <translation>&lt;b&gt;MotionSketch %1&lt;/b&gt;&lt;p&gt;棒人間のキーフレームを何枚か描くと、一致するモーションキャプチャを見つけ、新しいモーションに組み立てます。貝原・瀧・齋藤・中嶋「スケッチインタフェースを用いたデータベースからのモーションデータ生成」(&lt;i&gt;Motion Data Generation from Database Using Sketch Interface&lt;/i&gt;) と、安田らの Motion Belts に基づいています。&lt;/p&gt;&lt;p&gt;Qt %2 でビルド (Qt %3 で実行中)。&lt;/p&gt;&lt;p&gt;MotionSketch 自体のライセンスはまだ決まっていません。Qt は LGPL v3 のもとで使用しています。モーションデータベースにはそれぞれのライセンスがあります: バンダイナムコ研究所のデータセットは CC BY-NC 4.0 で、非商用に限り使用できます。&lt;/p&gt;</translation>
     </message>
     <message>
@@ -2028,7 +2027,7 @@
         <translation>人型 (関節名から対応付け)</translation>
     </message>
     <message>
-        <source>humanoid, by the skeleton&apos;s shape</source>
+        <source>humanoid, by the skeleton's shape</source>
         <translation>人型 (骨格の形から対応付け)</translation>
     </message>
     <message>
@@ -2277,8 +2276,8 @@
         <translation>つなぎ目ごとのフレーム数 (例: 10, 12)</translation>
     </message>
     <message>
-        <source>&quot;%1&quot; is not a whole number</source>
-        <translation>&quot;%1&quot; は整数ではありません</translation>
+        <source>"%1" is not a whole number</source>
+        <translation>"%1" は整数ではありません</translation>
     </message>
     <message>
         <source>%1 node #%2</source>
@@ -2407,7 +2406,7 @@
         <translation>データベースが移動されました</translation>
     </message>
     <message>
-        <source>The project&apos;s motion database is no longer at %1. Choose the folder it is in now.</source>
+        <source>The project's motion database is no longer at %1. Choose the folder it is in now.</source>
         <translation>プロジェクトのモーションデータベースが %1 にありません。現在の場所のフォルダーを選んでください。</translation>
     </message>
     <message>
@@ -2536,7 +2535,7 @@ cost %4 · frames %5</source>
         <translation>設定</translation>
     </message>
     <message>
-        <source>How many matching clips each segment&apos;s search lists</source>
+        <source>How many matching clips each segment's search lists</source>
         <translation>各セグメントの検索で一覧にする一致クリップの数</translation>
     </message>
     <message>
@@ -2564,7 +2563,7 @@ cost %4 · frames %5</source>
         <translation>システム</translation>
     </message>
     <message>
-        <source>The language of the window; System follows the computer&apos;s</source>
+        <source>The language of the window; System follows the computer's</source>
         <translation>ウィンドウの言語。「システム」はコンピューターの設定に従います</translation>
     </message>
     <message>
@@ -2761,7 +2760,7 @@ cost %4 · frames %5</source>
         <translation>左手足ペン</translation>
     </message>
     <message>
-        <source>Draw the figure&apos;s left arm and leg with this pen, so that left and right are known</source>
+        <source>Draw the figure's left arm and leg with this pen, so that left and right are known</source>
         <translation>このペンで人物の左腕と左脚を描くと、左右が区別できます</translation>
     </message>
     <message>
@@ -2854,7 +2853,7 @@ cost %4 · frames %5</source>
         <translation>複製</translation>
     </message>
     <message>
-        <source>Copy this keyframe&apos;s drawing to a new keyframe</source>
+        <source>Copy this keyframe's drawing to a new keyframe</source>
         <translation>このキーフレームの絵を新しいキーフレームにコピーします</translation>
     </message>
     <message>
@@ -2877,7 +2876,7 @@ cost %4 · frames %5</source>
 <context>
     <name>ms::TimelineTrack</name>
     <message>
-        <source>Drag to change the blend&apos;s length</source>
+        <source>Drag to change the blend's length</source>
         <translation>ドラッグでブレンドの長さを変更</translation>
     </message>
     <message>
