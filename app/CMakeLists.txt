@@ -7,6 +7,8 @@ add_executable(motionsketch
     gui/RecentDatabases.h gui/RecentDatabases.cpp
     gui/SettingsDialog.h gui/SettingsDialog.cpp
     gui/ShortcutsDialog.h gui/ShortcutsDialog.cpp
+    gui/CompositionDocks.h gui/CompositionDocks.cpp
+    gui/ProjectController.h gui/ProjectController.cpp
     resources/samples.qrc
 )
 target_link_libraries(motionsketch PRIVATE motionsketch_widgets motionsketch_warnings)

@@ -36,7 +36,11 @@ target_sources(test_mainwindow PRIVATE
     ${PROJECT_SOURCE_DIR}/app/gui/MainWindow.cpp ${PROJECT_SOURCE_DIR}/app/gui/TransportBar.cpp
     ${PROJECT_SOURCE_DIR}/app/gui/SketchSearch.cpp ${PROJECT_SOURCE_DIR}/app/gui/AppSettings.cpp
     ${PROJECT_SOURCE_DIR}/app/gui/RecentDatabases.cpp ${PROJECT_SOURCE_DIR}/app/gui/SettingsDialog.cpp
-    ${PROJECT_SOURCE_DIR}/app/gui/ShortcutsDialog.cpp ${PROJECT_SOURCE_DIR}/app/resources/samples.qrc)
+    ${PROJECT_SOURCE_DIR}/app/gui/ShortcutsDialog.cpp ${PROJECT_SOURCE_DIR}/app/resources/samples.qrc
+    ${PROJECT_SOURCE_DIR}/app/gui/CompositionDocks.cpp ${PROJECT_SOURCE_DIR}/app/gui/ProjectController.cpp)
+# The kill-and-restore test starts the app itself.
+target_compile_definitions(test_mainwindow PRIVATE MOTIONSKETCH_GUI_PATH="$<TARGET_FILE:motionsketch>")
+add_dependencies(test_mainwindow motionsketch)
 target_include_directories(test_mainwindow PRIVATE ${PROJECT_SOURCE_DIR}/app)
 add_dependencies(test_cli motionsketch-cli)
 add_dependencies(test_blender_interop motionsketch-cli)

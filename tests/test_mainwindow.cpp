@@ -4,14 +4,20 @@
 #include "DatabaseBrowser.h"
 #include "MotionBeltDelegate.h"
 #include "MotionBeltWidget.h"
+#include "NodeEditorPanel.h"
+#include "OutputTimeline.h"
 #include "SkeletonView.h"
 #include "SketchCanvas.h"
 #include "StoryboardPanel.h"
 #include "TestData.h"
+#include "TimelineTrack.h"
 #include "database/MotionDatabase.h"
 #include "graph/AutoComposer.h"
+#include "graph/GraphJson.h"
 #include "gui/AppSettings.h"
+#include "gui/CompositionDocks.h"
 #include "gui/MainWindow.h"
+#include "gui/ProjectController.h"
 #include "gui/RecentDatabases.h"
 #include "gui/SettingsDialog.h"
 #include "gui/ShortcutsDialog.h"
@@ -26,19 +32,27 @@
 #include "models/SearchResultsModel.h"
 #include "models/SegmentsModel.h"
 #include "playback/Playback.h"
+#include "project/ProjectFile.h"
+#include "project/ProjectRecovery.h"
+#include "sketch/SketchFile.h"
 
 #include <QAbstractButton>
 #include <QApplication>
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QFile>
+#include <QFileDialog>
 #include <QFileInfo>
 #include <QImage>
+#include <QJsonDocument>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMimeData>
+#include <QProcess>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -46,7 +60,9 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QUndoGroup>
+#include <QUndoStack>
 
 using namespace ms;
 
@@ -69,6 +85,10 @@ private slots:
     void welcomeSearchesTheSampleOverTheDemo();
     void generateComposesAndExports();
     void languageSwitchesAtOnce();
+    void generateFillsTheGraphDocksAndTrimsUndo();
+    void exportComposedWritesTheComposition();
+    void projectSavesAndOpens();
+    void killedSessionIsRestored();
 
 private:
     // A small Bandai library (every punch, some walks, runs and waves), or empty without data.
@@ -284,6 +304,12 @@ QString TestMainWindow::syntheticLibrary()
 
 QAction *TestMainWindow::menuAction(const MainWindow &window, const QString &text) const
 {
+    // The menus' first: the node graph's palette has an Undo of its own.
+    for (QAction *menu : window.menuBar()->actions())
+        if (menu->menu())
+            for (QAction *action : menu->menu()->actions())
+                if (action->text().remove(u'&') == text)
+                    return action;
     for (QAction *action : window.findChildren<QAction *>())
         if (action->text().remove(u'&') == text)
             return action;
@@ -441,7 +467,7 @@ void TestMainWindow::viewMenuTogglesDocksAndLayoutIsRestored()
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         const QList<QDockWidget *> docks = window.findChildren<QDockWidget *>();
-        QCOMPARE(docks.size(), 4);
+        QCOMPARE(docks.size(), 6);
         const QList<QAction *> listed = window.viewMenu()->actions();
         for (QDockWidget *dock : docks) {
             QVERIFY2(listed.contains(dock->toggleViewAction()), qPrintable(dock->windowTitle()));
@@ -681,6 +707,213 @@ void TestMainWindow::languageSwitchesAtOnce()
     QVERIFY(hasButton(u"Duplicate"_qs));
     QCOMPARE(QLocale().language(), QLocale::English);
     AppSettings::setLanguage(QString());
+}
+
+namespace {
+
+// The sample searched over the demo library, both segments with results.
+bool demoWithResults(MainWindow &window)
+{
+    if (!window.openDemo(true))
+        return false;
+    QElapsedTimer waited;
+    waited.start();
+    while (waited.elapsed() < 20000 &&
+           !(window.segments()->rowCount() == 2 && !window.segments()->results(0).empty() &&
+             !window.segments()->results(1).empty()))
+        QTest::qWait(20);
+    return window.segments()->rowCount() == 2 && !window.segments()->results(0).empty() &&
+           !window.segments()->results(1).empty();
+}
+
+QByteArray graphJson(const MotionGraph &graph)
+{
+    return QJsonDocument(GraphJson::write(graph)).toJson(QJsonDocument::Compact);
+}
+
+} // namespace
+
+// Generate fills the Node Graph and Output docks; a trim on the output timeline changes the
+// motion that plays, and Edit ▸ Undo (the graph's stack while the docks have focus) undoes it.
+void TestMainWindow::generateFillsTheGraphDocksAndTrimsUndo()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(demoWithResults(window));
+    CompositionDocks *docks = window.compositionDocks();
+    QVERIFY(!docks->graph());
+    QVERIFY(window.generate());
+    QVERIFY(docks->graph());
+    QCOMPARE(graphJson(*docks->graph()), graphJson(window.composition()->graph));
+    QVERIFY(window.findChild<QDockWidget *>(u"nodeGraph"_qs)->widget() == docks->panel());
+    QVERIFY(window.findChild<QDockWidget *>(u"output"_qs)->widget() == docks->timeline());
+    QVERIFY(docks->output());
+    const int frames = window.composition()->motion->motion.frameCount();
+    QCOMPARE(docks->output()->motion.frameCount(), frames);
+    QCOMPARE(docks->timeline()->segments().segments.size(), size_t(2));
+
+    // The walk's start trimmed by 8 frames, as a drag of its handle asks.
+    const TrimTarget in = docks->timeline()->segments().segments[0].in;
+    QVERIFY(in.valid());
+    emit docks->timeline()->track()->trimRequested(in, in.value + 8);
+    QCOMPARE(docks->undoStack()->count(), 1);
+    QCOMPARE(docks->output()->motion.frameCount(), frames - 8);
+    QCOMPARE(window.motion()->frameCount(), frames - 8);
+    QCOMPARE(window.projects()->project().graph().node(in.node)->intParameter(in.parameter),
+             in.value + 8);
+
+    // Focus in the docks: Edit ▸ Undo is the graph's.
+    QUndoGroup *group = window.storyboard()->undoGroup();
+    QUndoStack *sketchStack = group->activeStack();
+    window.activateWindow();
+    docks->panel()->setFocus();
+    docks->timeline()->track()->setFocus();
+    QTRY_VERIFY(group->activeStack() == docks->undoStack());
+    QAction *undo = menuAction(window, u"Undo"_qs);
+    QVERIFY(undo);
+    QVERIFY(undo->isEnabled());
+    undo->trigger();
+    QCOMPARE(docks->undoStack()->index(), 0);
+    QCOMPARE(docks->output()->motion.frameCount(), frames);
+    QCOMPARE(window.motion()->frameCount(), frames);
+    // Back in the storyboard, undo is the drawing's again.
+    window.storyboard()->setFocus();
+    QTRY_VERIFY(group->activeStack() == sketchStack);
+}
+
+// Compose ▸ Export Composed Motion writes the composition's output, not the clip on screen.
+void TestMainWindow::exportComposedWritesTheComposition()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(demoWithResults(window));
+    QVERIFY(window.generate());
+    const int frames = window.compositionDocks()->output()->motion.frameCount();
+    window.results()->setCurrentIndex(window.resultsModel()->index(1, 0)); // plays that clip
+    QVERIFY(window.motion()->frameCount() != frames);
+    const QString path = m_dir.filePath(u"exported_composition.bvh"_qs);
+    QFile::remove(path);
+    QAction *exportAction = menuAction(window, u"Export Composed Motion…"_qs);
+    QVERIFY(exportAction);
+    bool answered = false;
+    QTimer answer;
+    connect(&answer, &QTimer::timeout, &window, [&] {
+        if (auto *dialog = qobject_cast<QFileDialog *>(QApplication::activeModalWidget())) {
+            dialog->selectFile(path);
+            static_cast<QDialog *>(dialog)->accept();
+            answered = true;
+        }
+    });
+    answer.start(50);
+    exportAction->trigger();
+    answer.stop();
+    QVERIFY(answered);
+    const Result<Motion> back = MotionFile::loadFirst(path);
+    QVERIFY2(back.ok(), qPrintable(back.error()));
+    QCOMPARE(back->frameCount(), frames);
+    // A new sketch or new results leave no stale composition behind.
+    window.storyboard()->addKeyframe();
+    QVERIFY(!window.composition());
+}
+
+// File ▸ Save Project, then Open Project in another window: the sketch, the chosen clip and
+// the graph come back; the title names the project and marks changes.
+void TestMainWindow::projectSavesAndOpens()
+{
+    const QString path = m_dir.filePath(u"walk_punch.msproj"_qs);
+    QByteArray sketch, graph;
+    SearchResult chosen;
+    {
+        MainWindow window;
+        window.show();
+        QVERIFY(demoWithResults(window));
+        window.results()->setCurrentIndex(window.resultsModel()->index(1, 0));
+        chosen = window.segments()->results(0)[1];
+        QVERIFY(window.generate());
+        ProjectController *projects = window.projects();
+        QVERIFY(projects->project().isModified());
+        QVERIFY(window.isWindowModified());
+        QVERIFY(projects->saveTo(path));
+        QVERIFY(!window.isWindowModified());
+        QVERIFY(window.windowTitle().startsWith(u"walk_punch[*]"_qs));
+        QVERIFY(projects->project().segments()[0].chosen);
+        QCOMPARE(projects->project().segments()[0].chosen->startFrame, chosen.startFrame);
+        sketch = SketchFile::toJson(window.storyboard()->sketch());
+        graph = graphJson(*window.compositionDocks()->graph());
+    }
+    MainWindow window;
+    window.show();
+    QVERIFY(window.projects()->openProject(path));
+    QCOMPARE(SketchFile::toJson(window.storyboard()->sketch()), sketch);
+    QVERIFY(window.compositionDocks()->graph());
+    QCOMPARE(graphJson(*window.compositionDocks()->graph()), graph);
+    QVERIFY(window.compositionDocks()->output());
+    QVERIFY(window.database());
+    QTRY_VERIFY_WITH_TIMEOUT(window.chosen().count(0) == 1, 20000);
+    QCOMPARE(window.chosen().at(0), 1);
+    QCOMPARE(window.segments()->results(0)[1].motion, chosen.motion);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.segments()->results(1).empty(), 20000);
+    QVERIFY(!window.projects()->project().isModified());
+    QVERIFY(!window.isWindowModified());
+    // A stroke's worth of change marks it.
+    window.storyboard()->addKeyframe();
+    emit window.storyboard()->sketchChanged();
+    QVERIFY(window.projects()->project().isModified());
+    QVERIFY(window.isWindowModified());
+}
+
+// The real app, killed: the next start finds its recovery file, and it holds what the last
+// autosave had.
+void TestMainWindow::killedSessionIsRestored()
+{
+    QTemporaryDir home;
+    QVERIFY(home.isValid());
+    const Result<Sketch> sample = SketchFile::read(u":/samples/walk_then_punch.json"_qs);
+    QVERIFY(sample.ok());
+    Project project;
+    project.setSketch(*sample);
+    const QString projectPath = home.filePath(u"crash.msproj"_qs);
+    QVERIFY(ProjectFile::write(project, projectPath).ok());
+    // Then the session draws something else: one keyframe of it.
+    Sketch drawn = *sample;
+    drawn.keyframes.resize(1);
+    drawn.segments.clear();
+    const QString drawnPath = home.filePath(u"drawn.json"_qs);
+    QVERIFY(SketchFile::write(drawn, drawnPath).ok());
+
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(u"QT_QPA_PLATFORM"_qs, u"offscreen"_qs);
+    env.insert(u"HOME"_qs, home.path());
+    env.insert(u"XDG_DATA_HOME"_qs, home.filePath(u"data"_qs));
+    env.insert(u"XDG_CONFIG_HOME"_qs, home.filePath(u"config"_qs));
+    env.insert(u"XDG_CACHE_HOME"_qs, home.filePath(u"cache"_qs));
+    const QString folder = home.filePath(u"data/MotionSketch/MotionSketch/recovery"_qs);
+    QProcess app;
+    app.setProcessEnvironment(env);
+    app.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    app.start(QStringLiteral(MOTIONSKETCH_GUI_PATH),
+              {u"--autosave-ms"_qs, u"200"_qs, projectPath, drawnPath});
+    QVERIFY(app.waitForStarted());
+    auto recoveryFiles = [&folder] {
+        return QDir(folder).entryList({u"*.msrecovery"_qs}, QDir::Files);
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(!recoveryFiles().isEmpty(), 20000);
+    QTest::qWait(500); // another autosave or two: still the same state
+    const qint64 pid = app.processId();
+    app.kill();
+    QVERIFY(app.waitForFinished());
+
+    const std::vector<RecoveryEntry> pending = ProjectRecovery::pendingRecoveries(folder);
+    QCOMPARE(pending.size(), size_t(1));
+    QVERIFY2(pending[0].problem.isEmpty(), qPrintable(pending[0].problem));
+    QCOMPARE(pending[0].projectPath, QFileInfo(projectPath).absoluteFilePath());
+    QCOMPARE(pending[0].pid, pid);
+    const Result<OpenedProject> restored = ProjectRecovery::restore(pending[0]);
+    QVERIFY2(restored.ok(), qPrintable(restored.error()));
+    QCOMPARE(SketchFile::toJson(restored->project.sketch()), SketchFile::toJson(drawn));
+    QVERIFY(restored->project.isModified());
+    ProjectRecovery::discard(pending[0]);
+    QVERIFY(ProjectRecovery::pendingRecoveries(folder).empty());
 }
 
 QTEST_MAIN(TestMainWindow)

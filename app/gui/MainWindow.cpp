@@ -4,6 +4,8 @@
 #include "DatabaseBrowser.h"
 #include "MotionBeltDelegate.h"
 #include "MotionBeltWidget.h"
+#include "NodeEditorPanel.h"
+#include "OutputTimeline.h"
 #include "SkeletonViewFactory.h"
 #include "SkeletonViewport.h"
 #include "SketchCanvas.h"
@@ -15,6 +17,8 @@
 #include "graph/AutoComposer.h"
 #include "graph/ClipLoader.h"
 #include "gui/AppSettings.h"
+#include "gui/CompositionDocks.h"
+#include "gui/ProjectController.h"
 #include "gui/RecentDatabases.h"
 #include "gui/SettingsDialog.h"
 #include "gui/ShortcutsDialog.h"
@@ -93,7 +97,33 @@ MainWindow::MainWindow(QWidget *parent)
     statusBar()->addPermanentWidget(m_info);
     connect(m_playback, &Playback::frameChanged, m_view, &SkeletonViewport::setFrame);
 
+    m_compositionDocks = new CompositionDocks(this);
     createDocks();
+    // Tabs beside the Motion Belt, which stays in front.
+    auto *beltDock = findChild<QDockWidget *>(u"motionBelt"_qs);
+    tabifyDockWidget(beltDock, addDock(QT_TR_NOOP("Node Graph"), u"nodeGraph"_qs,
+                                       m_compositionDocks->panel(), Qt::BottomDockWidgetArea));
+    tabifyDockWidget(beltDock, addDock(QT_TR_NOOP("Output"), u"output"_qs,
+                                       m_compositionDocks->timeline(), Qt::BottomDockWidgetArea));
+    beltDock->raise();
+    m_projects = new ProjectController(this, m_compositionDocks);
+    m_compositionDocks->shareUndo(m_storyboard->undoGroup(), m_storyboard);
+    auto showStatus = [this](const QString &message) { statusBar()->showMessage(message, 5000); };
+    connect(m_compositionDocks, &CompositionDocks::statusMessage, this, showStatus);
+    connect(m_projects, &ProjectController::statusMessage, this, showStatus);
+    connect(m_compositionDocks->timeline(), &OutputTimeline::frameRequested, m_playback,
+            &Playback::setFrame);
+    connect(m_playback, &Playback::frameChanged, m_compositionDocks->timeline(),
+            &OutputTimeline::setPlayhead);
+    connect(m_compositionDocks, &CompositionDocks::outputEdited, this,
+            [this](const std::shared_ptr<const ComposedMotion> &output) {
+                if (!output)
+                    return;
+                auto motion = std::make_shared<Motion>(output->motion);
+                motion->setName(tr("composed"));
+                showMotion(motion, tr("Composed motion"));
+                showBeltOf(m_motion, QString());
+            });
     createMenus();
     applySettings();
 
@@ -204,8 +234,10 @@ void MainWindow::createDocks()
     connect(m_belt, &MotionBeltWidget::frameRequested, m_playback, &Playback::setFrame);
     connect(m_belt, &MotionBeltWidget::rangeSelected, this, &MainWindow::showSelectedRange);
     connect(m_belt, &MotionBeltWidget::poseRequested, this, &MainWindow::usePose);
-    connect(m_storyboard, &StoryboardPanel::sketchChanged, this,
-            [this] { m_sketchSearch->sketchChanged(m_storyboard->sketch()); });
+    connect(m_storyboard, &StoryboardPanel::sketchChanged, this, [this] {
+        m_composition.reset();
+        m_sketchSearch->sketchChanged(m_storyboard->sketch());
+    });
     connect(m_storyboard, &StoryboardPanel::frameDropped, this, &MainWindow::usePose);
     connect(m_sketchSearch, &SketchSearch::resultsReady, this, &MainWindow::showResults);
     connect(m_sketchSearch, &SketchSearch::message, this, [this](const QString &text) {
@@ -227,6 +259,8 @@ void MainWindow::createDocks()
 void MainWindow::createMenus()
 {
     QMenu *file = menuBar()->addMenu(tr("&File"));
+    m_projects->addActions(file);
+    file->addSeparator();
     file->addAction(tr("Open &Database…"), QKeySequence(tr("Ctrl+Shift+O")), this,
                     &MainWindow::chooseDatabaseFolder);
     m_recentDatabasesMenu = file->addMenu(tr("Recent Data&bases"));
@@ -286,11 +320,12 @@ void MainWindow::createMenus()
         ->addAction(tr("&Generate Motion"), QKeySequence(tr("Ctrl+G")), this, &MainWindow::generate)
         ->setToolTip(tr("A clip per segment (the one you chose, or the best fit), blended one "
                         "into the next"));
+    // The graph's output, edits included, whatever clip is on screen.
     compose->addAction(tr("&Export Composed Motion…"), this, [this] {
-        if (!m_composition)
+        if (!m_compositionDocks->output())
             generate();
-        if (m_composition)
-            exportMotion();
+        if (m_compositionDocks->output())
+            m_compositionDocks->exportOutput(m_database ? m_database->folder() : QString());
     });
 
     QMenu *playMenu = menuBar()->addMenu(tr("&Playback"));
@@ -440,6 +475,7 @@ bool MainWindow::generate()
         return false;
     }
     m_composition = std::make_shared<const Composition>(std::move(*composed));
+    m_compositionDocks->showComposition(m_composition);
     auto motion = std::make_shared<Motion>(m_composition->motion->motion);
     motion->setName(tr("composed"));
     m_path = QDir(m_database->folder()).filePath(u"composed.bvh"_qs);
@@ -589,6 +625,8 @@ void MainWindow::showAbout()
 void MainWindow::setDatabase(std::shared_ptr<const MotionDatabase> database)
 {
     m_database = std::move(database);
+    m_composition.reset();
+    m_compositionDocks->setDatabaseFolder(m_database ? m_database->folder() : QString());
     m_clips.reset();
     m_chosen.clear();
     m_resultsModel->clear();
@@ -703,6 +741,7 @@ void MainWindow::showResults(int segment, const std::vector<SearchResult> &resul
     if (segment < 0)
         return;
     m_chosen.erase(segment); // a choice among the old results is no choice among the new
+    m_composition.reset();
     m_segments->setResults(segment, results);
     if (segment == m_segmentChoice->currentIndex())
         showSegment(segment);

@@ -16,6 +16,7 @@ namespace ms {
 
 class ClipCache;
 class ClipListView;
+class CompositionDocks;
 struct Composition;
 class DatabaseBrowser;
 class Motion;
@@ -23,6 +24,7 @@ class MotionBeltWidget;
 class MotionDatabase;
 class MotionLibraryModel;
 class Playback;
+class ProjectController;
 class SearchResultsModel;
 class SegmentsModel;
 class SkeletonViewport;
@@ -75,6 +77,12 @@ public:
     DatabaseBrowser *browser() const { return m_browser; }
     MotionLibraryModel *library() const { return m_library; }
     const MotionDatabase *database() const { return m_database.get(); }
+    // The Node Graph and Output docks, and File ▸ Project.
+    CompositionDocks *compositionDocks() const { return m_compositionDocks; }
+    ProjectController *projects() const { return m_projects; }
+    // Per segment, the row of the result chosen (an opened project's choices come back here).
+    const std::map<int, int> &chosen() const { return m_chosen; }
+    void setChosen(int segment, int row) { m_chosen[segment] = row; }
 
     Playback *playback() const { return m_playback; }
     SkeletonViewport *view() const { return m_view; }
@@ -131,6 +139,8 @@ private:
     std::shared_ptr<const Composition> m_composition;
     std::unique_ptr<ClipCache> m_clips; // the open database's clips, read once for composing
     std::map<int, int> m_chosen;        // per segment, the row of the result the user chose
+    CompositionDocks *m_compositionDocks = nullptr;
+    ProjectController *m_projects = nullptr;
     Playback *m_playback;
     SkeletonViewport *m_view;
     MotionBeltWidget *m_belt;

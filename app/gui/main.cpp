@@ -1,5 +1,6 @@
 #include "gui/AppSettings.h"
 #include "gui/MainWindow.h"
+#include "gui/ProjectController.h"
 #include "i18n/Translations.h"
 
 #include <QApplication>
@@ -24,7 +25,9 @@ int main(int argc, char *argv[])
     parser.addVersionOption();
     parser.addPositionalArgument(
         QStringLiteral("file"),
-        QApplication::translate("main", "A motion file or a sketch (.json) to open"));
+        QApplication::translate("main",
+                                "A project (.msproj), a motion file or a sketch (.json) to open"),
+        QStringLiteral("[files...]"));
     QCommandLineOption database(
         QStringLiteral("db"),
         QApplication::translate("main", "A folder of motion files to index and search"),
@@ -35,19 +38,30 @@ int main(int argc, char *argv[])
         QApplication::translate("main", "Quit after <ms> milliseconds (for smoke tests)"),
         QStringLiteral("ms"));
     parser.addOption(quitAfter);
+    QCommandLineOption autosaveMs(
+        QStringLiteral("autosave-ms"),
+        QApplication::translate("main", "Autosave every <ms> milliseconds (10000 unless told)"),
+        QStringLiteral("ms"));
+    parser.addOption(autosaveMs);
     parser.process(app);
 
     const bool firstStart = ms::MainWindow::isFirstStart();
     ms::MainWindow window;
     window.show();
+    if (parser.isSet(autosaveMs))
+        window.projects()->setAutosaveInterval(parser.value(autosaveMs).toInt());
+    // What a session that did not close left behind is offered first.
+    const bool restored = window.projects()->offerRecovery();
     if (parser.isSet(database))
         window.openDatabase(parser.value(database));
-    else if (firstStart && parser.positionalArguments().isEmpty())
+    else if (firstStart && !restored && parser.positionalArguments().isEmpty())
         // A new user lands on a result: the demo library and the sample sketch, searched.
         QTimer::singleShot(0, &window, [&window] { window.openDemo(true); });
-    if (!parser.positionalArguments().isEmpty()) {
-        const QString file = parser.positionalArguments().constFirst();
-        if (file.endsWith(u".json"_qs, Qt::CaseInsensitive))
+    // In order: a project, then a sketch drawn over it, say.
+    for (const QString &file : parser.positionalArguments()) {
+        if (file.endsWith(u".msproj"_qs, Qt::CaseInsensitive))
+            window.projects()->openProject(file);
+        else if (file.endsWith(u".json"_qs, Qt::CaseInsensitive))
             window.openSketch(file);
         else if (window.openMotion(file))
             window.playback()->play();

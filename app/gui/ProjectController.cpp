@@ -1,0 +1,396 @@
+#include "gui/ProjectController.h"
+
+#include "ClipListView.h"
+#include "StoryboardPanel.h"
+#include "database/MotionDatabase.h"
+#include "graph/AutoComposer.h"
+#include "gui/CompositionDocks.h"
+#include "gui/MainWindow.h"
+#include "gui/SketchSearch.h"
+#include "models/SegmentsModel.h"
+#include "sketch/SketchFile.h"
+
+#include <QAction>
+#include <QCloseEvent>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QItemSelectionModel>
+#include <QMenu>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QTimer>
+
+namespace ms {
+
+namespace {
+
+QString cleanFolder(const QString &folder)
+{
+    return folder.isEmpty() ? QString() : QDir::cleanPath(QFileInfo(folder).absoluteFilePath());
+}
+
+bool sameClip(const ProjectResult &a, const ProjectResult &b)
+{
+    return a.path == b.path && a.take == b.take && a.startFrame == b.startFrame &&
+           a.endFrame == b.endFrame;
+}
+
+} // namespace
+
+ProjectController::ProjectController(MainWindow *window, CompositionDocks *docks)
+    : QObject(window), m_window(window), m_docks(docks),
+      m_recovery(std::make_unique<ProjectRecovery>()), m_autosave(new QTimer(this))
+{
+    m_autosave->setInterval(10'000);
+    connect(m_autosave, &QTimer::timeout, this, &ProjectController::autosave);
+    m_autosave->start();
+
+    connect(window->storyboard(), &StoryboardPanel::sketchChanged, this, [this] {
+        syncSketch();
+        if (++m_strokes % 5 == 0)
+            autosave();
+    });
+    connect(window->sketchSearch(), &SketchSearch::resultsReady, this,
+            &ProjectController::syncResults);
+    connect(window->results()->selectionModel(), &QItemSelectionModel::currentChanged, this,
+            &ProjectController::syncChoices);
+    connect(docks, &CompositionDocks::graphChanged, this, &ProjectController::syncGraph);
+    connect(docks, &CompositionDocks::compositionShown, this, [this] {
+        if (m_loading || !m_docks->composition() || !m_window->database())
+            return;
+        syncDatabase();
+        m_project.applyComposition(*m_window->database(), *m_docks->composition());
+        updateTitle();
+    });
+    // The storyboard's empty sketch is where a new project starts, unchanged.
+    m_project.setSketch(window->storyboard()->sketch());
+    m_project.markSaved(QString());
+    m_baseTitle = window->windowTitle();
+    window->installEventFilter(this);
+    updateTitle();
+}
+
+ProjectController::~ProjectController() = default;
+
+void ProjectController::addActions(QMenu *file)
+{
+    file->addAction(tr("&New Project"), QKeySequence::New, this, &ProjectController::newProject);
+    file->addAction(tr("&Open Project…"), QKeySequence(tr("Ctrl+Alt+O")), this, [this] {
+        if (!maybeSave())
+            return;
+        const QString path = QFileDialog::getOpenFileName(
+            m_window, tr("Open Project"), QFileInfo(m_project.filePath()).absolutePath(),
+            tr("MotionSketch projects (*.msproj);;All files (*)"));
+        if (!path.isEmpty())
+            openProject(path);
+    });
+    file->addAction(tr("Save &Project"), QKeySequence::Save, this, &ProjectController::save);
+    file->addAction(tr("Save Project As…"), QKeySequence(tr("Ctrl+Alt+S")), this,
+                    &ProjectController::saveAs);
+}
+
+QString ProjectController::displayName() const
+{
+    return m_project.filePath().isEmpty() ? tr("Untitled")
+                                          : QFileInfo(m_project.filePath()).completeBaseName();
+}
+
+void ProjectController::updateTitle()
+{
+    m_settingTitle = true;
+    m_window->setWindowTitle(tr("%1[*] — %2").arg(displayName(), m_baseTitle));
+    m_window->setWindowModified(m_project.isModified());
+    m_settingTitle = false;
+}
+
+bool ProjectController::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == m_window) {
+        if (event->type() == QEvent::WindowTitleChange && !m_settingTitle) {
+            m_baseTitle = m_window->windowTitle();
+            updateTitle();
+        } else if (event->type() == QEvent::Close) {
+            syncSketch();
+            if (!maybeSave()) {
+                event->ignore();
+                return true;
+            }
+            m_recovery->discard();
+        }
+    }
+    return QObject::eventFilter(watched, event);
+}
+
+void ProjectController::syncSketch()
+{
+    if (m_loading)
+        return;
+    const Sketch &sketch = m_window->storyboard()->sketch();
+    if (SketchFile::toJson(sketch) == SketchFile::toJson(m_project.sketch()))
+        return;
+    m_project.setSketch(sketch);
+    updateTitle();
+}
+
+void ProjectController::syncDatabase()
+{
+    const MotionDatabase *database = m_window->database();
+    if (!database || cleanFolder(database->folder()) == cleanFolder(m_project.databaseFolder()))
+        return;
+    // A new project that holds nothing yet is not changed by the database it starts on.
+    const bool blank = !m_project.isModified() && m_project.filePath().isEmpty();
+    m_project.setDatabase(database->folder());
+    if (blank)
+        m_project.markSaved(QString());
+    updateTitle();
+}
+
+void ProjectController::syncResults(int segment, const std::vector<SearchResult> &results)
+{
+    const MotionDatabase *database = m_window->database();
+    if (m_loading || !database || segment < 0)
+        return;
+    syncSketch();
+    syncDatabase();
+    if (segment >= m_project.segmentCount())
+        return;
+    std::vector<ProjectResult> kept;
+    for (size_t i = 0; i < results.size(); ++i)
+        kept.push_back(ProjectResult::fromSearch(*database, results[i], int(i) + 1));
+    const ProjectSegment &now = m_project.segments()[size_t(segment)];
+    if (kept != now.results)
+        m_project.setResults(segment, kept);
+    // The window forgets a choice when new results come; an opened project's choice is found
+    // again among them.
+    std::optional<ProjectResult> chosen;
+    if (const auto pending = m_pending.find(segment); pending != m_pending.end()) {
+        for (size_t i = 0; i < kept.size(); ++i)
+            if (sameClip(kept[i], pending->second)) {
+                m_window->setChosen(segment, int(i));
+                chosen = pending->second;
+                break;
+            }
+        m_pending.erase(pending);
+    }
+    if (chosen != now.chosen)
+        m_project.setChosen(segment, chosen);
+    updateTitle();
+}
+
+void ProjectController::syncChoices()
+{
+    const MotionDatabase *database = m_window->database();
+    if (m_loading || !database)
+        return;
+    syncSketch();
+    for (const auto &[segment, row] : m_window->chosen()) {
+        const std::vector<SearchResult> results = m_window->segments()->results(segment);
+        if (segment >= m_project.segmentCount() || row < 0 || row >= int(results.size()))
+            continue;
+        ProjectResult chosen = ProjectResult::fromSearch(*database, results[size_t(row)], row + 1);
+        if (m_project.segments()[size_t(segment)].chosen != chosen)
+            m_project.setChosen(segment, std::move(chosen));
+    }
+    updateTitle();
+}
+
+void ProjectController::syncGraph()
+{
+    if (m_loading)
+        return;
+    m_project.setGraph(m_docks->graph() ? *m_docks->graph() : MotionGraph());
+    updateTitle();
+}
+
+bool ProjectController::maybeSave()
+{
+    syncSketch();
+    if (!m_project.isModified())
+        return true;
+    QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
+                    tr("%1 has changes that are not saved.").arg(displayName()),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, m_window);
+    box.setInformativeText(tr("Save them before closing the project?"));
+    box.setDefaultButton(QMessageBox::Save);
+    switch (box.exec()) {
+    case QMessageBox::Save:
+        return save();
+    case QMessageBox::Discard:
+        return true;
+    default:
+        return false;
+    }
+}
+
+bool ProjectController::newProject()
+{
+    if (!maybeSave())
+        return false;
+    m_loading = true;
+    m_pending.clear();
+    m_window->storyboard()->setSketch(Sketch());
+    m_window->sketchSearch()->sketchChanged(m_window->storyboard()->sketch());
+    m_docks->clear();
+    m_project = Project();
+    m_loading = false;
+    m_recovery->discard();
+    syncDatabase();
+    m_project.setSketch(m_window->storyboard()->sketch());
+    m_project.markSaved(QString());
+    updateTitle();
+    return true;
+}
+
+bool ProjectController::openProject(const QString &path)
+{
+    Result<OpenedProject> opened = ProjectFile::read(path);
+    if (!opened) {
+        emit statusMessage(opened.error());
+        if (m_window->isVisible())
+            QMessageBox::warning(m_window, tr("Cannot open project"), opened.error());
+        return false;
+    }
+    load(std::move(*opened), false);
+    emit statusMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)));
+    return true;
+}
+
+void ProjectController::load(OpenedProject opened, bool restored)
+{
+    Project project = std::move(opened.project);
+    if (!opened.missingDatabase.isEmpty()) {
+        QMessageBox::information(
+            m_window, tr("Database moved"),
+            tr("The project's motion database is no longer at %1. Choose the folder it is in "
+               "now.")
+                .arg(QDir::toNativeSeparators(opened.missingDatabase)));
+        const QString folder =
+            QFileDialog::getExistingDirectory(m_window, tr("Where Is the Database?"));
+        if (!folder.isEmpty())
+            project.relocateDatabase(folder);
+    }
+    m_loading = true;
+    const QString folder = project.databaseFolder();
+    const MotionDatabase *database = m_window->database();
+    if (!folder.isEmpty() && QFileInfo(folder).isDir() &&
+        (!database || cleanFolder(database->folder()) != cleanFolder(folder)))
+        m_window->openDatabase(folder);
+    m_pending.clear();
+    for (int s = 0; s < project.segmentCount(); ++s)
+        if (const auto &chosen = project.segments()[size_t(s)].chosen)
+            m_pending[s] = *chosen;
+    m_window->storyboard()->setSketch(project.sketch());
+    m_window->sketchSearch()->sketchChanged(m_window->storyboard()->sketch());
+    m_window->sketchSearch()->searchNow();
+    if (project.graph().nodes().empty())
+        m_docks->clear();
+    else
+        m_docks->setGraph(project.graph());
+    m_project = std::move(project);
+    m_loading = false;
+    if (restored)
+        m_project.markModified();
+    updateTitle();
+}
+
+bool ProjectController::save()
+{
+    if (m_project.filePath().isEmpty())
+        return saveAs();
+    return saveTo(m_project.filePath());
+}
+
+bool ProjectController::saveAs()
+{
+    QString suggested = m_project.filePath();
+    if (suggested.isEmpty())
+        suggested = QDir::home().filePath(tr("Untitled") + u".msproj"_qs);
+    QString path = QFileDialog::getSaveFileName(m_window, tr("Save Project"), suggested,
+                                                tr("MotionSketch projects (*.msproj)"));
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += u".msproj"_qs;
+    return saveTo(path);
+}
+
+bool ProjectController::saveTo(const QString &path)
+{
+    syncSketch();
+    syncDatabase();
+    if (const Status written = ProjectFile::write(m_project, path); !written) {
+        emit statusMessage(written.error());
+        if (m_window->isVisible())
+            QMessageBox::warning(m_window, tr("Cannot save project"), written.error());
+        return false;
+    }
+    m_project.markSaved(path);
+    m_recovery->discard(); // the file is the newest state
+    updateTitle();
+    emit statusMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)));
+    return true;
+}
+
+void ProjectController::setAutosaveInterval(int milliseconds)
+{
+    m_autosave->setInterval(std::max(1, milliseconds));
+}
+
+int ProjectController::autosaveInterval() const
+{
+    return m_autosave->interval();
+}
+
+void ProjectController::autosave()
+{
+    syncSketch();
+    if (!m_recovery->needsAutosave(m_project))
+        return;
+    if (const Status saved = m_recovery->autosave(m_project); !saved)
+        emit statusMessage(tr("Autosave failed: %1").arg(saved.error()));
+}
+
+bool ProjectController::offerRecovery()
+{
+    for (const RecoveryEntry &entry : ProjectRecovery::pendingRecoveries(m_recovery->folder())) {
+        if (!entry.problem.isEmpty())
+            continue;
+        const QString name = entry.projectPath.isEmpty()
+                                 ? tr("an untitled project")
+                                 : QDir::toNativeSeparators(entry.projectPath);
+        QMessageBox box(QMessageBox::Question, tr("Restore Project"),
+                        tr("MotionSketch closed unexpectedly while %1 was open.").arg(name),
+                        QMessageBox::NoButton, m_window);
+        box.setInformativeText(tr("Restore the changes autosaved at %1, or discard them?")
+                                   .arg(QLocale().toString(entry.savedAt, QLocale::ShortFormat)));
+        QPushButton *restoreButton = box.addButton(tr("Restore"), QMessageBox::AcceptRole);
+        box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+        box.setDefaultButton(restoreButton);
+        box.exec();
+        if (box.clickedButton() == restoreButton)
+            return restore(entry);
+        ProjectRecovery::discard(entry);
+        return false;
+    }
+    return false;
+}
+
+bool ProjectController::restore(const RecoveryEntry &entry)
+{
+    Result<OpenedProject> opened = ProjectRecovery::restore(entry);
+    if (!opened) {
+        emit statusMessage(opened.error());
+        if (m_window->isVisible())
+            QMessageBox::warning(m_window, tr("Cannot restore project"), opened.error());
+        return false;
+    }
+    load(std::move(*opened), true);
+    // This session's own recovery file holds it now; the crashed session's can go.
+    autosave();
+    ProjectRecovery::discard(entry);
+    emit statusMessage(tr("Restored %1").arg(displayName()));
+    return true;
+}
+
+} // namespace ms
