@@ -67,6 +67,9 @@ int main(int argc, char *argv[])
             window.playback()->play();
     }
     if (parser.isSet(quitAfter))
-        QTimer::singleShot(parser.value(quitAfter).toInt(), &app, &QApplication::quit);
+        // A smoke test's end: straight out of the event loop, no window asked whether to close
+        // (a question about unsaved changes would wait for ever with no one to answer it).
+        QTimer::singleShot(parser.value(quitAfter).toInt(), &app,
+                           [] { QCoreApplication::exit(0); });
     return app.exec();
 }
