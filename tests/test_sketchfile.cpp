@@ -1,6 +1,7 @@
 // The sketch file: round trip, defaults, every validation error with its place, hostile and
 // huge files, and the hand-drawn sketches of tests/data/sketches (also the fuzz seeds).
 
+#include "JsonMutation.h"
 #include "sketch/SketchFile.h"
 
 #include <QDir>
@@ -632,28 +633,9 @@ void TestSketchFile::mutatedFilesNeverCrash()
         if (f.open(QIODevice::ReadOnly))
             seeds << f.readAll();
     }
-    const char tokens[] = "[]{},:\"0123456789.-e \\nul";
     int accepted = 0;
     for (int round = 0; round < 3000; ++round) {
-        QByteArray json = seeds[int(random() % seeds.size())];
-        const int edits = 1 + int(random() % 4);
-        for (int e = 0; e < edits && !json.isEmpty(); ++e) {
-            const qsizetype at = qsizetype(random() % json.size());
-            switch (random() % 4) {
-            case 0:
-                json[at] = tokens[random() % (sizeof tokens - 1)];
-                break;
-            case 1:
-                json.remove(at, 1 + qsizetype(random() % 8));
-                break;
-            case 2:
-                json.insert(at, json.mid(qsizetype(random() % json.size()), 12));
-                break;
-            default:
-                json[at] = char(random() % 256);
-                break;
-            }
-        }
+        const QByteArray json = ms::test::mutatedJson(seeds[int(random() % seeds.size())], random);
         const Result<Sketch> s = SketchFile::parse(json);
         if (!s) {
             QVERIFY(!s.error().isEmpty());
