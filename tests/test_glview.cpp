@@ -23,6 +23,11 @@
 #include <cmath>
 #include <numbers>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <dlfcn.h>
+#include <link.h>
+#endif
+
 using namespace ms;
 
 namespace {
@@ -91,6 +96,24 @@ QRectF projectedBounds(const GlSkeletonView &view)
     }
     return box;
 }
+
+#if defined(__SANITIZE_ADDRESS__)
+// Mesa unloads its DRI driver when the last GL display closes, before LeakSanitizer looks:
+// the driver's own once-per-process allocations then come from "<unknown module>" and no
+// suppression (fuzz/lsan.supp names swrast_dri.so) can match them. Pinning the loaded
+// driver keeps them attributable; leaks of ours are still reported.
+void keepGlDriversLoaded()
+{
+    dl_iterate_phdr(
+        [](dl_phdr_info *info, size_t, void *) {
+            const QByteArray path(info->dlpi_name);
+            if (path.endsWith("_dri.so"))
+                dlopen(path.constData(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+            return 0;
+        },
+        nullptr);
+}
+#endif
 
 } // namespace
 
@@ -426,7 +449,11 @@ int main(int argc, char **argv)
         qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     TestGlView test;
-    return QTest::qExec(&test, argc, argv);
+    const int failures = QTest::qExec(&test, argc, argv);
+#if defined(__SANITIZE_ADDRESS__)
+    keepGlDriversLoaded();
+#endif
+    return failures;
 }
 
 #include "test_glview.moc"
