@@ -4,6 +4,7 @@
 #include "DatabaseBrowser.h"
 #include "MotionBeltDelegate.h"
 #include "MotionBeltWidget.h"
+#include "NodeEditor.h"
 #include "NodeEditorPanel.h"
 #include "OutputTimeline.h"
 #include "SkeletonView.h"
@@ -63,6 +64,7 @@
 #include <QTimer>
 #include <QUndoGroup>
 #include <QUndoStack>
+#include <QXmlStreamReader>
 
 using namespace ms;
 
@@ -85,6 +87,7 @@ private slots:
     void welcomeSearchesTheSampleOverTheDemo();
     void generateComposesAndExports();
     void languageSwitchesAtOnce();
+    void everyShownTextFollowsTheLanguage();
     void generateFillsTheGraphDocksAndTrimsUndo();
     void exportComposedWritesTheComposition();
     void projectSavesAndOpens();
@@ -714,6 +717,63 @@ void TestMainWindow::languageSwitchesAtOnce()
 
 namespace {
 
+// Source strings that have a Japanese translation different from themselves, from the
+// translation file the app embeds.
+QSet<QString> translatedSources()
+{
+    QSet<QString> sources;
+    QFile file(QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/translations/motionsketch_ja.ts"));
+    if (!file.open(QIODevice::ReadOnly))
+        return sources;
+    QXmlStreamReader xml(&file);
+    QString source;
+    while (!xml.atEnd()) {
+        if (xml.readNext() != QXmlStreamReader::StartElement)
+            continue;
+        if (xml.name() == u"source") {
+            source = xml.readElementText();
+        } else if (xml.name() == u"translation") {
+            const bool finished = xml.attributes().value(QLatin1String("type")).isEmpty();
+            const QString text = xml.readElementText(QXmlStreamReader::IncludeChildElements);
+            if (finished && !text.isEmpty() && text != source)
+                sources.insert(source);
+        }
+    }
+    return sources;
+}
+
+// Every text the window shows or keeps ready to show: labels, buttons, placeholders, tool
+// tips, dock titles and actions (menus, context menus, tool bars), each with where it is.
+QMultiHash<QString, QString> shownTexts(QWidget &window)
+{
+    QMultiHash<QString, QString> texts;
+    auto add = [&texts](const QString &text, const QObject *where, const char *what) {
+        if (!text.isEmpty())
+            texts.insert(text,
+                         u"%1 %2 (%3)"_qs.arg(QString::fromLatin1(where->metaObject()->className()),
+                                              where->objectName(), QLatin1String(what)));
+    };
+    QList<QWidget *> widgets = window.findChildren<QWidget *>();
+    widgets << &window;
+    for (QWidget *w : std::as_const(widgets)) {
+        add(w->toolTip(), w, "tool tip");
+        if (auto *label = qobject_cast<QLabel *>(w))
+            add(label->text(), w, "text");
+        else if (auto *button = qobject_cast<QAbstractButton *>(w))
+            add(button->text(), w, "text");
+        else if (auto *line = qobject_cast<QLineEdit *>(w))
+            add(line->placeholderText(), w, "placeholder");
+        else if (auto *dock = qobject_cast<QDockWidget *>(w))
+            add(dock->windowTitle(), w, "title");
+    }
+    for (QAction *action : window.findChildren<QAction *>()) {
+        add(action->text(), action, "action");
+        if (action->toolTip() != action->text() && !action->toolTip().startsWith(action->text()))
+            add(action->toolTip(), action, "action tool tip");
+    }
+    return texts;
+}
+
 // The sample searched over the demo library, both segments with results.
 bool demoWithResults(MainWindow &window)
 {
@@ -735,6 +795,43 @@ QByteArray graphJson(const MotionGraph &graph)
 }
 
 } // namespace
+
+// After switching to Japanese, no widget of the window still shows an English text that has a
+// Japanese translation: the whole window, composition docks included, retranslates at once.
+void TestMainWindow::everyShownTextFollowsTheLanguage()
+{
+    const QSet<QString> translated = translatedSources();
+    QVERIFY2(translated.size() > 500, "translations/motionsketch_ja.ts not read");
+    MainWindow window;
+    window.show();
+    QVERIFY(demoWithResults(window));
+    QVERIFY(window.generate());
+    // A node chosen, so that the inspector shows its form too.
+    NodeEditorPanel *panel = window.compositionDocks()->panel();
+    panel->editor()->selectNode(window.composition()->segments.front().clipNode);
+    QCoreApplication::processEvents();
+    const QMultiHash<QString, QString> english = shownTexts(window);
+    QVERIFY(english.contains(u"Frame All"_qs));
+    // The check below means something: many shown texts are ones it can find untranslated.
+    const qsizetype checkable =
+        std::count_if(english.keyBegin(), english.keyEnd(),
+                      [&](const QString &t) { return translated.contains(t); });
+    QVERIFY2(checkable > 60, qPrintable(QString::number(checkable)));
+
+    Translations::apply(u"ja"_qs);
+    QCoreApplication::processEvents();
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete); // the old menus
+    const QMultiHash<QString, QString> japanese = shownTexts(window);
+    QStringList untranslated;
+    for (auto it = japanese.begin(); it != japanese.end(); ++it)
+        if (translated.contains(it.key()))
+            untranslated << u"\"%1\" in %2"_qs.arg(it.key(), it.value());
+    untranslated.sort();
+    Translations::apply(u"en"_qs);
+    QCoreApplication::processEvents();
+    AppSettings::setLanguage(QString());
+    QVERIFY2(untranslated.isEmpty(), qPrintable(untranslated.join(u"\n"_qs)));
+}
 
 // Generate fills the Node Graph and Output docks; a trim on the output timeline changes the
 // motion that plays, and Edit ▸ Undo (the graph's stack while the docks have focus) undoes it.

@@ -82,14 +82,14 @@ GlSkeletonView::GlSkeletonView(QWidget *parent) : QOpenGLWidget(parent)
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(200, 150);
     setContextMenuPolicy(Qt::ActionsContextMenu);
-    connect(addViewAction(tr("&Frame Clip"), QKeySequence(Qt::Key_F)), &QAction::triggered, this,
-            &GlSkeletonView::frameMotion);
-    connect(addViewAction(tr("&Reset View"), QKeySequence(Qt::Key_Home)), &QAction::triggered, this,
-            &GlSkeletonView::resetView);
-    m_followAction = addViewAction(tr("F&ollow Root"), QKeySequence(Qt::Key_T));
+    connect(addViewAction(QT_TR_NOOP("&Frame Clip"), QKeySequence(Qt::Key_F)), &QAction::triggered,
+            this, &GlSkeletonView::frameMotion);
+    connect(addViewAction(QT_TR_NOOP("&Reset View"), QKeySequence(Qt::Key_Home)),
+            &QAction::triggered, this, &GlSkeletonView::resetView);
+    m_followAction = addViewAction(QT_TR_NOOP("F&ollow Root"), QKeySequence(Qt::Key_T));
     m_followAction->setCheckable(true);
     connect(m_followAction, &QAction::toggled, this, &GlSkeletonView::setFollowRoot);
-    QAction *grid = addViewAction(tr("Show &Grid"), QKeySequence(Qt::Key_G));
+    QAction *grid = addViewAction(QT_TR_NOOP("Show &Grid"), QKeySequence(Qt::Key_G));
     grid->setCheckable(true);
     grid->setChecked(true);
     connect(grid, &QAction::toggled, this, &GlSkeletonView::setGridVisible);
@@ -107,14 +107,25 @@ GlSkeletonView::~GlSkeletonView()
     doneCurrent();
 }
 
-QAction *GlSkeletonView::addViewAction(const QString &text, const QKeySequence &key)
+QAction *GlSkeletonView::addViewAction(const char *text, const QKeySequence &key)
 {
-    auto *action = new QAction(text, this);
+    auto *action = new QAction(tr(text), this);
+    m_viewActions.emplace_back(action, text);
     action->setShortcut(key);
     // The keys work while the view has focus and do not clash with the window's menus.
     action->setShortcutContext(Qt::WidgetShortcut);
     addAction(action);
     return action;
+}
+
+void GlSkeletonView::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange) {
+        for (const auto &[action, text] : m_viewActions)
+            action->setText(tr(text));
+        update(); // the frame counter and hints are painted
+    }
+    QOpenGLWidget::changeEvent(event);
 }
 
 QSurfaceFormat GlSkeletonView::surfaceFormat()

@@ -81,6 +81,7 @@ protected:
     void mousePressEvent(QMouseEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;
     void wheelEvent(QWheelEvent *event) override;
+    void changeEvent(QEvent *event) override;
 
 private:
     struct Bone
@@ -103,7 +104,8 @@ private:
     void drawOverlay();
     QColor sideColor(int joint) const;
     Eigen::Vector3d skullCentre() const;
-    QAction *addViewAction(const QString &text, const QKeySequence &key);
+    // `text` untranslated (QT_TR_NOOP), so that a language change can name it again.
+    QAction *addViewAction(const char *text, const QKeySequence &key);
 
     std::shared_ptr<const Motion> m_motion;
     std::optional<HumanoidMap> m_map;
@@ -120,6 +122,7 @@ private:
     Eigen::Vector3d m_extentCentre = Eigen::Vector3d::Zero(); // of the whole motion
     double m_extent = 500;                                    // horizontal radius of the grid
 
+    std::vector<std::pair<QAction *, const char *>> m_viewActions;
     OrbitCamera m_camera;
     bool m_follow = false;
     Eigen::Vector3d m_followOffset = Eigen::Vector3d::Zero(); // target minus root

@@ -21,6 +21,20 @@ KeyframeTimeline::KeyframeTimeline(QWidget *parent) : QWidget(parent)
 {
     setMouseTracking(false);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    retranslateUi();
+}
+
+void KeyframeTimeline::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange) {
+        retranslateUi();
+        update(); // the ruler's seconds are painted in the language's number format
+    }
+    QWidget::changeEvent(event);
+}
+
+void KeyframeTimeline::retranslateUi()
+{
     setToolTip(tr("The keyframes on the sketch's timeline: click one to draw it, drag it "
                   "sideways to change when it happens (Shift: without snapping)"));
 }

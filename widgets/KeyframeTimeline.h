@@ -44,8 +44,10 @@ protected:
     void mouseMoveEvent(QMouseEvent *event) override;
     void mouseReleaseEvent(QMouseEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
+    void changeEvent(QEvent *event) override;
 
 private:
+    void retranslateUi();
     void fitScale();
     double draggedTime(double x, Qt::KeyboardModifiers modifiers) const;
     int cardAt(const QPointF &p) const;

@@ -59,8 +59,8 @@ NodeEditor::NodeEditor(QWidget *parent)
     connect(m_scene, &QGraphicsScene::selectionChanged, this, &NodeEditor::onSelectionChanged);
     connect(m_stack, &QUndoStack::indexChanged, this, &NodeEditor::sync);
     for (const NodeKind kind : allNodeKinds()) {
-        auto *action = new QAction(swatch(nodeKindColour(kind)), nodeKindTitle(kind), this);
-        action->setToolTip(tr("Add a %1 node").arg(nodeKindTitle(kind)));
+        auto *action = new QAction(swatch(nodeKindColour(kind)), QString(), this);
+        action->setData(int(kind));
         connect(action, &QAction::triggered, this, [this, kind] {
             // In the middle of the view, a little further on for each node already there.
             QPointF at = mapToScene(viewport()->rect().center()) - QPointF(92, 40);
@@ -72,7 +72,27 @@ NodeEditor::NodeEditor(QWidget *parent)
         });
         m_addActions << action;
     }
+    retranslateUi();
     centerOn(300, 150);
+}
+
+void NodeEditor::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QGraphicsView::changeEvent(event);
+}
+
+// The palette's names, and the cards' titles and footers, in the language now in use.
+void NodeEditor::retranslateUi()
+{
+    for (QAction *action : std::as_const(m_addActions)) {
+        const auto kind = NodeKind(action->data().toInt());
+        action->setText(nodeKindTitle(kind));
+        action->setToolTip(tr("Add a %1 node").arg(nodeKindTitle(kind)));
+    }
+    updateStatuses();
+    m_scene->update();
 }
 
 NodeEditor::~NodeEditor()

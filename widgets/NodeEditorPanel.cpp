@@ -4,6 +4,7 @@
 #include "NodeInspector.h"
 
 #include <QAction>
+#include <QEvent>
 #include <QLabel>
 #include <QSplitter>
 #include <QToolBar>
@@ -14,16 +15,15 @@ namespace ms {
 
 NodeEditorPanel::NodeEditorPanel(QWidget *parent)
     : QWidget(parent), m_editor(new NodeEditor), m_inspector(new NodeInspector),
-      m_palette(new QToolBar(this))
+      m_palette(new QToolBar(this)), m_addLabel(new QLabel(tr("Add:"), m_palette))
 {
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
     m_palette->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     m_palette->setIconSize(QSize(16, 16));
-    auto *label = new QLabel(tr("Add:"), m_palette);
-    label->setContentsMargins(6, 0, 4, 0);
-    m_palette->addWidget(label);
+    m_addLabel->setContentsMargins(6, 0, 4, 0);
+    m_palette->addWidget(m_addLabel);
     m_palette->addActions(m_editor->addNodeActions());
     layout->addWidget(m_palette);
 
@@ -54,6 +54,15 @@ void NodeEditorPanel::setUndoStack(QUndoStack *stack)
     m_editor->setUndoStack(stack);
     m_inspector->setUndoStack(m_editor->undoStack());
     updateUndoActions();
+}
+
+void NodeEditorPanel::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange) {
+        m_addLabel->setText(tr("Add:"));
+        updateUndoActions(); // made again, with their names in the new language
+    }
+    QWidget::changeEvent(event);
 }
 
 // Undo and redo of the stack in use, at the palette's end.

@@ -2,8 +2,9 @@
 
 #include <QWidget>
 
-class QUndoStack;
+class QLabel;
 class QToolBar;
+class QUndoStack;
 
 namespace ms {
 
@@ -28,6 +29,9 @@ public:
 
     QSize sizeHint() const override { return {960, 420}; }
 
+protected:
+    void changeEvent(QEvent *event) override;
+
 signals:
     // Refusals and failed edits from the editor and the inspector, for the status bar.
     void statusMessage(const QString &message);
@@ -38,6 +42,7 @@ private:
     NodeEditor *m_editor;
     NodeInspector *m_inspector;
     QToolBar *m_palette;
+    QLabel *m_addLabel;
     QList<QAction *> m_stackActions;
 };
 

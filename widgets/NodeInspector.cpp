@@ -5,6 +5,7 @@
 
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -180,6 +181,16 @@ QWidget *NodeInspector::makeField(const ParameterSpec &spec)
     }
     }
     return nullptr;
+}
+
+void NodeInspector::changeEvent(QEvent *event)
+{
+    // The form's labels and texts are made with the node: make them again.
+    if (event->type() == QEvent::LanguageChange) {
+        m_placeholder->setText(tr("Select a node to edit its parameters."));
+        rebuild();
+    }
+    QWidget::changeEvent(event);
 }
 
 void NodeInspector::rebuild()

@@ -44,6 +44,9 @@ public slots:
 signals:
     void statusMessage(const QString &message);
 
+protected:
+    void changeEvent(QEvent *event) override;
+
 private:
     void rebuild();
     void edit(const QString &name, const QVariant &value, bool mergeable);

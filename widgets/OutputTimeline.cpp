@@ -152,6 +152,17 @@ void OutputTimeline::refresh()
         for (const OutputSegment &s : segments->segments)
             labels << clipLabel(*m_graph, s);
     m_track->setSegments(segments.value_or(OutputSegments{}), labels);
+    // Every time, not only for a new output: a language change refreshes it too.
+    if (const ComposedMotion *composed = result.result.get()) {
+        const Motion &motion = composed->motion;
+        m_header->setText(tr("Output: %1 frames, %2 s \u00b7 clips: %3 \u00b7 blends: %4")
+                              .arg(motion.frameCount())
+                              .arg(motion.frameCount() / std::max(1.0, motion.fps()), 0, 'f', 1)
+                              .arg(composed->clipStarts.size())
+                              .arg(composed->transitions.size()));
+    } else {
+        m_header->setText(m_graph ? tr("No output: %1").arg(result.error) : tr("No motion graph"));
+    }
     if (result.result == m_composed) {
         m_marks->update();
         return;
@@ -166,13 +177,6 @@ void OutputTimeline::refresh()
             belt = MotionBelt::fromSummary(*summary);
         belt.frameCount = motion.frameCount();
         belt.fps = motion.fps();
-        m_header->setText(tr("Output: %1 frames, %2 s \u00b7 clips: %3 \u00b7 blends: %4")
-                              .arg(motion.frameCount())
-                              .arg(motion.frameCount() / std::max(1.0, motion.fps()), 0, 'f', 1)
-                              .arg(m_composed->clipStarts.size())
-                              .arg(m_composed->transitions.size()));
-    } else {
-        m_header->setText(m_graph ? tr("No output: %1").arg(result.error) : tr("No motion graph"));
     }
     m_belt->setBelt(belt, u"#output-%1"_qs.arg(++g_outputs));
     m_marks->update();
@@ -201,6 +205,13 @@ void OutputTimeline::trim(const TrimTarget &target, int value)
                                           m_graph, target.node, target.parameter, parameter));
         !status)
         emit statusMessage(status.error());
+}
+
+void OutputTimeline::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        refresh();
+    QWidget::changeEvent(event);
 }
 
 bool OutputTimeline::eventFilter(QObject *watched, QEvent *event)
