@@ -20,7 +20,7 @@ function(motionsketch_test name)
         set(T_TIMEOUT 600)
     endif()
     set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT}
-        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${T_ENV}")
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LANGUAGE=en;${T_ENV}")
 endfunction()
 
 motionsketch_test(test_motion)

@@ -33,6 +33,7 @@ private slots:
     void recognizeBrokenSketch_data();
     void recognizeBrokenSketch();
     void searchBySketch();
+    void messagesInTheUsersLanguage();
 
 private:
     QTemporaryDir m_dir;
@@ -313,4 +314,19 @@ void TestCli::searchBySketch()
 }
 
 QTEST_GUILESS_MAIN(TestCli)
+// A Japanese animator's shell gets the CLI's messages in Japanese; the JSON stays as it is.
+void TestCli::messagesInTheUsersLanguage()
+{
+    const Run english = cli({u"frobnicate"_qs});
+    QVERIFY(english.status != 0);
+    QVERIFY2(english.err.contains("unknown command \"frobnicate\""), english.err.constData());
+    const test::CliRun japanese = test::runCliIn(u"ja"_qs, {u"frobnicate"_qs});
+    QCOMPARE(japanese.status, english.status);
+    QVERIFY2(QString::fromUtf8(japanese.err).contains(u"不明なコマンド \"frobnicate\""_qs),
+             japanese.err.constData());
+    const test::CliRun json = test::runCliIn(u"ja"_qs, {u"info"_qs, m_walk, u"--json"_qs});
+    QCOMPARE(json.status, 0);
+    QCOMPARE(json.out, cli({u"info"_qs, m_walk, u"--json"_qs}).out);
+}
+
 #include "test_cli.moc"

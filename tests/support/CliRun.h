@@ -2,6 +2,7 @@
 
 #include <QByteArray>
 #include <QProcess>
+#include <QProcessEnvironment>
 #include <QStringList>
 
 namespace ms::test {
@@ -14,13 +15,25 @@ struct CliRun
     QByteArray out, err;
 };
 
-inline CliRun runCli(const QStringList &args)
+// Messages in `language` ("en", "ja"), whatever the machine's locale.
+inline CliRun runCliIn(const QString &language, const QStringList &args)
 {
     QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("LANGUAGE"), language);
+    env.insert(QStringLiteral("LC_MESSAGES"),
+               language == u"ja" ? QStringLiteral("ja_JP.UTF-8") : QStringLiteral("C.UTF-8"));
+    p.setProcessEnvironment(env);
     p.start(QStringLiteral(MOTIONSKETCH_CLI_PATH), args);
     p.waitForFinished(120000);
     return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
             p.readAllStandardError()};
+}
+
+// In English: the tests compare the messages.
+inline CliRun runCli(const QStringList &args)
+{
+    return runCliIn(QStringLiteral("en"), args);
 }
 
 } // namespace ms::test
