@@ -21,6 +21,13 @@ if(WIN32 OR APPLE)
 endif()
 
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/motionsketch)
+# Debian's place for the licence is doc/<package>/copyright; elsewhere it is LICENSE.
+if(UNIX AND NOT APPLE)
+    install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/motionsketch
+        RENAME copyright)
+else()
+    install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION .)
+endif()
 
 # Hooks for parts that other work adds, installed when they exist at install time (OPTIONAL),
 # so that a build without them still packages.
@@ -102,6 +109,7 @@ Collada files.
 
 The package also contains motionsketch-cli, the command-line tool for indexing
 motion libraries, searching them by sketch or by example, and converting.]])
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE) # shown by the installers
 set(CPACK_PACKAGE_INSTALL_DIRECTORY MotionSketch)
 set(CPACK_PACKAGE_EXECUTABLES motionsketch MotionSketch)
 set(CPACK_STRIP_FILES ON)

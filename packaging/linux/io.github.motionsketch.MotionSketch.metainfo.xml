@@ -5,6 +5,7 @@
 <component type="desktop-application">
   <id>io.github.motionsketch.MotionSketch</id>
   <metadata_license>CC0-1.0</metadata_license>
+  <project_license>MIT</project_license>
   <name>MotionSketch</name>
   <summary>Find and combine motion-capture clips by sketching stick figures</summary>
   <summary xml:lang="ja">棒人間のスケッチでモーションキャプチャ動作を検索・合成</summary>
@@ -66,11 +67,15 @@
       <description>
         <p>The first release.</p>
         <ul>
-          <li>Search window: draw keyframes in a storyboard, split them into segments and get a ranked list of matching clips per segment, updated as you draw</li>
-          <li>Motion Belts for every result and for the opened clip, with playback and scrubbing</li>
-          <li>Motion database: keyframe extraction, pose features and an incremental SQLite index</li>
-          <li>Readers for BVH, ASF/AMC, FBX, glTF and Collada; writers for BVH, FBX and glTF</li>
-          <li>motionsketch-cli: info, convert, index, search and recognize commands</li>
+          <li>Storyboard of keyframe sketches on a timeline, split into segments; each drawing is read as a stick figure as you draw, and the search runs again in the background</li>
+          <li>Matching clips per segment, best first, as Motion Belts with the matched part highlighted; a database browser with filter, sort and preview</li>
+          <li>A 3D viewport (OpenGL) with orbit, pan and zoom, playback, scrubbing and the sketch beside the matched pose</li>
+          <li>Motion generation: the chosen clips cut to their matched parts and blended in a node graph and on an output timeline, or composed automatically with Compose ▸ Generate Motion; export as BVH, FBX or glTF</li>
+          <li>Projects (.msproj) with autosave and recovery after a crash</li>
+          <li>A built-in demo library and a sample sketch for a first result in a minute</li>
+          <li>Japanese and English user interface</li>
+          <li>Readers for BVH, ASF/AMC, FBX, glTF and Collada; an incremental SQLite index of motion folders</li>
+          <li>motionsketch-cli: info, convert, index, search, recognize, compose and demo-library commands with JSON output</li>
         </ul>
       </description>
     </release>
