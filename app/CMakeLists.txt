@@ -9,6 +9,9 @@ add_executable(motionsketch
     gui/ShortcutsDialog.h gui/ShortcutsDialog.cpp
     gui/CompositionDocks.h gui/CompositionDocks.cpp
     gui/ProjectController.h gui/ProjectController.cpp
+    gui/DatabaseLabels.h gui/DatabaseLabels.cpp
+    gui/RecentList.h gui/RecentList.cpp gui/RecentProjects.h
+    gui/ResultComparison.h gui/ResultComparison.cpp
     resources/samples.qrc
 )
 target_link_libraries(motionsketch PRIVATE motionsketch_widgets motionsketch_warnings)

@@ -42,6 +42,18 @@ target_sources(test_mainwindow PRIVATE
 target_compile_definitions(test_mainwindow PRIVATE MOTIONSKETCH_GUI_PATH="$<TARGET_FILE:motionsketch>")
 add_dependencies(test_mainwindow motionsketch)
 target_include_directories(test_mainwindow PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_sources(test_mainwindow PRIVATE ${PROJECT_SOURCE_DIR}/app/gui/DatabaseLabels.cpp
+    ${PROJECT_SOURCE_DIR}/app/gui/RecentList.cpp ${PROJECT_SOURCE_DIR}/app/gui/ResultComparison.cpp)
+# The window's shell (labels of a database, recent projects, the browser's hover preview, the
+# viewport's side by side) on the window's own sources, which test_mainwindow lists.
+motionsketch_test(test_appshell WIDGETS)
+get_target_property(_window_sources test_mainwindow SOURCES)
+list(FILTER _window_sources INCLUDE REGEX "/app/")
+target_sources(test_appshell PRIVATE ${_window_sources})
+target_include_directories(test_appshell PRIVATE ${PROJECT_SOURCE_DIR}/app)
+# Side by side needs the OpenGL viewport: on an X display (Xvfb) as test_glview.
+add_test(NAME test_appshell_gl COMMAND test_appshell sideBySideComparesTheMatchedPose)
+set_tests_properties(test_appshell_gl PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 add_dependencies(test_cli motionsketch-cli)
 add_dependencies(test_blender_interop motionsketch-cli)
 motionsketch_test(test_features)

@@ -10,6 +10,8 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMouseEvent>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -18,7 +20,7 @@ namespace ms {
 DatabaseBrowser::DatabaseBrowser(MotionLibraryModel *library, QWidget *parent)
     : QWidget(parent), m_library(library), m_proxy(new ClipFilterModel(this)),
       m_view(new ClipListView(this)), m_filter(new QLineEdit(this)), m_sortKey(new QComboBox(this)),
-      m_order(new QToolButton(this)), m_count(new QLabel(this))
+      m_order(new QToolButton(this)), m_count(new QLabel(this)), m_dwell(new QTimer(this))
 {
     m_proxy->setSourceModel(library);
     m_proxy->setFilterColumns(MotionLibraryModel::Name, MotionLibraryModel::Label);
@@ -52,9 +54,28 @@ DatabaseBrowser::DatabaseBrowser(MotionLibraryModel *library, QWidget *parent)
     connect(m_filter, &QLineEdit::textChanged, m_proxy, &ClipFilterModel::setFilterText);
     connect(m_view->selectionModel(), &QItemSelectionModel::currentChanged, this,
             [this](const QModelIndex &current) {
+                m_dwell->stop();
+                m_previewing = -1; // the chosen clip replaces whatever was previewed
                 if (current.isValid())
                     emit clipChosen(current.data(MotionIndexRole).toInt());
             });
+    m_view->setMouseTracking(true);
+    m_view->viewport()->installEventFilter(this);
+    m_dwell->setSingleShot(true);
+    m_dwell->setInterval(kHoverDwellMs);
+    connect(m_dwell, &QTimer::timeout, this, [this] {
+        if (!m_hovered.isValid())
+            return;
+        if (m_hovered == m_view->currentIndex()) {
+            endHoverPreview(); // the chosen clip is the one to see
+            return;
+        }
+        m_previewing = m_hovered.data(MotionIndexRole).toInt();
+        emit hoverPreviewRequested(m_previewing);
+    });
+    // Rows that move under a still mouse are not hovered on purpose.
+    connect(m_proxy, &QAbstractItemModel::layoutChanged, this, [this] { hoverAt({-1, -1}); });
+    connect(m_proxy, &QAbstractItemModel::modelReset, this, [this] { hoverAt({-1, -1}); });
     connect(m_view, &ClipListView::poseRequested, this, &DatabaseBrowser::poseRequested);
     connect(m_proxy, &QAbstractItemModel::modelReset, this, &DatabaseBrowser::updateCount);
     connect(m_proxy, &QAbstractItemModel::rowsInserted, this, &DatabaseBrowser::updateCount);
@@ -70,6 +91,52 @@ void DatabaseBrowser::changeEvent(QEvent *event)
         updateCount();
     }
     QWidget::changeEvent(event);
+}
+
+bool DatabaseBrowser::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == m_view->viewport()) {
+        switch (event->type()) {
+        case QEvent::MouseMove:
+            if (static_cast<QMouseEvent *>(event)->buttons() == Qt::NoButton)
+                hoverAt(static_cast<QMouseEvent *>(event)->position().toPoint());
+            break;
+        case QEvent::MouseButtonPress: // a choice or a drag, not a rest
+            m_dwell->stop();
+            break;
+        case QEvent::Leave:
+        case QEvent::Hide:
+            hoverAt({-1, -1});
+            break;
+        default:
+            break;
+        }
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+void DatabaseBrowser::hoverAt(const QPoint &viewportPos)
+{
+    const QModelIndex index =
+        viewportPos.x() < 0 ? QModelIndex() : m_view->indexAt(viewportPos).siblingAtColumn(0);
+    if (!index.isValid()) {
+        m_hovered = QPersistentModelIndex();
+        m_dwell->stop();
+        endHoverPreview();
+        return;
+    }
+    if (index == m_hovered)
+        return;
+    m_hovered = index;
+    m_dwell->start(); // another row: the preview follows once the mouse rests
+}
+
+void DatabaseBrowser::endHoverPreview()
+{
+    if (m_previewing < 0)
+        return;
+    m_previewing = -1;
+    emit hoverPreviewEnded();
 }
 
 void DatabaseBrowser::retranslateUi()

@@ -2,11 +2,13 @@
 
 #include "models/FrameReference.h"
 
+#include <QPersistentModelIndex>
 #include <QWidget>
 
 class QComboBox;
 class QLabel;
 class QLineEdit;
+class QTimer;
 class QToolButton;
 
 namespace ms {
@@ -17,7 +19,9 @@ class MotionLibraryModel;
 
 // Every clip of the open database as a list of Motion Belts with name, label and duration: a
 // filter field (words of the name or label), a sort key and order. Choosing a clip asks for
-// its preview; its key poses drag into the storyboard (ClipListView).
+// its preview; its key poses drag into the storyboard (ClipListView). Resting the mouse on a
+// row for a moment (kHoverDwellMs) asks for a passing preview of that clip, the selection
+// untouched; leaving the rows (or the list) ends it, and the owner shows again what it did.
 class DatabaseBrowser : public QWidget
 {
     Q_OBJECT
@@ -30,17 +34,28 @@ public:
     // Sorts by a MotionLibraryModel column.
     void sortBy(int column, Qt::SortOrder order = Qt::AscendingOrder);
 
+    static constexpr int kHoverDwellMs = 400;
+    // The clip being previewed on hover, or -1.
+    int hoverPreview() const { return m_previewing; }
+
 signals:
     // The clip (an index into the database) the user chose in the list.
     void clipChosen(int motion);
     void poseRequested(const ms::FrameReference &frame);
+    // The mouse rested on the row of clip `motion` (not the chosen one): preview it.
+    void hoverPreviewRequested(int motion);
+    // The mouse left the previewed row: show what was shown before.
+    void hoverPreviewEnded();
 
 protected:
-    void changeEvent(QEvent *event) override; // LanguageChange: retranslateUi()
+    void changeEvent(QEvent *event) override;                   // LanguageChange: retranslateUi()
+    bool eventFilter(QObject *watched, QEvent *event) override; // the list's hover
 
 private:
     void retranslateUi();
     void updateCount();
+    void hoverAt(const QPoint &viewportPos);
+    void endHoverPreview();
 
     MotionLibraryModel *m_library;
     ClipFilterModel *m_proxy;
@@ -49,6 +64,9 @@ private:
     QComboBox *m_sortKey;
     QToolButton *m_order;
     QLabel *m_count;
+    QTimer *m_dwell;
+    QPersistentModelIndex m_hovered; // the row under the mouse
+    int m_previewing = -1;
 };
 
 } // namespace ms

@@ -22,11 +22,9 @@ GlSkeletonViewport::GlSkeletonViewport(QWidget *parent)
     setFocusProxy(m_view);
 
     m_sideBySideAction->setCheckable(true);
-    m_sideBySideAction->setEnabled(false);
     m_sideBySideAction->setShortcut(QKeySequence(Qt::Key_C));
     m_sideBySideAction->setShortcutContext(Qt::WidgetShortcut);
-    m_sideBySideAction->setToolTip(
-        tr("The selected keyframe's sketch beside the matched pose, seen as the sketch was read"));
+    updateAction();
     m_view->addAction(m_sideBySideAction);
     connect(m_sideBySideAction, &QAction::toggled, this, &GlSkeletonViewport::setSideBySide);
 }
@@ -35,8 +33,10 @@ void GlSkeletonViewport::setMotion(std::shared_ptr<const Motion> motion)
 {
     // A comparison belongs to the motion it was matched in.
     m_comparison.reset();
-    m_sideBySideAction->setEnabled(false);
+    updateAction();
+    const bool wasSideBySide = m_sideBySide;
     setSideBySide(false);
+    m_resumeSideBySide = wasSideBySide; // the next comparison (a result played) shows at once
     m_savedCamera.reset();
     m_view->setMotion(std::move(motion));
 }
@@ -79,15 +79,18 @@ void GlSkeletonViewport::frameMotion()
 void GlSkeletonViewport::setComparison(std::optional<SketchComparison> comparison)
 {
     m_comparison = std::move(comparison);
-    m_sideBySideAction->setEnabled(m_comparison.has_value());
+    updateAction();
     if (!m_comparison)
         setSideBySide(false);
     else if (m_sideBySide)
         showComparison();
+    else if (m_resumeSideBySide)
+        setSideBySide(true);
 }
 
 void GlSkeletonViewport::setSideBySide(bool on)
 {
+    m_resumeSideBySide = false;
     on = on && m_comparison.has_value();
     if (on == m_sideBySide)
         return;
@@ -111,6 +114,17 @@ void GlSkeletonViewport::showComparison()
     // The layout gives the 3D view its new width only later; the framing needs it now.
     layout()->activate();
     m_view->viewFromSketch(m_comparison->yaw, m_comparison->pitch, m_comparison->frame);
+}
+
+// Disabled, the action says what would enable it.
+void GlSkeletonViewport::updateAction()
+{
+    m_sideBySideAction->setEnabled(m_comparison.has_value());
+    m_sideBySideAction->setToolTip(
+        m_comparison ? tr("The selected keyframe's sketch beside the matched pose, seen as the "
+                          "sketch was read")
+                     : tr("Play a matching clip of a drawn keyframe to compare the two; a clip "
+                          "opened or composed has no sketch"));
 }
 
 } // namespace ms

@@ -34,6 +34,7 @@ public:
     void setComparison(std::optional<SketchComparison> comparison) override;
     const std::optional<SketchComparison> &comparison() const { return m_comparison; }
     bool sideBySide() const { return m_sideBySide; }
+    QAction *sideBySideAction() const override { return m_sideBySideAction; }
 
     GlSkeletonView *glView() const { return m_view; }
     SketchPoseView *sketchView() const { return m_sketch; }
@@ -47,12 +48,14 @@ public slots:
 
 private:
     void showComparison();
+    void updateAction();
 
     GlSkeletonView *m_view;
     SketchPoseView *m_sketch;
     QAction *m_sideBySideAction;
     std::optional<SketchComparison> m_comparison;
     bool m_sideBySide = false;
+    bool m_resumeSideBySide = false;          // on when the motion changed under it
     std::optional<OrbitCamera> m_savedCamera; // the camera before side-by-side
 };
 

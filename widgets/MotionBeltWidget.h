@@ -42,6 +42,8 @@ public:
     void setBelt(const MotionBelt &belt, const QString &clipId = {});
     void clear();
     const MotionBelt &belt() const { return m_belt; }
+    const QString &clipId() const { return m_clipId; }
+    const FrameReference &frameSource() const { return m_source; }
     // Where the shown clip comes from (its frame is not used), so that its frames can be
     // dragged out; an invalid reference (the default) offers none.
     void setFrameSource(const FrameReference &clip) { m_source = clip; }

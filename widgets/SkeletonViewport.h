@@ -8,6 +8,8 @@
 #include <memory>
 #include <optional>
 
+class QAction;
+
 namespace ms {
 
 class Motion;
@@ -34,6 +36,9 @@ public:
     // Side by side with a keyframe sketch; views that cannot show it ignore it.
     virtual bool supportsComparison() const { return false; }
     virtual void setComparison(std::optional<SketchComparison> comparison) { (void)comparison; }
+    // The checkable action that switches side-by-side on and off (for a View menu), enabled
+    // while there is a comparison; null for views that cannot show one.
+    virtual QAction *sideBySideAction() const { return nullptr; }
 
 public slots:
     virtual void setFrame(int frame) = 0;

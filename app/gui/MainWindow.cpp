@@ -18,8 +18,11 @@
 #include "graph/ClipLoader.h"
 #include "gui/AppSettings.h"
 #include "gui/CompositionDocks.h"
+#include "gui/DatabaseLabels.h"
 #include "gui/ProjectController.h"
 #include "gui/RecentDatabases.h"
+#include "gui/RecentList.h"
+#include "gui/ResultComparison.h"
 #include "gui/SettingsDialog.h"
 #include "gui/ShortcutsDialog.h"
 #include "gui/SketchSearch.h"
@@ -76,6 +79,19 @@ QString humanoidText(HumanoidMap::Source source)
 }
 } // namespace
 
+// What the 3D view, the transport and the belt showed before a hover preview.
+struct MainWindow::Shown
+{
+    std::shared_ptr<Motion> motion;
+    QString path, title;
+    MotionBelt belt;
+    QString beltId;
+    FrameReference beltSource;
+    int frame = 0;
+    bool playing = false;
+    std::optional<SketchComparison> comparison;
+};
+
 MainWindow::MainWindow(QWidget *parent)
     : QMainWindow(parent), m_playback(new Playback(this)), m_storyboard(new StoryboardPanel(this)),
       m_results(new ClipListView(this)), m_resultsModel(new SearchResultsModel(this)),
@@ -96,6 +112,14 @@ MainWindow::MainWindow(QWidget *parent)
     m_info = new QLabel(this);
     statusBar()->addPermanentWidget(m_info);
     connect(m_playback, &Playback::frameChanged, m_view, &SkeletonViewport::setFrame);
+    // Side by side holds the matched pose still beside its sketch.
+    if (QAction *sideBySide = m_view->sideBySideAction())
+        connect(sideBySide, &QAction::toggled, this, [this](bool on) {
+            if (on && m_comparison) {
+                m_playback->pause();
+                m_playback->setFrame(m_comparison->frame);
+            }
+        });
 
     m_compositionDocks = new CompositionDocks(this);
     createDocks();
@@ -250,6 +274,9 @@ void MainWindow::createDocks()
     connect(m_browser, &DatabaseBrowser::clipChosen, this,
             [this](int motion) { previewClip(motion); });
     connect(m_browser, &DatabaseBrowser::poseRequested, this, &MainWindow::usePose);
+    connect(m_browser, &DatabaseBrowser::hoverPreviewRequested, this,
+            &MainWindow::startHoverPreview);
+    connect(m_browser, &DatabaseBrowser::hoverPreviewEnded, this, &MainWindow::endHoverPreview);
     connect(m_sketchSearch, &SketchSearch::segmentsChanged, this, &MainWindow::updateSegmentChoice);
     connect(m_segmentChoice, &QComboBox::currentIndexChanged, this, &MainWindow::showSegment);
     updateSegmentChoice();
@@ -350,6 +377,17 @@ void MainWindow::createMenus()
         m_viewMenu->addAction(toggle);
     }
     m_viewMenu->addSeparator();
+    m_viewMenu->setToolTipsVisible(true);
+    if (QAction *sideBySide = m_view->sideBySideAction()) {
+        m_viewMenu->addAction(sideBySide); // the viewport's: enabled while it has a comparison
+    } else {
+        QString why;
+        glViewportAvailable(&why);
+        QAction *none = m_viewMenu->addAction(tr("&Side by Side with Sketch"));
+        none->setEnabled(false);
+        none->setToolTip(
+            tr("Needs the OpenGL 3D view; this one is drawn without it (%1)").arg(why));
+    }
     m_viewMenu->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
@@ -378,7 +416,7 @@ void MainWindow::applySettings()
 
 void MainWindow::showSettings()
 {
-    SettingsDialog dialog(this);
+    SettingsDialog dialog(this, m_database.get());
     const int top = AppSettings::searchTop();
     const QString language = AppSettings::language();
     if (dialog.exec() != QDialog::Accepted)
@@ -389,6 +427,27 @@ void MainWindow::showSettings()
     if (AppSettings::searchTop() != top)
         m_sketchSearch->searchNow();
     statusBar()->showMessage(tr("Settings saved"), 3000);
+    if (dialog.labelPatternChanged())
+        relabelDatabase();
+}
+
+bool MainWindow::relabelDatabase()
+{
+    if (!m_database)
+        return false;
+    const QString folder = m_database->folder();
+    const Result<int> labelled = DatabaseLabels::relabel(folder);
+    if (!labelled)
+        return openDatabase(folder); // indexed with other settings: index it again, labels too
+    Result<MotionDatabase> db = MotionDatabase::open(folder);
+    if (!db) {
+        QMessageBox::warning(this, tr("Cannot open the database"), db.error());
+        return false;
+    }
+    setDatabase(std::make_shared<const MotionDatabase>(std::move(*db)));
+    statusBar()->showMessage(
+        tr("%L1 of %Ln clip(s) labelled", nullptr, m_database->motionCount()).arg(*labelled), 8000);
+    return true;
 }
 
 void MainWindow::showShortcuts()
@@ -429,8 +488,51 @@ bool MainWindow::loadMotion(const QString &path, bool remember, int take)
     return true;
 }
 
+void MainWindow::startHoverPreview(int motion)
+{
+    if (!m_beforeHover) {
+        m_beforeHover = std::make_unique<Shown>(Shown{
+            m_motion, m_path, m_projects->baseTitle(), m_belt->belt(), m_belt->clipId(),
+            m_belt->frameSource(), m_playback->frame(), m_playback->isPlaying(), m_comparison});
+    }
+    m_hoverShowing = true;
+    previewClip(motion);
+    m_hoverShowing = false;
+}
+
+void MainWindow::endHoverPreview()
+{
+    if (!m_beforeHover)
+        return;
+    const std::unique_ptr<Shown> shown = std::move(m_beforeHover);
+    m_hoverShowing = true;
+    if (shown->motion) {
+        showMotion(shown->motion, QString());
+    } else {
+        m_motion.reset();
+        m_view->setMotion(nullptr);
+        m_playback->setClip(0, m_playback->fps());
+    }
+    m_hoverShowing = false;
+    m_path = shown->path;
+    setWindowTitle(shown->title);
+    ++m_beltGeneration; // a belt still being analysed for the preview is not wanted
+    if (shown->belt.frameCount > 0)
+        m_belt->setBelt(shown->belt, shown->beltId);
+    else
+        m_belt->clear();
+    m_belt->setFrameSource(shown->beltSource);
+    m_playback->setFrame(shown->frame);
+    shown->playing ? m_playback->play() : m_playback->pause();
+    setComparison(shown->comparison);
+    statusBar()->clearMessage();
+}
+
 void MainWindow::showMotion(std::shared_ptr<Motion> motion, const QString &title)
 {
+    if (!m_hoverShowing)
+        m_beforeHover.reset(); // what the preview replaced is replaced for good
+    m_comparison.reset();      // as the view's: it belonged to the motion shown before
     m_motion = std::move(motion);
     m_view->setMotion(m_motion);
     m_playback->setClip(m_motion->frameCount(), m_motion->fps());
@@ -563,48 +665,12 @@ void MainWindow::updateRecentMenu()
 // drive comes back.
 void MainWindow::updateRecentDatabasesMenu()
 {
-    m_recentDatabasesMenu->clear();
-    m_recentDatabasesMenu->setToolTipsVisible(true);
-    const QStringList folders = RecentDatabases::list();
-    bool missing = false;
-    for (const QString &folder : folders) {
-        const bool there = QFileInfo(folder).isDir();
-        missing = missing || !there;
-        QAction *action = m_recentDatabasesMenu->addAction(
-            there ? QDir::toNativeSeparators(folder)
-                  : tr("%1 (missing)").arg(QDir::toNativeSeparators(folder)),
-            this, [this, folder] {
-                if (QFileInfo(folder).isDir()) {
-                    openDatabase(folder);
-                    return;
-                }
-                QMessageBox::information(this, tr("Database missing"),
-                                         tr("%1 is no longer there; it is removed from the "
-                                            "recent databases.")
-                                             .arg(QDir::toNativeSeparators(folder)));
-                RecentDatabases::remove(folder);
-                updateRecentDatabasesMenu();
-            });
-        action->setEnabled(there);
-        action->setToolTip(there ? folder : tr("This folder cannot be found"));
-    }
-    m_recentDatabasesMenu->addSeparator();
-    m_recentDatabasesMenu
-        ->addAction(tr("Remove Missing Folders"), this,
-                    [this] {
-                        for (const QString &folder : RecentDatabases::list())
-                            if (!QFileInfo(folder).isDir())
-                                RecentDatabases::remove(folder);
-                        updateRecentDatabasesMenu();
-                    })
-        ->setEnabled(missing);
-    m_recentDatabasesMenu
-        ->addAction(tr("Clear Menu"), this,
-                    [this] {
-                        RecentDatabases::clear();
-                        updateRecentDatabasesMenu();
-                    })
-        ->setEnabled(!folders.isEmpty());
+    fillRecentMenu(
+        m_recentDatabasesMenu, RecentDatabases::recent(),
+        {tr("%1 (missing)"), tr("This folder cannot be found"), tr("Database missing"),
+         tr("%1 is no longer there; it is removed from the recent databases."),
+         tr("Remove Missing Folders"), tr("Clear Menu")},
+        [this](const QString &folder) { openDatabase(folder); }, this);
 }
 
 void MainWindow::showAbout()
@@ -653,9 +719,11 @@ bool MainWindow::openDatabase(const QString &folder)
     connect(&progress, &QProgressDialog::canceled, this, [&cancel] { cancel = true; });
     QEventLoop wait;
     connect(&watcher, &QFutureWatcher<Result<IndexSummary>>::finished, &wait, &QEventLoop::quit);
+    IndexOptions options;
+    options.labelPattern = DatabaseLabels::pattern(folder); // the user's, else the index's
     watcher.setFuture(QtConcurrent::run([&] {
         return MotionIndexer::index(
-            folder, {},
+            folder, options,
             [&progress](const IndexProgress &p) {
                 QMetaObject::invokeMethod(&progress, [&progress, p] {
                     progress.setMaximum(p.total);
@@ -795,6 +863,18 @@ void MainWindow::playResult(const QModelIndex &index)
     const SearchResult &result = m_resultsModel->result(index.row());
     m_chosen[m_segmentChoice->currentIndex()] = index.row();
     previewClip(result.motion, result.startFrame, result.startFrame, result.endFrame);
+    const Sketch &read = m_sketchSearch->readSketch();
+    const std::vector<std::vector<int>> segments = read.effectiveSegments();
+    const int segment = m_segmentChoice->currentIndex();
+    if (segment >= 0 && segment < int(segments.size()))
+        setComparison(resultComparison(read, m_sketchSearch->readings(), segments[size_t(segment)],
+                                       result, m_storyboard->currentKeyframe()));
+}
+
+void MainWindow::setComparison(std::optional<SketchComparison> comparison)
+{
+    m_comparison = std::move(comparison);
+    m_view->setComparison(m_comparison);
 }
 
 void MainWindow::previewClip(int motion, int startFrame, int spanStart, int spanEnd)

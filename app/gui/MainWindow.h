@@ -1,11 +1,13 @@
 #pragma once
 
+#include "SketchComparison.h"
 #include "models/FrameReference.h"
 
 #include <QMainWindow>
 
 #include <map>
 #include <memory>
+#include <optional>
 
 class QComboBox;
 class QDockWidget;
@@ -66,8 +68,20 @@ public:
     // Shows database clip `motion` in the 3D view and the belt dock and plays it from
     // startFrame; a search result passes its matched span.
     void previewClip(int motion, int startFrame = 0, int spanStart = -1, int spanEnd = -1);
+    // A passing preview of database clip `motion` (the browser's hover): shown and played as
+    // previewClip() does, the selection untouched; endHoverPreview() shows again what was shown
+    // before (motion, belt, frame, playing or not), unless something else has been shown since.
+    void startHoverPreview(int motion);
+    void endHoverPreview();
+    bool isHoverPreviewing() const { return m_beforeHover != nullptr; }
+    // The shown result's keyframe sketch and matched frame, which View ▸ Side by Side with
+    // Sketch shows in the OpenGL viewport; none for anything but a search result.
+    const std::optional<SketchComparison> &comparison() const { return m_comparison; }
     // Applies the settings (AppSettings) to the window.
     void applySettings();
+    // Labels the open database's clips again with its label pattern (DatabaseLabels), indexing
+    // it again only when it has to.
+    bool relabelDatabase();
 
     StoryboardPanel *storyboard() const { return m_storyboard; }
     ClipListView *results() const { return m_results; }
@@ -132,6 +146,7 @@ private:
     void playResult(const QModelIndex &index);
     void stepKeyPose(int direction);
     void showBeltOf(std::shared_ptr<const Motion> motion, const QString &path);
+    void setComparison(std::optional<SketchComparison> comparison);
     void showSelectedRange(int first, int last);
 
     std::shared_ptr<Motion> m_motion;
@@ -139,6 +154,10 @@ private:
     std::shared_ptr<const Composition> m_composition;
     std::unique_ptr<ClipCache> m_clips; // the open database's clips, read once for composing
     std::map<int, int> m_chosen;        // per segment, the row of the result the user chose
+    struct Shown; // what a hover preview replaced
+    std::unique_ptr<Shown> m_beforeHover;
+    bool m_hoverShowing = false; // the preview itself is being shown
+    std::optional<SketchComparison> m_comparison;
     CompositionDocks *m_compositionDocks = nullptr;
     ProjectController *m_projects = nullptr;
     Playback *m_playback;

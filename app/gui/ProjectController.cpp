@@ -6,6 +6,7 @@
 #include "graph/AutoComposer.h"
 #include "gui/CompositionDocks.h"
 #include "gui/MainWindow.h"
+#include "gui/RecentProjects.h"
 #include "gui/SketchSearch.h"
 #include "models/SegmentsModel.h"
 #include "sketch/SketchFile.h"
@@ -85,9 +86,29 @@ void ProjectController::addActions(QMenu *file)
         if (!path.isEmpty())
             openProject(path);
     });
+    m_recentMenu = file->addMenu(tr("Open &Recent Project"));
+    connect(m_recentMenu, &QMenu::aboutToShow, this, &ProjectController::updateRecentMenu);
+    updateRecentMenu();
     file->addAction(tr("Save &Project"), QKeySequence::Save, this, &ProjectController::save);
     file->addAction(tr("Save Project As…"), QKeySequence(tr("Ctrl+Alt+S")), this,
                     &ProjectController::saveAs);
+}
+
+// Projects that are gone stay listed, greyed, until removed (a drive can come back).
+void ProjectController::updateRecentMenu()
+{
+    if (!m_recentMenu)
+        return;
+    fillRecentMenu(
+        m_recentMenu, RecentProjects::paths(),
+        {tr("%1 (missing)"), tr("This project file cannot be found"), tr("Project missing"),
+         tr("%1 is no longer there; it is removed from the recent projects."),
+         tr("Remove Missing Projects"), tr("Clear Menu")},
+        [this](const QString &path) {
+            if (maybeSave())
+                openProject(path);
+        },
+        m_window);
 }
 
 QString ProjectController::displayName() const
@@ -252,6 +273,7 @@ bool ProjectController::openProject(const QString &path)
         return false;
     }
     load(std::move(*opened), false);
+    RecentProjects::paths().add(path);
     emit statusMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)));
     return true;
 }
@@ -326,6 +348,7 @@ bool ProjectController::saveTo(const QString &path)
         return false;
     }
     m_project.markSaved(path);
+    RecentProjects::paths().add(path);
     m_recovery->discard(); // the file is the newest state
     updateTitle();
     emit statusMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)));

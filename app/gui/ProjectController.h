@@ -3,12 +3,13 @@
 #include "project/Project.h"
 #include "project/ProjectRecovery.h"
 
+#include <QMenu>
 #include <QObject>
+#include <QPointer>
 
 #include <map>
 #include <memory>
 
-class QMenu;
 class QTimer;
 
 namespace ms {
@@ -31,8 +32,9 @@ public:
     const Project &project() const { return m_project; }
     ProjectRecovery *recovery() const { return m_recovery.get(); }
 
-    // File menu entries, at the menu's end (owned by the menu).
+    // File menu entries, at the menu's end (owned by the menu), Open Recent Project among them.
     void addActions(QMenu *file);
+    QMenu *recentMenu() const { return m_recentMenu; }
 
     // Each asks to save unsaved changes first (Save / Discard / Cancel); false when the user
     // cancels or the file cannot be read or written (the reason is shown).
@@ -56,6 +58,8 @@ public:
 
     // The name the title shows: the file's, or Untitled.
     QString displayName() const;
+    // The title the window gave itself, which the project's name is put before.
+    const QString &baseTitle() const { return m_baseTitle; }
 
 signals:
     void statusMessage(const QString &message);
@@ -71,12 +75,14 @@ private:
     void syncChoices();
     void syncGraph();
     void updateTitle();
+    void updateRecentMenu();
 
     MainWindow *m_window;
     CompositionDocks *m_docks;
     Project m_project;
     std::unique_ptr<ProjectRecovery> m_recovery;
     QTimer *m_autosave;
+    QPointer<QMenu> m_recentMenu;           // rebuilt with the menus on a language change
     std::map<int, ProjectResult> m_pending; // choices of an opened project, until its results
     QString m_baseTitle;                    // the title the window gave itself
     bool m_loading = false;

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <QStringList>
+#include "gui/RecentList.h"
 
 namespace ms {
 
@@ -9,6 +9,7 @@ class RecentDatabases
 {
 public:
     static constexpr int kMax = 8;
+    static RecentList recent();
     static QStringList list();
     static void add(const QString &folder);
     static void remove(const QString &folder);

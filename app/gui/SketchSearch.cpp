@@ -102,6 +102,8 @@ void SketchSearch::searchNow()
                 if (reading != m_reading)
                     return; // the sketch changed again meanwhile
                 const std::shared_ptr<Reading> r = watcher->result();
+                m_readSketch = sketch;
+                m_readings = r->keyframes;
                 QStringList problems;
                 for (size_t k = 0; k < r->keyframes.size(); ++k)
                     if (r->keyframes[k].hypotheses.empty() && !sketch.keyframes[k].strokes.empty())

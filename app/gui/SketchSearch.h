@@ -2,6 +2,7 @@
 
 #include "search/LiveSearch.h"
 #include "sketch/Sketch.h"
+#include "sketch/SketchQuery.h"
 
 #include <QObject>
 #include <QTimer>
@@ -38,6 +39,10 @@ public slots:
     int segmentCount() const { return int(m_segments.size()); }
     // The keyframes of each segment, as last searched.
     const std::vector<std::vector<int>> &segments() const { return m_segments; }
+    // The sketch last read and what was read of each of its keyframes (recognised figure, 3D
+    // readings): what the results now coming were searched for.
+    const Sketch &readSketch() const { return m_readSketch; }
+    const std::vector<KeyframeReading> &readings() const { return m_readings; }
 
 signals:
     // segments() changed (a keyframe was split off, or joined back).
@@ -58,6 +63,8 @@ private:
     std::vector<std::vector<int>> m_segments;
     QTimer m_debounce;
     Sketch m_sketch;
+    Sketch m_readSketch;
+    std::vector<KeyframeReading> m_readings;
     int m_top = 20;
 };
 

@@ -207,6 +207,18 @@ Status Catalog::touchFile(const QString &path, qint64 size, qint64 mtime)
     return {};
 }
 
+Status Catalog::setLabel(const QString &path, const QString &label)
+{
+    QSqlQuery q(QSqlDatabase::database(m_connection, false));
+    q.prepare(
+        u"UPDATE motions SET label = ? WHERE file_id = (SELECT id FROM files WHERE path = ?)"_qs);
+    q.addBindValue(label.isEmpty() ? QVariant() : QVariant(label));
+    q.addBindValue(path);
+    if (!q.exec())
+        return Status::failure(q.lastError().text());
+    return {};
+}
+
 Status Catalog::clearAll()
 {
     QSqlQuery q(QSqlDatabase::database(m_connection, false));

@@ -57,6 +57,8 @@ public:
     Status removeFile(const QString &path);
     // A file whose content did not change though its time stamp did.
     Status touchFile(const QString &path, qint64 size, qint64 mtime);
+    // The label of every motion of a file (a new label pattern), in the current transaction.
+    Status setLabel(const QString &path, const QString &label);
     Status clearAll();
 
     std::vector<MotionRecord> motions() const;

@@ -98,6 +98,14 @@ QString parametersKey(const IndexOptions &o)
             .toJson(QJsonDocument::Compact));
 }
 
+// The parameters key without its label pattern: what relabelling leaves as it was.
+QJsonObject withoutLabels(const QString &key)
+{
+    QJsonObject parameters = QJsonDocument::fromJson(key.toUtf8()).object();
+    parameters.remove(u"label_pattern"_qs);
+    return parameters;
+}
+
 } // namespace
 
 QJsonObject IndexSummary::toJson() const
@@ -269,6 +277,54 @@ Result<IndexSummary> MotionIndexer::index(const QString &folder, const IndexOpti
     std::sort(summary.failures.begin(), summary.failures.end());
     summary.seconds = timer.nsecsElapsed() * 1e-9;
     return summary;
+}
+
+std::optional<QString> MotionIndexer::indexedLabelPattern(const QString &catalogPath)
+{
+    if (!QFileInfo(catalogPath).isFile())
+        return std::nullopt;
+    Catalog catalog;
+    if (!catalog.open(catalogPath))
+        return std::nullopt;
+    const QJsonObject parameters =
+        QJsonDocument::fromJson(catalog.meta(u"parameters"_qs).toUtf8()).object();
+    if (parameters.isEmpty())
+        return std::nullopt;
+    return parameters.value(u"label_pattern"_qs).toString();
+}
+
+Result<int> MotionIndexer::relabel(const QString &folder, const IndexOptions &options)
+{
+    using R = Result<int>;
+    LabelRule labels;
+    QString patternError;
+    if (!labels.setPattern(options.labelPattern, &patternError))
+        return R::failure(Tr::tr("label pattern: %1").arg(patternError));
+    const QString catalogPath = options.catalogPath.isEmpty()
+                                    ? MotionDatabase::defaultCatalogPath(folder)
+                                    : options.catalogPath;
+    if (!QFileInfo(catalogPath).isFile())
+        return R::failure(Tr::tr("%1 is not indexed yet").arg(QDir::toNativeSeparators(folder)));
+    Catalog catalog;
+    if (Status opened = catalog.open(catalogPath); !opened)
+        return R::failure(opened.error());
+    const QString key = parametersKey(options);
+    if (withoutLabels(catalog.meta(u"parameters"_qs)) != withoutLabels(key))
+        return R::failure(Tr::tr("%1 was indexed with other keyframe settings")
+                              .arg(QDir::toNativeSeparators(folder)));
+    const QDir root(folder);
+    const QHash<QString, Catalog::FileRecord> files = catalog.files();
+    catalog.begin();
+    for (auto it = files.constBegin(); it != files.constEnd(); ++it)
+        if (Status s = catalog.setLabel(it.key(), labels.labelFor(root.filePath(it.key()))); !s)
+            return R::failure(s.error()); // the transaction is rolled back on close
+    catalog.setMeta(u"parameters"_qs, key);
+    if (Status s = catalog.commit(); !s)
+        return R::failure(s.error());
+    int labelled = 0;
+    for (const Catalog::MotionRecord &m : catalog.motions())
+        labelled += !m.label.isEmpty();
+    return labelled;
 }
 
 } // namespace ms

@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace ms {
@@ -58,6 +59,15 @@ public:
     static Result<IndexSummary> index(const QString &folder, const IndexOptions &options,
                                       const ProgressCallback &progress = {},
                                       const std::atomic<bool> *cancel = nullptr);
+
+    // The label pattern the catalog at catalogPath was indexed with (empty: sidecars only);
+    // nullopt when no sound catalog is there.
+    static std::optional<QString> indexedLabelPattern(const QString &catalogPath);
+    // Labels every indexed motion of folder again by options.labelPattern (or its sidecar)
+    // without reading a motion file: what a new label pattern asks. Returns how many motions
+    // have a label. Fails when there is no catalog or it was indexed with other keyframe
+    // parameters; index() then does the whole job.
+    static Result<int> relabel(const QString &folder, const IndexOptions &options);
 
     // Every importable motion file below folder (relative paths, sorted), leaving out the
     // catalog's own folder.

@@ -1,0 +1,366 @@
+// The window's shell as an animator meets it: a real database's labels set in Settings, recent
+// projects, a clip previewed by resting the mouse on it in the Database panel, and a played
+// result compared side by side with its keyframe sketch.
+
+#include "ClipListView.h"
+#include "DatabaseBrowser.h"
+#include "GlSkeletonViewport.h"
+#include "MotionBeltWidget.h"
+#include "SketchPoseView.h"
+#include "StoryboardPanel.h"
+#include "TestData.h"
+#include "database/MotionDatabase.h"
+#include "database/MotionIndexer.h"
+#include "gui/DatabaseLabels.h"
+#include "gui/MainWindow.h"
+#include "gui/ProjectController.h"
+#include "gui/RecentProjects.h"
+#include "gui/SettingsDialog.h"
+#include "gui/SketchSearch.h"
+#include "io/BvhWriter.h"
+#include "models/ClipFilterModel.h"
+#include "models/ModelRoles.h"
+#include "models/MotionLibraryModel.h"
+#include "models/SearchResultsModel.h"
+#include "models/SegmentsModel.h"
+#include "motion/Motion.h"
+#include "playback/Playback.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QMouseEvent>
+#include <QScopeGuard>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+using namespace ms;
+
+class TestAppShell : public QObject
+{
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void labelPatternRelabelsTheDatabase();
+    void recentProjectsReopen();
+    void browserHoverPreviewsAndRestores();
+    void sideBySideComparesTheMatchedPose();
+
+private:
+    // Synthetic walks named walk_40, walk_60 and run_90 (frames) in a folder of their own.
+    QString library(const QString &name);
+
+    QTemporaryDir m_dir;
+};
+
+void TestAppShell::initTestCase()
+{
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_dir.filePath(u"settings"_qs));
+    QCoreApplication::setOrganizationName(u"MotionSketchTest"_qs);
+    QCoreApplication::setApplicationName(u"AppShell"_qs);
+}
+
+QString TestAppShell::library(const QString &name)
+{
+    const QString folder = m_dir.filePath(name);
+    QDir().mkpath(folder);
+    for (const auto &[clip, frames] :
+         {std::pair{u"walk_40"_qs, 40}, std::pair{u"walk_60"_qs, 60}, std::pair{u"run_90"_qs, 90}})
+        BvhWriter::writeFile(test::syntheticWalk(frames, 30), folder + u'/' + clip + u".bvh"_qs);
+    return folder;
+}
+
+namespace {
+
+QStringList labels(const MotionDatabase &db)
+{
+    QStringList all;
+    for (const DatabaseMotion &m : db.motions())
+        all << QFileInfo(m.path).completeBaseName() + u'=' + m.label;
+    all.sort();
+    return all;
+}
+
+QAction *actionNamed(QMenu *menu, const QString &text)
+{
+    for (QAction *action : menu->actions())
+        if (action->text().remove(u'&') == text)
+            return action;
+    return nullptr;
+}
+
+} // namespace
+
+// Settings ▸ Labels of a database: the pattern is previewed on its clips, an invalid one keeps
+// the dialog open, accepting relabels the open database; the pattern is kept for that folder
+// alone and used when it is opened (indexed) again, and a folder indexed by the CLI with a
+// pattern keeps its labels when the window opens it.
+void TestAppShell::labelPatternRelabelsTheDatabase()
+{
+    const QString folder = library(u"labels"_qs);
+    MainWindow window;
+    window.show();
+    QVERIFY(window.openDatabase(folder));
+    QCOMPARE(labels(*window.database()),
+             (QStringList{u"run_90="_qs, u"walk_40="_qs, u"walk_60="_qs}));
+
+    bool checked = false;
+    QTimer::singleShot(0, this, [&] {
+        auto *dialog = qobject_cast<SettingsDialog *>(QApplication::activeModalWidget());
+        // A failed check must not leave the dialog waiting for ever.
+        const auto close = qScopeGuard([&] {
+            if (!checked && dialog)
+                dialog->reject();
+        });
+        QVERIFY(dialog && dialog->labelPatternField());
+        dialog->labelPatternField()->setText(u"(unclosed"_qs);
+        QVERIFY2(dialog->labelPreview()->text().contains(u"valid"_qs),
+                 qPrintable(dialog->labelPreview()->text()));
+        dialog->accept();
+        QVERIFY(dialog->isVisible()); // refused
+        dialog->labelPatternField()->setText(u"^(?<label>[a-z]+)_"_qs);
+        QVERIFY2(dialog->labelPreview()->text().contains(u"3 of 3"_qs),
+                 qPrintable(dialog->labelPreview()->text()));
+        QVERIFY2(dialog->labelPreview()->text().contains(u"→ run"_qs),
+                 qPrintable(dialog->labelPreview()->text()));
+        dialog->accept();
+        checked = true;
+    });
+    window.showSettings();
+    QVERIFY(checked);
+    QCOMPARE(labels(*window.database()),
+             (QStringList{u"run_90=run"_qs, u"walk_40=walk"_qs, u"walk_60=walk"_qs}));
+    // The browser filters by the new labels.
+    window.browser()->filterField()->setText(u"walk"_qs);
+    QCOMPARE(window.browser()->proxy()->rowCount(), 2);
+    window.browser()->filterField()->clear();
+    QCOMPARE(DatabaseLabels::pattern(folder), u"^(?<label>[a-z]+)_"_qs);
+
+    // Another folder has no pattern of its own; opening the first one again keeps its labels.
+    const QString other = library(u"other"_qs);
+    QCOMPARE(DatabaseLabels::pattern(other), QString());
+    QVERIFY(window.openDatabase(other));
+    QCOMPARE(window.database()->motion(0).label, QString());
+    QVERIFY(window.openDatabase(folder));
+    QCOMPARE(labels(*window.database()),
+             (QStringList{u"run_90=run"_qs, u"walk_40=walk"_qs, u"walk_60=walk"_qs}));
+
+    // motionsketch-cli index --label-pattern, then the window: the labels stay.
+    const QString cli = library(u"cli"_qs);
+    IndexOptions options;
+    options.labelPattern = u"_(?<label>\\d+)$"_qs;
+    QVERIFY(MotionIndexer::index(cli, options).ok());
+    QVERIFY(window.openDatabase(cli));
+    QCOMPARE(labels(*window.database()),
+             (QStringList{u"run_90=90"_qs, u"walk_40=40"_qs, u"walk_60=60"_qs}));
+    QCOMPARE(DatabaseLabels::pattern(cli), options.labelPattern);
+}
+
+// File ▸ Open Recent Project lists the projects saved and opened, newest first, and opens
+// them; a project that has gone is greyed until removed.
+void TestAppShell::recentProjectsReopen()
+{
+    RecentProjects::paths().clear();
+    const QString first = m_dir.filePath(u"first.msproj"_qs);
+    const QString second = m_dir.filePath(u"second.msproj"_qs);
+    {
+        MainWindow window;
+        QVERIFY(window.projects()->saveTo(first));
+        window.storyboard()->addKeyframe();
+        window.storyboard()->addKeyframe();
+        QVERIFY(window.projects()->saveTo(second));
+    }
+    QCOMPARE(RecentProjects::paths().list(), (QStringList{second, first}));
+
+    MainWindow window;
+    window.show();
+    QMenu *recent = window.projects()->recentMenu();
+    QVERIFY(recent);
+    emit recent->aboutToShow();
+    QAction *entry = actionNamed(recent, QDir::toNativeSeparators(second));
+    QVERIFY(entry && entry->isEnabled());
+    QVERIFY(actionNamed(recent, QDir::toNativeSeparators(first)));
+    entry->trigger();
+    QCOMPARE(window.projects()->project().filePath(), second);
+    QCOMPARE(window.storyboard()->sketch().keyframes.size(), size_t(3));
+    QVERIFY(window.windowTitle().startsWith(u"second"_qs));
+
+    // Opening one puts it first.
+    emit recent->aboutToShow();
+    actionNamed(recent, QDir::toNativeSeparators(first))->trigger();
+    QCOMPARE(window.projects()->project().filePath(), first);
+    QCOMPARE(RecentProjects::paths().list(), (QStringList{first, second}));
+
+    QVERIFY(QFile::remove(second));
+    emit recent->aboutToShow();
+    QAction *gone = nullptr;
+    for (QAction *action : recent->actions())
+        if (action->text().contains(QDir::toNativeSeparators(second)))
+            gone = action;
+    QVERIFY(gone && !gone->isEnabled());
+    QVERIFY(gone->text().contains(u"missing"_qs));
+    QAction *removeMissing = actionNamed(recent, u"Remove Missing Projects"_qs);
+    QVERIFY(removeMissing && removeMissing->isEnabled());
+    removeMissing->trigger();
+    QCOMPARE(RecentProjects::paths().list(), QStringList{first});
+}
+
+// Resting the mouse on a row of the Database panel previews that clip (3D view, belt,
+// playing) without choosing it; leaving the list shows again what was there, at its frame;
+// a click during a preview makes it the chosen clip, which leaving keeps.
+void TestAppShell::browserHoverPreviewsAndRestores()
+{
+    const QString folder = library(u"hover"_qs);
+    MainWindow window;
+    window.resize(1366, 768);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openDatabase(folder));
+    DatabaseBrowser *browser = window.browser();
+    // The Database panel is a tab behind Matching Clips.
+    window.findChild<QDockWidget *>(u"database"_qs)->raise();
+    QTRY_VERIFY(browser->isVisible());
+    ClipListView *list = browser->view();
+    QCOMPARE(list->model()->rowCount(), 3);
+    const MotionDatabase *db = window.database();
+    const auto clipOf = [&](int row) {
+        return db->motion(list->model()->index(row, 0).data(MotionIndexRole).toInt());
+    };
+
+    list->setCurrentIndex(list->model()->index(0, 0));
+    QCOMPARE(window.motion()->frameCount(), clipOf(0).frames);
+    const Motion *chosen = window.motion();
+    window.playback()->pause();
+    window.playback()->setFrame(7);
+    const QString title = window.windowTitle();
+
+    QWidget *viewport = list->viewport();
+    const auto moveTo = [&](int row) {
+        const QPoint at = list->visualRect(list->model()->index(row, 0)).center();
+        QMouseEvent move(QEvent::MouseMove, at, viewport->mapToGlobal(at), Qt::NoButton,
+                         Qt::NoButton, Qt::NoModifier);
+        QCoreApplication::sendEvent(viewport, &move);
+    };
+    const auto leave = [&] {
+        QEvent leaveEvent(QEvent::Leave);
+        QCoreApplication::sendEvent(viewport, &leaveEvent);
+    };
+
+    // Passing over a row shows nothing; resting on it previews it.
+    moveTo(2);
+    QTest::qWait(DatabaseBrowser::kHoverDwellMs / 4);
+    moveTo(1);
+    QTest::qWait(DatabaseBrowser::kHoverDwellMs / 2);
+    QCOMPARE(window.motion(), chosen);
+    QTRY_COMPARE_WITH_TIMEOUT(window.motion()->frameCount(), clipOf(1).frames, 3000);
+    QVERIFY(window.isHoverPreviewing());
+    QCOMPARE(browser->hoverPreview(), list->model()->index(1, 0).data(MotionIndexRole).toInt());
+    QCOMPARE(list->currentIndex().row(), 0); // the selection is untouched
+    QCOMPARE(window.motionBelt()->belt().frames, clipOf(1).keyframes);
+    QVERIFY(window.playback()->isPlaying());
+    // Another row while previewing: that one.
+    moveTo(2);
+    QTRY_COMPARE_WITH_TIMEOUT(window.motion()->frameCount(), clipOf(2).frames, 3000);
+
+    // Leaving brings back the chosen clip where it was, paused as it was.
+    leave();
+    QVERIFY(!window.isHoverPreviewing());
+    QCOMPARE(window.motion(), chosen);
+    QCOMPARE(window.playback()->frameCount(), clipOf(0).frames);
+    QCOMPARE(window.playback()->frame(), 7);
+    QVERIFY(!window.playback()->isPlaying());
+    QCOMPARE(window.motionBelt()->belt().frames, clipOf(0).keyframes);
+    QCOMPARE(window.windowTitle(), title);
+    // The row that is chosen already is not previewed.
+    moveTo(0);
+    QTest::qWait(DatabaseBrowser::kHoverDwellMs * 2);
+    QVERIFY(!window.isHoverPreviewing());
+
+    // A click while previewing chooses the clip; leaving keeps it.
+    moveTo(1);
+    QTRY_VERIFY_WITH_TIMEOUT(window.isHoverPreviewing(), 3000);
+    list->setCurrentIndex(list->model()->index(1, 0));
+    QVERIFY(!window.isHoverPreviewing());
+    const Motion *clicked = window.motion();
+    QCOMPARE(clicked->frameCount(), clipOf(1).frames);
+    leave();
+    QCOMPARE(window.motion(), clicked);
+}
+
+// A result of the sketch search, played: the window hands the viewport the keyframe's
+// drawing as the search read it and the frame it was matched with, which View ▸ Side by Side
+// with Sketch shows where the viewport is OpenGL; elsewhere the menu entry is there, disabled,
+// and says why. A clip chosen in the browser has no sketch to compare.
+void TestAppShell::sideBySideComparesTheMatchedPose()
+{
+    MainWindow window;
+    window.resize(1366, 768);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openDemo(true)); // the sample, a walk then a punch, searched
+    QTRY_VERIFY_WITH_TIMEOUT(
+        window.segments()->rowCount() == 2 && !window.segments()->results(0).empty(), 20000);
+    window.results()->setCurrentIndex(window.resultsModel()->index(0, 0));
+    const SearchResult result = window.resultsModel()->result(0);
+    const std::optional<SketchComparison> &comparison = window.comparison();
+    QVERIFY(comparison);
+    const Sketch &read = window.sketchSearch()->readSketch();
+    const int keyframe = comparison->caption.section(u' ', -1).toInt() - 1;
+    QVERIFY2(keyframe >= 0 && keyframe < 3, qPrintable(comparison->caption)); // segment 1
+    QCOMPARE(comparison->strokes.size(), read.keyframes[size_t(keyframe)].strokes.size());
+    bool matched = false;
+    for (const auto &[query, frame] : result.matches)
+        matched = matched || frame == comparison->frame;
+    QVERIFY(matched);
+    QVERIFY(comparison->joints);
+
+    QAction *sideBySide = nullptr;
+    for (QAction *action : window.viewMenu()->actions())
+        if (action->text().remove(u'&') == u"Side by Side with Sketch")
+            sideBySide = action;
+    QVERIFY(sideBySide);
+    if (auto *gl = qobject_cast<GlSkeletonViewport *>(window.view())) {
+        QVERIFY(sideBySide->isEnabled());
+        sideBySide->trigger();
+        QVERIFY(gl->sideBySide());
+        QVERIFY(gl->sketchView()->isVisible());
+        QCOMPARE(gl->frame(), comparison->frame);
+        QVERIFY(gl->sketchView()->figure());
+        // The next result played is compared at once.
+        window.results()->setCurrentIndex(window.resultsModel()->index(1, 0));
+        QVERIFY(window.comparison());
+        QVERIFY(gl->sideBySide());
+        QCOMPARE(gl->frame(), window.comparison()->frame);
+    } else {
+        qInfo("no OpenGL viewport here: the entry is disabled and says why");
+        QVERIFY(!sideBySide->isEnabled());
+        QVERIFY2(sideBySide->toolTip().contains(u"OpenGL"_qs), qPrintable(sideBySide->toolTip()));
+    }
+    // A clip of the browser: nothing to compare.
+    window.browser()->view()->setCurrentIndex(window.browser()->proxy()->index(0, 0));
+    QVERIFY(!window.comparison());
+    if (qobject_cast<GlSkeletonViewport *>(window.view())) {
+        QVERIFY(!sideBySide->isEnabled());
+        QVERIFY(!sideBySide->toolTip().isEmpty());
+    }
+}
+
+int main(int argc, char **argv)
+{
+    // Without an X display the xcb platform aborts before a test could run: offscreen then.
+    if (qgetenv("QT_QPA_PLATFORM") == "xcb" && qEnvironmentVariableIsEmpty("DISPLAY"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    TestAppShell test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "test_appshell.moc"
