@@ -1,5 +1,9 @@
 #pragma once
 
+#include "Result.h"
+#include "database/MotionDatabase.h"
+#include "database/MotionIndexer.h"
+
 #include <QDir>
 #include <QString>
 
@@ -12,4 +16,18 @@ inline QString benchDataRoot(int argc, char *argv[])
     if (root.isEmpty())
         root = QDir::homePath() + u"/.cache/motionsketch-data"_qs;
     return root;
+}
+
+// The Bandai Namco clips under `folder`, indexed into `catalog` (a benchmark's own file, so
+// that the data folder's catalog is never touched) with the class label taken from the file
+// name ("dataset-1_walk_normal_001.bvh" is a "walk"), and opened.
+inline ms::Result<ms::MotionDatabase> indexedBandai(const QString &folder, const QString &catalog,
+                                                    ms::IndexOptions options = {})
+{
+    options.catalogPath = catalog;
+    options.labelPattern = u"^dataset-\\d+_(?<label>[^_]+)_"_qs;
+    if (const ms::Result<ms::IndexSummary> indexed = ms::MotionIndexer::index(folder, options);
+        !indexed)
+        return ms::Result<ms::MotionDatabase>::failure(indexed.error());
+    return ms::MotionDatabase::open(folder, catalog);
 }

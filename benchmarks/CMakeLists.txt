@@ -19,3 +19,8 @@ target_link_libraries(bench_search PRIVATE motionsketch_core motionsketch_warnin
 # Run: build/benchmarks/bench_sketch [DATA_DIR] [QUERIES_PER_CLASS]
 add_executable(bench_sketch bench_sketch.cpp)
 target_link_libraries(bench_sketch PRIVATE motionsketch_core motionsketch_warnings)
+
+# Issue 7's table: composed pairs of Bandai clips, joint jumps and foot sliding per transition.
+# Run: build/benchmarks/bench_compose [DATA_DIR]
+add_executable(bench_compose bench_compose.cpp)
+target_link_libraries(bench_compose PRIVATE motionsketch_core motionsketch_warnings)

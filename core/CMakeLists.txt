@@ -50,6 +50,7 @@ add_library(motionsketch_core STATIC
     compose/MotionSpeed.h compose/MotionSpeed.cpp
     compose/Retarget.h compose/Retarget.cpp
     compose/TransitionQuality.h compose/TransitionQuality.cpp
+    compose/FootContact.h compose/FootContact.cpp
     models/ModelRoles.h
     models/FrameNumbering.h models/FrameNumbering.cpp
     models/FrameReference.h models/FrameReference.cpp

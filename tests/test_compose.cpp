@@ -90,6 +90,7 @@ private slots:
     void alignContinuesWherePreviousEnds();
     void blendWeightIsSmooth();
     void walkThenPunchIsContinuous();
+    void blendKeepsPlantedFeetStill();
     void hardCutIsAlignedButJumps();
     void concatenateRefusesOtherSkeletonsAndLongBlends();
     void mirrorTwiceIsIdentity_data();
@@ -255,6 +256,42 @@ void TestCompose::walkThenPunchIsContinuous()
     for (int f = t.start; f <= t.start + t.length; ++f)
         QVERIFY2(groundStep(m, f) <= fastest + 1e-9,
                  qPrintable(u"frame %1: %2 > %3"_qs.arg(f).arg(groundStep(m, f)).arg(fastest)));
+}
+
+// A fade mixes where each clip has its feet relative to the body: with the weight changing, a
+// foot planted in both clips drifts by the change of weight times the distance between the
+// two clips' foot placements (several cm a frame in a walk into a punch) unless the blend
+// holds it. Planted feet may slide no more than they do in the clips themselves over the
+// frames the blend overlaps (the measure's own floor: an ankle rolls heel to toe).
+void TestCompose::blendKeepsPlantedFeetStill()
+{
+    LOAD(walk, kWalk);
+    LOAD(punch, kPunch);
+    const double ownStep = std::max(largestStep(walk), largestStep(punch));
+    auto perPlantedStep = [](const TransitionQuality &q) {
+        return q.contactSteps ? q.footSliding / q.contactSteps : 0.0;
+    };
+    for (const int frames : {10, 15, 20}) {
+        const Result<ComposedMotion> c = concatenated({walk, punch}, {frames});
+        QVERIFY2(c.ok(), qPrintable(c.error()));
+        const TransitionQuality blend = transitionQuality(*c)[0];
+        const int last = walk.frameCount() - 1;
+        const TransitionQuality a = measureTransition(walk, last - frames, last);
+        const TransitionQuality b = measureTransition(punch, 0, frames);
+        const double own =
+            (a.footSliding + b.footSliding) / std::max(1, a.contactSteps + b.contactSteps);
+        qInfo("%d-frame blend: sliding %.3f cm per planted foot-frame (%d steps), the clips' own "
+              "%.3f; largest jump %.2f (own %.2f)",
+              frames, perPlantedStep(blend), blend.contactSteps, own, blend.largestJump, ownStep);
+        QVERIFY(blend.contactSteps > 0);
+        QVERIFY2(perPlantedStep(blend) <= 1.5 * own,
+                 qPrintable(u"%1-frame blend: planted feet slide %2 cm a frame, the clips %3"_qs
+                                .arg(frames)
+                                .arg(perPlantedStep(blend))
+                                .arg(own)));
+        if (frames >= 15)
+            QVERIFY(blend.largestJump <= ownStep);
+    }
 }
 
 void TestCompose::hardCutIsAlignedButJumps()

@@ -1,12 +1,15 @@
 #include "compose/MotionBlend.h"
 
+#include "compose/FootContact.h"
 #include "compose/MotionAlign.h"
 #include "compose/MotionCut.h"
 #include "motion/ForwardKinematics.h"
 #include "motion/Resample.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 
 namespace ms {
 
@@ -38,6 +41,68 @@ void appendFrames(Motion &out, const Motion &source, int first)
     for (int f = first; f < source.frameCount(); ++f)
         out.appendFrame(source, f);
 }
+
+// Holds feet that both clips have planted where they stand (one clip's contact alone is not
+// enough: holding feet the other clip moves makes two held feet pull apart). A fade mixes where
+// each clip has its feet relative to the body, so as the weight changes such a foot drifts by the
+// change of weight times the gap between the clips' foot placements: several centimetres a frame.
+// The body (the root, hence the path after the blend too) is moved back by the held feet's mean
+// horizontal drift, so that one held foot stays exactly where it landed and two share what
+// the change of stance needs. Heights and the pose are untouched, and nothing jumps: each
+// frame is moved by one frame's drift at most and the clip after the blend carries on from it.
+class FootHold
+{
+public:
+    FootHold(const Motion &a, const Motion &b, const std::optional<HumanoidMap> &map)
+        : m_plantedA(FootContact::plantedFeet(a)), m_plantedB(FootContact::plantedFeet(b))
+    {
+        if (map && !m_plantedA[0].empty() && !m_plantedB[0].empty())
+            m_ankles = FootContact::ankles(*map);
+    }
+
+    // Where the feet are in the frame before the blend (none when the blend starts the motion).
+    void startAfter(const Motion &out)
+    {
+        if (out.frameCount() > 0 && m_ankles)
+            m_last = anklesOf(out, out.frameCount() - 1);
+    }
+
+    // Moves blended `frame` (frame fa of a fading into frame fb of b) over the ground by the
+    // held feet's drift since the previous frame, and returns that move.
+    Eigen::Vector3d hold(Motion &frame, int root, int fa, int fb)
+    {
+        if (!m_ankles)
+            return Eigen::Vector3d::Zero();
+        const std::array<Eigen::Vector3d, 2> now = anklesOf(frame, 0);
+        Eigen::Vector3d drift = Eigen::Vector3d::Zero();
+        int held = 0;
+        for (size_t side = 0; side < 2 && m_last; ++side) {
+            if (!m_plantedA[side][size_t(fa)] || !m_plantedB[side][size_t(fb)])
+                continue;
+            drift += now[side] - (*m_last)[side];
+            ++held;
+        }
+        Eigen::Vector3d move = Eigen::Vector3d::Zero();
+        if (held > 0) {
+            move = -drift / held;
+            move.y() = 0;
+            frame.translation(0, root) += move;
+        }
+        m_last = {now[0] + move, now[1] + move};
+        return move;
+    }
+
+private:
+    std::array<Eigen::Vector3d, 2> anklesOf(const Motion &motion, int f) const
+    {
+        const std::vector<Eigen::Vector3d> p = worldPositions(motion, f);
+        return {p[size_t((*m_ankles)[0])], p[size_t((*m_ankles)[1])]};
+    }
+
+    std::array<std::vector<bool>, 2> m_plantedA, m_plantedB;
+    std::optional<std::array<int, 2>> m_ankles;
+    std::optional<std::array<Eigen::Vector3d, 2>> m_last;
+};
 
 } // namespace
 
@@ -101,6 +166,8 @@ Result<Motion> blended(const Motion &a, const Motion &source, int frames)
     Placement lastB = readB.at(b, 0);
     Motion frame(a.skeleton(), a.fps(), 1);
     WorldPose pa, pb;
+    FootHold feet(a, b, readA.humanoid());
+    feet.startAfter(out);
     for (int i = 0; i < frames; ++i) {
         const int fa = start + i;
         const double w = blendWeight(i, frames);
@@ -132,6 +199,7 @@ Result<Motion> blended(const Motion &a, const Motion &source, int frames)
             parentRotation = rotation;
             parentPosition = position;
         }
+        placed.position += feet.hold(frame, chain.front(), fa, i);
         out.appendFrame(frame, 0);
     }
 

@@ -1,5 +1,6 @@
 #include "compose/TransitionQuality.h"
 
+#include "compose/FootContact.h"
 #include "compose/MotionAlign.h"
 #include "compose/MotionBlend.h"
 #include "humanoid/HumanoidMap.h"
@@ -12,11 +13,6 @@
 namespace ms {
 
 namespace {
-
-// An ankle this close to the lowest ankle height of the motion, moving slower than this, is a
-// planted foot: heel-strike to toe-off stays under both on walks of the Bandai and CMU data.
-constexpr double kContactHeight = 0.05; // body heights
-constexpr double kContactSpeed = 0.5;   // body heights per second
 
 // The joints that are the body: the body root and everything below it. A rig's helper above the
 // pelvis (Bandai's "joint_Root" at the world origin) is not seen and need not follow the body
@@ -77,19 +73,17 @@ TransitionQuality measureTransition(const Motion &motion, int first, int last)
     const Result<HumanoidMap> map = HumanoidMap::detect(motion);
     if (!map)
         return q;
-    const int feet[] = {map->joint(StickJoint::LeftAnkle), map->joint(StickJoint::RightAnkle)};
+    const std::array<int, 2> feet = FootContact::ankles(*map);
     double ground = std::numeric_limits<double>::max();
     for (const auto &p : positions)
         for (const int foot : feet)
             ground = std::min(ground, p[foot].y());
-    const double height = bodyHeight(map->stickPose(positions[q.first]));
-    const double maxHeight = ground + kContactHeight * height;
-    const double maxStep = kContactSpeed * height / motion.fps();
+    const FootContact contact(ground, bodyHeight(map->stickPose(positions[q.first])), motion.fps());
     for (int f = q.first + 1; f <= q.last; ++f) {
         for (const int foot : feet) {
             const Eigen::Vector3d &a = positions[f - 1][foot];
             const Eigen::Vector3d &b = positions[f][foot];
-            if (std::max(a.y(), b.y()) > maxHeight || (b - a).norm() > maxStep)
+            if (!contact.planted(a, b))
                 continue;
             ++q.contactSteps;
             q.footSliding += Eigen::Vector2d(b.x() - a.x(), b.z() - a.z()).norm();
@@ -107,12 +101,12 @@ std::vector<TransitionQuality> transitionQuality(const ComposedMotion &composed)
     return result;
 }
 
-int shortestContinuousBlend(const Motion &a, const Motion &source, int longest)
+int shortestContinuousBlend(const Motion &a, const Motion &source, int longest, int shortest)
 {
     const Motion b = source.fps() == a.fps() ? source : resampled(source, a.fps());
     const double own = std::max(largestStep(a), largestStep(b));
     longest = std::min({longest, a.frameCount(), b.frameCount()});
-    for (int frames = 1; frames <= longest; ++frames) {
+    for (int frames = std::max(shortest, 1); frames <= longest; ++frames) {
         const Result<Motion> joined = blended(a, b, frames);
         if (!joined)
             return -1;

@@ -34,9 +34,11 @@ TransitionQuality measureTransition(const Motion &motion, int first, int last);
 // (for a hard cut: the one step across the cut).
 std::vector<TransitionQuality> transitionQuality(const ComposedMotion &composed);
 
-// The shortest blend from a into b, of at most `longest` frames, in which no joint moves further
-// in a frame than in either clip's own fastest frame: how long a junction of two given poses has
-// to be to look continuous. -1 when none is, or the clips cannot be blended.
-int shortestContinuousBlend(const Motion &a, const Motion &b, int longest);
+// The shortest blend from a into b, of `shortest` to `longest` frames, in which no joint moves
+// further in a frame than in either clip's own fastest frame: how long a junction of two given
+// poses has to be to look continuous. -1 when none is, or the clips cannot be blended. (A longer
+// blend than a continuous one need not be continuous too, so a lower bound is searched from,
+// not applied afterwards.)
+int shortestContinuousBlend(const Motion &a, const Motion &b, int longest, int shortest = 1);
 
 } // namespace ms

@@ -105,10 +105,9 @@ JunctionChoice chooseBlend(const Motion &a, const Motion &b, int available,
     const int shortest = int(std::lround(options.shortestBlendSeconds * a.fps()));
     const int longest = std::min(
         {int(std::lround(options.longestBlendSeconds * a.fps())), available, b.frameCount()});
-    const int continuous = shortestContinuousBlend(a, b, longest);
+    const int continuous = shortestContinuousBlend(a, b, longest, std::min(shortest, longest));
     j.continuous = continuous >= 0;
-    j.blendFrames = std::clamp(j.continuous ? std::max(continuous, shortest) : longest, 0,
-                               std::max(longest, 0));
+    j.blendFrames = std::clamp(j.continuous ? continuous : longest, 0, std::max(longest, 0));
     j.ownStep = std::max(largestStep(a), largestStep(b));
     if (const Result<Motion> cutHard = blended(a, b, 0))
         j.hardCutJump = measureTransition(*cutHard, a.frameCount() - 1, a.frameCount()).largestJump;
