@@ -8,6 +8,7 @@ add_executable(motionsketch
     gui/SettingsDialog.h gui/SettingsDialog.cpp
     gui/ShortcutsDialog.h gui/ShortcutsDialog.cpp
     gui/CompositionDocks.h gui/CompositionDocks.cpp
+    gui/CompositionController.h gui/CompositionController.cpp
     gui/ProjectController.h gui/ProjectController.cpp
     gui/DatabaseLabels.h gui/DatabaseLabels.cpp
     gui/RecentList.h gui/RecentList.cpp gui/RecentProjects.h

@@ -37,7 +37,8 @@ target_sources(test_mainwindow PRIVATE
     ${PROJECT_SOURCE_DIR}/app/gui/SketchSearch.cpp ${PROJECT_SOURCE_DIR}/app/gui/AppSettings.cpp
     ${PROJECT_SOURCE_DIR}/app/gui/RecentDatabases.cpp ${PROJECT_SOURCE_DIR}/app/gui/SettingsDialog.cpp
     ${PROJECT_SOURCE_DIR}/app/gui/ShortcutsDialog.cpp ${PROJECT_SOURCE_DIR}/app/resources/samples.qrc
-    ${PROJECT_SOURCE_DIR}/app/gui/CompositionDocks.cpp ${PROJECT_SOURCE_DIR}/app/gui/ProjectController.cpp)
+    ${PROJECT_SOURCE_DIR}/app/gui/CompositionDocks.cpp ${PROJECT_SOURCE_DIR}/app/gui/ProjectController.cpp
+    ${PROJECT_SOURCE_DIR}/app/gui/CompositionController.cpp)
 # The kill-and-restore test starts the app itself.
 target_compile_definitions(test_mainwindow PRIVATE MOTIONSKETCH_GUI_PATH="$<TARGET_FILE:motionsketch>")
 add_dependencies(test_mainwindow motionsketch)

@@ -16,6 +16,7 @@
 #include "graph/AutoComposer.h"
 #include "graph/GraphJson.h"
 #include "gui/AppSettings.h"
+#include "gui/CompositionController.h"
 #include "gui/CompositionDocks.h"
 #include "gui/MainWindow.h"
 #include "gui/ProjectController.h"
@@ -40,8 +41,10 @@
 #include <QAbstractButton>
 #include <QApplication>
 #include <QComboBox>
+#include <QContextMenuEvent>
 #include <QDir>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
@@ -54,6 +57,7 @@
 #include <QMenuBar>
 #include <QMimeData>
 #include <QProcess>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -90,6 +94,9 @@ private slots:
     void everyShownTextFollowsTheLanguage();
     void generateFillsTheGraphDocksAndTrimsUndo();
     void exportComposedWritesTheComposition();
+    void usingAResultBuildsTheGraphAndUndoes();
+    void contextMenuAndComposeMenuUseTheClip();
+    void sketchEditMarksTheGraphStale();
     void projectSavesAndOpens();
     void killedSessionIsRestored();
 
@@ -650,12 +657,12 @@ void TestMainWindow::generateComposesAndExports()
     QVERIFY(window.motion());
     QCOMPARE(window.motion()->frameCount(), c->motion->motion.frameCount());
     QVERIFY(window.playback()->isPlaying());
-    // Choosing another walk for segment 1 makes it the one composed.
+    // Using another walk for segment 1 makes it the one composed.
     const std::vector<SearchResult> walks = window.segments()->results(0);
     QVERIFY(walks.size() > 1);
-    window.results()->setCurrentIndex(window.resultsModel()->index(1, 0));
-    QVERIFY(window.generate());
+    QVERIFY(window.composer()->useResult(0, 1));
     QCOMPARE(window.composition()->segments[0].result.motion, walks[1].motion);
+    QCOMPARE(window.composition()->segments[0].candidate, 1);
     // And what File ▸ Export writes reads back.
     const QString path = m_dir.filePath(u"composed.bvh"_qs);
     QVERIFY(MotionFile::save(*window.motion(), path).ok());
@@ -845,8 +852,10 @@ void TestMainWindow::generateFillsTheGraphDocksAndTrimsUndo()
     QVERIFY(window.generate());
     QVERIFY(docks->graph());
     QCOMPARE(graphJson(*docks->graph()), graphJson(window.composition()->graph));
-    QVERIFY(window.findChild<QDockWidget *>(u"nodeGraph"_qs)->widget() == docks->panel());
-    QVERIFY(window.findChild<QDockWidget *>(u"output"_qs)->widget() == docks->timeline());
+    QVERIFY(
+        window.findChild<QDockWidget *>(u"nodeGraph"_qs)->widget()->isAncestorOf(docks->panel()));
+    QVERIFY(
+        window.findChild<QDockWidget *>(u"output"_qs)->widget()->isAncestorOf(docks->timeline()));
     QVERIFY(docks->output());
     const int frames = window.composition()->motion->motion.frameCount();
     QCOMPARE(docks->output()->motion.frameCount(), frames);
@@ -856,7 +865,7 @@ void TestMainWindow::generateFillsTheGraphDocksAndTrimsUndo()
     const TrimTarget in = docks->timeline()->segments().segments[0].in;
     QVERIFY(in.valid());
     emit docks->timeline()->track()->trimRequested(in, in.value + 8);
-    QCOMPARE(docks->undoStack()->count(), 1);
+    QCOMPARE(docks->undoStack()->count(), 2); // Generate, then the trim
     QCOMPARE(docks->output()->motion.frameCount(), frames - 8);
     QCOMPARE(window.motion()->frameCount(), frames - 8);
     QCOMPARE(window.projects()->project().graph().node(in.node)->intParameter(in.parameter),
@@ -873,7 +882,7 @@ void TestMainWindow::generateFillsTheGraphDocksAndTrimsUndo()
     QVERIFY(undo);
     QVERIFY(undo->isEnabled());
     undo->trigger();
-    QCOMPARE(docks->undoStack()->index(), 0);
+    QCOMPARE(docks->undoStack()->index(), 1);
     QCOMPARE(docks->output()->motion.frameCount(), frames);
     QCOMPARE(window.motion()->frameCount(), frames);
     // Back in the storyboard, undo is the drawing's again.
@@ -907,6 +916,216 @@ void TestMainWindow::exportComposedWritesTheComposition()
     QVERIFY(!window.composition());
 }
 
+// "Use This Clip for Segment N": Enter on a result pins it and composes at once, as one undo
+// step; arrowing through the results only previews them. Undo brings back the graph before
+// exactly, hand edits included, and the pin with it; Generate is an undo step too.
+void TestMainWindow::usingAResultBuildsTheGraphAndUndoes()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(demoWithResults(window));
+    CompositionDocks *docks = window.compositionDocks();
+    QUndoStack *stack = docks->undoStack();
+    ClipListView *results = window.results();
+    const QByteArray none = graphJson(MotionGraph());
+    results->setFocus();
+    results->setCurrentIndex(window.resultsModel()->index(0, 0));
+    QTest::keyClick(results, Qt::Key_Down);
+    QCOMPARE(results->currentIndex().row(), 1);
+    const SearchResult walk = window.segments()->results(0)[1];
+    QCOMPARE(window.motionBelt()->belt().spanStart, walk.startFrame); // previewed, no more
+    QCOMPARE(stack->count(), 0);
+    QVERIFY(!docks->graph());
+    QVERIFY(window.chosen().empty());
+
+    QTest::keyClick(results, Qt::Key_Return);
+    QCOMPARE(stack->count(), 1);
+    QVERIFY2(stack->undoText().contains(u"segment 1"_qs), qPrintable(stack->undoText()));
+    const Composition *c = window.composition();
+    QVERIFY(c);
+    QCOMPARE(c->segments[0].result.motion, walk.motion);
+    QCOMPARE(c->segments[1].label, u"punch"_qs); // the composer's pick
+    // Its Clip node reads that clip, cut around its matched span.
+    const GraphNode *clip = docks->graph()->node(c->segments[0].clipNode);
+    QVERIFY(clip);
+    QCOMPARE(clip->parameters.value(u"path"_qs).toString(),
+             window.database()->motion(walk.motion).path);
+    QVERIFY(c->segments[0].first <= walk.startFrame && c->segments[0].last >= walk.endFrame);
+    QCOMPARE(window.chosen(), (std::map<int, int>{{0, 1}}));
+    QVERIFY2(window.statusBar()->currentMessage().contains(u"Segment 1"_qs),
+             qPrintable(window.statusBar()->currentMessage()));
+    QVERIFY(window.playback()->isPlaying());
+    QCOMPARE(window.motion()->frameCount(), docks->output()->motion.frameCount());
+    QCOMPARE(graphJson(window.projects()->project().graph()), graphJson(*docks->graph()));
+    const QByteArray used = graphJson(*docks->graph());
+
+    // A hand edit, then another result by a double-click: composed again.
+    auto trim = [docks] {
+        const TrimTarget in = docks->timeline()->segments().segments[0].in;
+        emit docks->timeline()->track()->trimRequested(in, in.value + 4);
+    };
+    trim();
+    QCOMPARE(stack->count(), 2);
+    const QByteArray edited = graphJson(*docks->graph());
+    QVERIFY(edited != used);
+    const QModelIndex third = window.resultsModel()->index(2, 0);
+    results->scrollTo(third);
+    const QPoint at = results->visualRect(third).center();
+    QTest::mouseClick(results->viewport(), Qt::LeftButton, {}, at); // which previews it
+    QCOMPARE(stack->count(), 2);
+    QMouseEvent twice(QEvent::MouseButtonDblClick, at, results->viewport()->mapToGlobal(at),
+                      Qt::LeftButton, Qt::LeftButton, {});
+    QApplication::sendEvent(results->viewport(), &twice);
+    QCOMPARE(stack->count(), 3);
+    QCOMPARE(window.composition()->segments[0].result.motion,
+             window.segments()->results(0)[2].motion);
+    QCOMPARE(window.chosen().at(0), 2);
+
+    stack->undo();
+    QCOMPARE(graphJson(*docks->graph()), edited);
+    QCOMPARE(window.chosen().at(0), 1);
+    QCOMPARE(window.motion()->frameCount(), docks->output()->motion.frameCount());
+    QCOMPARE(graphJson(window.projects()->project().graph()), edited);
+    stack->undo();
+    QCOMPARE(graphJson(*docks->graph()), used);
+    stack->undo();
+    QCOMPARE(graphJson(*docks->graph()), none);
+    QVERIFY(window.chosen().empty());
+    QVERIFY(!window.composition());
+    stack->redo();
+    stack->redo();
+    stack->redo();
+    QCOMPARE(window.chosen().at(0), 2);
+
+    trim();
+    const QByteArray before = graphJson(*docks->graph());
+    QVERIFY(window.generate());
+    QCOMPARE(stack->count(), 5);
+    QCOMPARE(stack->undoText(), u"Generate motion"_qs);
+    // The pin is kept.
+    QCOMPARE(window.composition()->segments[0].result.motion,
+             window.segments()->results(0)[2].motion);
+    QVERIFY(graphJson(*docks->graph()) != before);
+    QAction *undo = menuAction(window, u"Undo"_qs);
+    QVERIFY(undo);
+    window.activateWindow();
+    docks->panel()->setFocus();
+    docks->timeline()->track()->setFocus();
+    QTRY_VERIFY(window.storyboard()->undoGroup()->activeStack() == stack);
+    undo->trigger();
+    QCOMPARE(graphJson(*docks->graph()), before);
+    QCOMPARE(graphJson(window.projects()->project().graph()), before);
+}
+
+// The row's context menu offers the clip for the segment shown; Compose ▸ has it for the
+// current result; a segment without results yet says so and keeps the choice for later.
+void TestMainWindow::contextMenuAndComposeMenuUseTheClip()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(demoWithResults(window));
+    CompositionDocks *docks = window.compositionDocks();
+    ClipListView *results = window.results();
+    QComboBox *segmentChoice = nullptr;
+    for (QComboBox *combo : window.findChildren<QComboBox *>())
+        if (combo->model() == window.segments())
+            segmentChoice = combo;
+    QVERIFY(segmentChoice);
+    segmentChoice->setCurrentIndex(1);
+    QAction *use = window.composer()->useAction();
+    QCOMPARE(menuAction(window, u"Use This Clip for Segment 2"_qs), use);
+    QVERIFY(!use->isEnabled()); // no result is current
+    results->setCurrentIndex(window.resultsModel()->index(1, 0));
+    QVERIFY(use->isEnabled());
+
+    QString offered;
+    QTimer::singleShot(0, this, [&offered] {
+        auto *menu = qobject_cast<QMenu *>(QApplication::activePopupWidget());
+        if (!menu)
+            return;
+        QAction *first = menu->actions().value(0);
+        offered = first->text();
+        first->trigger();
+        menu->close();
+    });
+    const QModelIndex third = window.resultsModel()->index(2, 0);
+    results->scrollTo(third);
+    const QPoint at = results->visualRect(third).center();
+    QContextMenuEvent event(QContextMenuEvent::Mouse, at, results->viewport()->mapToGlobal(at));
+    QApplication::sendEvent(results->viewport(), &event);
+    QCOMPARE(offered, u"Use This &Clip for Segment 2"_qs);
+    QCOMPARE(docks->undoStack()->count(), 1);
+    QCOMPARE(window.composition()->segments[1].result.motion,
+             window.segments()->results(1)[2].motion);
+    QCOMPARE(window.chosen(), (std::map<int, int>{{1, 2}}));
+
+    results->setCurrentIndex(window.resultsModel()->index(1, 0));
+    use->trigger();
+    QCOMPARE(docks->undoStack()->count(), 2);
+    QCOMPARE(window.composition()->segments[1].result.motion,
+             window.segments()->results(1)[1].motion);
+
+    // Segment 1 without results (its search not back yet): the choice waits for them.
+    window.segments()->setResults(0, {});
+    QVERIFY(!window.composer()->useResult(1, 0));
+    QVERIFY2(window.statusBar()->currentMessage().contains(u"segment 1 has no matching clip"_qs),
+             qPrintable(window.statusBar()->currentMessage()));
+    QCOMPARE(docks->undoStack()->count(), 2);
+    QVERIFY(!window.generate());
+    QVERIFY(window.statusBar()->currentMessage().contains(u"Segment 1 has no matching clip"_qs));
+}
+
+// A sketch edit after Generate keeps the graph but both docks say it no longer matches; the
+// notice's Generate Again composes for the sketch now, and undo brings the old graph back with
+// its notice.
+void TestMainWindow::sketchEditMarksTheGraphStale()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(demoWithResults(window));
+    CompositionDocks *docks = window.compositionDocks();
+    QVERIFY(window.generate());
+    const QList<QFrame *> notices = window.findChildren<QFrame *>(u"staleNotice"_qs);
+    QCOMPARE(notices.size(), 2);
+    auto shown = [&notices] {
+        int n = 0;
+        for (const QFrame *notice : notices)
+            n += !notice->isHidden();
+        return n;
+    };
+    QCOMPARE(shown(), 0);
+    const QByteArray graph = graphJson(*docks->graph());
+    QSignalSpy said(docks, &CompositionDocks::statusMessage);
+    auto *time = window.storyboard()->findChild<QDoubleSpinBox *>();
+    QVERIFY(time);
+    time->setValue(time->value() + 0.25); // keyframe 1 later: a change of the sketch
+    QVERIFY(docks->isStale());
+    QCOMPARE(shown(), 2);
+    QCOMPARE(graphJson(*docks->graph()), graph); // the user's graph stays
+    QVERIFY(!window.composition());
+    QCOMPARE(said.count(), 1);
+    QVERIFY(said[0][0].toString().contains(u"no longer matches"_qs));
+    time->setValue(time->value() + 0.25); // said once
+    QCOMPARE(said.count(), 1);
+
+    QTRY_VERIFY_WITH_TIMEOUT(
+        !window.segments()->results(0).empty() && !window.segments()->results(1).empty(), 20000);
+    auto *again = notices[0]->findChild<QPushButton *>(u"generateAgain"_qs);
+    QVERIFY(again);
+    QCOMPARE(again->text(), u"Generate Again"_qs);
+    again->click();
+    QCOMPARE(docks->undoStack()->count(), 2);
+    QVERIFY(!docks->isStale());
+    QCOMPARE(shown(), 0);
+    QVERIFY(window.composition());
+    docks->undoStack()->undo();
+    QCOMPARE(graphJson(*docks->graph()), graph);
+    QVERIFY(docks->isStale());
+    QCOMPARE(shown(), 2);
+    docks->undoStack()->redo();
+    QCOMPARE(shown(), 0);
+}
+
 // File ▸ Save Project, then Open Project in another window: the sketch, the chosen clip and
 // the graph come back; the title names the project and marks changes.
 void TestMainWindow::projectSavesAndOpens()
@@ -918,9 +1137,8 @@ void TestMainWindow::projectSavesAndOpens()
         MainWindow window;
         window.show();
         QVERIFY(demoWithResults(window));
-        window.results()->setCurrentIndex(window.resultsModel()->index(1, 0));
         chosen = window.segments()->results(0)[1];
-        QVERIFY(window.generate());
+        QVERIFY(window.composer()->useResult(0, 1));
         ProjectController *projects = window.projects();
         QVERIFY(projects->project().isModified());
         QVERIFY(window.isWindowModified());

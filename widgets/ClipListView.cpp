@@ -104,6 +104,7 @@ void ClipListView::contextMenuEvent(QContextMenuEvent *event)
     menu.addAction(
         tr("&Use This Pose as Keyframe (frame %1)").arg(FrameNumbering::text(frame->frame)), this,
         [this, f = *frame] { emit poseRequested(f); });
+    emit contextMenuAboutToShow(&menu, index);
     const QPoint at =
         pointed ? event->globalPos() : viewport()->mapToGlobal(visualRect(index).center());
     menu.exec(at);

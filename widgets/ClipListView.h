@@ -4,6 +4,8 @@
 
 #include <QListView>
 
+class QMenu;
+
 namespace ms {
 
 class MotionBeltDelegate;
@@ -29,6 +31,8 @@ public:
 signals:
     // The user asked for a clip's pose as a storyboard keyframe.
     void poseRequested(const ms::FrameReference &frame);
+    // A row's context menu is about to open: entries of the window's can be added to it.
+    void contextMenuAboutToShow(QMenu *menu, const QModelIndex &index);
 
 protected:
     void mousePressEvent(QMouseEvent *event) override;

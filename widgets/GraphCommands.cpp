@@ -3,6 +3,7 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <utility>
 
 namespace ms {
 
@@ -251,6 +252,25 @@ Status DisconnectCommand::doRedo()
 void DisconnectCommand::doUndo()
 {
     (void)graph().connect(m_edge);
+}
+
+// ---- the whole graph ----------------------------------------------------------------------
+
+ReplaceGraphCommand::ReplaceGraphCommand(MotionGraph *graph, MotionGraph replacement,
+                                         const QString &text)
+    : GraphCommand(graph, text), m_other(std::move(replacement))
+{
+}
+
+Status ReplaceGraphCommand::doRedo()
+{
+    std::swap(graph(), m_other);
+    return {};
+}
+
+void ReplaceGraphCommand::doUndo()
+{
+    std::swap(graph(), m_other);
 }
 
 } // namespace ms

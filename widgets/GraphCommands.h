@@ -146,6 +146,23 @@ private:
     GraphEdge m_edge;
 };
 
+// The whole graph replaced (Compose ▸ Generate): nodes, edges and their evaluated results are
+// swapped with `replacement`, so undo brings back the graph before exactly, hand edits
+// included, without evaluating it again. The replacement brings its loader along: give it the
+// one the graph reads its clips through.
+class ReplaceGraphCommand : public GraphCommand
+{
+public:
+    ReplaceGraphCommand(MotionGraph *graph, MotionGraph replacement, const QString &text);
+
+protected:
+    Status doRedo() override;
+    void doUndo() override;
+
+private:
+    MotionGraph m_other; // the graph not shown: the replacement before redo, the old one after
+};
+
 // The name a kind has in the user interface ("Clip", "Concatenate").
 QString nodeKindTitle(NodeKind kind);
 

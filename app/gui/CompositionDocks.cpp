@@ -1,5 +1,6 @@
 #include "gui/CompositionDocks.h"
 
+#include "GraphCommands.h"
 #include "NodeEditorPanel.h"
 #include "NodeInspector.h"
 #include "OutputTimeline.h"
@@ -9,14 +10,52 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QEvent>
 #include <QFileDialog>
+#include <QFrame>
+#include <QHBoxLayout>
+#include <QLabel>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSignalBlocker>
 #include <QUndoGroup>
 #include <QUndoStack>
+#include <QVBoxLayout>
 #include <QWidget>
 
 namespace ms {
+
+namespace {
+
+// The graph replaced by a composition, and the state it came with swapped too.
+class ComposeCommand : public ReplaceGraphCommand
+{
+public:
+    ComposeCommand(MotionGraph *graph, MotionGraph replacement, CompositionState *live,
+                   CompositionState state, const QString &text)
+        : ReplaceGraphCommand(graph, std::move(replacement), text), m_live(live),
+          m_state(std::move(state))
+    {
+    }
+
+protected:
+    Status doRedo() override
+    {
+        std::swap(*m_live, m_state);
+        return ReplaceGraphCommand::doRedo();
+    }
+    void doUndo() override
+    {
+        std::swap(*m_live, m_state);
+        ReplaceGraphCommand::doUndo();
+    }
+
+private:
+    CompositionState *m_live;
+    CompositionState m_state;
+};
+
+} // namespace
 
 CompositionDocks::CompositionDocks(QWidget *parent)
     : QObject(parent), m_stack(new QUndoStack(this)), m_panel(new NodeEditorPanel(parent)),
@@ -28,12 +67,10 @@ CompositionDocks::CompositionDocks(QWidget *parent)
     m_timeline->setObjectName(u"outputTimeline"_qs);
     m_panel->setUndoStack(m_stack);
     m_timeline->setUndoStack(m_stack); // which refreshes the timeline on every edit, before:
-    connect(m_stack, &QUndoStack::indexChanged, this, [this] {
-        if (!m_graph)
-            return;
-        emit outputEdited(m_timeline->composed());
-        emit graphChanged();
-    });
+    connect(m_stack, &QUndoStack::indexChanged, this, &CompositionDocks::stackChanged);
+    m_graphDock = withNotice(m_panel);
+    m_outputDock = withNotice(m_timeline);
+    updateNotices();
     connect(m_panel, &NodeEditorPanel::statusMessage, this, &CompositionDocks::statusMessage);
     connect(m_timeline, &OutputTimeline::statusMessage, this, &CompositionDocks::statusMessage);
 }
@@ -47,12 +84,116 @@ CompositionDocks::~CompositionDocks()
         m_timeline->setGraph(nullptr);
 }
 
+// Above the widget, hidden while the graph matches the sketch.
+QWidget *CompositionDocks::withNotice(QWidget *widget)
+{
+    auto *box = new QWidget(widget->parentWidget());
+    auto *layout = new QVBoxLayout(box);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    auto *notice = new QFrame(box);
+    notice->setObjectName(u"staleNotice"_qs);
+    notice->setFrameShape(QFrame::StyledPanel);
+    notice->setAutoFillBackground(true);
+    QPalette palette = notice->palette();
+    palette.setColor(QPalette::Window, QColor(255, 236, 179)); // amber: a warning, not an error
+    palette.setColor(QPalette::WindowText, Qt::black);
+    palette.setColor(QPalette::ButtonText, Qt::black);
+    notice->setPalette(palette);
+    auto *row = new QHBoxLayout(notice);
+    row->setContentsMargins(8, 4, 8, 4);
+    auto *label = new QLabel(notice);
+    label->setWordWrap(true);
+    auto *again = new QPushButton(notice);
+    again->setObjectName(u"generateAgain"_qs);
+    connect(again, &QPushButton::clicked, this, &CompositionDocks::regenerateRequested);
+    row->addWidget(label, 1);
+    row->addWidget(again);
+    notice->hide();
+    layout->addWidget(notice);
+    layout->addWidget(widget, 1);
+    m_notices.emplace_back(notice, label);
+    box->installEventFilter(this); // LanguageChange
+    return box;
+}
+
+void CompositionDocks::updateNotices()
+{
+    for (const auto &[notice, label] : m_notices) {
+        label->setText(tr("This graph was composed for an earlier sketch: it no longer matches "
+                          "the storyboard. Your edits stay until you generate again."));
+        notice->findChild<QPushButton *>()->setText(tr("Generate Again"));
+        notice->setVisible(m_stale);
+    }
+}
+
+bool CompositionDocks::eventFilter(QObject *watched, QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        updateNotices();
+    return QObject::eventFilter(watched, event);
+}
+
+void CompositionDocks::setSketchSource(std::function<QByteArray()> current)
+{
+    m_sketch = std::move(current);
+    checkSketch();
+}
+
+void CompositionDocks::checkSketch()
+{
+    const bool stale =
+        m_graph && !m_graph->nodes().empty() && m_sketch && m_state.sketch != m_sketch();
+    if (stale == m_stale)
+        return;
+    m_stale = stale;
+    updateNotices();
+    if (stale)
+        emit statusMessage(tr("The node graph no longer matches the sketch; it stays as it is "
+                              "until Compose ▸ Generate Motion"));
+}
+
+void CompositionDocks::setPin(int segment, const SearchResult &result)
+{
+    m_state.pins[segment] = result;
+}
+
+void CompositionDocks::clearPin(int segment)
+{
+    m_state.pins.erase(segment);
+}
+
+void CompositionDocks::clearPins()
+{
+    m_state.pins.clear();
+}
+
+void CompositionDocks::stackChanged(int index)
+{
+    const int from = std::min(index, m_index), to = std::max(index, m_index);
+    m_index = index;
+    if (!m_graph)
+        return;
+    bool replaced = false; // a command undone or redone replaced the whole graph
+    for (int i = from; i < to && i < m_stack->count(); ++i)
+        replaced = replaced || dynamic_cast<const ReplaceGraphCommand *>(m_stack->command(i));
+    if (replaced) {
+        m_panel->setGraph(m_graph.get()); // its items made anew, framed
+        if (m_state.composition)
+            emit compositionShown();
+    }
+    emit outputEdited(m_timeline->composed());
+    emit graphChanged();
+    checkSketch();
+}
+
 void CompositionDocks::detach()
 {
     const QSignalBlocker quiet(this); // clearing the stack is no edit
     m_panel->setGraph(nullptr);
     m_timeline->setGraph(nullptr);
     m_stack->clear();
+    m_index = 0;
 }
 
 void CompositionDocks::attach()
@@ -73,33 +214,46 @@ void CompositionDocks::setDatabaseFolder(const QString &folder)
     m_panel->inspector()->setBaseFolder(folder);
 }
 
-void CompositionDocks::showComposition(std::shared_ptr<const Composition> composition)
+ClipLoader CompositionDocks::clipLoader() const
 {
-    if (!composition) {
-        clear();
+    return m_clips->loader();
+}
+
+void CompositionDocks::compose(std::shared_ptr<const Composition> composition,
+                               std::map<int, SearchResult> pins, const QString &undoText)
+{
+    if (!composition)
         return;
+    if (!m_graph) {
+        m_graph = std::make_unique<MotionGraph>(m_clips->loader());
+        attach();
     }
-    setGraph(composition->graph);
-    m_composition = std::move(composition);
-    emit compositionShown();
+    MotionGraph graph = composition->graph;
+    graph.setLoader(m_clips->loader());
+    CompositionState state{std::move(composition), std::move(pins),
+                           m_sketch ? m_sketch() : QByteArray()};
+    m_stack->push(
+        new ComposeCommand(m_graph.get(), std::move(graph), &m_state, std::move(state), undoText));
 }
 
 void CompositionDocks::setGraph(MotionGraph graph)
 {
     detach();
-    m_composition.reset();
+    m_state = {nullptr, {}, m_sketch ? m_sketch() : QByteArray()};
     graph.setLoader(m_clips->loader());
     m_graph = std::make_unique<MotionGraph>(std::move(graph));
     attach();
+    checkSketch();
 }
 
 void CompositionDocks::clear()
 {
     detach();
-    m_composition.reset();
+    m_state = {};
     const bool had = m_graph != nullptr;
     m_graph.reset();
     m_timeline->refresh();
+    checkSketch();
     if (had)
         emit graphChanged();
 }

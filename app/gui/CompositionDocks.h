@@ -2,12 +2,17 @@
 
 #include "Result.h"
 #include "graph/MotionGraph.h"
+#include "search/SearchEngine.h"
 
 #include <QObject>
 #include <QPointer>
 
+#include <functional>
+#include <map>
 #include <memory>
 
+class QFrame;
+class QLabel;
 class QUndoGroup;
 class QUndoStack;
 class QWidget;
@@ -19,11 +24,22 @@ class NodeEditorPanel;
 class OutputTimeline;
 struct Composition;
 
+// What a graph was composed from, kept with it on the undo stack so that undo brings it back
+// with the graph: the composer's result, the result the user pinned for each segment ("Use
+// This Clip for Segment N") and the sketch it was composed for (SketchFile::toJson).
+struct CompositionState
+{
+    std::shared_ptr<const Composition> composition;
+    std::map<int, SearchResult> pins;
+    QByteArray sketch;
+};
+
 // The composed motion as the window edits it: the node graph (NodeEditorPanel) and the output
 // timeline (OutputTimeline) on one undo stack, over a graph of their own that reads its clips
-// from the database folder. Generate hands it the composer's graph, opening a project the
-// project's; every edit re-evaluates the output and says so (outputEdited), and the output
-// is what Compose ▸ Export writes.
+// from the database folder. Generate hands it the composer's graph as an undo step, opening a
+// project the project's; every edit re-evaluates the output and says so (outputEdited), and
+// the output is what Compose ▸ Export writes. When the sketch has changed since the graph was
+// composed, both docks say so (a notice with Generate Again) until the next Generate.
 class CompositionDocks : public QObject
 {
     Q_OBJECT
@@ -33,20 +49,42 @@ public:
 
     NodeEditorPanel *panel() const { return m_panel; }
     OutputTimeline *timeline() const { return m_timeline; }
+    // What the window docks: the panel and the timeline, each under its notice.
+    QWidget *graphDock() const { return m_graphDock; }
+    QWidget *outputDock() const { return m_outputDock; }
     QUndoStack *undoStack() const { return m_stack; }
 
     // Where Clip nodes' relative paths are; a change forgets the graph (it named that
     // database's clips).
     void setDatabaseFolder(const QString &folder);
-    // The composer's graph, read again through this object's clips.
-    void showComposition(std::shared_ptr<const Composition> composition);
-    // A graph from elsewhere (an opened project); the composition is then unknown.
+    // How compositions read their clips: this object's, so the graph does not read them again.
+    ClipLoader clipLoader() const;
+    // The composer's graph in place of the graph there (hand edits and all), with the pins it
+    // was made with, as one undo step named `undoText`.
+    void compose(std::shared_ptr<const Composition> composition, std::map<int, SearchResult> pins,
+                 const QString &undoText);
+    // A graph from elsewhere (an opened project); the composition is then unknown. The undo
+    // stack starts again.
     void setGraph(MotionGraph graph);
     void clear();
 
+    // The results the user pinned per segment; set and cleared here without an undo step
+    // (an opened project's choices, new results), and with one by compose().
+    const std::map<int, SearchResult> &pins() const { return m_state.pins; }
+    void setPin(int segment, const SearchResult &result);
+    void clearPin(int segment);
+    void clearPins();
+
+    // The sketch now (SketchFile::toJson): the graph is out of date when it was composed for
+    // another. checkSketch() looks again (after a sketch edit); the notice follows.
+    void setSketchSource(std::function<QByteArray()> current);
+    void checkSketch();
+    // Whether there is a graph and it was composed for another sketch than the one now.
+    bool isStale() const { return m_stale; }
+
     // Null when there is none.
     const MotionGraph *graph() const { return m_graph.get(); }
-    const Composition *composition() const { return m_composition.get(); }
+    const Composition *composition() const { return m_state.composition.get(); }
     // The graph's current output, edits included; null when there is no graph or it fails.
     std::shared_ptr<const ComposedMotion> output() const;
     // Writes the output (MotionFile: the format from the suffix).
@@ -63,13 +101,21 @@ signals:
     void outputEdited(std::shared_ptr<const ms::ComposedMotion> output);
     // The graph was replaced or edited: what a project keeps.
     void graphChanged();
-    // showComposition() was called.
+    // A composition came with the graph: compose(), or undo or redo of one.
     void compositionShown();
+    // The notice's Generate Again.
+    void regenerateRequested();
     void statusMessage(const QString &message);
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
     void attach();
     void detach();
+    void stackChanged(int index);
+    QWidget *withNotice(QWidget *widget);
+    void updateNotices();
     bool owns(const QWidget *widget) const;
 
     QUndoStack *m_stack;
@@ -78,7 +124,12 @@ private:
     QString m_folder;
     std::unique_ptr<ClipCache> m_clips;
     std::unique_ptr<MotionGraph> m_graph;
-    std::shared_ptr<const Composition> m_composition;
+    CompositionState m_state;
+    std::function<QByteArray()> m_sketch;
+    bool m_stale = false;
+    int m_index = 0; // the stack's index before its last change
+    QWidget *m_graphDock = nullptr, *m_outputDock = nullptr;
+    std::vector<std::pair<QFrame *, QLabel *>> m_notices;
     QPointer<QWidget> m_panelAlive, m_timelineAlive;
     QPointer<QUndoGroup> m_group;
     QPointer<QUndoStack> m_previous; // the group's stack before focus came here

@@ -14,9 +14,8 @@
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
 #include "demo/DemoLibrary.h"
-#include "graph/AutoComposer.h"
-#include "graph/ClipLoader.h"
 #include "gui/AppSettings.h"
+#include "gui/CompositionController.h"
 #include "gui/CompositionDocks.h"
 #include "gui/DatabaseLabels.h"
 #include "gui/ProjectController.h"
@@ -56,6 +55,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
+#include <QToolButton>
 #include <QUndoGroup>
 #include <QVBoxLayout>
 #include <QtConcurrent>
@@ -122,19 +122,28 @@ MainWindow::MainWindow(QWidget *parent)
         });
 
     m_compositionDocks = new CompositionDocks(this);
+    m_composer = new CompositionController(m_compositionDocks, m_storyboard, m_segments, this);
     createDocks();
     // Tabs beside the Motion Belt, which stays in front.
     auto *beltDock = findChild<QDockWidget *>(u"motionBelt"_qs);
     tabifyDockWidget(beltDock, addDock(QT_TR_NOOP("Node Graph"), u"nodeGraph"_qs,
-                                       m_compositionDocks->panel(), Qt::BottomDockWidgetArea));
+                                       m_compositionDocks->graphDock(), Qt::BottomDockWidgetArea));
     tabifyDockWidget(beltDock, addDock(QT_TR_NOOP("Output"), u"output"_qs,
-                                       m_compositionDocks->timeline(), Qt::BottomDockWidgetArea));
+                                       m_compositionDocks->outputDock(), Qt::BottomDockWidgetArea));
     beltDock->raise();
     m_projects = new ProjectController(this, m_compositionDocks);
     m_compositionDocks->shareUndo(m_storyboard->undoGroup(), m_storyboard);
     auto showStatus = [this](const QString &message) { statusBar()->showMessage(message, 5000); };
     connect(m_compositionDocks, &CompositionDocks::statusMessage, this, showStatus);
     connect(m_projects, &ProjectController::statusMessage, this, showStatus);
+    connect(m_composer, &CompositionController::statusMessage, this, showStatus);
+    // The docks' output is on screen already (outputEdited): it plays from the start.
+    connect(m_composer, &CompositionController::composed, this, [this] {
+        if (m_database)
+            m_path = QDir(m_database->folder()).filePath(u"composed.bvh"_qs);
+        m_playback->setFrame(0);
+        m_playback->play();
+    });
     connect(m_compositionDocks->timeline(), &OutputTimeline::frameRequested, m_playback,
             &Playback::setFrame);
     connect(m_playback, &Playback::frameChanged, m_compositionDocks->timeline(),
@@ -214,7 +223,8 @@ void MainWindow::retranslateUi()
     m_results->setToolTip(tr("Clips matching the segment, best first; choose one to play its "
                              "matched part, drag a key pose into the storyboard"));
     m_resultsModel->refreshText(); // the summaries in the result list
-    m_view->update();              // the texts the views paint
+    m_composer->retranslate();
+    m_view->update(); // the texts the views paint
     m_belt->update();
     if (menuBar()->actions().isEmpty())
         return; // the first call, from createDocks(): the menus are not there yet
@@ -239,6 +249,11 @@ void MainWindow::createDocks()
     resultsLayout->addWidget(m_segmentChoice);
     resultsLayout->addWidget(m_results, 1);
     m_results->setModel(m_resultsModel);
+    auto *use = new QToolButton(resultsPanel);
+    use->setDefaultAction(m_composer->useAction());
+    use->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    resultsLayout->addWidget(use);
+    m_composer->attachResults(m_results, m_segmentChoice);
     m_results->setMinimumWidth(260);
     QDockWidget *results = addDock(QT_TR_NOOP("Matching Clips"), QStringLiteral("results"),
                                    resultsPanel, Qt::RightDockWidgetArea);
@@ -258,10 +273,8 @@ void MainWindow::createDocks()
     connect(m_belt, &MotionBeltWidget::frameRequested, m_playback, &Playback::setFrame);
     connect(m_belt, &MotionBeltWidget::rangeSelected, this, &MainWindow::showSelectedRange);
     connect(m_belt, &MotionBeltWidget::poseRequested, this, &MainWindow::usePose);
-    connect(m_storyboard, &StoryboardPanel::sketchChanged, this, [this] {
-        m_composition.reset();
-        m_sketchSearch->sketchChanged(m_storyboard->sketch());
-    });
+    connect(m_storyboard, &StoryboardPanel::sketchChanged, this,
+            [this] { m_sketchSearch->sketchChanged(m_storyboard->sketch()); });
     connect(m_storyboard, &StoryboardPanel::frameDropped, this, &MainWindow::usePose);
     connect(m_sketchSearch, &SketchSearch::resultsReady, this, &MainWindow::showResults);
     connect(m_sketchSearch, &SketchSearch::message, this, [this](const QString &text) {
@@ -347,6 +360,7 @@ void MainWindow::createMenus()
         ->addAction(tr("&Generate Motion"), QKeySequence(tr("Ctrl+G")), this, &MainWindow::generate)
         ->setToolTip(tr("A clip per segment (the one you chose, or the best fit), blended one "
                         "into the next"));
+    compose->addAction(m_composer->useAction());
     // The graph's output, edits included, whatever clip is on screen.
     compose->addAction(tr("&Export Composed Motion…"), this, [this] {
         if (!m_compositionDocks->output())
@@ -547,51 +561,22 @@ void MainWindow::showMotion(std::shared_ptr<Motion> motion, const QString &title
 
 bool MainWindow::generate()
 {
-    if (!m_database || m_segments->rowCount() == 0) {
-        statusBar()->showMessage(tr("Nothing to compose: open a database and draw a sketch"));
-        return false;
-    }
-    std::vector<std::vector<SearchResult>> candidates;
-    for (int s = 0; s < m_segments->rowCount(); ++s) {
-        std::vector<SearchResult> results = m_segments->results(s);
-        // The user's choice is kept; elsewhere the composer picks among the best.
-        if (const auto chosen = m_chosen.find(s);
-            chosen != m_chosen.end() && chosen->second < int(results.size()))
-            results = {results[size_t(chosen->second)]};
-        if (results.empty()) {
-            statusBar()->showMessage(
-                tr("Segment %1 has no matching clip yet: draw it, or wait for its search")
-                    .arg(s + 1));
-            return false;
-        }
-        candidates.push_back(std::move(results));
-    }
-    if (!m_clips)
-        m_clips = std::make_unique<ClipCache>(m_database->folder());
-    Result<Composition> composed =
-        AutoComposer::compose(*m_database, candidates, m_clips->loader());
-    if (!composed) {
-        statusBar()->showMessage(composed.error());
-        if (isVisible())
-            QMessageBox::warning(this, tr("Cannot compose"), composed.error());
-        return false;
-    }
-    m_composition = std::make_shared<const Composition>(std::move(*composed));
-    m_compositionDocks->showComposition(m_composition);
-    auto motion = std::make_shared<Motion>(m_composition->motion->motion);
-    motion->setName(tr("composed"));
-    m_path = QDir(m_database->folder()).filePath(u"composed.bvh"_qs);
-    showMotion(motion, tr("Composed motion"));
-    showBeltOf(m_motion, QString());
-    m_playback->setFrame(0);
-    m_playback->play();
-    QStringList parts;
-    for (const SegmentChoice &c : m_composition->segments)
-        parts << QFileInfo(c.path).completeBaseName();
-    statusBar()->showMessage(
-        tr("Composed %1 (%n frames); File ▸ Export Motion writes it", "", m_motion->frameCount())
-            .arg(parts.join(u" → "_qs)));
-    return true;
+    return m_composer->generate();
+}
+
+const Composition *MainWindow::composition() const
+{
+    return m_compositionDocks->isStale() ? nullptr : m_compositionDocks->composition();
+}
+
+std::map<int, int> MainWindow::chosen() const
+{
+    return m_composer->chosenRows();
+}
+
+void MainWindow::setChosen(int segment, int row)
+{
+    m_composer->setChosen(segment, row);
 }
 
 bool MainWindow::openMotion(const QString &path)
@@ -691,10 +676,7 @@ void MainWindow::showAbout()
 void MainWindow::setDatabase(std::shared_ptr<const MotionDatabase> database)
 {
     m_database = std::move(database);
-    m_composition.reset();
-    m_compositionDocks->setDatabaseFolder(m_database ? m_database->folder() : QString());
-    m_clips.reset();
-    m_chosen.clear();
+    m_composer->setDatabase(m_database);
     m_resultsModel->clear();
     m_segments->clearResults();
     m_library->setDatabase(m_database);
@@ -808,8 +790,7 @@ void MainWindow::showResults(int segment, const std::vector<SearchResult> &resul
 {
     if (segment < 0)
         return;
-    m_chosen.erase(segment); // a choice among the old results is no choice among the new
-    m_composition.reset();
+    m_composer->forgetChoice(segment);
     m_segments->setResults(segment, results);
     if (segment == m_segmentChoice->currentIndex())
         showSegment(segment);
@@ -861,7 +842,6 @@ void MainWindow::playResult(const QModelIndex &index)
     if (!index.isValid() || !m_database)
         return;
     const SearchResult &result = m_resultsModel->result(index.row());
-    m_chosen[m_segmentChoice->currentIndex()] = index.row();
     previewClip(result.motion, result.startFrame, result.startFrame, result.endFrame);
     const Sketch &read = m_sketchSearch->readSketch();
     const std::vector<std::vector<int>> segments = read.effectiveSegments();

@@ -16,8 +16,8 @@ class QMenu;
 
 namespace ms {
 
-class ClipCache;
 class ClipListView;
+class CompositionController;
 class CompositionDocks;
 struct Composition;
 class DatabaseBrowser;
@@ -57,9 +57,11 @@ public:
     bool openDemo(bool withSample);
     // Composes a new motion from the sketch's segments: the result chosen in each segment, or
     // for segments with none chosen the best of their top results for the transitions
-    // (AutoComposer), blended one into the next; it then plays and File ▸ Export writes it.
+    // (AutoComposer), blended one into the next, as an undo step of the graph; it then plays
+    // and Compose ▸ Export writes it.
     bool generate();
-    const Composition *composition() const { return m_composition.get(); }
+    // The composition in the docks while it matches the sketch.
+    const Composition *composition() const;
     // Whether no database was ever opened (the first start).
     static bool isFirstStart();
     // A clip's frame as a new storyboard keyframe (query by example), drawn as its stick
@@ -94,9 +96,11 @@ public:
     // The Node Graph and Output docks, and File ▸ Project.
     CompositionDocks *compositionDocks() const { return m_compositionDocks; }
     ProjectController *projects() const { return m_projects; }
-    // Per segment, the row of the result chosen (an opened project's choices come back here).
-    const std::map<int, int> &chosen() const { return m_chosen; }
-    void setChosen(int segment, int row) { m_chosen[segment] = row; }
+    // Per segment, the row of the result chosen with "Use This Clip for Segment N" (an opened
+    // project's choices come back here); selecting a result only previews it.
+    std::map<int, int> chosen() const;
+    void setChosen(int segment, int row);
+    CompositionController *composer() const { return m_composer; }
 
     Playback *playback() const { return m_playback; }
     SkeletonViewport *view() const { return m_view; }
@@ -151,14 +155,12 @@ private:
 
     std::shared_ptr<Motion> m_motion;
     QString m_path;
-    std::shared_ptr<const Composition> m_composition;
-    std::unique_ptr<ClipCache> m_clips; // the open database's clips, read once for composing
-    std::map<int, int> m_chosen;        // per segment, the row of the result the user chose
     struct Shown; // what a hover preview replaced
     std::unique_ptr<Shown> m_beforeHover;
     bool m_hoverShowing = false; // the preview itself is being shown
     std::optional<SketchComparison> m_comparison;
     CompositionDocks *m_compositionDocks = nullptr;
+    CompositionController *m_composer = nullptr;
     ProjectController *m_projects = nullptr;
     Playback *m_playback;
     SkeletonViewport *m_view;

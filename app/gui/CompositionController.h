@@ -1,0 +1,81 @@
+#pragma once
+
+#include "search/SearchEngine.h"
+
+#include <QObject>
+
+#include <map>
+#include <memory>
+
+class QAction;
+class QComboBox;
+class QMenu;
+class QModelIndex;
+class QWidget;
+
+namespace ms {
+
+class ClipListView;
+class CompositionDocks;
+class MotionDatabase;
+class SegmentsModel;
+class StoryboardPanel;
+
+// How the window's choices become the composed motion in the docks. Compose ▸ Generate
+// composes every segment: the result the user pinned, or where none is pinned the composer's
+// pick (AutoComposer). "Use This Clip for Segment N" (Enter or a double-click on a result, its
+// context menu, Compose ▸ and the button under the results) pins the result and composes again
+// at once. Each is one undo step of the graph's stack; selecting a result only previews it.
+class CompositionController : public QObject
+{
+    Q_OBJECT
+public:
+    CompositionController(CompositionDocks *docks, StoryboardPanel *storyboard,
+                          SegmentsModel *segments, QWidget *window);
+
+    void setDatabase(std::shared_ptr<const MotionDatabase> database);
+    // The list of results and the combo box that says whose segment they are.
+    void attachResults(ClipListView *results, QComboBox *segmentChoice);
+    // "Use This Clip for Segment N" of the current result, for a menu or a button.
+    QAction *useAction() const { return m_use; }
+
+    bool generate();
+    // Pins `row` of the segment's results and composes again; false when it cannot compose
+    // (the reason is in the status bar; the pin stays for the next Generate when only other
+    // segments' results are missing).
+    bool useResult(int segment, int row);
+
+    // Per segment, the row of the pinned result among the segment's results.
+    std::map<int, int> chosenRows() const;
+    // Pins without composing (an opened project's choices).
+    void setChosen(int segment, int row);
+    // New results for the segment: a pin among the old ones is no choice among them.
+    void forgetChoice(int segment);
+    void retranslate();
+
+signals:
+    // A composition is in the docks, by Generate or Use: play it from the start.
+    void composed();
+    void statusMessage(const QString &message);
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
+
+private:
+    bool compose(std::map<int, SearchResult> pins, const QString &undoText);
+    int rowOf(int segment, const SearchResult &result) const;
+    QString clipName(const SearchResult &result) const;
+    void useCurrent();
+    void addToMenu(QMenu *menu, const QModelIndex &index);
+    void updateUseAction();
+
+    CompositionDocks *m_docks;
+    SegmentsModel *m_segments;
+    QWidget *m_window;
+    std::shared_ptr<const MotionDatabase> m_database;
+    ClipListView *m_results = nullptr;
+    QComboBox *m_segmentChoice = nullptr;
+    QAction *m_use;
+};
+
+} // namespace ms
