@@ -42,8 +42,9 @@ void appendFrames(Motion &out, const Motion &source, int first)
         out.appendFrame(source, f);
 }
 
-// Holds feet that both clips have planted where they stand (one clip's contact alone is not
-// enough: holding feet the other clip moves makes two held feet pull apart). A fade mixes where
+// Holds feet that both clips have planted where they stand, or when neither foot is, those
+// that the clip weighing more has planted (holding one clip's contacts beside a foot planted in
+// both would make two held feet pull apart). A fade mixes where
 // each clip has its feet relative to the body, so as the weight changes such a foot drifts by the
 // change of weight times the gap between the clips' foot placements: several centimetres a frame.
 // The body (the root, hence the path after the blend too) is moved back by the held feet's mean
@@ -67,24 +68,30 @@ public:
             m_last = anklesOf(out, out.frameCount() - 1);
     }
 
-    // Moves blended `frame` (frame fa of a fading into frame fb of b) over the ground by the
-    // held feet's drift since the previous frame, and returns that move.
-    Eigen::Vector3d hold(Motion &frame, int root, int fa, int fb)
+    // Moves blended `frame` (frame fa of a fading into frame fb of b with b's weight w) over the
+    // ground by the held feet's drift since the previous frame, and returns that move.
+    Eigen::Vector3d hold(Motion &frame, int root, int fa, int fb, double w)
     {
         if (!m_ankles)
             return Eigen::Vector3d::Zero();
         const std::array<Eigen::Vector3d, 2> now = anklesOf(frame, 0);
+        std::array<bool, 2> held;
+        for (size_t side = 0; side < 2; ++side)
+            held[side] = m_plantedA[side][size_t(fa)] && m_plantedB[side][size_t(fb)];
+        if (!held[0] && !held[1])
+            for (size_t side = 0; side < 2; ++side)
+                held[side] = (w < 0.5 ? m_plantedA : m_plantedB)[side][size_t(w < 0.5 ? fa : fb)];
         Eigen::Vector3d drift = Eigen::Vector3d::Zero();
-        int held = 0;
+        int count = 0;
         for (size_t side = 0; side < 2 && m_last; ++side) {
-            if (!m_plantedA[side][size_t(fa)] || !m_plantedB[side][size_t(fb)])
+            if (!held[side])
                 continue;
             drift += now[side] - (*m_last)[side];
-            ++held;
+            ++count;
         }
         Eigen::Vector3d move = Eigen::Vector3d::Zero();
-        if (held > 0) {
-            move = -drift / held;
+        if (count > 0) {
+            move = -drift / count;
             move.y() = 0;
             frame.translation(0, root) += move;
         }
@@ -199,7 +206,7 @@ Result<Motion> blended(const Motion &a, const Motion &source, int frames)
             parentRotation = rotation;
             parentPosition = position;
         }
-        placed.position += feet.hold(frame, chain.front(), fa, i);
+        placed.position += feet.hold(frame, chain.front(), fa, i, w);
         out.appendFrame(frame, 0);
     }
 
