@@ -52,6 +52,8 @@ get_target_property(_window_sources test_mainwindow SOURCES)
 list(FILTER _window_sources INCLUDE REGEX "/app/")
 target_sources(test_appshell PRIVATE ${_window_sources})
 target_include_directories(test_appshell PRIVATE ${PROJECT_SOURCE_DIR}/app)
+# Where its screenshot of the window over the Bandai data goes (build/screenshots).
+target_compile_definitions(test_appshell PRIVATE MOTIONSKETCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
 # Side by side needs the OpenGL viewport: on an X display (Xvfb) as test_glview.
 add_test(NAME test_appshell_gl COMMAND test_appshell sideBySideComparesTheMatchedPose)
 set_tests_properties(test_appshell_gl PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")

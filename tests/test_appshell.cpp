@@ -30,6 +30,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
@@ -52,6 +53,7 @@ private slots:
     void recentProjectsReopen();
     void browserHoverPreviewsAndRestores();
     void sideBySideComparesTheMatchedPose();
+    void bandaiSearchKeepsTheWindowResponsive();
 
 private:
     // Synthetic walks named walk_40, walk_60 and run_90 (frames) in a folder of their own.
@@ -351,6 +353,68 @@ void TestAppShell::sideBySideComparesTheMatchedPose()
         QVERIFY(!sideBySide->isEnabled());
         QVERIFY(!sideBySide->toolTip().isEmpty());
     }
+}
+
+// The scenario over the Bandai Namco data (3076 clips): the sample sketch, a walk then a
+// punch in two segments, searched while the window keeps its event loop turning. The longest
+// gap between two turns of the UI thread, from opening the sketch until both segments have
+// their results, is the stall the user would feel (goal: under 50 ms; measured on the
+// offscreen platform, whose painting costs what a GPU's would, not llvmpipe's). The first walk
+// then plays and the window is saved as build/screenshots/bandai-walk-then-punch.png.
+void TestAppShell::bandaiSearchKeepsTheWindowResponsive()
+{
+    const QStringList files = test::bandaiFiles();
+    MS_REQUIRE_DATA(files.isEmpty() ? QString() : files.front());
+    // The data's own folder may be shared and read-only: a folder of links, with its own index.
+    const QString folder = m_dir.filePath(u"bandai"_qs);
+    QDir().mkpath(folder);
+    for (const QString &file : files)
+        QFile::link(file, folder + u'/' + QFileInfo(file).fileName());
+    DatabaseLabels::setPattern(folder, u"^dataset-\\d+_(?<label>[^_]+)_"_qs);
+    MainWindow window;
+    window.resize(1366, 768);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openDatabase(folder));
+    QCOMPARE(window.database()->motionCount(), int(files.size()));
+    QVERIFY(!window.database()->motion(0).label.isEmpty());
+
+    QElapsedTimer clock;
+    qint64 last = 0, worst = 0;
+    QTimer tick;
+    tick.setInterval(0);
+    connect(&tick, &QTimer::timeout, this, [&] {
+        const qint64 now = clock.nsecsElapsed();
+        worst = std::max(worst, now - last);
+        last = now;
+    });
+    clock.start();
+    tick.start();
+    QVERIFY(window.openSketch(
+        QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/sketches/walk_then_punch.json")));
+    const auto ready = [&window] {
+        return window.segments()->rowCount() == 2 && !window.segments()->results(0).empty() &&
+               !window.segments()->results(1).empty();
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(ready(), 30000);
+    tick.stop();
+    const double worstMs = worst / 1e6;
+    qInfo("longest UI-thread stall while the Bandai search ran: %.1f ms (%.0f ms in all)", worstMs,
+          clock.nsecsElapsed() / 1e6);
+
+    window.results()->setCurrentIndex(window.resultsModel()->index(0, 0)); // plays it
+    QTest::qWait(300);                                                     // a few frames
+    const QString shots = QStringLiteral(MOTIONSKETCH_BINARY_DIR "/screenshots");
+    QDir().mkpath(shots);
+    const QString shot = shots + u"/bandai-walk-then-punch.png"_qs;
+    QVERIFY(window.grab().save(shot));
+    qInfo("saved %s", qPrintable(shot));
+    if (worstMs >= 50)
+        qWarning("the stall is over the 50 ms goal");
+#if !defined(__SANITIZE_ADDRESS__)
+    // Twice the goal fails: a window that froze, not a busy machine's jitter.
+    QVERIFY2(worstMs < 100, qPrintable(QString::number(worstMs)));
+#endif
 }
 
 int main(int argc, char **argv)

@@ -161,6 +161,8 @@ MainWindow::MainWindow(QWidget *parent)
     applySettings();
 
     QSettings settings;
+    // The belt (and the docks tabbed with it) a strip under the 3D view, which keeps the height.
+    resizeDocks({findChild<QDockWidget *>(u"motionBelt"_qs)}, {190}, Qt::Vertical);
     m_defaultLayout = saveState();
     if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray())) {
         // First start: most of the screen, and never more than a 1366 x 768 laptop's.
