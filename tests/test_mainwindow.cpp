@@ -55,7 +55,9 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QMimeData>
+#include <QPointer>
 #include <QProcess>
 #include <QPushButton>
 #include <QSettings>
@@ -97,6 +99,9 @@ private slots:
     void usingAResultBuildsTheGraphAndUndoes();
     void contextMenuAndComposeMenuUseTheClip();
     void sketchEditMarksTheGraphStale();
+    void movedDatabaseIsAskedFor();
+    void closeAsksToSaveDiscardOrCancel();
+    void crashedSessionIsOffered();
     void projectSavesAndOpens();
     void killedSessionIsRestored();
 
@@ -1124,6 +1129,170 @@ void TestMainWindow::sketchEditMarksTheGraphStale()
     QCOMPARE(shown(), 2);
     docks->undoStack()->redo();
     QCOMPARE(shown(), 0);
+}
+
+namespace {
+
+// Answers the window's questions as they come: each message box or file dialog that becomes
+// the active modal widget gets the next answer, and its title is noted.
+class DialogAnswers : public QObject
+{
+public:
+    using Answer = std::function<void(QWidget *)>;
+    explicit DialogAnswers(QList<Answer> answers) : m_answers(std::move(answers))
+    {
+        connect(&m_timer, &QTimer::timeout, this, [this] {
+            QWidget *modal = QApplication::activeModalWidget();
+            const bool question =
+                qobject_cast<QMessageBox *>(modal) || qobject_cast<QFileDialog *>(modal);
+            if (!question || !modal->isVisible() || modal == m_answered || m_answers.isEmpty())
+                return;
+            m_answered = modal;
+            titles << modal->windowTitle();
+            m_answers.takeFirst()(modal);
+        });
+        m_timer.start(20);
+    }
+    QStringList titles;
+
+    static Answer button(QMessageBox::StandardButton which)
+    {
+        return [which](QWidget *modal) {
+            if (auto *box = qobject_cast<QMessageBox *>(modal))
+                box->button(which)->click();
+        };
+    }
+    static Answer buttonNamed(const QString &text)
+    {
+        return [text](QWidget *modal) {
+            for (QAbstractButton *b : modal->findChildren<QAbstractButton *>())
+                if (b->text() == text)
+                    return b->click();
+        };
+    }
+    static Answer file(const QString &path)
+    {
+        return [path](QWidget *modal) {
+            if (auto *dialog = qobject_cast<QFileDialog *>(modal)) {
+                // Typed, as a user does: selectFile() leaves a focused name field as it is.
+                dialog->setDirectory(QFileInfo(path).absolutePath());
+                dialog->findChild<QLineEdit *>(u"fileNameEdit"_qs)->setText(path);
+                static_cast<QDialog *>(dialog)->accept(); // QFileDialog's own, protected
+            }
+        };
+    }
+
+private:
+    QTimer m_timer;
+    QList<Answer> m_answers;
+    QPointer<QWidget> m_answered;
+};
+
+} // namespace
+
+// Opening a project whose database folder has moved says so and asks where it is now; the
+// project and the window then use the folder chosen.
+void TestMainWindow::movedDatabaseIsAskedFor()
+{
+    QTemporaryDir dir;
+    const QString before = dir.filePath(u"mocap"_qs), after = dir.filePath(u"mocap-moved"_qs);
+    QVERIFY(QDir().mkpath(before));
+    QVERIFY(BvhWriter::writeFile(test::syntheticWalk(40, 30), before + u"/walk.bvh"_qs).ok());
+    const QString path = dir.filePath(u"moved.msproj"_qs);
+    {
+        Project project;
+        project.setDatabase(before);
+        QVERIFY(ProjectFile::write(project, path).ok());
+    }
+    QVERIFY(QDir().rename(before, after));
+    MainWindow window;
+    window.show();
+    DialogAnswers answers({DialogAnswers::button(QMessageBox::Ok), DialogAnswers::file(after)});
+    QVERIFY(window.projects()->openProject(path));
+    QCOMPARE(answers.titles, (QStringList{u"Database moved"_qs, u"Where Is the Database?"_qs}));
+    QCOMPARE(QDir::cleanPath(window.projects()->project().databaseFolder()),
+             QDir::cleanPath(after));
+    QVERIFY(window.database());
+    QCOMPARE(QDir::cleanPath(window.database()->folder()), QDir::cleanPath(after));
+    QCOMPARE(window.database()->motionCount(), 1);
+}
+
+// Closing a window with unsaved changes asks: Cancel keeps it open, Save asks where and writes
+// the project, Discard closes without.
+void TestMainWindow::closeAsksToSaveDiscardOrCancel()
+{
+    const QString path = m_dir.filePath(u"closed.msproj"_qs);
+    QFile::remove(path);
+    {
+        MainWindow window;
+        window.show();
+        window.storyboard()->addKeyframe();
+        QVERIFY(window.projects()->project().isModified());
+        {
+            DialogAnswers answers({DialogAnswers::button(QMessageBox::Cancel)});
+            QVERIFY(!window.close());
+            QCOMPARE(answers.titles, QStringList{u"Unsaved changes"_qs});
+        }
+        QVERIFY(window.isVisible());
+        DialogAnswers answers(
+            {DialogAnswers::button(QMessageBox::Save), DialogAnswers::file(path)});
+        QVERIFY(window.close());
+        QCOMPARE(answers.titles, (QStringList{u"Unsaved changes"_qs, u"Save Project"_qs}));
+        QVERIFY(QFileInfo::exists(path));
+        const Result<OpenedProject> saved = ProjectFile::read(path);
+        QVERIFY2(saved.ok(), qPrintable(saved.error()));
+        QCOMPARE(SketchFile::toJson(saved->project.sketch()),
+                 SketchFile::toJson(window.storyboard()->sketch()));
+    }
+    MainWindow window;
+    window.show();
+    window.storyboard()->addKeyframe();
+    DialogAnswers answers({DialogAnswers::button(QMessageBox::Discard)});
+    QVERIFY(window.close());
+    QCOMPARE(answers.titles, QStringList{u"Unsaved changes"_qs});
+}
+
+// What a crashed session autosaved is offered at start-up: Restore brings its sketch back as
+// an unsaved change, Discard removes it; either way it is offered once.
+void TestMainWindow::crashedSessionIsOffered()
+{
+    const Result<Sketch> sample = SketchFile::read(u":/samples/walk_then_punch.json"_qs);
+    QVERIFY(sample.ok());
+    Project project;
+    project.setSketch(*sample);
+    MainWindow window;
+    window.show();
+    const QString folder = window.projects()->recovery()->folder();
+    QVERIFY(QDir().mkpath(folder));
+    for (const RecoveryEntry &left : ProjectRecovery::pendingRecoveries(folder))
+        ProjectRecovery::discard(left); // of earlier runs that did not finish
+    auto leaveRecovery = [&folder, &project](const QString &name) {
+        QFile file(QDir(folder).filePath(name));
+        return file.open(QIODevice::WriteOnly) &&
+               file.write(ProjectRecovery::toJson(project, 999999, QDateTime::currentDateTime())) >
+                   0;
+    };
+    QVERIFY(leaveRecovery(u"crashed-restore.msrecovery"_qs));
+    {
+        DialogAnswers answers({DialogAnswers::buttonNamed(u"Restore"_qs)});
+        QVERIFY(window.projects()->offerRecovery());
+        QCOMPARE(answers.titles, QStringList{u"Restore Project"_qs});
+    }
+    QCOMPARE(SketchFile::toJson(window.storyboard()->sketch()), SketchFile::toJson(*sample));
+    QVERIFY(window.projects()->project().isModified());
+    QVERIFY(!QFileInfo::exists(QDir(folder).filePath(u"crashed-restore.msrecovery"_qs)));
+
+    QVERIFY(leaveRecovery(u"crashed-discard.msrecovery"_qs));
+    {
+        DialogAnswers answers({DialogAnswers::buttonNamed(u"Discard"_qs)});
+        QVERIFY(!window.projects()->offerRecovery());
+        QCOMPARE(answers.titles, QStringList{u"Restore Project"_qs});
+    }
+    QVERIFY(!QFileInfo::exists(QDir(folder).filePath(u"crashed-discard.msrecovery"_qs)));
+    DialogAnswers none({DialogAnswers::buttonNamed(u"Discard"_qs)});
+    QVERIFY(!window.projects()->offerRecovery());
+    QVERIFY(none.titles.isEmpty());
+    window.projects()->newProject(); // nothing to ask on close: a restored project is modified
 }
 
 // File ▸ Save Project, then Open Project in another window: the sketch, the chosen clip and
