@@ -4,14 +4,14 @@
 #include "SketchPoseView.h"
 
 #include <QAction>
+#include <QEvent>
 #include <QHBoxLayout>
 
 namespace ms {
 
 GlSkeletonViewport::GlSkeletonViewport(QWidget *parent)
     : SkeletonViewport(parent), m_view(new GlSkeletonView(this)),
-      m_sketch(new SketchPoseView(this)),
-      m_sideBySideAction(new QAction(tr("&Side by Side with Sketch"), this))
+      m_sketch(new SketchPoseView(this)), m_sideBySideAction(new QAction(this))
 {
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -116,9 +116,17 @@ void GlSkeletonViewport::showComparison()
     m_view->viewFromSketch(m_comparison->yaw, m_comparison->pitch, m_comparison->frame);
 }
 
+void GlSkeletonViewport::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        updateAction();
+    SkeletonViewport::changeEvent(event);
+}
+
 // Disabled, the action says what would enable it.
 void GlSkeletonViewport::updateAction()
 {
+    m_sideBySideAction->setText(tr("&Side by Side with Sketch"));
     m_sideBySideAction->setEnabled(m_comparison.has_value());
     m_sideBySideAction->setToolTip(
         m_comparison ? tr("The selected keyframe's sketch beside the matched pose, seen as the "

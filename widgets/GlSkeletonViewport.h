@@ -46,6 +46,9 @@ public slots:
     void frameMotion() override;
     void setSideBySide(bool on);
 
+protected:
+    void changeEvent(QEvent *event) override; // LanguageChange: the action's texts
+
 private:
     void showComparison();
     void updateAction();

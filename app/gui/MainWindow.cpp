@@ -2,6 +2,7 @@
 
 #include "ClipListView.h"
 #include "DatabaseBrowser.h"
+#include "GlSkeletonViewport.h"
 #include "MotionBeltDelegate.h"
 #include "MotionBeltWidget.h"
 #include "NodeEditorPanel.h"
@@ -399,7 +400,8 @@ void MainWindow::createMenus()
     } else {
         QString why;
         glViewportAvailable(&why);
-        QAction *none = m_viewMenu->addAction(tr("&Side by Side with Sketch"));
+        // The viewport's own words (and their translation) for the entry it would give.
+        QAction *none = m_viewMenu->addAction(GlSkeletonViewport::tr("&Side by Side with Sketch"));
         none->setEnabled(false);
         none->setToolTip(
             tr("Needs the OpenGL 3D view; this one is drawn without it (%1)").arg(why));

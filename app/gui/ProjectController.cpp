@@ -103,7 +103,7 @@ void ProjectController::updateRecentMenu()
         m_recentMenu, RecentProjects::paths(),
         {tr("%1 (missing)"), tr("This project file cannot be found"), tr("Project missing"),
          tr("%1 is no longer there; it is removed from the recent projects."),
-         tr("Remove Missing Projects"), tr("Clear Menu")},
+         tr("Remove Missing Projects"), MainWindow::tr("Clear Menu")},
         [this](const QString &path) {
             if (maybeSave())
                 openProject(path);
