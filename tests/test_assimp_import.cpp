@@ -6,9 +6,11 @@
 #include "io/MotionFile.h"
 #include "motion/ForwardKinematics.h"
 
+#include <QElapsedTimer>
 #include <QTemporaryDir>
-
 #include <QTest>
+#include <QtEndian>
+
 #include <functional>
 
 using namespace ms;
@@ -22,6 +24,7 @@ private slots:
     void spiderIsNotAHumanoid();
     void colladaMatchesItsSource();
     void absurdDurationIsRefused();
+    void hugeChunkIsRefusedBeforeAssimp();
     void badFilesGiveClearErrors_data();
     void badFilesGiveClearErrors();
 };
@@ -169,6 +172,21 @@ void TestAssimpImport::badFilesGiveClearErrors_data()
     QTest::newRow("truncated binary fbx")
         << u"cut.fbx"_qs << QByteArray("Kaydara FBX Binary  \x00\x1a\x00", 23);
     QTest::newRow("glb garbage") << u"bad.glb"_qs << QByteArray("glTF\x02\x00\x00\x00garbage", 15);
+    // Lengths that the container claims and the file does not have (assimp would allocate them).
+    const auto le32 = [](quint32 v) {
+        QByteArray bytes(4, '\0');
+        qToLittleEndian(v, bytes.data());
+        return bytes;
+    };
+    QTest::newRow("glb chunk longer than the file")
+        << u"chunk.glb"_qs
+        << QByteArray("glTF") + le32(2) + le32(28) + le32(2063602020) + "JSON" + "{}      ";
+    QTest::newRow("glb longer than the file")
+        << u"length.glb"_qs
+        << QByteArray("glTF") + le32(2) + le32(1u << 30) + le32(8) + "JSON" + "{}      ";
+    QTest::newRow("glb version 7")
+        << u"version.glb"_qs
+        << QByteArray("glTF") + le32(7) + le32(28) + le32(8) + "JSON" + "{}      ";
     QTest::newRow("gltf bad json")
         << u"bad.gltf"_qs << QByteArray("{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [");
     QTest::newRow("wrong extension") << u"text.dae"_qs << QByteArray("this is not collada");
@@ -182,6 +200,20 @@ void TestAssimpImport::absurdDurationIsRefused()
     const Result<std::vector<Motion>> motions = MotionFile::load(path);
     QVERIFY(!motions.ok());
     QVERIFY2(motions.error().contains(u"hours"_qs), qPrintable(motions.error()));
+}
+
+// Found by fuzz_assimp: a 10 KB binary glTF whose JSON chunk claims 2 GB, which assimp 5.2.5
+// allocated and cleared for a minute before failing. Refused before assimp sees it.
+void TestAssimpImport::hugeChunkIsRefusedBeforeAssimp()
+{
+    const QString path =
+        QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/hostile/huge-chunk.glb");
+    QElapsedTimer timer;
+    timer.start();
+    const Result<std::vector<Motion>> motions = MotionFile::load(path);
+    QVERIFY(!motions.ok());
+    QVERIFY2(motions.error().contains(u"claims"_qs), qPrintable(motions.error()));
+    qInfo("%s (%lld ms)", qPrintable(motions.error()), timer.elapsed());
 }
 
 void TestAssimpImport::badFilesGiveClearErrors()

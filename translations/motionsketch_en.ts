@@ -1,5 +1,16 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="en" sourcelanguage="en">
+<context>
+    <name>ms::CompositionController</name>
+    <message numerus="yes">
+        <source>Composed %1 (%n frames); Edit ▸ Undo brings back the graph before</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+</context>
 <context>
     <name>ms::DatabaseBrowser</name>
     <message numerus="yes">
@@ -21,9 +32,16 @@
     <name>ms::MainWindow</name>
     <message numerus="yes">
         <source>Composed %1 (%n frames); File ▸ Export Motion writes it</source>
-        <translation>
+        <translation type="vanished">
             <numerusform>Composed %1 (%n frame); File ▸ Export Motion writes it</numerusform>
             <numerusform>Composed %1 (%n frames); File ▸ Export Motion writes it</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%L1 of %Ln clip(s) labelled</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
         </translation>
     </message>
 </context>
@@ -34,6 +52,16 @@
         <translation>
             <numerusform>%n matching clip</numerusform>
             <numerusform>%n matching clips</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ms::SettingsDialog</name>
+    <message numerus="yes">
+        <source>%L1 of %Ln file(s) get a label</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
         </translation>
     </message>
 </context>

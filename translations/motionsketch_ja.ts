@@ -1,4 +1,5 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="ja_JP" sourcelanguage="en">
 <context>
     <name>AsfAmcReader</name>
@@ -15,8 +16,8 @@
         <translation>%1、%2 行目: %3</translation>
     </message>
     <message>
-        <source>bone definition without "end"</source>
-        <translation>ボーンの定義に "end" がありません</translation>
+        <source>bone definition without &quot;end&quot;</source>
+        <translation>ボーンの定義に &quot;end&quot; がありません</translation>
     </message>
     <message>
         <source>the file ends inside a bone definition</source>
@@ -51,8 +52,8 @@
         <translation>ルートの軸の順序が不正です</translation>
     </message>
     <message>
-        <source>"begin" inside a bone, or over %1 bones</source>
-        <translation>ボーンの中に "begin" があるか、ボーンが %1 個を超えています</translation>
+        <source>&quot;begin&quot; inside a bone, or over %1 bones</source>
+        <translation>ボーンの中に &quot;begin&quot; があるか、ボーンが %1 個を超えています</translation>
     </message>
     <message>
         <source>%1 outside begin/end</source>
@@ -197,7 +198,7 @@
         <translation>クリップを読み込む手段がありません (ローダーなし)</translation>
     </message>
     <message>
-        <source>the segments' candidates share no skeleton, so none can follow another: retarget the clips first</source>
+        <source>the segments&apos; candidates share no skeleton, so none can follow another: retarget the clips first</source>
         <translation>セグメントの候補に共通のスケルトンがないため、つなげられません。先にクリップをリターゲットしてください</translation>
     </message>
 </context>
@@ -212,12 +213,12 @@
         <translation>ファイルが途中で終わっています</translation>
     </message>
     <message>
-        <source>expected "%1", found "%2"</source>
-        <translation>"%1" があるはずの場所に "%2" があります</translation>
+        <source>expected &quot;%1&quot;, found &quot;%2&quot;</source>
+        <translation>&quot;%1&quot; があるはずの場所に &quot;%2&quot; があります</translation>
     </message>
     <message>
-        <source>"%1" is not a number</source>
-        <translation>"%1" は数値ではありません</translation>
+        <source>&quot;%1&quot; is not a number</source>
+        <translation>&quot;%1&quot; は数値ではありません</translation>
     </message>
     <message>
         <source>a value is not finite (NaN or infinity)</source>
@@ -236,12 +237,12 @@
         <translation>関節の入れ子が %1 段を超えています</translation>
     </message>
     <message>
-        <source>joint "%1" has %2 channels</source>
-        <translation>関節 "%1" のチャンネル数が %2 です</translation>
+        <source>joint &quot;%1&quot; has %2 channels</source>
+        <translation>関節 &quot;%1&quot; のチャンネル数が %2 です</translation>
     </message>
     <message>
-        <source>unknown channel "%1"</source>
-        <translation>不明なチャンネル "%1"</translation>
+        <source>unknown channel &quot;%1&quot;</source>
+        <translation>不明なチャンネル &quot;%1&quot;</translation>
     </message>
     <message>
         <source>the root has no CHANNELS</source>
@@ -252,8 +253,8 @@
         <translation>階層 (HIERARCHY) が途中で終わっています</translation>
     </message>
     <message>
-        <source>unexpected "%1" in joint "%2"</source>
-        <translation>関節 "%2" に予期しない "%1" があります</translation>
+        <source>unexpected &quot;%1&quot; in joint &quot;%2&quot;</source>
+        <translation>関節 &quot;%2&quot; に予期しない &quot;%1&quot; があります</translation>
     </message>
     <message>
         <source>not a BVH file: %1</source>
@@ -367,8 +368,8 @@
 </translation>
     </message>
     <message>
-        <source>unknown command "%1" (see --help)</source>
-        <translation>不明なコマンド "%1" (--help を参照)</translation>
+        <source>unknown command &quot;%1&quot; (see --help)</source>
+        <translation>不明なコマンド &quot;%1&quot; (--help を参照)</translation>
     </message>
     <message>
         <source>segment %1: %2%3, result %4, cost %5, matched frames %6-%7, plays %8-%9
@@ -377,7 +378,7 @@
 </translation>
     </message>
     <message>
-        <source>  then a blend of %1 frames%2: largest jump %3 (the clips' own largest step %4, a hard cut's %5), foot sliding %6 per frame
+        <source>  then a blend of %1 frames%2: largest jump %3 (the clips&apos; own largest step %4, a hard cut&apos;s %5), foot sliding %6 per frame
 </source>
         <translation>  続いて %1 フレームのブレンド%2: 最大の跳び %3 (クリップ自体の最大の動き %4、単純なカットでは %5)、足の滑り 1 フレームあたり %6
 </translation>
@@ -551,6 +552,29 @@
     </message>
 </context>
 <context>
+    <name>GlbContainer</name>
+    <message>
+        <source>%1: the glTF binary header is cut short</source>
+        <translation>%1: glTF バイナリのヘッダーが途中で切れています</translation>
+    </message>
+    <message>
+        <source>%1: glTF binary version %2 is not one of 1 and 2</source>
+        <translation>%1: glTF バイナリのバージョン %2 は 1 でも 2 でもありません</translation>
+    </message>
+    <message>
+        <source>%1: the glTF binary claims %L2 bytes but the file has %L3</source>
+        <translation>%1: glTF バイナリは %L2 バイトあるとしていますが、ファイルは %L3 バイトです</translation>
+    </message>
+    <message>
+        <source>%1: a glTF binary chunk header is cut short</source>
+        <translation>%1: glTF バイナリのチャンクヘッダーが途中で切れています</translation>
+    </message>
+    <message>
+        <source>%1: a glTF binary chunk claims %L2 bytes but only %L3 follow it</source>
+        <translation>%1: glTF バイナリのチャンクは %L2 バイトあるとしていますが、後には %L3 バイトしかありません</translation>
+    </message>
+</context>
+<context>
     <name>GltfExporter</name>
     <message>
         <source>nothing to write: the motion is empty</source>
@@ -651,8 +675,8 @@
         <translation>人型マップの関節は %1 個で、%2 個ではありません</translation>
     </message>
     <message>
-        <source>the skeleton has no joint "%1"</source>
-        <translation>スケルトンに関節 "%1" がありません</translation>
+        <source>the skeleton has no joint &quot;%1&quot;</source>
+        <translation>スケルトンに関節 &quot;%1&quot; がありません</translation>
     </message>
     <message>
         <source>%1 joints are too few for a body</source>
@@ -663,8 +687,8 @@
         <translation>すべての関節が同じ位置にあります</translation>
     </message>
     <message>
-        <source>%1 long limbs meet at "%2"</source>
-        <translation>長い手足 %1 本が "%2" に集まっています</translation>
+        <source>%1 long limbs meet at &quot;%2&quot;</source>
+        <translation>長い手足 %1 本が &quot;%2&quot; に集まっています</translation>
     </message>
     <message>
         <source>no pelvis with two legs below a chest with two arms and a head</source>
@@ -673,6 +697,21 @@
     <message>
         <source>a limb has fewer than two bones</source>
         <translation>ボーンが 2 本未満の手足があります</translation>
+    </message>
+</context>
+<context>
+    <name>MotionCut</name>
+    <message>
+        <source>the motion</source>
+        <translation>モーション</translation>
+    </message>
+    <message>
+        <source>cannot cut %1: it has no frames</source>
+        <translation>%1 をカットできません: フレームがありません</translation>
+    </message>
+    <message>
+        <source>cannot cut frames %1 to %2 of %3: it has frames 0 to %4</source>
+        <translation>%3 のフレーム %1 から %2 をカットできません: フレームは 0 から %4 までです</translation>
     </message>
 </context>
 <context>
@@ -724,8 +763,8 @@
         <translation>バージョン %1 はこのプログラムでは読めません</translation>
     </message>
     <message>
-        <source>"nodes" and "edges" must be lists</source>
-        <translation>"nodes" と "edges" はリストでなければなりません</translation>
+        <source>&quot;nodes&quot; and &quot;edges&quot; must be lists</source>
+        <translation>&quot;nodes&quot; と &quot;edges&quot; はリストでなければなりません</translation>
     </message>
     <message>
         <source>%1 nodes and %2 edges are more than a graph can hold</source>
@@ -736,24 +775,24 @@
         <translation>リスト中のノード %1</translation>
     </message>
     <message>
-        <source>%1 has no positive whole "id"</source>
-        <translation>%1 に正の整数の "id" がありません</translation>
+        <source>%1 has no positive whole &quot;id&quot;</source>
+        <translation>%1 に正の整数の &quot;id&quot; がありません</translation>
     </message>
     <message>
-        <source>node %1 is of no known kind ("%2")</source>
-        <translation>ノード %1 の種類が不明です ("%2")</translation>
+        <source>node %1 is of no known kind (&quot;%2&quot;)</source>
+        <translation>ノード %1 の種類が不明です (&quot;%2&quot;)</translation>
     </message>
     <message>
-        <source>node %1: "x" and "y" must be numbers</source>
-        <translation>ノード %1: "x" と "y" は数値でなければなりません</translation>
+        <source>node %1: &quot;x&quot; and &quot;y&quot; must be numbers</source>
+        <translation>ノード %1: &quot;x&quot; と &quot;y&quot; は数値でなければなりません</translation>
     </message>
     <message>
-        <source>node %1: "parameters" must be an object</source>
-        <translation>ノード %1: "parameters" はオブジェクトでなければなりません</translation>
+        <source>node %1: &quot;parameters&quot; must be an object</source>
+        <translation>ノード %1: &quot;parameters&quot; はオブジェクトでなければなりません</translation>
     </message>
     <message>
-        <source>edge %1 needs whole numbers "from", "to" and "port"</source>
-        <translation>エッジ %1 には整数の "from"、"to"、"port" が必要です</translation>
+        <source>edge %1 needs whole numbers &quot;from&quot;, &quot;to&quot; and &quot;port&quot;</source>
+        <translation>エッジ %1 には整数の &quot;from&quot;、&quot;to&quot;、&quot;port&quot; が必要です</translation>
     </message>
     <message>
         <source>edge %1: %2</source>
@@ -780,12 +819,12 @@
         <translation>ノード %1 (%2)</translation>
     </message>
     <message>
-        <source>a %1 node has no parameter "%2"</source>
-        <translation>%1 ノードにパラメーター "%2" はありません</translation>
+        <source>a %1 node has no parameter &quot;%2&quot;</source>
+        <translation>%1 ノードにパラメーター &quot;%2&quot; はありません</translation>
     </message>
     <message>
-        <source>"%1" must be at least %2</source>
-        <translation>"%1" は %2 以上でなければなりません</translation>
+        <source>&quot;%1&quot; must be at least %2</source>
+        <translation>&quot;%1&quot; は %2 以上でなければなりません</translation>
     </message>
     <message>
         <source>the graph already has an Output node (node %1)</source>
@@ -812,12 +851,12 @@
         <translation>%1 に入力 %2 はありません (入力数 %3)</translation>
     </message>
     <message>
-        <source>the output of %1 does not fit input "%2" of %3</source>
-        <translation>%1 の出力は %3 の入力 "%2" に合いません</translation>
+        <source>the output of %1 does not fit input &quot;%2&quot; of %3</source>
+        <translation>%1 の出力は %3 の入力 &quot;%2&quot; に合いません</translation>
     </message>
     <message>
-        <source>input "%1" of %2 is already fed by node %3</source>
-        <translation>%2 の入力 "%1" にはすでにノード %3 がつながっています</translation>
+        <source>input &quot;%1&quot; of %2 is already fed by node %3</source>
+        <translation>%2 の入力 &quot;%1&quot; にはすでにノード %3 がつながっています</translation>
     </message>
     <message>
         <source>connecting %1 to %2 would make a cycle</source>
@@ -828,8 +867,8 @@
         <translation>ノード %1 はノード %3 の入力 %2 につながっていません</translation>
     </message>
     <message>
-        <source>input "%1" is not connected</source>
-        <translation>入力 "%1" が接続されていません</translation>
+        <source>input &quot;%1&quot; is not connected</source>
+        <translation>入力 &quot;%1&quot; が接続されていません</translation>
     </message>
     <message>
         <source>the graph has no Output node</source>
@@ -873,6 +912,59 @@
     <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1 is not indexed yet</source>
+        <translation>%1 はまだインデックスが作成されていません</translation>
+    </message>
+    <message>
+        <source>%1 was indexed with other keyframe settings</source>
+        <translation>%1 は別のキーフレーム設定でインデックスが作成されています</translation>
+    </message>
+</context>
+<context>
+    <name>MotionMirror</name>
+    <message>
+        <source>no frame %1 to mirror about</source>
+        <translation>反転の基準にするフレーム %1 がありません</translation>
+    </message>
+    <message>
+        <source>cannot find the body&apos;s left and right: </source>
+        <translation>体の左右がわかりません: </translation>
+    </message>
+    <message>
+        <source>the skeleton&apos;s sides do not match (%1 against %2): cannot mirror</source>
+        <translation>骨格の左右が対応しません (%1 と %2): 反転できません</translation>
+    </message>
+</context>
+<context>
+    <name>MotionSequence</name>
+    <message>
+        <source>nothing to concatenate: no clips</source>
+        <translation>つなぐものがありません: クリップがありません</translation>
+    </message>
+    <message>
+        <source>%1 clips need %2 transitions, not %3</source>
+        <translation>クリップ %1 個には %3 個ではなく %2 個のつなぎが必要です</translation>
+    </message>
+    <message>
+        <source>the blend into clip %1 needs %2 frames but clip %3 has only %4 left after its own blend in</source>
+        <translation>クリップ %1 へのブレンドには %2 フレーム必要ですが、クリップ %3 には自身のブレンドの後 %4 フレームしか残っていません</translation>
+    </message>
+    <message>
+        <source>clip %1: %2</source>
+        <translation>クリップ %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>MotionSpeed</name>
+    <message>
+        <source>a speed of %1x is outside %2x to %3x</source>
+        <translation>速度 %1 倍は %2 倍から %3 倍の範囲外です</translation>
+    </message>
+    <message>
+        <source>slowing &quot;%1&quot; down %2 times makes it too long</source>
+        <translation>「%1」を %2 分の 1 の速さにすると長くなりすぎます</translation>
     </message>
 </context>
 <context>
@@ -932,28 +1024,28 @@
 <context>
     <name>ProjectFile</name>
     <message>
-        <source>%1: "%2" is not a text</source>
-        <translation>%1: "%2" はテキストではありません</translation>
+        <source>%1: &quot;%2&quot; is not a text</source>
+        <translation>%1: &quot;%2&quot; はテキストではありません</translation>
     </message>
     <message>
-        <source>%1: "%2" is %3 characters long (at most %4)</source>
-        <translation>%1: "%2" は %3 文字あります (最大 %4 文字)</translation>
+        <source>%1: &quot;%2&quot; is %3 characters long (at most %4)</source>
+        <translation>%1: &quot;%2&quot; は %3 文字あります (最大 %4 文字)</translation>
     </message>
     <message>
-        <source>%1: "%2" holds a NUL character</source>
-        <translation>%1: "%2" に NUL 文字が含まれています</translation>
+        <source>%1: &quot;%2&quot; holds a NUL character</source>
+        <translation>%1: &quot;%2&quot; に NUL 文字が含まれています</translation>
     </message>
     <message>
-        <source>"database" is not an object</source>
-        <translation>"database" がオブジェクトではありません</translation>
+        <source>&quot;database&quot; is not an object</source>
+        <translation>&quot;database&quot; がオブジェクトではありません</translation>
     </message>
     <message>
         <source>database</source>
         <translation>データベース</translation>
     </message>
     <message>
-        <source>database: an "absolute_" path is relative</source>
-        <translation>データベース: "absolute_" のパスが相対パスになっています</translation>
+        <source>database: an &quot;absolute_&quot; path is relative</source>
+        <translation>データベース: &quot;absolute_&quot; のパスが相対パスになっています</translation>
     </message>
     <message>
         <source>database: a catalog but no folder</source>
@@ -964,24 +1056,24 @@
         <translation>%1: オブジェクトではありません</translation>
     </message>
     <message>
-        <source>%1: no "path"</source>
-        <translation>%1: "path" がありません</translation>
+        <source>%1: no &quot;path&quot;</source>
+        <translation>%1: &quot;path&quot; がありません</translation>
     </message>
     <message>
-        <source>%1: "%2" is not a whole number of at least %3</source>
-        <translation>%1: "%2" が %3 以上の整数ではありません</translation>
+        <source>%1: &quot;%2&quot; is not a whole number of at least %3</source>
+        <translation>%1: &quot;%2&quot; が %3 以上の整数ではありません</translation>
     </message>
     <message>
         <source>%1: the matched span ends (frame %2) before it starts (frame %3)</source>
         <translation>%1: 一致区間の終わり (フレーム %2) が始まり (フレーム %3) より前です</translation>
     </message>
     <message>
-        <source>%1: "cost" is not a finite number</source>
-        <translation>%1: "cost" が有限の数値ではありません</translation>
+        <source>%1: &quot;cost&quot; is not a finite number</source>
+        <translation>%1: &quot;cost&quot; が有限の数値ではありません</translation>
     </message>
     <message>
-        <source>%1: "matches" is not a list</source>
-        <translation>%1: "matches" がリストではありません</translation>
+        <source>%1: &quot;matches&quot; is not a list</source>
+        <translation>%1: &quot;matches&quot; がリストではありません</translation>
     </message>
     <message>
         <source>%1: %2 matches (at most %3)</source>
@@ -992,8 +1084,8 @@
         <translation>%1、対応 %2: キーフレームとフレーム番号の組ではありません</translation>
     </message>
     <message>
-        <source>"segments" is not a list</source>
-        <translation>"segments" がリストではありません</translation>
+        <source>&quot;segments&quot; is not a list</source>
+        <translation>&quot;segments&quot; がリストではありません</translation>
     </message>
     <message>
         <source>%1 segments of choices, but the sketch has %2 segments</source>
@@ -1008,8 +1100,8 @@
         <translation>%1、選んだ結果</translation>
     </message>
     <message>
-        <source>%1: "results" is not a list</source>
-        <translation>%1: "results" がリストではありません</translation>
+        <source>%1: &quot;results&quot; is not a list</source>
+        <translation>%1: &quot;results&quot; がリストではありません</translation>
     </message>
     <message>
         <source>%1: %2 results (at most %3)</source>
@@ -1020,8 +1112,8 @@
         <translation>%1、結果 %2</translation>
     </message>
     <message>
-        <source>"ui" is not an object</source>
-        <translation>"ui" がオブジェクトではありません</translation>
+        <source>&quot;ui&quot; is not an object</source>
+        <translation>&quot;ui&quot; がオブジェクトではありません</translation>
     </message>
     <message>
         <source>ui: current segment %1 does not exist (the sketch has %2, numbered from 0)</source>
@@ -1032,24 +1124,24 @@
         <translation>ui: 再生ヘッドのフレームが 0 以上の整数ではありません</translation>
     </message>
     <message>
-        <source>not a MotionSketch project (no "format": "%1")</source>
-        <translation>MotionSketch のプロジェクトではありません ("format": "%1" がありません)</translation>
+        <source>not a MotionSketch project (no &quot;format&quot;: &quot;%1&quot;)</source>
+        <translation>MotionSketch のプロジェクトではありません (&quot;format&quot;: &quot;%1&quot; がありません)</translation>
     </message>
     <message>
         <source>project version %1 is not one this program reads (it reads %2)</source>
         <translation>プロジェクトのバージョン %1 はこのプログラムでは読めません (読めるのは %2)</translation>
     </message>
     <message>
-        <source>no "sketch" object</source>
-        <translation>"sketch" オブジェクトがありません</translation>
+        <source>no &quot;sketch&quot; object</source>
+        <translation>&quot;sketch&quot; オブジェクトがありません</translation>
     </message>
     <message>
         <source>sketch: %1</source>
         <translation>スケッチ: %1</translation>
     </message>
     <message>
-        <source>"graph" is not an object</source>
-        <translation>"graph" がオブジェクトではありません</translation>
+        <source>&quot;graph&quot; is not an object</source>
+        <translation>&quot;graph&quot; がオブジェクトではありません</translation>
     </message>
     <message>
         <source>%1 bytes: a project file holds at most %2</source>
@@ -1119,6 +1211,32 @@
     </message>
 </context>
 <context>
+    <name>ResultComparison</name>
+    <message>
+        <source>Keyframe %1</source>
+        <translation>キーフレーム %1</translation>
+    </message>
+</context>
+<context>
+    <name>Retarget</name>
+    <message>
+        <source>cannot retarget: a clip has no frames</source>
+        <translation>リターゲットできません: フレームのないクリップがあります</translation>
+    </message>
+    <message>
+        <source>cannot retarget &quot;%1&quot;: it is %2</source>
+        <translation>「%1」をリターゲットできません: %2</translation>
+    </message>
+    <message>
+        <source>cannot retarget onto the rig of &quot;%1&quot;: it is %2</source>
+        <translation>「%1」のリグにリターゲットできません: %2</translation>
+    </message>
+    <message>
+        <source>cannot retarget &quot;%1&quot;: its legs have no length</source>
+        <translation>「%1」をリターゲットできません: 脚の長さがありません</translation>
+    </message>
+</context>
+<context>
     <name>SketchCommand</name>
     <message>
         <source>Draw stroke</source>
@@ -1172,36 +1290,36 @@
         <translation>%1: 座標 %2 が範囲外です (原点から最大 %3 ピクセル)</translation>
     </message>
     <message>
-        <source>not a MotionSketch sketch: no "format" tag</source>
-        <translation>MotionSketch のスケッチではありません: "format" タグがありません</translation>
+        <source>not a MotionSketch sketch: no &quot;format&quot; tag</source>
+        <translation>MotionSketch のスケッチではありません: &quot;format&quot; タグがありません</translation>
     </message>
     <message>
         <source>not text</source>
         <translation>テキストではありません</translation>
     </message>
     <message>
-        <source>not a MotionSketch sketch: "format" is %1, not "%2"</source>
-        <translation>MotionSketch のスケッチではありません: "format" が "%2" ではなく %1 です</translation>
+        <source>not a MotionSketch sketch: &quot;format&quot; is %1, not &quot;%2&quot;</source>
+        <translation>MotionSketch のスケッチではありません: &quot;format&quot; が &quot;%2&quot; ではなく %1 です</translation>
     </message>
     <message>
-        <source>no "version"</source>
-        <translation>"version" がありません</translation>
+        <source>no &quot;version&quot;</source>
+        <translation>&quot;version&quot; がありません</translation>
     </message>
     <message>
-        <source>"version" must be a whole number from 1</source>
-        <translation>"version" は 1 以上の整数でなければなりません</translation>
+        <source>&quot;version&quot; must be a whole number from 1</source>
+        <translation>&quot;version&quot; は 1 以上の整数でなければなりません</translation>
     </message>
     <message>
         <source>version %1: written by a newer MotionSketch (this one reads version %2)</source>
         <translation>バージョン %1: 新しい MotionSketch で書かれています (このバージョンで読めるのはバージョン %2)</translation>
     </message>
     <message>
-        <source>"canvas" is not an object</source>
-        <translation>"canvas" がオブジェクトではありません</translation>
+        <source>&quot;canvas&quot; is not an object</source>
+        <translation>&quot;canvas&quot; がオブジェクトではありません</translation>
     </message>
     <message>
-        <source>canvas: "%1" must be a number from 1 to %2</source>
-        <translation>canvas: "%1" は 1〜%2 の数値でなければなりません</translation>
+        <source>canvas: &quot;%1&quot; must be a number from 1 to %2</source>
+        <translation>canvas: &quot;%1&quot; は 1〜%2 の数値でなければなりません</translation>
     </message>
     <message>
         <source>%1: not an array of 2 to 4 numbers ([x, y], [x, y, milliseconds] or [x, y, milliseconds, pressure])</source>
@@ -1220,28 +1338,28 @@
         <translation>%1: オブジェクトではありません</translation>
     </message>
     <message>
-        <source>%1: unknown pen %2 ("body" or "left")</source>
-        <translation>%1: 不明なペン %2 ("body" または "left")</translation>
+        <source>%1: unknown pen %2 (&quot;body&quot; or &quot;left&quot;)</source>
+        <translation>%1: 不明なペン %2 (&quot;body&quot; または &quot;left&quot;)</translation>
     </message>
     <message>
         <source>(not text)</source>
         <translation>(テキストではありません)</translation>
     </message>
     <message>
-        <source>%1: no "points" list</source>
-        <translation>%1: "points" リストがありません</translation>
+        <source>%1: no &quot;points&quot; list</source>
+        <translation>%1: &quot;points&quot; リストがありません</translation>
     </message>
     <message>
         <source>%1: a stroke with no points</source>
         <translation>%1: 点のないストロークです</translation>
     </message>
     <message>
-        <source>keyframe %1: "joints" is not an object</source>
-        <translation>キーフレーム %1: "joints" がオブジェクトではありません</translation>
+        <source>keyframe %1: &quot;joints&quot; is not an object</source>
+        <translation>キーフレーム %1: &quot;joints&quot; がオブジェクトではありません</translation>
     </message>
     <message>
-        <source>keyframe %1, joints: unknown joint "%2"</source>
-        <translation>キーフレーム %1、joints: 不明な関節 "%2"</translation>
+        <source>keyframe %1, joints: unknown joint &quot;%2&quot;</source>
+        <translation>キーフレーム %1、joints: 不明な関節 &quot;%2&quot;</translation>
     </message>
     <message>
         <source>%1: not an array of 2 numbers</source>
@@ -1252,8 +1370,8 @@
         <translation>キーフレーム %1、joints: %2 がありません</translation>
     </message>
     <message>
-        <source>%1: "time" is not a number</source>
-        <translation>%1: "time" が数値ではありません</translation>
+        <source>%1: &quot;time&quot; is not a number</source>
+        <translation>%1: &quot;time&quot; が数値ではありません</translation>
     </message>
     <message>
         <source>%1: time %2 is not finite</source>
@@ -1264,12 +1382,12 @@
         <translation>%1: 時刻 %2 秒が範囲外です (最大 %3)</translation>
     </message>
     <message>
-        <source>%1: no "strokes" list</source>
-        <translation>%1: "strokes" リストがありません</translation>
+        <source>%1: no &quot;strokes&quot; list</source>
+        <translation>%1: &quot;strokes&quot; リストがありません</translation>
     </message>
     <message>
-        <source>"segments" is not a list of lists of keyframe numbers</source>
-        <translation>"segments" がキーフレーム番号のリストのリストではありません</translation>
+        <source>&quot;segments&quot; is not a list of lists of keyframe numbers</source>
+        <translation>&quot;segments&quot; がキーフレーム番号のリストのリストではありません</translation>
     </message>
     <message>
         <source>segment %1: not a list of keyframe numbers</source>
@@ -1320,8 +1438,8 @@
         <translation>スケッチファイルではありません: 最上位がオブジェクトではありません</translation>
     </message>
     <message>
-        <source>no "keyframes" list</source>
-        <translation>"keyframes" リストがありません</translation>
+        <source>no &quot;keyframes&quot; list</source>
+        <translation>&quot;keyframes&quot; リストがありません</translation>
     </message>
     <message>
         <source>%1 keyframes: a sketch holds at most %2</source>
@@ -1472,6 +1590,63 @@
     </message>
 </context>
 <context>
+    <name>ms::CompositionController</name>
+    <message>
+        <source>Makes the chosen result its segment&apos;s clip and composes the motion again (Enter or a double-click in the list)</source>
+        <translation>選んだ結果をそのセグメントのクリップにして、モーションを合成し直します (一覧で Enter またはダブルクリック)</translation>
+    </message>
+    <message>
+        <source>&amp;Use This Clip for Segment %1</source>
+        <translation>このクリップをセグメント %1 に使う(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Use This Clip for Its Segment</source>
+        <translation>このクリップをそのセグメントに使う(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Use This &amp;Clip for Segment %1</source>
+        <translation>このクリップをセグメント %1 に使う(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Generate motion</source>
+        <translation>モーションの生成</translation>
+    </message>
+    <message numerus="yes">
+        <source>Composed %1 (%n frames); Edit ▸ Undo brings back the graph before</source>
+        <translation>
+            <numerusform>%1 を合成しました (%n フレーム)。編集 ▸ 元に戻す で前のグラフに戻せます</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Segment %1 has no matching clips yet: draw its keyframes, or wait for its search</source>
+        <translation>セグメント %1 にはまだ一致するクリップがありません。キーフレームを描くか、検索が終わるのを待ってください</translation>
+    </message>
+    <message>
+        <source>Segment %1 will use %2; segment %3 has no matching clip yet, so there is no motion to compose: draw it, or wait for its search</source>
+        <translation>セグメント %1 には %2 を使います。セグメント %3 にはまだ一致するクリップがないため、合成するモーションがありません。描くか、検索が終わるのを待ってください</translation>
+    </message>
+    <message>
+        <source>Use %1 for segment %2</source>
+        <translation>セグメント %2 に %1 を使う</translation>
+    </message>
+    <message>
+        <source>Segment %1 now uses %2 (result %3) and the motion is composed again; Edit ▸ Undo brings back the graph before</source>
+        <translation>セグメント %1 は %2 (結果 %3) を使い、モーションを合成し直しました。編集 ▸ 元に戻す で前のグラフに戻せます</translation>
+    </message>
+    <message>
+        <source>Nothing to compose: open a database and draw a sketch</source>
+        <translation>合成するものがありません: データベースを開いてスケッチを描いてください</translation>
+    </message>
+    <message>
+        <source>Segment %1 has no matching clip yet: draw it, or wait for its search</source>
+        <translation>セグメント %1 にはまだ一致するクリップがありません。描くか、検索が終わるのを待ってください</translation>
+    </message>
+    <message>
+        <source>Cannot compose</source>
+        <translation>合成できません</translation>
+    </message>
+</context>
+<context>
     <name>ms::CompositionDocks</name>
     <message>
         <source>There is no composed motion to export</source>
@@ -1492,6 +1667,18 @@
     <message>
         <source>Exported %1</source>
         <translation>%1 を書き出しました</translation>
+    </message>
+    <message>
+        <source>This graph was composed for an earlier sketch: it no longer matches the storyboard. Your edits stay until you generate again.</source>
+        <translation>このグラフは前のスケッチに合わせて合成されたもので、今のストーリーボードとは一致しません。編集内容は、もう一度生成するまでそのまま残ります。</translation>
+    </message>
+    <message>
+        <source>Generate Again</source>
+        <translation>もう一度生成</translation>
+    </message>
+    <message>
+        <source>The node graph no longer matches the sketch; it stays as it is until Compose ▸ Generate Motion</source>
+        <translation>ノードグラフはスケッチと一致しなくなりました。合成 ▸ モーションを生成 を実行するまでそのまま残ります</translation>
     </message>
 </context>
 <context>
@@ -1567,14 +1754,18 @@
         <translation>スケッチと並べて表示(&amp;S)</translation>
     </message>
     <message>
-        <source>The selected keyframe's sketch beside the matched pose, seen as the sketch was read</source>
+        <source>The selected keyframe&apos;s sketch beside the matched pose, seen as the sketch was read</source>
         <translation>選んだキーフレームのスケッチを、一致したポーズと並べて、スケッチを読み取ったときの向きで表示します</translation>
+    </message>
+    <message>
+        <source>Play a matching clip of a drawn keyframe to compare the two; a clip opened or composed has no sketch</source>
+        <translation>描いたキーフレームに一致するクリップを再生すると、両者を比べられます。開いたクリップや合成したモーションにはスケッチがありません</translation>
     </message>
 </context>
 <context>
     <name>ms::KeyframeTimeline</name>
     <message>
-        <source>The keyframes on the sketch's timeline: click one to draw it, drag it sideways to change when it happens (Shift: without snapping)</source>
+        <source>The keyframes on the sketch&apos;s timeline: click one to draw it, drag it sideways to change when it happens (Shift: without snapping)</source>
         <translation>スケッチのタイムライン上のキーフレーム。クリックで描画、左右にドラッグでタイミングを変更 (Shift: スナップなし)</translation>
     </message>
     <message>
@@ -1589,7 +1780,7 @@
         <translation>MotionSketch</translation>
     </message>
     <message>
-        <source>Open a motion database (File ▸ Open Database), then draw a stick figure in the storyboard or drop a clip's pose on it</source>
+        <source>Open a motion database (File ▸ Open Database), then draw a stick figure in the storyboard or drop a clip&apos;s pose on it</source>
         <translation>モーションデータベースを開き (ファイル ▸ データベースを開く)、ストーリーボードに棒人間を描くか、クリップのポーズをドロップしてください</translation>
     </message>
     <message>
@@ -1850,15 +2041,15 @@
     </message>
     <message>
         <source>Nothing to compose: open a database and draw a sketch</source>
-        <translation>合成するものがありません: データベースを開いてスケッチを描いてください</translation>
+        <translation type="vanished">合成するものがありません: データベースを開いてスケッチを描いてください</translation>
     </message>
     <message>
         <source>Segment %1 has no matching clip yet: draw it, or wait for its search</source>
-        <translation>セグメント %1 にはまだ一致するクリップがありません。描くか、検索が終わるのを待ってください</translation>
+        <translation type="vanished">セグメント %1 にはまだ一致するクリップがありません。描くか、検索が終わるのを待ってください</translation>
     </message>
     <message>
         <source>Cannot compose</source>
-        <translation>合成できません</translation>
+        <translation type="vanished">合成できません</translation>
     </message>
     <message>
         <source>composed</source>
@@ -1870,7 +2061,7 @@
     </message>
     <message numerus="yes">
         <source>Composed %1 (%n frames); File ▸ Export Motion writes it</source>
-        <translation>
+        <translation type="vanished">
             <numerusform>%1 を合成しました (%n フレーム)。ファイル ▸ モーションの書き出し で保存できます</numerusform>
         </translation>
     </message>
@@ -1931,7 +2122,7 @@
         <translation>MotionSketch について</translation>
     </message>
     <message>
-        <source>&lt;b&gt;MotionSketch %1&lt;/b&gt;&lt;p&gt;Draw a few stick-figure keyframes, find matching motion capture, and assemble it into new motion. After Kaihara, Taki, Saito and Nakajima, &lt;i&gt;Motion Data Generation from Database Using Sketch Interface&lt;/i&gt;, and Yasuda et al.'s Motion Belts.&lt;/p&gt;&lt;p&gt;Built with Qt %2 (running on Qt %3).&lt;/p&gt;&lt;p&gt;No licence has been chosen for MotionSketch itself yet. Qt is used under the LGPL v3. Motion databases keep their own licences: the Bandai Namco Research datasets are CC BY-NC 4.0, for non-commercial use only.&lt;/p&gt;</source>
+        <source>&lt;b&gt;MotionSketch %1&lt;/b&gt;&lt;p&gt;Draw a few stick-figure keyframes, find matching motion capture, and assemble it into new motion. After Kaihara, Taki, Saito and Nakajima, &lt;i&gt;Motion Data Generation from Database Using Sketch Interface&lt;/i&gt;, and Yasuda et al.&apos;s Motion Belts.&lt;/p&gt;&lt;p&gt;Built with Qt %2 (running on Qt %3).&lt;/p&gt;&lt;p&gt;No licence has been chosen for MotionSketch itself yet. Qt is used under the LGPL v3. Motion databases keep their own licences: the Bandai Namco Research datasets are CC BY-NC 4.0, for non-commercial use only.&lt;/p&gt;</source>
         <translation>&lt;b&gt;MotionSketch %1&lt;/b&gt;&lt;p&gt;棒人間のキーフレームを何枚か描くと、一致するモーションキャプチャを見つけ、新しいモーションに組み立てます。貝原・瀧・齋藤・中嶋「スケッチインタフェースを用いたデータベースからのモーションデータ生成」(&lt;i&gt;Motion Data Generation from Database Using Sketch Interface&lt;/i&gt;) と、安田らの Motion Belts に基づいています。&lt;/p&gt;&lt;p&gt;Qt %2 でビルド (Qt %3 で実行中)。&lt;/p&gt;&lt;p&gt;MotionSketch 自体のライセンスはまだ決まっていません。Qt は LGPL v3 のもとで使用しています。モーションデータベースにはそれぞれのライセンスがあります: バンダイナムコ研究所のデータセットは CC BY-NC 4.0 で、非商用に限り使用できます。&lt;/p&gt;</translation>
     </message>
     <message>
@@ -2027,7 +2218,7 @@
         <translation>人型 (関節名から対応付け)</translation>
     </message>
     <message>
-        <source>humanoid, by the skeleton's shape</source>
+        <source>humanoid, by the skeleton&apos;s shape</source>
         <translation>人型 (骨格の形から対応付け)</translation>
     </message>
     <message>
@@ -2041,6 +2232,16 @@
     <message>
         <source>Output</source>
         <translation>出力</translation>
+    </message>
+    <message>
+        <source>Needs the OpenGL 3D view; this one is drawn without it (%1)</source>
+        <translation>OpenGL の 3D ビューが必要です。このビューは OpenGL なしで描いています (%1)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%L1 of %Ln clip(s) labelled</source>
+        <translation>
+            <numerusform>クリップ %Ln 個中 %L1 個にラベルあり</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2276,8 +2477,8 @@
         <translation>つなぎ目ごとのフレーム数 (例: 10, 12)</translation>
     </message>
     <message>
-        <source>"%1" is not a whole number</source>
-        <translation>"%1" は整数ではありません</translation>
+        <source>&quot;%1&quot; is not a whole number</source>
+        <translation>&quot;%1&quot; は整数ではありません</translation>
     </message>
     <message>
         <source>%1 node #%2</source>
@@ -2406,7 +2607,7 @@
         <translation>データベースが移動されました</translation>
     </message>
     <message>
-        <source>The project's motion database is no longer at %1. Choose the folder it is in now.</source>
+        <source>The project&apos;s motion database is no longer at %1. Choose the folder it is in now.</source>
         <translation>プロジェクトのモーションデータベースが %1 にありません。現在の場所のフォルダーを選んでください。</translation>
     </message>
     <message>
@@ -2464,6 +2665,30 @@
     <message>
         <source>Restored %1</source>
         <translation>%1 を復元しました</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent Project</source>
+        <translation>最近使ったプロジェクト(&amp;R)</translation>
+    </message>
+    <message>
+        <source>%1 (missing)</source>
+        <translation>%1 (見つかりません)</translation>
+    </message>
+    <message>
+        <source>This project file cannot be found</source>
+        <translation>このプロジェクトファイルが見つかりません</translation>
+    </message>
+    <message>
+        <source>Project missing</source>
+        <translation>プロジェクトが見つかりません</translation>
+    </message>
+    <message>
+        <source>%1 is no longer there; it is removed from the recent projects.</source>
+        <translation>%1 はもうありません。最近使ったプロジェクトから削除します。</translation>
+    </message>
+    <message>
+        <source>Remove Missing Projects</source>
+        <translation>見つからないプロジェクトを削除</translation>
     </message>
 </context>
 <context>
@@ -2535,7 +2760,7 @@ cost %4 · frames %5</source>
         <translation>設定</translation>
     </message>
     <message>
-        <source>How many matching clips each segment's search lists</source>
+        <source>How many matching clips each segment&apos;s search lists</source>
         <translation>各セグメントの検索で一覧にする一致クリップの数</translation>
     </message>
     <message>
@@ -2563,7 +2788,7 @@ cost %4 · frames %5</source>
         <translation>システム</translation>
     </message>
     <message>
-        <source>The language of the window; System follows the computer's</source>
+        <source>The language of the window; System follows the computer&apos;s</source>
         <translation>ウィンドウの言語。「システム」はコンピューターの設定に従います</translation>
     </message>
     <message>
@@ -2581,6 +2806,32 @@ cost %4 · frames %5</source>
     <message>
         <source>Language:</source>
         <translation>言語:</translation>
+    </message>
+    <message>
+        <source>e.g. ^(?&lt;label&gt;[a-z]+)_ (empty: clip.json only)</source>
+        <translation>例: ^(?&lt;label&gt;[a-z]+)_ (空欄: clip.json のみ)</translation>
+    </message>
+    <message>
+        <source>A regular expression on each file name of %1; its group &quot;label&quot; (or its first group) is the clip&apos;s label. Files it does not match take the label of a clip.json beside them.</source>
+        <translation>%1 の各ファイル名に当てる正規表現です。グループ「label」(なければ最初のグループ) がクリップのラベルになります。一致しないファイルは、隣にある clip.json のラベルを使います。</translation>
+    </message>
+    <message>
+        <source>Labels of %1:</source>
+        <translation>%1 のラベル:</translation>
+    </message>
+    <message>
+        <source>Not a valid pattern: %1</source>
+        <translation>正しいパターンではありません: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%L1 of %Ln file(s) get a label</source>
+        <translation>
+            <numerusform>ファイル %Ln 個中 %L1 個にラベルが付きます</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> (%1 → %2)</source>
+        <translation> (%1 → %2)</translation>
     </message>
 </context>
 <context>
@@ -2760,7 +3011,7 @@ cost %4 · frames %5</source>
         <translation>左手足ペン</translation>
     </message>
     <message>
-        <source>Draw the figure's left arm and leg with this pen, so that left and right are known</source>
+        <source>Draw the figure&apos;s left arm and leg with this pen, so that left and right are known</source>
         <translation>このペンで人物の左腕と左脚を描くと、左右が区別できます</translation>
     </message>
     <message>
@@ -2853,7 +3104,7 @@ cost %4 · frames %5</source>
         <translation>複製</translation>
     </message>
     <message>
-        <source>Copy this keyframe's drawing to a new keyframe</source>
+        <source>Copy this keyframe&apos;s drawing to a new keyframe</source>
         <translation>このキーフレームの絵を新しいキーフレームにコピーします</translation>
     </message>
     <message>
@@ -2876,7 +3127,7 @@ cost %4 · frames %5</source>
 <context>
     <name>ms::TimelineTrack</name>
     <message>
-        <source>Drag to change the blend's length</source>
+        <source>Drag to change the blend&apos;s length</source>
         <translation>ドラッグでブレンドの長さを変更</translation>
     </message>
     <message>

@@ -1,15 +1,22 @@
 #include "compose/MotionCut.h"
 
+#include <QCoreApplication>
+
 namespace ms {
 
 Result<Motion> cut(const Motion &motion, int first, int last)
 {
-    const QString name = motion.name().isEmpty() ? u"the motion"_qs : motion.name();
+    const QString name = motion.name().isEmpty()
+                             ? QCoreApplication::translate("MotionCut", "the motion")
+                             : motion.name();
     if (motion.frameCount() == 0)
-        return Result<Motion>::failure(u"cannot cut %1: it has no frames"_qs.arg(name));
+        return Result<Motion>::failure(
+            QCoreApplication::translate("MotionCut", "cannot cut %1: it has no frames").arg(name));
     if (first < 0 || last >= motion.frameCount() || first > last)
         return Result<Motion>::failure(
-            u"cannot cut frames %1 to %2 of %3: it has frames 0 to %4"_qs.arg(first)
+            QCoreApplication::translate("MotionCut",
+                                        "cannot cut frames %1 to %2 of %3: it has frames 0 to %4")
+                .arg(first)
                 .arg(last)
                 .arg(name)
                 .arg(motion.frameCount() - 1));

@@ -3,6 +3,8 @@
 #include "analysis/BodyFrame.h"
 #include "motion/ForwardKinematics.h"
 
+#include <QCoreApplication>
+
 namespace ms {
 
 namespace {
@@ -82,11 +84,13 @@ Eigen::Matrix3d MirrorPlane::linear() const
 Result<MirrorPlane> sagittalPlane(const Motion &motion, int frame)
 {
     if (frame < 0 || frame >= motion.frameCount())
-        return Result<MirrorPlane>::failure(u"no frame %1 to mirror about"_qs.arg(frame));
+        return Result<MirrorPlane>::failure(
+            QCoreApplication::translate("MotionMirror", "no frame %1 to mirror about").arg(frame));
     const Result<HumanoidMap> map = HumanoidMap::detect(motion);
     if (!map)
-        return Result<MirrorPlane>::failure(u"cannot find the body's left and right: "_qs +
-                                            map.error());
+        return Result<MirrorPlane>::failure(
+            QCoreApplication::translate("MotionMirror", "cannot find the body's left and right: ") +
+            map.error());
     const StickPose pose = map->stickPose(worldPositions(motion, frame));
     const Eigen::Vector3d forward = bodyForward(pose);
     MirrorPlane plane;
@@ -113,8 +117,9 @@ Result<std::vector<int>> leftRightPartners(const Skeleton &skeleton, const Human
     };
     const auto asymmetric = [&](int a, int b) {
         return R::failure(
-            u"the skeleton's sides do not match (%1 against %2): cannot mirror"_qs.arg(
-                skeleton.joint(a).name, skeleton.joint(b).name));
+            QCoreApplication::translate(
+                "MotionMirror", "the skeleton's sides do not match (%1 against %2): cannot mirror")
+                .arg(skeleton.joint(a).name, skeleton.joint(b).name));
     };
     using S = StickJoint;
     const std::pair<S, S> limbs[] = {
@@ -157,7 +162,9 @@ Result<Motion> mirrored(const Motion &motion, const MirrorPlane &plane)
 {
     const Result<HumanoidMap> map = HumanoidMap::detect(motion);
     if (!map)
-        return Result<Motion>::failure(u"cannot find the body's left and right: "_qs + map.error());
+        return Result<Motion>::failure(
+            QCoreApplication::translate("MotionMirror", "cannot find the body's left and right: ") +
+            map.error());
     const Result<std::vector<int>> partners = leftRightPartners(motion.skeleton(), *map);
     if (!partners)
         return Result<Motion>::failure(partners.error());

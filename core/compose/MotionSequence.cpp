@@ -2,6 +2,8 @@
 
 #include "compose/MotionBlend.h"
 
+#include <QCoreApplication>
+
 namespace ms {
 
 Result<ComposedMotion> concatenated(const std::vector<Motion> &clips,
@@ -9,11 +11,14 @@ Result<ComposedMotion> concatenated(const std::vector<Motion> &clips,
 {
     using R = Result<ComposedMotion>;
     if (clips.empty())
-        return R::failure(u"nothing to concatenate: no clips"_qs);
+        return R::failure(
+            QCoreApplication::translate("MotionSequence", "nothing to concatenate: no clips"));
     if (blendFrames.size() + 1 != clips.size())
-        return R::failure(u"%1 clips need %2 transitions, not %3"_qs.arg(clips.size())
-                              .arg(clips.size() - 1)
-                              .arg(blendFrames.size()));
+        return R::failure(
+            QCoreApplication::translate("MotionSequence", "%1 clips need %2 transitions, not %3")
+                .arg(clips.size())
+                .arg(clips.size() - 1)
+                .arg(blendFrames.size()));
     ComposedMotion composed;
     composed.motion = clips.front();
     composed.clipStarts.push_back(0);
@@ -23,14 +28,19 @@ Result<ComposedMotion> concatenated(const std::vector<Motion> &clips,
         const int frames = blendFrames[i - 1];
         if (frames > unblended)
             return R::failure(
-                u"the blend into clip %1 needs %2 frames but clip %3 has only %4 left after its "
-                "own blend in"_qs.arg(i + 1)
+                QCoreApplication::translate(
+                    "MotionSequence",
+                    "the blend into clip %1 needs %2 frames but clip %3 has only %4 left after its "
+                    "own blend in")
+                    .arg(i + 1)
                     .arg(frames)
                     .arg(i)
                     .arg(unblended));
         const Result<Motion> joined = blended(composed.motion, clips[i], frames);
         if (!joined)
-            return R::failure(u"clip %1: %2"_qs.arg(i + 1).arg(joined.error()));
+            return R::failure(QCoreApplication::translate("MotionSequence", "clip %1: %2")
+                                  .arg(i + 1)
+                                  .arg(joined.error()));
         const int start = composed.motion.frameCount() - frames;
         composed.transitions.push_back({start, frames});
         composed.clipStarts.push_back(start);

@@ -2,6 +2,8 @@
 
 #include "motion/Resample.h"
 
+#include <QCoreApplication>
+
 #include <cmath>
 
 namespace ms {
@@ -13,11 +15,16 @@ Result<Motion> speedChanged(const Motion &motion, double factor)
     constexpr double kFastest = 64;
     if (!std::isfinite(factor) || factor < kSlowest || factor > kFastest)
         return Result<Motion>::failure(
-            u"a speed of %1x is outside %2x to %3x"_qs.arg(factor).arg(kSlowest).arg(kFastest));
+            QCoreApplication::translate("MotionSpeed", "a speed of %1x is outside %2x to %3x")
+                .arg(factor)
+                .arg(kSlowest)
+                .arg(kFastest));
     const double frames = motion.duration() / factor * motion.fps() * motion.jointCount();
     if (frames > double(Motion::kMaxSamples))
         return Result<Motion>::failure(
-            u"slowing \"%1\" down %2 times makes it too long"_qs.arg(motion.name())
+            QCoreApplication::translate("MotionSpeed",
+                                        "slowing \"%1\" down %2 times makes it too long")
+                .arg(motion.name())
                 .arg(1 / factor));
     Motion fast = motion;
     fast.setFps(motion.fps() * factor);

@@ -3,6 +3,8 @@
 #include "humanoid/HumanoidMap.h"
 #include "motion/ForwardKinematics.h"
 
+#include <QCoreApplication>
+
 #include <algorithm>
 #include <array>
 
@@ -94,15 +96,18 @@ Result<Motion> retargeted(const Motion &source, const Motion &target)
 {
     using R = Result<Motion>;
     if (source.frameCount() == 0 || target.frameCount() == 0)
-        return R::failure(u"cannot retarget: a clip has no frames"_qs);
+        return R::failure(
+            QCoreApplication::translate("Retarget", "cannot retarget: a clip has no frames"));
     const Result<HumanoidMap> sourceMap = HumanoidMap::detect(source);
     if (!sourceMap)
         return R::failure(
-            u"cannot retarget \"%1\": it is %2"_qs.arg(source.name(), sourceMap.error()));
+            QCoreApplication::translate("Retarget", "cannot retarget \"%1\": it is %2")
+                .arg(source.name(), sourceMap.error()));
     const Result<HumanoidMap> targetMap = HumanoidMap::detect(target);
     if (!targetMap)
-        return R::failure(u"cannot retarget onto the rig of \"%1\": it is %2"_qs.arg(
-            target.name(), targetMap.error()));
+        return R::failure(QCoreApplication::translate(
+                              "Retarget", "cannot retarget onto the rig of \"%1\": it is %2")
+                              .arg(target.name(), targetMap.error()));
     const Skeleton &rig = target.skeleton();
     const int n = rig.jointCount();
 
@@ -112,7 +117,9 @@ Result<Motion> retargeted(const Motion &source, const Motion &target)
     computeWorldPose(source, 0, sourceStart);
     const double sourceLegs = legLength(sourceStart.positions, *sourceMap);
     if (sourceLegs <= 0)
-        return R::failure(u"cannot retarget \"%1\": its legs have no length"_qs.arg(source.name()));
+        return R::failure(QCoreApplication::translate(
+                              "Retarget", "cannot retarget \"%1\": its legs have no length")
+                              .arg(source.name()));
     const double scale = legLength(reference.positions, *targetMap) / sourceLegs;
     // Ankles sit at different heights above the sole on different rigs (and capture setups put
     // the floor in different places): the first frames' standing feet say where each floor is.

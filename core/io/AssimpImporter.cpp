@@ -1,5 +1,7 @@
 #include "io/AssimpImporter.h"
 
+#include "io/GlbContainer.h"
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
@@ -310,6 +312,8 @@ Result<std::vector<Motion>> AssimpImporter::readFile(const QString &path)
     const QString name = QFileInfo(path).fileName();
     if (!QFileInfo(path).isFile())
         return R::failure(Tr::tr("%1: no such file").arg(path));
+    if (Status container = checkGlbContainer(path); !container)
+        return R::failure(container.error());
     Assimp::Importer importer;
     // Pivot helper nodes ("Hips_$AssimpFbx$_Rotation") would become joints; fold them.
     importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
