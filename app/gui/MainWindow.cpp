@@ -670,7 +670,7 @@ void MainWindow::showAbout()
            "capture, and assemble it into new motion. After Kaihara, Taki, Saito and "
            "Nakajima, <i>Motion Data Generation from Database Using Sketch Interface</i>, and "
            "Yasuda et al.'s Motion Belts.</p><p>Built with Qt %2 (running on Qt %3).</p>"
-           "<p>No licence has been chosen for MotionSketch itself yet. Qt is used under the "
+           "<p>MotionSketch is free software under the MIT licence. Qt is used under the "
            "LGPL v3. Motion databases keep their own licences: the Bandai Namco Research "
            "datasets are CC BY-NC 4.0, for non-commercial use only.</p>")
             .arg(QCoreApplication::applicationVersion(), QStringLiteral(QT_VERSION_STR),
