@@ -5,9 +5,9 @@
     <name>ms::CompositionController</name>
     <message numerus="yes">
         <source>Composed %1 (%n frames); Edit ▸ Undo brings back the graph before</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Composed %1 (%n frame); Edit ▸ Undo brings back the graph before</numerusform>
+            <numerusform>Composed %1 (%n frames); Edit ▸ Undo brings back the graph before</numerusform>
         </translation>
     </message>
 </context>
@@ -39,9 +39,9 @@
     </message>
     <message numerus="yes">
         <source>%L1 of %Ln clip(s) labelled</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%L1 of %Ln clip labelled</numerusform>
+            <numerusform>%L1 of %Ln clips labelled</numerusform>
         </translation>
     </message>
 </context>
@@ -59,9 +59,9 @@
     <name>ms::SettingsDialog</name>
     <message numerus="yes">
         <source>%L1 of %Ln file(s) get a label</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%L1 of %Ln file gets a label</numerusform>
+            <numerusform>%L1 of %Ln files get a label</numerusform>
         </translation>
     </message>
 </context>
