@@ -51,6 +51,7 @@ add_library(motionsketch_core STATIC
     compose/Retarget.h compose/Retarget.cpp
     compose/TransitionQuality.h compose/TransitionQuality.cpp
     compose/FootContact.h compose/FootContact.cpp
+    compose/LegIk.h compose/LegIk.cpp
     models/ModelRoles.h
     models/FrameNumbering.h models/FrameNumbering.cpp
     models/FrameReference.h models/FrameReference.cpp

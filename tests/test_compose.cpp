@@ -2,6 +2,7 @@
 // the transition measures, on the Bandai Namco and CMU data.
 
 #include "TestData.h"
+#include "compose/LegIk.h"
 #include "compose/MotionAlign.h"
 #include "compose/MotionBlend.h"
 #include "compose/MotionCut.h"
@@ -30,6 +31,10 @@ const QString kWalk =
 const QString kPunch =
     u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_punch_normal_001.bvh"_qs;
 const QString kCmuWalk = u"cmu-asfamc/subjects/02/02_01.amc"_qs;
+const QString kRun =
+    u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_run_childish_001.bvh"_qs;
+const QString kCall =
+    u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_call_normal_002.bvh"_qs;
 
 #define LOAD(var, source)                                                                          \
     bool var##Missing = false;                                                                     \
@@ -91,6 +96,9 @@ private slots:
     void blendWeightIsSmooth();
     void walkThenPunchIsContinuous();
     void blendKeepsPlantedFeetStill();
+    void twoBoneIkReachesKeepsLengthsAndClamps();
+    void legIkBendsARealLeg();
+    void blendLocksFeetInOtherStances();
     void hardCutIsAlignedButJumps();
     void concatenateRefusesOtherSkeletonsAndLongBlends();
     void mirrorTwiceIsIdentity_data();
@@ -206,14 +214,23 @@ void TestCompose::walkThenPunchIsContinuous()
     const double whole = measureTransition(m, 0, m.frameCount() - 1).largestJump;
     QVERIFY2(whole <= ownStep, qPrintable(u"jump %1 > %2"_qs.arg(whole).arg(ownStep)));
 
-    // The walk plays untouched up to the blend; after it the punch plays as itself, moved.
+    // The walk plays untouched up to the blend; after it the punch plays as itself, moved, but
+    // for the legs of feet the blend locked, held where they stood while the punch keeps them
+    // planted.
     for (int f = 0; f < t.start; ++f)
         for (int j = 0; j < m.jointCount(); ++j)
             QCOMPARE(m.rotation(f, j).coeffs(), walk.rotation(f, j).coeffs());
     const int pelvis = HumanoidMap::detect(m)->joint(S::Pelvis);
     const Motion after = *cut(m, t.start + t.length, m.frameCount() - 1);
     const Motion punchAfter = *cut(punch, t.length, punch.frameCount() - 1);
-    QVERIFY(shapeGap(punchAfter, after) < 1e-6);
+    const HumanoidMap map = *HumanoidMap::detect(m);
+    for (int f = 0; f < after.frameCount(); ++f) {
+        const auto p = worldPositions(after, f);
+        const auto q = worldPositions(punchAfter, f);
+        for (const S j : {S::Head, S::LeftWrist, S::RightWrist, S::LeftHip, S::RightHip})
+            QVERIFY(std::abs((p[map.joint(j)] - p[pelvis]).norm() -
+                             (q[map.joint(j)] - q[pelvis]).norm()) < 1e-6);
+    }
     for (int f = 0; f < after.frameCount(); f += 5)
         QVERIFY(std::abs(worldPositions(after, f)[pelvis].y() -
                          worldPositions(punchAfter, f)[pelvis].y()) < 1e-6);
@@ -292,6 +309,125 @@ void TestCompose::blendKeepsPlantedFeetStill()
         if (frames >= 15)
             QVERIFY(blend.largestJump <= ownStep);
     }
+}
+
+void TestCompose::twoBoneIkReachesKeepsLengthsAndClamps()
+{
+    const Eigen::Vector3d hip(0, 90, 0), knee(2, 48, 4), ankle(0, 8, 0);
+    const double upper = (knee - hip).norm(), lower = (ankle - knee).norm();
+    auto place = [&](const TwoBoneIk &ik) {
+        const Eigen::Vector3d k = hip + ik.hip * (knee - hip);
+        const Eigen::Vector3d a = k + ik.knee * ik.hip * (ankle - knee);
+        return std::pair<Eigen::Vector3d, Eigen::Vector3d>{k, a};
+    };
+    for (const Eigen::Vector3d &target :
+         {Eigen::Vector3d(0, 8, 0), Eigen::Vector3d(6, 12, -3), Eigen::Vector3d(-10, 20, 15),
+          Eigen::Vector3d(3, 60, 1)}) {
+        const TwoBoneIk ik = solveTwoBone(hip, knee, ankle, target, knee);
+        const auto [k, a] = place(ik);
+        QVERIFY2((a - target).norm() < 1e-9,
+                 qPrintable(u"missed by %1"_qs.arg((a - target).norm())));
+        QVERIFY((ik.anklePosition - a).norm() < 1e-9 && (ik.kneePosition - k).norm() < 1e-9);
+        QVERIFY(std::abs((k - hip).norm() - upper) < 1e-9);
+        QVERIFY(std::abs((a - k).norm() - lower) < 1e-9);
+        // The knee stays in the plane of the target and the knee it had, on the same side of the
+        // hip-target line.
+        const Eigen::Vector3d u = (target - hip).normalized();
+        auto offLine = [&](const Eigen::Vector3d &p) {
+            return Eigen::Vector3d((p - hip) - (p - hip).dot(u) * u);
+        };
+        QVERIFY(std::abs((k - hip).dot(u.cross(knee - hip).normalized())) < 1e-9);
+        QVERIFY(offLine(k).dot(offLine(knee)) > 0);
+    }
+    // Out of reach: the leg straightens towards the target; too close: it folds.
+    const Eigen::Vector3d far(30, -40, 10);
+    const auto [k, a] = place(solveTwoBone(hip, knee, ankle, far, knee));
+    QVERIFY(std::abs((a - hip).norm() - (upper + lower)) < 1e-4);
+    QVERIFY((a - hip).normalized().dot((far - hip).normalized()) > 1 - 1e-9);
+    QVERIFY(std::abs((k - hip).norm() - upper) < 1e-9 && std::abs((a - k).norm() - lower) < 1e-9);
+    const auto [k2, a2] =
+        place(solveTwoBone(hip, knee, ankle, hip + Eigen::Vector3d(0, -1, 0), knee));
+    QVERIFY(std::abs((a2 - hip).norm() - std::abs(upper - lower)) < 1e-3);
+}
+
+void TestCompose::legIkBendsARealLeg()
+{
+    LOAD(walk, kWalk);
+    const HumanoidMap map = *HumanoidMap::detect(walk);
+    const LegJoints leg{map.joint(S::LeftHip), map.joint(S::LeftKnee), map.joint(S::LeftAnkle)};
+    Motion frame(walk.skeleton(), walk.fps(), 0);
+    frame.appendFrame(walk, 40);
+    WorldPose before, after;
+    computeWorldPose(frame, 0, before);
+    const Eigen::Vector3d target = before.positions[leg.ankle] + Eigen::Vector3d(4, 2, -3);
+    const Eigen::Vector3d reached = reachWithLeg(frame, 0, leg, target);
+    computeWorldPose(frame, 0, after);
+    QVERIFY((reached - target).norm() < 1e-6);
+    QVERIFY((after.positions[leg.ankle] - target).norm() < 1e-6);
+    auto length = [](const WorldPose &p, int from, int to) {
+        return (p.positions[to] - p.positions[from]).norm();
+    };
+    QVERIFY(std::abs(length(after, leg.hip, leg.knee) - length(before, leg.hip, leg.knee)) < 1e-6);
+    QVERIFY(std::abs(length(after, leg.knee, leg.ankle) - length(before, leg.knee, leg.ankle)) <
+            1e-6);
+    // The foot keeps its orientation, the rest of the body does not move.
+    QVERIFY(after.rotations[leg.ankle].angularDistance(before.rotations[leg.ankle]) < 1e-9);
+    QCOMPARE(after.positions[map.joint(S::RightAnkle)], before.positions[map.joint(S::RightAnkle)]);
+    QCOMPARE(after.positions[map.joint(S::Head)], before.positions[map.joint(S::Head)]);
+}
+
+void TestCompose::blendLocksFeetInOtherStances()
+{
+    // Run into a standing call and walk into a punch: feet planted in different stances, or by
+    // one clip only, which moving the body alone left sliding at two to eight times the clips'.
+    LOAD(run, kRun);
+    LOAD(call, kCall);
+    LOAD(walk, kWalk);
+    LOAD(punch, kPunch);
+    // Locked feet stay locked after the blend while b keeps them planted, not let go to slide.
+    double blendSliding = 0, ownSliding = 0, afterSliding = 0, afterOwn = 0;
+    int blendSteps = 0, ownSteps = 0;
+    for (const auto &[from, into] : {std::pair{&run, &call}, {&walk, &punch}}) {
+        const double ownStep = std::max(largestStep(*from), largestStep(*into));
+        for (const int frames : {6, 10, 17}) {
+            const Result<ComposedMotion> c = concatenated({*from, *into}, {frames});
+            QVERIFY2(c.ok(), qPrintable(c.error()));
+            const TransitionQuality blend = transitionQuality(*c)[0];
+            const int last = from->frameCount() - 1;
+            const TransitionQuality a = measureTransition(*from, last - frames, last);
+            const TransitionQuality b = measureTransition(*into, 0, frames);
+            qInfo(
+                "%s, %d frames: sliding %.3f cm (%d steps), clips %.3f (%d); jump %.2f (own %.2f)",
+                qPrintable(from->name()), frames, blend.footSliding, blend.contactSteps,
+                a.footSliding + b.footSliding, a.contactSteps + b.contactSteps, blend.largestJump,
+                ownStep);
+            const int release = int(std::lround(0.5 * from->fps())) + 1;
+            const TransitionQuality let =
+                measureTransition(c->motion, c->transitions[0].start + frames - 1,
+                                  c->transitions[0].start + frames + release);
+            const TransitionQuality intoLet =
+                measureTransition(*into, frames - 1, frames + release);
+            qInfo("  half a second after: %.3f cm (%d steps), the clip %.3f (%d)", let.footSliding,
+                  let.contactSteps, intoLet.footSliding, intoLet.contactSteps);
+            afterSliding += let.footSliding;
+            afterOwn += intoLet.footSliding;
+            blendSliding += blend.footSliding;
+            blendSteps += blend.contactSteps;
+            ownSliding += a.footSliding + b.footSliding;
+            ownSteps += a.contactSteps + b.contactSteps;
+            if (frames >= 15)
+                QVERIFY(blend.largestJump <= ownStep);
+        }
+    }
+    const double perBlendStep = blendSliding / std::max(1, blendSteps);
+    const double perOwnStep = ownSliding / std::max(1, ownSteps);
+    qInfo("planted feet slide %.3f cm a frame in the blends, %.3f in the clips", perBlendStep,
+          perOwnStep);
+    QVERIFY(blendSteps > 0);
+    QVERIFY2(
+        perBlendStep <= perOwnStep,
+        qPrintable(u"planted feet slide %1 cm a frame in blends, the clips %2"_qs.arg(perBlendStep)
+                       .arg(perOwnStep)));
 }
 
 void TestCompose::hardCutIsAlignedButJumps()

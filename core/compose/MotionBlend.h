@@ -18,9 +18,11 @@ QString skeletonMismatch(const Motion &a, const Motion &b);
 // and forth between two paths) but as frame-to-frame steps on the ground, so the body keeps
 // going at a speed between the two clips' and b's remaining frames carry on from where the fade
 // left it. A foot that both clips have planted (else one the clip weighing more has planted) is
-// held where it stands through the fade (the body moves back by its drift), so blends do not slide
-// the feet. With frames == 0 it is a hard cut: b starts one step of a's last pace after a ends. b
-// is resampled to a's frame rate when the two differ.
+// held where it stands through the fade (the body moves back by its drift), and each foot planted
+// over a run of frames is locked where the run began by bending its leg (two-bone IK, LegIk.h),
+// until the contact ends, past the blend too while b keeps it planted, and then let go over a few
+// frames: blends neither slide the feet nor jump. With frames == 0 it is a hard cut: b starts one
+// step of a's last pace after a ends. b is resampled to a's frame rate when the two differ.
 Result<Motion> blended(const Motion &a, const Motion &b, int frames);
 
 // The weight of b at the i-th of `frames` blended frames: never 0 or 1 inside the fade, so no

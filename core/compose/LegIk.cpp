@@ -1,0 +1,71 @@
+#include "compose/LegIk.h"
+
+#include "motion/ForwardKinematics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ms {
+
+TwoBoneIk solveTwoBone(const Eigen::Vector3d &hip, const Eigen::Vector3d &knee,
+                       const Eigen::Vector3d &ankle, const Eigen::Vector3d &target,
+                       const Eigen::Vector3d &pole)
+{
+    TwoBoneIk ik;
+    ik.kneePosition = knee;
+    ik.anklePosition = ankle;
+    const double upper = (knee - hip).norm();
+    const double lower = (ankle - knee).norm();
+    const Eigen::Vector3d toTarget = target - hip;
+    if (upper < 1e-9 || lower < 1e-9 || toTarget.norm() < 1e-9)
+        return ik;
+    const Eigen::Vector3d along = toTarget.normalized();
+    // Never quite straight nor quite folded, so the bend plane stays defined.
+    const double reach = std::clamp(toTarget.norm(), std::abs(upper - lower) + 1e-6 * upper,
+                                    (upper + lower) * (1 - 1e-9));
+    // The knee's side: the pole's offset from the hip-target line, else the bend plane's.
+    Eigen::Vector3d side = (pole - hip) - (pole - hip).dot(along) * along;
+    if (side.norm() < 1e-9 * upper) {
+        const Eigen::Vector3d normal = (knee - hip).cross(ankle - hip);
+        side = normal.norm() > 1e-12 ? normal.cross(along) : along.unitOrthogonal();
+    }
+    side.normalize();
+    // Law of cosines: the angle at the hip between the thigh and the hip-target line.
+    const double cosHip = std::clamp(
+        (upper * upper + reach * reach - lower * lower) / (2 * upper * reach), -1.0, 1.0);
+    const double sinHip = std::sqrt(1 - cosHip * cosHip);
+    ik.kneePosition = hip + upper * (cosHip * along + sinHip * side);
+    ik.anklePosition = hip + reach * along;
+    ik.hip = Eigen::Quaterniond::FromTwoVectors(knee - hip, ik.kneePosition - hip);
+    ik.knee = Eigen::Quaterniond::FromTwoVectors(ik.hip * (ankle - knee),
+                                                 ik.anklePosition - ik.kneePosition);
+    return ik;
+}
+
+Eigen::Vector3d reachWithLeg(Motion &motion, int frame, const LegJoints &leg,
+                             const Eigen::Vector3d &target)
+{
+    const Skeleton &skeleton = motion.skeleton();
+    WorldPose pose;
+    computeWorldPose(motion, frame, pose);
+    const Eigen::Quaterniond ankleWorld = pose.rotations[size_t(leg.ankle)];
+    const Eigen::Vector3d kneeNow = pose.positions[size_t(leg.knee)];
+    const TwoBoneIk ik = solveTwoBone(pose.positions[size_t(leg.hip)], kneeNow,
+                                      pose.positions[size_t(leg.ankle)], target, kneeNow);
+    auto parentRotation = [&](int joint) {
+        const int parent = skeleton.joint(joint).parent;
+        return parent < 0 ? Eigen::Quaterniond::Identity() : pose.rotations[size_t(parent)];
+    };
+    const Eigen::Quaterniond hipWorld = ik.hip * pose.rotations[size_t(leg.hip)];
+    motion.rotation(frame, leg.hip) = (parentRotation(leg.hip).conjugate() * hipWorld).normalized();
+    computeWorldPose(motion, frame, pose);
+    const Eigen::Quaterniond kneeWorld = ik.knee * pose.rotations[size_t(leg.knee)];
+    motion.rotation(frame, leg.knee) =
+        (parentRotation(leg.knee).conjugate() * kneeWorld).normalized();
+    computeWorldPose(motion, frame, pose);
+    motion.rotation(frame, leg.ankle) =
+        (parentRotation(leg.ankle).conjugate() * ankleWorld).normalized();
+    return pose.positions[size_t(leg.ankle)];
+}
+
+} // namespace ms

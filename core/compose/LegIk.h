@@ -1,0 +1,42 @@
+#pragma once
+
+#include "motion/Motion.h"
+
+#include <Eigen/Geometry>
+
+namespace ms {
+
+// The world rotations that bend a two-bone limb (hip, knee, ankle positions) so that its end
+// reaches `target`: `hip` turns the thigh about the hip, then `knee` turns the shin about the
+// bent knee (apply it after `hip`: the shin's world rotation becomes knee * hip * old). The knee
+// stays in the plane of the limb's current bend, on the side of `pole` (the knee itself unless
+// the leg is straight). Bone lengths are kept; a target out of reach is clamped to the nearest
+// reachable point on the line from the hip, so the leg straightens (or folds) towards it.
+struct TwoBoneIk
+{
+    Eigen::Quaterniond hip = Eigen::Quaterniond::Identity();
+    Eigen::Quaterniond knee = Eigen::Quaterniond::Identity();
+    Eigen::Vector3d kneePosition = Eigen::Vector3d::Zero();
+    Eigen::Vector3d anklePosition = Eigen::Vector3d::Zero();
+};
+
+TwoBoneIk solveTwoBone(const Eigen::Vector3d &hip, const Eigen::Vector3d &knee,
+                       const Eigen::Vector3d &ankle, const Eigen::Vector3d &target,
+                       const Eigen::Vector3d &pole);
+
+// The joints of one leg: the knee below the hip, the ankle below the knee (joints between them,
+// such as twist bones, are carried along).
+struct LegJoints
+{
+    int hip = -1;
+    int knee = -1;
+    int ankle = -1;
+};
+
+// Bends one leg of `frame` of `motion` so that its ankle reaches `target` (world space), writing
+// the hip's and knee's local rotations; the ankle's local rotation is changed so the foot keeps
+// its world orientation. Returns where the ankle ends up (the target when it is in reach).
+Eigen::Vector3d reachWithLeg(Motion &motion, int frame, const LegJoints &leg,
+                             const Eigen::Vector3d &target);
+
+} // namespace ms
