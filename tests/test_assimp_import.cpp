@@ -25,6 +25,7 @@ private slots:
     void colladaMatchesItsSource();
     void absurdDurationIsRefused();
     void hugeChunkIsRefusedBeforeAssimp();
+    void skinWithoutBindMatricesIsRefused();
     void badFilesGiveClearErrors_data();
     void badFilesGiveClearErrors();
 };
@@ -187,6 +188,9 @@ void TestAssimpImport::badFilesGiveClearErrors_data()
     QTest::newRow("glb version 7")
         << u"version.glb"_qs
         << QByteArray("glTF") + le32(7) + le32(28) + le32(8) + "JSON" + "{}      ";
+    QTest::newRow("glb bad json") << u"json.glb"_qs
+                                  << QByteArray("glTF") + le32(2) + le32(28) + le32(8) + "JSON" +
+                                         "{\"a\":   ";
     QTest::newRow("gltf bad json")
         << u"bad.gltf"_qs << QByteArray("{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [");
     QTest::newRow("wrong extension") << u"text.dae"_qs << QByteArray("this is not collada");
@@ -214,6 +218,17 @@ void TestAssimpImport::hugeChunkIsRefusedBeforeAssimp()
     QVERIFY(!motions.ok());
     QVERIFY2(motions.error().contains(u"claims"_qs), qPrintable(motions.error()));
     qInfo("%s (%lld ms)", qPrintable(motions.error()), timer.elapsed());
+}
+
+// Found by fuzz_assimp: a skin without inverseBindMatrices (optional in glTF 2.0) made assimp
+// 5.2.5 dereference a null accessor and kill the process. Refused with the reason instead.
+void TestAssimpImport::skinWithoutBindMatricesIsRefused()
+{
+    const QString path = QStringLiteral(MOTIONSKETCH_SOURCE_DIR
+                                        "/tests/data/hostile/skin-without-bind-matrices.glb");
+    const Result<std::vector<Motion>> motions = MotionFile::load(path);
+    QVERIFY(!motions.ok());
+    QVERIFY2(motions.error().contains(u"inverse bind matrices"_qs), qPrintable(motions.error()));
 }
 
 void TestAssimpImport::badFilesGiveClearErrors()

@@ -555,6 +555,36 @@
     <name>GlbContainer</name>
     <message>
         <source>%1: the glTF binary header is cut short</source>
+        <translation type="vanished">%1: glTF バイナリのヘッダーが途中で切れています</translation>
+    </message>
+    <message>
+        <source>%1: glTF binary version %2 is not one of 1 and 2</source>
+        <translation type="vanished">%1: glTF バイナリのバージョン %2 は 1 でも 2 でもありません</translation>
+    </message>
+    <message>
+        <source>%1: the glTF binary claims %L2 bytes but the file has %L3</source>
+        <translation type="vanished">%1: glTF バイナリは %L2 バイトあるとしていますが、ファイルは %L3 バイトです</translation>
+    </message>
+    <message>
+        <source>%1: a glTF binary chunk header is cut short</source>
+        <translation type="vanished">%1: glTF バイナリのチャンクヘッダーが途中で切れています</translation>
+    </message>
+    <message>
+        <source>%1: a glTF binary chunk claims %L2 bytes but only %L3 follow it</source>
+        <translation type="vanished">%1: glTF バイナリのチャンクは %L2 バイトあるとしていますが、後には %L3 バイトしかありません</translation>
+    </message>
+</context>
+<context>
+    <name>GltfExporter</name>
+    <message>
+        <source>nothing to write: the motion is empty</source>
+        <translation>書き出すものがありません: モーションが空です</translation>
+    </message>
+</context>
+<context>
+    <name>GltfPrecheck</name>
+    <message>
+        <source>%1: the glTF binary header is cut short</source>
         <translation>%1: glTF バイナリのヘッダーが途中で切れています</translation>
     </message>
     <message>
@@ -573,12 +603,13 @@
         <source>%1: a glTF binary chunk claims %L2 bytes but only %L3 follow it</source>
         <translation>%1: glTF バイナリのチャンクは %L2 バイトあるとしていますが、後には %L3 バイトしかありません</translation>
     </message>
-</context>
-<context>
-    <name>GltfExporter</name>
     <message>
-        <source>nothing to write: the motion is empty</source>
-        <translation>書き出すものがありません: モーションが空です</translation>
+        <source>%1: the glTF JSON is not valid at byte %L2: %3</source>
+        <translation>%1: glTF の JSON が %L2 バイト目で正しくありません: %3</translation>
+    </message>
+    <message>
+        <source>%1: skin %2 has no inverse bind matrices, which assimp 5.2.5 cannot read; export the file with them (Blender: glTF 2.0 export does)</source>
+        <translation>%1: スキン %2 に逆バインド行列がありません。assimp 5.2.5 はこれを読めません。逆バインド行列付きで書き出してください (Blender の glTF 2.0 書き出しは付けます)</translation>
     </message>
 </context>
 <context>

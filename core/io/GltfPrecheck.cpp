@@ -1,0 +1,107 @@
+#include "io/GltfPrecheck.h"
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QtEndian>
+
+namespace ms {
+
+namespace {
+
+struct Tr
+{
+    Q_DECLARE_TR_FUNCTIONS(GltfPrecheck)
+};
+
+quint32 word(const QByteArray &bytes, qsizetype at)
+{
+    return qFromLittleEndian<quint32>(bytes.constData() + at);
+}
+
+// The GLB's JSON chunk (version 2: the first chunk, type "JSON"), or a message.
+Result<QByteArray> glbJson(QFile &file, const QString &name)
+{
+    using R = Result<QByteArray>;
+    const qint64 size = file.size();
+    const QByteArray header = file.read(12);
+    if (header.size() < 12)
+        return R::failure(Tr::tr("%1: the glTF binary header is cut short").arg(name));
+    const quint32 version = word(header, 4), length = word(header, 8);
+    if (version != 1 && version != 2)
+        return R::failure(
+            Tr::tr("%1: glTF binary version %2 is not one of 1 and 2").arg(name).arg(version));
+    if (length < 12 || length > size)
+        return R::failure(Tr::tr("%1: the glTF binary claims %L2 bytes but the file has %L3")
+                              .arg(name)
+                              .arg(length)
+                              .arg(size));
+    // Version 1: one content block (its length, then its format); version 2: chunks, each a
+    // length and a type before its data.
+    QByteArray json;
+    qint64 at = 12;
+    do {
+        file.seek(at);
+        const QByteArray chunk = file.read(8);
+        if (chunk.size() < 8 || at + 8 > length)
+            return R::failure(Tr::tr("%1: a glTF binary chunk header is cut short").arg(name));
+        const qint64 chunkLength = word(chunk, 0);
+        if (chunkLength > length - at - 8)
+            return R::failure(
+                Tr::tr("%1: a glTF binary chunk claims %L2 bytes but only %L3 follow it")
+                    .arg(name)
+                    .arg(chunkLength)
+                    .arg(length - at - 8));
+        if (version == 2 && at == 12 && chunk.mid(4, 4) == "JSON")
+            json = file.read(chunkLength);
+        at += 8 + chunkLength;
+    } while (version == 2 && at < length);
+    return json;
+}
+
+Status checkJson(const QByteArray &json, const QString &name)
+{
+    QJsonParseError error;
+    const QJsonDocument document = QJsonDocument::fromJson(json, &error);
+    if (error.error != QJsonParseError::NoError)
+        return Status::failure(Tr::tr("%1: the glTF JSON is not valid at byte %L2: %3")
+                                   .arg(name)
+                                   .arg(error.offset)
+                                   .arg(error.errorString()));
+    const QJsonArray skins = document.object().value(u"skins").toArray();
+    for (qsizetype s = 0; s < skins.size(); ++s)
+        if (!skins[s].toObject().contains(u"inverseBindMatrices"))
+            return Status::failure(
+                Tr::tr("%1: skin %2 has no inverse bind matrices, which assimp 5.2.5 cannot "
+                       "read; export the file with them (Blender: glTF 2.0 export does)")
+                    .arg(name)
+                    .arg(s));
+    return {};
+}
+
+} // namespace
+
+Status precheckGltf(const QString &path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return {}; // the importer says why it cannot be read
+    const QString name = QFileInfo(path).fileName();
+    const QByteArray magic = file.peek(4);
+    if (magic == "glTF") {
+        Result<QByteArray> json = glbJson(file, name);
+        if (!json)
+            return Status::failure(json.error());
+        return json->isEmpty() ? Status() : checkJson(*json, name);
+    }
+    // A .gltf is JSON text; 64 MB is far beyond any real one (the data lives in buffers).
+    if (QFileInfo(path).suffix().compare(u"gltf", Qt::CaseInsensitive) == 0 &&
+        file.size() < (qint64(64) << 20))
+        return checkJson(file.readAll(), name);
+    return {};
+}
+
+} // namespace ms

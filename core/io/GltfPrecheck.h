@@ -1,0 +1,19 @@
+#pragma once
+
+#include "Result.h"
+
+#include <QString>
+
+namespace ms {
+
+// What a glTF file must pass before assimp 5.2.5 reads it, for the failures of that version
+// that cost far more than a message (found by fuzz_assimp):
+//  - a binary glTF (GLB) whose chunk claims more bytes than the file has: assimp allocates and
+//    clears the claimed length (a 10 KB file claiming 2 GB took a minute and gigabytes);
+//  - a skin without inverseBindMatrices (optional in glTF 2.0, identity then): assimp
+//    dereferences the missing accessor and the process dies.
+// The GLB header, total length and every chunk must fit in the file; the JSON (a .gltf file
+// or a GLB's JSON chunk) must parse and have no such skin. Other files pass: not ours to judge.
+Status precheckGltf(const QString &path);
+
+} // namespace ms
