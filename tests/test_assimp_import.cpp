@@ -26,6 +26,7 @@ private slots:
     void absurdDurationIsRefused();
     void hugeChunkIsRefusedBeforeAssimp();
     void skinWithoutBindMatricesIsRefused();
+    void notANumberIsRefused();
     void badFilesGiveClearErrors_data();
     void badFilesGiveClearErrors();
 };
@@ -229,6 +230,23 @@ void TestAssimpImport::skinWithoutBindMatricesIsRefused()
     const Result<std::vector<Motion>> motions = MotionFile::load(path);
     QVERIFY(!motions.ok());
     QVERIFY2(motions.error().contains(u"inverse bind matrices"_qs), qPrintable(motions.error()));
+}
+
+// Found by fuzz_assimp: an accessor whose componentType key is garbled makes assimp read its
+// bytes as floats, and NaN reached the motion. Refused instead of passed on.
+void TestAssimpImport::notANumberIsRefused()
+{
+    const QString path =
+        QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/hostile/garbled-accessor-type.glb");
+    const Result<std::vector<Motion>> motions = MotionFile::load(path);
+    if (motions.ok())
+        for (const Motion &m : *motions)
+            for (int f = 0; f < m.frameCount(); ++f)
+                for (int j = 0; j < m.jointCount(); ++j)
+                    QVERIFY(m.translation(f, j).allFinite() &&
+                            m.rotation(f, j).coeffs().allFinite());
+    else
+        QVERIFY2(motions.error().contains(u"not numbers"_qs), qPrintable(motions.error()));
 }
 
 void TestAssimpImport::badFilesGiveClearErrors()

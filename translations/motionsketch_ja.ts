@@ -174,6 +174,10 @@
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
+    <message>
+        <source>%1: joint &quot;%2&quot; has values that are not numbers at frame %3</source>
+        <translation>%1: 関節「%2」のフレーム %3 に数値でない値があります</translation>
+    </message>
 </context>
 <context>
     <name>AutoComposer</name>

@@ -304,6 +304,21 @@ Result<Motion> restPoseOf(const aiScene *scene, const QString &name)
     return motion;
 }
 
+// Accessors whose type a file garbles make assimp read bytes as floats: NaN and infinity can
+// reach the channels (found by fuzz_assimp). A motion with them is refused, not repaired.
+Status checkFinite(const Motion &motion, const QString &name)
+{
+    for (int f = 0; f < motion.frameCount(); ++f)
+        for (int j = 0; j < motion.jointCount(); ++j)
+            if (!motion.translation(f, j).allFinite() ||
+                !motion.rotation(f, j).coeffs().allFinite())
+                return Status::failure(
+                    Tr::tr("%1: joint \"%2\" has values that are not numbers at frame %3")
+                        .arg(name, motion.skeleton().joint(j).name)
+                        .arg(f));
+    return {};
+}
+
 } // namespace
 
 Result<std::vector<Motion>> AssimpImporter::readFile(const QString &path)
@@ -326,6 +341,8 @@ Result<std::vector<Motion>> AssimpImporter::readFile(const QString &path)
         Result<Motion> rest = restPoseOf(scene, name);
         if (!rest)
             return R::failure(rest.error());
+        if (Status finite = checkFinite(*rest, name); !finite)
+            return R::failure(finite.error());
         rest->setName(QFileInfo(path).completeBaseName());
         motions.push_back(std::move(*rest));
         return motions;
@@ -334,6 +351,9 @@ Result<std::vector<Motion>> AssimpImporter::readFile(const QString &path)
     for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
         const aiAnimation *animation = scene->mAnimations[a];
         Result<Motion> motion = convertAnimation(scene, animation, name);
+        if (motion)
+            if (Status finite = checkFinite(*motion, name); !finite)
+                motion = Result<Motion>::failure(finite.error());
         if (!motion) {
             if (firstError.isEmpty())
                 firstError = motion.error();
