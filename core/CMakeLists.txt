@@ -13,7 +13,7 @@ add_library(motionsketch_core STATIC
     io/BvhReader.h io/BvhReader.cpp
     io/BvhWriter.h io/BvhWriter.cpp
     io/AsfAmcReader.h io/AsfAmcReader.cpp
-    io/AssimpImporter.h io/AssimpImporter.cpp io/GltfPrecheck.h io/GltfPrecheck.cpp
+    io/AssimpImporter.h io/AssimpImporter.cpp io/AssimpPrecheck.h io/AssimpPrecheck.cpp
     io/GltfExporter.h io/GltfExporter.cpp
     io/FbxWriter.h io/FbxWriter.cpp
     io/MotionFile.h io/MotionFile.cpp

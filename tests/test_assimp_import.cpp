@@ -27,6 +27,7 @@ private slots:
     void hugeChunkIsRefusedBeforeAssimp();
     void skinWithoutBindMatricesIsRefused();
     void notANumberIsRefused();
+    void contentMustMatchTheName();
     void badFilesGiveClearErrors_data();
     void badFilesGiveClearErrors();
 };
@@ -247,6 +248,17 @@ void TestAssimpImport::notANumberIsRefused()
                             m.rotation(f, j).coeffs().allFinite());
     else
         QVERIFY2(motions.error().contains(u"not numbers"_qs), qPrintable(motions.error()));
+}
+
+// Found by fuzz_assimp: 48 bytes named .glb that are no glTF; assimp then tried its other
+// importers on them and one read past its buffer. Refused by what the content is.
+void TestAssimpImport::contentMustMatchTheName()
+{
+    const QString path =
+        QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/hostile/not-glb-named.glb");
+    const Result<std::vector<Motion>> motions = MotionFile::load(path);
+    QVERIFY(!motions.ok());
+    QVERIFY2(motions.error().contains(u"not a binary glTF"_qs), qPrintable(motions.error()));
 }
 
 void TestAssimpImport::badFilesGiveClearErrors()

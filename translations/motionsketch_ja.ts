@@ -180,6 +180,57 @@
     </message>
 </context>
 <context>
+    <name>AssimpPrecheck</name>
+    <message>
+        <source>%1: the glTF binary header is cut short</source>
+        <translation>%1: glTF バイナリのヘッダーが途中で切れています</translation>
+    </message>
+    <message>
+        <source>%1: glTF binary version %2 is not one of 1 and 2</source>
+        <translation>%1: glTF バイナリのバージョン %2 は 1 でも 2 でもありません</translation>
+    </message>
+    <message>
+        <source>%1: the glTF binary claims %L2 bytes but the file has %L3</source>
+        <translation>%1: glTF バイナリは %L2 バイトあるとしていますが、ファイルは %L3 バイトです</translation>
+    </message>
+    <message>
+        <source>%1: a glTF binary chunk header is cut short</source>
+        <translation>%1: glTF バイナリのチャンクヘッダーが途中で切れています</translation>
+    </message>
+    <message>
+        <source>%1: a glTF binary chunk claims %L2 bytes but only %L3 follow it</source>
+        <translation>%1: glTF バイナリのチャンクは %L2 バイトあるとしていますが、後には %L3 バイトしかありません</translation>
+    </message>
+    <message>
+        <source>%1: the glTF JSON is not valid at byte %L2: %3</source>
+        <translation>%1: glTF の JSON が %L2 バイト目で正しくありません: %3</translation>
+    </message>
+    <message>
+        <source>%1: skin %2 has no inverse bind matrices, which assimp 5.2.5 cannot read; export the file with them (Blender: glTF 2.0 export does)</source>
+        <translation>%1: スキン %2 に逆バインド行列がありません。assimp 5.2.5 はこれを読めません。逆バインド行列付きで書き出してください (Blender の glTF 2.0 書き出しは付けます)</translation>
+    </message>
+    <message>
+        <source>%1: this is not %2 (its content does not say so)</source>
+        <translation>%1: %2ではありません (内容がそうなっていません)</translation>
+    </message>
+    <message>
+        <source>a binary glTF file</source>
+        <translation>glTF バイナリファイル</translation>
+    </message>
+    <message>
+        <source>a glTF file</source>
+        <translation>glTF ファイル</translation>
+    </message>
+    <message>
+        <source>an FBX file</source>
+        <translation>FBX ファイル</translation>
+    </message>
+    <message>
+        <source>a Collada file</source>
+        <translation>Collada ファイル</translation>
+    </message>
+</context>
+<context>
     <name>AutoComposer</name>
     <message>
         <source>result for motion %1, which the database does not hold</source>
@@ -589,31 +640,31 @@
     <name>GltfPrecheck</name>
     <message>
         <source>%1: the glTF binary header is cut short</source>
-        <translation>%1: glTF バイナリのヘッダーが途中で切れています</translation>
+        <translation type="vanished">%1: glTF バイナリのヘッダーが途中で切れています</translation>
     </message>
     <message>
         <source>%1: glTF binary version %2 is not one of 1 and 2</source>
-        <translation>%1: glTF バイナリのバージョン %2 は 1 でも 2 でもありません</translation>
+        <translation type="vanished">%1: glTF バイナリのバージョン %2 は 1 でも 2 でもありません</translation>
     </message>
     <message>
         <source>%1: the glTF binary claims %L2 bytes but the file has %L3</source>
-        <translation>%1: glTF バイナリは %L2 バイトあるとしていますが、ファイルは %L3 バイトです</translation>
+        <translation type="vanished">%1: glTF バイナリは %L2 バイトあるとしていますが、ファイルは %L3 バイトです</translation>
     </message>
     <message>
         <source>%1: a glTF binary chunk header is cut short</source>
-        <translation>%1: glTF バイナリのチャンクヘッダーが途中で切れています</translation>
+        <translation type="vanished">%1: glTF バイナリのチャンクヘッダーが途中で切れています</translation>
     </message>
     <message>
         <source>%1: a glTF binary chunk claims %L2 bytes but only %L3 follow it</source>
-        <translation>%1: glTF バイナリのチャンクは %L2 バイトあるとしていますが、後には %L3 バイトしかありません</translation>
+        <translation type="vanished">%1: glTF バイナリのチャンクは %L2 バイトあるとしていますが、後には %L3 バイトしかありません</translation>
     </message>
     <message>
         <source>%1: the glTF JSON is not valid at byte %L2: %3</source>
-        <translation>%1: glTF の JSON が %L2 バイト目で正しくありません: %3</translation>
+        <translation type="vanished">%1: glTF の JSON が %L2 バイト目で正しくありません: %3</translation>
     </message>
     <message>
         <source>%1: skin %2 has no inverse bind matrices, which assimp 5.2.5 cannot read; export the file with them (Blender: glTF 2.0 export does)</source>
-        <translation>%1: スキン %2 に逆バインド行列がありません。assimp 5.2.5 はこれを読めません。逆バインド行列付きで書き出してください (Blender の glTF 2.0 書き出しは付けます)</translation>
+        <translation type="vanished">%1: スキン %2 に逆バインド行列がありません。assimp 5.2.5 はこれを読めません。逆バインド行列付きで書き出してください (Blender の glTF 2.0 書き出しは付けます)</translation>
     </message>
 </context>
 <context>
@@ -1615,6 +1666,25 @@
     <message>
         <source>Autosave every &lt;ms&gt; milliseconds (10000 unless told)</source>
         <translation>&lt;ms&gt; ミリ秒ごとに自動保存 (指定がなければ 10000)</translation>
+    </message>
+</context>
+<context>
+    <name>ms</name>
+    <message>
+        <source>a binary glTF file</source>
+        <translation type="vanished">glTF バイナリファイル</translation>
+    </message>
+    <message>
+        <source>a glTF file</source>
+        <translation type="vanished">glTF ファイル</translation>
+    </message>
+    <message>
+        <source>an FBX file</source>
+        <translation type="vanished">FBX ファイル</translation>
+    </message>
+    <message>
+        <source>a Collada file</source>
+        <translation type="vanished">Collada ファイル</translation>
     </message>
 </context>
 <context>

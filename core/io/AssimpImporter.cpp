@@ -1,6 +1,6 @@
 #include "io/AssimpImporter.h"
 
-#include "io/GltfPrecheck.h"
+#include "io/AssimpPrecheck.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -327,7 +327,7 @@ Result<std::vector<Motion>> AssimpImporter::readFile(const QString &path)
     const QString name = QFileInfo(path).fileName();
     if (!QFileInfo(path).isFile())
         return R::failure(Tr::tr("%1: no such file").arg(path));
-    if (Status container = precheckGltf(path); !container)
+    if (Status container = precheckForAssimp(path); !container)
         return R::failure(container.error());
     Assimp::Importer importer;
     // Pivot helper nodes ("Hips_$AssimpFbx$_Rotation") would become joints; fold them.

@@ -1,4 +1,4 @@
-#include "io/GltfPrecheck.h"
+#include "io/AssimpPrecheck.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -8,13 +8,15 @@
 #include <QJsonObject>
 #include <QtEndian>
 
+#include <cctype>
+
 namespace ms {
 
 namespace {
 
 struct Tr
 {
-    Q_DECLARE_TR_FUNCTIONS(GltfPrecheck)
+    Q_DECLARE_TR_FUNCTIONS(AssimpPrecheck)
 };
 
 quint32 word(const QByteArray &bytes, qsizetype at)
@@ -82,24 +84,50 @@ Status checkJson(const QByteArray &json, const QString &name)
     return {};
 }
 
+// Whether the start of the file is what its suffix says.
+Status checkSignature(QFile &file, const QString &suffix, const QString &name)
+{
+    const QByteArray head = file.peek(64 * 1024);
+    auto refuse = [&](const char *what) {
+        return Status::failure(
+            Tr::tr("%1: this is not %2 (its content does not say so)").arg(name, Tr::tr(what)));
+    };
+    if (suffix == u"glb" && !head.startsWith("glTF"))
+        return refuse(QT_TRANSLATE_NOOP("AssimpPrecheck", "a binary glTF file"));
+    if (suffix == u"gltf") {
+        qsizetype at = head.startsWith("\xef\xbb\xbf") ? 3 : 0;
+        while (at < head.size() && std::isspace(static_cast<unsigned char>(head[at])))
+            ++at;
+        if (at >= head.size() || head[at] != '{')
+            return refuse(QT_TRANSLATE_NOOP("AssimpPrecheck", "a glTF file"));
+    }
+    if (suffix == u"fbx" && !head.startsWith("Kaydara FBX Binary") && !head.contains("FBX"))
+        return refuse(QT_TRANSLATE_NOOP("AssimpPrecheck", "an FBX file"));
+    if (suffix == u"dae" && !head.contains("COLLADA"))
+        return refuse(QT_TRANSLATE_NOOP("AssimpPrecheck", "a Collada file"));
+    return {};
+}
+
 } // namespace
 
-Status precheckGltf(const QString &path)
+Status precheckForAssimp(const QString &path)
 {
     QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
+    if (!file.open(QIODevice::ReadOnly) || file.size() == 0)
         return {}; // the importer says why it cannot be read
-    const QString name = QFileInfo(path).fileName();
-    const QByteArray magic = file.peek(4);
-    if (magic == "glTF") {
+    const QFileInfo info(path);
+    const QString name = info.fileName();
+    const QString suffix = info.suffix().toLower();
+    if (Status signature = checkSignature(file, suffix, name); !signature)
+        return signature;
+    if (suffix == u"glb") {
         Result<QByteArray> json = glbJson(file, name);
         if (!json)
             return Status::failure(json.error());
         return json->isEmpty() ? Status() : checkJson(*json, name);
     }
     // A .gltf is JSON text; 64 MB is far beyond any real one (the data lives in buffers).
-    if (QFileInfo(path).suffix().compare(u"gltf", Qt::CaseInsensitive) == 0 &&
-        file.size() < (qint64(64) << 20))
+    if (suffix == u"gltf" && file.size() < (qint64(64) << 20))
         return checkJson(file.readAll(), name);
     return {};
 }
