@@ -4,6 +4,7 @@
 
 #include "ClipListView.h"
 #include "DatabaseBrowser.h"
+#include "GlDriverPin.h"
 #include "GlSkeletonViewport.h"
 #include "MotionBeltWidget.h"
 #include "SketchPoseView.h"
@@ -424,7 +425,9 @@ int main(int argc, char **argv)
         qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     TestAppShell test;
-    return QTest::qExec(&test, argc, argv);
+    const int failures = QTest::qExec(&test, argc, argv);
+    test::keepGlDriversLoaded(); // its side-by-side case shows the OpenGL viewport
+    return failures;
 }
 
 #include "test_appshell.moc"

@@ -3,6 +3,7 @@
 // side-by-side view of a sketch and its matched pose, and the QPainter fallback where GL is
 // not to be had. CTest runs it twice: on xcb (the GL tests) and on the offscreen platform
 // (the fallback).
+#include "GlDriverPin.h"
 #include "GlSkeletonView.h"
 #include "GlSkeletonViewport.h"
 #include "SkeletonView.h"
@@ -22,11 +23,6 @@
 
 #include <cmath>
 #include <numbers>
-
-#if defined(__SANITIZE_ADDRESS__)
-#include <dlfcn.h>
-#include <link.h>
-#endif
 
 using namespace ms;
 
@@ -96,24 +92,6 @@ QRectF projectedBounds(const GlSkeletonView &view)
     }
     return box;
 }
-
-#if defined(__SANITIZE_ADDRESS__)
-// Mesa unloads its DRI driver when the last GL display closes, before LeakSanitizer looks:
-// the driver's own once-per-process allocations then come from "<unknown module>" and no
-// suppression (fuzz/lsan.supp names swrast_dri.so) can match them. Pinning the loaded
-// driver keeps them attributable; leaks of ours are still reported.
-void keepGlDriversLoaded()
-{
-    dl_iterate_phdr(
-        [](dl_phdr_info *info, size_t, void *) {
-            const QByteArray path(info->dlpi_name);
-            if (path.endsWith("_dri.so"))
-                dlopen(path.constData(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
-            return 0;
-        },
-        nullptr);
-}
-#endif
 
 } // namespace
 
@@ -450,9 +428,7 @@ int main(int argc, char **argv)
     QApplication app(argc, argv);
     TestGlView test;
     const int failures = QTest::qExec(&test, argc, argv);
-#if defined(__SANITIZE_ADDRESS__)
-    keepGlDriversLoaded();
-#endif
+    test::keepGlDriversLoaded();
     return failures;
 }
 
