@@ -4,8 +4,8 @@
 
 #include "ClipListView.h"
 #include "DatabaseBrowser.h"
-#include "GlDriverPin.h"
 #include "GlSkeletonViewport.h"
+#include "GlTestMain.h"
 #include "MotionBeltWidget.h"
 #include "SketchPoseView.h"
 #include "StoryboardPanel.h"
@@ -420,14 +420,7 @@ void TestAppShell::bandaiSearchKeepsTheWindowResponsive()
 
 int main(int argc, char **argv)
 {
-    // Without an X display the xcb platform aborts before a test could run: offscreen then.
-    if (qgetenv("QT_QPA_PLATFORM") == "xcb" && qEnvironmentVariableIsEmpty("DISPLAY"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    TestAppShell test;
-    const int failures = QTest::qExec(&test, argc, argv);
-    test::keepGlDriversLoaded(); // its side-by-side case shows the OpenGL viewport
-    return failures;
+    return test::runGlTests<TestAppShell>(argc, argv);
 }
 
 #include "test_appshell.moc"

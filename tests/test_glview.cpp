@@ -3,9 +3,9 @@
 // side-by-side view of a sketch and its matched pose, and the QPainter fallback where GL is
 // not to be had. CTest runs it twice: on xcb (the GL tests) and on the offscreen platform
 // (the fallback).
-#include "GlDriverPin.h"
 #include "GlSkeletonView.h"
 #include "GlSkeletonViewport.h"
+#include "GlTestMain.h"
 #include "SkeletonView.h"
 #include "SkeletonViewFactory.h"
 #include "SketchPoseView.h"
@@ -421,15 +421,7 @@ void TestGlView::sideBySideSeesThePoseAsTheSketchWasRead()
 
 int main(int argc, char **argv)
 {
-    // Without an X display the xcb platform aborts before a test could skip: fall back to
-    // the offscreen platform, where the GL tests skip with their message.
-    if (qgetenv("QT_QPA_PLATFORM") == "xcb" && qEnvironmentVariableIsEmpty("DISPLAY"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    TestGlView test;
-    const int failures = QTest::qExec(&test, argc, argv);
-    test::keepGlDriversLoaded();
-    return failures;
+    return test::runGlTests<TestGlView>(argc, argv);
 }
 
 #include "test_glview.moc"
