@@ -6,7 +6,6 @@
 #include "io/MotionFile.h"
 #include "motion/ForwardKinematics.h"
 
-#include <QElapsedTimer>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QtEndian>
@@ -23,11 +22,9 @@ private slots:
     void animatedFbxSamples();
     void spiderIsNotAHumanoid();
     void colladaMatchesItsSource();
-    void absurdDurationIsRefused();
-    void hugeChunkIsRefusedBeforeAssimp();
-    void skinWithoutBindMatricesIsRefused();
+    void fuzzFindingsAreRefused_data();
+    void fuzzFindingsAreRefused();
     void notANumberIsRefused();
-    void contentMustMatchTheName();
     void badFilesGiveClearErrors_data();
     void badFilesGiveClearErrors();
 };
@@ -198,39 +195,34 @@ void TestAssimpImport::badFilesGiveClearErrors_data()
     QTest::newRow("wrong extension") << u"text.dae"_qs << QByteArray("this is not collada");
 }
 
-void TestAssimpImport::absurdDurationIsRefused()
+// Files fuzz_assimp found, each refused with its reason (and before assimp reads it, where
+// assimp itself would crash or run away).
+void TestAssimpImport::fuzzFindingsAreRefused_data()
 {
-    // Found by fuzz_assimp: a glTF whose key times make a 3.8-million-frame take.
-    const QString path =
-        QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/hostile/absurd-duration.glb");
-    const Result<std::vector<Motion>> motions = MotionFile::load(path);
-    QVERIFY(!motions.ok());
-    QVERIFY2(motions.error().contains(u"hours"_qs), qPrintable(motions.error()));
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("reason");
+    // Key times that make a 3.8-million-frame take.
+    QTest::newRow("absurd duration") << u"absurd-duration.glb"_qs << u"hours"_qs;
+    // 10 KB whose JSON chunk claims 2 GB: assimp 5.2.5 allocated and cleared it for a minute.
+    QTest::newRow("huge chunk") << u"huge-chunk.glb"_qs << u"claims"_qs;
+    // A skin without inverseBindMatrices (optional in glTF 2.0): assimp 5.2.5 dereferenced
+    // the missing accessor and killed the process.
+    QTest::newRow("skin without bind matrices")
+        << u"skin-without-bind-matrices.glb"_qs << u"inverse bind matrices"_qs;
+    // 48 bytes named .glb that are no glTF: assimp tried its other importers on them and one
+    // read past its buffer.
+    QTest::newRow("content not what the name says")
+        << u"not-glb-named.glb"_qs << u"not a binary glTF"_qs;
 }
 
-// Found by fuzz_assimp: a 10 KB binary glTF whose JSON chunk claims 2 GB, which assimp 5.2.5
-// allocated and cleared for a minute before failing. Refused before assimp sees it.
-void TestAssimpImport::hugeChunkIsRefusedBeforeAssimp()
+void TestAssimpImport::fuzzFindingsAreRefused()
 {
-    const QString path =
-        QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/hostile/huge-chunk.glb");
-    QElapsedTimer timer;
-    timer.start();
-    const Result<std::vector<Motion>> motions = MotionFile::load(path);
+    QFETCH(QString, file);
+    QFETCH(QString, reason);
+    const Result<std::vector<Motion>> motions =
+        MotionFile::load(QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/hostile/") + file);
     QVERIFY(!motions.ok());
-    QVERIFY2(motions.error().contains(u"claims"_qs), qPrintable(motions.error()));
-    qInfo("%s (%lld ms)", qPrintable(motions.error()), timer.elapsed());
-}
-
-// Found by fuzz_assimp: a skin without inverseBindMatrices (optional in glTF 2.0) made assimp
-// 5.2.5 dereference a null accessor and kill the process. Refused with the reason instead.
-void TestAssimpImport::skinWithoutBindMatricesIsRefused()
-{
-    const QString path = QStringLiteral(MOTIONSKETCH_SOURCE_DIR
-                                        "/tests/data/hostile/skin-without-bind-matrices.glb");
-    const Result<std::vector<Motion>> motions = MotionFile::load(path);
-    QVERIFY(!motions.ok());
-    QVERIFY2(motions.error().contains(u"inverse bind matrices"_qs), qPrintable(motions.error()));
+    QVERIFY2(motions.error().contains(reason), qPrintable(motions.error()));
 }
 
 // Found by fuzz_assimp: an accessor whose componentType key is garbled makes assimp read its
@@ -248,17 +240,6 @@ void TestAssimpImport::notANumberIsRefused()
                             m.rotation(f, j).coeffs().allFinite());
     else
         QVERIFY2(motions.error().contains(u"not numbers"_qs), qPrintable(motions.error()));
-}
-
-// Found by fuzz_assimp: 48 bytes named .glb that are no glTF; assimp then tried its other
-// importers on them and one read past its buffer. Refused by what the content is.
-void TestAssimpImport::contentMustMatchTheName()
-{
-    const QString path =
-        QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/hostile/not-glb-named.glb");
-    const Result<std::vector<Motion>> motions = MotionFile::load(path);
-    QVERIFY(!motions.ok());
-    QVERIFY2(motions.error().contains(u"not a binary glTF"_qs), qPrintable(motions.error()));
 }
 
 void TestAssimpImport::badFilesGiveClearErrors()
