@@ -86,7 +86,9 @@ double headLikeness(const std::vector<Vector2d> &points, double scale, Head &hea
     }
     const double loop = std::abs(winding) / (2 * std::numbers::pi); // 1 for a closed circle
     const double density = length / extent; // 2.2 for a circle, 1 for a line
-    if (loop > 0.7) {
+    // An open loop of 280 degrees measures under 0.7 on the coarse points (its ends fall
+    // between them), and it is still a head; a limb curled back on itself turns half as much.
+    if (loop > 0.6) {
         if (std::optional<Head> circle = fitCircle(coarse);
             circle && circle->radius < 0.4 * scale &&
             (circle->centre - box.center()).norm() < 0.5 * extent) {
