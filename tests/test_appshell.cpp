@@ -7,6 +7,7 @@
 #include "GlSkeletonViewport.h"
 #include "GlTestMain.h"
 #include "MotionBeltWidget.h"
+#include "SkeletonViewport.h"
 #include "SketchPoseView.h"
 #include "StoryboardPanel.h"
 #include "TestData.h"
@@ -24,6 +25,7 @@
 #include "models/MotionLibraryModel.h"
 #include "models/SearchResultsModel.h"
 #include "models/SegmentsModel.h"
+#include "motion/ForwardKinematics.h"
 #include "motion/Motion.h"
 #include "playback/Playback.h"
 
@@ -244,6 +246,12 @@ void TestAppShell::browserHoverPreviewsAndRestores()
     window.playback()->pause();
     window.playback()->setFrame(7);
     const QString title = window.windowTitle();
+    // The user's own view of the chosen clip, turned and zoomed out.
+    OrbitCamera mine = window.view()->camera();
+    mine.yaw = std::remainder(mine.yaw + 40, 360.0);
+    mine.distance *= 1.5;
+    window.view()->setCamera(mine);
+    const QPointF pelvisSeen = window.view()->project(worldPositions(*chosen, 7)[0]);
 
     QWidget *viewport = list->viewport();
     const auto moveTo = [&](int row) {
@@ -282,6 +290,11 @@ void TestAppShell::browserHoverPreviewsAndRestores()
     QVERIFY(!window.playback()->isPlaying());
     QCOMPARE(window.motionBelt()->belt().frames, clipOf(0).keyframes);
     QCOMPARE(window.windowTitle(), title);
+    // ...and the camera as the user left it, not framed anew.
+    QCOMPARE(window.view()->yaw(), mine.yaw);
+    QCOMPARE(window.view()->camera().distance, mine.distance);
+    QVERIFY((window.view()->project(worldPositions(*chosen, 7)[0]) - pelvisSeen).manhattanLength() <
+            0.5);
     // The row that is chosen already is not previewed.
     moveTo(0);
     QTest::qWait(DatabaseBrowser::kHoverDwellMs * 2);

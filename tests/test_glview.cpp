@@ -211,13 +211,20 @@ void TestGlView::framesTheWholeClip()
                                                           .arg(box.width())
                                                           .arg(box.height())));
         }
-        // An action in place fills the view instead of sitting small in its middle.
+        // The figure fills the view instead of sitting small in its middle, a walk too: the
+        // camera frames the body and follows it, not the metres it covers.
         view.setFrame(0);
         const QRectF box = projectedBounds(view);
-        if (action != u"walk")
-            QVERIFY2(
-                box.height() > 0.3 * view.height(),
-                qPrintable(u"%1: %2 of %3"_qs.arg(action).arg(box.height()).arg(view.height())));
+        QVERIFY2(box.height() > 0.45 * view.height(),
+                 qPrintable(u"%1: %2 of %3"_qs.arg(action).arg(box.height()).arg(view.height())));
+        if (action == u"walk") {
+            // Follow Root off: the whole path in view, the figure smaller.
+            view.setFollowRoot(false);
+            view.setFrame(0);
+            QVERIFY(projectedBounds(view).height() < 0.8 * box.height());
+            view.setFollowRoot(true);
+            view.setFrame(0);
+        }
         // What is drawn is where project() says: the coloured limbs lie within the joints'
         // box widened by a limb's thickness.
         const QImage image = view.grabFramebuffer();

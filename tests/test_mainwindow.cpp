@@ -33,6 +33,7 @@
 #include "models/MotionLibraryModel.h"
 #include "models/SearchResultsModel.h"
 #include "models/SegmentsModel.h"
+#include "motion/ForwardKinematics.h"
 #include "playback/Playback.h"
 #include "project/ProjectFile.h"
 #include "project/ProjectRecovery.h"
@@ -70,6 +71,7 @@
 #include <QTimer>
 #include <QUndoGroup>
 #include <QUndoStack>
+#include <QWheelEvent>
 #include <QXmlStreamReader>
 
 using namespace ms;
@@ -82,6 +84,7 @@ private slots:
     void opensAndPlays();
     void badFileKeepsTheCurrentMotion();
     void viewDrawsTheSkeleton();
+    void viewFramesTheFigureAndFollowsIt();
     void playbackStopsAtTheEndWithoutLoop();
     void sketchIsSearchedPerSegment();
     void motionBeltFollowsAndScrubsPlayback();
@@ -184,6 +187,50 @@ void TestMainWindow::viewDrawsTheSkeleton()
         for (int x = 0; x < image.width(); x += 2)
             differing += image.pixel(x, y) != empty.pixel(x, y);
     QVERIFY2(differing > 300, qPrintable(QString::number(differing)));
+}
+
+// A walk covers metres; the view shows the walker at a readable size wherever it is in the clip
+// (not the whole path with a tiny figure), and the user's zoom stays as it follows.
+void TestMainWindow::viewFramesTheFigureAndFollowsIt()
+{
+    MainWindow window;
+    window.resize(1366, 768);
+    window.show();
+    QVERIFY(window.openMotion(m_walk));
+    window.playback()->pause();
+    SkeletonViewport *view = window.view();
+    const auto seen = [&](int frame) {
+        window.playback()->setFrame(frame);
+        QRectF box;
+        for (const Eigen::Vector3d &p : worldPositions(*window.motion(), frame))
+            box |= QRectF(view->project(p), QSizeF(1e-6, 1e-6));
+        return box;
+    };
+    const QRectF inside(QPointF(0, 0), QSizeF(view->size()));
+    const QRectF first = seen(0);
+    for (int frame : {0, 30, window.motion()->frameCount() - 1}) {
+        const QRectF box = seen(frame);
+        QVERIFY2(inside.contains(box) && box.height() > 0.5 * view->height() &&
+                     std::abs(box.center().x() - first.center().x()) < 0.1 * view->width(),
+                 qPrintable(u"frame %1: %2,%3 %4x%5 in %6x%7"_qs.arg(frame)
+                                .arg(box.x())
+                                .arg(box.y())
+                                .arg(box.width())
+                                .arg(box.height())
+                                .arg(view->width())
+                                .arg(view->height())));
+    }
+    // Zoomed out by the wheel, the figure stays smaller as it walks on.
+    QWidget *input = view->focusProxy() ? view->focusProxy() : view;
+    const QPointF at(input->width() / 2.0, input->height() / 2.0);
+    QWheelEvent wheel(at, input->mapToGlobal(at), {}, {0, -240}, Qt::NoButton, Qt::NoModifier,
+                      Qt::NoScrollPhase, false);
+    QApplication::sendEvent(input, &wheel);
+    const double zoomed = seen(0).height();
+    QVERIFY2(zoomed < 0.9 * first.height(), qPrintable(QString::number(zoomed)));
+    const QRectF later = seen(window.motion()->frameCount() - 1);
+    QVERIFY2(std::abs(later.height() - zoomed) < 0.15 * zoomed && inside.contains(later),
+             qPrintable(QString::number(later.height())));
 }
 
 void TestMainWindow::playbackStopsAtTheEndWithoutLoop()

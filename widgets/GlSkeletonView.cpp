@@ -88,6 +88,7 @@ GlSkeletonView::GlSkeletonView(QWidget *parent) : QOpenGLWidget(parent)
             &QAction::triggered, this, &GlSkeletonView::resetView);
     m_followAction = addViewAction(QT_TR_NOOP("F&ollow Root"), QKeySequence(Qt::Key_T));
     m_followAction->setCheckable(true);
+    m_followAction->setChecked(m_follow);
     connect(m_followAction, &QAction::toggled, this, &GlSkeletonView::setFollowRoot);
     QAction *grid = addViewAction(QT_TR_NOOP("Show &Grid"), QKeySequence(Qt::Key_G));
     grid->setCheckable(true);
@@ -215,11 +216,10 @@ void GlSkeletonView::setFrame(int frame)
     m_frame = std::clamp(frame, 0, m_motion->frameCount() - 1);
     computeWorldPose(*m_motion, m_frame, m_pose);
     updateContacts();
-    if (m_follow) {
-        const Eigen::Vector3d root = rootPosition();
-        m_camera.target.x() = root.x() + m_followOffset.x();
-        m_camera.target.z() = root.z() + m_followOffset.z();
-    }
+    if (m_follow)
+        m_camera.follow(rootPosition());
+    else
+        m_camera.subject = rootPosition(); // followed from here when turned on
     update();
 }
 
@@ -254,25 +254,16 @@ double GlSkeletonView::headingAt(int frame) const
 
 std::vector<Eigen::Vector3d> GlSkeletonView::framingPoints() const
 {
-    std::vector<Eigen::Vector3d> points;
     if (!m_motion || m_motion->frameCount() == 0)
-        return points;
-    const int step = std::max(1, m_motion->frameCount() / 60);
+        return {};
     const int pelvis = m_map ? m_map->joint(StickJoint::Pelvis) : 0;
-    const Eigen::Vector3d now = rootPosition();
-    WorldPose pose;
-    for (int f = 0; f < m_motion->frameCount(); f += step) {
-        computeWorldPose(*m_motion, f, pose);
-        // Following the root, only the body's reach around it has to be in view.
-        Eigen::Vector3d shift = Eigen::Vector3d::Zero();
-        if (m_follow) {
-            shift = now - pose.positions[size_t(pelvis)];
-            shift.y() = 0;
-        }
-        for (const Eigen::Vector3d &p : pose.positions)
-            points.push_back(p + shift);
-        if (m_head >= 0) // the top of the head sphere
-            points.push_back(pose.positions[size_t(m_head)] + shift +
+    std::vector<Eigen::Vector3d> points =
+        motionPoints(*m_motion, 60, pelvis,
+                     m_follow ? std::optional(rootPosition()) : std::optional<Eigen::Vector3d>());
+    if (m_head >= 0) { // the top of the head sphere of each pose
+        const size_t joints = size_t(m_motion->jointCount()), poses = points.size() / joints;
+        for (size_t i = 0; i < poses; ++i)
+            points.push_back(points[i * joints + size_t(m_head)] +
                              Eigen::Vector3d(0, 2 * kHeadRadius * m_bodyHeight, 0));
     }
     return points;
@@ -283,7 +274,7 @@ void GlSkeletonView::frameMotion()
     const std::vector<Eigen::Vector3d> points = framingPoints();
     if (!points.empty()) {
         m_camera.fit(points, double(width()) / std::max(1, height()));
-        m_followOffset = m_camera.target - rootPosition();
+        m_camera.subject = rootPosition();
     }
     m_autoFramed = true;
     cameraMoved();
@@ -307,7 +298,7 @@ void GlSkeletonView::viewFromSketch(double yaw, double pitch, int frame)
     if (m_head >= 0)
         points.push_back(skullCentre() + Eigen::Vector3d(0, kHeadRadius * m_bodyHeight, 0));
     m_camera.fit(points, double(width()) / std::max(1, height()), 0.75);
-    m_followOffset = m_camera.target - rootPosition();
+    m_camera.subject = rootPosition();
     m_autoFramed = false;
     cameraMoved();
 }
@@ -315,7 +306,8 @@ void GlSkeletonView::viewFromSketch(double yaw, double pitch, int frame)
 void GlSkeletonView::setCamera(const OrbitCamera &camera)
 {
     m_camera = camera;
-    m_followOffset = m_camera.target - rootPosition();
+    if (!m_camera.subject)
+        m_camera.subject = rootPosition();
     m_autoFramed = false;
     cameraMoved();
 }
@@ -326,7 +318,7 @@ void GlSkeletonView::setFollowRoot(bool follow)
         return;
     m_follow = follow;
     m_followAction->setChecked(follow);
-    m_followOffset = m_camera.target - rootPosition();
+    m_camera.subject = rootPosition();
     if (m_autoFramed)
         frameMotion(); // the body alone now has to fit, so it can come closer
 }
@@ -645,7 +637,6 @@ void GlSkeletonView::mouseMoveEvent(QMouseEvent *event)
         m_camera.orbit(delta.x(), delta.y());
     else
         return;
-    m_followOffset = m_camera.target - rootPosition();
     m_autoFramed = false;
     cameraMoved();
 }

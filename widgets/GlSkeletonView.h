@@ -21,8 +21,9 @@ namespace ms {
 // blue, right red, centre light grey, as SkeletonView and the Motion Belts draw them), joints
 // as spheres, a ground grid, a soft shadow under the body and a ring under each foot that
 // is on the ground. The camera orbits (left drag), pans (middle drag or Shift+left drag) and
-// zooms (wheel); a new motion is framed so that its whole path fills the view; the camera
-// can follow the root. Right click offers the view's actions.
+// zooms (wheel); a new motion is framed at the body's size and the camera follows the root as
+// it travels, keeping the user's orbit and zoom (Follow Root off frames the whole path instead).
+// Right click offers the view's actions.
 class GlSkeletonView : public QOpenGLWidget, protected QOpenGLFunctions
 {
     Q_OBJECT
@@ -124,8 +125,9 @@ private:
 
     std::vector<std::pair<QAction *, const char *>> m_viewActions;
     OrbitCamera m_camera;
-    bool m_follow = false;
-    Eigen::Vector3d m_followOffset = Eigen::Vector3d::Zero(); // target minus root
+    // On by default: a clip is framed at the body's size and the camera travels with it, as an
+    // animator looks at a walk, instead of the whole path seen from afar with a tiny figure.
+    bool m_follow = true;
     bool m_autoFramed = true; // the user has not moved the camera since it was framed
     bool m_showGrid = true;
     QPoint m_lastMouse;

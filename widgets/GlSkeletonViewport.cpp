@@ -66,6 +66,19 @@ QPointF GlSkeletonViewport::project(const Eigen::Vector3d &world) const
     return m_view->mapTo(this, m_view->project(world));
 }
 
+OrbitCamera GlSkeletonViewport::camera() const
+{
+    return m_savedCamera.value_or(m_view->camera());
+}
+
+void GlSkeletonViewport::setCamera(const OrbitCamera &camera)
+{
+    if (m_sideBySide)
+        m_savedCamera = camera;
+    else
+        m_view->setCamera(camera);
+}
+
 void GlSkeletonViewport::setFrame(int frame)
 {
     m_view->setFrame(frame);

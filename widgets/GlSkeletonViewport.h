@@ -28,6 +28,9 @@ public:
     double yaw() const override;
     double pitch() const override;
     QPointF project(const Eigen::Vector3d &world) const override;
+    // In side-by-side mode, the camera it will come back to, not the sketch's view.
+    OrbitCamera camera() const override;
+    void setCamera(const OrbitCamera &camera) override;
 
     bool supportsComparison() const override { return true; }
     // A new comparison (or none) for the shown motion; shown at once in side-by-side mode.

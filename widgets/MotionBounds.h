@@ -2,6 +2,9 @@
 
 #include <Eigen/Geometry>
 
+#include <optional>
+#include <vector>
+
 namespace ms {
 
 class Motion;
@@ -9,5 +12,13 @@ class Motion;
 // The box every joint stays in over a motion, from about `samples` frames spread over it
 // (enough for framing a view and placing its floor; an empty box for an empty motion).
 Eigen::AlignedBox3d motionBounds(const Motion &motion, int samples);
+
+// The joints of about `samples` frames spread over the motion, a frame's joints after another's
+// (jointCount() each). With `at`, each pose is moved along the floor so that its joint `root`
+// stands there: the room the body takes as a camera follows it, its reach and not its path, so
+// that a walk over metres is framed at a body's size (joints not under `root` are then put at
+// the root, keeping the count).
+std::vector<Eigen::Vector3d> motionPoints(const Motion &motion, int samples, int root,
+                                          const std::optional<Eigen::Vector3d> &at);
 
 } // namespace ms

@@ -138,4 +138,13 @@ void OrbitCamera::zoom(double wheelDelta)
     distance = std::clamp(distance * std::pow(0.999, wheelDelta), 1e-3, 1e7);
 }
 
+void OrbitCamera::follow(const Eigen::Vector3d &position)
+{
+    if (subject) {
+        target.x() += position.x() - subject->x();
+        target.z() += position.z() - subject->z();
+    }
+    subject = position;
+}
+
 } // namespace ms

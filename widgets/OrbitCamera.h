@@ -4,6 +4,7 @@
 #include <QPointF>
 #include <QSizeF>
 
+#include <optional>
 #include <vector>
 
 namespace ms {
@@ -19,6 +20,9 @@ public:
     double distance = 400;
     double fieldOfView = 40; // degrees, vertical
     Eigen::Vector3d target = Eigen::Vector3d::Zero();
+    // Where the body the camera follows stood when the target was last placed; a saved camera
+    // carries it, so that put back over another frame it keeps its place beside the body.
+    std::optional<Eigen::Vector3d> subject;
 
     Eigen::Vector3d eye() const;
     // Rows: the camera's right, up and back (towards the eye) axes in world coordinates.
@@ -44,6 +48,11 @@ public:
     void orbit(double dx, double dy);
     void pan(double dx, double dy, double viewportHeight);
     void zoom(double wheelDelta);
+
+    // Moves the target with the subject, on the floor's plane only (a jump is seen rising,
+    // not chased), keeping the direction and the distance, so the user's orbit and zoom stay
+    // as a travelling body is followed: Maya's and MotionBuilder's follow.
+    void follow(const Eigen::Vector3d &position);
 
     static constexpr double kDegreesPerPixel = 0.4;
 };

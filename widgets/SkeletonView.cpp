@@ -19,10 +19,6 @@
 
 namespace ms {
 
-namespace {
-constexpr double kFieldOfView = 40.0; // degrees, vertical
-} // namespace
-
 SkeletonView::SkeletonView(QWidget *parent) : SkeletonViewport(parent)
 {
     setFocusPolicy(Qt::StrongFocus);
@@ -37,6 +33,7 @@ void SkeletonView::setMotion(std::shared_ptr<const Motion> motion)
     if (m_motion) {
         const Result<HumanoidMap> map = HumanoidMap::detect(*m_motion);
         m_side = bodySides(m_motion->skeleton(), map ? &*map : nullptr);
+        m_pelvis = map ? map->joint(StickJoint::Pelvis) : 0;
     }
     m_frame = 0;
     frameMotion();
@@ -48,6 +45,20 @@ void SkeletonView::setFrame(int frame)
         return;
     m_frame = std::clamp(frame, 0, m_motion->frameCount() - 1);
     computeWorldPose(*m_motion, m_frame, m_pose);
+    m_camera.follow(rootPosition());
+    update();
+}
+
+Eigen::Vector3d SkeletonView::rootPosition() const
+{
+    return m_pose.positions.empty() ? Eigen::Vector3d::Zero() : m_pose.positions[size_t(m_pelvis)];
+}
+
+void SkeletonView::setCamera(const OrbitCamera &camera)
+{
+    m_camera = camera;
+    if (!m_camera.subject)
+        m_camera.subject = rootPosition();
     update();
 }
 
@@ -57,46 +68,36 @@ void SkeletonView::frameMotion()
         update();
         return;
     }
-    // Bounds over a sample of frames: the whole path of the motion should be in view.
-    const Eigen::AlignedBox3d bounds = motionBounds(*m_motion, 60);
-    const Eigen::Vector3d low = bounds.min(), high = bounds.max();
-    m_floor = low.y();
-    m_target = 0.5 * (low + high);
-    const double radius = std::max(1e-6, 0.5 * (high - low).norm());
-    m_distance = radius / std::tan(kFieldOfView * std::numbers::pi / 360.0) * 1.1;
+    m_floor = motionBounds(*m_motion, 60).min().y();
+    computeWorldPose(*m_motion, m_frame, m_pose);
+    m_camera.fit(motionPoints(*m_motion, 60, m_pelvis, rootPosition()),
+                 double(width()) / std::max(1, height()));
+    m_camera.subject = rootPosition();
     setFrame(m_frame);
 }
 
 Eigen::Vector3d SkeletonView::toCamera(const Eigen::Vector3d &world) const
 {
-    const double yaw = m_yaw * std::numbers::pi / 180, pitch = m_pitch * std::numbers::pi / 180;
-    const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitX()) *
-                                      Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitY()))
-                                         .toRotationMatrix();
-    Eigen::Vector3d c = rotation * (world - m_target);
-    c.z() -= m_distance; // camera looks down -z
-    return c;
+    return m_camera.toCamera(world);
 }
 
 QPointF SkeletonView::project(const Eigen::Vector3d &world) const
 {
-    const Eigen::Vector3d c = toCamera(world);
-    const double focal = 0.5 * height() / std::tan(kFieldOfView * std::numbers::pi / 360.0);
-    const double depth = std::max(1e-6, -c.z());
-    return {0.5 * width() + focal * c.x() / depth, 0.5 * height() - focal * c.y() / depth};
+    return m_camera.project(world, QSizeF(size()));
 }
 
 void SkeletonView::drawGrid(QPainter &painter) const
 {
-    const double extent = m_distance;
+    const double extent = m_camera.distance;
+    const Eigen::Vector3d &target = m_camera.target;
     const double spacing = std::pow(10.0, std::floor(std::log10(std::max(1e-6, extent / 5))));
     painter.setPen(QPen(QColor(255, 255, 255, 28), 1));
     const int lines = int(extent / spacing);
     for (int i = -lines; i <= lines; ++i) {
-        const double x = std::round(m_target.x() / spacing) * spacing + i * spacing;
-        const double z = std::round(m_target.z() / spacing) * spacing + i * spacing;
-        const double x0 = m_target.x() - extent, x1 = m_target.x() + extent;
-        const double z0 = m_target.z() - extent, z1 = m_target.z() + extent;
+        const double x = std::round(target.x() / spacing) * spacing + i * spacing;
+        const double z = std::round(target.z() / spacing) * spacing + i * spacing;
+        const double x0 = target.x() - extent, x1 = target.x() + extent;
+        const double z0 = target.z() - extent, z1 = target.z() + extent;
         const Eigen::Vector3d a(x, m_floor, z0), b(x, m_floor, z1), c(x0, m_floor, z),
             d(x1, m_floor, z);
         if (toCamera(a).z() < 0 && toCamera(b).z() < 0)
@@ -135,8 +136,8 @@ void SkeletonView::paintEvent(QPaintEvent *)
     drawGrid(painter);
 
     const Skeleton &skeleton = m_motion->skeleton();
-    const double focal = 0.5 * height() / std::tan(kFieldOfView * std::numbers::pi / 360.0);
-    const double thickness = 0.025 * m_distance * 0.35;
+    const double focal = 0.5 * height() / std::tan(m_camera.fieldOfView * std::numbers::pi / 360.0);
+    const double thickness = 0.025 * m_camera.distance * 0.35;
     struct Bone
     {
         int joint;
@@ -192,21 +193,16 @@ void SkeletonView::mouseMoveEvent(QMouseEvent *event)
 {
     const QPoint delta = event->position().toPoint() - m_lastMouse;
     m_lastMouse = event->position().toPoint();
-    if (event->buttons() & Qt::LeftButton) {
-        m_yaw -= delta.x() * 0.4;
-        m_pitch = std::clamp(m_pitch + delta.y() * 0.4, -89.0, 89.0);
-    } else if (event->buttons() & (Qt::RightButton | Qt::MiddleButton)) {
-        const double yaw = m_yaw * std::numbers::pi / 180;
-        const double scale = m_distance / std::max(1, height());
-        const Eigen::Vector3d right(std::cos(yaw), 0, -std::sin(yaw));
-        m_target += (-delta.x() * right + delta.y() * Eigen::Vector3d::UnitY()) * scale;
-    }
+    if (event->buttons() & Qt::LeftButton)
+        m_camera.orbit(delta.x(), delta.y());
+    else if (event->buttons() & (Qt::RightButton | Qt::MiddleButton))
+        m_camera.pan(delta.x(), delta.y(), height());
     update();
 }
 
 void SkeletonView::wheelEvent(QWheelEvent *event)
 {
-    m_distance *= std::pow(0.999, event->angleDelta().y());
+    m_camera.zoom(event->angleDelta().y());
     update();
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "OrbitCamera.h"
 #include "SkeletonViewport.h"
 #include "motion/ForwardKinematics.h"
 #include "motion/Motion.h"
@@ -12,7 +13,8 @@ namespace ms {
 // Shows one frame of a motion from an orbiting camera: bones as shaded limbs over a ground
 // grid, with a shadow so that contacts read. Drawn with QPainter so it also works where there
 // is no OpenGL (the offscreen platform of the tests, remote desktops).
-// Mouse: left drag orbits, right or middle drag pans, wheel zooms; F frames the motion.
+// Mouse: left drag orbits, right or middle drag pans, wheel zooms; F frames the figure. The
+// camera follows the body as it travels, as the OpenGL view's does, keeping orbit and zoom.
 // The OpenGL viewport (GlSkeletonView) replaces it where a GL context can be had.
 class SkeletonView : public SkeletonViewport
 {
@@ -25,9 +27,12 @@ public:
     const Motion *motion() const override { return m_motion.get(); }
     int frame() const override { return m_frame; }
 
-    double yaw() const override { return m_yaw; }
-    double pitch() const override { return m_pitch; }
+    // OrbitCamera's convention.
+    double yaw() const override { return m_camera.yaw; }
+    double pitch() const override { return m_camera.pitch; }
     QPointF project(const Eigen::Vector3d &world) const override;
+    OrbitCamera camera() const override { return m_camera; }
+    void setCamera(const OrbitCamera &camera) override;
 
     QSize sizeHint() const override { return {640, 480}; }
 
@@ -44,16 +49,17 @@ protected:
 
 private:
     Eigen::Vector3d toCamera(const Eigen::Vector3d &world) const;
+    Eigen::Vector3d rootPosition() const;
     void drawGrid(QPainter &painter) const;
     QColor boneColor(int joint) const;
 
     std::shared_ptr<const Motion> m_motion;
     WorldPose m_pose;
     std::vector<int> m_side; // -1 right, 0 centre, 1 left, by joint name
+    int m_pelvis = 0;        // the joint the camera follows
     int m_frame = 0;
     double m_floor = 0;
-    double m_yaw = 30, m_pitch = 15, m_distance = 400;
-    Eigen::Vector3d m_target = Eigen::Vector3d::Zero();
+    OrbitCamera m_camera;
     QPoint m_lastMouse;
 };
 

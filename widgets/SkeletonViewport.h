@@ -1,5 +1,6 @@
 #pragma once
 
+#include "OrbitCamera.h"
 #include "SketchComparison.h"
 
 #include <Eigen/Core>
@@ -32,6 +33,10 @@ public:
     virtual double pitch() const = 0;
     // Where a world point lands in widget coordinates (for tests and overlays).
     virtual QPointF project(const Eigen::Vector3d &world) const = 0;
+    // The user's camera, to be put back after a passing look at another motion (a hover
+    // preview) instead of framing the motion afresh.
+    virtual OrbitCamera camera() const = 0;
+    virtual void setCamera(const OrbitCamera &camera) = 0;
 
     // Side by side with a keyframe sketch; views that cannot show it ignore it.
     virtual bool supportsComparison() const { return false; }
@@ -42,7 +47,7 @@ public:
 
 public slots:
     virtual void setFrame(int frame) = 0;
-    // Fits the whole motion in view.
+    // Frames the figure at a readable size (the camera then follows it).
     virtual void frameMotion() = 0;
 };
 

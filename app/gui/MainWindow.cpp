@@ -91,6 +91,7 @@ struct MainWindow::Shown
     int frame = 0;
     bool playing = false;
     std::optional<SketchComparison> comparison;
+    OrbitCamera camera; // the user's orbit and zoom come back with the motion, not a new framing
 };
 
 MainWindow::MainWindow(QWidget *parent)
@@ -509,9 +510,10 @@ bool MainWindow::loadMotion(const QString &path, bool remember, int take)
 void MainWindow::startHoverPreview(int motion)
 {
     if (!m_beforeHover) {
-        m_beforeHover = std::make_unique<Shown>(Shown{
-            m_motion, m_path, m_projects->baseTitle(), m_belt->belt(), m_belt->clipId(),
-            m_belt->frameSource(), m_playback->frame(), m_playback->isPlaying(), m_comparison});
+        m_beforeHover = std::make_unique<Shown>(
+            Shown{m_motion, m_path, m_projects->baseTitle(), m_belt->belt(), m_belt->clipId(),
+                  m_belt->frameSource(), m_playback->frame(), m_playback->isPlaying(), m_comparison,
+                  m_view->camera()});
     }
     m_hoverShowing = true;
     previewClip(motion);
@@ -531,6 +533,7 @@ void MainWindow::endHoverPreview()
         m_view->setMotion(nullptr);
         m_playback->setClip(0, m_playback->fps());
     }
+    m_view->setCamera(shown->camera);
     m_hoverShowing = false;
     m_path = shown->path;
     setWindowTitle(shown->title);
