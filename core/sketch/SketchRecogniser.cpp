@@ -162,12 +162,19 @@ private:
         while (edge >= 0 && !used[edge] && !mine[edge]) {
             const StrokeGraph::Edge &e = m_graph.edges()[edge];
             mine[edge] = 1;
+            const int next = e.other(node);
+            const bool revisit = std::find(b.nodes.begin(), b.nodes.end(), next) != b.nodes.end();
+            // Two limbs drawn over each other meet at the knee and again at the ankles: the
+            // way back up the other shin is the other leg, not more of this one. Only a loop
+            // back to the root (hands together) is one ink line to cut in two.
+            if (revisit && next != start && b.edges.size() > 1) {
+                mine[edge] = 0;
+                break;
+            }
             b.edges.push_back(edge);
             b.length += e.length;
             if (e.pen == Pen::Left)
                 b.leftInk += e.length;
-            const int next = e.other(node);
-            const bool revisit = std::find(b.nodes.begin(), b.nodes.end(), next) != b.nodes.end();
             b.nodes.push_back(next);
             if (revisit)
                 break;

@@ -333,6 +333,20 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
             m_nodes[n].position = exact / exactCount;
             continue;
         }
+        // An end that stops on the side of a line (a hand at the hip, beside the leg) meets
+        // it where that line runs: averaged with the hand, the node would kink the leg, and
+        // a kinked leg no longer reads as one line through the junction.
+        Vector2d side = Vector2d::Zero();
+        int sideCount = 0;
+        for (int id : members[n])
+            if (!cuts[id].end) {
+                side += cuts[id].position;
+                ++sideCount;
+            }
+        if (sideCount) {
+            m_nodes[n].position = side / sideCount;
+            continue;
+        }
         double best = std::numeric_limits<double>::infinity();
         Vector2d medoid(0, 0);
         for (int id : members[n]) {
