@@ -328,6 +328,7 @@ private:
                         c.legs = {legs[a], legs[b]};
                         for (int k = 0; k < int(up.size()); ++k)
                             (k == n ? c.neck : c.arms.emplace_back()) = up[size_t(k)];
+                        extendLimbs(c);
                         c.cost = cost(c, trunk, total);
                         if (!best || c.cost < best->cost)
                             best = std::move(c);
@@ -349,10 +350,43 @@ private:
                             c.arms = {up[size_t(x)], up[size_t(y)]};
                             if (n >= 0)
                                 c.neck = up[size_t(n)];
+                            extendLimbs(c);
                             c.cost = cost(c, trunk, total);
                             if (!best || c.cost < best->cost)
                                 best = std::move(c);
                         }
+            }
+    }
+
+    // A limb drawn partly over another line (an upper arm along the trunk, a thigh over
+    // the other) comes off it with a bend, too sharp to be followed through the junction:
+    // ink that leaves a limb's end and belongs to nothing else is the rest of that limb.
+    void extendLimbs(Candidate &c) const
+    {
+        std::vector<char> used(m_graph.edges().size(), 0);
+        markUsed(c.trunk, used);
+        markUsed(c.neck, used);
+        for (const std::vector<Branch> *limbs : {&c.arms, &c.legs})
+            for (const Branch &b : *limbs)
+                markUsed(b, used);
+        for (std::vector<Branch> *limbs : {&c.arms, &c.legs})
+            for (Branch &b : *limbs) {
+                const int end = b.end();
+                if (m_graph.degree(end) < 3 || end == c.neckNode || end == c.pelvisNode)
+                    continue;
+                int longest = -1;
+                for (int e : m_graph.nodes()[end].edges)
+                    if (!used[e] && (longest < 0 ||
+                                     m_graph.edges()[e].length > m_graph.edges()[longest].length))
+                        longest = e;
+                if (longest < 0)
+                    continue;
+                const Branch more = follow(end, longest, used, false);
+                markUsed(more, used);
+                b.nodes.insert(b.nodes.end(), more.nodes.begin() + 1, more.nodes.end());
+                b.edges.insert(b.edges.end(), more.edges.begin(), more.edges.end());
+                b.length += more.length;
+                b.leftInk += more.leftInk;
             }
     }
 
