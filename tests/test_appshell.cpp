@@ -6,6 +6,7 @@
 #include "DatabaseBrowser.h"
 #include "GlSkeletonViewport.h"
 #include "GlTestMain.h"
+#include "MotionBeltDelegate.h"
 #include "MotionBeltWidget.h"
 #include "SkeletonViewport.h"
 #include "SketchPoseView.h"
@@ -35,6 +36,7 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QHelpEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
@@ -44,6 +46,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QToolTip>
 
 using namespace ms;
 
@@ -415,6 +418,30 @@ void TestAppShell::bandaiSearchKeepsTheWindowResponsive()
     const double worstMs = worst / 1e6;
     qInfo("longest UI-thread stall while the Bandai search ran: %.1f ms (%.0f ms in all)", worstMs,
           clock.nsecsElapsed() / 1e6);
+
+    // Every result's name has the row's first line to itself, whole at this width, and its
+    // tooltip is the whole summary.
+    ClipListView *list = window.results();
+    const QFontMetrics metrics(list->font());
+    for (int row = 0; row < list->model()->rowCount(); ++row) {
+        const QModelIndex index = list->model()->index(row, 0);
+        const QString name =
+            QFileInfo(window.database()->motion(index.data(MotionIndexRole).toInt()).path)
+                .completeBaseName();
+        const QString first =
+            MotionBeltDelegate::rowText(index).section(QChar::LineSeparator, 0, 0);
+        QVERIFY2(first.endsWith(name) &&
+                     metrics.horizontalAdvance(first) < list->viewport()->width() - 8,
+                 qPrintable(first));
+    }
+    const QModelIndex fourth = list->model()->index(3, 0);
+    const QPoint at = list->visualRect(fourth).center();
+    QHelpEvent help(QEvent::ToolTip, at, list->viewport()->mapToGlobal(at));
+    QCoreApplication::sendEvent(list->viewport(), &help);
+    QTRY_VERIFY(QToolTip::isVisible());
+    QVERIFY2(QToolTip::text().startsWith(fourth.data(SummaryRole).toString()),
+             qPrintable(QToolTip::text()));
+    QToolTip::hideText();
 
     window.results()->setCurrentIndex(window.resultsModel()->index(0, 0)); // plays it
     QTest::qWait(300);                                                     // a few frames

@@ -9,8 +9,9 @@ namespace ms {
 // Draws a clip's Motion Belt under its text in a list row: the key poses as stick figures
 // along the clip's timeline, each seen from the side that shows it best (MotionBeltPainter),
 // the matched span shaded. The row's BeltRole holds the MotionBelt and its SummaryRole, when
-// there is one, the text (ModelRoles.h). Poses are a few dozen lines each, so they are drawn
-// as the row is painted, not rendered ahead.
+// there is one, the text (ModelRoles.h), laid out so that the clip's name has a line of its
+// own (its label goes before the second line) and its tooltip is the whole summary. Poses are
+// a few dozen lines each, so they are drawn as the row is painted, not rendered ahead.
 class MotionBeltDelegate : public QStyledItemDelegate
 {
     Q_OBJECT
@@ -26,6 +27,11 @@ public:
     void paint(QPainter *painter, const QStyleOptionViewItem &option,
                const QModelIndex &index) const override;
     QSize sizeHint(const QStyleOptionViewItem &option, const QModelIndex &index) const override;
+    bool helpEvent(QHelpEvent *event, QAbstractItemView *view, const QStyleOptionViewItem &option,
+                   const QModelIndex &index) override;
+
+    // A row's text as drawn: "1. name" on the first line, "[label]  cost …" on the second.
+    static QString rowText(const QModelIndex &index);
 
 protected:
     void initStyleOption(QStyleOptionViewItem *option, const QModelIndex &index) const override;

@@ -258,7 +258,9 @@ void MainWindow::createDocks()
     use->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     resultsLayout->addWidget(use);
     m_composer->attachResults(m_results, m_segmentChoice);
-    m_results->setMinimumWidth(260);
+    // Room for a Bandai Namco name ("dataset-2_walk-turn-left_active_010") on a row's first line;
+    // a longer one is elided there and whole in the row's tooltip.
+    m_results->setMinimumWidth(300);
     QDockWidget *results = addDock(QT_TR_NOOP("Matching Clips"), QStringLiteral("results"),
                                    resultsPanel, Qt::RightDockWidgetArea);
     QDockWidget *browser = addDock(QT_TR_NOOP("Database"), QStringLiteral("database"), m_browser,
