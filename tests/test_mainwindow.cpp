@@ -266,11 +266,7 @@ void TestMainWindow::sketchIsSearchedPerSegment()
     QCOMPARE(window.storyboard()->sketch().segments,
              (std::vector<std::vector<int>>{{0, 1, 2}, {3, 4}}));
     QTRY_COMPARE_WITH_TIMEOUT(window.sketchSearch()->segmentCount(), 2, 10000);
-    QComboBox *segments = nullptr;
-    for (QComboBox *combo : window.findChildren<QComboBox *>())
-        if (combo->model() == window.segments())
-            segments = combo;
-    QVERIFY(segments);
+    QComboBox *segments = window.segmentChoice();
     QCOMPARE(segments->count(), 2);
     SearchResultsModel *results = window.resultsModel();
     QCOMPARE(window.results()->model(), results);
@@ -290,6 +286,26 @@ void TestMainWindow::sketchIsSearchedPerSegment()
     const QString punchTop = results->index(0, SearchResultsModel::Name).data().toString();
     qInfo("segment 2, first result: %s", qPrintable(punchTop.section(u'\n', 0, 0)));
     QVERIFY2(punchTop.contains(u"_punch_"_qs), qPrintable(punchTop));
+    // Each segment's entry says how many clips match and names the best, so that segment 2's
+    // results are seen without opening it...
+    for (int segment = 0; segment < 2; ++segment) {
+        QTRY_VERIFY_WITH_TIMEOUT(!window.segments()->results(segment).empty(), 20000);
+        const std::vector<SearchResult> &found = window.segments()->results(segment);
+        const QString best =
+            QFileInfo(window.database()->motion(found.front().motion).path).completeBaseName();
+        const QString text = segments->itemText(segment);
+        QVERIFY2(text.contains(best) && text.contains(QString::number(found.size())),
+                 qPrintable(text));
+    }
+    // ...and choosing a keyframe in the storyboard shows its segment's results.
+    segments->setCurrentIndex(0);
+    window.storyboard()->setCurrentKeyframe(3);
+    QCOMPARE(segments->currentIndex(), 1);
+    QCOMPARE(results->index(0, SearchResultsModel::Name).data().toString(), punchTop);
+    window.storyboard()->setCurrentKeyframe(1);
+    QCOMPARE(segments->currentIndex(), 0);
+    window.storyboard()->setCurrentKeyframe(4);
+    QCOMPARE(segments->currentIndex(), 1);
     // Choosing a result plays its matched span.
     window.results()->setCurrentIndex(results->index(0, 0));
     QVERIFY(window.motion());
@@ -1078,11 +1094,7 @@ void TestMainWindow::contextMenuAndComposeMenuUseTheClip()
     QVERIFY(demoWithResults(window));
     CompositionDocks *docks = window.compositionDocks();
     ClipListView *results = window.results();
-    QComboBox *segmentChoice = nullptr;
-    for (QComboBox *combo : window.findChildren<QComboBox *>())
-        if (combo->model() == window.segments())
-            segmentChoice = combo;
-    QVERIFY(segmentChoice);
+    QComboBox *segmentChoice = window.segmentChoice();
     segmentChoice->setCurrentIndex(1);
     QAction *use = window.composer()->useAction();
     QCOMPARE(menuAction(window, u"Use This Clip for Segment 2"_qs), use);

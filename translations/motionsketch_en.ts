@@ -44,6 +44,13 @@
             <numerusform>%L1 of %Ln clips labelled</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1 · %n clip(s), best %2</source>
+        <translation>
+            <numerusform>%1 · %n clip, best %2</numerusform>
+            <numerusform>%1 · %n clips, best %2</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ms::SegmentsModel</name>

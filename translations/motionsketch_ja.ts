@@ -2348,6 +2348,12 @@
             <numerusform>クリップ %Ln 個中 %L1 個にラベルあり</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1 · %n clip(s), best %2</source>
+        <translation>
+            <numerusform>%1 · クリップ %n 個、最良: %2</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ms::MotionBeltWidget</name>

@@ -323,6 +323,7 @@ void StoryboardPanel::setCurrentKeyframe(int index)
     m_newSegment->setChecked(startsSegment(index));
     m_newSegment->setEnabled(index > 0);
     rebuildStrip();
+    emit currentKeyframeChanged(index);
 }
 
 void StoryboardPanel::addKeyframe()

@@ -54,6 +54,8 @@ public slots:
 signals:
     // After any edit: a stroke, a joint, a keyframe added, removed or moved in time.
     void sketchChanged();
+    // The user (or setCurrentKeyframe()) made another keyframe the current one.
+    void currentKeyframeChanged(int index);
     // A clip's frame was dropped on the storyboard.
     void frameDropped(const ms::FrameReference &frame);
 

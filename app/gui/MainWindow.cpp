@@ -31,6 +31,7 @@
 #include "i18n/Translations.h"
 #include "io/MotionFile.h"
 #include "models/FrameNumbering.h"
+#include "models/ModelRoles.h"
 #include "models/MotionLibraryModel.h"
 #include "models/PoseKeyframe.h"
 #include "models/SearchResultsModel.h"
@@ -39,6 +40,7 @@
 #include "playback/Playback.h"
 #include "sketch/SketchFile.h"
 
+#include <QAbstractItemView>
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -47,6 +49,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
+#include <QIdentityProxyModel>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -77,6 +80,50 @@ QString humanoidText(HumanoidMap::Source source)
         return MainWindow::tr("humanoid, as mapped by hand");
     }
     return {};
+}
+} // namespace
+
+// The segment combo box's rows: a segment's title with how many clips match it and the best of
+// them, so that every segment's results are seen without choosing each in turn.
+class SegmentChoiceModel : public QIdentityProxyModel
+{
+public:
+    SegmentChoiceModel(const SegmentsModel *segments, const MainWindow *window)
+        : QIdentityProxyModel(const_cast<MainWindow *>(window)), m_segments(segments),
+          m_window(window)
+    {
+        setSourceModel(const_cast<SegmentsModel *>(segments));
+    }
+
+    QVariant data(const QModelIndex &index, int role) const override
+    {
+        const QVariant title = QIdentityProxyModel::data(index, role);
+        const std::vector<SearchResult> &results = m_segments->results(index.row());
+        if (role != Qt::DisplayRole || results.empty() || !m_window->database())
+            return title;
+        return MainWindow::tr("%1 · %n clip(s), best %2", nullptr, int(results.size()))
+            .arg(title.toString(),
+                 QFileInfo(m_window->database()->motion(results.front().motion).path)
+                     .completeBaseName());
+    }
+
+    // The texts again, in the language now chosen.
+    void refreshText()
+    {
+        if (rowCount() > 0)
+            emit dataChanged(index(0, 0), index(rowCount() - 1, 0), {Qt::DisplayRole});
+    }
+
+private:
+    const SegmentsModel *m_segments;
+    const MainWindow *m_window;
+};
+
+namespace {
+// The combo box's popup shows whole titles (the best clips' names) however narrow the box.
+void fitPopup(QComboBox *combo)
+{
+    combo->view()->setMinimumWidth(combo->view()->sizeHintForColumn(0) + 16);
 }
 } // namespace
 
@@ -227,6 +274,8 @@ void MainWindow::retranslateUi()
     m_results->setToolTip(tr("Clips matching the segment, best first; choose one to play its "
                              "matched part, drag a key pose into the storyboard"));
     m_resultsModel->refreshText(); // the summaries in the result list
+    if (m_segmentTitles)
+        m_segmentTitles->refreshText();
     m_composer->retranslate();
     m_view->update(); // the texts the views paint
     m_belt->update();
@@ -249,7 +298,11 @@ void MainWindow::createDocks()
     auto *resultsPanel = new QWidget(this);
     auto *resultsLayout = new QVBoxLayout(resultsPanel);
     resultsLayout->setContentsMargins(4, 4, 4, 4);
-    m_segmentChoice->setModel(m_segments);
+    m_segmentTitles = new SegmentChoiceModel(m_segments, this);
+    m_segmentChoice->setModel(m_segmentTitles);
+    // The titles name the best clip: the list's width sets the dock's, not the longest title.
+    m_segmentChoice->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_segmentChoice->setMinimumContentsLength(16);
     resultsLayout->addWidget(m_segmentChoice);
     resultsLayout->addWidget(m_results, 1);
     m_results->setModel(m_resultsModel);
@@ -298,6 +351,8 @@ void MainWindow::createDocks()
     connect(m_browser, &DatabaseBrowser::hoverPreviewEnded, this, &MainWindow::endHoverPreview);
     connect(m_sketchSearch, &SketchSearch::segmentsChanged, this, &MainWindow::updateSegmentChoice);
     connect(m_segmentChoice, &QComboBox::currentIndexChanged, this, &MainWindow::showSegment);
+    connect(m_storyboard, &StoryboardPanel::currentKeyframeChanged, this,
+            &MainWindow::showSegmentOfKeyframe);
     updateSegmentChoice();
     retranslateUi();
 }
@@ -792,6 +847,7 @@ void MainWindow::updateSegmentChoice()
 {
     m_segments->setSegments(m_sketchSearch->segments());
     m_segmentChoice->setEnabled(m_segments->rowCount() > 1);
+    fitPopup(m_segmentChoice);
     showSegment(m_segmentChoice->currentIndex());
 }
 
@@ -801,6 +857,7 @@ void MainWindow::showResults(int segment, const std::vector<SearchResult> &resul
         return;
     m_composer->forgetChoice(segment);
     m_segments->setResults(segment, results);
+    fitPopup(m_segmentChoice);
     if (segment == m_segmentChoice->currentIndex())
         showSegment(segment);
     if (m_playFirstResult && segment == m_segmentChoice->currentIndex() && !results.empty()) {
@@ -836,6 +893,15 @@ bool MainWindow::openDemo(bool withSample)
            "clip to play it, draw your own keyframes, or open your motion database (File ▸ "
            "Open Database)"));
     return true;
+}
+
+void MainWindow::showSegmentOfKeyframe(int keyframe)
+{
+    for (int segment = 0; segment < m_segments->rowCount(); ++segment)
+        if (m_segments->index(segment).data(KeyframesRole).toList().contains(keyframe)) {
+            m_segmentChoice->setCurrentIndex(segment);
+            return;
+        }
 }
 
 void MainWindow::showSegment(int segment)

@@ -23,6 +23,7 @@ struct Composition;
 class DatabaseBrowser;
 class Motion;
 class MotionBeltWidget;
+class SegmentChoiceModel;
 class MotionDatabase;
 class MotionLibraryModel;
 class Playback;
@@ -89,6 +90,8 @@ public:
     ClipListView *results() const { return m_results; }
     SearchResultsModel *resultsModel() const { return m_resultsModel; }
     SegmentsModel *segments() const { return m_segments; }
+    // Which segment's results the Matching Clips list shows (each row names its best clip).
+    QComboBox *segmentChoice() const { return m_segmentChoice; }
     SketchSearch *sketchSearch() const { return m_sketchSearch; }
     DatabaseBrowser *browser() const { return m_browser; }
     MotionLibraryModel *library() const { return m_library; }
@@ -146,6 +149,8 @@ private:
     void saveSketch();
     void showResults(int segment, const std::vector<SearchResult> &results);
     void showSegment(int segment);
+    // Choosing a keyframe in the storyboard shows the results of its segment.
+    void showSegmentOfKeyframe(int keyframe);
     void updateSegmentChoice();
     void playResult(const QModelIndex &index);
     void stepKeyPose(int direction);
@@ -180,6 +185,7 @@ private:
     DatabaseBrowser *m_browser;
     std::shared_ptr<const MotionDatabase> m_database;
     QComboBox *m_segmentChoice;
+    SegmentChoiceModel *m_segmentTitles = nullptr;
     std::vector<QDockWidget *> m_docks;
     std::vector<std::pair<QDockWidget *, const char *>> m_dockTitles; // for retranslateUi
     bool m_databaseChosen = false;  // the database of last time is not reopened over it
