@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -39,6 +40,10 @@ constexpr double kHangingElbow = 0.78;
 constexpr double kHangingWrist = 1.3;
 // Where a head that was not drawn is assumed: its centre this many trunk lengths above the neck.
 constexpr double kHeadAboveNeck = 0.3;
+// A limb drawn nearly straight: how far a hand's wobble takes the ink off its line (of the
+// figure size), and how far along the limb the joint strays from its proportion.
+constexpr double kFitWobble = 0.006;
+constexpr double kFitSpread = 0.1;
 
 struct Head
 {
@@ -358,10 +363,8 @@ private:
             }
     }
 
-    // A limb drawn partly over another line (an upper arm along the trunk, a thigh over
-    // the other) comes off it with a bend, too sharp to be followed through the junction:
-    // ink that leaves a limb's end and belongs to nothing else is the rest of that limb.
-    void extendLimbs(Candidate &c) const
+    // The edges a reading explains.
+    std::vector<char> inkOf(const Candidate &c) const
     {
         std::vector<char> used(m_graph.edges().size(), 0);
         markUsed(c.trunk, used);
@@ -369,6 +372,15 @@ private:
         for (const std::vector<Branch> *limbs : {&c.arms, &c.legs})
             for (const Branch &b : *limbs)
                 markUsed(b, used);
+        return used;
+    }
+
+    // A limb drawn partly over another line (an upper arm along the trunk, a thigh over
+    // the other) comes off it with a bend, too sharp to be followed through the junction:
+    // ink that leaves a limb's end and belongs to nothing else is the rest of that limb.
+    void extendLimbs(Candidate &c) const
+    {
+        std::vector<char> used = inkOf(c);
         for (std::vector<Branch> *limbs : {&c.arms, &c.legs})
             for (Branch &b : *limbs) {
                 const int end = b.end();
@@ -394,12 +406,7 @@ private:
     {
         const Vector2d neck = m_graph.nodes()[c.neckNode].position;
         const Vector2d pelvis = m_graph.nodes()[c.pelvisNode].position;
-        std::vector<char> inked(m_graph.edges().size(), 0);
-        markUsed(c.trunk, inked);
-        markUsed(c.neck, inked);
-        for (const std::vector<Branch> *limbs : {&c.arms, &c.legs})
-            for (const Branch &b : *limbs)
-                markUsed(b, inked);
+        const std::vector<char> inked = inkOf(c);
         double usedInk = 0;
         for (size_t e = 0; e < inked.size(); ++e)
             if (inked[e])
@@ -446,13 +453,13 @@ private:
 // The ink of a branch from its root to its end. Where the branch passes a junction, the ink's
 // own points are used rather than the junction's: a hand that touches a leg moves the node a
 // little, and that must not read as a bend of the leg.
-std::vector<Vector2d> branchInk(const StrokeGraph &graph, const Branch &b)
+std::vector<Vector2d> branchInk(const StrokeGraph &graph, const Branch &b, bool drawn = false)
 {
     std::vector<Vector2d> points;
     for (size_t k = 0; k < b.edges.size(); ++k) {
         const StrokeGraph::Edge &e = graph.edges()[b.edges[k]];
         const bool forward = e.from == b.nodes[k];
-        std::vector<Vector2d> p = e.points;
+        std::vector<Vector2d> p = drawn ? e.ink : e.points;
         p.front() = e.inkFrom;
         p.back() = e.inkTo;
         if (!forward)
@@ -511,7 +518,38 @@ Vector2d middleJoint(const StrokeGraph &graph, const Branch &b, double proportio
     if (sharpest > StrokeGraph::kCornerAngle)
         return joint;
     guessed = true;
-    return alongInk(points, proportion);
+    // A limb bent too little for a corner: the two straight bones that fit the ink best,
+    // weighed against where the body's proportions put the joint, so that a hand's wobble
+    // on a really straight limb does not move it far.
+    const double sigma = kFitWobble * scale;
+    auto distance2 = [](const Vector2d &p, const Vector2d &a, const Vector2d &z) {
+        const Vector2d d = z - a;
+        const double t = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-12), 0.0, 1.0);
+        return (p - (a + t * d)).squaredNorm();
+    };
+    const std::vector<Vector2d> drawn = branchInk(graph, b, true);
+    const double drawnLength = ink::length(drawn);
+    std::vector<double> drawnArc{0};
+    for (size_t i = 1; i < drawn.size(); ++i)
+        drawnArc.push_back(drawnArc.back() + (drawn[i] - drawn[i - 1]).norm());
+    double cheapest = std::numeric_limits<double>::infinity();
+    Vector2d fitted = alongInk(points, proportion);
+    for (size_t i = 1; i + 1 < drawn.size(); ++i) {
+        const double fraction = drawnArc[i] / std::max(drawnLength, 1e-9);
+        if (fraction < 0.2 || fraction > 0.85)
+            continue;
+        double misfit = 0;
+        for (size_t k = 1; k + 1 < drawn.size(); ++k)
+            misfit += k <= i ? distance2(drawn[k], drawn.front(), drawn[i])
+                             : distance2(drawn[k], drawn[i], drawn.back());
+        const double prior = (fraction - proportion) / kFitSpread;
+        const double c = misfit / (sigma * sigma * double(drawn.size())) + prior * prior;
+        if (c < cheapest) {
+            cheapest = c;
+            fitted = drawn[i];
+        }
+    }
+    return fitted;
 }
 
 } // namespace

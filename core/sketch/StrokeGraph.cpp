@@ -109,6 +109,8 @@ struct Line
 {
     std::vector<Vector2d> points; // simplified
     std::vector<double> arc;      // arc length at each point
+    std::vector<Vector2d> drawn;  // before simplifying
+    std::vector<double> drawnArc; // where each drawn point falls on the simplified line
     Pen pen = Pen::Body;
     double length() const { return arc.empty() ? 0 : arc.back(); }
 
@@ -210,11 +212,26 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
         if (input[k].size() < 2)
             continue;
         Line line;
-        for (int i : ink::simplified(input[k], kSimplifyDistance * scale))
+        const std::vector<int> kept = ink::simplified(input[k], kSimplifyDistance * scale);
+        for (int i : kept)
             line.points.push_back(input[k][i]);
         line.arc.push_back(0);
         for (size_t i = 1; i < line.points.size(); ++i)
             line.arc.push_back(line.arc.back() + (line.points[i] - line.points[i - 1]).norm());
+        // Each drawn point at the place along the simplified line it was simplified into.
+        line.drawn = input[k];
+        line.drawnArc.assign(input[k].size(), 0);
+        for (size_t s = 1; s < kept.size(); ++s) {
+            double walked = 0, span = 0;
+            for (int i = kept[s - 1] + 1; i <= kept[s]; ++i)
+                span += (input[k][i] - input[k][i - 1]).norm();
+            for (int i = kept[s - 1]; i <= kept[s]; ++i) {
+                if (i > kept[s - 1])
+                    walked += (input[k][i] - input[k][i - 1]).norm();
+                line.drawnArc[size_t(i)] = line.arc[s - 1] + (span > 0 ? walked / span : 0) *
+                                                                 (line.arc[s] - line.arc[s - 1]);
+            }
+        }
         line.pen = k < pens.size() ? pens[k] : Pen::Body;
         if (line.length() > 0)
             lines.push_back(std::move(line));
@@ -386,6 +403,11 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
                 if (lines[l].arc[i] > a.arc && lines[l].arc[i] < b.arc)
                     edge.points.push_back(lines[l].points[i]);
             edge.points.push_back(m_nodes[edge.to].position);
+            edge.ink.push_back(a.position);
+            for (size_t i = 0; i < lines[l].drawn.size(); ++i)
+                if (lines[l].drawnArc[i] > a.arc && lines[l].drawnArc[i] < b.arc)
+                    edge.ink.push_back(lines[l].drawn[i]);
+            edge.ink.push_back(b.position);
             edge.length = ink::length(edge.points);
             // A stub between two cuts of one node is an overshoot past the joint.
             if (edge.from == edge.to && edge.length < 0.25 * scale)
