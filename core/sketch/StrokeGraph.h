@@ -26,6 +26,9 @@ public:
     {
         int from = -1, to = -1;
         std::vector<Eigen::Vector2d> points; // from -> to, ends moved onto the nodes
+        // The drawn points from inkFrom to inkTo, not simplified: a slight bend that
+        // simplifying takes out still shows in them.
+        std::vector<Eigen::Vector2d> ink;
         // Where this edge's own ink stops at each end: a hand that stops near the hip sits
         // here, not at the junction its stroke was joined to.
         Eigen::Vector2d inkFrom{0, 0}, inkTo{0, 0};
