@@ -42,6 +42,7 @@
 #include <QMenu>
 #include <QMouseEvent>
 #include <QScopeGuard>
+#include <QScrollBar>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
@@ -312,6 +313,26 @@ void TestAppShell::browserHoverPreviewsAndRestores()
     QCOMPARE(clicked->frameCount(), clipOf(1).frames);
     leave();
     QCOMPARE(window.motion(), clicked);
+
+    // Rows scrolled under a still mouse (the wheel, the keys): the preview follows the row now
+    // under it, and ends over the chosen one. A list of a row and a fifth in height.
+    const int rowHeight = list->visualRect(list->model()->index(0, 0)).height();
+    list->setFixedHeight(rowHeight * 6 / 5 + 2 * list->frameWidth());
+    QTRY_VERIFY(list->verticalScrollBar()->maximum() > rowHeight * 3 / 2);
+    list->verticalScrollBar()->setValue(0);
+    moveTo(0); // half a row down the viewport
+    QTRY_VERIFY_WITH_TIMEOUT(window.isHoverPreviewing(), 3000);
+    QCOMPARE(browser->hoverPreview(), list->model()->index(0, 0).data(MotionIndexRole).toInt());
+    list->verticalScrollBar()->setValue(list->verticalScrollBar()->maximum()); // row 3 there
+    QTRY_COMPARE_WITH_TIMEOUT(browser->hoverPreview(),
+                              list->model()->index(2, 0).data(MotionIndexRole).toInt(), 3000);
+    QCOMPARE(window.motion()->frameCount(), clipOf(2).frames);
+    list->verticalScrollBar()->setValue(rowHeight); // the chosen row 2 under the mouse
+    QTRY_VERIFY_WITH_TIMEOUT(!window.isHoverPreviewing(), 3000);
+    QCOMPARE(window.motion(), clicked);
+    // The window closed during a preview goes without showing anything again.
+    list->verticalScrollBar()->setValue(0);
+    QTRY_VERIFY_WITH_TIMEOUT(window.isHoverPreviewing(), 3000);
 }
 
 // A result of the sketch search, played: the window hands the viewport the keyframe's

@@ -11,6 +11,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMouseEvent>
+#include <QScrollBar>
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -73,7 +74,13 @@ DatabaseBrowser::DatabaseBrowser(MotionLibraryModel *library, QWidget *parent)
         m_previewing = m_hovered.data(MotionIndexRole).toInt();
         emit hoverPreviewRequested(m_previewing);
     });
-    // Rows that move under a still mouse are not hovered on purpose.
+    // Scrolled by the wheel or the keys under a still mouse, another row is under it: the
+    // preview follows that one (or ends over the chosen row or below the last).
+    connect(m_view->verticalScrollBar(), &QScrollBar::valueChanged, this, [this] {
+        if (m_mouse.x() >= 0)
+            hoverAt(m_mouse);
+    });
+    // Rows that move under a still mouse by a sort or a filter are not hovered on purpose.
     connect(m_proxy, &QAbstractItemModel::layoutChanged, this, [this] { hoverAt({-1, -1}); });
     connect(m_proxy, &QAbstractItemModel::modelReset, this, [this] { hoverAt({-1, -1}); });
     connect(m_view, &ClipListView::poseRequested, this, &DatabaseBrowser::poseRequested);
@@ -98,15 +105,18 @@ bool DatabaseBrowser::eventFilter(QObject *watched, QEvent *event)
     if (watched == m_view->viewport()) {
         switch (event->type()) {
         case QEvent::MouseMove:
-            if (static_cast<QMouseEvent *>(event)->buttons() == Qt::NoButton)
-                hoverAt(static_cast<QMouseEvent *>(event)->position().toPoint());
+            if (static_cast<QMouseEvent *>(event)->buttons() == Qt::NoButton) {
+                m_mouse = static_cast<QMouseEvent *>(event)->position().toPoint();
+                hoverAt(m_mouse);
+            }
             break;
         case QEvent::MouseButtonPress: // a choice or a drag, not a rest
             m_dwell->stop();
             break;
         case QEvent::Leave:
         case QEvent::Hide:
-            hoverAt({-1, -1});
+            m_mouse = {-1, -1};
+            hoverAt(m_mouse);
             break;
         default:
             break;

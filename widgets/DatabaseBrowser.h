@@ -22,6 +22,7 @@ class MotionLibraryModel;
 // its preview; its key poses drag into the storyboard (ClipListView). Resting the mouse on a
 // row for a moment (kHoverDwellMs) asks for a passing preview of that clip, the selection
 // untouched; leaving the rows (or the list) ends it, and the owner shows again what it did.
+// Rows scrolled under a still mouse count as rows it moved to.
 class DatabaseBrowser : public QWidget
 {
     Q_OBJECT
@@ -66,6 +67,7 @@ private:
     QLabel *m_count;
     QTimer *m_dwell;
     QPersistentModelIndex m_hovered; // the row under the mouse
+    QPoint m_mouse{-1, -1};          // where it is in the viewport, while it is there
     int m_previewing = -1;
 };
 

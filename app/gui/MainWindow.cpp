@@ -238,7 +238,12 @@ MainWindow::MainWindow(QWidget *parent)
         });
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // The Database panel, hidden as the docks go, ends a hover preview: showing again what was
+    // shown, in a window whose members are going, crashed.
+    disconnect(m_browser, nullptr, this, nullptr);
+}
 
 QDockWidget *MainWindow::addDock(const QString &title, const QString &name, QWidget *widget,
                                  Qt::DockWidgetArea area)
