@@ -702,7 +702,7 @@ void TestRecogniser::synthesisedPoses()
     m.report("made-up poses");
     QVERIFY2(m.failed() < 0.02 * m.drawn, qPrintable(m.failures.join(u"\n"_qs)));
     QEXPECT_FAIL("",
-                 "issue 5, open: 70% of synthesised figures have every joint within 5% "
+                 "issue 5, open: 71% of synthesised figures have every joint within 5% "
                  "(elbows and knees of limbs drawn nearly straight, hands that touch other "
                  "lines, limbs drawn over each other in side views)",
                  Continue);
@@ -747,7 +747,7 @@ void TestRecogniser::databasePoses()
     m.report("Bandai keyframe poses");
     QVERIFY2(m.failed() < 0.02 * m.drawn, qPrintable(m.failures.join(u"\n"_qs)));
     QEXPECT_FAIL("",
-                 "issue 5, open: 68% of Bandai keyframes drawn from random views have every "
+                 "issue 5, open: 69% of Bandai keyframes drawn from random views have every "
                  "joint within 5%",
                  Continue);
     QVERIFY2(m.within(kJointTolerance) >= 0.95 * double(m.readings.size()),

@@ -185,7 +185,11 @@ private:
                 break;
             const Vector2d incoming = -m_graph.direction(edge, next);
             int continuation = -1;
-            double straightest = std::cos(0.6); // up to ~35 degrees off straight at a crossing
+            // Up to ~50 degrees off straight at a crossing: where a hand touches a leg, the
+            // leg's two pieces meet at an angle of their own, and a limb bent at the junction
+            // still goes on there (the straightest way on wins, so arms crossing the trunk
+            // still cross it).
+            double straightest = std::cos(0.9);
             const int degree = m_graph.degree(next);
             if (degree == 2) {
                 for (int c : m_graph.nodes()[next].edges)
