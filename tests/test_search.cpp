@@ -28,6 +28,7 @@ private slots:
     void excludedPathsStayOut();
     void threadsDoNotChangeTheAnswer();
     void cancelledSearchReturnsNothing();
+    void rescoringReordersTheBest();
     void newerQueryCancelsOlder();
     void cliSearchJson();
     void prunedSearchEqualsExhaustive_data();
@@ -291,6 +292,37 @@ void TestSearch::threadsDoNotChangeTheAnswer()
         QCOMPARE(a[i].motion, b[i].motion);
         QCOMPARE(a[i].cost, b[i].cost);
     }
+}
+
+// Query::rescore sees the best kRescoreDepth before the top are taken: what it demotes leaves
+// the top, what was just below moves up, and the costs returned are the rescored ones.
+void TestSearch::rescoringReordersTheBest()
+{
+    SearchOptions options;
+    options.top = 3;
+    const std::vector<SearchResult> plain = SearchEngine::search(*m_db, exampleQuery(), options);
+    QCOMPARE(int(plain.size()), 3);
+    options.top = 4;
+    const std::vector<SearchResult> four = SearchEngine::search(*m_db, exampleQuery(), options);
+    Query q = exampleQuery();
+    int seen = 0;
+    q.rescore = [&](const MotionDatabase &db, std::vector<SearchResult> &results) {
+        QCOMPARE(&db, m_db.get());
+        seen = int(results.size());
+        for (SearchResult &r : results)
+            if (r.motion == plain.front().motion)
+                r.cost += 1000;
+    };
+    options.top = 3;
+    const std::vector<SearchResult> rescored = SearchEngine::search(*m_db, q, options);
+    QCOMPARE(seen, std::min(Query::kRescoreDepth, m_db->motionCount()));
+    QCOMPARE(int(rescored.size()), 3);
+    QCOMPARE(rescored[0].motion, plain[1].motion);
+    QCOMPARE(rescored[1].motion, plain[2].motion);
+    QCOMPARE(rescored[2].motion, four[3].motion);
+    QCOMPARE(rescored[0].cost, plain[1].cost);
+    for (const SearchResult &r : rescored)
+        QVERIFY(r.motion != plain.front().motion);
 }
 
 void TestSearch::cancelledSearchReturnsNothing()

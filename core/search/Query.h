@@ -2,12 +2,15 @@
 
 #include "Result.h"
 #include "analysis/PoseFeatures.h"
+#include "search/SearchResult.h"
 
+#include <functional>
 #include <vector>
 
 namespace ms {
 
 class Motion;
+class MotionDatabase;
 
 // A search query: keyframes in order, each with its time on the sketch timeline and one or
 // more pose hypotheses (a sketch's 3D lifts and left/right readings; one for an example pose).
@@ -21,6 +24,11 @@ struct QueryKeyframe
 struct Query
 {
     std::vector<QueryKeyframe> keyframes;
+    // Optional: a second, costlier look at the cheapest results that may raise their costs
+    // (a sketch's ViewAgreement). The search hands it its best kRescoreDepth before taking
+    // the top ones, so what it demotes makes room for what it keeps.
+    std::function<void(const MotionDatabase &, std::vector<SearchResult> &)> rescore;
+    static constexpr int kRescoreDepth = 100;
 
     // Poses at the given frames of a motion, timed as in the motion (query by example).
     static Result<Query> fromMotion(const Motion &motion, const std::vector<int> &frames);

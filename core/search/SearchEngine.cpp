@@ -52,7 +52,9 @@ std::vector<SearchResult> SearchEngine::search(const MotionDatabase &db, const Q
                                                const std::atomic<bool> *cancel)
 {
     const Matcher matcher(query, db.normalizer(), options.costs, options.kernel);
-    const int top = std::max(1, options.top);
+    const int wanted = std::max(1, options.top);
+    // The blocks keep as many as the rescoring looks at; the wanted top are taken after it.
+    const int top = query.rescore ? std::max(wanted, Query::kRescoreDepth) : wanted;
     const int motions = db.motionCount();
     // Blocks of motions, a few per core so that the cores finish together.
     // A small database is searched faster than threads start: below ~50k keyframes one core.
@@ -199,6 +201,19 @@ std::vector<SearchResult> SearchEngine::search(const MotionDatabase &db, const Q
     std::sort(all.begin(), all.end(), cheaper);
     if (int(all.size()) > top)
         all.resize(top);
+    if (query.rescore) {
+        // Only the best kRescoreDepth are looked at again; any asked for beyond them (a
+        // benchmark's whole ranking) follow in their order.
+        const auto depth =
+            all.begin() + std::min<ptrdiff_t>(ptrdiff_t(all.size()), Query::kRescoreDepth);
+        std::vector<SearchResult> head(std::make_move_iterator(all.begin()),
+                                       std::make_move_iterator(depth));
+        query.rescore(db, head);
+        std::sort(head.begin(), head.end(), cheaper);
+        std::move(head.begin(), head.end(), all.begin());
+        if (int(all.size()) > wanted)
+            all.resize(wanted);
+    }
     return all;
 }
 

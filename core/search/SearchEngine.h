@@ -1,6 +1,7 @@
 #pragma once
 
 #include "search/Matcher.h"
+#include "search/SearchResult.h"
 
 #include <QJsonArray>
 #include <QJsonObject>
@@ -15,14 +16,6 @@ namespace ms {
 
 class MotionDatabase;
 struct DatabaseMotion;
-
-struct SearchResult
-{
-    int motion = -1; // index in the database
-    double cost = 0;
-    int startFrame = 0, endFrame = 0;         // the matched span
-    std::vector<std::pair<int, int>> matches; // (query keyframe, frame)
-};
 
 struct SearchOptions
 {
