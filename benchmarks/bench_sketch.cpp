@@ -5,7 +5,10 @@
 //   (a) true 3D poses, the upper bound;
 //   (b) the sketch pipeline: recognise, lift, search;
 //   (c) the sketch pipeline without lifting: 2D features of the flat drawing;
-//   (d) the drawn joints exactly, lifted: what a perfect recogniser would give.
+//   (d) the drawn joints exactly, lifted: what a perfect recogniser would give;
+//   (e) the sketch pipeline without ViewAgreement's re-ranking;
+//   (f) true 3D poses with left and right unknown (each pose or its mirror image): the bound
+//       for a drawing with no left-limb pen, which cannot tell wave-left from wave-right.
 // Prints precision@1/5/10, mAP, recognition failures, 2D joint error and median query time,
 // per class and overall, strict and merged labels, and P@10 by view (front, side, back).
 //   bench_sketch [DATA_DIR] [QUERIES_PER_CLASS]
@@ -94,9 +97,25 @@ JointErrors jointErrors(const RecognisedFigure &figure, const SketchJoints &trut
     return best;
 }
 
-enum Mode { TruePoses, Sketched, Flat, TrueJoints, ModeCount };
-const char *const kModeNames[] = {"(a) true 3D poses", "(b) sketch, lifted",
-                                  "(c) sketch, 2D features", "(d) true 2D joints, lifted"};
+enum Mode { TruePoses, Sketched, Flat, TrueJoints, SketchedAlone, TrueUnsided, ModeCount };
+const char *const kModeNames[] = {"(a) true 3D poses",
+                                  "(b) sketch, lifted",
+                                  "(c) sketch, 2D features",
+                                  "(d) true 2D joints, lifted",
+                                  "(e) sketch, lifted, without view agreement",
+                                  "(f) true 3D poses, left and right unknown"};
+
+// The pose with left and right swapped: what a drawing without a left pen cannot tell apart.
+StickPose mirrorImage(const StickPose &pose)
+{
+    StickPose mirror;
+    for (int j = 0; j < kStickJointCount; ++j) {
+        Eigen::Vector3d p = pose[toIndex(mirrored(static_cast<StickJoint>(j)))];
+        p.x() = -p.x();
+        mirror[j] = p;
+    }
+    return mirror;
+}
 
 } // namespace
 
@@ -173,6 +192,9 @@ int main(int argc, char *argv[])
             const StickPose pose = db->keyframePose(row);
             const double time = source.keyframes[size_t(k)] / std::max(1.0, source.fps);
             queriesByMode[TruePoses].keyframes.push_back({time, {poseFeatures(pose)}});
+            // (f) the bound for any unmarked drawing: each keyframe's pose or its mirror image.
+            queriesByMode[TrueUnsided].keyframes.push_back(
+                {time, {poseFeatures(pose), poseFeatures(mirrorImage(pose))}});
             SketchKeyframe keyframe;
             keyframe.time = time;
             const SynthesisedKeyframe drawn = synthesiser.draw(pose, camera);
@@ -226,6 +248,8 @@ int main(int argc, char *argv[])
         pipeline.excludeMotion = qi;
         run(Sketched, drawing, pipeline);
         run(TrueJoints, exactDrawing, pipeline);
+        pipeline.viewAgreement = false;
+        run(SketchedAlone, drawing, pipeline);
         pipeline.lift = false;
         run(Flat, drawing, pipeline);
         liftTimes.push_back((sketchMs[Sketched] - sketchMs[Flat]) / count);
@@ -253,7 +277,7 @@ int main(int argc, char *argv[])
             for (Scores *s : {&cls, &all[mode][0], &all[mode][dataset], &byView[mode][view]}) {
                 s->add(same);
                 s->times.push_back(ms);
-                if (mode == Sketched || mode == Flat) {
+                if (mode == Sketched || mode == Flat || mode == SketchedAlone) {
                     s->keyframes += count;
                     s->failures += failures;
                     s->jointError += errorSum;
@@ -263,6 +287,12 @@ int main(int argc, char *argv[])
             for (Scores *s : {&allMerged[mode][0], &allMerged[mode][dataset]}) {
                 s->add(sameMerged);
                 s->times.push_back(ms);
+                if (mode == Sketched || mode == Flat || mode == SketchedAlone) {
+                    s->keyframes += count;
+                    s->failures += failures;
+                    s->jointError += errorSum;
+                    s->measured += measured;
+                }
             }
         }
     }
@@ -295,8 +325,19 @@ int main(int argc, char *argv[])
                 median(recogniseTimes), median(liftTimes));
     for (auto it = failureReasons.cbegin(); it != failureReasons.cend(); ++it)
         std::printf("Not recognised %d times: %s\n", it.value(), qPrintable(it.key()));
-    std::printf("Sketch-pipeline P@10 / true-3D P@10 (all, strict): %.3f; merged: %.3f\n",
-                all[Sketched][0].p10 / std::max(1e-9, all[TruePoses][0].p10),
-                allMerged[Sketched][0].p10 / std::max(1e-9, allMerged[TruePoses][0].p10));
+    auto ratio = [](const Scores &a, const Scores &b) { return a.p10 / std::max(1e-9, b.p10); };
+    std::printf("Sketch-pipeline P@10 / true-3D P@10 (all, strict): %.3f; merged: %.3f; "
+                "against true 3D with left and right unknown (strict): %.3f\n",
+                ratio(all[Sketched][0], all[TruePoses][0]),
+                ratio(allMerged[Sketched][0], allMerged[TruePoses][0]),
+                ratio(all[Sketched][0], all[TrueUnsided][0]));
+    std::printf("Lifting over 2D features, P@10: front %.2fx, side %.2fx, back %.2fx; view "
+                "agreement adds %+.3f (strict), %+.3f (merged)\n",
+                ratio(byView[Sketched][0], byView[Flat][0]),
+                ratio(byView[Sketched][1], byView[Flat][1]),
+                ratio(byView[Sketched][2], byView[Flat][2]),
+                (all[Sketched][0].p10 - all[SketchedAlone][0].p10) / std::max(1, all[0][0].queries),
+                (allMerged[Sketched][0].p10 - allMerged[SketchedAlone][0].p10) /
+                    std::max(1, allMerged[0][0].queries));
     return 0;
 }

@@ -38,6 +38,8 @@ add_library(motionsketch_core STATIC
     sketch/StrokeGraph.h sketch/StrokeGraph.cpp
     sketch/SketchRecogniser.h sketch/SketchRecogniser.cpp
     sketch/PoseLifter.h sketch/PoseLifter.cpp
+    sketch/DrawingView.h sketch/DrawingView.cpp
+    sketch/ViewAgreement.h sketch/ViewAgreement.cpp
     sketch/SketchQuery.h sketch/SketchQuery.cpp
     demo/Puppet.h demo/Puppet.cpp
     demo/DemoPerformances.h demo/DemoPerformances.cpp

@@ -13,6 +13,7 @@
 #include "sketch/SketchFile.h"
 #include "sketch/SketchQuery.h"
 #include "sketch/SketchSynthesiser.h"
+#include "sketch/ViewAgreement.h"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -23,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 using namespace ms;
 using S = StickJoint;
@@ -268,11 +270,14 @@ private slots:
     void queriesFollowTheSegments();
     void placedJointsWin();
     void unreadableSegmentIsNamed();
+    void oneViewExplainsTheMotionsOwnPoses();
 
 private:
     std::vector<NamedPose> m_poses;
     std::unique_ptr<PoseLifter> m_lifter; // the made-up poses, motion i = pose i
     FeatureNormalizer m_normalizer;       // over the made-up poses and their mirrors
+    QTemporaryDir m_bandaiDir;
+    std::optional<MotionDatabase> m_bandai; // every 25th Bandai file, when the data is there
 };
 
 void TestLifter::initTestCase()
@@ -291,6 +296,20 @@ void TestLifter::initTestCase()
     // Every example is kept with its mirror image.
     QCOMPARE(m_lifter->exampleCount(), 2 * int(m_poses.size()));
     m_normalizer = FeatureNormalizer::fromSamples(samples);
+
+    const QStringList bandai = test::bandaiFiles();
+    if (bandai.isEmpty())
+        return;
+    const QString folder = m_bandaiDir.filePath(u"library"_qs);
+    QVERIFY(QDir().mkpath(folder));
+    for (qsizetype i = 0; i < bandai.size(); i += 25)
+        QVERIFY(QFile::copy(bandai[i], folder + u'/' + QFileInfo(bandai[i]).fileName()));
+    const Result<IndexSummary> s = MotionIndexer::index(folder, {});
+    QVERIFY2(s.ok(), qPrintable(s.error()));
+    Result<MotionDatabase> db = MotionDatabase::open(folder);
+    QVERIFY2(db.ok(), qPrintable(db.error()));
+    QVERIFY(db->hasPoses());
+    m_bandai = std::move(*db);
 }
 
 // A pose among the examples, drawn from the front, the sides, the back and from above and
@@ -325,19 +344,9 @@ void TestLifter::madeUpPosesComeBack()
 // than 98% of the database's keyframe poses are.
 void TestLifter::databasePosesComeBack()
 {
-    const QStringList bandai = test::bandaiFiles();
-    if (bandai.isEmpty())
+    if (!m_bandai)
         QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
-    QTemporaryDir dir;
-    const QString folder = dir.filePath(u"library"_qs);
-    QVERIFY(QDir().mkpath(folder));
-    for (qsizetype i = 0; i < bandai.size(); i += 25)
-        QVERIFY(QFile::copy(bandai[i], folder + u'/' + QFileInfo(bandai[i]).fileName()));
-    const Result<IndexSummary> s = MotionIndexer::index(folder, {});
-    QVERIFY2(s.ok(), qPrintable(s.error()));
-    const Result<MotionDatabase> db = MotionDatabase::open(folder);
-    QVERIFY2(db.ok(), qPrintable(db.error()));
-    QVERIFY(db->hasPoses());
+    const std::optional<MotionDatabase> &db = m_bandai;
     const int rows = db->keyframeCount();
     // Every keyframe is an example, so the drawn pose is among them.
     const PoseLifter lifter(*db, rows);
@@ -586,6 +595,78 @@ void TestLifter::unreadableSegmentIsNamed()
     const Result<std::vector<Query>> none = SketchQuery::queries(sketch, empty);
     QVERIFY(!none.ok());
     QVERIFY2(none.error().contains(u"segment 1"_qs), qPrintable(none.error()));
+}
+
+// ViewAgreement: three keyframes of a motion drawn from one camera are explained by the motion's
+// own poses from one view; the same poses drawn from three cameras are not, though each alone
+// lifts as well; poses matched out of order explain the drawings worse; a keyframe the result
+// left unmatched costs. SketchQuery hands the agreement to the search as Query::rescore.
+void TestLifter::oneViewExplainsTheMotionsOwnPoses()
+{
+    if (!m_bandai)
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    const std::optional<MotionDatabase> &db = m_bandai;
+    int motion = 0;
+    while (motion < db->motionCount() && db->motion(motion).keyframes.size() < 8)
+        ++motion;
+    QVERIFY(motion < db->motionCount());
+    const DatabaseMotion &m = db->motion(motion);
+    const std::vector<int> keyframes = {1, 4, 7};
+    const std::vector<double> floors(3, 0.01);
+    auto drawings = [&](const std::vector<double> &yaws) {
+        std::vector<RecognisedFigure> out;
+        for (size_t i = 0; i < keyframes.size(); ++i)
+            out.push_back(
+                drawnFigure(db->keyframePose(m.firstKeyframe + keyframes[i]), view(yaws[i], 14)));
+        return out;
+    };
+    SearchResult matched;
+    matched.motion = motion;
+    for (size_t i = 0; i < keyframes.size(); ++i)
+        matched.matches.emplace_back(int(i), m.keyframes[size_t(keyframes[i])]);
+    SearchResult reversed = matched;
+    for (size_t i = 0; i < keyframes.size(); ++i)
+        reversed.matches[i].second = matched.matches[keyframes.size() - 1 - i].second;
+    SearchResult partly = matched;
+    partly.matches.pop_back();
+
+    const ViewAgreement oneView(drawings({64, 64, 64}), floors);
+    const ViewAgreement threeViews(drawings({64, 154, 244}), floors);
+    const double one = oneView.cost(*db, matched);
+    const double three = threeViews.cost(*db, matched);
+    const double backwards = oneView.cost(*db, reversed);
+    const double unmatched = oneView.cost(*db, partly);
+    qInfo("%s keyframes 1, 4, 7 drawn from yaw 64: %.3f; from yaws 64, 154, 244: %.3f; "
+          "matched backwards: %.3f; last unmatched: %.3f (floor units)",
+          qPrintable(m.name), one, three, backwards, unmatched);
+    // 7.5-degree views: a drawing between two of them keeps a small residual.
+    QVERIFY2(one < 0.3, qPrintable(QString::number(one)));
+    QVERIFY2(three > 3 * one + 0.5, qPrintable(QString::number(three)));
+    QVERIFY2(backwards > one, qPrintable(QString::number(backwards)));
+    QVERIFY(unmatched >= ViewAgreement::kUnmatched / floors[2] / 3);
+
+    // Rescoring adds kWeight times the cost, and a sketch's lifted queries carry it.
+    std::vector<SearchResult> results = {matched};
+    results[0].cost = 1;
+    threeViews.rescore(*db, results);
+    QCOMPARE(results[0].cost, 1 + ViewAgreement::kWeight * three);
+    Sketch sketch;
+    for (const RecognisedFigure &figure : drawings({64, 64, 64})) {
+        SketchKeyframe keyframe;
+        keyframe.time = double(sketch.keyframes.size());
+        keyframe.joints = figure.joints;
+        sketch.keyframes.push_back(keyframe);
+    }
+    const PoseLifter lifter(*db);
+    const Result<std::vector<Query>> lifted = SketchQuery::queries(sketch, lifter);
+    QVERIFY2(lifted.ok(), qPrintable(lifted.error()));
+    QVERIFY(bool(lifted->front().rescore));
+    SketchQueryOptions alone;
+    alone.viewAgreement = false;
+    QVERIFY(!SketchQuery::queries(sketch, lifter, alone)->front().rescore);
+    alone.viewAgreement = true;
+    alone.lift = false;
+    QVERIFY(!SketchQuery::queries(sketch, lifter, alone)->front().rescore);
 }
 
 QTEST_GUILESS_MAIN(TestLifter)

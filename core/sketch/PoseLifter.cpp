@@ -1,6 +1,7 @@
 #include "sketch/PoseLifter.h"
 
 #include "database/MotionDatabase.h"
+#include "sketch/DrawingView.h"
 
 #include <Eigen/Geometry>
 
@@ -20,19 +21,6 @@ int at(StickJoint j)
     return toIndex(j);
 }
 
-// A pose as drawn: shoulders at the neck, hips at the pelvis, the head at a drawn head's centre.
-StickPose asDrawn(const StickPose &pose)
-{
-    StickPose d = pose;
-    d[at(StickJoint::LeftShoulder)] = d[at(StickJoint::RightShoulder)] = pose[at(StickJoint::Neck)];
-    d[at(StickJoint::LeftHip)] = d[at(StickJoint::RightHip)] = pose[at(StickJoint::Pelvis)];
-    const Vector3d up = pose[at(StickJoint::Head)] - pose[at(StickJoint::Neck)];
-    d[at(StickJoint::Head)] =
-        pose[at(StickJoint::Neck)] +
-        (up.norm() > 1e-9 ? Vector3d(up.normalized()) : Vector3d::UnitY()) * kDrawnHeadDistance;
-    return d;
-}
-
 // The head joint where the database has it: the drawn head's direction, the rig's length.
 void placeHead(StickPose &pose, double headLength)
 {
@@ -44,8 +32,17 @@ void placeHead(StickPose &pose, double headLength)
 
 constexpr double kRigHeadLength = 0.05; // Bandai and CMU rigs: neck to head joint
 
-// Left/right readings of a drawing: which drawn limb of each pair is the left one.
-std::vector<std::array<int, kStickJointCount>> readings(const RecognisedFigure &figure)
+struct Fit
+{
+    double residual;
+    int example, view, reading;
+    double scale;
+};
+
+} // namespace
+
+std::vector<std::array<int, kStickJointCount>>
+PoseLifter::sideReadings(const RecognisedFigure &figure)
 {
     std::vector<std::array<int, kStickJointCount>> out;
     for (int arms = 0; arms < (figure.armSidesKnown ? 1 : 2); ++arms)
@@ -57,37 +54,6 @@ std::vector<std::array<int, kStickJointCount>> readings(const RecognisedFigure &
         }
     return out;
 }
-
-struct View
-{
-    double yaw, pitch;
-    Vector3d right, up, toward; // camera axes in body coordinates
-};
-
-std::vector<View> views()
-{
-    std::vector<View> out;
-    for (double pitch : {-0.05, 0.3})
-        for (int k = 0; k < 16; ++k) {
-            const double yaw = k * std::numbers::pi / 8;
-            View v{yaw, pitch, {}, {}, {}};
-            v.toward = {std::sin(yaw) * std::cos(pitch), std::sin(pitch),
-                        std::cos(yaw) * std::cos(pitch)};
-            v.right = {std::cos(yaw), 0, -std::sin(yaw)};
-            v.up = v.toward.cross(v.right);
-            out.push_back(v);
-        }
-    return out;
-}
-
-struct Fit
-{
-    double residual;
-    int example, view, reading;
-    double scale;
-};
-
-} // namespace
 
 PoseLifter::PoseLifter(const MotionDatabase &database, int maxExamples)
 {
@@ -132,7 +98,7 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognisedFigure &figure, int max
         const Vector2d p = figure.joints[joint] - pelvis2d;
         return Vector2d(p.x(), -p.y()); // y up, like the camera
     };
-    const std::vector<std::array<int, kStickJointCount>> maps = readings(figure);
+    const std::vector<std::array<int, kStickJointCount>> maps = sideReadings(figure);
     // The drawing under each reading, in the order of kSketchJoints.
     std::vector<std::array<Vector2d, kSketchJointCount>> drawings(maps.size());
     double drawnNorm = 0;
@@ -144,7 +110,7 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognisedFigure &figure, int max
     if (drawnNorm <= 0)
         return {};
 
-    const std::vector<View> cameras = views();
+    const std::vector<DrawingView> cameras = DrawingView::ring(16, {-0.05, 0.3});
     // The best few fits, kept sorted; they are then lifted and thinned out.
     const size_t keep = size_t(std::max(8, 6 * maxHypotheses));
     std::vector<Fit> best;
@@ -155,7 +121,7 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognisedFigure &figure, int max
             continue;
         const StickPose &pose = examples[e];
         for (size_t v = 0; v < cameras.size(); ++v) {
-            const View &view = cameras[v];
+            const DrawingView &view = cameras[v];
             std::array<Vector2d, kSketchJointCount> projected;
             double norm = 0;
             for (int k = 0; k < kSketchJointCount; ++k) {
@@ -189,7 +155,7 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognisedFigure &figure, int max
 
     std::vector<LiftedPose> out;
     for (const Fit &fit : best) {
-        const View &view = cameras[size_t(fit.view)];
+        const DrawingView &view = cameras[size_t(fit.view)];
         const StickPose &example = examples[size_t(fit.example)];
         const std::array<int, kStickJointCount> &map = maps[size_t(fit.reading)];
         // The drawing in body heights on the picture plane, then each bone given the depth
@@ -256,7 +222,7 @@ std::vector<FeatureVector> PoseLifter::flatFeatures(const RecognisedFigure &figu
     std::vector<FeatureVector> out;
     const Vector2d pelvis = figure.joints[at(StickJoint::Pelvis)];
     const double height = std::max(figure.figureHeight, 1e-6);
-    for (const std::array<int, kStickJointCount> &map : readings(figure)) {
+    for (const std::array<int, kStickJointCount> &map : sideReadings(figure)) {
         StickPose pose;
         for (int j = 0; j < kStickJointCount; ++j) {
             const Vector2d p = (figure.joints[map[j]] - pelvis) / height;

@@ -42,6 +42,11 @@ public:
     // features of each left/right reading. The baseline that lifting has to beat.
     static std::vector<FeatureVector> flatFeatures(const RecognisedFigure &figure);
 
+    // The left/right readings of a drawing: for each, the drawn joint that takes each joint's
+    // place (which drawn limb of a pair is the left one, when the drawing does not say).
+    static std::vector<std::array<int, kStickJointCount>>
+    sideReadings(const RecognisedFigure &figure);
+
     int exampleCount() const { return int(m_examples.size()); }
 
 private:

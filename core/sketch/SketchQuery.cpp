@@ -1,6 +1,10 @@
 #include "sketch/SketchQuery.h"
 
+#include "sketch/ViewAgreement.h"
+
 #include <QCoreApplication>
+
+#include <memory>
 
 namespace ms {
 
@@ -58,11 +62,15 @@ Result<std::vector<Query>> SketchQuery::queries(const Sketch &sketch, const Pose
     const std::vector<std::vector<int>> segments = sketch.effectiveSegments();
     for (size_t s = 0; s < segments.size(); ++s) {
         Query query;
+        std::vector<RecognisedFigure> figures;
+        std::vector<double> floors;
         for (int k : segments[s]) {
             if (k < 0 || k >= int(all.size()) || all[size_t(k)].hypotheses.empty())
                 continue;
             query.keyframes.push_back(
                 {sketch.keyframes[size_t(k)].time, all[size_t(k)].hypotheses});
+            figures.push_back(*all[size_t(k)].figure);
+            floors.push_back(all[size_t(k)].lifts.empty() ? 0.0 : all[size_t(k)].lifts[0].residual);
         }
         if (query.keyframes.empty()) {
             QString why;
@@ -75,6 +83,12 @@ Result<std::vector<Query>> SketchQuery::queries(const Sketch &sketch, const Pose
                                   .arg(s + 1)
                                   .arg(why));
         }
+        if (options.lift && options.viewAgreement)
+            query.rescore = [agreement = std::make_shared<const ViewAgreement>(figures, floors)](
+                                const MotionDatabase &database,
+                                std::vector<SearchResult> &results) {
+                agreement->rescore(database, results);
+            };
         queries.push_back(std::move(query));
     }
     if (readings)

@@ -21,9 +21,10 @@ struct KeyframeReading
 
 struct SketchQueryOptions
 {
-    int hypotheses = 4;     // 3D readings kept per keyframe
-    bool lift = true;       // false: 2D features of the flat drawing (the benchmark's baseline)
-    int excludeMotion = -1; // keep this motion's poses out of the lifter (leave-one-out)
+    int hypotheses = 4;        // 3D readings kept per keyframe
+    bool lift = true;          // false: 2D features of the flat drawing (the benchmark's baseline)
+    int excludeMotion = -1;    // keep this motion's poses out of the lifter (leave-one-out)
+    bool viewAgreement = true; // re-rank the best results by ViewAgreement (lifted queries)
 };
 
 // Sketch -> search queries: every keyframe recognised (or taken from the joints the user
@@ -35,7 +36,8 @@ public:
                                 const SketchQueryOptions &options = {});
 
     // One query per segment of the sketch. A keyframe that cannot be read is left out of its
-    // segment (readings says why); a segment left with no keyframe is an error.
+    // segment (readings says why); a segment left with no keyframe is an error. Lifted
+    // queries carry a ViewAgreement of their drawings as Query::rescore.
     static Result<std::vector<Query>> queries(const Sketch &sketch, const PoseLifter &lifter,
                                               const SketchQueryOptions &options = {},
                                               std::vector<KeyframeReading> *readings = nullptr);

@@ -1,0 +1,128 @@
+#include "sketch/ViewAgreement.h"
+
+#include "database/MotionDatabase.h"
+#include "sketch/DrawingView.h"
+#include "sketch/PoseLifter.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ms {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+namespace {
+
+const std::vector<DrawingView> &views()
+{
+    // Finer than the lifter's: only a few poses are compared here, and the view is the point.
+    // Pitches span the synthesiser's -20..30 degrees.
+    static const std::vector<DrawingView> all =
+        DrawingView::ring(48, {-0.35, -0.17, 0.0, 0.17, 0.35, 0.52});
+    return all;
+}
+
+int rowOfFrame(const DatabaseMotion &motion, int frame)
+{
+    const auto it = std::lower_bound(motion.keyframes.begin(), motion.keyframes.end(), frame);
+    if (it == motion.keyframes.end() || *it != frame)
+        return -1;
+    return motion.firstKeyframe + int(it - motion.keyframes.begin());
+}
+
+} // namespace
+
+ViewAgreement::ViewAgreement(const std::vector<RecognisedFigure> &drawings,
+                             const std::vector<double> &floors)
+{
+    for (size_t i = 0; i < drawings.size(); ++i)
+        m_floors.push_back(std::max(kMinFloor, i < floors.size() ? floors[i] : 0.0));
+    for (const RecognisedFigure &figure : drawings) {
+        std::vector<Drawing> readings;
+        const Vector2d pelvis = figure.joints[toIndex(StickJoint::Pelvis)];
+        for (const std::array<int, kStickJointCount> &map : PoseLifter::sideReadings(figure)) {
+            Drawing d;
+            double norm = 0;
+            for (int k = 0; k < kSketchJointCount; ++k) {
+                const Vector2d p = figure.joints[map[toIndex(kSketchJoints[k])]] - pelvis;
+                d[k] = {p.x(), -p.y()};
+                norm += d[k].squaredNorm();
+            }
+            if (norm <= 0)
+                continue;
+            for (Vector2d &p : d)
+                p /= std::sqrt(norm);
+            readings.push_back(d);
+        }
+        m_drawings.push_back(std::move(readings));
+    }
+}
+
+double ViewAgreement::cost(const MotionDatabase &database, const SearchResult &result) const
+{
+    if (m_drawings.empty() || !database.hasPoses())
+        return 0; // nothing to judge by: the search's own ranking stands
+    const DatabaseMotion &motion = database.motion(result.motion);
+    struct Matched
+    {
+        const std::vector<Drawing> *readings;
+        std::array<Vector3d, 11> pose; // pelvis at the origin
+        double floor;
+    };
+    std::vector<Matched> matched;
+    for (const auto &[keyframe, frame] : result.matches) {
+        const int row = rowOfFrame(motion, frame);
+        if (keyframe < 0 || keyframe >= int(m_drawings.size()) || row < 0 ||
+            m_drawings[size_t(keyframe)].empty())
+            continue;
+        const StickPose pose = asDrawn(database.keyframePose(row));
+        Matched m{&m_drawings[size_t(keyframe)], {}, m_floors[size_t(keyframe)]};
+        for (int k = 0; k < kSketchJointCount; ++k)
+            m.pose[k] = pose[toIndex(kSketchJoints[k])] - pose[toIndex(StickJoint::Pelvis)];
+        matched.push_back(m);
+    }
+    double unmatched = 0;
+    for (size_t i = 0; i < m_drawings.size(); ++i)
+        if (std::none_of(result.matches.begin(), result.matches.end(),
+                         [&](const std::pair<int, int> &m) { return m.first == int(i); }))
+            unmatched += kUnmatched / m_floors[i];
+    double best = 1e30;
+    for (const DrawingView &view : views()) {
+        double sum = 0;
+        for (const Matched &m : matched) {
+            std::array<Vector2d, 11> projected;
+            double norm = 0;
+            for (int k = 0; k < kSketchJointCount; ++k) {
+                projected[k] = {view.right.dot(m.pose[k]), view.up.dot(m.pose[k])};
+                norm += projected[k].squaredNorm();
+            }
+            // 1 - cos^2 of the angle between drawing and projection, as the lifter measures.
+            double residual = 1;
+            if (norm > 1e-12)
+                for (const Drawing &d : *m.readings) {
+                    double dot = 0;
+                    for (int k = 0; k < kSketchJointCount; ++k)
+                        dot += d[k].dot(projected[k]);
+                    if (dot > 0)
+                        residual = std::min(residual, 1 - dot * dot / norm);
+                }
+            // In units of the drawing's own floor: a rough drawing, which no pose fits well,
+            // says less about which pose it is than a neat one.
+            sum += residual / m.floor;
+            if (sum >= best)
+                break;
+        }
+        best = std::min(best, sum);
+    }
+    return (best + unmatched) / double(m_drawings.size());
+}
+
+void ViewAgreement::rescore(const MotionDatabase &database,
+                            std::vector<SearchResult> &results) const
+{
+    for (SearchResult &r : results)
+        r.cost += kWeight * cost(database, r);
+}
+
+} // namespace ms
