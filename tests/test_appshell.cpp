@@ -20,6 +20,7 @@
 #include "gui/RecentProjects.h"
 #include "gui/SettingsDialog.h"
 #include "gui/SketchSearch.h"
+#include "i18n/Translations.h"
 #include "io/BvhWriter.h"
 #include "models/ClipFilterModel.h"
 #include "models/ModelRoles.h"
@@ -75,6 +76,9 @@ void TestAppShell::initTestCase()
     QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_dir.filePath(u"settings"_qs));
     QCoreApplication::setOrganizationName(u"MotionSketchTest"_qs);
     QCoreApplication::setApplicationName(u"AppShell"_qs);
+    // As the app starts: English with its plural forms, so the screenshot shows "20 clips", not
+    // the source text's "20 clip(s)".
+    Translations::apply(u"en"_qs);
 }
 
 QString TestAppShell::library(const QString &name)
