@@ -105,18 +105,6 @@ const char *const kModeNames[] = {"(a) true 3D poses",
                                   "(e) sketch, lifted, without view agreement",
                                   "(f) true 3D poses, left and right unknown"};
 
-// The pose with left and right swapped: what a drawing without a left pen cannot tell apart.
-StickPose mirrorImage(const StickPose &pose)
-{
-    StickPose mirror;
-    for (int j = 0; j < kStickJointCount; ++j) {
-        Eigen::Vector3d p = pose[toIndex(mirrored(static_cast<StickJoint>(j)))];
-        p.x() = -p.x();
-        mirror[j] = p;
-    }
-    return mirror;
-}
-
 } // namespace
 
 int main(int argc, char *argv[])

@@ -46,18 +46,6 @@ Vec2 at(const SketchJoints &j, S joint)
 using test::madePoses;
 using test::NamedPose;
 
-// The pose with left and right exchanged (as in a mirror).
-StickPose mirrorImage(const StickPose &pose)
-{
-    StickPose m;
-    for (int j = 0; j < kStickJointCount; ++j) {
-        Vec3 p = pose[toIndex(mirrored(static_cast<S>(j)))];
-        p.x() = -p.x();
-        m[j] = p;
-    }
-    return m;
-}
-
 SketchCamera view(double yawDegrees, double pitchDegrees)
 {
     SketchCamera camera;

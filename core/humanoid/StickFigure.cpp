@@ -20,6 +20,17 @@ StickJoint mirrored(StickJoint joint)
     return static_cast<StickJoint>((i - 3) % 2 == 0 ? i + 1 : i - 1);
 }
 
+StickPose mirrorImage(const StickPose &pose)
+{
+    StickPose mirror;
+    for (int j = 0; j < kStickJointCount; ++j) {
+        Eigen::Vector3d p = pose[toIndex(mirrored(static_cast<StickJoint>(j)))];
+        p.x() = -p.x();
+        mirror[j] = p;
+    }
+    return mirror;
+}
+
 double bodyHeight(const StickPose &p)
 {
     auto length = [&](StickJoint a, StickJoint b) {

@@ -36,6 +36,8 @@ inline int toIndex(StickJoint joint)
 QString stickJointName(StickJoint joint);
 // The joint on the other side of the body (Head, Neck and Pelvis map to themselves).
 StickJoint mirrored(StickJoint joint);
+// A body-frame pose (x to the body's left) with left and right swapped, as in a mirror.
+StickPose mirrorImage(const StickPose &pose);
 
 // The stick figure's size, independent of its pose: leg, trunk and neck lengths added up.
 // Everything that compares poses across rigs divides lengths by this.

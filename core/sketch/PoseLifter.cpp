@@ -55,6 +55,21 @@ PoseLifter::sideReadings(const RecognisedFigure &figure)
     return out;
 }
 
+std::vector<PoseLifter::SideDrawing> PoseLifter::sideDrawings(const RecognisedFigure &figure)
+{
+    const Vector2d pelvis = figure.joints[at(StickJoint::Pelvis)];
+    std::vector<SideDrawing> out;
+    for (const std::array<int, kStickJointCount> &map : sideReadings(figure)) {
+        SideDrawing d;
+        for (int k = 0; k < kSketchJointCount; ++k) {
+            const Vector2d p = figure.joints[map[at(kSketchJoints[k])]] - pelvis;
+            d[k] = {p.x(), -p.y()}; // y up, like the camera
+        }
+        out.push_back(d);
+    }
+    return out;
+}
+
 PoseLifter::PoseLifter(const MotionDatabase &database, int maxExamples)
 {
     if (!database.hasPoses() || database.keyframeCount() == 0)
@@ -77,13 +92,7 @@ void PoseLifter::addExample(const StickPose &pose, int motion)
 {
     // Its mirror image too: a drawing can be read with left and right swapped, and the
     // database may hold only one side of a gesture.
-    StickPose mirror;
-    for (int j = 0; j < kStickJointCount; ++j) {
-        Vector3d p = pose[toIndex(mirrored(static_cast<StickJoint>(j)))];
-        p.x() = -p.x();
-        mirror[j] = p;
-    }
-    for (const StickPose &p : {pose, mirror}) {
+    for (const StickPose &p : {pose, mirrorImage(pose)}) {
         m_examples.push_back(asDrawn(p));
         m_headLengths.push_back((p[at(StickJoint::Head)] - p[at(StickJoint::Neck)]).norm());
         m_motions.push_back(motion);
@@ -99,12 +108,8 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognisedFigure &figure, int max
         return Vector2d(p.x(), -p.y()); // y up, like the camera
     };
     const std::vector<std::array<int, kStickJointCount>> maps = sideReadings(figure);
-    // The drawing under each reading, in the order of kSketchJoints.
-    std::vector<std::array<Vector2d, kSketchJointCount>> drawings(maps.size());
+    const std::vector<SideDrawing> drawings = sideDrawings(figure);
     double drawnNorm = 0;
-    for (size_t r = 0; r < maps.size(); ++r)
-        for (int k = 0; k < kSketchJointCount; ++k)
-            drawings[r][k] = drawn(maps[r][at(kSketchJoints[k])]);
     for (int k = 0; k < kSketchJointCount; ++k)
         drawnNorm += drawings[0][k].squaredNorm();
     if (drawnNorm <= 0)

@@ -42,14 +42,17 @@ public:
     // features of each left/right reading. The baseline that lifting has to beat.
     static std::vector<FeatureVector> flatFeatures(const RecognisedFigure &figure);
 
-    // The left/right readings of a drawing: for each, the drawn joint that takes each joint's
-    // place (which drawn limb of a pair is the left one, when the drawing does not say).
-    static std::vector<std::array<int, kStickJointCount>>
-    sideReadings(const RecognisedFigure &figure);
+    // The drawing under each left/right reading (which drawn limb of a pair is the left one,
+    // when the drawing does not say): pelvis at the origin, y up, in the order of kSketchJoints.
+    using SideDrawing = std::array<Eigen::Vector2d, kSketchJointCount>;
+    static std::vector<SideDrawing> sideDrawings(const RecognisedFigure &figure);
 
     int exampleCount() const { return int(m_examples.size()); }
 
 private:
+    // For each left/right reading, the drawn joint that takes each joint's place.
+    static std::vector<std::array<int, kStickJointCount>>
+    sideReadings(const RecognisedFigure &figure);
     void addExample(const StickPose &pose, int motion);
 
     std::vector<StickPose> m_examples; // as drawn (asDrawn), body frame, body height 1

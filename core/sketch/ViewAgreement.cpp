@@ -40,15 +40,10 @@ ViewAgreement::ViewAgreement(const std::vector<RecognisedFigure> &drawings,
         m_floors.push_back(std::max(kMinFloor, i < floors.size() ? floors[i] : 0.0));
     for (const RecognisedFigure &figure : drawings) {
         std::vector<Drawing> readings;
-        const Vector2d pelvis = figure.joints[toIndex(StickJoint::Pelvis)];
-        for (const std::array<int, kStickJointCount> &map : PoseLifter::sideReadings(figure)) {
-            Drawing d;
+        for (Drawing d : PoseLifter::sideDrawings(figure)) {
             double norm = 0;
-            for (int k = 0; k < kSketchJointCount; ++k) {
-                const Vector2d p = figure.joints[map[toIndex(kSketchJoints[k])]] - pelvis;
-                d[k] = {p.x(), -p.y()};
-                norm += d[k].squaredNorm();
-            }
+            for (const Vector2d &p : d)
+                norm += p.squaredNorm();
             if (norm <= 0)
                 continue;
             for (Vector2d &p : d)
@@ -67,11 +62,14 @@ double ViewAgreement::cost(const MotionDatabase &database, const SearchResult &r
     struct Matched
     {
         const std::vector<Drawing> *readings;
-        std::array<Vector3d, 11> pose; // pelvis at the origin
+        std::array<Vector3d, kSketchJointCount> pose; // pelvis at the origin
         double floor;
     };
     std::vector<Matched> matched;
+    std::vector<bool> inResult(m_drawings.size(), false);
     for (const auto &[keyframe, frame] : result.matches) {
+        if (keyframe >= 0 && keyframe < int(m_drawings.size()))
+            inResult[size_t(keyframe)] = true;
         const int row = rowOfFrame(motion, frame);
         if (keyframe < 0 || keyframe >= int(m_drawings.size()) || row < 0 ||
             m_drawings[size_t(keyframe)].empty())
@@ -84,14 +82,13 @@ double ViewAgreement::cost(const MotionDatabase &database, const SearchResult &r
     }
     double unmatched = 0;
     for (size_t i = 0; i < m_drawings.size(); ++i)
-        if (std::none_of(result.matches.begin(), result.matches.end(),
-                         [&](const std::pair<int, int> &m) { return m.first == int(i); }))
+        if (!inResult[i])
             unmatched += kUnmatched / m_floors[i];
     double best = 1e30;
     for (const DrawingView &view : views()) {
         double sum = 0;
         for (const Matched &m : matched) {
-            std::array<Vector2d, 11> projected;
+            std::array<Vector2d, kSketchJointCount> projected;
             double norm = 0;
             for (int k = 0; k < kSketchJointCount; ++k) {
                 projected[k] = {view.right.dot(m.pose[k]), view.up.dot(m.pose[k])};

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "search/SearchResult.h"
+#include "sketch/Sketch.h"
 #include "sketch/SketchRecogniser.h"
 
 #include <array>
@@ -44,9 +45,9 @@ public:
     static constexpr double kMinFloor = 0.005;
 
 private:
-    // Each keyframe's drawing under each left/right reading: pelvis at the origin, y up, unit
-    // norm, in the order of kSketchJoints.
-    using Drawing = std::array<Eigen::Vector2d, 11>;
+    // Each keyframe's drawing under each left/right reading (PoseLifter::sideDrawings), of
+    // unit norm.
+    using Drawing = std::array<Eigen::Vector2d, kSketchJointCount>;
     std::vector<std::vector<Drawing>> m_drawings;
     std::vector<double> m_floors;
 };
