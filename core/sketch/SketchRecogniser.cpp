@@ -503,9 +503,7 @@ Vector2d middleJoint(const StrokeGraph &graph, const Branch &b, double proportio
         ink::simplified(points, StrokeGraph::kSimplifyDistance * scale);
     double sharpest = StrokeGraph::kCornerAngle;
     Vector2d joint(0, 0);
-    std::vector<double> arc{0};
-    for (size_t i = 1; i < points.size(); ++i)
-        arc.push_back(arc.back() + (points[i] - points[i - 1]).norm());
+    const std::vector<double> arc = ink::arcLengths(points);
     for (size_t k = 1; k + 1 < corners.size(); ++k) {
         const int i = corners[k];
         const double walkedTo = arc[size_t(i)];
@@ -532,10 +530,8 @@ Vector2d middleJoint(const StrokeGraph &graph, const Branch &b, double proportio
         return (p - (a + t * d)).squaredNorm();
     };
     const std::vector<Vector2d> drawn = branchInk(graph, b, true);
-    const double drawnLength = ink::length(drawn);
-    std::vector<double> drawnArc{0};
-    for (size_t i = 1; i < drawn.size(); ++i)
-        drawnArc.push_back(drawnArc.back() + (drawn[i] - drawn[i - 1]).norm());
+    const std::vector<double> drawnArc = ink::arcLengths(drawn);
+    const double drawnLength = drawnArc.empty() ? 0 : drawnArc.back();
     double cheapest = std::numeric_limits<double>::infinity();
     Vector2d fitted = alongInk(points, proportion);
     for (size_t i = 1; i + 1 < drawn.size(); ++i) {

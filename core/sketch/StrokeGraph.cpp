@@ -21,6 +21,17 @@ double length(const std::vector<Vector2d> &points)
     return total;
 }
 
+std::vector<double> arcLengths(const std::vector<Vector2d> &points)
+{
+    std::vector<double> arc;
+    if (points.empty())
+        return arc;
+    arc.push_back(0);
+    for (size_t i = 1; i < points.size(); ++i)
+        arc.push_back(arc.back() + (points[i] - points[i - 1]).norm());
+    return arc;
+}
+
 std::vector<Vector2d> resampled(const std::vector<Vector2d> &points, double spacing)
 {
     if (points.size() < 2 || !(spacing > 0))
@@ -215,9 +226,7 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
         const std::vector<int> kept = ink::simplified(input[k], kSimplifyDistance * scale);
         for (int i : kept)
             line.points.push_back(input[k][i]);
-        line.arc.push_back(0);
-        for (size_t i = 1; i < line.points.size(); ++i)
-            line.arc.push_back(line.arc.back() + (line.points[i] - line.points[i - 1]).norm());
+        line.arc = ink::arcLengths(line.points);
         // Each drawn point at the place along the simplified line it was simplified into.
         line.drawn = input[k];
         line.drawnArc.assign(input[k].size(), 0);

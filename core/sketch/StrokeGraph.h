@@ -68,6 +68,8 @@ namespace ink {
 // hand tremor does not read as corners.
 std::vector<Eigen::Vector2d> resampled(const std::vector<Eigen::Vector2d> &points, double spacing);
 double length(const std::vector<Eigen::Vector2d> &points);
+// The arc length at each point, 0 at the first.
+std::vector<double> arcLengths(const std::vector<Eigen::Vector2d> &points);
 // Ramer-Douglas-Peucker: indices of the points kept.
 std::vector<int> simplified(const std::vector<Eigen::Vector2d> &points, double tolerance);
 } // namespace ink
