@@ -10,13 +10,8 @@ namespace ms {
 Eigen::AlignedBox3d motionBounds(const Motion &motion, int samples)
 {
     Eigen::AlignedBox3d box;
-    const int step = std::max(1, motion.frameCount() / std::max(1, samples));
-    WorldPose pose;
-    for (int f = 0; f < motion.frameCount(); f += step) {
-        computeWorldPose(motion, f, pose);
-        for (const Eigen::Vector3d &p : pose.positions)
-            box.extend(p);
-    }
+    for (const Eigen::Vector3d &p : motionPoints(motion, samples, 0, std::nullopt))
+        box.extend(p);
     return box;
 }
 
