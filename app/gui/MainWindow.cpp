@@ -88,11 +88,10 @@ QString humanoidText(HumanoidMap::Source source)
 class SegmentChoiceModel : public QIdentityProxyModel
 {
 public:
-    SegmentChoiceModel(const SegmentsModel *segments, const MainWindow *window)
-        : QIdentityProxyModel(const_cast<MainWindow *>(window)), m_segments(segments),
-          m_window(window)
+    SegmentChoiceModel(SegmentsModel *segments, MainWindow *window)
+        : QIdentityProxyModel(window), m_segments(segments), m_window(window)
     {
-        setSourceModel(const_cast<SegmentsModel *>(segments));
+        setSourceModel(segments);
     }
 
     QVariant data(const QModelIndex &index, int role) const override
