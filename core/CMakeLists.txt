@@ -58,6 +58,7 @@ add_library(motionsketch_core STATIC
     models/FrameNumbering.h models/FrameNumbering.cpp
     models/FrameReference.h models/FrameReference.cpp
     models/MotionBelt.h models/MotionBelt.cpp
+    models/MotionBeltCache.h models/MotionBeltCache.cpp
     models/PoseKeyframe.h models/PoseKeyframe.cpp
     models/ClipTableModel.h models/ClipTableModel.cpp
     models/MotionLibraryModel.h models/MotionLibraryModel.cpp

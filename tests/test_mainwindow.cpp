@@ -272,6 +272,8 @@ void TestMainWindow::sketchIsSearchedPerSegment()
     QCOMPARE(window.results()->model(), results);
     QTRY_VERIFY_WITH_TIMEOUT(results->rowCount() > 0, 20000);
     QVERIFY(results->index(0, 0).data(BeltRole).canConvert<MotionBelt>());
+    // Built off the UI thread; a placeholder until then.
+    QTRY_VERIFY(!results->index(0, 0).data(BeltRole).value<MotionBelt>().poses.empty());
     const MotionBelt belt = results->index(0, 0).data(BeltRole).value<MotionBelt>();
     QVERIFY(!belt.poses.empty() && belt.poses.size() == belt.frames.size());
     QVERIFY(belt.spanStart >= 0 && belt.spanEnd >= belt.spanStart &&
@@ -453,7 +455,8 @@ void TestMainWindow::browserListsFiltersAndPreviews()
     QCOMPARE(dragged->frame, clip.keyframes[size_t(shown)]);
     QCOMPARE(dragged->motion, clip.path);
     QCOMPARE(dragged->database, db->folder());
-    // So does the browser's row: the key pose drawn nearest the cursor.
+    // So does the browser's row: the key pose drawn nearest the cursor (once its belt is built).
+    QTRY_VERIFY(!first.data(BeltRole).value<MotionBelt>().poses.empty());
     const QRectF area =
         browser->view()->beltDelegate()->beltArea(browser->view()->visualRect(first));
     const int k = int(clip.keyframes.size()) - 1;

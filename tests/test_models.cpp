@@ -47,6 +47,63 @@ std::shared_ptr<const MotionDatabase> indexBandai(const QTemporaryDir &dir, int 
     return db ? std::make_shared<const MotionDatabase>(std::move(*db)) : nullptr;
 }
 
+// Why two belts differ, or empty when they are the same.
+QString beltDifference(const MotionBelt &a, const MotionBelt &b)
+{
+    if (a.frames != b.frames || a.frameCount != b.frameCount || a.fps != b.fps)
+        return u"frames"_qs;
+    if (a.spanStart != b.spanStart || a.spanEnd != b.spanEnd)
+        return u"span %1–%2, not %3–%4"_qs.arg(a.spanStart)
+            .arg(a.spanEnd)
+            .arg(b.spanStart)
+            .arg(b.spanEnd);
+    if (a.views != b.views)
+        return u"views"_qs;
+    if (a.poses.size() != b.poses.size())
+        return u"%1 poses, not %2"_qs.arg(a.poses.size()).arg(b.poses.size());
+    for (size_t k = 0; k < a.poses.size(); ++k)
+        for (int j = 0; j < kStickJointCount; ++j)
+            if (a.poses[k][j] != b.poses[k][j])
+                return u"pose %1"_qs.arg(k);
+    return {};
+}
+
+// The database's own belt of a result's clip, with the result's span.
+MotionBelt beltOf(const MotionDatabase &database, const SearchResult &result)
+{
+    MotionBelt belt = MotionBelt::ofDatabaseMotion(database, result.motion);
+    belt.spanStart = result.startFrame;
+    belt.spanEnd = result.endFrame;
+    return belt;
+}
+
+// Whether every row has its belt; asks for every row's, as a view showing them all would.
+bool beltsReady(const QAbstractItemModel &model)
+{
+    bool ready = true;
+    for (int row = 0; row < model.rowCount(); ++row)
+        ready = !model.index(row, 0).data(BeltRole).value<MotionBelt>().poses.empty() && ready;
+    return ready;
+}
+
+// The top results of a search of database for the key poses 1–3 of its clip `target`.
+std::vector<SearchResult> searchForClip(const MotionDatabase &database, int target)
+{
+    const DatabaseMotion &clip = database.motion(target);
+    if (clip.keyframes.size() < 4)
+        return {};
+    const Result<Motion> motion = MotionFile::loadFirst(database.folder() + u'/' + clip.path);
+    if (!motion)
+        return {};
+    const Result<Query> query =
+        Query::fromMotion(*motion, {clip.keyframes[1], clip.keyframes[2], clip.keyframes[3]});
+    if (!query)
+        return {};
+    SearchOptions options;
+    options.top = 10;
+    return SearchEngine::search(database, *query, options);
+}
+
 } // namespace
 
 class TestModels : public QObject
@@ -58,6 +115,8 @@ private slots:
     void librarySortsAndFiltersThroughTheProxy();
     void libraryResetsOnDatabaseChange();
     void resultsModelRanksAndSpans();
+    void resultBeltsAreBuiltOnceOffTheUiThread();
+    void modelsGoWhileTheirBeltsAreBuilt();
     void segmentsModelKeepsRowsAndResults();
     void frameReferenceTravelsAsMime();
     void poseBecomesAnEditableKeyframe();
@@ -104,7 +163,8 @@ void TestModels::libraryRowsAndRoles()
         QCOMPARE(cell(MotionLibraryModel::Name, MotionIndexRole).toInt(), row);
         const QString summary = cell(MotionLibraryModel::Name, SummaryRole).toString();
         QVERIFY2(summary.contains(clip.label) && summary.contains(u'\n'), qPrintable(summary));
-        // The belt holds the clip's key poses, as the database keeps them.
+        // The belt holds the clip's key poses, as the database keeps them, once built.
+        QTRY_VERIFY(!cell(MotionLibraryModel::Name, BeltRole).value<MotionBelt>().poses.empty());
         const QVariant beltData = cell(MotionLibraryModel::Name, BeltRole);
         QVERIFY(beltData.canConvert<MotionBelt>());
         const MotionBelt belt = beltData.value<MotionBelt>();
@@ -114,6 +174,9 @@ void TestModels::libraryRowsAndRoles()
         QCOMPARE(belt.spanStart, -1);
         QCOMPARE(belt.poses.front()[toIndex(StickJoint::Head)],
                  m_a->keyframePose(clip.firstKeyframe)[toIndex(StickJoint::Head)]);
+        QVERIFY2(beltDifference(belt, MotionBelt::ofDatabaseMotion(*m_a, row)).isEmpty(),
+                 qPrintable(beltDifference(belt, MotionBelt::ofDatabaseMotion(*m_a, row))));
+        QCOMPARE(model.belt(row).frames, clip.keyframes);
         // The default frame is one of its key poses.
         const int frame = cell(MotionLibraryModel::Name, FrameRole).toInt();
         QVERIFY(std::find(clip.keyframes.begin(), clip.keyframes.end(), frame) !=
@@ -270,6 +333,104 @@ void TestModels::resultsModelRanksAndSpans()
     model.setResults(m_a, results);
     model.clear();
     QCOMPARE(model.rowCount(), 0);
+}
+
+void TestModels::resultBeltsAreBuiltOnceOffTheUiThread()
+{
+    const std::vector<SearchResult> a = searchForClip(*m_a, m_a->motionCount() / 3);
+    const std::vector<SearchResult> b = searchForClip(*m_b, m_b->motionCount() / 2);
+    QCOMPARE(int(a.size()), 10);
+    QVERIFY(!b.empty());
+    SearchResultsModel model;
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    QSignalSpy changed(&model, &QAbstractItemModel::dataChanged);
+    model.setResults(m_a, a);
+    // Until the event loop turns, a row has its placeholder: the clip's length and the matched
+    // span, no poses (the row keeps its height; the strip is drawn empty).
+    const MotionBelt placeholder = model.index(0, 0).data(BeltRole).value<MotionBelt>();
+    QVERIFY(placeholder.poses.empty() && placeholder.frames.empty());
+    QCOMPARE(placeholder.frameCount, m_a->motion(a[0].motion).frames);
+    QCOMPARE(placeholder.spanStart, a[0].startFrame);
+    QCOMPARE(placeholder.spanEnd, a[0].endFrame);
+    QTRY_VERIFY(beltsReady(model));
+    // Each row said that its belt changed, and nothing else did.
+    QVERIFY(!changed.isEmpty());
+    std::vector<bool> told(a.size(), false);
+    for (const QList<QVariant> &signal : changed) {
+        QCOMPARE(signal.at(2).value<QList<int>>(), QList<int>{BeltRole});
+        for (int row = signal.at(0).toModelIndex().row(); row <= signal.at(1).toModelIndex().row();
+             ++row)
+            told[size_t(row)] = true;
+    }
+    QVERIFY(std::all_of(told.begin(), told.end(), [](bool t) { return t; }));
+    for (int row = 0; row < model.rowCount(); ++row) {
+        const MotionBelt belt = model.index(row, 0).data(BeltRole).value<MotionBelt>();
+        const QString difference = beltDifference(belt, beltOf(*m_a, a[size_t(row)]));
+        QVERIFY2(difference.isEmpty(), qPrintable(u"row %1: "_qs.arg(row) + difference));
+        QCOMPARE(belt.views.size(), belt.poses.size());
+    }
+    // Built once: asking again hands back the same belt, not a new one.
+    QCOMPARE(model.index(2, 0).data(BeltRole).constData(),
+             model.index(2, 0).data(BeltRole).constData());
+
+    // Replaced while their belts are being built, a's results are never shown again: b's rows
+    // get b's belts, from b's placeholders on.
+    model.setResults(m_a, a);
+    QVERIFY(!beltsReady(model));       // asks for every row's
+    QCoreApplication::processEvents(); // the build starts
+    model.setResults(m_b, b);
+    changed.clear();
+    QCOMPARE(model.rowCount(), int(b.size()));
+    QCOMPARE(model.index(0, 0).data(BeltRole).value<MotionBelt>().frameCount,
+             m_b->motion(b[0].motion).frames);
+    QVERIFY(model.index(0, 0).data(BeltRole).value<MotionBelt>().poses.empty());
+    QTRY_VERIFY(beltsReady(model));
+    QTest::qWait(50); // anything a's cancelled build had left would have arrived by now
+    for (int row = 0; row < model.rowCount(); ++row) {
+        const MotionBelt belt = model.index(row, 0).data(BeltRole).value<MotionBelt>();
+        const QString difference = beltDifference(belt, beltOf(*m_b, b[size_t(row)]));
+        QVERIFY2(difference.isEmpty(), qPrintable(u"row %1: "_qs.arg(row) + difference));
+    }
+    for (const QList<QVariant> &signal : changed)
+        QVERIFY(signal.at(1).toModelIndex().row() < int(b.size()));
+    model.clear();
+    QTest::qWait(20);
+    QCOMPARE(model.rowCount(), 0);
+}
+
+void TestModels::modelsGoWhileTheirBeltsAreBuilt()
+{
+    // A model destroyed (or reset) while its belts are being built: the build stops, nothing
+    // arrives at the model that is gone, and the database it held lives until the build ends.
+    std::weak_ptr<const MotionDatabase> held;
+    {
+        auto database = std::make_shared<const MotionDatabase>(*m_a);
+        held = database;
+        auto library = std::make_unique<MotionLibraryModel>();
+        library->setDatabase(database);
+        auto results = std::make_unique<SearchResultsModel>();
+        results->setResults(database, searchForClip(*database, database->motionCount() / 3));
+        QVERIFY(results->rowCount() > 0);
+        QVERIFY(!beltsReady(*library) && !beltsReady(*results));
+        QCoreApplication::processEvents(); // the builds start
+        database.reset();
+        QVERIFY(!held.expired());
+        library.reset();
+        results.reset();
+    }
+    QTRY_VERIFY(held.expired());
+    MotionLibraryModel library;
+    for (int i = 0; i < 5; ++i) {
+        library.setDatabase(i % 2 ? m_b : m_a);
+        QVERIFY(!beltsReady(library));
+        QCoreApplication::processEvents();
+    }
+    QTRY_VERIFY(beltsReady(library));
+    QCOMPARE(library.database(), m_a.get());
+    const int last = library.rowCount() - 1;
+    const MotionBelt belt = library.index(last, 0).data(BeltRole).value<MotionBelt>();
+    QVERIFY2(beltDifference(belt, MotionBelt::ofDatabaseMotion(*m_a, last)).isEmpty(),
+             qPrintable(beltDifference(belt, MotionBelt::ofDatabaseMotion(*m_a, last))));
 }
 
 void TestModels::segmentsModelKeepsRowsAndResults()

@@ -65,7 +65,12 @@ QRectF MotionBeltPainter::poseBounds(const StickPose &pose)
 void MotionBeltPainter::drawPose(QPainter &painter, const StickPose &pose, const QPointF &pelvis,
                                  double height, double penWidth)
 {
-    const double yaw = bestView(pose);
+    drawPoseFrom(painter, pose, bestView(pose), pelvis, height, penWidth);
+}
+
+void MotionBeltPainter::drawPoseFrom(QPainter &painter, const StickPose &pose, double yaw,
+                                     const QPointF &pelvis, double height, double penWidth)
+{
     auto place = [&](StickJoint j) {
         const QPointF p = seen(pose[toIndex(j)], yaw);
         return pelvis + QPointF(p.x() * height, -p.y() * height);
@@ -119,9 +124,10 @@ void MotionBeltPainter::drawBelt(QPainter &painter, const MotionBelt &belt, cons
     painter.drawLine(QPointF(area.left(), area.bottom() - 2),
                      QPointF(area.right(), area.bottom() - 2));
     const double height = area.height() * 0.8;
+    const bool viewed = belt.views.size() == belt.poses.size();
     for (size_t k = 0; k < belt.poses.size() && k < belt.frames.size(); ++k)
-        drawPose(painter, belt.poses[k],
-                 QPointF(xOf(belt.frames[k]), area.top() + 0.57 * area.height()), height);
+        drawPoseFrom(painter, belt.poses[k], viewed ? belt.views[k] : bestView(belt.poses[k]),
+                     QPointF(xOf(belt.frames[k]), area.top() + 0.57 * area.height()), height);
     painter.restore();
 }
 

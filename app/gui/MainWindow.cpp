@@ -943,9 +943,10 @@ void MainWindow::previewClip(int motion, int startFrame, int spanStart, int span
     const DatabaseMotion &clip = m_database->motion(motion);
     if (!loadMotion(m_database->folder() + u'/' + clip.path, false, clip.take))
         return;
-    // The belt from the database's key poses, instead of analysing the file again.
+    // The belt the database panel built from the database's key poses (its model holds
+    // m_database), instead of analysing the file again.
     ++m_beltGeneration;
-    MotionBelt belt = MotionBelt::ofDatabaseMotion(*m_database, motion);
+    MotionBelt belt = m_library->belt(motion);
     belt.spanStart = spanStart;
     belt.spanEnd = spanEnd;
     m_belt->setBelt(belt, u"db:"_qs + m_database->folder() + u'/' + clip.path);

@@ -2,6 +2,7 @@
 
 #include "analysis/MotionAnalysis.h"
 #include "database/MotionDatabase.h"
+#include "models/PoseKeyframe.h"
 
 namespace ms {
 
@@ -12,6 +13,7 @@ MotionBelt MotionBelt::fromSummary(const MotionSummary &summary)
     belt.frames = summary.keyframes;
     belt.frameCount = summary.frames;
     belt.fps = summary.fps > 0 ? summary.fps : 30;
+    belt.chooseViews();
     return belt;
 }
 
@@ -29,7 +31,16 @@ MotionBelt MotionBelt::ofDatabaseMotion(const MotionDatabase &database, int moti
     belt.poses.reserve(clip.keyframes.size());
     for (size_t k = 0; k < clip.keyframes.size(); ++k)
         belt.poses.push_back(database.keyframePose(clip.firstKeyframe + int(k)));
+    belt.chooseViews();
     return belt;
+}
+
+void MotionBelt::chooseViews()
+{
+    views.clear();
+    views.reserve(poses.size());
+    for (const StickPose &pose : poses)
+        views.push_back(PoseKeyframe::bestView(pose));
 }
 
 } // namespace ms

@@ -17,6 +17,9 @@ struct MotionBelt
 {
     std::vector<StickPose> poses;
     std::vector<int> frames;
+    // The yaw each pose is drawn from (PoseKeyframe::bestView), chosen once with the poses
+    // instead of on every paint; empty: chosen as drawn.
+    std::vector<double> views;
     int frameCount = 0;
     double fps = 30;
     int spanStart = -1, spanEnd = -1; // the matched frames; -1: none
@@ -25,6 +28,9 @@ struct MotionBelt
     static MotionBelt fromSummary(const MotionSummary &summary);
     // The belt of an indexed clip from the poses the database keeps (empty when it has none).
     static MotionBelt ofDatabaseMotion(const MotionDatabase &database, int motion);
+
+    // Fills views for the poses (both factories do).
+    void chooseViews();
 };
 
 } // namespace ms

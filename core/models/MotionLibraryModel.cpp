@@ -2,7 +2,6 @@
 
 #include "database/MotionDatabase.h"
 #include "models/ModelRoles.h"
-#include "models/MotionBelt.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -13,6 +12,9 @@ namespace ms {
 MotionLibraryModel::MotionLibraryModel(QObject *parent) : ClipTableModel(parent)
 {
     setColumnTitles({tr("Name"), tr("Label"), tr("Duration"), tr("Frames"), tr("FPS"), tr("Path")});
+    connect(&m_belts, &MotionBeltCache::ready, this, [this](int first, int last) {
+        emit dataChanged(index(first, 0), index(last, ColumnCount - 1), {BeltRole});
+    });
 }
 
 MotionLibraryModel::~MotionLibraryModel() = default;
@@ -21,6 +23,10 @@ void MotionLibraryModel::setDatabase(std::shared_ptr<const MotionDatabase> datab
 {
     beginResetModel();
     m_database = std::move(database);
+    std::vector<MotionBeltCache::Entry> belts(size_t(m_database ? m_database->motionCount() : 0));
+    for (size_t i = 0; i < belts.size(); ++i)
+        belts[i].motion = int(i);
+    m_belts.reset(m_database, std::move(belts));
     endResetModel();
 }
 
@@ -101,9 +107,7 @@ QVariant MotionLibraryModel::data(const QModelIndex &index, int role) const
             .arg(clip.frames)
             .arg(QLocale().toString(clip.fps, 'g', 4));
     case BeltRole:
-        if (!m_database->hasPoses())
-            return {};
-        return QVariant::fromValue(MotionBelt::ofDatabaseMotion(*m_database, row));
+        return m_database->hasPoses() ? m_belts.belt(row) : QVariant();
     case FrameRole:
         return defaultFrame(row);
     default:

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "models/ClipTableModel.h"
+#include "models/MotionBeltCache.h"
 
 #include <memory>
 
@@ -11,7 +12,9 @@ class MotionDatabase;
 // Every clip of an open MotionDatabase, one row each in the database's order: name, label,
 // duration, frames, frame rate and path, with the clip's Motion Belt in BeltRole and a
 // two-line SummaryRole for list views (ModelRoles.h). Rows drag as the clip's frame
-// (FrameReference); a view that knows which frame is pointed at makes its own.
+// (FrameReference); a view that knows which frame is pointed at makes its own. The belts are
+// built off the UI thread when the database is set (MotionBeltCache); a row's belt changes
+// (its dataChanged) from a placeholder to the clip's key poses when it is ready.
 class MotionLibraryModel : public ClipTableModel
 {
     Q_OBJECT
@@ -27,6 +30,8 @@ public:
     // The frame a row offers by default: its middle key pose, a pose that says something
     // (the first and last are often the rest pose).
     int defaultFrame(int row) const;
+    // A row's whole belt now: the one built for the list when ready, else built here.
+    MotionBelt belt(int row) const { return m_belts.beltNow(row); }
 
     int rowCount(const QModelIndex &parent = {}) const override;
     int columnCount(const QModelIndex &parent = {}) const override;
@@ -35,6 +40,7 @@ public:
 private:
     QString name(int row) const;
     std::shared_ptr<const MotionDatabase> m_database;
+    MotionBeltCache m_belts;
 };
 
 } // namespace ms

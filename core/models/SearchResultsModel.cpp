@@ -3,7 +3,6 @@
 #include "database/MotionDatabase.h"
 #include "models/FrameNumbering.h"
 #include "models/ModelRoles.h"
-#include "models/MotionBelt.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -14,6 +13,9 @@ namespace ms {
 SearchResultsModel::SearchResultsModel(QObject *parent) : ClipTableModel(parent)
 {
     setColumnTitles({tr("Rank"), tr("Name"), tr("Label"), tr("Cost"), tr("Matched frames")});
+    connect(&m_belts, &MotionBeltCache::ready, this, [this](int first, int last) {
+        emit dataChanged(index(first, 0), index(last, ColumnCount - 1), {BeltRole});
+    });
 }
 
 SearchResultsModel::~SearchResultsModel() = default;
@@ -28,6 +30,11 @@ void SearchResultsModel::setResults(std::shared_ptr<const MotionDatabase> databa
     std::erase_if(m_results, [this](const SearchResult &r) {
         return r.motion < 0 || r.motion >= m_database->motionCount();
     });
+    std::vector<MotionBeltCache::Entry> belts;
+    belts.reserve(m_results.size());
+    for (const SearchResult &r : m_results)
+        belts.push_back({r.motion, r.startFrame, r.endFrame});
+    m_belts.reset(m_database, std::move(belts));
     endResetModel();
 }
 
@@ -108,14 +115,8 @@ QVariant SearchResultsModel::data(const QModelIndex &index, int role) const
             .arg(clip.label.isEmpty() ? QString() : tr("  [%1]").arg(clip.label))
             .arg(QLocale().toString(r.cost, 'f', 3))
             .arg(span(row));
-    case BeltRole: {
-        if (!m_database->hasPoses())
-            return {};
-        MotionBelt belt = MotionBelt::ofDatabaseMotion(*m_database, r.motion);
-        belt.spanStart = r.startFrame;
-        belt.spanEnd = r.endFrame;
-        return QVariant::fromValue(belt);
-    }
+    case BeltRole:
+        return m_database->hasPoses() ? m_belts.belt(row) : QVariant();
     case FrameRole:
         return r.startFrame;
     default:

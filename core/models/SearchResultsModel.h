@@ -3,6 +3,7 @@
 #include "search/SearchEngine.h"
 
 #include "models/ClipTableModel.h"
+#include "models/MotionBeltCache.h"
 
 #include <memory>
 
@@ -12,7 +13,9 @@ class MotionDatabase;
 
 // One segment's ranked search results: rank, name, label, cost and matched span, with the
 // clip's Motion Belt (the span shaded) in BeltRole and a two-line SummaryRole for list views
-// (ModelRoles.h). A row drags as the first frame of its matched span.
+// (ModelRoles.h). A row drags as the first frame of its matched span. The belts are built
+// off the UI thread when the results are set (MotionBeltCache); a row's belt changes (its
+// dataChanged) from a placeholder to the clip's key poses when it is ready.
 class SearchResultsModel : public ClipTableModel
 {
     Q_OBJECT
@@ -41,6 +44,7 @@ private:
     QString span(int row) const;
     std::shared_ptr<const MotionDatabase> m_database;
     std::vector<SearchResult> m_results;
+    MotionBeltCache m_belts;
 };
 
 } // namespace ms
