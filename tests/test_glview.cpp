@@ -283,7 +283,21 @@ void TestGlView::orbitPanAndZoom()
     QWheelEvent wheel(QPointF(320, 240), view.mapToGlobal(QPointF(320, 240)), {}, {0, 240},
                       Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(&view, &wheel);
-    QVERIFY(view.camera().distance < distance * 0.9);
+    const double zoomed = view.camera().distance;
+    QVERIFY(zoomed < distance * 0.9);
+    // F (the context menu's Frame All) frames the figure again from where the camera looks.
+    QAction *frameAll = nullptr;
+    for (QAction *action : view.actions())
+        if (action->shortcut() == QKeySequence(Qt::Key_F))
+            frameAll = action;
+    QVERIFY(frameAll);
+    QCOMPARE(frameAll->text(), u"&Frame All"_qs);
+    frameAll->trigger();
+    QVERIFY2(
+        view.camera().distance > zoomed * 1.05 && view.camera().distance < distance * 1.5,
+        qPrintable(
+            u"%1 (zoomed %2, framed %3)"_qs.arg(view.camera().distance).arg(zoomed).arg(distance)));
+    QCOMPARE(view.yaw(), yaw - 50 * OrbitCamera::kDegreesPerPixel);
     view.resetView();
     QCOMPARE(view.yaw() + 1, yaw + 1);
     QCOMPARE(view.pitch(), pitch);

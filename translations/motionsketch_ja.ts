@@ -1828,10 +1828,6 @@
 <context>
     <name>ms::GlSkeletonView</name>
     <message>
-        <source>&amp;Frame Clip</source>
-        <translation>クリップ全体を表示(&amp;F)</translation>
-    </message>
-    <message>
         <source>&amp;Reset View</source>
         <translation>ビューをリセット(&amp;R)</translation>
     </message>
@@ -1850,6 +1846,10 @@
     <message>
         <source>%1  frame %2 / %3</source>
         <translation>%1  フレーム %2 / %3</translation>
+    </message>
+    <message>
+        <source>&amp;Frame All</source>
+        <translation>全体を表示(&amp;F)</translation>
     </message>
 </context>
 <context>

@@ -82,7 +82,8 @@ GlSkeletonView::GlSkeletonView(QWidget *parent) : QOpenGLWidget(parent)
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(200, 150);
     setContextMenuPolicy(Qt::ActionsContextMenu);
-    connect(addViewAction(QT_TR_NOOP("&Frame Clip"), QKeySequence(Qt::Key_F)), &QAction::triggered,
+    // The Play menu's F: every pose of the clip, around the root when the view follows it.
+    connect(addViewAction(QT_TR_NOOP("&Frame All"), QKeySequence(Qt::Key_F)), &QAction::triggered,
             this, &GlSkeletonView::frameMotion);
     connect(addViewAction(QT_TR_NOOP("&Reset View"), QKeySequence(Qt::Key_Home)),
             &QAction::triggered, this, &GlSkeletonView::resetView);
