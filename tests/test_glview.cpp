@@ -38,6 +38,19 @@ std::shared_ptr<const Motion> demo(const QString &action)
     return motion;
 }
 
+// The same motion turned by `degrees` about world up, as if performed facing elsewhere.
+std::shared_ptr<const Motion> turned(std::shared_ptr<const Motion> motion, double degrees)
+{
+    auto copy = std::make_shared<Motion>(*motion);
+    const Eigen::Quaterniond turn(
+        Eigen::AngleAxisd(degrees * std::numbers::pi / 180, Eigen::Vector3d::UnitY()));
+    for (int f = 0; f < copy->frameCount(); ++f) {
+        copy->rotation(f, 0) = turn * copy->rotation(f, 0);
+        copy->rootTranslation(f) = turn * copy->rootTranslation(f);
+    }
+    return copy;
+}
+
 // GL widgets render once they are on screen.
 bool showOnScreen(QWidget &view, QSize size = {640, 480})
 {
@@ -103,6 +116,7 @@ private slots:
     void drawsLimbsInSideColoursAndTheGrid_data();
     void drawsLimbsInSideColoursAndTheGrid();
     void framesTheWholeClip();
+    void bothViewsStartFromTheBodysFront();
     void orbitPanAndZoom();
     void scrubbingChangesThePicture();
     void feetOnTheGround();
@@ -244,6 +258,45 @@ void TestGlView::framesTheWholeClip()
                                        .arg(allowed.y())
                                        .arg(allowed.width())
                                        .arg(allowed.height())));
+    }
+}
+
+void TestGlView::bothViewsStartFromTheBodysFront()
+{
+    // However a clip faces, a view given it looks at the body's front from 35° to its side
+    // (its left as seen), a little from above: the QPainter fallback as the OpenGL view.
+    const bool gl = glViewportAvailable();
+    for (const double facing : {0.0, 120.0, -100.0}) {
+        const std::shared_ptr<const Motion> motion = turned(demo(u"walk"_qs), facing);
+        const Result<HumanoidMap> map = HumanoidMap::detect(*motion);
+        QVERIFY(map);
+        const Eigen::Vector3d forward = bodyForward(map->stickPose(worldPositions(*motion, 0)));
+        const double heading = std::atan2(forward.x(), forward.z()) * 180 / std::numbers::pi;
+        SkeletonView painted;
+        painted.resize(640, 480);
+        std::unique_ptr<GlSkeletonViewport> drawn;
+        std::vector<SkeletonViewport *> views{&painted};
+        if (gl) {
+            drawn = std::make_unique<GlSkeletonViewport>();
+            drawn->resize(640, 480);
+            views.push_back(drawn.get());
+        }
+        for (SkeletonViewport *view : views) {
+            view->setCamera(OrbitCamera{}); // wherever the user had turned it
+            view->setMotion(motion);
+            const QString what =
+                u"%1 facing %2°"_qs.arg(QLatin1String(view->metaObject()->className())).arg(facing);
+            QVERIFY2(std::abs(std::remainder(view->yaw() - heading - 35, 360.0)) < 1e-6,
+                     qPrintable(what + u": yaw %1, heading %2"_qs.arg(view->yaw()).arg(heading)));
+            QVERIFY2(view->pitch() > 5 && view->pitch() < 20, qPrintable(what));
+            // The eye is on the body's front side.
+            const OrbitCamera camera = view->camera();
+            const Eigen::Vector3d toEye = camera.eye() - camera.target;
+            QVERIFY2(Eigen::Vector2d(toEye.x(), toEye.z())
+                             .normalized()
+                             .dot(Eigen::Vector2d(forward.x(), forward.z()).normalized()) > 0.8,
+                     qPrintable(what));
+        }
     }
 }
 

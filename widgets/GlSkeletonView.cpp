@@ -245,12 +245,7 @@ Eigen::Vector3d GlSkeletonView::rootPosition() const
 
 double GlSkeletonView::headingAt(int frame) const
 {
-    if (!m_motion || !m_map || m_motion->frameCount() == 0)
-        return 0;
-    const StickPose stick = m_map->stickPose(
-        worldPositions(*m_motion, std::clamp(frame, 0, m_motion->frameCount() - 1)));
-    const Eigen::Vector3d forward = bodyForward(stick);
-    return std::atan2(forward.x(), forward.z()) * 180 / std::numbers::pi;
+    return m_motion && m_map ? motionHeading(*m_motion, *m_map, frame) : 0;
 }
 
 std::vector<Eigen::Vector3d> GlSkeletonView::framingPoints() const

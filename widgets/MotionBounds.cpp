@@ -1,9 +1,13 @@
 #include "MotionBounds.h"
 
+#include "analysis/BodyFrame.h"
+#include "humanoid/HumanoidMap.h"
 #include "motion/ForwardKinematics.h"
 #include "motion/Motion.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 namespace ms {
 
@@ -41,6 +45,16 @@ std::vector<Eigen::Vector3d> motionPoints(const Motion &motion, int samples, int
             points.push_back(pose.positions[body[j] ? j : size_t(root)] + shift);
     }
     return points;
+}
+
+double motionHeading(const Motion &motion, const HumanoidMap &map, int frame)
+{
+    if (motion.frameCount() == 0)
+        return 0;
+    const StickPose stick =
+        map.stickPose(worldPositions(motion, std::clamp(frame, 0, motion.frameCount() - 1)));
+    const Eigen::Vector3d forward = bodyForward(stick);
+    return std::atan2(forward.x(), forward.z()) * 180 / std::numbers::pi;
 }
 
 } // namespace ms

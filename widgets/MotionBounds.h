@@ -7,6 +7,7 @@
 
 namespace ms {
 
+class HumanoidMap;
 class Motion;
 
 // The box every joint stays in over a motion, from about `samples` frames spread over it
@@ -20,5 +21,10 @@ Eigen::AlignedBox3d motionBounds(const Motion &motion, int samples);
 // the root, keeping the count).
 std::vector<Eigen::Vector3d> motionPoints(const Motion &motion, int samples, int root,
                                           const std::optional<Eigen::Vector3d> &at);
+
+// The yaw (degrees, OrbitCamera's convention) of a camera looking at the body's front at a
+// frame: the views start from the body's heading, so that a clip whichever way it faces is
+// first seen from the front-ish three-quarter.
+double motionHeading(const Motion &motion, const HumanoidMap &map, int frame);
 
 } // namespace ms

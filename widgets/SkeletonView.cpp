@@ -34,6 +34,11 @@ void SkeletonView::setMotion(std::shared_ptr<const Motion> motion)
         const Result<HumanoidMap> map = HumanoidMap::detect(*m_motion);
         m_side = bodySides(m_motion->skeleton(), map ? &*map : nullptr);
         m_pelvis = map ? map->joint(StickJoint::Pelvis) : 0;
+        // As the OpenGL view starts: the default angle from the body's front, not the world's.
+        const OrbitCamera start;
+        m_camera.yaw =
+            std::remainder((map ? motionHeading(*m_motion, *map, 0) : 0) + start.yaw, 360.0);
+        m_camera.pitch = start.pitch;
     }
     m_frame = 0;
     frameMotion();

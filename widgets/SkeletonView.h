@@ -13,8 +13,9 @@ namespace ms {
 // Shows one frame of a motion from an orbiting camera: bones as shaded limbs over a ground
 // grid, with a shadow so that contacts read. Drawn with QPainter so it also works where there
 // is no OpenGL (the offscreen platform of the tests, remote desktops).
-// Mouse: left drag orbits, right or middle drag pans, wheel zooms; F frames the figure. The
-// camera follows the body as it travels, as the OpenGL view's does, keeping orbit and zoom.
+// Mouse: left drag orbits, right or middle drag pans, wheel zooms; F frames the figure. A new
+// motion is first seen from a three-quarter view of the body's front, and the camera follows
+// the body as it travels, as the OpenGL view's does, keeping orbit and zoom.
 // The OpenGL viewport (GlSkeletonView) replaces it where a GL context can be had.
 class SkeletonView : public SkeletonViewport
 {
