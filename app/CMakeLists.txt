@@ -13,6 +13,7 @@ add_executable(motionsketch
     gui/DatabaseLabels.h gui/DatabaseLabels.cpp
     gui/RecentList.h gui/RecentList.cpp gui/RecentProjects.h
     gui/ResultComparison.h gui/ResultComparison.cpp
+    gui/SegmentChoiceModel.h gui/SegmentChoiceModel.cpp
     resources/samples.qrc
 )
 target_link_libraries(motionsketch PRIVATE motionsketch_widgets motionsketch_warnings)

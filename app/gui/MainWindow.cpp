@@ -23,6 +23,7 @@
 #include "gui/RecentDatabases.h"
 #include "gui/RecentList.h"
 #include "gui/ResultComparison.h"
+#include "gui/SegmentChoiceModel.h"
 #include "gui/SettingsDialog.h"
 #include "gui/ShortcutsDialog.h"
 #include "gui/SketchSearch.h"
@@ -49,7 +50,6 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
-#include <QIdentityProxyModel>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -81,44 +81,7 @@ QString humanoidText(HumanoidMap::Source source)
     }
     return {};
 }
-} // namespace
 
-// The segment combo box's rows: a segment's title with how many clips match it and the best of
-// them, so that every segment's results are seen without choosing each in turn.
-class SegmentChoiceModel : public QIdentityProxyModel
-{
-public:
-    SegmentChoiceModel(SegmentsModel *segments, MainWindow *window)
-        : QIdentityProxyModel(window), m_segments(segments), m_window(window)
-    {
-        setSourceModel(segments);
-    }
-
-    QVariant data(const QModelIndex &index, int role) const override
-    {
-        const QVariant title = QIdentityProxyModel::data(index, role);
-        const std::vector<SearchResult> &results = m_segments->results(index.row());
-        if (role != Qt::DisplayRole || results.empty() || !m_window->database())
-            return title;
-        return MainWindow::tr("%1 · %n clip(s), best %2", nullptr, int(results.size()))
-            .arg(title.toString(),
-                 QFileInfo(m_window->database()->motion(results.front().motion).path)
-                     .completeBaseName());
-    }
-
-    // The texts again, in the language now chosen.
-    void refreshText()
-    {
-        if (rowCount() > 0)
-            emit dataChanged(index(0, 0), index(rowCount() - 1, 0), {Qt::DisplayRole});
-    }
-
-private:
-    const SegmentsModel *m_segments;
-    const MainWindow *m_window;
-};
-
-namespace {
 // The combo box's popup shows whole titles (the best clips' names) however narrow the box.
 void fitPopup(QComboBox *combo)
 {
