@@ -14,6 +14,7 @@ add_executable(motionsketch
     gui/RecentList.h gui/RecentList.cpp gui/RecentProjects.h
     gui/ResultComparison.h gui/ResultComparison.cpp
     gui/SegmentChoiceModel.h gui/SegmentChoiceModel.cpp
+    gui/FolderIndexing.h gui/FolderIndexing.cpp
     resources/samples.qrc
 )
 target_link_libraries(motionsketch PRIVATE motionsketch_widgets motionsketch_warnings)

@@ -13,12 +13,12 @@
 #include "StoryboardPanel.h"
 #include "analysis/MotionAnalysis.h"
 #include "database/MotionDatabase.h"
-#include "database/MotionIndexer.h"
 #include "demo/DemoLibrary.h"
 #include "gui/AppSettings.h"
 #include "gui/CompositionController.h"
 #include "gui/CompositionDocks.h"
 #include "gui/DatabaseLabels.h"
+#include "gui/FolderIndexing.h"
 #include "gui/ProjectController.h"
 #include "gui/RecentDatabases.h"
 #include "gui/RecentList.h"
@@ -54,7 +54,6 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QProgressDialog>
 #include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
@@ -723,31 +722,7 @@ void MainWindow::setDatabase(std::shared_ptr<const MotionDatabase> database)
 bool MainWindow::openDatabase(const QString &folder)
 {
     m_databaseChosen = true;
-    QProgressDialog progress(tr("Indexing %1…").arg(QDir::toNativeSeparators(folder)), tr("Cancel"),
-                             0, 0, this);
-    progress.setWindowModality(Qt::WindowModal);
-    progress.setMinimumDuration(500);
-    std::atomic<bool> cancel = false;
-    QFutureWatcher<Result<IndexSummary>> watcher;
-    connect(&progress, &QProgressDialog::canceled, this, [&cancel] { cancel = true; });
-    QEventLoop wait;
-    connect(&watcher, &QFutureWatcher<Result<IndexSummary>>::finished, &wait, &QEventLoop::quit);
-    IndexOptions options;
-    options.labelPattern = DatabaseLabels::pattern(folder); // the user's, else the index's
-    watcher.setFuture(QtConcurrent::run([&] {
-        return MotionIndexer::index(
-            folder, options,
-            [&progress](const IndexProgress &p) {
-                QMetaObject::invokeMethod(&progress, [&progress, p] {
-                    progress.setMaximum(p.total);
-                    progress.setValue(p.done);
-                });
-            },
-            &cancel);
-    }));
-    wait.exec();
-    const Result<IndexSummary> indexed = watcher.result();
-    progress.close();
+    const Result<IndexSummary> indexed = FolderIndexing::run(folder, this);
     if (!indexed) {
         QMessageBox::warning(this, tr("Cannot index the folder"), indexed.error());
         return false;
