@@ -242,6 +242,7 @@ struct Measured
         S joint;
         double yaw;
         QString where;
+        bool clear; // no limb over another line, no hand or foot on one (clearDrawing)
     };
     int drawn = 0;
     QStringList failures;
@@ -249,6 +250,17 @@ struct Measured
     double milliseconds = 0;
 
     int failed() const { return int(failures.size()); }
+    int clear() const
+    {
+        return int(std::count_if(readings.begin(), readings.end(),
+                                 [](const Reading &r) { return r.clear; }));
+    }
+    int clearWithin() const
+    {
+        return int(std::count_if(readings.begin(), readings.end(), [](const Reading &r) {
+            return r.clear && r.error <= kJointTolerance;
+        }));
+    }
     int within(double tolerance) const
     {
         return int(std::count_if(readings.begin(), readings.end(),
@@ -303,6 +315,10 @@ struct Measured
         const int sides = int(readings.size()) - frontBack;
         qInfo("  within 5%%: front and back views %d of %d, side views %d of %d", frontBackWithin,
               frontBack, within(kJointTolerance) - frontBackWithin, sides);
+        qInfo("  within 5%%: clear drawings %d of %d, with limbs over or touching other lines "
+              "%d of %d",
+              clearWithin(), clear(), within(kJointTolerance) - clearWithin(),
+              int(readings.size()) - clear());
         QStringList joints;
         for (S joint : kDrawn)
             if (worstJoint[size_t(toIndex(joint))] > 0)
@@ -316,6 +332,47 @@ struct Measured
             qInfo("  %s", qPrintable(w));
     }
 };
+
+double distanceToBone(const Vec2 &p, const Vec2 &a, const Vec2 &b)
+{
+    const Vec2 d = b - a;
+    const double t = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-12), 0.0, 1.0);
+    return (p - a - t * d).norm();
+}
+
+// Whether the truth drawn is clear: no bone lies along another over most of its length, and no
+// hand or foot ends within the recogniser's join distance of a line it does not belong to.
+// The rest (arms hanging over the trunk in a side view, a hand on the hip) are what a drawing
+// leaves ambiguous and what the recogniser has to argue out.
+bool clearDrawing(const SketchJoints &j, double height)
+{
+    constexpr std::pair<S, S> kBones[] = {
+        {S::Neck, S::Pelvis},        {S::Neck, S::LeftElbow},        {S::LeftElbow, S::LeftWrist},
+        {S::Neck, S::RightElbow},    {S::RightElbow, S::RightWrist}, {S::Pelvis, S::LeftKnee},
+        {S::LeftKnee, S::LeftAnkle}, {S::Pelvis, S::RightKnee},      {S::RightKnee, S::RightAnkle}};
+    const double near = 0.06 * height;
+    for (const auto &[a0, a1] : kBones)
+        for (const auto &[b0, b1] : kBones) {
+            if (a0 == b0 && a1 == b1)
+                continue;
+            int close = 0;
+            for (int k = 2; k <= 8; ++k) {
+                const Vec2 p = at(j, a0) + 0.1 * k * (at(j, a1) - at(j, a0));
+                close += distanceToBone(p, at(j, b0), at(j, b1)) < 0.6 * near;
+            }
+            if (close >= 4 && (at(j, a0) - at(j, a1)).norm() > near)
+                return false;
+        }
+    for (const auto &[end, own] : {std::pair{S::LeftWrist, S::LeftElbow},
+                                   {S::RightWrist, S::RightElbow},
+                                   {S::LeftAnkle, S::LeftKnee},
+                                   {S::RightAnkle, S::RightKnee}})
+        for (const auto &[b0, b1] : kBones)
+            if (b1 != end && b0 != end && !(b0 == own && b1 == end) &&
+                distanceToBone(at(j, end), at(j, b0), at(j, b1)) < near)
+                return false;
+    return true;
+}
 
 void drawAndRead(const QString &name, const StickPose &pose, const SketchCamera &camera,
                  SketchSynthesiser &synthesiser, Measured &m)
@@ -337,7 +394,8 @@ void drawAndRead(const QString &name, const StickPose &pose, const SketchCamera 
     // The pose's body height in pixels.
     const double height = camera.figureHeight * bodyHeight(pose);
     const JointError e = jointError(figure->joints, drawn.joints, false);
-    m.readings.push_back({e.worst / height, e.joint, camera.yaw, where});
+    m.readings.push_back(
+        {e.worst / height, e.joint, camera.yaw, where, clearDrawing(drawn.joints, height)});
 }
 
 // What hostile input must give.
@@ -701,10 +759,14 @@ void TestRecogniser::synthesisedPoses()
     const Measured m = run({});
     m.report("made-up poses");
     QVERIFY2(m.failed() < 0.02 * m.drawn, qPrintable(m.failures.join(u"\n"_qs)));
+    // Where the drawing shows every joint apart, the bar is met.
+    QVERIFY2(
+        m.clearWithin() >= 0.95 * m.clear(),
+        qPrintable(u"%1 of %2 clear drawings within 5%"_qs.arg(m.clearWithin()).arg(m.clear())));
     QEXPECT_FAIL("",
-                 "issue 5, open: 71% of synthesised figures have every joint within 5% "
-                 "(elbows and knees of limbs drawn nearly straight, hands that touch other "
-                 "lines, limbs drawn over each other in side views)",
+                 "issue 5, open: 79% of synthesised figures have every joint within 5% "
+                 "(elbows and knees of limbs drawn nearly straight, limbs drawn over each "
+                 "other or touching other lines; the report gives clear drawings apart)",
                  Continue);
     QVERIFY2(m.within(kJointTolerance) >= 0.95 * double(m.readings.size()),
              qPrintable(u"%1 of %2 within 5%; worst:\n"_qs.arg(m.within(kJointTolerance))
@@ -746,8 +808,11 @@ void TestRecogniser::databasePoses()
     }
     m.report("Bandai keyframe poses");
     QVERIFY2(m.failed() < 0.02 * m.drawn, qPrintable(m.failures.join(u"\n"_qs)));
+    QVERIFY2(
+        m.clearWithin() >= 0.95 * m.clear(),
+        qPrintable(u"%1 of %2 clear drawings within 5%"_qs.arg(m.clearWithin()).arg(m.clear())));
     QEXPECT_FAIL("",
-                 "issue 5, open: 69% of Bandai keyframes drawn from random views have every "
+                 "issue 5, open: 84% of Bandai keyframes drawn from random views have every "
                  "joint within 5%",
                  Continue);
     QVERIFY2(m.within(kJointTolerance) >= 0.95 * double(m.readings.size()),

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <optional>
 
@@ -44,6 +45,17 @@ constexpr double kHeadAboveNeck = 0.3;
 // figure size), and how far along the limb the joint strays from its proportion.
 constexpr double kFitWobble = 0.006;
 constexpr double kFitSpread = 0.1;
+// Reading the drawing again with joins of line ends left out: how much better a reading with
+// each join left out is taken to be, how many joins at most, and the largest graph so read.
+// A hook at a limb's end: at least this long (of the figure size), at most this part of the
+// limb, turning more than this (radians), and its ink this straight (off its line, of its length).
+constexpr double kHookShortest = 0.015;
+constexpr double kHookLongest = 0.25;
+constexpr double kHookTurn = 1.0;
+constexpr double kHookStraightness = 0.3;
+constexpr double kLooseJoinBonus = 0.015;
+constexpr int kMaxLooseJoins = 30;
+constexpr size_t kMaxRereadEdges = 24;
 
 struct Head
 {
@@ -453,7 +465,57 @@ private:
     std::optional<Head> m_head;
 };
 
-// The ink of a branch from its root to its end.
+struct Reading
+{
+    std::unique_ptr<StrokeGraph> graph;
+    std::optional<FigureFit::Candidate> figure; // read off graph
+};
+
+// The strokes read as a figure. A hand that stops on a thigh or by the hip is joined to it as a
+// gap at a joint would be, and the limbs then run into each other; so the drawing is read
+// again with each join of a line end left out in turn, greedily, while the reading gets better.
+// A join the figure needed, left out, leaves its stroke unexplained and costs; one it did not
+// need is better left loose (kLooseJoinBonus), as a line that stops near another more often
+// just stops there than meets it across a gap.
+Reading bestReading(const std::vector<std::vector<Vector2d>> &lines, const std::vector<Pen> &pens,
+                    double scale, const std::optional<Head> &head, QString &reason)
+{
+    Reading best;
+    best.graph = std::make_unique<StrokeGraph>(lines, pens, scale);
+    best.figure = FigureFit(*best.graph, scale, head).best(reason);
+    const int joins = best.graph->endJoinCount();
+    // Ink traced over and over makes a graph with many more edges than a stick figure's 16 or
+    // so; reading it again for each join would take seconds and explain nothing more.
+    if (best.graph->edges().size() > kMaxRereadEdges)
+        return best;
+    double bestScore = best.figure ? best.figure->cost : std::numeric_limits<double>::infinity();
+    std::vector<int> loose;
+    for (int round = 0; round < kMaxLooseJoins; ++round) {
+        const std::vector<int> base = loose;
+        for (int join = 0; join < joins; ++join) {
+            if (std::find(base.begin(), base.end(), join) != base.end())
+                continue;
+            std::vector<int> tried = base;
+            tried.push_back(join);
+            Reading r;
+            r.graph = std::make_unique<StrokeGraph>(lines, pens, scale, tried);
+            QString why;
+            r.figure = FigureFit(*r.graph, scale, head).best(why);
+            if (!r.figure)
+                continue;
+            const double score = r.figure->cost - kLooseJoinBonus * double(tried.size());
+            if (score < bestScore) {
+                bestScore = score;
+                best = std::move(r);
+                loose = tried;
+            }
+        }
+        if (loose.size() == base.size())
+            break;
+    }
+    return best;
+}
+
 // The ink of a branch from its root to its end. Where the branch passes a junction, the ink's
 // own points are used rather than the junction's: a hand that touches a leg moves the node a
 // little, and that must not read as a bend of the leg.
@@ -489,6 +551,51 @@ Vector2d alongInk(const std::vector<Vector2d> &points, double fraction)
     return points.back();
 }
 
+// A forearm or shin seen end-on is drawn a few pixels long: the limb ends in a hook too
+// small for the corner test, whose simplified line and window both pass over it. The hook's
+// bend is the joint. (At the root the same test finds hooks that are only the junction's
+// untidiness, and it is not made there.)
+std::optional<Vector2d> hookJoint(const std::vector<Vector2d> &points, double scale)
+{
+    if (points.size() < 4)
+        return std::nullopt;
+    const std::vector<double> arc = ink::arcLengths(points);
+    const double length = arc.back();
+    const Vector2d tip = points.back();
+    double sharpest = kHookTurn;
+    std::optional<Vector2d> joint;
+    for (size_t i = points.size() - 2; i >= 1; --i) {
+        const double piece = length - arc[i];
+        if (piece < kHookShortest * scale)
+            continue;
+        if (piece > kHookLongest * length)
+            break;
+        const Vector2d corner = points[i];
+        // The hook itself is straight: its ink stays near the line from the corner to the tip.
+        const Vector2d d = tip - corner;
+        double off = 0;
+        for (size_t k = i + 1; k + 1 < points.size(); ++k) {
+            const double t = std::clamp((points[k] - corner).dot(d) / d.squaredNorm(), 0.0, 1.0);
+            off = std::max(off, (points[k] - corner - t * d).norm());
+        }
+        if (off > kHookStraightness * piece)
+            continue;
+        // The bone before it, over a stretch a few times the hook's length.
+        size_t j = i;
+        while (j > 0 && arc[i] - arc[j] < std::max(3 * piece, 0.05 * scale))
+            --j;
+        if (arc[i] - arc[j] < 2 * piece)
+            continue;
+        const Vector2d before = (corner - points[j]).normalized();
+        const double turn = std::acos(std::clamp(before.dot(d.normalized()), -1.0, 1.0));
+        if (turn > sharpest) {
+            sharpest = turn;
+            joint = corner;
+        }
+    }
+    return joint;
+}
+
 // The middle joint of a limb: its sharpest bend away from the ends, or, for a limb drawn
 // straight, the place the body's proportions put it.
 Vector2d middleJoint(const StrokeGraph &graph, const Branch &b, double proportion, double scale,
@@ -507,11 +614,11 @@ Vector2d middleJoint(const StrokeGraph &graph, const Branch &b, double proportio
     for (size_t k = 1; k + 1 < corners.size(); ++k) {
         const int i = corners[k];
         const double walkedTo = arc[size_t(i)];
-        if (walkedTo < 0.2 * length || walkedTo > 0.85 * length)
-            continue;
         const Vector2d in = (points[size_t(i)] - points[size_t(corners[k - 1])]).normalized();
         const Vector2d out = (points[size_t(corners[k + 1])] - points[size_t(i)]).normalized();
         const double turn = std::acos(std::clamp(in.dot(out), -1.0, 1.0));
+        if (walkedTo < 0.2 * length || walkedTo > 0.85 * length)
+            continue;
         if (turn > sharpest) {
             sharpest = turn;
             joint = points[size_t(i)];
@@ -519,6 +626,9 @@ Vector2d middleJoint(const StrokeGraph &graph, const Branch &b, double proportio
     }
     if (sharpest > StrokeGraph::kCornerAngle)
         return joint;
+    const std::vector<Vector2d> drawn = branchInk(graph, b, true);
+    if (const std::optional<Vector2d> hook = hookJoint(drawn, scale))
+        return *hook;
     guessed = true;
     // A limb bent too little for a corner: the two straight bones that fit the ink best,
     // weighed against where the body's proportions put the joint, so that a hand's wobble
@@ -529,7 +639,6 @@ Vector2d middleJoint(const StrokeGraph &graph, const Branch &b, double proportio
         const double t = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-12), 0.0, 1.0);
         return (p - (a + t * d)).squaredNorm();
     };
-    const std::vector<Vector2d> drawn = branchInk(graph, b, true);
     const std::vector<double> drawnArc = ink::arcLengths(drawn);
     const double drawnLength = drawnArc.empty() ? 0 : drawnArc.back();
     double cheapest = std::numeric_limits<double>::infinity();
@@ -667,10 +776,10 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
     if (lines.empty())
         return R::failure(head ? Tr::tr("only a head is drawn")
                                : Tr::tr("no lines for a body found"));
-    const StrokeGraph graph(lines, pens, scale);
-    FigureFit fit(graph, scale, head);
     QString reason = Tr::tr("the strokes do not make a stick figure");
-    const std::optional<FigureFit::Candidate> best = fit.best(reason);
+    const Reading reading = bestReading(lines, pens, scale, head, reason);
+    const std::optional<FigureFit::Candidate> &best = reading.figure;
+    const StrokeGraph &graph = *reading.graph;
     // A reading this poor (an arm taken for a leg, most of the ink unexplained) is no
     // figure: better the reason than a wrong skeleton.
     if (!best || best->cost > kWorstReading)

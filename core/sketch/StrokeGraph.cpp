@@ -215,7 +215,7 @@ bool segmentsCross(const Vector2d &a, const Vector2d &b, const Vector2d &c, cons
 } // namespace
 
 StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
-                         const std::vector<Pen> &pens, double scale)
+                         const std::vector<Pen> &pens, double scale, const std::vector<int> &loose)
 {
     const double join = kJoinDistance * scale;
     std::vector<Line> lines;
@@ -313,6 +313,9 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
                     return c.line == end.line && c.other == m && std::abs(c.arc - end.arc) < join;
                 });
             if (crossedJustBefore)
+                continue;
+            const int joinIndex = m_endJoins++;
+            if (std::find(loose.begin(), loose.end(), joinIndex) != loose.end())
                 continue;
             // Snap to a line end or corner that is close, rather than splitting next to it.
             int snap = -1;

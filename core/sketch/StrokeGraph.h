@@ -40,12 +40,17 @@ public:
 
     // lines: the smoothed strokes to connect (heads and ticks already taken out);
     // scale: the figure's size in pixels, which sets every tolerance.
+    // loose: which of the joins of a line end to nearby ink (numbered as endJoinCount counts
+    // them) to leave out. A hand that stops on a thigh is joined to it like a gap at a joint;
+    // the recogniser reads the drawing with and without such joins and keeps the better figure.
     StrokeGraph(const std::vector<std::vector<Eigen::Vector2d>> &lines,
-                const std::vector<Pen> &pens, double scale);
+                const std::vector<Pen> &pens, double scale, const std::vector<int> &loose = {});
 
     const std::vector<Node> &nodes() const { return m_nodes; }
     const std::vector<Edge> &edges() const { return m_edges; }
     int degree(int node) const { return int(m_nodes[node].edges.size()); }
+    // How many joins of a line end to other ink the graph made (or would have made).
+    int endJoinCount() const { return m_endJoins; }
     double totalLength() const;
     // Direction of an edge leaving node (unit), measured over its first stretch of ink.
     Eigen::Vector2d direction(int edge, int node) const;
@@ -60,6 +65,7 @@ public:
 private:
     std::vector<Node> m_nodes;
     std::vector<Edge> m_edges;
+    int m_endJoins = 0;
 };
 
 // Helpers shared with the recogniser.
