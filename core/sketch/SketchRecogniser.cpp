@@ -800,7 +800,12 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
     if (head) {
         set(StickJoint::Head, head->centre);
     } else if (!best->neck.edges.empty()) {
-        set(StickJoint::Head, graph.nodes()[best->neck.end()].position);
+        // Along the neck line, and at least as far as a head's centre is above the neck: a
+        // short line up from the shoulders is more often the trunk drawn on past them than a
+        // neck that ends at the head's centre.
+        const Vector2d top = graph.nodes()[best->neck.end()].position;
+        const double reach = std::max((top - neck).norm(), kHeadAboveNeck * (neck - pelvis).norm());
+        set(StickJoint::Head, neck + reach * (top - neck).normalized());
         figure.guesses << Tr::tr("head (not drawn): at the end of the neck line");
     } else {
         set(StickJoint::Head, neck + kHeadAboveNeck * (neck - pelvis));

@@ -248,7 +248,7 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
 
     Cuts cuts;
     cuts.resize(lines.size());
-    std::vector<int> ends;
+    std::vector<int> ends, folds;
     for (int l = 0; l < int(lines.size()); ++l) {
         const Line &line = lines[l];
         ends.push_back(cuts.add(lines, l, 0, true, 0));
@@ -257,8 +257,14 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
             const Vector2d in = (line.points[i] - line.points[i - 1]).normalized();
             const Vector2d out = (line.points[i + 1] - line.points[i]).normalized();
             const double turn = std::acos(std::clamp(in.dot(out), -1.0, 1.0));
-            if (turn > kCornerAngle)
-                cuts.add(lines, l, line.arc[i], false, 0, turn);
+            if (turn > kCornerAngle) {
+                const int corner = cuts.add(lines, l, line.arc[i], false, 0, turn);
+                // A line that folds back on itself (both arms drawn as one line up to the
+                // shoulders and out again) has two limb ends at the fold: it meets the ink
+                // it touches there as a line end would, if it really touches it.
+                if (turn > kFoldAngle)
+                    folds.push_back(corner);
+            }
         }
     }
 
@@ -293,13 +299,15 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
     // Ends that stop near other ink: a gap or an overshoot at a joint, or a limb that starts
     // on the trunk. An end joins every line it nearly touches, since three or four lines
     // meet at a neck or a pelvis and the nearest alone may be another loose end.
+    ends.insert(ends.end(), folds.begin(), folds.end());
     for (int id : ends) {
         const Cut end = cuts[id];
         for (int m = 0; m < int(lines.size()); ++m) {
             if (m == end.line)
                 continue;
             const auto [arc, distance] = lines[m].nearest(end.position);
-            if (distance >= join)
+            const bool fold = std::find(folds.begin(), folds.end(), id) != folds.end();
+            if (distance >= (fold ? kFoldTouch * scale : join))
                 continue;
             // Ends meet ends across a wider gap than an end meets the side of a line: a hand
             // next to the hip is not a limb starting there.

@@ -61,6 +61,8 @@ public:
     static constexpr double kTouchDistance = 0.045;    // a line ending on the side of another
     static constexpr double kSimplifyDistance = 0.022; // wobble below this is not a corner
     static constexpr double kCornerAngle = 0.35;       // radians; a straighter bend is a wobble
+    static constexpr double kFoldAngle = 2.0;          // radians; a sharper one folds the line back
+    static constexpr double kFoldTouch = 0.02;         // a fold this near a line touches it
 
 private:
     std::vector<Node> m_nodes;
