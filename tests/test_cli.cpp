@@ -33,6 +33,7 @@ private slots:
     void recognizeBrokenSketch_data();
     void recognizeBrokenSketch();
     void searchBySketch();
+    void composeOptions();
     void messagesInTheUsersLanguage();
 
 private:
@@ -132,6 +133,21 @@ void TestCli::userErrors_data()
                              << u"--fps"_qs;
     QTest::newRow("unreadable format")
         << QStringList{u"info"_qs, u"/etc/hostname"_qs} << u"hostname"_qs;
+    // Refused before any file is read, so the paths need not exist.
+    const QStringList compose = {u"compose"_qs, u"--db"_qs,  u"db"_qs,     u"--sketch"_qs,
+                                 u"s.json"_qs,  u"--out"_qs, u"out.bvh"_qs};
+    QTest::newRow("negative weight") << compose + QStringList{u"--transition-weight"_qs, u"-1"_qs}
+                                     << u"--transition-weight takes a number"_qs;
+    QTest::newRow("weight not a number")
+        << compose + QStringList{u"--transition-weight"_qs, u"smooth"_qs} << u"(got \"smooth\")"_qs;
+    QTest::newRow("weight nan") << compose + QStringList{u"--transition-weight"_qs, u"nan"_qs}
+                                << u"--transition-weight"_qs;
+    QTest::newRow("negative margin")
+        << compose + QStringList{u"--margin"_qs, u"-0.5"_qs} << u"--margin takes seconds"_qs;
+    QTest::newRow("huge margin") << compose + QStringList{u"--margin"_qs, u"1e9"_qs}
+                                 << u"--margin takes seconds"_qs;
+    QTest::newRow("margin without value")
+        << compose + QStringList{u"--margin"_qs} << u"missing its value"_qs;
 }
 
 void TestCli::userErrors()
@@ -311,6 +327,60 @@ void TestCli::searchBySketch()
         QVERIFY(best[u"view"_qs].toObject().contains(u"yaw_deg"_qs));
         QVERIFY(best[u"residual"_qs].toDouble() >= 0);
     }
+}
+
+// compose's λ and margin reach the composer: on the demo library (no outside data needed) the
+// margin widens the clips around their matched spans, and a heavy λ trades search cost for
+// smoother junctions.
+void TestCli::composeOptions()
+{
+    const QString library = m_dir.filePath(u"demo"_qs);
+    const QString catalog = m_dir.filePath(u"demo.sqlite"_qs);
+    const Run written = cli({u"demo-library"_qs, library});
+    QVERIFY2(written.status == 0, written.err.constData());
+    const Run index = cli({u"index"_qs, u"--db"_qs, library, u"--catalog"_qs, catalog});
+    QVERIFY2(index.status == 0, index.err.constData());
+    const QString out = m_dir.filePath(u"composed.bvh"_qs);
+    const auto compose = [&](const QStringList &options) {
+        const Run r = cli(QStringList{u"--json"_qs, u"compose"_qs, u"--db"_qs, library,
+                                      u"--catalog"_qs, catalog, u"--sketch"_qs,
+                                      sketchFile("walk_then_punch.json"), u"--out"_qs, out} +
+                          options);
+        if (r.status != 0)
+            qWarning("%s", r.err.constData());
+        return QJsonDocument::fromJson(r.out).object();
+    };
+
+    const QJsonObject plain = compose({});
+    QCOMPARE(plain[u"segments"_qs].toArray().size(), 2);
+    const QJsonObject tight = compose({u"--margin"_qs, u"0"_qs});
+    const QJsonObject wide = compose({u"--margin"_qs, u"2"_qs});
+    QVERIFY(!tight.isEmpty() && !wide.isEmpty());
+    for (qsizetype s = 0; s < 2; ++s) {
+        const QJsonObject t = tight[u"segments"_qs][s].toObject();
+        const QJsonObject p = plain[u"segments"_qs][s].toObject();
+        const QJsonObject w = wide[u"segments"_qs][s].toObject();
+        QCOMPARE(t[u"clip_first"_qs].toInt(), t[u"start_frame"_qs].toInt());
+        QCOMPARE(t[u"clip_last"_qs].toInt(), t[u"end_frame"_qs].toInt());
+        // The same clips (the margin does not change which): each wider than the one before.
+        QCOMPARE(w[u"path"_qs], p[u"path"_qs]);
+        QVERIFY(p[u"clip_last"_qs].toInt() - p[u"clip_first"_qs].toInt() >
+                t[u"clip_last"_qs].toInt() - t[u"clip_first"_qs].toInt());
+        QVERIFY(w[u"clip_last"_qs].toInt() - w[u"clip_first"_qs].toInt() >
+                p[u"clip_last"_qs].toInt() - p[u"clip_first"_qs].toInt());
+    }
+    QVERIFY(tight[u"frames"_qs].toInt() < plain[u"frames"_qs].toInt());
+    QVERIFY(wide[u"frames"_qs].toInt() > plain[u"frames"_qs].toInt());
+
+    // The optimum of search + λ·transition: a larger λ can only buy smoother junctions with
+    // worse matches, and here it does.
+    const QJsonObject searchOnly = compose({u"--transition-weight"_qs, u"0"_qs});
+    const QJsonObject smooth = compose({u"--transition-weight"_qs, u"50"_qs});
+    QVERIFY(!searchOnly.isEmpty() && !smooth.isEmpty());
+    QVERIFY(smooth[u"transition_cost"_qs].toDouble() <
+            searchOnly[u"transition_cost"_qs].toDouble());
+    QVERIFY(smooth[u"search_cost"_qs].toDouble() > searchOnly[u"search_cost"_qs].toDouble());
+    QVERIFY(smooth[u"segments"_qs] != searchOnly[u"segments"_qs]);
 }
 
 QTEST_GUILESS_MAIN(TestCli)

@@ -393,36 +393,6 @@
         <translation>%1: この形式では書き出せません (%2 を使ってください)</translation>
     </message>
     <message>
-        <source>usage: motionsketch-cli [--json] COMMAND ...
-  info FILE              skeleton, frames, frame rate, humanoid mapping
-  convert IN OUT         convert between motion formats (BVH, FBX, GLB)
-        [--take N] [--fps F]
-  index --db DIR         scan DIR for motions, build or update its index
-  search --db DIR --sketch FILE        rank clips for each segment of a sketch
-  search --db DIR --example FILE --frames a,b,c   query by example poses
-        [--top K] [--spans N] [--exclude PATH]
-  recognize --sketch FILE [--db DIR]   stick figures and 3D readings per keyframe
-  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb)   a new motion from the
-        [--top K]        sketch: a clip per segment, blended one into the next
-  demo-library DIR       write the built-in demo motions (BVH, labelled) to DIR
-  --version              print the version
-</source>
-        <translation>使い方: motionsketch-cli [--json] コマンド ...
-  info FILE              スケルトン、フレーム数、フレームレート、人型への対応付け
-  convert IN OUT         モーション形式の変換 (BVH、FBX、GLB)
-        [--take N] [--fps F]
-  index --db DIR         DIR のモーションを走査し、インデックスを作成・更新
-  search --db DIR --sketch FILE        スケッチの各セグメントに合うクリップを順位付け
-  search --db DIR --example FILE --frames a,b,c   例のポーズで検索
-        [--top K] [--spans N] [--exclude PATH]
-  recognize --sketch FILE [--db DIR]   キーフレームごとの棒人間と 3D の読み取り
-  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb)   スケッチから新しい
-        [--top K]        モーションを生成: セグメントごとのクリップをブレンドでつなぐ
-  demo-library DIR       内蔵のデモモーション (BVH、ラベル付き) を DIR に書き出す
-  --version              バージョンを表示
-</translation>
-    </message>
-    <message>
         <source>unknown command &quot;%1&quot; (see --help)</source>
         <translation>不明なコマンド &quot;%1&quot; (--help を参照)</translation>
     </message>
@@ -581,10 +551,6 @@
 </translation>
     </message>
     <message>
-        <source>usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--catalog FILE] [--project OUT.msproj]</source>
-        <translation>使い方: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--catalog FILE] [--project OUT.msproj]</translation>
-    </message>
-    <message>
         <source>%1: %2 joints, %3 frames at %4 fps (%5 s)
 </source>
         <translation>%1: 関節 %2 個、%3 フレーム、%4 fps (%5 秒)
@@ -593,6 +559,56 @@
     <message>
         <source>  humanoid (by %1):</source>
         <translation>  人型 (%1 で対応付け):</translation>
+    </message>
+    <message>
+        <source>usage: motionsketch-cli [--json] COMMAND ...
+  info FILE              skeleton, frames, frame rate, humanoid mapping
+  convert IN OUT         convert between motion formats (BVH, FBX, GLB)
+        [--take N] [--fps F]
+  index --db DIR         scan DIR for motions, build or update its index
+  search --db DIR --sketch FILE        rank clips for each segment of a sketch
+  search --db DIR --example FILE --frames a,b,c   query by example poses
+        [--top K] [--spans N] [--exclude PATH]
+  recognize --sketch FILE [--db DIR]   stick figures and 3D readings per keyframe
+  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb)   a new motion from the
+        [--top K]        sketch: a clip per segment, blended one into the next
+        [--transition-weight W]   how much smooth junctions count against
+                         search cost (default 1)
+        [--margin SECONDS]        matched spans widened by this for blending
+                         (default 0.5)
+  demo-library DIR       write the built-in demo motions (BVH, labelled) to DIR
+  --version              print the version
+</source>
+        <translation>使い方: motionsketch-cli [--json] コマンド ...
+  info FILE              スケルトン、フレーム数、フレームレート、人型への対応付け
+  convert IN OUT         モーション形式の変換 (BVH、FBX、GLB)
+        [--take N] [--fps F]
+  index --db DIR         DIR のモーションを走査し、インデックスを作成・更新
+  search --db DIR --sketch FILE        スケッチの各セグメントに合うクリップを順位付け
+  search --db DIR --example FILE --frames a,b,c   例のポーズで検索
+        [--top K] [--spans N] [--exclude PATH]
+  recognize --sketch FILE [--db DIR]   キーフレームごとの棒人間と 3D の読み取り
+  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb)   スケッチから新しい
+        [--top K]        モーションを生成: セグメントごとのクリップをブレンドでつなぐ
+        [--transition-weight W]   つなぎ目の滑らかさを検索コストに対して
+                         どれだけ重視するか (既定 1)
+        [--margin SECONDS]        ブレンド用に一致区間を前後に広げる秒数
+                         (既定 0.5)
+  demo-library DIR       内蔵のデモモーション (BVH、ラベル付き) を DIR に書き出す
+  --version              バージョンを表示
+</translation>
+    </message>
+    <message>
+        <source>usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--catalog FILE] [--project OUT.msproj]</source>
+        <translation>使い方: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--catalog FILE] [--project OUT.msproj]</translation>
+    </message>
+    <message>
+        <source>--transition-weight takes a number from 0 to 100 (got &quot;%1&quot;)</source>
+        <translation>--transition-weight には 0 から 100 までの数値を指定してください (指定値: &quot;%1&quot;)</translation>
+    </message>
+    <message>
+        <source>--margin takes seconds from 0 to 60 (got &quot;%1&quot;)</source>
+        <translation>--margin には 0 から 60 までの秒数を指定してください (指定値: &quot;%1&quot;)</translation>
     </message>
 </context>
 <context>

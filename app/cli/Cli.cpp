@@ -58,6 +58,10 @@ int Cli::usage()
                "  recognize --sketch FILE [--db DIR]   stick figures and 3D readings per keyframe\n"
                "  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb)   a new motion from the\n"
                "        [--top K]        sketch: a clip per segment, blended one into the next\n"
+               "        [--transition-weight W]   how much smooth junctions count against\n"
+               "                         search cost (default 1)\n"
+               "        [--margin SECONDS]        matched spans widened by this for blending\n"
+               "                         (default 0.5)\n"
                "  demo-library DIR       write the built-in demo motions (BVH, labelled) to DIR\n"
                "  --version              print the version\n");
     m_err.flush();

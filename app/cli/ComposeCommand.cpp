@@ -13,6 +13,8 @@
 #include <QFileInfo>
 #include <QJsonArray>
 
+#include <cmath>
+
 namespace ms {
 
 namespace {
@@ -56,19 +58,34 @@ void printText(QTextStream &out, const Composition &composition)
 int Cli::compose(const QStringList &arguments)
 {
     QStringList args = arguments;
-    QString folder, catalog, sketch, outPath, topText, projectPath;
+    QString folder, catalog, sketch, outPath, topText, projectPath, weightText, marginText;
     if (!takeOption(args, u"--db"_qs, folder) || !takeOption(args, u"--catalog"_qs, catalog) ||
         !takeOption(args, u"--sketch"_qs, sketch) || !takeOption(args, u"--out"_qs, outPath) ||
-        !takeOption(args, u"--top"_qs, topText) || !takeOption(args, u"--project"_qs, projectPath))
+        !takeOption(args, u"--top"_qs, topText) ||
+        !takeOption(args, u"--project"_qs, projectPath) ||
+        !takeOption(args, u"--transition-weight"_qs, weightText) ||
+        !takeOption(args, u"--margin"_qs, marginText))
         return fail(Tr::tr("an option is missing its value"));
     if (folder.isEmpty() || sketch.isEmpty() || outPath.isEmpty() || !args.isEmpty())
         return fail(
             Tr::tr("usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] "
-                   "[--catalog FILE] [--project OUT.msproj]"));
+                   "[--transition-weight W] [--margin SECONDS] [--catalog FILE] "
+                   "[--project OUT.msproj]"));
     AutoComposeOptions options;
     bool ok = true;
     if (!topText.isEmpty() && ((options.top = topText.toInt(&ok)) < 1 || !ok))
         return fail(Tr::tr("--top takes a positive number"));
+    // The upper bounds are far past any useful setting; they are there so that a slip ("1e9",
+    // frames typed for seconds) is refused instead of quietly composing something else.
+    if (!weightText.isEmpty() &&
+        (!std::isfinite(options.transitionWeight = weightText.toDouble(&ok)) || !ok ||
+         options.transitionWeight < 0 || options.transitionWeight > 100))
+        return fail(Tr::tr("--transition-weight takes a number from 0 to 100 (got \"%1\")")
+                        .arg(weightText));
+    if (!marginText.isEmpty() &&
+        (!std::isfinite(options.marginSeconds = marginText.toDouble(&ok)) || !ok ||
+         options.marginSeconds < 0 || options.marginSeconds > 60))
+        return fail(Tr::tr("--margin takes seconds from 0 to 60 (got \"%1\")").arg(marginText));
     if (const QString why = exportProblem(outPath); !why.isEmpty())
         return fail(why);
 
