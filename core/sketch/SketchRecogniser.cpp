@@ -53,6 +53,10 @@ constexpr double kHookShortest = 0.015;
 constexpr double kHookLongest = 0.25;
 constexpr double kHookTurn = 1.0;
 constexpr double kHookStraightness = 0.3;
+// How many of the most head-like strokes are each tried as the head.
+constexpr size_t kHeadCandidates = 2;
+// What taking a less head-like stroke for the head costs, per unit of likeness it lacks.
+constexpr double kHeadLikenessCost = 0.5;
 constexpr double kLooseJoinBonus = 0.015;
 constexpr int kMaxLooseJoins = 30;
 constexpr size_t kMaxRereadEdges = 24;
@@ -713,23 +717,32 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
         inks.push_back({std::move(points), s.pen, length});
     }
 
-    // The head: the most head-like stroke.
-    std::optional<Head> head;
-    int headInk = -1;
-    double likeliest = 0;
+    // The head: a stroke that looks like one. The likeliest is not always it (an arm with the
+    // hand on the hip is a loop too), so each of the likeliest few is tried as the head and
+    // the figure read best decides.
+    struct HeadChoice
+    {
+        int ink = -1;
+        std::optional<Head> head;
+        double likeness = 0;
+    };
+    std::vector<HeadChoice> heads;
     for (int k = 0; k < int(inks.size()); ++k) {
         Head h;
-        const double likeness = headLikeness(inks[k].points, scale, h);
-        if (likeness > likeliest) {
-            likeliest = likeness;
-            head = h;
-            headInk = k;
-        }
+        if (const double likeness = headLikeness(inks[k].points, scale, h); likeness > 0)
+            heads.push_back({k, h, likeness});
     }
+    std::sort(heads.begin(), heads.end(),
+              [](const HeadChoice &x, const HeadChoice &y) { return x.likeness > y.likeness; });
+    if (heads.size() > kHeadCandidates)
+        heads.resize(kHeadCandidates);
+    if (heads.empty())
+        heads.push_back({});
+
     // A nose: a short straight tick leaving the head's outline, which tells where the face is.
-    int facing = 0;
-    int tickInk = -1;
-    if (head) {
+    auto noseOf = [&](int headInk, const Head *head, int &facing) {
+        facing = 0;
+        int tickInk = -1;
         for (int k = 0; k < int(inks.size()); ++k) {
             const Ink &t = inks[k];
             if (k == headInk || t.length > 0.15 * scale || t.length > 1.5 * head->radius)
@@ -764,20 +777,52 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
             tickInk = k;
             break;
         }
-    }
 
-    std::vector<std::vector<Vector2d>> lines;
-    std::vector<Pen> pens;
-    for (int k = 0; k < int(inks.size()); ++k)
-        if (k != headInk && k != tickInk) {
-            lines.push_back(inks[k].points);
-            pens.push_back(inks[k].pen);
-        }
-    if (lines.empty())
-        return R::failure(head ? Tr::tr("only a head is drawn")
-                               : Tr::tr("no lines for a body found"));
+        return tickInk;
+    };
+
+    std::optional<Head> head;
+    int facing = 0;
+    std::optional<Reading> chosen;
+    double chosenScore = 0;
     QString reason = Tr::tr("the strokes do not make a stick figure");
-    const Reading reading = bestReading(lines, pens, scale, head, reason);
+    for (const HeadChoice &choice : heads) {
+        int choiceFacing = 0;
+        const int tickInk = choice.head ? noseOf(choice.ink, &*choice.head, choiceFacing) : -1;
+        std::vector<std::vector<Vector2d>> lines;
+        std::vector<Pen> pens;
+        for (int k = 0; k < int(inks.size()); ++k)
+            if (k != choice.ink && k != tickInk) {
+                lines.push_back(inks[k].points);
+                pens.push_back(inks[k].pen);
+            }
+        if (lines.empty()) {
+            if (!chosen)
+                reason = choice.head ? Tr::tr("only a head is drawn")
+                                     : Tr::tr("no lines for a body found");
+            continue;
+        }
+        QString why = Tr::tr("the strokes do not make a stick figure");
+        Reading r = bestReading(lines, pens, scale, choice.head, why);
+        const double score =
+            r.figure
+                ? r.figure->cost + kHeadLikenessCost * (heads.front().likeness - choice.likeness)
+                : 0;
+        const bool better = r.figure && (!chosen || !chosen->figure || score < chosenScore);
+        if (better)
+            chosenScore = score;
+        if (!chosen || better) {
+            if (!r.figure && chosen)
+                continue;
+            reason = why;
+            head = choice.head;
+            facing = choiceFacing;
+            chosen = std::move(r);
+        }
+    }
+    if (!chosen)
+        return R::failure(reason);
+    const Reading &reading = *chosen;
     const std::optional<FigureFit::Candidate> &best = reading.figure;
     const StrokeGraph &graph = *reading.graph;
     // A reading this poor (an arm taken for a leg, most of the ink unexplained) is no
