@@ -106,6 +106,7 @@ private slots:
     void closeAsksToSaveDiscardOrCancel();
     void crashedSessionIsOffered();
     void projectSavesAndOpens();
+    void usedClipIsKeptBeforeAnyComposition();
     void killedSessionIsRestored();
 
 private:
@@ -1400,6 +1401,52 @@ void TestMainWindow::projectSavesAndOpens()
     emit window.storyboard()->sketchChanged();
     QVERIFY(window.projects()->project().isModified());
     QVERIFY(window.isWindowModified());
+}
+
+// "Use" on a result while another segment has no results yet composes nothing, but the project
+// records the pin at once: modified, autosaved, and saved and opened again with it.
+void TestMainWindow::usedClipIsKeptBeforeAnyComposition()
+{
+    const QString path = m_dir.filePath(u"pinned.msproj"_qs);
+    SearchResult pinned;
+    {
+        MainWindow window;
+        window.show();
+        QVERIFY(demoWithResults(window));
+        ProjectController *projects = window.projects();
+        QVERIFY(projects->saveTo(path));
+        QVERIFY(!window.isWindowModified());
+        pinned = window.segments()->results(1)[2];
+        window.segments()->setResults(0, {}); // its search not back yet
+        QVERIFY(!window.composer()->useResult(1, 2));
+        QVERIFY(!window.compositionDocks()->graph());
+        const std::optional<ProjectResult> &chosen = projects->project().segments()[1].chosen;
+        QVERIFY(chosen);
+        QCOMPARE(chosen->path, window.database()->motion(pinned.motion).path);
+        QCOMPARE(chosen->startFrame, pinned.startFrame);
+        QCOMPARE(chosen->rank, 3);
+        QVERIFY(projects->project().isModified());
+        QVERIFY(window.isWindowModified());
+        // A crash now would not lose it.
+        QCOMPARE(projects->recovery()->autosavedRevision(), projects->project().revision());
+        const QString recovery = projects->recovery()->recoveryFile();
+        const Result<OpenedProject> autosaved =
+            ProjectRecovery::restore({recovery, path, {}, 0, projects->project().revision(), {}});
+        QVERIFY2(autosaved.ok(), qPrintable(autosaved.error()));
+        QVERIFY(autosaved->project.segments()[1].chosen);
+        QCOMPARE(autosaved->project.segments()[1].chosen->startFrame, pinned.startFrame);
+        QVERIFY(projects->saveTo(path));
+    }
+    MainWindow window;
+    window.show();
+    QVERIFY(window.projects()->openProject(path));
+    QTRY_VERIFY_WITH_TIMEOUT(window.chosen().count(1) == 1, 20000);
+    QCOMPARE(window.chosen().at(1), 2);
+    QCOMPARE(window.segments()->results(1)[2].motion, pinned.motion);
+    // The next compose keeps it.
+    QTRY_VERIFY_WITH_TIMEOUT(!window.segments()->results(0).empty(), 20000);
+    QVERIFY(window.generate());
+    QCOMPARE(window.composition()->segments[1].result.motion, pinned.motion);
 }
 
 // The real app, killed: the next start finds its recovery file, and it holds what the last

@@ -4,6 +4,7 @@
 #include "StoryboardPanel.h"
 #include "database/MotionDatabase.h"
 #include "graph/AutoComposer.h"
+#include "gui/CompositionController.h"
 #include "gui/CompositionDocks.h"
 #include "gui/MainWindow.h"
 #include "gui/RecentProjects.h"
@@ -57,6 +58,12 @@ ProjectController::ProjectController(MainWindow *window, CompositionDocks *docks
     connect(window->results()->selectionModel(), &QItemSelectionModel::currentChanged, this,
             &ProjectController::syncChoices);
     connect(docks, &CompositionDocks::graphChanged, this, &ProjectController::syncGraph);
+    // A deliberate choice, kept when it is made: the composition that would record it may
+    // not come before the window is closed or the session dies.
+    connect(window->composer(), &CompositionController::pinned, this, [this] {
+        syncChoices();
+        autosave();
+    });
     connect(docks, &CompositionDocks::compositionShown, this, [this] {
         if (m_loading || !m_docks->composition() || !m_window->database())
             return;
