@@ -48,7 +48,10 @@ add_custom_command(OUTPUT ${MOTIONSKETCH_DEMO_DIR}/walk_normal.bvh
     DEPENDS motionsketch-cli
     COMMENT "Making the demo motion library")
 add_custom_target(demo_library ALL DEPENDS ${MOTIONSKETCH_DEMO_DIR}/walk_normal.bvh)
+# Opening the demo from the build folder (the tests, scripts/run.sh) indexes it into
+# demo-library/.motionsketch/. FILES_MATCHING leaves the catalog out but still makes its folder,
+# empty, in the package; an installed library is read-only and keeps its catalog in the cache.
 install(DIRECTORY ${MOTIONSKETCH_DEMO_DIR}/ DESTINATION share/motionsketch/demo-library
-    FILES_MATCHING PATTERN "*.bvh" PATTERN "*.json")
+    FILES_MATCHING PATTERN "*.bvh" PATTERN "*.json" PATTERN ".motionsketch" EXCLUDE)
 target_include_directories(motionsketch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(motionsketch-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

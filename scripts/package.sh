@@ -127,6 +127,10 @@ fi
 for path in "${required[@]}"; do
     grep -qxF "$path" "$tmp/contents" || fail "the .deb lacks $path"
 done
+# The build folder's own index of the demo (made when the app opens it there) is no part of it.
+if grep -q '/\.motionsketch/' "$tmp/contents"; then
+    fail "the .deb has a demo-library index folder: $(grep '/\.motionsketch/' "$tmp/contents" | head -3 | tr '\n' ' ')"
+fi
 if grep -v '^/usr/' "$tmp/contents" | grep -qv '^/$'; then
     fail "the .deb has files outside /usr: $(grep -v '^/usr/' "$tmp/contents" | grep -v '^/$' | head -3 | tr '\n' ' ')"
 fi
@@ -137,6 +141,9 @@ for path in bin/motionsketch bin/motionsketch-cli "share/applications/$app_id.de
             "share/metainfo/$app_id.metainfo.xml" "share/icons/hicolor/48x48/apps/$app_id.png"; do
     grep -qxF "$path" "$tmp/tgz-contents" || fail "$(basename "$tgz") lacks $path"
 done
+if grep -q '/\.motionsketch/' "$tmp/tgz-contents"; then
+    fail "$(basename "$tgz") has a demo-library index folder"
+fi
 say "$(basename "$tgz"): $(grep -vc '/$' "$tmp/tgz-contents") files, executables and desktop files present"
 
 # --- unpacked into a scratch root ------------------------------------------------------------
