@@ -12,6 +12,7 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <tuple>
 
 namespace ms {
 
@@ -45,8 +46,6 @@ constexpr double kHeadAboveNeck = 0.3;
 // figure size), and how far along the limb the joint strays from its proportion.
 constexpr double kFitWobble = 0.006;
 constexpr double kFitSpread = 0.1;
-// Reading the drawing again with joins of line ends left out: how much better a reading with
-// each join left out is taken to be, how many joins at most, and the largest graph so read.
 // A hook at a limb's end: at least this long (of the figure size), at most this part of the
 // limb, turning more than this (radians), and its ink this straight (off its line, of its length).
 constexpr double kHookShortest = 0.015;
@@ -57,8 +56,10 @@ constexpr double kHookStraightness = 0.3;
 constexpr size_t kHeadCandidates = 2;
 // What taking a less head-like stroke for the head costs, per unit of likeness it lacks.
 constexpr double kHeadLikenessCost = 0.5;
+// Reading the drawing again with joins of line ends left out: how much better a reading with
+// each join left out is taken to be, how many rounds at most, and the largest graph so read.
 constexpr double kLooseJoinBonus = 0.015;
-constexpr int kMaxLooseJoins = 30;
+constexpr int kMaxLooseJoins = 8;
 constexpr size_t kMaxRereadEdges = 24;
 
 struct Head
@@ -477,7 +478,7 @@ struct Reading
 
 // The strokes read as a figure. A hand that stops on a thigh or by the hip is joined to it as a
 // gap at a joint would be, and the limbs then run into each other; so the drawing is read
-// again with each join of a line end left out in turn, greedily, while the reading gets better.
+// again with each join of a line end left out in turn, in rounds, while the reading gets better.
 // A join the figure needed, left out, leaves its stroke unexplained and costs; one it did not
 // need is better left loose (kLooseJoinBonus), as a line that stops near another more often
 // just stops there than meets it across a gap.
@@ -493,29 +494,56 @@ Reading bestReading(const std::vector<std::vector<Vector2d>> &lines, const std::
     if (best.graph->edges().size() > kMaxRereadEdges)
         return best;
     double bestScore = best.figure ? best.figure->cost : std::numeric_limits<double>::infinity();
+    auto readWithout = [&](const std::vector<int> &loose, double &score) {
+        Reading r;
+        r.graph = std::make_unique<StrokeGraph>(lines, pens, scale, loose);
+        QString why;
+        r.figure = FigureFit(*r.graph, scale, head).best(why);
+        score = r.figure ? r.figure->cost - kLooseJoinBonus * double(loose.size())
+                         : std::numeric_limits<double>::infinity();
+        return r;
+    };
+    // Each round reads the drawing with each remaining join left out, then leaves out the
+    // ones that helped, best first, keeping each only while the reading still gets better:
+    // a few rounds reach what one join at a time would take many for.
     std::vector<int> loose;
     for (int round = 0; round < kMaxLooseJoins; ++round) {
-        const std::vector<int> base = loose;
+        struct Helped
+        {
+            double score;
+            int join;
+            Reading reading;
+        };
+        std::vector<Helped> helped;
         for (int join = 0; join < joins; ++join) {
-            if (std::find(base.begin(), base.end(), join) != base.end())
+            if (std::find(loose.begin(), loose.end(), join) != loose.end())
                 continue;
-            std::vector<int> tried = base;
+            std::vector<int> tried = loose;
             tried.push_back(join);
-            Reading r;
-            r.graph = std::make_unique<StrokeGraph>(lines, pens, scale, tried);
-            QString why;
-            r.figure = FigureFit(*r.graph, scale, head).best(why);
-            if (!r.figure)
-                continue;
-            const double score = r.figure->cost - kLooseJoinBonus * double(tried.size());
+            double score = 0;
+            Reading r = readWithout(tried, score);
+            if (score < bestScore)
+                helped.push_back({score, join, std::move(r)});
+        }
+        if (helped.empty())
+            break;
+        std::sort(helped.begin(), helped.end(), [](const Helped &x, const Helped &y) {
+            return std::tie(x.score, x.join) < std::tie(y.score, y.join);
+        });
+        bestScore = helped.front().score;
+        best = std::move(helped.front().reading);
+        loose.push_back(helped.front().join);
+        for (size_t k = 1; k < helped.size(); ++k) {
+            std::vector<int> tried = loose;
+            tried.push_back(helped[k].join);
+            double score = 0;
+            Reading r = readWithout(tried, score);
             if (score < bestScore) {
                 bestScore = score;
                 best = std::move(r);
-                loose = tried;
+                loose = std::move(tried);
             }
         }
-        if (loose.size() == base.size())
-            break;
     }
     return best;
 }
