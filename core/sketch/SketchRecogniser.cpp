@@ -605,6 +605,8 @@ std::optional<Vector2d> hookJoint(const std::vector<Vector2d> &points, double sc
         const Vector2d corner = points[i];
         // The hook itself is straight: its ink stays near the line from the corner to the tip.
         const Vector2d d = tip - corner;
+        if (d.squaredNorm() < 1e-12) // curled back onto its corner: no straight hook
+            continue;
         double off = 0;
         for (size_t k = i + 1; k + 1 < points.size(); ++k) {
             const double t = std::clamp((points[k] - corner).dot(d) / d.squaredNorm(), 0.0, 1.0);
