@@ -764,7 +764,7 @@ void TestRecogniser::synthesisedPoses()
         m.clearWithin() >= 0.95 * m.clear(),
         qPrintable(u"%1 of %2 clear drawings within 5%"_qs.arg(m.clearWithin()).arg(m.clear())));
     QEXPECT_FAIL("",
-                 "issue 5, open: 81% of synthesised figures have every joint within 5% "
+                 "issue 5, open: 82% of synthesised figures have every joint within 5% "
                  "(elbows and knees of limbs drawn nearly straight, limbs drawn over each "
                  "other or touching other lines; the report gives clear drawings apart)",
                  Continue);
@@ -812,7 +812,7 @@ void TestRecogniser::databasePoses()
         m.clearWithin() >= 0.95 * m.clear(),
         qPrintable(u"%1 of %2 clear drawings within 5%"_qs.arg(m.clearWithin()).arg(m.clear())));
     QEXPECT_FAIL("",
-                 "issue 5, open: 85% of Bandai keyframes drawn from random views have every "
+                 "issue 5, open: 86% of Bandai keyframes drawn from random views have every "
                  "joint within 5%",
                  Continue);
     QVERIFY2(m.within(kJointTolerance) >= 0.95 * double(m.readings.size()),

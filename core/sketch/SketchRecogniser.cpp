@@ -32,6 +32,10 @@ struct Tr
 // pelvis-knee 0.33, knee-ankle 0.32, pelvis-neck 0.32 body heights.
 constexpr double kElbowAlongArm = 0.59;
 constexpr double kKneeAlongLeg = 0.51;
+// Legs are about twice the trunk (0.65 against 0.32); what a reading whose legs are not costs,
+// per squared log ratio.
+constexpr double kLegsToTrunk = 2.0;
+constexpr double kProportionCost = 0.1;
 // What reading an arm as hidden (over the trunk, behind the other arm) costs against a drawn one.
 constexpr double kHiddenArmCost = 1.5;
 // The cost above which the best reading is refused (confidence below about 0.1).
@@ -447,6 +451,10 @@ private:
         for (const Branch &arm : c.arms)
             arms += arm.length * 2 / double(c.arms.size());
         const double legs = c.legs[0].length + c.legs[1].length;
+        // A light pull towards the body's proportions, to settle readings otherwise alike: a
+        // neck taken where an arm drawn down the trunk crosses it makes the trunk short.
+        const double legsToTrunk = std::log(legs / std::max(kLegsToTrunk * 2 * trunk, 1e-9));
+        cost += kProportionCost * legsToTrunk * legsToTrunk;
         if (!c.arms.empty())
             cost += 0.5 * std::max(0.0, std::log(arms / std::max(legs, 1e-9)));
         if (!c.neck.edges.empty()) {
