@@ -10,6 +10,7 @@
 #include "sketch/SketchFile.h"
 #include "sketch/SketchRecogniser.h"
 #include "sketch/SketchSynthesiser.h"
+#include "sketch/StrokeGraph.h"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -335,9 +336,7 @@ struct Measured
 
 double distanceToBone(const Vec2 &p, const Vec2 &a, const Vec2 &b)
 {
-    const Vec2 d = b - a;
-    const double t = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-12), 0.0, 1.0);
-    return (p - a - t * d).norm();
+    return std::sqrt(ink::squaredDistanceToSegment(p, a, b));
 }
 
 // Whether the truth drawn is clear: no bone lies along another over most of its length, and no

@@ -615,12 +615,10 @@ std::optional<Vector2d> hookJoint(const std::vector<Vector2d> &points, double sc
         const Vector2d d = tip - corner;
         if (d.squaredNorm() < 1e-12) // curled back onto its corner: no straight hook
             continue;
-        double off = 0;
-        for (size_t k = i + 1; k + 1 < points.size(); ++k) {
-            const double t = std::clamp((points[k] - corner).dot(d) / d.squaredNorm(), 0.0, 1.0);
-            off = std::max(off, (points[k] - corner - t * d).norm());
-        }
-        if (off > kHookStraightness * piece)
+        double off2 = 0;
+        for (size_t k = i + 1; k + 1 < points.size(); ++k)
+            off2 = std::max(off2, ink::squaredDistanceToSegment(points[k], corner, tip));
+        if (std::sqrt(off2) > kHookStraightness * piece)
             continue;
         // The bone before it, over a stretch a few times the hook's length.
         size_t j = i;
@@ -656,11 +654,11 @@ Vector2d middleJoint(const StrokeGraph &graph, const Branch &b, double proportio
     for (size_t k = 1; k + 1 < corners.size(); ++k) {
         const int i = corners[k];
         const double walkedTo = arc[size_t(i)];
+        if (walkedTo < 0.2 * length || walkedTo > 0.85 * length)
+            continue;
         const Vector2d in = (points[size_t(i)] - points[size_t(corners[k - 1])]).normalized();
         const Vector2d out = (points[size_t(corners[k + 1])] - points[size_t(i)]).normalized();
         const double turn = std::acos(std::clamp(in.dot(out), -1.0, 1.0));
-        if (walkedTo < 0.2 * length || walkedTo > 0.85 * length)
-            continue;
         if (turn > sharpest) {
             sharpest = turn;
             joint = points[size_t(i)];
@@ -676,11 +674,6 @@ Vector2d middleJoint(const StrokeGraph &graph, const Branch &b, double proportio
     // weighed against where the body's proportions put the joint, so that a hand's wobble
     // on a really straight limb does not move it far.
     const double sigma = kFitWobble * scale;
-    auto distance2 = [](const Vector2d &p, const Vector2d &a, const Vector2d &z) {
-        const Vector2d d = z - a;
-        const double t = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-12), 0.0, 1.0);
-        return (p - (a + t * d)).squaredNorm();
-    };
     const std::vector<double> drawnArc = ink::arcLengths(drawn);
     const double drawnLength = drawnArc.empty() ? 0 : drawnArc.back();
     double cheapest = std::numeric_limits<double>::infinity();
@@ -691,8 +684,8 @@ Vector2d middleJoint(const StrokeGraph &graph, const Branch &b, double proportio
             continue;
         double misfit = 0;
         for (size_t k = 1; k + 1 < drawn.size(); ++k)
-            misfit += k <= i ? distance2(drawn[k], drawn.front(), drawn[i])
-                             : distance2(drawn[k], drawn[i], drawn.back());
+            misfit += k <= i ? ink::squaredDistanceToSegment(drawn[k], drawn.front(), drawn[i])
+                             : ink::squaredDistanceToSegment(drawn[k], drawn[i], drawn.back());
         const double prior = (fraction - proportion) / kFitSpread;
         const double c = misfit / (sigma * sigma * double(drawn.size())) + prior * prior;
         if (c < cheapest) {
@@ -846,17 +839,15 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
             r.figure
                 ? r.figure->cost + kHeadLikenessCost * (heads.front().likeness - choice.likeness)
                 : 0;
-        const bool better = r.figure && (!chosen || !chosen->figure || score < chosenScore);
-        if (better)
-            chosenScore = score;
-        if (!chosen || better) {
-            if (!r.figure && chosen)
-                continue;
-            reason = why;
-            head = choice.head;
-            facing = choiceFacing;
-            chosen = std::move(r);
-        }
+        // The first reading stands (its reason too, when it is no figure) until a figure
+        // that scores better comes.
+        if (chosen && !(r.figure && (!chosen->figure || score < chosenScore)))
+            continue;
+        chosenScore = score;
+        reason = why;
+        head = choice.head;
+        facing = choiceFacing;
+        chosen = std::move(r);
     }
     if (!chosen)
         return R::failure(reason);

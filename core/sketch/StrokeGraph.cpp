@@ -32,6 +32,13 @@ std::vector<double> arcLengths(const std::vector<Vector2d> &points)
     return arc;
 }
 
+double squaredDistanceToSegment(const Vector2d &p, const Vector2d &a, const Vector2d &b)
+{
+    const Vector2d d = b - a;
+    const double t = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-12), 0.0, 1.0);
+    return (p - (a + t * d)).squaredNorm();
+}
+
 std::vector<Vector2d> resampled(const std::vector<Vector2d> &points, double spacing)
 {
     if (points.size() < 2 || !(spacing > 0))
@@ -306,8 +313,8 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
             if (m == end.line)
                 continue;
             const auto [arc, distance] = lines[m].nearest(end.position);
-            const bool fold = std::find(folds.begin(), folds.end(), id) != folds.end();
-            if (distance >= (fold ? kFoldTouch * scale : join))
+            // The folds are the only cuts here that are not where the pen went down or up.
+            if (distance >= (end.end ? join : kFoldTouch * scale))
                 continue;
             // Ends meet ends across a wider gap than an end meets the side of a line: a hand
             // next to the hip is not a limb starting there.
