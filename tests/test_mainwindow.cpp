@@ -1053,9 +1053,15 @@ void TestMainWindow::usingAResultBuildsTheGraphAndUndoes()
              window.segments()->results(0)[2].motion);
     QCOMPARE(window.chosen().at(0), 2);
 
+    // The project's choice follows the window's through undo and redo: a saved project
+    // must not bring back a pin that was undone.
+    auto kept = [&window] { return window.projects()->project().segments(); };
+    auto projectChoice = [&kept] { return kept()[0].chosen ? kept()[0].chosen->rank : 0; };
+    QCOMPARE(projectChoice(), 3);
     stack->undo();
     QCOMPARE(graphJson(*docks->graph()), edited);
     QCOMPARE(window.chosen().at(0), 1);
+    QCOMPARE(projectChoice(), 2);
     QCOMPARE(window.motion()->frameCount(), docks->output()->motion.frameCount());
     QCOMPARE(graphJson(window.projects()->project().graph()), edited);
     stack->undo();
@@ -1064,10 +1070,14 @@ void TestMainWindow::usingAResultBuildsTheGraphAndUndoes()
     QCOMPARE(graphJson(*docks->graph()), none);
     QVERIFY(window.chosen().empty());
     QVERIFY(!window.composition());
+    QCOMPARE(projectChoice(), 0);
+    QVERIFY(!kept()[1].chosen);
     stack->redo();
     stack->redo();
     stack->redo();
     QCOMPARE(window.chosen().at(0), 2);
+    QCOMPARE(projectChoice(), 3);
+    QCOMPARE(kept()[0].chosen->startFrame, window.segments()->results(0)[2].startFrame);
 
     trim();
     const QByteArray before = graphJson(*docks->graph());

@@ -57,7 +57,10 @@ ProjectController::ProjectController(MainWindow *window, CompositionDocks *docks
             &ProjectController::syncResults);
     connect(window->results()->selectionModel(), &QItemSelectionModel::currentChanged, this,
             &ProjectController::syncChoices);
-    connect(docks, &CompositionDocks::graphChanged, this, &ProjectController::syncGraph);
+    connect(docks, &CompositionDocks::graphChanged, this, [this] {
+        syncGraph();
+        syncChoices(); // an undo or redo of a composition brings its pins with it
+    });
     // A deliberate choice, kept when it is made: the composition that would record it may
     // not come before the window is closed or the session dies.
     connect(window->composer(), &CompositionController::pinned, this, [this] {
@@ -212,11 +215,19 @@ void ProjectController::syncChoices()
     if (m_loading || !database)
         return;
     syncSketch();
-    for (const auto &[segment, row] : m_window->chosen()) {
-        const std::vector<SearchResult> results = m_window->segments()->results(segment);
-        if (segment >= m_project.segmentCount() || row < 0 || row >= int(results.size()))
+    // The project's choices are the window's pins, no more: an undone Use or composition
+    // takes its pin back, and a saved project must not bring it back. An opened project's
+    // choice not yet found among its results is kept.
+    const std::map<int, int> pins = m_window->chosen();
+    for (int segment = 0; segment < m_project.segmentCount(); ++segment) {
+        if (m_pending.count(segment))
             continue;
-        ProjectResult chosen = ProjectResult::fromSearch(*database, results[size_t(row)], row + 1);
+        const std::vector<SearchResult> results = m_window->segments()->results(segment);
+        std::optional<ProjectResult> chosen;
+        if (const auto pin = pins.find(segment);
+            pin != pins.end() && pin->second >= 0 && pin->second < int(results.size()))
+            chosen =
+                ProjectResult::fromSearch(*database, results[size_t(pin->second)], pin->second + 1);
         if (m_project.segments()[size_t(segment)].chosen != chosen)
             m_project.setChosen(segment, std::move(chosen));
     }
