@@ -10,7 +10,8 @@
 //   (f) true 3D poses with left and right unknown (each pose or its mirror image): the bound
 //       for a drawing with no left-limb pen, which cannot tell wave-left from wave-right.
 // Prints precision@1/5/10, mAP, recognition failures, 2D joint error and median query time,
-// per class and overall, strict and merged labels, and P@10 by view (front, side, back).
+// per class and overall, strict and merged labels, and P@10 by view (front, side, back); then
+// recognition failures and joint errors per drawing style of the synthesiser.
 //   bench_sketch [DATA_DIR] [QUERIES_PER_CLASS]
 
 #include "BenchData.h"
@@ -97,6 +98,67 @@ JointErrors jointErrors(const RecognisedFigure &figure, const SketchJoints &trut
     return best;
 }
 
+// Recognition of the synthesiser's drawings by how the hand drew them: a keyframe counts under
+// every style it shows.
+struct StyleScores
+{
+    int keyframes = 0, failures = 0, measured = 0, within = 0;
+    double error = 0; // mean joint error, figure heights, summed over the measured
+    std::vector<double> times;
+};
+
+enum Style {
+    AllStyles,
+    HeadCircle,
+    HeadOpenLoop,
+    HeadScribble,
+    HeadNone,
+    ArmsAsOneLine,
+    LegsAsOneStroke,
+    TrunkWithLeg,
+    NeckWithTrunk,
+    LimbInTwoStrokes,
+    EveryLimbApart,
+    FrontView,
+    SideView,
+    BackView,
+    StyleCount
+};
+const char *const kStyleNames[] = {"every keyframe",
+                                   "head: circle",
+                                   "head: open loop",
+                                   "head: filled scribble",
+                                   "head: not drawn",
+                                   "both arms as one line",
+                                   "both legs as one inverted V",
+                                   "trunk and a leg in one stroke",
+                                   "neck and trunk in one stroke",
+                                   "a limb in two strokes",
+                                   "each limb one stroke of its own",
+                                   "front view (yaw within 45 deg)",
+                                   "side view",
+                                   "back view (within 45 deg)"};
+
+std::vector<Style> stylesOf(const SynthesisedKeyframe &drawn, int view)
+{
+    std::vector<Style> styles{AllStyles, Style(HeadCircle + int(drawn.head)),
+                              Style(FrontView + view)};
+    if (drawn.armsAsOneLine)
+        styles.push_back(ArmsAsOneLine);
+    if (drawn.legsAsOneStroke)
+        styles.push_back(LegsAsOneStroke);
+    if (drawn.trunkWithLeg)
+        styles.push_back(TrunkWithLeg);
+    if (drawn.neckWithTrunk)
+        styles.push_back(NeckWithTrunk);
+    if (drawn.limbsInTwoStrokes > 0)
+        styles.push_back(LimbInTwoStrokes);
+    if (!drawn.armsAsOneLine && !drawn.legsAsOneStroke && !drawn.trunkWithLeg &&
+        drawn.limbsInTwoStrokes == 0)
+        styles.push_back(EveryLimbApart);
+    return styles;
+}
+
 enum Mode { TruePoses, Sketched, Flat, TrueJoints, SketchedAlone, TrueUnsided, ModeCount };
 const char *const kModeNames[] = {"(a) true 3D poses",
                                   "(b) sketch, lifted",
@@ -153,6 +215,7 @@ int main(int argc, char *argv[])
     Scores byView[ModeCount][3]; // front, side, back
     std::vector<double> recogniseTimes, liftTimes;
     QMap<QString, int> failureReasons;
+    StyleScores byStyle[StyleCount];
     std::mt19937 random(2027);
     for (int qi : queries) {
         const DatabaseMotion &source = db->motion(qi);
@@ -195,7 +258,14 @@ int main(int argc, char *argv[])
             const Result<RecognisedFigure> figure = SketchRecogniser::recognise(drawn.strokes);
             const double recogniseMs = timer.nsecsElapsed() * 1e-6;
             recogniseTimes.push_back(recogniseMs);
+            const std::vector<Style> styles = stylesOf(drawn, view);
+            for (Style s : styles) {
+                ++byStyle[s].keyframes;
+                byStyle[s].times.push_back(recogniseMs);
+            }
             if (!figure) {
+                for (Style s : styles)
+                    ++byStyle[s].failures;
                 ++failures;
                 ++failureReasons[figure.error()];
                 // For a look at what could not be read: MOTIONSKETCH_FAILURES=DIR keeps them.
@@ -211,6 +281,11 @@ int main(int argc, char *argv[])
             const JointErrors errors = jointErrors(*figure, drawn.joints);
             errorSum += errors.mean / camera.figureHeight;
             ++measured;
+            for (Style s : styles) {
+                ++byStyle[s].measured;
+                byStyle[s].error += errors.mean / camera.figureHeight;
+                byStyle[s].within += errors.worst <= 0.05 * camera.figureHeight;
+            }
             // Badly read drawings are kept too, with the truth as the placed joints.
             if (const QString keep = qEnvironmentVariable("MOTIONSKETCH_FAILURES");
                 !keep.isEmpty() && errors.worst > 0.15 * camera.figureHeight) {
@@ -309,6 +384,19 @@ int main(int argc, char *argv[])
         std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
         return v[v.size() / 2];
     };
+    std::printf("\n### Recognition by drawing style (the query keyframes; each counts under every "
+                "style it shows)\n\n| %-31s | %9s | %14s | %16s | %22s | %9s |\n"
+                "|%s|-----------|----------------|------------------|------------------------|"
+                "-----------|\n",
+                "drawing style", "keyframes", "not recognised", "mean joint error",
+                "every joint within 5%", "median ms", std::string(33, '-').c_str());
+    for (int s = 0; s < StyleCount; ++s) {
+        const StyleScores &st = byStyle[s];
+        std::printf("| %-31s | %9d | %13.2f%% | %15.2f%% | %21.1f%% | %9.2f |\n", kStyleNames[s],
+                    st.keyframes, 100.0 * st.failures / std::max(1, st.keyframes),
+                    100.0 * st.error / std::max(1, st.measured),
+                    100.0 * st.within / std::max(1, st.measured), median(st.times));
+    }
     std::printf("\nPer keyframe: recognition %.2f ms median, lifting %.2f ms median\n",
                 median(recogniseTimes), median(liftTimes));
     for (auto it = failureReasons.cbegin(); it != failureReasons.cend(); ++it)

@@ -559,6 +559,7 @@ void TestSynthesiser::limbsAreSplitAndMerged()
         const std::vector<Bone> lines = bones(drawn.joints);
         const Vec2 head = at(drawn.joints, S::Head);
         bool arms = false, legs = false, trunkLeg = false, trunkNeck = false;
+        int splits = 0;
         for (const Stroke &stroke : drawn.strokes) {
             if ((stroke.points.front().position - head).norm() < 0.1 * 300 &&
                 (stroke.points[stroke.points.size() / 2].position - head).norm() < 0.1 * 300)
@@ -603,14 +604,24 @@ void TestSynthesiser::limbsAreSplitAndMerged()
             for (auto [upper, lower] :
                  {std::pair{LeftUpperArm, LeftForearm}, std::pair{RightUpperArm, RightForearm}}) {
                 armSplit += has(lower) && !has(upper);
+                splits += has(lower) && !has(upper);
                 armWhole += has(lower) && has(upper) && covered.size() == 2;
             }
             for (auto [upper, lower] :
                  {std::pair{LeftThigh, LeftShin}, std::pair{RightThigh, RightShin}}) {
                 legSplit += has(lower) && !has(upper);
+                splits += has(lower) && !has(upper);
                 legWhole += has(lower) && has(upper) && covered.size() == 2;
             }
         }
+        // What the synthesiser says it drew (bench_sketch's table per drawing style) is what
+        // its strokes show.
+        QCOMPARE(drawn.armsAsOneLine, arms);
+        QCOMPARE(drawn.legsAsOneStroke, legs);
+        QCOMPARE(drawn.trunkWithLeg, trunkLeg);
+        QCOMPARE(drawn.neckWithTrunk, trunkNeck);
+        QVERIFY(drawn.neckLine || !trunkNeck);
+        QCOMPARE(drawn.limbsInTwoStrokes, splits);
         armsMerged += arms;
         legsMerged += legs;
         trunkAndLeg += trunkLeg;

@@ -313,25 +313,27 @@ SynthesisedKeyframe SketchSynthesiser::draw(const StickPose &bodyPose, const Ske
     const double slip = 0.3 * m_style.wobble * height, slipAngle = hand.uniform(0, 2 * kPi);
     const Vec2 headCentre = j(S::Head) + slip * Vec2(std::cos(slipAngle), std::sin(slipAngle));
     const Vec2 towardsNeck = j(S::Neck) - headCentre;
-    const bool neckLine =
+    out.neckLine =
         out.head != HeadStyle::None && towardsNeck.norm() > radius + std::max(1.0, 0.015 * height);
     const Vec2 neckEdge =
-        neckLine ? Vec2(headCentre + towardsNeck.normalized() * radius) : j(S::Neck);
+        out.neckLine ? Vec2(headCentre + towardsNeck.normalized() * radius) : j(S::Neck);
 
     std::vector<PlannedLine> lines;
     const double split = m_style.splitChance, merge = m_style.mergeChance;
     // From the limb's root (Neck or Pelvis) through the elbow/knee to the extremity: one
     // stroke, or two broken at the middle joint.
     const auto limb = [&](const Vec2 &root, S middle, S end) -> std::vector<PlannedLine> {
-        if (hand.chance(split))
+        if (hand.chance(split)) {
+            ++out.limbsInTwoStrokes;
             return {{{root, j(middle)}, true, true}, {{j(middle), j(end)}, true, false}};
+        }
         return {{{root, j(middle), j(end)}, true, false}};
     };
     const auto append = [&](const std::vector<PlannedLine> &more) {
         lines.insert(lines.end(), more.begin(), more.end());
     };
 
-    if (hand.chance(merge)) {
+    if ((out.armsAsOneLine = hand.chance(merge))) {
         lines.push_back(
             {{j(S::LeftWrist), j(S::LeftElbow), j(S::Neck), j(S::RightElbow), j(S::RightWrist)},
              false,
@@ -345,7 +347,7 @@ SynthesisedKeyframe SketchSynthesiser::draw(const StickPose &bodyPose, const Ske
     // front of it.
     const PlannedLine trunk{{j(S::Neck), j(S::Pelvis)}, true, true};
     size_t trunkLine = 0;
-    if (hand.chance(merge)) {
+    if ((out.legsAsOneStroke = hand.chance(merge))) {
         lines.push_back(
             {{j(S::LeftAnkle), j(S::LeftKnee), j(S::Pelvis), j(S::RightKnee), j(S::RightAnkle)},
              false,
@@ -355,7 +357,7 @@ SynthesisedKeyframe SketchSynthesiser::draw(const StickPose &bodyPose, const Ske
     } else {
         std::vector<PlannedLine> legs[2] = {limb(j(S::Pelvis), S::LeftKnee, S::LeftAnkle),
                                             limb(j(S::Pelvis), S::RightKnee, S::RightAnkle)};
-        if (hand.chance(merge)) {
+        if ((out.trunkWithLeg = hand.chance(merge))) {
             const int side = hand.index(2);
             auto &upper = legs[side].front().vertices;
             upper.insert(upper.begin(), j(S::Neck));
@@ -367,8 +369,8 @@ SynthesisedKeyframe SketchSynthesiser::draw(const StickPose &bodyPose, const Ske
         append(legs[0]);
         append(legs[1]);
     }
-    if (neckLine) {
-        if (hand.chance(merge)) {
+    if (out.neckLine) {
+        if ((out.neckWithTrunk = hand.chance(merge))) {
             auto &up = lines[trunkLine].vertices;
             up.insert(up.begin(), neckEdge);
         } else {

@@ -42,6 +42,13 @@ struct SynthesisedKeyframe
     std::vector<Stroke> strokes;
     SketchJoints joints; // projected stick joints (shoulders at the Neck, hips at the Pelvis)
     HeadStyle head = HeadStyle::Circle;
+    // How the hand drew it, for reports per drawing style.
+    bool armsAsOneLine = false;   // both arms one stroke through the shoulders
+    bool legsAsOneStroke = false; // both legs one inverted V
+    bool trunkWithLeg = false;    // the trunk drawn on into a leg in one stroke
+    bool neckLine = false;        // a line from the shoulders up to the head is drawn
+    bool neckWithTrunk = false;   // ... as part of the trunk's stroke
+    int limbsInTwoStrokes = 0;    // limbs broken at the elbow or knee
 };
 
 // Draws a 3D pose as a person would: random stroke order and direction, limbs split or
