@@ -681,7 +681,7 @@ void TestRecogniser::headStyles()
             const bool headGuessed =
                 std::any_of(f->guesses.begin(), f->guesses.end(),
                             [](const QString &g) { return g.contains(u"head"_qs); });
-            if (name == u"no_head.json"_qs) {
+            if (name.startsWith(u"no_head"_qs)) {
                 QVERIFY2(!f->headDrawn, qPrintable(where));
                 QVERIFY2(headGuessed, qPrintable(where + u": "_qs + f->guesses.join(u"; "_qs)));
                 QVERIFY(at(f->joints, S::Head).allFinite());

@@ -38,8 +38,10 @@ constexpr double kLegsToTrunk = 2.0;
 constexpr double kProportionCost = 0.1;
 // What reading an arm as hidden (over the trunk, behind the other arm) costs against a drawn one.
 constexpr double kHiddenArmCost = 1.5;
-// The cost above which the best reading is refused (confidence below about 0.1).
+// The cost above which the best reading is refused (confidence below about 0.1), and above
+// which it is poor enough to look for another (an arm hidden costs kHiddenArmCost).
 constexpr double kWorstReading = 2.3;
+constexpr double kPoorReading = 1.0;
 // A hanging arm along the trunk, in trunk lengths from the neck (elbow 0.25, wrist 0.42 body
 // heights below the shoulder, trunk 0.32).
 constexpr double kHangingElbow = 0.78;
@@ -817,7 +819,7 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
     std::optional<Reading> chosen;
     double chosenScore = 0;
     QString reason = Tr::tr("the strokes do not make a stick figure");
-    for (const HeadChoice &choice : heads) {
+    auto readWith = [&](const HeadChoice &choice) {
         int choiceFacing = 0;
         const int tickInk = choice.head ? noseOf(choice.ink, &*choice.head, choiceFacing) : -1;
         std::vector<std::vector<Vector2d>> lines;
@@ -831,7 +833,7 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
             if (!chosen)
                 reason = choice.head ? Tr::tr("only a head is drawn")
                                      : Tr::tr("no lines for a body found");
-            continue;
+            return;
         }
         QString why = Tr::tr("the strokes do not make a stick figure");
         Reading r = bestReading(lines, pens, scale, choice.head, why);
@@ -840,15 +842,24 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
                 ? r.figure->cost + kHeadLikenessCost * (heads.front().likeness - choice.likeness)
                 : 0;
         // The first reading stands (its reason too, when it is no figure) until a figure
-        // that scores better comes.
-        if (chosen && !(r.figure && (!chosen->figure || score < chosenScore)))
-            continue;
+        // that scores better comes; a figure too poor to keep gives way to any better one.
+        const bool refused = chosen && chosen->figure && chosen->figure->cost > kWorstReading;
+        if (chosen && !(r.figure && (!chosen->figure || score < chosenScore ||
+                                     (refused && r.figure->cost < chosen->figure->cost))))
+            return;
         chosenScore = score;
         reason = why;
         head = choice.head;
         facing = choiceFacing;
         chosen = std::move(r);
-    }
+    };
+    for (const HeadChoice &choice : heads)
+        readWith(choice);
+    // No head at all, when every head-like stroke taken for the head leaves a poor figure (an
+    // arm missing, ink unexplained): a loop can be arms (hands on the hips, arms raised and
+    // joined) on a figure drawn without a head.
+    if (heads.front().head && (!chosen || !chosen->figure || chosen->figure->cost > kPoorReading))
+        readWith({});
     if (!chosen)
         return R::failure(reason);
     const Reading &reading = *chosen;

@@ -318,7 +318,16 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
                 continue;
             // Ends meet ends across a wider gap than an end meets the side of a line: a hand
             // next to the hip is not a limb starting there.
-            const bool nearEnd = arc < join || arc > lines[m].length() - join;
+            // The apex of both legs drawn as one inverted V is two line ends too: a fold with a
+            // whole limb on either side (a folded elbow has a forearm on one side).
+            const std::vector<int> &onOther = cuts.onLine(m);
+            const double limb = kFoldLimb * scale;
+            const bool nearEnd =
+                arc < join || arc > lines[m].length() - join ||
+                std::any_of(onOther.begin(), onOther.end(), [&](int c) {
+                    return cuts[c].turn > kFoldAngle && std::abs(cuts[c].arc - arc) < join &&
+                           cuts[c].arc > limb && cuts[c].arc < lines[m].length() - limb;
+                });
             if (!nearEnd && distance > kTouchDistance * scale)
                 continue;
             // An end that has just crossed that line is past it already (an overshoot, or a
