@@ -138,6 +138,7 @@ const char *const kStyleNames[] = {"every keyframe",
                                    "front view (yaw within 45 deg)",
                                    "side view",
                                    "back view (within 45 deg)"};
+static_assert(std::size(kStyleNames) == StyleCount, "a name for every style");
 
 std::vector<Style> stylesOf(const SynthesisedKeyframe &drawn, int view)
 {

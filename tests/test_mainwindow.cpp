@@ -1078,6 +1078,10 @@ void TestMainWindow::usingAResultBuildsTheGraphAndUndoes()
     QCOMPARE(window.chosen().at(0), 2);
     QCOMPARE(projectChoice(), 3);
     QCOMPARE(kept()[0].chosen->startFrame, window.segments()->results(0)[2].startFrame);
+    // The composer's pick for the segment not pinned is the project's choice again too.
+    QVERIFY(kept()[1].chosen);
+    QCOMPARE(kept()[1].chosen->path,
+             window.database()->motion(window.composition()->segments[1].result.motion).path);
 
     trim();
     const QByteArray before = graphJson(*docks->graph());

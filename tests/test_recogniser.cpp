@@ -641,6 +641,17 @@ void TestRecogniser::nonFiguresGiveAReason()
         QVERIFY(!alone.ok());
         QVERIFY(!alone.error().isEmpty());
     }
+    // A head drawn first, as many people do, says so while the search runs after the stroke.
+    Stroke head;
+    for (int i = 0; i <= 26; ++i) {
+        const double a = 2 * kPi * i / 24;
+        StrokePoint point;
+        point.position = Vec2(200 + 25 * std::cos(a), 75 + 25 * std::sin(a));
+        head.points.push_back(point);
+    }
+    const Result<RecognisedFigure> onlyHead = SketchRecogniser::recognise({head});
+    QVERIFY(!onlyHead.ok());
+    QVERIFY2(onlyHead.error().contains(u"only a head"_qs), qPrintable(onlyHead.error()));
 }
 
 void TestRecogniser::noseTickGivesFacing()

@@ -620,7 +620,12 @@ void TestSynthesiser::limbsAreSplitAndMerged()
         QCOMPARE(drawn.legsAsOneStroke, legs);
         QCOMPARE(drawn.trunkWithLeg, trunkLeg);
         QCOMPARE(drawn.neckWithTrunk, trunkNeck);
-        QVERIFY(drawn.neckLine || !trunkNeck);
+        // Every stroke is accounted for: arms, legs and trunk, the limbs' second halves, a neck
+        // line of its own, the head.
+        const int strokes = (arms ? 1 : 2) + (legs || trunkLeg ? 2 : 3) + splits +
+                            (drawn.neckLine && !drawn.neckWithTrunk) +
+                            (drawn.head != HeadStyle::None);
+        QCOMPARE(int(drawn.strokes.size()), strokes);
         QCOMPARE(drawn.limbsInTwoStrokes, splits);
         armsMerged += arms;
         legsMerged += legs;

@@ -215,17 +215,23 @@ void ProjectController::syncChoices()
     if (m_loading || !database)
         return;
     syncSketch();
-    // The project's choices are the window's pins, no more: an undone Use or composition
-    // takes its pin back, and a saved project must not bring it back. An opened project's
-    // choice not yet found among its results is kept.
+    // A segment's choice is its pin, or the composer's pick in the composition shown (which
+    // compositionShown records); with neither, none: an undone Use or composition takes its
+    // choice back, and a saved project must not bring it back. An opened project's choice not
+    // yet found among its results is kept, as is any segment whose search has not caught up
+    // with the sketch yet.
     const std::map<int, int> pins = m_window->chosen();
-    for (int segment = 0; segment < m_project.segmentCount(); ++segment) {
+    const SegmentsModel *segments = m_window->segments();
+    const int searched = std::min(m_project.segmentCount(), segments->rowCount());
+    for (int segment = 0; segment < searched; ++segment) {
         if (m_pending.count(segment))
             continue;
-        const std::vector<SearchResult> results = m_window->segments()->results(segment);
+        const auto pin = pins.find(segment);
+        if (pin == pins.end() && m_docks->composition())
+            continue;
+        const std::vector<SearchResult> &results = segments->results(segment);
         std::optional<ProjectResult> chosen;
-        if (const auto pin = pins.find(segment);
-            pin != pins.end() && pin->second >= 0 && pin->second < int(results.size()))
+        if (pin != pins.end() && pin->second >= 0 && pin->second < int(results.size()))
             chosen =
                 ProjectResult::fromSearch(*database, results[size_t(pin->second)], pin->second + 1);
         if (m_project.segments()[size_t(segment)].chosen != chosen)

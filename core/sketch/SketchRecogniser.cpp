@@ -769,6 +769,11 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
               [](const HeadChoice &x, const HeadChoice &y) { return x.likeness > y.likeness; });
     if (heads.size() > kHeadCandidates)
         heads.resize(kHeadCandidates);
+    // A head drawn first is the whole drawing, too big against itself to pass for a head: it
+    // would be one on a figure several times its size.
+    Head lone;
+    if (heads.empty() && inks.size() == 1 && headLikeness(inks[0].points, 4 * scale, lone) > 0)
+        return R::failure(Tr::tr("only a head is drawn"));
     if (heads.empty())
         heads.push_back({});
 
@@ -855,10 +860,11 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
     };
     for (const HeadChoice &choice : heads)
         readWith(choice);
-    // No head at all, when every head-like stroke taken for the head leaves a poor figure (an
-    // arm missing, ink unexplained): a loop can be arms (hands on the hips, arms raised and
-    // joined) on a figure drawn without a head.
-    if (heads.front().head && (!chosen || !chosen->figure || chosen->figure->cost > kPoorReading))
+    // No head at all, when the best reading with a head-like stroke taken for the head is no
+    // figure or a poor one (an arm missing, ink unexplained): a loop can be arms (hands on the
+    // hips, raised arms joined) on a figure drawn without a head. Not when that stroke is all
+    // there is: "only a head is drawn" tells the user more than any reading of it as a body.
+    if (heads.front().head && chosen && (!chosen->figure || chosen->figure->cost > kPoorReading))
         readWith({});
     if (!chosen)
         return R::failure(reason);

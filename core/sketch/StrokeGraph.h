@@ -63,8 +63,9 @@ public:
     static constexpr double kCornerAngle = 0.35;       // radians; a straighter bend is a wobble
     static constexpr double kFoldAngle = 2.0;          // radians; a sharper one folds the line back
     static constexpr double kFoldTouch = 0.02;         // a fold this near a line touches it
-    static constexpr double kFoldLimb =
-        0.25; // a fold with this much line each side joins two limbs
+    // A fold with this much line on either side (of the figure size) is the apex of two limbs
+    // drawn as one stroke (legs as an inverted V), not a folded elbow.
+    static constexpr double kFoldLimb = 0.25;
 
 private:
     std::vector<Node> m_nodes;
