@@ -214,7 +214,7 @@ int main(int argc, char *argv[])
     QMap<QString, Scores> strict[ModeCount];
     Scores all[ModeCount][3], allMerged[ModeCount][3];
     Scores byView[ModeCount][3]; // front, side, back
-    std::vector<double> recogniseTimes, liftTimes;
+    std::vector<double> liftTimes;
     QMap<QString, int> failureReasons;
     StyleScores byStyle[StyleCount];
     std::mt19937 random(2027);
@@ -258,7 +258,6 @@ int main(int argc, char *argv[])
             timer.start();
             const Result<RecognisedFigure> figure = SketchRecogniser::recognise(drawn.strokes);
             const double recogniseMs = timer.nsecsElapsed() * 1e-6;
-            recogniseTimes.push_back(recogniseMs);
             const std::vector<Style> styles = stylesOf(drawn, view);
             for (Style s : styles) {
                 ++byStyle[s].keyframes;
@@ -399,7 +398,7 @@ int main(int argc, char *argv[])
                     100.0 * st.within / std::max(1, st.measured), median(st.times));
     }
     std::printf("\nPer keyframe: recognition %.2f ms median, lifting %.2f ms median\n",
-                median(recogniseTimes), median(liftTimes));
+                median(byStyle[AllStyles].times), median(liftTimes));
     for (auto it = failureReasons.cbegin(); it != failureReasons.cend(); ++it)
         std::printf("Not recognised %d times: %s\n", it.value(), qPrintable(it.key()));
     auto ratio = [](const Scores &a, const Scores &b) { return a.p10 / std::max(1e-9, b.p10); };

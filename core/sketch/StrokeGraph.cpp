@@ -256,6 +256,10 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
     Cuts cuts;
     cuts.resize(lines.size());
     std::vector<int> ends, folds;
+    // Per line, where it folds with a whole limb on either side: the apex of both legs drawn
+    // as one inverted V, two line ends in one place (a folded elbow has a forearm on one side).
+    std::vector<std::vector<double>> apexes(lines.size());
+    const double limb = kFoldLimb * scale;
     for (int l = 0; l < int(lines.size()); ++l) {
         const Line &line = lines[l];
         ends.push_back(cuts.add(lines, l, 0, true, 0));
@@ -269,8 +273,11 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
                 // A line that folds back on itself (both arms drawn as one line up to the
                 // shoulders and out again) has two limb ends at the fold: it meets the ink
                 // it touches there as a line end would, if it really touches it.
-                if (turn > kFoldAngle)
+                if (turn > kFoldAngle) {
                     folds.push_back(corner);
+                    if (line.arc[i] > limb && line.arc[i] < line.length() - limb)
+                        apexes[size_t(l)].push_back(line.arc[i]);
+                }
             }
         }
     }
@@ -318,16 +325,11 @@ StrokeGraph::StrokeGraph(const std::vector<std::vector<Vector2d>> &input,
                 continue;
             // Ends meet ends across a wider gap than an end meets the side of a line: a hand
             // next to the hip is not a limb starting there.
-            // The apex of both legs drawn as one inverted V is two line ends too: a fold with a
-            // whole limb on either side (a folded elbow has a forearm on one side).
-            const std::vector<int> &onOther = cuts.onLine(m);
-            const double limb = kFoldLimb * scale;
-            const bool nearEnd =
-                arc < join || arc > lines[m].length() - join ||
-                std::any_of(onOther.begin(), onOther.end(), [&](int c) {
-                    return cuts[c].turn > kFoldAngle && std::abs(cuts[c].arc - arc) < join &&
-                           cuts[c].arc > limb && cuts[c].arc < lines[m].length() - limb;
-                });
+            // An inverted V's apex counts as two line ends.
+            const std::vector<double> &apex = apexes[size_t(m)];
+            const bool nearEnd = arc < join || arc > lines[m].length() - join ||
+                                 std::any_of(apex.begin(), apex.end(),
+                                             [&](double at) { return std::abs(at - arc) < join; });
             if (!nearEnd && distance > kTouchDistance * scale)
                 continue;
             // An end that has just crossed that line is past it already (an overshoot, or a
