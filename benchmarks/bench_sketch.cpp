@@ -1,6 +1,7 @@
 // The retrieval benchmark of DESIGN.md: queries drawn from labelled Bandai Namco clips. For
 // each query clip, 2 to 4 of its keyframe poses are drawn by the synthesiser from one random
-// view (yaw 0-360 deg, pitch -20..30 deg) and searched within the clip's dataset with the clip
+// view (yaw 0-360 deg, pitch -20..30 deg; the figure turns in front of it as the clip turns)
+// and searched within the clip's dataset with the clip
 // excluded (and its poses kept out of the lifter). Side by side on the same queries:
 //   (a) true 3D poses, the upper bound;
 //   (b) the sketch pipeline: recognise, lift, search;
@@ -16,6 +17,7 @@
 
 #include "BenchData.h"
 #include "Retrieval.h"
+#include "analysis/BodyFrame.h"
 #include "analysis/PoseFeatures.h"
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
@@ -238,10 +240,14 @@ int main(int argc, char *argv[])
         int measured = 0;
         double sketchMs[ModeCount] = {};
         Sketch drawing, exactDrawing;
+        const double firstHeading =
+            db->keyframeHeading(source.firstKeyframe + std::min(n - 1, n / (count + 1)));
         for (int c = 0; c < count; ++c) {
             const int k = std::min(n - 1, (c + 1) * n / (count + 1));
             const int row = source.firstKeyframe + k;
             const StickPose pose = db->keyframePose(row);
+            // Drawn as the camera saw it: the body turns in front of it as the clip turns.
+            const StickPose seen = turned(pose, db->keyframeHeading(row) - firstHeading);
             const double time = source.keyframes[size_t(k)] / std::max(1.0, source.fps);
             queriesByMode[TruePoses].keyframes.push_back({time, {poseFeatures(pose)}});
             // (f) the bound for any unmarked drawing: each keyframe's pose or its mirror image.
@@ -249,7 +255,7 @@ int main(int argc, char *argv[])
                 {time, {poseFeatures(pose), poseFeatures(mirrorImage(pose))}});
             SketchKeyframe keyframe;
             keyframe.time = time;
-            const SynthesisedKeyframe drawn = synthesiser.draw(pose, camera);
+            const SynthesisedKeyframe drawn = synthesiser.draw(seen, camera);
             keyframe.strokes = drawn.strokes;
             drawing.keyframes.push_back(keyframe);
             // (d) isolates the lifter: the drawn joints exactly, as if recognition were perfect.

@@ -7,6 +7,7 @@
 
 #include "TestData.h"
 #include "TestPoses.h"
+#include "analysis/BodyFrame.h"
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
 #include "sketch/PoseLifter.h"
@@ -56,6 +57,13 @@ SketchCamera view(double yawDegrees, double pitchDegrees)
 
 // The figure a perfect drawing of the pose gives the lifter: its projection, with sides
 // unknown (no left pen) and the figure height the recogniser measures.
+// A keyframe's pose as a camera that saw the reference keyframe's body frame sees it: turned
+// by the body's heading since then.
+StickPose scenePose(const MotionDatabase &db, int row, int referenceRow)
+{
+    return turned(db.keyframePose(row), db.keyframeHeading(row) - db.keyframeHeading(referenceRow));
+}
+
 RecognisedFigure drawnFigure(const StickPose &pose, const SketchCamera &camera)
 {
     RecognisedFigure f;
@@ -259,6 +267,7 @@ private slots:
     void placedJointsWin();
     void unreadableSegmentIsNamed();
     void oneViewExplainsTheMotionsOwnPoses();
+    void oneViewFollowsTheTurn();
 
 private:
     std::vector<NamedPose> m_poses;
@@ -604,8 +613,9 @@ void TestLifter::oneViewExplainsTheMotionsOwnPoses()
     auto drawings = [&](const std::vector<double> &yaws) {
         std::vector<RecognisedFigure> out;
         for (size_t i = 0; i < keyframes.size(); ++i)
-            out.push_back(
-                drawnFigure(db->keyframePose(m.firstKeyframe + keyframes[i]), view(yaws[i], 14)));
+            out.push_back(drawnFigure(
+                scenePose(*db, m.firstKeyframe + keyframes[i], m.firstKeyframe + keyframes[0]),
+                view(yaws[i], 14)));
         return out;
     };
     SearchResult matched;
@@ -655,6 +665,64 @@ void TestLifter::oneViewExplainsTheMotionsOwnPoses()
     alone.viewAgreement = true;
     alone.lift = false;
     QVERIFY(!SketchQuery::queries(sketch, lifter, alone)->front().rescore);
+}
+
+// A storyboard of a turn: keyframes of a turning walk drawn from one camera show the figure
+// turning from drawing to drawing. The database keeps each keyframe's body heading (it turns
+// the way the clip's name says), and the agreement turns the motion's body-frame poses back
+// by it, so one view explains the drawings; the same poses drawn as if the figure had kept
+// facing one way are explained worse.
+void TestLifter::oneViewFollowsTheTurn()
+{
+    if (!m_bandai)
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    const MotionDatabase &db = *m_bandai;
+    int turning = -1;
+    double turn = 0;
+    for (int i = 0; i < db.motionCount() && turning < 0; ++i) {
+        const DatabaseMotion &m = db.motion(i);
+        if (!m.path.contains(u"walk-turn"_qs) || m.keyframes.size() < 3)
+            continue;
+        // Unwrapped over the keyframes: a clip may cross the +-180 degree line.
+        double total = 0;
+        for (size_t k = 1; k < m.keyframes.size(); ++k)
+            total += std::remainder(db.keyframeHeading(m.firstKeyframe + int(k)) -
+                                        db.keyframeHeading(m.firstKeyframe + int(k) - 1),
+                                    2 * kPi);
+        if (std::abs(total) > kPi / 3) {
+            turning = i;
+            turn = total;
+        }
+    }
+    QVERIFY2(turning >= 0, "no walk-turn clip turning more than 60 degrees among the test's files");
+    const DatabaseMotion &m = db.motion(turning);
+    qInfo("%s turns %.0f degrees over %d keyframes", qPrintable(m.path), turn * 180 / kPi,
+          int(m.keyframes.size()));
+    // Heading grows as the body turns to its left (x left, z forward).
+    QCOMPARE(turn > 0, m.path.contains(u"walk-turn-left"_qs));
+
+    const int n = int(m.keyframes.size());
+    const std::vector<int> keyframes = {0, n / 2, n - 1};
+    const std::vector<double> floors(3, 0.01);
+    auto drawings = [&](bool asSeen) {
+        std::vector<RecognisedFigure> out;
+        for (int k : keyframes) {
+            const int row = m.firstKeyframe + k;
+            out.push_back(drawnFigure(
+                asSeen ? scenePose(db, row, m.firstKeyframe) : db.keyframePose(row), view(30, 10)));
+        }
+        return out;
+    };
+    SearchResult matched;
+    matched.motion = turning;
+    for (size_t i = 0; i < keyframes.size(); ++i)
+        matched.matches.emplace_back(int(i), m.keyframes[size_t(keyframes[i])]);
+    const double scene = ViewAgreement(drawings(true), floors).cost(db, matched);
+    const double facingOneWay = ViewAgreement(drawings(false), floors).cost(db, matched);
+    qInfo("drawn as the camera saw it: %.3f; as if it had not turned: %.3f (floor units)", scene,
+          facingOneWay);
+    QVERIFY2(scene < 0.3, qPrintable(QString::number(scene)));
+    QVERIFY2(facingOneWay > 3 * scene + 0.5, qPrintable(QString::number(facingOneWay)));
 }
 
 QTEST_GUILESS_MAIN(TestLifter)

@@ -195,6 +195,9 @@ MainWindow::MainWindow(QWidget *parent)
                 statusBar()->showMessage(tr("%1: %L2 clips")
                                              .arg(QDir::toNativeSeparators(last))
                                              .arg(m_database->motionCount()));
+            } else if (QFileInfo(last).isDir()) {
+                // An index this version cannot read (an older one, or damaged) is built again.
+                openDatabase(last);
             }
         });
 }

@@ -1,5 +1,7 @@
 #include "analysis/BodyFrame.h"
 
+#include <cmath>
+
 namespace ms {
 
 Eigen::Vector3d bodyForward(const StickPose &p)
@@ -19,6 +21,22 @@ Eigen::Vector3d bodyForward(const StickPose &p)
         return Eigen::Vector3d::UnitZ();
     // left = up x forward, so forward = left x up.
     return left.normalized().cross(up);
+}
+
+double bodyHeading(const StickPose &world)
+{
+    const Eigen::Vector3d forward = bodyForward(world);
+    return std::atan2(forward.x(), forward.z());
+}
+
+StickPose turned(const StickPose &bodyPose, double angle)
+{
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    StickPose out;
+    for (int j = 0; j < kStickJointCount; ++j)
+        out[j] = turn * bodyPose[j];
+    return out;
 }
 
 StickPose toBodyFrame(const StickPose &world, double height)

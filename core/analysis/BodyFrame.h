@@ -16,4 +16,12 @@ StickPose toBodyFrame(const StickPose &world, double bodyHeight);
 // where the hips have no width (a sketch), the shoulder line; +z when neither tells.
 Eigen::Vector3d bodyForward(const StickPose &world);
 
+// The body's heading: the angle of bodyForward about the vertical, from +z towards +x.
+double bodyHeading(const StickPose &world);
+
+// A body-frame pose as the body stands after turning by angle (radians, as bodyHeading
+// counts) about the vertical through the pelvis: two keyframes of a motion, each in its own
+// body frame, are put back into one frame by turning the second by the heading between them.
+StickPose turned(const StickPose &bodyPose, double angle);
+
 } // namespace ms

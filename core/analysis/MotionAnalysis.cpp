@@ -8,7 +8,8 @@
 
 namespace ms {
 
-std::vector<StickPose> bodyFramePoses(const Motion &motion, const HumanoidMap &map)
+std::vector<StickPose> bodyFramePoses(const Motion &motion, const HumanoidMap &map,
+                                      std::vector<float> *headings)
 {
     std::vector<StickPose> world;
     world.reserve(motion.frameCount());
@@ -29,8 +30,11 @@ std::vector<StickPose> bodyFramePoses(const Motion &motion, const HumanoidMap &m
     }
     std::vector<StickPose> body;
     body.reserve(world.size());
-    for (const StickPose &p : world)
+    for (const StickPose &p : world) {
         body.push_back(toBodyFrame(p, height));
+        if (headings)
+            headings->push_back(float(bodyHeading(p)));
+    }
     return body;
 }
 
@@ -45,11 +49,13 @@ Result<MotionSummary> analyseMotion(const Motion &motion, const KeyframeParamete
     summary.fps = motion.fps();
     summary.skeletonSignature = motion.skeleton().signature();
     summary.humanoidMap = map->jointNames(motion.skeleton());
-    const std::vector<StickPose> poses = bodyFramePoses(motion, *map);
+    std::vector<float> headings;
+    const std::vector<StickPose> poses = bodyFramePoses(motion, *map, &headings);
     summary.keyframes = extractKeyframes(poses, motion.fps(), parameters);
     for (int k : summary.keyframes) {
         summary.features.push_back(poseFeatures(poses[k]));
         summary.poses.push_back(poses[k]);
+        summary.headings.push_back(headings[size_t(k)]);
     }
     return summary;
 }

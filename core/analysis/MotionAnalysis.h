@@ -24,6 +24,10 @@ struct MotionSummary
     std::vector<FeatureVector> features; // one per keyframe
     // The body-frame pose at each keyframe: the examples a sketch is lifted against.
     std::vector<StickPose> poses;
+    // The body's heading in the scene at each keyframe (radians about the vertical, from +z
+    // towards +x): what the body frame takes out, and what a storyboard drawn from one camera
+    // still shows, as a figure turning from drawing to drawing.
+    std::vector<float> headings;
 };
 
 // Maps the motion onto the stick figure, extracts its keyframes and their features. Fails
@@ -31,7 +35,9 @@ struct MotionSummary
 Result<MotionSummary> analyseMotion(const Motion &motion,
                                     const KeyframeParameters &parameters = {});
 
-// Body-frame stick poses of every frame of a mapped motion.
-std::vector<StickPose> bodyFramePoses(const Motion &motion, const class HumanoidMap &map);
+// Body-frame stick poses of every frame of a mapped motion; with headings, each frame's
+// heading as MotionSummary::headings has it.
+std::vector<StickPose> bodyFramePoses(const Motion &motion, const class HumanoidMap &map,
+                                      std::vector<float> *headings = nullptr);
 
 } // namespace ms

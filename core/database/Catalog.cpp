@@ -7,13 +7,16 @@
 #include <QSqlQuery>
 #include <QUuid>
 
+#include <cstring>
+#include <type_traits>
+
 namespace ms {
 
 namespace {
 
 constexpr const char *kFormat = "motionsketch-catalog";
-// 2: keyframe poses stored beside the features.
-constexpr int kVersion = 2;
+// 2: keyframe poses stored beside the features. 3: and the body's heading at each keyframe.
+constexpr int kVersion = 3;
 
 // Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
 // context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
@@ -22,31 +25,30 @@ struct Tr
     Q_DECLARE_TR_FUNCTIONS(Catalog)
 };
 
+// Blobs of plain values in the machine's byte order, as the catalog has always kept them.
+template <class T> QByteArray blobOf(const std::vector<T> &values)
+{
+    static_assert(std::is_trivially_copyable_v<T>);
+    return QByteArray(reinterpret_cast<const char *>(values.data()),
+                      qsizetype(values.size() * sizeof(T)));
+}
+
+template <class T> std::vector<T> valuesFrom(const QByteArray &blob)
+{
+    std::vector<T> v(size_t(blob.size()) / sizeof(T));
+    memcpy(v.data(), blob.constData(), v.size() * sizeof(T));
+    return v;
+}
+
 QByteArray intBlob(const std::vector<int> &values)
 {
-    std::vector<qint32> v(values.begin(), values.end());
-    return QByteArray(reinterpret_cast<const char *>(v.data()),
-                      qsizetype(v.size() * sizeof(qint32)));
+    return blobOf(std::vector<qint32>(values.begin(), values.end()));
 }
 
 std::vector<int> intsFrom(const QByteArray &blob)
 {
-    std::vector<qint32> v(size_t(blob.size()) / sizeof(qint32));
-    memcpy(v.data(), blob.constData(), v.size() * sizeof(qint32));
+    const std::vector<qint32> v = valuesFrom<qint32>(blob);
     return {v.begin(), v.end()};
-}
-
-QByteArray featureBlob(const std::vector<FeatureVector> &features)
-{
-    return QByteArray(reinterpret_cast<const char *>(features.data()),
-                      qsizetype(features.size() * sizeof(FeatureVector)));
-}
-
-std::vector<FeatureVector> featuresFrom(const QByteArray &blob)
-{
-    std::vector<FeatureVector> v(size_t(blob.size()) / sizeof(FeatureVector));
-    memcpy(v.data(), blob.constData(), v.size() * sizeof(FeatureVector));
-    return v;
 }
 
 // Poses are kept as floats: 45 per keyframe, ample precision for body-height units.
@@ -58,8 +60,7 @@ QByteArray poseBlob(const std::vector<StickPose> &poses)
         for (const Eigen::Vector3d &joint : pose)
             for (int axis = 0; axis < 3; ++axis)
                 v.push_back(float(joint[axis]));
-    return QByteArray(reinterpret_cast<const char *>(v.data()),
-                      qsizetype(v.size() * sizeof(float)));
+    return blobOf(v);
 }
 
 std::vector<StickPose> posesFrom(const QByteArray &blob)
@@ -132,7 +133,7 @@ Status Catalog::open(const QString &path)
         "REFERENCES "
         "files(id) ON DELETE CASCADE, take INTEGER, name TEXT, label TEXT, frames INTEGER, fps "
         "REAL, "
-        "signature TEXT, humanoid TEXT, keyframes BLOB, features BLOB, poses BLOB)",
+        "signature TEXT, humanoid TEXT, keyframes BLOB, features BLOB, poses BLOB, headings BLOB)",
         "CREATE INDEX IF NOT EXISTS motions_file ON motions(file_id)",
     };
     for (const char *statement : schema)
@@ -245,8 +246,8 @@ Status Catalog::storeFile(const QString &path, const FileRecord &file,
     const qint64 fileId = q.lastInsertId().toLongLong();
     QSqlQuery m(db);
     m.prepare(u"INSERT INTO motions(file_id, take, name, label, frames, fps, signature, humanoid, "
-              u"keyframes, features, poses) "
-              "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_qs);
+              u"keyframes, features, poses, headings) "
+              "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_qs);
     for (const MotionRecord &r : motions) {
         m.addBindValue(fileId);
         m.addBindValue(r.take);
@@ -257,8 +258,9 @@ Status Catalog::storeFile(const QString &path, const FileRecord &file,
         m.addBindValue(r.summary.skeletonSignature);
         m.addBindValue(r.summary.humanoidMap.join(u'\t'));
         m.addBindValue(intBlob(r.summary.keyframes));
-        m.addBindValue(featureBlob(r.summary.features));
+        m.addBindValue(blobOf(r.summary.features));
         m.addBindValue(poseBlob(r.summary.poses));
+        m.addBindValue(blobOf(r.summary.headings));
         if (!m.exec())
             return Status::failure(m.lastError().text());
     }
@@ -273,7 +275,7 @@ std::vector<Catalog::MotionRecord> Catalog::motions() const
     q.exec(
         u"SELECT f.path, m.take, m.name, m.label, m.frames, m.fps, m.signature, m.humanoid, "
         u"m.keyframes, "
-        "m.features, m.poses FROM motions m JOIN files f ON f.id = m.file_id ORDER BY f.path, m.take"_qs);
+        "m.features, m.poses, m.headings FROM motions m JOIN files f ON f.id = m.file_id ORDER BY f.path, m.take"_qs);
     while (q.next()) {
         MotionRecord r;
         r.path = q.value(0).toString();
@@ -285,11 +287,13 @@ std::vector<Catalog::MotionRecord> Catalog::motions() const
         r.summary.skeletonSignature = q.value(6).toString();
         r.summary.humanoidMap = q.value(7).toString().split(u'\t');
         r.summary.keyframes = intsFrom(q.value(8).toByteArray());
-        r.summary.features = featuresFrom(q.value(9).toByteArray());
+        r.summary.features = valuesFrom<FeatureVector>(q.value(9).toByteArray());
         r.summary.poses = posesFrom(q.value(10).toByteArray());
+        r.summary.headings = valuesFrom<float>(q.value(11).toByteArray());
         // A row whose blobs disagree is damage; skip it rather than misread it.
         if (r.summary.keyframes.size() != r.summary.features.size() ||
-            r.summary.keyframes.size() != r.summary.poses.size())
+            r.summary.keyframes.size() != r.summary.poses.size() ||
+            r.summary.keyframes.size() != r.summary.headings.size())
             continue;
         records.push_back(std::move(r));
     }

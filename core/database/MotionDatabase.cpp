@@ -66,6 +66,8 @@ Result<MotionDatabase> MotionDatabase::open(const QString &folder, const QString
             for (const Eigen::Vector3d &joint : pose)
                 db.m_poses.insert(db.m_poses.end(),
                                   {float(joint.x()), float(joint.y()), float(joint.z())});
+        db.m_headings.insert(db.m_headings.end(), r.summary.headings.begin(),
+                             r.summary.headings.end());
         db.m_motions.push_back(std::move(m));
     }
     // A stopped index run may not have stored the normaliser yet: derive it from what is here.

@@ -71,6 +71,11 @@ public:
     // made fromMemory have none.
     bool hasPoses() const { return !m_poses.empty(); }
     StickPose keyframePose(int row) const;
+    // The body's heading at the keyframe (MotionSummary::headings); 0 without poses.
+    double keyframeHeading(int row) const
+    {
+        return size_t(row) < m_headings.size() ? double(m_headings[size_t(row)]) : 0.0;
+    }
     int motionOfKeyframe(int row) const;
     const FeatureNormalizer &normalizer() const { return m_normalizer; }
     int indexOf(const QString &path, int take = 0) const;
@@ -86,6 +91,7 @@ private:
     std::vector<KeyframeSpan> m_spans;
     std::vector<int> m_frames;
     std::vector<float> m_poses; // kStickJointCount x 3 per keyframe
+    std::vector<float> m_headings;
     FeatureNormalizer m_normalizer;
 };
 

@@ -15,11 +15,15 @@ class MotionDatabase;
 // compares each keyframe's 3D hypotheses on its own, so keyframe after keyframe a walk drawn
 // from the side can match poses read from different views, or a pose and its depth flip. But
 // a storyboard is drawn from one viewpoint: the poses a motion really passes through should
-// all look like their drawings from one camera. Judging that on the motion's own poses (not
+// all look like their drawings from one camera, the body turning in front of it as the motion
+// turns (MotionDatabase::keyframeHeading). Judging that on the motion's own poses (not
 // on the lifter's examples) is analysis by synthesis, affordable for the few best results.
 // On bench_sketch (306 queries) it lifts P@10 from 0.474 to 0.519 (strict labels) and from
 // 0.596 to 0.633 (merged). Measured on the way there: a view per keyframe instead of one for
 // all gained 0.03 instead of 0.04; bone directions instead of joint places, no better.
+// With the figure turning as the clip turns (bench_sketch draws what one camera saw), keeping
+// each pose in its own body frame gave P@10 0.543 strict, 0.651 merged; turned back by the
+// heading, 0.572 and 0.691: a drawn turn tells a turning walk from a straight one.
 class ViewAgreement
 {
 public:
