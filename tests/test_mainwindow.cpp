@@ -12,7 +12,9 @@
 #include "StoryboardPanel.h"
 #include "TestData.h"
 #include "TimelineTrack.h"
+#include "database/Catalog.h"
 #include "database/MotionDatabase.h"
+#include "database/MotionIndexer.h"
 #include "graph/AutoComposer.h"
 #include "graph/GraphJson.h"
 #include "gui/AppSettings.h"
@@ -92,6 +94,7 @@ private slots:
     void droppedFrameBecomesASearchedKeyframe();
     void viewMenuTogglesDocksAndLayoutIsRestored();
     void recentDatabasesListUpdates();
+    void lastDatabaseOpensAgainAndAnOldIndexIsRebuilt();
     void settingsPersistAndApply();
     void welcomeSearchesTheSampleOverTheDemo();
     void generateComposesAndExports();
@@ -1269,6 +1272,40 @@ private:
 
 // Opening a project whose database folder has moved says so and asks where it is now; the
 // project and the window then use the folder chosen.
+// The database of last time opens with the window; an index this version cannot read (here
+// one marked as the previous catalog version) is built again from the files, not left closed.
+void TestMainWindow::lastDatabaseOpensAgainAndAnOldIndexIsRebuilt()
+{
+    QTemporaryDir dir;
+    const QString folder = dir.filePath(u"mocap"_qs);
+    QVERIFY(QDir().mkpath(folder));
+    QVERIFY(BvhWriter::writeFile(test::syntheticWalk(40, 30), folder + u"/walk.bvh"_qs).ok());
+    QVERIFY(MotionIndexer::index(folder, {}).ok());
+    const QVariant before = QSettings().value(u"database/folder"_qs);
+    QSettings().setValue(u"database/folder"_qs, folder);
+    {
+        MainWindow window;
+        QTRY_VERIFY(window.database());
+        QCOMPARE(window.database()->motionCount(), 1);
+    }
+    {
+        Catalog catalog;
+        QVERIFY(catalog.open(MotionDatabase::defaultCatalogPath(folder)).ok());
+        QVERIFY(catalog.setMeta(u"version"_qs, u"2"_qs).ok());
+    }
+    const Result<MotionDatabase> old = MotionDatabase::open(folder);
+    QVERIFY(!old.ok());
+    QVERIFY2(old.error().contains(u"another version"_qs), qPrintable(old.error()));
+    {
+        MainWindow window;
+        window.show();
+        QTRY_VERIFY(window.database());
+        QCOMPARE(window.database()->motionCount(), 1);
+    }
+    QVERIFY(MotionDatabase::open(folder).ok());
+    QSettings().setValue(u"database/folder"_qs, before);
+}
+
 void TestMainWindow::movedDatabaseIsAskedFor()
 {
     QTemporaryDir dir;
