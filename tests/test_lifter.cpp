@@ -55,8 +55,6 @@ SketchCamera view(double yawDegrees, double pitchDegrees)
     return camera;
 }
 
-// The figure a perfect drawing of the pose gives the lifter: its projection, with sides
-// unknown (no left pen) and the figure height the recogniser measures.
 // A keyframe's pose as a camera that saw the reference keyframe's body frame sees it: turned
 // by the body's heading since then.
 StickPose scenePose(const MotionDatabase &db, int row, int referenceRow)
@@ -64,6 +62,8 @@ StickPose scenePose(const MotionDatabase &db, int row, int referenceRow)
     return turned(db.keyframePose(row), db.keyframeHeading(row) - db.keyframeHeading(referenceRow));
 }
 
+// The figure a perfect drawing of the pose gives the lifter: its projection, with sides
+// unknown (no left pen) and the figure height the recogniser measures.
 RecognisedFigure drawnFigure(const StickPose &pose, const SketchCamera &camera)
 {
     RecognisedFigure f;

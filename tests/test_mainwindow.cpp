@@ -1272,21 +1272,24 @@ private:
 
 // Opening a project whose database folder has moved says so and asks where it is now; the
 // project and the window then use the folder chosen.
-// The database of last time opens with the window; an index this version cannot read (here
-// one marked as the previous catalog version) is built again from the files, not left closed.
+// The database of last time opens with the window; an index of an older catalog version is
+// built again from the files with the labels it had, not left closed; a newer one is kept.
 void TestMainWindow::lastDatabaseOpensAgainAndAnOldIndexIsRebuilt()
 {
     QTemporaryDir dir;
     const QString folder = dir.filePath(u"mocap"_qs);
     QVERIFY(QDir().mkpath(folder));
     QVERIFY(BvhWriter::writeFile(test::syntheticWalk(40, 30), folder + u"/walk.bvh"_qs).ok());
-    QVERIFY(MotionIndexer::index(folder, {}).ok());
+    IndexOptions labelled;
+    labelled.labelPattern = u"^(?<label>[a-z]+)"_qs;
+    QVERIFY(MotionIndexer::index(folder, labelled).ok());
     const QVariant before = QSettings().value(u"database/folder"_qs);
     QSettings().setValue(u"database/folder"_qs, folder);
     {
         MainWindow window;
         QTRY_VERIFY(window.database());
         QCOMPARE(window.database()->motionCount(), 1);
+        QCOMPARE(window.database()->motion(0).label, u"walk"_qs);
     }
     {
         Catalog catalog;
@@ -1301,8 +1304,23 @@ void TestMainWindow::lastDatabaseOpensAgainAndAnOldIndexIsRebuilt()
         window.show();
         QTRY_VERIFY(window.database());
         QCOMPARE(window.database()->motionCount(), 1);
+        // The labels the folder was indexed with come through the rebuild.
+        QCOMPARE(window.database()->motion(0).label, u"walk"_qs);
     }
     QVERIFY(MotionDatabase::open(folder).ok());
+    // One a newer MotionSketch wrote is not replaced behind the user's back.
+    {
+        Catalog catalog;
+        QVERIFY(catalog.open(MotionDatabase::defaultCatalogPath(folder)).ok());
+        QVERIFY(catalog.setMeta(u"version"_qs, QString::number(Catalog::kVersion + 1)).ok());
+    }
+    {
+        MainWindow window;
+        window.show();
+        QTest::qWait(200);
+        QVERIFY(!window.database());
+    }
+    QVERIFY(!MotionDatabase::open(folder).ok());
     QSettings().setValue(u"database/folder"_qs, before);
 }
 

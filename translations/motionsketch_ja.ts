@@ -378,8 +378,8 @@
         <translation>%1 は MotionSketch のカタログではありません</translation>
     </message>
     <message>
-        <source>%1 is a catalog of another version</source>
-        <translation>%1 は別のバージョンのカタログです</translation>
+        <source>%1 is a catalog of another version: index the folder again</source>
+        <translation>%1 は別のバージョンのカタログです。フォルダーをもう一度インデックスしてください</translation>
     </message>
     <message>
         <source>cannot replace %1</source>

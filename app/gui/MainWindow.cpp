@@ -12,6 +12,7 @@
 #include "SketchCanvas.h"
 #include "StoryboardPanel.h"
 #include "analysis/MotionAnalysis.h"
+#include "database/Catalog.h"
 #include "database/MotionDatabase.h"
 #include "demo/DemoLibrary.h"
 #include "gui/AppSettings.h"
@@ -85,6 +86,15 @@ QString humanoidText(HumanoidMap::Source source)
 void fitPopup(QComboBox *combo)
 {
     combo->view()->setMinimumWidth(combo->view()->sizeHintForColumn(0) + 16);
+}
+
+// A folder whose index an earlier MotionSketch wrote: indexing it again is what the user
+// would do anyway. A damaged catalog or one of a newer version is left for the user to open.
+bool isOlderIndex(const QString &folder)
+{
+    Catalog catalog;
+    return QFileInfo(folder).isDir() && !catalog.open(MotionDatabase::defaultCatalogPath(folder)) &&
+           catalog.isOlderVersion();
 }
 } // namespace
 
@@ -195,8 +205,9 @@ MainWindow::MainWindow(QWidget *parent)
                 statusBar()->showMessage(tr("%1: %L2 clips")
                                              .arg(QDir::toNativeSeparators(last))
                                              .arg(m_database->motionCount()));
-            } else if (QFileInfo(last).isDir()) {
-                // An index this version cannot read (an older one, or damaged) is built again.
+            } else if (isOlderIndex(last) && !QApplication::activeModalWidget()) {
+                // What an earlier MotionSketch indexed is built again, with its labels; not
+                // under a question the user is answering (a crashed session's restore).
                 openDatabase(last);
             }
         });

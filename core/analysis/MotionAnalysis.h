@@ -36,7 +36,7 @@ Result<MotionSummary> analyseMotion(const Motion &motion,
                                     const KeyframeParameters &parameters = {});
 
 // Body-frame stick poses of every frame of a mapped motion; with headings, each frame's
-// heading as MotionSummary::headings has it.
+// heading (as MotionSummary::headings has it) is appended there.
 std::vector<StickPose> bodyFramePoses(const Motion &motion, const class HumanoidMap &map,
                                       std::vector<float> *headings = nullptr);
 

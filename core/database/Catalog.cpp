@@ -15,8 +15,6 @@ namespace ms {
 namespace {
 
 constexpr const char *kFormat = "motionsketch-catalog";
-// 2: keyframe poses stored beside the features. 3: and the body's heading at each keyframe.
-constexpr int kVersion = 3;
 
 // Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
 // context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
@@ -36,7 +34,8 @@ template <class T> QByteArray blobOf(const std::vector<T> &values)
 template <class T> std::vector<T> valuesFrom(const QByteArray &blob)
 {
     std::vector<T> v(size_t(blob.size()) / sizeof(T));
-    memcpy(v.data(), blob.constData(), v.size() * sizeof(T));
+    if (!v.empty())
+        memcpy(v.data(), blob.constData(), v.size() * sizeof(T));
     return v;
 }
 
@@ -104,6 +103,7 @@ void Catalog::close()
 Status Catalog::open(const QString &path)
 {
     close();
+    m_storedVersion = 0;
     const bool existed = QFileInfo(path).exists() && QFileInfo(path).size() > 0;
     QSqlDatabase db = QSqlDatabase::addDatabase(u"QSQLITE"_qs, m_connection);
     db.setDatabaseName(path);
@@ -120,8 +120,10 @@ Status Catalog::open(const QString &path)
             return Status::failure(Tr::tr("%1 is damaged").arg(path));
         if (meta(u"format"_qs) != QLatin1String(kFormat))
             return Status::failure(Tr::tr("%1 is not a MotionSketch catalog").arg(path));
-        if (meta(u"version"_qs) != QString::number(kVersion))
-            return Status::failure(Tr::tr("%1 is a catalog of another version").arg(path));
+        m_storedVersion = meta(u"version"_qs).toInt();
+        if (m_storedVersion != kVersion)
+            return Status::failure(
+                Tr::tr("%1 is a catalog of another version: index the folder again").arg(path));
         return {};
     }
     const char *schema[] = {

@@ -40,9 +40,15 @@ public:
     Catalog(const Catalog &) = delete;
     Catalog &operator=(const Catalog &) = delete;
 
+    // 2: keyframe poses stored beside the features. 3: and the body's heading at each keyframe.
+    static constexpr int kVersion = 3;
+
     // Opens (creating if absent) the catalog at path. Fails for a file that exists but is not
     // a sound catalog of this version; recreate() then replaces it.
     Status open(const QString &path);
+    // After open() failed on a catalog of an older version: its meta() can still be read (how
+    // it was indexed, so that the rebuild keeps the user's labels).
+    bool isOlderVersion() const { return m_storedVersion > 0 && m_storedVersion < kVersion; }
     Status recreate(const QString &path);
     void close();
     bool isOpen() const;
@@ -68,6 +74,7 @@ public:
 
 private:
     QString m_connection;
+    int m_storedVersion = 0; // what the file opened last said it was, 0 when new or unreadable
 };
 
 } // namespace ms

@@ -284,7 +284,8 @@ std::optional<QString> MotionIndexer::indexedLabelPattern(const QString &catalog
     if (!QFileInfo(catalogPath).isFile())
         return std::nullopt;
     Catalog catalog;
-    if (!catalog.open(catalogPath))
+    // An index an earlier version wrote still tells: its rebuild keeps the user's labels.
+    if (!catalog.open(catalogPath) && !catalog.isOlderVersion())
         return std::nullopt;
     const QJsonObject parameters =
         QJsonDocument::fromJson(catalog.meta(u"parameters"_qs).toUtf8()).object();
