@@ -63,6 +63,7 @@
 #include <QPointer>
 #include <QProcess>
 #include <QPushButton>
+#include <QScopeGuard>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -1285,6 +1286,13 @@ void TestMainWindow::lastDatabaseOpensAgainAndAnOldIndexIsRebuilt()
     QVERIFY(MotionIndexer::index(folder, labelled).ok());
     const QVariant before = QSettings().value(u"database/folder"_qs);
     QSettings().setValue(u"database/folder"_qs, folder);
+    // Later tests' windows must not look for this folder once it is gone, pass or fail.
+    const auto restore = qScopeGuard([&] {
+        if (before.isValid())
+            QSettings().setValue(u"database/folder"_qs, before);
+        else
+            QSettings().remove(u"database/folder"_qs);
+    });
     {
         MainWindow window;
         QTRY_VERIFY(window.database());
@@ -1319,9 +1327,12 @@ void TestMainWindow::lastDatabaseOpensAgainAndAnOldIndexIsRebuilt()
         window.show();
         QTest::qWait(200);
         QVERIFY(!window.database());
+        QVERIFY2(window.statusBar()->currentMessage().contains(u"newer"_qs),
+                 qPrintable(window.statusBar()->currentMessage()));
     }
-    QVERIFY(!MotionDatabase::open(folder).ok());
-    QSettings().setValue(u"database/folder"_qs, before);
+    const Result<MotionDatabase> newer = MotionDatabase::open(folder);
+    QVERIFY(!newer.ok());
+    QVERIFY2(newer.error().contains(u"newer"_qs), qPrintable(newer.error()));
 }
 
 void TestMainWindow::movedDatabaseIsAskedFor()

@@ -382,6 +382,10 @@
         <translation>%1 は別のバージョンのカタログです。フォルダーをもう一度インデックスしてください</translation>
     </message>
     <message>
+        <source>%1 was indexed by a newer MotionSketch</source>
+        <translation>%1 は新しいバージョンの MotionSketch でインデックスされています</translation>
+    </message>
+    <message>
         <source>cannot replace %1</source>
         <translation>%1 を置き換えられません</translation>
     </message>

@@ -92,8 +92,9 @@ void fitPopup(QComboBox *combo)
 // would do anyway. A damaged catalog or one of a newer version is left for the user to open.
 bool isOlderIndex(const QString &folder)
 {
+    const QString path = MotionDatabase::defaultCatalogPath(folder);
     Catalog catalog;
-    return QFileInfo(folder).isDir() && !catalog.open(MotionDatabase::defaultCatalogPath(folder)) &&
+    return QFileInfo(folder).isDir() && QFileInfo(path).size() > 0 && !catalog.open(path) &&
            catalog.isOlderVersion();
 }
 } // namespace
@@ -197,20 +198,29 @@ MainWindow::MainWindow(QWidget *parent)
     // The database of last time opens again, without indexing when its index is there.
     const QString last = settings.value(QStringLiteral("database/folder")).toString();
     if (!last.isEmpty() && QFileInfo::exists(MotionDatabase::defaultCatalogPath(last)))
-        QTimer::singleShot(0, this, [this, last] {
-            if (m_databaseChosen)
-                return; // one is being opened (the command line)
-            if (Result<MotionDatabase> db = MotionDatabase::open(last)) {
-                setDatabase(std::make_shared<const MotionDatabase>(std::move(*db)));
-                statusBar()->showMessage(tr("%1: %L2 clips")
-                                             .arg(QDir::toNativeSeparators(last))
-                                             .arg(m_database->motionCount()));
-            } else if (isOlderIndex(last) && !QApplication::activeModalWidget()) {
-                // What an earlier MotionSketch indexed is built again, with its labels; not
-                // under a question the user is answering (a crashed session's restore).
-                openDatabase(last);
-            }
-        });
+        QTimer::singleShot(0, this, [this, last] { reopenLastDatabase(last); });
+}
+
+void MainWindow::reopenLastDatabase(const QString &folder)
+{
+    if (m_databaseChosen)
+        return; // one is being opened (the command line, a project)
+    // After any question the user is answering first (a crashed session's restore).
+    if (QApplication::activeModalWidget()) {
+        QTimer::singleShot(250, this, [this, folder] { reopenLastDatabase(folder); });
+        return;
+    }
+    Result<MotionDatabase> db = MotionDatabase::open(folder);
+    if (db) {
+        setDatabase(std::make_shared<const MotionDatabase>(std::move(*db)));
+        statusBar()->showMessage(tr("%1: %L2 clips")
+                                     .arg(QDir::toNativeSeparators(folder))
+                                     .arg(m_database->motionCount()));
+    } else if (isOlderIndex(folder)) {
+        openDatabase(folder); // what an earlier MotionSketch indexed, built again with its labels
+    } else {
+        statusBar()->showMessage(db.error());
+    }
 }
 
 MainWindow::~MainWindow()

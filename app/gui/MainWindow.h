@@ -123,6 +123,9 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
+    // The database of last time, at start: opened, or indexed again when an earlier version
+    // wrote its index.
+    void reopenLastDatabase(const QString &folder);
     void createDocks();
     void createMenus();
     // The texts of the window in the current language: dock titles and tool tips; the menus

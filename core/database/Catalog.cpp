@@ -66,7 +66,8 @@ std::vector<StickPose> posesFrom(const QByteArray &blob)
 {
     constexpr size_t perPose = kStickJointCount * 3;
     std::vector<float> v(size_t(blob.size()) / sizeof(float) / perPose * perPose);
-    memcpy(v.data(), blob.constData(), v.size() * sizeof(float));
+    if (!v.empty())
+        memcpy(v.data(), blob.constData(), v.size() * sizeof(float));
     std::vector<StickPose> poses(v.size() / perPose);
     for (size_t i = 0; i < poses.size(); ++i)
         for (int j = 0; j < kStickJointCount; ++j)
@@ -91,6 +92,7 @@ bool Catalog::isOpen() const
 
 void Catalog::close()
 {
+    m_storedVersion = 0;
     if (!QSqlDatabase::contains(m_connection))
         return;
     {
@@ -103,7 +105,6 @@ void Catalog::close()
 Status Catalog::open(const QString &path)
 {
     close();
-    m_storedVersion = 0;
     const bool existed = QFileInfo(path).exists() && QFileInfo(path).size() > 0;
     QSqlDatabase db = QSqlDatabase::addDatabase(u"QSQLITE"_qs, m_connection);
     db.setDatabaseName(path);
@@ -121,6 +122,8 @@ Status Catalog::open(const QString &path)
         if (meta(u"format"_qs) != QLatin1String(kFormat))
             return Status::failure(Tr::tr("%1 is not a MotionSketch catalog").arg(path));
         m_storedVersion = meta(u"version"_qs).toInt();
+        if (m_storedVersion > kVersion)
+            return Status::failure(Tr::tr("%1 was indexed by a newer MotionSketch").arg(path));
         if (m_storedVersion != kVersion)
             return Status::failure(
                 Tr::tr("%1 is a catalog of another version: index the folder again").arg(path));
