@@ -229,10 +229,13 @@ int main(int argc, char *argv[])
         SketchCamera camera;
         camera.yaw = yawPick(random);
         camera.pitch = pitchPick(random) * std::numbers::pi / 180;
-        const double facing = std::abs(std::remainder(camera.yaw, 2 * std::numbers::pi));
-        const int view = facing < std::numbers::pi / 4       ? 0
-                         : facing < 3 * std::numbers::pi / 4 ? 1
-                                                             : 2;
+        // Front, side or back, by the camera's yaw against the body (as the query's first
+        // keyframe sees it, for the per-view retrieval table).
+        const auto viewOf = [](double yaw) {
+            const double facing = std::abs(std::remainder(yaw, 2 * std::numbers::pi));
+            return facing < std::numbers::pi / 4 ? 0 : facing < 3 * std::numbers::pi / 4 ? 1 : 2;
+        };
+        const int view = viewOf(camera.yaw);
         SketchSynthesiser synthesiser{quint32(random())};
         Query queriesByMode[ModeCount];
         int failures = 0;
@@ -264,7 +267,9 @@ int main(int argc, char *argv[])
             timer.start();
             const Result<RecognisedFigure> figure = SketchRecogniser::recognise(drawn.strokes);
             const double recogniseMs = timer.nsecsElapsed() * 1e-6;
-            const std::vector<Style> styles = stylesOf(drawn, view);
+            // Each keyframe by its own view: the body turns in front of the camera.
+            const std::vector<Style> styles =
+                stylesOf(drawn, viewOf(camera.yaw - (db->keyframeHeading(row) - firstHeading)));
             for (Style s : styles) {
                 ++byStyle[s].keyframes;
                 byStyle[s].times.push_back(recogniseMs);
