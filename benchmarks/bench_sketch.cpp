@@ -17,7 +17,6 @@
 
 #include "BenchData.h"
 #include "Retrieval.h"
-#include "analysis/BodyFrame.h"
 #include "analysis/PoseFeatures.h"
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
@@ -243,14 +242,14 @@ int main(int argc, char *argv[])
         int measured = 0;
         double sketchMs[ModeCount] = {};
         Sketch drawing, exactDrawing;
-        const double firstHeading =
-            db->keyframeHeading(source.firstKeyframe + std::min(n - 1, n / (count + 1)));
+        const int firstRow = source.firstKeyframe + std::min(n - 1, n / (count + 1));
         for (int c = 0; c < count; ++c) {
             const int k = std::min(n - 1, (c + 1) * n / (count + 1));
             const int row = source.firstKeyframe + k;
             const StickPose pose = db->keyframePose(row);
             // Drawn as the camera saw it: the body turns in front of it as the clip turns.
-            const StickPose seen = turned(pose, db->keyframeHeading(row) - firstHeading);
+            const StickPose seen = db->keyframePose(row, firstRow);
+            const double turn = db->keyframeHeading(row) - db->keyframeHeading(firstRow);
             const double time = source.keyframes[size_t(k)] / std::max(1.0, source.fps);
             queriesByMode[TruePoses].keyframes.push_back({time, {poseFeatures(pose)}});
             // (f) the bound for any unmarked drawing: each keyframe's pose or its mirror image.
@@ -268,8 +267,7 @@ int main(int argc, char *argv[])
             const Result<RecognisedFigure> figure = SketchRecogniser::recognise(drawn.strokes);
             const double recogniseMs = timer.nsecsElapsed() * 1e-6;
             // Each keyframe by its own view: the body turns in front of the camera.
-            const std::vector<Style> styles =
-                stylesOf(drawn, viewOf(camera.yaw - (db->keyframeHeading(row) - firstHeading)));
+            const std::vector<Style> styles = stylesOf(drawn, viewOf(camera.yaw - turn));
             for (Style s : styles) {
                 ++byStyle[s].keyframes;
                 byStyle[s].times.push_back(recogniseMs);

@@ -7,7 +7,6 @@
 
 #include "TestData.h"
 #include "TestPoses.h"
-#include "analysis/BodyFrame.h"
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
 #include "sketch/PoseLifter.h"
@@ -53,13 +52,6 @@ SketchCamera view(double yawDegrees, double pitchDegrees)
     camera.yaw = yawDegrees * kPi / 180;
     camera.pitch = pitchDegrees * kPi / 180;
     return camera;
-}
-
-// A keyframe's pose as a camera that saw the reference keyframe's body frame sees it: turned
-// by the body's heading since then.
-StickPose scenePose(const MotionDatabase &db, int row, int referenceRow)
-{
-    return turned(db.keyframePose(row), db.keyframeHeading(row) - db.keyframeHeading(referenceRow));
 }
 
 // The figure a perfect drawing of the pose gives the lifter: its projection, with sides
@@ -614,7 +606,7 @@ void TestLifter::oneViewExplainsTheMotionsOwnPoses()
         std::vector<RecognisedFigure> out;
         for (size_t i = 0; i < keyframes.size(); ++i)
             out.push_back(drawnFigure(
-                scenePose(*db, m.firstKeyframe + keyframes[i], m.firstKeyframe + keyframes[0]),
+                db->keyframePose(m.firstKeyframe + keyframes[i], m.firstKeyframe + keyframes[0]),
                 view(yaws[i], 14)));
         return out;
     };
@@ -708,8 +700,9 @@ void TestLifter::oneViewFollowsTheTurn()
         std::vector<RecognisedFigure> out;
         for (int k : keyframes) {
             const int row = m.firstKeyframe + k;
-            out.push_back(drawnFigure(
-                asSeen ? scenePose(db, row, m.firstKeyframe) : db.keyframePose(row), view(30, 10)));
+            out.push_back(
+                drawnFigure(asSeen ? db.keyframePose(row, m.firstKeyframe) : db.keyframePose(row),
+                            view(30, 10)));
         }
         return out;
     };

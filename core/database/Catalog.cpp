@@ -65,9 +65,8 @@ QByteArray poseBlob(const std::vector<StickPose> &poses)
 std::vector<StickPose> posesFrom(const QByteArray &blob)
 {
     constexpr size_t perPose = kStickJointCount * 3;
-    std::vector<float> v(size_t(blob.size()) / sizeof(float) / perPose * perPose);
-    if (!v.empty())
-        memcpy(v.data(), blob.constData(), v.size() * sizeof(float));
+    std::vector<float> v = valuesFrom<float>(blob);
+    v.resize(v.size() / perPose * perPose);
     std::vector<StickPose> poses(v.size() / perPose);
     for (size_t i = 0; i < poses.size(); ++i)
         for (int j = 0; j < kStickJointCount; ++j)

@@ -1,5 +1,6 @@
 #include "database/MotionDatabase.h"
 
+#include "analysis/BodyFrame.h"
 #include "database/Catalog.h"
 
 #include <QCoreApplication>
@@ -124,6 +125,11 @@ StickPose MotionDatabase::keyframePose(int row) const
     for (int j = 0; j < kStickJointCount; ++j)
         pose[j] = Eigen::Vector3d(p[3 * j], p[3 * j + 1], p[3 * j + 2]);
     return pose;
+}
+
+StickPose MotionDatabase::keyframePose(int row, int referenceRow) const
+{
+    return turned(keyframePose(row), keyframeHeading(row) - keyframeHeading(referenceRow));
 }
 
 int MotionDatabase::motionOfKeyframe(int row) const

@@ -76,6 +76,9 @@ public:
     {
         return size_t(row) < m_headings.size() ? double(m_headings[size_t(row)]) : 0.0;
     }
+    // The keyframe's pose in the body frame of another keyframe of its motion: turned by the
+    // heading between them, as one camera in the scene saw both.
+    StickPose keyframePose(int row, int referenceRow) const;
     int motionOfKeyframe(int row) const;
     const FeatureNormalizer &normalizer() const { return m_normalizer; }
     int indexOf(const QString &path, int take = 0) const;

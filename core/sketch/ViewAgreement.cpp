@@ -1,13 +1,11 @@
 #include "sketch/ViewAgreement.h"
 
-#include "analysis/BodyFrame.h"
 #include "database/MotionDatabase.h"
 #include "sketch/DrawingView.h"
 #include "sketch/PoseLifter.h"
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 namespace ms {
 
@@ -71,7 +69,7 @@ double ViewAgreement::cost(const MotionDatabase &database, const SearchResult &r
     std::vector<bool> inResult(m_drawings.size(), false);
     // Poses are kept in each keyframe's body frame; turned back by the body's heading (against
     // the first matched keyframe's) they stand as in the scene, where one camera saw them all.
-    std::optional<double> firstHeading;
+    int firstRow = -1;
     for (const auto &[keyframe, frame] : result.matches) {
         if (keyframe >= 0 && keyframe < int(m_drawings.size()))
             inResult[size_t(keyframe)] = true;
@@ -79,10 +77,9 @@ double ViewAgreement::cost(const MotionDatabase &database, const SearchResult &r
         if (keyframe < 0 || keyframe >= int(m_drawings.size()) || row < 0 ||
             m_drawings[size_t(keyframe)].empty())
             continue;
-        const double heading = database.keyframeHeading(row);
-        if (!firstHeading)
-            firstHeading = heading;
-        const StickPose pose = asDrawn(turned(database.keyframePose(row), heading - *firstHeading));
+        if (firstRow < 0)
+            firstRow = row;
+        const StickPose pose = asDrawn(database.keyframePose(row, firstRow));
         Matched m{&m_drawings[size_t(keyframe)], {}, m_floors[size_t(keyframe)]};
         for (int k = 0; k < kSketchJointCount; ++k)
             m.pose[k] = pose[toIndex(kSketchJoints[k])] - pose[toIndex(StickJoint::Pelvis)];
