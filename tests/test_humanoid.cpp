@@ -43,6 +43,8 @@ private slots:
     void topologyFindsAnonymousRig();
     void topologyMatchesNamesOnRealRigs_data();
     void topologyMatchesNamesOnRealRigs();
+    void twistSegmentsAndHelperBones();
+    void pelvisBelowTheBodyRoot();
     void userOverride();
     void refusesNonHumanoids();
     void mirroredAndHeight();
@@ -88,6 +90,47 @@ void TestHumanoid::conventions_data()
                                           u"ltibia"_qs, u"lfoot"_qs, u"ltoes"_qs},
                                          {u"rhumerus"_qs, u"rradius"_qs, u"rwrist"_qs, u"rfemur"_qs,
                                           u"rtibia"_qs, u"rfoot"_qs, u"rtoes"_qs});
+    // Rigify's metarig: the spine is one numbered chain (hips, ..., neck .004, head .006).
+    QTest::newRow("Rigify metarig")
+        << namesFor(u"spine,spine.001,spine.004,spine.006,spine.006_end"_qs,
+                    {u"upper_arm.L"_qs, u"forearm.L"_qs, u"hand.L"_qs, u"thigh.L"_qs, u"shin.L"_qs,
+                     u"foot.L"_qs, u"toe.L"_qs},
+                    {u"upper_arm.R"_qs, u"forearm.R"_qs, u"hand.R"_qs, u"thigh.R"_qs, u"shin.R"_qs,
+                     u"foot.R"_qs, u"toe.R"_qs});
+    QTest::newRow("Rigify deform bones")
+        << namesFor(u"DEF-spine,DEF-spine.001,DEF-spine.004,DEF-spine.006,DEF-spine.006_end"_qs,
+                    {u"DEF-upper_arm.L"_qs, u"DEF-forearm.L"_qs, u"DEF-hand.L"_qs,
+                     u"DEF-thigh.L"_qs, u"DEF-shin.L"_qs, u"DEF-foot.L"_qs, u"DEF-toe.L"_qs},
+                    {u"DEF-upper_arm.R"_qs, u"DEF-forearm.R"_qs, u"DEF-hand.R"_qs,
+                     u"DEF-thigh.R"_qs, u"DEF-shin.R"_qs, u"DEF-foot.R"_qs, u"DEF-toe.R"_qs});
+    QTest::newRow("VRM / VRoid") << namesFor(
+        u"J_Bip_C_Hips,J_Bip_C_Spine,J_Bip_C_Neck,J_Bip_C_Head,J_Bip_C_Head_end"_qs,
+        {u"J_Bip_L_UpperArm"_qs, u"J_Bip_L_LowerArm"_qs, u"J_Bip_L_Hand"_qs, u"J_Bip_L_UpperLeg"_qs,
+         u"J_Bip_L_LowerLeg"_qs, u"J_Bip_L_Foot"_qs, u"J_Bip_L_ToeBase"_qs},
+        {u"J_Bip_R_UpperArm"_qs, u"J_Bip_R_LowerArm"_qs, u"J_Bip_R_Hand"_qs, u"J_Bip_R_UpperLeg"_qs,
+         u"J_Bip_R_LowerLeg"_qs, u"J_Bip_R_Foot"_qs, u"J_Bip_R_ToeBase"_qs});
+    QTest::newRow("Character Creator") << namesFor(
+        u"CC_Base_Hip,CC_Base_Waist,CC_Base_NeckTwist01,CC_Base_Head,CC_Base_Head_end"_qs,
+        {u"CC_Base_L_Upperarm"_qs, u"CC_Base_L_Forearm"_qs, u"CC_Base_L_Hand"_qs,
+         u"CC_Base_L_Thigh"_qs, u"CC_Base_L_Calf"_qs, u"CC_Base_L_Foot"_qs,
+         u"CC_Base_L_ToeBase"_qs},
+        {u"CC_Base_R_Upperarm"_qs, u"CC_Base_R_Forearm"_qs, u"CC_Base_R_Hand"_qs,
+         u"CC_Base_R_Thigh"_qs, u"CC_Base_R_Calf"_qs, u"CC_Base_R_Foot"_qs,
+         u"CC_Base_R_ToeBase"_qs});
+    QTest::newRow("Daz Genesis") << namesFor(
+        u"hip,abdomenLower,neckLower,head,head_end"_qs,
+        {u"lShldrBend"_qs, u"lForearmBend"_qs, u"lHand"_qs, u"lThighBend"_qs, u"lShin"_qs,
+         u"lFoot"_qs, u"lToe"_qs},
+        {u"rShldrBend"_qs, u"rForearmBend"_qs, u"rHand"_qs, u"rThighBend"_qs, u"rShin"_qs,
+         u"rFoot"_qs, u"rToe"_qs});
+    QTest::newRow("HumanIK with a character prefix") << namesFor(
+        u"Character1_Hips,Character1_Spine,Character1_Neck,Character1_Head,Character1_HeadEnd"_qs,
+        {u"Character1_LeftArm"_qs, u"Character1_LeftForeArm"_qs, u"Character1_LeftHand"_qs,
+         u"Character1_LeftUpLeg"_qs, u"Character1_LeftLeg"_qs, u"Character1_LeftFoot"_qs,
+         u"Character1_LeftToeBase"_qs},
+        {u"Character1_RightArm"_qs, u"Character1_RightForeArm"_qs, u"Character1_RightHand"_qs,
+         u"Character1_RightUpLeg"_qs, u"Character1_RightLeg"_qs, u"Character1_RightFoot"_qs,
+         u"Character1_RightToeBase"_qs});
 }
 
 void TestHumanoid::conventions()
@@ -164,6 +207,63 @@ void TestHumanoid::topologyMatchesNamesOnRealRigs()
                                 .arg(error)
                                 .arg(originalNames[i], all[byShape->joint(StickJoint(i))])));
     }
+}
+
+// Limbs of three or more bones: the twist segment after a limb's first bone, Rigify's ORG-
+// copies and MCH- helpers beside its DEF- bones, Unreal's twist leaves. The limb's first bone
+// is the joint, never its twist segment or a copy.
+void TestHumanoid::twistSegmentsAndHelperBones()
+{
+    Motion m = renamed(test::syntheticWalk(2),
+                       namesFor(u"DEF-spine,DEF-spine.001,DEF-spine.004,DEF-spine.006,x"_qs,
+                                {u"DEF-upper_arm.L"_qs, u"DEF-forearm.L"_qs, u"DEF-hand.L"_qs,
+                                 u"DEF-thigh.L"_qs, u"DEF-shin.L"_qs, u"DEF-foot.L"_qs, u"y"_qs},
+                                {u"DEF-upper_arm.R"_qs, u"DEF-forearm.R"_qs, u"DEF-hand.R"_qs,
+                                 u"DEF-thigh.R"_qs, u"DEF-shin.R"_qs, u"DEF-foot.R"_qs, u"z"_qs}));
+    Skeleton &s = m.skeleton();
+    const int upperArm = s.indexOf(u"DEF-upper_arm.L"_qs);
+    // Deeper than the bones they shadow, as in a generated rig: ORG- and MCH- under the hips.
+    Joint twist{u"DEF-upper_arm.L.001"_qs, upperArm, {0, 0, 0}};
+    Joint copy{u"ORG-upper_arm.L"_qs, 0, {0, 0, 0}};
+    Joint helper{u"MCH-upper_arm_parent.L"_qs, 0, {0, 0, 0}};
+    Joint unrealTwist{u"upperarm_twist_01_l"_qs, upperArm, {0, 0, 0}};
+    for (const Joint &j : {twist, copy, helper, unrealTwist})
+        s.addJoint(j);
+    Motion grown(s, m.fps(), m.frameCount());
+    const Result<HumanoidMap> map = HumanoidMap::detect(grown);
+    QVERIFY2(map.ok(), qPrintable(map.error()));
+    QCOMPARE(s.joint(map->joint(S::LeftShoulder)).name, u"DEF-upper_arm.L"_qs);
+    QCOMPARE(s.joint(map->joint(S::Pelvis)).name, u"DEF-spine"_qs);
+    QCOMPARE(s.joint(map->joint(S::Neck)).name, u"DEF-spine.004"_qs);
+}
+
+// Character Creator and Daz hang the legs from a "pelvis" below a "hip" that also carries the
+// spine: the body's root is the joint both hang from, so turning it turns the whole body.
+void TestHumanoid::pelvisBelowTheBodyRoot()
+{
+    Skeleton s;
+    const int hip = s.addJoint({u"CC_Base_Hip"_qs, -1, {0, 100, 0}});
+    const int pelvis = s.addJoint({u"CC_Base_Pelvis"_qs, hip, {0, -2, 0}});
+    int spine = s.addJoint({u"CC_Base_Waist"_qs, hip, {0, 10, 0}});
+    spine = s.addJoint({u"CC_Base_Spine02"_qs, spine, {0, 30, 0}});
+    const int neck = s.addJoint({u"CC_Base_NeckTwist01"_qs, spine, {0, 15, 0}});
+    s.addJoint({u"CC_Base_Head"_qs, neck, {0, 10, 0}});
+    for (const char *side : {"L", "R"}) {
+        const double x = side[0] == 'L' ? 1 : -1;
+        auto name = [&](const char *bone) {
+            return QStringLiteral("CC_Base_%1_%2").arg(QLatin1String(side), QLatin1String(bone));
+        };
+        int j = s.addJoint({name("Upperarm"), spine, {x * 18, 12, 0}});
+        j = s.addJoint({name("Forearm"), j, {x * 28, 0, 0}});
+        s.addJoint({name("Hand"), j, {x * 25, 0, 0}});
+        j = s.addJoint({name("Thigh"), pelvis, {x * 9, -5, 0}});
+        j = s.addJoint({name("Calf"), j, {0, -42, 0}});
+        s.addJoint({name("Foot"), j, {0, -40, 0}});
+    }
+    const Result<HumanoidMap> map = HumanoidMap::detect(s, s.restPositions());
+    QVERIFY2(map.ok(), qPrintable(map.error()));
+    QCOMPARE(s.joint(map->joint(S::Pelvis)).name, u"CC_Base_Hip"_qs);
+    QCOMPARE(s.joint(map->joint(S::LeftHip)).name, u"CC_Base_L_Thigh"_qs);
 }
 
 void TestHumanoid::userOverride()

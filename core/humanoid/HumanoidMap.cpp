@@ -16,6 +16,21 @@ bool isAncestor(const Skeleton &s, int ancestor, int joint)
             return true;
     return false;
 }
+// Some rigs hang the legs from a "pelvis" and the spine from a "hip" above it (Character
+// Creator, Daz Genesis): the body's root is where both meet, so that turning it turns the trunk.
+void rootPelvisAboveTheSpine(const Skeleton &s, detail::StickJointIndices &j)
+{
+    int &pelvis = j[toIndex(StickJoint::Pelvis)];
+    const int neck = j[toIndex(StickJoint::Neck)];
+    if (pelvis < 0 || neck < 0)
+        return;
+    int common = pelvis;
+    while (common >= 0 && common != neck && !isAncestor(s, common, neck))
+        common = s.joint(common).parent;
+    if (common >= 0 && common != neck)
+        pelvis = common;
+}
+
 } // namespace
 
 QString HumanoidMap::checkStructure(const Skeleton &s, const std::array<int, kStickJointCount> &j)
@@ -48,7 +63,8 @@ QString HumanoidMap::checkStructure(const Skeleton &s, const std::array<int, kSt
 Result<HumanoidMap> HumanoidMap::detect(const Skeleton &skeleton,
                                         const std::vector<Eigen::Vector3d> &referencePose)
 {
-    const detail::StickJointIndices byName = detail::matchJointNames(skeleton);
+    detail::StickJointIndices byName = detail::matchJointNames(skeleton);
+    rootPelvisAboveTheSpine(skeleton, byName);
     if (checkStructure(skeleton, byName).isEmpty())
         return HumanoidMap(byName, Source::Names);
     QString why;
