@@ -6,6 +6,7 @@ add_library(motionsketch_core STATIC
     motion/Motion.h motion/Motion.cpp
     motion/ForwardKinematics.h motion/ForwardKinematics.cpp
     motion/Resample.h motion/Resample.cpp
+    motion/Units.h motion/Units.cpp
     motion/EulerAngles.h motion/EulerAngles.cpp
     humanoid/StickFigure.h humanoid/StickFigure.cpp
     humanoid/HumanoidMap.h humanoid/HumanoidMap.cpp

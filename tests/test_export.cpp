@@ -5,6 +5,7 @@
 #include "humanoid/HumanoidMap.h"
 #include "io/AssimpImporter.h"
 #include "io/MotionFile.h"
+#include "motion/Units.h"
 
 #include <QTemporaryDir>
 #include <QTest>
@@ -17,6 +18,8 @@ class TestExport : public QObject
 private slots:
     void roundTrip_data();
     void roundTrip();
+    void lengthUnits_data();
+    void lengthUnits();
     void unknownFormatIsRefused();
     void failedExportKeepsTheOldFile();
 };
@@ -56,9 +59,10 @@ void TestExport::roundTrip()
     const Motion &copy = back->front();
     QCOMPARE(copy.frameCount(), original.frameCount());
     QCOMPARE(copy.fps(), original.fps());
+    const Motion &expected = original;
     int frame = 0;
     QString joint;
-    const double error = test::maxJointError(original, copy, &frame, &joint);
+    const double error = test::maxJointError(expected, copy, &frame, &joint);
     QVERIFY2(error >= 0 && error < 1e-3,
              qPrintable(QStringLiteral("%1 of body height at frame %2, joint %3")
                             .arg(error)
@@ -70,6 +74,44 @@ void TestExport::roundTrip()
         if (!(j.endSite && suffix == u"bvh"))
             QVERIFY2(copy.skeleton().indexOf(j.name) >= 0, qPrintable(j.name));
     QVERIFY(HumanoidMap::detect(copy).ok());
+}
+
+void TestExport::lengthUnits_data()
+{
+    QTest::addColumn<QString>("source");
+    QTest::addColumn<QString>("unit");
+    QTest::addColumn<bool>("declared");
+    QTest::addColumn<double>("height"); // metres, lowest to highest joint at the first frame
+    QTest::newRow("Bandai BVH: centimetres, by its size")
+        << u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_kick_normal_001.bvh"_qs
+        << u"cm"_qs << false << 1.35;
+    // The same capture in two formats: the ASF says its unit, the BVH conversion does not.
+    QTest::newRow("CMU ASF/AMC: as the ASF says")
+        << u"cmu-asfamc/subjects/01/01_01.amc"_qs << u"CMU units"_qs << true << 1.6;
+    QTest::newRow("CMU BVH: CMU units, by its size")
+        << u"assimp-samples/01_01.bvh"_qs << u"CMU units"_qs << false << 1.5;
+    QTest::newRow("Boxing BVH: centimetres, by its size")
+        << u"assimp-samples/Boxing_Toes.bvh"_qs << u"cm"_qs << false << 1.7;
+}
+
+// A file's lengths in metres: declared (ASF, FBX, glTF) or told by the body's size (BVH), so
+// that every export can put the character at its size in the animator's scene.
+void TestExport::lengthUnits()
+{
+    QFETCH(QString, source);
+    QFETCH(QString, unit);
+    QFETCH(bool, declared);
+    QFETCH(double, height);
+    bool missing = false;
+    const Result<Motion> motion = test::sampleMotion(source, &missing);
+    if (missing)
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    QVERIFY2(motion.ok(), qPrintable(motion.error()));
+    const LengthUnit found = lengthUnitOf(*motion);
+    QCOMPARE(found.name(), unit);
+    QCOMPARE(found.declared, declared);
+    const double metres = standingHeight(*motion) * found.metres;
+    QVERIFY2(std::abs(metres - height) < 0.1, qPrintable(QString::number(metres)));
 }
 
 void TestExport::unknownFormatIsRefused()

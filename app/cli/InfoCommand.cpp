@@ -2,6 +2,7 @@
 
 #include "humanoid/HumanoidMap.h"
 #include "io/MotionFile.h"
+#include "motion/Units.h"
 
 #include <QCoreApplication>
 #include <QJsonArray>
@@ -18,6 +19,10 @@ QJsonObject describe(const Motion &motion)
     o[u"frames"_qs] = motion.frameCount();
     o[u"fps"_qs] = motion.fps();
     o[u"duration"_qs] = motion.duration();
+    const LengthUnit unit = lengthUnitOf(motion);
+    o[u"unit"_qs] = QJsonObject{
+        {u"name"_qs, unit.name()}, {u"metres"_qs, unit.metres}, {u"declared"_qs, unit.declared}};
+    o[u"height_m"_qs] = standingHeight(motion) * unit.metres;
     QJsonArray joints;
     for (const Joint &j : motion.skeleton().joints()) {
         QJsonObject joint{{u"name"_qs, j.name}, {u"parent"_qs, j.parent}};
@@ -66,6 +71,13 @@ int Cli::info(const QStringList &args)
                           QString::number(m[u"frames"_qs].toInt()),
                           QString::number(m[u"fps"_qs].toDouble()),
                           QString::number(m[u"duration"_qs].toDouble(), 'f', 2));
+        const QJsonObject unit = m[u"unit"_qs].toObject();
+        out() << (unit[u"declared"_qs].toBool()
+                      ? QCoreApplication::translate("Cli", "  %1 m tall (lengths in %2)\n")
+                      : QCoreApplication::translate("Cli",
+                                                    "  %1 m tall (lengths in %2, by its size)\n"))
+                     .arg(m[u"height_m"_qs].toDouble(), 0, 'f', 2)
+                     .arg(unit[u"name"_qs].toString());
         const QJsonObject h = m[u"humanoid"_qs].toObject();
         if (h[u"ok"_qs].toBool()) {
             // The source stays the JSON's token (names, topology, user).

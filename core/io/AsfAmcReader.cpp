@@ -207,6 +207,8 @@ class Asf
 {
 public:
     bool degrees = true;
+    // Acclaim lengths are inches divided by this (CMU's files say 0.45).
+    double lengthUnit = 1.0;
     std::vector<int> rootOrder = {TX, TY, TZ, RX, RY, RZ};
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
     Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
@@ -285,8 +287,10 @@ private:
             return m_in->fail(Tr::tr("unknown angle unit %1").arg(shown(t[1])));
         if (same(t[0], "angle"))
             degrees = same(t[1], "deg");
-        else if (!number(t[1], value) || value <= 0) // length and mass are only validated
+        else if (!number(t[1], value) || value <= 0) // mass is only validated
             return m_in->fail(Tr::tr("%1 is not a usable unit").arg(shown(t[1])));
+        else if (same(t[0], "length"))
+            lengthUnit = value;
         return true;
     }
 
@@ -397,6 +401,7 @@ private:
         rootJoint.offset = position;
         rootJoint.restRotation = orientation;
         skeleton.addJoint(rootJoint);
+        skeleton.setMetresPerUnit(0.0254 / lengthUnit);
         // Depth first, so that a limb's joints are adjacent as in BVH.
         std::vector<int> stack(m_rootChildren.rbegin(), m_rootChildren.rend());
         while (!stack.empty()) {

@@ -121,7 +121,11 @@ struct Rig
 {
     Skeleton skeleton;
     std::vector<const aiNode *> nodes; // per joint
-    aiMatrix4x4 above;                 // global transform of the root's parent
+    // Per joint, the scale its parent's frame has within the rig (nodes' own scales multiplied
+    // down the hierarchy): Blender's FBX armature is a node scaled 100 times over bones in
+    // metres, and the Motion model keeps no scale, so lengths are multiplied out.
+    std::vector<double> parentScale;
+    aiMatrix4x4 above; // global transform of the root's parent
 };
 
 // The joints: the smallest subtree holding every driven node, without mesh-only leaves.
@@ -152,6 +156,7 @@ Rig buildRig(const aiScene *scene, const std::set<const aiNode *> &driven)
     Eigen::Quaterniond aboveR;
     decompose(rig.above, aboveT, aboveR, scale);
     std::vector<std::pair<const aiNode *, int>> stack{{root, -1}};
+    std::vector<double> ownScale; // per joint: its frame's scale within the rig
     while (!stack.empty()) {
         auto [node, parent] = stack.back();
         stack.pop_back();
@@ -160,9 +165,14 @@ Rig buildRig(const aiScene *scene, const std::set<const aiNode *> &driven)
         joint.parent = parent;
         double nodeScale;
         decompose(node->mTransformation, joint.offset, joint.restRotation, nodeScale);
+        const double parentScale = parent >= 0 ? ownScale[size_t(parent)] : 1.0;
+        joint.offset *= parentScale;
         joint.endSite = !driven.count(node) && node->mNumChildren == 0;
         const int index = rig.skeleton.addJoint(joint);
         rig.nodes.push_back(node);
+        rig.parentScale.push_back(parentScale);
+        ownScale.push_back(parentScale *
+                           (std::isfinite(nodeScale) && nodeScale > 0 ? nodeScale : 1.0));
         for (unsigned c = node->mNumChildren; c-- > 0;) {
             const aiNode *child = node->mChildren[c];
             const bool leafMarker = child->mNumChildren == 0 && child->mNumMeshes == 0;
@@ -194,8 +204,13 @@ void applyAbove(Motion &motion, const aiMatrix4x4 &above)
     }
 }
 
+// How the file counts time. FBX: assimp's ticks are the file's frames at the rate of its own
+// time mode, so a key-reduced take (keys only where a curve changes) plays as authored; other
+// formats: ticks as the file gives them, frames at the typical spacing of the keys.
+enum class KeyTimes { Frames, Ticks };
+
 Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animation,
-                                const QString &name)
+                                const QString &name, KeyTimes keyTimes)
 {
     std::set<const aiNode *> driven;
     std::map<const aiNode *, const aiNodeAnim *> channels;
@@ -229,7 +244,10 @@ Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animati
     // spacing in ticks (not at 1/fps seconds) so that keys stay exact when the rate was
     // snapped, as for a BVH frame time of 0.0083333 s.
     double ticksPerFrame = ticksPerSecond / 30.0;
-    if (times.size() > 1) {
+    if (keyTimes == KeyTimes::Frames && animation->mTicksPerSecond >= 1 &&
+        animation->mTicksPerSecond <= 1000) {
+        ticksPerFrame = 1;
+    } else if (times.size() > 1) {
         std::vector<double> gaps;
         for (size_t i = 1; i < times.size(); ++i)
             gaps.push_back(times[i] - times[i - 1]);
@@ -262,6 +280,7 @@ Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animati
             const double time = start + f * ticksPerFrame;
             if (channel->mNumPositionKeys)
                 motion.translation(f, j) =
+                    rig.parentScale[size_t(j)] *
                     sample(channel->mPositionKeys, channel->mNumPositionKeys, time);
             if (channel->mNumRotationKeys)
                 motion.rotation(f, j) =
@@ -319,6 +338,23 @@ Status checkFinite(const Motion &motion, const QString &name)
     return {};
 }
 
+// The file's length unit in metres, where it declares one: glTF is in metres by definition,
+// assimp scales Collada to metres, and FBX says how many centimetres its unit is (assimp keeps
+// the file's values). 0 where nothing is said.
+double fileUnit(const aiScene *scene, const QString &suffix)
+{
+    if (suffix == u"glb" || suffix == u"gltf" || suffix == u"dae")
+        return 1.0;
+    if (suffix != u"fbx" || !scene->mMetaData)
+        return 0;
+    double centimetres = 0;
+    float single = 0;
+    if (scene->mMetaData->Get("UnitScaleFactor", centimetres) ||
+        (scene->mMetaData->Get("UnitScaleFactor", single) && (centimetres = single)))
+        return centimetres > 0 && std::isfinite(centimetres) ? centimetres * 0.01 : 0;
+    return 0;
+}
+
 } // namespace
 
 Result<std::vector<Motion>> AssimpImporter::readFile(const QString &path)
@@ -336,6 +372,9 @@ Result<std::vector<Motion>> AssimpImporter::readFile(const QString &path)
     if (!scene || !scene->mRootNode)
         return R::failure(Tr::tr("%1: %2").arg(name, QString::fromUtf8(importer.GetErrorString())));
 
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    const KeyTimes keyTimes = suffix == u"fbx" ? KeyTimes::Frames : KeyTimes::Ticks;
+    const double metresPerUnit = fileUnit(scene, suffix);
     std::vector<Motion> motions;
     if (scene->mNumAnimations == 0) {
         Result<Motion> rest = restPoseOf(scene, name);
@@ -344,13 +383,14 @@ Result<std::vector<Motion>> AssimpImporter::readFile(const QString &path)
         if (Status finite = checkFinite(*rest, name); !finite)
             return R::failure(finite.error());
         rest->setName(QFileInfo(path).completeBaseName());
+        rest->skeleton().setMetresPerUnit(metresPerUnit);
         motions.push_back(std::move(*rest));
         return motions;
     }
     QString firstError;
     for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
         const aiAnimation *animation = scene->mAnimations[a];
-        Result<Motion> motion = convertAnimation(scene, animation, name);
+        Result<Motion> motion = convertAnimation(scene, animation, name, keyTimes);
         if (motion)
             if (Status finite = checkFinite(*motion, name); !finite)
                 motion = Result<Motion>::failure(finite.error());
@@ -359,6 +399,7 @@ Result<std::vector<Motion>> AssimpImporter::readFile(const QString &path)
                 firstError = motion.error();
             continue;
         }
+        motion->skeleton().setMetresPerUnit(metresPerUnit);
         QString take = QString::fromUtf8(animation->mName.C_Str());
         take.remove(QStringLiteral("AnimStack::"));
         motion->setName(scene->mNumAnimations == 1 || take.isEmpty()

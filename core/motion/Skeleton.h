@@ -43,8 +43,15 @@ public:
     // humanoid-map override can be saved once and found again.
     QString signature() const;
 
+    // How long the skeleton's length unit is in metres, where the file says (glTF's metre, an
+    // ASF's length unit, FBX's unit scale); 0 where it does not (BVH). Kept on the skeleton so
+    // that every motion cut, blended or retargeted from it keeps it; see lengthUnitInMetres().
+    double metresPerUnit() const { return m_metresPerUnit; }
+    void setMetresPerUnit(double metres) { m_metresPerUnit = metres; }
+
 private:
     std::vector<Joint> m_joints;
+    double m_metresPerUnit = 0;
 };
 
 } // namespace ms
