@@ -17,6 +17,7 @@ add_library(motionsketch_core STATIC
     io/AssimpImporter.h io/AssimpImporter.cpp io/AssimpPrecheck.h io/AssimpPrecheck.cpp
     io/GltfExporter.h io/GltfExporter.cpp
     io/FbxWriter.h io/FbxWriter.cpp
+    io/ExportOptions.h io/ExportOptions.cpp
     io/MotionFile.h io/MotionFile.cpp
     playback/Playback.h playback/Playback.cpp
     analysis/BodyFrame.h analysis/BodyFrame.cpp
@@ -53,6 +54,7 @@ add_library(motionsketch_core STATIC
     compose/MotionMirror.h compose/MotionMirror.cpp
     compose/MotionSpeed.h compose/MotionSpeed.cpp
     compose/Retarget.h compose/Retarget.cpp
+    compose/RootMotion.h compose/RootMotion.cpp
     compose/TransitionQuality.h compose/TransitionQuality.cpp
     compose/FootContact.h compose/FootContact.cpp
     compose/LegIk.h compose/LegIk.cpp

@@ -5,6 +5,7 @@
 #include "TestData.h"
 #include "io/MotionFile.h"
 #include "motion/ForwardKinematics.h"
+#include "motion/Units.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -117,10 +118,11 @@ void TestBlenderInterop::opensInBlender()
     QCOMPARE(report[u"frames"_qs].toInt(), motion.frameCount());
 
     // Where Blender puts the bones at the middle frame: ours turned to Blender's Z up
-    // (x, -z, y), in metres for FBX (declared centimetres) and as they are for BVH and glTF.
+    // (x, -z, y), in metres for FBX (which declares the motion's unit) and glTF (written in
+    // metres), as they are for BVH (which has no unit: Blender takes one as a metre).
     const int frame =
         report[u"middle_frame"_qs].toInt() - int(report[u"frame_start"_qs].toDouble());
-    const double scale = suffix == u"fbx" ? 0.01 : 1.0;
+    const double scale = suffix == u"bvh" ? 1.0 : lengthUnitOf(motion).metres;
     const std::vector<Eigen::Vector3d> ours = worldPositions(motion, frame);
     const QJsonObject theirs = report[u"positions"_qs].toObject();
     const double height = test::motionBodyHeight(motion);

@@ -59,7 +59,17 @@ void TestExport::roundTrip()
     const Motion &copy = back->front();
     QCOMPARE(copy.frameCount(), original.frameCount());
     QCOMPARE(copy.fps(), original.fps());
-    const Motion &expected = original;
+    // glTF holds metres; FBX the motion's own lengths, declaring their unit.
+    const LengthUnit unit = lengthUnitOf(original);
+    const LengthUnit copied = lengthUnitOf(copy);
+    if (suffix != u"bvh") {
+        QVERIFY(copied.declared);
+        // assimp reads FBX's unit scale as a float.
+        const double wanted = suffix == u"glb" ? 1.0 : unit.metres;
+        QVERIFY2(std::abs(copied.metres - wanted) < 1e-6 * wanted,
+                 qPrintable(QStringLiteral("%1 m, not %2").arg(copied.metres).arg(wanted)));
+    }
+    const Motion expected = suffix == u"glb" ? scaled(original, unit.metres) : original;
     int frame = 0;
     QString joint;
     const double error = test::maxJointError(expected, copy, &frame, &joint);
@@ -112,6 +122,19 @@ void TestExport::lengthUnits()
     QCOMPARE(found.declared, declared);
     const double metres = standingHeight(*motion) * found.metres;
     QVERIFY2(std::abs(metres - height) < 0.1, qPrintable(QString::number(metres)));
+
+    // Written as glTF, it is in metres and says so; as FBX, in its own unit, declared.
+    QTemporaryDir dir;
+    for (const char *suffix : {"glb", "fbx"}) {
+        const QString out = dir.filePath(u"out."_qs + QString::fromLatin1(suffix));
+        QVERIFY(MotionFile::save(*motion, out).ok());
+        const Result<Motion> back = MotionFile::loadFirst(out);
+        QVERIFY2(back.ok(), qPrintable(back.error()));
+        const LengthUnit written = lengthUnitOf(*back);
+        QVERIFY(written.declared);
+        QVERIFY2(std::abs(standingHeight(*back) * written.metres - metres) < 1e-4,
+                 qPrintable(QString::fromLatin1(suffix)));
+    }
 }
 
 void TestExport::unknownFormatIsRefused()

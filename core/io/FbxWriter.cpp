@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <set>
 #include <utility>
 #include <vector>
@@ -237,22 +238,24 @@ void addHeaderExtension(FbxNode &root)
     root.child("Creator").str("MotionSketch");
 }
 
-void addGlobalSettings(FbxNode &root, FrameRate rate, std::int64_t stop)
+void addGlobalSettings(FbxNode &root, FrameRate rate, std::int64_t stop, const FbxSpace &space)
 {
     FbxNode &settings = root.child("GlobalSettings");
     settings.child("Version").i32(1000);
     FbxNode &p70 = settings.child("Properties70");
-    // Y up, Z front, X to the side: the right-handed frame BVH and most mocap data use.
-    prop(p70, "UpAxis", "int", "Integer").i32(1);
+    // Y up, Z front, X to the side: the right-handed frame BVH and most mocap data use; or Z up
+    // with the front at -Y, the same frame turned (toZUp).
+    const int up = space.zUp ? 2 : 1;
+    prop(p70, "UpAxis", "int", "Integer").i32(up);
     prop(p70, "UpAxisSign", "int", "Integer").i32(1);
-    prop(p70, "FrontAxis", "int", "Integer").i32(2);
-    prop(p70, "FrontAxisSign", "int", "Integer").i32(1);
+    prop(p70, "FrontAxis", "int", "Integer").i32(space.zUp ? 1 : 2);
+    prop(p70, "FrontAxisSign", "int", "Integer").i32(space.zUp ? -1 : 1);
     prop(p70, "CoordAxis", "int", "Integer").i32(0);
     prop(p70, "CoordAxisSign", "int", "Integer").i32(1);
-    prop(p70, "OriginalUpAxis", "int", "Integer").i32(1);
+    prop(p70, "OriginalUpAxis", "int", "Integer").i32(up);
     prop(p70, "OriginalUpAxisSign", "int", "Integer").i32(1);
-    prop(p70, "UnitScaleFactor", "double", "Number").f64(1.0);
-    prop(p70, "OriginalUnitScaleFactor", "double", "Number").f64(1.0);
+    prop(p70, "UnitScaleFactor", "double", "Number").f64(space.centimetresPerUnit);
+    prop(p70, "OriginalUnitScaleFactor", "double", "Number").f64(space.centimetresPerUnit);
     prop(p70, "AmbientColor", "ColorRGB", "Color").f64(0).f64(0).f64(0);
     prop(p70, "DefaultCamera", "KString").str("Producer Perspective");
     prop(p70, "TimeMode", "enum").i32(rate.mode);
@@ -292,8 +295,28 @@ void addCurve(FbxNode &objects, std::int64_t id, const std::vector<std::int64_t>
         .array('i', std::vector<std::int32_t>{static_cast<std::int32_t>(times.size())});
 }
 
+// The motion with its roots turned a quarter about X: Y up, +Z front becomes Z up, -Y front.
+Motion toZUp(const Motion &motion)
+{
+    Motion out = motion;
+    const Eigen::Quaterniond turn(
+        Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()));
+    Skeleton &skeleton = out.skeleton();
+    for (int j = 0; j < skeleton.jointCount(); ++j) {
+        if (skeleton.joint(j).parent >= 0)
+            continue;
+        skeleton.joint(j).offset = turn * skeleton.joint(j).offset;
+        skeleton.joint(j).restRotation = turn * skeleton.joint(j).restRotation;
+        for (int f = 0; f < out.frameCount(); ++f) {
+            out.translation(f, j) = turn * out.translation(f, j);
+            out.rotation(f, j) = turn * out.rotation(f, j);
+        }
+    }
+    return out;
+}
+
 // Builds the whole document; returns it serialized with header and footer.
-QByteArray encodeFbx(const Motion &motion)
+QByteArray encodeFbx(const Motion &motion, const FbxSpace &space)
 {
     const Skeleton &skeleton = motion.skeleton();
     const int jointCount = skeleton.jointCount();
@@ -310,7 +333,7 @@ QByteArray encodeFbx(const Motion &motion)
 
     FbxNode root{QByteArray()};
     addHeaderExtension(root);
-    addGlobalSettings(root, rate, stop);
+    addGlobalSettings(root, rate, stop, space);
 
     FbxNode &documents = root.child("Documents");
     documents.child("Count").i32(1);
@@ -471,7 +494,7 @@ QByteArray encodeFbx(const Motion &motion)
 
 } // namespace
 
-Status writeFbx(const Motion &motion, const QString &path)
+Status writeFbx(const Motion &motion, const QString &path, const FbxSpace &space)
 {
     if (motion.jointCount() == 0)
         return Status::failure(
@@ -480,7 +503,10 @@ Status writeFbx(const Motion &motion, const QString &path)
         return Status::failure(
             QStringLiteral("Cannot write %1: the frame rate is not positive.").arg(path));
 
-    const QByteArray data = encodeFbx(motion);
+    if (!(space.centimetresPerUnit > 0) || !std::isfinite(space.centimetresPerUnit))
+        return Status::failure(
+            QStringLiteral("Cannot write %1: the unit scale is not positive.").arg(path));
+    const QByteArray data = encodeFbx(space.zUp ? toZUp(motion) : motion, space);
     // FBX 7.4 records hold 32-bit file offsets.
     if (data.size() > std::numeric_limits<std::uint32_t>::max())
         return Status::failure(

@@ -81,15 +81,21 @@ Result<Motion> MotionFile::loadFirst(const QString &path)
     return std::move(motions->front());
 }
 
-Status MotionFile::save(const Motion &motion, const QString &path)
+Status MotionFile::save(const Motion &motion, const QString &path, const ExportOptions &options)
 {
     const QString suffix = QFileInfo(path).suffix().toLower();
-    if (suffix == u"bvh")
-        return BvhWriter::writeFile(motion, path);
-    if (suffix == u"fbx")
-        return writeFbx(motion, path);
-    if (suffix == u"glb" || suffix == u"gltf")
-        return GltfExporter::writeFile(motion, path);
+    if (exportSuffixes().contains(suffix)) {
+        const Result<PreparedMotion> prepared = preparedForExport(motion, options, suffix);
+        if (!prepared)
+            return Status::failure(
+                Tr::tr("%1: %2").arg(QFileInfo(path).fileName(), prepared.error()));
+        if (suffix == u"bvh")
+            return BvhWriter::writeFile(prepared->motion, path);
+        if (suffix == u"fbx")
+            return writeFbx(prepared->motion, path,
+                            {prepared->centimetresPerUnit, options.up == ExportOptions::UpAxis::Z});
+        return GltfExporter::writeFile(prepared->motion, path);
+    }
     return Status::failure(
         Tr::tr("%1: cannot write .%2 files (use %3)")
             .arg(QFileInfo(path).fileName(), suffix, exportSuffixes().join(QStringLiteral(", "))));

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "Result.h"
+#include "io/ExportOptions.h"
 #include "motion/Motion.h"
 
 #include <QString>
@@ -27,7 +28,10 @@ public:
     static Result<std::vector<Motion>> load(const QString &path, const QByteArray &contents);
     // The first motion of the file, for the common one-take case.
     static Result<Motion> loadFirst(const QString &path);
-    static Status save(const Motion &motion, const QString &path);
+    // Written as the options say (ExportOptions, preparedForExport); by default as the motion
+    // is, in its own unit, but glTF always in metres and FBX declaring the motion's unit.
+    static Status save(const Motion &motion, const QString &path,
+                       const ExportOptions &options = {});
 };
 
 } // namespace ms

@@ -1,0 +1,150 @@
+#include "io/ExportOptions.h"
+
+#include "compose/MotionCut.h"
+#include "motion/Resample.h"
+#include "motion/Units.h"
+
+#include <QCoreApplication>
+
+#include <cmath>
+
+namespace ms {
+
+namespace {
+
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
+{
+    Q_DECLARE_TR_FUNCTIONS(ExportOptions)
+};
+
+QString unitsName(ExportOptions::Units units)
+{
+    switch (units) {
+    case ExportOptions::Units::Centimetres:
+        return u"cm"_qs;
+    case ExportOptions::Units::Metres:
+        return u"m"_qs;
+    case ExportOptions::Units::AsIs:
+        break;
+    }
+    return u"as-is"_qs;
+}
+
+} // namespace
+
+QString ExportOptions::rootName(RootMotion root)
+{
+    switch (root) {
+    case RootMotion::Origin:
+        return u"origin"_qs;
+    case RootMotion::InPlace:
+        return u"in-place"_qs;
+    case RootMotion::Keep:
+        break;
+    }
+    return u"keep"_qs;
+}
+
+std::optional<RootMotion> ExportOptions::rootFromName(const QString &name)
+{
+    for (RootMotion r : {RootMotion::Keep, RootMotion::Origin, RootMotion::InPlace})
+        if (name == rootName(r))
+            return r;
+    return std::nullopt;
+}
+
+std::optional<ExportOptions::Units> ExportOptions::unitsFromName(const QString &name)
+{
+    for (Units u : {Units::AsIs, Units::Centimetres, Units::Metres})
+        if (name == unitsName(u))
+            return u;
+    return std::nullopt;
+}
+
+std::optional<ExportOptions::UpAxis> ExportOptions::upFromName(const QString &name)
+{
+    if (name.compare(u"y"_qs, Qt::CaseInsensitive) == 0)
+        return UpAxis::Y;
+    if (name.compare(u"z"_qs, Qt::CaseInsensitive) == 0)
+        return UpAxis::Z;
+    return std::nullopt;
+}
+
+QJsonObject ExportOptions::toJson() const
+{
+    QJsonObject json{{u"units"_qs, unitsName(units)},
+                     {u"up"_qs, up == UpAxis::Z ? u"z"_qs : u"y"_qs},
+                     {u"root"_qs, rootName(root)},
+                     {u"root_bone"_qs, rootBone}};
+    if (fps > 0)
+        json[u"fps"_qs] = fps;
+    if (firstFrame > 0)
+        json[u"first_frame"_qs] = firstFrame;
+    if (lastFrame >= 0)
+        json[u"last_frame"_qs] = lastFrame;
+    return json;
+}
+
+Result<ExportOptions> ExportOptions::fromJson(const QJsonObject &json)
+{
+    using R = Result<ExportOptions>;
+    ExportOptions o;
+    o.fps = json[u"fps"_qs].toDouble(0);
+    if (!(o.fps >= 0 && o.fps <= 1000))
+        return R::failure(Tr::tr("export options: fps %1 is not a frame rate").arg(o.fps));
+    o.firstFrame = json[u"first_frame"_qs].toInt(0);
+    o.lastFrame = json[u"last_frame"_qs].toInt(-1);
+    if (o.firstFrame < 0 || (o.lastFrame >= 0 && o.lastFrame < o.firstFrame))
+        return R::failure(
+            Tr::tr("export options: frames %1-%2 are no range").arg(o.firstFrame).arg(o.lastFrame));
+    const auto units = unitsFromName(json[u"units"_qs].toString(u"as-is"_qs));
+    const auto up = upFromName(json[u"up"_qs].toString(u"y"_qs));
+    const auto root = rootFromName(json[u"root"_qs].toString(u"keep"_qs));
+    if (!units || !up || !root)
+        return R::failure(Tr::tr("export options: unknown units, up axis or root motion"));
+    o.units = *units;
+    o.up = *up;
+    o.root = *root;
+    o.rootBone = json[u"root_bone"_qs].toBool(false);
+    return o;
+}
+
+Result<PreparedMotion> preparedForExport(const Motion &motion, const ExportOptions &options,
+                                         const QString &suffix)
+{
+    using R = Result<PreparedMotion>;
+    if (motion.frameCount() == 0)
+        return R::failure(Tr::tr("the motion has no frames to write"));
+    Motion out = motion;
+    const int last = options.lastFrame < 0 ? motion.frameCount() - 1 : options.lastFrame;
+    if (options.firstFrame > 0 || last < motion.frameCount() - 1) {
+        if (last >= motion.frameCount() || options.firstFrame > last)
+            return R::failure(Tr::tr("frames %1-%2 are outside the motion's 0-%3")
+                                  .arg(options.firstFrame)
+                                  .arg(last)
+                                  .arg(motion.frameCount() - 1));
+        Result<Motion> range = cut(motion, options.firstFrame, last);
+        if (!range)
+            return R::failure(range.error());
+        out = std::move(*range);
+    }
+    out = withRootMotion(out, options.root, options.rootBone);
+    if (options.fps > 0 && std::abs(options.fps - out.fps()) > 1e-9 * options.fps)
+        out = resampled(out, options.fps);
+
+    const LengthUnit unit = lengthUnitOf(out);
+    const bool gltf = suffix == u"glb" || suffix == u"gltf";
+    double metres = unit.metres; // of one unit of what is written
+    if (gltf || options.units == ExportOptions::Units::Metres)
+        metres = 1.0;
+    else if (options.units == ExportOptions::Units::Centimetres)
+        metres = 0.01;
+    if (std::abs(metres - unit.metres) > 1e-12 * metres)
+        out = scaled(out, unit.metres / metres);
+    out.skeleton().setMetresPerUnit(metres);
+    return PreparedMotion{std::move(out), metres * 100.0};
+}
+
+} // namespace ms

@@ -1,0 +1,255 @@
+// Delivering a motion as the animator's scene expects it (ExportOptions): root motion kept,
+// from the origin or in place (with or without a root bone), units, FBX's up axis, frame
+// rate and range; each written to a file and read back with assimp.
+
+#include "TestData.h"
+#include "analysis/BodyFrame.h"
+#include "compose/MotionAlign.h"
+#include "compose/RootMotion.h"
+#include "humanoid/HumanoidMap.h"
+#include "io/AssimpImporter.h"
+#include "io/ExportOptions.h"
+#include "io/MotionFile.h"
+#include "motion/ForwardKinematics.h"
+#include "motion/Units.h"
+
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace ms;
+
+namespace {
+
+// A Bandai walk (2.5 m of travel, starting away from the origin and facing its own way), or
+// the synthetic walk when the data is absent.
+Motion walk()
+{
+    bool missing = false;
+    Result<Motion> m = test::sampleMotion(
+        u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-2/data/dataset-2_walk_normal_001.bvh"_qs,
+        &missing);
+    return m ? std::move(*m) : test::syntheticWalk(90);
+}
+
+Eigen::Vector3d pelvisAt(const Motion &m, int frame)
+{
+    const HumanoidMap map = *HumanoidMap::detect(m);
+    return worldPositions(m, frame)[map.joint(StickJoint::Pelvis)];
+}
+
+double horizontalTravel(const Motion &m)
+{
+    const Eigen::Vector3d start = pelvisAt(m, 0);
+    double most = 0;
+    for (int f = 0; f < m.frameCount(); ++f) {
+        Eigen::Vector3d d = pelvisAt(m, f) - start;
+        d.y() = 0;
+        most = std::max(most, d.norm());
+    }
+    return most;
+}
+
+double heading(const Motion &m, int frame)
+{
+    const HumanoidMap map = *HumanoidMap::detect(m);
+    return bodyHeading(map.stickPose(worldPositions(m, frame)));
+}
+
+// The largest difference between two motions' joint positions, each taken relative to its
+// own pelvis and b's turned back by the two first frames' difference in heading: what the
+// body does, wherever it is and whichever way it set off.
+double poseDifference(const Motion &a, const Motion &b)
+{
+    const Eigen::Quaterniond back(
+        Eigen::AngleAxisd(heading(a, 0) - heading(b, 0), Eigen::Vector3d::UnitY()));
+    double most = 0;
+    for (int f = 0; f < a.frameCount(); ++f) {
+        const std::vector<Eigen::Vector3d> pa = worldPositions(a, f), pb = worldPositions(b, f);
+        const Eigen::Vector3d ra = pelvisAt(a, f), rb = pelvisAt(b, f);
+        for (int j = 0; j < a.jointCount(); ++j) {
+            const int k = b.skeleton().indexOf(a.skeleton().joint(j).name);
+            most = std::max(most, ((pa[j] - ra) - back * (pb[k] - rb)).norm());
+        }
+    }
+    return most;
+}
+
+} // namespace
+
+class TestDelivery : public QObject
+{
+    Q_OBJECT
+private slots:
+    void startsAtTheOrigin();
+    void inPlace();
+    void inPlaceOnARootBone();
+    void fbxUnitsAndUpAxis();
+    void frameRateAndRange();
+    void optionsAsJson();
+    void badRangeIsRefused();
+};
+
+void TestDelivery::startsAtTheOrigin()
+{
+    const Motion source = walk();
+    const double metres = lengthUnitOf(source).metres;
+    const Motion out = startingAtOrigin(source);
+    Eigen::Vector3d start = pelvisAt(out, 0);
+    QVERIFY2(std::hypot(start.x(), start.z()) * metres < 1e-6, "the first frame is off the origin");
+    QVERIFY2(std::abs(heading(out, 0)) < 1e-6, "the first frame does not face +Z");
+    QCOMPARE(pelvisAt(out, 0).y(), pelvisAt(source, 0).y());
+    QVERIFY(poseDifference(source, out) * metres < 1e-6);
+    // The path turns with it: as far travelled, the same turn made.
+    QVERIFY(std::abs(horizontalTravel(out) - horizontalTravel(source)) * metres < 1e-6);
+    const int last = source.frameCount() - 1;
+    QVERIFY(std::abs(std::remainder(heading(out, last) - heading(out, 0) -
+                                        (heading(source, last) - heading(source, 0)),
+                                    2 * M_PI)) < 1e-6);
+}
+
+void TestDelivery::inPlace()
+{
+    const Motion source = walk();
+    const double metres = lengthUnitOf(source).metres;
+    QVERIFY2(horizontalTravel(source) * metres > 1.0, "the walk should travel");
+    const Motion out = ms::inPlace(source);
+    QCOMPARE(out.jointCount(), source.jointCount());
+    QVERIFY2(horizontalTravel(out) * metres < 0.01,
+             qPrintable(QString::number(horizontalTravel(out) * metres)));
+    // The bob and the body's own motion stay.
+    for (int f = 0; f < source.frameCount(); ++f)
+        QVERIFY(std::abs(pelvisAt(out, f).y() - pelvisAt(source, f).y()) * metres < 1e-6);
+    QVERIFY(poseDifference(source, out) * metres < 1e-6);
+
+    // Written and read back by assimp, as a game engine would.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(u"in-place.glb"_qs);
+    ExportOptions options;
+    options.root = RootMotion::InPlace;
+    QVERIFY(MotionFile::save(source, path, options).ok());
+    const Result<std::vector<Motion>> back = AssimpImporter::readFile(path);
+    QVERIFY2(back.ok(), qPrintable(back.error()));
+    QVERIFY(horizontalTravel(back->front()) < 0.01); // metres: glTF's unit
+}
+
+void TestDelivery::inPlaceOnARootBone()
+{
+    const Motion source = walk();
+    const double metres = lengthUnitOf(source).metres;
+    const Motion origin = startingAtOrigin(source);
+    const Motion out = ms::inPlace(source, true);
+    // The Bandai rig has a root above its hips, which takes the travel; the synthetic walk's
+    // hips are its root, so a root joint is added above them.
+    const bool added = source.skeleton().joint(PlacementReader(source).bodyRoot()).parent < 0;
+    QCOMPARE(out.jointCount(), source.jointCount() + (added ? 1 : 0));
+    const int root = 0;
+    if (added)
+        QCOMPARE(out.skeleton().joint(root).name, u"root"_qs);
+    // In the world, nothing but the root moves differently from the motion started at the
+    // origin...
+    for (int f = 0; f < out.frameCount(); f += 7) {
+        const std::vector<Eigen::Vector3d> a = worldPositions(origin, f),
+                                           b = worldPositions(out, f);
+        for (int j = added ? 0 : 1; j < origin.jointCount(); ++j)
+            QVERIFY2((a[j] - b[j + (added ? 1 : 0)]).norm() * metres < 1e-6,
+                     qPrintable(QStringLiteral("%1 at frame %2: %3 m")
+                                    .arg(origin.skeleton().joint(j).name)
+                                    .arg(f)
+                                    .arg((a[j] - b[j + (added ? 1 : 0)]).norm() * metres)));
+    }
+    // ...but the hips stand still over the root, which carries the travel along the floor.
+    double drift = 0;
+    for (int f = 0; f < out.frameCount(); ++f) {
+        const std::vector<Eigen::Vector3d> p = worldPositions(out, f);
+        Eigen::Vector3d d =
+            (pelvisAt(out, f) - p[root]) - (pelvisAt(out, 0) - worldPositions(out, 0)[root]);
+        d.y() = 0;
+        drift = std::max(drift, d.norm());
+    }
+    QVERIFY2(drift * metres < 0.01, qPrintable(QString::number(drift * metres)));
+}
+
+void TestDelivery::fbxUnitsAndUpAxis()
+{
+    const Motion source = walk();
+    const double metres = lengthUnitOf(source).metres;
+    QTemporaryDir dir;
+    const QString path = dir.filePath(u"z-up.fbx"_qs);
+    ExportOptions options;
+    options.units = ExportOptions::Units::Metres;
+    options.up = ExportOptions::UpAxis::Z;
+    QVERIFY(MotionFile::save(source, path, options).ok());
+    const Result<std::vector<Motion>> back = AssimpImporter::readFile(path);
+    QVERIFY2(back.ok(), qPrintable(back.error()));
+    const Motion &read = back->front();
+    const LengthUnit unit = lengthUnitOf(read);
+    QVERIFY(unit.declared);
+    QVERIFY(std::abs(unit.metres - 1.0) < 1e-6);
+    // assimp gives the file's own axes: ours turned to Z up, (x, y, z) -> (x, -z, y), in metres.
+    for (int f = 0; f < source.frameCount(); f += 13) {
+        const std::vector<Eigen::Vector3d> a = worldPositions(source, f),
+                                           b = worldPositions(read, f);
+        for (int j = 0; j < source.jointCount(); ++j) {
+            const Eigen::Vector3d expected =
+                metres * Eigen::Vector3d(a[j].x(), -a[j].z(), a[j].y());
+            QVERIFY2((expected - b[j]).norm() < 1e-4, qPrintable(source.skeleton().joint(j).name));
+        }
+    }
+}
+
+void TestDelivery::frameRateAndRange()
+{
+    const Motion source = walk();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(u"range.bvh"_qs);
+    ExportOptions options;
+    options.firstFrame = 10;
+    options.lastFrame = 70;
+    options.fps = 24;
+    options.units = ExportOptions::Units::Centimetres;
+    QVERIFY(MotionFile::save(source, path, options).ok());
+    const Result<Motion> read = MotionFile::loadFirst(path);
+    QVERIFY2(read.ok(), qPrintable(read.error()));
+    QCOMPARE(read->fps(), 24.0);
+    // 60 frames at 30 fps are 2 s: 49 frames at 24 fps.
+    QCOMPARE(read->frameCount(), 49);
+    QVERIFY(std::abs(read->duration() - 60 / source.fps()) < 1e-9);
+    // The first frame written is frame 10, the last frame 70, in centimetres.
+    const double toCm = lengthUnitOf(source).metres / 0.01;
+    QVERIFY((toCm * pelvisAt(source, 10) - pelvisAt(*read, 0)).norm() < 1e-3);
+    QVERIFY((toCm * pelvisAt(source, 70) - pelvisAt(*read, 48)).norm() < 1e-3);
+}
+
+void TestDelivery::optionsAsJson()
+{
+    ExportOptions o;
+    o.fps = 60;
+    o.firstFrame = 5;
+    o.lastFrame = 50;
+    o.units = ExportOptions::Units::Metres;
+    o.up = ExportOptions::UpAxis::Z;
+    o.root = RootMotion::InPlace;
+    o.rootBone = true;
+    const Result<ExportOptions> back = ExportOptions::fromJson(o.toJson());
+    QVERIFY2(back.ok(), qPrintable(back.error()));
+    QVERIFY(*back == o);
+    QVERIFY(*ExportOptions::fromJson({}) == ExportOptions());
+    QVERIFY(!ExportOptions::fromJson({{u"root"_qs, u"sideways"_qs}}).ok());
+    QVERIFY(!ExportOptions::fromJson({{u"fps"_qs, -3}}).ok());
+}
+
+void TestDelivery::badRangeIsRefused()
+{
+    const Motion source = test::syntheticWalk(40);
+    QTemporaryDir dir;
+    ExportOptions options;
+    options.firstFrame = 30;
+    options.lastFrame = 99;
+    const Status saved = MotionFile::save(source, dir.filePath(u"x.bvh"_qs), options);
+    QVERIFY(!saved.ok());
+    QVERIFY2(saved.error().contains(u"outside"_qs), qPrintable(saved.error()));
+    QVERIFY(!QFile::exists(dir.filePath(u"x.bvh"_qs)));
+}
+
+QTEST_GUILESS_MAIN(TestDelivery)
+#include "test_delivery.moc"
