@@ -29,6 +29,7 @@ add_executable(motionsketch-cli
     cli/SearchCommand.cpp
     cli/RecognizeCommand.cpp
     cli/SketchInput.h cli/SketchInput.cpp
+    cli/DeliveryOptions.h cli/DeliveryOptions.cpp
     cli/ComposeCommand.cpp
     cli/DemoCommand.cpp
 )

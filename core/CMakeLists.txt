@@ -55,6 +55,7 @@ add_library(motionsketch_core STATIC
     compose/MotionSpeed.h compose/MotionSpeed.cpp
     compose/Retarget.h compose/Retarget.cpp
     compose/RootMotion.h compose/RootMotion.cpp
+    compose/Character.h compose/Character.cpp
     compose/TransitionQuality.h compose/TransitionQuality.cpp
     compose/FootContact.h compose/FootContact.cpp
     compose/LegIk.h compose/LegIk.cpp

@@ -63,7 +63,8 @@ class TestAutoCompose : public QObject
 private slots:
     void initTestCase();
     void dynamicProgrammingFindsTheCheapestPath();
-    void skeletonsThatCannotFollowAreAvoided();
+    void skeletonsMeetOnOneCharacter();
+    void overlappingSpansAreAvoided();
     void segmentsWithNothingUsableAreNamed();
     void theGraphPlaysTheChoice();
     void walkThenPunch();
@@ -177,26 +178,48 @@ void TestAutoCompose::dynamicProgrammingFindsTheCheapestPath()
     }
 }
 
-void TestAutoCompose::skeletonsThatCannotFollowAreAvoided()
+// Clips of two skeletons meet on one: the first segment's best clip's, or the character's.
+void TestAutoCompose::skeletonsMeetOnOneCharacter()
 {
     const int cmu = m_small.motionCount() - 1;
-    // The CMU walk is the cheapest match of the first segment but cannot lead into a Bandai
-    // punch; the Bandai walk can.
+    // The CMU walk is the cheapest match of the first segment; the Bandai punch follows it,
+    // retargeted onto the CMU skeleton.
     const std::vector<std::vector<SearchResult>> candidates = {
         {result(cmu, 0.05, 40, 120), result(0, 0.40, 40, 80)}, {result(3, 0.1, 120, 150)}};
+    const Result<Motion> cmuClip = m_files.load(m_small.motion(cmu).path, m_small.motion(cmu).take);
+    const Result<Motion> bandaiClip = m_files.load(m_small.motion(0).path, 0);
+    QVERIFY(cmuClip.ok() && bandaiClip.ok());
+    QVERIFY(cmuClip->skeleton().signature() != bandaiClip->skeleton().signature());
+
     const Result<Composition> c = AutoComposer::compose(m_small, candidates, m_files.loader());
     QVERIFY2(c.ok(), qPrintable(c.error()));
-    QCOMPARE(c->segments[0].result.motion, 0);
-    AutoComposeOptions searchOnly;
-    searchOnly.transitionWeight = 0; // even when junctions cost nothing
-    const Result<Composition> unweighted =
-        AutoComposer::compose(m_small, candidates, m_files.loader(), searchOnly);
-    QVERIFY2(unweighted.ok(), qPrintable(unweighted.error()));
-    QCOMPARE(unweighted->segments[0].result.motion, 0);
-    const Result<Composition> none = AutoComposer::compose(
-        m_small, {{result(cmu, 0.05, 40, 120)}, {result(3, 0.1, 120, 150)}}, m_files.loader());
-    QVERIFY(!none);
-    QVERIFY2(none.error().contains(u"share no skeleton"_qs), qPrintable(none.error()));
+    QCOMPARE(c->segments[0].result.motion, cmu);
+    QCOMPARE(c->segments[1].result.motion, 3);
+    QCOMPARE(c->character->path(), m_small.motion(cmu).path);
+    QCOMPARE(c->motion->motion.skeleton().signature(), cmuClip->skeleton().signature());
+
+    // With a character, everything is put on it.
+    AutoComposeOptions onBandai;
+    onBandai.character = std::make_shared<const Character>(
+        *Character::fromMotion(*bandaiClip, m_small.motion(0).path));
+    const Result<Composition> b =
+        AutoComposer::compose(m_small, candidates, m_files.loader(), onBandai);
+    QVERIFY2(b.ok(), qPrintable(b.error()));
+    QCOMPARE(b->motion->motion.skeleton().signature(), bandaiClip->skeleton().signature());
+}
+
+// Two segments do not play the same matched frames of one clip when another can follow.
+void TestAutoCompose::overlappingSpansAreAvoided()
+{
+    const std::vector<std::vector<SearchResult>> candidates = {
+        {result(0, 0.1, 40, 80)}, {result(0, 0.1, 60, 100), result(3, 0.5, 120, 150)}};
+    const Result<Composition> c = AutoComposer::compose(m_small, candidates, m_files.loader());
+    QVERIFY2(c.ok(), qPrintable(c.error()));
+    QCOMPARE(c->segments[1].result.motion, 3);
+    // Where nothing else can follow, the same clip still does.
+    const Result<Composition> only = AutoComposer::compose(
+        m_small, {{result(0, 0.1, 40, 80)}, {result(0, 0.1, 60, 100)}}, m_files.loader());
+    QVERIFY2(only.ok(), qPrintable(only.error()));
 }
 
 void TestAutoCompose::segmentsWithNothingUsableAreNamed()

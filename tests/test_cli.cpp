@@ -2,7 +2,14 @@
 
 #include "CliRun.h"
 #include "TestData.h"
+#include "humanoid/HumanoidMap.h"
 #include "io/BvhWriter.h"
+#include "io/MotionFile.h"
+#include "motion/ForwardKinematics.h"
+#include "motion/Units.h"
+
+#include <QDir>
+#include <QFileInfo>
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -34,6 +41,8 @@ private slots:
     void recognizeBrokenSketch();
     void searchBySketch();
     void composeOptions();
+    void composeAcrossSkeletons();
+    void convertOntoARig();
     void messagesInTheUsersLanguage();
 
 private:
@@ -148,6 +157,25 @@ void TestCli::userErrors_data()
                                  << u"--margin takes seconds"_qs;
     QTest::newRow("margin without value")
         << compose + QStringList{u"--margin"_qs} << u"missing its value"_qs;
+    // The delivery options, the same for convert, compose and export.
+    const QStringList convert = {u"convert"_qs, u"a.bvh"_qs, u"b.fbx"_qs};
+    QTest::newRow("unknown root motion")
+        << compose + QStringList{u"--root"_qs, u"sideways"_qs}
+        << u"--root takes keep, origin or in-place (got \"sideways\")"_qs;
+    QTest::newRow("unknown unit") << convert + QStringList{u"--units"_qs, u"ft"_qs}
+                                  << u"--units takes cm or m (got \"ft\")"_qs;
+    QTest::newRow("unknown up axis")
+        << convert + QStringList{u"--up"_qs, u"x"_qs} << u"--up takes y or z (got \"x\")"_qs;
+    QTest::newRow("range without end")
+        << convert + QStringList{u"--frames"_qs, u"10"_qs} << u"--frames takes a range"_qs;
+    QTest::newRow("range backwards")
+        << convert + QStringList{u"--frames"_qs, u"50-10"_qs} << u"(got \"50-10\")"_qs;
+    QTest::newRow("root bone alone")
+        << convert + QStringList{u"--root-bone"_qs} << u"--root-bone goes with --root in-place"_qs;
+    QTest::newRow("rig without value")
+        << compose + QStringList{u"--rig"_qs} << u"--rig needs a value"_qs;
+    QTest::newRow("rig not found") << compose + QStringList{u"--rig"_qs, u"/no/such/rig.fbx"_qs}
+                                   << u"--rig /no/such/rig.fbx: /no/such/rig.fbx: no such file"_qs;
 }
 
 void TestCli::userErrors()
@@ -385,6 +413,98 @@ void TestCli::composeOptions()
 
 QTEST_GUILESS_MAIN(TestCli)
 // A Japanese animator's shell gets the CLI's messages in Japanese; the JSON stays as it is.
+// A database of two skeletons (CMU's ASF/AMC subject 02, walks among other takes, beside Bandai
+// punches in BVH): each segment gets its own kind of clip, put on the first segment's skeleton,
+// instead of an error or a punch in the walk's place.
+void TestCli::composeAcrossSkeletons()
+{
+    const QString data = test::dataRoot();
+    const QString cmu = data + u"/cmu-asfamc/subjects/02"_qs;
+    const QString bandai = test::bandaiFolder();
+    if (data.isEmpty() || bandai.isEmpty() || !QFileInfo::exists(cmu))
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    const QString library = m_dir.filePath(u"mixed"_qs);
+    QVERIFY(QDir().mkpath(library + u"/cmu"_qs) && QDir().mkpath(library + u"/bandai"_qs));
+    for (const QFileInfo &f : QDir(cmu).entryInfoList(QDir::Files))
+        QVERIFY(QFile::copy(f.filePath(), library + u"/cmu/"_qs + f.fileName()));
+    const QString punches = bandai + u"/Bandai-Namco-Research-Motiondataset-1/data/"_qs;
+    for (const char *take : {"dataset-1_punch_normal_001.bvh", "dataset-1_punch_normal_002.bvh"})
+        QVERIFY(QFile::copy(punches + QString::fromLatin1(take),
+                            library + u"/bandai/"_qs + QString::fromLatin1(take)));
+    QCOMPARE(cli({u"index"_qs, u"--db"_qs, library}).status, 0);
+
+    for (const char *top : {"1", "3"}) {
+        const QString out = m_dir.filePath(u"mixed.bvh"_qs);
+        const Run r = cli({u"--json"_qs, u"compose"_qs, u"--db"_qs, library, u"--sketch"_qs,
+                           sketchFile("walk_then_punch.json"), u"--out"_qs, out, u"--top"_qs,
+                           QString::fromLatin1(top)});
+        QVERIFY2(r.status == 0, r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        const QJsonArray segments = o[u"segments"_qs].toArray();
+        QCOMPARE(segments.size(), 2);
+        const QString walk = segments[0][u"path"_qs].toString();
+        const QString punch = segments[1][u"path"_qs].toString();
+        // 02_01 and 02_02 are subject 02's walks.
+        QVERIFY2(walk == u"cmu/02_01.amc" || walk == u"cmu/02_02.amc", qPrintable(walk));
+        QVERIFY2(punch.contains(u"punch"_qs), qPrintable(punch));
+        QCOMPARE(o[u"character"_qs][u"path"_qs].toString(), walk);
+        // Written on the walk's skeleton, at its rate, the punch retargeted onto it.
+        const Result<Motion> written = MotionFile::loadFirst(out);
+        QVERIFY2(written.ok(), qPrintable(written.error()));
+        const Result<Motion> walkClip = MotionFile::loadFirst(library + u'/' + walk);
+        QCOMPARE(written->jointCount(), walkClip->jointCount());
+        QCOMPARE(written->fps(), walkClip->fps());
+    }
+    // --exclude as search has it: without 02_02, the other walk.
+    const Run without =
+        cli({u"--json"_qs, u"compose"_qs, u"--db"_qs, library, u"--sketch"_qs,
+             sketchFile("walk_then_punch.json"), u"--out"_qs, m_dir.filePath(u"mixed2.bvh"_qs),
+             u"--exclude"_qs, library + u"/cmu/02_02.amc"_qs});
+    QVERIFY2(without.status == 0, without.err.constData());
+    QCOMPARE(QJsonDocument::fromJson(without.out)[u"segments"_qs][0][u"path"_qs].toString(),
+             u"cmu/02_01.amc"_qs);
+}
+
+// convert --rig: a Bandai walk on the CMU skeleton (a rig of other proportions and names), in
+// place, in metres; the rig keeps its bone names and its size.
+void TestCli::convertOntoARig()
+{
+    const QString data = test::dataRoot();
+    const QString rig = data + u"/assimp-samples/01_01.bvh"_qs;
+    const QString walk =
+        test::bandaiFolder() +
+        u"/Bandai-Namco-Research-Motiondataset-2/data/dataset-2_walk_normal_001.bvh"_qs;
+    if (data.isEmpty() || !QFileInfo::exists(rig) || !QFileInfo::exists(walk))
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    const QString out = m_dir.filePath(u"on-rig.fbx"_qs);
+    const Run r = cli({u"--json"_qs, u"convert"_qs, walk, out, u"--rig"_qs, rig, u"--root"_qs,
+                       u"in-place"_qs, u"--units"_qs, u"m"_qs});
+    QVERIFY2(r.status == 0, r.err.constData());
+    const Result<Motion> written = MotionFile::loadFirst(out);
+    const Result<Motion> rigMotion = MotionFile::loadFirst(rig);
+    const Result<Motion> source = MotionFile::loadFirst(walk);
+    QVERIFY(written.ok() && rigMotion.ok() && source.ok());
+    QCOMPARE(written->jointCount(), rigMotion->jointCount());
+    for (const Joint &j : rigMotion->skeleton().joints())
+        QVERIFY2(written->skeleton().indexOf(j.name) >= 0, qPrintable(j.name));
+    QCOMPARE(written->frameCount(), source->frameCount());
+    const LengthUnit unit = lengthUnitOf(*written);
+    QVERIFY(unit.declared && std::abs(unit.metres - 1.0) < 1e-6);
+    // The rig's own height (CMU's actor, 1.5 m standing), not the Bandai actor's.
+    const double rigHeight = standingHeight(*rigMotion) * lengthUnitOf(*rigMotion).metres;
+    QVERIFY2(std::abs(standingHeight(*written) - rigHeight) < 0.1 * rigHeight,
+             qPrintable(QString::number(standingHeight(*written))));
+    const HumanoidMap map = *HumanoidMap::detect(*written);
+    const Eigen::Vector3d start = worldPositions(*written, 0)[map.joint(StickJoint::Pelvis)];
+    double travel = 0;
+    for (int f = 0; f < written->frameCount(); ++f) {
+        Eigen::Vector3d d = worldPositions(*written, f)[map.joint(StickJoint::Pelvis)] - start;
+        d.y() = 0;
+        travel = std::max(travel, d.norm());
+    }
+    QVERIFY2(travel < 0.01, qPrintable(QString::number(travel)));
+}
+
 void TestCli::messagesInTheUsersLanguage()
 {
     const Run english = cli({u"frobnicate"_qs});

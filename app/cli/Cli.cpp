@@ -3,6 +3,7 @@
 #include "io/MotionFile.h"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QFileInfo>
 #include <QJsonDocument>
 
@@ -34,6 +35,17 @@ bool Cli::takeOption(QStringList &args, const QString &name, QString &value)
     value = args[i + 1];
     args.remove(i, 2);
     return true;
+}
+
+QSet<QString> Cli::databasePaths(const QString &folder, const QStringList &paths)
+{
+    const QDir root(folder);
+    QSet<QString> relative;
+    for (const QString &path : paths)
+        relative.insert(QFileInfo(path).isAbsolute() || QFileInfo::exists(path)
+                            ? root.relativeFilePath(QFileInfo(path).absoluteFilePath())
+                            : path);
+    return relative;
 }
 
 QString Cli::exportProblem(const QString &path)

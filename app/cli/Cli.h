@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QJsonObject>
+#include <QSet>
 #include <QStringList>
 #include <QTextStream>
 
@@ -25,6 +26,9 @@ public:
 
     // Removes "--name value" from args into value; false when the value is missing.
     static bool takeOption(QStringList &args, const QString &name, QString &value);
+    // Paths as the user gave them (absolute, or relative to where they are), as the database
+    // names its motions: relative to its folder.
+    static QSet<QString> databasePaths(const QString &folder, const QStringList &paths);
     // Why a motion cannot be written to path (a format no exporter writes), or empty.
     static QString exportProblem(const QString &path);
 

@@ -1,4 +1,5 @@
 #include "cli/Cli.h"
+#include "cli/DeliveryOptions.h"
 #include "cli/SketchInput.h"
 
 #include "database/MotionDatabase.h"
@@ -9,6 +10,7 @@
 #include "sketch/SketchFile.h"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -59,6 +61,12 @@ int Cli::compose(const QStringList &arguments)
 {
     QStringList args = arguments;
     QString folder, catalog, sketch, outPath, topText, projectPath, weightText, marginText;
+    QStringList excluded;
+    for (QString value; takeOption(args, u"--exclude"_qs, value) && !value.isEmpty(); value.clear())
+        excluded << value;
+    DeliveryOptions delivery;
+    if (const QString why = takeDeliveryOptions(args, delivery); !why.isEmpty())
+        return fail(why);
     if (!takeOption(args, u"--db"_qs, folder) || !takeOption(args, u"--catalog"_qs, catalog) ||
         !takeOption(args, u"--sketch"_qs, sketch) || !takeOption(args, u"--out"_qs, outPath) ||
         !takeOption(args, u"--top"_qs, topText) ||
@@ -69,8 +77,9 @@ int Cli::compose(const QStringList &arguments)
     if (folder.isEmpty() || sketch.isEmpty() || outPath.isEmpty() || !args.isEmpty())
         return fail(
             Tr::tr("usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] "
-                   "[--transition-weight W] [--margin SECONDS] [--catalog FILE] "
-                   "[--project OUT.msproj]"));
+                   "[--transition-weight W] [--margin SECONDS] [--exclude PATH] [--catalog FILE] "
+                   "[--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] "
+                   "[--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]"));
     AutoComposeOptions options;
     bool ok = true;
     if (!topText.isEmpty() && ((options.top = topText.toInt(&ok)) < 1 || !ok))
@@ -88,6 +97,12 @@ int Cli::compose(const QStringList &arguments)
         return fail(Tr::tr("--margin takes seconds from 0 to 60 (got \"%1\")").arg(marginText));
     if (const QString why = exportProblem(outPath); !why.isEmpty())
         return fail(why);
+    if (!delivery.rig.isEmpty()) {
+        Result<Character> character = Character::load(delivery.rig);
+        if (!character)
+            return fail(Tr::tr("--rig %1: %2").arg(delivery.rig, character.error()));
+        options.character = std::make_shared<const Character>(std::move(*character));
+    }
 
     const Result<MotionDatabase> db = MotionDatabase::open(folder, catalog);
     if (!db)
@@ -100,6 +115,7 @@ int Cli::compose(const QStringList &arguments)
     timer.start();
     SearchOptions search;
     search.top = options.top;
+    search.exclude = databasePaths(db->folder(), excluded);
     std::vector<std::vector<SearchResult>> results;
     for (const Query &query : input->queries)
         results.push_back(SearchEngine::search(*db, query, search));
@@ -111,7 +127,7 @@ int Cli::compose(const QStringList &arguments)
     const double composeMs = timer.nsecsElapsed() * 1e-6 - searchMs;
     Motion motion = composition->motion->motion;
     motion.setName(QFileInfo(outPath).completeBaseName());
-    if (const Status saved = MotionFile::save(motion, outPath); !saved)
+    if (const Status saved = MotionFile::save(motion, outPath, delivery.file); !saved)
         return fail(saved.error());
     if (!projectPath.isEmpty()) {
         // What the app's "Generate" leaves: the sketch, each segment's results and choice, the
@@ -142,6 +158,7 @@ int Cli::compose(const QStringList &arguments)
         }
         o[u"segments"_qs] = segments;
         o[u"output"_qs] = outPath;
+        o[u"export"_qs] = delivery.file.toJson();
         if (!projectPath.isEmpty())
             o[u"project"_qs] = projectPath;
         o[u"search_ms"_qs] = searchMs;

@@ -1,7 +1,8 @@
 #include "cli/Cli.h"
+#include "cli/DeliveryOptions.h"
 
+#include "compose/Character.h"
 #include "io/MotionFile.h"
-#include "motion/Resample.h"
 
 #include <QCoreApplication>
 
@@ -11,16 +12,15 @@ int Cli::convert(const QStringList &arguments)
 {
     QStringList args = arguments;
     int take = 0;
-    double fps = 0;
-    QString takeText, fpsText;
-    if (!takeOption(args, u"--take"_qs, takeText) || !takeOption(args, u"--fps"_qs, fpsText))
-        return fail(QCoreApplication::translate("Cli", "--take and --fps need a value"));
+    QString takeText;
+    if (!takeOption(args, u"--take"_qs, takeText))
+        return fail(QCoreApplication::translate("Cli", "--take needs a value"));
+    DeliveryOptions delivery;
+    if (const QString why = takeDeliveryOptions(args, delivery); !why.isEmpty())
+        return fail(why);
     bool ok = true;
     if (!takeText.isEmpty() && ((take = takeText.toInt(&ok) - 1) < 0 || !ok))
         return fail(QCoreApplication::translate("Cli", "--take counts from 1"));
-    if (!fpsText.isEmpty() && (!(fps = fpsText.toDouble(&ok)) || !ok || fps <= 0 || fps > 1000))
-        return fail(
-            QCoreApplication::translate("Cli", "--fps must be a frame rate between 0 and 1000"));
     if (args.size() != 2)
         return fail(QCoreApplication::translate("Cli", "convert takes IN and OUT"));
     const QString in = args[0], outPath = args[1];
@@ -34,23 +34,36 @@ int Cli::convert(const QStringList &arguments)
         return fail(
             QCoreApplication::translate("Cli", "%1 holds %2 takes").arg(in).arg(motions->size()));
     Motion motion = std::move((*motions)[take]);
-    if (fps > 0)
-        motion = resampled(motion, fps);
-    const Status status = MotionFile::save(motion, outPath);
+    if (!delivery.rig.isEmpty()) {
+        const Result<Character> character = Character::load(delivery.rig);
+        if (!character)
+            return fail(QCoreApplication::translate("Cli", "--rig %1: %2")
+                            .arg(delivery.rig, character.error()));
+        Result<Motion> onRig = character->playing(motion);
+        if (!onRig)
+            return fail(onRig.error());
+        onRig->setName(motion.name());
+        motion = std::move(*onRig);
+    }
+    const Status status = MotionFile::save(motion, outPath, delivery.file);
     if (!status)
         return fail(status.error());
+    const Result<Motion> written = MotionFile::loadFirst(outPath);
+    const Motion &shown = written ? *written : motion;
     if (json())
         printJson({{u"input"_qs, in},
                    {u"output"_qs, outPath},
-                   {u"frames"_qs, motion.frameCount()},
-                   {u"fps"_qs, motion.fps()},
-                   {u"joints"_qs, motion.jointCount()}});
+                   {u"frames"_qs, shown.frameCount()},
+                   {u"fps"_qs, shown.fps()},
+                   {u"joints"_qs, shown.jointCount()},
+                   {u"rig"_qs, delivery.rig},
+                   {u"options"_qs, delivery.file.toJson()}});
     else
         err() << QCoreApplication::translate("Cli", "wrote %1: %2 frames at %3 fps, %4 joints")
                      .arg(outPath)
-                     .arg(motion.frameCount())
-                     .arg(motion.fps())
-                     .arg(motion.jointCount())
+                     .arg(shown.frameCount())
+                     .arg(shown.fps())
+                     .arg(shown.jointCount())
               << Qt::endl;
     return 0;
 }

@@ -70,12 +70,7 @@ int Cli::search(const QStringList &arguments)
         queries = std::move(input->queries);
         segments = std::move(input->segments);
     }
-    // Paths are given as the user sees them; the database speaks relative to its folder.
-    const QDir root(db->folder());
-    for (const QString &path : excluded)
-        options.exclude.insert(QFileInfo(path).isAbsolute() || QFileInfo::exists(path)
-                                   ? root.relativeFilePath(QFileInfo(path).absoluteFilePath())
-                                   : path);
+    options.exclude = databasePaths(db->folder(), excluded);
 
     QElapsedTimer timer;
     timer.start();

@@ -88,12 +88,51 @@ Result<std::vector<Candidate>> readSegment(const MotionDatabase &database,
     return read;
 }
 
+// Far above any transition cost (those are a few body heights at most), yet finite, so that
+// one clip whose matched spans overlap is still used where nothing else can follow.
+constexpr double kOverlapping = 1e4;
+
 double junctionCost(const Candidate &a, const Candidate &b, TransitionCost *parts)
 {
     if (!skeletonMismatch(a.clip, b.clip).isEmpty())
         return kImpossible;
     *parts = transitionCost(a.end, b.start);
-    return parts->total();
+    // The same frames played twice are no continuation.
+    const bool overlapping = a.result->motion == b.result->motion &&
+                             a.result->startFrame <= b.result->endFrame &&
+                             b.result->startFrame <= a.result->endFrame;
+    return parts->total() + (overlapping ? kOverlapping : 0.0);
+}
+
+// The character the options name, else the skeleton of the first segment's first result that
+// can be read, as a database clip.
+Result<std::shared_ptr<const Character>>
+characterFor(const MotionDatabase &database,
+             const std::vector<std::vector<SearchResult>> &candidates, const ClipLoader &loader,
+             const AutoComposeOptions &options)
+{
+    using R = Result<std::shared_ptr<const Character>>;
+    if (options.character)
+        return options.character;
+    QString firstError = Tr::tr("the search found nothing");
+    for (const SearchResult &result : candidates.front()) {
+        if (result.motion < 0 || result.motion >= database.motionCount())
+            continue;
+        const DatabaseMotion &entry = database.motion(result.motion);
+        Result<Motion> clip = loader(entry.path, entry.take);
+        if (!clip) {
+            firstError = clip.error();
+            continue;
+        }
+        Result<Character> character =
+            Character::fromMotion(std::move(*clip), entry.path, entry.take);
+        if (!character) {
+            firstError = character.error();
+            continue;
+        }
+        return std::make_shared<const Character>(std::move(*character));
+    }
+    return R::failure(Tr::tr("segment 1 has no clip to use: %1").arg(firstError));
 }
 
 // The blend into `b`: the shortest continuous one in the bounds, else the longest allowed,
@@ -125,6 +164,11 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
         return R::failure(Tr::tr("nothing to compose: the sketch has no segments"));
     if (!loader)
         return R::failure(Tr::tr("no way to read the clips (no loader)"));
+    const Result<std::shared_ptr<const Character>> character =
+        characterFor(database, candidates, loader, options);
+    if (!character)
+        return R::failure(character.error());
+    loader = loaderOnto(std::move(loader), *character);
     const int segments = int(candidates.size());
     const size_t count = candidates.size();
     std::vector<std::vector<Candidate>> pool;
@@ -166,14 +210,13 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
     }
     const auto last = std::min_element(best.back().begin(), best.back().end());
     if (*last == kImpossible)
-        return R::failure(Tr::tr("the segments' candidates share no skeleton, so none can follow "
-                                 "another: retarget the clips first"));
+        return R::failure(Tr::tr("the segments' clips could not be put on one skeleton"));
     std::vector<int> chosen(count);
     chosen.back() = int(last - best.back().begin());
     for (size_t s = size_t(segments) - 1; s > 0; --s)
         chosen[s - 1] = back[s][size_t(chosen[s])];
 
-    Composition out{MotionGraph(loader), {}, {}, 0, 0, nullptr};
+    Composition out{MotionGraph(loader), {}, {}, 0, 0, nullptr, *character};
     QList<int> blends;
     int available = 0;
     for (size_t s = 0; s < size_t(segments); ++s) {
@@ -253,6 +296,10 @@ QJsonObject Composition::toJson() const
                      {u"search_cost"_qs, searchCost},
                      {u"transition_cost"_qs, transitionCost},
                      {u"graph"_qs, GraphJson::write(graph)}};
+    if (character)
+        json[u"character"_qs] = QJsonObject{{u"path"_qs, character->path()},
+                                            {u"take"_qs, character->take()},
+                                            {u"name"_qs, character->name()}};
     if (motion) {
         json[u"frames"_qs] = motion->motion.frameCount();
         json[u"fps"_qs] = motion->motion.fps();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "Result.h"
+#include "compose/Character.h"
 #include "compose/TransitionCost.h"
 #include "compose/TransitionQuality.h"
 #include "graph/MotionGraph.h"
@@ -25,6 +26,9 @@ struct AutoComposeOptions
     // Bounds of a junction's blend; within them the shortest that looks continuous.
     double shortestBlendSeconds = 0.2;
     double longestBlendSeconds = 1.0;
+    // The rig every clip is put on before it is cut and blended; without one, the skeleton of
+    // the first segment's best result (clips of other skeletons are retargeted onto it).
+    std::shared_ptr<const Character> character;
 };
 
 // The clip chosen for one segment.
@@ -59,6 +63,8 @@ struct Composition
     double searchCost = 0;                        // summed over the chosen candidates
     double transitionCost = 0;                    // summed TransitionCost::total(), before λ
     std::shared_ptr<const ComposedMotion> motion; // the graph's output
+    // What the clips were put on: the options' character or the first segment's skeleton.
+    std::shared_ptr<const Character> character;
     QJsonObject toJson() const;
 };
 
@@ -67,9 +73,10 @@ struct Composition
 // segments (Viterbi: the best path to each candidate of a segment only depends on the best
 // paths to the previous segment's), then the graph that plays them: each clip cut to its
 // widened matched span, consecutive clips blended over the shortest continuous blend in the
-// bounds. Candidates are read through `loader` with their database paths, and the graph keeps
-// it for evaluation. Candidates of another skeleton than their neighbours cannot follow each
-// other; a segment with no usable candidate is an error that names it.
+// bounds. Candidates are read through `loader` with their database paths, put on one character
+// (loaderOnto), and the graph keeps that loader for evaluation. Two consecutive segments do
+// not play overlapping matched frames of one clip unless nothing else can follow; a segment
+// with no usable candidate is an error that names it.
 class AutoComposer
 {
 public:

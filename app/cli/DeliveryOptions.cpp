@@ -1,0 +1,88 @@
+#include "cli/DeliveryOptions.h"
+
+#include "cli/Cli.h"
+
+#include <QCoreApplication>
+
+#include <cmath>
+
+namespace ms {
+
+namespace {
+
+// Tr::tr, not a free tr(): lupdate files a call under the class it sits in unless the
+// context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
+struct Tr
+{
+    Q_DECLARE_TR_FUNCTIONS(Cli)
+};
+
+} // namespace
+
+QString takeDeliveryOptions(QStringList &args, DeliveryOptions &options)
+{
+    QString fps, frames, units, up, root;
+    for (const char *name : {"--rig", "--fps", "--frames", "--units", "--up", "--root"}) {
+        QString value;
+        if (!Cli::takeOption(args, QString::fromLatin1(name), value))
+            return Tr::tr("%1 needs a value").arg(QString::fromLatin1(name));
+        QString *into = name == std::string_view("--rig")      ? &options.rig
+                        : name == std::string_view("--fps")    ? &fps
+                        : name == std::string_view("--frames") ? &frames
+                        : name == std::string_view("--units")  ? &units
+                        : name == std::string_view("--up")     ? &up
+                                                               : &root;
+        if (!value.isEmpty())
+            *into = value;
+    }
+    options.file.rootBone = args.removeAll(u"--root-bone"_qs) > 0;
+
+    ExportOptions &o = options.file;
+    bool ok = true;
+    if (!fps.isEmpty() &&
+        (!std::isfinite(o.fps = fps.toDouble(&ok)) || !ok || o.fps <= 0 || o.fps > 1000))
+        return Tr::tr("--fps takes a frame rate above 0 and up to 1000 (got \"%1\")").arg(fps);
+    if (!frames.isEmpty()) {
+        // "A-B", "A-" (to the end), in the motion's own frame numbers.
+        const QStringList ends = frames.split(u'-');
+        bool okFirst = true, okLast = true;
+        if (ends.size() != 2 || ends[0].isEmpty())
+            okFirst = false;
+        else
+            o.firstFrame = ends[0].toInt(&okFirst);
+        o.lastFrame = ends.size() == 2 && !ends[1].isEmpty() ? ends[1].toInt(&okLast) : -1;
+        if (!okFirst || !okLast || o.firstFrame < 0 ||
+            (o.lastFrame >= 0 && o.lastFrame < o.firstFrame))
+            return Tr::tr("--frames takes a range FIRST-LAST or FIRST- (got \"%1\")").arg(frames);
+    }
+    if (!units.isEmpty()) {
+        const auto parsed = ExportOptions::unitsFromName(units);
+        if (!parsed || *parsed == ExportOptions::Units::AsIs)
+            return Tr::tr("--units takes cm or m (got \"%1\")").arg(units);
+        o.units = *parsed;
+    }
+    if (!up.isEmpty()) {
+        const auto parsed = ExportOptions::upFromName(up);
+        if (!parsed)
+            return Tr::tr("--up takes y or z (got \"%1\")").arg(up);
+        o.up = *parsed;
+    }
+    if (!root.isEmpty()) {
+        const auto parsed = ExportOptions::rootFromName(root);
+        if (!parsed)
+            return Tr::tr("--root takes keep, origin or in-place (got \"%1\")").arg(root);
+        o.root = *parsed;
+    }
+    if (o.rootBone && o.root != RootMotion::InPlace)
+        return Tr::tr("--root-bone goes with --root in-place");
+    return {};
+}
+
+QString deliveryUsage()
+{
+    return Tr::tr("        [--rig CHARACTER]   put the motion on this rig (FBX, glTF, BVH, DAE)\n"
+                  "        [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z]\n"
+                  "        [--root keep|origin|in-place [--root-bone]]\n");
+}
+
+} // namespace ms

@@ -1,0 +1,25 @@
+#pragma once
+
+#include "io/ExportOptions.h"
+
+#include <QString>
+#include <QStringList>
+
+namespace ms {
+
+// What convert, compose and export share: the character the motion is put on and how the
+// file is written (DESIGN.md, "Delivering the motion").
+struct DeliveryOptions
+{
+    QString rig; // a character's rig file; empty: the motion's own skeleton
+    ExportOptions file;
+};
+
+// Removes --rig, --fps, --frames, --units, --up, --root and --root-bone from args into options.
+// Returns a one-line message naming the option and its value when one is refused, else empty.
+QString takeDeliveryOptions(QStringList &args, DeliveryOptions &options);
+
+// The usage lines for these options.
+QString deliveryUsage();
+
+} // namespace ms

@@ -1,0 +1,52 @@
+#pragma once
+
+#include "Result.h"
+#include "graph/ClipLoader.h"
+#include "humanoid/HumanoidMap.h"
+#include "motion/Motion.h"
+
+#include <QString>
+
+#include <memory>
+
+namespace ms {
+
+// The rig found motions are put on: an animator's own character (any humanoid rig file, with
+// or without animation, in any rest pose), or, where clips of several skeletons meet in one
+// composition, the skeleton of one of them. Its first frame is its reference pose.
+class Character
+{
+public:
+    // Reads the rig's first take; a file that is no humanoid is refused with the reason.
+    static Result<Character> load(const QString &path);
+    static Result<Character> fromMotion(Motion rig, QString path, int take = 0);
+
+    const Motion &rig() const { return m_rig; }
+    // Where it came from: a rig file, or a database clip (relative to the database's folder).
+    const QString &path() const { return m_path; }
+    int take() const { return m_take; }
+    QString name() const { return m_rig.name(); }
+    const HumanoidMap &humanoid() const { return m_map; }
+
+    // The source motion played by this character: retargeted (Retarget.h), or as it is when it
+    // already has the character's skeleton.
+    Result<Motion> playing(const Motion &source) const;
+    bool sameSkeleton(const Motion &motion) const;
+
+private:
+    Character(Motion rig, HumanoidMap map, QString path, int take)
+        : m_rig(std::move(rig)), m_map(map), m_path(std::move(path)), m_take(take)
+    {
+    }
+
+    Motion m_rig;
+    HumanoidMap m_map;
+    QString m_path;
+    int m_take = 0;
+};
+
+// A loader whose clips come out on the character: each clip is read through `base` and
+// retargeted once (kept for the loader's lifetime, shared by its copies).
+ClipLoader loaderOnto(ClipLoader base, std::shared_ptr<const Character> character);
+
+} // namespace ms
