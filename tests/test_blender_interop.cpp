@@ -3,8 +3,12 @@
 
 #include "CliRun.h"
 #include "TestData.h"
+#include "analysis/BodyFrame.h"
+#include "compose/Character.h"
+#include "humanoid/HumanoidMap.h"
 #include "io/MotionFile.h"
 #include "motion/ForwardKinematics.h"
+#include "motion/Resample.h"
 #include "motion/Units.h"
 
 #include <QJsonArray>
@@ -14,6 +18,8 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <limits>
 
 using namespace ms;
 
@@ -40,6 +46,76 @@ Result<Motion> composedWalkThenPunch(const QString &folder, bool *missing)
     return MotionFile::loadFirst(out);
 }
 
+// What Blender made of a file: one JSON line of check_import.py, or why not.
+Result<QJsonObject> importedByBlender(const QString &blender, const QString &file, double fps,
+                                      bool allFrames)
+{
+    QProcess process;
+    process.setWorkingDirectory(QFileInfo(file).absolutePath());
+    const QString script = QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/blender/check_import.py");
+    QStringList args = {u"-b"_qs,
+                        u"--factory-startup"_qs,
+                        u"--python-exit-code"_qs,
+                        u"1"_qs,
+                        u"--python"_qs,
+                        script,
+                        u"--"_qs,
+                        file,
+                        QString::number(fps)};
+    if (allFrames)
+        args << u"--all-frames"_qs;
+    process.start(blender, args);
+    if (!process.waitForFinished(300000))
+        return Result<QJsonObject>::failure(u"blender did not finish"_qs);
+    const QByteArray output = process.readAllStandardOutput();
+    if (process.exitCode() != 0)
+        return Result<QJsonObject>::failure(
+            QString::fromUtf8(output.right(2000) + process.readAllStandardError().right(2000)));
+    for (const QByteArray &line : output.split('\n'))
+        if (line.startsWith('{'))
+            return QJsonDocument::fromJson(line).object();
+    return Result<QJsonObject>::failure(QString::fromUtf8(output.right(2000)));
+}
+
+// Blender's Z-up world (x, -z, y of ours) back in our Y-up frame.
+Eigen::Vector3d fromBlender(const QJsonValue &p)
+{
+    const QJsonArray a = p.toArray();
+    return {a[0].toDouble(), a[2].toDouble(), -a[1].toDouble()};
+}
+
+// The stick figure of one of Blender's frames, through the rig's humanoid map.
+StickPose stickFromBlender(const QJsonObject &frame, const Skeleton &rig, const HumanoidMap &map)
+{
+    StickPose pose;
+    for (int i = 0; i < kStickJointCount; ++i)
+        pose[size_t(i)] = fromBlender(frame[rig.joint(map.joint(StickJoint(i))).name]);
+    return pose;
+}
+
+// The limbs whose directions retargeting carries over: upper arm, forearm, thigh, shin.
+constexpr std::pair<StickJoint, StickJoint> kLimbs[] = {
+    {StickJoint::LeftShoulder, StickJoint::LeftElbow},
+    {StickJoint::LeftElbow, StickJoint::LeftWrist},
+    {StickJoint::RightShoulder, StickJoint::RightElbow},
+    {StickJoint::RightElbow, StickJoint::RightWrist},
+    {StickJoint::LeftHip, StickJoint::LeftKnee},
+    {StickJoint::LeftKnee, StickJoint::LeftAnkle},
+    {StickJoint::RightHip, StickJoint::RightKnee},
+    {StickJoint::RightKnee, StickJoint::RightAnkle}};
+
+double limbAngle(const StickPose &a, const StickPose &b, std::pair<StickJoint, StickJoint> limb)
+{
+    const Eigen::Vector3d u = a[toIndex(limb.second)] - a[toIndex(limb.first)];
+    const Eigen::Vector3d v = b[toIndex(limb.second)] - b[toIndex(limb.first)];
+    return std::acos(std::clamp(u.normalized().dot(v.normalized()), -1.0, 1.0)) * 180 / M_PI;
+}
+
+double lowerAnkle(const StickPose &p)
+{
+    return std::min(p[toIndex(StickJoint::LeftAnkle)].y(), p[toIndex(StickJoint::RightAnkle)].y());
+}
+
 } // namespace
 
 class TestBlenderInterop : public QObject
@@ -49,9 +125,13 @@ private slots:
     void initTestCase();
     void opensInBlender_data();
     void opensInBlender();
+    void characterMadeInBlender_data();
+    void characterMadeInBlender();
 
 private:
     QString m_blender;
+    QTemporaryDir m_rigs;
+    QString m_rigError;
 };
 
 void TestBlenderInterop::initTestCase()
@@ -59,6 +139,135 @@ void TestBlenderInterop::initTestCase()
     m_blender = QStandardPaths::findExecutable(u"blender"_qs);
     if (m_blender.isEmpty())
         QSKIP("blender is not installed (scripts/setup.sh --interop installs it)");
+    // The characters, made by Blender's own tools (Rigify's metarig) and bone by bone with the
+    // names Mixamo, Unreal and VRoid give.
+    QProcess make;
+    make.start(m_blender, {u"-b"_qs, u"--factory-startup"_qs, u"--python-exit-code"_qs, u"1"_qs,
+                           u"--python"_qs,
+                           QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/blender/make_rigs.py"),
+                           u"--"_qs, m_rigs.path()});
+    if (!make.waitForFinished(300000) || make.exitCode() != 0)
+        m_rigError = QString::fromUtf8(make.readAllStandardOutput().right(2000) +
+                                       make.readAllStandardError().right(2000));
+}
+
+void TestBlenderInterop::characterMadeInBlender_data()
+{
+    QTest::addColumn<QString>("rig");
+    QTest::addColumn<QString>("suffix");
+    QTest::addColumn<QString>("root");
+    QTest::addColumn<double>("fps");
+    // The VRoid rig is kept out of all tuning: its figures are the held-out ones.
+    for (const char *rig :
+         {"mixamo_rig.fbx", "rigify_metarig.fbx", "unreal_rig.fbx", "vroid_rig.glb"}) {
+        QTest::addRow("%s -> fbx, 24 fps", rig)
+            << QString::fromLatin1(rig) << u"fbx"_qs << u"keep"_qs << 24.0;
+        QTest::addRow("%s -> glb, in place", rig)
+            << QString::fromLatin1(rig) << u"glb"_qs << u"in-place"_qs << 30.0;
+    }
+    QTest::addRow("unreal_rig.fbx -> bvh, from the origin")
+        << u"unreal_rig.fbx"_qs << u"bvh"_qs << u"origin"_qs << 30.0;
+}
+
+// The composed walk then punch put on a character made in Blender, written, and opened in
+// Blender: the character's bones and size, the source's limb directions, feet on the ground,
+// the source's duration, and the root option doing what it says.
+void TestBlenderInterop::characterMadeInBlender()
+{
+    QFETCH(QString, rig);
+    QFETCH(QString, suffix);
+    QFETCH(QString, root);
+    QFETCH(double, fps);
+    QVERIFY2(m_rigError.isEmpty(), qPrintable(m_rigError));
+    const QString bandai = test::bandaiFolder();
+    if (bandai.isEmpty())
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    QTemporaryDir dir;
+    const QString rigPath = m_rigs.filePath(rig);
+    const QString catalog = dir.filePath(u"bandai.sqlite"_qs);
+    const QString sketch =
+        QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/sketches/walk_then_punch.json");
+    QCOMPARE(test::runCli({u"index"_qs, u"--db"_qs, bandai, u"--catalog"_qs, catalog}).status, 0);
+    const QString plainPath = dir.filePath(u"plain.bvh"_qs);
+    const QString out = dir.filePath(u"on-rig."_qs + suffix);
+    const QStringList compose = {u"compose"_qs, u"--db"_qs,     bandai, u"--catalog"_qs,
+                                 catalog,       u"--sketch"_qs, sketch};
+    const test::CliRun plainRun = test::runCli(compose + QStringList{u"--out"_qs, plainPath});
+    QVERIFY2(plainRun.status == 0, plainRun.err.constData());
+    const test::CliRun onRig =
+        test::runCli(compose + QStringList{u"--out"_qs, out, u"--rig"_qs, rigPath, u"--root"_qs,
+                                           root, u"--fps"_qs, QString::number(fps)});
+    QVERIFY2(onRig.status == 0, onRig.err.constData());
+
+    const Result<Motion> character = MotionFile::loadFirst(rigPath);
+    QVERIFY2(character.ok(), qPrintable(character.error()));
+    const HumanoidMap map = *HumanoidMap::detect(*character);
+    const Motion source = resampled(*MotionFile::loadFirst(plainPath), fps);
+    const HumanoidMap sourceMap = *HumanoidMap::detect(source);
+
+    const Result<QJsonObject> report = importedByBlender(m_blender, out, fps, true);
+    QVERIFY2(report.ok(), qPrintable(report.error()));
+    const QJsonArray frames = (*report)[u"frame_positions"_qs].toArray();
+
+    // The rig's bones, by its own names (BVH folds the rig's leaf joints into bone tails).
+    const QJsonObject first = frames.first().toObject();
+    for (const Joint &j : character->skeleton().joints())
+        if (!(suffix == u"bvh" &&
+              character->skeleton().children(character->skeleton().indexOf(j.name)).empty()))
+            QVERIFY2(first.contains(j.name), qPrintable(j.name));
+    // The source's duration at the chosen rate.
+    QCOMPARE(frames.size(), source.frameCount());
+
+    // BVH has no unit: Blender reads it as metres, so it is written in metres to compare.
+    const double toMetres =
+        suffix == u"bvh" ? lengthUnitOf(*MotionFile::loadFirst(out)).metres : 1.0;
+    const double rigMetres = lengthUnitOf(*character).metres;
+    const StickPose rigPose = map.stickPose(worldPositions(*character, 0));
+    const double rigBody = bodyHeight(rigPose) * rigMetres;
+    // The rig's ankle above its lowest joint (a toe or the floor), standing.
+    double rigFloor = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d &p : worldPositions(*character, 0))
+        rigFloor = std::min(rigFloor, p.y());
+    const double rigAnkle = (lowerAnkle(rigPose) - rigFloor) * rigMetres;
+
+    double angleSum = 0, worstBody = 0, worstFloor = 0, travel = 0;
+    int angles = 0;
+    Eigen::Vector3d startPelvis = Eigen::Vector3d::Zero();
+    for (qsizetype f = 0; f < frames.size(); ++f) {
+        StickPose pose = stickFromBlender(frames[f].toObject(), character->skeleton(), map);
+        for (Eigen::Vector3d &p : pose)
+            p *= toMetres;
+        const StickPose theirs = toBodyFrame(pose, 1.0);
+        const StickPose ours =
+            toBodyFrame(sourceMap.stickPose(worldPositions(source, int(f))), 1.0);
+        for (const auto &limb : kLimbs) {
+            angleSum += limbAngle(theirs, ours, limb);
+            ++angles;
+        }
+        worstBody = std::max(worstBody, std::abs(bodyHeight(pose) - rigBody) / rigBody);
+        worstFloor = std::max(worstFloor, std::abs(lowerAnkle(pose) - rigAnkle));
+        const Eigen::Vector3d pelvis = pose[toIndex(StickJoint::Pelvis)];
+        if (f == 0)
+            startPelvis = pelvis;
+        travel = std::max(travel,
+                          std::hypot(pelvis.x() - startPelvis.x(), pelvis.z() - startPelvis.z()));
+    }
+    const double meanAngle = angleSum / angles;
+    qInfo("%s on %s: %lld frames, limbs %.1f deg from the source's on average, body within "
+          "%.1f%% of the rig's %.2f m, lower ankle within %.1f cm of the rig's %.1f cm, hips "
+          "travel %.2f m",
+          qPrintable(suffix), qPrintable(rig), qlonglong(frames.size()), meanAngle, 100 * worstBody,
+          rigBody, 100 * worstFloor, 100 * rigAnkle, travel);
+    QVERIFY2(meanAngle < 10, qPrintable(QString::number(meanAngle)));
+    // The character keeps its proportions (bodyHeight() sums bones, so poses do not change it).
+    QVERIFY2(worstBody < 0.02, qPrintable(QString::number(worstBody)));
+    QVERIFY2(worstFloor < 0.05, qPrintable(QString::number(worstFloor)));
+    if (root == u"in-place")
+        QVERIFY2(travel < 0.01, qPrintable(QString::number(travel)));
+    else
+        QVERIFY2(travel > 1.0, qPrintable(QString::number(travel)));
+    if (root == u"origin")
+        QVERIFY(std::hypot(startPelvis.x(), startPelvis.z()) < 0.01);
 }
 
 void TestBlenderInterop::opensInBlender_data()

@@ -2,6 +2,7 @@
 # exported files can be checked against the importer users actually have.
 #
 #   blender -b --factory-startup --python check_import.py -- FILE.{fbx,bvh,glb,gltf} [FPS]
+#         [--all-frames]
 #
 # glTF stores seconds, not frames: Blender places its keys at the scene's frame rate, so FPS
 # (the motion's rate) is set on the scene first, as an animator would before importing.
@@ -11,6 +12,13 @@
 #    "positions": {bone: [x, y, z], ...}}
 # with bone head positions in Blender world space (Z up, metres for FBX) at frame m, and exits
 # non-zero if the import fails or yields no armature.
+#
+# --all-frames adds "scene_fps" (scene.render.fps / fps_base after import, i.e. the rate FBX and
+# BVH import gave the scene), "frame_positions": [{bone: [x, y, z], ...}, ...], the bone heads in
+# world space at every integer frame from frame_start on, as many as "frames" (the one current
+# frame when there is no animation), rounded to 5 decimals, and "rest_positions": {bone: [x, y, z]},
+# the rest (edit-bone) heads, bone.head_local through the armature's matrix_world at the first
+# of those frames.
 
 import builtins
 import json
@@ -55,7 +63,16 @@ def import_file(bpy, path):
         raise RuntimeError("importer returned %s" % sorted(result))
 
 
-def report(bpy):
+def world_heads(armatures, digits):
+    positions = {}
+    for ob in armatures:
+        world = ob.matrix_world.copy()
+        for bone in ob.pose.bones:
+            positions[bone.name] = [round(c, digits) for c in world @ bone.head]
+    return positions
+
+
+def report(bpy, all_frames=False):
     armatures = [ob for ob in bpy.context.scene.objects if ob.type == "ARMATURE"]
     if not armatures:
         raise RuntimeError("the import produced no armature")
@@ -77,21 +94,33 @@ def report(bpy):
         result.update(frames=int(round(end - start)) + 1, frame_start=start, frame_end=end,
                       middle_frame=frame)
 
-    bpy.context.scene.frame_set(frame)
-    positions = {}
-    for ob in armatures:
-        for bone in ob.pose.bones:
-            head = ob.matrix_world @ bone.head
-            positions[bone.name] = [round(c, 6) for c in head]
-    result["positions"] = positions
+    scene = bpy.context.scene
+    scene.frame_set(frame)
+    result["positions"] = world_heads(armatures, 6)
+    if all_frames:
+        result["scene_fps"] = scene.render.fps / scene.render.fps_base
+        # frame_set evaluates the scene once per frame; the pose bones' matrices are then read
+        # as they stand, with no further depsgraph updates.
+        first = int(round(result["frame_start"])) if keys else frame
+        frames = []
+        for f in range(first, first + max(result["frames"], 1)):
+            scene.frame_set(f)
+            frames.append(world_heads(armatures, 5))
+            if f == first:
+                result["rest_positions"] = {
+                    bone.name: [round(c, 5) for c in ob.matrix_world @ bone.head_local]
+                    for ob in armatures for bone in ob.data.bones}
+        result["frame_positions"] = frames
     return result
 
 
 def main():
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    all_frames = "--all-frames" in argv[1:]
+    argv = argv[:1] + [a for a in argv[1:] if a != "--all-frames"]
     if len(argv) not in (1, 2):
-        print("usage: blender -b --factory-startup --python check_import.py -- FILE [FPS]",
-              file=sys.stderr)
+        print("usage: blender -b --factory-startup --python check_import.py -- FILE [FPS] "
+              "[--all-frames]", file=sys.stderr)
         return 2
     path = os.path.abspath(argv[0])
     if not os.path.isfile(path):
@@ -108,7 +137,7 @@ def main():
             bpy.context.scene.render.fps = int(round(fps))
             bpy.context.scene.render.fps_base = round(fps) / fps
         import_file(bpy, path)
-        result = report(bpy)
+        result = report(bpy, all_frames)
     except Exception:
         traceback.print_exc()
         return 1
