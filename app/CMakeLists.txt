@@ -31,6 +31,7 @@ add_executable(motionsketch-cli
     cli/SketchInput.h cli/SketchInput.cpp
     cli/DeliveryOptions.h cli/DeliveryOptions.cpp
     cli/ComposeCommand.cpp
+    cli/ExportCommand.cpp
     cli/DemoCommand.cpp
 )
 target_link_libraries(motionsketch-cli PRIVATE motionsketch_core motionsketch_warnings)

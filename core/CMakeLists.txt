@@ -82,6 +82,7 @@ add_library(motionsketch_core STATIC
     project/Project.h project/Project.cpp
     project/ProjectFile.h project/ProjectFile.cpp
     project/ProjectRecovery.h project/ProjectRecovery.cpp
+    project/ProjectMotion.h project/ProjectMotion.cpp
 )
 target_include_directories(motionsketch_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motionsketch_core

@@ -7,6 +7,7 @@
 #include "io/MotionFile.h"
 #include "motion/ForwardKinematics.h"
 #include "motion/Units.h"
+#include "project/ProjectFile.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -43,6 +44,7 @@ private slots:
     void composeOptions();
     void composeAcrossSkeletons();
     void convertOntoARig();
+    void exportAnEditedProject();
     void messagesInTheUsersLanguage();
 
 private:
@@ -503,6 +505,55 @@ void TestCli::convertOntoARig()
         travel = std::max(travel, d.norm());
     }
     QVERIFY2(travel < 0.01, qPrintable(QString::number(travel)));
+}
+
+// export PROJECT: the composition as it was edited (a clip trimmed in the graph after
+// compose --project), on the project's character, with its export options unless overridden.
+void TestCli::exportAnEditedProject()
+{
+    const QString library = m_dir.filePath(u"demo-export"_qs);
+    QVERIFY(cli({u"demo-library"_qs, library}).status == 0);
+    QVERIFY(cli({u"index"_qs, u"--db"_qs, library}).status == 0);
+    const QString projectPath = m_dir.filePath(u"edited.msproj"_qs);
+    const QString composed = m_dir.filePath(u"composed-for-export.bvh"_qs);
+    const Run r = cli({u"--json"_qs, u"compose"_qs, u"--db"_qs, library, u"--sketch"_qs,
+                       sketchFile("walk_then_punch.json"), u"--out"_qs, composed, u"--project"_qs,
+                       projectPath, u"--root"_qs, u"origin"_qs});
+    QVERIFY2(r.status == 0, r.err.constData());
+    const int composedFrames = QJsonDocument::fromJson(r.out)[u"frames"_qs].toInt();
+
+    // Exported as saved: the same motion compose wrote, with the project's root option.
+    const QString same = m_dir.filePath(u"exported-same.bvh"_qs);
+    const Run plain = cli({u"export"_qs, projectPath, u"--out"_qs, same});
+    QVERIFY2(plain.status == 0, plain.err.constData());
+    QFile a(composed), b(same);
+    QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+    QCOMPARE(a.readAll(), b.readAll());
+
+    // Trim the first clip by 10 frames, as the Output timeline does, and export again.
+    Result<OpenedProject> opened = ProjectFile::read(projectPath);
+    QVERIFY2(opened.ok(), qPrintable(opened.error()));
+    Project &project = opened->project;
+    int clip = -1;
+    for (const GraphNode &node : project.graph().nodes())
+        if (node.kind == NodeKind::Clip && clip < 0)
+            clip = node.id;
+    const int out = project.graph().node(clip)->intParameter(u"out"_qs);
+    QVERIFY(project.graphForEditing().setParameter(clip, u"out"_qs, out - 10).ok());
+    project.touch();
+    QVERIFY(ProjectFile::write(project, projectPath).ok());
+    const QString edited = m_dir.filePath(u"exported-edited.glb"_qs);
+    const Run e =
+        cli({u"--json"_qs, u"export"_qs, projectPath, u"--out"_qs, edited, u"--fps"_qs, u"60"_qs});
+    QVERIFY2(e.status == 0, e.err.constData());
+    const QJsonObject o = QJsonDocument::fromJson(e.out).object();
+    QCOMPARE(o[u"fps"_qs].toDouble(), 60.0);
+    QCOMPARE(o[u"export"_qs][u"root"_qs].toString(), u"origin"_qs);
+    // 10 frames fewer at 30 fps, then twice as many frames at 60.
+    QCOMPARE(o[u"frames"_qs].toInt(), 2 * (composedFrames - 10) - 1);
+
+    const Run empty = cli({u"export"_qs, m_dir.filePath(u"none.msproj"_qs), u"--out"_qs, edited});
+    QCOMPARE(empty.status, 1);
 }
 
 void TestCli::messagesInTheUsersLanguage()

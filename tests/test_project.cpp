@@ -64,6 +64,7 @@ class TestProject : public QObject
 private slots:
     void initTestCase();
     void roundTripOfAComposedProject();
+    void characterAndExportOptionsAreKept();
     void theProjectAndItsDatabaseMoveTogether();
     void aMovedDatabaseIsReportedAndRelocated();
     void relocationMovesWhatWasInside();
@@ -206,6 +207,58 @@ void TestProject::roundTripOfAComposedProject()
                                    kProjectDir + u"/sample.msproj"_qs)
                     .ok());
     }
+}
+
+// The character and how the composition was last exported come back as saved; the rig file
+// is found relative to the project when both moved; a project without them reads as before.
+void TestProject::characterAndExportOptionsAreKept()
+{
+    QTemporaryDir dir;
+    const QString rig = dir.filePath(u"rigs/hero.fbx"_qs);
+    QVERIFY(QDir().mkpath(dir.filePath(u"rigs"_qs)));
+    QFile touchRig(rig);
+    QVERIFY(touchRig.open(QIODevice::WriteOnly));
+    touchRig.close();
+    Project project;
+    project.setCharacter({rig, {}, 0});
+    ExportOptions options;
+    options.fps = 24;
+    options.units = ExportOptions::Units::Metres;
+    options.root = RootMotion::InPlace;
+    options.rootBone = true;
+    project.setExportOptions(options);
+    const QString path = dir.filePath(u"hero.msproj"_qs);
+    QVERIFY(ProjectFile::write(project, path).ok());
+    const Result<OpenedProject> back = ProjectFile::read(path);
+    QVERIFY2(back.ok(), qPrintable(back.error()));
+    QCOMPARE(back->project.character().file, QFileInfo(rig).absoluteFilePath());
+    QVERIFY(back->project.exportOptions() == options);
+
+    Project fromDatabase;
+    fromDatabase.setCharacter({{}, u"cmu/02_01.amc"_qs, 0});
+    QVERIFY(ProjectFile::write(fromDatabase, path).ok());
+    const Result<OpenedProject> clip = ProjectFile::read(path);
+    QVERIFY2(clip.ok(), qPrintable(clip.error()));
+    QCOMPARE(clip->project.character().databaseClip, u"cmu/02_01.amc"_qs);
+    QVERIFY(clip->project.character().file.isEmpty());
+    QVERIFY(clip->project.exportOptions() == ExportOptions());
+
+    // Moved together, the rig is found beside the project again.
+    QTemporaryDir moved;
+    QVERIFY(ProjectFile::write(project, path).ok());
+    QVERIFY(QDir().rename(dir.filePath(u"rigs"_qs), moved.filePath(u"rigs"_qs)));
+    QVERIFY(QFile::rename(path, moved.filePath(u"hero.msproj"_qs)));
+    const Result<OpenedProject> there = ProjectFile::read(moved.filePath(u"hero.msproj"_qs));
+    QVERIFY2(there.ok(), qPrintable(there.error()));
+    QCOMPARE(there->project.character().file,
+             QFileInfo(moved.filePath(u"rigs/hero.fbx"_qs)).absoluteFilePath());
+
+    const Result<OpenedProject> bad = ProjectFile::parse(
+        R"({"format": "motionsketch-project", "version": 1, "sketch": {"format":
+        "motionsketch-sketch", "version": 1, "keyframes": []}, "export": {"root": "up"}})",
+        path);
+    QVERIFY(!bad.ok());
+    QVERIFY2(bad.error().contains(u"export options"_qs), qPrintable(bad.error()));
 }
 
 void TestProject::theProjectAndItsDatabaseMoveTogether()

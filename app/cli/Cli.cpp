@@ -1,5 +1,6 @@
 #include "cli/Cli.h"
 
+#include "cli/DeliveryOptions.h"
 #include "io/MotionFile.h"
 
 #include <QCoreApplication>
@@ -58,11 +59,13 @@ QString Cli::exportProblem(const QString &path)
 
 int Cli::usage()
 {
-    m_err << QCoreApplication::translate(
-        "Cli", "usage: motionsketch-cli [--json] COMMAND ...\n"
+    m_err
+        << QCoreApplication::translate(
+               "Cli",
+               "usage: motionsketch-cli [--json] COMMAND ...\n"
                "  info FILE              skeleton, frames, frame rate, humanoid mapping\n"
                "  convert IN OUT         convert between motion formats (BVH, FBX, GLB)\n"
-               "        [--take N] [--fps F]\n"
+               "        [--take N] and the export options below\n"
                "  index --db DIR         scan DIR for motions, build or update its index\n"
                "  search --db DIR --sketch FILE        rank clips for each segment of a sketch\n"
                "  search --db DIR --example FILE --frames a,b,c   query by example poses\n"
@@ -74,8 +77,13 @@ int Cli::usage()
                "                         search cost (default 1)\n"
                "        [--margin SECONDS]        matched spans widened by this for blending\n"
                "                         (default 0.5)\n"
+               "        [--exclude PATH] and the export options below\n"
+               "  export PROJECT.msproj --out OUT   a saved project's composition as edited,\n"
+               "                         with its character and export options\n"
                "  demo-library DIR       write the built-in demo motions (BVH, labelled) to DIR\n"
-               "  --version              print the version\n");
+               "  --version              print the version\n"
+               "export options (convert, compose, export):\n")
+        << deliveryUsage();
     m_err.flush();
     return 1;
 }
@@ -106,6 +114,8 @@ int Cli::run(const QStringList &arguments)
         return recognize(args);
     if (verb == u"compose")
         return compose(args);
+    if (verb == u"export")
+        return exportProject(args);
     if (verb == u"demo-library")
         return demoLibrary(args);
     return fail(

@@ -22,6 +22,7 @@ public:
     int search(const QStringList &args);
     int recognize(const QStringList &args);
     int compose(const QStringList &args);
+    int exportProject(const QStringList &args);
     int demoLibrary(const QStringList &args);
 
     // Removes "--name value" from args into value; false when the value is missing.

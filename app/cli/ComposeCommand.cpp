@@ -141,6 +141,7 @@ int Cli::compose(const QStringList &arguments)
         for (size_t s = 0; s < results.size(); ++s)
             project.setResults(int(s), *db, results[s]);
         project.applyComposition(*db, *composition);
+        project.setExportOptions(delivery.file);
         if (const Status saved = ProjectFile::write(project, projectPath); !saved)
             return fail(saved.error());
     }

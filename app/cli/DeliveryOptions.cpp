@@ -35,7 +35,8 @@ QString takeDeliveryOptions(QStringList &args, DeliveryOptions &options)
         if (!value.isEmpty())
             *into = value;
     }
-    options.file.rootBone = args.removeAll(u"--root-bone"_qs) > 0;
+    if (args.removeAll(u"--root-bone"_qs) > 0)
+        options.file.rootBone = true;
 
     ExportOptions &o = options.file;
     bool ok = true;

@@ -15,7 +15,7 @@ Result<Character> Character::load(const QString &path)
     Result<std::vector<Motion>> motions = MotionFile::load(path);
     if (!motions)
         return Result<Character>::failure(motions.error());
-    return fromMotion(std::move(motions->front()), path, 0);
+    return fromMotion(std::move(motions->front()), QFileInfo(path).absoluteFilePath(), 0);
 }
 
 Result<Character> Character::fromMotion(Motion rig, QString path, int take)

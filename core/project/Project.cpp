@@ -90,6 +90,30 @@ void Project::applyComposition(const MotionDatabase &database, const Composition
         setChosen(int(s), ProjectResult::fromSearch(database, c.result, c.candidate + 1));
     }
     setGraph(composition.graph);
+    ProjectCharacter character;
+    if (composition.character) {
+        // A character read from a rig file has an absolute path; one taken from the database
+        // has the clip's database path.
+        const bool fromDatabase = QDir::isRelativePath(composition.character->path());
+        character.file = fromDatabase ? QString() : composition.character->path();
+        character.databaseClip = fromDatabase ? composition.character->path() : QString();
+        character.take = composition.character->take();
+    }
+    setCharacter(character);
+}
+
+void Project::setCharacter(ProjectCharacter character)
+{
+    if (!character.file.isEmpty())
+        character.file = QDir::cleanPath(QFileInfo(character.file).absoluteFilePath());
+    m_character = std::move(character);
+    touch();
+}
+
+void Project::setExportOptions(const ExportOptions &options)
+{
+    m_exportOptions = options;
+    touch();
 }
 
 void Project::setGraph(MotionGraph graph)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "graph/MotionGraph.h"
+#include "io/ExportOptions.h"
 #include "search/SearchEngine.h"
 #include "sketch/Sketch.h"
 
@@ -32,6 +33,17 @@ struct ProjectResult
     // motion (the folder changed since the project was saved).
     std::optional<SearchResult> toSearch(const MotionDatabase &database) const;
     bool operator==(const ProjectResult &) const = default;
+};
+
+// The rig the composition is put on: an animator's rig file (absolute), or a database clip
+// (relative to the database folder) whose skeleton the clips met on. Neither: the clips' own.
+struct ProjectCharacter
+{
+    QString file;
+    QString databaseClip;
+    int take = 0;
+    bool isEmpty() const { return file.isEmpty() && databaseClip.isEmpty(); }
+    bool operator==(const ProjectCharacter &) const = default;
 };
 
 // What the user did with one segment of the sketch.
@@ -71,6 +83,12 @@ public:
 
     const MotionGraph &graph() const { return m_graph; }
     void setGraph(MotionGraph graph);
+
+    const ProjectCharacter &character() const { return m_character; }
+    void setCharacter(ProjectCharacter character);
+    // How the composition was last exported, the starting point of the next export.
+    const ExportOptions &exportOptions() const { return m_exportOptions; }
+    void setExportOptions(const ExportOptions &options);
     // For edits made on the graph in place (the node editor's commands); each one must be
     // followed by touch() so that it is saved.
     MotionGraph &graphForEditing() { return m_graph; }
@@ -108,6 +126,8 @@ private:
     Sketch m_sketch;
     std::vector<ProjectSegment> m_segments{1};
     MotionGraph m_graph;
+    ProjectCharacter m_character;
+    ExportOptions m_exportOptions;
     QString m_databaseFolder, m_catalogPath;
     int m_currentSegment = 0;
     int m_playheadFrame = 0;

@@ -108,6 +108,7 @@ private:
     bool readResult(const QJsonValue &value, const QString &where, ProjectResult &result);
     bool readSegments(const QJsonValue &value);
     bool readUi(const QJsonValue &value);
+    bool readDelivery(const QJsonObject &root);
     std::optional<QString> readPath(const QJsonObject &o, const QString &key, const QString &where);
     QString resolve(const QString &stored, const QString &absolute, bool folder) const;
 
@@ -311,6 +312,42 @@ bool Reader::readSegments(const QJsonValue &value)
     return true;
 }
 
+// The character and the export options; both optional (projects before them have neither).
+bool Reader::readDelivery(const QJsonObject &root)
+{
+    const QJsonValue character = root.value(u"character"_qs);
+    if (!character.isUndefined()) {
+        if (!character.isObject())
+            return fail(Tr::tr("\"character\" is not an object"));
+        const QJsonObject o = character.toObject();
+        const QString where = Tr::tr("character");
+        const std::optional<QString> file = readPath(o, u"file"_qs, where);
+        const std::optional<QString> absoluteFile = readPath(o, u"absolute_file"_qs, where);
+        const std::optional<QString> clip = readPath(o, u"database_clip"_qs, where);
+        const std::optional<int> take = wholeNumber(o.value(u"take"_qs), 0);
+        if (!file || !absoluteFile || !clip)
+            return false;
+        if (!take && !o.value(u"take"_qs).isUndefined())
+            return fail(Tr::tr("character: the take is not a whole number of at least 0"));
+        ProjectCharacter c;
+        if (!file->isEmpty() || !absoluteFile->isEmpty())
+            c.file = resolve(*file, *absoluteFile, false);
+        c.databaseClip = *clip;
+        c.take = take.value_or(0);
+        m_opened.project.setCharacter(c);
+    }
+    const QJsonValue options = root.value(u"export"_qs);
+    if (!options.isUndefined()) {
+        if (!options.isObject())
+            return fail(Tr::tr("\"export\" is not an object"));
+        const Result<ExportOptions> read = ExportOptions::fromJson(options.toObject());
+        if (!read)
+            return fail(read.error());
+        m_opened.project.setExportOptions(*read);
+    }
+    return true;
+}
+
 bool Reader::readUi(const QJsonValue &value)
 {
     if (value.isUndefined())
@@ -362,7 +399,7 @@ Result<OpenedProject> Reader::run(const QJsonObject &root)
     m_opened.project.setSketch(*sketch);
 
     if (!readDatabase(root.value(u"database"_qs)) || !readSegments(root.value(u"segments"_qs)) ||
-        !readUi(root.value(u"ui"_qs)))
+        !readUi(root.value(u"ui"_qs)) || !readDelivery(root))
         return R::failure(m_error);
 
     const QJsonValue graph = root.value(u"graph"_qs);
@@ -516,6 +553,18 @@ QByteArray ProjectFile::toJson(const Project &project, const QString &projectPat
     }
     out.append("]");
     appendMember(out, "graph", GraphJson::write(project.graph()));
+    if (const ProjectCharacter &c = project.character(); !c.isEmpty()) {
+        QJsonObject character{{u"take"_qs, c.take}};
+        if (!c.file.isEmpty()) {
+            character.insert(u"file"_qs, storedPath(c.file, projectPath));
+            character.insert(u"absolute_file"_qs, c.file);
+        }
+        if (!c.databaseClip.isEmpty())
+            character.insert(u"database_clip"_qs, c.databaseClip);
+        appendMember(out, "character", character);
+    }
+    if (!(project.exportOptions() == ExportOptions()))
+        appendMember(out, "export", project.exportOptions().toJson());
     // SketchFile's own text: a line per stroke rather than a line per number.
     out.append(",\n    \"sketch\": ");
     out.append(SketchFile::toJson(project.sketch()).trimmed());
