@@ -49,6 +49,27 @@ QSet<QString> Cli::databasePaths(const QString &folder, const QStringList &paths
     return relative;
 }
 
+int Cli::reportWritten(const QString &outPath, const Motion &motion, QJsonObject json)
+{
+    const Result<Motion> written = MotionFile::loadFirst(outPath);
+    const Motion &shown = written ? *written : motion;
+    if (m_json) {
+        json[u"output"_qs] = outPath;
+        json[u"frames"_qs] = shown.frameCount();
+        json[u"fps"_qs] = shown.fps();
+        json[u"joints"_qs] = shown.jointCount();
+        printJson(json);
+        return 0;
+    }
+    m_err << QCoreApplication::translate("Cli", "wrote %1: %2 frames at %3 fps, %4 joints")
+                 .arg(outPath)
+                 .arg(shown.frameCount())
+                 .arg(shown.fps())
+                 .arg(shown.jointCount())
+          << Qt::endl;
+    return 0;
+}
+
 QString Cli::exportProblem(const QString &path)
 {
     if (MotionFile::exportSuffixes().contains(QFileInfo(path).suffix().toLower()))

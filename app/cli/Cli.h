@@ -7,6 +7,8 @@
 
 namespace ms {
 
+class Motion;
+
 // motionsketch-cli: one verb per command, JSON on stdout with --json, messages on stderr,
 // exit status 0 on success and 1 on a user error with a one-line message (DESIGN.md).
 class Cli
@@ -32,6 +34,10 @@ public:
     static QSet<QString> databasePaths(const QString &folder, const QStringList &paths);
     // Why a motion cannot be written to path (a format no exporter writes), or empty.
     static QString exportProblem(const QString &path);
+
+    // What was written to outPath, as read back (else as it was to be written): the JSON's
+    // frames, fps and joints beside `json`, or a line on stderr. Returns 0.
+    int reportWritten(const QString &outPath, const Motion &motion, QJsonObject json);
 
     // Helpers shared by the commands.
     int fail(const QString &message);

@@ -48,24 +48,9 @@ int Cli::convert(const QStringList &arguments)
     const Status status = MotionFile::save(motion, outPath, delivery.file);
     if (!status)
         return fail(status.error());
-    const Result<Motion> written = MotionFile::loadFirst(outPath);
-    const Motion &shown = written ? *written : motion;
-    if (json())
-        printJson({{u"input"_qs, in},
-                   {u"output"_qs, outPath},
-                   {u"frames"_qs, shown.frameCount()},
-                   {u"fps"_qs, shown.fps()},
-                   {u"joints"_qs, shown.jointCount()},
-                   {u"rig"_qs, delivery.rig},
-                   {u"options"_qs, delivery.file.toJson()}});
-    else
-        err() << QCoreApplication::translate("Cli", "wrote %1: %2 frames at %3 fps, %4 joints")
-                     .arg(outPath)
-                     .arg(shown.frameCount())
-                     .arg(shown.fps())
-                     .arg(shown.jointCount())
-              << Qt::endl;
-    return 0;
+    return reportWritten(
+        outPath, motion,
+        {{u"input"_qs, in}, {u"rig"_qs, delivery.rig}, {u"options"_qs, delivery.file.toJson()}});
 }
 
 } // namespace ms

@@ -55,24 +55,8 @@ int Cli::exportProject(const QStringList &arguments)
     motion->setName(QFileInfo(outPath).completeBaseName());
     if (const Status saved = MotionFile::save(*motion, outPath, delivery.file); !saved)
         return fail(saved.error());
-    const Result<Motion> written = MotionFile::loadFirst(outPath);
-    const Motion &shown = written ? *written : *motion;
-    if (json()) {
-        printJson({{u"project"_qs, projectPath},
-                   {u"output"_qs, outPath},
-                   {u"frames"_qs, shown.frameCount()},
-                   {u"fps"_qs, shown.fps()},
-                   {u"joints"_qs, shown.jointCount()},
-                   {u"export"_qs, delivery.file.toJson()}});
-        return 0;
-    }
-    err() << Tr::tr("wrote %1: %2 frames at %3 fps, %4 joints")
-                 .arg(outPath)
-                 .arg(shown.frameCount())
-                 .arg(shown.fps())
-                 .arg(shown.jointCount())
-          << Qt::endl;
-    return 0;
+    return reportWritten(outPath, *motion,
+                         {{u"project"_qs, projectPath}, {u"export"_qs, delivery.file.toJson()}});
 }
 
 } // namespace ms
