@@ -254,7 +254,15 @@
     </message>
     <message>
         <source>the segments&apos; candidates share no skeleton, so none can follow another: retarget the clips first</source>
-        <translation>セグメントの候補に共通のスケルトンがないため、つなげられません。先にクリップをリターゲットしてください</translation>
+        <translation type="vanished">セグメントの候補に共通のスケルトンがないため、つなげられません。先にクリップをリターゲットしてください</translation>
+    </message>
+    <message>
+        <source>segment 1 has no clip to use: %1</source>
+        <translation>セグメント 1 に使えるクリップがありません: %1</translation>
+    </message>
+    <message>
+        <source>the segments&apos; clips could not be put on one skeleton</source>
+        <translation>セグメントのクリップを一つのスケルトンにまとめられませんでした</translation>
     </message>
 </context>
 <context>
@@ -391,6 +399,13 @@
     </message>
 </context>
 <context>
+    <name>Character</name>
+    <message>
+        <source>%1 cannot be the character: it is %2</source>
+        <translation>%1 はキャラクターにできません: %2</translation>
+    </message>
+</context>
+<context>
     <name>Cli</name>
     <message>
         <source>%1: cannot write this format (use %2)</source>
@@ -432,7 +447,7 @@
     </message>
     <message>
         <source>--take and --fps need a value</source>
-        <translation>--take と --fps には値が必要です</translation>
+        <translation type="vanished">--take と --fps には値が必要です</translation>
     </message>
     <message>
         <source>--take counts from 1</source>
@@ -440,7 +455,7 @@
     </message>
     <message>
         <source>--fps must be a frame rate between 0 and 1000</source>
-        <translation>--fps には 0〜1000 のフレームレートを指定してください</translation>
+        <translation type="vanished">--fps には 0〜1000 のフレームレートを指定してください</translation>
     </message>
     <message>
         <source>convert takes IN and OUT</source>
@@ -583,7 +598,7 @@
   demo-library DIR       write the built-in demo motions (BVH, labelled) to DIR
   --version              print the version
 </source>
-        <translation>使い方: motionsketch-cli [--json] コマンド ...
+        <translation type="vanished">使い方: motionsketch-cli [--json] コマンド ...
   info FILE              スケルトン、フレーム数、フレームレート、人型への対応付け
   convert IN OUT         モーション形式の変換 (BVH、FBX、GLB)
         [--take N] [--fps F]
@@ -604,7 +619,7 @@
     </message>
     <message>
         <source>usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--catalog FILE] [--project OUT.msproj]</source>
-        <translation>使い方: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--catalog FILE] [--project OUT.msproj]</translation>
+        <translation type="vanished">使い方: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--catalog FILE] [--project OUT.msproj]</translation>
     </message>
     <message>
         <source>--transition-weight takes a number from 0 to 100 (got &quot;%1&quot;)</source>
@@ -613,6 +628,130 @@
     <message>
         <source>--margin takes seconds from 0 to 60 (got &quot;%1&quot;)</source>
         <translation>--margin には 0 から 60 までの秒数を指定してください (指定値: &quot;%1&quot;)</translation>
+    </message>
+    <message>
+        <source>usage: motionsketch-cli [--json] COMMAND ...
+  info FILE              skeleton, frames, frame rate, humanoid mapping
+  convert IN OUT         convert between motion formats (BVH, FBX, GLB)
+        [--take N] and the export options below
+  index --db DIR         scan DIR for motions, build or update its index
+  search --db DIR --sketch FILE        rank clips for each segment of a sketch
+  search --db DIR --example FILE --frames a,b,c   query by example poses
+        [--top K] [--spans N] [--exclude PATH]
+  recognize --sketch FILE [--db DIR]   stick figures and 3D readings per keyframe
+  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb)   a new motion from the
+        [--top K]        sketch: a clip per segment, blended one into the next
+        [--transition-weight W]   how much smooth junctions count against
+                         search cost (default 1)
+        [--margin SECONDS]        matched spans widened by this for blending
+                         (default 0.5)
+        [--exclude PATH] and the export options below
+  export PROJECT.msproj --out OUT   a saved project&apos;s composition as edited,
+                         with its character and export options
+  demo-library DIR       write the built-in demo motions (BVH, labelled) to DIR
+  --version              print the version
+export options (convert, compose, export):
+</source>
+        <translation>使い方: motionsketch-cli [--json] コマンド ...
+  info FILE              スケルトン、フレーム数、フレームレート、人型への対応付け
+  convert IN OUT         モーション形式の変換 (BVH、FBX、GLB)
+        [--take N] と下の書き出しオプション
+  index --db DIR         DIR のモーションを走査し、インデックスを作成・更新
+  search --db DIR --sketch FILE        スケッチの各セグメントに合うクリップを順位付け
+  search --db DIR --example FILE --frames a,b,c   例のポーズで検索
+        [--top K] [--spans N] [--exclude PATH]
+  recognize --sketch FILE [--db DIR]   キーフレームごとの棒人間と 3D の読み取り
+  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb)   スケッチから新しい
+        [--top K]        モーションを生成: セグメントごとのクリップをブレンドでつなぐ
+        [--transition-weight W]   つなぎ目の滑らかさを検索コストに対して
+                         どれだけ重視するか (既定 1)
+        [--margin SECONDS]        ブレンド用に一致区間を前後に広げる秒数
+                         (既定 0.5)
+        [--exclude PATH] と下の書き出しオプション
+  export PROJECT.msproj --out OUT   保存したプロジェクトの合成を編集したとおりに、
+                         そのキャラクターと書き出しオプションで書き出す
+  demo-library DIR       内蔵のデモモーション (BVH、ラベル付き) を DIR に書き出す
+  --version              バージョンを表示
+書き出しオプション (convert、compose、export):
+</translation>
+    </message>
+    <message>
+        <source>usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--exclude PATH] [--catalog FILE] [--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</source>
+        <translation>使い方: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--exclude PATH] [--catalog FILE] [--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</translation>
+    </message>
+    <message>
+        <source>--rig %1: %2</source>
+        <translation>--rig %1: %2</translation>
+    </message>
+    <message>
+        <source>--take needs a value</source>
+        <translation>--take に値がありません</translation>
+    </message>
+    <message>
+        <source>--fps takes a frame rate above 0 and up to 1000 (got &quot;%1&quot;)</source>
+        <translation>--fps には 0 より大きく 1000 以下のフレームレートを指定します (指定値 &quot;%1&quot;)</translation>
+    </message>
+    <message>
+        <source>--frames takes a range FIRST-LAST or FIRST- (got &quot;%1&quot;)</source>
+        <translation>--frames には範囲 FIRST-LAST か FIRST- を指定します (指定値 &quot;%1&quot;)</translation>
+    </message>
+    <message>
+        <source>--units takes cm or m (got &quot;%1&quot;)</source>
+        <translation>--units には cm か m を指定します (指定値 &quot;%1&quot;)</translation>
+    </message>
+    <message>
+        <source>--up takes y or z (got &quot;%1&quot;)</source>
+        <translation>--up には y か z を指定します (指定値 &quot;%1&quot;)</translation>
+    </message>
+    <message>
+        <source>--root takes keep, origin or in-place (got &quot;%1&quot;)</source>
+        <translation>--root には keep、origin、in-place のいずれかを指定します (指定値 &quot;%1&quot;)</translation>
+    </message>
+    <message>
+        <source>--root-bone goes with --root in-place</source>
+        <translation>--root-bone は --root in-place と一緒に使います</translation>
+    </message>
+    <message>
+        <source>        [--rig CHARACTER]   put the motion on this rig (FBX, glTF, BVH, DAE)
+        [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z]
+        [--root keep|origin|in-place [--root-bone]]
+</source>
+        <translation>        [--rig CHARACTER]   モーションをこのリグに載せる (FBX、glTF、BVH、DAE)
+        [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z]
+        [--root keep|origin|in-place [--root-bone]]
+</translation>
+    </message>
+    <message>
+        <source>--out needs a value</source>
+        <translation>--out に値がありません</translation>
+    </message>
+    <message>
+        <source>usage: export PROJECT.msproj --out OUT.(bvh|fbx|glb) [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</source>
+        <translation>使い方: export PROJECT.msproj --out OUT.(bvh|fbx|glb) [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</translation>
+    </message>
+    <message>
+        <source>export takes PROJECT.msproj and --out OUT (and the export options)</source>
+        <translation>export には PROJECT.msproj と --out OUT (と書き出しオプション) を指定します</translation>
+    </message>
+    <message>
+        <source>%1: its database folder %2 is not there</source>
+        <translation>%1: データベースのフォルダー %2 がありません</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>  %1 m tall (lengths in %2)
+</source>
+        <translation>  身長 %1 m (長さの単位 %2)
+</translation>
+    </message>
+    <message>
+        <source>  %1 m tall (lengths in %2, by its size)
+</source>
+        <translation>  身長 %1 m (長さの単位 %2、体の大きさから判断)
+</translation>
     </message>
 </context>
 <context>
@@ -624,6 +763,29 @@
     <message>
         <source>cannot write %1</source>
         <translation>%1 に書き込めません</translation>
+    </message>
+</context>
+<context>
+    <name>ExportOptions</name>
+    <message>
+        <source>export options: fps %1 is not a frame rate</source>
+        <translation>書き出しオプション: fps %1 はフレームレートではありません</translation>
+    </message>
+    <message>
+        <source>export options: frames %1-%2 are no range</source>
+        <translation>書き出しオプション: フレーム %1-%2 は範囲になっていません</translation>
+    </message>
+    <message>
+        <source>export options: unknown units, up axis or root motion</source>
+        <translation>書き出しオプション: 単位、上方向の軸、ルートモーションのいずれかが不明です</translation>
+    </message>
+    <message>
+        <source>the motion has no frames to write</source>
+        <translation>書き出すフレームがありません</translation>
+    </message>
+    <message>
+        <source>frames %1-%2 are outside the motion&apos;s 0-%3</source>
+        <translation>フレーム %1-%2 がモーションの範囲 0-%3 の外です</translation>
     </message>
 </context>
 <context>
@@ -859,6 +1021,10 @@
     <message>
         <source>%1: cannot write .%2 files (use %3)</source>
         <translation>%1: .%2 ファイルは書き出せません (%3 を使ってください)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
@@ -1139,6 +1305,13 @@
     </message>
 </context>
 <context>
+    <name>Project</name>
+    <message>
+        <source>the project has no composition yet (Generate Motion makes one)</source>
+        <translation>プロジェクトにはまだ合成がありません (「モーションを生成」で作れます)</translation>
+    </message>
+</context>
+<context>
     <name>ProjectFile</name>
     <message>
         <source>%1: &quot;%2&quot; is not a text</source>
@@ -1295,6 +1468,22 @@
     <message>
         <source>%1: %2 MB: a project file holds at most %3 MB</source>
         <translation>%1: %2 MB: プロジェクトファイルは最大 %3 MB です</translation>
+    </message>
+    <message>
+        <source>&quot;character&quot; is not an object</source>
+        <translation>&quot;character&quot; がオブジェクトではありません</translation>
+    </message>
+    <message>
+        <source>character</source>
+        <translation>キャラクター</translation>
+    </message>
+    <message>
+        <source>character: the take is not a whole number of at least 0</source>
+        <translation>キャラクター: テイクが 0 以上の整数ではありません</translation>
+    </message>
+    <message>
+        <source>&quot;export&quot; is not an object</source>
+        <translation>&quot;export&quot; がオブジェクトではありません</translation>
     </message>
 </context>
 <context>
