@@ -8,8 +8,10 @@
 // composer chooses among real, differently matched candidates of the intended classes.
 
 #include "BenchData.h"
+#include "compose/Character.h"
 #include "compose/MotionCut.h"
 #include "compose/MotionSequence.h"
+#include "compose/Retarget.h"
 #include "compose/TransitionQuality.h"
 #include "graph/AutoComposer.h"
 #include "graph/ClipLoader.h"
@@ -19,7 +21,10 @@
 #include "search/SearchEngine.h"
 
 #include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QTemporaryDir>
+
+#include <algorithm>
 
 #include <cmath>
 #include <cstdio>
@@ -260,6 +265,65 @@ void printSummary(const std::vector<Row> &rows)
                 slideRows ? slide[2] / slideRows : 0);
 }
 
+double median(std::vector<double> values)
+{
+    if (values.empty())
+        return 0;
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    return values[values.size() / 2];
+}
+
+// Putting the motions on a character: retargeting time per 1,000 frames, over the clips the
+// pairs use, and composing each pair with a character against composing it on the clips' own
+// skeleton (the median of five runs each, in one run of the benchmark).
+void printCharacterTable(const MotionDatabase &db, ClipCache &files, const QString &rigPath)
+{
+    const Result<Character> character = Character::load(rigPath);
+    if (!character) {
+        std::printf("\nNo character table: %s\n", qPrintable(character.error()));
+        return;
+    }
+    auto rig = std::make_shared<const Character>(*character);
+    double retargetMs = 0;
+    qint64 frames = 0;
+    QElapsedTimer timer;
+    std::vector<double> plainMs, onRigMs;
+    for (const PairSpec &pair : kPairs) {
+        const int from = exampleClip(db, pair.dataset, QString::fromLatin1(pair.from));
+        const int into = exampleClip(db, pair.dataset, QString::fromLatin1(pair.into));
+        if (from < 0 || into < 0)
+            continue;
+        for (const int clip : {from, into}) {
+            const Result<Motion> source = files.load(db.motion(clip).path, 0);
+            timer.start();
+            const Result<Motion> onRig = retargeted(*source, character->rig());
+            retargetMs += timer.nsecsElapsed() * 1e-6;
+            frames += onRig ? source->frameCount() : 0;
+        }
+        AutoComposeOptions plain, withRig;
+        withRig.character = rig;
+        const std::vector<std::vector<SearchResult>> results = {
+            candidates(db, files, from, plain.top), candidates(db, files, into, plain.top)};
+        for (int run = 0; run < 5; ++run)
+            for (auto [options, times] : {std::pair{&plain, &plainMs}, {&withRig, &onRigMs}}) {
+                timer.start();
+                const Result<Composition> c =
+                    AutoComposer::compose(db, results, files.loader(), *options);
+                if (c)
+                    times->push_back(timer.nsecsElapsed() * 1e-6);
+            }
+    }
+    std::printf("\nOn a character (%s, %d joints; the clips' Bandai skeleton has 27):\n\n"
+                "| measure | value |\n|---|---|\n"
+                "| retargeting, ms per 1,000 frames (%lld frames) | %.1f |\n"
+                "| composing a pair, median ms, the clips' own skeleton | %.1f |\n"
+                "| composing a pair, median ms, on the character | %.1f |\n"
+                "| ratio, on the character / own skeleton | %.2f |\n",
+                qPrintable(character->name()), character->rig().jointCount(), qlonglong(frames),
+                frames ? 1000 * retargetMs / double(frames) : 0.0, median(plainMs), median(onRigMs),
+                median(plainMs) > 0 ? median(onRigMs) / median(plainMs) : 0.0);
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
@@ -290,5 +354,7 @@ int main(int argc, char *argv[])
                 example >= 0 ? bodyCentimetres(*files.load(db->motion(example).path, 0)) : 0.0);
     printTable(rows);
     printSummary(rows);
+    // A rig of other names and proportions: the CMU actor's (its BVH conversion).
+    printCharacterTable(*db, files, benchDataRoot(argc, argv) + u"/assimp-samples/01_01.bvh"_qs);
     return 0;
 }
