@@ -15,6 +15,7 @@ add_executable(motionsketch
     gui/ResultComparison.h gui/ResultComparison.cpp
     gui/SegmentChoiceModel.h gui/SegmentChoiceModel.cpp
     gui/FolderIndexing.h gui/FolderIndexing.cpp
+    gui/ExportDialog.h gui/ExportDialog.cpp
     resources/samples.qrc
 )
 target_link_libraries(motionsketch PRIVATE motionsketch_widgets motionsketch_warnings)

@@ -12,6 +12,7 @@
 #include "StoryboardPanel.h"
 #include "TestData.h"
 #include "TimelineTrack.h"
+#include "compose/Character.h"
 #include "database/Catalog.h"
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
@@ -20,12 +21,14 @@
 #include "gui/AppSettings.h"
 #include "gui/CompositionController.h"
 #include "gui/CompositionDocks.h"
+#include "gui/ExportDialog.h"
 #include "gui/MainWindow.h"
 #include "gui/ProjectController.h"
 #include "gui/RecentDatabases.h"
 #include "gui/SettingsDialog.h"
 #include "gui/ShortcutsDialog.h"
 #include "gui/SketchSearch.h"
+#include "humanoid/HumanoidMap.h"
 #include "i18n/Translations.h"
 #include "io/BvhWriter.h"
 #include "io/MotionFile.h"
@@ -99,6 +102,7 @@ private slots:
     void settingsPersistAndApply();
     void welcomeSearchesTheSampleOverTheDemo();
     void generateComposesAndExports();
+    void theCompositionPlaysOnTheCharacter();
     void languageSwitchesAtOnce();
     void everyShownTextFollowsTheLanguage();
     void generateFillsTheGraphDocksAndTrimsUndo();
@@ -745,6 +749,61 @@ void TestMainWindow::generateComposesAndExports()
     const Result<Motion> back = MotionFile::loadFirst(path);
     QVERIFY2(back.ok(), qPrintable(back.error()));
     QCOMPARE(back->frameCount(), window.motion()->frameCount());
+}
+
+// File ▸ Character: the composition is put on the chosen rig (its skeleton in the 3D view and
+// in the file), the project keeps it, and Export writes it with the options chosen, opening
+// outside the motion database.
+void TestMainWindow::theCompositionPlaysOnTheCharacter()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(window.openDemo(true));
+    QTRY_VERIFY_WITH_TIMEOUT(window.segments()->rowCount() == 2 &&
+                                 !window.segments()->results(0).empty() &&
+                                 !window.segments()->results(1).empty(),
+                             20000);
+    QVERIFY(window.generate());
+    const int ownJoints = window.motion()->jointCount();
+    // A rig of other names, proportions and joint count than the demo's puppet.
+    const QString rigPath = m_dir.filePath(u"hero_rig.bvh"_qs);
+    QVERIFY(MotionFile::save(test::syntheticWalk(2), rigPath).ok());
+    const Result<Character> rig = Character::load(rigPath);
+    QVERIFY2(rig.ok(), qPrintable(rig.error()));
+    QVERIFY(rig->rig().jointCount() != ownJoints);
+    CompositionDocks *docks = window.compositionDocks();
+    docks->setCharacter(std::make_shared<const Character>(*rig));
+    // The graph there plays on the character at once, and so does the next Generate.
+    QTRY_COMPARE(window.motion()->jointCount(), rig->rig().jointCount());
+    QVERIFY(window.generate());
+    QCOMPARE(window.motion()->skeleton().signature(), rig->rig().skeleton().signature());
+    QCOMPARE(window.projects()->project().character().file, QFileInfo(rigPath).absoluteFilePath());
+
+    ExportOptions inPlace;
+    inPlace.root = RootMotion::InPlace;
+    const QString out = m_dir.filePath(u"hero.glb"_qs);
+    QVERIFY(docks->writeOutput(out, inPlace).ok());
+    const Result<Motion> back = MotionFile::loadFirst(out);
+    QVERIFY2(back.ok(), qPrintable(back.error()));
+    QCOMPARE(back->jointCount(), rig->rig().jointCount());
+    const HumanoidMap map = *HumanoidMap::detect(*back);
+    const Eigen::Vector3d start = worldPositions(*back, 0)[map.joint(StickJoint::Pelvis)];
+    for (int f = 0; f < back->frameCount(); f += 5) {
+        Eigen::Vector3d d = worldPositions(*back, f)[map.joint(StickJoint::Pelvis)] - start;
+        QVERIFY(std::hypot(d.x(), d.z()) < 0.01);
+    }
+    // The export dialog opens in the last export folder, never inside the database.
+    ExportDialog::remember(inPlace, window.database()->folder() + u"/x.fbx"_qs);
+    const QString folder = ExportDialog::lastFolder(window.database()->folder());
+    QVERIFY2(!folder.startsWith(window.database()->folder()), qPrintable(folder));
+    ExportDialog::remember(inPlace, out);
+    QCOMPARE(ExportDialog::lastFolder(window.database()->folder()), m_dir.path());
+    QVERIFY(ExportDialog::lastOptions() == inPlace);
+
+    // No character: the clips' own skeleton again.
+    docks->setCharacter({});
+    QTRY_COMPARE(window.motion()->jointCount(), ownJoints);
+    QVERIFY(window.projects()->project().character().isEmpty());
 }
 
 // Settings ▸ Language: the open window speaks Japanese at once (menus with their accelerators,

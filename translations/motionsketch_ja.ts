@@ -1979,11 +1979,11 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Export Composed Motion</source>
-        <translation>合成したモーションの書き出し</translation>
+        <translation type="vanished">合成したモーションの書き出し</translation>
     </message>
     <message>
         <source>FBX (*.fbx);;BVH (*.bvh);;glTF binary (*.glb)</source>
-        <translation>FBX (*.fbx);;BVH (*.bvh);;glTF バイナリ (*.glb)</translation>
+        <translation type="vanished">FBX (*.fbx);;BVH (*.bvh);;glTF バイナリ (*.glb)</translation>
     </message>
     <message>
         <source>Export failed</source>
@@ -2004,6 +2004,22 @@ export options (convert, compose, export):
     <message>
         <source>The node graph no longer matches the sketch; it stays as it is until Compose ▸ Generate Motion</source>
         <translation>ノードグラフはスケッチと一致しなくなりました。合成 ▸ モーションを生成 を実行するまでそのまま残ります</translation>
+    </message>
+    <message>
+        <source>Choose a Character</source>
+        <translation>キャラクターを選ぶ</translation>
+    </message>
+    <message>
+        <source>Rigs (*.fbx *.glb *.gltf *.bvh *.dae);;All files (*)</source>
+        <translation>リグ (*.fbx *.glb *.gltf *.bvh *.dae);;すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <source>Not a character</source>
+        <translation>キャラクターにできません</translation>
+    </message>
+    <message>
+        <source>Character: %1 (%2 bones); compositions are put on it</source>
+        <translation>キャラクター: %1 (ボーン %2 本)。合成したモーションはこのキャラクターに載せます</translation>
     </message>
 </context>
 <context>
@@ -2043,6 +2059,97 @@ export options (convert, compose, export):
         <translation>
             <numerusform>クリップ %n 個中 %1 個</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>ms::ExportDialog</name>
+    <message>
+        <source>Keep the travel on a root bone</source>
+        <translation>移動量をルートボーンに残す</translation>
+    </message>
+    <message>
+        <source>Export Composed Motion</source>
+        <translation>合成したモーションを書き出す</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>参照…</translation>
+    </message>
+    <message>
+        <source>As captured</source>
+        <translation>収録したまま</translation>
+    </message>
+    <message>
+        <source>Start at the origin, facing forward</source>
+        <translation>原点から正面を向いて始める</translation>
+    </message>
+    <message>
+        <source>In place (hips&apos; travel removed)</source>
+        <translation>その場 (腰の移動を取り除く)</translation>
+    </message>
+    <message>
+        <source>As the clips have them</source>
+        <translation>クリップのまま</translation>
+    </message>
+    <message>
+        <source>Centimetres</source>
+        <translation>センチメートル</translation>
+    </message>
+    <message>
+        <source>Metres</source>
+        <translation>メートル</translation>
+    </message>
+    <message>
+        <source>Y up (Maya, MotionBuilder, Unity)</source>
+        <translation>Y 軸が上 (Maya、MotionBuilder、Unity)</translation>
+    </message>
+    <message>
+        <source>Z up (Blender, 3ds Max, Unreal)</source>
+        <translation>Z 軸が上 (Blender、3ds Max、Unreal)</translation>
+    </message>
+    <message>
+        <source> fps</source>
+        <translation> fps</translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation>ファイル:</translation>
+    </message>
+    <message>
+        <source>Root motion:</source>
+        <translation>ルートモーション:</translation>
+    </message>
+    <message>
+        <source>Frame rate:</source>
+        <translation>フレームレート:</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>〜</translation>
+    </message>
+    <message>
+        <source>Frames:</source>
+        <translation>フレーム:</translation>
+    </message>
+    <message>
+        <source>Units:</source>
+        <translation>単位:</translation>
+    </message>
+    <message>
+        <source>FBX up axis:</source>
+        <translation>FBX の上方向:</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>書き出す</translation>
+    </message>
+    <message>
+        <source>FBX (*.fbx);;BVH (*.bvh);;glTF binary (*.glb)</source>
+        <translation>FBX (*.fbx);;BVH (*.bvh);;glTF バイナリ (*.glb)</translation>
+    </message>
+    <message>
+        <source>glTF is always in metres.</source>
+        <translation>glTF は常にメートル単位です。</translation>
     </message>
 </context>
 <context>
@@ -2566,6 +2673,22 @@ export options (convert, compose, export):
             <numerusform>%1 · クリップ %n 個、最良: %2</numerusform>
         </translation>
     </message>
+    <message>
+        <source>&amp;Character…</source>
+        <translation>キャラクター(&amp;C)…</translation>
+    </message>
+    <message>
+        <source>The rig found motions are put on: any humanoid FBX, glTF, BVH or Collada file</source>
+        <translation>見つけたモーションを載せるリグ: 人型の FBX、glTF、BVH、Collada ファイル</translation>
+    </message>
+    <message>
+        <source>No C&amp;haracter</source>
+        <translation>キャラクターなし(&amp;H)</translation>
+    </message>
+    <message>
+        <source>Play and export the clips on their own skeleton</source>
+        <translation>クリップ自身のスケルトンで再生・書き出しする</translation>
+    </message>
 </context>
 <context>
     <name>ms::MotionBeltWidget</name>
@@ -3012,6 +3135,10 @@ export options (convert, compose, export):
     <message>
         <source>Remove Missing Projects</source>
         <translation>見つからないプロジェクトを削除</translation>
+    </message>
+    <message>
+        <source>The project&apos;s character cannot be used: %1</source>
+        <translation>プロジェクトのキャラクターを使えません: %1</translation>
     </message>
 </context>
 <context>

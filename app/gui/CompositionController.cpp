@@ -221,8 +221,10 @@ bool CompositionController::compose(std::map<int, SearchResult> pins, const QStr
             results = {pin->second};
         candidates.push_back(std::move(results));
     }
+    AutoComposeOptions options;
+    options.character = m_docks->character();
     Result<Composition> made =
-        AutoComposer::compose(*m_database, candidates, m_docks->clipLoader());
+        AutoComposer::compose(*m_database, candidates, m_docks->clipLoader(), options);
     if (!made) {
         emit statusMessage(made.error());
         if (m_window->isVisible())

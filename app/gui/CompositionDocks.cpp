@@ -6,6 +6,7 @@
 #include "OutputTimeline.h"
 #include "graph/AutoComposer.h"
 #include "graph/ClipLoader.h"
+#include "gui/ExportDialog.h"
 #include "io/MotionFile.h"
 
 #include <QApplication>
@@ -219,28 +220,89 @@ ClipLoader CompositionDocks::clipLoader() const
     return m_clips->loader();
 }
 
+ClipLoader CompositionDocks::graphLoader() const
+{
+    return loaderOnto(m_clips->loader(), m_character ? m_character : m_graphCharacter);
+}
+
+// The skeleton of the graph's first clip: what a composition made without a character meets
+// on, for a graph that was composed on a character that is no longer chosen.
+static std::shared_ptr<const Character> firstClipCharacter(const MotionGraph &graph,
+                                                           ClipCache &clips)
+{
+    for (const GraphNode &node : graph.nodes()) {
+        if (node.kind != NodeKind::Clip)
+            continue;
+        const QString path = node.stringParameter(u"path"_qs);
+        Result<Motion> clip = clips.load(path, node.intParameter(u"take"_qs));
+        if (!clip)
+            continue;
+        Result<Character> character =
+            Character::fromMotion(std::move(*clip), path, node.intParameter(u"take"_qs));
+        if (character)
+            return std::make_shared<const Character>(std::move(*character));
+    }
+    return {};
+}
+
+void CompositionDocks::setCharacter(std::shared_ptr<const Character> character)
+{
+    if (!character && m_graph && m_graphCharacter == m_character)
+        m_graphCharacter = firstClipCharacter(*m_graph, *m_clips);
+    m_character = std::move(character);
+    if (m_graph) {
+        m_graph->setLoader(graphLoader());
+        m_timeline->refresh();
+        emit outputEdited(output());
+    }
+    emit characterChanged(m_character);
+}
+
+void CompositionDocks::chooseCharacter()
+{
+    auto *window = qobject_cast<QWidget *>(parent());
+    const QString path = QFileDialog::getOpenFileName(
+        window, tr("Choose a Character"),
+        m_character && !m_character->path().isEmpty() ? m_character->path() : QString(),
+        tr("Rigs (*.fbx *.glb *.gltf *.bvh *.dae);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    Result<Character> character = Character::load(path);
+    if (!character) {
+        emit statusMessage(character.error());
+        QMessageBox::warning(window, tr("Not a character"), character.error());
+        return;
+    }
+    setCharacter(std::make_shared<const Character>(std::move(*character)));
+    emit statusMessage(tr("Character: %1 (%2 bones); compositions are put on it")
+                           .arg(m_character->name())
+                           .arg(m_character->rig().jointCount()));
+}
+
 void CompositionDocks::compose(std::shared_ptr<const Composition> composition,
                                std::map<int, SearchResult> pins, const QString &undoText)
 {
     if (!composition)
         return;
+    m_graphCharacter = composition->character;
     if (!m_graph) {
-        m_graph = std::make_unique<MotionGraph>(m_clips->loader());
+        m_graph = std::make_unique<MotionGraph>(graphLoader());
         attach();
     }
     MotionGraph graph = composition->graph;
-    graph.setLoader(m_clips->loader());
+    graph.setLoader(graphLoader());
     CompositionState state{std::move(composition), std::move(pins),
                            m_sketch ? m_sketch() : QByteArray()};
     m_stack->push(
         new ComposeCommand(m_graph.get(), std::move(graph), &m_state, std::move(state), undoText));
 }
 
-void CompositionDocks::setGraph(MotionGraph graph)
+void CompositionDocks::setGraph(MotionGraph graph, std::shared_ptr<const Character> playsOn)
 {
+    m_graphCharacter = std::move(playsOn);
     detach();
     m_state = {nullptr, {}, m_sketch ? m_sketch() : QByteArray()};
-    graph.setLoader(m_clips->loader());
+    graph.setLoader(graphLoader());
     m_graph = std::make_unique<MotionGraph>(std::move(graph));
     attach();
     checkSketch();
@@ -265,25 +327,40 @@ std::shared_ptr<const ComposedMotion> CompositionDocks::output() const
 
 Status CompositionDocks::writeOutput(const QString &path) const
 {
+    return writeOutput(path, {});
+}
+
+Status CompositionDocks::writeOutput(const QString &path, const ExportOptions &options) const
+{
     const std::shared_ptr<const ComposedMotion> motion = output();
     if (!motion)
         return Status::failure(tr("There is no composed motion to export"));
-    return MotionFile::save(motion->motion, path);
+    Motion named = motion->motion;
+    named.setName(QFileInfo(path).completeBaseName());
+    return MotionFile::save(named, path, options);
 }
 
-void CompositionDocks::exportOutput(const QString &folder)
+void CompositionDocks::exportOutput()
 {
     auto *window = qobject_cast<QWidget *>(parent());
-    const QString path = QFileDialog::getSaveFileName(
-        window, tr("Export Composed Motion"), QDir(folder).filePath(u"composed.fbx"_qs),
-        tr("FBX (*.fbx);;BVH (*.bvh);;glTF binary (*.glb)"));
-    if (path.isEmpty())
+    const std::shared_ptr<const ComposedMotion> motion = output();
+    if (!motion)
         return;
-    if (const Status written = writeOutput(path); !written) {
+    const QString name =
+        m_character ? m_character->name() + u"_composed.fbx"_qs : u"composed.fbx"_qs;
+    ExportDialog dialog(motion->motion.frameCount(), motion->motion.fps(), name, window);
+    dialog.setPath(QDir(ExportDialog::lastFolder(m_folder)).filePath(name));
+    dialog.setOptions(ExportDialog::lastOptions());
+    if (dialog.exec() != QDialog::Accepted || dialog.path().isEmpty())
+        return;
+    const QString path = QDir::fromNativeSeparators(dialog.path());
+    if (const Status written = writeOutput(path, dialog.options()); !written) {
         emit statusMessage(written.error());
         QMessageBox::warning(window, tr("Export failed"), written.error());
         return;
     }
+    ExportDialog::remember(dialog.options(), path);
+    emit exported(dialog.options());
     emit statusMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)));
 }
 

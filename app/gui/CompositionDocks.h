@@ -1,7 +1,9 @@
 #pragma once
 
 #include "Result.h"
+#include "compose/Character.h"
 #include "graph/MotionGraph.h"
+#include "io/ExportOptions.h"
 #include "search/SearchEngine.h"
 
 #include <QObject>
@@ -59,13 +61,22 @@ public:
     void setDatabaseFolder(const QString &folder);
     // How compositions read their clips: this object's, so the graph does not read them again.
     ClipLoader clipLoader() const;
+    // The animator's character (File ▸ Character…): compositions are put on it and the graph
+    // plays on it; null for the clips' own skeleton (the first segment's). Changing it plays
+    // the graph there at once.
+    void setCharacter(std::shared_ptr<const Character> character);
+    const std::shared_ptr<const Character> &character() const { return m_character; }
+    // Asks for a rig file and makes it the character; says why when it cannot be one.
+    void chooseCharacter();
     // The composer's graph in place of the graph there (hand edits and all), with the pins it
     // was made with, as one undo step named `undoText`.
     void compose(std::shared_ptr<const Composition> composition, std::map<int, SearchResult> pins,
                  const QString &undoText);
     // A graph from elsewhere (an opened project); the composition is then unknown. The undo
     // stack starts again.
-    void setGraph(MotionGraph graph);
+    // playsOn: the skeleton its clips met on (a project's database-clip character), used when
+    // no character is chosen.
+    void setGraph(MotionGraph graph, std::shared_ptr<const Character> playsOn = {});
     void clear();
 
     // The results the user pinned per segment; set and cleared here without an undo step
@@ -89,8 +100,10 @@ public:
     std::shared_ptr<const ComposedMotion> output() const;
     // Writes the output (MotionFile: the format from the suffix).
     Status writeOutput(const QString &path) const;
-    // Asks where (a file dialog opening in `folder`) and writes the output there.
-    void exportOutput(const QString &folder);
+    // Writes the output as `options` say.
+    Status writeOutput(const QString &path, const ExportOptions &options) const;
+    // The export dialog (where, and the options, as last used) and the output written there.
+    void exportOutput();
 
     // Edit ▸ Undo and Redo of `group` act on the graph while focus is in the docks, and go
     // back to the stack that was active when focus moves into `other` (the storyboard).
@@ -105,6 +118,10 @@ signals:
     void compositionShown();
     // The notice's Generate Again.
     void regenerateRequested();
+    // The character was chosen or taken off (null).
+    void characterChanged(std::shared_ptr<const ms::Character> character);
+    // An export was written with these options (what a project keeps).
+    void exported(const ms::ExportOptions &options);
     void statusMessage(const QString &message);
 
 protected:
@@ -113,6 +130,7 @@ protected:
 private:
     void attach();
     void detach();
+    ClipLoader graphLoader() const;
     void stackChanged(int index);
     QWidget *withNotice(QWidget *widget);
     void updateNotices();
@@ -124,6 +142,9 @@ private:
     QString m_folder;
     std::unique_ptr<ClipCache> m_clips;
     std::unique_ptr<MotionGraph> m_graph;
+    std::shared_ptr<const Character> m_character;
+    // What the graph plays on: the character, or the skeleton its composition met on.
+    std::shared_ptr<const Character> m_graphCharacter;
     CompositionState m_state;
     std::function<QByteArray()> m_sketch;
     bool m_stale = false;

@@ -368,6 +368,12 @@ void MainWindow::createMenus()
     file->addAction(tr("&Export Motion…"), QKeySequence(tr("Ctrl+E")), this,
                     &MainWindow::exportMotion);
     file->addSeparator();
+    file->addAction(tr("&Character…"), m_compositionDocks, &CompositionDocks::chooseCharacter)
+        ->setToolTip(tr("The rig found motions are put on: any humanoid FBX, glTF, BVH or "
+                        "Collada file"));
+    file->addAction(tr("No C&haracter"), this, [this] { m_compositionDocks->setCharacter({}); })
+        ->setToolTip(tr("Play and export the clips on their own skeleton"));
+    file->addSeparator();
     file->addAction(tr("Se&ttings…"), QKeySequence(tr("Ctrl+,")), this, &MainWindow::showSettings)
         ->setMenuRole(QAction::PreferencesRole);
     file->addSeparator();
@@ -419,7 +425,7 @@ void MainWindow::createMenus()
         if (!m_compositionDocks->output())
             generate();
         if (m_compositionDocks->output())
-            m_compositionDocks->exportOutput(m_database ? m_database->folder() : QString());
+            m_compositionDocks->exportOutput();
     });
 
     QMenu *playMenu = menuBar()->addMenu(tr("&Playback"));

@@ -1,5 +1,7 @@
 #include "gui/ProjectController.h"
 
+#include "project/ProjectMotion.h"
+
 #include "ClipListView.h"
 #include "StoryboardPanel.h"
 #include "database/MotionDatabase.h"
@@ -10,6 +12,7 @@
 #include "gui/RecentProjects.h"
 #include "gui/SketchSearch.h"
 #include "models/SegmentsModel.h"
+#include "project/ProjectMotion.h"
 #include "sketch/SketchFile.h"
 
 #include <QAction>
@@ -66,6 +69,20 @@ ProjectController::ProjectController(MainWindow *window, CompositionDocks *docks
     connect(window->composer(), &CompositionController::pinned, this, [this] {
         syncChoices();
         autosave();
+    });
+    connect(docks, &CompositionDocks::characterChanged, this,
+            [this](const std::shared_ptr<const Character> &character) {
+                if (m_loading)
+                    return;
+                m_project.setCharacter(character ? ProjectCharacter{character->path(), {}, 0}
+                                                 : ProjectCharacter{});
+                updateTitle();
+            });
+    connect(docks, &CompositionDocks::exported, this, [this](const ExportOptions &options) {
+        if (m_project.exportOptions() == options)
+            return;
+        m_project.setExportOptions(options);
+        updateTitle();
     });
     connect(docks, &CompositionDocks::compositionShown, this, [this] {
         if (m_loading || !m_docks->composition() || !m_window->database())
@@ -329,10 +346,24 @@ void ProjectController::load(OpenedProject opened, bool restored)
     m_window->storyboard()->setSketch(project.sketch());
     m_window->sketchSearch()->sketchChanged(m_window->storyboard()->sketch());
     m_window->sketchSearch()->searchNow();
+    // The project's character: a rig file is the user's; a database clip is only what the
+    // graph's clips met on. One that cannot be read is said, and the clips play as they are.
+    std::shared_ptr<const Character> playsOn;
+    if (const Result<std::shared_ptr<const Character>> character =
+            characterOf(project, m_docks->clipLoader());
+        !character) {
+        emit statusMessage(tr("The project's character cannot be used: %1").arg(character.error()));
+        m_docks->setCharacter({});
+    } else if (!project.character().file.isEmpty()) {
+        m_docks->setCharacter(*character);
+    } else {
+        m_docks->setCharacter({});
+        playsOn = *character;
+    }
     if (project.graph().nodes().empty())
         m_docks->clear();
     else
-        m_docks->setGraph(project.graph());
+        m_docks->setGraph(project.graph(), playsOn);
     m_project = std::move(project);
     m_loading = false;
     if (restored)
