@@ -11,6 +11,7 @@ add_library(motionsketch_core STATIC
     humanoid/StickFigure.h humanoid/StickFigure.cpp
     humanoid/HumanoidMap.h humanoid/HumanoidMap.cpp
     humanoid/HumanoidDetection.h humanoid/HumanoidNames.cpp humanoid/HumanoidTopology.cpp
+    humanoid/HumanoidMapFile.h humanoid/HumanoidMapFile.cpp
     io/BvhReader.h io/BvhReader.cpp
     io/BvhWriter.h io/BvhWriter.cpp
     io/AsfAmcReader.h io/AsfAmcReader.cpp

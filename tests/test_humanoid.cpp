@@ -2,10 +2,14 @@
 // of skeletons that are not bodies.
 
 #include "TestData.h"
+#include "compose/Character.h"
 #include "humanoid/HumanoidMap.h"
+#include "humanoid/HumanoidMapFile.h"
 #include "io/MotionFile.h"
 #include "motion/ForwardKinematics.h"
 
+#include <QFile>
+#include <QTemporaryDir>
 #include <QTest>
 
 using namespace ms;
@@ -46,6 +50,7 @@ private slots:
     void twistSegmentsAndHelperBones();
     void pelvisBelowTheBodyRoot();
     void userOverride();
+    void handMadeMapFile();
     void refusesNonHumanoids();
     void mirroredAndHeight();
 };
@@ -284,6 +289,50 @@ void TestHumanoid::userOverride()
     const Result<HumanoidMap> wrong = HumanoidMap::fromJointNames(m.skeleton(), names);
     QVERIFY(!wrong.ok());
     QVERIFY2(wrong.error().contains(u"not below"_qs), qPrintable(wrong.error()));
+}
+
+// A map file beside the rig completes or corrects what names and shape say; Character::load
+// reads it, and its problems are named.
+void TestHumanoid::handMadeMapFile()
+{
+    QTemporaryDir dir;
+    const Motion walk = test::syntheticWalk(2);
+    const QString rig = dir.filePath(u"hero.bvh"_qs);
+    QVERIFY(MotionFile::save(walk, rig).ok());
+    const QString mapPath = Character::mapFileFor(rig);
+    auto writeMap = [&](const QByteArray &json) {
+        QFile f(mapPath);
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(json);
+    };
+    // One joint corrected, the rest as detected.
+    writeMap(R"({"format": "motionsketch-humanoid-map", "version": 1,
+                 "joints": {"Neck": "Spine"}})");
+    const Result<Character> corrected = Character::load(rig);
+    QVERIFY2(corrected.ok(), qPrintable(corrected.error()));
+    QCOMPARE(corrected->humanoid().source(), HumanoidMap::Source::User);
+    const Skeleton &s = corrected->rig().skeleton();
+    QCOMPARE(s.joint(corrected->humanoid().joint(S::Neck)).name, u"Spine"_qs);
+    QCOMPARE(s.joint(corrected->humanoid().joint(S::LeftKnee)).name, u"LeftLeg"_qs);
+
+    // Written whole and read back: the same joints.
+    QVERIFY(HumanoidMapFile::write(mapPath, corrected->humanoid(), s).ok());
+    const Result<HumanoidMap> again = HumanoidMapFile::read(mapPath, corrected->rig());
+    QVERIFY2(again.ok(), qPrintable(again.error()));
+    QCOMPARE(again->jointNames(s), corrected->humanoid().jointNames(s));
+
+    const std::pair<QByteArray, QString> bad[] = {
+        {R"({"format": "motionsketch-humanoid-map", "joints": {"Tail": "Hips"}})", u"Tail"_qs},
+        {R"({"format": "motionsketch-humanoid-map", "joints": {"Head": "Antenna"}})",
+         u"Antenna"_qs},
+        {R"({"format": "something-else", "joints": {}})", u"not a humanoid map"_qs},
+        {"{not json", u"not JSON"_qs}};
+    for (const auto &[json, message] : bad) {
+        writeMap(json);
+        const Result<Character> refused = Character::load(rig);
+        QVERIFY(!refused.ok());
+        QVERIFY2(refused.error().contains(message), qPrintable(refused.error()));
+    }
 }
 
 void TestHumanoid::refusesNonHumanoids()

@@ -1,17 +1,20 @@
 #include "cli/Cli.h"
 
+#include "compose/Character.h"
 #include "humanoid/HumanoidMap.h"
+#include "humanoid/HumanoidMapFile.h"
 #include "io/MotionFile.h"
 #include "motion/Units.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QJsonArray>
 
 namespace ms {
 
 namespace {
 
-QJsonObject describe(const Motion &motion)
+QJsonObject describe(const Motion &motion, const QString &path)
 {
     QJsonObject o;
     o[u"name"_qs] = motion.name();
@@ -32,7 +35,11 @@ QJsonObject describe(const Motion &motion)
     }
     o[u"skeleton"_qs] = joints;
     o[u"signature"_qs] = motion.skeleton().signature();
-    const Result<HumanoidMap> map = HumanoidMap::detect(motion);
+    // A hand-made map beside the file (Character::mapFileFor) is the one the file is used with.
+    const QString mapFile = Character::mapFileFor(path);
+    const Result<HumanoidMap> map = QFileInfo::exists(mapFile)
+                                        ? HumanoidMapFile::read(mapFile, motion)
+                                        : HumanoidMap::detect(motion);
     QJsonObject humanoid{{u"ok"_qs, map.ok()}};
     if (map) {
         humanoid[u"source"_qs] = map->sourceName();
@@ -59,7 +66,7 @@ int Cli::info(const QStringList &args)
         return fail(motions.error());
     QJsonArray list;
     for (const Motion &m : *motions)
-        list.append(describe(m));
+        list.append(describe(m, args.front()));
     if (json()) {
         printJson({{u"path"_qs, args.front()}, {u"motions"_qs, list}});
         return 0;

@@ -1,6 +1,7 @@
 #include "compose/Character.h"
 
 #include "compose/Retarget.h"
+#include "humanoid/HumanoidMapFile.h"
 #include "io/MotionFile.h"
 
 #include <QCoreApplication>
@@ -10,19 +11,27 @@
 
 namespace ms {
 
+QString Character::mapFileFor(const QString &rigPath)
+{
+    return rigPath + u".humanoid.json"_qs;
+}
+
 Result<Character> Character::load(const QString &path)
 {
     Result<std::vector<Motion>> motions = MotionFile::load(path);
     if (!motions)
         return Result<Character>::failure(motions.error());
-    return fromMotion(std::move(motions->front()), QFileInfo(path).absoluteFilePath(), 0);
+    const QString mapFile = mapFileFor(path);
+    return fromMotion(std::move(motions->front()), QFileInfo(path).absoluteFilePath(), 0,
+                      QFileInfo::exists(mapFile) ? mapFile : QString());
 }
 
-Result<Character> Character::fromMotion(Motion rig, QString path, int take)
+Result<Character> Character::fromMotion(Motion rig, QString path, int take, const QString &mapFile)
 {
     if (rig.frameCount() == 0)
         rig = Motion(rig.skeleton(), rig.fps(), 1);
-    Result<HumanoidMap> map = HumanoidMap::detect(rig);
+    Result<HumanoidMap> map =
+        mapFile.isEmpty() ? HumanoidMap::detect(rig) : HumanoidMapFile::read(mapFile, rig);
     if (!map)
         return Result<Character>::failure(
             QCoreApplication::translate("Character", "%1 cannot be the character: it is %2")
@@ -46,7 +55,7 @@ Result<Motion> Character::playing(const Motion &source) const
 {
     if (sameSkeleton(source))
         return source;
-    return retargeted(source, m_rig);
+    return retargeted(source, m_rig, &m_map);
 }
 
 ClipLoader loaderOnto(ClipLoader base, std::shared_ptr<const Character> character)

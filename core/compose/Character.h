@@ -17,9 +17,13 @@ namespace ms {
 class Character
 {
 public:
-    // Reads the rig's first take; a file that is no humanoid is refused with the reason.
+    // Reads the rig's first take; a file that is no humanoid is refused with the reason. A
+    // hand-made map beside it (mapFileFor) completes or corrects what its names and shape say.
     static Result<Character> load(const QString &path);
-    static Result<Character> fromMotion(Motion rig, QString path, int take = 0);
+    static Result<Character> fromMotion(Motion rig, QString path, int take = 0,
+                                        const QString &mapFile = {});
+    // Where a rig's hand-made humanoid map is kept: "hero.fbx.humanoid.json" beside "hero.fbx".
+    static QString mapFileFor(const QString &rigPath);
 
     const Motion &rig() const { return m_rig; }
     // Where it came from: a rig file, or a database clip (relative to the database's folder).

@@ -92,7 +92,8 @@ int childTowards(const Skeleton &skeleton, int ancestor, int joint)
 
 } // namespace
 
-Result<Motion> retargeted(const Motion &source, const Motion &target)
+Result<Motion> retargeted(const Motion &source, const Motion &target,
+                          const HumanoidMap *givenTargetMap)
 {
     using R = Result<Motion>;
     if (source.frameCount() == 0 || target.frameCount() == 0)
@@ -103,7 +104,8 @@ Result<Motion> retargeted(const Motion &source, const Motion &target)
         return R::failure(
             QCoreApplication::translate("Retarget", "cannot retarget \"%1\": it is %2")
                 .arg(source.name(), sourceMap.error()));
-    const Result<HumanoidMap> targetMap = HumanoidMap::detect(target);
+    const Result<HumanoidMap> targetMap =
+        givenTargetMap ? Result<HumanoidMap>(*givenTargetMap) : HumanoidMap::detect(target);
     if (!targetMap)
         return R::failure(QCoreApplication::translate(
                               "Retarget", "cannot retarget onto the rig of \"%1\": it is %2")

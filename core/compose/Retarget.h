@@ -1,6 +1,7 @@
 #pragma once
 
 #include "Result.h"
+#include "humanoid/HumanoidMap.h"
 #include "motion/Motion.h"
 
 namespace ms {
@@ -13,7 +14,9 @@ namespace ms {
 // feet the source's change of orientation since its first frame, and the path is scaled by the
 // ratio of leg lengths so the steps fit the new legs, heights measured from the floor the first
 // frames stand on. Both first frames are taken to be comparable poses (standing, as clips start).
-// Either rig not being a humanoid is an error saying which.
-Result<Motion> retargeted(const Motion &source, const Motion &target);
+// Either rig not being a humanoid is an error saying which. targetMap, when given, is the
+// target's map (a hand-made one) instead of the one detected.
+Result<Motion> retargeted(const Motion &source, const Motion &target,
+                          const HumanoidMap *targetMap = nullptr);
 
 } // namespace ms
