@@ -16,6 +16,7 @@ add_executable(motionsketch
     gui/SegmentChoiceModel.h gui/SegmentChoiceModel.cpp
     gui/FolderIndexing.h gui/FolderIndexing.cpp
     gui/ExportDialog.h gui/ExportDialog.cpp
+    gui/JointMappingDialog.h gui/JointMappingDialog.cpp
     resources/samples.qrc
 )
 target_link_libraries(motionsketch PRIVATE motionsketch_widgets motionsketch_warnings)

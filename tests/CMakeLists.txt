@@ -47,7 +47,7 @@ target_include_directories(test_mainwindow PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_sources(test_mainwindow PRIVATE ${PROJECT_SOURCE_DIR}/app/gui/DatabaseLabels.cpp
     ${PROJECT_SOURCE_DIR}/app/gui/RecentList.cpp ${PROJECT_SOURCE_DIR}/app/gui/ResultComparison.cpp
     ${PROJECT_SOURCE_DIR}/app/gui/SegmentChoiceModel.cpp ${PROJECT_SOURCE_DIR}/app/gui/FolderIndexing.cpp
-    ${PROJECT_SOURCE_DIR}/app/gui/ExportDialog.cpp)
+    ${PROJECT_SOURCE_DIR}/app/gui/ExportDialog.cpp ${PROJECT_SOURCE_DIR}/app/gui/JointMappingDialog.cpp)
 # The window's shell (labels of a database, recent projects, the browser's hover preview, the
 # viewport's side by side) on the window's own sources, which test_mainwindow lists.
 motionsketch_test(test_appshell WIDGETS)

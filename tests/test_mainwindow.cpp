@@ -22,6 +22,7 @@
 #include "gui/CompositionController.h"
 #include "gui/CompositionDocks.h"
 #include "gui/ExportDialog.h"
+#include "gui/JointMappingDialog.h"
 #include "gui/MainWindow.h"
 #include "gui/ProjectController.h"
 #include "gui/RecentDatabases.h"
@@ -103,6 +104,7 @@ private slots:
     void welcomeSearchesTheSampleOverTheDemo();
     void generateComposesAndExports();
     void theCompositionPlaysOnTheCharacter();
+    void jointsOfARigAreMappedByHand();
     void languageSwitchesAtOnce();
     void everyShownTextFollowsTheLanguage();
     void generateFillsTheGraphDocksAndTrimsUndo();
@@ -804,6 +806,40 @@ void TestMainWindow::theCompositionPlaysOnTheCharacter()
     docks->setCharacter({});
     QTRY_COMPARE(window.motion()->jointCount(), ownJoints);
     QVERIFY(window.projects()->project().character().isEmpty());
+}
+
+// The joint mapping dialog: what the user chooses is saved beside the rig and is the map the
+// rig is used with from then on; a choice left out is refused with the reason.
+void TestMainWindow::jointsOfARigAreMappedByHand()
+{
+    Motion rig = test::syntheticWalk(2);
+    const QStringList canonical = HumanoidMap::detect(rig)->jointNames(rig.skeleton());
+    // Names that say nothing.
+    QStringList chosen;
+    for (int j = 0; j < rig.jointCount(); ++j)
+        rig.skeleton().joint(j).name = QStringLiteral("bone%1").arg(j);
+    for (const QString &name : canonical)
+        chosen << QStringLiteral("bone%1").arg(test::syntheticWalk(2).skeleton().indexOf(name));
+    const QString path = m_dir.filePath(u"anonymous.bvh"_qs);
+    QVERIFY(MotionFile::save(rig, path).ok());
+    QFile::remove(Character::mapFileFor(path));
+    const Motion read = *MotionFile::loadFirst(path);
+
+    JointMappingDialog dialog(read, path);
+    QStringList partial = chosen;
+    partial[toIndex(StickJoint::LeftKnee)].clear();
+    dialog.setJointNames(partial);
+    QString why;
+    QVERIFY(!dialog.save(&why));
+    QVERIFY(!why.isEmpty());
+    QVERIFY(!QFile::exists(Character::mapFileFor(path)));
+
+    dialog.setJointNames(chosen);
+    QVERIFY2(dialog.save(&why), qPrintable(why));
+    const Result<Character> character = Character::load(path);
+    QVERIFY2(character.ok(), qPrintable(character.error()));
+    QCOMPARE(character->humanoid().source(), HumanoidMap::Source::User);
+    QCOMPARE(character->humanoid().jointNames(read.skeleton()), chosen);
 }
 
 // Settings ▸ Language: the open window speaks Japanese at once (menus with their accelerators,

@@ -979,6 +979,33 @@ export options (convert, compose, export):
     </message>
 </context>
 <context>
+    <name>HumanoidMapFile</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: not JSON (%2)</source>
+        <translation>%1: JSON ではありません (%2)</translation>
+    </message>
+    <message>
+        <source>%1: not a humanoid map (no &quot;format&quot;: &quot;%2&quot; and &quot;joints&quot;)</source>
+        <translation>%1: 人型の対応付けファイルではありません (&quot;format&quot;: &quot;%2&quot; と &quot;joints&quot; がありません)</translation>
+    </message>
+    <message>
+        <source>%1: &quot;%2&quot; is not one of the body&apos;s joints (Head, Neck, Pelvis, LeftShoulder, ... RightAnkle)</source>
+        <translation>%1: &quot;%2&quot; は体の関節 (Head、Neck、Pelvis、LeftShoulder … RightAnkle) のどれでもありません</translation>
+    </message>
+    <message>
+        <source>%1: %2 is not given a joint name</source>
+        <translation>%1: %2 に関節名が指定されていません</translation>
+    </message>
+    <message>
+        <source>%1: no joint for %2, and the rig does not say</source>
+        <translation>%1: %2 の関節が指定されておらず、リグからもわかりません</translation>
+    </message>
+</context>
+<context>
     <name>MotionCut</name>
     <message>
         <source>the motion</source>
@@ -2021,6 +2048,10 @@ export options (convert, compose, export):
         <source>Character: %1 (%2 bones); compositions are put on it</source>
         <translation>キャラクター: %1 (ボーン %2 本)。合成したモーションはこのキャラクターに載せます</translation>
     </message>
+    <message>
+        <source>Map the Joints…</source>
+        <translation>関節を対応付ける…</translation>
+    </message>
 </context>
 <context>
     <name>ms::DatabaseBrowser</name>
@@ -2192,6 +2223,21 @@ export options (convert, compose, export):
     <message>
         <source>Play a matching clip of a drawn keyframe to compare the two; a clip opened or composed has no sketch</source>
         <translation>描いたキーフレームに一致するクリップを再生すると、両者を比べられます。開いたクリップや合成したモーションにはスケッチがありません</translation>
+    </message>
+</context>
+<context>
+    <name>ms::JointMappingDialog</name>
+    <message>
+        <source>Map the Joints of %1</source>
+        <translation>%1 の関節の対応付け</translation>
+    </message>
+    <message>
+        <source>Choose which of the rig&apos;s joints plays each joint of the body. The choice is saved beside the rig and used whenever it is.</source>
+        <translation>体の各関節をリグのどの関節が受け持つかを選びます。選んだ内容はリグの隣に保存され、以後リグを使うたびに使われます。</translation>
+    </message>
+    <message>
+        <source>Choose a joint for %1.</source>
+        <translation>%1 の関節を選んでください。</translation>
     </message>
 </context>
 <context>

@@ -7,6 +7,7 @@
 #include "graph/AutoComposer.h"
 #include "graph/ClipLoader.h"
 #include "gui/ExportDialog.h"
+#include "gui/JointMappingDialog.h"
 #include "io/MotionFile.h"
 
 #include <QApplication>
@@ -270,8 +271,26 @@ void CompositionDocks::chooseCharacter()
     Result<Character> character = Character::load(path);
     if (!character) {
         emit statusMessage(character.error());
-        QMessageBox::warning(window, tr("Not a character"), character.error());
-        return;
+        // A rig whose names and shape do not tell can still be mapped by hand.
+        const Result<Motion> rig = MotionFile::loadFirst(path);
+        if (!rig) {
+            QMessageBox::warning(window, tr("Not a character"), character.error());
+            return;
+        }
+        QMessageBox question(QMessageBox::Warning, tr("Not a character"), character.error(),
+                             QMessageBox::Cancel, window);
+        QPushButton *map = question.addButton(tr("Map the Joints…"), QMessageBox::AcceptRole);
+        question.exec();
+        if (question.clickedButton() != map)
+            return;
+        JointMappingDialog mapping(*rig, path, window);
+        if (mapping.exec() != QDialog::Accepted)
+            return;
+        character = Character::load(path);
+        if (!character) {
+            QMessageBox::warning(window, tr("Not a character"), character.error());
+            return;
+        }
     }
     setCharacter(std::make_shared<const Character>(std::move(*character)));
     emit statusMessage(tr("Character: %1 (%2 bones); compositions are put on it")
