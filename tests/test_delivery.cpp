@@ -4,8 +4,10 @@
 
 #include "TestData.h"
 #include "analysis/BodyFrame.h"
+#include "compose/Character.h"
 #include "compose/MotionAlign.h"
 #include "compose/RootMotion.h"
+#include "compose/TransitionQuality.h"
 #include "humanoid/HumanoidMap.h"
 #include "io/AssimpImporter.h"
 #include "io/ExportOptions.h"
@@ -85,6 +87,7 @@ private slots:
     void inPlaceOnARootBone();
     void fbxUnitsAndUpAxis();
     void frameRateAndRange();
+    void retargetingAddsNoSliding();
     void optionsAsJson();
     void badRangeIsRefused();
 };
@@ -218,6 +221,33 @@ void TestDelivery::frameRateAndRange()
     const double toCm = lengthUnitOf(source).metres / 0.01;
     QVERIFY((toCm * pelvisAt(source, 10) - pelvisAt(*read, 0)).norm() < 1e-3);
     QVERIFY((toCm * pelvisAt(source, 70) - pelvisAt(*read, 48)).norm() < 1e-3);
+}
+
+// Planted feet stay planted on a rig of other proportions: the feet slide no more than the
+// source's own (scaled to the new legs) while planted.
+void TestDelivery::retargetingAddsNoSliding()
+{
+    bool missing = false;
+    const Result<Motion> rig = test::sampleMotion(u"assimp-samples/01_01.bvh"_qs, &missing);
+    if (missing)
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    const Motion source = walk();
+    const Result<Character> character = Character::fromMotion(*rig, u"01_01.bvh"_qs);
+    QVERIFY2(character.ok(), qPrintable(character.error()));
+    const Result<Motion> out = character->playing(source);
+    QVERIFY2(out.ok(), qPrintable(out.error()));
+    const double toMetres = lengthUnitOf(source).metres, outMetres = lengthUnitOf(*out).metres;
+    const TransitionQuality before = measureTransition(source, 0, source.frameCount() - 1);
+    const TransitionQuality after = measureTransition(*out, 0, out->frameCount() - 1);
+    const double scale =
+        (test::motionBodyHeight(*out) * outMetres) / (test::motionBodyHeight(source) * toMetres);
+    const double sourceMm = 1000 * before.footSlidingPerFrame * toMetres * scale;
+    const double outMm = 1000 * after.footSlidingPerFrame * outMetres;
+    qInfo("planted feet slide %.2f mm per frame on the rig, %.2f mm in the source (scaled); "
+          "%d and %d planted steps",
+          outMm, sourceMm, after.contactSteps, before.contactSteps);
+    QVERIFY(after.contactSteps > 0.5 * before.contactSteps);
+    QVERIFY2(outMm <= 1.25 * sourceMm + 0.5, qPrintable(QString::number(outMm)));
 }
 
 void TestDelivery::optionsAsJson()
