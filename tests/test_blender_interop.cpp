@@ -125,6 +125,7 @@ private slots:
     void initTestCase();
     void opensInBlender_data();
     void opensInBlender();
+    void keyReducedTakeReadsAsAuthored();
     void characterMadeInBlender_data();
     void characterMadeInBlender();
 
@@ -149,6 +150,27 @@ void TestBlenderInterop::initTestCase()
     if (!make.waitForFinished(300000) || make.exitCode() != 0)
         m_rigError = QString::fromUtf8(make.readAllStandardOutput().right(2000) +
                                        make.readAllStandardError().right(2000));
+}
+
+// Blender's FBX of a 24 fps take with stepped keys 9 frames apart keeps keys only where a curve
+// changes (0, 8, 9, 17, 18, 26, 27): it reads at the file's own rate and length, not at the 3
+// fps its key spacing would say.
+void TestBlenderInterop::keyReducedTakeReadsAsAuthored()
+{
+    QVERIFY2(m_rigError.isEmpty(), qPrintable(m_rigError));
+    const Result<Motion> take = MotionFile::loadFirst(m_rigs.filePath(u"keyed_24fps.fbx"_qs));
+    QVERIFY2(take.ok(), qPrintable(take.error()));
+    QCOMPARE(take->fps(), 24.0);
+    QCOMPARE(take->frameCount(), 28);
+    // The hips step 0.5 m forward at frames 9, 18 and 27 (from 0) and hold between.
+    const HumanoidMap map = *HumanoidMap::detect(*take);
+    const double metres = lengthUnitOf(*take).metres;
+    auto hips = [&](int frame) -> Eigen::Vector3d {
+        return worldPositions(*take, frame)[map.joint(StickJoint::Pelvis)] * metres;
+    };
+    QVERIFY((hips(8) - hips(0)).norm() < 1e-4);
+    QVERIFY(std::abs((hips(9) - hips(0)).norm() - 0.5) < 1e-3);
+    QVERIFY(std::abs((hips(27) - hips(0)).norm() - 1.5) < 1e-3);
 }
 
 void TestBlenderInterop::characterMadeInBlender_data()

@@ -165,7 +165,7 @@ void TestCli::userErrors_data()
         << compose + QStringList{u"--root"_qs, u"sideways"_qs}
         << u"--root takes keep, origin or in-place (got \"sideways\")"_qs;
     QTest::newRow("unknown unit") << convert + QStringList{u"--units"_qs, u"ft"_qs}
-                                  << u"--units takes cm or m (got \"ft\")"_qs;
+                                  << u"--units takes cm, m or as-is (got \"ft\")"_qs;
     QTest::newRow("unknown up axis")
         << convert + QStringList{u"--up"_qs, u"x"_qs} << u"--up takes y or z (got \"x\")"_qs;
     QTest::newRow("range without end")

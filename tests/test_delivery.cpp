@@ -64,11 +64,13 @@ double poseDifference(const Motion &a, const Motion &b)
 {
     const Eigen::Quaterniond back(
         Eigen::AngleAxisd(heading(a, 0) - heading(b, 0), Eigen::Vector3d::UnitY()));
+    // Joints above the body (a root at the floor) are where root motion goes: not the body.
+    const int firstOfBody = PlacementReader(a).bodyRoot();
     double most = 0;
     for (int f = 0; f < a.frameCount(); ++f) {
         const std::vector<Eigen::Vector3d> pa = worldPositions(a, f), pb = worldPositions(b, f);
         const Eigen::Vector3d ra = pelvisAt(a, f), rb = pelvisAt(b, f);
-        for (int j = 0; j < a.jointCount(); ++j) {
+        for (int j = firstOfBody; j < a.jointCount(); ++j) {
             const int k = b.skeleton().indexOf(a.skeleton().joint(j).name);
             most = std::max(most, ((pa[j] - ra) - back * (pb[k] - rb)).norm());
         }
@@ -123,6 +125,16 @@ void TestDelivery::inPlace()
     for (int f = 0; f < source.frameCount(); ++f)
         QVERIFY(std::abs(pelvisAt(out, f).y() - pelvisAt(source, f).y()) * metres < 1e-6);
     QVERIFY(poseDifference(source, out) * metres < 1e-6);
+    // A root joint above the hips (Bandai's joint_Root) stays where it started too: an engine
+    // that reads root motion from it must not see the character walk backwards.
+    const int root = 0;
+    if (PlacementReader(out).bodyRoot() != root) {
+        const Eigen::Vector3d first = worldPositions(out, 0)[root];
+        for (int f = 0; f < out.frameCount(); ++f) {
+            const Eigen::Vector3d d = worldPositions(out, f)[root] - first;
+            QVERIFY2(std::hypot(d.x(), d.z()) * metres < 0.01, qPrintable(QString::number(f)));
+        }
+    }
 
     // Written and read back by assimp, as a game engine would.
     QTemporaryDir dir;

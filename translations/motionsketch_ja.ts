@@ -697,7 +697,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>--units takes cm or m (got &quot;%1&quot;)</source>
-        <translation>--units には cm か m を指定します (指定値 &quot;%1&quot;)</translation>
+        <translation type="vanished">--units には cm か m を指定します (指定値 &quot;%1&quot;)</translation>
     </message>
     <message>
         <source>--up takes y or z (got &quot;%1&quot;)</source>
@@ -716,7 +716,7 @@ export options (convert, compose, export):
         [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z]
         [--root keep|origin|in-place [--root-bone]]
 </source>
-        <translation>        [--rig CHARACTER]   モーションをこのリグに載せる (FBX、glTF、BVH、DAE)
+        <translation type="vanished">        [--rig CHARACTER]   モーションをこのリグに載せる (FBX、glTF、BVH、DAE)
         [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z]
         [--root keep|origin|in-place [--root-bone]]
 </translation>
@@ -751,6 +751,30 @@ export options (convert, compose, export):
         <source>  %1 m tall (lengths in %2, by its size)
 </source>
         <translation>  身長 %1 m (長さの単位 %2、体の大きさから判断)
+</translation>
+    </message>
+    <message>
+        <source>--units takes cm, m or as-is (got &quot;%1&quot;)</source>
+        <translation>--units には cm、m、as-is のいずれかを指定します (指定値 &quot;%1&quot;)</translation>
+    </message>
+    <message>
+        <source>warning: --units has no effect on glTF, which is always in metres</source>
+        <translation>警告: glTF は常にメートル単位のため --units は効きません</translation>
+    </message>
+    <message>
+        <source>warning: --up z has no effect on %1 (only FBX declares its up axis)</source>
+        <translation>警告: %1 には --up z は効きません (上方向の軸を宣言するのは FBX だけです)</translation>
+    </message>
+    <message>
+        <source>        [--rig CHARACTER]   put the motion on this rig (FBX, glTF, BVH, DAE)
+        [--fps N] [--frames FIRST-LAST] [--units cm|m|as-is] (BVH, FBX)
+        [--up y|z] (FBX)
+        [--root keep|origin|in-place [--root-bone]]
+</source>
+        <translation>        [--rig CHARACTER]   モーションをこのリグに載せる (FBX、glTF、BVH、DAE)
+        [--fps N] [--frames FIRST-LAST] [--units cm|m|as-is] (BVH、FBX)
+        [--up y|z] (FBX)
+        [--root keep|origin|in-place [--root-bone]]
 </translation>
     </message>
 </context>
@@ -2181,6 +2205,14 @@ export options (convert, compose, export):
     <message>
         <source>glTF is always in metres.</source>
         <translation>glTF は常にメートル単位です。</translation>
+    </message>
+    <message>
+        <source>Replace the file?</source>
+        <translation>ファイルを置き換えますか?</translation>
+    </message>
+    <message>
+        <source>%1 exists. Replace it?</source>
+        <translation>%1 はすでにあります。置き換えますか?</translation>
     </message>
 </context>
 <context>

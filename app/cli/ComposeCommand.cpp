@@ -97,6 +97,8 @@ int Cli::compose(const QStringList &arguments)
         return fail(Tr::tr("--margin takes seconds from 0 to 60 (got \"%1\")").arg(marginText));
     if (const QString why = exportProblem(outPath); !why.isEmpty())
         return fail(why);
+    if (const QString note = ignoredOptions(delivery, outPath); !note.isEmpty())
+        err() << "motionsketch-cli: " << note << Qt::endl;
     if (!delivery.rig.isEmpty()) {
         Result<Character> character = Character::load(delivery.rig);
         if (!character)

@@ -26,6 +26,8 @@ int Cli::convert(const QStringList &arguments)
     const QString in = args[0], outPath = args[1];
     if (const QString why = exportProblem(outPath); !why.isEmpty())
         return fail(why);
+    if (const QString note = ignoredOptions(delivery, outPath); !note.isEmpty())
+        err() << "motionsketch-cli: " << note << Qt::endl;
 
     Result<std::vector<Motion>> motions = MotionFile::load(in);
     if (!motions)

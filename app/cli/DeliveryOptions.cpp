@@ -3,6 +3,7 @@
 #include "cli/Cli.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
 
 #include <cmath>
 
@@ -35,8 +36,7 @@ QString takeDeliveryOptions(QStringList &args, DeliveryOptions &options)
         if (!value.isEmpty())
             *into = value;
     }
-    if (args.removeAll(u"--root-bone"_qs) > 0)
-        options.file.rootBone = true;
+    const bool rootBone = args.removeAll(u"--root-bone"_qs) > 0;
 
     ExportOptions &o = options.file;
     bool ok = true;
@@ -58,8 +58,8 @@ QString takeDeliveryOptions(QStringList &args, DeliveryOptions &options)
     }
     if (!units.isEmpty()) {
         const auto parsed = ExportOptions::unitsFromName(units);
-        if (!parsed || *parsed == ExportOptions::Units::AsIs)
-            return Tr::tr("--units takes cm or m (got \"%1\")").arg(units);
+        if (!parsed)
+            return Tr::tr("--units takes cm, m or as-is (got \"%1\")").arg(units);
         o.units = *parsed;
     }
     if (!up.isEmpty()) {
@@ -73,16 +73,33 @@ QString takeDeliveryOptions(QStringList &args, DeliveryOptions &options)
         if (!parsed)
             return Tr::tr("--root takes keep, origin or in-place (got \"%1\")").arg(root);
         o.root = *parsed;
+        // A root option given says all there is of the root: a project's root bone goes.
+        o.rootBone = false;
     }
+    if (rootBone)
+        o.rootBone = true;
     if (o.rootBone && o.root != RootMotion::InPlace)
         return Tr::tr("--root-bone goes with --root in-place");
+    return {};
+}
+
+QString ignoredOptions(const DeliveryOptions &options, const QString &outPath)
+{
+    const QString suffix = QFileInfo(outPath).suffix().toLower();
+    const bool gltf = suffix == u"glb" || suffix == u"gltf";
+    if (gltf && options.file.units != ExportOptions::Units::AsIs)
+        return Tr::tr("warning: --units has no effect on glTF, which is always in metres");
+    if (suffix != u"fbx" && options.file.up != ExportOptions::UpAxis::Y)
+        return Tr::tr("warning: --up z has no effect on %1 (only FBX declares its up axis)")
+            .arg(suffix.toUpper());
     return {};
 }
 
 QString deliveryUsage()
 {
     return Tr::tr("        [--rig CHARACTER]   put the motion on this rig (FBX, glTF, BVH, DAE)\n"
-                  "        [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z]\n"
+                  "        [--fps N] [--frames FIRST-LAST] [--units cm|m|as-is] (BVH, FBX)\n"
+                  "        [--up y|z] (FBX)\n"
                   "        [--root keep|origin|in-place [--root-bone]]\n");
 }
 

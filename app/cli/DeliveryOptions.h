@@ -19,6 +19,10 @@ struct DeliveryOptions
 // Returns a one-line message naming the option and its value when one is refused, else empty.
 QString takeDeliveryOptions(QStringList &args, DeliveryOptions &options);
 
+// What of the options a file of outPath's format has no use for (--up for all but FBX, --units
+// for glTF, which is always metres), said as a warning line; empty when all of them count.
+QString ignoredOptions(const DeliveryOptions &options, const QString &outPath);
+
 // The usage lines for these options.
 QString deliveryUsage();
 

@@ -45,6 +45,8 @@ int Cli::exportProject(const QStringList &arguments)
         return fail(Tr::tr("export takes PROJECT.msproj and --out OUT (and the export options)"));
     if (const QString why = exportProblem(outPath); !why.isEmpty())
         return fail(why);
+    if (const QString note = ignoredOptions(delivery, outPath); !note.isEmpty())
+        err() << "motionsketch-cli: " << note << Qt::endl;
     if (!opened->missingDatabase.isEmpty())
         return fail(Tr::tr("%1: its database folder %2 is not there")
                         .arg(projectPath, opened->missingDatabase));

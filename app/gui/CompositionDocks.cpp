@@ -180,6 +180,12 @@ void CompositionDocks::stackChanged(int index)
     for (int i = from; i < to && i < m_stack->count(); ++i)
         replaced = replaced || dynamic_cast<const ReplaceGraphCommand *>(m_stack->command(i));
     if (replaced) {
+        // The graph undone or redone to kept the loader of the character it was made on; it
+        // plays on the one chosen now, or on the skeleton its composition met on.
+        if (m_state.composition)
+            m_graphCharacter = m_state.composition->character;
+        m_graph->setLoader(graphLoader());
+        m_timeline->refresh();
         m_panel->setGraph(m_graph.get()); // its items made anew, framed
         if (m_state.composition)
             emit compositionShown();
@@ -248,7 +254,7 @@ static std::shared_ptr<const Character> firstClipCharacter(const MotionGraph &gr
 
 void CompositionDocks::setCharacter(std::shared_ptr<const Character> character)
 {
-    if (!character && m_graph && m_graphCharacter == m_character)
+    if (!character && m_graph && (!m_graphCharacter || m_graphCharacter == m_character))
         m_graphCharacter = firstClipCharacter(*m_graph, *m_clips);
     m_character = std::move(character);
     if (m_graph) {
@@ -369,7 +375,7 @@ void CompositionDocks::exportOutput()
         m_character ? m_character->name() + u"_composed.fbx"_qs : u"composed.fbx"_qs;
     ExportDialog dialog(motion->motion.frameCount(), motion->motion.fps(), name, window);
     dialog.setPath(QDir(ExportDialog::lastFolder(m_folder)).filePath(name));
-    dialog.setOptions(ExportDialog::lastOptions());
+    dialog.setOptions(m_exportDefaults ? *m_exportDefaults : ExportDialog::lastOptions());
     if (dialog.exec() != QDialog::Accepted || dialog.path().isEmpty())
         return;
     const QString path = QDir::fromNativeSeparators(dialog.path());
@@ -379,6 +385,7 @@ void CompositionDocks::exportOutput()
         return;
     }
     ExportDialog::remember(dialog.options(), path);
+    m_exportDefaults = dialog.options();
     emit exported(dialog.options());
     emit statusMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)));
 }

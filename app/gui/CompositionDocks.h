@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 
 class QFrame;
 class QLabel;
@@ -104,6 +105,8 @@ public:
     Status writeOutput(const QString &path, const ExportOptions &options) const;
     // The export dialog (where, and the options, as last used) and the output written there.
     void exportOutput();
+    // What the export dialog starts from: a project's options; none: the last export's.
+    void setExportDefaults(std::optional<ExportOptions> options) { m_exportDefaults = options; }
 
     // Edit ▸ Undo and Redo of `group` act on the graph while focus is in the docks, and go
     // back to the stack that was active when focus moves into `other` (the storyboard).
@@ -145,6 +148,7 @@ private:
     std::shared_ptr<const Character> m_character;
     // What the graph plays on: the character, or the skeleton its composition met on.
     std::shared_ptr<const Character> m_graphCharacter;
+    std::optional<ExportOptions> m_exportDefaults;
     CompositionState m_state;
     std::function<QByteArray()> m_sketch;
     bool m_stale = false;

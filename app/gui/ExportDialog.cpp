@@ -12,6 +12,7 @@
 #include <QJsonDocument>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
@@ -85,7 +86,16 @@ ExportDialog::ExportDialog(int frames, double fps, const QString &name, QWidget 
     layout->addWidget(buttons);
 
     connect(browse, &QPushButton::clicked, this, &ExportDialog::browse);
-    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::accepted, this, [this] {
+        // Browse... asks before it overwrites; a path typed or kept from last time must too.
+        if (QFileInfo::exists(path()) &&
+            QMessageBox::question(
+                this, tr("Replace the file?"),
+                tr("%1 exists. Replace it?").arg(QDir::toNativeSeparators(path()))) !=
+                QMessageBox::Yes)
+            return;
+        accept();
+    });
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     connect(m_path, &QLineEdit::textChanged, this, &ExportDialog::updateEnabled);
     connect(m_root, &QComboBox::currentIndexChanged, this, &ExportDialog::updateEnabled);
@@ -111,7 +121,8 @@ ExportOptions ExportDialog::options() const
     o.rootBone = o.root == RootMotion::InPlace && m_rootBone->isChecked();
     o.units = ExportOptions::Units(m_units->currentData().toInt());
     o.up = ExportOptions::UpAxis(m_up->currentData().toInt());
-    o.fps = std::abs(m_rate->value() - m_fps) < 1e-6 ? 0 : m_rate->value();
+    // The box shows three decimals: 29.970 is the clip's 29.97, no resampling asked for.
+    o.fps = std::abs(m_rate->value() - m_fps) < 0.5e-3 ? 0 : m_rate->value();
     o.firstFrame = m_first->value();
     o.lastFrame = m_last->value() >= m_frames - 1 ? -1 : m_last->value();
     return o;
@@ -124,9 +135,9 @@ void ExportDialog::setOptions(const ExportOptions &o)
     m_units->setCurrentIndex(m_units->findData(int(o.units)));
     m_up->setCurrentIndex(m_up->findData(int(o.up)));
     m_rate->setValue(o.fps > 0 ? o.fps : m_fps);
-    // A range is the last motion's: kept only where it fits this one.
-    m_first->setValue(o.firstFrame < m_frames ? o.firstFrame : 0);
-    m_last->setValue(o.lastFrame >= 0 && o.lastFrame < m_frames ? o.lastFrame : m_frames - 1);
+    // A range belongs to the motion it was chosen on: each export starts with the whole one.
+    m_first->setValue(0);
+    m_last->setValue(m_frames - 1);
     updateEnabled();
 }
 

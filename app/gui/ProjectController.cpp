@@ -1,7 +1,5 @@
 #include "gui/ProjectController.h"
 
-#include "project/ProjectMotion.h"
-
 #include "ClipListView.h"
 #include "StoryboardPanel.h"
 #include "database/MotionDatabase.h"
@@ -89,6 +87,9 @@ ProjectController::ProjectController(MainWindow *window, CompositionDocks *docks
             return;
         syncDatabase();
         m_project.applyComposition(*m_window->database(), *m_docks->composition());
+        // The character chosen now, whatever an undone composition was made on.
+        if (const std::shared_ptr<const Character> &chosen = m_docks->character())
+            m_project.setCharacter({chosen->path(), {}, 0});
         updateTitle();
     });
     // The storyboard's empty sketch is where a new project starts, unchanged.
@@ -364,6 +365,9 @@ void ProjectController::load(OpenedProject opened, bool restored)
         m_docks->clear();
     else
         m_docks->setGraph(project.graph(), playsOn);
+    m_docks->setExportDefaults(project.exportOptions() == ExportOptions()
+                                   ? std::nullopt
+                                   : std::optional<ExportOptions>(project.exportOptions()));
     m_project = std::move(project);
     m_loading = false;
     if (restored)

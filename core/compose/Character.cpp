@@ -22,8 +22,13 @@ Result<Character> Character::load(const QString &path)
     if (!motions)
         return Result<Character>::failure(motions.error());
     const QString mapFile = mapFileFor(path);
-    return fromMotion(std::move(motions->front()), QFileInfo(path).absoluteFilePath(), 0,
-                      QFileInfo::exists(mapFile) ? mapFile : QString());
+    Result<Character> character =
+        fromMotion(std::move(motions->front()), QFileInfo(path).absoluteFilePath(), 0,
+                   QFileInfo::exists(mapFile) ? mapFile : QString());
+    // The animator's own rig: every clip that is not exactly it is put on it.
+    if (character)
+        character->m_exactRig = true;
+    return character;
 }
 
 Result<Character> Character::fromMotion(Motion rig, QString path, int take, const QString &mapFile)
@@ -48,7 +53,25 @@ Result<Character> Character::fromMotion(Motion rig, QString path, int take, cons
 
 bool Character::sameSkeleton(const Motion &motion) const
 {
-    return motion.skeleton().signature() == m_rig.skeleton().signature();
+    // Names and parents alone are not an animator's rig: Mixamo's characters share their names,
+    // and so does one rig exported in metres and in centimetres. Its bones are as long, in one
+    // unit.
+    const Skeleton &a = motion.skeleton(), &b = m_rig.skeleton();
+    if (a.signature() != b.signature())
+        return false;
+    // Clips of one capture rig met on one of them keep their own proportions (each clip
+    // carries its actor's bone lengths in its translations, and blends go between them).
+    if (!m_exactRig)
+        return true;
+    if (a.metresPerUnit() != b.metresPerUnit())
+        return false;
+    double longest = 0;
+    for (const Joint &j : b.joints())
+        longest = std::max(longest, j.offset.norm());
+    for (int j = 0; j < a.jointCount(); ++j)
+        if ((a.joint(j).offset - b.joint(j).offset).norm() > 1e-4 * longest)
+            return false;
+    return true;
 }
 
 Result<Motion> Character::playing(const Motion &source) const

@@ -33,7 +33,8 @@ public:
     const HumanoidMap &humanoid() const { return m_map; }
 
     // The source motion played by this character: retargeted (Retarget.h), or as it is when it
-    // already has the character's skeleton.
+    // already has the character's skeleton (for a rig file, its names and bone lengths; for a
+    // database clip's skeleton, its names).
     Result<Motion> playing(const Motion &source) const;
     bool sameSkeleton(const Motion &motion) const;
 
@@ -45,6 +46,7 @@ private:
 
     Motion m_rig;
     HumanoidMap m_map;
+    bool m_exactRig = false; // a rig file's: the same names are not enough to be it
     QString m_path;
     int m_take = 0;
 };

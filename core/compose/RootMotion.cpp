@@ -64,15 +64,20 @@ Motion inPlace(const Motion &motion, bool onRootBone)
         computeWorldPose(out, f, pose);
         Eigen::Vector3d travel = pose.positions[body] - start;
         travel.y() = 0;
-        if (onRootBone) {
-            // The root goes where the hips go over the floor, whatever it did before.
-            Eigen::Vector3d shift = rootStart + travel - pose.positions[top];
-            shift.y() = 0;
-            out.translation(f, top) += shift;
-            out.translation(f, below) -= out.rotation(f, top).conjugate() * shift;
-        } else {
-            out.translation(f, top) -= travel;
+        // Where the hips go over the floor: nowhere, or (with a root bone) where they went.
+        const Eigen::Vector3d hipsShift =
+            onRootBone ? Eigen::Vector3d::Zero() : Eigen::Vector3d(-travel);
+        if (top == body) {
+            out.translation(f, top) += hipsShift;
+            continue;
         }
+        // A root above the hips stays where it started, or carries the travel: it goes there,
+        // and the joint under it hands back the difference, so the hips move by hipsShift.
+        Eigen::Vector3d rootShift =
+            rootStart + (onRootBone ? travel : Eigen::Vector3d::Zero()) - pose.positions[top];
+        rootShift.y() = 0;
+        out.translation(f, top) += rootShift;
+        out.translation(f, below) += out.rotation(f, top).conjugate() * (hipsShift - rootShift);
     }
     return out;
 }

@@ -90,7 +90,7 @@ Result<std::vector<Candidate>> readSegment(const MotionDatabase &database,
 
 // Far above any transition cost (those are a few body heights at most), yet finite, so that
 // one clip whose matched spans overlap is still used where nothing else can follow.
-constexpr double kOverlapping = 1e4;
+constexpr double kOverlapPenalty = 1e4;
 
 double junctionCost(const Candidate &a, const Candidate &b, TransitionCost *parts)
 {
@@ -101,7 +101,7 @@ double junctionCost(const Candidate &a, const Candidate &b, TransitionCost *part
     const bool overlapping = a.result->motion == b.result->motion &&
                              a.result->startFrame <= b.result->endFrame &&
                              b.result->startFrame <= a.result->endFrame;
-    return parts->total() + (overlapping ? kOverlapping : 0.0);
+    return parts->total() + (overlapping ? kOverlapPenalty : 0.0);
 }
 
 // The character the options name, else the skeleton of the first segment's first result that

@@ -90,7 +90,7 @@ const std::vector<Rule> &rules()
 {
     using S = StickJoint;
     static const std::vector<Rule> table = {
-        {S::Pelvis, S::Pelvis, false, {u"hips"_qs, u"pelvis"_qs, u"hip"_qs, u"root"_qs}},
+        {S::Pelvis, S::Pelvis, false, {u"hips"_qs, u"pelvis"_qs, u"hip"_qs}},
         {S::Neck,
          S::Neck,
          false,
@@ -148,6 +148,10 @@ StickJointIndices matchJointNames(const Skeleton &skeleton)
         constexpr int kRigify = 100;
         if (name.rigifySpine == 0)
             offer(StickJoint::Pelvis, kRigify, name, j);
+        // "root" last of all: CMU's ASF root is the pelvis, but Rigify's generated rigs and
+        // game rigs have a "root" control at the floor above their hips.
+        if (name.base == u"root" && name.side == Side::None)
+            offer(StickJoint::Pelvis, 2 * kRigify, name, j);
         else if (name.rigifySpine == 4)
             offer(StickJoint::Neck, kRigify, name, j);
         else if (name.rigifySpine == 6)

@@ -244,8 +244,12 @@ Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animati
     // spacing in ticks (not at 1/fps seconds) so that keys stay exact when the rate was
     // snapped, as for a BVH frame time of 0.0083333 s.
     double ticksPerFrame = ticksPerSecond / 30.0;
-    if (keyTimes == KeyTimes::Frames && animation->mTicksPerSecond >= 1 &&
-        animation->mTicksPerSecond <= 1000) {
+    // assimp gives an FBX without a time mode (FBX 6, or mode 0) 1 tick per second: that, and
+    // key times off whole ticks, are no frames to trust.
+    const bool wholeTicks = std::all_of(
+        times.begin(), times.end(), [](double t) { return std::abs(t - std::round(t)) < 1e-3; });
+    if (keyTimes == KeyTimes::Frames && animation->mTicksPerSecond > 1.5 &&
+        animation->mTicksPerSecond <= 480 && wholeTicks) {
         ticksPerFrame = 1;
     } else if (times.size() > 1) {
         std::vector<double> gaps;

@@ -130,11 +130,13 @@ Result<PreparedMotion> preparedForExport(const Motion &motion, const ExportOptio
             return R::failure(range.error());
         out = std::move(*range);
     }
+    // The unit is told from the motion as it is (a root added for root motion would change
+    // what its humanoid map sees).
+    const LengthUnit unit = lengthUnitOf(out);
     out = withRootMotion(out, options.root, options.rootBone);
     if (options.fps > 0 && std::abs(options.fps - out.fps()) > 1e-9 * options.fps)
         out = resampled(out, options.fps);
 
-    const LengthUnit unit = lengthUnitOf(out);
     const bool gltf = suffix == u"glb" || suffix == u"gltf";
     double metres = unit.metres; // of one unit of what is written
     if (gltf || options.units == ExportOptions::Units::Metres)
