@@ -774,7 +774,10 @@ void TestMainWindow::theCompositionPlaysOnTheCharacter()
     QVERIFY2(rig.ok(), qPrintable(rig.error()));
     QVERIFY(rig->rig().jointCount() != ownJoints);
     CompositionDocks *docks = window.compositionDocks();
-    docks->setCharacter(std::make_shared<const Character>(*rig));
+    // As File ▸ Character… and Recent Characters do, and kept among the recent ones.
+    docks->useCharacter(rigPath);
+    QCOMPARE(CompositionDocks::recentCharacters().list().value(0),
+             QFileInfo(rigPath).absoluteFilePath());
     // The graph there plays on the character at once, and so does the next Generate.
     QTRY_COMPARE(window.motion()->jointCount(), rig->rig().jointCount());
     QVERIFY(window.generate());

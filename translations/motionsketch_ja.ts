@@ -2761,11 +2761,35 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>No C&amp;haracter</source>
-        <translation>キャラクターなし(&amp;H)</translation>
+        <translation type="vanished">キャラクターなし(&amp;H)</translation>
     </message>
     <message>
         <source>Play and export the clips on their own skeleton</source>
         <translation>クリップ自身のスケルトンで再生・書き出しする</translation>
+    </message>
+    <message>
+        <source>Recent C&amp;haracters</source>
+        <translation>最近のキャラクター(&amp;H)</translation>
+    </message>
+    <message>
+        <source>This file cannot be found</source>
+        <translation>このファイルが見つかりません</translation>
+    </message>
+    <message>
+        <source>Character missing</source>
+        <translation>キャラクターが見つかりません</translation>
+    </message>
+    <message>
+        <source>%1 is no longer there; it is removed from the recent characters.</source>
+        <translation>%1 はもうありません。最近のキャラクターから外します。</translation>
+    </message>
+    <message>
+        <source>Remove Missing Files</source>
+        <translation>見つからないファイルを外す</translation>
+    </message>
+    <message>
+        <source>&amp;Without a Character</source>
+        <translation>キャラクターなし(&amp;W)</translation>
     </message>
 </context>
 <context>

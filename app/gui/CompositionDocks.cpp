@@ -272,8 +272,13 @@ void CompositionDocks::chooseCharacter()
         window, tr("Choose a Character"),
         m_character && !m_character->path().isEmpty() ? m_character->path() : QString(),
         tr("Rigs (*.fbx *.glb *.gltf *.bvh *.dae);;All files (*)"));
-    if (path.isEmpty())
-        return;
+    if (!path.isEmpty())
+        useCharacter(path);
+}
+
+void CompositionDocks::useCharacter(const QString &path)
+{
+    auto *window = qobject_cast<QWidget *>(parent());
     Result<Character> character = Character::load(path);
     if (!character) {
         emit statusMessage(character.error());
@@ -299,6 +304,7 @@ void CompositionDocks::chooseCharacter()
         }
     }
     setCharacter(std::make_shared<const Character>(std::move(*character)));
+    recentCharacters().add(path);
     emit statusMessage(tr("Character: %1 (%2 bones); compositions are put on it")
                            .arg(m_character->name())
                            .arg(m_character->rig().jointCount()));

@@ -3,6 +3,7 @@
 #include "Result.h"
 #include "compose/Character.h"
 #include "graph/MotionGraph.h"
+#include "gui/RecentList.h"
 #include "io/ExportOptions.h"
 #include "search/SearchEngine.h"
 
@@ -67,8 +68,13 @@ public:
     // the graph there at once.
     void setCharacter(std::shared_ptr<const Character> character);
     const std::shared_ptr<const Character> &character() const { return m_character; }
-    // Asks for a rig file and makes it the character; says why when it cannot be one.
+    // Asks for a rig file and makes it the character; says why when it cannot be one (and
+    // offers to map its joints by hand).
     void chooseCharacter();
+    // The same for a rig file already known (File ▸ Recent Characters).
+    void useCharacter(const QString &path);
+    // The rig files chosen last, newest first.
+    static RecentList recentCharacters() { return {QStringLiteral("character/recent"), 8}; }
     // The composer's graph in place of the graph there (hand edits and all), with the pins it
     // was made with, as one undo step named `undoText`.
     void compose(std::shared_ptr<const Composition> composition, std::map<int, SearchResult> pins,

@@ -371,7 +371,17 @@ void MainWindow::createMenus()
     file->addAction(tr("&Character…"), m_compositionDocks, &CompositionDocks::chooseCharacter)
         ->setToolTip(tr("The rig found motions are put on: any humanoid FBX, glTF, BVH or "
                         "Collada file"));
-    file->addAction(tr("No C&haracter"), this, [this] { m_compositionDocks->setCharacter({}); })
+    QMenu *recentCharacters = file->addMenu(tr("Recent C&haracters"));
+    connect(recentCharacters, &QMenu::aboutToShow, this, [this, recentCharacters] {
+        fillRecentMenu(
+            recentCharacters, CompositionDocks::recentCharacters(),
+            {tr("%1 (missing)"), tr("This file cannot be found"), tr("Character missing"),
+             tr("%1 is no longer there; it is removed from the recent characters."),
+             tr("Remove Missing Files"), tr("Clear Menu")},
+            [this](const QString &path) { m_compositionDocks->useCharacter(path); }, this);
+    });
+    file->addAction(tr("&Without a Character"), this,
+                    [this] { m_compositionDocks->setCharacter({}); })
         ->setToolTip(tr("Play and export the clips on their own skeleton"));
     file->addSeparator();
     file->addAction(tr("Se&ttings…"), QKeySequence(tr("Ctrl+,")), this, &MainWindow::showSettings)
