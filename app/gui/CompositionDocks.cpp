@@ -219,6 +219,7 @@ void CompositionDocks::setDatabaseFolder(const QString &folder)
     clear();
     m_folder = folder;
     m_clips = std::make_unique<ClipCache>(folder);
+    m_graphLoader = {};
     m_panel->inspector()->setBaseFolder(folder);
 }
 
@@ -229,7 +230,14 @@ ClipLoader CompositionDocks::clipLoader() const
 
 ClipLoader CompositionDocks::graphLoader() const
 {
-    return loaderOnto(m_clips->loader(), m_character ? m_character : m_graphCharacter);
+    // One loader per character, so that each clip is retargeted once however often the graph
+    // is composed again, undone or redone, rather than once per graph on the undo stack.
+    const std::shared_ptr<const Character> &onto = m_character ? m_character : m_graphCharacter;
+    if (!m_graphLoader || m_graphLoaderCharacter != onto) {
+        m_graphLoader = loaderOnto(m_clips->loader(), onto);
+        m_graphLoaderCharacter = onto;
+    }
+    return m_graphLoader;
 }
 
 // The skeleton of the graph's first clip: what a composition made without a character meets

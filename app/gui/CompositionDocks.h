@@ -155,6 +155,8 @@ private:
     // What the graph plays on: the character, or the skeleton its composition met on.
     std::shared_ptr<const Character> m_graphCharacter;
     std::optional<ExportOptions> m_exportDefaults;
+    mutable ClipLoader m_graphLoader; // graphLoader()'s, for m_graphLoaderCharacter
+    mutable std::shared_ptr<const Character> m_graphLoaderCharacter;
     CompositionState m_state;
     std::function<QByteArray()> m_sketch;
     bool m_stale = false;
