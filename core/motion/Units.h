@@ -16,10 +16,12 @@ struct LengthUnit
     QString name() const;
 };
 
-// The file's own unit where it declared one, else the one of metres, centimetres, millimetres
-// and inches that makes the figure a human size (legs, trunk and neck together about 1.45 m, as
-// bodyHeight() measures; from 0.5 m to 4 m, any size a character is drawn at, is taken at
-// face value in metres). BVH has no unit and its writers use all of these; a body says which.
+// The file's own unit where it declared one, else told from the body (legs, trunk and neck as
+// bodyHeight() measures, about 1.45 m for an adult): metres where that makes 0.5 to 4 m,
+// centimetres where it makes 0.5 to 4 m in centimetres (any character from a toddler to a
+// giant stays as its file has it), else whichever of millimetres, inches and CMU's units
+// comes nearest an adult. So an adult in inches (57 units) reads as a small figure in
+// centimetres: the one case a body cannot tell, and rarer than small characters in centimetres.
 // A motion that is no humanoid and declares nothing is taken to be in centimetres.
 LengthUnit lengthUnitOf(const Motion &motion);
 
