@@ -33,8 +33,11 @@ Result<Character> Character::load(const QString &path)
 
 Result<Character> Character::fromMotion(Motion rig, QString path, int take, const QString &mapFile)
 {
-    if (rig.frameCount() == 0)
-        rig = Motion(rig.skeleton(), rig.fps(), 1);
+    if (rig.frameCount() == 0) {
+        const QString name = rig.name();
+        rig = Motion(rig.skeleton(), rig.fps(), 1); // its rest pose
+        rig.setName(name);
+    }
     Result<HumanoidMap> map =
         mapFile.isEmpty() ? HumanoidMap::detect(rig) : HumanoidMapFile::read(mapFile, rig);
     if (!map)
