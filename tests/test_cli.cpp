@@ -505,6 +505,23 @@ void TestCli::convertOntoARig()
         travel = std::max(travel, d.norm());
     }
     QVERIFY2(travel < 0.01, qPrintable(QString::number(travel)));
+
+    // --rig-frame: another frame of the rig file as its reference pose changes what the joints
+    // that follow no limb keep (here the CMU rig's clavicles and spine curve); one the file
+    // does not have is refused.
+    const QString other = m_dir.filePath(u"on-rig-frame.bvh"_qs);
+    const QString first = m_dir.filePath(u"on-rig-first.bvh"_qs);
+    QCOMPARE(cli({u"convert"_qs, walk, first, u"--rig"_qs, rig}).status, 0);
+    QCOMPARE(
+        cli({u"convert"_qs, walk, other, u"--rig"_qs, rig, u"--rig-frame"_qs, u"1200"_qs}).status,
+        0);
+    const Result<Motion> a = MotionFile::loadFirst(first), b = MotionFile::loadFirst(other);
+    QVERIFY(a.ok() && b.ok());
+    QVERIFY(test::maxJointError(*a, *b) > 1e-3);
+    const Run refused =
+        cli({u"convert"_qs, walk, other, u"--rig"_qs, rig, u"--rig-frame"_qs, u"99999"_qs});
+    QCOMPARE(refused.status, 1);
+    QVERIFY2(refused.err.contains("has no frame 99999"), refused.err.constData());
 }
 
 // export PROJECT: the composition as it was edited (a clip trimmed in the graph after

@@ -220,7 +220,7 @@ void TestProject::characterAndExportOptionsAreKept()
     QVERIFY(touchRig.open(QIODevice::WriteOnly));
     touchRig.close();
     Project project;
-    project.setCharacter({rig, {}, 0});
+    project.setCharacter({rig, {}, 0, 12});
     ExportOptions options;
     options.fps = 24;
     options.units = ExportOptions::Units::Metres;
@@ -232,6 +232,7 @@ void TestProject::characterAndExportOptionsAreKept()
     const Result<OpenedProject> back = ProjectFile::read(path);
     QVERIFY2(back.ok(), qPrintable(back.error()));
     QCOMPARE(back->project.character().file, QFileInfo(rig).absoluteFilePath());
+    QCOMPARE(back->project.character().referenceFrame, 12);
     QVERIFY(back->project.exportOptions() == options);
 
     Project fromDatabase;

@@ -404,6 +404,10 @@
         <source>%1 cannot be the character: it is %2</source>
         <translation>%1 はキャラクターにできません: %2</translation>
     </message>
+    <message>
+        <source>%1 has no frame %2 to take as its reference pose (it has %3, counted from 0)</source>
+        <translation>%1 には基準ポーズにするフレーム %2 がありません (フレーム数 %3、0 から数えます)</translation>
+    </message>
 </context>
 <context>
     <name>Cli</name>
@@ -771,7 +775,25 @@ export options (convert, compose, export):
         [--up y|z] (FBX)
         [--root keep|origin|in-place [--root-bone]]
 </source>
+        <translation type="vanished">        [--rig CHARACTER]   モーションをこのリグに載せる (FBX、glTF、BVH、DAE)
+        [--fps N] [--frames FIRST-LAST] [--units cm|m|as-is] (BVH、FBX)
+        [--up y|z] (FBX)
+        [--root keep|origin|in-place [--root-bone]]
+</translation>
+    </message>
+    <message>
+        <source>--rig-frame takes a frame of the rig file, from 0 (got &quot;%1&quot;)</source>
+        <translation>--rig-frame にはリグファイルのフレームを 0 から指定します (指定値 &quot;%1&quot;)</translation>
+    </message>
+    <message>
+        <source>        [--rig CHARACTER]   put the motion on this rig (FBX, glTF, BVH, DAE)
+        [--rig-frame N]     the rig&apos;s frame that is its reference pose
+        [--fps N] [--frames FIRST-LAST] [--units cm|m|as-is] (BVH, FBX)
+        [--up y|z] (FBX)
+        [--root keep|origin|in-place [--root-bone]]
+</source>
         <translation>        [--rig CHARACTER]   モーションをこのリグに載せる (FBX、glTF、BVH、DAE)
+        [--rig-frame N]     リグの基準ポーズにするフレーム
         [--fps N] [--frames FIRST-LAST] [--units cm|m|as-is] (BVH、FBX)
         [--up y|z] (FBX)
         [--root keep|origin|in-place [--root-bone]]
@@ -1535,6 +1557,10 @@ export options (convert, compose, export):
     <message>
         <source>&quot;export&quot; is not an object</source>
         <translation>&quot;export&quot; がオブジェクトではありません</translation>
+    </message>
+    <message>
+        <source>character: the reference frame is not a whole number of at least 0</source>
+        <translation>キャラクター: 基準フレームが 0 以上の整数ではありません</translation>
     </message>
 </context>
 <context>

@@ -100,7 +100,7 @@ int Cli::compose(const QStringList &arguments)
     if (const QString note = ignoredOptions(delivery, outPath); !note.isEmpty())
         err() << "motionsketch-cli: " << note << Qt::endl;
     if (!delivery.rig.isEmpty()) {
-        Result<Character> character = Character::load(delivery.rig);
+        Result<Character> character = Character::load(delivery.rig, delivery.rigFrame);
         if (!character)
             return fail(Tr::tr("--rig %1: %2").arg(delivery.rig, character.error()));
         options.character = std::make_shared<const Character>(std::move(*character));

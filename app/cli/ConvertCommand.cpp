@@ -37,7 +37,7 @@ int Cli::convert(const QStringList &arguments)
             QCoreApplication::translate("Cli", "%1 holds %2 takes").arg(in).arg(motions->size()));
     Motion motion = std::move((*motions)[take]);
     if (!delivery.rig.isEmpty()) {
-        const Result<Character> character = Character::load(delivery.rig);
+        const Result<Character> character = Character::load(delivery.rig, delivery.rigFrame);
         if (!character)
             return fail(QCoreApplication::translate("Cli", "--rig %1: %2")
                             .arg(delivery.rig, character.error()));

@@ -22,17 +22,19 @@ struct Tr
 
 QString takeDeliveryOptions(QStringList &args, DeliveryOptions &options)
 {
-    QString fps, frames, units, up, root;
-    for (const char *name : {"--rig", "--fps", "--frames", "--units", "--up", "--root"}) {
+    QString fps, frames, units, up, root, rigFrame;
+    for (const char *name :
+         {"--rig", "--rig-frame", "--fps", "--frames", "--units", "--up", "--root"}) {
         QString value;
         if (!Cli::takeOption(args, QString::fromLatin1(name), value))
             return Tr::tr("%1 needs a value").arg(QString::fromLatin1(name));
-        QString *into = name == std::string_view("--rig")      ? &options.rig
-                        : name == std::string_view("--fps")    ? &fps
-                        : name == std::string_view("--frames") ? &frames
-                        : name == std::string_view("--units")  ? &units
-                        : name == std::string_view("--up")     ? &up
-                                                               : &root;
+        QString *into = name == std::string_view("--rig")         ? &options.rig
+                        : name == std::string_view("--rig-frame") ? &rigFrame
+                        : name == std::string_view("--fps")       ? &fps
+                        : name == std::string_view("--frames")    ? &frames
+                        : name == std::string_view("--units")     ? &units
+                        : name == std::string_view("--up")        ? &up
+                                                                  : &root;
         if (!value.isEmpty())
             *into = value;
     }
@@ -40,6 +42,9 @@ QString takeDeliveryOptions(QStringList &args, DeliveryOptions &options)
 
     ExportOptions &o = options.file;
     bool ok = true;
+    if (!rigFrame.isEmpty() && ((options.rigFrame = rigFrame.toInt(&ok)) < 0 || !ok))
+        return Tr::tr("--rig-frame takes a frame of the rig file, from 0 (got \"%1\")")
+            .arg(rigFrame);
     if (!fps.isEmpty() &&
         (!std::isfinite(o.fps = fps.toDouble(&ok)) || !ok || o.fps <= 0 || o.fps > 1000))
         return Tr::tr("--fps takes a frame rate above 0 and up to 1000 (got \"%1\")").arg(fps);
@@ -98,6 +103,7 @@ QString ignoredOptions(const DeliveryOptions &options, const QString &outPath)
 QString deliveryUsage()
 {
     return Tr::tr("        [--rig CHARACTER]   put the motion on this rig (FBX, glTF, BVH, DAE)\n"
+                  "        [--rig-frame N]     the rig's frame that is its reference pose\n"
                   "        [--fps N] [--frames FIRST-LAST] [--units cm|m|as-is] (BVH, FBX)\n"
                   "        [--up y|z] (FBX)\n"
                   "        [--root keep|origin|in-place [--root-bone]]\n");

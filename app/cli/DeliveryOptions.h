@@ -11,12 +11,14 @@ namespace ms {
 // file is written (DESIGN.md, "Delivering the motion").
 struct DeliveryOptions
 {
-    QString rig; // a character's rig file; empty: the motion's own skeleton
+    QString rig;      // a character's rig file; empty: the motion's own skeleton
+    int rigFrame = 0; // the rig file's frame that is its reference pose
     ExportOptions file;
 };
 
-// Removes --rig, --fps, --frames, --units, --up, --root and --root-bone from args into options.
-// Returns a one-line message naming the option and its value when one is refused, else empty.
+// Removes --rig, --rig-frame, --fps, --frames, --units, --up, --root and --root-bone from args into
+// options. Returns a one-line message naming the option and its value when one is refused, else
+// empty.
 QString takeDeliveryOptions(QStringList &args, DeliveryOptions &options);
 
 // What of the options a file of outPath's format has no use for (--up for all but FBX, --units

@@ -38,7 +38,8 @@ int Cli::exportProject(const QStringList &arguments)
     const Result<OpenedProject> opened = ProjectFile::read(projectPath);
     if (!opened)
         return fail(opened.error());
-    DeliveryOptions delivery{{}, opened->project.exportOptions()};
+    DeliveryOptions delivery;
+    delivery.file = opened->project.exportOptions();
     if (const QString why = takeDeliveryOptions(args, delivery); !why.isEmpty())
         return fail(why);
     if (outPath.isEmpty() || !args.isEmpty())
@@ -51,7 +52,7 @@ int Cli::exportProject(const QStringList &arguments)
         return fail(Tr::tr("%1: its database folder %2 is not there")
                         .arg(projectPath, opened->missingDatabase));
 
-    Result<Motion> motion = composedMotion(opened->project, delivery.rig);
+    Result<Motion> motion = composedMotion(opened->project, delivery.rig, delivery.rigFrame);
     if (!motion)
         return fail(Tr::tr("%1: %2").arg(QFileInfo(projectPath).fileName(), motion.error()));
     motion->setName(QFileInfo(outPath).completeBaseName());

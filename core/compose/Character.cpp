@@ -16,18 +16,34 @@ QString Character::mapFileFor(const QString &rigPath)
     return rigPath + u".humanoid.json"_qs;
 }
 
-Result<Character> Character::load(const QString &path)
+Result<Character> Character::load(const QString &path, int referenceFrame)
 {
     Result<std::vector<Motion>> motions = MotionFile::load(path);
     if (!motions)
         return Result<Character>::failure(motions.error());
+    Motion rig = std::move(motions->front());
+    if (referenceFrame < 0 || (referenceFrame > 0 && referenceFrame >= rig.frameCount()))
+        return Result<Character>::failure(
+            QCoreApplication::translate("Character",
+                                        "%1 has no frame %2 to take as its reference pose (it "
+                                        "has %3, counted from 0)")
+                .arg(QFileInfo(path).fileName())
+                .arg(referenceFrame)
+                .arg(rig.frameCount()));
+    if (referenceFrame > 0) {
+        Motion reference(rig.skeleton(), rig.fps(), 0);
+        reference.setName(rig.name());
+        reference.appendFrame(rig, referenceFrame);
+        rig = std::move(reference);
+    }
     const QString mapFile = mapFileFor(path);
-    Result<Character> character =
-        fromMotion(std::move(motions->front()), QFileInfo(path).absoluteFilePath(), 0,
-                   QFileInfo::exists(mapFile) ? mapFile : QString());
+    Result<Character> character = fromMotion(std::move(rig), QFileInfo(path).absoluteFilePath(), 0,
+                                             QFileInfo::exists(mapFile) ? mapFile : QString());
     // The animator's own rig: every clip that is not exactly it is put on it.
-    if (character)
+    if (character) {
         character->m_exactRig = true;
+        character->m_referenceFrame = referenceFrame;
+    }
     return character;
 }
 

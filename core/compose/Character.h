@@ -19,7 +19,9 @@ class Character
 public:
     // Reads the rig's first take; a file that is no humanoid is refused with the reason. A
     // hand-made map beside it (mapFileFor) completes or corrects what its names and shape say.
-    static Result<Character> load(const QString &path);
+    // referenceFrame: the frame of the file that is the rig's reference pose (a T-pose frame of
+    // an animated rig file); the first by default.
+    static Result<Character> load(const QString &path, int referenceFrame = 0);
     static Result<Character> fromMotion(Motion rig, QString path, int take = 0,
                                         const QString &mapFile = {});
     // Where a rig's hand-made humanoid map is kept: "hero.fbx.humanoid.json" beside "hero.fbx".
@@ -29,6 +31,7 @@ public:
     // Where it came from: a rig file, or a database clip (relative to the database's folder).
     const QString &path() const { return m_path; }
     int take() const { return m_take; }
+    int referenceFrame() const { return m_referenceFrame; }
     QString name() const { return m_rig.name(); }
     const HumanoidMap &humanoid() const { return m_map; }
 
@@ -47,6 +50,7 @@ private:
     Motion m_rig;
     HumanoidMap m_map;
     bool m_exactRig = false; // a rig file's: the same names are not enough to be it
+    int m_referenceFrame = 0;
     QString m_path;
     int m_take = 0;
 };

@@ -98,6 +98,7 @@ void Project::applyComposition(const MotionDatabase &database, const Composition
         character.file = fromDatabase ? QString() : composition.character->path();
         character.databaseClip = fromDatabase ? composition.character->path() : QString();
         character.take = composition.character->take();
+        character.referenceFrame = composition.character->referenceFrame();
     }
     setCharacter(character);
 }

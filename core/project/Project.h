@@ -42,6 +42,7 @@ struct ProjectCharacter
     QString file;
     QString databaseClip;
     int take = 0;
+    int referenceFrame = 0; // of the rig file: its reference pose
     bool isEmpty() const { return file.isEmpty() && databaseClip.isEmpty(); }
     bool operator==(const ProjectCharacter &) const = default;
 };

@@ -325,6 +325,10 @@ bool Reader::readDelivery(const QJsonObject &root)
         const std::optional<QString> absoluteFile = readPath(o, u"absolute_file"_qs, where);
         const std::optional<QString> clip = readPath(o, u"database_clip"_qs, where);
         const std::optional<int> take = wholeNumber(o.value(u"take"_qs), 0);
+        const std::optional<int> frame = wholeNumber(o.value(u"reference_frame"_qs), 0);
+        if (!frame && !o.value(u"reference_frame"_qs).isUndefined())
+            return fail(
+                Tr::tr("character: the reference frame is not a whole number of at least 0"));
         if (!file || !absoluteFile || !clip)
             return false;
         if (!take && !o.value(u"take"_qs).isUndefined())
@@ -334,6 +338,7 @@ bool Reader::readDelivery(const QJsonObject &root)
             c.file = resolve(*file, *absoluteFile, false);
         c.databaseClip = *clip;
         c.take = take.value_or(0);
+        c.referenceFrame = frame.value_or(0);
         m_opened.project.setCharacter(c);
     }
     const QJsonValue options = root.value(u"export"_qs);
@@ -555,6 +560,8 @@ QByteArray ProjectFile::toJson(const Project &project, const QString &projectPat
     appendMember(out, "graph", GraphJson::write(project.graph()));
     if (const ProjectCharacter &c = project.character(); !c.isEmpty()) {
         QJsonObject character{{u"take"_qs, c.take}};
+        if (c.referenceFrame > 0)
+            character.insert(u"reference_frame"_qs, c.referenceFrame);
         if (!c.file.isEmpty()) {
             character.insert(u"file"_qs, storedPath(c.file, projectPath));
             character.insert(u"absolute_file"_qs, c.file);

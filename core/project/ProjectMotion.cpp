@@ -29,12 +29,13 @@ Result<std::shared_ptr<const Character>> fromClip(const ClipLoader &clips, const
 } // namespace
 
 Result<std::shared_ptr<const Character>> characterOf(const Project &project, ClipLoader clips,
-                                                     const QString &rig)
+                                                     const QString &rig, int rigFrame)
 {
     using R = Result<std::shared_ptr<const Character>>;
     const QString file = rig.isEmpty() ? project.character().file : rig;
     if (!file.isEmpty()) {
-        Result<Character> character = Character::load(file);
+        Result<Character> character =
+            Character::load(file, rig.isEmpty() ? project.character().referenceFrame : rigFrame);
         if (!character)
             return R::failure(character.error());
         return std::make_shared<const Character>(std::move(*character));
@@ -47,7 +48,7 @@ Result<std::shared_ptr<const Character>> characterOf(const Project &project, Cli
     return std::shared_ptr<const Character>();
 }
 
-Result<Motion> composedMotion(const Project &project, const QString &rig)
+Result<Motion> composedMotion(const Project &project, const QString &rig, int rigFrame)
 {
     using R = Result<Motion>;
     if (project.graph().nodes().empty())
@@ -56,7 +57,8 @@ Result<Motion> composedMotion(const Project &project, const QString &rig)
     const ClipLoader clips = [cache](const QString &path, int take) {
         return cache->load(path, take);
     };
-    const Result<std::shared_ptr<const Character>> character = characterOf(project, clips, rig);
+    const Result<std::shared_ptr<const Character>> character =
+        characterOf(project, clips, rig, rigFrame);
     if (!character)
         return R::failure(character.error());
     MotionGraph graph = project.graph();
