@@ -243,27 +243,20 @@ ClipLoader CompositionDocks::graphLoader() const
 // The skeleton of the graph's first clip: what a composition made without a character meets
 // on, for a graph that was composed on a character that is no longer chosen.
 static std::shared_ptr<const Character> firstClipCharacter(const MotionGraph &graph,
-                                                           ClipCache &clips)
+                                                           const ClipLoader &clips)
 {
-    for (const GraphNode &node : graph.nodes()) {
-        if (node.kind != NodeKind::Clip)
-            continue;
-        const QString path = node.stringParameter(u"path"_qs);
-        Result<Motion> clip = clips.load(path, node.intParameter(u"take"_qs));
-        if (!clip)
-            continue;
-        Result<Character> character =
-            Character::fromMotion(std::move(*clip), path, node.intParameter(u"take"_qs));
-        if (character)
-            return std::make_shared<const Character>(std::move(*character));
-    }
+    for (const GraphNode &node : graph.nodes())
+        if (node.kind == NodeKind::Clip)
+            if (const Result<std::shared_ptr<const Character>> character = Character::ofClip(
+                    clips, node.stringParameter(u"path"_qs), node.intParameter(u"take"_qs)))
+                return *character;
     return {};
 }
 
 void CompositionDocks::setCharacter(std::shared_ptr<const Character> character)
 {
     if (!character && m_graph && (!m_graphCharacter || m_graphCharacter == m_character))
-        m_graphCharacter = firstClipCharacter(*m_graph, *m_clips);
+        m_graphCharacter = firstClipCharacter(*m_graph, m_clips->loader());
     m_character = std::move(character);
     if (m_graph) {
         m_graph->setLoader(graphLoader());

@@ -1,5 +1,6 @@
 #include "compose/Character.h"
 
+#include "compose/MotionCut.h"
 #include "compose/Retarget.h"
 #include "humanoid/HumanoidMapFile.h"
 #include "io/MotionFile.h"
@@ -30,12 +31,8 @@ Result<Character> Character::load(const QString &path, int referenceFrame)
                 .arg(QFileInfo(path).fileName())
                 .arg(referenceFrame)
                 .arg(rig.frameCount()));
-    if (referenceFrame > 0) {
-        Motion reference(rig.skeleton(), rig.fps(), 0);
-        reference.setName(rig.name());
-        reference.appendFrame(rig, referenceFrame);
-        rig = std::move(reference);
-    }
+    if (referenceFrame > 0)
+        rig = *cut(rig, referenceFrame, referenceFrame);
     const QString mapFile = mapFileFor(path);
     Result<Character> character = fromMotion(std::move(rig), QFileInfo(path).absoluteFilePath(), 0,
                                              QFileInfo::exists(mapFile) ? mapFile : QString());
@@ -61,13 +58,22 @@ Result<Character> Character::fromMotion(Motion rig, QString path, int take, cons
             QCoreApplication::translate("Character", "%1 cannot be the character: it is %2")
                 .arg(QFileInfo(path).fileName(), map.error()));
     // Only the reference pose is kept: a rig file's animation says nothing about the motion.
-    if (rig.frameCount() > 1) {
-        Motion first(rig.skeleton(), rig.fps(), 0);
-        first.setName(rig.name());
-        first.appendFrame(rig, 0);
-        rig = std::move(first);
-    }
+    if (rig.frameCount() > 1)
+        rig = *cut(rig, 0, 0);
     return Character(std::move(rig), *map, std::move(path), take);
+}
+
+Result<std::shared_ptr<const Character>> Character::ofClip(const ClipLoader &clips,
+                                                           const QString &path, int take)
+{
+    using R = Result<std::shared_ptr<const Character>>;
+    Result<Motion> clip = clips(path, take);
+    if (!clip)
+        return R::failure(clip.error());
+    Result<Character> character = fromMotion(std::move(*clip), path, take);
+    if (!character)
+        return R::failure(character.error());
+    return std::make_shared<const Character>(std::move(*character));
 }
 
 bool Character::sameSkeleton(const Motion &motion) const

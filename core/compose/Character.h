@@ -24,6 +24,10 @@ public:
     static Result<Character> load(const QString &path, int referenceFrame = 0);
     static Result<Character> fromMotion(Motion rig, QString path, int take = 0,
                                         const QString &mapFile = {});
+    // The skeleton of a clip read through `clips` (a database clip's path and take), shared: what
+    // clips of several skeletons meet on when no character is chosen.
+    static Result<std::shared_ptr<const Character>> ofClip(const ClipLoader &clips,
+                                                           const QString &path, int take);
     // Where a rig's hand-made humanoid map is kept: "hero.fbx.humanoid.json" beside "hero.fbx".
     static QString mapFileFor(const QString &rigPath);
 

@@ -119,18 +119,10 @@ characterFor(const MotionDatabase &database,
         if (result.motion < 0 || result.motion >= database.motionCount())
             continue;
         const DatabaseMotion &entry = database.motion(result.motion);
-        Result<Motion> clip = loader(entry.path, entry.take);
-        if (!clip) {
-            firstError = clip.error();
-            continue;
-        }
-        Result<Character> character =
-            Character::fromMotion(std::move(*clip), entry.path, entry.take);
-        if (!character) {
-            firstError = character.error();
-            continue;
-        }
-        return std::make_shared<const Character>(std::move(*character));
+        R character = Character::ofClip(loader, entry.path, entry.take);
+        if (character)
+            return character;
+        firstError = character.error();
     }
     return R::failure(Tr::tr("segment 1 has no clip to use: %1").arg(firstError));
 }

@@ -13,19 +13,6 @@ struct Tr
     Q_DECLARE_TR_FUNCTIONS(Project)
 };
 
-Result<std::shared_ptr<const Character>> fromClip(const ClipLoader &clips, const QString &path,
-                                                  int take)
-{
-    using R = Result<std::shared_ptr<const Character>>;
-    Result<Motion> clip = clips(path, take);
-    if (!clip)
-        return R::failure(clip.error());
-    Result<Character> character = Character::fromMotion(std::move(*clip), path, take);
-    if (!character)
-        return R::failure(character.error());
-    return std::make_shared<const Character>(std::move(*character));
-}
-
 } // namespace
 
 Result<std::shared_ptr<const Character>> characterOf(const Project &project, ClipLoader clips,
@@ -41,10 +28,10 @@ Result<std::shared_ptr<const Character>> characterOf(const Project &project, Cli
         return std::make_shared<const Character>(std::move(*character));
     }
     if (!project.character().databaseClip.isEmpty())
-        return fromClip(clips, project.character().databaseClip, project.character().take);
+        return Character::ofClip(clips, project.character().databaseClip, project.character().take);
     for (const ProjectSegment &segment : project.segments())
         if (segment.chosen)
-            return fromClip(clips, segment.chosen->path, segment.chosen->take);
+            return Character::ofClip(clips, segment.chosen->path, segment.chosen->take);
     return std::shared_ptr<const Character>();
 }
 
