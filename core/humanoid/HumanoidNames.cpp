@@ -148,14 +148,14 @@ StickJointIndices matchJointNames(const Skeleton &skeleton)
         constexpr int kRigify = 100;
         if (name.rigifySpine == 0)
             offer(StickJoint::Pelvis, kRigify, name, j);
-        // "root" last of all: CMU's ASF root is the pelvis, but Rigify's generated rigs and
-        // game rigs have a "root" control at the floor above their hips.
-        if (name.base == u"root" && name.side == Side::None)
-            offer(StickJoint::Pelvis, 2 * kRigify, name, j);
         else if (name.rigifySpine == 4)
             offer(StickJoint::Neck, kRigify, name, j);
         else if (name.rigifySpine == 6)
             offer(StickJoint::Head, kRigify, name, j);
+        // "root" last of all: CMU's ASF root is the pelvis, but Rigify's generated rigs and
+        // game rigs have a "root" control at the floor above their hips.
+        if (name.base == u"root" && name.side == Side::None)
+            offer(StickJoint::Pelvis, 2 * kRigify, name, j);
         for (const Rule &rule : rules()) {
             const int preference = rule.bases.indexOf(name.base);
             if (preference < 0)

@@ -45,7 +45,7 @@ public:
 
     // How long the skeleton's length unit is in metres, where the file says (glTF's metre, an
     // ASF's length unit, FBX's unit scale); 0 where it does not (BVH). Kept on the skeleton so
-    // that every motion cut, blended or retargeted from it keeps it; see lengthUnitInMetres().
+    // that every motion cut, blended or retargeted from it keeps it; see lengthUnitOf().
     double metresPerUnit() const { return m_metresPerUnit; }
     void setMetresPerUnit(double metres) { m_metresPerUnit = metres; }
 
