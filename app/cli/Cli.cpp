@@ -49,10 +49,8 @@ QSet<QString> Cli::databasePaths(const QString &folder, const QStringList &paths
     return relative;
 }
 
-int Cli::reportWritten(const QString &outPath, const Motion &motion, QJsonObject json)
+int Cli::reportWritten(const QString &outPath, const Motion &shown, QJsonObject json)
 {
-    const Result<Motion> written = MotionFile::loadFirst(outPath);
-    const Motion &shown = written ? *written : motion;
     if (m_json) {
         json[u"output"_qs] = outPath;
         json[u"frames"_qs] = shown.frameCount();

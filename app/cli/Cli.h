@@ -35,9 +35,9 @@ public:
     // Why a motion cannot be written to path (a format no exporter writes), or empty.
     static QString exportProblem(const QString &path);
 
-    // What was written to outPath, as read back (else as it was to be written): the JSON's
+    // What was written to outPath (the motion MotionFile::save says it wrote): the JSON's
     // frames, fps and joints beside `json`, or a line on stderr. Returns 0.
-    int reportWritten(const QString &outPath, const Motion &motion, QJsonObject json);
+    int reportWritten(const QString &outPath, const Motion &written, QJsonObject json);
 
     // Helpers shared by the commands.
     int fail(const QString &message);

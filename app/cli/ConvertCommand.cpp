@@ -47,11 +47,12 @@ int Cli::convert(const QStringList &arguments)
         onRig->setName(motion.name());
         motion = std::move(*onRig);
     }
-    const Status status = MotionFile::save(motion, outPath, delivery.file);
+    Motion written;
+    const Status status = MotionFile::save(motion, outPath, delivery.file, &written);
     if (!status)
         return fail(status.error());
     return reportWritten(
-        outPath, motion,
+        outPath, written,
         {{u"input"_qs, in}, {u"rig"_qs, delivery.rig}, {u"options"_qs, delivery.file.toJson()}});
 }
 

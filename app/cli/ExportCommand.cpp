@@ -56,9 +56,10 @@ int Cli::exportProject(const QStringList &arguments)
     if (!motion)
         return fail(Tr::tr("%1: %2").arg(QFileInfo(projectPath).fileName(), motion.error()));
     motion->setName(QFileInfo(outPath).completeBaseName());
-    if (const Status saved = MotionFile::save(*motion, outPath, delivery.file); !saved)
+    Motion written;
+    if (const Status saved = MotionFile::save(*motion, outPath, delivery.file, &written); !saved)
         return fail(saved.error());
-    return reportWritten(outPath, *motion,
+    return reportWritten(outPath, written,
                          {{u"project"_qs, projectPath}, {u"export"_qs, delivery.file.toJson()}});
 }
 

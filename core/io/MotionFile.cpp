@@ -81,7 +81,8 @@ Result<Motion> MotionFile::loadFirst(const QString &path)
     return std::move(motions->front());
 }
 
-Status MotionFile::save(const Motion &motion, const QString &path, const ExportOptions &options)
+Status MotionFile::save(const Motion &motion, const QString &path, const ExportOptions &options,
+                        Motion *written)
 {
     const QString suffix = QFileInfo(path).suffix().toLower();
     if (exportSuffixes().contains(suffix)) {
@@ -89,12 +90,15 @@ Status MotionFile::save(const Motion &motion, const QString &path, const ExportO
         if (!prepared)
             return Status::failure(
                 Tr::tr("%1: %2").arg(QFileInfo(path).fileName(), prepared.error()));
-        if (suffix == u"bvh")
-            return BvhWriter::writeFile(prepared->motion, path);
-        if (suffix == u"fbx")
-            return writeFbx(prepared->motion, path,
-                            {prepared->centimetresPerUnit, options.up == ExportOptions::UpAxis::Z});
-        return GltfExporter::writeFile(prepared->motion, path);
+        const Status status =
+            suffix == u"bvh" ? BvhWriter::writeFile(prepared->motion, path)
+            : suffix == u"fbx"
+                ? writeFbx(prepared->motion, path,
+                           {prepared->centimetresPerUnit, options.up == ExportOptions::UpAxis::Z})
+                : GltfExporter::writeFile(prepared->motion, path);
+        if (status && written)
+            *written = prepared->motion;
+        return status;
     }
     return Status::failure(
         Tr::tr("%1: cannot write .%2 files (use %3)")

@@ -30,8 +30,10 @@ public:
     static Result<Motion> loadFirst(const QString &path);
     // Written as the options say (ExportOptions, preparedForExport); by default as the motion
     // is, in its own unit, but glTF always in metres and FBX declaring the motion's unit.
-    static Status save(const Motion &motion, const QString &path,
-                       const ExportOptions &options = {});
+    // written, when given, receives the motion as the file holds it (resampled, cut, in the
+    // file's unit), so callers can say what they wrote without reading it back.
+    static Status save(const Motion &motion, const QString &path, const ExportOptions &options = {},
+                       Motion *written = nullptr);
 };
 
 } // namespace ms
