@@ -99,12 +99,10 @@ int Cli::compose(const QStringList &arguments)
         return fail(why);
     if (const QString note = ignoredOptions(delivery, outPath); !note.isEmpty())
         err() << "motionsketch-cli: " << note << Qt::endl;
-    if (!delivery.rig.isEmpty()) {
-        Result<Character> character = Character::load(delivery.rig, delivery.rigFrame);
-        if (!character)
-            return fail(Tr::tr("--rig %1: %2").arg(delivery.rig, character.error()));
-        options.character = std::make_shared<const Character>(std::move(*character));
-    }
+    const Result<std::shared_ptr<const Character>> character = deliveryCharacter(delivery);
+    if (!character)
+        return fail(character.error());
+    options.character = *character;
 
     const Result<MotionDatabase> db = MotionDatabase::open(folder, catalog);
     if (!db)

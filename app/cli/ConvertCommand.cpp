@@ -36,12 +36,11 @@ int Cli::convert(const QStringList &arguments)
         return fail(
             QCoreApplication::translate("Cli", "%1 holds %2 takes").arg(in).arg(motions->size()));
     Motion motion = std::move((*motions)[take]);
-    if (!delivery.rig.isEmpty()) {
-        const Result<Character> character = Character::load(delivery.rig, delivery.rigFrame);
-        if (!character)
-            return fail(QCoreApplication::translate("Cli", "--rig %1: %2")
-                            .arg(delivery.rig, character.error()));
-        Result<Motion> onRig = character->playing(motion);
+    const Result<std::shared_ptr<const Character>> character = deliveryCharacter(delivery);
+    if (!character)
+        return fail(character.error());
+    if (*character) {
+        Result<Motion> onRig = (*character)->playing(motion);
         if (!onRig)
             return fail(onRig.error());
         onRig->setName(motion.name());

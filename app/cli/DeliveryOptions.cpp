@@ -88,6 +88,17 @@ QString takeDeliveryOptions(QStringList &args, DeliveryOptions &options)
     return {};
 }
 
+Result<std::shared_ptr<const Character>> deliveryCharacter(const DeliveryOptions &options)
+{
+    using R = Result<std::shared_ptr<const Character>>;
+    if (options.rig.isEmpty())
+        return std::shared_ptr<const Character>();
+    Result<Character> character = Character::load(options.rig, options.rigFrame);
+    if (!character)
+        return R::failure(Tr::tr("--rig %1: %2").arg(options.rig, character.error()));
+    return std::make_shared<const Character>(std::move(*character));
+}
+
 QString ignoredOptions(const DeliveryOptions &options, const QString &outPath)
 {
     const QString suffix = QFileInfo(outPath).suffix().toLower();

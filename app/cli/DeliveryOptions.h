@@ -1,9 +1,12 @@
 #pragma once
 
+#include "compose/Character.h"
 #include "io/ExportOptions.h"
 
 #include <QString>
 #include <QStringList>
+
+#include <memory>
 
 namespace ms {
 
@@ -20,6 +23,9 @@ struct DeliveryOptions
 // options. Returns a one-line message naming the option and its value when one is refused, else
 // empty.
 QString takeDeliveryOptions(QStringList &args, DeliveryOptions &options);
+
+// The --rig file as the character, null without one; refused with a message naming --rig.
+Result<std::shared_ptr<const Character>> deliveryCharacter(const DeliveryOptions &options);
 
 // What of the options a file of outPath's format has no use for (--up for all but FBX, --units
 // for glTF, which is always metres), said as a warning line; empty when all of them count.
