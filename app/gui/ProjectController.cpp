@@ -72,8 +72,7 @@ ProjectController::ProjectController(MainWindow *window, CompositionDocks *docks
             [this](const std::shared_ptr<const Character> &character) {
                 if (m_loading)
                     return;
-                m_project.setCharacter(character ? ProjectCharacter{character->path(), {}, 0}
-                                                 : ProjectCharacter{});
+                m_project.setCharacter(ProjectCharacter::of(character.get()));
                 updateTitle();
             });
     connect(docks, &CompositionDocks::exported, this, [this](const ExportOptions &options) {
@@ -89,7 +88,7 @@ ProjectController::ProjectController(MainWindow *window, CompositionDocks *docks
         m_project.applyComposition(*m_window->database(), *m_docks->composition());
         // The character chosen now, whatever an undone composition was made on.
         if (const std::shared_ptr<const Character> &chosen = m_docks->character())
-            m_project.setCharacter({chosen->path(), {}, 0});
+            m_project.setCharacter(ProjectCharacter::of(chosen.get()));
         updateTitle();
     });
     // The storyboard's empty sketch is where a new project starts, unchanged.

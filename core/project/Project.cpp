@@ -90,17 +90,22 @@ void Project::applyComposition(const MotionDatabase &database, const Composition
         setChosen(int(s), ProjectResult::fromSearch(database, c.result, c.candidate + 1));
     }
     setGraph(composition.graph);
-    ProjectCharacter character;
-    if (composition.character) {
-        // A character read from a rig file has an absolute path; one taken from the database
-        // has the clip's database path.
-        const bool fromDatabase = QDir::isRelativePath(composition.character->path());
-        character.file = fromDatabase ? QString() : composition.character->path();
-        character.databaseClip = fromDatabase ? composition.character->path() : QString();
-        character.take = composition.character->take();
-        character.referenceFrame = composition.character->referenceFrame();
-    }
-    setCharacter(character);
+    setCharacter(ProjectCharacter::of(composition.character.get()));
+}
+
+ProjectCharacter ProjectCharacter::of(const Character *character)
+{
+    ProjectCharacter c;
+    if (!character)
+        return c;
+    // A character read from a rig file has an absolute path; one taken from the database has
+    // the clip's database path.
+    const bool fromDatabase = QDir::isRelativePath(character->path());
+    c.file = fromDatabase ? QString() : character->path();
+    c.databaseClip = fromDatabase ? character->path() : QString();
+    c.take = character->take();
+    c.referenceFrame = character->referenceFrame();
+    return c;
 }
 
 void Project::setCharacter(ProjectCharacter character)

@@ -13,6 +13,7 @@
 
 namespace ms {
 
+class Character;
 class MotionDatabase;
 struct Composition;
 
@@ -44,6 +45,8 @@ struct ProjectCharacter
     int take = 0;
     int referenceFrame = 0; // of the rig file: its reference pose
     bool isEmpty() const { return file.isEmpty() && databaseClip.isEmpty(); }
+    // Where a character came from, as a project keeps it (none for null).
+    static ProjectCharacter of(const Character *character);
     bool operator==(const ProjectCharacter &) const = default;
 };
 
