@@ -56,6 +56,7 @@ add_library(motionsketch_core STATIC
     compose/MotionSpeed.h compose/MotionSpeed.cpp
     compose/Retarget.h compose/Retarget.cpp
     compose/RootMotion.h compose/RootMotion.cpp
+    compose/ReferencePose.h compose/ReferencePose.cpp
     compose/Character.h compose/Character.cpp
     compose/TransitionQuality.h compose/TransitionQuality.cpp
     compose/FootContact.h compose/FootContact.cpp

@@ -126,6 +126,7 @@ private slots:
     void opensInBlender_data();
     void opensInBlender();
     void keyReducedTakeReadsAsAuthored();
+    void referencePosesOfBlenderRigs();
     void characterMadeInBlender_data();
     void characterMadeInBlender();
 
@@ -171,6 +172,26 @@ void TestBlenderInterop::keyReducedTakeReadsAsAuthored()
     QVERIFY((hips(8) - hips(0)).norm() < 1e-4);
     QVERIFY(std::abs((hips(9) - hips(0)).norm() - 0.5) < 1e-3);
     QVERIFY(std::abs((hips(27) - hips(0)).norm() - 1.5) < 1e-3);
+}
+
+// Each rig is made in its rest pose: Mixamo's and VRoid's in a T-pose, Rigify's metarig and
+// the Unreal mannequin with their arms down and out.
+void TestBlenderInterop::referencePosesOfBlenderRigs()
+{
+    QVERIFY2(m_rigError.isEmpty(), qPrintable(m_rigError));
+    const std::pair<const char *, const char *> rigs[] = {{"mixamo_rig.fbx", "T-pose"},
+                                                          {"vroid_rig.glb", "T-pose"},
+                                                          {"rigify_metarig.fbx", "A-pose"},
+                                                          {"unreal_rig.fbx", "A-pose"},
+                                                          {"keyed_24fps.fbx", "T-pose"}};
+    for (const auto &[rig, pose] : rigs) {
+        const Result<Character> character =
+            Character::load(m_rigs.filePath(QString::fromLatin1(rig)));
+        QVERIFY2(character.ok(), qPrintable(character.error()));
+        QVERIFY2(
+            character->referenceDescription().startsWith(QLatin1String(pose)),
+            qPrintable(QString::fromLatin1(rig) + u": "_qs + character->referenceDescription()));
+    }
 }
 
 void TestBlenderInterop::characterMadeInBlender_data()

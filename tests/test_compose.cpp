@@ -9,6 +9,7 @@
 #include "compose/MotionMirror.h"
 #include "compose/MotionSequence.h"
 #include "compose/MotionSpeed.h"
+#include "compose/ReferencePose.h"
 #include "compose/Retarget.h"
 #include "compose/TransitionQuality.h"
 #include "humanoid/HumanoidMap.h"
@@ -112,6 +113,7 @@ private slots:
     void retargetCmuOntoBandai_data();
     void retargetCmuOntoBandai();
     void retargetRefusesNonHumanoids();
+    void referencePoseIsFound();
     void transitionTable();
 };
 
@@ -703,6 +705,52 @@ void TestCompose::retargetRefusesNonHumanoids()
     QVERIFY(!onto.ok());
     QVERIFY2(onto.error().contains(u"onto"_qs) && onto.error().contains(u"not a humanoid"_qs),
              qPrintable(onto.error()));
+}
+
+void TestCompose::referencePoseIsFound()
+{
+    LOAD(cmu, kCmuWalk);
+    LOAD(bandai, kWalk);
+    // CMU's first frame walks; its rest pose is its T-pose.
+    const HumanoidMap cmuMap = *HumanoidMap::detect(cmu);
+    QCOMPARE(poseKind(worldPositions(cmu, 0), cmuMap), PoseKind::Other);
+    const ReferencePose cmuReference = detectReferencePose(cmu, cmuMap);
+    QCOMPARE(cmuReference.kind, PoseKind::TPose);
+    QCOMPARE(cmuReference.frame, -1);
+    QCOMPARE(cmuReference.pose.frameCount(), 1);
+    // Bandai's rest pose is folded and its first frame stands with the arms down: neither T nor
+    // A, so the first frame it is.
+    const HumanoidMap bandaiMap = *HumanoidMap::detect(bandai);
+    const ReferencePose bandaiReference = detectReferencePose(bandai, bandaiMap);
+    QCOMPARE(bandaiReference.kind, PoseKind::Other);
+    QCOMPARE(bandaiReference.frame, 0);
+    QVERIFY(channelGap(bandaiReference.pose, *cut(bandai, 0, 0)).first < 1e-12);
+
+    // The T-pose with its upper arms turned down about the forward axis: 40 degrees is an
+    // A-pose, 80 is arms down, and raised arms are no reference either.
+    auto armsTurned = [&](double degrees) {
+        Motion pose = cmuReference.pose;
+        for (const auto &[shoulder, side] :
+             {std::pair{S::LeftShoulder, -1.0}, std::pair{S::RightShoulder, 1.0}}) {
+            const int j = cmuMap.joint(shoulder);
+            const Eigen::Quaterniond turn(Eigen::AngleAxisd(side * degrees * std::numbers::pi / 180,
+                                                            Eigen::Vector3d::UnitZ()));
+            // CMU faces +z in its rest pose: the turn is about the world's forward axis.
+            const int parent = pose.skeleton().joint(j).parent;
+            const Eigen::Quaterniond parentWorld = [&] {
+                WorldPose world;
+                computeWorldPose(pose, 0, world);
+                return world.rotations[parent];
+            }();
+            pose.rotation(0, j) =
+                parentWorld.conjugate() * turn * parentWorld * pose.rotation(0, j);
+        }
+        return poseKind(worldPositions(pose, 0), cmuMap);
+    };
+    QCOMPARE(armsTurned(0), PoseKind::TPose);
+    QCOMPARE(armsTurned(40), PoseKind::APose);
+    QCOMPARE(armsTurned(80), PoseKind::Other);
+    QCOMPARE(armsTurned(-50), PoseKind::Other);
 }
 
 // The table of the issue: per pair of Bandai clips, the largest joint jump and the foot sliding

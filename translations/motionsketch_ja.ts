@@ -787,16 +787,24 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>        [--rig CHARACTER]   put the motion on this rig (FBX, glTF, BVH, DAE)
-        [--rig-frame N]     the rig&apos;s frame that is its reference pose
+        [--rig-frame N]     the rig&apos;s frame that is its reference pose (else
+                            its first frame or rest pose: the T- or A-pose)
         [--fps N] [--frames FIRST-LAST] [--units cm|m|as-is] (BVH, FBX)
         [--up y|z] (FBX)
         [--root keep|origin|in-place [--root-bone]]
 </source>
         <translation>        [--rig CHARACTER]   モーションをこのリグに載せる (FBX、glTF、BVH、DAE)
-        [--rig-frame N]     リグの基準ポーズにするフレーム
+        [--rig-frame N]     リグの基準ポーズにするフレーム (省略時は最初の
+                            フレームかレストポーズのうち T ポーズか A ポーズの方)
         [--fps N] [--frames FIRST-LAST] [--units cm|m|as-is] (BVH、FBX)
         [--up y|z] (FBX)
         [--root keep|origin|in-place [--root-bone]]
+</translation>
+    </message>
+    <message>
+        <source>  reference pose: %1
+</source>
+        <translation>  基準ポーズ: %1
 </translation>
     </message>
 </context>
@@ -1591,6 +1599,25 @@ export options (convert, compose, export):
     <message>
         <source>frame %1 is outside 0-%2</source>
         <translation>フレーム %1 は 0〜%2 の範囲外です</translation>
+    </message>
+</context>
+<context>
+    <name>ReferencePose</name>
+    <message>
+        <source>frame %1</source>
+        <translation>フレーム %1</translation>
+    </message>
+    <message>
+        <source>rest pose</source>
+        <translation>レストポーズ</translation>
+    </message>
+    <message>
+        <source>T-pose (%1)</source>
+        <translation>T ポーズ (%1)</translation>
+    </message>
+    <message>
+        <source>A-pose (%1)</source>
+        <translation>A ポーズ (%1)</translation>
     </message>
 </context>
 <context>

@@ -114,7 +114,8 @@ QString ignoredOptions(const DeliveryOptions &options, const QString &outPath)
 QString deliveryUsage()
 {
     return Tr::tr("        [--rig CHARACTER]   put the motion on this rig (FBX, glTF, BVH, DAE)\n"
-                  "        [--rig-frame N]     the rig's frame that is its reference pose\n"
+                  "        [--rig-frame N]     the rig's frame that is its reference pose (else\n"
+                  "                            its first frame or rest pose: the T- or A-pose)\n"
                   "        [--fps N] [--frames FIRST-LAST] [--units cm|m|as-is] (BVH, FBX)\n"
                   "        [--up y|z] (FBX)\n"
                   "        [--root keep|origin|in-place [--root-bone]]\n");

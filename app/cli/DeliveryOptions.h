@@ -14,8 +14,8 @@ namespace ms {
 // file is written (DESIGN.md, "Delivering the motion").
 struct DeliveryOptions
 {
-    QString rig;      // a character's rig file; empty: the motion's own skeleton
-    int rigFrame = 0; // the rig file's frame that is its reference pose
+    QString rig;       // a character's rig file; empty: the motion's own skeleton
+    int rigFrame = -1; // the rig file's frame that is its reference pose; -1: found
     ExportOptions file;
 };
 

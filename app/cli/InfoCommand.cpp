@@ -1,6 +1,7 @@
 #include "cli/Cli.h"
 
 #include "compose/Character.h"
+#include "compose/ReferencePose.h"
 #include "humanoid/HumanoidMap.h"
 #include "humanoid/HumanoidMapFile.h"
 #include "io/MotionFile.h"
@@ -14,7 +15,8 @@ namespace ms {
 
 namespace {
 
-QJsonObject describe(const Motion &motion, const QString &path)
+// The motion as `info --json` gives it, and (for the text) its reference pose in words.
+QJsonObject describe(const Motion &motion, const QString &path, QString &description)
 {
     QJsonObject o;
     o[u"name"_qs] = motion.name();
@@ -48,6 +50,12 @@ QJsonObject describe(const Motion &motion, const QString &path)
             joints2[stickJointName(StickJoint(i))] =
                 motion.skeleton().joint(map->joint(StickJoint(i))).name;
         humanoid[u"map"_qs] = joints2;
+        // What retargeting onto this rig will keep as its pose (Character::load's default).
+        const ReferencePose reference = detectReferencePose(motion, *map);
+        humanoid[u"reference_pose"_qs] =
+            QJsonObject{{u"pose"_qs, reference.kindToken()},
+                        {u"frame"_qs, reference.frame < 0 ? QJsonValue() : reference.frame}};
+        description = reference.description();
     } else {
         humanoid[u"error"_qs] = map.error();
     }
@@ -65,14 +73,15 @@ int Cli::info(const QStringList &args)
     if (!motions)
         return fail(motions.error());
     QJsonArray list;
+    QStringList references;
     for (const Motion &m : *motions)
-        list.append(describe(m, args.front()));
+        list.append(describe(m, args.front(), references.emplace_back()));
     if (json()) {
         printJson({{u"path"_qs, args.front()}, {u"motions"_qs, list}});
         return 0;
     }
-    for (const QJsonValue &v : list) {
-        const QJsonObject m = v.toObject();
+    for (qsizetype k = 0; k < list.size(); ++k) {
+        const QJsonObject m = list[k].toObject();
         out() << QCoreApplication::translate("Cli", "%1: %2 joints, %3 frames at %4 fps (%5 s)\n")
                      .arg(m[u"name"_qs].toString(), QString::number(m[u"joints"_qs].toInt()),
                           QString::number(m[u"frames"_qs].toInt()),
@@ -95,7 +104,9 @@ int Cli::info(const QStringList &args)
                 const QString stick = stickJointName(StickJoint(i));
                 out() << (i % 5 == 0 ? "\n    " : ", ") << stick << "=" << map[stick].toString();
             }
-            out() << "\n";
+            out()
+                << "\n"
+                << QCoreApplication::translate("Cli", "  reference pose: %1\n").arg(references[k]);
         } else {
             out() << "  " << h[u"error"_qs].toString() << "\n";
         }

@@ -1,9 +1,11 @@
 #include "compose/Character.h"
 
 #include "compose/MotionCut.h"
+#include "compose/ReferencePose.h"
 #include "compose/Retarget.h"
 #include "humanoid/HumanoidMapFile.h"
 #include "io/MotionFile.h"
+#include "motion/ForwardKinematics.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -23,7 +25,8 @@ Result<Character> Character::load(const QString &path, int referenceFrame)
     if (!motions)
         return Result<Character>::failure(motions.error());
     Motion rig = std::move(motions->front());
-    if (referenceFrame < 0 || (referenceFrame > 0 && referenceFrame >= rig.frameCount()))
+    if (referenceFrame < kDetectedReference ||
+        (referenceFrame > 0 && referenceFrame >= rig.frameCount()))
         return Result<Character>::failure(
             QCoreApplication::translate("Character",
                                         "%1 has no frame %2 to take as its reference pose (it "
@@ -36,10 +39,21 @@ Result<Character> Character::load(const QString &path, int referenceFrame)
     const QString mapFile = mapFileFor(path);
     Result<Character> character = fromMotion(std::move(rig), QFileInfo(path).absoluteFilePath(), 0,
                                              QFileInfo::exists(mapFile) ? mapFile : QString());
+    if (!character)
+        return character;
     // The animator's own rig: every clip that is not exactly it is put on it.
-    if (character) {
-        character->m_exactRig = true;
-        character->m_referenceFrame = referenceFrame;
+    character->m_exactRig = true;
+    character->m_referenceFrame = referenceFrame;
+    if (referenceFrame == kDetectedReference) {
+        ReferencePose reference = detectReferencePose(character->m_rig, character->m_map);
+        character->m_rig = std::move(reference.pose);
+        character->m_referenceDescription = reference.description();
+    } else {
+        character->m_referenceDescription =
+            ReferencePose{character->m_rig,
+                          poseKind(worldPositions(character->m_rig, 0), character->m_map),
+                          referenceFrame}
+                .description();
     }
     return character;
 }
@@ -60,7 +74,10 @@ Result<Character> Character::fromMotion(Motion rig, QString path, int take, cons
     // Only the reference pose is kept: a rig file's animation says nothing about the motion.
     if (rig.frameCount() > 1)
         rig = *cut(rig, 0, 0);
-    return Character(std::move(rig), *map, std::move(path), take);
+    Character character(std::move(rig), *map, std::move(path), take);
+    character.m_referenceDescription =
+        QCoreApplication::translate("ReferencePose", "frame %1").arg(0);
+    return character;
 }
 
 Result<std::shared_ptr<const Character>> Character::ofClip(const ClipLoader &clips,

@@ -13,15 +13,19 @@ namespace ms {
 
 // The rig found motions are put on: an animator's own character (any humanoid rig file, with
 // or without animation, in any rest pose), or, where clips of several skeletons meet in one
-// composition, the skeleton of one of them. Its first frame is its reference pose.
+// composition, the skeleton of one of them. Its one frame is its reference pose.
 class Character
 {
 public:
+    // For load(): the rig's reference pose is found (ReferencePose.h) rather than given.
+    static constexpr int kDetectedReference = -1;
+
     // Reads the rig's first take; a file that is no humanoid is refused with the reason. A
     // hand-made map beside it (mapFileFor) completes or corrects what its names and shape say.
     // referenceFrame: the frame of the file that is the rig's reference pose (a T-pose frame of
-    // an animated rig file); the first by default.
-    static Result<Character> load(const QString &path, int referenceFrame = 0);
+    // an animated rig file), or kDetectedReference: its first frame or rest pose, whichever is a
+    // T- or A-pose.
+    static Result<Character> load(const QString &path, int referenceFrame = kDetectedReference);
     static Result<Character> fromMotion(Motion rig, QString path, int take = 0,
                                         const QString &mapFile = {});
     // The skeleton of a clip read through `clips` (a database clip's path and take), shared: what
@@ -35,7 +39,10 @@ public:
     // Where it came from: a rig file, or a database clip (relative to the database's folder).
     const QString &path() const { return m_path; }
     int take() const { return m_take; }
+    // As asked for: a frame of the rig file, or kDetectedReference.
     int referenceFrame() const { return m_referenceFrame; }
+    // The pose the rig has here, in words: "T-pose (rest pose)", "frame 12".
+    const QString &referenceDescription() const { return m_referenceDescription; }
     QString name() const { return m_rig.name(); }
     const HumanoidMap &humanoid() const { return m_map; }
 
@@ -55,6 +62,7 @@ private:
     HumanoidMap m_map;
     bool m_exactRig = false; // a rig file's: the same names are not enough to be it
     int m_referenceFrame = 0;
+    QString m_referenceDescription;
     QString m_path;
     int m_take = 0;
 };

@@ -43,7 +43,7 @@ struct ProjectCharacter
     QString file;
     QString databaseClip;
     int take = 0;
-    int referenceFrame = 0; // of the rig file: its reference pose
+    int referenceFrame = -1; // of the rig file: its reference pose; -1 found (T- or A-pose)
     bool isEmpty() const { return file.isEmpty() && databaseClip.isEmpty(); }
     // Where a character came from, as a project keeps it (none for null).
     static ProjectCharacter of(const Character *character);

@@ -338,7 +338,7 @@ bool Reader::readDelivery(const QJsonObject &root)
             c.file = resolve(*file, *absoluteFile, false);
         c.databaseClip = *clip;
         c.take = take.value_or(0);
-        c.referenceFrame = frame.value_or(0);
+        c.referenceFrame = frame.value_or(-1);
         m_opened.project.setCharacter(c);
     }
     const QJsonValue options = root.value(u"export"_qs);
@@ -560,7 +560,7 @@ QByteArray ProjectFile::toJson(const Project &project, const QString &projectPat
     appendMember(out, "graph", GraphJson::write(project.graph()));
     if (const ProjectCharacter &c = project.character(); !c.isEmpty()) {
         QJsonObject character{{u"take"_qs, c.take}};
-        if (c.referenceFrame > 0)
+        if (c.referenceFrame >= 0)
             character.insert(u"reference_frame"_qs, c.referenceFrame);
         if (!c.file.isEmpty()) {
             character.insert(u"file"_qs, storedPath(c.file, projectPath));

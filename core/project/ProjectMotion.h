@@ -14,10 +14,10 @@ namespace ms {
 // graph of clips of several skeletons still plays on one. Null when the project names none and
 // chose nothing.
 Result<std::shared_ptr<const Character>> characterOf(const Project &project, ClipLoader clips,
-                                                     const QString &rig = {}, int rigFrame = 0);
+                                                     const QString &rig = {}, int rigFrame = -1);
 
 // The project's composition as it was edited: its graph, with its clips read from the
 // project's database folder and put on characterOf(project, ..., rig), evaluated.
-Result<Motion> composedMotion(const Project &project, const QString &rig = {}, int rigFrame = 0);
+Result<Motion> composedMotion(const Project &project, const QString &rig = {}, int rigFrame = -1);
 
 } // namespace ms
