@@ -64,6 +64,7 @@ private slots:
     void initTestCase();
     void dynamicProgrammingFindsTheCheapestPath();
     void skeletonsMeetOnOneCharacter();
+    void theEditIsTheSameOnEveryCharacter();
     void overlappingSpansAreAvoided();
     void segmentsWithNothingUsableAreNamed();
     void theGraphPlaysTheChoice();
@@ -209,6 +210,35 @@ void TestAutoCompose::skeletonsMeetOnOneCharacter()
 }
 
 // Two segments do not play the same matched frames of one clip when another can follow.
+// An animator trying the walk then punch on another character expects the same edit: the same
+// clips, cut at the same frames, blended over as many, for as long.
+void TestAutoCompose::theEditIsTheSameOnEveryCharacter()
+{
+    AutoComposeOptions top;
+    top.top = 5;
+    const Result<Composition> own =
+        AutoComposer::compose(*m_database, m_sketchResults, ClipCache(m_bandai).loader(), top);
+    QVERIFY2(own.ok(), qPrintable(own.error()));
+    // CMU's skeleton: other proportions, other joint placements, a T-pose rest.
+    const Result<Motion> cmu = m_files.load(kCmu, 0);
+    QVERIFY2(cmu.ok(), qPrintable(cmu.error()));
+    AutoComposeOptions onCmu = top;
+    onCmu.character = std::make_shared<const Character>(*Character::fromMotion(*cmu, kCmu));
+    const Result<Composition> other =
+        AutoComposer::compose(*m_database, m_sketchResults, ClipCache(m_bandai).loader(), onCmu);
+    QVERIFY2(other.ok(), qPrintable(other.error()));
+    QCOMPARE(other->motion->motion.skeleton().signature(), cmu->skeleton().signature());
+    QCOMPARE(other->segments.size(), own->segments.size());
+    for (size_t s = 0; s < own->segments.size(); ++s) {
+        QCOMPARE(other->segments[s].path, own->segments[s].path);
+        QCOMPARE(other->segments[s].first, own->segments[s].first);
+        QCOMPARE(other->segments[s].last, own->segments[s].last);
+    }
+    for (size_t j = 0; j < own->junctions.size(); ++j)
+        QCOMPARE(other->junctions[j].blendFrames, own->junctions[j].blendFrames);
+    QCOMPARE(other->motion->motion.frameCount(), own->motion->motion.frameCount());
+}
+
 void TestAutoCompose::overlappingSpansAreAvoided()
 {
     const std::vector<std::vector<SearchResult>> candidates = {

@@ -104,16 +104,13 @@ double junctionCost(const Candidate &a, const Candidate &b, TransitionCost *part
     return parts->total() + (overlapping ? kOverlapPenalty : 0.0);
 }
 
-// The character the options name, else the skeleton of the first segment's first result that
-// can be read, as a database clip.
+// The skeleton of the first segment's first result that can be read, as a database clip.
 Result<std::shared_ptr<const Character>>
-characterFor(const MotionDatabase &database,
-             const std::vector<std::vector<SearchResult>> &candidates, const ClipLoader &loader,
-             const AutoComposeOptions &options)
+firstClipSkeleton(const MotionDatabase &database,
+                  const std::vector<std::vector<SearchResult>> &candidates,
+                  const ClipLoader &loader)
 {
     using R = Result<std::shared_ptr<const Character>>;
-    if (options.character)
-        return options.character;
     QString firstError = Tr::tr("the search found nothing");
     for (const SearchResult &result : candidates.front()) {
         if (result.motion < 0 || result.motion >= database.motionCount())
@@ -156,11 +153,17 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
         return R::failure(Tr::tr("nothing to compose: the sketch has no segments"));
     if (!loader)
         return R::failure(Tr::tr("no way to read the clips (no loader)"));
-    const Result<std::shared_ptr<const Character>> character =
-        characterFor(database, candidates, loader, options);
-    if (!character)
-        return R::failure(character.error());
-    loader = loaderOnto(std::move(loader), *character);
+    // Cuts, clips and blends are chosen on the database's own skeleton, so that one sketch
+    // gives the same edit on every character; only what the graph plays is put on the
+    // character.
+    const Result<std::shared_ptr<const Character>> ownSkeleton =
+        firstClipSkeleton(database, candidates, loader);
+    if (!ownSkeleton)
+        return R::failure(ownSkeleton.error());
+    const std::shared_ptr<const Character> character =
+        options.character ? options.character : *ownSkeleton;
+    const ClipLoader delivered = loaderOnto(loader, character);
+    loader = options.character ? loaderOnto(std::move(loader), *ownSkeleton) : delivered;
     const int segments = int(candidates.size());
     const size_t count = candidates.size();
     std::vector<std::vector<Candidate>> pool;
@@ -208,7 +211,7 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
     for (size_t s = size_t(segments) - 1; s > 0; --s)
         chosen[s - 1] = back[s][size_t(chosen[s])];
 
-    Composition out{MotionGraph(loader), {}, {}, 0, 0, nullptr, *character};
+    Composition out{MotionGraph(delivered), {}, {}, 0, 0, nullptr, character};
     QList<int> blends;
     int available = 0;
     for (size_t s = 0; s < size_t(segments); ++s) {

@@ -73,8 +73,10 @@ struct Composition
 // segments (Viterbi: the best path to each candidate of a segment only depends on the best
 // paths to the previous segment's), then the graph that plays them: each clip cut to its
 // widened matched span, consecutive clips blended over the shortest continuous blend in the
-// bounds. Candidates are read through `loader` with their database paths, put on one character
-// (loaderOnto), and the graph keeps that loader for evaluation. Two consecutive segments do
+// bounds. Candidates are read through `loader` with their database paths and the choices made
+// on one skeleton, the first segment's best clip's (clips of others are retargeted onto it),
+// so that a sketch gives the same edit whatever the character; the graph's loader puts the
+// clips on the options' character, when there is one, for evaluation. Two consecutive segments do
 // not play overlapping matched frames of one clip unless nothing else can follow; a segment
 // with no usable candidate is an error that names it.
 class AutoComposer
