@@ -20,6 +20,7 @@
 #include <QTest>
 
 #include <limits>
+#include <numbers>
 
 using namespace ms;
 
@@ -273,6 +274,33 @@ void TestBlenderInterop::characterMadeInBlender()
         rigFloor = std::min(rigFloor, p.y());
     const double rigAnkle = (lowerAnkle(rigPose) - rigFloor) * rigMetres;
 
+    // Each hand's first child, for how far the wrist bends from the rig's own pose.
+    struct Hand
+    {
+        StickJoint elbow, wrist;
+        int child = -1;
+        double rigBend = 0;
+    };
+    Hand hands[] = {{StickJoint::LeftElbow, StickJoint::LeftWrist},
+                    {StickJoint::RightElbow, StickJoint::RightWrist}};
+    auto bend = [](const Eigen::Vector3d &elbow, const Eigen::Vector3d &wrist,
+                   const Eigen::Vector3d &hand) {
+        return std::acos(std::clamp((wrist - elbow).normalized().dot((hand - wrist).normalized()),
+                                    -1.0, 1.0)) *
+               180 / std::numbers::pi;
+    };
+    const std::vector<Eigen::Vector3d> rigRest = worldPositions(*character, 0);
+    for (Hand &h : hands) {
+        for (const int c : character->skeleton().children(map.joint(h.wrist)))
+            if (first.contains(character->skeleton().joint(c).name))
+                h.child = c;
+        if (h.child >= 0)
+            h.rigBend =
+                bend(rigRest[map.joint(h.elbow)], rigRest[map.joint(h.wrist)], rigRest[h.child]);
+    }
+    double wristSum = 0;
+    int wrists = 0;
+
     double angleSum = 0, worstBody = 0, worstFloor = 0, travel = 0;
     int angles = 0;
     Eigen::Vector3d startPelvis = Eigen::Vector3d::Zero();
@@ -287,6 +315,18 @@ void TestBlenderInterop::characterMadeInBlender()
             angleSum += limbAngle(theirs, ours, limb);
             ++angles;
         }
+        for (const Hand &h : hands) {
+            if (h.child < 0)
+                continue;
+            const QJsonObject at = frames[f].toObject();
+            auto joint = [&](int j) {
+                return fromBlender(at[character->skeleton().joint(j).name]);
+            };
+            wristSum += std::abs(
+                bend(joint(map.joint(h.elbow)), joint(map.joint(h.wrist)), joint(h.child)) -
+                h.rigBend);
+            ++wrists;
+        }
         worstBody = std::max(worstBody, std::abs(bodyHeight(pose) - rigBody) / rigBody);
         worstFloor = std::max(worstFloor, std::abs(lowerAnkle(pose) - rigAnkle));
         const Eigen::Vector3d pelvis = pose[toIndex(StickJoint::Pelvis)];
@@ -296,12 +336,18 @@ void TestBlenderInterop::characterMadeInBlender()
                           std::hypot(pelvis.x() - startPelvis.x(), pelvis.z() - startPelvis.z()));
     }
     const double meanAngle = angleSum / angles;
-    qInfo("%s on %s: %lld frames, limbs %.1f deg from the source's on average, body within "
-          "%.1f%% of the rig's %.2f m, lower ankle within %.1f cm of the rig's %.1f cm, hips "
-          "travel %.2f m",
-          qPrintable(suffix), qPrintable(rig), qlonglong(frames.size()), meanAngle, 100 * worstBody,
-          rigBody, 100 * worstFloor, 100 * rigAnkle, travel);
+    const double wristBend = wrists ? wristSum / wrists : 0;
+    qInfo("%s on %s: %lld frames, limbs %.1f deg from the source's on average, wrists bent "
+          "%.1f deg from the rig's own, body within %.1f%% of the rig's %.2f m, lower ankle within "
+          "%.1f cm of the rig's %.1f cm, hips travel %.2f m",
+          qPrintable(suffix), qPrintable(rig), qlonglong(frames.size()), meanAngle, wristBend,
+          100 * worstBody, rigBody, 100 * worstFloor, 100 * rigAnkle, travel);
     QVERIFY2(meanAngle < 10, qPrintable(QString::number(meanAngle)));
+    // Hands sit on their forearms as the source's do (they bend a few degrees as they swing),
+    // whatever pose the rig was made in: a T-posed rig's hands do not keep pointing sideways.
+    // (VRoid's sample rig ends its arms at the hands.)
+    QVERIFY(wrists > 0 || rig.startsWith(u"vroid"));
+    QVERIFY2(wristBend < 20, qPrintable(QString::number(wristBend)));
     // The character keeps its proportions (bodyHeight() sums bones, so poses do not change it).
     QVERIFY2(worstBody < 0.02, qPrintable(QString::number(worstBody)));
     QVERIFY2(worstFloor < 0.05, qPrintable(QString::number(worstFloor)));

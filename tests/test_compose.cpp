@@ -21,6 +21,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <numeric>
 
 using namespace ms;
 using S = StickJoint;
@@ -114,6 +115,7 @@ private slots:
     void retargetCmuOntoBandai();
     void retargetRefusesNonHumanoids();
     void referencePoseIsFound();
+    void handsKeepTheirWristsOnATPosedRig();
     void transitionTable();
 };
 
@@ -751,6 +753,54 @@ void TestCompose::referencePoseIsFound()
     QCOMPARE(armsTurned(40), PoseKind::APose);
     QCOMPARE(armsTurned(80), PoseKind::Other);
     QCOMPARE(armsTurned(-50), PoseKind::Other);
+}
+
+namespace {
+
+// Per frame, the angle between each hand's bone (wrist to its first child) and its forearm.
+std::vector<double> wristBends(const Motion &m)
+{
+    const HumanoidMap map = *HumanoidMap::detect(m);
+    std::vector<double> bends;
+    for (int f = 0; f < m.frameCount(); ++f) {
+        const auto p = worldPositions(m, f);
+        for (const auto &[elbow, wrist] :
+             {std::pair{S::LeftElbow, S::LeftWrist}, std::pair{S::RightElbow, S::RightWrist}}) {
+            const int w = map.joint(wrist);
+            const int hand = m.skeleton().children(w).front();
+            const Eigen::Vector3d forearm = p[w] - p[map.joint(elbow)];
+            bends.push_back(std::acos(
+                std::clamp(forearm.normalized().dot((p[hand] - p[w]).normalized()), -1.0, 1.0)));
+        }
+    }
+    return bends;
+}
+
+} // namespace
+
+// A rig in its T-pose meets a clip whose first frame has its arms down: the hands must still sit
+// on their forearms as the source's do, not keep pointing sideways as in the rig's T-pose.
+void TestCompose::handsKeepTheirWristsOnATPosedRig()
+{
+    LOAD(cmu, kCmuWalk);
+    LOAD(bandai, kWalk);
+    const ReferencePose tPose = detectReferencePose(cmu, *HumanoidMap::detect(cmu));
+    QCOMPARE(tPose.kind, PoseKind::TPose);
+    const Result<Motion> moved = retargeted(bandai, tPose.pose);
+    QVERIFY2(moved.ok(), qPrintable(moved.error()));
+    const std::vector<double> own = wristBends(tPose.pose);
+    const std::vector<double> bends = wristBends(*moved);
+    const std::vector<double> source = wristBends(bandai);
+    double gap = 0;
+    for (size_t i = 0; i < bends.size(); ++i)
+        gap += std::abs(bends[i] - own[i % 2] - (source[i] - source[i % 2]));
+    gap /= double(bends.size());
+    qInfo("wrists bend %.1f degrees on average from the rig's own T-pose wrist, as the source's "
+          "does from its first frame (mean gap %.1f degrees)",
+          std::accumulate(bends.begin(), bends.end(), 0.0) / double(bends.size()) * 180 /
+              std::numbers::pi,
+          gap * 180 / std::numbers::pi);
+    QVERIFY2(gap < 10 * std::numbers::pi / 180, qPrintable(QString::number(gap)));
 }
 
 // The table of the issue: per pair of Bandai clips, the largest joint jump and the foot sliding

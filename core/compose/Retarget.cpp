@@ -33,7 +33,11 @@ constexpr std::array<Bone, 10> kBones = {{{S::Pelvis, S::Neck},
                                           {S::RightHip, S::RightKnee},
                                           {S::RightKnee, S::RightAnkle}}};
 
-constexpr std::array<S, 4> kEnds = {S::LeftWrist, S::RightWrist, S::LeftAnkle, S::RightAnkle};
+// Hands and feet, each with the joint its limb's lower bone starts at.
+constexpr std::array<Bone, 4> kEnds = {{{S::LeftElbow, S::LeftWrist},
+                                        {S::RightElbow, S::RightWrist},
+                                        {S::LeftKnee, S::LeftAnkle},
+                                        {S::RightKnee, S::RightAnkle}}};
 
 Vector at(const std::vector<Vector> &positions, const HumanoidMap &map, S joint)
 {
@@ -144,14 +148,26 @@ Result<Motion> retargeted(const Motion &source, const Motion &target,
         follows[turning] = int(b);
         boneInJoint[turning] = bone;
     }
-    // Hands and feet turn as the source's do from its first frame; the orientation of the source
-    // body at that frame corresponds to the target's reference.
-    std::vector<int> end(n, -1);
-    for (const S e : kEnds)
-        end[targetMap->joint(e)] = sourceMap->joint(e);
+    // Hands and feet take the source's world orientation, with the offset between the two rigs'
+    // hand (foot) frames that their reference poses show once the forearms (shins) of those
+    // poses are made to point the same way: so a rig in a T-pose and a clip that starts with its
+    // arms down still agree on where the palm faces.
     const Quaternion targetBody = bodyBasis(reference.positions, *targetMap);
     const Quaternion sourceToTarget =
         targetBody * bodyBasis(sourceStart.positions, *sourceMap).conjugate();
+    std::vector<int> end(n, -1);
+    std::vector<Quaternion> endOffset(n, Quaternion::Identity());
+    for (const Bone &e : kEnds) {
+        const int j = targetMap->joint(e.to);
+        end[j] = sourceMap->joint(e.to);
+        const Vector sourceBone = sourceToTarget * (at(sourceStart.positions, *sourceMap, e.to) -
+                                                    at(sourceStart.positions, *sourceMap, e.from));
+        const Vector targetBone =
+            at(reference.positions, *targetMap, e.to) - at(reference.positions, *targetMap, e.from);
+        const Quaternion aligned = Quaternion::FromTwoVectors(sourceBone, targetBone);
+        endOffset[j] = (aligned * sourceToTarget * sourceStart.rotations[end[j]]).conjugate() *
+                       reference.rotations[j];
+    }
     const int pelvis = targetMap->joint(S::Pelvis);
     const Vector hipsInPelvis =
         reference.rotations[pelvis].conjugate() *
@@ -181,8 +197,7 @@ Result<Motion> retargeted(const Motion &source, const Motion &target,
                 position[j] = position[parent] + rotation[parent] * target.translation(0, j);
             }
             if (end[j] >= 0) {
-                rotation[j] = pose.rotations[end[j]] * sourceStart.rotations[end[j]].conjugate() *
-                              sourceToTarget.conjugate() * reference.rotations[j];
+                rotation[j] = pose.rotations[end[j]] * endOffset[j];
             } else if (follows[j] >= 0) {
                 const Bone &bone = kBones[follows[j]];
                 const Vector wanted = at(pose.positions, *sourceMap, bone.to) -
