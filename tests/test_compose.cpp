@@ -116,6 +116,7 @@ private slots:
     void retargetRefusesNonHumanoids();
     void referencePoseIsFound();
     void handsKeepTheirWristsOnATPosedRig();
+    void handsThatMeetStillMeet();
     void transitionTable();
 };
 
@@ -653,6 +654,7 @@ void TestCompose::retargetCmuOntoBandai()
                                      {S::RightHip, S::RightKnee},     {S::RightKnee, S::RightAnkle},
                                      {S::LeftHip, S::LeftKnee},       {S::LeftKnee, S::LeftAnkle}};
     double worstAngle = 0;
+    std::vector<double> armAngles;
     // Feet: the lower ankle of each frame, against Bandai's own walk.
     auto lowerAnkle = [](const Motion &m, const HumanoidMap &map, int f) {
         const auto p = worldPositions(m, f);
@@ -666,8 +668,12 @@ void TestCompose::retargetCmuOntoBandai()
         for (const auto &[p, c] : limbs) {
             const Eigen::Vector3d da = a[from.joint(c)] - a[from.joint(p)];
             const Eigen::Vector3d db = b[to.joint(c)] - b[to.joint(p)];
-            worstAngle = std::max(
-                worstAngle, std::acos(std::clamp(da.normalized().dot(db.normalized()), -1.0, 1.0)));
+            const double angle =
+                std::acos(std::clamp(da.normalized().dot(db.normalized()), -1.0, 1.0));
+            if (p == S::LeftShoulder || p == S::LeftElbow)
+                armAngles.push_back(angle);
+            else
+                worstAngle = std::max(worstAngle, angle);
         }
         planted.push_back(lowerAnkle(*moved, to, f));
         highest =
@@ -684,7 +690,13 @@ void TestCompose::retargetCmuOntoBandai()
           "(Bandai's own walk %.1f, %.1f), highest ankle %.1f, body height %.1f",
           qPrintable(source), worstAngle, planted.front(), median, own.front(), ownMedian, highest,
           height);
+    // Arms bend only where hands come towards the body's middle (reaching for the chest).
+    std::sort(armAngles.begin(), armAngles.end());
+    qInfo("arm directions: median %.3f, p90 %.3f, largest %.3f rad off the source's",
+          armAngles[armAngles.size() / 2], armAngles[armAngles.size() * 9 / 10], armAngles.back());
     QVERIFY(worstAngle < 1e-6);
+    QVERIFY(armAngles[armAngles.size() / 2] < 0.02);
+    QVERIFY(armAngles[armAngles.size() * 9 / 10] < 0.1);
     // Feet neither float nor sink: planted where Bandai's own feet are, within 3% of the body.
     QVERIFY2(std::abs(median - ownMedian) < 0.03 * height,
              qPrintable(u"planted ankle %1 against %2"_qs.arg(median).arg(ownMedian)));
@@ -801,6 +813,45 @@ void TestCompose::handsKeepTheirWristsOnATPosedRig()
               std::numbers::pi,
           gap * 180 / std::numbers::pi);
     QVERIFY2(gap < 10 * std::numbers::pi / 180, qPrintable(QString::number(gap)));
+}
+
+// CMU's shoulder joints are twice as far apart for their arms as Bandai's: copying limb
+// directions alone parts hands that meet in front of the chest. The arms reach for each other.
+void TestCompose::handsThatMeetStillMeet()
+{
+    LOAD(cmu, kCmuWalk);
+    LOAD(bandai, kWalk);
+    Motion clap = *cut(cmu, 0, 20);
+    const HumanoidMap map = *HumanoidMap::detect(clap);
+    const int meet = 10;
+    {
+        const auto p = worldPositions(clap, meet);
+        const Eigen::Vector3d chest =
+            0.5 * (p[map.joint(S::LeftShoulder)] + p[map.joint(S::RightShoulder)]);
+        const Eigen::Vector3d forward =
+            (p[map.joint(S::LeftHip)] - p[map.joint(S::RightHip)]).cross(Eigen::Vector3d::UnitY());
+        const Eigen::Vector3d palms =
+            chest + 0.6 * 8.3 * forward.normalized() - Eigen::Vector3d(0, 1.5, 0);
+        for (const auto &[shoulder, elbow, wrist] :
+             {std::array{S::LeftShoulder, S::LeftElbow, S::LeftWrist},
+              std::array{S::RightShoulder, S::RightElbow, S::RightWrist}})
+            reachWithLeg(clap, meet, {map.joint(shoulder), map.joint(elbow), map.joint(wrist)},
+                         palms);
+    }
+    auto handGap = [](const Motion &m, int f) {
+        const HumanoidMap h = *HumanoidMap::detect(m);
+        const auto p = worldPositions(m, f);
+        return (p[h.joint(S::LeftWrist)] - p[h.joint(S::RightWrist)]).norm();
+    };
+    QVERIFY(handGap(clap, meet) < 0.01);
+    const Result<Motion> moved = retargeted(clap, bandai);
+    QVERIFY2(moved.ok(), qPrintable(moved.error()));
+    const HumanoidMap to = *HumanoidMap::detect(*moved);
+    const auto p = worldPositions(*moved, meet);
+    const double arm = (p[to.joint(S::LeftElbow)] - p[to.joint(S::LeftShoulder)]).norm() +
+                       (p[to.joint(S::LeftWrist)] - p[to.joint(S::LeftElbow)]).norm();
+    qInfo("hands %.2f apart on Bandai's rig (arm %.1f)", handGap(*moved, meet), arm);
+    QVERIFY(handGap(*moved, meet) < 0.03 * arm);
 }
 
 // The table of the issue: per pair of Bandai clips, the largest joint jump and the foot sliding

@@ -1,5 +1,6 @@
 #include "compose/Retarget.h"
 
+#include "compose/LegIk.h"
 #include "humanoid/HumanoidMap.h"
 #include "motion/ForwardKinematics.h"
 
@@ -39,6 +40,15 @@ constexpr std::array<Bone, 4> kEnds = {{{S::LeftElbow, S::LeftWrist},
                                         {S::LeftKnee, S::LeftAnkle},
                                         {S::RightKnee, S::RightAnkle}}};
 
+struct Arm
+{
+    S shoulder;
+    S elbow;
+    S wrist;
+};
+constexpr std::array<Arm, 2> kArms = {{{S::LeftShoulder, S::LeftElbow, S::LeftWrist},
+                                       {S::RightShoulder, S::RightElbow, S::RightWrist}}};
+
 Vector at(const std::vector<Vector> &positions, const HumanoidMap &map, S joint)
 {
     return positions[map.joint(joint)];
@@ -55,6 +65,20 @@ Quaternion bodyBasis(const std::vector<Vector> &p, const HumanoidMap &map)
     basis.col(1) = up;
     basis.col(2) = left.cross(up);
     return Quaternion(basis);
+}
+
+double armLength(const std::vector<Vector> &p, const HumanoidMap &map)
+{
+    double length = 0;
+    for (const Arm &arm : kArms)
+        length += (at(p, map, arm.elbow) - at(p, map, arm.shoulder)).norm() +
+                  (at(p, map, arm.wrist) - at(p, map, arm.elbow)).norm();
+    return 0.5 * length;
+}
+
+Vector chest(const std::vector<Vector> &p, const HumanoidMap &map)
+{
+    return 0.5 * (at(p, map, S::LeftShoulder) + at(p, map, S::RightShoulder));
 }
 
 double legLength(const std::vector<Vector> &p, const HumanoidMap &map)
@@ -92,6 +116,33 @@ int childTowards(const Skeleton &skeleton, int ancestor, int joint)
     while (j >= 0 && skeleton.joint(j).parent != ancestor)
         j = skeleton.joint(j).parent;
     return j;
+}
+
+// Bends one arm of frame f of `out` (whose world rotations and positions are given) so that
+// its wrist goes to `wanted`, the hand keeping its world orientation. Joints between shoulder
+// and elbow, and between elbow and wrist (twist bones), turn with the bone they lie on.
+void reachWithArm(Motion &out, int f, const std::vector<Quaternion> &rotation,
+                  const std::vector<Vector> &position, const HumanoidMap &map, const Arm &arm,
+                  const Vector &wanted)
+{
+    const Skeleton &rig = out.skeleton();
+    const int shoulder = map.joint(arm.shoulder), elbow = map.joint(arm.elbow),
+              wrist = map.joint(arm.wrist);
+    const TwoBoneIk ik =
+        solveTwoBone(position[shoulder], position[elbow], position[wrist], wanted, position[elbow]);
+    const int aboveShoulder = rig.joint(shoulder).parent;
+    const int aboveElbow = rig.joint(elbow).parent;
+    const int aboveWrist = rig.joint(wrist).parent;
+    const Quaternion upper = ik.hip;
+    const Quaternion lower = ik.knee * ik.hip;
+    out.rotation(f, shoulder) =
+        ((aboveShoulder < 0 ? Quaternion::Identity() : rotation[aboveShoulder]).conjugate() *
+         upper * rotation[shoulder])
+            .normalized();
+    out.rotation(f, elbow) =
+        ((upper * rotation[aboveElbow]).conjugate() * lower * rotation[elbow]).normalized();
+    out.rotation(f, wrist) =
+        ((lower * rotation[aboveWrist]).conjugate() * rotation[wrist]).normalized();
 }
 
 } // namespace
@@ -168,6 +219,12 @@ Result<Motion> retargeted(const Motion &source, const Motion &target,
         endOffset[j] = (aligned * sourceToTarget * sourceStart.rotations[end[j]]).conjugate() *
                        reference.rotations[j];
     }
+    // Hands reach for where the source's are about its chest, scaled by arm length: hands that
+    // meet (a clap, a two-handed grip) or touch the chest still do on other proportions, as far
+    // as the character's arms reach.
+    const double sourceArms = armLength(sourceStart.positions, *sourceMap);
+    const double armScale =
+        sourceArms > 0 ? armLength(reference.positions, *targetMap) / sourceArms : 1.0;
     const int pelvis = targetMap->joint(S::Pelvis);
     const Vector hipsInPelvis =
         reference.rotations[pelvis].conjugate() *
@@ -215,6 +272,29 @@ Result<Motion> retargeted(const Motion &source, const Motion &target,
                 out.translation(f, j) =
                     rotation[parent].conjugate() * (position[j] - position[parent]);
             }
+        }
+        const Vector sourceChest = chest(pose.positions, *sourceMap);
+        const Vector targetChest = chest(position, *targetMap);
+        for (const Arm &arm : kArms) {
+            const Vector sourceShoulder = at(pose.positions, *sourceMap, arm.shoulder);
+            const Vector sourceHand = at(pose.positions, *sourceMap, arm.wrist);
+            // Out at the side, the arm keeps the source's directions; towards the body's middle,
+            // where hands meet each other and the body, it reaches for the place about the
+            // chest. Rigs place their shoulder joints differently (CMU's are twice as far apart
+            // for their arms' length as Bandai's), so the chest alone would pull hanging arms in.
+            const Vector side = sourceShoulder - sourceChest;
+            const double across = side.squaredNorm() > 1e-18
+                                      ? (sourceHand - sourceChest).dot(side) / side.squaredNorm()
+                                      : 1.0;
+            // Wholly about the chest within a quarter of the way out to the shoulder.
+            const double t = std::clamp((1 - across) / 0.75, 0.0, 1.0);
+            const double towardsMiddle = t * t * (3 - 2 * t);
+            if (towardsMiddle <= 0)
+                continue;
+            const Vector asCopied = at(position, *targetMap, arm.wrist);
+            const Vector fromChest = targetChest + armScale * (sourceHand - sourceChest);
+            reachWithArm(out, f, rotation, position, *targetMap, arm,
+                         asCopied + towardsMiddle * (fromChest - asCopied));
         }
     }
     return out;

@@ -14,9 +14,10 @@ namespace ms {
 // the offset between the rigs' hands that the two reference poses show once their forearms are
 // aligned, so a T-posed rig and an arms-down clip agree), and the path is scaled by the ratio of
 // leg lengths so the steps fit the new legs, heights measured from the floor the first frames
-// stand on. The source's first frame is its reference. Either rig not being a humanoid is an error
-// saying which. targetMap, when given, is the target's map (a hand-made one) instead of the one
-// detected.
+// stand on. Then each arm bends so that its hand reaches where the source's hand is about the
+// chest, scaled by arm length (clamped to what the arm reaches), so hands that meet still meet.
+// The source's first frame is its reference. Either rig not being a humanoid is an error saying
+// which. targetMap, when given, is the target's map (a hand-made one) instead of the one detected.
 Result<Motion> retargeted(const Motion &source, const Motion &target,
                           const HumanoidMap *targetMap = nullptr);
 
