@@ -239,7 +239,11 @@ void TestAssimpImport::notANumberIsRefused()
                     QVERIFY(m.translation(f, j).allFinite() &&
                             m.rotation(f, j).coeffs().allFinite());
     else
-        QVERIFY2(motions.error().contains(u"not numbers"_qs), qPrintable(motions.error()));
+        // What the garbled bytes read as varies with the memory behind them: values that are
+        // not numbers, or key times hours apart.
+        QVERIFY2(motions.error().contains(u"not numbers"_qs) ||
+                     motions.error().contains(u"would last"_qs),
+                 qPrintable(motions.error()));
 }
 
 void TestAssimpImport::badFilesGiveClearErrors()

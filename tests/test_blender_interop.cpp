@@ -126,6 +126,7 @@ private slots:
     void initTestCase();
     void opensInBlender_data();
     void opensInBlender();
+    void keyReducedTakeReadsAsAuthored_data();
     void keyReducedTakeReadsAsAuthored();
     void referencePosesOfBlenderRigs();
     void characterMadeInBlender_data();
@@ -157,13 +158,29 @@ void TestBlenderInterop::initTestCase()
 // Blender's FBX of a 24 fps take with stepped keys 9 frames apart keeps keys only where a curve
 // changes (0, 8, 9, 17, 18, 26, 27): it reads at the file's own rate and length, not at the 3
 // fps its key spacing would say.
+void TestBlenderInterop::keyReducedTakeReadsAsAuthored_data()
+{
+    QTest::addColumn<QString>("file");
+    // FBX says its rate (its time mode); glTF does not: it is where the keys fall.
+    QTest::newRow("fbx, simplified") << u"keyed_24fps.fbx"_qs;
+    QTest::newRow("glb, stepped keys") << u"keyed_24fps.glb"_qs;
+}
+
 void TestBlenderInterop::keyReducedTakeReadsAsAuthored()
 {
+    QFETCH(QString, file);
     QVERIFY2(m_rigError.isEmpty(), qPrintable(m_rigError));
-    const Result<Motion> take = MotionFile::loadFirst(m_rigs.filePath(u"keyed_24fps.fbx"_qs));
+    const Result<Motion> take = MotionFile::loadFirst(m_rigs.filePath(file));
     QVERIFY2(take.ok(), qPrintable(take.error()));
     QCOMPARE(take->fps(), 24.0);
     QCOMPARE(take->frameCount(), 28);
+    // Every bone of the rig, the ones no key moves as well (Blender's FBX adds the armature
+    // and bone tails as nodes; its glTF does not).
+    const Result<Motion> rig = MotionFile::loadFirst(m_rigs.filePath(u"mixamo_rig.fbx"_qs));
+    QVERIFY2(rig.ok(), qPrintable(rig.error()));
+    for (const Joint &j : rig->skeleton().joints())
+        if (j.name != u"Armature" && !j.name.endsWith(u"_end"))
+            QVERIFY2(take->skeleton().indexOf(j.name) >= 0, qPrintable(j.name));
     // The hips step 0.5 m forward at frames 9, 18 and 27 (from 0) and hold between.
     const HumanoidMap map = *HumanoidMap::detect(*take);
     const double metres = lengthUnitOf(*take).metres;

@@ -5,6 +5,7 @@
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
@@ -104,17 +105,68 @@ Eigen::Quaterniond interpolate(const aiQuaternion &a, const aiQuaternion &b, dou
 
 // The channel's value at time: linear between the keys around it, held before the first and
 // after the last.
-template <typename Key> auto sample(const Key *keys, unsigned count, double time)
+// `stepped`: each key holds until the next (glTF's STEP interpolation, a blocking pass).
+template <typename Key> auto sample(const Key *keys, unsigned count, double time, bool stepped)
 {
-    const Key *it = std::upper_bound(keys, keys + count, time,
+    // A key within a thousandth of a tick counts as reached: frame times are sampled by
+    // multiplication, key times were written by addition.
+    const Key *it = std::upper_bound(keys, keys + count, time + 1e-3,
                                      [](double t, const Key &k) { return t < k.mTime; });
     const size_t a = it == keys ? 0 : size_t(it - keys - 1);
     const size_t b = std::min<size_t>(a + 1, count - 1);
     const Key &ka = keys[a], &kb = keys[b];
-    const double t = (b == a || kb.mTime <= ka.mTime || time <= ka.mTime)
+    const double t = (stepped || b == a || kb.mTime <= ka.mTime || time <= ka.mTime)
                          ? 0.0
-                         : std::min(1.0, (time - ka.mTime) / (kb.mTime - ka.mTime));
+                         : std::clamp((time - ka.mTime) / (kb.mTime - ka.mTime), 0.0, 1.0);
     return interpolate(ka.mValue, kb.mValue, t);
+}
+
+// Frame rates files are made at, lowest first.
+constexpr double kCommonRates[] = {24, 25, 30, 48, 50, 60, 90, 100, 120, 240};
+
+// The lowest common rate at which every key time falls on a frame and no two keys share one:
+// the rate of a key-reduced file (keys 9 frames apart at 24 fps, where the spacing says 2.7).
+// 0 when none fits.
+double rateOnWhichKeysFall(const std::vector<double> &times, double ticksPerSecond)
+{
+    for (const double rate : kCommonRates) {
+        const double ticksPerFrame = ticksPerSecond / rate;
+        bool fits = true;
+        for (size_t i = 0; fits && i < times.size(); ++i) {
+            const double frame = (times[i] - times.front()) / ticksPerFrame;
+            fits = std::abs(frame - std::round(frame)) < 0.01 &&
+                   (i == 0 || times[i] - times[i - 1] > 0.5 * ticksPerFrame);
+        }
+        if (fits)
+            return rate;
+    }
+    return 0;
+}
+
+// The channels of one glTF animation that step (interpolation STEP), as node name and whether
+// it is the rotation (else the translation): assimp reads their keys but not how they join.
+std::set<std::pair<QString, bool>> steppedChannels(const QJsonObject &gltf, unsigned animation)
+{
+    std::set<std::pair<QString, bool>> stepped;
+    const QJsonObject anim = gltf.value(u"animations").toArray().at(animation).toObject();
+    const QJsonArray samplers = anim.value(u"samplers").toArray();
+    const QJsonArray nodes = gltf.value(u"nodes").toArray();
+    for (const QJsonValue &c : anim.value(u"channels").toArray()) {
+        const QJsonObject channel = c.toObject();
+        const QJsonObject target = channel.value(u"target").toObject();
+        const QString path = target.value(u"path").toString();
+        const QString interpolation = samplers.at(channel.value(u"sampler").toInt(-1))
+                                          .toObject()
+                                          .value(u"interpolation")
+                                          .toString();
+        if (interpolation != u"STEP" || (path != u"rotation" && path != u"translation"))
+            continue;
+        const QString node =
+            nodes.at(target.value(u"node").toInt(-1)).toObject().value(u"name").toString();
+        if (!node.isEmpty())
+            stepped.insert({node, path == u"rotation"});
+    }
+    return stepped;
 }
 
 struct Rig
@@ -140,14 +192,17 @@ Rig buildRig(const aiScene *scene, const std::set<const aiNode *> &driven)
     Q_UNUSED(scene);
 
     std::map<const aiNode *, bool> keep;
-    // Post-order: a node is kept if it or a descendant is driven; leaves without meshes under a
-    // kept parent are kept too (end sites carry the head top and finger tips).
+    // Post-order: a node is kept if it or a descendant is driven, or if it carries no mesh: a
+    // bone that a key-reduced take leaves still (a finger, a toe) is still a joint; leaves
+    // without meshes under a kept parent are kept too (end sites carry the head top and finger
+    // tips).
     std::function<bool(const aiNode *)> mark = [&](const aiNode *node) {
         bool any = driven.count(node) > 0;
+        bool meshes = node->mNumMeshes > 0;
         for (unsigned c = 0; c < node->mNumChildren; ++c)
             any = mark(node->mChildren[c]) || any;
-        keep[node] = any;
-        return any;
+        keep[node] = any || (!meshes && node->mNumChildren > 0);
+        return keep[node];
     };
     mark(root);
 
@@ -210,11 +265,12 @@ void applyAbove(Motion &motion, const aiMatrix4x4 &above)
 enum class KeyTimes { Frames, Ticks };
 
 Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animation,
-                                const QString &name, KeyTimes keyTimes)
+                                const QString &name, KeyTimes keyTimes,
+                                const std::set<std::pair<QString, bool>> &stepped)
 {
     std::set<const aiNode *> driven;
     std::map<const aiNode *, const aiNodeAnim *> channels;
-    std::vector<double> times;
+    std::vector<double> times, heldTimes;
     for (unsigned c = 0; c < animation->mNumChannels; ++c) {
         const aiNodeAnim *channel = animation->mChannels[c];
         const aiNode *node = scene->mRootNode->FindNode(channel->mNodeName);
@@ -222,11 +278,17 @@ Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animati
             continue;
         driven.insert(node);
         channels[node] = channel;
+        // A single key holds all along, wherever it is: assimp gives a glTF node that only
+        // turns one at time 0 for its place, which would stretch a take that starts later.
         for (unsigned k = 0; k < channel->mNumRotationKeys; ++k)
-            times.push_back(channel->mRotationKeys[k].mTime);
+            (channel->mNumRotationKeys > 1 ? times : heldTimes)
+                .push_back(channel->mRotationKeys[k].mTime);
         for (unsigned k = 0; k < channel->mNumPositionKeys; ++k)
-            times.push_back(channel->mPositionKeys[k].mTime);
+            (channel->mNumPositionKeys > 1 ? times : heldTimes)
+                .push_back(channel->mPositionKeys[k].mTime);
     }
+    if (times.empty())
+        times = heldTimes;
     if (driven.empty())
         return Result<Motion>::failure(
             Tr::tr("%1: the animation drives no node of the scene").arg(name));
@@ -240,9 +302,9 @@ Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animati
                 times.end());
     const double ticksPerSecond =
         animation->mTicksPerSecond > 0 ? animation->mTicksPerSecond : 25.0;
-    // The file's frame rate: the typical spacing of its keys. Frames are sampled at that
-    // spacing in ticks (not at 1/fps seconds) so that keys stay exact when the rate was
-    // snapped, as for a BVH frame time of 0.0083333 s.
+    // The file's frame rate: the common rate its keys fall on, else the typical spacing of its
+    // keys. Frames are sampled at that spacing in ticks (not at 1/fps seconds) so that keys stay
+    // exact when the rate was snapped, as for a BVH frame time of 0.0083333 s.
     double ticksPerFrame = ticksPerSecond / 30.0;
     // assimp gives an FBX without a time mode (FBX 6, or mode 0) 1 tick per second: that, and
     // key times off whole ticks, are no frames to trust.
@@ -257,6 +319,11 @@ Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animati
             gaps.push_back(times[i] - times[i - 1]);
         std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
         ticksPerFrame = gaps[gaps.size() / 2];
+        // Only for keys sparser than frames: a dense file's spacing is its frame in whole
+        // ticks, which a snapped rate would drift from (a BVH's 0.033333 s is not 1/30).
+        if (const double rate = rateOnWhichKeysFall(times, ticksPerSecond);
+            rate > 0 && rate * ticksPerFrame >= 1.5 * ticksPerSecond)
+            ticksPerFrame = ticksPerSecond / rate;
     }
     const double fps = snapFrameRate(ticksPerSecond / ticksPerFrame);
     const double start = times.front(), end = times.back();
@@ -280,15 +347,18 @@ Result<Motion> convertAnimation(const aiScene *scene, const aiAnimation *animati
         if (found == channels.end())
             continue;
         const aiNodeAnim *channel = found->second;
+        const QString node = QString::fromUtf8(channel->mNodeName.C_Str());
+        const bool steppedMove = stepped.count({node, false}) > 0;
+        const bool steppedTurn = stepped.count({node, true}) > 0;
         for (int f = 0; f < motion.frameCount(); ++f) {
             const double time = start + f * ticksPerFrame;
             if (channel->mNumPositionKeys)
                 motion.translation(f, j) =
                     rig.parentScale[size_t(j)] *
-                    sample(channel->mPositionKeys, channel->mNumPositionKeys, time);
+                    sample(channel->mPositionKeys, channel->mNumPositionKeys, time, steppedMove);
             if (channel->mNumRotationKeys)
                 motion.rotation(f, j) =
-                    sample(channel->mRotationKeys, channel->mNumRotationKeys, time);
+                    sample(channel->mRotationKeys, channel->mNumRotationKeys, time, steppedTurn);
         }
     }
     applyAbove(motion, above);
@@ -367,8 +437,9 @@ Result<std::vector<Motion>> AssimpImporter::readFile(const QString &path)
     const QString name = QFileInfo(path).fileName();
     if (!QFileInfo(path).isFile())
         return R::failure(Tr::tr("%1: no such file").arg(path));
-    if (Status container = precheckForAssimp(path); !container)
-        return R::failure(container.error());
+    const Result<QJsonObject> gltf = precheckForAssimp(path);
+    if (!gltf)
+        return R::failure(gltf.error());
     Assimp::Importer importer;
     // Pivot helper nodes ("Hips_$AssimpFbx$_Rotation") would become joints; fold them.
     importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
@@ -394,7 +465,8 @@ Result<std::vector<Motion>> AssimpImporter::readFile(const QString &path)
     QString firstError;
     for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
         const aiAnimation *animation = scene->mAnimations[a];
-        Result<Motion> motion = convertAnimation(scene, animation, name, keyTimes);
+        Result<Motion> motion =
+            convertAnimation(scene, animation, name, keyTimes, steppedChannels(*gltf, a));
         if (motion)
             if (Status finite = checkFinite(*motion, name); !finite)
                 motion = Result<Motion>::failure(finite.error());

@@ -64,24 +64,25 @@ Result<QByteArray> glbJson(QFile &file, const QString &name)
     return json;
 }
 
-Status checkJson(const QByteArray &json, const QString &name)
+Result<QJsonObject> checkJson(const QByteArray &json, const QString &name)
 {
+    using R = Result<QJsonObject>;
     QJsonParseError error;
     const QJsonDocument document = QJsonDocument::fromJson(json, &error);
     if (error.error != QJsonParseError::NoError)
-        return Status::failure(Tr::tr("%1: the glTF JSON is not valid at byte %L2: %3")
-                                   .arg(name)
-                                   .arg(error.offset)
-                                   .arg(error.errorString()));
+        return R::failure(Tr::tr("%1: the glTF JSON is not valid at byte %L2: %3")
+                              .arg(name)
+                              .arg(error.offset)
+                              .arg(error.errorString()));
     const QJsonArray skins = document.object().value(u"skins").toArray();
     for (qsizetype s = 0; s < skins.size(); ++s)
         if (!skins[s].toObject().contains(u"inverseBindMatrices"))
-            return Status::failure(
+            return R::failure(
                 Tr::tr("%1: skin %2 has no inverse bind matrices, which assimp 5.2.5 cannot "
                        "read; export the file with them (Blender: glTF 2.0 export does)")
                     .arg(name)
                     .arg(s));
-    return {};
+    return document.object();
 }
 
 // Whether the start of the file is what its suffix says.
@@ -110,26 +111,27 @@ Status checkSignature(QFile &file, const QString &suffix, const QString &name)
 
 } // namespace
 
-Status precheckForAssimp(const QString &path)
+Result<QJsonObject> precheckForAssimp(const QString &path)
 {
+    using R = Result<QJsonObject>;
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly) || file.size() == 0)
-        return {}; // the importer says why it cannot be read
+        return QJsonObject(); // the importer says why it cannot be read
     const QFileInfo info(path);
     const QString name = info.fileName();
     const QString suffix = info.suffix().toLower();
     if (Status signature = checkSignature(file, suffix, name); !signature)
-        return signature;
+        return R::failure(signature.error());
     if (suffix == u"glb") {
         Result<QByteArray> json = glbJson(file, name);
         if (!json)
-            return Status::failure(json.error());
-        return json->isEmpty() ? Status() : checkJson(*json, name);
+            return R::failure(json.error());
+        return json->isEmpty() ? QJsonObject() : checkJson(*json, name);
     }
     // A .gltf is JSON text; 64 MB is far beyond any real one (the data lives in buffers).
     if (suffix == u"gltf" && file.size() < (qint64(64) << 20))
         return checkJson(file.readAll(), name);
-    return {};
+    return QJsonObject();
 }
 
 } // namespace ms

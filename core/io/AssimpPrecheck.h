@@ -2,6 +2,7 @@
 
 #include "Result.h"
 
+#include <QJsonObject>
 #include <QString>
 
 namespace ms {
@@ -17,7 +18,8 @@ namespace ms {
 //  - a skin without inverseBindMatrices (optional in glTF 2.0, identity then): assimp
 //    dereferences the missing accessor and the process dies.
 // The GLB header, total length and every chunk must fit in the file; the JSON (a .gltf file
-// or a GLB's JSON chunk) must parse and have no such skin.
-Status precheckForAssimp(const QString &path);
+// or a GLB's JSON chunk) must parse and have no such skin. Returns that JSON, for what assimp
+// does not pass on (how each animation channel interpolates); empty for other formats.
+Result<QJsonObject> precheckForAssimp(const QString &path);
 
 } // namespace ms

@@ -17,6 +17,9 @@
 #                       default options (baked, then simplified: the file keeps keys only where
 #                       a curve changes, 0, 8, 9, 17, 18, 26, 27), so its frame rate has to be
 #                       read from the file's time mode rather than guessed from its key times
+#   keyed_24fps.glb     the same take as glTF with animations not sampled: the four keys as
+#                       they are, stepped (STEP), 0.375 s apart from 1/24 s; glTF has no frame
+#                       rate, so it has to be found from where the keys fall
 # Every figure faces -Y (Blender's front view) with its left at +X, Z up, metres, soles on the
 # floor z=0 and ankles about 8 cm above it.
 #
@@ -307,10 +310,11 @@ def export_fbx(bpy, ob, path):
         raise RuntimeError("FBX exporter returned %s" % sorted(result))
 
 
-def export_glb(bpy, ob, path):
+def export_glb(bpy, ob, path, sampled=True):
     patch_for_old_importers()
     select_only(bpy, ob)
-    result = bpy.ops.export_scene.gltf(filepath=path, export_format="GLB", use_selection=True)
+    result = bpy.ops.export_scene.gltf(filepath=path, export_format="GLB", use_selection=True,
+                                       export_force_sampling=sampled)
     if "FINISHED" not in result:
         raise RuntimeError("glTF exporter returned %s" % sorted(result))
 
@@ -408,7 +412,8 @@ def main():
                 ("mixamo_rig.fbx", lambda bpy: build_armature(bpy, "Armature", mixamo_bones())),
                 ("unreal_rig.fbx", lambda bpy: build_armature(bpy, "Armature", unreal_bones())),
                 ("vroid_rig.glb", lambda bpy: build_armature(bpy, "Armature", vroid_bones())),
-                ("keyed_24fps.fbx", make_keyed)):
+                ("keyed_24fps.fbx", make_keyed),
+                ("keyed_24fps.glb", make_keyed)):
             # Each rig in its own empty scene: nothing else can be exported with it.
             bpy.ops.wm.read_factory_settings(use_empty=True)
             ob = make(bpy)
@@ -418,7 +423,7 @@ def main():
             if filename.endswith(".fbx"):
                 export_fbx(bpy, ob, path)
             else:
-                export_glb(bpy, ob, path)
+                export_glb(bpy, ob, path, sampled=not filename.startswith("keyed"))
             print("wrote %s: %d bones, heads/tails z %.3f..%.3f" % (path, len(names), low, high))
             sys.stdout.flush()
             written.append((path, names))
