@@ -207,6 +207,17 @@ void TestAutoCompose::skeletonsMeetOnOneCharacter()
         AutoComposer::compose(m_small, candidates, m_files.loader(), onBandai);
     QVERIFY2(b.ok(), qPrintable(b.error()));
     QCOMPARE(b->motion->motion.skeleton().signature(), bandaiClip->skeleton().signature());
+
+    // Without one, the skeleton is the first segment's chosen clip's, as a saved project's
+    // composition plays on it, not the first result's: the CMU walk would replay the frames
+    // the second segment plays, so the Bandai walk is chosen.
+    const std::vector<std::vector<SearchResult>> overlapping = {
+        {result(cmu, 0.05, 40, 120), result(0, 0.40, 40, 80)}, {result(cmu, 0.1, 60, 100)}};
+    const Result<Composition> o = AutoComposer::compose(m_small, overlapping, m_files.loader());
+    QVERIFY2(o.ok(), qPrintable(o.error()));
+    QCOMPARE(o->segments[0].result.motion, 0);
+    QCOMPARE(o->character->path(), m_small.motion(0).path);
+    QCOMPARE(o->motion->motion.skeleton().signature(), bandaiClip->skeleton().signature());
 }
 
 // Two segments do not play the same matched frames of one clip when another can follow.

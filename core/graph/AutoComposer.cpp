@@ -160,10 +160,8 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
         firstClipSkeleton(database, candidates, loader);
     if (!ownSkeleton)
         return R::failure(ownSkeleton.error());
-    const std::shared_ptr<const Character> character =
-        options.character ? options.character : *ownSkeleton;
-    const ClipLoader delivered = loaderOnto(loader, character);
-    loader = options.character ? loaderOnto(std::move(loader), *ownSkeleton) : delivered;
+    const ClipLoader files = loader;
+    loader = loaderOnto(std::move(loader), *ownSkeleton);
     const int segments = int(candidates.size());
     const size_t count = candidates.size();
     std::vector<std::vector<Candidate>> pool;
@@ -211,7 +209,17 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
     for (size_t s = size_t(segments) - 1; s > 0; --s)
         chosen[s - 1] = back[s][size_t(chosen[s])];
 
-    Composition out{MotionGraph(delivered), {}, {}, 0, 0, nullptr, character};
+    // Without a character, the composition plays on the first segment's chosen clip's skeleton,
+    // as a project's does (characterOf) and the window's graph does.
+    std::shared_ptr<const Character> character = options.character;
+    if (!character) {
+        const DatabaseMotion &first = database.motion(pool[0][size_t(chosen[0])].result->motion);
+        const Result<std::shared_ptr<const Character>> chosenSkeleton =
+            Character::ofClip(files, first.path, first.take);
+        character = chosenSkeleton ? *chosenSkeleton : *ownSkeleton;
+    }
+    const ClipLoader plays = character == *ownSkeleton ? loader : loaderOnto(files, character);
+    Composition out{MotionGraph(plays), {}, {}, 0, 0, nullptr, character};
     QList<int> blends;
     int available = 0;
     for (size_t s = 0; s < size_t(segments); ++s) {

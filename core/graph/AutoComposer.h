@@ -63,7 +63,8 @@ struct Composition
     double searchCost = 0;                        // summed over the chosen candidates
     double transitionCost = 0;                    // summed TransitionCost::total(), before λ
     std::shared_ptr<const ComposedMotion> motion; // the graph's output
-    // What the clips were put on: the options' character or the first segment's skeleton.
+    // What the graph plays the clips on: the options' character, else the skeleton of the first
+    // segment's chosen clip.
     std::shared_ptr<const Character> character;
     QJsonObject toJson() const;
 };
@@ -76,7 +77,7 @@ struct Composition
 // bounds. Candidates are read through `loader` with their database paths and the choices made
 // on one skeleton, the first segment's best clip's (clips of others are retargeted onto it),
 // so that a sketch gives the same edit whatever the character; the graph's loader puts the
-// clips on the options' character, when there is one, for evaluation. Two consecutive segments do
+// clips on the options' character, else on the first segment's chosen clip's skeleton. Two consecutive segments do
 // not play overlapping matched frames of one clip unless nothing else can follow; a segment
 // with no usable candidate is an error that names it.
 class AutoComposer
