@@ -457,6 +457,19 @@ void TestCli::composeAcrossSkeletons()
         QCOMPARE(written->jointCount(), walkClip->jointCount());
         QCOMPARE(written->fps(), walkClip->fps());
     }
+    // What is reported written is the file, after the export options; frames and fps stay the
+    // composition's, which the segments' frames count in.
+    const QString at24 = m_dir.filePath(u"mixed24.bvh"_qs);
+    const Run resampled =
+        cli({u"--json"_qs, u"compose"_qs, u"--db"_qs, library, u"--sketch"_qs,
+             sketchFile("walk_then_punch.json"), u"--out"_qs, at24, u"--fps"_qs, u"24"_qs});
+    QVERIFY2(resampled.status == 0, resampled.err.constData());
+    const QJsonObject report = QJsonDocument::fromJson(resampled.out).object();
+    const Result<Motion> file = MotionFile::loadFirst(at24);
+    QVERIFY2(file.ok(), qPrintable(file.error()));
+    QCOMPARE(report[u"written"_qs][u"fps"_qs].toDouble(), 24.0);
+    QCOMPARE(report[u"written"_qs][u"frames"_qs].toInt(), file->frameCount());
+    QCOMPARE(report[u"fps"_qs].toDouble(), 120.0);
     // --exclude as search has it: without 02_02, the other walk.
     const Run without =
         cli({u"--json"_qs, u"compose"_qs, u"--db"_qs, library, u"--sketch"_qs,

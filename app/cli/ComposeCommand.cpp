@@ -127,7 +127,9 @@ int Cli::compose(const QStringList &arguments)
     const double composeMs = timer.nsecsElapsed() * 1e-6 - searchMs;
     Motion motion = composition->motion->motion;
     motion.setName(QFileInfo(outPath).completeBaseName());
-    if (const Status saved = MotionFile::save(motion, outPath, delivery.file); !saved)
+    // What the export options made of it (frame rate, range, root) is what is reported written.
+    Motion written;
+    if (const Status saved = MotionFile::save(motion, outPath, delivery.file, &written); !saved)
         return fail(saved.error());
     if (!projectPath.isEmpty()) {
         // What the app's "Generate" leaves: the sketch, each segment's results and choice, the
@@ -159,6 +161,10 @@ int Cli::compose(const QStringList &arguments)
         }
         o[u"segments"_qs] = segments;
         o[u"output"_qs] = outPath;
+        // frames and fps above are the composition's (its segments' frames count in them).
+        o[u"written"_qs] = QJsonObject{{u"frames"_qs, written.frameCount()},
+                                       {u"fps"_qs, written.fps()},
+                                       {u"joints"_qs, written.jointCount()}};
         o[u"export"_qs] = delivery.file.toJson();
         if (!projectPath.isEmpty())
             o[u"project"_qs] = projectPath;
@@ -170,8 +176,8 @@ int Cli::compose(const QStringList &arguments)
     printText(out(), *composition);
     out() << Tr::tr("wrote %1: %2 frames at %3 fps (search %4 ms, composition %5 ms)\n")
                  .arg(outPath)
-                 .arg(motion.frameCount())
-                 .arg(motion.fps())
+                 .arg(written.frameCount())
+                 .arg(written.fps())
                  .arg(searchMs, 0, 'f', 1)
                  .arg(composeMs, 0, 'f', 1);
     out().flush();
