@@ -89,6 +89,7 @@ private slots:
     void inPlaceOnARootBone();
     void fbxUnitsAndUpAxis();
     void frameRateAndRange();
+    void gltfIsInMetresWhateverTheCase();
     void retargetingAddsNoSliding();
     void optionsAsJson();
     void badRangeIsRefused();
@@ -233,6 +234,25 @@ void TestDelivery::frameRateAndRange()
     const double toCm = lengthUnitOf(source).metres / 0.01;
     QVERIFY((toCm * pelvisAt(source, 10) - pelvisAt(*read, 0)).norm() < 1e-3);
     QVERIFY((toCm * pelvisAt(source, 70) - pelvisAt(*read, 48)).norm() < 1e-3);
+}
+
+// A file named "SHOT.GLB" is glTF too: its unit is the metre whatever --units says, and it has
+// no up axis to declare.
+void TestDelivery::gltfIsInMetresWhateverTheCase()
+{
+    const Motion source = walk();
+    ExportOptions options;
+    options.units = ExportOptions::Units::Centimetres;
+    for (const QString &suffix : {u"glb"_qs, u"GLB"_qs, u"gltf"_qs}) {
+        const Result<PreparedMotion> prepared = preparedForExport(source, options, suffix);
+        QVERIFY2(prepared.ok(), qPrintable(prepared.error()));
+        QCOMPARE(prepared->motion.skeleton().metresPerUnit(), 1.0);
+        QVERIFY(!ExportOptions::unitsApplyTo(suffix));
+        QVERIFY(!ExportOptions::upAxisAppliesTo(suffix));
+    }
+    QCOMPARE(preparedForExport(source, options, u"BVH"_qs)->motion.skeleton().metresPerUnit(),
+             0.01);
+    QVERIFY(ExportOptions::upAxisAppliesTo(u"FBX"_qs));
 }
 
 // Planted feet stay planted on a rig of other proportions: the feet slide no more than the

@@ -102,10 +102,9 @@ Result<std::shared_ptr<const Character>> deliveryCharacter(const DeliveryOptions
 QString ignoredOptions(const DeliveryOptions &options, const QString &outPath)
 {
     const QString suffix = QFileInfo(outPath).suffix().toLower();
-    const bool gltf = suffix == u"glb" || suffix == u"gltf";
-    if (gltf && options.file.units != ExportOptions::Units::AsIs)
+    if (!ExportOptions::unitsApplyTo(suffix) && options.file.units != ExportOptions::Units::AsIs)
         return Tr::tr("warning: --units has no effect on glTF, which is always in metres");
-    if (suffix != u"fbx" && options.file.up != ExportOptions::UpAxis::Y)
+    if (!ExportOptions::upAxisAppliesTo(suffix) && options.file.up != ExportOptions::UpAxis::Y)
         return Tr::tr("warning: --up z has no effect on %1 (only FBX declares its up axis)")
             .arg(suffix.toUpper());
     return {};

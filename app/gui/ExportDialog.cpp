@@ -177,13 +177,13 @@ void ExportDialog::browse()
 
 void ExportDialog::updateEnabled()
 {
-    const QString suffix = QFileInfo(path()).suffix().toLower();
-    const bool gltf = suffix == u"glb" || suffix == u"gltf";
+    const QString suffix = QFileInfo(path()).suffix();
+    const bool metresOnly = !ExportOptions::unitsApplyTo(suffix);
     m_rootBone->setEnabled(RootMotion(m_root->currentData().toInt()) == RootMotion::InPlace);
-    m_units->setEnabled(!gltf);
-    m_up->setEnabled(suffix == u"fbx");
-    m_unitNote->setText(gltf ? tr("glTF is always in metres.") : QString());
-    m_unitNote->setVisible(gltf);
+    m_units->setEnabled(!metresOnly);
+    m_up->setEnabled(ExportOptions::upAxisAppliesTo(suffix));
+    m_unitNote->setText(metresOnly ? tr("glTF is always in metres.") : QString());
+    m_unitNote->setVisible(metresOnly);
 }
 
 } // namespace ms

@@ -111,6 +111,17 @@ Result<ExportOptions> ExportOptions::fromJson(const QJsonObject &json)
     return o;
 }
 
+bool ExportOptions::unitsApplyTo(const QString &suffix)
+{
+    const QString s = suffix.toLower();
+    return s != u"glb" && s != u"gltf";
+}
+
+bool ExportOptions::upAxisAppliesTo(const QString &suffix)
+{
+    return suffix.toLower() == u"fbx";
+}
+
 Result<PreparedMotion> preparedForExport(const Motion &motion, const ExportOptions &options,
                                          const QString &suffix)
 {
@@ -137,9 +148,8 @@ Result<PreparedMotion> preparedForExport(const Motion &motion, const ExportOptio
     if (options.fps > 0 && std::abs(options.fps - out.fps()) > 1e-9 * options.fps)
         out = resampled(out, options.fps);
 
-    const bool gltf = suffix == u"glb" || suffix == u"gltf";
     double metres = unit.metres; // of one unit of what is written
-    if (gltf || options.units == ExportOptions::Units::Metres)
+    if (!ExportOptions::unitsApplyTo(suffix) || options.units == ExportOptions::Units::Metres)
         metres = 1.0;
     else if (options.units == ExportOptions::Units::Centimetres)
         metres = 0.01;

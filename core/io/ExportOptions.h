@@ -36,6 +36,11 @@ struct ExportOptions
     static std::optional<RootMotion> rootFromName(const QString &name);
     static std::optional<Units> unitsFromName(const QString &name);
     static std::optional<UpAxis> upFromName(const QString &name);
+
+    // Which formats (by file suffix, any case) take which options: glTF's unit is the metre by
+    // definition, and only FBX declares an up axis.
+    static bool unitsApplyTo(const QString &suffix);
+    static bool upAxisAppliesTo(const QString &suffix);
 };
 
 // The motion as it will be written to a file of this suffix: cut to the range, its root
