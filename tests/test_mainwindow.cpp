@@ -116,6 +116,7 @@ private slots:
     void closeAsksToSaveDiscardOrCancel();
     void crashedSessionIsOffered();
     void projectSavesAndOpens();
+    void anOpenedProjectPlaysItsComposition();
     void usedClipIsKeptBeforeAnyComposition();
     void killedSessionIsRestored();
 
@@ -1579,6 +1580,61 @@ void TestMainWindow::projectSavesAndOpens()
     emit window.storyboard()->sketchChanged();
     QVERIFY(window.projects()->project().isModified());
     QVERIFY(window.isWindowModified());
+}
+
+// A saved project with a composition opens as it was: the composed motion plays in the 3D view,
+// and nothing is marked changed, before or after its searches come back; a restored one plays
+// it too (and is marked changed: it is not the file).
+void TestMainWindow::anOpenedProjectPlaysItsComposition()
+{
+    const QString path = m_dir.filePath(u"composed.msproj"_qs);
+    int frames = 0;
+    QByteArray recovery;
+    {
+        MainWindow window;
+        window.show();
+        QVERIFY(demoWithResults(window));
+        QVERIFY(window.generate());
+        frames = window.composition()->motion->motion.frameCount();
+        QVERIFY(window.projects()->saveTo(path));
+        window.storyboard()->addKeyframe();
+        emit window.storyboard()->sketchChanged();
+        recovery =
+            ProjectRecovery::toJson(window.projects()->project(), 1, QDateTime::currentDateTime());
+        QVERIFY(window.projects()->saveTo(path + u".other.msproj"_qs));
+    }
+    {
+        MainWindow window;
+        window.show();
+        QVERIFY(window.projects()->openProject(path));
+        QVERIFY(window.motion());
+        QCOMPARE(window.motion()->frameCount(), frames);
+        QVERIFY(!window.isWindowModified());
+        QTRY_VERIFY_WITH_TIMEOUT(!window.segments()->results(1).empty(), 20000);
+        QTest::qWait(300);
+        QVERIFY(window.motion());
+        QCOMPARE(window.motion()->frameCount(), frames);
+        QVERIFY(!window.projects()->project().isModified());
+        QVERIFY(!window.isWindowModified());
+    }
+    MainWindow window;
+    window.show();
+    const QString folder = window.projects()->recovery()->folder();
+    QVERIFY(QDir().mkpath(folder));
+    for (const RecoveryEntry &left : ProjectRecovery::pendingRecoveries(folder))
+        ProjectRecovery::discard(left);
+    QFile file(QDir(folder).filePath(u"crashed-composed.msrecovery"_qs));
+    QVERIFY(file.open(QIODevice::WriteOnly) && file.write(recovery) > 0);
+    file.close();
+    {
+        DialogAnswers answers({DialogAnswers::buttonNamed(u"Restore"_qs)});
+        QVERIFY(window.projects()->offerRecovery());
+    }
+    QVERIFY(window.motion());
+    QCOMPARE(window.motion()->frameCount(), frames);
+    QVERIFY(window.projects()->project().isModified());
+    DialogAnswers discard({DialogAnswers::buttonNamed(u"Discard"_qs)});
+    QVERIFY(window.projects()->newProject());
 }
 
 // "Use" on a result while another segment has no results yet composes nothing, but the project

@@ -338,6 +338,8 @@ void CompositionDocks::setGraph(MotionGraph graph, std::shared_ptr<const Charact
     m_graph = std::make_unique<MotionGraph>(std::move(graph));
     attach();
     checkSketch();
+    // An opened project's composition is what the window shows and plays, as a composed one is.
+    emit outputEdited(output());
 }
 
 void CompositionDocks::clear()
