@@ -116,6 +116,7 @@ private slots:
     void closeAsksToSaveDiscardOrCancel();
     void crashedSessionIsOffered();
     void projectSavesAndOpens();
+    void aFreshStartIsUnmodified();
     void anOpenedProjectPlaysItsComposition();
     void usedClipIsKeptBeforeAnyComposition();
     void killedSessionIsRestored();
@@ -1579,6 +1580,22 @@ void TestMainWindow::projectSavesAndOpens()
     window.storyboard()->addKeyframe();
     emit window.storyboard()->sketchChanged();
     QVERIFY(window.projects()->project().isModified());
+    QVERIFY(window.isWindowModified());
+}
+
+// A new user's first start (main.cpp opens the demo library with the sample sketch): nothing
+// of theirs yet, so closing asks nothing, even once the searches are back.
+void TestMainWindow::aFreshStartIsUnmodified()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(demoWithResults(window));
+    QTest::qWait(300);
+    QVERIFY(!window.projects()->project().isModified());
+    QVERIFY(!window.isWindowModified());
+    // Then a stroke of the user's is a change.
+    window.storyboard()->addKeyframe();
+    emit window.storyboard()->sketchChanged();
     QVERIFY(window.isWindowModified());
 }
 

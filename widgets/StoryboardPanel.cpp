@@ -177,6 +177,7 @@ void StoryboardPanel::setSketch(const Sketch &sketch)
     m_current = -1;
     rebuildStrip();
     setCurrentKeyframe(0);
+    emit sketchReplaced();
 }
 
 bool StoryboardPanel::startsSegment(int index) const

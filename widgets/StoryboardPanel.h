@@ -54,6 +54,8 @@ public slots:
 signals:
     // After any edit: a stroke, a joint, a keyframe added, removed or moved in time.
     void sketchChanged();
+    // setSketch() put another sketch in place of the one there (opened, not drawn).
+    void sketchReplaced();
     // The user (or setCurrentKeyframe()) made another keyframe the current one.
     void currentKeyframeChanged(int index);
     // A clip's frame was dropped on the storyboard.

@@ -54,6 +54,17 @@ ProjectController::ProjectController(MainWindow *window, CompositionDocks *docks
         if (++m_strokes % 5 == 0)
             autosave();
     });
+    // A sketch opened into a new project that holds nothing yet (the sample a first start
+    // shows, a sketch file) is where it starts: nothing of the user's would be lost on close.
+    connect(window->storyboard(), &StoryboardPanel::sketchReplaced, this, [this] {
+        if (m_loading)
+            return;
+        const bool blank = !m_project.isModified() && m_project.filePath().isEmpty();
+        syncSketch();
+        if (blank)
+            m_project.markSaved(QString());
+        updateTitle();
+    });
     connect(window->sketchSearch(), &SketchSearch::resultsReady, this,
             &ProjectController::syncResults);
     connect(window->results()->selectionModel(), &QItemSelectionModel::currentChanged, this,
@@ -203,6 +214,9 @@ void ProjectController::syncResults(int segment, const std::vector<SearchResult>
     syncDatabase();
     if (segment >= m_project.segmentCount())
         return;
+    // Results follow from the sketch and the database: they change what a project keeps, not
+    // what a user would lose (an unchanged project stays unchanged when its searches return).
+    const bool unchanged = !m_project.isModified();
     std::vector<ProjectResult> kept;
     for (size_t i = 0; i < results.size(); ++i)
         kept.push_back(ProjectResult::fromSearch(*database, results[i], int(i) + 1));
@@ -223,6 +237,8 @@ void ProjectController::syncResults(int segment, const std::vector<SearchResult>
     }
     if (chosen != now.chosen)
         m_project.setChosen(segment, chosen);
+    if (unchanged)
+        m_project.markSaved(m_project.filePath());
     updateTitle();
 }
 
