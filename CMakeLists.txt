@@ -1,4 +1,10 @@
 cmake_minimum_required(VERSION 3.21)
+# A build in the source tree would mix generated files with the project's own (and has been
+# committed by mistake before): build beside it, as the README says.
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+    message(FATAL_ERROR "MotionSketch is built outside its source folder: "
+                        "cmake -S . -B build (then remove CMakeCache.txt and CMakeFiles/ here)")
+endif()
 project(MotionSketch VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Sketch-based motion retrieval and generation for animators")
 
