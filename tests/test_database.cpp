@@ -236,16 +236,29 @@ void TestDatabase::changedSettingsReindex()
 void TestDatabase::catalogGoesToCacheWhenFolderIsNotWritable()
 {
     QTemporaryDir dir;
-    QCOMPARE(MotionDatabase::defaultCatalogPath(dir.path()),
+    QCOMPARE(MotionDatabase::catalogPathFor(dir.path()),
              dir.path() + u"/.motionsketch/catalog.sqlite"_qs);
     // A file where the catalog folder would go stands for a folder we cannot write into (the
     // tests run as root in CI, where permission bits do not stop writes).
     QTemporaryDir blocked;
     writeFile(blocked.filePath(u".motionsketch"_qs), "in the way");
-    const QString path = MotionDatabase::defaultCatalogPath(blocked.path());
+    const QString path = MotionDatabase::catalogPathFor(blocked.path());
     QVERIFY2(!path.startsWith(blocked.path()), qPrintable(path));
     QVERIFY(path.contains(u"/catalogs/"_qs));
-    QCOMPARE(MotionDatabase::defaultCatalogPath(blocked.path()), path); // stable
+    QCOMPARE(MotionDatabase::catalogPathFor(blocked.path()), path); // stable
+    // Asking makes nothing: the folder is only made by the run that writes the catalog.
+    QTemporaryDir fresh;
+    const QString beside = MotionDatabase::catalogPathFor(fresh.path());
+    QCOMPARE(beside, fresh.path() + u"/.motionsketch/catalog.sqlite"_qs);
+    QVERIFY(QDir(fresh.path())
+                .entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot)
+                .isEmpty());
+    QVERIFY(MotionDatabase::ensureCatalogFolder(beside).ok());
+    QVERIFY(QFileInfo(fresh.path() + u"/.motionsketch"_qs).isDir());
+    // A system folder (the installed demo library) is never written, even by root.
+    const QString system = MotionDatabase::catalogPathFor(u"/usr/share/motionsketch/demo"_qs);
+    QVERIFY2(!system.startsWith(u"/usr/"_qs), qPrintable(system));
+    QVERIFY(!MotionDatabase::ensureCatalogFolder(blocked.filePath(u".motionsketch/x.sqlite"_qs)));
 }
 
 void TestDatabase::severalDatabasesOpenAtOnce()

@@ -1401,7 +1401,7 @@ void TestMainWindow::lastDatabaseOpensAgainAndAnOldIndexIsRebuilt()
     }
     {
         Catalog catalog;
-        QVERIFY(catalog.open(MotionDatabase::defaultCatalogPath(folder)).ok());
+        QVERIFY(catalog.open(MotionDatabase::catalogPathFor(folder)).ok());
         QVERIFY(catalog.setMeta(u"version"_qs, u"2"_qs).ok());
     }
     const Result<MotionDatabase> old = MotionDatabase::open(folder);
@@ -1419,7 +1419,7 @@ void TestMainWindow::lastDatabaseOpensAgainAndAnOldIndexIsRebuilt()
     // One a newer MotionSketch wrote is not replaced behind the user's back.
     {
         Catalog catalog;
-        QVERIFY(catalog.open(MotionDatabase::defaultCatalogPath(folder)).ok());
+        QVERIFY(catalog.open(MotionDatabase::catalogPathFor(folder)).ok());
         QVERIFY(catalog.setMeta(u"version"_qs, QString::number(Catalog::kVersion + 1)).ok());
     }
     {

@@ -1080,6 +1080,10 @@ export options (convert, compose, export):
         <source>%1 is not indexed yet (no %2)</source>
         <translation>%1 はまだインデックスされていません (%2 がありません)</translation>
     </message>
+    <message>
+        <source>cannot make the folder %1 for the catalog</source>
+        <translation>カタログ用のフォルダー %1 を作成できません</translation>
+    </message>
 </context>
 <context>
     <name>MotionFile</name>

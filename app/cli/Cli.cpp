@@ -1,6 +1,7 @@
 #include "cli/Cli.h"
 
 #include "cli/DeliveryOptions.h"
+#include "database/ShippedCatalog.h"
 #include "io/MotionFile.h"
 
 #include <QCoreApplication>
@@ -66,6 +67,13 @@ int Cli::reportWritten(const QString &outPath, const Motion &shown, QJsonObject 
                  .arg(shown.jointCount())
           << Qt::endl;
     return 0;
+}
+
+Result<MotionDatabase> Cli::openDatabase(const QString &folder, const QString &catalog)
+{
+    if (catalog.isEmpty())
+        ShippedCatalog::refreshCache(folder);
+    return MotionDatabase::open(folder, catalog);
 }
 
 QString Cli::exportProblem(const QString &path)

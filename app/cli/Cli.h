@@ -1,5 +1,8 @@
 #pragma once
 
+#include "Result.h"
+#include "database/MotionDatabase.h"
+
 #include <QJsonObject>
 #include <QSet>
 #include <QStringList>
@@ -34,6 +37,9 @@ public:
     static QSet<QString> databasePaths(const QString &folder, const QStringList &paths);
     // Why a motion cannot be written to path (a format no exporter writes), or empty.
     static QString exportProblem(const QString &path);
+    // The library at folder, through `catalog` when given, else its own catalog, brought up to
+    // the one its keeper shipped first (ShippedCatalog) for a read-only share.
+    static Result<MotionDatabase> openDatabase(const QString &folder, const QString &catalog);
 
     // What was written to outPath (the motion MotionFile::save says it wrote): the JSON's
     // frames, fps and joints beside `json`, or a line on stderr. Returns 0.

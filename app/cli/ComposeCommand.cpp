@@ -104,7 +104,7 @@ int Cli::compose(const QStringList &arguments)
         return fail(character.error());
     options.character = *character;
 
-    const Result<MotionDatabase> db = MotionDatabase::open(folder, catalog);
+    const Result<MotionDatabase> db = openDatabase(folder, catalog);
     if (!db)
         return fail(db.error());
     const Result<SketchInput> input = SketchInput::read(sketch, *db, err());

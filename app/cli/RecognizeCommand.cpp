@@ -89,7 +89,7 @@ int Cli::recognize(const QStringList &arguments)
         return fail(sketch.error());
     std::optional<PoseLifter> lifter;
     if (!folder.isEmpty()) {
-        const Result<MotionDatabase> db = MotionDatabase::open(folder, catalog);
+        const Result<MotionDatabase> db = openDatabase(folder, catalog);
         if (!db)
             return fail(db.error());
         lifter.emplace(*db);

@@ -49,7 +49,7 @@ int Cli::search(const QStringList &arguments)
         }
     }
 
-    const Result<MotionDatabase> db = MotionDatabase::open(folder, catalog);
+    const Result<MotionDatabase> db = openDatabase(folder, catalog);
     if (!db)
         return fail(db.error());
     std::vector<Query> queries;

@@ -31,7 +31,7 @@ QString DatabaseLabels::pattern(const QString &folder)
     const auto it = patterns.constFind(normalised(folder));
     if (it != patterns.constEnd())
         return it->toString();
-    return MotionIndexer::indexedLabelPattern(MotionDatabase::defaultCatalogPath(folder))
+    return MotionIndexer::indexedLabelPattern(MotionDatabase::catalogPathFor(folder))
         .value_or(QString());
 }
 

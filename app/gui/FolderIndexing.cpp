@@ -29,7 +29,7 @@ Result<IndexSummary> FolderIndexing::run(const QString &folder, QWidget *parent)
     IndexOptions options;
     watcher.setFuture(QtConcurrent::run([&] {
         // A library's first use starts from the catalog its keeper shipped, labels and all.
-        ShippedCatalog::take(folder);
+        ShippedCatalog::refreshCache(folder);
         options.labelPattern = DatabaseLabels::pattern(folder); // the user's, else the index's
         return MotionIndexer::index(
             folder, options,

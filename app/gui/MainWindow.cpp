@@ -93,7 +93,7 @@ void fitPopup(QComboBox *combo)
 // would do anyway. A damaged catalog or one of a newer version is left for the user to open.
 bool isOlderIndex(const QString &folder)
 {
-    const QString path = MotionDatabase::defaultCatalogPath(folder);
+    const QString path = MotionDatabase::catalogPathFor(folder);
     Catalog catalog;
     return QFileInfo(folder).isDir() && QFileInfo(path).size() > 0 && !catalog.open(path) &&
            catalog.isOlderVersion();
@@ -198,7 +198,7 @@ MainWindow::MainWindow(QWidget *parent)
                                 "stick figure in the storyboard or drop a clip's pose on it"));
     // The database of last time opens again, without indexing when its index is there.
     const QString last = settings.value(QStringLiteral("database/folder")).toString();
-    if (!last.isEmpty() && (QFileInfo::exists(MotionDatabase::defaultCatalogPath(last)) ||
+    if (!last.isEmpty() && (QFileInfo::exists(MotionDatabase::catalogPathFor(last)) ||
                             QFileInfo::exists(ShippedCatalog::path(last))))
         QTimer::singleShot(0, this, [this, last] { reopenLastDatabase(last); });
 }
@@ -212,6 +212,8 @@ void MainWindow::reopenLastDatabase(const QString &folder)
         QTimer::singleShot(250, this, [this, folder] { reopenLastDatabase(folder); });
         return;
     }
+    // Opening a library: a read-only share's cache starts from what its keeper shipped.
+    ShippedCatalog::refreshCache(folder);
     Result<MotionDatabase> db = MotionDatabase::open(folder);
     if (db) {
         setDatabase(std::make_shared<const MotionDatabase>(std::move(*db)));

@@ -2,7 +2,6 @@
 
 #include "analysis/BodyFrame.h"
 #include "database/Catalog.h"
-#include "database/ShippedCatalog.h"
 
 #include <QCoreApplication>
 #include <QCryptographicHash>
@@ -10,23 +9,25 @@
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QStandardPaths>
-#include <QTemporaryFile>
 
 #include <algorithm>
 #include <stdexcept>
 
 namespace ms {
 
-QString MotionDatabase::defaultCatalogPath(const QString &folder)
+QString MotionDatabase::catalogPathFor(const QString &folder)
 {
     const QString absolute = QFileInfo(folder).absoluteFilePath();
-    const QString beside = absolute + u"/.motionsketch"_qs;
-    // Writable means we can really create a file there, not what the permission bits claim.
-    if (QDir().mkpath(beside)) {
-        QTemporaryFile probe(beside + u"/probe-XXXXXX"_qs);
-        if (probe.open())
-            return beside + u"/catalog.sqlite"_qs;
-    }
+    const QFileInfo beside(absolute + u"/.motionsketch"_qs);
+    // A system folder is the package manager's: what is written there outlives the package.
+    const bool system = absolute.startsWith(u"/usr/"_qs);
+    // access(2) asks the kernel, so a read-only mount or share is told apart, and root may
+    // write where the permission bits say no.
+    const bool writable = !system && (beside.exists() ? beside.isDir() && beside.isWritable()
+                                                      : QFileInfo(absolute).isDir() &&
+                                                            QFileInfo(absolute).isWritable());
+    if (writable)
+        return beside.filePath() + u"/catalog.sqlite"_qs;
     QString cache = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
     if (cache.isEmpty())
         cache = QDir::tempPath() + u"/motionsketch"_qs;
@@ -36,10 +37,20 @@ QString MotionDatabase::defaultCatalogPath(const QString &folder)
            QString::fromLatin1(key) + u".sqlite"_qs;
 }
 
+Status MotionDatabase::ensureCatalogFolder(const QString &catalogPath)
+{
+    const QString folder = QFileInfo(catalogPath).absolutePath();
+    if (QFileInfo(folder).isDir() || QDir().mkpath(folder))
+        return {};
+    return Status::failure(
+        QCoreApplication::translate("MotionDatabase", "cannot make the folder %1 for the catalog")
+            .arg(QDir::toNativeSeparators(folder)));
+}
+
 Result<MotionDatabase> MotionDatabase::open(const QString &folder, const QString &catalogPath)
 {
     using R = Result<MotionDatabase>;
-    const QString path = catalogPath.isEmpty() ? ShippedCatalog::take(folder) : catalogPath;
+    const QString path = catalogPath.isEmpty() ? catalogPathFor(folder) : catalogPath;
     if (!QFileInfo::exists(path))
         return R::failure(
             QCoreApplication::translate("MotionDatabase", "%1 is not indexed yet (no %2)")

@@ -39,8 +39,10 @@ struct KeyframeSpan
 class MotionDatabase
 {
 public:
-    // Opens the catalog that MotionIndexer built for folder. An incomplete catalog (an index
-    // run that was stopped) opens with what it holds.
+    // Opens the catalog that MotionIndexer built for folder (at catalogPathFor(folder) unless
+    // given). An incomplete catalog (an index run that was stopped) opens with what it holds.
+    // A read-only library's shipped catalog is not looked at: ShippedCatalog::refreshCache()
+    // brings it to the cache, where opening a library decides to.
     static Result<MotionDatabase> open(const QString &folder, const QString &catalogPath = {});
 
     // A database held only in memory (synthetic data for benchmarks and tests): motions with
@@ -49,9 +51,13 @@ public:
                                      std::vector<float> features,
                                      const FeatureNormalizer &normalizer);
 
-    // Next to the data (folder/.motionsketch/catalog.sqlite) when the folder is writable,
-    // else in the user's cache folder, named after the folder's absolute path.
-    static QString defaultCatalogPath(const QString &folder);
+    // Where folder's catalog is: next to the data (folder/.motionsketch/catalog.sqlite) when
+    // the folder is writable, else (a read-only share, a system folder such as the installed
+    // demo library) in the user's cache folder, named after the folder's absolute path. Only
+    // looks: nothing is made or written.
+    static QString catalogPathFor(const QString &folder);
+    // Makes the folder a catalog at `catalogPath` goes in, for an index run about to write it.
+    static Status ensureCatalogFolder(const QString &catalogPath);
 
     const QString &folder() const { return m_folder; }
     bool isComplete() const { return m_complete; }

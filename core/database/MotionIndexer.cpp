@@ -3,6 +3,7 @@
 #include "analysis/MotionAnalysis.h"
 #include "database/Catalog.h"
 #include "database/LabelRule.h"
+#include "database/MotionDatabase.h"
 #include "database/ShippedCatalog.h"
 #include "io/MotionFile.h"
 
@@ -163,9 +164,10 @@ Result<IndexSummary> MotionIndexer::index(const QString &folder, const IndexOpti
 
     IndexSummary summary;
     summary.catalogPath = options.catalogPath.isEmpty()
-                              ? ShippedCatalog::take(folder, parametersKey(options))
+                              ? ShippedCatalog::refreshCache(folder, parametersKey(options))
                               : options.catalogPath;
-    QDir().mkpath(QFileInfo(summary.catalogPath).absolutePath());
+    if (Status folderMade = MotionDatabase::ensureCatalogFolder(summary.catalogPath); !folderMade)
+        return R::failure(folderMade.error());
     Catalog catalog;
     if (Status opened = catalog.open(summary.catalogPath); !opened) {
         // Damaged, foreign or of another version: rebuilt from the motion files.
@@ -303,7 +305,7 @@ Result<int> MotionIndexer::relabel(const QString &folder, const IndexOptions &op
     if (!labels.setPattern(options.labelPattern, &patternError))
         return R::failure(Tr::tr("label pattern: %1").arg(patternError));
     const QString catalogPath =
-        options.catalogPath.isEmpty() ? ShippedCatalog::take(folder) : options.catalogPath;
+        options.catalogPath.isEmpty() ? ShippedCatalog::refreshCache(folder) : options.catalogPath;
     if (!QFileInfo(catalogPath).isFile())
         return R::failure(Tr::tr("%1 is not indexed yet").arg(QDir::toNativeSeparators(folder)));
     Catalog catalog;

@@ -16,7 +16,7 @@ namespace ms {
 
 struct IndexOptions
 {
-    QString catalogPath;  // empty: MotionDatabase::defaultCatalogPath(folder)
+    QString catalogPath;  // empty: MotionDatabase::catalogPathFor(folder)
     QString labelPattern; // see LabelRule
     KeyframeParameters keyframes;
     int threads = 0; // 0: every core

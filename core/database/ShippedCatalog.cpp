@@ -90,15 +90,17 @@ QString ShippedCatalog::path(const QString &folder)
     return QFileInfo(folder).absoluteFilePath() + u"/.motionsketch/catalog.sqlite"_qs;
 }
 
-QString ShippedCatalog::take(const QString &folder, const std::optional<QString> &parameters)
+QString ShippedCatalog::refreshCache(const QString &folder,
+                                     const std::optional<QString> &parameters)
 {
     const QString shipped = path(folder);
-    const QString cached = MotionDatabase::defaultCatalogPath(folder);
+    const QString cached = MotionDatabase::catalogPathFor(folder);
     const QFileInfo before(shipped);
     if (cached == shipped || !before.isFile() || before.size() == 0 || inUse(shipped))
         return cached;
     const QString stamp = stampOf(before);
-    QDir().mkpath(QFileInfo(cached).absolutePath());
+    if (!MotionDatabase::ensureCatalogFolder(cached))
+        return cached;
     // One taker at a time (the window's thread and an index run's, or two processes); what the
     // cache holds is read under the lock.
     QLockFile lock(cached + u".lock"_qs);

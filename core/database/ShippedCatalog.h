@@ -16,7 +16,8 @@ public:
     // Where the keeper's index run leaves it: the folder's own catalog.
     static QString path(const QString &folder);
     // Brings the cache catalog of a read-only folder up to the shipped one, and gives the
-    // folder's catalog path (MotionDatabase::defaultCatalogPath), found once. Without
+    // folder's catalog path (MotionDatabase::catalogPathFor). Called where an index run or
+    // the opening of a library decides to (MotionDatabase::open does not). Without
     // parameters (opening a database) only a missing or empty cache is filled; with them (an
     // index run's settings, MotionIndexer's parametersKey) a newer shipped catalog made with
     // the same settings replaces the cache too: one made with others would be thrown away by
@@ -24,7 +25,8 @@ public:
     // shipped one), a shipped catalog being written, and a cache some run has open or is
     // taking. One found unfinished, damaged or made with other settings is not copied again
     // for them until the keeper's next run.
-    static QString take(const QString &folder, const std::optional<QString> &parameters = {});
+    static QString refreshCache(const QString &folder,
+                                const std::optional<QString> &parameters = {});
 };
 
 } // namespace ms

@@ -527,7 +527,7 @@ QByteArray ProjectFile::toJson(const Project &project, const QString &projectPat
     if (!project.databaseFolder().isEmpty()) {
         QJsonObject database{{u"folder"_qs, storedPath(project.databaseFolder(), projectPath)},
                              {u"absolute_folder"_qs, project.databaseFolder()}};
-        // Not compared with MotionDatabase::defaultCatalogPath(), which creates folders to find
+        // Not compared with MotionDatabase::catalogPathFor(), which looks at the folder to find
         // out whether it can: the project holds a catalog only when one was chosen.
         if (!project.catalogPath().isEmpty()) {
             database.insert(u"catalog"_qs, storedPath(project.catalogPath(), projectPath));
