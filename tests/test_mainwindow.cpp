@@ -533,10 +533,11 @@ void TestMainWindow::droppedFrameBecomesASearchedKeyframe()
     QCOMPARE(storyboard->sketch().keyframes.size(), size_t(2));
     QCOMPARE(storyboard->currentKeyframe(), 1);
     QVERIFY(storyboard->sketch().keyframes[1].joints);
-    storyboard->undoGroup()->undo();
-    QVERIFY(!storyboard->canvas()->keyframe().joints);
-    QVERIFY(storyboard->canvas()->keyframe().strokes.empty());
+    storyboard->undoGroup()->undo(); // the keyframe and its drawing, gone together
+    QCOMPARE(storyboard->sketch().keyframes.size(), size_t(1));
     storyboard->undoGroup()->redo();
+    QCOMPARE(storyboard->sketch().keyframes.size(), size_t(2));
+    QCOMPARE(storyboard->currentKeyframe(), 1);
     QVERIFY(storyboard->canvas()->keyframe().joints);
     // Other mime data is refused.
     QMimeData text;

@@ -1,6 +1,7 @@
 // The storyboard's timeline: keyframes sit at their times, a drag moves one in time (snapped,
-// or not with Shift), past a neighbour it reorders them with their drawings and undo
-// histories, a click picks the keyframe, and segment starts move with their keyframes.
+// or not with Shift), past a neighbour it reorders them with their drawings, a click picks the
+// keyframe, and segment starts move with their keyframes; one history undoes every edit of the
+// storyboard in the order it was made, a removed keyframe coming back with its own.
 
 #include "KeyframeTimeline.h"
 #include "SketchCanvas.h"
@@ -31,6 +32,16 @@ Sketch sample()
     return s ? *s : Sketch{};
 }
 
+// The sample shown on a panel of a usual size; returns it.
+Sketch showSample(StoryboardPanel &panel)
+{
+    panel.resize(600, 500);
+    const Sketch original = sample();
+    panel.setSketch(original);
+    panel.show();
+    return original;
+}
+
 } // namespace
 
 class TestStoryboard : public QObject
@@ -43,6 +54,8 @@ private slots:
     void clickPicksTheKeyframe();
     void aFilesOwnSegmentsAreKept();
     void segmentStartMovedFirstIsKept();
+    void oneHistoryWalksBackEveryEdit();
+    void removedKeyframeComesBackWithItsHistory();
 };
 
 void TestStoryboard::keyframesSitAtTheirTimes()
@@ -134,8 +147,9 @@ void TestStoryboard::dragPastANeighbourReorders()
     panel.undoGroup()->redo();
     QCOMPARE(panel.sketch().keyframes[1].time, 0.75);
     QCOMPARE(panel.sketch().keyframes[1].strokes.size(), size_t(0));
-    panel.undoGroup()->undo(); // the cleared drawing back, still second
-    QCOMPARE(panel.sketch().keyframes[1].strokes.size(), strokes0);
+    panel.undoGroup()->undo(); // the last edit first: the move
+    QCOMPARE(panel.sketch().keyframes[0].time, 0.0);
+    QCOMPARE(panel.sketch().keyframes[0].strokes.size(), size_t(0));
     // The segments keep their keyframes: the punch still starts at the fourth.
     QCOMPARE(panel.sketch().segments, (std::vector<std::vector<int>>{{0, 1, 2}, {3, 4}}));
     // Dragging the punch's first keyframe before the walk's last moves the boundary with it.
@@ -195,6 +209,63 @@ void TestStoryboard::segmentStartMovedFirstIsKept()
     QCOMPARE(panel.sketch().keyframes[1].time, 0.2);
     QCOMPARE(panel.sketch().segments.size(), size_t(2));
     QCOMPARE(panel.sketch().segments.front(), std::vector<int>{0});
+}
+
+// Edits on several keyframes and of the keyframes themselves are undone in the order they were
+// made, whichever keyframe is shown: each undo brings its keyframe onto the canvas first.
+void TestStoryboard::oneHistoryWalksBackEveryEdit()
+{
+    StoryboardPanel panel;
+    const Sketch original = showSample(panel);
+    panel.setCurrentKeyframe(1);
+    panel.canvas()->clear();
+    panel.addKeyframe();
+    QCOMPARE(panel.currentKeyframe(), 5);
+    panel.setCurrentKeyframe(0);
+    panel.canvas()->clear();
+    QUndoStack *history = panel.undoStack();
+    QCOMPARE(history->count(), 3);
+    QCOMPARE(panel.undoGroup()->activeStack(), history);
+
+    history->undo(); // keyframe 1's drawing, where it is shown
+    QCOMPARE(panel.currentKeyframe(), 0);
+    QCOMPARE(panel.sketch().keyframes[0].strokes.size(), original.keyframes[0].strokes.size());
+    history->undo(); // the keyframe added
+    QCOMPARE(panel.sketch().keyframes.size(), size_t(5));
+    panel.setCurrentKeyframe(3);
+    history->undo(); // keyframe 2's drawing: it comes onto the canvas again
+    QCOMPARE(panel.currentKeyframe(), 1);
+    QCOMPARE(panel.canvas()->keyframe().strokes.size(), original.keyframes[1].strokes.size());
+    QCOMPARE(SketchFile::toJson(panel.sketch()), SketchFile::toJson(original));
+    // And forward again the same way.
+    history->redo();
+    history->redo();
+    history->redo();
+    QCOMPARE(panel.sketch().keyframes.size(), size_t(6));
+    QVERIFY(panel.sketch().keyframes[0].strokes.empty());
+    QVERIFY(panel.sketch().keyframes[1].strokes.empty());
+}
+
+void TestStoryboard::removedKeyframeComesBackWithItsHistory()
+{
+    StoryboardPanel panel;
+    const Sketch original = showSample(panel);
+    panel.setCurrentKeyframe(3); // the punch's first keyframe, a segment start
+    panel.canvas()->clear();     // an edit in its history
+    const Sketch cleared = panel.sketch();
+    panel.removeKeyframe();
+    QCOMPARE(panel.sketch().keyframes.size(), size_t(4));
+    QVERIFY(panel.sketch().segments.empty()); // its segment start went with it
+
+    panel.undoStack()->undo(); // back where it was, as it was when removed
+    QCOMPARE(panel.currentKeyframe(), 3);
+    QCOMPARE(SketchFile::toJson(panel.sketch()), SketchFile::toJson(cleared));
+    panel.undoStack()->undo(); // and its own history with it
+    QCOMPARE(panel.currentKeyframe(), 3);
+    QCOMPARE(SketchFile::toJson(panel.sketch()), SketchFile::toJson(original));
+    panel.undoStack()->redo();
+    panel.undoStack()->redo();
+    QCOMPARE(panel.sketch().keyframes.size(), size_t(4));
 }
 
 QTEST_MAIN(TestStoryboard)

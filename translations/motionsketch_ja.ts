@@ -3732,6 +3732,26 @@ cost %4 · frames %5</source>
         <source>Start a new segment at this keyframe: each segment is searched on its own (walk… then punch)</source>
         <translation>このキーフレームから新しいセグメントを始めます。セグメントはそれぞれ別に検索されます (歩く… それからパンチ)</translation>
     </message>
+    <message>
+        <source>Start a segment</source>
+        <translation>セグメントを開始</translation>
+    </message>
+    <message>
+        <source>Join the segment before</source>
+        <translation>前のセグメントに結合</translation>
+    </message>
+    <message>
+        <source>Add keyframe</source>
+        <translation>キーフレームを追加</translation>
+    </message>
+    <message>
+        <source>Duplicate keyframe</source>
+        <translation>キーフレームを複製</translation>
+    </message>
+    <message>
+        <source>Remove keyframe</source>
+        <translation>キーフレームを削除</translation>
+    </message>
 </context>
 <context>
     <name>ms::TimelineTrack</name>

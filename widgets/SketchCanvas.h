@@ -50,6 +50,12 @@ public:
     // Not owned; nullptr applies edits without undo.
     void setUndoStack(QUndoStack *stack) { m_undoStack = stack; }
     QUndoStack *undoStack() const { return m_undoStack; }
+    // Which keyframe the drawing is (the storyboard's key for it), and how to bring a keyframe
+    // onto the canvas by its key: an edit undone or redone on one shared history goes back to
+    // the keyframe it was made on first.
+    void setKeyframeKey(int key) { m_keyframeKey = key; }
+    int keyframeKey() const { return m_keyframeKey; }
+    void setKeyframeShower(std::function<void(int key)> show) { m_showKeyframe = std::move(show); }
 
     Tool tool() const { return m_tool; }
     bool leftPen() const { return m_leftPen; }
@@ -122,6 +128,8 @@ private:
     SketchKeyframe m_keyframe;
     Result<RecognisedFigure> m_recognition;
     QPointer<QUndoStack> m_undoStack;
+    int m_keyframeKey = -1;
+    std::function<void(int)> m_showKeyframe;
     Tool m_tool = Tool::Draw;
     bool m_leftPen = false;
 

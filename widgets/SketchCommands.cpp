@@ -6,15 +6,19 @@
 
 namespace ms {
 
-SketchCommand::SketchCommand(SketchCanvas *canvas, const QString &text) : m_canvas(canvas)
+SketchCommand::SketchCommand(SketchCanvas *canvas, const QString &text)
+    : m_canvas(canvas), m_keyframe(canvas->keyframeKey())
 {
     setText(text);
 }
 
 void SketchCommand::edit(const std::function<void(SketchKeyframe &)> &change)
 {
-    if (m_canvas)
-        m_canvas->edit(change);
+    if (!m_canvas)
+        return;
+    if (m_canvas->m_showKeyframe && m_canvas->keyframeKey() != m_keyframe)
+        m_canvas->m_showKeyframe(m_keyframe);
+    m_canvas->edit(change);
 }
 
 // SketchCommand::tr, spelt out: lupdate does not give a subclass its base's

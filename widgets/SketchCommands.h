@@ -14,8 +14,9 @@ namespace ms {
 class SketchCanvas;
 
 // The undo steps of a SketchCanvas: one per stroke drawn or erased, per clear and per joint
-// correction. None merges with another, so undo walks back stroke by stroke. A command whose
-// canvas is gone does nothing.
+// correction. None merges with another, so undo walks back stroke by stroke. Each belongs to
+// the keyframe the canvas showed when it was made (its key), and brings that keyframe back onto
+// the canvas before it acts. A command whose canvas is gone does nothing.
 class SketchCommand : public QUndoCommand
 {
     Q_DECLARE_TR_FUNCTIONS(SketchCommand)
@@ -25,6 +26,7 @@ protected:
 
 private:
     QPointer<SketchCanvas> m_canvas;
+    int m_keyframe;
 };
 
 class AddStrokeCommand : public SketchCommand

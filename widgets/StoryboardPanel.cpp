@@ -28,8 +28,11 @@ constexpr double kDefaultSpacing = 0.5; // seconds between keyframes, as DESIGN.
 StoryboardPanel::StoryboardPanel(QWidget *parent)
     : QWidget(parent), m_strip(new KeyframeTimeline(this)), m_canvas(new SketchCanvas(this)),
       m_time(new QDoubleSpinBox(this)), m_newSegment(new QCheckBox(this)),
-      m_undo(new QUndoGroup(this))
+      m_undo(new QUndoGroup(this)), m_stack(new QUndoStack(m_undo))
 {
+    m_undo->setActiveStack(m_stack);
+    m_canvas->setUndoStack(m_stack);
+    m_canvas->setKeyframeShower([this](int key) { setCurrentKeyframe(indexOfKey(key)); });
     m_time->setRange(0, 3600);
     m_time->setDecimals(2);
     m_time->setSingleStep(0.1);
@@ -78,10 +81,7 @@ StoryboardPanel::StoryboardPanel(QWidget *parent)
     connect(m_newSegment, &QCheckBox::toggled, this, [this](bool starts) {
         if (m_current <= 0 || startsSegment(m_current) == starts)
             return;
-        m_segmentStarts[size_t(m_current)] = starts;
-        updateSegments();
-        rebuildStrip();
-        emit sketchChanged();
+        startSegment(starts);
     });
     connect(m_canvas, &SketchCanvas::keyframeChanged, this, [this] {
         storeCanvas();
@@ -128,9 +128,11 @@ void StoryboardPanel::insertKeyframe(const SketchKeyframe &drawing, const QStrin
 {
     storeCanvas();
     const SketchKeyframe &current = m_sketch.keyframes[size_t(m_current)];
+    m_stack->beginMacro(undoText);
     if (!current.strokes.empty() || current.joints)
         addKeyframe();
     m_canvas->replaceDrawing(drawing, undoText); // stored and announced by keyframeChanged
+    m_stack->endMacro();
 }
 
 void StoryboardPanel::nextKeyframe()
@@ -145,23 +147,15 @@ void StoryboardPanel::previousKeyframe()
 
 StoryboardPanel::~StoryboardPanel() = default;
 
-QUndoStack *StoryboardPanel::stackFor(int index)
-{
-    while (int(m_stacks.size()) <= index) {
-        auto *stack = new QUndoStack(m_undo);
-        m_stacks.push_back(stack);
-    }
-    return m_stacks[size_t(index)];
-}
-
 void StoryboardPanel::setSketch(const Sketch &sketch)
 {
     m_sketch = sketch;
     if (m_sketch.keyframes.empty())
         m_sketch.keyframes.emplace_back();
-    for (QUndoStack *stack : m_stacks)
-        delete stack;
-    m_stacks.clear();
+    m_stack->clear();
+    m_keys.clear();
+    for (size_t k = 0; k < m_sketch.keyframes.size(); ++k)
+        m_keys.push_back(m_nextKey++);
     // Segments that follow each other from the first keyframe become segment starts; other
     // layouts (a file's own) are kept as they are until the user changes them.
     m_segmentStarts.assign(m_sketch.keyframes.size(), 0);
@@ -205,23 +199,23 @@ void StoryboardPanel::rebuildStrip()
     m_strip->setKeyframes(m_sketch.keyframes, m_segmentStarts, m_current);
 }
 
-// A keyframe's move in time, in the history of that keyframe (found by its stack, since the
-// move may change its place); spin-box steps on one keyframe merge into one step.
+// A keyframe's move in time (found by its key, since the move may change its place);
+// spin-box steps on one keyframe merge into one step.
 class RetimeCommand : public QUndoCommand
 {
 public:
-    RetimeCommand(StoryboardPanel *panel, QUndoStack *stack, double from, double to)
-        : m_panel(panel), m_stack(stack), m_from(from), m_to(to)
+    RetimeCommand(StoryboardPanel *panel, int key, double from, double to)
+        : m_panel(panel), m_key(key), m_from(from), m_to(to)
     {
         setText(StoryboardPanel::tr("Move keyframe in time"));
     }
-    void redo() override { m_panel->applyRetime(m_panel->indexOfStack(m_stack), m_to); }
-    void undo() override { m_panel->applyRetime(m_panel->indexOfStack(m_stack), m_from); }
+    void redo() override { m_panel->applyRetime(m_panel->indexOfKey(m_key), m_to); }
+    void undo() override { m_panel->applyRetime(m_panel->indexOfKey(m_key), m_from); }
     int id() const override { return 0x7e71; }
     bool mergeWith(const QUndoCommand *other) override
     {
         const auto *o = static_cast<const RetimeCommand *>(other);
-        if (o->m_stack != m_stack)
+        if (o->m_key != m_key)
             return false;
         m_to = o->m_to;
         return true;
@@ -229,21 +223,101 @@ public:
 
 private:
     StoryboardPanel *m_panel;
-    QUndoStack *m_stack;
+    int m_key;
     double m_from, m_to;
+};
+
+// A keyframe added (or duplicated) at index, or removed from it, with its drawing, time, key and
+// segment start as they were: every later step is undone before this one, so that is what the
+// storyboard holds again when it is.
+class KeyframeCommand : public QUndoCommand
+{
+public:
+    KeyframeCommand(StoryboardPanel *panel, bool adds, int index, const QString &text)
+        : m_panel(panel), m_adds(adds), m_index(index)
+    {
+        setText(text);
+    }
+    // What an added keyframe is; a removed one is read from the storyboard.
+    void setKeyframe(SketchKeyframe keyframe, int key, bool starts)
+    {
+        m_keyframe = std::move(keyframe);
+        m_key = key;
+        m_starts = starts;
+    }
+    void redo() override { m_adds ? put() : take(); }
+    void undo() override { m_adds ? take() : put(); }
+
+private:
+    void put() { m_panel->insertAt(m_index, m_keyframe, m_key, m_starts); }
+    void take()
+    {
+        m_panel->storeCanvas();
+        m_keyframe = m_panel->m_sketch.keyframes[size_t(m_index)];
+        m_key = m_panel->m_keys[size_t(m_index)];
+        m_starts = m_panel->startsSegment(m_index);
+        m_panel->removeAt(m_index);
+    }
+
+    StoryboardPanel *m_panel;
+    bool m_adds;
+    int m_index;
+    SketchKeyframe m_keyframe;
+    int m_key = -1;
+    bool m_starts = false;
+};
+
+// "New segment" ticked or cleared on a keyframe.
+class SegmentStartCommand : public QUndoCommand
+{
+public:
+    SegmentStartCommand(StoryboardPanel *panel, int key, bool starts)
+        : m_panel(panel), m_key(key), m_starts(starts)
+    {
+        setText(starts ? StoryboardPanel::tr("Start a segment")
+                       : StoryboardPanel::tr("Join the segment before"));
+    }
+    void redo() override { m_panel->applySegmentStart(m_key, m_starts); }
+    void undo() override { m_panel->applySegmentStart(m_key, !m_starts); }
+
+private:
+    StoryboardPanel *m_panel;
+    int m_key;
+    bool m_starts;
 };
 
 void StoryboardPanel::retime(int index, double time)
 {
     const double from = m_sketch.keyframes[size_t(index)].time;
     if (from != time)
-        stackFor(index)->push(new RetimeCommand(this, stackFor(index), from, time));
+        m_stack->push(new RetimeCommand(this, m_keys[size_t(index)], from, time));
 }
 
-int StoryboardPanel::indexOfStack(const QUndoStack *stack) const
+int StoryboardPanel::indexOfKey(int key) const
 {
-    const auto it = std::find(m_stacks.begin(), m_stacks.end(), stack);
-    return it == m_stacks.end() ? -1 : int(it - m_stacks.begin());
+    const auto it = std::find(m_keys.begin(), m_keys.end(), key);
+    return it == m_keys.end() ? -1 : int(it - m_keys.begin());
+}
+
+void StoryboardPanel::startSegment(bool starts)
+{
+    m_stack->push(new SegmentStartCommand(this, m_keys[size_t(m_current)], starts));
+}
+
+void StoryboardPanel::applySegmentStart(int key, bool starts)
+{
+    const int index = indexOfKey(key);
+    if (index <= 0)
+        return;
+    m_segmentStarts.resize(m_sketch.keyframes.size(), 0);
+    m_segmentStarts[size_t(index)] = starts;
+    updateSegments();
+    rebuildStrip();
+    if (index == m_current) {
+        const QSignalBlocker blocker(m_newSegment);
+        m_newSegment->setChecked(starts);
+    }
+    emit sketchChanged();
 }
 
 void StoryboardPanel::applyRetime(int index, double time)
@@ -262,14 +336,14 @@ void StoryboardPanel::applyRetime(int index, double time)
         return m_sketch.keyframes[size_t(a)].time < m_sketch.keyframes[size_t(b)].time;
     });
     std::vector<SketchKeyframe> keyframes;
-    std::vector<QUndoStack *> stacks;
+    std::vector<int> keys;
     std::vector<char> starts;
     std::vector<int> placeOf(order.size());
     int current = 0;
     for (int k : order) {
         placeOf[size_t(k)] = int(keyframes.size());
         keyframes.push_back(m_sketch.keyframes[size_t(k)]);
-        stacks.push_back(stackFor(k));
+        keys.push_back(m_keys[size_t(k)]);
         starts.push_back(m_segmentStarts[size_t(k)]);
         if (k == index)
             current = int(keyframes.size()) - 1;
@@ -281,7 +355,7 @@ void StoryboardPanel::applyRetime(int index, double time)
         starts[1] = 1;
     }
     m_sketch.keyframes = std::move(keyframes);
-    m_stacks = std::move(stacks);
+    m_keys = std::move(keys);
     m_segmentStarts = std::move(starts);
     if (m_ownSegmentLayout) {
         // The file's own layout keeps its keyframes wherever they now sit.
@@ -314,8 +388,7 @@ void StoryboardPanel::setCurrentKeyframe(int index)
         return;
     storeCanvas();
     m_current = index;
-    m_canvas->setUndoStack(stackFor(index));
-    m_undo->setActiveStack(stackFor(index));
+    m_canvas->setKeyframeKey(m_keys[size_t(index)]);
     m_canvas->setKeyframe(m_sketch.keyframes[index]);
     m_canvas->setOnionSkin(index > 0 ? &m_sketch.keyframes[index - 1] : nullptr);
     const QSignalBlocker blocker(m_time);
@@ -332,23 +405,20 @@ void StoryboardPanel::addKeyframe()
     storeCanvas();
     SketchKeyframe next;
     next.time = m_sketch.keyframes.back().time + kDefaultSpacing;
-    m_sketch.keyframes.push_back(next);
-    updateSegments();
-    rebuildStrip();
-    setCurrentKeyframe(int(m_sketch.keyframes.size()) - 1);
-    emit sketchChanged();
+    auto *add = new KeyframeCommand(this, true, int(m_sketch.keyframes.size()), tr("Add keyframe"));
+    add->setKeyframe(next, m_nextKey++, false);
+    m_stack->push(add);
 }
 
 void StoryboardPanel::duplicateKeyframe()
 {
     storeCanvas();
-    SketchKeyframe copy = m_sketch.keyframes[m_current];
+    SketchKeyframe copy = m_sketch.keyframes[size_t(m_current)];
     copy.time = m_sketch.keyframes.back().time + kDefaultSpacing;
-    m_sketch.keyframes.push_back(copy);
-    updateSegments();
-    rebuildStrip();
-    setCurrentKeyframe(int(m_sketch.keyframes.size()) - 1);
-    emit sketchChanged();
+    auto *add =
+        new KeyframeCommand(this, true, int(m_sketch.keyframes.size()), tr("Duplicate keyframe"));
+    add->setKeyframe(copy, m_nextKey++, false);
+    m_stack->push(add);
 }
 
 void StoryboardPanel::removeKeyframe()
@@ -357,16 +427,37 @@ void StoryboardPanel::removeKeyframe()
         m_canvas->clear();
         return;
     }
-    const int removed = m_current;
-    m_sketch.keyframes.erase(m_sketch.keyframes.begin() + removed);
-    delete m_stacks[size_t(removed)];
-    m_stacks.erase(m_stacks.begin() + removed);
-    if (removed < int(m_segmentStarts.size()))
-        m_segmentStarts.erase(m_segmentStarts.begin() + removed);
+    m_stack->push(new KeyframeCommand(this, false, m_current, tr("Remove keyframe")));
+}
+
+void StoryboardPanel::insertAt(int index, const SketchKeyframe &keyframe, int key,
+                               bool startsSegment)
+{
+    storeCanvas();
+    index = std::clamp(index, 0, int(m_sketch.keyframes.size()));
+    m_sketch.keyframes.insert(m_sketch.keyframes.begin() + index, keyframe);
+    m_keys.insert(m_keys.begin() + index, key);
+    m_segmentStarts.resize(m_sketch.keyframes.size() - 1, 0);
+    m_segmentStarts.insert(m_segmentStarts.begin() + index, startsSegment ? 1 : 0);
     updateSegments();
-    m_current = -1;
+    m_current = -1; // stored above; the canvas shows the keyframe put in next
     rebuildStrip();
-    setCurrentKeyframe(std::min(removed, int(m_sketch.keyframes.size()) - 1));
+    setCurrentKeyframe(index);
+    emit sketchChanged();
+}
+
+void StoryboardPanel::removeAt(int index)
+{
+    if (m_sketch.keyframes.size() <= 1 || index < 0 || index >= int(m_sketch.keyframes.size()))
+        return;
+    m_sketch.keyframes.erase(m_sketch.keyframes.begin() + index);
+    m_keys.erase(m_keys.begin() + index);
+    if (index < int(m_segmentStarts.size()))
+        m_segmentStarts.erase(m_segmentStarts.begin() + index);
+    updateSegments();
+    m_current = -1; // the canvas's drawing is the removed keyframe's: not stored
+    rebuildStrip();
+    setCurrentKeyframe(std::min(index, int(m_sketch.keyframes.size()) - 1));
     emit sketchChanged();
 }
 

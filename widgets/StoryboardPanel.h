@@ -21,8 +21,11 @@ class KeyframeTimeline;
 class SketchCanvas;
 
 // The storyboard: a strip of keyframes along the sketch's timeline and the canvas of the one
-// being drawn. Each keyframe keeps its own undo history (one stack per keyframe in a
-// QUndoGroup), so undo after switching keyframes never edits the wrong drawing. A frame of a
+// being drawn. One undo history holds every edit in the order it was made: strokes, joints,
+// keyframes added, duplicated, removed and moved in time, segment starts. Undoing an edit of
+// another keyframe brings that keyframe onto the canvas first, so undo never edits the wrong
+// drawing; a removed keyframe comes back with its drawing and the history of its strokes (each
+// keyframe has a key that stays with it whatever its place). A frame of a
 // clip dropped on the panel (FrameReference's mime type) is announced with frameDropped; the
 // owner turns it into a drawing and gives it to insertKeyframe (query by example).
 class StoryboardPanel : public QWidget
@@ -38,7 +41,10 @@ public:
     int currentKeyframe() const { return m_current; }
     KeyframeTimeline *timeline() const { return m_strip; }
     void setCurrentKeyframe(int index);
+    // Holds the storyboard's history (undoStack()), for windows that switch between it and
+    // others'.
     QUndoGroup *undoGroup() const { return m_undo; }
+    QUndoStack *undoStack() const { return m_stack; }
     SketchCanvas *canvas() const { return m_canvas; }
     // A drawing for the storyboard: it fills the current keyframe when that is empty, else it
     // becomes a new keyframe after the last. One undo step on that keyframe.
@@ -74,14 +80,20 @@ private:
     void updateSegments();
     bool startsSegment(int index) const;
     void storeCanvas();
-    QUndoStack *stackFor(int index);
-    // Keyframe index's new time, as an undoable step in that keyframe's history (it travels
-    // with the keyframe); the keyframes are put back in the order of their times, each with
-    // its drawing, undo history and segment start.
+    // Keyframe index's new time, as an undoable step; the keyframes are put back in the order
+    // of their times, each with its drawing, key and segment start.
     void retime(int index, double time);
     void applyRetime(int index, double time);
-    int indexOfStack(const QUndoStack *stack) const;
+    int indexOfKey(int key) const;
+    // What the keyframe commands do: a keyframe put at index (and made current), or taken out.
+    void insertAt(int index, const SketchKeyframe &keyframe, int key, bool startsSegment);
+    void removeAt(int index);
+    // The current keyframe starts a segment (or joins the one before), as an undoable step.
+    void startSegment(bool starts);
+    void applySegmentStart(int key, bool starts);
     friend class RetimeCommand;
+    friend class KeyframeCommand;
+    friend class SegmentStartCommand;
 
     Sketch m_sketch;
     int m_current = 0;
@@ -97,7 +109,9 @@ private:
     // The segments are the file's own layout (not consecutive runs), kept through retiming.
     bool m_ownSegmentLayout = false;
     QUndoGroup *m_undo;
-    std::vector<QUndoStack *> m_stacks; // owned by m_undo, one per keyframe
+    QUndoStack *m_stack;     // owned by m_undo, its active stack
+    std::vector<int> m_keys; // per keyframe: its key, which its undo steps name it by
+    int m_nextKey = 0;
 };
 
 } // namespace ms
