@@ -21,6 +21,9 @@ if(WIN32 OR APPLE)
 endif()
 
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/motionsketch)
+# The README's links lead into docs/: kept beside it, pictures and all.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/motionsketch/docs)
 # Debian's place for the licence is doc/<package>/copyright; elsewhere it is LICENSE.
 if(UNIX AND NOT APPLE)
     install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/motionsketch
