@@ -26,7 +26,7 @@ target_link_libraries(motionsketch_widgets PUBLIC motionsketch_core Qt6::Widgets
 # GL context can be had.
 find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets)
 target_sources(motionsketch_widgets PRIVATE
-    SkeletonViewport.h SketchComparison.h BodySides.h BodySides.cpp MotionBounds.h MotionBounds.cpp
+    SkeletonViewport.h SketchComparison.h BodySides.h BodySides.cpp SidePalette.h SidePalette.cpp MotionBounds.h MotionBounds.cpp
     OrbitCamera.h OrbitCamera.cpp LimbMeshes.h LimbMeshes.cpp
     GlSkeletonShaders.h GlSkeletonShaders.cpp GlSkeletonView.h GlSkeletonView.cpp
     SketchPoseView.h SketchPoseView.cpp GlSkeletonViewport.h GlSkeletonViewport.cpp

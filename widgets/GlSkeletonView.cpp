@@ -4,6 +4,7 @@
 #include "GlSkeletonShaders.h"
 #include "LimbMeshes.h"
 #include "MotionBounds.h"
+#include "SidePalette.h"
 #include "analysis/BodyFrame.h"
 #include "models/FrameNumbering.h"
 
@@ -338,15 +339,7 @@ QPointF GlSkeletonView::project(const Eigen::Vector3d &world) const
 
 QColor GlSkeletonView::sideColor(int joint) const
 {
-    // Animators' convention, as SkeletonView and the Motion Belts: left blue, right red.
-    switch (m_side.empty() ? 0 : m_side[size_t(joint)]) {
-    case 1:
-        return QColor(90, 150, 255);
-    case -1:
-        return QColor(255, 110, 90);
-    default:
-        return QColor(225, 225, 225);
-    }
+    return SidePalette::of(m_side.empty() ? 0 : m_side[size_t(joint)], Ground::Dark);
 }
 
 void GlSkeletonView::initializeGL()

@@ -1,5 +1,7 @@
 #include "MotionBeltPainter.h"
 
+#include "SidePalette.h"
+
 #include "models/PoseKeyframe.h"
 #include "sketch/Sketch.h"
 
@@ -19,22 +21,12 @@ QPointF seen(const Eigen::Vector3d &p, double yaw)
     return {p.x() * std::cos(yaw) - p.z() * std::sin(yaw), p.y()};
 }
 
-QColor sideColour(StickJoint joint)
+// Limbs take their side's colour below the shoulders and hips; the trunk is ink.
+QColor boneColour(StickJoint to)
 {
-    switch (joint) {
-    case StickJoint::LeftElbow:
-    case StickJoint::LeftWrist:
-    case StickJoint::LeftKnee:
-    case StickJoint::LeftAnkle:
-        return {40, 110, 220};
-    case StickJoint::RightElbow:
-    case StickJoint::RightWrist:
-    case StickJoint::RightKnee:
-    case StickJoint::RightAnkle:
-        return {210, 50, 50};
-    default:
-        return {60, 60, 60};
-    }
+    const bool limb = to != StickJoint::LeftShoulder && to != StickJoint::RightShoulder &&
+                      to != StickJoint::LeftHip && to != StickJoint::RightHip;
+    return SidePalette::of(limb ? sideOf(to) : 0, Ground::Paper);
 }
 
 constexpr double kHeadRadius = 0.05; // body heights
@@ -76,7 +68,7 @@ void MotionBeltPainter::drawPoseFrom(QPainter &painter, const StickPose &pose, d
         return pelvis + QPointF(p.x() * height, -p.y() * height);
     };
     for (const auto &[from, to] : kSketchBones) {
-        painter.setPen(QPen(sideColour(to), penWidth, Qt::SolidLine, Qt::RoundCap));
+        painter.setPen(QPen(boneColour(to), penWidth, Qt::SolidLine, Qt::RoundCap));
         painter.drawLine(place(from), place(to));
     }
     painter.setPen(QPen(QColor(60, 60, 60), penWidth * 0.75));
@@ -118,7 +110,7 @@ void MotionBeltPainter::drawBelt(QPainter &painter, const MotionBelt &belt, cons
     if (belt.spanStart >= 0 && belt.spanEnd >= belt.spanStart) {
         const QRectF span(xOf(belt.spanStart), area.top(),
                           std::max(2.0, xOf(belt.spanEnd) - xOf(belt.spanStart)), area.height());
-        painter.fillRect(span, QColor(255, 214, 102, 150));
+        painter.fillRect(span, SidePalette::matchedSpan());
     }
     painter.setPen(QPen(QColor(200, 200, 195), 1));
     painter.drawLine(QPointF(area.left(), area.bottom() - 2),

@@ -2,6 +2,7 @@
 
 #include "BodySides.h"
 #include "MotionBounds.h"
+#include "SidePalette.h"
 
 #include "models/FrameNumbering.h"
 
@@ -114,15 +115,7 @@ void SkeletonView::drawGrid(QPainter &painter) const
 
 QColor SkeletonView::boneColor(int joint) const
 {
-    // Animators' convention: left blue, right red, centre light.
-    switch (m_side.empty() ? 0 : m_side[joint]) {
-    case 1:
-        return QColor(90, 150, 255);
-    case -1:
-        return QColor(255, 110, 90);
-    default:
-        return QColor(225, 225, 225);
-    }
+    return SidePalette::of(m_side.empty() ? 0 : m_side[size_t(joint)], Ground::Dark);
 }
 
 void SkeletonView::paintEvent(QPaintEvent *)

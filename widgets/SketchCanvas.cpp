@@ -1,5 +1,6 @@
 #include "SketchCanvas.h"
 
+#include "SidePalette.h"
 #include "SketchCommands.h"
 
 #include <QAction>
@@ -32,9 +33,7 @@ constexpr double kDotRadius = 4.5;        // viewport pixels
 // Ink on white paper. Left-limb strokes and left joints share the blue of SkeletonView's
 // left side (darker, to read on white); right is red, the centre line green.
 const QColor kBodyInk(60, 60, 64);
-const QColor kLeftInk(40, 110, 230);
-const QColor kRightColour(220, 60, 50);
-const QColor kCentreColour(30, 150, 70);
+const QColor kLeftInk = SidePalette::left(Ground::Paper);
 const QColor kFaintBodyInk(200, 200, 206);
 const QColor kFaintLeftInk(175, 200, 240);
 
@@ -64,7 +63,7 @@ int sideOf(int joint)
 QColor sideColour(int joint)
 {
     const int side = sideOf(joint);
-    return side > 0 ? kLeftInk : side < 0 ? kRightColour : kCentreColour;
+    return side == 0 ? SidePalette::centreMarker() : SidePalette::of(side, Ground::Paper);
 }
 
 // Labels name the body part only: the dot's colour tells the side.

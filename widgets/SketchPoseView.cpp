@@ -1,5 +1,6 @@
 #include "SketchPoseView.h"
 
+#include "SidePalette.h"
 #include "sketch/SketchRecogniser.h"
 
 #include <QPainter>
@@ -70,12 +71,7 @@ void SketchPoseView::paintEvent(QPaintEvent *)
     if (m_figure) {
         const SketchJoints &j = *m_figure;
         for (const auto &[from, to] : kSketchBones) {
-            const QString name = stickJointName(to);
-            const bool left = name.startsWith(u"Left"), right = name.startsWith(u"Right");
-            const QColor color = left    ? QColor(90, 150, 255)
-                                 : right ? QColor(255, 110, 90)
-                                         : QColor(150, 150, 150);
-            QColor translucent = color;
+            QColor translucent = SidePalette::of(sideOf(to), Ground::Paper);
             translucent.setAlpha(170);
             painter.setPen(QPen(translucent, 5, Qt::SolidLine, Qt::RoundCap));
             painter.drawLine(map(j[size_t(toIndex(from))]), map(j[size_t(toIndex(to))]));
