@@ -1,5 +1,5 @@
-add_executable(motionsketch
-    gui/main.cpp
+# The window: a library of its own, which the app's main() and the window's tests link.
+add_library(motionsketch_gui STATIC
     gui/MainWindow.h gui/MainWindow.cpp
     gui/TransportBar.h gui/TransportBar.cpp
     gui/SketchSearch.h gui/SketchSearch.cpp
@@ -17,9 +17,14 @@ add_executable(motionsketch
     gui/FolderIndexing.h gui/FolderIndexing.cpp
     gui/ExportDialog.h gui/ExportDialog.cpp
     gui/JointMappingDialog.h gui/JointMappingDialog.cpp
-    resources/samples.qrc
 )
-target_link_libraries(motionsketch PRIVATE motionsketch_widgets motionsketch_warnings)
+target_link_libraries(motionsketch_gui PUBLIC motionsketch_widgets PRIVATE motionsketch_warnings)
+target_include_directories(motionsketch_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The sample sketch is a resource of the executable: a static library's resources would need
+# Q_INIT_RESOURCE to survive linking.
+add_executable(motionsketch gui/main.cpp resources/samples.qrc)
+target_link_libraries(motionsketch PRIVATE motionsketch_gui motionsketch_warnings)
 target_compile_definitions(motionsketch PRIVATE MOTIONSKETCH_VERSION="${PROJECT_VERSION}")
 
 add_executable(motionsketch-cli

@@ -33,28 +33,16 @@ motionsketch_test(test_delivery)
 motionsketch_test(test_blender_interop TIMEOUT 1200)
 motionsketch_test(test_cli)
 motionsketch_test(test_mainwindow WIDGETS)
-target_sources(test_mainwindow PRIVATE
-    ${PROJECT_SOURCE_DIR}/app/gui/MainWindow.cpp ${PROJECT_SOURCE_DIR}/app/gui/TransportBar.cpp
-    ${PROJECT_SOURCE_DIR}/app/gui/SketchSearch.cpp ${PROJECT_SOURCE_DIR}/app/gui/AppSettings.cpp
-    ${PROJECT_SOURCE_DIR}/app/gui/RecentDatabases.cpp ${PROJECT_SOURCE_DIR}/app/gui/SettingsDialog.cpp
-    ${PROJECT_SOURCE_DIR}/app/gui/ShortcutsDialog.cpp ${PROJECT_SOURCE_DIR}/app/resources/samples.qrc
-    ${PROJECT_SOURCE_DIR}/app/gui/CompositionDocks.cpp ${PROJECT_SOURCE_DIR}/app/gui/ProjectController.cpp
-    ${PROJECT_SOURCE_DIR}/app/gui/CompositionController.cpp)
+target_sources(test_mainwindow PRIVATE ${PROJECT_SOURCE_DIR}/app/resources/samples.qrc)
+target_link_libraries(test_mainwindow PRIVATE motionsketch_gui)
 # The kill-and-restore test starts the app itself.
 target_compile_definitions(test_mainwindow PRIVATE MOTIONSKETCH_GUI_PATH="$<TARGET_FILE:motionsketch>")
 add_dependencies(test_mainwindow motionsketch)
-target_include_directories(test_mainwindow PRIVATE ${PROJECT_SOURCE_DIR}/app)
-target_sources(test_mainwindow PRIVATE ${PROJECT_SOURCE_DIR}/app/gui/DatabaseLabels.cpp
-    ${PROJECT_SOURCE_DIR}/app/gui/RecentList.cpp ${PROJECT_SOURCE_DIR}/app/gui/ResultComparison.cpp
-    ${PROJECT_SOURCE_DIR}/app/gui/SegmentChoiceModel.cpp ${PROJECT_SOURCE_DIR}/app/gui/FolderIndexing.cpp
-    ${PROJECT_SOURCE_DIR}/app/gui/ExportDialog.cpp ${PROJECT_SOURCE_DIR}/app/gui/JointMappingDialog.cpp)
 # The window's shell (labels of a database, recent projects, the browser's hover preview, the
-# viewport's side by side) on the window's own sources, which test_mainwindow lists.
+# viewport's side by side).
 motionsketch_test(test_appshell WIDGETS)
-get_target_property(_window_sources test_mainwindow SOURCES)
-list(FILTER _window_sources INCLUDE REGEX "/app/")
-target_sources(test_appshell PRIVATE ${_window_sources})
-target_include_directories(test_appshell PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_sources(test_appshell PRIVATE ${PROJECT_SOURCE_DIR}/app/resources/samples.qrc)
+target_link_libraries(test_appshell PRIVATE motionsketch_gui)
 # Where its screenshot of the window over the Bandai data goes (build/screenshots).
 target_compile_definitions(test_appshell PRIVATE MOTIONSKETCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
 # Side by side needs the OpenGL viewport: on an X display (Xvfb) as test_glview.
