@@ -23,7 +23,7 @@ target_include_directories(motionsketch_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The sample sketch is a resource of the executable: a static library's resources would need
 # Q_INIT_RESOURCE to survive linking.
-add_executable(motionsketch gui/main.cpp resources/samples.qrc)
+add_executable(motionsketch gui/main.cpp ${PROJECT_SOURCE_DIR}/resources/samples.qrc)
 target_link_libraries(motionsketch PRIVATE motionsketch_gui motionsketch_warnings)
 target_compile_definitions(motionsketch PRIVATE MOTIONSKETCH_VERSION="${PROJECT_VERSION}")
 

@@ -10,7 +10,7 @@ include(GNUInstallDirs)
 set(MOTIONSKETCH_APP_ID io.github.motionsketch.MotionSketch)
 # Placeholder home of the project; also written in the metainfo's <url> and <screenshot>.
 set(MOTIONSKETCH_HOMEPAGE https://github.com/motionsketch/MotionSketch)
-set(MOTIONSKETCH_LINUX_DIR ${CMAKE_CURRENT_LIST_DIR}/linux)
+set(MOTIONSKETCH_LINUX_DIR ${PROJECT_SOURCE_DIR}/resources/linux)
 
 # The executables' own install rule is in app/CMakeLists.txt (bin/). On Windows and macOS Qt's
 # libraries and plugins go beside them (windeployqt / macdeployqt).

@@ -33,7 +33,7 @@ motionsketch_test(test_delivery)
 motionsketch_test(test_blender_interop TIMEOUT 1200)
 motionsketch_test(test_cli)
 motionsketch_test(test_mainwindow WIDGETS)
-target_sources(test_mainwindow PRIVATE ${PROJECT_SOURCE_DIR}/app/resources/samples.qrc)
+target_sources(test_mainwindow PRIVATE ${PROJECT_SOURCE_DIR}/resources/samples.qrc)
 target_link_libraries(test_mainwindow PRIVATE motionsketch_gui)
 # The kill-and-restore test starts the app itself.
 target_compile_definitions(test_mainwindow PRIVATE MOTIONSKETCH_GUI_PATH="$<TARGET_FILE:motionsketch>")
@@ -41,7 +41,7 @@ add_dependencies(test_mainwindow motionsketch)
 # The window's shell (labels of a database, recent projects, the browser's hover preview, the
 # viewport's side by side).
 motionsketch_test(test_appshell WIDGETS)
-target_sources(test_appshell PRIVATE ${PROJECT_SOURCE_DIR}/app/resources/samples.qrc)
+target_sources(test_appshell PRIVATE ${PROJECT_SOURCE_DIR}/resources/samples.qrc)
 target_link_libraries(test_appshell PRIVATE motionsketch_gui)
 # Where its screenshot of the window over the Bandai data goes (build/screenshots).
 target_compile_definitions(test_appshell PRIVATE MOTIONSKETCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
