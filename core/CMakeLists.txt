@@ -39,6 +39,7 @@ add_library(motionsketch_core STATIC
     sketch/Sketch.h sketch/Sketch.cpp
     sketch/SketchFile.h sketch/SketchFile.cpp
     sketch/SketchSynthesiser.h sketch/SketchSynthesiser.cpp
+    sketch/Ink.h sketch/Ink.cpp
     sketch/StrokeGraph.h sketch/StrokeGraph.cpp
     sketch/SketchRecogniser.h sketch/SketchRecogniser.cpp
     sketch/PoseLifter.h sketch/PoseLifter.cpp

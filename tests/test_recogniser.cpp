@@ -7,6 +7,7 @@
 #include "TestPoses.h"
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
+#include "sketch/Ink.h"
 #include "sketch/SketchFile.h"
 #include "sketch/SketchRecogniser.h"
 #include "sketch/SketchSynthesiser.h"

@@ -2,6 +2,7 @@
 
 #include "SidePalette.h"
 #include "SketchCommands.h"
+#include "sketch/Ink.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -130,14 +131,6 @@ double pressureOf(const QSinglePointEvent &event)
     return std::clamp(event.points().constFirst().pressure(), 0.0, 1.0);
 }
 
-double distanceToSegment(const Eigen::Vector2d &p, const Eigen::Vector2d &a,
-                         const Eigen::Vector2d &b)
-{
-    const Eigen::Vector2d ab = b - a;
-    const double t =
-        ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0;
-    return (a + t * ab - p).norm();
-}
 } // namespace
 
 // Paints strokes as the pen drew them: the width follows the pressure when there is one.
@@ -519,8 +512,8 @@ void SketchCanvas::eraseAt(QPointF scenePos)
     for (int s = 0; s < int(m_keyframe.strokes.size()); ++s) {
         const auto &points = m_keyframe.strokes[size_t(s)].points;
         for (size_t i = 0; i < points.size(); ++i) {
-            const double d = distanceToSegment(p, points[i].position,
-                                               points[std::min(i + 1, points.size() - 1)].position);
+            const double d = std::sqrt(ink::squaredDistanceToSegment(
+                p, points[i].position, points[std::min(i + 1, points.size() - 1)].position));
             if (d <= best) // later strokes lie on top: they win ties
                 best = d, hit = s;
         }

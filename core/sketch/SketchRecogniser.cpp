@@ -1,5 +1,6 @@
 #include "sketch/SketchRecogniser.h"
 
+#include "sketch/Ink.h"
 #include "sketch/StrokeGraph.h"
 
 #include <Eigen/Geometry>
