@@ -105,7 +105,8 @@ void TestBvh::absurdFrameCountAllocatesNothing()
     QVERIFY(!m.ok());
     QVERIFY2(m.error().contains(u"would last"_qs), qPrintable(m.error()));
     // At a frame rate that makes it a plausible length, the file's size gives it away.
-    huge.replace("Frame Time: 0.0333333", "Frame Time: 0.00001");
+    huge.replace("Frames: 1000000000", "Frames: 100000000");
+    huge.replace("Frame Time: 0.0333333", "Frame Time: 0.0001");
     const Result<Motion> fast = BvhReader::read(huge, u"huge.bvh"_qs);
     QVERIFY(!fast.ok());
     QVERIFY2(fast.error().contains(u"too short"_qs), qPrintable(fast.error()));

@@ -139,6 +139,11 @@ void TestHostile::initTestCase()
     hostile(u"deep.bvh"_qs, deepHierarchy(20000));
     hostile(u"negative-frame-time.bvh"_qs,
             QByteArray(bvh).replace("Frame Time:", "Frame Time: -1 #"));
+    // Legal numbers, no capture's: they overflowed the keyframe smoothing's kernel (SIGSEGV in
+    // every index run of the folder) or took seconds and gigabytes.
+    for (const char *tiny : {"1e-300", "1e-12", "1e-9", "1e-7"})
+        hostile(QStringLiteral("frame-time-%1.bvh").arg(QLatin1String(tiny)),
+                QByteArray(bvh).replace("Frame Time:", QByteArray("Frame Time: ") + tiny + " #"));
     if (const QString spider = test::dataFile(u"assimp-samples/spider.fbx"_qs); !spider.isEmpty())
         QVERIFY(QFile::copy(spider, m_dir.filePath(u"not-a-body/spider.fbx"_qs)) ||
                 (QDir().mkpath(m_dir.filePath(u"not-a-body"_qs)) &&

@@ -100,6 +100,14 @@ void TestKeyframes::tinyClips()
     const Result<MotionSummary> two = analyseMotion(test::syntheticWalk(2, 30));
     QVERIFY(two.ok());
     QCOMPARE(two->keyframes, (std::vector<int>{0, 1}));
+    // A frame rate no capture has (a file's claim that got past its reader): the smoothing and
+    // the spacing in frames stay within the clip instead of overflowing.
+    for (const double fps : {1e4, 1e9, 1e300}) {
+        const Result<MotionSummary> fast = analyseMotion(test::syntheticWalk(40, fps));
+        QVERIFY2(fast.ok(), qPrintable(fast.error()));
+        QVERIFY(!fast->keyframes.empty());
+        QVERIFY(fast->keyframes.back() < 40);
+    }
 }
 
 void TestKeyframes::bandaiClipsGetAboutTen()

@@ -336,10 +336,6 @@
         <translation>モーションにフレームがありません</translation>
     </message>
     <message>
-        <source>frame time %1 s is not usable</source>
-        <translation>フレーム時間 %1 秒は使用できません</translation>
-    </message>
-    <message>
         <source>%1 frames of %2 s would last %3 hours</source>
         <translation>%2 秒のフレームが %1 個では %3 時間になってしまいます</translation>
     </message>
@@ -358,6 +354,10 @@
     <message>
         <source>%1: larger than 2 GB</source>
         <translation>%1: 2 GB を超えています</translation>
+    </message>
+    <message>
+        <source>frame time %1 s is not usable (from 0.0001 to 10 s)</source>
+        <translation>フレーム時間 %1 秒は使用できません (0.0001〜10 秒)</translation>
     </message>
 </context>
 <context>

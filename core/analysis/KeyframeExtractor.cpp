@@ -22,7 +22,9 @@ std::vector<double> jointSpeed(const std::vector<StickPose> &poses, double fps,
     const double sigma = smoothingSeconds * fps;
     if (sigma < 0.3)
         return speed;
-    const int radius = int(std::ceil(3 * sigma));
+    // No wider than the clip: a kernel past both ends weighs nothing more, and a frame rate
+    // beyond any capture (a file's claim) would overflow the count.
+    const int radius = int(std::min(std::ceil(3 * sigma), double(n)));
     std::vector<double> kernel(2 * radius + 1);
     for (int k = -radius; k <= radius; ++k)
         kernel[k + radius] = std::exp(-0.5 * k * k / (sigma * sigma));
@@ -50,8 +52,12 @@ std::vector<int> extractKeyframes(const std::vector<StickPose> &poses, double fp
     if (n == 1)
         return {0};
     const std::vector<double> speed = jointSpeed(poses, fps, parameters.smoothingSeconds);
-    const int minGap = std::max(1, int(std::lround(parameters.minSpacing * fps)));
-    const int maxGap = std::max(minGap, int(std::lround(parameters.maxSpacing * fps)));
+    // In frames, and no more than the clip has (as above).
+    auto frames = [n](double seconds, double rate) {
+        return int(std::clamp(std::round(seconds * rate), 0.0, double(n)));
+    };
+    const int minGap = std::max(1, frames(parameters.minSpacing, fps));
+    const int maxGap = std::max(minGap, frames(parameters.maxSpacing, fps));
 
     // Candidates in order of importance: speed minima, slowest first, then extreme poses,
     // farthest from the clip's mean pose first.

@@ -248,8 +248,9 @@ Result<Motion> Parser::run()
         return fail(m_error);
     if (frames <= 0)
         return fail(Tr::tr("the motion has no frames"));
-    if (frameTime <= 0 || frameTime > 10)
-        return fail(Tr::tr("frame time %1 s is not usable").arg(frameTime));
+    // 10 kHz is beyond any capture; a smaller frame time is a broken or hostile file.
+    if (!(frameTime >= 1e-4) || frameTime > 10)
+        return fail(Tr::tr("frame time %1 s is not usable (from 0.0001 to 10 s)").arg(frameTime));
     if (frames * frameTime > Motion::kMaxDuration)
         return fail(Tr::tr("%1 frames of %2 s would last %3 hours")
                         .arg(frames)
