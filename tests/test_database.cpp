@@ -186,17 +186,24 @@ void TestDatabase::damagedOrForeignCatalogIsRebuilt()
 {
     const QString path = options().catalogPath;
     const int motions = MotionDatabase::open(m_folder, path)->motionCount();
-    // Damaged: garbage over the file.
     for (const QString &suffix : {u"-wal"_qs, u"-shm"_qs})
         QFile::remove(path + suffix);
-    writeFile(path, QByteArray(8192, 'x'));
+    // Damaged: pages past the first ones overwritten, as a failing disk or a crash leaves it.
+    {
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadWrite));
+        QVERIFY(file.size() > 16384);
+        file.seek(12288);
+        file.write(QByteArray(8192, 'x'));
+    }
     QVERIFY(!MotionDatabase::open(m_folder, path).ok());
     Result<IndexSummary> s = MotionIndexer::index(m_folder, options());
     QVERIFY2(s.ok(), qPrintable(s.error()));
     QCOMPARE(s->read, m_motionFiles);
     QCOMPARE(MotionDatabase::open(m_folder, path)->motionCount(), motions);
 
-    // Foreign: a sound SQLite file that is somebody else's.
+    // What --catalog names that MotionSketch did not write is the user's: a motion file, their
+    // notes, another program's database. Refused, and left byte for byte as it was.
     const QString foreign = m_dir.filePath(u"foreign.sqlite"_qs);
     {
         QSqlDatabase other = QSqlDatabase::addDatabase(u"QSQLITE"_qs, u"foreign"_qs);
@@ -206,15 +213,39 @@ void TestDatabase::damagedOrForeignCatalogIsRebuilt()
         other.close();
     }
     QSqlDatabase::removeDatabase(u"foreign"_qs);
-    const Result<MotionDatabase> refused = MotionDatabase::open(m_folder, foreign);
-    QVERIFY(!refused.ok());
-    QVERIFY2(refused.error().contains(u"not a MotionSketch catalog"_qs),
-             qPrintable(refused.error()));
-    IndexOptions o = options();
-    o.catalogPath = foreign;
-    s = MotionIndexer::index(m_folder, o);
-    QVERIFY(s.ok());
-    QCOMPARE(MotionDatabase::open(m_folder, foreign)->motionCount(), motions);
+    const QString notes = m_dir.filePath(u"notes.txt"_qs);
+    writeFile(notes, "shot 12: walk, then punch\n");
+    const QString clip = m_dir.filePath(u"clip.bvh"_qs);
+    QVERIFY(BvhWriter::writeFile(test::syntheticWalk(20), clip).ok());
+    for (const QString &theirs : {foreign, notes, clip}) {
+        QFile before(theirs);
+        QVERIFY(before.open(QIODevice::ReadOnly));
+        const QByteArray bytes = before.readAll();
+        before.close();
+        const Result<MotionDatabase> refused = MotionDatabase::open(m_folder, theirs);
+        QVERIFY(!refused.ok());
+        QVERIFY2(refused.error().contains(u"not a MotionSketch catalog"_qs),
+                 qPrintable(refused.error()));
+        IndexOptions o = options();
+        o.catalogPath = theirs;
+        s = MotionIndexer::index(m_folder, o);
+        QVERIFY(!s.ok());
+        QVERIFY2(s.error().contains(u"not replaced"_qs), qPrintable(s.error()));
+        QFile after(theirs);
+        QVERIFY(after.open(QIODevice::ReadOnly));
+        QCOMPARE(after.readAll(), bytes);
+        QVERIFY(!QFileInfo::exists(theirs + u"-wal"_qs));
+    }
+
+    // Where the folder's own catalog belongs, anything is rebuilt: the place is MotionSketch's.
+    QTemporaryDir library;
+    QVERIFY(BvhWriter::writeFile(test::syntheticWalk(40), library.filePath(u"walk.bvh"_qs)).ok());
+    const QString own = MotionDatabase::catalogPathFor(library.path());
+    QVERIFY(MotionDatabase::ensureCatalogFolder(own).ok());
+    writeFile(own, QByteArray(8192, 'x'));
+    const Result<IndexSummary> rebuilt = MotionIndexer::index(library.path(), {});
+    QVERIFY2(rebuilt.ok(), qPrintable(rebuilt.error()));
+    QCOMPARE(MotionDatabase::open(library.path())->motionCount(), 1);
 }
 
 void TestDatabase::changedSettingsReindex()

@@ -1289,6 +1289,10 @@ export options (convert, compose, export):
         <source>%1 was indexed with other keyframe settings</source>
         <translation>%1 は別のキーフレーム設定でインデックスが作成されています</translation>
     </message>
+    <message>
+        <source>%1 is not a MotionSketch catalog, so it is not replaced; give --catalog a new file or one MotionSketch made</source>
+        <translation>%1 は MotionSketch のカタログではないため、置き換えません。--catalog には新しいファイルか MotionSketch が作ったカタログを指定してください</translation>
+    </message>
 </context>
 <context>
     <name>MotionMirror</name>

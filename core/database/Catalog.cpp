@@ -101,10 +101,31 @@ void Catalog::close()
     QSqlDatabase::removeDatabase(m_connection);
 }
 
+bool Catalog::isOwn(const QString &path)
+{
+    const QFileInfo info(path);
+    if (!info.exists() || (info.isFile() && info.size() == 0))
+        return true;
+    if (!info.isFile())
+        return false;
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly) || file.read(16) != QByteArray("SQLite format 3\0", 16))
+        return false;
+    // The meta table's row is near the start of a catalog; a fresh one's may still be in the
+    // write-ahead log.
+    const QByteArray mark(kFormat);
+    if (file.seek(0) && file.read(qint64(4) << 20).contains(mark))
+        return true;
+    QFile wal(path + u"-wal"_qs);
+    return wal.open(QIODevice::ReadOnly) && wal.read(qint64(4) << 20).contains(mark);
+}
+
 Status Catalog::open(const QString &path)
 {
     close();
     const bool existed = QFileInfo(path).exists() && QFileInfo(path).size() > 0;
+    if (!isOwn(path))
+        return Status::failure(Tr::tr("%1 is not a MotionSketch catalog").arg(path));
     QSqlDatabase db = QSqlDatabase::addDatabase(u"QSQLITE"_qs, m_connection);
     db.setDatabaseName(path);
     if (!db.open())

@@ -44,8 +44,13 @@ public:
     static constexpr int kVersion = 3;
 
     // Opens (creating if absent) the catalog at path. Fails for a file that exists but is not
-    // a sound catalog of this version; recreate() then replaces it.
+    // a sound catalog of this version; recreate() then replaces it. A file that is not one
+    // MotionSketch wrote (isOwn) is not touched: SQLite would change even another program's
+    // database when the catalog's journal mode is set.
     Status open(const QString &path);
+    // Whether path is missing, empty, or a SQLite file that MotionSketch wrote (its format
+    // mark is in it or its journal), damaged or not: the only files recreate() may replace.
+    static bool isOwn(const QString &path);
     // After open() failed on a catalog of an older version: its meta() can still be read (how
     // it was indexed, so that the rebuild keeps the user's labels).
     bool isOlderVersion() const { return m_storedVersion > 0 && m_storedVersion < kVersion; }

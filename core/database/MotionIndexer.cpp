@@ -170,7 +170,14 @@ Result<IndexSummary> MotionIndexer::index(const QString &folder, const IndexOpti
         return R::failure(folderMade.error());
     Catalog catalog;
     if (Status opened = catalog.open(summary.catalogPath); !opened) {
-        // Damaged, foreign or of another version: rebuilt from the motion files.
+        // A file the user named that MotionSketch did not write (a motion file, their notes)
+        // is theirs: left as it is.
+        if (!options.catalogPath.isEmpty() && !Catalog::isOwn(summary.catalogPath))
+            return R::failure(Tr::tr("%1 is not a MotionSketch catalog, so it is not replaced; "
+                                     "give --catalog a new file or one MotionSketch made")
+                                  .arg(QDir::toNativeSeparators(summary.catalogPath)));
+        // Damaged, of another version, or foreign where the catalog belongs: rebuilt from the
+        // motion files.
         if (Status rebuilt = catalog.recreate(summary.catalogPath); !rebuilt)
             return R::failure(rebuilt.error());
     }
