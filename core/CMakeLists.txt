@@ -19,6 +19,7 @@ add_library(motionsketch_core STATIC
     io/GltfExporter.h io/GltfExporter.cpp
     io/FbxWriter.h io/FbxWriter.cpp
     io/ExportOptions.h io/ExportOptions.cpp
+    io/WholeFile.h io/WholeFile.cpp
     io/MotionFile.h io/MotionFile.cpp
     playback/Playback.h playback/Playback.cpp
     analysis/BodyFrame.h analysis/BodyFrame.cpp

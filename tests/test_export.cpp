@@ -7,6 +7,9 @@
 #include "io/MotionFile.h"
 #include "motion/Units.h"
 
+#include <QDir>
+#include <QProcess>
+#include <QScopeGuard>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -22,6 +25,7 @@ private slots:
     void lengthUnits();
     void unknownFormatIsRefused();
     void failedExportKeepsTheOldFile();
+    void aFullDiskKeepsTheOldFile();
 };
 
 void TestExport::roundTrip_data()
@@ -159,6 +163,38 @@ void TestExport::failedExportKeepsTheOldFile()
         QFile after(path);
         QVERIFY(after.open(QIODevice::ReadOnly));
         QCOMPARE(after.readAll(), content);
+    }
+}
+
+// On a disk with room for the old file but not the new one: the export fails saying so, and
+// the old file stays as it was (QSaveFile alone committed the part that fit). Needs a small
+// tmpfs, which only root may mount (CI runs as root).
+void TestExport::aFullDiskKeepsTheOldFile()
+{
+    QTemporaryDir dir;
+    const QString small = dir.filePath(u"small"_qs);
+    QVERIFY(QDir().mkpath(small));
+    if (QProcess::execute(u"mount"_qs, {u"-t"_qs, u"tmpfs"_qs, u"-o"_qs, u"size=600k"_qs,
+                                        u"tmpfs"_qs, small}) != 0)
+        QSKIP("cannot mount a small tmpfs here (not root, or no mount namespace)");
+    auto unmount = qScopeGuard([&] { QProcess::execute(u"umount"_qs, {small}); });
+    const Motion little = test::syntheticWalk(10);
+    const Motion large = test::syntheticWalk(12000);
+    for (const char *suffix : {"bvh", "fbx", "glb"}) {
+        const QString path = small + u"/take."_qs + QString::fromLatin1(suffix);
+        QVERIFY(MotionFile::save(little, path).ok());
+        QFile before(path);
+        QVERIFY(before.open(QIODevice::ReadOnly));
+        const QByteArray content = before.readAll();
+        before.close();
+        const Status full = MotionFile::save(large, path);
+        QVERIFY2(!full.ok(), suffix);
+        QVERIFY2(full.error().contains(u"disk full"_qs), qPrintable(full.error()));
+        QFile after(path);
+        QVERIFY(after.open(QIODevice::ReadOnly));
+        QCOMPARE(after.readAll(), content);
+        QCOMPARE(QDir(small).entryList(QDir::Files).size(), 1); // no temporary left behind
+        QVERIFY(QFile::remove(path));
     }
 }
 

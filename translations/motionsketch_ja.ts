@@ -1974,6 +1974,13 @@ export options (convert, compose, export):
     </message>
 </context>
 <context>
+    <name>WholeFile</name>
+    <message>
+        <source>%1: only %L2 of %L3 bytes could be written (is the disk full?); nothing was changed there</source>
+        <translation>%1: %L3 バイトのうち %L2 バイトしか書き込めませんでした (ディスクがいっぱいではありませんか?)。元のファイルは変更していません</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>Sketch-based motion search and editing</source>

@@ -1,9 +1,9 @@
 #include "io/BvhWriter.h"
 
+#include "io/WholeFile.h"
 #include "motion/EulerAngles.h"
 
 #include <QCoreApplication>
-#include <QSaveFile>
 
 #include <charconv>
 #include <vector>
@@ -134,13 +134,7 @@ Status BvhWriter::writeFile(const Motion &motion, const QString &path)
         if (motion.skeleton().joint(j).parent < 0)
             return Status::failure(QCoreApplication::translate(
                 "BvhWriter", "BVH holds one skeleton; this motion has several roots"));
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return Status::failure(QStringLiteral("%1: %2").arg(path, file.errorString()));
-    file.write(write(motion));
-    if (!file.commit())
-        return Status::failure(QStringLiteral("%1: %2").arg(path, file.errorString()));
-    return {};
+    return writeWholeFile(path, write(motion));
 }
 
 } // namespace ms

@@ -1,10 +1,10 @@
 #include "io/FbxWriter.h"
 
+#include "io/WholeFile.h"
 #include "motion/EulerAngles.h"
 
 #include <QByteArray>
 #include <QDateTime>
-#include <QSaveFile>
 #include <QtEndian>
 
 #include <cmath>
@@ -513,12 +513,7 @@ Status writeFbx(const Motion &motion, const QString &path, const FbxSpace &space
             QStringLiteral("Cannot write %1: the motion is too long for FBX 7.4 (over 4 GB).")
                 .arg(path));
 
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return Status::failure(QStringLiteral("Cannot write %1: %2").arg(path, file.errorString()));
-    if (file.write(data) != data.size() || !file.commit())
-        return Status::failure(QStringLiteral("Cannot write %1: %2").arg(path, file.errorString()));
-    return {};
+    return writeWholeFile(path, data);
 }
 
 } // namespace ms

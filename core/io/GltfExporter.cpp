@@ -1,10 +1,11 @@
 #include "io/GltfExporter.h"
 
+#include "io/WholeFile.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
 
 #include <assimp/Exporter.hpp>
 #include <assimp/material.h>
@@ -188,13 +189,8 @@ Status GltfExporter::writeFile(const Motion &motion, const QString &path)
     if (!blob)
         return Status::failure(
             QStringLiteral("%1: %2").arg(path, QString::fromUtf8(exporter.GetErrorString())));
-    QSaveFile target(path);
-    if (!target.open(QIODevice::WriteOnly))
-        return Status::failure(QStringLiteral("%1: %2").arg(path, target.errorString()));
-    target.write(static_cast<const char *>(blob->data), qint64(blob->size));
-    if (!target.commit())
-        return Status::failure(QStringLiteral("%1: %2").arg(path, target.errorString()));
-    return {};
+    return writeWholeFile(
+        path, QByteArrayView(static_cast<const char *>(blob->data), qsizetype(blob->size)));
 }
 
 } // namespace ms
