@@ -19,6 +19,7 @@
 #include <utility>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 using namespace ms;
@@ -150,6 +151,18 @@ void TestHostile::initTestCase()
                  QFile::copy(spider, m_dir.filePath(u"not-a-body/spider.fbx"_qs))));
     if (QFileInfo::exists(m_dir.filePath(u"not-a-body/spider.fbx"_qs)))
         m_hostile << u"not-a-body/spider.fbx"_qs;
+    // Not files at all under motion files' names: a link to a device that never ends (the
+    // indexer grew to 23 GB on it), one to random bytes, a pipe no one writes to, a link to
+    // nothing.
+    QVERIFY(QDir().mkpath(m_dir.filePath(u"devices"_qs)));
+    QVERIFY(QFile::link(u"/dev/zero"_qs, m_dir.filePath(u"devices/zero.fbx"_qs)));
+    QVERIFY(QFile::link(u"/dev/urandom"_qs, m_dir.filePath(u"devices/urandom.glb"_qs)));
+    QVERIFY(QFile::link(m_dir.filePath(u"devices/gone.bvh"_qs),
+                        m_dir.filePath(u"devices/dangling.bvh"_qs)));
+    QCOMPARE(::mkfifo(QFile::encodeName(m_dir.filePath(u"devices/pipe.bvh"_qs)).constData(), 0644),
+             0);
+    m_hostile << u"devices/zero.fbx"_qs << u"devices/urandom.glb"_qs << u"devices/pipe.bvh"_qs
+              << u"devices/dangling.bvh"_qs;
     // An ASF without its AMC and an AMC without its ASF.
     hostile(u"lonely/only.amc"_qs, "1\nroot 0 0 0 0 0 0\n");
 

@@ -1293,6 +1293,10 @@ export options (convert, compose, export):
         <source>%1 is not a MotionSketch catalog, so it is not replaced; give --catalog a new file or one MotionSketch made</source>
         <translation>%1 は MotionSketch のカタログではないため、置き換えません。--catalog には新しいファイルか MotionSketch が作ったカタログを指定してください</translation>
     </message>
+    <message>
+        <source>not a regular file (a device, a pipe, a socket or a link to nothing): not read</source>
+        <translation>通常のファイルではありません (デバイス、パイプ、ソケット、またはリンク先のないリンク)。読み込みません</translation>
+    </message>
 </context>
 <context>
     <name>MotionMirror</name>

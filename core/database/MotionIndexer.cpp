@@ -20,6 +20,8 @@
 
 #include <xxhash.h>
 
+#include <filesystem>
+
 namespace ms {
 
 namespace {
@@ -54,6 +56,15 @@ Outcome process(const Job &job, const LabelRule &labels, const KeyframeParameter
     out.job = job;
     out.record.size = job.size;
     out.record.mtime = job.mtime;
+    // A device, a pipe or a socket under a motion file's name (a link to /dev/zero) would be
+    // read for ever: only regular files are, the others are reported.
+    std::error_code failed;
+    if (!std::filesystem::is_regular_file(std::filesystem::path(job.absolute.toStdU16String()),
+                                          failed)) {
+        out.record.error = Tr::tr("not a regular file (a device, a pipe, a socket or a link to "
+                                  "nothing): not read");
+        return out;
+    }
     QFile file(job.absolute);
     if (!file.open(QIODevice::ReadOnly)) {
         out.record.error = file.errorString();
@@ -138,7 +149,9 @@ QStringList MotionIndexer::motionFiles(const QString &folder)
     QStringList patterns;
     for (const QString &suffix : MotionFile::importSuffixes())
         patterns << u"*."_qs + suffix << u"*."_qs + suffix.toUpper();
-    QDirIterator it(absolute, patterns, QDir::Files | QDir::Readable, QDirIterator::Subdirectories);
+    // System: devices, pipes, sockets and broken links are listed too, so that they are
+    // reported rather than skipped in silence; so are files this user cannot read.
+    QDirIterator it(absolute, patterns, QDir::Files | QDir::System, QDirIterator::Subdirectories);
     while (it.hasNext()) {
         const QString relative = root.relativeFilePath(it.next());
         if (!relative.startsWith(u".motionsketch/"_qs))
