@@ -144,6 +144,8 @@ void TestCli::userErrors_data()
                              << u"--fps"_qs;
     QTest::newRow("unreadable format")
         << QStringList{u"info"_qs, u"/etc/hostname"_qs} << u"hostname"_qs;
+    QTest::newRow("convert onto its own input")
+        << QStringList{u"convert"_qs, m_walk, m_walk} << u"is the file being converted"_qs;
     // Refused before any file is read, so the paths need not exist.
     const QStringList compose = {u"compose"_qs, u"--db"_qs,  u"db"_qs,     u"--sketch"_qs,
                                  u"s.json"_qs,  u"--out"_qs, u"out.bvh"_qs};

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <random>
 #include <sys/resource.h>
+#include <sys/stat.h>
 
 using namespace ms;
 
@@ -182,6 +183,7 @@ class TestSketchFile : public QObject
     Q_OBJECT
 private slots:
     void roundTrip();
+    void aPipeIsRefusedAtOnce();
     void writeAndRead();
     void defaults();
     void invalidFilesNameTheProblem_data();
@@ -731,6 +733,17 @@ void TestSketchFile::handDrawnSketches()
     }
     QVERIFY(figures >= 19);
     QCOMPARE(notFigures, 2);
+}
+
+// A named pipe given as the sketch (a script's mistake) would be waited on for ever.
+void TestSketchFile::aPipeIsRefusedAtOnce()
+{
+    QTemporaryDir dir;
+    const QString pipe = dir.filePath(u"sketch.json"_qs);
+    QCOMPARE(::mkfifo(QFile::encodeName(pipe).constData(), 0644), 0);
+    const Result<Sketch> read = SketchFile::read(pipe);
+    QVERIFY(!read.ok());
+    QVERIFY2(read.error().contains(u"not a regular file"_qs), qPrintable(read.error()));
 }
 
 QTEST_GUILESS_MAIN(TestSketchFile)

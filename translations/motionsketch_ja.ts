@@ -807,6 +807,10 @@ export options (convert, compose, export):
         <translation>  基準ポーズ: %1
 </translation>
     </message>
+    <message>
+        <source>%1 is the file being converted: write the result elsewhere</source>
+        <translation>%1 は変換元のファイルです。結果は別の場所に書き出してください</translation>
+    </message>
 </context>
 <context>
     <name>DemoLibrary</name>
@@ -1886,6 +1890,10 @@ export options (convert, compose, export):
     <message>
         <source>%1: larger than %2 MB</source>
         <translation>%1: %2 MB を超えています</translation>
+    </message>
+    <message>
+        <source>%1: not a regular file (a pipe or a device), not a sketch file</source>
+        <translation>%1: 通常のファイルではありません (パイプまたはデバイス)。スケッチファイルではありません</translation>
     </message>
 </context>
 <context>

@@ -5,6 +5,7 @@
 #include "io/MotionFile.h"
 
 #include <QCoreApplication>
+#include <QFileInfo>
 
 namespace ms {
 
@@ -24,6 +25,13 @@ int Cli::convert(const QStringList &arguments)
     if (args.size() != 2)
         return fail(QCoreApplication::translate("Cli", "convert takes IN and OUT"));
     const QString in = args[0], outPath = args[1];
+    // Written over its own input, a take would be lost if anything went wrong, and is changed
+    // even when nothing does.
+    if (QFileInfo::exists(outPath) &&
+        QFileInfo(outPath).canonicalFilePath() == QFileInfo(in).canonicalFilePath())
+        return fail(QCoreApplication::translate(
+                        "Cli", "%1 is the file being converted: write the result elsewhere")
+                        .arg(outPath));
     if (const QString why = exportProblem(outPath); !why.isEmpty())
         return fail(why);
     if (const QString note = ignoredOptions(delivery, outPath); !note.isEmpty())

@@ -643,6 +643,10 @@ Result<Sketch> SketchFile::read(const QString &path)
         return Result<Sketch>::failure(Tr::tr("%1: no such file").arg(path));
     if (info.isDir())
         return Result<Sketch>::failure(Tr::tr("%1: a folder, not a sketch file").arg(path));
+    // A pipe or a device would be waited on or read for ever.
+    if (!info.isFile())
+        return Result<Sketch>::failure(
+            Tr::tr("%1: not a regular file (a pipe or a device), not a sketch file").arg(path));
     if (info.size() > kMaxBytes)
         return Result<Sketch>::failure(Tr::tr("%1: %2 MB: a sketch file holds at most %3 MB")
                                            .arg(path)
