@@ -459,6 +459,21 @@ void TestCli::composeAcrossSkeletons()
         QCOMPARE(written->jointCount(), walkClip->jointCount());
         QCOMPARE(written->fps(), walkClip->fps());
     }
+    // A source clip of the library is never written over.
+    const QString clip = library + u"/bandai/dataset-1_punch_normal_001.bvh"_qs;
+    const QByteArray clipBytes = [&] {
+        QFile f(clip);
+        return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+    }();
+    const Run over = cli({u"compose"_qs, u"--db"_qs, library, u"--sketch"_qs,
+                          sketchFile("walk_then_punch.json"), u"--out"_qs, clip});
+    QCOMPARE(over.status, 1);
+    QVERIFY2(over.err.contains("a clip of the motion database"), over.err.constData());
+    {
+        QFile f(clip);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), clipBytes);
+    }
     // What is reported written is the file, after the export options; frames and fps stay the
     // composition's, which the segments' frames count in.
     const QString at24 = m_dir.filePath(u"mixed24.bvh"_qs);

@@ -811,6 +811,10 @@ export options (convert, compose, export):
         <source>%1 is the file being converted: write the result elsewhere</source>
         <translation>%1 は変換元のファイルです。結果は別の場所に書き出してください</translation>
     </message>
+    <message>
+        <source>%1 is a clip of the motion database: write the composition elsewhere</source>
+        <translation>%1 はモーションデータベースのクリップです。合成結果は別の場所に書き出してください</translation>
+    </message>
 </context>
 <context>
     <name>DemoLibrary</name>

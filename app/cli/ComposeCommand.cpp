@@ -107,6 +107,14 @@ int Cli::compose(const QStringList &arguments)
     const Result<MotionDatabase> db = openDatabase(folder, catalog);
     if (!db)
         return fail(db.error());
+    // The library's own clips are the user's data: a composition never goes over one.
+    const QString inLibrary =
+        QDir(db->folder()).relativeFilePath(QFileInfo(outPath).absoluteFilePath());
+    for (int m = 0; m < db->motionCount(); ++m)
+        if (db->motion(m).path == inLibrary)
+            return fail(Tr::tr("%1 is a clip of the motion database: write the composition "
+                               "elsewhere")
+                            .arg(outPath));
     const Result<SketchInput> input = SketchInput::read(sketch, *db, err());
     if (!input)
         return fail(input.error());
