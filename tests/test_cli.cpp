@@ -2,6 +2,8 @@
 
 #include "CliRun.h"
 #include "TestData.h"
+#include "database/Catalog.h"
+#include "database/MotionDatabase.h"
 #include "humanoid/HumanoidMap.h"
 #include "io/BvhWriter.h"
 #include "io/MotionFile.h"
@@ -495,6 +497,24 @@ void TestCli::composeAcrossSkeletons()
     QVERIFY2(without.status == 0, without.err.constData());
     QCOMPARE(QJsonDocument::fromJson(without.out)[u"segments"_qs][0][u"path"_qs].toString(),
              u"cmu/02_01.amc"_qs);
+    QVERIFY2(!without.err.contains("warning"), without.err.constData());
+    // One that names nothing in the database is said, not silently ignored.
+    const Run typo =
+        cli({u"compose"_qs, u"--db"_qs, library, u"--sketch"_qs, sketchFile("walk_then_punch.json"),
+             u"--out"_qs, m_dir.filePath(u"mixed3.bvh"_qs), u"--exclude"_qs, u"cmu/02_99.amc"_qs});
+    QCOMPARE(typo.status, 0);
+    QVERIFY2(typo.err.contains("warning: --exclude cmu/02_99.amc matches no clip"),
+             typo.err.constData());
+    // An index left unfinished (a stopped run) is said too: its results are partial.
+    {
+        Catalog catalog;
+        QVERIFY(catalog.open(MotionDatabase::catalogPathFor(library)).ok());
+        QVERIFY(catalog.setMeta(u"complete"_qs, u"0"_qs).ok());
+    }
+    const Run partial = cli(
+        {u"search"_qs, u"--db"_qs, library, u"--sketch"_qs, sketchFile("walk_then_punch.json")});
+    QCOMPARE(partial.status, 0);
+    QVERIFY2(partial.err.contains("is unfinished"), partial.err.constData());
 }
 
 // convert --rig: a Bandai walk on the CMU skeleton (a rig of other proportions and names), in

@@ -815,6 +815,14 @@ export options (convert, compose, export):
         <source>%1 is a clip of the motion database: write the composition elsewhere</source>
         <translation>%1 はモーションデータベースのクリップです。合成結果は別の場所に書き出してください</translation>
     </message>
+    <message>
+        <source>warning: the index of %1 is unfinished (an index run was stopped): results come from the part indexed; run index again</source>
+        <translation>警告: %1 のインデックスは未完了です (インデックス作成が中断されました)。結果はインデックス済みの部分だけから得られます。もう一度 index を実行してください</translation>
+    </message>
+    <message>
+        <source>warning: --exclude %1 matches no clip of the database</source>
+        <translation>警告: --exclude %1 はデータベースのどのクリップにも一致しません</translation>
+    </message>
 </context>
 <context>
     <name>DemoLibrary</name>

@@ -50,6 +50,26 @@ QSet<QString> Cli::databasePaths(const QString &folder, const QStringList &paths
     return relative;
 }
 
+void Cli::warnAboutSearch(const MotionDatabase &database, const QSet<QString> &excluded)
+{
+    if (!database.isComplete())
+        m_err << QCoreApplication::translate(
+                     "Cli", "warning: the index of %1 is unfinished (an index run was stopped): "
+                            "results come from the part indexed; run index again")
+                     .arg(QDir::toNativeSeparators(database.folder()))
+              << Qt::endl;
+    QSet<QString> unmatched = excluded;
+    for (int m = 0; m < database.motionCount() && !unmatched.isEmpty(); ++m)
+        unmatched.remove(database.motion(m).path);
+    QStringList names(unmatched.begin(), unmatched.end());
+    names.sort();
+    for (const QString &path : names)
+        m_err << QCoreApplication::translate("Cli", "warning: --exclude %1 matches no clip of the "
+                                                    "database")
+                     .arg(path)
+              << Qt::endl;
+}
+
 int Cli::reportWritten(const QString &outPath, const Motion &shown, QJsonObject json)
 {
     if (m_json) {

@@ -35,6 +35,9 @@ public:
     // Paths as the user gave them (absolute, or relative to where they are), as the database
     // names its motions: relative to its folder.
     static QSet<QString> databasePaths(const QString &folder, const QStringList &paths);
+    // Says on stderr what would make a search's results not what the user thinks: an index
+    // left unfinished (a stopped run), an --exclude that names no clip of the database.
+    void warnAboutSearch(const MotionDatabase &database, const QSet<QString> &excluded);
     // Why a motion cannot be written to path (a format no exporter writes), or empty.
     static QString exportProblem(const QString &path);
     // The library at folder, through `catalog` when given, else its own catalog, brought up to

@@ -124,6 +124,7 @@ int Cli::compose(const QStringList &arguments)
     SearchOptions search;
     search.top = options.top;
     search.exclude = databasePaths(db->folder(), excluded);
+    warnAboutSearch(*db, search.exclude);
     std::vector<std::vector<SearchResult>> results;
     for (const Query &query : input->queries)
         results.push_back(SearchEngine::search(*db, query, search));

@@ -71,6 +71,7 @@ int Cli::search(const QStringList &arguments)
         segments = std::move(input->segments);
     }
     options.exclude = databasePaths(db->folder(), excluded);
+    warnAboutSearch(*db, options.exclude);
 
     QElapsedTimer timer;
     timer.start();
