@@ -61,13 +61,18 @@ aiMatrix4x4 globalTransform(const aiNode *node)
     return m;
 }
 
+// Frame rates files are made at, lowest first.
+constexpr double kCommonRates[] = {24, 25, 30, 48, 50, 60, 90, 100, 120, 240};
+
 // Frame rates are whole numbers (or NTSC's) in practice: snap an estimate to a common one.
 double snapFrameRate(double fps)
 {
-    for (double common :
-         {24.0, 25.0, 30.0, 48.0, 50.0, 60.0, 90.0, 100.0, 120.0, 240.0, 23.976, 29.97, 59.94})
+    for (const double common : kCommonRates)
         if (std::abs(fps - common) < 0.005 * common)
             return common;
+    for (const double ntsc : {23.976, 29.97, 59.94})
+        if (std::abs(fps - ntsc) < 0.005 * ntsc)
+            return ntsc;
     return std::max(1.0, std::round(fps));
 }
 
@@ -120,9 +125,6 @@ template <typename Key> auto sample(const Key *keys, unsigned count, double time
                          : std::clamp((time - ka.mTime) / (kb.mTime - ka.mTime), 0.0, 1.0);
     return interpolate(ka.mValue, kb.mValue, t);
 }
-
-// Frame rates files are made at, lowest first.
-constexpr double kCommonRates[] = {24, 25, 30, 48, 50, 60, 90, 100, 120, 240};
 
 // The lowest common rate at which every key time falls on a frame and no two keys share one:
 // the rate of a key-reduced file (keys 9 frames apart at 24 fps, where the spacing says 2.7).
