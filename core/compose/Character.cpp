@@ -49,11 +49,8 @@ Result<Character> Character::load(const QString &path, int referenceFrame)
         character->m_rig = std::move(reference.pose);
         character->m_referenceDescription = reference.description();
     } else {
-        character->m_referenceDescription =
-            ReferencePose{character->m_rig,
-                          poseKind(worldPositions(character->m_rig, 0), character->m_map),
-                          referenceFrame}
-                .description();
+        character->m_referenceDescription = ReferencePose::describe(
+            poseKind(worldPositions(character->m_rig, 0), character->m_map), referenceFrame);
     }
     return character;
 }
@@ -75,8 +72,7 @@ Result<Character> Character::fromMotion(Motion rig, QString path, int take, cons
     if (rig.frameCount() > 1)
         rig = *cut(rig, 0, 0);
     Character character(std::move(rig), *map, std::move(path), take);
-    character.m_referenceDescription =
-        QCoreApplication::translate("ReferencePose", "frame %1").arg(0);
+    character.m_referenceDescription = ReferencePose::describe(PoseKind::Other, 0);
     return character;
 }
 

@@ -70,6 +70,11 @@ PoseKind poseKind(const std::vector<Eigen::Vector3d> &p, const HumanoidMap &map)
 
 QString ReferencePose::description() const
 {
+    return describe(kind, frame);
+}
+
+QString ReferencePose::describe(PoseKind kind, int frame)
+{
     const QString where = frame < 0
                               ? QCoreApplication::translate("ReferencePose", "rest pose")
                               : QCoreApplication::translate("ReferencePose", "frame %1").arg(frame);

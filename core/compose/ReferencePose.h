@@ -29,6 +29,7 @@ struct ReferencePose
 
     // "T-pose (rest pose)", "A-pose (frame 0)", "frame 12": for messages and `info`.
     QString description() const;
+    static QString describe(PoseKind kind, int frame);
     // The kind as JSON says it, in every language: "t-pose", "a-pose" or "other".
     QString kindToken() const;
 };
