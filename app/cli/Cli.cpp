@@ -58,16 +58,15 @@ void Cli::warnAboutSearch(const MotionDatabase &database, const QSet<QString> &e
                             "results come from the part indexed; run index again")
                      .arg(QDir::toNativeSeparators(database.folder()))
               << Qt::endl;
-    QSet<QString> unmatched = excluded;
-    for (int m = 0; m < database.motionCount() && !unmatched.isEmpty(); ++m)
-        unmatched.remove(database.motion(m).path);
-    QStringList names(unmatched.begin(), unmatched.end());
+    QStringList names(excluded.begin(), excluded.end());
     names.sort();
     for (const QString &path : names)
-        m_err << QCoreApplication::translate("Cli", "warning: --exclude %1 matches no clip of the "
-                                                    "database")
-                     .arg(path)
-              << Qt::endl;
+        if (!database.holdsFile(path))
+            m_err << QCoreApplication::translate("Cli",
+                                                 "warning: --exclude %1 matches no clip of the "
+                                                 "database")
+                         .arg(path)
+                  << Qt::endl;
 }
 
 int Cli::reportWritten(const QString &outPath, const Motion &shown, QJsonObject json)

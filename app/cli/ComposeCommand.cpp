@@ -108,13 +108,10 @@ int Cli::compose(const QStringList &arguments)
     if (!db)
         return fail(db.error());
     // The library's own clips are the user's data: a composition never goes over one.
-    const QString inLibrary =
-        QDir(db->folder()).relativeFilePath(QFileInfo(outPath).absoluteFilePath());
-    for (int m = 0; m < db->motionCount(); ++m)
-        if (db->motion(m).path == inLibrary)
-            return fail(Tr::tr("%1 is a clip of the motion database: write the composition "
-                               "elsewhere")
-                            .arg(outPath));
+    if (db->holdsFile(QDir(db->folder()).relativeFilePath(QFileInfo(outPath).absoluteFilePath())))
+        return fail(Tr::tr("%1 is a clip of the motion database: write the composition "
+                           "elsewhere")
+                        .arg(outPath));
     const Result<SketchInput> input = SketchInput::read(sketch, *db, err());
     if (!input)
         return fail(input.error());

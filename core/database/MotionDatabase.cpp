@@ -152,6 +152,12 @@ int MotionDatabase::motionOfKeyframe(int row) const
     return int(after - m_motions.begin()) - 1;
 }
 
+bool MotionDatabase::holdsFile(const QString &path) const
+{
+    return std::any_of(m_motions.begin(), m_motions.end(),
+                       [&](const DatabaseMotion &m) { return m.path == path; });
+}
+
 int MotionDatabase::indexOf(const QString &path, int take) const
 {
     for (int i = 0; i < motionCount(); ++i)

@@ -88,6 +88,8 @@ public:
     int motionOfKeyframe(int row) const;
     const FeatureNormalizer &normalizer() const { return m_normalizer; }
     int indexOf(const QString &path, int take = 0) const;
+    // Whether a file (relative to the folder) is one the database holds motions of, any take.
+    bool holdsFile(const QString &path) const;
 
 private:
     QString m_folder;
