@@ -59,7 +59,7 @@ ProjectController::ProjectController(MainWindow *window, CompositionDocks *docks
     connect(window->storyboard(), &StoryboardPanel::sketchReplaced, this, [this] {
         if (m_loading)
             return;
-        const bool blank = !m_project.isModified() && m_project.filePath().isEmpty();
+        const bool blank = isBlank();
         syncSketch();
         if (blank)
             m_project.markSaved(QString());
@@ -149,6 +149,11 @@ void ProjectController::updateRecentMenu()
         m_window);
 }
 
+bool ProjectController::isBlank() const
+{
+    return !m_project.isModified() && m_project.filePath().isEmpty();
+}
+
 QString ProjectController::displayName() const
 {
     return m_project.filePath().isEmpty() ? tr("Untitled")
@@ -198,7 +203,7 @@ void ProjectController::syncDatabase()
     if (!database || cleanFolder(database->folder()) == cleanFolder(m_project.databaseFolder()))
         return;
     // A new project that holds nothing yet is not changed by the database it starts on.
-    const bool blank = !m_project.isModified() && m_project.filePath().isEmpty();
+    const bool blank = isBlank();
     m_project.setDatabase(database->folder());
     if (blank)
         m_project.markSaved(QString());

@@ -75,6 +75,9 @@ private:
     void syncChoices();
     void syncGraph();
     void updateTitle();
+    // A new project that holds nothing yet: what it starts on (a database, a sample sketch)
+    // changes nothing the user would lose.
+    bool isBlank() const;
     void updateRecentMenu();
 
     MainWindow *m_window;
