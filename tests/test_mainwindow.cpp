@@ -76,7 +76,6 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
-#include <QUndoGroup>
 #include <QUndoStack>
 #include <QWheelEvent>
 #include <QXmlStreamReader>
@@ -108,6 +107,7 @@ private slots:
     void languageSwitchesAtOnce();
     void everyShownTextFollowsTheLanguage();
     void generateFillsTheGraphDocksAndTrimsUndo();
+    void oneUndoWalksBackEveryEditWhateverHasFocus();
     void exportComposedWritesTheComposition();
     void usingAResultBuildsTheGraphAndUndoes();
     void contextMenuAndComposeMenuUseTheClip();
@@ -533,9 +533,9 @@ void TestMainWindow::droppedFrameBecomesASearchedKeyframe()
     QCOMPARE(storyboard->sketch().keyframes.size(), size_t(2));
     QCOMPARE(storyboard->currentKeyframe(), 1);
     QVERIFY(storyboard->sketch().keyframes[1].joints);
-    storyboard->undoGroup()->undo(); // the keyframe and its drawing, gone together
+    storyboard->undoStack()->undo(); // the keyframe and its drawing, gone together
     QCOMPARE(storyboard->sketch().keyframes.size(), size_t(1));
-    storyboard->undoGroup()->redo();
+    storyboard->undoStack()->redo();
     QCOMPARE(storyboard->sketch().keyframes.size(), size_t(2));
     QCOMPARE(storyboard->currentKeyframe(), 1);
     QVERIFY(storyboard->canvas()->keyframe().joints);
@@ -1048,13 +1048,10 @@ void TestMainWindow::generateFillsTheGraphDocksAndTrimsUndo()
     QCOMPARE(window.projects()->project().graph().node(in.node)->intParameter(in.parameter),
              in.value + 8);
 
-    // Focus in the docks: Edit ▸ Undo is the graph's.
-    QUndoGroup *group = window.storyboard()->undoGroup();
-    QUndoStack *sketchStack = group->activeStack();
+    // One history: Edit ▸ Undo takes back the trim wherever the focus is.
+    QCOMPARE(window.storyboard()->undoStack(), docks->undoStack());
     window.activateWindow();
-    docks->panel()->setFocus();
-    docks->timeline()->track()->setFocus();
-    QTRY_VERIFY(group->activeStack() == docks->undoStack());
+    window.storyboard()->canvas()->setFocus();
     QAction *undo = menuAction(window, u"Undo"_qs);
     QVERIFY(undo);
     QVERIFY(undo->isEnabled());
@@ -1062,9 +1059,71 @@ void TestMainWindow::generateFillsTheGraphDocksAndTrimsUndo()
     QCOMPARE(docks->undoStack()->index(), 1);
     QCOMPARE(docks->output()->motion.frameCount(), frames);
     QCOMPARE(window.motion()->frameCount(), frames);
-    // Back in the storyboard, undo is the drawing's again.
-    window.storyboard()->setFocus();
-    QTRY_VERIFY(group->activeStack() == sketchStack);
+}
+
+// The document has one history: strokes, keyframe edits and graph edits are undone by one
+// Ctrl+Z sequence in the reverse order they were made, and redone by Ctrl+Shift+Z, whichever
+// panel has the keyboard focus.
+void TestMainWindow::oneUndoWalksBackEveryEditWhateverHasFocus()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(demoWithResults(window));
+    QVERIFY(window.generate());
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    StoryboardPanel *board = window.storyboard();
+    SketchCanvas *canvas = board->canvas();
+    CompositionDocks *docks = window.compositionDocks();
+    const QByteArray sketchBefore = SketchFile::toJson(board->sketch());
+    const int frames = docks->output()->motion.frameCount();
+    const size_t keyframes = board->sketch().keyframes.size();
+    const int first = board->currentKeyframe();
+    const size_t strokes = board->sketch().keyframes[size_t(first)].strokes.size();
+    auto stroke = [canvas](double y) {
+        canvas->setFocus();
+        QWidget *viewport = canvas->viewport();
+        QTest::mousePress(viewport, Qt::LeftButton, {}, canvas->mapFromScene(QPointF(60, y)));
+        for (int x = 80; x <= 340; x += 20)
+            QTest::mouseMove(viewport, canvas->mapFromScene(QPointF(x, y)));
+        QTest::mouseRelease(viewport, Qt::LeftButton, {}, canvas->mapFromScene(QPointF(340, y)));
+    };
+
+    stroke(380); // 1. a stroke on the current keyframe
+    QCOMPARE(board->sketch().keyframes[size_t(first)].strokes.size(), strokes + 1);
+    board->addKeyframe(); // 2. a keyframe
+    QCOMPARE(board->sketch().keyframes.size(), keyframes + 1);
+    const TrimTarget in = docks->timeline()->segments().segments[0].in;
+    QVERIFY(in.valid());
+    emit docks->timeline()->track()->trimRequested(in, in.value + 8); // 3. a graph edit
+    QCOMPARE(docks->output()->motion.frameCount(), frames - 8);
+    stroke(200); // 4. a stroke on the new keyframe
+    const size_t added = board->sketch().keyframes.size() - 1;
+    QCOMPARE(board->sketch().keyframes[added].strokes.size(), size_t(1));
+    const QByteArray sketchAfter = SketchFile::toJson(board->sketch());
+
+    auto pressIn = [&window](QWidget *focus, QKeySequence::StandardKey key) {
+        focus->setFocus();
+        QTRY_COMPARE(QApplication::focusWidget(), focus);
+        QTest::keySequence(&window, QKeySequence(key));
+    };
+    pressIn(docks->panel()->editor(), QKeySequence::Undo); // the last stroke first
+    QCOMPARE(board->sketch().keyframes[added].strokes.size(), size_t(0));
+    QCOMPARE(docks->output()->motion.frameCount(), frames - 8);
+    pressIn(canvas, QKeySequence::Undo); // the trim, from the storyboard
+    QCOMPARE(docks->output()->motion.frameCount(), frames);
+    QCOMPARE(board->sketch().keyframes.size(), keyframes + 1);
+    pressIn(docks->timeline()->track(), QKeySequence::Undo); // the keyframe
+    QCOMPARE(board->sketch().keyframes.size(), keyframes);
+    pressIn(window.findChild<ClipListView *>(), QKeySequence::Undo); // the first stroke
+    QCOMPARE(SketchFile::toJson(board->sketch()), sketchBefore);
+    QCOMPARE(docks->output()->motion.frameCount(), frames);
+
+    for (int i = 0; i < 4; ++i)
+        pressIn(i % 2 ? static_cast<QWidget *>(canvas) : docks->panel()->editor(),
+                QKeySequence::Redo);
+    QCOMPARE(SketchFile::toJson(board->sketch()), sketchAfter);
+    QCOMPARE(docks->output()->motion.frameCount(), frames - 8);
 }
 
 // Compose ▸ Export Composed Motion writes the composition's output, not the clip on screen.
@@ -1199,10 +1258,6 @@ void TestMainWindow::usingAResultBuildsTheGraphAndUndoes()
     QVERIFY(graphJson(*docks->graph()) != before);
     QAction *undo = menuAction(window, u"Undo"_qs);
     QVERIFY(undo);
-    window.activateWindow();
-    docks->panel()->setFocus();
-    docks->timeline()->track()->setFocus();
-    QTRY_VERIFY(window.storyboard()->undoGroup()->activeStack() == stack);
     undo->trigger();
     QCOMPARE(graphJson(*docks->graph()), before);
     QCOMPARE(graphJson(window.projects()->project().graph()), before);
@@ -1301,7 +1356,9 @@ void TestMainWindow::sketchEditMarksTheGraphStale()
     QVERIFY(again);
     QCOMPARE(again->text(), u"Generate Again"_qs);
     again->click();
-    QCOMPARE(docks->undoStack()->count(), 2);
+    // Generate, the two retimes of keyframe 1 (one step), Generate again: one history.
+    QCOMPARE(docks->undoStack()->count(), 3);
+    QCOMPARE(docks->undoStack()->undoText(), u"Generate motion"_qs);
     QVERIFY(!docks->isStale());
     QCOMPARE(shown(), 0);
     QVERIFY(window.composition());

@@ -125,7 +125,7 @@ void TestStoryboard::dragPastANeighbourReorders()
     const size_t strokes0 = sketch.keyframes[0].strokes.size();
     const size_t strokes1 = sketch.keyframes[1].strokes.size();
     panel.canvas()->clear(); // an undoable edit in keyframe 1's history
-    QVERIFY(panel.undoGroup()->activeStack()->canUndo());
+    QVERIFY(panel.undoStack()->canUndo());
     const QPointF from = t->cardRect(0).center();
     drag(t, from, QPointF(t->xForTime(0.75), from.y()));
     const Sketch &now = panel.sketch();
@@ -136,18 +136,18 @@ void TestStoryboard::dragPastANeighbourReorders()
     QCOMPARE(panel.currentKeyframe(), 1); // the dragged keyframe stays the current one
     // Its history went with it: undo moves it back in time and place, then brings back its
     // drawing; redo does both again.
-    panel.undoGroup()->undo();
+    panel.undoStack()->undo();
     QCOMPARE(panel.sketch().keyframes[0].time, 0.0);
     QCOMPARE(panel.sketch().keyframes[0].strokes.size(), size_t(0));
     QCOMPARE(panel.sketch().keyframes[1].strokes.size(), strokes1);
     QCOMPARE(panel.currentKeyframe(), 0);
-    panel.undoGroup()->undo();
+    panel.undoStack()->undo();
     QCOMPARE(panel.sketch().keyframes[0].strokes.size(), strokes0);
-    panel.undoGroup()->redo();
-    panel.undoGroup()->redo();
+    panel.undoStack()->redo();
+    panel.undoStack()->redo();
     QCOMPARE(panel.sketch().keyframes[1].time, 0.75);
     QCOMPARE(panel.sketch().keyframes[1].strokes.size(), size_t(0));
-    panel.undoGroup()->undo(); // the last edit first: the move
+    panel.undoStack()->undo(); // the last edit first: the move
     QCOMPARE(panel.sketch().keyframes[0].time, 0.0);
     QCOMPARE(panel.sketch().keyframes[0].strokes.size(), size_t(0));
     // The segments keep their keyframes: the punch still starts at the fourth.
@@ -225,7 +225,6 @@ void TestStoryboard::oneHistoryWalksBackEveryEdit()
     panel.canvas()->clear();
     QUndoStack *history = panel.undoStack();
     QCOMPARE(history->count(), 3);
-    QCOMPARE(panel.undoGroup()->activeStack(), history);
 
     history->undo(); // keyframe 1's drawing, where it is shown
     QCOMPARE(panel.currentKeyframe(), 0);

@@ -3,6 +3,7 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <memory>
 #include <utility>
 
 namespace ms {
@@ -41,6 +42,36 @@ Status pushGraphCommand(QUndoStack *stack, std::unique_ptr<GraphCommand> command
         return status;
     stack->push(command.release());
     return {};
+}
+
+GraphChange graphChangeOf(const QUndoCommand *command)
+{
+    if (dynamic_cast<const ReplaceGraphCommand *>(command))
+        return GraphChange::Replaced;
+    GraphChange change =
+        dynamic_cast<const GraphCommand *>(command) ? GraphChange::Edited : GraphChange::None;
+    for (int i = 0; i < command->childCount(); ++i) // a macro's steps
+        change = std::max(change, graphChangeOf(command->child(i)));
+    return change;
+}
+
+QMetaObject::Connection connectGraphChanges(QUndoStack *stack, QObject *context,
+                                            std::function<void(GraphChange)> changed)
+{
+    auto last = std::make_shared<int>(stack->index());
+    return QObject::connect(stack, &QUndoStack::indexChanged, context,
+                            [stack, last, changed = std::move(changed)](int index) {
+                                int from = std::min(*last, index), to = std::max(*last, index);
+                                *last = index;
+                                if (from == to &&
+                                    index > 0) // the step pushed merged into the one before
+                                    from = index - 1;
+                                GraphChange change = GraphChange::None;
+                                for (int i = from; i < to && i < stack->count(); ++i)
+                                    change = std::max(change, graphChangeOf(stack->command(i)));
+                                if (change != GraphChange::None)
+                                    changed(change);
+                            });
 }
 
 QString nodeKindTitle(NodeKind kind)

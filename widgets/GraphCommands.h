@@ -7,6 +7,7 @@
 #include <QHash>
 #include <QUndoCommand>
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -41,6 +42,17 @@ private:
 
 // Applies the command and pushes it, or deletes it and says why the graph refused it.
 Status pushGraphCommand(QUndoStack *stack, std::unique_ptr<GraphCommand> command);
+
+// What a move of the document's history did to its graph. The history holds every edit of the
+// project, strokes and keyframes among graph edits, and the graph's views redraw (and its
+// output plays again) only when a step done, undone or merged was the graph's.
+enum class GraphChange { None, Edited, Replaced };
+// What one step (a macro with its children) does to a graph.
+GraphChange graphChangeOf(const QUndoCommand *command);
+// Calls changed whenever stack's index moves over graph commands (merges included), as long as
+// context lives.
+QMetaObject::Connection connectGraphChanges(QUndoStack *stack, QObject *context,
+                                            std::function<void(GraphChange)> changed);
 
 class AddNodeCommand : public GraphCommand
 {

@@ -57,7 +57,7 @@ NodeEditor::NodeEditor(QWidget *parent)
     setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setFrameShape(QFrame::NoFrame);
     connect(m_scene, &QGraphicsScene::selectionChanged, this, &NodeEditor::onSelectionChanged);
-    connect(m_stack, &QUndoStack::indexChanged, this, &NodeEditor::sync);
+    connectGraphChanges(m_stack, this, [this](GraphChange) { sync(); });
     for (const NodeKind kind : allNodeKinds()) {
         auto *action = new QAction(swatch(nodeKindColour(kind)), QString(), this);
         action->setData(int(kind));
@@ -124,7 +124,7 @@ void NodeEditor::setUndoStack(QUndoStack *stack)
     if (m_stack)
         disconnect(m_stack, nullptr, this, nullptr);
     m_stack = stack ? stack : m_ownStack;
-    connect(m_stack, &QUndoStack::indexChanged, this, &NodeEditor::sync);
+    connectGraphChanges(m_stack, this, [this](GraphChange) { sync(); });
 }
 
 EdgeItem *NodeEditor::edgeItem(const GraphEdge &edge) const

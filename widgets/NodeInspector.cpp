@@ -104,7 +104,7 @@ void NodeInspector::setUndoStack(QUndoStack *stack)
         disconnect(m_stack, nullptr, this, nullptr);
     m_stack = stack;
     if (stack)
-        connect(stack, &QUndoStack::indexChanged, this, &NodeInspector::refresh);
+        connectGraphChanges(stack, this, [this](GraphChange) { refresh(); });
 }
 
 void NodeInspector::setNode(int id)

@@ -114,7 +114,7 @@ void OutputTimeline::setUndoStack(QUndoStack *stack)
         disconnect(m_stack, nullptr, this, nullptr);
     m_stack = stack;
     if (stack)
-        connect(stack, &QUndoStack::indexChanged, this, &OutputTimeline::refresh);
+        connectGraphChanges(stack, this, [this](GraphChange) { refresh(); });
 }
 
 const OutputSegments &OutputTimeline::segments() const

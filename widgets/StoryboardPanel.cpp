@@ -11,7 +11,6 @@
 #include <QMimeData>
 #include <QSignalBlocker>
 #include <QToolButton>
-#include <QUndoGroup>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -28,9 +27,8 @@ constexpr double kDefaultSpacing = 0.5; // seconds between keyframes, as DESIGN.
 StoryboardPanel::StoryboardPanel(QWidget *parent)
     : QWidget(parent), m_strip(new KeyframeTimeline(this)), m_canvas(new SketchCanvas(this)),
       m_time(new QDoubleSpinBox(this)), m_newSegment(new QCheckBox(this)),
-      m_undo(new QUndoGroup(this)), m_stack(new QUndoStack(m_undo))
+      m_ownStack(new QUndoStack(this)), m_stack(m_ownStack)
 {
-    m_undo->setActiveStack(m_stack);
     m_canvas->setUndoStack(m_stack);
     m_canvas->setKeyframeShower([this](int key) { setCurrentKeyframe(indexOfKey(key)); });
     m_time->setRange(0, 3600);
@@ -146,6 +144,14 @@ void StoryboardPanel::previousKeyframe()
 }
 
 StoryboardPanel::~StoryboardPanel() = default;
+
+void StoryboardPanel::setUndoStack(QUndoStack *stack)
+{
+    // The steps on the stack before act on this panel: none may stay where nobody undoes them.
+    m_stack->clear();
+    m_stack = stack ? stack : m_ownStack;
+    m_canvas->setUndoStack(m_stack);
+}
 
 void StoryboardPanel::setSketch(const Sketch &sketch)
 {

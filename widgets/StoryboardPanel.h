@@ -12,7 +12,6 @@ class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
 class QToolButton;
-class QUndoGroup;
 class QUndoStack;
 
 namespace ms {
@@ -41,10 +40,11 @@ public:
     int currentKeyframe() const { return m_current; }
     KeyframeTimeline *timeline() const { return m_strip; }
     void setCurrentKeyframe(int index);
-    // Holds the storyboard's history (undoStack()), for windows that switch between it and
-    // others'.
-    QUndoGroup *undoGroup() const { return m_undo; }
+    // The history the storyboard's edits are pushed on: its own, or the document's when a
+    // window gives it one (where they mix with the node graph's in the order they were made).
+    // setSketch() starts it afresh.
     QUndoStack *undoStack() const { return m_stack; }
+    void setUndoStack(QUndoStack *stack);
     SketchCanvas *canvas() const { return m_canvas; }
     // A drawing for the storyboard: it fills the current keyframe when that is empty, else it
     // becomes a new keyframe after the last. One undo step on that keyframe.
@@ -108,8 +108,8 @@ private:
     std::vector<char> m_segmentStarts; // per keyframe: a segment starts here
     // The segments are the file's own layout (not consecutive runs), kept through retiming.
     bool m_ownSegmentLayout = false;
-    QUndoGroup *m_undo;
-    QUndoStack *m_stack;     // owned by m_undo, its active stack
+    QUndoStack *m_ownStack;
+    QUndoStack *m_stack;     // m_ownStack, or the document's
     std::vector<int> m_keys; // per keyframe: its key, which its undo steps name it by
     int m_nextKey = 0;
 };

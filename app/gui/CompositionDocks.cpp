@@ -10,7 +10,6 @@
 #include "gui/JointMappingDialog.h"
 #include "io/MotionFile.h"
 
-#include <QApplication>
 #include <QDir>
 #include <QEvent>
 #include <QFileDialog>
@@ -20,7 +19,6 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSignalBlocker>
-#include <QUndoGroup>
 #include <QUndoStack>
 #include <QVBoxLayout>
 #include <QWidget>
@@ -59,8 +57,8 @@ private:
 
 } // namespace
 
-CompositionDocks::CompositionDocks(QWidget *parent)
-    : QObject(parent), m_stack(new QUndoStack(this)), m_panel(new NodeEditorPanel(parent)),
+CompositionDocks::CompositionDocks(QUndoStack *history, QWidget *parent)
+    : QObject(parent), m_stack(history), m_panel(new NodeEditorPanel(parent)),
       m_timeline(new OutputTimeline(parent)), m_clips(std::make_unique<ClipCache>())
 {
     m_panelAlive = m_panel;
@@ -69,7 +67,7 @@ CompositionDocks::CompositionDocks(QWidget *parent)
     m_timeline->setObjectName(u"outputTimeline"_qs);
     m_panel->setUndoStack(m_stack);
     m_timeline->setUndoStack(m_stack); // which refreshes the timeline on every edit, before:
-    connect(m_stack, &QUndoStack::indexChanged, this, &CompositionDocks::stackChanged);
+    connectGraphChanges(m_stack, this, [this](GraphChange change) { graphStepped(change); });
     m_graphDock = withNotice(m_panel);
     m_outputDock = withNotice(m_timeline);
     updateNotices();
@@ -170,16 +168,11 @@ void CompositionDocks::clearPins()
     m_state.pins.clear();
 }
 
-void CompositionDocks::stackChanged(int index)
+void CompositionDocks::graphStepped(GraphChange change)
 {
-    const int from = std::min(index, m_index), to = std::max(index, m_index);
-    m_index = index;
     if (!m_graph)
         return;
-    bool replaced = false; // a command undone or redone replaced the whole graph
-    for (int i = from; i < to && i < m_stack->count(); ++i)
-        replaced = replaced || dynamic_cast<const ReplaceGraphCommand *>(m_stack->command(i));
-    if (replaced) {
+    if (change == GraphChange::Replaced) {
         // The graph undone or redone to kept the loader of the character it was made on; it
         // plays on the one chosen now, or on the skeleton its composition met on.
         if (m_state.composition)
@@ -197,11 +190,17 @@ void CompositionDocks::stackChanged(int index)
 
 void CompositionDocks::detach()
 {
-    const QSignalBlocker quiet(this); // clearing the stack is no edit
+    const QSignalBlocker quiet(this); // clearing the history is no edit
     m_panel->setGraph(nullptr);
     m_timeline->setGraph(nullptr);
-    m_stack->clear();
-    m_index = 0;
+    // The graph's steps point at it: they go with it, and the storyboard's with them, since a
+    // history with holes would undo edits out of order. Without any, the strokes stay undoable
+    // (opening a database before the first Generate).
+    for (int i = 0; i < m_stack->count(); ++i)
+        if (graphChangeOf(m_stack->command(i)) != GraphChange::None) {
+            m_stack->clear();
+            break;
+        }
 }
 
 void CompositionDocks::attach()
@@ -397,37 +396,6 @@ void CompositionDocks::exportOutput()
     m_exportDefaults = dialog.options();
     emit exported(dialog.options());
     emit statusMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)));
-}
-
-bool CompositionDocks::owns(const QWidget *widget) const
-{
-    for (; widget; widget = widget->parentWidget())
-        if (widget == m_panel || widget == m_timeline)
-            return true;
-    return false;
-}
-
-void CompositionDocks::shareUndo(QUndoGroup *group, QWidget *other)
-{
-    m_group = group;
-    group->addStack(m_stack);
-    connect(qApp, &QApplication::focusChanged, this,
-            [this, other = QPointer<QWidget>(other)](QWidget *, QWidget *now) {
-                if (!m_group)
-                    return;
-                if (owns(now)) {
-                    if (m_group->activeStack() != m_stack) {
-                        m_previous = m_group->activeStack();
-                        m_group->setActiveStack(m_stack);
-                    }
-                    return;
-                }
-                bool inOther = false;
-                for (const QWidget *w = now; w && !inOther; w = w->parentWidget())
-                    inOther = w == other;
-                if (inOther && m_group->activeStack() == m_stack)
-                    m_group->setActiveStack(m_previous);
-            });
 }
 
 } // namespace ms

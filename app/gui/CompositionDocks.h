@@ -1,5 +1,6 @@
 #pragma once
 
+#include "GraphCommands.h"
 #include "Result.h"
 #include "compose/Character.h"
 #include "graph/MotionGraph.h"
@@ -17,7 +18,6 @@
 
 class QFrame;
 class QLabel;
-class QUndoGroup;
 class QUndoStack;
 class QWidget;
 
@@ -39,16 +39,18 @@ struct CompositionState
 };
 
 // The composed motion as the window edits it: the node graph (NodeEditorPanel) and the output
-// timeline (OutputTimeline) on one undo stack, over a graph of their own that reads its clips
-// from the database folder. Generate hands it the composer's graph as an undo step, opening a
-// project the project's; every edit re-evaluates the output and says so (outputEdited), and
-// the output is what Compose ▸ Export writes. When the sketch has changed since the graph was
-// composed, both docks say so (a notice with Generate Again) until the next Generate.
+// timeline (OutputTimeline) over a graph of their own that reads its clips from the database
+// folder. Their edits are steps of the document's one history, among the storyboard's. Generate
+// hands it the composer's graph as an undo step, opening a project the project's; every edit
+// re-evaluates the output and says so (outputEdited), and the output is what Compose ▸ Export
+// writes. When the sketch has changed since the graph was composed, both docks say so (a notice
+// with Generate Again) until the next Generate.
 class CompositionDocks : public QObject
 {
     Q_OBJECT
 public:
-    explicit CompositionDocks(QWidget *parent);
+    // history: the document's undo stack, which the graph's edits are pushed on.
+    CompositionDocks(QUndoStack *history, QWidget *parent);
     ~CompositionDocks() override;
 
     NodeEditorPanel *panel() const { return m_panel; }
@@ -79,8 +81,8 @@ public:
     // was made with, as one undo step named `undoText`.
     void compose(std::shared_ptr<const Composition> composition, std::map<int, SearchResult> pins,
                  const QString &undoText);
-    // A graph from elsewhere (an opened project); the composition is then unknown. The undo
-    // stack starts again.
+    // A graph from elsewhere (an opened project); the composition is then unknown. Steps of
+    // the graph that was there leave the history (which the opener starts again anyway).
     // playsOn: the skeleton its clips met on (a project's database-clip character), used when
     // no character is chosen.
     void setGraph(MotionGraph graph, std::shared_ptr<const Character> playsOn = {});
@@ -114,10 +116,6 @@ public:
     // What the export dialog starts from: a project's options; none: the last export's.
     void setExportDefaults(std::optional<ExportOptions> options) { m_exportDefaults = options; }
 
-    // Edit ▸ Undo and Redo of `group` act on the graph while focus is in the docks, and go
-    // back to the stack that was active when focus moves into `other` (the storyboard).
-    void shareUndo(QUndoGroup *group, QWidget *other);
-
 signals:
     // The user edited the graph: the new output (null when it no longer evaluates).
     void outputEdited(std::shared_ptr<const ms::ComposedMotion> output);
@@ -140,10 +138,9 @@ private:
     void attach();
     void detach();
     ClipLoader graphLoader() const;
-    void stackChanged(int index);
+    void graphStepped(GraphChange change);
     QWidget *withNotice(QWidget *widget);
     void updateNotices();
-    bool owns(const QWidget *widget) const;
 
     QUndoStack *m_stack;
     NodeEditorPanel *m_panel;
@@ -160,12 +157,9 @@ private:
     CompositionState m_state;
     std::function<QByteArray()> m_sketch;
     bool m_stale = false;
-    int m_index = 0; // the stack's index before its last change
     QWidget *m_graphDock = nullptr, *m_outputDock = nullptr;
     std::vector<std::pair<QFrame *, QLabel *>> m_notices;
     QPointer<QWidget> m_panelAlive, m_timelineAlive;
-    QPointer<QUndoGroup> m_group;
-    QPointer<QUndoStack> m_previous; // the group's stack before focus came here
 };
 
 } // namespace ms

@@ -61,7 +61,7 @@
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolButton>
-#include <QUndoGroup>
+#include <QUndoStack>
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
@@ -143,7 +143,11 @@ MainWindow::MainWindow(QWidget *parent)
             }
         });
 
-    m_compositionDocks = new CompositionDocks(this);
+    // The document's one history: strokes, keyframes and graph edits in the order they were
+    // made, undone by Edit ▸ Undo wherever the focus is.
+    m_history = new QUndoStack(this);
+    m_storyboard->setUndoStack(m_history);
+    m_compositionDocks = new CompositionDocks(m_history, this);
     m_composer = new CompositionController(m_compositionDocks, m_storyboard, m_segments, this);
     createDocks();
     // Tabs beside the Motion Belt, which stays in front.
@@ -154,7 +158,6 @@ MainWindow::MainWindow(QWidget *parent)
                                        m_compositionDocks->outputDock(), Qt::BottomDockWidgetArea));
     beltDock->raise();
     m_projects = new ProjectController(this, m_compositionDocks);
-    m_compositionDocks->shareUndo(m_storyboard->undoGroup(), m_storyboard);
     auto showStatus = [this](const QString &message) { statusBar()->showMessage(message, 5000); };
     connect(m_compositionDocks, &CompositionDocks::statusMessage, this, showStatus);
     connect(m_projects, &ProjectController::statusMessage, this, showStatus);
@@ -393,9 +396,9 @@ void MainWindow::createMenus()
 
     QMenu *edit = menuBar()->addMenu(tr("&Edit"));
     // Owned by the menu, so that retranslateUi() removes them with it.
-    QAction *undo = m_storyboard->undoGroup()->createUndoAction(edit, tr("&Undo"));
+    QAction *undo = m_history->createUndoAction(edit, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
-    QAction *redo = m_storyboard->undoGroup()->createRedoAction(edit, tr("&Redo"));
+    QAction *redo = m_history->createRedoAction(edit, tr("&Redo"));
     redo->setShortcut(QKeySequence::Redo);
     edit->addAction(undo);
     edit->addAction(redo);

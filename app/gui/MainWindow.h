@@ -13,6 +13,7 @@ class QComboBox;
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QUndoStack;
 
 namespace ms {
 
@@ -167,6 +168,7 @@ private:
     std::unique_ptr<Shown> m_beforeHover;
     bool m_hoverShowing = false; // the preview itself is being shown
     std::optional<SketchComparison> m_comparison;
+    QUndoStack *m_history = nullptr; // the document's
     CompositionDocks *m_compositionDocks = nullptr;
     CompositionController *m_composer = nullptr;
     ProjectController *m_projects = nullptr;
