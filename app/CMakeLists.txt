@@ -1,6 +1,7 @@
 # The window: a library of its own, which the app's main() and the window's tests link.
 add_library(motionsketch_gui STATIC
     gui/MainWindow.h gui/MainWindow.cpp
+    gui/ClipViewer.h gui/ClipViewer.cpp
     gui/TransportBar.h gui/TransportBar.cpp
     gui/SketchSearch.h gui/SketchSearch.cpp
     gui/AppSettings.h gui/AppSettings.cpp

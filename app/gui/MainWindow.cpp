@@ -17,6 +17,7 @@
 #include "database/ShippedCatalog.h"
 #include "demo/DemoLibrary.h"
 #include "gui/AppSettings.h"
+#include "gui/ClipViewer.h"
 #include "gui/CompositionController.h"
 #include "gui/CompositionDocks.h"
 #include "gui/DatabaseLabels.h"
@@ -68,21 +69,6 @@
 namespace ms {
 
 namespace {
-// How the skeleton was put on the stick figure, in words: sourceName() is the token of the
-// CLI's JSON.
-QString humanoidText(HumanoidMap::Source source)
-{
-    switch (source) {
-    case HumanoidMap::Source::Names:
-        return MainWindow::tr("humanoid, by its joint names");
-    case HumanoidMap::Source::Topology:
-        return MainWindow::tr("humanoid, by the skeleton's shape");
-    case HumanoidMap::Source::User:
-        return MainWindow::tr("humanoid, as mapped by hand");
-    }
-    return {};
-}
-
 // The combo box's popup shows whole titles (the best clips' names) however narrow the box.
 void fitPopup(QComboBox *combo)
 {
@@ -100,48 +86,21 @@ bool isOlderIndex(const QString &folder)
 }
 } // namespace
 
-// What the 3D view, the transport and the belt showed before a hover preview.
-struct MainWindow::Shown
-{
-    std::shared_ptr<Motion> motion;
-    QString path, title;
-    MotionBelt belt;
-    QString beltId;
-    FrameReference beltSource;
-    int frame = 0;
-    bool playing = false;
-    std::optional<SketchComparison> comparison;
-    OrbitCamera camera; // the user's orbit and zoom come back with the motion, not a new framing
-};
-
 MainWindow::MainWindow(QWidget *parent)
-    : QMainWindow(parent), m_playback(new Playback(this)), m_storyboard(new StoryboardPanel(this)),
+    : QMainWindow(parent), m_storyboard(new StoryboardPanel(this)),
       m_results(new ClipListView(this)), m_resultsModel(new SearchResultsModel(this)),
       m_segments(new SegmentsModel(this)), m_sketchSearch(new SketchSearch(this)),
       m_library(new MotionLibraryModel(this)), m_browser(new DatabaseBrowser(m_library, this)),
       m_segmentChoice(new QComboBox(this))
 {
     setWindowTitle(tr("MotionSketch"));
-    auto *central = new QWidget(this);
-    auto *layout = new QVBoxLayout(central);
-    layout->setContentsMargins(0, 0, 0, 0);
-    layout->setSpacing(0);
-    m_view = createSkeletonView(central);
-    m_transport = new TransportBar(m_playback, central);
-    layout->addWidget(m_view, 1);
-    layout->addWidget(m_transport);
-    setCentralWidget(central);
-    m_info = new QLabel(this);
-    statusBar()->addPermanentWidget(m_info);
-    connect(m_playback, &Playback::frameChanged, m_view, &SkeletonViewport::setFrame);
-    // Side by side holds the matched pose still beside its sketch.
-    if (QAction *sideBySide = m_view->sideBySideAction())
-        connect(sideBySide, &QAction::toggled, this, [this](bool on) {
-            if (on && m_comparison) {
-                m_playback->pause();
-                m_playback->setFrame(m_comparison->frame);
-            }
-        });
+    m_viewer = new ClipViewer(this);
+    setCentralWidget(m_viewer);
+    statusBar()->addPermanentWidget(m_viewer->skeletonInfo());
+    connect(m_viewer, &ClipViewer::titleChanged, this, &QWidget::setWindowTitle);
+    connect(m_viewer, &ClipViewer::statusMessage, this, [this](const QString &text, int timeout) {
+        text.isEmpty() ? statusBar()->clearMessage() : statusBar()->showMessage(text, timeout);
+    });
 
     // The document's one history: strokes, keyframes and graph edits in the order they were
     // made, undone by Edit ▸ Undo wherever the focus is.
@@ -165,13 +124,13 @@ MainWindow::MainWindow(QWidget *parent)
     // The docks' output is on screen already (outputEdited): it plays from the start.
     connect(m_composer, &CompositionController::composed, this, [this] {
         if (m_database)
-            m_path = QDir(m_database->folder()).filePath(u"composed.bvh"_qs);
-        m_playback->setFrame(0);
-        m_playback->play();
+            m_viewer->setPath(QDir(m_database->folder()).filePath(u"composed.bvh"_qs));
+        m_viewer->playback()->setFrame(0);
+        m_viewer->playback()->play();
     });
-    connect(m_compositionDocks->timeline(), &OutputTimeline::frameRequested, m_playback,
+    connect(m_compositionDocks->timeline(), &OutputTimeline::frameRequested, m_viewer->playback(),
             &Playback::setFrame);
-    connect(m_playback, &Playback::frameChanged, m_compositionDocks->timeline(),
+    connect(m_viewer->playback(), &Playback::frameChanged, m_compositionDocks->timeline(),
             &OutputTimeline::setPlayhead);
     connect(m_compositionDocks, &CompositionDocks::outputEdited, this,
             [this](const std::shared_ptr<const ComposedMotion> &output) {
@@ -179,8 +138,8 @@ MainWindow::MainWindow(QWidget *parent)
                     return;
                 auto motion = std::make_shared<Motion>(output->motion);
                 motion->setName(tr("composed"));
-                showMotion(motion, tr("Composed motion"));
-                showBeltOf(m_motion, QString());
+                m_viewer->showMotion(motion, tr("Composed motion"));
+                m_viewer->showBeltOf(m_viewer->motion(), QString());
             });
     createMenus();
     applySettings();
@@ -274,8 +233,7 @@ void MainWindow::retranslateUi()
     if (m_segmentTitles)
         m_segmentTitles->refreshText();
     m_composer->retranslate();
-    m_view->update(); // the texts the views paint
-    m_belt->update();
+    m_viewer->refreshText(); // the texts the views paint
     if (menuBar()->actions().isEmpty())
         return; // the first call, from createDocks(): the menus are not there yet
     const QList<QAction *> menus = menuBar()->actions();
@@ -318,17 +276,13 @@ void MainWindow::createDocks()
     tabifyDockWidget(results, browser);
     results->raise();
     // The shown clip's Motion Belt under the 3D view, its playhead the player's.
-    m_belt = new MotionBeltWidget(this);
-    addDock(QT_TR_NOOP("Motion Belt"), QStringLiteral("motionBelt"), m_belt,
+    addDock(QT_TR_NOOP("Motion Belt"), QStringLiteral("motionBelt"), m_viewer->belt(),
             Qt::BottomDockWidgetArea);
     // The side panels run the window's height; the belt sits under the 3D view alone.
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
 
-    connect(m_playback, &Playback::frameChanged, m_belt, &MotionBeltWidget::setPlayhead);
-    connect(m_belt, &MotionBeltWidget::frameRequested, m_playback, &Playback::setFrame);
-    connect(m_belt, &MotionBeltWidget::rangeSelected, this, &MainWindow::showSelectedRange);
-    connect(m_belt, &MotionBeltWidget::poseRequested, this, &MainWindow::usePose);
+    connect(m_viewer->belt(), &MotionBeltWidget::poseRequested, this, &MainWindow::usePose);
     connect(m_storyboard, &StoryboardPanel::sketchChanged, this,
             [this] { m_sketchSearch->sketchChanged(m_storyboard->sketch()); });
     connect(m_storyboard, &StoryboardPanel::frameDropped, this, &MainWindow::usePose);
@@ -444,17 +398,18 @@ void MainWindow::createMenus()
     });
 
     QMenu *playMenu = menuBar()->addMenu(tr("&Playback"));
-    playMenu->addAction(tr("&Play / Pause"), QKeySequence(Qt::Key_Space), m_playback,
+    Playback *playback = m_viewer->playback();
+    playMenu->addAction(tr("&Play / Pause"), QKeySequence(Qt::Key_Space), playback,
                         &Playback::togglePlaying);
-    playMenu->addAction(tr("&Next Frame"), QKeySequence(Qt::Key_Period), m_playback,
+    playMenu->addAction(tr("&Next Frame"), QKeySequence(Qt::Key_Period), playback,
                         &Playback::stepForward);
-    playMenu->addAction(tr("P&revious Frame"), QKeySequence(Qt::Key_Comma), m_playback,
+    playMenu->addAction(tr("P&revious Frame"), QKeySequence(Qt::Key_Comma), playback,
                         &Playback::stepBackward);
-    playMenu->addAction(tr("Next &Key Pose"), QKeySequence(Qt::Key_BracketRight), this,
-                        [this] { stepKeyPose(+1); });
-    playMenu->addAction(tr("Previous K&ey Pose"), QKeySequence(Qt::Key_BracketLeft), this,
-                        [this] { stepKeyPose(-1); });
-    playMenu->addAction(tr("&Frame All"), QKeySequence(Qt::Key_F), m_view,
+    playMenu->addAction(tr("Next &Key Pose"), QKeySequence(Qt::Key_BracketRight), m_viewer,
+                        [this] { m_viewer->stepKeyPose(+1); });
+    playMenu->addAction(tr("Previous K&ey Pose"), QKeySequence(Qt::Key_BracketLeft), m_viewer,
+                        [this] { m_viewer->stepKeyPose(-1); });
+    playMenu->addAction(tr("&Frame All"), QKeySequence(Qt::Key_F), m_viewer->view(),
                         &SkeletonViewport::frameMotion);
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
@@ -466,7 +421,7 @@ void MainWindow::createMenus()
     }
     m_viewMenu->addSeparator();
     m_viewMenu->setToolTipsVisible(true);
-    if (QAction *sideBySide = m_view->sideBySideAction()) {
+    if (QAction *sideBySide = m_viewer->view()->sideBySideAction()) {
         m_viewMenu->addAction(sideBySide); // the viewport's: enabled while it has a comparison
     } else {
         QString why;
@@ -497,9 +452,7 @@ void MainWindow::applySettings()
     if (FrameNumbering::base() != AppSettings::frameBase()) {
         FrameNumbering::setBase(AppSettings::frameBase());
         m_resultsModel->refreshText();
-        m_transport->refresh();
-        m_view->update();
-        m_belt->update();
+        m_viewer->refreshText();
     }
 }
 
@@ -557,19 +510,12 @@ void MainWindow::resetLayout()
 
 bool MainWindow::loadMotion(const QString &path, bool remember, int take)
 {
-    Result<std::vector<Motion>> loaded = MotionFile::load(path);
-    if (loaded && (take < 0 || take >= int(loaded->size())))
-        loaded = Result<std::vector<Motion>>::failure(
-            tr("%1 has no take %2").arg(QDir::toNativeSeparators(path)).arg(take + 1));
-    if (!loaded) {
+    if (const Status loaded = m_viewer->load(path, take); !loaded) {
         statusBar()->showMessage(loaded.error());
         if (isVisible())
             QMessageBox::warning(this, tr("Cannot open motion"), loaded.error());
         return false;
     }
-    m_path = path;
-    showMotion(std::make_shared<Motion>(std::move((*loaded)[size_t(take)])),
-               QFileInfo(path).fileName());
     if (remember) {
         statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
         addRecentFile(path);
@@ -579,61 +525,15 @@ bool MainWindow::loadMotion(const QString &path, bool remember, int take)
 
 void MainWindow::startHoverPreview(int motion)
 {
-    if (!m_beforeHover) {
-        m_beforeHover = std::make_unique<Shown>(
-            Shown{m_motion, m_path, m_projects->baseTitle(), m_belt->belt(), m_belt->clipId(),
-                  m_belt->frameSource(), m_playback->frame(), m_playback->isPlaying(), m_comparison,
-                  m_view->camera()});
-    }
-    m_hoverShowing = true;
-    previewClip(motion);
-    m_hoverShowing = false;
+    m_viewer->preview(m_projects->baseTitle(), [this, motion] { previewClip(motion); });
 }
 
 void MainWindow::endHoverPreview()
 {
-    if (!m_beforeHover)
-        return;
-    const std::unique_ptr<Shown> shown = std::move(m_beforeHover);
-    m_hoverShowing = true;
-    if (shown->motion) {
-        showMotion(shown->motion, QString());
-    } else {
-        m_motion.reset();
-        m_view->setMotion(nullptr);
-        m_playback->setClip(0, m_playback->fps());
+    if (const std::optional<QString> title = m_viewer->endPreview()) {
+        setWindowTitle(*title);
+        statusBar()->clearMessage();
     }
-    m_view->setCamera(shown->camera);
-    m_hoverShowing = false;
-    m_path = shown->path;
-    setWindowTitle(shown->title);
-    ++m_beltGeneration; // a belt still being analysed for the preview is not wanted
-    if (shown->belt.frameCount > 0)
-        m_belt->setBelt(shown->belt, shown->beltId);
-    else
-        m_belt->clear();
-    m_belt->setFrameSource(shown->beltSource);
-    m_playback->setFrame(shown->frame);
-    shown->playing ? m_playback->play() : m_playback->pause();
-    setComparison(shown->comparison);
-    statusBar()->clearMessage();
-}
-
-void MainWindow::showMotion(std::shared_ptr<Motion> motion, const QString &title)
-{
-    if (!m_hoverShowing)
-        m_beforeHover.reset(); // what the preview replaced is replaced for good
-    m_comparison.reset();      // as the view's: it belonged to the motion shown before
-    m_motion = std::move(motion);
-    m_view->setMotion(m_motion);
-    m_playback->setClip(m_motion->frameCount(), m_motion->fps());
-    const Result<HumanoidMap> map = HumanoidMap::detect(*m_motion);
-    m_info->setText(tr("%L1 joints · %L2 frames · %L3 fps · %4")
-                        .arg(m_motion->jointCount())
-                        .arg(m_motion->frameCount())
-                        .arg(m_motion->fps())
-                        .arg(map ? humanoidText(map->source()) : map.error()));
-    setWindowTitle(tr("%1 — MotionSketch").arg(title));
 }
 
 bool MainWindow::generate()
@@ -660,8 +560,8 @@ bool MainWindow::openMotion(const QString &path)
 {
     if (!loadMotion(path, true, 0))
         return false;
-    showBeltOf(m_motion, path);
-    m_belt->setFrameSource({QString(), QFileInfo(path).absoluteFilePath(), 0, 0});
+    m_viewer->showBeltOf(m_viewer->motion(), path);
+    m_viewer->belt()->setFrameSource({QString(), QFileInfo(path).absoluteFilePath(), 0, 0});
     return true;
 }
 
@@ -682,18 +582,19 @@ void MainWindow::chooseMotionFile()
 
 void MainWindow::exportMotion()
 {
-    if (!m_motion) {
+    if (!m_viewer->motion()) {
         statusBar()->showMessage(tr("Nothing to export: choose a clip or import a motion first"),
                                  5000);
         return;
     }
-    const QString suggested = QFileInfo(m_path).absolutePath() + u'/' +
-                              QFileInfo(m_path).completeBaseName() + QStringLiteral("_export.fbx");
+    const QFileInfo shown(m_viewer->path());
+    const QString suggested =
+        shown.absolutePath() + u'/' + shown.completeBaseName() + QStringLiteral("_export.fbx");
     const QString path = QFileDialog::getSaveFileName(
         this, tr("Export Motion"), suggested, tr("FBX (*.fbx);;BVH (*.bvh);;glTF binary (*.glb)"));
     if (path.isEmpty())
         return;
-    const Status status = MotionFile::save(*m_motion, path);
+    const Status status = MotionFile::save(*m_viewer->motion(), path);
     if (!status)
         QMessageBox::warning(this, tr("Export failed"), status.error());
     else
@@ -911,14 +812,9 @@ void MainWindow::playResult(const QModelIndex &index)
     const std::vector<std::vector<int>> segments = read.effectiveSegments();
     const int segment = m_segmentChoice->currentIndex();
     if (segment >= 0 && segment < int(segments.size()))
-        setComparison(resultComparison(read, m_sketchSearch->readings(), segments[size_t(segment)],
-                                       result, m_storyboard->currentKeyframe()));
-}
-
-void MainWindow::setComparison(std::optional<SketchComparison> comparison)
-{
-    m_comparison = std::move(comparison);
-    m_view->setComparison(m_comparison);
+        m_viewer->setComparison(resultComparison(read, m_sketchSearch->readings(),
+                                                 segments[size_t(segment)], result,
+                                                 m_storyboard->currentKeyframe()));
 }
 
 void MainWindow::previewClip(int motion, int startFrame, int spanStart, int spanEnd)
@@ -930,14 +826,13 @@ void MainWindow::previewClip(int motion, int startFrame, int spanStart, int span
         return;
     // The belt the database panel built from the database's key poses (its model holds
     // m_database), instead of analysing the file again.
-    ++m_beltGeneration;
     MotionBelt belt = m_library->belt(motion);
     belt.spanStart = spanStart;
     belt.spanEnd = spanEnd;
-    m_belt->setBelt(belt, u"db:"_qs + m_database->folder() + u'/' + clip.path);
-    m_belt->setFrameSource({m_database->folder(), clip.path, clip.take, 0});
-    m_playback->setFrame(startFrame);
-    m_playback->play();
+    m_viewer->setBelt(belt, u"db:"_qs + m_database->folder() + u'/' + clip.path,
+                      {m_database->folder(), clip.path, clip.take, 0});
+    m_viewer->playback()->setFrame(startFrame);
+    m_viewer->playback()->play();
     statusBar()->showMessage(
         tr("%1%2: drag a key pose from its Motion Belt into the storyboard "
            "to search for it")
@@ -965,56 +860,6 @@ bool MainWindow::usePose(const FrameReference &frame)
                                  .arg(name, frameText),
                              8000);
     return true;
-}
-
-void MainWindow::stepKeyPose(int direction)
-{
-    const std::vector<int> &frames = m_belt->belt().frames;
-    const int now = m_playback->frame();
-    if (direction > 0) {
-        const auto next = std::upper_bound(frames.begin(), frames.end(), now);
-        if (next != frames.end())
-            m_playback->setFrame(*next);
-    } else {
-        const auto next = std::lower_bound(frames.begin(), frames.end(), now);
-        if (next != frames.begin())
-            m_playback->setFrame(*(next - 1));
-    }
-}
-
-// Keyframes and poses of a motion file are found on a worker thread; the belt shows them when
-// they are ready, unless another clip has been shown meanwhile.
-void MainWindow::showBeltOf(std::shared_ptr<const Motion> motion, const QString &path)
-{
-    const int generation = ++m_beltGeneration;
-    m_belt->clear();
-    auto *watcher = new QFutureWatcher<MotionBelt>(this);
-    connect(watcher, &QFutureWatcher<MotionBelt>::finished, this,
-            [this, watcher, generation, path] {
-                watcher->deleteLater();
-                if (generation != m_beltGeneration)
-                    return;
-                m_belt->setBelt(watcher->result(), path);
-                m_belt->setPlayhead(m_playback->frame());
-            });
-    watcher->setFuture(QtConcurrent::run([motion = std::move(motion)] {
-        const Result<MotionSummary> summary = analyseMotion(*motion);
-        return summary ? MotionBelt::fromSummary(*summary) : MotionBelt();
-    }));
-}
-
-void MainWindow::showSelectedRange(int first, int last)
-{
-    if (first < 0) {
-        statusBar()->clearMessage();
-        return;
-    }
-    const double fps = m_playback->fps();
-    statusBar()->showMessage(tr("Frames %1–%2 selected (%L3 frames, %L4 s)")
-                                 .arg(FrameNumbering::shown(first))
-                                 .arg(FrameNumbering::shown(last))
-                                 .arg(last - first + 1)
-                                 .arg((last - first + 1) / fps, 0, 'f', 2));
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)

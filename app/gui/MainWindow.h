@@ -1,6 +1,7 @@
 #pragma once
 
 #include "SketchComparison.h"
+#include "gui/ClipViewer.h"
 #include "models/FrameReference.h"
 
 #include <QMainWindow>
@@ -77,10 +78,10 @@ public:
     // before (motion, belt, frame, playing or not), unless something else has been shown since.
     void startHoverPreview(int motion);
     void endHoverPreview();
-    bool isHoverPreviewing() const { return m_beforeHover != nullptr; }
+    bool isHoverPreviewing() const { return m_viewer->isPreviewing(); }
     // The shown result's keyframe sketch and matched frame, which View ▸ Side by Side with
     // Sketch shows in the OpenGL viewport; none for anything but a search result.
-    const std::optional<SketchComparison> &comparison() const { return m_comparison; }
+    const std::optional<SketchComparison> &comparison() const { return m_viewer->comparison(); }
     // Applies the settings (AppSettings) to the window.
     void applySettings();
     // Labels the open database's clips again with its label pattern (DatabaseLabels), indexing
@@ -106,10 +107,11 @@ public:
     void setChosen(int segment, int row);
     CompositionController *composer() const { return m_composer; }
 
-    Playback *playback() const { return m_playback; }
-    SkeletonViewport *view() const { return m_view; }
-    MotionBeltWidget *motionBelt() const { return m_belt; }
-    const Motion *motion() const { return m_motion.get(); }
+    ClipViewer *viewer() const { return m_viewer; }
+    Playback *playback() const { return m_viewer->playback(); }
+    SkeletonViewport *view() const { return m_viewer->view(); }
+    MotionBeltWidget *motionBelt() const { return m_viewer->belt(); }
+    const Motion *motion() const { return m_viewer->motion().get(); }
     QMenu *viewMenu() const { return m_viewMenu; }
     QMenu *recentDatabasesMenu() const { return m_recentDatabasesMenu; }
 
@@ -138,8 +140,6 @@ private:
                          Qt::DockWidgetArea area);
     QDockWidget *addDock(const QString &title, const QString &name, QWidget *widget,
                          Qt::DockWidgetArea area);
-    // Shows a motion in the 3D view and the transport (not the belt).
-    void showMotion(std::shared_ptr<Motion> motion, const QString &title);
     bool loadMotion(const QString &path, bool remember, int take);
     void setDatabase(std::shared_ptr<const MotionDatabase> database);
     void chooseMotionFile();
@@ -157,27 +157,12 @@ private:
     void showSegmentOfKeyframe(int keyframe);
     void updateSegmentChoice();
     void playResult(const QModelIndex &index);
-    void stepKeyPose(int direction);
-    void showBeltOf(std::shared_ptr<const Motion> motion, const QString &path);
-    void setComparison(std::optional<SketchComparison> comparison);
-    void showSelectedRange(int first, int last);
 
-    std::shared_ptr<Motion> m_motion;
-    QString m_path;
-    struct Shown; // what a hover preview replaced
-    std::unique_ptr<Shown> m_beforeHover;
-    bool m_hoverShowing = false; // the preview itself is being shown
-    std::optional<SketchComparison> m_comparison;
+    ClipViewer *m_viewer = nullptr;
     QUndoStack *m_history = nullptr; // the document's
     CompositionDocks *m_compositionDocks = nullptr;
     CompositionController *m_composer = nullptr;
     ProjectController *m_projects = nullptr;
-    Playback *m_playback;
-    SkeletonViewport *m_view;
-    MotionBeltWidget *m_belt;
-    int m_beltGeneration = 0; // a newer clip supersedes a belt still being analysed
-    TransportBar *m_transport;
-    QLabel *m_info;
     QMenu *m_recentMenu = nullptr;
     QMenu *m_recentDatabasesMenu = nullptr;
     QMenu *m_viewMenu = nullptr;
