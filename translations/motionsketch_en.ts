@@ -2,6 +2,16 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en" sourcelanguage="en">
 <context>
+    <name>SegmentChoiceModel</name>
+    <message numerus="yes">
+        <source>%1 · %n clip(s), best %2</source>
+        <translation>
+            <numerusform>%1 · %n clip, best %2</numerusform>
+            <numerusform>%1 · %n clips, best %2</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>ms::CompositionController</name>
     <message numerus="yes">
         <source>Composed %1 (%n frames); Edit ▸ Undo brings back the graph before</source>
@@ -31,24 +41,10 @@
 <context>
     <name>ms::MainWindow</name>
     <message numerus="yes">
-        <source>Composed %1 (%n frames); File ▸ Export Motion writes it</source>
-        <translation type="vanished">
-            <numerusform>Composed %1 (%n frame); File ▸ Export Motion writes it</numerusform>
-            <numerusform>Composed %1 (%n frames); File ▸ Export Motion writes it</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
         <source>%L1 of %Ln clip(s) labelled</source>
         <translation>
             <numerusform>%L1 of %Ln clip labelled</numerusform>
             <numerusform>%L1 of %Ln clips labelled</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>%1 · %n clip(s), best %2</source>
-        <translation>
-            <numerusform>%1 · %n clip, best %2</numerusform>
-            <numerusform>%1 · %n clips, best %2</numerusform>
         </translation>
     </message>
 </context>

@@ -253,10 +253,6 @@
         <translation>クリップを読み込む手段がありません (ローダーなし)</translation>
     </message>
     <message>
-        <source>the segments&apos; candidates share no skeleton, so none can follow another: retarget the clips first</source>
-        <translation type="vanished">セグメントの候補に共通のスケルトンがないため、つなげられません。先にクリップをリターゲットしてください</translation>
-    </message>
-    <message>
         <source>segment 1 has no clip to use: %1</source>
         <translation>セグメント 1 に使えるクリップがありません: %1</translation>
     </message>
@@ -450,16 +446,8 @@
 </translation>
     </message>
     <message>
-        <source>--take and --fps need a value</source>
-        <translation type="vanished">--take と --fps には値が必要です</translation>
-    </message>
-    <message>
         <source>--take counts from 1</source>
         <translation>--take は 1 から数えます</translation>
-    </message>
-    <message>
-        <source>--fps must be a frame rate between 0 and 1000</source>
-        <translation type="vanished">--fps には 0〜1000 のフレームレートを指定してください</translation>
     </message>
     <message>
         <source>convert takes IN and OUT</source>
@@ -584,48 +572,6 @@
         <translation>  人型 (%1 で対応付け):</translation>
     </message>
     <message>
-        <source>usage: motionsketch-cli [--json] COMMAND ...
-  info FILE              skeleton, frames, frame rate, humanoid mapping
-  convert IN OUT         convert between motion formats (BVH, FBX, GLB)
-        [--take N] [--fps F]
-  index --db DIR         scan DIR for motions, build or update its index
-  search --db DIR --sketch FILE        rank clips for each segment of a sketch
-  search --db DIR --example FILE --frames a,b,c   query by example poses
-        [--top K] [--spans N] [--exclude PATH]
-  recognize --sketch FILE [--db DIR]   stick figures and 3D readings per keyframe
-  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb)   a new motion from the
-        [--top K]        sketch: a clip per segment, blended one into the next
-        [--transition-weight W]   how much smooth junctions count against
-                         search cost (default 1)
-        [--margin SECONDS]        matched spans widened by this for blending
-                         (default 0.5)
-  demo-library DIR       write the built-in demo motions (BVH, labelled) to DIR
-  --version              print the version
-</source>
-        <translation type="vanished">使い方: motionsketch-cli [--json] コマンド ...
-  info FILE              スケルトン、フレーム数、フレームレート、人型への対応付け
-  convert IN OUT         モーション形式の変換 (BVH、FBX、GLB)
-        [--take N] [--fps F]
-  index --db DIR         DIR のモーションを走査し、インデックスを作成・更新
-  search --db DIR --sketch FILE        スケッチの各セグメントに合うクリップを順位付け
-  search --db DIR --example FILE --frames a,b,c   例のポーズで検索
-        [--top K] [--spans N] [--exclude PATH]
-  recognize --sketch FILE [--db DIR]   キーフレームごとの棒人間と 3D の読み取り
-  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb)   スケッチから新しい
-        [--top K]        モーションを生成: セグメントごとのクリップをブレンドでつなぐ
-        [--transition-weight W]   つなぎ目の滑らかさを検索コストに対して
-                         どれだけ重視するか (既定 1)
-        [--margin SECONDS]        ブレンド用に一致区間を前後に広げる秒数
-                         (既定 0.5)
-  demo-library DIR       内蔵のデモモーション (BVH、ラベル付き) を DIR に書き出す
-  --version              バージョンを表示
-</translation>
-    </message>
-    <message>
-        <source>usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--catalog FILE] [--project OUT.msproj]</source>
-        <translation type="vanished">使い方: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--catalog FILE] [--project OUT.msproj]</translation>
-    </message>
-    <message>
         <source>--transition-weight takes a number from 0 to 100 (got &quot;%1&quot;)</source>
         <translation>--transition-weight には 0 から 100 までの数値を指定してください (指定値: &quot;%1&quot;)</translation>
     </message>
@@ -700,10 +646,6 @@ export options (convert, compose, export):
         <translation>--frames には範囲 FIRST-LAST か FIRST- を指定します (指定値 &quot;%1&quot;)</translation>
     </message>
     <message>
-        <source>--units takes cm or m (got &quot;%1&quot;)</source>
-        <translation type="vanished">--units には cm か m を指定します (指定値 &quot;%1&quot;)</translation>
-    </message>
-    <message>
         <source>--up takes y or z (got &quot;%1&quot;)</source>
         <translation>--up には y か z を指定します (指定値 &quot;%1&quot;)</translation>
     </message>
@@ -714,16 +656,6 @@ export options (convert, compose, export):
     <message>
         <source>--root-bone goes with --root in-place</source>
         <translation>--root-bone は --root in-place と一緒に使います</translation>
-    </message>
-    <message>
-        <source>        [--rig CHARACTER]   put the motion on this rig (FBX, glTF, BVH, DAE)
-        [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z]
-        [--root keep|origin|in-place [--root-bone]]
-</source>
-        <translation type="vanished">        [--rig CHARACTER]   モーションをこのリグに載せる (FBX、glTF、BVH、DAE)
-        [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z]
-        [--root keep|origin|in-place [--root-bone]]
-</translation>
     </message>
     <message>
         <source>--out needs a value</source>
@@ -768,18 +700,6 @@ export options (convert, compose, export):
     <message>
         <source>warning: --up z has no effect on %1 (only FBX declares its up axis)</source>
         <translation>警告: %1 には --up z は効きません (上方向の軸を宣言するのは FBX だけです)</translation>
-    </message>
-    <message>
-        <source>        [--rig CHARACTER]   put the motion on this rig (FBX, glTF, BVH, DAE)
-        [--fps N] [--frames FIRST-LAST] [--units cm|m|as-is] (BVH, FBX)
-        [--up y|z] (FBX)
-        [--root keep|origin|in-place [--root-bone]]
-</source>
-        <translation type="vanished">        [--rig CHARACTER]   モーションをこのリグに載せる (FBX、glTF、BVH、DAE)
-        [--fps N] [--frames FIRST-LAST] [--units cm|m|as-is] (BVH、FBX)
-        [--up y|z] (FBX)
-        [--root keep|origin|in-place [--root-bone]]
-</translation>
     </message>
     <message>
         <source>--rig-frame takes a frame of the rig file, from 0 (got &quot;%1&quot;)</source>
@@ -870,64 +790,10 @@ export options (convert, compose, export):
     </message>
 </context>
 <context>
-    <name>GlbContainer</name>
-    <message>
-        <source>%1: the glTF binary header is cut short</source>
-        <translation type="vanished">%1: glTF バイナリのヘッダーが途中で切れています</translation>
-    </message>
-    <message>
-        <source>%1: glTF binary version %2 is not one of 1 and 2</source>
-        <translation type="vanished">%1: glTF バイナリのバージョン %2 は 1 でも 2 でもありません</translation>
-    </message>
-    <message>
-        <source>%1: the glTF binary claims %L2 bytes but the file has %L3</source>
-        <translation type="vanished">%1: glTF バイナリは %L2 バイトあるとしていますが、ファイルは %L3 バイトです</translation>
-    </message>
-    <message>
-        <source>%1: a glTF binary chunk header is cut short</source>
-        <translation type="vanished">%1: glTF バイナリのチャンクヘッダーが途中で切れています</translation>
-    </message>
-    <message>
-        <source>%1: a glTF binary chunk claims %L2 bytes but only %L3 follow it</source>
-        <translation type="vanished">%1: glTF バイナリのチャンクは %L2 バイトあるとしていますが、後には %L3 バイトしかありません</translation>
-    </message>
-</context>
-<context>
     <name>GltfExporter</name>
     <message>
         <source>nothing to write: the motion is empty</source>
         <translation>書き出すものがありません: モーションが空です</translation>
-    </message>
-</context>
-<context>
-    <name>GltfPrecheck</name>
-    <message>
-        <source>%1: the glTF binary header is cut short</source>
-        <translation type="vanished">%1: glTF バイナリのヘッダーが途中で切れています</translation>
-    </message>
-    <message>
-        <source>%1: glTF binary version %2 is not one of 1 and 2</source>
-        <translation type="vanished">%1: glTF バイナリのバージョン %2 は 1 でも 2 でもありません</translation>
-    </message>
-    <message>
-        <source>%1: the glTF binary claims %L2 bytes but the file has %L3</source>
-        <translation type="vanished">%1: glTF バイナリは %L2 バイトあるとしていますが、ファイルは %L3 バイトです</translation>
-    </message>
-    <message>
-        <source>%1: a glTF binary chunk header is cut short</source>
-        <translation type="vanished">%1: glTF バイナリのチャンクヘッダーが途中で切れています</translation>
-    </message>
-    <message>
-        <source>%1: a glTF binary chunk claims %L2 bytes but only %L3 follow it</source>
-        <translation type="vanished">%1: glTF バイナリのチャンクは %L2 バイトあるとしていますが、後には %L3 バイトしかありません</translation>
-    </message>
-    <message>
-        <source>%1: the glTF JSON is not valid at byte %L2: %3</source>
-        <translation type="vanished">%1: glTF の JSON が %L2 バイト目で正しくありません: %3</translation>
-    </message>
-    <message>
-        <source>%1: skin %2 has no inverse bind matrices, which assimp 5.2.5 cannot read; export the file with them (Blender: glTF 2.0 export does)</source>
-        <translation type="vanished">%1: スキン %2 に逆バインド行列がありません。assimp 5.2.5 はこれを読めません。逆バインド行列付きで書き出してください (Blender の glTF 2.0 書き出しは付けます)</translation>
     </message>
 </context>
 <context>
@@ -1675,6 +1541,15 @@ export options (convert, compose, export):
     </message>
 </context>
 <context>
+    <name>SegmentChoiceModel</name>
+    <message numerus="yes">
+        <source>%1 · %n clip(s), best %2</source>
+        <translation>
+            <numerusform>%1 · クリップ %n 個、最良: %2</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>SketchCommand</name>
     <message>
         <source>Draw stroke</source>
@@ -2011,10 +1886,6 @@ export options (convert, compose, export):
         <translation>スケッチによるモーション検索と編集</translation>
     </message>
     <message>
-        <source>A motion file or a sketch (.json) to open</source>
-        <translation type="vanished">開くモーションファイルまたはスケッチ (.json)</translation>
-    </message>
-    <message>
         <source>A folder of motion files to index and search</source>
         <translation>インデックスを作成して検索するモーションファイルのフォルダー</translation>
     </message>
@@ -2032,29 +1903,117 @@ export options (convert, compose, export):
     </message>
 </context>
 <context>
-    <name>ms</name>
-    <message>
-        <source>a binary glTF file</source>
-        <translation type="vanished">glTF バイナリファイル</translation>
-    </message>
-    <message>
-        <source>a glTF file</source>
-        <translation type="vanished">glTF ファイル</translation>
-    </message>
-    <message>
-        <source>an FBX file</source>
-        <translation type="vanished">FBX ファイル</translation>
-    </message>
-    <message>
-        <source>a Collada file</source>
-        <translation type="vanished">Collada ファイル</translation>
-    </message>
-</context>
-<context>
     <name>ms::ClipListView</name>
     <message>
         <source>&amp;Use This Pose as Keyframe (frame %1)</source>
         <translation>このポーズをキーフレームにする(&amp;U) (フレーム %1)</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ClipViewer</name>
+    <message>
+        <source>humanoid, by its joint names</source>
+        <translation>人型 (関節名から対応付け)</translation>
+    </message>
+    <message>
+        <source>humanoid, by the skeleton&apos;s shape</source>
+        <translation>人型 (骨格の形から対応付け)</translation>
+    </message>
+    <message>
+        <source>humanoid, as mapped by hand</source>
+        <translation>人型 (手動で対応付け)</translation>
+    </message>
+    <message>
+        <source>%1 has no take %2</source>
+        <translation>%1 にテイク %2 はありません</translation>
+    </message>
+    <message>
+        <source>Cannot open motion</source>
+        <translation>モーションを開けません</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 を開きました</translation>
+    </message>
+    <message>
+        <source>&amp;Import Motion…</source>
+        <translation>モーションの読み込み(&amp;I)…</translation>
+    </message>
+    <message>
+        <source>Recent &amp;Motions</source>
+        <translation>最近使ったモーション(&amp;M)</translation>
+    </message>
+    <message>
+        <source>%1 (missing)</source>
+        <translation>%1 (見つかりません)</translation>
+    </message>
+    <message>
+        <source>This file cannot be found</source>
+        <translation>このファイルが見つかりません</translation>
+    </message>
+    <message>
+        <source>Motion missing</source>
+        <translation>モーションが見つかりません</translation>
+    </message>
+    <message>
+        <source>%1 is no longer there; it is removed from the recent motions.</source>
+        <translation>%1 はもうありません。最近使ったモーションから削除します。</translation>
+    </message>
+    <message>
+        <source>Remove Missing Files</source>
+        <translation>見つからないファイルを外す</translation>
+    </message>
+    <message>
+        <source>Clear Menu</source>
+        <translation>メニューを消去</translation>
+    </message>
+    <message>
+        <source>&amp;Export Motion…</source>
+        <translation>モーションの書き出し(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <source>Import Motion</source>
+        <translation>モーションの読み込み</translation>
+    </message>
+    <message>
+        <source>Motion files (%1);;All files (*)</source>
+        <translation>モーションファイル (%1);;すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <source>Nothing to export: choose a clip or import a motion first</source>
+        <translation>書き出すものがありません: 先にクリップを選ぶかモーションを読み込んでください</translation>
+    </message>
+    <message>
+        <source>Export Motion</source>
+        <translation>モーションの書き出し</translation>
+    </message>
+    <message>
+        <source>FBX (*.fbx);;BVH (*.bvh);;glTF binary (*.glb)</source>
+        <translation>FBX (*.fbx);;BVH (*.bvh);;glTF バイナリ (*.glb)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>書き出しに失敗しました</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 を書き出しました</translation>
+    </message>
+    <message>
+        <source>%L1 joints · %L2 frames · %L3 fps · %4</source>
+        <translation>関節 %L1 · %L2 フレーム · %L3 fps · %4</translation>
+    </message>
+    <message>
+        <source>%1 — MotionSketch</source>
+        <translation>%1 — MotionSketch</translation>
+    </message>
+    <message>
+        <source>Frames %1–%2 selected (%L3 frames, %L4 s)</source>
+        <translation>フレーム %1–%2 を選択 (%L3 フレーム、%L4 秒)</translation>
     </message>
 </context>
 <context>
@@ -2119,14 +2078,6 @@ export options (convert, compose, export):
     <message>
         <source>There is no composed motion to export</source>
         <translation>書き出せる合成モーションがありません</translation>
-    </message>
-    <message>
-        <source>Export Composed Motion</source>
-        <translation type="vanished">合成したモーションの書き出し</translation>
-    </message>
-    <message>
-        <source>FBX (*.fbx);;BVH (*.bvh);;glTF binary (*.glb)</source>
-        <translation type="vanished">FBX (*.fbx);;BVH (*.bvh);;glTF バイナリ (*.glb)</translation>
     </message>
     <message>
         <source>Export failed</source>
@@ -2390,14 +2341,6 @@ export options (convert, compose, export):
         <translation>%1: クリップ %L2 個</translation>
     </message>
     <message>
-        <source>Each segment of the storyboard has its own matching clips</source>
-        <translation>ストーリーボードのセグメントごとに一致するクリップがあります</translation>
-    </message>
-    <message>
-        <source>Clips matching the segment, best first; choose one to play its matched part, drag a key pose into the storyboard</source>
-        <translation>セグメントに一致するクリップ (よく合う順)。選ぶと一致した部分を再生し、キーポーズはストーリーボードにドラッグできます</translation>
-    </message>
-    <message>
         <source>Storyboard</source>
         <translation>ストーリーボード</translation>
     </message>
@@ -2436,22 +2379,6 @@ export options (convert, compose, export):
     <message>
         <source>Save Sketch &amp;As…</source>
         <translation>スケッチに名前を付けて保存(&amp;A)…</translation>
-    </message>
-    <message>
-        <source>&amp;Import Motion…</source>
-        <translation>モーションの読み込み(&amp;I)…</translation>
-    </message>
-    <message>
-        <source>Recent &amp;Motions</source>
-        <translation>最近使ったモーション(&amp;M)</translation>
-    </message>
-    <message>
-        <source>&amp;Export Motion…</source>
-        <translation>モーションの書き出し(&amp;E)…</translation>
-    </message>
-    <message>
-        <source>Ctrl+E</source>
-        <translation>Ctrl+E</translation>
     </message>
     <message>
         <source>Se&amp;ttings…</source>
@@ -2618,40 +2545,8 @@ export options (convert, compose, export):
         <translation>パネルを元の位置に戻しました</translation>
     </message>
     <message>
-        <source>%1 has no take %2</source>
-        <translation>%1 にテイク %2 はありません</translation>
-    </message>
-    <message>
-        <source>Cannot open motion</source>
-        <translation>モーションを開けません</translation>
-    </message>
-    <message>
-        <source>Opened %1</source>
-        <translation>%1 を開きました</translation>
-    </message>
-    <message>
-        <source>%L1 joints · %L2 frames · %L3 fps · %4</source>
-        <translation>関節 %L1 · %L2 フレーム · %L3 fps · %4</translation>
-    </message>
-    <message>
-        <source>humanoid (%1)</source>
-        <translation type="vanished">人型 (%1)</translation>
-    </message>
-    <message>
         <source>%1 — MotionSketch</source>
         <translation>%1 — MotionSketch</translation>
-    </message>
-    <message>
-        <source>Nothing to compose: open a database and draw a sketch</source>
-        <translation type="vanished">合成するものがありません: データベースを開いてスケッチを描いてください</translation>
-    </message>
-    <message>
-        <source>Segment %1 has no matching clip yet: draw it, or wait for its search</source>
-        <translation type="vanished">セグメント %1 にはまだ一致するクリップがありません。描くか、検索が終わるのを待ってください</translation>
-    </message>
-    <message>
-        <source>Cannot compose</source>
-        <translation type="vanished">合成できません</translation>
     </message>
     <message>
         <source>composed</source>
@@ -2660,40 +2555,6 @@ export options (convert, compose, export):
     <message>
         <source>Composed motion</source>
         <translation>合成したモーション</translation>
-    </message>
-    <message numerus="yes">
-        <source>Composed %1 (%n frames); File ▸ Export Motion writes it</source>
-        <translation type="vanished">
-            <numerusform>%1 を合成しました (%n フレーム)。ファイル ▸ モーションの書き出し で保存できます</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Import Motion</source>
-        <translation>モーションの読み込み</translation>
-    </message>
-    <message>
-        <source>Motion files (%1);;All files (*)</source>
-        <translation>モーションファイル (%1);;すべてのファイル (*)</translation>
-    </message>
-    <message>
-        <source>Nothing to export: choose a clip or import a motion first</source>
-        <translation>書き出すものがありません: 先にクリップを選ぶかモーションを読み込んでください</translation>
-    </message>
-    <message>
-        <source>Export Motion</source>
-        <translation>モーションの書き出し</translation>
-    </message>
-    <message>
-        <source>FBX (*.fbx);;BVH (*.bvh);;glTF binary (*.glb)</source>
-        <translation>FBX (*.fbx);;BVH (*.bvh);;glTF バイナリ (*.glb)</translation>
-    </message>
-    <message>
-        <source>Export failed</source>
-        <translation>書き出しに失敗しました</translation>
-    </message>
-    <message>
-        <source>Exported %1</source>
-        <translation>%1 を書き出しました</translation>
     </message>
     <message>
         <source>%1 (missing)</source>
@@ -2804,22 +2665,6 @@ export options (convert, compose, export):
         <translation>キーフレーム %1 は %2 のフレーム %3 のポーズです。絵と同じように編集でき、検索も追従します</translation>
     </message>
     <message>
-        <source>Frames %1–%2 selected (%L3 frames, %L4 s)</source>
-        <translation>フレーム %1–%2 を選択 (%L3 フレーム、%L4 秒)</translation>
-    </message>
-    <message>
-        <source>humanoid, by its joint names</source>
-        <translation>人型 (関節名から対応付け)</translation>
-    </message>
-    <message>
-        <source>humanoid, by the skeleton&apos;s shape</source>
-        <translation>人型 (骨格の形から対応付け)</translation>
-    </message>
-    <message>
-        <source>humanoid, as mapped by hand</source>
-        <translation>人型 (手動で対応付け)</translation>
-    </message>
-    <message>
         <source>Node Graph</source>
         <translation>ノードグラフ</translation>
     </message>
@@ -2837,12 +2682,6 @@ export options (convert, compose, export):
             <numerusform>クリップ %Ln 個中 %L1 個にラベルあり</numerusform>
         </translation>
     </message>
-    <message numerus="yes">
-        <source>%1 · %n clip(s), best %2</source>
-        <translation>
-            <numerusform>%1 · クリップ %n 個、最良: %2</numerusform>
-        </translation>
-    </message>
     <message>
         <source>&amp;Character…</source>
         <translation>キャラクター(&amp;C)…</translation>
@@ -2850,10 +2689,6 @@ export options (convert, compose, export):
     <message>
         <source>The rig found motions are put on: any humanoid FBX, glTF, BVH or Collada file</source>
         <translation>見つけたモーションを載せるリグ: 人型の FBX、glTF、BVH、Collada ファイル</translation>
-    </message>
-    <message>
-        <source>No C&amp;haracter</source>
-        <translation type="vanished">キャラクターなし(&amp;H)</translation>
     </message>
     <message>
         <source>Play and export the clips on their own skeleton</source>
@@ -3333,6 +3168,17 @@ export options (convert, compose, export):
     <message>
         <source>The project&apos;s character cannot be used: %1</source>
         <translation>プロジェクトのキャラクターを使えません: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ms::ResultsPanel</name>
+    <message>
+        <source>Each segment of the storyboard has its own matching clips</source>
+        <translation>ストーリーボードのセグメントごとに一致するクリップがあります</translation>
+    </message>
+    <message>
+        <source>Clips matching the segment, best first; choose one to play its matched part, drag a key pose into the storyboard</source>
+        <translation>セグメントに一致するクリップ (よく合う順)。選ぶと一致した部分を再生し、キーポーズはストーリーボードにドラッグできます</translation>
     </message>
 </context>
 <context>

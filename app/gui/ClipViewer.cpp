@@ -14,9 +14,13 @@
 
 #include <QAction>
 #include <QDir>
+#include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
 #include <QLabel>
+#include <QMenu>
+#include <QMessageBox>
+#include <QSettings>
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
@@ -95,6 +99,79 @@ Status ClipViewer::load(const QString &path, int take)
     showMotion(std::make_shared<Motion>(std::move((*loaded)[size_t(take)])),
                QFileInfo(path).fileName());
     return {};
+}
+
+bool ClipViewer::open(const QString &path, int take)
+{
+    const Status loaded = load(path, take);
+    if (!loaded) {
+        emit statusMessage(loaded.error(), 0);
+        if (isVisible())
+            QMessageBox::warning(this, tr("Cannot open motion"), loaded.error());
+    }
+    return loaded.ok();
+}
+
+bool ClipViewer::openMotion(const QString &path)
+{
+    if (!open(path))
+        return false;
+    emit statusMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
+    recentMotions().add(path);
+    showBeltOf(m_motion, path);
+    m_belt->setFrameSource({QString(), QFileInfo(path).absoluteFilePath(), 0, 0});
+    return true;
+}
+
+void ClipViewer::addFileActions(QMenu *file)
+{
+    file->addAction(tr("&Import Motion…"), QKeySequence::Open, this, &ClipViewer::chooseMotionFile);
+    QMenu *recent = file->addMenu(tr("Recent &Motions"));
+    connect(recent, &QMenu::aboutToShow, this, [this, recent] {
+        fillRecentMenu(
+            recent, recentMotions(),
+            {tr("%1 (missing)"), tr("This file cannot be found"), tr("Motion missing"),
+             tr("%1 is no longer there; it is removed from the recent motions."),
+             tr("Remove Missing Files"), tr("Clear Menu")},
+            [this](const QString &path) { openMotion(path); }, this);
+    });
+    recent->setEnabled(!recentMotions().list().isEmpty());
+    file->addAction(tr("&Export Motion…"), QKeySequence(tr("Ctrl+E")), this,
+                    &ClipViewer::exportMotion);
+}
+
+void ClipViewer::chooseMotionFile()
+{
+    QSettings settings;
+    QStringList patterns;
+    for (const QString &suffix : MotionFile::importSuffixes())
+        patterns << QStringLiteral("*.") + suffix;
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Import Motion"), settings.value(QStringLiteral("files/lastFolder")).toString(),
+        tr("Motion files (%1);;All files (*)").arg(patterns.join(u' ')));
+    if (path.isEmpty())
+        return;
+    settings.setValue(QStringLiteral("files/lastFolder"), QFileInfo(path).absolutePath());
+    openMotion(path);
+}
+
+void ClipViewer::exportMotion()
+{
+    if (!m_motion) {
+        emit statusMessage(tr("Nothing to export: choose a clip or import a motion first"), 5000);
+        return;
+    }
+    const QFileInfo shown(m_path);
+    const QString suggested =
+        shown.absolutePath() + u'/' + shown.completeBaseName() + QStringLiteral("_export.fbx");
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export Motion"), suggested, tr("FBX (*.fbx);;BVH (*.bvh);;glTF binary (*.glb)"));
+    if (path.isEmpty())
+        return;
+    if (const Status saved = MotionFile::save(*m_motion, path); !saved)
+        QMessageBox::warning(this, tr("Export failed"), saved.error());
+    else
+        emit statusMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
 }
 
 void ClipViewer::showMotion(std::shared_ptr<Motion> motion, const QString &title)

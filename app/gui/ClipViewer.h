@@ -2,6 +2,7 @@
 
 #include "Result.h"
 #include "SketchComparison.h"
+#include "gui/RecentList.h"
 #include "models/FrameReference.h"
 
 #include <QWidget>
@@ -11,6 +12,7 @@
 #include <optional>
 
 class QLabel;
+class QMenu;
 
 namespace ms {
 
@@ -46,6 +48,14 @@ public:
 
     // Take `take` of a motion file, shown as showMotion() does; the reason when it cannot be.
     Status load(const QString &path, int take = 0);
+    // load(), saying why not in the status bar (and a message box while the window shows).
+    bool open(const QString &path, int take = 0);
+    // A motion file of the user's (File ▸ Import Motion, Recent Motions): its first take with
+    // its belt, remembered among the recent motions.
+    bool openMotion(const QString &path);
+    // File ▸ Import Motion…, Recent Motions and Export Motion…, at the menu's end.
+    void addFileActions(QMenu *file);
+    static RecentList recentMotions() { return {QStringLiteral("files/recent"), 10}; }
     // The motion in the 3D view and the transport (not the belt), the window titled by title.
     void showMotion(std::shared_ptr<Motion> motion, const QString &title);
     // The belt of the motion shown, made on a worker thread; shown unless another belt has
@@ -79,6 +89,8 @@ signals:
 private:
     struct Snapshot;
     void showSelectedRange(int first, int last);
+    void chooseMotionFile();
+    void exportMotion();
 
     Playback *m_playback;
     SkeletonViewport *m_view;

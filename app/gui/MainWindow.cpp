@@ -26,6 +26,7 @@
 #include "gui/RecentDatabases.h"
 #include "gui/RecentList.h"
 #include "gui/ResultComparison.h"
+#include "gui/ResultsPanel.h"
 #include "gui/SegmentChoiceModel.h"
 #include "gui/SettingsDialog.h"
 #include "gui/ShortcutsDialog.h"
@@ -69,12 +70,6 @@
 namespace ms {
 
 namespace {
-// The combo box's popup shows whole titles (the best clips' names) however narrow the box.
-void fitPopup(QComboBox *combo)
-{
-    combo->view()->setMinimumWidth(combo->view()->sizeHintForColumn(0) + 16);
-}
-
 // A folder whose index an earlier MotionSketch wrote: indexing it again is what the user
 // would do anyway. A damaged catalog or one of a newer version is left for the user to open.
 bool isOlderIndex(const QString &folder)
@@ -88,10 +83,9 @@ bool isOlderIndex(const QString &folder)
 
 MainWindow::MainWindow(QWidget *parent)
     : QMainWindow(parent), m_storyboard(new StoryboardPanel(this)),
-      m_results(new ClipListView(this)), m_resultsModel(new SearchResultsModel(this)),
-      m_segments(new SegmentsModel(this)), m_sketchSearch(new SketchSearch(this)),
-      m_library(new MotionLibraryModel(this)), m_browser(new DatabaseBrowser(m_library, this)),
-      m_segmentChoice(new QComboBox(this))
+      m_segments(new SegmentsModel(this)), m_resultsPanel(new ResultsPanel(m_segments, this)),
+      m_sketchSearch(new SketchSearch(this)), m_library(new MotionLibraryModel(this)),
+      m_browser(new DatabaseBrowser(m_library, this))
 {
     setWindowTitle(tr("MotionSketch"));
     m_viewer = new ClipViewer(this);
@@ -154,7 +148,6 @@ MainWindow::MainWindow(QWidget *parent)
         resize(std::min(1280, screen.width() * 9 / 10), std::min(800, screen.height() * 9 / 10));
     }
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
-    updateRecentMenu();
     updateRecentDatabasesMenu();
     statusBar()->showMessage(tr("Open a motion database (File ▸ Open Database), then draw a "
                                 "stick figure in the storyboard or drop a clip's pose on it"));
@@ -226,12 +219,7 @@ void MainWindow::retranslateUi()
 {
     for (const auto &[dock, title] : m_dockTitles)
         dock->setWindowTitle(tr(title));
-    m_segmentChoice->setToolTip(tr("Each segment of the storyboard has its own matching clips"));
-    m_results->setToolTip(tr("Clips matching the segment, best first; choose one to play its "
-                             "matched part, drag a key pose into the storyboard"));
-    m_resultsModel->refreshText(); // the summaries in the result list
-    if (m_segmentTitles)
-        m_segmentTitles->refreshText();
+    m_resultsPanel->retranslateUi();
     m_composer->retranslate();
     m_viewer->refreshText(); // the texts the views paint
     if (menuBar()->actions().isEmpty())
@@ -242,7 +230,6 @@ void MainWindow::retranslateUi()
         if (menu->menu())
             menu->menu()->deleteLater(); // and with it the actions it owns
     createMenus();
-    updateRecentMenu();
     updateRecentDatabasesMenu();
 }
 
@@ -250,31 +237,14 @@ void MainWindow::createDocks()
 {
     addDock(QT_TR_NOOP("Storyboard"), QStringLiteral("storyboard"), m_storyboard,
             Qt::LeftDockWidgetArea);
-    auto *resultsPanel = new QWidget(this);
-    auto *resultsLayout = new QVBoxLayout(resultsPanel);
-    resultsLayout->setContentsMargins(4, 4, 4, 4);
-    m_segmentTitles = new SegmentChoiceModel(m_segments, this);
-    m_segmentChoice->setModel(m_segmentTitles);
-    // The titles name the best clip: the list's width sets the dock's, not the longest title.
-    m_segmentChoice->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    m_segmentChoice->setMinimumContentsLength(16);
-    resultsLayout->addWidget(m_segmentChoice);
-    resultsLayout->addWidget(m_results, 1);
-    m_results->setModel(m_resultsModel);
-    auto *use = new QToolButton(resultsPanel);
-    use->setDefaultAction(m_composer->useAction());
-    use->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
-    resultsLayout->addWidget(use);
-    m_composer->attachResults(m_results, m_segmentChoice);
-    // Room for a Bandai Namco name ("dataset-2_walk-turn-left_active_010") on a row's first line;
-    // a longer one is elided there and whole in the row's tooltip.
-    m_results->setMinimumWidth(300);
-    QDockWidget *results = addDock(QT_TR_NOOP("Matching Clips"), QStringLiteral("results"),
-                                   resultsPanel, Qt::RightDockWidgetArea);
+    m_resultsPanel->setUseAction(m_composer->useAction());
+    m_composer->attachResults(results(), segmentChoice());
+    QDockWidget *resultsDock = addDock(QT_TR_NOOP("Matching Clips"), QStringLiteral("results"),
+                                   m_resultsPanel, Qt::RightDockWidgetArea);
     QDockWidget *browser = addDock(QT_TR_NOOP("Database"), QStringLiteral("database"), m_browser,
                                    Qt::RightDockWidgetArea);
-    tabifyDockWidget(results, browser);
-    results->raise();
+    tabifyDockWidget(resultsDock, browser);
+    resultsDock->raise();
     // The shown clip's Motion Belt under the 3D view, its playhead the player's.
     addDock(QT_TR_NOOP("Motion Belt"), QStringLiteral("motionBelt"), m_viewer->belt(),
             Qt::BottomDockWidgetArea);
@@ -291,9 +261,9 @@ void MainWindow::createDocks()
         if (!text.isEmpty())
             statusBar()->showMessage(text);
     });
-    connect(m_results->selectionModel(), &QItemSelectionModel::currentChanged, this,
+    connect(results()->selectionModel(), &QItemSelectionModel::currentChanged, this,
             &MainWindow::playResult);
-    connect(m_results, &ClipListView::poseRequested, this, &MainWindow::usePose);
+    connect(results(), &ClipListView::poseRequested, this, &MainWindow::usePose);
     connect(m_browser, &DatabaseBrowser::clipChosen, this,
             [this](int motion) { previewClip(motion); });
     connect(m_browser, &DatabaseBrowser::poseRequested, this, &MainWindow::usePose);
@@ -301,9 +271,8 @@ void MainWindow::createDocks()
             &MainWindow::startHoverPreview);
     connect(m_browser, &DatabaseBrowser::hoverPreviewEnded, this, &MainWindow::endHoverPreview);
     connect(m_sketchSearch, &SketchSearch::segmentsChanged, this, &MainWindow::updateSegmentChoice);
-    connect(m_segmentChoice, &QComboBox::currentIndexChanged, this, &MainWindow::showSegment);
-    connect(m_storyboard, &StoryboardPanel::currentKeyframeChanged, this,
-            &MainWindow::showSegmentOfKeyframe);
+    connect(m_storyboard, &StoryboardPanel::currentKeyframeChanged, m_resultsPanel,
+            &ResultsPanel::showSegmentOfKeyframe);
     updateSegmentChoice();
     retranslateUi();
 }
@@ -322,10 +291,7 @@ void MainWindow::createMenus()
     file->addAction(tr("Open &Sketch…"), this, &MainWindow::chooseSketchFile);
     file->addAction(tr("Save Sketch &As…"), QKeySequence::SaveAs, this, &MainWindow::saveSketch);
     file->addSeparator();
-    file->addAction(tr("&Import Motion…"), QKeySequence::Open, this, &MainWindow::chooseMotionFile);
-    m_recentMenu = file->addMenu(tr("Recent &Motions"));
-    file->addAction(tr("&Export Motion…"), QKeySequence(tr("Ctrl+E")), this,
-                    &MainWindow::exportMotion);
+    m_viewer->addFileActions(file);
     file->addSeparator();
     file->addAction(tr("&Character…"), m_compositionDocks, &CompositionDocks::chooseCharacter)
         ->setToolTip(tr("The rig found motions are put on: any humanoid FBX, glTF, BVH or "
@@ -447,11 +413,11 @@ void MainWindow::createMenus()
 void MainWindow::applySettings()
 {
     m_sketchSearch->setTop(AppSettings::searchTop());
-    m_results->setBeltHeight(AppSettings::beltHeight());
+    results()->setBeltHeight(AppSettings::beltHeight());
     m_browser->view()->setBeltHeight(AppSettings::beltHeight());
     if (FrameNumbering::base() != AppSettings::frameBase()) {
         FrameNumbering::setBase(AppSettings::frameBase());
-        m_resultsModel->refreshText();
+        resultsModel()->refreshText();
         m_viewer->refreshText();
     }
 }
@@ -508,21 +474,6 @@ void MainWindow::resetLayout()
     statusBar()->showMessage(tr("Panels back in their places"), 3000);
 }
 
-bool MainWindow::loadMotion(const QString &path, bool remember, int take)
-{
-    if (const Status loaded = m_viewer->load(path, take); !loaded) {
-        statusBar()->showMessage(loaded.error());
-        if (isVisible())
-            QMessageBox::warning(this, tr("Cannot open motion"), loaded.error());
-        return false;
-    }
-    if (remember) {
-        statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
-        addRecentFile(path);
-    }
-    return true;
-}
-
 void MainWindow::startHoverPreview(int motion)
 {
     m_viewer->preview(m_projects->baseTitle(), [this, motion] { previewClip(motion); });
@@ -558,70 +509,7 @@ void MainWindow::setChosen(int segment, int row)
 
 bool MainWindow::openMotion(const QString &path)
 {
-    if (!loadMotion(path, true, 0))
-        return false;
-    m_viewer->showBeltOf(m_viewer->motion(), path);
-    m_viewer->belt()->setFrameSource({QString(), QFileInfo(path).absoluteFilePath(), 0, 0});
-    return true;
-}
-
-void MainWindow::chooseMotionFile()
-{
-    QSettings settings;
-    QStringList patterns;
-    for (const QString &suffix : MotionFile::importSuffixes())
-        patterns << QStringLiteral("*.") + suffix;
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Import Motion"), settings.value(QStringLiteral("files/lastFolder")).toString(),
-        tr("Motion files (%1);;All files (*)").arg(patterns.join(u' ')));
-    if (path.isEmpty())
-        return;
-    settings.setValue(QStringLiteral("files/lastFolder"), QFileInfo(path).absolutePath());
-    openMotion(path);
-}
-
-void MainWindow::exportMotion()
-{
-    if (!m_viewer->motion()) {
-        statusBar()->showMessage(tr("Nothing to export: choose a clip or import a motion first"),
-                                 5000);
-        return;
-    }
-    const QFileInfo shown(m_viewer->path());
-    const QString suggested =
-        shown.absolutePath() + u'/' + shown.completeBaseName() + QStringLiteral("_export.fbx");
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export Motion"), suggested, tr("FBX (*.fbx);;BVH (*.bvh);;glTF binary (*.glb)"));
-    if (path.isEmpty())
-        return;
-    const Status status = MotionFile::save(*m_viewer->motion(), path);
-    if (!status)
-        QMessageBox::warning(this, tr("Export failed"), status.error());
-    else
-        statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
-}
-
-void MainWindow::addRecentFile(const QString &path)
-{
-    QSettings settings;
-    QStringList recent = settings.value(QStringLiteral("files/recent")).toStringList();
-    recent.removeAll(path);
-    recent.prepend(path);
-    while (recent.size() > 10)
-        recent.removeLast();
-    settings.setValue(QStringLiteral("files/recent"), recent);
-    updateRecentMenu();
-}
-
-void MainWindow::updateRecentMenu()
-{
-    m_recentMenu->clear();
-    const QStringList recent = QSettings().value(QStringLiteral("files/recent")).toStringList();
-    for (const QString &path : recent)
-        m_recentMenu
-            ->addAction(QFileInfo(path).fileName(), this, [this, path] { openMotion(path); })
-            ->setToolTip(path);
-    m_recentMenu->setEnabled(!recent.isEmpty());
+    return m_viewer->openMotion(path);
 }
 
 // Folders that are gone stay listed, greyed, until the user removes them: a disconnected
@@ -655,7 +543,7 @@ void MainWindow::setDatabase(std::shared_ptr<const MotionDatabase> database)
 {
     m_database = std::move(database);
     m_composer->setDatabase(m_database);
-    m_resultsModel->clear();
+    m_resultsPanel->setDatabase(m_database);
     m_segments->clearResults();
     m_library->setDatabase(m_database);
     m_sketchSearch->setDatabase(m_database);
@@ -736,9 +624,7 @@ void MainWindow::saveSketch()
 void MainWindow::updateSegmentChoice()
 {
     m_segments->setSegments(m_sketchSearch->segments());
-    m_segmentChoice->setEnabled(m_segments->rowCount() > 1);
-    fitPopup(m_segmentChoice);
-    showSegment(m_segmentChoice->currentIndex());
+    m_resultsPanel->updateSegments();
 }
 
 void MainWindow::showResults(int segment, const std::vector<SearchResult> &results)
@@ -746,14 +632,8 @@ void MainWindow::showResults(int segment, const std::vector<SearchResult> &resul
     if (segment < 0)
         return;
     m_composer->forgetChoice(segment);
-    m_segments->setResults(segment, results);
-    fitPopup(m_segmentChoice);
-    if (segment == m_segmentChoice->currentIndex())
-        showSegment(segment);
-    if (m_playFirstResult && segment == m_segmentChoice->currentIndex() && !results.empty()) {
+    if (m_resultsPanel->setResults(segment, results, m_playFirstResult))
         m_playFirstResult = false;
-        m_results->setCurrentIndex(m_resultsModel->index(0, 0)); // which plays it
-    }
 }
 
 bool MainWindow::isFirstStart()
@@ -785,32 +665,15 @@ bool MainWindow::openDemo(bool withSample)
     return true;
 }
 
-void MainWindow::showSegmentOfKeyframe(int keyframe)
-{
-    for (int segment = 0; segment < m_segments->rowCount(); ++segment)
-        if (m_segments->index(segment).data(KeyframesRole).toList().contains(keyframe)) {
-            m_segmentChoice->setCurrentIndex(segment);
-            return;
-        }
-}
-
-void MainWindow::showSegment(int segment)
-{
-    if (segment < 0 || segment >= m_segments->rowCount())
-        return;
-    const QSignalBlocker blocker(m_results->selectionModel());
-    m_resultsModel->setResults(m_database, m_segments->results(segment));
-}
-
 void MainWindow::playResult(const QModelIndex &index)
 {
     if (!index.isValid() || !m_database)
         return;
-    const SearchResult &result = m_resultsModel->result(index.row());
+    const SearchResult &result = resultsModel()->result(index.row());
     previewClip(result.motion, result.startFrame, result.startFrame, result.endFrame);
     const Sketch &read = m_sketchSearch->readSketch();
     const std::vector<std::vector<int>> segments = read.effectiveSegments();
-    const int segment = m_segmentChoice->currentIndex();
+    const int segment = m_resultsPanel->currentSegment();
     if (segment >= 0 && segment < int(segments.size()))
         m_viewer->setComparison(resultComparison(read, m_sketchSearch->readings(),
                                                  segments[size_t(segment)], result,
@@ -822,7 +685,7 @@ void MainWindow::previewClip(int motion, int startFrame, int spanStart, int span
     if (!m_database || motion < 0 || motion >= m_database->motionCount())
         return;
     const DatabaseMotion &clip = m_database->motion(motion);
-    if (!loadMotion(m_database->folder() + u'/' + clip.path, false, clip.take))
+    if (!m_viewer->open(m_database->folder() + u'/' + clip.path, clip.take))
         return;
     // The belt the database panel built from the database's key poses (its model holds
     // m_database), instead of analysing the file again.

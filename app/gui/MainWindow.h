@@ -2,6 +2,7 @@
 
 #include "SketchComparison.h"
 #include "gui/ClipViewer.h"
+#include "gui/ResultsPanel.h"
 #include "models/FrameReference.h"
 
 #include <QMainWindow>
@@ -89,11 +90,11 @@ public:
     bool relabelDatabase();
 
     StoryboardPanel *storyboard() const { return m_storyboard; }
-    ClipListView *results() const { return m_results; }
-    SearchResultsModel *resultsModel() const { return m_resultsModel; }
+    ClipListView *results() const { return m_resultsPanel->list(); }
+    SearchResultsModel *resultsModel() const { return m_resultsPanel->model(); }
     SegmentsModel *segments() const { return m_segments; }
     // Which segment's results the Matching Clips list shows (each row names its best clip).
-    QComboBox *segmentChoice() const { return m_segmentChoice; }
+    QComboBox *segmentChoice() const { return m_resultsPanel->segmentChoice(); }
     SketchSearch *sketchSearch() const { return m_sketchSearch; }
     DatabaseBrowser *browser() const { return m_browser; }
     MotionLibraryModel *library() const { return m_library; }
@@ -140,21 +141,13 @@ private:
                          Qt::DockWidgetArea area);
     QDockWidget *addDock(const QString &title, const QString &name, QWidget *widget,
                          Qt::DockWidgetArea area);
-    bool loadMotion(const QString &path, bool remember, int take);
     void setDatabase(std::shared_ptr<const MotionDatabase> database);
-    void chooseMotionFile();
-    void exportMotion();
-    void addRecentFile(const QString &path);
-    void updateRecentMenu();
     void updateRecentDatabasesMenu();
     void showAbout();
     void chooseDatabaseFolder();
     void chooseSketchFile();
     void saveSketch();
     void showResults(int segment, const std::vector<SearchResult> &results);
-    void showSegment(int segment);
-    // Choosing a keyframe in the storyboard shows the results of its segment.
-    void showSegmentOfKeyframe(int keyframe);
     void updateSegmentChoice();
     void playResult(const QModelIndex &index);
 
@@ -163,19 +156,15 @@ private:
     CompositionDocks *m_compositionDocks = nullptr;
     CompositionController *m_composer = nullptr;
     ProjectController *m_projects = nullptr;
-    QMenu *m_recentMenu = nullptr;
     QMenu *m_recentDatabasesMenu = nullptr;
     QMenu *m_viewMenu = nullptr;
     StoryboardPanel *m_storyboard;
-    ClipListView *m_results;
-    SearchResultsModel *m_resultsModel;
     SegmentsModel *m_segments;
+    ResultsPanel *m_resultsPanel;
     SketchSearch *m_sketchSearch;
     MotionLibraryModel *m_library;
     DatabaseBrowser *m_browser;
     std::shared_ptr<const MotionDatabase> m_database;
-    QComboBox *m_segmentChoice;
-    SegmentChoiceModel *m_segmentTitles = nullptr;
     std::vector<QDockWidget *> m_docks;
     std::vector<std::pair<QDockWidget *, const char *>> m_dockTitles; // for retranslateUi
     bool m_databaseChosen = false;  // the database of last time is not reopened over it

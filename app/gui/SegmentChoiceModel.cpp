@@ -1,29 +1,34 @@
 #include "gui/SegmentChoiceModel.h"
 
 #include "database/MotionDatabase.h"
-#include "gui/MainWindow.h"
 #include "models/SegmentsModel.h"
 
 #include <QFileInfo>
 
 namespace ms {
 
-SegmentChoiceModel::SegmentChoiceModel(SegmentsModel *segments, MainWindow *window)
-    : QIdentityProxyModel(window), m_segments(segments), m_window(window)
+SegmentChoiceModel::SegmentChoiceModel(SegmentsModel *segments, QObject *parent)
+    : QIdentityProxyModel(parent), m_segments(segments)
 {
     setSourceModel(segments);
+}
+
+void SegmentChoiceModel::setDatabase(std::shared_ptr<const MotionDatabase> database)
+{
+    m_database = std::move(database);
+    refreshText();
 }
 
 QVariant SegmentChoiceModel::data(const QModelIndex &index, int role) const
 {
     const QVariant title = QIdentityProxyModel::data(index, role);
     const std::vector<SearchResult> &results = m_segments->results(index.row());
-    if (role != Qt::DisplayRole || results.empty() || !m_window->database())
+    if (role != Qt::DisplayRole || results.empty() || !m_database ||
+        results.front().motion >= m_database->motionCount())
         return title;
-    // The window's words: the title is part of its search panel (and its translations).
-    return MainWindow::tr("%1 · %n clip(s), best %2", nullptr, int(results.size()))
-        .arg(title.toString(), QFileInfo(m_window->database()->motion(results.front().motion).path)
-                                   .completeBaseName());
+    return tr("%1 · %n clip(s), best %2", nullptr, int(results.size()))
+        .arg(title.toString(),
+             QFileInfo(m_database->motion(results.front().motion).path).completeBaseName());
 }
 
 void SegmentChoiceModel::refreshText()

@@ -1,19 +1,24 @@
 #pragma once
 
+#include <QCoreApplication>
 #include <QIdentityProxyModel>
+
+#include <memory>
 
 namespace ms {
 
-class MainWindow;
+class MotionDatabase;
 class SegmentsModel;
 
 // The segment combo box's rows: a segment's title with how many clips match it and the best of
 // them, so that every segment's results are seen without choosing each in turn. The clips'
-// names are those of the window's database.
+// names are those of the database the results were found in.
 class SegmentChoiceModel : public QIdentityProxyModel
 {
+    Q_DECLARE_TR_FUNCTIONS(SegmentChoiceModel)
 public:
-    SegmentChoiceModel(SegmentsModel *segments, MainWindow *window);
+    SegmentChoiceModel(SegmentsModel *segments, QObject *parent);
+    void setDatabase(std::shared_ptr<const MotionDatabase> database);
 
     QVariant data(const QModelIndex &index, int role) const override;
 
@@ -22,7 +27,7 @@ public:
 
 private:
     const SegmentsModel *m_segments;
-    const MainWindow *m_window;
+    std::shared_ptr<const MotionDatabase> m_database;
 };
 
 } // namespace ms

@@ -1,0 +1,110 @@
+#include "gui/ResultsPanel.h"
+
+#include "ClipListView.h"
+#include "gui/SegmentChoiceModel.h"
+#include "models/ModelRoles.h"
+#include "models/SearchResultsModel.h"
+#include "models/SegmentsModel.h"
+
+#include <QAbstractItemView>
+#include <QComboBox>
+#include <QSignalBlocker>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace ms {
+
+ResultsPanel::ResultsPanel(SegmentsModel *segments, QWidget *parent)
+    : QWidget(parent), m_segments(segments),
+      m_segmentTitles(new SegmentChoiceModel(segments, this)), m_segmentChoice(new QComboBox(this)),
+      m_list(new ClipListView(this)), m_model(new SearchResultsModel(this))
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    m_segmentChoice->setModel(m_segmentTitles);
+    // The titles name the best clip: the list's width sets the dock's, not the longest title.
+    m_segmentChoice->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_segmentChoice->setMinimumContentsLength(16);
+    layout->addWidget(m_segmentChoice);
+    layout->addWidget(m_list, 1);
+    m_list->setModel(m_model);
+    // Room for a Bandai Namco name ("dataset-2_walk-turn-left_active_010") on a row's first line;
+    // a longer one is elided there and whole in the row's tooltip.
+    m_list->setMinimumWidth(300);
+    connect(m_segmentChoice, &QComboBox::currentIndexChanged, this, &ResultsPanel::showSegment);
+    retranslateUi();
+}
+
+int ResultsPanel::currentSegment() const
+{
+    return m_segmentChoice->currentIndex();
+}
+
+void ResultsPanel::setUseAction(QAction *use)
+{
+    auto *button = new QToolButton(this);
+    button->setDefaultAction(use);
+    button->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    layout()->addWidget(button);
+}
+
+void ResultsPanel::setDatabase(std::shared_ptr<const MotionDatabase> database)
+{
+    m_database = std::move(database);
+    m_segmentTitles->setDatabase(m_database);
+    m_model->clear();
+}
+
+void ResultsPanel::retranslateUi()
+{
+    m_segmentChoice->setToolTip(tr("Each segment of the storyboard has its own matching clips"));
+    m_list->setToolTip(tr("Clips matching the segment, best first; choose one to play its "
+                          "matched part, drag a key pose into the storyboard"));
+    m_model->refreshText(); // the summaries in the result list
+    m_segmentTitles->refreshText();
+}
+
+void ResultsPanel::updateSegments()
+{
+    m_segmentChoice->setEnabled(m_segments->rowCount() > 1);
+    fitPopup();
+    showSegment(m_segmentChoice->currentIndex());
+}
+
+bool ResultsPanel::setResults(int segment, const std::vector<SearchResult> &results, bool playFirst)
+{
+    m_segments->setResults(segment, results);
+    fitPopup();
+    if (segment != m_segmentChoice->currentIndex())
+        return false;
+    showSegment(segment);
+    if (!playFirst || results.empty())
+        return false;
+    m_list->setCurrentIndex(m_model->index(0, 0)); // which plays it
+    return true;
+}
+
+void ResultsPanel::showSegmentOfKeyframe(int keyframe)
+{
+    for (int segment = 0; segment < m_segments->rowCount(); ++segment)
+        if (m_segments->index(segment).data(KeyframesRole).toList().contains(keyframe)) {
+            m_segmentChoice->setCurrentIndex(segment);
+            return;
+        }
+}
+
+void ResultsPanel::showSegment(int segment)
+{
+    if (segment < 0 || segment >= m_segments->rowCount())
+        return;
+    const QSignalBlocker blocker(m_list->selectionModel());
+    m_model->setResults(m_database, m_segments->results(segment));
+}
+
+// The combo box's popup shows whole titles (the best clips' names) however narrow the box.
+void ResultsPanel::fitPopup()
+{
+    m_segmentChoice->view()->setMinimumWidth(m_segmentChoice->view()->sizeHintForColumn(0) + 16);
+}
+
+} // namespace ms
