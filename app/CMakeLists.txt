@@ -2,6 +2,7 @@
 add_library(motionsketch_gui STATIC
     gui/MainWindow.h gui/MainWindow.cpp
     gui/ClipViewer.h gui/ClipViewer.cpp
+    gui/DatabaseController.h gui/DatabaseController.cpp
     gui/ResultsPanel.h gui/ResultsPanel.cpp
     gui/TransportBar.h gui/TransportBar.cpp
     gui/SketchSearch.h gui/SketchSearch.cpp

@@ -39,7 +39,7 @@
     </message>
 </context>
 <context>
-    <name>ms::MainWindow</name>
+    <name>ms::DatabaseController</name>
     <message numerus="yes">
         <source>%L1 of %Ln clip(s) labelled</source>
         <translation>

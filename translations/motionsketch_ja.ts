@@ -2160,6 +2160,75 @@ export options (convert, compose, export):
     </message>
 </context>
 <context>
+    <name>ms::DatabaseController</name>
+    <message>
+        <source>Cannot index the folder</source>
+        <translation>フォルダーのインデックスを作成できません</translation>
+    </message>
+    <message>
+        <source>Cannot open the database</source>
+        <translation>データベースを開けません</translation>
+    </message>
+    <message>
+        <source>%1: %L2 clips, %L3 could not be read%4</source>
+        <translation>%1: クリップ %L2 個、読み込めなかったもの %L3 個%4</translation>
+    </message>
+    <message>
+        <source> (indexing stopped)</source>
+        <translation> (インデックス作成を中止)</translation>
+    </message>
+    <message>
+        <source>%1: %L2 clips</source>
+        <translation>%1: クリップ %L2 個</translation>
+    </message>
+    <message numerus="yes">
+        <source>%L1 of %Ln clip(s) labelled</source>
+        <translation>
+            <numerusform>クリップ %Ln 個中 %L1 個にラベルあり</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Open &amp;Database…</source>
+        <translation>データベースを開く(&amp;D)…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+O</source>
+        <translation>Ctrl+Shift+O</translation>
+    </message>
+    <message>
+        <source>Recent Data&amp;bases</source>
+        <translation>最近使ったデータベース(&amp;B)</translation>
+    </message>
+    <message>
+        <source>Open Motion Database</source>
+        <translation>モーションデータベースを開く</translation>
+    </message>
+    <message>
+        <source>%1 (missing)</source>
+        <translation>%1 (見つかりません)</translation>
+    </message>
+    <message>
+        <source>This folder cannot be found</source>
+        <translation>このフォルダーが見つかりません</translation>
+    </message>
+    <message>
+        <source>Database missing</source>
+        <translation>データベースが見つかりません</translation>
+    </message>
+    <message>
+        <source>%1 is no longer there; it is removed from the recent databases.</source>
+        <translation>%1 はもうありません。最近使ったデータベースから削除します。</translation>
+    </message>
+    <message>
+        <source>Remove Missing Folders</source>
+        <translation>見つからないフォルダーを削除</translation>
+    </message>
+    <message>
+        <source>Clear Menu</source>
+        <translation>メニューを消去</translation>
+    </message>
+</context>
+<context>
     <name>ms::ExportDialog</name>
     <message>
         <source>Keep the travel on a root bone</source>
@@ -2337,10 +2406,6 @@ export options (convert, compose, export):
         <translation>モーションデータベースを開き (ファイル ▸ データベースを開く)、ストーリーボードに棒人間を描くか、クリップのポーズをドロップしてください</translation>
     </message>
     <message>
-        <source>%1: %L2 clips</source>
-        <translation>%1: クリップ %L2 個</translation>
-    </message>
-    <message>
         <source>Storyboard</source>
         <translation>ストーリーボード</translation>
     </message>
@@ -2359,18 +2424,6 @@ export options (convert, compose, export):
     <message>
         <source>&amp;File</source>
         <translation>ファイル(&amp;F)</translation>
-    </message>
-    <message>
-        <source>Open &amp;Database…</source>
-        <translation>データベースを開く(&amp;D)…</translation>
-    </message>
-    <message>
-        <source>Ctrl+Shift+O</source>
-        <translation>Ctrl+Shift+O</translation>
-    </message>
-    <message>
-        <source>Recent Data&amp;bases</source>
-        <translation>最近使ったデータベース(&amp;B)</translation>
     </message>
     <message>
         <source>Open &amp;Sketch…</source>
@@ -2561,22 +2614,6 @@ export options (convert, compose, export):
         <translation>%1 (見つかりません)</translation>
     </message>
     <message>
-        <source>Database missing</source>
-        <translation>データベースが見つかりません</translation>
-    </message>
-    <message>
-        <source>%1 is no longer there; it is removed from the recent databases.</source>
-        <translation>%1 はもうありません。最近使ったデータベースから削除します。</translation>
-    </message>
-    <message>
-        <source>This folder cannot be found</source>
-        <translation>このフォルダーが見つかりません</translation>
-    </message>
-    <message>
-        <source>Remove Missing Folders</source>
-        <translation>見つからないフォルダーを削除</translation>
-    </message>
-    <message>
         <source>Clear Menu</source>
         <translation>メニューを消去</translation>
     </message>
@@ -2587,26 +2624,6 @@ export options (convert, compose, export):
     <message>
         <source>&lt;b&gt;MotionSketch %1&lt;/b&gt;&lt;p&gt;Draw a few stick-figure keyframes, find matching motion capture, and assemble it into new motion. After Kaihara, Taki, Saito and Nakajima, &lt;i&gt;Motion Data Generation from Database Using Sketch Interface&lt;/i&gt;, and Yasuda et al.&apos;s Motion Belts.&lt;/p&gt;&lt;p&gt;Built with Qt %2 (running on Qt %3).&lt;/p&gt;&lt;p&gt;MotionSketch is free software under the MIT licence. Qt is used under the LGPL v3. Motion databases keep their own licences: the Bandai Namco Research datasets are CC BY-NC 4.0, for non-commercial use only.&lt;/p&gt;</source>
         <translation>&lt;b&gt;MotionSketch %1&lt;/b&gt;&lt;p&gt;棒人間のキーフレームを何枚か描くと、一致するモーションキャプチャを見つけ、新しいモーションに組み立てます。貝原・瀧・齋藤・中嶋「スケッチインタフェースを用いたデータベースからのモーションデータ生成」(&lt;i&gt;Motion Data Generation from Database Using Sketch Interface&lt;/i&gt;) と、安田らの Motion Belts に基づいています。&lt;/p&gt;&lt;p&gt;Qt %2 でビルド (Qt %3 で実行中)。&lt;/p&gt;&lt;p&gt;MotionSketch は MIT ライセンスのフリーソフトウェアです。Qt は LGPL v3 のもとで使用しています。モーションデータベースにはそれぞれのライセンスがあります: バンダイナムコ研究所のデータセットは CC BY-NC 4.0 で、非商用に限り使用できます。&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>Cannot index the folder</source>
-        <translation>フォルダーのインデックスを作成できません</translation>
-    </message>
-    <message>
-        <source>Cannot open the database</source>
-        <translation>データベースを開けません</translation>
-    </message>
-    <message>
-        <source>%1: %L2 clips, %L3 could not be read%4</source>
-        <translation>%1: クリップ %L2 個、読み込めなかったもの %L3 個%4</translation>
-    </message>
-    <message>
-        <source> (indexing stopped)</source>
-        <translation> (インデックス作成を中止)</translation>
-    </message>
-    <message>
-        <source>Open Motion Database</source>
-        <translation>モーションデータベースを開く</translation>
     </message>
     <message>
         <source>Cannot open sketch</source>
@@ -2675,12 +2692,6 @@ export options (convert, compose, export):
     <message>
         <source>Needs the OpenGL 3D view; this one is drawn without it (%1)</source>
         <translation>OpenGL の 3D ビューが必要です。このビューは OpenGL なしで描いています (%1)</translation>
-    </message>
-    <message numerus="yes">
-        <source>%L1 of %Ln clip(s) labelled</source>
-        <translation>
-            <numerusform>クリップ %Ln 個中 %L1 個にラベルあり</numerusform>
-        </translation>
     </message>
     <message>
         <source>&amp;Character…</source>

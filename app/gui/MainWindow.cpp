@@ -20,6 +20,7 @@
 #include "gui/ClipViewer.h"
 #include "gui/CompositionController.h"
 #include "gui/CompositionDocks.h"
+#include "gui/DatabaseController.h"
 #include "gui/DatabaseLabels.h"
 #include "gui/FolderIndexing.h"
 #include "gui/ProjectController.h"
@@ -69,18 +70,6 @@
 
 namespace ms {
 
-namespace {
-// A folder whose index an earlier MotionSketch wrote: indexing it again is what the user
-// would do anyway. A damaged catalog or one of a newer version is left for the user to open.
-bool isOlderIndex(const QString &folder)
-{
-    const QString path = MotionDatabase::catalogPathFor(folder);
-    Catalog catalog;
-    return QFileInfo(folder).isDir() && QFileInfo(path).size() > 0 && !catalog.open(path) &&
-           catalog.isOlderVersion();
-}
-} // namespace
-
 MainWindow::MainWindow(QWidget *parent)
     : QMainWindow(parent), m_storyboard(new StoryboardPanel(this)),
       m_segments(new SegmentsModel(this)), m_resultsPanel(new ResultsPanel(m_segments, this)),
@@ -88,13 +77,18 @@ MainWindow::MainWindow(QWidget *parent)
       m_browser(new DatabaseBrowser(m_library, this))
 {
     setWindowTitle(tr("MotionSketch"));
+    m_databases = new DatabaseController(this);
+    connect(m_databases, &DatabaseController::databaseChanged, this, &MainWindow::setDatabase);
     m_viewer = new ClipViewer(this);
     setCentralWidget(m_viewer);
     statusBar()->addPermanentWidget(m_viewer->skeletonInfo());
     connect(m_viewer, &ClipViewer::titleChanged, this, &QWidget::setWindowTitle);
-    connect(m_viewer, &ClipViewer::statusMessage, this, [this](const QString &text, int timeout) {
+    // What the parts say: gone after timeout ms (0: until the next message); empty clears it.
+    auto showTimed = [this](const QString &text, int timeout) {
         text.isEmpty() ? statusBar()->clearMessage() : statusBar()->showMessage(text, timeout);
-    });
+    };
+    connect(m_viewer, &ClipViewer::statusMessage, this, showTimed);
+    connect(m_databases, &DatabaseController::statusMessage, this, showTimed);
 
     // The document's one history: strokes, keyframes and graph edits in the order they were
     // made, undone by Edit ▸ Undo wherever the focus is.
@@ -117,8 +111,8 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_composer, &CompositionController::statusMessage, this, showStatus);
     // The docks' output is on screen already (outputEdited): it plays from the start.
     connect(m_composer, &CompositionController::composed, this, [this] {
-        if (m_database)
-            m_viewer->setPath(QDir(m_database->folder()).filePath(u"composed.bvh"_qs));
+        if (database())
+            m_viewer->setPath(QDir(database()->folder()).filePath(u"composed.bvh"_qs));
         m_viewer->playback()->setFrame(0);
         m_viewer->playback()->play();
     });
@@ -148,38 +142,9 @@ MainWindow::MainWindow(QWidget *parent)
         resize(std::min(1280, screen.width() * 9 / 10), std::min(800, screen.height() * 9 / 10));
     }
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
-    updateRecentDatabasesMenu();
     statusBar()->showMessage(tr("Open a motion database (File ▸ Open Database), then draw a "
                                 "stick figure in the storyboard or drop a clip's pose on it"));
-    // The database of last time opens again, without indexing when its index is there.
-    const QString last = settings.value(QStringLiteral("database/folder")).toString();
-    if (!last.isEmpty() && (QFileInfo::exists(MotionDatabase::catalogPathFor(last)) ||
-                            QFileInfo::exists(ShippedCatalog::path(last))))
-        QTimer::singleShot(0, this, [this, last] { reopenLastDatabase(last); });
-}
-
-void MainWindow::reopenLastDatabase(const QString &folder)
-{
-    if (m_databaseChosen)
-        return; // one is being opened (the command line, a project)
-    // After any question the user is answering first (a crashed session's restore).
-    if (QApplication::activeModalWidget()) {
-        QTimer::singleShot(250, this, [this, folder] { reopenLastDatabase(folder); });
-        return;
-    }
-    // Opening a library: a read-only share's cache starts from what its keeper shipped.
-    ShippedCatalog::refreshCache(folder);
-    Result<MotionDatabase> db = MotionDatabase::open(folder);
-    if (db) {
-        setDatabase(std::make_shared<const MotionDatabase>(std::move(*db)));
-        statusBar()->showMessage(tr("%1: %L2 clips")
-                                     .arg(QDir::toNativeSeparators(folder))
-                                     .arg(m_database->motionCount()));
-    } else if (isOlderIndex(folder)) {
-        openDatabase(folder); // what an earlier MotionSketch indexed, built again with its labels
-    } else {
-        statusBar()->showMessage(db.error());
-    }
+    m_databases->reopenLast();
 }
 
 MainWindow::~MainWindow()
@@ -230,7 +195,6 @@ void MainWindow::retranslateUi()
         if (menu->menu())
             menu->menu()->deleteLater(); // and with it the actions it owns
     createMenus();
-    updateRecentDatabasesMenu();
 }
 
 void MainWindow::createDocks()
@@ -240,7 +204,7 @@ void MainWindow::createDocks()
     m_resultsPanel->setUseAction(m_composer->useAction());
     m_composer->attachResults(results(), segmentChoice());
     QDockWidget *resultsDock = addDock(QT_TR_NOOP("Matching Clips"), QStringLiteral("results"),
-                                   m_resultsPanel, Qt::RightDockWidgetArea);
+                                       m_resultsPanel, Qt::RightDockWidgetArea);
     QDockWidget *browser = addDock(QT_TR_NOOP("Database"), QStringLiteral("database"), m_browser,
                                    Qt::RightDockWidgetArea);
     tabifyDockWidget(resultsDock, browser);
@@ -282,11 +246,7 @@ void MainWindow::createMenus()
     QMenu *file = menuBar()->addMenu(tr("&File"));
     m_projects->addActions(file);
     file->addSeparator();
-    file->addAction(tr("Open &Database…"), QKeySequence(tr("Ctrl+Shift+O")), this,
-                    &MainWindow::chooseDatabaseFolder);
-    m_recentDatabasesMenu = file->addMenu(tr("Recent Data&bases"));
-    connect(m_recentDatabasesMenu, &QMenu::aboutToShow, this,
-            &MainWindow::updateRecentDatabasesMenu);
+    m_databases->addActions(file);
     file->addSeparator();
     file->addAction(tr("Open &Sketch…"), this, &MainWindow::chooseSketchFile);
     file->addAction(tr("Save Sketch &As…"), QKeySequence::SaveAs, this, &MainWindow::saveSketch);
@@ -424,7 +384,7 @@ void MainWindow::applySettings()
 
 void MainWindow::showSettings()
 {
-    SettingsDialog dialog(this, m_database.get());
+    SettingsDialog dialog(this, database());
     const int top = AppSettings::searchTop();
     const QString language = AppSettings::language();
     if (dialog.exec() != QDialog::Accepted)
@@ -441,21 +401,7 @@ void MainWindow::showSettings()
 
 bool MainWindow::relabelDatabase()
 {
-    if (!m_database)
-        return false;
-    const QString folder = m_database->folder();
-    const Result<int> labelled = DatabaseLabels::relabel(folder);
-    if (!labelled)
-        return openDatabase(folder); // indexed with other settings: index it again, labels too
-    Result<MotionDatabase> db = MotionDatabase::open(folder);
-    if (!db) {
-        QMessageBox::warning(this, tr("Cannot open the database"), db.error());
-        return false;
-    }
-    setDatabase(std::make_shared<const MotionDatabase>(std::move(*db)));
-    statusBar()->showMessage(
-        tr("%L1 of %Ln clip(s) labelled", nullptr, m_database->motionCount()).arg(*labelled), 8000);
-    return true;
+    return m_databases->relabel();
 }
 
 void MainWindow::showShortcuts()
@@ -512,18 +458,6 @@ bool MainWindow::openMotion(const QString &path)
     return m_viewer->openMotion(path);
 }
 
-// Folders that are gone stay listed, greyed, until the user removes them: a disconnected
-// drive comes back.
-void MainWindow::updateRecentDatabasesMenu()
-{
-    fillRecentMenu(
-        m_recentDatabasesMenu, RecentDatabases::recent(),
-        {tr("%1 (missing)"), tr("This folder cannot be found"), tr("Database missing"),
-         tr("%1 is no longer there; it is removed from the recent databases."),
-         tr("Remove Missing Folders"), tr("Clear Menu")},
-        [this](const QString &folder) { openDatabase(folder); }, this);
-}
-
 void MainWindow::showAbout()
 {
     QMessageBox::about(
@@ -539,51 +473,20 @@ void MainWindow::showAbout()
                  QString::fromLatin1(qVersion())));
 }
 
-void MainWindow::setDatabase(std::shared_ptr<const MotionDatabase> database)
+void MainWindow::setDatabase(const std::shared_ptr<const MotionDatabase> &database)
 {
-    m_database = std::move(database);
-    m_composer->setDatabase(m_database);
-    m_resultsPanel->setDatabase(m_database);
+    m_composer->setDatabase(database);
+    m_resultsPanel->setDatabase(database);
     m_segments->clearResults();
-    m_library->setDatabase(m_database);
-    m_sketchSearch->setDatabase(m_database);
-    if (!m_database)
-        return;
-    QSettings().setValue(QStringLiteral("database/folder"), m_database->folder());
-    RecentDatabases::add(m_database->folder());
-    updateRecentDatabasesMenu();
-    setWindowTitle(tr("%1 — MotionSketch").arg(QDir(m_database->folder()).dirName()));
+    m_library->setDatabase(database);
+    m_sketchSearch->setDatabase(database);
+    if (database)
+        setWindowTitle(tr("%1 — MotionSketch").arg(QDir(database->folder()).dirName()));
 }
 
 bool MainWindow::openDatabase(const QString &folder)
 {
-    m_databaseChosen = true;
-    const Result<IndexSummary> indexed = FolderIndexing::run(folder, this);
-    if (!indexed) {
-        QMessageBox::warning(this, tr("Cannot index the folder"), indexed.error());
-        return false;
-    }
-    Result<MotionDatabase> db = MotionDatabase::open(folder, indexed->catalogPath);
-    if (!db) {
-        QMessageBox::warning(this, tr("Cannot open the database"), db.error());
-        return false;
-    }
-    setDatabase(std::make_shared<const MotionDatabase>(std::move(*db)));
-    statusBar()->showMessage(tr("%1: %L2 clips, %L3 could not be read%4")
-                                 .arg(QDir::toNativeSeparators(folder))
-                                 .arg(m_database->motionCount())
-                                 .arg(indexed->failures.size())
-                                 .arg(indexed->cancelled ? tr(" (indexing stopped)") : QString()));
-    return true;
-}
-
-void MainWindow::chooseDatabaseFolder()
-{
-    const QString folder = QFileDialog::getExistingDirectory(
-        this, tr("Open Motion Database"),
-        QSettings().value(QStringLiteral("database/folder")).toString());
-    if (!folder.isEmpty())
-        openDatabase(folder);
+    return m_databases->open(folder);
 }
 
 bool MainWindow::openSketch(const QString &path)
@@ -636,11 +539,6 @@ void MainWindow::showResults(int segment, const std::vector<SearchResult> &resul
         m_playFirstResult = false;
 }
 
-bool MainWindow::isFirstStart()
-{
-    return QSettings().value(QStringLiteral("database/folder")).toString().isEmpty();
-}
-
 bool MainWindow::openDemo(bool withSample)
 {
     QString error;
@@ -667,7 +565,7 @@ bool MainWindow::openDemo(bool withSample)
 
 void MainWindow::playResult(const QModelIndex &index)
 {
-    if (!index.isValid() || !m_database)
+    if (!index.isValid() || !database())
         return;
     const SearchResult &result = resultsModel()->result(index.row());
     previewClip(result.motion, result.startFrame, result.startFrame, result.endFrame);
@@ -682,18 +580,18 @@ void MainWindow::playResult(const QModelIndex &index)
 
 void MainWindow::previewClip(int motion, int startFrame, int spanStart, int spanEnd)
 {
-    if (!m_database || motion < 0 || motion >= m_database->motionCount())
+    if (!database() || motion < 0 || motion >= database()->motionCount())
         return;
-    const DatabaseMotion &clip = m_database->motion(motion);
-    if (!m_viewer->open(m_database->folder() + u'/' + clip.path, clip.take))
+    const DatabaseMotion &clip = database()->motion(motion);
+    if (!m_viewer->open(database()->folder() + u'/' + clip.path, clip.take))
         return;
-    // The belt the database panel built from the database's key poses (its model holds
-    // m_database), instead of analysing the file again.
+    // The belt the database panel built from the database's key poses (its model holds the
+    // database), instead of analysing the file again.
     MotionBelt belt = m_library->belt(motion);
     belt.spanStart = spanStart;
     belt.spanEnd = spanEnd;
-    m_viewer->setBelt(belt, u"db:"_qs + m_database->folder() + u'/' + clip.path,
-                      {m_database->folder(), clip.path, clip.take, 0});
+    m_viewer->setBelt(belt, u"db:"_qs + database()->folder() + u'/' + clip.path,
+                      {database()->folder(), clip.path, clip.take, 0});
     m_viewer->playback()->setFrame(startFrame);
     m_viewer->playback()->play();
     statusBar()->showMessage(
@@ -706,7 +604,7 @@ void MainWindow::previewClip(int motion, int startFrame, int spanStart, int span
 
 bool MainWindow::usePose(const FrameReference &frame)
 {
-    const Result<StickPose> pose = PoseKeyframe::poseOf(frame, m_database.get());
+    const Result<StickPose> pose = PoseKeyframe::poseOf(frame, database());
     if (!pose) {
         statusBar()->showMessage(pose.error());
         if (isVisible())

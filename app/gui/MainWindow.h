@@ -2,6 +2,7 @@
 
 #include "SketchComparison.h"
 #include "gui/ClipViewer.h"
+#include "gui/DatabaseController.h"
 #include "gui/ResultsPanel.h"
 #include "models/FrameReference.h"
 
@@ -67,7 +68,7 @@ public:
     // The composition in the docks while it matches the sketch.
     const Composition *composition() const;
     // Whether no database was ever opened (the first start).
-    static bool isFirstStart();
+    static bool isFirstStart() { return DatabaseController::isFirstStart(); }
     // A clip's frame as a new storyboard keyframe (query by example), drawn as its stick
     // figure; what a drop on the storyboard and "Use This Pose as Keyframe" do.
     bool usePose(const FrameReference &frame);
@@ -98,7 +99,7 @@ public:
     SketchSearch *sketchSearch() const { return m_sketchSearch; }
     DatabaseBrowser *browser() const { return m_browser; }
     MotionLibraryModel *library() const { return m_library; }
-    const MotionDatabase *database() const { return m_database.get(); }
+    const MotionDatabase *database() const { return m_databases->database().get(); }
     // The Node Graph and Output docks, and File ▸ Project.
     CompositionDocks *compositionDocks() const { return m_compositionDocks; }
     ProjectController *projects() const { return m_projects; }
@@ -114,7 +115,7 @@ public:
     MotionBeltWidget *motionBelt() const { return m_viewer->belt(); }
     const Motion *motion() const { return m_viewer->motion().get(); }
     QMenu *viewMenu() const { return m_viewMenu; }
-    QMenu *recentDatabasesMenu() const { return m_recentDatabasesMenu; }
+    QMenu *recentDatabasesMenu() const { return m_databases->recentMenu(); }
 
 public slots:
     void resetLayout();
@@ -127,9 +128,6 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
-    // The database of last time, at start: opened, or indexed again when an earlier version
-    // wrote its index.
-    void reopenLastDatabase(const QString &folder);
     void createDocks();
     void createMenus();
     // The texts of the window in the current language: dock titles and tool tips; the menus
@@ -141,10 +139,8 @@ private:
                          Qt::DockWidgetArea area);
     QDockWidget *addDock(const QString &title, const QString &name, QWidget *widget,
                          Qt::DockWidgetArea area);
-    void setDatabase(std::shared_ptr<const MotionDatabase> database);
-    void updateRecentDatabasesMenu();
+    void setDatabase(const std::shared_ptr<const MotionDatabase> &database);
     void showAbout();
-    void chooseDatabaseFolder();
     void chooseSketchFile();
     void saveSketch();
     void showResults(int segment, const std::vector<SearchResult> &results);
@@ -156,7 +152,6 @@ private:
     CompositionDocks *m_compositionDocks = nullptr;
     CompositionController *m_composer = nullptr;
     ProjectController *m_projects = nullptr;
-    QMenu *m_recentDatabasesMenu = nullptr;
     QMenu *m_viewMenu = nullptr;
     StoryboardPanel *m_storyboard;
     SegmentsModel *m_segments;
@@ -164,10 +159,9 @@ private:
     SketchSearch *m_sketchSearch;
     MotionLibraryModel *m_library;
     DatabaseBrowser *m_browser;
-    std::shared_ptr<const MotionDatabase> m_database;
+    DatabaseController *m_databases = nullptr;
     std::vector<QDockWidget *> m_docks;
     std::vector<std::pair<QDockWidget *, const char *>> m_dockTitles; // for retranslateUi
-    bool m_databaseChosen = false;  // the database of last time is not reopened over it
     bool m_playFirstResult = false; // the welcome plays the sample's first result when it comes
     QByteArray m_defaultLayout;     // the docks as built, for View ▸ Reset Layout
 };
