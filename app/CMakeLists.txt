@@ -2,6 +2,8 @@
 add_library(motionsketch_gui STATIC
     gui/MainWindow.h gui/MainWindow.cpp
     gui/ClipViewer.h gui/ClipViewer.cpp
+    gui/DockLayout.h gui/DockLayout.cpp
+    gui/StoryboardController.h gui/StoryboardController.cpp
     gui/DatabaseController.h gui/DatabaseController.cpp
     gui/ResultsPanel.h gui/ResultsPanel.cpp
     gui/TransportBar.h gui/TransportBar.cpp

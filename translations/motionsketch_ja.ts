@@ -2015,6 +2015,38 @@ export options (convert, compose, export):
         <source>Frames %1–%2 selected (%L3 frames, %L4 s)</source>
         <translation>フレーム %1–%2 を選択 (%L3 フレーム、%L4 秒)</translation>
     </message>
+    <message>
+        <source>%1%2: drag a key pose from its Motion Belt into the storyboard to search for it</source>
+        <translation>%1%2: モーションベルトのキーポーズをストーリーボードにドラッグすると、そのポーズで検索します</translation>
+    </message>
+    <message>
+        <source> [%1]</source>
+        <translation> [%1]</translation>
+    </message>
+    <message>
+        <source>&amp;Play / Pause</source>
+        <translation>再生 / 一時停止(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Next Frame</source>
+        <translation>次のフレーム(&amp;N)</translation>
+    </message>
+    <message>
+        <source>P&amp;revious Frame</source>
+        <translation>前のフレーム(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Next &amp;Key Pose</source>
+        <translation>次のキーポーズ(&amp;K)</translation>
+    </message>
+    <message>
+        <source>Previous K&amp;ey Pose</source>
+        <translation>前のキーポーズ(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Frame All</source>
+        <translation>全体を表示(&amp;F)</translation>
+    </message>
 </context>
 <context>
     <name>ms::CompositionController</name>
@@ -2229,6 +2261,37 @@ export options (convert, compose, export):
     </message>
 </context>
 <context>
+    <name>ms::DockLayout</name>
+    <message>
+        <source>Ctrl+%1</source>
+        <translation>Ctrl+%1</translation>
+    </message>
+    <message>
+        <source>Node Graph</source>
+        <translation>ノードグラフ</translation>
+    </message>
+    <message>
+        <source>Output</source>
+        <translation>出力</translation>
+    </message>
+    <message>
+        <source>Storyboard</source>
+        <translation>ストーリーボード</translation>
+    </message>
+    <message>
+        <source>Matching Clips</source>
+        <translation>一致するクリップ</translation>
+    </message>
+    <message>
+        <source>Database</source>
+        <translation>データベース</translation>
+    </message>
+    <message>
+        <source>Motion Belt</source>
+        <translation>モーションベルト</translation>
+    </message>
+</context>
+<context>
     <name>ms::ExportDialog</name>
     <message>
         <source>Keep the travel on a root bone</source>
@@ -2406,32 +2469,8 @@ export options (convert, compose, export):
         <translation>モーションデータベースを開き (ファイル ▸ データベースを開く)、ストーリーボードに棒人間を描くか、クリップのポーズをドロップしてください</translation>
     </message>
     <message>
-        <source>Storyboard</source>
-        <translation>ストーリーボード</translation>
-    </message>
-    <message>
-        <source>Matching Clips</source>
-        <translation>一致するクリップ</translation>
-    </message>
-    <message>
-        <source>Database</source>
-        <translation>データベース</translation>
-    </message>
-    <message>
-        <source>Motion Belt</source>
-        <translation>モーションベルト</translation>
-    </message>
-    <message>
         <source>&amp;File</source>
         <translation>ファイル(&amp;F)</translation>
-    </message>
-    <message>
-        <source>Open &amp;Sketch…</source>
-        <translation>スケッチを開く(&amp;S)…</translation>
-    </message>
-    <message>
-        <source>Save Sketch &amp;As…</source>
-        <translation>スケッチに名前を付けて保存(&amp;A)…</translation>
     </message>
     <message>
         <source>Se&amp;ttings…</source>
@@ -2534,36 +2573,8 @@ export options (convert, compose, export):
         <translation>再生(&amp;P)</translation>
     </message>
     <message>
-        <source>&amp;Play / Pause</source>
-        <translation>再生 / 一時停止(&amp;P)</translation>
-    </message>
-    <message>
-        <source>&amp;Next Frame</source>
-        <translation>次のフレーム(&amp;N)</translation>
-    </message>
-    <message>
-        <source>P&amp;revious Frame</source>
-        <translation>前のフレーム(&amp;R)</translation>
-    </message>
-    <message>
-        <source>Next &amp;Key Pose</source>
-        <translation>次のキーポーズ(&amp;K)</translation>
-    </message>
-    <message>
-        <source>Previous K&amp;ey Pose</source>
-        <translation>前のキーポーズ(&amp;E)</translation>
-    </message>
-    <message>
-        <source>&amp;Frame All</source>
-        <translation>全体を表示(&amp;F)</translation>
-    </message>
-    <message>
         <source>&amp;View</source>
         <translation>表示(&amp;V)</translation>
-    </message>
-    <message>
-        <source>Ctrl+%1</source>
-        <translation>Ctrl+%1</translation>
     </message>
     <message>
         <source>&amp;Reset Layout</source>
@@ -2626,68 +2637,12 @@ export options (convert, compose, export):
         <translation>&lt;b&gt;MotionSketch %1&lt;/b&gt;&lt;p&gt;棒人間のキーフレームを何枚か描くと、一致するモーションキャプチャを見つけ、新しいモーションに組み立てます。貝原・瀧・齋藤・中嶋「スケッチインタフェースを用いたデータベースからのモーションデータ生成」(&lt;i&gt;Motion Data Generation from Database Using Sketch Interface&lt;/i&gt;) と、安田らの Motion Belts に基づいています。&lt;/p&gt;&lt;p&gt;Qt %2 でビルド (Qt %3 で実行中)。&lt;/p&gt;&lt;p&gt;MotionSketch は MIT ライセンスのフリーソフトウェアです。Qt は LGPL v3 のもとで使用しています。モーションデータベースにはそれぞれのライセンスがあります: バンダイナムコ研究所のデータセットは CC BY-NC 4.0 で、非商用に限り使用できます。&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>Cannot open sketch</source>
-        <translation>スケッチを開けません</translation>
-    </message>
-    <message>
-        <source>Open Sketch</source>
-        <translation>スケッチを開く</translation>
-    </message>
-    <message>
-        <source>Sketches (*.json);;All files (*)</source>
-        <translation>スケッチ (*.json);;すべてのファイル (*)</translation>
-    </message>
-    <message>
-        <source>Save Sketch</source>
-        <translation>スケッチを保存</translation>
-    </message>
-    <message>
-        <source>Sketches (*.json)</source>
-        <translation>スケッチ (*.json)</translation>
-    </message>
-    <message>
-        <source>Cannot save sketch</source>
-        <translation>スケッチを保存できません</translation>
-    </message>
-    <message>
-        <source>Saved %1</source>
-        <translation>%1 を保存しました</translation>
-    </message>
-    <message>
         <source>The demo library cannot be made: %1</source>
         <translation>デモライブラリを作成できません: %1</translation>
     </message>
     <message>
         <source>A sample sketch, a walk then a punch, searched over the demo library: choose a clip to play it, draw your own keyframes, or open your motion database (File ▸ Open Database)</source>
         <translation>サンプルスケッチ (歩いてからパンチ) でデモライブラリを検索しました。クリップを選ぶと再生します。自分でキーフレームを描いたり、お手持ちのモーションデータベースを開いたり (ファイル ▸ データベースを開く) してみてください</translation>
-    </message>
-    <message>
-        <source>%1%2: drag a key pose from its Motion Belt into the storyboard to search for it</source>
-        <translation>%1%2: モーションベルトのキーポーズをストーリーボードにドラッグすると、そのポーズで検索します</translation>
-    </message>
-    <message>
-        <source> [%1]</source>
-        <translation> [%1]</translation>
-    </message>
-    <message>
-        <source>Cannot use this pose</source>
-        <translation>このポーズは使えません</translation>
-    </message>
-    <message>
-        <source>Pose of %1, frame %2</source>
-        <translation>%1 のポーズ、フレーム %2</translation>
-    </message>
-    <message>
-        <source>Keyframe %1 is the pose of %2 at frame %3: edit it like a drawing, the search follows</source>
-        <translation>キーフレーム %1 は %2 のフレーム %3 のポーズです。絵と同じように編集でき、検索も追従します</translation>
-    </message>
-    <message>
-        <source>Node Graph</source>
-        <translation>ノードグラフ</translation>
-    </message>
-    <message>
-        <source>Output</source>
-        <translation>出力</translation>
     </message>
     <message>
         <source>Needs the OpenGL 3D view; this one is drawn without it (%1)</source>
@@ -3572,6 +3527,57 @@ cost %4 · frames %5</source>
     <message>
         <source>keyframe %1: %2</source>
         <translation>キーフレーム %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ms::StoryboardController</name>
+    <message>
+        <source>Cannot open sketch</source>
+        <translation>スケッチを開けません</translation>
+    </message>
+    <message>
+        <source>Cannot use this pose</source>
+        <translation>このポーズは使えません</translation>
+    </message>
+    <message>
+        <source>Pose of %1, frame %2</source>
+        <translation>%1 のポーズ、フレーム %2</translation>
+    </message>
+    <message>
+        <source>Keyframe %1 is the pose of %2 at frame %3: edit it like a drawing, the search follows</source>
+        <translation>キーフレーム %1 は %2 のフレーム %3 のポーズです。絵と同じように編集でき、検索も追従します</translation>
+    </message>
+    <message>
+        <source>Open &amp;Sketch…</source>
+        <translation>スケッチを開く(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>Save Sketch &amp;As…</source>
+        <translation>スケッチに名前を付けて保存(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>Open Sketch</source>
+        <translation>スケッチを開く</translation>
+    </message>
+    <message>
+        <source>Sketches (*.json);;All files (*)</source>
+        <translation>スケッチ (*.json);;すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <source>Save Sketch</source>
+        <translation>スケッチを保存</translation>
+    </message>
+    <message>
+        <source>Sketches (*.json)</source>
+        <translation>スケッチ (*.json)</translation>
+    </message>
+    <message>
+        <source>Cannot save sketch</source>
+        <translation>スケッチを保存できません</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 を保存しました</translation>
     </message>
 </context>
 <context>

@@ -5,6 +5,7 @@
 #include "SkeletonViewFactory.h"
 #include "SkeletonViewport.h"
 #include "analysis/MotionAnalysis.h"
+#include "database/MotionDatabase.h"
 #include "gui/TransportBar.h"
 #include "humanoid/HumanoidMap.h"
 #include "io/MotionFile.h"
@@ -121,6 +122,42 @@ bool ClipViewer::openMotion(const QString &path)
     showBeltOf(m_motion, path);
     m_belt->setFrameSource({QString(), QFileInfo(path).absoluteFilePath(), 0, 0});
     return true;
+}
+
+bool ClipViewer::showClip(const MotionDatabase &database, int motion, const MotionBelt &belt,
+                          int startFrame)
+{
+    if (motion < 0 || motion >= database.motionCount())
+        return false;
+    const DatabaseMotion &clip = database.motion(motion);
+    if (!open(database.folder() + u'/' + clip.path, clip.take))
+        return false;
+    setBelt(belt, u"db:"_qs + database.folder() + u'/' + clip.path,
+            {database.folder(), clip.path, clip.take, 0});
+    m_playback->setFrame(startFrame);
+    m_playback->play();
+    emit statusMessage(
+        tr("%1%2: drag a key pose from its Motion Belt into the storyboard to search for it")
+            .arg(QFileInfo(clip.path).completeBaseName())
+            .arg(clip.label.isEmpty() ? QString() : tr(" [%1]").arg(clip.label)),
+        8000);
+    return true;
+}
+
+void ClipViewer::addPlaybackActions(QMenu *menu)
+{
+    menu->addAction(tr("&Play / Pause"), QKeySequence(Qt::Key_Space), m_playback,
+                    &Playback::togglePlaying);
+    menu->addAction(tr("&Next Frame"), QKeySequence(Qt::Key_Period), m_playback,
+                    &Playback::stepForward);
+    menu->addAction(tr("P&revious Frame"), QKeySequence(Qt::Key_Comma), m_playback,
+                    &Playback::stepBackward);
+    menu->addAction(tr("Next &Key Pose"), QKeySequence(Qt::Key_BracketRight), this,
+                    [this] { stepKeyPose(+1); });
+    menu->addAction(tr("Previous K&ey Pose"), QKeySequence(Qt::Key_BracketLeft), this,
+                    [this] { stepKeyPose(-1); });
+    menu->addAction(tr("&Frame All"), QKeySequence(Qt::Key_F), m_view,
+                    &SkeletonViewport::frameMotion);
 }
 
 void ClipViewer::addFileActions(QMenu *file)

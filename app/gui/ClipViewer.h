@@ -17,6 +17,7 @@ class QMenu;
 namespace ms {
 
 class Motion;
+class MotionDatabase;
 struct MotionBelt;
 class MotionBeltWidget;
 class Playback;
@@ -53,8 +54,13 @@ public:
     // A motion file of the user's (File ▸ Import Motion, Recent Motions): its first take with
     // its belt, remembered among the recent motions.
     bool openMotion(const QString &path);
+    // Database clip `motion` with the belt its key poses make, played from startFrame.
+    bool showClip(const MotionDatabase &database, int motion, const MotionBelt &belt,
+                  int startFrame);
     // File ▸ Import Motion…, Recent Motions and Export Motion…, at the menu's end.
     void addFileActions(QMenu *file);
+    // The Playback menu's entries: play, step a frame or a key pose, frame the figure.
+    void addPlaybackActions(QMenu *menu);
     static RecentList recentMotions() { return {QStringLiteral("files/recent"), 10}; }
     // The motion in the 3D view and the transport (not the belt), the window titled by title.
     void showMotion(std::shared_ptr<Motion> motion, const QString &title);

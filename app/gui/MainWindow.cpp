@@ -3,70 +3,44 @@
 #include "ClipListView.h"
 #include "DatabaseBrowser.h"
 #include "GlSkeletonViewport.h"
-#include "MotionBeltDelegate.h"
 #include "MotionBeltWidget.h"
-#include "NodeEditorPanel.h"
 #include "OutputTimeline.h"
 #include "SkeletonViewFactory.h"
 #include "SkeletonViewport.h"
-#include "SketchCanvas.h"
 #include "StoryboardPanel.h"
-#include "analysis/MotionAnalysis.h"
-#include "database/Catalog.h"
 #include "database/MotionDatabase.h"
-#include "database/ShippedCatalog.h"
 #include "demo/DemoLibrary.h"
 #include "gui/AppSettings.h"
 #include "gui/ClipViewer.h"
 #include "gui/CompositionController.h"
 #include "gui/CompositionDocks.h"
 #include "gui/DatabaseController.h"
-#include "gui/DatabaseLabels.h"
-#include "gui/FolderIndexing.h"
+#include "gui/DockLayout.h"
 #include "gui/ProjectController.h"
-#include "gui/RecentDatabases.h"
-#include "gui/RecentList.h"
 #include "gui/ResultComparison.h"
 #include "gui/ResultsPanel.h"
-#include "gui/SegmentChoiceModel.h"
 #include "gui/SettingsDialog.h"
 #include "gui/ShortcutsDialog.h"
 #include "gui/SketchSearch.h"
-#include "gui/TransportBar.h"
-#include "humanoid/HumanoidMap.h"
+#include "gui/StoryboardController.h"
 #include "i18n/Translations.h"
-#include "io/MotionFile.h"
 #include "models/FrameNumbering.h"
-#include "models/ModelRoles.h"
 #include "models/MotionLibraryModel.h"
-#include "models/PoseKeyframe.h"
 #include "models/SearchResultsModel.h"
 #include "models/SegmentsModel.h"
 #include "motion/Motion.h"
 #include "playback/Playback.h"
-#include "sketch/SketchFile.h"
 
-#include <QAbstractItemView>
 #include <QAction>
-#include <QApplication>
 #include <QCloseEvent>
-#include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
-#include <QFileDialog>
-#include <QFileInfo>
-#include <QFutureWatcher>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QScreen>
-#include <QSettings>
 #include <QStatusBar>
-#include <QTimer>
-#include <QToolButton>
 #include <QUndoStack>
-#include <QVBoxLayout>
-#include <QtConcurrent>
 
 namespace ms {
 
@@ -77,6 +51,7 @@ MainWindow::MainWindow(QWidget *parent)
       m_browser(new DatabaseBrowser(m_library, this))
 {
     setWindowTitle(tr("MotionSketch"));
+    m_layout = new DockLayout(this);
     m_databases = new DatabaseController(this);
     connect(m_databases, &DatabaseController::databaseChanged, this, &MainWindow::setDatabase);
     m_viewer = new ClipViewer(this);
@@ -89,6 +64,9 @@ MainWindow::MainWindow(QWidget *parent)
     };
     connect(m_viewer, &ClipViewer::statusMessage, this, showTimed);
     connect(m_databases, &DatabaseController::statusMessage, this, showTimed);
+    m_sketches = new StoryboardController(
+        m_storyboard, m_sketchSearch, [this] { return database(); }, this);
+    connect(m_sketches, &StoryboardController::statusMessage, this, showTimed);
 
     // The document's one history: strokes, keyframes and graph edits in the order they were
     // made, undone by Edit ▸ Undo wherever the focus is.
@@ -99,10 +77,12 @@ MainWindow::MainWindow(QWidget *parent)
     createDocks();
     // Tabs beside the Motion Belt, which stays in front.
     auto *beltDock = findChild<QDockWidget *>(u"motionBelt"_qs);
-    tabifyDockWidget(beltDock, addDock(QT_TR_NOOP("Node Graph"), u"nodeGraph"_qs,
-                                       m_compositionDocks->graphDock(), Qt::BottomDockWidgetArea));
-    tabifyDockWidget(beltDock, addDock(QT_TR_NOOP("Output"), u"output"_qs,
-                                       m_compositionDocks->outputDock(), Qt::BottomDockWidgetArea));
+    tabifyDockWidget(beltDock, m_layout->add(QT_TRANSLATE_NOOP("ms::DockLayout", "Node Graph"),
+                                             u"nodeGraph"_qs, m_compositionDocks->graphDock(),
+                                             Qt::BottomDockWidgetArea));
+    tabifyDockWidget(beltDock,
+                     m_layout->add(QT_TRANSLATE_NOOP("ms::DockLayout", "Output"), u"output"_qs,
+                                   m_compositionDocks->outputDock(), Qt::BottomDockWidgetArea));
     beltDock->raise();
     m_projects = new ProjectController(this, m_compositionDocks);
     auto showStatus = [this](const QString &message) { statusBar()->showMessage(message, 5000); };
@@ -132,16 +112,9 @@ MainWindow::MainWindow(QWidget *parent)
     createMenus();
     applySettings();
 
-    QSettings settings;
     // The belt (and the docks tabbed with it) a strip under the 3D view, which keeps the height.
-    resizeDocks({findChild<QDockWidget *>(u"motionBelt"_qs)}, {190}, Qt::Vertical);
-    m_defaultLayout = saveState();
-    if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray())) {
-        // First start: most of the screen, and never more than a 1366 x 768 laptop's.
-        const QRect screen = QGuiApplication::primaryScreen()->availableGeometry();
-        resize(std::min(1280, screen.width() * 9 / 10), std::min(800, screen.height() * 9 / 10));
-    }
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    resizeDocks({beltDock}, {190}, Qt::Vertical);
+    m_layout->restore();
     statusBar()->showMessage(tr("Open a motion database (File ▸ Open Database), then draw a "
                                 "stick figure in the storyboard or drop a clip's pose on it"));
     m_databases->reopenLast();
@@ -154,36 +127,16 @@ MainWindow::~MainWindow()
     disconnect(m_browser, nullptr, this, nullptr);
 }
 
-QDockWidget *MainWindow::addDock(const QString &title, const QString &name, QWidget *widget,
-                                 Qt::DockWidgetArea area)
-{
-    auto *dock = new QDockWidget(title, this);
-    dock->setObjectName(name);
-    dock->setWidget(widget);
-    addDockWidget(area, dock);
-    m_docks.push_back(dock);
-    return dock;
-}
-
-QDockWidget *MainWindow::addDock(const char *title, const QString &name, QWidget *widget,
-                                 Qt::DockWidgetArea area)
-{
-    QDockWidget *dock = addDock(tr(title), name, widget, area);
-    m_dockTitles.emplace_back(dock, title);
-    return dock;
-}
-
 void MainWindow::changeEvent(QEvent *event)
 {
-    if (event->type() == QEvent::LanguageChange && !m_docks.empty())
+    if (event->type() == QEvent::LanguageChange && m_composer)
         retranslateUi();
     QMainWindow::changeEvent(event);
 }
 
 void MainWindow::retranslateUi()
 {
-    for (const auto &[dock, title] : m_dockTitles)
-        dock->setWindowTitle(tr(title));
+    m_layout->retranslate();
     m_resultsPanel->retranslateUi();
     m_composer->retranslate();
     m_viewer->refreshText(); // the texts the views paint
@@ -199,27 +152,26 @@ void MainWindow::retranslateUi()
 
 void MainWindow::createDocks()
 {
-    addDock(QT_TR_NOOP("Storyboard"), QStringLiteral("storyboard"), m_storyboard,
-            Qt::LeftDockWidgetArea);
+    m_layout->add(QT_TRANSLATE_NOOP("ms::DockLayout", "Storyboard"), QStringLiteral("storyboard"),
+                  m_storyboard, Qt::LeftDockWidgetArea);
     m_resultsPanel->setUseAction(m_composer->useAction());
     m_composer->attachResults(results(), segmentChoice());
-    QDockWidget *resultsDock = addDock(QT_TR_NOOP("Matching Clips"), QStringLiteral("results"),
-                                       m_resultsPanel, Qt::RightDockWidgetArea);
-    QDockWidget *browser = addDock(QT_TR_NOOP("Database"), QStringLiteral("database"), m_browser,
-                                   Qt::RightDockWidgetArea);
+    QDockWidget *resultsDock =
+        m_layout->add(QT_TRANSLATE_NOOP("ms::DockLayout", "Matching Clips"),
+                      QStringLiteral("results"), m_resultsPanel, Qt::RightDockWidgetArea);
+    QDockWidget *browser =
+        m_layout->add(QT_TRANSLATE_NOOP("ms::DockLayout", "Database"), QStringLiteral("database"),
+                      m_browser, Qt::RightDockWidgetArea);
     tabifyDockWidget(resultsDock, browser);
     resultsDock->raise();
     // The shown clip's Motion Belt under the 3D view, its playhead the player's.
-    addDock(QT_TR_NOOP("Motion Belt"), QStringLiteral("motionBelt"), m_viewer->belt(),
-            Qt::BottomDockWidgetArea);
+    m_layout->add(QT_TRANSLATE_NOOP("ms::DockLayout", "Motion Belt"), QStringLiteral("motionBelt"),
+                  m_viewer->belt(), Qt::BottomDockWidgetArea);
     // The side panels run the window's height; the belt sits under the 3D view alone.
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
 
     connect(m_viewer->belt(), &MotionBeltWidget::poseRequested, this, &MainWindow::usePose);
-    connect(m_storyboard, &StoryboardPanel::sketchChanged, this,
-            [this] { m_sketchSearch->sketchChanged(m_storyboard->sketch()); });
-    connect(m_storyboard, &StoryboardPanel::frameDropped, this, &MainWindow::usePose);
     connect(m_sketchSearch, &SketchSearch::resultsReady, this, &MainWindow::showResults);
     connect(m_sketchSearch, &SketchSearch::message, this, [this](const QString &text) {
         if (!text.isEmpty())
@@ -248,8 +200,7 @@ void MainWindow::createMenus()
     file->addSeparator();
     m_databases->addActions(file);
     file->addSeparator();
-    file->addAction(tr("Open &Sketch…"), this, &MainWindow::chooseSketchFile);
-    file->addAction(tr("Save Sketch &As…"), QKeySequence::SaveAs, this, &MainWindow::saveSketch);
+    m_sketches->addFileActions(file);
     file->addSeparator();
     m_viewer->addFileActions(file);
     file->addSeparator();
@@ -284,11 +235,10 @@ void MainWindow::createMenus()
     edit->addAction(redo);
     edit->addSeparator();
     edit->addAction(tr("&Find Clip…"), QKeySequence::Find, this, [this] {
-        for (QDockWidget *dock : m_docks)
-            if (dock->widget() == m_browser) {
-                dock->show();
-                dock->raise();
-            }
+        if (QDockWidget *dock = m_layout->dockOf(m_browser)) {
+            dock->show();
+            dock->raise();
+        }
         m_browser->filterField()->setFocus();
         m_browser->filterField()->selectAll();
     });
@@ -324,27 +274,10 @@ void MainWindow::createMenus()
     });
 
     QMenu *playMenu = menuBar()->addMenu(tr("&Playback"));
-    Playback *playback = m_viewer->playback();
-    playMenu->addAction(tr("&Play / Pause"), QKeySequence(Qt::Key_Space), playback,
-                        &Playback::togglePlaying);
-    playMenu->addAction(tr("&Next Frame"), QKeySequence(Qt::Key_Period), playback,
-                        &Playback::stepForward);
-    playMenu->addAction(tr("P&revious Frame"), QKeySequence(Qt::Key_Comma), playback,
-                        &Playback::stepBackward);
-    playMenu->addAction(tr("Next &Key Pose"), QKeySequence(Qt::Key_BracketRight), m_viewer,
-                        [this] { m_viewer->stepKeyPose(+1); });
-    playMenu->addAction(tr("Previous K&ey Pose"), QKeySequence(Qt::Key_BracketLeft), m_viewer,
-                        [this] { m_viewer->stepKeyPose(-1); });
-    playMenu->addAction(tr("&Frame All"), QKeySequence(Qt::Key_F), m_viewer->view(),
-                        &SkeletonViewport::frameMotion);
+    m_viewer->addPlaybackActions(playMenu);
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
-    int number = 1;
-    for (QDockWidget *dock : m_docks) {
-        QAction *toggle = dock->toggleViewAction();
-        toggle->setShortcut(QKeySequence(tr("Ctrl+%1").arg(number++)));
-        m_viewMenu->addAction(toggle);
-    }
+    m_layout->addToggleActions(m_viewMenu);
     m_viewMenu->addSeparator();
     m_viewMenu->setToolTipsVisible(true);
     if (QAction *sideBySide = m_viewer->view()->sideBySideAction()) {
@@ -399,11 +332,6 @@ void MainWindow::showSettings()
         relabelDatabase();
 }
 
-bool MainWindow::relabelDatabase()
-{
-    return m_databases->relabel();
-}
-
 void MainWindow::showShortcuts()
 {
     ShortcutsDialog dialog(menuBar(), this);
@@ -412,11 +340,7 @@ void MainWindow::showShortcuts()
 
 void MainWindow::resetLayout()
 {
-    restoreState(m_defaultLayout);
-    for (QDockWidget *dock : m_docks) {
-        dock->setFloating(false);
-        dock->show();
-    }
+    m_layout->reset();
     statusBar()->showMessage(tr("Panels back in their places"), 3000);
 }
 
@@ -453,11 +377,6 @@ void MainWindow::setChosen(int segment, int row)
     m_composer->setChosen(segment, row);
 }
 
-bool MainWindow::openMotion(const QString &path)
-{
-    return m_viewer->openMotion(path);
-}
-
 void MainWindow::showAbout()
 {
     QMessageBox::about(
@@ -482,46 +401,6 @@ void MainWindow::setDatabase(const std::shared_ptr<const MotionDatabase> &databa
     m_sketchSearch->setDatabase(database);
     if (database)
         setWindowTitle(tr("%1 — MotionSketch").arg(QDir(database->folder()).dirName()));
-}
-
-bool MainWindow::openDatabase(const QString &folder)
-{
-    return m_databases->open(folder);
-}
-
-bool MainWindow::openSketch(const QString &path)
-{
-    const Result<Sketch> sketch = SketchFile::read(path);
-    if (!sketch) {
-        statusBar()->showMessage(sketch.error());
-        if (isVisible())
-            QMessageBox::warning(this, tr("Cannot open sketch"), sketch.error());
-        return false;
-    }
-    m_storyboard->setSketch(*sketch);
-    m_sketchSearch->sketchChanged(m_storyboard->sketch());
-    m_sketchSearch->searchNow();
-    return true;
-}
-
-void MainWindow::chooseSketchFile()
-{
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open Sketch"), {},
-                                                      tr("Sketches (*.json);;All files (*)"));
-    if (!path.isEmpty())
-        openSketch(path);
-}
-
-void MainWindow::saveSketch()
-{
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Save Sketch"), {}, tr("Sketches (*.json)"));
-    if (path.isEmpty())
-        return;
-    if (const Status saved = SketchFile::write(m_storyboard->sketch(), path); !saved)
-        QMessageBox::warning(this, tr("Cannot save sketch"), saved.error());
-    else
-        statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
 }
 
 void MainWindow::updateSegmentChoice()
@@ -582,51 +461,17 @@ void MainWindow::previewClip(int motion, int startFrame, int spanStart, int span
 {
     if (!database() || motion < 0 || motion >= database()->motionCount())
         return;
-    const DatabaseMotion &clip = database()->motion(motion);
-    if (!m_viewer->open(database()->folder() + u'/' + clip.path, clip.take))
-        return;
     // The belt the database panel built from the database's key poses (its model holds the
     // database), instead of analysing the file again.
     MotionBelt belt = m_library->belt(motion);
     belt.spanStart = spanStart;
     belt.spanEnd = spanEnd;
-    m_viewer->setBelt(belt, u"db:"_qs + database()->folder() + u'/' + clip.path,
-                      {database()->folder(), clip.path, clip.take, 0});
-    m_viewer->playback()->setFrame(startFrame);
-    m_viewer->playback()->play();
-    statusBar()->showMessage(
-        tr("%1%2: drag a key pose from its Motion Belt into the storyboard "
-           "to search for it")
-            .arg(QFileInfo(clip.path).completeBaseName())
-            .arg(clip.label.isEmpty() ? QString() : tr(" [%1]").arg(clip.label)),
-        8000);
-}
-
-bool MainWindow::usePose(const FrameReference &frame)
-{
-    const Result<StickPose> pose = PoseKeyframe::poseOf(frame, database());
-    if (!pose) {
-        statusBar()->showMessage(pose.error());
-        if (isVisible())
-            QMessageBox::warning(this, tr("Cannot use this pose"), pose.error());
-        return false;
-    }
-    const QString name = QFileInfo(frame.motion).completeBaseName();
-    const QString frameText = FrameNumbering::text(frame.frame);
-    m_storyboard->insertKeyframe(PoseKeyframe::fromPose(*pose, SketchCanvas::canvasRect().size()),
-                                 tr("Pose of %1, frame %2").arg(name, frameText));
-    statusBar()->showMessage(tr("Keyframe %1 is the pose of %2 at frame %3: edit it like a "
-                                "drawing, the search follows")
-                                 .arg(m_storyboard->currentKeyframe() + 1)
-                                 .arg(name, frameText),
-                             8000);
-    return true;
+    m_viewer->showClip(*database(), motion, belt, startFrame);
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
-    QSettings().setValue(QStringLiteral("window/geometry"), saveGeometry());
-    QSettings().setValue(QStringLiteral("window/state"), saveState());
+    m_layout->save();
     event->accept();
 }
 

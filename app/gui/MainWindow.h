@@ -4,6 +4,7 @@
 #include "gui/ClipViewer.h"
 #include "gui/DatabaseController.h"
 #include "gui/ResultsPanel.h"
+#include "gui/StoryboardController.h"
 #include "models/FrameReference.h"
 
 #include <QMainWindow>
@@ -25,6 +26,7 @@ class CompositionController;
 class CompositionDocks;
 struct Composition;
 class DatabaseBrowser;
+class DockLayout;
 class Motion;
 class MotionBeltWidget;
 class SegmentChoiceModel;
@@ -51,11 +53,11 @@ public:
     ~MainWindow() override;
 
     // Loads the first motion of a file; a bad file is reported and the current one stays.
-    bool openMotion(const QString &path);
+    bool openMotion(const QString &path) { return m_viewer->openMotion(path); }
     // Indexes the folder (new or changed files only, with a progress dialog that can cancel)
     // and searches it from then on; remembered for the next start and in Recent Databases.
-    bool openDatabase(const QString &folder);
-    bool openSketch(const QString &path);
+    bool openDatabase(const QString &folder) { return m_databases->open(folder); }
+    bool openSketch(const QString &path) { return m_sketches->openSketch(path); }
     // The built-in demo library (made on first use when the app has none beside it), and with
     // withSample the sample sketch of a walk then a punch searched over it, its first result
     // playing: a new user's first minute.
@@ -71,7 +73,7 @@ public:
     static bool isFirstStart() { return DatabaseController::isFirstStart(); }
     // A clip's frame as a new storyboard keyframe (query by example), drawn as its stick
     // figure; what a drop on the storyboard and "Use This Pose as Keyframe" do.
-    bool usePose(const FrameReference &frame);
+    bool usePose(const FrameReference &frame) { return m_sketches->usePose(frame); }
     // Shows database clip `motion` in the 3D view and the belt dock and plays it from
     // startFrame; a search result passes its matched span.
     void previewClip(int motion, int startFrame = 0, int spanStart = -1, int spanEnd = -1);
@@ -88,7 +90,7 @@ public:
     void applySettings();
     // Labels the open database's clips again with its label pattern (DatabaseLabels), indexing
     // it again only when it has to.
-    bool relabelDatabase();
+    bool relabelDatabase() { return m_databases->relabel(); }
 
     StoryboardPanel *storyboard() const { return m_storyboard; }
     ClipListView *results() const { return m_resultsPanel->list(); }
@@ -133,16 +135,8 @@ private:
     // The texts of the window in the current language: dock titles and tool tips; the menus
     // are built again, createMenus() being the one place that writes their texts and keys.
     void retranslateUi();
-    // title is a source text marked with QT_TR_NOOP, translated again on a language change;
-    // a QString title stays as given.
-    QDockWidget *addDock(const char *title, const QString &name, QWidget *widget,
-                         Qt::DockWidgetArea area);
-    QDockWidget *addDock(const QString &title, const QString &name, QWidget *widget,
-                         Qt::DockWidgetArea area);
     void setDatabase(const std::shared_ptr<const MotionDatabase> &database);
     void showAbout();
-    void chooseSketchFile();
-    void saveSketch();
     void showResults(int segment, const std::vector<SearchResult> &results);
     void updateSegmentChoice();
     void playResult(const QModelIndex &index);
@@ -160,10 +154,9 @@ private:
     MotionLibraryModel *m_library;
     DatabaseBrowser *m_browser;
     DatabaseController *m_databases = nullptr;
-    std::vector<QDockWidget *> m_docks;
-    std::vector<std::pair<QDockWidget *, const char *>> m_dockTitles; // for retranslateUi
+    StoryboardController *m_sketches = nullptr;
+    DockLayout *m_layout = nullptr;
     bool m_playFirstResult = false; // the welcome plays the sample's first result when it comes
-    QByteArray m_defaultLayout;     // the docks as built, for View ▸ Reset Layout
 };
 
 } // namespace ms
