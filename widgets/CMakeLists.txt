@@ -6,6 +6,9 @@ add_library(motionsketch_widgets STATIC
     KeyframeTimeline.h KeyframeTimeline.cpp
     MotionBeltDelegate.h MotionBeltDelegate.cpp
     MotionBeltPainter.h MotionBeltPainter.cpp
+    MotionBeltLayout.h MotionBeltLayout.cpp
+    MotionBeltThumbnails.h MotionBeltThumbnails.cpp
+    MotionBeltTimelinePainter.h MotionBeltTimelinePainter.cpp
     MotionBeltWidget.h MotionBeltWidget.cpp
     SketchCommands.h SketchCommands.cpp
     GraphCommands.h GraphCommands.cpp

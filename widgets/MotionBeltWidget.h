@@ -1,15 +1,13 @@
 #pragma once
 
+#include "MotionBeltLayout.h"
 #include "MotionBeltPainter.h"
+#include "MotionBeltThumbnails.h"
 #include "models/FrameReference.h"
 
-#include <QCache>
-#include <QImage>
-#include <QSet>
 #include <QWidget>
 
 class QScrollBar;
-class QThreadPool;
 
 namespace ms {
 
@@ -27,7 +25,9 @@ namespace ms {
 // context menu offers the same as "Use Frame … as Keyframe".
 //
 // Thumbnails are rendered on a worker thread into images at the screen's device pixel ratio
-// and cached by clip, key pose, size and ratio; until one is ready a placeholder is drawn.
+// and cached by clip, key pose, size and ratio (MotionBeltThumbnails); until one is ready a
+// placeholder is drawn. Where things sit is MotionBeltLayout's, how they look
+// MotionBeltTimelinePainter's.
 class MotionBeltWidget : public QWidget
 {
     Q_OBJECT
@@ -61,27 +61,28 @@ public:
     void setTimeUnit(TimeUnit unit);
 
     // The timeline's geometry, in widget coordinates.
-    double pixelsPerFrame() const { return m_pixelsPerFrame; }
-    double minimumPixelsPerFrame() const;
-    double maximumPixelsPerFrame() const { return 48; }
+    double pixelsPerFrame() const { return m_layout.pixelsPerFrame(); }
+    double minimumPixelsPerFrame() const { return m_layout.minimumPixelsPerFrame(); }
+    double maximumPixelsPerFrame() const { return m_layout.maximumPixelsPerFrame(); }
     int scrollOffset() const;
     void setScrollOffset(int pixels);
-    double xForFrame(double frame) const;
-    double frameAtX(double x) const; // continuous
-    int frameAt(double x) const;     // nearest frame of the clip
+    double xForFrame(double frame) const { return m_layout.xForFrame(frame); }
+    double frameAtX(double x) const { return m_layout.frameAtX(x); } // continuous
+    int frameAt(double x) const { return m_layout.frameAt(x); }      // nearest frame of the clip
     // Zoom to pixelsPerFrame (clamped) keeping the frame under x where it is.
     void zoomAt(double pixelsPerFrame, double x);
-    QRect rulerRect() const;
-    QRect stripRect() const;
+    QRect rulerRect() const { return m_layout.rulerRect(); }
+    QRect stripRect() const { return m_layout.stripRect(); }
     // Where key pose k's thumbnail is drawn, or an empty rect where it is hidden (too close to
     // a neighbour at this zoom, or scrolled away).
-    QRect thumbnailRect(int keyframe) const;
-    int thumbnailAt(const QPoint &pos) const; // the key pose drawn there, or -1
+    QRect thumbnailRect(int keyframe) const { return m_layout.thumbnailRect(keyframe); }
+    // The key pose drawn there, or -1.
+    int thumbnailAt(const QPoint &pos) const { return m_layout.thumbnailAt(pos); }
 
     // For tests and the status of the cache: thumbnails started on the worker so far, those
     // still rendering, and whether key pose k of the current clip is cached.
-    int thumbnailsRequested() const { return m_requested; }
-    int thumbnailsPending() const { return int(m_pending.size()); }
+    int thumbnailsRequested() const { return m_thumbnails.requested(); }
+    int thumbnailsPending() const { return m_thumbnails.pending(); }
     bool isThumbnailCached(int keyframe) const;
 
     QSize sizeHint() const override { return {800, 150}; }
@@ -119,28 +120,17 @@ protected:
 private:
     enum class Drag { None, Playhead, Select };
 
-    double margin() const;
-    void layoutThumbnails();
-    QSize thumbnailSize() const;
     QString cacheKey(int keyframe) const;
-    void requestThumbnail(int keyframe, const QString &key);
+    const QImage *thumbnail(int keyframe);
     void updateScrollBar();
     void ensureVisible(int frame);
     void extendSelection(int frame);
     void requestFrame(int frame);
     void emitSelection();
     void dragFrameOut();
-    int tickStep(double minPixels) const;
-    QString timeLabel(int frame) const;
-    void drawRuler(QPainter &painter, const QRect &ruler) const;
-    void drawStrip(QPainter &painter, const QRect &strip);
 
     MotionBelt m_belt;
     QString m_clipId;
-    std::vector<int> m_shown; // key poses whose thumbnails fit at this zoom, in order
-    double m_pixelsPerFrame = 1;
-    double m_offset = 0; // pixels scrolled; the scroll bar shows it rounded
-    bool m_fit = true;   // the zoom follows the width
     int m_playhead = 0;
     int m_selFirst = -1, m_selLast = -1;
     int m_anchor = -1; // the fixed end of a selection being dragged or extended
@@ -150,13 +140,10 @@ private:
     int m_pressFrame = 0;
     double m_grabOffset = 0; // where on the playhead line the user holds it
     QScrollBar *m_scrollBar;
+    MotionBeltLayout m_layout; // its scroll in pixels, which the scroll bar shows rounded
     FrameReference m_source;
     int m_oldFirst = -1, m_oldLast = -1;
-
-    QThreadPool *m_pool;
-    QCache<QString, QImage> m_cache;
-    QSet<QString> m_pending;
-    int m_requested = 0;
+    MotionBeltThumbnails m_thumbnails;
 };
 
 } // namespace ms
