@@ -31,7 +31,8 @@ find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets)
 target_sources(motionsketch_widgets PRIVATE
     SkeletonViewport.h SketchComparison.h BodySides.h BodySides.cpp SidePalette.h SidePalette.cpp MotionBounds.h MotionBounds.cpp
     OrbitCamera.h OrbitCamera.cpp LimbMeshes.h LimbMeshes.cpp
-    GlSkeletonShaders.h GlSkeletonShaders.cpp GlSkeletonView.h GlSkeletonView.cpp
+    SkeletonFigure.h SkeletonFigure.cpp GlSkeletonShaders.h GlSkeletonShaders.cpp
+    GlSkeletonRenderer.h GlSkeletonRenderer.cpp GlSkeletonView.h GlSkeletonView.cpp
     SketchPoseView.h SketchPoseView.cpp GlSkeletonViewport.h GlSkeletonViewport.cpp
     SkeletonViewFactory.h SkeletonViewFactory.cpp)
 target_link_libraries(motionsketch_widgets PUBLIC Qt6::OpenGL Qt6::OpenGLWidgets)

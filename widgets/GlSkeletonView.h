@@ -1,19 +1,15 @@
 #pragma once
 
+#include "GlSkeletonRenderer.h"
 #include "OrbitCamera.h"
-#include "humanoid/HumanoidMap.h"
-#include "motion/ForwardKinematics.h"
+#include "SkeletonFigure.h"
 #include "motion/Motion.h"
 
-#include <QOpenGLBuffer>
 #include <QOpenGLFunctions>
-#include <QOpenGLShaderProgram>
-#include <QOpenGLVertexArrayObject>
 #include <QOpenGLWidget>
 
 #include <array>
 #include <memory>
-#include <optional>
 
 namespace ms {
 
@@ -23,7 +19,8 @@ namespace ms {
 // is on the ground. The camera orbits (left drag), pans (middle drag or Shift+left drag) and
 // zooms (wheel); a new motion is framed at the body's size and the camera follows the root as
 // it travels, keeping the user's orbit and zoom (Follow Root off frames the whole path instead).
-// Right click offers the view's actions.
+// Right click offers the view's actions. SkeletonFigure reads the motion into the body drawn;
+// GlSkeletonRenderer holds the GL resources and draws it.
 class GlSkeletonView : public QOpenGLWidget, protected QOpenGLFunctions
 {
     Q_OBJECT
@@ -37,7 +34,7 @@ public:
     void setMotion(std::shared_ptr<const Motion> motion);
     const Motion *motion() const { return m_motion.get(); }
     int frame() const { return m_frame; }
-    const WorldPose &pose() const { return m_pose; }
+    const WorldPose &pose() const { return m_figure.pose(); }
 
     const OrbitCamera &camera() const { return m_camera; }
     void setCamera(const OrbitCamera &camera);
@@ -48,10 +45,10 @@ public:
     bool followRoot() const { return m_follow; }
     bool gridVisible() const { return m_showGrid; }
     void setGridVisible(bool visible);
-    double floorHeight() const { return m_floor; }
-    double bodyHeight() const { return m_bodyHeight; }
+    double floorHeight() const { return m_figure.floor(); }
+    double bodyHeight() const { return m_figure.bodyHeight(); }
     // Whether the left and the right foot touch the ground at the shown frame.
-    std::array<bool, 2> footContacts() const { return m_contacts; }
+    std::array<bool, 2> footContacts() const { return m_figure.contacts(); }
     // The body's heading at a frame: the angle (degrees, the camera's yaw convention) of its
     // forward direction; 0 when the motion is not a humanoid.
     double headingAt(int frame) const;
@@ -85,43 +82,15 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
-    struct Bone
-    {
-        int joint, parent;
-        float radius; // at the parent end; the child end tapers
-    };
-    void analyseSkeleton();
-    void updateContacts();
-    Eigen::Vector3d rootPosition() const;
     std::vector<Eigen::Vector3d> framingPoints() const;
     void cameraMoved();
-    void drawBackground();
-    void drawFloor(const Eigen::Matrix4f &viewProjection);
-    void drawFigure(const Eigen::Matrix4f &viewProjection);
-    void drawSphere(const Eigen::Vector3d &centre, double radius, const QColor &color,
-                    float glow = 0);
-    void drawDisc(const Eigen::Vector3d &centre, double radiusX, double radiusZ,
-                  const QColor &color, bool ring);
     void drawOverlay();
-    QColor sideColor(int joint) const;
-    Eigen::Vector3d skullCentre() const;
     // `text` untranslated (QT_TR_NOOP), so that a language change can name it again.
     QAction *addViewAction(const char *text, const QKeySequence &key);
 
     std::shared_ptr<const Motion> m_motion;
-    std::optional<HumanoidMap> m_map;
-    WorldPose m_pose;
-    std::vector<int> m_side;
-    std::vector<Bone> m_bones;
-    std::array<std::vector<int>, 2> m_feet; // left, right: the ankle and below
-    std::array<bool, 2> m_contacts{false, false};
-    int m_head = -1;
-    int m_skullTop = -1; // the head's farthest child (an end site), or -1
+    SkeletonFigure m_figure;
     int m_frame = 0;
-    double m_floor = 0;
-    double m_bodyHeight = 170;
-    Eigen::Vector3d m_extentCentre = Eigen::Vector3d::Zero(); // of the whole motion
-    double m_extent = 500;                                    // horizontal radius of the grid
 
     std::vector<std::pair<QAction *, const char *>> m_viewActions;
     OrbitCamera m_camera;
@@ -134,12 +103,7 @@ private:
     QAction *m_followAction = nullptr;
 
     QString m_renderer;
-    QOpenGLShaderProgram m_lit, m_background, m_grid, m_disc;
-    QOpenGLVertexArrayObject m_tubeVao, m_sphereVao, m_quadVao, m_emptyVao;
-    QOpenGLBuffer m_tubeVertices{QOpenGLBuffer::VertexBuffer},
-        m_tubeIndices{QOpenGLBuffer::IndexBuffer}, m_sphereVertices{QOpenGLBuffer::VertexBuffer},
-        m_sphereIndices{QOpenGLBuffer::IndexBuffer}, m_quadVertices{QOpenGLBuffer::VertexBuffer};
-    int m_tubeIndexCount = 0, m_sphereIndexCount = 0;
+    GlSkeletonRenderer m_glRenderer;
     Eigen::Matrix4f m_viewProjection = Eigen::Matrix4f::Identity();
 };
 
