@@ -14,6 +14,7 @@ add_library(motionsketch_widgets STATIC
     GraphCommands.h GraphCommands.cpp
     NodeItem.h NodeItem.cpp
     EdgeItem.h EdgeItem.cpp
+    NodeEditorScene.h NodeEditorScene.cpp
     NodeEditor.h NodeEditor.cpp
     NodeInspector.h NodeInspector.cpp
     NodeEditorPanel.h NodeEditorPanel.cpp

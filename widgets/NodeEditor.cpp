@@ -24,9 +24,6 @@ namespace {
 constexpr double kMinZoom = 0.25, kMaxZoom = 3.0;
 constexpr double kWheelZoomPerStep = 1.15;
 constexpr int kFlashMs = 500;
-// Far more room than any graph needs, so that panning and zooming around the cursor are never
-// stopped by the scene's edge.
-const QRectF kSceneRect(-20000, -20000, 40000, 40000);
 
 QIcon swatch(const QColor &colour)
 {
@@ -43,10 +40,9 @@ QIcon swatch(const QColor &colour)
 } // namespace
 
 NodeEditor::NodeEditor(QWidget *parent)
-    : QGraphicsView(parent), m_scene(new QGraphicsScene(this)), m_ownStack(new QUndoStack(this)),
+    : QGraphicsView(parent), m_scene(new NodeEditorScene(this)), m_ownStack(new QUndoStack(this)),
       m_stack(m_ownStack)
 {
-    m_scene->setSceneRect(kSceneRect);
     setScene(m_scene);
     setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
     setDragMode(RubberBandDrag);
@@ -57,6 +53,7 @@ NodeEditor::NodeEditor(QWidget *parent)
     setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setFrameShape(QFrame::NoFrame);
     connect(m_scene, &QGraphicsScene::selectionChanged, this, &NodeEditor::onSelectionChanged);
+    connect(m_scene, &NodeEditorScene::nodeMoved, this, &NodeEditor::nodeMoved);
     connectGraphChanges(m_stack, this, [this](GraphChange) { sync(); });
     for (const NodeKind kind : allNodeKinds()) {
         auto *action = new QAction(swatch(nodeKindColour(kind)), QString(), this);
@@ -64,7 +61,8 @@ NodeEditor::NodeEditor(QWidget *parent)
         connect(action, &QAction::triggered, this, [this, kind] {
             // In the middle of the view, a little further on for each node already there.
             QPointF at = mapToScene(viewport()->rect().center()) - QPointF(92, 40);
-            while (std::any_of(m_nodes.begin(), m_nodes.end(), [&](const NodeItem *n) {
+            const QHash<int, NodeItem *> &nodes = m_scene->nodeItems();
+            while (std::any_of(nodes.begin(), nodes.end(), [&](const NodeItem *n) {
                 return (n->pos() - at).manhattanLength() < 8;
             }))
                 at += QPointF(24, 24);
@@ -91,7 +89,7 @@ void NodeEditor::retranslateUi()
         action->setText(nodeKindTitle(kind));
         action->setToolTip(tr("Add a %1 node").arg(nodeKindTitle(kind)));
     }
-    updateStatuses();
+    m_scene->updateStatuses(m_graph);
     m_scene->update();
 }
 
@@ -99,21 +97,13 @@ NodeEditor::~NodeEditor()
 {
     // The scene deletes the items after this editor is gone: nothing of theirs may call back.
     disconnect(m_scene, nullptr, this, nullptr);
-    for (NodeItem *item : std::as_const(m_nodes))
-        item->setMovedCallback({});
-    m_nodes.clear();
-    m_edges.clear();
 }
 
 void NodeEditor::setGraph(MotionGraph *graph)
 {
     m_graph = graph;
     m_syncing = true;
-    for (NodeItem *item : std::as_const(m_nodes))
-        delete item;
-    m_nodes.clear();
-    qDeleteAll(m_edges);
-    m_edges.clear();
+    m_scene->clearGraph();
     m_syncing = false;
     sync();
     frameAll();
@@ -125,24 +115,6 @@ void NodeEditor::setUndoStack(QUndoStack *stack)
         disconnect(m_stack, nullptr, this, nullptr);
     m_stack = stack ? stack : m_ownStack;
     connectGraphChanges(m_stack, this, [this](GraphChange) { sync(); });
-}
-
-EdgeItem *NodeEditor::edgeItem(const GraphEdge &edge) const
-{
-    for (EdgeItem *item : m_edges)
-        if (item->edge() == edge)
-            return item;
-    return nullptr;
-}
-
-QList<int> NodeEditor::selectedNodes() const
-{
-    QList<int> ids;
-    for (const NodeItem *item : m_nodes)
-        if (item->isSelected())
-            ids << item->nodeId();
-    std::sort(ids.begin(), ids.end());
-    return ids;
 }
 
 void NodeEditor::selectNode(int id)
@@ -164,87 +136,10 @@ void NodeEditor::sync()
     if (m_syncing)
         return;
     m_syncing = true;
-    QSet<int> present;
-    if (m_graph) {
-        for (const GraphNode &node : m_graph->nodes()) {
-            present.insert(node.id);
-            if (NodeItem *item = m_nodes.value(node.id)) {
-                item->setNode(node);
-                continue;
-            }
-            auto *item = new NodeItem(node);
-            item->setMovedCallback([this](NodeItem *moved) { nodeMoved(moved); });
-            m_scene->addItem(item);
-            m_nodes.insert(node.id, item);
-        }
-    }
-    for (auto it = m_nodes.begin(); it != m_nodes.end();) {
-        if (present.contains(it.key())) {
-            ++it;
-            continue;
-        }
-        if (*it == m_hovered)
-            m_hovered = nullptr;
-        delete *it;
-        it = m_nodes.erase(it);
-    }
-    // Edges are few: make them again rather than match them, keeping what was selected.
-    std::vector<GraphEdge> selected;
-    for (const EdgeItem *item : std::as_const(m_edges))
-        if (item->isSelected())
-            selected.push_back(*item->edge());
-    qDeleteAll(m_edges);
-    m_edges.clear();
-    if (m_graph)
-        for (const GraphEdge &edge : m_graph->edges()) {
-            auto *item = new EdgeItem(edge);
-            m_scene->addItem(item);
-            m_edges << item;
-            item->setVisible(m_pickedUp != edge);
-            item->setSelected(std::find(selected.begin(), selected.end(), edge) != selected.end());
-        }
-    updateEdgePaths();
-    updateStatuses();
+    m_scene->readGraph(m_graph, m_pickedUp);
     m_syncing = false;
     onSelectionChanged();
     emit graphChanged();
-}
-
-void NodeEditor::updateEdgePaths()
-{
-    for (EdgeItem *item : std::as_const(m_edges)) {
-        const NodeItem *from = nodeItem(item->edge()->from), *to = nodeItem(item->edge()->to);
-        if (from && to)
-            item->setEnds(from->outputPos(), to->inputPos(item->edge()->port));
-    }
-}
-
-void NodeEditor::updateStatuses()
-{
-    if (!m_graph)
-        return;
-    for (NodeItem *item : std::as_const(m_nodes)) {
-        const int id = item->nodeId();
-        const GraphEvaluation result = m_graph->evaluate(id);
-        if (result.ok()) {
-            const Motion &motion = result.result->motion;
-            item->setStatus(NodeItem::Status::Ok, {},
-                            tr("%1 frames, %2 s")
-                                .arg(motion.frameCount())
-                                .arg(motion.frameCount() / std::max(1.0, motion.fps()), 0, 'f', 1));
-        } else if (result.errorNode == id) {
-            // The footer has no room for "node 3 (cut): ": the card says which node it is.
-            QString reason = result.error;
-            const QString prefix = item->node().describe() + u": "_qs;
-            if (reason.startsWith(prefix))
-                reason = reason.mid(prefix.size());
-            item->setStatus(NodeItem::Status::Error, result.error, reason);
-        } else {
-            item->setStatus(NodeItem::Status::Upstream,
-                            tr("Waits on node %1: %2").arg(result.errorNode).arg(result.error),
-                            tr("waits on node %1").arg(result.errorNode));
-        }
-    }
 }
 
 // ---- edits --------------------------------------------------------------------------------
@@ -294,10 +189,7 @@ void NodeEditor::deleteSelection()
     if (!m_graph)
         return;
     const QList<int> nodes = selectedNodes();
-    std::vector<GraphEdge> edges;
-    for (const EdgeItem *item : std::as_const(m_edges))
-        if (item->isSelected())
-            edges.push_back(*item->edge());
+    const std::vector<GraphEdge> edges = m_scene->selectedEdges();
     if (nodes.isEmpty() && edges.empty())
         return;
     if (Status status =
@@ -314,7 +206,7 @@ void NodeEditor::nodeMoved(NodeItem *item)
     (void)pushGraphCommand(
         m_stack, std::make_unique<MoveNodesCommand>(
                      m_graph, m_dragSerial, QHash<int, QPointF>{{item->nodeId(), item->pos()}}));
-    updateEdgePaths();
+    m_scene->updateEdgePaths();
 }
 
 void NodeEditor::onSelectionChanged()
@@ -334,7 +226,7 @@ void NodeEditor::onSelectionChanged()
 void NodeEditor::frameAll()
 {
     QRectF bounds;
-    for (const NodeItem *item : std::as_const(m_nodes))
+    for (const NodeItem *item : m_scene->nodeItems())
         bounds |= item->sceneBoundingRect();
     if (bounds.isEmpty()) {
         resetTransform();
@@ -456,14 +348,6 @@ void NodeEditor::keyReleaseEvent(QKeyEvent *event)
 
 // ---- mouse --------------------------------------------------------------------------------
 
-std::optional<NodeEditor::Link> NodeEditor::socketAt(const QPointF &scenePos) const
-{
-    for (const NodeItem *item : m_nodes)
-        if (const std::optional<NodeItem::Socket> socket = item->socketAt(scenePos))
-            return Link{item->nodeId(), socket->output, socket->port};
-    return std::nullopt;
-}
-
 std::optional<GraphEdge> NodeEditor::edgeFor(const Link &a, const Link &b) const
 {
     if (a.output == b.output)
@@ -493,7 +377,7 @@ void NodeEditor::mousePressEvent(QMouseEvent *event)
     if (event->button() == Qt::LeftButton && m_graph) {
         ++m_dragSerial;
         const QPointF at = mapToScene(event->pos());
-        if (const std::optional<Link> link = socketAt(at)) {
+        if (const std::optional<Link> link = m_scene->socketAt(at)) {
             m_linkFrom = link;
             if (!link->output)
                 if (const std::optional<GraphEdge> fed =
@@ -504,9 +388,7 @@ void NodeEditor::mousePressEvent(QMouseEvent *event)
                     if (EdgeItem *item = edgeItem(*fed))
                         item->hide();
                 }
-            m_rubber = new EdgeItem();
-            m_rubber->setZValue(2);
-            m_scene->addItem(m_rubber);
+            m_scene->beginDraggedEdge();
             updateConnectionDrag(at);
             event->accept();
             return;
@@ -529,7 +411,7 @@ void NodeEditor::mouseMoveEvent(QMouseEvent *event)
         return;
     }
     if (!m_spaceHeld && event->buttons() == Qt::NoButton) {
-        if (socketAt(mapToScene(event->pos())))
+        if (m_scene->socketAt(mapToScene(event->pos())))
             viewport()->setCursor(Qt::CrossCursor);
         else
             viewport()->unsetCursor();
@@ -566,7 +448,7 @@ void NodeEditor::updateConnectionDrag(const QPointF &scenePos)
     NodeItem *hovered = nullptr;
     int hoveredPort = -1;
     bool accepted = false;
-    if (const std::optional<Link> target = socketAt(scenePos))
+    if (const std::optional<Link> target = m_scene->socketAt(scenePos))
         if (const std::optional<GraphEdge> edge = edgeFor(*m_linkFrom, *target)) {
             accepted = m_pickedUp == edge || acceptable(*edge);
             state = accepted ? EdgeItem::State::Accepted : EdgeItem::State::Refused;
@@ -575,28 +457,18 @@ void NodeEditor::updateConnectionDrag(const QPointF &scenePos)
             hovered = nodeItem(edge->to);
             hoveredPort = edge->port;
         }
-    if (m_hovered && m_hovered != hovered)
-        m_hovered->setHighlightedInput(-1, true);
-    m_hovered = hovered;
-    if (hovered)
-        hovered->setHighlightedInput(hoveredPort, accepted);
-    m_rubber->setState(state);
     if (m_linkFrom->output)
-        m_rubber->setEnds(start, end);
+        m_scene->updateDraggedEdge(start, end, state, hovered, hoveredPort, accepted);
     else
-        m_rubber->setEnds(end, start);
+        m_scene->updateDraggedEdge(end, start, state, hovered, hoveredPort, accepted);
 }
 
 void NodeEditor::finishConnectionDrag(const QPointF &scenePos)
 {
     std::optional<GraphEdge> edge;
-    if (const std::optional<Link> target = socketAt(scenePos))
+    if (const std::optional<Link> target = m_scene->socketAt(scenePos))
         edge = edgeFor(*m_linkFrom, *target);
-    delete m_rubber;
-    m_rubber = nullptr;
-    if (m_hovered)
-        m_hovered->setHighlightedInput(-1, true);
-    m_hovered = nullptr;
+    m_scene->endDraggedEdge();
     m_linkFrom.reset();
     const std::optional<GraphEdge> picked = std::exchange(m_pickedUp, std::nullopt);
     if (!picked) {

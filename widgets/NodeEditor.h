@@ -1,5 +1,6 @@
 #pragma once
 
+#include "NodeEditorScene.h"
 #include "graph/MotionGraph.h"
 
 #include <QGraphicsView>
@@ -27,7 +28,8 @@ class NodeItem;
 //
 // Every edit goes through the undo stack as a GraphCommand; the view re-reads the graph when
 // the stack's index changes, so undo, redo and the inspector's edits all show here. The graph
-// is evaluated (through its cache) after every change, for the nodes' badges.
+// is evaluated (through its cache) after every change, for the nodes' badges. The cards and
+// curves themselves are NodeEditorScene's; this view turns gestures on them into edits.
 class NodeEditor : public QGraphicsView
 {
     Q_OBJECT
@@ -42,9 +44,9 @@ public:
     void setUndoStack(QUndoStack *stack);
     QUndoStack *undoStack() const { return m_stack; }
 
-    NodeItem *nodeItem(int id) const { return m_nodes.value(id); }
-    EdgeItem *edgeItem(const GraphEdge &edge) const;
-    QList<int> selectedNodes() const;
+    NodeItem *nodeItem(int id) const { return m_scene->nodeItem(id); }
+    EdgeItem *edgeItem(const GraphEdge &edge) const { return m_scene->edgeItem(edge); }
+    QList<int> selectedNodes() const { return m_scene->selectedNodes(); }
     // The one node selected, or -1.
     int currentNode() const { return m_current; }
     void selectNode(int id);
@@ -83,18 +85,10 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
-    void retranslateUi();
-    struct Link
-    {
-        int node = 0;
-        bool output = false;
-        int port = 0;
-    };
+    using Link = NodeEditorScene::Link;
 
-    void updateStatuses();
-    void updateEdgePaths();
+    void retranslateUi();
     void nodeMoved(NodeItem *item);
-    std::optional<Link> socketAt(const QPointF &scenePos) const;
     std::optional<GraphEdge> edgeFor(const Link &a, const Link &b) const;
     bool acceptable(const GraphEdge &edge) const;
     void updateConnectionDrag(const QPointF &scenePos);
@@ -103,12 +97,10 @@ private:
     void zoomBy(double factor, const QPointF &viewPos);
     void onSelectionChanged();
 
-    QGraphicsScene *m_scene;
+    NodeEditorScene *m_scene;
     MotionGraph *m_graph = nullptr;
     QUndoStack *m_ownStack;
     QPointer<QUndoStack> m_stack;
-    QHash<int, NodeItem *> m_nodes;
-    QList<EdgeItem *> m_edges;
     QList<QAction *> m_addActions;
     bool m_syncing = false;
     int m_current = -1;
@@ -117,8 +109,6 @@ private:
     // A connection being dragged: from a socket, or an edge picked up by its input end.
     std::optional<Link> m_linkFrom;
     std::optional<GraphEdge> m_pickedUp;
-    EdgeItem *m_rubber = nullptr;
-    NodeItem *m_hovered = nullptr;
 
     bool m_panning = false;
     bool m_spaceHeld = false;
