@@ -1,6 +1,8 @@
 # Widgets draw core's models and turn gestures into core calls.
 add_library(motionsketch_widgets STATIC
     SkeletonView.h SkeletonView.cpp
+    StrokesItem.h StrokesItem.cpp
+    StickFigureOverlay.h StickFigureOverlay.cpp
     SketchCanvas.h SketchCanvas.cpp
     StoryboardPanel.h StoryboardPanel.cpp
     KeyframeTimeline.h KeyframeTimeline.cpp

@@ -1,7 +1,8 @@
 #include "SketchCanvas.h"
 
-#include "SidePalette.h"
 #include "SketchCommands.h"
+#include "StickFigureOverlay.h"
+#include "StrokesItem.h"
 #include "sketch/Ink.h"
 
 #include <QAction>
@@ -11,7 +12,6 @@
 #include <QGraphicsScene>
 #include <QMouseEvent>
 #include <QPainter>
-#include <QPainterPath>
 #include <QTabletEvent>
 
 #include <algorithm>
@@ -22,104 +22,14 @@
 namespace ms {
 
 namespace {
-using J = StickJoint;
 
-constexpr double kStrokeWidth = 3.0;      // scene pixels, for a pen without pressure
 constexpr double kMinPointDistance = 1.5; // scene pixels: closer points add only noise
 constexpr double kSheetMargin = 8;        // scene pixels of desk around the sheet
 constexpr double kEraseRadius = 8;        // viewport pixels: the eraser's reach
-constexpr double kGrabRadius = 10;        // viewport pixels: how near a dot a drag must start
-constexpr double kDotRadius = 4.5;        // viewport pixels
-
-// Ink on white paper. Left-limb strokes and left joints share the blue of SkeletonView's
-// left side (darker, to read on white); right is red, the centre line green.
-const QColor kBodyInk(60, 60, 64);
-const QColor kLeftInk = SidePalette::left(Ground::Paper);
-const QColor kFaintBodyInk(200, 200, 206);
-const QColor kFaintLeftInk(175, 200, 240);
-
-// The joints a drawing shows: shoulders and hips coincide with the Neck and the Pelvis.
-constexpr J kDots[] = {J::Head,       J::Neck,      J::Pelvis,     J::LeftElbow,
-                       J::RightElbow, J::LeftWrist, J::RightWrist, J::LeftKnee,
-                       J::RightKnee,  J::LeftAnkle, J::RightAnkle};
-constexpr std::pair<J, J> kLimbs[] = {{J::Head, J::Neck},
-                                      {J::Neck, J::Pelvis},
-                                      {J::LeftShoulder, J::LeftElbow},
-                                      {J::LeftElbow, J::LeftWrist},
-                                      {J::RightShoulder, J::RightElbow},
-                                      {J::RightElbow, J::RightWrist},
-                                      {J::LeftHip, J::LeftKnee},
-                                      {J::LeftKnee, J::LeftAnkle},
-                                      {J::RightHip, J::RightKnee},
-                                      {J::RightKnee, J::RightAnkle}};
-
-// 1 left, -1 right, 0 centre; from LeftShoulder on, left and right alternate.
-int sideOf(int joint)
-{
-    if (joint < toIndex(J::LeftShoulder))
-        return 0;
-    return (joint - toIndex(J::LeftShoulder)) % 2 == 0 ? 1 : -1;
-}
-
-QColor sideColour(int joint)
-{
-    const int side = sideOf(joint);
-    return side == 0 ? SidePalette::centreMarker() : SidePalette::of(side, Ground::Paper);
-}
-
-// Labels name the body part only: the dot's colour tells the side.
-QString partName(int joint)
-{
-    static const char *const names[kStickJointCount] = {
-        QT_TRANSLATE_NOOP("ms::SketchCanvas", "head"),
-        QT_TRANSLATE_NOOP("ms::SketchCanvas", "neck"),
-        QT_TRANSLATE_NOOP("ms::SketchCanvas", "pelvis"),
-        QT_TRANSLATE_NOOP("ms::SketchCanvas", "shoulder"),
-        QT_TRANSLATE_NOOP("ms::SketchCanvas", "shoulder"),
-        QT_TRANSLATE_NOOP("ms::SketchCanvas", "elbow"),
-        QT_TRANSLATE_NOOP("ms::SketchCanvas", "elbow"),
-        QT_TRANSLATE_NOOP("ms::SketchCanvas", "wrist"),
-        QT_TRANSLATE_NOOP("ms::SketchCanvas", "wrist"),
-        QT_TRANSLATE_NOOP("ms::SketchCanvas", "hip"),
-        QT_TRANSLATE_NOOP("ms::SketchCanvas", "hip"),
-        QT_TRANSLATE_NOOP("ms::SketchCanvas", "knee"),
-        QT_TRANSLATE_NOOP("ms::SketchCanvas", "knee"),
-        QT_TRANSLATE_NOOP("ms::SketchCanvas", "ankle"),
-        QT_TRANSLATE_NOOP("ms::SketchCanvas", "ankle")};
-    return SketchCanvas::tr(names[joint]);
-}
-
-QString jointName(int joint)
-{
-    const int side = sideOf(joint);
-    return side == 0  ? partName(joint)
-           : side > 0 ? SketchCanvas::tr("left %1").arg(partName(joint))
-                      : SketchCanvas::tr("right %1").arg(partName(joint));
-}
-
-// joints with one moved. The shoulders travel with the Neck and the hips with the Pelvis: a
-// sketch has no shoulder or hip width.
-SketchJoints moved(SketchJoints joints, int joint, QPointF to)
-{
-    const Eigen::Vector2d delta = Eigen::Vector2d(to.x(), to.y()) - joints[joint];
-    joints[joint] += delta;
-    if (joint == toIndex(J::Neck))
-        for (J j : {J::LeftShoulder, J::RightShoulder})
-            joints[toIndex(j)] += delta;
-    if (joint == toIndex(J::Pelvis))
-        for (J j : {J::LeftHip, J::RightHip})
-            joints[toIndex(j)] += delta;
-    return joints;
-}
 
 QPointF toQt(const Eigen::Vector2d &p)
 {
     return {p.x(), p.y()};
-}
-
-double widthAt(double pressure)
-{
-    return pressure < 0 ? kStrokeWidth : kStrokeWidth * (0.35 + 1.3 * pressure);
 }
 
 // A tablet's pressure, or -1 for a device without it (a mouse reports 1 while pressed).
@@ -132,62 +42,6 @@ double pressureOf(const QSinglePointEvent &event)
 }
 
 } // namespace
-
-// Paints strokes as the pen drew them: the width follows the pressure when there is one.
-class StrokesItem : public QGraphicsItem
-{
-public:
-    StrokesItem(bool faint, double z) : m_faint(faint) { setZValue(z); }
-
-    void setStrokes(std::vector<Stroke> strokes)
-    {
-        prepareGeometryChange();
-        m_strokes = std::move(strokes);
-        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-        for (const Stroke &stroke : m_strokes)
-            for (const StrokePoint &p : stroke.points) {
-                x0 = std::min(x0, p.position.x()), x1 = std::max(x1, p.position.x());
-                y0 = std::min(y0, p.position.y()), y1 = std::max(y1, p.position.y());
-            }
-        const double pad = widthAt(1);
-        m_bounds =
-            x0 > x1 ? QRectF() : QRectF(x0 - pad, y0 - pad, x1 - x0 + 2 * pad, y1 - y0 + 2 * pad);
-    }
-
-    QRectF boundingRect() const override { return m_bounds; }
-
-    void paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWidget *) override
-    {
-        painter->setRenderHint(QPainter::Antialiasing);
-        for (const Stroke &stroke : m_strokes) {
-            const bool left = stroke.pen == Pen::Left;
-            const QColor ink =
-                m_faint ? (left ? kFaintLeftInk : kFaintBodyInk) : (left ? kLeftInk : kBodyInk);
-            const auto &points = stroke.points;
-            const bool pressure = std::any_of(points.begin(), points.end(),
-                                              [](const StrokePoint &p) { return p.pressure >= 0; });
-            if (points.size() == 1 || !pressure) {
-                QPainterPath path(toQt(points.front().position));
-                for (const StrokePoint &p : points)
-                    path.lineTo(toQt(p.position));
-                painter->strokePath(
-                    path, QPen(ink, kStrokeWidth, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-                continue;
-            }
-            for (size_t i = 1; i < points.size(); ++i) {
-                const double p = 0.5 * (std::max(0.0, points[i - 1].pressure) +
-                                        std::max(0.0, points[i].pressure));
-                painter->setPen(QPen(ink, widthAt(p), Qt::SolidLine, Qt::RoundCap));
-                painter->drawLine(toQt(points[i - 1].position), toQt(points[i].position));
-            }
-        }
-    }
-
-private:
-    std::vector<Stroke> m_strokes;
-    QRectF m_bounds;
-    bool m_faint;
-};
 
 SketchCanvas::SketchCanvas(QWidget *parent)
     : QGraphicsView(parent), m_recognition(SketchRecogniser::recognise({}))
@@ -481,8 +335,9 @@ void SketchCanvas::release(const QSinglePointEvent &event)
         const std::optional<SketchJoints> shown = shownJoints();
         const int joint = std::exchange(m_dragJoint, -1);
         if (shown && (toQt((*shown)[joint]) - m_dragPos).manhattanLength() > 0.5)
-            push(new SetJointsCommand(this, tr("Move %1").arg(jointName(joint)), m_keyframe.joints,
-                                      moved(*shown, joint, m_dragPos)));
+            push(new SetJointsCommand(this, tr("Move %1").arg(StickFigureOverlay::jointName(joint)),
+                                      m_keyframe.joints,
+                                      StickFigureOverlay::moved(*shown, joint, m_dragPos)));
         viewport()->update();
     }
 }
@@ -527,15 +382,7 @@ int SketchCanvas::jointAt(QPointF viewportPos) const
     const std::optional<SketchJoints> joints = shownJoints();
     if (!joints)
         return -1;
-    int hit = -1;
-    double best = kGrabRadius;
-    for (J joint : kDots) {
-        const QPointF d = toViewport((*joints)[toIndex(joint)]) - viewportPos;
-        const double distance = std::hypot(d.x(), d.y());
-        if (distance < best)
-            best = distance, hit = toIndex(joint);
-    }
-    return hit;
+    return StickFigureOverlay::jointAt(*joints, viewportTransform(), viewportPos);
 }
 
 QPointF SketchCanvas::toScene(QPointF viewportPos) const
@@ -545,11 +392,6 @@ QPointF SketchCanvas::toScene(QPointF viewportPos) const
     const QRectF sheet = canvasRect();
     return {std::clamp(p.x(), sheet.left(), sheet.right()),
             std::clamp(p.y(), sheet.top(), sheet.bottom())};
-}
-
-QPointF SketchCanvas::toViewport(const Eigen::Vector2d &scenePos) const
-{
-    return viewportTransform().map(toQt(scenePos));
 }
 
 void SketchCanvas::resizeEvent(QResizeEvent *event)
@@ -579,24 +421,9 @@ void SketchCanvas::drawForeground(QPainter *painter, const QRectF &)
 
     std::optional<SketchJoints> joints = shownJoints();
     if (joints && m_gesture == Gesture::DragJoint)
-        joints = moved(*joints, m_dragJoint, m_dragPos);
-    if (joints) {
-        for (const auto &[a, b] : kLimbs) {
-            painter->setPen(QPen(sideColour(toIndex(b)), 1.5));
-            painter->drawLine(toViewport((*joints)[toIndex(a)]), toViewport((*joints)[toIndex(b)]));
-        }
-        for (J joint : kDots) {
-            const QPointF at = toViewport((*joints)[toIndex(joint)]);
-            painter->setPen(QPen(Qt::white, 1));
-            painter->setBrush(sideColour(toIndex(joint)));
-            painter->drawEllipse(at, kDotRadius, kDotRadius);
-            if (m_tool == Tool::Joints) { // names help only while correcting
-                painter->setPen(sideColour(toIndex(joint)).darker(130));
-                painter->drawText(at + QPointF(kDotRadius + 2, -kDotRadius),
-                                  partName(toIndex(joint)));
-            }
-        }
-    }
+        joints = StickFigureOverlay::moved(*joints, m_dragJoint, m_dragPos);
+    if (joints)
+        StickFigureOverlay::paint(*painter, *joints, viewportTransform(), m_tool == Tool::Joints);
 
     const QRectF sheet = viewportTransform().mapRect(canvasRect()).adjusted(8, 6, -8, -6);
     if (m_keyframe.strokes.empty() && statusText().isEmpty()) {

@@ -29,6 +29,7 @@ class StrokesItem;
 // Every edit is one command on the undo stack given with setUndoStack(). The commands edit
 // whatever keyframe the canvas shows: an owner that shows several keyframes in turn should
 // give each its own stack (a QUndoGroup) and switch stacks together with setKeyframe().
+// StrokesItem paints the strokes; StickFigureOverlay the figure read from them.
 class SketchCanvas : public QGraphicsView
 {
     Q_OBJECT
@@ -123,7 +124,6 @@ private:
     void eraseAt(QPointF scenePos);
     int jointAt(QPointF viewportPos) const;
     QPointF toScene(QPointF viewportPos) const;
-    QPointF toViewport(const Eigen::Vector2d &scenePos) const;
 
     SketchKeyframe m_keyframe;
     Result<RecognisedFigure> m_recognition;
