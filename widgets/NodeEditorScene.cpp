@@ -43,6 +43,7 @@ void NodeEditorScene::clearGraph()
     for (NodeItem *item : std::as_const(m_nodes))
         delete item;
     m_nodes.clear();
+    m_hovered = nullptr; // one of them, when a graph goes in the middle of an edge's drag
     qDeleteAll(m_edges);
     m_edges.clear();
 }

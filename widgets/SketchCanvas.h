@@ -26,9 +26,9 @@ class StrokesItem;
 // laid over the drawing, so the animator sees at once what the search will see; a misread
 // joint can be dragged into place with the joints tool.
 //
-// Every edit is one command on the undo stack given with setUndoStack(). The commands edit
-// whatever keyframe the canvas shows: an owner that shows several keyframes in turn should
-// give each its own stack (a QUndoGroup) and switch stacks together with setKeyframe().
+// Every edit is one command on the undo stack given with setUndoStack(). An owner that shows
+// several keyframes in turn on one history names each (setKeyframeKey) and says how to bring
+// one back (setKeyframeShower), so that an edit is undone on the keyframe it was made on.
 // StrokesItem paints the strokes; StickFigureOverlay the figure read from them.
 class SketchCanvas : public QGraphicsView
 {
