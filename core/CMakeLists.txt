@@ -1,7 +1,7 @@
 # The logic of MotionSketch: no QtWidgets here, so that everything is testable headless and
 # usable from the CLI.
 add_library(motionsketch_core STATIC
-    Result.h
+    Result.h LatestOnly.h
     motion/Skeleton.h motion/Skeleton.cpp
     motion/Motion.h motion/Motion.cpp
     motion/ForwardKinematics.h motion/ForwardKinematics.cpp

@@ -24,6 +24,7 @@ function(motionsketch_test name)
 endfunction()
 
 motionsketch_test(test_motion)
+motionsketch_test(test_latestonly)
 motionsketch_test(test_humanoid)
 motionsketch_test(test_bvh)
 motionsketch_test(test_asfamc)

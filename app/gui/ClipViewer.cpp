@@ -17,13 +17,11 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFutureWatcher>
 #include <QLabel>
 #include <QMenu>
 #include <QMessageBox>
 #include <QSettings>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 
 #include <algorithm>
 
@@ -231,25 +229,21 @@ void ClipViewer::showMotion(std::shared_ptr<Motion> motion, const QString &title
 
 void ClipViewer::showBeltOf(std::shared_ptr<const Motion> motion, const QString &id)
 {
-    const int generation = ++m_beltGeneration;
     m_belt->clear();
-    auto *watcher = new QFutureWatcher<MotionBelt>(this);
-    connect(watcher, &QFutureWatcher<MotionBelt>::finished, this, [this, watcher, generation, id] {
-        watcher->deleteLater();
-        if (generation != m_beltGeneration)
-            return;
-        m_belt->setBelt(watcher->result(), id);
-        m_belt->setPlayhead(m_playback->frame());
-    });
-    watcher->setFuture(QtConcurrent::run([motion = std::move(motion)] {
-        const Result<MotionSummary> summary = analyseMotion(*motion);
-        return summary ? MotionBelt::fromSummary(*summary) : MotionBelt();
-    }));
+    m_beltAnalysis.run(
+        [motion = std::move(motion)](const std::atomic<bool> &) {
+            const Result<MotionSummary> summary = analyseMotion(*motion);
+            return summary ? MotionBelt::fromSummary(*summary) : MotionBelt();
+        },
+        [this, id](const MotionBelt &belt) {
+            m_belt->setBelt(belt, id);
+            m_belt->setPlayhead(m_playback->frame());
+        });
 }
 
 void ClipViewer::setBelt(const MotionBelt &belt, const QString &id, const FrameReference &source)
 {
-    ++m_beltGeneration;
+    m_beltAnalysis.cancel();
     m_belt->setBelt(belt, id);
     m_belt->setFrameSource(source);
 }
@@ -302,7 +296,7 @@ std::optional<QString> ClipViewer::endPreview()
     m_view->setCamera(shown->camera);
     m_previewShowing = false;
     m_path = shown->path;
-    ++m_beltGeneration; // a belt still being analysed for the preview is not wanted
+    m_beltAnalysis.cancel(); // a belt still being made for the preview is not wanted
     if (shown->belt.frameCount > 0)
         m_belt->setBelt(shown->belt, shown->beltId);
     else

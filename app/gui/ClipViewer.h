@@ -1,9 +1,11 @@
 #pragma once
 
+#include "LatestOnly.h"
 #include "Result.h"
 #include "SketchComparison.h"
 #include "gui/RecentList.h"
 #include "models/FrameReference.h"
+#include "models/MotionBelt.h"
 
 #include <QWidget>
 
@@ -18,7 +20,6 @@ namespace ms {
 
 class Motion;
 class MotionDatabase;
-struct MotionBelt;
 class MotionBeltWidget;
 class Playback;
 class SkeletonViewport;
@@ -107,8 +108,8 @@ private:
     QString m_path;
     std::optional<SketchComparison> m_comparison;
     std::unique_ptr<Snapshot> m_beforePreview;
-    bool m_previewShowing = false; // preview()'s show is running
-    int m_beltGeneration = 0;      // a newer belt supersedes one still being analysed
+    bool m_previewShowing = false;               // preview()'s show is running
+    LatestOnly<MotionBelt> m_beltAnalysis{this}; // a newer belt supersedes one being made
 };
 
 } // namespace ms

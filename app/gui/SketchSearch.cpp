@@ -3,9 +3,6 @@
 #include "database/MotionDatabase.h"
 #include "sketch/SketchQuery.h"
 
-#include <QFutureWatcher>
-#include <QtConcurrent>
-
 #include <algorithm>
 
 namespace ms {
@@ -16,6 +13,13 @@ namespace {
 constexpr int kDebounceMs = 250;
 
 } // namespace
+
+// What was read of a sketch, on a worker thread: its queries and each keyframe's figure.
+struct SketchSearch::Reading
+{
+    Result<std::vector<Query>> queries = Result<std::vector<Query>>::failure({});
+    std::vector<KeyframeReading> keyframes;
+};
 
 SketchSearch::SketchSearch(QObject *parent) : QObject(parent)
 {
@@ -32,9 +36,8 @@ LiveSearch *SketchSearch::searchOf(size_t segment)
         LiveSearch *raw = search.get();
         const int index = int(m_searches.size());
         connect(raw, &LiveSearch::finished, this,
-                [this, raw, index](int ticket, const std::vector<SearchResult> &results) {
-                    if (ticket == raw->latestTicket())
-                        emit resultsReady(index, results);
+                [this, index](int, const std::vector<SearchResult> &results) {
+                    emit resultsReady(index, results);
                 });
         m_searches.push_back(std::move(search));
     }
@@ -89,41 +92,30 @@ void SketchSearch::searchNow()
         emit message(tr("Draw a stick figure to search"));
         return;
     }
-    struct Reading
-    {
-        Result<std::vector<Query>> queries = Result<std::vector<Query>>::failure({});
-        std::vector<KeyframeReading> keyframes;
-    };
-    const int reading = ++m_reading;
-    auto *watcher = new QFutureWatcher<std::shared_ptr<Reading>>(this);
-    connect(watcher, &QFutureWatcher<std::shared_ptr<Reading>>::finished, this,
-            [this, watcher, reading, clear, sketch = m_sketch] {
-                watcher->deleteLater();
-                if (reading != m_reading)
-                    return; // the sketch changed again meanwhile
-                const std::shared_ptr<Reading> r = watcher->result();
-                m_readSketch = sketch;
-                m_readings = r->keyframes;
-                QStringList problems;
-                for (size_t k = 0; k < r->keyframes.size(); ++k)
-                    if (r->keyframes[k].hypotheses.empty() && !sketch.keyframes[k].strokes.empty())
-                        problems << tr("keyframe %1: %2").arg(k + 1).arg(r->keyframes[k].reason);
-                if (!r->queries) {
-                    clear();
-                    emit message(problems.isEmpty() ? r->queries.error() : problems.join(u"; "_qs));
-                    return;
-                }
-                emit message(problems.join(u"; "_qs));
-                SearchOptions options;
-                options.top = m_top;
-                for (size_t s = 0; s < r->queries->size(); ++s)
-                    searchOf(s)->submit((*r->queries)[s], options);
-            });
-    watcher->setFuture(QtConcurrent::run([lifter = m_lifter, sketch = m_sketch] {
-        auto r = std::make_shared<Reading>();
-        r->queries = SketchQuery::queries(sketch, *lifter, {}, &r->keyframes);
-        return r;
-    }));
+    m_reading.run(
+        [lifter = m_lifter, sketch = m_sketch](const std::atomic<bool> &) {
+            auto r = std::make_shared<Reading>();
+            r->queries = SketchQuery::queries(sketch, *lifter, {}, &r->keyframes);
+            return r;
+        },
+        [this, clear, sketch = m_sketch](const std::shared_ptr<Reading> &r) {
+            m_readSketch = sketch;
+            m_readings = r->keyframes;
+            QStringList problems;
+            for (size_t k = 0; k < r->keyframes.size(); ++k)
+                if (r->keyframes[k].hypotheses.empty() && !sketch.keyframes[k].strokes.empty())
+                    problems << tr("keyframe %1: %2").arg(k + 1).arg(r->keyframes[k].reason);
+            if (!r->queries) {
+                clear();
+                emit message(problems.isEmpty() ? r->queries.error() : problems.join(u"; "_qs));
+                return;
+            }
+            emit message(problems.join(u"; "_qs));
+            SearchOptions options;
+            options.top = m_top;
+            for (size_t s = 0; s < r->queries->size(); ++s)
+                searchOf(s)->submit((*r->queries)[s], options);
+        });
 }
 
 } // namespace ms

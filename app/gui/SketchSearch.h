@@ -1,5 +1,6 @@
 #pragma once
 
+#include "LatestOnly.h"
 #include "search/LiveSearch.h"
 #include "sketch/Sketch.h"
 #include "sketch/SketchQuery.h"
@@ -55,7 +56,8 @@ private:
     std::shared_ptr<const MotionDatabase> m_database;
     // Shared with the reading running in the background, which may outlive a database change.
     std::shared_ptr<const PoseLifter> m_lifter;
-    int m_reading = 0; // the newest reading of the sketch; older ones are dropped on arrival
+    struct Reading;
+    LatestOnly<std::shared_ptr<Reading>> m_reading{this}; // of the sketch, the newest only
     void setSegments(const std::vector<std::vector<int>> &segments);
     LiveSearch *searchOf(size_t segment);
 

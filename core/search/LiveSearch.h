@@ -1,11 +1,10 @@
 #pragma once
 
+#include "LatestOnly.h"
 #include "search/SearchEngine.h"
 
-#include <QFutureWatcher>
 #include <QObject>
 
-#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -28,23 +27,16 @@ public:
 
     // Returns the query's ticket; finished() carries the same ticket.
     int submit(const Query &query, const SearchOptions &options = {});
-    void cancel();
-    bool isRunning() const;
+    void cancel() { m_latest.cancel(); }
+    bool isRunning() const { return m_latest.isRunning(); }
     int latestTicket() const { return m_ticket; }
 
 signals:
     void finished(int ticket, const std::vector<ms::SearchResult> &results);
 
 private:
-    struct Run
-    {
-        int ticket = 0;
-        std::shared_ptr<std::atomic<bool>> cancelled;
-        QFutureWatcher<std::vector<SearchResult>> *watcher = nullptr;
-    };
-
     std::shared_ptr<const MotionDatabase> m_database;
-    std::vector<Run> m_runs; // the newest last; older ones are winding down
+    LatestOnly<std::vector<SearchResult>> m_latest{this};
     int m_ticket = 0;
 };
 
