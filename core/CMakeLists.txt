@@ -43,6 +43,11 @@ add_library(motionsketch_core STATIC
     sketch/Ink.h sketch/Ink.cpp
     sketch/StrokeGraph.h sketch/StrokeGraph.cpp
     sketch/SketchRecogniser.h sketch/SketchRecogniser.cpp
+    sketch/RecognitionWeights.h
+    sketch/HeadFinder.h sketch/HeadFinder.cpp
+    sketch/FigureFit.h sketch/FigureFit.cpp
+    sketch/FigureReading.h sketch/FigureReading.cpp
+    sketch/JointPlacement.h sketch/JointPlacement.cpp
     sketch/PoseLifter.h sketch/PoseLifter.cpp
     sketch/DrawingView.h sketch/DrawingView.cpp
     sketch/ViewAgreement.h sketch/ViewAgreement.cpp

@@ -1,0 +1,73 @@
+#pragma once
+
+#include "sketch/HeadFinder.h"
+#include "sketch/RecognitionWeights.h"
+#include "sketch/StrokeGraph.h"
+
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace ms {
+
+// The stick figure in a stroke graph: which node is the neck and which the pelvis, which line
+// between them is the trunk, which branches are the arms, the legs and the neck line. Every
+// node and every way out of it is tried as the neck and the trunk's start, and each reading is
+// priced by RecognitionWeights (ink left unexplained, limbs out of proportion, an arm hidden, a
+// head away from the neck); the cheapest wins. Tried on one graph; FigureReading tries the
+// drawing's other graphs.
+class FigureFit
+{
+public:
+    // A limb or the trunk read off the graph: the nodes it passes, from the body outwards.
+    struct Branch
+    {
+        std::vector<int> nodes;
+        std::vector<int> edges;
+        double length = 0;
+        double leftInk = 0; // drawn with the left-limb pen
+        int end() const { return nodes.back(); }
+    };
+
+    // One reading of the graph as a figure. No arms, or one, when they are taken to be hidden
+    // (over the trunk, behind each other); no neck edges when no neck line was drawn.
+    struct Candidate
+    {
+        double cost = 0;
+        Branch trunk, neck;
+        std::vector<Branch> arms, legs; // always two legs
+        int neckNode = -1, pelvisNode = -1;
+    };
+
+    // scale: the figure's size, which sets every tolerance; head: the drawn head, which the
+    // neck should reach. The graph must outlive the fit.
+    FigureFit(const StrokeGraph &graph, double scale, const std::optional<Head> &head,
+              const RecognitionWeights &weights = {});
+
+    // The best reading of the graph as a stick figure, or the most telling reason why not
+    // ("no second leg found"). A reading comes back however poor it is: whether it is a
+    // figure at all is for its cost to say (RecognitionWeights::worstReading).
+    std::optional<Candidate> best(QString &reason) const;
+
+private:
+    Branch follow(int start, int edge, const std::vector<char> &used, bool stopAtJunction) const;
+    void markUsed(const Branch &b, std::vector<char> &used) const;
+    std::vector<Branch> branchesFrom(int node, const std::vector<char> &used) const;
+    double lengthCost(double length, double trunk, double low, double high) const;
+    void read(int neckNode, int trunkEdge, std::optional<Candidate> &best, QString &why,
+              int &limbs) const;
+    void readWithTrunk(int neckNode, const Branch &trunkBranch, std::optional<Candidate> &best,
+                       QString &why, int &limbs) const;
+    void consider(Candidate c, double trunk, double total, std::optional<Candidate> &best) const;
+    std::vector<char> inkOf(const Candidate &c) const;
+    void extendLimbs(Candidate &c) const;
+    double cost(const Candidate &c, double trunk, double total) const;
+
+    const StrokeGraph &m_graph;
+    double m_scale;
+    std::optional<Head> m_head;
+    RecognitionWeights m_weights;
+};
+
+} // namespace ms
