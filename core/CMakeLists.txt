@@ -39,6 +39,9 @@ add_library(motionsketch_core STATIC
     search/LiveSearch.h search/LiveSearch.cpp
     sketch/Sketch.h sketch/Sketch.cpp
     sketch/SketchFile.h sketch/SketchFile.cpp
+    sketch/SketchFormat.h
+    sketch/SketchCensus.h sketch/SketchCensus.cpp
+    sketch/SketchParser.h sketch/SketchParser.cpp
     sketch/SketchSynthesiser.h sketch/SketchSynthesiser.cpp
     sketch/Ink.h sketch/Ink.cpp
     sketch/StrokeGraph.h sketch/StrokeGraph.cpp
