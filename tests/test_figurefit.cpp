@@ -23,8 +23,8 @@ const Vec2 kNeck(200, 120), kPelvis(200, 220);
 const Vec2 kLeftElbow(160, 170), kLeftHand(140, 210), kRightElbow(245, 165), kRightHand(260, 205);
 const Vec2 kLeftKnee(180, 290), kLeftFoot(175, 360), kRightKnee(225, 290), kRightFoot(230, 360);
 // A head that sits on the neck, and one drawn well above it.
-const Head kHead{{200, 96}, 22};
-const Head kFarHead{{200, 20}, 22};
+const DrawnHead kHead{{200, 96}, 22};
+const DrawnHead kFarHead{{200, 20}, 22};
 
 // A line through the corners, resampled as the recogniser resamples strokes.
 std::vector<Vec2> line(std::initializer_list<Vec2> corners)
@@ -67,7 +67,7 @@ struct Fitted
     std::optional<FigureFit::Candidate> figure;
     QString reason;
 
-    Fitted(const Drawing &d, const std::optional<Head> &head, const RecognitionWeights &w = {})
+    Fitted(const Drawing &d, const std::optional<DrawnHead> &head, const RecognitionWeights &w = {})
         : graph(d.lines, d.pens, kScale)
     {
         figure = FigureFit(graph, kScale, head, w).best(reason);
@@ -152,7 +152,7 @@ void TestFigureFit::wholeFigureGivesItsLimbs()
 // A short line from the shoulders up to the head is the neck line, not a third arm.
 void TestFigureFit::neckLineIsTheNeck()
 {
-    const Head high{{200, 75}, 22};
+    const DrawnHead high{{200, 75}, 22};
     const Vec2 chin(200, 98);
     const Fitted f(wholeFigure().add({kNeck, chin}), high);
     QVERIFY2(f.figure, qPrintable(f.reason));

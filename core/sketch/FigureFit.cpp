@@ -20,7 +20,7 @@ struct Tr
 
 } // namespace
 
-FigureFit::FigureFit(const StrokeGraph &graph, double scale, const std::optional<Head> &head,
+FigureFit::FigureFit(const StrokeGraph &graph, double scale, const std::optional<DrawnHead> &head,
                      const RecognitionWeights &weights)
     : m_graph(graph), m_scale(scale), m_head(head), m_weights(weights)
 {

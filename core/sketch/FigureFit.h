@@ -42,7 +42,7 @@ public:
 
     // scale: the figure's size, which sets every tolerance; head: the drawn head, which the
     // neck should reach. The graph must outlive the fit.
-    FigureFit(const StrokeGraph &graph, double scale, const std::optional<Head> &head,
+    FigureFit(const StrokeGraph &graph, double scale, const std::optional<DrawnHead> &head,
               const RecognitionWeights &weights = {});
 
     // The best reading of the graph as a stick figure, or the most telling reason why not
@@ -66,7 +66,7 @@ private:
 
     const StrokeGraph &m_graph;
     double m_scale;
-    std::optional<Head> m_head;
+    std::optional<DrawnHead> m_head;
     RecognitionWeights m_weights;
 };
 

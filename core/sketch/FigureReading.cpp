@@ -12,7 +12,7 @@ namespace {
 // join left loose.
 FigureReading readWithout(const std::vector<std::vector<Eigen::Vector2d>> &lines,
                           const std::vector<Pen> &pens, double scale,
-                          const std::optional<Head> &head, const RecognitionWeights &weights,
+                          const std::optional<DrawnHead> &head, const RecognitionWeights &weights,
                           const std::vector<int> &loose, double &score)
 {
     FigureReading r;
@@ -28,7 +28,7 @@ FigureReading readWithout(const std::vector<std::vector<Eigen::Vector2d>> &lines
 
 FigureReading FigureReading::best(const std::vector<std::vector<Eigen::Vector2d>> &lines,
                                   const std::vector<Pen> &pens, double scale,
-                                  const std::optional<Head> &head, QString &reason,
+                                  const std::optional<DrawnHead> &head, QString &reason,
                                   const RecognitionWeights &weights)
 {
     FigureReading best;

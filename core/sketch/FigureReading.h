@@ -24,7 +24,7 @@ struct FigureReading
     // why the first graph is no figure, when it is not.
     static FigureReading best(const std::vector<std::vector<Eigen::Vector2d>> &lines,
                               const std::vector<Pen> &pens, double scale,
-                              const std::optional<Head> &head, QString &reason,
+                              const std::optional<DrawnHead> &head, QString &reason,
                               const RecognitionWeights &weights = {});
 };
 

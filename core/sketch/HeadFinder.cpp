@@ -17,7 +17,7 @@ namespace {
 
 // A least-squares circle through the points (Kasa's fit): the centre of a loop drawn
 // open or closed, where the bounding box of a partial loop would be off.
-std::optional<Head> fitCircle(const std::vector<Vector2d> &points)
+std::optional<DrawnHead> fitCircle(const std::vector<Vector2d> &points)
 {
     Eigen::MatrixXd a(points.size(), 3);
     Eigen::VectorXd b(points.size());
@@ -32,7 +32,7 @@ std::optional<Head> fitCircle(const std::vector<Vector2d> &points)
     const double r2 = x(2) + centre.squaredNorm();
     if (!std::isfinite(r2) || r2 <= 0)
         return std::nullopt;
-    return Head{centre, std::sqrt(r2)};
+    return DrawnHead{centre, std::sqrt(r2)};
 }
 
 } // namespace
@@ -48,7 +48,7 @@ std::vector<HeadChoice> HeadFinder::candidates(size_t count) const
 {
     std::vector<HeadChoice> heads;
     for (int k = 0; k < int(m_lines.size()); ++k) {
-        Head h;
+        DrawnHead h;
         if (const double like = likeness(m_lines[size_t(k)], m_scale, h); like > 0)
             heads.push_back({k, h, like});
     }
@@ -61,7 +61,7 @@ std::vector<HeadChoice> HeadFinder::candidates(size_t count) const
 
 bool HeadFinder::onlyAHead() const
 {
-    Head lone;
+    DrawnHead lone;
     return m_lines.size() == 1 && likeness(m_lines[0], 4 * m_scale, lone) > 0;
 }
 
@@ -70,7 +70,7 @@ int HeadFinder::noseTick(const HeadChoice &choice, int &facing) const
     facing = 0;
     if (!choice.head)
         return -1;
-    const Head &head = *choice.head;
+    const DrawnHead &head = *choice.head;
     for (int k = 0; k < int(m_lines.size()); ++k) {
         const std::vector<Vector2d> &t = m_lines[size_t(k)];
         const double length = m_lengths[size_t(k)];
@@ -110,7 +110,7 @@ int HeadFinder::noseTick(const HeadChoice &choice, int &facing) const
 
 // Closed or nearly closed loops (winding close to a full turn) and scribbles (much more ink
 // than the area it covers) that are small against the whole figure.
-double HeadFinder::likeness(const std::vector<Vector2d> &points, double scale, Head &head)
+double HeadFinder::likeness(const std::vector<Vector2d> &points, double scale, DrawnHead &head)
 {
     const double length = ink::length(points);
     Eigen::AlignedBox2d box;
@@ -130,7 +130,7 @@ double HeadFinder::likeness(const std::vector<Vector2d> &points, double scale, H
     // An open loop of 280 degrees measures under 0.7 on the coarse points (its ends fall
     // between them), and it is still a head; a limb curled back on itself turns half as much.
     if (loop > 0.6) {
-        if (std::optional<Head> circle = fitCircle(coarse);
+        if (std::optional<DrawnHead> circle = fitCircle(coarse);
             circle && circle->radius < 0.4 * scale &&
             (circle->centre - box.center()).norm() < 0.5 * extent) {
             head = *circle;

@@ -8,7 +8,7 @@
 namespace ms {
 
 // A drawn head: its centre is the figure's Head joint, its size tells a nose from a neck.
-struct Head
+struct DrawnHead
 {
     Eigen::Vector2d centre{0, 0};
     double radius = 0;
@@ -18,7 +18,7 @@ struct Head
 struct HeadChoice
 {
     int ink = -1;
-    std::optional<Head> head;
+    std::optional<DrawnHead> head;
     double likeness = 0;
 };
 
@@ -45,7 +45,8 @@ public:
 
     // How much a line looks like a head, 0 for not at all, about 1 for a closed circle; head
     // is then where it sits.
-    static double likeness(const std::vector<Eigen::Vector2d> &points, double scale, Head &head);
+    static double likeness(const std::vector<Eigen::Vector2d> &points, double scale,
+                           DrawnHead &head);
 
 private:
     const std::vector<std::vector<Eigen::Vector2d>> &m_lines;

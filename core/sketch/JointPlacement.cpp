@@ -60,7 +60,7 @@ JointPlacement::JointPlacement(const StrokeGraph &graph, double scale,
 }
 
 RecognisedFigure JointPlacement::place(const FigureFit::Candidate &reading,
-                                       const std::optional<Head> &head) const
+                                       const std::optional<DrawnHead> &head) const
 {
     RecognisedFigure figure;
     figure.headDrawn = head.has_value();
@@ -79,7 +79,7 @@ RecognisedFigure JointPlacement::place(const FigureFit::Candidate &reading,
 }
 
 void JointPlacement::placeHead(RecognisedFigure &figure, const FigureFit::Candidate &reading,
-                               const std::optional<Head> &head) const
+                               const std::optional<DrawnHead> &head) const
 {
     const Vector2d neck = m_graph.nodes()[reading.neckNode].position;
     const Vector2d pelvis = m_graph.nodes()[reading.pelvisNode].position;

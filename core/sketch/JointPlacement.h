@@ -24,7 +24,7 @@ public:
     // Everything of the figure but its facing, which the head's nose tells; head is the drawn
     // one, if any.
     RecognisedFigure place(const FigureFit::Candidate &reading,
-                           const std::optional<Head> &head) const;
+                           const std::optional<DrawnHead> &head) const;
 
     // The middle joint of a limb: its sharpest bend away from the ends, or, for a limb drawn
     // straight, the place the body's proportions put it (proportion along the limb), and then
@@ -43,7 +43,7 @@ private:
     static const Pair kArms, kLegs;
 
     void placeHead(RecognisedFigure &figure, const FigureFit::Candidate &reading,
-                   const std::optional<Head> &head) const;
+                   const std::optional<DrawnHead> &head) const;
     void placeArms(RecognisedFigure &figure, const FigureFit::Candidate &reading) const;
     void placePair(RecognisedFigure &figure, const std::vector<FigureFit::Branch> &limbs,
                    const Pair &pair, double proportion, bool &sidesKnown) const;

@@ -90,7 +90,7 @@ struct Chosen
 {
     std::optional<FigureReading> reading;
     double score = 0;
-    std::optional<Head> head;
+    std::optional<DrawnHead> head;
     int facing = 0;
     QString reason = Tr::tr("the strokes do not make a stick figure");
 };
