@@ -36,7 +36,7 @@ namespace {
 
 // Bandai Namco BVH offsets and positions are centimetres (the Hips sit about 90 above the
 // floor, a thigh is about 40 long); checked on the data by centimetresPerUnit() below.
-constexpr double kCentimetresPerUnit = 1.0;
+constexpr double kCentimetersPerUnit = 1.0;
 
 // A transition to compose: a clip of class `from` followed by one of class `into`.
 struct PairSpec
@@ -145,10 +145,10 @@ TransitionQuality sourceSliding(const Motion &from, const Motion &into, int fram
 
 // A clip's leg, trunk and neck length in centimetres: about 130 for an adult when the unit
 // above is right, so a wrong guess shows in the table's header.
-double bodyCentimetres(const Motion &clip)
+double bodyCentimeters(const Motion &clip)
 {
     const Result<HumanoidMap> map = HumanoidMap::detect(clip);
-    return map ? bodyHeight(map->stickPose(worldPositions(clip, 0))) * kCentimetresPerUnit : 0;
+    return map ? bodyHeight(map->stickPose(worldPositions(clip, 0))) * kCentimetersPerUnit : 0;
 }
 
 QString shortName(const QString &path)
@@ -196,24 +196,24 @@ Row composePair(const MotionDatabase &db, ClipCache &files, const PairSpec &pair
     row.from = shortName(c->segments[0].path);
     row.into = shortName(c->segments[1].path);
     row.blendFrames = j.blendFrames;
-    row.jump = j.quality.largestJump * kCentimetresPerUnit;
-    row.ownStep = j.ownStep * kCentimetresPerUnit;
+    row.jump = j.quality.largestJump * kCentimetersPerUnit;
+    row.ownStep = j.ownStep * kCentimetersPerUnit;
     row.continuous = j.quality.largestJump <= j.ownStep;
-    row.slideBlend = slidingPerPlantedStep(j.quality) * kCentimetresPerUnit;
+    row.slideBlend = slidingPerPlantedStep(j.quality) * kCentimetersPerUnit;
 
     // The same two clips as a hard cut, measured over as many steps as the blend, centred on
     // the cut, so that the sliding compares.
     const Result<ComposedMotion> hard = concatenated(clips, {0});
     if (hard) {
         const int start = hard->transitions.front().start;
-        row.cutJump = transitionQuality(*hard).front().largestJump * kCentimetresPerUnit;
+        row.cutJump = transitionQuality(*hard).front().largestJump * kCentimetersPerUnit;
         row.slideCut =
             slidingPerPlantedStep(measureTransition(hard->motion, start - j.blendFrames / 2 - 1,
                                                     start + (j.blendFrames + 1) / 2)) *
-            kCentimetresPerUnit;
+            kCentimetersPerUnit;
     }
     row.slideSources = slidingPerPlantedStep(sourceSliding(clips[0], clips[1], j.blendFrames)) *
-                       kCentimetresPerUnit;
+                       kCentimetersPerUnit;
     return row;
 }
 
@@ -351,7 +351,7 @@ int main(int argc, char *argv[])
                 "blend's frames; the hard cut over as many frames centred on the cut; the "
                 "sources over the frames the blend overlaps (the measure's noise floor). "
                 "Continuous: the blend's largest jump is within the pair's own largest step.\n\n",
-                example >= 0 ? bodyCentimetres(*files.load(db->motion(example).path, 0)) : 0.0);
+                example >= 0 ? bodyCentimeters(*files.load(db->motion(example).path, 0)) : 0.0);
     printTable(rows);
     printSummary(rows);
     // A rig of other names and proportions: the CMU actor's (its BVH conversion).

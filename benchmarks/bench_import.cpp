@@ -116,13 +116,13 @@ int main(int argc, char *argv[])
     print(nativeN, assimp1.seconds);
     const Row mapped = measure("native BVH + humanoid map, all cores", bandai, cores, nativeAndMap);
     print(mapped, assimp1.seconds);
-    auto analysed = [](const QString &p) {
+    auto analyzed = [](const QString &p) {
         const Result<Motion> m = BvhReader::readFile(p);
-        return m.ok() && analyseMotion(*m).ok();
+        return m.ok() && analyzeMotion(*m).ok();
     };
-    print(measure("native BVH + keyframes + features, 1 core", bandai, 1, analysed),
+    print(measure("native BVH + keyframes + features, 1 core", bandai, 1, analyzed),
           assimp1.seconds);
-    print(measure("native BVH + keyframes + features, all cores", bandai, cores, analysed),
+    print(measure("native BVH + keyframes + features, all cores", bandai, cores, analyzed),
           assimp1.seconds);
     if (!amc.isEmpty()) {
         const Row asf = measure("native ASF/AMC (CMU 01-03), 1 core", amc, 1,

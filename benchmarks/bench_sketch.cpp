@@ -23,7 +23,7 @@
 #include "search/SearchEngine.h"
 #include "sketch/SketchFile.h"
 #include "sketch/SketchQuery.h"
-#include "sketch/SketchSynthesiser.h"
+#include "sketch/SketchSynthesizer.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -83,7 +83,7 @@ struct JointErrors
     int within = 0;
 };
 
-JointErrors jointErrors(const RecognisedFigure &figure, const SketchJoints &truth, double tolerance)
+JointErrors jointErrors(const RecognizedFigure &figure, const SketchJoints &truth, double tolerance)
 {
     JointErrors best;
     for (int swapArms = 0; swapArms < 2; ++swapArms)
@@ -244,7 +244,7 @@ int main(int argc, char *argv[])
             return facing < std::numbers::pi / 4 ? 0 : facing < 3 * std::numbers::pi / 4 ? 1 : 2;
         };
         const int view = viewOf(camera.yaw);
-        SketchSynthesiser synthesiser{quint32(random())};
+        SketchSynthesizer synthesizer{quint32(random())};
         Query queriesByMode[ModeCount];
         int failures = 0;
         double errorSum = 0;
@@ -266,20 +266,20 @@ int main(int argc, char *argv[])
                 {time, {poseFeatures(pose), poseFeatures(mirrorImage(pose))}});
             SketchKeyframe keyframe;
             keyframe.time = time;
-            const SynthesisedKeyframe drawn = synthesiser.draw(seen, camera);
+            const SynthesisedKeyframe drawn = synthesizer.draw(seen, camera);
             keyframe.strokes = drawn.strokes;
             drawing.keyframes.push_back(keyframe);
             // (d) isolates the lifter: the drawn joints exactly, as if recognition were perfect.
             keyframe.joints = drawn.joints;
             exactDrawing.keyframes.push_back(keyframe);
             timer.start();
-            const Result<RecognisedFigure> figure = SketchRecogniser::recognise(drawn.strokes);
-            const double recogniseMs = timer.nsecsElapsed() * 1e-6;
+            const Result<RecognizedFigure> figure = SketchRecognizer::recognize(drawn.strokes);
+            const double recognizeMs = timer.nsecsElapsed() * 1e-6;
             // Each keyframe by its own view: the body turns in front of the camera.
             const std::vector<Style> styles = stylesOf(drawn, viewOf(camera.yaw - turn));
             for (Style s : styles) {
                 ++byStyle[s].keyframes;
-                byStyle[s].times.push_back(recogniseMs);
+                byStyle[s].times.push_back(recognizeMs);
             }
             if (!figure) {
                 for (Style s : styles)

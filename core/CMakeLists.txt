@@ -42,10 +42,10 @@ add_library(motionsketch_core STATIC
     sketch/SketchFormat.h
     sketch/SketchCensus.h sketch/SketchCensus.cpp
     sketch/SketchParser.h sketch/SketchParser.cpp
-    sketch/SketchSynthesiser.h sketch/SketchSynthesiser.cpp
+    sketch/SketchSynthesizer.h sketch/SketchSynthesizer.cpp
     sketch/Ink.h sketch/Ink.cpp
     sketch/StrokeGraph.h sketch/StrokeGraph.cpp
-    sketch/SketchRecogniser.h sketch/SketchRecogniser.cpp
+    sketch/SketchRecognizer.h sketch/SketchRecognizer.cpp
     sketch/RecognitionWeights.h
     sketch/HeadFinder.h sketch/HeadFinder.cpp
     sketch/FigureFit.h sketch/FigureFit.cpp

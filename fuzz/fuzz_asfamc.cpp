@@ -16,6 +16,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         split ? fuzzFile("amc", split + 1, size - asfSize - 1) : fuzzFile("amc", data, 0);
     ms::Result<ms::Motion> motion = ms::readAsfAmc(asf, amc);
     if (motion)
-        (void)ms::analyseMotion(*motion);
+        (void)ms::analyzeMotion(*motion);
     return 0;
 }

@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             for (int j = 0; j < m.jointCount(); ++j)
                 if (!m.translation(f, j).allFinite() || !m.rotation(f, j).coeffs().allFinite())
                     __builtin_trap(); // non-finite values must be refused at import
-        (void)ms::analyseMotion(m);
+        (void)ms::analyzeMotion(m);
     }
     return 0;
 }

@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     ms::Result<ms::Motion> motion = ms::BvhReader::read(text, QStringLiteral("fuzz.bvh"));
     if (!motion)
         return 0;
-    (void)ms::analyseMotion(*motion);
+    (void)ms::analyzeMotion(*motion);
     const QByteArray again = ms::BvhWriter::write(*motion);
     ms::Result<ms::Motion> back = ms::BvhReader::read(again, QStringLiteral("again.bvh"));
     // What we write we must read back, with the same shape.

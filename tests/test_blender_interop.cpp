@@ -183,9 +183,9 @@ void TestBlenderInterop::keyReducedTakeReadsAsAuthored()
             QVERIFY2(take->skeleton().indexOf(j.name) >= 0, qPrintable(j.name));
     // The hips step 0.5 m forward at frames 9, 18 and 27 (from 0) and hold between.
     const HumanoidMap map = *HumanoidMap::detect(*take);
-    const double metres = lengthUnitOf(*take).metres;
+    const double meters = lengthUnitOf(*take).meters;
     auto hips = [&](int frame) -> Eigen::Vector3d {
-        return worldPositions(*take, frame)[map.joint(StickJoint::Pelvis)] * metres;
+        return worldPositions(*take, frame)[map.joint(StickJoint::Pelvis)] * meters;
     };
     QVERIFY((hips(8) - hips(0)).norm() < 1e-4);
     QVERIFY(std::abs((hips(9) - hips(0)).norm() - 0.5) < 1e-3);
@@ -280,16 +280,16 @@ void TestBlenderInterop::characterMadeInBlender()
     QCOMPARE(frames.size(), source.frameCount());
 
     // BVH has no unit: Blender reads it as metres, so it is written in metres to compare.
-    const double toMetres =
-        suffix == u"bvh" ? lengthUnitOf(*MotionFile::loadFirst(out)).metres : 1.0;
-    const double rigMetres = lengthUnitOf(*character).metres;
+    const double toMeters =
+        suffix == u"bvh" ? lengthUnitOf(*MotionFile::loadFirst(out)).meters : 1.0;
+    const double rigMeters = lengthUnitOf(*character).meters;
     const StickPose rigPose = map.stickPose(worldPositions(*character, 0));
-    const double rigBody = bodyHeight(rigPose) * rigMetres;
+    const double rigBody = bodyHeight(rigPose) * rigMeters;
     // The rig's ankle above its lowest joint (a toe or the floor), standing.
     double rigFloor = std::numeric_limits<double>::infinity();
     for (const Eigen::Vector3d &p : worldPositions(*character, 0))
         rigFloor = std::min(rigFloor, p.y());
-    const double rigAnkle = (lowerAnkle(rigPose) - rigFloor) * rigMetres;
+    const double rigAnkle = (lowerAnkle(rigPose) - rigFloor) * rigMeters;
 
     // Each hand's first child, for how far the wrist bends from the rig's own pose.
     struct Hand
@@ -324,7 +324,7 @@ void TestBlenderInterop::characterMadeInBlender()
     for (qsizetype f = 0; f < frames.size(); ++f) {
         StickPose pose = stickFromBlender(frames[f].toObject(), character->skeleton(), map);
         for (Eigen::Vector3d &p : pose)
-            p *= toMetres;
+            p *= toMeters;
         const StickPose theirs = toBodyFrame(pose, 1.0);
         const StickPose ours =
             toBodyFrame(sourceMap.stickPose(worldPositions(source, int(f))), 1.0);
@@ -437,7 +437,7 @@ void TestBlenderInterop::opensInBlender()
     // metres), as they are for BVH (which has no unit: Blender takes one as a metre).
     const int frame =
         report[u"middle_frame"_qs].toInt() - int(report[u"frame_start"_qs].toDouble());
-    const double scale = suffix == u"bvh" ? 1.0 : lengthUnitOf(motion).metres;
+    const double scale = suffix == u"bvh" ? 1.0 : lengthUnitOf(motion).meters;
     const std::vector<Eigen::Vector3d> ours = worldPositions(motion, frame);
     const QJsonObject theirs = report[u"positions"_qs].toObject();
     const double height = test::motionBodyHeight(motion);

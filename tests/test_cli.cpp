@@ -541,9 +541,9 @@ void TestCli::convertOntoARig()
         QVERIFY2(written->skeleton().indexOf(j.name) >= 0, qPrintable(j.name));
     QCOMPARE(written->frameCount(), source->frameCount());
     const LengthUnit unit = lengthUnitOf(*written);
-    QVERIFY(unit.declared && std::abs(unit.metres - 1.0) < 1e-6);
+    QVERIFY(unit.declared && std::abs(unit.meters - 1.0) < 1e-6);
     // The rig's own height (CMU's actor, 1.5 m standing), not the Bandai actor's.
-    const double rigHeight = standingHeight(*rigMotion) * lengthUnitOf(*rigMotion).metres;
+    const double rigHeight = standingHeight(*rigMotion) * lengthUnitOf(*rigMotion).meters;
     QVERIFY2(std::abs(standingHeight(*written) - rigHeight) < 0.1 * rigHeight,
              qPrintable(QString::number(standingHeight(*written))));
     const HumanoidMap map = *HumanoidMap::detect(*written);

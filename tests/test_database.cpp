@@ -52,7 +52,7 @@ private slots:
     void catalogGoesToCacheWhenFolderIsNotWritable();
     void severalDatabasesOpenAtOnce();
     void killedIndexerIsCompletedByTheNextRun();
-    void cancelledIndexKeepsWhatItStored();
+    void canceledIndexKeepsWhatItStored();
     void relativeFolderIndexes();
 
 private:
@@ -373,7 +373,7 @@ void TestDatabase::killedIndexerIsCompletedByTheNextRun()
                        b->features()));
 }
 
-void TestDatabase::cancelledIndexKeepsWhatItStored()
+void TestDatabase::canceledIndexKeepsWhatItStored()
 {
     const QString bandai = test::bandaiFolder();
     MS_REQUIRE_DATA(bandai);
@@ -391,11 +391,11 @@ void TestDatabase::cancelledIndexKeepsWhatItStored()
         },
         &cancel);
     QVERIFY(stopped.ok());
-    QVERIFY(stopped->cancelled);
+    QVERIFY(stopped->canceled);
     QVERIFY2(stopped->read > 0 && stopped->read < 3076, qPrintable(QString::number(stopped->read)));
     const Result<IndexSummary> resumed = MotionIndexer::index(bandai, o);
     QVERIFY(resumed.ok());
-    QVERIFY(!resumed->cancelled);
+    QVERIFY(!resumed->canceled);
     QCOMPARE(resumed->unchanged, stopped->read);
     QCOMPARE(resumed->motions, 3076);
 }

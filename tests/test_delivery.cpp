@@ -89,7 +89,7 @@ private slots:
     void inPlaceOnARootBone();
     void fbxUnitsAndUpAxis();
     void frameRateAndRange();
-    void gltfIsInMetresWhateverTheCase();
+    void gltfIsInMetersWhateverTheCase();
     void retargetingAddsNoSliding();
     void optionsAsJson();
     void badRangeIsRefused();
@@ -98,15 +98,15 @@ private slots:
 void TestDelivery::startsAtTheOrigin()
 {
     const Motion source = walk();
-    const double metres = lengthUnitOf(source).metres;
+    const double meters = lengthUnitOf(source).meters;
     const Motion out = startingAtOrigin(source);
     Eigen::Vector3d start = pelvisAt(out, 0);
-    QVERIFY2(std::hypot(start.x(), start.z()) * metres < 1e-6, "the first frame is off the origin");
+    QVERIFY2(std::hypot(start.x(), start.z()) * meters < 1e-6, "the first frame is off the origin");
     QVERIFY2(std::abs(heading(out, 0)) < 1e-6, "the first frame does not face +Z");
     QCOMPARE(pelvisAt(out, 0).y(), pelvisAt(source, 0).y());
-    QVERIFY(poseDifference(source, out) * metres < 1e-6);
+    QVERIFY(poseDifference(source, out) * meters < 1e-6);
     // The path turns with it: as far travelled, the same turn made.
-    QVERIFY(std::abs(horizontalTravel(out) - horizontalTravel(source)) * metres < 1e-6);
+    QVERIFY(std::abs(horizontalTravel(out) - horizontalTravel(source)) * meters < 1e-6);
     const int last = source.frameCount() - 1;
     QVERIFY(std::abs(std::remainder(heading(out, last) - heading(out, 0) -
                                         (heading(source, last) - heading(source, 0)),
@@ -116,16 +116,16 @@ void TestDelivery::startsAtTheOrigin()
 void TestDelivery::inPlace()
 {
     const Motion source = walk();
-    const double metres = lengthUnitOf(source).metres;
-    QVERIFY2(horizontalTravel(source) * metres > 1.0, "the walk should travel");
+    const double meters = lengthUnitOf(source).meters;
+    QVERIFY2(horizontalTravel(source) * meters > 1.0, "the walk should travel");
     const Motion out = ms::inPlace(source);
     QCOMPARE(out.jointCount(), source.jointCount());
-    QVERIFY2(horizontalTravel(out) * metres < 0.01,
-             qPrintable(QString::number(horizontalTravel(out) * metres)));
+    QVERIFY2(horizontalTravel(out) * meters < 0.01,
+             qPrintable(QString::number(horizontalTravel(out) * meters)));
     // The bob and the body's own motion stay.
     for (int f = 0; f < source.frameCount(); ++f)
-        QVERIFY(std::abs(pelvisAt(out, f).y() - pelvisAt(source, f).y()) * metres < 1e-6);
-    QVERIFY(poseDifference(source, out) * metres < 1e-6);
+        QVERIFY(std::abs(pelvisAt(out, f).y() - pelvisAt(source, f).y()) * meters < 1e-6);
+    QVERIFY(poseDifference(source, out) * meters < 1e-6);
     // A root joint above the hips (Bandai's joint_Root) stays where it started too: an engine
     // that reads root motion from it must not see the character walk backwards.
     const int root = 0;
@@ -133,7 +133,7 @@ void TestDelivery::inPlace()
         const Eigen::Vector3d first = worldPositions(out, 0)[root];
         for (int f = 0; f < out.frameCount(); ++f) {
             const Eigen::Vector3d d = worldPositions(out, f)[root] - first;
-            QVERIFY2(std::hypot(d.x(), d.z()) * metres < 0.01, qPrintable(QString::number(f)));
+            QVERIFY2(std::hypot(d.x(), d.z()) * meters < 0.01, qPrintable(QString::number(f)));
         }
     }
 
@@ -151,7 +151,7 @@ void TestDelivery::inPlace()
 void TestDelivery::inPlaceOnARootBone()
 {
     const Motion source = walk();
-    const double metres = lengthUnitOf(source).metres;
+    const double meters = lengthUnitOf(source).meters;
     const Motion origin = startingAtOrigin(source);
     const Motion out = ms::inPlace(source, true);
     // The Bandai rig has a root above its hips, which takes the travel; the synthetic walk's
@@ -167,11 +167,11 @@ void TestDelivery::inPlaceOnARootBone()
         const std::vector<Eigen::Vector3d> a = worldPositions(origin, f),
                                            b = worldPositions(out, f);
         for (int j = added ? 0 : 1; j < origin.jointCount(); ++j)
-            QVERIFY2((a[j] - b[j + (added ? 1 : 0)]).norm() * metres < 1e-6,
+            QVERIFY2((a[j] - b[j + (added ? 1 : 0)]).norm() * meters < 1e-6,
                      qPrintable(QStringLiteral("%1 at frame %2: %3 m")
                                     .arg(origin.skeleton().joint(j).name)
                                     .arg(f)
-                                    .arg((a[j] - b[j + (added ? 1 : 0)]).norm() * metres)));
+                                    .arg((a[j] - b[j + (added ? 1 : 0)]).norm() * meters)));
     }
     // ...but the hips stand still over the root, which carries the travel along the floor.
     double drift = 0;
@@ -182,17 +182,17 @@ void TestDelivery::inPlaceOnARootBone()
         d.y() = 0;
         drift = std::max(drift, d.norm());
     }
-    QVERIFY2(drift * metres < 0.01, qPrintable(QString::number(drift * metres)));
+    QVERIFY2(drift * meters < 0.01, qPrintable(QString::number(drift * meters)));
 }
 
 void TestDelivery::fbxUnitsAndUpAxis()
 {
     const Motion source = walk();
-    const double metres = lengthUnitOf(source).metres;
+    const double meters = lengthUnitOf(source).meters;
     QTemporaryDir dir;
     const QString path = dir.filePath(u"z-up.fbx"_qs);
     ExportOptions options;
-    options.units = ExportOptions::Units::Metres;
+    options.units = ExportOptions::Units::Meters;
     options.up = ExportOptions::UpAxis::Z;
     QVERIFY(MotionFile::save(source, path, options).ok());
     const Result<std::vector<Motion>> back = AssimpImporter::readFile(path);
@@ -200,14 +200,14 @@ void TestDelivery::fbxUnitsAndUpAxis()
     const Motion &read = back->front();
     const LengthUnit unit = lengthUnitOf(read);
     QVERIFY(unit.declared);
-    QVERIFY(std::abs(unit.metres - 1.0) < 1e-6);
+    QVERIFY(std::abs(unit.meters - 1.0) < 1e-6);
     // assimp gives the file's own axes: ours turned to Z up, (x, y, z) -> (x, -z, y), in metres.
     for (int f = 0; f < source.frameCount(); f += 13) {
         const std::vector<Eigen::Vector3d> a = worldPositions(source, f),
                                            b = worldPositions(read, f);
         for (int j = 0; j < source.jointCount(); ++j) {
             const Eigen::Vector3d expected =
-                metres * Eigen::Vector3d(a[j].x(), -a[j].z(), a[j].y());
+                meters * Eigen::Vector3d(a[j].x(), -a[j].z(), a[j].y());
             QVERIFY2((expected - b[j]).norm() < 1e-4, qPrintable(source.skeleton().joint(j).name));
         }
     }
@@ -222,7 +222,7 @@ void TestDelivery::frameRateAndRange()
     options.firstFrame = 10;
     options.lastFrame = 70;
     options.fps = 24;
-    options.units = ExportOptions::Units::Centimetres;
+    options.units = ExportOptions::Units::Centimeters;
     QVERIFY(MotionFile::save(source, path, options).ok());
     const Result<Motion> read = MotionFile::loadFirst(path);
     QVERIFY2(read.ok(), qPrintable(read.error()));
@@ -231,26 +231,26 @@ void TestDelivery::frameRateAndRange()
     QCOMPARE(read->frameCount(), 49);
     QVERIFY(std::abs(read->duration() - 60 / source.fps()) < 1e-9);
     // The first frame written is frame 10, the last frame 70, in centimetres.
-    const double toCm = lengthUnitOf(source).metres / 0.01;
+    const double toCm = lengthUnitOf(source).meters / 0.01;
     QVERIFY((toCm * pelvisAt(source, 10) - pelvisAt(*read, 0)).norm() < 1e-3);
     QVERIFY((toCm * pelvisAt(source, 70) - pelvisAt(*read, 48)).norm() < 1e-3);
 }
 
 // A file named "SHOT.GLB" is glTF too: its unit is the metre whatever --units says, and it has
 // no up axis to declare.
-void TestDelivery::gltfIsInMetresWhateverTheCase()
+void TestDelivery::gltfIsInMetersWhateverTheCase()
 {
     const Motion source = walk();
     ExportOptions options;
-    options.units = ExportOptions::Units::Centimetres;
+    options.units = ExportOptions::Units::Centimeters;
     for (const QString &suffix : {u"glb"_qs, u"GLB"_qs, u"gltf"_qs}) {
         const Result<PreparedMotion> prepared = preparedForExport(source, options, suffix);
         QVERIFY2(prepared.ok(), qPrintable(prepared.error()));
-        QCOMPARE(prepared->motion.skeleton().metresPerUnit(), 1.0);
+        QCOMPARE(prepared->motion.skeleton().metersPerUnit(), 1.0);
         QVERIFY(!ExportOptions::unitsApplyTo(suffix));
         QVERIFY(!ExportOptions::upAxisAppliesTo(suffix));
     }
-    QCOMPARE(preparedForExport(source, options, u"BVH"_qs)->motion.skeleton().metresPerUnit(),
+    QCOMPARE(preparedForExport(source, options, u"BVH"_qs)->motion.skeleton().metersPerUnit(),
              0.01);
     QVERIFY(ExportOptions::upAxisAppliesTo(u"FBX"_qs));
 }
@@ -268,13 +268,13 @@ void TestDelivery::retargetingAddsNoSliding()
     QVERIFY2(character.ok(), qPrintable(character.error()));
     const Result<Motion> out = character->playing(source);
     QVERIFY2(out.ok(), qPrintable(out.error()));
-    const double toMetres = lengthUnitOf(source).metres, outMetres = lengthUnitOf(*out).metres;
+    const double toMeters = lengthUnitOf(source).meters, outMeters = lengthUnitOf(*out).meters;
     const TransitionQuality before = measureTransition(source, 0, source.frameCount() - 1);
     const TransitionQuality after = measureTransition(*out, 0, out->frameCount() - 1);
     const double scale =
-        (test::motionBodyHeight(*out) * outMetres) / (test::motionBodyHeight(source) * toMetres);
-    const double sourceMm = 1000 * before.footSlidingPerFrame * toMetres * scale;
-    const double outMm = 1000 * after.footSlidingPerFrame * outMetres;
+        (test::motionBodyHeight(*out) * outMeters) / (test::motionBodyHeight(source) * toMeters);
+    const double sourceMm = 1000 * before.footSlidingPerFrame * toMeters * scale;
+    const double outMm = 1000 * after.footSlidingPerFrame * outMeters;
     qInfo("planted feet slide %.2f mm per frame on the rig, %.2f mm in the source (scaled); "
           "%d and %d planted steps",
           outMm, sourceMm, after.contactSteps, before.contactSteps);
@@ -288,7 +288,7 @@ void TestDelivery::optionsAsJson()
     o.fps = 60;
     o.firstFrame = 5;
     o.lastFrame = 50;
-    o.units = ExportOptions::Units::Metres;
+    o.units = ExportOptions::Units::Meters;
     o.up = ExportOptions::UpAxis::Z;
     o.root = RootMotion::InPlace;
     o.rootBone = true;

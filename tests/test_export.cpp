@@ -69,11 +69,11 @@ void TestExport::roundTrip()
     if (suffix != u"bvh") {
         QVERIFY(copied.declared);
         // assimp reads FBX's unit scale as a float.
-        const double wanted = suffix == u"glb" ? 1.0 : unit.metres;
-        QVERIFY2(std::abs(copied.metres - wanted) < 1e-6 * wanted,
-                 qPrintable(QStringLiteral("%1 m, not %2").arg(copied.metres).arg(wanted)));
+        const double wanted = suffix == u"glb" ? 1.0 : unit.meters;
+        QVERIFY2(std::abs(copied.meters - wanted) < 1e-6 * wanted,
+                 qPrintable(QStringLiteral("%1 m, not %2").arg(copied.meters).arg(wanted)));
     }
-    const Motion expected = suffix == u"glb" ? scaled(original, unit.metres) : original;
+    const Motion expected = suffix == u"glb" ? scaled(original, unit.meters) : original;
     int frame = 0;
     QString joint;
     const double error = test::maxJointError(expected, copy, &frame, &joint);
@@ -124,8 +124,8 @@ void TestExport::lengthUnits()
     const LengthUnit found = lengthUnitOf(*motion);
     QCOMPARE(found.name(), unit);
     QCOMPARE(found.declared, declared);
-    const double metres = standingHeight(*motion) * found.metres;
-    QVERIFY2(std::abs(metres - height) < 0.1, qPrintable(QString::number(metres)));
+    const double meters = standingHeight(*motion) * found.meters;
+    QVERIFY2(std::abs(meters - height) < 0.1, qPrintable(QString::number(meters)));
 
     // Written as glTF, it is in metres and says so; as FBX, in its own unit, declared.
     QTemporaryDir dir;
@@ -136,7 +136,7 @@ void TestExport::lengthUnits()
         QVERIFY2(back.ok(), qPrintable(back.error()));
         const LengthUnit written = lengthUnitOf(*back);
         QVERIFY(written.declared);
-        QVERIFY2(std::abs(standingHeight(*back) * written.metres - metres) < 1e-4,
+        QVERIFY2(std::abs(standingHeight(*back) * written.meters - meters) < 1e-4,
                  qPrintable(QString::fromLatin1(suffix)));
     }
 }

@@ -221,7 +221,7 @@ void TestFeatures::databasePosesAreInvariant()
     MS_REQUIRE_DATA(path);
     Result<Motion> m = MotionFile::loadFirst(path);
     QVERIFY(m.ok());
-    const Result<MotionSummary> reference = analyseMotion(*m);
+    const Result<MotionSummary> reference = analyzeMotion(*m);
     QVERIFY2(reference.ok(), qPrintable(reference.error()));
     Motion moved = *m;
     const Eigen::Quaterniond yaw(Eigen::AngleAxisd(2.1, Eigen::Vector3d::UnitY()));
@@ -234,7 +234,7 @@ void TestFeatures::databasePosesAreInvariant()
         moved.translation(f, 0) = yaw * moved.translation(f, 0) + Eigen::Vector3d(300, 0, -120);
         moved.rotation(f, 0) = yaw * moved.rotation(f, 0);
     }
-    const Result<MotionSummary> turned = analyseMotion(moved);
+    const Result<MotionSummary> turned = analyzeMotion(moved);
     QVERIFY(turned.ok());
     QCOMPARE(turned->keyframes, reference->keyframes);
     for (size_t i = 0; i < reference->features.size(); ++i)

@@ -194,7 +194,7 @@ void TestFigureFit::headAwayFromTheNeckCosts()
     const Fitted away(wholeFigure(), kFarHead);
     QVERIFY(onNeck.figure && away.figure);
     QVERIFY(near(away.at(away.figure->neckNode), kNeck));
-    const double gap = ((kNeck - kFarHead.centre).norm() - kFarHead.radius) / kScale;
+    const double gap = ((kNeck - kFarHead.center).norm() - kFarHead.radius) / kScale;
     const double expected = weights.headApart * (gap - 0.5 * StrokeGraph::kJoinDistance);
     QVERIFY2(std::abs(away.figure->cost - onNeck.figure->cost - expected) < 1e-9,
              qPrintable(u"%1 against %2"_qs.arg(away.figure->cost).arg(onNeck.figure->cost)));

@@ -14,7 +14,7 @@
 #include "demo/DemoPerformances.h"
 #include "humanoid/HumanoidMap.h"
 #include "io/MotionFile.h"
-#include "sketch/SketchSynthesiser.h"
+#include "sketch/SketchSynthesizer.h"
 
 #include <QApplication>
 #include <QMouseEvent>
@@ -113,8 +113,8 @@ class TestGlView : public QObject
     Q_OBJECT
 private slots:
     void factoryChoosesByPlatform();
-    void drawsLimbsInSideColoursAndTheGrid_data();
-    void drawsLimbsInSideColoursAndTheGrid();
+    void drawsLimbsInSideColorsAndTheGrid_data();
+    void drawsLimbsInSideColorsAndTheGrid();
     void framesTheWholeClip();
     void bothViewsStartFromTheBodysFront();
     void orbitPanAndZoom();
@@ -162,14 +162,14 @@ void TestGlView::factoryChoosesByPlatform()
     qInfo("%s", qPrintable(why));
 }
 
-void TestGlView::drawsLimbsInSideColoursAndTheGrid_data()
+void TestGlView::drawsLimbsInSideColorsAndTheGrid_data()
 {
     QTest::addColumn<QString>("source");
     QTest::newRow("demo punch") << u"demo"_qs;
     QTest::newRow("Bandai punch") << kBandaiPunch;
 }
 
-void TestGlView::drawsLimbsInSideColoursAndTheGrid()
+void TestGlView::drawsLimbsInSideColorsAndTheGrid()
 {
     MS_REQUIRE_GL();
     QFETCH(QString, source);
@@ -212,13 +212,13 @@ void TestGlView::framesTheWholeClip()
         GlSkeletonView view;
         QVERIFY(showOnScreen(view));
         view.setMotion(demo(action));
-        const QRectF centre(0.05 * view.width(), 0.05 * view.height(), 0.9 * view.width(),
+        const QRectF center(0.05 * view.width(), 0.05 * view.height(), 0.9 * view.width(),
                             0.9 * view.height());
         // Every frame of the clip stays inside the central 90% of the view.
         for (int f = 0; f < view.motion()->frameCount(); f += 3) {
             view.setFrame(f);
             const QRectF box = projectedBounds(view);
-            QVERIFY2(centre.contains(box), qPrintable(u"%1 frame %2 at %3,%4 %5x%6"_qs.arg(action)
+            QVERIFY2(center.contains(box), qPrintable(u"%1 frame %2 at %3,%4 %5x%6"_qs.arg(action)
                                                           .arg(f)
                                                           .arg(box.x())
                                                           .arg(box.y())
@@ -425,7 +425,7 @@ void TestGlView::sideBySideSeesThePoseAsTheSketchWasRead()
     SketchCamera camera;
     camera.yaw = 0.9;
     camera.pitch = 0.3;
-    const SynthesisedKeyframe drawn = SketchSynthesiser(7).draw(body, camera);
+    const SynthesisedKeyframe drawn = SketchSynthesizer(7).draw(body, camera);
 
     GlSkeletonViewport viewport;
     QVERIFY(showOnScreen(viewport, {900, 480}));

@@ -374,14 +374,13 @@ void TestHostile::readOnlyFolderIsIndexedToTheCache()
 
     // A user who indexes with a label pattern of their own keeps their cache: the keeper's,
     // indexed without it, would have them read the whole share after each keeper run.
-    const QStringList labelled =
-        index + QStringList{u"--label-pattern"_qs, u"^(?<label>[a-z]+)"_qs};
-    run = cliOnReadOnly(share.path(), labelled, cache.path());
+    const QStringList labeled = index + QStringList{u"--label-pattern"_qs, u"^(?<label>[a-z]+)"_qs};
+    run = cliOnReadOnly(share.path(), labeled, cache.path());
     QVERIFY(run);
     QVERIFY2(run->second.contains(u"(3 read, 0 unchanged"_qs), qPrintable(run->second));
     write(share.filePath(u"walk5.bvh"_qs), walkBvh());
     QVERIFY(keeperIndexes());
-    run = cliOnReadOnly(share.path(), labelled, cache.path());
+    run = cliOnReadOnly(share.path(), labeled, cache.path());
     QVERIFY(run);
     QVERIFY2(run->second.contains(u"(1 read, 3 unchanged"_qs), qPrintable(run->second));
 }

@@ -28,9 +28,9 @@ Motion renamed(const Motion &source, const QStringList &names)
 
 // syntheticWalk's joint order: Hips Spine Neck Head Head_End, then per side (left, right):
 // Arm ForeArm Hand UpLeg Leg Foot Toe_End.
-QStringList namesFor(const QString &centre, const QStringList &left, const QStringList &right)
+QStringList namesFor(const QString &center, const QStringList &left, const QStringList &right)
 {
-    QStringList names = centre.split(u',');
+    QStringList names = center.split(u',');
     for (const QStringList *side : {&left, &right})
         names << *side;
     return names;

@@ -55,7 +55,7 @@ private slots:
 
 void TestKeyframes::keyframesSitInHolds()
 {
-    const Result<MotionSummary> s = analyseMotion(raiseAndHold());
+    const Result<MotionSummary> s = analyzeMotion(raiseAndHold());
     QVERIFY2(s.ok(), qPrintable(s.error()));
     const std::vector<int> &k = s->keyframes;
     QCOMPARE(k.front(), 0);
@@ -72,7 +72,7 @@ void TestKeyframes::spacingLimitsHold()
 {
     const KeyframeParameters p;
     for (const Motion &m : {raiseAndHold(), test::syntheticWalk(300, 30)}) {
-        const Result<MotionSummary> s = analyseMotion(m, p);
+        const Result<MotionSummary> s = analyzeMotion(m, p);
         QVERIFY(s.ok());
         const int minGap = int(std::lround(p.minSpacing * m.fps()));
         const int maxGap = int(std::lround(p.maxSpacing * m.fps()));
@@ -87,23 +87,23 @@ void TestKeyframes::spacingLimitsHold()
 void TestKeyframes::steadyMotionStillGetsKeyframes()
 {
     // Ten seconds of walking: at least one keyframe a second.
-    const Result<MotionSummary> s = analyseMotion(test::syntheticWalk(301, 30));
+    const Result<MotionSummary> s = analyzeMotion(test::syntheticWalk(301, 30));
     QVERIFY(s.ok());
     QVERIFY2(s->keyframes.size() >= 11, qPrintable(QString::number(s->keyframes.size())));
 }
 
 void TestKeyframes::tinyClips()
 {
-    const Result<MotionSummary> one = analyseMotion(test::syntheticWalk(1, 30));
+    const Result<MotionSummary> one = analyzeMotion(test::syntheticWalk(1, 30));
     QVERIFY(one.ok());
     QCOMPARE(one->keyframes, std::vector<int>{0});
-    const Result<MotionSummary> two = analyseMotion(test::syntheticWalk(2, 30));
+    const Result<MotionSummary> two = analyzeMotion(test::syntheticWalk(2, 30));
     QVERIFY(two.ok());
     QCOMPARE(two->keyframes, (std::vector<int>{0, 1}));
     // A frame rate no capture has (a file's claim that got past its reader): the smoothing and
     // the spacing in frames stay within the clip instead of overflowing.
     for (const double fps : {1e4, 1e9, 1e300}) {
-        const Result<MotionSummary> fast = analyseMotion(test::syntheticWalk(40, fps));
+        const Result<MotionSummary> fast = analyzeMotion(test::syntheticWalk(40, fps));
         QVERIFY2(fast.ok(), qPrintable(fast.error()));
         QVERIFY(!fast->keyframes.empty());
         QVERIFY(fast->keyframes.back() < 40);
@@ -119,7 +119,7 @@ void TestKeyframes::bandaiClipsGetAboutTen()
     for (int i = 0; i < files.size(); i += 20) {
         const Result<Motion> m = MotionFile::loadFirst(files[i]);
         QVERIFY(m.ok());
-        const Result<MotionSummary> s = analyseMotion(*m);
+        const Result<MotionSummary> s = analyzeMotion(*m);
         QVERIFY2(s.ok(), qPrintable(s.error()));
         ++motions;
         keyframes += int(s->keyframes.size());

@@ -12,7 +12,7 @@
 #include "sketch/PoseLifter.h"
 #include "sketch/SketchFile.h"
 #include "sketch/SketchQuery.h"
-#include "sketch/SketchSynthesiser.h"
+#include "sketch/SketchSynthesizer.h"
 #include "sketch/ViewAgreement.h"
 
 #include <QDir>
@@ -56,10 +56,10 @@ SketchCamera view(double yawDegrees, double pitchDegrees)
 
 // The figure a perfect drawing of the pose gives the lifter: its projection, with sides
 // unknown (no left pen) and the figure height the recogniser measures.
-RecognisedFigure drawnFigure(const StickPose &pose, const SketchCamera &camera)
+RecognizedFigure drawnFigure(const StickPose &pose, const SketchCamera &camera)
 {
-    RecognisedFigure f;
-    f.joints = SketchSynthesiser::project(pose, camera);
+    RecognizedFigure f;
+    f.joints = SketchSynthesizer::project(pose, camera);
     f.confidence = 1;
     f.headDrawn = true;
     auto length = [&](S a, S b) { return (at(f.joints, a) - at(f.joints, b)).norm(); };
@@ -167,7 +167,7 @@ LiftMeasure liftAll(const PoseLifter &lifter, const FeatureNormalizer &normalize
         const double allowed = c.allowed;
         for (const auto &v : views) {
             const SketchCamera camera = view(v[0], v[1]);
-            const RecognisedFigure figure = drawnFigure(c.pose, camera);
+            const RecognizedFigure figure = drawnFigure(c.pose, camera);
             QElapsedTimer timer;
             timer.start();
             const std::vector<LiftedPose> lifts = lifter.lift(figure);
@@ -200,9 +200,9 @@ LiftMeasure liftAll(const PoseLifter &lifter, const FeatureNormalizer &normalize
             seen.yaw = best.yaw;
             seen.pitch = best.pitch;
             const double sameDrawing =
-                std::min(shapeDifference(figure.joints, SketchSynthesiser::project(c.pose, seen)),
+                std::min(shapeDifference(figure.joints, SketchSynthesizer::project(c.pose, seen)),
                          shapeDifference(figure.joints,
-                                         SketchSynthesiser::project(mirrorImage(c.pose), seen)));
+                                         SketchSynthesizer::project(mirrorImage(c.pose), seen)));
             if (off > 30 * kPi / 180 && sameDrawing <= 0.01)
                 ++m.yawAmbiguous;
             if (off > 30 * kPi / 180 && sameDrawing > 0.01) {
@@ -383,7 +383,7 @@ void TestLifter::excludedMotionsStayOut()
     camera.yaw = kPi / 2;
     camera.pitch = 0.3;
     for (size_t i = 0; i < m_poses.size(); ++i) {
-        const RecognisedFigure figure = drawnFigure(m_poses[i].pose, camera);
+        const RecognizedFigure figure = drawnFigure(m_poses[i].pose, camera);
         const std::vector<LiftedPose> in = m_lifter->lift(figure);
         QVERIFY(!in.empty());
         QVERIFY2(in.front().residual < 1e-9,
@@ -403,7 +403,7 @@ void TestLifter::excludedMotionsStayOut()
     // A lifter whose only motion is excluded has nothing to read the figure with, and a
     // query reading says so.
     const PoseLifter one({m_poses[0].pose}, {7});
-    const RecognisedFigure figure = drawnFigure(m_poses[0].pose, camera);
+    const RecognizedFigure figure = drawnFigure(m_poses[0].pose, camera);
     QVERIFY(!one.lift(figure).empty());
     QVERIFY(one.lift(figure, 4, 7).empty());
     QVERIFY(!one.lift(figure, 4, 8).empty());
@@ -422,7 +422,7 @@ void TestLifter::excludedMotionsStayOut()
 void TestLifter::flatFeaturesHaveOneReadingPerAssignment()
 {
     // The T-pose from the front, labels as drawn: the figure's left hand on the image right.
-    RecognisedFigure figure = drawnFigure(m_poses[2].pose, view(0, 0));
+    RecognizedFigure figure = drawnFigure(m_poses[2].pose, view(0, 0));
     const std::vector<FeatureVector> four = PoseLifter::flatFeatures(figure);
     QCOMPARE(int(four.size()), 4);
     const auto value = [](const FeatureVector &f, F feature) {
@@ -455,12 +455,12 @@ void TestLifter::flatFeaturesHaveOneReadingPerAssignment()
     QVERIFY(std::find(four.begin(), four.end(), one[0]) != four.end());
 
     // A recognised left-pen drawing knows both sides, so it has one reading.
-    const Result<RecognisedFigure> pen =
-        SketchRecogniser::recognise(keyframeOf(u"left_pen.json"_qs, 0).strokes);
+    const Result<RecognizedFigure> pen =
+        SketchRecognizer::recognize(keyframeOf(u"left_pen.json"_qs, 0).strokes);
     QVERIFY2(pen.ok(), qPrintable(pen.error()));
     QCOMPARE(int(PoseLifter::flatFeatures(*pen).size()), 1);
-    const Result<RecognisedFigure> plain =
-        SketchRecogniser::recognise(keyframeOf(u"standing_circle_head.json"_qs, 0).strokes);
+    const Result<RecognizedFigure> plain =
+        SketchRecognizer::recognize(keyframeOf(u"standing_circle_head.json"_qs, 0).strokes);
     QVERIFY2(plain.ok(), qPrintable(plain.error()));
     QCOMPARE(int(PoseLifter::flatFeatures(*plain).size()), 4);
 }
@@ -516,7 +516,7 @@ void TestLifter::placedJointsWin()
     const KeyframeReading fromStrokes = SketchQuery::read(keyframe, *m_lifter);
     QVERIFY2(fromStrokes.figure.has_value(), qPrintable(fromStrokes.reason));
     // A T-pose from the front, placed over the walking strokes.
-    const SketchJoints placed = SketchSynthesiser::project(m_poses[2].pose, view(0, 0));
+    const SketchJoints placed = SketchSynthesizer::project(m_poses[2].pose, view(0, 0));
     keyframe.joints = placed;
     const KeyframeReading reading = SketchQuery::read(keyframe, *m_lifter);
     QVERIFY2(reading.figure.has_value(), qPrintable(reading.reason));
@@ -603,7 +603,7 @@ void TestLifter::oneViewExplainsTheMotionsOwnPoses()
     const std::vector<int> keyframes = {1, 4, 7};
     const std::vector<double> floors(3, 0.01);
     auto drawings = [&](const std::vector<double> &yaws) {
-        std::vector<RecognisedFigure> out;
+        std::vector<RecognizedFigure> out;
         for (size_t i = 0; i < keyframes.size(); ++i)
             out.push_back(drawnFigure(
                 db->keyframePose(m.firstKeyframe + keyframes[i], m.firstKeyframe + keyframes[0]),
@@ -641,7 +641,7 @@ void TestLifter::oneViewExplainsTheMotionsOwnPoses()
     threeViews.rescore(*db, results);
     QCOMPARE(results[0].cost, 1 + ViewAgreement::kWeight * three);
     Sketch sketch;
-    for (const RecognisedFigure &figure : drawings({64, 64, 64})) {
+    for (const RecognizedFigure &figure : drawings({64, 64, 64})) {
         SketchKeyframe keyframe;
         keyframe.time = double(sketch.keyframes.size());
         keyframe.joints = figure.joints;
@@ -697,7 +697,7 @@ void TestLifter::oneViewFollowsTheTurn()
     const std::vector<int> keyframes = {0, n / 2, n - 1};
     const std::vector<double> floors(3, 0.01);
     auto drawings = [&](bool asSeen) {
-        std::vector<RecognisedFigure> out;
+        std::vector<RecognizedFigure> out;
         for (int k : keyframes) {
             const int row = m.firstKeyframe + k;
             out.push_back(

@@ -1439,9 +1439,9 @@ void TestMainWindow::lastDatabaseOpensAgainAndAnOldIndexIsRebuilt()
     const QString folder = dir.filePath(u"mocap"_qs);
     QVERIFY(QDir().mkpath(folder));
     QVERIFY(BvhWriter::writeFile(test::syntheticWalk(40, 30), folder + u"/walk.bvh"_qs).ok());
-    IndexOptions labelled;
-    labelled.labelPattern = u"^(?<label>[a-z]+)"_qs;
-    QVERIFY(MotionIndexer::index(folder, labelled).ok());
+    IndexOptions labeled;
+    labeled.labelPattern = u"^(?<label>[a-z]+)"_qs;
+    QVERIFY(MotionIndexer::index(folder, labeled).ok());
     const QVariant before = QSettings().value(u"database/folder"_qs);
     QSettings().setValue(u"database/folder"_qs, folder);
     // Later tests' windows must not look for this folder once it is gone, pass or fail.

@@ -16,7 +16,7 @@
 #include "models/SearchResultsModel.h"
 #include "models/SegmentsModel.h"
 #include "search/Query.h"
-#include "sketch/SketchRecogniser.h"
+#include "sketch/SketchRecognizer.h"
 
 #include <QAbstractItemModelTester>
 #include <QFileInfo>
@@ -513,7 +513,7 @@ void TestModels::poseBecomesAnEditableKeyframe()
     for (const Eigen::Vector2d &p : *keyframe.joints)
         QVERIFY(p.x() >= 0 && p.x() <= 400 && p.y() >= 0 && p.y() <= 400);
     QVERIFY(sketchFigureHeight(*keyframe.joints) > 150);
-    const Result<RecognisedFigure> read = SketchRecogniser::recognise(keyframe.strokes);
+    const Result<RecognizedFigure> read = SketchRecognizer::recognize(keyframe.strokes);
     QVERIFY2(read, qPrintable(read.error()));
     const double height = sketchFigureHeight(*keyframe.joints);
     for (StickJoint j : {StickJoint::Head, StickJoint::Neck, StickJoint::Pelvis})

@@ -100,7 +100,7 @@ void TestMotionBelt::initTestCase()
     MS_REQUIRE_DATA(path);
     const Result<Motion> motion = MotionFile::loadFirst(path);
     QVERIFY2(motion.ok(), qPrintable(motion.error()));
-    const Result<MotionSummary> summary = analyseMotion(*motion);
+    const Result<MotionSummary> summary = analyzeMotion(*motion);
     QVERIFY2(summary.ok(), qPrintable(summary.error()));
     m_belt = MotionBelt::fromSummary(*summary);
     QVERIFY(m_belt.frameCount > 200);

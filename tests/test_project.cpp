@@ -223,7 +223,7 @@ void TestProject::characterAndExportOptionsAreKept()
     project.setCharacter({rig, {}, 0, 12});
     ExportOptions options;
     options.fps = 24;
-    options.units = ExportOptions::Units::Metres;
+    options.units = ExportOptions::Units::Meters;
     options.root = RootMotion::InPlace;
     options.rootBone = true;
     project.setExportOptions(options);

@@ -27,7 +27,7 @@ private slots:
     void sourceRanksFirst();
     void excludedPathsStayOut();
     void threadsDoNotChangeTheAnswer();
-    void cancelledSearchReturnsNothing();
+    void canceledSearchReturnsNothing();
     void rescoringReordersTheBest();
     void newerQueryCancelsOlder();
     void cliSearchJson();
@@ -325,10 +325,10 @@ void TestSearch::rescoringReordersTheBest()
         QVERIFY(r.motion != plain.front().motion);
 }
 
-void TestSearch::cancelledSearchReturnsNothing()
+void TestSearch::canceledSearchReturnsNothing()
 {
-    const std::atomic<bool> cancelled = true;
-    QVERIFY(SearchEngine::search(*m_db, exampleQuery(), {}, &cancelled).empty());
+    const std::atomic<bool> canceled = true;
+    QVERIFY(SearchEngine::search(*m_db, exampleQuery(), {}, &canceled).empty());
 }
 
 void TestSearch::newerQueryCancelsOlder()

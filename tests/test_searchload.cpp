@@ -65,7 +65,7 @@ void TestSearchLoad::thousandSearchesWithCancellations()
     const auto db = std::make_shared<const MotionDatabase>(syntheticDatabase(1'000'000));
     QRandomGenerator rng(42);
     double warm = -1;
-    int completed = 0, cancelled = 0;
+    int completed = 0, canceled = 0;
     // Half of them straight through the engine, a sixth of those cancelled from within and
     // another sixth from another thread.
     for (int i = 0; i < 500; ++i) {
@@ -101,7 +101,7 @@ void TestSearchLoad::thousandSearchesWithCancellations()
         QVERIFY(int(r.size()) <= options.top);
         if (r.empty()) {
             QVERIFY(stop.load());
-            ++cancelled;
+            ++canceled;
         } else {
             ++completed;
         }
@@ -135,8 +135,8 @@ void TestSearchLoad::thousandSearchesWithCancellations()
     const double end = residentMegabytes();
     qInfo("%d searches completed, %d cancelled mid-search, 500 live in 100 bursts; resident "
           "memory %.1f MB after 100 searches, %.1f MB at the end",
-          completed, cancelled, warm, end);
-    QVERIFY(completed >= 333 && cancelled >= 84); // every sixth is cancelled for certain
+          completed, canceled, warm, end);
+    QVERIFY(completed >= 333 && canceled >= 84); // every sixth is cancelled for certain
 #if defined(__SANITIZE_ADDRESS__)
     // AddressSanitizer keeps freed memory in quarantine (256 MB by default): resident memory
     // says nothing there, LeakSanitizer at exit does.

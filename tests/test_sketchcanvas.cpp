@@ -133,7 +133,7 @@ private slots:
         QCOMPARE(m_canvas->keyframe().strokes.front().points.size(), size_t(3));
     }
 
-    void theOverlayShowsTheRecognisedFigure()
+    void theOverlayShowsTheRecognizedFigure()
     {
         QVERIFY(!m_canvas->recognition().ok()); // an empty canvas
         QVERIFY(m_canvas->statusText().isEmpty());
@@ -260,8 +260,8 @@ private slots:
     {
         drawFigure();
         QVERIFY(m_canvas->recognition().ok());
-        const SketchJoints recognised = m_canvas->recognition()->joints;
-        const Vec2 elbow = joint(recognised, S::LeftElbow);
+        const SketchJoints recognized = m_canvas->recognition()->joints;
+        const Vec2 elbow = joint(recognized, S::LeftElbow);
         const int steps = m_stack->count();
         m_canvas->setTool(SketchCanvas::Tool::Joints);
         drag({elbow, elbow + Vec2(10, -4), elbow + Vec2(30, -10)});
@@ -271,19 +271,19 @@ private slots:
         QVERIFY((joint(*placed, S::LeftElbow) - (elbow + Vec2(30, -10))).norm() < 0.75);
         for (int j = 0; j < kStickJointCount; ++j)
             if (j != toIndex(S::LeftElbow))
-                QCOMPARE((*placed)[size_t(j)], recognised[size_t(j)]);
+                QCOMPARE((*placed)[size_t(j)], recognized[size_t(j)]);
         QCOMPARE(m_canvas->shownJoints(), placed); // the overlay follows the placed joints
         QVERIFY(!m_canvas->statusText().isEmpty());
         QVERIFY(m_canvas->resetJointsAction()->isEnabled());
 
         m_stack->undo();
         QVERIFY(!m_canvas->keyframe().joints);
-        QCOMPARE(m_canvas->shownJoints(), std::optional(recognised));
+        QCOMPARE(m_canvas->shownJoints(), std::optional(recognized));
         m_stack->redo();
         QVERIFY(m_canvas->keyframe().joints);
 
         // The Neck carries the shoulders with it.
-        const Vec2 neck = joint(recognised, S::Neck);
+        const Vec2 neck = joint(recognized, S::Neck);
         drag({neck, neck + Vec2(0, 10), neck + Vec2(0, 20)});
         const SketchJoints &again = *m_canvas->keyframe().joints;
         QVERIFY((joint(again, S::Neck) - (neck + Vec2(0, 20))).norm() < 0.75);

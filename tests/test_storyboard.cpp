@@ -50,7 +50,7 @@ class TestStoryboard : public QObject
 private slots:
     void keyframesSitAtTheirTimes();
     void dragMovesAKeyframeInTime();
-    void dragPastANeighbourReorders();
+    void dragPastANeighborReorders();
     void clickPicksTheKeyframe();
     void aFilesOwnSegmentsAreKept();
     void segmentStartMovedFirstIsKept();
@@ -112,7 +112,7 @@ void TestStoryboard::dragMovesAKeyframeInTime()
     QVERIFY(std::abs(steps - std::round(steps)) > 1e-6); // not on the snapping grid
 }
 
-void TestStoryboard::dragPastANeighbourReorders()
+void TestStoryboard::dragPastANeighborReorders()
 {
     StoryboardPanel panel;
     panel.resize(600, 500);

@@ -1795,7 +1795,7 @@ export options (convert, compose, export):
     </message>
 </context>
 <context>
-    <name>SketchRecogniser</name>
+    <name>SketchRecognizer</name>
     <message>
         <source>no body line found</source>
         <translation>胴体の線が見つかりません</translation>
@@ -1809,24 +1809,20 @@ export options (convert, compose, export):
         <translation>もう一方の脚が見つかりません</translation>
     </message>
     <message>
-        <source>nothing is drawn</source>
-        <translation>何も描かれていません</translation>
+        <source>left elbow (straight arm): placed by proportion</source>
+        <translation>左肘 (腕がまっすぐ): 体の比率から配置しました</translation>
     </message>
     <message>
-        <source>the drawing is too small to read</source>
-        <translation>絵が小さすぎて読み取れません</translation>
+        <source>right elbow (straight arm): placed by proportion</source>
+        <translation>右肘 (腕がまっすぐ): 体の比率から配置しました</translation>
     </message>
     <message>
-        <source>only a head is drawn</source>
-        <translation>頭しか描かれていません</translation>
+        <source>left knee (straight leg): placed by proportion</source>
+        <translation>左膝 (脚がまっすぐ): 体の比率から配置しました</translation>
     </message>
     <message>
-        <source>no lines for a body found</source>
-        <translation>体になる線が見つかりません</translation>
-    </message>
-    <message>
-        <source>the strokes do not make a stick figure</source>
-        <translation>ストロークが棒人間になっていません</translation>
+        <source>right knee (straight leg): placed by proportion</source>
+        <translation>右膝 (脚がまっすぐ): 体の比率から配置しました</translation>
     </message>
     <message>
         <source>head (not drawn): at the end of the neck line</source>
@@ -1837,14 +1833,6 @@ export options (convert, compose, export):
         <translation>頭 (描かれていません): 首の上にあるものとしました</translation>
     </message>
     <message>
-        <source>left elbow (straight arm): placed by proportion</source>
-        <translation>左肘 (腕がまっすぐ): 体の比率から配置しました</translation>
-    </message>
-    <message>
-        <source>right elbow (straight arm): placed by proportion</source>
-        <translation>右肘 (腕がまっすぐ): 体の比率から配置しました</translation>
-    </message>
-    <message>
         <source>one arm drawn: the other is taken to be behind it</source>
         <translation>腕が 1 本だけ描かれています: もう一方はその後ろにあるものとしました</translation>
     </message>
@@ -1853,12 +1841,24 @@ export options (convert, compose, export):
         <translation>腕が描かれていません: 体の横に下ろしているものとしました</translation>
     </message>
     <message>
-        <source>left knee (straight leg): placed by proportion</source>
-        <translation>左膝 (脚がまっすぐ): 体の比率から配置しました</translation>
+        <source>nothing is drawn</source>
+        <translation>何も描かれていません</translation>
     </message>
     <message>
-        <source>right knee (straight leg): placed by proportion</source>
-        <translation>右膝 (脚がまっすぐ): 体の比率から配置しました</translation>
+        <source>the drawing is too small to read</source>
+        <translation>絵が小さすぎて読み取れません</translation>
+    </message>
+    <message>
+        <source>the strokes do not make a stick figure</source>
+        <translation>ストロークが棒人間になっていません</translation>
+    </message>
+    <message>
+        <source>only a head is drawn</source>
+        <translation>頭しか描かれていません</translation>
+    </message>
+    <message>
+        <source>no lines for a body found</source>
+        <translation>体になる線が見つかりません</translation>
     </message>
 </context>
 <context>

@@ -51,32 +51,32 @@ void EdgeItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *option, 
 {
     const QPalette pal = widget ? widget->palette() : QPalette();
     painter->setRenderHint(QPainter::Antialiasing);
-    QColor colour = pal.color(QPalette::Text);
-    colour.setAlphaF(0.5);
+    QColor color = pal.color(QPalette::Text);
+    color.setAlphaF(0.5);
     double width = 2;
     Qt::PenStyle style = Qt::SolidLine;
     switch (m_state) {
     case State::Normal:
         if (option->state & QStyle::State_Selected) {
-            colour = pal.color(QPalette::Highlight);
+            color = pal.color(QPalette::Highlight);
             width = 3;
         }
         break;
     case State::Dragging:
-        colour = pal.color(QPalette::Highlight);
+        color = pal.color(QPalette::Highlight);
         style = Qt::DashLine;
         break;
     case State::Accepted:
-        colour = QColor(46, 160, 67);
+        color = QColor(46, 160, 67);
         width = 2.5;
         break;
     case State::Refused:
-        colour = QColor(218, 54, 51);
+        color = QColor(218, 54, 51);
         style = Qt::DashLine;
         width = 2.5;
         break;
     }
-    painter->setPen(QPen(colour, width, style, Qt::RoundCap));
+    painter->setPen(QPen(color, width, style, Qt::RoundCap));
     painter->setBrush(Qt::NoBrush);
     painter->drawPath(path());
 }

@@ -145,8 +145,8 @@ void GlSkeletonRenderer::drawFloor(const Eigen::Matrix4f &viewProjection,
     if (grid) {
         m_grid.bind();
         setMatrix(this, m_grid, "u_viewProjection", viewProjection);
-        const Eigen::Vector3d centre(figure.extentCentre().x(), floor, figure.extentCentre().z());
-        m_grid.setUniformValue("u_centre", qvec(centre));
+        const Eigen::Vector3d center(figure.extentCenter().x(), floor, figure.extentCenter().z());
+        m_grid.setUniformValue("u_centre", qvec(center));
         const float extent = float(figure.extent());
         m_grid.setUniformValue("u_radii", QVector2D(extent, extent));
         // Ten minor lines a major one, the major lines about a body height apart (1 m).
@@ -169,9 +169,9 @@ void GlSkeletonRenderer::drawFloor(const Eigen::Matrix4f &viewProjection,
         }
         if (!figure.bones().empty()) {
             const double lift = std::clamp((low.y() - floor) / bodyHeight, 0.0, 1.0);
-            const Eigen::Vector3d centre(0.5 * (low.x() + high.x()), floor,
+            const Eigen::Vector3d center(0.5 * (low.x() + high.x()), floor,
                                          0.5 * (low.z() + high.z()));
-            drawDisc(centre, 0.5 * (high.x() - low.x()) + 0.18 * bodyHeight,
+            drawDisc(center, 0.5 * (high.x() - low.x()) + 0.18 * bodyHeight,
                      0.5 * (high.z() - low.z()) + 0.18 * bodyHeight,
                      QColor(0, 0, 0, int(150 * (1 - 0.7 * lift))), false);
         }
@@ -180,19 +180,19 @@ void GlSkeletonRenderer::drawFloor(const Eigen::Matrix4f &viewProjection,
             const std::vector<int> &foot = figure.feet()[side];
             if (foot.empty())
                 continue;
-            Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+            Eigen::Vector3d center = Eigen::Vector3d::Zero();
             double lowest = 1e300;
             for (int j : foot) {
-                centre += positions[size_t(j)];
+                center += positions[size_t(j)];
                 lowest = std::min(lowest, positions[size_t(j)].y());
             }
-            centre /= double(foot.size());
-            centre.y() = floor;
+            center /= double(foot.size());
+            center.y() = floor;
             const double height = std::clamp((lowest - floor) / (0.3 * bodyHeight), 0.0, 1.0);
-            drawDisc(centre, 0.08 * bodyHeight, 0.08 * bodyHeight,
+            drawDisc(center, 0.08 * bodyHeight, 0.08 * bodyHeight,
                      QColor(0, 0, 0, int(120 * (1 - height))), false);
             if (figure.contacts()[side])
-                drawDisc(centre, 0.12 * bodyHeight, 0.12 * bodyHeight, kContactColor, true);
+                drawDisc(center, 0.12 * bodyHeight, 0.12 * bodyHeight, kContactColor, true);
         }
         m_disc.release();
     }
@@ -200,10 +200,10 @@ void GlSkeletonRenderer::drawFloor(const Eigen::Matrix4f &viewProjection,
     glDisable(GL_BLEND);
 }
 
-void GlSkeletonRenderer::drawDisc(const Eigen::Vector3d &centre, double radiusX, double radiusZ,
+void GlSkeletonRenderer::drawDisc(const Eigen::Vector3d &center, double radiusX, double radiusZ,
                                   const QColor &color, bool ring)
 {
-    m_disc.setUniformValue("u_centre", qvec(centre));
+    m_disc.setUniformValue("u_centre", qvec(center));
     m_disc.setUniformValue("u_radii", QVector2D(float(radiusX), float(radiusZ)));
     m_disc.setUniformValue("u_color", QVector4D(rgb(color), float(color.alphaF())));
     m_disc.setUniformValue("u_ring", ring ? 1.0f : 0.0f);
@@ -262,7 +262,7 @@ void GlSkeletonRenderer::drawFigure(const Eigen::Matrix4f &viewProjection,
             drawSphere(positions[j], 1.08 * jointRadius[j], sideColor(figure, int(j)).lighter(112),
                        planted[j] ? 0.55f : 0.0f);
     if (figure.head() >= 0)
-        drawSphere(figure.skullCentre(), SkeletonFigure::kHeadRadius * figure.bodyHeight(),
+        drawSphere(figure.skullCenter(), SkeletonFigure::kHeadRadius * figure.bodyHeight(),
                    sideColor(figure, figure.head()), 0);
     m_sphereVao.release();
     m_lit.release();
@@ -270,10 +270,10 @@ void GlSkeletonRenderer::drawFigure(const Eigen::Matrix4f &viewProjection,
     glDisable(GL_DEPTH_TEST);
 }
 
-void GlSkeletonRenderer::drawSphere(const Eigen::Vector3d &centre, double radius,
+void GlSkeletonRenderer::drawSphere(const Eigen::Vector3d &center, double radius,
                                     const QColor &color, float glow)
 {
-    setMatrix(this, m_lit, "u_model", boneFrame(centre, Eigen::Vector3d::UnitY()));
+    setMatrix(this, m_lit, "u_model", boneFrame(center, Eigen::Vector3d::UnitY()));
     m_lit.setUniformValue("u_shape", QVector3D(float(radius), 0, 0));
     m_lit.setUniformValue("u_color", rgb(color));
     m_lit.setUniformValue("u_glow", glow);

@@ -37,9 +37,9 @@ public:
 private:
     int upload(QOpenGLVertexArrayObject &vao, QOpenGLBuffer &vertices, QOpenGLBuffer &indices,
                const LimbMesh &mesh);
-    void drawSphere(const Eigen::Vector3d &centre, double radius, const QColor &color,
+    void drawSphere(const Eigen::Vector3d &center, double radius, const QColor &color,
                     float glow = 0);
-    void drawDisc(const Eigen::Vector3d &centre, double radiusX, double radiusZ,
+    void drawDisc(const Eigen::Vector3d &center, double radiusX, double radiusZ,
                   const QColor &color, bool ring);
 
     QOpenGLShaderProgram m_lit, m_background, m_grid, m_disc;

@@ -88,7 +88,7 @@ void GlSkeletonView::setMotion(std::shared_ptr<const Motion> motion)
 {
     m_motion = std::move(motion);
     m_frame = 0;
-    m_figure.analyse(m_motion.get());
+    m_figure.analyze(m_motion.get());
     setFrame(0);
     resetView();
 }
@@ -157,7 +157,7 @@ void GlSkeletonView::viewFromSketch(double yaw, double pitch, int frame)
     m_camera.fieldOfView = 12;
     std::vector<Eigen::Vector3d> points = m_figure.pose().positions;
     if (m_figure.head() >= 0)
-        points.push_back(m_figure.skullCentre() +
+        points.push_back(m_figure.skullCenter() +
                          Eigen::Vector3d(0, SkeletonFigure::kHeadRadius * bodyHeight(), 0));
     m_camera.fit(points, double(width()) / std::max(1, height()), 0.75);
     m_camera.subject = m_figure.rootPosition();

@@ -176,9 +176,9 @@ void KeyframeTimeline::paintEvent(QPaintEvent *)
     painter.setPen(pal.color(QPalette::Mid));
     for (int tenth = 0; xForTime(tenth / 10.0) < width(); ++tenth) {
         const double x = xForTime(tenth / 10.0);
-        const bool labelled = tenth % int(labelStep * 10) == 0;
-        painter.drawLine(QPointF(x, kRulerHeight - (labelled ? 7 : 3)), QPointF(x, kRulerHeight));
-        if (labelled) {
+        const bool labeled = tenth % int(labelStep * 10) == 0;
+        painter.drawLine(QPointF(x, kRulerHeight - (labeled ? 7 : 3)), QPointF(x, kRulerHeight));
+        if (labeled) {
             painter.setPen(pal.color(QPalette::Text));
             painter.drawText(QPointF(x + 2, kRulerHeight - 5),
                              tr("%1 s").arg(locale().toString(tenth / 10.0, 'g', 3)));

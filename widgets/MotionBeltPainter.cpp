@@ -22,7 +22,7 @@ QPointF seen(const Eigen::Vector3d &p, double yaw)
 }
 
 // Limbs take their side's colour below the shoulders and hips; the trunk is ink.
-QColor boneColour(StickJoint to)
+QColor boneColor(StickJoint to)
 {
     const bool limb = to != StickJoint::LeftShoulder && to != StickJoint::RightShoulder &&
                       to != StickJoint::LeftHip && to != StickJoint::RightHip;
@@ -68,7 +68,7 @@ void MotionBeltPainter::drawPoseFrom(QPainter &painter, const StickPose &pose, d
         return pelvis + QPointF(p.x() * height, -p.y() * height);
     };
     for (const auto &[from, to] : kSketchBones) {
-        painter.setPen(QPen(boneColour(to), penWidth, Qt::SolidLine, Qt::RoundCap));
+        painter.setPen(QPen(boneColor(to), penWidth, Qt::SolidLine, Qt::RoundCap));
         painter.drawLine(place(from), place(to));
     }
     painter.setPen(QPen(QColor(60, 60, 60), penWidth * 0.75));

@@ -341,7 +341,7 @@ void MotionBeltWidget::keyPressEvent(QKeyEvent *event)
 {
     const bool shift = event->modifiers() & Qt::ShiftModifier;
     const bool ctrl = event->modifiers() & Qt::ControlModifier;
-    auto neighbourKeyframe = [this](int direction) {
+    auto neighborKeyframe = [this](int direction) {
         const std::vector<int> &frames = m_belt.frames;
         if (direction > 0) {
             const auto next = std::upper_bound(frames.begin(), frames.end(), m_playhead);
@@ -353,10 +353,10 @@ void MotionBeltWidget::keyPressEvent(QKeyEvent *event)
     int target = -1;
     switch (event->key()) {
     case Qt::Key_Left:
-        target = ctrl ? neighbourKeyframe(-1) : m_playhead - 1;
+        target = ctrl ? neighborKeyframe(-1) : m_playhead - 1;
         break;
     case Qt::Key_Right:
-        target = ctrl ? neighbourKeyframe(1) : m_playhead + 1;
+        target = ctrl ? neighborKeyframe(1) : m_playhead + 1;
         break;
     case Qt::Key_Home:
         target = 0;

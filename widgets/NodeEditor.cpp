@@ -25,14 +25,14 @@ constexpr double kMinZoom = 0.25, kMaxZoom = 3.0;
 constexpr double kWheelZoomPerStep = 1.15;
 constexpr int kFlashMs = 500;
 
-QIcon swatch(const QColor &colour)
+QIcon swatch(const QColor &color)
 {
     QPixmap pixmap(32, 32);
     pixmap.fill(Qt::transparent);
     QPainter painter(&pixmap);
     painter.setRenderHint(QPainter::Antialiasing);
-    painter.setPen(colour.darker(130));
-    painter.setBrush(colour);
+    painter.setPen(color.darker(130));
+    painter.setBrush(color);
     painter.drawRoundedRect(QRectF(5, 5, 22, 22), 5, 5);
     return QIcon(pixmap);
 }
@@ -56,7 +56,7 @@ NodeEditor::NodeEditor(QWidget *parent)
     connect(m_scene, &NodeEditorScene::nodeMoved, this, &NodeEditor::nodeMoved);
     connectGraphChanges(m_stack, this, [this](GraphChange) { sync(); });
     for (const NodeKind kind : allNodeKinds()) {
-        auto *action = new QAction(swatch(nodeKindColour(kind)), QString(), this);
+        auto *action = new QAction(swatch(nodeKindColor(kind)), QString(), this);
         action->setData(int(kind));
         connect(action, &QAction::triggered, this, [this, kind] {
             // In the middle of the view, a little further on for each node already there.
@@ -270,10 +270,10 @@ void NodeEditor::drawBackground(QPainter *painter, const QRectF &rect)
     painter->fillRect(rect, base);
     // A grid of 20 units with every fifth line stronger; the fine one goes when zoomed out.
     const QColor minor = base.darker(106), major = base.darker(115);
-    for (const auto &[step, colour] : {std::pair(20.0, minor), std::pair(100.0, major)}) {
+    for (const auto &[step, color] : {std::pair(20.0, minor), std::pair(100.0, major)}) {
         if (step * zoom() < 8)
             continue;
-        painter->setPen(QPen(colour, 0));
+        painter->setPen(QPen(color, 0));
         for (double x = std::floor(rect.left() / step) * step; x <= rect.right(); x += step)
             painter->drawLine(QPointF(x, rect.top()), QPointF(x, rect.bottom()));
         for (double y = std::floor(rect.top() / step) * step; y <= rect.bottom(); y += step)
@@ -296,7 +296,7 @@ void NodeEditor::contextMenuEvent(QContextMenuEvent *event)
     QMenu menu(this);
     QMenu *add = menu.addMenu(tr("&Add"));
     for (const NodeKind kind : allNodeKinds())
-        add->addAction(swatch(nodeKindColour(kind)), nodeKindTitle(kind), this,
+        add->addAction(swatch(nodeKindColor(kind)), nodeKindTitle(kind), this,
                        [this, kind, at] { addNode(kind, at); });
     menu.addSeparator();
     QAction *remove =

@@ -207,8 +207,8 @@ void NodeInspector::rebuild()
         return;
     m_kind = n->kind;
     m_title->setText(tr("%1 node #%2").arg(nodeKindTitle(n->kind)).arg(n->id));
-    const QColor colour = nodeKindColour(n->kind);
-    m_title->setStyleSheet(u"border-left: 4px solid %1; padding-left: 6px;"_qs.arg(colour.name()));
+    const QColor color = nodeKindColor(n->kind);
+    m_title->setStyleSheet(u"border-left: 4px solid %1; padding-left: 6px;"_qs.arg(color.name()));
     for (const ParameterSpec &spec : parameterSpecs(n->kind)) {
         QWidget *field = makeField(spec);
         m_fields.insert(spec.name, field);

@@ -79,7 +79,7 @@ QString frameText(int frame)
 
 } // namespace
 
-QColor nodeKindColour(NodeKind kind)
+QColor nodeKindColor(NodeKind kind)
 {
     switch (kind) {
     case NodeKind::Clip:
@@ -245,7 +245,7 @@ void NodeItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *option, 
 {
     const QPalette pal = widget ? widget->palette() : QPalette();
     const QRectF body = card();
-    const QColor colour = nodeKindColour(m_node.kind);
+    const QColor color = nodeKindColor(m_node.kind);
     painter->setRenderHint(QPainter::Antialiasing);
 
     painter->setPen(Qt::NoPen);
@@ -272,7 +272,7 @@ void NodeItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *option, 
     QPainterPath top;
     top.addRect(QRectF(body.left(), body.top(), body.width(), kHeader));
     painter->setPen(Qt::NoPen);
-    painter->setBrush(colour);
+    painter->setBrush(color);
     painter->drawPath(header.intersected(top));
 
     QFont font = painter->font();

@@ -72,6 +72,6 @@ private:
 };
 
 // The colour a kind has, in the editor and on the output timeline.
-QColor nodeKindColour(NodeKind kind);
+QColor nodeKindColor(NodeKind kind);
 
 } // namespace ms

@@ -42,7 +42,7 @@ protected:
         const QRect strip = m_belt->stripRect();
         const double half = 0.5 * m_belt->pixelsPerFrame();
         auto x = [&](double frame) { return m_belt->xForFrame(frame) - half; };
-        QColor tint = nodeKindColour(NodeKind::Blend);
+        QColor tint = nodeKindColor(NodeKind::Blend);
         tint.setAlphaF(0.18);
         QColor hatch = tint;
         hatch.setAlphaF(0.45);
@@ -52,7 +52,7 @@ protected:
             painter.fillRect(r, tint);
             painter.fillRect(r, QBrush(hatch, Qt::BDiagPattern));
         }
-        const QColor line = nodeKindColour(NodeKind::Clip).darker(120);
+        const QColor line = nodeKindColor(NodeKind::Clip).darker(120);
         for (const OutputSegment &s : m_track->segments().segments) {
             if (s.start <= 0)
                 continue;
@@ -173,7 +173,7 @@ void OutputTimeline::refresh()
     MotionBelt belt;
     if (m_composed) {
         const Motion &motion = m_composed->motion;
-        if (Result<MotionSummary> summary = analyseMotion(motion))
+        if (Result<MotionSummary> summary = analyzeMotion(motion))
             belt = MotionBelt::fromSummary(*summary);
         belt.frameCount = motion.frameCount();
         belt.fps = motion.fps();

@@ -20,10 +20,10 @@ public:
     static QColor of(int side, Ground ground);
     static QColor left(Ground ground) { return of(1, ground); }
     static QColor right(Ground ground) { return of(-1, ground); }
-    static QColor centre(Ground ground) { return of(0, ground); }
+    static QColor center(Ground ground) { return of(0, ground); }
     // A centre joint's marker where markers stand over ink of the centre's colour (the
     // canvas's Adjust joints dots).
-    static QColor centreMarker() { return {30, 150, 70}; }
+    static QColor centerMarker() { return {30, 150, 70}; }
     // The matched part of a clip on its Motion Belt.
     static QColor matchedSpan() { return {255, 214, 102, 150}; }
 };

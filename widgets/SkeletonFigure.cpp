@@ -18,7 +18,7 @@ constexpr double kTrunkRadius = 0.036, kLimbRadius = 0.03;
 constexpr double kContactHeight = 0.04;
 } // namespace
 
-void SkeletonFigure::analyse(const Motion *motion)
+void SkeletonFigure::analyze(const Motion *motion)
 {
     m_map.reset();
     m_bones.clear();
@@ -38,7 +38,7 @@ void SkeletonFigure::analyse(const Motion *motion)
     m_floor = low.y();
     m_bodyHeight = m_map ? ms::bodyHeight(m_map->stickPose(rest)) : high.y() - low.y();
     m_bodyHeight = std::max(m_bodyHeight, 1e-3);
-    m_extentCentre =
+    m_extentCenter =
         Eigen::Vector3d(0.5 * (low.x() + high.x()), m_floor, 0.5 * (low.z() + high.z()));
     m_extent = std::max(4 * m_bodyHeight, 0.5 * std::hypot(high.x() - low.x(), high.z() - low.z()) +
                                               2 * m_bodyHeight);
@@ -103,7 +103,7 @@ Eigen::Vector3d SkeletonFigure::rootPosition() const
     return m_pose.positions[size_t(pelvis)];
 }
 
-Eigen::Vector3d SkeletonFigure::skullCentre() const
+Eigen::Vector3d SkeletonFigure::skullCenter() const
 {
     const Eigen::Vector3d head = m_pose.positions[size_t(m_head)];
     if (m_skullTop >= 0) // a head end site: the skull lies between it and the head joint

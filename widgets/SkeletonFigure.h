@@ -29,7 +29,7 @@ public:
     };
 
     // Reads the skeleton of motion; a null or empty motion leaves no bones, feet or head.
-    void analyse(const Motion *motion);
+    void analyze(const Motion *motion);
     // The pose at frame of the motion analysed, and its foot contacts.
     void poseAt(const Motion &motion, int frame);
 
@@ -43,14 +43,14 @@ public:
     std::array<bool, 2> contacts() const { return m_contacts; }
     int head() const { return m_head; }
     // Where the head sphere sits in the pose; only with a head.
-    Eigen::Vector3d skullCentre() const;
+    Eigen::Vector3d skullCenter() const;
     // The pelvis (the root without a humanoid map) in the pose.
     Eigen::Vector3d rootPosition() const;
 
     double floor() const { return m_floor; }
     double bodyHeight() const { return m_bodyHeight; }
     // The middle of the ground the whole motion covers, and its horizontal radius.
-    const Eigen::Vector3d &extentCentre() const { return m_extentCentre; }
+    const Eigen::Vector3d &extentCenter() const { return m_extentCenter; }
     double extent() const { return m_extent; }
 
 private:
@@ -66,7 +66,7 @@ private:
     int m_skullTop = -1; // the head's farthest child (an end site), or -1
     double m_floor = 0;
     double m_bodyHeight = 170;
-    Eigen::Vector3d m_extentCentre = Eigen::Vector3d::Zero();
+    Eigen::Vector3d m_extentCenter = Eigen::Vector3d::Zero();
     double m_extent = 500;
 };
 

@@ -44,7 +44,7 @@ double pressureOf(const QSinglePointEvent &event)
 } // namespace
 
 SketchCanvas::SketchCanvas(QWidget *parent)
-    : QGraphicsView(parent), m_recognition(SketchRecogniser::recognise({}))
+    : QGraphicsView(parent), m_recognition(SketchRecognizer::recognize({}))
 {
     auto *scene = new QGraphicsScene(this);
     scene->setSceneRect(
@@ -222,7 +222,7 @@ void SketchCanvas::push(QUndoCommand *command)
 void SketchCanvas::refresh()
 {
     // About 0.2 ms for a figure: cheap enough to read the drawing after every edit.
-    m_recognition = SketchRecogniser::recognise(m_keyframe.strokes);
+    m_recognition = SketchRecognizer::recognize(m_keyframe.strokes);
     m_strokesItem->setStrokes(m_keyframe.strokes);
     m_clearAction->setEnabled(!m_keyframe.strokes.empty() || m_keyframe.joints);
     m_resetJointsAction->setEnabled(m_keyframe.joints.has_value());

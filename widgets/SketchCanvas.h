@@ -2,7 +2,7 @@
 
 #include "Result.h"
 #include "sketch/Sketch.h"
-#include "sketch/SketchRecogniser.h"
+#include "sketch/SketchRecognizer.h"
 
 #include <QGraphicsView>
 #include <QPointer>
@@ -62,7 +62,7 @@ public:
     bool leftPen() const { return m_leftPen; }
 
     // The last recognition of the strokes (it runs after every edit).
-    const Result<RecognisedFigure> &recognition() const { return m_recognition; }
+    const Result<RecognizedFigure> &recognition() const { return m_recognition; }
     // The joints the overlay shows: the placed ones when the keyframe has them, else the
     // recognised ones; nothing when neither exists.
     std::optional<SketchJoints> shownJoints() const;
@@ -126,7 +126,7 @@ private:
     QPointF toScene(QPointF viewportPos) const;
 
     SketchKeyframe m_keyframe;
-    Result<RecognisedFigure> m_recognition;
+    Result<RecognizedFigure> m_recognition;
     QPointer<QUndoStack> m_undoStack;
     int m_keyframeKey = -1;
     std::function<void(int)> m_showKeyframe;

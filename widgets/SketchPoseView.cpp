@@ -1,7 +1,7 @@
 #include "SketchPoseView.h"
 
 #include "SidePalette.h"
-#include "sketch/SketchRecogniser.h"
+#include "sketch/SketchRecognizer.h"
 
 #include <QPainter>
 #include <QPainterPath>
@@ -22,7 +22,7 @@ void SketchPoseView::setComparison(const SketchComparison &comparison)
     m_comparison = comparison;
     m_figure = comparison.joints;
     if (!m_figure && !comparison.strokes.empty())
-        if (Result<RecognisedFigure> figure = SketchRecogniser::recognise(comparison.strokes))
+        if (Result<RecognizedFigure> figure = SketchRecognizer::recognize(comparison.strokes))
             m_figure = figure->joints;
     update();
 }

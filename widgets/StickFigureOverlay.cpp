@@ -39,10 +39,10 @@ int sideOf(int joint)
     return (joint - toIndex(J::LeftShoulder)) % 2 == 0 ? 1 : -1;
 }
 
-QColor sideColour(int joint)
+QColor sideColor(int joint)
 {
     const int side = sideOf(joint);
-    return side == 0 ? SidePalette::centreMarker() : SidePalette::of(side, Ground::Paper);
+    return side == 0 ? SidePalette::centerMarker() : SidePalette::of(side, Ground::Paper);
 }
 
 // Labels name the body part only: the dot's colour tells the side.
@@ -114,16 +114,16 @@ void StickFigureOverlay::paint(QPainter &painter, const SketchJoints &joints,
 {
     auto at = [&](J joint) { return toViewport.map(toQt(joints[toIndex(joint)])); };
     for (const auto &[a, b] : kLimbs) {
-        painter.setPen(QPen(sideColour(toIndex(b)), 1.5));
+        painter.setPen(QPen(sideColor(toIndex(b)), 1.5));
         painter.drawLine(at(a), at(b));
     }
     for (J joint : kDots) {
         const QPointF dot = at(joint);
         painter.setPen(QPen(Qt::white, 1));
-        painter.setBrush(sideColour(toIndex(joint)));
+        painter.setBrush(sideColor(toIndex(joint)));
         painter.drawEllipse(dot, kDotRadius, kDotRadius);
         if (labels) { // names help only while correcting
-            painter.setPen(sideColour(toIndex(joint)).darker(130));
+            painter.setPen(sideColor(toIndex(joint)).darker(130));
             painter.drawText(dot + QPointF(kDotRadius + 2, -kDotRadius), partName(toIndex(joint)));
         }
     }

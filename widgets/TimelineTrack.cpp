@@ -244,7 +244,7 @@ void TimelineTrack::paintEvent(QPaintEvent *)
     for (const int lane : {0, 2})
         painter.fillRect(laneRect(lane), pal.color(QPalette::Base).darker(102));
 
-    const QColor clip = nodeKindColour(NodeKind::Clip), blend = nodeKindColour(NodeKind::Blend);
+    const QColor clip = nodeKindColor(NodeKind::Clip), blend = nodeKindColor(NodeKind::Blend);
     QFont font = painter.font();
     font.setPointSizeF(font.pointSizeF() * 0.9);
     painter.setFont(font);

@@ -26,8 +26,8 @@ QJsonObject describe(const Motion &motion, const QString &path, QString &descrip
     o[u"duration"_qs] = motion.duration();
     const LengthUnit unit = lengthUnitOf(motion);
     o[u"unit"_qs] = QJsonObject{
-        {u"name"_qs, unit.name()}, {u"metres"_qs, unit.metres}, {u"declared"_qs, unit.declared}};
-    o[u"height_m"_qs] = standingHeight(motion) * unit.metres;
+        {u"name"_qs, unit.name()}, {u"metres"_qs, unit.meters}, {u"declared"_qs, unit.declared}};
+    o[u"height_m"_qs] = standingHeight(motion) * unit.meters;
     QJsonArray joints;
     for (const Joint &j : motion.skeleton().joints()) {
         QJsonObject joint{{u"name"_qs, j.name}, {u"parent"_qs, j.parent}};

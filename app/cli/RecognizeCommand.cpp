@@ -32,7 +32,7 @@ QJsonObject readingJson(const KeyframeReading &reading)
         out[u"reason"_qs] = reading.reason;
         return out;
     }
-    const RecognisedFigure &figure = *reading.figure;
+    const RecognizedFigure &figure = *reading.figure;
     out[u"recognised"_qs] = true;
     out[u"confidence"_qs] = rounded(figure.confidence, 1e-3);
     QJsonObject joints;
@@ -100,7 +100,7 @@ int Cli::recognize(const QStringList &arguments)
     options.lift = true;
     QJsonArray keyframes;
     QElapsedTimer timer;
-    double recogniseMs = 0, liftMs = 0;
+    double recognizeMs = 0, liftMs = 0;
     for (size_t k = 0; k < sketch->keyframes.size(); ++k) {
         const SketchKeyframe &keyframe = sketch->keyframes[k];
         timer.start();
@@ -108,8 +108,8 @@ int Cli::recognize(const QStringList &arguments)
         if (keyframe.joints) {
             reading = SketchQuery::read(keyframe, *lifter, options);
         } else {
-            Result<RecognisedFigure> figure = SketchRecogniser::recognise(keyframe.strokes);
-            recogniseMs += timer.nsecsElapsed() * 1e-6;
+            Result<RecognizedFigure> figure = SketchRecognizer::recognize(keyframe.strokes);
+            recognizeMs += timer.nsecsElapsed() * 1e-6;
             timer.start();
             if (figure) {
                 reading.figure = *figure;
@@ -129,7 +129,7 @@ int Cli::recognize(const QStringList &arguments)
     const double n = std::max<size_t>(1, sketch->keyframes.size());
     if (json()) {
         printJson({{u"keyframes"_qs, keyframes},
-                   {u"recognise_ms_per_keyframe"_qs, rounded(recogniseMs / n, 1e-3)},
+                   {u"recognise_ms_per_keyframe"_qs, rounded(recognizeMs / n, 1e-3)},
                    {u"lift_ms_per_keyframe"_qs, rounded(liftMs / n, 1e-3)}});
         return 0;
     }
@@ -151,7 +151,7 @@ int Cli::recognize(const QStringList &arguments)
     }
     out() << QCoreApplication::translate("Cli",
                                          "%1 ms to recognise and %2 ms to lift per keyframe\n")
-                 .arg(recogniseMs / n, 0, 'f', 2)
+                 .arg(recognizeMs / n, 0, 'f', 2)
                  .arg(liftMs / n, 0, 'f', 2);
     out().flush();
     return 0;

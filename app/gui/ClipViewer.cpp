@@ -232,7 +232,7 @@ void ClipViewer::showBeltOf(std::shared_ptr<const Motion> motion, const QString 
     m_belt->clear();
     m_beltAnalysis.run(
         [motion = std::move(motion)](const std::atomic<bool> &) {
-            const Result<MotionSummary> summary = analyseMotion(*motion);
+            const Result<MotionSummary> summary = analyzeMotion(*motion);
             return summary ? MotionBelt::fromSummary(*summary) : MotionBelt();
         },
         [this, id](const MotionBelt &belt) {

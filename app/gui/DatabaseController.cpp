@@ -60,7 +60,7 @@ bool DatabaseController::open(const QString &folder)
                            .arg(QDir::toNativeSeparators(folder))
                            .arg(m_database->motionCount())
                            .arg(indexed->failures.size())
-                           .arg(indexed->cancelled ? tr(" (indexing stopped)") : QString()),
+                           .arg(indexed->canceled ? tr(" (indexing stopped)") : QString()),
                        0);
     return true;
 }
@@ -104,8 +104,8 @@ bool DatabaseController::relabel()
     if (!m_database)
         return false;
     const QString folder = m_database->folder();
-    const Result<int> labelled = DatabaseLabels::relabel(folder);
-    if (!labelled)
+    const Result<int> labeled = DatabaseLabels::relabel(folder);
+    if (!labeled)
         return open(folder); // indexed with other settings: index it again, labels too
     Result<MotionDatabase> db = MotionDatabase::open(folder);
     if (!db) {
@@ -114,7 +114,7 @@ bool DatabaseController::relabel()
     }
     set(std::make_shared<const MotionDatabase>(std::move(*db)));
     emit statusMessage(
-        tr("%L1 of %Ln clip(s) labelled", nullptr, m_database->motionCount()).arg(*labelled), 8000);
+        tr("%L1 of %Ln clip(s) labelled", nullptr, m_database->motionCount()).arg(*labeled), 8000);
     return true;
 }
 

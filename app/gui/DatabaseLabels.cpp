@@ -18,7 +18,7 @@ namespace {
 const QString kKey = QStringLiteral("database/labelPatterns");
 
 // One spelling per folder, so that "data/" and "data" share their pattern.
-QString normalised(const QString &folder)
+QString normalized(const QString &folder)
 {
     return QDir::cleanPath(QFileInfo(folder).absoluteFilePath());
 }
@@ -28,7 +28,7 @@ QString normalised(const QString &folder)
 QString DatabaseLabels::pattern(const QString &folder)
 {
     const QVariantMap patterns = QSettings().value(kKey).toMap();
-    const auto it = patterns.constFind(normalised(folder));
+    const auto it = patterns.constFind(normalized(folder));
     if (it != patterns.constEnd())
         return it->toString();
     return MotionIndexer::indexedLabelPattern(MotionDatabase::catalogPathFor(folder))
@@ -39,7 +39,7 @@ void DatabaseLabels::setPattern(const QString &folder, const QString &pattern)
 {
     QSettings settings;
     QVariantMap patterns = settings.value(kKey).toMap();
-    patterns.insert(normalised(folder), pattern);
+    patterns.insert(normalized(folder), pattern);
     settings.setValue(kKey, patterns);
 }
 
@@ -61,7 +61,7 @@ DatabaseLabels::Preview DatabaseLabels::preview(const QString &pattern,
         const QString label = rule.labelFor(root.filePath(motion.path));
         if (label.isEmpty())
             continue;
-        ++preview.labelled;
+        ++preview.labeled;
         if (preview.exampleName.isEmpty()) {
             preview.exampleName = QFileInfo(motion.path).completeBaseName();
             preview.exampleLabel = label;

@@ -24,7 +24,7 @@ public:
     struct Preview
     {
         QString error; // the pattern's, when it is not a valid regular expression
-        int labelled = 0;
+        int labeled = 0;
         int total = 0;
         QString exampleName, exampleLabel; // a clip that gets a label, and the label
     };

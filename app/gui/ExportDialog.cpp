@@ -53,8 +53,8 @@ ExportDialog::ExportDialog(int frames, double fps, const QString &name, QWidget 
     m_root->addItem(tr("Start at the origin, facing forward"), int(RootMotion::Origin));
     m_root->addItem(tr("In place (hips' travel removed)"), int(RootMotion::InPlace));
     m_units->addItem(tr("As the clips have them"), int(ExportOptions::Units::AsIs));
-    m_units->addItem(tr("Centimetres"), int(ExportOptions::Units::Centimetres));
-    m_units->addItem(tr("Metres"), int(ExportOptions::Units::Metres));
+    m_units->addItem(tr("Centimetres"), int(ExportOptions::Units::Centimeters));
+    m_units->addItem(tr("Metres"), int(ExportOptions::Units::Meters));
     m_up->addItem(tr("Y up (Maya, MotionBuilder, Unity)"), int(ExportOptions::UpAxis::Y));
     m_up->addItem(tr("Z up (Blender, 3ds Max, Unreal)"), int(ExportOptions::UpAxis::Z));
     m_rate->setRange(1, 1000);
@@ -178,12 +178,12 @@ void ExportDialog::browse()
 void ExportDialog::updateEnabled()
 {
     const QString suffix = QFileInfo(path()).suffix();
-    const bool metresOnly = !ExportOptions::unitsApplyTo(suffix);
+    const bool metersOnly = !ExportOptions::unitsApplyTo(suffix);
     m_rootBone->setEnabled(RootMotion(m_root->currentData().toInt()) == RootMotion::InPlace);
-    m_units->setEnabled(!metresOnly);
+    m_units->setEnabled(!metersOnly);
     m_up->setEnabled(ExportOptions::upAxisAppliesTo(suffix));
-    m_unitNote->setText(metresOnly ? tr("glTF is always in metres.") : QString());
-    m_unitNote->setVisible(metresOnly);
+    m_unitNote->setText(metersOnly ? tr("glTF is always in metres.") : QString());
+    m_unitNote->setVisible(metersOnly);
 }
 
 } // namespace ms

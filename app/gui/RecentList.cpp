@@ -11,7 +11,7 @@ namespace ms {
 
 namespace {
 
-QString normalised(const QString &path)
+QString normalized(const QString &path)
 {
     return QDir::cleanPath(QFileInfo(path).absoluteFilePath());
 }
@@ -29,8 +29,8 @@ QStringList RecentList::list() const
 void RecentList::add(const QString &path) const
 {
     QStringList paths = list();
-    paths.removeAll(normalised(path));
-    paths.prepend(normalised(path));
+    paths.removeAll(normalized(path));
+    paths.prepend(normalized(path));
     while (paths.size() > m_max)
         paths.removeLast();
     QSettings().setValue(m_key, paths);
@@ -39,7 +39,7 @@ void RecentList::add(const QString &path) const
 void RecentList::remove(const QString &path) const
 {
     QStringList paths = list();
-    paths.removeAll(normalised(path));
+    paths.removeAll(normalized(path));
     QSettings().setValue(m_key, paths);
 }
 

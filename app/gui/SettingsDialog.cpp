@@ -80,7 +80,7 @@ void SettingsDialog::updateLabelPreview()
     }
     m_labelPreview->setStyleSheet(QString());
     QString text =
-        tr("%L1 of %Ln file(s) get a label", nullptr, preview.total).arg(preview.labelled);
+        tr("%L1 of %Ln file(s) get a label", nullptr, preview.total).arg(preview.labeled);
     if (!preview.exampleName.isEmpty())
         text += tr(" (%1 → %2)").arg(preview.exampleName, preview.exampleLabel);
     m_labelPreview->setText(text);

@@ -38,7 +38,7 @@ std::vector<StickPose> bodyFramePoses(const Motion &motion, const HumanoidMap &m
     return body;
 }
 
-Result<MotionSummary> analyseMotion(const Motion &motion, const KeyframeParameters &parameters)
+Result<MotionSummary> analyzeMotion(const Motion &motion, const KeyframeParameters &parameters)
 {
     const Result<HumanoidMap> map = HumanoidMap::detect(motion);
     if (!map)

@@ -32,7 +32,7 @@ struct MotionSummary
 
 // Maps the motion onto the stick figure, extracts its keyframes and their features. Fails
 // with the humanoid map's reason for skeletons that are not bodies.
-Result<MotionSummary> analyseMotion(const Motion &motion,
+Result<MotionSummary> analyzeMotion(const Motion &motion,
                                     const KeyframeParameters &parameters = {});
 
 // Body-frame stick poses of every frame of a mapped motion; with headings, each frame's

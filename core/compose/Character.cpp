@@ -101,7 +101,7 @@ bool Character::sameSkeleton(const Motion &motion) const
     // carries its actor's bone lengths in its translations, and blends go between them).
     if (!m_exactRig)
         return true;
-    if (a.metresPerUnit() != b.metresPerUnit())
+    if (a.metersPerUnit() != b.metersPerUnit())
         return false;
     double longest = 0;
     for (const Joint &j : b.joints())

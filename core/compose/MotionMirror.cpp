@@ -36,7 +36,7 @@ std::vector<Matrix> partnerReflections(const Motion &motion, const std::vector<i
     for (int j = 0; j < skeleton.jointCount(); ++j) {
         const int m = partner[j];
         Eigen::Vector3d mapped = Eigen::Vector3d::Zero();
-        Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+        Eigen::Vector3d center = Eigen::Vector3d::Zero();
         for (const int c : skeleton.children(j)) {
             const Eigen::Vector3d &own = skeleton.joint(c).offset;
             const Eigen::Vector3d &other = skeleton.joint(partner[c]).offset;
@@ -46,15 +46,15 @@ std::vector<Matrix> partnerReflections(const Motion &motion, const std::vector<i
             const Eigen::Vector3d d = own.normalized() - other.normalized();
             if (d.norm() > 0.5 && d.norm() > mapped.norm())
                 mapped = d;
-            if (partner[c] == c && own.norm() > centre.norm())
-                centre = own;
+            if (partner[c] == c && own.norm() > center.norm())
+                center = own;
         }
         if (mapped.norm() > 0) {
             s[j] = reflection(mapped.normalized());
         } else if (m == j) {
             Eigen::Vector3d normal = first.rotations[j].conjugate() * plane.normal;
-            if (centre.norm() > 0) {
-                const Eigen::Vector3d along = centre.normalized();
+            if (center.norm() > 0) {
+                const Eigen::Vector3d along = center.normalized();
                 const Eigen::Vector3d across = normal - normal.dot(along) * along;
                 if (across.norm() > 1e-6)
                     normal = across;

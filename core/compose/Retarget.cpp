@@ -91,7 +91,7 @@ double legLength(const std::vector<Vector> &p, const HumanoidMap &map)
                   leg(S::RightHip, S::RightKnee, S::RightAnkle));
 }
 
-Vector hipCentre(const std::vector<Vector> &p, const HumanoidMap &map)
+Vector hipCenter(const std::vector<Vector> &p, const HumanoidMap &map)
 {
     return 0.5 * (at(p, map, S::LeftHip) + at(p, map, S::RightHip));
 }
@@ -228,7 +228,7 @@ Result<Motion> retargeted(const Motion &source, const Motion &target,
     const int pelvis = targetMap->joint(S::Pelvis);
     const Vector hipsInPelvis =
         reference.rotations[pelvis].conjugate() *
-        (hipCentre(reference.positions, *targetMap) - reference.positions[pelvis]);
+        (hipCenter(reference.positions, *targetMap) - reference.positions[pelvis]);
 
     Motion out(rig, source.fps(), source.frameCount());
     out.setName(source.name());
@@ -244,7 +244,7 @@ Result<Motion> retargeted(const Motion &source, const Motion &target,
                               reference.rotations[j];
                 // The legs hang from the hips, so it is the hips that follow the scaled path.
                 position[j] =
-                    scale * hipCentre(pose.positions, *sourceMap) - rotation[j] * hipsInPelvis;
+                    scale * hipCenter(pose.positions, *sourceMap) - rotation[j] * hipsInPelvis;
                 position[j].y() += targetFloor - scale * sourceFloor;
             } else if (parent < 0) {
                 rotation[j] = target.rotation(0, j);

@@ -18,7 +18,7 @@ Motion withNewRoot(const Motion &motion)
         joint.parent += 1; // a root's -1 becomes the new root
         skeleton.addJoint(joint);
     }
-    skeleton.setMetresPerUnit(motion.skeleton().metresPerUnit());
+    skeleton.setMetersPerUnit(motion.skeleton().metersPerUnit());
     Motion out(skeleton, motion.fps(), motion.frameCount());
     out.setName(motion.name());
     for (int f = 0; f < motion.frameCount(); ++f)

@@ -86,7 +86,7 @@ Outcome process(const Job &job, const LabelRule &labels, const KeyframeParameter
     const QString label = labels.labelFor(job.absolute);
     QStringList errors;
     for (size_t take = 0; take < motions->size(); ++take) {
-        Result<MotionSummary> summary = analyseMotion((*motions)[take], parameters);
+        Result<MotionSummary> summary = analyzeMotion((*motions)[take], parameters);
         if (!summary) {
             errors << summary.error();
             continue;
@@ -135,7 +135,7 @@ QJsonObject IndexSummary::toJson() const
             {u"keyframes_per_motion"_qs, keyframesPerMotion()},
             {u"megabytes_read"_qs, megabytes},
             {u"seconds"_qs, seconds},
-            {u"cancelled"_qs, cancelled},
+            {u"cancelled"_qs, canceled},
             {u"failures"_qs, failed}};
 }
 
@@ -250,7 +250,7 @@ Result<IndexSummary> MotionIndexer::index(const QString &folder, const IndexOpti
     Status stored;
     for (int i = 0; i < int(jobs.size()) && stored; i += kBatch) {
         if (cancel && cancel->load()) {
-            summary.cancelled = true;
+            summary.canceled = true;
             break;
         }
         catalog.begin();
@@ -286,7 +286,7 @@ Result<IndexSummary> MotionIndexer::index(const QString &folder, const IndexOpti
         summary.keyframes += int(m.summary.keyframes.size());
         samples.insert(samples.end(), m.summary.features.begin(), m.summary.features.end());
     }
-    if (!summary.cancelled) {
+    if (!summary.canceled) {
         // Normalisation depends on the whole database, so it is redone whenever it changed.
         catalog.begin();
         catalog.setMeta(
@@ -344,10 +344,10 @@ Result<int> MotionIndexer::relabel(const QString &folder, const IndexOptions &op
     catalog.setMeta(u"parameters"_qs, key);
     if (Status s = catalog.commit(); !s)
         return R::failure(s.error());
-    int labelled = 0;
+    int labeled = 0;
     for (const Catalog::MotionRecord &m : catalog.motions())
-        labelled += !m.label.isEmpty();
-    return labelled;
+        labeled += !m.label.isEmpty();
+    return labeled;
 }
 
 } // namespace ms

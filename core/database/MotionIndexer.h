@@ -40,7 +40,7 @@ struct IndexSummary
     int keyframes = 0;
     double megabytes = 0; // of the files read
     double seconds = 0;
-    bool cancelled = false;
+    bool canceled = false;
     std::vector<std::pair<QString, QString>> failures; // relative path, reason
 
     double keyframesPerMotion() const { return motions ? double(keyframes) / motions : 0.0; }

@@ -130,7 +130,7 @@ const ParameterSpec *parameterSpec(NodeKind kind, const QString &name)
     return nullptr;
 }
 
-std::optional<QVariant> normalisedParameter(NodeKind kind, const QString &name,
+std::optional<QVariant> normalizedParameter(NodeKind kind, const QString &name,
                                             const QVariant &value, QString *why)
 {
     const ParameterSpec *spec = parameterSpec(kind, name);

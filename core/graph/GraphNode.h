@@ -67,7 +67,7 @@ const ParameterSpec *parameterSpec(NodeKind kind, const QString &name);
 
 // The value in the parameter's own type, or the reason it cannot be one (a whole number given
 // as 2.5, a negative frame count, a parameter the kind does not have).
-std::optional<QVariant> normalisedParameter(NodeKind kind, const QString &name,
+std::optional<QVariant> normalizedParameter(NodeKind kind, const QString &name,
                                             const QVariant &value, QString *why);
 
 // A node of a kind with every parameter at its default.

@@ -81,7 +81,7 @@ Result<int> MotionGraph::addNode(NodeKind kind, QPointF position, const QVariant
     created.position = position;
     for (auto it = parameters.begin(); it != parameters.end(); ++it) {
         QString why;
-        const std::optional<QVariant> value = normalisedParameter(kind, it.key(), it.value(), &why);
+        const std::optional<QVariant> value = normalizedParameter(kind, it.key(), it.value(), &why);
         if (!value)
             return R::failure(created.describe() + u": "_qs + why);
         created.parameters[it.key()] = *value;
@@ -112,12 +112,12 @@ Status MotionGraph::setParameter(int id, const QString &name, const QVariant &va
     if (!n)
         return Status::failure(Tr::tr("there is no node %1").arg(id));
     QString why;
-    const std::optional<QVariant> normalised = normalisedParameter(n->kind, name, value, &why);
-    if (!normalised)
+    const std::optional<QVariant> normalized = normalizedParameter(n->kind, name, value, &why);
+    if (!normalized)
         return Status::failure(n->describe() + u": "_qs + why);
-    if (n->parameters.value(name) == *normalised)
+    if (n->parameters.value(name) == *normalized)
         return {};
-    n->parameters[name] = *normalised;
+    n->parameters[name] = *normalized;
     if (n->kind == NodeKind::Concatenate && name == u"inputs") {
         fitBlends(*n);
         std::erase_if(m_edges,

@@ -401,7 +401,7 @@ private:
         rootJoint.offset = position;
         rootJoint.restRotation = orientation;
         skeleton.addJoint(rootJoint);
-        skeleton.setMetresPerUnit(0.0254 / lengthUnit);
+        skeleton.setMetersPerUnit(0.0254 / lengthUnit);
         // Depth first, so that a limb's joints are adjacent as in BVH.
         std::vector<int> stack(m_rootChildren.rbegin(), m_rootChildren.rend());
         while (!stack.empty()) {

@@ -423,11 +423,11 @@ double fileUnit(const aiScene *scene, const QString &suffix)
         return 1.0;
     if (suffix != u"fbx" || !scene->mMetaData)
         return 0;
-    double centimetres = 0;
+    double centimeters = 0;
     float single = 0;
-    if (scene->mMetaData->Get("UnitScaleFactor", centimetres) ||
-        (scene->mMetaData->Get("UnitScaleFactor", single) && (centimetres = single)))
-        return centimetres > 0 && std::isfinite(centimetres) ? centimetres * 0.01 : 0;
+    if (scene->mMetaData->Get("UnitScaleFactor", centimeters) ||
+        (scene->mMetaData->Get("UnitScaleFactor", single) && (centimeters = single)))
+        return centimeters > 0 && std::isfinite(centimeters) ? centimeters * 0.01 : 0;
     return 0;
 }
 
@@ -451,7 +451,7 @@ Result<std::vector<Motion>> AssimpImporter::readFile(const QString &path)
 
     const QString suffix = QFileInfo(path).suffix().toLower();
     const KeyTimes keyTimes = suffix == u"fbx" ? KeyTimes::Frames : KeyTimes::Ticks;
-    const double metresPerUnit = fileUnit(scene, suffix);
+    const double metersPerUnit = fileUnit(scene, suffix);
     std::vector<Motion> motions;
     if (scene->mNumAnimations == 0) {
         Result<Motion> rest = restPoseOf(scene, name);
@@ -460,7 +460,7 @@ Result<std::vector<Motion>> AssimpImporter::readFile(const QString &path)
         if (Status finite = checkFinite(*rest, name); !finite)
             return R::failure(finite.error());
         rest->setName(QFileInfo(path).completeBaseName());
-        rest->skeleton().setMetresPerUnit(metresPerUnit);
+        rest->skeleton().setMetersPerUnit(metersPerUnit);
         motions.push_back(std::move(*rest));
         return motions;
     }
@@ -477,7 +477,7 @@ Result<std::vector<Motion>> AssimpImporter::readFile(const QString &path)
                 firstError = motion.error();
             continue;
         }
-        motion->skeleton().setMetresPerUnit(metresPerUnit);
+        motion->skeleton().setMetersPerUnit(metersPerUnit);
         QString take = QString::fromUtf8(animation->mName.C_Str());
         take.remove(QStringLiteral("AnimStack::"));
         motion->setName(scene->mNumAnimations == 1 || take.isEmpty()

@@ -22,9 +22,9 @@ struct Tr
 QString unitsName(ExportOptions::Units units)
 {
     switch (units) {
-    case ExportOptions::Units::Centimetres:
+    case ExportOptions::Units::Centimeters:
         return u"cm"_qs;
-    case ExportOptions::Units::Metres:
+    case ExportOptions::Units::Meters:
         return u"m"_qs;
     case ExportOptions::Units::AsIs:
         break;
@@ -57,7 +57,7 @@ std::optional<RootMotion> ExportOptions::rootFromName(const QString &name)
 
 std::optional<ExportOptions::Units> ExportOptions::unitsFromName(const QString &name)
 {
-    for (Units u : {Units::AsIs, Units::Centimetres, Units::Metres})
+    for (Units u : {Units::AsIs, Units::Centimeters, Units::Meters})
         if (name == unitsName(u))
             return u;
     return std::nullopt;
@@ -148,15 +148,15 @@ Result<PreparedMotion> preparedForExport(const Motion &motion, const ExportOptio
     if (options.fps > 0 && std::abs(options.fps - out.fps()) > 1e-9 * options.fps)
         out = resampled(out, options.fps);
 
-    double metres = unit.metres; // of one unit of what is written
-    if (!ExportOptions::unitsApplyTo(suffix) || options.units == ExportOptions::Units::Metres)
-        metres = 1.0;
-    else if (options.units == ExportOptions::Units::Centimetres)
-        metres = 0.01;
-    if (std::abs(metres - unit.metres) > 1e-12 * metres)
-        out = scaled(out, unit.metres / metres);
-    out.skeleton().setMetresPerUnit(metres);
-    return PreparedMotion{std::move(out), metres * 100.0};
+    double meters = unit.meters; // of one unit of what is written
+    if (!ExportOptions::unitsApplyTo(suffix) || options.units == ExportOptions::Units::Meters)
+        meters = 1.0;
+    else if (options.units == ExportOptions::Units::Centimeters)
+        meters = 0.01;
+    if (std::abs(meters - unit.meters) > 1e-12 * meters)
+        out = scaled(out, unit.meters / meters);
+    out.skeleton().setMetersPerUnit(meters);
+    return PreparedMotion{std::move(out), meters * 100.0};
 }
 
 } // namespace ms

@@ -14,7 +14,7 @@ namespace ms {
 // the CLI and a project, so that each writes the same file from the same choices.
 struct ExportOptions
 {
-    enum class Units { AsIs, Centimetres, Metres };
+    enum class Units { AsIs, Centimeters, Meters };
     enum class UpAxis { Y, Z };
 
     double fps = 0;            // resampled to this rate; 0 keeps the motion's
@@ -49,7 +49,7 @@ struct ExportOptions
 struct PreparedMotion
 {
     Motion motion;
-    double centimetresPerUnit = 1.0;
+    double centimetersPerUnit = 1.0;
 };
 Result<PreparedMotion> preparedForExport(const Motion &motion, const ExportOptions &options,
                                          const QString &suffix);

@@ -254,8 +254,8 @@ void addGlobalSettings(FbxNode &root, FrameRate rate, std::int64_t stop, const F
     prop(p70, "CoordAxisSign", "int", "Integer").i32(1);
     prop(p70, "OriginalUpAxis", "int", "Integer").i32(up);
     prop(p70, "OriginalUpAxisSign", "int", "Integer").i32(1);
-    prop(p70, "UnitScaleFactor", "double", "Number").f64(space.centimetresPerUnit);
-    prop(p70, "OriginalUnitScaleFactor", "double", "Number").f64(space.centimetresPerUnit);
+    prop(p70, "UnitScaleFactor", "double", "Number").f64(space.centimetersPerUnit);
+    prop(p70, "OriginalUnitScaleFactor", "double", "Number").f64(space.centimetersPerUnit);
     prop(p70, "AmbientColor", "ColorRGB", "Color").f64(0).f64(0).f64(0);
     prop(p70, "DefaultCamera", "KString").str("Producer Perspective");
     prop(p70, "TimeMode", "enum").i32(rate.mode);
@@ -503,7 +503,7 @@ Status writeFbx(const Motion &motion, const QString &path, const FbxSpace &space
         return Status::failure(
             QStringLiteral("Cannot write %1: the frame rate is not positive.").arg(path));
 
-    if (!(space.centimetresPerUnit > 0) || !std::isfinite(space.centimetresPerUnit))
+    if (!(space.centimetersPerUnit > 0) || !std::isfinite(space.centimetersPerUnit))
         return Status::failure(
             QStringLiteral("Cannot write %1: the unit scale is not positive.").arg(path));
     const QByteArray data = encodeFbx(space.zUp ? toZUp(motion) : motion, space);

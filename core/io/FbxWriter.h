@@ -12,7 +12,7 @@ namespace ms {
 // (3ds Max, Blender, Unreal), else it stays Y up, +Z front (Maya, MotionBuilder, Unity).
 struct FbxSpace
 {
-    double centimetresPerUnit = 1.0;
+    double centimetersPerUnit = 1.0;
     bool zUp = false;
 };
 

@@ -94,7 +94,7 @@ Status MotionFile::save(const Motion &motion, const QString &path, const ExportO
             suffix == u"bvh" ? BvhWriter::writeFile(prepared->motion, path)
             : suffix == u"fbx"
                 ? writeFbx(prepared->motion, path,
-                           {prepared->centimetresPerUnit, options.up == ExportOptions::UpAxis::Z})
+                           {prepared->centimetersPerUnit, options.up == ExportOptions::UpAxis::Z})
                 : GltfExporter::writeFile(prepared->motion, path);
         if (status && written)
             *written = prepared->motion;

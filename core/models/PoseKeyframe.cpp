@@ -5,7 +5,7 @@
 #include "humanoid/HumanoidMap.h"
 #include "io/MotionFile.h"
 #include "models/FrameNumbering.h"
-#include "sketch/SketchSynthesiser.h"
+#include "sketch/SketchSynthesizer.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -60,14 +60,14 @@ Stroke chain(const SketchJoints &j, std::initializer_list<S> joints, Pen pen)
     return stroke;
 }
 
-Stroke circle(const Eigen::Vector2d &centre, double radius)
+Stroke circle(const Eigen::Vector2d &center, double radius)
 {
     Stroke stroke;
     const int steps = std::max(12, int(std::ceil(2 * std::numbers::pi * radius / kPointSpacing)));
     for (int s = 0; s <= steps; ++s) {
         const double a = 2 * std::numbers::pi * s / steps;
         StrokePoint p;
-        p.position = centre + radius * Eigen::Vector2d(std::cos(a), std::sin(a));
+        p.position = center + radius * Eigen::Vector2d(std::cos(a), std::sin(a));
         p.time = kMillisPerPoint * s;
         stroke.points.push_back(p);
     }
@@ -96,8 +96,8 @@ SketchKeyframe PoseKeyframe::fromPose(const StickPose &bodyPose, const QSizeF &c
     SketchCamera camera;
     camera.yaw = bestView(bodyPose);
     camera.figureHeight = 1;
-    camera.centre = {0, 0};
-    const SketchJoints unit = SketchSynthesiser::project(bodyPose, camera);
+    camera.center = {0, 0};
+    const SketchJoints unit = SketchSynthesizer::project(bodyPose, camera);
     Eigen::Vector2d low = unit[0], high = unit[0];
     for (const Eigen::Vector2d &p : unit) {
         low = low.cwiseMin(p);
@@ -109,9 +109,9 @@ SketchKeyframe PoseKeyframe::fromPose(const StickPose &bodyPose, const QSizeF &c
     const Eigen::Vector2d extent = (high - low).cwiseMax(Eigen::Vector2d::Constant(1e-3));
     camera.figureHeight =
         kFill * std::min(canvas.width() / extent.x(), canvas.height() / extent.y());
-    camera.centre = Eigen::Vector2d(canvas.width(), canvas.height()) / 2 -
+    camera.center = Eigen::Vector2d(canvas.width(), canvas.height()) / 2 -
                     camera.figureHeight * (low + high) / 2;
-    const SketchJoints j = SketchSynthesiser::project(bodyPose, camera);
+    const SketchJoints j = SketchSynthesizer::project(bodyPose, camera);
 
     SketchKeyframe keyframe;
     keyframe.strokes.push_back(chain(j, {S::Pelvis, S::Neck}, Pen::Body));

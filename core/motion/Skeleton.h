@@ -46,12 +46,12 @@ public:
     // How long the skeleton's length unit is in metres, where the file says (glTF's metre, an
     // ASF's length unit, FBX's unit scale); 0 where it does not (BVH). Kept on the skeleton so
     // that every motion cut, blended or retargeted from it keeps it; see lengthUnitOf().
-    double metresPerUnit() const { return m_metresPerUnit; }
-    void setMetresPerUnit(double metres) { m_metresPerUnit = metres; }
+    double metersPerUnit() const { return m_metersPerUnit; }
+    void setMetersPerUnit(double meters) { m_metersPerUnit = meters; }
 
 private:
     std::vector<Joint> m_joints;
-    double m_metresPerUnit = 0;
+    double m_metersPerUnit = 0;
 };
 
 } // namespace ms

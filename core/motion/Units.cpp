@@ -13,7 +13,7 @@ namespace {
 
 struct NamedUnit
 {
-    double metres;
+    double meters;
     const char *name;
 };
 
@@ -30,15 +30,15 @@ constexpr double kTypicalBody = 1.45;
 QString LengthUnit::name() const
 {
     for (const NamedUnit &unit : kUnits)
-        if (std::abs(metres - unit.metres) < 1e-9 * unit.metres)
+        if (std::abs(meters - unit.meters) < 1e-9 * unit.meters)
             return QString::fromLatin1(unit.name);
-    return QString::number(metres, 'g', 6) + u" m"_qs;
+    return QString::number(meters, 'g', 6) + u" m"_qs;
 }
 
 LengthUnit lengthUnitOf(const Motion &motion)
 {
-    if (motion.skeleton().metresPerUnit() > 0)
-        return {motion.skeleton().metresPerUnit(), true};
+    if (motion.skeleton().metersPerUnit() > 0)
+        return {motion.skeleton().metersPerUnit(), true};
     const Result<HumanoidMap> map = HumanoidMap::detect(motion);
     if (!map || motion.frameCount() == 0)
         return {0.01, false};
@@ -53,10 +53,10 @@ LengthUnit lengthUnitOf(const Motion &motion)
         return {0.01, false};
     double best = 0.01, bestMiss = std::numeric_limits<double>::infinity();
     for (const NamedUnit &unit : kUnits) {
-        const double miss = std::abs(std::log(body * unit.metres / kTypicalBody));
+        const double miss = std::abs(std::log(body * unit.meters / kTypicalBody));
         if (miss < bestMiss) {
             bestMiss = miss;
-            best = unit.metres;
+            best = unit.meters;
         }
     }
     return {best, false};
@@ -68,8 +68,8 @@ Motion scaled(const Motion &motion, double factor)
     Skeleton &skeleton = out.skeleton();
     for (int j = 0; j < skeleton.jointCount(); ++j)
         skeleton.joint(j).offset *= factor;
-    if (skeleton.metresPerUnit() > 0)
-        skeleton.setMetresPerUnit(skeleton.metresPerUnit() / factor);
+    if (skeleton.metersPerUnit() > 0)
+        skeleton.setMetersPerUnit(skeleton.metersPerUnit() / factor);
     for (int f = 0; f < out.frameCount(); ++f)
         for (int j = 0; j < out.jointCount(); ++j)
             out.translation(f, j) *= factor;

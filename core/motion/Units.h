@@ -9,7 +9,7 @@ namespace ms {
 // What a motion's lengths are in metres, and how that was found.
 struct LengthUnit
 {
-    double metres = 0.01;
+    double meters = 0.01;
     // True when the file said so; false when the body's size was taken to tell.
     bool declared = false;
     // "cm", "m", "mm", "in" or the factor itself, for messages and `info`.

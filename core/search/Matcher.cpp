@@ -8,7 +8,7 @@ namespace ms {
 
 namespace {
 
-std::vector<std::vector<FeatureVector>> normalised(const Query &query,
+std::vector<std::vector<FeatureVector>> normalized(const Query &query,
                                                    const FeatureNormalizer &normalizer)
 {
     std::vector<std::vector<FeatureVector>> result;
@@ -50,7 +50,7 @@ std::vector<float> featureWeights(const std::vector<std::vector<FeatureVector>> 
 
 Matcher::Matcher(const Query &query, const FeatureNormalizer &normalizer, const MatchCosts &costs,
                  FeatureDistance::Kernel kernel)
-    : m_costs(costs), m_hypotheses(normalised(query, normalizer)),
+    : m_costs(costs), m_hypotheses(normalized(query, normalizer)),
       m_weights(featureWeights(m_hypotheses, costs)), m_distance(m_hypotheses, m_weights, kernel)
 {
     for (const QueryKeyframe &k : query.keyframes)

@@ -15,7 +15,7 @@ namespace {
 // context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
 struct Tr
 {
-    Q_DECLARE_TR_FUNCTIONS(SketchRecogniser)
+    Q_DECLARE_TR_FUNCTIONS(SketchRecognizer)
 };
 
 } // namespace
@@ -332,7 +332,7 @@ double FigureFit::cost(const Candidate &c, double trunk, double total) const
     }
     if (m_head) {
         const Vector2d top = c.neck.edges.empty() ? neck : m_graph.nodes()[c.neck.end()].position;
-        const double gap = std::max(0.0, (top - m_head->centre).norm() - m_head->radius) / m_scale;
+        const double gap = std::max(0.0, (top - m_head->center).norm() - m_head->radius) / m_scale;
         cost += w.headApart * std::max(0.0, gap - 0.5 * StrokeGraph::kJoinDistance);
     }
     return cost;

@@ -28,11 +28,11 @@ std::optional<DrawnHead> fitCircle(const std::vector<Vector2d> &points)
         b(Eigen::Index(i)) = points[i].squaredNorm();
     }
     const Eigen::Vector3d x = a.colPivHouseholderQr().solve(b);
-    const Vector2d centre(0.5 * x(0), 0.5 * x(1));
-    const double r2 = x(2) + centre.squaredNorm();
+    const Vector2d center(0.5 * x(0), 0.5 * x(1));
+    const double r2 = x(2) + center.squaredNorm();
     if (!std::isfinite(r2) || r2 <= 0)
         return std::nullopt;
-    return DrawnHead{centre, std::sqrt(r2)};
+    return DrawnHead{center, std::sqrt(r2)};
 }
 
 } // namespace
@@ -79,7 +79,7 @@ int HeadFinder::noseTick(const HeadChoice &choice, int &facing) const
         const Vector2d a = t.front(), b = t.back();
         if ((b - a).norm() < 0.8 * length)
             continue;
-        const double ra = (a - head.centre).norm(), rb = (b - head.centre).norm();
+        const double ra = (a - head.center).norm(), rb = (b - head.center).norm();
         const Vector2d inner = ra < rb ? a : b, outer = ra < rb ? b : a;
         const double rIn = std::min(ra, rb), rOut = std::max(ra, rb);
         if (rIn > 1.35 * head.radius || rIn < 0.5 * head.radius || rOut < 1.15 * head.radius)
@@ -132,7 +132,7 @@ double HeadFinder::likeness(const std::vector<Vector2d> &points, double scale, D
     if (loop > 0.6) {
         if (std::optional<DrawnHead> circle = fitCircle(coarse);
             circle && circle->radius < 0.4 * scale &&
-            (circle->centre - box.center()).norm() < 0.5 * extent) {
+            (circle->center - box.center()).norm() < 0.5 * extent) {
             head = *circle;
             return std::min(loop, 1.2);
         }

@@ -10,7 +10,7 @@ namespace ms {
 // A drawn head: its centre is the figure's Head joint, its size tells a nose from a neck.
 struct DrawnHead
 {
-    Eigen::Vector2d centre{0, 0};
+    Eigen::Vector2d center{0, 0};
     double radius = 0;
 };
 

@@ -19,10 +19,10 @@ namespace {
 // context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
 struct Tr
 {
-    Q_DECLARE_TR_FUNCTIONS(SketchRecogniser)
+    Q_DECLARE_TR_FUNCTIONS(SketchRecognizer)
 };
 
-void set(RecognisedFigure &figure, StickJoint joint, const Vector2d &p)
+void set(RecognizedFigure &figure, StickJoint joint, const Vector2d &p)
 {
     figure.joints[toIndex(joint)] = p;
 }
@@ -45,13 +45,13 @@ Vector2d alongInk(const std::vector<Vector2d> &points, double fraction)
 const JointPlacement::Pair JointPlacement::kArms{
     {StickJoint::LeftElbow, StickJoint::RightElbow},
     {StickJoint::LeftWrist, StickJoint::RightWrist},
-    {QT_TRANSLATE_NOOP("SketchRecogniser", "left elbow (straight arm): placed by proportion"),
-     QT_TRANSLATE_NOOP("SketchRecogniser", "right elbow (straight arm): placed by proportion")}};
+    {QT_TRANSLATE_NOOP("SketchRecognizer", "left elbow (straight arm): placed by proportion"),
+     QT_TRANSLATE_NOOP("SketchRecognizer", "right elbow (straight arm): placed by proportion")}};
 const JointPlacement::Pair JointPlacement::kLegs{
     {StickJoint::LeftKnee, StickJoint::RightKnee},
     {StickJoint::LeftAnkle, StickJoint::RightAnkle},
-    {QT_TRANSLATE_NOOP("SketchRecogniser", "left knee (straight leg): placed by proportion"),
-     QT_TRANSLATE_NOOP("SketchRecogniser", "right knee (straight leg): placed by proportion")}};
+    {QT_TRANSLATE_NOOP("SketchRecognizer", "left knee (straight leg): placed by proportion"),
+     QT_TRANSLATE_NOOP("SketchRecognizer", "right knee (straight leg): placed by proportion")}};
 
 JointPlacement::JointPlacement(const StrokeGraph &graph, double scale,
                                const RecognitionWeights &weights)
@@ -59,10 +59,10 @@ JointPlacement::JointPlacement(const StrokeGraph &graph, double scale,
 {
 }
 
-RecognisedFigure JointPlacement::place(const FigureFit::Candidate &reading,
+RecognizedFigure JointPlacement::place(const FigureFit::Candidate &reading,
                                        const std::optional<DrawnHead> &head) const
 {
-    RecognisedFigure figure;
+    RecognizedFigure figure;
     figure.headDrawn = head.has_value();
     const Vector2d neck = m_graph.nodes()[reading.neckNode].position;
     const Vector2d pelvis = m_graph.nodes()[reading.pelvisNode].position;
@@ -78,13 +78,13 @@ RecognisedFigure JointPlacement::place(const FigureFit::Candidate &reading,
     return figure;
 }
 
-void JointPlacement::placeHead(RecognisedFigure &figure, const FigureFit::Candidate &reading,
+void JointPlacement::placeHead(RecognizedFigure &figure, const FigureFit::Candidate &reading,
                                const std::optional<DrawnHead> &head) const
 {
     const Vector2d neck = m_graph.nodes()[reading.neckNode].position;
     const Vector2d pelvis = m_graph.nodes()[reading.pelvisNode].position;
     if (head) {
-        set(figure, StickJoint::Head, head->centre);
+        set(figure, StickJoint::Head, head->center);
     } else if (!reading.neck.edges.empty()) {
         // Along the neck line, and at least as far as a head's centre is above the neck: a
         // short line up from the shoulders is more often the trunk drawn on past them than a
@@ -100,7 +100,7 @@ void JointPlacement::placeHead(RecognisedFigure &figure, const FigureFit::Candid
     }
 }
 
-void JointPlacement::placeArms(RecognisedFigure &figure, const FigureFit::Candidate &reading) const
+void JointPlacement::placeArms(RecognizedFigure &figure, const FigureFit::Candidate &reading) const
 {
     if (reading.arms.size() == 2) {
         placePair(figure, reading.arms, kArms, m_weights.elbowAlongArm, figure.armSidesKnown);
@@ -129,7 +129,7 @@ void JointPlacement::placeArms(RecognisedFigure &figure, const FigureFit::Candid
 
 // Which drawn limb of a pair is the figure's left: the left-limb pen says so; without it the
 // choice is arbitrary (the lifter tries both), made as a front view would show it.
-void JointPlacement::placePair(RecognisedFigure &figure, const std::vector<Branch> &limbs,
+void JointPlacement::placePair(RecognizedFigure &figure, const std::vector<Branch> &limbs,
                                const Pair &pair, double proportion, bool &sidesKnown) const
 {
     int left =

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "sketch/FigureFit.h"
-#include "sketch/SketchRecogniser.h"
+#include "sketch/SketchRecognizer.h"
 
 #include <Eigen/Core>
 
@@ -23,7 +23,7 @@ public:
 
     // Everything of the figure but its facing, which the head's nose tells; head is the drawn
     // one, if any.
-    RecognisedFigure place(const FigureFit::Candidate &reading,
+    RecognizedFigure place(const FigureFit::Candidate &reading,
                            const std::optional<DrawnHead> &head) const;
 
     // The middle joint of a limb: its sharpest bend away from the ends, or, for a limb drawn
@@ -42,10 +42,10 @@ private:
     };
     static const Pair kArms, kLegs;
 
-    void placeHead(RecognisedFigure &figure, const FigureFit::Candidate &reading,
+    void placeHead(RecognizedFigure &figure, const FigureFit::Candidate &reading,
                    const std::optional<DrawnHead> &head) const;
-    void placeArms(RecognisedFigure &figure, const FigureFit::Candidate &reading) const;
-    void placePair(RecognisedFigure &figure, const std::vector<FigureFit::Branch> &limbs,
+    void placeArms(RecognizedFigure &figure, const FigureFit::Candidate &reading) const;
+    void placePair(RecognizedFigure &figure, const std::vector<FigureFit::Branch> &limbs,
                    const Pair &pair, double proportion, bool &sidesKnown) const;
     std::vector<Eigen::Vector2d> branchInk(const FigureFit::Branch &b, bool drawn = false) const;
     std::optional<Eigen::Vector2d> hookJoint(const std::vector<Eigen::Vector2d> &points) const;

@@ -42,7 +42,7 @@ struct Fit
 } // namespace
 
 std::vector<std::array<int, kStickJointCount>>
-PoseLifter::sideReadings(const RecognisedFigure &figure)
+PoseLifter::sideReadings(const RecognizedFigure &figure)
 {
     std::vector<std::array<int, kStickJointCount>> out;
     for (int arms = 0; arms < (figure.armSidesKnown ? 1 : 2); ++arms)
@@ -55,7 +55,7 @@ PoseLifter::sideReadings(const RecognisedFigure &figure)
     return out;
 }
 
-std::vector<PoseLifter::SideDrawing> PoseLifter::sideDrawings(const RecognisedFigure &figure)
+std::vector<PoseLifter::SideDrawing> PoseLifter::sideDrawings(const RecognizedFigure &figure)
 {
     const Vector2d pelvis = figure.joints[at(StickJoint::Pelvis)];
     std::vector<SideDrawing> out;
@@ -99,7 +99,7 @@ void PoseLifter::addExample(const StickPose &pose, int motion)
     }
 }
 
-std::vector<LiftedPose> PoseLifter::lift(const RecognisedFigure &figure, int maxHypotheses,
+std::vector<LiftedPose> PoseLifter::lift(const RecognizedFigure &figure, int maxHypotheses,
                                          int excludeMotion) const
 {
     const Vector2d pelvis2d = figure.joints[at(StickJoint::Pelvis)];
@@ -222,7 +222,7 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognisedFigure &figure, int max
     return out;
 }
 
-std::vector<FeatureVector> PoseLifter::flatFeatures(const RecognisedFigure &figure)
+std::vector<FeatureVector> PoseLifter::flatFeatures(const RecognizedFigure &figure)
 {
     std::vector<FeatureVector> out;
     const Vector2d pelvis = figure.joints[at(StickJoint::Pelvis)];

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "analysis/PoseFeatures.h"
-#include "sketch/SketchRecogniser.h"
+#include "sketch/SketchRecognizer.h"
 
 #include <vector>
 
@@ -35,24 +35,24 @@ public:
 
     // Up to maxHypotheses readings, most likely first, mutually distinct. Examples from
     // excludeMotion are not used (leave-one-out evaluation).
-    std::vector<LiftedPose> lift(const RecognisedFigure &figure, int maxHypotheses = 4,
+    std::vector<LiftedPose> lift(const RecognizedFigure &figure, int maxHypotheses = 4,
                                  int excludeMotion = -1) const;
 
     // The drawing read flat, as if the figure stood in the picture plane facing the viewer:
     // features of each left/right reading. The baseline that lifting has to beat.
-    static std::vector<FeatureVector> flatFeatures(const RecognisedFigure &figure);
+    static std::vector<FeatureVector> flatFeatures(const RecognizedFigure &figure);
 
     // The drawing under each left/right reading (which drawn limb of a pair is the left one,
     // when the drawing does not say): pelvis at the origin, y up, in the order of kSketchJoints.
     using SideDrawing = std::array<Eigen::Vector2d, kSketchJointCount>;
-    static std::vector<SideDrawing> sideDrawings(const RecognisedFigure &figure);
+    static std::vector<SideDrawing> sideDrawings(const RecognizedFigure &figure);
 
     int exampleCount() const { return int(m_examples.size()); }
 
 private:
     // For each left/right reading, the drawn joint that takes each joint's place.
     static std::vector<std::array<int, kStickJointCount>>
-    sideReadings(const RecognisedFigure &figure);
+    sideReadings(const RecognizedFigure &figure);
     void addExample(const StickPose &pose, int motion);
 
     std::vector<StickPose> m_examples; // as drawn (asDrawn), body frame, body height 1

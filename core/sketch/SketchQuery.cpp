@@ -11,9 +11,9 @@ namespace ms {
 namespace {
 
 // Joints the user placed by hand, as a figure the lifter can take.
-RecognisedFigure placedFigure(const SketchJoints &joints)
+RecognizedFigure placedFigure(const SketchJoints &joints)
 {
-    RecognisedFigure figure;
+    RecognizedFigure figure;
     figure.joints = joints;
     figure.confidence = 1;
     figure.headDrawn = true;
@@ -30,7 +30,7 @@ KeyframeReading SketchQuery::read(const SketchKeyframe &keyframe, const PoseLift
     if (keyframe.joints) {
         reading.figure = placedFigure(*keyframe.joints);
     } else {
-        Result<RecognisedFigure> figure = SketchRecogniser::recognise(keyframe.strokes);
+        Result<RecognizedFigure> figure = SketchRecognizer::recognize(keyframe.strokes);
         if (!figure) {
             reading.reason = figure.error();
             return reading;
@@ -62,7 +62,7 @@ Result<std::vector<Query>> SketchQuery::queries(const Sketch &sketch, const Pose
     const std::vector<std::vector<int>> segments = sketch.effectiveSegments();
     for (size_t s = 0; s < segments.size(); ++s) {
         Query query;
-        std::vector<RecognisedFigure> figures;
+        std::vector<RecognizedFigure> figures;
         std::vector<double> floors;
         for (int k : segments[s]) {
             if (k < 0 || k >= int(all.size()) || all[size_t(k)].hypotheses.empty())

@@ -13,7 +13,7 @@ namespace ms {
 // What the search makes of one keyframe drawing.
 struct KeyframeReading
 {
-    std::optional<RecognisedFigure> figure; // absent when the drawing could not be read
+    std::optional<RecognizedFigure> figure; // absent when the drawing could not be read
     QString reason;                         // why not
     std::vector<LiftedPose> lifts;
     std::vector<FeatureVector> hypotheses; // the features the query uses

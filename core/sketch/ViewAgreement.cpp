@@ -33,12 +33,12 @@ int rowOfFrame(const DatabaseMotion &motion, int frame)
 
 } // namespace
 
-ViewAgreement::ViewAgreement(const std::vector<RecognisedFigure> &drawings,
+ViewAgreement::ViewAgreement(const std::vector<RecognizedFigure> &drawings,
                              const std::vector<double> &floors)
 {
     for (size_t i = 0; i < drawings.size(); ++i)
         m_floors.push_back(std::max(kMinFloor, i < floors.size() ? floors[i] : 0.0));
-    for (const RecognisedFigure &figure : drawings) {
+    for (const RecognizedFigure &figure : drawings) {
         std::vector<Drawing> readings;
         for (Drawing d : PoseLifter::sideDrawings(figure)) {
             double norm = 0;

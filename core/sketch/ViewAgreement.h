@@ -2,7 +2,7 @@
 
 #include "search/SearchResult.h"
 #include "sketch/Sketch.h"
-#include "sketch/SketchRecogniser.h"
+#include "sketch/SketchRecognizer.h"
 
 #include <array>
 #include <vector>
@@ -29,7 +29,7 @@ class ViewAgreement
 public:
     // drawings[i]: query keyframe i's figure; floors[i]: the least residual any database pose
     // seen from any view reaches on it (the lifter's best fit), the drawing's own roughness.
-    ViewAgreement(const std::vector<RecognisedFigure> &drawings, const std::vector<double> &floors);
+    ViewAgreement(const std::vector<RecognizedFigure> &drawings, const std::vector<double> &floors);
 
     // Mean over the query keyframes of the shape residual (0..1) of each drawing against its
     // matched pose, divided by the drawing's floor, all seen from the one view that explains

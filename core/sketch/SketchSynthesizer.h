@@ -17,7 +17,7 @@ struct SketchCamera
     double yaw = 0;   // radians
     double pitch = 0; // radians
     double figureHeight = 300;
-    Eigen::Vector2d centre{200, 220};
+    Eigen::Vector2d center{200, 220};
 };
 
 enum class HeadStyle { Circle, OpenLoop, Scribble, None };
@@ -54,10 +54,10 @@ struct SynthesisedKeyframe
 // Draws a 3D pose as a person would: random stroke order and direction, limbs split or
 // merged into one stroke, wobble, jitter, gaps and overshoot at the joints, several head
 // styles. Used by tests and the retrieval benchmark; the same seed draws the same strokes.
-class SketchSynthesiser
+class SketchSynthesizer
 {
 public:
-    explicit SketchSynthesiser(quint32 seed, DrawingStyle style = {});
+    explicit SketchSynthesizer(quint32 seed, DrawingStyle style = {});
 
     // bodyPose: body frame (x left, y up, z forward, pelvis at the origin, body height 1),
     // as MotionDatabase keeps keyframe poses.

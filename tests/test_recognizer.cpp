@@ -9,8 +9,8 @@
 #include "database/MotionIndexer.h"
 #include "sketch/Ink.h"
 #include "sketch/SketchFile.h"
-#include "sketch/SketchRecogniser.h"
-#include "sketch/SketchSynthesiser.h"
+#include "sketch/SketchRecognizer.h"
+#include "sketch/SketchSynthesizer.h"
 #include "sketch/StrokeGraph.h"
 
 #include <QDir>
@@ -197,7 +197,7 @@ std::vector<Stroke> cutLines(const std::vector<Stroke> &strokes, int pieces)
     return out;
 }
 
-QString describe(const RecognisedFigure &f)
+QString describe(const RecognizedFigure &f)
 {
     QStringList joints;
     for (S joint : kDrawn)
@@ -402,12 +402,12 @@ bool clearDrawing(const SketchJoints &j, double height)
 }
 
 void drawAndRead(const QString &name, const StickPose &pose, const SketchCamera &camera,
-                 SketchSynthesiser &synthesiser, Measured &m)
+                 SketchSynthesizer &synthesizer, Measured &m)
 {
-    const SynthesisedKeyframe drawn = synthesiser.draw(pose, camera);
+    const SynthesisedKeyframe drawn = synthesizer.draw(pose, camera);
     QElapsedTimer timer;
     timer.start();
-    const Result<RecognisedFigure> figure = SketchRecogniser::recognise(drawn.strokes);
+    const Result<RecognizedFigure> figure = SketchRecognizer::recognize(drawn.strokes);
     m.milliseconds += double(timer.nsecsElapsed()) * 1e-6;
     ++m.drawn;
     const QString where = u"%1 from yaw %2 pitch %3, %4"_qs.arg(name)
@@ -452,7 +452,7 @@ std::vector<StrokePoint> along(const std::vector<Vec2> &corners, double spacing)
 
 Q_DECLARE_METATYPE(std::vector<ms::Stroke>)
 
-class TestRecogniser : public QObject
+class TestRecognizer : public QObject
 {
     Q_OBJECT
 private slots:
@@ -474,7 +474,7 @@ private slots:
     void strayDotsDoNotSpoilTheFigure();
 };
 
-void TestRecogniser::handDrawn_data()
+void TestRecognizer::handDrawn_data()
 {
     QTest::addColumn<QString>("file");
     QTest::addColumn<int>("keyframe");
@@ -487,14 +487,14 @@ void TestRecogniser::handDrawn_data()
 }
 
 // Every drawing style of tests/data/sketches lands on the joints its author marked.
-void TestRecogniser::handDrawn()
+void TestRecognizer::handDrawn()
 {
     QFETCH(QString, file);
     QFETCH(int, keyframe);
     const HandDrawn h = load(file);
     const SketchJoints truth = expectedJoints(h.expected[keyframe].toObject());
-    const Result<RecognisedFigure> figure =
-        SketchRecogniser::recognise(h.sketch.keyframes[size_t(keyframe)].strokes);
+    const Result<RecognizedFigure> figure =
+        SketchRecognizer::recognize(h.sketch.keyframes[size_t(keyframe)].strokes);
     QVERIFY2(figure.ok(), qPrintable(figure.error()));
     QVERIFY(figure->confidence > 0 && figure->confidence <= 1);
     const bool leftPen = file == u"left_pen.json"_qs;
@@ -524,11 +524,11 @@ void TestRecogniser::handDrawn()
 }
 
 // With the left-limb pen the labels are the figure's own: no swap is allowed.
-void TestRecogniser::leftPenGivesTheSides()
+void TestRecognizer::leftPenGivesTheSides()
 {
     const HandDrawn h = load(u"left_pen.json"_qs);
-    const Result<RecognisedFigure> figure =
-        SketchRecogniser::recognise(h.sketch.keyframes[0].strokes);
+    const Result<RecognizedFigure> figure =
+        SketchRecognizer::recognize(h.sketch.keyframes[0].strokes);
     QVERIFY2(figure.ok(), qPrintable(figure.error()));
     QVERIFY(figure->armSidesKnown);
     QVERIFY(figure->legSidesKnown);
@@ -543,7 +543,7 @@ void TestRecogniser::leftPenGivesTheSides()
     for (Stroke &s : mirrored)
         for (StrokePoint &p : s.points)
             p.position.x() = 400 - p.position.x();
-    const Result<RecognisedFigure> m = SketchRecogniser::recognise(mirrored);
+    const Result<RecognizedFigure> m = SketchRecognizer::recognize(mirrored);
     QVERIFY2(m.ok(), qPrintable(m.error()));
     QVERIFY(m->armSidesKnown && m->legSidesKnown);
     for (S joint : kDrawn) {
@@ -555,12 +555,12 @@ void TestRecogniser::leftPenGivesTheSides()
     std::vector<Stroke> plain = h.sketch.keyframes[0].strokes;
     for (Stroke &s : plain)
         s.pen = Pen::Body;
-    const Result<RecognisedFigure> p = SketchRecogniser::recognise(plain);
+    const Result<RecognizedFigure> p = SketchRecognizer::recognize(plain);
     QVERIFY2(p.ok(), qPrintable(p.error()));
     QVERIFY(!p->armSidesKnown && !p->legSidesKnown);
 }
 
-void TestRecogniser::strokeOrderDoesNotMatter_data()
+void TestRecognizer::strokeOrderDoesNotMatter_data()
 {
     QTest::addColumn<QString>("file");
     for (const QString &name : sketchNames())
@@ -568,7 +568,7 @@ void TestRecogniser::strokeOrderDoesNotMatter_data()
 }
 
 // Compares the readings of a redrawn figure with those of the original drawing.
-void compareRedrawn(const Result<RecognisedFigure> &original, const Result<RecognisedFigure> &other,
+void compareRedrawn(const Result<RecognizedFigure> &original, const Result<RecognizedFigure> &other,
                     bool leftPen, double tolerance, const QString &where, double &worst)
 {
     QVERIFY2(
@@ -600,7 +600,7 @@ void compareRedrawn(const Result<RecognisedFigure> &original, const Result<Recog
 
 // People draw in any order and direction: shuffled and partly reversed strokes give the same
 // joints within 1% of the figure height (or the same failure), for several seeds.
-void TestRecogniser::strokeOrderDoesNotMatter()
+void TestRecognizer::strokeOrderDoesNotMatter()
 {
     QFETCH(QString, file);
     if (file == u"gaps.json"_qs)
@@ -610,9 +610,9 @@ void TestRecogniser::strokeOrderDoesNotMatter()
     double worst = 0;
     for (size_t k = 0; k < h.sketch.keyframes.size(); ++k) {
         const std::vector<Stroke> &strokes = h.sketch.keyframes[k].strokes;
-        const Result<RecognisedFigure> original = SketchRecogniser::recognise(strokes);
+        const Result<RecognizedFigure> original = SketchRecognizer::recognize(strokes);
         for (quint32 seed = 1; seed <= 8; ++seed) {
-            compareRedrawn(original, SketchRecogniser::recognise(reordered(strokes, seed)),
+            compareRedrawn(original, SketchRecognizer::recognize(reordered(strokes, seed)),
                            file == u"left_pen.json"_qs, kOrderTolerance,
                            u"keyframe %1, order seed %2"_qs.arg(k).arg(seed), worst);
             if (QTest::currentTestFailed())
@@ -625,7 +625,7 @@ void TestRecogniser::strokeOrderDoesNotMatter()
 
 // A limb in one stroke or several (DESIGN.md): every line lifted off once, halfway, and the
 // strokes shuffled, gives the joints within the 5% the hand-drawn files are held to.
-void TestRecogniser::linesInTwoStrokes()
+void TestRecognizer::linesInTwoStrokes()
 {
     QFETCH(QString, file);
     static const QStringList known = {u"limbs_two_strokes.json"_qs, u"nose_tick.json"_qs,
@@ -638,10 +638,10 @@ void TestRecogniser::linesInTwoStrokes()
     double worst = 0;
     for (size_t k = 0; k < h.sketch.keyframes.size(); ++k) {
         const std::vector<Stroke> &strokes = h.sketch.keyframes[k].strokes;
-        const Result<RecognisedFigure> original = SketchRecogniser::recognise(strokes);
+        const Result<RecognizedFigure> original = SketchRecognizer::recognize(strokes);
         for (quint32 seed = 1; seed <= 3; ++seed) {
             compareRedrawn(
-                original, SketchRecogniser::recognise(reordered(cutLines(strokes, 2), seed)),
+                original, SketchRecognizer::recognize(reordered(cutLines(strokes, 2), seed)),
                 file == u"left_pen.json"_qs, kJointTolerance,
                 u"keyframe %1, lines in two strokes, order seed %2"_qs.arg(k).arg(seed), worst);
             if (QTest::currentTestFailed())
@@ -652,24 +652,24 @@ void TestRecogniser::linesInTwoStrokes()
           qPrintable(file), 100 * worst);
 }
 
-void TestRecogniser::nonFiguresGiveAReason()
+void TestRecognizer::nonFiguresGiveAReason()
 {
     const HandDrawn leg = load(u"not_figure_one_leg.json"_qs);
-    const Result<RecognisedFigure> one =
-        SketchRecogniser::recognise(leg.sketch.keyframes[0].strokes);
+    const Result<RecognizedFigure> one =
+        SketchRecognizer::recognize(leg.sketch.keyframes[0].strokes);
     QVERIFY(!one.ok());
     qInfo("one leg: %s", qPrintable(one.error()));
     QVERIFY2(one.error().contains(u"leg"_qs), qPrintable(one.error()));
     const HandDrawn scribble = load(u"not_figure_scribble.json"_qs);
-    const Result<RecognisedFigure> s =
-        SketchRecogniser::recognise(scribble.sketch.keyframes[0].strokes);
+    const Result<RecognizedFigure> s =
+        SketchRecognizer::recognize(scribble.sketch.keyframes[0].strokes);
     QVERIFY(!s.ok());
     qInfo("scribble: %s", qPrintable(s.error()));
     QVERIFY(!s.error().isEmpty());
     // Only a head, or only a body line, are not figures either.
     const std::vector<Stroke> strokes = leg.sketch.keyframes[0].strokes;
     for (const Stroke &stroke : strokes) {
-        const Result<RecognisedFigure> alone = SketchRecogniser::recognise({stroke});
+        const Result<RecognizedFigure> alone = SketchRecognizer::recognize({stroke});
         QVERIFY(!alone.ok());
         QVERIFY(!alone.error().isEmpty());
     }
@@ -681,18 +681,18 @@ void TestRecogniser::nonFiguresGiveAReason()
         point.position = Vec2(200 + 25 * std::cos(a), 75 + 25 * std::sin(a));
         head.points.push_back(point);
     }
-    const Result<RecognisedFigure> onlyHead = SketchRecogniser::recognise({head});
+    const Result<RecognizedFigure> onlyHead = SketchRecognizer::recognize({head});
     QVERIFY(!onlyHead.ok());
     QVERIFY2(onlyHead.error().contains(u"only a head"_qs), qPrintable(onlyHead.error()));
 }
 
-void TestRecogniser::noseTickGivesFacing()
+void TestRecognizer::noseTickGivesFacing()
 {
     for (const QString &name : sketchNames()) {
         const HandDrawn h = load(name);
         for (size_t k = 0; k < h.sketch.keyframes.size(); ++k) {
-            const Result<RecognisedFigure> f =
-                SketchRecogniser::recognise(h.sketch.keyframes[k].strokes);
+            const Result<RecognizedFigure> f =
+                SketchRecognizer::recognize(h.sketch.keyframes[k].strokes);
             if (!f)
                 continue;
             QVERIFY2(f->facing == (name == u"nose_tick.json"_qs ? 1 : 0),
@@ -704,20 +704,20 @@ void TestRecogniser::noseTickGivesFacing()
     for (Stroke &s : strokes)
         for (StrokePoint &p : s.points)
             p.position.x() = 400 - p.position.x();
-    const Result<RecognisedFigure> f = SketchRecogniser::recognise(strokes);
+    const Result<RecognizedFigure> f = SketchRecognizer::recognize(strokes);
     QVERIFY2(f.ok(), qPrintable(f.error()));
     QCOMPARE(f->facing, -1);
 }
 
 // Circles, open loops and scribbles are heads; a figure without one still gets its Head
 // (checked against the expected place in handDrawn), and says that it was guessed.
-void TestRecogniser::headStyles()
+void TestRecognizer::headStyles()
 {
     for (const QString &name : sketchNames()) {
         const HandDrawn h = load(name);
         for (size_t k = 0; k < h.sketch.keyframes.size(); ++k) {
-            const Result<RecognisedFigure> f =
-                SketchRecogniser::recognise(h.sketch.keyframes[k].strokes);
+            const Result<RecognizedFigure> f =
+                SketchRecognizer::recognize(h.sketch.keyframes[k].strokes);
             if (!f)
                 continue;
             const QString where = u"%1 #%2"_qs.arg(name).arg(k);
@@ -740,11 +740,11 @@ void TestRecogniser::headStyles()
 
 // A limb drawn as one straight line has no visible elbow or knee: it is placed by proportion
 // and the figure says so.
-void TestRecogniser::straightLimbsAreGuessed()
+void TestRecognizer::straightLimbsAreGuessed()
 {
     const HandDrawn star = load(u"star_straight.json"_qs);
-    const Result<RecognisedFigure> f =
-        SketchRecogniser::recognise(star.sketch.keyframes[0].strokes);
+    const Result<RecognizedFigure> f =
+        SketchRecognizer::recognize(star.sketch.keyframes[0].strokes);
     QVERIFY2(f.ok(), qPrintable(f.error()));
     qInfo("star_straight guesses: %s", qPrintable(f->guesses.join(u"; "_qs)));
     for (const QString &part :
@@ -755,8 +755,8 @@ void TestRecogniser::straightLimbsAreGuessed()
     // The punch's straight arm and the raised straight leg of the kick (their second
     // keyframes) are guessed; the bent elbows of walking_bent are read, not guessed.
     for (const QString &name : {u"punch.json"_qs, u"kick.json"_qs}) {
-        const Result<RecognisedFigure> straight =
-            SketchRecogniser::recognise(load(name).sketch.keyframes[1].strokes);
+        const Result<RecognizedFigure> straight =
+            SketchRecognizer::recognize(load(name).sketch.keyframes[1].strokes);
         QVERIFY2(straight.ok(), qPrintable(straight.error()));
         const QString limb = name == u"punch.json"_qs ? u"elbow"_qs : u"knee"_qs;
         QVERIFY2(std::any_of(straight->guesses.begin(), straight->guesses.end(),
@@ -765,8 +765,8 @@ void TestRecogniser::straightLimbsAreGuessed()
     }
     const HandDrawn walk = load(u"walking_bent.json"_qs);
     for (size_t k = 0; k < walk.sketch.keyframes.size(); ++k) {
-        const Result<RecognisedFigure> bent =
-            SketchRecogniser::recognise(walk.sketch.keyframes[k].strokes);
+        const Result<RecognizedFigure> bent =
+            SketchRecognizer::recognize(walk.sketch.keyframes[k].strokes);
         QVERIFY2(bent.ok(), qPrintable(bent.error()));
         QVERIFY2(std::none_of(bent->guesses.begin(), bent->guesses.end(),
                               [&](const QString &g) { return g.contains(u"elbow"_qs); }),
@@ -776,17 +776,17 @@ void TestRecogniser::straightLimbsAreGuessed()
 
 // Poses made here, each drawn from many random views: the synthesiser's truth comes back
 // (Measured::shortOfTheBar says how well).
-void TestRecogniser::synthesisedPoses()
+void TestRecognizer::synthesisedPoses()
 {
     const std::vector<NamedPose> poses = madePoses();
     const auto run = [&](const DrawingStyle &style) {
         std::mt19937 views(20240612);
         Measured m;
         for (size_t p = 0; p < poses.size(); ++p) {
-            SketchSynthesiser synthesiser(quint32(1000 + p), style);
+            SketchSynthesizer synthesizer(quint32(1000 + p), style);
             for (int v = 0; v < 40; ++v)
                 drawAndRead(QString::fromLatin1(poses[p].name), poses[p].pose, randomView(views),
-                            synthesiser, m);
+                            synthesizer, m);
         }
         return m;
     };
@@ -803,7 +803,7 @@ void TestRecogniser::synthesisedPoses()
 }
 
 // Real keyframe poses of the Bandai Namco data, from an index of part of it.
-void TestRecogniser::databasePoses()
+void TestRecognizer::databasePoses()
 {
     const QStringList bandai = test::bandaiFiles();
     if (bandai.isEmpty())
@@ -825,21 +825,21 @@ void TestRecogniser::databasePoses()
     constexpr int kPoses = 300;
     const int rows = db->keyframeCount();
     QVERIFY(rows >= kPoses);
-    SketchSynthesiser synthesiser(77);
+    SketchSynthesizer synthesizer(77);
     std::mt19937 views(424242);
     Measured m;
     for (int k = 0; k < kPoses; ++k) {
         const int row = int(qint64(k) * rows / kPoses);
         drawAndRead(db->motion(db->motionOfKeyframe(row)).name + u" keyframe row "_qs +
                         QString::number(row),
-                    db->keyframePose(row), randomView(views), synthesiser, m);
+                    db->keyframePose(row), randomView(views), synthesizer, m);
     }
     m.report("Bandai keyframe poses");
     const QString shortBy = m.shortOfTheBar();
     QVERIFY2(shortBy.isEmpty(), qPrintable(shortBy));
 }
 
-void TestRecogniser::hostileInput_data()
+void TestRecognizer::hostileInput_data()
 {
     QTest::addColumn<std::vector<Stroke>>("strokes");
     QTest::addColumn<int>("expect"); // Expect
@@ -917,13 +917,13 @@ void TestRecogniser::hostileInput_data()
 }
 
 // Whatever comes in, recognise returns: a figure or a reason, never a crash or a hang.
-void TestRecogniser::hostileInput()
+void TestRecognizer::hostileInput()
 {
     QFETCH(std::vector<Stroke>, strokes);
     QFETCH(int, expect);
     QElapsedTimer timer;
     timer.start();
-    const Result<RecognisedFigure> f = SketchRecogniser::recognise(strokes);
+    const Result<RecognizedFigure> f = SketchRecognizer::recognize(strokes);
     const double ms = double(timer.nsecsElapsed()) * 1e-6;
     qInfo("%s in %.1f ms: %s", QTest::currentDataTag(), ms, f ? "a figure" : qPrintable(f.error()));
     if (f) {
@@ -942,7 +942,7 @@ void TestRecogniser::hostileInput()
 
 // A slip of the pen far from the figure (a dot, a short dash) is a fraction of the ink: the
 // figure is still read, as if it were not there.
-void TestRecogniser::strayDotsDoNotSpoilTheFigure()
+void TestRecognizer::strayDotsDoNotSpoilTheFigure()
 {
     const HandDrawn h = load(u"standing_circle_head.json"_qs);
     const SketchJoints truth = expectedJoints(h.expected[0].toObject());
@@ -951,7 +951,7 @@ void TestRecogniser::strayDotsDoNotSpoilTheFigure()
         Stroke dash;
         dash.points = {{far, -1, -1}, {far + Vec2(3, 1), -1, -1}};
         strokes.push_back(dash);
-        const Result<RecognisedFigure> figure = SketchRecogniser::recognise(strokes);
+        const Result<RecognizedFigure> figure = SketchRecognizer::recognize(strokes);
         QVERIFY2(figure, qPrintable(figure ? QString() : figure.error()));
         const JointError e = jointError(figure->joints, truth, false);
         QVERIFY2(e.worst <= kJointTolerance * figureHeight(truth),
@@ -959,5 +959,5 @@ void TestRecogniser::strayDotsDoNotSpoilTheFigure()
     }
 }
 
-QTEST_GUILESS_MAIN(TestRecogniser)
-#include "test_recogniser.moc"
+QTEST_GUILESS_MAIN(TestRecognizer)
+#include "test_recognizer.moc"

@@ -2,7 +2,7 @@
 // stays near the bones, covers them up to the gaps, and varies (order, splitting, merging,
 // head styles) in the proportions the style asks for, the same way for the same seed.
 
-#include "sketch/SketchSynthesiser.h"
+#include "sketch/SketchSynthesizer.h"
 
 #include <Eigen/Geometry>
 #include <QTest>
@@ -172,7 +172,7 @@ QString malformed(const SynthesisedKeyframe &drawn)
 
 } // namespace
 
-class TestSynthesiser : public QObject
+class TestSynthesizer : public QObject
 {
     Q_OBJECT
 private slots:
@@ -192,14 +192,14 @@ private slots:
     void degeneratePosesStillDraw();
 };
 
-void TestSynthesiser::frontAndBackViews()
+void TestSynthesizer::frontAndBackViews()
 {
     const SketchCamera front = view(0);
-    const SketchJoints j = SketchSynthesiser::project(standing(), front);
+    const SketchJoints j = SketchSynthesizer::project(standing(), front);
     // Facing the viewer, the figure's left is on the viewer's right.
     QVERIFY(at(j, S::LeftWrist).x() > at(j, S::RightWrist).x());
     QVERIFY(at(j, S::LeftAnkle).x() > at(j, S::RightAnkle).x());
-    QVERIFY((at(j, S::Pelvis) - front.centre).norm() < 1e-9);
+    QVERIFY((at(j, S::Pelvis) - front.center).norm() < 1e-9);
     QVERIFY(at(j, S::Head).y() < at(j, S::Neck).y() && at(j, S::Neck).y() < at(j, S::Pelvis).y());
     QVERIFY(at(j, S::LeftAnkle).y() > at(j, S::Pelvis).y());
     // A stick figure has no shoulder or hip width.
@@ -208,7 +208,7 @@ void TestSynthesiser::frontAndBackViews()
     QCOMPARE(at(j, S::LeftHip), at(j, S::Pelvis));
     QCOMPARE(at(j, S::RightHip), at(j, S::Pelvis));
 
-    const SketchJoints back = SketchSynthesiser::project(standing(), view(kPi));
+    const SketchJoints back = SketchSynthesizer::project(standing(), view(kPi));
     QVERIFY(at(back, S::LeftWrist).x() < at(back, S::RightWrist).x());
     QVERIFY(at(back, S::LeftAnkle).x() < at(back, S::RightAnkle).x());
     QVERIFY(std::abs(at(back, S::Head).y() - at(j, S::Head).y()) < 1e-9);
@@ -216,34 +216,34 @@ void TestSynthesiser::frontAndBackViews()
     // figureHeight pixels per body height: the drawn head's centre (kDrawnHeadDistance above
     // the neck at 0.33) to the ankles (-0.52), wrists 0.66 apart.
     const SketchCamera big = view(0, 0, 400);
-    const SketchJoints t = SketchSynthesiser::project(tPose(), big);
+    const SketchJoints t = SketchSynthesizer::project(tPose(), big);
     QVERIFY(std::abs(at(t, S::LeftAnkle).y() - at(t, S::Head).y() - 0.94 * 400) < 1e-9);
     QVERIFY(std::abs(at(t, S::LeftWrist).x() - at(t, S::RightWrist).x() - 0.66 * 400) < 1e-9);
-    QVERIFY((at(t, S::Pelvis) - big.centre).norm() < 1e-9);
+    QVERIFY((at(t, S::Pelvis) - big.center).norm() < 1e-9);
 }
 
-void TestSynthesiser::sideView()
+void TestSynthesizer::sideView()
 {
     // From the figure's left side the two legs of a standing pose overlap.
-    const SketchJoints side = SketchSynthesiser::project(standing(), view(kPi / 2));
+    const SketchJoints side = SketchSynthesizer::project(standing(), view(kPi / 2));
     QVERIFY(std::abs(at(side, S::LeftAnkle).x() - at(side, S::RightAnkle).x()) < 0.01 * 300);
     QVERIFY(std::abs(at(side, S::LeftKnee).x() - at(side, S::RightKnee).x()) < 0.01 * 300);
     // The figure faces the viewer's left from its left side: the forward (left) foot of a
     // walking pose is further left on the canvas; from its right side, further right.
-    const SketchJoints left = SketchSynthesiser::project(walking(), view(kPi / 2));
+    const SketchJoints left = SketchSynthesizer::project(walking(), view(kPi / 2));
     QVERIFY(at(left, S::LeftAnkle).x() < at(left, S::RightAnkle).x() - 0.2 * 300);
-    const SketchJoints right = SketchSynthesiser::project(walking(), view(-kPi / 2));
+    const SketchJoints right = SketchSynthesizer::project(walking(), view(-kPi / 2));
     QVERIFY(at(right, S::LeftAnkle).x() > at(right, S::RightAnkle).x() + 0.2 * 300);
     // A T-pose's arms point straight at and away from the camera.
-    const SketchJoints t = SketchSynthesiser::project(tPose(), view(kPi / 2));
+    const SketchJoints t = SketchSynthesizer::project(tPose(), view(kPi / 2));
     QVERIFY(std::abs(at(t, S::LeftWrist).x() - at(t, S::Neck).x()) < 1e-9);
     QVERIFY(std::abs(at(t, S::RightWrist).x() - at(t, S::Neck).x()) < 1e-9);
 }
 
-void TestSynthesiser::pitchShortensVerticals()
+void TestSynthesizer::pitchShortensVerticals()
 {
     const auto span = [](double pitch) {
-        const SketchJoints j = SketchSynthesiser::project(tPose(), view(0, pitch));
+        const SketchJoints j = SketchSynthesizer::project(tPose(), view(0, pitch));
         return at(j, S::LeftAnkle).y() - at(j, S::Head).y();
     };
     QVERIFY(std::abs(span(0) - 0.94 * 300) < 1e-9);
@@ -251,14 +251,14 @@ void TestSynthesiser::pitchShortensVerticals()
     QVERIFY(span(0.4) < span(0.2) && span(0.2) < span(0));
     QVERIFY(span(-0.3) < span(0));
     // Seen from above, what is in front of the figure (nearer the viewer) drops on the canvas.
-    const SketchJoints level = SketchSynthesiser::project(walking(), view(0));
-    const SketchJoints above = SketchSynthesiser::project(walking(), view(0, 0.4));
+    const SketchJoints level = SketchSynthesizer::project(walking(), view(0));
+    const SketchJoints above = SketchSynthesizer::project(walking(), view(0, 0.4));
     QVERIFY(at(above, S::RightWrist).y() - at(level, S::RightWrist).y() > 0.1 * 300 * 0.39);
     QVERIFY(at(above, S::Head).y() > at(level, S::Head).y());
     QVERIFY(std::abs(at(above, S::LeftWrist).x() - at(level, S::LeftWrist).x()) < 1e-9);
 }
 
-void TestSynthesiser::projectionIsARotation()
+void TestSynthesizer::projectionIsARotation()
 {
     // Independently: turn the body so the camera direction becomes +z (yaw about y, then pitch
     // about x), then drop z; canvas y points down.
@@ -274,7 +274,7 @@ void TestSynthesiser::projectionIsARotation()
             (Eigen::AngleAxisd(camera.pitch, Eigen::Vector3d::UnitX()) *
              Eigen::AngleAxisd(-camera.yaw, Eigen::Vector3d::UnitY()))
                 .toRotationMatrix();
-        const SketchJoints j = SketchSynthesiser::project(pose, camera);
+        const SketchJoints j = SketchSynthesizer::project(pose, camera);
         for (S joint : {S::Head, S::Neck, S::Pelvis, S::LeftElbow, S::RightWrist, S::LeftKnee,
                         S::RightAnkle}) {
             // The head is drawn as a circle on the neck: its centre, not the rig's joint.
@@ -285,7 +285,7 @@ void TestSynthesiser::projectionIsARotation()
                                                  kDrawnHeadDistance)
                     : pose[toIndex(joint)];
             const Eigen::Vector3d c = rotation * p;
-            const Vec2 expected = camera.centre + camera.figureHeight * Vec2(c.x(), -c.y());
+            const Vec2 expected = camera.center + camera.figureHeight * Vec2(c.x(), -c.y());
             QVERIFY2((at(j, joint) - expected).norm() < 1e-9, qPrintable(stickJointName(joint)));
         }
     }
@@ -294,30 +294,30 @@ void TestSynthesiser::projectionIsARotation()
     for (auto &joint : shifted)
         joint += Eigen::Vector3d(0.3, -0.2, 0.1);
     const SketchCamera camera = view(1, 0.2);
-    QVERIFY((at(SketchSynthesiser::project(shifted, camera), S::Pelvis) - camera.centre).norm() <
+    QVERIFY((at(SketchSynthesizer::project(shifted, camera), S::Pelvis) - camera.center).norm() <
             1e-9);
 }
 
-void TestSynthesiser::drawReturnsTheProjection()
+void TestSynthesizer::drawReturnsTheProjection()
 {
-    SketchSynthesiser synthesiser(1);
+    SketchSynthesizer synthesizer(1);
     std::mt19937 random(2);
     for (int k = 0; k < 20; ++k) {
         const SketchCamera camera = randomView(random);
-        const SynthesisedKeyframe drawn = synthesiser.draw(walking(), camera);
-        const SketchJoints expected = SketchSynthesiser::project(walking(), camera);
+        const SynthesisedKeyframe drawn = synthesizer.draw(walking(), camera);
+        const SketchJoints expected = SketchSynthesizer::project(walking(), camera);
         for (int i = 0; i < kStickJointCount; ++i)
             QCOMPARE(drawn.joints[static_cast<size_t>(i)], expected[static_cast<size_t>(i)]);
     }
 }
 
-void TestSynthesiser::sameSeedSameStrokes()
+void TestSynthesizer::sameSeedSameStrokes()
 {
     const auto drawThree = [](quint32 seed) {
-        SketchSynthesiser synthesiser(seed);
+        SketchSynthesizer synthesizer(seed);
         std::vector<SynthesisedKeyframe> out;
         for (double yaw : {0.0, 1.0, 2.5})
-            out.push_back(synthesiser.draw(walking(), view(yaw, 0.2)));
+            out.push_back(synthesizer.draw(walking(), view(yaw, 0.2)));
         return out;
     };
     const auto same = [](const std::vector<SynthesisedKeyframe> &a,
@@ -340,22 +340,22 @@ void TestSynthesiser::sameSeedSameStrokes()
     QVERIFY(same(drawThree(42), drawThree(42)));
     QVERIFY(!same(drawThree(42), drawThree(43)));
     // Successive draws of one synthesiser differ too.
-    SketchSynthesiser synthesiser(9);
-    const SynthesisedKeyframe first = synthesiser.draw(walking(), view(0));
-    const SynthesisedKeyframe second = synthesiser.draw(walking(), view(0));
+    SketchSynthesizer synthesizer(9);
+    const SynthesisedKeyframe first = synthesizer.draw(walking(), view(0));
+    const SynthesisedKeyframe second = synthesizer.draw(walking(), view(0));
     QVERIFY(!same({first}, {second}));
 }
 
-void TestSynthesiser::strokesAreRecordedLikeAPen()
+void TestSynthesizer::strokesAreRecordedLikeAPen()
 {
     const DrawingStyle style;
-    SketchSynthesiser synthesiser(3, style);
+    SketchSynthesizer synthesizer(3, style);
     std::mt19937 random(4);
     double spacing = 0, length = 0, duration = 0;
     int gaps = 0;
     for (int k = 0; k < 200; ++k) {
         const SynthesisedKeyframe drawn =
-            synthesiser.draw(k % 2 ? walking() : standing(), randomView(random));
+            synthesizer.draw(k % 2 ? walking() : standing(), randomView(random));
         const QString why = malformed(drawn);
         QVERIFY2(why.isEmpty(), qPrintable(why));
         for (const Stroke &stroke : drawn.strokes) {
@@ -377,17 +377,17 @@ void TestSynthesiser::strokesAreRecordedLikeAPen()
     QVERIFY2(speed > 300 && speed < 800, qPrintable(QString::number(speed)));
 }
 
-void TestSynthesiser::inkStaysNearTheBones()
+void TestSynthesizer::inkStaysNearTheBones()
 {
     const DrawingStyle style;
-    SketchSynthesiser synthesiser(11, style);
+    SketchSynthesizer synthesizer(11, style);
     std::mt19937 random(12);
     double worst = 0;
     for (const StickPose &pose : {standing(), walking(), tPose()}) {
         for (int k = 0; k < 200; ++k) {
             const SketchCamera camera = randomView(random);
             const double h = camera.figureHeight;
-            const SynthesisedKeyframe drawn = synthesiser.draw(pose, camera);
+            const SynthesisedKeyframe drawn = synthesizer.draw(pose, camera);
             const std::vector<Bone> lines = bones(drawn.joints);
             const double lineTolerance = (style.wobble + style.jitter + style.overshoot) * h + 1;
             const double headRadius =
@@ -408,16 +408,16 @@ void TestSynthesiser::inkStaysNearTheBones()
     qInfo("worst point at %.2f of the tolerance", worst);
 }
 
-void TestSynthesiser::inkCoversTheBones()
+void TestSynthesizer::inkCoversTheBones()
 {
     const DrawingStyle style;
-    SketchSynthesiser synthesiser(21, style);
+    SketchSynthesizer synthesizer(21, style);
     std::mt19937 random(22);
     for (const StickPose &pose : {standing(), walking(), tPose()}) {
         for (int k = 0; k < 150; ++k) {
             const SketchCamera camera = randomView(random);
             const double h = camera.figureHeight;
-            const SynthesisedKeyframe drawn = synthesiser.draw(pose, camera);
+            const SynthesisedKeyframe drawn = synthesizer.draw(pose, camera);
             const double reach = (style.wobble + style.jitter) * h + 0.8 * style.pointSpacing + 1;
             const double gap = style.gap * h + style.jitter * h + 1;
             const std::vector<Bone> lines = bones(drawn.joints);
@@ -444,17 +444,17 @@ void TestSynthesiser::inkCoversTheBones()
     }
 }
 
-void TestSynthesiser::handIsImperfect()
+void TestSynthesizer::handIsImperfect()
 {
     // The ink is not a tracing of the bones: it wobbles off them and stroke ends miss joints.
     const DrawingStyle style;
-    SketchSynthesiser synthesiser(31, style);
+    SketchSynthesizer synthesizer(31, style);
     const SketchCamera camera = view(0);
     const double h = camera.figureHeight;
     int points = 0, offLine = 0;
     double missedJoint = 0;
     for (int k = 0; k < 50; ++k) {
-        const SynthesisedKeyframe drawn = synthesiser.draw(tPose(), camera);
+        const SynthesisedKeyframe drawn = synthesizer.draw(tPose(), camera);
         const std::vector<Bone> lines = bones(drawn.joints);
         for (const Stroke &stroke : drawn.strokes) {
             for (const StrokePoint &point : stroke.points) {
@@ -478,25 +478,25 @@ void TestSynthesiser::handIsImperfect()
     QVERIFY(missedJoint > 0.5 * style.gap * h);
 }
 
-void TestSynthesiser::headStylesFollowTheirWeights()
+void TestSynthesizer::headStylesFollowTheirWeights()
 {
     DrawingStyle style;
     style.headStyles = {0.4, 0.3, 0.2, 0.1};
-    SketchSynthesiser synthesiser(41, style);
+    SketchSynthesizer synthesizer(41, style);
     const SketchCamera camera = view(0);
     const double h = camera.figureHeight, r = 0.06 * h;
     const int draws = 1000;
     std::array<int, 4> counts{};
     for (int k = 0; k < draws; ++k) {
-        const SynthesisedKeyframe drawn = synthesiser.draw(tPose(), camera);
+        const SynthesisedKeyframe drawn = synthesizer.draw(tPose(), camera);
         ++counts[static_cast<size_t>(drawn.head)];
         // The head stroke: the longest that lies around the head centre.
-        const Vec2 centre = at(drawn.joints, S::Head);
+        const Vec2 center = at(drawn.joints, S::Head);
         const Stroke *headStroke = nullptr;
         for (const Stroke &stroke : drawn.strokes) {
             const bool around =
                 std::all_of(stroke.points.begin(), stroke.points.end(), [&](const StrokePoint &p) {
-                    return (p.position - centre).norm() < 0.1 * h;
+                    return (p.position - center).norm() < 0.1 * h;
                 });
             if (around && (!headStroke || stroke.points.size() > headStroke->points.size()))
                 headStroke = &stroke;
@@ -509,10 +509,10 @@ void TestSynthesiser::headStylesFollowTheirWeights()
         // How far round the centre it turns, and how near it comes.
         double turned = 0, innermost = 1e9;
         for (size_t i = 0; i < headStroke->points.size(); ++i) {
-            const Vec2 d = headStroke->points[i].position - centre;
+            const Vec2 d = headStroke->points[i].position - center;
             innermost = std::min(innermost, d.norm());
             if (i > 0) {
-                const Vec2 e = headStroke->points[i - 1].position - centre;
+                const Vec2 e = headStroke->points[i - 1].position - center;
                 turned += std::atan2(e.x() * d.y() - e.y() * d.x(), e.dot(d));
             }
         }
@@ -540,22 +540,22 @@ void TestSynthesiser::headStylesFollowTheirWeights()
     }
     // Zero weights are never drawn.
     style.headStyles = {0, 1, 0, 0};
-    SketchSynthesiser loops(42, style);
+    SketchSynthesizer loops(42, style);
     for (int k = 0; k < 50; ++k)
         QVERIFY(loops.draw(tPose(), camera).head == HeadStyle::OpenLoop);
 }
 
-void TestSynthesiser::limbsAreSplitAndMerged()
+void TestSynthesizer::limbsAreSplitAndMerged()
 {
     // Without noise every point lies on a bone, so each stroke's bones can be read off.
     const DrawingStyle style = noiseless();
-    SketchSynthesiser synthesiser(51, style);
+    SketchSynthesizer synthesizer(51, style);
     const SketchCamera camera = view(0);
     const int draws = 1000;
     int armsMerged = 0, legsMerged = 0, trunkAndLeg = 0, trunkAndNeck = 0, armSplit = 0,
         legSplit = 0, armWhole = 0, legWhole = 0;
     for (int k = 0; k < draws; ++k) {
-        const SynthesisedKeyframe drawn = synthesiser.draw(tPose(), camera);
+        const SynthesisedKeyframe drawn = synthesizer.draw(tPose(), camera);
         const std::vector<Bone> lines = bones(drawn.joints);
         const Vec2 head = at(drawn.joints, S::Head);
         bool arms = false, legs = false, trunkLeg = false, trunkNeck = false;
@@ -647,14 +647,14 @@ void TestSynthesiser::limbsAreSplitAndMerged()
     QVERIFY(armWhole > 0 && legWhole > 0);
 }
 
-void TestSynthesiser::strokeCountsVary()
+void TestSynthesizer::strokeCountsVary()
 {
-    SketchSynthesiser synthesiser(61);
+    SketchSynthesizer synthesizer(61);
     std::mt19937 random(62);
     int fewest = 1000, most = 0;
     std::set<size_t> seen;
     for (int k = 0; k < 500; ++k) {
-        const size_t count = synthesiser.draw(walking(), randomView(random)).strokes.size();
+        const size_t count = synthesizer.draw(walking(), randomView(random)).strokes.size();
         fewest = std::min(fewest, static_cast<int>(count));
         most = std::max(most, static_cast<int>(count));
         seen.insert(count);
@@ -665,7 +665,7 @@ void TestSynthesiser::strokeCountsVary()
     QVERIFY(seen.size() >= 6);
 }
 
-void TestSynthesiser::degeneratePosesStillDraw()
+void TestSynthesizer::degeneratePosesStillDraw()
 {
     StickPose point;
     point.fill(Eigen::Vector3d::Zero());
@@ -678,11 +678,11 @@ void TestSynthesiser::degeneratePosesStillDraw()
     reaching[toIndex(S::RightAnkle)] = Eigen::Vector3d(0.5, 0, 0);
 
     const DrawingStyle style;
-    SketchSynthesiser synthesiser(71, style);
+    SketchSynthesizer synthesizer(71, style);
     for (const StickPose &pose : {point, reaching}) {
         for (const SketchCamera &camera : {view(0), view(kPi / 2), view(0.7, 0.4)}) {
             for (int k = 0; k < 100; ++k) {
-                const SynthesisedKeyframe drawn = synthesiser.draw(pose, camera);
+                const SynthesisedKeyframe drawn = synthesizer.draw(pose, camera);
                 const QString why = malformed(drawn);
                 QVERIFY2(why.isEmpty(), qPrintable(why));
                 QVERIFY(drawn.strokes.size() >= 3);
@@ -701,11 +701,11 @@ void TestSynthesiser::degeneratePosesStillDraw()
         }
     }
     // A figure of no size at all is a few dots.
-    SketchSynthesiser tiny(72);
+    SketchSynthesizer tiny(72);
     const SynthesisedKeyframe dots = tiny.draw(point, view(0, 0, 0));
     const QString why = malformed(dots);
     QVERIFY2(why.isEmpty(), qPrintable(why));
 }
 
-QTEST_GUILESS_MAIN(TestSynthesiser)
-#include "test_synthesiser.moc"
+QTEST_GUILESS_MAIN(TestSynthesizer)
+#include "test_synthesizer.moc"

@@ -1,4 +1,4 @@
-#include "sketch/SketchSynthesiser.h"
+#include "sketch/SketchSynthesizer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -108,7 +108,7 @@ public:
         return finish(trace(points));
     }
 
-    Stroke circle(const Vec2 &centre, double radius, double sweep)
+    Stroke circle(const Vec2 &center, double radius, double sweep)
     {
         const double start = uniform(0, 2 * kPi), turn = chance(0.5) ? 1 : -1;
         // A hand-drawn circle is a little oval, and does not come back to its own radius.
@@ -123,19 +123,19 @@ public:
             const double t = static_cast<double>(k) / count, s = ease(t, evenness);
             const double angle = start + turn * sweep * s;
             const double r = radius * (1 + oval * std::cos(2 * (angle - ovalAngle)) + spiral * s);
-            samples.push_back({centre + r * Vec2(std::cos(angle), std::sin(angle)), duration * t});
+            samples.push_back({center + r * Vec2(std::cos(angle), std::sin(angle)), duration * t});
         }
         return finish(samples);
     }
 
     // Back-and-forth passes across the head disc, as one fills a head in.
-    Stroke scribble(const Vec2 &centre, double radius)
+    Stroke scribble(const Vec2 &center, double radius)
     {
         const double angle = uniform(0, kPi);
         const Vec2 along(std::cos(angle), std::sin(angle)), across(-along.y(), along.x());
         const double fill = 0.9 * radius;
         if (fill < kDotLength)
-            return dot(centre);
+            return dot(center);
         const int passes = 6 + index(5);
         std::vector<Vec2> points;
         for (int k = 0; k < passes; ++k) {
@@ -144,8 +144,8 @@ public:
             const double half =
                 std::sqrt(std::max(0.0, fill * fill - offset * offset)) * uniform(0.8, 1.0);
             const double side = k % 2 == 0 ? 1 : -1;
-            points.push_back(centre + across * offset - side * half * along);
-            points.push_back(centre + across * offset + side * half * along);
+            points.push_back(center + across * offset - side * half * along);
+            points.push_back(center + across * offset + side * half * along);
         }
         return finish(trace(points));
     }
@@ -269,12 +269,12 @@ HeadStyle pickHead(Hand &hand, const std::array<double, 4> &weights)
 
 } // namespace
 
-SketchSynthesiser::SketchSynthesiser(quint32 seed, DrawingStyle style)
+SketchSynthesizer::SketchSynthesizer(quint32 seed, DrawingStyle style)
     : m_style(style), m_random(seed)
 {
 }
 
-SketchJoints SketchSynthesiser::project(const StickPose &bodyPose, const SketchCamera &camera)
+SketchJoints SketchSynthesizer::project(const StickPose &bodyPose, const SketchCamera &camera)
 {
     const double cy = std::cos(camera.yaw), sy = std::sin(camera.yaw);
     const double cp = std::cos(camera.pitch), sp = std::sin(camera.pitch);
@@ -292,14 +292,14 @@ SketchJoints SketchSynthesiser::project(const StickPose &bodyPose, const SketchC
     for (int k = 0; k < kStickJointCount; ++k) {
         const Eigen::Vector3d p = drawn[static_cast<size_t>(k)] - pelvis;
         joints[static_cast<size_t>(k)] =
-            camera.centre + camera.figureHeight * Vec2(p.dot(right), -p.dot(up));
+            camera.center + camera.figureHeight * Vec2(p.dot(right), -p.dot(up));
     }
     joints[toIndex(S::LeftShoulder)] = joints[toIndex(S::RightShoulder)] = joints[toIndex(S::Neck)];
     joints[toIndex(S::LeftHip)] = joints[toIndex(S::RightHip)] = joints[toIndex(S::Pelvis)];
     return joints;
 }
 
-SynthesisedKeyframe SketchSynthesiser::draw(const StickPose &bodyPose, const SketchCamera &camera)
+SynthesisedKeyframe SketchSynthesizer::draw(const StickPose &bodyPose, const SketchCamera &camera)
 {
     SynthesisedKeyframe out;
     out.joints = project(bodyPose, camera);
@@ -311,12 +311,12 @@ SynthesisedKeyframe SketchSynthesiser::draw(const StickPose &bodyPose, const Ske
     const double radius = kHeadRadius * height * hand.uniform(0.85, 1.15);
     // Nobody centres a head circle exactly on the neck's line.
     const double slip = 0.3 * m_style.wobble * height, slipAngle = hand.uniform(0, 2 * kPi);
-    const Vec2 headCentre = j(S::Head) + slip * Vec2(std::cos(slipAngle), std::sin(slipAngle));
-    const Vec2 towardsNeck = j(S::Neck) - headCentre;
+    const Vec2 headCenter = j(S::Head) + slip * Vec2(std::cos(slipAngle), std::sin(slipAngle));
+    const Vec2 towardsNeck = j(S::Neck) - headCenter;
     out.neckLine =
         out.head != HeadStyle::None && towardsNeck.norm() > radius + std::max(1.0, 0.015 * height);
     const Vec2 neckEdge =
-        out.neckLine ? Vec2(headCentre + towardsNeck.normalized() * radius) : j(S::Neck);
+        out.neckLine ? Vec2(headCenter + towardsNeck.normalized() * radius) : j(S::Neck);
 
     std::vector<PlannedLine> lines;
     const double split = m_style.splitChance, merge = m_style.mergeChance;
@@ -386,13 +386,13 @@ SynthesisedKeyframe SketchSynthesiser::draw(const StickPose &bodyPose, const Ske
     switch (out.head) {
     case HeadStyle::Circle:
         out.strokes.push_back(
-            hand.circle(headCentre, radius, 2 * kPi + hand.uniform(10, 40) * kPi / 180));
+            hand.circle(headCenter, radius, 2 * kPi + hand.uniform(10, 40) * kPi / 180));
         break;
     case HeadStyle::OpenLoop:
-        out.strokes.push_back(hand.circle(headCentre, radius, hand.uniform(280, 320) * kPi / 180));
+        out.strokes.push_back(hand.circle(headCenter, radius, hand.uniform(280, 320) * kPi / 180));
         break;
     case HeadStyle::Scribble:
-        out.strokes.push_back(hand.scribble(headCentre, radius));
+        out.strokes.push_back(hand.scribble(headCenter, radius));
         break;
     case HeadStyle::None:
         break;

@@ -1,4 +1,4 @@
-#include "sketch/SketchRecogniser.h"
+#include "sketch/SketchRecognizer.h"
 
 #include "sketch/FigureReading.h"
 #include "sketch/HeadFinder.h"
@@ -22,7 +22,7 @@ namespace {
 // context comes from Q_DECLARE_TR_FUNCTIONS, and then its translation would never be found.
 struct Tr
 {
-    Q_DECLARE_TR_FUNCTIONS(SketchRecogniser)
+    Q_DECLARE_TR_FUNCTIONS(SketchRecognizer)
 };
 
 // The strokes as lines to read, and the figure's size, which sets every tolerance.
@@ -137,9 +137,9 @@ void readWithHead(const Drawing &drawing, const HeadFinder &heads, const HeadCho
 
 } // namespace
 
-Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &strokes)
+Result<RecognizedFigure> SketchRecognizer::recognize(const std::vector<Stroke> &strokes)
 {
-    using R = Result<RecognisedFigure>;
+    using R = Result<RecognizedFigure>;
     const RecognitionWeights weights;
     const Result<double> scale = figureSize(strokes);
     if (!scale)
@@ -169,7 +169,7 @@ Result<RecognisedFigure> SketchRecogniser::recognise(const std::vector<Stroke> &
     if (!chosen.reading || !chosen.reading->figure ||
         chosen.reading->figure->cost > weights.worstReading)
         return R::failure(chosen.reason);
-    RecognisedFigure figure = JointPlacement(*chosen.reading->graph, drawing.scale, weights)
+    RecognizedFigure figure = JointPlacement(*chosen.reading->graph, drawing.scale, weights)
                                   .place(*chosen.reading->figure, chosen.head);
     figure.facing = chosen.facing;
     return figure;

@@ -10,7 +10,7 @@
 namespace ms {
 
 // A stick figure read from a drawing.
-struct RecognisedFigure
+struct RecognizedFigure
 {
     SketchJoints joints{}; // canvas pixels; shoulders at the Neck, hips at the Pelvis
     double confidence = 0; // 0..1: how well the strokes fit a stick figure
@@ -31,10 +31,10 @@ struct RecognisedFigure
 // head drawn as a circle, an open loop, a scribble or not at all (DESIGN.md, "Sketch
 // understanding"). Fails with the reason ("no second leg found") when the strokes are not a
 // stick figure.
-class SketchRecogniser
+class SketchRecognizer
 {
 public:
-    static Result<RecognisedFigure> recognise(const std::vector<Stroke> &strokes);
+    static Result<RecognizedFigure> recognize(const std::vector<Stroke> &strokes);
 };
 
 } // namespace ms
