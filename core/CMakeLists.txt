@@ -16,6 +16,7 @@ add_library(motionsketch_core STATIC
     io/BvhWriter.h io/BvhWriter.cpp
     io/AsfAmcReader.h io/AsfAmcReader.cpp
     io/AssimpImporter.h io/AssimpImporter.cpp io/AssimpPrecheck.h io/AssimpPrecheck.cpp
+    io/NestingDepth.h io/NestingDepth.cpp
     io/GltfExporter.h io/GltfExporter.cpp
     io/FbxWriter.h io/FbxWriter.cpp
     io/ExportOptions.h io/ExportOptions.cpp

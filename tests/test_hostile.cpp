@@ -83,6 +83,60 @@ QByteArray deepHierarchy(int depth)
     return out + frame + "\n";
 }
 
+// Structure nested deeper than any skeleton, in each format assimp reads recursively: it
+// overflowed the stack (SIGSEGV) from 3,000 to 10,000 levels on.
+QByteArray deepCollada(int depth)
+{
+    QByteArray out = "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/"
+                     "COLLADASchema\" version=\"1.4.1\"><library_visual_scenes>"
+                     "<visual_scene id=\"s\">";
+    for (int i = 0; i < depth; ++i)
+        out += "<node id=\"n" + QByteArray::number(i) + "\" type=\"JOINT\">";
+    for (int i = 0; i < depth; ++i)
+        out += "</node>";
+    return out + "</visual_scene></library_visual_scenes><scene><instance_visual_scene "
+                 "url=\"#s\"/></scene></COLLADA>\n";
+}
+
+QByteArray deepAsciiFbx(int depth)
+{
+    return "; FBX 7.4.0 project file\nFBXHeaderExtension:  {\n FBXVersion: 7400\n}\nObjects:  {\n" +
+           QByteArray("A: {\n").repeated(depth) + QByteArray("}\n").repeated(depth) + "}\n";
+}
+
+// FBX 7.4 binary node records, each the only child of the one before.
+QByteArray deepBinaryFbx(int depth)
+{
+    QByteArray out("Kaydara FBX Binary  \0\x1a\0", 23);
+    auto u32 = [&out](quint32 v) {
+        for (int b = 0; b < 4; ++b)
+            out += char((v >> (8 * b)) & 0xff);
+    };
+    u32(7400);
+    constexpr quint32 header = 14, null = 13; // 3 words, the name's length, "A"; a null record
+    const quint32 innermost = 27 + header * quint32(depth);
+    for (int i = 0; i < depth; ++i) {
+        u32(innermost + null * quint32(depth - 1 - i)); // where record i ends
+        u32(0);
+        u32(0);
+        out += char(1);
+        out += 'A';
+    }
+    out += QByteArray(int(null) * depth, '\0'); // each list closed, the top level too
+    return out;
+}
+
+QByteArray deepGltfChain(int depth)
+{
+    QByteArray nodes;
+    for (int i = 0; i < depth; ++i)
+        nodes += (i ? "," : "") +
+                 (i + 1 < depth ? "{\"children\":[" + QByteArray::number(i + 1) + "]}" : "{}");
+    return "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
+           "\"nodes\":[" +
+           nodes + "]}";
+}
+
 void write(const QString &path, const QByteArray &bytes)
 {
     QDir().mkpath(QFileInfo(path).absolutePath());
@@ -138,6 +192,10 @@ void TestHostile::initTestCase()
     hostile(u"zero-frames.bvh"_qs, zeroFrames);
     hostile(u"absurd-frames.bvh"_qs, absurdFrameCount(bvh));
     hostile(u"deep.bvh"_qs, deepHierarchy(20000));
+    hostile(u"deep.dae"_qs, deepCollada(10000));
+    hostile(u"deep-ascii.fbx"_qs, deepAsciiFbx(30000));
+    hostile(u"deep-binary.fbx"_qs, deepBinaryFbx(10000));
+    hostile(u"deep-chain.gltf"_qs, deepGltfChain(20000));
     hostile(u"negative-frame-time.bvh"_qs,
             QByteArray(bvh).replace("Frame Time:", "Frame Time: -1 #"));
     // Legal numbers, no capture's: they overflowed the keyframe smoothing's kernel (SIGSEGV in

@@ -229,6 +229,10 @@
         <source>a Collada file</source>
         <translation>Collada ファイル</translation>
     </message>
+    <message>
+        <source>%1: its structure nests more than %L2 levels deep, far deeper than any skeleton; assimp 5.2.5 would crash reading it</source>
+        <translation>%1: 構造の入れ子が %L2 段を超えています。どのスケルトンよりもはるかに深く、assimp 5.2.5 は読み込み中にクラッシュします</translation>
+    </message>
 </context>
 <context>
     <name>AutoComposer</name>

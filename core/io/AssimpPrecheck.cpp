@@ -1,5 +1,7 @@
 #include "io/AssimpPrecheck.h"
 
+#include "io/NestingDepth.h"
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
@@ -18,6 +20,20 @@ struct Tr
 {
     Q_DECLARE_TR_FUNCTIONS(AssimpPrecheck)
 };
+
+// Far deeper than any skeleton (a few dozen levels, fingers included) and far shallower than
+// where assimp's recursion overflows a worker thread's stack (3,000 to 10,000 levels).
+constexpr int kDeepestNesting = 512;
+
+Status checkDepth(int depth, const QString &name)
+{
+    if (depth <= kDeepestNesting)
+        return {};
+    return Status::failure(Tr::tr("%1: its structure nests more than %L2 levels deep, far deeper "
+                                  "than any skeleton; assimp 5.2.5 would crash reading it")
+                               .arg(name)
+                               .arg(kDeepestNesting));
+}
 
 quint32 word(const QByteArray &bytes, qsizetype at)
 {
@@ -122,16 +138,29 @@ Result<QJsonObject> precheckForAssimp(const QString &path)
     const QString suffix = info.suffix().toLower();
     if (Status signature = checkSignature(file, suffix, name); !signature)
         return R::failure(signature.error());
-    if (suffix == u"glb") {
-        Result<QByteArray> json = glbJson(file, name);
-        if (!json)
-            return R::failure(json.error());
-        return json->isEmpty() ? QJsonObject() : checkJson(*json, name);
+    if (suffix == u"dae" || suffix == u"fbx") {
+        const int depth = suffix == u"dae" ? NestingDepth::ofXml(file, kDeepestNesting)
+                                           : NestingDepth::ofFbx(file, kDeepestNesting);
+        if (Status nesting = checkDepth(depth, name); !nesting)
+            return R::failure(nesting.error());
+        return QJsonObject();
     }
-    // A .gltf is JSON text; 64 MB is far beyond any real one (the data lives in buffers).
-    if (suffix == u"gltf" && file.size() < (qint64(64) << 20))
-        return checkJson(file.readAll(), name);
-    return QJsonObject();
+    Result<QJsonObject> json = QJsonObject();
+    if (suffix == u"glb") {
+        Result<QByteArray> bytes = glbJson(file, name);
+        if (!bytes)
+            return R::failure(bytes.error());
+        if (!bytes->isEmpty())
+            json = checkJson(*bytes, name);
+    } else if (suffix == u"gltf" && file.size() < (qint64(64) << 20)) {
+        // A .gltf is JSON text; 64 MB is far beyond any real one (the data lives in buffers).
+        json = checkJson(file.readAll(), name);
+    }
+    if (json)
+        if (Status nesting = checkDepth(NestingDepth::ofGltfNodes(*json, kDeepestNesting), name);
+            !nesting)
+            return R::failure(nesting.error());
+    return json;
 }
 
 } // namespace ms

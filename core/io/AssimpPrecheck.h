@@ -17,6 +17,8 @@ namespace ms {
 //    clears the claimed length (a 10 KB file claiming 2 GB took a minute and gigabytes);
 //  - a skin without inverseBindMatrices (optional in glTF 2.0, identity then): assimp
 //    dereferences the missing accessor and the process dies.
+//  - structure nested thousands of levels deep (Collada elements, FBX blocks, a glTF chain of
+//    children): assimp recurses once a level and overflows the stack (NestingDepth).
 // The GLB header, total length and every chunk must fit in the file; the JSON (a .gltf file
 // or a GLB's JSON chunk) must parse and have no such skin. Returns that JSON, for what assimp
 // does not pass on (how each animation channel interpolates); empty for other formats.
