@@ -17,6 +17,7 @@ add_library(motionsketch_core STATIC
     io/AsfAmcReader.h io/AsfAmcReader.cpp
     io/AssimpImporter.h io/AssimpImporter.cpp io/AssimpPrecheck.h io/AssimpPrecheck.cpp
     io/NestingDepth.h io/NestingDepth.cpp
+    io/LibraryPath.h io/LibraryPath.cpp
     io/GltfExporter.h io/GltfExporter.cpp
     io/FbxWriter.h io/FbxWriter.cpp
     io/ExportOptions.h io/ExportOptions.cpp

@@ -4,13 +4,17 @@
 // must stay bounded. The corpus is generated here so that it always matches the readers.
 
 #include "TestData.h"
+#include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
+#include "graph/ClipLoader.h"
 #include "io/MotionFile.h"
 #include "sketch/SketchFile.h"
 
 #include <QDir>
 #include <QFile>
 #include <QProcess>
+#include <QSqlDatabase>
+#include <QSqlQuery>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -157,6 +161,7 @@ private slots:
     void cliReportsAndGoesOn();
     void readOnlyFolderIsIndexedToTheCache();
     void sketchFilesAreRefusedCleanly();
+    void nothingIsReadFromOutsideTheLibrary();
     void cleanupTestCase();
 
 private:
@@ -459,6 +464,59 @@ void TestHostile::sketchFilesAreRefusedCleanly()
         QVERIFY(!sketch);
         QVERIFY(!sketch.error().isEmpty());
     }
+}
+
+// A glTF's buffers, a catalog's clips and a project's Clip nodes name files; none of them may
+// reach outside the library by climbing with "..", though the file they reach is readable.
+void TestHostile::nothingIsReadFromOutsideTheLibrary()
+{
+    QTemporaryDir root;
+    const QString library = root.filePath(u"library"_qs);
+    write(root.filePath(u"outside.bvh"_qs), walkBvh()); // readable, a real motion
+    write(library + u"/walk.bvh"_qs, walkBvh());
+
+    const QByteArray gltf = "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":"
+                            "[0]}],\"nodes\":[{\"name\":\"a\"}],\"buffers\":[{\"byteLength\":64,"
+                            "\"uri\":\"URI\"}]}";
+    for (const char *uri :
+         {"../outside.bvh", "%2E%2E/outside.bvh", "/etc/hostname", "file:///etc/hostname"}) {
+        const QString path = library + u"/escape.gltf"_qs;
+        write(path, QByteArray(gltf).replace("URI", uri));
+        const Result<std::vector<Motion>> loaded = MotionFile::load(path);
+        QVERIFY2(
+            !loaded && loaded.error().contains(u"outside the file's folder"_qs),
+            qPrintable(QLatin1String(uri) + u": "_qs + (loaded ? u"read"_qs : loaded.error())));
+    }
+    QFile::remove(library + u"/escape.gltf"_qs);
+
+    ClipCache clips(library);
+    QVERIFY(clips.load(u"walk.bvh"_qs, 0));
+    for (const QString &climbing : {u"../outside.bvh"_qs, u"sub/../../outside.bvh"_qs,
+                                    root.filePath(u"library/../outside.bvh"_qs)}) {
+        const Result<Motion> loaded = clips.load(climbing, 0);
+        QVERIFY2(!loaded && loaded.error().contains(u"leaves the database folder"_qs),
+                 qPrintable(climbing));
+    }
+    QVERIFY(clips.load(root.filePath(u"outside.bvh"_qs), 0)); // named plainly: the user's
+
+    // A catalog whose row was made to point outside: that row is not a clip of the database.
+    IndexOptions options;
+    options.catalogPath = root.filePath(u"catalog.sqlite"_qs);
+    const Result<IndexSummary> indexed = MotionIndexer::index(library, options);
+    QVERIFY2(indexed, qPrintable(indexed.error()));
+    {
+        QSqlDatabase db = QSqlDatabase::addDatabase(u"QSQLITE"_qs, u"tamper"_qs);
+        db.setDatabaseName(indexed->catalogPath);
+        QVERIFY(db.open());
+        QSqlQuery q(db);
+        QVERIFY(q.exec(u"UPDATE files SET path = '../outside.bvh'"_qs));
+        db.close();
+    }
+    QSqlDatabase::removeDatabase(u"tamper"_qs);
+    const Result<MotionDatabase> opened = MotionDatabase::open(library, indexed->catalogPath);
+    QVERIFY2(opened, qPrintable(opened.error()));
+    for (int m = 0; m < opened->motionCount(); ++m)
+        QVERIFY2(!opened->motion(m).path.contains(u".."_qs), qPrintable(opened->motion(m).path));
 }
 
 void TestHostile::cleanupTestCase()

@@ -233,6 +233,14 @@
         <source>%1: its structure nests more than %L2 levels deep, far deeper than any skeleton; assimp 5.2.5 would crash reading it</source>
         <translation>%1: 構造の入れ子が %L2 段を超えています。どのスケルトンよりもはるかに深く、assimp 5.2.5 は読み込み中にクラッシュします</translation>
     </message>
+    <message>
+        <source>%1: buffer %L2 would be read from %3, outside the file&apos;s folder; refused</source>
+        <translation>%1: バッファ %L2 はファイルのフォルダーの外 (%3) から読み込まれるため、拒否しました</translation>
+    </message>
+    <message>
+        <source>%1: image %L2 would be read from %3, outside the file&apos;s folder; refused</source>
+        <translation>%1: 画像 %L2 はファイルのフォルダーの外 (%3) から読み込まれるため、拒否しました</translation>
+    </message>
 </context>
 <context>
     <name>AutoComposer</name>
@@ -1147,6 +1155,10 @@ export options (convert, compose, export):
     <message>
         <source>unknown node kind</source>
         <translation>不明なノードの種類</translation>
+    </message>
+    <message>
+        <source>%1 leaves the database folder by &quot;..&quot;; a clip outside it is named by its own absolute path</source>
+        <translation>%1 は「..」でデータベースフォルダーの外に出ます。フォルダー外のクリップは、それ自身の絶対パスで指定してください</translation>
     </message>
 </context>
 <context>

@@ -1,5 +1,7 @@
 #include "database/Catalog.h"
 
+#include "io/LibraryPath.h"
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
@@ -315,8 +317,10 @@ std::vector<Catalog::MotionRecord> Catalog::motions() const
         r.summary.features = valuesFrom<FeatureVector>(q.value(9).toByteArray());
         r.summary.poses = posesFrom(q.value(10).toByteArray());
         r.summary.headings = valuesFrom<float>(q.value(11).toByteArray());
-        // A row whose blobs disagree is damage; skip it rather than misread it.
-        if (r.summary.keyframes.size() != r.summary.features.size() ||
+        // A row whose blobs disagree is damage, and a path that leaves the library is not one
+        // of its clips; skip them rather than misread them.
+        if (!LibraryPath::staysInside(r.path) ||
+            r.summary.keyframes.size() != r.summary.features.size() ||
             r.summary.keyframes.size() != r.summary.poses.size() ||
             r.summary.keyframes.size() != r.summary.headings.size())
             continue;

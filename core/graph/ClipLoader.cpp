@@ -1,5 +1,6 @@
 #include "graph/ClipLoader.h"
 
+#include "io/LibraryPath.h"
 #include "io/MotionFile.h"
 
 #include <QCoreApplication>
@@ -15,6 +16,13 @@ QString ClipCache::absolutePath(const QString &path) const
 
 Result<Motion> ClipCache::load(const QString &path, int take)
 {
+    // A clip outside the database is named by its own plain path, never by climbing out.
+    if (QDir::isAbsolutePath(path) ? !LibraryPath::isPlain(path) : !LibraryPath::staysInside(path))
+        return Result<Motion>::failure(
+            QCoreApplication::translate("MotionGraph",
+                                        "%1 leaves the database folder by \"..\"; a clip outside "
+                                        "it is named by its own absolute path")
+                .arg(path));
     const QString file = absolutePath(path);
     auto found = m_files.constFind(file);
     if (found == m_files.constEnd()) {

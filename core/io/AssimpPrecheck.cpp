@@ -1,5 +1,6 @@
 #include "io/AssimpPrecheck.h"
 
+#include "io/LibraryPath.h"
 #include "io/NestingDepth.h"
 
 #include <QCoreApplication>
@@ -8,6 +9,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QUrl>
 #include <QtEndian>
 
 #include <cctype>
@@ -90,6 +92,25 @@ Result<QJsonObject> checkJson(const QByteArray &json, const QString &name)
                               .arg(name)
                               .arg(error.offset)
                               .arg(error.errorString()));
+    // Buffers and images are read from beside the file, never from elsewhere on the disk.
+    for (const char *kind : {"buffers", "images"}) {
+        const QJsonArray entries = document.object().value(QLatin1String(kind)).toArray();
+        for (qsizetype i = 0; i < entries.size(); ++i) {
+            const QString uri = entries[i].toObject().value(u"uri").toString();
+            if (uri.isEmpty() || uri.startsWith(u"data:"))
+                continue;
+            const QString file = QUrl::fromPercentEncoding(uri.toUtf8());
+            if (!LibraryPath::staysInside(file) || file.contains(u':'))
+                return R::failure((kind[0] == 'b'
+                                       ? Tr::tr("%1: buffer %L2 would be read from %3, outside the "
+                                                "file's folder; refused")
+                                       : Tr::tr("%1: image %L2 would be read from %3, outside the "
+                                                "file's folder; refused"))
+                                      .arg(name)
+                                      .arg(i)
+                                      .arg(file));
+        }
+    }
     const QJsonArray skins = document.object().value(u"skins").toArray();
     for (qsizetype s = 0; s < skins.size(); ++s)
         if (!skins[s].toObject().contains(u"inverseBindMatrices"))
