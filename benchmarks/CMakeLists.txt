@@ -24,3 +24,13 @@ target_link_libraries(bench_sketch PRIVATE motionsketch_core motionsketch_warnin
 # Run: build/benchmarks/bench_compose [DATA_DIR]
 add_executable(bench_compose bench_compose.cpp)
 target_link_libraries(bench_compose PRIVATE motionsketch_core motionsketch_warnings)
+
+# The node graph's cost against its size (a chain of N Mirror nodes).
+# Run: build/benchmarks/bench_graph [LARGEST_N]
+add_executable(bench_graph bench_graph.cpp)
+target_link_libraries(bench_graph PRIVATE motionsketch_core motionsketch_warnings)
+
+# The graph's views (Node Graph panel, Output timeline) against the graph's size.
+# Run: build/benchmarks/bench_graph_view [LARGEST_N]
+add_executable(bench_graph_view bench_graph_view.cpp)
+target_link_libraries(bench_graph_view PRIVATE motionsketch_widgets motionsketch_warnings)

@@ -10,12 +10,14 @@
 #include "graph/ClipLoader.h"
 #include "graph/GraphJson.h"
 #include "graph/MotionGraph.h"
+#include "graph/OutputSegments.h"
 #include "io/MotionFile.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThread>
 
 using namespace ms;
 
@@ -91,6 +93,7 @@ private slots:
     void jsonProblemsAreNamed_data();
     void jsonProblemsAreNamed();
     void clipCacheReadsEachFileOnce();
+    void aLongChainIsWalkedWithoutRecursion();
 
 private:
     FakeLibrary m_library;
@@ -478,6 +481,50 @@ void TestGraph::clipCacheReadsEachFileOnce()
     cache.forget(name);
     QVERIFY(cache.load(name, 0));
     QCOMPARE(cache.filesRead(), 2);
+}
+
+// A legal graph thousands of nodes long (a project of the user's, or a hostile one): built edge
+// by edge from the Output back, as a file may list them, evaluated, shown node by node and its
+// output's segments found, on a thread whose stack a recursion per node overflows; every node
+// is computed once.
+void TestGraph::aLongChainIsWalkedWithoutRecursion()
+{
+    constexpr int kLength = 5000;
+    if (m_library.motions.isEmpty())
+        QSKIP("needs the motion data");
+    const Motion clip = *cut(m_library.motions.begin().value(), 0, 9);
+    bool ok = false;
+    QString why;
+    std::unique_ptr<QThread> worker(QThread::create([&] {
+        FakeLibrary library;
+        library.motions.insert(u"clip"_qs, clip);
+        MotionGraph graph(library.loader());
+        std::vector<int> ids{*graph.addNode(NodeKind::Clip, {}, {{u"path"_qs, u"clip"_qs}})};
+        for (int i = 0; i < kLength; ++i)
+            ids.push_back(*graph.addNode(NodeKind::Mirror));
+        ids.push_back(*graph.addNode(NodeKind::Output));
+        for (size_t i = ids.size() - 1; i > 0; --i)
+            if (const Status connected = graph.connect({ids[i - 1], ids[i], 0}); !connected) {
+                why = connected.error();
+                return;
+            }
+        graph.evaluateAll();
+        const std::optional<OutputSegments> segments = outputSegments(graph);
+        if (!segments || segments->segments.size() != 1 || segments->frames != clip.frameCount()) {
+            why = u"the chain's output is not the clip's one segment"_qs;
+            return;
+        }
+        for (const int id : ids)
+            if (graph.evaluationCount(id) != 1) {
+                why = u"node %1 computed %2 times"_qs.arg(id).arg(graph.evaluationCount(id));
+                return;
+            }
+        ok = graph.lastEvaluation(ids.back()).ok();
+    }));
+    worker->setStackSize(128 * 1024);
+    worker->start();
+    QVERIFY(worker->wait(300000));
+    QVERIFY2(ok, qPrintable(why));
 }
 
 QTEST_GUILESS_MAIN(TestGraph)

@@ -1160,6 +1160,10 @@ export options (convert, compose, export):
         <source>%1 leaves the database folder by &quot;..&quot;; a clip outside it is named by its own absolute path</source>
         <translation>%1 は「..」でデータベースフォルダーの外に出ます。フォルダー外のクリップは、それ自身の絶対パスで指定してください</translation>
     </message>
+    <message>
+        <source>node %1 has not been evaluated</source>
+        <translation>ノード %1 はまだ評価されていません</translation>
+    </message>
 </context>
 <context>
     <name>MotionIndexer</name>

@@ -103,9 +103,10 @@ void NodeEditorScene::updateStatuses(MotionGraph *graph)
 {
     if (!graph)
         return;
+    graph->evaluateAll(); // one pass, not one per card (which walked a chain N times)
     for (NodeItem *item : std::as_const(m_nodes)) {
         const int id = item->nodeId();
-        const GraphEvaluation result = graph->evaluate(id);
+        const GraphEvaluation result = graph->lastEvaluation(id);
         if (result.ok()) {
             const Motion &motion = result.result->motion;
             item->setStatus(NodeItem::Status::Ok, {},

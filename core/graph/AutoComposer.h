@@ -77,9 +77,9 @@ struct Composition
 // bounds. Candidates are read through `loader` with their database paths and the choices made
 // on one skeleton, the first segment's best clip's (clips of others are retargeted onto it),
 // so that a sketch gives the same edit whatever the character; the graph's loader puts the
-// clips on the options' character, else on the first segment's chosen clip's skeleton. Two consecutive segments do
-// not play overlapping matched frames of one clip unless nothing else can follow; a segment
-// with no usable candidate is an error that names it.
+// clips on the options' character, else on the first segment's chosen clip's skeleton. Two
+// consecutive segments do not play overlapping matched frames of one clip unless nothing else can
+// follow; a segment with no usable candidate is an error that names it.
 class AutoComposer
 {
 public:

@@ -101,6 +101,7 @@ Status MotionGraph::removeNode(int id)
         if (e.from == id)
             touch(e.to);
     std::erase_if(m_edges, [id](const GraphEdge &e) { return e.from == id || e.to == id; });
+    m_downstreamValid = false;
     std::erase_if(m_nodes, [id](const GraphNode &n) { return n.id == id; });
     m_entries.remove(id);
     return {};
@@ -122,6 +123,7 @@ Status MotionGraph::setParameter(int id, const QString &name, const QVariant &va
         fitBlends(*n);
         std::erase_if(m_edges,
                       [&](const GraphEdge &e) { return e.to == id && e.port >= n->inputCount(); });
+        m_downstreamValid = false;
     }
     touch(id);
     return {};
@@ -146,6 +148,15 @@ std::optional<GraphEdge> MotionGraph::edgeInto(int id, int port) const
 
 bool MotionGraph::reaches(int from, int to) const
 {
+    // Along an index of the edges, kept while edges are only added: a project read edge by
+    // edge asks this for every edge, and scanning every edge at every node made that cubic.
+    if (!m_downstreamValid) {
+        m_downstream.clear();
+        for (const GraphEdge &e : m_edges)
+            m_downstream.insert(e.from, e.to);
+        m_downstreamValid = true;
+    }
+    const QMultiHash<int, int> &downstream = m_downstream;
     std::vector<int> pending = {from};
     QSet<int> seen;
     while (!pending.empty()) {
@@ -156,9 +167,8 @@ bool MotionGraph::reaches(int from, int to) const
         if (seen.contains(id))
             continue;
         seen.insert(id);
-        for (const GraphEdge &e : m_edges)
-            if (e.from == id)
-                pending.push_back(e.to);
+        for (auto it = downstream.constFind(id); it != downstream.cend() && it.key() == id; ++it)
+            pending.push_back(it.value());
     }
     return false;
 }
@@ -187,6 +197,8 @@ Status MotionGraph::connect(const GraphEdge &edge)
         return Status::failure(
             Tr::tr("connecting %1 to %2 would make a cycle").arg(from->describe(), to->describe()));
     m_edges.push_back(edge);
+    if (m_downstreamValid)
+        m_downstream.insert(edge.from, edge.to);
     touch(edge.to);
     return {};
 }
@@ -200,6 +212,7 @@ Status MotionGraph::disconnect(const GraphEdge &edge)
                                    .arg(edge.port + 1)
                                    .arg(edge.to));
     m_edges.erase(it);
+    m_downstreamValid = false;
     touch(edge.to);
     return {};
 }
@@ -208,6 +221,9 @@ std::vector<int> MotionGraph::upstreamOrder(int id) const
 {
     // Depth first without recursion (a graph read from a file may be a long chain): a node goes
     // out after everything it reads from, which is an order to evaluate in.
+    QMultiHash<int, int> upstream;
+    for (const GraphEdge &e : m_edges)
+        upstream.insert(e.to, e.from);
     std::vector<int> order;
     QSet<int> done;
     std::vector<std::pair<int, bool>> stack = {{id, false}};
@@ -222,22 +238,22 @@ std::vector<int> MotionGraph::upstreamOrder(int id) const
             continue;
         }
         stack.push_back({n, true});
-        for (const GraphEdge &e : m_edges)
-            if (e.to == n && !done.contains(e.from))
-                stack.push_back({e.from, false});
+        for (auto it = upstream.constFind(n); it != upstream.cend() && it.key() == n; ++it)
+            if (!done.contains(it.value()))
+                stack.push_back({it.value(), false});
     }
     return order;
 }
 
-void MotionGraph::evaluateOne(const GraphNode &n)
+void MotionGraph::evaluateOne(const GraphNode &n, const QHash<std::pair<int, int>, int> &feeders)
 {
     Entry &e = m_entries[n.id];
     std::vector<quint64> stamps;
     std::vector<const Cache *> inputs;
     for (int port = 0; port < n.inputCount(); ++port) {
-        const std::optional<GraphEdge> edge = edgeInto(n.id, port);
-        inputs.push_back(edge ? &m_entries[edge->from].cache : nullptr);
-        stamps.push_back(edge ? inputs.back()->stamp : 0);
+        const auto feeder = feeders.constFind({n.id, port});
+        inputs.push_back(feeder != feeders.cend() ? &m_entries[*feeder].cache : nullptr);
+        stamps.push_back(inputs.back() ? inputs.back()->stamp : 0);
     }
     if (e.cache.stamp != 0 && e.cache.version == e.version && e.cache.inputStamps == stamps)
         return;
@@ -285,10 +301,48 @@ GraphEvaluation MotionGraph::evaluate(int id)
 {
     if (!node(id))
         return {nullptr, -1, Tr::tr("there is no node %1").arg(id)};
-    for (const int n : upstreamOrder(id))
-        evaluateOne(*node(n));
-    const Cache &c = m_entries[id].cache;
-    return {c.result, c.errorNode, c.error};
+    evaluateIn(upstreamOrder(id));
+    return lastEvaluation(id);
+}
+
+void MotionGraph::evaluateAll()
+{
+    // Each node after its inputs: the upstream orders of nodes nothing reads from cover all.
+    QSet<int> read;
+    for (const GraphEdge &e : m_edges)
+        read.insert(e.from);
+    std::vector<int> order;
+    QSet<int> placed;
+    for (const GraphNode &n : m_nodes)
+        if (!read.contains(n.id))
+            for (const int id : upstreamOrder(n.id))
+                if (!placed.contains(id)) {
+                    placed.insert(id);
+                    order.push_back(id);
+                }
+    evaluateIn(order);
+}
+
+void MotionGraph::evaluateIn(const std::vector<int> &order)
+{
+    // Looked up once for the whole pass, so that evaluating is linear in the graph's size.
+    QHash<int, const GraphNode *> nodes;
+    for (const GraphNode &n : m_nodes)
+        nodes.insert(n.id, &n);
+    QHash<std::pair<int, int>, int> feeders; // (node, input) -> the node feeding it
+    for (const GraphEdge &e : m_edges)
+        feeders.insert({e.to, e.port}, e.from);
+    for (const int n : order)
+        if (const GraphNode *node = nodes.value(n))
+            evaluateOne(*node, feeders);
+}
+
+GraphEvaluation MotionGraph::lastEvaluation(int id) const
+{
+    const auto it = m_entries.constFind(id);
+    if (it == m_entries.constEnd() || it->cache.stamp == 0)
+        return {nullptr, -1, Tr::tr("node %1 has not been evaluated").arg(id)};
+    return {it->cache.result, it->cache.errorNode, it->cache.error};
 }
 
 QString MotionGraph::nodeError(int id) const

@@ -70,6 +70,14 @@ public:
     // Evaluates the Output node (or any node) and what it needs.
     GraphEvaluation evaluate();
     GraphEvaluation evaluate(int id);
+    // Every node, each once, in one pass over the graph (what the node editor shows of each).
+    void evaluateAll();
+    // The node's result as last evaluated, without evaluating anything; null result when it
+    // never was.
+    GraphEvaluation lastEvaluation(int id) const;
+    // The nodes id reads from, directly or not, each after its inputs, id last: an order to
+    // compute in without recursion.
+    std::vector<int> upstreamOrder(int id) const;
     // The node's own error in its last evaluation (not one it only passed on), or empty.
     QString nodeError(int id) const;
     // How many times the node has been computed: what the caching tests count.
@@ -97,14 +105,17 @@ private:
 
     GraphNode *findNode(int id);
     void touch(int id) { ++m_entries[id].version; }
-    std::vector<int> upstreamOrder(int id) const;
-    void evaluateOne(const GraphNode &node);
+    void evaluateIn(const std::vector<int> &order);
+    void evaluateOne(const GraphNode &node, const QHash<std::pair<int, int>, int> &feeders);
 
     ClipLoader m_loader;
     std::vector<GraphNode> m_nodes;
     std::vector<GraphEdge> m_edges;
     QHash<int, Entry> m_entries;
     quint64 m_nextStamp = 1;
+    // reaches()'s index of the edges by where they start; dropped when an edge goes.
+    mutable QMultiHash<int, int> m_downstream;
+    mutable bool m_downstreamValid = false;
 };
 
 } // namespace ms

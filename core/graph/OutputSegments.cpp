@@ -86,21 +86,15 @@ OutputSegments speedSegments(OutputSegments input, int frames, double factor)
     return input;
 }
 
-std::optional<OutputSegments> walk(MotionGraph &graph, int id)
+// One node's segments from its inputs' (inputs: one per port, as fed).
+std::optional<OutputSegments> segmentsOf(const MotionGraph &graph, const GraphNode *node,
+                                         std::vector<OutputSegments> inputs)
 {
-    const GraphEvaluation evaluation = graph.evaluate(id);
-    const GraphNode *node = graph.node(id);
-    if (!evaluation.ok() || !node)
+    const int id = node->id;
+    const GraphEvaluation evaluation = graph.lastEvaluation(id);
+    if (!evaluation.ok())
         return std::nullopt;
     const int frames = evaluation.result->motion.frameCount();
-    std::vector<OutputSegments> inputs;
-    for (int port = 0; port < node->inputCount(); ++port) {
-        const std::optional<GraphEdge> edge = graph.edgeInto(id, port);
-        std::optional<OutputSegments> input = edge ? walk(graph, edge->from) : std::nullopt;
-        if (!input)
-            return std::nullopt;
-        inputs.push_back(std::move(*input));
-    }
     OutputSegments out;
     out.frames = frames;
     switch (node->kind) {
@@ -156,6 +150,35 @@ std::optional<OutputSegments> walk(MotionGraph &graph, int id)
     std::stable_sort(out.blends.begin(), out.blends.end(),
                      [](const OutputBlend &a, const OutputBlend &b) { return a.start < b.start; });
     return out;
+}
+
+// Every node the root reads from, each after its inputs: no recursion (a chain thousands of
+// nodes long is a legal graph) and each node's evaluation looked up once.
+std::optional<OutputSegments> walk(MotionGraph &graph, int root)
+{
+    if (!graph.evaluate(root).ok())
+        return std::nullopt;
+    QHash<int, const GraphNode *> nodes;
+    for (const GraphNode &n : graph.nodes())
+        nodes.insert(n.id, &n);
+    QHash<std::pair<int, int>, int> feeders;
+    for (const GraphEdge &e : graph.edges())
+        feeders.insert({e.to, e.port}, e.from);
+    QHash<int, std::optional<OutputSegments>> made;
+    for (const int id : graph.upstreamOrder(root)) {
+        const GraphNode *node = nodes.value(id);
+        std::vector<OutputSegments> inputs;
+        bool fed = node != nullptr;
+        for (int port = 0; fed && port < node->inputCount(); ++port) {
+            const auto feeder = feeders.constFind({id, port});
+            const auto input = feeder == feeders.cend() ? made.cend() : made.constFind(*feeder);
+            fed = input != made.cend() && input->has_value();
+            if (fed)
+                inputs.push_back(**input);
+        }
+        made.insert(id, fed ? segmentsOf(graph, node, std::move(inputs)) : std::nullopt);
+    }
+    return made.value(root);
 }
 
 } // namespace
