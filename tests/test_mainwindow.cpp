@@ -120,6 +120,7 @@ private slots:
     void anOpenedProjectPlaysItsComposition();
     void usedClipIsKeptBeforeAnyComposition();
     void killedSessionIsRestored();
+    void quitAfterEndsEvenAnOpenDialog();
 
 private:
     // A small Bandai library (every punch, some walks, runs and waves), or empty without data.
@@ -1810,6 +1811,36 @@ void TestMainWindow::killedSessionIsRestored()
     QVERIFY(restored->project.isModified());
     ProjectRecovery::discard(pending[0]);
     QVERIFY(ProjectRecovery::pendingRecoveries(folder).empty());
+}
+
+// --quit-after (the smoke tests' way out) ends the app even while a dialog waits for an
+// answer: a project that cannot be read says so in a message box at start, before the main
+// event loop runs; the app used to wait there for ever.
+void TestMainWindow::quitAfterEndsEvenAnOpenDialog()
+{
+    QTemporaryDir home;
+    const QString bad = home.filePath(u"broken.msproj"_qs);
+    {
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("{ not a project");
+    }
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(u"QT_QPA_PLATFORM"_qs, u"offscreen"_qs);
+    env.insert(u"HOME"_qs, home.path());
+    env.insert(u"XDG_DATA_HOME"_qs, home.filePath(u"data"_qs));
+    env.insert(u"XDG_CONFIG_HOME"_qs, home.filePath(u"config"_qs));
+    env.insert(u"XDG_CACHE_HOME"_qs, home.filePath(u"cache"_qs));
+    QProcess app;
+    app.setProcessEnvironment(env);
+    app.start(QStringLiteral(MOTIONSKETCH_GUI_PATH), {u"--quit-after"_qs, u"1500"_qs, bad});
+    QVERIFY(app.waitForStarted());
+    const bool ended = app.waitForFinished(30000);
+    if (!ended)
+        app.kill();
+    QVERIFY2(ended, "still running 30 s after --quit-after 1500");
+    QCOMPARE(app.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(app.exitCode(), 0);
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -45,6 +45,16 @@ int main(int argc, char *argv[])
     parser.addOption(autosaveMs);
     parser.process(app);
 
+    // A smoke test's end: out of every event loop, the main one and any dialog's (an error or
+    // a question about unsaved changes would wait for ever with no one to answer it). Set
+    // before anything can ask.
+    bool quitting = false;
+    if (parser.isSet(quitAfter))
+        QTimer::singleShot(parser.value(quitAfter).toInt(), &app, [&quitting] {
+            quitting = true;
+            QCoreApplication::exit(0);
+        });
+
     const bool firstStart = ms::MainWindow::isFirstStart();
     ms::MainWindow window;
     window.show();
@@ -66,10 +76,8 @@ int main(int argc, char *argv[])
         else if (window.openMotion(file))
             window.playback()->play();
     }
-    if (parser.isSet(quitAfter))
-        // A smoke test's end: straight out of the event loop, no window asked whether to close
-        // (a question about unsaved changes would wait for ever with no one to answer it).
-        QTimer::singleShot(parser.value(quitAfter).toInt(), &app,
-                           [] { QCoreApplication::exit(0); });
+    // Exiting in a dialog's loop ends that loop; app.exec() would start the main one afresh.
+    if (quitting)
+        return 0;
     return app.exec();
 }
