@@ -515,6 +515,16 @@ void TestCli::composeAcrossSkeletons()
         {u"search"_qs, u"--db"_qs, library, u"--sketch"_qs, sketchFile("walk_then_punch.json")});
     QCOMPARE(partial.status, 0);
     QVERIFY2(partial.err.contains("is unfinished"), partial.err.constData());
+    // A sketch of no keyframes says so, not "no keyframe could be read ()".
+    const QString empty = m_dir.filePath(u"no-keyframes.json"_qs);
+    {
+        QFile f(empty);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"format":"motionsketch-sketch","version":1,"keyframes":[]})");
+    }
+    const Run none = cli({u"search"_qs, u"--db"_qs, library, u"--sketch"_qs, empty});
+    QVERIFY(none.status != 0);
+    QVERIFY2(none.err.contains("no keyframes") && !none.err.contains("()"), none.err.constData());
 }
 
 // convert --rig: a Bandai walk on the CMU skeleton (a rig of other proportions and names), in

@@ -1813,6 +1813,14 @@ export options (convert, compose, export):
         <source>segment %1: no keyframe could be read (%2)</source>
         <translation>セグメント %1: 読み取れたキーフレームがありません (%2)</translation>
     </message>
+    <message>
+        <source>the sketch has no keyframes to search</source>
+        <translation>スケッチに検索するキーフレームがありません</translation>
+    </message>
+    <message>
+        <source>segment %1 has no keyframe to search</source>
+        <translation>セグメント %1 に検索するキーフレームがありません</translation>
+    </message>
 </context>
 <context>
     <name>SketchRecognizer</name>

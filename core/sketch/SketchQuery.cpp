@@ -55,6 +55,9 @@ Result<std::vector<Query>> SketchQuery::queries(const Sketch &sketch, const Pose
                                                 std::vector<KeyframeReading> *readings)
 {
     using R = Result<std::vector<Query>>;
+    if (sketch.keyframes.empty())
+        return R::failure(
+            QCoreApplication::translate("SketchQuery", "the sketch has no keyframes to search"));
     std::vector<KeyframeReading> all;
     for (const SketchKeyframe &keyframe : sketch.keyframes)
         all.push_back(read(keyframe, lifter, options));
@@ -78,6 +81,10 @@ Result<std::vector<Query>> SketchQuery::queries(const Sketch &sketch, const Pose
                 why = all[size_t(segments[s][0])].reason;
             if (readings)
                 *readings = std::move(all);
+            if (why.isEmpty())
+                return R::failure(QCoreApplication::translate(
+                                      "SketchQuery", "segment %1 has no keyframe to search")
+                                      .arg(s + 1));
             return R::failure(QCoreApplication::translate(
                                   "SketchQuery", "segment %1: no keyframe could be read (%2)")
                                   .arg(s + 1)
