@@ -13,6 +13,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <sys/stat.h>
+
 using namespace ms;
 
 class TestExport : public QObject
@@ -26,6 +28,7 @@ private slots:
     void unknownFormatIsRefused();
     void failedExportKeepsTheOldFile();
     void aFullDiskKeepsTheOldFile();
+    void linksAndOtherFilesAreNotWrittenThrough();
 };
 
 void TestExport::roundTrip_data()
@@ -196,6 +199,37 @@ void TestExport::aFullDiskKeepsTheOldFile()
         QCOMPARE(QDir(small).entryList(QDir::Files).size(), 1); // no temporary left behind
         QVERIFY(QFile::remove(path));
     }
+}
+
+// A link at the output's path would be followed by QSaveFile and its target replaced (a clip
+// of the library, say); a FIFO or a folder there is no place for a motion either. Each is
+// refused with the reason, in every format, and what it names stays as it was.
+void TestExport::linksAndOtherFilesAreNotWrittenThrough()
+{
+    QTemporaryDir dir;
+    const Motion walk = test::syntheticWalk(10);
+    const QString precious = dir.filePath(u"precious.bvh"_qs);
+    QVERIFY(MotionFile::save(walk, precious).ok());
+    QFile original(precious);
+    QVERIFY(original.open(QIODevice::ReadOnly));
+    const QByteArray content = original.readAll();
+    original.close();
+    QVERIFY(QDir(dir.path()).mkdir(u"folder.bvh"_qs));
+    QCOMPARE(::mkfifo(QFile::encodeName(dir.filePath(u"pipe.bvh"_qs)).constData(), 0644), 0);
+    for (const char *suffix : {"bvh", "fbx", "glb"}) {
+        const QString link = dir.filePath(u"link."_qs + QString::fromLatin1(suffix));
+        QVERIFY(QFile::link(precious, link));
+        const Status written = MotionFile::save(test::syntheticWalk(20), link);
+        QVERIFY2(!written.ok() && written.error().contains(u"symbolic link"_qs), suffix);
+        QVERIFY(QFileInfo(link).isSymLink());
+    }
+    for (const QString &name : {u"folder.bvh"_qs, u"pipe.bvh"_qs}) {
+        const Status written = MotionFile::save(walk, dir.filePath(name));
+        QVERIFY2(!written.ok() && written.error().contains(u"not a regular file"_qs),
+                 qPrintable(name + u": "_qs + written.error()));
+    }
+    QVERIFY(original.open(QIODevice::ReadOnly));
+    QCOMPARE(original.readAll(), content);
 }
 
 QTEST_GUILESS_MAIN(TestExport)

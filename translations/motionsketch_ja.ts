@@ -1929,6 +1929,14 @@ export options (convert, compose, export):
         <source>Autosave every &lt;ms&gt; milliseconds (10000 unless told)</source>
         <translation>&lt;ms&gt; ミリ秒ごとに自動保存 (指定がなければ 10000)</translation>
     </message>
+    <message>
+        <source>%1 is a symbolic link to %2; it is not written through (remove the link, or write to the file it names)</source>
+        <translation>%1 は %2 へのシンボリックリンクです。リンク先には書き込みません (リンクを削除するか、リンク先のファイルに書き出してください)</translation>
+    </message>
+    <message>
+        <source>%1 is not a regular file; nothing written</source>
+        <translation>%1 は通常のファイルではありません。何も書き込んでいません</translation>
+    </message>
 </context>
 <context>
     <name>ms::ClipListView</name>

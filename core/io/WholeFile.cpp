@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QFileInfo>
 #include <QSaveFile>
 
 namespace ms {
@@ -9,6 +10,19 @@ namespace ms {
 Status writeWholeFile(const QString &path, QByteArrayView data)
 {
     const QString shown = QDir::toNativeSeparators(path);
+    // QSaveFile writes through a link to whatever it names (a clip of the library, another
+    // user's file): a link is left alone, as are a device, a pipe or a folder of that name.
+    const QFileInfo info(path);
+    if (info.isSymLink())
+        return Status::failure(
+            QCoreApplication::translate("WholeFile",
+                                        "%1 is a symbolic link to %2; it is not written through "
+                                        "(remove the link, or write to the file it names)")
+                .arg(shown, QDir::toNativeSeparators(info.symLinkTarget())));
+    if (info.exists() && !info.isFile())
+        return Status::failure(
+            QCoreApplication::translate("WholeFile", "%1 is not a regular file; nothing written")
+                .arg(shown));
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
         return Status::failure(QStringLiteral("%1: %2").arg(shown, file.errorString()));
