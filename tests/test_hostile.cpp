@@ -12,6 +12,9 @@
 
 #include <QDir>
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QSqlDatabase>
 #include <QSqlQuery>
@@ -162,6 +165,8 @@ private slots:
     void readOnlyFolderIsIndexedToTheCache();
     void sketchFilesAreRefusedCleanly();
     void nothingIsReadFromOutsideTheLibrary();
+    void unreadableFilesAreTriedAgain();
+    void aDamagedCatalogIsRepairedByIndexing();
     void cleanupTestCase();
 
 private:
@@ -517,6 +522,105 @@ void TestHostile::nothingIsReadFromOutsideTheLibrary()
     QVERIFY2(opened, qPrintable(opened.error()));
     for (int m = 0; m < opened->motionCount(); ++m)
         QVERIFY2(!opened->motion(m).path.contains(u".."_qs), qPrintable(opened->motion(m).path));
+}
+
+// A file that cannot be read now (no permission: chmod 000) is listed with the reason, and read
+// on the next run once it can be, though making it readable changed neither its size nor its
+// time stamp. Root reads everything, so as root the index runs as nobody.
+void TestHostile::unreadableFilesAreTriedAgain()
+{
+    QTemporaryDir root;
+    const QString library = root.filePath(u"library"_qs), walk = library + u"/walk.bvh"_qs;
+    write(walk, walkBvh());
+    const QString catalog = root.filePath(u"catalog/catalog.sqlite"_qs);
+    QVERIFY(QDir().mkpath(root.filePath(u"catalog"_qs)));
+    const auto open = QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner | QFile::ReadGroup |
+                      QFile::WriteGroup | QFile::ExeGroup | QFile::ReadOther | QFile::WriteOther |
+                      QFile::ExeOther;
+    for (const QString &folder : {root.path(), library, root.filePath(u"catalog"_qs)})
+        QVERIFY(QFile::setPermissions(folder, open));
+    const bool asRoot = ::geteuid() == 0;
+    if (asRoot && QStandardPaths::findExecutable(u"setpriv"_qs).isEmpty())
+        QSKIP("running as root without setpriv to index as another user");
+    auto index = [&]() -> QJsonObject {
+        QProcess cli;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(u"HOME"_qs, root.path());
+        cli.setProcessEnvironment(env);
+        QStringList arguments{u"--json"_qs, u"index"_qs,     u"--db"_qs,
+                              library,      u"--catalog"_qs, catalog};
+        if (asRoot) {
+            arguments.prepend(QStringLiteral(MOTIONSKETCH_CLI_PATH));
+            arguments =
+                QStringList{u"--reuid=65534"_qs, u"--regid=65534"_qs, u"--clear-groups"_qs} +
+                arguments;
+            cli.start(u"setpriv"_qs, arguments);
+        } else {
+            cli.start(QStringLiteral(MOTIONSKETCH_CLI_PATH), arguments);
+        }
+        cli.waitForFinished(60000);
+        return QJsonDocument::fromJson(cli.readAllStandardOutput()).object();
+    };
+    QVERIFY(QFile::setPermissions(walk, {}));
+    const QJsonObject first = index();
+    const QJsonArray failures = first.value(u"failures"_qs).toArray();
+    QVERIFY2(failures.size() == 1 &&
+                 failures[0].toObject().value(u"reason"_qs).toString().contains(u"tried again"_qs),
+             QJsonDocument(first).toJson().constData());
+    QVERIFY(QFile::setPermissions(walk, open));
+    const QJsonObject second = index();
+    QVERIFY2(second.value(u"read"_qs).toInt() == 1 &&
+                 second.value(u"failures"_qs).toArray().isEmpty() &&
+                 second.value(u"motions"_qs).toInt() >= 1,
+             QJsonDocument(second).toJson().constData());
+}
+
+// Damage that passes SQLite's quick_check: a row with no frame rate, NaN features or keyframes
+// past the motion's end is not believed, and the next index run reads its file again though the
+// file did not change; a dropped table makes the catalog damaged, rebuilt by the next run.
+void TestHostile::aDamagedCatalogIsRepairedByIndexing()
+{
+    QTemporaryDir root;
+    const QString library = root.filePath(u"library"_qs);
+    write(library + u"/walk.bvh"_qs, walkBvh());
+    IndexOptions options;
+    options.catalogPath = root.filePath(u"catalog.sqlite"_qs);
+    QVERIFY(MotionIndexer::index(library, options));
+    auto tamper = [&](const QString &statement) {
+        {
+            QSqlDatabase db = QSqlDatabase::addDatabase(u"QSQLITE"_qs, u"tamper"_qs);
+            db.setDatabaseName(options.catalogPath);
+            QVERIFY(db.open());
+            QSqlQuery q(db);
+            QVERIFY2(q.exec(statement), qPrintable(statement));
+            db.close();
+        }
+        QSqlDatabase::removeDatabase(u"tamper"_qs);
+    };
+    auto motions = [&]() -> int {
+        const Result<MotionDatabase> db = MotionDatabase::open(library, options.catalogPath);
+        if (!db)
+            return -1;
+        for (int m = 0; m < db->motionCount(); ++m)
+            if (!(db->motion(m).fps > 0))
+                return -2;
+        return db->motionCount();
+    };
+    QCOMPARE(motions(), 1);
+    for (const QString &damage :
+         {u"UPDATE motions SET fps = 0"_qs, u"UPDATE motions SET frames = 1"_qs,
+          // the first feature a NaN
+          u"UPDATE motions SET features = x'0000c07f' || substr(features, 5)"_qs}) {
+        tamper(damage);
+        QCOMPARE(motions(), 0); // not believed
+        const Result<IndexSummary> again = MotionIndexer::index(library, options);
+        QVERIFY2(again && again->read == 1, qPrintable(damage)); // read again, unchanged file
+        QCOMPARE(motions(), 1);
+    }
+    tamper(u"DROP TABLE motions"_qs);
+    QCOMPARE(motions(), -1); // damaged, said so
+    QVERIFY(MotionIndexer::index(library, options));
+    QCOMPARE(motions(), 1);
 }
 
 void TestHostile::cleanupTestCase()

@@ -1199,6 +1199,18 @@ export options (convert, compose, export):
         <source>not a regular file (a device, a pipe, a socket or a link to nothing): not read</source>
         <translation>通常のファイルではありません (デバイス、パイプ、ソケット、またはリンク先のないリンク)。読み込みません</translation>
     </message>
+    <message>
+        <source>cannot be read (%1); tried again on the next index run</source>
+        <translation>読み込めません (%1)。次回のインデックス作成で再試行します</translation>
+    </message>
+    <message>
+        <source>reading stopped after %L1 of %L2 bytes (%3); tried again on the next index run</source>
+        <translation>%L2 バイト中 %L1 バイトで読み込みが止まりました (%3)。次回のインデックス作成で再試行します</translation>
+    </message>
+    <message>
+        <source>a read error</source>
+        <translation>読み込みエラー</translation>
+    </message>
 </context>
 <context>
     <name>MotionMirror</name>
@@ -1906,6 +1918,14 @@ export options (convert, compose, export):
         <source>%1: only %L2 of %L3 bytes could be written (is the disk full?); nothing was changed there</source>
         <translation>%1: %L3 バイトのうち %L2 バイトしか書き込めませんでした (ディスクがいっぱいではありませんか?)。元のファイルは変更していません</translation>
     </message>
+    <message>
+        <source>%1 is a symbolic link to %2; it is not written through (remove the link, or write to the file it names)</source>
+        <translation>%1 は %2 へのシンボリックリンクです。リンク先には書き込みません (リンクを削除するか、リンク先のファイルに書き出してください)</translation>
+    </message>
+    <message>
+        <source>%1 is not a regular file; nothing written</source>
+        <translation>%1 は通常のファイルではありません。何も書き込んでいません</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -1928,14 +1948,6 @@ export options (convert, compose, export):
     <message>
         <source>Autosave every &lt;ms&gt; milliseconds (10000 unless told)</source>
         <translation>&lt;ms&gt; ミリ秒ごとに自動保存 (指定がなければ 10000)</translation>
-    </message>
-    <message>
-        <source>%1 is a symbolic link to %2; it is not written through (remove the link, or write to the file it names)</source>
-        <translation>%1 は %2 へのシンボリックリンクです。リンク先には書き込みません (リンクを削除するか、リンク先のファイルに書き出してください)</translation>
-    </message>
-    <message>
-        <source>%1 is not a regular file; nothing written</source>
-        <translation>%1 は通常のファイルではありません。何も書き込んでいません</translation>
     </message>
 </context>
 <context>

@@ -9,6 +9,7 @@
 #include <QSqlQuery>
 #include <QUuid>
 
+#include <cmath>
 #include <cstring>
 #include <type_traits>
 
@@ -62,6 +63,29 @@ QByteArray poseBlob(const std::vector<StickPose> &poses)
             for (int axis = 0; axis < 3; ++axis)
                 v.push_back(float(joint[axis]));
     return blobOf(v);
+}
+
+// Whether a stored row can be believed: a path inside the library, blobs that agree, a frame
+// rate, keyframes inside the motion, finite numbers. quick_check passes rows damaged in any of
+// these ways (a tampered or half-written catalog), and they gave wrong results for ever.
+bool isSound(const Catalog::MotionRecord &r)
+{
+    const MotionSummary &m = r.summary;
+    const size_t n = m.keyframes.size();
+    if (!LibraryPath::staysInside(r.path) || m.features.size() != n || m.poses.size() != n ||
+        m.headings.size() != n || m.frames <= 0 || !std::isfinite(m.fps) || m.fps <= 0)
+        return false;
+    for (size_t k = 0; k < n; ++k) {
+        if (m.keyframes[k] < 0 || m.keyframes[k] >= m.frames || !std::isfinite(m.headings[k]))
+            return false;
+        for (const float value : m.features[k])
+            if (!std::isfinite(value))
+                return false;
+        for (const Eigen::Vector3d &joint : m.poses[k])
+            if (!joint.allFinite())
+                return false;
+    }
+    return true;
 }
 
 std::vector<StickPose> posesFrom(const QByteArray &blob)
@@ -141,6 +165,13 @@ Status Catalog::open(const QString &path)
         // A foreign or damaged file fails one of these; it is then rebuilt, never trusted.
         if (!q.exec(u"PRAGMA quick_check"_qs) || !q.next() || q.value(0).toString() != u"ok")
             return Status::failure(Tr::tr("%1 is damaged").arg(path));
+        // A table dropped leaves a file that passes quick_check and finds nothing.
+        QStringList tables;
+        for (q.exec(u"SELECT name FROM sqlite_master WHERE type = 'table'"_qs); q.next();)
+            tables << q.value(0).toString();
+        for (const char *table : {"meta", "files", "motions"})
+            if (!tables.contains(QLatin1String(table)))
+                return Status::failure(Tr::tr("%1 is damaged").arg(path));
         if (meta(u"format"_qs) != QLatin1String(kFormat))
             return Status::failure(Tr::tr("%1 is not a MotionSketch catalog").arg(path));
         m_storedVersion = meta(u"version"_qs).toInt();
@@ -294,7 +325,7 @@ Status Catalog::storeFile(const QString &path, const FileRecord &file,
     return {};
 }
 
-std::vector<Catalog::MotionRecord> Catalog::motions() const
+std::vector<Catalog::MotionRecord> Catalog::motions(QSet<QString> *unsound) const
 {
     std::vector<MotionRecord> records;
     QSqlQuery q(QSqlDatabase::database(m_connection, false));
@@ -317,13 +348,12 @@ std::vector<Catalog::MotionRecord> Catalog::motions() const
         r.summary.features = valuesFrom<FeatureVector>(q.value(9).toByteArray());
         r.summary.poses = posesFrom(q.value(10).toByteArray());
         r.summary.headings = valuesFrom<float>(q.value(11).toByteArray());
-        // A row whose blobs disagree is damage, and a path that leaves the library is not one
-        // of its clips; skip them rather than misread them.
-        if (!LibraryPath::staysInside(r.path) ||
-            r.summary.keyframes.size() != r.summary.features.size() ||
-            r.summary.keyframes.size() != r.summary.poses.size() ||
-            r.summary.keyframes.size() != r.summary.headings.size())
+        // Skipped rather than misread; the indexer reads such a file again.
+        if (!isSound(r)) {
+            if (unsound)
+                unsound->insert(r.path);
             continue;
+        }
         records.push_back(std::move(r));
     }
     return records;

@@ -5,6 +5,7 @@
 
 #include <QHash>
 #include <QJsonObject>
+#include <QSet>
 #include <QSqlDatabase>
 #include <QString>
 
@@ -72,7 +73,9 @@ public:
     Status setLabel(const QString &path, const QString &label);
     Status clearAll();
 
-    std::vector<MotionRecord> motions() const;
+    // The rows that can be believed; the files of the others (damaged, tampered) go into
+    // unsound, for the indexer to read again.
+    std::vector<MotionRecord> motions(QSet<QString> *unsound = nullptr) const;
 
     bool begin();
     Status commit();

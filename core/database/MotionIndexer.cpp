@@ -56,23 +56,35 @@ Outcome process(const Job &job, const LabelRule &labels, const KeyframeParameter
     out.job = job;
     out.record.size = job.size;
     out.record.mtime = job.mtime;
+    // What could not be read this time (no permission, a read error, a link to nothing) may
+    // be readable next time with the same size and time stamp (chmod changes neither): it is
+    // recorded with no time stamp, so that the next run tries it again.
+    auto unreadable = [&out](const QString &why) {
+        out.record.error = why;
+        out.record.mtime = 0;
+        return out;
+    };
     // A device, a pipe or a socket under a motion file's name (a link to /dev/zero) would be
     // read for ever: only regular files are, the others are reported.
     std::error_code failed;
     if (!std::filesystem::is_regular_file(std::filesystem::path(job.absolute.toStdU16String()),
-                                          failed)) {
-        out.record.error = Tr::tr("not a regular file (a device, a pipe, a socket or a link to "
-                                  "nothing): not read");
-        return out;
-    }
+                                          failed))
+        return unreadable(Tr::tr("not a regular file (a device, a pipe, a socket or a link to "
+                                 "nothing): not read"));
     QFile file(job.absolute);
-    if (!file.open(QIODevice::ReadOnly)) {
-        out.record.error = file.errorString();
-        return out;
-    }
+    if (!file.open(QIODevice::ReadOnly))
+        return unreadable(Tr::tr("cannot be read (%1); tried again on the next index run")
+                              .arg(file.errorString()));
     // XXH3 rather than a cryptographic hash: it only tells a changed file from a touched one,
     // and at memory speed it adds nothing to a cold index (MD5 took a third of it).
     const QByteArray bytes = file.readAll();
+    if (file.error() != QFileDevice::NoError || bytes.size() != file.size())
+        return unreadable(Tr::tr("reading stopped after %L1 of %L2 bytes (%3); tried again on "
+                                 "the next index run")
+                              .arg(bytes.size())
+                              .arg(file.size())
+                              .arg(file.error() != QFileDevice::NoError ? file.errorString()
+                                                                        : Tr::tr("a read error")));
     out.record.hash = QString::number(XXH3_64bits(bytes.constData(), size_t(bytes.size())), 16);
     if (!job.previousHash.isEmpty() && job.previousHash == out.record.hash) {
         out.sameContent = true;
@@ -207,6 +219,9 @@ Result<IndexSummary> MotionIndexer::index(const QString &folder, const IndexOpti
     const QStringList files = motionFiles(folder);
     summary.files = int(files.size());
     QHash<QString, Catalog::FileRecord> known = catalog.files();
+    // Files whose rows are damaged are read again, whatever their size and time stamp say.
+    QSet<QString> unsound;
+    (void)catalog.motions(&unsound);
     std::vector<Job> jobs;
     const QDir root(folder);
     for (const QString &relative : files) {
@@ -218,14 +233,15 @@ Result<IndexSummary> MotionIndexer::index(const QString &folder, const IndexOpti
                 {}};
         const auto it = known.constFind(relative);
         if (it != known.constEnd()) {
-            if (it->size == job.size && it->mtime == job.mtime) {
+            if (it->size == job.size && it->mtime == job.mtime && !unsound.contains(relative)) {
                 ++summary.unchanged;
                 if (!it->error.isEmpty())
                     summary.failures.emplace_back(relative, it->error);
                 known.erase(it);
                 continue;
             }
-            job.previousHash = it->hash;
+            if (!unsound.contains(relative))
+                job.previousHash = it->hash;
             known.erase(it);
         }
         jobs.push_back(job);
