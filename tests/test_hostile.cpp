@@ -561,15 +561,24 @@ void TestHostile::unreadableFilesAreTriedAgain()
         cli.waitForFinished(60000);
         return QJsonDocument::fromJson(cli.readAllStandardOutput()).object();
     };
+    // And a sub-folder that cannot be opened, which hides its files from the listing.
+    const QString locked = library + u"/locked"_qs;
+    write(locked + u"/run.bvh"_qs, walkBvh());
     QVERIFY(QFile::setPermissions(walk, {}));
+    QVERIFY(QFile::setPermissions(locked, {}));
     const QJsonObject first = index();
     const QJsonArray failures = first.value(u"failures"_qs).toArray();
-    QVERIFY2(failures.size() == 1 &&
-                 failures[0].toObject().value(u"reason"_qs).toString().contains(u"tried again"_qs),
+    QStringList listed;
+    for (const QJsonValue &failure : failures)
+        if (failure.toObject().value(u"reason"_qs).toString().contains(u"tried again"_qs))
+            listed << failure.toObject().value(u"path"_qs).toString();
+    listed.sort();
+    QVERIFY2(listed == QStringList({u"locked/"_qs, u"walk.bvh"_qs}),
              QJsonDocument(first).toJson().constData());
     QVERIFY(QFile::setPermissions(walk, open));
+    QVERIFY(QFile::setPermissions(locked, open));
     const QJsonObject second = index();
-    QVERIFY2(second.value(u"read"_qs).toInt() == 1 &&
+    QVERIFY2(second.value(u"read"_qs).toInt() == 2 &&
                  second.value(u"failures"_qs).toArray().isEmpty() &&
                  second.value(u"motions"_qs).toInt() >= 1,
              QJsonDocument(second).toJson().constData());

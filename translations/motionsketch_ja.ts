@@ -1211,6 +1211,14 @@ export options (convert, compose, export):
         <source>a read error</source>
         <translation>読み込みエラー</translation>
     </message>
+    <message>
+        <source>a folder that cannot be read (%1): its files are not indexed; tried again on the next run</source>
+        <translation>読み込めないフォルダー (%1)。中のファイルはインデックスに入っていません。次回の実行で再試行します</translation>
+    </message>
+    <message>
+        <source>no permission</source>
+        <translation>権限がありません</translation>
+    </message>
 </context>
 <context>
     <name>MotionMirror</name>

@@ -218,6 +218,19 @@ Result<IndexSummary> MotionIndexer::index(const QString &folder, const IndexOpti
 
     const QStringList files = motionFiles(folder);
     summary.files = int(files.size());
+    // A sub-folder this user cannot open hides its files from the listing: it is named, and
+    // looked into again on the next run.
+    for (QDirIterator dirs(folder,
+                           QDir::Dirs | QDir::NoDotAndDotDot | QDir::Hidden | QDir::NoSymLinks,
+                           QDirIterator::Subdirectories);
+         dirs.hasNext();) {
+        const QFileInfo info(dirs.next());
+        if (info.isDir() && !info.isSymLink() && (!info.isReadable() || !info.isExecutable()))
+            summary.failures.emplace_back(QDir(folder).relativeFilePath(info.filePath()) + u'/',
+                                          Tr::tr("a folder that cannot be read (%1): its files "
+                                                 "are not indexed; tried again on the next run")
+                                              .arg(Tr::tr("no permission")));
+    }
     QHash<QString, Catalog::FileRecord> known = catalog.files();
     // Files whose rows are damaged are read again, whatever their size and time stamp say.
     QSet<QString> unsound;
