@@ -357,7 +357,7 @@ void TestSketchFile::invalidFilesNameTheProblem_data()
     for (int k = 0; k <= SketchFile::kMaxKeyframes; ++k)
         many += (k > 0 ? "," : "") + QByteArray(R"({"strokes":[]})");
     row("too many keyframes", withKeyframes(many),
-        {u"1001 keyframes: a sketch holds at most 1000"_qs});
+        {u"257 keyframes: a sketch holds at most 256"_qs});
     row("keyframe not object", withKeyframes(fine + ",7"), {u"keyframe 1: not an object"_qs});
     row("time text", withKeyframes(fine + R"(,{"time":"soon","strokes":[]})"),
         {u"keyframe 1: \"time\" is not a number"_qs});

@@ -17,7 +17,8 @@ class SketchFile
 public:
     static constexpr qint64 kMaxBytes = 64 * 1024 * 1024;
     static constexpr int kMaxPoints = 1'000'000; // in the whole sketch
-    static constexpr int kMaxKeyframes = 1000;
+    // A storyboard has a few dozen; searching 1,000 took 35 s, 256 take 4 s (Bandai set 1).
+    static constexpr int kMaxKeyframes = 256;
 
     static Result<Sketch> read(const QString &path);
     // name is used in messages (the file name, or "clipboard").
