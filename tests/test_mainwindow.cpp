@@ -121,6 +121,7 @@ private slots:
     void usedClipIsKeptBeforeAnyComposition();
     void killedSessionIsRestored();
     void quitAfterEndsEvenAnOpenDialog();
+    void theReadingsComplaintGoesWhenItNoLongerHolds();
 
 private:
     // A small Bandai library (every punch, some walks, runs and waves), or empty without data.
@@ -1841,6 +1842,24 @@ void TestMainWindow::quitAfterEndsEvenAnOpenDialog()
     QVERIFY2(ended, "still running 30 s after --quit-after 1500");
     QCOMPARE(app.exitStatus(), QProcess::NormalExit);
     QCOMPARE(app.exitCode(), 0);
+}
+
+// "keyframe 1: no second leg found" stays in the status bar only while it is true: once the
+// figure reads (another drawing opened), the complaint goes.
+void TestMainWindow::theReadingsComplaintGoesWhenItNoLongerHolds()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(demoWithResults(window));
+    QVERIFY(window.openSketch(
+        QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/sketches/not_figure_one_leg.json")));
+    QTRY_VERIFY_WITH_TIMEOUT(window.statusBar()->currentMessage().contains(u"keyframe 1"_qs),
+                             20000);
+    QVERIFY(window.openSketch(
+        QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/sketches/walk_then_punch.json")));
+    QTRY_VERIFY_WITH_TIMEOUT(!window.segments()->results(0).empty(), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.statusBar()->currentMessage().contains(u"keyframe 1"_qs),
+                             5000);
 }
 
 QTEST_MAIN(TestMainWindow)

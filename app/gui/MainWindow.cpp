@@ -173,9 +173,13 @@ void MainWindow::createDocks()
 
     connect(m_viewer->belt(), &MotionBeltWidget::poseRequested, this, &MainWindow::usePose);
     connect(m_sketchSearch, &SketchSearch::resultsReady, this, &MainWindow::showResults);
+    // The reading's complaint ("keyframe 2: no second leg found") goes once it no longer holds.
     connect(m_sketchSearch, &SketchSearch::message, this, [this](const QString &text) {
         if (!text.isEmpty())
             statusBar()->showMessage(text);
+        else if (statusBar()->currentMessage() == m_searchSaid)
+            statusBar()->clearMessage();
+        m_searchSaid = text;
     });
     connect(results()->selectionModel(), &QItemSelectionModel::currentChanged, this,
             &MainWindow::playResult);

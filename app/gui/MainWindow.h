@@ -157,6 +157,7 @@ private:
     StoryboardController *m_sketches = nullptr;
     DockLayout *m_layout = nullptr;
     bool m_playFirstResult = false; // the welcome plays the sample's first result when it comes
+    QString m_searchSaid;           // what the sketch's search last put in the status bar
 };
 
 } // namespace ms
