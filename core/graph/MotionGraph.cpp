@@ -219,6 +219,11 @@ Status MotionGraph::disconnect(const GraphEdge &edge)
 
 std::vector<int> MotionGraph::upstreamOrder(int id) const
 {
+    return upstreamOrder(std::vector<int>{id});
+}
+
+std::vector<int> MotionGraph::upstreamOrder(const std::vector<int> &roots) const
+{
     // Depth first without recursion (a graph read from a file may be a long chain): a node goes
     // out after everything it reads from, which is an order to evaluate in.
     QMultiHash<int, int> upstream;
@@ -226,7 +231,9 @@ std::vector<int> MotionGraph::upstreamOrder(int id) const
         upstream.insert(e.to, e.from);
     std::vector<int> order;
     QSet<int> done;
-    std::vector<std::pair<int, bool>> stack = {{id, false}};
+    std::vector<std::pair<int, bool>> stack;
+    for (auto root = roots.rbegin(); root != roots.rend(); ++root)
+        stack.push_back({*root, false});
     while (!stack.empty()) {
         const auto [n, expanded] = stack.back();
         stack.pop_back();
@@ -307,31 +314,33 @@ GraphEvaluation MotionGraph::evaluate(int id)
 
 void MotionGraph::evaluateAll()
 {
-    // Each node after its inputs: the upstream orders of nodes nothing reads from cover all.
-    QSet<int> read;
-    for (const GraphEdge &e : m_edges)
-        read.insert(e.from);
-    std::vector<int> order;
-    QSet<int> placed;
+    std::vector<int> all;
     for (const GraphNode &n : m_nodes)
-        if (!read.contains(n.id))
-            for (const int id : upstreamOrder(n.id))
-                if (!placed.contains(id)) {
-                    placed.insert(id);
-                    order.push_back(id);
-                }
-    evaluateIn(order);
+        all.push_back(n.id);
+    evaluateIn(upstreamOrder(all)); // one pass: every node after its inputs
+}
+
+QHash<int, const GraphNode *> MotionGraph::nodesById() const
+{
+    QHash<int, const GraphNode *> nodes;
+    for (const GraphNode &n : m_nodes)
+        nodes.insert(n.id, &n);
+    return nodes;
+}
+
+QHash<std::pair<int, int>, int> MotionGraph::feeders() const
+{
+    QHash<std::pair<int, int>, int> feeders;
+    for (const GraphEdge &e : m_edges)
+        feeders.insert({e.to, e.port}, e.from);
+    return feeders;
 }
 
 void MotionGraph::evaluateIn(const std::vector<int> &order)
 {
     // Looked up once for the whole pass, so that evaluating is linear in the graph's size.
-    QHash<int, const GraphNode *> nodes;
-    for (const GraphNode &n : m_nodes)
-        nodes.insert(n.id, &n);
-    QHash<std::pair<int, int>, int> feeders; // (node, input) -> the node feeding it
-    for (const GraphEdge &e : m_edges)
-        feeders.insert({e.to, e.port}, e.from);
+    const QHash<int, const GraphNode *> nodes = nodesById();
+    const QHash<std::pair<int, int>, int> feeders = this->feeders();
     for (const int n : order)
         if (const GraphNode *node = nodes.value(n))
             evaluateOne(*node, feeders);

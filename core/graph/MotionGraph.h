@@ -78,6 +78,10 @@ public:
     // The nodes id reads from, directly or not, each after its inputs, id last: an order to
     // compute in without recursion.
     std::vector<int> upstreamOrder(int id) const;
+    // For a whole pass over the graph, looked up in constant time: each node by its id, and the
+    // node feeding each input, (node, port) -> node.
+    QHash<int, const GraphNode *> nodesById() const;
+    QHash<std::pair<int, int>, int> feeders() const;
     // The node's own error in its last evaluation (not one it only passed on), or empty.
     QString nodeError(int id) const;
     // How many times the node has been computed: what the caching tests count.
@@ -105,6 +109,8 @@ private:
 
     GraphNode *findNode(int id);
     void touch(int id) { ++m_entries[id].version; }
+    // The nodes the roots read from, and the roots, each after its inputs, in one walk.
+    std::vector<int> upstreamOrder(const std::vector<int> &roots) const;
     void evaluateIn(const std::vector<int> &order);
     void evaluateOne(const GraphNode &node, const QHash<std::pair<int, int>, int> &feeders);
 

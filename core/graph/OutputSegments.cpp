@@ -158,12 +158,8 @@ std::optional<OutputSegments> walk(MotionGraph &graph, int root)
 {
     if (!graph.evaluate(root).ok())
         return std::nullopt;
-    QHash<int, const GraphNode *> nodes;
-    for (const GraphNode &n : graph.nodes())
-        nodes.insert(n.id, &n);
-    QHash<std::pair<int, int>, int> feeders;
-    for (const GraphEdge &e : graph.edges())
-        feeders.insert({e.to, e.port}, e.from);
+    const QHash<int, const GraphNode *> nodes = graph.nodesById();
+    const QHash<std::pair<int, int>, int> feeders = graph.feeders();
     QHash<int, std::optional<OutputSegments>> made;
     for (const int id : graph.upstreamOrder(root)) {
         const GraphNode *node = nodes.value(id);
