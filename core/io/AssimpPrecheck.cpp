@@ -93,22 +93,25 @@ Result<QJsonObject> checkJson(const QByteArray &json, const QString &name)
                               .arg(error.offset)
                               .arg(error.errorString()));
     // Buffers and images are read from beside the file, never from elsewhere on the disk.
-    for (const char *kind : {"buffers", "images"}) {
-        const QJsonArray entries = document.object().value(QLatin1String(kind)).toArray();
+    struct Reference
+    {
+        const char *key;
+        const char *refusal;
+    };
+    static constexpr Reference kReferences[] = {
+        {"buffers", QT_TRANSLATE_NOOP("AssimpPrecheck", "%1: buffer %L2 would be read from %3, "
+                                                        "outside the file's folder; refused")},
+        {"images", QT_TRANSLATE_NOOP("AssimpPrecheck", "%1: image %L2 would be read from %3, "
+                                                       "outside the file's folder; refused")}};
+    for (const Reference &reference : kReferences) {
+        const QJsonArray entries = document.object().value(QLatin1String(reference.key)).toArray();
         for (qsizetype i = 0; i < entries.size(); ++i) {
             const QString uri = entries[i].toObject().value(u"uri").toString();
             if (uri.isEmpty() || uri.startsWith(u"data:"))
                 continue;
             const QString file = QUrl::fromPercentEncoding(uri.toUtf8());
             if (!LibraryPath::staysInside(file) || file.contains(u':'))
-                return R::failure((kind[0] == 'b'
-                                       ? Tr::tr("%1: buffer %L2 would be read from %3, outside the "
-                                                "file's folder; refused")
-                                       : Tr::tr("%1: image %L2 would be read from %3, outside the "
-                                                "file's folder; refused"))
-                                      .arg(name)
-                                      .arg(i)
-                                      .arg(file));
+                return R::failure(Tr::tr(reference.refusal).arg(name).arg(i).arg(file));
         }
     }
     const QJsonArray skins = document.object().value(u"skins").toArray();
