@@ -144,6 +144,20 @@ QByteArray deepGltfChain(int depth)
            nodes + "]}";
 }
 
+// Runs one SQL statement on a catalog behind MotionSketch's back, as damage or a hand would.
+void tamper(const QString &catalog, const QString &statement)
+{
+    {
+        QSqlDatabase db = QSqlDatabase::addDatabase(u"QSQLITE"_qs, u"tamper"_qs);
+        db.setDatabaseName(catalog);
+        QVERIFY(db.open());
+        QSqlQuery q(db);
+        QVERIFY2(q.exec(statement), qPrintable(statement));
+        db.close();
+    }
+    QSqlDatabase::removeDatabase(u"tamper"_qs);
+}
+
 void write(const QString &path, const QByteArray &bytes)
 {
     QDir().mkpath(QFileInfo(path).absolutePath());
@@ -509,15 +523,7 @@ void TestHostile::nothingIsReadFromOutsideTheLibrary()
     options.catalogPath = root.filePath(u"catalog.sqlite"_qs);
     const Result<IndexSummary> indexed = MotionIndexer::index(library, options);
     QVERIFY2(indexed, qPrintable(indexed.error()));
-    {
-        QSqlDatabase db = QSqlDatabase::addDatabase(u"QSQLITE"_qs, u"tamper"_qs);
-        db.setDatabaseName(indexed->catalogPath);
-        QVERIFY(db.open());
-        QSqlQuery q(db);
-        QVERIFY(q.exec(u"UPDATE files SET path = '../outside.bvh'"_qs));
-        db.close();
-    }
-    QSqlDatabase::removeDatabase(u"tamper"_qs);
+    tamper(indexed->catalogPath, u"UPDATE files SET path = '../outside.bvh'"_qs);
     const Result<MotionDatabase> opened = MotionDatabase::open(library, indexed->catalogPath);
     QVERIFY2(opened, qPrintable(opened.error()));
     for (int m = 0; m < opened->motionCount(); ++m)
@@ -595,17 +601,6 @@ void TestHostile::aDamagedCatalogIsRepairedByIndexing()
     IndexOptions options;
     options.catalogPath = root.filePath(u"catalog.sqlite"_qs);
     QVERIFY(MotionIndexer::index(library, options));
-    auto tamper = [&](const QString &statement) {
-        {
-            QSqlDatabase db = QSqlDatabase::addDatabase(u"QSQLITE"_qs, u"tamper"_qs);
-            db.setDatabaseName(options.catalogPath);
-            QVERIFY(db.open());
-            QSqlQuery q(db);
-            QVERIFY2(q.exec(statement), qPrintable(statement));
-            db.close();
-        }
-        QSqlDatabase::removeDatabase(u"tamper"_qs);
-    };
     auto motions = [&]() -> int {
         const Result<MotionDatabase> db = MotionDatabase::open(library, options.catalogPath);
         if (!db)
@@ -620,13 +615,13 @@ void TestHostile::aDamagedCatalogIsRepairedByIndexing()
          {u"UPDATE motions SET fps = 0"_qs, u"UPDATE motions SET frames = 1"_qs,
           // the first feature a NaN
           u"UPDATE motions SET features = x'0000c07f' || substr(features, 5)"_qs}) {
-        tamper(damage);
+        tamper(options.catalogPath, damage);
         QCOMPARE(motions(), 0); // not believed
         const Result<IndexSummary> again = MotionIndexer::index(library, options);
         QVERIFY2(again && again->read == 1, qPrintable(damage)); // read again, unchanged file
         QCOMPARE(motions(), 1);
     }
-    tamper(u"DROP TABLE motions"_qs);
+    tamper(options.catalogPath, u"DROP TABLE motions"_qs);
     QCOMPARE(motions(), -1); // damaged, said so
     QVERIFY(MotionIndexer::index(library, options));
     QCOMPARE(motions(), 1);

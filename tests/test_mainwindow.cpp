@@ -1760,6 +1760,22 @@ void TestMainWindow::usedClipIsKeptBeforeAnyComposition()
     QCOMPARE(window.composition()->segments[1].result.motion, pinned.motion);
 }
 
+namespace {
+
+// The app started on its own, its settings, data and caches in home, offscreen.
+QProcessEnvironment appEnvironment(const QTemporaryDir &home)
+{
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(u"QT_QPA_PLATFORM"_qs, u"offscreen"_qs);
+    env.insert(u"HOME"_qs, home.path());
+    env.insert(u"XDG_DATA_HOME"_qs, home.filePath(u"data"_qs));
+    env.insert(u"XDG_CONFIG_HOME"_qs, home.filePath(u"config"_qs));
+    env.insert(u"XDG_CACHE_HOME"_qs, home.filePath(u"cache"_qs));
+    return env;
+}
+
+} // namespace
+
 // The real app, killed: the next start finds its recovery file, and it holds what the last
 // autosave had.
 void TestMainWindow::killedSessionIsRestored()
@@ -1779,12 +1795,7 @@ void TestMainWindow::killedSessionIsRestored()
     const QString drawnPath = home.filePath(u"drawn.json"_qs);
     QVERIFY(SketchFile::write(drawn, drawnPath).ok());
 
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(u"QT_QPA_PLATFORM"_qs, u"offscreen"_qs);
-    env.insert(u"HOME"_qs, home.path());
-    env.insert(u"XDG_DATA_HOME"_qs, home.filePath(u"data"_qs));
-    env.insert(u"XDG_CONFIG_HOME"_qs, home.filePath(u"config"_qs));
-    env.insert(u"XDG_CACHE_HOME"_qs, home.filePath(u"cache"_qs));
+    const QProcessEnvironment env = appEnvironment(home);
     const QString folder = home.filePath(u"data/MotionSketch/MotionSketch/recovery"_qs);
     QProcess app;
     app.setProcessEnvironment(env);
@@ -1826,12 +1837,7 @@ void TestMainWindow::quitAfterEndsEvenAnOpenDialog()
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write("{ not a project");
     }
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(u"QT_QPA_PLATFORM"_qs, u"offscreen"_qs);
-    env.insert(u"HOME"_qs, home.path());
-    env.insert(u"XDG_DATA_HOME"_qs, home.filePath(u"data"_qs));
-    env.insert(u"XDG_CONFIG_HOME"_qs, home.filePath(u"config"_qs));
-    env.insert(u"XDG_CACHE_HOME"_qs, home.filePath(u"cache"_qs));
+    const QProcessEnvironment env = appEnvironment(home);
     QProcess app;
     app.setProcessEnvironment(env);
     app.start(QStringLiteral(MOTIONSKETCH_GUI_PATH), {u"--quit-after"_qs, u"1500"_qs, bad});
