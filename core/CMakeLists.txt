@@ -94,6 +94,7 @@ add_library(motionsketch_core STATIC
     graph/OutputSegments.h graph/OutputSegments.cpp
     i18n/Translations.h i18n/Translations.cpp
     project/Project.h project/Project.cpp
+    project/Storyboard.h project/Storyboard.cpp
     project/ProjectFile.h project/ProjectFile.cpp
     project/ProjectRecovery.h project/ProjectRecovery.cpp
     project/ProjectMotion.h project/ProjectMotion.cpp

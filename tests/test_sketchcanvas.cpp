@@ -4,6 +4,7 @@
 // joint becomes a placed joint, and a drawing that is no stick figure says why.
 
 #include "SketchCanvas.h"
+#include "project/Storyboard.h"
 #include "sketch/SketchFile.h"
 
 #include <QImage>
@@ -322,21 +323,27 @@ private slots:
         QVERIFY(!m_canvas->shownJoints());
     }
 
-    void setKeyframeAndOnionSkinAreNoEdits()
+    void showingAKeyframeAndOnionSkinAreNoEdits()
     {
-        const Result<Sketch> sketch =
-            SketchFile::read(kSketchDir + u"/standing_circle_head.json"_qs);
-        QVERIFY(sketch);
+        const Result<Sketch> read = SketchFile::read(kSketchDir + u"/standing_circle_head.json"_qs);
+        QVERIFY(read);
+        // The drawing and an empty keyframe after it, on the canvas's storyboard.
+        Sketch sketch = *read;
+        sketch.keyframes.resize(1);
+        sketch.keyframes.emplace_back().time = 0.5;
+        Storyboard storyboard;
+        storyboard.reset(sketch);
+        m_canvas->setStoryboard(&storyboard);
         QSignalSpy changed(m_canvas.get(), &SketchCanvas::keyframeChanged);
-        m_canvas->setKeyframe(sketch->keyframes.front());
-        QCOMPARE(m_canvas->keyframe().strokes.size(), sketch->keyframes.front().strokes.size());
+        QCOMPARE(m_canvas->keyframe().strokes.size(), sketch.keyframes.front().strokes.size());
         QVERIFY(m_canvas->recognition().ok());
         QCOMPARE(m_stack->count(), 0);
         QCOMPARE(changed.count(), 0);
 
         // The onion skin is painted (faintly) but is not part of the keyframe.
-        m_canvas->setKeyframe({});
-        const SketchKeyframe previous = sketch->keyframes.front();
+        m_canvas->showKeyframe(storyboard.keyAt(1));
+        QCOMPARE(changed.count(), 0);
+        const SketchKeyframe previous = sketch.keyframes.front();
         m_canvas->setOnionSkin(&previous);
         QVERIFY(m_canvas->keyframe().strokes.empty());
         const QImage image = m_canvas->viewport()->grab().toImage();
@@ -347,6 +354,7 @@ private slots:
         m_canvas->setOnionSkin(nullptr);
         QCOMPARE(m_canvas->viewport()->grab().toImage().pixelColor(at({200, 160})),
                  QColor(Qt::white));
+        m_canvas->setStoryboard(nullptr); // before the storyboard goes
     }
 
     void withoutAStackEditsStillApply()

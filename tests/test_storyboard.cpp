@@ -6,6 +6,7 @@
 #include "KeyframeTimeline.h"
 #include "SketchCanvas.h"
 #include "StoryboardPanel.h"
+#include "project/Storyboard.h"
 #include "sketch/SketchFile.h"
 
 #include <QSignalSpy>
@@ -32,6 +33,19 @@ Sketch sample()
     return s ? *s : Sketch{};
 }
 
+// Dark pixels inside keyframe k's card on the timeline: its drawing shows.
+int inkOnCard(KeyframeTimeline *t, int k)
+{
+    const QImage image = t->grab().toImage();
+    const QRect card = t->cardRect(k).toRect().adjusted(4, 4, -4, -14);
+    int ink = 0;
+    for (int y = card.top(); y <= card.bottom(); ++y)
+        for (int x = card.left(); x <= card.right(); ++x)
+            ink += qGray(image.pixel(x * image.width() / t->width(),
+                                     y * image.height() / t->height())) < 120;
+    return ink;
+}
+
 // The sample shown on a panel of a usual size; returns it.
 Sketch showSample(StoryboardPanel &panel)
 {
@@ -56,6 +70,9 @@ private slots:
     void segmentStartMovedFirstIsKept();
     void oneHistoryWalksBackEveryEdit();
     void removedKeyframeComesBackWithItsHistory();
+    void theModelNamesKeyframesByKey();
+    void aFilesOwnLayoutFollowsAddAndRemove();
+    void theCurrentCardShowsItsDrawingAtOnce();
 };
 
 void TestStoryboard::keyframesSitAtTheirTimes()
@@ -74,14 +91,8 @@ void TestStoryboard::keyframesSitAtTheirTimes()
         QVERIFY(t->cardRect(k).center().x() > t->cardRect(k - 1).center().x());
     QVERIFY(t->rect().contains(t->cardRect(4).toRect()));
     // The drawn cards show the drawings: dark ink inside each card.
-    const QImage image = t->grab().toImage();
     for (int k = 0; k < 5; ++k) {
-        int ink = 0;
-        const QRect card = t->cardRect(k).toRect().adjusted(4, 4, -4, -14);
-        for (int y = card.top(); y <= card.bottom(); ++y)
-            for (int x = card.left(); x <= card.right(); ++x)
-                ink += qGray(image.pixel(x * image.width() / t->width(),
-                                         y * image.height() / t->height())) < 120;
+        const int ink = inkOnCard(t, k);
         QVERIFY2(ink > 10,
                  qPrintable(QStringLiteral("keyframe %1: %2 ink pixels").arg(k + 1).arg(ink)));
     }
@@ -269,3 +280,69 @@ void TestStoryboard::removedKeyframeComesBackWithItsHistory()
 
 QTEST_MAIN(TestStoryboard)
 #include "test_storyboard.moc"
+
+void TestStoryboard::theModelNamesKeyframesByKey()
+{
+    Storyboard board;
+    board.reset(sample());
+    QCOMPARE(board.size(), 5);
+    const int walkEnd = board.keyAt(2), punch = board.keyAt(3);
+    QSignalSpy laidOut(&board, &Storyboard::layoutChanged);
+    QSignalSpy drawn(&board, &Storyboard::drawingChanged);
+    // Past the punch's first keyframe: the key goes with the keyframe, the segment start too.
+    board.setTime(walkEnd, 2.1);
+    QCOMPARE(board.indexOf(walkEnd), 3);
+    QCOMPARE(board.indexOf(punch), 2);
+    QCOMPARE(laidOut.count(), 1);
+    QCOMPARE(laidOut.last().at(0).toInt(), 3); // the moved keyframe
+    QCOMPARE(board.sketch().segments, (std::vector<std::vector<int>>{{0, 1}, {2, 3, 4}}));
+    // A drawing edit reaches the keyframe wherever it sits, and says which.
+    const size_t strokes = board.keyframe(3).strokes.size();
+    board.removeStroke(walkEnd, 0);
+    QCOMPARE(board.keyframe(3).strokes.size(), strokes - 1);
+    QCOMPARE(drawn.count(), 1);
+    QCOMPARE(drawn.last().at(0).toInt(), 3);
+    // A removed key names nothing; its edits do nothing.
+    board.removeKeyframe(3);
+    QCOMPARE(board.indexOf(walkEnd), -1);
+    board.addStroke(walkEnd, Stroke{});
+    QCOMPARE(drawn.count(), 1);
+    // The last keyframe stays.
+    while (board.size() > 1)
+        board.removeKeyframe(0);
+    board.removeKeyframe(0);
+    QCOMPARE(board.size(), 1);
+}
+
+void TestStoryboard::aFilesOwnLayoutFollowsAddAndRemove()
+{
+    // Segments {0, 2} and {1, 3, 4}: removing keyframe 1 and putting it back keeps the layout.
+    StoryboardPanel panel;
+    Sketch sketch = sample();
+    sketch.segments = {{0, 2}, {1, 3, 4}};
+    panel.setSketch(sketch);
+    panel.setCurrentKeyframe(1);
+    panel.removeKeyframe();
+    QCOMPARE(panel.sketch().segments, (std::vector<std::vector<int>>{{0, 1}, {2, 3}}));
+    panel.undoStack()->undo();
+    QCOMPARE(panel.sketch().segments, (std::vector<std::vector<int>>{{0, 2}, {1, 3, 4}}));
+    // A keyframe added after the last joins the last one's segment.
+    panel.addKeyframe();
+    QCOMPARE(panel.sketch().segments, (std::vector<std::vector<int>>{{0, 2}, {1, 3, 4, 5}}));
+}
+
+void TestStoryboard::theCurrentCardShowsItsDrawingAtOnce()
+{
+    StoryboardPanel panel;
+    showSample(panel);
+    KeyframeTimeline *t = panel.timeline();
+    panel.addKeyframe(); // an empty sixth keyframe, the current one
+    QCOMPARE(panel.currentKeyframe(), 5);
+    auto inkOf = [t](int k) { return inkOnCard(t, k); };
+    const int empty = inkOf(5);
+    // The first keyframe's drawing put on it, as a dropped pose is: the card shows it while
+    // it is still the keyframe being drawn.
+    panel.insertKeyframe(sample().keyframes.front(), u"pose"_qs);
+    QCOMPARE(panel.currentKeyframe(), 5);
+    QVERIFY2(inkOf(5) > empty + 10, qPrintable(QStringLiteral("%1 → %2").arg(empty).arg(inkOf(5))));
+}

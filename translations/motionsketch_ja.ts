@@ -1590,21 +1590,6 @@ export options (convert, compose, export):
     </message>
 </context>
 <context>
-    <name>SketchCommand</name>
-    <message>
-        <source>Draw stroke</source>
-        <translation>ストロークを描く</translation>
-    </message>
-    <message>
-        <source>Erase stroke</source>
-        <translation>ストロークを消す</translation>
-    </message>
-    <message>
-        <source>Clear drawing</source>
-        <translation>絵を消去</translation>
-    </message>
-</context>
-<context>
     <name>SketchFile</name>
     <message>
         <source>line %1, column %2 (offset %3)</source>
@@ -1907,6 +1892,33 @@ export options (convert, compose, export):
     <message>
         <source>no lines for a body found</source>
         <translation>体になる線が見つかりません</translation>
+    </message>
+</context>
+<context>
+    <name>StoryboardCommand</name>
+    <message>
+        <source>Clear drawing</source>
+        <translation>絵を消去</translation>
+    </message>
+    <message>
+        <source>Draw stroke</source>
+        <translation>ストロークを描く</translation>
+    </message>
+    <message>
+        <source>Erase stroke</source>
+        <translation>ストロークを消す</translation>
+    </message>
+    <message>
+        <source>Move keyframe in time</source>
+        <translation>キーフレームの時間を移動</translation>
+    </message>
+    <message>
+        <source>Start a segment</source>
+        <translation>セグメントを開始</translation>
+    </message>
+    <message>
+        <source>Join the segment before</source>
+        <translation>前のセグメントに結合</translation>
     </message>
 </context>
 <context>
@@ -3659,10 +3671,6 @@ cost %4 · frames %5</source>
         <translation>最後のキーフレームの後に追加します</translation>
     </message>
     <message>
-        <source>Move keyframe in time</source>
-        <translation>キーフレームの時間を移動</translation>
-    </message>
-    <message>
         <source>Duplicate</source>
         <translation>複製</translation>
     </message>
@@ -3685,14 +3693,6 @@ cost %4 · frames %5</source>
     <message>
         <source>Start a new segment at this keyframe: each segment is searched on its own (walk… then punch)</source>
         <translation>このキーフレームから新しいセグメントを始めます。セグメントはそれぞれ別に検索されます (歩く… それからパンチ)</translation>
-    </message>
-    <message>
-        <source>Start a segment</source>
-        <translation>セグメントを開始</translation>
-    </message>
-    <message>
-        <source>Join the segment before</source>
-        <translation>前のセグメントに結合</translation>
     </message>
     <message>
         <source>Add keyframe</source>

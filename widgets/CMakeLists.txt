@@ -12,7 +12,7 @@ add_library(motionsketch_widgets STATIC
     MotionBeltThumbnails.h MotionBeltThumbnails.cpp
     MotionBeltTimelinePainter.h MotionBeltTimelinePainter.cpp
     MotionBeltWidget.h MotionBeltWidget.cpp
-    SketchCommands.h SketchCommands.cpp
+    StoryboardCommands.h StoryboardCommands.cpp
     GraphCommands.h GraphCommands.cpp
     NodeItem.h NodeItem.cpp
     EdgeItem.h EdgeItem.cpp

@@ -1,8 +1,9 @@
 #include "SketchCanvas.h"
 
-#include "SketchCommands.h"
 #include "StickFigureOverlay.h"
+#include "StoryboardCommands.h"
 #include "StrokesItem.h"
+#include "project/Storyboard.h"
 #include "sketch/Ink.h"
 
 #include <QAction>
@@ -44,7 +45,8 @@ double pressureOf(const QSinglePointEvent &event)
 } // namespace
 
 SketchCanvas::SketchCanvas(QWidget *parent)
-    : QGraphicsView(parent), m_recognition(SketchRecognizer::recognize({}))
+    : QGraphicsView(parent), m_ownStoryboard(new Storyboard(this)),
+      m_recognition(SketchRecognizer::recognize({}))
 {
     auto *scene = new QGraphicsScene(this);
     scene->setSceneRect(
@@ -90,7 +92,7 @@ SketchCanvas::SketchCanvas(QWidget *parent)
     m_resetJointsAction = new QAction(this);
     connect(m_resetJointsAction, &QAction::triggered, this, &SketchCanvas::resetJoints);
     retranslateUi();
-    refresh();
+    setStoryboard(nullptr);
 }
 
 void SketchCanvas::retranslateUi()
@@ -121,13 +123,48 @@ void SketchCanvas::changeEvent(QEvent *event)
 
 SketchCanvas::~SketchCanvas() = default;
 
-void SketchCanvas::setKeyframe(const SketchKeyframe &keyframe)
+void SketchCanvas::setStoryboard(Storyboard *storyboard)
 {
-    m_gesture = Gesture::None; // a half-drawn stroke belonged to the old keyframe
+    if (m_storyboard)
+        disconnect(m_storyboard, nullptr, this, nullptr);
+    m_storyboard = storyboard ? storyboard : m_ownStoryboard;
+    connect(m_storyboard, &Storyboard::drawingChanged, this, [this](int index) {
+        if (m_storyboard->keyAt(index) != m_key)
+            return;
+        refresh();
+        emit keyframeChanged();
+    });
+    // Whoever shows the storyboard picks the keyframe after a reset; until then, the first.
+    connect(m_storyboard, &Storyboard::wasReset, this,
+            [this] { showKeyframe(m_storyboard->keyAt(0)); });
+    showKeyframe(m_storyboard->keyAt(0));
+}
+
+Storyboard *SketchCanvas::storyboard() const
+{
+    return m_storyboard;
+}
+
+void SketchCanvas::showKeyframe(int key)
+{
+    dropGesture(); // a half-drawn stroke belonged to the keyframe shown before
+    m_key = key;
+    refresh();
+}
+
+void SketchCanvas::dropGesture()
+{
+    m_gesture = Gesture::None;
     m_live = {};
     m_liveItem->setStrokes({});
-    m_keyframe = keyframe;
-    refresh();
+    m_dragJoint = -1;
+}
+
+const SketchKeyframe &SketchCanvas::keyframe() const
+{
+    static const SketchKeyframe none;
+    const int index = m_storyboard ? m_storyboard->indexOf(m_key) : -1;
+    return index < 0 ? none : m_storyboard->keyframe(index);
 }
 
 void SketchCanvas::setOnionSkin(const SketchKeyframe *previous)
@@ -137,8 +174,8 @@ void SketchCanvas::setOnionSkin(const SketchKeyframe *previous)
 
 std::optional<SketchJoints> SketchCanvas::shownJoints() const
 {
-    if (m_keyframe.joints)
-        return m_keyframe.joints;
+    if (keyframe().joints)
+        return keyframe().joints;
     if (m_recognition)
         return m_recognition->joints;
     return std::nullopt;
@@ -146,16 +183,16 @@ std::optional<SketchJoints> SketchCanvas::shownJoints() const
 
 QString SketchCanvas::statusText() const
 {
-    if (m_keyframe.joints)
+    if (keyframe().joints)
         return tr("Joints placed by hand: reset joints to read the drawing again");
-    if (!m_keyframe.strokes.empty() && !m_recognition)
+    if (!keyframe().strokes.empty() && !m_recognition)
         return tr("Not read as a stick figure: %1").arg(m_recognition.error());
     return {};
 }
 
 QString SketchCanvas::guessText() const
 {
-    if (m_keyframe.joints || !m_recognition)
+    if (keyframe().joints || !m_recognition)
         return {};
     return m_recognition->guesses.join(u'\n');
 }
@@ -187,45 +224,35 @@ void SketchCanvas::setLeftPen(bool left)
 
 void SketchCanvas::clear()
 {
-    if (!m_keyframe.strokes.empty() || m_keyframe.joints)
-        push(new ClearSketchCommand(this, m_keyframe));
+    if (!keyframe().strokes.empty() || keyframe().joints)
+        push(
+            new SetDrawingCommand(m_storyboard, m_key, StoryboardCommand::tr("Clear drawing"), {}));
 }
 
 void SketchCanvas::resetJoints()
 {
-    if (m_keyframe.joints)
-        push(new SetJointsCommand(this, tr("Reset joints"), m_keyframe.joints, std::nullopt));
+    if (keyframe().joints)
+        push(new SetJointsCommand(m_storyboard, m_key, tr("Reset joints"), std::nullopt));
 }
 
 void SketchCanvas::replaceDrawing(const SketchKeyframe &drawing, const QString &undoText)
 {
-    push(new ReplaceDrawingCommand(this, undoText, m_keyframe, drawing));
-}
-
-void SketchCanvas::edit(const std::function<void(SketchKeyframe &)> &change)
-{
-    change(m_keyframe);
-    refresh();
-    emit keyframeChanged();
+    push(new SetDrawingCommand(m_storyboard, m_key, undoText, drawing));
 }
 
 void SketchCanvas::push(QUndoCommand *command)
 {
-    if (m_undoStack) {
-        m_undoStack->push(command); // runs redo()
-        return;
-    }
-    std::unique_ptr<QUndoCommand> owned(command);
-    owned->redo();
+    StoryboardCommand::apply(m_undoStack, command);
 }
 
 void SketchCanvas::refresh()
 {
     // About 0.2 ms for a figure: cheap enough to read the drawing after every edit.
-    m_recognition = SketchRecognizer::recognize(m_keyframe.strokes);
-    m_strokesItem->setStrokes(m_keyframe.strokes);
-    m_clearAction->setEnabled(!m_keyframe.strokes.empty() || m_keyframe.joints);
-    m_resetJointsAction->setEnabled(m_keyframe.joints.has_value());
+    const SketchKeyframe &shown = keyframe();
+    m_recognition = SketchRecognizer::recognize(shown.strokes);
+    m_strokesItem->setStrokes(shown.strokes);
+    m_clearAction->setEnabled(!shown.strokes.empty() || shown.joints);
+    m_resetJointsAction->setEnabled(shown.joints.has_value());
     viewport()->update();
 }
 
@@ -329,14 +356,14 @@ void SketchCanvas::release(const QSinglePointEvent &event)
         Stroke stroke = std::exchange(m_live, {});
         m_liveItem->setStrokes({});
         if (stroke.points.size() >= 2) // a tap is not a stroke
-            push(new AddStrokeCommand(this, std::move(stroke)));
+            push(new AddStrokeCommand(m_storyboard, m_key, std::move(stroke)));
     } else if (gesture == Gesture::DragJoint) {
         viewport()->setCursor(Qt::OpenHandCursor);
         const std::optional<SketchJoints> shown = shownJoints();
         const int joint = std::exchange(m_dragJoint, -1);
         if (shown && (toQt((*shown)[joint]) - m_dragPos).manhattanLength() > 0.5)
-            push(new SetJointsCommand(this, tr("Move %1").arg(StickFigureOverlay::jointName(joint)),
-                                      m_keyframe.joints,
+            push(new SetJointsCommand(m_storyboard, m_key,
+                                      tr("Move %1").arg(StickFigureOverlay::jointName(joint)),
                                       StickFigureOverlay::moved(*shown, joint, m_dragPos)));
         viewport()->update();
     }
@@ -364,8 +391,9 @@ void SketchCanvas::eraseAt(QPointF scenePos)
     const Eigen::Vector2d p(scenePos.x(), scenePos.y());
     double best = kEraseRadius / std::max(1e-6, transform().m11());
     int hit = -1;
-    for (int s = 0; s < int(m_keyframe.strokes.size()); ++s) {
-        const auto &points = m_keyframe.strokes[size_t(s)].points;
+    const std::vector<Stroke> &strokes = keyframe().strokes;
+    for (int s = 0; s < int(strokes.size()); ++s) {
+        const auto &points = strokes[size_t(s)].points;
         for (size_t i = 0; i < points.size(); ++i) {
             const double d = std::sqrt(ink::squaredDistanceToSegment(
                 p, points[i].position, points[std::min(i + 1, points.size() - 1)].position));
@@ -374,7 +402,7 @@ void SketchCanvas::eraseAt(QPointF scenePos)
         }
     }
     if (hit >= 0)
-        push(new EraseStrokeCommand(this, hit, m_keyframe.strokes[size_t(hit)]));
+        push(new EraseStrokeCommand(m_storyboard, m_key, hit));
 }
 
 int SketchCanvas::jointAt(QPointF viewportPos) const
@@ -426,12 +454,12 @@ void SketchCanvas::drawForeground(QPainter *painter, const QRectF &)
         StickFigureOverlay::paint(*painter, *joints, viewportTransform(), m_tool == Tool::Joints);
 
     const QRectF sheet = viewportTransform().mapRect(canvasRect()).adjusted(8, 6, -8, -6);
-    if (m_keyframe.strokes.empty() && statusText().isEmpty()) {
+    if (keyframe().strokes.empty() && statusText().isEmpty()) {
         painter->setPen(QColor(150, 150, 156));
         painter->drawText(sheet, Qt::AlignTop | Qt::AlignHCenter | Qt::TextWordWrap,
                           tr("Draw a stick figure: head, body, arms and legs"));
     }
-    painter->setPen(m_keyframe.joints ? QColor(70, 90, 140) : QColor(190, 40, 30));
+    painter->setPen(keyframe().joints ? QColor(70, 90, 140) : QColor(190, 40, 30));
     painter->drawText(sheet, Qt::AlignTop | Qt::AlignHCenter | Qt::TextWordWrap, statusText());
     painter->setPen(QColor(120, 120, 126));
     painter->drawText(sheet, Qt::AlignBottom | Qt::AlignLeft | Qt::TextWordWrap, guessText());

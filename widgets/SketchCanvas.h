@@ -8,7 +8,6 @@
 #include <QPointer>
 #include <QUndoStack>
 
-#include <functional>
 #include <optional>
 
 class QAction;
@@ -17,6 +16,7 @@ class QUndoCommand;
 
 namespace ms {
 
+class Storyboard;
 class StrokesItem;
 
 // The drawing canvas of one storyboard keyframe: a 400 x 400 sheet (scene coordinates are the
@@ -26,9 +26,9 @@ class StrokesItem;
 // laid over the drawing, so the animator sees at once what the search will see; a misread
 // joint can be dragged into place with the joints tool.
 //
-// Every edit is one command on the undo stack given with setUndoStack(). An owner that shows
-// several keyframes in turn on one history names each (setKeyframeKey) and says how to bring
-// one back (setKeyframeShower), so that an edit is undone on the keyframe it was made on.
+// The drawing is a keyframe of a Storyboard, which every edit changes through one command on
+// the undo stack given with setUndoStack(); the canvas redraws from the storyboard's signals,
+// so an edit undone from anywhere shows here when it is the keyframe shown.
 // StrokesItem paints the strokes; StickFigureOverlay the figure read from them.
 class SketchCanvas : public QGraphicsView
 {
@@ -42,21 +42,22 @@ public:
 
     static QRectF canvasRect() { return {0, 0, 400, 400}; }
 
-    const SketchKeyframe &keyframe() const { return m_keyframe; }
-    // Replaces the keyframe without an undo entry and without keyframeChanged().
-    void setKeyframe(const SketchKeyframe &keyframe);
+    // The storyboard whose keyframes the canvas shows and edits: the document's, or (nullptr)
+    // one of its own with a single keyframe. Not owned.
+    void setStoryboard(Storyboard *storyboard);
+    Storyboard *storyboard() const;
+    // Shows the storyboard's keyframe with this key (no edit, no undo step); a half-drawn
+    // stroke is dropped.
+    void showKeyframe(int key);
+    int keyframeKey() const { return m_key; }
+    // The keyframe shown (an empty one while its key names none).
+    const SketchKeyframe &keyframe() const;
     // Draws previous's strokes faintly under the drawing (a copy is kept); nullptr for none.
     void setOnionSkin(const SketchKeyframe *previous);
 
     // Not owned; nullptr applies edits without undo.
     void setUndoStack(QUndoStack *stack) { m_undoStack = stack; }
     QUndoStack *undoStack() const { return m_undoStack; }
-    // Which keyframe the drawing is (the storyboard's key for it), and how to bring a keyframe
-    // onto the canvas by its key: an edit undone or redone on one shared history goes back to
-    // the keyframe it was made on first.
-    void setKeyframeKey(int key) { m_keyframeKey = key; }
-    int keyframeKey() const { return m_keyframeKey; }
-    void setKeyframeShower(std::function<void(int key)> show) { m_showKeyframe = std::move(show); }
 
     Tool tool() const { return m_tool; }
     bool leftPen() const { return m_leftPen; }
@@ -91,6 +92,7 @@ public slots:
     void replaceDrawing(const ms::SketchKeyframe &drawing, const QString &undoText);
 
 signals:
+    // The drawing shown changed (an edit, its undo or redo).
     void keyframeChanged();
     void toolChanged(ms::SketchCanvas::Tool tool);
     void leftPenChanged(bool left);
@@ -108,13 +110,10 @@ protected:
 
 private:
     void retranslateUi();
-    friend class SketchCommand; // commands change the keyframe through edit()
-
     enum class Gesture { None, Draw, Erase, DragJoint };
 
-    // Applies change to the keyframe, then re-reads the drawing and tells the world.
-    void edit(const std::function<void(SketchKeyframe &)> &change);
     void push(QUndoCommand *command);
+    void dropGesture();
     void refresh();
 
     void press(const QSinglePointEvent &event, bool erase);
@@ -125,11 +124,11 @@ private:
     int jointAt(QPointF viewportPos) const;
     QPointF toScene(QPointF viewportPos) const;
 
-    SketchKeyframe m_keyframe;
+    Storyboard *m_ownStoryboard;
+    QPointer<Storyboard> m_storyboard;
+    int m_key = -1;
     Result<RecognizedFigure> m_recognition;
     QPointer<QUndoStack> m_undoStack;
-    int m_keyframeKey = -1;
-    std::function<void(int)> m_showKeyframe;
     Tool m_tool = Tool::Draw;
     bool m_leftPen = false;
 

@@ -2,6 +2,8 @@
 
 #include "KeyframeTimeline.h"
 #include "SketchCanvas.h"
+#include "StoryboardCommands.h"
+#include "project/Storyboard.h"
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
@@ -29,8 +31,8 @@ StoryboardPanel::StoryboardPanel(QWidget *parent)
       m_time(new QDoubleSpinBox(this)), m_newSegment(new QCheckBox(this)),
       m_ownStack(new QUndoStack(this)), m_stack(m_ownStack)
 {
+    m_ownBoard = new Storyboard(this);
     m_canvas->setUndoStack(m_stack);
-    m_canvas->setKeyframeShower([this](int key) { setCurrentKeyframe(indexOfKey(key)); });
     m_time->setRange(0, 3600);
     m_time->setDecimals(2);
     m_time->setSingleStep(0.1);
@@ -77,23 +79,16 @@ StoryboardPanel::StoryboardPanel(QWidget *parent)
     });
     connect(m_strip, &KeyframeTimeline::timeChosen, this, &StoryboardPanel::retime);
     connect(m_newSegment, &QCheckBox::toggled, this, [this](bool starts) {
-        if (m_current <= 0 || startsSegment(m_current) == starts)
-            return;
-        startSegment(starts);
+        if (m_current > 0 && m_board->startsSegment(m_current) != starts)
+            startSegment(starts);
     });
-    connect(m_canvas, &SketchCanvas::keyframeChanged, this, [this] {
-        storeCanvas();
-        emit sketchChanged();
-    });
-    connect(m_time, &QDoubleSpinBox::valueChanged, this, [this](double t) {
-        if (m_current < int(m_sketch.keyframes.size()) && m_sketch.keyframes[m_current].time != t)
-            retime(m_current, t);
-    });
+    connect(m_time, &QDoubleSpinBox::valueChanged, this,
+            [this](double t) { retime(m_current, t); });
     // Drops land on the panel whichever part is under the cursor; the canvas's scene would
     // take them and refuse.
     setAcceptDrops(true);
     m_canvas->setAcceptDrops(false);
-    setSketch({});
+    setStoryboard(nullptr);
 }
 
 void StoryboardPanel::dragEnterEvent(QDragEnterEvent *event)
@@ -124,12 +119,11 @@ void StoryboardPanel::dropEvent(QDropEvent *event)
 
 void StoryboardPanel::insertKeyframe(const SketchKeyframe &drawing, const QString &undoText)
 {
-    storeCanvas();
-    const SketchKeyframe &current = m_sketch.keyframes[size_t(m_current)];
+    const SketchKeyframe &current = m_board->keyframe(m_current);
     m_stack->beginMacro(undoText);
     if (!current.strokes.empty() || current.joints)
-        addKeyframe();
-    m_canvas->replaceDrawing(drawing, undoText); // stored and announced by keyframeChanged
+        addKeyframe(); // and makes it the current one
+    push(new SetDrawingCommand(m_board, m_board->keyAt(m_current), undoText, drawing));
     m_stack->endMacro();
 }
 
@@ -153,254 +147,77 @@ void StoryboardPanel::setUndoStack(QUndoStack *stack)
     m_canvas->setUndoStack(m_stack);
 }
 
+void StoryboardPanel::setStoryboard(Storyboard *storyboard)
+{
+    if (m_board)
+        disconnect(m_board, nullptr, this, nullptr);
+    m_board = storyboard ? storyboard : m_ownBoard;
+    m_canvas->setStoryboard(m_board);
+    connect(m_board, &Storyboard::drawingChanged, this, [this](int index) {
+        // An edit undone or redone on another keyframe brings it onto the canvas.
+        setCurrentKeyframe(index);
+        rebuildStrip(); // its card shows the drawing at once
+    });
+    connect(m_board, &Storyboard::layoutChanged, this, &StoryboardPanel::showLayout);
+    connect(m_board, &Storyboard::changed, this, &StoryboardPanel::sketchChanged);
+    connect(m_board, &Storyboard::wasReset, this, [this] {
+        showLayout(0);
+        emit sketchReplaced();
+    });
+    showLayout(0);
+}
+
+const Sketch &StoryboardPanel::sketch() const
+{
+    return m_board->sketch();
+}
+
 void StoryboardPanel::setSketch(const Sketch &sketch)
 {
-    m_sketch = sketch;
-    if (m_sketch.keyframes.empty())
-        m_sketch.keyframes.emplace_back();
+    // The steps on the history edit the storyboard that is going.
     m_stack->clear();
-    m_keys.clear();
-    for (size_t k = 0; k < m_sketch.keyframes.size(); ++k)
-        m_keys.push_back(m_nextKey++);
-    // Segments that follow each other from the first keyframe become segment starts; other
-    // layouts (a file's own) are kept as they are until the user changes them.
-    m_segmentStarts.assign(m_sketch.keyframes.size(), 0);
-    int next = 0;
-    bool contiguous = !m_sketch.segments.empty();
-    for (const std::vector<int> &segment : m_sketch.segments) {
-        for (int k : segment)
-            contiguous = contiguous && k == next++;
-        if (contiguous && !segment.empty() && segment.front() > 0)
-            m_segmentStarts[size_t(segment.front())] = 1;
-    }
-    m_ownSegmentLayout = !m_sketch.segments.empty() && !contiguous;
-    m_current = -1;
-    rebuildStrip();
-    setCurrentKeyframe(0);
-    emit sketchReplaced();
+    m_board->reset(sketch);
 }
 
-bool StoryboardPanel::startsSegment(int index) const
+void StoryboardPanel::showLayout(int focus)
 {
-    return index > 0 && index < int(m_segmentStarts.size()) && m_segmentStarts[size_t(index)];
-}
-
-void StoryboardPanel::updateSegments()
-{
-    m_segmentStarts.resize(m_sketch.keyframes.size(), 0);
-    m_sketch.segments.clear();
-    if (std::none_of(m_segmentStarts.begin(), m_segmentStarts.end(), [](char c) { return c; }))
-        return;
-    m_sketch.segments.emplace_back();
-    for (int k = 0; k < int(m_sketch.keyframes.size()); ++k) {
-        if (startsSegment(k))
-            m_sketch.segments.emplace_back();
-        m_sketch.segments.back().push_back(k);
-    }
+    m_current = -1; // shown again, wherever the keyframe now sits
+    setCurrentKeyframe(std::clamp(focus, 0, m_board->size() - 1));
 }
 
 void StoryboardPanel::rebuildStrip()
 {
     const QSignalBlocker blocker(m_strip);
-    m_strip->setKeyframes(m_sketch.keyframes, m_segmentStarts, m_current);
+    m_strip->setKeyframes(m_board->sketch().keyframes, m_board->segmentStarts(), m_current);
 }
 
-// A keyframe's move in time (found by its key, since the move may change its place);
-// spin-box steps on one keyframe merge into one step.
-class RetimeCommand : public QUndoCommand
+void StoryboardPanel::push(QUndoCommand *command)
 {
-public:
-    RetimeCommand(StoryboardPanel *panel, int key, double from, double to)
-        : m_panel(panel), m_key(key), m_from(from), m_to(to)
-    {
-        setText(StoryboardPanel::tr("Move keyframe in time"));
-    }
-    void redo() override { m_panel->applyRetime(m_panel->indexOfKey(m_key), m_to); }
-    void undo() override { m_panel->applyRetime(m_panel->indexOfKey(m_key), m_from); }
-    int id() const override { return 0x7e71; }
-    bool mergeWith(const QUndoCommand *other) override
-    {
-        const auto *o = static_cast<const RetimeCommand *>(other);
-        if (o->m_key != m_key)
-            return false;
-        m_to = o->m_to;
-        return true;
-    }
-
-private:
-    StoryboardPanel *m_panel;
-    int m_key;
-    double m_from, m_to;
-};
-
-// A keyframe added (or duplicated) at index, or removed from it, with its drawing, time, key and
-// segment start as they were: every later step is undone before this one, so that is what the
-// storyboard holds again when it is.
-class KeyframeCommand : public QUndoCommand
-{
-public:
-    KeyframeCommand(StoryboardPanel *panel, bool adds, int index, const QString &text)
-        : m_panel(panel), m_adds(adds), m_index(index)
-    {
-        setText(text);
-    }
-    // What an added keyframe is; a removed one is read from the storyboard.
-    void setKeyframe(SketchKeyframe keyframe, int key, bool starts)
-    {
-        m_keyframe = std::move(keyframe);
-        m_key = key;
-        m_starts = starts;
-    }
-    void redo() override { m_adds ? put() : take(); }
-    void undo() override { m_adds ? take() : put(); }
-
-private:
-    void put() { m_panel->insertAt(m_index, m_keyframe, m_key, m_starts); }
-    void take()
-    {
-        m_panel->storeCanvas();
-        m_keyframe = m_panel->m_sketch.keyframes[size_t(m_index)];
-        m_key = m_panel->m_keys[size_t(m_index)];
-        m_starts = m_panel->startsSegment(m_index);
-        m_panel->removeAt(m_index);
-    }
-
-    StoryboardPanel *m_panel;
-    bool m_adds;
-    int m_index;
-    SketchKeyframe m_keyframe;
-    int m_key = -1;
-    bool m_starts = false;
-};
-
-// "New segment" ticked or cleared on a keyframe.
-class SegmentStartCommand : public QUndoCommand
-{
-public:
-    SegmentStartCommand(StoryboardPanel *panel, int key, bool starts)
-        : m_panel(panel), m_key(key), m_starts(starts)
-    {
-        setText(starts ? StoryboardPanel::tr("Start a segment")
-                       : StoryboardPanel::tr("Join the segment before"));
-    }
-    void redo() override { m_panel->applySegmentStart(m_key, m_starts); }
-    void undo() override { m_panel->applySegmentStart(m_key, !m_starts); }
-
-private:
-    StoryboardPanel *m_panel;
-    int m_key;
-    bool m_starts;
-};
+    StoryboardCommand::apply(m_stack, command);
+}
 
 void StoryboardPanel::retime(int index, double time)
 {
-    const double from = m_sketch.keyframes[size_t(index)].time;
-    if (from != time)
-        m_stack->push(new RetimeCommand(this, m_keys[size_t(index)], from, time));
-}
-
-int StoryboardPanel::indexOfKey(int key) const
-{
-    const auto it = std::find(m_keys.begin(), m_keys.end(), key);
-    return it == m_keys.end() ? -1 : int(it - m_keys.begin());
+    if (index >= 0 && index < m_board->size() && m_board->keyframe(index).time != time)
+        push(new RetimeCommand(m_board, m_board->keyAt(index), time));
 }
 
 void StoryboardPanel::startSegment(bool starts)
 {
-    m_stack->push(new SegmentStartCommand(this, m_keys[size_t(m_current)], starts));
-}
-
-void StoryboardPanel::applySegmentStart(int key, bool starts)
-{
-    const int index = indexOfKey(key);
-    if (index <= 0)
-        return;
-    m_segmentStarts.resize(m_sketch.keyframes.size(), 0);
-    m_segmentStarts[size_t(index)] = starts;
-    updateSegments();
-    rebuildStrip();
-    if (index == m_current) {
-        const QSignalBlocker blocker(m_newSegment);
-        m_newSegment->setChecked(starts);
-    }
-    emit sketchChanged();
-}
-
-void StoryboardPanel::applyRetime(int index, double time)
-{
-    if (index < 0 || index >= int(m_sketch.keyframes.size()))
-        return;
-    storeCanvas();
-    m_sketch.keyframes[size_t(index)].time = time;
-    m_segmentStarts.resize(m_sketch.keyframes.size(), 0);
-    // Sorted by time, ties kept in their order; drawings, histories and segment starts move
-    // with their keyframes.
-    std::vector<int> order(m_sketch.keyframes.size());
-    for (size_t k = 0; k < order.size(); ++k)
-        order[k] = int(k);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-        return m_sketch.keyframes[size_t(a)].time < m_sketch.keyframes[size_t(b)].time;
-    });
-    std::vector<SketchKeyframe> keyframes;
-    std::vector<int> keys;
-    std::vector<char> starts;
-    std::vector<int> placeOf(order.size());
-    int current = 0;
-    for (int k : order) {
-        placeOf[size_t(k)] = int(keyframes.size());
-        keyframes.push_back(m_sketch.keyframes[size_t(k)]);
-        keys.push_back(m_keys[size_t(k)]);
-        starts.push_back(m_segmentStarts[size_t(k)]);
-        if (k == index)
-            current = int(keyframes.size()) - 1;
-    }
-    // A segment's first keyframe moved before all others: the segment now starts with the
-    // keyframe after it, rather than vanishing into the first.
-    if (starts.size() > 1 && starts[0]) {
-        starts[0] = 0;
-        starts[1] = 1;
-    }
-    m_sketch.keyframes = std::move(keyframes);
-    m_keys = std::move(keys);
-    m_segmentStarts = std::move(starts);
-    if (m_ownSegmentLayout) {
-        // The file's own layout keeps its keyframes wherever they now sit.
-        for (std::vector<int> &segment : m_sketch.segments) {
-            for (int &k : segment)
-                k = placeOf[size_t(k)];
-            std::sort(segment.begin(), segment.end());
-        }
-    } else {
-        updateSegments();
-    }
-    m_current = -1; // the canvas already holds the keyframe's drawing, stored above
-    rebuildStrip();
-    setCurrentKeyframe(current);
-    emit sketchChanged();
-}
-
-void StoryboardPanel::storeCanvas()
-{
-    if (m_current >= 0 && m_current < int(m_sketch.keyframes.size())) {
-        const double time = m_sketch.keyframes[m_current].time;
-        m_sketch.keyframes[m_current] = m_canvas->keyframe();
-        m_sketch.keyframes[m_current].time = time;
-    }
+    push(new SegmentStartCommand(m_board, m_board->keyAt(m_current), starts));
 }
 
 void StoryboardPanel::setCurrentKeyframe(int index)
 {
-    if (index < 0 || index >= int(m_sketch.keyframes.size()) || index == m_current)
+    if (index < 0 || index >= m_board->size() || index == m_current)
         return;
-    storeCanvas();
     m_current = index;
-    m_canvas->setKeyframeKey(m_keys[size_t(index)]);
-    m_canvas->setKeyframe(m_sketch.keyframes[index]);
-    m_canvas->setOnionSkin(index > 0 ? &m_sketch.keyframes[index - 1] : nullptr);
+    m_canvas->showKeyframe(m_board->keyAt(index));
+    m_canvas->setOnionSkin(index > 0 ? &m_board->keyframe(index - 1) : nullptr);
     const QSignalBlocker blocker(m_time);
-    m_time->setValue(m_sketch.keyframes[index].time);
+    m_time->setValue(m_board->keyframe(index).time);
     const QSignalBlocker segmentBlocker(m_newSegment);
-    m_newSegment->setChecked(startsSegment(index));
+    m_newSegment->setChecked(m_board->startsSegment(index));
     m_newSegment->setEnabled(index > 0);
     rebuildStrip();
     emit currentKeyframeChanged(index);
@@ -408,63 +225,25 @@ void StoryboardPanel::setCurrentKeyframe(int index)
 
 void StoryboardPanel::addKeyframe()
 {
-    storeCanvas();
     SketchKeyframe next;
-    next.time = m_sketch.keyframes.back().time + kDefaultSpacing;
-    auto *add = new KeyframeCommand(this, true, int(m_sketch.keyframes.size()), tr("Add keyframe"));
-    add->setKeyframe(next, m_nextKey++, false);
-    m_stack->push(add);
+    next.time = m_board->sketch().keyframes.back().time + kDefaultSpacing;
+    push(new KeyframeCommand(m_board, m_board->size(), next, tr("Add keyframe")));
 }
 
 void StoryboardPanel::duplicateKeyframe()
 {
-    storeCanvas();
-    SketchKeyframe copy = m_sketch.keyframes[size_t(m_current)];
-    copy.time = m_sketch.keyframes.back().time + kDefaultSpacing;
-    auto *add =
-        new KeyframeCommand(this, true, int(m_sketch.keyframes.size()), tr("Duplicate keyframe"));
-    add->setKeyframe(copy, m_nextKey++, false);
-    m_stack->push(add);
+    SketchKeyframe copy = m_board->keyframe(m_current);
+    copy.time = m_board->sketch().keyframes.back().time + kDefaultSpacing;
+    push(new KeyframeCommand(m_board, m_board->size(), copy, tr("Duplicate keyframe")));
 }
 
 void StoryboardPanel::removeKeyframe()
 {
-    if (m_sketch.keyframes.size() <= 1) {
+    if (m_board->size() <= 1) {
         m_canvas->clear();
         return;
     }
-    m_stack->push(new KeyframeCommand(this, false, m_current, tr("Remove keyframe")));
-}
-
-void StoryboardPanel::insertAt(int index, const SketchKeyframe &keyframe, int key,
-                               bool startsSegment)
-{
-    storeCanvas();
-    index = std::clamp(index, 0, int(m_sketch.keyframes.size()));
-    m_sketch.keyframes.insert(m_sketch.keyframes.begin() + index, keyframe);
-    m_keys.insert(m_keys.begin() + index, key);
-    m_segmentStarts.resize(m_sketch.keyframes.size() - 1, 0);
-    m_segmentStarts.insert(m_segmentStarts.begin() + index, startsSegment ? 1 : 0);
-    updateSegments();
-    m_current = -1; // stored above; the canvas shows the keyframe put in next
-    rebuildStrip();
-    setCurrentKeyframe(index);
-    emit sketchChanged();
-}
-
-void StoryboardPanel::removeAt(int index)
-{
-    if (m_sketch.keyframes.size() <= 1 || index < 0 || index >= int(m_sketch.keyframes.size()))
-        return;
-    m_sketch.keyframes.erase(m_sketch.keyframes.begin() + index);
-    m_keys.erase(m_keys.begin() + index);
-    if (index < int(m_segmentStarts.size()))
-        m_segmentStarts.erase(m_segmentStarts.begin() + index);
-    updateSegments();
-    m_current = -1; // the canvas's drawing is the removed keyframe's: not stored
-    rebuildStrip();
-    setCurrentKeyframe(std::min(index, int(m_sketch.keyframes.size()) - 1));
-    emit sketchChanged();
+    push(new KeyframeCommand(m_board, m_current, tr("Remove keyframe")));
 }
 
 void StoryboardPanel::changeEvent(QEvent *event)

@@ -12,12 +12,14 @@ class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
 class QToolButton;
+class QUndoCommand;
 class QUndoStack;
 
 namespace ms {
 
 class KeyframeTimeline;
 class SketchCanvas;
+class Storyboard;
 
 // The storyboard: a strip of keyframes along the sketch's timeline and the canvas of the one
 // being drawn. One undo history holds every edit in the order it was made: strokes, joints,
@@ -34,8 +36,12 @@ public:
     explicit StoryboardPanel(QWidget *parent = nullptr);
     ~StoryboardPanel() override;
 
-    const Sketch &sketch() const { return m_sketch; }
-    // Replaces the whole storyboard (opening a file); the undo histories start afresh.
+    // The storyboard shown and edited: the document's, or (nullptr) one of the panel's own.
+    // Not owned.
+    void setStoryboard(Storyboard *storyboard);
+    Storyboard *storyboard() const { return m_board; }
+    const Sketch &sketch() const;
+    // Replaces the whole storyboard (opening a file); the undo history starts afresh.
     void setSketch(const Sketch &sketch);
     int currentKeyframe() const { return m_current; }
     KeyframeTimeline *timeline() const { return m_strip; }
@@ -60,7 +66,7 @@ public slots:
 signals:
     // After any edit: a stroke, a joint, a keyframe added, removed or moved in time.
     void sketchChanged();
-    // setSketch() put another sketch in place of the one there (opened, not drawn).
+    // Another sketch was put in place of the one there (opened, not drawn).
     void sketchReplaced();
     // The user (or setCurrentKeyframe()) made another keyframe the current one.
     void currentKeyframeChanged(int index);
@@ -76,27 +82,15 @@ protected:
 private:
     void retranslateUi();
     void rebuildStrip();
-    // segments from the keyframes that start one (none: the whole sketch is one segment).
-    void updateSegments();
-    bool startsSegment(int index) const;
-    void storeCanvas();
-    // Keyframe index's new time, as an undoable step; the keyframes are put back in the order
-    // of their times, each with its drawing, key and segment start.
+    // The storyboard's layout changed: the strip again, and focus the current keyframe.
+    void showLayout(int focus);
     void retime(int index, double time);
-    void applyRetime(int index, double time);
-    int indexOfKey(int key) const;
-    // What the keyframe commands do: a keyframe put at index (and made current), or taken out.
-    void insertAt(int index, const SketchKeyframe &keyframe, int key, bool startsSegment);
-    void removeAt(int index);
-    // The current keyframe starts a segment (or joins the one before), as an undoable step.
     void startSegment(bool starts);
-    void applySegmentStart(int key, bool starts);
-    friend class RetimeCommand;
-    friend class KeyframeCommand;
-    friend class SegmentStartCommand;
+    void push(QUndoCommand *command);
 
-    Sketch m_sketch;
-    int m_current = 0;
+    Storyboard *m_ownBoard;
+    Storyboard *m_board = nullptr;
+    int m_current = -1;
     KeyframeTimeline *m_strip;
     SketchCanvas *m_canvas;
     QDoubleSpinBox *m_time;
@@ -105,13 +99,8 @@ private:
     QToolButton *m_duplicateButton = nullptr;
     QToolButton *m_removeButton = nullptr;
     QLabel *m_timeLabel = nullptr;
-    std::vector<char> m_segmentStarts; // per keyframe: a segment starts here
-    // The segments are the file's own layout (not consecutive runs), kept through retiming.
-    bool m_ownSegmentLayout = false;
     QUndoStack *m_ownStack;
-    QUndoStack *m_stack;     // m_ownStack, or the document's
-    std::vector<int> m_keys; // per keyframe: its key, which its undo steps name it by
-    int m_nextKey = 0;
+    QUndoStack *m_stack; // m_ownStack, or the document's
 };
 
 } // namespace ms

@@ -30,6 +30,7 @@
 #include "models/SegmentsModel.h"
 #include "motion/Motion.h"
 #include "playback/Playback.h"
+#include "project/Storyboard.h"
 
 #include <QAction>
 #include <QCloseEvent>
@@ -71,6 +72,8 @@ MainWindow::MainWindow(QWidget *parent)
     // The document's one history: strokes, keyframes and graph edits in the order they were
     // made, undone by Edit ▸ Undo wherever the focus is.
     m_history = new QUndoStack(this);
+    m_board = new Storyboard(this);
+    m_storyboard->setStoryboard(m_board);
     m_storyboard->setUndoStack(m_history);
     m_compositionDocks = new CompositionDocks(m_history, this);
     m_composer = new CompositionController(m_compositionDocks, m_storyboard, m_segments, this);

@@ -38,6 +38,7 @@ class SearchResultsModel;
 class SegmentsModel;
 class SkeletonViewport;
 class SketchSearch;
+class Storyboard;
 class StoryboardPanel;
 class TransportBar;
 struct SearchResult;
@@ -143,6 +144,7 @@ private:
 
     ClipViewer *m_viewer = nullptr;
     QUndoStack *m_history = nullptr; // the document's
+    Storyboard *m_board = nullptr;   // the document's storyboard, which m_storyboard shows
     CompositionDocks *m_compositionDocks = nullptr;
     CompositionController *m_composer = nullptr;
     ProjectController *m_projects = nullptr;

@@ -1,0 +1,198 @@
+#include "StoryboardCommands.h"
+
+#include "project/Storyboard.h"
+
+#include <QUndoStack>
+
+#include <memory>
+
+namespace ms {
+
+void StoryboardCommand::apply(QUndoStack *stack, QUndoCommand *command)
+{
+    if (stack) {
+        stack->push(command); // runs redo()
+        return;
+    }
+    std::unique_ptr<QUndoCommand> owned(command);
+    owned->redo();
+}
+
+StoryboardCommand::StoryboardCommand(Storyboard *storyboard, int key, const QString &text)
+    : m_storyboard(storyboard), m_key(key)
+{
+    setText(text);
+}
+
+namespace {
+
+const SketchKeyframe *keyframeOf(const Storyboard *storyboard, int key)
+{
+    const int index = storyboard ? storyboard->indexOf(key) : -1;
+    return index < 0 ? nullptr : &storyboard->keyframe(index);
+}
+
+} // namespace
+
+// StoryboardCommand::tr, spelt out: lupdate does not give a subclass its base's
+// Q_DECLARE_TR_FUNCTIONS context, and would file these strings under the subclass.
+AddStrokeCommand::AddStrokeCommand(Storyboard *storyboard, int key, Stroke stroke)
+    : StoryboardCommand(storyboard, key, StoryboardCommand::tr("Draw stroke")),
+      m_stroke(std::move(stroke))
+{
+}
+
+void AddStrokeCommand::redo()
+{
+    if (storyboard())
+        storyboard()->addStroke(key(), m_stroke);
+}
+
+void AddStrokeCommand::undo()
+{
+    if (const SketchKeyframe *k = keyframeOf(storyboard(), key()); k && !k->strokes.empty())
+        storyboard()->removeStroke(key(), int(k->strokes.size()) - 1);
+}
+
+EraseStrokeCommand::EraseStrokeCommand(Storyboard *storyboard, int key, int index)
+    : StoryboardCommand(storyboard, key, StoryboardCommand::tr("Erase stroke")), m_index(index)
+{
+    if (const SketchKeyframe *k = keyframeOf(storyboard, key);
+        k && index >= 0 && index < int(k->strokes.size()))
+        m_stroke = k->strokes[size_t(index)];
+}
+
+void EraseStrokeCommand::redo()
+{
+    if (storyboard())
+        storyboard()->removeStroke(key(), m_index);
+}
+
+void EraseStrokeCommand::undo()
+{
+    if (storyboard())
+        storyboard()->insertStroke(key(), m_index, m_stroke);
+}
+
+SetDrawingCommand::SetDrawingCommand(Storyboard *storyboard, int key, const QString &text,
+                                     SketchKeyframe after)
+    : StoryboardCommand(storyboard, key, text), m_after(std::move(after))
+{
+    if (const SketchKeyframe *k = keyframeOf(storyboard, key))
+        m_before = *k;
+}
+
+void SetDrawingCommand::redo()
+{
+    if (storyboard())
+        storyboard()->setDrawing(key(), m_after.strokes, m_after.joints);
+}
+
+void SetDrawingCommand::undo()
+{
+    if (storyboard())
+        storyboard()->setDrawing(key(), m_before.strokes, m_before.joints);
+}
+
+SetJointsCommand::SetJointsCommand(Storyboard *storyboard, int key, const QString &text,
+                                   std::optional<SketchJoints> after)
+    : StoryboardCommand(storyboard, key, text), m_after(std::move(after))
+{
+    if (const SketchKeyframe *k = keyframeOf(storyboard, key))
+        m_before = k->joints;
+}
+
+void SetJointsCommand::redo()
+{
+    if (storyboard())
+        storyboard()->setJoints(key(), m_after);
+}
+
+void SetJointsCommand::undo()
+{
+    if (storyboard())
+        storyboard()->setJoints(key(), m_before);
+}
+
+KeyframeCommand::KeyframeCommand(Storyboard *storyboard, int index, SketchKeyframe keyframe,
+                                 const QString &text)
+    : StoryboardCommand(storyboard, storyboard->newKey(), text), m_adds(true), m_index(index),
+      m_keyframe(std::move(keyframe))
+{
+}
+
+KeyframeCommand::KeyframeCommand(Storyboard *storyboard, int index, const QString &text)
+    : StoryboardCommand(storyboard, storyboard->keyAt(index), text), m_adds(false), m_index(index)
+{
+}
+
+void KeyframeCommand::put()
+{
+    if (storyboard())
+        storyboard()->insertKeyframe(m_index, m_keyframe, key(), m_starts, &m_ownLayout);
+}
+
+void KeyframeCommand::take()
+{
+    Storyboard *board = storyboard();
+    const int index = board ? board->indexOf(key()) : -1;
+    if (index < 0)
+        return;
+    m_index = index;
+    m_keyframe = board->keyframe(index);
+    m_starts = board->startsSegment(index);
+    m_ownLayout =
+        board->hasOwnLayout() ? board->sketch().segments : std::vector<std::vector<int>>();
+    board->removeKeyframe(index);
+}
+
+RetimeCommand::RetimeCommand(Storyboard *storyboard, int key, double to)
+    : StoryboardCommand(storyboard, key, StoryboardCommand::tr("Move keyframe in time")),
+      m_from(to), m_to(to)
+{
+    if (const SketchKeyframe *k = keyframeOf(storyboard, key))
+        m_from = k->time;
+}
+
+void RetimeCommand::redo()
+{
+    if (storyboard())
+        storyboard()->setTime(key(), m_to);
+}
+
+void RetimeCommand::undo()
+{
+    if (storyboard())
+        storyboard()->setTime(key(), m_from);
+}
+
+bool RetimeCommand::mergeWith(const QUndoCommand *other)
+{
+    const auto *o = static_cast<const RetimeCommand *>(other);
+    if (o->key() != key())
+        return false;
+    m_to = o->m_to;
+    return true;
+}
+
+SegmentStartCommand::SegmentStartCommand(Storyboard *storyboard, int key, bool starts)
+    : StoryboardCommand(storyboard, key,
+                        starts ? StoryboardCommand::tr("Start a segment")
+                               : StoryboardCommand::tr("Join the segment before")),
+      m_starts(starts)
+{
+}
+
+void SegmentStartCommand::redo()
+{
+    if (storyboard())
+        storyboard()->setSegmentStart(key(), m_starts);
+}
+
+void SegmentStartCommand::undo()
+{
+    if (storyboard())
+        storyboard()->setSegmentStart(key(), !m_starts);
+}
+
+} // namespace ms
