@@ -1636,10 +1636,20 @@ void TestMainWindow::projectSavesAndOpens()
     QTRY_VERIFY_WITH_TIMEOUT(!window.segments()->results(1).empty(), 20000);
     QVERIFY(!window.projects()->project().isModified());
     QVERIFY(!window.isWindowModified());
-    // A stroke's worth of change marks it.
+    // An edit marks it; undone back to what was saved, nothing is left to save (nor to
+    // autosave); redone, it is marked again.
+    QUndoStack *history = window.storyboard()->undoStack();
     window.storyboard()->addKeyframe();
-    emit window.storyboard()->sketchChanged();
     QVERIFY(window.projects()->project().isModified());
+    QVERIFY(window.isWindowModified());
+    history->undo();
+    QVERIFY(!window.isWindowModified());
+    QVERIFY(!window.projects()->project().isModified());
+    history->redo();
+    QVERIFY(window.isWindowModified());
+    // A change outside the history (the character) stays one whatever is undone.
+    window.compositionDocks()->useCharacter(m_walk);
+    history->undo();
     QVERIFY(window.isWindowModified());
 }
 
@@ -1653,9 +1663,8 @@ void TestMainWindow::aFreshStartIsUnmodified()
     QTest::qWait(300);
     QVERIFY(!window.projects()->project().isModified());
     QVERIFY(!window.isWindowModified());
-    // Then a stroke of the user's is a change.
+    // Then an edit of the user's is a change.
     window.storyboard()->addKeyframe();
-    emit window.storyboard()->sketchChanged();
     QVERIFY(window.isWindowModified());
 }
 
@@ -1675,7 +1684,6 @@ void TestMainWindow::anOpenedProjectPlaysItsComposition()
         frames = window.composition()->motion->motion.frameCount();
         QVERIFY(window.projects()->saveTo(path));
         window.storyboard()->addKeyframe();
-        emit window.storyboard()->sketchChanged();
         recovery =
             ProjectRecovery::toJson(window.projects()->project(), 1, QDateTime::currentDateTime());
         QVERIFY(window.projects()->saveTo(path + u".other.msproj"_qs));

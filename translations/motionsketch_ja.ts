@@ -3203,6 +3203,10 @@ export options (convert, compose, export):
         <source>The project&apos;s character cannot be used: %1</source>
         <translation>プロジェクトのキャラクターを使えません: %1</translation>
     </message>
+    <message>
+        <source>Clear Menu</source>
+        <translation>メニューを消去</translation>
+    </message>
 </context>
 <context>
     <name>ms::ResultsPanel</name>

@@ -177,7 +177,7 @@ bool CompositionController::useResult(int segment, int row)
     for (int s = 0; s < m_segments->rowCount(); ++s)
         if (m_segments->results(s).empty()) {
             m_docks->setPin(segment, result); // for the Generate once they are there
-            emit pinned(segment);
+            emit pinned(segment, false);
             emit statusMessage(tr("Segment %1 will use %2; segment %3 has no matching clip yet, "
                                   "so there is no motion to compose: draw it, or wait for its "
                                   "search")
@@ -190,7 +190,7 @@ bool CompositionController::useResult(int segment, int row)
     pins[segment] = result;
     if (!compose(std::move(pins), tr("Use %1 for segment %2").arg(name).arg(segment + 1)))
         return false;
-    emit pinned(segment);
+    emit pinned(segment, true);
     emit statusMessage(tr("Segment %1 now uses %2 (result %3) and the motion is composed "
                           "again; Edit ▸ Undo brings back the graph before")
                            .arg(segment + 1)

@@ -57,8 +57,9 @@ signals:
     // A composition is in the docks, by Generate or Use: play it from the start.
     void composed();
     // Use pinned a result for the segment, whether or not a motion could be composed with
-    // it: a project keeps the choice at once rather than at the next composition.
-    void pinned(int segment);
+    // it (composed: as an undo step of the composition; else kept for the next Generate, with
+    // none): a project keeps the choice at once rather than at the next composition.
+    void pinned(int segment, bool composed);
     void statusMessage(const QString &message);
 
 protected:

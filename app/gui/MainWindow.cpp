@@ -87,7 +87,9 @@ MainWindow::MainWindow(QWidget *parent)
                      m_layout->add(QT_TRANSLATE_NOOP("ms::DockLayout", "Output"), u"output"_qs,
                                    m_compositionDocks->outputDock(), Qt::BottomDockWidgetArea));
     beltDock->raise();
-    m_projects = new ProjectController(this, m_compositionDocks);
+    m_projects = new ProjectController({this, m_board, m_history, m_sketchSearch, m_segments,
+                                        results()->selectionModel(), m_composer, m_compositionDocks,
+                                        m_databases});
     auto showStatus = [this](const QString &message) { statusBar()->showMessage(message, 5000); };
     connect(m_compositionDocks, &CompositionDocks::statusMessage, this, showStatus);
     connect(m_projects, &ProjectController::statusMessage, this, showStatus);

@@ -1,17 +1,15 @@
 #include "gui/ProjectController.h"
 
-#include "ClipListView.h"
-#include "StoryboardPanel.h"
 #include "database/MotionDatabase.h"
 #include "graph/AutoComposer.h"
 #include "gui/CompositionController.h"
 #include "gui/CompositionDocks.h"
-#include "gui/MainWindow.h"
+#include "gui/DatabaseController.h"
 #include "gui/RecentProjects.h"
 #include "gui/SketchSearch.h"
 #include "models/SegmentsModel.h"
 #include "project/ProjectMotion.h"
-#include "sketch/SketchFile.h"
+#include "project/Storyboard.h"
 
 #include <QAction>
 #include <QCloseEvent>
@@ -23,6 +21,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QTimer>
+#include <QUndoStack>
 
 namespace ms {
 
@@ -41,72 +40,79 @@ bool sameClip(const ProjectResult &a, const ProjectResult &b)
 
 } // namespace
 
-ProjectController::ProjectController(MainWindow *window, CompositionDocks *docks)
-    : QObject(window), m_window(window), m_docks(docks),
+ProjectController::ProjectController(const ProjectParts &parts)
+    : QObject(parts.window), m_parts(parts), m_window(parts.window), m_docks(parts.docks),
       m_recovery(std::make_unique<ProjectRecovery>()), m_autosave(new QTimer(this))
 {
     m_autosave->setInterval(10'000);
     connect(m_autosave, &QTimer::timeout, this, &ProjectController::autosave);
     m_autosave->start();
 
-    connect(window->storyboard(), &StoryboardPanel::sketchChanged, this, [this] {
-        syncSketch();
+    Storyboard *storyboard = parts.storyboard;
+    connect(storyboard, &Storyboard::changed, this, [this] {
+        if (m_loading)
+            return;
+        m_project.setSketch(m_parts.storyboard->sketch());
+        m_touched = true;
+        updateTitle();
         if (++m_strokes % 5 == 0)
             autosave();
     });
     // A sketch opened into a new project that holds nothing yet (the sample a first start
     // shows, a sketch file) is where it starts: nothing of the user's would be lost on close.
-    connect(window->storyboard(), &StoryboardPanel::sketchReplaced, this, [this] {
+    connect(storyboard, &Storyboard::wasReset, this, [this] {
         if (m_loading)
             return;
         const bool blank = isBlank();
-        syncSketch();
-        if (blank)
-            m_project.markSaved(QString());
+        m_project.setSketch(m_parts.storyboard->sketch());
+        if (!blank)
+            changedOutsideHistory();
         updateTitle();
     });
-    connect(window->sketchSearch(), &SketchSearch::resultsReady, this,
-            &ProjectController::syncResults);
-    connect(window->results()->selectionModel(), &QItemSelectionModel::currentChanged, this,
+    connect(parts.history, &QUndoStack::cleanChanged, this, &ProjectController::updateTitle);
+    connect(parts.search, &SketchSearch::resultsReady, this, &ProjectController::syncResults);
+    connect(parts.resultSelection, &QItemSelectionModel::currentChanged, this,
             &ProjectController::syncChoices);
-    connect(docks, &CompositionDocks::graphChanged, this, [this] {
+    connect(parts.docks, &CompositionDocks::graphChanged, this, [this] {
         syncGraph();
         syncChoices(); // an undo or redo of a composition brings its pins with it
     });
     // A deliberate choice, kept when it is made: the composition that would record it may
     // not come before the window is closed or the session dies.
-    connect(window->composer(), &CompositionController::pinned, this, [this] {
+    connect(parts.composer, &CompositionController::pinned, this, [this](int, bool composed) {
+        if (!composed)
+            changedOutsideHistory(); // kept for the next Generate, without an undo step
         syncChoices();
         autosave();
     });
-    connect(docks, &CompositionDocks::characterChanged, this,
+    connect(parts.docks, &CompositionDocks::characterChanged, this,
             [this](const std::shared_ptr<const Character> &character) {
                 if (m_loading)
                     return;
                 m_project.setCharacter(ProjectCharacter::of(character.get()));
-                updateTitle();
+                changedOutsideHistory();
             });
-    connect(docks, &CompositionDocks::exported, this, [this](const ExportOptions &options) {
+    connect(parts.docks, &CompositionDocks::exported, this, [this](const ExportOptions &options) {
         if (m_project.exportOptions() == options)
             return;
         m_project.setExportOptions(options);
-        updateTitle();
+        changedOutsideHistory();
     });
-    connect(docks, &CompositionDocks::compositionShown, this, [this] {
-        if (m_loading || !m_docks->composition() || !m_window->database())
+    connect(parts.docks, &CompositionDocks::compositionShown, this, [this] {
+        if (m_loading || !m_docks->composition() || !database())
             return;
         syncDatabase();
-        m_project.applyComposition(*m_window->database(), *m_docks->composition());
+        m_project.applyComposition(*database(), *m_docks->composition());
         // The character chosen now, whatever an undone composition was made on.
         if (const std::shared_ptr<const Character> &chosen = m_docks->character())
             m_project.setCharacter(ProjectCharacter::of(chosen.get()));
         updateTitle();
     });
     // The storyboard's empty sketch is where a new project starts, unchanged.
-    m_project.setSketch(window->storyboard()->sketch());
-    m_project.markSaved(QString());
-    m_baseTitle = window->windowTitle();
-    window->installEventFilter(this);
+    m_project.setSketch(storyboard->sketch());
+    markSaved(QString());
+    m_baseTitle = m_window->windowTitle();
+    m_window->installEventFilter(this);
     updateTitle();
 }
 
@@ -141,7 +147,7 @@ void ProjectController::updateRecentMenu()
         m_recentMenu, RecentProjects::paths(),
         {tr("%1 (missing)"), tr("This project file cannot be found"), tr("Project missing"),
          tr("%1 is no longer there; it is removed from the recent projects."),
-         tr("Remove Missing Projects"), MainWindow::tr("Clear Menu")},
+         tr("Remove Missing Projects"), tr("Clear Menu")},
         [this](const QString &path) {
             if (maybeSave())
                 openProject(path);
@@ -151,7 +157,32 @@ void ProjectController::updateRecentMenu()
 
 bool ProjectController::isBlank() const
 {
-    return !m_project.isModified() && m_project.filePath().isEmpty();
+    return !m_touched && !m_restored && m_project.filePath().isEmpty();
+}
+
+bool ProjectController::isModified() const
+{
+    return m_restored || !m_parts.history->isClean() || m_changes != m_savedChanges;
+}
+
+void ProjectController::changedOutsideHistory()
+{
+    ++m_changes;
+    m_touched = true;
+    updateTitle();
+}
+
+void ProjectController::markSaved(const QString &path)
+{
+    m_parts.history->setClean();
+    m_savedChanges = m_changes;
+    m_restored = false;
+    m_project.markSaved(path);
+}
+
+const MotionDatabase *ProjectController::database() const
+{
+    return m_parts.databases->database().get();
 }
 
 QString ProjectController::displayName() const
@@ -162,9 +193,15 @@ QString ProjectController::displayName() const
 
 void ProjectController::updateTitle()
 {
+    // The project's own mark follows (what the autosave asks): an edit undone back to the
+    // saved state leaves nothing to save or restore.
+    if (!isModified())
+        m_project.markSaved(m_project.filePath());
+    else if (!m_project.isModified())
+        m_project.markModified();
     m_settingTitle = true;
     m_window->setWindowTitle(tr("%1[*] — %2").arg(displayName(), m_baseTitle));
-    m_window->setWindowModified(m_project.isModified());
+    m_window->setWindowModified(isModified());
     m_settingTitle = false;
 }
 
@@ -175,7 +212,6 @@ bool ProjectController::eventFilter(QObject *watched, QEvent *event)
             m_baseTitle = m_window->windowTitle();
             updateTitle();
         } else if (event->type() == QEvent::Close) {
-            syncSketch();
             if (!maybeSave()) {
                 event->ignore();
                 return true;
@@ -186,42 +222,29 @@ bool ProjectController::eventFilter(QObject *watched, QEvent *event)
     return QObject::eventFilter(watched, event);
 }
 
-void ProjectController::syncSketch()
-{
-    if (m_loading)
-        return;
-    const Sketch &sketch = m_window->storyboard()->sketch();
-    if (SketchFile::toJson(sketch) == SketchFile::toJson(m_project.sketch()))
-        return;
-    m_project.setSketch(sketch);
-    updateTitle();
-}
-
 void ProjectController::syncDatabase()
 {
-    const MotionDatabase *database = m_window->database();
+    const MotionDatabase *database = this->database();
     if (!database || cleanFolder(database->folder()) == cleanFolder(m_project.databaseFolder()))
         return;
     // A new project that holds nothing yet is not changed by the database it starts on.
     const bool blank = isBlank();
     m_project.setDatabase(database->folder());
-    if (blank)
-        m_project.markSaved(QString());
+    if (!blank)
+        changedOutsideHistory();
     updateTitle();
 }
 
 void ProjectController::syncResults(int segment, const std::vector<SearchResult> &results)
 {
-    const MotionDatabase *database = m_window->database();
+    const MotionDatabase *database = this->database();
     if (m_loading || !database || segment < 0)
         return;
-    syncSketch();
     syncDatabase();
     if (segment >= m_project.segmentCount())
         return;
     // Results follow from the sketch and the database: they change what a project keeps, not
-    // what a user would lose (an unchanged project stays unchanged when its searches return).
-    const bool unchanged = !m_project.isModified();
+    // what a user would lose (updateTitle() keeps an unchanged project unchanged).
     std::vector<ProjectResult> kept;
     for (size_t i = 0; i < results.size(); ++i)
         kept.push_back(ProjectResult::fromSearch(*database, results[i], int(i) + 1));
@@ -234,7 +257,7 @@ void ProjectController::syncResults(int segment, const std::vector<SearchResult>
     if (const auto pending = m_pending.find(segment); pending != m_pending.end()) {
         for (size_t i = 0; i < kept.size(); ++i)
             if (sameClip(kept[i], pending->second)) {
-                m_window->setChosen(segment, int(i));
+                m_parts.composer->setChosen(segment, int(i));
                 chosen = pending->second;
                 break;
             }
@@ -242,24 +265,21 @@ void ProjectController::syncResults(int segment, const std::vector<SearchResult>
     }
     if (chosen != now.chosen)
         m_project.setChosen(segment, chosen);
-    if (unchanged)
-        m_project.markSaved(m_project.filePath());
     updateTitle();
 }
 
 void ProjectController::syncChoices()
 {
-    const MotionDatabase *database = m_window->database();
+    const MotionDatabase *database = this->database();
     if (m_loading || !database)
         return;
-    syncSketch();
     // A segment's choice is its pin, or the composer's pick in the composition shown (which
     // compositionShown records); with neither, none: an undone Use or composition takes its
     // choice back, and a saved project must not bring it back. An opened project's choice not
     // yet found among its results is kept, as is any segment whose search has not caught up
     // with the sketch yet.
-    const std::map<int, int> pins = m_window->chosen();
-    const SegmentsModel *segments = m_window->segments();
+    const std::map<int, int> pins = m_parts.composer->chosenRows();
+    const SegmentsModel *segments = m_parts.segments;
     const int searched = std::min(m_project.segmentCount(), segments->rowCount());
     for (int segment = 0; segment < searched; ++segment) {
         if (m_pending.count(segment))
@@ -283,13 +303,13 @@ void ProjectController::syncGraph()
     if (m_loading)
         return;
     m_project.setGraph(m_docks->graph() ? *m_docks->graph() : MotionGraph());
+    m_touched = true;
     updateTitle();
 }
 
 bool ProjectController::maybeSave()
 {
-    syncSketch();
-    if (!m_project.isModified())
+    if (!isModified())
         return true;
     QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
                     tr("%1 has changes that are not saved.").arg(displayName()),
@@ -312,15 +332,16 @@ bool ProjectController::newProject()
         return false;
     m_loading = true;
     m_pending.clear();
-    m_window->storyboard()->setSketch(Sketch());
-    m_window->sketchSearch()->sketchChanged(m_window->storyboard()->sketch());
+    m_parts.history->clear(); // its steps edit the project that is going
+    m_parts.storyboard->reset(Sketch());
     m_docks->clear();
     m_project = Project();
+    m_touched = false;
     m_loading = false;
     m_recovery->discard();
     syncDatabase();
-    m_project.setSketch(m_window->storyboard()->sketch());
-    m_project.markSaved(QString());
+    m_project.setSketch(m_parts.storyboard->sketch());
+    markSaved(QString());
     updateTitle();
     return true;
 }
@@ -356,17 +377,17 @@ void ProjectController::load(OpenedProject opened, bool restored)
     }
     m_loading = true;
     const QString folder = project.databaseFolder();
-    const MotionDatabase *database = m_window->database();
+    const MotionDatabase *database = this->database();
     if (!folder.isEmpty() && QFileInfo(folder).isDir() &&
         (!database || cleanFolder(database->folder()) != cleanFolder(folder)))
-        m_window->openDatabase(folder);
+        m_parts.databases->open(folder);
     m_pending.clear();
     for (int s = 0; s < project.segmentCount(); ++s)
         if (const auto &chosen = project.segments()[size_t(s)].chosen)
             m_pending[s] = *chosen;
-    m_window->storyboard()->setSketch(project.sketch());
-    m_window->sketchSearch()->sketchChanged(m_window->storyboard()->sketch());
-    m_window->sketchSearch()->searchNow();
+    m_parts.history->clear(); // its steps edit the project that is going
+    m_parts.storyboard->reset(project.sketch());
+    m_parts.search->searchNow();
     // The project's character: a rig file is the user's; a database clip is only what the
     // graph's clips met on. One that cannot be read is said, and the clips play as they are.
     std::shared_ptr<const Character> playsOn;
@@ -389,9 +410,10 @@ void ProjectController::load(OpenedProject opened, bool restored)
                                    ? std::nullopt
                                    : std::optional<ExportOptions>(project.exportOptions()));
     m_project = std::move(project);
+    m_touched = false;
     m_loading = false;
-    if (restored)
-        m_project.markModified();
+    markSaved(m_project.filePath());
+    m_restored = restored;
     updateTitle();
 }
 
@@ -418,7 +440,6 @@ bool ProjectController::saveAs()
 
 bool ProjectController::saveTo(const QString &path)
 {
-    syncSketch();
     syncDatabase();
     if (const Status written = ProjectFile::write(m_project, path); !written) {
         emit statusMessage(written.error());
@@ -426,7 +447,7 @@ bool ProjectController::saveTo(const QString &path)
             QMessageBox::warning(m_window, tr("Cannot save project"), written.error());
         return false;
     }
-    m_project.markSaved(path);
+    markSaved(path);
     RecentProjects::paths().add(path);
     m_recovery->discard(); // the file is the newest state
     updateTitle();
@@ -446,7 +467,6 @@ int ProjectController::autosaveInterval() const
 
 void ProjectController::autosave()
 {
-    syncSketch();
     if (!m_recovery->needsAutosave(m_project))
         return;
     if (const Status saved = m_recovery->autosave(m_project); !saved)

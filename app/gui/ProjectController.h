@@ -10,23 +10,47 @@
 #include <map>
 #include <memory>
 
+class QItemSelectionModel;
 class QTimer;
+class QUndoStack;
+class QWidget;
 
 namespace ms {
 
+class CompositionController;
 class CompositionDocks;
-class MainWindow;
+class DatabaseController;
+class MotionDatabase;
+class SegmentsModel;
+class SketchSearch;
+class Storyboard;
 
-// The window's project (File ▸ New, Open, Save, Save As): a Project kept in step with the
-// window (the storyboard's sketch, the results and the chosen result of every segment, the
-// composition's graph, the database), the window title naming it with * while it has unsaved
-// changes, an autosave through ProjectRecovery every few seconds, the offer to restore what a
-// crashed session left, and the question whether to save on close.
+// What a project is made of in the window: the document's models and the parts that act on
+// them.
+struct ProjectParts
+{
+    QWidget *window; // the title names the project; dialogs open over it; closing asks
+    Storyboard *storyboard;
+    QUndoStack *history;  // the document's one history
+    SketchSearch *search; // searches the storyboard; its results are kept per segment
+    SegmentsModel *segments;
+    QItemSelectionModel *resultSelection; // of the Matching Clips list
+    CompositionController *composer;      // the pinned results
+    CompositionDocks *docks;              // the graph, the character, the export options
+    DatabaseController *databases;
+};
+
+// The window's project (File ▸ New, Open, Save, Save As): the storyboard, the results and the
+// chosen result of every segment, the composition's graph, the character and the database,
+// written as a Project. The window title names it with * while it has unsaved changes: while
+// the history is not where it was saved, or a change outside the history (the character, the
+// export options, the database) came since. An autosave runs through ProjectRecovery every few
+// seconds; a crashed session's is offered at start; closing asks whether to save.
 class ProjectController : public QObject
 {
     Q_OBJECT
 public:
-    ProjectController(MainWindow *window, CompositionDocks *docks);
+    explicit ProjectController(const ProjectParts &parts);
     ~ProjectController() override;
 
     const Project &project() const { return m_project; }
@@ -45,6 +69,8 @@ public:
     bool saveTo(const QString &path);
     // Whether the project may be closed: saved, discarded or cancelled.
     bool maybeSave();
+    // Whether closing would lose anything.
+    bool isModified() const;
 
     // How often the autosave runs (10 s unless told).
     void setAutosaveInterval(int milliseconds);
@@ -69,7 +95,6 @@ protected:
 
 private:
     void load(OpenedProject opened, bool restored);
-    void syncSketch();
     void syncDatabase();
     void syncResults(int segment, const std::vector<SearchResult> &results);
     void syncChoices();
@@ -78,11 +103,20 @@ private:
     // A new project that holds nothing yet: what it starts on (a database, a sample sketch)
     // changes nothing the user would lose.
     bool isBlank() const;
+    // A change the history does not hold (the character, the export options, the database).
+    void changedOutsideHistory();
+    // The state now is the project file's (saved, opened, new).
+    void markSaved(const QString &path);
+    const MotionDatabase *database() const;
     void updateRecentMenu();
 
-    MainWindow *m_window;
+    ProjectParts m_parts;
+    QWidget *m_window;
     CompositionDocks *m_docks;
     Project m_project;
+    quint64 m_changes = 0, m_savedChanges = 0; // outside the history
+    bool m_restored = false;                   // differs from its file until saved
+    bool m_touched = false; // changed since it was new or opened (even if undone since)
     std::unique_ptr<ProjectRecovery> m_recovery;
     QTimer *m_autosave;
     QPointer<QMenu> m_recentMenu;           // rebuilt with the menus on a language change

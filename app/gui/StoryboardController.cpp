@@ -21,8 +21,10 @@ StoryboardController::StoryboardController(StoryboardPanel *storyboard, SketchSe
     : QObject(window), m_storyboard(storyboard), m_search(search), m_database(std::move(database)),
       m_window(window)
 {
-    connect(storyboard, &StoryboardPanel::sketchChanged, this,
-            [this] { m_search->sketchChanged(m_storyboard->sketch()); });
+    // Drawn or opened (a sketch file, a project), the storyboard is searched.
+    auto searchSketch = [this] { m_search->sketchChanged(m_storyboard->sketch()); };
+    connect(storyboard, &StoryboardPanel::sketchChanged, this, searchSketch);
+    connect(storyboard, &StoryboardPanel::sketchReplaced, this, searchSketch);
     connect(storyboard, &StoryboardPanel::frameDropped, this, &StoryboardController::usePose);
 }
 
@@ -36,7 +38,6 @@ bool StoryboardController::openSketch(const QString &path)
         return false;
     }
     m_storyboard->setSketch(*sketch);
-    m_search->sketchChanged(m_storyboard->sketch());
     m_search->searchNow();
     return true;
 }
