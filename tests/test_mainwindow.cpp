@@ -119,6 +119,7 @@ private slots:
     void aFreshStartIsUnmodified();
     void anOpenedProjectPlaysItsComposition();
     void usedClipIsKeptBeforeAnyComposition();
+    void aChoiceStaysWhileItsClipIsFound();
     void killedSessionIsRestored();
     void quitAfterEndsEvenAnOpenDialog();
     void theReadingsComplaintGoesWhenItNoLongerHolds();
@@ -1766,6 +1767,30 @@ void TestMainWindow::usedClipIsKeptBeforeAnyComposition()
     QTRY_VERIFY_WITH_TIMEOUT(!window.segments()->results(0).empty(), 20000);
     QVERIFY(window.generate());
     QCOMPARE(window.composition()->segments[1].result.motion, pinned.motion);
+}
+
+// A segment searched again (the storyboard edited elsewhere, the same sketch searched once more)
+// keeps the clip the user chose while the clip is still among its results, and drops it
+// only when it is not: the window and the project say the same.
+void TestMainWindow::aChoiceStaysWhileItsClipIsFound()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(demoWithResults(window));
+    QVERIFY(window.composer()->useResult(0, 1));
+    const SearchResult walk = window.segments()->results(0)[1];
+    QSignalSpy searched(window.sketchSearch(), &SketchSearch::resultsReady);
+    window.sketchSearch()->searchNow();
+    QTRY_VERIFY_WITH_TIMEOUT(searched.count() >= 2, 20000);
+    QCOMPARE(window.chosen().count(0), size_t(1));
+    QCOMPARE(window.segments()->results(0)[size_t(window.chosen().at(0))].motion, walk.motion);
+    QVERIFY(window.projects()->project().segments()[0].chosen);
+    // Results that no longer hold it: no choice, here nor in the project.
+    std::vector<SearchResult> others = window.segments()->results(0);
+    std::erase_if(others, [&walk](const SearchResult &r) { return r.motion == walk.motion; });
+    emit window.sketchSearch()->resultsReady(0, others);
+    QCOMPARE(window.chosen().count(0), size_t(0));
+    QVERIFY(!window.compositionDocks()->pins().count(0));
 }
 
 namespace {

@@ -135,18 +135,11 @@ std::map<int, int> CompositionController::chosenRows() const
     return rows;
 }
 
-void CompositionController::setChosen(int segment, int row)
+void CompositionController::keepChoiceAmongResults(int segment)
 {
-    if (segment < 0 || segment >= m_segments->rowCount())
-        return;
-    const std::vector<SearchResult> &results = m_segments->results(segment);
-    if (row >= 0 && row < int(results.size()))
-        m_docks->setPin(segment, results[size_t(row)]);
-}
-
-void CompositionController::forgetChoice(int segment)
-{
-    m_docks->clearPin(segment);
+    const auto pin = m_docks->pins().find(segment);
+    if (pin != m_docks->pins().end() && rowOf(segment, pin->second) < 0)
+        m_docks->clearPin(segment);
 }
 
 bool CompositionController::generate()

@@ -47,10 +47,9 @@ public:
 
     // Per segment, the row of the pinned result among the segment's results.
     std::map<int, int> chosenRows() const;
-    // Pins without composing (an opened project's choices).
-    void setChosen(int segment, int row);
-    // New results for the segment: a pin among the old ones is no choice among them.
-    void forgetChoice(int segment);
+    // New results for the segment: its pin stays while the same clip and span is among them
+    // (an opened project's choice, a segment searched again after an edit elsewhere).
+    void keepChoiceAmongResults(int segment);
     void retranslate();
 
 signals:

@@ -381,11 +381,6 @@ std::map<int, int> MainWindow::chosen() const
     return m_composer->chosenRows();
 }
 
-void MainWindow::setChosen(int segment, int row)
-{
-    m_composer->setChosen(segment, row);
-}
-
 void MainWindow::showAbout()
 {
     QMessageBox::about(
@@ -422,8 +417,9 @@ void MainWindow::showResults(int segment, const std::vector<SearchResult> &resul
 {
     if (segment < 0)
         return;
-    m_composer->forgetChoice(segment);
-    if (m_resultsPanel->setResults(segment, results, m_playFirstResult))
+    const bool played = m_resultsPanel->setResults(segment, results, m_playFirstResult);
+    m_composer->keepChoiceAmongResults(segment);
+    if (played)
         m_playFirstResult = false;
 }
 

@@ -109,7 +109,6 @@ public:
     // Per segment, the row of the result chosen with "Use This Clip for Segment N" (an opened
     // project's choices come back here); selecting a result only previews it.
     std::map<int, int> chosen() const;
-    void setChosen(int segment, int row);
     CompositionController *composer() const { return m_composer; }
 
     ClipViewer *viewer() const { return m_viewer; }

@@ -251,21 +251,8 @@ void ProjectController::syncResults(int segment, const std::vector<SearchResult>
     const ProjectSegment &now = m_project.segments()[size_t(segment)];
     if (kept != now.results)
         m_project.setResults(segment, kept);
-    // The window forgets a choice when new results come; an opened project's choice is found
-    // again among them.
-    std::optional<ProjectResult> chosen;
-    if (const auto pending = m_pending.find(segment); pending != m_pending.end()) {
-        for (size_t i = 0; i < kept.size(); ++i)
-            if (sameClip(kept[i], pending->second)) {
-                m_parts.composer->setChosen(segment, int(i));
-                chosen = pending->second;
-                break;
-            }
-        m_pending.erase(pending);
-    }
-    if (chosen != now.chosen)
-        m_project.setChosen(segment, chosen);
-    updateTitle();
+    // The window keeps a pin only while its clip is among the segment's results.
+    syncChoices();
 }
 
 void ProjectController::syncChoices()
@@ -275,24 +262,24 @@ void ProjectController::syncChoices()
         return;
     // A segment's choice is its pin, or the composer's pick in the composition shown (which
     // compositionShown records); with neither, none: an undone Use or composition takes its
-    // choice back, and a saved project must not bring it back. An opened project's choice not
-    // yet found among its results is kept, as is any segment whose search has not caught up
-    // with the sketch yet.
-    const std::map<int, int> pins = m_parts.composer->chosenRows();
-    const SegmentsModel *segments = m_parts.segments;
-    const int searched = std::min(m_project.segmentCount(), segments->rowCount());
-    for (int segment = 0; segment < searched; ++segment) {
-        if (m_pending.count(segment))
-            continue;
+    // choice back, and a saved project must not bring it back.
+    const std::map<int, SearchResult> &pins = m_docks->pins();
+    const std::map<int, int> rows = m_parts.composer->chosenRows();
+    for (int segment = 0; segment < m_project.segmentCount(); ++segment) {
         const auto pin = pins.find(segment);
         if (pin == pins.end() && m_docks->composition())
             continue;
-        const std::vector<SearchResult> &results = segments->results(segment);
+        const std::optional<ProjectResult> &now = m_project.segments()[size_t(segment)].chosen;
         std::optional<ProjectResult> chosen;
-        if (pin != pins.end() && pin->second >= 0 && pin->second < int(results.size()))
-            chosen =
-                ProjectResult::fromSearch(*database, results[size_t(pin->second)], pin->second + 1);
-        if (m_project.segments()[size_t(segment)].chosen != chosen)
+        if (pin != pins.end()) {
+            const auto row = rows.find(segment);
+            chosen = ProjectResult::fromSearch(*database, pin->second,
+                                               row == rows.end() ? 0 : row->second + 1);
+            // Its place among results not come yet is the one it had.
+            if (row == rows.end() && now && sameClip(*now, *chosen))
+                continue;
+        }
+        if (now != chosen)
             m_project.setChosen(segment, std::move(chosen));
     }
     updateTitle();
@@ -331,7 +318,6 @@ bool ProjectController::newProject()
     if (!maybeSave())
         return false;
     m_loading = true;
-    m_pending.clear();
     m_parts.history->clear(); // its steps edit the project that is going
     m_parts.storyboard->reset(Sketch());
     m_docks->clear();
@@ -381,13 +367,8 @@ void ProjectController::load(OpenedProject opened, bool restored)
     if (!folder.isEmpty() && QFileInfo(folder).isDir() &&
         (!database || cleanFolder(database->folder()) != cleanFolder(folder)))
         m_parts.databases->open(folder);
-    m_pending.clear();
-    for (int s = 0; s < project.segmentCount(); ++s)
-        if (const auto &chosen = project.segments()[size_t(s)].chosen)
-            m_pending[s] = *chosen;
     m_parts.history->clear(); // its steps edit the project that is going
     m_parts.storyboard->reset(project.sketch());
-    m_parts.search->searchNow();
     // The project's character: a rig file is the user's; a database clip is only what the
     // graph's clips met on. One that cannot be read is said, and the clips play as they are.
     std::shared_ptr<const Character> playsOn;
@@ -406,6 +387,14 @@ void ProjectController::load(OpenedProject opened, bool restored)
         m_docks->clear();
     else
         m_docks->setGraph(project.graph(), playsOn);
+    // The project's choices are the window's pins: each stays while its clip is among the
+    // segment's results when they come.
+    if (const MotionDatabase *now = this->database())
+        for (int s = 0; s < project.segmentCount(); ++s)
+            if (const auto &chosen = project.segments()[size_t(s)].chosen)
+                if (const std::optional<SearchResult> pin = chosen->toSearch(*now))
+                    m_docks->setPin(s, *pin);
+    m_parts.search->searchNow();
     m_docks->setExportDefaults(project.exportOptions() == ExportOptions()
                                    ? std::nullopt
                                    : std::optional<ExportOptions>(project.exportOptions()));

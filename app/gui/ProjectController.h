@@ -119,9 +119,8 @@ private:
     bool m_touched = false; // changed since it was new or opened (even if undone since)
     std::unique_ptr<ProjectRecovery> m_recovery;
     QTimer *m_autosave;
-    QPointer<QMenu> m_recentMenu;           // rebuilt with the menus on a language change
-    std::map<int, ProjectResult> m_pending; // choices of an opened project, until its results
-    QString m_baseTitle;                    // the title the window gave itself
+    QPointer<QMenu> m_recentMenu; // rebuilt with the menus on a language change
+    QString m_baseTitle;          // the title the window gave itself
     bool m_loading = false;
     bool m_settingTitle = false;
     int m_strokes = 0;
