@@ -95,6 +95,7 @@ add_library(motionsketch_core STATIC
     i18n/Translations.h i18n/Translations.cpp
     project/Project.h project/Project.cpp
     project/Storyboard.h project/Storyboard.cpp
+    project/ProjectDocument.h project/ProjectDocument.cpp
     project/ProjectFile.h project/ProjectFile.cpp
     project/ProjectRecovery.h project/ProjectRecovery.cpp
     project/ProjectMotion.h project/ProjectMotion.cpp

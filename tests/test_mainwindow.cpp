@@ -42,6 +42,7 @@
 #include "motion/ForwardKinematics.h"
 #include "playback/Playback.h"
 #include "project/ProjectFile.h"
+#include "project/ProjectDocument.h"
 #include "project/ProjectRecovery.h"
 #include "sketch/SketchFile.h"
 
@@ -1740,7 +1741,7 @@ void TestMainWindow::usedClipIsKeptBeforeAnyComposition()
         window.segments()->setResults(0, {}); // its search not back yet
         QVERIFY(!window.composer()->useResult(1, 2));
         QVERIFY(!window.compositionDocks()->graph());
-        const std::optional<ProjectResult> &chosen = projects->project().segments()[1].chosen;
+        const std::optional<ProjectResult> chosen = projects->project().segments()[1].chosen;
         QVERIFY(chosen);
         QCOMPARE(chosen->path, window.database()->motion(pinned.motion).path);
         QCOMPARE(chosen->startFrame, pinned.startFrame);
@@ -1790,7 +1791,7 @@ void TestMainWindow::aChoiceStaysWhileItsClipIsFound()
     std::erase_if(others, [&walk](const SearchResult &r) { return r.motion == walk.motion; });
     emit window.sketchSearch()->resultsReady(0, others);
     QCOMPARE(window.chosen().count(0), size_t(0));
-    QVERIFY(!window.compositionDocks()->pins().count(0));
+    QVERIFY(!window.document()->pins().count(0));
 }
 
 namespace {

@@ -11,7 +11,10 @@
 #include "database/MotionIndexer.h"
 #include "graph/AutoComposer.h"
 #include "graph/GraphJson.h"
+#include "models/SegmentsModel.h"
+#include "project/ProjectDocument.h"
 #include "project/ProjectFile.h"
+#include "project/Storyboard.h"
 #include "sketch/PoseLifter.h"
 #include "sketch/SketchFile.h"
 #include "sketch/SketchQuery.h"
@@ -76,6 +79,7 @@ private slots:
     void oversizedProjectsAreRefusedQuickly();
     void checkedInProjects();
     void composeCommandSavesAProject();
+    void theDocumentWritesWhatItHolds();
 
 private:
     QString composedJson() const;
@@ -669,6 +673,57 @@ void TestProject::composeCommandSavesAProject()
                       u"--project"_qs, m_dir.filePath(u"no/such/x.msproj"_qs)});
     QCOMPARE(nowhere.status, 1);
     QVERIFY2(nowhere.err.contains("x.msproj"), nowhere.err.constData());
+}
+
+// The window's document written as a project: the storyboard, the graph, each segment's results
+// and choice (a pin over the composer's pick, ranked by its place among the results), the
+// character and the export options, with the revision and modified state it is given.
+void TestProject::theDocumentWritesWhatItHolds()
+{
+    if (!m_database)
+        QSKIP("needs the Bandai clips (MOTIONSKETCH_DATA)");
+    ProjectDocument document;
+    document.storyboard()->reset(m_project->sketch());
+    document.setDatabase(m_mocap);
+    auto graph = std::make_unique<MotionGraph>(m_project->graph());
+    document.setGraph(std::move(graph));
+    ProjectCharacter rig;
+    rig.file = m_dir.filePath(u"hero.fbx"_qs);
+    document.setCharacter(rig);
+    ExportOptions options;
+    options.root = RootMotion::InPlace;
+    document.setExportOptions(options);
+    SegmentsModel results;
+    results.setSegments(m_project->sketch().effectiveSegments());
+    for (int s = 0; s < m_project->segmentCount(); ++s) {
+        std::vector<SearchResult> found;
+        for (const ProjectResult &r : m_project->segments()[size_t(s)].results)
+            found.push_back(*r.toSearch(*m_database));
+        results.setResults(s, found);
+    }
+    const SearchResult second = results.results(1)[1];
+    document.setPin(1, second);
+
+    const Project written = document.toProject(&*m_database, &results, 42, true);
+    QCOMPARE(SketchFile::toJson(written.sketch()), SketchFile::toJson(m_project->sketch()));
+    QCOMPARE(written.graph().nodes().size(), m_project->graph().nodes().size());
+    QCOMPARE(written.segments()[0].results, m_project->segments()[0].results);
+    QVERIFY(!written.segments()[0].chosen); // no pin, no composition
+    QVERIFY(written.segments()[1].chosen);
+    QCOMPARE(written.segments()[1].chosen->rank, 2);
+    QCOMPARE(written.segments()[1].chosen->startFrame, second.startFrame);
+    QCOMPARE(written.character().file, rig.file);
+    QCOMPARE(written.exportOptions().root, RootMotion::InPlace);
+    QCOMPARE(written.databaseFolder(), m_mocap);
+    QCOMPARE(written.revision(), quint64(42));
+    QVERIFY(written.isModified());
+    QVERIFY(!document.toProject(&*m_database, &results, 43, false).isModified());
+    // Without a database nothing can be said of results or choices.
+    QVERIFY(!document.toProject(nullptr, &results, 44, true).segments()[1].chosen);
+    // A pin goes with the graph it came with.
+    document.setGraph(nullptr);
+    QVERIFY(document.toProject(&*m_database, &results, 45, true).graph().nodes().empty());
+    QVERIFY(!document.toProject(&*m_database, &results, 45, true).segments()[1].chosen);
 }
 
 QTEST_GUILESS_MAIN(TestProject)

@@ -1,11 +1,12 @@
 #include "gui/CompositionController.h"
 
 #include "ClipListView.h"
-#include "StoryboardPanel.h"
 #include "database/MotionDatabase.h"
 #include "graph/AutoComposer.h"
 #include "gui/CompositionDocks.h"
 #include "models/SegmentsModel.h"
+#include "project/ProjectDocument.h"
+#include "project/Storyboard.h"
 #include "sketch/SketchFile.h"
 
 #include <QAction>
@@ -19,15 +20,17 @@
 
 namespace ms {
 
-CompositionController::CompositionController(CompositionDocks *docks, StoryboardPanel *storyboard,
+CompositionController::CompositionController(CompositionDocks *docks, ProjectDocument *document,
                                              SegmentsModel *segments, QWidget *window)
-    : QObject(window), m_docks(docks), m_segments(segments), m_window(window),
+    : QObject(window), m_docks(docks), m_document(document), m_segments(segments), m_window(window),
       m_use(new QAction(this))
 {
-    docks->setSketchSource([board = QPointer<StoryboardPanel>(storyboard)] {
+    docks->setSketchSource([board = QPointer<Storyboard>(document->storyboard())] {
         return board ? SketchFile::toJson(board->sketch()) : QByteArray();
     });
-    connect(storyboard, &StoryboardPanel::sketchChanged, docks, &CompositionDocks::checkSketch);
+    // Drawn or opened, a sketch other than the graph's makes the graph stale.
+    connect(document->storyboard(), &Storyboard::changed, docks, &CompositionDocks::checkSketch);
+    connect(document->storyboard(), &Storyboard::wasReset, docks, &CompositionDocks::checkSketch);
     connect(docks, &CompositionDocks::regenerateRequested, this, &CompositionController::generate);
     connect(m_use, &QAction::triggered, this, &CompositionController::useCurrent);
     retranslate();
@@ -37,7 +40,7 @@ void CompositionController::setDatabase(std::shared_ptr<const MotionDatabase> da
 {
     m_database = std::move(database);
     m_docks->setDatabaseFolder(m_database ? m_database->folder() : QString());
-    m_docks->clearPins();
+    m_document->clearPins();
     updateUseAction();
 }
 
@@ -129,7 +132,7 @@ QString CompositionController::clipName(const SearchResult &result) const
 std::map<int, int> CompositionController::chosenRows() const
 {
     std::map<int, int> rows;
-    for (const auto &[segment, result] : m_docks->pins())
+    for (const auto &[segment, result] : m_document->pins())
         if (const int row = rowOf(segment, result); row >= 0)
             rows[segment] = row;
     return rows;
@@ -137,14 +140,14 @@ std::map<int, int> CompositionController::chosenRows() const
 
 void CompositionController::keepChoiceAmongResults(int segment)
 {
-    const auto pin = m_docks->pins().find(segment);
-    if (pin != m_docks->pins().end() && rowOf(segment, pin->second) < 0)
-        m_docks->clearPin(segment);
+    const auto pin = m_document->pins().find(segment);
+    if (pin != m_document->pins().end() && rowOf(segment, pin->second) < 0)
+        m_document->clearPin(segment);
 }
 
 bool CompositionController::generate()
 {
-    if (!compose(m_docks->pins(), tr("Generate motion")))
+    if (!compose(m_document->pins(), tr("Generate motion")))
         return false;
     const Composition *composition = m_docks->composition();
     QStringList parts;
@@ -169,7 +172,7 @@ bool CompositionController::useResult(int segment, int row)
     const QString name = clipName(result);
     for (int s = 0; s < m_segments->rowCount(); ++s)
         if (m_segments->results(s).empty()) {
-            m_docks->setPin(segment, result); // for the Generate once they are there
+            m_document->setPin(segment, result); // for the Generate once they are there
             emit pinned(segment, false);
             emit statusMessage(tr("Segment %1 will use %2; segment %3 has no matching clip yet, "
                                   "so there is no motion to compose: draw it, or wait for its "
@@ -179,7 +182,7 @@ bool CompositionController::useResult(int segment, int row)
                                    .arg(s + 1));
             return false;
         }
-    std::map<int, SearchResult> pins = m_docks->pins();
+    std::map<int, SearchResult> pins = m_document->pins();
     pins[segment] = result;
     if (!compose(std::move(pins), tr("Use %1 for segment %2").arg(name).arg(segment + 1)))
         return false;

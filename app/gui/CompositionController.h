@@ -19,7 +19,7 @@ class ClipListView;
 class CompositionDocks;
 class MotionDatabase;
 class SegmentsModel;
-class StoryboardPanel;
+class ProjectDocument;
 
 // How the window's choices become the composed motion in the docks. Compose ▸ Generate
 // composes every segment: the result the user pinned, or where none is pinned the composer's
@@ -30,7 +30,7 @@ class CompositionController : public QObject
 {
     Q_OBJECT
 public:
-    CompositionController(CompositionDocks *docks, StoryboardPanel *storyboard,
+    CompositionController(CompositionDocks *docks, ProjectDocument *document,
                           SegmentsModel *segments, QWidget *window);
 
     void setDatabase(std::shared_ptr<const MotionDatabase> database);
@@ -73,6 +73,7 @@ private:
     void updateUseAction();
 
     CompositionDocks *m_docks;
+    ProjectDocument *m_document;
     SegmentsModel *m_segments;
     QWidget *m_window;
     std::shared_ptr<const MotionDatabase> m_database;

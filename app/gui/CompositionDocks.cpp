@@ -9,6 +9,7 @@
 #include "gui/ExportDialog.h"
 #include "gui/JointMappingDialog.h"
 #include "io/MotionFile.h"
+#include "project/ProjectDocument.h"
 
 #include <QDir>
 #include <QEvent>
@@ -57,8 +58,8 @@ private:
 
 } // namespace
 
-CompositionDocks::CompositionDocks(QUndoStack *history, QWidget *parent)
-    : QObject(parent), m_stack(history), m_panel(new NodeEditorPanel(parent)),
+CompositionDocks::CompositionDocks(ProjectDocument *document, QUndoStack *history, QWidget *parent)
+    : QObject(parent), m_document(document), m_stack(history), m_panel(new NodeEditorPanel(parent)),
       m_timeline(new OutputTimeline(parent)), m_clips(std::make_unique<ClipCache>())
 {
     m_panelAlive = m_panel;
@@ -68,6 +69,8 @@ CompositionDocks::CompositionDocks(QUndoStack *history, QWidget *parent)
     m_panel->setUndoStack(m_stack);
     m_timeline->setUndoStack(m_stack); // which refreshes the timeline on every edit, before:
     connectGraphChanges(m_stack, this, [this](GraphChange change) { graphStepped(change); });
+    connect(document, &ProjectDocument::graphAboutToBeReplaced, this, &CompositionDocks::detach);
+    connect(document, &ProjectDocument::graphReplaced, this, &CompositionDocks::attach);
     m_graphDock = withNotice(m_panel);
     m_outputDock = withNotice(m_timeline);
     updateNotices();
@@ -142,8 +145,9 @@ void CompositionDocks::setSketchSource(std::function<QByteArray()> current)
 
 void CompositionDocks::checkSketch()
 {
-    const bool stale =
-        m_graph && !m_graph->nodes().empty() && m_sketch && m_state.sketch != m_sketch();
+    const MotionGraph *graph = m_document->graph();
+    const bool stale = graph && !graph->nodes().empty() && m_sketch &&
+                       m_document->composition().sketch != m_sketch();
     if (stale == m_stale)
         return;
     m_stale = stale;
@@ -153,34 +157,31 @@ void CompositionDocks::checkSketch()
                               "until Compose ▸ Generate Motion"));
 }
 
-void CompositionDocks::setPin(int segment, const SearchResult &result)
+const MotionGraph *CompositionDocks::graph() const
 {
-    m_state.pins[segment] = result;
+    return m_document->graph();
 }
 
-void CompositionDocks::clearPin(int segment)
+const Composition *CompositionDocks::composition() const
 {
-    m_state.pins.erase(segment);
-}
-
-void CompositionDocks::clearPins()
-{
-    m_state.pins.clear();
+    return m_document->composition().composition.get();
 }
 
 void CompositionDocks::graphStepped(GraphChange change)
 {
-    if (!m_graph)
+    MotionGraph *graph = m_document->graph();
+    if (!graph)
         return;
     if (change == GraphChange::Replaced) {
         // The graph undone or redone to kept the loader of the character it was made on; it
         // plays on the one chosen now, or on the skeleton its composition met on.
-        if (m_state.composition)
-            m_graphCharacter = m_state.composition->character;
-        m_graph->setLoader(graphLoader());
+        const Composition *composed = composition();
+        if (composed)
+            m_graphCharacter = composed->character;
+        graph->setLoader(graphLoader());
         m_timeline->refresh();
-        m_panel->setGraph(m_graph.get()); // its items made anew, framed
-        if (m_state.composition)
+        m_panel->setGraph(graph); // its items made anew, framed
+        if (composed)
             emit compositionShown();
     }
     emit outputEdited(m_timeline->composed());
@@ -205,10 +206,14 @@ void CompositionDocks::detach()
 
 void CompositionDocks::attach()
 {
-    m_panel->setGraph(m_graph.get());
-    m_timeline->setGraph(m_graph.get());
+    MotionGraph *graph = m_document->graph();
+    m_panel->setGraph(graph);
+    m_timeline->setGraph(graph);
     m_timeline->refresh();
-    emit graphChanged();
+    checkSketch();
+    const bool had = std::exchange(m_shown, graph != nullptr);
+    if (graph || had)
+        emit graphChanged();
 }
 
 void CompositionDocks::setDatabaseFolder(const QString &folder)
@@ -254,11 +259,12 @@ static std::shared_ptr<const Character> firstClipCharacter(const MotionGraph &gr
 
 void CompositionDocks::setCharacter(std::shared_ptr<const Character> character)
 {
-    if (!character && m_graph && (!m_graphCharacter || m_graphCharacter == m_character))
-        m_graphCharacter = firstClipCharacter(*m_graph, m_clips->loader());
+    MotionGraph *graph = m_document->graph();
+    if (!character && graph && (!m_graphCharacter || m_graphCharacter == m_character))
+        m_graphCharacter = firstClipCharacter(*graph, m_clips->loader());
     m_character = std::move(character);
-    if (m_graph) {
-        m_graph->setLoader(graphLoader());
+    if (graph) {
+        graph->setLoader(graphLoader());
         m_timeline->refresh();
         emit outputEdited(output());
     }
@@ -316,46 +322,36 @@ void CompositionDocks::compose(std::shared_ptr<const Composition> composition,
     if (!composition)
         return;
     m_graphCharacter = composition->character;
-    if (!m_graph) {
-        m_graph = std::make_unique<MotionGraph>(graphLoader());
-        attach();
-    }
+    // The first composition goes into an empty graph, so that undo brings back no graph at all.
+    if (!m_document->graph())
+        m_document->setGraph(std::make_unique<MotionGraph>(graphLoader()),
+                             m_document->composition());
     MotionGraph graph = composition->graph;
     graph.setLoader(graphLoader());
     CompositionState state{std::move(composition), std::move(pins),
                            m_sketch ? m_sketch() : QByteArray()};
-    m_stack->push(
-        new ComposeCommand(m_graph.get(), std::move(graph), &m_state, std::move(state), undoText));
+    m_stack->push(new ComposeCommand(m_document->graph(), std::move(graph),
+                                     &m_document->composition(), std::move(state), undoText));
 }
 
 void CompositionDocks::setGraph(MotionGraph graph, std::shared_ptr<const Character> playsOn)
 {
     m_graphCharacter = std::move(playsOn);
-    detach();
-    m_state = {nullptr, {}, m_sketch ? m_sketch() : QByteArray()};
     graph.setLoader(graphLoader());
-    m_graph = std::make_unique<MotionGraph>(std::move(graph));
-    attach();
-    checkSketch();
+    m_document->setGraph(std::make_unique<MotionGraph>(std::move(graph)),
+                         {nullptr, {}, m_sketch ? m_sketch() : QByteArray()});
     // An opened project's composition is what the window shows and plays, as a composed one is.
     emit outputEdited(output());
 }
 
 void CompositionDocks::clear()
 {
-    detach();
-    m_state = {};
-    const bool had = m_graph != nullptr;
-    m_graph.reset();
-    m_timeline->refresh();
-    checkSketch();
-    if (had)
-        emit graphChanged();
+    m_document->setGraph(nullptr);
 }
 
 std::shared_ptr<const ComposedMotion> CompositionDocks::output() const
 {
-    return m_graph ? m_timeline->composed() : nullptr;
+    return m_document->graph() ? m_timeline->composed() : nullptr;
 }
 
 Status CompositionDocks::writeOutput(const QString &path) const

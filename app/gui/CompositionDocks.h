@@ -26,20 +26,11 @@ namespace ms {
 class ClipCache;
 class NodeEditorPanel;
 class OutputTimeline;
+class ProjectDocument;
 struct Composition;
 
-// What a graph was composed from, kept with it on the undo stack so that undo brings it back
-// with the graph: the composer's result, the result the user pinned for each segment ("Use
-// This Clip for Segment N") and the sketch it was composed for (SketchFile::toJson).
-struct CompositionState
-{
-    std::shared_ptr<const Composition> composition;
-    std::map<int, SearchResult> pins;
-    QByteArray sketch;
-};
-
 // The composed motion as the window edits it: the node graph (NodeEditorPanel) and the output
-// timeline (OutputTimeline) over a graph of their own that reads its clips from the database
+// timeline (OutputTimeline) over the document's graph, which reads its clips from the database
 // folder. Their edits are steps of the document's one history, among the storyboard's. Generate
 // hands it the composer's graph as an undo step, opening a project the project's; every edit
 // re-evaluates the output and says so (outputEdited), and the output is what Compose ▸ Export
@@ -50,7 +41,7 @@ class CompositionDocks : public QObject
     Q_OBJECT
 public:
     // history: the document's undo stack, which the graph's edits are pushed on.
-    CompositionDocks(QUndoStack *history, QWidget *parent);
+    CompositionDocks(ProjectDocument *document, QUndoStack *history, QWidget *parent);
     ~CompositionDocks() override;
 
     NodeEditorPanel *panel() const { return m_panel; }
@@ -88,13 +79,6 @@ public:
     void setGraph(MotionGraph graph, std::shared_ptr<const Character> playsOn = {});
     void clear();
 
-    // The results the user pinned per segment; set and cleared here without an undo step
-    // (an opened project's choices, new results), and with one by compose().
-    const std::map<int, SearchResult> &pins() const { return m_state.pins; }
-    void setPin(int segment, const SearchResult &result);
-    void clearPin(int segment);
-    void clearPins();
-
     // The sketch now (SketchFile::toJson): the graph is out of date when it was composed for
     // another. checkSketch() looks again (after a sketch edit); the notice follows.
     void setSketchSource(std::function<QByteArray()> current);
@@ -103,8 +87,8 @@ public:
     bool isStale() const { return m_stale; }
 
     // Null when there is none.
-    const MotionGraph *graph() const { return m_graph.get(); }
-    const Composition *composition() const { return m_state.composition.get(); }
+    const MotionGraph *graph() const;
+    const Composition *composition() const;
     // The graph's current output, edits included; null when there is no graph or it fails.
     std::shared_ptr<const ComposedMotion> output() const;
     // Writes the output (MotionFile: the format from the suffix).
@@ -135,26 +119,27 @@ protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
-    void attach();
+    // The document's graph replaced: the views let go of the old one, then show the new one.
     void detach();
+    void attach();
     ClipLoader graphLoader() const;
     void graphStepped(GraphChange change);
     QWidget *withNotice(QWidget *widget);
     void updateNotices();
 
+    ProjectDocument *m_document;
     QUndoStack *m_stack;
     NodeEditorPanel *m_panel;
     OutputTimeline *m_timeline;
     QString m_folder;
     std::unique_ptr<ClipCache> m_clips;
-    std::unique_ptr<MotionGraph> m_graph;
     std::shared_ptr<const Character> m_character;
     // What the graph plays on: the character, or the skeleton its composition met on.
     std::shared_ptr<const Character> m_graphCharacter;
     std::optional<ExportOptions> m_exportDefaults;
     mutable ClipLoader m_graphLoader; // graphLoader()'s, for m_graphLoaderCharacter
     mutable std::shared_ptr<const Character> m_graphLoaderCharacter;
-    CompositionState m_state;
+    bool m_shown = false; // a graph was attached
     std::function<QByteArray()> m_sketch;
     bool m_stale = false;
     QWidget *m_graphDock = nullptr, *m_outputDock = nullptr;

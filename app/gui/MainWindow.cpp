@@ -30,7 +30,7 @@
 #include "models/SegmentsModel.h"
 #include "motion/Motion.h"
 #include "playback/Playback.h"
-#include "project/Storyboard.h"
+#include "project/ProjectDocument.h"
 
 #include <QAction>
 #include <QCloseEvent>
@@ -72,11 +72,11 @@ MainWindow::MainWindow(QWidget *parent)
     // The document's one history: strokes, keyframes and graph edits in the order they were
     // made, undone by Edit ▸ Undo wherever the focus is.
     m_history = new QUndoStack(this);
-    m_board = new Storyboard(this);
-    m_storyboard->setStoryboard(m_board);
+    m_document = new ProjectDocument(this);
+    m_storyboard->setStoryboard(m_document->storyboard());
     m_storyboard->setUndoStack(m_history);
-    m_compositionDocks = new CompositionDocks(m_history, this);
-    m_composer = new CompositionController(m_compositionDocks, m_storyboard, m_segments, this);
+    m_compositionDocks = new CompositionDocks(m_document, m_history, this);
+    m_composer = new CompositionController(m_compositionDocks, m_document, m_segments, this);
     createDocks();
     // Tabs beside the Motion Belt, which stays in front.
     auto *beltDock = findChild<QDockWidget *>(u"motionBelt"_qs);
@@ -87,9 +87,8 @@ MainWindow::MainWindow(QWidget *parent)
                      m_layout->add(QT_TRANSLATE_NOOP("ms::DockLayout", "Output"), u"output"_qs,
                                    m_compositionDocks->outputDock(), Qt::BottomDockWidgetArea));
     beltDock->raise();
-    m_projects = new ProjectController({this, m_board, m_history, m_sketchSearch, m_segments,
-                                        results()->selectionModel(), m_composer, m_compositionDocks,
-                                        m_databases});
+    m_projects = new ProjectController({this, m_document, m_history, m_sketchSearch, m_segments,
+                                        m_composer, m_compositionDocks, m_databases});
     auto showStatus = [this](const QString &message) { statusBar()->showMessage(message, 5000); };
     connect(m_compositionDocks, &CompositionDocks::statusMessage, this, showStatus);
     connect(m_projects, &ProjectController::statusMessage, this, showStatus);

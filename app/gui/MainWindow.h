@@ -38,7 +38,7 @@ class SearchResultsModel;
 class SegmentsModel;
 class SkeletonViewport;
 class SketchSearch;
-class Storyboard;
+class ProjectDocument;
 class StoryboardPanel;
 class TransportBar;
 struct SearchResult;
@@ -103,6 +103,8 @@ public:
     DatabaseBrowser *browser() const { return m_browser; }
     MotionLibraryModel *library() const { return m_library; }
     const MotionDatabase *database() const { return m_databases->database().get(); }
+    // The project the window edits: its storyboard, graph, pins, character.
+    ProjectDocument *document() const { return m_document; }
     // The Node Graph and Output docks, and File ▸ Project.
     CompositionDocks *compositionDocks() const { return m_compositionDocks; }
     ProjectController *projects() const { return m_projects; }
@@ -142,8 +144,8 @@ private:
     void playResult(const QModelIndex &index);
 
     ClipViewer *m_viewer = nullptr;
-    QUndoStack *m_history = nullptr; // the document's
-    Storyboard *m_board = nullptr;   // the document's storyboard, which m_storyboard shows
+    QUndoStack *m_history = nullptr;       // the document's
+    ProjectDocument *m_document = nullptr; // what the project is; m_storyboard shows its storyboard
     CompositionDocks *m_compositionDocks = nullptr;
     CompositionController *m_composer = nullptr;
     ProjectController *m_projects = nullptr;

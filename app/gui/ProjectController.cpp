@@ -8,6 +8,7 @@
 #include "gui/RecentProjects.h"
 #include "gui/SketchSearch.h"
 #include "models/SegmentsModel.h"
+#include "project/ProjectDocument.h"
 #include "project/ProjectMotion.h"
 #include "project/Storyboard.h"
 
@@ -16,7 +17,6 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QItemSelectionModel>
 #include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
@@ -32,12 +32,6 @@ QString cleanFolder(const QString &folder)
     return folder.isEmpty() ? QString() : QDir::cleanPath(QFileInfo(folder).absoluteFilePath());
 }
 
-bool sameClip(const ProjectResult &a, const ProjectResult &b)
-{
-    return a.path == b.path && a.take == b.take && a.startFrame == b.startFrame &&
-           a.endFrame == b.endFrame;
-}
-
 } // namespace
 
 ProjectController::ProjectController(const ProjectParts &parts)
@@ -48,13 +42,12 @@ ProjectController::ProjectController(const ProjectParts &parts)
     connect(m_autosave, &QTimer::timeout, this, &ProjectController::autosave);
     m_autosave->start();
 
-    Storyboard *storyboard = parts.storyboard;
+    Storyboard *storyboard = parts.document->storyboard();
     connect(storyboard, &Storyboard::changed, this, [this] {
         if (m_loading)
             return;
-        m_project.setSketch(m_parts.storyboard->sketch());
         m_touched = true;
-        updateTitle();
+        changed();
         if (++m_strokes % 5 == 0)
             autosave();
     });
@@ -63,56 +56,82 @@ ProjectController::ProjectController(const ProjectParts &parts)
     connect(storyboard, &Storyboard::wasReset, this, [this] {
         if (m_loading)
             return;
-        const bool blank = isBlank();
-        m_project.setSketch(m_parts.storyboard->sketch());
-        if (!blank)
+        if (isBlank())
+            changed();
+        else
             changedOutsideHistory();
-        updateTitle();
+    });
+    // Every step done or undone: graph edits, Generate and Use among the storyboard's.
+    connect(parts.history, &QUndoStack::indexChanged, this, [this] {
+        if (!m_loading)
+            changed();
     });
     connect(parts.history, &QUndoStack::cleanChanged, this, &ProjectController::updateTitle);
-    connect(parts.search, &SketchSearch::resultsReady, this, &ProjectController::syncResults);
-    connect(parts.resultSelection, &QItemSelectionModel::currentChanged, this,
-            &ProjectController::syncChoices);
+    // Results follow from the sketch and the database: they change what a project keeps (the
+    // next autosave has them), not what a user would lose.
+    connect(parts.search, &SketchSearch::resultsReady, this, [this] {
+        if (!m_loading) {
+            syncDatabase();
+            changed();
+        }
+    });
     connect(parts.docks, &CompositionDocks::graphChanged, this, [this] {
-        syncGraph();
-        syncChoices(); // an undo or redo of a composition brings its pins with it
+        if (!m_loading)
+            m_touched = true;
+    });
+    // A graph that goes with no step to undo (another database opened) is a change of the
+    // project all the same.
+    connect(parts.document, &ProjectDocument::graphAboutToBeReplaced, this,
+            [this] { m_hadGraph = m_parts.document->graph() != nullptr; });
+    connect(parts.document, &ProjectDocument::graphReplaced, this, [this] {
+        if (!m_loading && m_hadGraph && !m_parts.document->graph())
+            changedOutsideHistory();
     });
     // A deliberate choice, kept when it is made: the composition that would record it may
     // not come before the window is closed or the session dies.
     connect(parts.composer, &CompositionController::pinned, this, [this](int, bool composed) {
         if (!composed)
             changedOutsideHistory(); // kept for the next Generate, without an undo step
-        syncChoices();
         autosave();
     });
     connect(parts.docks, &CompositionDocks::characterChanged, this,
             [this](const std::shared_ptr<const Character> &character) {
                 if (m_loading)
                     return;
-                m_project.setCharacter(ProjectCharacter::of(character.get()));
+                m_parts.document->setCharacter(ProjectCharacter::of(character.get()));
                 changedOutsideHistory();
             });
     connect(parts.docks, &CompositionDocks::exported, this, [this](const ExportOptions &options) {
-        if (m_project.exportOptions() == options)
+        if (m_parts.document->exportOptions() == options)
             return;
-        m_project.setExportOptions(options);
+        m_parts.document->setExportOptions(options);
         changedOutsideHistory();
     });
+    // A composition done, undone or redone plays on the character chosen now, or else on the
+    // skeleton it was composed on.
     connect(parts.docks, &CompositionDocks::compositionShown, this, [this] {
-        if (m_loading || !m_docks->composition() || !database())
+        const Composition *composed = m_docks->composition();
+        if (m_loading || !composed)
             return;
         syncDatabase();
-        m_project.applyComposition(*database(), *m_docks->composition());
-        // The character chosen now, whatever an undone composition was made on.
-        if (const std::shared_ptr<const Character> &chosen = m_docks->character())
-            m_project.setCharacter(ProjectCharacter::of(chosen.get()));
-        updateTitle();
+        const std::shared_ptr<const Character> &chosen = m_docks->character();
+        m_parts.document->setCharacter(
+            ProjectCharacter::of(chosen ? chosen.get() : composed->character.get()));
     });
-    // The storyboard's empty sketch is where a new project starts, unchanged.
-    m_project.setSketch(storyboard->sketch());
     markSaved(QString());
     m_baseTitle = m_window->windowTitle();
     m_window->installEventFilter(this);
+    updateTitle();
+}
+
+Project ProjectController::project() const
+{
+    return m_parts.document->toProject(database(), m_parts.segments, m_revision, isModified());
+}
+
+void ProjectController::changed()
+{
+    ++m_revision;
     updateTitle();
 }
 
@@ -125,7 +144,7 @@ void ProjectController::addActions(QMenu *file)
         if (!maybeSave())
             return;
         const QString path = QFileDialog::getOpenFileName(
-            m_window, tr("Open Project"), QFileInfo(m_project.filePath()).absolutePath(),
+            m_window, tr("Open Project"), QFileInfo(m_parts.document->filePath()).absolutePath(),
             tr("MotionSketch projects (*.msproj);;All files (*)"));
         if (!path.isEmpty())
             openProject(path);
@@ -157,7 +176,7 @@ void ProjectController::updateRecentMenu()
 
 bool ProjectController::isBlank() const
 {
-    return !m_touched && !m_restored && m_project.filePath().isEmpty();
+    return !m_touched && !m_restored && m_parts.document->filePath().isEmpty();
 }
 
 bool ProjectController::isModified() const
@@ -169,7 +188,7 @@ void ProjectController::changedOutsideHistory()
 {
     ++m_changes;
     m_touched = true;
-    updateTitle();
+    changed();
 }
 
 void ProjectController::markSaved(const QString &path)
@@ -177,7 +196,7 @@ void ProjectController::markSaved(const QString &path)
     m_parts.history->setClean();
     m_savedChanges = m_changes;
     m_restored = false;
-    m_project.markSaved(path);
+    m_parts.document->setFilePath(path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath());
 }
 
 const MotionDatabase *ProjectController::database() const
@@ -187,18 +206,12 @@ const MotionDatabase *ProjectController::database() const
 
 QString ProjectController::displayName() const
 {
-    return m_project.filePath().isEmpty() ? tr("Untitled")
-                                          : QFileInfo(m_project.filePath()).completeBaseName();
+    const QString &path = m_parts.document->filePath();
+    return path.isEmpty() ? tr("Untitled") : QFileInfo(path).completeBaseName();
 }
 
 void ProjectController::updateTitle()
 {
-    // The project's own mark follows (what the autosave asks): an edit undone back to the
-    // saved state leaves nothing to save or restore.
-    if (!isModified())
-        m_project.markSaved(m_project.filePath());
-    else if (!m_project.isModified())
-        m_project.markModified();
     m_settingTitle = true;
     m_window->setWindowTitle(tr("%1[*] — %2").arg(displayName(), m_baseTitle));
     m_window->setWindowModified(isModified());
@@ -225,73 +238,16 @@ bool ProjectController::eventFilter(QObject *watched, QEvent *event)
 void ProjectController::syncDatabase()
 {
     const MotionDatabase *database = this->database();
-    if (!database || cleanFolder(database->folder()) == cleanFolder(m_project.databaseFolder()))
+    if (!database ||
+        cleanFolder(database->folder()) == cleanFolder(m_parts.document->databaseFolder()))
         return;
     // A new project that holds nothing yet is not changed by the database it starts on.
     const bool blank = isBlank();
-    m_project.setDatabase(database->folder());
-    if (!blank)
+    m_parts.document->setDatabase(database->folder());
+    if (blank)
+        changed();
+    else
         changedOutsideHistory();
-    updateTitle();
-}
-
-void ProjectController::syncResults(int segment, const std::vector<SearchResult> &results)
-{
-    const MotionDatabase *database = this->database();
-    if (m_loading || !database || segment < 0)
-        return;
-    syncDatabase();
-    if (segment >= m_project.segmentCount())
-        return;
-    // Results follow from the sketch and the database: they change what a project keeps, not
-    // what a user would lose (updateTitle() keeps an unchanged project unchanged).
-    std::vector<ProjectResult> kept;
-    for (size_t i = 0; i < results.size(); ++i)
-        kept.push_back(ProjectResult::fromSearch(*database, results[i], int(i) + 1));
-    const ProjectSegment &now = m_project.segments()[size_t(segment)];
-    if (kept != now.results)
-        m_project.setResults(segment, kept);
-    // The window keeps a pin only while its clip is among the segment's results.
-    syncChoices();
-}
-
-void ProjectController::syncChoices()
-{
-    const MotionDatabase *database = this->database();
-    if (m_loading || !database)
-        return;
-    // A segment's choice is its pin, or the composer's pick in the composition shown (which
-    // compositionShown records); with neither, none: an undone Use or composition takes its
-    // choice back, and a saved project must not bring it back.
-    const std::map<int, SearchResult> &pins = m_docks->pins();
-    const std::map<int, int> rows = m_parts.composer->chosenRows();
-    for (int segment = 0; segment < m_project.segmentCount(); ++segment) {
-        const auto pin = pins.find(segment);
-        if (pin == pins.end() && m_docks->composition())
-            continue;
-        const std::optional<ProjectResult> &now = m_project.segments()[size_t(segment)].chosen;
-        std::optional<ProjectResult> chosen;
-        if (pin != pins.end()) {
-            const auto row = rows.find(segment);
-            chosen = ProjectResult::fromSearch(*database, pin->second,
-                                               row == rows.end() ? 0 : row->second + 1);
-            // Its place among results not come yet is the one it had.
-            if (row == rows.end() && now && sameClip(*now, *chosen))
-                continue;
-        }
-        if (now != chosen)
-            m_project.setChosen(segment, std::move(chosen));
-    }
-    updateTitle();
-}
-
-void ProjectController::syncGraph()
-{
-    if (m_loading)
-        return;
-    m_project.setGraph(m_docks->graph() ? *m_docks->graph() : MotionGraph());
-    m_touched = true;
-    updateTitle();
 }
 
 bool ProjectController::maybeSave()
@@ -319,14 +275,12 @@ bool ProjectController::newProject()
         return false;
     m_loading = true;
     m_parts.history->clear(); // its steps edit the project that is going
-    m_parts.storyboard->reset(Sketch());
-    m_docks->clear();
-    m_project = Project();
+    m_parts.document->clear();
+    m_parts.document->setDatabase({});
     m_touched = false;
     m_loading = false;
     m_recovery->discard();
     syncDatabase();
-    m_project.setSketch(m_parts.storyboard->sketch());
     markSaved(QString());
     updateTitle();
     return true;
@@ -368,7 +322,7 @@ void ProjectController::load(OpenedProject opened, bool restored)
         (!database || cleanFolder(database->folder()) != cleanFolder(folder)))
         m_parts.databases->open(folder);
     m_parts.history->clear(); // its steps edit the project that is going
-    m_parts.storyboard->reset(project.sketch());
+    m_parts.document->storyboard()->reset(project.sketch());
     // The project's character: a rig file is the user's; a database clip is only what the
     // graph's clips met on. One that cannot be read is said, and the clips play as they are.
     std::shared_ptr<const Character> playsOn;
@@ -393,29 +347,29 @@ void ProjectController::load(OpenedProject opened, bool restored)
         for (int s = 0; s < project.segmentCount(); ++s)
             if (const auto &chosen = project.segments()[size_t(s)].chosen)
                 if (const std::optional<SearchResult> pin = chosen->toSearch(*now))
-                    m_docks->setPin(s, *pin);
+                    m_parts.document->setPin(s, *pin);
     m_parts.search->searchNow();
     m_docks->setExportDefaults(project.exportOptions() == ExportOptions()
                                    ? std::nullopt
                                    : std::optional<ExportOptions>(project.exportOptions()));
-    m_project = std::move(project);
+    m_parts.document->takeSettingsOf(project);
     m_touched = false;
     m_loading = false;
-    markSaved(m_project.filePath());
+    markSaved(m_parts.document->filePath());
     m_restored = restored;
     updateTitle();
 }
 
 bool ProjectController::save()
 {
-    if (m_project.filePath().isEmpty())
+    if (m_parts.document->filePath().isEmpty())
         return saveAs();
-    return saveTo(m_project.filePath());
+    return saveTo(m_parts.document->filePath());
 }
 
 bool ProjectController::saveAs()
 {
-    QString suggested = m_project.filePath();
+    QString suggested = m_parts.document->filePath();
     if (suggested.isEmpty())
         suggested = QDir::home().filePath(tr("Untitled") + u".msproj"_qs);
     QString path = QFileDialog::getSaveFileName(m_window, tr("Save Project"), suggested,
@@ -430,7 +384,7 @@ bool ProjectController::saveAs()
 bool ProjectController::saveTo(const QString &path)
 {
     syncDatabase();
-    if (const Status written = ProjectFile::write(m_project, path); !written) {
+    if (const Status written = ProjectFile::write(project(), path); !written) {
         emit statusMessage(written.error());
         if (m_window->isVisible())
             QMessageBox::warning(m_window, tr("Cannot save project"), written.error());
@@ -456,9 +410,10 @@ int ProjectController::autosaveInterval() const
 
 void ProjectController::autosave()
 {
-    if (!m_recovery->needsAutosave(m_project))
+    const Project now = project();
+    if (!m_recovery->needsAutosave(now))
         return;
-    if (const Status saved = m_recovery->autosave(m_project); !saved)
+    if (const Status saved = m_recovery->autosave(now); !saved)
         emit statusMessage(tr("Autosave failed: %1").arg(saved.error()));
 }
 

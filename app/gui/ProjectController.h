@@ -10,7 +10,6 @@
 #include <map>
 #include <memory>
 
-class QItemSelectionModel;
 class QTimer;
 class QUndoStack;
 class QWidget;
@@ -23,29 +22,28 @@ class DatabaseController;
 class MotionDatabase;
 class SegmentsModel;
 class SketchSearch;
-class Storyboard;
+class ProjectDocument;
 
 // What a project is made of in the window: the document's models and the parts that act on
 // them.
 struct ProjectParts
 {
-    QWidget *window; // the title names the project; dialogs open over it; closing asks
-    Storyboard *storyboard;
-    QUndoStack *history;  // the document's one history
-    SketchSearch *search; // searches the storyboard; its results are kept per segment
+    QWidget *window;           // the title names the project; dialogs open over it; closing asks
+    ProjectDocument *document; // what the project is
+    QUndoStack *history;       // the document's one history
+    SketchSearch *search;      // searches the storyboard; its results are kept per segment
     SegmentsModel *segments;
-    QItemSelectionModel *resultSelection; // of the Matching Clips list
-    CompositionController *composer;      // the pinned results
-    CompositionDocks *docks;              // the graph, the character, the export options
+    CompositionController *composer; // Use This Clip pins results
+    CompositionDocks *docks;         // the graph's views, the character, the export
     DatabaseController *databases;
 };
 
-// The window's project (File ▸ New, Open, Save, Save As): the storyboard, the results and the
-// chosen result of every segment, the composition's graph, the character and the database,
-// written as a Project. The window title names it with * while it has unsaved changes: while
-// the history is not where it was saved, or a change outside the history (the character, the
-// export options, the database) came since. An autosave runs through ProjectRecovery every few
-// seconds; a crashed session's is offered at start; closing asks whether to save.
+// The window's project (File ▸ New, Open, Save, Save As): the ProjectDocument and the search
+// results, written as a Project when saved or autosaved and put in place when opened. The window
+// title names it with * while it has unsaved changes: while the history is not where it was saved,
+// or a change outside the history (the character, the export options, the database) came since. An
+// autosave runs through ProjectRecovery every few seconds; a crashed session's is offered at start;
+// closing asks whether to save.
 class ProjectController : public QObject
 {
     Q_OBJECT
@@ -53,7 +51,8 @@ public:
     explicit ProjectController(const ProjectParts &parts);
     ~ProjectController() override;
 
-    const Project &project() const { return m_project; }
+    // The project as it would be saved now (ProjectDocument::toProject).
+    Project project() const;
     ProjectRecovery *recovery() const { return m_recovery.get(); }
 
     // File menu entries, at the menu's end (owned by the menu), Open Recent Project among them.
@@ -96,9 +95,8 @@ protected:
 private:
     void load(OpenedProject opened, bool restored);
     void syncDatabase();
-    void syncResults(int segment, const std::vector<SearchResult> &results);
-    void syncChoices();
-    void syncGraph();
+    // Anything in the project changed: a new revision for the autosave, and the title.
+    void changed();
     void updateTitle();
     // A new project that holds nothing yet: what it starts on (a database, a sample sketch)
     // changes nothing the user would lose.
@@ -113,9 +111,10 @@ private:
     ProjectParts m_parts;
     QWidget *m_window;
     CompositionDocks *m_docks;
-    Project m_project;
+    quint64 m_revision = 0; // bumped by every change; names one state for the autosave
     quint64 m_changes = 0, m_savedChanges = 0; // outside the history
     bool m_restored = false;                   // differs from its file until saved
+    bool m_hadGraph = false;                   // while the document's graph is replaced
     bool m_touched = false; // changed since it was new or opened (even if undone since)
     std::unique_ptr<ProjectRecovery> m_recovery;
     QTimer *m_autosave;

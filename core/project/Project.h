@@ -125,6 +125,13 @@ public:
     void markSaved(const QString &path);
     // A restored project differs from its file until saved.
     void markModified() { m_savedRevision = ~quint64(0); }
+    // A project written from the window's document carries the document's revision and
+    // modified state rather than its own.
+    void stamp(quint64 revision, bool modified)
+    {
+        m_revision = revision;
+        m_savedRevision = modified ? ~quint64(0) : revision;
+    }
 
 private:
     Sketch m_sketch;
