@@ -300,8 +300,7 @@ void TestHostile::indexingCarriesOn()
     const Result<IndexSummary> summary = MotionIndexer::index(m_dir.path(), options);
     QVERIFY2(summary, qPrintable(summary.error()));
     // Every good file indexed; every hostile file recorded with its reason, and none of them
-    // stopped the others. The name that is not UTF-8 cannot be spelled in Qt's paths: it is
-    // indexed or reported, never lost in silence.
+    // stopped the others.
     QVERIFY2(summary->motions >= int(m_good.size()), qPrintable(QString::number(summary->motions)));
     QCOMPARE(summary->motions + int(summary->failures.size()), summary->files);
     qInfo("%d files: %d motions indexed, %d reported", summary->files, summary->motions,
@@ -314,6 +313,14 @@ void TestHostile::indexingCarriesOn()
     for (const QString &name : m_hostile)
         if (MotionFile::canImport(name))
             QVERIFY2(failed.contains(name), qPrintable(name + u" not reported"_qs));
+    // The name that is not UTF-8, which Qt's own listing leaves out and cannot open, is named
+    // (its byte shown as U+FFFD) and told to be renamed, not lost in silence.
+    const QString raw = u"good/caf\uFFFD.bvh"_qs;
+    QVERIFY2(failed.contains(raw), qPrintable(failed.join(u", "_qs)));
+    for (const auto &[path, reason] : summary->failures)
+        if (path == raw)
+            QVERIFY2(reason.contains(u"UTF-8"_qs) && reason.contains(u"rename"_qs),
+                     qPrintable(reason));
     if (m_hostile.contains(u"not-a-body/spider.fbx"_qs)) {
         for (const auto &[path, reason] : summary->failures)
             if (path.endsWith(u"spider.fbx"_qs))

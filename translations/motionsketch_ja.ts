@@ -1219,6 +1219,10 @@ export options (convert, compose, export):
         <source>no permission</source>
         <translation>権限がありません</translation>
     </message>
+    <message>
+        <source>its path is not valid UTF-8 (� stands for the bytes that are not), so it cannot be opened: rename it</source>
+        <translation>パスが正しい UTF-8 ではないため開けません (� は読めないバイトを表します): 名前を変えてください</translation>
+    </message>
 </context>
 <context>
     <name>MotionMirror</name>

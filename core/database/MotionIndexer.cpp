@@ -173,6 +173,31 @@ QStringList MotionIndexer::motionFiles(const QString &folder)
     return files;
 }
 
+QStringList MotionIndexer::undecodableMotionFiles(const QString &folder)
+{
+    namespace fs = std::filesystem;
+    QStringList found;
+    const fs::path root(QFile::encodeName(QFileInfo(folder).absoluteFilePath()).toStdString());
+    QSet<QString> suffixes;
+    for (const QString &suffix : MotionFile::importSuffixes())
+        suffixes.insert(suffix.toLower());
+    std::error_code error;
+    // Byte paths, which std::filesystem keeps as they are on disk.
+    for (fs::recursive_directory_iterator
+             it(root, fs::directory_options::skip_permission_denied, error),
+         end;
+         !error && it != end; it.increment(error)) {
+        const std::string relative = it->path().lexically_relative(root).string();
+        if (QByteArrayView(relative).isValidUtf8() || relative.starts_with(".motionsketch/"))
+            continue;
+        const QString shown = QString::fromUtf8(relative);
+        if (suffixes.contains(QFileInfo(shown).suffix().toLower()) && !it->is_directory(error))
+            found << shown;
+    }
+    found.sort();
+    return found;
+}
+
 Result<IndexSummary> MotionIndexer::index(const QString &folder, const IndexOptions &options,
                                           const ProgressCallback &progress,
                                           const std::atomic<bool> *cancel)
@@ -217,7 +242,12 @@ Result<IndexSummary> MotionIndexer::index(const QString &folder, const IndexOpti
     }
 
     const QStringList files = motionFiles(folder);
-    summary.files = int(files.size());
+    const QStringList undecodable = undecodableMotionFiles(folder);
+    summary.files = int(files.size() + undecodable.size());
+    for (const QString &name : undecodable)
+        summary.failures.emplace_back(name, Tr::tr("its path is not valid UTF-8 (\uFFFD stands "
+                                                   "for the bytes that are not), so it cannot "
+                                                   "be opened: rename it"));
     // A sub-folder this user cannot open hides its files from the listing: it is named, and
     // looked into again on the next run.
     for (QDirIterator dirs(folder,

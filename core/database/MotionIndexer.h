@@ -72,6 +72,9 @@ public:
     // Every importable motion file below folder (relative paths, sorted), leaving out the
     // catalog's own folder.
     static QStringList motionFiles(const QString &folder);
+    // Motion files below folder whose paths are not valid UTF-8: Qt's listing leaves them out
+    // and cannot open them by name. Shown with U+FFFD for the bytes that do not decode.
+    static QStringList undecodableMotionFiles(const QString &folder);
 };
 
 } // namespace ms
