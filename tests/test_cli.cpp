@@ -631,6 +631,29 @@ void TestCli::exportAnEditedProject()
 
     const Run empty = cli({u"export"_qs, m_dir.filePath(u"none.msproj"_qs), u"--out"_qs, edited});
     QCOMPARE(empty.status, 1);
+
+    // Neither straight nor through a link to its folder does an export or a composition go
+    // over a clip of the library.
+    const QString link = m_dir.filePath(u"demo-export-link"_qs);
+    QVERIFY(QFile::link(library, link));
+    const QString clipPath = library + u"/walk_normal.bvh"_qs;
+    QFile clipFile(clipPath);
+    QVERIFY(clipFile.open(QIODevice::ReadOnly));
+    const QByteArray clipBytes = clipFile.readAll();
+    clipFile.close();
+    for (const QString &target : {clipPath, link + u"/walk_normal.bvh"_qs}) {
+        const Run exported = cli({u"export"_qs, projectPath, u"--out"_qs, target});
+        QCOMPARE(exported.status, 1);
+        QVERIFY2(exported.err.contains("a clip of the project's motion database"),
+                 exported.err.constData());
+        const Run composedOver = cli({u"compose"_qs, u"--db"_qs, library, u"--sketch"_qs,
+                                      sketchFile("walk_then_punch.json"), u"--out"_qs, target});
+        QCOMPARE(composedOver.status, 1);
+        QVERIFY2(composedOver.err.contains("a clip of the motion database"),
+                 composedOver.err.constData());
+    }
+    QVERIFY(clipFile.open(QIODevice::ReadOnly));
+    QCOMPARE(clipFile.readAll(), clipBytes);
 }
 
 void TestCli::messagesInTheUsersLanguage()

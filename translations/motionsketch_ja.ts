@@ -755,6 +755,10 @@ export options (convert, compose, export):
         <source>warning: --exclude %1 matches no clip of the database</source>
         <translation>警告: --exclude %1 はデータベースのどのクリップにも一致しません</translation>
     </message>
+    <message>
+        <source>%1 is a clip of the project&apos;s motion database: write the motion elsewhere</source>
+        <translation>%1 はプロジェクトのモーションデータベースのクリップです。モーションは別の場所に書き出してください</translation>
+    </message>
 </context>
 <context>
     <name>DemoLibrary</name>

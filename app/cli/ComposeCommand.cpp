@@ -4,6 +4,7 @@
 
 #include "database/MotionDatabase.h"
 #include "graph/AutoComposer.h"
+#include "io/LibraryPath.h"
 #include "io/MotionFile.h"
 #include "project/ProjectFile.h"
 #include "search/SearchEngine.h"
@@ -108,7 +109,8 @@ int Cli::compose(const QStringList &arguments)
     if (!db)
         return fail(db.error());
     // The library's own clips are the user's data: a composition never goes over one.
-    if (db->holdsFile(QDir(db->folder()).relativeFilePath(QFileInfo(outPath).absoluteFilePath())))
+    if (db->holdsFile(QDir(db->folder()).relativeFilePath(QFileInfo(outPath).absoluteFilePath())) ||
+        db->holdsFile(LibraryPath::placeInside(db->folder(), outPath)))
         return fail(Tr::tr("%1 is a clip of the motion database: write the composition "
                            "elsewhere")
                         .arg(outPath));

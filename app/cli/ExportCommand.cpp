@@ -1,6 +1,7 @@
 #include "cli/Cli.h"
 #include "cli/DeliveryOptions.h"
 
+#include "io/LibraryPath.h"
 #include "io/MotionFile.h"
 #include "project/ProjectFile.h"
 #include "project/ProjectMotion.h"
@@ -51,6 +52,12 @@ int Cli::exportProject(const QStringList &arguments)
     if (!opened->missingDatabase.isEmpty())
         return fail(Tr::tr("%1: its database folder %2 is not there")
                         .arg(projectPath, opened->missingDatabase));
+    // The library's own clips are the user's data: an export never goes over one.
+    if (!LibraryPath::placeInside(opened->project.databaseFolder(), outPath).isEmpty() &&
+        QFileInfo::exists(outPath) && MotionFile::canImport(outPath))
+        return fail(Tr::tr("%1 is a clip of the project's motion database: write the motion "
+                           "elsewhere")
+                        .arg(outPath));
 
     Result<Motion> motion = composedMotion(opened->project, delivery.rig, delivery.rigFrame);
     if (!motion)

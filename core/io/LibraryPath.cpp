@@ -1,6 +1,7 @@
 #include "io/LibraryPath.h"
 
 #include <QDir>
+#include <QFileInfo>
 
 namespace ms {
 
@@ -18,6 +19,17 @@ bool LibraryPath::isPlain(const QString &absolute)
         return false;
     const QStringList parts = QDir::fromNativeSeparators(absolute).split(u'/');
     return !parts.contains(u".."_qs) && !parts.contains(u"."_qs);
+}
+
+QString LibraryPath::placeInside(const QString &folder, const QString &path)
+{
+    const QFileInfo file(path);
+    const QString parent = QFileInfo(file.absolutePath()).canonicalFilePath();
+    const QString root = QFileInfo(folder).canonicalFilePath();
+    if (parent.isEmpty() || root.isEmpty())
+        return {};
+    const QString relative = QDir(root).relativeFilePath(parent + u'/' + file.fileName());
+    return staysInside(relative) ? relative : QString();
 }
 
 } // namespace ms

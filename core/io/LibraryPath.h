@@ -12,6 +12,10 @@ struct LibraryPath
 {
     static bool staysInside(const QString &relative);
     static bool isPlain(const QString &absolute);
+    // Where path would be inside folder, symbolic links in both resolved (so a link to the
+    // library is the library), relative to it; empty when outside, or when folder or path's
+    // own folder does not exist. The file itself need not exist.
+    static QString placeInside(const QString &folder, const QString &path);
 };
 
 } // namespace ms
