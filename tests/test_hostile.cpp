@@ -598,7 +598,8 @@ void TestHostile::unreadableFilesAreTriedAgain()
 }
 
 // Damage that passes SQLite's quick_check: a row with no frame rate, NaN features or keyframes
-// past the motion's end is not believed, and the next index run reads its file again though the
+// past the motion's end is not believed, nor are counts that disagree (a file read well with
+// no motion rows), and the next index run reads its file again though the
 // file did not change; a dropped table makes the catalog damaged, rebuilt by the next run.
 void TestHostile::aDamagedCatalogIsRepairedByIndexing()
 {
@@ -621,7 +622,9 @@ void TestHostile::aDamagedCatalogIsRepairedByIndexing()
     for (const QString &damage :
          {u"UPDATE motions SET fps = 0"_qs, u"UPDATE motions SET frames = 1"_qs,
           // the first feature a NaN
-          u"UPDATE motions SET features = x'0000c07f' || substr(features, 5)"_qs}) {
+          u"UPDATE motions SET features = x'0000c07f' || substr(features, 5)"_qs,
+          // counts that disagree with the files: a file read well with no rows
+          u"DELETE FROM motions"_qs}) {
         tamper(options.catalogPath, damage);
         QCOMPARE(motions(), 0); // not believed
         const Result<IndexSummary> again = MotionIndexer::index(library, options);

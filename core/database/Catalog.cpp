@@ -356,6 +356,17 @@ std::vector<Catalog::MotionRecord> Catalog::motions(QSet<QString> *unsound) cons
         }
         records.push_back(std::move(r));
     }
+    // Counts that disagree: a file recorded as read well has at least one motion. Rows deleted
+    // behind the indexer's back would otherwise hide the file's motions for good. (Takes may
+    // have gaps: a take that is not a body has no row.)
+    if (unsound) {
+        QSqlQuery orphans(QSqlDatabase::database(m_connection, false));
+        orphans.setForwardOnly(true);
+        orphans.exec(u"SELECT path FROM files f WHERE error IS NULL AND NOT EXISTS "
+                     u"(SELECT 1 FROM motions m WHERE m.file_id = f.id)"_qs);
+        while (orphans.next())
+            unsound->insert(orphans.value(0).toString());
+    }
     return records;
 }
 
