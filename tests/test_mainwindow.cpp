@@ -41,13 +41,14 @@
 #include "models/SegmentsModel.h"
 #include "motion/ForwardKinematics.h"
 #include "playback/Playback.h"
-#include "project/ProjectFile.h"
 #include "project/ProjectDocument.h"
+#include "project/ProjectFile.h"
 #include "project/ProjectRecovery.h"
 #include "sketch/SketchFile.h"
 
 #include <QAbstractButton>
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QContextMenuEvent>
 #include <QDir>
@@ -69,6 +70,7 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QScopeGuard>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -124,6 +126,7 @@ private slots:
     void killedSessionIsRestored();
     void quitAfterEndsEvenAnOpenDialog();
     void theReadingsComplaintGoesWhenItNoLongerHolds();
+    void resultsFollowTheSegmentBeingDrawn();
 
 private:
     // A small Bandai library (every punch, some walks, runs and waves), or empty without data.
@@ -1900,6 +1903,37 @@ void TestMainWindow::theReadingsComplaintGoesWhenItNoLongerHolds()
     QTRY_VERIFY_WITH_TIMEOUT(!window.segments()->results(0).empty(), 20000);
     QTRY_VERIFY_WITH_TIMEOUT(!window.statusBar()->currentMessage().contains(u"keyframe 1"_qs),
                              5000);
+}
+
+// The Matching Clips list shows the segment of the keyframe being drawn, also one that starts
+// a segment of its own (whose search comes a moment later), and each segment's list starts at
+// its best.
+void TestMainWindow::resultsFollowTheSegmentBeingDrawn()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(demoWithResults(window)); // the sample: keyframes 1-3 walk, 4-5 punch
+    QComboBox *segment = window.segmentChoice();
+    StoryboardPanel *board = window.storyboard();
+    board->setCurrentKeyframe(4);
+    QCOMPARE(segment->currentIndex(), 1);
+    // Scrolled down in the punch's list, then back to the walk: its list from the top.
+    QScrollBar *scroll = window.results()->verticalScrollBar();
+    scroll->setValue(scroll->maximum());
+    board->setCurrentKeyframe(0);
+    QCOMPARE(segment->currentIndex(), 0);
+    QCOMPARE(scroll->value(), 0);
+    // Keyframe 3 made the start of a segment of its own while it is being drawn.
+    board->setCurrentKeyframe(2);
+    QCheckBox *newSegment = nullptr;
+    for (QCheckBox *box : board->findChildren<QCheckBox *>())
+        if (box->text() == StoryboardPanel::tr("New segment"))
+            newSegment = box;
+    QVERIFY(newSegment);
+    newSegment->click();
+    QTRY_COMPARE_WITH_TIMEOUT(window.segments()->rowCount(), 3, 20000);
+    QCOMPARE(segment->currentIndex(), 1);
+    QCOMPARE(board->currentKeyframe(), 2);
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -25,6 +25,8 @@ ResultsPanel::ResultsPanel(SegmentsModel *segments, QWidget *parent)
     // The titles name the best clip: the list's width sets the dock's, not the longest title.
     m_segmentChoice->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     m_segmentChoice->setMinimumContentsLength(16);
+    // ...but as wide as the panel, so that the title shows whole where there is room.
+    m_segmentChoice->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     layout->addWidget(m_segmentChoice);
     layout->addWidget(m_list, 1);
     m_list->setModel(m_model);
@@ -69,6 +71,8 @@ void ResultsPanel::updateSegments()
     m_segmentChoice->setEnabled(m_segments->rowCount() > 1);
     fitPopup();
     showSegment(m_segmentChoice->currentIndex());
+    if (m_keyframe >= 0)
+        showSegmentOfKeyframe(m_keyframe);
 }
 
 bool ResultsPanel::setResults(int segment, const std::vector<SearchResult> &results, bool playFirst)
@@ -86,6 +90,7 @@ bool ResultsPanel::setResults(int segment, const std::vector<SearchResult> &resu
 
 void ResultsPanel::showSegmentOfKeyframe(int keyframe)
 {
+    m_keyframe = keyframe;
     for (int segment = 0; segment < m_segments->rowCount(); ++segment)
         if (m_segments->index(segment).data(KeyframesRole).toList().contains(keyframe)) {
             m_segmentChoice->setCurrentIndex(segment);
@@ -99,6 +104,9 @@ void ResultsPanel::showSegment(int segment)
         return;
     const QSignalBlocker blocker(m_list->selectionModel());
     m_model->setResults(m_database, m_segments->results(segment));
+    // Another segment's list starts at its best; new results of the same keep the place.
+    if (std::exchange(m_shown, segment) != segment)
+        m_list->scrollToTop();
 }
 
 // The combo box's popup shows whole titles (the best clips' names) however narrow the box.

@@ -38,7 +38,8 @@ public:
     // A segment's new results; with playFirst, the first becomes current (and plays) when the
     // segment is the one shown. Whether it did.
     bool setResults(int segment, const std::vector<SearchResult> &results, bool playFirst);
-    // The segment a storyboard keyframe belongs to is shown.
+    // The segment a storyboard keyframe belongs to is shown, and again once the segments
+    // change (a keyframe that starts a segment of its own is searched a moment later).
     void showSegmentOfKeyframe(int keyframe);
     void retranslateUi();
 
@@ -52,6 +53,8 @@ private:
     ClipListView *m_list;
     SearchResultsModel *m_model;
     std::shared_ptr<const MotionDatabase> m_database;
+    int m_keyframe = -1; // the storyboard keyframe being drawn, whose segment is shown
+    int m_shown = -1;    // the segment the list shows
 };
 
 } // namespace ms
