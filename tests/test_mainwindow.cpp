@@ -127,6 +127,7 @@ private slots:
     void quitAfterEndsEvenAnOpenDialog();
     void theReadingsComplaintGoesWhenItNoLongerHolds();
     void resultsFollowTheSegmentBeingDrawn();
+    void aGraphEditKeepsThePlayhead();
 
 private:
     // A small Bandai library (every punch, some walks, runs and waves), or empty without data.
@@ -1934,6 +1935,30 @@ void TestMainWindow::resultsFollowTheSegmentBeingDrawn()
     QTRY_COMPARE_WITH_TIMEOUT(window.segments()->rowCount(), 3, 20000);
     QCOMPARE(segment->currentIndex(), 1);
     QCOMPARE(board->currentKeyframe(), 2);
+}
+
+// Trimming the composition while it plays keeps it playing where it was, rather than stopping
+// it at frame 0.
+void TestMainWindow::aGraphEditKeepsThePlayhead()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(demoWithResults(window));
+    QVERIFY(window.generate());
+    Playback *playback = window.playback();
+    QVERIFY(playback->isPlaying());
+    playback->setFrame(20);
+    CompositionDocks *docks = window.compositionDocks();
+    const TrimTarget in = docks->timeline()->segments().segments[1].in;
+    emit docks->timeline()->track()->trimRequested(in, in.value + 4);
+    QVERIFY(playback->isPlaying());
+    QVERIFY2(playback->frame() >= 20, qPrintable(QString::number(playback->frame())));
+    // Paused, it stays paused at its frame.
+    playback->pause();
+    playback->setFrame(30);
+    emit docks->timeline()->track()->trimRequested(in, in.value + 6);
+    QVERIFY(!playback->isPlaying());
+    QCOMPARE(playback->frame(), 30);
 }
 
 QTEST_MAIN(TestMainWindow)

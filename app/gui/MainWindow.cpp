@@ -110,8 +110,20 @@ MainWindow::MainWindow(QWidget *parent)
                     return;
                 auto motion = std::make_shared<Motion>(output->motion);
                 motion->setName(tr("composed"));
+                // An edit of the composition shown keeps its playhead and playing; a new
+                // composition plays from the start (composed).
+                Playback *playback = m_viewer->playback();
+                const bool edit = m_viewer->motion() && m_viewer->motion() == m_composedShown;
+                const int frame = playback->frame();
+                const bool playing = playback->isPlaying();
                 m_viewer->showMotion(motion, tr("Composed motion"));
+                m_composedShown = m_viewer->motion();
                 m_viewer->showBeltOf(m_viewer->motion(), QString());
+                if (edit) {
+                    playback->setFrame(frame);
+                    if (playing)
+                        playback->play();
+                }
             });
     createMenus();
     applySettings();
