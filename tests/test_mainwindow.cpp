@@ -128,6 +128,7 @@ private slots:
     void theReadingsComplaintGoesWhenItNoLongerHolds();
     void resultsFollowTheSegmentBeingDrawn();
     void aGraphEditKeepsThePlayhead();
+    void clickingTheChosenClipAgainShowsItAgain();
 
 private:
     // A small Bandai library (every punch, some walks, runs and waves), or empty without data.
@@ -1959,6 +1960,31 @@ void TestMainWindow::aGraphEditKeepsThePlayhead()
     emit docks->timeline()->track()->trimRequested(in, in.value + 6);
     QVERIFY(!playback->isPlaying());
     QCOMPARE(playback->frame(), 30);
+}
+
+// A click on the Database row already chosen shows that clip again (after another motion was
+// shown); the first click chooses it once, not twice.
+void TestMainWindow::clickingTheChosenClipAgainShowsItAgain()
+{
+    MainWindow window;
+    window.resize(1366, 768);
+    window.show();
+    QVERIFY(window.openDemo(false));
+    ClipListView *list = window.browser()->view();
+    const QModelIndex first = window.browser()->proxy()->index(0, 0);
+    const DatabaseMotion &clip = window.database()->motion(first.data(MotionIndexRole).toInt());
+    QSignalSpy chosen(window.browser(), &DatabaseBrowser::clipChosen);
+    list->scrollTo(first);
+    const QPoint at = list->visualRect(first).center();
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, at);
+    QCOMPARE(chosen.count(), 1);
+    QCOMPARE(window.motion()->frameCount(), clip.frames);
+    QVERIFY(window.openMotion(m_walk)); // something else on screen
+    QCOMPARE(window.motion()->frameCount(), 60);
+    QVERIFY(clip.frames != 60);
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, at);
+    QCOMPARE(chosen.count(), 2);
+    QCOMPARE(window.motion()->frameCount(), clip.frames);
 }
 
 QTEST_MAIN(TestMainWindow)

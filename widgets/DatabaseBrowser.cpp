@@ -60,6 +60,12 @@ DatabaseBrowser::DatabaseBrowser(MotionLibraryModel *library, QWidget *parent)
                 if (current.isValid())
                     emit clipChosen(current.data(MotionIndexRole).toInt());
             });
+    // A click on the chosen clip again shows it again (after another motion was shown, or to
+    // play it from its start): the current row does not change, so it needs saying.
+    connect(m_view, &QAbstractItemView::clicked, this, [this](const QModelIndex &index) {
+        if (std::exchange(m_pressedOnChosen, false) && index.isValid())
+            emit clipChosen(index.data(MotionIndexRole).toInt());
+    });
     m_view->setMouseTracking(true);
     m_view->viewport()->installEventFilter(this);
     m_dwell->setSingleShot(true);
@@ -110,9 +116,13 @@ bool DatabaseBrowser::eventFilter(QObject *watched, QEvent *event)
                 hoverAt(m_mouse);
             }
             break;
-        case QEvent::MouseButtonPress: // a choice or a drag, not a rest
+        case QEvent::MouseButtonPress: { // a choice or a drag, not a rest
             m_dwell->stop();
+            const QModelIndex at =
+                m_view->indexAt(static_cast<QMouseEvent *>(event)->position().toPoint());
+            m_pressedOnChosen = at.isValid() && at == m_view->currentIndex();
             break;
+        }
         case QEvent::Leave:
         case QEvent::Hide:
             m_mouse = {-1, -1};

@@ -40,7 +40,7 @@ public:
     int hoverPreview() const { return m_previewing; }
 
 signals:
-    // The clip (an index into the database) the user chose in the list.
+    // The clip (an index into the database) the user chose in the list, or clicked again.
     void clipChosen(int motion);
     void poseRequested(const ms::FrameReference &frame);
     // The mouse rested on the row of clip `motion` (not the chosen one): preview it.
@@ -58,6 +58,7 @@ private:
     void hoverAt(const QPoint &viewportPos);
     void endHoverPreview();
 
+    bool m_pressedOnChosen = false; // the mouse went down on the current row
     MotionLibraryModel *m_library;
     ClipFilterModel *m_proxy;
     ClipListView *m_view;
