@@ -6,6 +6,7 @@
 #include "MotionBeltWidget.h"
 #include "NodeEditor.h"
 #include "NodeEditorPanel.h"
+#include "NodeItem.h"
 #include "OutputTimeline.h"
 #include "SkeletonView.h"
 #include "SketchCanvas.h"
@@ -129,6 +130,7 @@ private slots:
     void resultsFollowTheSegmentBeingDrawn();
     void aGraphEditKeepsThePlayhead();
     void clickingTheChosenClipAgainShowsItAgain();
+    void theNodeGraphIsFramedWhenFirstShown();
 
 private:
     // A small Bandai library (every punch, some walks, runs and waves), or empty without data.
@@ -1985,6 +1987,38 @@ void TestMainWindow::clickingTheChosenClipAgainShowsItAgain()
     QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, at);
     QCOMPARE(chosen.count(), 2);
     QCOMPARE(window.motion()->frameCount(), clip.frames);
+}
+
+// The Node Graph tab, first raised after a Generate made its graph behind the Motion Belt,
+// shows every node in view at a readable scale.
+void TestMainWindow::theNodeGraphIsFramedWhenFirstShown()
+{
+    MainWindow window;
+    window.resize(1366, 768);
+    window.show();
+    QVERIFY(demoWithResults(window));
+    QVERIFY(window.generate());
+    auto *dock = window.findChild<QDockWidget *>(u"nodeGraph"_qs);
+    QVERIFY(dock);
+    dock->raise();
+    NodeEditor *editor = window.compositionDocks()->panel()->editor();
+    QTRY_VERIFY(editor->isVisible());
+    QApplication::processEvents();
+    const QRect visible = editor->viewport()->rect();
+    for (const GraphNode &node : window.compositionDocks()->graph()->nodes()) {
+        const QRect shown =
+            editor->mapFromScene(editor->nodeItem(node.id)->sceneBoundingRect()).boundingRect();
+        QVERIFY2(visible.contains(shown),
+                 qPrintable(QStringLiteral("node %1 at %2,%3 %4x%5 in %6x%7")
+                                .arg(node.id)
+                                .arg(shown.x())
+                                .arg(shown.y())
+                                .arg(shown.width())
+                                .arg(shown.height())
+                                .arg(visible.width())
+                                .arg(visible.height())));
+    }
+    qInfo("zoom %.2f", editor->zoom());
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -272,11 +272,18 @@ void TestNodeEditor::zoomAroundCursorAndPan()
     const QPoint cursor(200, 150);
     const QPointF under = f.editor->mapToScene(cursor);
     const double zoom = f.editor->zoom();
+    // The plain wheel zooms about the cursor, as node editors do.
     QWheelEvent wheel(cursor, f.viewport()->mapToGlobal(cursor), {}, {0, 240}, Qt::NoButton,
-                      Qt::ControlModifier, Qt::NoScrollPhase, false);
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(f.viewport(), &wheel);
     QVERIFY(f.editor->zoom() > zoom * 1.2);
     QVERIFY((f.editor->mapToScene(cursor) - under).manhattanLength() < 3 / f.editor->zoom());
+    // A touchpad's two-finger scroll (pixel deltas) pans instead.
+    const double zoomed = f.editor->zoom();
+    QWheelEvent swipe(cursor, f.viewport()->mapToGlobal(cursor), {0, 40}, {0, 120}, Qt::NoButton,
+                      Qt::NoModifier, Qt::ScrollUpdate, false);
+    QApplication::sendEvent(f.viewport(), &swipe);
+    QCOMPARE(f.editor->zoom(), zoomed);
     // Middle drag pans: the scene point follows the cursor.
     const QPointF before = f.editor->mapToScene(QPoint(300, 200));
     f.drag(QPoint(300, 200), QPoint(360, 240), Qt::MiddleButton);

@@ -3460,6 +3460,30 @@ cost %4 · frames %5</source>
         <source>Ctrl+Wheel</source>
         <translation>Ctrl+ホイール</translation>
     </message>
+    <message>
+        <source>Node Graph</source>
+        <translation>ノードグラフ</translation>
+    </message>
+    <message>
+        <source>Wheel</source>
+        <translation>ホイール</translation>
+    </message>
+    <message>
+        <source>Pan</source>
+        <translation>パン</translation>
+    </message>
+    <message>
+        <source>Middle button, Space+drag, touchpad scroll</source>
+        <translation>中ボタン、Space+ドラッグ、タッチパッドのスクロール</translation>
+    </message>
+    <message>
+        <source>Frame all nodes</source>
+        <translation>すべてのノードを表示</translation>
+    </message>
+    <message>
+        <source>Home</source>
+        <translation>Home</translation>
+    </message>
 </context>
 <context>
     <name>ms::SkeletonView</name>

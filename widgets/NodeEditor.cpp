@@ -107,6 +107,8 @@ void NodeEditor::setGraph(MotionGraph *graph)
     m_syncing = false;
     sync();
     frameAll();
+    m_frameWhenSized = true;
+    frameOnceSized();
 }
 
 void NodeEditor::setUndoStack(QUndoStack *stack)
@@ -256,12 +258,37 @@ void NodeEditor::zoomBy(double factor, const QPointF &viewPos)
 
 void NodeEditor::wheelEvent(QWheelEvent *event)
 {
-    if (event->modifiers() & Qt::ControlModifier) {
+    // The wheel zooms about the cursor, as node editors do (Blender, Houdini, Unreal); a
+    // touchpad's two-finger scroll (pixel deltas) and the wheel with a modifier scroll.
+    const bool touchpad = !event->pixelDelta().isNull();
+    if (!touchpad && !(event->modifiers() & (Qt::ShiftModifier | Qt::AltModifier))) {
         zoomBy(std::pow(kWheelZoomPerStep, event->angleDelta().y() / 120.0), event->position());
         event->accept();
         return;
     }
     QGraphicsView::wheelEvent(event);
+}
+
+void NodeEditor::resizeEvent(QResizeEvent *event)
+{
+    QGraphicsView::resizeEvent(event);
+    frameOnceSized();
+}
+
+void NodeEditor::showEvent(QShowEvent *event)
+{
+    QGraphicsView::showEvent(event);
+    frameOnceSized();
+}
+
+// A graph given before the editor had its size (a dock not shown yet) is framed once the
+// editor has one, rather than shown at the scale of a few pixels.
+void NodeEditor::frameOnceSized()
+{
+    if (m_frameWhenSized && isVisible() && viewport()->width() > 100 && viewport()->height() > 60) {
+        m_frameWhenSized = false;
+        frameAll();
+    }
 }
 
 void NodeEditor::drawBackground(QPainter *painter, const QRectF &rect)

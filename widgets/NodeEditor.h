@@ -78,6 +78,8 @@ protected:
     void mouseMoveEvent(QMouseEvent *event) override;
     void mouseReleaseEvent(QMouseEvent *event) override;
     void wheelEvent(QWheelEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
+    void showEvent(QShowEvent *event) override;
     void keyPressEvent(QKeyEvent *event) override;
     void keyReleaseEvent(QKeyEvent *event) override;
     void contextMenuEvent(QContextMenuEvent *event) override;
@@ -85,6 +87,7 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
+    void frameOnceSized();
     using Link = NodeEditorScene::Link;
 
     void retranslateUi();
@@ -112,6 +115,7 @@ private:
 
     bool m_panning = false;
     bool m_spaceHeld = false;
+    bool m_frameWhenSized = false; // a graph set before the editor had a usable size
     QPoint m_panLast;
 };
 

@@ -50,6 +50,10 @@ ShortcutsDialog::ShortcutsDialog(const QMenuBar *menus, QWidget *parent)
     addRow(belt, tr("Extend the selection"), tr("Shift+Left / Shift+Right"));
     addRow(belt, tr("Zoom in / out / fit"), tr("+ / - / 0"));
     addRow(belt, tr("Zoom around the cursor"), tr("Ctrl+Wheel"));
+    const QString graph = tr("Node Graph");
+    addRow(graph, tr("Zoom around the cursor"), tr("Wheel"));
+    addRow(graph, tr("Pan"), tr("Middle button, Space+drag, touchpad scroll"));
+    addRow(graph, tr("Frame all nodes"), tr("Home"));
     m_table->resizeColumnsToContents();
     m_table->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
 
