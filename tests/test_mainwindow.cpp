@@ -960,6 +960,9 @@ QMultiHash<QString, QString> shownTexts(QWidget &window)
             add(line->placeholderText(), w, "placeholder");
         else if (auto *dock = qobject_cast<QDockWidget *>(w))
             add(dock->windowTitle(), w, "title");
+        else if (auto *combo = qobject_cast<QComboBox *>(w))
+            for (int i = 0; i < combo->count(); ++i)
+                add(combo->itemText(i), w, "item");
     }
     for (QAction *action : window.findChildren<QAction *>()) {
         add(action->text(), action, "action");
@@ -1021,6 +1024,10 @@ void TestMainWindow::everyShownTextFollowsTheLanguage()
     for (auto it = japanese.begin(); it != japanese.end(); ++it)
         if (translated.contains(it.key()))
             untranslated << u"\"%1\" in %2"_qs.arg(it.key(), it.value());
+    // The status bar's line about the motion shown, made of words with numbers.
+    const QString info = window.viewer()->skeletonInfo()->text();
+    if (info.contains(u"joints"_qs) || info.contains(u"frames"_qs))
+        untranslated << u"\"%1\" in the status bar"_qs.arg(info);
     untranslated.sort();
     Translations::apply(u"en"_qs);
     QCoreApplication::processEvents();

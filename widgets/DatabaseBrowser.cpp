@@ -165,7 +165,8 @@ void DatabaseBrowser::retranslateUi()
                           "pose into the storyboard to search for it"));
     m_filter->setPlaceholderText(tr("Filter clips"));
     m_filter->setToolTip(tr("Clips whose name or label contains every word typed"));
-    // The sort keys are the library's column titles (MotionLibraryModel translates them).
+    // The sort keys are the library's column titles, in the language now.
+    m_library->refreshText();
     for (int i = 0; i < m_sortKey->count(); ++i)
         m_sortKey->setItemText(
             i, m_library->headerData(m_sortKey->itemData(i).toInt(), Qt::Horizontal).toString());

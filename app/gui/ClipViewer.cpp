@@ -217,12 +217,7 @@ void ClipViewer::showMotion(std::shared_ptr<Motion> motion, const QString &title
     m_motion = std::move(motion);
     m_view->setMotion(m_motion);
     m_playback->setClip(m_motion->frameCount(), m_motion->fps());
-    const Result<HumanoidMap> map = HumanoidMap::detect(*m_motion);
-    m_info->setText(tr("%L1 joints · %L2 frames · %L3 fps · %4")
-                        .arg(m_motion->jointCount())
-                        .arg(m_motion->frameCount())
-                        .arg(m_motion->fps())
-                        .arg(map ? humanoidText(map->source()) : map.error()));
+    updateInfo();
     if (!title.isEmpty())
         emit titleChanged(tr("%1 — MotionSketch").arg(title));
 }
@@ -308,8 +303,22 @@ std::optional<QString> ClipViewer::endPreview()
     return shown->title;
 }
 
+// The status bar's line about the motion shown.
+void ClipViewer::updateInfo()
+{
+    if (!m_motion)
+        return;
+    const Result<HumanoidMap> map = HumanoidMap::detect(*m_motion);
+    m_info->setText(tr("%L1 joints · %L2 frames · %L3 fps · %4")
+                        .arg(m_motion->jointCount())
+                        .arg(m_motion->frameCount())
+                        .arg(m_motion->fps())
+                        .arg(map ? humanoidText(map->source()) : map.error()));
+}
+
 void ClipViewer::refreshText()
 {
+    updateInfo();
     m_transport->refresh();
     m_view->update();
     m_belt->update();

@@ -94,6 +94,7 @@ signals:
     void statusMessage(const QString &message, int timeout);
 
 private:
+    void updateInfo();
     struct Snapshot;
     void showSelectedRange(int first, int last);
     void chooseMotionFile();

@@ -11,13 +11,21 @@ namespace ms {
 
 MotionLibraryModel::MotionLibraryModel(QObject *parent) : ClipTableModel(parent)
 {
-    setColumnTitles({tr("Name"), tr("Label"), tr("Duration"), tr("Frames"), tr("FPS"), tr("Path")});
+    refreshText();
     connect(&m_belts, &MotionBeltCache::ready, this, [this](int first, int last) {
         emit dataChanged(index(first, 0), index(last, ColumnCount - 1), {BeltRole});
     });
 }
 
 MotionLibraryModel::~MotionLibraryModel() = default;
+
+void MotionLibraryModel::refreshText()
+{
+    setColumnTitles({tr("Name"), tr("Label"), tr("Duration"), tr("Frames"), tr("FPS"), tr("Path")});
+    emit headerDataChanged(Qt::Horizontal, 0, ColumnCount - 1);
+    if (rowCount() > 0) // the durations' unit, the tool tips
+        emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
+}
 
 void MotionLibraryModel::setDatabase(std::shared_ptr<const MotionDatabase> database)
 {

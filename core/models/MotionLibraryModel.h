@@ -23,6 +23,8 @@ public:
 
     explicit MotionLibraryModel(QObject *parent = nullptr);
     ~MotionLibraryModel() override;
+    // The column titles and shown texts in the current language (after a language change).
+    void refreshText();
 
     // Resets the model; nullptr empties it.
     void setDatabase(std::shared_ptr<const MotionDatabase> database);
