@@ -73,6 +73,7 @@ private slots:
     void theModelNamesKeyframesByKey();
     void aFilesOwnLayoutFollowsAddAndRemove();
     void theCurrentCardShowsItsDrawingAtOnce();
+    void closeKeyframesGetCardsOfTheirOwn();
 };
 
 void TestStoryboard::keyframesSitAtTheirTimes()
@@ -345,4 +346,26 @@ void TestStoryboard::theCurrentCardShowsItsDrawingAtOnce()
     panel.insertKeyframe(sample().keyframes.front(), u"pose"_qs);
     QCOMPARE(panel.currentKeyframe(), 5);
     QVERIFY2(inkOf(5) > empty + 10, qPrintable(QStringLiteral("%1 → %2").arg(empty).arg(inkOf(5))));
+}
+
+void TestStoryboard::closeKeyframesGetCardsOfTheirOwn()
+{
+    // The sample's punch keyframes are 0.3 s apart: in a narrow panel their cards would lie
+    // on each other. They are pushed apart, in order, and each is picked by a click.
+    StoryboardPanel panel;
+    panel.resize(330, 500);
+    panel.setSketch(sample());
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    KeyframeTimeline *t = panel.timeline();
+    QVERIFY2((t->xForTime(2.3) - t->xForTime(2.0)) < t->cardRect(3).width(),
+             "the panel is wide enough for the cards to sit at their times");
+    for (int k = 1; k < 5; ++k) {
+        QVERIFY2(!t->cardRect(k).intersects(t->cardRect(k - 1)), qPrintable(QString::number(k)));
+        QVERIFY(t->rect().contains(t->cardRect(k).toRect()));
+    }
+    for (int k : {4, 3}) {
+        QTest::mouseClick(t, Qt::LeftButton, {}, t->cardRect(k).center().toPoint());
+        QCOMPARE(panel.currentKeyframe(), k);
+    }
 }

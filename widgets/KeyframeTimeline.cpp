@@ -90,10 +90,42 @@ double KeyframeTimeline::timeForX(double x) const
     return (x - m_origin) / m_pixelsPerSecond;
 }
 
+double KeyframeTimeline::timeOf(int k) const
+{
+    return k == m_dragged && m_moving ? m_dragTime : m_keyframes[size_t(k)].time;
+}
+
+// Cards sit at their times where there is room; keyframes closer than a card's width are
+// pushed apart (in time order, within the widget where they fit), and a leader line joins a
+// pushed card to its time on the ruler. A card being dragged stays under the cursor.
+std::vector<double> KeyframeTimeline::cardCenters() const
+{
+    const int n = int(m_keyframes.size());
+    std::vector<double> x(m_keyframes.size());
+    std::vector<int> order;
+    for (int k = 0; k < n; ++k) {
+        x[size_t(k)] = xForTime(timeOf(k));
+        if (!(k == m_dragged && m_moving))
+            order.push_back(k);
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return x[size_t(a)] < x[size_t(b)]; });
+    constexpr double step = kCardWidth + 2;
+    for (size_t i = 1; i < order.size(); ++i)
+        x[size_t(order[i])] = std::max(x[size_t(order[i])], x[size_t(order[i - 1])] + step);
+    const double right = width() - 2 - kCardWidth / 2;
+    // Back from the right edge, but never past the left: more cards than fit overlap there.
+    for (size_t i = order.size(); i-- > 0;) {
+        const double limit = i + 1 < order.size() ? x[size_t(order[i + 1])] - step : right;
+        x[size_t(order[i])] = std::max(std::min(x[size_t(order[i])], limit), kCardWidth / 2 + 2);
+    }
+    return x;
+}
+
 QRectF KeyframeTimeline::cardRect(int k) const
 {
-    const double time = k == m_dragged && m_moving ? m_dragTime : m_keyframes[size_t(k)].time;
-    return {xForTime(time) - kCardWidth / 2, kRulerHeight + 4, kCardWidth, kCardHeight};
+    const double center = cardCenters()[size_t(k)];
+    return {center - kCardWidth / 2, kRulerHeight + 4, kCardWidth, kCardHeight};
 }
 
 int KeyframeTimeline::cardAt(const QPointF &p) const
@@ -196,9 +228,16 @@ void KeyframeTimeline::paintEvent(QPaintEvent *)
     for (size_t k = 0; k < order.size(); ++k)
         order[k] = int(k);
     std::stable_partition(order.begin(), order.end(), [&](int k) { return k != m_current; });
+    const std::vector<double> centers = cardCenters();
     for (int k : order) {
-        const QRectF card = cardRect(k);
+        const QRectF card(centers[size_t(k)] - kCardWidth / 2, kRulerHeight + 4, kCardWidth,
+                          kCardHeight);
         const bool current = k == m_current;
+        // A card pushed aside by its neighbours points at its time.
+        if (const double at = xForTime(timeOf(k)); std::abs(card.center().x() - at) > 1) {
+            painter.setPen(QPen(pal.color(QPalette::Mid), 1));
+            painter.drawLine(QPointF(at, kRulerHeight), QPointF(card.center().x(), card.top()));
+        }
         painter.setPen(QPen(current ? pal.color(QPalette::Highlight) : pal.color(QPalette::Mid),
                             current ? 2 : 1));
         painter.setBrush(QColor(255, 255, 255));

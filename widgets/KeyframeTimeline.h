@@ -51,6 +51,9 @@ private:
     void fitScale();
     double draggedTime(double x, Qt::KeyboardModifiers modifiers) const;
     int cardAt(const QPointF &p) const;
+    // The time a card stands for now (the dragged one's is where it is being dragged to).
+    double timeOf(int k) const;
+    std::vector<double> cardCenters() const;
 
     std::vector<SketchKeyframe> m_keyframes;
     std::vector<char> m_segmentStarts;
