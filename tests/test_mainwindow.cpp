@@ -70,6 +70,7 @@
 #include <QPointer>
 #include <QProcess>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QScopeGuard>
 #include <QScrollBar>
 #include <QSettings>
@@ -1028,6 +1029,12 @@ void TestMainWindow::everyShownTextFollowsTheLanguage()
     const QString info = window.viewer()->skeletonInfo()->text();
     if (info.contains(u"joints"_qs) || info.contains(u"frames"_qs))
         untranslated << u"\"%1\" in the status bar"_qs.arg(info);
+    // An edit made now is named in the language now, its parameter included.
+    const TrimTarget in = window.compositionDocks()->timeline()->segments().segments[0].in;
+    emit window.compositionDocks()->timeline()->track()->trimRequested(in, in.value + 2);
+    const QString undo = window.compositionDocks()->undoStack()->undoText();
+    if (undo.contains(QRegularExpression(u"[A-Za-z]"_qs)))
+        untranslated << u"\"%1\" in Edit ▸ Undo"_qs.arg(undo);
     untranslated.sort();
     Translations::apply(u"en"_qs);
     QCoreApplication::processEvents();

@@ -882,6 +882,46 @@ export options (convert, compose, export):
         <source>Disconnect nodes</source>
         <translation>ノードの接続を解除</translation>
     </message>
+    <message>
+        <source>Clip file</source>
+        <translation>クリップファイル</translation>
+    </message>
+    <message>
+        <source>Take</source>
+        <translation>テイク</translation>
+    </message>
+    <message>
+        <source>In frame</source>
+        <translation>開始フレーム</translation>
+    </message>
+    <message>
+        <source>Out frame</source>
+        <translation>終了フレーム</translation>
+    </message>
+    <message>
+        <source>First frame</source>
+        <translation>最初のフレーム</translation>
+    </message>
+    <message>
+        <source>Last frame</source>
+        <translation>最後のフレーム</translation>
+    </message>
+    <message>
+        <source>Blend length</source>
+        <translation>ブレンドの長さ</translation>
+    </message>
+    <message>
+        <source>Inputs</source>
+        <translation>入力</translation>
+    </message>
+    <message>
+        <source>Blend lengths</source>
+        <translation>ブレンドの長さ</translation>
+    </message>
+    <message>
+        <source>Speed factor</source>
+        <translation>速度の倍率</translation>
+    </message>
 </context>
 <context>
     <name>HumanoidMap</name>
@@ -2929,46 +2969,6 @@ export options (convert, compose, export):
 </context>
 <context>
     <name>ms::NodeInspector</name>
-    <message>
-        <source>Clip file</source>
-        <translation>クリップファイル</translation>
-    </message>
-    <message>
-        <source>Take</source>
-        <translation>テイク</translation>
-    </message>
-    <message>
-        <source>In frame</source>
-        <translation>開始フレーム</translation>
-    </message>
-    <message>
-        <source>Out frame</source>
-        <translation>終了フレーム</translation>
-    </message>
-    <message>
-        <source>First frame</source>
-        <translation>最初のフレーム</translation>
-    </message>
-    <message>
-        <source>Last frame</source>
-        <translation>最後のフレーム</translation>
-    </message>
-    <message>
-        <source>Blend length</source>
-        <translation>ブレンドの長さ</translation>
-    </message>
-    <message>
-        <source>Inputs</source>
-        <translation>入力</translation>
-    </message>
-    <message>
-        <source>Blend lengths</source>
-        <translation>ブレンドの長さ</translation>
-    </message>
-    <message>
-        <source>Speed factor</source>
-        <translation>速度の倍率</translation>
-    </message>
     <message>
         <source>Select a node to edit its parameters.</source>
         <translation>ノードを選ぶとパラメーターを編集できます。</translation>

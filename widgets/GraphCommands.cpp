@@ -200,6 +200,31 @@ void MoveNodesCommand::doUndo()
 
 // ---- parameters ---------------------------------------------------------------------------
 
+QString parameterTitle(NodeKind kind, const QString &name)
+{
+    if (name == u"path")
+        return GraphCommand::tr("Clip file");
+    if (name == u"take")
+        return GraphCommand::tr("Take");
+    if (name == u"in")
+        return GraphCommand::tr("In frame");
+    if (name == u"out")
+        return GraphCommand::tr("Out frame");
+    if (name == u"first")
+        return GraphCommand::tr("First frame");
+    if (name == u"last")
+        return GraphCommand::tr("Last frame");
+    if (name == u"frames" && kind == NodeKind::Blend)
+        return GraphCommand::tr("Blend length");
+    if (name == u"inputs")
+        return GraphCommand::tr("Inputs");
+    if (name == u"blends")
+        return GraphCommand::tr("Blend lengths");
+    if (name == u"factor")
+        return GraphCommand::tr("Speed factor");
+    return name;
+}
+
 SetParameterCommand::SetParameterCommand(MotionGraph *graph, int node, const QString &name,
                                          const QVariant &value, bool mergeable)
     : GraphCommand(graph, GraphCommand::tr("Set %1").arg(name)), m_node(node), m_name(name),
@@ -207,8 +232,9 @@ SetParameterCommand::SetParameterCommand(MotionGraph *graph, int node, const QSt
 {
     if (const GraphNode *n = graph->node(node)) {
         m_before = n->parameters;
-        setText(
-            GraphCommand::tr("Set %1 of %2 node %3").arg(name, nodeKindTitle(n->kind)).arg(node));
+        setText(GraphCommand::tr("Set %1 of %2 node %3")
+                    .arg(parameterTitle(n->kind, name), nodeKindTitle(n->kind))
+                    .arg(node));
     }
     for (const GraphEdge &e : graph->edges())
         if (e.to == node)

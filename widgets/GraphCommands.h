@@ -177,5 +177,8 @@ private:
 
 // The name a kind has in the user interface ("Clip", "Concatenate").
 QString nodeKindTitle(NodeKind kind);
+// The name a node's parameter has in the user interface ("Blend lengths" for Concatenate's
+// "blends"): the inspector's labels and the undo steps' texts.
+QString parameterTitle(NodeKind kind, const QString &name);
 
 } // namespace ms

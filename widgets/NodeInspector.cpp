@@ -25,31 +25,6 @@ namespace {
 
 constexpr int kLargestFrame = 10'000'000;
 
-QString parameterLabel(NodeKind kind, const QString &name)
-{
-    if (name == u"path")
-        return NodeInspector::tr("Clip file");
-    if (name == u"take")
-        return NodeInspector::tr("Take");
-    if (name == u"in")
-        return NodeInspector::tr("In frame");
-    if (name == u"out")
-        return NodeInspector::tr("Out frame");
-    if (name == u"first")
-        return NodeInspector::tr("First frame");
-    if (name == u"last")
-        return NodeInspector::tr("Last frame");
-    if (name == u"frames" && kind == NodeKind::Blend)
-        return NodeInspector::tr("Blend length");
-    if (name == u"inputs")
-        return NodeInspector::tr("Inputs");
-    if (name == u"blends")
-        return NodeInspector::tr("Blend lengths");
-    if (name == u"factor")
-        return NodeInspector::tr("Speed factor");
-    return name;
-}
-
 QString listText(const QList<int> &values)
 {
     QStringList parts;
@@ -212,7 +187,7 @@ void NodeInspector::rebuild()
     for (const ParameterSpec &spec : parameterSpecs(n->kind)) {
         QWidget *field = makeField(spec);
         m_fields.insert(spec.name, field);
-        m_layout->addRow(parameterLabel(n->kind, spec.name), field);
+        m_layout->addRow(parameterTitle(n->kind, spec.name), field);
     }
     if (parameterSpecs(n->kind).empty())
         m_layout->addRow(new QLabel(tr("This node has no parameters."), m_form));
