@@ -87,6 +87,7 @@ private slots:
     void deleteRestoresEdgesAndIds();
     void rubberBandSelectsMany();
     void zoomAroundCursorAndPan();
+    void theInspectorKeepsItsWidth();
     void inspectorEditsCut();
     void errorBadgeOnFailingNode();
     void composedGraphOverBandai();
@@ -288,6 +289,31 @@ void TestNodeEditor::zoomAroundCursorAndPan()
     const QPointF before = f.editor->mapToScene(QPoint(300, 200));
     f.drag(QPoint(300, 200), QPoint(360, 240), Qt::MiddleButton);
     QVERIFY((f.editor->mapToScene(QPoint(360, 240)) - before).manhattanLength() < 3);
+}
+
+// Choosing nodes of other kinds does not make the inspector wider or narrower, and it leaves
+// the graph most of the panel.
+void TestNodeEditor::theInspectorKeepsItsWidth()
+{
+    Fixture f;
+    f.panel->resize(560, 260);
+    QList<int> nodes;
+    for (const NodeKind kind : allNodeKinds())
+        nodes << f.add(kind, {double(nodes.size()) * 240, 0});
+    QApplication::processEvents();
+    QList<int> widths;
+    for (const int node : nodes) {
+        f.editor->selectNode(node);
+        QApplication::processEvents();
+        widths << f.panel->inspector()->width();
+    }
+    QStringList shown{u"min "_qs +
+                      QString::number(f.panel->inspector()->minimumSizeHint().width())};
+    for (const int w : widths)
+        shown << QString::number(w);
+    for (const int w : widths)
+        QVERIFY2(w == widths.front() && w <= f.panel->width() * 2 / 5,
+                 qPrintable(shown.join(u", "_qs) + u" of "_qs + QString::number(f.panel->width())));
 }
 
 void TestNodeEditor::inspectorEditsCut()

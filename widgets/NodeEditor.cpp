@@ -107,8 +107,8 @@ void NodeEditor::setGraph(MotionGraph *graph)
     m_syncing = false;
     sync();
     frameAll();
-    m_frameWhenSized = true;
-    frameOnceSized();
+    m_keepFramed = true;
+    reframe();
 }
 
 void NodeEditor::setUndoStack(QUndoStack *stack)
@@ -258,6 +258,7 @@ void NodeEditor::zoomBy(double factor, const QPointF &viewPos)
 
 void NodeEditor::wheelEvent(QWheelEvent *event)
 {
+    m_keepFramed = false; // the user's own view from now on
     // The wheel zooms about the cursor, as node editors do (Blender, Houdini, Unreal); a
     // touchpad's two-finger scroll (pixel deltas) and the wheel with a modifier scroll.
     const bool touchpad = !event->pixelDelta().isNull();
@@ -272,23 +273,22 @@ void NodeEditor::wheelEvent(QWheelEvent *event)
 void NodeEditor::resizeEvent(QResizeEvent *event)
 {
     QGraphicsView::resizeEvent(event);
-    frameOnceSized();
+    reframe();
 }
 
 void NodeEditor::showEvent(QShowEvent *event)
 {
     QGraphicsView::showEvent(event);
-    frameOnceSized();
+    reframe();
 }
 
-// A graph given before the editor had its size (a dock not shown yet) is framed once the
-// editor has one, rather than shown at the scale of a few pixels.
-void NodeEditor::frameOnceSized()
+// A graph shown is framed, and framed again as the editor gets or changes its size (a dock
+// not shown yet, the panel's split settling), until the user zooms or pans it: never left at
+// the scale of a viewport a few pixels wide.
+void NodeEditor::reframe()
 {
-    if (m_frameWhenSized && isVisible() && viewport()->width() > 100 && viewport()->height() > 60) {
-        m_frameWhenSized = false;
+    if (m_keepFramed && isVisible() && viewport()->width() > 100 && viewport()->height() > 60)
         frameAll();
-    }
 }
 
 void NodeEditor::drawBackground(QPainter *painter, const QRectF &rect)
@@ -396,6 +396,7 @@ void NodeEditor::mousePressEvent(QMouseEvent *event)
 {
     if (event->button() == Qt::MiddleButton || (event->button() == Qt::LeftButton && m_spaceHeld)) {
         m_panning = true;
+        m_keepFramed = false; // the user's own view from now on
         m_panLast = event->pos();
         viewport()->setCursor(Qt::ClosedHandCursor);
         event->accept();

@@ -87,7 +87,7 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
-    void frameOnceSized();
+    void reframe();
     using Link = NodeEditorScene::Link;
 
     void retranslateUi();
@@ -115,7 +115,7 @@ private:
 
     bool m_panning = false;
     bool m_spaceHeld = false;
-    bool m_frameWhenSized = false; // a graph set before the editor had a usable size
+    bool m_keepFramed = false; // frame again on a resize: the user has not zoomed or panned
     QPoint m_panLast;
 };
 

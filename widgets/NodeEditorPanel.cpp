@@ -7,11 +7,17 @@
 #include <QEvent>
 #include <QLabel>
 #include <QSplitter>
+
 #include <QToolBar>
 #include <QUndoStack>
 #include <QVBoxLayout>
+#include <algorithm>
 
 namespace ms {
+
+namespace {
+constexpr int kInspectorMinimum = 220; // px: the widest form (Concatenate's) fits
+} // namespace
 
 NodeEditorPanel::NodeEditorPanel(QWidget *parent)
     : QWidget(parent), m_editor(new NodeEditor), m_inspector(new NodeInspector),
@@ -27,14 +33,16 @@ NodeEditorPanel::NodeEditorPanel(QWidget *parent)
     m_palette->addActions(m_editor->addNodeActions());
     layout->addWidget(m_palette);
 
-    auto *splitter = new QSplitter(Qt::Horizontal, this);
-    splitter->addWidget(m_editor);
-    splitter->addWidget(m_inspector);
-    splitter->setStretchFactor(0, 1);
-    splitter->setStretchFactor(1, 0);
-    splitter->setSizes({700, 260});
-    splitter->setChildrenCollapsible(false);
-    layout->addWidget(splitter, 1);
+    m_splitter = new QSplitter(Qt::Horizontal, this);
+    m_splitter->addWidget(m_editor);
+    m_splitter->addWidget(m_inspector);
+    m_splitter->setStretchFactor(0, 1);
+    m_splitter->setStretchFactor(1, 0);
+    m_splitter->setChildrenCollapsible(false);
+    // Wide enough for every kind's form, so that choosing another node never moves the split.
+    m_inspector->setMinimumWidth(kInspectorMinimum);
+    connect(m_splitter, &QSplitter::splitterMoved, this, [this] { m_splitByUser = true; });
+    layout->addWidget(m_splitter, 1);
 
     m_inspector->setUndoStack(m_editor->undoStack());
     connect(m_editor, &NodeEditor::currentNodeChanged, m_inspector, &NodeInspector::setNode);
@@ -54,6 +62,18 @@ void NodeEditorPanel::setUndoStack(QUndoStack *stack)
     m_editor->setUndoStack(stack);
     m_inspector->setUndoStack(m_editor->undoStack());
     updateUndoActions();
+}
+
+void NodeEditorPanel::resizeEvent(QResizeEvent *event)
+{
+    QWidget::resizeEvent(event);
+    // The graph keeps most of the panel: the inspector about a third, 300 px at most, whatever
+    // node it shows, until the user drags the splitter.
+    if (m_splitByUser)
+        return;
+    const int total = m_splitter->width();
+    const int inspector = std::clamp(total * 3 / 10, m_inspector->minimumSizeHint().width(), 300);
+    m_splitter->setSizes({std::max(1, total - inspector), inspector});
 }
 
 void NodeEditorPanel::changeEvent(QEvent *event)

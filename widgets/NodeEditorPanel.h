@@ -3,6 +3,7 @@
 #include <QWidget>
 
 class QLabel;
+class QSplitter;
 class QToolBar;
 class QUndoStack;
 
@@ -31,6 +32,7 @@ public:
 
 protected:
     void changeEvent(QEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
 
 signals:
     // Refusals and failed edits from the editor and the inspector, for the status bar.
@@ -41,6 +43,8 @@ private:
 
     NodeEditor *m_editor;
     NodeInspector *m_inspector;
+    QSplitter *m_splitter = nullptr;
+    bool m_splitByUser = false; // the user moved the splitter: their widths stay
     QToolBar *m_palette;
     QLabel *m_addLabel;
     QList<QAction *> m_stackActions;
