@@ -114,12 +114,7 @@ int CompositionController::rowOf(int segment, const SearchResult &result) const
 {
     if (segment < 0 || segment >= m_segments->rowCount())
         return -1;
-    const std::vector<SearchResult> &results = m_segments->results(segment);
-    for (size_t i = 0; i < results.size(); ++i)
-        if (results[i].motion == result.motion && results[i].startFrame == result.startFrame &&
-            results[i].endFrame == result.endFrame)
-            return int(i);
-    return -1;
+    return indexOfSpan(m_segments->results(segment), result);
 }
 
 QString CompositionController::clipName(const SearchResult &result) const

@@ -86,14 +86,8 @@ Project ProjectDocument::toProject(const MotionDatabase *database, const Segment
                                   ProjectResult::fromSearch(*database, composed->segments[s].result,
                                                             composed->segments[s].candidate + 1));
         for (const auto &[segment, pin] : m_composition.pins) {
-            int rank = 0;
-            if (segment < searched) {
-                const std::vector<SearchResult> &list = results->results(segment);
-                for (size_t i = 0; i < list.size() && !rank; ++i)
-                    if (list[i].motion == pin.motion && list[i].startFrame == pin.startFrame &&
-                        list[i].endFrame == pin.endFrame)
-                        rank = int(i) + 1;
-            }
+            const int rank =
+                segment < searched ? indexOfSpan(results->results(segment), pin) + 1 : 0;
             project.setChosen(segment, ProjectResult::fromSearch(*database, pin, rank));
         }
     }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <utility>
 #include <vector>
 
@@ -12,6 +13,22 @@ struct SearchResult
     double cost = 0;
     int startFrame = 0, endFrame = 0;         // the matched span
     std::vector<std::pair<int, int>> matches; // (query keyframe, frame)
+
+    // The same clip and matched span, whatever the cost: a choice found again among results.
+    bool sameSpan(const SearchResult &other) const
+    {
+        return motion == other.motion && startFrame == other.startFrame &&
+               endFrame == other.endFrame;
+    }
 };
+
+// Where result's clip and span stand among results; -1 when they are not there.
+inline int indexOfSpan(const std::vector<SearchResult> &results, const SearchResult &result)
+{
+    for (std::size_t i = 0; i < results.size(); ++i)
+        if (results[i].sameSpan(result))
+            return int(i);
+    return -1;
+}
 
 } // namespace ms
