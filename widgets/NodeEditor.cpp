@@ -106,9 +106,8 @@ void NodeEditor::setGraph(MotionGraph *graph)
     m_scene->clearGraph();
     m_syncing = false;
     sync();
+    m_keepFramed = true; // and framed again once the editor has its size
     frameAll();
-    m_keepFramed = true;
-    reframe();
 }
 
 void NodeEditor::setUndoStack(QUndoStack *stack)

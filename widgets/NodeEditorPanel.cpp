@@ -7,10 +7,10 @@
 #include <QEvent>
 #include <QLabel>
 #include <QSplitter>
-
 #include <QToolBar>
 #include <QUndoStack>
 #include <QVBoxLayout>
+
 #include <algorithm>
 
 namespace ms {
@@ -72,7 +72,7 @@ void NodeEditorPanel::resizeEvent(QResizeEvent *event)
     if (m_splitByUser)
         return;
     const int total = m_splitter->width();
-    const int inspector = std::clamp(total * 3 / 10, m_inspector->minimumSizeHint().width(), 300);
+    const int inspector = std::clamp(total * 3 / 10, kInspectorMinimum, 300);
     m_splitter->setSizes({std::max(1, total - inspector), inspector});
 }
 
