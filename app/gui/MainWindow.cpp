@@ -113,7 +113,8 @@ MainWindow::MainWindow(QWidget *parent)
                 // An edit of the composition shown keeps its playhead and playing; a new
                 // composition plays from the start (composed).
                 Playback *playback = m_viewer->playback();
-                const bool edit = m_viewer->motion() && m_viewer->motion() == m_composedShown;
+                const bool edit =
+                    m_viewer->motion() && m_viewer->motion() == m_composedShown.lock();
                 const int frame = playback->frame();
                 const bool playing = playback->isPlaying();
                 m_viewer->showMotion(motion, tr("Composed motion"));

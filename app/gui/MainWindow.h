@@ -159,7 +159,7 @@ private:
     DatabaseController *m_databases = nullptr;
     StoryboardController *m_sketches = nullptr;
     DockLayout *m_layout = nullptr;
-    std::shared_ptr<const Motion> m_composedShown; // the composition last put in the 3D view
+    std::weak_ptr<const Motion> m_composedShown; // the composition last put in the 3D view
     bool m_playFirstResult = false; // the welcome plays the sample's first result when it comes
     QString m_searchSaid;           // what the sketch's search last put in the status bar
 };

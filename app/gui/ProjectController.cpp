@@ -35,8 +35,8 @@ QString cleanFolder(const QString &folder)
 } // namespace
 
 ProjectController::ProjectController(const ProjectParts &parts)
-    : QObject(parts.window), m_parts(parts), m_window(parts.window), m_docks(parts.docks),
-      m_recovery(std::make_unique<ProjectRecovery>()), m_autosave(new QTimer(this))
+    : QObject(parts.window), m_parts(parts), m_recovery(std::make_unique<ProjectRecovery>()),
+      m_autosave(new QTimer(this))
 {
     m_autosave->setInterval(10'000);
     connect(m_autosave, &QTimer::timeout, this, &ProjectController::autosave);
@@ -110,17 +110,17 @@ ProjectController::ProjectController(const ProjectParts &parts)
     // A composition done, undone or redone plays on the character chosen now, or else on the
     // skeleton it was composed on.
     connect(parts.docks, &CompositionDocks::compositionShown, this, [this] {
-        const Composition *composed = m_docks->composition();
+        const Composition *composed = m_parts.docks->composition();
         if (m_loading || !composed)
             return;
         syncDatabase();
-        const std::shared_ptr<const Character> &chosen = m_docks->character();
+        const std::shared_ptr<const Character> &chosen = m_parts.docks->character();
         m_parts.document->setCharacter(
             ProjectCharacter::of(chosen ? chosen.get() : composed->character.get()));
     });
     markSaved(QString());
-    m_baseTitle = m_window->windowTitle();
-    m_window->installEventFilter(this);
+    m_baseTitle = m_parts.window->windowTitle();
+    m_parts.window->installEventFilter(this);
     updateTitle();
 }
 
@@ -143,9 +143,10 @@ void ProjectController::addActions(QMenu *file)
     file->addAction(tr("&Open Project…"), QKeySequence(tr("Ctrl+Alt+O")), this, [this] {
         if (!maybeSave())
             return;
-        const QString path = QFileDialog::getOpenFileName(
-            m_window, tr("Open Project"), QFileInfo(m_parts.document->filePath()).absolutePath(),
-            tr("MotionSketch projects (*.msproj);;All files (*)"));
+        const QString path =
+            QFileDialog::getOpenFileName(m_parts.window, tr("Open Project"),
+                                         QFileInfo(m_parts.document->filePath()).absolutePath(),
+                                         tr("MotionSketch projects (*.msproj);;All files (*)"));
         if (!path.isEmpty())
             openProject(path);
     });
@@ -171,7 +172,7 @@ void ProjectController::updateRecentMenu()
             if (maybeSave())
                 openProject(path);
         },
-        m_window);
+        m_parts.window);
 }
 
 bool ProjectController::isBlank() const
@@ -213,16 +214,16 @@ QString ProjectController::displayName() const
 void ProjectController::updateTitle()
 {
     m_settingTitle = true;
-    m_window->setWindowTitle(tr("%1[*] — %2").arg(displayName(), m_baseTitle));
-    m_window->setWindowModified(isModified());
+    m_parts.window->setWindowTitle(tr("%1[*] — %2").arg(displayName(), m_baseTitle));
+    m_parts.window->setWindowModified(isModified());
     m_settingTitle = false;
 }
 
 bool ProjectController::eventFilter(QObject *watched, QEvent *event)
 {
-    if (watched == m_window) {
+    if (watched == m_parts.window) {
         if (event->type() == QEvent::WindowTitleChange && !m_settingTitle) {
-            m_baseTitle = m_window->windowTitle();
+            m_baseTitle = m_parts.window->windowTitle();
             updateTitle();
         } else if (event->type() == QEvent::Close) {
             if (!maybeSave()) {
@@ -256,7 +257,7 @@ bool ProjectController::maybeSave()
         return true;
     QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
                     tr("%1 has changes that are not saved.").arg(displayName()),
-                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, m_window);
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, m_parts.window);
     box.setInformativeText(tr("Save them before closing the project?"));
     box.setDefaultButton(QMessageBox::Save);
     switch (box.exec()) {
@@ -291,8 +292,8 @@ bool ProjectController::openProject(const QString &path)
     Result<OpenedProject> opened = ProjectFile::read(path);
     if (!opened) {
         emit statusMessage(opened.error());
-        if (m_window->isVisible())
-            QMessageBox::warning(m_window, tr("Cannot open project"), opened.error());
+        if (m_parts.window->isVisible())
+            QMessageBox::warning(m_parts.window, tr("Cannot open project"), opened.error());
         return false;
     }
     load(std::move(*opened), false);
@@ -306,12 +307,12 @@ void ProjectController::load(OpenedProject opened, bool restored)
     Project project = std::move(opened.project);
     if (!opened.missingDatabase.isEmpty()) {
         QMessageBox::information(
-            m_window, tr("Database moved"),
+            m_parts.window, tr("Database moved"),
             tr("The project's motion database is no longer at %1. Choose the folder it is in "
                "now.")
                 .arg(QDir::toNativeSeparators(opened.missingDatabase)));
         const QString folder =
-            QFileDialog::getExistingDirectory(m_window, tr("Where Is the Database?"));
+            QFileDialog::getExistingDirectory(m_parts.window, tr("Where Is the Database?"));
         if (!folder.isEmpty())
             project.relocateDatabase(folder);
     }
@@ -327,20 +328,20 @@ void ProjectController::load(OpenedProject opened, bool restored)
     // graph's clips met on. One that cannot be read is said, and the clips play as they are.
     std::shared_ptr<const Character> playsOn;
     if (const Result<std::shared_ptr<const Character>> character =
-            characterOf(project, m_docks->clipLoader());
+            characterOf(project, m_parts.docks->clipLoader());
         !character) {
         emit statusMessage(tr("The project's character cannot be used: %1").arg(character.error()));
-        m_docks->setCharacter({});
+        m_parts.docks->setCharacter({});
     } else if (!project.character().file.isEmpty()) {
-        m_docks->setCharacter(*character);
+        m_parts.docks->setCharacter(*character);
     } else {
-        m_docks->setCharacter({});
+        m_parts.docks->setCharacter({});
         playsOn = *character;
     }
     if (project.graph().nodes().empty())
-        m_docks->clear();
+        m_parts.docks->clear();
     else
-        m_docks->setGraph(project.graph(), playsOn);
+        m_parts.docks->setGraph(project.graph(), playsOn);
     // The project's choices are the window's pins: each stays while its clip is among the
     // segment's results when they come.
     if (const MotionDatabase *now = this->database())
@@ -349,9 +350,9 @@ void ProjectController::load(OpenedProject opened, bool restored)
                 if (const std::optional<SearchResult> pin = chosen->toSearch(*now))
                     m_parts.document->setPin(s, *pin);
     m_parts.search->searchNow();
-    m_docks->setExportDefaults(project.exportOptions() == ExportOptions()
-                                   ? std::nullopt
-                                   : std::optional<ExportOptions>(project.exportOptions()));
+    m_parts.docks->setExportDefaults(project.exportOptions() == ExportOptions()
+                                         ? std::nullopt
+                                         : std::optional<ExportOptions>(project.exportOptions()));
     m_parts.document->takeSettingsOf(project);
     m_touched = false;
     m_loading = false;
@@ -372,7 +373,7 @@ bool ProjectController::saveAs()
     QString suggested = m_parts.document->filePath();
     if (suggested.isEmpty())
         suggested = QDir::home().filePath(tr("Untitled") + u".msproj"_qs);
-    QString path = QFileDialog::getSaveFileName(m_window, tr("Save Project"), suggested,
+    QString path = QFileDialog::getSaveFileName(m_parts.window, tr("Save Project"), suggested,
                                                 tr("MotionSketch projects (*.msproj)"));
     if (path.isEmpty())
         return false;
@@ -386,8 +387,8 @@ bool ProjectController::saveTo(const QString &path)
     syncDatabase();
     if (const Status written = ProjectFile::write(project(), path); !written) {
         emit statusMessage(written.error());
-        if (m_window->isVisible())
-            QMessageBox::warning(m_window, tr("Cannot save project"), written.error());
+        if (m_parts.window->isVisible())
+            QMessageBox::warning(m_parts.window, tr("Cannot save project"), written.error());
         return false;
     }
     markSaved(path);
@@ -427,7 +428,7 @@ bool ProjectController::offerRecovery()
                                  : QDir::toNativeSeparators(entry.projectPath);
         QMessageBox box(QMessageBox::Question, tr("Restore Project"),
                         tr("MotionSketch closed unexpectedly while %1 was open.").arg(name),
-                        QMessageBox::NoButton, m_window);
+                        QMessageBox::NoButton, m_parts.window);
         box.setInformativeText(tr("Restore the changes autosaved at %1, or discard them?")
                                    .arg(QLocale().toString(entry.savedAt, QLocale::ShortFormat)));
         QPushButton *restoreButton = box.addButton(tr("Restore"), QMessageBox::AcceptRole);
@@ -447,8 +448,8 @@ bool ProjectController::restore(const RecoveryEntry &entry)
     Result<OpenedProject> opened = ProjectRecovery::restore(entry);
     if (!opened) {
         emit statusMessage(opened.error());
-        if (m_window->isVisible())
-            QMessageBox::warning(m_window, tr("Cannot restore project"), opened.error());
+        if (m_parts.window->isVisible())
+            QMessageBox::warning(m_parts.window, tr("Cannot restore project"), opened.error());
         return false;
     }
     load(std::move(*opened), true);

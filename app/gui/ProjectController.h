@@ -109,8 +109,6 @@ private:
     void updateRecentMenu();
 
     ProjectParts m_parts;
-    QWidget *m_window;
-    CompositionDocks *m_docks;
     quint64 m_revision = 0; // bumped by every change; names one state for the autosave
     quint64 m_changes = 0, m_savedChanges = 0; // outside the history
     bool m_restored = false;                   // differs from its file until saved
