@@ -3,8 +3,6 @@
 #include "Result.h"
 #include "motion/Motion.h"
 
-#include <QDir>
-#include <QHash>
 #include <QString>
 
 #include <functional>
@@ -20,24 +18,25 @@ using ClipLoader = std::function<Result<Motion>(const QString &path, int take)>;
 // Reads clips with MotionFile, relative paths against a base folder (the database's, where
 // database motions live), and keeps every file it read so that re-evaluating a graph, or many
 // Clip nodes cutting the same file, read it once. Failures are not kept: the file may be fixed.
+// Its loaders share its files and may be called from any thread (the window evaluates its
+// graph on a worker while Generate reads clips on the GUI thread); a loader outlives the
+// cache it came from.
 class ClipCache
 {
 public:
     explicit ClipCache(const QString &baseFolder = {});
 
     Result<Motion> load(const QString &path, int take);
-    // A loader for MotionGraph that reads through this cache, which must outlive it.
     ClipLoader loader();
     // Forgets a file (it changed on disk), or everything.
     void forget(const QString &path);
-    void clear() { m_files.clear(); }
-    int filesRead() const { return m_filesRead; }
+    void clear();
+    int filesRead() const;
     QString absolutePath(const QString &path) const;
 
 private:
-    QDir m_base;
-    QHash<QString, std::shared_ptr<const std::vector<Motion>>> m_files;
-    int m_filesRead = 0;
+    struct Files;
+    std::shared_ptr<Files> m_files;
 };
 
 } // namespace ms
