@@ -89,6 +89,7 @@ add_library(motionsketch_core STATIC
     graph/ClipLoader.h graph/ClipLoader.cpp
     graph/NodeEvaluator.h graph/NodeEvaluator.cpp
     graph/MotionGraph.h graph/MotionGraph.cpp
+    graph/GraphEvaluator.h graph/GraphEvaluator.cpp
     graph/GraphJson.h graph/GraphJson.cpp
     graph/AutoComposer.h graph/AutoComposer.cpp
     graph/OutputSegments.h graph/OutputSegments.cpp

@@ -18,6 +18,7 @@
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
 #include "graph/AutoComposer.h"
+#include "graph/GraphEvaluator.h"
 #include "graph/GraphJson.h"
 #include "gui/AppSettings.h"
 #include "gui/CompositionController.h"
@@ -81,11 +82,24 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QWheelEvent>
 #include <QXmlStreamReader>
 
 using namespace ms;
+
+namespace {
+
+// Until the composed motion's graph is evaluated (off the GUI thread, as the window does
+// after every edit) and its output announced.
+bool settled(MainWindow &window)
+{
+    const GraphEvaluator *evaluator = window.compositionDocks()->evaluator();
+    return QTest::qWaitFor([evaluator] { return !evaluator->isBusy(); }, 20000);
+}
+
+} // namespace
 
 class TestMainWindow : public QObject
 {
@@ -123,6 +137,7 @@ private slots:
     void projectSavesAndOpens();
     void aFreshStartIsUnmodified();
     void anOpenedProjectPlaysItsComposition();
+    void aLargeGraphIsEvaluatedWhileTheWindowGoesOn();
     void usedClipIsKeptBeforeAnyComposition();
     void aChoiceStaysWhileItsClipIsFound();
     void killedSessionIsRestored();
@@ -746,6 +761,7 @@ void TestMainWindow::generateComposesAndExports()
                                  !window.segments()->results(1).empty(),
                              20000);
     QVERIFY(window.generate());
+    QVERIFY(settled(window));
     const Composition *c = window.composition();
     QVERIFY(c);
     QCOMPARE(int(c->segments.size()), 2);
@@ -758,6 +774,7 @@ void TestMainWindow::generateComposesAndExports()
     const std::vector<SearchResult> walks = window.segments()->results(0);
     QVERIFY(walks.size() > 1);
     QVERIFY(window.composer()->useResult(0, 1));
+    QVERIFY(settled(window));
     QCOMPARE(window.composition()->segments[0].result.motion, walks[1].motion);
     QCOMPARE(window.composition()->segments[0].candidate, 1);
     // And what File ▸ Export writes reads back.
@@ -781,6 +798,7 @@ void TestMainWindow::theCompositionPlaysOnTheCharacter()
                                  !window.segments()->results(1).empty(),
                              20000);
     QVERIFY(window.generate());
+    QVERIFY(settled(window));
     const int ownJoints = window.motion()->jointCount();
     // A rig of other names, proportions and joint count than the demo's puppet.
     const QString rigPath = m_dir.filePath(u"hero_rig.bvh"_qs);
@@ -791,11 +809,13 @@ void TestMainWindow::theCompositionPlaysOnTheCharacter()
     CompositionDocks *docks = window.compositionDocks();
     // As File ▸ Character… and Recent Characters do, and kept among the recent ones.
     docks->useCharacter(rigPath);
+    QVERIFY(settled(window));
     QCOMPARE(CompositionDocks::recentCharacters().list().value(0),
              QFileInfo(rigPath).absoluteFilePath());
     // The graph there plays on the character at once, and so does the next Generate.
     QTRY_COMPARE(window.motion()->jointCount(), rig->rig().jointCount());
     QVERIFY(window.generate());
+    QVERIFY(settled(window));
     QCOMPARE(window.motion()->skeleton().signature(), rig->rig().skeleton().signature());
     QCOMPARE(window.projects()->project().character().file, QFileInfo(rigPath).absoluteFilePath());
 
@@ -822,6 +842,7 @@ void TestMainWindow::theCompositionPlaysOnTheCharacter()
 
     // No character: the clips' own skeleton again.
     docks->setCharacter({});
+    QVERIFY(settled(window));
     QTRY_COMPARE(window.motion()->jointCount(), ownJoints);
     QVERIFY(window.projects()->project().character().isEmpty());
 }
@@ -1005,6 +1026,7 @@ void TestMainWindow::everyShownTextFollowsTheLanguage()
     window.show();
     QVERIFY(demoWithResults(window));
     QVERIFY(window.generate());
+    QVERIFY(settled(window));
     // A node chosen, so that the inspector shows its form too.
     NodeEditorPanel *panel = window.compositionDocks()->panel();
     panel->editor()->selectNode(window.composition()->segments.front().clipNode);
@@ -1032,6 +1054,7 @@ void TestMainWindow::everyShownTextFollowsTheLanguage()
     // An edit made now is named in the language now, its parameter included.
     const TrimTarget in = window.compositionDocks()->timeline()->segments().segments[0].in;
     emit window.compositionDocks()->timeline()->track()->trimRequested(in, in.value + 2);
+    QVERIFY(settled(window));
     const QString undo = window.compositionDocks()->undoStack()->undoText();
     if (undo.contains(QRegularExpression(u"[A-Za-z]"_qs)))
         untranslated << u"\"%1\" in Edit ▸ Undo"_qs.arg(undo);
@@ -1052,6 +1075,7 @@ void TestMainWindow::generateFillsTheGraphDocksAndTrimsUndo()
     CompositionDocks *docks = window.compositionDocks();
     QVERIFY(!docks->graph());
     QVERIFY(window.generate());
+    QVERIFY(settled(window));
     QVERIFY(docks->graph());
     QCOMPARE(graphJson(*docks->graph()), graphJson(window.composition()->graph));
     QVERIFY(
@@ -1067,6 +1091,7 @@ void TestMainWindow::generateFillsTheGraphDocksAndTrimsUndo()
     const TrimTarget in = docks->timeline()->segments().segments[0].in;
     QVERIFY(in.valid());
     emit docks->timeline()->track()->trimRequested(in, in.value + 8);
+    QVERIFY(settled(window));
     QCOMPARE(docks->undoStack()->count(), 2); // Generate, then the trim
     QCOMPARE(docks->output()->motion.frameCount(), frames - 8);
     QCOMPARE(window.motion()->frameCount(), frames - 8);
@@ -1081,6 +1106,7 @@ void TestMainWindow::generateFillsTheGraphDocksAndTrimsUndo()
     QVERIFY(undo);
     QVERIFY(undo->isEnabled());
     undo->trigger();
+    QVERIFY(settled(window));
     QCOMPARE(docks->undoStack()->index(), 1);
     QCOMPARE(docks->output()->motion.frameCount(), frames);
     QCOMPARE(window.motion()->frameCount(), frames);
@@ -1095,6 +1121,7 @@ void TestMainWindow::oneUndoWalksBackEveryEditWhateverHasFocus()
     window.show();
     QVERIFY(demoWithResults(window));
     QVERIFY(window.generate());
+    QVERIFY(settled(window));
     window.activateWindow();
     QVERIFY(QTest::qWaitForWindowActive(&window));
     StoryboardPanel *board = window.storyboard();
@@ -1121,6 +1148,7 @@ void TestMainWindow::oneUndoWalksBackEveryEditWhateverHasFocus()
     const TrimTarget in = docks->timeline()->segments().segments[0].in;
     QVERIFY(in.valid());
     emit docks->timeline()->track()->trimRequested(in, in.value + 8); // 3. a graph edit
+    QVERIFY(settled(window));
     QCOMPARE(docks->output()->motion.frameCount(), frames - 8);
     stroke(200); // 4. a stroke on the new keyframe
     const size_t added = board->sketch().keyframes.size() - 1;
@@ -1133,20 +1161,25 @@ void TestMainWindow::oneUndoWalksBackEveryEditWhateverHasFocus()
         QTest::keySequence(&window, QKeySequence(key));
     };
     pressIn(docks->panel()->editor(), QKeySequence::Undo); // the last stroke first
+    QVERIFY(settled(window));
     QCOMPARE(board->sketch().keyframes[added].strokes.size(), size_t(0));
     QCOMPARE(docks->output()->motion.frameCount(), frames - 8);
     pressIn(canvas, QKeySequence::Undo); // the trim, from the storyboard
+    QVERIFY(settled(window));
     QCOMPARE(docks->output()->motion.frameCount(), frames);
     QCOMPARE(board->sketch().keyframes.size(), keyframes + 1);
     pressIn(docks->timeline()->track(), QKeySequence::Undo); // the keyframe
+    QVERIFY(settled(window));
     QCOMPARE(board->sketch().keyframes.size(), keyframes);
     pressIn(window.findChild<ClipListView *>(), QKeySequence::Undo); // the first stroke
+    QVERIFY(settled(window));
     QCOMPARE(SketchFile::toJson(board->sketch()), sketchBefore);
     QCOMPARE(docks->output()->motion.frameCount(), frames);
 
     for (int i = 0; i < 4; ++i)
         pressIn(i % 2 ? static_cast<QWidget *>(canvas) : docks->panel()->editor(),
                 QKeySequence::Redo);
+    QVERIFY(settled(window));
     QCOMPARE(SketchFile::toJson(board->sketch()), sketchAfter);
     QCOMPARE(docks->output()->motion.frameCount(), frames - 8);
 }
@@ -1158,6 +1191,7 @@ void TestMainWindow::exportComposedWritesTheComposition()
     window.show();
     QVERIFY(demoWithResults(window));
     QVERIFY(window.generate());
+    QVERIFY(settled(window));
     const int frames = window.compositionDocks()->output()->motion.frameCount();
     window.results()->setCurrentIndex(window.resultsModel()->index(1, 0)); // plays that clip
     QVERIFY(window.motion()->frameCount() != frames);
@@ -1200,6 +1234,7 @@ void TestMainWindow::usingAResultBuildsTheGraphAndUndoes()
     QVERIFY(window.chosen().empty());
 
     QTest::keyClick(results, Qt::Key_Return);
+    QVERIFY(settled(window));
     QCOMPARE(stack->count(), 1);
     QVERIFY2(stack->undoText().contains(u"segment 1"_qs), qPrintable(stack->undoText()));
     const Composition *c = window.composition();
@@ -1226,6 +1261,7 @@ void TestMainWindow::usingAResultBuildsTheGraphAndUndoes()
         emit docks->timeline()->track()->trimRequested(in, in.value + 4);
     };
     trim();
+    QVERIFY(settled(window));
     QCOMPARE(stack->count(), 2);
     const QByteArray edited = graphJson(*docks->graph());
     QVERIFY(edited != used);
@@ -1237,6 +1273,7 @@ void TestMainWindow::usingAResultBuildsTheGraphAndUndoes()
     QMouseEvent twice(QEvent::MouseButtonDblClick, at, results->viewport()->mapToGlobal(at),
                       Qt::LeftButton, Qt::LeftButton, {});
     QApplication::sendEvent(results->viewport(), &twice);
+    QVERIFY(settled(window));
     QCOMPARE(stack->count(), 3);
     QCOMPARE(window.composition()->segments[0].result.motion,
              window.segments()->results(0)[2].motion);
@@ -1248,14 +1285,17 @@ void TestMainWindow::usingAResultBuildsTheGraphAndUndoes()
     auto projectChoice = [&kept] { return kept()[0].chosen ? kept()[0].chosen->rank : 0; };
     QCOMPARE(projectChoice(), 3);
     stack->undo();
+    QVERIFY(settled(window));
     QCOMPARE(graphJson(*docks->graph()), edited);
     QCOMPARE(window.chosen().at(0), 1);
     QCOMPARE(projectChoice(), 2);
     QCOMPARE(window.motion()->frameCount(), docks->output()->motion.frameCount());
     QCOMPARE(graphJson(window.projects()->project().graph()), edited);
     stack->undo();
+    QVERIFY(settled(window));
     QCOMPARE(graphJson(*docks->graph()), used);
     stack->undo();
+    QVERIFY(settled(window));
     QCOMPARE(graphJson(*docks->graph()), none);
     QVERIFY(window.chosen().empty());
     QVERIFY(!window.composition());
@@ -1264,6 +1304,7 @@ void TestMainWindow::usingAResultBuildsTheGraphAndUndoes()
     stack->redo();
     stack->redo();
     stack->redo();
+    QVERIFY(settled(window));
     QCOMPARE(window.chosen().at(0), 2);
     QCOMPARE(projectChoice(), 3);
     QCOMPARE(kept()[0].chosen->startFrame, window.segments()->results(0)[2].startFrame);
@@ -1273,8 +1314,10 @@ void TestMainWindow::usingAResultBuildsTheGraphAndUndoes()
              window.database()->motion(window.composition()->segments[1].result.motion).path);
 
     trim();
+    QVERIFY(settled(window));
     const QByteArray before = graphJson(*docks->graph());
     QVERIFY(window.generate());
+    QVERIFY(settled(window));
     QCOMPARE(stack->count(), 5);
     QCOMPARE(stack->undoText(), u"Generate motion"_qs);
     // The pin is kept.
@@ -1284,6 +1327,7 @@ void TestMainWindow::usingAResultBuildsTheGraphAndUndoes()
     QAction *undo = menuAction(window, u"Undo"_qs);
     QVERIFY(undo);
     undo->trigger();
+    QVERIFY(settled(window));
     QCOMPARE(graphJson(*docks->graph()), before);
     QCOMPARE(graphJson(window.projects()->project().graph()), before);
 }
@@ -1328,6 +1372,7 @@ void TestMainWindow::contextMenuAndComposeMenuUseTheClip()
 
     results->setCurrentIndex(window.resultsModel()->index(1, 0));
     use->trigger();
+    QVERIFY(settled(window));
     QCOMPARE(docks->undoStack()->count(), 2);
     QCOMPARE(window.composition()->segments[1].result.motion,
              window.segments()->results(1)[1].motion);
@@ -1352,6 +1397,7 @@ void TestMainWindow::sketchEditMarksTheGraphStale()
     QVERIFY(demoWithResults(window));
     CompositionDocks *docks = window.compositionDocks();
     QVERIFY(window.generate());
+    QVERIFY(settled(window));
     const QList<QFrame *> notices = window.findChildren<QFrame *>(u"staleNotice"_qs);
     QCOMPARE(notices.size(), 2);
     auto shown = [&notices] {
@@ -1388,10 +1434,12 @@ void TestMainWindow::sketchEditMarksTheGraphStale()
     QCOMPARE(shown(), 0);
     QVERIFY(window.composition());
     docks->undoStack()->undo();
+    QVERIFY(settled(window));
     QCOMPARE(graphJson(*docks->graph()), graph);
     QVERIFY(docks->isStale());
     QCOMPARE(shown(), 2);
     docks->undoStack()->redo();
+    QVERIFY(settled(window));
     QCOMPARE(shown(), 0);
 }
 
@@ -1535,6 +1583,7 @@ void TestMainWindow::movedDatabaseIsAskedFor()
     window.show();
     DialogAnswers answers({DialogAnswers::button(QMessageBox::Ok), DialogAnswers::file(after)});
     QVERIFY(window.projects()->openProject(path));
+    QVERIFY(settled(window));
     QCOMPARE(answers.titles, (QStringList{u"Database moved"_qs, u"Where Is the Database?"_qs}));
     QCOMPARE(QDir::cleanPath(window.projects()->project().databaseFolder()),
              QDir::cleanPath(after));
@@ -1634,6 +1683,7 @@ void TestMainWindow::projectSavesAndOpens()
         QVERIFY(demoWithResults(window));
         chosen = window.segments()->results(0)[1];
         QVERIFY(window.composer()->useResult(0, 1));
+        QVERIFY(settled(window));
         ProjectController *projects = window.projects();
         QVERIFY(projects->project().isModified());
         QVERIFY(window.isWindowModified());
@@ -1648,6 +1698,7 @@ void TestMainWindow::projectSavesAndOpens()
     MainWindow window;
     window.show();
     QVERIFY(window.projects()->openProject(path));
+    QVERIFY(settled(window));
     QCOMPARE(SketchFile::toJson(window.storyboard()->sketch()), sketch);
     QVERIFY(window.compositionDocks()->graph());
     QCOMPARE(graphJson(*window.compositionDocks()->graph()), graph);
@@ -1666,13 +1717,17 @@ void TestMainWindow::projectSavesAndOpens()
     QVERIFY(window.projects()->project().isModified());
     QVERIFY(window.isWindowModified());
     history->undo();
+    QVERIFY(settled(window));
     QVERIFY(!window.isWindowModified());
     QVERIFY(!window.projects()->project().isModified());
     history->redo();
+    QVERIFY(settled(window));
     QVERIFY(window.isWindowModified());
     // A change outside the history (the character) stays one whatever is undone.
     window.compositionDocks()->useCharacter(m_walk);
+    QVERIFY(settled(window));
     history->undo();
+    QVERIFY(settled(window));
     QVERIFY(window.isWindowModified());
 }
 
@@ -1694,6 +1749,73 @@ void TestMainWindow::aFreshStartIsUnmodified()
 // A saved project with a composition opens as it was: the composed motion plays in the 3D view,
 // and nothing is marked changed, before or after its searches come back; a restored one plays
 // it too (and is marked changed: it is not the file).
+// A project whose graph is large (its composition followed by a chain of 2,000 Mirror nodes)
+// opens at once: the graph is evaluated off the GUI thread while the window goes on (a timer
+// ticks), the Output dock says how far it is and its Stop button stops it, Evaluate starts it
+// again, and then the output plays.
+void TestMainWindow::aLargeGraphIsEvaluatedWhileTheWindowGoesOn()
+{
+    const QString path = m_dir.filePath(u"large.msproj"_qs);
+    {
+        MainWindow window;
+        window.show();
+        QVERIFY(demoWithResults(window));
+        QVERIFY(window.generate());
+        QVERIFY(settled(window));
+        QVERIFY(window.projects()->saveTo(path));
+    }
+    Result<OpenedProject> opened = ProjectFile::read(path);
+    QVERIFY2(opened, qPrintable(opened.error()));
+    MotionGraph graph = opened->project.graph();
+    const int composed = int(graph.nodes().size());
+    const int output = *graph.outputNode();
+    const GraphEdge last = *graph.edgeInto(output, 0);
+    QVERIFY(graph.disconnect(last));
+    int previous = last.from;
+    for (int i = 0; i < 2000; ++i) {
+        const int mirror = *graph.addNode(NodeKind::Mirror, QPointF(600 + 220.0 * i, 0));
+        QVERIFY(graph.connect({previous, mirror, 0}));
+        previous = mirror;
+    }
+    QVERIFY(graph.connect({previous, output, 0}));
+    opened->project.setGraph(std::move(graph));
+    QVERIFY(ProjectFile::write(opened->project, path));
+
+    MainWindow window;
+    window.show();
+    QVERIFY(window.projects()->openProject(path));
+    CompositionDocks *docks = window.compositionDocks();
+    GraphEvaluator *evaluator = docks->evaluator();
+    QVERIFY(evaluator->isBusy());
+    QCOMPARE(int(docks->graph()->nodes().size()), composed + 2000);
+    auto *header = docks->timeline()->findChild<QLabel *>(u"outputHeader"_qs);
+    auto *button = docks->timeline()->findChild<QToolButton *>(u"stopOrEvaluate"_qs);
+    QVERIFY(header && button);
+    int ticks = 0;
+    QTimer timer;
+    connect(&timer, &QTimer::timeout, this, [&ticks] { ++ticks; });
+    timer.start(5);
+    QTRY_VERIFY(ticks >= 3 && evaluator->nodesDone() > 0);
+    QVERIFY(evaluator->isBusy());
+    QVERIFY2(header->text().startsWith(OutputTimeline::tr("Evaluating the graph\u2026")),
+             qPrintable(header->text()));
+    QVERIFY(button->isVisible());
+    QCOMPARE(button->text(), OutputTimeline::tr("Stop"));
+    QTest::mouseClick(button, Qt::LeftButton);
+    QVERIFY(!evaluator->isBusy());
+    QCOMPARE(button->text(), OutputTimeline::tr("Evaluate"));
+    QVERIFY2(header->text().startsWith(OutputTimeline::tr("Not evaluated")),
+             qPrintable(header->text()));
+    QVERIFY(!docks->output());
+    QTest::mouseClick(button, Qt::LeftButton);
+    QVERIFY(evaluator->isBusy());
+    QVERIFY(settled(window));
+    QVERIFY(!button->isVisible());
+    QVERIFY(docks->output());
+    QVERIFY(window.motion());
+    QCOMPARE(window.motion()->frameCount(), docks->output()->motion.frameCount());
+}
+
 void TestMainWindow::anOpenedProjectPlaysItsComposition()
 {
     const QString path = m_dir.filePath(u"composed.msproj"_qs);
@@ -1704,6 +1826,7 @@ void TestMainWindow::anOpenedProjectPlaysItsComposition()
         window.show();
         QVERIFY(demoWithResults(window));
         QVERIFY(window.generate());
+        QVERIFY(settled(window));
         frames = window.composition()->motion->motion.frameCount();
         QVERIFY(window.projects()->saveTo(path));
         window.storyboard()->addKeyframe();
@@ -1715,6 +1838,7 @@ void TestMainWindow::anOpenedProjectPlaysItsComposition()
         MainWindow window;
         window.show();
         QVERIFY(window.projects()->openProject(path));
+        QVERIFY(settled(window));
         QVERIFY(window.motion());
         QCOMPARE(window.motion()->frameCount(), frames);
         QVERIFY(!window.isWindowModified());
@@ -1738,6 +1862,7 @@ void TestMainWindow::anOpenedProjectPlaysItsComposition()
         DialogAnswers answers({DialogAnswers::buttonNamed(u"Restore"_qs)});
         QVERIFY(window.projects()->offerRecovery());
     }
+    QVERIFY(settled(window));
     QVERIFY(window.motion());
     QCOMPARE(window.motion()->frameCount(), frames);
     QVERIFY(window.projects()->project().isModified());
@@ -1782,12 +1907,14 @@ void TestMainWindow::usedClipIsKeptBeforeAnyComposition()
     MainWindow window;
     window.show();
     QVERIFY(window.projects()->openProject(path));
+    QVERIFY(settled(window));
     QTRY_VERIFY_WITH_TIMEOUT(window.chosen().count(1) == 1, 20000);
     QCOMPARE(window.chosen().at(1), 2);
     QCOMPARE(window.segments()->results(1)[2].motion, pinned.motion);
     // The next compose keeps it.
     QTRY_VERIFY_WITH_TIMEOUT(!window.segments()->results(0).empty(), 20000);
     QVERIFY(window.generate());
+    QVERIFY(settled(window));
     QCOMPARE(window.composition()->segments[1].result.motion, pinned.motion);
 }
 
@@ -1800,6 +1927,7 @@ void TestMainWindow::aChoiceStaysWhileItsClipIsFound()
     window.show();
     QVERIFY(demoWithResults(window));
     QVERIFY(window.composer()->useResult(0, 1));
+    QVERIFY(settled(window));
     const SearchResult walk = window.segments()->results(0)[1];
     QSignalSpy searched(window.sketchSearch(), &SketchSearch::resultsReady);
     window.sketchSearch()->searchNow();
@@ -1962,18 +2090,21 @@ void TestMainWindow::aGraphEditKeepsThePlayhead()
     window.show();
     QVERIFY(demoWithResults(window));
     QVERIFY(window.generate());
+    QVERIFY(settled(window));
     Playback *playback = window.playback();
     QVERIFY(playback->isPlaying());
     playback->setFrame(20);
     CompositionDocks *docks = window.compositionDocks();
     const TrimTarget in = docks->timeline()->segments().segments[1].in;
     emit docks->timeline()->track()->trimRequested(in, in.value + 4);
+    QVERIFY(settled(window));
     QVERIFY(playback->isPlaying());
     QVERIFY2(playback->frame() >= 20, qPrintable(QString::number(playback->frame())));
     // Paused, it stays paused at its frame.
     playback->pause();
     playback->setFrame(30);
     emit docks->timeline()->track()->trimRequested(in, in.value + 6);
+    QVERIFY(settled(window));
     QVERIFY(!playback->isPlaying());
     QCOMPARE(playback->frame(), 30);
 }
@@ -2012,6 +2143,7 @@ void TestMainWindow::theNodeGraphIsFramedWhenFirstShown()
     window.show();
     QVERIFY(demoWithResults(window));
     QVERIFY(window.generate());
+    QVERIFY(settled(window));
     auto *dock = window.findChild<QDockWidget *>(u"nodeGraph"_qs);
     QVERIFY(dock);
     dock->raise();

@@ -13,6 +13,7 @@
 #include "NodeInspector.h"
 #include "NodeItem.h"
 #include "TestData.h"
+#include "graph/GraphEvaluator.h"
 #include "io/MotionFile.h"
 
 #include <QGraphicsScene>
@@ -39,11 +40,14 @@ struct Fixture
 {
     MotionGraph graph{demoLoader()};
     QUndoStack stack;
+    GraphEvaluator evaluator;
     std::unique_ptr<NodeEditorPanel> panel = std::make_unique<NodeEditorPanel>();
     NodeEditor *editor = panel->editor();
 
     Fixture()
     {
+        evaluator.setGraph(&graph);
+        panel->setEvaluator(&evaluator);
         panel->setUndoStack(&stack);
         panel->resize(1100, 560);
         panel->setGraph(&graph);
@@ -136,7 +140,7 @@ void TestNodeEditor::connectByDraggingAndUndo()
     f.drag(f.inputOf(out, 0), f.outputOf(cut));
     QCOMPARE(f.graph.edges().size(), size_t(2));
     QVERIFY(f.graph.evaluate().ok());
-    QCOMPARE(f.editor->nodeItem(out)->status(), NodeItem::Status::Ok);
+    QTRY_COMPARE(f.editor->nodeItem(out)->status(), NodeItem::Status::Ok);
     const QByteArray connected = json(f.graph);
     f.stack.undo();
     f.stack.undo();
@@ -342,7 +346,7 @@ void TestNodeEditor::inspectorEditsCut()
     first->setValue(10);
     last->setValue(29);
     QCOMPARE(f.graph.evaluate().result->motion.frameCount(), 20);
-    QCOMPARE(f.editor->nodeItem(out)->status(), NodeItem::Status::Ok);
+    QTRY_COMPARE(f.editor->nodeItem(out)->status(), NodeItem::Status::Ok);
     // Two parameters, two steps; undo brings back the whole clip.
     f.stack.undo();
     QCOMPARE(f.graph.evaluate().result->motion.frameCount(), whole - 10);
@@ -375,24 +379,24 @@ void TestNodeEditor::errorBadgeOnFailingNode()
     const int out = f.add(NodeKind::Output, {520, 0});
     QVERIFY(f.editor->connectNodes({clip, cut, 0}));
     QVERIFY(f.editor->connectNodes({cut, out, 0}));
-    QCOMPARE(f.editor->nodeItem(clip)->status(), NodeItem::Status::Ok);
-    QCOMPARE(f.editor->nodeItem(cut)->status(), NodeItem::Status::Error);
+    QTRY_COMPARE(f.editor->nodeItem(clip)->status(), NodeItem::Status::Ok);
+    QTRY_COMPARE(f.editor->nodeItem(cut)->status(), NodeItem::Status::Error);
     QCOMPARE(f.editor->nodeItem(cut)->statusMessage(), f.graph.nodeError(cut));
     QVERIFY(!f.graph.nodeError(cut).isEmpty());
-    QCOMPARE(f.editor->nodeItem(out)->status(), NodeItem::Status::Upstream);
+    QTRY_COMPARE(f.editor->nodeItem(out)->status(), NodeItem::Status::Upstream);
     // The badge carries the error as its tooltip.
     const QList<QGraphicsItem *> children = f.editor->nodeItem(cut)->childItems();
     QCOMPARE(children.size(), 1);
     QCOMPARE(children.front()->toolTip(), f.graph.nodeError(cut));
     // Unconnected inputs are the node's own error too.
     const int blend = f.add(NodeKind::Blend, {260, 200});
-    QCOMPARE(f.editor->nodeItem(blend)->status(), NodeItem::Status::Error);
+    QTRY_COMPARE(f.editor->nodeItem(blend)->status(), NodeItem::Status::Error);
     QVERIFY(f.editor->nodeItem(blend)->statusMessage().contains(u"not connected"_qs));
     // Fixing the cut clears it.
     QVERIFY(pushGraphCommand(&f.stack,
                              std::make_unique<SetParameterCommand>(&f.graph, cut, u"first"_qs, 4)));
-    QCOMPARE(f.editor->nodeItem(cut)->status(), NodeItem::Status::Ok);
-    QCOMPARE(f.editor->nodeItem(out)->status(), NodeItem::Status::Ok);
+    QTRY_COMPARE(f.editor->nodeItem(cut)->status(), NodeItem::Status::Ok);
+    QTRY_COMPARE(f.editor->nodeItem(out)->status(), NodeItem::Status::Ok);
 }
 
 void TestNodeEditor::composedGraphOverBandai()
@@ -419,7 +423,7 @@ void TestNodeEditor::composedGraphOverBandai()
     QVERIFY2(result.ok(), qPrintable(result.error));
     QCOMPARE(result.result->motion.frameCount(), 121 + 91 - 12);
     for (const int id : {a, b, join, out})
-        QCOMPARE(f.editor->nodeItem(id)->status(), NodeItem::Status::Ok);
+        QTRY_COMPARE(f.editor->nodeItem(id)->status(), NodeItem::Status::Ok);
     // Undoing the three connections and the four nodes empties the graph.
     while (f.stack.canUndo())
         f.stack.undo();

@@ -10,6 +10,7 @@
 #include "OutputTimeline.h"
 #include "TestData.h"
 #include "TimelineTrack.h"
+#include "graph/GraphEvaluator.h"
 #include "graph/OutputSegments.h"
 
 #include <QSignalSpy>
@@ -53,10 +54,17 @@ void dragHandle(const OutputTimeline &timeline, int handle, double frames)
     QTest::mouseRelease(track, Qt::LeftButton, {}, to);
 }
 
+// Until the evaluation the timeline asked for has come back.
+bool settle(const GraphEvaluator &evaluator)
+{
+    return QTest::qWaitFor([&] { return !evaluator.isBusy(); }, 20000);
+}
+
 struct Fixture
 {
     MotionGraph graph;
     QUndoStack stack;
+    GraphEvaluator evaluator;
     OutputTimeline timeline;
     int walk = 0, punch = 0, join = 0, out = 0;
 
@@ -73,13 +81,19 @@ struct Fixture
         (void)graph.connect({walk, join, 0});
         (void)graph.connect({punch, join, 1});
         (void)graph.connect({join, out, 0});
+        evaluator.setGraph(&graph);
         timeline.setUndoStack(&stack);
+        timeline.setEvaluator(&evaluator);
         timeline.setGraph(&graph);
+        evaluator.request();
         timeline.resize(1000, 240);
         timeline.show();
         if (!QTest::qWaitForWindowExposed(&timeline))
             qWarning("window not exposed");
+        if (!settle())
+            qWarning("the graph was not evaluated");
     }
+    bool settle() const { return ::settle(evaluator); }
     TimelineTrack *track() const { return timeline.track(); }
     int handle(Kind kind, int index) const { return handleOf(timeline, kind, index); }
     void drag(int h, double frames) const { dragHandle(timeline, h, frames); }
@@ -191,31 +205,41 @@ void TestOutputTimeline::trimClipInAndOut()
     const int frames = f.timeline.composed()->motion.frameCount();
     // The walk's start dragged 8 frames to the right: its in goes from 10 to 18.
     f.drag(f.handle(Kind::ClipIn, 0), 8);
+    QVERIFY(f.settle());
     QCOMPARE(f.graph.node(f.walk)->intParameter(u"in"_qs), 18);
     QCOMPARE(f.graph.node(f.punch)->intParameter(u"in"_qs), 0);
     QCOMPARE(f.timeline.composed()->motion.frameCount(), frames - 8);
     QCOMPARE(f.stack.count(), 1);
     f.stack.undo();
+    QVERIFY(f.settle());
     QCOMPARE(json(f.graph), before);
     QCOMPARE(f.timeline.composed()->motion.frameCount(), frames);
     f.stack.redo();
+    QVERIFY(f.settle());
     QCOMPARE(f.graph.node(f.walk)->intParameter(u"in"_qs), 18);
     f.stack.undo();
+    QVERIFY(f.settle());
     // Its end dragged 5 frames to the left: out from 70 to 65.
     f.drag(f.handle(Kind::ClipOut, 0), -5);
+    QVERIFY(f.settle());
     QCOMPARE(f.graph.node(f.walk)->intParameter(u"out"_qs), 65);
     f.stack.undo();
+    QVERIFY(f.settle());
     // The punch's end, "to the last frame", becomes a frame.
     const int punchFrames =
         f.timeline.segments().segments[1].end - f.timeline.segments().segments[1].start;
     f.drag(f.handle(Kind::ClipOut, 1), -10);
+    QVERIFY(f.settle());
     QCOMPARE(f.graph.node(f.punch)->intParameter(u"out"_qs), punchFrames - 1 - 10);
     f.stack.undo();
+    QVERIFY(f.settle());
     QCOMPARE(json(f.graph), before);
     // An in can not pass its out.
     f.drag(f.handle(Kind::ClipIn, 0), 500);
+    QVERIFY(f.settle());
     QCOMPARE(f.graph.node(f.walk)->intParameter(u"in"_qs), 69);
     f.stack.undo();
+    QVERIFY(f.settle());
     QCOMPARE(json(f.graph), before);
 }
 
@@ -225,18 +249,24 @@ void TestOutputTimeline::trimBlendLength()
     const QByteArray before = json(f.graph);
     // The blend's start pulled 6 frames left: 12 -> 18.
     f.drag(f.handle(Kind::BlendStart, 0), -6);
+    QVERIFY(f.settle());
     QCOMPARE(f.graph.node(f.join)->intListParameter(u"blends"_qs), (QList<int>{18}));
     QCOMPARE(f.timeline.segments().blends[0].length, 18);
     f.stack.undo();
+    QVERIFY(f.settle());
     QCOMPARE(json(f.graph), before);
     // Its end pushed 4 frames right lengthens it too; pushed left it shortens.
     f.drag(f.handle(Kind::BlendEnd, 0), 4);
+    QVERIFY(f.settle());
     QCOMPARE(f.graph.node(f.join)->intListParameter(u"blends"_qs), (QList<int>{16}));
     f.stack.undo();
+    QVERIFY(f.settle());
     f.drag(f.handle(Kind::BlendEnd, 0), -20);
+    QVERIFY(f.settle());
     QCOMPARE(f.graph.node(f.join)->intListParameter(u"blends"_qs), (QList<int>{0}));
     QVERIFY(f.graph.evaluate().ok());
     f.stack.undo();
+    QVERIFY(f.settle());
     QCOMPARE(json(f.graph), before);
 }
 
@@ -254,6 +284,7 @@ void TestOutputTimeline::trimThroughSpeedAndCut()
          {GraphEdge{walk, speed, 0}, GraphEdge{speed, blend, 0}, GraphEdge{punch, cut, 0},
           GraphEdge{cut, blend, 1}, GraphEdge{blend, out, 0}})
         QVERIFY(graph.connect(e));
+    QVERIFY(graph.evaluate().ok());
     const std::optional<OutputSegments> s = outputSegments(graph);
     QVERIFY(s);
     QCOMPARE(s->segments.size(), size_t(2));
@@ -268,8 +299,11 @@ void TestOutputTimeline::trimThroughSpeedAndCut()
     QCOMPARE(s->blends[0].start, s->segments[1].start);
 
     QUndoStack stack;
+    GraphEvaluator evaluator;
+    evaluator.setGraph(&graph);
     OutputTimeline timeline;
     timeline.setUndoStack(&stack);
+    timeline.setEvaluator(&evaluator);
     timeline.setGraph(&graph);
     timeline.resize(1000, 240);
     timeline.show();
@@ -279,16 +313,22 @@ void TestOutputTimeline::trimThroughSpeedAndCut()
     auto drag = [&](int h, double frames) { dragHandle(timeline, h, frames); };
     // Five output frames of the sped-up walk are ten of its own.
     drag(handle(Kind::ClipIn, 0), 5);
+    QVERIFY(settle(evaluator));
     QCOMPARE(graph.node(walk)->intParameter(u"in"_qs), 10);
     stack.undo();
+    QVERIFY(settle(evaluator));
     // The punch's end is the Cut's last.
     drag(handle(Kind::ClipOut, 1), -6);
+    QVERIFY(settle(evaluator));
     QCOMPARE(graph.node(cut)->intParameter(u"last"_qs), 34);
     QCOMPARE(graph.node(punch)->intParameter(u"out"_qs), -1);
     stack.undo();
+    QVERIFY(settle(evaluator));
     drag(handle(Kind::BlendStart, 0), -3);
+    QVERIFY(settle(evaluator));
     QCOMPARE(graph.node(blend)->intParameter(u"frames"_qs), 11);
     stack.undo();
+    QVERIFY(settle(evaluator));
     QCOMPARE(json(graph), before);
 }
 
@@ -298,6 +338,7 @@ void TestOutputTimeline::withoutStackTrimIsRequested()
     const int walk = *graph.addNode(NodeKind::Clip, {}, {{u"path"_qs, u"walk"_qs}});
     const int out = *graph.addNode(NodeKind::Output, {});
     QVERIFY(graph.connect({walk, out, 0}));
+    QVERIFY(graph.evaluate().ok()); // what the timeline shows without an evaluator of its own
     OutputTimeline timeline;
     timeline.setGraph(&graph);
     timeline.resize(900, 240);
@@ -329,9 +370,11 @@ void TestOutputTimeline::bandaiTrim()
     QCOMPARE(s.segments[1].start, 121 - 15);
     const QByteArray before = json(f.graph);
     f.drag(f.handle(Kind::ClipOut, 0), -12);
+    QVERIFY(f.settle());
     QCOMPARE(f.graph.node(f.walk)->intParameter(u"out"_qs), 138);
     QCOMPARE(f.timeline.segments().segments[1].start, 121 - 12 - 15);
     f.stack.undo();
+    QVERIFY(f.settle());
     QCOMPARE(json(f.graph), before);
 }
 

@@ -2935,6 +2935,18 @@ export options (convert, compose, export):
         <source>%1 frames, %2 s</source>
         <translation>%1 フレーム、%2 秒</translation>
     </message>
+    <message>
+        <source>Being evaluated</source>
+        <translation>評価中</translation>
+    </message>
+    <message>
+        <source>evaluating…</source>
+        <translation>評価中…</translation>
+    </message>
+    <message>
+        <source>not evaluated</source>
+        <translation>未評価</translation>
+    </message>
 </context>
 <context>
     <name>ms::NodeEditorPanel</name>
@@ -3033,6 +3045,14 @@ export options (convert, compose, export):
         <source>Makes %1 frames (%2 s at %3 fps)</source>
         <translation>%1 フレームを生成 (%3 fps で %2 秒)</translation>
     </message>
+    <message>
+        <source>Being evaluated…</source>
+        <translation>評価中…</translation>
+    </message>
+    <message>
+        <source>Not evaluated</source>
+        <translation>未評価</translation>
+    </message>
 </context>
 <context>
     <name>ms::OutputTimeline</name>
@@ -3055,6 +3075,38 @@ export options (convert, compose, export):
     <message>
         <source>Output: %1 frames, %2 s · clips: %3 · blends: %4</source>
         <translation>出力: %1 フレーム、%2 秒 · クリップ: %3 · ブレンド: %4</translation>
+    </message>
+    <message>
+        <source>the graph has no Output node</source>
+        <translation>グラフに出力ノードがありません</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>Evaluate</source>
+        <translation>評価</translation>
+    </message>
+    <message>
+        <source>Stop evaluating the graph; edits start it again</source>
+        <translation>グラフの評価を停止します（編集すると再開します）</translation>
+    </message>
+    <message>
+        <source>Evaluate the graph again</source>
+        <translation>グラフをもう一度評価します</translation>
+    </message>
+    <message>
+        <source>Evaluating the graph… %1 of %2 nodes</source>
+        <translation>グラフを評価中… %2 ノード中 %1</translation>
+    </message>
+    <message>
+        <source>Evaluating the graph…</source>
+        <translation>グラフを評価中…</translation>
+    </message>
+    <message>
+        <source>Not evaluated: the output is not up to date with the graph</source>
+        <translation>未評価: 出力はグラフの最新の状態ではありません</translation>
     </message>
 </context>
 <context>

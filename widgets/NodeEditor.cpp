@@ -3,6 +3,7 @@
 #include "EdgeItem.h"
 #include "GraphCommands.h"
 #include "NodeItem.h"
+#include "graph/GraphEvaluator.h"
 
 #include <QAction>
 #include <QContextMenuEvent>
@@ -118,6 +119,22 @@ void NodeEditor::setUndoStack(QUndoStack *stack)
     connectGraphChanges(m_stack, this, [this](GraphChange) { sync(); });
 }
 
+void NodeEditor::setEvaluator(GraphEvaluator *evaluator)
+{
+    if (m_evaluator)
+        disconnect(m_evaluator, nullptr, this, nullptr);
+    m_evaluator = evaluator;
+    if (!evaluator)
+        return;
+    auto show = [this] {
+        m_scene->setEvaluating(m_evaluator && m_evaluator->isBusy());
+        m_scene->updateStatuses(m_graph);
+    };
+    connect(evaluator, &GraphEvaluator::evaluated, this, show);
+    connect(evaluator, &GraphEvaluator::busyChanged, this, show);
+    show();
+}
+
 void NodeEditor::selectNode(int id)
 {
     m_scene->clearSelection();
@@ -137,6 +154,9 @@ void NodeEditor::sync()
     if (m_syncing)
         return;
     m_syncing = true;
+    if (m_evaluator && m_graph)
+        m_evaluator->request();
+    m_scene->setEvaluating(m_evaluator && m_evaluator->isBusy());
     m_scene->readGraph(m_graph, m_pickedUp);
     m_syncing = false;
     onSelectionChanged();

@@ -14,6 +14,7 @@ class QUndoStack;
 namespace ms {
 
 class EdgeItem;
+class GraphEvaluator;
 class NodeItem;
 
 // The node editor (issue 7, part 3): a MotionGraph as node cards joined by curves.
@@ -27,9 +28,10 @@ class NodeItem;
 // the selection, Ctrl+A selects everything, Home frames the graph.
 //
 // Every edit goes through the undo stack as a GraphCommand; the view re-reads the graph when
-// the stack's index changes, so undo, redo and the inspector's edits all show here. The graph
-// is evaluated (through its cache) after every change, for the nodes' badges. The cards and
-// curves themselves are NodeEditorScene's; this view turns gestures on them into edits.
+// the stack's index changes, so undo, redo and the inspector's edits all show here. After
+// every change it asks its GraphEvaluator to evaluate the graph and shows the results on the
+// nodes' badges when they come; the editor itself never evaluates. The cards and curves
+// themselves are NodeEditorScene's; this view turns gestures on them into edits.
 class NodeEditor : public QGraphicsView
 {
     Q_OBJECT
@@ -43,6 +45,9 @@ public:
     MotionGraph *graph() const { return m_graph; }
     void setUndoStack(QUndoStack *stack);
     QUndoStack *undoStack() const { return m_stack; }
+    // Not owned; its graph is this editor's. Without one the badges show what the graph was
+    // last evaluated to by someone else.
+    void setEvaluator(GraphEvaluator *evaluator);
 
     NodeItem *nodeItem(int id) const { return m_scene->nodeItem(id); }
     EdgeItem *edgeItem(const GraphEdge &edge) const { return m_scene->edgeItem(edge); }
@@ -104,6 +109,7 @@ private:
     MotionGraph *m_graph = nullptr;
     QUndoStack *m_ownStack;
     QPointer<QUndoStack> m_stack;
+    QPointer<GraphEvaluator> m_evaluator;
     QList<QAction *> m_addActions;
     bool m_syncing = false;
     int m_current = -1;

@@ -64,6 +64,12 @@ void NodeEditorPanel::setUndoStack(QUndoStack *stack)
     updateUndoActions();
 }
 
+void NodeEditorPanel::setEvaluator(GraphEvaluator *evaluator)
+{
+    m_editor->setEvaluator(evaluator);
+    m_inspector->setEvaluator(evaluator);
+}
+
 void NodeEditorPanel::resizeEvent(QResizeEvent *event)
 {
     QWidget::resizeEvent(event);

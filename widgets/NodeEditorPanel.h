@@ -9,6 +9,7 @@ class QUndoStack;
 
 namespace ms {
 
+class GraphEvaluator;
 class MotionGraph;
 class NodeEditor;
 class NodeInspector;
@@ -24,6 +25,8 @@ public:
     // Not owned; see NodeEditor::setGraph.
     void setGraph(MotionGraph *graph);
     void setUndoStack(QUndoStack *stack);
+    // Not owned; see NodeEditor::setEvaluator.
+    void setEvaluator(GraphEvaluator *evaluator);
     NodeEditor *editor() const { return m_editor; }
     NodeInspector *inspector() const { return m_inspector; }
     QToolBar *palette() const { return m_palette; }

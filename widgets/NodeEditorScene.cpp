@@ -48,7 +48,7 @@ void NodeEditorScene::clearGraph()
     m_edges.clear();
 }
 
-void NodeEditorScene::readGraph(MotionGraph *graph, const std::optional<GraphEdge> &hidden)
+void NodeEditorScene::readGraph(const MotionGraph *graph, const std::optional<GraphEdge> &hidden)
 {
     QSet<int> present;
     if (graph) {
@@ -99,15 +99,22 @@ void NodeEditorScene::updateEdgePaths()
     }
 }
 
-void NodeEditorScene::updateStatuses(MotionGraph *graph)
+void NodeEditorScene::updateStatuses(const MotionGraph *graph)
 {
     if (!graph)
         return;
-    graph->evaluateAll(); // one pass, not one per card (which walked a chain N times)
+    // Nothing is evaluated here: the evaluation runs off the GUI thread (GraphEvaluator) and
+    // the editor calls this again when its results are in.
+    const QSet<int> outdated = graph->outdatedNodes();
     for (NodeItem *item : std::as_const(m_nodes)) {
         const int id = item->nodeId();
         const GraphEvaluation result = graph->lastEvaluation(id);
-        if (result.ok()) {
+        if (outdated.contains(id)) {
+            item->setStatus(NodeItem::Status::Unknown,
+                            m_evaluating ? EditorTr::tr("Being evaluated") : QString(),
+                            m_evaluating ? EditorTr::tr("evaluating\u2026")
+                                         : EditorTr::tr("not evaluated"));
+        } else if (result.ok()) {
             const Motion &motion = result.result->motion;
             item->setStatus(NodeItem::Status::Ok, {},
                             EditorTr::tr("%1 frames, %2 s")

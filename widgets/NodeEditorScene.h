@@ -37,11 +37,13 @@ public:
     // Cards updated, added or removed to match graph (null: none), the curves made again
     // (those selected stay selected; `hidden`, an edge picked up by a drag, is not shown), and
     // the badges.
-    void readGraph(MotionGraph *graph, const std::optional<GraphEdge> &hidden);
+    void readGraph(const MotionGraph *graph, const std::optional<GraphEdge> &hidden);
     // The curves follow their cards.
     void updateEdgePaths();
-    // The badges and footers say what each node evaluates to (through the graph's cache).
-    void updateStatuses(MotionGraph *graph);
+    // The badges and footers say what each node last evaluated to; a node whose result is
+    // outdated says it is being evaluated (or, when no evaluation runs, that it is not).
+    void updateStatuses(const MotionGraph *graph);
+    void setEvaluating(bool evaluating) { m_evaluating = evaluating; }
 
     NodeItem *nodeItem(int id) const { return m_nodes.value(id); }
     const QHash<int, NodeItem *> &nodeItems() const { return m_nodes; }
@@ -64,6 +66,7 @@ signals:
 
 private:
     QHash<int, NodeItem *> m_nodes;
+    bool m_evaluating = false;
     QList<EdgeItem *> m_edges;
     EdgeItem *m_draggedEdge = nullptr;
     NodeItem *m_hovered = nullptr; // the card whose input the dragged edge is over

@@ -2,6 +2,7 @@
 
 #include "GraphCommands.h"
 #include "NodeItem.h"
+#include "graph/GraphEvaluator.h"
 
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -80,6 +81,17 @@ void NodeInspector::setUndoStack(QUndoStack *stack)
     m_stack = stack;
     if (stack)
         connectGraphChanges(stack, this, [this](GraphChange) { refresh(); });
+}
+
+void NodeInspector::setEvaluator(GraphEvaluator *evaluator)
+{
+    if (m_evaluator)
+        disconnect(m_evaluator, nullptr, this, nullptr);
+    m_evaluator = evaluator;
+    if (evaluator) {
+        connect(evaluator, &GraphEvaluator::evaluated, this, &NodeInspector::refresh);
+        connect(evaluator, &GraphEvaluator::busyChanged, this, &NodeInspector::refresh);
+    }
 }
 
 void NodeInspector::setNode(int id)
@@ -214,8 +226,11 @@ void NodeInspector::refresh()
         else if (auto *path = (*it)->findChild<QLineEdit *>(it.key()))
             path->setText(value.toString());
     }
-    const GraphEvaluation result = m_graph->evaluate(m_node);
-    if (result.ok()) {
+    const GraphEvaluation result = m_graph->lastEvaluation(m_node);
+    if (m_graph->outdatedNodes().contains(m_node)) {
+        m_subtitle->setText(m_evaluator && m_evaluator->isBusy() ? tr("Being evaluated\u2026")
+                                                                 : tr("Not evaluated"));
+    } else if (result.ok()) {
         const Motion &motion = result.result->motion;
         m_subtitle->setText(tr("Makes %1 frames (%2 s at %3 fps)")
                                 .arg(motion.frameCount())

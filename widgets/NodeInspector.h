@@ -12,6 +12,8 @@ class QUndoStack;
 
 namespace ms {
 
+class GraphEvaluator;
+
 // The parameters of the node selected in the node editor, one field per parameter its kind
 // has (generated from the parameter descriptions): spin boxes for whole numbers and numbers,
 // bounded below by the description's minimum ("out" and "last" at -1 read "last frame"), a
@@ -27,6 +29,8 @@ public:
     // Not owned; the stack is the node editor's, so that both see every edit.
     void setGraph(MotionGraph *graph);
     void setUndoStack(QUndoStack *stack);
+    // Not owned: what the node evaluates to is shown when its results come.
+    void setEvaluator(GraphEvaluator *evaluator);
     // Clip paths chosen by browsing are made relative to this folder (the database's) when
     // they lie inside it.
     void setBaseFolder(const QString &folder) { m_baseFolder = folder; }
@@ -55,6 +59,7 @@ private:
 
     MotionGraph *m_graph = nullptr;
     QPointer<QUndoStack> m_stack;
+    QPointer<GraphEvaluator> m_evaluator;
     QString m_baseFolder;
     int m_node = -1;
     NodeKind m_kind = NodeKind::Output;

@@ -129,9 +129,9 @@ void NodeItem::setStatus(Status status, const QString &message, const QString &i
     m_status = status;
     m_message = message;
     m_info = info;
-    m_badge->setToolTip(status == Status::Ok        ? tr("Evaluates: %1").arg(info)
-                        : status == Status::Unknown ? tr("Not evaluated yet")
-                                                    : message);
+    m_badge->setToolTip(status == Status::Ok ? tr("Evaluates: %1").arg(info)
+                        : status == Status::Unknown && message.isEmpty() ? tr("Not evaluated yet")
+                                                                         : message);
     m_badge->update();
     update();
 }

@@ -5,11 +5,15 @@
 #include "NodeItem.h"
 #include "TimelineTrack.h"
 #include "analysis/MotionAnalysis.h"
+#include "graph/GraphEvaluator.h"
 
 #include <QEvent>
 #include <QFileInfo>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QPainter>
+#include <QTimer>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -79,16 +83,38 @@ QString clipLabel(const MotionGraph &graph, const OutputSegment &segment)
 } // namespace
 
 OutputTimeline::OutputTimeline(QWidget *parent)
-    : QWidget(parent), m_header(new QLabel(this)), m_belt(new MotionBeltWidget(this))
+    : QWidget(parent), m_header(new QLabel(this)), m_stopOrEvaluate(new QToolButton(this)),
+      m_progress(new QTimer(this)), m_belt(new MotionBeltWidget(this))
 {
     m_track = new TimelineTrack(m_belt, this);
     m_marks = new BeltMarks(m_belt, m_track);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
+    m_header->setObjectName(u"outputHeader"_qs);
     m_header->setContentsMargins(8, 3, 8, 3);
     m_header->setForegroundRole(QPalette::PlaceholderText);
-    layout->addWidget(m_header);
+    m_stopOrEvaluate->setObjectName(u"stopOrEvaluate"_qs);
+    m_stopOrEvaluate->setAutoRaise(true);
+    m_stopOrEvaluate->hide();
+    connect(m_stopOrEvaluate, &QToolButton::clicked, this, [this] {
+        if (!m_evaluator)
+            return;
+        if (m_evaluator->isBusy())
+            m_evaluator->cancel();
+        else
+            m_evaluator->request();
+    });
+    m_progress->setInterval(200);
+    connect(m_progress, &QTimer::timeout, this, [this] {
+        if (m_graph && m_graph->outputNode())
+            updateHeader(m_graph->lastEvaluation(*m_graph->outputNode()), true);
+    });
+    auto *header = new QHBoxLayout;
+    header->setContentsMargins(0, 0, 4, 0);
+    header->addWidget(m_header, 1);
+    header->addWidget(m_stopOrEvaluate);
+    layout->addLayout(header);
     layout->addWidget(m_track);
     layout->addWidget(m_belt, 1);
     m_belt->installEventFilter(this);
@@ -104,6 +130,13 @@ OutputTimeline::OutputTimeline(QWidget *parent)
 
 void OutputTimeline::setGraph(MotionGraph *graph)
 {
+    if (graph != m_graph && m_composed) {
+        // The last output was another graph's: not shown while this one's is on its way.
+        m_composed = nullptr;
+        m_track->setSegments({}, {});
+        m_belt->setBelt(MotionBelt(), u"#output-%1"_qs.arg(++g_outputs));
+        emit outputChanged();
+    }
     m_graph = graph;
     refresh();
 }
@@ -114,7 +147,23 @@ void OutputTimeline::setUndoStack(QUndoStack *stack)
         disconnect(m_stack, nullptr, this, nullptr);
     m_stack = stack;
     if (stack)
-        connectGraphChanges(stack, this, [this](GraphChange) { refresh(); });
+        connectGraphChanges(stack, this, [this](GraphChange) {
+            if (m_evaluator)
+                m_evaluator->request();
+            refresh();
+        });
+}
+
+void OutputTimeline::setEvaluator(GraphEvaluator *evaluator)
+{
+    if (m_evaluator)
+        disconnect(m_evaluator, nullptr, this, nullptr);
+    m_evaluator = evaluator;
+    if (evaluator) {
+        connect(evaluator, &GraphEvaluator::evaluated, this, &OutputTimeline::refresh);
+        connect(evaluator, &GraphEvaluator::busyChanged, this, &OutputTimeline::refresh);
+    }
+    refresh();
 }
 
 const OutputSegments &OutputTimeline::segments() const
@@ -141,28 +190,27 @@ void OutputTimeline::setPlayhead(int frame)
 void OutputTimeline::refresh()
 {
     GraphEvaluation result;
-    std::optional<OutputSegments> segments;
-    if (m_graph) {
-        result = m_graph->evaluate();
-        if (result.ok())
-            segments = outputSegments(*m_graph);
+    const std::optional<int> output = m_graph ? m_graph->outputNode() : std::nullopt;
+    // The output's result stands for the graph only once evaluated again after an edit: until
+    // then the belt and lanes keep the output as it was, and the header says it is coming.
+    const bool outdated = output && m_graph->outdatedNodes().contains(*output);
+    if (output)
+        result = m_graph->lastEvaluation(*output);
+    else if (m_graph)
+        result.error = tr("the graph has no Output node");
+    updateHeader(result, outdated);
+    if (outdated) {
+        m_marks->update();
+        return;
     }
+    std::optional<OutputSegments> segments;
+    if (result.ok())
+        segments = outputSegments(*m_graph);
     QStringList labels;
     if (segments)
         for (const OutputSegment &s : segments->segments)
             labels << clipLabel(*m_graph, s);
     m_track->setSegments(segments.value_or(OutputSegments{}), labels);
-    // Every time, not only for a new output: a language change refreshes it too.
-    if (const ComposedMotion *composed = result.result.get()) {
-        const Motion &motion = composed->motion;
-        m_header->setText(tr("Output: %1 frames, %2 s \u00b7 clips: %3 \u00b7 blends: %4")
-                              .arg(motion.frameCount())
-                              .arg(motion.frameCount() / std::max(1.0, motion.fps()), 0, 'f', 1)
-                              .arg(composed->clipStarts.size())
-                              .arg(composed->transitions.size()));
-    } else {
-        m_header->setText(m_graph ? tr("No output: %1").arg(result.error) : tr("No motion graph"));
-    }
     if (result.result == m_composed) {
         m_marks->update();
         return;
@@ -181,6 +229,38 @@ void OutputTimeline::refresh()
     m_belt->setBelt(belt, u"#output-%1"_qs.arg(++g_outputs));
     m_marks->update();
     emit outputChanged();
+}
+
+// Every time, not only for a new output: a language change refreshes it too.
+void OutputTimeline::updateHeader(const GraphEvaluation &result, bool outdated)
+{
+    const bool evaluating = outdated && m_evaluator && m_evaluator->isBusy();
+    if (evaluating && !m_progress->isActive())
+        m_progress->start();
+    else if (!evaluating)
+        m_progress->stop();
+    m_stopOrEvaluate->setVisible(outdated && m_evaluator);
+    m_stopOrEvaluate->setText(evaluating ? tr("Stop") : tr("Evaluate"));
+    m_stopOrEvaluate->setToolTip(evaluating ? tr("Stop evaluating the graph; edits start it again")
+                                            : tr("Evaluate the graph again"));
+    if (evaluating) {
+        const int total = m_evaluator->nodesTotal();
+        m_header->setText(total > 0 ? tr("Evaluating the graph\u2026 %1 of %2 nodes")
+                                          .arg(m_evaluator->nodesDone())
+                                          .arg(total)
+                                    : tr("Evaluating the graph\u2026"));
+    } else if (outdated) {
+        m_header->setText(tr("Not evaluated: the output is not up to date with the graph"));
+    } else if (const ComposedMotion *composed = result.result.get()) {
+        const Motion &motion = composed->motion;
+        m_header->setText(tr("Output: %1 frames, %2 s \u00b7 clips: %3 \u00b7 blends: %4")
+                              .arg(motion.frameCount())
+                              .arg(motion.frameCount() / std::max(1.0, motion.fps()), 0, 'f', 1)
+                              .arg(composed->clipStarts.size())
+                              .arg(composed->transitions.size()));
+    } else {
+        m_header->setText(m_graph ? tr("No output: %1").arg(result.error) : tr("No motion graph"));
+    }
 }
 
 void OutputTimeline::trim(const TrimTarget &target, int value)

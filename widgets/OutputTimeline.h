@@ -9,10 +9,13 @@
 #include <memory>
 
 class QLabel;
+class QTimer;
+class QToolButton;
 class QUndoStack;
 
 namespace ms {
 
+class GraphEvaluator;
 class MotionBeltWidget;
 class TimelineTrack;
 
@@ -24,8 +27,9 @@ class TimelineTrack;
 // the 3D viewport. A trim dragged on the lanes is a SetParameterCommand on the node that sets
 // that edge (OutputSegments says which: a Clip's in/out, a Cut's first/last, a Blend's frames
 // or a Concatenate's blends[i]), pushed on the undo stack when the timeline has one, asked
-// for with trimRequested when it has none. The timeline re-reads the graph when the stack's
-// index changes, and on refresh().
+// for with trimRequested when it has none. After every change on the stack it asks its
+// GraphEvaluator to evaluate the graph and re-reads the output when the results come; while
+// they are on their way the header says how far the evaluation is, with a button to stop it.
 class OutputTimeline : public QWidget
 {
     Q_OBJECT
@@ -35,6 +39,9 @@ public:
     // Neither is owned.
     void setGraph(MotionGraph *graph);
     void setUndoStack(QUndoStack *stack);
+    // Not owned; its graph is this timeline's. Without one the timeline shows what the graph
+    // was last evaluated to by someone else.
+    void setEvaluator(GraphEvaluator *evaluator);
 
     MotionBeltWidget *belt() const { return m_belt; }
     TimelineTrack *track() const { return m_track; }
@@ -65,10 +72,14 @@ protected:
 
 private:
     void trim(const TrimTarget &target, int value);
+    void updateHeader(const GraphEvaluation &result, bool outdated);
 
     MotionGraph *m_graph = nullptr;
     QPointer<QUndoStack> m_stack;
+    QPointer<GraphEvaluator> m_evaluator;
     QLabel *m_header;
+    QToolButton *m_stopOrEvaluate;
+    QTimer *m_progress; // the header follows a long evaluation
     TimelineTrack *m_track;
     MotionBeltWidget *m_belt;
     QWidget *m_marks;

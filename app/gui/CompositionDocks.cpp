@@ -1,11 +1,13 @@
 #include "gui/CompositionDocks.h"
 
 #include "GraphCommands.h"
+#include "NodeEditor.h"
 #include "NodeEditorPanel.h"
 #include "NodeInspector.h"
 #include "OutputTimeline.h"
 #include "graph/AutoComposer.h"
 #include "graph/ClipLoader.h"
+#include "graph/GraphEvaluator.h"
 #include "gui/ExportDialog.h"
 #include "gui/JointMappingDialog.h"
 #include "io/MotionFile.h"
@@ -15,6 +17,7 @@
 #include <QEvent>
 #include <QFileDialog>
 #include <QFrame>
+#include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMessageBox>
@@ -59,7 +62,8 @@ private:
 } // namespace
 
 CompositionDocks::CompositionDocks(ProjectDocument *document, QUndoStack *history, QWidget *parent)
-    : QObject(parent), m_document(document), m_stack(history), m_panel(new NodeEditorPanel(parent)),
+    : QObject(parent), m_document(document), m_stack(history),
+      m_evaluator(new GraphEvaluator(this)), m_panel(new NodeEditorPanel(parent)),
       m_timeline(new OutputTimeline(parent)), m_clips(std::make_unique<ClipCache>())
 {
     m_panelAlive = m_panel;
@@ -69,6 +73,10 @@ CompositionDocks::CompositionDocks(ProjectDocument *document, QUndoStack *histor
     m_panel->setUndoStack(m_stack);
     m_timeline->setUndoStack(m_stack); // which refreshes the timeline on every edit, before:
     connectGraphChanges(m_stack, this, [this](GraphChange change) { graphStepped(change); });
+    // The same order for results: the timeline has the new output when it is announced.
+    m_panel->setEvaluator(m_evaluator);
+    m_timeline->setEvaluator(m_evaluator);
+    connect(m_evaluator, &GraphEvaluator::evaluated, this, &CompositionDocks::outputEvaluated);
     connect(document, &ProjectDocument::graphAboutToBeReplaced, this, &CompositionDocks::detach);
     connect(document, &ProjectDocument::graphReplaced, this, &CompositionDocks::attach);
     m_graphDock = withNotice(m_panel);
@@ -80,6 +88,9 @@ CompositionDocks::CompositionDocks(ProjectDocument *document, QUndoStack *histor
 
 CompositionDocks::~CompositionDocks()
 {
+    // The document (and its graph) may be gone already: nothing more is evaluated or shown.
+    m_evaluator->setGraph(nullptr);
+    m_evaluator->disconnect();
     // The window may have deleted its docks, and these with them, first.
     if (m_panelAlive)
         m_panel->setGraph(nullptr);
@@ -184,14 +195,38 @@ void CompositionDocks::graphStepped(GraphChange change)
         if (composed)
             emit compositionShown();
     }
-    emit outputEdited(m_timeline->composed());
+    m_evaluator->request(); // outputEdited when its results come
     emit graphChanged();
     checkSketch();
+}
+
+void CompositionDocks::outputEvaluated()
+{
+    const MotionGraph *graph = m_document->graph();
+    const std::optional<int> node = graph ? graph->outputNode() : std::nullopt;
+    if (node && graph->outdatedNodes().contains(*node))
+        return; // an edit came meanwhile: its evaluation follows
+    const std::shared_ptr<const ComposedMotion> now = output();
+    if (now ? now == m_announced.lock() : m_announcedNone)
+        return;
+    m_announced = now;
+    m_announcedNone = !now;
+    emit outputEdited(now);
+}
+
+void CompositionDocks::finishEvaluation()
+{
+    if (!m_evaluator->isBusy())
+        return;
+    QGuiApplication::setOverrideCursor(Qt::WaitCursor);
+    m_evaluator->finish();
+    QGuiApplication::restoreOverrideCursor();
 }
 
 void CompositionDocks::detach()
 {
     const QSignalBlocker quiet(this); // clearing the history is no edit
+    m_evaluator->setGraph(nullptr);
     m_panel->setGraph(nullptr);
     m_timeline->setGraph(nullptr);
     // The graph's steps point at it: they go with it, and the storyboard's with them, since a
@@ -207,9 +242,10 @@ void CompositionDocks::detach()
 void CompositionDocks::attach()
 {
     MotionGraph *graph = m_document->graph();
+    m_evaluator->setGraph(graph);
+    m_evaluator->request();
     m_panel->setGraph(graph);
     m_timeline->setGraph(graph);
-    m_timeline->refresh();
     checkSketch();
     const bool had = std::exchange(m_shown, graph != nullptr);
     if (graph || had)
@@ -265,8 +301,9 @@ void CompositionDocks::setCharacter(std::shared_ptr<const Character> character)
     m_character = std::move(character);
     if (graph) {
         graph->setLoader(graphLoader());
+        m_evaluator->request(); // outputEdited when it is played there
+        m_panel->editor()->sync();
         m_timeline->refresh();
-        emit outputEdited(output());
     }
     emit characterChanged(m_character);
 }
@@ -338,10 +375,10 @@ void CompositionDocks::setGraph(MotionGraph graph, std::shared_ptr<const Charact
 {
     m_graphCharacter = std::move(playsOn);
     graph.setLoader(graphLoader());
+    // An opened project's composition is what the window shows and plays, as a composed one
+    // is, once evaluated (outputEdited).
     m_document->setGraph(std::make_unique<MotionGraph>(std::move(graph)),
                          {nullptr, {}, m_sketch ? m_sketch() : QByteArray()});
-    // An opened project's composition is what the window shows and plays, as a composed one is.
-    emit outputEdited(output());
 }
 
 void CompositionDocks::clear()
@@ -361,6 +398,7 @@ Status CompositionDocks::writeOutput(const QString &path) const
 
 Status CompositionDocks::writeOutput(const QString &path, const ExportOptions &options) const
 {
+    m_evaluator->finish(); // the graph as it is now
     const std::shared_ptr<const ComposedMotion> motion = output();
     if (!motion)
         return Status::failure(tr("There is no composed motion to export"));
@@ -372,6 +410,7 @@ Status CompositionDocks::writeOutput(const QString &path, const ExportOptions &o
 void CompositionDocks::exportOutput()
 {
     auto *window = qobject_cast<QWidget *>(parent());
+    finishEvaluation();
     const std::shared_ptr<const ComposedMotion> motion = output();
     if (!motion)
         return;

@@ -24,6 +24,7 @@ class QWidget;
 namespace ms {
 
 class ClipCache;
+class GraphEvaluator;
 class NodeEditorPanel;
 class OutputTimeline;
 class ProjectDocument;
@@ -33,9 +34,10 @@ struct Composition;
 // timeline (OutputTimeline) over the document's graph, which reads its clips from the database
 // folder. Their edits are steps of the document's one history, among the storyboard's. Generate
 // hands it the composer's graph as an undo step, opening a project the project's; every edit
-// re-evaluates the output and says so (outputEdited), and the output is what Compose ▸ Export
-// writes. When the sketch has changed since the graph was composed, both docks say so (a notice
-// with Generate Again) until the next Generate.
+// has the graph evaluated again off the GUI thread (GraphEvaluator), the new output is
+// announced when it comes (outputEdited), and it is what Compose ▸ Export writes. When the sketch
+// has changed since the graph was composed, both docks say so (a notice with Generate Again) until
+// the next Generate.
 class CompositionDocks : public QObject
 {
     Q_OBJECT
@@ -89,8 +91,12 @@ public:
     // Null when there is none.
     const MotionGraph *graph() const;
     const Composition *composition() const;
-    // The graph's current output, edits included; null when there is no graph or it fails.
+    // The graph's output as last evaluated, edits included; null when there is no graph or it
+    // fails. finishEvaluation() first for the output of the graph as it is now.
     std::shared_ptr<const ComposedMotion> output() const;
+    // Waits for the evaluation going on, if any (Export, Save a motion).
+    void finishEvaluation();
+    GraphEvaluator *evaluator() const { return m_evaluator; }
     // Writes the output (MotionFile: the format from the suffix).
     Status writeOutput(const QString &path) const;
     // Writes the output as `options` say.
@@ -124,11 +130,16 @@ private:
     void attach();
     ClipLoader graphLoader() const;
     void graphStepped(GraphChange change);
+    void outputEvaluated();
     QWidget *withNotice(QWidget *widget);
     void updateNotices();
 
     ProjectDocument *m_document;
     QUndoStack *m_stack;
+    GraphEvaluator *m_evaluator;
+    // The output last announced (outputEdited), to announce only a new one.
+    std::weak_ptr<const ComposedMotion> m_announced;
+    bool m_announcedNone = true;
     NodeEditorPanel *m_panel;
     OutputTimeline *m_timeline;
     QString m_folder;

@@ -93,19 +93,16 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_compositionDocks, &CompositionDocks::statusMessage, this, showStatus);
     connect(m_projects, &ProjectController::statusMessage, this, showStatus);
     connect(m_composer, &CompositionController::statusMessage, this, showStatus);
-    // The docks' output is on screen already (outputEdited): it plays from the start.
-    connect(m_composer, &CompositionController::composed, this, [this] {
-        if (database())
-            m_viewer->setPath(QDir(database()->folder()).filePath(u"composed.bvh"_qs));
-        m_viewer->playback()->setFrame(0);
-        m_viewer->playback()->play();
-    });
+    // A new composition plays from the start once its output is evaluated (outputEdited).
+    connect(m_composer, &CompositionController::composed, this,
+            [this] { m_playComposedFromStart = true; });
     connect(m_compositionDocks->timeline(), &OutputTimeline::frameRequested, m_viewer->playback(),
             &Playback::setFrame);
     connect(m_viewer->playback(), &Playback::frameChanged, m_compositionDocks->timeline(),
             &OutputTimeline::setPlayhead);
     connect(m_compositionDocks, &CompositionDocks::outputEdited, this,
             [this](const std::shared_ptr<const ComposedMotion> &output) {
+                const bool fromStart = std::exchange(m_playComposedFromStart, false);
                 if (!output)
                     return;
                 auto motion = std::make_shared<Motion>(output->motion);
@@ -120,7 +117,12 @@ MainWindow::MainWindow(QWidget *parent)
                 m_viewer->showMotion(motion, tr("Composed motion"));
                 m_composedShown = m_viewer->motion();
                 m_viewer->showBeltOf(m_viewer->motion(), QString());
-                if (edit) {
+                if (fromStart) {
+                    if (database())
+                        m_viewer->setPath(QDir(database()->folder()).filePath(u"composed.bvh"_qs));
+                    playback->setFrame(0);
+                    playback->play();
+                } else if (edit) {
                     playback->setFrame(frame);
                     if (playing)
                         playback->play();
@@ -288,8 +290,11 @@ void MainWindow::createMenus()
     compose->addAction(m_composer->useAction());
     // The graph's output, edits included, whatever clip is on screen.
     compose->addAction(tr("&Export Composed Motion…"), this, [this] {
-        if (!m_compositionDocks->output())
+        m_compositionDocks->finishEvaluation();
+        if (!m_compositionDocks->output()) {
             generate();
+            m_compositionDocks->finishEvaluation();
+        }
         if (m_compositionDocks->output())
             m_compositionDocks->exportOutput();
     });

@@ -160,6 +160,7 @@ private:
     StoryboardController *m_sketches = nullptr;
     DockLayout *m_layout = nullptr;
     std::weak_ptr<const Motion> m_composedShown; // the composition last put in the 3D view
+    bool m_playComposedFromStart = false;        // Generate: the next output plays from frame 0
     bool m_playFirstResult = false; // the welcome plays the sample's first result when it comes
     QString m_searchSaid;           // what the sketch's search last put in the status bar
 };

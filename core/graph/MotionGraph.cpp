@@ -28,6 +28,10 @@ void fitBlends(GraphNode &node)
     node.parameters[u"blends"_qs] = QVariant::fromValue(blends);
 }
 
+// One count for every graph: a copy evaluated on a worker and the graph it came from never give
+// two different results the same stamp.
+std::atomic<quint64> nextStamp = 1;
+
 } // namespace
 
 MotionGraph::MotionGraph(ClipLoader loader) : m_loader(std::move(loader)) {}
@@ -269,7 +273,7 @@ void MotionGraph::evaluateOne(const GraphNode &n, const QHash<std::pair<int, int
     c.evaluations = e.cache.evaluations;
     c.version = e.version;
     c.inputStamps = std::move(stamps);
-    c.stamp = m_nextStamp++;
+    c.stamp = nextStamp++;
     std::vector<const ComposedMotion *> motions;
     for (size_t port = 0; port < inputs.size() && c.errorNode < 0; ++port) {
         if (!inputs[port]) {
@@ -312,12 +316,68 @@ GraphEvaluation MotionGraph::evaluate(int id)
     return lastEvaluation(id);
 }
 
-void MotionGraph::evaluateAll()
+void MotionGraph::evaluateAll(EvaluationProgress *progress)
 {
     std::vector<int> all;
     for (const GraphNode &n : m_nodes)
         all.push_back(n.id);
-    evaluateIn(upstreamOrder(all)); // one pass: every node after its inputs
+    evaluateIn(upstreamOrder(all), progress); // one pass: every node after its inputs
+}
+
+QSet<int> MotionGraph::outdatedNodes() const
+{
+    std::vector<int> all;
+    for (const GraphNode &n : m_nodes)
+        all.push_back(n.id);
+    const QHash<int, const GraphNode *> nodes = nodesById();
+    const QHash<std::pair<int, int>, int> feeders = this->feeders();
+    QSet<int> outdated;
+    // The test evaluateOne makes before it computes, along the same order.
+    for (const int id : upstreamOrder(all)) {
+        const GraphNode *n = nodes.value(id);
+        const auto e = m_entries.constFind(id);
+        bool stale = !n || e == m_entries.cend() || e->cache.stamp == 0 ||
+                     e->cache.version != e->version ||
+                     e->cache.inputStamps.size() != size_t(n->inputCount());
+        for (int port = 0; !stale && port < n->inputCount(); ++port) {
+            const auto feeder = feeders.constFind({id, port});
+            const auto fed =
+                feeder == feeders.cend() ? m_entries.cend() : m_entries.constFind(*feeder);
+            const quint64 stamp = fed == m_entries.cend() ? 0 : fed->cache.stamp;
+            stale = (feeder != feeders.cend() && outdated.contains(*feeder)) ||
+                    e->cache.inputStamps[size_t(port)] != stamp;
+        }
+        if (stale)
+            outdated.insert(id);
+    }
+    return outdated;
+}
+
+void MotionGraph::adoptResults(const MotionGraph &evaluated)
+{
+    std::vector<int> all;
+    for (const GraphNode &n : m_nodes)
+        all.push_back(n.id);
+    const QHash<int, const GraphNode *> nodes = nodesById();
+    const QHash<std::pair<int, int>, int> feeders = this->feeders();
+    // Inputs first, so that a result is taken only when it was computed from what feeds the
+    // node here now: a node edited since the copy, and everything it feeds, keeps its own.
+    for (const int id : upstreamOrder(all)) {
+        const GraphNode *n = nodes.value(id);
+        const auto there = evaluated.m_entries.constFind(id);
+        if (!n || there == evaluated.m_entries.cend() || there->cache.stamp == 0)
+            continue;
+        Entry &e = m_entries[id];
+        std::vector<quint64> stamps;
+        for (int port = 0; port < n->inputCount(); ++port) {
+            const auto feeder = feeders.constFind({id, port});
+            stamps.push_back(feeder == feeders.cend() ? 0 : m_entries[*feeder].cache.stamp);
+        }
+        const bool current =
+            e.cache.stamp != 0 && e.cache.version == e.version && e.cache.inputStamps == stamps;
+        if (!current && there->cache.version == e.version && there->cache.inputStamps == stamps)
+            e.cache = there->cache;
+    }
 }
 
 QHash<int, const GraphNode *> MotionGraph::nodesById() const
@@ -336,14 +396,21 @@ QHash<std::pair<int, int>, int> MotionGraph::feeders() const
     return feeders;
 }
 
-void MotionGraph::evaluateIn(const std::vector<int> &order)
+void MotionGraph::evaluateIn(const std::vector<int> &order, EvaluationProgress *progress)
 {
     // Looked up once for the whole pass, so that evaluating is linear in the graph's size.
     const QHash<int, const GraphNode *> nodes = nodesById();
     const QHash<std::pair<int, int>, int> feeders = this->feeders();
-    for (const int n : order)
+    if (progress)
+        progress->total = int(order.size());
+    for (const int n : order) {
+        if (progress && progress->stop)
+            return;
         if (const GraphNode *node = nodes.value(n))
             evaluateOne(*node, feeders);
+        if (progress)
+            ++progress->done;
+    }
 }
 
 GraphEvaluation MotionGraph::lastEvaluation(int id) const

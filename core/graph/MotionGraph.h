@@ -6,7 +6,9 @@
 #include "graph/GraphNode.h"
 
 #include <QHash>
+#include <QSet>
 
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -32,12 +34,23 @@ struct GraphEvaluation
     bool ok() const { return result != nullptr; }
 };
 
+// How far an evaluation of the whole graph is, read from another thread, and its brake: an
+// evaluation stops before the next node once `stop` is set.
+struct EvaluationProgress
+{
+    std::atomic<bool> stop = false;
+    std::atomic<int> done = 0;  // nodes looked at
+    std::atomic<int> total = 0; // nodes to look at
+};
+
 // A node graph that evaluates to a motion (DESIGN.md, "Editing and generation"). Edits are
 // checked as they are made: an edge that would close a cycle, join ports of other types or
 // feed an input that is already fed is refused with the reason, so a graph is always a DAG
 // with at most one edge per input. Evaluation pulls from the Output node; every node keeps its
 // last result, stamped, and is evaluated again only when its parameters changed or an input's
-// stamp did, so editing one clip leaves the rest of the graph's work alone.
+// stamp did, so editing one clip leaves the rest of the graph's work alone. A copy can be
+// evaluated elsewhere (on a worker) and its results taken back (adoptResults): stamps are
+// unique across all graphs, so a result never passes for another.
 class MotionGraph
 {
 public:
@@ -70,8 +83,16 @@ public:
     // Evaluates the Output node (or any node) and what it needs.
     GraphEvaluation evaluate();
     GraphEvaluation evaluate(int id);
-    // Every node, each once, in one pass over the graph (what the node editor shows of each).
-    void evaluateAll();
+    // Every node, each once, in one pass over the graph (what the node editor shows of each);
+    // with `progress`, reported there and stopped when it says so.
+    void evaluateAll(EvaluationProgress *progress = nullptr);
+    // The nodes whose last evaluation no longer stands for the graph as it is (never evaluated,
+    // edited since, or fed by one of these): what evaluateAll() would compute.
+    QSet<int> outdatedNodes() const;
+    // Takes the results of a copy of this graph evaluated elsewhere, for every node that is as
+    // it was when copied and fed as it was; the others keep theirs (and stay outdated unless
+    // they were evaluated here meanwhile).
+    void adoptResults(const MotionGraph &evaluated);
     // The node's result as last evaluated, without evaluating anything; null result when it
     // never was.
     GraphEvaluation lastEvaluation(int id) const;
@@ -111,14 +132,13 @@ private:
     void touch(int id) { ++m_entries[id].version; }
     // The nodes the roots read from, and the roots, each after its inputs, in one walk.
     std::vector<int> upstreamOrder(const std::vector<int> &roots) const;
-    void evaluateIn(const std::vector<int> &order);
+    void evaluateIn(const std::vector<int> &order, EvaluationProgress *progress = nullptr);
     void evaluateOne(const GraphNode &node, const QHash<std::pair<int, int>, int> &feeders);
 
     ClipLoader m_loader;
     std::vector<GraphNode> m_nodes;
     std::vector<GraphEdge> m_edges;
     QHash<int, Entry> m_entries;
-    quint64 m_nextStamp = 1;
     // reaches()'s index of the edges by where they start; dropped when an edge goes.
     mutable QMultiHash<int, int> m_downstream;
     mutable bool m_downstreamValid = false;

@@ -154,9 +154,9 @@ std::optional<OutputSegments> segmentsOf(const MotionGraph &graph, const GraphNo
 
 // Every node the root reads from, each after its inputs: no recursion (a chain thousands of
 // nodes long is a legal graph) and each node's evaluation looked up once.
-std::optional<OutputSegments> walk(MotionGraph &graph, int root)
+std::optional<OutputSegments> walk(const MotionGraph &graph, int root)
 {
-    if (!graph.evaluate(root).ok())
+    if (!graph.lastEvaluation(root).ok())
         return std::nullopt;
     const QHash<int, const GraphNode *> nodes = graph.nodesById();
     const QHash<std::pair<int, int>, int> feeders = graph.feeders();
@@ -179,12 +179,12 @@ std::optional<OutputSegments> walk(MotionGraph &graph, int root)
 
 } // namespace
 
-std::optional<OutputSegments> outputSegments(MotionGraph &graph, int id)
+std::optional<OutputSegments> outputSegments(const MotionGraph &graph, int id)
 {
     return walk(graph, id);
 }
 
-std::optional<OutputSegments> outputSegments(MotionGraph &graph)
+std::optional<OutputSegments> outputSegments(const MotionGraph &graph)
 {
     const std::optional<int> output = graph.outputNode();
     return output ? walk(graph, *output) : std::nullopt;

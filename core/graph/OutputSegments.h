@@ -50,10 +50,11 @@ struct OutputSegments
 // Where the clips of node id's output play and which parameters trim them (issue 7, part 4):
 // the same walk as NodeEvaluator's marks, keeping for every clip edge the innermost node that
 // sets it (a Clip's in/out, or the Cut that cuts into the clip) and for every blend the node
-// that sets its length (a Blend's frames, a Concatenate's blends[i]). Evaluates through the
-// graph's cache; nullopt when the node does not evaluate.
-std::optional<OutputSegments> outputSegments(MotionGraph &graph, int id);
-std::optional<OutputSegments> outputSegments(MotionGraph &graph); // of the Output node
+// that sets its length (a Blend's frames, a Concatenate's blends[i]). From the graph's last
+// evaluation, which must be current (MotionGraph::outdatedNodes); nullopt when the node did
+// not evaluate.
+std::optional<OutputSegments> outputSegments(const MotionGraph &graph, int id);
+std::optional<OutputSegments> outputSegments(const MotionGraph &graph); // of the Output node
 
 // The parameter value after its edge moved by `frames` output frames, within its bounds.
 int trimmedValue(const TrimTarget &target, double frames);
