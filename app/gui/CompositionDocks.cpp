@@ -89,8 +89,8 @@ CompositionDocks::CompositionDocks(ProjectDocument *document, QUndoStack *histor
 CompositionDocks::~CompositionDocks()
 {
     // The document (and its graph) may be gone already: nothing more is evaluated or shown.
-    m_evaluator->setGraph(nullptr);
     m_evaluator->disconnect();
+    m_evaluator->setGraph(nullptr);
     // The window may have deleted its docks, and these with them, first.
     if (m_panelAlive)
         m_panel->setGraph(nullptr);

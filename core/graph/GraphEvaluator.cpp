@@ -9,10 +9,11 @@ GraphEvaluator::GraphEvaluator(QObject *parent) : QObject(parent) {}
 
 GraphEvaluator::~GraphEvaluator()
 {
-    // The worker holds its own copy and loaders: it may finish after this object is gone, and
-    // its delivery then has no context to arrive in.
+    // Stopped, the worker ends after the node it is on. It is waited for: an evaluation still
+    // running when the application quits would outlive what its nodes use.
     if (m_run)
         m_run->progress.stop = true;
+    m_work.waitForFinished();
 }
 
 void GraphEvaluator::setGraph(MotionGraph *graph)
