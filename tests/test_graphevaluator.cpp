@@ -76,6 +76,7 @@ private slots:
     void finishWaitsHere();
     void aResultIsTakenOnlyWhereItHolds();
     void aStoppedEvaluationComputesNothingMore();
+    void aGraphPastItsMemoryBudgetSaysSo();
 };
 
 void TestGraphEvaluator::evaluatesOffTheGuiThread()
@@ -226,6 +227,41 @@ void TestGraphEvaluator::aStoppedEvaluationComputesNothingMore()
     graph.evaluateAll(&whole);
     QCOMPARE(whole.done.load(), 4);
     QCOMPARE(graph.evaluationCount(c.output), 1);
+}
+
+// A chain over a clip keeps one motion per node: past the budget a node is refused with the
+// reason, rather than the results eating the machine's memory (a project of 5,000 Mirror
+// nodes over two Bandai clips held 4 GB before).
+void TestGraphEvaluator::aGraphPastItsMemoryBudgetSaysSo()
+{
+    auto chain = [](MotionGraph &graph, std::vector<int> &mirrors) {
+        int previous = *graph.addNode(NodeKind::Clip, {}, {{u"path"_qs, u"walk"_qs}});
+        for (int i = 0; i < 8; ++i) {
+            mirrors.push_back(*graph.addNode(NodeKind::Mirror));
+            (void)graph.connect({previous, mirrors.back(), 0});
+            previous = mirrors.back();
+        }
+        const int output = *graph.addNode(NodeKind::Output);
+        (void)graph.connect({previous, output, 0});
+    };
+    MotionGraph whole(test::demoLoader());
+    std::vector<int> wholeMirrors;
+    chain(whole, wholeMirrors);
+    QVERIFY(whole.evaluate().ok());
+    const qint64 each = whole.lastEvaluation(wholeMirrors[0]).result->motion.memoryBytes();
+    QVERIFY(each > 0);
+    QVERIFY(whole.resultBytes() >= 10 * each); // the clip, eight mirrors, the output
+
+    MotionGraph tight(test::demoLoader());
+    std::vector<int> mirrors;
+    chain(tight, mirrors);
+    tight.setResultBudget(4 * each + each / 2); // the clip and three mirrors
+    const GraphEvaluation out = tight.evaluate();
+    QVERIFY(!out.ok());
+    QCOMPARE(out.errorNode, mirrors[3]);
+    QVERIFY2(out.error.contains(u"MB of memory"_qs), qPrintable(out.error));
+    QVERIFY(tight.lastEvaluation(mirrors[2]).ok());
+    QVERIFY(tight.resultBytes() <= tight.resultBudget());
 }
 
 QTEST_GUILESS_MAIN(TestGraphEvaluator)

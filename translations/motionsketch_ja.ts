@@ -1208,6 +1208,10 @@ export options (convert, compose, export):
         <source>node %1 has not been evaluated</source>
         <translation>ノード %1 はまだ評価されていません</translation>
     </message>
+    <message>
+        <source>the graph&apos;s results would take more than %1 MB of memory; a graph this large is not evaluated</source>
+        <translation>グラフの結果が %1 MB を超えるメモリを使うため、この大きさのグラフは評価しません</translation>
+    </message>
 </context>
 <context>
     <name>MotionIndexer</name>

@@ -52,6 +52,10 @@ void GraphEvaluator::start()
     // A copy shares the results it holds (immutable) and copies only the graph's structure:
     // linear in the nodes, and the worker never touches what the GUI thread edits.
     auto run = std::make_shared<Run>(*m_graph);
+    // The graph keeps the results the copy computes anew until it takes the copy's: both are
+    // in memory meanwhile, and the copy's budget leaves room for the old ones.
+    run->copy.setResultBudget(m_graph->resultBudget() -
+                              m_graph->resultBytes(m_graph->outdatedNodes()));
     m_run = run;
     const quint64 generation = ++m_generation;
     m_work = QtConcurrent::run([run] { run->copy.evaluateAll(&run->progress); });

@@ -256,7 +256,8 @@ std::vector<int> MotionGraph::upstreamOrder(const std::vector<int> &roots) const
     return order;
 }
 
-void MotionGraph::evaluateOne(const GraphNode &n, const QHash<std::pair<int, int>, int> &feeders)
+void MotionGraph::evaluateOne(const GraphNode &n, const QHash<std::pair<int, int>, int> &feeders,
+                              qint64 *heldBytes)
 {
     Entry &e = m_entries[n.id];
     std::vector<quint64> stamps;
@@ -290,13 +291,22 @@ void MotionGraph::evaluateOne(const GraphNode &n, const QHash<std::pair<int, int
     if (c.errorNode < 0) {
         ++c.evaluations;
         Result<ComposedMotion> result = evaluateNode(n, motions, m_loader);
-        if (result) {
+        const qint64 bytes = result ? result->motion.memoryBytes() : 0;
+        if (result && *heldBytes - e.cache.bytes + bytes > m_resultBudget) {
+            c.errorNode = n.id;
+            c.error = n.describe() + u": "_qs +
+                      Tr::tr("the graph's results would take more than %1 MB of memory; "
+                             "a graph this large is not evaluated")
+                          .arg(m_resultBudget >> 20);
+        } else if (result) {
             c.result = std::make_shared<const ComposedMotion>(std::move(*result));
+            c.bytes = bytes;
         } else {
             c.errorNode = n.id;
             c.error = n.describe() + u": "_qs + result.error();
         }
     }
+    *heldBytes += c.bytes - e.cache.bytes;
     e.cache = std::move(c);
 }
 
@@ -403,11 +413,12 @@ void MotionGraph::evaluateIn(const std::vector<int> &order, EvaluationProgress *
     const QHash<std::pair<int, int>, int> feeders = this->feeders();
     if (progress)
         progress->total = int(order.size());
+    qint64 held = resultBytes();
     for (const int n : order) {
         if (progress && progress->stop)
             return;
         if (const GraphNode *node = nodes.value(n))
-            evaluateOne(*node, feeders);
+            evaluateOne(*node, feeders, &held);
         if (progress)
             ++progress->done;
     }
@@ -425,6 +436,23 @@ QString MotionGraph::nodeError(int id) const
 {
     const auto it = m_entries.constFind(id);
     return it != m_entries.constEnd() && it->cache.errorNode == id ? it->cache.error : QString();
+}
+
+qint64 MotionGraph::resultBytes() const
+{
+    qint64 bytes = 0;
+    for (const Entry &e : m_entries)
+        bytes += e.cache.bytes;
+    return bytes;
+}
+
+qint64 MotionGraph::resultBytes(const QSet<int> &nodes) const
+{
+    qint64 bytes = 0;
+    for (const int id : nodes)
+        if (const auto e = m_entries.constFind(id); e != m_entries.cend())
+            bytes += e->cache.bytes;
+    return bytes;
 }
 
 int MotionGraph::evaluationCount(int id) const

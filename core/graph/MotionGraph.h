@@ -107,6 +107,15 @@ public:
     QString nodeError(int id) const;
     // How many times the node has been computed: what the caching tests count.
     int evaluationCount(int id) const;
+    // Every node keeps its result, so a long chain over long clips holds many motions: past
+    // this many bytes of results a node is refused (an error naming the limit) rather than the
+    // machine running out of memory.
+    static constexpr qint64 kDefaultResultBudget = qint64(1280) << 20;
+    void setResultBudget(qint64 bytes) { m_resultBudget = bytes; }
+    qint64 resultBudget() const { return m_resultBudget; }
+    // What the results kept take, in bytes: all of them, or those of some nodes.
+    qint64 resultBytes() const;
+    qint64 resultBytes(const QSet<int> &nodes) const;
     // Forgets a node's result (its file changed on disk), or every result.
     void invalidate(int id);
     void invalidateAll();
@@ -118,6 +127,7 @@ private:
         int version = -1;  // of the parameters it was computed with
         std::vector<quint64> inputStamps;
         std::shared_ptr<const ComposedMotion> result;
+        qint64 bytes = 0; // result's
         int errorNode = -1;
         QString error;
         int evaluations = 0;
@@ -133,12 +143,14 @@ private:
     // The nodes the roots read from, and the roots, each after its inputs, in one walk.
     std::vector<int> upstreamOrder(const std::vector<int> &roots) const;
     void evaluateIn(const std::vector<int> &order, EvaluationProgress *progress = nullptr);
-    void evaluateOne(const GraphNode &node, const QHash<std::pair<int, int>, int> &feeders);
+    void evaluateOne(const GraphNode &node, const QHash<std::pair<int, int>, int> &feeders,
+                     qint64 *heldBytes);
 
     ClipLoader m_loader;
     std::vector<GraphNode> m_nodes;
     std::vector<GraphEdge> m_edges;
     QHash<int, Entry> m_entries;
+    qint64 m_resultBudget = kDefaultResultBudget;
     // reaches()'s index of the edges by where they start; dropped when an edge goes.
     mutable QMultiHash<int, int> m_downstream;
     mutable bool m_downstreamValid = false;

@@ -61,6 +61,13 @@ public:
     // Appends a frame copied from another motion with the same skeleton.
     void appendFrame(const Motion &source, int frame);
 
+    // What its frames take in memory, in bytes.
+    qint64 memoryBytes() const
+    {
+        return qint64(m_rotations.capacity() * sizeof(Eigen::Quaterniond) +
+                      m_translations.capacity() * sizeof(Eigen::Vector3d));
+    }
+
 private:
     size_t index(int frame, int joint) const
     {
