@@ -66,6 +66,7 @@ add_library(motionsketch_core STATIC
     compose/MotionSequence.h compose/MotionSequence.cpp
     compose/MotionMirror.h compose/MotionMirror.cpp
     compose/MotionSpeed.h compose/MotionSpeed.cpp
+    compose/TimeWarp.h compose/TimeWarp.cpp
     compose/Retarget.h compose/Retarget.cpp
     compose/RootMotion.h compose/RootMotion.cpp
     compose/ReferencePose.h compose/ReferencePose.cpp

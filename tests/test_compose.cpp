@@ -11,6 +11,7 @@
 #include "compose/MotionSpeed.h"
 #include "compose/ReferencePose.h"
 #include "compose/Retarget.h"
+#include "compose/TimeWarp.h"
 #include "compose/TransitionQuality.h"
 #include "humanoid/HumanoidMap.h"
 #include "io/MotionFile.h"
@@ -111,6 +112,8 @@ private slots:
     void speedTwiceTakesEveryOtherFrame();
     void speedHalfSlerpsBetweenFrames();
     void speedRefusesAbsurdFactors();
+    void timeWarpPlaysKeysAtTheirTimes();
+    void timeWarpKeepsWithinItsSpeeds();
     void retargetCmuOntoBandai_data();
     void retargetCmuOntoBandai();
     void retargetRefusesNonHumanoids();
@@ -587,6 +590,57 @@ void TestCompose::mirrorPairsTheWholeRig()
     const Result<Motion> refused = mirrored(Motion(skeleton, 30, 10));
     QVERIFY(!refused.ok());
     QVERIFY2(refused.error().contains(u"sides"_qs), qPrintable(refused.error()));
+}
+
+// A time map through three keys: each plays exactly at its time, the clip's own frames
+// there, with the map rising everywhere and the head and tail as captured.
+void TestCompose::timeWarpPlaysKeysAtTheirTimes()
+{
+    LOAD(walk, kWalk);
+    const std::vector<double> keys = {20, 40, 60}, times = {20, 50, 70};
+    const Result<TimeMap> map = TimeMap::through(keys, times, walk.frameCount());
+    QVERIFY2(map.ok(), qPrintable(map.error()));
+    QVERIFY(map->notes().isEmpty());
+    QCOMPARE(map->keyTimes(), times);
+    for (size_t i = 0; i < keys.size(); ++i) {
+        QVERIFY(std::abs(map->input(times[i]) - keys[i]) < 1e-9);
+        QVERIFY(std::abs(map->output(keys[i]) - times[i]) < 1e-6);
+    }
+    QVERIFY(std::abs(map->input(10) - 10) < 1.0); // the head near its own speed
+    QCOMPARE(map->outputFrames(), walk.frameCount() + 10);
+    for (int u = 1; u < map->outputFrames(); ++u)
+        QVERIFY(map->input(u) > map->input(u - 1));
+    const Motion warped = timeWarped(walk, *map);
+    QCOMPARE(warped.frameCount(), map->outputFrames());
+    for (size_t i = 0; i < keys.size(); ++i)
+        for (int j = 0; j < walk.jointCount(); ++j)
+            QVERIFY(
+                warped.rotation(int(times[i]), j).angularDistance(walk.rotation(int(keys[i]), j)) <
+                1e-9);
+    // Keys at their own times leave the clip as it is.
+    const Result<TimeMap> same = TimeMap::through(keys, keys, walk.frameCount());
+    QVERIFY(same.ok());
+    const Motion kept = timeWarped(walk, *same);
+    QCOMPARE(kept.frameCount(), walk.frameCount());
+    QVERIFY(test::maxJointError(kept, walk) < 1e-9);
+}
+
+// Asked to play 50 frames in 10, the stretch plays at twice its speed at most: the key moves,
+// and a note says which and why. Keys out of order or outside the clip are refused.
+void TestCompose::timeWarpKeepsWithinItsSpeeds()
+{
+    LOAD(walk, kWalk);
+    const Result<TimeMap> map = TimeMap::through({10, 60}, {10, 20}, walk.frameCount());
+    QVERIFY2(map.ok(), qPrintable(map.error()));
+    QCOMPARE(map->keyTimes()[1], 35.0);
+    QCOMPARE(map->notes().size(), 1);
+    QVERIFY2(map->notes()[0].startsWith(u"keyframe 2 plays at frame 35, not 20"_qs),
+             qPrintable(map->notes()[0]));
+    const Result<TimeMap> slow = TimeMap::through({10, 20}, {10, 60}, walk.frameCount());
+    QCOMPARE(slow->keyTimes()[1], 30.0); // half speed at most
+    QVERIFY(!TimeMap::through({30, 20}, {10, 20}, walk.frameCount()).ok());
+    QVERIFY(!TimeMap::through({10, double(walk.frameCount())}, {10, 20}, walk.frameCount()).ok());
+    QVERIFY(!TimeMap::through({10}, {10, 20}, walk.frameCount()).ok());
 }
 
 void TestCompose::speedTwiceTakesEveryOtherFrame()

@@ -19,19 +19,23 @@ Motion resampled(const Motion &motion, double fps)
     const int frames = static_cast<int>(std::floor(duration * fps + 1e-6)) + 1;
     Motion out(motion.skeleton(), fps, frames);
     out.setName(motion.name());
-    const int last = motion.frameCount() - 1;
-    for (int f = 0; f < frames; ++f) {
-        const double source = std::min(f / fps * motion.fps(), double(last));
-        const int a = std::min(static_cast<int>(std::floor(source)), last);
-        const int b = std::min(a + 1, last);
-        const double t = source - a;
-        for (int j = 0; j < motion.jointCount(); ++j) {
-            out.translation(f, j) =
-                (1.0 - t) * motion.translation(a, j) + t * motion.translation(b, j);
-            out.rotation(f, j) = motion.rotation(a, j).slerp(t, motion.rotation(b, j));
-        }
-    }
+    for (int f = 0; f < frames; ++f)
+        sampleInto(motion, f / fps * motion.fps(), out, f);
     return out;
+}
+
+void sampleInto(const Motion &source, double frame, Motion &target, int targetFrame)
+{
+    const int last = source.frameCount() - 1;
+    frame = std::clamp(frame, 0.0, double(last));
+    const int a = std::min(static_cast<int>(std::floor(frame)), last);
+    const int b = std::min(a + 1, last);
+    const double t = frame - a;
+    for (int j = 0; j < source.jointCount(); ++j) {
+        target.translation(targetFrame, j) =
+            (1.0 - t) * source.translation(a, j) + t * source.translation(b, j);
+        target.rotation(targetFrame, j) = source.rotation(a, j).slerp(t, source.rotation(b, j));
+    }
 }
 
 } // namespace ms
