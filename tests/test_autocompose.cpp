@@ -72,6 +72,7 @@ private slots:
     void blendAgainstHardCut();
     void composeCommand();
     void composeCommandErrors();
+    void theSketchsTimingIsFollowed();
 
 private:
     // A database of the clips above (and the CMU walk last), held in memory.
@@ -82,6 +83,7 @@ private:
     QString m_bandai, m_catalog;
     std::optional<MotionDatabase> m_database;
     std::vector<std::vector<SearchResult>> m_sketchResults;
+    std::vector<std::vector<double>> m_keyTimes; // of the sketch's segments
 };
 
 void TestAutoCompose::initTestCase()
@@ -122,8 +124,10 @@ void TestAutoCompose::initTestCase()
     QVERIFY2(queries.ok(), qPrintable(queries.error()));
     SearchOptions search;
     search.top = 5;
-    for (const Query &q : *queries)
+    for (const Query &q : *queries) {
         m_sketchResults.push_back(SearchEngine::search(*m_database, q, search));
+        m_keyTimes.push_back(q.times());
+    }
 }
 
 // Viterbi against trying every combination of three segments' three candidates.
@@ -481,6 +485,50 @@ void TestAutoCompose::composeCommandErrors()
         QVERIFY(r.out.isEmpty());
     }
     QVERIFY(!QFileInfo::exists(out));
+}
+
+// Generate on the sketch's timing (issue 22, time warping): a Warp after each clip plays the
+// matched poses at the keyframes' times, counted from the first keyframe, which plays where its
+// clip has it; every keyframe lands within a frame of its time, the poses there are the
+// matched ones, and with the timing off the motion is the one composed without Warps.
+void TestAutoCompose::theSketchsTimingIsFollowed()
+{
+    QVERIFY(m_database);
+    ClipCache files(m_database->folder());
+    const Result<Composition> plain =
+        AutoComposer::compose(*m_database, m_sketchResults, files.loader());
+    QVERIFY2(plain.ok(), qPrintable(plain.error()));
+    AutoComposeOptions timed;
+    timed.keyTimes = m_keyTimes;
+    const Result<Composition> c =
+        AutoComposer::compose(*m_database, m_sketchResults, files.loader(), timed);
+    QVERIFY2(c.ok(), qPrintable(c.error()));
+    const double fps = c->motion->motion.fps();
+    const std::pair<int, int> first = c->segments[0].keyFrames.at(0);
+    const double origin = first.second - m_keyTimes[0][size_t(first.first)] * fps;
+    int keys = 0;
+    for (size_t s = 0; s < c->segments.size(); ++s) {
+        QVERIFY(c->segments[s].warpNode > 0);
+        QVERIFY(!c->segments[s].keyFrames.empty());
+        for (const auto &[q, frame] : c->segments[s].keyFrames) {
+            const double asked = origin + m_keyTimes[s][size_t(q)] * fps;
+            qInfo("segment %d keyframe %d: frame %d, sketched %.1f", int(s) + 1, q + 1, frame,
+                  asked);
+            QVERIFY(std::abs(frame - asked) <= 1.0);
+            ++keys;
+        }
+    }
+    QCOMPARE(keys, 5);
+    QVERIFY(c->motion->notes.isEmpty());
+    // As captured: Warps that only mark the poses, and the same motion as no Warps at all.
+    AutoComposeOptions captured = timed;
+    captured.followTiming = false;
+    const Result<Composition> off =
+        AutoComposer::compose(*m_database, m_sketchResults, files.loader(), captured);
+    QVERIFY2(off.ok(), qPrintable(off.error()));
+    QCOMPARE(off->motion->motion.frameCount(), plain->motion->motion.frameCount());
+    QCOMPARE(test::maxJointError(off->motion->motion, plain->motion->motion), 0.0);
+    QCOMPARE(off->segments[0].keyFrames.size(), c->segments[0].keyFrames.size());
 }
 
 QTEST_GUILESS_MAIN(TestAutoCompose)

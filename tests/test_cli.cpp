@@ -385,10 +385,13 @@ void TestCli::composeOptions()
         return QJsonDocument::fromJson(r.out).object();
     };
 
-    const QJsonObject plain = compose({});
+    // The margins as captured: on the sketch's timing a later segment's clip starts where its
+    // first keyframe lands on time.
+    const QStringList captured = {u"--follow-timing"_qs, u"off"_qs};
+    const QJsonObject plain = compose(captured);
     QCOMPARE(plain[u"segments"_qs].toArray().size(), 2);
-    const QJsonObject tight = compose({u"--margin"_qs, u"0"_qs});
-    const QJsonObject wide = compose({u"--margin"_qs, u"2"_qs});
+    const QJsonObject tight = compose(captured + QStringList{u"--margin"_qs, u"0"_qs});
+    const QJsonObject wide = compose(captured + QStringList{u"--margin"_qs, u"2"_qs});
     QVERIFY(!tight.isEmpty() && !wide.isEmpty());
     for (qsizetype s = 0; s < 2; ++s) {
         const QJsonObject t = tight[u"segments"_qs][s].toObject();
@@ -415,6 +418,26 @@ void TestCli::composeOptions()
             searchOnly[u"transition_cost"_qs].toDouble());
     QVERIFY(smooth[u"search_cost"_qs].toDouble() > searchOnly[u"search_cost"_qs].toDouble());
     QVERIFY(smooth[u"segments"_qs] != searchOnly[u"segments"_qs]);
+
+    // The sketch's keyframes (0, 0.5, 1, 2 and 2.3 s) play at their times, 30 fps from the
+    // first one's frame; as captured they do not, and the motion is the clips' own.
+    const QJsonObject timed = compose({});
+    QCOMPARE(timed[u"follow_timing"_qs].toBool(), true);
+    const QJsonArray frames = timed[u"keyframe_frames"_qs].toArray();
+    QCOMPARE(frames.size(), 5);
+    const int first = frames[0].toInt();
+    const QList<double> seconds = {0, 0.5, 1.0, 2.0, 2.3};
+    for (qsizetype k = 0; k < 5; ++k)
+        QVERIFY2(std::abs(frames[k].toInt() - (first + seconds[k] * 30)) <= 1,
+                 qPrintable(u"keyframe %1 at %2"_qs.arg(k + 1).arg(frames[k].toInt())));
+    const QJsonArray asCaptured = plain[u"keyframe_frames"_qs].toArray();
+    QCOMPARE(asCaptured.size(), 5);
+    QVERIFY(asCaptured != frames);
+    const Run refused = cli({u"compose"_qs, u"--db"_qs, library, u"--catalog"_qs, catalog,
+                             u"--sketch"_qs, sketchFile("walk_then_punch.json"), u"--out"_qs, out,
+                             u"--follow-timing"_qs, u"maybe"_qs});
+    QCOMPARE(refused.status, 1);
+    QVERIFY2(refused.err.contains("--follow-timing"), refused.err.constData());
 }
 
 QTEST_GUILESS_MAIN(TestCli)

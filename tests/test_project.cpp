@@ -124,11 +124,14 @@ void TestProject::initTestCase()
     SearchOptions search;
     search.top = 5;
     std::vector<std::vector<SearchResult>> results;
-    for (const Query &q : *queries)
+    AutoComposeOptions composing; // as the app composes: on the sketch's timing
+    for (const Query &q : *queries) {
         results.push_back(SearchEngine::search(*m_database, q, search));
+        composing.keyTimes.push_back(q.times());
+    }
     ClipCache clips(m_mocap);
     const Result<Composition> composition =
-        AutoComposer::compose(*m_database, results, clips.loader());
+        AutoComposer::compose(*m_database, results, clips.loader(), composing);
     QVERIFY2(composition.ok(), qPrintable(composition.error()));
     m_composedFrames = composition->motion->motion.frameCount();
 

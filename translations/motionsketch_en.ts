@@ -2,6 +2,16 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en" sourcelanguage="en">
 <context>
+    <name>NodeItem</name>
+    <message numerus="yes">
+        <source>%n keyframe(s) on the sketch&apos;s times</source>
+        <translation>
+            <numerusform>%n keyframe on the sketch&apos;s time</numerusform>
+            <numerusform>%n keyframes on the sketch&apos;s times</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>SegmentChoiceModel</name>
     <message numerus="yes">
         <source>%1 · %n clip(s), best %2</source>

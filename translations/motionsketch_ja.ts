@@ -638,10 +638,6 @@ export options (convert, compose, export):
 </translation>
     </message>
     <message>
-        <source>usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--exclude PATH] [--catalog FILE] [--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</source>
-        <translation>使い方: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--exclude PATH] [--catalog FILE] [--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</translation>
-    </message>
-    <message>
         <source>--rig %1: %2</source>
         <translation>--rig %1: %2</translation>
     </message>
@@ -758,6 +754,14 @@ export options (convert, compose, export):
     <message>
         <source>%1 is a clip of the project&apos;s motion database: write the motion elsewhere</source>
         <translation>%1 はプロジェクトのモーションデータベースのクリップです。モーションは別の場所に書き出してください</translation>
+    </message>
+    <message>
+        <source>usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--follow-timing on|off] [--exclude PATH] [--catalog FILE] [--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</source>
+        <translation>使い方: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--follow-timing on|off] [--exclude PATH] [--catalog FILE] [--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</translation>
+    </message>
+    <message>
+        <source>--follow-timing takes on or off (got &quot;%1&quot;)</source>
+        <translation>--follow-timing には on か off を指定します (指定: &quot;%1&quot;)</translation>
     </message>
 </context>
 <context>
@@ -921,6 +925,26 @@ export options (convert, compose, export):
     <message>
         <source>Speed factor</source>
         <translation>速度の倍率</translation>
+    </message>
+    <message>
+        <source>Warp</source>
+        <translation>ワープ</translation>
+    </message>
+    <message>
+        <source>Keyframe poses (clip frames)</source>
+        <translation>キーフレームのポーズ (クリップのフレーム)</translation>
+    </message>
+    <message>
+        <source>Keyframe times (frames)</source>
+        <translation>キーフレームの時刻 (フレーム)</translation>
+    </message>
+    <message>
+        <source>Follow timing (1 on, 0 off)</source>
+        <translation>タイミングに従う (1 オン、0 オフ)</translation>
+    </message>
+    <message>
+        <source>Frames before the first key</source>
+        <translation>最初のキーの前のフレーム数</translation>
     </message>
 </context>
 <context>
@@ -1212,6 +1236,26 @@ export options (convert, compose, export):
         <source>the graph&apos;s results would take more than %1 MB of memory; a graph this large is not evaluated</source>
         <translation>グラフの結果が %1 MB を超えるメモリを使うため、この大きさのグラフは評価しません</translation>
     </message>
+    <message>
+        <source>a Warp retimes one clip as captured: put it right after a Clip (or a Cut or Mirror of one)</source>
+        <translation>ワープは収録どおりの 1 つのクリップのタイミングを変えます: クリップ (またはそのカットかミラー) の直後に置いてください</translation>
+    </message>
+    <message>
+        <source>%1 keys need as many times, not %2</source>
+        <translation>%1 個のキーには同じ数の時刻が必要です (%2 個ではなく)</translation>
+    </message>
+    <message>
+        <source>keyframe %1 (frame %2 of the clip) is trimmed away</source>
+        <translation>キーフレーム %1 (クリップのフレーム %2) はトリムで切り落とされています</translation>
+    </message>
+    <message>
+        <source>key %1 does not come after key %2</source>
+        <translation>キー %1 がキー %2 の後にありません</translation>
+    </message>
+    <message>
+        <source>retimed, the clip would be too long</source>
+        <translation>タイミングを変えるとクリップが長くなりすぎます</translation>
+    </message>
 </context>
 <context>
     <name>MotionIndexer</name>
@@ -1358,6 +1402,16 @@ export options (convert, compose, export):
     <message>
         <source>%1 frames cross-fade</source>
         <translation>%1 フレームのクロスフェード</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n keyframe(s) on the sketch&apos;s times</source>
+        <translation>
+            <numerusform>キーフレーム %n 個をスケッチの時刻に</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>timing as captured</source>
+        <translation>収録どおりのタイミング</translation>
     </message>
 </context>
 <context>
@@ -1971,6 +2025,33 @@ export options (convert, compose, export):
     <message>
         <source>Join the segment before</source>
         <translation>前のセグメントに結合</translation>
+    </message>
+</context>
+<context>
+    <name>TimeWarp</name>
+    <message>
+        <source>%1 keyframes need as many times, not %2</source>
+        <translation>%1 個のキーフレームには同じ数の時刻が必要です (%2 個ではなく)</translation>
+    </message>
+    <message>
+        <source>there are no frames to retime</source>
+        <translation>タイミングを変えるフレームがありません</translation>
+    </message>
+    <message>
+        <source>the speeds allowed, %1x to %2x, are no range</source>
+        <translation>許される速さ %1 倍から %2 倍は範囲になっていません</translation>
+    </message>
+    <message>
+        <source>keyframe %1 is outside the clip (frame %2 at %3)</source>
+        <translation>キーフレーム %1 がクリップの外にあります (%3 にフレーム %2)</translation>
+    </message>
+    <message>
+        <source>keyframe %1 does not come after keyframe %2</source>
+        <translation>キーフレーム %1 がキーフレーム %2 の後にありません</translation>
+    </message>
+    <message>
+        <source>keyframe %1 plays at frame %2, not %3: its clip would have to play faster than %4x or slower than %5x</source>
+        <translation>キーフレーム %1 はフレーム %3 ではなく %2 で再生されます: クリップを %4 倍より速く、または %5 倍より遅く再生する必要があるためです</translation>
     </message>
 </context>
 <context>
@@ -3056,6 +3137,10 @@ export options (convert, compose, export):
     <message>
         <source>Not evaluated</source>
         <translation>未評価</translation>
+    </message>
+    <message>
+        <source>as captured</source>
+        <translation>収録どおり</translation>
     </message>
 </context>
 <context>

@@ -89,6 +89,8 @@ QString nodeKindTitle(NodeKind kind)
         return GraphCommand::tr("Mirror");
     case NodeKind::Speed:
         return GraphCommand::tr("Speed");
+    case NodeKind::Warp:
+        return GraphCommand::tr("Warp");
     case NodeKind::Output:
         return GraphCommand::tr("Output");
     }
@@ -222,6 +224,14 @@ QString parameterTitle(NodeKind kind, const QString &name)
         return GraphCommand::tr("Blend lengths");
     if (name == u"factor")
         return GraphCommand::tr("Speed factor");
+    if (name == u"keys")
+        return GraphCommand::tr("Keyframe poses (clip frames)");
+    if (name == u"times")
+        return GraphCommand::tr("Keyframe times (frames)");
+    if (name == u"timing")
+        return GraphCommand::tr("Follow timing (1 on, 0 off)");
+    if (name == u"head")
+        return GraphCommand::tr("Frames before the first key");
     return name;
 }
 

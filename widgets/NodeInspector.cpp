@@ -109,7 +109,7 @@ QWidget *NodeInspector::makeField(const ParameterSpec &spec)
         auto *box = new QSpinBox(m_form);
         box->setRange(int(spec.minimum), kLargestFrame);
         if (spec.minimum < 0)
-            box->setSpecialValueText(tr("last frame"));
+            box->setSpecialValueText(name == u"head" ? tr("as captured") : tr("last frame"));
         box->setKeyboardTracking(false);
         connect(box, &QSpinBox::valueChanged, this,
                 [this, name](int value) { edit(name, value, true); });

@@ -94,6 +94,8 @@ QColor nodeKindColor(NodeKind kind)
         return {76, 160, 80};
     case NodeKind::Speed:
         return {204, 90, 150};
+    case NodeKind::Warp:
+        return {190, 120, 60};
     case NodeKind::Output:
         return {90, 98, 112};
     }
@@ -168,6 +170,10 @@ QStringList NodeItem::summary() const
         return {tr("left \u2194 right")};
     case NodeKind::Speed:
         return {tr("\u00d7%1 speed").arg(n.doubleParameter(u"factor"_qs), 0, 'g', 3)};
+    case NodeKind::Warp:
+        return {n.intParameter(u"timing"_qs) ? tr("%n keyframe(s) on the sketch's times", "",
+                                                  int(n.intListParameter(u"keys"_qs).size()))
+                                             : tr("timing as captured")};
     case NodeKind::Output:
         return {};
     }

@@ -61,7 +61,8 @@ void printText(QTextStream &out, const Composition &composition)
 int Cli::compose(const QStringList &arguments)
 {
     QStringList args = arguments;
-    QString folder, catalog, sketch, outPath, topText, projectPath, weightText, marginText;
+    QString folder, catalog, sketch, outPath, topText, projectPath, weightText, marginText,
+        followTiming;
     QStringList excluded;
     for (QString value; takeOption(args, u"--exclude"_qs, value) && !value.isEmpty(); value.clear())
         excluded << value;
@@ -73,12 +74,14 @@ int Cli::compose(const QStringList &arguments)
         !takeOption(args, u"--top"_qs, topText) ||
         !takeOption(args, u"--project"_qs, projectPath) ||
         !takeOption(args, u"--transition-weight"_qs, weightText) ||
-        !takeOption(args, u"--margin"_qs, marginText))
+        !takeOption(args, u"--margin"_qs, marginText) ||
+        !takeOption(args, u"--follow-timing"_qs, followTiming))
         return fail(Tr::tr("an option is missing its value"));
     if (folder.isEmpty() || sketch.isEmpty() || outPath.isEmpty() || !args.isEmpty())
         return fail(
             Tr::tr("usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] "
-                   "[--transition-weight W] [--margin SECONDS] [--exclude PATH] [--catalog FILE] "
+                   "[--transition-weight W] [--margin SECONDS] [--follow-timing on|off] "
+                   "[--exclude PATH] [--catalog FILE] "
                    "[--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] "
                    "[--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]"));
     AutoComposeOptions options;
@@ -96,6 +99,9 @@ int Cli::compose(const QStringList &arguments)
         (!std::isfinite(options.marginSeconds = marginText.toDouble(&ok)) || !ok ||
          options.marginSeconds < 0 || options.marginSeconds > 60))
         return fail(Tr::tr("--margin takes seconds from 0 to 60 (got \"%1\")").arg(marginText));
+    if (!followTiming.isEmpty() && followTiming != u"on" && followTiming != u"off")
+        return fail(Tr::tr("--follow-timing takes on or off (got \"%1\")").arg(followTiming));
+    options.followTiming = followTiming != u"off";
     if (const QString why = exportProblem(outPath); !why.isEmpty())
         return fail(why);
     if (const QString note = ignoredOptions(delivery, outPath); !note.isEmpty())
@@ -125,14 +131,18 @@ int Cli::compose(const QStringList &arguments)
     search.exclude = databasePaths(db->folder(), excluded);
     warnAboutSearch(*db, search.exclude);
     std::vector<std::vector<SearchResult>> results;
-    for (const Query &query : input->queries)
+    for (const Query &query : input->queries) {
         results.push_back(SearchEngine::search(*db, query, search));
+        options.keyTimes.push_back(query.times());
+    }
     const double searchMs = timer.nsecsElapsed() * 1e-6;
     ClipCache clips(db->folder());
     Result<Composition> composition = AutoComposer::compose(*db, results, clips.loader(), options);
     if (!composition)
         return fail(composition.error());
     const double composeMs = timer.nsecsElapsed() * 1e-6 - searchMs;
+    for (const QString &note : composition->motion->notes)
+        err() << "motionsketch-cli: " << note << Qt::endl;
     Motion motion = composition->motion->motion;
     motion.setName(QFileInfo(outPath).completeBaseName());
     // What the export options made of it (frame rate, range, root) is what is reported written.
@@ -168,6 +178,16 @@ int Cli::compose(const QStringList &arguments)
             segments[s] = segment;
         }
         o[u"segments"_qs] = segments;
+        // Where each sketch keyframe's pose plays in the output (null: left out or unmatched).
+        QJsonArray keyframeFrames;
+        for (int k = 0; k < input->keyframeCount; ++k)
+            keyframeFrames.append(QJsonValue::Null);
+        for (size_t s = 0; s < composition->segments.size(); ++s)
+            for (const auto &[q, frame] : composition->segments[s].keyFrames)
+                if (s < input->segments.size() && q >= 0 && q < int(input->segments[s].size()))
+                    keyframeFrames[input->segments[s][size_t(q)]] = frame;
+        o[u"keyframe_frames"_qs] = keyframeFrames;
+        o[u"follow_timing"_qs] = options.followTiming;
         o[u"output"_qs] = outPath;
         // frames and fps above are the composition's (its segments' frames count in them).
         o[u"written"_qs] = QJsonObject{{u"frames"_qs, written.frameCount()},

@@ -33,6 +33,7 @@ Result<SketchInput> SketchInput::read(const QString &path, const MotionDatabase 
         return R::failure(QStringLiteral("%1: %2").arg(path, queries.error()));
     SketchInput input;
     input.queries = std::move(*queries);
+    input.keyframeCount = int(drawing->keyframes.size());
     for (const std::vector<int> &segment : drawing->effectiveSegments()) {
         input.segments.emplace_back();
         for (int k : segment)

@@ -17,7 +17,8 @@ class MotionDatabase;
 struct SketchInput
 {
     std::vector<Query> queries;
-    std::vector<std::vector<int>> segments;
+    std::vector<std::vector<int>> segments; // the keyframes each query searched
+    int keyframeCount = 0;                  // the sketch's, read or not
 
     static Result<SketchInput> read(const QString &path, const MotionDatabase &database,
                                     QTextStream &log);

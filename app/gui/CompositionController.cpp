@@ -214,6 +214,8 @@ bool CompositionController::compose(std::map<int, SearchResult> pins, const QStr
     }
     AutoComposeOptions options;
     options.character = m_docks->character();
+    if (m_keyTimes && m_keyTimes().size() == candidates.size())
+        options.keyTimes = m_keyTimes();
     Result<Composition> made =
         AutoComposer::compose(*m_database, candidates, m_docks->clipLoader(), options);
     if (!made) {

@@ -4,6 +4,8 @@
 
 #include <QObject>
 
+#include <functional>
+
 #include <map>
 #include <memory>
 
@@ -34,6 +36,11 @@ public:
                           SegmentsModel *segments, QWidget *window);
 
     void setDatabase(std::shared_ptr<const MotionDatabase> database);
+    // The sketch's keyframe times per segment, as searched: Generate plays the poses then.
+    void setKeyTimes(std::function<std::vector<std::vector<double>>()> times)
+    {
+        m_keyTimes = std::move(times);
+    }
     // The list of results and the combo box that says whose segment they are.
     void attachResults(ClipListView *results, QComboBox *segmentChoice);
     // "Use This Clip for Segment N" of the current result, for a menu or a button.
@@ -73,6 +80,7 @@ private:
     void updateUseAction();
 
     CompositionDocks *m_docks;
+    std::function<std::vector<std::vector<double>>()> m_keyTimes;
     ProjectDocument *m_document;
     SegmentsModel *m_segments;
     QWidget *m_window;

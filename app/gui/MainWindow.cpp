@@ -77,6 +77,7 @@ MainWindow::MainWindow(QWidget *parent)
     m_storyboard->setUndoStack(m_history);
     m_compositionDocks = new CompositionDocks(m_document, m_history, this);
     m_composer = new CompositionController(m_compositionDocks, m_document, m_segments, this);
+    m_composer->setKeyTimes([this] { return m_sketchSearch->keyTimes(); });
     createDocks();
     // Tabs beside the Motion Belt, which stays in front.
     auto *beltDock = findChild<QDockWidget *>(u"motionBelt"_qs);

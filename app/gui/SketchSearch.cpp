@@ -111,6 +111,9 @@ void SketchSearch::searchNow()
                 return;
             }
             emit message(problems.join(u"; "_qs));
+            m_keyTimes.clear();
+            for (const Query &query : *r->queries)
+                m_keyTimes.push_back(query.times());
             SearchOptions options;
             options.top = m_top;
             for (size_t s = 0; s < r->queries->size(); ++s)

@@ -44,6 +44,9 @@ public slots:
     // readings): what the results now coming were searched for.
     const Sketch &readSketch() const { return m_readSketch; }
     const std::vector<KeyframeReading> &readings() const { return m_readings; }
+    // The times of each segment's keyframes as last searched (those read), in seconds: what a
+    // composition's timing follows.
+    const std::vector<std::vector<double>> &keyTimes() const { return m_keyTimes; }
 
 signals:
     // segments() changed (a keyframe was split off, or joined back).
@@ -67,6 +70,7 @@ private:
     Sketch m_sketch;
     Sketch m_readSketch;
     std::vector<KeyframeReading> m_readings;
+    std::vector<std::vector<double>> m_keyTimes;
     int m_top = 20;
 };
 

@@ -3,6 +3,8 @@
 #include "Result.h"
 #include "motion/Motion.h"
 
+#include <QStringList>
+
 #include <vector>
 
 namespace ms {
@@ -21,6 +23,14 @@ struct ComposedMotion
     Motion motion;
     std::vector<int> clipStarts;         // the output frame where each clip's first frame plays
     std::vector<Transition> transitions; // between clip i and clip i + 1
+    // The output frame where each sketched keyframe's pose plays (Warp nodes place them), in
+    // the order the graph plays them.
+    std::vector<int> keyFrames;
+    // The frame of the source file that frame 0 plays, while the motion is one clip's frames as
+    // they are (a Clip, cut or mirrored); -1 once retimed or joined.
+    int sourceFrame = -1;
+    // What the composition could not do as asked (a keyframe the speed bound kept off its time).
+    QStringList notes;
 };
 
 // The clips one after another, each aligned to where the previous one ends, joined by blends

@@ -2,12 +2,14 @@
 
 #include "compose/MotionBlend.h"
 #include "compose/MotionCut.h"
+#include "compose/TimeWarp.h"
 #include "database/MotionDatabase.h"
 #include "graph/GraphJson.h"
 
 #include <QCoreApplication>
 #include <QJsonArray>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -142,6 +144,47 @@ JunctionChoice chooseBlend(const Motion &a, const Motion &b, int available,
     return j;
 }
 
+// A segment's Warp: the matched frames of its clip's source (keys) and, for each, the output
+// frames from the first key's at which the sketch's timing puts it; with the clip playing from
+// source frame `first`.
+struct WarpPlan
+{
+    QList<int> keys, times;
+    std::vector<int> queries; // the query keyframe of each key
+    int frames = 0;           // what the Warp plays
+};
+
+WarpPlan planWarp(const Candidate &c, const std::vector<double> &times, int first, bool follow,
+                  int head = -1)
+{
+    WarpPlan plan;
+    const double fps = c.clip.fps();
+    std::vector<std::pair<int, int>> matches = c.result->matches;
+    std::sort(matches.begin(), matches.end());
+    for (const auto &[q, frame] : matches) {
+        if (q < 0 || q >= int(times.size()) || frame < first || frame > c.last ||
+            (!plan.keys.isEmpty() && frame <= plan.keys.back()))
+            continue;
+        const double from =
+            plan.queries.empty() ? times[size_t(q)] : times[size_t(plan.queries[0])];
+        plan.keys << frame;
+        plan.times << std::max(plan.times.isEmpty() ? 0 : plan.times.back(),
+                               int(std::lround((times[size_t(q)] - from) * fps)));
+        plan.queries.push_back(q);
+    }
+    plan.frames = c.last - first + 1;
+    if (follow && !plan.keys.isEmpty()) {
+        std::vector<double> inClip, at;
+        for (qsizetype i = 0; i < plan.keys.size(); ++i) {
+            inClip.push_back(plan.keys[i] - first);
+            at.push_back(plan.times[i] + (head >= 0 ? head : plan.keys[0] - first));
+        }
+        if (const Result<TimeMap> map = TimeMap::through(inClip, at, plan.frames))
+            plan.frames = map->outputFrames();
+    }
+    return plan;
+}
+
 } // namespace
 
 Result<Composition> AutoComposer::compose(const MotionDatabase &database,
@@ -222,47 +265,107 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
     Composition out{MotionGraph(plays), {}, {}, 0, 0, nullptr, character};
     QList<int> blends;
     int available = 0;
+    // With the sketch's times, output frames are counted so that the first segment's first
+    // keyframe plays where its clip has it; every other keyframe plays at its time from there.
+    const bool warped = options.keyTimes.size() == size_t(segments);
+    double origin = 0;
+    int start = 0, previousFrames = 0; // where the segment's clip starts; the previous one's length
+    std::vector<WarpPlan> plans;
     for (size_t s = 0; s < size_t(segments); ++s) {
         const Candidate &c = pool[s][size_t(chosen[s])];
         const DatabaseMotion &entry = database.motion(c.result->motion);
-        SegmentChoice choice{c.index,     *c.result, entry.path, entry.take,
-                             entry.label, c.first,   c.last,     0};
+        SegmentChoice choice{c.index, *c.result, entry.path, entry.take, entry.label,
+                             c.first, c.last,    0,          0,          {}};
         choice.clipNode = *out.graph.addNode(NodeKind::Clip, QPointF(0, 140.0 * double(s)),
                                              {{u"path"_qs, entry.path},
                                               {u"take"_qs, entry.take},
                                               {u"in"_qs, c.first},
                                               {u"out"_qs, c.last}});
         out.searchCost += c.result->cost;
+        int blend = 0;
         if (s > 0) {
             const Candidate &previous = pool[s - 1][size_t(chosen[s - 1])];
             JunctionChoice j = chooseBlend(previous.clip, c.clip, available, options);
             j.cost = parts[s][size_t(chosen[s - 1])][size_t(chosen[s])];
             out.transitionCost += j.cost.total();
-            blends << j.blendFrames;
-            available = c.clip.frameCount() - j.blendFrames;
+            blend = j.blendFrames;
             out.junctions.push_back(j);
-        } else {
-            available = c.clip.frameCount();
         }
+        int frames = c.clip.frameCount();
+        if (warped) {
+            // Between its keys a Warp plays the sketch's timing; the first key lands at its
+            // time by where the clip starts (its head plays as captured, so that trimming it
+            // on the timeline shortens it).
+            const std::vector<double> &times = options.keyTimes[s];
+            WarpPlan plan = planWarp(c, times, c.first, options.followTiming);
+            int stretch = -1;
+            if (s > 0)
+                start += previousFrames - blend;
+            if (!plan.keys.isEmpty()) {
+                const int key = plan.keys.front();
+                const double at = times[size_t(plan.queries.front())] * c.clip.fps();
+                if (s == 0) {
+                    origin = (key - c.first) - at;
+                } else if (options.followTiming) {
+                    const int head = int(std::lround(origin + at)) - start;
+                    const int first = std::clamp(key - head, 0, std::max(0, key - blend));
+                    // A clip with too little before its first key stretches what it has.
+                    stretch = first == 0 && head > key ? head : -1;
+                    if (first != c.first || stretch >= 0) {
+                        plan = planWarp(c, times, first, true, stretch);
+                        (void)out.graph.setParameter(choice.clipNode, u"in"_qs, first);
+                        choice.first = first;
+                    }
+                }
+            }
+            frames = plan.frames;
+            if (s > 0) {
+                // A clip sped up may be shorter than the blend chosen for it as captured.
+                blend = std::clamp(blend, 0, std::min(frames, available));
+                out.junctions.back().blendFrames = blend;
+            }
+            choice.warpNode = *out.graph.addNode(NodeKind::Warp, QPointF(150, 140.0 * double(s)),
+                                                 {{u"keys"_qs, QVariant::fromValue(plan.keys)},
+                                                  {u"times"_qs, QVariant::fromValue(plan.times)},
+                                                  {u"timing"_qs, options.followTiming ? 1 : 0},
+                                                  {u"head"_qs, stretch}});
+            out.graph.connect({choice.clipNode, choice.warpNode, 0});
+            previousFrames = frames;
+            plans.push_back(std::move(plan));
+        }
+        if (s > 0)
+            blends << blend;
+        available = frames - blend;
         out.segments.push_back(std::move(choice));
     }
+    // What plays each segment: its Warp, or its Clip.
+    auto player = [&out](int s) {
+        const SegmentChoice &c = out.segments[size_t(s)];
+        return c.warpNode ? c.warpNode : c.clipNode;
+    };
 
     const double middle = 70.0 * (segments - 1);
     const int output = *out.graph.addNode(NodeKind::Output, QPointF(560, middle));
     if (segments == 1) {
-        out.graph.connect({out.segments[0].clipNode, output, 0});
+        out.graph.connect({player(0), output, 0});
     } else {
         const int join = *out.graph.addNode(
             NodeKind::Concatenate, QPointF(300, middle),
             {{u"inputs"_qs, segments}, {u"blends"_qs, QVariant::fromValue(blends)}});
         for (int s = 0; s < segments; ++s)
-            out.graph.connect({out.segments[size_t(s)].clipNode, join, s});
+            out.graph.connect({player(s), join, s});
         out.graph.connect({join, output, 0});
     }
     const GraphEvaluation evaluated = out.graph.evaluate();
     if (!evaluated.ok())
         return R::failure(evaluated.error);
     out.motion = evaluated.result;
+    // The output marks every Warp's keys in the order the segments play.
+    size_t next = 0;
+    for (size_t s = 0; s < plans.size(); ++s)
+        for (const int q : plans[s].queries)
+            if (next < out.motion->keyFrames.size())
+                out.segments[s].keyFrames.emplace_back(q, out.motion->keyFrames[next++]);
     const std::vector<TransitionQuality> quality = transitionQuality(*out.motion);
     for (size_t j = 0; j < out.junctions.size() && j < quality.size(); ++j)
         out.junctions[j].quality = quality[j];

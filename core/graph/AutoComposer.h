@@ -29,6 +29,12 @@ struct AutoComposeOptions
     // The rig every clip is put on before it is cut and blended; without one, the skeleton of
     // the first segment's best result (clips of other skeletons are retargeted onto it).
     std::shared_ptr<const Character> character;
+    // The sketch's keyframe times per segment, in seconds (Sketch::segmentTimes): each clip
+    // then goes through a Warp node that plays its matched poses at those times (bounded to
+    // half to twice its own speed), the first keyframe where its clip has it. Empty: no Warp.
+    std::vector<std::vector<double>> keyTimes;
+    // Whether the Warps follow those times, or only mark where the poses play.
+    bool followTiming = true;
 };
 
 // The clip chosen for one segment.
@@ -41,6 +47,9 @@ struct SegmentChoice
     QString label;
     int first = 0, last = 0; // the frames of the source the clip plays: the widened span
     int clipNode = 0;
+    int warpNode = 0; // 0: none
+    // Where each matched keyframe's pose plays in the output: (query keyframe, output frame).
+    std::vector<std::pair<int, int>> keyFrames;
 };
 
 // How two consecutive segments were joined.

@@ -24,7 +24,7 @@ constexpr KindInfo kKinds[] = {
     {NodeKind::Clip, u"clip"},     {NodeKind::Cut, u"cut"},
     {NodeKind::Blend, u"blend"},   {NodeKind::Concatenate, u"concatenate"},
     {NodeKind::Mirror, u"mirror"}, {NodeKind::Speed, u"speed"},
-    {NodeKind::Output, u"output"},
+    {NodeKind::Warp, u"warp"},     {NodeKind::Output, u"output"},
 };
 
 std::optional<int> wholeNumber(const QVariant &value)
@@ -105,6 +105,11 @@ const std::vector<ParameterSpec> &parameterSpecs(NodeKind kind)
         {u"inputs"_qs, T::Int, 2, 1},
         {u"blends"_qs, T::IntList, QVariant::fromValue(QList{10}), 0}};
     static const std::vector<ParameterSpec> speed = {{u"factor"_qs, T::Double, 1.0, 0}};
+    static const std::vector<ParameterSpec> warp = {
+        {u"keys"_qs, T::IntList, QVariant::fromValue(QList<int>()), 0},
+        {u"times"_qs, T::IntList, QVariant::fromValue(QList<int>()), 0},
+        {u"timing"_qs, T::Int, 1, 0},
+        {u"head"_qs, T::Int, -1, -1}};
     static const std::vector<ParameterSpec> none;
     switch (kind) {
     case NodeKind::Clip:
@@ -117,6 +122,8 @@ const std::vector<ParameterSpec> &parameterSpecs(NodeKind kind)
         return concatenate;
     case NodeKind::Speed:
         return speed;
+    case NodeKind::Warp:
+        return warp;
     default:
         return none;
     }

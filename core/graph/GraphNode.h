@@ -11,7 +11,7 @@
 
 namespace ms {
 
-enum class NodeKind { Clip, Cut, Blend, Concatenate, Mirror, Speed, Output };
+enum class NodeKind { Clip, Cut, Blend, Concatenate, Mirror, Speed, Warp, Output };
 
 // What travels along an edge. Only motions do for now; ports carry a type so that parameter
 // inputs (a blend length driven by another node) can come without changing the graph's rules.
@@ -61,7 +61,11 @@ std::vector<NodeKind> allNodeKinds();
 
 // Clip: path (a file, or a database motion's path relative to the database folder), take, in,
 // out (-1: the last frame). Cut: first, last (-1: the last frame). Blend: frames. Concatenate:
-// inputs, blends (one per junction). Speed: factor. Mirror and Output have none.
+// inputs, blends (one per junction). Speed: factor. Warp: keys (frames of the source clip where
+// the sketched keyframes' poses are), times (the output frames they play at, counted from the
+// first key's), timing (1: play them then, 0: as captured), head (the output frames before the
+// first key, its frames stretched to fill them; -1: as captured).
+// Mirror and Output have none.
 const std::vector<ParameterSpec> &parameterSpecs(NodeKind kind);
 const ParameterSpec *parameterSpec(NodeKind kind, const QString &name);
 

@@ -4,6 +4,7 @@
 #include "compose/MotionCut.h"
 #include "compose/MotionMirror.h"
 #include "compose/MotionSpeed.h"
+#include "compose/TimeWarp.h"
 
 #include <QCoreApplication>
 
@@ -25,7 +26,10 @@ struct Tr
 
 ComposedMotion single(Motion motion)
 {
-    return {std::move(motion), {0}, {}};
+    ComposedMotion composed;
+    composed.motion = std::move(motion);
+    composed.clipStarts = {0};
+    return composed;
 }
 
 // The marks of `part` where it plays from output frame `offset` on, into `into`; clip i + 1
@@ -36,6 +40,8 @@ void addMarks(ComposedMotion &into, const ComposedMotion &part, int offset)
         into.clipStarts.push_back(part.clipStarts[i] + offset);
     for (const Transition &t : part.transitions)
         into.transitions.push_back({t.start + offset, t.length});
+    for (const int key : part.keyFrames)
+        into.keyFrames.push_back(key + offset);
 }
 
 // Marks mapped through frame f -> map(f), dropping what falls outside [0, frames).
@@ -52,6 +58,11 @@ void remapMarks(ComposedMotion &composed, const ComposedMotion &source, Map map)
         if (start > 0 && start < frames)
             composed.transitions.push_back({start, std::min(end, frames) - start});
     }
+    composed.keyFrames.clear();
+    for (const int key : source.keyFrames)
+        if (const int f = map(key); f >= 0 && f < frames)
+            composed.keyFrames.push_back(f);
+    composed.notes = source.notes;
 }
 
 int lastFrame(int requested, const Motion &motion)
@@ -67,6 +78,7 @@ R cutNode(const ComposedMotion &input, int first, int last)
         return R::failure(part.error());
     ComposedMotion out = single(std::move(*part));
     remapMarks(out, input, [first](int f) { return f - first; });
+    out.sourceFrame = input.sourceFrame >= 0 ? input.sourceFrame + first : -1;
     return out;
 }
 
@@ -80,8 +92,9 @@ R clipNode(const GraphNode &node, const ClipLoader &loader)
     Result<Motion> motion = loader(path, node.intParameter(u"take"_qs));
     if (!motion)
         return R::failure(motion.error());
-    return cutNode(single(std::move(*motion)), node.intParameter(u"in"_qs),
-                   node.intParameter(u"out"_qs));
+    ComposedMotion whole = single(std::move(*motion));
+    whole.sourceFrame = 0;
+    return cutNode(whole, node.intParameter(u"in"_qs), node.intParameter(u"out"_qs));
 }
 
 R blendNode(const ComposedMotion &a, const ComposedMotion &b, int frames)
@@ -103,6 +116,8 @@ R blendNode(const ComposedMotion &a, const ComposedMotion &b, int frames)
     // b's own marks only line up when it kept its frame rate.
     if (b.motion.fps() == a.motion.fps())
         addMarks(out, b, start);
+    out.sourceFrame = -1;
+    out.notes << b.notes;
     return out;
 }
 
@@ -122,9 +137,11 @@ R concatenateNode(const GraphNode &node, const std::vector<const ComposedMotion 
     if (!joined)
         return joined;
     ComposedMotion out = std::move(*joined);
-    for (size_t i = 0; i < inputs.size(); ++i)
+    for (size_t i = 0; i < inputs.size(); ++i) {
         if (inputs[i]->motion.fps() == out.motion.fps())
             addMarks(out, *inputs[i], out.clipStarts[i]);
+        out.notes << inputs[i]->notes;
+    }
     std::sort(out.clipStarts.begin(), out.clipStarts.end());
     std::sort(out.transitions.begin(), out.transitions.end(),
               [](const Transition &x, const Transition &y) { return x.start < y.start; });
@@ -138,6 +155,63 @@ R speedNode(const ComposedMotion &input, double factor)
         return R::failure(fast.error());
     ComposedMotion out = single(std::move(*fast));
     remapMarks(out, input, [factor](int f) { return int(std::lround(f / factor)); });
+    return out;
+}
+
+// Plays the sketched keyframes' poses at their times: keys are frames of the source clip, so
+// trimming the clip under the Warp keeps them on the same poses.
+R warpNode(const GraphNode &node, const ComposedMotion &input)
+{
+    if (input.sourceFrame < 0)
+        return R::failure(Tr::tr("a Warp retimes one clip as captured: put it right after a Clip "
+                                 "(or a Cut or Mirror of one)"));
+    const QList<int> keys = node.intListParameter(u"keys"_qs);
+    const QList<int> times = node.intListParameter(u"times"_qs);
+    if (keys.size() != times.size())
+        return R::failure(
+            Tr::tr("%1 keys need as many times, not %2").arg(keys.size()).arg(times.size()));
+    std::vector<double> inClip, at;
+    QStringList notes = input.notes;
+    const int frames = input.motion.frameCount();
+    for (qsizetype i = 0; i < keys.size(); ++i) {
+        const int frame = keys[i] - input.sourceFrame;
+        if (frame < 0 || frame >= frames)
+            notes << Tr::tr("keyframe %1 (frame %2 of the clip) is trimmed away")
+                         .arg(i + 1)
+                         .arg(keys[i]);
+        else if (!inClip.empty() && frame <= inClip.back())
+            return R::failure(Tr::tr("key %1 does not come after key %2").arg(i + 1).arg(i));
+        else {
+            inClip.push_back(frame);
+            at.push_back(times[i]);
+        }
+    }
+    ComposedMotion out = input;
+    out.notes = notes;
+    if (node.intParameter(u"timing"_qs) == 0 || inClip.empty()) {
+        // As captured: the poses play where the clip has them.
+        for (const double frame : inClip)
+            out.keyFrames.push_back(int(frame));
+        return out;
+    }
+    // Times count from the first key, which plays where the clip has it (the head before it
+    // as captured) or `head` frames in.
+    const int head = node.intParameter(u"head"_qs);
+    const double shift = (head >= 0 ? head : inClip.front()) - at.front();
+    for (double &t : at)
+        t += shift;
+    Result<TimeMap> map = TimeMap::through(inClip, at, frames);
+    if (!map)
+        return R::failure(map.error());
+    if (double(map->outputFrames()) * input.motion.jointCount() > double(Motion::kMaxSamples))
+        return R::failure(Tr::tr("retimed, the clip would be too long"));
+    out.motion = timeWarped(input.motion, *map);
+    remapMarks(out, input, [&](int f) { return int(std::lround(map->output(f))); });
+    out.keyFrames.clear();
+    for (const double t : map->keyTimes())
+        out.keyFrames.push_back(int(std::lround(t)));
+    out.notes = notes + map->notes();
+    out.sourceFrame = -1;
     return out;
 }
 
@@ -160,8 +234,12 @@ Result<ComposedMotion> evaluateNode(const GraphNode &node,
         Result<Motion> flipped = mirrored(inputs[0]->motion);
         if (!flipped)
             return R::failure(flipped.error());
-        return ComposedMotion{std::move(*flipped), inputs[0]->clipStarts, inputs[0]->transitions};
+        ComposedMotion out = *inputs[0];
+        out.motion = std::move(*flipped);
+        return out;
     }
+    case NodeKind::Warp:
+        return warpNode(node, *inputs[0]);
     case NodeKind::Speed:
         return speedNode(*inputs[0], node.doubleParameter(u"factor"_qs));
     case NodeKind::Output:

@@ -110,6 +110,12 @@ std::optional<OutputSegments> segmentsOf(const MotionGraph &graph, const GraphNo
     }
     case NodeKind::Speed:
         return speedSegments(std::move(inputs[0]), frames, node->doubleParameter(u"factor"_qs));
+    case NodeKind::Warp: {
+        // Drawn as the clip stretched evenly: a drag of its edges is scaled by the overall
+        // speed, which is the speed at its ends only where the warp keeps the clip's own.
+        const double factor = double(std::max(1, inputs[0].frames)) / std::max(1, frames);
+        return speedSegments(std::move(inputs[0]), frames, factor);
+    }
     case NodeKind::Mirror:
     case NodeKind::Output:
         inputs[0].frames = frames;

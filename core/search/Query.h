@@ -30,6 +30,15 @@ struct Query
     std::function<void(const MotionDatabase &, std::vector<SearchResult> &)> rescore;
     static constexpr int kRescoreDepth = 100;
 
+    // Each keyframe's time, in order: the timing a composition follows.
+    std::vector<double> times() const
+    {
+        std::vector<double> t;
+        for (const QueryKeyframe &k : keyframes)
+            t.push_back(k.time);
+        return t;
+    }
+
     // Poses at the given frames of a motion, timed as in the motion (query by example).
     static Result<Query> fromMotion(const Motion &motion, const std::vector<int> &frames);
 };
