@@ -105,6 +105,29 @@ QByteArray deepCollada(int depth)
                  "url=\"#s\"/></scene></COLLADA>\n";
 }
 
+// Nodes kept in a library and joined by <instance_node> references, which assimp follows
+// as it follows child nodes: a chain `length` long, or (length 0) two nodes naming each other.
+QByteArray instancedCollada(int length)
+{
+    QByteArray nodes;
+    if (length == 0)
+        nodes = "<node id=\"a\" type=\"JOINT\"><instance_node url=\"#b\"/></node>"
+                "<node id=\"b\" type=\"JOINT\"><instance_node url=\"#a\"/></node>";
+    for (int i = 0; i < length; ++i)
+        nodes += "<node id=\"n" + QByteArray::number(i) + "\" type=\"JOINT\">" +
+                 (i + 1 < length ? "<instance_node url=\"#n" + QByteArray::number(i + 1) + "\"/>"
+                                 : QByteArray()) +
+                 "</node>";
+    return "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/"
+           "COLLADASchema\" version=\"1.4.1\"><library_nodes>" +
+           nodes +
+           "</library_nodes><library_visual_scenes><visual_scene id=\"s\"><node id=\"top\">"
+           "<instance_node url=\"#" +
+           (length == 0 ? QByteArray("a") : QByteArray("n0")) +
+           "\"/></node></visual_scene></library_visual_scenes><scene><instance_visual_scene "
+           "url=\"#s\"/></scene></COLLADA>\n";
+}
+
 QByteArray deepAsciiFbx(int depth)
 {
     return "; FBX 7.4.0 project file\nFBXHeaderExtension:  {\n FBXVersion: 7400\n}\nObjects:  {\n" +
@@ -217,6 +240,9 @@ void TestHostile::initTestCase()
     hostile(u"absurd-frames.bvh"_qs, absurdFrameCount(bvh));
     hostile(u"deep.bvh"_qs, deepHierarchy(20000));
     hostile(u"deep.dae"_qs, deepCollada(10000));
+    // Three levels of XML, but assimp recursed through the references until it crashed.
+    hostile(u"instance-cycle.dae"_qs, instancedCollada(0));
+    hostile(u"instance-chain.dae"_qs, instancedCollada(12000));
     hostile(u"deep-ascii.fbx"_qs, deepAsciiFbx(30000));
     hostile(u"deep-binary.fbx"_qs, deepBinaryFbx(10000));
     hostile(u"deep-chain.gltf"_qs, deepGltfChain(20000));

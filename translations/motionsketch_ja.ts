@@ -241,6 +241,10 @@
         <source>%1: image %L2 would be read from %3, outside the file&apos;s folder; refused</source>
         <translation>%1: 画像 %L2 はファイルのフォルダーの外 (%3) から読み込まれるため、拒否しました</translation>
     </message>
+    <message>
+        <source>%1: its nodes instance one another round a circle; assimp 5.2.5 would crash reading it</source>
+        <translation>%1: ノードが互いを循環してインスタンス化しています。assimp 5.2.5 は読み込むとクラッシュします</translation>
+    </message>
 </context>
 <context>
     <name>AutoComposer</name>

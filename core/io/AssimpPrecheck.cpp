@@ -163,8 +163,13 @@ Result<QJsonObject> precheckForAssimp(const QString &path)
     if (Status signature = checkSignature(file, suffix, name); !signature)
         return R::failure(signature.error());
     if (suffix == u"dae" || suffix == u"fbx") {
-        const int depth = suffix == u"dae" ? NestingDepth::ofXml(file, kDeepestNesting)
+        bool cycle = false;
+        const int depth = suffix == u"dae" ? NestingDepth::ofCollada(file, kDeepestNesting, &cycle)
                                            : NestingDepth::ofFbx(file, kDeepestNesting);
+        if (cycle)
+            return R::failure(Tr::tr("%1: its nodes instance one another round a circle; assimp "
+                                     "5.2.5 would crash reading it")
+                                  .arg(name));
         if (Status nesting = checkDepth(depth, name); !nesting)
             return R::failure(nesting.error());
         return QJsonObject();

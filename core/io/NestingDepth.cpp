@@ -1,5 +1,6 @@
 #include "io/NestingDepth.h"
 
+#include <QHash>
 #include <QIODevice>
 #include <QJsonArray>
 #include <QXmlStreamReader>
@@ -89,7 +90,92 @@ int asciiFbxDepth(QIODevice &device, int limit)
     return deepest;
 }
 
+// The longest chain of nodes along `children` (node i's are children[i]), each node counting
+// one, found without recursion; past `limit` it stops. A child already on the way down is a
+// cycle: not followed round, and said.
+int longestChain(const std::vector<std::vector<int>> &children, int limit, bool *cycle)
+{
+    const size_t n = children.size();
+    std::vector<int> below(n, -1); // -1 not seen, -2 on the stack now
+    int deepest = 0;
+    for (size_t root = 0; root < n && deepest <= limit; ++root) {
+        if (below[root] >= 0)
+            continue;
+        std::vector<std::pair<size_t, size_t>> stack{{root, 0}}; // node, next child
+        below[root] = -2;
+        while (!stack.empty()) {
+            auto &[node, next] = stack.back();
+            if (next < children[node].size()) {
+                const int child = children[node][next++];
+                if (child < 0 || size_t(child) >= n)
+                    continue;
+                if (int(stack.size()) > limit)
+                    return limit + 1;
+                if (below[size_t(child)] == -2 && cycle)
+                    *cycle = true;
+                if (below[size_t(child)] == -1) {
+                    below[size_t(child)] = -2;
+                    stack.emplace_back(size_t(child), 0);
+                }
+                continue;
+            }
+            int depth = 1;
+            for (const int child : children[node])
+                if (child >= 0 && size_t(child) < n)
+                    depth = std::max(depth, below[size_t(child)] + 1);
+            below[node] = depth;
+            deepest = std::max(deepest, depth);
+            stack.pop_back();
+        }
+    }
+    return deepest;
+}
+
 } // namespace
+
+int NestingDepth::ofCollada(QIODevice &device, int limit, bool *cycle)
+{
+    // assimp follows <instance_node url="#id"> into the node it names as it follows a child
+    // node, so the depth it recurses to is that of the nodes joined both ways, not the XML's.
+    QXmlStreamReader xml(&device);
+    int depth = 0, deepest = 0;
+    std::vector<std::vector<int>> children;
+    std::vector<int> open;                          // the <node>s around this point
+    std::vector<std::pair<int, QString>> instances; // (node, id it instances)
+    QHash<QString, int> ids;
+    while (!xml.atEnd() && deepest <= limit && children.size() < (size_t(1) << 22)) {
+        const QXmlStreamReader::TokenType token = xml.readNext();
+        if (token == QXmlStreamReader::StartElement) {
+            deepest = std::max(deepest, ++depth);
+            if (xml.name() == u"node") {
+                const int node = int(children.size());
+                children.emplace_back();
+                if (!open.empty())
+                    children[size_t(open.back())].push_back(node);
+                const QString id = xml.attributes().value(QStringLiteral("id")).toString();
+                if (!id.isEmpty())
+                    ids.insert(id, node);
+                open.push_back(node);
+            } else if (xml.name() == u"instance_node" && !open.empty()) {
+                const QStringView url = xml.attributes().value(QStringLiteral("url"));
+                if (url.startsWith(u'#'))
+                    instances.emplace_back(open.back(), url.mid(1).toString());
+            }
+        } else if (token == QXmlStreamReader::EndElement) {
+            --depth;
+            if (xml.name() == u"node" && !open.empty())
+                open.pop_back();
+        }
+    }
+    if (deepest > limit)
+        return deepest;
+    for (const auto &[node, id] : instances)
+        if (const auto target = ids.constFind(id); target != ids.cend())
+            children[size_t(node)].push_back(*target);
+    // The elements around the outermost nodes (COLLADA, library_visual_scenes, visual_scene)
+    // are a few levels on top of the node chain.
+    return std::max(deepest, longestChain(children, limit, cycle) + 3);
+}
 
 int NestingDepth::ofXml(QIODevice &device, int limit)
 {
@@ -115,43 +201,12 @@ int NestingDepth::ofFbx(QIODevice &device, int limit)
 int NestingDepth::ofGltfNodes(const QJsonObject &gltf, int limit)
 {
     const QJsonArray nodes = gltf.value(u"nodes").toArray();
-    const qsizetype n = nodes.size();
-    // Depth below each node, found children first (an explicit stack, no recursion).
-    std::vector<int> below(size_t(n), -1); // -1 not seen, -2 on the stack now
-    int deepest = 0;
-    for (qsizetype root = 0; root < n && deepest <= limit; ++root) {
-        if (below[size_t(root)] >= 0)
-            continue;
-        std::vector<std::pair<qsizetype, qsizetype>> stack{{root, 0}}; // node, next child
-        below[size_t(root)] = -2;
-        while (!stack.empty()) {
-            auto &[node, next] = stack.back();
-            const QJsonArray children = nodes[node].toObject().value(u"children").toArray();
-            if (next < children.size()) {
-                const qsizetype child = children[next++].toInteger(-1);
-                if (child < 0 || child >= n)
-                    continue; // assimp refuses it with its own message
-                if (int(stack.size()) > limit)
-                    return limit + 1;
-                if (below[size_t(child)] == -1) { // (one on the stack: a cycle, which assimp
-                                                  // refuses with its own message)
-                    below[size_t(child)] = -2;
-                    stack.emplace_back(child, 0);
-                }
-                continue;
-            }
-            int depth = 1;
-            for (const QJsonValue &c : children) {
-                const qsizetype child = c.toInteger(-1);
-                if (child >= 0 && child < n)
-                    depth = std::max(depth, below[size_t(child)] + 1);
-            }
-            below[size_t(node)] = depth;
-            deepest = std::max(deepest, depth);
-            stack.pop_back();
-        }
-    }
-    return deepest;
+    std::vector<std::vector<int>> children(size_t(nodes.size()));
+    for (qsizetype i = 0; i < nodes.size(); ++i)
+        for (const QJsonValue &c : nodes[i].toObject().value(u"children").toArray())
+            children[size_t(i)].push_back(int(c.toInteger(-1)));
+    // A cycle is not followed round: assimp refuses it with its own message.
+    return longestChain(children, limit, nullptr);
 }
 
 } // namespace ms

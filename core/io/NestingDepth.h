@@ -15,6 +15,10 @@ struct NestingDepth
 {
     // The deepest element nesting; a malformed document is measured up to where it breaks.
     static int ofXml(QIODevice &device, int limit);
+    // Collada: the deeper of the element nesting and the longest chain of nodes through child
+    // nodes and <instance_node> references (which assimp follows the same way); nodes that
+    // instance one another round a circle set *cycle.
+    static int ofCollada(QIODevice &device, int limit, bool *cycle);
     // The deepest block (ASCII: braces outside strings and comments) or node record (binary).
     static int ofFbx(QIODevice &device, int limit);
     // The longest chain of "children" from any node (a cycle is not followed round).
