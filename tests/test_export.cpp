@@ -8,6 +8,7 @@
 #include "motion/Units.h"
 
 #include <QDir>
+#include <QMap>
 #include <QProcess>
 #include <QScopeGuard>
 #include <QTemporaryDir>
@@ -183,21 +184,27 @@ void TestExport::aFullDiskKeepsTheOldFile()
     auto unmount = qScopeGuard([&] { QProcess::execute(u"umount"_qs, {small}); });
     const Motion little = test::syntheticWalk(10);
     const Motion large = test::syntheticWalk(12000);
-    for (const char *suffix : {"bvh", "fbx", "glb"}) {
+    auto contents = [&small] {
+        QMap<QString, QByteArray> files;
+        for (const QString &name : QDir(small).entryList(QDir::Files)) {
+            QFile file(small + u'/' + name);
+            if (file.open(QIODevice::ReadOnly))
+                files.insert(name, file.readAll());
+        }
+        return files;
+    };
+    // A .gltf comes with its .bin: neither may be left half-written.
+    for (const char *suffix : {"bvh", "fbx", "glb", "gltf"}) {
         const QString path = small + u"/take."_qs + QString::fromLatin1(suffix);
         QVERIFY(MotionFile::save(little, path).ok());
-        QFile before(path);
-        QVERIFY(before.open(QIODevice::ReadOnly));
-        const QByteArray content = before.readAll();
-        before.close();
+        const QMap<QString, QByteArray> before = contents();
+        QCOMPARE(before.size(), QByteArrayView(suffix) == "gltf" ? 2 : 1);
         const Status full = MotionFile::save(large, path);
         QVERIFY2(!full.ok(), suffix);
         QVERIFY2(full.error().contains(u"disk full"_qs), qPrintable(full.error()));
-        QFile after(path);
-        QVERIFY(after.open(QIODevice::ReadOnly));
-        QCOMPARE(after.readAll(), content);
-        QCOMPARE(QDir(small).entryList(QDir::Files).size(), 1); // no temporary left behind
-        QVERIFY(QFile::remove(path));
+        QCOMPARE(contents(), before); // no temporary left behind either
+        for (const QString &name : before.keys())
+            QVERIFY(QFile::remove(small + u'/' + name));
     }
 }
 
@@ -223,6 +230,11 @@ void TestExport::linksAndOtherFilesAreNotWrittenThrough()
         QVERIFY2(!written.ok() && written.error().contains(u"symbolic link"_qs), suffix);
         QVERIFY(QFileInfo(link).isSymLink());
     }
+    // A .gltf's buffer beside it is a file of its own: a link there is not written through.
+    QVERIFY(QFile::link(precious, dir.filePath(u"scene.bin"_qs)));
+    const Status gltf = MotionFile::save(test::syntheticWalk(20), dir.filePath(u"scene.gltf"_qs));
+    QVERIFY2(!gltf.ok() && gltf.error().contains(u"symbolic link"_qs), qPrintable(gltf.error()));
+    QVERIFY(!QFileInfo::exists(dir.filePath(u"scene.gltf"_qs)));
     for (const QString &name : {u"folder.bvh"_qs, u"pipe.bvh"_qs}) {
         const Status written = MotionFile::save(walk, dir.filePath(name));
         QVERIFY2(!written.ok() && written.error().contains(u"not a regular file"_qs),

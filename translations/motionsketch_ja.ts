@@ -819,6 +819,14 @@ export options (convert, compose, export):
         <source>nothing to write: the motion is empty</source>
         <translation>書き出すものがありません: モーションが空です</translation>
     </message>
+    <message>
+        <source>assimp gave no buffer to write</source>
+        <translation>assimp が書き出すバッファを返しませんでした</translation>
+    </message>
+    <message>
+        <source>assimp gave %1 buffers, not one</source>
+        <translation>assimp がバッファを 1 つではなく %1 個返しました</translation>
+    </message>
 </context>
 <context>
     <name>GraphCommand</name>

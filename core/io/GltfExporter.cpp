@@ -7,6 +7,9 @@
 #include <QFile>
 #include <QFileInfo>
 
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <assimp/Exporter.hpp>
 #include <assimp/material.h>
 #include <assimp/scene.h>
@@ -174,23 +177,38 @@ Status GltfExporter::writeFile(const Motion &motion, const QString &path)
     const char *format = suffix == u"gltf" ? "gltf2" : "glb2";
     std::unique_ptr<aiScene> scene = buildScene(motion);
 
+    // Exported to memory and written through QSaveFile, so a failed export never leaves half a
+    // file where the user's was, nor writes through a link.
     Assimp::Exporter exporter;
-    if (suffix == u"gltf") {
-        // JSON glTF comes with a separate .bin buffer that assimp names and writes itself.
-        if (exporter.Export(scene.get(), format, QFile::encodeName(path).toStdString()) !=
-            AI_SUCCESS)
-            return Status::failure(
-                QStringLiteral("%1: %2").arg(path, QString::fromUtf8(exporter.GetErrorString())));
-        return {};
-    }
-    // One binary blob: written through QSaveFile, so a failed export never leaves half a file
-    // where the user's was.
     const aiExportDataBlob *blob = exporter.ExportToBlob(scene.get(), format);
     if (!blob)
         return Status::failure(
             QStringLiteral("%1: %2").arg(path, QString::fromUtf8(exporter.GetErrorString())));
-    return writeWholeFile(
-        path, QByteArrayView(static_cast<const char *>(blob->data), qsizetype(blob->size)));
+    auto bytes = [](const aiExportDataBlob *b) {
+        return QByteArray(static_cast<const char *>(b->data), qsizetype(b->size));
+    };
+    if (suffix != u"gltf")
+        return writeWholeFile(path, bytes(blob));
+    // JSON glTF: its buffer is the next blob, and the JSON names it as assimp's memory file;
+    // it is named after the .gltf beside it instead, and both are put in place together.
+    if (!blob->next)
+        return Status::failure(QStringLiteral("%1: %2").arg(
+            path, QCoreApplication::translate("GltfExporter", "assimp gave no buffer to write")));
+    QJsonDocument json = QJsonDocument::fromJson(bytes(blob));
+    QJsonObject root = json.object();
+    QJsonArray buffers = root.value(u"buffers").toArray();
+    const QString bin = QFileInfo(path).completeBaseName() + u".bin"_qs;
+    if (buffers.size() != 1)
+        return Status::failure(QStringLiteral("%1: %2").arg(
+            path, QCoreApplication::translate("GltfExporter", "assimp gave %1 buffers, not one")
+                      .arg(buffers.size())));
+    QJsonObject buffer = buffers[0].toObject();
+    buffer[u"uri"_qs] = bin;
+    buffers[0] = buffer;
+    root[u"buffers"_qs] = buffers;
+    json.setObject(root);
+    return writeWholeFiles({{QFileInfo(path).dir().filePath(bin), bytes(blob->next)},
+                            {path, json.toJson(QJsonDocument::Indented)}});
 }
 
 } // namespace ms
