@@ -52,6 +52,7 @@ private slots:
 private:
     QTemporaryDir m_dir;
     QString m_walk;
+    QString m_emptySketch; // a sketch file with no keyframes
 };
 
 void TestCli::initTestCase()
@@ -59,6 +60,10 @@ void TestCli::initTestCase()
     QVERIFY(QFileInfo(QStringLiteral(MOTIONSKETCH_CLI_PATH)).isExecutable());
     m_walk = m_dir.filePath(u"walk.bvh"_qs);
     QVERIFY(BvhWriter::writeFile(test::syntheticWalk(45, 30), m_walk).ok());
+    m_emptySketch = m_dir.filePath(u"empty-sketch.json"_qs);
+    QFile empty(m_emptySketch);
+    QVERIFY(empty.open(QIODevice::WriteOnly));
+    empty.write(R"({"format": "motionsketch-sketch", "version": 1, "keyframes": []})");
 }
 
 void TestCli::infoJson()
@@ -144,6 +149,12 @@ void TestCli::userErrors_data()
     QTest::newRow("bad fps") << QStringList{u"convert"_qs, u"a.bvh"_qs, u"b.bvh"_qs, u"--fps"_qs,
                                             u"-3"_qs}
                              << u"--fps"_qs;
+    // A frame time of 10⁹ s: written, it was a BVH no reader would take back.
+    QTest::newRow("recognize nothing")
+        << QStringList{u"recognize"_qs, u"--sketch"_qs, m_emptySketch} << u"no keyframes"_qs;
+    QTest::newRow("fps near 0") << QStringList{u"convert"_qs, m_walk, u"b.bvh"_qs, u"--fps"_qs,
+                                               u"0.000000001"_qs}
+                                << u"--fps takes a frame rate from 1 to 1000"_qs;
     QTest::newRow("unreadable format")
         << QStringList{u"info"_qs, u"/etc/hostname"_qs} << u"hostname"_qs;
     QTest::newRow("convert onto its own input")

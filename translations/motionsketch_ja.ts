@@ -650,10 +650,6 @@ export options (convert, compose, export):
         <translation>--take に値がありません</translation>
     </message>
     <message>
-        <source>--fps takes a frame rate above 0 and up to 1000 (got &quot;%1&quot;)</source>
-        <translation>--fps には 0 より大きく 1000 以下のフレームレートを指定します (指定値 &quot;%1&quot;)</translation>
-    </message>
-    <message>
         <source>--frames takes a range FIRST-LAST or FIRST- (got &quot;%1&quot;)</source>
         <translation>--frames には範囲 FIRST-LAST か FIRST- を指定します (指定値 &quot;%1&quot;)</translation>
     </message>
@@ -767,6 +763,14 @@ export options (convert, compose, export):
         <source>--follow-timing takes on or off (got &quot;%1&quot;)</source>
         <translation>--follow-timing には on か off を指定します (指定: &quot;%1&quot;)</translation>
     </message>
+    <message>
+        <source>--fps takes a frame rate from 1 to 1000 (got &quot;%1&quot;)</source>
+        <translation>--fps には 1 から 1000 までのフレームレートを指定します (指定: &quot;%1&quot;)</translation>
+    </message>
+    <message>
+        <source>%1: the sketch has no keyframes to read</source>
+        <translation>%1: スケッチに読み取るキーフレームがありません</translation>
+    </message>
 </context>
 <context>
     <name>DemoLibrary</name>
@@ -800,6 +804,10 @@ export options (convert, compose, export):
     <message>
         <source>frames %1-%2 are outside the motion&apos;s 0-%3</source>
         <translation>フレーム %1-%2 がモーションの範囲 0-%3 の外です</translation>
+    </message>
+    <message>
+        <source>a frame rate of %1 is outside %2 to %3 fps</source>
+        <translation>フレームレート %1 は %2 から %3 fps の範囲外です</translation>
     </message>
 </context>
 <context>

@@ -46,8 +46,9 @@ QString takeDeliveryOptions(QStringList &args, DeliveryOptions &options)
         return Tr::tr("--rig-frame takes a frame of the rig file, from 0 (got \"%1\")")
             .arg(rigFrame);
     if (!fps.isEmpty() &&
-        (!std::isfinite(o.fps = fps.toDouble(&ok)) || !ok || o.fps <= 0 || o.fps > 1000))
-        return Tr::tr("--fps takes a frame rate above 0 and up to 1000 (got \"%1\")").arg(fps);
+        (!std::isfinite(o.fps = fps.toDouble(&ok)) || !ok || o.fps < ExportOptions::kSlowestFps ||
+         o.fps > ExportOptions::kFastestFps))
+        return Tr::tr("--fps takes a frame rate from 1 to 1000 (got \"%1\")").arg(fps);
     if (!frames.isEmpty()) {
         // "A-B", "A-" (to the end), in the motion's own frame numbers.
         const QStringList ends = frames.split(u'-');

@@ -87,6 +87,9 @@ int Cli::recognize(const QStringList &arguments)
     const Result<Sketch> sketch = SketchFile::read(sketchPath);
     if (!sketch)
         return fail(sketch.error());
+    if (sketch->keyframes.empty())
+        return fail(QCoreApplication::translate("Cli", "%1: the sketch has no keyframes to read")
+                        .arg(sketchPath));
     std::optional<PoseLifter> lifter;
     if (!folder.isEmpty()) {
         const Result<MotionDatabase> db = openDatabase(folder, catalog);

@@ -92,7 +92,7 @@ Result<ExportOptions> ExportOptions::fromJson(const QJsonObject &json)
     using R = Result<ExportOptions>;
     ExportOptions o;
     o.fps = json[u"fps"_qs].toDouble(0);
-    if (!(o.fps >= 0 && o.fps <= 1000))
+    if (!(o.fps == 0 || (o.fps >= kSlowestFps && o.fps <= kFastestFps)))
         return R::failure(Tr::tr("export options: fps %1 is not a frame rate").arg(o.fps));
     o.firstFrame = json[u"first_frame"_qs].toInt(0);
     o.lastFrame = json[u"last_frame"_qs].toInt(-1);
@@ -128,6 +128,12 @@ Result<PreparedMotion> preparedForExport(const Motion &motion, const ExportOptio
     using R = Result<PreparedMotion>;
     if (motion.frameCount() == 0)
         return R::failure(Tr::tr("the motion has no frames to write"));
+    if (options.fps != 0 &&
+        !(options.fps >= ExportOptions::kSlowestFps && options.fps <= ExportOptions::kFastestFps))
+        return R::failure(Tr::tr("a frame rate of %1 is outside %2 to %3 fps")
+                              .arg(options.fps)
+                              .arg(ExportOptions::kSlowestFps)
+                              .arg(ExportOptions::kFastestFps));
     Motion out = motion;
     const int last = options.lastFrame < 0 ? motion.frameCount() - 1 : options.lastFrame;
     if (options.firstFrame > 0 || last < motion.frameCount() - 1) {

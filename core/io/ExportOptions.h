@@ -17,7 +17,11 @@ struct ExportOptions
     enum class Units { AsIs, Centimeters, Meters };
     enum class UpAxis { Y, Z };
 
-    double fps = 0;            // resampled to this rate; 0 keeps the motion's
+    double fps = 0; // resampled to this rate (kSlowestFps to kFastestFps); 0 keeps the motion's
+    // What a file may be resampled to: slower than a frame a second is no motion any reader
+    // here takes back, and faster than 1,000 only a size bomb.
+    static constexpr double kSlowestFps = 1;
+    static constexpr double kFastestFps = 1000;
     int firstFrame = 0;        // the range written, in the motion's frames, inclusive
     int lastFrame = -1;        // -1: to the last frame
     Units units = Units::AsIs; // BVH and FBX; glTF is always in metres
