@@ -5,24 +5,38 @@
 
 namespace ms {
 
-GraphEvaluator::GraphEvaluator(QObject *parent) : QObject(parent) {}
+GraphEvaluator::GraphEvaluator(QObject *parent) : QObject(parent)
+{
+    // A watcher's finished() comes through the event loop, never inside a wait: finish() may
+    // make Qt run a queued evaluation on this thread, and a continuation called from there
+    // (QFuture::then) deadlocked on the future's own lock.
+    connect(&m_watcher, &QFutureWatcher<void>::finished, this, [this] {
+        if (m_watched == m_generation)
+            deliver();
+    });
+}
 
 GraphEvaluator::~GraphEvaluator()
 {
-    // Stopped, the worker ends after the node it is on. It is waited for: an evaluation still
-    // running when the application quits would outlive what its nodes use.
+    // Told to stop, a worker ends after the node it is on; it holds its own copy and loaders,
+    // so it may, and the application's thread pool waits for it before the process ends.
     if (m_run)
         m_run->progress.stop = true;
-    m_work.waitForFinished();
+}
+
+void GraphEvaluator::stopRun()
+{
+    if (!m_run)
+        return;
+    m_run->progress.stop = true;
+    m_run.reset();
 }
 
 void GraphEvaluator::setGraph(MotionGraph *graph)
 {
     if (graph == m_graph)
         return;
-    if (m_run)
-        m_run->progress.stop = true;
-    m_run.reset();
+    stopRun();
     ++m_generation;
     m_requested = false;
     m_graph = graph;
@@ -54,15 +68,11 @@ void GraphEvaluator::start()
     auto run = std::make_shared<Run>(*m_graph);
     // The graph keeps the results the copy computes anew until it takes the copy's: both are
     // in memory meanwhile, and the copy's budget leaves room for the old ones.
-    run->copy.setResultBudget(m_graph->resultBudget() -
-                              m_graph->resultBytes(m_graph->outdatedNodes()));
+    run->copy.setReservedBytes(m_graph->resultBytes(m_graph->outdatedNodes()));
     m_run = run;
-    const quint64 generation = ++m_generation;
+    m_watched = ++m_generation;
     m_work = QtConcurrent::run([run] { run->copy.evaluateAll(&run->progress); });
-    m_work.then(this, [this, generation] {
-        if (generation == m_generation)
-            deliver();
-    });
+    m_watcher.setFuture(m_work);
 }
 
 void GraphEvaluator::deliver()
@@ -80,9 +90,7 @@ void GraphEvaluator::deliver()
 void GraphEvaluator::cancel()
 {
     const bool stopped = m_run != nullptr || m_requested;
-    if (m_run)
-        m_run->progress.stop = true;
-    m_run.reset();
+    stopRun();
     ++m_generation;
     m_requested = false;
     setBusy();
@@ -92,17 +100,21 @@ void GraphEvaluator::cancel()
 
 void GraphEvaluator::finish()
 {
+    // After a Stop the graph is outdated with nothing running: it is evaluated now too.
+    if (m_graph && !isBusy() && !m_graph->outdatedNodes().isEmpty())
+        m_requested = true;
     while (isBusy()) {
         if (!m_run)
             start();
         if (!m_run)
             break; // no graph
-        // Qt runs work not started yet on this thread rather than wait for a worker, and its
-        // continuation then delivers before waitForFinished() returns.
-        const std::shared_ptr<Run> run = m_run;
-        m_work.waitForFinished();
-        if (m_run == run)
-            deliver();
+        // Qt runs work not started yet on this thread rather than wait for a worker. The
+        // watcher's word comes later, for an older generation: this delivers. The future
+        // waited on is a copy, since delivering may start another run.
+        ++m_generation;
+        QFuture<void> work = m_work;
+        work.waitForFinished();
+        deliver();
     }
 }
 

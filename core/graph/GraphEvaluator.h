@@ -3,6 +3,7 @@
 #include "graph/MotionGraph.h"
 
 #include <QFuture>
+#include <QFutureWatcher>
 #include <QObject>
 
 #include <memory>
@@ -32,8 +33,8 @@ public:
     // Stops the evaluation going on and any asked for; what it computed is dropped, and the
     // graph's outdated nodes stay so until the next request().
     void cancel();
-    // Waits for the evaluation going on, and one asked for, here and now: what an export or a
-    // test needs before it reads the results.
+    // Waits for the evaluation going on, and one asked for (or, after cancel(), evaluates what
+    // is outdated), here and now: what an export or a test needs before it reads the results.
     void finish();
 
     // An evaluation runs or is asked for.
@@ -60,10 +61,13 @@ private:
     void start();
     void deliver();
     void setBusy();
+    void stopRun();
 
     MotionGraph *m_graph = nullptr;
     std::shared_ptr<Run> m_run;
     QFuture<void> m_work;
+    QFutureWatcher<void> m_watcher;
+    quint64 m_watched = 0;    // the generation m_watcher's run belongs to
     quint64 m_generation = 0; // of m_run: a delivery for an older one is dropped
     bool m_requested = false;
     bool m_startPosted = false;

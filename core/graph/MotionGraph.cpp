@@ -29,8 +29,9 @@ void fitBlends(GraphNode &node)
 }
 
 // One count for every graph: a copy evaluated on a worker and the graph it came from never give
-// two different results the same stamp.
+// two different results the same stamp, nor two different parameter sets the same version.
 std::atomic<quint64> nextStamp = 1;
+std::atomic<quint64> nextVersion = 1;
 
 } // namespace
 
@@ -42,6 +43,11 @@ void MotionGraph::setLoader(ClipLoader loader)
     for (const GraphNode &n : m_nodes)
         if (n.kind == NodeKind::Clip)
             touch(n.id);
+}
+
+void MotionGraph::touch(int id)
+{
+    m_entries[id].version = nextVersion++;
 }
 
 GraphNode *MotionGraph::findNode(int id)
@@ -94,6 +100,7 @@ Result<int> MotionGraph::addNode(NodeKind kind, QPointF position, const QVariant
         fitBlends(created);
     m_nodes.push_back(std::move(created));
     m_entries[id] = Entry();
+    touch(id);
     return id;
 }
 
@@ -292,7 +299,7 @@ void MotionGraph::evaluateOne(const GraphNode &n, const QHash<std::pair<int, int
         ++c.evaluations;
         Result<ComposedMotion> result = evaluateNode(n, motions, m_loader);
         const qint64 bytes = result ? result->motion.memoryBytes() : 0;
-        if (result && *heldBytes - e.cache.bytes + bytes > m_resultBudget) {
+        if (result && m_reservedBytes + *heldBytes - e.cache.bytes + bytes > m_resultBudget) {
             c.errorNode = n.id;
             c.error = n.describe() + u": "_qs +
                       Tr::tr("the graph's results would take more than %1 MB of memory; "

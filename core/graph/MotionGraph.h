@@ -113,6 +113,9 @@ public:
     static constexpr qint64 kDefaultResultBudget = qint64(1280) << 20;
     void setResultBudget(qint64 bytes) { m_resultBudget = bytes; }
     qint64 resultBudget() const { return m_resultBudget; }
+    // Of the budget, bytes held elsewhere meanwhile (a copy on a worker: the results the graph
+    // it came from keeps until it takes the copy's).
+    void setReservedBytes(qint64 bytes) { m_reservedBytes = bytes; }
     // What the results kept take, in bytes: all of them, or those of some nodes.
     qint64 resultBytes() const;
     qint64 resultBytes(const QSet<int> &nodes) const;
@@ -123,8 +126,8 @@ public:
 private:
     struct Cache
     {
-        quint64 stamp = 0; // 0: never evaluated
-        int version = -1;  // of the parameters it was computed with
+        quint64 stamp = 0;   // 0: never evaluated
+        quint64 version = 0; // of the parameters it was computed with (0: none)
         std::vector<quint64> inputStamps;
         std::shared_ptr<const ComposedMotion> result;
         qint64 bytes = 0; // result's
@@ -134,12 +137,14 @@ private:
     };
     struct Entry
     {
-        int version = 0;
+        // Drawn from one count for every graph, as stamps are: a node added again under an
+        // old id, or a graph swapped in, never matches a result computed for another.
+        quint64 version = 0;
         Cache cache;
     };
 
     GraphNode *findNode(int id);
-    void touch(int id) { ++m_entries[id].version; }
+    void touch(int id);
     // The nodes the roots read from, and the roots, each after its inputs, in one walk.
     std::vector<int> upstreamOrder(const std::vector<int> &roots) const;
     void evaluateIn(const std::vector<int> &order, EvaluationProgress *progress = nullptr);
@@ -151,6 +156,7 @@ private:
     std::vector<GraphEdge> m_edges;
     QHash<int, Entry> m_entries;
     qint64 m_resultBudget = kDefaultResultBudget;
+    qint64 m_reservedBytes = 0;
     // reaches()'s index of the edges by where they start; dropped when an edge goes.
     mutable QMultiHash<int, int> m_downstream;
     mutable bool m_downstreamValid = false;
