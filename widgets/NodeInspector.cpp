@@ -89,8 +89,9 @@ void NodeInspector::setEvaluator(GraphEvaluator *evaluator)
         disconnect(m_evaluator, nullptr, this, nullptr);
     m_evaluator = evaluator;
     if (evaluator) {
-        connect(evaluator, &GraphEvaluator::evaluated, this, &NodeInspector::refresh);
-        connect(evaluator, &GraphEvaluator::busyChanged, this, &NodeInspector::refresh);
+        // Only what the node evaluates to: the fields are the user's while they type.
+        connect(evaluator, &GraphEvaluator::evaluated, this, &NodeInspector::showEvaluation);
+        connect(evaluator, &GraphEvaluator::busyChanged, this, &NodeInspector::showEvaluation);
     }
 }
 
@@ -226,6 +227,14 @@ void NodeInspector::refresh()
         else if (auto *path = (*it)->findChild<QLineEdit *>(it.key()))
             path->setText(value.toString());
     }
+    showEvaluation();
+}
+
+void NodeInspector::showEvaluation()
+{
+    const GraphNode *n = m_graph ? m_graph->node(m_node) : nullptr;
+    if (!n || n->kind != m_kind)
+        return;
     const GraphEvaluation result = m_graph->lastEvaluation(m_node);
     if (m_graph->outdatedNodes().contains(m_node)) {
         m_subtitle->setText(m_evaluator && m_evaluator->isBusy() ? tr("Being evaluated\u2026")

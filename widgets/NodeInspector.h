@@ -52,6 +52,8 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
+    // The subtitle and problem line from the node's last evaluation.
+    void showEvaluation();
     void rebuild();
     void edit(const QString &name, const QVariant &value, bool mergeable);
     void browse(const QString &name);

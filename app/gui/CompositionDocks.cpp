@@ -216,8 +216,6 @@ void CompositionDocks::outputEvaluated()
 
 void CompositionDocks::finishEvaluation()
 {
-    if (!m_evaluator->isBusy())
-        return;
     QGuiApplication::setOverrideCursor(Qt::WaitCursor);
     m_evaluator->finish();
     QGuiApplication::restoreOverrideCursor();
@@ -388,7 +386,12 @@ void CompositionDocks::clear()
 
 std::shared_ptr<const ComposedMotion> CompositionDocks::output() const
 {
-    return m_document->graph() ? m_timeline->composed() : nullptr;
+    // Null while the output is on its way: what an export writes is the graph as it is.
+    const MotionGraph *graph = m_document->graph();
+    const std::optional<int> node = graph ? graph->outputNode() : std::nullopt;
+    if (!node || graph->outdatedNodes().contains(*node))
+        return nullptr;
+    return graph->lastEvaluation(*node).result;
 }
 
 Status CompositionDocks::writeOutput(const QString &path) const

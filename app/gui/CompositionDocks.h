@@ -91,10 +91,10 @@ public:
     // Null when there is none.
     const MotionGraph *graph() const;
     const Composition *composition() const;
-    // The graph's output as last evaluated, edits included; null when there is no graph or it
-    // fails. finishEvaluation() first for the output of the graph as it is now.
+    // The graph's output, edits included; null when there is no graph, it fails, or its
+    // evaluation is still on its way (finishEvaluation() waits for it).
     std::shared_ptr<const ComposedMotion> output() const;
-    // Waits for the evaluation going on, if any (Export, Save a motion).
+    // Waits for the evaluation going on, or evaluates what a Stop left (Export).
     void finishEvaluation();
     GraphEvaluator *evaluator() const { return m_evaluator; }
     // Writes the output (MotionFile: the format from the suffix).

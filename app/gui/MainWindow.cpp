@@ -1,5 +1,7 @@
 #include "gui/MainWindow.h"
 
+#include "graph/GraphEvaluator.h"
+
 #include "ClipListView.h"
 #include "DatabaseBrowser.h"
 #include "GlSkeletonViewport.h"
@@ -97,6 +99,8 @@ MainWindow::MainWindow(QWidget *parent)
     // A new composition plays from the start once its output is evaluated (outputEdited).
     connect(m_composer, &CompositionController::composed, this,
             [this] { m_playComposedFromStart = true; });
+    connect(m_compositionDocks->evaluator(), &GraphEvaluator::canceled, this,
+            [this] { m_playComposedFromStart = false; });
     connect(m_compositionDocks->timeline(), &OutputTimeline::frameRequested, m_viewer->playback(),
             &Playback::setFrame);
     connect(m_viewer->playback(), &Playback::frameChanged, m_compositionDocks->timeline(),
@@ -292,7 +296,8 @@ void MainWindow::createMenus()
     // The graph's output, edits included, whatever clip is on screen.
     compose->addAction(tr("&Export Composed Motion…"), this, [this] {
         m_compositionDocks->finishEvaluation();
-        if (!m_compositionDocks->output()) {
+        // Generate only when there is nothing composed yet: a graph that fails says why.
+        if (!m_compositionDocks->graph()) {
             generate();
             m_compositionDocks->finishEvaluation();
         }
