@@ -122,7 +122,9 @@ double TimeMap::output(double x) const
 
 int TimeMap::outputFrames() const
 {
-    return int(std::floor(m_u.back() + 1e-6)) + 1;
+    // Up to the frame that shows the input's last one (a last key at a fractional time ends
+    // the map between frames: the frame after it is the clip's last).
+    return int(std::ceil(m_u.back() - 1e-6)) + 1;
 }
 
 Motion timeWarped(const Motion &motion, const TimeMap &map)

@@ -297,32 +297,45 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
             // time by where the clip starts (its head plays as captured, so that trimming it
             // on the timeline shortens it).
             const std::vector<double> &times = options.keyTimes[s];
-            WarpPlan plan = planWarp(c, times, c.first, options.followTiming);
-            int stretch = -1;
-            if (s > 0)
-                start += previousFrames - blend;
-            if (!plan.keys.isEmpty()) {
+            int first = c.first, stretch = -1;
+            // Where the clip starts follows from the blend into it, which must fit the clip
+            // as warped: placed again, once, when a sped-up clip is shorter than its blend.
+            auto place = [&](int from) {
+                first = c.first;
+                stretch = -1;
+                WarpPlan plan = planWarp(c, times, c.first, options.followTiming);
+                if (plan.keys.isEmpty())
+                    return plan;
                 const int key = plan.keys.front();
                 const double at = times[size_t(plan.queries.front())] * c.clip.fps();
                 if (s == 0) {
                     origin = (key - c.first) - at;
                 } else if (options.followTiming) {
-                    const int head = int(std::lround(origin + at)) - start;
-                    const int first = std::clamp(key - head, 0, std::max(0, key - blend));
+                    const int head = int(std::lround(origin + at)) - from;
+                    first = std::clamp(key - head, 0, std::max(0, key - blend));
                     // A clip with too little before its first key stretches what it has.
                     stretch = first == 0 && head > key ? head : -1;
-                    if (first != c.first || stretch >= 0) {
+                    if (first != c.first || stretch >= 0)
                         plan = planWarp(c, times, first, true, stretch);
-                        (void)out.graph.setParameter(choice.clipNode, u"in"_qs, first);
-                        choice.first = first;
-                    }
                 }
+                return plan;
+            };
+            if (s > 0) {
+                blend = std::clamp(blend, 0, available);
+                start += previousFrames - blend;
+            }
+            WarpPlan plan = place(start);
+            if (s > 0 && plan.frames < blend) {
+                start += blend - plan.frames;
+                blend = plan.frames;
+                plan = place(start);
             }
             frames = plan.frames;
-            if (s > 0) {
-                // A clip sped up may be shorter than the blend chosen for it as captured.
-                blend = std::clamp(blend, 0, std::min(frames, available));
+            if (s > 0)
                 out.junctions.back().blendFrames = blend;
+            if (first != c.first) {
+                (void)out.graph.setParameter(choice.clipNode, u"in"_qs, first);
+                choice.first = first;
             }
             choice.warpNode = *out.graph.addNode(NodeKind::Warp, QPointF(150, 140.0 * double(s)),
                                                  {{u"keys"_qs, QVariant::fromValue(plan.keys)},

@@ -209,7 +209,7 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
     remapMarks(out, input, [&](int f) { return int(std::lround(map->output(f))); });
     out.keyFrames.clear();
     for (const double t : map->keyTimes())
-        out.keyFrames.push_back(int(std::lround(t)));
+        out.keyFrames.push_back(std::min(int(std::lround(t)), out.motion.frameCount() - 1));
     out.notes = notes + map->notes();
     out.sourceFrame = -1;
     return out;
