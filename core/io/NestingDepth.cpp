@@ -142,8 +142,12 @@ int NestingDepth::ofCollada(QIODevice &device, int limit, bool *cycle)
     std::vector<std::vector<int>> children;
     std::vector<int> open;                          // the <node>s around this point
     std::vector<std::pair<int, QString>> instances; // (node, id it instances)
-    QHash<QString, int> ids;
-    while (!xml.atEnd() && deepest <= limit && children.size() < (size_t(1) << 22)) {
+    // assimp finds an instanced node by its id and, failing that, by its name: both lead.
+    QMultiHash<QString, int> names;
+    constexpr size_t kMostNodes = size_t(1) << 22;
+    while (!xml.atEnd() && deepest <= limit) {
+        if (children.size() >= kMostNodes)
+            return limit + 1; // no skeleton has this many nodes; not measured further
         const QXmlStreamReader::TokenType token = xml.readNext();
         if (token == QXmlStreamReader::StartElement) {
             deepest = std::max(deepest, ++depth);
@@ -152,9 +156,10 @@ int NestingDepth::ofCollada(QIODevice &device, int limit, bool *cycle)
                 children.emplace_back();
                 if (!open.empty())
                     children[size_t(open.back())].push_back(node);
-                const QString id = xml.attributes().value(QStringLiteral("id")).toString();
-                if (!id.isEmpty())
-                    ids.insert(id, node);
+                for (const char *key : {"id", "name"})
+                    if (const QString value = xml.attributes().value(QLatin1String(key)).toString();
+                        !value.isEmpty())
+                        names.insert(value, node);
                 open.push_back(node);
             } else if (xml.name() == u"instance_node" && !open.empty()) {
                 const QStringView url = xml.attributes().value(QStringLiteral("url"));
@@ -170,7 +175,8 @@ int NestingDepth::ofCollada(QIODevice &device, int limit, bool *cycle)
     if (deepest > limit)
         return deepest;
     for (const auto &[node, id] : instances)
-        if (const auto target = ids.constFind(id); target != ids.cend())
+        for (auto target = names.constFind(id); target != names.cend() && target.key() == id;
+             ++target)
             children[size_t(node)].push_back(*target);
     // The elements around the outermost nodes (COLLADA, library_visual_scenes, visual_scene)
     // are a few levels on top of the node chain.

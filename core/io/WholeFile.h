@@ -18,7 +18,9 @@ namespace ms {
 Status writeWholeFile(const QString &path, QByteArrayView data);
 
 // The same for files that belong together (a .gltf and its .bin): every one is written in full
-// before any is put in place, in the order given, so a full disk changes none of them.
+// before any is put in place, in the order given, so a full disk changes none of them. Putting
+// them in place is one rename each: a rename that fails after another succeeded (a file locked
+// meanwhile) leaves the pair mismatched, which is said.
 Status writeWholeFiles(const std::vector<std::pair<QString, QByteArray>> &files);
 
 } // namespace ms
