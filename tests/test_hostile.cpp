@@ -128,6 +128,26 @@ QByteArray instancedCollada(int length)
            "url=\"#s\"/></scene></COLLADA>\n";
 }
 
+// Four levels, each node instancing the next a thousand times: shallow, but assimp copies
+// every instance out, 10^9 nodes.
+QByteArray wideCollada()
+{
+    QByteArray nodes;
+    for (int level = 0; level < 4; ++level) {
+        nodes += "<node id=\"l" + QByteArray::number(level) + "\" type=\"JOINT\">";
+        if (level < 3)
+            nodes += QByteArray("<instance_node url=\"#l" + QByteArray::number(level + 1) + "\"/>")
+                         .repeated(1000);
+        nodes += "</node>";
+    }
+    return "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/"
+           "COLLADASchema\" version=\"1.4.1\"><library_nodes>" +
+           nodes +
+           "</library_nodes><library_visual_scenes><visual_scene id=\"s\"><node id=\"top\">"
+           "<instance_node url=\"#l0\"/></node></visual_scene></library_visual_scenes><scene>"
+           "<instance_visual_scene url=\"#s\"/></scene></COLLADA>\n";
+}
+
 QByteArray deepAsciiFbx(int depth)
 {
     return "; FBX 7.4.0 project file\nFBXHeaderExtension:  {\n FBXVersion: 7400\n}\nObjects:  {\n" +
@@ -243,6 +263,7 @@ void TestHostile::initTestCase()
     // Three levels of XML, but assimp recursed through the references until it crashed.
     hostile(u"instance-cycle.dae"_qs, instancedCollada(0));
     hostile(u"instance-chain.dae"_qs, instancedCollada(12000));
+    hostile(u"instance-wide.dae"_qs, wideCollada());
     hostile(u"deep-ascii.fbx"_qs, deepAsciiFbx(30000));
     hostile(u"deep-binary.fbx"_qs, deepBinaryFbx(10000));
     hostile(u"deep-chain.gltf"_qs, deepGltfChain(20000));

@@ -93,10 +93,16 @@ int asciiFbxDepth(QIODevice &device, int limit)
 // The longest chain of nodes along `children` (node i's are children[i]), each node counting
 // one, found without recursion; past `limit` it stops. A child already on the way down is a
 // cycle: not followed round, and said.
-int longestChain(const std::vector<std::vector<int>> &children, int limit, bool *cycle)
+// *expanded (when asked): how many nodes the tree grows to when every reference is copied out,
+// as assimp does with instanced nodes; it saturates at kMostExpanded.
+constexpr qint64 kMostExpanded = qint64(1) << 22;
+
+int longestChain(const std::vector<std::vector<int>> &children, int limit, bool *cycle,
+                 qint64 *expanded = nullptr)
 {
     const size_t n = children.size();
     std::vector<int> below(n, -1); // -1 not seen, -2 on the stack now
+    std::vector<qint64> size(n, 1);
     int deepest = 0;
     for (size_t root = 0; root < n && deepest <= limit; ++root) {
         if (below[root] >= 0)
@@ -121,9 +127,13 @@ int longestChain(const std::vector<std::vector<int>> &children, int limit, bool 
             }
             int depth = 1;
             for (const int child : children[node])
-                if (child >= 0 && size_t(child) < n)
+                if (child >= 0 && size_t(child) < n) {
                     depth = std::max(depth, below[size_t(child)] + 1);
+                    size[node] = std::min(kMostExpanded, size[node] + size[size_t(child)]);
+                }
             below[node] = depth;
+            if (expanded)
+                *expanded = std::max(*expanded, size[node]);
             deepest = std::max(deepest, depth);
             stack.pop_back();
         }
@@ -180,7 +190,13 @@ int NestingDepth::ofCollada(QIODevice &device, int limit, bool *cycle)
             children[size_t(node)].push_back(*target);
     // The elements around the outermost nodes (COLLADA, library_visual_scenes, visual_scene)
     // are a few levels on top of the node chain.
-    return std::max(deepest, longestChain(children, limit, cycle) + 3);
+    qint64 expanded = 0;
+    const int chain = longestChain(children, limit, cycle, &expanded);
+    // Shallow but wide: a node instanced a thousand times, a few levels deep, is copied out
+    // into a billion nodes. Counted as nesting past the limit, since assimp cannot read it.
+    if (expanded >= kMostExpanded)
+        return limit + 1;
+    return std::max(deepest, chain + 3);
 }
 
 int NestingDepth::ofXml(QIODevice &device, int limit)
