@@ -267,15 +267,14 @@ void MotionGraph::evaluateOne(const GraphNode &n, const QHash<std::pair<int, int
                               qint64 *heldBytes)
 {
     Entry &e = m_entries[n.id];
-    std::vector<quint64> stamps;
+    std::vector<quint64> stamps = inputStamps(n, feeders);
+    if (holds(e.cache, e, stamps))
+        return;
     std::vector<const Cache *> inputs;
     for (int port = 0; port < n.inputCount(); ++port) {
         const auto feeder = feeders.constFind({n.id, port});
         inputs.push_back(feeder != feeders.cend() ? &m_entries[*feeder].cache : nullptr);
-        stamps.push_back(inputs.back() ? inputs.back()->stamp : 0);
     }
-    if (e.cache.stamp != 0 && e.cache.version == e.version && e.cache.inputStamps == stamps)
-        return;
 
     Cache c;
     c.evaluations = e.cache.evaluations;
@@ -333,36 +332,45 @@ GraphEvaluation MotionGraph::evaluate(int id)
     return lastEvaluation(id);
 }
 
-void MotionGraph::evaluateAll(EvaluationProgress *progress)
+std::vector<int> MotionGraph::wholeOrder() const
 {
     std::vector<int> all;
     for (const GraphNode &n : m_nodes)
         all.push_back(n.id);
-    evaluateIn(upstreamOrder(all), progress); // one pass: every node after its inputs
+    return upstreamOrder(all);
+}
+
+std::vector<quint64> MotionGraph::inputStamps(const GraphNode &node,
+                                              const QHash<std::pair<int, int>, int> &feeders) const
+{
+    std::vector<quint64> stamps;
+    for (int port = 0; port < node.inputCount(); ++port) {
+        const auto feeder = feeders.constFind({node.id, port});
+        const auto fed = feeder == feeders.cend() ? m_entries.cend() : m_entries.constFind(*feeder);
+        stamps.push_back(fed == m_entries.cend() ? 0 : fed->cache.stamp);
+    }
+    return stamps;
+}
+
+void MotionGraph::evaluateAll(EvaluationProgress *progress)
+{
+    evaluateIn(wholeOrder(), progress); // one pass: every node after its inputs
 }
 
 QSet<int> MotionGraph::outdatedNodes() const
 {
-    std::vector<int> all;
-    for (const GraphNode &n : m_nodes)
-        all.push_back(n.id);
     const QHash<int, const GraphNode *> nodes = nodesById();
     const QHash<std::pair<int, int>, int> feeders = this->feeders();
     QSet<int> outdated;
-    // The test evaluateOne makes before it computes, along the same order.
-    for (const int id : upstreamOrder(all)) {
+    // The test evaluateOne makes before it computes, along the same order; a node fed by an
+    // outdated one is outdated too, whatever its own cache says.
+    for (const int id : wholeOrder()) {
         const GraphNode *n = nodes.value(id);
         const auto e = m_entries.constFind(id);
-        bool stale = !n || e == m_entries.cend() || e->cache.stamp == 0 ||
-                     e->cache.version != e->version ||
-                     e->cache.inputStamps.size() != size_t(n->inputCount());
+        bool stale = !n || e == m_entries.cend() || !holds(e->cache, *e, inputStamps(*n, feeders));
         for (int port = 0; !stale && port < n->inputCount(); ++port) {
             const auto feeder = feeders.constFind({id, port});
-            const auto fed =
-                feeder == feeders.cend() ? m_entries.cend() : m_entries.constFind(*feeder);
-            const quint64 stamp = fed == m_entries.cend() ? 0 : fed->cache.stamp;
-            stale = (feeder != feeders.cend() && outdated.contains(*feeder)) ||
-                    e->cache.inputStamps[size_t(port)] != stamp;
+            stale = feeder != feeders.cend() && outdated.contains(*feeder);
         }
         if (stale)
             outdated.insert(id);
@@ -372,27 +380,18 @@ QSet<int> MotionGraph::outdatedNodes() const
 
 void MotionGraph::adoptResults(const MotionGraph &evaluated)
 {
-    std::vector<int> all;
-    for (const GraphNode &n : m_nodes)
-        all.push_back(n.id);
     const QHash<int, const GraphNode *> nodes = nodesById();
     const QHash<std::pair<int, int>, int> feeders = this->feeders();
     // Inputs first, so that a result is taken only when it was computed from what feeds the
     // node here now: a node edited since the copy, and everything it feeds, keeps its own.
-    for (const int id : upstreamOrder(all)) {
+    for (const int id : wholeOrder()) {
         const GraphNode *n = nodes.value(id);
         const auto there = evaluated.m_entries.constFind(id);
-        if (!n || there == evaluated.m_entries.cend() || there->cache.stamp == 0)
+        if (!n || there == evaluated.m_entries.cend())
             continue;
         Entry &e = m_entries[id];
-        std::vector<quint64> stamps;
-        for (int port = 0; port < n->inputCount(); ++port) {
-            const auto feeder = feeders.constFind({id, port});
-            stamps.push_back(feeder == feeders.cend() ? 0 : m_entries[*feeder].cache.stamp);
-        }
-        const bool current =
-            e.cache.stamp != 0 && e.cache.version == e.version && e.cache.inputStamps == stamps;
-        if (!current && there->cache.version == e.version && there->cache.inputStamps == stamps)
+        const std::vector<quint64> stamps = inputStamps(*n, feeders);
+        if (!holds(e.cache, e, stamps) && holds(there->cache, e, stamps))
             e.cache = there->cache;
     }
 }

@@ -147,6 +147,16 @@ private:
     void touch(int id);
     // The nodes the roots read from, and the roots, each after its inputs, in one walk.
     std::vector<int> upstreamOrder(const std::vector<int> &roots) const;
+    // Every node, each after its inputs.
+    std::vector<int> wholeOrder() const;
+    // The stamps of the results feeding each input of the node now (0: none), and whether a
+    // cache holds the node's result for them: the test before anything is computed or taken.
+    std::vector<quint64> inputStamps(const GraphNode &node,
+                                     const QHash<std::pair<int, int>, int> &feeders) const;
+    static bool holds(const Cache &cache, const Entry &entry, const std::vector<quint64> &stamps)
+    {
+        return cache.stamp != 0 && cache.version == entry.version && cache.inputStamps == stamps;
+    }
     void evaluateIn(const std::vector<int> &order, EvaluationProgress *progress = nullptr);
     void evaluateOne(const GraphNode &node, const QHash<std::pair<int, int>, int> &feeders,
                      qint64 *heldBytes);
