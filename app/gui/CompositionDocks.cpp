@@ -202,11 +202,10 @@ void CompositionDocks::graphStepped(GraphChange change)
 
 void CompositionDocks::outputEvaluated()
 {
-    const MotionGraph *graph = m_document->graph();
-    const std::optional<int> node = graph ? graph->outputNode() : std::nullopt;
-    if (node && graph->outdatedNodes().contains(*node))
+    const std::optional<std::shared_ptr<const ComposedMotion>> current = currentOutput();
+    if (!current)
         return; // an edit came meanwhile: its evaluation follows
-    const std::shared_ptr<const ComposedMotion> now = output();
+    const std::shared_ptr<const ComposedMotion> &now = *current;
     if (now ? now == m_announced.lock() : m_announcedNone)
         return;
     m_announced = now;
@@ -384,14 +383,21 @@ void CompositionDocks::clear()
     m_document->setGraph(nullptr);
 }
 
+std::optional<std::shared_ptr<const ComposedMotion>> CompositionDocks::currentOutput() const
+{
+    const MotionGraph *graph = m_document->graph();
+    const std::optional<int> node = graph ? graph->outputNode() : std::nullopt;
+    if (!node)
+        return nullptr;
+    if (graph->outdatedNodes().contains(*node))
+        return std::nullopt;
+    return graph->lastEvaluation(*node).result;
+}
+
 std::shared_ptr<const ComposedMotion> CompositionDocks::output() const
 {
     // Null while the output is on its way: what an export writes is the graph as it is.
-    const MotionGraph *graph = m_document->graph();
-    const std::optional<int> node = graph ? graph->outputNode() : std::nullopt;
-    if (!node || graph->outdatedNodes().contains(*node))
-        return nullptr;
-    return graph->lastEvaluation(*node).result;
+    return currentOutput().value_or(nullptr);
 }
 
 Status CompositionDocks::writeOutput(const QString &path) const

@@ -131,6 +131,8 @@ private:
     ClipLoader graphLoader() const;
     void graphStepped(GraphChange change);
     void outputEvaluated();
+    // The output as the graph is now (null: none, or it fails); nullopt while on its way.
+    std::optional<std::shared_ptr<const ComposedMotion>> currentOutput() const;
     QWidget *withNotice(QWidget *widget);
     void updateNotices();
 
