@@ -91,6 +91,17 @@ Result<TimeMap> TimeMap::through(const std::vector<double> &keys, const std::vec
     return map;
 }
 
+Result<TimeMap> TimeMap::fromFirstKey(const std::vector<double> &keys, std::vector<double> times,
+                                      double head, int inputFrames)
+{
+    if (!keys.empty() && keys.size() == times.size()) {
+        const double shift = (head >= 0 ? head : keys.front()) - times.front();
+        for (double &t : times)
+            t += shift;
+    }
+    return through(keys, times, inputFrames);
+}
+
 double TimeMap::input(double u) const
 {
     if (m_u.size() < 2 || u <= 0)

@@ -23,6 +23,12 @@ public:
                                    const std::vector<double> &times, int inputFrames,
                                    double slowest = 0.5, double fastest = 2.0);
 
+    // The same with times counted from the first key's, which plays `head` output frames in
+    // (the frames before it stretched to fill them), or where the input has it when head < 0:
+    // how a Warp node places its keys.
+    static Result<TimeMap> fromFirstKey(const std::vector<double> &keys, std::vector<double> times,
+                                        double head, int inputFrames);
+
     // The input frame output frame u shows (clamped to the input's frames).
     double input(double u) const;
     // The output frame that shows input frame x: the inverse.

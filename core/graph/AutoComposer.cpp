@@ -174,12 +174,11 @@ WarpPlan planWarp(const Candidate &c, const std::vector<double> &times, int firs
     }
     plan.frames = c.last - first + 1;
     if (follow && !plan.keys.isEmpty()) {
-        std::vector<double> inClip, at;
-        for (qsizetype i = 0; i < plan.keys.size(); ++i) {
-            inClip.push_back(plan.keys[i] - first);
-            at.push_back(plan.times[i] + (head >= 0 ? head : plan.keys[0] - first));
-        }
-        if (const Result<TimeMap> map = TimeMap::through(inClip, at, plan.frames))
+        // Its length as the Warp node will play it.
+        std::vector<double> inClip, at(plan.times.begin(), plan.times.end());
+        for (const int key : plan.keys)
+            inClip.push_back(key - first);
+        if (const Result<TimeMap> map = TimeMap::fromFirstKey(inClip, at, head, plan.frames))
             plan.frames = map->outputFrames();
     }
     return plan;

@@ -194,13 +194,7 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
             out.keyFrames.push_back(int(frame));
         return out;
     }
-    // Times count from the first key, which plays where the clip has it (the head before it
-    // as captured) or `head` frames in.
-    const int head = node.intParameter(u"head"_qs);
-    const double shift = (head >= 0 ? head : inClip.front()) - at.front();
-    for (double &t : at)
-        t += shift;
-    Result<TimeMap> map = TimeMap::through(inClip, at, frames);
+    Result<TimeMap> map = TimeMap::fromFirstKey(inClip, at, node.intParameter(u"head"_qs), frames);
     if (!map)
         return R::failure(map.error());
     if (double(map->outputFrames()) * input.motion.jointCount() > double(Motion::kMaxSamples))
