@@ -67,6 +67,9 @@ add_library(motionsketch_core STATIC
     compose/MotionMirror.h compose/MotionMirror.cpp
     compose/MotionSpeed.h compose/MotionSpeed.cpp
     compose/TimeWarp.h compose/TimeWarp.cpp
+    compose/DrawnPose.h compose/DrawnPose.cpp
+    compose/DrawingFit.h compose/DrawingFit.cpp
+    compose/PoseWarp.h compose/PoseWarp.cpp
     compose/Retarget.h compose/Retarget.cpp
     compose/RootMotion.h compose/RootMotion.cpp
     compose/ReferencePose.h compose/ReferencePose.cpp
@@ -74,6 +77,7 @@ add_library(motionsketch_core STATIC
     compose/TransitionQuality.h compose/TransitionQuality.cpp
     compose/FootContact.h compose/FootContact.cpp
     compose/LegIk.h compose/LegIk.cpp
+    compose/FootLock.h compose/FootLock.cpp
     models/ModelRoles.h
     models/FrameNumbering.h models/FrameNumbering.cpp
     models/FrameReference.h models/FrameReference.cpp

@@ -39,14 +39,6 @@ const QString kRun =
 const QString kCall =
     u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_call_normal_002.bvh"_qs;
 
-#define LOAD(var, source)                                                                          \
-    bool var##Missing = false;                                                                     \
-    Result<Motion> var##Loaded = test::sampleMotion(source, &var##Missing);                        \
-    if (var##Missing)                                                                              \
-        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");     \
-    QVERIFY2(var##Loaded.ok(), qPrintable(var##Loaded.error()));                                   \
-    const Motion &var = *var##Loaded
-
 double headingGap(double a, double b)
 {
     return std::abs(std::remainder(a - b, 2 * std::numbers::pi));

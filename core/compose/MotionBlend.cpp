@@ -1,6 +1,7 @@
 #include "compose/MotionBlend.h"
 
 #include "compose/FootContact.h"
+#include "compose/FootLock.h"
 #include "compose/LegIk.h"
 #include "compose/MotionAlign.h"
 #include "compose/MotionCut.h"
@@ -122,78 +123,6 @@ private:
     std::array<std::vector<bool>, 2> m_plantedA, m_plantedB;
     std::optional<std::array<int, 2>> m_ankles;
     std::optional<std::array<Eigen::Vector3d, 2>> m_last;
-};
-
-// Locks each foot planted over a run of frames from the blend on where it stood when the run
-// began, bending the leg (two-bone IK of hip, knee and ankle) to reach it. The body hold above
-// moves the body by the held feet's mean drift, which leaves two feet planted in different
-// stances sliding half their difference each, and a foot that one clip plants while the other
-// moves it sliding with the weight: the lock keeps each one still. Where the contact ends the
-// correction fades out over a few frames (a lock still on when the blend ends carries on into b's
-// frames until b lifts that foot), so the foot leaves its spot without a pop.
-class FootLock
-{
-public:
-    FootLock(const HumanoidMap &map, double fps) : m_fade(std::max(2, int(std::lround(0.12 * fps))))
-    {
-        m_legs[0] = {map.joint(StickJoint::LeftHip), map.joint(StickJoint::LeftKnee),
-                     map.joint(StickJoint::LeftAnkle)};
-        m_legs[1] = {map.joint(StickJoint::RightHip), map.joint(StickJoint::RightKnee),
-                     map.joint(StickJoint::RightAnkle)};
-    }
-
-    // Frame f of `out`, planted or not per foot. The first call's frame is where the lock starts:
-    // a foot planted there is pinned where it stood in the frame before. Returns whether any foot
-    // is still locked or fading.
-    bool apply(Motion &out, int f, const std::array<bool, 2> &planted)
-    {
-        std::vector<Eigen::Vector3d> before;
-        bool active = false;
-        for (size_t side = 0; side < 2; ++side) {
-            Leg &leg = m_state[side];
-            if (planted[side] && !leg.locked) {
-                if (before.empty())
-                    before = worldPositions(out, std::max(0, f - (m_started ? 0 : 1)));
-                // A new run starts from where the foot is shown: the fading target if any.
-                leg.pin = leg.fading > 0 ? leg.last : before[size_t(m_legs[side].ankle)];
-                leg.locked = true;
-                leg.fading = 0;
-            } else if (!planted[side] && leg.locked) {
-                leg.locked = false;
-                leg.fadeLength = m_fade;
-                leg.fading = m_fade;
-            }
-            if (!leg.locked && leg.fading == 0)
-                continue;
-            Eigen::Vector3d target = leg.pin;
-            if (!leg.locked) {
-                const Eigen::Vector3d free = worldPositions(out, f)[size_t(m_legs[side].ankle)];
-                const double t = double(leg.fadeLength - leg.fading + 1) / (leg.fadeLength + 1);
-                const double keep = 1 - t * t * (3 - 2 * t);
-                target = keep * leg.pin + (1 - keep) * free;
-                --leg.fading;
-            }
-            leg.last = reachWithLeg(out, f, m_legs[side], target);
-            active = active || leg.locked || leg.fading > 0;
-        }
-        m_started = true;
-        return active;
-    }
-
-private:
-    struct Leg
-    {
-        bool locked = false;
-        int fading = 0;
-        int fadeLength = 0;
-        Eigen::Vector3d pin = Eigen::Vector3d::Zero();
-        Eigen::Vector3d last = Eigen::Vector3d::Zero();
-    };
-
-    int m_fade;
-    std::array<LegJoints, 2> m_legs;
-    std::array<Leg, 2> m_state;
-    bool m_started = false;
 };
 
 } // namespace

@@ -94,9 +94,11 @@ void JointPlacement::placeHead(RecognizedFigure &figure, const FigureFit::Candid
             std::max((top - neck).norm(), m_weights.headAboveNeck * (neck - pelvis).norm());
         set(figure, StickJoint::Head, neck + reach * (top - neck).normalized());
         figure.guesses << Tr::tr("head (not drawn): at the end of the neck line");
+        figure.guessed[size_t(toIndex(StickJoint::Head))] = true;
     } else {
         set(figure, StickJoint::Head, neck + m_weights.headAboveNeck * (neck - pelvis));
         figure.guesses << Tr::tr("head (not drawn): above the neck");
+        figure.guessed[size_t(toIndex(StickJoint::Head))] = true;
     }
 }
 
@@ -115,6 +117,8 @@ void JointPlacement::placeArms(RecognizedFigure &figure, const FigureFit::Candid
         set(figure, StickJoint::LeftWrist, wrist);
         set(figure, StickJoint::RightWrist, wrist);
         figure.guesses << Tr::tr("one arm drawn: the other is taken to be behind it");
+        for (StickJoint j : {StickJoint::RightElbow, StickJoint::RightWrist})
+            figure.guessed[size_t(toIndex(j))] = true;
     } else {
         // No arm apart from the trunk: they hang along it, as a side view draws them.
         const Vector2d neck = m_graph.nodes()[reading.neckNode].position;
@@ -124,6 +128,9 @@ void JointPlacement::placeArms(RecognizedFigure &figure, const FigureFit::Candid
         for (StickJoint j : {StickJoint::LeftWrist, StickJoint::RightWrist})
             set(figure, j, neck + m_weights.hangingWrist * down);
         figure.guesses << Tr::tr("no arms drawn: they are taken to hang along the body");
+        for (StickJoint j : {StickJoint::LeftElbow, StickJoint::RightElbow, StickJoint::LeftWrist,
+                             StickJoint::RightWrist})
+            figure.guessed[size_t(toIndex(j))] = true;
     }
 }
 
@@ -148,8 +155,10 @@ void JointPlacement::placePair(RecognizedFigure &figure, const std::vector<Branc
         bool guessed = false;
         set(figure, pair.middle[side], middleJoint(b, proportion, guessed));
         set(figure, pair.end[side], m_graph.edges()[b.edges.back()].inkAt(b.end()));
-        if (guessed)
+        if (guessed) {
             figure.guesses << Tr::tr(pair.guess[side]);
+            figure.guessed[size_t(toIndex(pair.middle[side]))] = true;
+        }
     }
 }
 

@@ -23,12 +23,38 @@ RecognizedFigure placedFigure(const SketchJoints &joints)
 
 } // namespace
 
+DrawnPose KeyframeReading::drawnPose() const
+{
+    DrawnPose pose;
+    if (!figure)
+        return pose;
+    const SketchJoints &joints = figure->joints;
+    const double height = sketchFigureHeight(joints);
+    if (!(height > 0))
+        return pose;
+    const Eigen::Vector2d pelvis = joints[size_t(toIndex(StickJoint::Pelvis))];
+    for (const StickJoint j : kSketchJoints) {
+        const size_t k = size_t(toIndex(j));
+        const Eigen::Vector2d p = (joints[k] - pelvis) / height;
+        pose.joints[k] = {p.x(), -p.y()}; // y up
+        pose.weights[k] = figure->guessed[k] ? DrawnPose::kGuessed
+                          : placedByHand     ? DrawnPose::kPlacedByHand
+                                             : DrawnPose::kRead;
+    }
+    // Joints placed by hand start from the recogniser's labels, which need not be the
+    // figure's left and right either.
+    pose.armSidesKnown = figure->armSidesKnown;
+    pose.legSidesKnown = figure->legSidesKnown;
+    return pose;
+}
+
 KeyframeReading SketchQuery::read(const SketchKeyframe &keyframe, const PoseLifter &lifter,
                                   const SketchQueryOptions &options)
 {
     KeyframeReading reading;
     if (keyframe.joints) {
         reading.figure = placedFigure(*keyframe.joints);
+        reading.placedByHand = true;
     } else {
         Result<RecognizedFigure> figure = SketchRecognizer::recognize(keyframe.strokes);
         if (!figure) {
@@ -70,8 +96,8 @@ Result<std::vector<Query>> SketchQuery::queries(const Sketch &sketch, const Pose
         for (int k : segments[s]) {
             if (k < 0 || k >= int(all.size()) || all[size_t(k)].hypotheses.empty())
                 continue;
-            query.keyframes.push_back(
-                {sketch.keyframes[size_t(k)].time, all[size_t(k)].hypotheses});
+            query.keyframes.push_back({sketch.keyframes[size_t(k)].time, all[size_t(k)].hypotheses,
+                                       all[size_t(k)].drawnPose()});
             figures.push_back(*all[size_t(k)].figure);
             floors.push_back(all[size_t(k)].lifts.empty() ? 0.0 : all[size_t(k)].lifts[0].residual);
         }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "Result.h"
+#include "compose/DrawnPose.h"
 #include "search/Query.h"
 #include "sketch/PoseLifter.h"
 #include "sketch/Sketch.h"
@@ -17,6 +18,10 @@ struct KeyframeReading
     QString reason;                         // why not
     std::vector<LiftedPose> lifts;
     std::vector<FeatureVector> hypotheses; // the features the query uses
+    bool placedByHand = false;             // the joints are the user's (Adjust joints)
+
+    // The pose as a Warp follows it (DrawnPose); nothing drawn when the drawing was not read.
+    DrawnPose drawnPose() const;
 };
 
 struct SketchQueryOptions

@@ -24,6 +24,7 @@ struct RecognizedFigure
     bool headDrawn = false;
     double figureHeight = 0; // pixels: legs + trunk + neck, as bodyHeight() measures
     QStringList guesses;     // what was placed by proportion rather than read ("left elbow")
+    std::array<bool, kStickJointCount> guessed{}; // the joints those guesses placed
 };
 
 // Strokes -> labelled 2D stick joints, whatever the stroke order and direction, however the

@@ -39,6 +39,15 @@ double motionBodyHeight(const Motion &motion);
 
 } // namespace ms::test
 
+// Loads a sample motion (sampleMotion) into `var`, skipping the test when the data is missing.
+#define LOAD(var, source)                                                                          \
+    bool var##Missing = false;                                                                     \
+    Result<Motion> var##Loaded = ms::test::sampleMotion(source, &var##Missing);                    \
+    if (var##Missing)                                                                              \
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");     \
+    QVERIFY2(var##Loaded.ok(), qPrintable(var##Loaded.error()));                                   \
+    const Motion &var = *var##Loaded
+
 #define MS_REQUIRE_DATA(path)                                                                      \
     do {                                                                                           \
         if ((path).isEmpty())                                                                      \

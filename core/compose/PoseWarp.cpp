@@ -1,0 +1,371 @@
+#include "compose/PoseWarp.h"
+
+#include "compose/FootContact.h"
+#include "compose/LegIk.h"
+#include "motion/ForwardKinematics.h"
+#include "sketch/Sketch.h"
+
+#include <QCoreApplication>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace ms {
+
+using Eigen::Quaterniond;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+namespace {
+
+struct Tr
+{
+    Q_DECLARE_TR_FUNCTIONS(ms::PoseWarp)
+};
+
+// One frame of the clip, turned joint by joint in world space.
+class Poser
+{
+public:
+    Poser(const Motion &clip, int frame) : m_pose(clip.skeleton(), clip.fps(), 1)
+    {
+        for (int j = 0; j < clip.jointCount(); ++j) {
+            m_pose.rotation(0, j) = clip.rotation(frame, j);
+            m_pose.translation(0, j) = clip.translation(frame, j);
+        }
+        refresh();
+    }
+
+    const Motion &pose() const { return m_pose; }
+    Vector3d at(int joint) const { return m_world.positions[size_t(joint)]; }
+
+    // Turns joint (and all below it) by q, a rotation in world space about the joint.
+    void turn(int joint, const Quaterniond &q)
+    {
+        const int parent = m_pose.skeleton().joint(joint).parent;
+        const Quaterniond above =
+            parent < 0 ? Quaterniond::Identity() : m_world.rotations[size_t(parent)];
+        m_pose.rotation(0, joint) =
+            (above.conjugate() * q * above * m_pose.rotation(0, joint)).normalized();
+        refresh();
+    }
+
+private:
+    void refresh() { computeWorldPose(m_pose, 0, m_world); }
+
+    Motion m_pose;
+    WorldPose m_world;
+};
+
+// Where a bone from pivot should point so that its tip shows at `target` (the picture's
+// coordinates) with its length kept: the depth the picture leaves open on the side of the
+// camera the clip has the tip, or none when the target is out of the bone's reach.
+Vector3d aimed(const DrawingFit &view, const Vector3d &pivot, const Vector3d &tip,
+               const Vector2d &target)
+{
+    const Vector3d bone = tip - pivot;
+    const double length = bone.norm();
+    Vector2d across = target - view.project(pivot);
+    const double reach = across.norm();
+    double depth = 0;
+    if (reach >= length)
+        across *= length / std::max(reach, 1e-12);
+    else
+        depth = std::copysign(std::sqrt(length * length - reach * reach), bone.dot(view.toward));
+    return across.x() * view.right + across.y() * view.up + depth * view.toward;
+}
+
+void aim(Poser &poser, const DrawingFit &view, int joint, const Vector3d &tip,
+         const Vector2d &target)
+{
+    const Vector3d pivot = poser.at(joint);
+    if ((tip - pivot).norm() < 1e-9)
+        return;
+    poser.turn(joint, Quaterniond::FromTwoVectors(tip - pivot, aimed(view, pivot, tip, target)));
+}
+
+// The joints between the pelvis and the neck, lowest first: the spine a drawn trunk bends.
+std::vector<int> spineOf(const Skeleton &skeleton, const HumanoidMap &map)
+{
+    std::vector<int> chain;
+    const int pelvis = map.joint(StickJoint::Pelvis);
+    for (int j = skeleton.joint(map.joint(StickJoint::Neck)).parent; j >= 0;
+         j = skeleton.joint(j).parent) {
+        if (j == pelvis) {
+            std::reverse(chain.begin(), chain.end());
+            return chain;
+        }
+        chain.push_back(j);
+    }
+    return {}; // the neck does not hang below the pelvis: leave the trunk as it is
+}
+
+// Bends one key's pose until its joints show where the drawing has them. Each joint is aimed
+// at where the drawing has it from the joint it is drawn from (the neck for an elbow, the
+// pelvis for a knee), as that joint now shows: a trunk drawn longer than the skeleton's, which
+// no bend can reach, then shifts the limbs drawn from it with it rather than tearing them.
+void bend(Poser &poser, const HumanoidMap &map, const std::vector<int> &spine,
+          const DrawingFit &view, const DrawingFit::Key &key, double height)
+{
+    using S = StickJoint;
+    const DrawnPose &drawing = key.drawing;
+    auto shown = [&](S j) { return view.project(poser.at(map.joint(j))); };
+    // Where joint j is drawn, from where `from` now shows.
+    auto target = [&](S j, S from) {
+        return Vector2d(shown(from) + (drawing.at(j) - drawing.at(from)) / key.scale);
+    };
+    auto drawn = [&](S j) { return drawing.weight(j) > 0; };
+
+    const int neck = map.joint(S::Neck);
+    if (drawn(S::Neck) && !spine.empty()) {
+        const Vector3d pelvis = poser.at(map.joint(S::Pelvis));
+        const Vector3d want =
+            pelvis + aimed(view, pelvis, poser.at(neck), target(S::Neck, S::Pelvis));
+        // Shared out along the spine, and again, so that a chain of several joints bends as a
+        // back does and the neck ends where it is drawn.
+        for (int pass = 0; pass < 3; ++pass)
+            for (size_t i = 0; i < spine.size(); ++i) {
+                const Vector3d pivot = poser.at(spine[i]);
+                const Quaterniond q =
+                    Quaterniond::FromTwoVectors(poser.at(neck) - pivot, want - pivot);
+                poser.turn(spine[i],
+                           Quaterniond::Identity().slerp(1.0 / double(spine.size() - i), q));
+            }
+    }
+    if (drawn(S::Head)) {
+        const Vector3d up = poser.at(map.joint(S::Head)) - poser.at(neck);
+        if (up.norm() > 1e-9)
+            aim(poser, view, neck, poser.at(neck) + up.normalized() * kDrawnHeadDistance * height,
+                target(S::Head, S::Neck));
+    }
+    // Limbs as drawn: from the neck (shoulders) or the pelvis (hips), then the middle joint.
+    const S limbs[4][4] = {{S::LeftShoulder, S::LeftElbow, S::LeftWrist, S::Neck},
+                           {S::RightShoulder, S::RightElbow, S::RightWrist, S::Neck},
+                           {S::LeftHip, S::LeftKnee, S::LeftAnkle, S::Pelvis},
+                           {S::RightHip, S::RightKnee, S::RightAnkle, S::Pelvis}};
+    for (const auto &limb : limbs) {
+        const int root = map.joint(limb[0]), middle = map.joint(limb[1]), end = map.joint(limb[2]);
+        if (drawn(limb[1])) {
+            aim(poser, view, root, poser.at(middle), target(limb[1], limb[3]));
+            if (drawn(limb[2]))
+                aim(poser, view, middle, poser.at(end), target(limb[2], limb[1]));
+        } else if (drawn(limb[2])) {
+            // An elbow or knee placed by proportion says nothing of the bend: the limb turns
+            // whole, as the clip bends it, to point its end where it is drawn.
+            aim(poser, view, root, poser.at(end), target(limb[2], limb[3]));
+        }
+    }
+}
+
+Quaterniond fromRotationVector(const Vector3d &v)
+{
+    const double angle = v.norm();
+    return angle < 1e-12 ? Quaterniond::Identity()
+                         : Quaterniond(Eigen::AngleAxisd(angle, v / angle));
+}
+
+Vector3d rotationVector(const Quaterniond &q)
+{
+    const Eigen::AngleAxisd a(q.normalized());
+    return a.angle() * a.axis();
+}
+
+// Holds each foot the clip plants, over the frames of each planted run that the warp reaches
+// (first..last), where the warped motion has it at the run's frame nearest a key (at the key
+// itself when the run holds one, so a drawn stance is kept), bending the leg to reach it; the
+// hold fades in and out over a few frames on either side, as the blend's foot lock does.
+void plantFeet(Motion &motion, const Motion &clip, const HumanoidMap &map,
+               const std::vector<int> &keys, double reach, int first, int last)
+{
+    const std::array<std::vector<bool>, 2> planted = FootContact::plantedFeet(clip);
+    if (planted[0].empty())
+        return;
+    const int frames = clip.frameCount();
+    const int fade = std::max(2, int(std::lround(0.12 * clip.fps())));
+    const LegJoints legs[2] = {{map.joint(StickJoint::LeftHip), map.joint(StickJoint::LeftKnee),
+                                map.joint(StickJoint::LeftAnkle)},
+                               {map.joint(StickJoint::RightHip), map.joint(StickJoint::RightKnee),
+                                map.joint(StickJoint::RightAnkle)}};
+    auto weight = [&](int f) {
+        double sum = 0;
+        for (const double w : PoseWarp::keyWeights(keys, reach, f))
+            sum += std::abs(w);
+        return sum;
+    };
+    for (size_t side = 0; side < 2; ++side) {
+        const std::vector<bool> &down = planted[side];
+        for (int a = 0; a < frames;) {
+            if (!down[size_t(a)]) {
+                ++a;
+                continue;
+            }
+            int b = a;
+            while (b + 1 < frames && down[size_t(b + 1)])
+                ++b;
+            // Held where the warp reaches: outside it the clip is as captured.
+            const int from = std::max(a, first), to = std::min(b, last);
+            if (from <= to) {
+                int held = from;
+                for (int f = from; f <= to; ++f)
+                    if (weight(f) > weight(held))
+                        held = f;
+                const Vector3d pin = worldPositions(motion, held)[size_t(legs[side].ankle)];
+                // Faded in and out beside the run, and within the warp's reach at its ends,
+                // where the warp itself fades to nothing.
+                auto smooth = [](double t) {
+                    t = std::clamp(t, 0.0, 1.0);
+                    return t * t * (3 - 2 * t);
+                };
+                for (int f = std::max(first, from - fade); f <= std::min(last, to + fade); ++f) {
+                    const int away = f < from ? from - f : f > to ? f - to : 0;
+                    const double keep = (1 - smooth(double(away) / (fade + 1))) *
+                                        smooth(double(std::min(f - first, last - f) + 1) / fade);
+                    const Vector3d free = worldPositions(motion, f)[size_t(legs[side].ankle)];
+                    reachWithLeg(motion, f, legs[side], keep * pin + (1 - keep) * free);
+                }
+            }
+            a = b + 1;
+        }
+    }
+}
+
+} // namespace
+
+std::vector<double> PoseWarp::keyWeights(const std::vector<int> &keys, double reach, double f)
+{
+    std::vector<double> out(keys.size(), 0.0);
+    if (keys.empty())
+        return out;
+    struct Point
+    {
+        double t;
+        int key; // -1: a point where every weight is 0
+    };
+    std::vector<Point> points;
+    for (size_t i = 0; i < keys.size(); ++i) {
+        if (i == 0 || keys[i] - keys[i - 1] > 2 * reach) {
+            if (i > 0)
+                points.push_back({keys[i - 1] + reach, -1});
+            points.push_back({keys[i] - reach, -1});
+        }
+        points.push_back({double(keys[i]), int(i)});
+    }
+    points.push_back({keys.back() + reach, -1});
+    if (f <= points.front().t || f >= points.back().t)
+        return out;
+    size_t a = 0;
+    while (points[a + 1].t < f)
+        ++a;
+    const Point &p0 = points[a], &p1 = points[a + 1];
+    const double h = p1.t - p0.t;
+    const double s = (f - p0.t) / h;
+    const double h00 = 2 * s * s * s - 3 * s * s + 1, h01 = 1 - h00;
+    const double h10 = s * s * s - 2 * s * s + s, h11 = s * s * s - s * s;
+    // Catmull-Rom slopes at the keys, flat where the weights are 0.
+    auto slope = [&](size_t i, int key) {
+        if (points[i].key < 0)
+            return 0.0;
+        const double before = points[i - 1].key == key, after = points[i + 1].key == key;
+        return (after - before) / (points[i + 1].t - points[i - 1].t);
+    };
+    for (size_t k = 0; k < keys.size(); ++k) {
+        const double v0 = p0.key == int(k), v1 = p1.key == int(k);
+        out[k] = h00 * v0 + h01 * v1 + h * (h10 * slope(a, int(k)) + h11 * slope(a + 1, int(k)));
+    }
+    return out;
+}
+
+Result<PoseWarp::Warped> PoseWarp::warped(const Motion &clip, const HumanoidMap &map,
+                                          const std::vector<int> &keys,
+                                          const std::vector<DrawnPose> &drawings, double follow)
+{
+    using R = Result<Warped>;
+    if (keys.size() != drawings.size())
+        return R::failure(
+            Tr::tr("%1 keys need as many drawings, not %2").arg(keys.size()).arg(drawings.size()));
+    for (size_t i = 0; i < keys.size(); ++i)
+        if (keys[i] < 0 || keys[i] >= clip.frameCount() || (i > 0 && keys[i] <= keys[i - 1]))
+            return R::failure(Tr::tr("key %1 (frame %2) is not a later frame of the clip")
+                                  .arg(i + 1)
+                                  .arg(keys[i]));
+    Warped out;
+    out.motion = clip;
+    std::vector<StickPose> poses;
+    for (const int key : keys)
+        poses.push_back(map.stickPose(worldPositions(clip, key)));
+    out.fit = DrawingFit::best(poses, drawings);
+    follow = std::clamp(follow, 0.0, 1.0);
+    if (follow <= 0 || keys.empty())
+        return out;
+
+    // Each key's offsets: per joint, the turn in its parent's frame, as a rotation vector.
+    const int joints = clip.jointCount();
+    const std::vector<int> spine = spineOf(clip.skeleton(), map);
+    const std::array<int, 2> ankles = FootContact::ankles(map);
+    double ground = 1e300;
+    for (int f = 0; f < clip.frameCount(); ++f) {
+        const std::vector<Vector3d> p = worldPositions(clip, f);
+        ground = std::min({ground, p[size_t(ankles[0])].y(), p[size_t(ankles[1])].y()});
+    }
+    std::vector<std::vector<Vector3d>> offsets(keys.size(), std::vector<Vector3d>(size_t(joints)));
+    std::vector<double> lift(keys.size(), 0.0);
+    for (size_t i = 0; i < keys.size(); ++i) {
+        const DrawingFit::Key &key = out.fit.keys[i];
+        if (!key.drawing.drawn() || key.scale <= 0)
+            continue;
+        const double height = bodyHeight(poses[i]);
+        Poser poser(clip, keys[i]);
+        bend(poser, map, spine, out.fit, key, height);
+        Motion followed = poser.pose();
+        for (int j = 0; j < joints; ++j) {
+            const Quaterniond turn =
+                poser.pose().rotation(0, j) * clip.rotation(keys[i], j).conjugate();
+            offsets[i][size_t(j)] = follow * rotationVector(turn);
+            out.largestChange =
+                std::max(out.largestChange, offsets[i][size_t(j)].norm() * 180 / std::numbers::pi);
+            followed.rotation(0, j) =
+                (fromRotationVector(offsets[i][size_t(j)]) * clip.rotation(keys[i], j))
+                    .normalized();
+        }
+        // The root follows the supporting leg: the lower foot, when it is on the ground, stays
+        // at its height however the drawing bends the legs.
+        const std::vector<Vector3d> before = worldPositions(clip, keys[i]);
+        const std::vector<Vector3d> after = worldPositions(followed, 0);
+        const size_t support =
+            before[size_t(ankles[0])].y() <= before[size_t(ankles[1])].y() ? 0 : 1;
+        const int ankle = ankles[support];
+        if (before[size_t(ankle)].y() - ground <= FootContact::kHeight * height)
+            lift[i] = before[size_t(ankle)].y() - after[size_t(ankle)].y();
+    }
+
+    const double reach = std::max(1.0, kReachSeconds * clip.fps());
+    int first = clip.frameCount(), last = -1;
+    for (int f = 0; f < clip.frameCount(); ++f) {
+        const std::vector<double> w = keyWeights(keys, reach, f);
+        bool touched = false;
+        for (int j = 0; j < joints; ++j) {
+            Vector3d v = Vector3d::Zero();
+            for (size_t i = 0; i < keys.size(); ++i)
+                v += w[i] * offsets[i][size_t(j)];
+            if (v.squaredNorm() == 0)
+                continue;
+            out.motion.rotation(f, j) = (fromRotationVector(v) * clip.rotation(f, j)).normalized();
+            touched = true;
+        }
+        for (size_t i = 0; i < keys.size(); ++i)
+            out.motion.rootTranslation(f).y() += w[i] * lift[i];
+        if (touched) {
+            first = std::min(first, f);
+            last = f;
+        }
+    }
+
+    // Feet the clip plants stay planted: the offsets turn the legs a little differently from
+    // frame to frame, which would make a standing foot slide.
+    if (last >= 0)
+        plantFeet(out.motion, clip, map, keys, reach, first, last);
+    return out;
+}
+
+} // namespace ms

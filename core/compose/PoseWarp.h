@@ -1,0 +1,50 @@
+#pragma once
+
+#include "Result.h"
+#include "compose/DrawingFit.h"
+#include "compose/DrawnPose.h"
+#include "humanoid/HumanoidMap.h"
+#include "motion/Motion.h"
+
+#include <QStringList>
+
+#include <vector>
+
+namespace ms {
+
+// A clip bent towards the poses a storyboard draws (issue 22; Witkin & Popović 1995, "Motion
+// Warping"). At each keyframe the joints are turned, on the clip's own skeleton and bone
+// lengths, until they show where the drawing has them from the one view that explains the
+// drawings best (DrawingFit), each bone keeping the depth side the clip gives it (a drawing
+// says nothing about depth). The rotations this takes are offsets in each joint's parent
+// frame, spread over the frames about the keys by a smooth curve through them that fades to
+// nothing within kReachSeconds of the outermost keys, so the motion keeps its own detail and a
+// frame far from every key is the clip's. The root is lowered or raised with the supporting
+// leg, and feet the clip has planted are kept where they land (FootLock).
+class PoseWarp
+{
+public:
+    struct Warped
+    {
+        Motion motion;
+        double largestChange = 0; // degrees: the largest turn of a joint at a keyframe
+        DrawingFit fit;           // the clip's poses at the keys against the drawings, before
+    };
+
+    // keys: strictly increasing frames of `clip`; drawings: one per key (those with nothing
+    // drawn are not followed). follow: 0 the clip as captured .. 1 the drawn pose.
+    static Result<Warped> warped(const Motion &clip, const HumanoidMap &map,
+                                 const std::vector<int> &keys,
+                                 const std::vector<DrawnPose> &drawings, double follow);
+
+    // How far about the outermost keys a warp reaches, and how close two keys must be for the
+    // offset to carry from one to the next rather than fade out in between.
+    static constexpr double kReachSeconds = 0.5;
+
+    // Each key's weight at frame f: a C1 curve through 1 at the key and 0 at the other keys,
+    // falling to 0 kReach frames before the first key, after the last and between keys more
+    // than twice that apart. Linear in the keys' values, so every joint's offsets share it.
+    static std::vector<double> keyWeights(const std::vector<int> &keys, double reach, double f);
+};
+
+} // namespace ms

@@ -1,0 +1,254 @@
+// Pose warping (issue 22): a clip bent towards drawn keyframe poses, the view the drawings are
+// seen from, and how the bend is spread over the frames about the keys; on Bandai Namco clips.
+
+#include "TestData.h"
+#include "analysis/BodyFrame.h"
+#include "compose/DrawingFit.h"
+#include "compose/DrawnPose.h"
+#include "compose/FootContact.h"
+#include "compose/PoseWarp.h"
+#include "humanoid/HumanoidMap.h"
+#include "motion/ForwardKinematics.h"
+#include "sketch/SketchQuery.h"
+#include "sketch/SketchSynthesizer.h"
+
+#include <QTest>
+
+#include <cmath>
+#include <numbers>
+
+using namespace ms;
+using S = StickJoint;
+
+namespace {
+
+const QString kWalk =
+    u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/dataset-1_walk_normal_001.bvh"_qs;
+
+StickPose stickAt(const Motion &m, const HumanoidMap &map, int frame)
+{
+    return map.stickPose(worldPositions(m, frame));
+}
+
+// A pose drawn exactly, as the synthesiser projects it from a camera, with every joint a
+// drawing has read off the strokes.
+DrawnPose drawingOf(const StickPose &world, double yaw, double pitch)
+{
+    SketchCamera camera;
+    camera.yaw = yaw;
+    camera.pitch = pitch;
+    const SketchJoints joints =
+        SketchSynthesizer::project(toBodyFrame(world, bodyHeight(world)), camera);
+    KeyframeReading reading;
+    RecognizedFigure figure;
+    figure.joints = joints;
+    figure.armSidesKnown = figure.legSidesKnown = true;
+    reading.figure = figure;
+    return reading.drawnPose();
+}
+
+double fitError(const Motion &m, const HumanoidMap &map, int frame, const DrawnPose &drawing)
+{
+    return DrawingFit::best({stickAt(m, map, frame)}, {drawing}).keys[0].error;
+}
+
+} // namespace
+
+class TestPoseWarp : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void drawnPoseKeepsItsNumbers();
+    void keyWeightsPassThroughTheKeysAndFade();
+    void fitFindsTheViewADrawingWasMadeFrom();
+    void warpReachesTheDrawnPose();
+    void followZeroIsTheClip();
+    void followHalfGoesHalfWay();
+    void warpKeepsPlantedFeetStill();
+};
+
+void TestPoseWarp::drawnPoseKeepsItsNumbers()
+{
+    DrawnPose pose;
+    for (int k = 0; k < kStickJointCount; ++k) {
+        pose.joints[size_t(k)] = {0.1 * k, -0.05 * k};
+        pose.weights[size_t(k)] = k % 3;
+    }
+    pose.legSidesKnown = true;
+    QList<double> numbers{7.0};
+    pose.appendTo(numbers);
+    QCOMPARE(numbers.size(), 1 + DrawnPose::kNumbers);
+    const std::optional<DrawnPose> back = DrawnPose::read(numbers, 1);
+    QVERIFY(back);
+    for (int k = 0; k < kStickJointCount; ++k) {
+        QCOMPARE(back->joints[size_t(k)], pose.joints[size_t(k)]);
+        QCOMPARE(back->weights[size_t(k)], pose.weights[size_t(k)]);
+    }
+    QVERIFY(!back->armSidesKnown && back->legSidesKnown);
+    // Too few numbers, a weight out of range, a coordinate that is no number: no drawing.
+    QVERIFY(!DrawnPose::read(numbers, 2));
+    QList<double> bad = numbers;
+    bad[1 + 2] = 5;
+    QVERIFY(!DrawnPose::read(bad, 1));
+    bad = numbers;
+    bad[1] = std::nan("");
+    QVERIFY(!DrawnPose::read(bad, 1));
+
+    // Swapping sides trades the limbs of a pair and leaves the trunk.
+    const DrawnPose swapped = pose.withSidesSwapped(true, false);
+    QCOMPARE(swapped.at(S::LeftElbow), pose.at(S::RightElbow));
+    QCOMPARE(swapped.at(S::LeftKnee), pose.at(S::LeftKnee));
+    QCOMPARE(swapped.at(S::Neck), pose.at(S::Neck));
+}
+
+void TestPoseWarp::keyWeightsPassThroughTheKeysAndFade()
+{
+    const std::vector<int> keys{20, 30, 100};
+    const double reach = 15;
+    auto w = [&](double f) { return PoseWarp::keyWeights(keys, reach, f); };
+    for (size_t k = 0; k < keys.size(); ++k)
+        for (size_t other = 0; other < keys.size(); ++other)
+            QCOMPARE(w(keys[other])[k], k == other ? 1.0 : 0.0);
+    // Nothing before the reach of the first key, after the last's, nor between keys that are
+    // more than two reaches apart.
+    for (const double f : {0.0, 5.0, 50.0, 60.0, 85.0, 115.0, 200.0})
+        for (const double v : w(f))
+            QCOMPARE(v, 0.0);
+    QVERIFY(w(65)[1] == 0 && w(44)[1] > 0 && w(86)[2] > 0);
+    // Smooth: no step from one frame's tenth to the next bigger than a straight fade's.
+    for (double f = 0; f < 120; f += 0.1)
+        for (size_t k = 0; k < keys.size(); ++k)
+            QVERIFY2(std::abs(w(f + 0.1)[k] - w(f)[k]) < 0.1 * 2.5 / 10,
+                     qPrintable(u"key %1 at %2"_qs.arg(k).arg(f)));
+}
+
+void TestPoseWarp::fitFindsTheViewADrawingWasMadeFrom()
+{
+    LOAD(walk, kWalk);
+    const HumanoidMap map = *HumanoidMap::detect(walk);
+    const StickPose pose = stickAt(walk, map, 100);
+    // A side view of the walk as it is: the fit should see the drawing exactly.
+    for (const double yaw : {0.3, 1.6, 3.5}) {
+        const DrawnPose drawing = drawingOf(pose, yaw, 0.2);
+        const DrawingFit fit = DrawingFit::best({pose}, {drawing});
+        QVERIFY2(fit.keys[0].error < 1e-3, qPrintable(QString::number(fit.keys[0].error)));
+        // The same drawing with its sides unknown is read the right way round.
+        DrawnPose unsure = drawing.withSidesSwapped(true, true);
+        unsure.armSidesKnown = unsure.legSidesKnown = false;
+        const DrawingFit again = DrawingFit::best({pose}, {unsure});
+        QVERIFY(again.keys[0].error < 1e-3);
+        QCOMPARE(again.keys[0].drawing.at(S::LeftWrist), drawing.at(S::LeftWrist));
+    }
+}
+
+void TestPoseWarp::warpReachesTheDrawnPose()
+{
+    LOAD(walk, kWalk);
+    const HumanoidMap map = *HumanoidMap::detect(walk);
+    // The pose half a stride later, drawn from the side, is the target of frame 100; the same
+    // skeleton, so every drawn joint is in reach.
+    const int key = 100;
+    const StickPose target = stickAt(walk, map, 118);
+    const double heading = bodyHeading(stickAt(walk, map, key));
+    const DrawnPose drawing = drawingOf(target, std::numbers::pi / 2 - heading + 0.4, 0.1);
+    const double before = fitError(walk, map, key, drawing);
+    QVERIFY2(before > 0.03, qPrintable(QString::number(before)));
+
+    Result<PoseWarp::Warped> warped = PoseWarp::warped(walk, map, {key}, {drawing}, 1.0);
+    QVERIFY2(warped.ok(), qPrintable(warped.error()));
+    const double after = fitError(warped->motion, map, key, drawing);
+    QVERIFY2(after < 0.01, qPrintable(u"from %1 to %2"_qs.arg(before).arg(after)));
+    qInfo("fit error from %.4f to %.4f, largest turn %.1f deg", before, after,
+          warped->largestChange);
+    QVERIFY(warped->largestChange > 5);
+
+    // Bone lengths are the skeleton's; far from the key the frames are the clip's, and just
+    // beyond the reach they are within what holding a planted foot still takes.
+    QCOMPARE(warped->motion.skeleton().signature(), walk.skeleton().signature());
+    const int reach = int(std::ceil(PoseWarp::kReachSeconds * walk.fps()));
+    const double height = test::motionBodyHeight(walk);
+    auto gapAt = [&](int f) {
+        const auto a = worldPositions(walk, f), b = worldPositions(warped->motion, f);
+        double gap = 0;
+        for (size_t j = 0; j < a.size(); ++j)
+            gap = std::max(gap, (a[j] - b[j]).norm() / height);
+        return gap;
+    };
+    QCOMPARE(gapAt(0), 0.0);
+    QVERIFY2(gapAt(key - reach - 1) < 0.01, qPrintable(QString::number(gapAt(key - reach - 1))));
+    QVERIFY2(gapAt(key + reach + 1) < 0.01, qPrintable(QString::number(gapAt(key + reach + 1))));
+    // A third of the reach away, the pose is nearer the clip's than the key is.
+    QVERIFY2(gapAt(key - reach * 2 / 3) < gapAt(key),
+             qPrintable(u"%1 against %2"_qs.arg(gapAt(key - reach * 2 / 3)).arg(gapAt(key))));
+}
+
+void TestPoseWarp::followZeroIsTheClip()
+{
+    LOAD(walk, kWalk);
+    const HumanoidMap map = *HumanoidMap::detect(walk);
+    const DrawnPose drawing = drawingOf(stickAt(walk, map, 130), 1.2, 0.1);
+    Result<PoseWarp::Warped> warped = PoseWarp::warped(walk, map, {100}, {drawing}, 0.0);
+    QVERIFY(warped.ok());
+    for (int f = 0; f < walk.frameCount(); ++f)
+        for (int j = 0; j < walk.jointCount(); ++j) {
+            QVERIFY(warped->motion.rotation(f, j).coeffs() == walk.rotation(f, j).coeffs());
+            QVERIFY(warped->motion.translation(f, j) == walk.translation(f, j));
+        }
+    QCOMPARE(warped->largestChange, 0.0);
+    // Keys that are not frames of the clip, in order, are refused.
+    QVERIFY(!PoseWarp::warped(walk, map, {walk.frameCount()}, {drawing}, 1.0).ok());
+    QVERIFY(!PoseWarp::warped(walk, map, {50, 40}, {drawing, drawing}, 1.0).ok());
+    QVERIFY(!PoseWarp::warped(walk, map, {50}, {}, 1.0).ok());
+}
+
+void TestPoseWarp::followHalfGoesHalfWay()
+{
+    LOAD(walk, kWalk);
+    const HumanoidMap map = *HumanoidMap::detect(walk);
+    const DrawnPose drawing = drawingOf(stickAt(walk, map, 118), 1.3, 0.1);
+    const double before = fitError(walk, map, 100, drawing);
+    const double full = PoseWarp::warped(walk, map, {100}, {drawing}, 1.0)->largestChange;
+    Result<PoseWarp::Warped> half = PoseWarp::warped(walk, map, {100}, {drawing}, 0.5);
+    QVERIFY(half.ok());
+    QVERIFY(std::abs(half->largestChange - full / 2) < 1e-6 * full);
+    const double between = fitError(half->motion, map, 100, drawing);
+    QVERIFY2(between < before && between > 0.01,
+             qPrintable(u"%1 of %2"_qs.arg(between).arg(before)));
+}
+
+void TestPoseWarp::warpKeepsPlantedFeetStill()
+{
+    LOAD(walk, kWalk);
+    const HumanoidMap map = *HumanoidMap::detect(walk);
+    // Arms up over the whole of a stride: the legs are not drawn any differently, yet the trunk
+    // and the root move; planted feet must not slide more than in the clip.
+    std::vector<int> keys{80, 95, 110};
+    std::vector<DrawnPose> drawings;
+    for (const int k : keys)
+        drawings.push_back(drawingOf(stickAt(walk, map, k + 9), 1.4, 0.1));
+    Result<PoseWarp::Warped> warped = PoseWarp::warped(walk, map, keys, drawings, 1.0);
+    QVERIFY(warped.ok());
+    const auto planted = FootContact::plantedFeet(walk);
+    const auto ankles = FootContact::ankles(map);
+    auto sliding = [&](const Motion &m) {
+        double sum = 0;
+        int steps = 0;
+        for (int f = 1; f < m.frameCount(); ++f)
+            for (size_t side = 0; side < 2; ++side)
+                if (planted[side][size_t(f)]) {
+                    Eigen::Vector3d a = worldPositions(m, f - 1)[size_t(ankles[side])];
+                    Eigen::Vector3d b = worldPositions(m, f)[size_t(ankles[side])];
+                    a.y() = b.y() = 0;
+                    sum += (a - b).norm();
+                    ++steps;
+                }
+        return sum / std::max(1, steps);
+    };
+    const double clip = sliding(walk), bent = sliding(warped->motion);
+    qInfo("sliding %.4f against %.4f", bent, clip);
+    QVERIFY2(bent <= clip + 0.05, qPrintable(u"%1 against %2 cm"_qs.arg(bent).arg(clip)));
+}
+
+QTEST_GUILESS_MAIN(TestPoseWarp)
+#include "test_posewarp.moc"
