@@ -63,7 +63,7 @@ Query randomQuery(const MotionDatabase &db, int keyframes, QRandomGenerator &rng
             raw[f] =
                 db.normalizer().low(f) +
                 db.keyframeFeatures(row)[f] * (db.normalizer().high(f) - db.normalizer().low(f));
-        q.keyframes.push_back({0.5 * k, {raw}});
+        q.keyframes.push_back({0.5 * k, {raw}, {}});
     }
     return q;
 }

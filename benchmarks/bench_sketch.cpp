@@ -260,10 +260,10 @@ int main(int argc, char *argv[])
             const StickPose seen = db->keyframePose(row, firstRow);
             const double turn = db->keyframeHeading(row) - db->keyframeHeading(firstRow);
             const double time = source.keyframes[size_t(k)] / std::max(1.0, source.fps);
-            queriesByMode[TruePoses].keyframes.push_back({time, {poseFeatures(pose)}});
+            queriesByMode[TruePoses].keyframes.push_back({time, {poseFeatures(pose)}, {}});
             // (f) the bound for any unmarked drawing: each keyframe's pose or its mirror image.
             queriesByMode[TrueUnsided].keyframes.push_back(
-                {time, {poseFeatures(pose), poseFeatures(mirrorImage(pose))}});
+                {time, {poseFeatures(pose), poseFeatures(mirrorImage(pose))}, {}});
             SketchKeyframe keyframe;
             keyframe.time = time;
             const SynthesisedKeyframe drawn = synthesizer.draw(seen, camera);

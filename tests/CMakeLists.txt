@@ -77,7 +77,7 @@ motionsketch_test(test_storyboard WIDGETS)
 motionsketch_test(test_models)
 motionsketch_test(test_graph)
 motionsketch_test(test_graphevaluator)
-motionsketch_test(test_autocompose)
+motionsketch_test(test_autocompose WIDGETS)
 add_dependencies(test_autocompose motionsketch-cli)
 motionsketch_test(test_project)
 target_sources(test_project PRIVATE support/ProjectSamples.h support/ProjectSamples.cpp

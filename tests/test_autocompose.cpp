@@ -4,7 +4,9 @@
 // through motionsketch-cli compose.
 
 #include "CliRun.h"
+#include "GraphCommands.h"
 #include "TestData.h"
+#include "compose/DrawingFit.h"
 #include "compose/MotionCut.h"
 #include "compose/MotionSequence.h"
 #include "compose/TransitionQuality.h"
@@ -12,7 +14,9 @@
 #include "database/MotionIndexer.h"
 #include "graph/AutoComposer.h"
 #include "graph/GraphJson.h"
+#include "humanoid/HumanoidMap.h"
 #include "io/MotionFile.h"
+#include "motion/ForwardKinematics.h"
 #include "search/SearchEngine.h"
 #include "sketch/SketchFile.h"
 #include "sketch/SketchQuery.h"
@@ -22,6 +26,7 @@
 #include <QJsonDocument>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QUndoStack>
 
 #include <cmath>
 
@@ -73,6 +78,7 @@ private slots:
     void composeCommand();
     void composeCommandErrors();
     void theSketchsTimingIsFollowed();
+    void theDrawnPosesAreFollowed();
 
 private:
     // A database of the clips above (and the CMU walk last), held in memory.
@@ -84,6 +90,7 @@ private:
     std::optional<MotionDatabase> m_database;
     std::vector<std::vector<SearchResult>> m_sketchResults;
     std::vector<std::vector<double>> m_keyTimes; // of the sketch's segments
+    std::vector<std::vector<DrawnPose>> m_drawings;
 };
 
 void TestAutoCompose::initTestCase()
@@ -127,6 +134,7 @@ void TestAutoCompose::initTestCase()
     for (const Query &q : *queries) {
         m_sketchResults.push_back(SearchEngine::search(*m_database, q, search));
         m_keyTimes.push_back(q.times());
+        m_drawings.push_back(q.drawings());
     }
 }
 
@@ -529,6 +537,76 @@ void TestAutoCompose::theSketchsTimingIsFollowed()
     QCOMPARE(off->motion->motion.frameCount(), plain->motion->motion.frameCount());
     QCOMPARE(test::maxJointError(off->motion->motion, plain->motion->motion), 0.0);
     QCOMPARE(off->segments[0].keyFrames.size(), c->segments[0].keyFrames.size());
+}
+
+// Generate with the drawings: each keyframe's pose is nearer its drawing than the clip's own,
+// where the sketch has it; at follow 0 the composition is the one without drawings, bit for
+// bit; and an undone "Follow drawing" edit gives back the unwarped motion.
+void TestAutoCompose::theDrawnPosesAreFollowed()
+{
+    QVERIFY(m_database);
+    ClipCache files(m_database->folder());
+    AutoComposeOptions timed;
+    timed.keyTimes = m_keyTimes;
+    const Result<Composition> plain =
+        AutoComposer::compose(*m_database, m_sketchResults, files.loader(), timed);
+    QVERIFY2(plain.ok(), qPrintable(plain.error()));
+    AutoComposeOptions drawn = timed;
+    drawn.drawings = m_drawings;
+    drawn.followDrawing = 0;
+    const Result<Composition> none =
+        AutoComposer::compose(*m_database, m_sketchResults, files.loader(), drawn);
+    QVERIFY(none.ok());
+    auto same = [](const Motion &a, const Motion &b) {
+        if (a.frameCount() != b.frameCount() || a.jointCount() != b.jointCount())
+            return false;
+        for (int f = 0; f < a.frameCount(); ++f)
+            for (int j = 0; j < a.jointCount(); ++j)
+                if (a.rotation(f, j).coeffs() != b.rotation(f, j).coeffs() ||
+                    a.translation(f, j) != b.translation(f, j))
+                    return false;
+        return true;
+    };
+    QVERIFY(same(none->motion->motion, plain->motion->motion));
+
+    drawn.followDrawing = 1;
+    Result<Composition> bent =
+        AutoComposer::compose(*m_database, m_sketchResults, files.loader(), drawn);
+    QVERIFY2(bent.ok(), qPrintable(bent.error()));
+    QVERIFY(!same(bent->motion->motion, plain->motion->motion));
+    const HumanoidMap map = *HumanoidMap::detect(bent->motion->motion);
+    for (size_t s = 0; s < bent->segments.size(); ++s) {
+        std::vector<StickPose> before, after;
+        std::vector<DrawnPose> drawings;
+        for (const auto &[q, frame] : bent->segments[s].keyFrames) {
+            drawings.push_back(m_drawings[s][size_t(q)]);
+            before.push_back(map.stickPose(worldPositions(plain->motion->motion, frame)));
+            after.push_back(map.stickPose(worldPositions(bent->motion->motion, frame)));
+        }
+        const DrawingFit was = DrawingFit::best(before, drawings);
+        const DrawingFit now = DrawingFit::best(after, drawings);
+        for (size_t k = 0; k < drawings.size(); ++k) {
+            qInfo("segment %d keyframe %d: %.1f%% of the height from its drawing, was %.1f%%",
+                  int(s + 1), int(k + 1), 100 * now.keys[k].error, 100 * was.keys[k].error);
+            QVERIFY(now.keys[k].error < was.keys[k].error);
+        }
+    }
+
+    // Set to 0 in the graph and undone: the bent motion again.
+    QUndoStack undo;
+    for (const SegmentChoice &segment : bent->segments) {
+        QVERIFY(segment.warpNode > 0);
+        undo.push(
+            new SetParameterCommand(&bent->graph, segment.warpNode, u"follow"_qs, 0.0, false));
+    }
+    const GraphEvaluation off = bent->graph.evaluate();
+    QVERIFY(off.ok());
+    QVERIFY(same(off.result->motion, plain->motion->motion));
+    while (undo.canUndo())
+        undo.undo();
+    const GraphEvaluation back = bent->graph.evaluate();
+    QVERIFY(back.ok());
+    QVERIFY(same(back.result->motion, bent->motion->motion));
 }
 
 QTEST_GUILESS_MAIN(TestAutoCompose)

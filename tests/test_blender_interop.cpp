@@ -251,8 +251,11 @@ void TestBlenderInterop::characterMadeInBlender()
     QCOMPARE(test::runCli({u"index"_qs, u"--db"_qs, bandai, u"--catalog"_qs, catalog}).status, 0);
     const QString plainPath = dir.filePath(u"plain.bvh"_qs);
     const QString out = dir.filePath(u"on-rig."_qs + suffix);
+    // The clips' own poses (no pose warp), so that what is compared is the retargeting: a
+    // warp bends each skeleton towards the drawings in its own proportions.
     const QStringList compose = {u"compose"_qs, u"--db"_qs,     bandai, u"--catalog"_qs,
-                                 catalog,       u"--sketch"_qs, sketch};
+                                 catalog,       u"--sketch"_qs, sketch, u"--follow-drawing"_qs,
+                                 u"0"_qs};
     const test::CliRun plainRun = test::runCli(compose + QStringList{u"--out"_qs, plainPath});
     QVERIFY2(plainRun.status == 0, plainRun.err.constData());
     const test::CliRun onRig =

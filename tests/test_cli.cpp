@@ -449,6 +449,22 @@ void TestCli::composeOptions()
                              u"--follow-timing"_qs, u"maybe"_qs});
     QCOMPARE(refused.status, 1);
     QVERIFY2(refused.err.contains("--follow-timing"), refused.err.constData());
+
+    // The drawn poses: followed by default, each segment saying how far its poses were bent;
+    // at 0 not at all.
+    QCOMPARE(timed[u"follow_drawing"_qs].toDouble(), 1.0);
+    const QJsonObject asDrawnNot = compose({u"--follow-drawing"_qs, u"0"_qs});
+    for (qsizetype s = 0; s < 2; ++s) {
+        QVERIFY(timed[u"segments"_qs][s][u"largest_pose_change_degrees"_qs].toDouble() > 1);
+        QCOMPARE(asDrawnNot[u"segments"_qs][s][u"largest_pose_change_degrees"_qs].toDouble(), 0.0);
+    }
+    for (const QString &bad : {u"1.5"_qs, u"-0.1"_qs, u"most"_qs}) {
+        const Run no = cli({u"compose"_qs, u"--db"_qs, library, u"--catalog"_qs, catalog,
+                            u"--sketch"_qs, sketchFile("walk_then_punch.json"), u"--out"_qs, out,
+                            u"--follow-drawing"_qs, bad});
+        QCOMPARE(no.status, 1);
+        QVERIFY2(no.err.contains("--follow-drawing"), no.err.constData());
+    }
 }
 
 QTEST_GUILESS_MAIN(TestCli)

@@ -23,7 +23,7 @@ Query queryOf(const std::vector<float> &poses, const std::vector<double> &times)
 {
     Query q;
     for (size_t i = 0; i < poses.size(); ++i)
-        q.keyframes.push_back({times[i], {pose(poses[i])}});
+        q.keyframes.push_back({times[i], {pose(poses[i])}, {}});
     return q;
 }
 
@@ -173,7 +173,7 @@ void TestMatcher::kernelsAgreeWithTheDefinition()
     }
     Query q;
     for (int i = 0; i < 4; ++i) {
-        q.keyframes.push_back({0.5 * i, {randomPose()}});
+        q.keyframes.push_back({0.5 * i, {randomPose()}, {}});
         for (int h = 0; h < i; ++h) // keyframe i has i + 1 hypotheses
             q.keyframes.back().hypotheses.push_back(randomPose());
     }

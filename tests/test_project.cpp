@@ -128,6 +128,7 @@ void TestProject::initTestCase()
     for (const Query &q : *queries) {
         results.push_back(SearchEngine::search(*m_database, q, search));
         composing.keyTimes.push_back(q.times());
+        composing.drawings.push_back(q.drawings());
     }
     ClipCache clips(m_mocap);
     const Result<Composition> composition =

@@ -134,7 +134,7 @@ void TestSearch::prunedSearchEqualsExhaustive()
     QRandomGenerator rng(quint32(100 * keyframes + hypotheses));
     Query q;
     for (int k = 0; k < keyframes; ++k) {
-        q.keyframes.push_back({0.4 * k + rng.generateDouble() * 0.3, {}});
+        q.keyframes.push_back({0.4 * k + rng.generateDouble() * 0.3, {}, {}});
         for (int h = 0; h < hypotheses; ++h) {
             FeatureVector f;
             for (float &v : f)
@@ -196,7 +196,7 @@ void TestSearch::furtherSpansOfALongTake()
     };
     Query q;
     for (int k = 0; k < 3; ++k)
-        q.keyframes.push_back({0.5 * k, {randomPose()}});
+        q.keyframes.push_back({0.5 * k, {randomPose()}, {}});
     std::vector<DatabaseMotion> motions;
     std::vector<float> features;
     for (int i = 0; i < 20; ++i) {

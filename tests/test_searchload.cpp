@@ -32,7 +32,7 @@ Query randomQuery(QRandomGenerator &rng)
     Query q;
     const int keyframes = 1 + int(rng.bounded(6));
     for (int k = 0; k < keyframes; ++k) {
-        q.keyframes.push_back({0.3 * k + rng.generateDouble() * 0.4, {}});
+        q.keyframes.push_back({0.3 * k + rng.generateDouble() * 0.4, {}, {}});
         for (int h = int(rng.bounded(3)); h >= 0; --h) {
             FeatureVector f;
             for (float &v : f)

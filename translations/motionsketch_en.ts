@@ -59,6 +59,16 @@
     </message>
 </context>
 <context>
+    <name>ms::NodeInspector</name>
+    <message numerus="yes">
+        <source>%n drawn pose(s), from the sketch</source>
+        <translation>
+            <numerusform>%n drawn pose, from the sketch</numerusform>
+            <numerusform>%n drawn poses, from the sketch</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>ms::SegmentsModel</name>
     <message numerus="yes">
         <source>%n matching clip(s)</source>

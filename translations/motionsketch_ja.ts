@@ -756,10 +756,6 @@ export options (convert, compose, export):
         <translation>%1 はプロジェクトのモーションデータベースのクリップです。モーションは別の場所に書き出してください</translation>
     </message>
     <message>
-        <source>usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--follow-timing on|off] [--exclude PATH] [--catalog FILE] [--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</source>
-        <translation>使い方: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--follow-timing on|off] [--exclude PATH] [--catalog FILE] [--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</translation>
-    </message>
-    <message>
         <source>--follow-timing takes on or off (got &quot;%1&quot;)</source>
         <translation>--follow-timing には on か off を指定します (指定: &quot;%1&quot;)</translation>
     </message>
@@ -770,6 +766,14 @@ export options (convert, compose, export):
     <message>
         <source>%1: the sketch has no keyframes to read</source>
         <translation>%1: スケッチに読み取るキーフレームがありません</translation>
+    </message>
+    <message>
+        <source>usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--follow-timing on|off] [--follow-drawing 0..1] [--exclude PATH] [--catalog FILE] [--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</source>
+        <translation>使い方: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--follow-timing on|off] [--follow-drawing 0..1] [--exclude PATH] [--catalog FILE] [--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</translation>
+    </message>
+    <message>
+        <source>--follow-drawing takes a number from 0 to 1 (got &quot;%1&quot;)</source>
+        <translation>--follow-drawing には 0 から 1 の数値を指定します (指定: &quot;%1&quot;)</translation>
     </message>
 </context>
 <context>
@@ -965,6 +969,14 @@ export options (convert, compose, export):
     <message>
         <source>Frames before the first key</source>
         <translation>最初のキーの前のフレーム数</translation>
+    </message>
+    <message>
+        <source>Follow drawing</source>
+        <translation>絵に合わせる</translation>
+    </message>
+    <message>
+        <source>Drawn poses</source>
+        <translation>描いたポーズ</translation>
     </message>
 </context>
 <context>
@@ -1275,6 +1287,22 @@ export options (convert, compose, export):
     <message>
         <source>retimed, the clip would be too long</source>
         <translation>タイミングを変えるとクリップが長くなりすぎます</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be at most %2</source>
+        <translation>&quot;%1&quot; は %2 以下でなければなりません</translation>
+    </message>
+    <message>
+        <source>%1 keys need %2 numbers of drawings, not %3</source>
+        <translation>%1 個のキーには描いたポーズの数値が %2 個必要です (%3 個ではなく)</translation>
+    </message>
+    <message>
+        <source>the drawing of key %1 is not a drawn pose</source>
+        <translation>キー %1 の絵は描いたポーズになっていません</translation>
+    </message>
+    <message>
+        <source>the drawn poses are not followed: %1</source>
+        <translation>描いたポーズには合わせていません: %1</translation>
     </message>
 </context>
 <context>
@@ -3162,6 +3190,16 @@ export options (convert, compose, export):
         <source>as captured</source>
         <translation>収録どおり</translation>
     </message>
+    <message>
+        <source>%</source>
+        <translation>%</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n drawn pose(s), from the sketch</source>
+        <translation>
+            <numerusform>スケッチから描いたポーズ %n 個</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ms::OutputTimeline</name>
@@ -3216,6 +3254,17 @@ export options (convert, compose, export):
     <message>
         <source>Not evaluated: the output is not up to date with the graph</source>
         <translation>未評価: 出力はグラフの最新の状態ではありません</translation>
+    </message>
+</context>
+<context>
+    <name>ms::PoseWarp</name>
+    <message>
+        <source>%1 keys need as many drawings, not %2</source>
+        <translation>%1 個のキーには同じ数の絵が必要です (%2 個ではなく)</translation>
+    </message>
+    <message>
+        <source>key %1 (frame %2) is not a later frame of the clip</source>
+        <translation>キー %1 (フレーム %2) がクリップの後のフレームになっていません</translation>
     </message>
 </context>
 <context>

@@ -232,6 +232,10 @@ QString parameterTitle(NodeKind kind, const QString &name)
         return GraphCommand::tr("Follow timing (1 on, 0 off)");
     if (name == u"head")
         return GraphCommand::tr("Frames before the first key");
+    if (name == u"follow")
+        return GraphCommand::tr("Follow drawing");
+    if (name == u"drawings")
+        return GraphCommand::tr("Drawn poses");
     return name;
 }
 

@@ -2,6 +2,7 @@
 
 #include "GraphCommands.h"
 #include "NodeItem.h"
+#include "compose/DrawnPose.h"
 #include "graph/GraphEvaluator.h"
 
 #include <QDir>
@@ -18,6 +19,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include <cmath>
 #include <limits>
 
 namespace ms {
@@ -117,6 +119,18 @@ QWidget *NodeInspector::makeField(const ParameterSpec &spec)
         return box;
     }
     case ParameterType::Double: {
+        if (spec.maximum == 1) {
+            // A share, as animators set one: in percent.
+            auto *box = new QSpinBox(m_form);
+            box->setRange(int(spec.minimum * 100), 100);
+            box->setSuffix(tr("%"));
+            box->setSingleStep(10);
+            box->setProperty("percent", true);
+            box->setKeyboardTracking(false);
+            connect(box, &QSpinBox::valueChanged, this,
+                    [this, name](int value) { edit(name, value / 100.0, true); });
+            return box;
+        }
         auto *box = new QDoubleSpinBox(m_form);
         box->setRange(spec.minimum, 1000);
         box->setDecimals(3);
@@ -167,6 +181,9 @@ QWidget *NodeInspector::makeField(const ParameterSpec &spec)
         });
         return line;
     }
+    case ParameterType::DoubleList:
+        // What the sketch gave (a Warp's drawn poses): shown, changed by drawing again.
+        return new QLabel(m_form);
     }
     return nullptr;
 }
@@ -219,7 +236,12 @@ void NodeInspector::refresh()
         const QSignalBlocker blocker(*it);
         const QVariant value = n->parameters.value(it.key());
         if (auto *box = qobject_cast<QSpinBox *>(*it))
-            box->setValue(value.toInt());
+            box->setValue(box->property("percent").toBool()
+                              ? int(std::lround(value.toDouble() * 100))
+                              : value.toInt());
+        else if (auto *label = qobject_cast<QLabel *>(*it))
+            label->setText(tr("%n drawn pose(s), from the sketch", "",
+                              int(value.value<QList<double>>().size() / DrawnPose::kNumbers)));
         else if (auto *real = qobject_cast<QDoubleSpinBox *>(*it))
             real->setValue(value.toDouble());
         else if (auto *line = qobject_cast<QLineEdit *>(*it))

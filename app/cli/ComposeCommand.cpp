@@ -62,7 +62,7 @@ int Cli::compose(const QStringList &arguments)
 {
     QStringList args = arguments;
     QString folder, catalog, sketch, outPath, topText, projectPath, weightText, marginText,
-        followTiming;
+        followTiming, followDrawing;
     QStringList excluded;
     for (QString value; takeOption(args, u"--exclude"_qs, value) && !value.isEmpty(); value.clear())
         excluded << value;
@@ -75,12 +75,14 @@ int Cli::compose(const QStringList &arguments)
         !takeOption(args, u"--project"_qs, projectPath) ||
         !takeOption(args, u"--transition-weight"_qs, weightText) ||
         !takeOption(args, u"--margin"_qs, marginText) ||
-        !takeOption(args, u"--follow-timing"_qs, followTiming))
+        !takeOption(args, u"--follow-timing"_qs, followTiming) ||
+        !takeOption(args, u"--follow-drawing"_qs, followDrawing))
         return fail(Tr::tr("an option is missing its value"));
     if (folder.isEmpty() || sketch.isEmpty() || outPath.isEmpty() || !args.isEmpty())
         return fail(
             Tr::tr("usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] "
                    "[--transition-weight W] [--margin SECONDS] [--follow-timing on|off] "
+                   "[--follow-drawing 0..1] "
                    "[--exclude PATH] [--catalog FILE] "
                    "[--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] "
                    "[--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]"));
@@ -102,6 +104,11 @@ int Cli::compose(const QStringList &arguments)
     if (!followTiming.isEmpty() && followTiming != u"on" && followTiming != u"off")
         return fail(Tr::tr("--follow-timing takes on or off (got \"%1\")").arg(followTiming));
     options.followTiming = followTiming != u"off";
+    if (!followDrawing.isEmpty() &&
+        (!std::isfinite(options.followDrawing = followDrawing.toDouble(&ok)) || !ok ||
+         options.followDrawing < 0 || options.followDrawing > 1))
+        return fail(
+            Tr::tr("--follow-drawing takes a number from 0 to 1 (got \"%1\")").arg(followDrawing));
     if (const QString why = exportProblem(outPath); !why.isEmpty())
         return fail(why);
     if (const QString note = ignoredOptions(delivery, outPath); !note.isEmpty())
@@ -134,6 +141,7 @@ int Cli::compose(const QStringList &arguments)
     for (const Query &query : input->queries) {
         results.push_back(SearchEngine::search(*db, query, search));
         options.keyTimes.push_back(query.times());
+        options.drawings.push_back(query.drawings());
     }
     const double searchMs = timer.nsecsElapsed() * 1e-6;
     ClipCache clips(db->folder());
@@ -175,6 +183,11 @@ int Cli::compose(const QStringList &arguments)
             for (const int k : input->segments[size_t(s)])
                 keyframes.append(k);
             segment[u"keyframes"_qs] = keyframes;
+            // The largest turn of a joint the segment's Warp made to follow the drawings.
+            const SegmentChoice &choice = composition->segments[size_t(s)];
+            const GraphEvaluation warp = composition->graph.lastEvaluation(choice.warpNode);
+            segment[u"largest_pose_change_degrees"_qs] =
+                choice.warpNode && warp.result ? warp.result->poseChange : 0.0;
             segments[s] = segment;
         }
         o[u"segments"_qs] = segments;
@@ -188,6 +201,7 @@ int Cli::compose(const QStringList &arguments)
                     keyframeFrames[input->segments[s][size_t(q)]] = frame;
         o[u"keyframe_frames"_qs] = keyframeFrames;
         o[u"follow_timing"_qs] = options.followTiming;
+        o[u"follow_drawing"_qs] = options.followDrawing;
         o[u"output"_qs] = outPath;
         // frames and fps above are the composition's (its segments' frames count in them).
         o[u"written"_qs] = QJsonObject{{u"frames"_qs, written.frameCount()},

@@ -216,6 +216,8 @@ bool CompositionController::compose(std::map<int, SearchResult> pins, const QStr
     options.character = m_docks->character();
     if (m_keyTimes && m_keyTimes().size() == candidates.size())
         options.keyTimes = m_keyTimes();
+    if (m_drawings && m_drawings().size() == candidates.size())
+        options.drawings = m_drawings();
     Result<Composition> made =
         AutoComposer::compose(*m_database, candidates, m_docks->clipLoader(), options);
     if (!made) {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "compose/DrawnPose.h"
+
 #include "search/SearchEngine.h"
 
 #include <QObject>
@@ -41,6 +43,11 @@ public:
     {
         m_keyTimes = std::move(times);
     }
+    // The same keyframes as drawn: Generate bends the clips' poses towards them.
+    void setDrawings(std::function<std::vector<std::vector<DrawnPose>>()> drawings)
+    {
+        m_drawings = std::move(drawings);
+    }
     // The list of results and the combo box that says whose segment they are.
     void attachResults(ClipListView *results, QComboBox *segmentChoice);
     // "Use This Clip for Segment N" of the current result, for a menu or a button.
@@ -81,6 +88,7 @@ private:
 
     CompositionDocks *m_docks;
     std::function<std::vector<std::vector<double>>()> m_keyTimes;
+    std::function<std::vector<std::vector<DrawnPose>>()> m_drawings;
     ProjectDocument *m_document;
     SegmentsModel *m_segments;
     QWidget *m_window;

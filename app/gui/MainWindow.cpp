@@ -80,6 +80,7 @@ MainWindow::MainWindow(QWidget *parent)
     m_compositionDocks = new CompositionDocks(m_document, m_history, this);
     m_composer = new CompositionController(m_compositionDocks, m_document, m_segments, this);
     m_composer->setKeyTimes([this] { return m_sketchSearch->keyTimes(); });
+    m_composer->setDrawings([this] { return m_sketchSearch->drawings(); });
     createDocks();
     // Tabs beside the Motion Belt, which stays in front.
     auto *beltDock = findChild<QDockWidget *>(u"motionBelt"_qs);

@@ -112,8 +112,11 @@ void SketchSearch::searchNow()
             }
             emit message(problems.join(u"; "_qs));
             m_keyTimes.clear();
-            for (const Query &query : *r->queries)
+            m_drawings.clear();
+            for (const Query &query : *r->queries) {
                 m_keyTimes.push_back(query.times());
+                m_drawings.push_back(query.drawings());
+            }
             SearchOptions options;
             options.top = m_top;
             for (size_t s = 0; s < r->queries->size(); ++s)

@@ -47,6 +47,8 @@ public slots:
     // The times of each segment's keyframes as last searched (those read), in seconds: what a
     // composition's timing follows.
     const std::vector<std::vector<double>> &keyTimes() const { return m_keyTimes; }
+    // Each segment's keyframes as drawn, from the same reading as keyTimes().
+    const std::vector<std::vector<DrawnPose>> &drawings() const { return m_drawings; }
 
 signals:
     // segments() changed (a keyframe was split off, or joined back).
@@ -71,6 +73,7 @@ private:
     Sketch m_readSketch;
     std::vector<KeyframeReading> m_readings;
     std::vector<std::vector<double>> m_keyTimes;
+    std::vector<std::vector<DrawnPose>> m_drawings;
     int m_top = 20;
 };
 

@@ -29,6 +29,8 @@ struct ComposedMotion
     // The frame of the source file that frame 0 plays, while the motion is one clip's frames as
     // they are (a Clip, cut or mirrored); -1 once retimed or joined.
     int sourceFrame = -1;
+    // The largest turn of a joint a Warp made to follow the drawn poses, in degrees.
+    double poseChange = 0;
     // What the composition could not do as asked (a keyframe the speed bound kept off its time).
     QStringList notes;
 };

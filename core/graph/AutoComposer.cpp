@@ -336,11 +336,21 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
                 (void)out.graph.setParameter(choice.clipNode, u"in"_qs, first);
                 choice.first = first;
             }
-            choice.warpNode = *out.graph.addNode(NodeKind::Warp, QPointF(150, 140.0 * double(s)),
-                                                 {{u"keys"_qs, QVariant::fromValue(plan.keys)},
-                                                  {u"times"_qs, QVariant::fromValue(plan.times)},
-                                                  {u"timing"_qs, options.followTiming ? 1 : 0},
-                                                  {u"head"_qs, stretch}});
+            QVariantMap warp{{u"keys"_qs, QVariant::fromValue(plan.keys)},
+                             {u"times"_qs, QVariant::fromValue(plan.times)},
+                             {u"timing"_qs, options.followTiming ? 1 : 0},
+                             {u"head"_qs, stretch}};
+            if (s < options.drawings.size() && options.followDrawing > 0) {
+                QList<double> drawn;
+                for (const int q : plan.queries)
+                    (size_t(q) < options.drawings[s].size() ? options.drawings[s][size_t(q)]
+                                                            : DrawnPose())
+                        .appendTo(drawn);
+                warp.insert(u"drawings"_qs, QVariant::fromValue(drawn));
+                warp.insert(u"follow"_qs, std::min(1.0, options.followDrawing));
+            }
+            choice.warpNode =
+                *out.graph.addNode(NodeKind::Warp, QPointF(150, 140.0 * double(s)), warp);
             out.graph.connect({choice.clipNode, choice.warpNode, 0});
             previousFrames = frames;
             plans.push_back(std::move(plan));
@@ -379,8 +389,16 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
             if (next < out.motion->keyFrames.size())
                 out.segments[s].keyFrames.emplace_back(q, out.motion->keyFrames[next++]);
     const std::vector<TransitionQuality> quality = transitionQuality(*out.motion);
-    for (size_t j = 0; j < out.junctions.size() && j < quality.size(); ++j)
+    for (size_t j = 0; j < out.junctions.size() && j < quality.size(); ++j) {
         out.junctions[j].quality = quality[j];
+        // The clips as they play (retimed, their poses bent towards the drawings), on the
+        // skeleton the output has: what a blend's steps are to be measured against.
+        const GraphEvaluation a = out.graph.lastEvaluation(player(int(j)));
+        const GraphEvaluation b = out.graph.lastEvaluation(player(int(j) + 1));
+        if (a.result && b.result)
+            out.junctions[j].ownStep =
+                std::max(largestStep(a.result->motion), largestStep(b.result->motion));
+    }
     return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include "Result.h"
 #include "compose/Character.h"
+#include "compose/DrawnPose.h"
 #include "compose/TransitionCost.h"
 #include "compose/TransitionQuality.h"
 #include "graph/MotionGraph.h"
@@ -35,6 +36,11 @@ struct AutoComposeOptions
     std::vector<std::vector<double>> keyTimes;
     // Whether the Warps follow those times, or only mark where the poses play.
     bool followTiming = true;
+    // The sketch's keyframes as drawn, per segment and query keyframe (KeyframeReading::
+    // drawnPose), and how far each Warp bends its clip's poses towards them (0..1). With
+    // keyTimes only; empty: the clips' own poses.
+    std::vector<std::vector<DrawnPose>> drawings;
+    double followDrawing = 1;
 };
 
 // The clip chosen for one segment.
@@ -60,7 +66,9 @@ struct JunctionChoice
     TransitionCost cost;     // at the cut points, before blending
     // Measured on the composed motion from the last frame before the blend to the first after.
     TransitionQuality quality;
-    double ownStep = 0;     // the larger of the two clips' own largest frame-to-frame step
+    // The larger of the two clips' own largest frame-to-frame step, as they play (retimed and
+    // bent towards the drawings by their Warps).
+    double ownStep = 0;
     double hardCutJump = 0; // the largest step the same junction has as a hard cut
 };
 

@@ -28,6 +28,12 @@ QJsonValue parameterToJson(const QVariant &value)
             list.append(n);
         return list;
     }
+    if (value.typeId() == qMetaTypeId<QList<double>>()) {
+        QJsonArray list;
+        for (const double d : value.value<QList<double>>())
+            list.append(d);
+        return list;
+    }
     return QJsonValue::fromVariant(value);
 }
 

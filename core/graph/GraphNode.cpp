@@ -109,7 +109,9 @@ const std::vector<ParameterSpec> &parameterSpecs(NodeKind kind)
         {u"keys"_qs, T::IntList, QVariant::fromValue(QList<int>()), 0},
         {u"times"_qs, T::IntList, QVariant::fromValue(QList<int>()), 0},
         {u"timing"_qs, T::Int, 1, 0},
-        {u"head"_qs, T::Int, -1, -1}};
+        {u"head"_qs, T::Int, -1, -1},
+        {u"follow"_qs, T::Double, 0.0, 0, 1},
+        {u"drawings"_qs, T::DoubleList, QVariant::fromValue(QList<double>()), 0}};
     static const std::vector<ParameterSpec> none;
     switch (kind) {
     case NodeKind::Clip:
@@ -170,7 +172,28 @@ std::optional<QVariant> normalizedParameter(NodeKind kind, const QString &name,
             return refuse(message("\"%1\" must be a number"));
         if (d < spec->minimum)
             return refuse(tooSmall);
+        if (d > spec->maximum)
+            return refuse(Tr::tr("\"%1\" must be at most %2").arg(name).arg(spec->maximum));
         return QVariant(d);
+    }
+    case ParameterType::DoubleList: {
+        QVariantList items;
+        if (value.typeId() == qMetaTypeId<QList<double>>())
+            for (const double d : value.value<QList<double>>())
+                items << d;
+        else if (value.typeId() == QMetaType::QVariantList)
+            items = value.toList();
+        else
+            return refuse(message("\"%1\" must be a list of numbers"));
+        QList<double> list;
+        for (const QVariant &item : items) {
+            bool ok = false;
+            const double d = item.toDouble(&ok);
+            if (!ok || item.typeId() == QMetaType::QString || !std::isfinite(d))
+                return refuse(message("\"%1\" must be a list of numbers"));
+            list << d;
+        }
+        return QVariant::fromValue(list);
     }
     case ParameterType::IntList: {
         QVariantList items;

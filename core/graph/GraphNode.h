@@ -6,6 +6,7 @@
 #include <QVariant>
 #include <QVariantMap>
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -17,7 +18,7 @@ enum class NodeKind { Clip, Cut, Blend, Concatenate, Mirror, Speed, Warp, Output
 // inputs (a blend length driven by another node) can come without changing the graph's rules.
 enum class PortType { Motion };
 
-enum class ParameterType { Int, Double, String, IntList };
+enum class ParameterType { Int, Double, String, IntList, DoubleList };
 
 // A parameter a node kind has: the editor's inspector and the project file go by these.
 struct ParameterSpec
@@ -25,7 +26,8 @@ struct ParameterSpec
     QString name;
     ParameterType type = ParameterType::Int;
     QVariant defaultValue;
-    double minimum = 0; // for numbers, and for every element of a list
+    double minimum = 0; // for numbers, and for every element of an IntList
+    double maximum = std::numeric_limits<double>::infinity();
 };
 
 // One node of a MotionGraph. Parameters are kept as QVariants of the spec's type (int, double,
@@ -50,6 +52,10 @@ struct GraphNode
     {
         return parameters.value(name).value<QList<int>>();
     }
+    QList<double> doubleListParameter(const QString &name) const
+    {
+        return parameters.value(name).value<QList<double>>();
+    }
     // "node 3 (blend)", how messages name it.
     QString describe() const;
 };
@@ -64,7 +70,9 @@ std::vector<NodeKind> allNodeKinds();
 // inputs, blends (one per junction). Speed: factor. Warp: keys (frames of the source clip where
 // the sketched keyframes' poses are), times (the output frames they play at, counted from the
 // first key's), timing (1: play them then, 0: as captured), head (the output frames before the
-// first key, its frames stretched to fill them; -1: as captured).
+// first key, its frames stretched to fill them; -1: as captured), follow (0..1: how far the
+// poses at the keys are bent towards the drawings) and drawings (DrawnPose::kNumbers numbers
+// per key, as the sketch drew it).
 // Mirror and Output have none.
 const std::vector<ParameterSpec> &parameterSpecs(NodeKind kind);
 const ParameterSpec *parameterSpec(NodeKind kind, const QString &name);

@@ -4,6 +4,7 @@
 #include "compose/MotionCut.h"
 #include "compose/MotionMirror.h"
 #include "compose/MotionSpeed.h"
+#include "compose/PoseWarp.h"
 #include "compose/TimeWarp.h"
 
 #include <QCoreApplication>
@@ -170,24 +171,52 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
     if (keys.size() != times.size())
         return R::failure(
             Tr::tr("%1 keys need as many times, not %2").arg(keys.size()).arg(times.size()));
+    const QList<double> numbers = node.doubleListParameter(u"drawings"_qs);
+    if (!numbers.isEmpty() && numbers.size() != keys.size() * DrawnPose::kNumbers)
+        return R::failure(Tr::tr("%1 keys need %2 numbers of drawings, not %3")
+                              .arg(keys.size())
+                              .arg(keys.size() * DrawnPose::kNumbers)
+                              .arg(numbers.size()));
     std::vector<double> inClip, at;
+    std::vector<DrawnPose> drawings;
     QStringList notes = input.notes;
     const int frames = input.motion.frameCount();
     for (qsizetype i = 0; i < keys.size(); ++i) {
         const int frame = keys[i] - input.sourceFrame;
-        if (frame < 0 || frame >= frames)
+        if (frame < 0 || frame >= frames) {
             notes << Tr::tr("keyframe %1 (frame %2 of the clip) is trimmed away")
                          .arg(i + 1)
                          .arg(keys[i]);
-        else if (!inClip.empty() && frame <= inClip.back())
-            return R::failure(Tr::tr("key %1 does not come after key %2").arg(i + 1).arg(i));
-        else {
-            inClip.push_back(frame);
-            at.push_back(times[i]);
+            continue;
         }
+        if (!inClip.empty() && frame <= inClip.back())
+            return R::failure(Tr::tr("key %1 does not come after key %2").arg(i + 1).arg(i));
+        inClip.push_back(frame);
+        at.push_back(times[i]);
+        if (numbers.isEmpty())
+            continue;
+        const std::optional<DrawnPose> drawing = DrawnPose::read(numbers, i * DrawnPose::kNumbers);
+        if (!drawing)
+            return R::failure(Tr::tr("the drawing of key %1 is not a drawn pose").arg(i + 1));
+        drawings.push_back(*drawing);
     }
     ComposedMotion out = input;
     out.notes = notes;
+    const double follow = node.doubleParameter(u"follow"_qs);
+    if (follow > 0 && !drawings.empty()) {
+        const Result<HumanoidMap> map = HumanoidMap::detect(input.motion);
+        if (!map) {
+            out.notes << Tr::tr("the drawn poses are not followed: %1").arg(map.error());
+        } else {
+            const std::vector<int> poseKeys(inClip.begin(), inClip.end());
+            Result<PoseWarp::Warped> warped =
+                PoseWarp::warped(input.motion, *map, poseKeys, drawings, follow);
+            if (!warped)
+                return R::failure(warped.error());
+            out.motion = std::move(warped->motion);
+            out.poseChange = warped->largestChange;
+        }
+    }
     if (node.intParameter(u"timing"_qs) == 0 || inClip.empty()) {
         // As captured: the poses play where the clip has them.
         for (const double frame : inClip)
@@ -199,12 +228,12 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
         return R::failure(map.error());
     if (double(map->outputFrames()) * input.motion.jointCount() > double(Motion::kMaxSamples))
         return R::failure(Tr::tr("retimed, the clip would be too long"));
-    out.motion = timeWarped(input.motion, *map);
+    out.motion = timeWarped(out.motion, *map);
     remapMarks(out, input, [&](int f) { return int(std::lround(map->output(f))); });
     out.keyFrames.clear();
     for (const double t : map->keyTimes())
         out.keyFrames.push_back(std::min(int(std::lround(t)), out.motion.frameCount() - 1));
-    out.notes = notes + map->notes();
+    out.notes += map->notes();
     out.sourceFrame = -1;
     return out;
 }

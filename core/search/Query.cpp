@@ -24,7 +24,7 @@ Result<Query> Query::fromMotion(const Motion &motion, const std::vector<int> &fr
     const std::vector<StickPose> poses = bodyFramePoses(motion, *map);
     Query query;
     for (int f : frames)
-        query.keyframes.push_back({f / motion.fps(), {poseFeatures(poses[f])}});
+        query.keyframes.push_back({f / motion.fps(), {poseFeatures(poses[f])}, {}});
     return query;
 }
 

@@ -2,6 +2,7 @@
 
 #include "Result.h"
 #include "analysis/PoseFeatures.h"
+#include "compose/DrawnPose.h"
 #include "search/SearchResult.h"
 
 #include <functional>
@@ -19,6 +20,7 @@ struct QueryKeyframe
 {
     double time = 0; // seconds
     std::vector<FeatureVector> hypotheses;
+    DrawnPose drawing; // as the sketch drew it, for a Warp to follow (nothing for an example)
 };
 
 struct Query
@@ -37,6 +39,15 @@ struct Query
         for (const QueryKeyframe &k : keyframes)
             t.push_back(k.time);
         return t;
+    }
+
+    // Each keyframe as drawn, in order: the poses a composition bends its clips towards.
+    std::vector<DrawnPose> drawings() const
+    {
+        std::vector<DrawnPose> d;
+        for (const QueryKeyframe &k : keyframes)
+            d.push_back(k.drawing);
+        return d;
     }
 
     // Poses at the given frames of a motion, timed as in the motion (query by example).
