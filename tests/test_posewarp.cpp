@@ -105,8 +105,8 @@ void TestPoseWarp::drawnPoseKeepsItsNumbers()
 void TestPoseWarp::keyWeightsPassThroughTheKeysAndFade()
 {
     const std::vector<int> keys{20, 30, 100};
-    const double reach = 15;
-    auto w = [&](double f) { return PoseWarp::keyWeights(keys, reach, f); };
+    const std::vector<double> reaches(3, 15.0);
+    auto w = [&](double f) { return PoseWarp::keyWeights(keys, reaches, f); };
     for (size_t k = 0; k < keys.size(); ++k)
         for (size_t other = 0; other < keys.size(); ++other)
             QCOMPARE(w(keys[other])[k], k == other ? 1.0 : 0.0);

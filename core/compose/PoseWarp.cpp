@@ -176,7 +176,8 @@ Vector3d rotationVector(const Quaterniond &q)
 // itself when the run holds one, so a drawn stance is kept), bending the leg to reach it; the
 // hold fades in and out over a few frames on either side, as the blend's foot lock does.
 void plantFeet(Motion &motion, const Motion &clip, const HumanoidMap &map,
-               const std::vector<int> &keys, double reach, int first, int last)
+               const std::vector<int> &keys, const std::vector<double> &reaches, int first,
+               int last)
 {
     const std::array<std::vector<bool>, 2> planted = FootContact::plantedFeet(clip);
     if (planted[0].empty())
@@ -189,7 +190,7 @@ void plantFeet(Motion &motion, const Motion &clip, const HumanoidMap &map,
                                 map.joint(StickJoint::RightAnkle)}};
     auto weight = [&](int f) {
         double sum = 0;
-        for (const double w : PoseWarp::keyWeights(keys, reach, f))
+        for (const double w : PoseWarp::keyWeights(keys, reaches, f))
             sum += std::abs(w);
         return sum;
     };
@@ -219,8 +220,11 @@ void plantFeet(Motion &motion, const Motion &clip, const HumanoidMap &map,
                 };
                 for (int f = std::max(first, from - fade); f <= std::min(last, to + fade); ++f) {
                     const int away = f < from ? from - f : f > to ? f - to : 0;
-                    const double keep = (1 - smooth(double(away) / (fade + 1))) *
-                                        smooth(double(std::min(f - first, last - f) + 1) / fade);
+                    // (Where the warp runs off the clip's end it does not fade there.)
+                    const int edge = std::min(first > 0 ? f - first : frames,
+                                              last < frames - 1 ? last - f : frames);
+                    const double keep =
+                        (1 - smooth(double(away) / (fade + 1))) * smooth(double(edge + 1) / fade);
                     const Vector3d free = worldPositions(motion, f)[size_t(legs[side].ankle)];
                     reachWithLeg(motion, f, legs[side], keep * pin + (1 - keep) * free);
                 }
@@ -232,7 +236,8 @@ void plantFeet(Motion &motion, const Motion &clip, const HumanoidMap &map,
 
 } // namespace
 
-std::vector<double> PoseWarp::keyWeights(const std::vector<int> &keys, double reach, double f)
+std::vector<double> PoseWarp::keyWeights(const std::vector<int> &keys,
+                                         const std::vector<double> &reaches, double f)
 {
     std::vector<double> out(keys.size(), 0.0);
     if (keys.empty())
@@ -244,14 +249,14 @@ std::vector<double> PoseWarp::keyWeights(const std::vector<int> &keys, double re
     };
     std::vector<Point> points;
     for (size_t i = 0; i < keys.size(); ++i) {
-        if (i == 0 || keys[i] - keys[i - 1] > 2 * reach) {
+        if (i == 0 || keys[i] - keys[i - 1] > reaches[i - 1] + reaches[i]) {
             if (i > 0)
-                points.push_back({keys[i - 1] + reach, -1});
-            points.push_back({keys[i] - reach, -1});
+                points.push_back({keys[i - 1] + reaches[i - 1], -1});
+            points.push_back({keys[i] - reaches[i], -1});
         }
         points.push_back({double(keys[i]), int(i)});
     }
-    points.push_back({keys.back() + reach, -1});
+    points.push_back({keys.back() + reaches.back(), -1});
     if (f <= points.front().t || f >= points.back().t)
         return out;
     size_t a = 0;
@@ -310,6 +315,8 @@ Result<PoseWarp::Warped> PoseWarp::warped(const Motion &clip, const HumanoidMap 
     }
     std::vector<std::vector<Vector3d>> offsets(keys.size(), std::vector<Vector3d>(size_t(joints)));
     std::vector<double> lift(keys.size(), 0.0);
+    // How far each key's change moves a joint, for how slowly it must fade.
+    std::vector<double> moved(keys.size(), 0.0);
     for (size_t i = 0; i < keys.size(); ++i) {
         const DrawingFit::Key &key = out.fit.keys[i];
         if (!key.drawing.drawn() || key.scale <= 0)
@@ -337,12 +344,27 @@ Result<PoseWarp::Warped> PoseWarp::warped(const Motion &clip, const HumanoidMap 
         const int ankle = ankles[support];
         if (before[size_t(ankle)].y() - ground <= FootContact::kHeight * height)
             lift[i] = before[size_t(ankle)].y() - after[size_t(ankle)].y();
+        for (size_t j = 0; j < before.size(); ++j)
+            moved[i] = std::max(moved[i], (after[j] - before[j]).norm() + std::abs(lift[i]));
     }
+    // A smoothstep fade over r frames moves a joint at most 1.5 moved / r per frame.
+    double fastest = 0;
+    std::vector<Vector3d> previous = worldPositions(clip, 0);
+    for (int f = 1; f < clip.frameCount(); ++f) {
+        const std::vector<Vector3d> now = worldPositions(clip, f);
+        for (size_t j = 0; j < now.size(); ++j)
+            fastest = std::max(fastest, (now[j] - previous[j]).norm());
+        previous = std::move(now);
+    }
+    std::vector<double> reaches;
+    for (const double m : moved)
+        reaches.push_back(std::clamp(fastest > 0 ? 1.5 * m / (kFadeSpeedShare * fastest) : 0.0,
+                                     std::max(1.0, kReachSeconds * clip.fps()),
+                                     std::max(1.0, kLongestReachSeconds * clip.fps())));
 
-    const double reach = std::max(1.0, kReachSeconds * clip.fps());
     int first = clip.frameCount(), last = -1;
     for (int f = 0; f < clip.frameCount(); ++f) {
-        const std::vector<double> w = keyWeights(keys, reach, f);
+        const std::vector<double> w = keyWeights(keys, reaches, f);
         bool touched = false;
         for (int j = 0; j < joints; ++j) {
             Vector3d v = Vector3d::Zero();
@@ -364,7 +386,7 @@ Result<PoseWarp::Warped> PoseWarp::warped(const Motion &clip, const HumanoidMap 
     // Feet the clip plants stay planted: the offsets turn the legs a little differently from
     // frame to frame, which would make a standing foot slide.
     if (last >= 0)
-        plantFeet(out.motion, clip, map, keys, reach, first, last);
+        plantFeet(out.motion, clip, map, keys, reaches, first, last);
     return out;
 }
 

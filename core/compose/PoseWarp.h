@@ -18,8 +18,9 @@ namespace ms {
 // drawings best (DrawingFit), each bone keeping the depth side the clip gives it (a drawing
 // says nothing about depth). The rotations this takes are offsets in each joint's parent
 // frame, spread over the frames about the keys by a smooth curve through them that fades to
-// nothing within kReachSeconds of the outermost keys, so the motion keeps its own detail and a
-// frame far from every key is the clip's. The root is lowered or raised with the supporting
+// nothing within each key's reach (kReachSeconds, longer for a large change on a slow clip, so
+// that the fade never moves a joint faster than half the clip's own fastest), so the motion
+// keeps its own detail and a frame far from every key is the clip's. The root is lowered or raised with the supporting
 // leg, and feet the clip has planted are kept where they land (FootLock).
 class PoseWarp
 {
@@ -37,14 +38,18 @@ public:
                                  const std::vector<int> &keys,
                                  const std::vector<DrawnPose> &drawings, double follow);
 
-    // How far about the outermost keys a warp reaches, and how close two keys must be for the
-    // offset to carry from one to the next rather than fade out in between.
+    // How far about a key its change reaches at least, and at most; keys closer than their
+    // reaches carry the change from one to the next rather than fade out in between.
     static constexpr double kReachSeconds = 0.5;
+    static constexpr double kLongestReachSeconds = 2.0;
+    // The share of the clip's own fastest joint speed that a fade may add.
+    static constexpr double kFadeSpeedShare = 0.5;
 
     // Each key's weight at frame f: a C1 curve through 1 at the key and 0 at the other keys,
-    // falling to 0 kReach frames before the first key, after the last and between keys more
-    // than twice that apart. Linear in the keys' values, so every joint's offsets share it.
-    static std::vector<double> keyWeights(const std::vector<int> &keys, double reach, double f);
+    // falling to 0 reaches[i] frames before key i and after it, unless the next key is within
+    // both keys' reaches. Linear in the keys' values, so every joint's offsets share it.
+    static std::vector<double> keyWeights(const std::vector<int> &keys,
+                                          const std::vector<double> &reaches, double f);
 };
 
 } // namespace ms
