@@ -34,3 +34,7 @@ target_link_libraries(bench_graph PRIVATE motionsketch_core motionsketch_warning
 # Run: build/benchmarks/bench_graph_view [LARGEST_N]
 add_executable(bench_graph_view bench_graph_view.cpp)
 target_link_libraries(bench_graph_view PRIVATE motionsketch_widgets motionsketch_warnings)
+
+# Run: build/benchmarks/bench_follow [DATA_DIR] [QUERIES]
+add_executable(bench_follow bench_follow.cpp)
+target_link_libraries(bench_follow PRIVATE motionsketch_core motionsketch_warnings)

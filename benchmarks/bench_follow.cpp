@@ -1,0 +1,278 @@
+// How far a composition follows the drawing and the timing it was sketched with (issue 22):
+// for dataset 1 clips of Bandai Namco, three keyframes drawn by the synthesiser, read, searched
+// with every take of the clip's content and style left out (of the search and the lifter),
+// and composed as Generate composes them, with Follow drawing at 0 and 1. Per keyframe:
+// fidelity, the delivered pose at its keyframe_frames entry fitted to the drawing's true 2D
+// joints by the best orthographic camera (one for the query, or one per keyframe), in body
+// heights; the timing error in frames. Per composition: foot sliding (cm per frame while a
+// foot is planted) and the peak joint speed against the source clips' own peak.
+// Two drawing families: the synthesiser's default hand, on which the recogniser was tuned,
+// and a messier one kept out of all tuning.
+//   bench_follow [DATA_DIR] [QUERIES]
+
+#include "BenchData.h"
+#include "compose/DrawingFit.h"
+#include "compose/FootContact.h"
+#include "graph/AutoComposer.h"
+#include "graph/ClipLoader.h"
+#include "humanoid/HumanoidMap.h"
+#include "motion/ForwardKinematics.h"
+#include "search/SearchEngine.h"
+#include "sketch/SketchQuery.h"
+#include "sketch/SketchSynthesizer.h"
+
+#include <QCoreApplication>
+#include <QTemporaryDir>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+using namespace ms;
+
+namespace {
+
+struct Row
+{
+    std::vector<double> fidelity, timing;
+    double sliding = 0, slidingSteps = 0;
+    int compositions = 0, fasterThanSources = 0, failed = 0;
+    double speedRatio = 0;            // the largest output peak over its sources' peak
+    std::vector<double> overUnwarped; // each output's peak over the same at follow 0
+
+    static double quantile(std::vector<double> v, double q)
+    {
+        if (v.empty())
+            return 0;
+        std::sort(v.begin(), v.end());
+        return v[std::min(v.size() - 1, size_t(q * double(v.size())))];
+    }
+    void print(const char *name) const
+    {
+        int onTime = 0;
+        for (const double t : timing)
+            onTime += t <= 1;
+        std::printf(
+            "| %-50s | %4zu | %6.2f%% | %6.2f%% | %5.1f | %5.1f%% | %6.3f | %4d/%-4d | %5.2f "
+            "| %5.2f | %5.2f | %3d |\n",
+            name, fidelity.size(), 100 * quantile(fidelity, 0.5), 100 * quantile(fidelity, 0.9),
+            quantile(timing, 1.0), timing.empty() ? 0.0 : 100.0 * onTime / double(timing.size()),
+            slidingSteps ? sliding / slidingSteps : 0.0, fasterThanSources, compositions,
+            speedRatio, quantile(overUnwarped, 0.5), quantile(overUnwarped, 1.0), failed);
+    }
+};
+
+DrawnPose truthOf(const SketchJoints &joints, double figureHeight)
+{
+    DrawnPose pose;
+    const Eigen::Vector2d pelvis = joints[size_t(toIndex(StickJoint::Pelvis))];
+    for (const StickJoint j : kSketchJoints) {
+        const Eigen::Vector2d p = (joints[size_t(toIndex(j))] - pelvis) / figureHeight;
+        pose.joints[size_t(toIndex(j))] = {p.x(), -p.y()};
+        pose.weights[size_t(toIndex(j))] = DrawnPose::kRead;
+    }
+    // A drawing made without the left-limb pen does not say which arm is the left one: either
+    // reading of the truth counts.
+    return pose;
+}
+
+// The fastest any joint moves, in length units per second.
+double peakSpeed(const Motion &m)
+{
+    double peak = 0;
+    std::vector<Eigen::Vector3d> before = worldPositions(m, 0);
+    for (int f = 1; f < m.frameCount(); ++f) {
+        const std::vector<Eigen::Vector3d> now = worldPositions(m, f);
+        for (size_t j = 0; j < now.size(); ++j)
+            peak = std::max(peak, (now[j] - before[j]).norm() * m.fps());
+        before = now;
+    }
+    return peak;
+}
+
+// Summed horizontal steps of planted ankles, and how many steps.
+std::pair<double, int> sliding(const Motion &m)
+{
+    const Result<HumanoidMap> map = HumanoidMap::detect(m);
+    const auto planted = FootContact::plantedFeet(m);
+    if (!map || planted[0].empty())
+        return {0, 0};
+    const auto ankles = FootContact::ankles(*map);
+    double sum = 0;
+    int steps = 0;
+    std::vector<Eigen::Vector3d> before = worldPositions(m, 0);
+    for (int f = 1; f < m.frameCount(); ++f) {
+        const std::vector<Eigen::Vector3d> now = worldPositions(m, f);
+        for (size_t side = 0; side < 2; ++side)
+            if (planted[side][size_t(f)]) {
+                Eigen::Vector3d d = now[size_t(ankles[side])] - before[size_t(ankles[side])];
+                d.y() = 0;
+                sum += d.norm();
+                ++steps;
+            }
+        before = now;
+    }
+    return {sum, steps};
+}
+
+} // namespace
+
+int main(int argc, char *argv[])
+{
+    QCoreApplication app(argc, argv);
+    const QString bandai = benchDataRoot(argc, argv) + u"/bandai-namco/dataset"_qs;
+    const int wanted = argc > 2 ? std::max(1, atoi(argv[2])) : 40;
+    QTemporaryDir dir;
+    const Result<MotionDatabase> db = indexedBandai(bandai, dir.filePath(u"bandai.sqlite"_qs));
+    if (!db) {
+        std::fprintf(stderr, "bench_follow: %s\n", qPrintable(db.error()));
+        return 1;
+    }
+    std::vector<int> sources;
+    for (int i = 0; i < db->motionCount(); ++i)
+        if (db->motion(i).path.contains(u"dataset-1_"_qs) && db->motion(i).keyframes.size() >= 3)
+            sources.push_back(i);
+    std::vector<int> queries;
+    for (int k = 0; k < wanted && k < int(sources.size()); ++k)
+        queries.push_back(sources[size_t(k) * sources.size() / size_t(wanted)]);
+    std::printf("%lld queries of dataset 1, three keyframes each, every take of the clip's "
+                "content and style left out\n",
+                qlonglong(queries.size()));
+
+    DrawingStyle messy;
+    messy.jitter = 0.01;
+    messy.wobble = 0.02;
+    messy.gap = 0.05;
+    messy.overshoot = 0.05;
+    messy.splitChance = 0.5;
+    messy.mergeChance = 0.5;
+    messy.headStyles = {0.3, 0.3, 0.2, 0.2};
+    const DrawingStyle families[2] = {DrawingStyle{}, messy};
+    const char *familyNames[2] = {"default hand", "messy hand (held out)"};
+    const char *cameraNames[2] = {"one camera", "camera per keyframe"};
+    Row rows[2][2][2]; // family, camera, follow
+    ClipCache clips(db->folder());
+    std::mt19937 random(2026);
+    for (const int qi : queries) {
+        const DatabaseMotion &source = db->motion(qi);
+        // The clip's content and style: "dataset-1_walk_normal_".
+        const QString family = source.path.section(u'/', -1).section(u'_', 0, 2) + u'_';
+        SearchOptions search;
+        search.top = 5;
+        for (int i = 0; i < db->motionCount(); ++i)
+            if (db->motion(i).path.section(u'/', -1).startsWith(family))
+                search.exclude.insert(db->motion(i).path);
+        const int n = int(source.keyframes.size());
+        const int firstRow = source.firstKeyframe + n / 4;
+        std::uniform_real_distribution<double> yawPick(0, 2 * std::numbers::pi);
+        std::uniform_real_distribution<double> pitchPick(-20, 30);
+        for (int f = 0; f < 2; ++f)
+            for (int c = 0; c < 2; ++c) {
+                SketchSynthesizer synthesizer{quint32(random()), families[f]};
+                SketchCamera camera;
+                camera.yaw = yawPick(random);
+                camera.pitch = pitchPick(random) * std::numbers::pi / 180;
+                Sketch sketch;
+                std::vector<DrawnPose> truth;
+                for (int k = 0; k < 3; ++k) {
+                    const int key = std::min(n - 1, n / 4 + k * n / 4);
+                    const int row = source.firstKeyframe + key;
+                    if (c == 1) {
+                        camera.yaw = yawPick(random);
+                        camera.pitch = pitchPick(random) * std::numbers::pi / 180;
+                    }
+                    // One camera sees the body turn as the clip turns; a camera per keyframe
+                    // sees each pose on its own.
+                    const StickPose seen =
+                        c == 0 ? db->keyframePose(row, firstRow) : db->keyframePose(row);
+                    const SynthesisedKeyframe drawn = synthesizer.draw(seen, camera);
+                    SketchKeyframe keyframe;
+                    keyframe.time = source.keyframes[size_t(key)] / std::max(1.0, source.fps);
+                    keyframe.strokes = drawn.strokes;
+                    sketch.keyframes.push_back(keyframe);
+                    truth.push_back(truthOf(drawn.joints, camera.figureHeight));
+                }
+                SketchQueryOptions reading;
+                reading.excludeMotion = qi;
+                static const PoseLifter lifter(*db);
+                const Result<std::vector<Query>> q = SketchQuery::queries(sketch, lifter, reading);
+                if (!q || q->size() != 1 || q->front().keyframes.size() != 3) {
+                    for (int follow = 0; follow < 2; ++follow)
+                        ++rows[f][c][follow].failed;
+                    continue;
+                }
+                const std::vector<SearchResult> results =
+                    SearchEngine::search(*db, (*q)[0], search);
+                double unwarpedPeak = 0;
+                for (int follow = 0; follow < 2; ++follow) {
+                    Row &row = rows[f][c][follow];
+                    AutoComposeOptions options;
+                    options.keyTimes = {(*q)[0].times()};
+                    options.drawings = {(*q)[0].drawings()};
+                    options.followDrawing = follow;
+                    const Result<Composition> made =
+                        AutoComposer::compose(*db, {results}, clips.loader(), options);
+                    if (!made || made->segments.empty()) {
+                        ++row.failed;
+                        continue;
+                    }
+                    const Motion &out = made->motion->motion;
+                    const HumanoidMap map = *HumanoidMap::detect(out);
+                    std::vector<StickPose> poses;
+                    std::vector<DrawnPose> drawings;
+                    std::vector<double> frames, times;
+                    for (const auto &[key, frame] : made->segments[0].keyFrames) {
+                        poses.push_back(map.stickPose(worldPositions(out, frame)));
+                        drawings.push_back(truth[size_t(key)]);
+                        frames.push_back(frame);
+                        times.push_back(sketch.keyframes[size_t(key)].time * out.fps());
+                    }
+                    if (c == 0) {
+                        for (const DrawingFit::Key &k : DrawingFit::best(poses, drawings).keys)
+                            row.fidelity.push_back(k.error);
+                    } else {
+                        for (const DrawingFit &fit : DrawingFit::each(poses, drawings))
+                            row.fidelity.push_back(fit.keys[0].error);
+                    }
+                    for (size_t k = 0; k < frames.size(); ++k)
+                        row.timing.push_back(
+                            std::abs((frames[k] - frames[0]) - (times[k] - times[0])));
+                    const auto [slid, steps] = sliding(out);
+                    row.sliding += slid;
+                    row.slidingSteps += steps;
+                    const Result<Motion> clip =
+                        clips.loader()(made->segments[0].path, made->segments[0].take);
+                    const double own = clip ? peakSpeed(*clip) : 0;
+                    const double peak = peakSpeed(out);
+                    const double ratio = own > 0 ? peak / own : 0;
+                    if (follow == 0)
+                        unwarpedPeak = peak;
+                    if (unwarpedPeak > 0)
+                        row.overUnwarped.push_back(peak / unwarpedPeak);
+                    row.speedRatio = std::max(row.speedRatio, ratio);
+                    row.fasterThanSources += ratio > 1.0;
+                    ++row.compositions;
+                }
+            }
+    }
+    std::printf("\n| %-50s | %4s | %7s | %7s | %5s | %6s | %6s | %9s | %5s | %5s | %6s | %3s "
+                "|\n|%s|------|---------|---------|-------|--------|--------|-----------|-------|"
+                "-------|--------|-----|\n",
+                "drawings, camera, follow", "keys", "fid med", "fid p90", "t max", "t <= 1",
+                "cm/fr", "faster", "speed", "/f0", "/f0 mx", "bad", std::string(52, '-').c_str());
+    for (int f = 0; f < 2; ++f)
+        for (int c = 0; c < 2; ++c)
+            for (int follow = 0; follow < 2; ++follow)
+                rows[f][c][follow].print(qPrintable(u"%1, %2, follow %3"_qs
+                                                        .arg(QString::fromLatin1(familyNames[f]),
+                                                             QString::fromLatin1(cameraNames[c]))
+                                                        .arg(follow)));
+    std::printf("\nfid: the delivered pose at each keyframe against the drawing's true joints "
+                "(body heights); t: keyframe timing error (frames); cm/fr: planted-foot sliding; "
+                "faster: compositions whose fastest joint outruns its clip's; speed: the largest "
+                "such ratio; /f0: the fastest joint against the same composition's at follow 0, "
+                "median and largest; bad: queries not read or not composed.\n");
+    return 0;
+}
