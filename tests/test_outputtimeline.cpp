@@ -10,8 +10,15 @@
 #include "OutputTimeline.h"
 #include "TestData.h"
 #include "TimelineTrack.h"
+#include "analysis/BodyFrame.h"
 #include "graph/GraphEvaluator.h"
 #include "graph/OutputSegments.h"
+#include "humanoid/HumanoidMap.h"
+#include "motion/ForwardKinematics.h"
+#include "sketch/SketchQuery.h"
+#include "sketch/SketchSynthesizer.h"
+
+#include <QMenu>
 
 #include <QSignalSpy>
 #include <QTest>
@@ -114,6 +121,7 @@ private slots:
     void trimThroughSpeedAndCut();
     void withoutStackTrimIsRequested();
     void bandaiTrim();
+    void followFromTheLanes();
     void screenshot();
 };
 
@@ -373,6 +381,69 @@ void TestOutputTimeline::bandaiTrim()
     QVERIFY(f.settle());
     QCOMPARE(f.graph.node(f.walk)->intParameter(u"out"_qs), 138);
     QCOMPARE(f.timeline.segments().segments[1].start, 121 - 12 - 15);
+    f.stack.undo();
+    QVERIFY(f.settle());
+    QCOMPARE(json(f.graph), before);
+}
+
+// A right click on a warped clip's lanes sets how far its Warp follows the drawing and whether
+// it follows the sketch's timing, each an undo step; a clip with no Warp offers nothing.
+void TestOutputTimeline::followFromTheLanes()
+{
+    Fixture f(demoLoader(), u"walk"_qs, u"punch"_qs);
+    // The walk's pose at frame 40 drawn from the side, as the key of its frame 25.
+    const Result<Motion> walk = demoLoader()(u"walk"_qs, 0);
+    QVERIFY(walk.ok());
+    const HumanoidMap map = *HumanoidMap::detect(*walk);
+    const StickPose pose = map.stickPose(worldPositions(*walk, 40));
+    SketchCamera camera;
+    camera.yaw = 1.4;
+    KeyframeReading reading;
+    RecognizedFigure figure;
+    figure.joints = SketchSynthesizer::project(toBodyFrame(pose, bodyHeight(pose)), camera);
+    reading.figure = figure;
+    QList<double> drawings;
+    reading.drawnPose().appendTo(drawings);
+    const int warp = *f.graph.addNode(NodeKind::Warp, {150, 0},
+                                      {{u"keys"_qs, QVariant::fromValue(QList<int>{35})},
+                                       {u"times"_qs, QVariant::fromValue(QList<int>{0})},
+                                       {u"follow"_qs, 1.0},
+                                       {u"drawings"_qs, QVariant::fromValue(drawings)}});
+    QVERIFY(f.graph.disconnect({f.walk, f.join, 0}));
+    QVERIFY(f.graph.connect({f.walk, warp, 0}));
+    QVERIFY(f.graph.connect({warp, f.join, 0}));
+    f.evaluator.request();
+    QVERIFY(f.settle());
+    f.timeline.refresh();
+    QCOMPARE(f.timeline.segments().segments[0].warpNode, warp);
+    QVERIFY(!std::unique_ptr<QMenu>(f.timeline.segmentMenu(1)));
+    std::unique_ptr<QMenu> menu(f.timeline.segmentMenu(0));
+    QVERIFY(menu);
+    auto *drawing = menu->findChild<QMenu *>(u"followDrawing"_qs);
+    QVERIFY(drawing);
+    QCOMPARE(drawing->actions().size(), 5);
+    QVERIFY(drawing->actions().last()->isChecked());
+    const QByteArray before = json(f.graph);
+    const Motion bent = f.timeline.composed()->motion;
+
+    drawing->actions().first()->trigger(); // 0%
+    QCOMPARE(f.graph.node(warp)->doubleParameter(u"follow"_qs), 0.0);
+    QVERIFY(f.settle());
+    QVERIFY(f.timeline.composed());
+    double moved = 0;
+    for (int j = 0; j < bent.jointCount(); ++j)
+        moved = std::max(moved, bent.rotation(35, j).angularDistance(
+                                    f.timeline.composed()->motion.rotation(35, j)));
+    QVERIFY2(moved > 0.05, qPrintable(QString::number(moved)));
+    QCOMPARE(f.stack.count(), 1);
+
+    std::unique_ptr<QMenu> again(f.timeline.segmentMenu(0));
+    QAction *timing = again->findChild<QAction *>(u"followTiming"_qs);
+    QVERIFY(timing && timing->isChecked());
+    timing->trigger();
+    QCOMPARE(f.graph.node(warp)->intParameter(u"timing"_qs), 0);
+    QCOMPARE(f.stack.count(), 2);
+    f.stack.undo();
     f.stack.undo();
     QVERIFY(f.settle());
     QCOMPARE(json(f.graph), before);

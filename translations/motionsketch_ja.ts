@@ -972,7 +972,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Follow drawing</source>
-        <translation>絵に合わせる</translation>
+        <translation>絵に従う</translation>
     </message>
     <message>
         <source>Drawn poses</source>
@@ -3254,6 +3254,26 @@ export options (convert, compose, export):
     <message>
         <source>Not evaluated: the output is not up to date with the graph</source>
         <translation>未評価: 出力はグラフの最新の状態ではありません</translation>
+    </message>
+    <message>
+        <source>Follow &amp;Drawing</source>
+        <translation>絵に従う(&amp;D)</translation>
+    </message>
+    <message>
+        <source>0% (as captured)</source>
+        <translation>0% (収録どおり)</translation>
+    </message>
+    <message>
+        <source>%1%</source>
+        <translation>%1%</translation>
+    </message>
+    <message>
+        <source>This Warp has no drawn poses: Generate again from the sketch</source>
+        <translation>このワープには描いたポーズがありません。スケッチからもう一度生成してください</translation>
+    </message>
+    <message>
+        <source>Follow &amp;Timing</source>
+        <translation>タイミングに従う(&amp;T)</translation>
     </message>
 </context>
 <context>

@@ -7,10 +7,13 @@
 #include "analysis/MotionAnalysis.h"
 #include "graph/GraphEvaluator.h"
 
+#include <QActionGroup>
+#include <QContextMenuEvent>
 #include <QEvent>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMenu>
 #include <QPainter>
 #include <QTimer>
 #include <QToolButton>
@@ -118,6 +121,7 @@ OutputTimeline::OutputTimeline(QWidget *parent)
     layout->addWidget(m_track);
     layout->addWidget(m_belt, 1);
     m_belt->installEventFilter(this);
+    m_track->installEventFilter(this);
     connect(m_belt, &MotionBeltWidget::frameRequested, this, &OutputTimeline::frameRequested);
     connect(m_track, &TimelineTrack::frameRequested, this, [this](int frame) {
         m_belt->setPlayhead(frame);
@@ -294,8 +298,74 @@ void OutputTimeline::changeEvent(QEvent *event)
     QWidget::changeEvent(event);
 }
 
+QMenu *OutputTimeline::segmentMenu(int segment, QWidget *parent)
+{
+    const std::vector<OutputSegment> &all = segments().segments;
+    if (!m_graph || segment < 0 || segment >= int(all.size()))
+        return nullptr;
+    const int warp = all[size_t(segment)].warpNode;
+    const GraphNode *node = m_graph->node(warp);
+    if (!node || node->kind != NodeKind::Warp)
+        return nullptr;
+    auto *menu = new QMenu(parent);
+    menu->addSection(clipLabel(*m_graph, all[size_t(segment)]));
+    QMenu *drawing = menu->addMenu(tr("Follow &Drawing"));
+    drawing->setObjectName(u"followDrawing"_qs);
+    auto *shares = new QActionGroup(drawing);
+    const double follow = node->doubleParameter(u"follow"_qs);
+    const bool drawn = !node->doubleListParameter(u"drawings"_qs).isEmpty();
+    for (const int percent : {0, 25, 50, 75, 100}) {
+        QAction *a =
+            drawing->addAction(percent == 0 ? tr("0% (as captured)") : tr("%1%").arg(percent));
+        a->setCheckable(true);
+        a->setChecked(std::lround(follow * 100) == percent);
+        a->setData(percent / 100.0);
+        a->setEnabled(drawn);
+        shares->addAction(a);
+        connect(a, &QAction::triggered, this,
+                [this, warp, a] { setWarpParameter(warp, u"follow"_qs, a->data()); });
+    }
+    if (!drawn)
+        drawing->setToolTip(tr("This Warp has no drawn poses: Generate again from the sketch"));
+    QAction *timing = menu->addAction(tr("Follow &Timing"));
+    timing->setObjectName(u"followTiming"_qs);
+    timing->setCheckable(true);
+    timing->setChecked(node->intParameter(u"timing"_qs) != 0);
+    connect(timing, &QAction::triggered, this,
+            [this, warp](bool on) { setWarpParameter(warp, u"timing"_qs, on ? 1 : 0); });
+    return menu;
+}
+
+void OutputTimeline::setWarpParameter(int node, const QString &name, const QVariant &value)
+{
+    if (!m_graph)
+        return;
+    if (!m_stack) {
+        emit trimRequested(node, name, value);
+        return;
+    }
+    if (Status status = pushGraphCommand(
+            m_stack, std::make_unique<SetParameterCommand>(m_graph, node, name, value, false));
+        !status)
+        emit statusMessage(status.error());
+}
+
 bool OutputTimeline::eventFilter(QObject *watched, QEvent *event)
 {
+    if (watched == m_track && event->type() == QEvent::ContextMenu) {
+        const auto *menuEvent = static_cast<QContextMenuEvent *>(event);
+        const double frame = m_belt->frameAtX(m_track->mapTo(m_belt, menuEvent->pos()).x());
+        const std::vector<OutputSegment> &all = segments().segments;
+        for (size_t i = 0; i < all.size(); ++i)
+            if (frame >= all[i].start && frame < all[i].end) {
+                if (QMenu *menu = segmentMenu(int(i), this)) {
+                    menu->setAttribute(Qt::WA_DeleteOnClose);
+                    menu->popup(menuEvent->globalPos());
+                    return true;
+                }
+                break;
+            }
+    }
     // The lanes follow the belt's zoom and scroll: whenever it repaints, so do they.
     if (watched == m_belt) {
         if (event->type() == QEvent::Resize)

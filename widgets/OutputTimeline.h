@@ -9,6 +9,7 @@
 #include <memory>
 
 class QLabel;
+class QMenu;
 class QTimer;
 class QToolButton;
 class QUndoStack;
@@ -30,6 +31,7 @@ class TimelineTrack;
 // for with trimRequested when it has none. After every change on the stack it asks its
 // GraphEvaluator to evaluate the graph and re-reads the output when the results come; while
 // they are on their way the header says how far the evaluation is, with a button to stop it.
+// A right click on a clip's lanes sets its Warp's Follow drawing and Follow timing.
 class OutputTimeline : public QWidget
 {
     Q_OBJECT
@@ -51,6 +53,10 @@ public:
     // Where the boundary before output frame `frame` is drawn, in this widget's coordinates.
     double boundaryX(int frame) const;
     int playhead() const;
+    // What a right click on segment i's lanes offers: how far its Warp follows the drawn poses
+    // (0-100%) and whether it follows the sketch's timing, each an undoable edit of the Warp.
+    // Null when the segment has no Warp. The caller owns the menu.
+    QMenu *segmentMenu(int segment, QWidget *parent = nullptr);
 
     QSize sizeHint() const override { return {900, 230}; }
 
@@ -72,6 +78,7 @@ protected:
 
 private:
     void trim(const TrimTarget &target, int value);
+    void setWarpParameter(int node, const QString &name, const QVariant &value);
     void updateHeader(const GraphEvaluation &result, bool outdated);
 
     MotionGraph *m_graph = nullptr;

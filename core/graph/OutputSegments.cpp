@@ -114,7 +114,10 @@ std::optional<OutputSegments> segmentsOf(const MotionGraph &graph, const GraphNo
         // Drawn as the clip stretched evenly: a drag of its edges is scaled by the overall
         // speed, which is the speed at its ends only where the warp keeps the clip's own.
         const double factor = double(std::max(1, inputs[0].frames)) / std::max(1, frames);
-        return speedSegments(std::move(inputs[0]), frames, factor);
+        OutputSegments warped = speedSegments(std::move(inputs[0]), frames, factor);
+        for (OutputSegment &s : warped.segments)
+            s.warpNode = id;
+        return warped;
     }
     case NodeKind::Mirror:
     case NodeKind::Output:

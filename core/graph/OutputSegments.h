@@ -31,6 +31,7 @@ struct OutputSegment
     int start = 0, end = 0;
     int clipNode = -1; // the Clip node that plays here
     TrimTarget in, out;
+    int warpNode = -1; // the Warp that retimes it and bends its poses, if any
 };
 
 // A cross-fade in the output: frames [start, start + length).
