@@ -10,6 +10,7 @@
 #include "OutputTimeline.h"
 #include "SkeletonView.h"
 #include "SketchCanvas.h"
+#include "StoryboardCommands.h"
 #include "StoryboardPanel.h"
 #include "TestData.h"
 #include "TimelineTrack.h"
@@ -46,6 +47,7 @@
 #include "project/ProjectDocument.h"
 #include "project/ProjectFile.h"
 #include "project/ProjectRecovery.h"
+#include "project/Storyboard.h"
 #include "sketch/SketchFile.h"
 
 #include <QAbstractButton>
@@ -126,6 +128,7 @@ private slots:
     void languageSwitchesAtOnce();
     void everyShownTextFollowsTheLanguage();
     void generateFillsTheGraphDocksAndTrimsUndo();
+    void aKeyframeDrawnAgainBendsItsWarp();
     void oneUndoWalksBackEveryEditWhateverHasFocus();
     void exportComposedWritesTheComposition();
     void usingAResultBuildsTheGraphAndUndoes();
@@ -1110,6 +1113,60 @@ void TestMainWindow::generateFillsTheGraphDocksAndTrimsUndo()
     QCOMPARE(docks->undoStack()->index(), 1);
     QCOMPARE(docks->output()->motion.frameCount(), frames);
     QCOMPARE(window.motion()->frameCount(), frames);
+}
+
+// After Generate, a keyframe's joints placed again by hand reach its Warp without searching
+// again: the Warp takes the new drawing and the motion that plays bends towards it; undone, the
+// drawing the composition was made with comes back.
+void TestMainWindow::aKeyframeDrawnAgainBendsItsWarp()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(demoWithResults(window));
+    QVERIFY(window.generate());
+    QVERIFY(settled(window));
+    CompositionDocks *docks = window.compositionDocks();
+    const int warp = window.composition()->segments.front().warpNode;
+    QVERIFY(warp > 0);
+    auto node = [&] { return docks->graph()->node(warp); };
+    const QList<int> shown = node()->intListParameter(u"keyframes"_qs);
+    QVERIFY(!shown.isEmpty());
+    const QList<double> before = node()->doubleListParameter(u"drawings"_qs);
+    const Motion played = docks->output()->motion;
+    const int searches = docks->undoStack()->count();
+
+    // The first key's keyframe, its wrists raised to the head.
+    Storyboard *storyboard = window.document()->storyboard();
+    const int key = storyboard->keyAt(shown[0]);
+    const std::vector<KeyframeReading> &readings = window.sketchSearch()->readings();
+    QVERIFY(size_t(shown[0]) < readings.size() && readings[size_t(shown[0])].figure);
+    SketchJoints joints = readings[size_t(shown[0])].figure->joints;
+    const Eigen::Vector2d head = joints[toIndex(StickJoint::Head)];
+    joints[toIndex(StickJoint::LeftWrist)] = head + Eigen::Vector2d(-30, 0);
+    joints[toIndex(StickJoint::RightWrist)] = head + Eigen::Vector2d(30, 0);
+    QElapsedTimer sinceEdit;
+    sinceEdit.start();
+    docks->undoStack()->push(new SetJointsCommand(storyboard, key, u"Move joints"_qs, joints));
+    QVERIFY(QTest::qWaitFor([&] { return node()->doubleListParameter(u"drawings"_qs) != before; },
+                            10000));
+    const qint64 taken = sinceEdit.elapsed();
+    QVERIFY(settled(window));
+    // (The reading waits SketchSearch's debounce after an edit, as the search does.)
+    qInfo("the Warp took the new drawing %lld ms after the edit, the output %lld ms after", taken,
+          qint64(sinceEdit.elapsed()));
+    QVERIFY(docks->output());
+    double moved = 0;
+    const Motion &now = docks->output()->motion;
+    for (int f = 0; f < std::min(now.frameCount(), played.frameCount()); ++f)
+        for (int j = 0; j < now.jointCount(); ++j)
+            moved = std::max(moved, now.rotation(f, j).angularDistance(played.rotation(f, j)));
+    QVERIFY2(moved > 0.1, qPrintable(QString::number(moved)));
+    // One step: the joints; the graph was not generated again.
+    QCOMPARE(docks->undoStack()->count(), searches + 1);
+
+    docks->undoStack()->undo();
+    QVERIFY(QTest::qWaitFor([&] { return node()->doubleListParameter(u"drawings"_qs) == before; },
+                            10000));
 }
 
 // The document has one history: strokes, keyframe edits and graph edits are undone by one

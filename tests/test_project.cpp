@@ -130,6 +130,8 @@ void TestProject::initTestCase()
         composing.keyTimes.push_back(q.times());
         composing.drawings.push_back(q.drawings());
     }
+    // Every keyframe of this sketch is read: the sketch keyframes of each segment are its own.
+    composing.sketchKeyframes = sketch->effectiveSegments();
     ClipCache clips(m_mocap);
     const Result<Composition> composition =
         AutoComposer::compose(*m_database, results, clips.loader(), composing);

@@ -978,6 +978,10 @@ export options (convert, compose, export):
         <source>Drawn poses</source>
         <translation>描いたポーズ</translation>
     </message>
+    <message>
+        <source>Sketch keyframes (from 0)</source>
+        <translation>スケッチのキーフレーム (0 から)</translation>
+    </message>
 </context>
 <context>
     <name>HumanoidMap</name>

@@ -236,6 +236,8 @@ QString parameterTitle(NodeKind kind, const QString &name)
         return GraphCommand::tr("Follow drawing");
     if (name == u"drawings")
         return GraphCommand::tr("Drawn poses");
+    if (name == u"keyframes")
+        return GraphCommand::tr("Sketch keyframes (from 0)");
     return name;
 }
 

@@ -143,6 +143,7 @@ int Cli::compose(const QStringList &arguments)
         options.keyTimes.push_back(query.times());
         options.drawings.push_back(query.drawings());
     }
+    options.sketchKeyframes = input->segments;
     const double searchMs = timer.nsecsElapsed() * 1e-6;
     ClipCache clips(db->folder());
     Result<Composition> composition = AutoComposer::compose(*db, results, clips.loader(), options);

@@ -218,6 +218,8 @@ bool CompositionController::compose(std::map<int, SearchResult> pins, const QStr
         options.keyTimes = m_keyTimes();
     if (m_drawings && m_drawings().size() == candidates.size())
         options.drawings = m_drawings();
+    if (m_sketchKeyframes && m_sketchKeyframes().size() == candidates.size())
+        options.sketchKeyframes = m_sketchKeyframes();
     Result<Composition> made =
         AutoComposer::compose(*m_database, candidates, m_docks->clipLoader(), options);
     if (!made) {

@@ -48,6 +48,11 @@ public:
     {
         m_drawings = std::move(drawings);
     }
+    // And which sketch keyframes they are, so that the Warps follow a keyframe drawn again.
+    void setSketchKeyframes(std::function<std::vector<std::vector<int>>()> keyframes)
+    {
+        m_sketchKeyframes = std::move(keyframes);
+    }
     // The list of results and the combo box that says whose segment they are.
     void attachResults(ClipListView *results, QComboBox *segmentChoice);
     // "Use This Clip for Segment N" of the current result, for a menu or a button.
@@ -89,6 +94,7 @@ private:
     CompositionDocks *m_docks;
     std::function<std::vector<std::vector<double>>()> m_keyTimes;
     std::function<std::vector<std::vector<DrawnPose>>()> m_drawings;
+    std::function<std::vector<std::vector<int>>()> m_sketchKeyframes;
     ProjectDocument *m_document;
     SegmentsModel *m_segments;
     QWidget *m_window;

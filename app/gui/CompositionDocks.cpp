@@ -290,6 +290,39 @@ static std::shared_ptr<const Character> firstClipCharacter(const MotionGraph &gr
     return {};
 }
 
+void CompositionDocks::followDrawings(const std::vector<DrawnPose> &keyframes)
+{
+    MotionGraph *graph = m_document->graph();
+    if (!graph)
+        return;
+    bool changed = false;
+    for (const GraphNode &node : graph->nodes()) {
+        if (node.kind != NodeKind::Warp)
+            continue;
+        const QList<int> shown = node.intListParameter(u"keyframes"_qs);
+        const QList<double> before = node.doubleListParameter(u"drawings"_qs);
+        if (shown.isEmpty() || before.size() != shown.size() * DrawnPose::kNumbers)
+            continue;
+        QList<double> after;
+        for (qsizetype i = 0; i < shown.size(); ++i) {
+            const int k = shown[i];
+            if (k >= 0 && size_t(k) < keyframes.size() && keyframes[size_t(k)].drawn())
+                keyframes[size_t(k)].appendTo(after);
+            else // not read now: the drawing it was generated with stays
+                after << before.mid(i * DrawnPose::kNumbers, DrawnPose::kNumbers);
+        }
+        if (after != before &&
+            graph->setParameter(node.id, u"drawings"_qs, QVariant::fromValue(after)))
+            changed = true;
+    }
+    if (!changed)
+        return;
+    m_evaluator->request(); // outputEdited when its results come
+    m_panel->editor()->sync();
+    m_timeline->refresh();
+    emit graphChanged();
+}
+
 void CompositionDocks::setCharacter(std::shared_ptr<const Character> character)
 {
     MotionGraph *graph = m_document->graph();

@@ -3,6 +3,7 @@
 #include "GraphCommands.h"
 #include "Result.h"
 #include "compose/Character.h"
+#include "compose/DrawnPose.h"
 #include "graph/MotionGraph.h"
 #include "gui/RecentList.h"
 #include "io/ExportOptions.h"
@@ -87,6 +88,10 @@ public:
     void checkSketch();
     // Whether there is a graph and it was composed for another sketch than the one now.
     bool isStale() const { return m_stale; }
+    // The sketch's keyframes as now drawn (nothing drawn: not read): every Warp that shows one
+    // of them (its "keyframes") takes its new drawing. Not an undo step of its own: the drawing
+    // is, and undoing it brings the old drawing back here the same way.
+    void followDrawings(const std::vector<DrawnPose> &keyframes);
 
     // Null when there is none.
     const MotionGraph *graph() const;

@@ -81,6 +81,15 @@ MainWindow::MainWindow(QWidget *parent)
     m_composer = new CompositionController(m_compositionDocks, m_document, m_segments, this);
     m_composer->setKeyTimes([this] { return m_sketchSearch->keyTimes(); });
     m_composer->setDrawings([this] { return m_sketchSearch->drawings(); });
+    m_composer->setSketchKeyframes([this] { return m_sketchSearch->readKeyframes(); });
+    // A keyframe drawn again after Generate: its Warp bends the clip towards the new drawing at
+    // once, without searching again (searching stays Generate's).
+    connect(m_sketchSearch, &SketchSearch::readingsChanged, this, [this] {
+        std::vector<DrawnPose> drawn;
+        for (const KeyframeReading &reading : m_sketchSearch->readings())
+            drawn.push_back(reading.drawnPose());
+        m_compositionDocks->followDrawings(drawn);
+    });
     createDocks();
     // Tabs beside the Motion Belt, which stays in front.
     auto *beltDock = findChild<QDockWidget *>(u"motionBelt"_qs);

@@ -101,6 +101,7 @@ void SketchSearch::searchNow()
         [this, clear, sketch = m_sketch](const std::shared_ptr<Reading> &r) {
             m_readSketch = sketch;
             m_readings = r->keyframes;
+            emit readingsChanged();
             QStringList problems;
             for (size_t k = 0; k < r->keyframes.size(); ++k)
                 if (r->keyframes[k].hypotheses.empty() && !sketch.keyframes[k].strokes.empty())
@@ -116,6 +117,14 @@ void SketchSearch::searchNow()
             for (const Query &query : *r->queries) {
                 m_keyTimes.push_back(query.times());
                 m_drawings.push_back(query.drawings());
+            }
+            m_readKeyframes.clear();
+            for (const std::vector<int> &segment : sketch.effectiveSegments()) {
+                m_readKeyframes.emplace_back();
+                for (const int k : segment)
+                    if (k >= 0 && size_t(k) < m_readings.size() &&
+                        !m_readings[size_t(k)].hypotheses.empty())
+                        m_readKeyframes.back().push_back(k);
             }
             SearchOptions options;
             options.top = m_top;

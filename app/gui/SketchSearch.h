@@ -49,11 +49,15 @@ public slots:
     const std::vector<std::vector<double>> &keyTimes() const { return m_keyTimes; }
     // Each segment's keyframes as drawn, from the same reading as keyTimes().
     const std::vector<std::vector<DrawnPose>> &drawings() const { return m_drawings; }
+    // The sketch keyframes those are (the ones read), per segment.
+    const std::vector<std::vector<int>> &readKeyframes() const { return m_readKeyframes; }
 
 signals:
     // segments() changed (a keyframe was split off, or joined back).
     void segmentsChanged();
     void resultsReady(int segment, const std::vector<ms::SearchResult> &results);
+    // A new reading of the sketch: readings() and what follows from it changed.
+    void readingsChanged();
     // Why there are no results ("draw a figure", "keyframe 2: no second leg found").
     void message(const QString &text);
 
@@ -74,6 +78,7 @@ private:
     std::vector<KeyframeReading> m_readings;
     std::vector<std::vector<double>> m_keyTimes;
     std::vector<std::vector<DrawnPose>> m_drawings;
+    std::vector<std::vector<int>> m_readKeyframes;
     int m_top = 20;
 };
 

@@ -349,6 +349,14 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
                 warp.insert(u"drawings"_qs, QVariant::fromValue(drawn));
                 warp.insert(u"follow"_qs, std::min(1.0, options.followDrawing));
             }
+            if (s < options.sketchKeyframes.size()) {
+                QList<int> keyframes;
+                for (const int q : plan.queries)
+                    if (size_t(q) < options.sketchKeyframes[s].size())
+                        keyframes << options.sketchKeyframes[s][size_t(q)];
+                if (keyframes.size() == plan.keys.size())
+                    warp.insert(u"keyframes"_qs, QVariant::fromValue(keyframes));
+            }
             choice.warpNode =
                 *out.graph.addNode(NodeKind::Warp, QPointF(150, 140.0 * double(s)), warp);
             out.graph.connect({choice.clipNode, choice.warpNode, 0});

@@ -41,6 +41,9 @@ struct AutoComposeOptions
     // keyTimes only; empty: the clips' own poses.
     std::vector<std::vector<DrawnPose>> drawings;
     double followDrawing = 1;
+    // The sketch keyframe (from 0) of each query keyframe, per segment: a Warp keeps them, so
+    // that a keyframe drawn again after Generate bends its clip anew (CompositionDocks).
+    std::vector<std::vector<int>> sketchKeyframes;
 };
 
 // The clip chosen for one segment.

@@ -111,7 +111,8 @@ const std::vector<ParameterSpec> &parameterSpecs(NodeKind kind)
         {u"timing"_qs, T::Int, 1, 0},
         {u"head"_qs, T::Int, -1, -1},
         {u"follow"_qs, T::Double, 0.0, 0, 1},
-        {u"drawings"_qs, T::DoubleList, QVariant::fromValue(QList<double>()), 0}};
+        {u"drawings"_qs, T::DoubleList, QVariant::fromValue(QList<double>()), 0},
+        {u"keyframes"_qs, T::IntList, QVariant::fromValue(QList<int>()), 0}};
     static const std::vector<ParameterSpec> none;
     switch (kind) {
     case NodeKind::Clip:

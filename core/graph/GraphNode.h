@@ -72,7 +72,8 @@ std::vector<NodeKind> allNodeKinds();
 // first key's), timing (1: play them then, 0: as captured), head (the output frames before the
 // first key, its frames stretched to fill them; -1: as captured), follow (0..1: how far the
 // poses at the keys are bent towards the drawings) and drawings (DrawnPose::kNumbers numbers
-// per key, as the sketch drew it).
+// per key, as the sketch drew it) and keyframes (the sketch keyframe, from 0, each key shows:
+// a new drawing of it is followed at once).
 // Mirror and Output have none.
 const std::vector<ParameterSpec> &parameterSpecs(NodeKind kind);
 const ParameterSpec *parameterSpec(NodeKind kind, const QString &name);
