@@ -8,7 +8,10 @@
 // foot is planted) and the peak joint speed against the source clips' own peak.
 // Two drawing families: the synthesiser's default hand, on which the recogniser was tuned,
 // and a messier one kept out of all tuning.
-//   bench_follow [DATA_DIR] [QUERIES]
+//   bench_follow [DATA_DIR] [QUERIES] [FIGURE.svg]
+// With FIGURE.svg it also draws one keyframe of the first query, one camera, default hand,
+// whose pose the warp brings from over 3% to under 2% of the height off its drawing: the
+// drawing beside the pose as found and as delivered (the README's picture).
 
 #include "BenchData.h"
 #include "compose/DrawingFit.h"
@@ -22,7 +25,9 @@
 #include "sketch/SketchSynthesizer.h"
 
 #include <QCoreApplication>
+#include <QFile>
 #include <QTemporaryDir>
+#include <QTextStream>
 
 #include <algorithm>
 #include <cmath>
@@ -117,6 +122,64 @@ std::pair<double, int> sliding(const Motion &m)
     return {sum, steps};
 }
 
+// One keyframe's drawing and the pose seen from the view that fits it best, in an SVG panel.
+QString panel(const DrawnPose &drawing, const StickPose &pose, double x0, const QString &title)
+{
+    const DrawingFit fit = DrawingFit::best({pose}, {drawing});
+    const DrawingFit::Key &key = fit.keys[0];
+    const StickPose shown = drawnHead(pose, bodyHeight(pose));
+    // Both moved so that their weighted centroids meet, as the fit measures them.
+    Eigen::Vector2d pc = Eigen::Vector2d::Zero(), dc = Eigen::Vector2d::Zero();
+    double weight = 0;
+    for (size_t k = 0; k < size_t(kStickJointCount); ++k) {
+        weight += key.drawing.weights[k];
+        pc += key.drawing.weights[k] * fit.project(shown[k]);
+        dc += key.drawing.weights[k] * key.drawing.joints[k];
+    }
+    pc /= std::max(weight, 1e-9);
+    dc /= std::max(weight, 1e-9);
+    auto drawn = [&](StickJoint j) { return key.drawing.at(j) - dc; };
+    auto seen = [&](StickJoint j) {
+        Eigen::Vector2d p = fit.project(shown[size_t(toIndex(j))]) - pc;
+        // The pose's shoulders and hips drawn where a sketch puts them.
+        if (j == StickJoint::LeftShoulder || j == StickJoint::RightShoulder)
+            p = fit.project(shown[size_t(toIndex(StickJoint::Neck))]) - pc;
+        if (j == StickJoint::LeftHip || j == StickJoint::RightHip)
+            p = fit.project(shown[size_t(toIndex(StickJoint::Pelvis))]) - pc;
+        return Eigen::Vector2d(key.scale * p);
+    };
+    using S = StickJoint;
+    const std::pair<S, S> bones[] = {{S::Head, S::Neck},        {S::Neck, S::Pelvis},
+                                     {S::Neck, S::LeftElbow},   {S::LeftElbow, S::LeftWrist},
+                                     {S::Neck, S::RightElbow},  {S::RightElbow, S::RightWrist},
+                                     {S::Pelvis, S::LeftKnee},  {S::LeftKnee, S::LeftAnkle},
+                                     {S::Pelvis, S::RightKnee}, {S::RightKnee, S::RightAnkle}};
+    const double size = 250;
+    auto at = [&](const Eigen::Vector2d &p) {
+        return QStringLiteral("%1,%2")
+            .arg(x0 + 160 + size * p.x(), 0, 'f', 1)
+            .arg(190 - size * p.y(), 0, 'f', 1);
+    };
+    QString out;
+    QTextStream svg(&out);
+    auto figure = [&](auto place, const char *colour, double width) {
+        for (const auto &[a, b] : bones)
+            svg << "<polyline points=\"" << at(place(a)) << ' ' << at(place(b)) << "\" stroke=\""
+                << colour << "\" stroke-width=\"" << width
+                << "\" stroke-linecap=\"round\" fill=\"none\"/>\n";
+        const Eigen::Vector2d head = place(S::Head);
+        svg << "<circle cx=\"" << at(head).section(u',', 0, 0) << "\" cy=\""
+            << at(head).section(u',', 1, 1) << "\" r=\"" << 0.045 * size << "\" stroke=\"" << colour
+            << "\" stroke-width=\"" << width << "\" fill=\"none\"/>\n";
+    };
+    figure(drawn, "#b8b8b8", 9);
+    figure(seen, "#d0473a", 3);
+    svg << "<text x=\"" << x0 + 160 << "\" y=\"375\" text-anchor=\"middle\" "
+        << "font-family=\"sans-serif\" font-size=\"14\">" << title
+        << QStringLiteral(": %1% of the height off").arg(100 * key.error, 0, 'f', 1) << "</text>\n";
+    return out;
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
@@ -124,6 +187,7 @@ int main(int argc, char *argv[])
     QCoreApplication app(argc, argv);
     const QString bandai = benchDataRoot(argc, argv) + u"/bandai-namco/dataset"_qs;
     const int wanted = argc > 2 ? std::max(1, atoi(argv[2])) : 40;
+    QString figure = argc > 3 ? QString::fromLocal8Bit(argv[3]) : QString();
     QTemporaryDir dir;
     const Result<MotionDatabase> db = indexedBandai(bandai, dir.filePath(u"bandai.sqlite"_qs));
     if (!db) {
@@ -206,6 +270,7 @@ int main(int argc, char *argv[])
                 const std::vector<SearchResult> results =
                     SearchEngine::search(*db, (*q)[0], search);
                 double unwarpedPeak = 0;
+                std::vector<StickPose> unwarpedPoses;
                 for (int follow = 0; follow < 2; ++follow) {
                     Row &row = rows[f][c][follow];
                     AutoComposeOptions options;
@@ -229,6 +294,35 @@ int main(int argc, char *argv[])
                         frames.push_back(frame);
                         times.push_back(sketch.keyframes[size_t(key)].time * out.fps());
                     }
+                    if (follow == 0)
+                        unwarpedPoses = poses;
+                    if (!figure.isEmpty() && follow == 1 && f == 0 && c == 0 &&
+                        unwarpedPoses.size() == poses.size())
+                        for (size_t k = 0; k < poses.size() && !figure.isEmpty(); ++k) {
+                            const double was =
+                                DrawingFit::best({unwarpedPoses[k]}, {drawings[k]}).keys[0].error;
+                            const double now =
+                                DrawingFit::best({poses[k]}, {drawings[k]}).keys[0].error;
+                            if (was < 0.03 || now > 0.02)
+                                continue;
+                            QFile file(figure);
+                            if (file.open(QIODevice::WriteOnly | QIODevice::Text)) {
+                                QTextStream svg(&file);
+                                svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" "
+                                       "height=\"400\" viewBox=\"0 0 640 400\">\n"
+                                       "<rect width=\"640\" height=\"400\" fill=\"white\"/>\n"
+                                       "<text x=\"320\" y=\"24\" text-anchor=\"middle\" "
+                                       "font-family=\"sans-serif\" font-size=\"13\" "
+                                       "fill=\"#555\">grey: the drawing; red: the pose, seen "
+                                       "from the view that fits the drawing best</text>\n"
+                                    << panel(drawings[k], unwarpedPoses[k], 0, u"As found"_qs)
+                                    << panel(drawings[k], poses[k], 320, u"Follow drawing 100%"_qs)
+                                    << "</svg>\n";
+                                std::printf("figure: %s (query %d, keyframe %d)\n",
+                                            qPrintable(figure), qi, int(k) + 1);
+                            }
+                            figure.clear();
+                        }
                     if (c == 0) {
                         for (const DrawingFit::Key &k : DrawingFit::best(poses, drawings).keys)
                             row.fidelity.push_back(k.error);
