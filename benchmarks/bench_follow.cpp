@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numbers>
 #include <random>
 
@@ -41,7 +42,9 @@ namespace {
 
 struct Row
 {
-    std::vector<double> fidelity, timing;
+    std::vector<double> fidelity;
+    std::vector<double> timing; // of the keys that the 0.5-2x speed bound lets land on time
+    int bounded = 0;            // keys the bound keeps off their time
     double sliding = 0, slidingSteps = 0;
     int compositions = 0, fasterThanSources = 0, failed = 0;
     double speedRatio = 0;            // the largest output peak over its sources' peak
@@ -60,11 +63,11 @@ struct Row
         for (const double t : timing)
             onTime += t <= 1;
         std::printf(
-            "| %-50s | %4zu | %6.2f%% | %6.2f%% | %5.1f | %5.1f%% | %6.3f | %4d/%-4d | %5.2f "
+            "| %-50s | %4zu | %6.2f%% | %6.2f%% | %5.1f | %5.1f%% | %5d | %6.3f | %4d/%-4d | %5.2f "
             "| %5.2f | %5.2f | %3d |\n",
             name, fidelity.size(), 100 * quantile(fidelity, 0.5), 100 * quantile(fidelity, 0.9),
             quantile(timing, 1.0), timing.empty() ? 0.0 : 100.0 * onTime / double(timing.size()),
-            slidingSteps ? sliding / slidingSteps : 0.0, fasterThanSources, compositions,
+            bounded, slidingSteps ? sliding / slidingSteps : 0.0, fasterThanSources, compositions,
             speedRatio, quantile(overUnwarped, 0.5), quantile(overUnwarped, 1.0), failed);
     }
 };
@@ -330,9 +333,25 @@ int main(int argc, char *argv[])
                         for (const DrawingFit &fit : DrawingFit::each(poses, drawings))
                             row.fidelity.push_back(fit.keys[0].error);
                     }
-                    for (size_t k = 0; k < frames.size(); ++k)
-                        row.timing.push_back(
-                            std::abs((frames[k] - frames[0]) - (times[k] - times[0])));
+                    // A key whose stretch from the one before needs more than 0.5-2x the clip's
+                    // speed is held off its time by the bound, and so is every later one.
+                    std::map<int, int> sourceFrame(made->segments[0].result.matches.begin(),
+                                                   made->segments[0].result.matches.end());
+                    bool allowed = true;
+                    for (size_t k = 0; k < frames.size(); ++k) {
+                        if (k > 0) {
+                            const int q0 = made->segments[0].keyFrames[k - 1].first;
+                            const int q1 = made->segments[0].keyFrames[k].first;
+                            const double speed = (sourceFrame[q1] - sourceFrame[q0]) /
+                                                 std::max(1e-9, times[k] - times[k - 1]);
+                            allowed = allowed && speed >= 0.5 - 1e-9 && speed <= 2 + 1e-9;
+                        }
+                        if (allowed)
+                            row.timing.push_back(
+                                std::abs((frames[k] - frames[0]) - (times[k] - times[0])));
+                        else
+                            ++row.bounded;
+                    }
                     const auto [slid, steps] = sliding(out);
                     row.sliding += slid;
                     row.slidingSteps += steps;
@@ -351,11 +370,12 @@ int main(int argc, char *argv[])
                 }
             }
     }
-    std::printf("\n| %-50s | %4s | %7s | %7s | %5s | %6s | %6s | %9s | %5s | %5s | %6s | %3s "
-                "|\n|%s|------|---------|---------|-------|--------|--------|-----------|-------|"
-                "-------|--------|-----|\n",
+    std::printf("\n| %-50s | %4s | %7s | %7s | %5s | %6s | %5s | %6s | %9s | %5s | %5s | %6s | "
+                "%3s |\n|%s|------|---------|---------|-------|--------|-------|--------|---------"
+                "--|-------|-------|--------|-----|\n",
                 "drawings, camera, follow", "keys", "fid med", "fid p90", "t max", "t <= 1",
-                "cm/fr", "faster", "speed", "/f0", "/f0 mx", "bad", std::string(52, '-').c_str());
+                "bound", "cm/fr", "faster", "speed", "/f0", "/f0 mx", "bad",
+                std::string(52, '-').c_str());
     for (int f = 0; f < 2; ++f)
         for (int c = 0; c < 2; ++c)
             for (int follow = 0; follow < 2; ++follow)
@@ -363,10 +383,12 @@ int main(int argc, char *argv[])
                                                         .arg(QString::fromLatin1(familyNames[f]),
                                                              QString::fromLatin1(cameraNames[c]))
                                                         .arg(follow)));
-    std::printf("\nfid: the delivered pose at each keyframe against the drawing's true joints "
-                "(body heights); t: keyframe timing error (frames); cm/fr: planted-foot sliding; "
-                "faster: compositions whose fastest joint outruns its clip's; speed: the largest "
-                "such ratio; /f0: the fastest joint against the same composition's at follow 0, "
-                "median and largest; bad: queries not read or not composed.\n");
+    std::printf(
+        "\nfid: the delivered pose at each keyframe against the drawing's true joints "
+        "(body heights); t: keyframe timing error (frames) where the 0.5-2x speed bound allows; "
+        "bound: keys it keeps off their time; cm/fr: planted-foot sliding; "
+        "faster: compositions whose fastest joint outruns its clip's; speed: the largest "
+        "such ratio; /f0: the fastest joint against the same composition's at follow 0, "
+        "median and largest; bad: queries not read or not composed.\n");
     return 0;
 }
