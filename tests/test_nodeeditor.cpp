@@ -13,10 +13,12 @@
 #include "NodeInspector.h"
 #include "NodeItem.h"
 #include "TestData.h"
+#include "compose/DrawnPose.h"
 #include "graph/GraphEvaluator.h"
 #include "io/MotionFile.h"
 
 #include <QGraphicsScene>
+#include <QLabel>
 #include <QLineEdit>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -93,6 +95,7 @@ private slots:
     void zoomAroundCursorAndPan();
     void theInspectorKeepsItsWidth();
     void inspectorEditsCut();
+    void inspectorSetsFollowDrawingInPercent();
     void errorBadgeOnFailingNode();
     void composedGraphOverBandai();
     void screenshot();
@@ -369,6 +372,45 @@ void TestNodeEditor::inspectorEditsCut()
     path->setText(u"punch"_qs);
     emit path->editingFinished();
     QCOMPARE(f.graph.node(clip)->stringParameter(u"path"_qs), u"punch"_qs);
+}
+
+// A Warp's Follow drawing is a percentage in the inspector, one undoable step, and the card
+// says how far the drawing is followed; its drawn poses are shown, not typed.
+void TestNodeEditor::inspectorSetsFollowDrawingInPercent()
+{
+    Fixture f;
+    DrawnPose drawing;
+    drawing.weights[size_t(toIndex(StickJoint::LeftWrist))] = DrawnPose::kRead;
+    drawing.joints[size_t(toIndex(StickJoint::LeftWrist))] = {0.3, 0.2};
+    QList<double> drawings;
+    drawing.appendTo(drawings);
+    const int warp = f.add(NodeKind::Warp, {0, 0},
+                           {{u"keys"_qs, QVariant::fromValue(QList<int>{20})},
+                            {u"times"_qs, QVariant::fromValue(QList<int>{0})},
+                            {u"follow"_qs, 1.0},
+                            {u"drawings"_qs, QVariant::fromValue(drawings)}});
+    QVERIFY(warp > 0);
+    f.editor->selectNode(warp);
+    NodeInspector *inspector = f.panel->inspector();
+    QCOMPARE(inspector->node(), warp);
+    auto *follow = qobject_cast<QSpinBox *>(inspector->field(u"follow"_qs));
+    QVERIFY(follow);
+    QCOMPARE(follow->value(), 100);
+    QCOMPARE(follow->maximum(), 100);
+    auto *drawn = qobject_cast<QLabel *>(inspector->field(u"drawings"_qs));
+    QVERIFY(drawn);
+    QCOMPARE(drawn->text(), NodeInspector::tr("%n drawn pose(s), from the sketch", "", 1));
+    QVERIFY(f.editor->nodeItem(warp)->summary().contains(
+        NodeItem::tr("follows the drawing %1%").arg(100)));
+    const int steps = f.stack.index();
+    follow->setValue(40);
+    QCOMPARE(f.graph.node(warp)->doubleParameter(u"follow"_qs), 0.4);
+    QCOMPARE(f.stack.index(), steps + 1);
+    QVERIFY(f.editor->nodeItem(warp)->summary().contains(
+        NodeItem::tr("follows the drawing %1%").arg(40)));
+    f.stack.undo();
+    QCOMPARE(f.graph.node(warp)->doubleParameter(u"follow"_qs), 1.0);
+    QCOMPARE(follow->value(), 100);
 }
 
 void TestNodeEditor::errorBadgeOnFailingNode()

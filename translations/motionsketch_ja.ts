@@ -1465,6 +1465,10 @@ export options (convert, compose, export):
         <source>timing as captured</source>
         <translation>収録どおりのタイミング</translation>
     </message>
+    <message>
+        <source>follows the drawing %1%</source>
+        <translation>絵に %1% 従う</translation>
+    </message>
 </context>
 <context>
     <name>PoseKeyframe</name>

@@ -170,10 +170,16 @@ QStringList NodeItem::summary() const
         return {tr("left \u2194 right")};
     case NodeKind::Speed:
         return {tr("\u00d7%1 speed").arg(n.doubleParameter(u"factor"_qs), 0, 'g', 3)};
-    case NodeKind::Warp:
-        return {n.intParameter(u"timing"_qs) ? tr("%n keyframe(s) on the sketch's times", "",
-                                                  int(n.intListParameter(u"keys"_qs).size()))
-                                             : tr("timing as captured")};
+    case NodeKind::Warp: {
+        QStringList lines{n.intParameter(u"timing"_qs)
+                              ? tr("%n keyframe(s) on the sketch's times", "",
+                                   int(n.intListParameter(u"keys"_qs).size()))
+                              : tr("timing as captured")};
+        if (!n.doubleListParameter(u"drawings"_qs).isEmpty())
+            lines << tr("follows the drawing %1%")
+                         .arg(std::lround(100 * n.doubleParameter(u"follow"_qs)));
+        return lines;
+    }
     case NodeKind::Output:
         return {};
     }

@@ -45,6 +45,8 @@ public:
     void setHighlightedInput(int port, bool accepted);
     void setFlash(bool on);
     QRectF badgeRect() const; // in item coordinates
+    // The lines the card shows under its title ("12 frames cross-fade").
+    QStringList summary() const;
 
     // Called when the user (not setNode) moved the item.
     void setMovedCallback(std::function<void(NodeItem *)> moved) { m_moved = std::move(moved); }
@@ -57,7 +59,6 @@ protected:
 
 private:
     QRectF card() const;
-    QStringList summary() const;
     int rows() const;
 
     GraphNode m_node;
