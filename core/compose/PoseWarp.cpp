@@ -313,17 +313,22 @@ Result<PoseWarp::Warped> PoseWarp::warped(const Motion &clip, const HumanoidMap 
         const std::vector<Vector3d> p = worldPositions(clip, f);
         ground = std::min({ground, p[size_t(ankles[0])].y(), p[size_t(ankles[1])].y()});
     }
+    // A storyboard may cut to another camera between keyframes: a drawing that its own view
+    // explains far better than the segment's one view is followed from its own.
+    const std::vector<DrawingFit> own = DrawingFit::each(poses, drawings);
     std::vector<std::vector<Vector3d>> offsets(keys.size(), std::vector<Vector3d>(size_t(joints)));
     std::vector<double> lift(keys.size(), 0.0);
     // How far each key's change moves a joint, for how slowly it must fade.
     std::vector<double> moved(keys.size(), 0.0);
     for (size_t i = 0; i < keys.size(); ++i) {
-        const DrawingFit::Key &key = out.fit.keys[i];
+        const bool ownView = own[i].keys[0].error < kOwnViewGain * out.fit.keys[i].error;
+        const DrawingFit &view = ownView ? own[i] : out.fit;
+        const DrawingFit::Key &key = ownView ? own[i].keys[0] : out.fit.keys[i];
         if (!key.drawing.drawn() || key.scale <= 0)
             continue;
         const double height = bodyHeight(poses[i]);
         Poser poser(clip, keys[i]);
-        bend(poser, map, spine, out.fit, key, height);
+        bend(poser, map, spine, view, key, height);
         Motion followed = poser.pose();
         for (int j = 0; j < joints; ++j) {
             const Quaterniond turn =

@@ -20,8 +20,8 @@ namespace ms {
 // frame, spread over the frames about the keys by a smooth curve through them that fades to
 // nothing within each key's reach (kReachSeconds, longer for a large change on a slow clip, so
 // that the fade never moves a joint faster than half the clip's own fastest), so the motion
-// keeps its own detail and a frame far from every key is the clip's. The root is lowered or raised with the supporting
-// leg, and feet the clip has planted are kept where they land (FootLock).
+// keeps its own detail and a frame far from every key is the clip's. The root is lowered or raised
+// with the supporting leg, and feet the clip has planted are kept where they land (FootLock).
 class PoseWarp
 {
 public:
@@ -42,6 +42,9 @@ public:
     // reaches carry the change from one to the next rather than fade out in between.
     static constexpr double kReachSeconds = 0.5;
     static constexpr double kLongestReachSeconds = 2.0;
+    // A key is bent as seen from its own best view when that leaves less than this share of
+    // what the segment's one view leaves (a storyboard that cuts to another camera).
+    static constexpr double kOwnViewGain = 0.5;
     // The share of the clip's own fastest joint speed that a fade may add.
     static constexpr double kFadeSpeedShare = 0.5;
 
