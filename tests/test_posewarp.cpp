@@ -200,6 +200,17 @@ void TestPoseWarp::followZeroIsTheClip()
     QVERIFY(!PoseWarp::warped(walk, map, {walk.frameCount()}, {drawing}, 1.0).ok());
     QVERIFY(!PoseWarp::warped(walk, map, {50, 40}, {drawing, drawing}, 1.0).ok());
     QVERIFY(!PoseWarp::warped(walk, map, {50}, {}, 1.0).ok());
+
+    // A key with nothing drawn (a keyframe not read) is not followed, and changes nothing.
+    Result<PoseWarp::Warped> one =
+        PoseWarp::warped(walk, map, {40, 100}, {DrawnPose(), drawing}, 1.0);
+    QVERIFY(one.ok());
+    for (int f = 0; f < walk.frameCount(); ++f)
+        for (int j = 0; j < walk.jointCount(); ++j)
+            QVERIFY(one->motion.rotation(f, j).coeffs().allFinite());
+    for (int f = 0; f < 60; ++f)
+        for (int j = 0; j < walk.jointCount(); ++j)
+            QVERIFY(one->motion.rotation(f, j).coeffs() == walk.rotation(f, j).coeffs());
 }
 
 void TestPoseWarp::followHalfGoesHalfWay()

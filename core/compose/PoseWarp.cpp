@@ -127,6 +127,8 @@ void bend(Poser &poser, const HumanoidMap &map, const std::vector<int> &spine,
         for (int pass = 0; pass < 3; ++pass)
             for (size_t i = 0; i < spine.size(); ++i) {
                 const Vector3d pivot = poser.at(spine[i]);
+                if ((want - pivot).norm() < 1e-9 || (poser.at(neck) - pivot).norm() < 1e-9)
+                    continue;
                 const Quaterniond q =
                     Quaterniond::FromTwoVectors(poser.at(neck) - pivot, want - pivot);
                 poser.turn(spine[i],
@@ -316,7 +318,9 @@ Result<PoseWarp::Warped> PoseWarp::warped(const Motion &clip, const HumanoidMap 
     // A storyboard may cut to another camera between keyframes: a drawing that its own view
     // explains far better than the segment's one view is followed from its own.
     const std::vector<DrawingFit> own = DrawingFit::each(poses, drawings);
-    std::vector<std::vector<Vector3d>> offsets(keys.size(), std::vector<Vector3d>(size_t(joints)));
+    // (Zero for keys with nothing drawn: Eigen leaves a vector uninitialised.)
+    std::vector<std::vector<Vector3d>> offsets(
+        keys.size(), std::vector<Vector3d>(size_t(joints), Vector3d::Zero()));
     std::vector<double> lift(keys.size(), 0.0);
     // How far each key's change moves a joint, for how slowly it must fade.
     std::vector<double> moved(keys.size(), 0.0);
