@@ -15,7 +15,7 @@
 
 #include "BenchData.h"
 #include "compose/DrawingFit.h"
-#include "compose/FootContact.h"
+#include "compose/TransitionQuality.h"
 #include "graph/AutoComposer.h"
 #include "graph/ClipLoader.h"
 #include "humanoid/HumanoidMap.h"
@@ -86,43 +86,10 @@ DrawnPose truthOf(const SketchJoints &joints, double figureHeight)
     return pose;
 }
 
-// The fastest any joint moves, in length units per second.
+// The fastest any joint of the body moves, in length units per second.
 double peakSpeed(const Motion &m)
 {
-    double peak = 0;
-    std::vector<Eigen::Vector3d> before = worldPositions(m, 0);
-    for (int f = 1; f < m.frameCount(); ++f) {
-        const std::vector<Eigen::Vector3d> now = worldPositions(m, f);
-        for (size_t j = 0; j < now.size(); ++j)
-            peak = std::max(peak, (now[j] - before[j]).norm() * m.fps());
-        before = now;
-    }
-    return peak;
-}
-
-// Summed horizontal steps of planted ankles, and how many steps.
-std::pair<double, int> sliding(const Motion &m)
-{
-    const Result<HumanoidMap> map = HumanoidMap::detect(m);
-    const auto planted = FootContact::plantedFeet(m);
-    if (!map || planted[0].empty())
-        return {0, 0};
-    const auto ankles = FootContact::ankles(*map);
-    double sum = 0;
-    int steps = 0;
-    std::vector<Eigen::Vector3d> before = worldPositions(m, 0);
-    for (int f = 1; f < m.frameCount(); ++f) {
-        const std::vector<Eigen::Vector3d> now = worldPositions(m, f);
-        for (size_t side = 0; side < 2; ++side)
-            if (planted[side][size_t(f)]) {
-                Eigen::Vector3d d = now[size_t(ankles[side])] - before[size_t(ankles[side])];
-                d.y() = 0;
-                sum += d.norm();
-                ++steps;
-            }
-        before = now;
-    }
-    return {sum, steps};
+    return largestStep(m) * m.fps();
 }
 
 // One keyframe's drawing and the pose seen from the view that fits it best, in an SVG panel.
@@ -352,9 +319,9 @@ int main(int argc, char *argv[])
                         else
                             ++row.bounded;
                     }
-                    const auto [slid, steps] = sliding(out);
-                    row.sliding += slid;
-                    row.slidingSteps += steps;
+                    const TransitionQuality whole = measureTransition(out, 0, out.frameCount() - 1);
+                    row.sliding += whole.footSliding;
+                    row.slidingSteps += whole.contactSteps;
                     const Result<Motion> clip =
                         clips.loader()(made->segments[0].path, made->segments[0].take);
                     const double own = clip ? peakSpeed(*clip) : 0;

@@ -2,6 +2,7 @@
 
 #include "compose/FootContact.h"
 #include "compose/LegIk.h"
+#include "compose/TransitionQuality.h"
 #include "motion/ForwardKinematics.h"
 #include "sketch/Sketch.h"
 
@@ -357,14 +358,7 @@ Result<PoseWarp::Warped> PoseWarp::warped(const Motion &clip, const HumanoidMap 
             moved[i] = std::max(moved[i], (after[j] - before[j]).norm() + std::abs(lift[i]));
     }
     // A smoothstep fade over r frames moves a joint at most 1.5 moved / r per frame.
-    double fastest = 0;
-    std::vector<Vector3d> previous = worldPositions(clip, 0);
-    for (int f = 1; f < clip.frameCount(); ++f) {
-        const std::vector<Vector3d> now = worldPositions(clip, f);
-        for (size_t j = 0; j < now.size(); ++j)
-            fastest = std::max(fastest, (now[j] - previous[j]).norm());
-        previous = std::move(now);
-    }
+    const double fastest = largestStep(clip);
     std::vector<double> reaches;
     for (const double m : moved)
         reaches.push_back(std::clamp(fastest > 0 ? 1.5 * m / (kFadeSpeedShare * fastest) : 0.0,
