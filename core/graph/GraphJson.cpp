@@ -20,20 +20,20 @@ struct Tr
 constexpr int kMaxNodes = 10000;
 constexpr int kMaxEdges = 4 * kMaxNodes;
 
+template <typename T> QJsonArray jsonArray(const QList<T> &items)
+{
+    QJsonArray list;
+    for (const T &item : items)
+        list.append(item);
+    return list;
+}
+
 QJsonValue parameterToJson(const QVariant &value)
 {
-    if (value.typeId() == qMetaTypeId<QList<int>>()) {
-        QJsonArray list;
-        for (const int n : value.value<QList<int>>())
-            list.append(n);
-        return list;
-    }
-    if (value.typeId() == qMetaTypeId<QList<double>>()) {
-        QJsonArray list;
-        for (const double d : value.value<QList<double>>())
-            list.append(d);
-        return list;
-    }
+    if (value.typeId() == qMetaTypeId<QList<int>>())
+        return jsonArray(value.value<QList<int>>());
+    if (value.typeId() == qMetaTypeId<QList<double>>())
+        return jsonArray(value.value<QList<double>>());
     return QJsonValue::fromVariant(value);
 }
 

@@ -27,14 +27,36 @@ constexpr KindInfo kKinds[] = {
     {NodeKind::Warp, u"warp"},     {NodeKind::Output, u"output"},
 };
 
-std::optional<int> wholeNumber(const QVariant &value)
+// A finite number given as a number (text that reads as one is not).
+std::optional<double> realNumber(const QVariant &value)
 {
     bool ok = false;
     const double d = value.toDouble(&ok);
-    if (!ok || value.typeId() == QMetaType::QString || !std::isfinite(d) || d != std::floor(d) ||
-        std::abs(d) > 1e9)
+    if (!ok || value.typeId() == QMetaType::QString || !std::isfinite(d))
         return std::nullopt;
-    return int(d);
+    return d;
+}
+
+std::optional<int> wholeNumber(const QVariant &value)
+{
+    const std::optional<double> d = realNumber(value);
+    if (!d || *d != std::floor(*d) || std::abs(*d) > 1e9)
+        return std::nullopt;
+    return int(*d);
+}
+
+// The items of a list given as QList<T> (as the graph keeps it) or as a QVariantList (as JSON
+// and scripts give it); none when the value is no list.
+template <typename T> std::optional<QVariantList> listItems(const QVariant &value)
+{
+    if (value.typeId() == QMetaType::QVariantList)
+        return value.toList();
+    if (value.typeId() != qMetaTypeId<QList<T>>())
+        return std::nullopt;
+    QVariantList items;
+    for (const T &item : value.value<QList<T>>())
+        items << item;
+    return items;
 }
 
 } // namespace
@@ -167,46 +189,34 @@ std::optional<QVariant> normalizedParameter(NodeKind kind, const QString &name,
         return QVariant(*n);
     }
     case ParameterType::Double: {
-        bool ok = false;
-        const double d = value.toDouble(&ok);
-        if (!ok || value.typeId() == QMetaType::QString || !std::isfinite(d))
+        const std::optional<double> d = realNumber(value);
+        if (!d)
             return refuse(message("\"%1\" must be a number"));
-        if (d < spec->minimum)
+        if (*d < spec->minimum)
             return refuse(tooSmall);
-        if (d > spec->maximum)
+        if (*d > spec->maximum)
             return refuse(Tr::tr("\"%1\" must be at most %2").arg(name).arg(spec->maximum));
-        return QVariant(d);
+        return QVariant(*d);
     }
     case ParameterType::DoubleList: {
-        QVariantList items;
-        if (value.typeId() == qMetaTypeId<QList<double>>())
-            for (const double d : value.value<QList<double>>())
-                items << d;
-        else if (value.typeId() == QMetaType::QVariantList)
-            items = value.toList();
-        else
+        const std::optional<QVariantList> items = listItems<double>(value);
+        if (!items)
             return refuse(message("\"%1\" must be a list of numbers"));
         QList<double> list;
-        for (const QVariant &item : items) {
-            bool ok = false;
-            const double d = item.toDouble(&ok);
-            if (!ok || item.typeId() == QMetaType::QString || !std::isfinite(d))
+        for (const QVariant &item : *items) {
+            const std::optional<double> d = realNumber(item);
+            if (!d)
                 return refuse(message("\"%1\" must be a list of numbers"));
-            list << d;
+            list << *d;
         }
         return QVariant::fromValue(list);
     }
     case ParameterType::IntList: {
-        QVariantList items;
-        if (value.typeId() == qMetaTypeId<QList<int>>())
-            for (const int n : value.value<QList<int>>())
-                items << n;
-        else if (value.typeId() == QMetaType::QVariantList)
-            items = value.toList();
-        else
+        const std::optional<QVariantList> items = listItems<int>(value);
+        if (!items)
             return refuse(message("\"%1\" must be a list of whole numbers"));
         QList<int> list;
-        for (const QVariant &item : items) {
+        for (const QVariant &item : *items) {
             const std::optional<int> n = wholeNumber(item);
             if (!n)
                 return refuse(message("\"%1\" must be a list of whole numbers"));
