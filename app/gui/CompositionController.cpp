@@ -4,6 +4,7 @@
 #include "database/MotionDatabase.h"
 #include "graph/AutoComposer.h"
 #include "gui/CompositionDocks.h"
+#include "gui/SketchSearch.h"
 #include "models/SegmentsModel.h"
 #include "project/ProjectDocument.h"
 #include "project/Storyboard.h"
@@ -214,12 +215,12 @@ bool CompositionController::compose(std::map<int, SearchResult> pins, const QStr
     }
     AutoComposeOptions options;
     options.character = m_docks->character();
-    if (m_keyTimes && m_keyTimes().size() == candidates.size())
-        options.keyTimes = m_keyTimes();
-    if (m_drawings && m_drawings().size() == candidates.size())
-        options.drawings = m_drawings();
-    if (m_sketchKeyframes && m_sketchKeyframes().size() == candidates.size())
-        options.sketchKeyframes = m_sketchKeyframes();
+    if (m_sketch && m_sketch->keyTimes().size() == candidates.size())
+        options.keyTimes = m_sketch->keyTimes();
+    if (m_sketch && m_sketch->drawings().size() == candidates.size())
+        options.drawings = m_sketch->drawings();
+    if (m_sketch && m_sketch->readKeyframes().size() == candidates.size())
+        options.sketchKeyframes = m_sketch->readKeyframes();
     Result<Composition> made =
         AutoComposer::compose(*m_database, candidates, m_docks->clipLoader(), options);
     if (!made) {

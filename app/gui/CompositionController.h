@@ -1,12 +1,8 @@
 #pragma once
 
-#include "compose/DrawnPose.h"
-
 #include "search/SearchEngine.h"
 
 #include <QObject>
-
-#include <functional>
 
 #include <map>
 #include <memory>
@@ -23,6 +19,7 @@ class ClipListView;
 class CompositionDocks;
 class MotionDatabase;
 class SegmentsModel;
+class SketchSearch;
 class ProjectDocument;
 
 // How the window's choices become the composed motion in the docks. Compose ▸ Generate
@@ -38,21 +35,10 @@ public:
                           SegmentsModel *segments, QWidget *window);
 
     void setDatabase(std::shared_ptr<const MotionDatabase> database);
-    // The sketch's keyframe times per segment, as searched: Generate plays the poses then.
-    void setKeyTimes(std::function<std::vector<std::vector<double>>()> times)
-    {
-        m_keyTimes = std::move(times);
-    }
-    // The same keyframes as drawn: Generate bends the clips' poses towards them.
-    void setDrawings(std::function<std::vector<std::vector<DrawnPose>>()> drawings)
-    {
-        m_drawings = std::move(drawings);
-    }
-    // And which sketch keyframes they are, so that the Warps follow a keyframe drawn again.
-    void setSketchKeyframes(std::function<std::vector<std::vector<int>>()> keyframes)
-    {
-        m_sketchKeyframes = std::move(keyframes);
-    }
+    // The sketch as searched (not owned): Generate plays each segment's keyframe poses at
+    // their times, bends them towards their drawings, and tells each Warp which sketch
+    // keyframes it shows, so that a keyframe drawn again is followed.
+    void setSketchSearch(const SketchSearch *search) { m_sketch = search; }
     // The list of results and the combo box that says whose segment they are.
     void attachResults(ClipListView *results, QComboBox *segmentChoice);
     // "Use This Clip for Segment N" of the current result, for a menu or a button.
@@ -92,9 +78,7 @@ private:
     void updateUseAction();
 
     CompositionDocks *m_docks;
-    std::function<std::vector<std::vector<double>>()> m_keyTimes;
-    std::function<std::vector<std::vector<DrawnPose>>()> m_drawings;
-    std::function<std::vector<std::vector<int>>()> m_sketchKeyframes;
+    const SketchSearch *m_sketch = nullptr;
     ProjectDocument *m_document;
     SegmentsModel *m_segments;
     QWidget *m_window;

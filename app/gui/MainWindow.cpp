@@ -79,9 +79,7 @@ MainWindow::MainWindow(QWidget *parent)
     m_storyboard->setUndoStack(m_history);
     m_compositionDocks = new CompositionDocks(m_document, m_history, this);
     m_composer = new CompositionController(m_compositionDocks, m_document, m_segments, this);
-    m_composer->setKeyTimes([this] { return m_sketchSearch->keyTimes(); });
-    m_composer->setDrawings([this] { return m_sketchSearch->drawings(); });
-    m_composer->setSketchKeyframes([this] { return m_sketchSearch->readKeyframes(); });
+    m_composer->setSketchSearch(m_sketchSearch);
     // A keyframe drawn again after Generate: its Warp bends the clip towards the new drawing at
     // once, without searching again (searching stays Generate's).
     connect(m_sketchSearch, &SketchSearch::readingsChanged, this, [this] {
