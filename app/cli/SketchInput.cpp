@@ -34,12 +34,7 @@ Result<SketchInput> SketchInput::read(const QString &path, const MotionDatabase 
     SketchInput input;
     input.queries = std::move(*queries);
     input.keyframeCount = int(drawing->keyframes.size());
-    for (const std::vector<int> &segment : drawing->effectiveSegments()) {
-        input.segments.emplace_back();
-        for (int k : segment)
-            if (k >= 0 && k < int(readings.size()) && !readings[size_t(k)].hypotheses.empty())
-                input.segments.back().push_back(k);
-    }
+    input.segments = SketchQuery::readKeyframes(*drawing, readings);
     return input;
 }
 

@@ -118,14 +118,7 @@ void SketchSearch::searchNow()
                 m_keyTimes.push_back(query.times());
                 m_drawings.push_back(query.drawings());
             }
-            m_readKeyframes.clear();
-            for (const std::vector<int> &segment : sketch.effectiveSegments()) {
-                m_readKeyframes.emplace_back();
-                for (const int k : segment)
-                    if (k >= 0 && size_t(k) < m_readings.size() &&
-                        !m_readings[size_t(k)].hypotheses.empty())
-                        m_readKeyframes.back().push_back(k);
-            }
+            m_readKeyframes = SketchQuery::readKeyframes(sketch, m_readings);
             SearchOptions options;
             options.top = m_top;
             for (size_t s = 0; s < r->queries->size(); ++s)

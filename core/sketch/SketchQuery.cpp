@@ -76,6 +76,19 @@ KeyframeReading SketchQuery::read(const SketchKeyframe &keyframe, const PoseLift
     return reading;
 }
 
+std::vector<std::vector<int>>
+SketchQuery::readKeyframes(const Sketch &sketch, const std::vector<KeyframeReading> &readings)
+{
+    std::vector<std::vector<int>> out;
+    for (const std::vector<int> &segment : sketch.effectiveSegments()) {
+        out.emplace_back();
+        for (const int k : segment)
+            if (k >= 0 && size_t(k) < readings.size() && !readings[size_t(k)].hypotheses.empty())
+                out.back().push_back(k);
+    }
+    return out;
+}
+
 Result<std::vector<Query>> SketchQuery::queries(const Sketch &sketch, const PoseLifter &lifter,
                                                 const SketchQueryOptions &options,
                                                 std::vector<KeyframeReading> *readings)
@@ -89,13 +102,12 @@ Result<std::vector<Query>> SketchQuery::queries(const Sketch &sketch, const Pose
         all.push_back(read(keyframe, lifter, options));
     std::vector<Query> queries;
     const std::vector<std::vector<int>> segments = sketch.effectiveSegments();
+    const std::vector<std::vector<int>> read = readKeyframes(sketch, all);
     for (size_t s = 0; s < segments.size(); ++s) {
         Query query;
         std::vector<RecognizedFigure> figures;
         std::vector<double> floors;
-        for (int k : segments[s]) {
-            if (k < 0 || k >= int(all.size()) || all[size_t(k)].hypotheses.empty())
-                continue;
+        for (const int k : read[s]) {
             query.keyframes.push_back({sketch.keyframes[size_t(k)].time, all[size_t(k)].hypotheses,
                                        all[size_t(k)].drawnPose()});
             figures.push_back(*all[size_t(k)].figure);

@@ -43,6 +43,10 @@ public:
     // One query per segment of the sketch. A keyframe that cannot be read is left out of its
     // segment (readings says why); a segment left with no keyframe is an error. Lifted
     // queries carry a ViewAgreement of their drawings as Query::rescore.
+    // The keyframes of each segment that were read: those its query searches, in its order.
+    static std::vector<std::vector<int>>
+    readKeyframes(const Sketch &sketch, const std::vector<KeyframeReading> &readings);
+
     static Result<std::vector<Query>> queries(const Sketch &sketch, const PoseLifter &lifter,
                                               const SketchQueryOptions &options = {},
                                               std::vector<KeyframeReading> *readings = nullptr);
