@@ -1,7 +1,8 @@
 #include "compose/DrawnPose.h"
 
+#include "sketch/Sketch.h"
+
 #include <cmath>
-#include <utility>
 
 namespace ms {
 
@@ -16,21 +17,10 @@ bool DrawnPose::drawn() const
 DrawnPose DrawnPose::withSidesSwapped(bool arms, bool legs) const
 {
     DrawnPose out = *this;
-    auto swap = [&](StickJoint j) {
-        const size_t a = size_t(toIndex(j)), b = size_t(toIndex(mirrored(j)));
-        out.joints[a] = joints[b];
-        out.weights[a] = weights[b];
-    };
     for (int k = 0; k < kStickJointCount; ++k) {
-        const StickJoint j = StickJoint(k);
-        const bool arm = j == StickJoint::LeftShoulder || j == StickJoint::RightShoulder ||
-                         j == StickJoint::LeftElbow || j == StickJoint::RightElbow ||
-                         j == StickJoint::LeftWrist || j == StickJoint::RightWrist;
-        const bool leg = j == StickJoint::LeftHip || j == StickJoint::RightHip ||
-                         j == StickJoint::LeftKnee || j == StickJoint::RightKnee ||
-                         j == StickJoint::LeftAnkle || j == StickJoint::RightAnkle;
-        if ((arm && arms) || (leg && legs))
-            swap(j);
+        const size_t from = size_t(toIndex(readingOf(StickJoint(k), arms, legs)));
+        out.joints[size_t(k)] = joints[from];
+        out.weights[size_t(k)] = weights[from];
     }
     return out;
 }

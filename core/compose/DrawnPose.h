@@ -36,7 +36,7 @@ struct DrawnPose
     double weight(StickJoint j) const { return weights[size_t(toIndex(j))]; }
     const Eigen::Vector2d &at(StickJoint j) const { return joints[size_t(toIndex(j))]; }
 
-    // The same drawing with its arms (and/or legs) read the other way round.
+    // The same drawing with its arms (and/or legs) read the other way round (readingOf).
     DrawnPose withSidesSwapped(bool arms, bool legs) const;
 
     // How a Warp node keeps drawings: kNumbers numbers each, one after another (x, y and weight
