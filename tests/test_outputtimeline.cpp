@@ -9,14 +9,12 @@
 #include "MotionBeltWidget.h"
 #include "OutputTimeline.h"
 #include "TestData.h"
+#include "TestPoses.h"
 #include "TimelineTrack.h"
-#include "analysis/BodyFrame.h"
 #include "graph/GraphEvaluator.h"
 #include "graph/OutputSegments.h"
 #include "humanoid/HumanoidMap.h"
 #include "motion/ForwardKinematics.h"
-#include "sketch/SketchQuery.h"
-#include "sketch/SketchSynthesizer.h"
 
 #include <QMenu>
 
@@ -396,14 +394,8 @@ void TestOutputTimeline::followFromTheLanes()
     QVERIFY(walk.ok());
     const HumanoidMap map = *HumanoidMap::detect(*walk);
     const StickPose pose = map.stickPose(worldPositions(*walk, 40));
-    SketchCamera camera;
-    camera.yaw = 1.4;
-    KeyframeReading reading;
-    RecognizedFigure figure;
-    figure.joints = SketchSynthesizer::project(toBodyFrame(pose, bodyHeight(pose)), camera);
-    reading.figure = figure;
     QList<double> drawings;
-    reading.drawnPose().appendTo(drawings);
+    test::drawnExactly(pose, 1.4, 0.0, false).appendTo(drawings);
     const int warp = *f.graph.addNode(NodeKind::Warp, {150, 0},
                                       {{u"keys"_qs, QVariant::fromValue(QList<int>{35})},
                                        {u"times"_qs, QVariant::fromValue(QList<int>{0})},

@@ -2,6 +2,7 @@
 // seen from, and how the bend is spread over the frames about the keys; on Bandai Namco clips.
 
 #include "TestData.h"
+#include "TestPoses.h"
 #include "analysis/BodyFrame.h"
 #include "compose/DrawingFit.h"
 #include "compose/DrawnPose.h"
@@ -9,8 +10,6 @@
 #include "compose/PoseWarp.h"
 #include "humanoid/HumanoidMap.h"
 #include "motion/ForwardKinematics.h"
-#include "sketch/SketchQuery.h"
-#include "sketch/SketchSynthesizer.h"
 
 #include <QTest>
 
@@ -30,21 +29,10 @@ StickPose stickAt(const Motion &m, const HumanoidMap &map, int frame)
     return map.stickPose(worldPositions(m, frame));
 }
 
-// A pose drawn exactly, as the synthesiser projects it from a camera, with every joint a
-// drawing has read off the strokes.
+// A pose drawn exactly from a camera, every drawn joint read, left and right known.
 DrawnPose drawingOf(const StickPose &world, double yaw, double pitch)
 {
-    SketchCamera camera;
-    camera.yaw = yaw;
-    camera.pitch = pitch;
-    const SketchJoints joints =
-        SketchSynthesizer::project(toBodyFrame(world, bodyHeight(world)), camera);
-    KeyframeReading reading;
-    RecognizedFigure figure;
-    figure.joints = joints;
-    figure.armSidesKnown = figure.legSidesKnown = true;
-    reading.figure = figure;
-    return reading.drawnPose();
+    return test::drawnExactly(world, yaw, pitch, true);
 }
 
 double fitError(const Motion &m, const HumanoidMap &map, int frame, const DrawnPose &drawing)

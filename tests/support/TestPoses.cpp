@@ -1,5 +1,9 @@
 #include "TestPoses.h"
 
+#include "analysis/BodyFrame.h"
+#include "sketch/SketchQuery.h"
+#include "sketch/SketchSynthesizer.h"
+
 namespace ms::test {
 
 namespace {
@@ -181,6 +185,19 @@ std::vector<NamedPose> madePoses()
     l.upperArm[1] = {-0.3, -1, 0.2};
     out.push_back({"lunge", build(l)});
     return out;
+}
+
+DrawnPose drawnExactly(const StickPose &world, double yaw, double pitch, bool sidesKnown)
+{
+    SketchCamera camera;
+    camera.yaw = yaw;
+    camera.pitch = pitch;
+    RecognizedFigure figure;
+    figure.joints = SketchSynthesizer::project(toBodyFrame(world, bodyHeight(world)), camera);
+    figure.armSidesKnown = figure.legSidesKnown = sidesKnown;
+    KeyframeReading reading;
+    reading.figure = figure;
+    return reading.drawnPose();
 }
 
 } // namespace ms::test

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "compose/DrawnPose.h"
 #include "humanoid/StickFigure.h"
 
 #include <vector>
@@ -17,5 +18,10 @@ struct NamedPose
 };
 
 std::vector<NamedPose> madePoses();
+
+// A world pose drawn exactly, as the synthesiser projects it from a camera at yaw and pitch,
+// every joint a drawing has read off the strokes (KeyframeReading::drawnPose), left and right
+// known or not.
+DrawnPose drawnExactly(const StickPose &world, double yaw, double pitch, bool sidesKnown);
 
 } // namespace ms::test
