@@ -280,15 +280,7 @@ void OutputTimeline::trim(const TrimTarget &target, int value)
         list[target.index] = value;
         parameter = QVariant::fromValue(list);
     }
-    if (!m_stack) {
-        emit trimRequested(target.node, target.parameter, parameter);
-        return;
-    }
-    if (Status status =
-            pushGraphCommand(m_stack, std::make_unique<SetParameterCommand>(
-                                          m_graph, target.node, target.parameter, parameter));
-        !status)
-        emit statusMessage(status.error());
+    setParameter(target.node, target.parameter, parameter);
 }
 
 void OutputTimeline::changeEvent(QEvent *event)
@@ -323,7 +315,7 @@ QMenu *OutputTimeline::segmentMenu(int segment, QWidget *parent)
         a->setEnabled(drawn);
         shares->addAction(a);
         connect(a, &QAction::triggered, this,
-                [this, warp, a] { setWarpParameter(warp, u"follow"_qs, a->data()); });
+                [this, warp, a] { setParameter(warp, u"follow"_qs, a->data()); });
     }
     if (!drawn)
         drawing->setToolTip(tr("This Warp has no drawn poses: Generate again from the sketch"));
@@ -332,11 +324,11 @@ QMenu *OutputTimeline::segmentMenu(int segment, QWidget *parent)
     timing->setCheckable(true);
     timing->setChecked(node->intParameter(u"timing"_qs) != 0);
     connect(timing, &QAction::triggered, this,
-            [this, warp](bool on) { setWarpParameter(warp, u"timing"_qs, on ? 1 : 0); });
+            [this, warp](bool on) { setParameter(warp, u"timing"_qs, on ? 1 : 0); });
     return menu;
 }
 
-void OutputTimeline::setWarpParameter(int node, const QString &name, const QVariant &value)
+void OutputTimeline::setParameter(int node, const QString &name, const QVariant &value)
 {
     if (!m_graph)
         return;

@@ -78,7 +78,8 @@ protected:
 
 private:
     void trim(const TrimTarget &target, int value);
-    void setWarpParameter(int node, const QString &name, const QVariant &value);
+    // An edit the timeline makes: a SetParameterCommand on the stack, or asked for without one.
+    void setParameter(int node, const QString &name, const QVariant &value);
     void updateHeader(const GraphEvaluation &result, bool outdated);
 
     MotionGraph *m_graph = nullptr;
