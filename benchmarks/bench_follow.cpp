@@ -21,6 +21,7 @@
 #include "humanoid/HumanoidMap.h"
 #include "motion/ForwardKinematics.h"
 #include "search/SearchEngine.h"
+#include "sketch/DrawingView.h"
 #include "sketch/SketchQuery.h"
 #include "sketch/SketchSynthesizer.h"
 
@@ -97,7 +98,7 @@ QString panel(const DrawnPose &drawing, const StickPose &pose, double x0, const 
 {
     const DrawingFit fit = DrawingFit::best({pose}, {drawing});
     const DrawingFit::Key &key = fit.keys[0];
-    const StickPose shown = drawnHead(pose, bodyHeight(pose));
+    const StickPose shown = asDrawn(pose, bodyHeight(pose));
     // Both moved so that their weighted centroids meet, as the fit measures them.
     Eigen::Vector2d pc = Eigen::Vector2d::Zero(), dc = Eigen::Vector2d::Zero();
     double weight = 0;
@@ -110,13 +111,7 @@ QString panel(const DrawnPose &drawing, const StickPose &pose, double x0, const 
     dc /= std::max(weight, 1e-9);
     auto drawn = [&](StickJoint j) { return key.drawing.at(j) - dc; };
     auto seen = [&](StickJoint j) {
-        Eigen::Vector2d p = fit.project(shown[size_t(toIndex(j))]) - pc;
-        // The pose's shoulders and hips drawn where a sketch puts them.
-        if (j == StickJoint::LeftShoulder || j == StickJoint::RightShoulder)
-            p = fit.project(shown[size_t(toIndex(StickJoint::Neck))]) - pc;
-        if (j == StickJoint::LeftHip || j == StickJoint::RightHip)
-            p = fit.project(shown[size_t(toIndex(StickJoint::Pelvis))]) - pc;
-        return Eigen::Vector2d(key.scale * p);
+        return Eigen::Vector2d(key.scale * (fit.project(shown[size_t(toIndex(j))]) - pc));
     };
     using S = StickJoint;
     const std::pair<S, S> bones[] = {{S::Head, S::Neck},        {S::Neck, S::Pelvis},

@@ -1,7 +1,6 @@
 #include "compose/DrawingFit.h"
 
 #include "sketch/DrawingView.h"
-#include "sketch/Sketch.h"
 
 #include <algorithm>
 #include <cmath>
@@ -151,7 +150,7 @@ Scene sceneOf(const std::vector<StickPose> &poses, const std::vector<DrawnPose> 
     Scene scene;
     const size_t n = std::min(poses.size(), drawings.size());
     for (size_t i = 0; i < n; ++i) {
-        StickPose drawn = drawnHead(poses[i], bodyHeight(poses[i]));
+        StickPose drawn = asDrawn(poses[i], bodyHeight(poses[i]));
         const Vector3d pelvis = drawn[size_t(toIndex(StickJoint::Pelvis))];
         for (Vector3d &p : drawn)
             p -= pelvis;
@@ -162,17 +161,6 @@ Scene sceneOf(const std::vector<StickPose> &poses, const std::vector<DrawnPose> 
 }
 
 } // namespace
-
-StickPose drawnHead(const StickPose &pose, double height)
-{
-    StickPose out = pose;
-    const Vector3d neck = pose[size_t(toIndex(StickJoint::Neck))];
-    const Vector3d up = pose[size_t(toIndex(StickJoint::Head))] - neck;
-    out[size_t(toIndex(StickJoint::Head))] =
-        neck + (up.norm() > 1e-9 ? Vector3d(up.normalized()) : Vector3d::UnitY()) *
-                   kDrawnHeadDistance * height;
-    return out;
-}
 
 DrawingFit DrawingFit::best(const std::vector<StickPose> &poses,
                             const std::vector<DrawnPose> &drawings)

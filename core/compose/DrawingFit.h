@@ -43,8 +43,4 @@ public:
     std::vector<Key> keys;
 };
 
-// A stick pose as a sketch draws it, for a figure `height` tall (bodyHeight()): the head at a
-// drawn head's centre, kDrawnHeadDistance heights along the neck-to-head direction.
-StickPose drawnHead(const StickPose &pose, double height);
-
 } // namespace ms

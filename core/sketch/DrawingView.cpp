@@ -31,16 +31,16 @@ std::vector<DrawingView> DrawingView::ring(int yaws, const std::vector<double> &
     return out;
 }
 
-StickPose asDrawn(const StickPose &pose)
+StickPose asDrawn(const StickPose &pose, double height)
 {
     auto at = [](StickJoint j) { return toIndex(j); };
     StickPose d = pose;
     d[at(StickJoint::LeftShoulder)] = d[at(StickJoint::RightShoulder)] = pose[at(StickJoint::Neck)];
     d[at(StickJoint::LeftHip)] = d[at(StickJoint::RightHip)] = pose[at(StickJoint::Pelvis)];
     const Vector3d up = pose[at(StickJoint::Head)] - pose[at(StickJoint::Neck)];
-    d[at(StickJoint::Head)] =
-        pose[at(StickJoint::Neck)] +
-        (up.norm() > 1e-9 ? Vector3d(up.normalized()) : Vector3d::UnitY()) * kDrawnHeadDistance;
+    d[at(StickJoint::Head)] = pose[at(StickJoint::Neck)] +
+                              (up.norm() > 1e-9 ? Vector3d(up.normalized()) : Vector3d::UnitY()) *
+                                  kDrawnHeadDistance * height;
     return d;
 }
 

@@ -21,7 +21,8 @@ struct DrawingView
 };
 
 // A pose as a sketch draws it: shoulders at the neck, hips at the pelvis, the head at a drawn
-// head's centre (kDrawnHeadDistance along the neck-to-head direction).
-StickPose asDrawn(const StickPose &pose);
+// head's centre (kDrawnHeadDistance heights along the neck-to-head direction), for a figure
+// `height` tall (1: a body-frame pose; bodyHeight() of a pose in the world).
+StickPose asDrawn(const StickPose &pose, double height = 1);
 
 } // namespace ms
