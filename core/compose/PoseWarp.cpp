@@ -211,9 +211,12 @@ void plantFeet(Motion &motion, const Motion &clip, const HumanoidMap &map,
             const int from = std::max(a, first), to = std::min(b, last);
             if (from <= to) {
                 int held = from;
-                for (int f = from; f <= to; ++f)
-                    if (weight(f) > weight(held))
+                double heaviest = weight(from);
+                for (int f = from + 1; f <= to; ++f)
+                    if (const double w = weight(f); w > heaviest) {
                         held = f;
+                        heaviest = w;
+                    }
                 const Vector3d pin = worldPositions(motion, held)[size_t(legs[side].ankle)];
                 // Faded in and out beside the run, and within the warp's reach at its ends,
                 // where the warp itself fades to nothing.
