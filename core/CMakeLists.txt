@@ -77,6 +77,7 @@ add_library(motionsketch_core STATIC
     compose/TransitionQuality.h compose/TransitionQuality.cpp
     compose/FootContact.h compose/FootContact.cpp
     compose/LegIk.h compose/LegIk.cpp
+    compose/FootHold.h compose/FootHold.cpp
     compose/FootLock.h compose/FootLock.cpp
     models/ModelRoles.h
     models/FrameNumbering.h models/FrameNumbering.cpp

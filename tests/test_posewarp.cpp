@@ -54,6 +54,7 @@ private slots:
     void followZeroIsTheClip();
     void followHalfGoesHalfWay();
     void warpKeepsPlantedFeetStill();
+    void heldFeetDoNotSnap();
 };
 
 void TestPoseWarp::drawnPoseKeepsItsNumbers()
@@ -247,6 +248,47 @@ void TestPoseWarp::warpKeepsPlantedFeetStill()
     const double clip = sliding(walk), bent = sliding(warped->motion);
     qInfo("sliding %.4f against %.4f", bent, clip);
     QVERIFY2(bent <= clip + 0.05, qPrintable(u"%1 against %2 cm"_qs.arg(bent).arg(clip)));
+}
+
+void TestPoseWarp::heldFeetDoNotSnap()
+{
+    LOAD(walk, kWalk);
+    const HumanoidMap map = *HumanoidMap::detect(walk);
+    // Each key drawn with the stance of a frame a third of a stride on: the drawn feet are not
+    // where the clip plants them, so holding them takes the body along (not the legs alone,
+    // which stretched out of reach and let the knees snap where a hold ended).
+    double fastest = 0;
+    for (int f = 1; f < walk.frameCount(); ++f) {
+        const std::vector<Eigen::Vector3d> a = worldPositions(walk, f - 1),
+                                           b = worldPositions(walk, f);
+        for (size_t j = 0; j < a.size(); ++j)
+            fastest = std::max(fastest, (b[j] - a[j]).norm());
+    }
+    for (const int lead : {6, 10, 14}) {
+        std::vector<int> keys{60, 90, 120};
+        std::vector<DrawnPose> drawings;
+        for (const int k : keys)
+            drawings.push_back(drawingOf(stickAt(walk, map, k + lead), 1.4, 0.1));
+        Result<PoseWarp::Warped> warped = PoseWarp::warped(walk, map, keys, drawings, 1.0);
+        QVERIFY(warped.ok());
+        double peak = 0;
+        int at = 0;
+        for (int f = 1; f < walk.frameCount(); ++f) {
+            const std::vector<Eigen::Vector3d> a = worldPositions(warped->motion, f - 1),
+                                               b = worldPositions(warped->motion, f);
+            for (size_t j = 0; j < a.size(); ++j)
+                if ((b[j] - a[j]).norm() > peak) {
+                    peak = (b[j] - a[j]).norm();
+                    at = f;
+                }
+        }
+        QVERIFY2(
+            peak <= 1.25 * fastest,
+            qPrintable(u"lead %1: fastest step %2 at frame %3 against the clip's %4"_qs.arg(lead)
+                           .arg(peak)
+                           .arg(at)
+                           .arg(fastest)));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestPoseWarp)

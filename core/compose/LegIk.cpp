@@ -43,15 +43,20 @@ TwoBoneIk solveTwoBone(const Eigen::Vector3d &hip, const Eigen::Vector3d &knee,
 }
 
 Eigen::Vector3d reachWithLeg(Motion &motion, int frame, const LegJoints &leg,
-                             const Eigen::Vector3d &target)
+                             const Eigen::Vector3d &target, const Eigen::Vector3d &kneeBend)
 {
     const Skeleton &skeleton = motion.skeleton();
     WorldPose pose;
     computeWorldPose(motion, frame, pose);
     const Eigen::Quaterniond ankleWorld = pose.rotations[size_t(leg.ankle)];
+    const Eigen::Vector3d hipNow = pose.positions[size_t(leg.hip)];
     const Eigen::Vector3d kneeNow = pose.positions[size_t(leg.knee)];
-    const TwoBoneIk ik = solveTwoBone(pose.positions[size_t(leg.hip)], kneeNow,
-                                      pose.positions[size_t(leg.ankle)], target, kneeNow);
+    // A pole a thigh's length out in front of the knee: the knee's own offset still counts,
+    // so a bent leg keeps its plane, but it can no longer change sides.
+    const Eigen::Vector3d pole =
+        kneeNow + (kneeNow - hipNow).norm() * (pose.rotations[size_t(leg.hip)] * kneeBend);
+    const TwoBoneIk ik =
+        solveTwoBone(hipNow, kneeNow, pose.positions[size_t(leg.ankle)], target, pole);
     auto parentRotation = [&](int joint) {
         const int parent = skeleton.joint(joint).parent;
         return parent < 0 ? Eigen::Quaterniond::Identity() : pose.rotations[size_t(parent)];
@@ -66,6 +71,29 @@ Eigen::Vector3d reachWithLeg(Motion &motion, int frame, const LegJoints &leg,
     motion.rotation(frame, leg.ankle) =
         (parentRotation(leg.ankle).conjugate() * ankleWorld).normalized();
     return pose.positions[size_t(leg.ankle)];
+}
+
+Eigen::Vector3d kneeBendOf(const Motion &motion, const LegJoints &leg)
+{
+    Eigen::Vector3d bend = Eigen::Vector3d::Zero();
+    double most = 0;
+    WorldPose pose;
+    for (int f = 0; f < motion.frameCount(); ++f) {
+        computeWorldPose(motion, f, pose);
+        const Eigen::Vector3d hip = pose.positions[size_t(leg.hip)];
+        const Eigen::Vector3d knee = pose.positions[size_t(leg.knee)];
+        const Eigen::Vector3d ankle = pose.positions[size_t(leg.ankle)];
+        const Eigen::Vector3d line = ankle - hip;
+        if (line.norm() < 1e-9)
+            continue;
+        const Eigen::Vector3d along = line.normalized();
+        const Eigen::Vector3d out = (knee - hip) - (knee - hip).dot(along) * along;
+        if (out.norm() > most) {
+            most = out.norm();
+            bend = pose.rotations[size_t(leg.hip)].conjugate() * out.normalized();
+        }
+    }
+    return bend;
 }
 
 } // namespace ms

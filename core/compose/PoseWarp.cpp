@@ -1,7 +1,7 @@
 #include "compose/PoseWarp.h"
 
 #include "compose/FootContact.h"
-#include "compose/LegIk.h"
+#include "compose/FootHold.h"
 #include "compose/TransitionQuality.h"
 #include "motion/ForwardKinematics.h"
 #include "sketch/Sketch.h"
@@ -174,72 +174,6 @@ Vector3d rotationVector(const Quaterniond &q)
     return a.angle() * a.axis();
 }
 
-// Holds each foot the clip plants, over the frames of each planted run that the warp reaches
-// (first..last), where the warped motion has it at the run's frame nearest a key (at the key
-// itself when the run holds one, so a drawn stance is kept), bending the leg to reach it; the
-// hold fades in and out over a few frames on either side, as the blend's foot lock does.
-void plantFeet(Motion &motion, const Motion &clip, const HumanoidMap &map,
-               const std::vector<int> &keys, const std::vector<double> &reaches, int first,
-               int last)
-{
-    const std::array<std::vector<bool>, 2> planted = FootContact::plantedFeet(clip);
-    if (planted[0].empty())
-        return;
-    const int frames = clip.frameCount();
-    const int fade = std::max(2, int(std::lround(0.12 * clip.fps())));
-    const LegJoints legs[2] = {{map.joint(StickJoint::LeftHip), map.joint(StickJoint::LeftKnee),
-                                map.joint(StickJoint::LeftAnkle)},
-                               {map.joint(StickJoint::RightHip), map.joint(StickJoint::RightKnee),
-                                map.joint(StickJoint::RightAnkle)}};
-    auto weight = [&](int f) {
-        double sum = 0;
-        for (const double w : PoseWarp::keyWeights(keys, reaches, f))
-            sum += std::abs(w);
-        return sum;
-    };
-    for (size_t side = 0; side < 2; ++side) {
-        const std::vector<bool> &down = planted[side];
-        for (int a = 0; a < frames;) {
-            if (!down[size_t(a)]) {
-                ++a;
-                continue;
-            }
-            int b = a;
-            while (b + 1 < frames && down[size_t(b + 1)])
-                ++b;
-            // Held where the warp reaches: outside it the clip is as captured.
-            const int from = std::max(a, first), to = std::min(b, last);
-            if (from <= to) {
-                int held = from;
-                double heaviest = weight(from);
-                for (int f = from + 1; f <= to; ++f)
-                    if (const double w = weight(f); w > heaviest) {
-                        held = f;
-                        heaviest = w;
-                    }
-                const Vector3d pin = worldPositions(motion, held)[size_t(legs[side].ankle)];
-                // Faded in and out beside the run, and within the warp's reach at its ends,
-                // where the warp itself fades to nothing.
-                auto smooth = [](double t) {
-                    t = std::clamp(t, 0.0, 1.0);
-                    return t * t * (3 - 2 * t);
-                };
-                for (int f = std::max(first, from - fade); f <= std::min(last, to + fade); ++f) {
-                    const int away = f < from ? from - f : f > to ? f - to : 0;
-                    // (Where the warp runs off the clip's end it does not fade there.)
-                    const int edge = std::min(first > 0 ? f - first : frames,
-                                              last < frames - 1 ? last - f : frames);
-                    const double keep =
-                        (1 - smooth(double(away) / (fade + 1))) * smooth(double(edge + 1) / fade);
-                    const Vector3d free = worldPositions(motion, f)[size_t(legs[side].ankle)];
-                    reachWithLeg(motion, f, legs[side], keep * pin + (1 - keep) * free);
-                }
-            }
-            a = b + 1;
-        }
-    }
-}
-
 } // namespace
 
 std::vector<double> PoseWarp::keyWeights(const std::vector<int> &keys,
@@ -392,7 +326,15 @@ Result<PoseWarp::Warped> PoseWarp::warped(const Motion &clip, const HumanoidMap 
     // Feet the clip plants stay planted: the offsets turn the legs a little differently from
     // frame to frame, which would make a standing foot slide.
     if (last >= 0)
-        plantFeet(out.motion, clip, map, keys, reaches, first, last);
+        FootHold::hold(
+            out.motion, clip, map,
+            [&](int f) {
+                double sum = 0;
+                for (const double w : keyWeights(keys, reaches, f))
+                    sum += std::abs(w);
+                return sum;
+            },
+            first, last);
     return out;
 }
 

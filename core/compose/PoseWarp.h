@@ -21,7 +21,7 @@ namespace ms {
 // nothing within each key's reach (kReachSeconds, longer for a large change on a slow clip, so
 // that the fade never moves a joint faster than half the clip's own fastest), so the motion
 // keeps its own detail and a frame far from every key is the clip's. The root is lowered or raised
-// with the supporting leg, and feet the clip has planted are kept where they land (FootLock).
+// with the supporting leg, and feet the clip has planted are kept where they land (FootHold).
 class PoseWarp
 {
 public:
