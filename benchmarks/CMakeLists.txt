@@ -38,3 +38,9 @@ target_link_libraries(bench_graph_view PRIVATE motionsketch_widgets motionsketch
 # Run: build/benchmarks/bench_follow [DATA_DIR] [QUERIES]
 add_executable(bench_follow bench_follow.cpp)
 target_link_libraries(bench_follow PRIVATE motionsketch_core motionsketch_warnings)
+
+# How soon the window answers a drawing: results and belts after pen-up, the Warp after a
+# keyframe's joints move. Run under Xvfb or QT_QPA_PLATFORM=offscreen.
+# Run: build/benchmarks/bench_window [DATA_DIR] [FIGURES]
+add_executable(bench_window bench_window.cpp)
+target_link_libraries(bench_window PRIVATE motionsketch_gui Qt6::Test motionsketch_warnings)
