@@ -256,6 +256,7 @@ private slots:
     void excludedMotionsStayOut();
     void flatFeaturesHaveOneReadingPerAssignment();
     void queriesFollowTheSegments();
+    void keyframesDrawnAsBeforeKeepTheirReadings();
     void placedJointsWin();
     void unreadableSegmentIsNamed();
     void oneViewExplainsTheMotionsOwnPoses();
@@ -506,6 +507,31 @@ void TestLifter::queriesFollowTheSegments()
     QVERIFY2(one.ok(), qPrintable(one.error()));
     QCOMPARE(int(one->size()), 1);
     QCOMPARE(int(one->front().keyframes.size()), 5);
+}
+
+// A storyboard edit changes one keyframe: the others, drawn as they were when last read, keep
+// those readings (a marker in them shows which were taken), wherever they have moved to.
+void TestLifter::keyframesDrawnAsBeforeKeepTheirReadings()
+{
+    const Result<Sketch> sketch = SketchFile::read(kSketchDir + u"/walk_then_punch.json"_qs);
+    QVERIFY2(sketch.ok(), qPrintable(sketch.error()));
+    EarlierReadings earlier{*sketch, {}};
+    QVERIFY(SketchQuery::queries(*sketch, *m_lifter, {}, &earlier.readings).ok());
+    for (size_t k = 0; k < earlier.readings.size(); ++k)
+        earlier.readings[k].reason = u"taken %1"_qs.arg(k);
+
+    Sketch edited = *sketch;
+    edited.keyframes[1].strokes.back().points.back().position.x() += 12; // one stroke moved
+    std::swap(edited.keyframes[3], edited.keyframes[4]);                 // two keyframes swapped
+    edited.keyframes[2].joints = earlier.readings[2].figure->joints;     // joints placed by hand
+    std::vector<KeyframeReading> readings;
+    QVERIFY(SketchQuery::queries(edited, *m_lifter, {}, &readings, &earlier).ok());
+    QCOMPARE(readings.size(), earlier.readings.size());
+    QCOMPARE(readings[0].reason, u"taken 0"_qs);
+    QVERIFY(readings[1].reason.isEmpty() && readings[1].figure); // read again
+    QVERIFY(readings[2].reason.isEmpty() && readings[2].placedByHand);
+    QCOMPARE(readings[3].reason, u"taken 4"_qs);
+    QCOMPARE(readings[4].reason, u"taken 3"_qs);
 }
 
 // Joints the user dragged into place are what the search reads; the strokes are then only

@@ -1151,7 +1151,7 @@ void TestMainWindow::aKeyframeDrawnAgainBendsItsWarp()
                             10000));
     const qint64 taken = sinceEdit.elapsed();
     QVERIFY(settled(window));
-    // (The reading waits SketchSearch's debounce after an edit, as the search does.)
+    // (The edit is read at once, as a stroke is: SketchSearch reads every change.)
     qInfo("the Warp took the new drawing %lld ms after the edit, the output %lld ms after", taken,
           qint64(sinceEdit.elapsed()));
     QVERIFY(docks->output());

@@ -7,13 +7,6 @@
 
 namespace ms {
 
-namespace {
-
-// Long enough to let a quick second stroke arrive first, short enough to feel immediate.
-constexpr int kDebounceMs = 250;
-
-} // namespace
-
 // What was read of a sketch, on a worker thread: its queries and each keyframe's figure.
 struct SketchSearch::Reading
 {
@@ -21,12 +14,7 @@ struct SketchSearch::Reading
     std::vector<KeyframeReading> keyframes;
 };
 
-SketchSearch::SketchSearch(QObject *parent) : QObject(parent)
-{
-    m_debounce.setSingleShot(true);
-    m_debounce.setInterval(kDebounceMs);
-    connect(&m_debounce, &QTimer::timeout, this, &SketchSearch::searchNow);
-}
+SketchSearch::SketchSearch(QObject *parent) : QObject(parent) {}
 
 LiveSearch *SketchSearch::searchOf(size_t segment)
 {
@@ -60,6 +48,8 @@ void SketchSearch::setDatabase(std::shared_ptr<const MotionDatabase> database)
 {
     m_database = std::move(database);
     m_lifter = m_database ? std::make_shared<const PoseLifter>(*m_database) : nullptr;
+    m_readSketch = {}; // (its readings were of another database's poses)
+    m_readings.clear();
     for (const std::unique_ptr<LiveSearch> &search : m_searches)
         search->setDatabase(m_database);
     searchNow();
@@ -68,12 +58,17 @@ void SketchSearch::setDatabase(std::shared_ptr<const MotionDatabase> database)
 void SketchSearch::sketchChanged(const Sketch &sketch)
 {
     m_sketch = sketch;
-    m_debounce.start();
+    // Read at once, unless a reading is under way: then once it is in, so that a drag that
+    // changes the sketch on every mouse move is read as fast as readings come, never queued.
+    if (m_reading.isRunning())
+        m_changedWhileReading = true;
+    else
+        searchNow();
 }
 
 void SketchSearch::searchNow()
 {
-    m_debounce.stop();
+    m_changedWhileReading = false;
     if (!m_database || !m_lifter) {
         emit message(tr("Open a motion database to search (File ▸ Open Database)"));
         return;
@@ -92,13 +87,18 @@ void SketchSearch::searchNow()
         emit message(tr("Draw a stick figure to search"));
         return;
     }
+    // Keyframes drawn as they were when last read keep their readings.
+    auto earlier =
+        std::make_shared<const EarlierReadings>(EarlierReadings{m_readSketch, m_readings});
     m_reading.run(
-        [lifter = m_lifter, sketch = m_sketch](const std::atomic<bool> &) {
+        [lifter = m_lifter, sketch = m_sketch, earlier](const std::atomic<bool> &) {
             auto r = std::make_shared<Reading>();
-            r->queries = SketchQuery::queries(sketch, *lifter, {}, &r->keyframes);
+            r->queries = SketchQuery::queries(sketch, *lifter, {}, &r->keyframes, earlier.get());
             return r;
         },
         [this, clear, sketch = m_sketch](const std::shared_ptr<Reading> &r) {
+            if (m_changedWhileReading)
+                QMetaObject::invokeMethod(this, &SketchSearch::searchNow, Qt::QueuedConnection);
             m_readSketch = sketch;
             m_readings = r->keyframes;
             emit readingsChanged();

@@ -6,7 +6,6 @@
 #include "sketch/SketchQuery.h"
 
 #include <QObject>
-#include <QTimer>
 
 #include <memory>
 
@@ -15,11 +14,12 @@ namespace ms {
 class MotionDatabase;
 class PoseLifter;
 
-// Keeps the search up to date with the storyboard: a change waits a moment (more strokes
-// usually follow), then the sketch is read (recognised and lifted, ~17 ms a keyframe) on a
-// worker thread and each of its segments searched in the background with its own LiveSearch;
-// a newer change supersedes the older reading and cancels the older searches, so the window
-// never waits and results never lag behind the drawing.
+// Keeps the search up to date with the storyboard: a change has the sketch read at once
+// (recognised and lifted, ~17 ms a keyframe over Bandai; keyframes drawn as they were keep
+// their readings) on a worker thread, and each of its segments searched in the background with
+// its own LiveSearch. Changes made while a reading runs are read together once it is in, and
+// newer results supersede older searches, so the window never waits and results never lag
+// behind the drawing.
 class SketchSearch : public QObject
 {
     Q_OBJECT
@@ -72,7 +72,7 @@ private:
 
     std::vector<std::unique_ptr<LiveSearch>> m_searches; // one per segment
     std::vector<std::vector<int>> m_segments;
-    QTimer m_debounce;
+    bool m_changedWhileReading = false; // the sketch changed after the running reading began
     Sketch m_sketch;
     Sketch m_readSketch;
     std::vector<KeyframeReading> m_readings;

@@ -89,17 +89,54 @@ SketchQuery::readKeyframes(const Sketch &sketch, const std::vector<KeyframeReadi
     return out;
 }
 
+namespace {
+
+bool sameDrawing(const SketchKeyframe &a, const SketchKeyframe &b)
+{
+    if (a.joints.has_value() != b.joints.has_value() || a.strokes.size() != b.strokes.size())
+        return false;
+    if (a.joints && *a.joints != *b.joints)
+        return false;
+    for (size_t s = 0; s < a.strokes.size(); ++s) {
+        const Stroke &p = a.strokes[s], &q = b.strokes[s];
+        if (p.pen != q.pen || p.points.size() != q.points.size())
+            return false;
+        for (size_t i = 0; i < p.points.size(); ++i)
+            if (p.points[i].position != q.points[i].position ||
+                p.points[i].time != q.points[i].time ||
+                p.points[i].pressure != q.points[i].pressure)
+                return false;
+    }
+    return true;
+}
+
+} // namespace
+
 Result<std::vector<Query>> SketchQuery::queries(const Sketch &sketch, const PoseLifter &lifter,
                                                 const SketchQueryOptions &options,
-                                                std::vector<KeyframeReading> *readings)
+                                                std::vector<KeyframeReading> *readings,
+                                                const EarlierReadings *earlier)
 {
     using R = Result<std::vector<Query>>;
     if (sketch.keyframes.empty())
         return R::failure(
             QCoreApplication::translate("SketchQuery", "the sketch has no keyframes to search"));
     std::vector<KeyframeReading> all;
-    for (const SketchKeyframe &keyframe : sketch.keyframes)
-        all.push_back(read(keyframe, lifter, options));
+    for (size_t k = 0; k < sketch.keyframes.size(); ++k) {
+        const SketchKeyframe &keyframe = sketch.keyframes[k];
+        const KeyframeReading *known = nullptr;
+        if (earlier) {
+            const std::vector<SketchKeyframe> &before = earlier->sketch.keyframes;
+            const size_t count = std::min(before.size(), earlier->readings.size());
+            // Most often the same keyframe, else one moved (a keyframe added before it).
+            if (k < count && sameDrawing(before[k], keyframe))
+                known = &earlier->readings[k];
+            for (size_t j = 0; !known && j < count; ++j)
+                if (sameDrawing(before[j], keyframe))
+                    known = &earlier->readings[j];
+        }
+        all.push_back(known ? *known : read(keyframe, lifter, options));
+    }
     std::vector<Query> queries;
     const std::vector<std::vector<int>> segments = sketch.effectiveSegments();
     const std::vector<std::vector<int>> read = readKeyframes(sketch, all);

@@ -32,6 +32,15 @@ struct SketchQueryOptions
     bool viewAgreement = true; // re-rank the best results by ViewAgreement (lifted queries)
 };
 
+// Readings made of a sketch before: a keyframe drawn exactly so again need not be read again
+// (an edit changes one keyframe of a storyboard; reading one costs ~17 ms over Bandai's 3076
+// clips, most of what a search after a stroke costs).
+struct EarlierReadings
+{
+    Sketch sketch;                         // what was read
+    std::vector<KeyframeReading> readings; // one per keyframe of it
+};
+
 // Sketch -> search queries: every keyframe recognised (or taken from the joints the user
 // placed), lifted to 3D hypotheses, and grouped by segment with the sketch's timing.
 class SketchQuery
@@ -47,9 +56,12 @@ public:
     static std::vector<std::vector<int>>
     readKeyframes(const Sketch &sketch, const std::vector<KeyframeReading> &readings);
 
+    // earlier: readings to take for keyframes drawn as one of its keyframes was (the same
+    // options and lifter assumed).
     static Result<std::vector<Query>> queries(const Sketch &sketch, const PoseLifter &lifter,
                                               const SketchQueryOptions &options = {},
-                                              std::vector<KeyframeReading> *readings = nullptr);
+                                              std::vector<KeyframeReading> *readings = nullptr,
+                                              const EarlierReadings *earlier = nullptr);
 };
 
 } // namespace ms
