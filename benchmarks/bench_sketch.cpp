@@ -13,7 +13,9 @@
 // Prints precision@1/5/10, mAP, recognition failures, 2D joint error and median query time,
 // per class and overall, strict and merged labels, and P@10 by view (front, side, back); then
 // recognition failures and joint errors per drawing style of the synthesiser.
-//   bench_sketch [DATA_DIR] [QUERIES_PER_CLASS]
+// Last, the storyboards table (storyboards()); `--storyboards` as a third argument prints it
+// alone.
+//   bench_sketch [DATA_DIR] [QUERIES_PER_CLASS] [--storyboards]
 
 #include "BenchData.h"
 #include "Retrieval.h"
@@ -27,12 +29,15 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QMap>
 #include <QTemporaryDir>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <map>
 #include <numbers>
 #include <random>
 
@@ -178,6 +183,138 @@ const char *const kModeNames[] = {"(a) true 3D poses",
                                   "(e) sketch, lifted, without view agreement",
                                   "(f) true 3D poses, left and right unknown"};
 
+// Issue 23's table: the same queries drawn with one camera for the whole query and with a
+// camera of its own per keyframe, in the synthesiser's default hand (the one the recogniser,
+// lifter and view agreement were tuned on) and in its second family of habits
+// (DrawingStyle::secondHand, kept out of all tuning); P@10 with strict and merged labels for
+// the true 3D poses, the drawn joints exactly (lifted) and the sketch; and the hubs: how many
+// of the queries' top 10 lists hold the clip that is in most of them.
+void storyboards(const MotionDatabase &db, const PoseLifter &lifter,
+                 const std::vector<int> &queries,
+                 const std::function<int(const DatabaseMotion &)> &datasetOf)
+{
+    enum Kind { Truth, Exact, Drawn, KindCount };
+    const char *kindNames[] = {"true 3D poses", "drawn joints exactly", "sketch"};
+    const char *familyNames[] = {"default hand", "second hand (held out)"};
+    const char *cameraNames[] = {"one camera per query", "a camera per keyframe"};
+    RankingScores strict[2][2][KindCount], merged[2][2][KindCount];
+    std::map<int, int> inTop10[2][2];
+    int refused[2][2] = {}, keyframes[2][2] = {};
+    for (const int qi : queries) {
+        const DatabaseMotion &source = db.motion(qi);
+        const int n = int(source.keyframes.size());
+        std::mt19937 random(quint32(9000 + qi));
+        const int count = 2 + int(random() % 3);
+        std::uniform_real_distribution<double> yawPick(0, 2 * std::numbers::pi);
+        std::uniform_real_distribution<double> pitchPick(-20, 30);
+        std::vector<SketchCamera> cameras(static_cast<size_t>(count));
+        for (SketchCamera &camera : cameras) {
+            camera.yaw = yawPick(random);
+            camera.pitch = pitchPick(random) * std::numbers::pi / 180;
+        }
+        const quint32 seed = quint32(random());
+        const int firstRow = source.firstKeyframe + std::min(n - 1, n / (count + 1));
+        SearchOptions options;
+        options.exclude = {source.path};
+        const int dataset = datasetOf(source);
+        options.accept = [&](const DatabaseMotion &m) { return datasetOf(m) == dataset; };
+        options.top = 10;
+        auto score = [&](const Query &query, RankingScores &s, RankingScores &m,
+                         std::map<int, int> *tally) {
+            std::vector<bool> same, sameMerged;
+            if (!query.keyframes.empty())
+                for (const SearchResult &r : SearchEngine::search(db, query, options)) {
+                    same.push_back(db.motion(r.motion).label == source.label);
+                    sameMerged.push_back(mergedLabel(db.motion(r.motion).label) ==
+                                         mergedLabel(source.label));
+                    if (tally)
+                        ++(*tally)[r.motion];
+                }
+            s.add(same);
+            m.add(sameMerged);
+        };
+        Query truth;
+        for (int c = 0; c < count; ++c) {
+            const int row = source.firstKeyframe + std::min(n - 1, (c + 1) * n / (count + 1));
+            truth.keyframes.push_back(
+                {source.keyframes[size_t(row - source.firstKeyframe)] / std::max(1.0, source.fps),
+                 {poseFeatures(db.keyframePose(row))},
+                 {}});
+        }
+        for (int f = 0; f < 2; ++f)
+            for (int c = 0; c < 2; ++c) {
+                score(truth, strict[f][c][Truth], merged[f][c][Truth], nullptr);
+                SketchSynthesizer synthesizer{seed,
+                                              f == 0 ? DrawingStyle{} : DrawingStyle::secondHand()};
+                Sketch drawing, exact;
+                for (int k = 0; k < count; ++k) {
+                    const int row =
+                        source.firstKeyframe + std::min(n - 1, (k + 1) * n / (count + 1));
+                    // One camera sees the body turn as the clip turns; a camera per keyframe
+                    // sees each pose on its own.
+                    const StickPose seen =
+                        c == 0 ? db.keyframePose(row, firstRow) : db.keyframePose(row);
+                    const SynthesisedKeyframe drawn =
+                        synthesizer.draw(seen, cameras[size_t(c == 0 ? 0 : k)]);
+                    SketchKeyframe keyframe;
+                    keyframe.time = truth.keyframes[size_t(k)].time;
+                    keyframe.strokes = drawn.strokes;
+                    drawing.keyframes.push_back(keyframe);
+                    keyframe.joints = drawn.joints;
+                    exact.keyframes.push_back(keyframe);
+                }
+                SketchQueryOptions reading;
+                reading.excludeMotion = qi;
+                std::vector<KeyframeReading> readings;
+                const Result<std::vector<Query>> sketched =
+                    SketchQuery::queries(drawing, lifter, reading, &readings);
+                const Result<std::vector<Query>> exactly =
+                    SketchQuery::queries(exact, lifter, reading);
+                for (const KeyframeReading &r : readings)
+                    refused[f][c] += !r.figure;
+                keyframes[f][c] += count;
+                score(exactly ? exactly->front() : Query{}, strict[f][c][Exact],
+                      merged[f][c][Exact], nullptr);
+                score(sketched ? sketched->front() : Query{}, strict[f][c][Drawn],
+                      merged[f][c][Drawn], &inTop10[f][c]);
+            }
+    }
+    std::printf("\n### Storyboards: one camera or one per keyframe, in the default hand and the "
+                "held-out one (%lld queries; P@10 strict / merged labels)\n\n"
+                "| %-24s | %-22s | %-15s | %-20s | %-15s | %-7s | %-8s | %-16s |\n"
+                "|%s|%s|%s|%s|%s|%s|%s|%s|\n",
+                qlonglong(queries.size()), "drawings", "camera", kindNames[0], kindNames[1],
+                kindNames[2], "/ 3D", "refused", "hub in top 10s", std::string(26, '-').c_str(),
+                std::string(24, '-').c_str(), std::string(17, '-').c_str(),
+                std::string(22, '-').c_str(), std::string(17, '-').c_str(),
+                std::string(9, '-').c_str(), std::string(10, '-').c_str(),
+                std::string(18, '-').c_str());
+    for (int f = 0; f < 2; ++f)
+        for (int c = 0; c < 2; ++c) {
+            const double q = std::max(1, strict[f][c][Truth].queries);
+            auto pair = [&](int kind) {
+                return QStringLiteral("%1 / %2")
+                    .arg(strict[f][c][kind].p10 / q, 0, 'f', 3)
+                    .arg(merged[f][c][kind].p10 / q, 0, 'f', 3);
+            };
+            int hub = -1, most = 0;
+            for (const auto &[motion, times] : inTop10[f][c])
+                if (times > most) {
+                    hub = motion;
+                    most = times;
+                }
+            std::printf(
+                "| %-24s | %-22s | %-15s | %-20s | %-15s | %3.0f%% / %3.0f%% | %4d of %4d | "
+                "%4.1f%% (%s) |\n",
+                familyNames[f], cameraNames[c], qPrintable(pair(Truth)), qPrintable(pair(Exact)),
+                qPrintable(pair(Drawn)),
+                100 * strict[f][c][Drawn].p10 / std::max(1e-9, strict[f][c][Truth].p10),
+                100 * merged[f][c][Drawn].p10 / std::max(1e-9, merged[f][c][Truth].p10),
+                refused[f][c], keyframes[f][c], 100.0 * most / q,
+                hub >= 0 ? qPrintable(QFileInfo(db.motion(hub).path).completeBaseName()) : "");
+        }
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
@@ -217,6 +354,10 @@ int main(int argc, char *argv[])
             for (int k = 0; k < perClass && k < int(members.size()); ++k)
                 queries.push_back(members[size_t(k) * members.size() /
                                           std::min<size_t>(size_t(perClass), members.size())]);
+    if (argc > 3 && QByteArray(argv[3]) == "--storyboards") {
+        storyboards(*db, lifter, queries, datasetOf);
+        return 0;
+    }
     std::printf("%d motions, %lld queries of 2-4 keyframes drawn from one random view each, "
                 "source excluded, searched within its dataset\n",
                 db->motionCount(), qlonglong(queries.size()));
@@ -438,5 +579,6 @@ int main(int argc, char *argv[])
                 (all[Sketched][0].p10 - all[SketchedAlone][0].p10) / std::max(1, all[0][0].queries),
                 (allMerged[Sketched][0].p10 - allMerged[SketchedAlone][0].p10) /
                     std::max(1, allMerged[0][0].queries));
+    storyboards(*db, lifter, queries, datasetOf);
     return 0;
 }

@@ -190,6 +190,7 @@ private slots:
     void limbsAreSplitAndMerged();
     void strokeCountsVary();
     void degeneratePosesStillDraw();
+    void secondHandHasHabitsOfItsOwn();
 };
 
 void TestSynthesizer::frontAndBackViews()
@@ -705,6 +706,58 @@ void TestSynthesizer::degeneratePosesStillDraw()
     const SynthesisedKeyframe dots = tiny.draw(point, view(0, 0, 0));
     const QString why = malformed(dots);
     QVERIFY2(why.isEmpty(), qPrintable(why));
+}
+
+// The second family draws smaller and off-centre figures, in perspective and with its own
+// proportions, every bone apart or retraced more often than the default hand; the joints it
+// reports are still the ones its ink goes through.
+void TestSynthesizer::secondHandHasHabitsOfItsOwn()
+{
+    const DrawingStyle style = DrawingStyle::secondHand();
+    SketchSynthesizer second(31, style), usual(31);
+    std::mt19937 random(32);
+    int smaller = 0, reshaped = 0, moreStrokes = 0, drawings = 0;
+    for (const StickPose &pose : {standing(), walking(), tPose()}) {
+        for (int k = 0; k < 100; ++k, ++drawings) {
+            const SketchCamera camera = randomView(random);
+            const SynthesisedKeyframe drawn = second.draw(pose, camera);
+            const SynthesisedKeyframe plain = usual.draw(pose, camera);
+            QVERIFY2(malformed(drawn).isEmpty(), qPrintable(malformed(drawn)));
+            QVERIFY(drawn.figureHeight <= camera.figureHeight + 1e-9 &&
+                    drawn.figureHeight >= style.smallest * camera.figureHeight - 1e-9);
+            smaller += drawn.figureHeight < 0.8 * camera.figureHeight;
+            moreStrokes += drawn.strokes.size() > plain.strokes.size();
+            // Against the same view scaled and moved to the drawn size and place, the
+            // figure's shape differs (perspective, proportions).
+            const SketchJoints flat = SketchSynthesizer::project(pose, camera);
+            const double scale = drawn.figureHeight / camera.figureHeight;
+            double off = 0;
+            for (int j = 0; j < kStickJointCount; ++j)
+                off = std::max(off, ((drawn.joints[size_t(j)] - at(drawn.joints, S::Pelvis)) -
+                                     scale * (flat[size_t(j)] - at(flat, S::Pelvis)))
+                                        .norm());
+            reshaped += off > 0.03 * drawn.figureHeight;
+            // Every joint but the head (the centre of whatever head is drawn) has ink near it.
+            const double h = drawn.figureHeight;
+            const double reach =
+                (style.gap + style.overshoot + style.wobble + style.jitter) * h + 2;
+            for (int j = 0; j < kStickJointCount; ++j) {
+                if (j == toIndex(S::Head))
+                    continue;
+                double nearest = 1e9;
+                for (const Stroke &stroke : drawn.strokes)
+                    for (const StrokePoint &point : stroke.points)
+                        nearest =
+                            std::min(nearest, (point.position - drawn.joints[size_t(j)]).norm());
+                QVERIFY2(nearest <= reach,
+                         qPrintable(u"joint %1 is %2 px from the ink"_qs.arg(j).arg(nearest)));
+            }
+        }
+    }
+    qInfo("of %d drawings: %d drawn under 0.8 of the camera's height, %d reshaped, %d with more "
+          "strokes than the default hand's",
+          drawings, smaller, reshaped, moreStrokes);
+    QVERIFY(smaller > drawings / 4 && reshaped > drawings / 2 && moreStrokes > drawings / 5);
 }
 
 QTEST_GUILESS_MAIN(TestSynthesizer)

@@ -1,5 +1,7 @@
 #include "sketch/SketchSynthesizer.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -108,7 +110,7 @@ public:
         return finish(trace(points));
     }
 
-    Stroke circle(const Vec2 &center, double radius, double sweep)
+    Stroke circle(const Vec2 &center, double radius, double sweep, double stretch = 1)
     {
         const double start = uniform(0, 2 * kPi), turn = chance(0.5) ? 1 : -1;
         // A hand-drawn circle is a little oval, and does not come back to its own radius.
@@ -123,7 +125,8 @@ public:
             const double t = static_cast<double>(k) / count, s = ease(t, evenness);
             const double angle = start + turn * sweep * s;
             const double r = radius * (1 + oval * std::cos(2 * (angle - ovalAngle)) + spiral * s);
-            samples.push_back({center + r * Vec2(std::cos(angle), std::sin(angle)), duration * t});
+            samples.push_back(
+                {center + r * Vec2(std::cos(angle), stretch * std::sin(angle)), duration * t});
         }
         return finish(samples);
     }
@@ -274,7 +277,11 @@ SketchSynthesizer::SketchSynthesizer(quint32 seed, DrawingStyle style)
 {
 }
 
-SketchJoints SketchSynthesizer::project(const StickPose &bodyPose, const SketchCamera &camera)
+namespace {
+
+// As SketchSynthesizer::project, seen from `distance` figure heights away (0: from afar, an
+// orthographic view): what is nearer the eye is drawn larger.
+SketchJoints projected(const StickPose &bodyPose, const SketchCamera &camera, double distance)
 {
     const double cy = std::cos(camera.yaw), sy = std::sin(camera.yaw);
     const double cp = std::cos(camera.pitch), sp = std::sin(camera.pitch);
@@ -289,22 +296,96 @@ SketchJoints SketchSynthesizer::project(const StickPose &bodyPose, const SketchC
     const Eigen::Vector3d towardsHead = bodyPose[toIndex(S::Head)] - neck;
     if (towardsHead.norm() > 1e-9)
         drawn[toIndex(S::Head)] = neck + towardsHead.normalized() * kDrawnHeadDistance;
+    const Eigen::Vector3d towardsEye = right.cross(up);
     for (int k = 0; k < kStickJointCount; ++k) {
         const Eigen::Vector3d p = drawn[static_cast<size_t>(k)] - pelvis;
+        const double near =
+            distance > 0 ? distance / std::max(0.2 * distance, distance - p.dot(towardsEye)) : 1.0;
         joints[static_cast<size_t>(k)] =
-            camera.center + camera.figureHeight * Vec2(p.dot(right), -p.dot(up));
+            camera.center + near * camera.figureHeight * Vec2(p.dot(right), -p.dot(up));
     }
     joints[toIndex(S::LeftShoulder)] = joints[toIndex(S::RightShoulder)] = joints[toIndex(S::Neck)];
     joints[toIndex(S::LeftHip)] = joints[toIndex(S::RightHip)] = joints[toIndex(S::Pelvis)];
     return joints;
 }
 
+// Each bone's drawn length scaled, from the pelvis out: arms, legs, trunk and neck by their own
+// factor, as a hand that draws long legs or short arms does.
+void reproportion(SketchJoints &joints, double arms, double legs, double trunk, double neck)
+{
+    const auto at = [&](S j) -> Vec2 & { return joints[toIndex(j)]; };
+    const SketchJoints was = joints;
+    const auto from = [&](S j) { return was[toIndex(j)]; };
+    at(S::Neck) = from(S::Pelvis) + trunk * (from(S::Neck) - from(S::Pelvis));
+    at(S::Head) = at(S::Neck) + neck * (from(S::Head) - from(S::Neck));
+    for (const auto &[elbow, wrist] :
+         {std::pair{S::LeftElbow, S::LeftWrist}, std::pair{S::RightElbow, S::RightWrist}}) {
+        at(elbow) = at(S::Neck) + arms * (from(elbow) - from(S::Neck));
+        at(wrist) = at(elbow) + arms * (from(wrist) - from(elbow));
+    }
+    for (const auto &[knee, ankle] :
+         {std::pair{S::LeftKnee, S::LeftAnkle}, std::pair{S::RightKnee, S::RightAnkle}}) {
+        at(knee) = from(S::Pelvis) + legs * (from(knee) - from(S::Pelvis));
+        at(ankle) = at(knee) + legs * (from(ankle) - from(knee));
+    }
+    joints[toIndex(S::LeftShoulder)] = joints[toIndex(S::RightShoulder)] = at(S::Neck);
+}
+
+} // namespace
+
+DrawingStyle DrawingStyle::secondHand()
+{
+    DrawingStyle s;
+    s.jitter = 0.004;
+    s.wobble = 0.022;
+    s.gap = 0.02;
+    s.overshoot = 0.06;
+    s.splitChance = 0.15;
+    s.mergeChance = 0.2;
+    s.headStyles = {0.6, 0.15, 0.05, 0.2};
+    s.pointSpacing = 2.5;
+    s.proportionSpread = 0.15;
+    s.perspective = 4;
+    s.smallest = 0.4;
+    s.offCentre = 0.2;
+    s.boneStrokeChance = 0.3;
+    s.retraceChance = 0.12;
+    s.ovalHeadChance = 0.35;
+    s.boxHeadChance = 0.15;
+    s.curvedLimbChance = 0.25;
+    return s;
+}
+
+SketchJoints SketchSynthesizer::project(const StickPose &bodyPose, const SketchCamera &camera)
+{
+    return projected(bodyPose, camera, 0);
+}
+
 SynthesisedKeyframe SketchSynthesizer::draw(const StickPose &bodyPose, const SketchCamera &camera)
 {
     SynthesisedKeyframe out;
-    out.joints = project(bodyPose, camera);
+    // Habits of placement and proportion draw on the random source only when the style has
+    // them, so that a hand without them draws what it always drew.
+    const auto uniform = [this](double lo, double hi) {
+        return lo + (hi - lo) * (static_cast<double>(m_random()) / 4294967296.0);
+    };
+    SketchCamera placed = camera;
+    if (m_style.smallest < 1)
+        placed.figureHeight *= uniform(std::max(0.05, m_style.smallest), 1);
+    if (m_style.offCentre > 0) {
+        const double reach = m_style.offCentre * std::abs(camera.figureHeight);
+        placed.center += Vec2(uniform(-reach, reach), uniform(-reach, reach));
+    }
+    out.joints = projected(bodyPose, placed, m_style.perspective);
+    if (m_style.proportionSpread > 0) {
+        const double spread = m_style.proportionSpread;
+        const double arms = 1 + uniform(-spread, spread), legs = 1 + uniform(-spread, spread);
+        const double trunk = 1 + uniform(-spread, spread), neck = 1 + uniform(-spread, spread);
+        reproportion(out.joints, arms, legs, trunk, neck);
+    }
+    out.figureHeight = std::abs(placed.figureHeight);
     const auto j = [&](S joint) { return out.joints[toIndex(joint)]; };
-    const double height = std::abs(camera.figureHeight);
+    const double height = out.figureHeight;
     Hand hand(m_random, m_style, height);
 
     out.head = pickHead(hand, m_style.headStyles);
@@ -319,13 +400,28 @@ SynthesisedKeyframe SketchSynthesizer::draw(const StickPose &bodyPose, const Ske
         out.neckLine ? Vec2(headCenter + towardsNeck.normalized() * radius) : j(S::Neck);
 
     std::vector<PlannedLine> lines;
-    const double split = m_style.splitChance, merge = m_style.mergeChance;
+    // A hand that draws every bone apart neither merges limbs nor draws one in one stroke.
+    const bool everyBoneApart =
+        m_style.boneStrokeChance > 0 && hand.chance(m_style.boneStrokeChance);
+    const double split = everyBoneApart ? 1 : m_style.splitChance;
+    const double merge = everyBoneApart ? 0 : m_style.mergeChance;
     // From the limb's root (Neck or Pelvis) through the elbow/knee to the extremity: one
-    // stroke, or two broken at the middle joint.
+    // stroke, or two broken at the middle joint, or one curve that rounds the middle joint off
+    // (through it, with no corner there).
     const auto limb = [&](const Vec2 &root, S middle, S end) -> std::vector<PlannedLine> {
         if (hand.chance(split)) {
             ++out.limbsInTwoStrokes;
             return {{{root, j(middle)}, true, true}, {{j(middle), j(end)}, true, false}};
+        }
+        if (m_style.curvedLimbChance > 0 && hand.chance(m_style.curvedLimbChance)) {
+            const Vec2 control = 2 * j(middle) - 0.5 * (root + j(end));
+            PlannedLine curve{{}, true, false};
+            for (int k = 0; k <= 8; ++k) {
+                const double t = k / 8.0;
+                curve.vertices.push_back((1 - t) * (1 - t) * root + 2 * t * (1 - t) * control +
+                                         t * t * j(end));
+            }
+            return {curve};
         }
         return {{{root, j(middle), j(end)}, true, false}};
     };
@@ -382,11 +478,39 @@ SynthesisedKeyframe SketchSynthesizer::draw(const StickPose &bodyPose, const Ske
         if (hand.chance(0.5))
             line.reverse();
         out.strokes.push_back(hand.line(line));
+        // A sketchy line: the stroke gone over again a little to one side.
+        if (m_style.retraceChance > 0 && hand.chance(m_style.retraceChance)) {
+            const Vec2 along = line.vertices.back() - line.vertices.front();
+            if (along.norm() > 1e-9) {
+                const Vec2 aside =
+                    Vec2(-along.y(), along.x()).normalized() * hand.uniform(-0.012, 0.012) * height;
+                PlannedLine again = line;
+                for (Vec2 &v : again.vertices)
+                    v += aside;
+                out.strokes.push_back(hand.line(again));
+            }
+        }
     }
+    const double shape = m_style.ovalHeadChance + m_style.boxHeadChance > 0 ? hand.uniform() : 1;
     switch (out.head) {
     case HeadStyle::Circle:
-        out.strokes.push_back(
-            hand.circle(headCenter, radius, 2 * kPi + hand.uniform(10, 40) * kPi / 180));
+        if (shape < m_style.ovalHeadChance) {
+            out.strokes.push_back(hand.circle(headCenter, 0.85 * radius,
+                                              2 * kPi + hand.uniform(10, 40) * kPi / 180,
+                                              hand.uniform(1.25, 1.6)));
+        } else if (shape < m_style.ovalHeadChance + m_style.boxHeadChance) {
+            const double turn = hand.uniform(-0.2, 0.2), half = 0.9 * radius;
+            PlannedLine box{{}, false, false};
+            for (int corner = 0; corner <= 4; ++corner) {
+                const double angle = turn + kPi / 4 + corner * kPi / 2;
+                box.vertices.push_back(headCenter + std::sqrt(2.0) * half *
+                                                        Vec2(std::cos(angle), std::sin(angle)));
+            }
+            out.strokes.push_back(hand.line(box));
+        } else {
+            out.strokes.push_back(
+                hand.circle(headCenter, radius, 2 * kPi + hand.uniform(10, 40) * kPi / 180));
+        }
         break;
     case HeadStyle::OpenLoop:
         out.strokes.push_back(hand.circle(headCenter, radius, hand.uniform(280, 320) * kPi / 180));

@@ -34,13 +34,31 @@ struct DrawingStyle
     // Relative likelihoods of the head styles, in HeadStyle order.
     std::array<double, 4> headStyles{0.55, 0.2, 0.15, 0.1};
     double pointSpacing = 4; // pixels between recorded points
+
+    // Habits the defaults never show (all off there, so the default hand draws what it always
+    // drew); secondHand() is a family of them.
+    double proportionSpread = 0; // arms, legs, trunk and neck each drawn 1 +- this long
+    double perspective = 0;      // the eye's distance in figure heights; 0: orthographic
+    double smallest = 1;         // the figure drawn smallest..1 times the camera's height
+    double offCentre = 0;        // and up to this (of the height) off the camera's centre
+    double boneStrokeChance = 0; // every bone a stroke of its own
+    double retraceChance = 0;    // a stroke drawn twice over, a little apart (a sketchy line)
+    double ovalHeadChance = 0;   // a round head drawn as a tall oval
+    double boxHeadChance = 0;    // ... or as a box
+    double curvedLimbChance = 0; // a limb drawn as one curve, its middle joint rounded off
+
+    // A second family of drawing habits, independent of the defaults in how strokes are split
+    // and joined, head shapes, proportions, line quality, perspective and placement; kept out
+    // of all tuning of the recogniser, lifter and view agreement (issue 23).
+    static DrawingStyle secondHand();
 };
 
 // One drawn keyframe and the truth it was drawn from.
 struct SynthesisedKeyframe
 {
     std::vector<Stroke> strokes;
-    SketchJoints joints; // projected stick joints (shoulders at the Neck, hips at the Pelvis)
+    SketchJoints joints;     // projected stick joints (shoulders at the Neck, hips at the Pelvis)
+    double figureHeight = 0; // pixels, as drawn (the camera's, unless the style draws it smaller)
     HeadStyle head = HeadStyle::Circle;
     // How the hand drew it, for reports per drawing style.
     bool armsAsOneLine = false;   // both arms one stroke through the shoulders
