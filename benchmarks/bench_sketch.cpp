@@ -13,9 +13,9 @@
 // Prints precision@1/5/10, mAP, recognition failures, 2D joint error and median query time,
 // per class and overall, strict and merged labels, and P@10 by view (front, side, back); then
 // recognition failures and joint errors per drawing style of the synthesiser.
-// Last, the storyboards table (storyboards()); `--storyboards` as a third argument prints it
-// alone.
-//   bench_sketch [DATA_DIR] [QUERIES_PER_CLASS] [--storyboards]
+// Last, the storyboards table (storyboards()) and the refusal table (refusals());
+// `--storyboards` or `--refusals` as a third argument prints that table alone.
+//   bench_sketch [DATA_DIR] [QUERIES_PER_CLASS] [--storyboards | --refusals]
 
 #include "BenchData.h"
 #include "Retrieval.h"
@@ -23,6 +23,7 @@
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
 #include "search/SearchEngine.h"
+#include "sketch/NonFigureSynthesizer.h"
 #include "sketch/SketchFile.h"
 #include "sketch/SketchQuery.h"
 #include "sketch/SketchSynthesizer.h"
@@ -315,6 +316,68 @@ void storyboards(const MotionDatabase &db, const PoseLifter &lifter,
         }
 }
 
+// Issue 23's refusal table: drawings that are not whole figures (NonFigureSynthesizer), from
+// random Bandai keyframe poses and views, in both hands, against whole figures drawn the same
+// way: how many are taken for a whole figure, and how many refused.
+void refusals(const MotionDatabase &db, int perKind)
+{
+    std::mt19937 random(2029);
+    std::uniform_real_distribution<double> yawPick(0, 2 * std::numbers::pi);
+    std::uniform_real_distribution<double> pitchPick(-20, 30);
+    std::uniform_real_distribution<double> sizePick(150, 350);
+    std::uniform_int_distribution<int> rowPick(0, db.keyframeCount() - 1);
+    const char *familyNames[] = {"default hand", "second hand (held out)"};
+    std::printf("\n### Refusal: drawings that are not whole figures (%d of each kind per hand)\n\n"
+                "| %-30s | %-22s | %9s | %14s | %8s |\n|%s|%s|%s|%s|%s|\n",
+                perKind, "drawing", "hand", "drawings", "taken as whole", "refused",
+                std::string(32, '-').c_str(), std::string(24, '-').c_str(),
+                std::string(11, '-').c_str(), std::string(16, '-').c_str(),
+                std::string(10, '-').c_str());
+    int notWhole[2] = {}, takenWhole[2] = {};
+    for (int f = 0; f < 2; ++f) {
+        const DrawingStyle style = f == 0 ? DrawingStyle{} : DrawingStyle::secondHand();
+        for (int kind = -1; kind < NonFigureSynthesizer::kKinds; ++kind) {
+            int whole = 0, refused = 0;
+            const int count = kind < 0 ? 4 * perKind : perKind;
+            QMap<QString, int> reasons;
+            for (int i = 0; i < count; ++i) {
+                SketchCamera camera;
+                camera.yaw = yawPick(random);
+                camera.pitch = pitchPick(random) * std::numbers::pi / 180;
+                camera.figureHeight = sizePick(random);
+                const quint32 seed = quint32(random());
+                const StickPose pose = db.keyframePose(rowPick(random));
+                const StickPose other = db.keyframePose(rowPick(random));
+                std::vector<Stroke> strokes;
+                if (kind < 0) {
+                    strokes = SketchSynthesizer(seed, style).draw(pose, camera).strokes;
+                } else {
+                    NonFigureSynthesizer drawer(seed, style);
+                    strokes = drawer.draw(NonFigureSynthesizer::Kind(kind), pose, other, camera);
+                }
+                const Result<RecognizedFigure> figure = SketchRecognizer::recognize(strokes);
+                whole += figure.ok();
+                refused += !figure.ok();
+                if (!figure.ok())
+                    ++reasons[figure.error()];
+            }
+            const QString name = kind < 0
+                                     ? u"whole figures"_qs
+                                     : NonFigureSynthesizer::name(NonFigureSynthesizer::Kind(kind));
+            std::printf("| %-30s | %-22s | %9d | %13.1f%% | %7.1f%% |\n", qPrintable(name),
+                        familyNames[f], count, 100.0 * whole / count, 100.0 * refused / count);
+            if (kind >= 0) {
+                notWhole[f] += count;
+                takenWhole[f] += whole;
+            }
+        }
+    }
+    for (int f = 0; f < 2; ++f)
+        std::printf("%s: %d of %d drawings that are not whole figures taken as whole (%.1f%%)\n",
+                    familyNames[f], takenWhole[f], notWhole[f],
+                    100.0 * takenWhole[f] / std::max(1, notWhole[f]));
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
@@ -354,6 +417,10 @@ int main(int argc, char *argv[])
             for (int k = 0; k < perClass && k < int(members.size()); ++k)
                 queries.push_back(members[size_t(k) * members.size() /
                                           std::min<size_t>(size_t(perClass), members.size())]);
+    if (argc > 3 && QByteArray(argv[3]) == "--refusals") {
+        refusals(*db, 25);
+        return 0;
+    }
     if (argc > 3 && QByteArray(argv[3]) == "--storyboards") {
         storyboards(*db, lifter, queries, datasetOf);
         return 0;
@@ -580,5 +647,6 @@ int main(int argc, char *argv[])
                 (allMerged[Sketched][0].p10 - allMerged[SketchedAlone][0].p10) /
                     std::max(1, allMerged[0][0].queries));
     storyboards(*db, lifter, queries, datasetOf);
+    refusals(*db, 25);
     return 0;
 }

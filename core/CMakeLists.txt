@@ -44,6 +44,7 @@ add_library(motionsketch_core STATIC
     sketch/SketchFormat.h
     sketch/SketchCensus.h sketch/SketchCensus.cpp
     sketch/SketchParser.h sketch/SketchParser.cpp
+    sketch/NonFigureSynthesizer.h sketch/NonFigureSynthesizer.cpp
     sketch/SketchSynthesizer.h sketch/SketchSynthesizer.cpp
     sketch/Ink.h sketch/Ink.cpp
     sketch/StrokeGraph.h sketch/StrokeGraph.cpp

@@ -2,6 +2,7 @@
 // stays near the bones, covers them up to the gaps, and varies (order, splitting, merging,
 // head styles) in the proportions the style asks for, the same way for the same seed.
 
+#include "sketch/NonFigureSynthesizer.h"
 #include "sketch/SketchSynthesizer.h"
 
 #include <Eigen/Geometry>
@@ -191,6 +192,7 @@ private slots:
     void strokeCountsVary();
     void degeneratePosesStillDraw();
     void secondHandHasHabitsOfItsOwn();
+    void nonFiguresAreDrawnAsAsked();
 };
 
 void TestSynthesizer::frontAndBackViews()
@@ -758,6 +760,48 @@ void TestSynthesizer::secondHandHasHabitsOfItsOwn()
           "strokes than the default hand's",
           drawings, smaller, reshaped, moreStrokes);
     QVERIFY(smaller > drawings / 4 && reshaped > drawings / 2 && moreStrokes > drawings / 5);
+}
+
+// Every kind of drawing that is not a whole figure is drawn like a pen draws; a figure drawn
+// without limbs has no ink where they would be and keeps the rest.
+void TestSynthesizer::nonFiguresAreDrawnAsAsked()
+{
+    using Kind = NonFigureSynthesizer::Kind;
+    std::mt19937 random(41);
+    for (int kind = 0; kind < NonFigureSynthesizer::kKinds; ++kind)
+        for (int k = 0; k < 20; ++k) {
+            const SketchCamera camera = randomView(random);
+            NonFigureSynthesizer drawer(quint32(100 * kind + k));
+            SynthesisedKeyframe drawn;
+            drawn.strokes = drawer.draw(Kind(kind), tPose(), standing(), camera);
+            QVERIFY2(malformed(drawn).isEmpty(), qPrintable(NonFigureSynthesizer::name(Kind(kind)) +
+                                                            u": "_qs + malformed(drawn)));
+            for (const Stroke &stroke : drawn.strokes)
+                for (const StrokePoint &p : stroke.points)
+                    QVERIFY((p.position - camera.center).norm() < camera.figureHeight);
+        }
+    // A T-pose drawn from the front without its legs, or without its left arm.
+    const SketchCamera front = view(0, 0, 300);
+    const SketchJoints joints = SketchSynthesizer::project(tPose(), front);
+    auto inkNear = [](const std::vector<Stroke> &strokes, const Vec2 &at, double within) {
+        for (const Stroke &stroke : strokes)
+            for (const StrokePoint &p : stroke.points)
+                if ((p.position - at).norm() < within)
+                    return true;
+        return false;
+    };
+    for (quint32 seed = 1; seed <= 20; ++seed) {
+        const std::vector<Stroke> noLegs =
+            NonFigureSynthesizer(seed).draw(Kind::NoLegs, tPose(), tPose(), front);
+        QVERIFY(!inkNear(noLegs, at(joints, S::LeftAnkle), 40));
+        QVERIFY(!inkNear(noLegs, at(joints, S::RightKnee), 30));
+        QVERIFY(inkNear(noLegs, at(joints, S::LeftWrist), 15));
+        const std::vector<Stroke> noLeftArm =
+            NonFigureSynthesizer(seed).draw(Kind::NoLeftArm, tPose(), tPose(), front);
+        QVERIFY(!inkNear(noLeftArm, at(joints, S::LeftWrist), 40));
+        QVERIFY(inkNear(noLeftArm, at(joints, S::RightWrist), 15));
+        QVERIFY(inkNear(noLeftArm, at(joints, S::LeftAnkle), 15));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestSynthesizer)

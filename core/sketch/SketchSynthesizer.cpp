@@ -361,7 +361,22 @@ SketchJoints SketchSynthesizer::project(const StickPose &bodyPose, const SketchC
     return projected(bodyPose, camera, 0);
 }
 
-SynthesisedKeyframe SketchSynthesizer::draw(const StickPose &bodyPose, const SketchCamera &camera)
+Stroke SketchSynthesizer::drawLine(const std::vector<Eigen::Vector2d> &vertices, double size)
+{
+    Hand hand(m_random, m_style, size);
+    if (vertices.size() < 2)
+        return hand.dot(vertices.empty() ? Vec2(0, 0) : vertices.front());
+    return hand.line({vertices, false, false});
+}
+
+Stroke SketchSynthesizer::drawLoop(const Eigen::Vector2d &centre, double radius, double size)
+{
+    Hand hand(m_random, m_style, size);
+    return hand.circle(centre, radius, 2 * kPi + hand.uniform(10, 40) * kPi / 180);
+}
+
+SynthesisedKeyframe SketchSynthesizer::draw(const StickPose &bodyPose, const SketchCamera &camera,
+                                            LimbsLeftOut leftOut)
 {
     SynthesisedKeyframe out;
     // Habits of placement and proportion draw on the random source only when the style has
@@ -429,21 +444,33 @@ SynthesisedKeyframe SketchSynthesizer::draw(const StickPose &bodyPose, const Ske
         lines.insert(lines.end(), more.begin(), more.end());
     };
 
-    if ((out.armsAsOneLine = hand.chance(merge))) {
+    const bool bothArms = !leftOut.leftArm && !leftOut.rightArm;
+    if (bothArms && (out.armsAsOneLine = hand.chance(merge))) {
         lines.push_back(
             {{j(S::LeftWrist), j(S::LeftElbow), j(S::Neck), j(S::RightElbow), j(S::RightWrist)},
              false,
              false});
     } else {
-        append(limb(j(S::Neck), S::LeftElbow, S::LeftWrist));
-        append(limb(j(S::Neck), S::RightElbow, S::RightWrist));
+        if (!leftOut.leftArm)
+            append(limb(j(S::Neck), S::LeftElbow, S::LeftWrist));
+        if (!leftOut.rightArm)
+            append(limb(j(S::Neck), S::RightElbow, S::RightWrist));
     }
 
     // Every line that carries the trunk starts at the neck, so the neck line can be put in
     // front of it.
     const PlannedLine trunk{{j(S::Neck), j(S::Pelvis)}, true, true};
     size_t trunkLine = 0;
-    if ((out.legsAsOneStroke = hand.chance(merge))) {
+    const bool bothLegs = !leftOut.leftLeg && !leftOut.rightLeg;
+    if (!bothLegs) {
+        // One leg or none: the trunk on its own, the leg there is from the pelvis.
+        trunkLine = lines.size();
+        lines.push_back(trunk);
+        if (!leftOut.leftLeg)
+            append(limb(j(S::Pelvis), S::LeftKnee, S::LeftAnkle));
+        if (!leftOut.rightLeg)
+            append(limb(j(S::Pelvis), S::RightKnee, S::RightAnkle));
+    } else if ((out.legsAsOneStroke = hand.chance(merge))) {
         lines.push_back(
             {{j(S::LeftAnkle), j(S::LeftKnee), j(S::Pelvis), j(S::RightKnee), j(S::RightAnkle)},
              false,

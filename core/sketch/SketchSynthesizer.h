@@ -53,6 +53,13 @@ struct DrawingStyle
     static DrawingStyle secondHand();
 };
 
+// The limbs a drawing leaves out: a partial figure (an upper body, a figure with one arm).
+struct LimbsLeftOut
+{
+    bool leftArm = false, rightArm = false, leftLeg = false, rightLeg = false;
+    bool any() const { return leftArm || rightArm || leftLeg || rightLeg; }
+};
+
 // One drawn keyframe and the truth it was drawn from.
 struct SynthesisedKeyframe
 {
@@ -79,7 +86,15 @@ public:
 
     // bodyPose: body frame (x left, y up, z forward, pelvis at the origin, body height 1),
     // as MotionDatabase keeps keyframe poses.
-    SynthesisedKeyframe draw(const StickPose &bodyPose, const SketchCamera &camera);
+    // leftOut: limbs not drawn (their joints are still given, where they would be).
+    SynthesisedKeyframe draw(const StickPose &bodyPose, const SketchCamera &camera,
+                             LimbsLeftOut leftOut = {});
+
+    // A line through `vertices` and a closed loop, by the same hand, for drawings that are no
+    // figure (a house, a letter, a scribble); size: the drawing's height in pixels, to which
+    // the hand's imperfections are in proportion.
+    Stroke drawLine(const std::vector<Eigen::Vector2d> &vertices, double size);
+    Stroke drawLoop(const Eigen::Vector2d &centre, double radius, double size);
 
     // The canvas position of every stick joint, shoulders at the Neck and hips at the Pelvis,
     // the Head where a drawn head's centre goes (kDrawnHeadDistance from the neck).
