@@ -661,11 +661,20 @@ void TestLifter::oneViewExplainsTheMotionsOwnPoses()
     QVERIFY2(backwards > one, qPrintable(QString::number(backwards)));
     QVERIFY(unmatched >= ViewAgreement::kUnmatched / floors[2] / 3);
 
-    // Rescoring adds kWeight times the cost, and a sketch's lifted queries carry it.
+    // Each drawing seen from its own view, the three-camera storyboard is explained as well.
+    const double eachOfThree = threeViews.costFromEachView(*db, matched);
+    QVERIFY2(eachOfThree < 0.3 && eachOfThree <= three, qPrintable(QString::number(eachOfThree)));
+    QVERIFY(oneView.costFromEachView(*db, matched) <= one + 1e-9);
+
+    // Rescoring adds kWeight times the cost: one view's for a storyboard one camera explains,
+    // a view each for one that no result explains from one camera (a storyboard that cuts).
     std::vector<SearchResult> results = {matched};
     results[0].cost = 1;
+    oneView.rescore(*db, results);
+    QCOMPARE(results[0].cost, 1 + ViewAgreement::kWeight * one);
+    results[0].cost = 1;
     threeViews.rescore(*db, results);
-    QCOMPARE(results[0].cost, 1 + ViewAgreement::kWeight * three);
+    QCOMPARE(results[0].cost, 1 + ViewAgreement::kWeight * eachOfThree);
     Sketch sketch;
     for (const RecognizedFigure &figure : drawings({64, 64, 64})) {
         SketchKeyframe keyframe;

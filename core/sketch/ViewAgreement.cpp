@@ -56,8 +56,20 @@ ViewAgreement::ViewAgreement(const std::vector<RecognizedFigure> &drawings,
 
 double ViewAgreement::cost(const MotionDatabase &database, const SearchResult &result) const
 {
+    return fits(database, result).oneView;
+}
+
+double ViewAgreement::costFromEachView(const MotionDatabase &database,
+                                       const SearchResult &result) const
+{
+    return fits(database, result).eachView;
+}
+
+ViewAgreement::Fits ViewAgreement::fits(const MotionDatabase &database,
+                                        const SearchResult &result) const
+{
     if (m_drawings.empty() || !database.hasPoses())
-        return 0; // nothing to judge by: the search's own ranking stands
+        return {}; // nothing to judge by: the search's own ranking stands
     const DatabaseMotion &motion = database.motion(result.motion);
     struct Matched
     {
@@ -89,10 +101,13 @@ double ViewAgreement::cost(const MotionDatabase &database, const SearchResult &r
     for (size_t i = 0; i < m_drawings.size(); ++i)
         if (!inResult[i])
             unmatched += kUnmatched / m_floors[i];
-    double best = 1e30;
-    for (const DrawingView &view : views()) {
-        double sum = 0;
-        for (const Matched &m : matched) {
+    const std::vector<DrawingView> &ring = views();
+    std::vector<double> together(ring.size(), 0.0);
+    double apart = 0;
+    for (const Matched &m : matched) {
+        double alone = 1e30;
+        for (size_t v = 0; v < ring.size(); ++v) {
+            const DrawingView &view = ring[v];
             std::array<Vector2d, kSketchJointCount> projected;
             double norm = 0;
             for (int k = 0; k < kSketchJointCount; ++k) {
@@ -111,20 +126,40 @@ double ViewAgreement::cost(const MotionDatabase &database, const SearchResult &r
                 }
             // In units of the drawing's own floor: a rough drawing, which no pose fits well,
             // says less about which pose it is than a neat one.
-            sum += residual / m.floor;
-            if (sum >= best)
-                break;
+            together[v] += residual / m.floor;
+            alone = std::min(alone, residual / m.floor);
         }
-        best = std::min(best, sum);
+        apart += alone;
     }
-    return (best + unmatched) / double(m_drawings.size());
+    const double keyframes = double(m_drawings.size());
+    const double one = matched.empty() ? 0 : *std::min_element(together.begin(), together.end());
+    return {(one + unmatched) / keyframes, (apart + unmatched) / keyframes};
+}
+
+bool ViewAgreement::drawnFromOneView(const std::vector<Fits> &best)
+{
+    if (best.empty())
+        return true;
+    double closest = 1e30;
+    for (const Fits &f : best)
+        closest = std::min(closest, (f.oneView + kRatioFloor) / (f.eachView + kRatioFloor));
+    return closest <= kCutRatio;
 }
 
 void ViewAgreement::rescore(const MotionDatabase &database,
                             std::vector<SearchResult> &results) const
 {
-    for (SearchResult &r : results)
-        r.cost += kWeight * cost(database, r);
+    std::vector<Fits> all;
+    for (const SearchResult &r : results)
+        all.push_back(fits(database, r));
+    // Whether the storyboard was drawn from one camera is told by the results the search
+    // likes best, and then holds for every result alike: judged each on its own, a result
+    // whose poses fit a view per keyframe would always look better than one camera's.
+    const std::vector<Fits> best(all.begin(),
+                                 all.begin() + std::min<ptrdiff_t>(ptrdiff_t(all.size()), kJudges));
+    const bool oneView = drawnFromOneView(best);
+    for (size_t i = 0; i < results.size(); ++i)
+        results[i].cost += kWeight * (oneView ? all[i].oneView : all[i].eachView);
 }
 
 } // namespace ms

@@ -24,6 +24,9 @@ class MotionDatabase;
 // With the figure turning as the clip turns (bench_sketch draws what one camera saw), keeping
 // each pose in its own body frame gave P@10 0.543 strict, 0.651 merged; turned back by the
 // heading, 0.572 and 0.691: a drawn turn tells a turning walk from a straight one.
+// A storyboard may also cut to another camera between keyframes; when none of the best results
+// is explained from one view nearly as well as from a view per keyframe, every result is judged
+// with a view per keyframe (issue 23).
 class ViewAgreement
 {
 public:
@@ -36,8 +39,31 @@ public:
     // them best. A keyframe the result left unmatched counts as a residual of kUnmatched.
     double cost(const MotionDatabase &database, const SearchResult &result) const;
 
-    // Adds kWeight times cost() to each result's cost (Query::rescore).
+    // The same with each keyframe seen from the view that explains it best: a storyboard that
+    // cuts to another camera between keyframes.
+    double costFromEachView(const MotionDatabase &database, const SearchResult &result) const;
+
+    // Adds kWeight times cost() to each result's cost (Query::rescore), or costFromEachView()
+    // when the best kJudges results say the drawings were made from several cameras.
     void rescore(const MotionDatabase &database, std::vector<SearchResult> &results) const;
+
+    struct Fits
+    {
+        double oneView = 0, eachView = 0;
+    };
+    // Whether results that fit as `best` do were drawn from one camera: one of them fits one
+    // view for all its keyframes no more than kCutRatio times worse than a view each. (A
+    // storyboard that cuts between cameras has no motion whose poses one camera explains.)
+    static bool drawnFromOneView(const std::vector<Fits> &best);
+    static constexpr int kJudges = 20;
+    // On bench_sketch's storyboards (default hand), a camera per keyframe against one camera
+    // per query, P@10 strict / merged: always one view 0.472 / 0.598 against 0.574 / 0.692;
+    // a view each always, 0.574 / 0.672 against 0.535 / 0.649; judged at 1.3, 0.562 / 0.657
+    // against 0.571 / 0.691 (1.2: 0.565 / 0.663, 0.570 / 0.690; 1.8: 0.536 / 0.637,
+    // 0.573 / 0.691; a per-key view with a penalty per camera change, 0.528 / 0.640 at best
+    // where one camera kept 0.573 / 0.690: it penalised the results that fit the cuts).
+    static constexpr double kCutRatio = 1.3;
+    static constexpr double kRatioFloor = 0.5; // floor units: near-perfect fits say nothing
 
     // Against search costs of about 0.3-0.6, bench_sketch's P@10 (strict, merged): 0.519,
     // 0.633 at 0.2; 0.519, 0.632 at 0.3; 0.512, 0.625 at 1. Without the floor the best was
@@ -49,6 +75,8 @@ public:
     static constexpr double kMinFloor = 0.005;
 
 private:
+    Fits fits(const MotionDatabase &database, const SearchResult &result) const;
+
     // Each keyframe's drawing under each left/right reading (PoseLifter::sideDrawings), of
     // unit norm.
     using Drawing = std::array<Eigen::Vector2d, kSketchJointCount>;
