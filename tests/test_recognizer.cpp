@@ -684,6 +684,43 @@ void TestRecognizer::nonFiguresGiveAReason()
     const Result<RecognizedFigure> onlyHead = SketchRecognizer::recognize({head});
     QVERIFY(!onlyHead.ok());
     QVERIFY2(onlyHead.error().contains(u"only a head"_qs), qPrintable(onlyHead.error()));
+
+    // Two figures side by side: one is read, and half the ink is left over.
+    std::vector<Stroke> two = load(u"standing_circle_head.json"_qs).sketch.keyframes[0].strokes;
+    const size_t first = two.size();
+    for (size_t k = 0; k < first; ++k) {
+        Stroke moved = two[k];
+        for (StrokePoint &p : moved.points)
+            p.position.x() += 230;
+        two.push_back(moved);
+    }
+    const Result<RecognizedFigure> pair = SketchRecognizer::recognize(two);
+    QVERIFY2(!pair.ok(), "two figures read as one");
+    qInfo("two figures: %s", qPrintable(pair.error()));
+    QVERIFY2(pair.error().contains(u"left over"_qs), qPrintable(pair.error()));
+    // A house with its roof and door, each line a stroke of its own, a little wobbly.
+    auto line = [](std::vector<Vec2> corners) {
+        Stroke stroke;
+        for (size_t c = 1; c < corners.size(); ++c)
+            for (int i = 0; i <= 20; ++i) {
+                const Vec2 p = corners[c - 1] + (corners[c] - corners[c - 1]) * (i / 20.0);
+                StrokePoint point;
+                point.position = p + Vec2(1.5 * std::sin(0.9 * i + c), 1.5 * std::cos(0.7 * i));
+                if (stroke.points.empty() ||
+                    (point.position - stroke.points.back().position).norm() > 0.5)
+                    stroke.points.push_back(point);
+            }
+        return stroke;
+    };
+    const std::vector<Stroke> house = {line({{100, 180}, {100, 330}}),
+                                       line({{100, 330}, {300, 330}}),
+                                       line({{300, 330}, {300, 180}}),
+                                       line({{300, 180}, {100, 180}}),
+                                       line({{100, 180}, {200, 90}, {300, 180}}),
+                                       line({{180, 330}, {180, 260}, {225, 260}, {225, 330}})};
+    const Result<RecognizedFigure> home = SketchRecognizer::recognize(house);
+    QVERIFY2(!home.ok(), "a house read as a figure");
+    qInfo("a house: %s", qPrintable(home.error()));
 }
 
 void TestRecognizer::noseTickGivesFacing()

@@ -2055,6 +2055,14 @@ export options (convert, compose, export):
         <source>no lines for a body found</source>
         <translation>体になる線が見つかりません</translation>
     </message>
+    <message>
+        <source>strokes are left over: draw one stick figure per keyframe</source>
+        <translation>線が余っています: キーフレームごとに棒人間を 1 体描いてください</translation>
+    </message>
+    <message>
+        <source>the strokes hardly make a stick figure</source>
+        <translation>線が棒人間の形になっていません</translation>
+    </message>
 </context>
 <context>
     <name>StoryboardCommand</name>

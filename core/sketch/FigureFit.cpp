@@ -45,7 +45,47 @@ std::optional<FigureFit::Candidate> FigureFit::best(QString &reason) const
                 reason = why;
             }
         }
+    if (best)
+        measureInk(*best);
     return best;
+}
+
+void FigureFit::measureInk(Candidate &c) const
+{
+    const std::vector<char> used = inkOf(c);
+    const double near = kRetraced * m_scale;
+    auto onTheFigure = [&](const Vector2d &p) {
+        for (size_t e = 0; e < used.size(); ++e) {
+            if (!used[e])
+                continue;
+            const std::vector<Vector2d> &line = m_graph.edges()[e].points;
+            for (size_t i = 1; i < line.size(); ++i) {
+                const Vector2d d = line[i] - line[i - 1];
+                const double t =
+                    d.squaredNorm() > 0
+                        ? std::clamp((p - line[i - 1]).dot(d) / d.squaredNorm(), 0.0, 1.0)
+                        : 0.0;
+                if ((line[i - 1] + t * d - p).norm() <= near)
+                    return true;
+            }
+        }
+        return false;
+    };
+    double total = 0, left = 0, again = 0;
+    for (size_t e = 0; e < used.size(); ++e) {
+        const StrokeGraph::Edge &edge = m_graph.edges()[e];
+        total += edge.length;
+        if (used[e])
+            continue;
+        int off = 0;
+        for (const Vector2d &p : edge.ink)
+            off += !onTheFigure(p);
+        const double share = edge.ink.empty() ? 1.0 : off / double(edge.ink.size());
+        left += edge.length * share;
+        again += edge.length * (1 - share);
+    }
+    c.unexplained = total > 0 ? left / total : 0.0;
+    c.retraced = total > 0 ? again / total : 0.0;
 }
 
 FigureFit::Branch FigureFit::follow(int start, int edge, const std::vector<char> &used,

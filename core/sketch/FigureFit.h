@@ -35,6 +35,11 @@ public:
     struct Candidate
     {
         double cost = 0;
+        // The share of the ink (the head left out) that no part of it draws and that is not
+        // drawn over a part of it again (a line gone over twice, a sketchy stroke); set on
+        // the reading best() gives.
+        double unexplained = 0;
+        double retraced = 0; // the share of the ink drawn over a part of it again
         Branch trunk, neck;
         std::vector<Branch> arms, legs; // always two legs
         int neckNode = -1, pelvisNode = -1;
@@ -50,7 +55,11 @@ public:
     // figure at all is for its cost to say (RecognitionWeights::worstReading).
     std::optional<Candidate> best(QString &reason) const;
 
+    // Ink this close to a line of the figure (of the figure's size) is that line drawn again.
+    static constexpr double kRetraced = 0.03;
+
 private:
+    void measureInk(Candidate &c) const;
     Branch follow(int start, int edge, const std::vector<char> &used, bool stopAtJunction) const;
     void markUsed(const Branch &b, std::vector<char> &used) const;
     std::vector<Branch> branchesFrom(int node, const std::vector<char> &used) const;

@@ -75,6 +75,7 @@ RecognizedFigure JointPlacement::place(const FigureFit::Candidate &reading,
     placePair(figure, reading.legs, kLegs, m_weights.kneeAlongLeg, figure.legSidesKnown);
     figure.figureHeight = sketchFigureHeight(figure.joints);
     figure.confidence = std::exp(-reading.cost);
+    figure.unexplainedInk = reading.unexplained;
     return figure;
 }
 

@@ -52,6 +52,13 @@ struct RecognitionWeights
     // which it is poor enough to look for another (an arm hidden costs hiddenArm).
     double worstReading = 2.3;
     double poorReading = 1.0;
+    // What the chosen reading may cost at most, and the share of the ink it may leave
+    // unexplained, to be taken for a figure: a house, two figures, letters or random lines
+    // read as one figure cost more or leave more (bench_sketch's refusal table, default hand:
+    // whole figures cost at most 0.46 and leave at most 0.14 of their ink; two figures leave
+    // 0.48-0.57, random lines a median 0.39, a house costs a median 1.3).
+    double refusedReading = 1.05;
+    double mostUnexplained = 0.3;
 
     // A hanging arm along the trunk, in trunk lengths from the neck (elbow 0.25, wrist 0.42 body
     // heights below the shoulder, trunk 0.32).

@@ -169,6 +169,12 @@ Result<RecognizedFigure> SketchRecognizer::recognize(const std::vector<Stroke> &
     if (!chosen.reading || !chosen.reading->figure ||
         chosen.reading->figure->cost > weights.worstReading)
         return R::failure(chosen.reason);
+    // Ink drawn over the figure's own lines again (a line gone over) is no ink left over.
+    const FigureFit::Candidate &read = *chosen.reading->figure;
+    if (read.unexplained > weights.mostUnexplained)
+        return R::failure(Tr::tr("strokes are left over: draw one stick figure per keyframe"));
+    if (read.cost - weights.unexplainedInk * read.retraced > weights.refusedReading)
+        return R::failure(Tr::tr("the strokes hardly make a stick figure"));
     RecognizedFigure figure = JointPlacement(*chosen.reading->graph, drawing.scale, weights)
                                   .place(*chosen.reading->figure, chosen.head);
     figure.facing = chosen.facing;
