@@ -55,6 +55,18 @@ if [ -n "$missing" ]; then
         "translation; run the update_translations target and translate them in translations/" >&2
     status=1
 fi
+# Entries whose source string is gone from the code stay in the committed files as
+# "vanished" (or "obsolete"): the update target keeps them so that no one's translations are
+# lost, but committed they are dead text a translator keeps reading.
+for ts in motionsketch_ja.ts motionsketch_en.ts; do
+    gone=$(grep -c 'type="vanished"\|type="obsolete"' "$ts_dir/$ts" || true)
+    if [ "$gone" -gt 0 ]; then
+        echo "check-translations: $ts keeps $gone entries whose source is gone: carry their" \
+            "translations over (scripts/carry-translations.py), then clear them out" \
+            "(lupdate -no-obsolete on the .ts file)" >&2
+        status=1
+    fi
+done
 total=$(grep -c "<message" "$tmp/motionsketch_ja.ts" || true)
 [ $status -eq 0 ] && echo "check-translations: all $total strings translated into Japanese"
 exit $status

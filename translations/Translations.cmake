@@ -28,8 +28,9 @@ set(MOTIONSKETCH_TS_EN ${PROJECT_SOURCE_DIR}/translations/motionsketch_en.ts)
 # No source locations: with several people editing the sources, line numbers in the .ts would
 # change in every update; the contexts and the strings are what a translator works from.
 # Strings no longer in the sources are kept (type="vanished"), not dropped: an update run in a
-# tree without someone's unfinished work would otherwise throw its translations away; they
-# count for nothing in the check. lupdate -no-obsolete on the .ts files clears them out.
+# tree without someone's unfinished work would otherwise throw its translations away. The
+# check (translations_complete) fails while the committed files keep any: carry them over
+# (scripts/carry-translations.py), then lupdate -no-obsolete on the .ts files clears them out.
 set(MOTIONSKETCH_LUPDATE_OPTIONS -locations none -silent)
 
 qt_add_lupdate(motionsketch

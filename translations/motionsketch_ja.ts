@@ -297,7 +297,7 @@
     </message>
     <message>
         <source>a value is not finite (NaN or infinity)</source>
-        <translation>有限でない値 (NaN または無限大) があります</translation>
+        <translation>不正な数値 (NaN または無限大) があります</translation>
     </message>
     <message>
         <source>expected a whole number</source>
@@ -1214,7 +1214,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>%1 has no input %2 (it has %3)</source>
-        <translation>%1 に入力 %2 はありません (入力数 %3)</translation>
+        <translation>%1 には入力 %2 がありません (入力数 %3)</translation>
     </message>
     <message>
         <source>the output of %1 does not fit input &quot;%2&quot; of %3</source>
@@ -1372,7 +1372,7 @@ export options (convert, compose, export):
     <name>MotionMirror</name>
     <message>
         <source>no frame %1 to mirror about</source>
-        <translation>反転の基準にするフレーム %1 がありません</translation>
+        <translation>ミラーの基準にするフレーム %1 がありません</translation>
     </message>
     <message>
         <source>cannot find the body&apos;s left and right: </source>
@@ -1380,18 +1380,18 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>the skeleton&apos;s sides do not match (%1 against %2): cannot mirror</source>
-        <translation>骨格の左右が対応しません (%1 と %2): 反転できません</translation>
+        <translation>スケルトンの左右が対応しません (%1 と %2): ミラーできません</translation>
     </message>
 </context>
 <context>
     <name>MotionSequence</name>
     <message>
         <source>nothing to concatenate: no clips</source>
-        <translation>つなぐものがありません: クリップがありません</translation>
+        <translation>連結するものがありません: クリップがありません</translation>
     </message>
     <message>
         <source>%1 clips need %2 transitions, not %3</source>
-        <translation>クリップ %1 個には %3 個ではなく %2 個のつなぎが必要です</translation>
+        <translation>クリップ %1 個には %3 個ではなく %2 個のブレンドが必要です</translation>
     </message>
     <message>
         <source>the blend into clip %1 needs %2 frames but clip %3 has only %4 left after its own blend in</source>
@@ -1544,7 +1544,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>%1: %2 matches (at most %3)</source>
-        <translation>%1: 対応が %2 個あります (最大 %3 個)</translation>
+        <translation>%1: 一致が %2 件あります (最大 %3 件)</translation>
     </message>
     <message>
         <source>%1, match %2: not a pair of a keyframe and a frame number</source>
@@ -1572,7 +1572,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>%1: %2 results (at most %3)</source>
-        <translation>%1: 結果が %2 個あります (最大 %3 個)</translation>
+        <translation>%1: 結果が %2 件あります (最大 %3 件)</translation>
     </message>
     <message>
         <source>%1, result %2</source>
@@ -2041,7 +2041,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>the drawing is too small to read</source>
-        <translation>絵が小さすぎて読み取れません</translation>
+        <translation>スケッチが小さすぎて認識できません</translation>
     </message>
     <message>
         <source>the strokes do not make a stick figure</source>
@@ -2171,7 +2171,7 @@ export options (convert, compose, export):
     <name>ms::ClipListView</name>
     <message>
         <source>&amp;Use This Pose as Keyframe (frame %1)</source>
-        <translation>このポーズをキーフレームにする(&amp;U) (フレーム %1)</translation>
+        <translation>このポーズをキーフレームにする (フレーム %1)(&amp;U)</translation>
     </message>
 </context>
 <context>
@@ -2182,7 +2182,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>humanoid, by the skeleton&apos;s shape</source>
-        <translation>人型 (骨格の形から対応付け)</translation>
+        <translation>人型 (スケルトンの形から対応付け)</translation>
     </message>
     <message>
         <source>humanoid, as mapped by hand</source>
@@ -2230,7 +2230,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Clear Menu</source>
-        <translation>メニューを消去</translation>
+        <translation>履歴を消去</translation>
     </message>
     <message>
         <source>&amp;Export Motion…</source>
@@ -2522,7 +2522,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Clear Menu</source>
-        <translation>メニューを消去</translation>
+        <translation>履歴を消去</translation>
     </message>
 </context>
 <context>
@@ -2663,7 +2663,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>F&amp;ollow Root</source>
-        <translation>ルートを追従(&amp;O)</translation>
+        <translation>ルートに追従(&amp;O)</translation>
     </message>
     <message>
         <source>Show &amp;Grid</source>
@@ -2891,7 +2891,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Clear Menu</source>
-        <translation>メニューを消去</translation>
+        <translation>履歴を消去</translation>
     </message>
     <message>
         <source>About MotionSketch</source>
@@ -3459,7 +3459,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Clear Menu</source>
-        <translation>メニューを消去</translation>
+        <translation>履歴を消去</translation>
     </message>
 </context>
 <context>
@@ -3559,7 +3559,7 @@ cost %4 · frames %5</source>
     </message>
     <message>
         <source>From 1</source>
-        <translation>1 から</translation>
+        <translation>1 始まり</translation>
     </message>
     <message>
         <source>How frames are numbered everywhere in the window</source>
@@ -3798,7 +3798,7 @@ cost %4 · frames %5</source>
     </message>
     <message>
         <source>Erase</source>
-        <translation>消す</translation>
+        <translation>消しゴム</translation>
     </message>
     <message>
         <source>Erase the stroke under the cursor (also: right button)</source>
