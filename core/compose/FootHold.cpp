@@ -38,22 +38,15 @@ void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
         for (size_t side = 0; side < 2; ++side)
             loose[size_t(f - first)][side] = p[size_t(legs[side].ankle)];
     }
-    // Per frame and foot: where it is held and how firmly (0..1, less only at the warp's ends,
-    // where the warp itself fades to nothing; not where it runs off the clip's end). On the
-    // ground a foot stays on its pin; in the air it moves as the clip moves it, carrying a
-    // correction that turns smoothly from the one it had when it left the ground to the one it
-    // needs where it lands, so the swing absorbs the difference and nothing pops.
-    std::array<std::vector<double>, 2> held;
-    std::array<std::vector<Vector3d>, 2> pinned;
+    // Each foot's planted runs within the warp, each holding the foot where the bent motion
+    // has it at the run's heaviest frame (the key itself when the run holds one).
+    struct Run
+    {
+        int from, to;
+        Vector3d pin;
+    };
+    std::array<std::vector<Run>, 2> runs;
     for (size_t side = 0; side < 2; ++side) {
-        held[side].assign(size_t(span), 0.0);
-        pinned[side].assign(size_t(span), Vector3d::Zero());
-        struct Run
-        {
-            int from, to;
-            Vector3d pin, landing, leaving; // the corrections where it lands and leaves
-        };
-        std::vector<Run> runs;
         const std::vector<bool> &down = planted[side];
         for (int a = first; a <= last;) {
             if (!down[size_t(a)]) {
@@ -70,55 +63,44 @@ void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
                     at = f;
                     heaviest = w;
                 }
-            const Vector3d pin = loose[size_t(at - first)][side];
-            runs.push_back({a, b, pin, pin - loose[size_t(a - first)][side],
-                            pin - loose[size_t(b - first)][side]});
+            runs[side].push_back({a, b, loose[size_t(at - first)][side]});
             a = b + 1;
         }
-        if (runs.empty())
-            continue;
-        size_t next = 0; // the first run that ends at f or later
-        for (int f = first; f <= last; ++f) {
-            while (next < runs.size() && runs[next].to < f)
-                ++next;
-            const Vector3d &here = loose[size_t(f - first)][side];
-            Vector3d target;
-            if (next < runs.size() && runs[next].from <= f) {
-                target = runs[next].pin;
-            } else if (next == 0) {
-                const double away = runs[0].from - f;
-                target = here + (1 - smooth(away / (release + 1))) * runs[0].landing;
-            } else if (next == runs.size()) {
-                const double away = f - runs.back().to;
-                target = here + (1 - smooth(away / (release + 1))) * runs.back().leaving;
-            } else {
-                const Run &left = runs[next - 1], &right = runs[next];
-                const double t = double(f - left.to) / (right.from - left.to);
-                target = here + (1 - smooth(t)) * left.leaving + smooth(t) * right.landing;
-            }
-            const int edge =
-                std::min(first > 0 ? f - first : frames, last < frames - 1 ? last - f : frames);
-            held[side][size_t(f - first)] = smooth(double(edge + 1) / fade);
-            pinned[side][size_t(f - first)] = target;
-        }
     }
-    // The body's shift along the floor: the held feet's mean drift from their pins.
+    // The body's shift along the floor: the grounded feet's mean drift from their pins; where
+    // no foot is on the ground (a jump), turning from what it was when the last one left to
+    // what it is when the next lands.
     std::vector<Vector3d> shift(size_t(span), Vector3d::Zero());
-    for (size_t i = 0; i < size_t(span); ++i) {
-        double total = 0;
-        for (size_t side = 0; side < 2; ++side) {
-            if (held[side][i] <= 0)
-                continue;
-            shift[i] += held[side][i] * (pinned[side][i] - loose[i][side]);
-            total += held[side][i];
-        }
-        shift[i] /= std::max(1.0, total);
-        shift[i].y() = 0;
+    std::vector<int> grounded(size_t(span), 0);
+    for (size_t side = 0; side < 2; ++side)
+        for (const Run &run : runs[side])
+            for (int f = run.from; f <= run.to; ++f) {
+                shift[size_t(f - first)] += run.pin - loose[size_t(f - first)][side];
+                ++grounded[size_t(f - first)];
+            }
+    int previous = -1; // the last grounded frame seen
+    for (int i = 0; i < span; ++i) {
+        if (grounded[size_t(i)] == 0)
+            continue;
+        shift[size_t(i)] /= grounded[size_t(i)];
+        shift[size_t(i)].y() = 0;
+        for (int k = previous + 1; k < i; ++k)
+            shift[size_t(k)] = previous < 0 ? shift[size_t(i)]
+                                            : shift[size_t(previous)] +
+                                                  (shift[size_t(i)] - shift[size_t(previous)]) *
+                                                      (double(k - previous) / (i - previous));
+        previous = i;
     }
+    for (int k = previous + 1; previous >= 0 && k < span; ++k)
+        shift[size_t(k)] = shift[size_t(previous)];
     // Smoothed, and faded out at the warp's ends as the holds are, so the body keeps the
-    // clip's own bent where the warp ends.
+    // clip's own motion where the warp ends.
     const double sigma = std::max(1.0, kShiftSmoothingSeconds * clip.fps());
     const int radius = int(std::ceil(3 * sigma));
+    auto edgeOf = [&](int f) {
+        return std::min(first > 0 ? f - first : frames, last < frames - 1 ? last - f : frames);
+    };
+    std::vector<Vector3d> moved(size_t(span), Vector3d::Zero());
     for (int f = first; f <= last; ++f) {
         Vector3d sum = Vector3d::Zero();
         double total = 0;
@@ -127,18 +109,52 @@ void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
             sum += w * shift[size_t(g - first)];
             total += w;
         }
-        const int edge =
-            std::min(first > 0 ? f - first : frames, last < frames - 1 ? last - f : frames);
-        const Vector3d moved = smooth(double(edge + 1) / (radius + 1)) * sum / total;
-        bent.rootTranslation(f) += moved;
-        for (size_t side = 0; side < 2; ++side) {
-            const double keep = held[side][size_t(f - first)];
-            if (keep <= 0)
-                continue;
-            const Vector3d now = loose[size_t(f - first)][side] + moved;
-            const Vector3d target = keep * pinned[side][size_t(f - first)] + (1 - keep) * now;
-            reachWithLeg(bent, f, legs[side], target, bends[side]);
+        moved[size_t(f - first)] = smooth(double(edgeOf(f) + 1) / (radius + 1)) * sum / total;
+    }
+    // Where each foot goes: on the ground its pin; in the air it moves with the body as the
+    // clip moves it, carrying a correction that turns smoothly from the one it left the ground
+    // with to the one it lands with (the swing absorbs the difference, nothing pops), let go
+    // over kReleaseSeconds where no hold comes before or after. The hold fades in and out at
+    // the warp's ends, where the warp itself fades to nothing.
+    std::array<std::vector<Vector3d>, 2> targets;
+    for (size_t side = 0; side < 2; ++side) {
+        const std::vector<Run> &mine = runs[side];
+        if (mine.empty())
+            continue; // a foot never on the ground goes with the body
+        targets[side].resize(size_t(span));
+        auto carried = [&](int f) {
+            return loose[size_t(f - first)][side] + moved[size_t(f - first)];
+        };
+        size_t next = 0; // the first run that ends at f or later
+        for (int f = first; f <= last; ++f) {
+            while (next < mine.size() && mine[next].to < f)
+                ++next;
+            Vector3d target = carried(f);
+            if (next < mine.size() && mine[next].from <= f) {
+                target = mine[next].pin;
+            } else if (next == 0) {
+                const double away = mine[0].from - f;
+                target +=
+                    (1 - smooth(away / (release + 1))) * (mine[0].pin - carried(mine[0].from));
+            } else if (next == mine.size()) {
+                const double away = f - mine.back().to;
+                target += (1 - smooth(away / (release + 1))) *
+                          (mine.back().pin - carried(mine.back().to));
+            } else {
+                const Run &left = mine[next - 1], &right = mine[next];
+                const double t = smooth(double(f - left.to) / (right.from - left.to));
+                target +=
+                    (1 - t) * (left.pin - carried(left.to)) + t * (right.pin - carried(right.from));
+            }
+            const double keep = smooth(double(edgeOf(f) + 1) / fade);
+            targets[side][size_t(f - first)] = keep * target + (1 - keep) * carried(f);
         }
+    }
+    for (int f = first; f <= last; ++f) {
+        bent.rootTranslation(f) += moved[size_t(f - first)];
+        for (size_t side = 0; side < 2; ++side)
+            if (!runs[side].empty())
+                reachWithLeg(bent, f, legs[side], targets[side][size_t(f - first)], bends[side]);
     }
 }
 
