@@ -3,6 +3,8 @@
 #include "database/MotionDatabase.h"
 #include "sketch/SketchQuery.h"
 
+#include <QScopeGuard>
+
 #include <algorithm>
 
 namespace ms {
@@ -48,7 +50,9 @@ void SketchSearch::setDatabase(std::shared_ptr<const MotionDatabase> database)
 {
     m_database = std::move(database);
     m_lifter = m_database ? std::make_shared<const PoseLifter>(*m_database) : nullptr;
-    m_readSketch = {}; // (its readings were of another database's poses)
+    // A reading still running was made with the old lifter, and so were the readings kept.
+    m_reading.cancel();
+    m_readSketch = {};
     m_readings.clear();
     for (const std::unique_ptr<LiveSearch> &search : m_searches)
         search->setDatabase(m_database);
@@ -70,6 +74,7 @@ void SketchSearch::searchNow()
 {
     m_changedWhileReading = false;
     if (!m_database || !m_lifter) {
+        m_reading.cancel();
         emit message(tr("Open a motion database to search (File ▸ Open Database)"));
         return;
     }
@@ -83,6 +88,7 @@ void SketchSearch::searchNow()
     if (m_sketch.pointCount() == 0 &&
         std::none_of(m_sketch.keyframes.begin(), m_sketch.keyframes.end(),
                      [](const SketchKeyframe &k) { return k.joints.has_value(); })) {
+        m_reading.cancel();
         clear();
         emit message(tr("Draw a stick figure to search"));
         return;
@@ -97,8 +103,12 @@ void SketchSearch::searchNow()
             return r;
         },
         [this, clear, sketch = m_sketch](const std::shared_ptr<Reading> &r) {
-            if (m_changedWhileReading)
-                QMetaObject::invokeMethod(this, &SketchSearch::searchNow, Qt::QueuedConnection);
+            // Whatever changed meanwhile, even in answer to what this reading says, is read
+            // next.
+            const auto readAgain = qScopeGuard([this] {
+                if (m_changedWhileReading)
+                    QMetaObject::invokeMethod(this, &SketchSearch::searchNow, Qt::QueuedConnection);
+            });
             m_readSketch = sketch;
             m_readings = r->keyframes;
             emit readingsChanged();
