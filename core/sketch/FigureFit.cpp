@@ -77,10 +77,15 @@ void FigureFit::measureInk(Candidate &c) const
         total += edge.length;
         if (used[e])
             continue;
-        int off = 0;
-        for (const Vector2d &p : edge.ink)
-            off += !onTheFigure(p);
-        const double share = edge.ink.empty() ? 1.0 : off / double(edge.ink.size());
+        // By length, piece by piece (the ink's two ends sit on junctions of the figure).
+        double off = 0, drawn = 0;
+        for (size_t i = 1; i < edge.ink.size(); ++i) {
+            const double piece = (edge.ink[i] - edge.ink[i - 1]).norm();
+            drawn += piece;
+            if (!onTheFigure(0.5 * (edge.ink[i] + edge.ink[i - 1])))
+                off += piece;
+        }
+        const double share = drawn > 0 ? off / drawn : 1.0;
         left += edge.length * share;
         again += edge.length * (1 - share);
     }

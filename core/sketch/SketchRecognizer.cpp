@@ -85,6 +85,14 @@ Drawing linesOf(const std::vector<Stroke> &strokes, double scale)
     return drawing;
 }
 
+// Whether a reading is no figure: too costly, or leaving ink over. Ink drawn over the figure's
+// own lines again (a line gone over) is no ink left over, and costs nothing here.
+bool refused(const FigureFit::Candidate &c, const RecognitionWeights &w)
+{
+    return c.cost > w.worstReading || c.unexplained > w.mostUnexplained ||
+           c.cost - w.unexplainedInk * c.retraced > w.refusedReading;
+}
+
 // The reading kept over the heads tried, and what is said when it is no figure.
 struct Chosen
 {
@@ -123,9 +131,11 @@ void readWithHead(const Drawing &drawing, const HeadFinder &heads, const HeadCho
         r.figure ? r.figure->cost + weights.headLikenessCost * (likeliest - choice.likeness) : 0;
     if (chosen.reading) {
         const std::optional<FigureFit::Candidate> &kept = chosen.reading->figure;
-        const bool refused = kept && kept->cost > weights.worstReading;
+        const bool keptRefused = kept && refused(*kept, weights);
+        // A refused reading gives way to any that is not, or that costs less.
         if (!(r.figure &&
-              (!kept || score < chosen.score || (refused && r.figure->cost < kept->cost))))
+              (!kept || score < chosen.score ||
+               (keptRefused && (!refused(*r.figure, weights) || r.figure->cost < kept->cost)))))
             return;
     }
     chosen.score = score;
@@ -161,7 +171,8 @@ Result<RecognizedFigure> SketchRecognizer::recognize(const std::vector<Stroke> &
     // hips, raised arms joined) on a figure drawn without a head. Not when that stroke is all
     // there is: "only a head is drawn" tells the user more than any reading of it as a body.
     if (choices.front().head && chosen.reading &&
-        (!chosen.reading->figure || chosen.reading->figure->cost > weights.poorReading))
+        (!chosen.reading->figure || chosen.reading->figure->cost > weights.poorReading ||
+         refused(*chosen.reading->figure, weights)))
         readWithHead(drawing, heads, {}, choices.front().likeness, weights, chosen);
 
     // A reading this poor (an arm taken for a leg, most of the ink unexplained) is no
@@ -169,11 +180,10 @@ Result<RecognizedFigure> SketchRecognizer::recognize(const std::vector<Stroke> &
     if (!chosen.reading || !chosen.reading->figure ||
         chosen.reading->figure->cost > weights.worstReading)
         return R::failure(chosen.reason);
-    // Ink drawn over the figure's own lines again (a line gone over) is no ink left over.
     const FigureFit::Candidate &read = *chosen.reading->figure;
     if (read.unexplained > weights.mostUnexplained)
         return R::failure(Tr::tr("strokes are left over: draw one stick figure per keyframe"));
-    if (read.cost - weights.unexplainedInk * read.retraced > weights.refusedReading)
+    if (refused(read, weights))
         return R::failure(Tr::tr("the strokes hardly make a stick figure"));
     RecognizedFigure figure = JointPlacement(*chosen.reading->graph, drawing.scale, weights)
                                   .place(*chosen.reading->figure, chosen.head);
