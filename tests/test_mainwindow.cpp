@@ -882,6 +882,12 @@ void TestMainWindow::jointsOfARigAreMappedByHand()
     QVERIFY2(character.ok(), qPrintable(character.error()));
     QCOMPARE(character->humanoid().source(), HumanoidMap::Source::User);
     QCOMPARE(character->humanoid().jointNames(read.skeleton()), chosen);
+    // From then on every motion on that rig is mapped the user's way (a Warp, a Mirror, a
+    // blend's foot lock find the joints by detect()), whatever its names or shape suggest.
+    const Result<HumanoidMap> detected = HumanoidMap::detect(read);
+    QVERIFY2(detected.ok(), qPrintable(detected.error()));
+    QCOMPARE(detected->source(), HumanoidMap::Source::User);
+    QCOMPARE(detected->jointNames(read.skeleton()), chosen);
 }
 
 // Settings ▸ Language: the open window speaks Japanese at once (menus with their accelerators,

@@ -68,6 +68,8 @@ Result<Character> Character::fromMotion(Motion rig, QString path, int take, cons
         return Result<Character>::failure(
             QCoreApplication::translate("Character", "%1 cannot be the character: it is %2")
                 .arg(QFileInfo(path).fileName(), map.error()));
+    if (!mapFile.isEmpty())
+        HumanoidMap::rememberGiven(rig.skeleton(), *map);
     // Only the reference pose is kept: a rig file's animation says nothing about the motion.
     if (rig.frameCount() > 1)
         rig = *cut(rig, 0, 0);

@@ -5,6 +5,8 @@
 #include "motion/Motion.h"
 
 #include <QCoreApplication>
+#include <QHash>
+#include <QMutex>
 
 namespace ms {
 
@@ -60,9 +62,42 @@ QString HumanoidMap::checkStructure(const Skeleton &s, const std::array<int, kSt
     return {};
 }
 
+namespace {
+
+// The maps users gave, by the skeleton's signature (joint names and hierarchy).
+struct GivenMaps
+{
+    QMutex lock;
+    QHash<QString, HumanoidMap> bySkeleton;
+};
+
+GivenMaps &givenMaps()
+{
+    static GivenMaps maps;
+    return maps;
+}
+
+} // namespace
+
+void HumanoidMap::rememberGiven(const Skeleton &skeleton, const HumanoidMap &map)
+{
+    const QString signature = skeleton.signature();
+    GivenMaps &given = givenMaps();
+    const QMutexLocker locked(&given.lock);
+    given.bySkeleton.insert(signature, map);
+}
+
 Result<HumanoidMap> HumanoidMap::detect(const Skeleton &skeleton,
                                         const std::vector<Eigen::Vector3d> &referencePose)
 {
+    {
+        GivenMaps &given = givenMaps();
+        const QMutexLocker locked(&given.lock);
+        if (!given.bySkeleton.isEmpty())
+            if (const auto it = given.bySkeleton.constFind(skeleton.signature());
+                it != given.bySkeleton.cend())
+                return *it;
+    }
     detail::StickJointIndices byName = detail::matchJointNames(skeleton);
     rootPelvisAboveTheSpine(skeleton, byName);
     if (checkStructure(skeleton, byName).isEmpty())

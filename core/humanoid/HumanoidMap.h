@@ -28,6 +28,12 @@ public:
     static Result<HumanoidMap> detect(const Motion &motion);
     // A user's choice: one skeleton joint name per stick joint, in StickJoint order.
     static Result<HumanoidMap> fromJointNames(const Skeleton &skeleton, const QStringList &names);
+    // A map the user gave for a skeleton (a rig's joints mapped by hand): from then on, in
+    // this process, detect() gives it for every motion on that skeleton, before names or
+    // shape. A character's motions are retargeted onto its rig and then mirrored, blended and
+    // bent towards drawings (PoseWarp) on it: none of that may fail on a rig whose names say
+    // nothing, once its user has said which joint is which.
+    static void rememberGiven(const Skeleton &skeleton, const HumanoidMap &map);
 
     int joint(StickJoint j) const { return m_joints[toIndex(j)]; }
     Source source() const { return m_source; }
