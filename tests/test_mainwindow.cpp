@@ -842,6 +842,9 @@ void TestMainWindow::theCompositionPlaysOnTheCharacter()
     ExportDialog::remember(inPlace, out);
     QCOMPARE(ExportDialog::lastFolder(window.database()->folder()), m_dir.path());
     QVERIFY(ExportDialog::lastOptions() == inPlace);
+    // ... with the name suggested in the format last written (hero.glb: a .glb again).
+    QCOMPARE(ExportDialog::suggestedPath(window.database()->folder(), u"composed.fbx"_qs),
+             QDir(m_dir.path()).filePath(u"composed.glb"_qs));
 
     // No character: the clips' own skeleton again.
     docks->setCharacter({});

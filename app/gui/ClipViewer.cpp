@@ -6,6 +6,7 @@
 #include "SkeletonViewport.h"
 #include "analysis/MotionAnalysis.h"
 #include "database/MotionDatabase.h"
+#include "gui/ExportDialog.h"
 #include "gui/TransportBar.h"
 #include "humanoid/HumanoidMap.h"
 #include "io/MotionFile.h"
@@ -196,17 +197,20 @@ void ClipViewer::exportMotion()
         emit statusMessage(tr("Nothing to export: choose a clip or import a motion first"), 5000);
         return;
     }
+    // Where exports go, never beside the clip in the motion library.
     const QFileInfo shown(m_path);
-    const QString suggested =
-        shown.absolutePath() + u'/' + shown.completeBaseName() + QStringLiteral("_export.fbx");
+    const QString suggested = ExportDialog::suggestedPath(
+        shown.absolutePath(), shown.completeBaseName() + QStringLiteral("_export.fbx"));
     const QString path = QFileDialog::getSaveFileName(
         this, tr("Export Motion"), suggested, tr("FBX (*.fbx);;BVH (*.bvh);;glTF binary (*.glb)"));
     if (path.isEmpty())
         return;
-    if (const Status saved = MotionFile::save(*m_motion, path); !saved)
+    if (const Status saved = MotionFile::save(*m_motion, path); !saved) {
         QMessageBox::warning(this, tr("Export failed"), saved.error());
-    else
+    } else {
+        ExportDialog::rememberPlace(path);
         emit statusMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
+    }
 }
 
 void ClipViewer::showMotion(std::shared_ptr<Motion> motion, const QString &title)

@@ -459,7 +459,7 @@ void CompositionDocks::exportOutput()
     const QString name =
         m_character ? m_character->name() + u"_composed.fbx"_qs : u"composed.fbx"_qs;
     ExportDialog dialog(motion->motion.frameCount(), motion->motion.fps(), name, window);
-    dialog.setPath(QDir(ExportDialog::lastFolder(m_folder)).filePath(name));
+    dialog.setPath(ExportDialog::suggestedPath(m_folder, name));
     dialog.setOptions(m_exportDefaults ? *m_exportDefaults : ExportDialog::lastOptions());
     if (dialog.exec() != QDialog::Accepted || dialog.path().isEmpty())
         return;

@@ -24,6 +24,7 @@ namespace {
 
 const QString kOptionsKey = u"export/options"_qs;
 const QString kFolderKey = u"export/folder"_qs;
+const QString kSuffixKey = u"export/suffix"_qs;
 
 bool inside(const QString &folder, const QString &path)
 {
@@ -159,11 +160,27 @@ QString ExportDialog::lastFolder(const QString &databaseFolder)
                                                                       : QDir::homePath();
 }
 
+QString ExportDialog::suggestedPath(const QString &databaseFolder, const QString &name)
+{
+    const QString suffix = QSettings().value(kSuffixKey).toString().toLower();
+    const QFileInfo file(name);
+    const bool known = suffix == u"fbx"_qs || suffix == u"bvh"_qs || suffix == u"glb"_qs;
+    return QDir(lastFolder(databaseFolder))
+        .filePath(known ? file.completeBaseName() + u'.' + suffix : file.fileName());
+}
+
 void ExportDialog::remember(const ExportOptions &options, const QString &path)
 {
+    QSettings().setValue(kOptionsKey,
+                         QJsonDocument(options.toJson()).toJson(QJsonDocument::Compact));
+    rememberPlace(path);
+}
+
+void ExportDialog::rememberPlace(const QString &path)
+{
     QSettings settings;
-    settings.setValue(kOptionsKey, QJsonDocument(options.toJson()).toJson(QJsonDocument::Compact));
     settings.setValue(kFolderKey, QFileInfo(path).absolutePath());
+    settings.setValue(kSuffixKey, QFileInfo(path).suffix().toLower());
 }
 
 void ExportDialog::browse()

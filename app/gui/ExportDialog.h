@@ -28,10 +28,15 @@ public:
     ExportOptions options() const;
     void setOptions(const ExportOptions &options);
 
-    // What the next export starts from; remembered() keeps them when one is written.
+    // What the next export starts from; remember() keeps them when one is written.
     static ExportOptions lastOptions();
     static QString lastFolder(const QString &databaseFolder);
+    // Where a file called `name` ("composed.fbx") is suggested: in lastFolder(), in the format
+    // last exported (a user who exports glTF gets .glb again, not .fbx every time).
+    static QString suggestedPath(const QString &databaseFolder, const QString &name);
     static void remember(const ExportOptions &options, const QString &path);
+    // The folder and format of an export made without these options (File ▸ Export Motion).
+    static void rememberPlace(const QString &path);
 
 private:
     void browse();
