@@ -12,8 +12,8 @@ namespace ms {
 // A stick figure read from a drawing.
 struct RecognizedFigure
 {
-    SketchJoints joints{}; // canvas pixels; shoulders at the Neck, hips at the Pelvis
-    double confidence = 0; // 0..1: how well the strokes fit a stick figure
+    SketchJoints joints{};     // canvas pixels; shoulders at the Neck, hips at the Pelvis
+    double confidence = 0;     // 0..1: how well the strokes fit a stick figure
     double unexplainedInk = 0; // the share of the body's ink that no part of the figure draws
     // Whether "Left" joints are really the figure's left (from the left-limb pen); otherwise
     // the left/right labels of each limb pair are arbitrary and the lifter tries both.
