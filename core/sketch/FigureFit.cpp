@@ -1,5 +1,7 @@
 #include "sketch/FigureFit.h"
 
+#include "sketch/Ink.h"
+
 #include <QCoreApplication>
 
 #include <algorithm>
@@ -59,15 +61,9 @@ void FigureFit::measureInk(Candidate &c) const
             if (!used[e])
                 continue;
             const std::vector<Vector2d> &line = m_graph.edges()[e].points;
-            for (size_t i = 1; i < line.size(); ++i) {
-                const Vector2d d = line[i] - line[i - 1];
-                const double t =
-                    d.squaredNorm() > 0
-                        ? std::clamp((p - line[i - 1]).dot(d) / d.squaredNorm(), 0.0, 1.0)
-                        : 0.0;
-                if ((line[i - 1] + t * d - p).norm() <= near)
+            for (size_t i = 1; i < line.size(); ++i)
+                if (ink::squaredDistanceToSegment(p, line[i - 1], line[i]) <= near * near)
                     return true;
-            }
         }
         return false;
     };
