@@ -22,11 +22,8 @@ void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
     const int frames = clip.frameCount();
     const int fade = std::max(2, int(std::lround(kEdgeSeconds * clip.fps())));
     const int release = std::max(2, int(std::lround(kReleaseSeconds * clip.fps())));
-    const LegJoints legs[2] = {{map.joint(StickJoint::LeftHip), map.joint(StickJoint::LeftKnee),
-                                map.joint(StickJoint::LeftAnkle)},
-                               {map.joint(StickJoint::RightHip), map.joint(StickJoint::RightKnee),
-                                map.joint(StickJoint::RightAnkle)}};
-    const Vector3d bends[2] = {kneeBendOf(clip, legs[0]), kneeBendOf(clip, legs[1])};
+    const std::array<LegJoints, 2> legs = legsOf(map);
+    const std::array<Vector3d, 2> bends = kneeBendsOf(clip, legs);
     auto smooth = [](double t) {
         t = std::clamp(t, 0.0, 1.0);
         return t * t * (3 - 2 * t);

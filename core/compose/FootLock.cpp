@@ -9,12 +9,8 @@
 namespace ms {
 
 FootLock::FootLock(const HumanoidMap &map, double fps)
-    : m_fade(std::max(2, int(std::lround(0.12 * fps))))
+    : m_fade(std::max(2, int(std::lround(0.12 * fps)))), m_legs(legsOf(map))
 {
-    m_legs[0] = {map.joint(StickJoint::LeftHip), map.joint(StickJoint::LeftKnee),
-                 map.joint(StickJoint::LeftAnkle)};
-    m_legs[1] = {map.joint(StickJoint::RightHip), map.joint(StickJoint::RightKnee),
-                 map.joint(StickJoint::RightAnkle)};
 }
 
 bool FootLock::apply(Motion &out, int f, const std::array<bool, 2> &planted)

@@ -73,27 +73,38 @@ Eigen::Vector3d reachWithLeg(Motion &motion, int frame, const LegJoints &leg,
     return pose.positions[size_t(leg.ankle)];
 }
 
-Eigen::Vector3d kneeBendOf(const Motion &motion, const LegJoints &leg)
+std::array<LegJoints, 2> legsOf(const HumanoidMap &map)
 {
-    Eigen::Vector3d bend = Eigen::Vector3d::Zero();
-    double most = 0;
+    return {LegJoints{map.joint(StickJoint::LeftHip), map.joint(StickJoint::LeftKnee),
+                      map.joint(StickJoint::LeftAnkle)},
+            LegJoints{map.joint(StickJoint::RightHip), map.joint(StickJoint::RightKnee),
+                      map.joint(StickJoint::RightAnkle)}};
+}
+
+std::array<Eigen::Vector3d, 2> kneeBendsOf(const Motion &motion,
+                                           const std::array<LegJoints, 2> &legs)
+{
+    std::array<Eigen::Vector3d, 2> bends{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    std::array<double, 2> most{0, 0};
     WorldPose pose;
     for (int f = 0; f < motion.frameCount(); ++f) {
         computeWorldPose(motion, f, pose);
-        const Eigen::Vector3d hip = pose.positions[size_t(leg.hip)];
-        const Eigen::Vector3d knee = pose.positions[size_t(leg.knee)];
-        const Eigen::Vector3d ankle = pose.positions[size_t(leg.ankle)];
-        const Eigen::Vector3d line = ankle - hip;
-        if (line.norm() < 1e-9)
-            continue;
-        const Eigen::Vector3d along = line.normalized();
-        const Eigen::Vector3d out = (knee - hip) - (knee - hip).dot(along) * along;
-        if (out.norm() > most) {
-            most = out.norm();
-            bend = pose.rotations[size_t(leg.hip)].conjugate() * out.normalized();
+        for (size_t side = 0; side < 2; ++side) {
+            const LegJoints &leg = legs[side];
+            const Eigen::Vector3d hip = pose.positions[size_t(leg.hip)];
+            const Eigen::Vector3d knee = pose.positions[size_t(leg.knee)];
+            const Eigen::Vector3d line = pose.positions[size_t(leg.ankle)] - hip;
+            if (line.norm() < 1e-9)
+                continue;
+            const Eigen::Vector3d along = line.normalized();
+            const Eigen::Vector3d out = (knee - hip) - (knee - hip).dot(along) * along;
+            if (out.norm() > most[side]) {
+                most[side] = out.norm();
+                bends[side] = pose.rotations[size_t(leg.hip)].conjugate() * out.normalized();
+            }
         }
     }
-    return bend;
+    return bends;
 }
 
 } // namespace ms

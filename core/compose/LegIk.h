@@ -1,8 +1,11 @@
 #pragma once
 
+#include "humanoid/HumanoidMap.h"
 #include "motion/Motion.h"
 
 #include <Eigen/Geometry>
+
+#include <array>
 
 namespace ms {
 
@@ -33,20 +36,24 @@ struct LegJoints
     int ankle = -1;
 };
 
+// A humanoid's legs, left then right.
+std::array<LegJoints, 2> legsOf(const HumanoidMap &map);
+
 // Bends one leg of `frame` of `motion` so that its ankle reaches `target` (world space), writing
 // the hip's and knee's local rotations; the ankle's local rotation is changed so the foot keeps
 // its world orientation. Returns where the ankle ends up (the target when it is in reach).
 // kneeBend, when not zero, is the way the knee points in the hip joint's own frame (see
-// kneeBendOf): a leg held nearly straight has no bend plane of its own, and taking the knee's
+// kneeBendsOf): a leg held nearly straight has no bend plane of its own, and taking the knee's
 // tiny offset from the hip-target line for one lets the knee flip to the back from one frame
 // to the next.
 Eigen::Vector3d reachWithLeg(Motion &motion, int frame, const LegJoints &leg,
                              const Eigen::Vector3d &target,
                              const Eigen::Vector3d &kneeBend = Eigen::Vector3d::Zero());
 
-// The way the knee points, in the hip joint's own frame, at the frame of `motion` where the leg
-// is bent most (a hinge bends one way, so this holds for every frame); zero for a leg that is
-// never bent.
-Eigen::Vector3d kneeBendOf(const Motion &motion, const LegJoints &leg);
+// The way each knee points, in its hip joint's own frame, at the frame of `motion` where that
+// leg is bent most (a hinge bends one way, so this holds for every frame); zero for a leg that
+// is never bent.
+std::array<Eigen::Vector3d, 2> kneeBendsOf(const Motion &motion,
+                                           const std::array<LegJoints, 2> &legs);
 
 } // namespace ms
