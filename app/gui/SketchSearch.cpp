@@ -6,6 +6,7 @@
 #include <QScopeGuard>
 
 #include <algorithm>
+#include <utility>
 
 namespace ms {
 
@@ -52,8 +53,7 @@ void SketchSearch::setDatabase(std::shared_ptr<const MotionDatabase> database)
     m_lifter = m_database ? std::make_shared<const PoseLifter>(*m_database) : nullptr;
     // A reading still running was made with the old lifter, and so were the readings kept.
     m_reading.cancel();
-    m_readSketch = {};
-    m_readings.clear();
+    m_read = std::make_shared<const EarlierReadings>();
     for (const std::unique_ptr<LiveSearch> &search : m_searches)
         search->setDatabase(m_database);
     searchNow();
@@ -94,10 +94,8 @@ void SketchSearch::searchNow()
         return;
     }
     // Keyframes drawn as they were when last read keep their readings.
-    auto earlier =
-        std::make_shared<const EarlierReadings>(EarlierReadings{m_readSketch, m_readings});
     m_reading.run(
-        [lifter = m_lifter, sketch = m_sketch, earlier](const std::atomic<bool> &) {
+        [lifter = m_lifter, sketch = m_sketch, earlier = m_read](const std::atomic<bool> &) {
             auto r = std::make_shared<Reading>();
             r->queries = SketchQuery::queries(sketch, *lifter, {}, &r->keyframes, earlier.get());
             return r;
@@ -109,13 +107,15 @@ void SketchSearch::searchNow()
                 if (m_changedWhileReading)
                     QMetaObject::invokeMethod(this, &SketchSearch::searchNow, Qt::QueuedConnection);
             });
-            m_readSketch = sketch;
-            m_readings = r->keyframes;
+            const auto made = std::make_shared<const EarlierReadings>(
+                EarlierReadings{sketch, std::move(r->keyframes)});
+            m_read = made;
+            const std::vector<KeyframeReading> &read = made->readings;
             emit readingsChanged();
             QStringList problems;
-            for (size_t k = 0; k < r->keyframes.size(); ++k)
-                if (r->keyframes[k].hypotheses.empty() && !sketch.keyframes[k].strokes.empty())
-                    problems << tr("keyframe %1: %2").arg(k + 1).arg(r->keyframes[k].reason);
+            for (size_t k = 0; k < read.size(); ++k)
+                if (read[k].hypotheses.empty() && !sketch.keyframes[k].strokes.empty())
+                    problems << tr("keyframe %1: %2").arg(k + 1).arg(read[k].reason);
             if (!r->queries) {
                 clear();
                 emit message(problems.isEmpty() ? r->queries.error() : problems.join(u"; "_qs));
@@ -128,7 +128,7 @@ void SketchSearch::searchNow()
                 m_keyTimes.push_back(query.times());
                 m_drawings.push_back(query.drawings());
             }
-            m_readKeyframes = SketchQuery::readKeyframes(sketch, m_readings);
+            m_readKeyframes = SketchQuery::readKeyframes(sketch, read);
             SearchOptions options;
             options.top = m_top;
             for (size_t s = 0; s < r->queries->size(); ++s)

@@ -42,8 +42,9 @@ public slots:
     const std::vector<std::vector<int>> &segments() const { return m_segments; }
     // The sketch last read and what was read of each of its keyframes (recognised figure, 3D
     // readings): what the results now coming were searched for.
-    const Sketch &readSketch() const { return m_readSketch; }
-    const std::vector<KeyframeReading> &readings() const { return m_readings; }
+    // (Both until the next reading is in.)
+    const Sketch &readSketch() const { return m_read->sketch; }
+    const std::vector<KeyframeReading> &readings() const { return m_read->readings; }
     // The times of each segment's keyframes as last searched (those read), in seconds: what a
     // composition's timing follows.
     const std::vector<std::vector<double>> &keyTimes() const { return m_keyTimes; }
@@ -74,8 +75,9 @@ private:
     std::vector<std::vector<int>> m_segments;
     bool m_changedWhileReading = false; // the sketch changed after the running reading began
     Sketch m_sketch;
-    Sketch m_readSketch;
-    std::vector<KeyframeReading> m_readings;
+    // The sketch last read and its readings, shared with the next reading, which takes those
+    // of keyframes drawn the same (not copied on every change).
+    std::shared_ptr<const EarlierReadings> m_read = std::make_shared<const EarlierReadings>();
     std::vector<std::vector<double>> m_keyTimes;
     std::vector<std::vector<DrawnPose>> m_drawings;
     std::vector<std::vector<int>> m_readKeyframes;
