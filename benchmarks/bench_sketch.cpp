@@ -220,37 +220,47 @@ void storyboards(const MotionDatabase &db, const PoseLifter &lifter,
         const int dataset = datasetOf(source);
         options.accept = [&](const DatabaseMotion &m) { return datasetOf(m) == dataset; };
         options.top = 10;
-        auto score = [&](const Query &query, RankingScores &s, RankingScores &m,
-                         std::map<int, int> *tally) {
+        // Whether each of a query's top 10 has the source's label, strict and merged.
+        struct Ranked
+        {
             std::vector<bool> same, sameMerged;
+            std::vector<int> motions;
+        };
+        auto ranked = [&](const Query &query) {
+            Ranked out;
             if (!query.keyframes.empty())
                 for (const SearchResult &r : SearchEngine::search(db, query, options)) {
-                    same.push_back(db.motion(r.motion).label == source.label);
-                    sameMerged.push_back(mergedLabel(db.motion(r.motion).label) ==
-                                         mergedLabel(source.label));
-                    if (tally)
-                        ++(*tally)[r.motion];
+                    out.same.push_back(db.motion(r.motion).label == source.label);
+                    out.sameMerged.push_back(mergedLabel(db.motion(r.motion).label) ==
+                                             mergedLabel(source.label));
+                    out.motions.push_back(r.motion);
                 }
-            s.add(same);
-            m.add(sameMerged);
+            return out;
         };
+        auto score = [](const Ranked &r, RankingScores &s, RankingScores &m) {
+            s.add(r.same);
+            m.add(r.sameMerged);
+        };
+        std::vector<int> rows;
         Query truth;
         for (int c = 0; c < count; ++c) {
-            const int row = source.firstKeyframe + std::min(n - 1, (c + 1) * n / (count + 1));
+            rows.push_back(source.firstKeyframe + std::min(n - 1, (c + 1) * n / (count + 1)));
             truth.keyframes.push_back(
-                {source.keyframes[size_t(row - source.firstKeyframe)] / std::max(1.0, source.fps),
-                 {poseFeatures(db.keyframePose(row))},
+                {source.keyframes[size_t(rows.back() - source.firstKeyframe)] /
+                     std::max(1.0, source.fps),
+                 {poseFeatures(db.keyframePose(rows.back()))},
                  {}});
         }
+        // The true poses are searched once: they are the same query in every column.
+        const Ranked byTruth = ranked(truth);
         for (int f = 0; f < 2; ++f)
             for (int c = 0; c < 2; ++c) {
-                score(truth, strict[f][c][Truth], merged[f][c][Truth], nullptr);
+                score(byTruth, strict[f][c][Truth], merged[f][c][Truth]);
                 SketchSynthesizer synthesizer{seed,
                                               f == 0 ? DrawingStyle{} : DrawingStyle::secondHand()};
                 Sketch drawing, exact;
                 for (int k = 0; k < count; ++k) {
-                    const int row =
-                        source.firstKeyframe + std::min(n - 1, (k + 1) * n / (count + 1));
+                    const int row = rows[size_t(k)];
                     // One camera sees the body turn as the clip turns; a camera per keyframe
                     // sees each pose on its own.
                     const StickPose seen =
@@ -274,10 +284,12 @@ void storyboards(const MotionDatabase &db, const PoseLifter &lifter,
                 for (const KeyframeReading &r : readings)
                     refused[f][c] += !r.figure;
                 keyframes[f][c] += count;
-                score(exactly ? exactly->front() : Query{}, strict[f][c][Exact],
-                      merged[f][c][Exact], nullptr);
-                score(sketched ? sketched->front() : Query{}, strict[f][c][Drawn],
-                      merged[f][c][Drawn], &inTop10[f][c]);
+                score(ranked(exactly ? exactly->front() : Query{}), strict[f][c][Exact],
+                      merged[f][c][Exact]);
+                const Ranked bySketch = ranked(sketched ? sketched->front() : Query{});
+                score(bySketch, strict[f][c][Drawn], merged[f][c][Drawn]);
+                for (const int motion : bySketch.motions)
+                    ++inTop10[f][c][motion];
             }
     }
     std::printf("\n### Storyboards: one camera or one per keyframe, in the default hand and the "
