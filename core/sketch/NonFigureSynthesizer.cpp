@@ -92,7 +92,7 @@ NonFigureSynthesizer::NonFigureSynthesizer(quint32 seed, DrawingStyle style)
 
 double NonFigureSynthesizer::uniform(double lo, double hi)
 {
-    return lo + (hi - lo) * (static_cast<double>(m_random()) / 4294967296.0);
+    return SketchSynthesizer::uniform(m_random, lo, hi);
 }
 
 Vec2 NonFigureSynthesizer::around(const Vec2 &centre, double size)

@@ -58,11 +58,9 @@ public:
     {
     }
 
-    // Not std::uniform_real_distribution and friends: their output differs between standard
-    // libraries, and the benchmark's queries should be the same on every platform.
     double uniform(double lo = 0, double hi = 1)
     {
-        return lo + (hi - lo) * (static_cast<double>(m_random()) / 4294967296.0);
+        return SketchSynthesizer::uniform(m_random, lo, hi);
     }
     bool chance(double p) { return uniform() < p; }
     int index(int n) { return std::min(n - 1, static_cast<int>(uniform() * n)); }
@@ -356,6 +354,11 @@ DrawingStyle DrawingStyle::secondHand()
     return s;
 }
 
+double SketchSynthesizer::uniform(std::mt19937 &random, double lo, double hi)
+{
+    return lo + (hi - lo) * (static_cast<double>(random()) / 4294967296.0);
+}
+
 SketchJoints SketchSynthesizer::project(const StickPose &bodyPose, const SketchCamera &camera)
 {
     return projected(bodyPose, camera, 0);
@@ -382,7 +385,7 @@ SynthesisedKeyframe SketchSynthesizer::draw(const StickPose &bodyPose, const Ske
     // Habits of placement and proportion draw on the random source only when the style has
     // them, so that a hand without them draws what it always drew.
     const auto uniform = [this](double lo, double hi) {
-        return lo + (hi - lo) * (static_cast<double>(m_random()) / 4294967296.0);
+        return SketchSynthesizer::uniform(m_random, lo, hi);
     };
     SketchCamera placed = camera;
     if (m_style.smallest < 1)

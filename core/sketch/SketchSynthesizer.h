@@ -100,6 +100,11 @@ public:
     // the Head where a drawn head's centre goes (kDrawnHeadDistance from the neck).
     static SketchJoints project(const StickPose &bodyPose, const SketchCamera &camera);
 
+    // A number in [lo, hi) from the random source. Not std::uniform_real_distribution: its
+    // output differs between standard libraries, and the benchmarks' drawings should be the
+    // same on every platform.
+    static double uniform(std::mt19937 &random, double lo = 0, double hi = 1);
+
 private:
     DrawingStyle m_style;
     std::mt19937 m_random;
