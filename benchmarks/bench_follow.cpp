@@ -27,6 +27,7 @@
 
 #include <QCoreApplication>
 #include <QFile>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTextStream>
 
@@ -36,6 +37,7 @@
 #include <map>
 #include <numbers>
 #include <random>
+#include <set>
 
 using namespace ms;
 
@@ -44,8 +46,9 @@ namespace {
 struct Row
 {
     std::vector<double> fidelity;
-    std::vector<double> timing; // of the keys that the 0.5-2x speed bound lets land on time
+    std::vector<double> timing; // of the keys that the speed bound lets land on time
     int bounded = 0;            // keys the bound keeps off their time
+    std::vector<double> late;   // and how far, in frames
     double sliding = 0, slidingSteps = 0;
     int compositions = 0, fasterThanSources = 0, failed = 0;
     double speedRatio = 0;            // the largest output peak over its sources' peak
@@ -64,12 +67,13 @@ struct Row
         for (const double t : timing)
             onTime += t <= 1;
         std::printf(
-            "| %-50s | %4zu | %6.2f%% | %6.2f%% | %5.1f | %5.1f%% | %5d | %6.3f | %4d/%-4d | %5.2f "
-            "| %5.2f | %5.2f | %3d |\n",
+            "| %-50s | %4zu | %6.2f%% | %6.2f%% | %5.1f | %5.1f%% | %5d | %5.1f | %6.3f | %4d/%-4d "
+            "| %5.2f | %5.2f | %5.2f | %3d |\n",
             name, fidelity.size(), 100 * quantile(fidelity, 0.5), 100 * quantile(fidelity, 0.9),
             quantile(timing, 1.0), timing.empty() ? 0.0 : 100.0 * onTime / double(timing.size()),
-            bounded, slidingSteps ? sliding / slidingSteps : 0.0, fasterThanSources, compositions,
-            speedRatio, quantile(overUnwarped, 0.5), quantile(overUnwarped, 1.0), failed);
+            bounded, quantile(late, 0.5), slidingSteps ? sliding / slidingSteps : 0.0,
+            fasterThanSources, compositions, speedRatio, quantile(overUnwarped, 0.5),
+            quantile(overUnwarped, 1.0), failed);
     }
 };
 
@@ -296,11 +300,18 @@ int main(int argc, char *argv[])
                             row.fidelity.push_back(fit.keys[0].error);
                     }
                     // A key whose stretch from the one before needs more than 0.5-2x the clip's
-                    // speed is held off its time by the bound, and so is every later one.
+                    // speed, or would move a joint faster than the clip ever does, is held off
+                    // its time by the bound (the Warp says which), and so is every later one.
                     std::map<int, int> sourceFrame(made->segments[0].result.matches.begin(),
                                                    made->segments[0].result.matches.end());
+                    std::set<int> held;
+                    static const QRegularExpression heldNote(u"^keyframe (\\d+) plays at"_qs);
+                    for (const QString &note : made->motion->notes)
+                        if (const QRegularExpressionMatch m = heldNote.match(note); m.hasMatch())
+                            held.insert(m.captured(1).toInt() - 1);
                     bool allowed = true;
                     for (size_t k = 0; k < frames.size(); ++k) {
+                        allowed = allowed && !held.count(int(k));
                         if (k > 0) {
                             const int q0 = made->segments[0].keyFrames[k - 1].first;
                             const int q1 = made->segments[0].keyFrames[k].first;
@@ -311,8 +322,11 @@ int main(int argc, char *argv[])
                         if (allowed)
                             row.timing.push_back(
                                 std::abs((frames[k] - frames[0]) - (times[k] - times[0])));
-                        else
+                        else {
                             ++row.bounded;
+                            row.late.push_back(
+                                std::abs((frames[k] - frames[0]) - (times[k] - times[0])));
+                        }
                     }
                     const TransitionQuality whole = measureTransition(out, 0, out.frameCount() - 1);
                     row.sliding += whole.footSliding;
@@ -327,17 +341,17 @@ int main(int argc, char *argv[])
                     if (unwarpedPeak > 0)
                         row.overUnwarped.push_back(peak / unwarpedPeak);
                     row.speedRatio = std::max(row.speedRatio, ratio);
-                    row.fasterThanSources += ratio > 1.0;
+                    row.fasterThanSources += ratio > 1.001;
                     ++row.compositions;
                 }
             }
     }
-    std::printf("\n| %-50s | %4s | %7s | %7s | %5s | %6s | %5s | %6s | %9s | %5s | %5s | %6s | "
-                "%3s |\n|%s|------|---------|---------|-------|--------|-------|--------|---------"
-                "--|-------|-------|--------|-----|\n",
-                "drawings, camera, follow", "keys", "fid med", "fid p90", "t max", "t <= 1",
-                "bound", "cm/fr", "faster", "speed", "/f0", "/f0 mx", "bad",
-                std::string(52, '-').c_str());
+    std::printf(
+        "\n| %-50s | %4s | %7s | %7s | %5s | %6s | %5s | %5s | %6s | %9s | %5s | %5s | "
+        "%6s | %3s |\n|%s|------|---------|---------|-------|--------|-------|-------|------"
+        "--|-----------|-------|-------|--------|-----|\n",
+        "drawings, camera, follow", "keys", "fid med", "fid p90", "t max", "t <= 1", "bound",
+        "late", "cm/fr", "faster", "speed", "/f0", "/f0 mx", "bad", std::string(52, '-').c_str());
     for (int f = 0; f < 2; ++f)
         for (int c = 0; c < 2; ++c)
             for (int follow = 0; follow < 2; ++follow)
@@ -345,12 +359,13 @@ int main(int argc, char *argv[])
                                                         .arg(QString::fromLatin1(familyNames[f]),
                                                              QString::fromLatin1(cameraNames[c]))
                                                         .arg(follow)));
-    std::printf(
-        "\nfid: the delivered pose at each keyframe against the drawing's true joints "
-        "(body heights); t: keyframe timing error (frames) where the 0.5-2x speed bound allows; "
-        "bound: keys it keeps off their time; cm/fr: planted-foot sliding; "
-        "faster: compositions whose fastest joint outruns its clip's; speed: the largest "
-        "such ratio; /f0: the fastest joint against the same composition's at follow 0, "
-        "median and largest; bad: queries not read or not composed.\n");
+    std::printf("\nfid: the delivered pose at each keyframe against the drawing's true joints "
+                "(body heights); t: keyframe timing error (frames) where the speed bound (0.5-2x, "
+                "no joint sped up past its clip's fastest) allows; "
+                "bound: keys it keeps off their time; late: how far those are (median frames); "
+                "cm/fr: planted-foot sliding; "
+                "faster: compositions whose fastest joint outruns its clip's; speed: the largest "
+                "such ratio; /f0: the fastest joint against the same composition's at follow 0, "
+                "median and largest; bad: queries not read or not composed.\n");
     return 0;
 }

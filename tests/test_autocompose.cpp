@@ -541,7 +541,8 @@ void TestAutoCompose::theSketchsTimingIsFollowed()
 
 // Generate with the drawings: each keyframe's pose is nearer its drawing than the clip's own,
 // where the sketch has it; at follow 0 the composition is the one without drawings, bit for
-// bit; and an undone "Follow drawing" edit gives back the unwarped motion.
+// bit; "Follow drawing" set to 0 in the graph plays each segment's clip as the plain
+// composition does; and undone it gives back the bent motion.
 void TestAutoCompose::theDrawnPosesAreFollowed()
 {
     QVERIFY(m_database);
@@ -601,7 +602,25 @@ void TestAutoCompose::theDrawnPosesAreFollowed()
     }
     const GraphEvaluation off = bent->graph.evaluate();
     QVERIFY(off.ok());
-    QVERIFY(same(off.result->motion, plain->motion->motion));
+    // Each segment placed as the plain composition placed it (the first always is; a later
+    // one may have been placed after a longer bent one) plays the plain one's frames.
+    auto placed = [](const Composition &c, size_t s) {
+        QVariantMap warp = c.graph.node(c.segments[s].warpNode)->parameters;
+        warp.remove(u"drawings"_qs);
+        warp.remove(u"follow"_qs);
+        return std::pair(c.graph.node(c.segments[s].clipNode)->parameters, warp);
+    };
+    size_t asPlain = 0;
+    for (size_t s = 0; s < bent->segments.size(); ++s) {
+        if (placed(*bent, s) != placed(*plain, s))
+            continue;
+        const GraphEvaluation unbent = bent->graph.lastEvaluation(bent->segments[s].warpNode);
+        const GraphEvaluation captured = plain->graph.lastEvaluation(plain->segments[s].warpNode);
+        QVERIFY(unbent.ok() && captured.ok());
+        QVERIFY(same(unbent.result->motion, captured.result->motion));
+        ++asPlain;
+    }
+    QVERIFY(asPlain >= 1);
     while (undo.canUndo())
         undo.undo();
     const GraphEvaluation back = bent->graph.evaluate();

@@ -438,9 +438,20 @@ void TestCli::composeOptions()
     QCOMPARE(frames.size(), 5);
     const int first = frames[0].toInt();
     const QList<double> seconds = {0, 0.5, 1.0, 2.0, 2.3};
-    for (qsizetype k = 0; k < 5; ++k)
+    // A keyframe that would need a joint to move faster than its clip ever does plays late,
+    // and the notes say which (numbered as the sketch numbers its keyframes).
+    const QString notes = timed[u"notes"_qs].toVariant().toStringList().join(u'\n');
+    int late = 0;
+    for (qsizetype k = 0; k < 5; ++k) {
+        if (notes.contains(u"keyframe %1 plays"_qs.arg(k + 1))) {
+            QVERIFY(frames[k].toInt() > first + seconds[k] * 30);
+            ++late;
+            continue;
+        }
         QVERIFY2(std::abs(frames[k].toInt() - (first + seconds[k] * 30)) <= 1,
                  qPrintable(u"keyframe %1 at %2"_qs.arg(k + 1).arg(frames[k].toInt())));
+    }
+    QVERIFY2(late <= 1, qPrintable(notes));
     const QJsonArray asCaptured = plain[u"keyframe_frames"_qs].toArray();
     QCOMPARE(asCaptured.size(), 5);
     QVERIFY(asCaptured != frames);

@@ -106,6 +106,7 @@ private slots:
     void speedRefusesAbsurdFactors();
     void timeWarpPlaysKeysAtTheirTimes();
     void timeWarpKeepsWithinItsSpeeds();
+    void timeWarpSpeedsUpNoJointPastItsClip();
     void retargetCmuOntoBandai_data();
     void retargetCmuOntoBandai();
     void retargetRefusesNonHumanoids();
@@ -626,13 +627,47 @@ void TestCompose::timeWarpKeepsWithinItsSpeeds()
     QVERIFY2(map.ok(), qPrintable(map.error()));
     QCOMPARE(map->keyTimes()[1], 35.0);
     QCOMPARE(map->notes().size(), 1);
-    QVERIFY2(map->notes()[0].startsWith(u"keyframe 2 plays at frame 35, not 20"_qs),
+    QVERIFY2(map->notes()[0].startsWith(u"keyframe 2 plays 15 frame"_qs),
              qPrintable(map->notes()[0]));
     const Result<TimeMap> slow = TimeMap::through({10, 20}, {10, 60}, walk.frameCount());
     QCOMPARE(slow->keyTimes()[1], 30.0); // half speed at most
     QVERIFY(!TimeMap::through({30, 20}, {10, 20}, walk.frameCount()).ok());
     QVERIFY(!TimeMap::through({10, double(walk.frameCount())}, {10, 20}, walk.frameCount()).ok());
     QVERIFY(!TimeMap::through({10}, {10, 20}, walk.frameCount()).ok());
+}
+
+// Asked to play a walk 15% faster between two keys, with no joint faster than the
+// walk's own fastest step: the key still plays on time, the fastest steps are sped up least,
+// and no step of the retimed walk is longer than the walk's longest (within the cubic's
+// rounding). Asked for twice the speed, it cannot: the key moves and the note says why.
+void TestCompose::timeWarpSpeedsUpNoJointPastItsClip()
+{
+    LOAD(walk, kWalk);
+    const double peak = largestStep(walk);
+    const std::vector<double> limits = stepLimits(walk, peak);
+    QCOMPARE(limits.size(), size_t(walk.frameCount() - 1));
+    const Result<TimeMap> map =
+        TimeMap::through({10, 70}, {10, 62}, walk.frameCount(), 0.5, 2.0, limits);
+    QVERIFY2(map.ok(), qPrintable(map.error()));
+    QVERIFY2(map->notes().isEmpty(), qPrintable(map->notes().join(u'\n')));
+    QVERIFY(std::abs(map->keyTimes()[1] - 62) < 1e-6);
+    QVERIFY(std::abs(map->input(62) - 70) < 1e-6);
+    const Motion fast = timeWarped(walk, *map);
+    QVERIFY2(largestStep(fast) <= 1.02 * peak,
+             qPrintable(u"%1 against %2"_qs.arg(largestStep(fast)).arg(peak)));
+    // Uniformly sped up, the same stretch outruns the walk.
+    const Result<TimeMap> uniform = TimeMap::through({10, 70}, {10, 62}, walk.frameCount());
+    QVERIFY(largestStep(timeWarped(walk, *uniform)) > 1.1 * peak);
+
+    const Result<TimeMap> tooFast =
+        TimeMap::through({10, 70}, {10, 40}, walk.frameCount(), 0.5, 2.0, limits);
+    QVERIFY(tooFast.ok());
+    QVERIFY(tooFast->keyTimes()[1] > 41);
+    QCOMPARE(tooFast->notes().size(), 1);
+    QVERIFY2(tooFast->notes()[0].startsWith(u"keyframe 2 plays"_qs) &&
+                 tooFast->notes()[0].contains(u"faster than it ever does"_qs),
+             qPrintable(tooFast->notes()[0]));
+    QVERIFY(!TimeMap::through({10, 70}, {10, 58}, walk.frameCount(), 0.5, 2.0, {1.0, 2.0}).ok());
 }
 
 void TestCompose::speedTwiceTakesEveryOtherFrame()

@@ -22,12 +22,36 @@
     </message>
 </context>
 <context>
+    <name>TimeWarp</name>
+    <message numerus="yes">
+        <source>keyframe %1 plays %n frame(s) late</source>
+        <translation>
+            <numerusform>keyframe %1 plays %n frame late</numerusform>
+            <numerusform>keyframe %1 plays %n frames late</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>keyframe %1 plays %n frame(s) early</source>
+        <translation>
+            <numerusform>keyframe %1 plays %n frame early</numerusform>
+            <numerusform>keyframe %1 plays %n frames early</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>ms::CompositionController</name>
     <message numerus="yes">
         <source>Composed %1 (%n frames); Edit ▸ Undo brings back the graph before</source>
         <translation>
             <numerusform>Composed %1 (%n frame); Edit ▸ Undo brings back the graph before</numerusform>
             <numerusform>Composed %1 (%n frames); Edit ▸ Undo brings back the graph before</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1. %n note(s): %2</source>
+        <translation>
+            <numerusform>%1. Note: %2</numerusform>
+            <numerusform>%1. %n notes: %2</numerusform>
         </translation>
     </message>
 </context>

@@ -2114,8 +2114,32 @@ export options (convert, compose, export):
         <translation>キーフレーム %1 がキーフレーム %2 の後にありません</translation>
     </message>
     <message>
-        <source>keyframe %1 plays at frame %2, not %3: its clip would have to play faster than %4x or slower than %5x</source>
-        <translation>キーフレーム %1 はフレーム %3 ではなく %2 で再生されます: クリップを %4 倍より速く、または %5 倍より遅く再生する必要があるためです</translation>
+        <source>%1 frames need %2 speed limits, not %3</source>
+        <translation>%1 フレームには速さの上限が %2 個必要ですが、%3 個あります</translation>
+    </message>
+    <message>
+        <source>the speed limit of frame %1 is no number</source>
+        <translation>フレーム %1 の速さの上限が不正な数値です</translation>
+    </message>
+    <message numerus="yes">
+        <source>keyframe %1 plays %n frame(s) late</source>
+        <translation>
+            <numerusform>キーフレーム %1 は %n フレーム遅れて再生されます</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>keyframe %1 plays %n frame(s) early</source>
+        <translation>
+            <numerusform>キーフレーム %1 は %n フレーム早く再生されます</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: sooner, a joint would move faster than it ever does in its clip</source>
+        <translation>%1: それより早いと、関節がクリップ中のどの動きよりも速く動くためです</translation>
+    </message>
+    <message>
+        <source>%1: its clip would have to play faster than %2x or slower than %3x</source>
+        <translation>%1: クリップを %2 倍より速く、または %3 倍より遅く再生する必要があるためです</translation>
     </message>
 </context>
 <context>
@@ -2368,6 +2392,12 @@ export options (convert, compose, export):
     <message>
         <source>Cannot compose</source>
         <translation>合成できません</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1. %n note(s): %2</source>
+        <translation>
+            <numerusform>%1。注意 %n 件: %2</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -1,11 +1,13 @@
 #include "compose/TimeWarp.h"
 
+#include "compose/TransitionQuality.h"
 #include "motion/Resample.h"
 
 #include <QCoreApplication>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ms {
 
@@ -16,10 +18,25 @@ struct Tr
     Q_DECLARE_TR_FUNCTIONS(TimeWarp)
 };
 
+// The output frames input frames from..to take when each step j (frame j to j + 1) plays at
+// rate(j) input frames per output frame.
+template <class Rate> double playingTime(double from, double to, Rate rate)
+{
+    double time = 0;
+    for (int j = int(std::floor(from)); j < to; ++j) {
+        const double overlap = std::min(to, j + 1.0) - std::max(from, double(j));
+        if (overlap > 0)
+            time += overlap / rate(j);
+    }
+    return time;
+}
+
 } // namespace
 
 Result<TimeMap> TimeMap::through(const std::vector<double> &keys, const std::vector<double> &times,
-                                 int inputFrames, double slowest, double fastest)
+                                 int inputFrames, double slowest, double fastest,
+                                 const std::vector<double> &stepLimits,
+                                 const std::vector<int> &keyNumbers)
 {
     using R = Result<TimeMap>;
     if (keys.empty() || keys.size() != times.size())
@@ -30,6 +47,17 @@ Result<TimeMap> TimeMap::through(const std::vector<double> &keys, const std::vec
     if (!(slowest > 0) || !(fastest >= slowest))
         return R::failure(
             Tr::tr("the speeds allowed, %1x to %2x, are no range").arg(slowest).arg(fastest));
+    if (!stepLimits.empty() && stepLimits.size() != size_t(inputFrames - 1))
+        return R::failure(Tr::tr("%1 frames need %2 speed limits, not %3")
+                              .arg(inputFrames)
+                              .arg(inputFrames - 1)
+                              .arg(stepLimits.size()));
+    std::vector<double> limit(stepLimits.size());
+    for (size_t j = 0; j < limit.size(); ++j) {
+        if (std::isnan(stepLimits[j]))
+            return R::failure(Tr::tr("the speed limit of frame %1 is no number").arg(j));
+        limit[j] = std::clamp(stepLimits[j], slowest, fastest);
+    }
     for (size_t i = 0; i < keys.size(); ++i) {
         if (!std::isfinite(keys[i]) || !std::isfinite(times[i]) || keys[i] < 0 ||
             keys[i] > inputFrames - 1 || times[i] < 0)
@@ -44,32 +72,79 @@ Result<TimeMap> TimeMap::through(const std::vector<double> &keys, const std::vec
     TimeMap map;
     map.m_u = {0};
     map.m_x = {0};
+    auto rates = [&](double speed) {
+        return [&limit, speed](int j) { return std::min(limit[size_t(j)], speed); };
+    };
+    // Plays input frames up to `to` at `speed` where their limits allow, a knot at each frame.
+    auto playLimited = [&](double to, double speed) {
+        const double from = map.m_x.back();
+        for (int j = int(std::floor(from)); j < to; ++j) {
+            const double end = std::min(to, j + 1.0);
+            const double overlap = end - std::max(from, double(j));
+            if (overlap <= 0)
+                continue;
+            map.m_u.push_back(map.m_u.back() + overlap / rates(speed)(j));
+            map.m_x.push_back(end);
+        }
+    };
     for (size_t i = 0; i < keys.size(); ++i) {
-        const double dx = keys[i] - map.m_x.back();
+        const double from = map.m_x.back();
+        const double dx = keys[i] - from;
         const double asked = times[i];
         double at = map.m_u.back();
+        bool heldByJoints = false;
         if (dx > 0) {
             // The speed the stretch up to this key would need, within the bounds.
             const double du = asked - map.m_u.back();
             const double speed = du > 0 ? std::clamp(dx / du, slowest, fastest) : fastest;
-            at += dx / speed;
-            map.m_u.push_back(at);
-            map.m_x.push_back(keys[i]);
+            if (limit.empty()) {
+                at += dx / speed;
+                map.m_u.push_back(at);
+                map.m_x.push_back(keys[i]);
+            } else {
+                // The fast moves play at their limits, the rest faster to make up the time:
+                // the one speed s at which the stretch, each step at min(limit, s), takes du.
+                auto time = [&](double s) { return playingTime(from, keys[i], rates(s)); };
+                double s = fastest;
+                if (du > 0 && time(fastest) < du) {
+                    double low = speed;
+                    for (int n = 0; n < 60; ++n) {
+                        const double mid = 0.5 * (low + s);
+                        (time(mid) > du ? low : s) = mid;
+                    }
+                }
+                heldByJoints = du > 0 && dx / du <= fastest;
+                playLimited(keys[i], s);
+                at = map.m_u.back();
+            }
         }
-        if (std::abs(at - asked) > 0.5)
-            map.m_notes << Tr::tr("keyframe %1 plays at frame %2, not %3: its clip would have to "
-                                  "play faster than %4x or slower than %5x")
-                               .arg(i + 1)
-                               .arg(std::lround(at))
-                               .arg(std::lround(asked))
-                               .arg(fastest)
-                               .arg(slowest);
+        if (std::abs(at - asked) > 0.5) {
+            const int number = i < keyNumbers.size() ? keyNumbers[i] : int(i) + 1;
+            const int off = int(std::lround(std::abs(at - asked)));
+            const QString when = at > asked
+                                     ? Tr::tr("keyframe %1 plays %n frame(s) late", "", off)
+                                     : Tr::tr("keyframe %1 plays %n frame(s) early", "", off);
+            if (heldByJoints)
+                map.m_notes << Tr::tr("%1: sooner, a joint would move faster than it ever does in "
+                                      "its clip")
+                                   .arg(when.arg(number));
+            else
+                map.m_notes << Tr::tr("%1: its clip would have to play faster than %2x or slower "
+                                      "than %3x")
+                                   .arg(when.arg(number))
+                                   .arg(fastest)
+                                   .arg(slowest);
+        }
         map.m_keyTimes.push_back(at);
     }
-    // After the last key the clip plays at its own speed.
+    // After the last key the clip plays at its own speed (slower where its limits say so).
     if (inputFrames - 1 > map.m_x.back()) {
-        map.m_u.push_back(map.m_u.back() + (inputFrames - 1 - map.m_x.back()));
-        map.m_x.push_back(inputFrames - 1);
+        if (!limit.empty()) {
+            playLimited(inputFrames - 1, 1.0);
+        } else {
+            map.m_u.push_back(map.m_u.back() + (inputFrames - 1 - map.m_x.back()));
+            map.m_x.push_back(inputFrames - 1);
+        }
     }
     // Slopes of a monotone cubic (Fritsch–Butland): a weighted harmonic mean of the two
     // stretches' speeds inside, each end's own speed at the ends. Every speed is positive, so
@@ -92,14 +167,50 @@ Result<TimeMap> TimeMap::through(const std::vector<double> &keys, const std::vec
 }
 
 Result<TimeMap> TimeMap::fromFirstKey(const std::vector<double> &keys, std::vector<double> times,
-                                      double head, int inputFrames)
+                                      double head, int inputFrames,
+                                      const std::vector<double> &stepLimits,
+                                      const std::vector<int> &keyNumbers)
 {
     if (!keys.empty() && keys.size() == times.size()) {
-        const double shift = (head >= 0 ? head : keys.front()) - times.front();
+        // Played as captured, the head takes its own frames, or longer where it is limited.
+        double own = keys.front();
+        if (head < 0 && stepLimits.size() == size_t(inputFrames - 1) && keys.front() > 0)
+            own = playingTime(0, std::min(keys.front(), double(inputFrames - 1)),
+                              [&](int j) { return std::clamp(stepLimits[size_t(j)], 0.5, 1.0); });
+        const double shift = (head >= 0 ? head : own) - times.front();
         for (double &t : times)
             t += shift;
     }
-    return through(keys, times, inputFrames);
+    return through(keys, times, inputFrames, 0.5, 2.0, stepLimits, keyNumbers);
+}
+
+Result<TimeMap> TimeMap::belowPeak(const std::vector<double> &keys,
+                                   const std::vector<double> &times, double head,
+                                   const Motion &played, double peak,
+                                   const std::vector<int> &keyNumbers)
+{
+    std::vector<double> limits = stepLimits(played, peak);
+    Result<TimeMap> map = fromFirstKey(keys, times, head, played.frameCount(), limits, keyNumbers);
+    for (int round = 0; round < 4 && map; ++round) {
+        const std::vector<double> steps = largestSteps(timeWarped(played, *map));
+        bool tightened = false;
+        for (size_t u = 0; u < steps.size(); ++u) {
+            if (steps[u] <= peak * (1 + 1e-3))
+                continue;
+            const double from = map->input(double(u)), to = map->input(double(u + 1));
+            const double slower = (to - from) * peak / steps[u];
+            for (int j = int(std::floor(from)); j < to && size_t(j) < limits.size(); ++j) {
+                if (slower < limits[size_t(j)] && limits[size_t(j)] > 0.5) {
+                    limits[size_t(j)] = slower;
+                    tightened = true;
+                }
+            }
+        }
+        if (!tightened)
+            break;
+        map = fromFirstKey(keys, times, head, played.frameCount(), limits, keyNumbers);
+    }
+    return map;
 }
 
 double TimeMap::input(double u) const
@@ -136,6 +247,22 @@ int TimeMap::outputFrames() const
     // Up to the frame that shows the input's last one (a last key at a fractional time ends
     // the map between frames: the frame after it is the clip's last).
     return int(std::ceil(m_u.back() - 1e-6)) + 1;
+}
+
+std::vector<double> stepLimits(const Motion &played, double peak)
+{
+    // Each step is held to the limit of the fastest within two of it: the curve eases from one
+    // speed to the next over neighbouring steps, and would otherwise carry a faster speed into
+    // the fast step.
+    const std::vector<double> steps = largestSteps(played);
+    std::vector<double> limits(steps.size());
+    for (size_t j = 0; j < steps.size(); ++j) {
+        double fastest = 0;
+        for (size_t k = j > 2 ? j - 2 : 0; k < std::min(steps.size(), j + 3); ++k)
+            fastest = std::max(fastest, steps[k]);
+        limits[j] = fastest > 1e-12 ? peak / fastest : std::numeric_limits<double>::max();
+    }
+    return limits;
 }
 
 Motion timeWarped(const Motion &motion, const TimeMap &map)

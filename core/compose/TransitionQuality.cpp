@@ -33,19 +33,26 @@ std::vector<int> bodyJoints(const Motion &motion)
 
 } // namespace
 
-double largestStep(const Motion &motion)
+std::vector<double> largestSteps(const Motion &motion)
 {
     const std::vector<int> body = bodyJoints(motion);
-    double largest = 0;
+    std::vector<double> steps(size_t(std::max(0, motion.frameCount() - 1)), 0.0);
     std::vector<Eigen::Vector3d> previous;
     for (int f = 0; f < motion.frameCount(); ++f) {
         std::vector<Eigen::Vector3d> now = worldPositions(motion, f);
         if (f > 0)
             for (const int j : body)
-                largest = std::max(largest, (now[j] - previous[j]).norm());
+                steps[size_t(f - 1)] =
+                    std::max(steps[size_t(f - 1)], (now[j] - previous[j]).norm());
         previous = std::move(now);
     }
-    return largest;
+    return steps;
+}
+
+double largestStep(const Motion &motion)
+{
+    const std::vector<double> steps = largestSteps(motion);
+    return steps.empty() ? 0.0 : *std::max_element(steps.begin(), steps.end());
 }
 
 TransitionQuality measureTransition(const Motion &motion, int first, int last)

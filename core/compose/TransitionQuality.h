@@ -11,6 +11,8 @@ namespace ms {
 // travels from one frame to the next in the clip: the yardstick a transition's jump is held
 // against ("no worse than the clip's own fastest move").
 double largestStep(const Motion &motion);
+// The same for each step, frame f to f + 1: how fast the body moves through the clip.
+std::vector<double> largestSteps(const Motion &motion);
 
 // How a stretch of a composed motion holds together, in the motion's length units.
 struct TransitionQuality

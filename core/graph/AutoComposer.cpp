@@ -319,47 +319,82 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
                 }
                 return plan;
             };
-            if (s > 0) {
-                blend = std::clamp(blend, 0, available);
-                start += previousFrames - blend;
-            }
-            WarpPlan plan = place(start);
-            if (s > 0 && plan.frames < blend) {
-                start += blend - plan.frames;
-                blend = plan.frames;
+            // Places the segment after a blend of `blend` frames: its clip's in point, its
+            // Warp (made again when placed again) and how long that plays.
+            const int previousStart = start;
+            WarpPlan plan;
+            auto build = [&]() {
+                if (s > 0) {
+                    blend = std::clamp(blend, 0, available);
+                    start = previousStart + previousFrames - blend;
+                }
                 plan = place(start);
+                if (s > 0 && plan.frames < blend) {
+                    start += blend - plan.frames;
+                    blend = plan.frames;
+                    plan = place(start);
+                }
+                frames = plan.frames;
+                choice.first = first;
+                (void)out.graph.setParameter(choice.clipNode, u"in"_qs, first);
+                QVariantMap warp{{u"keys"_qs, QVariant::fromValue(plan.keys)},
+                                 {u"times"_qs, QVariant::fromValue(plan.times)},
+                                 {u"timing"_qs, options.followTiming ? 1 : 0},
+                                 {u"head"_qs, stretch}};
+                if (s < options.drawings.size() && options.followDrawing > 0) {
+                    QList<double> drawn;
+                    for (const int q : plan.queries)
+                        (size_t(q) < options.drawings[s].size() ? options.drawings[s][size_t(q)]
+                                                                : DrawnPose())
+                            .appendTo(drawn);
+                    warp.insert(u"drawings"_qs, QVariant::fromValue(drawn));
+                    warp.insert(u"follow"_qs, std::min(1.0, options.followDrawing));
+                }
+                if (s < options.sketchKeyframes.size()) {
+                    QList<int> keyframes;
+                    for (const int q : plan.queries)
+                        if (size_t(q) < options.sketchKeyframes[s].size())
+                            keyframes << options.sketchKeyframes[s][size_t(q)];
+                    if (keyframes.size() == plan.keys.size())
+                        warp.insert(u"keyframes"_qs, QVariant::fromValue(keyframes));
+                }
+                if (choice.warpNode)
+                    (void)out.graph.removeNode(choice.warpNode);
+                choice.warpNode = *out.graph.addNode(
+                    NodeKind::Warp, QPointF(150, 140.0 * double(s)), warp, choice.warpNode);
+                out.graph.connect({choice.clipNode, choice.warpNode, 0});
+                // How long the Warp plays depends on the poses it bends (no joint is sped up
+                // past its clip's fastest): read off the node itself, which the graph keeps.
+                GraphEvaluation played = out.graph.evaluate(choice.warpNode);
+                if (played.ok() && played.result->motion.frameCount() != frames) {
+                    frames = played.result->motion.frameCount();
+                    if (s > 0 && frames < blend) {
+                        start += blend - frames;
+                        blend = frames;
+                    }
+                }
+                return played;
+            };
+            const GraphEvaluation played = build();
+            // The blend was judged on the clips as captured; what joins is the clips as they
+            // play (retimed, bent), so it is judged again on those, and the segment placed
+            // again when that asks for another length.
+            if (s > 0 && played.ok()) {
+                const GraphEvaluation before =
+                    out.graph.lastEvaluation(out.segments[s - 1].warpNode);
+                if (before.ok()) {
+                    JunctionChoice j = chooseBlend(before.result->motion, played.result->motion,
+                                                   available, options);
+                    j.cost = out.junctions.back().cost;
+                    const bool again = j.blendFrames != blend;
+                    blend = j.blendFrames;
+                    out.junctions.back() = j;
+                    if (again)
+                        build();
+                }
             }
-            frames = plan.frames;
             if (s > 0)
                 out.junctions.back().blendFrames = blend;
-            if (first != c.first) {
-                (void)out.graph.setParameter(choice.clipNode, u"in"_qs, first);
-                choice.first = first;
-            }
-            QVariantMap warp{{u"keys"_qs, QVariant::fromValue(plan.keys)},
-                             {u"times"_qs, QVariant::fromValue(plan.times)},
-                             {u"timing"_qs, options.followTiming ? 1 : 0},
-                             {u"head"_qs, stretch}};
-            if (s < options.drawings.size() && options.followDrawing > 0) {
-                QList<double> drawn;
-                for (const int q : plan.queries)
-                    (size_t(q) < options.drawings[s].size() ? options.drawings[s][size_t(q)]
-                                                            : DrawnPose())
-                        .appendTo(drawn);
-                warp.insert(u"drawings"_qs, QVariant::fromValue(drawn));
-                warp.insert(u"follow"_qs, std::min(1.0, options.followDrawing));
-            }
-            if (s < options.sketchKeyframes.size()) {
-                QList<int> keyframes;
-                for (const int q : plan.queries)
-                    if (size_t(q) < options.sketchKeyframes[s].size())
-                        keyframes << options.sketchKeyframes[s][size_t(q)];
-                if (keyframes.size() == plan.keys.size())
-                    warp.insert(u"keyframes"_qs, QVariant::fromValue(keyframes));
-            }
-            choice.warpNode =
-                *out.graph.addNode(NodeKind::Warp, QPointF(150, 140.0 * double(s)), warp);
-            out.graph.connect({choice.clipNode, choice.warpNode, 0});
             previousFrames = frames;
             plans.push_back(std::move(plan));
         }
@@ -447,6 +482,7 @@ QJsonObject Composition::toJson() const
     if (motion) {
         json[u"frames"_qs] = motion->motion.frameCount();
         json[u"fps"_qs] = motion->motion.fps();
+        json[u"notes"_qs] = QJsonArray::fromStringList(motion->notes);
     }
     return json;
 }

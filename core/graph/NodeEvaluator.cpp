@@ -6,6 +6,7 @@
 #include "compose/MotionSpeed.h"
 #include "compose/PoseWarp.h"
 #include "compose/TimeWarp.h"
+#include "compose/TransitionQuality.h"
 
 #include <QCoreApplication>
 
@@ -177,15 +178,19 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
                               .arg(keys.size())
                               .arg(keys.size() * DrawnPose::kNumbers)
                               .arg(numbers.size()));
+    // The sketch's keyframe each key is, 1 up, for the notes (else the key's own place).
+    const QList<int> sketched = node.intListParameter(u"keyframes"_qs);
     std::vector<double> inClip, at;
+    std::vector<int> keyNumbers;
     std::vector<DrawnPose> drawings;
     QStringList notes = input.notes;
     const int frames = input.motion.frameCount();
     for (qsizetype i = 0; i < keys.size(); ++i) {
         const int frame = keys[i] - input.sourceFrame;
+        const int number = sketched.size() == keys.size() ? sketched[i] + 1 : int(i) + 1;
         if (frame < 0 || frame >= frames) {
             notes << Tr::tr("keyframe %1 (frame %2 of the clip) is trimmed away")
-                         .arg(i + 1)
+                         .arg(number)
                          .arg(keys[i]);
             continue;
         }
@@ -193,6 +198,7 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
             return R::failure(Tr::tr("key %1 does not come after key %2").arg(i + 1).arg(i));
         inClip.push_back(frame);
         at.push_back(times[i]);
+        keyNumbers.push_back(number);
         if (numbers.isEmpty())
             continue;
         const std::optional<DrawnPose> drawing = DrawnPose::read(numbers, i * DrawnPose::kNumbers);
@@ -223,7 +229,11 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
             out.keyFrames.push_back(int(frame));
         return out;
     }
-    Result<TimeMap> map = TimeMap::fromFirstKey(inClip, at, node.intParameter(u"head"_qs), frames);
+    // Sped up, no joint moves faster than the fastest it does in the clip as it came in: the
+    // bent poses' own moves count, so a large change the drawings ask for between close keys
+    // takes the time it needs rather than snapping.
+    Result<TimeMap> map = TimeMap::belowPeak(inClip, at, node.intParameter(u"head"_qs), out.motion,
+                                             largestStep(input.motion), keyNumbers);
     if (!map)
         return R::failure(map.error());
     if (double(map->outputFrames()) * input.motion.jointCount() > double(Motion::kMaxSamples))
