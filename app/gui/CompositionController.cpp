@@ -149,9 +149,15 @@ bool CompositionController::generate()
     QStringList parts;
     for (const SegmentChoice &c : composition->segments)
         parts << QFileInfo(c.path).completeBaseName();
-    emit statusMessage(tr("Composed %1 (%n frames); Edit ▸ Undo brings back the graph before", "",
-                          composition->motion->motion.frameCount())
-                           .arg(parts.join(u" → "_qs)));
+    QString message = tr("Composed %1 (%n frames); Edit ▸ Undo brings back the graph before", "",
+                         composition->motion->motion.frameCount())
+                          .arg(parts.join(u" → "_qs));
+    // What the composition could not do as sketched (a keyframe played late) is said at once.
+    const QStringList &notes = composition->motion->notes;
+    if (!notes.isEmpty())
+        message =
+            tr("%1. %n note(s): %2", "", int(notes.size())).arg(message, notes.join(u"; "_qs));
+    emit statusMessage(message);
     return true;
 }
 
