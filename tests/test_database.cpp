@@ -12,6 +12,7 @@
 #include <QProcess>
 #include <QSqlDatabase>
 #include <QSqlQuery>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -275,7 +276,8 @@ void TestDatabase::catalogGoesToCacheWhenFolderIsNotWritable()
     writeFile(blocked.filePath(u".motionsketch"_qs), "in the way");
     const QString path = MotionDatabase::catalogPathFor(blocked.path());
     QVERIFY2(!path.startsWith(blocked.path()), qPrintable(path));
-    QVERIFY(path.contains(u"/catalogs/"_qs));
+    const QString cache = QStandardPaths::writableLocation(QStandardPaths::GenericCacheLocation);
+    QVERIFY2(path.startsWith(cache + u"/motionsketch/catalogs/"_qs), qPrintable(path));
     QCOMPARE(MotionDatabase::catalogPathFor(blocked.path()), path); // stable
     // Asking makes nothing: the folder is only made by the run that writes the catalog.
     QTemporaryDir fresh;

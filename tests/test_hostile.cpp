@@ -447,7 +447,7 @@ void TestHostile::readOnlyFolderIsIndexedToTheCache()
     QTemporaryDir share, cache;
     write(share.filePath(u"walk.bvh"_qs), walkBvh());
     const QStringList index = {u"index"_qs, u"--db"_qs, share.path()};
-    const QString cached = cache.path() + u"/MotionSketch/MotionSketch/catalogs"_qs;
+    const QString cached = cache.path() + u"/motionsketch/catalogs"_qs;
     // The keeper's run, where the share is writable for them.
     QProcess keeper;
     const auto keeperIndexes = [&] {

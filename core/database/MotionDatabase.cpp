@@ -28,9 +28,10 @@ QString MotionDatabase::catalogPathFor(const QString &folder)
                                                             QFileInfo(absolute).isWritable());
     if (writable)
         return beside.filePath() + u"/catalog.sqlite"_qs;
-    QString cache = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
-    if (cache.isEmpty())
-        cache = QDir::tempPath() + u"/motionsketch"_qs;
+    // ~/.cache/motionsketch: the organisation and application names Qt's CacheLocation would
+    // put in the path are both "MotionSketch".
+    QString cache = QStandardPaths::writableLocation(QStandardPaths::GenericCacheLocation);
+    cache = (cache.isEmpty() ? QDir::tempPath() : cache) + u"/motionsketch"_qs;
     const QByteArray key =
         QCryptographicHash::hash(absolute.toUtf8(), QCryptographicHash::Sha1).toHex().left(16);
     return cache + u"/catalogs/"_qs + QFileInfo(absolute).fileName() + u'-' +
