@@ -7,7 +7,7 @@
 include(GNUInstallDirs)
 
 # One application id everywhere: desktop entry, icon name, AppStream id, MIME package.
-set(MOTIONSKETCH_APP_ID io.github.motionsketch.MotionSketch)
+set(MOTIONSKETCH_APP_ID io.github.motionsketch.motionsketch)
 # Placeholder home of the project; also written in the metainfo's <url> and <screenshot>.
 set(MOTIONSKETCH_HOMEPAGE https://github.com/motionsketch/MotionSketch)
 set(MOTIONSKETCH_LINUX_DIR ${PROJECT_SOURCE_DIR}/resources/linux)

@@ -90,7 +90,7 @@ top=$(as_artist motionsketch-cli --json search --db $demo --example $example --f
 say "motionsketch-cli search of the installed demo library by a punch: $top"
 
 # The desktop entry's command, as a launcher runs it (its %f field codes dropped), on Xvfb.
-entry=$sysroot/usr/share/applications/io.github.motionsketch.MotionSketch.desktop
+entry=$sysroot/usr/share/applications/io.github.motionsketch.motionsketch.desktop
 [ -f "$entry" ] || fail "no desktop entry installed"
 exec_line=$(sed -n 's/^Exec=//p' "$entry" | head -1 | sed 's/ %[fFuU]//g')
 [ -n "$exec_line" ] || fail "the desktop entry has no Exec="

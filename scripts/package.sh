@@ -23,7 +23,7 @@ while [ $# -gt 0 ]; do
     esac
 done
 
-app_id=io.github.motionsketch.MotionSketch
+app_id=io.github.motionsketch.motionsketch
 say() { echo "package: $*" >&2; }
 fail() { echo "package: FAILED: $*" >&2; exit 1; }
 skip() { echo "package: SKIPPED: $*" >&2; exit 77; }
@@ -158,7 +158,7 @@ done
 desktop=$sysroot/usr/share/applications/$app_id.desktop
 desktop-file-validate "$desktop" || fail "desktop-file-validate $app_id.desktop"
 say "desktop-file-validate: ok"
-appstreamcli validate --no-net --no-color "$sysroot/usr/share/metainfo/$app_id.metainfo.xml" ||
+appstreamcli validate --no-net --no-color --pedantic "$sysroot/usr/share/metainfo/$app_id.metainfo.xml" ||
     fail "appstreamcli validate $app_id.metainfo.xml"
 say "appstreamcli validate --no-net: ok"
 

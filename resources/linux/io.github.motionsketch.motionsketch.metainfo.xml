@@ -3,7 +3,7 @@
      (appstreamcli validate, offline). The URLs are the project's placeholder home, the same as
      MOTIONSKETCH_HOMEPAGE in packaging/Packaging.cmake. -->
 <component type="desktop-application">
-  <id>io.github.motionsketch.MotionSketch</id>
+  <id>io.github.motionsketch.motionsketch</id>
   <metadata_license>CC0-1.0</metadata_license>
   <project_license>MIT</project_license>
   <name>MotionSketch</name>
@@ -27,7 +27,7 @@
       <li>A command-line tool, motionsketch-cli, with JSON output for pipelines</li>
     </ul>
   </description>
-  <launchable type="desktop-id">io.github.motionsketch.MotionSketch.desktop</launchable>
+  <launchable type="desktop-id">io.github.motionsketch.motionsketch.desktop</launchable>
   <url type="homepage">https://github.com/motionsketch/MotionSketch</url>
   <url type="bugtracker">https://github.com/motionsketch/MotionSketch/issues</url>
   <screenshots>
