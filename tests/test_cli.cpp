@@ -38,6 +38,7 @@ private slots:
     void convertRoundTrip();
     void userErrors_data();
     void userErrors();
+    void helpIsAnAnswer();
     void recognizeFigure();
     void recognizeNonFigure();
     void recognizeBrokenSketch_data();
@@ -193,6 +194,24 @@ void TestCli::userErrors_data()
         << compose + QStringList{u"--rig"_qs} << u"--rig needs a value"_qs;
     QTest::newRow("rig not found") << compose + QStringList{u"--rig"_qs, u"/no/such/rig.fbx"_qs}
                                    << u"--rig /no/such/rig.fbx: /no/such/rig.fbx: no such file"_qs;
+}
+
+// Asked for, the usage goes to stdout with success (what help2man makes the manual page
+// from, and what a pager reads); without a command it is an error on stderr.
+void TestCli::helpIsAnAnswer()
+{
+    for (const QString &ask : {u"--help"_qs, u"-h"_qs, u"help"_qs}) {
+        const Run help = cli({ask});
+        QCOMPARE(help.status, 0);
+        QVERIFY(help.err.isEmpty());
+        for (const char *verb : {"info", "convert", "index", "search", "recognize", "compose",
+                                 "export", "demo-library", "--fps"})
+            QVERIFY2(help.out.contains(verb), verb);
+    }
+    const Run none = cli({});
+    QCOMPARE(none.status, 1);
+    QVERIFY(none.out.isEmpty());
+    QVERIFY(none.err.contains("usage"));
 }
 
 void TestCli::userErrors()

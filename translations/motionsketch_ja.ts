@@ -596,52 +596,6 @@
         <translation>--margin には 0 から 60 までの秒数を指定してください (指定値: &quot;%1&quot;)</translation>
     </message>
     <message>
-        <source>usage: motionsketch-cli [--json] COMMAND ...
-  info FILE              skeleton, frames, frame rate, humanoid mapping
-  convert IN OUT         convert between motion formats (BVH, FBX, GLB)
-        [--take N] and the export options below
-  index --db DIR         scan DIR for motions, build or update its index
-  search --db DIR --sketch FILE        rank clips for each segment of a sketch
-  search --db DIR --example FILE --frames a,b,c   query by example poses
-        [--top K] [--spans N] [--exclude PATH]
-  recognize --sketch FILE [--db DIR]   stick figures and 3D readings per keyframe
-  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb)   a new motion from the
-        [--top K]        sketch: a clip per segment, blended one into the next
-        [--transition-weight W]   how much smooth junctions count against
-                         search cost (default 1)
-        [--margin SECONDS]        matched spans widened by this for blending
-                         (default 0.5)
-        [--exclude PATH] and the export options below
-  export PROJECT.msproj --out OUT   a saved project&apos;s composition as edited,
-                         with its character and export options
-  demo-library DIR       write the built-in demo motions (BVH, labelled) to DIR
-  --version              print the version
-export options (convert, compose, export):
-</source>
-        <translation>使い方: motionsketch-cli [--json] コマンド ...
-  info FILE              スケルトン、フレーム数、フレームレート、人型への対応付け
-  convert IN OUT         モーション形式の変換 (BVH、FBX、GLB)
-        [--take N] と下の書き出しオプション
-  index --db DIR         DIR のモーションを走査し、インデックスを作成・更新
-  search --db DIR --sketch FILE        スケッチの各セグメントに合うクリップを順位付け
-  search --db DIR --example FILE --frames a,b,c   例のポーズで検索
-        [--top K] [--spans N] [--exclude PATH]
-  recognize --sketch FILE [--db DIR]   キーフレームごとの棒人間と 3D の読み取り
-  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb)   スケッチから新しい
-        [--top K]        モーションを生成: セグメントごとのクリップをブレンドでつなぐ
-        [--transition-weight W]   つなぎ目の滑らかさを検索コストに対して
-                         どれだけ重視するか (既定 1)
-        [--margin SECONDS]        ブレンド用に一致区間を前後に広げる秒数
-                         (既定 0.5)
-        [--exclude PATH] と下の書き出しオプション
-  export PROJECT.msproj --out OUT   保存したプロジェクトの合成を編集したとおりに、
-                         そのキャラクターと書き出しオプションで書き出す
-  demo-library DIR       内蔵のデモモーション (BVH、ラベル付き) を DIR に書き出す
-  --version              バージョンを表示
-書き出しオプション (convert、compose、export):
-</translation>
-    </message>
-    <message>
         <source>--rig %1: %2</source>
         <translation>--rig %1: %2</translation>
     </message>
@@ -714,22 +668,6 @@ export options (convert, compose, export):
         <translation>--rig-frame にはリグファイルのフレームを 0 から指定します (指定値 &quot;%1&quot;)</translation>
     </message>
     <message>
-        <source>        [--rig CHARACTER]   put the motion on this rig (FBX, glTF, BVH, DAE)
-        [--rig-frame N]     the rig&apos;s frame that is its reference pose (else
-                            its first frame or rest pose: the T- or A-pose)
-        [--fps N] [--frames FIRST-LAST] [--units cm|m|as-is] (BVH, FBX)
-        [--up y|z] (FBX)
-        [--root keep|origin|in-place [--root-bone]]
-</source>
-        <translation>        [--rig CHARACTER]   モーションをこのリグに載せる (FBX、glTF、BVH、DAE)
-        [--rig-frame N]     リグの基準ポーズにするフレーム (省略時は最初の
-                            フレームかレストポーズのうち T ポーズか A ポーズの方)
-        [--fps N] [--frames FIRST-LAST] [--units cm|m|as-is] (BVH、FBX)
-        [--up y|z] (FBX)
-        [--root keep|origin|in-place [--root-bone]]
-</translation>
-    </message>
-    <message>
         <source>  reference pose: %1
 </source>
         <translation>  基準ポーズ: %1
@@ -774,6 +712,127 @@ export options (convert, compose, export):
     <message>
         <source>--follow-drawing takes a number from 0 to 1 (got &quot;%1&quot;)</source>
         <translation>--follow-drawing には 0 から 1 の数値を指定します (指定: &quot;%1&quot;)</translation>
+    </message>
+    <message>
+        <source>usage: motionsketch-cli [--json] COMMAND ...
+
+commands:
+  info FILE              skeleton, frames, frame rate, humanoid mapping
+  convert IN OUT [--take N] [export options]
+                         convert between motion formats (BVH, FBX, GLB)
+  index --db DIR [--catalog FILE] [--label-pattern RE] [--threads N]
+                         scan DIR for motions, build or update its index
+  search --db DIR --sketch FILE [search options]
+                         rank clips for each segment of a sketch
+  search --db DIR --example FILE --frames a,b,c [search options]
+                         rank clips by example poses
+  recognize --sketch FILE [--db DIR]
+                         stick figures and 3D readings per keyframe
+  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [compose options]
+                         a new motion from the sketch: a clip per segment,
+                         blended one into the next
+  export PROJECT.msproj --out OUT [export options]
+                         a saved project&apos;s composition as edited, with its
+                         character and export options
+  demo-library DIR       write the built-in demo motions (BVH, labelled) to DIR
+
+options:
+  --json                 answer in JSON on stdout
+  --version              print the version
+  --help                 print this help
+
+search options:
+  --top K                clips ranked per segment (default 10)
+  --spans N              matching spans listed per clip (default 1)
+  --exclude PATH         leave a database file out (may be repeated)
+  --catalog FILE         the index to use, if not the folder&apos;s own
+
+compose options (and --top, default 5, --exclude, --catalog):
+  --transition-weight W  how much smooth junctions count against search
+                         cost (default 1)
+  --margin SECONDS       matched spans widened by this for blending
+                         (default 0.5)
+  --follow-drawing F     bend each keyframe&apos;s pose towards its drawing, from
+                         0 (as captured) to 1 (default)
+  --follow-timing on|off
+                         play the keyframes at their sketched times (default
+                         on)
+  --project OUT.msproj   also save the composition as a project
+
+export options (convert, compose, export):
+</source>
+        <translation>使い方: motionsketch-cli [--json] コマンド ...
+
+コマンド:
+  info FILE              スケルトン、フレーム数、フレームレート、人型への対応付け
+  convert IN OUT [--take N] [書き出しオプション]
+                         モーション形式の変換 (BVH、FBX、GLB)
+  index --db DIR [--catalog FILE] [--label-pattern RE] [--threads N]
+                         DIR のモーションを走査し、インデックスを作成・更新
+  search --db DIR --sketch FILE [検索オプション]
+                         スケッチの各セグメントに合うクリップを順位付け
+  search --db DIR --example FILE --frames a,b,c [検索オプション]
+                         例のポーズでクリップを順位付け
+  recognize --sketch FILE [--db DIR]
+                         キーフレームごとの棒人間と 3D の読み取り
+  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [合成オプション]
+                         スケッチから新しいモーションを生成: セグメントごとの
+                         クリップをブレンドでつなぐ
+  export PROJECT.msproj --out OUT [書き出しオプション]
+                         保存したプロジェクトの合成を、編集したとおりに
+                         そのキャラクターと書き出しオプションで書き出す
+  demo-library DIR       内蔵のデモモーション (BVH、ラベル付き) を DIR に書き出す
+
+オプション:
+  --json                 結果を JSON で標準出力に出す
+  --version              バージョンを表示
+  --help                 このヘルプを表示
+
+検索オプション:
+  --top K                セグメントごとに順位付けるクリップ数 (既定 10)
+  --spans N              クリップごとに挙げる一致区間の数 (既定 1)
+  --exclude PATH         データベースのファイルを除外 (複数回指定可)
+  --catalog FILE         フォルダー自身のもの以外に使うインデックス
+
+合成オプション (と --top (既定 5)、--exclude、--catalog):
+  --transition-weight W  つなぎ目の滑らかさを検索コストに対してどれだけ
+                         重視するか (既定 1)
+  --margin SECONDS       ブレンド用に一致区間を前後に広げる秒数
+                         (既定 0.5)
+  --follow-drawing F     各キーフレームのポーズを絵に近づける度合い。
+                         0 (収録のまま) から 1 (既定)
+  --follow-timing on|off
+                         キーフレームをスケッチの時刻に再生する (既定 on)
+  --project OUT.msproj   合成をプロジェクトとしても保存
+
+書き出しオプション (convert、compose、export):
+</translation>
+    </message>
+    <message>
+        <source>  --rig CHARACTER        put the motion on this rig (FBX, glTF, BVH, DAE)
+  --rig-frame N          the rig&apos;s frame that is its reference pose (else
+                         its first frame or rest pose: the T- or A-pose)
+  --fps N                resample to this frame rate
+  --frames FIRST-LAST    write these frames only
+  --units cm|m|as-is     length unit (BVH, FBX; glTF is in metres)
+  --up y|z               up axis (FBX)
+  --root keep|origin|in-place
+                         the root as captured, starting at the origin, or
+                         in place
+  --root-bone            with --root in-place: keep the travel on a root
+                         joint
+</source>
+        <translation>  --rig CHARACTER        モーションをこのリグに載せる (FBX、glTF、BVH、DAE)
+  --rig-frame N          リグの基準ポーズとするフレーム (指定しなければ
+                         最初のフレームかレストポーズのうち T/A ポーズの方)
+  --fps N                このフレームレートにリサンプル
+  --frames FIRST-LAST    この範囲のフレームだけを書き出す
+  --units cm|m|as-is     長さの単位 (BVH、FBX。glTF は常にメートル)
+  --up y|z               上方向の軸 (FBX)
+  --root keep|origin|in-place
+                         ルートを収録のまま、原点から、またはその場で
+  --root-bone            --root in-place と一緒に: 移動をルートジョイントに残す
+</translation>
     </message>
 </context>
 <context>

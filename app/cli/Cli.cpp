@@ -103,35 +103,62 @@ QString Cli::exportProblem(const QString &path)
         .arg(path, MotionFile::exportSuffixes().join(QStringLiteral(", ")));
 }
 
-int Cli::usage()
+int Cli::usage(bool asked)
 {
-    m_err
-        << QCoreApplication::translate(
-               "Cli",
-               "usage: motionsketch-cli [--json] COMMAND ...\n"
-               "  info FILE              skeleton, frames, frame rate, humanoid mapping\n"
-               "  convert IN OUT         convert between motion formats (BVH, FBX, GLB)\n"
-               "        [--take N] and the export options below\n"
-               "  index --db DIR         scan DIR for motions, build or update its index\n"
-               "  search --db DIR --sketch FILE        rank clips for each segment of a sketch\n"
-               "  search --db DIR --example FILE --frames a,b,c   query by example poses\n"
-               "        [--top K] [--spans N] [--exclude PATH]\n"
-               "  recognize --sketch FILE [--db DIR]   stick figures and 3D readings per keyframe\n"
-               "  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb)   a new motion from the\n"
-               "        [--top K]        sketch: a clip per segment, blended one into the next\n"
-               "        [--transition-weight W]   how much smooth junctions count against\n"
-               "                         search cost (default 1)\n"
-               "        [--margin SECONDS]        matched spans widened by this for blending\n"
-               "                         (default 0.5)\n"
-               "        [--exclude PATH] and the export options below\n"
-               "  export PROJECT.msproj --out OUT   a saved project's composition as edited,\n"
-               "                         with its character and export options\n"
-               "  demo-library DIR       write the built-in demo motions (BVH, labelled) to DIR\n"
-               "  --version              print the version\n"
-               "export options (convert, compose, export):\n")
-        << deliveryUsage();
-    m_err.flush();
-    return 1;
+    // Asked for, the usage is the answer (stdout, success: what help2man and pagers read);
+    // given for a missing command, it is an error.
+    QTextStream &to = asked ? m_out : m_err;
+    to << QCoreApplication::translate(
+              "Cli",
+              "usage: motionsketch-cli [--json] COMMAND ...\n"
+              "\n"
+              "commands:\n"
+              "  info FILE              skeleton, frames, frame rate, humanoid mapping\n"
+              "  convert IN OUT [--take N] [export options]\n"
+              "                         convert between motion formats (BVH, FBX, GLB)\n"
+              "  index --db DIR [--catalog FILE] [--label-pattern RE] [--threads N]\n"
+              "                         scan DIR for motions, build or update its index\n"
+              "  search --db DIR --sketch FILE [search options]\n"
+              "                         rank clips for each segment of a sketch\n"
+              "  search --db DIR --example FILE --frames a,b,c [search options]\n"
+              "                         rank clips by example poses\n"
+              "  recognize --sketch FILE [--db DIR]\n"
+              "                         stick figures and 3D readings per keyframe\n"
+              "  compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [compose options]\n"
+              "                         a new motion from the sketch: a clip per segment,\n"
+              "                         blended one into the next\n"
+              "  export PROJECT.msproj --out OUT [export options]\n"
+              "                         a saved project's composition as edited, with its\n"
+              "                         character and export options\n"
+              "  demo-library DIR       write the built-in demo motions (BVH, labelled) to DIR\n"
+              "\n"
+              "options:\n"
+              "  --json                 answer in JSON on stdout\n"
+              "  --version              print the version\n"
+              "  --help                 print this help\n"
+              "\n"
+              "search options:\n"
+              "  --top K                clips ranked per segment (default 10)\n"
+              "  --spans N              matching spans listed per clip (default 1)\n"
+              "  --exclude PATH         leave a database file out (may be repeated)\n"
+              "  --catalog FILE         the index to use, if not the folder's own\n"
+              "\n"
+              "compose options (and --top, default 5, --exclude, --catalog):\n"
+              "  --transition-weight W  how much smooth junctions count against search\n"
+              "                         cost (default 1)\n"
+              "  --margin SECONDS       matched spans widened by this for blending\n"
+              "                         (default 0.5)\n"
+              "  --follow-drawing F     bend each keyframe's pose towards its drawing, from\n"
+              "                         0 (as captured) to 1 (default)\n"
+              "  --follow-timing on|off\n"
+              "                         play the keyframes at their sketched times (default\n"
+              "                         on)\n"
+              "  --project OUT.msproj   also save the composition as a project\n"
+              "\n"
+              "export options (convert, compose, export):\n")
+       << deliveryUsage();
+    to.flush();
+    return asked ? 0 : 1;
 }
 
 int Cli::run(const QStringList &arguments)
@@ -143,10 +170,8 @@ int Cli::run(const QStringList &arguments)
         return 0;
     }
     if (args.isEmpty() || args.front() == u"--help" || args.front() == u"-h" ||
-        args.front() == u"help") {
-        usage();
-        return args.isEmpty() ? 1 : 0;
-    }
+        args.front() == u"help")
+        return usage(!args.isEmpty());
     const QString verb = args.takeFirst();
     if (verb == u"info")
         return info(args);

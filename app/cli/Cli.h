@@ -56,7 +56,7 @@ public:
     bool json() const { return m_json; }
 
 private:
-    int usage();
+    int usage(bool asked);
 
     QTextStream m_out;
     QTextStream m_err;

@@ -113,12 +113,18 @@ QString ignoredOptions(const DeliveryOptions &options, const QString &outPath)
 
 QString deliveryUsage()
 {
-    return Tr::tr("        [--rig CHARACTER]   put the motion on this rig (FBX, glTF, BVH, DAE)\n"
-                  "        [--rig-frame N]     the rig's frame that is its reference pose (else\n"
-                  "                            its first frame or rest pose: the T- or A-pose)\n"
-                  "        [--fps N] [--frames FIRST-LAST] [--units cm|m|as-is] (BVH, FBX)\n"
-                  "        [--up y|z] (FBX)\n"
-                  "        [--root keep|origin|in-place [--root-bone]]\n");
+    return Tr::tr("  --rig CHARACTER        put the motion on this rig (FBX, glTF, BVH, DAE)\n"
+                  "  --rig-frame N          the rig's frame that is its reference pose (else\n"
+                  "                         its first frame or rest pose: the T- or A-pose)\n"
+                  "  --fps N                resample to this frame rate\n"
+                  "  --frames FIRST-LAST    write these frames only\n"
+                  "  --units cm|m|as-is     length unit (BVH, FBX; glTF is in metres)\n"
+                  "  --up y|z               up axis (FBX)\n"
+                  "  --root keep|origin|in-place\n"
+                  "                         the root as captured, starting at the origin, or\n"
+                  "                         in place\n"
+                  "  --root-bone            with --root in-place: keep the travel on a root\n"
+                  "                         joint\n");
 }
 
 } // namespace ms
