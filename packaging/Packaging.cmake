@@ -47,6 +47,54 @@ install(DIRECTORY ${MOTIONSKETCH_QM_DIR}/
     DESTINATION ${CMAKE_INSTALL_DATADIR}/motionsketch/translations OPTIONAL
     FILES_MATCHING PATTERN "*.qm")
 
+# Debian's package documentation: the changelog (a native package's is doc/<package>/
+# changelog.gz, in Debian's own format) and a manual page for each program, made by help2man
+# from the program's own --help and --version so that the two cannot drift apart.
+if(UNIX AND NOT APPLE)
+    set(changelog ${PROJECT_SOURCE_DIR}/packaging/changelog)
+    file(STRINGS ${changelog} newest LIMIT_COUNT 1)
+    if(NOT newest MATCHES "^motionsketch \\(${PROJECT_VERSION}\\) ")
+        message(FATAL_ERROR "packaging/changelog starts with \"${newest}\": its first entry "
+            "must be for this version, ${PROJECT_VERSION}. Add one (dch -v ${PROJECT_VERSION}).")
+    endif()
+    find_program(MOTIONSKETCH_GZIP gzip REQUIRED)
+    find_program(MOTIONSKETCH_HELP2MAN help2man)
+    if(NOT MOTIONSKETCH_HELP2MAN)
+        message(FATAL_ERROR "MotionSketch makes its manual pages with help2man (Debian package "
+            "help2man, which scripts/setup.sh installs). Install it and configure again.")
+    endif()
+    set(doc_dir ${CMAKE_CURRENT_BINARY_DIR}/package-doc)
+    add_custom_command(OUTPUT ${doc_dir}/changelog.gz
+        COMMAND ${CMAKE_COMMAND} -E make_directory ${doc_dir}
+        COMMAND ${CMAKE_COMMAND} -E copy ${changelog} ${doc_dir}/changelog
+        COMMAND ${MOTIONSKETCH_GZIP} -9nf ${doc_dir}/changelog
+        DEPENDS ${changelog}
+        VERBATIM)
+    set(manual_pages)
+    set(motionsketch_summary "find and combine motion-capture clips by sketching stick figures")
+    set(motionsketch-cli_summary "index, search and compose motion-capture libraries by sketch")
+    foreach(program motionsketch motionsketch-cli)
+        set(page ${doc_dir}/${program}.1)
+        # In English, whatever the machine's or the builder's own settings say, and without a
+        # display.
+        add_custom_command(OUTPUT ${page}.gz
+            COMMAND ${CMAKE_COMMAND} -E make_directory ${doc_dir}/config
+            COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen LC_ALL=C.UTF-8 LANGUAGE=
+                XDG_CONFIG_HOME=${doc_dir}/config
+                ${MOTIONSKETCH_HELP2MAN} --no-info --section=1 --name=${${program}_summary}
+                --version-string=${PROJECT_VERSION}
+                --output=${page} $<TARGET_FILE:${program}>
+            COMMAND ${MOTIONSKETCH_GZIP} -9nf ${page}
+            DEPENDS ${program}
+            COMMENT "Writing the manual page of ${program} from its --help"
+            VERBATIM)
+        list(APPEND manual_pages ${page}.gz)
+    endforeach()
+    add_custom_target(motionsketch_package_doc ALL DEPENDS ${doc_dir}/changelog.gz ${manual_pages})
+    install(FILES ${doc_dir}/changelog.gz DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/motionsketch)
+    install(FILES ${manual_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+endif()
+
 # Desktop integration for Linux and other freedesktop systems.
 if(UNIX AND NOT APPLE)
     set(icon_svg ${MOTIONSKETCH_LINUX_DIR}/${MOTIONSKETCH_APP_ID}.svg)

@@ -32,7 +32,7 @@ skip() { echo "package: SKIPPED: $*" >&2; exit 77; }
 declare -A tools=(
     [cmake]=cmake [dpkg-deb]=dpkg [dpkg-shlibdeps]=dpkg-dev [desktop-file-validate]=desktop-file-utils
     [appstreamcli]=appstream [update-mime-database]=shared-mime-info [file]=file
-    [apt-cache]=apt [apt-get]=apt [tar]=tar
+    [apt-cache]=apt [apt-get]=apt [tar]=tar [lintian]=lintian
 )
 missing=()
 for t in "${!tools[@]}"; do
@@ -117,6 +117,8 @@ required=(
     "/usr/share/metainfo/$app_id.metainfo.xml"
     "/usr/share/mime/packages/$app_id.xml"
     "/usr/share/icons/hicolor/scalable/apps/$app_id.svg"
+    /usr/share/doc/motionsketch/changelog.gz /usr/share/doc/motionsketch/copyright
+    /usr/share/man/man1/motionsketch.1.gz /usr/share/man/man1/motionsketch-cli.1.gz
 )
 for size in 16 32 48 64 128 256; do
     required+=("/usr/share/icons/hicolor/${size}x${size}/apps/$app_id.png")
@@ -145,6 +147,14 @@ if grep -q '/\.motionsketch/' "$tmp/tgz-contents"; then
     fail "$(basename "$tgz") has a demo-library index folder"
 fi
 say "$(basename "$tgz"): $(grep -vc '/$' "$tmp/tgz-contents") files, executables and desktop files present"
+
+# --- Debian's own checks --------------------------------------------------------------------
+# lintian as Debian's archive would run it: no error and no warning (it dislikes running as
+# root, which CI does, so that notice is dropped).
+lintian --fail-on error,warning --tag-display-limit 0 "$deb" >"$tmp/lintian.log" 2>&1 ||
+    { grep -v 'running with root privileges' "$tmp/lintian.log" >&2; fail "lintian $(basename "$deb")"; }
+grep -v 'running with root privileges' "$tmp/lintian.log" >&2 || true
+say "lintian: no errors or warnings"
 
 # --- unpacked into a scratch root ------------------------------------------------------------
 sysroot=$tmp/root

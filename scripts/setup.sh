@@ -13,7 +13,7 @@ packages=(
     libgl-dev libgl1-mesa-dri libglx-mesa0
     libassimp-dev libeigen3-dev libxxhash-dev
     xvfb xauth xz-utils
-    librsvg2-bin dpkg-dev file desktop-file-utils appstream shared-mime-info
+    librsvg2-bin dpkg-dev file desktop-file-utils appstream shared-mime-info help2man lintian
     fonts-noto-cjk  # the Japanese interface needs a font with kana and kanji (and its screenshots)
 )
 if [[ " $* " == *" --interop "* ]]; then
