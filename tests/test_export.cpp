@@ -8,11 +8,15 @@
 #include "motion/Units.h"
 
 #include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QMap>
 #include <QProcess>
 #include <QScopeGuard>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QtEndian>
 
 #include <sys/stat.h>
 
@@ -27,6 +31,7 @@ private slots:
     void lengthUnits_data();
     void lengthUnits();
     void unknownFormatIsRefused();
+    void gltfHoldsWhatValidatorsAsk();
     void failedExportKeepsTheOldFile();
     void aFullDiskKeepsTheOldFile();
     void linksAndOtherFilesAreNotWrittenThrough();
@@ -151,6 +156,54 @@ void TestExport::unknownFormatIsRefused()
     const Status s = MotionFile::save(test::syntheticWalk(3), dir.filePath(u"x.obj"_qs));
     QVERIFY(!s.ok());
     QVERIFY2(s.error().contains(u"cannot write"_qs), qPrintable(s.error()));
+}
+
+// What the Khronos glTF validator warns of in assimp's output is mended, in the binary and the
+// JSON form alike: every extension declared is used (assimp declares FB_ngon_encoding and
+// KHR_materials_volume and uses neither), and the skinned mesh that makes the skeleton an
+// armature is a root of the scene (NODE_SKINNED_MESH_NON_ROOT: below the root its transform
+// would be ignored). The file still reads back (roundTrip compares the motion itself).
+void TestExport::gltfHoldsWhatValidatorsAsk()
+{
+    QTemporaryDir dir;
+    const Motion walk = test::syntheticWalk(10);
+    for (const QString &suffix : {u"glb"_qs, u"gltf"_qs}) {
+        const QString path = dir.filePath(u"walk."_qs + suffix);
+        QVERIFY(MotionFile::save(walk, path).ok());
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QByteArray bytes = file.readAll();
+        if (suffix == u"glb") {
+            QVERIFY(bytes.startsWith("glTF"));
+            const quint32 length = qFromLittleEndian<quint32>(bytes.constData() + 8);
+            QCOMPARE(qsizetype(length), bytes.size());
+            const quint32 json = qFromLittleEndian<quint32>(bytes.constData() + 12);
+            QCOMPARE(json % 4, 0u);
+            bytes = bytes.mid(20, json);
+        }
+        const QJsonObject root = QJsonDocument::fromJson(bytes).object();
+        QVERIFY(!root.isEmpty());
+        for (const QJsonValue &name : root.value(u"extensionsUsed").toArray())
+            QVERIFY2(bytes.count((u"\""_qs + name.toString() + u"\""_qs).toUtf8()) > 1,
+                     qPrintable(name.toString()));
+        QVERIFY(!bytes.contains("FB_ngon_encoding"));
+        const QJsonArray nodes = root.value(u"nodes").toArray();
+        const QJsonArray roots = root.value(u"scenes").toArray().first()[u"nodes"].toArray();
+        int skinned = 0;
+        for (qsizetype i = 0; i < nodes.size(); ++i) {
+            if (!nodes[i].toObject().contains(u"skin"))
+                continue;
+            ++skinned;
+            QVERIFY(roots.contains(int(i)));
+            for (const QJsonValue &node : nodes)
+                QVERIFY(!node[u"children"].toArray().contains(int(i)));
+        }
+        QCOMPARE(skinned, 1);
+        const Result<Motion> back = MotionFile::loadFirst(path);
+        QVERIFY2(back.ok(), qPrintable(back.error()));
+        QCOMPARE(back->frameCount(), walk.frameCount());
+        QCOMPARE(back->jointCount(), walk.jointCount());
+    }
 }
 
 void TestExport::failedExportKeepsTheOldFile()

@@ -10,6 +10,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSet>
+#include <QtEndian>
 #include <assimp/Exporter.hpp>
 #include <assimp/material.h>
 #include <assimp/scene.h>
@@ -166,6 +168,110 @@ std::unique_ptr<aiScene> buildScene(const Motion &motion)
     return scene;
 }
 
+// The extensions named anywhere in `value` (as keys of an "extensions" object).
+void collectExtensions(const QJsonValue &value, QSet<QString> &used)
+{
+    if (value.isArray()) {
+        for (const QJsonValue &item : value.toArray())
+            collectExtensions(item, used);
+    } else if (value.isObject()) {
+        const QJsonObject object = value.toObject();
+        for (auto it = object.begin(); it != object.end(); ++it) {
+            if (it.key() == u"extensions" && it->isObject())
+                for (const QString &name : it->toObject().keys())
+                    used.insert(name);
+            collectExtensions(*it, used);
+        }
+    }
+}
+
+// What assimp writes that the glTF validator warns of and no reader needs: extensions declared
+// but never used (FB_ngon_encoding, KHR_materials_volume), and the skinned marker mesh on a
+// node below the scene root, whose transform a skinned mesh ignores
+// (NODE_SKINNED_MESH_NON_ROOT): it is made a root of the scene instead.
+QJsonObject tidied(QJsonObject root)
+{
+    QJsonObject body = root;
+    body.remove(u"extensionsUsed"_qs);
+    body.remove(u"extensionsRequired"_qs);
+    QSet<QString> used;
+    collectExtensions(body, used);
+    for (const QString &key : {u"extensionsUsed"_qs, u"extensionsRequired"_qs}) {
+        QJsonArray kept;
+        for (const QJsonValue &name : root.value(key).toArray())
+            if (used.contains(name.toString()))
+                kept.append(name);
+        if (kept.isEmpty())
+            root.remove(key);
+        else
+            root[key] = kept;
+    }
+    QJsonArray nodes = root.value(u"nodes").toArray();
+    QJsonArray scenes = root.value(u"scenes").toArray();
+    QList<int> skinned;
+    for (qsizetype i = 0; i < nodes.size(); ++i)
+        if (nodes[i].toObject().contains(u"skin"))
+            skinned << int(i);
+    if (skinned.isEmpty() || scenes.isEmpty())
+        return root;
+    for (qsizetype i = 0; i < nodes.size(); ++i) {
+        QJsonObject node = nodes[i].toObject();
+        if (!node.contains(u"children"))
+            continue;
+        QJsonArray children;
+        for (const QJsonValue &child : node.value(u"children").toArray())
+            if (!skinned.contains(child.toInt()))
+                children.append(child);
+        if (children.isEmpty())
+            node.remove(u"children"_qs);
+        else
+            node[u"children"_qs] = children;
+        nodes[i] = node;
+    }
+    for (qsizetype i = 0; i < scenes.size(); ++i) {
+        QJsonObject scene = scenes[i].toObject();
+        QJsonArray roots = scene.value(u"nodes").toArray();
+        for (const int node : skinned)
+            if (!roots.contains(node))
+                roots.append(node);
+        scene[u"nodes"_qs] = roots;
+        scenes[i] = scene;
+    }
+    root[u"nodes"_qs] = nodes;
+    root[u"scenes"_qs] = scenes;
+    return root;
+}
+
+// A binary glTF with its JSON chunk tidied; the binary chunk is kept as it is. Empty when the
+// bytes are no GLB.
+QByteArray tidiedGlb(const QByteArray &glb)
+{
+    auto word = [&glb](qsizetype at) {
+        return qFromLittleEndian<quint32>(reinterpret_cast<const uchar *>(glb.constData() + at));
+    };
+    if (glb.size() < 20 || !glb.startsWith("glTF") || word(4) != 2 || word(16) != 0x4E4F534A)
+        return {};
+    const qsizetype jsonLength = word(12);
+    if (20 + jsonLength > glb.size())
+        return {};
+    const QJsonDocument json = QJsonDocument::fromJson(glb.mid(20, jsonLength));
+    if (!json.isObject())
+        return {};
+    QByteArray chunk = QJsonDocument(tidied(json.object())).toJson(QJsonDocument::Compact);
+    chunk.append(QByteArray((4 - chunk.size() % 4) % 4, ' '));
+    const QByteArray rest = glb.mid(20 + jsonLength);
+    QByteArray out(20, '\0');
+    auto put = [&out](qsizetype at, quint32 value) {
+        qToLittleEndian(value, reinterpret_cast<uchar *>(out.data() + at));
+    };
+    out.replace(0, 4, "glTF");
+    put(4, 2);
+    put(8, quint32(20 + chunk.size() + rest.size()));
+    put(12, quint32(chunk.size()));
+    put(16, 0x4E4F534A);
+    return out + chunk + rest;
+}
+
 } // namespace
 
 Status GltfExporter::writeFile(const Motion &motion, const QString &path)
@@ -187,15 +293,20 @@ Status GltfExporter::writeFile(const Motion &motion, const QString &path)
     auto bytes = [](const aiExportDataBlob *b) {
         return QByteArray(static_cast<const char *>(b->data), qsizetype(b->size));
     };
-    if (suffix != u"gltf")
-        return writeWholeFile(path, bytes(blob));
+    if (suffix != u"gltf") {
+        const QByteArray glb = tidiedGlb(bytes(blob));
+        if (glb.isEmpty())
+            return Status::failure(QStringLiteral("%1: %2").arg(
+                path, QCoreApplication::translate("GltfExporter", "assimp wrote no binary glTF")));
+        return writeWholeFile(path, glb);
+    }
     // JSON glTF: its buffer is the next blob, and the JSON names it as assimp's memory file;
     // it is named after the .gltf beside it instead, and both are put in place together.
     if (!blob->next)
         return Status::failure(QStringLiteral("%1: %2").arg(
             path, QCoreApplication::translate("GltfExporter", "assimp gave no buffer to write")));
     QJsonDocument json = QJsonDocument::fromJson(bytes(blob));
-    QJsonObject root = json.object();
+    QJsonObject root = tidied(json.object());
     QJsonArray buffers = root.value(u"buffers").toArray();
     const QString bin = QFileInfo(path).completeBaseName() + u".bin"_qs;
     if (buffers.size() != 1)
