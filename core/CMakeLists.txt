@@ -30,6 +30,7 @@ add_library(motionsketch_core STATIC
     analysis/MotionAnalysis.h analysis/MotionAnalysis.cpp
     database/Catalog.h database/Catalog.cpp
     database/LabelRule.h database/LabelRule.cpp
+    database/LabelSuggestion.h database/LabelSuggestion.cpp
     database/MotionIndexer.h database/MotionIndexer.cpp
     database/MotionDatabase.h database/MotionDatabase.cpp
     database/ShippedCatalog.h database/ShippedCatalog.cpp

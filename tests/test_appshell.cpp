@@ -58,6 +58,7 @@ class TestAppShell : public QObject
 private slots:
     void initTestCase();
     void labelPatternRelabelsTheDatabase();
+    void fileNamesSuggestLabels();
     void recentProjectsReopen();
     void browserHoverPreviewsAndRestores();
     void sideBySideComparesTheMatchedPose();
@@ -175,6 +176,36 @@ void TestAppShell::labelPatternRelabelsTheDatabase()
     QCOMPARE(labels(*window.database()),
              (QStringList{u"run_90=90"_qs, u"walk_40=40"_qs, u"walk_60=60"_qs}));
     QCOMPARE(DatabaseLabels::pattern(cli), options.labelPattern);
+}
+
+// A library first opened with no labels and no pattern takes its labels from its file names
+// when they have a word for it, as if the pattern were chosen in Settings (where it shows);
+// a folder whose user chose "no pattern" keeps its clips unlabelled.
+void TestAppShell::fileNamesSuggestLabels()
+{
+    auto libraryOf = [this](const QString &name, const QStringList &clips) {
+        const QString folder = m_dir.filePath(name);
+        QDir().mkpath(folder);
+        for (const QString &clip : clips)
+            BvhWriter::writeFile(test::syntheticWalk(20, 30), folder + u'/' + clip + u".bvh"_qs);
+        return folder;
+    };
+    const QStringList clips = {u"walk_fast_01"_qs, u"walk_slow_02"_qs, u"run_fast_03"_qs,
+                               u"run_slow_04"_qs,  u"jump_high_05"_qs, u"jump_low_06"_qs};
+    const QString named = libraryOf(u"named"_qs, clips);
+    MainWindow window;
+    window.show();
+    QVERIFY(window.openDatabase(named));
+    QCOMPARE(
+        labels(*window.database()),
+        (QStringList{u"jump_high_05=jump"_qs, u"jump_low_06=jump"_qs, u"run_fast_03=run"_qs,
+                     u"run_slow_04=run"_qs, u"walk_fast_01=walk"_qs, u"walk_slow_02=walk"_qs}));
+    QCOMPARE(DatabaseLabels::pattern(named), u"^(?<label>[^_]+)"_qs);
+
+    const QString declined = libraryOf(u"declined"_qs, clips);
+    DatabaseLabels::setPattern(declined, QString());
+    QVERIFY(window.openDatabase(declined));
+    QCOMPARE(window.database()->motion(0).label, QString());
 }
 
 // File ▸ Open Recent Project lists the projects saved and opened, newest first, and opens

@@ -3,6 +3,7 @@
 
 #include "TestData.h"
 #include "database/Catalog.h"
+#include "database/LabelSuggestion.h"
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
 #include "io/BvhWriter.h"
@@ -10,6 +11,7 @@
 #include <QDir>
 #include <QFile>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSqlDatabase>
 #include <QSqlQuery>
 #include <QStandardPaths>
@@ -51,6 +53,7 @@ private slots:
     void damagedOrForeignCatalogIsRebuilt();
     void changedSettingsReindex();
     void catalogGoesToCacheWhenFolderIsNotWritable();
+    void labelsAreSuggestedFromFileNames();
     void severalDatabasesOpenAtOnce();
     void killedIndexerIsCompletedByTheNextRun();
     void canceledIndexKeepsWhatItStored();
@@ -263,6 +266,47 @@ void TestDatabase::changedSettingsReindex()
     const Result<IndexSummary> bad = MotionIndexer::index(m_folder, o);
     QVERIFY(!bad.ok());
     QVERIFY(bad.error().startsWith(u"label pattern"_qs));
+}
+
+// The label word of a library's names: Bandai Namco's dataset-N_<label>_<style>_NNN (the
+// style, further right, is not taken; labels keep their hyphens), a studio's run_fast_03 or
+// run-fast-03; nothing when no place has a small vocabulary of words (takes numbered only,
+// every name different, a single word each).
+void TestDatabase::labelsAreSuggestedFromFileNames()
+{
+    auto labelsOf = [](const QString &pattern, const QStringList &names) {
+        const QRegularExpression rule(pattern);
+        QStringList labels;
+        for (const QString &name : names)
+            labels << rule.match(name).captured(u"label"_qs);
+        return labels;
+    };
+    const QStringList bandai = {u"dataset-1_walk_normal_001"_qs,
+                                u"dataset-1_walk_happy_002"_qs,
+                                u"dataset-1_run_normal_001"_qs,
+                                u"dataset-1_run_tired_002"_qs,
+                                u"dataset-2_walk-turn-left_normal_003"_qs,
+                                u"dataset-2_walk-turn-left_angry_004"_qs,
+                                u"dataset-2_walk_active_011"_qs,
+                                u"dataset-2_run_proud_012"_qs};
+    const std::optional<QString> b = LabelSuggestion::patternFor(bandai);
+    QVERIFY(b);
+    QCOMPARE(*b, u"^dataset\\-\\d+_(?<label>[^_]+)"_qs);
+    QCOMPARE(labelsOf(*b, bandai),
+             (QStringList{u"walk"_qs, u"walk"_qs, u"run"_qs, u"run"_qs, u"walk-turn-left"_qs,
+                          u"walk-turn-left"_qs, u"walk"_qs, u"run"_qs}));
+    const QStringList studio = {u"run_fast_03"_qs, u"run_slow_01"_qs, u"walk_fast_02"_qs,
+                                u"walk_slow_07"_qs};
+    QCOMPARE(LabelSuggestion::patternFor(studio), std::optional(u"^(?<label>[^_]+)"_qs));
+    const QStringList dashed = {u"run-fast-03"_qs, u"run-slow-01"_qs, u"walk-fast-02"_qs,
+                                u"walk-slow-07"_qs};
+    QCOMPARE(LabelSuggestion::patternFor(dashed), std::optional(u"^(?<label>[^\\-]+)"_qs));
+
+    QVERIFY(!LabelSuggestion::patternFor(
+        {u"take_001"_qs, u"take_002"_qs, u"take_003"_qs, u"take_004"_qs}));
+    QVERIFY(!LabelSuggestion::patternFor(
+        {u"alpha"_qs, u"bravo"_qs, u"charlie"_qs, u"delta"_qs, u"echo"_qs}));
+    QVERIFY(!LabelSuggestion::patternFor({u"walk"_qs, u"run"_qs, u"kick"_qs}));
 }
 
 void TestDatabase::catalogGoesToCacheWhenFolderIsNotWritable()

@@ -56,12 +56,25 @@ bool DatabaseController::open(const QString &folder)
         return false;
     }
     set(std::make_shared<const MotionDatabase>(std::move(*db)));
-    emit statusMessage(tr("%1: %L2 clips, %L3 could not be read%4")
-                           .arg(QDir::toNativeSeparators(folder))
-                           .arg(m_database->motionCount())
-                           .arg(indexed->failures.size())
-                           .arg(indexed->canceled ? tr(" (indexing stopped)") : QString()),
-                       0);
+    const QString summary = tr("%1: %L2 clips, %L3 could not be read%4")
+                                .arg(QDir::toNativeSeparators(folder))
+                                .arg(m_database->motionCount())
+                                .arg(indexed->failures.size())
+                                .arg(indexed->canceled ? tr(" (indexing stopped)") : QString());
+    // A library first indexed with no labels takes them from its file names, if they have a
+    // word for it; the status bar says how, and Settings changes it.
+    if (const std::optional<QString> suggested = DatabaseLabels::adoptSuggestion(*m_database);
+        suggested && DatabaseLabels::relabel(folder)) {
+        if (Result<MotionDatabase> labelled = MotionDatabase::open(folder)) {
+            set(std::make_shared<const MotionDatabase>(std::move(*labelled)));
+            emit statusMessage(tr("%1; labels taken from the file names (%2), which Settings "
+                                  "changes")
+                                   .arg(summary, *suggested),
+                               0);
+            return true;
+        }
+    }
+    emit statusMessage(summary, 0);
     return true;
 }
 

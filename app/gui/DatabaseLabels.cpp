@@ -1,6 +1,7 @@
 #include "gui/DatabaseLabels.h"
 
 #include "database/LabelRule.h"
+#include "database/LabelSuggestion.h"
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
 
@@ -41,6 +42,32 @@ void DatabaseLabels::setPattern(const QString &folder, const QString &pattern)
     QVariantMap patterns = settings.value(kKey).toMap();
     patterns.insert(normalized(folder), pattern);
     settings.setValue(kKey, patterns);
+}
+
+std::optional<QString> DatabaseLabels::suggestion(const MotionDatabase &database)
+{
+    QStringList names;
+    QString last;
+    for (const DatabaseMotion &motion : database.motions()) {
+        if (motion.path != last)
+            names << QFileInfo(motion.path).completeBaseName();
+        last = motion.path;
+    }
+    return LabelSuggestion::patternFor(names);
+}
+
+std::optional<QString> DatabaseLabels::adoptSuggestion(const MotionDatabase &database)
+{
+    const QString folder = database.folder();
+    if (QSettings().value(kKey).toMap().contains(normalized(folder)) || !pattern(folder).isEmpty())
+        return std::nullopt;
+    for (const DatabaseMotion &motion : database.motions())
+        if (!motion.label.isEmpty())
+            return std::nullopt; // labelled already, by sidecars
+    const std::optional<QString> suggested = suggestion(database);
+    if (suggested)
+        setPattern(folder, *suggested);
+    return suggested;
 }
 
 DatabaseLabels::Preview DatabaseLabels::preview(const QString &pattern,

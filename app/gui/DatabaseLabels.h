@@ -4,6 +4,8 @@
 
 #include <QString>
 
+#include <optional>
+
 namespace ms {
 
 class MotionDatabase;
@@ -19,6 +21,13 @@ public:
     // The pattern for folder: the user's, else the index's, else empty (sidecars only).
     static QString pattern(const QString &folder);
     static void setPattern(const QString &folder, const QString &pattern);
+
+    // A pattern read off the database's file names (LabelSuggestion), or nothing.
+    static std::optional<QString> suggestion(const MotionDatabase &database);
+    // For a folder whose clips have no label and for which no one chose a pattern (in Settings,
+    // or for its index), a pattern read off its file names (LabelSuggestion), made the folder's
+    // own as if chosen in Settings, where it can be changed; the pattern, or nothing.
+    static std::optional<QString> adoptSuggestion(const MotionDatabase &database);
 
     // What a pattern would make of a database's clips, for the settings to show as it is typed.
     struct Preview

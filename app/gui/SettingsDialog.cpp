@@ -48,7 +48,10 @@ SettingsDialog::SettingsDialog(QWidget *parent, const MotionDatabase *database)
     form->addRow(tr("Language:"), m_language);
     if (m_database) {
         m_labelPattern = new QLineEdit(DatabaseLabels::pattern(m_database->folder()), this);
-        m_labelPattern->setPlaceholderText(tr("e.g. ^(?<label>[a-z]+)_ (empty: clip.json only)"));
+        // The example is one that fits this library's own names, where one does.
+        m_labelPattern->setPlaceholderText(
+            tr("e.g. %1 (empty: clip.json only)")
+                .arg(DatabaseLabels::suggestion(*m_database).value_or(u"^(?<label>[a-z]+)_"_qs)));
         m_labelPattern->setToolTip(
             tr("A regular expression on each file name of %1; its group \"label\" (or its "
                "first group) is the clip's label. Files it does not match take the label of "
