@@ -305,7 +305,7 @@ int main(int argc, char *argv[])
                     std::map<int, int> sourceFrame(made->segments[0].result.matches.begin(),
                                                    made->segments[0].result.matches.end());
                     std::set<int> held;
-                    static const QRegularExpression heldNote(u"^keyframe (\\d+) plays at"_qs);
+                    static const QRegularExpression heldNote(u"^keyframe (\\d+) plays "_qs);
                     for (const QString &note : made->motion->notes)
                         if (const QRegularExpressionMatch m = heldNote.match(note); m.hasMatch())
                             held.insert(m.captured(1).toInt() - 1);

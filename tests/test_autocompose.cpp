@@ -149,6 +149,7 @@ void TestAutoCompose::dynamicProgrammingFindsTheCheapestPath()
         AutoComposeOptions options;
         options.transitionWeight = lambda;
         options.top = 3;
+        options.wholeActionSeconds = 0; // the spans as this test cuts them
         const Result<Composition> c =
             AutoComposer::compose(m_small, candidates, m_files.loader(), options);
         QVERIFY2(c.ok(), qPrintable(c.error()));
@@ -315,7 +316,10 @@ void TestAutoCompose::theGraphPlaysTheChoice()
         QCOMPARE(clip->stringParameter(u"path"_qs), s.path);
         QCOMPARE(clip->intParameter(u"in"_qs), s.first);
         QCOMPARE(clip->intParameter(u"out"_qs), s.last);
-        QCOMPARE(s.first, std::max(0, s.result.startFrame - 15));
+        // The matched span widened by the margin (0.5 s), then to its whole action (within
+        // a second more).
+        QVERIFY(s.first <= std::max(0, s.result.startFrame - 15));
+        QVERIFY(s.first >= std::max(0, s.result.startFrame - 15 - 30));
         QVERIFY(s.last >= s.result.endFrame);
         clips.push_back(*cut(*m_files.load(s.path, 0), s.first, s.last));
     }

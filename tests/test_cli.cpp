@@ -393,9 +393,10 @@ void TestCli::searchBySketch()
     }
 }
 
-// compose's λ and margin reach the composer: on the demo library (no outside data needed) the
-// margin widens the clips around their matched spans, and a heavy λ trades search cost for
-// smoother junctions.
+// compose's λ, margin and whole actions reach the composer: on the demo library (no outside
+// data needed) the margin widens the clips around their matched spans, whole actions widen
+// them further to where the body is quietest, and a heavy λ trades search cost for smoother
+// junctions.
 void TestCli::composeOptions()
 {
     const QString library = m_dir.filePath(u"demo"_qs);
@@ -416,10 +417,28 @@ void TestCli::composeOptions()
     };
 
     // The margins as captured: on the sketch's timing a later segment's clip starts where its
-    // first keyframe lands on time.
-    const QStringList captured = {u"--follow-timing"_qs, u"off"_qs};
+    // first keyframe lands on time; and alone, not widened further to whole actions.
+    const QStringList captured = {u"--follow-timing"_qs, u"off"_qs, u"--whole-actions"_qs,
+                                  u"off"_qs};
     const QJsonObject plain = compose(captured);
     QCOMPARE(plain[u"segments"_qs].toArray().size(), 2);
+    // By default each clip reaches out to where its step or gesture begins and ends: never
+    // shorter than the widened span, here longer, and the motion with it.
+    const QJsonObject whole = compose({u"--follow-timing"_qs, u"off"_qs});
+    int longer = 0;
+    for (qsizetype s = 0; s < 2; ++s) {
+        const QJsonObject p = plain[u"segments"_qs][s].toObject();
+        const QJsonObject w = whole[u"segments"_qs][s].toObject();
+        QCOMPARE(w[u"path"_qs], p[u"path"_qs]);
+        QVERIFY(w[u"clip_first"_qs].toInt() <= p[u"clip_first"_qs].toInt());
+        QVERIFY(w[u"clip_last"_qs].toInt() >= p[u"clip_last"_qs].toInt());
+        QVERIFY(w[u"clip_first"_qs].toInt() >= p[u"clip_first"_qs].toInt() - 30);
+        QVERIFY(w[u"clip_last"_qs].toInt() <= p[u"clip_last"_qs].toInt() + 30);
+        longer += w[u"clip_last"_qs].toInt() - w[u"clip_first"_qs].toInt() >
+                  p[u"clip_last"_qs].toInt() - p[u"clip_first"_qs].toInt();
+    }
+    QVERIFY(longer >= 1);
+    QVERIFY(whole[u"frames"_qs].toInt() > plain[u"frames"_qs].toInt());
     const QJsonObject tight = compose(captured + QStringList{u"--margin"_qs, u"0"_qs});
     const QJsonObject wide = compose(captured + QStringList{u"--margin"_qs, u"2"_qs});
     QVERIFY(!tight.isEmpty() && !wide.isEmpty());

@@ -62,7 +62,7 @@ int Cli::compose(const QStringList &arguments)
 {
     QStringList args = arguments;
     QString folder, catalog, sketch, outPath, topText, projectPath, weightText, marginText,
-        followTiming, followDrawing;
+        wholeActions, followTiming, followDrawing;
     QStringList excluded;
     for (QString value; takeOption(args, u"--exclude"_qs, value) && !value.isEmpty(); value.clear())
         excluded << value;
@@ -75,13 +75,15 @@ int Cli::compose(const QStringList &arguments)
         !takeOption(args, u"--project"_qs, projectPath) ||
         !takeOption(args, u"--transition-weight"_qs, weightText) ||
         !takeOption(args, u"--margin"_qs, marginText) ||
+        !takeOption(args, u"--whole-actions"_qs, wholeActions) ||
         !takeOption(args, u"--follow-timing"_qs, followTiming) ||
         !takeOption(args, u"--follow-drawing"_qs, followDrawing))
         return fail(Tr::tr("an option is missing its value"));
     if (folder.isEmpty() || sketch.isEmpty() || outPath.isEmpty() || !args.isEmpty())
         return fail(
             Tr::tr("usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] "
-                   "[--transition-weight W] [--margin SECONDS] [--follow-timing on|off] "
+                   "[--transition-weight W] [--margin SECONDS] [--whole-actions on|off] "
+                   "[--follow-timing on|off] "
                    "[--follow-drawing 0..1] "
                    "[--exclude PATH] [--catalog FILE] "
                    "[--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] "
@@ -101,6 +103,10 @@ int Cli::compose(const QStringList &arguments)
         (!std::isfinite(options.marginSeconds = marginText.toDouble(&ok)) || !ok ||
          options.marginSeconds < 0 || options.marginSeconds > 60))
         return fail(Tr::tr("--margin takes seconds from 0 to 60 (got \"%1\")").arg(marginText));
+    if (!wholeActions.isEmpty() && wholeActions != u"on" && wholeActions != u"off")
+        return fail(Tr::tr("--whole-actions takes on or off (got \"%1\")").arg(wholeActions));
+    if (wholeActions == u"off")
+        options.wholeActionSeconds = 0;
     if (!followTiming.isEmpty() && followTiming != u"on" && followTiming != u"off")
         return fail(Tr::tr("--follow-timing takes on or off (got \"%1\")").arg(followTiming));
     options.followTiming = followTiming != u"off";

@@ -1,5 +1,7 @@
 #include "graph/AutoComposer.h"
 
+#include "analysis/KeyframeExtractor.h"
+#include "analysis/MotionAnalysis.h"
 #include "compose/MotionBlend.h"
 #include "compose/MotionCut.h"
 #include "compose/TimeWarp.h"
@@ -12,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace ms {
 
@@ -37,8 +40,35 @@ struct Candidate
     BodyState start, end;
 };
 
+// The ends of frames first..last of `motion` moved outwards by up to `before` and `after`
+// seconds, each to the frame where the body moves least about its root (the double support
+// between steps, the hold before or after a gesture): where a whole step or gesture starts
+// and ends.
+std::pair<int, int> wholeAction(const Motion &motion, int first, int last, double before,
+                                double after)
+{
+    const Result<HumanoidMap> map = HumanoidMap::detect(motion);
+    if (!map || (before <= 0 && after <= 0))
+        return {first, last};
+    const int from = std::max(0, first - int(std::lround(before * motion.fps())));
+    const int to = std::min(motion.frameCount() - 1, last + int(std::lround(after * motion.fps())));
+    Result<Motion> around = cut(motion, from, to);
+    if (!around)
+        return {first, last};
+    const std::vector<double> speed = jointSpeed(bodyFramePoses(*around, *map), motion.fps(), 0.05);
+    auto quietest = [&](int a, int b) { // frames of the motion, a <= b
+        int best = a;
+        for (int f = a; f <= b; ++f)
+            if (speed[size_t(f - from)] < speed[size_t(best - from)])
+                best = f;
+        return best;
+    };
+    return {quietest(from, first), quietest(last, to)};
+}
+
 Result<Candidate> readCandidate(const MotionDatabase &database, const SearchResult &result,
-                                const ClipLoader &loader, double marginSeconds)
+                                const ClipLoader &loader, double marginSeconds,
+                                std::pair<double, double> reach)
 {
     using R = Result<Candidate>;
     if (result.motion < 0 || result.motion >= database.motionCount())
@@ -53,6 +83,7 @@ Result<Candidate> readCandidate(const MotionDatabase &database, const SearchResu
     const int margin = int(std::lround(marginSeconds * source->fps()));
     c.first = std::max(0, result.startFrame - margin);
     c.last = std::min(source->frameCount() - 1, result.endFrame + margin);
+    std::tie(c.first, c.last) = wholeAction(*source, c.first, c.last, reach.first, reach.second);
     Result<Motion> clip = cut(*source, c.first, c.last);
     if (!clip)
         return R::failure(clip.error());
@@ -67,15 +98,20 @@ Result<Candidate> readCandidate(const MotionDatabase &database, const SearchResu
 }
 
 // The candidates of one segment that could be read, or why none could.
-Result<std::vector<Candidate>> readSegment(const MotionDatabase &database,
-                                           const std::vector<SearchResult> &results,
-                                           const ClipLoader &loader,
-                                           const AutoComposeOptions &options, int segment)
+Result<std::vector<Candidate>>
+readSegment(const MotionDatabase &database, const std::vector<SearchResult> &results,
+            const ClipLoader &loader, const AutoComposeOptions &options, int segment, int segments)
 {
+    // On the sketch's timing the time between two segments is the sketch's: a clip reaches
+    // out to its whole action only where it begins or ends the composition.
+    const bool timed = options.followTiming && options.keyTimes.size() == size_t(segments);
+    const std::pair reach{!timed || segment == 0 ? options.wholeActionSeconds : 0.0,
+                          !timed || segment == segments - 1 ? options.wholeActionSeconds : 0.0};
     std::vector<Candidate> read;
     QString firstError = Tr::tr("the search found nothing");
     for (size_t k = 0; k < results.size() && int(k) < options.top; ++k) {
-        Result<Candidate> c = readCandidate(database, results[k], loader, options.marginSeconds);
+        Result<Candidate> c =
+            readCandidate(database, results[k], loader, options.marginSeconds, reach);
         if (!c) {
             if (read.empty())
                 firstError = c.error();
@@ -209,7 +245,7 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
     std::vector<std::vector<Candidate>> pool;
     for (int s = 0; s < segments; ++s) {
         Result<std::vector<Candidate>> read =
-            readSegment(database, candidates[size_t(s)], loader, options, s);
+            readSegment(database, candidates[size_t(s)], loader, options, s, segments);
         if (!read)
             return R::failure(read.error());
         pool.push_back(std::move(*read));

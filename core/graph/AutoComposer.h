@@ -24,6 +24,11 @@ struct AutoComposeOptions
     // Each matched span is widened by this much on both sides (where the clip has frames) so
     // that blends fade through material around the span rather than eating into it.
     double marginSeconds = 0.5;
+    // ...and then each end by up to this much more, to where the body moves least about its
+    // root, so that a segment plays a whole step or gesture rather than a cut through one
+    // (0: the widened span as it is). On the sketch's timing only the composition's own start
+    // and end reach out: between segments the sketch says how long each plays.
+    double wholeActionSeconds = 1.0;
     // Bounds of a junction's blend; within them the shortest that looks continuous.
     double shortestBlendSeconds = 0.2;
     double longestBlendSeconds = 1.0;
