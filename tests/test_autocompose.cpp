@@ -321,6 +321,7 @@ void TestAutoCompose::theGraphPlaysTheChoice()
         QVERIFY(s.first <= std::max(0, s.result.startFrame - 15));
         QVERIFY(s.first >= std::max(0, s.result.startFrame - 15 - 30));
         QVERIFY(s.last >= s.result.endFrame);
+        QCOMPARE(clip->stringParameter(u"label"_qs), m_small.motion(s.result.motion).label);
         clips.push_back(*cut(*m_files.load(s.path, 0), s.first, s.last));
     }
     const Result<ComposedMotion> direct = concatenated(clips, blends);

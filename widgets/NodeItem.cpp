@@ -149,10 +149,12 @@ QStringList NodeItem::summary() const
     switch (n.kind) {
     case NodeKind::Clip: {
         const QString path = n.stringParameter(u"path"_qs);
+        const QString label = n.stringParameter(u"label"_qs);
+        const QString frames = tr("frames %1\u2013%2")
+                                   .arg(n.intParameter(u"in"_qs))
+                                   .arg(frameText(n.intParameter(u"out"_qs)));
         return {path.isEmpty() ? tr("no clip chosen") : QFileInfo(path).completeBaseName(),
-                tr("frames %1\u2013%2")
-                    .arg(n.intParameter(u"in"_qs))
-                    .arg(frameText(n.intParameter(u"out"_qs)))};
+                label.isEmpty() ? frames : tr("%1 \u00b7 %2").arg(label, frames)};
     }
     case NodeKind::Cut:
         return {tr("frames %1\u2013%2")

@@ -314,6 +314,7 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
         choice.clipNode = *out.graph.addNode(NodeKind::Clip, QPointF(0, 140.0 * double(s)),
                                              {{u"path"_qs, entry.path},
                                               {u"take"_qs, entry.take},
+                                              {u"label"_qs, entry.label},
                                               {u"in"_qs, c.first},
                                               {u"out"_qs, c.last}});
         out.searchCost += c.result->cost;

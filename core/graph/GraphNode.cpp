@@ -116,10 +116,12 @@ std::vector<NodeKind> allNodeKinds()
 const std::vector<ParameterSpec> &parameterSpecs(NodeKind kind)
 {
     using T = ParameterType;
+    // label: what the clip is (the database's label), shown on its card; nothing reads it.
     static const std::vector<ParameterSpec> clip = {{u"path"_qs, T::String, QString(), 0},
                                                     {u"take"_qs, T::Int, 0, 0},
                                                     {u"in"_qs, T::Int, 0, 0},
-                                                    {u"out"_qs, T::Int, -1, -1}};
+                                                    {u"out"_qs, T::Int, -1, -1},
+                                                    {u"label"_qs, T::String, QString(), 0}};
     static const std::vector<ParameterSpec> cutSpecs = {{u"first"_qs, T::Int, 0, 0},
                                                         {u"last"_qs, T::Int, -1, -1}};
     static const std::vector<ParameterSpec> blend = {{u"frames"_qs, T::Int, 10, 0}};
