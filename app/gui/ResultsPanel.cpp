@@ -34,6 +34,9 @@ ResultsPanel::ResultsPanel(SegmentsModel *segments, QWidget *parent)
     // a longer one is elided there and whole in the row's tooltip.
     m_list->setMinimumWidth(300);
     connect(m_segmentChoice, &QComboBox::currentIndexChanged, this, &ResultsPanel::showSegment);
+    // A title elided in a narrow dock is whole in its tooltip.
+    connect(m_segmentChoice, &QComboBox::currentTextChanged, m_segmentChoice,
+            &QComboBox::setToolTip);
     retranslateUi();
 }
 
