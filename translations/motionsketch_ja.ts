@@ -706,12 +706,34 @@
         <translation>%1: スケッチに読み取るキーフレームがありません</translation>
     </message>
     <message>
-        <source>usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--follow-timing on|off] [--follow-drawing 0..1] [--exclude PATH] [--catalog FILE] [--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</source>
-        <translation>使い方: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--follow-timing on|off] [--follow-drawing 0..1] [--exclude PATH] [--catalog FILE] [--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</translation>
-    </message>
-    <message>
         <source>--follow-drawing takes a number from 0 to 1 (got &quot;%1&quot;)</source>
         <translation>--follow-drawing には 0 から 1 の数値を指定します (指定: &quot;%1&quot;)</translation>
+    </message>
+    <message>
+        <source>  --rig CHARACTER        put the motion on this rig (FBX, glTF, BVH, DAE)
+  --rig-frame N          the rig&apos;s frame that is its reference pose (else
+                         its first frame or rest pose: the T- or A-pose)
+  --fps N                resample to this frame rate
+  --frames FIRST-LAST    write these frames only
+  --units cm|m|as-is     length unit (BVH, FBX; glTF is in metres)
+  --up y|z               up axis (FBX)
+  --root keep|origin|in-place
+                         the root as captured, starting at the origin, or
+                         in place
+  --root-bone            with --root in-place: keep the travel on a root
+                         joint
+</source>
+        <translation>  --rig CHARACTER        モーションをこのリグに載せる (FBX、glTF、BVH、DAE)
+  --rig-frame N          リグの基準ポーズとするフレーム (指定しなければ
+                         最初のフレームかレストポーズのうち T/A ポーズの方)
+  --fps N                このフレームレートにリサンプル
+  --frames FIRST-LAST    この範囲のフレームだけを書き出す
+  --units cm|m|as-is     長さの単位 (BVH、FBX。glTF は常にメートル)
+  --up y|z               上方向の軸 (FBX)
+  --root keep|origin|in-place
+                         ルートを収録のまま、原点から、またはその場で
+  --root-bone            --root in-place と一緒に: 移動をルートジョイントに残す
+</translation>
     </message>
     <message>
         <source>usage: motionsketch-cli [--json] COMMAND ...
@@ -752,6 +774,9 @@ compose options (and --top, default 5, --exclude, --catalog):
                          cost (default 1)
   --margin SECONDS       matched spans widened by this for blending
                          (default 0.5)
+  --whole-actions on|off
+                         widen each clip further, up to a second, to where a
+                         step or gesture begins and ends (default on)
   --follow-drawing F     bend each keyframe&apos;s pose towards its drawing, from
                          0 (as captured) to 1 (default)
   --follow-timing on|off
@@ -799,6 +824,9 @@ export options (convert, compose, export):
                          重視するか (既定 1)
   --margin SECONDS       ブレンド用に一致区間を前後に広げる秒数
                          (既定 0.5)
+  --whole-actions on|off
+                         各クリップをさらに最大 1 秒、ひと続きの歩みや
+                         動作の始まりと終わりまで広げる (既定 on)
   --follow-drawing F     各キーフレームのポーズを絵に近づける度合い。
                          0 (収録のまま) から 1 (既定)
   --follow-timing on|off
@@ -809,30 +837,12 @@ export options (convert, compose, export):
 </translation>
     </message>
     <message>
-        <source>  --rig CHARACTER        put the motion on this rig (FBX, glTF, BVH, DAE)
-  --rig-frame N          the rig&apos;s frame that is its reference pose (else
-                         its first frame or rest pose: the T- or A-pose)
-  --fps N                resample to this frame rate
-  --frames FIRST-LAST    write these frames only
-  --units cm|m|as-is     length unit (BVH, FBX; glTF is in metres)
-  --up y|z               up axis (FBX)
-  --root keep|origin|in-place
-                         the root as captured, starting at the origin, or
-                         in place
-  --root-bone            with --root in-place: keep the travel on a root
-                         joint
-</source>
-        <translation>  --rig CHARACTER        モーションをこのリグに載せる (FBX、glTF、BVH、DAE)
-  --rig-frame N          リグの基準ポーズとするフレーム (指定しなければ
-                         最初のフレームかレストポーズのうち T/A ポーズの方)
-  --fps N                このフレームレートにリサンプル
-  --frames FIRST-LAST    この範囲のフレームだけを書き出す
-  --units cm|m|as-is     長さの単位 (BVH、FBX。glTF は常にメートル)
-  --up y|z               上方向の軸 (FBX)
-  --root keep|origin|in-place
-                         ルートを収録のまま、原点から、またはその場で
-  --root-bone            --root in-place と一緒に: 移動をルートジョイントに残す
-</translation>
+        <source>usage: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--whole-actions on|off] [--follow-timing on|off] [--follow-drawing 0..1] [--exclude PATH] [--catalog FILE] [--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</source>
+        <translation>使い方: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--whole-actions on|off] [--follow-timing on|off] [--follow-drawing 0..1] [--exclude PATH] [--catalog FILE] [--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</translation>
+    </message>
+    <message>
+        <source>--whole-actions takes on or off (got &quot;%1&quot;)</source>
+        <translation>--whole-actions には on か off を指定します (指定: &quot;%1&quot;)</translation>
     </message>
 </context>
 <context>
@@ -897,6 +907,10 @@ export options (convert, compose, export):
     <message>
         <source>assimp gave %1 buffers, not one</source>
         <translation>assimp がバッファを 1 つではなく %1 個返しました</translation>
+    </message>
+    <message>
+        <source>assimp wrote no binary glTF</source>
+        <translation>assimp がバイナリ glTF を書き出しませんでした</translation>
     </message>
 </context>
 <context>
@@ -1527,6 +1541,10 @@ export options (convert, compose, export):
     <message>
         <source>follows the drawing %1%</source>
         <translation>絵に %1% 従う</translation>
+    </message>
+    <message>
+        <source>%1 · %2</source>
+        <translation>%1 · %2</translation>
     </message>
 </context>
 <context>
@@ -2613,6 +2631,10 @@ export options (convert, compose, export):
         <source>Clear Menu</source>
         <translation>履歴を消去</translation>
     </message>
+    <message>
+        <source>%1; labels taken from the file names (%2), which Settings changes</source>
+        <translation>%1。ラベルはファイル名から付けました (%2)。設定で変更できます</translation>
+    </message>
 </context>
 <context>
     <name>ms::DockLayout</name>
@@ -3679,10 +3701,6 @@ cost %4 · frames %5</source>
         <translation>言語:</translation>
     </message>
     <message>
-        <source>e.g. ^(?&lt;label&gt;[a-z]+)_ (empty: clip.json only)</source>
-        <translation>例: ^(?&lt;label&gt;[a-z]+)_ (空欄: clip.json のみ)</translation>
-    </message>
-    <message>
         <source>A regular expression on each file name of %1; its group &quot;label&quot; (or its first group) is the clip&apos;s label. Files it does not match take the label of a clip.json beside them.</source>
         <translation>%1 の各ファイル名に当てる正規表現です。グループ「label」(なければ最初のグループ) がクリップのラベルになります。一致しないファイルは、隣にある clip.json のラベルを使います。</translation>
     </message>
@@ -3703,6 +3721,10 @@ cost %4 · frames %5</source>
     <message>
         <source> (%1 → %2)</source>
         <translation> (%1 → %2)</translation>
+    </message>
+    <message>
+        <source>e.g. %1 (empty: clip.json only)</source>
+        <translation>例: %1 (空欄: clip.json のみ)</translation>
     </message>
 </context>
 <context>
