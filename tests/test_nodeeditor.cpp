@@ -23,6 +23,7 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>
+#include <QToolBar>
 #include <QUndoStack>
 
 #include <memory>
@@ -93,6 +94,7 @@ private slots:
     void deleteRestoresEdgesAndIds();
     void rubberBandSelectsMany();
     void zoomAroundCursorAndPan();
+    void frameAllStaysInANarrowPanel();
     void theInspectorKeepsItsWidth();
     void inspectorEditsCut();
     void inspectorSetsFollowDrawingInPercent();
@@ -270,6 +272,29 @@ void TestNodeEditor::rubberBandSelectsMany()
     QVERIFY(f.graph.node(c));
     f.stack.undo();
     QCOMPARE(f.graph.nodes().size(), size_t(3));
+}
+
+// Frame All leads the panel's bar, so that a dock too narrow for every node kind and the undo
+// buttons still shows it (the rest go to the bar's overflow menu); it frames the graph.
+void TestNodeEditor::frameAllStaysInANarrowPanel()
+{
+    Fixture f;
+    f.editor->addNodeActions().at(0)->trigger();
+    f.panel->resize(260, 400);
+    QCoreApplication::processEvents();
+    auto *bar = f.panel->findChild<QToolBar *>();
+    QVERIFY(bar);
+    QAction *frame = nullptr;
+    for (QAction *action : bar->actions())
+        if (action->text() == u"Frame All"_qs)
+            frame = action;
+    QVERIFY(frame);
+    QCOMPARE(bar->actions().value(0), frame);
+    QWidget *button = bar->widgetForAction(frame);
+    QVERIFY(button && button->isVisible());
+    f.editor->scale(0.1, 0.1);
+    frame->trigger();
+    QVERIFY(f.editor->transform().m11() > 0.1);
 }
 
 void TestNodeEditor::zoomAroundCursorAndPan()

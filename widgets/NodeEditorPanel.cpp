@@ -117,9 +117,13 @@ void NodeEditorPanel::updateUndoActions()
     update();
     m_palette->addAction(undo);
     m_palette->addAction(redo);
-    QAction *frame = m_palette->addAction(tr("Frame All"), m_editor, &NodeEditor::frameAll);
+    // First in the bar, so that a narrow dock never hides it in the overflow menu.
+    auto *frame = new QAction(tr("Frame All"), m_palette);
+    connect(frame, &QAction::triggered, m_editor, &NodeEditor::frameAll);
     frame->setToolTip(tr("Show the whole graph (Home)"));
-    m_stackActions << undo << redo << frame;
+    QAction *front = m_palette->actions().value(0);
+    m_palette->insertAction(front, frame);
+    m_stackActions << undo << redo << frame << m_palette->insertSeparator(front);
 }
 
 } // namespace ms
