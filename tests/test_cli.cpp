@@ -39,6 +39,7 @@ private slots:
     void userErrors_data();
     void userErrors();
     void helpIsAnAnswer();
+    void indexSuggestsLabels();
     void recognizeFigure();
     void recognizeNonFigure();
     void recognizeBrokenSketch_data();
@@ -198,6 +199,31 @@ void TestCli::userErrors_data()
 
 // Asked for, the usage goes to stdout with success (what help2man makes the manual page
 // from, and what a pager reads); without a command it is an error on stderr.
+// index over a library whose clips have no label says which pattern its file names suggest
+// (on stderr, and in --json as suggested_label_pattern), and says nothing once given one.
+void TestCli::indexSuggestsLabels()
+{
+    const QString folder = m_dir.filePath(u"unlabelled"_qs);
+    QVERIFY(QDir().mkpath(folder));
+    for (const QString &name : {u"walk_fast_01"_qs, u"walk_slow_02"_qs, u"run_fast_03"_qs,
+                                u"run_slow_04"_qs, u"jump_high_05"_qs, u"jump_low_06"_qs})
+        QVERIFY(BvhWriter::writeFile(test::syntheticWalk(20, 30), folder + u'/' + name + u".bvh"_qs)
+                    .ok());
+    const Run plain = cli({u"index"_qs, u"--db"_qs, folder});
+    QCOMPARE(plain.status, 0);
+    QVERIFY2(plain.err.contains("--label-pattern '^(?<label>[^_]+)'"), plain.err.constData());
+    const Run json = cli({u"--json"_qs, u"index"_qs, u"--db"_qs, folder});
+    QCOMPARE(json.status, 0);
+    QCOMPARE(QJsonDocument::fromJson(json.out).object()[u"suggested_label_pattern"_qs].toString(),
+             u"^(?<label>[^_]+)"_qs);
+    const Run labelled = cli({u"--json"_qs, u"index"_qs, u"--db"_qs, folder, u"--label-pattern"_qs,
+                              u"^(?<label>[^_]+)"_qs});
+    QCOMPARE(labelled.status, 0);
+    QVERIFY(
+        !QJsonDocument::fromJson(labelled.out).object().contains(u"suggested_label_pattern"_qs));
+    QVERIFY(!labelled.err.contains("hint"));
+}
+
 void TestCli::helpIsAnAnswer()
 {
     for (const QString &ask : {u"--help"_qs, u"-h"_qs, u"help"_qs}) {

@@ -844,6 +844,10 @@ export options (convert, compose, export):
         <source>--whole-actions takes on or off (got &quot;%1&quot;)</source>
         <translation>--whole-actions には on か off を指定します (指定: &quot;%1&quot;)</translation>
     </message>
+    <message>
+        <source>hint: no clip has a label; the file names suggest --label-pattern &apos;%1&apos;</source>
+        <translation>ヒント: ラベルの付いたクリップがありません。ファイル名からは --label-pattern &apos;%1&apos; が考えられます</translation>
+    </message>
 </context>
 <context>
     <name>DemoLibrary</name>

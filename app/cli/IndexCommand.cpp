@@ -1,5 +1,6 @@
 #include "cli/Cli.h"
 
+#include "database/LabelSuggestion.h"
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
 
@@ -48,6 +49,12 @@ int Cli::index(const QStringList &arguments)
         return fail(opened.error());
     QJsonObject json = summary->toJson();
     json[u"open_seconds"_qs] = openSeconds;
+    // A library with no labels at all: the pattern its file names suggest, as the window
+    // would take it (the command line only says so; labels are the user's to choose here).
+    const std::optional<QString> suggested =
+        options.labelPattern.isEmpty() ? LabelSuggestion::forUnlabelled(*opened) : std::nullopt;
+    if (suggested)
+        json[u"suggested_label_pattern"_qs] = *suggested;
     if (this->json()) {
         printJson(json);
     } else {
@@ -67,6 +74,12 @@ int Cli::index(const QStringList &arguments)
             out() << "  " << path << ": " << reason << "\n";
         out().flush();
     }
+    if (suggested)
+        err() << QCoreApplication::translate("Cli",
+                                             "hint: no clip has a label; the file names suggest "
+                                             "--label-pattern '%1'")
+                     .arg(*suggested)
+              << Qt::endl;
     return 0;
 }
 

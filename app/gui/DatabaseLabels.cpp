@@ -46,14 +46,7 @@ void DatabaseLabels::setPattern(const QString &folder, const QString &pattern)
 
 std::optional<QString> DatabaseLabels::suggestion(const MotionDatabase &database)
 {
-    QStringList names;
-    QString last;
-    for (const DatabaseMotion &motion : database.motions()) {
-        if (motion.path != last)
-            names << QFileInfo(motion.path).completeBaseName();
-        last = motion.path;
-    }
-    return LabelSuggestion::patternFor(names);
+    return LabelSuggestion::patternFor(database);
 }
 
 std::optional<QString> DatabaseLabels::adoptSuggestion(const MotionDatabase &database)
@@ -61,10 +54,7 @@ std::optional<QString> DatabaseLabels::adoptSuggestion(const MotionDatabase &dat
     const QString folder = database.folder();
     if (QSettings().value(kKey).toMap().contains(normalized(folder)) || !pattern(folder).isEmpty())
         return std::nullopt;
-    for (const DatabaseMotion &motion : database.motions())
-        if (!motion.label.isEmpty())
-            return std::nullopt; // labelled already, by sidecars
-    const std::optional<QString> suggested = suggestion(database);
+    const std::optional<QString> suggested = LabelSuggestion::forUnlabelled(database);
     if (suggested)
         setPattern(folder, *suggested);
     return suggested;

@@ -1,5 +1,9 @@
 #include "database/LabelSuggestion.h"
 
+#include "database/MotionDatabase.h"
+
+#include <QFileInfo>
+
 #include <QRegularExpression>
 #include <QSet>
 
@@ -78,6 +82,26 @@ std::optional<QString> LabelSuggestion::patternFor(const QStringList &names)
         if (std::optional<QString> pattern = patternSplitAt(names, separator))
             return pattern;
     return std::nullopt;
+}
+
+std::optional<QString> LabelSuggestion::patternFor(const MotionDatabase &database)
+{
+    QStringList names;
+    QString last;
+    for (const DatabaseMotion &motion : database.motions()) {
+        if (motion.path != last)
+            names << QFileInfo(motion.path).completeBaseName();
+        last = motion.path;
+    }
+    return patternFor(names);
+}
+
+std::optional<QString> LabelSuggestion::forUnlabelled(const MotionDatabase &database)
+{
+    for (const DatabaseMotion &motion : database.motions())
+        if (!motion.label.isEmpty())
+            return std::nullopt;
+    return patternFor(database);
 }
 
 } // namespace ms

@@ -7,6 +7,8 @@
 
 namespace ms {
 
+class MotionDatabase;
+
 // A label pattern (see LabelRule) read off a library's own file names, for a folder indexed
 // without one. The names are split into words at one separator (_, else -, space or .); the
 // label is the leftmost word that is letters (joined inside by other punctuation) in nearly
@@ -20,6 +22,10 @@ public:
     // names: the files' base names, each once. Nothing when no word fits, or for fewer than
     // four names.
     static std::optional<QString> patternFor(const QStringList &names);
+    // The same for a database's files.
+    static std::optional<QString> patternFor(const MotionDatabase &database);
+    // ...and nothing when one of its clips has a label already (from a sidecar, say).
+    static std::optional<QString> forUnlabelled(const MotionDatabase &database);
 };
 
 } // namespace ms
