@@ -121,6 +121,7 @@ private slots:
     void recentDatabasesListUpdates();
     void lastDatabaseOpensAgainAndAnOldIndexIsRebuilt();
     void settingsPersistAndApply();
+    void clipExportsStayOutOfTheLibrary();
     void welcomeSearchesTheSampleOverTheDemo();
     void generateComposesAndExports();
     void theCompositionPlaysOnTheCharacter();
@@ -689,6 +690,25 @@ void TestMainWindow::recentDatabasesListUpdates()
         QCOMPARE(window.library()->rowCount(), window.database()->motionCount());
         QVERIFY(window.library()->rowCount() != 3);
     }
+}
+
+// File ▸ Export Motion on a clip of the library suggests a folder outside the whole library,
+// even when the last export went to its root and the clip lies in a folder of it.
+void TestMainWindow::clipExportsStayOutOfTheLibrary()
+{
+    const QString library = m_dir.filePath(u"nested"_qs);
+    QVERIFY(QDir().mkpath(library + u"/takes"_qs));
+    QVERIFY(
+        BvhWriter::writeFile(test::syntheticWalk(40, 30), library + u"/takes/walk_40.bvh"_qs).ok());
+    MainWindow window;
+    window.show();
+    QVERIFY(window.openDatabase(library));
+    window.previewClip(0);
+    QVERIFY(window.viewer()->path().endsWith(u"takes/walk_40.bvh"_qs));
+    ExportDialog::rememberPlace(library + u"/last.bvh"_qs);
+    const QString suggested = window.viewer()->suggestedExportPath();
+    QVERIFY2(!suggested.startsWith(QDir(library).absolutePath()), qPrintable(suggested));
+    QVERIFY2(suggested.endsWith(u"walk_40_export.bvh"_qs), qPrintable(suggested));
 }
 
 void TestMainWindow::settingsPersistAndApply()

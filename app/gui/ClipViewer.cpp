@@ -191,16 +191,23 @@ void ClipViewer::chooseMotionFile()
     openMotion(path);
 }
 
+QString ClipViewer::suggestedExportPath() const
+{
+    // Never into the motion library the clip came from (anywhere in it, not only beside the
+    // clip), nor beside a file opened on its own.
+    const QFileInfo shown(m_path);
+    const QString library = m_belt->frameSource().database;
+    return ExportDialog::suggestedPath(library.isEmpty() ? shown.absolutePath() : library,
+                                       shown.completeBaseName() + QStringLiteral("_export.fbx"));
+}
+
 void ClipViewer::exportMotion()
 {
     if (!m_motion) {
         emit statusMessage(tr("Nothing to export: choose a clip or import a motion first"), 5000);
         return;
     }
-    // Where exports go, never beside the clip in the motion library.
-    const QFileInfo shown(m_path);
-    const QString suggested = ExportDialog::suggestedPath(
-        shown.absolutePath(), shown.completeBaseName() + QStringLiteral("_export.fbx"));
+    const QString suggested = suggestedExportPath();
     const QString path = QFileDialog::getSaveFileName(
         this, tr("Export Motion"), suggested, tr("FBX (*.fbx);;BVH (*.bvh);;glTF binary (*.glb)"));
     if (path.isEmpty())

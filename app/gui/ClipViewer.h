@@ -46,6 +46,8 @@ public:
     // The file the motion came from (or where a composed one would be written): what Export
     // Motion suggests.
     const QString &path() const { return m_path; }
+    // Where File ▸ Export Motion suggests writing the motion shown.
+    QString suggestedExportPath() const;
     void setPath(const QString &path) { m_path = path; }
 
     // Take `take` of a motion file, shown as showMotion() does; the reason when it cannot be.
