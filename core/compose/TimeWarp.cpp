@@ -18,16 +18,23 @@ struct Tr
     Q_DECLARE_TR_FUNCTIONS(TimeWarp)
 };
 
-// The output frames input frames from..to take when each step j (frame j to j + 1) plays at
-// rate(j) input frames per output frame.
+// Each input step j (frame j to j + 1) that input frames from..to cover: visit(j, end,
+// covered), where the covering ends and how much of the step it covers.
+template <class Visit> void forEachStep(double from, double to, Visit visit)
+{
+    for (int j = int(std::floor(from)); j < to; ++j) {
+        const double end = std::min(to, j + 1.0);
+        if (const double covered = end - std::max(from, double(j)); covered > 0)
+            visit(j, end, covered);
+    }
+}
+
+// The output frames input frames from..to take when each step j plays at rate(j) input frames
+// per output frame.
 template <class Rate> double playingTime(double from, double to, Rate rate)
 {
     double time = 0;
-    for (int j = int(std::floor(from)); j < to; ++j) {
-        const double overlap = std::min(to, j + 1.0) - std::max(from, double(j));
-        if (overlap > 0)
-            time += overlap / rate(j);
-    }
+    forEachStep(from, to, [&](int j, double, double covered) { time += covered / rate(j); });
     return time;
 }
 
@@ -72,20 +79,14 @@ Result<TimeMap> TimeMap::through(const std::vector<double> &keys, const std::vec
     TimeMap map;
     map.m_u = {0};
     map.m_x = {0};
-    auto rates = [&](double speed) {
-        return [&limit, speed](int j) { return std::min(limit[size_t(j)], speed); };
-    };
-    // Plays input frames up to `to` at `speed` where their limits allow, a knot at each frame.
+    // Step j played at `speed` where its limit allows.
+    auto rate = [&limit](int j, double speed) { return std::min(limit[size_t(j)], speed); };
+    // Plays input frames up to `to` so, a knot at each frame.
     auto playLimited = [&](double to, double speed) {
-        const double from = map.m_x.back();
-        for (int j = int(std::floor(from)); j < to; ++j) {
-            const double end = std::min(to, j + 1.0);
-            const double overlap = end - std::max(from, double(j));
-            if (overlap <= 0)
-                continue;
-            map.m_u.push_back(map.m_u.back() + overlap / rates(speed)(j));
+        forEachStep(map.m_x.back(), to, [&](int j, double end, double covered) {
+            map.m_u.push_back(map.m_u.back() + covered / rate(j, speed));
             map.m_x.push_back(end);
-        }
+        });
     };
     for (size_t i = 0; i < keys.size(); ++i) {
         const double from = map.m_x.back();
@@ -104,7 +105,9 @@ Result<TimeMap> TimeMap::through(const std::vector<double> &keys, const std::vec
             } else {
                 // The fast moves play at their limits, the rest faster to make up the time:
                 // the one speed s at which the stretch, each step at min(limit, s), takes du.
-                auto time = [&](double s) { return playingTime(from, keys[i], rates(s)); };
+                auto time = [&](double s) {
+                    return playingTime(from, keys[i], [&](int j) { return rate(j, s); });
+                };
                 double s = fastest;
                 if (du > 0 && time(fastest) < du) {
                     double low = speed;
@@ -175,39 +178,50 @@ Result<TimeMap> TimeMap::fromFirstKey(const std::vector<double> &keys, std::vect
         // Played as captured, the head takes its own frames, or longer where it is limited.
         double own = keys.front();
         if (head < 0 && stepLimits.size() == size_t(inputFrames - 1) && keys.front() > 0)
-            own = playingTime(0, std::min(keys.front(), double(inputFrames - 1)),
-                              [&](int j) { return std::clamp(stepLimits[size_t(j)], 0.5, 1.0); });
+            own = playingTime(0, std::min(keys.front(), double(inputFrames - 1)), [&](int j) {
+                return std::clamp(stepLimits[size_t(j)], kSlowest, 1.0);
+            });
         const double shift = (head >= 0 ? head : own) - times.front();
         for (double &t : times)
             t += shift;
     }
-    return through(keys, times, inputFrames, 0.5, 2.0, stepLimits, keyNumbers);
+    return through(keys, times, inputFrames, kSlowest, kFastest, stepLimits, keyNumbers);
 }
 
 Result<TimeMap> TimeMap::belowPeak(const std::vector<double> &keys,
                                    const std::vector<double> &times, double head,
-                                   const Motion &played, double peak,
+                                   const Motion &played, double peak, Motion *warped,
                                    const std::vector<int> &keyNumbers)
 {
+    constexpr int kRounds = 4;
     std::vector<double> limits = stepLimits(played, peak);
     Result<TimeMap> map = fromFirstKey(keys, times, head, played.frameCount(), limits, keyNumbers);
-    for (int round = 0; round < 4 && map; ++round) {
-        const std::vector<double> steps = largestSteps(timeWarped(played, *map));
+    for (int round = 0; map; ++round) {
+        // A map too long to play is the caller's to refuse, before anything is made of it.
+        if (double(map->outputFrames()) * played.jointCount() > double(Motion::kMaxSamples))
+            break;
+        Motion now = timeWarped(played, *map);
         bool tightened = false;
-        for (size_t u = 0; u < steps.size(); ++u) {
-            if (steps[u] <= peak * (1 + 1e-3))
-                continue;
-            const double from = map->input(double(u)), to = map->input(double(u + 1));
-            const double slower = (to - from) * peak / steps[u];
-            for (int j = int(std::floor(from)); j < to && size_t(j) < limits.size(); ++j) {
-                if (slower < limits[size_t(j)] && limits[size_t(j)] > 0.5) {
-                    limits[size_t(j)] = slower;
-                    tightened = true;
+        if (round < kRounds) {
+            const std::vector<double> steps = largestSteps(now);
+            for (size_t u = 0; u < steps.size(); ++u) {
+                if (steps[u] <= peak * (1 + 1e-3))
+                    continue;
+                const double from = map->input(double(u)), to = map->input(double(u + 1));
+                const double slower = (to - from) * peak / steps[u];
+                for (int j = int(std::floor(from)); j < to && size_t(j) < limits.size(); ++j) {
+                    if (slower < limits[size_t(j)] && limits[size_t(j)] > kSlowest) {
+                        limits[size_t(j)] = slower;
+                        tightened = true;
+                    }
                 }
             }
         }
-        if (!tightened)
+        if (!tightened) {
+            if (warped)
+                *warped = std::move(now);
             break;
+        }
         map = fromFirstKey(keys, times, head, played.frameCount(), limits, keyNumbers);
     }
     return map;

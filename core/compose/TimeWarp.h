@@ -22,13 +22,17 @@ namespace ms {
 class TimeMap
 {
 public:
+    // The speeds a Warp plays a stretch at, at most half and twice its clip's own.
+    static constexpr double kSlowest = 0.5;
+    static constexpr double kFastest = 2.0;
+
     // keys: strictly increasing input frames within [0, inputFrames - 1]; times: the output
     // frame each should play at, increasing. slowest/fastest: input frames per output frame.
     // stepLimits: empty, or one per input step (each held within slowest..fastest).
     // keyNumbers: what the notes call each key (the sketch's keyframe numbers), else 1, 2, ...
     static Result<TimeMap> through(const std::vector<double> &keys,
                                    const std::vector<double> &times, int inputFrames,
-                                   double slowest = 0.5, double fastest = 2.0,
+                                   double slowest = kSlowest, double fastest = kFastest,
                                    const std::vector<double> &stepLimits = {},
                                    const std::vector<int> &keyNumbers = {});
 
@@ -43,10 +47,12 @@ public:
     // fromFirstKey for `played`, no joint of whose body moves further in an output frame than
     // `peak` wherever the bound allows: limited by stepLimits, then, where the curve's easing
     // from one speed to the next still carries a joint past the peak, those steps slowed (a
-    // few rounds).
+    // few rounds). warped: when given, `played` played through the map returned (what the
+    // last round measured, so the caller need not warp it again); left as it is when the map
+    // would be longer than a Motion may be.
     static Result<TimeMap> belowPeak(const std::vector<double> &keys,
                                      const std::vector<double> &times, double head,
-                                     const Motion &played, double peak,
+                                     const Motion &played, double peak, Motion *warped = nullptr,
                                      const std::vector<int> &keyNumbers = {});
 
     // The input frame output frame u shows (clamped to the input's frames).

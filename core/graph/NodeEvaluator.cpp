@@ -232,13 +232,14 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
     // Sped up, no joint moves faster than the fastest it does in the clip as it came in: the
     // bent poses' own moves count, so a large change the drawings ask for between close keys
     // takes the time it needs rather than snapping.
+    Motion retimed;
     Result<TimeMap> map = TimeMap::belowPeak(inClip, at, node.intParameter(u"head"_qs), out.motion,
-                                             largestStep(input.motion), keyNumbers);
+                                             largestStep(input.motion), &retimed, keyNumbers);
     if (!map)
         return R::failure(map.error());
     if (double(map->outputFrames()) * input.motion.jointCount() > double(Motion::kMaxSamples))
         return R::failure(Tr::tr("retimed, the clip would be too long"));
-    out.motion = timeWarped(out.motion, *map);
+    out.motion = std::move(retimed);
     remapMarks(out, input, [&](int f) { return int(std::lround(map->output(f))); });
     out.keyFrames.clear();
     for (const double t : map->keyTimes())
