@@ -47,8 +47,10 @@ struct Candidate
 std::pair<int, int> wholeAction(const Motion &motion, int first, int last, double before,
                                 double after)
 {
+    if (before <= 0 && after <= 0)
+        return {first, last};
     const Result<HumanoidMap> map = HumanoidMap::detect(motion);
-    if (!map || (before <= 0 && after <= 0))
+    if (!map)
         return {first, last};
     const int from = std::max(0, first - int(std::lround(before * motion.fps())));
     const int to = std::min(motion.frameCount() - 1, last + int(std::lround(after * motion.fps())));
@@ -220,6 +222,34 @@ WarpPlan planWarp(const Candidate &c, const std::vector<double> &times, int firs
     return plan;
 }
 
+// The parameters of segment s's Warp for `plan`, its head stretched to `head` frames (or as
+// captured, -1): the keys and their times, and the drawings and sketch keyframes they follow.
+QVariantMap warpParameters(const WarpPlan &plan, int head, size_t s,
+                           const AutoComposeOptions &options)
+{
+    QVariantMap warp{{u"keys"_qs, QVariant::fromValue(plan.keys)},
+                     {u"times"_qs, QVariant::fromValue(plan.times)},
+                     {u"timing"_qs, options.followTiming ? 1 : 0},
+                     {u"head"_qs, head}};
+    if (s < options.drawings.size() && options.followDrawing > 0) {
+        QList<double> drawn;
+        for (const int q : plan.queries)
+            (size_t(q) < options.drawings[s].size() ? options.drawings[s][size_t(q)] : DrawnPose())
+                .appendTo(drawn);
+        warp.insert(u"drawings"_qs, QVariant::fromValue(drawn));
+        warp.insert(u"follow"_qs, std::min(1.0, options.followDrawing));
+    }
+    if (s < options.sketchKeyframes.size()) {
+        QList<int> keyframes;
+        for (const int q : plan.queries)
+            if (size_t(q) < options.sketchKeyframes[s].size())
+                keyframes << options.sketchKeyframes[s][size_t(q)];
+        if (keyframes.size() == plan.keys.size())
+            warp.insert(u"keyframes"_qs, QVariant::fromValue(keyframes));
+    }
+    return warp;
+}
+
 } // namespace
 
 Result<Composition> AutoComposer::compose(const MotionDatabase &database,
@@ -374,31 +404,11 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
                 frames = plan.frames;
                 choice.first = first;
                 (void)out.graph.setParameter(choice.clipNode, u"in"_qs, first);
-                QVariantMap warp{{u"keys"_qs, QVariant::fromValue(plan.keys)},
-                                 {u"times"_qs, QVariant::fromValue(plan.times)},
-                                 {u"timing"_qs, options.followTiming ? 1 : 0},
-                                 {u"head"_qs, stretch}};
-                if (s < options.drawings.size() && options.followDrawing > 0) {
-                    QList<double> drawn;
-                    for (const int q : plan.queries)
-                        (size_t(q) < options.drawings[s].size() ? options.drawings[s][size_t(q)]
-                                                                : DrawnPose())
-                            .appendTo(drawn);
-                    warp.insert(u"drawings"_qs, QVariant::fromValue(drawn));
-                    warp.insert(u"follow"_qs, std::min(1.0, options.followDrawing));
-                }
-                if (s < options.sketchKeyframes.size()) {
-                    QList<int> keyframes;
-                    for (const int q : plan.queries)
-                        if (size_t(q) < options.sketchKeyframes[s].size())
-                            keyframes << options.sketchKeyframes[s][size_t(q)];
-                    if (keyframes.size() == plan.keys.size())
-                        warp.insert(u"keyframes"_qs, QVariant::fromValue(keyframes));
-                }
                 if (choice.warpNode)
                     (void)out.graph.removeNode(choice.warpNode);
-                choice.warpNode = *out.graph.addNode(
-                    NodeKind::Warp, QPointF(150, 140.0 * double(s)), warp, choice.warpNode);
+                choice.warpNode =
+                    *out.graph.addNode(NodeKind::Warp, QPointF(150, 140.0 * double(s)),
+                                       warpParameters(plan, stretch, s, options), choice.warpNode);
                 out.graph.connect({choice.clipNode, choice.warpNode, 0});
                 // How long the Warp plays depends on the poses it bends (no joint is sped up
                 // past its clip's fastest): read off the node itself, which the graph keeps.
