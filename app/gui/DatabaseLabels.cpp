@@ -44,11 +44,6 @@ void DatabaseLabels::setPattern(const QString &folder, const QString &pattern)
     settings.setValue(kKey, patterns);
 }
 
-std::optional<QString> DatabaseLabels::suggestion(const MotionDatabase &database)
-{
-    return LabelSuggestion::patternFor(database);
-}
-
 std::optional<QString> DatabaseLabels::adoptSuggestion(const MotionDatabase &database)
 {
     const QString folder = database.folder();

@@ -22,8 +22,6 @@ public:
     static QString pattern(const QString &folder);
     static void setPattern(const QString &folder, const QString &pattern);
 
-    // A pattern read off the database's file names (LabelSuggestion), or nothing.
-    static std::optional<QString> suggestion(const MotionDatabase &database);
     // For a folder whose clips have no label and for which no one chose a pattern (in Settings,
     // or for its index), a pattern read off its file names (LabelSuggestion), made the folder's
     // own as if chosen in Settings, where it can be changed; the pattern, or nothing.

@@ -1,5 +1,6 @@
 #include "gui/SettingsDialog.h"
 
+#include "database/LabelSuggestion.h"
 #include "database/MotionDatabase.h"
 #include "gui/AppSettings.h"
 #include "gui/DatabaseLabels.h"
@@ -51,7 +52,7 @@ SettingsDialog::SettingsDialog(QWidget *parent, const MotionDatabase *database)
         // The example is one that fits this library's own names, where one does.
         m_labelPattern->setPlaceholderText(
             tr("e.g. %1 (empty: clip.json only)")
-                .arg(DatabaseLabels::suggestion(*m_database).value_or(u"^(?<label>[a-z]+)_"_qs)));
+                .arg(LabelSuggestion::patternFor(*m_database).value_or(u"^(?<label>[a-z]+)_"_qs)));
         m_labelPattern->setToolTip(
             tr("A regular expression on each file name of %1; its group \"label\" (or its "
                "first group) is the clip's label. Files it does not match take the label of "
