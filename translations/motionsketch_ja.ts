@@ -694,10 +694,6 @@
         <translation>%1 はプロジェクトのモーションデータベースのクリップです。モーションは別の場所に書き出してください</translation>
     </message>
     <message>
-        <source>--follow-timing takes on or off (got &quot;%1&quot;)</source>
-        <translation>--follow-timing には on か off を指定します (指定: &quot;%1&quot;)</translation>
-    </message>
-    <message>
         <source>--fps takes a frame rate from 1 to 1000 (got &quot;%1&quot;)</source>
         <translation>--fps には 1 から 1000 までのフレームレートを指定します (指定: &quot;%1&quot;)</translation>
     </message>
@@ -841,12 +837,12 @@ export options (convert, compose, export):
         <translation>使い方: compose --db DIR --sketch FILE --out OUT.(bvh|fbx|glb) [--top K] [--transition-weight W] [--margin SECONDS] [--whole-actions on|off] [--follow-timing on|off] [--follow-drawing 0..1] [--exclude PATH] [--catalog FILE] [--project OUT.msproj] [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</translation>
     </message>
     <message>
-        <source>--whole-actions takes on or off (got &quot;%1&quot;)</source>
-        <translation>--whole-actions には on か off を指定します (指定: &quot;%1&quot;)</translation>
-    </message>
-    <message>
         <source>hint: no clip has a label; the file names suggest --label-pattern &apos;%1&apos;</source>
         <translation>ヒント: ラベルの付いたクリップがありません。ファイル名からは --label-pattern &apos;%1&apos; が考えられます</translation>
+    </message>
+    <message>
+        <source>%1 takes on or off (got &quot;%2&quot;)</source>
+        <translation>%1 には on か off を指定します (指定: &quot;%2&quot;)</translation>
     </message>
 </context>
 <context>

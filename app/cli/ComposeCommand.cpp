@@ -103,12 +103,13 @@ int Cli::compose(const QStringList &arguments)
         (!std::isfinite(options.marginSeconds = marginText.toDouble(&ok)) || !ok ||
          options.marginSeconds < 0 || options.marginSeconds > 60))
         return fail(Tr::tr("--margin takes seconds from 0 to 60 (got \"%1\")").arg(marginText));
-    if (!wholeActions.isEmpty() && wholeActions != u"on" && wholeActions != u"off")
-        return fail(Tr::tr("--whole-actions takes on or off (got \"%1\")").arg(wholeActions));
+    // The switches: on unless given off.
+    for (const auto &[name, value] : {std::pair{u"--whole-actions"_qs, &wholeActions},
+                                      std::pair{u"--follow-timing"_qs, &followTiming}})
+        if (!value->isEmpty() && *value != u"on" && *value != u"off")
+            return fail(Tr::tr("%1 takes on or off (got \"%2\")").arg(name, *value));
     if (wholeActions == u"off")
         options.wholeActionSeconds = 0;
-    if (!followTiming.isEmpty() && followTiming != u"on" && followTiming != u"off")
-        return fail(Tr::tr("--follow-timing takes on or off (got \"%1\")").arg(followTiming));
     options.followTiming = followTiming != u"off";
     if (!followDrawing.isEmpty() &&
         (!std::isfinite(options.followDrawing = followDrawing.toDouble(&ok)) || !ok ||
