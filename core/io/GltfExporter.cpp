@@ -246,10 +246,11 @@ QJsonObject tidied(QJsonObject root)
 // bytes are no GLB.
 QByteArray tidiedGlb(const QByteArray &glb)
 {
+    constexpr quint32 kJsonChunk = 0x4E4F534A; // "JSON", the type of a GLB's first chunk
     auto word = [&glb](qsizetype at) {
         return qFromLittleEndian<quint32>(reinterpret_cast<const uchar *>(glb.constData() + at));
     };
-    if (glb.size() < 20 || !glb.startsWith("glTF") || word(4) != 2 || word(16) != 0x4E4F534A)
+    if (glb.size() < 20 || !glb.startsWith("glTF") || word(4) != 2 || word(16) != kJsonChunk)
         return {};
     const qsizetype jsonLength = word(12);
     if (20 + jsonLength > glb.size())
@@ -268,7 +269,7 @@ QByteArray tidiedGlb(const QByteArray &glb)
     put(4, 2);
     put(8, quint32(20 + chunk.size() + rest.size()));
     put(12, quint32(chunk.size()));
-    put(16, 0x4E4F534A);
+    put(16, kJsonChunk);
     return out + chunk + rest;
 }
 
