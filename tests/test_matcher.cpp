@@ -6,6 +6,8 @@
 #include <QRandomGenerator>
 #include <QTest>
 
+#include <cmath>
+
 using namespace ms;
 
 namespace {
@@ -180,6 +182,10 @@ void TestMatcher::kernelsAgreeWithTheDefinition()
     // One query pose is a database row exactly: its distance must be zero.
     std::copy(features.begin() + 7 * kFeatureCount, features.begin() + 8 * kFeatureCount,
               q.keyframes[2].hypotheses[1].begin());
+    // Partial figures: a hypothesis without its legs, one without its left arm. Their missing
+    // features weigh nothing and the others weigh more, to the same sum.
+    leaveOutLimbs(q.keyframes[3].hypotheses[0], false, false, true, true);
+    leaveOutLimbs(q.keyframes[1].hypotheses[1], true, false, false, false);
     const FeatureNormalizer identity;
     int kernels = 0;
     for (FeatureDistance::Kernel kernel :
@@ -197,11 +203,16 @@ void TestMatcher::kernelsAgreeWithTheDefinition()
                 for (int j = 0; j < count; ++j) {
                     double expected = 1e300;
                     for (const FeatureVector &h : q.keyframes[i].hypotheses) {
-                        double d = 0;
-                        for (int k = 0; k < kFeatureCount; ++k)
+                        double d = 0, all = 0, drawn = 0;
+                        for (int k = 0; k < kFeatureCount; ++k) {
+                            all += w[k];
+                            if (std::isnan(h[k]))
+                                continue;
+                            drawn += w[k];
                             d += w[k] * std::abs(double(h[k]) -
                                                  double(features[size_t(j) * kFeatureCount + k]));
-                        expected = std::min(expected, d / kFeatureCount);
+                        }
+                        expected = std::min(expected, d * all / drawn / kFeatureCount);
                     }
                     const double got = out[size_t(i) * count + j];
                     QVERIFY2(std::abs(got - expected) <= 1e-5 * (1 + expected),
@@ -223,6 +234,10 @@ void TestMatcher::kernelsAgreeWithTheDefinition()
         }
     }
     QVERIFY(kernels >= 1);
+    // The weights come from the keyframes that draw each feature: a left-out one spoils none.
+    const std::vector<float> partialWeights = Matcher(q, identity, {}).weights();
+    for (float v : partialWeights)
+        QVERIFY(std::isfinite(v) && v > 0);
     if (kernels == 1)
         qInfo("this CPU has no AVX2: only the portable kernel was checked");
 }

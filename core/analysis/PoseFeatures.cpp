@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <limits>
 
 namespace ms {
 
@@ -128,6 +130,31 @@ bool FeatureNormalizer::fromJson(const QJsonObject &json, FeatureNormalizer &n)
             return false;
     }
     return true;
+}
+
+void leaveOutLimbs(FeatureVector &features, bool leftArm, bool rightArm, bool leftLeg,
+                   bool rightLeg)
+{
+    using F = Feature;
+    const float none = std::numeric_limits<float>::quiet_NaN();
+    const auto clear = [&](std::initializer_list<F> list) {
+        for (const F f : list)
+            features[size_t(f)] = none;
+    };
+    if (leftArm)
+        clear({F::LeftHandToHead, F::LeftHandToPelvis, F::LeftHandHeight, F::LeftHandForward,
+               F::LeftElbowAngle});
+    if (rightArm)
+        clear({F::RightHandToHead, F::RightHandToPelvis, F::RightHandHeight, F::RightHandForward,
+               F::RightElbowAngle});
+    if (leftArm || rightArm)
+        clear({F::HandDistance, F::HandOrder});
+    if (leftLeg)
+        clear({F::LeftFootForward, F::LeftKneeAngle, F::LeftFootHeight});
+    if (rightLeg)
+        clear({F::RightFootForward, F::RightKneeAngle, F::RightFootHeight});
+    if (leftLeg || rightLeg)
+        clear({F::FootDistance, F::FootOrder});
 }
 
 } // namespace ms

@@ -45,6 +45,11 @@ QString featureName(Feature feature);
 // pose must be in the body frame (toBodyFrame).
 FeatureVector poseFeatures(const StickPose &bodyPose);
 
+// A partial figure's features say nothing of the limbs not drawn: theirs are set to NaN, which
+// the search leaves out of its distance (FeatureDistance).
+void leaveOutLimbs(FeatureVector &features, bool leftArm, bool rightArm, bool leftLeg,
+                   bool rightLeg);
+
 // Brings every feature to about the same range over a database: (value - low) / (high - low)
 // with low and high the 5th and 95th percentiles, robust to a few wild poses.
 class FeatureNormalizer

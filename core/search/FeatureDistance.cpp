@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace ms {
@@ -12,7 +13,7 @@ static_assert(FeatureDistance::kTailOffset + 8 == kFeatureCount,
 
 FeatureDistance::FeatureDistance(const std::vector<std::vector<FeatureVector>> &hypotheses,
                                  const std::vector<float> &weights, Kernel kernel)
-    : m_queryLength(int(hypotheses.size())), m_kernel(kernel), m_weights(kStride, 0.0f)
+    : m_queryLength(int(hypotheses.size())), m_kernel(kernel)
 {
     if (kernel == Kernel::Avx2 && bestKernel() != Kernel::Avx2)
         m_kernel = Kernel::Portable; // asked for on a CPU (or build) without it
@@ -20,16 +21,34 @@ FeatureDistance::FeatureDistance(const std::vector<std::vector<FeatureVector>> &
         std::copy(features, features + 16, out);
         std::copy(features + kTailOffset, features + kFeatureCount, out + 16);
     };
-    laidOut(weights.data(), m_weights.data());
-    std::fill(m_weights.begin() + 16, m_weights.begin() + 16 + (16 - kTailOffset), 0.0f);
-    for (float &w : m_weights)
-        w /= float(kFeatureCount);
+    double allWeights = 0;
+    for (int k = 0; k < kFeatureCount; ++k)
+        allWeights += weights[size_t(k)];
     for (const std::vector<FeatureVector> &keyframe : hypotheses) {
         m_oneHypothesisEach = m_oneHypothesisEach && keyframe.size() == 1;
         m_firstHypothesis.push_back(int(m_poses.size() / kStride));
         for (const FeatureVector &h : keyframe) {
+            // A feature a partial figure does not draw (NaN) weighs nothing, and the others
+            // weigh more, so that its distances stay those of a whole pose.
+            FeatureVector pose = h, w{};
+            double present = 0;
+            for (int k = 0; k < kFeatureCount; ++k) {
+                if (std::isnan(pose[k])) {
+                    pose[k] = 0;
+                    continue;
+                }
+                w[k] = weights[size_t(k)];
+                present += w[k];
+            }
+            const float gain = present > 0 ? float(allWeights / present) : 0.0f;
+            for (float &v : w)
+                v = v * gain / float(kFeatureCount);
             m_poses.resize(m_poses.size() + kStride);
-            laidOut(h.data(), &m_poses[m_poses.size() - kStride]);
+            m_weights.resize(m_weights.size() + kStride);
+            laidOut(pose.data(), &m_poses[m_poses.size() - kStride]);
+            float *laidWeights = &m_weights[m_weights.size() - kStride];
+            laidOut(w.data(), laidWeights);
+            std::fill(laidWeights + 16, laidWeights + 16 + (16 - kTailOffset), 0.0f); // 13-15 once
         }
     }
     m_firstHypothesis.push_back(int(m_poses.size() / kStride));
@@ -48,10 +67,10 @@ void FeatureDistance::matrix(const float *rows, int rowCount, float *out, size_t
     }
 #if defined(MOTIONSKETCH_HAVE_AVX2_KERNEL)
     if (m_kernel == Kernel::Avx2)
-        avx2Distances(m_poses.data(), poseCount, m_weights.data(), rows, rowCount, perPose, stride);
+        avx2Distances(m_poses.data(), m_weights.data(), poseCount, rows, rowCount, perPose, stride);
     else
 #endif
-        portable(m_poses.data(), poseCount, rows, rowCount, perPose, stride);
+        portable(m_poses.data(), m_weights.data(), poseCount, rows, rowCount, perPose, stride);
     if (m_oneHypothesisEach)
         return;
     for (int i = 0; i < m_queryLength; ++i) {
@@ -75,21 +94,22 @@ float FeatureDistance::distance(int i, const float *row) const
     float best = std::numeric_limits<float>::infinity();
     for (int h = m_firstHypothesis[i]; h < m_firstHypothesis[i + 1]; ++h) {
         float d = 0;
-        portable(m_poses.data() + size_t(h) * kStride, 1, row, 1, &d, 1);
+        portable(m_poses.data() + size_t(h) * kStride, m_weights.data() + size_t(h) * kStride, 1,
+                 row, 1, &d, 1);
         best = std::min(best, d);
     }
     return best;
 }
 
-void FeatureDistance::portable(const float *poses, int poseCount, const float *rows, int rowCount,
-                               float *out, size_t stride) const
+void FeatureDistance::portable(const float *poses, const float *weights, int poseCount,
+                               const float *rows, int rowCount, float *out, size_t stride)
 {
     // Eigen's fixed-size packets vectorise for whatever the baseline target has (SSE2, NEON).
     using Packet = Eigen::Array<float, 16, 1>;
     using Tail = Eigen::Array<float, 8, 1>;
-    const Eigen::Map<const Packet> w0(m_weights.data());
-    const Eigen::Map<const Tail> w1(m_weights.data() + 16);
     for (int h = 0; h < poseCount; ++h) {
+        const Eigen::Map<const Packet> w0(weights + size_t(h) * kStride);
+        const Eigen::Map<const Tail> w1(weights + size_t(h) * kStride + 16);
         const float *p = poses + size_t(h) * kStride;
         const Eigen::Map<const Packet> p0(p);
         const Eigen::Map<const Tail> p1(p + 16);

@@ -17,7 +17,8 @@ public:
     enum class Kernel { Portable, Avx2 };
 
     // hypotheses[i]: query keyframe i's normalised poses; weights: one per feature, applied as
-    // sum(w * |h - row|) / kFeatureCount.
+    // sum(w * |h - row|) / kFeatureCount. A NaN feature (a limb a partial figure leaves out)
+    // is left out, and the hypothesis's other weights scaled up to the same sum.
     FeatureDistance(const std::vector<std::vector<FeatureVector>> &hypotheses,
                     const std::vector<float> &weights, Kernel kernel = bestKernel());
 
@@ -44,18 +45,18 @@ public:
 private:
     int m_queryLength = 0;
     Kernel m_kernel = Kernel::Portable;
-    void portable(const float *poses, int poseCount, const float *rows, int rowCount, float *out,
-                  size_t stride) const;
+    static void portable(const float *poses, const float *weights, int poseCount, const float *rows,
+                         int rowCount, float *out, size_t stride);
 
     std::vector<int> m_firstHypothesis; // per query keyframe, into m_poses (one more at the end)
     bool m_oneHypothesisEach = true;
     std::vector<float> m_poses;   // kStride per hypothesis
-    std::vector<float> m_weights; // kStride, already divided by kFeatureCount
+    std::vector<float> m_weights; // kStride per hypothesis, already divided by kFeatureCount
 };
 
 // The AVX2 kernel, in its own translation unit so that only it is compiled for AVX2:
-// out[p * stride + j] = distance of pose p to rows[j].
-void avx2Distances(const float *poses, int poseCount, const float *weights, const float *rows,
+// out[p * stride + j] = distance of pose p (weighed by its own kStride weights) to rows[j].
+void avx2Distances(const float *poses, const float *weights, int poseCount, const float *rows,
                    int rowCount, float *out, size_t stride);
 
 } // namespace ms

@@ -48,13 +48,14 @@ MS_AVX2 inline float total(__m256 a)
 
 } // namespace
 
-MS_AVX2 void avx2Distances(const float *poses, int poseCount, const float *weights,
+MS_AVX2 void avx2Distances(const float *poses, const float *weights, int poseCount,
                            const float *rows, int rowCount, float *out, size_t stride)
 {
-    const __m256 w[3] = {_mm256_loadu_ps(weights), _mm256_loadu_ps(weights + 8),
-                         _mm256_loadu_ps(weights + 16)};
     constexpr int rowSize = kFeatureCount;
     for (int h = 0; h < poseCount; ++h) {
+        const float *ws = weights + size_t(h) * FeatureDistance::kStride;
+        const __m256 w[3] = {_mm256_loadu_ps(ws), _mm256_loadu_ps(ws + 8),
+                             _mm256_loadu_ps(ws + 16)};
         const float *p = poses + size_t(h) * FeatureDistance::kStride;
         const Pose pose{_mm256_loadu_ps(p), _mm256_loadu_ps(p + 8), _mm256_loadu_ps(p + 16)};
         float *o = out + size_t(h) * stride;

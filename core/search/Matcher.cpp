@@ -32,11 +32,17 @@ std::vector<float> featureWeights(const std::vector<std::vector<FeatureVector>> 
         return weights;
     double total = 0;
     for (int k = 0; k < kFeatureCount; ++k) {
+        // Over the keyframes that draw the feature (a partial figure's missing limbs do not).
+        int drawn = 0;
+        for (int i = 0; i < m; ++i)
+            drawn += hypotheses[i].empty() || !std::isnan(hypotheses[i].front()[k]);
         double mean = 0, square = 0;
         for (int i = 0; i < m; ++i) {
             const double v = hypotheses[i].empty() ? 0.0 : hypotheses[i].front()[k];
-            mean += v / m;
-            square += v * v / m;
+            if (std::isnan(v))
+                continue;
+            mean += v / drawn;
+            square += v * v / drawn;
         }
         weights[k] = float(costs.weightFloor + std::sqrt(std::max(0.0, square - mean * mean)));
         total += weights[k];
