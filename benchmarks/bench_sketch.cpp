@@ -14,8 +14,8 @@
 // per class and overall, strict and merged labels, and P@10 by view (front, side, back); then
 // recognition failures and joint errors per drawing style of the synthesiser.
 // Last, the storyboards table (storyboards()) and the refusal table (refusals());
-// `--storyboards` or `--refusals` as a third argument prints that table alone.
-//   bench_sketch [DATA_DIR] [QUERIES_PER_CLASS] [--storyboards | --refusals]
+// `--storyboards`, `--partial` or `--refusals` as a third argument prints that table alone.
+//   bench_sketch [DATA_DIR] [QUERIES_PER_CLASS] [--storyboards | --partial | --refusals]
 
 #include "BenchData.h"
 #include "Retrieval.h"
@@ -184,6 +184,71 @@ const char *const kModeNames[] = {"(a) true 3D poses",
                                   "(e) sketch, lifted, without view agreement",
                                   "(f) true 3D poses, left and right unknown"};
 
+// One of the storyboards tables' queries: from a source clip, 2-4 keyframes spread over it
+// (their rows and times), a camera per keyframe (the first one sees the whole query when one
+// camera does), the hand's random seed, and the search: source excluded, within its dataset.
+struct StoryboardQuery
+{
+    const MotionDatabase &db;
+    const DatabaseMotion &source;
+    int count = 0;
+    std::vector<SketchCamera> cameras;
+    quint32 seed = 0;
+    int firstRow = 0;
+    std::vector<int> rows;
+    std::vector<double> times;
+    SearchOptions options;
+
+    StoryboardQuery(const MotionDatabase &database, int qi,
+                    const std::function<int(const DatabaseMotion &)> &datasetOf)
+        : db(database), source(database.motion(qi))
+    {
+        const int n = int(source.keyframes.size());
+        std::mt19937 random(quint32(9000 + qi));
+        count = 2 + int(random() % 3);
+        std::uniform_real_distribution<double> yawPick(0, 2 * std::numbers::pi);
+        std::uniform_real_distribution<double> pitchPick(-20, 30);
+        cameras.resize(static_cast<size_t>(count));
+        for (SketchCamera &camera : cameras) {
+            camera.yaw = yawPick(random);
+            camera.pitch = pitchPick(random) * std::numbers::pi / 180;
+        }
+        seed = quint32(random());
+        firstRow = source.firstKeyframe + std::min(n - 1, n / (count + 1));
+        for (int c = 0; c < count; ++c) {
+            rows.push_back(source.firstKeyframe + std::min(n - 1, (c + 1) * n / (count + 1)));
+            times.push_back(source.keyframes[size_t(rows.back() - source.firstKeyframe)] /
+                            std::max(1.0, source.fps));
+        }
+        options.exclude = {source.path};
+        const int dataset = datasetOf(source);
+        options.accept = [datasetOf, dataset](const DatabaseMotion &m) {
+            return datasetOf(m) == dataset;
+        };
+        options.top = 10;
+    }
+
+    // Whether each of the query's top 10 has the source's label, strict and merged, and which
+    // clips they are.
+    struct Ranked
+    {
+        std::vector<bool> same, sameMerged;
+        std::vector<int> motions;
+    };
+    Ranked ranked(const Query &query) const
+    {
+        Ranked out;
+        if (!query.keyframes.empty())
+            for (const SearchResult &r : SearchEngine::search(db, query, options)) {
+                out.same.push_back(db.motion(r.motion).label == source.label);
+                out.sameMerged.push_back(mergedLabel(db.motion(r.motion).label) ==
+                                         mergedLabel(source.label));
+                out.motions.push_back(r.motion);
+            }
+        return out;
+    }
+};
+
 // Issue 23's table: the same queries drawn with one camera for the whole query and with a
 // camera of its own per keyframe, in the synthesiser's default hand (the one the recogniser,
 // lifter and view agreement were tuned on) and in its second family of habits
@@ -202,71 +267,32 @@ void storyboards(const MotionDatabase &db, const PoseLifter &lifter,
     std::map<int, int> inTop10[2][2];
     int refused[2][2] = {}, keyframes[2][2] = {};
     for (const int qi : queries) {
-        const DatabaseMotion &source = db.motion(qi);
-        const int n = int(source.keyframes.size());
-        std::mt19937 random(quint32(9000 + qi));
-        const int count = 2 + int(random() % 3);
-        std::uniform_real_distribution<double> yawPick(0, 2 * std::numbers::pi);
-        std::uniform_real_distribution<double> pitchPick(-20, 30);
-        std::vector<SketchCamera> cameras(static_cast<size_t>(count));
-        for (SketchCamera &camera : cameras) {
-            camera.yaw = yawPick(random);
-            camera.pitch = pitchPick(random) * std::numbers::pi / 180;
-        }
-        const quint32 seed = quint32(random());
-        const int firstRow = source.firstKeyframe + std::min(n - 1, n / (count + 1));
-        SearchOptions options;
-        options.exclude = {source.path};
-        const int dataset = datasetOf(source);
-        options.accept = [&](const DatabaseMotion &m) { return datasetOf(m) == dataset; };
-        options.top = 10;
-        // Whether each of a query's top 10 has the source's label, strict and merged.
-        struct Ranked
-        {
-            std::vector<bool> same, sameMerged;
-            std::vector<int> motions;
-        };
-        auto ranked = [&](const Query &query) {
-            Ranked out;
-            if (!query.keyframes.empty())
-                for (const SearchResult &r : SearchEngine::search(db, query, options)) {
-                    out.same.push_back(db.motion(r.motion).label == source.label);
-                    out.sameMerged.push_back(mergedLabel(db.motion(r.motion).label) ==
-                                             mergedLabel(source.label));
-                    out.motions.push_back(r.motion);
-                }
-            return out;
-        };
-        auto score = [](const Ranked &r, RankingScores &s, RankingScores &m) {
+        const StoryboardQuery q(db, qi, datasetOf);
+        const int count = q.count;
+        auto score = [](const StoryboardQuery::Ranked &r, RankingScores &s, RankingScores &m) {
             s.add(r.same);
             m.add(r.sameMerged);
         };
-        std::vector<int> rows;
         Query truth;
-        for (int c = 0; c < count; ++c) {
-            rows.push_back(source.firstKeyframe + std::min(n - 1, (c + 1) * n / (count + 1)));
+        for (int c = 0; c < count; ++c)
             truth.keyframes.push_back(
-                {source.keyframes[size_t(rows.back() - source.firstKeyframe)] /
-                     std::max(1.0, source.fps),
-                 {poseFeatures(db.keyframePose(rows.back()))},
-                 {}});
-        }
+                {q.times[size_t(c)], {poseFeatures(db.keyframePose(q.rows[size_t(c)]))}, {}});
         // The true poses are searched once: they are the same query in every column.
-        const Ranked byTruth = ranked(truth);
+        const StoryboardQuery::Ranked byTruth = q.ranked(truth);
         for (int f = 0; f < 2; ++f)
             for (int c = 0; c < 2; ++c) {
                 score(byTruth, strict[f][c][Truth], merged[f][c][Truth]);
-                SketchSynthesizer synthesizer{seed,
+                SketchSynthesizer synthesizer{q.seed,
                                               f == 0 ? DrawingStyle{} : DrawingStyle::secondHand()};
                 Sketch drawing, exact;
                 for (int k = 0; k < count; ++k) {
-                    const int row = rows[size_t(k)];
+                    const int row = q.rows[size_t(k)];
                     // One camera sees the body turn as the clip turns; a camera per keyframe
                     // sees each pose on its own.
                     const StickPose seen =
-                        c == 0 ? db.keyframePose(row, firstRow) : db.keyframePose(row);
+                        c == 0 ? db.keyframePose(row, q.firstRow) : db.keyframePose(row);
                     const SynthesisedKeyframe drawn =
-                        synthesizer.draw(seen, cameras[size_t(c == 0 ? 0 : k)]);
+                        synthesizer.draw(seen, q.cameras[size_t(c == 0 ? 0 : k)]);
                     SketchKeyframe keyframe;
                     keyframe.time = truth.keyframes[size_t(k)].time;
                     keyframe.strokes = drawn.strokes;
@@ -284,9 +310,10 @@ void storyboards(const MotionDatabase &db, const PoseLifter &lifter,
                 for (const KeyframeReading &r : readings)
                     refused[f][c] += !r.figure;
                 keyframes[f][c] += count;
-                score(ranked(exactly ? exactly->front() : Query{}), strict[f][c][Exact],
+                score(q.ranked(exactly ? exactly->front() : Query{}), strict[f][c][Exact],
                       merged[f][c][Exact]);
-                const Ranked bySketch = ranked(sketched ? sketched->front() : Query{});
+                const StoryboardQuery::Ranked bySketch =
+                    q.ranked(sketched ? sketched->front() : Query{});
                 score(bySketch, strict[f][c][Drawn], merged[f][c][Drawn]);
                 for (const int motion : bySketch.motions)
                     ++inTop10[f][c][motion];
@@ -328,9 +355,90 @@ void storyboards(const MotionDatabase &db, const PoseLifter &lifter,
         }
 }
 
+// Issue 23's partial figures as queries: the same queries drawn whole, without the legs and
+// without the left arm (one camera per query, both hands), against the true 3D poses with the
+// same limbs left out; P@10 strict / merged, and how many keyframes were read as partial.
+void partialQueries(const MotionDatabase &db, const PoseLifter &lifter,
+                    const std::vector<int> &queries,
+                    const std::function<int(const DatabaseMotion &)> &datasetOf)
+{
+    const char *familyNames[] = {"default hand", "second hand (held out)"};
+    const char *partNames[] = {"whole figures", "without the legs", "without the left arm"};
+    const LimbsLeftOut parts[] = {{}, {false, false, true, true}, {true, false, false, false}};
+    RankingScores strict[2][3][2], merged[2][3][2]; // [hand][part][true 3D, sketch]
+    int partial[2][3] = {}, keyframes[2][3] = {};
+    for (const int qi : queries) {
+        const StoryboardQuery q(db, qi, datasetOf);
+        const int count = q.count;
+        for (int part = 0; part < 3; ++part) {
+            const LimbsLeftOut &out = parts[part];
+            Query truth;
+            for (int c = 0; c < count; ++c) {
+                FeatureVector f = poseFeatures(db.keyframePose(q.rows[size_t(c)]));
+                leaveOutLimbs(f, out.leftArm, out.rightArm, out.leftLeg, out.rightLeg);
+                truth.keyframes.push_back({q.times[size_t(c)], {f}, {}});
+            }
+            const StoryboardQuery::Ranked byTruth = q.ranked(truth); // the same for both hands
+            for (int f = 0; f < 2; ++f) {
+                strict[f][part][0].add(byTruth.same);
+                merged[f][part][0].add(byTruth.sameMerged);
+                SketchSynthesizer synthesizer{q.seed,
+                                              f == 0 ? DrawingStyle{} : DrawingStyle::secondHand()};
+                Sketch drawing;
+                for (int k = 0; k < count; ++k) {
+                    SketchKeyframe keyframe;
+                    keyframe.time = truth.keyframes[size_t(k)].time;
+                    keyframe.strokes =
+                        synthesizer
+                            .draw(db.keyframePose(q.rows[size_t(k)], q.firstRow), q.cameras[0], out)
+                            .strokes;
+                    drawing.keyframes.push_back(keyframe);
+                }
+                SketchQueryOptions reading;
+                reading.excludeMotion = qi;
+                std::vector<KeyframeReading> readings;
+                const Result<std::vector<Query>> sketched =
+                    SketchQuery::queries(drawing, lifter, reading, &readings);
+                for (const KeyframeReading &r : readings)
+                    partial[f][part] += r.figure && r.figure->partial();
+                keyframes[f][part] += count;
+                const StoryboardQuery::Ranked bySketch =
+                    q.ranked(sketched ? sketched->front() : Query{});
+                strict[f][part][1].add(bySketch.same);
+                merged[f][part][1].add(bySketch.sameMerged);
+            }
+        }
+    }
+    std::printf("\n### Partial figures as queries (%lld queries, one camera each; P@10 strict / "
+                "merged labels)\n\n| %-22s | %-20s | %-15s | %-15s | %-15s |\n|%s|%s|%s|%s|%s|\n",
+                qlonglong(queries.size()), "drawings", "drawn", "true 3D poses", "sketch",
+                "read as partial", std::string(24, '-').c_str(), std::string(22, '-').c_str(),
+                std::string(17, '-').c_str(), std::string(17, '-').c_str(),
+                std::string(17, '-').c_str());
+    for (int f = 0; f < 2; ++f)
+        for (int part = 0; part < 3; ++part) {
+            const double q = std::max(1, strict[f][part][1].queries);
+            std::printf("| %-22s | %-20s | %.3f / %.3f   | %.3f / %.3f   | %5d of %5d  |\n",
+                        familyNames[f], partNames[part], strict[f][part][0].p10 / q,
+                        merged[f][part][0].p10 / q, strict[f][part][1].p10 / q,
+                        merged[f][part][1].p10 / q, partial[f][part], keyframes[f][part]);
+        }
+}
+
+// Whether a partial reading leaves out the limbs the drawing left out (which arm, when the
+// drawing does not say the sides, is not asked).
+bool readAsDrawn(const RecognizedFigure &figure, const LimbsLeftOut &out)
+{
+    const auto missing = [&](StickJoint j) { return figure.missing[size_t(toIndex(j))]; };
+    const int arms = int(missing(StickJoint::LeftWrist)) + int(missing(StickJoint::RightWrist));
+    const bool legs = missing(StickJoint::LeftAnkle) || missing(StickJoint::RightAnkle);
+    return arms == int(out.leftArm) + int(out.rightArm) && legs == (out.leftLeg || out.rightLeg);
+}
+
 // Issue 23's refusal table: drawings that are not whole figures (NonFigureSynthesizer), from
 // random Bandai keyframe poses and views, in both hands, against whole figures drawn the same
-// way: how many are taken for a whole figure, and how many refused.
+// way: how many are taken for a whole figure, how many read as partial figures (and of those,
+// with the limbs the drawing left out), and how many refused.
 void refusals(const MotionDatabase &db, int perKind)
 {
     std::mt19937 random(2029);
@@ -340,18 +448,20 @@ void refusals(const MotionDatabase &db, int perKind)
     std::uniform_int_distribution<int> rowPick(0, db.keyframeCount() - 1);
     const char *familyNames[] = {"default hand", "second hand (held out)"};
     std::printf("\n### Refusal: drawings that are not whole figures (%d of each kind per hand)\n\n"
-                "| %-30s | %-22s | %9s | %14s | %8s |\n|%s|%s|%s|%s|%s|\n",
-                perKind, "drawing", "hand", "drawings", "taken as whole", "refused",
-                std::string(32, '-').c_str(), std::string(24, '-').c_str(),
+                "| %-30s | %-22s | %9s | %14s | %22s | %8s |\n|%s|%s|%s|%s|%s|%s|\n",
+                perKind, "drawing", "hand", "drawings", "taken as whole", "partial (as drawn)",
+                "refused", std::string(32, '-').c_str(), std::string(24, '-').c_str(),
                 std::string(11, '-').c_str(), std::string(16, '-').c_str(),
-                std::string(10, '-').c_str());
+                std::string(24, '-').c_str(), std::string(10, '-').c_str());
     int notWhole[2] = {}, takenWhole[2] = {};
     for (int f = 0; f < 2; ++f) {
         const DrawingStyle style = f == 0 ? DrawingStyle{} : DrawingStyle::secondHand();
         for (int kind = -1; kind < NonFigureSynthesizer::kKinds; ++kind) {
-            int whole = 0, refused = 0;
+            int whole = 0, partial = 0, asDrawn = 0, refused = 0;
             const int count = kind < 0 ? 4 * perKind : perKind;
-            QMap<QString, int> reasons;
+            const LimbsLeftOut leftOut =
+                kind < 0 ? LimbsLeftOut{}
+                         : NonFigureSynthesizer::leftOut(NonFigureSynthesizer::Kind(kind));
             for (int i = 0; i < count; ++i) {
                 SketchCamera camera;
                 camera.yaw = yawPick(random);
@@ -368,16 +478,22 @@ void refusals(const MotionDatabase &db, int perKind)
                     strokes = drawer.draw(NonFigureSynthesizer::Kind(kind), pose, other, camera);
                 }
                 const Result<RecognizedFigure> figure = SketchRecognizer::recognize(strokes);
-                whole += figure.ok();
                 refused += !figure.ok();
                 if (!figure.ok())
-                    ++reasons[figure.error()];
+                    continue;
+                if (figure->partial()) {
+                    ++partial;
+                    asDrawn += readAsDrawn(*figure, leftOut);
+                } else {
+                    ++whole;
+                }
             }
             const QString name = kind < 0
                                      ? u"whole figures"_qs
                                      : NonFigureSynthesizer::name(NonFigureSynthesizer::Kind(kind));
-            std::printf("| %-30s | %-22s | %9d | %13.1f%% | %7.1f%% |\n", qPrintable(name),
-                        familyNames[f], count, 100.0 * whole / count, 100.0 * refused / count);
+            std::printf("| %-30s | %-22s | %9d | %13.1f%% | %8.1f%% (%8.1f%%) | %7.1f%% |\n",
+                        qPrintable(name), familyNames[f], count, 100.0 * whole / count,
+                        100.0 * partial / count, 100.0 * asDrawn / count, 100.0 * refused / count);
             if (kind >= 0) {
                 notWhole[f] += count;
                 takenWhole[f] += whole;
@@ -435,6 +551,10 @@ int main(int argc, char *argv[])
     }
     if (argc > 3 && QByteArray(argv[3]) == "--storyboards") {
         storyboards(*db, lifter, queries, datasetOf);
+        return 0;
+    }
+    if (argc > 3 && QByteArray(argv[3]) == "--partial") {
+        partialQueries(*db, lifter, queries, datasetOf);
         return 0;
     }
     std::printf("%d motions, %lld queries of 2-4 keyframes drawn from one random view each, "
@@ -659,6 +779,7 @@ int main(int argc, char *argv[])
                 (allMerged[Sketched][0].p10 - allMerged[SketchedAlone][0].p10) /
                     std::max(1, allMerged[0][0].queries));
     storyboards(*db, lifter, queries, datasetOf);
+    partialQueries(*db, lifter, queries, datasetOf);
     refusals(*db, 25);
     return 0;
 }

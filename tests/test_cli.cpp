@@ -41,6 +41,7 @@ private slots:
     void helpIsAnAnswer();
     void indexSuggestsLabels();
     void recognizeFigure();
+    void recognizePartialFigure();
     void recognizeNonFigure();
     void recognizeBrokenSketch_data();
     void recognizeBrokenSketch();
@@ -287,10 +288,39 @@ void TestCli::recognizeFigure()
     QVERIFY(k[u"head_drawn"_qs].toBool());
     QCOMPARE(k[u"facing"_qs].toString(), u"unknown"_qs);
     QVERIFY(k[u"guesses"_qs].isArray());
+    QCOMPARE(k[u"figure"_qs].toString(), u"whole"_qs);
+    QVERIFY(!k.contains(u"missing"_qs));
     // Without a database there are no 3D readings, and it says how to get them.
     QVERIFY(!k.contains(u"hypotheses"_qs));
     QVERIFY2(k[u"lift"_qs].toString().contains(u"--db"_qs), r.out.constData());
     QVERIFY(o[u"recognise_ms_per_keyframe"_qs].toDouble() >= 0);
+}
+
+// A figure drawn without its legs is a partial figure, and the JSON names what is missing.
+void TestCli::recognizePartialFigure()
+{
+    const Run r =
+        cli({u"recognize"_qs, u"--sketch"_qs, sketchFile("partial_upper_body.json"), u"--json"_qs});
+    QVERIFY2(r.status == 0, r.err.constData());
+    const QJsonArray keyframes = QJsonDocument::fromJson(r.out).object()[u"keyframes"_qs].toArray();
+    QCOMPARE(keyframes.size(), 2);
+    for (const QJsonValue &v : keyframes) {
+        const QJsonObject k = v.toObject();
+        QVERIFY2(k[u"recognised"_qs].toBool(), r.out.constData());
+        QCOMPARE(k[u"figure"_qs].toString(), u"partial"_qs);
+        QCOMPARE(k[u"missing"_qs].toArray(), QJsonArray{u"legs"_qs});
+    }
+    const Run one =
+        cli({u"recognize"_qs, u"--sketch"_qs, sketchFile("partial_one_arm.json"), u"--json"_qs});
+    QCOMPARE(QJsonDocument::fromJson(one.out)
+                 .object()[u"keyframes"_qs]
+                 .toArray()
+                 .first()[u"missing"_qs]
+                 .toArray(),
+             QJsonArray{u"arm"_qs});
+    const Run text = cli({u"recognize"_qs, u"--sketch"_qs, sketchFile("partial_upper_body.json")});
+    QCOMPARE(text.status, 0);
+    QVERIFY2(text.out.contains("partial figure: upper body only"), text.out.constData());
 }
 
 void TestCli::recognizeNonFigure()

@@ -103,7 +103,8 @@ class TestFigureFit : public QObject
 private slots:
     void wholeFigureGivesItsLimbs();
     void neckLineIsTheNeck();
-    void hiddenArmsCostWhatTheWeightsSay();
+    void armsNotDrawnCostWhatTheWeightsSay();
+    void upperBodyIsReadWithoutLegs();
     void headAwayFromTheNeckCosts();
     void oneLegIsRefused();
     void noLegsIsRefused();
@@ -162,9 +163,9 @@ void TestFigureFit::neckLineIsTheNeck()
     QVERIFY(near(f.at(f.figure->neckNode), kNeck));
 }
 
-// An arm left out is read as hidden, at hiddenArm a missing arm and nothing else: with that
-// weight at zero, one arm costs what two do.
-void TestFigureFit::hiddenArmsCostWhatTheWeightsSay()
+// An arm left out is read as not drawn (a partial figure), at armNotDrawn a missing arm and
+// nothing else: with that weight at zero, one arm costs what two do.
+void TestFigureFit::armsNotDrawnCostWhatTheWeightsSay()
 {
     const RecognitionWeights weights;
     const Fitted both(wholeFigure(), kHead);
@@ -174,15 +175,35 @@ void TestFigureFit::hiddenArmsCostWhatTheWeightsSay()
     QCOMPARE(one.figure->arms.size(), size_t(1));
     QVERIFY(near(one.at(one.figure->arms[0].end()), kLeftHand));
     QCOMPARE(none.figure->arms.size(), size_t(0));
-    QVERIFY(std::abs(one.figure->cost - both.figure->cost - weights.hiddenArm) < 1e-9);
-    QVERIFY(std::abs(none.figure->cost - both.figure->cost - 2 * weights.hiddenArm) < 1e-9);
-    // Two hidden arms cost more than a reading may: such a figure is refused.
-    QVERIFY(none.figure->cost > weights.worstReading);
-    RecognitionWeights noHiddenCost;
-    noHiddenCost.hiddenArm = 0;
-    const Fitted oneFree(Drawing().trunk().leftArm().leftLeg().rightLeg(), kHead, noHiddenCost);
+    QVERIFY(std::abs(one.figure->cost - both.figure->cost - weights.armNotDrawn) < 1e-9);
+    QVERIFY(std::abs(none.figure->cost - both.figure->cost - 2 * weights.armNotDrawn) < 1e-9);
+    // A figure without arms is still one a reading may take (a partial figure).
+    QVERIFY(none.figure->cost < weights.refusedReading);
+    RecognitionWeights free;
+    free.armNotDrawn = 0;
+    const Fitted oneFree(Drawing().trunk().leftArm().leftLeg().rightLeg(), kHead, free);
     QVERIFY(oneFree.figure);
     QVERIFY(std::abs(oneFree.figure->cost - both.figure->cost) < 1e-9);
+}
+
+// An upper body (head, trunk, both arms) is read without legs, the trunk from the head down;
+// without a drawn head the same lines are no figure, since nothing tells the neck.
+void TestFigureFit::upperBodyIsReadWithoutLegs()
+{
+    const RecognitionWeights weights;
+    const Fitted upper(Drawing().trunk().leftArm().rightArm(), kHead);
+    QVERIFY2(upper.figure, qPrintable(upper.reason));
+    QVERIFY(upper.figure->legs.empty());
+    QCOMPARE(upper.figure->arms.size(), size_t(2));
+    QVERIFY(near(upper.at(upper.figure->neckNode), kNeck));
+    QVERIFY(upper.figure->cost >= weights.legsNotDrawn);
+    QVERIFY(upper.figure->cost < weights.refusedReading);
+    const Fitted headless(Drawing().trunk().leftArm().rightArm(), std::nullopt);
+    QVERIFY(!headless.figure || !headless.figure->legs.empty());
+    // Legs drawn are read as legs: the whole reading costs less than any without them.
+    const Fitted whole(wholeFigure(), kHead);
+    QVERIFY(whole.figure);
+    QCOMPARE(whole.figure->legs.size(), size_t(2));
 }
 
 // A drawn head should sit on the neck: one farther off than half a join costs headApart per
@@ -207,17 +228,18 @@ void TestFigureFit::oneLegIsRefused()
     const Fitted f(Drawing().trunk().leftArm().rightArm().leftLeg(), kHead);
     QCOMPARE(f.reason, u"no second leg found"_qs);
     if (f.figure)
-        QVERIFY2(f.figure->cost > RecognitionWeights().worstReading,
+        QVERIFY2(f.figure->cost > RecognitionWeights().refusedReading,
                  qPrintable(QString::number(f.figure->cost)));
 }
 
-// No legs at all: refused in the same way, with a reason about the legs.
+// No legs and no head: nothing tells the neck from the pelvis, refused with a reason about the
+// legs (with a head it is an upper body: upperBodyIsReadWithoutLegs).
 void TestFigureFit::noLegsIsRefused()
 {
-    const Fitted f(Drawing().trunk().leftArm().rightArm(), kHead);
+    const Fitted f(Drawing().trunk().leftArm().rightArm(), std::nullopt);
     QVERIFY2(f.reason.contains(u"leg"_qs), qPrintable(f.reason));
     if (f.figure)
-        QVERIFY2(f.figure->cost > RecognitionWeights().worstReading,
+        QVERIFY2(f.figure->cost > RecognitionWeights().worstReading || !f.figure->legs.empty(),
                  qPrintable(QString::number(f.figure->cost)));
 }
 

@@ -261,6 +261,7 @@ private slots:
     void unreadableSegmentIsNamed();
     void oneViewExplainsTheMotionsOwnPoses();
     void oneViewFollowsTheTurn();
+    void partialFiguresLiftWhatIsDrawn();
 
 private:
     std::vector<NamedPose> m_poses;
@@ -532,6 +533,22 @@ void TestLifter::keyframesDrawnAsBeforeKeepTheirReadings()
     QVERIFY(readings[2].reason.isEmpty() && readings[2].placedByHand);
     QCOMPARE(readings[3].reason, u"taken 4"_qs);
     QCOMPARE(readings[4].reason, u"taken 3"_qs);
+
+    // Legs marked "any" make the drawing another query: read again, without the legs.
+    Sketch anyLegs = *sketch;
+    anyLegs.keyframes[0].anyLimbs.legs = true;
+    QVERIFY(SketchQuery::queries(anyLegs, *m_lifter, {}, &readings, &earlier).ok());
+    QVERIFY(readings[0].reason.isEmpty() && readings[0].figure);
+    QCOMPARE(readings[0].figure->missingLimbs(), QStringList{u"legs"_qs});
+    QVERIFY(!readings[0].hypotheses.empty());
+    for (const FeatureVector &h : readings[0].hypotheses) {
+        QVERIFY(std::isnan(h[size_t(F::LeftKneeAngle)]) && std::isnan(h[size_t(F::FootDistance)]));
+        QVERIFY(!std::isnan(h[size_t(F::LeftElbowAngle)]));
+    }
+    // The Warp does not pull limbs the search left out.
+    const DrawnPose drawn = readings[0].drawnPose();
+    QCOMPARE(drawn.weights[size_t(toIndex(S::LeftAnkle))], DrawnPose::kGuessed);
+    QCOMPARE(readings[1].reason, u"taken 1"_qs);
 }
 
 // Joints the user dragged into place are what the search reads; the strokes are then only
@@ -751,6 +768,88 @@ void TestLifter::oneViewFollowsTheTurn()
           facingOneWay);
     QVERIFY2(scene < 0.3, qPrintable(QString::number(scene)));
     QVERIFY2(facingOneWay > 3 * scene + 0.5, qPrintable(QString::number(facingOneWay)));
+}
+
+// A figure drawn without its legs or an arm is lifted on what is drawn: where its missing
+// joints lie changes nothing, the features of the missing limbs are left out (NaN), and the
+// drawn ones come back as the pose's own: nearer the truth than half the distance to the
+// nearest other example, over the features drawn (poses whose drawn parts are alike are
+// not asked to be told apart).
+void TestLifter::partialFiguresLiftWhatIsDrawn()
+{
+    const std::array<S, 4> legs = {S::LeftKnee, S::RightKnee, S::LeftAnkle, S::RightAnkle};
+    const std::array<S, 2> rightArm = {S::RightElbow, S::RightWrist};
+    // Mean absolute difference over the features a hypothesis draws.
+    const auto drawnDistance = [&](const FeatureVector &h, const StickPose &truth) {
+        double best = 1e30;
+        for (const StickPose &p : {truth, mirrorImage(truth)}) {
+            const FeatureVector x = m_normalizer.apply(h), y = m_normalizer.apply(poseFeatures(p));
+            double sum = 0;
+            int n = 0;
+            for (int k = 0; k < kFeatureCount; ++k)
+                if (!std::isnan(x[k])) {
+                    sum += std::abs(double(x[k]) - double(y[k]));
+                    ++n;
+                }
+            best = std::min(best, sum / std::max(1, n));
+        }
+        return best;
+    };
+    int cases = 0, misses = 0;
+    QStringList missed;
+    for (const bool withoutLegs : {true, false}) {
+        for (size_t i = 0; i < m_poses.size(); ++i) {
+            for (const double yaw : {0.0, 60.0, 90.0, 200.0}) {
+                RecognizedFigure figure = drawnFigure(m_poses[i].pose, view(yaw, 10));
+                const auto leaveOut = [&](auto joints) {
+                    for (S j : joints)
+                        figure.missing[size_t(toIndex(j))] = true;
+                };
+                withoutLegs ? leaveOut(legs) : leaveOut(rightArm);
+                const std::vector<LiftedPose> lifts = m_lifter->lift(figure);
+                QVERIFY(!lifts.empty());
+                // Missing joints moved far away: the same reading.
+                RecognizedFigure moved = figure;
+                for (int j = 0; j < kStickJointCount; ++j)
+                    if (figure.missing[size_t(j)])
+                        moved.joints[size_t(j)] += Vec2(300, -170);
+                const std::vector<LiftedPose> again = m_lifter->lift(moved);
+                QCOMPARE(again.size(), lifts.size());
+                for (size_t h = 0; h < lifts.size(); ++h)
+                    QCOMPARE(again[h].residual, lifts[h].residual);
+                const FeatureVector &f = lifts.front().features;
+                const F left = withoutLegs ? F::LeftKneeAngle : F::LeftElbowAngle;
+                const F right = withoutLegs ? F::RightKneeAngle : F::RightElbowAngle;
+                QVERIFY(std::isnan(f[size_t(left)]) || std::isnan(f[size_t(right)]));
+                QVERIFY(!std::isnan(f[size_t(F::TrunkInclination)]));
+                double nearest = 1e30;
+                for (size_t k = 0; k < m_poses.size(); ++k)
+                    if (k != i) {
+                        FeatureVector other = poseFeatures(m_poses[k].pose);
+                        for (int n = 0; n < kFeatureCount; ++n)
+                            if (std::isnan(f[size_t(n)]))
+                                other[size_t(n)] = f[size_t(n)];
+                        nearest = std::min(nearest, drawnDistance(other, m_poses[i].pose));
+                    }
+                if (nearest < 0.02)
+                    continue; // what is drawn of it is another pose's too
+                ++cases;
+                const double d = drawnDistance(f, m_poses[i].pose);
+                if (!(d < 0.5 * nearest)) {
+                    ++misses;
+                    missed << u"%1 without %2 from yaw %3: %4 (allowed %5)"_qs
+                                  .arg(QString::fromUtf8(m_poses[i].name))
+                                  .arg(withoutLegs ? u"legs"_qs : u"an arm"_qs)
+                                  .arg(yaw)
+                                  .arg(d, 0, 'f', 3)
+                                  .arg(0.5 * nearest, 0, 'f', 3);
+                }
+            }
+        }
+    }
+    qInfo("%d partial figures lifted, %d not read as their own pose", cases, misses);
+    QVERIFY(cases >= 40);
+    QVERIFY2(misses <= cases / 20, qPrintable(missed.join(u"\n"_qs)));
 }
 
 QTEST_GUILESS_MAIN(TestLifter)

@@ -458,6 +458,10 @@ class TestRecognizer : public QObject
 private slots:
     void handDrawn_data();
     void handDrawn();
+    void partialFigures_data();
+    void partialFigures();
+    void handDrawnNonFiguresAreRefused_data();
+    void handDrawnNonFiguresAreRefused();
     void leftPenGivesTheSides();
     void strokeOrderDoesNotMatter_data();
     void strokeOrderDoesNotMatter();
@@ -481,9 +485,96 @@ void TestRecognizer::handDrawn_data()
     for (const QString &name : sketchNames()) {
         const HandDrawn h = load(name);
         for (qsizetype k = 0; k < h.expected.size(); ++k)
-            if (!h.expected[k].toObject().contains(u"reason"_qs))
+            if (!h.expected[k].toObject().contains(u"reason"_qs) &&
+                !h.expected[k].toObject().contains(u"missing"_qs))
                 QTest::addRow("%s #%d", qPrintable(name), int(k)) << name << int(k);
     }
+}
+
+void TestRecognizer::partialFigures_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<int>("keyframe");
+    for (const QString &name : sketchNames()) {
+        const HandDrawn h = load(name);
+        for (qsizetype k = 0; k < h.expected.size(); ++k)
+            if (h.expected[k].toObject().contains(u"missing"_qs))
+                QTest::addRow("%s #%d", qPrintable(name), int(k)) << name << int(k);
+    }
+}
+
+void TestRecognizer::handDrawnNonFiguresAreRefused_data()
+{
+    QTest::addColumn<QString>("file");
+    for (const QString &name : sketchNames())
+        if (load(name).expected.first().toObject().contains(u"reason"_qs))
+            QTest::newRow(qPrintable(name)) << name;
+}
+
+// What is no figure, whole or partial (a head on a line, an arrow, a house, a scribble, a
+// figure with one leg), is refused with a reason, not read as a figure short of limbs.
+void TestRecognizer::handDrawnNonFiguresAreRefused()
+{
+    QFETCH(QString, file);
+    const HandDrawn h = load(file);
+    const Result<RecognizedFigure> figure =
+        SketchRecognizer::recognize(h.sketch.keyframes.front().strokes);
+    QVERIFY2(!figure.ok(), qPrintable(figure.ok() ? describe(*figure) : QString()));
+    QVERIFY(!figure.error().isEmpty());
+    qInfo("%s: %s", qPrintable(file), qPrintable(figure.error()));
+}
+
+// A figure drawn without its legs, its arms or an arm is read as partial: the limbs drawn land
+// on their joints, those not drawn are named and marked missing (the search leaves them out).
+void TestRecognizer::partialFigures()
+{
+    QFETCH(QString, file);
+    QFETCH(int, keyframe);
+    const HandDrawn h = load(file);
+    const QJsonObject expected = h.expected[keyframe].toObject();
+    const Result<RecognizedFigure> figure =
+        SketchRecognizer::recognize(h.sketch.keyframes[size_t(keyframe)].strokes);
+    QVERIFY2(figure.ok(), qPrintable(figure.error()));
+    qInfo("%s #%d: %s (confidence %.2f)", qPrintable(file), keyframe,
+          qPrintable(figure->partialDescription()), figure->confidence);
+    QVERIFY2(figure->partial(), qPrintable(describe(*figure)));
+    QStringList missing;
+    for (const QJsonValue &v : expected.value(u"missing"_qs).toArray())
+        missing << v.toString();
+    QCOMPARE(figure->missingLimbs(), missing);
+    QVERIFY(!figure->partialDescription().isEmpty());
+    // Every joint drawn within 5% of the figure's height (three trunk lengths: the legs are
+    // about two), on either left/right reading; the missing ones are marked and guessed.
+    const auto truth = [&](S joint) {
+        const QJsonArray xy = expected.value(stickJointName(joint)).toArray();
+        return Vec2(xy.at(0).toDouble(), xy.at(1).toDouble());
+    };
+    const double height = 3 * (truth(S::Neck) - truth(S::Pelvis)).norm();
+    double worst = std::numeric_limits<double>::infinity();
+    for (int swap = 0; swap < 4; ++swap) {
+        const SketchJoints reading = swapped(figure->joints, swap & 1, swap & 2);
+        std::array<bool, kStickJointCount> gone = figure->missing;
+        if (swap & 1) {
+            std::swap(gone[toIndex(S::LeftElbow)], gone[toIndex(S::RightElbow)]);
+            std::swap(gone[toIndex(S::LeftWrist)], gone[toIndex(S::RightWrist)]);
+        }
+        double e = 0;
+        bool sameJoints = true;
+        for (S joint : kDrawn) {
+            const bool drawn = expected.contains(stickJointName(joint));
+            sameJoints = sameJoints && drawn != gone[toIndex(joint)];
+            if (drawn)
+                e = std::max(e, (at(reading, joint) - truth(joint)).norm());
+        }
+        if (sameJoints)
+            worst = std::min(worst, e);
+    }
+    QVERIFY2(worst <= kJointTolerance * height,
+             qPrintable(
+                 u"off by %1 px of %2; read %3"_qs.arg(worst).arg(height).arg(describe(*figure))));
+    for (int j = 0; j < kStickJointCount; ++j)
+        if (figure->missing[size_t(j)])
+            QVERIFY(figure->guessed[size_t(j)]);
 }
 
 // Every drawing style of tests/data/sketches lands on the joints its author marked.
@@ -497,6 +588,7 @@ void TestRecognizer::handDrawn()
         SketchRecognizer::recognize(h.sketch.keyframes[size_t(keyframe)].strokes);
     QVERIFY2(figure.ok(), qPrintable(figure.error()));
     QVERIFY(figure->confidence > 0 && figure->confidence <= 1);
+    QVERIFY2(!figure->partial(), qPrintable(figure->partialDescription()));
     const bool leftPen = file == u"left_pen.json"_qs;
     const double height = figureHeight(truth);
     const JointError e = jointError(figure->joints, truth, leftPen);

@@ -8,6 +8,7 @@
 #include "sketch/SketchFile.h"
 
 #include <QImage>
+#include <QMenu>
 #include <QPointingDevice>
 #include <QSignalSpy>
 #include <QTabletEvent>
@@ -321,6 +322,48 @@ private slots:
         QVERIFY2(m_canvas->statusText().contains(m_canvas->recognition().error()),
                  qPrintable(m_canvas->statusText()));
         QVERIFY(!m_canvas->shownJoints());
+    }
+
+    // An upper body drawn with the mouse is read as a partial figure, and the canvas says what
+    // the search leaves out; drawing the legs makes it whole again.
+    void aPartialFigureSaysWhatIsLeftOut()
+    {
+        const std::vector<Stroke> strokes = fileStrokes(u"standing_circle_head.json"_qs);
+        for (size_t k = 0; k < 4; ++k) // head, trunk and the arms
+            draw(strokes[k]);
+        QVERIFY2(m_canvas->recognition().ok(), qPrintable(m_canvas->statusText()));
+        QVERIFY(m_canvas->recognition()->partial());
+        QVERIFY2(m_canvas->statusText().contains(u"upper body only"_qs),
+                 qPrintable(m_canvas->statusText()));
+        QVERIFY(m_canvas->shownJoints());
+        for (size_t k = 4; k < strokes.size(); ++k)
+            draw(strokes[k]);
+        QVERIFY(m_canvas->recognition().ok());
+        QVERIFY(!m_canvas->recognition()->partial());
+        QVERIFY(m_canvas->statusText().isEmpty());
+    }
+
+    // Marking drawn legs as "any" is one undo step: the figure is then read as partial, and the
+    // mark goes with the keyframe.
+    void limbsMarkedAnyAreLeftOut()
+    {
+        drawFigure();
+        QVERIFY(m_canvas->recognition().ok());
+        QVERIFY(!m_canvas->recognition()->partial());
+        const int before = m_stack->count();
+        QAction *legs = m_canvas->anyLimbsMenu()->actions().at(2);
+        legs->trigger();
+        QCOMPARE(m_stack->count(), before + 1);
+        QVERIFY(m_canvas->keyframe().anyLimbs.legs);
+        QVERIFY(m_canvas->recognition()->partial());
+        QCOMPARE(m_canvas->recognition()->missingLimbs(), QStringList{u"legs"_qs});
+        QVERIFY(m_canvas->statusText().contains(u"legs are not searched"_qs));
+        m_stack->undo();
+        QVERIFY(!m_canvas->keyframe().anyLimbs.legs);
+        QVERIFY(!legs->isChecked());
+        QVERIFY(!m_canvas->recognition()->partial());
+        m_stack->redo();
+        QVERIFY(legs->isChecked());
     }
 
     void showingAKeyframeAndOnionSkinAreNoEdits()

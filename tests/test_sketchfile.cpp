@@ -91,6 +91,7 @@ Sketch sample()
     SketchKeyframe k2;
     k2.time = 2;
     k2.strokes.push_back({{point(-999999.5, 999999.99), point(0.001, -0.004)}, Pen::Body});
+    k2.anyLimbs.rightArm = k2.anyLimbs.legs = true;
     SketchKeyframe k3; // nothing drawn yet
     k3.time = 2.5;
     s.keyframes = {k0, k1, k2, k3};
@@ -122,6 +123,8 @@ QString difference(const Sketch &a, const Sketch &b)
             return where + u" stroke count"_qs;
         if (x.joints.has_value() != y.joints.has_value())
             return where + u" joints present"_qs;
+        if (x.anyLimbs != y.anyLimbs)
+            return where + u" any limbs"_qs;
         if (x.joints)
             for (int j = 0; j < kStickJointCount; ++j)
                 if (!nearPoint((*x.joints)[size_t(j)], (*y.joints)[size_t(j)]))
@@ -217,6 +220,8 @@ void TestSketchFile::roundTrip()
     QVERIFY2(json.contains("[-999999.5,999999.99],[0,0]"), json.constData());
     QVERIFY(json.contains(R"({"pen":"left","points")"));
     QVERIFY(json.contains(R"("segments":[[0,1],[3,2]])"));
+    QVERIFY2(json.contains(R"("any":["right_arm","legs"])"), json.constData());
+    QCOMPARE(json.count("\"any\""), 1); // only where a limb is marked
     // Full joints when the shoulders and hips have width, the 11 sketch joints otherwise.
     QCOMPARE(json.count("\"LeftShoulder\""), 1);
     QCOMPARE(json.count("\"Head\""), 2);
@@ -405,6 +410,10 @@ void TestSketchFile::invalidFilesNameTheProblem_data()
         {u"keyframe 0, stroke 0: unknown pen \"right\""_qs});
     row("pen not text", withKeyframes(R"({"strokes":[{"pen":1,"points":[[1,2]]}]})"),
         {u"keyframe 0, stroke 0: unknown pen"_qs});
+    row("any not a list", withKeyframes(R"({"strokes":[],"any":"legs"})"),
+        {u"keyframe 0: \"any\" is not a list of limbs"_qs});
+    row("any unknown limb", withKeyframes(fine + R"(,{"strokes":[],"any":["legs","tail"]})"),
+        {u"keyframe 1, any: unknown limb \"tail\""_qs});
     row("joints not object", withKeyframes(R"({"strokes":[],"joints":[1,2]})"),
         {u"keyframe 0: \"joints\" is not an object"_qs});
     row("joint missing",
@@ -693,9 +702,16 @@ void TestSketchFile::handDrawnSketches()
                 continue;
             }
             ++figures;
-            QVERIFY2(bottom - top > 200 && bottom - top < 340, qPrintable(where));
-            QCOMPARE(truth.size(), qsizetype(kSketchJointNames.size()));
+            // A partial figure names the limbs not drawn and gives the joints of the others.
+            const bool partial = truth.contains(u"missing"_qs);
+            QVERIFY2(!partial || !truth.value(u"missing"_qs).toArray().isEmpty(),
+                     qPrintable(where));
+            QVERIFY2((bottom - top > 200 || partial) && bottom - top < 340, qPrintable(where));
+            if (!partial)
+                QCOMPARE(truth.size(), qsizetype(kSketchJointNames.size()));
             for (const QString &joint : kSketchJointNames) {
+                if (partial && !truth.contains(joint))
+                    continue;
                 const QJsonArray xy = truth.value(joint).toArray();
                 QVERIFY2(xy.size() == 2 && xy[0].isDouble() && xy[1].isDouble(),
                          qPrintable(where + u" "_qs + joint));
@@ -732,7 +748,7 @@ void TestSketchFile::handDrawnSketches()
         }
     }
     QVERIFY(figures >= 19);
-    QCOMPARE(notFigures, 2);
+    QCOMPARE(notFigures, 4);
 }
 
 // A named pipe given as the sketch (a script's mistake) would be waited on for ever.

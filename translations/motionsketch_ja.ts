@@ -844,6 +844,12 @@ export options (convert, compose, export):
         <source>%1 takes on or off (got &quot;%2&quot;)</source>
         <translation>%1 には on か off を指定します (指定: &quot;%2&quot;)</translation>
     </message>
+    <message>
+        <source>partial figure: %1
+</source>
+        <translation>部分的な人物: %1
+</translation>
+    </message>
 </context>
 <context>
     <name>DemoLibrary</name>
@@ -2046,6 +2052,18 @@ export options (convert, compose, export):
         <source>%1: not a regular file (a pipe or a device), not a sketch file</source>
         <translation>%1: 通常のファイルではありません (パイプまたはデバイス)。スケッチファイルではありません</translation>
     </message>
+    <message>
+        <source>keyframe %1: &quot;any&quot; is not a list of limbs</source>
+        <translation>キーフレーム %1: &quot;any&quot; が手足のリストではありません</translation>
+    </message>
+    <message>
+        <source>keyframe %1, any: unknown limb &quot;%2&quot; (left_arm, right_arm or legs)</source>
+        <translation>キーフレーム %1, any: 不明な手足 &quot;%2&quot; (left_arm, right_arm, legs のいずれか)</translation>
+    </message>
+    <message>
+        <source>not a name</source>
+        <translation>名前ではありません</translation>
+    </message>
 </context>
 <context>
     <name>SketchQuery</name>
@@ -2105,14 +2123,6 @@ export options (convert, compose, export):
         <translation>頭 (描かれていません): 首の上にあるものとしました</translation>
     </message>
     <message>
-        <source>one arm drawn: the other is taken to be behind it</source>
-        <translation>腕が 1 本だけ描かれています: もう一方はその後ろにあるものとしました</translation>
-    </message>
-    <message>
-        <source>no arms drawn: they are taken to hang along the body</source>
-        <translation>腕が描かれていません: 体の横に下ろしているものとしました</translation>
-    </message>
-    <message>
         <source>nothing is drawn</source>
         <translation>何も描かれていません</translation>
     </message>
@@ -2139,6 +2149,38 @@ export options (convert, compose, export):
     <message>
         <source>the strokes hardly make a stick figure</source>
         <translation>線が棒人間の形になっていません</translation>
+    </message>
+    <message>
+        <source>upper body only, the legs are not searched</source>
+        <translation>上半身のみ。脚は検索しません</translation>
+    </message>
+    <message>
+        <source>the trunk and head only, no limb is searched</source>
+        <translation>胴と頭のみ。手足は検索しません</translation>
+    </message>
+    <message>
+        <source>the arms are not searched</source>
+        <translation>腕は検索しません</translation>
+    </message>
+    <message>
+        <source>the left arm</source>
+        <translation>左腕</translation>
+    </message>
+    <message>
+        <source>the right arm</source>
+        <translation>右腕</translation>
+    </message>
+    <message>
+        <source>one arm</source>
+        <translation>片腕</translation>
+    </message>
+    <message>
+        <source>upper body only, the legs and %1 are not searched</source>
+        <translation>上半身のみ。脚と%1は検索しません</translation>
+    </message>
+    <message>
+        <source>%1 is not searched</source>
+        <translation>%1は検索しません</translation>
     </message>
 </context>
 <context>
@@ -3958,6 +4000,34 @@ cost %4 · frames %5</source>
     <message>
         <source>Draw a stick figure: head, body, arms and legs</source>
         <translation>棒人間を描いてください: 頭、胴体、腕、脚</translation>
+    </message>
+    <message>
+        <source>Any limb</source>
+        <translation>任意の手足</translation>
+    </message>
+    <message>
+        <source>Limbs the search leaves out, drawn or not: whatever they do matches</source>
+        <translation>検索で考慮しない手足 (描いていてもいなくても): どんな動きでも一致します</translation>
+    </message>
+    <message>
+        <source>Left arm (blue)</source>
+        <translation>左腕 (青)</translation>
+    </message>
+    <message>
+        <source>Right arm (red)</source>
+        <translation>右腕 (赤)</translation>
+    </message>
+    <message>
+        <source>Legs</source>
+        <translation>脚</translation>
+    </message>
+    <message>
+        <source>Partial figure: %1</source>
+        <translation>部分的な人物: %1</translation>
+    </message>
+    <message>
+        <source>Mark limbs as any</source>
+        <translation>手足を任意にする</translation>
     </message>
 </context>
 <context>

@@ -11,6 +11,7 @@
 #include <QEvent>
 #include <QGraphicsItem>
 #include <QGraphicsScene>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QTabletEvent>
@@ -91,6 +92,12 @@ SketchCanvas::SketchCanvas(QWidget *parent)
     connect(m_clearAction, &QAction::triggered, this, &SketchCanvas::clear);
     m_resetJointsAction = new QAction(this);
     connect(m_resetJointsAction, &QAction::triggered, this, &SketchCanvas::resetJoints);
+    m_anyLimbsMenu = new QMenu(this);
+    for (QAction **action : {&m_anyLeftArm, &m_anyRightArm, &m_anyLegs}) {
+        *action = m_anyLimbsMenu->addAction(QString());
+        (*action)->setCheckable(true);
+        connect(*action, &QAction::triggered, this, &SketchCanvas::setAnyLimbs);
+    }
     retranslateUi();
     setStoryboard(nullptr);
 }
@@ -108,6 +115,12 @@ void SketchCanvas::retranslateUi()
         tr("Draw the figure's left arm and leg with this pen, so that left and right are known"));
     m_clearAction->setText(tr("Clear drawing"));
     m_resetJointsAction->setText(tr("Reset joints"));
+    m_anyLimbsMenu->setTitle(tr("Any limb"));
+    m_anyLimbsMenu->setToolTip(
+        tr("Limbs the search leaves out, drawn or not: whatever they do matches"));
+    m_anyLeftArm->setText(tr("Left arm (blue)"));
+    m_anyRightArm->setText(tr("Right arm (red)"));
+    m_anyLegs->setText(tr("Legs"));
     m_resetJointsAction->setToolTip(
         tr("Forget the joints placed by hand and read the drawing again"));
 }
@@ -187,6 +200,8 @@ QString SketchCanvas::statusText() const
         return tr("Joints placed by hand: reset joints to read the drawing again");
     if (!keyframe().strokes.empty() && !m_recognition)
         return tr("Not read as a stick figure: %1").arg(m_recognition.error());
+    if (!keyframe().strokes.empty() && m_recognition->partial())
+        return tr("Partial figure: %1").arg(m_recognition->partialDescription());
     return {};
 }
 
@@ -235,6 +250,16 @@ void SketchCanvas::resetJoints()
         push(new SetJointsCommand(m_storyboard, m_key, tr("Reset joints"), std::nullopt));
 }
 
+void SketchCanvas::setAnyLimbs()
+{
+    AnyLimbs limbs;
+    limbs.leftArm = m_anyLeftArm->isChecked();
+    limbs.rightArm = m_anyRightArm->isChecked();
+    limbs.legs = m_anyLegs->isChecked();
+    if (limbs != keyframe().anyLimbs)
+        push(new SetAnyLimbsCommand(m_storyboard, m_key, tr("Mark limbs as any"), limbs));
+}
+
 void SketchCanvas::replaceDrawing(const SketchKeyframe &drawing, const QString &undoText)
 {
     push(new SetDrawingCommand(m_storyboard, m_key, undoText, drawing));
@@ -250,6 +275,12 @@ void SketchCanvas::refresh()
     // About 0.2 ms for a figure: cheap enough to read the drawing after every edit.
     const SketchKeyframe &shown = keyframe();
     m_recognition = SketchRecognizer::recognize(shown.strokes);
+    if (m_recognition)
+        m_recognition->leaveOut(shown.anyLimbs);
+    for (auto [action, on] : {std::pair{m_anyLeftArm, shown.anyLimbs.leftArm},
+                              std::pair{m_anyRightArm, shown.anyLimbs.rightArm},
+                              std::pair{m_anyLegs, shown.anyLimbs.legs}})
+        action->setChecked(on); // triggered, not toggled, makes the edit: no loop
     m_strokesItem->setStrokes(shown.strokes);
     m_clearAction->setEnabled(!shown.strokes.empty() || shown.joints);
     m_resetJointsAction->setEnabled(shown.joints.has_value());
@@ -451,7 +482,10 @@ void SketchCanvas::drawForeground(QPainter *painter, const QRectF &)
     if (joints && m_gesture == Gesture::DragJoint)
         joints = StickFigureOverlay::moved(*joints, m_dragJoint, m_dragPos);
     if (joints)
-        StickFigureOverlay::paint(*painter, *joints, viewportTransform(), m_tool == Tool::Joints);
+        StickFigureOverlay::paint(*painter, *joints, viewportTransform(), m_tool == Tool::Joints,
+                                  keyframe().joints || !m_recognition
+                                      ? std::array<bool, kStickJointCount>{}
+                                      : m_recognition->missing);
 
     const QRectF sheet = viewportTransform().mapRect(canvasRect()).adjusted(8, 6, -8, -6);
     if (keyframe().strokes.empty() && statusText().isEmpty()) {
@@ -459,7 +493,8 @@ void SketchCanvas::drawForeground(QPainter *painter, const QRectF &)
         painter->drawText(sheet, Qt::AlignTop | Qt::AlignHCenter | Qt::TextWordWrap,
                           tr("Draw a stick figure: head, body, arms and legs"));
     }
-    painter->setPen(keyframe().joints ? QColor(70, 90, 140) : QColor(190, 40, 30));
+    const bool refused = !keyframe().joints && !m_recognition;
+    painter->setPen(refused ? QColor(190, 40, 30) : QColor(70, 90, 140));
     painter->drawText(sheet, Qt::AlignTop | Qt::AlignHCenter | Qt::TextWordWrap, statusText());
     painter->setPen(QColor(120, 120, 126));
     painter->drawText(sheet, Qt::AlignBottom | Qt::AlignLeft | Qt::TextWordWrap, guessText());

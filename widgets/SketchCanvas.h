@@ -11,6 +11,7 @@
 #include <optional>
 
 class QAction;
+class QMenu;
 class QSinglePointEvent;
 class QUndoCommand;
 
@@ -80,6 +81,9 @@ public:
     QAction *leftPenAction() const { return m_leftPenAction; }
     QAction *clearAction() const { return m_clearAction; }
     QAction *resetJointsAction() const { return m_resetJointsAction; }
+    // Checkable "any" marks for the keyframe's left arm, right arm and legs: drawn or not, the
+    // search leaves them out (AnyLimbs), one undo step each.
+    QMenu *anyLimbsMenu() const { return m_anyLimbsMenu; }
 
     QSize sizeHint() const override { return {480, 480}; }
 
@@ -115,6 +119,7 @@ private:
     void push(QUndoCommand *command);
     void dropGesture();
     void refresh();
+    void setAnyLimbs(); // from the "any" marks' checked states
 
     void press(const QSinglePointEvent &event, bool erase);
     void move(const QSinglePointEvent &event);
@@ -149,6 +154,10 @@ private:
     QAction *m_leftPenAction = nullptr;
     QAction *m_clearAction = nullptr;
     QAction *m_resetJointsAction = nullptr;
+    QMenu *m_anyLimbsMenu = nullptr;
+    QAction *m_anyLeftArm = nullptr;
+    QAction *m_anyRightArm = nullptr;
+    QAction *m_anyLegs = nullptr;
 };
 
 } // namespace ms

@@ -110,14 +110,20 @@ int StickFigureOverlay::jointAt(const SketchJoints &joints, const QTransform &to
 }
 
 void StickFigureOverlay::paint(QPainter &painter, const SketchJoints &joints,
-                               const QTransform &toViewport, bool labels)
+                               const QTransform &toViewport, bool labels,
+                               const std::array<bool, kStickJointCount> &missing)
 {
     auto at = [&](J joint) { return toViewport.map(toQt(joints[toIndex(joint)])); };
     for (const auto &[a, b] : kLimbs) {
-        painter.setPen(QPen(sideColor(toIndex(b)), 1.5));
+        if (missing[size_t(toIndex(b))])
+            painter.setPen(QPen(QColor(170, 170, 176), 1, Qt::DashLine));
+        else
+            painter.setPen(QPen(sideColor(toIndex(b)), 1.5));
         painter.drawLine(at(a), at(b));
     }
     for (J joint : kDots) {
+        if (missing[size_t(toIndex(joint))])
+            continue;
         const QPointF dot = at(joint);
         painter.setPen(QPen(Qt::white, 1));
         painter.setBrush(sideColor(toIndex(joint)));

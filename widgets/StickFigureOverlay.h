@@ -5,6 +5,8 @@
 #include <QCoreApplication>
 #include <QPointF>
 
+#include <array>
+
 class QPainter;
 class QTransform;
 
@@ -30,9 +32,11 @@ public:
     // maps the canvas's scene to its viewport.
     static int jointAt(const SketchJoints &joints, const QTransform &toViewport,
                        QPointF viewportPos);
-    // Limbs and dots on a painter in viewport pixels; labels: the dots' names too.
+    // Limbs and dots on a painter in viewport pixels; labels: the dots' names too. The limbs of
+    // missing joints (a partial figure's, not drawn and not searched) are a faint dashed line
+    // without dots.
     static void paint(QPainter &painter, const SketchJoints &joints, const QTransform &toViewport,
-                      bool labels);
+                      bool labels, const std::array<bool, kStickJointCount> &missing = {});
 };
 
 } // namespace ms

@@ -114,6 +114,26 @@ void SetJointsCommand::undo()
         storyboard()->setJoints(key(), m_before);
 }
 
+SetAnyLimbsCommand::SetAnyLimbsCommand(Storyboard *storyboard, int key, const QString &text,
+                                       AnyLimbs after)
+    : StoryboardCommand(storyboard, key, text), m_after(after)
+{
+    if (const SketchKeyframe *k = keyframeOf(storyboard, key))
+        m_before = k->anyLimbs;
+}
+
+void SetAnyLimbsCommand::redo()
+{
+    if (storyboard())
+        storyboard()->setAnyLimbs(key(), m_after);
+}
+
+void SetAnyLimbsCommand::undo()
+{
+    if (storyboard())
+        storyboard()->setAnyLimbs(key(), m_before);
+}
+
 KeyframeCommand::KeyframeCommand(Storyboard *storyboard, int index, SketchKeyframe keyframe,
                                  const QString &text)
     : StoryboardCommand(storyboard, storyboard->newKey(), text), m_adds(true), m_index(index),

@@ -85,6 +85,18 @@ private:
     std::optional<SketchJoints> m_before, m_after;
 };
 
+// The limbs a keyframe leaves to the search ("any").
+class SetAnyLimbsCommand : public StoryboardCommand
+{
+public:
+    SetAnyLimbsCommand(Storyboard *storyboard, int key, const QString &text, AnyLimbs after);
+    void redo() override;
+    void undo() override;
+
+private:
+    AnyLimbs m_before, m_after;
+};
+
 // A keyframe added (or duplicated) at index, or removed from it, with its drawing, time, key and
 // segment start as they were: every later step is undone before this one, so that is what the
 // storyboard holds again when it is.

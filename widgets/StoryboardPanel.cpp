@@ -10,6 +10,7 @@
 #include <QDropEvent>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMenu>
 #include <QMimeData>
 #include <QSignalBlocker>
 #include <QToolButton>
@@ -61,6 +62,10 @@ StoryboardPanel::StoryboardPanel(QWidget *parent)
         b->setDefaultAction(a);
         tools->addWidget(b);
     }
+    auto *any = new QToolButton(this);
+    any->setDefaultAction(m_canvas->anyLimbsMenu()->menuAction());
+    any->setPopupMode(QToolButton::InstantPopup);
+    tools->addWidget(any);
     tools->addStretch(1);
 
     auto *layout = new QVBoxLayout(this);

@@ -48,6 +48,9 @@ QJsonObject readingJson(const KeyframeReading &reading)
                                             : u"unknown"_qs;
     out[u"head_drawn"_qs] = figure.headDrawn;
     out[u"guesses"_qs] = QJsonArray::fromStringList(figure.guesses);
+    out[u"figure"_qs] = figure.partial() ? u"partial"_qs : u"whole"_qs;
+    if (figure.partial())
+        out[u"missing"_qs] = QJsonArray::fromStringList(figure.missingLimbs());
     QJsonArray hypotheses;
     for (size_t h = 0; h < reading.lifts.size(); ++h) {
         const LiftedPose &lifted = reading.lifts[h];
@@ -102,6 +105,7 @@ int Cli::recognize(const QStringList &arguments)
     SketchQueryOptions options;
     options.lift = true;
     QJsonArray keyframes;
+    QStringList partial; // per keyframe, what the window would say of a partial figure
     QElapsedTimer timer;
     double recognizeMs = 0, liftMs = 0;
     for (size_t k = 0; k < sketch->keyframes.size(); ++k) {
@@ -116,7 +120,8 @@ int Cli::recognize(const QStringList &arguments)
             timer.start();
             if (figure) {
                 reading.figure = *figure;
-                reading.lifts = lifter->lift(*figure, options.hypotheses);
+                reading.figure->leaveOut(keyframe.anyLimbs);
+                reading.lifts = lifter->lift(*reading.figure, options.hypotheses);
             } else {
                 reading.reason = figure.error();
             }
@@ -124,6 +129,7 @@ int Cli::recognize(const QStringList &arguments)
         liftMs += timer.nsecsElapsed() * 1e-6;
         if (reading.figure && reading.lifts.empty() && folder.isEmpty())
             reading.reason = QCoreApplication::translate("Cli", "give --db DIR for 3D hypotheses");
+        partial << (reading.figure ? reading.figure->partialDescription() : QString());
         QJsonObject json = readingJson(reading);
         json[u"index"_qs] = int(k);
         json[u"time"_qs] = keyframe.time;
@@ -149,6 +155,8 @@ int Cli::recognize(const QStringList &arguments)
                                              "stick figure (confidence %1), %2 3D readings\n")
                      .arg(k[u"confidence"_qs].toDouble(), 0, 'f', 2)
                      .arg(k[u"hypotheses"_qs].toArray().size());
+        if (const QString &note = partial[k[u"index"_qs].toInt()]; !note.isEmpty())
+            out() << "  " << QCoreApplication::translate("Cli", "partial figure: %1\n").arg(note);
         for (const QJsonValue &g : k[u"guesses"_qs].toArray())
             out() << "  " << QCoreApplication::translate("Cli", "guessed: %1\n").arg(g.toString());
     }

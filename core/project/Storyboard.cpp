@@ -79,6 +79,11 @@ void Storyboard::setJoints(int key, std::optional<SketchJoints> joints)
     editDrawing(key, [&](SketchKeyframe &k) { k.joints = std::move(joints); });
 }
 
+void Storyboard::setAnyLimbs(int key, AnyLimbs limbs)
+{
+    editDrawing(key, [&](SketchKeyframe &k) { k.anyLimbs = limbs; });
+}
+
 void Storyboard::setDrawing(int key, std::vector<Stroke> strokes,
                             std::optional<SketchJoints> joints)
 {

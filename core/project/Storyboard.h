@@ -49,6 +49,7 @@ public:
     void insertStroke(int key, int index, Stroke stroke);
     void removeStroke(int key, int index);
     void setJoints(int key, std::optional<SketchJoints> joints);
+    void setAnyLimbs(int key, AnyLimbs limbs);
     // Strokes and placed joints together; the keyframe's time stays.
     void setDrawing(int key, std::vector<Stroke> strokes, std::optional<SketchJoints> joints);
 

@@ -242,6 +242,8 @@ void FigureFit::readWithTrunk(int neckNode, const Branch &trunkBranch,
     std::vector<char> used(m_graph.edges().size(), 0);
     markUsed(trunkBranch, used);
     const std::vector<Branch> legs = branchesFrom(pelvisNode, used);
+    if (legs.empty() && m_head)
+        readWithoutLegs(neckNode, trunkBranch, best);
     if (legs.size() < 2) {
         if (int(legs.size()) >= limbs) {
             limbs = int(legs.size());
@@ -264,8 +266,8 @@ void FigureFit::readWithTrunk(int neckNode, const Branch &trunkBranch,
             body.trunk = trunkBranch;
             body.legs = {legs[a], legs[b]};
             if (up.size() < 2) {
-                // Arms drawn over the trunk (a side view) or one arm hiding the other
-                // leave fewer than two branches: a reading, but a costlier one.
+                // Fewer than two branches: an arm or both not drawn, a partial figure (an arm
+                // over the trunk or behind the other still has a branch of its own).
                 limbs = std::max(limbs, 2 + int(up.size()));
                 for (int n = -1; n < int(up.size()); ++n) {
                     Candidate c = body;
@@ -289,6 +291,55 @@ void FigureFit::readWithTrunk(int neckNode, const Branch &trunkBranch,
                         consider(std::move(c), trunk, total, best);
                     }
         }
+}
+
+// An upper body: a head, the trunk ending in nothing and two arms, which is what is drawn
+// when the legs do not matter (a punch, a wave). Without the head to tell the neck, or with
+// fewer arms, such lines are too little to be a figure (a head on a line, a letter T).
+void FigureFit::readWithoutLegs(int neckNode, const Branch &trunkBranch,
+                                std::optional<Candidate> &best) const
+{
+    const double trunk =
+        (m_graph.nodes()[trunkBranch.end()].position - m_graph.nodes()[neckNode].position).norm();
+    // A trunk is a few heads long: one far longer runs on into a leg (a figure with one leg).
+    if (trunk > m_weights.upperBodyLongestTrunk * m_head->radius)
+        return;
+    // An upper body hangs from its head: the trunk goes on from the head through the neck. A
+    // line that leaves the neck far off that way is a limb (a figure with one leg, whose trunk
+    // runs on into the leg, read with an arm for its trunk).
+    const Vector2d neck = m_graph.nodes()[neckNode].position;
+    const Vector2d fromHead = neck - m_head->center;
+    const Vector2d down = m_graph.nodes()[trunkBranch.end()].position - neck;
+    if (fromHead.norm() < 1e-9 || down.norm() < 1e-9 ||
+        fromHead.normalized().dot(down.normalized()) < std::cos(m_weights.upperBodyMostAskew))
+        return;
+    // Nor is it a limb when another line leaves the neck more in line with the head.
+    const double inLine =
+        fromHead.normalized().dot(m_graph.direction(trunkBranch.edges[0], neckNode));
+    for (int e : m_graph.nodes()[neckNode].edges)
+        if (fromHead.normalized().dot(m_graph.direction(e, neckNode)) > inLine + 0.02)
+            return;
+    std::vector<char> used(m_graph.edges().size(), 0);
+    markUsed(trunkBranch, used);
+    const std::vector<Branch> up = branchesFrom(neckNode, used);
+    const double total = m_graph.totalLength();
+    for (int n = -1; n < int(up.size()); ++n)
+        for (int x = 0; x < int(up.size()); ++x)
+            for (int y = x + 1; y < int(up.size()); ++y) {
+                // ... and its arms are not much shorter than it (one arm may be seen end-on).
+                if (x == n || y == n ||
+                    std::max(up[size_t(x)].length, up[size_t(y)].length) <
+                        m_weights.upperBodyShortestArm * trunk)
+                    continue;
+                Candidate c;
+                c.neckNode = neckNode;
+                c.pelvisNode = trunkBranch.end();
+                c.trunk = trunkBranch;
+                c.arms = {up[size_t(x)], up[size_t(y)]};
+                if (n >= 0)
+                    c.neck = up[size_t(n)];
+                consider(std::move(c), trunk, total, best);
+            }
 }
 
 // A reading completed and priced, kept when it is the cheapest yet.
@@ -354,18 +405,30 @@ double FigureFit::cost(const Candidate &c, double trunk, double total) const
     cost += w.bentTrunk * std::max(0.0, c.trunk.length / std::max(trunk, 1e-9) - 1.0);
     for (const Branch &leg : c.legs)
         cost += lengthCost(leg.length, trunk, w.shortestLeg, w.longestLeg);
+    if (c.legs.empty()) {
+        cost += w.legsNotDrawn;
+        // An upper body hangs from its head: the trunk goes on from the head through the neck
+        // (a limb taken for the trunk leaves at an angle).
+        if (m_head && (neck - m_head->center).norm() > 1e-9)
+            cost += w.upperBodyAskew *
+                    (1 - (neck - m_head->center).normalized().dot((pelvis - neck).normalized()));
+    }
     for (const Branch &arm : c.arms)
         cost += lengthCost(arm.length, trunk, w.shortestArm, w.longestArm);
-    cost += w.hiddenArm * double(2 - c.arms.size());
+    // Without a head, a figure short of arms is as likely a few lines that are no figure (an
+    // arrow, a letter): too dear to be taken.
+    cost += (m_head ? w.armNotDrawn : w.armNotDrawnWithoutAHead) * double(2 - c.arms.size());
     cost += w.legsAboveBody * std::max(0.0, (neck.y() - pelvis.y()) / trunk);
     double arms = 0;
     for (const Branch &arm : c.arms)
         arms += arm.length * 2 / double(c.arms.size());
-    const double legs = c.legs[0].length + c.legs[1].length;
-    const double legsToTrunk = std::log(legs / std::max(w.legsToTrunk * 2 * trunk, 1e-9));
-    cost += w.proportion * legsToTrunk * legsToTrunk;
-    if (!c.arms.empty())
-        cost += w.armsOutgrowLegs * std::max(0.0, std::log(arms / std::max(legs, 1e-9)));
+    if (c.legs.size() == 2) {
+        const double legs = c.legs[0].length + c.legs[1].length;
+        const double legsToTrunk = std::log(legs / std::max(w.legsToTrunk * 2 * trunk, 1e-9));
+        cost += w.proportion * legsToTrunk * legsToTrunk;
+        if (!c.arms.empty())
+            cost += w.armsOutgrowLegs * std::max(0.0, std::log(arms / std::max(legs, 1e-9)));
+    }
     if (!c.neck.edges.empty()) {
         cost += lengthCost(c.neck.length, trunk, w.shortestNeck, w.longestNeck);
         const Vector2d d = (m_graph.nodes()[c.neck.end()].position - neck).normalized();
@@ -375,6 +438,17 @@ double FigureFit::cost(const Candidate &c, double trunk, double total) const
         const Vector2d top = c.neck.edges.empty() ? neck : m_graph.nodes()[c.neck.end()].position;
         const double gap = std::max(0.0, (top - m_head->center).norm() - m_head->radius) / m_scale;
         cost += w.headApart * std::max(0.0, gap - 0.5 * StrokeGraph::kJoinDistance);
+        // A head sits beyond the neck, within 60 degrees of the trunk's line, not beside it
+        // or over the trunk: a loop the trunk runs into is arms (hands on the hips drawn as
+        // one stroke), a curve beside the neck an arm.
+        const Vector2d toHead = m_head->center - neck, down = pelvis - neck;
+        if (toHead.norm() > 1e-9)
+            cost += w.headOverTheTrunk *
+                    std::max(0.0, toHead.normalized().dot(down.normalized()) + 0.5);
+        // Nor is the neck in the middle of its head: a curve round the neck is part of a limb
+        // (a loop of arms drawn in two strokes).
+        const double depth = 0.5 - (top - m_head->center).norm() / std::max(m_head->radius, 1e-9);
+        cost += w.neckInsideTheHead * std::max(0.0, depth);
     }
     return cost;
 }

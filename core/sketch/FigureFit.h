@@ -14,7 +14,7 @@ namespace ms {
 // The stick figure in a stroke graph: which node is the neck and which the pelvis, which line
 // between them is the trunk, which branches are the arms, the legs and the neck line. Every
 // node and every way out of it is tried as the neck and the trunk's start, and each reading is
-// priced by RecognitionWeights (ink left unexplained, limbs out of proportion, an arm hidden, a
+// priced by RecognitionWeights (ink left unexplained, limbs out of proportion, a limb not drawn, a
 // head away from the neck); the cheapest wins. Tried on one graph; FigureReading tries the
 // drawing's other graphs.
 class FigureFit
@@ -30,8 +30,8 @@ public:
         int end() const { return nodes.back(); }
     };
 
-    // One reading of the graph as a figure. No arms, or one, when they are taken to be hidden
-    // (over the trunk, behind each other); no neck edges when no neck line was drawn.
+    // One reading of the graph as a figure. No arms, or one, or no legs, when they are not
+    // drawn (a partial figure); no neck edges when no neck line was drawn.
     struct Candidate
     {
         double cost = 0;
@@ -41,7 +41,7 @@ public:
         double unexplained = 0;
         double retraced = 0; // the share of the ink drawn over a part of it again
         Branch trunk, neck;
-        std::vector<Branch> arms, legs; // always two legs
+        std::vector<Branch> arms, legs; // two legs, or none when they are not drawn
         int neckNode = -1, pelvisNode = -1;
     };
 
@@ -68,6 +68,8 @@ private:
               int &limbs) const;
     void readWithTrunk(int neckNode, const Branch &trunkBranch, std::optional<Candidate> &best,
                        QString &why, int &limbs) const;
+    void readWithoutLegs(int neckNode, const Branch &trunkBranch,
+                         std::optional<Candidate> &best) const;
     void consider(Candidate c, double trunk, double total, std::optional<Candidate> &best) const;
     std::vector<char> inkOf(const Candidate &c) const;
     void extendLimbs(Candidate &c) const;

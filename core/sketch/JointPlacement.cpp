@@ -72,7 +72,10 @@ RecognizedFigure JointPlacement::place(const FigureFit::Candidate &reading,
         set(figure, j, pelvis);
     placeHead(figure, reading, head);
     placeArms(figure, reading);
-    placePair(figure, reading.legs, kLegs, m_weights.kneeAlongLeg, figure.legSidesKnown);
+    if (reading.legs.size() == 2)
+        placePair(figure, reading.legs, kLegs, m_weights.kneeAlongLeg, figure.legSidesKnown);
+    else
+        placeMissingLegs(figure, reading);
     figure.figureHeight = sketchFigureHeight(figure.joints);
     figure.confidence = std::exp(-reading.cost);
     figure.unexplainedInk = reading.unexplained;
@@ -108,30 +111,60 @@ void JointPlacement::placeArms(RecognizedFigure &figure, const FigureFit::Candid
     if (reading.arms.size() == 2) {
         placePair(figure, reading.arms, kArms, m_weights.elbowAlongArm, figure.armSidesKnown);
     } else if (reading.arms.size() == 1) {
-        // One arm drawn: in a side view the other is behind it.
-        bool guessed = false;
+        // One arm drawn. The left-limb pen says which; a drawing that uses the pen for other
+        // limbs draws its right arm without it; else it is taken for the left, and the lifter
+        // tries it on either side. The other is not searched.
         const Branch &arm = reading.arms[0];
-        const Vector2d elbow = middleJoint(arm, m_weights.elbowAlongArm, guessed);
-        const Vector2d wrist = m_graph.edges()[arm.edges.back()].inkAt(arm.end());
-        set(figure, StickJoint::LeftElbow, elbow);
-        set(figure, StickJoint::RightElbow, elbow);
-        set(figure, StickJoint::LeftWrist, wrist);
-        set(figure, StickJoint::RightWrist, wrist);
-        figure.guesses << Tr::tr("one arm drawn: the other is taken to be behind it");
-        for (StickJoint j : {StickJoint::RightElbow, StickJoint::RightWrist})
-            figure.guessed[size_t(toIndex(j))] = true;
+        bool penUsed = false;
+        for (const Branch &leg : reading.legs)
+            penUsed = penUsed || leg.leftInk > 0.5 * leg.length;
+        const bool left = arm.leftInk > 0.5 * arm.length || !penUsed;
+        figure.armSidesKnown = arm.leftInk > 0.5 * arm.length || penUsed;
+        const int side = left ? 0 : 1;
+        bool guessed = false;
+        set(figure, kArms.middle[side], middleJoint(arm, m_weights.elbowAlongArm, guessed));
+        set(figure, kArms.end[side], m_graph.edges()[arm.edges.back()].inkAt(arm.end()));
+        if (guessed) {
+            figure.guesses << Tr::tr(kArms.guess[side]);
+            figure.guessed[size_t(toIndex(kArms.middle[side]))] = true;
+        }
+        hangMissingArm(figure, reading, kArms.middle[1 - side], kArms.end[1 - side]);
     } else {
-        // No arm apart from the trunk: they hang along it, as a side view draws them.
-        const Vector2d neck = m_graph.nodes()[reading.neckNode].position;
-        const Vector2d down = m_graph.nodes()[reading.pelvisNode].position - neck;
-        for (StickJoint j : {StickJoint::LeftElbow, StickJoint::RightElbow})
-            set(figure, j, neck + m_weights.hangingElbow * down);
-        for (StickJoint j : {StickJoint::LeftWrist, StickJoint::RightWrist})
-            set(figure, j, neck + m_weights.hangingWrist * down);
-        figure.guesses << Tr::tr("no arms drawn: they are taken to hang along the body");
-        for (StickJoint j : {StickJoint::LeftElbow, StickJoint::RightElbow, StickJoint::LeftWrist,
-                             StickJoint::RightWrist})
-            figure.guessed[size_t(toIndex(j))] = true;
+        hangMissingArm(figure, reading, StickJoint::LeftElbow, StickJoint::LeftWrist);
+        hangMissingArm(figure, reading, StickJoint::RightElbow, StickJoint::RightWrist);
+    }
+}
+
+// An arm not drawn hangs along the trunk, as the body holds it at rest.
+void JointPlacement::hangMissingArm(RecognizedFigure &figure, const FigureFit::Candidate &reading,
+                                    StickJoint elbow, StickJoint wrist) const
+{
+    const Vector2d neck = m_graph.nodes()[reading.neckNode].position;
+    const Vector2d down = m_graph.nodes()[reading.pelvisNode].position - neck;
+    set(figure, elbow, neck + m_weights.hangingElbow * down);
+    set(figure, wrist, neck + m_weights.hangingWrist * down);
+    for (StickJoint j : {elbow, wrist}) {
+        figure.guessed[size_t(toIndex(j))] = true;
+        figure.missing[size_t(toIndex(j))] = true;
+    }
+}
+
+// Legs not drawn stand straight on along the trunk, as long as the body's proportions make
+// them: the figure keeps its height, and the canvas has something to show.
+void JointPlacement::placeMissingLegs(RecognizedFigure &figure,
+                                      const FigureFit::Candidate &reading) const
+{
+    const Vector2d neck = m_graph.nodes()[reading.neckNode].position;
+    const Vector2d pelvis = m_graph.nodes()[reading.pelvisNode].position;
+    const Vector2d leg = m_weights.legsToTrunk * (pelvis - neck);
+    for (StickJoint j : {StickJoint::LeftKnee, StickJoint::RightKnee})
+        set(figure, j, pelvis + m_weights.kneeAlongLeg * leg);
+    for (StickJoint j : {StickJoint::LeftAnkle, StickJoint::RightAnkle})
+        set(figure, j, pelvis + leg);
+    for (StickJoint j : {StickJoint::LeftKnee, StickJoint::RightKnee, StickJoint::LeftAnkle,
+                         StickJoint::RightAnkle}) {
+        figure.guessed[size_t(toIndex(j))] = true;
+        figure.missing[size_t(toIndex(j))] = true;
     }
 }
 

@@ -13,8 +13,8 @@ namespace ms {
 // The stick joints of a figure read off a stroke graph: neck and pelvis at the reading's
 // nodes, hands and feet where the ink of their limbs stops, elbows and knees at the limbs'
 // bends. What the drawing does not show is placed as the body's proportions put it (a straight
-// limb's middle joint, an arm hidden behind the other or over the trunk, a head not drawn) and
-// named in the figure's guesses.
+// limb's middle joint, a head not drawn: named in the figure's guesses; the limbs a partial
+// figure leaves out, marked missing).
 class JointPlacement
 {
 public:
@@ -45,6 +45,9 @@ private:
     void placeHead(RecognizedFigure &figure, const FigureFit::Candidate &reading,
                    const std::optional<DrawnHead> &head) const;
     void placeArms(RecognizedFigure &figure, const FigureFit::Candidate &reading) const;
+    void hangMissingArm(RecognizedFigure &figure, const FigureFit::Candidate &reading,
+                        StickJoint elbow, StickJoint wrist) const;
+    void placeMissingLegs(RecognizedFigure &figure, const FigureFit::Candidate &reading) const;
     void placePair(RecognizedFigure &figure, const std::vector<FigureFit::Branch> &limbs,
                    const Pair &pair, double proportion, bool &sidesKnown) const;
     std::vector<Eigen::Vector2d> branchInk(const FigureFit::Branch &b, bool drawn = false) const;

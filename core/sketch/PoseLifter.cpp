@@ -45,8 +45,13 @@ std::vector<std::array<int, kStickJointCount>>
 PoseLifter::sideReadings(const RecognizedFigure &figure)
 {
     std::vector<std::array<int, kStickJointCount>> out;
-    for (int arms = 0; arms < (figure.armSidesKnown ? 1 : 2); ++arms)
-        for (int legs = 0; legs < (figure.legSidesKnown ? 1 : 2); ++legs) {
+    // Limbs not drawn look alike whichever side they are taken for.
+    const bool bothArmsMissing = figure.missing[size_t(at(StickJoint::LeftWrist))] &&
+                                 figure.missing[size_t(at(StickJoint::RightWrist))];
+    const bool bothLegsMissing = figure.missing[size_t(at(StickJoint::LeftAnkle))] &&
+                                 figure.missing[size_t(at(StickJoint::RightAnkle))];
+    for (int arms = 0; arms < (figure.armSidesKnown || bothArmsMissing ? 1 : 2); ++arms)
+        for (int legs = 0; legs < (figure.legSidesKnown || bothLegsMissing ? 1 : 2); ++legs) {
             std::array<int, kStickJointCount> map;
             for (int j = 0; j < kStickJointCount; ++j)
                 map[j] = toIndex(readingOf(static_cast<StickJoint>(j), arms, legs));
@@ -65,6 +70,18 @@ std::vector<PoseLifter::SideDrawing> PoseLifter::sideDrawings(const RecognizedFi
             const Vector2d p = figure.joints[map[at(kSketchJoints[k])]] - pelvis;
             d[k] = {p.x(), -p.y()}; // y up, like the camera
         }
+        out.push_back(d);
+    }
+    return out;
+}
+
+std::vector<PoseLifter::DrawnJoints> PoseLifter::sideDrawnJoints(const RecognizedFigure &figure)
+{
+    std::vector<DrawnJoints> out;
+    for (const std::array<int, kStickJointCount> &map : sideReadings(figure)) {
+        DrawnJoints d;
+        for (int k = 0; k < kSketchJointCount; ++k)
+            d[k] = figure.missing[size_t(map[at(kSketchJoints[k])])] ? 0.0 : 1.0;
         out.push_back(d);
     }
     return out;
@@ -109,9 +126,11 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognizedFigure &figure, int max
     };
     const std::vector<std::array<int, kStickJointCount>> maps = sideReadings(figure);
     const std::vector<SideDrawing> drawings = sideDrawings(figure);
+    // A partial figure is fitted on what is drawn.
+    const std::vector<DrawnJoints> drawnJoint = sideDrawnJoints(figure);
     double drawnNorm = 0;
     for (int k = 0; k < kSketchJointCount; ++k)
-        drawnNorm += drawings[0][k].squaredNorm();
+        drawnNorm += drawnJoint[0][k] * drawings[0][k].squaredNorm();
     if (drawnNorm <= 0)
         return {};
 
@@ -128,18 +147,18 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognizedFigure &figure, int max
         for (size_t v = 0; v < cameras.size(); ++v) {
             const DrawingView &view = cameras[v];
             std::array<Vector2d, kSketchJointCount> projected;
-            double norm = 0;
             for (int k = 0; k < kSketchJointCount; ++k) {
                 const Vector3d &p = pose[at(kSketchJoints[k])];
                 projected[k] = {view.right.dot(p), view.up.dot(p)};
-                norm += projected[k].squaredNorm();
             }
-            if (norm <= 1e-12)
-                continue;
             for (size_t r = 0; r < drawings.size(); ++r) {
-                double dot = 0;
-                for (int k = 0; k < kSketchJointCount; ++k)
-                    dot += drawings[r][k].dot(projected[k]);
+                double dot = 0, norm = 0;
+                for (int k = 0; k < kSketchJointCount; ++k) {
+                    dot += drawnJoint[r][k] * drawings[r][k].dot(projected[k]);
+                    norm += drawnJoint[r][k] * projected[k].squaredNorm();
+                }
+                if (norm <= 1e-12)
+                    continue;
                 if (dot <= 0)
                     continue;
                 // 1 - cos^2 of the angle between drawing and projection: scale-free shape error.
@@ -165,9 +184,12 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognizedFigure &figure, int max
         const std::array<int, kStickJointCount> &map = maps[size_t(fit.reading)];
         // The drawing in body heights on the picture plane, then each bone given the depth
         // the example's bone has, with the example's length where the drawing is shorter.
+        // A limb not drawn is the example's, seen from the view.
         std::array<Vector2d, kStickJointCount> plane;
         for (int j = 0; j < kStickJointCount; ++j)
-            plane[j] = drawn(map[j]) / fit.scale;
+            plane[j] = figure.missing[size_t(map[j])]
+                           ? Vector2d(view.right.dot(example[j]), view.up.dot(example[j]))
+                           : Vector2d(drawn(map[j]) / fit.scale);
         std::array<double, kStickJointCount> depth{};
         for (const auto &[parent, child] : kSketchBones) {
             const Vector3d bone = example[at(child)] - example[at(parent)];
@@ -212,6 +234,10 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognizedFigure &figure, int max
         lifted.example = m_examples[size_t(fit.example)];
         placeHead(lifted.example, m_headLengths[size_t(fit.example)]);
         lifted.features = poseFeatures(lifted.example);
+        leaveOutLimbs(lifted.features, figure.missing[size_t(map[at(StickJoint::LeftWrist)])],
+                      figure.missing[size_t(map[at(StickJoint::RightWrist)])],
+                      figure.missing[size_t(map[at(StickJoint::LeftAnkle)])],
+                      figure.missing[size_t(map[at(StickJoint::RightAnkle)])]);
         lifted.residual = fit.residual;
         lifted.yaw = view.yaw;
         lifted.pitch = view.pitch;

@@ -46,6 +46,10 @@ public:
     // when the drawing does not say): pelvis at the origin, y up, in the order of kSketchJoints.
     using SideDrawing = std::array<Eigen::Vector2d, kSketchJointCount>;
     static std::vector<SideDrawing> sideDrawings(const RecognizedFigure &figure);
+    // For each of those readings, 1 for a joint drawn and 0 for one of a limb a partial figure
+    // leaves out: fits measure the drawn joints only.
+    using DrawnJoints = std::array<double, kSketchJointCount>;
+    static std::vector<DrawnJoints> sideDrawnJoints(const RecognizedFigure &figure);
 
     int exampleCount() const { return int(m_examples.size()); }
 

@@ -28,9 +28,23 @@ struct RecognitionWeights
     double shortestLeg = 0.45, longestLeg = 2.8;
     double shortestArm = 0.3, longestArm = 2.4;
     double shortestNeck = 0.0001, longestNeck = 0.6; // a neck line is short
-    // What reading an arm as hidden (over the trunk, behind the other arm) costs against a
-    // drawn one.
-    double hiddenArm = 1.5;
+    // What a reading with an arm not drawn costs against one with both: a partial figure (an
+    // arm drawn over the trunk or behind the other still leaves a branch of its own at the
+    // neck, and is read as drawn).
+    double armNotDrawn = 0.2;
+    double armNotDrawnWithoutAHead = 1.5;
+    // A figure drawn without its legs (an upper body, with a head and both arms): dearer than
+    // any whole reading that explains the ink as well, cheap enough to be taken over reading
+    // the arms as legs.
+    double legsNotDrawn = 0.1;
+    // ... whose trunk goes on from the head through the neck: per 1 - the cosine of the angle
+    // between them.
+    double upperBodyAskew = 3.0;
+    double upperBodyMostAskew = 0.44; // radians (25 degrees): beyond it, no upper body
+    // ... whose trunk is at most this many head radii long (5 in the body's proportions), and
+    // whose longer arm is at least this part of the trunk (1.3 in the body's proportions).
+    double upperBodyLongestTrunk = 9;
+    double upperBodyShortestArm = 0.65;
     // Legs hang below the body in most poses: per trunk length the neck is below the pelvis.
     double legsAboveBody = 0.6;
     // Legs are about twice the trunk (0.65 against 0.32); what a reading whose legs are not
@@ -47,9 +61,14 @@ struct RecognitionWeights
     // A drawn head sits on the neck: per figure size the neck's top is farther from the head's
     // outline than half the gap a drawer leaves at a joint.
     double headApart = 4.0;
+    // ... and beyond it, on the trunk's line: per cosine of the angle between the way to the
+    // head and the way down the trunk, above -0.5 (60 degrees off the line).
+    double headOverTheTrunk = 1.0;
+    // ... and the neck's top is no nearer its centre than half its radius: per radius nearer.
+    double neckInsideTheHead = 2.0;
 
     // The cost above which the best reading is refused (confidence below about 0.1), and above
-    // which it is poor enough to look for another (an arm hidden costs hiddenArm).
+    // which it is poor enough to look for another.
     double worstReading = 2.3;
     double poorReading = 1.0;
     // What the chosen reading may cost at most, and the share of the ink it may leave
@@ -59,6 +78,7 @@ struct RecognitionWeights
     // 0.48-0.57, random lines a median 0.39, a house costs a median 1.3).
     double refusedReading = 1.05;
     double mostUnexplained = 0.3;
+    double mostUnexplainedByAPart = 0.1; // a partial figure's (limbs not drawn)
 
     // A hanging arm along the trunk, in trunk lengths from the neck (elbow 0.25, wrist 0.42 body
     // heights below the shoulder, trunk 0.32).

@@ -62,6 +62,15 @@ double sketchFigureHeight(const SketchJoints &joints);
 // when the arms are swapped, knees and ankles when the legs are.
 StickJoint readingOf(StickJoint joint, bool swapArms, bool swapLegs);
 
+// Limbs a keyframe leaves to the search ("any"): drawn or not, they are not matched, as the
+// limbs a partial figure does not draw are not. Left and right are those the canvas shows.
+struct AnyLimbs
+{
+    bool leftArm = false, rightArm = false, legs = false;
+    bool any() const { return leftArm || rightArm || legs; }
+    bool operator==(const AnyLimbs &) const = default;
+};
+
 struct SketchKeyframe
 {
     double time = 0; // seconds on the sketch timeline
@@ -69,6 +78,7 @@ struct SketchKeyframe
     // Joints the user placed by hand (dragged after recognition). When present they are what
     // the search uses, and the strokes are only the picture.
     std::optional<SketchJoints> joints;
+    AnyLimbs anyLimbs;
 };
 
 // A storyboard of keyframe drawings (DESIGN.md, "Sketch file").

@@ -175,6 +175,16 @@ QByteArray SketchFile::toJson(const Sketch &sketch)
             }
             out.append('}');
         }
+        if (keyframe.anyLimbs.any()) {
+            QByteArrayList limbs;
+            const AnyLimbs &any = keyframe.anyLimbs;
+            for (const auto &[on, name] : {std::pair{any.leftArm, sketchformat::kAnyLeftArm},
+                                           std::pair{any.rightArm, sketchformat::kAnyRightArm},
+                                           std::pair{any.legs, sketchformat::kAnyLegs}})
+                if (on)
+                    limbs << '"' + QByteArray(name) + '"';
+            out.append(",\n \"any\":[" + limbs.join(',') + ']');
+        }
         out.append('}');
     }
     out.append("]");

@@ -29,6 +29,11 @@ inline StickJoint derivedFrom(StickJoint joint)
     }
 }
 
+// A keyframe's "any" list: the limbs it leaves to the search (AnyLimbs).
+inline constexpr const char *kAnyLeftArm = "left_arm";
+inline constexpr const char *kAnyRightArm = "right_arm";
+inline constexpr const char *kAnyLegs = "legs";
+
 } // namespace sketchformat
 
 } // namespace ms

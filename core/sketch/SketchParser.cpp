@@ -310,6 +310,29 @@ bool SketchParser::readKeyframe(const QJsonValue &value, int index, SketchKeyfra
         if (!readJoints(joints, index, *keyframe.joints))
             return false;
     }
+    return readAnyLimbs(object.value(u"any"_qs), index, keyframe.anyLimbs);
+}
+
+bool SketchParser::readAnyLimbs(const QJsonValue &value, int keyframe, AnyLimbs &any)
+{
+    if (value.isUndefined())
+        return true;
+    if (!value.isArray())
+        return fail(Tr::tr("keyframe %1: \"any\" is not a list of limbs").arg(keyframe));
+    for (const QJsonValue &limb : value.toArray()) {
+        const QString name = limb.toString();
+        if (name == QLatin1String(sketchformat::kAnyLeftArm))
+            any.leftArm = true;
+        else if (name == QLatin1String(sketchformat::kAnyRightArm))
+            any.rightArm = true;
+        else if (name == QLatin1String(sketchformat::kAnyLegs))
+            any.legs = true;
+        else
+            return fail(Tr::tr("keyframe %1, any: unknown limb \"%2\" (left_arm, right_arm or "
+                               "legs)")
+                            .arg(keyframe)
+                            .arg(limb.isString() ? name : Tr::tr("not a name")));
+    }
     return true;
 }
 

@@ -29,6 +29,7 @@ private:
     bool readStroke(const QJsonValue &value, Location at, Stroke &stroke);
     bool readPoint(const QJsonValue &value, const Location &at, StrokePoint &point);
     bool readJoints(const QJsonValue &value, int keyframe, SketchJoints &joints);
+    bool readAnyLimbs(const QJsonValue &value, int keyframe, AnyLimbs &any);
     bool readSegments(const QJsonValue &value);
     bool coordinate(double v, const Location &at);
 

@@ -63,6 +63,7 @@ KeyframeReading SketchQuery::read(const SketchKeyframe &keyframe, const PoseLift
         }
         reading.figure = std::move(*figure);
     }
+    reading.figure->leaveOut(keyframe.anyLimbs);
     if (options.lift) {
         reading.lifts = lifter.lift(*reading.figure, options.hypotheses, options.excludeMotion);
         for (const LiftedPose &lifted : reading.lifts)
@@ -93,7 +94,8 @@ namespace {
 
 bool sameDrawing(const SketchKeyframe &a, const SketchKeyframe &b)
 {
-    if (a.joints.has_value() != b.joints.has_value() || a.strokes.size() != b.strokes.size())
+    if (a.joints.has_value() != b.joints.has_value() || a.strokes.size() != b.strokes.size() ||
+        a.anyLimbs != b.anyLimbs)
         return false;
     if (a.joints && *a.joints != *b.joints)
         return false;

@@ -10,6 +10,7 @@
 #include <QCoreApplication>
 
 #include <algorithm>
+#include <initializer_list>
 #include <optional>
 
 namespace ms {
@@ -85,11 +86,20 @@ Drawing linesOf(const std::vector<Stroke> &strokes, double scale)
     return drawing;
 }
 
+// A reading that leaves limbs out: with a loop taken for the head, what is left may be a
+// figure without its arms (hands on the hips drawn as one loop).
+bool partial(const FigureFit::Candidate &c)
+{
+    return c.arms.size() < 2 || c.legs.empty();
+}
+
 // Whether a reading is no figure: too costly, or leaving ink over. Ink drawn over the figure's
-// own lines again (a line gone over) is no ink left over, and costs nothing here.
+// own lines again (a line gone over) is no ink left over, and costs nothing here. A partial
+// reading may leave less: ink beside a figure read without a limb is most likely that limb.
 bool refused(const FigureFit::Candidate &c, const RecognitionWeights &w)
 {
-    return c.cost > w.worstReading || c.unexplained > w.mostUnexplained ||
+    return c.cost > w.worstReading ||
+           c.unexplained > (partial(c) ? w.mostUnexplainedByAPart : w.mostUnexplained) ||
            c.cost - w.unexplainedInk * c.retraced > w.refusedReading;
 }
 
@@ -145,7 +155,66 @@ void readWithHead(const Drawing &drawing, const HeadFinder &heads, const HeadCho
     chosen.reading = std::move(r);
 }
 
+bool isMissing(const RecognizedFigure &figure, StickJoint joint)
+{
+    return figure.missing[size_t(toIndex(joint))];
+}
+
 } // namespace
+
+bool RecognizedFigure::partial() const
+{
+    return std::find(missing.begin(), missing.end(), true) != missing.end();
+}
+
+void RecognizedFigure::leaveOut(const AnyLimbs &limbs)
+{
+    using J = StickJoint;
+    const auto drop = [this](std::initializer_list<J> limb) {
+        for (const J j : limb) {
+            missing[size_t(toIndex(j))] = true;
+            guessed[size_t(toIndex(j))] = true;
+        }
+    };
+    if (limbs.leftArm)
+        drop({J::LeftElbow, J::LeftWrist});
+    if (limbs.rightArm)
+        drop({J::RightElbow, J::RightWrist});
+    if (limbs.legs)
+        drop({J::LeftKnee, J::RightKnee, J::LeftAnkle, J::RightAnkle});
+}
+
+QStringList RecognizedFigure::missingLimbs() const
+{
+    QStringList limbs;
+    const bool left = isMissing(*this, StickJoint::LeftWrist);
+    const bool right = isMissing(*this, StickJoint::RightWrist);
+    if (left && right)
+        limbs << u"arms"_qs;
+    else if (left || right)
+        limbs << (!armSidesKnown ? u"arm"_qs : left ? u"left_arm"_qs : u"right_arm"_qs);
+    if (isMissing(*this, StickJoint::LeftAnkle) || isMissing(*this, StickJoint::RightAnkle))
+        limbs << u"legs"_qs;
+    return limbs;
+}
+
+QString RecognizedFigure::partialDescription() const
+{
+    const QStringList limbs = missingLimbs();
+    if (limbs.isEmpty())
+        return {};
+    const bool legs = limbs.contains(u"legs"_qs);
+    if (legs && limbs.size() == 1)
+        return Tr::tr("upper body only, the legs are not searched");
+    if (limbs.contains(u"arms"_qs))
+        return legs ? Tr::tr("the trunk and head only, no limb is searched")
+                    : Tr::tr("the arms are not searched");
+    const QString arm = limbs.contains(u"left_arm"_qs)    ? Tr::tr("the left arm")
+                        : limbs.contains(u"right_arm"_qs) ? Tr::tr("the right arm")
+                                                          : Tr::tr("one arm");
+    return legs ? Tr::tr("upper body only, the legs and %1 are not searched").arg(arm)
+                : Tr::tr("%1 is not searched").arg(arm);
+}
 
 Result<RecognizedFigure> SketchRecognizer::recognize(const std::vector<Stroke> &strokes)
 {
@@ -167,12 +236,13 @@ Result<RecognizedFigure> SketchRecognizer::recognize(const std::vector<Stroke> &
     for (const HeadChoice &choice : choices)
         readWithHead(drawing, heads, choice, choices.front().likeness, weights, chosen);
     // No head at all, when the best reading with a head-like stroke taken for the head is no
-    // figure or a poor one (an arm missing, ink unexplained): a loop can be arms (hands on the
-    // hips, raised arms joined) on a figure drawn without a head. Not when that stroke is all
-    // there is: "only a head is drawn" tells the user more than any reading of it as a body.
+    // figure, a poor one (ink unexplained) or a partial one (an arm missing): a loop can be arms
+    // (hands on the hips, raised arms joined) on a figure drawn without a head. Not when that
+    // stroke is all there is: "only a head is drawn" tells the user more than any reading of it as
+    // a body.
     if (choices.front().head && chosen.reading &&
         (!chosen.reading->figure || chosen.reading->figure->cost > weights.poorReading ||
-         refused(*chosen.reading->figure, weights)))
+         refused(*chosen.reading->figure, weights) || partial(*chosen.reading->figure)))
         readWithHead(drawing, heads, {}, choices.front().likeness, weights, chosen);
 
     // A reading this poor (an arm taken for a leg, most of the ink unexplained) is no
@@ -183,8 +253,10 @@ Result<RecognizedFigure> SketchRecognizer::recognize(const std::vector<Stroke> &
     const FigureFit::Candidate &read = *chosen.reading->figure;
     if (read.unexplained > weights.mostUnexplained)
         return R::failure(Tr::tr("strokes are left over: draw one stick figure per keyframe"));
+    // A partial reading this poor is a figure with a limb too few ("no second leg found").
     if (refused(read, weights))
-        return R::failure(Tr::tr("the strokes hardly make a stick figure"));
+        return R::failure(partial(read) ? chosen.reason
+                                        : Tr::tr("the strokes hardly make a stick figure"));
     RecognizedFigure figure = JointPlacement(*chosen.reading->graph, drawing.scale, weights)
                                   .place(*chosen.reading->figure, chosen.head);
     figure.facing = chosen.facing;

@@ -26,6 +26,20 @@ struct RecognizedFigure
     double figureHeight = 0; // pixels: legs + trunk + neck, as bodyHeight() measures
     QStringList guesses;     // what was placed by proportion rather than read ("left elbow")
     std::array<bool, kStickJointCount> guessed{}; // the joints those guesses placed
+    // A partial figure (drawn without its legs, an arm or both arms): the joints of the limbs
+    // not drawn, placed as the body hangs them (and guessed) so that it can be shown, and left
+    // out of the search. One arm not drawn, without the left-limb pen, is the right one: the
+    // drawn arm is labelled left, and the lifter tries it on either side.
+    std::array<bool, kStickJointCount> missing{};
+
+    bool partial() const;
+    // The limbs the user left to the search ("any"), drawn or not, made missing.
+    void leaveOut(const AnyLimbs &limbs);
+    // The limbs not drawn, as recognize --json names them: "legs", "arms", "arm" (one, its
+    // side not known), "left_arm", "right_arm".
+    QStringList missingLimbs() const;
+    // What the canvas says of a partial figure ("upper body only"); empty for a whole one.
+    QString partialDescription() const;
 };
 
 // Strokes -> labelled 2D stick joints, whatever the stroke order and direction, however the

@@ -40,13 +40,18 @@ ViewAgreement::ViewAgreement(const std::vector<RecognizedFigure> &drawings,
         m_floors.push_back(std::max(kMinFloor, i < floors.size() ? floors[i] : 0.0));
     for (const RecognizedFigure &figure : drawings) {
         std::vector<Drawing> readings;
-        for (Drawing d : PoseLifter::sideDrawings(figure)) {
+        const std::vector<PoseLifter::SideDrawing> sides = PoseLifter::sideDrawings(figure);
+        const std::vector<PoseLifter::DrawnJoints> drawn = PoseLifter::sideDrawnJoints(figure);
+        for (size_t r = 0; r < sides.size(); ++r) {
+            Drawing d{sides[r], drawn[r]};
             double norm = 0;
-            for (const Vector2d &p : d)
-                norm += p.squaredNorm();
+            for (int k = 0; k < kSketchJointCount; ++k) {
+                d.joints[k] *= d.drawn[k];
+                norm += d.joints[k].squaredNorm();
+            }
             if (norm <= 0)
                 continue;
-            for (Vector2d &p : d)
+            for (Vector2d &p : d.joints)
                 p /= std::sqrt(norm);
             readings.push_back(d);
         }
@@ -109,21 +114,19 @@ ViewAgreement::Fits ViewAgreement::fits(const MotionDatabase &database,
         for (size_t v = 0; v < ring.size(); ++v) {
             const DrawingView &view = ring[v];
             std::array<Vector2d, kSketchJointCount> projected;
-            double norm = 0;
-            for (int k = 0; k < kSketchJointCount; ++k) {
+            for (int k = 0; k < kSketchJointCount; ++k)
                 projected[k] = {view.right.dot(m.pose[k]), view.up.dot(m.pose[k])};
-                norm += projected[k].squaredNorm();
-            }
             // 1 - cos^2 of the angle between drawing and projection, as the lifter measures.
             double residual = 1;
-            if (norm > 1e-12)
-                for (const Drawing &d : *m.readings) {
-                    double dot = 0;
-                    for (int k = 0; k < kSketchJointCount; ++k)
-                        dot += d[k].dot(projected[k]);
-                    if (dot > 0)
-                        residual = std::min(residual, 1 - dot * dot / norm);
+            for (const Drawing &d : *m.readings) {
+                double dot = 0, norm = 0;
+                for (int k = 0; k < kSketchJointCount; ++k) {
+                    dot += d.joints[k].dot(projected[k]);
+                    norm += d.drawn[k] * projected[k].squaredNorm();
                 }
+                if (norm > 1e-12 && dot > 0)
+                    residual = std::min(residual, 1 - dot * dot / norm);
+            }
             // In units of the drawing's own floor: a rough drawing, which no pose fits well,
             // says less about which pose it is than a neat one.
             together[v] += residual / m.floor;

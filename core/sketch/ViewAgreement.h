@@ -79,7 +79,13 @@ private:
 
     // Each keyframe's drawing under each left/right reading (PoseLifter::sideDrawings), of
     // unit norm.
-    using Drawing = std::array<Eigen::Vector2d, kSketchJointCount>;
+    // One left/right reading of a drawing, scaled to unit norm, and which of its joints are
+    // drawn (a partial figure's missing limbs are not).
+    struct Drawing
+    {
+        std::array<Eigen::Vector2d, kSketchJointCount> joints;
+        std::array<double, kSketchJointCount> drawn;
+    };
     std::vector<std::vector<Drawing>> m_drawings;
     std::vector<double> m_floors;
 };
