@@ -418,6 +418,14 @@ double FigureFit::cost(const Candidate &c, double trunk, double total) const
     // Without a head, a figure short of arms is as likely a few lines that are no figure (an
     // arrow, a letter): too dear to be taken.
     cost += (m_head ? w.armNotDrawn : w.armNotDrawnWithoutAHead) * double(2 - c.arms.size());
+    // Without a head, a hand that ends where a foot does closes a shape: more often the corner
+    // of a house or a box than a figure touching its toes.
+    if (!m_head)
+        for (const Branch &arm : c.arms)
+            for (const Branch &leg : c.legs)
+                if ((m_graph.nodes()[arm.end()].position - m_graph.nodes()[leg.end()].position)
+                        .norm() < StrokeGraph::kJoinDistance * m_scale)
+                    cost += w.handOnAFootWithoutAHead;
     cost += w.legsAboveBody * std::max(0.0, (neck.y() - pelvis.y()) / trunk);
     double arms = 0;
     for (const Branch &arm : c.arms)

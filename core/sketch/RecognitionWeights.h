@@ -33,6 +33,8 @@ struct RecognitionWeights
     // neck, and is read as drawn).
     double armNotDrawn = 0.2;
     double armNotDrawnWithoutAHead = 1.5;
+    // A headless figure whose hand ends where a foot does (a closed shape: a house's corner).
+    double handOnAFootWithoutAHead = 0.6;
     // A figure drawn without its legs (an upper body, with a head and both arms): dearer than
     // any whole reading that explains the ink as well, cheap enough to be taken over reading
     // the arms as legs.
