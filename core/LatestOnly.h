@@ -32,10 +32,23 @@ public:
         auto stop = std::make_shared<std::atomic<bool>>(false);
         m_stop = stop;
         m_work = QtConcurrent::run([work = std::move(work), stop] { return work(*stop); });
-        m_delivery = m_work.then(m_context, [stop, done = std::move(done)](T result) {
-            if (!stop->load())
-                done(std::move(result));
-        });
+        // Handed on in a later turn of the context's event loop, never inside run(): work that
+        // is done before then() is attached has its continuation called at once, on this
+        // thread, and its result would be handed on ahead of a run() that follows this one.
+        auto posted = std::make_shared<std::atomic<bool>>(false);
+        m_posted = posted;
+        m_delivery = m_work.then(
+            m_context, [stop, posted, done = std::move(done), context = m_context](T result) {
+                posted->store(true);
+                QMetaObject::invokeMethod(
+                    context,
+                    [stop, posted, done, result]() mutable {
+                        posted->store(false);
+                        if (!stop->load())
+                            done(std::move(result));
+                    },
+                    Qt::QueuedConnection);
+            });
     }
     // The run going on, if any, is dropped: its result is not handed on.
     void cancel()
@@ -44,7 +57,7 @@ public:
             m_stop->store(true);
     }
     // Whether the newest run's result is still to come (its work, or its delivery).
-    bool isRunning() const { return !m_delivery.isFinished(); }
+    bool isRunning() const { return !m_delivery.isFinished() || (m_posted && m_posted->load()); }
     // Waits for the newest run's work: for owners whose work must not outlive them. Call
     // cancel() first: Qt runs work not yet started on the waiting thread, and its result would
     // then be handed on before this returns.
@@ -53,6 +66,7 @@ public:
 private:
     QObject *m_context;
     std::shared_ptr<std::atomic<bool>> m_stop;
+    std::shared_ptr<std::atomic<bool>> m_posted; // the newest result waits in the event loop
     QFuture<T> m_work;
     QFuture<void> m_delivery;
 };
