@@ -336,6 +336,24 @@ private slots:
         QVERIFY2(m_canvas->statusText().contains(u"upper body only"_qs),
                  qPrintable(m_canvas->statusText()));
         QVERIFY(m_canvas->shownJoints());
+        // Placing its joints by hand keeps the legs out of the search (marked any), in one
+        // undo step; the missing knees have no dot to drag.
+        const SketchJoints read = m_canvas->recognition()->joints;
+        m_canvas->setTool(SketchCanvas::Tool::Joints);
+        const int steps = m_stack->count();
+        const Vec2 knee = joint(read, S::LeftKnee);
+        drag({knee, knee + Vec2(20, 0)});
+        QCOMPARE(m_stack->count(), steps);
+        const Vec2 elbow = joint(read, S::LeftElbow);
+        drag({elbow, elbow + Vec2(10, -4), elbow + Vec2(20, -8)});
+        QCOMPARE(m_stack->count(), steps + 1);
+        QVERIFY(m_canvas->keyframe().joints);
+        QVERIFY(m_canvas->keyframe().anyLimbs.legs);
+        QVERIFY(!m_canvas->keyframe().anyLimbs.leftArm && !m_canvas->keyframe().anyLimbs.rightArm);
+        m_stack->undo();
+        QVERIFY(!m_canvas->keyframe().joints);
+        QVERIFY(!m_canvas->keyframe().anyLimbs.legs);
+        m_canvas->setTool(SketchCanvas::Tool::Draw);
         for (size_t k = 4; k < strokes.size(); ++k)
             draw(strokes[k]);
         QVERIFY(m_canvas->recognition().ok());

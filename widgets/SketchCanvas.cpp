@@ -392,10 +392,23 @@ void SketchCanvas::release(const QSinglePointEvent &event)
         viewport()->setCursor(Qt::OpenHandCursor);
         const std::optional<SketchJoints> shown = shownJoints();
         const int joint = std::exchange(m_dragJoint, -1);
-        if (shown && (toQt((*shown)[joint]) - m_dragPos).manhattanLength() > 0.5)
+        if (shown && (toQt((*shown)[joint]) - m_dragPos).manhattanLength() > 0.5) {
+            // The limbs a partial figure does not draw stay out of the search once its joints
+            // are placed by hand: they become "any".
+            std::optional<AnyLimbs> any;
+            if (!keyframe().joints && m_recognition && m_recognition->partial()) {
+                const auto gone = [&](StickJoint j) {
+                    return m_recognition->missing[size_t(toIndex(j))];
+                };
+                any = keyframe().anyLimbs;
+                any->leftArm = any->leftArm || gone(StickJoint::LeftWrist);
+                any->rightArm = any->rightArm || gone(StickJoint::RightWrist);
+                any->legs = any->legs || gone(StickJoint::LeftAnkle);
+            }
             push(new SetJointsCommand(m_storyboard, m_key,
                                       tr("Move %1").arg(StickFigureOverlay::jointName(joint)),
-                                      StickFigureOverlay::moved(*shown, joint, m_dragPos)));
+                                      StickFigureOverlay::moved(*shown, joint, m_dragPos), any));
+        }
         viewport()->update();
     }
 }
@@ -441,7 +454,11 @@ int SketchCanvas::jointAt(QPointF viewportPos) const
     const std::optional<SketchJoints> joints = shownJoints();
     if (!joints)
         return -1;
-    return StickFigureOverlay::jointAt(*joints, viewportTransform(), viewportPos);
+    const int joint = StickFigureOverlay::jointAt(*joints, viewportTransform(), viewportPos);
+    // A missing limb shows no dots: nothing there to drag.
+    if (joint >= 0 && !keyframe().joints && m_recognition && m_recognition->missing[size_t(joint)])
+        return -1;
+    return joint;
 }
 
 QPointF SketchCanvas::toScene(QPointF viewportPos) const

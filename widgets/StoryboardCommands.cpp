@@ -95,23 +95,32 @@ void SetDrawingCommand::undo()
 }
 
 SetJointsCommand::SetJointsCommand(Storyboard *storyboard, int key, const QString &text,
-                                   std::optional<SketchJoints> after)
-    : StoryboardCommand(storyboard, key, text), m_after(std::move(after))
+                                   std::optional<SketchJoints> after,
+                                   std::optional<AnyLimbs> anyLimbs)
+    : StoryboardCommand(storyboard, key, text), m_after(std::move(after)), m_anyAfter(anyLimbs)
 {
-    if (const SketchKeyframe *k = keyframeOf(storyboard, key))
+    if (const SketchKeyframe *k = keyframeOf(storyboard, key)) {
         m_before = k->joints;
+        m_anyBefore = k->anyLimbs;
+    }
 }
 
 void SetJointsCommand::redo()
 {
-    if (storyboard())
-        storyboard()->setJoints(key(), m_after);
+    if (!storyboard())
+        return;
+    if (m_anyAfter)
+        storyboard()->setAnyLimbs(key(), *m_anyAfter);
+    storyboard()->setJoints(key(), m_after);
 }
 
 void SetJointsCommand::undo()
 {
-    if (storyboard())
-        storyboard()->setJoints(key(), m_before);
+    if (!storyboard())
+        return;
+    storyboard()->setJoints(key(), m_before);
+    if (m_anyAfter)
+        storyboard()->setAnyLimbs(key(), m_anyBefore);
 }
 
 SetAnyLimbsCommand::SetAnyLimbsCommand(Storyboard *storyboard, int key, const QString &text,

@@ -72,17 +72,22 @@ private:
     SketchKeyframe m_before, m_after;
 };
 
-// Joints placed by hand, or back to the recognised ones (nullopt).
+// Joints placed by hand, or back to the recognised ones (nullopt); with anyLimbs, the limbs
+// left to the search too (a partial figure's missing limbs stay out once its joints are
+// placed).
 class SetJointsCommand : public StoryboardCommand
 {
 public:
     SetJointsCommand(Storyboard *storyboard, int key, const QString &text,
-                     std::optional<SketchJoints> after);
+                     std::optional<SketchJoints> after,
+                     std::optional<AnyLimbs> anyLimbs = std::nullopt);
     void redo() override;
     void undo() override;
 
 private:
     std::optional<SketchJoints> m_before, m_after;
+    AnyLimbs m_anyBefore;
+    std::optional<AnyLimbs> m_anyAfter;
 };
 
 // The limbs a keyframe leaves to the search ("any").
