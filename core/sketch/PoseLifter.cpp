@@ -67,22 +67,24 @@ std::vector<PoseLifter::SideDrawing> PoseLifter::sideDrawings(const RecognizedFi
     for (const std::array<int, kStickJointCount> &map : sideReadings(figure)) {
         SideDrawing d;
         for (int k = 0; k < kSketchJointCount; ++k) {
-            const Vector2d p = figure.joints[map[at(kSketchJoints[k])]] - pelvis;
-            d[k] = {p.x(), -p.y()}; // y up, like the camera
+            const int drawn = map[at(kSketchJoints[k])];
+            const Vector2d p = figure.joints[drawn] - pelvis;
+            d[k] = figure.missing[size_t(drawn)] ? Vector2d::Zero()
+                                                 : Vector2d(p.x(), -p.y()); // y up, like the camera
         }
         out.push_back(d);
     }
     return out;
 }
 
-std::vector<PoseLifter::DrawnJoints> PoseLifter::sideDrawnJoints(const RecognizedFigure &figure)
+std::vector<std::vector<int>> PoseLifter::sideHiddenJoints(const RecognizedFigure &figure)
 {
-    std::vector<DrawnJoints> out;
+    std::vector<std::vector<int>> out;
     for (const std::array<int, kStickJointCount> &map : sideReadings(figure)) {
-        DrawnJoints d;
+        out.emplace_back();
         for (int k = 0; k < kSketchJointCount; ++k)
-            d[k] = figure.missing[size_t(map[at(kSketchJoints[k])])] ? 0.0 : 1.0;
-        out.push_back(d);
+            if (figure.missing[size_t(map[at(kSketchJoints[k])])])
+                out.back().push_back(k);
     }
     return out;
 }
@@ -127,10 +129,10 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognizedFigure &figure, int max
     const std::vector<std::array<int, kStickJointCount>> maps = sideReadings(figure);
     const std::vector<SideDrawing> drawings = sideDrawings(figure);
     // A partial figure is fitted on what is drawn.
-    const std::vector<DrawnJoints> drawnJoint = sideDrawnJoints(figure);
+    const std::vector<std::vector<int>> hidden = sideHiddenJoints(figure);
     double drawnNorm = 0;
     for (int k = 0; k < kSketchJointCount; ++k)
-        drawnNorm += drawnJoint[0][k] * drawings[0][k].squaredNorm();
+        drawnNorm += drawings[0][k].squaredNorm();
     if (drawnNorm <= 0)
         return {};
 
@@ -147,18 +149,21 @@ std::vector<LiftedPose> PoseLifter::lift(const RecognizedFigure &figure, int max
         for (size_t v = 0; v < cameras.size(); ++v) {
             const DrawingView &view = cameras[v];
             std::array<Vector2d, kSketchJointCount> projected;
+            double total = 0;
             for (int k = 0; k < kSketchJointCount; ++k) {
                 const Vector3d &p = pose[at(kSketchJoints[k])];
                 projected[k] = {view.right.dot(p), view.up.dot(p)};
+                total += projected[k].squaredNorm();
             }
             for (size_t r = 0; r < drawings.size(); ++r) {
-                double dot = 0, norm = 0;
-                for (int k = 0; k < kSketchJointCount; ++k) {
-                    dot += drawnJoint[r][k] * drawings[r][k].dot(projected[k]);
-                    norm += drawnJoint[r][k] * projected[k].squaredNorm();
-                }
+                double norm = total;
+                for (const int k : hidden[r])
+                    norm -= projected[size_t(k)].squaredNorm();
                 if (norm <= 1e-12)
                     continue;
+                double dot = 0;
+                for (int k = 0; k < kSketchJointCount; ++k)
+                    dot += drawings[r][k].dot(projected[k]);
                 if (dot <= 0)
                     continue;
                 // 1 - cos^2 of the angle between drawing and projection: scale-free shape error.

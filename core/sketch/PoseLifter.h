@@ -44,12 +44,12 @@ public:
 
     // The drawing under each left/right reading (which drawn limb of a pair is the left one,
     // when the drawing does not say): pelvis at the origin, y up, in the order of kSketchJoints.
+    // The joints of limbs a partial figure leaves out are zero: they add nothing to a fit.
     using SideDrawing = std::array<Eigen::Vector2d, kSketchJointCount>;
     static std::vector<SideDrawing> sideDrawings(const RecognizedFigure &figure);
-    // For each of those readings, 1 for a joint drawn and 0 for one of a limb a partial figure
-    // leaves out: fits measure the drawn joints only.
-    using DrawnJoints = std::array<double, kSketchJointCount>;
-    static std::vector<DrawnJoints> sideDrawnJoints(const RecognizedFigure &figure);
+    // For each of those readings, those joints (indices into kSketchJoints): a fit takes their
+    // share out of the projection's norm too. None for a whole figure.
+    static std::vector<std::vector<int>> sideHiddenJoints(const RecognizedFigure &figure);
 
     int exampleCount() const { return int(m_examples.size()); }
 

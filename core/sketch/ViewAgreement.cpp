@@ -41,14 +41,12 @@ ViewAgreement::ViewAgreement(const std::vector<RecognizedFigure> &drawings,
     for (const RecognizedFigure &figure : drawings) {
         std::vector<Drawing> readings;
         const std::vector<PoseLifter::SideDrawing> sides = PoseLifter::sideDrawings(figure);
-        const std::vector<PoseLifter::DrawnJoints> drawn = PoseLifter::sideDrawnJoints(figure);
+        const std::vector<std::vector<int>> hidden = PoseLifter::sideHiddenJoints(figure);
         for (size_t r = 0; r < sides.size(); ++r) {
-            Drawing d{sides[r], drawn[r]};
+            Drawing d{sides[r], hidden[r]};
             double norm = 0;
-            for (int k = 0; k < kSketchJointCount; ++k) {
-                d.joints[k] *= d.drawn[k];
-                norm += d.joints[k].squaredNorm();
-            }
+            for (const Vector2d &p : d.joints)
+                norm += p.squaredNorm();
             if (norm <= 0)
                 continue;
             for (Vector2d &p : d.joints)
@@ -114,17 +112,23 @@ ViewAgreement::Fits ViewAgreement::fits(const MotionDatabase &database,
         for (size_t v = 0; v < ring.size(); ++v) {
             const DrawingView &view = ring[v];
             std::array<Vector2d, kSketchJointCount> projected;
-            for (int k = 0; k < kSketchJointCount; ++k)
+            double total = 0;
+            for (int k = 0; k < kSketchJointCount; ++k) {
                 projected[k] = {view.right.dot(m.pose[k]), view.up.dot(m.pose[k])};
+                total += projected[k].squaredNorm();
+            }
             // 1 - cos^2 of the angle between drawing and projection, as the lifter measures.
             double residual = 1;
             for (const Drawing &d : *m.readings) {
-                double dot = 0, norm = 0;
-                for (int k = 0; k < kSketchJointCount; ++k) {
+                double norm = total;
+                for (const int k : d.hidden)
+                    norm -= projected[size_t(k)].squaredNorm();
+                if (norm <= 1e-12)
+                    continue;
+                double dot = 0;
+                for (int k = 0; k < kSketchJointCount; ++k)
                     dot += d.joints[k].dot(projected[k]);
-                    norm += d.drawn[k] * projected[k].squaredNorm();
-                }
-                if (norm > 1e-12 && dot > 0)
+                if (dot > 0)
                     residual = std::min(residual, 1 - dot * dot / norm);
             }
             // In units of the drawing's own floor: a rough drawing, which no pose fits well,

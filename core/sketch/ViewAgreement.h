@@ -79,12 +79,12 @@ private:
 
     // Each keyframe's drawing under each left/right reading (PoseLifter::sideDrawings), of
     // unit norm.
-    // One left/right reading of a drawing, scaled to unit norm, and which of its joints are
-    // drawn (a partial figure's missing limbs are not).
+    // One left/right reading of a drawing, scaled to unit norm, and the joints it does not
+    // draw (PoseLifter::sideHiddenJoints: a partial figure's missing limbs).
     struct Drawing
     {
         std::array<Eigen::Vector2d, kSketchJointCount> joints;
-        std::array<double, kSketchJointCount> drawn;
+        std::vector<int> hidden;
     };
     std::vector<std::vector<Drawing>> m_drawings;
     std::vector<double> m_floors;
