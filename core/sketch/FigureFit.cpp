@@ -243,7 +243,7 @@ void FigureFit::readWithTrunk(int neckNode, const Branch &trunkBranch,
     markUsed(trunkBranch, used);
     const std::vector<Branch> legs = branchesFrom(pelvisNode, used);
     if (legs.empty() && m_head)
-        readWithoutLegs(neckNode, trunkBranch, best);
+        readWithoutLegs(neckNode, trunkBranch, trunk, used, best);
     if (legs.size() < 2) {
         if (int(legs.size()) >= limbs) {
             limbs = int(legs.size());
@@ -296,11 +296,9 @@ void FigureFit::readWithTrunk(int neckNode, const Branch &trunkBranch,
 // An upper body: a head, the trunk ending in nothing and two arms, which is what is drawn
 // when the legs do not matter (a punch, a wave). Without the head to tell the neck, or with
 // fewer arms, such lines are too little to be a figure (a head on a line, a letter T).
-void FigureFit::readWithoutLegs(int neckNode, const Branch &trunkBranch,
-                                std::optional<Candidate> &best) const
+void FigureFit::readWithoutLegs(int neckNode, const Branch &trunkBranch, double trunk,
+                                const std::vector<char> &used, std::optional<Candidate> &best) const
 {
-    const double trunk =
-        (m_graph.nodes()[trunkBranch.end()].position - m_graph.nodes()[neckNode].position).norm();
     // A trunk is a few heads long: one far longer runs on into a leg (a figure with one leg).
     if (trunk > m_weights.upperBodyLongestTrunk * m_head->radius)
         return;
@@ -319,8 +317,6 @@ void FigureFit::readWithoutLegs(int neckNode, const Branch &trunkBranch,
     for (int e : m_graph.nodes()[neckNode].edges)
         if (fromHead.normalized().dot(m_graph.direction(e, neckNode)) > inLine + 0.02)
             return;
-    std::vector<char> used(m_graph.edges().size(), 0);
-    markUsed(trunkBranch, used);
     const std::vector<Branch> up = branchesFrom(neckNode, used);
     const double total = m_graph.totalLength();
     for (int n = -1; n < int(up.size()); ++n)

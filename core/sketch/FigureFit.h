@@ -68,8 +68,9 @@ private:
               int &limbs) const;
     void readWithTrunk(int neckNode, const Branch &trunkBranch, std::optional<Candidate> &best,
                        QString &why, int &limbs) const;
-    void readWithoutLegs(int neckNode, const Branch &trunkBranch,
-                         std::optional<Candidate> &best) const;
+    // trunk: its length, neck to pelvis; used: the trunk's edges.
+    void readWithoutLegs(int neckNode, const Branch &trunkBranch, double trunk,
+                         const std::vector<char> &used, std::optional<Candidate> &best) const;
     void consider(Candidate c, double trunk, double total, std::optional<Candidate> &best) const;
     std::vector<char> inkOf(const Candidate &c) const;
     void extendLimbs(Candidate &c) const;
