@@ -240,8 +240,9 @@ void TestAssimpImport::notANumberIsRefused()
                             m.rotation(f, j).coeffs().allFinite());
     else
         // What the garbled bytes read as varies with the memory behind them: values that are
-        // not numbers, or key times hours apart.
+        // not numbers, key times that are not finite, or key times hours apart.
         QVERIFY2(motions.error().contains(u"not numbers"_qs) ||
+                     motions.error().contains(u"not finite"_qs) ||
                      motions.error().contains(u"would last"_qs),
                  qPrintable(motions.error()));
 }
