@@ -93,6 +93,7 @@ private slots:
     void blendKeepsPlantedFeetStill();
     void twoBoneIkReachesKeepsLengthsAndClamps();
     void legIkBendsARealLeg();
+    void leastChangeIkKeepsWhatItNeedNotChange();
     void blendLocksFeetInOtherStances();
     void hardCutIsAlignedButJumps();
     void concatenateRefusesOtherSkeletonsAndLongBlends();
@@ -349,6 +350,44 @@ void TestCompose::twoBoneIkReachesKeepsLengthsAndClamps()
     const auto [k2, a2] =
         place(solveTwoBone(hip, knee, ankle, hip + Eigen::Vector3d(0, -1, 0), knee));
     QVERIFY(std::abs((a2 - hip).norm() - std::abs(upper - lower)) < 1e-3);
+}
+
+void TestCompose::leastChangeIkKeepsWhatItNeedNotChange()
+{
+    // A leg folded up under a kneeling body, then one bent as in a stride: a target where the
+    // ankle is changes nothing, every reach keeps the bones' lengths, and on the striding leg a
+    // target a centimetre off moves the knee about as little.
+    const Eigen::Vector3d hip(0, 90, 0);
+    struct Leg
+    {
+        Eigen::Vector3d knee, ankle;
+        bool folded;
+    };
+    for (const Leg &leg : {Leg{{0, 90, 42}, {1, 86, 2}, true}, Leg{{1, 49, 8}, {0, 8, 0}, false}}) {
+        const Eigen::Vector3d &knee = leg.knee, &ankle = leg.ankle;
+        const double upper = (knee - hip).norm(), lower = (ankle - knee).norm();
+        const Eigen::Vector3d pole = knee + Eigen::Vector3d(0, 0, 10);
+        const TwoBoneIk still = bendTwoBone(hip, knee, ankle, ankle, pole);
+        QVERIFY((still.kneePosition - knee).norm() < 1e-6);
+        QVERIFY((still.anklePosition - ankle).norm() < 1e-6);
+        for (const Eigen::Vector3d &step :
+             {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, -1)}) {
+            const Eigen::Vector3d target = ankle + step;
+            const TwoBoneIk ik = bendTwoBone(hip, knee, ankle, target, pole);
+            const Eigen::Vector3d k = hip + ik.hip * (knee - hip);
+            const Eigen::Vector3d a = k + ik.knee * ik.hip * (ankle - knee);
+            QVERIFY((ik.kneePosition - k).norm() < 1e-9 && (ik.anklePosition - a).norm() < 1e-9);
+            QVERIFY(std::abs((k - hip).norm() - upper) < 1e-9);
+            QVERIFY(std::abs((a - k).norm() - lower) < 1e-9);
+            if ((target - hip).norm() < upper + lower)
+                QVERIFY2((a - target).norm() < 1e-6,
+                         qPrintable(u"missed by %1"_qs.arg((a - target).norm())));
+            if (!leg.folded)
+                QVERIFY2(
+                    (k - knee).norm() < 4,
+                    qPrintable(u"the knee moved %1 for a 1 cm reach"_qs.arg((k - knee).norm())));
+        }
+    }
 }
 
 void TestCompose::legIkBendsARealLeg()

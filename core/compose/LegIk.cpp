@@ -42,6 +42,47 @@ TwoBoneIk solveTwoBone(const Eigen::Vector3d &hip, const Eigen::Vector3d &knee,
     return ik;
 }
 
+TwoBoneIk bendTwoBone(const Eigen::Vector3d &hip, const Eigen::Vector3d &knee,
+                      const Eigen::Vector3d &ankle, const Eigen::Vector3d &target,
+                      const Eigen::Vector3d &pole)
+{
+    TwoBoneIk ik;
+    ik.kneePosition = knee;
+    ik.anklePosition = ankle;
+    const Eigen::Vector3d thigh = knee - hip, shin = ankle - knee;
+    const double upper = thigh.norm(), lower = shin.norm();
+    const Eigen::Vector3d toTarget = target - hip;
+    if (upper < 1e-9 || lower < 1e-9 || toTarget.norm() < 1e-9)
+        return ik;
+    const double reach = std::clamp(toTarget.norm(), std::abs(upper - lower) + 1e-6 * upper,
+                                    (upper + lower) * (1 - 1e-9));
+    // The way the shin leaves the thigh's line as the knee bends: the way it does now, or, where
+    // the limb is within a degree of straight or folded and has no way of its own, away from the
+    // pole (a knee bent towards the pole sends the shin the other way). A target where the end
+    // already is then changes nothing, however folded the limb.
+    const Eigen::Vector3d u = thigh / upper, v = shin / lower;
+    Eigen::Vector3d forward = (pole - hip) - (pole - hip).dot(u) * u;
+    if (forward.norm() > 1e-9 * upper)
+        forward.normalize();
+    else
+        forward.setZero();
+    constexpr double kOwnWay = 0.02; // the sine of about a degree
+    Eigen::Vector3d away = v - v.dot(u) * u;
+    away -= std::max(0.0, kOwnWay - away.norm()) * forward;
+    away = away.norm() > 1e-12 ? away.normalized() : u.unitOrthogonal();
+    // The bend the reach needs (law of cosines), in that plane.
+    const double bent = std::acos(std::clamp(
+        (reach * reach - upper * upper - lower * lower) / (2 * upper * lower), -1.0, 1.0));
+    const Eigen::Vector3d along = std::cos(bent) * u + std::sin(bent) * away;
+    const Eigen::Quaterniond bend = Eigen::Quaterniond::FromTwoVectors(v, along);
+    const Eigen::Vector3d end = thigh + bend * shin; // from the hip
+    ik.hip = Eigen::Quaterniond::FromTwoVectors(end, toTarget);
+    ik.knee = ik.hip * bend * ik.hip.conjugate();
+    ik.kneePosition = hip + ik.hip * thigh;
+    ik.anklePosition = hip + ik.hip * end;
+    return ik;
+}
+
 Eigen::Vector3d reachWithLeg(Motion &motion, int frame, const LegJoints &leg,
                              const Eigen::Vector3d &target, const Eigen::Vector3d &kneeBend)
 {
@@ -56,7 +97,7 @@ Eigen::Vector3d reachWithLeg(Motion &motion, int frame, const LegJoints &leg,
     const Eigen::Vector3d pole =
         kneeNow + (kneeNow - hipNow).norm() * (pose.rotations[size_t(leg.hip)] * kneeBend);
     const TwoBoneIk ik =
-        solveTwoBone(hipNow, kneeNow, pose.positions[size_t(leg.ankle)], target, pole);
+        bendTwoBone(hipNow, kneeNow, pose.positions[size_t(leg.ankle)], target, pole);
     auto parentRotation = [&](int joint) {
         const int parent = skeleton.joint(joint).parent;
         return parent < 0 ? Eigen::Quaterniond::Identity() : pose.rotations[size_t(parent)];

@@ -27,6 +27,17 @@ TwoBoneIk solveTwoBone(const Eigen::Vector3d &hip, const Eigen::Vector3d &knee,
                        const Eigen::Vector3d &ankle, const Eigen::Vector3d &target,
                        const Eigen::Vector3d &pole);
 
+// The same reach by the smallest change of the limb as it is: the knee opens or closes about
+// its own hinge until hip and end are as far apart as hip and target, then the whole limb turns
+// about the hip onto the target. A target where the end already is changes nothing, and one
+// that moves a little moves the knee a little, however bent or straight the limb: solveTwoBone
+// builds the knee afresh from the hip-target line, which spins it about that line when the end
+// comes close to the hip. Where the limb is nearly straight or folded its hinge leans on
+// `pole` (the way the knee points), so that it cannot bend backwards.
+TwoBoneIk bendTwoBone(const Eigen::Vector3d &hip, const Eigen::Vector3d &knee,
+                      const Eigen::Vector3d &ankle, const Eigen::Vector3d &target,
+                      const Eigen::Vector3d &pole);
+
 // The joints of one leg: the knee below the hip, the ankle below the knee (joints between them,
 // such as twist bones, are carried along).
 struct LegJoints
