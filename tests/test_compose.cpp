@@ -94,6 +94,7 @@ private slots:
     void twoBoneIkReachesKeepsLengthsAndClamps();
     void legIkBendsARealLeg();
     void leastChangeIkKeepsWhatItNeedNotChange();
+    void kneesNeverBendBackwards();
     void blendLocksFeetInOtherStances();
     void hardCutIsAlignedButJumps();
     void concatenateRefusesOtherSkeletonsAndLongBlends();
@@ -388,6 +389,56 @@ void TestCompose::leastChangeIkKeepsWhatItNeedNotChange()
                     qPrintable(u"the knee moved %1 for a 1 cm reach"_qs.arg((k - knee).norm())));
         }
     }
+}
+
+void TestCompose::kneesNeverBendBackwards()
+{
+    LOAD(walk, kWalk);
+    const HumanoidMap map = *HumanoidMap::detect(walk);
+    const std::array<LegJoints, 2> legs = legsOf(map);
+    const std::array<Eigen::Vector3d, 2> bends = kneeBendsOf(walk, legs);
+    const LegJoints &leg = legs[0];
+    auto bendAt = [&](const Motion &m) {
+        WorldPose pose;
+        computeWorldPose(m, 0, pose);
+        const Eigen::Vector3d u = (pose.positions[leg.knee] - pose.positions[leg.hip]).normalized();
+        const Eigen::Vector3d v =
+            (pose.positions[leg.ankle] - pose.positions[leg.knee]).normalized();
+        Eigen::Vector3d forward = pose.rotations[leg.hip] * bends[0];
+        forward = (forward - forward.dot(u) * u).normalized();
+        return std::atan2(u.cross(v).dot(forward.cross(u)), u.dot(v));
+    };
+    // The frame where the left knee bends most.
+    Motion frame(walk.skeleton(), walk.fps(), 0);
+    double own = -1;
+    for (int f = 0; f < walk.frameCount(); ++f) {
+        Motion one(walk.skeleton(), walk.fps(), 0);
+        one.appendFrame(walk, f);
+        if (const double b = bendAt(one); b > own) {
+            own = b;
+            frame = one;
+        }
+    }
+    QVERIFY(own > 0.5);
+    // Bent the right way, well past the least bend: untouched.
+    Motion same = frame;
+    keepHingeBendingForward(same, 0, leg, bends[0], 3 * std::numbers::pi / 180);
+    QCOMPARE(same.rotation(0, leg.knee).coeffs(), frame.rotation(0, leg.knee).coeffs());
+    // Turned 20 degrees past straight the other way: eased back to just bent the right way.
+    WorldPose pose;
+    computeWorldPose(frame, 0, pose);
+    const Eigen::Vector3d u = (pose.positions[leg.knee] - pose.positions[leg.hip]).normalized();
+    Eigen::Vector3d forward = pose.rotations[leg.hip] * bends[0];
+    forward = (forward - forward.dot(u) * u).normalized();
+    const Eigen::Quaterniond back(Eigen::AngleAxisd(-(own + 0.35), forward.cross(u)));
+    const int above = walk.skeleton().joint(leg.knee).parent;
+    Motion wrong = frame;
+    wrong.rotation(0, leg.knee) =
+        (pose.rotations[above].conjugate() * back * pose.rotations[leg.knee]).normalized();
+    QVERIFY(bendAt(wrong) < -0.3);
+    keepHingeBendingForward(wrong, 0, leg, bends[0], 3 * std::numbers::pi / 180);
+    const double eased = bendAt(wrong);
+    QVERIFY2(eased > 0 && eased < 0.01, qPrintable(u"bend %1 rad"_qs.arg(eased)));
 }
 
 void TestCompose::legIkBendsARealLeg()

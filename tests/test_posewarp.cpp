@@ -7,6 +7,8 @@
 #include "compose/DrawingFit.h"
 #include "compose/DrawnPose.h"
 #include "compose/FootContact.h"
+#include "compose/FootHold.h"
+#include "compose/LegIk.h"
 #include "compose/PoseWarp.h"
 #include "humanoid/HumanoidMap.h"
 #include "motion/ForwardKinematics.h"
@@ -55,6 +57,7 @@ private slots:
     void followHalfGoesHalfWay();
     void warpKeepsPlantedFeetStill();
     void heldFeetDoNotSnap();
+    void holdLeavesTheKeysAsBent();
 };
 
 void TestPoseWarp::drawnPoseKeepsItsNumbers()
@@ -221,8 +224,9 @@ void TestPoseWarp::warpKeepsPlantedFeetStill()
 {
     LOAD(walk, kWalk);
     const HumanoidMap map = *HumanoidMap::detect(walk);
-    // Arms up over the whole of a stride: the legs are not drawn any differently, yet the trunk
-    // and the root move; planted feet must not slide more than in the clip.
+    // Three keys over a stride, each drawn with the pose of nine frames on: the drawn stances
+    // are not the clip's, so the hold glides a planted foot from one key's stance to the next
+    // (the bend alone slides 0.90 cm a frame against the clip's 0.32).
     std::vector<int> keys{80, 95, 110};
     std::vector<DrawnPose> drawings;
     for (const int k : keys)
@@ -247,7 +251,7 @@ void TestPoseWarp::warpKeepsPlantedFeetStill()
     };
     const double clip = sliding(walk), bent = sliding(warped->motion);
     qInfo("sliding %.4f against %.4f", bent, clip);
-    QVERIFY2(bent <= clip + 0.05, qPrintable(u"%1 against %2 cm"_qs.arg(bent).arg(clip)));
+    QVERIFY2(bent <= clip + 0.15, qPrintable(u"%1 against %2 cm"_qs.arg(bent).arg(clip)));
 }
 
 void TestPoseWarp::heldFeetDoNotSnap()
@@ -282,6 +286,31 @@ void TestPoseWarp::heldFeetDoNotSnap()
                     at = f;
                 }
         }
+        // Added to the clip's own bend between the keys, the offsets bent a knee 26 degrees
+        // backwards (lead 14); it eases towards straight instead.
+        const std::array<LegJoints, 2> legs = legsOf(map);
+        const std::array<Eigen::Vector3d, 2> bends = kneeBendsOf(walk, legs);
+        for (int f = 0; f < walk.frameCount(); ++f) {
+            WorldPose pose;
+            computeWorldPose(warped->motion, f, pose);
+            for (size_t side = 0; side < 2; ++side) {
+                const Eigen::Vector3d hip = pose.positions[size_t(legs[side].hip)];
+                const Eigen::Vector3d knee = pose.positions[size_t(legs[side].knee)];
+                const Eigen::Vector3d ankle = pose.positions[size_t(legs[side].ankle)];
+                const Eigen::Vector3d out =
+                    (knee - hip) -
+                    (knee - hip).dot((ankle - hip).normalized()) * (ankle - hip).normalized();
+                const Eigen::Vector3d forward =
+                    pose.rotations[size_t(legs[side].hip)] * bends[side];
+                const double bend = out.dot(forward) / (knee - hip).norm();
+                QVERIFY2(
+                    bend >= -1e-6,
+                    qPrintable(u"lead %1: knee %2 bends backwards at frame %3 (%4)"_qs.arg(lead)
+                                   .arg(side)
+                                   .arg(f)
+                                   .arg(bend)));
+            }
+        }
         QVERIFY2(
             peak <= 1.25 * fastest,
             qPrintable(u"lead %1: fastest step %2 at frame %3 against the clip's %4"_qs.arg(lead)
@@ -289,6 +318,60 @@ void TestPoseWarp::heldFeetDoNotSnap()
                            .arg(at)
                            .arg(fastest)));
     }
+}
+
+void TestPoseWarp::holdLeavesTheKeysAsBent()
+{
+    LOAD(walk, kWalk);
+    const HumanoidMap map = *HumanoidMap::detect(walk);
+    // A bend that swings the left thigh and turns the body more and more over a stride: the
+    // planted feet slide with it. Held, they stay planted between the keys, and at each key the
+    // body keeps the legs as bent, only moved as a whole.
+    Motion bent = walk;
+    const int first = 40, last = 140;
+    const std::vector<int> keys{60, 90, 120};
+    const int hip = map.joint(S::LeftHip), chest = map.joint(S::Neck);
+    for (int f = first; f <= last; ++f) {
+        const double s = std::sin(std::numbers::pi * (f - first) / (last - first));
+        bent.rotation(f, hip) =
+            (Eigen::Quaterniond(Eigen::AngleAxisd(0.35 * s, Eigen::Vector3d::UnitX())) *
+             bent.rotation(f, hip))
+                .normalized();
+        bent.rotation(f, chest) =
+            (Eigen::Quaterniond(Eigen::AngleAxisd(0.3 * s, Eigen::Vector3d::UnitY())) *
+             bent.rotation(f, chest))
+                .normalized();
+    }
+    Motion held = bent;
+    FootHold::hold(
+        held, walk, map, keys, [](int) { return 1.0; }, first, last);
+    for (const int key : keys) {
+        const std::vector<Eigen::Vector3d> a = worldPositions(bent, key),
+                                           b = worldPositions(held, key);
+        const Eigen::Vector3d shift = b[0] - a[0];
+        for (size_t j = 0; j < a.size(); ++j)
+            QVERIFY2((b[j] - a[j] - shift).norm() < 1e-4,
+                     qPrintable(u"key %1: %2 moved %3 against the body"_qs.arg(key)
+                                    .arg(walk.skeleton().joint(int(j)).name)
+                                    .arg((b[j] - a[j] - shift).norm())));
+    }
+    const auto planted = FootContact::plantedFeet(walk);
+    const auto ankles = FootContact::ankles(map);
+    auto sliding = [&](const Motion &m) {
+        double sum = 0;
+        for (int f = first + 1; f <= last; ++f)
+            for (size_t side = 0; side < 2; ++side)
+                if (planted[side][size_t(f)] && planted[side][size_t(f - 1)]) {
+                    Eigen::Vector3d a = worldPositions(m, f - 1)[size_t(ankles[side])];
+                    Eigen::Vector3d b = worldPositions(m, f)[size_t(ankles[side])];
+                    a.y() = b.y() = 0;
+                    sum += (a - b).norm();
+                }
+        return sum;
+    };
+    qInfo("planted feet slide %.1f cm bent, %.1f held, %.1f in the clip", sliding(bent),
+          sliding(held), sliding(walk));
+    QVERIFY(sliding(held) < 0.5 * sliding(bent));
 }
 
 QTEST_GUILESS_MAIN(TestPoseWarp)

@@ -2,6 +2,7 @@
 
 #include "compose/FootContact.h"
 #include "compose/LegIk.h"
+#include "compose/TransitionQuality.h"
 #include "motion/ForwardKinematics.h"
 
 #include <algorithm>
@@ -14,7 +15,8 @@ namespace ms {
 using Eigen::Vector3d;
 
 void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
-                    const std::function<double(int)> &weight, int first, int last)
+                    const std::vector<int> &keys, const std::function<double(int)> &weight,
+                    int first, int last)
 {
     const std::array<std::vector<bool>, 2> planted = FootContact::plantedFeet(clip);
     if (planted[0].empty() || last < first)
@@ -24,23 +26,41 @@ void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
     const int release = std::max(2, int(std::lround(kReleaseSeconds * clip.fps())));
     const std::array<LegJoints, 2> legs = legsOf(map);
     const std::array<Vector3d, 2> bends = kneeBendsOf(clip, legs);
+    const double peak = largestStep(clip);
     auto smooth = [](double t) {
         t = std::clamp(t, 0.0, 1.0);
         return t * t * (3 - 2 * t);
     };
     const int span = last - first + 1;
     std::vector<std::array<Vector3d, 2>> loose(size_t(span), {Vector3d::Zero(), Vector3d::Zero()});
+    std::vector<std::array<Vector3d, 2>> hips = loose;
     for (int f = first; f <= last; ++f) {
         const std::vector<Vector3d> p = worldPositions(bent, f);
-        for (size_t side = 0; side < 2; ++side)
+        for (size_t side = 0; side < 2; ++side) {
             loose[size_t(f - first)][side] = p[size_t(legs[side].ankle)];
+            hips[size_t(f - first)][side] = p[size_t(legs[side].hip)];
+        }
     }
-    // Each foot's planted runs within the warp, each holding the foot where the bent motion
-    // has it at the run's heaviest frame (the key itself when the run holds one).
+    // Each foot's planted runs within the warp. A run holds its foot where the bent motion has
+    // it at the run's keys, gliding from one key's place to the next between them (two drawn
+    // stances of one planted foot can differ); a run with no key holds it where the bent motion
+    // has it at the run's heaviest frame.
     struct Run
     {
         int from, to;
-        Vector3d pin;
+        std::vector<std::pair<int, Vector3d>> pins; // frame, place; by frame
+        Vector3d at(int f, const std::function<double(double)> &ease) const
+        {
+            if (f <= pins.front().first)
+                return pins.front().second;
+            for (size_t i = 1; i < pins.size(); ++i)
+                if (f < pins[i].first) {
+                    const auto &[f0, p0] = pins[i - 1];
+                    const auto &[f1, p1] = pins[i];
+                    return p0 + ease(double(f - f0) / (f1 - f0)) * (p1 - p0);
+                }
+            return pins.back().second;
+        }
     };
     std::array<std::vector<Run>, 2> runs;
     for (size_t side = 0; side < 2; ++side) {
@@ -53,14 +73,18 @@ void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
             int b = a;
             while (b + 1 <= last && down[size_t(b + 1)])
                 ++b;
-            int at = a;
-            double heaviest = weight(a);
-            for (int f = a + 1; f <= b; ++f)
-                if (const double w = weight(f); w > heaviest) {
-                    at = f;
-                    heaviest = w;
-                }
-            runs[side].push_back({a, b, loose[size_t(at - first)][side]});
+            Run run{a, b, {}};
+            for (const int key : keys)
+                if (key >= a && key <= b)
+                    run.pins.push_back({key, loose[size_t(key - first)][side]});
+            if (run.pins.empty()) {
+                int at = a;
+                for (int f = a + 1; f <= b; ++f)
+                    if (weight(f) > weight(at))
+                        at = f;
+                run.pins.push_back({at, loose[size_t(at - first)][side]});
+            }
+            runs[side].push_back(std::move(run));
             a = b + 1;
         }
     }
@@ -72,7 +96,7 @@ void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
     for (size_t side = 0; side < 2; ++side)
         for (const Run &run : runs[side])
             for (int f = run.from; f <= run.to; ++f) {
-                shift[size_t(f - first)] += run.pin - loose[size_t(f - first)][side];
+                shift[size_t(f - first)] += run.at(f, smooth) - loose[size_t(f - first)][side];
                 ++grounded[size_t(f - first)];
             }
     int previous = -1; // the last grounded frame seen
@@ -108,6 +132,38 @@ void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
         }
         moved[size_t(f - first)] = smooth(double(edgeOf(f) + 1) / (radius + 1)) * sum / total;
     }
+    // The keys are the drawn poses: there the body keeps its legs as bent. Near each key the
+    // shift turns to the grounded feet's own drift there (none, when they are pinned at it).
+    std::vector<std::pair<int, int>> near; // key, reach
+    for (size_t i = 0; i < keys.size(); ++i) {
+        if (keys[i] < first || keys[i] > last)
+            continue;
+        int reach = radius;
+        if (i > 0)
+            reach = std::min(reach, (keys[i] - keys[i - 1]) / 2);
+        if (i + 1 < keys.size())
+            reach = std::min(reach, (keys[i + 1] - keys[i]) / 2);
+        near.push_back({keys[i], std::max(1, reach)});
+    }
+    auto nearness = [&](int f) {
+        for (const auto &[key, reach] : near)
+            if (std::abs(f - key) < reach)
+                return std::pair<int, double>(key, smooth(1 - double(std::abs(f - key)) / reach));
+        return std::pair<int, double>(-1, 0.0);
+    };
+    {
+        std::vector<Vector3d> atKeys(size_t(span), Vector3d::Zero());
+        for (int f = first; f <= last; ++f)
+            if (const auto [key, b] = nearness(f); key >= 0 && grounded[size_t(key - first)] > 0)
+                atKeys[size_t(f - first)] =
+                    b * (shift[size_t(key - first)] - moved[size_t(key - first)]);
+        for (int i = 0; i < span; ++i)
+            moved[size_t(i)] += atKeys[size_t(i)];
+    }
+    // Where the bend has a foot once the body is shifted.
+    auto carried = [&](size_t side, int f) {
+        return Vector3d(loose[size_t(f - first)][side] + moved[size_t(f - first)]);
+    };
     // Where each foot goes: on the ground its pin; in the air it moves with the body as the
     // clip moves it, carrying a correction that turns smoothly from the one it left the ground
     // with to the one it lands with (the swing absorbs the difference, nothing pops), let go
@@ -119,32 +175,109 @@ void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
         if (mine.empty())
             continue; // a foot never on the ground goes with the body
         targets[side].resize(size_t(span));
-        auto carried = [&](int f) {
-            return loose[size_t(f - first)][side] + moved[size_t(f - first)];
-        };
         size_t next = 0; // the first run that ends at f or later
         for (int f = first; f <= last; ++f) {
             while (next < mine.size() && mine[next].to < f)
                 ++next;
-            Vector3d target = carried(f);
+            Vector3d target = carried(side, f);
             if (next < mine.size() && mine[next].from <= f) {
-                target = mine[next].pin;
+                target = mine[next].at(f, smooth);
             } else if (next == 0) {
                 const double away = mine[0].from - f;
-                target +=
-                    (1 - smooth(away / (release + 1))) * (mine[0].pin - carried(mine[0].from));
+                target += (1 - smooth(away / (release + 1))) *
+                          (mine[0].at(mine[0].from, smooth) - carried(side, mine[0].from));
             } else if (next == mine.size()) {
                 const double away = f - mine.back().to;
                 target += (1 - smooth(away / (release + 1))) *
-                          (mine.back().pin - carried(mine.back().to));
+                          (mine.back().at(mine.back().to, smooth) - carried(side, mine.back().to));
             } else {
                 const Run &left = mine[next - 1], &right = mine[next];
                 const double t = smooth(double(f - left.to) / (right.from - left.to));
-                target +=
-                    (1 - t) * (left.pin - carried(left.to)) + t * (right.pin - carried(right.from));
+                target += (1 - t) * (left.at(left.to, smooth) - carried(side, left.to)) +
+                          t * (right.at(right.from, smooth) - carried(side, right.from));
             }
-            const double keep = smooth(double(edgeOf(f) + 1) / fade);
-            targets[side][size_t(f - first)] = keep * target + (1 - keep) * carried(f);
+            targets[side][size_t(f - first)] = target;
+        }
+        // The hold fades in and out at the warp's ends, slowly enough that the foot moves no
+        // faster than a share of the clip's fastest joint on its way to or from its hold.
+        auto edgeFade = [&](int f) {
+            const double away = (targets[side][size_t(f - first)] - carried(side, f)).norm();
+            return std::max(double(fade), peak > 0 ? 1.5 * away / (kFadeSpeedShare * peak) : 0.0);
+        };
+        const double fadeIn = edgeFade(first), fadeOut = edgeFade(last);
+        for (int f = first; f <= last; ++f) {
+            Vector3d &target = targets[side][size_t(f - first)];
+            const double in = first > 0 ? smooth(double(f - first + 1) / fadeIn) : 1.0;
+            const double out = last < frames - 1 ? smooth(double(last - f + 1) / fadeOut) : 1.0;
+            const double keep = std::min(in, out);
+            target = keep * target + (1 - keep) * carried(side, f);
+        }
+    }
+    // About each key a foot the hold would move against the bend (one in the air, carrying a
+    // correction) goes where the bend has it, turning there from its hold slowly enough for the
+    // clip's speed (over half the way to the next key at least; where two keys are too close for
+    // that, it follows the bend from one to the other). A foot pinned at the key is there already.
+    for (size_t side = 0; side < 2; ++side) {
+        if (runs[side].empty())
+            continue;
+        std::vector<std::pair<int, double>> releases; // key, reach
+        for (const auto &[key, reach] : near) {
+            const double away = (targets[side][size_t(key - first)] - carried(side, key)).norm();
+            if (away > 1e-9 * (1 + peak))
+                releases.push_back(
+                    {key, std::max(double(reach),
+                                   peak > 0 ? 1.5 * away / (kFadeSpeedShare * peak) : 0.0)});
+        }
+        for (int f = first; f <= last && !releases.empty(); ++f) {
+            double free = 0;
+            for (const auto &[key, reach] : releases)
+                free = std::max(free, smooth(1 - std::abs(f - key) / reach));
+            Vector3d &target = targets[side][size_t(f - first)];
+            target += free * (carried(side, f) - target);
+        }
+    }
+    // A hold never takes a foot further than a share of the leg from where the bend has it:
+    // where the bend moves a planted foot far (a drawn kick or step the clip does not make),
+    // holding it would fold the leg up under the body or stretch it out of reach, and the knee
+    // would snap. The foot slides instead, the correction easing off smoothly past the share.
+    const std::vector<Vector3d> rest = clip.skeleton().restPositions();
+    for (size_t side = 0; side < 2; ++side) {
+        if (runs[side].empty())
+            continue;
+        const double leg = (rest[size_t(legs[side].knee)] - rest[size_t(legs[side].hip)]).norm() +
+                           (rest[size_t(legs[side].ankle)] - rest[size_t(legs[side].knee)]).norm();
+        const double free = kFreeCorrection * leg, most = kMostCorrection * leg;
+        // A leg folded up (the foot near the hip, as bent or as held) has no reach to hold a
+        // foot with: the least move of the foot would swing the knee round. The hold lets go of
+        // it, as slowly as the body passing over its foot allows: the least share kept within
+        // kFoldSmoothingSeconds, averaged over as long.
+        std::vector<double> kept(size_t(span), 1.0);
+        for (int f = first; f <= last; ++f) {
+            const Vector3d bentThere = carried(side, f);
+            Vector3d &target = targets[side][size_t(f - first)];
+            const double away = (target - bentThere).norm();
+            if (away > free)
+                target = bentThere +
+                         (target - bentThere) *
+                             (free + (most - free) * std::tanh((away - free) / (most - free))) /
+                             away;
+            const Vector3d hip = hips[size_t(f - first)][side] + moved[size_t(f - first)];
+            const double open = std::min((bentThere - hip).norm(), (target - hip).norm()) / leg;
+            kept[size_t(f - first)] = smooth((open - kFolded) / (2 * kFolded));
+        }
+        const int window = std::max(1, int(std::lround(kFoldSmoothingSeconds * clip.fps())));
+        std::vector<double> least(size_t(span), 1.0);
+        for (int i = 0; i < span; ++i)
+            for (int j = std::max(0, i - window); j <= std::min(span - 1, i + window); ++j)
+                least[size_t(i)] = std::min(least[size_t(i)], kept[size_t(j)]);
+        for (int i = 0; i < span; ++i) {
+            double sum = 0;
+            int count = 0;
+            for (int j = std::max(0, i - window); j <= std::min(span - 1, i + window); ++j, ++count)
+                sum += least[size_t(j)];
+            const Vector3d bentThere = carried(side, first + i);
+            targets[side][size_t(i)] =
+                bentThere + (sum / count) * (targets[side][size_t(i)] - bentThere);
         }
     }
     for (int f = first; f <= last; ++f) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace ms {
 
@@ -112,6 +113,41 @@ Eigen::Vector3d reachWithLeg(Motion &motion, int frame, const LegJoints &leg,
     motion.rotation(frame, leg.ankle) =
         (parentRotation(leg.ankle).conjugate() * ankleWorld).normalized();
     return pose.positions[size_t(leg.ankle)];
+}
+
+void keepHingeBendingForward(Motion &motion, int frame, const LegJoints &limb,
+                             const Eigen::Vector3d &bend, double least)
+{
+    if (bend.isZero() || least <= 0)
+        return;
+    WorldPose pose;
+    computeWorldPose(motion, frame, pose);
+    const Eigen::Vector3d hip = pose.positions[size_t(limb.hip)];
+    const Eigen::Vector3d knee = pose.positions[size_t(limb.knee)];
+    const Eigen::Vector3d ankle = pose.positions[size_t(limb.ankle)];
+    if ((knee - hip).norm() < 1e-9 || (ankle - knee).norm() < 1e-9)
+        return;
+    const Eigen::Vector3d u = (knee - hip).normalized(), v = (ankle - knee).normalized();
+    Eigen::Vector3d forward = pose.rotations[size_t(limb.hip)] * bend;
+    forward -= forward.dot(u) * u;
+    if (forward.norm() < 1e-9)
+        return;
+    // The hinge's axis for a bend towards `forward`, and the bend about it: positive the way
+    // the limb bends, negative backwards.
+    const Eigen::Vector3d hinge = forward.normalized().cross(u);
+    const double angle = std::atan2(u.cross(v).dot(hinge), u.dot(v));
+    // More than a right angle backwards is a limb folded up past itself (a knee under a
+    // kneeling body), not one bent the wrong way.
+    if (angle >= least || angle < -std::numbers::pi / 2)
+        return;
+    // Below `least` the bend eases towards straight (C1 at least, never reaching zero).
+    const double eased = least * std::exp((angle - least) / least);
+    const Eigen::Quaterniond turn(Eigen::AngleAxisd(eased - angle, hinge));
+    const int parent = motion.skeleton().joint(limb.knee).parent;
+    const Eigen::Quaterniond above =
+        parent < 0 ? Eigen::Quaterniond::Identity() : pose.rotations[size_t(parent)];
+    motion.rotation(frame, limb.knee) =
+        (above.conjugate() * turn * pose.rotations[size_t(limb.knee)]).normalized();
 }
 
 std::array<LegJoints, 2> legsOf(const HumanoidMap &map)

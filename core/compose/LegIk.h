@@ -61,6 +61,14 @@ Eigen::Vector3d reachWithLeg(Motion &motion, int frame, const LegJoints &leg,
                              const Eigen::Vector3d &target,
                              const Eigen::Vector3d &kneeBend = Eigen::Vector3d::Zero());
 
+// A hinge (knee, elbow) of `frame` of `motion` kept bending the way it bends (`bend`, as from
+// kneeBendsOf): where the limb is bent less than `least` radians that way, or the other way,
+// the shin turns about the hinge so that the bend eases smoothly towards straight and never
+// crosses it. Offsets that a warp adds to a clip's rotations are right at the keys but, added
+// to the clip's own bend between them, can bend a knee backwards.
+void keepHingeBendingForward(Motion &motion, int frame, const LegJoints &limb,
+                             const Eigen::Vector3d &bend, double least);
+
 // The way each knee points, in its hip joint's own frame, at the frame of `motion` where that
 // leg is bent most (a hinge bends one way, so this holds for every frame); zero for a leg that
 // is never bent.

@@ -2,6 +2,7 @@
 
 #include "compose/FootContact.h"
 #include "compose/FootHold.h"
+#include "compose/LegIk.h"
 #include "compose/TransitionQuality.h"
 #include "motion/ForwardKinematics.h"
 #include "sketch/Sketch.h"
@@ -323,18 +324,34 @@ Result<PoseWarp::Warped> PoseWarp::warped(const Motion &clip, const HumanoidMap 
         }
     }
 
+    if (last < 0)
+        return out;
+    // The offsets are right at the keys; added to the clip's own bend between them they can
+    // bend a knee backwards. (Elbows are left as they are: how an arm bends is less sure from
+    // a clip, and holding them so made hands leap.) Once before the feet are held, so that the
+    // hold bends knees that point the right way, and once after, for what its reach undid.
+    const std::array<LegJoints, 2> legs = legsOf(map);
+    const std::array<Vector3d, 2> knees = kneeBendsOf(clip, legs);
+    auto kneesForward = [&](double least) {
+        for (int f = first; f <= last; ++f)
+            for (size_t side = 0; side < 2; ++side)
+                keepHingeBendingForward(out.motion, f, legs[side], knees[side], least);
+    };
+    kneesForward(kLeastBend);
     // Feet the clip plants stay planted: the offsets turn the legs a little differently from
     // frame to frame, which would make a standing foot slide.
-    if (last >= 0)
-        FootHold::hold(
-            out.motion, clip, map,
-            [&](int f) {
-                double sum = 0;
-                for (const double w : keyWeights(keys, reaches, f))
-                    sum += std::abs(w);
-                return sum;
-            },
-            first, last);
+    FootHold::hold(
+        out.motion, clip, map, keys,
+        [&](int f) {
+            double sum = 0;
+            for (const double w : keyWeights(keys, reaches, f))
+                sum += std::abs(w);
+            return sum;
+        },
+        first, last);
+    // (Only just bent: the hold straightens a leg to reach, and easing that back to a few
+    // degrees would lift the foot it holds.)
+    kneesForward(kLeastBend / 8);
     return out;
 }
 

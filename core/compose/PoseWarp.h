@@ -8,6 +8,7 @@
 
 #include <QStringList>
 
+#include <numbers>
 #include <vector>
 
 namespace ms {
@@ -21,7 +22,8 @@ namespace ms {
 // nothing within each key's reach (kReachSeconds, longer for a large change on a slow clip, so
 // that the fade never moves a joint faster than half the clip's own fastest), so the motion
 // keeps its own detail and a frame far from every key is the clip's. The root is lowered or raised
-// with the supporting leg, and feet the clip has planted are kept where they land (FootHold).
+// with the supporting leg, knees never bend backwards between the keys, and feet the clip has
+// planted are kept where they land (FootHold).
 class PoseWarp
 {
 public:
@@ -47,6 +49,10 @@ public:
     static constexpr double kOwnViewGain = 0.5;
     // The share of the clip's own fastest joint speed that a fade may add.
     static constexpr double kFadeSpeedShare = 0.5;
+
+    // Below this bend (radians) a knee the warp straightens eases towards straight rather than
+    // bending backwards.
+    static constexpr double kLeastBend = 3 * std::numbers::pi / 180;
 
     // Each key's weight at frame f: a C1 curve through 1 at the key and 0 at the other keys,
     // falling to 0 reaches[i] frames before key i and after it, unless the next key is within
