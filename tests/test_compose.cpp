@@ -422,7 +422,8 @@ void TestCompose::kneesNeverBendBackwards()
     QVERIFY(own > 0.5);
     // Bent the right way, well past the least bend: untouched.
     Motion same = frame;
-    keepHingeBendingForward(same, 0, leg, bends[0], 3 * std::numbers::pi / 180);
+    const double least = 3 * std::numbers::pi / 180;
+    keepHingeBendingForward(same, 0, leg, bends[0], least, least);
     QCOMPARE(same.rotation(0, leg.knee).coeffs(), frame.rotation(0, leg.knee).coeffs());
     // Turned 20 degrees past straight the other way: eased back to just bent the right way.
     WorldPose pose;
@@ -436,9 +437,21 @@ void TestCompose::kneesNeverBendBackwards()
     wrong.rotation(0, leg.knee) =
         (pose.rotations[above].conjugate() * back * pose.rotations[leg.knee]).normalized();
     QVERIFY(bendAt(wrong) < -0.3);
-    keepHingeBendingForward(wrong, 0, leg, bends[0], 3 * std::numbers::pi / 180);
+    keepHingeBendingForward(wrong, 0, leg, bends[0], least, least);
     const double eased = bendAt(wrong);
     QVERIFY2(eased > 0 && eased < 0.01, qPrintable(u"bend %1 rad"_qs.arg(eased)));
+    QVERIFY(std::abs(hingeAngle(wrong, 0, leg, bends[0]) - eased) < 1e-9);
+    // Folded up past itself (the shin turned on through the thigh's line), it reads as bent
+    // backwards by nearly a half turn; coming from a deep fold, it is left folded.
+    const Eigen::Quaterniond through(
+        Eigen::AngleAxisd(std::numbers::pi + 0.1 - own, forward.cross(u)));
+    Motion folded = frame;
+    folded.rotation(0, leg.knee) =
+        (pose.rotations[above].conjugate() * through * pose.rotations[leg.knee]).normalized();
+    QVERIFY(bendAt(folded) < -std::numbers::pi + 0.2);
+    const Eigen::Vector4d was = folded.rotation(0, leg.knee).coeffs();
+    keepHingeBendingForward(folded, 0, leg, bends[0], least, least, std::numbers::pi - 0.1);
+    QCOMPARE(folded.rotation(0, leg.knee).coeffs(), was);
 }
 
 void TestCompose::legIkBendsARealLeg()

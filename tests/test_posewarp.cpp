@@ -287,30 +287,21 @@ void TestPoseWarp::heldFeetDoNotSnap()
                 }
         }
         // Added to the clip's own bend between the keys, the offsets bent a knee 26 degrees
-        // backwards (lead 14); it eases towards straight instead.
+        // backwards (lead 14); it eases towards straight instead, never more than a few degrees
+        // past the clip's own.
         const std::array<LegJoints, 2> legs = legsOf(map);
         const std::array<Eigen::Vector3d, 2> bends = kneeBendsOf(walk, legs);
-        for (int f = 0; f < walk.frameCount(); ++f) {
-            WorldPose pose;
-            computeWorldPose(warped->motion, f, pose);
+        for (int f = 0; f < walk.frameCount(); ++f)
             for (size_t side = 0; side < 2; ++side) {
-                const Eigen::Vector3d hip = pose.positions[size_t(legs[side].hip)];
-                const Eigen::Vector3d knee = pose.positions[size_t(legs[side].knee)];
-                const Eigen::Vector3d ankle = pose.positions[size_t(legs[side].ankle)];
-                const Eigen::Vector3d out =
-                    (knee - hip) -
-                    (knee - hip).dot((ankle - hip).normalized()) * (ankle - hip).normalized();
-                const Eigen::Vector3d forward =
-                    pose.rotations[size_t(legs[side].hip)] * bends[side];
-                const double bend = out.dot(forward) / (knee - hip).norm();
-                QVERIFY2(
-                    bend >= -1e-6,
-                    qPrintable(u"lead %1: knee %2 bends backwards at frame %3 (%4)"_qs.arg(lead)
-                                   .arg(side)
-                                   .arg(f)
-                                   .arg(bend)));
+                const double own = hingeAngle(walk, f, legs[side], bends[side]);
+                const double bent = hingeAngle(warped->motion, f, legs[side], bends[side]);
+                QVERIFY2(bent >= std::min(0.0, own) - PoseWarp::kLeastBend - 1e-6,
+                         qPrintable(
+                             u"lead %1: knee %2 bends %3 degrees backwards at frame %4"_qs.arg(lead)
+                                 .arg(side)
+                                 .arg(-bent * 180 / std::numbers::pi)
+                                 .arg(f)));
             }
-        }
         QVERIFY2(
             peak <= 1.25 * fastest,
             qPrintable(u"lead %1: fastest step %2 at frame %3 against the clip's %4"_qs.arg(lead)

@@ -27,6 +27,11 @@ void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
     const std::array<LegJoints, 2> legs = legsOf(map);
     const std::array<Vector3d, 2> bends = kneeBendsOf(clip, legs);
     const double peak = largestStep(clip);
+    // The frames a smoothstep needs to move a foot `distance` no faster than kFadeSpeedShare of
+    // the clip's fastest joint (its steepest step is 1.5 times the mean).
+    auto framesFor = [peak](double distance) {
+        return peak > 0 ? 1.5 * distance / (kFadeSpeedShare * peak) : 0.0;
+    };
     auto smooth = [](double t) {
         t = std::clamp(t, 0.0, 1.0);
         return t * t * (3 - 2 * t);
@@ -79,9 +84,12 @@ void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
                     run.pins.push_back({key, loose[size_t(key - first)][side]});
             if (run.pins.empty()) {
                 int at = a;
+                double heaviest = weight(a);
                 for (int f = a + 1; f <= b; ++f)
-                    if (weight(f) > weight(at))
+                    if (const double w = weight(f); w > heaviest) {
                         at = f;
+                        heaviest = w;
+                    }
                 run.pins.push_back({at, loose[size_t(at - first)][side]});
             }
             runs[side].push_back(std::move(run));
@@ -200,11 +208,22 @@ void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
         }
         // The hold fades in and out at the warp's ends, slowly enough that the foot moves no
         // faster than a share of the clip's fastest joint on its way to or from its hold.
-        auto edgeFade = [&](int f) {
-            const double away = (targets[side][size_t(f - first)] - carried(side, f)).norm();
-            return std::max(double(fade), peak > 0 ? 1.5 * away / (kFadeSpeedShare * peak) : 0.0);
+        // (As long as the largest correction within the fade needs: found in a few rounds, as
+        // a longer fade takes in more frames.)
+        auto fadeFrom = [&](int edge, int step) {
+            double length = fade;
+            for (int round = 0; round < 3; ++round) {
+                double need = fade;
+                for (int f = edge; f >= first && f <= last && std::abs(f - edge) < length;
+                     f += step)
+                    need = std::max(
+                        need,
+                        framesFor((targets[side][size_t(f - first)] - carried(side, f)).norm()));
+                length = need;
+            }
+            return length;
         };
-        const double fadeIn = edgeFade(first), fadeOut = edgeFade(last);
+        const double fadeIn = fadeFrom(first, 1), fadeOut = fadeFrom(last, -1);
         for (int f = first; f <= last; ++f) {
             Vector3d &target = targets[side][size_t(f - first)];
             const double in = first > 0 ? smooth(double(f - first + 1) / fadeIn) : 1.0;
@@ -214,19 +233,18 @@ void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
         }
     }
     // About each key a foot the hold would move against the bend (one in the air, carrying a
-    // correction) goes where the bend has it, turning there from its hold slowly enough for the
-    // clip's speed (over half the way to the next key at least; where two keys are too close for
-    // that, it follows the bend from one to the other). A foot pinned at the key is there already.
+    // correction) goes where the bend has it, turning there from its hold over the shift's reach
+    // or half the way to the next key, whichever is shorter, and longer where the clip's speed
+    // needs it (then it may follow the bend from one key to the next). A foot pinned at the key
+    // is there already.
     for (size_t side = 0; side < 2; ++side) {
         if (runs[side].empty())
             continue;
         std::vector<std::pair<int, double>> releases; // key, reach
         for (const auto &[key, reach] : near) {
             const double away = (targets[side][size_t(key - first)] - carried(side, key)).norm();
-            if (away > 1e-9 * (1 + peak))
-                releases.push_back(
-                    {key, std::max(double(reach),
-                                   peak > 0 ? 1.5 * away / (kFadeSpeedShare * peak) : 0.0)});
+            if (away > 1e-9)
+                releases.push_back({key, std::max(double(reach), framesFor(away))});
         }
         for (int f = first; f <= last && !releases.empty(); ++f) {
             double free = 0;

@@ -17,8 +17,8 @@ namespace ms {
 // the legs bend (IK, the smallest change of the leg as bent) for what is left. In the air a foot
 // moves with the body as the clip moves it, carrying a correction that turns smoothly from the
 // one it left the ground with to the one it lands with, so the swing absorbs the difference.
-// About each key the legs are left as the drawing bent them, the hold turning to them over half
-// the way to the next key at most: the keys are what the animator drew. (Holding a foot by the
+// About each key the legs are left as the drawing bent them, the hold turning to them slowly
+// enough for the clip's speed: the keys are what the animator drew. (Holding a foot by the
 // leg alone, fading in and out beside each run, stretched the legs out of reach as the drift
 // grew and made the knees snap: the fastest joint of a bent composition was 27% faster than the
 // unbent one's, now 7-11%.)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace ms {
@@ -53,7 +54,7 @@ TwoBoneIk bendTwoBone(const Eigen::Vector3d &hip, const Eigen::Vector3d &knee,
     const Eigen::Vector3d thigh = knee - hip, shin = ankle - knee;
     const double upper = thigh.norm(), lower = shin.norm();
     const Eigen::Vector3d toTarget = target - hip;
-    if (upper < 1e-9 || lower < 1e-9 || toTarget.norm() < 1e-9)
+    if (upper < 1e-6 * lower || lower < 1e-6 * upper || toTarget.norm() < 1e-9)
         return ik;
     const double reach = std::clamp(toTarget.norm(), std::abs(upper - lower) + 1e-6 * upper,
                                     (upper + lower) * (1 - 1e-9));
@@ -115,39 +116,67 @@ Eigen::Vector3d reachWithLeg(Motion &motion, int frame, const LegJoints &leg,
     return pose.positions[size_t(leg.ankle)];
 }
 
-void keepHingeBendingForward(Motion &motion, int frame, const LegJoints &limb,
-                             const Eigen::Vector3d &bend, double least)
+namespace {
+
+// A hinge at one frame: the thigh's and shin's directions, the axis a bend towards `bend`
+// turns the shin about, and the bend about it (radians from straight, negative backwards).
+struct Hinge
 {
-    if (bend.isZero() || least <= 0)
-        return;
     WorldPose pose;
-    computeWorldPose(motion, frame, pose);
-    const Eigen::Vector3d hip = pose.positions[size_t(limb.hip)];
-    const Eigen::Vector3d knee = pose.positions[size_t(limb.knee)];
-    const Eigen::Vector3d ankle = pose.positions[size_t(limb.ankle)];
-    if ((knee - hip).norm() < 1e-9 || (ankle - knee).norm() < 1e-9)
-        return;
+    Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+    double angle = std::numeric_limits<double>::quiet_NaN();
+};
+
+Hinge hingeOf(const Motion &motion, int frame, const LegJoints &limb, const Eigen::Vector3d &bend)
+{
+    Hinge h;
+    computeWorldPose(motion, frame, h.pose);
+    const Eigen::Vector3d hip = h.pose.positions[size_t(limb.hip)];
+    const Eigen::Vector3d knee = h.pose.positions[size_t(limb.knee)];
+    const Eigen::Vector3d ankle = h.pose.positions[size_t(limb.ankle)];
+    if (bend.isZero() || (knee - hip).norm() < 1e-9 || (ankle - knee).norm() < 1e-9)
+        return h;
     const Eigen::Vector3d u = (knee - hip).normalized(), v = (ankle - knee).normalized();
-    Eigen::Vector3d forward = pose.rotations[size_t(limb.hip)] * bend;
+    Eigen::Vector3d forward = h.pose.rotations[size_t(limb.hip)] * bend;
     forward -= forward.dot(u) * u;
-    if (forward.norm() < 1e-9)
+    if (forward.norm() < 1e-3)
+        return h;
+    h.axis = forward.normalized().cross(u);
+    h.angle = std::atan2(u.cross(v).dot(h.axis), u.dot(v));
+    return h;
+}
+
+} // namespace
+
+double hingeAngle(const Motion &motion, int frame, const LegJoints &limb,
+                  const Eigen::Vector3d &bend)
+{
+    return hingeOf(motion, frame, limb, bend).angle;
+}
+
+void keepHingeBendingForward(Motion &motion, int frame, const LegJoints &limb,
+                             const Eigen::Vector3d &bend, double from, double softness, double near)
+{
+    if (softness <= 0)
         return;
-    // The hinge's axis for a bend towards `forward`, and the bend about it: positive the way
-    // the limb bends, negative backwards.
-    const Eigen::Vector3d hinge = forward.normalized().cross(u);
-    const double angle = std::atan2(u.cross(v).dot(hinge), u.dot(v));
-    // More than a right angle backwards is a limb folded up past itself (a knee under a
-    // kneeling body), not one bent the wrong way.
-    if (angle >= least || angle < -std::numbers::pi / 2)
+    const Hinge h = hingeOf(motion, frame, limb, bend);
+    if (std::isnan(h.angle))
         return;
-    // Below `least` the bend eases towards straight (C1 at least, never reaching zero).
-    const double eased = least * std::exp((angle - least) / least);
-    const Eigen::Quaterniond turn(Eigen::AngleAxisd(eased - angle, hinge));
+    // The turn nearest `near`: a limb folded up past itself reads as bent backwards by nearly
+    // a half turn, and one that comes to it bending forwards is still folded.
+    double angle = h.angle;
+    if (std::isfinite(near))
+        angle += 2 * std::numbers::pi * std::round((near - angle) / (2 * std::numbers::pi));
+    if (angle >= from)
+        return;
+    // Below `from` the bend eases towards from - softness (C1 at `from`, never reaching it).
+    const double eased = from - softness + softness * std::exp((angle - from) / softness);
+    const Eigen::Quaterniond turn(Eigen::AngleAxisd(eased - angle, h.axis));
     const int parent = motion.skeleton().joint(limb.knee).parent;
     const Eigen::Quaterniond above =
-        parent < 0 ? Eigen::Quaterniond::Identity() : pose.rotations[size_t(parent)];
+        parent < 0 ? Eigen::Quaterniond::Identity() : h.pose.rotations[size_t(parent)];
     motion.rotation(frame, limb.knee) =
-        (above.conjugate() * turn * pose.rotations[size_t(limb.knee)]).normalized();
+        (above.conjugate() * turn * h.pose.rotations[size_t(limb.knee)]).normalized();
 }
 
 std::array<LegJoints, 2> legsOf(const HumanoidMap &map)
@@ -170,11 +199,14 @@ std::array<Eigen::Vector3d, 2> kneeBendsOf(const Motion &motion,
             const LegJoints &leg = legs[side];
             const Eigen::Vector3d hip = pose.positions[size_t(leg.hip)];
             const Eigen::Vector3d knee = pose.positions[size_t(leg.knee)];
-            const Eigen::Vector3d line = pose.positions[size_t(leg.ankle)] - hip;
-            if (line.norm() < 1e-9)
+            const Eigen::Vector3d ankle = pose.positions[size_t(leg.ankle)];
+            if ((knee - hip).norm() < 1e-9 || (ankle - knee).norm() < 1e-9)
                 continue;
-            const Eigen::Vector3d along = line.normalized();
-            const Eigen::Vector3d out = (knee - hip) - (knee - hip).dot(along) * along;
+            // The knee points against where the shin leaves the thigh's line: so at every bend,
+            // where the knee's offset from the hip-ankle line turns over past a right angle at
+            // the hip (a deep fold on a shin longer than the thigh).
+            const Eigen::Vector3d u = (knee - hip).normalized(), v = (ankle - knee).normalized();
+            const Eigen::Vector3d out = -(v - v.dot(u) * u);
             if (out.norm() > most[side]) {
                 most[side] = out.norm();
                 bends[side] = pose.rotations[size_t(leg.hip)].conjugate() * out.normalized();

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <limits>
 
 namespace ms {
 
@@ -32,8 +33,8 @@ TwoBoneIk solveTwoBone(const Eigen::Vector3d &hip, const Eigen::Vector3d &knee,
 // about the hip onto the target. A target where the end already is changes nothing, and one
 // that moves a little moves the knee a little, however bent or straight the limb: solveTwoBone
 // builds the knee afresh from the hip-target line, which spins it about that line when the end
-// comes close to the hip. Where the limb is nearly straight or folded its hinge leans on
-// `pole` (the way the knee points), so that it cannot bend backwards.
+// comes close to the hip. Where the limb is within a degree of straight or folded and has no
+// bend of its own, it bends away from `pole` (the way the knee points).
 TwoBoneIk bendTwoBone(const Eigen::Vector3d &hip, const Eigen::Vector3d &knee,
                       const Eigen::Vector3d &ankle, const Eigen::Vector3d &target,
                       const Eigen::Vector3d &pole);
@@ -61,17 +62,24 @@ Eigen::Vector3d reachWithLeg(Motion &motion, int frame, const LegJoints &leg,
                              const Eigen::Vector3d &target,
                              const Eigen::Vector3d &kneeBend = Eigen::Vector3d::Zero());
 
-// A hinge (knee, elbow) of `frame` of `motion` kept bending the way it bends (`bend`, as from
-// kneeBendsOf): where the limb is bent less than `least` radians that way, or the other way,
-// the shin turns about the hinge so that the bend eases smoothly towards straight and never
-// crosses it. Offsets that a warp adds to a clip's rotations are right at the keys but, added
-// to the clip's own bend between them, can bend a knee backwards.
+// The bend of a hinge (knee, elbow) at `frame` of `motion`: radians from straight, positive
+// the way `bend` (as from kneeBendsOf) says it bends, negative backwards; NaN where it says
+// nothing (no bend known, a bone of no length).
+double hingeAngle(const Motion &motion, int frame, const LegJoints &limb,
+                  const Eigen::Vector3d &bend);
+
+// Keeps a hinge bending the way it bends: where its bend (hingeAngle, taken the turn nearest
+// `near`, so that a limb folded up past itself stays folded) is below `from`, the shin turns
+// about the hinge so that the bend eases smoothly towards from - softness and never gets
+// there. Offsets that a warp adds to a clip's rotations are right at the keys but, added to the
+// clip's own bend between them, can bend a knee backwards.
 void keepHingeBendingForward(Motion &motion, int frame, const LegJoints &limb,
-                             const Eigen::Vector3d &bend, double least);
+                             const Eigen::Vector3d &bend, double from, double softness,
+                             double near = std::numeric_limits<double>::quiet_NaN());
 
 // The way each knee points, in its hip joint's own frame, at the frame of `motion` where that
-// leg is bent most (a hinge bends one way, so this holds for every frame); zero for a leg that
-// is never bent.
+// leg is nearest a right-angle bend (a hinge bends one way, so this holds for every frame);
+// zero for a leg that is never bent.
 std::array<Eigen::Vector3d, 2> kneeBendsOf(const Motion &motion,
                                            const std::array<LegJoints, 2> &legs);
 

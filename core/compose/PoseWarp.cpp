@@ -332,10 +332,14 @@ Result<PoseWarp::Warped> PoseWarp::warped(const Motion &clip, const HumanoidMap 
     // hold bends knees that point the right way, and once after, for what its reach undid.
     const std::array<LegJoints, 2> legs = legsOf(map);
     const std::array<Vector3d, 2> knees = kneeBendsOf(clip, legs);
+    // (A knee folded up past itself, as in the clip, stays folded.)
     auto kneesForward = [&](double least) {
         for (int f = first; f <= last; ++f)
             for (size_t side = 0; side < 2; ++side)
-                keepHingeBendingForward(out.motion, f, legs[side], knees[side], least);
+                if (const double clipBend = hingeAngle(clip, f, legs[side], knees[side]);
+                    !std::isnan(clipBend))
+                    keepHingeBendingForward(out.motion, f, legs[side], knees[side], least, least,
+                                            clipBend);
     };
     kneesForward(kLeastBend);
     // Feet the clip plants stay planted: the offsets turn the legs a little differently from
