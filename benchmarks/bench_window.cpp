@@ -187,7 +187,8 @@ int main(int argc, char *argv[])
         SketchKeyframe blank = storyboard->keyframe(board->currentKeyframe());
         blank.strokes.clear();
         blank.joints.reset();
-        undo->push(new SetDrawingCommand(storyboard, key, u"Clear"_qs, blank));
+        undo->push(new SetDrawingCommand(
+            storyboard, key, [] { return u"Clear"_qs; }, blank));
         QTest::qWait(400);
         SketchSynthesizer synthesizer{quint32(random()), DrawingStyle{}};
         SketchCamera camera;
@@ -242,8 +243,9 @@ int main(int argc, char *argv[])
                 const double played = docks->output() ? fingerprint(docks->output()->motion) : 0;
                 QElapsedTimer clock;
                 clock.start();
-                undo->push(new SetJointsCommand(storyboard, storyboard->keyAt(index),
-                                                u"Move joints"_qs, joints));
+                undo->push(new SetJointsCommand(
+                    storyboard, storyboard->keyAt(index), [] { return u"Move joints"_qs; },
+                    joints));
                 const double taken = waitFor(clock, [&] { return drawings() != was; });
                 const double shown = taken < 0 ? -1 : waitFor(clock, [&] {
                     return !docks->evaluator()->isBusy() && docks->output() &&

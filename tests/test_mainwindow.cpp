@@ -935,6 +935,23 @@ void TestMainWindow::languageSwitchesAtOnce()
         return false;
     };
     QCOMPARE(menuTitles().constFirst(), u"&File"_qs);
+    // History made in English: a macro, then a step of the storyboard's buttons.
+    QUndoStack *history = window.compositionDocks()->undoStack();
+    Storyboard *storyboard = window.document()->storyboard();
+    TranslatedCommand::beginMacro(history, [] { return StoryboardCommand::tr("Start a segment"); });
+    history->push(new SegmentStartCommand(storyboard, storyboard->keyAt(0), true));
+    TranslatedCommand::endMacro(history);
+    for (QAbstractButton *button : window.findChildren<QAbstractButton *>())
+        if (button->text() == u"Duplicate"_qs)
+            button->click();
+    QCOMPARE(history->undoText(), u"Duplicate keyframe"_qs);
+    auto undoAction = [&window] {
+        for (QAction *menu : window.menuBar()->actions())
+            for (QAction *action : menu->menu()->actions())
+                if (action->shortcut() == QKeySequence(QKeySequence::Undo))
+                    return action->text();
+        return QString();
+    };
     {
         SettingsDialog dialog(&window);
         QCOMPARE(dialog.languageField()->currentData().toString(), QString());
@@ -954,12 +971,18 @@ void TestMainWindow::languageSwitchesAtOnce()
     QCOMPARE(QLocale().language(), QLocale::Japanese);
     // Qt's own strings come from qtbase_ja (Debian's qt6-translations-l10n).
     QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), u"キャンセル"_qs);
+    // The history says what it holds in the language now, older steps and macros too.
+    QCOMPARE(history->undoText(), u"キーフレームを複製"_qs);
+    QCOMPARE(history->command(history->count() - 2)->text(), u"セグメントを開始"_qs);
+    QVERIFY2(undoAction().contains(u"キーフレームを複製"_qs), qPrintable(undoAction()));
 
     Translations::apply(u"en"_qs);
     QCoreApplication::processEvents();
     QCOMPARE(menuTitles().constFirst(), u"&File"_qs);
     QCOMPARE(dockTitle(u"storyboard"_qs), u"Storyboard"_qs);
     QVERIFY(hasButton(u"Duplicate"_qs));
+    QCOMPARE(history->undoText(), u"Duplicate keyframe"_qs);
+    QCOMPARE(history->command(history->count() - 2)->text(), u"Start a segment"_qs);
     QCOMPARE(QLocale().language(), QLocale::English);
     AppSettings::setLanguage(QString());
 }
@@ -1175,7 +1198,8 @@ void TestMainWindow::aKeyframeDrawnAgainBendsItsWarp()
     joints[toIndex(StickJoint::RightWrist)] = head + Eigen::Vector2d(30, 0);
     QElapsedTimer sinceEdit;
     sinceEdit.start();
-    docks->undoStack()->push(new SetJointsCommand(storyboard, key, u"Move joints"_qs, joints));
+    docks->undoStack()->push(new SetJointsCommand(
+        storyboard, key, [] { return u"Move joints"_qs; }, joints));
     QVERIFY(QTest::qWaitFor([&] { return node()->doubleListParameter(u"drawings"_qs) != before; },
                             10000));
     const qint64 taken = sinceEdit.elapsed();

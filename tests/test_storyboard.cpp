@@ -343,7 +343,7 @@ void TestStoryboard::theCurrentCardShowsItsDrawingAtOnce()
     const int empty = inkOf(5);
     // The first keyframe's drawing put on it, as a dropped pose is: the card shows it while
     // it is still the keyframe being drawn.
-    panel.insertKeyframe(sample().keyframes.front(), u"pose"_qs);
+    panel.insertKeyframe(sample().keyframes.front(), [] { return u"pose"_qs; });
     QCOMPARE(panel.currentKeyframe(), 5);
     QVERIFY2(inkOf(5) > empty + 10, qPrintable(QStringLiteral("%1 → %2").arg(empty).arg(inkOf(5))));
 }

@@ -14,6 +14,7 @@ add_library(motionsketch_widgets STATIC
     MotionBeltWidget.h MotionBeltWidget.cpp
     StoryboardCommands.h StoryboardCommands.cpp
     GraphCommands.h GraphCommands.cpp
+    TranslatedCommand.h TranslatedCommand.cpp
     NodeItem.h NodeItem.cpp
     EdgeItem.h EdgeItem.cpp
     NodeEditorScene.h NodeEditorScene.cpp

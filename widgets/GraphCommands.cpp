@@ -8,9 +8,9 @@
 
 namespace ms {
 
-GraphCommand::GraphCommand(MotionGraph *graph, const QString &text) : m_graph(graph)
+GraphCommand::GraphCommand(MotionGraph *graph, Text text)
+    : TranslatedCommand(std::move(text)), m_graph(graph)
 {
-    setText(text);
 }
 
 Status GraphCommand::apply()
@@ -104,8 +104,9 @@ QString nodeKindTitle(NodeKind kind)
 
 AddNodeCommand::AddNodeCommand(MotionGraph *graph, NodeKind kind, QPointF position,
                                const QVariantMap &parameters)
-    : GraphCommand(graph, GraphCommand::tr("Add %1 node").arg(nodeKindTitle(kind))), m_kind(kind),
-      m_position(position), m_parameters(parameters)
+    : GraphCommand(graph,
+                   [kind] { return GraphCommand::tr("Add %1 node").arg(nodeKindTitle(kind)); }),
+      m_kind(kind), m_position(position), m_parameters(parameters)
 {
 }
 
@@ -125,8 +126,9 @@ void AddNodeCommand::doUndo()
 
 RemoveItemsCommand::RemoveItemsCommand(MotionGraph *graph, const QList<int> &nodes,
                                        const std::vector<GraphEdge> &edges)
-    : GraphCommand(graph, nodes.isEmpty() ? GraphCommand::tr("Delete connection")
-                                          : GraphCommand::tr("Delete nodes"))
+    : GraphCommand(graph, [none = nodes.isEmpty()] {
+          return none ? GraphCommand::tr("Delete connection") : GraphCommand::tr("Delete nodes");
+      })
 {
     for (const int id : nodes)
         if (const GraphNode *node = graph->node(id))
@@ -137,7 +139,9 @@ RemoveItemsCommand::RemoveItemsCommand(MotionGraph *graph, const QList<int> &nod
             m_edges.push_back(e);
     }
     if (m_nodes.size() == 1)
-        setText(GraphCommand::tr("Delete %1 node").arg(nodeKindTitle(m_nodes.front().kind)));
+        say([kind = m_nodes.front().kind] {
+            return GraphCommand::tr("Delete %1 node").arg(nodeKindTitle(kind));
+        });
 }
 
 Status RemoveItemsCommand::doRedo()
@@ -160,10 +164,19 @@ void RemoveItemsCommand::doUndo()
 
 // ---- move ---------------------------------------------------------------------------------
 
+namespace {
+
+TranslatedCommand::Text movingText(qsizetype nodes)
+{
+    return [nodes] {
+        return nodes == 1 ? GraphCommand::tr("Move node") : GraphCommand::tr("Move nodes");
+    };
+}
+
+} // namespace
+
 MoveNodesCommand::MoveNodesCommand(MotionGraph *graph, int drag, const QHash<int, QPointF> &to)
-    : GraphCommand(graph,
-                   to.size() == 1 ? GraphCommand::tr("Move node") : GraphCommand::tr("Move nodes")),
-      m_drag(drag), m_to(to)
+    : GraphCommand(graph, movingText(to.size())), m_drag(drag), m_to(to)
 {
     for (auto it = to.begin(); it != to.end(); ++it)
         if (const GraphNode *node = graph->node(it.key()))
@@ -180,7 +193,7 @@ bool MoveNodesCommand::mergeWith(const QUndoCommand *other)
             m_from.insert(it.key(), move->m_from.value(it.key()));
         m_to.insert(it.key(), it.value());
     }
-    setText(m_to.size() == 1 ? GraphCommand::tr("Move node") : GraphCommand::tr("Move nodes"));
+    say(movingText(m_to.size()));
     // A drag that came back to where it started is no step at all.
     setObsolete(m_from == m_to);
     return true;
@@ -243,14 +256,16 @@ QString parameterTitle(NodeKind kind, const QString &name)
 
 SetParameterCommand::SetParameterCommand(MotionGraph *graph, int node, const QString &name,
                                          const QVariant &value, bool mergeable)
-    : GraphCommand(graph, GraphCommand::tr("Set %1").arg(name)), m_node(node), m_name(name),
-      m_value(value), m_mergeable(mergeable)
+    : GraphCommand(graph, [name] { return GraphCommand::tr("Set %1").arg(name); }), m_node(node),
+      m_name(name), m_value(value), m_mergeable(mergeable)
 {
     if (const GraphNode *n = graph->node(node)) {
         m_before = n->parameters;
-        setText(GraphCommand::tr("Set %1 of %2 node %3")
-                    .arg(parameterTitle(n->kind, name), nodeKindTitle(n->kind))
-                    .arg(node));
+        say([kind = n->kind, name, node] {
+            return GraphCommand::tr("Set %1 of %2 node %3")
+                .arg(parameterTitle(kind, name), nodeKindTitle(kind))
+                .arg(node);
+        });
     }
     for (const GraphEdge &e : graph->edges())
         if (e.to == node)
@@ -288,7 +303,7 @@ void SetParameterCommand::doUndo()
 // ---- edges --------------------------------------------------------------------------------
 
 ConnectCommand::ConnectCommand(MotionGraph *graph, const GraphEdge &edge)
-    : GraphCommand(graph, GraphCommand::tr("Connect nodes")), m_edge(edge)
+    : GraphCommand(graph, [] { return GraphCommand::tr("Connect nodes"); }), m_edge(edge)
 {
     m_replaced = graph->edgeInto(edge.to, edge.port);
     if (m_replaced == edge)
@@ -313,7 +328,7 @@ void ConnectCommand::doUndo()
 }
 
 DisconnectCommand::DisconnectCommand(MotionGraph *graph, const GraphEdge &edge)
-    : GraphCommand(graph, GraphCommand::tr("Disconnect nodes")), m_edge(edge)
+    : GraphCommand(graph, [] { return GraphCommand::tr("Disconnect nodes"); }), m_edge(edge)
 {
 }
 
@@ -329,9 +344,8 @@ void DisconnectCommand::doUndo()
 
 // ---- the whole graph ----------------------------------------------------------------------
 
-ReplaceGraphCommand::ReplaceGraphCommand(MotionGraph *graph, MotionGraph replacement,
-                                         const QString &text)
-    : GraphCommand(graph, text), m_other(std::move(replacement))
+ReplaceGraphCommand::ReplaceGraphCommand(MotionGraph *graph, MotionGraph replacement, Text text)
+    : GraphCommand(graph, std::move(text)), m_other(std::move(replacement))
 {
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "Result.h"
+#include "TranslatedCommand.h"
 #include "graph/MotionGraph.h"
 
 #include <QCoreApplication>
@@ -20,7 +21,7 @@ namespace ms {
 // index changes. A command is applied once before it is pushed (pushGraphCommand), so that an
 // edit the graph refuses (a cycle, a second Output) never reaches the stack and its reason can
 // be shown; the stack's own first redo() then does nothing.
-class GraphCommand : public QUndoCommand
+class GraphCommand : public TranslatedCommand
 {
     Q_DECLARE_TR_FUNCTIONS(GraphCommand)
 public:
@@ -30,7 +31,7 @@ public:
     Status apply();
 
 protected:
-    GraphCommand(MotionGraph *graph, const QString &text);
+    GraphCommand(MotionGraph *graph, Text text);
     virtual Status doRedo() = 0;
     virtual void doUndo() = 0;
     MotionGraph &graph() const { return *m_graph; }
@@ -165,7 +166,7 @@ private:
 class ReplaceGraphCommand : public GraphCommand
 {
 public:
-    ReplaceGraphCommand(MotionGraph *graph, MotionGraph replacement, const QString &text);
+    ReplaceGraphCommand(MotionGraph *graph, MotionGraph replacement, Text text);
 
 protected:
     Status doRedo() override;

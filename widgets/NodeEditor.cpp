@@ -541,10 +541,10 @@ void NodeEditor::finishConnectionDrag(const QPointF &scenePos)
         refuse(edge->to, status.error());
         return;
     }
-    m_stack->beginMacro(tr("Reconnect nodes"));
+    TranslatedCommand::beginMacro(m_stack, [] { return tr("Reconnect nodes"); });
     m_stack->push(disconnectCommand.release());
     m_stack->push(connectCommand.release());
-    m_stack->endMacro();
+    TranslatedCommand::endMacro(m_stack);
 }
 
 } // namespace ms

@@ -240,14 +240,15 @@ void SketchCanvas::setLeftPen(bool left)
 void SketchCanvas::clear()
 {
     if (!keyframe().strokes.empty() || keyframe().joints)
-        push(
-            new SetDrawingCommand(m_storyboard, m_key, StoryboardCommand::tr("Clear drawing"), {}));
+        push(new SetDrawingCommand(m_storyboard, m_key,
+                                   [] { return StoryboardCommand::tr("Clear drawing"); }, {}));
 }
 
 void SketchCanvas::resetJoints()
 {
     if (keyframe().joints)
-        push(new SetJointsCommand(m_storyboard, m_key, tr("Reset joints"), std::nullopt));
+        push(new SetJointsCommand(
+            m_storyboard, m_key, [] { return tr("Reset joints"); }, std::nullopt));
 }
 
 void SketchCanvas::setAnyLimbs()
@@ -257,12 +258,13 @@ void SketchCanvas::setAnyLimbs()
     limbs.rightArm = m_anyRightArm->isChecked();
     limbs.legs = m_anyLegs->isChecked();
     if (limbs != keyframe().anyLimbs)
-        push(new SetAnyLimbsCommand(m_storyboard, m_key, tr("Mark limbs as any"), limbs));
+        push(new SetAnyLimbsCommand(
+            m_storyboard, m_key, [] { return tr("Mark limbs as any"); }, limbs));
 }
 
-void SketchCanvas::replaceDrawing(const SketchKeyframe &drawing, const QString &undoText)
+void SketchCanvas::replaceDrawing(const SketchKeyframe &drawing, TranslatedCommand::Text undoText)
 {
-    push(new SetDrawingCommand(m_storyboard, m_key, undoText, drawing));
+    push(new SetDrawingCommand(m_storyboard, m_key, std::move(undoText), drawing));
 }
 
 void SketchCanvas::push(QUndoCommand *command)
@@ -405,9 +407,10 @@ void SketchCanvas::release(const QSinglePointEvent &event)
                 any->rightArm = any->rightArm || gone(StickJoint::RightWrist);
                 any->legs = any->legs || gone(StickJoint::LeftAnkle);
             }
-            push(new SetJointsCommand(m_storyboard, m_key,
-                                      tr("Move %1").arg(StickFigureOverlay::jointName(joint)),
-                                      StickFigureOverlay::moved(*shown, joint, m_dragPos), any));
+            push(new SetJointsCommand(
+                m_storyboard, m_key,
+                [joint] { return tr("Move %1").arg(StickFigureOverlay::jointName(joint)); },
+                StickFigureOverlay::moved(*shown, joint, m_dragPos), any));
         }
         viewport()->update();
     }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "Result.h"
+#include "TranslatedCommand.h"
 #include "sketch/Sketch.h"
 #include "sketch/SketchRecognizer.h"
 
@@ -93,7 +94,7 @@ public slots:
     void clear();       // all strokes and placed joints, one undo step
     void resetJoints(); // back to the recognised joints, one undo step
     // The drawing (strokes and placed joints, not the time) becomes drawing's, one undo step.
-    void replaceDrawing(const ms::SketchKeyframe &drawing, const QString &undoText);
+    void replaceDrawing(const ms::SketchKeyframe &drawing, ms::TranslatedCommand::Text undoText);
 
 signals:
     // The drawing shown changed (an edit, its undo or redo).

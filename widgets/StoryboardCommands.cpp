@@ -5,6 +5,7 @@
 #include <QUndoStack>
 
 #include <memory>
+#include <utility>
 
 namespace ms {
 
@@ -18,10 +19,9 @@ void StoryboardCommand::apply(QUndoStack *stack, QUndoCommand *command)
     owned->redo();
 }
 
-StoryboardCommand::StoryboardCommand(Storyboard *storyboard, int key, const QString &text)
-    : m_storyboard(storyboard), m_key(key)
+StoryboardCommand::StoryboardCommand(Storyboard *storyboard, int key, Text text)
+    : TranslatedCommand(std::move(text)), m_storyboard(storyboard), m_key(key)
 {
-    setText(text);
 }
 
 namespace {
@@ -37,7 +37,7 @@ const SketchKeyframe *keyframeOf(const Storyboard *storyboard, int key)
 // StoryboardCommand::tr, spelt out: lupdate does not give a subclass its base's
 // Q_DECLARE_TR_FUNCTIONS context, and would file these strings under the subclass.
 AddStrokeCommand::AddStrokeCommand(Storyboard *storyboard, int key, Stroke stroke)
-    : StoryboardCommand(storyboard, key, StoryboardCommand::tr("Draw stroke")),
+    : StoryboardCommand(storyboard, key, [] { return StoryboardCommand::tr("Draw stroke"); }),
       m_stroke(std::move(stroke))
 {
 }
@@ -55,7 +55,8 @@ void AddStrokeCommand::undo()
 }
 
 EraseStrokeCommand::EraseStrokeCommand(Storyboard *storyboard, int key, int index)
-    : StoryboardCommand(storyboard, key, StoryboardCommand::tr("Erase stroke")), m_index(index)
+    : StoryboardCommand(storyboard, key, [] { return StoryboardCommand::tr("Erase stroke"); }),
+      m_index(index)
 {
     if (const SketchKeyframe *k = keyframeOf(storyboard, key);
         k && index >= 0 && index < int(k->strokes.size()))
@@ -74,9 +75,9 @@ void EraseStrokeCommand::undo()
         storyboard()->insertStroke(key(), m_index, m_stroke);
 }
 
-SetDrawingCommand::SetDrawingCommand(Storyboard *storyboard, int key, const QString &text,
+SetDrawingCommand::SetDrawingCommand(Storyboard *storyboard, int key, Text text,
                                      SketchKeyframe after)
-    : StoryboardCommand(storyboard, key, text), m_after(std::move(after))
+    : StoryboardCommand(storyboard, key, std::move(text)), m_after(std::move(after))
 {
     if (const SketchKeyframe *k = keyframeOf(storyboard, key))
         m_before = *k;
@@ -94,10 +95,11 @@ void SetDrawingCommand::undo()
         storyboard()->setDrawing(key(), m_before.strokes, m_before.joints);
 }
 
-SetJointsCommand::SetJointsCommand(Storyboard *storyboard, int key, const QString &text,
+SetJointsCommand::SetJointsCommand(Storyboard *storyboard, int key, Text text,
                                    std::optional<SketchJoints> after,
                                    std::optional<AnyLimbs> anyLimbs)
-    : StoryboardCommand(storyboard, key, text), m_after(std::move(after)), m_anyAfter(anyLimbs)
+    : StoryboardCommand(storyboard, key, std::move(text)), m_after(std::move(after)),
+      m_anyAfter(anyLimbs)
 {
     if (const SketchKeyframe *k = keyframeOf(storyboard, key)) {
         m_before = k->joints;
@@ -123,9 +125,8 @@ void SetJointsCommand::undo()
         storyboard()->setAnyLimbs(key(), m_anyBefore);
 }
 
-SetAnyLimbsCommand::SetAnyLimbsCommand(Storyboard *storyboard, int key, const QString &text,
-                                       AnyLimbs after)
-    : StoryboardCommand(storyboard, key, text), m_after(after)
+SetAnyLimbsCommand::SetAnyLimbsCommand(Storyboard *storyboard, int key, Text text, AnyLimbs after)
+    : StoryboardCommand(storyboard, key, std::move(text)), m_after(after)
 {
     if (const SketchKeyframe *k = keyframeOf(storyboard, key))
         m_before = k->anyLimbs;
@@ -144,14 +145,15 @@ void SetAnyLimbsCommand::undo()
 }
 
 KeyframeCommand::KeyframeCommand(Storyboard *storyboard, int index, SketchKeyframe keyframe,
-                                 const QString &text)
-    : StoryboardCommand(storyboard, storyboard->newKey(), text), m_adds(true), m_index(index),
-      m_keyframe(std::move(keyframe))
+                                 Text text)
+    : StoryboardCommand(storyboard, storyboard->newKey(), std::move(text)), m_adds(true),
+      m_index(index), m_keyframe(std::move(keyframe))
 {
 }
 
-KeyframeCommand::KeyframeCommand(Storyboard *storyboard, int index, const QString &text)
-    : StoryboardCommand(storyboard, storyboard->keyAt(index), text), m_adds(false), m_index(index)
+KeyframeCommand::KeyframeCommand(Storyboard *storyboard, int index, Text text)
+    : StoryboardCommand(storyboard, storyboard->keyAt(index), std::move(text)), m_adds(false),
+      m_index(index)
 {
 }
 
@@ -176,7 +178,8 @@ void KeyframeCommand::take()
 }
 
 RetimeCommand::RetimeCommand(Storyboard *storyboard, int key, double to)
-    : StoryboardCommand(storyboard, key, StoryboardCommand::tr("Move keyframe in time")),
+    : StoryboardCommand(storyboard, key,
+                        [] { return StoryboardCommand::tr("Move keyframe in time"); }),
       m_from(to), m_to(to)
 {
     if (const SketchKeyframe *k = keyframeOf(storyboard, key))
@@ -206,8 +209,10 @@ bool RetimeCommand::mergeWith(const QUndoCommand *other)
 
 SegmentStartCommand::SegmentStartCommand(Storyboard *storyboard, int key, bool starts)
     : StoryboardCommand(storyboard, key,
-                        starts ? StoryboardCommand::tr("Start a segment")
-                               : StoryboardCommand::tr("Join the segment before")),
+                        [starts] {
+                            return starts ? StoryboardCommand::tr("Start a segment")
+                                          : StoryboardCommand::tr("Join the segment before");
+                        }),
       m_starts(starts)
 {
 }

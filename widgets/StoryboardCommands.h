@@ -1,5 +1,6 @@
 #pragma once
 
+#include "TranslatedCommand.h"
 #include "sketch/Sketch.h"
 
 #include <QCoreApplication>
@@ -19,7 +20,7 @@ class Storyboard;
 // start. Each names its keyframe by key, so it acts on that keyframe wherever the keyframe now
 // sits; the views follow the model's signals to the keyframe it changed. Only a move in time
 // merges (spin-box steps on one keyframe). A command whose storyboard is gone does nothing.
-class StoryboardCommand : public QUndoCommand
+class StoryboardCommand : public TranslatedCommand
 {
     Q_DECLARE_TR_FUNCTIONS(StoryboardCommand)
 public:
@@ -27,7 +28,7 @@ public:
     static void apply(QUndoStack *stack, QUndoCommand *command);
 
 protected:
-    StoryboardCommand(Storyboard *storyboard, int key, const QString &text);
+    StoryboardCommand(Storyboard *storyboard, int key, Text text);
     Storyboard *storyboard() const { return m_storyboard; }
     int key() const { return m_key; }
 
@@ -64,7 +65,7 @@ private:
 class SetDrawingCommand : public StoryboardCommand
 {
 public:
-    SetDrawingCommand(Storyboard *storyboard, int key, const QString &text, SketchKeyframe after);
+    SetDrawingCommand(Storyboard *storyboard, int key, Text text, SketchKeyframe after);
     void redo() override;
     void undo() override;
 
@@ -78,8 +79,7 @@ private:
 class SetJointsCommand : public StoryboardCommand
 {
 public:
-    SetJointsCommand(Storyboard *storyboard, int key, const QString &text,
-                     std::optional<SketchJoints> after,
+    SetJointsCommand(Storyboard *storyboard, int key, Text text, std::optional<SketchJoints> after,
                      std::optional<AnyLimbs> anyLimbs = std::nullopt);
     void redo() override;
     void undo() override;
@@ -94,7 +94,7 @@ private:
 class SetAnyLimbsCommand : public StoryboardCommand
 {
 public:
-    SetAnyLimbsCommand(Storyboard *storyboard, int key, const QString &text, AnyLimbs after);
+    SetAnyLimbsCommand(Storyboard *storyboard, int key, Text text, AnyLimbs after);
     void redo() override;
     void undo() override;
 
@@ -109,10 +109,9 @@ class KeyframeCommand : public StoryboardCommand
 {
 public:
     // Adds keyframe at index under a new key.
-    KeyframeCommand(Storyboard *storyboard, int index, SketchKeyframe keyframe,
-                    const QString &text);
+    KeyframeCommand(Storyboard *storyboard, int index, SketchKeyframe keyframe, Text text);
     // Removes the keyframe at index.
-    KeyframeCommand(Storyboard *storyboard, int index, const QString &text);
+    KeyframeCommand(Storyboard *storyboard, int index, Text text);
     void redo() override { m_adds ? put() : take(); }
     void undo() override { m_adds ? take() : put(); }
 

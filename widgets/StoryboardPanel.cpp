@@ -122,14 +122,15 @@ void StoryboardPanel::dropEvent(QDropEvent *event)
     }
 }
 
-void StoryboardPanel::insertKeyframe(const SketchKeyframe &drawing, const QString &undoText)
+void StoryboardPanel::insertKeyframe(const SketchKeyframe &drawing,
+                                     TranslatedCommand::Text undoText)
 {
     const SketchKeyframe &current = m_board->keyframe(m_current);
-    m_stack->beginMacro(undoText);
+    TranslatedCommand::beginMacro(m_stack, undoText);
     if (!current.strokes.empty() || current.joints)
         addKeyframe(); // and makes it the current one
     push(new SetDrawingCommand(m_board, m_board->keyAt(m_current), undoText, drawing));
-    m_stack->endMacro();
+    TranslatedCommand::endMacro(m_stack);
 }
 
 void StoryboardPanel::nextKeyframe()
@@ -232,14 +233,15 @@ void StoryboardPanel::addKeyframe()
 {
     SketchKeyframe next;
     next.time = m_board->sketch().keyframes.back().time + kDefaultSpacing;
-    push(new KeyframeCommand(m_board, m_board->size(), next, tr("Add keyframe")));
+    push(new KeyframeCommand(m_board, m_board->size(), next, [] { return tr("Add keyframe"); }));
 }
 
 void StoryboardPanel::duplicateKeyframe()
 {
     SketchKeyframe copy = m_board->keyframe(m_current);
     copy.time = m_board->sketch().keyframes.back().time + kDefaultSpacing;
-    push(new KeyframeCommand(m_board, m_board->size(), copy, tr("Duplicate keyframe")));
+    push(new KeyframeCommand(m_board, m_board->size(), copy,
+                             [] { return tr("Duplicate keyframe"); }));
 }
 
 void StoryboardPanel::removeKeyframe()
@@ -248,7 +250,7 @@ void StoryboardPanel::removeKeyframe()
         m_canvas->clear();
         return;
     }
-    push(new KeyframeCommand(m_board, m_current, tr("Remove keyframe")));
+    push(new KeyframeCommand(m_board, m_current, [] { return tr("Remove keyframe"); }));
 }
 
 void StoryboardPanel::changeEvent(QEvent *event)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "TranslatedCommand.h"
 #include "models/FrameReference.h"
 #include "sketch/Sketch.h"
 
@@ -54,7 +55,7 @@ public:
     SketchCanvas *canvas() const { return m_canvas; }
     // A drawing for the storyboard: it fills the current keyframe when that is empty, else it
     // becomes a new keyframe after the last. One undo step on that keyframe.
-    void insertKeyframe(const SketchKeyframe &drawing, const QString &undoText);
+    void insertKeyframe(const SketchKeyframe &drawing, TranslatedCommand::Text undoText);
 
 public slots:
     void addKeyframe();

@@ -143,7 +143,7 @@ void CompositionController::keepChoiceAmongResults(int segment)
 
 bool CompositionController::generate()
 {
-    if (!compose(m_document->pins(), tr("Generate motion")))
+    if (!compose(m_document->pins(), [] { return tr("Generate motion"); }))
         return false;
     const Composition *composition = m_docks->composition();
     QStringList parts;
@@ -186,7 +186,9 @@ bool CompositionController::useResult(int segment, int row)
         }
     std::map<int, SearchResult> pins = m_document->pins();
     pins[segment] = result;
-    if (!compose(std::move(pins), tr("Use %1 for segment %2").arg(name).arg(segment + 1)))
+    if (!compose(std::move(pins), [name, segment] {
+            return tr("Use %1 for segment %2").arg(name).arg(segment + 1);
+        }))
         return false;
     emit pinned(segment, true);
     emit statusMessage(tr("Segment %1 now uses %2 (result %3) and the motion is composed "
@@ -198,7 +200,8 @@ bool CompositionController::useResult(int segment, int row)
 }
 
 // Every segment: its pinned result, or the composer's pick among its best.
-bool CompositionController::compose(std::map<int, SearchResult> pins, const QString &undoText)
+bool CompositionController::compose(std::map<int, SearchResult> pins,
+                                    TranslatedCommand::Text undoText)
 {
     const int count = m_segments->rowCount();
     if (!m_database || count == 0) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "TranslatedCommand.h"
 #include "search/SearchEngine.h"
 
 #include <QObject>
@@ -70,7 +71,7 @@ protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
-    bool compose(std::map<int, SearchResult> pins, const QString &undoText);
+    bool compose(std::map<int, SearchResult> pins, TranslatedCommand::Text undoText);
     int rowOf(int segment, const SearchResult &result) const;
     QString clipName(const SearchResult &result) const;
     void useCurrent();

@@ -36,8 +36,8 @@ class ComposeCommand : public ReplaceGraphCommand
 {
 public:
     ComposeCommand(MotionGraph *graph, MotionGraph replacement, CompositionState *live,
-                   CompositionState state, const QString &text)
-        : ReplaceGraphCommand(graph, std::move(replacement), text), m_live(live),
+                   CompositionState state, Text text)
+        : ReplaceGraphCommand(graph, std::move(replacement), std::move(text)), m_live(live),
           m_state(std::move(state))
     {
     }
@@ -384,7 +384,7 @@ void CompositionDocks::useCharacter(const QString &path)
 }
 
 void CompositionDocks::compose(std::shared_ptr<const Composition> composition,
-                               std::map<int, SearchResult> pins, const QString &undoText)
+                               std::map<int, SearchResult> pins, TranslatedCommand::Text undoText)
 {
     if (!composition)
         return;
@@ -398,7 +398,8 @@ void CompositionDocks::compose(std::shared_ptr<const Composition> composition,
     CompositionState state{std::move(composition), std::move(pins),
                            m_sketch ? m_sketch() : QByteArray()};
     m_stack->push(new ComposeCommand(m_document->graph(), std::move(graph),
-                                     &m_document->composition(), std::move(state), undoText));
+                                     &m_document->composition(), std::move(state),
+                                     std::move(undoText)));
 }
 
 void CompositionDocks::setGraph(MotionGraph graph, std::shared_ptr<const Character> playsOn)

@@ -74,7 +74,7 @@ public:
     // The composer's graph in place of the graph there (hand edits and all), with the pins it
     // was made with, as one undo step named `undoText`.
     void compose(std::shared_ptr<const Composition> composition, std::map<int, SearchResult> pins,
-                 const QString &undoText);
+                 TranslatedCommand::Text undoText);
     // A graph from elsewhere (an opened project); the composition is then unknown. Steps of
     // the graph that was there leave the history (which the opener starts again anyway).
     // playsOn: the skeleton its clips met on (a project's database-clip character), used when

@@ -10,6 +10,7 @@
 #include "SkeletonViewFactory.h"
 #include "SkeletonViewport.h"
 #include "StoryboardPanel.h"
+#include "TranslatedCommand.h"
 #include "database/MotionDatabase.h"
 #include "demo/DemoLibrary.h"
 #include "gui/AppSettings.h"
@@ -168,6 +169,7 @@ void MainWindow::changeEvent(QEvent *event)
 
 void MainWindow::retranslateUi()
 {
+    TranslatedCommand::retranslate(m_history); // before the undo actions are made again
     m_layout->retranslate();
     m_resultsPanel->retranslateUi();
     m_composer->retranslate();

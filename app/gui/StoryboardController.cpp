@@ -53,8 +53,11 @@ bool StoryboardController::usePose(const FrameReference &frame)
     }
     const QString name = QFileInfo(frame.motion).completeBaseName();
     const QString frameText = FrameNumbering::text(frame.frame);
-    m_storyboard->insertKeyframe(PoseKeyframe::fromPose(*pose, SketchCanvas::canvasRect().size()),
-                                 tr("Pose of %1, frame %2").arg(name, frameText));
+    m_storyboard->insertKeyframe(
+        PoseKeyframe::fromPose(*pose, SketchCanvas::canvasRect().size()),
+        [name, number = frame.frame] {
+            return tr("Pose of %1, frame %2").arg(name, FrameNumbering::text(number));
+        });
     emit statusMessage(tr("Keyframe %1 is the pose of %2 at frame %3: edit it like a drawing, "
                           "the search follows")
                            .arg(m_storyboard->currentKeyframe() + 1)
