@@ -74,6 +74,7 @@ private slots:
     void aFilesOwnLayoutFollowsAddAndRemove();
     void theCurrentCardShowsItsDrawingAtOnce();
     void closeKeyframesGetCardsOfTheirOwn();
+    void undoStepsSayThemselvesAgain();
 };
 
 void TestStoryboard::keyframesSitAtTheirTimes()
@@ -277,6 +278,29 @@ void TestStoryboard::removedKeyframeComesBackWithItsHistory()
     panel.undoStack()->redo();
     panel.undoStack()->redo();
     QCOMPARE(panel.sketch().keyframes.size(), size_t(4));
+}
+
+void TestStoryboard::undoStepsSayThemselvesAgain()
+{
+    // Each time the language changes the history says its steps again, macros included; a
+    // stack with other children (here a plain QObject) is no trouble.
+    QUndoStack stack;
+    new QObject(&stack);
+    int said = 0;
+    TranslatedCommand::beginMacro(&stack, [&said] { return u"macro %1"_qs.arg(said++); });
+    stack.push(new TranslatedCommand([&said] { return u"step %1"_qs.arg(said++); }));
+    TranslatedCommand::endMacro(&stack);
+    stack.push(new TranslatedCommand([] { return u"later"_qs; }));
+    QCOMPARE(stack.text(0), u"macro 0"_qs);
+    QCOMPARE(stack.command(0)->child(0)->text(), u"step 1"_qs);
+    TranslatedCommand::retranslate(&stack);
+    QCOMPARE(stack.text(0), u"macro 2"_qs);
+    QCOMPARE(stack.command(0)->child(0)->text(), u"step 3"_qs);
+    QCOMPARE(stack.text(1), u"later"_qs);
+    // A macro someone else renamed since keeps that name.
+    const_cast<QUndoCommand *>(stack.command(0))->setText(u"renamed"_qs);
+    TranslatedCommand::retranslate(&stack);
+    QCOMPARE(stack.text(0), u"renamed"_qs);
 }
 
 QTEST_MAIN(TestStoryboard)

@@ -16,13 +16,20 @@ namespace {
 class MacroTexts : public QObject
 {
 public:
-    explicit MacroTexts(QUndoStack *stack) : QObject(stack) {}
+    explicit MacroTexts(QUndoStack *stack) : QObject(stack) { setObjectName(name()); }
 
+    // Found by name: without Q_OBJECT, findChild<MacroTexts *> would take any child.
+    static MacroTexts *find(QUndoStack *stack)
+    {
+        return dynamic_cast<MacroTexts *>(
+            stack->findChild<QObject *>(name(), Qt::FindDirectChildrenOnly));
+    }
     static MacroTexts *of(QUndoStack *stack)
     {
-        auto *texts = stack->findChild<MacroTexts *>(QString(), Qt::FindDirectChildrenOnly);
+        MacroTexts *texts = find(stack);
         return texts ? texts : new MacroTexts(stack);
     }
+    static QString name() { return QStringLiteral("ms::MacroTexts"); }
 
     std::vector<TranslatedCommand::Text> open; // begun, not yet ended (macros nest)
     QHash<const QUndoCommand *, std::pair<QString, TranslatedCommand::Text>> made;
@@ -63,7 +70,7 @@ void TranslatedCommand::sayAgain()
 
 void TranslatedCommand::retranslate(QUndoStack *stack)
 {
-    MacroTexts *macros = stack->findChild<MacroTexts *>(QString(), Qt::FindDirectChildrenOnly);
+    MacroTexts *macros = MacroTexts::find(stack);
     // The stack hands its steps out as const; their texts are theirs to change.
     for (int i = 0; i < stack->count(); ++i)
         sayAllAgain(const_cast<QUndoCommand *>(stack->command(i)), macros);
