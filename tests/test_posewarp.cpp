@@ -53,6 +53,7 @@ private slots:
     void keyWeightsPassThroughTheKeysAndFade();
     void fitFindsTheViewADrawingWasMadeFrom();
     void warpReachesTheDrawnPose();
+    void straightDrawnLimbShowsStraight();
     void followZeroIsTheClip();
     void followHalfGoesHalfWay();
     void warpKeepsPlantedFeetStill();
@@ -173,6 +174,63 @@ void TestPoseWarp::warpReachesTheDrawnPose()
     // A third of the reach away, the pose is nearer the clip's than the key is.
     QVERIFY2(gapAt(key - reach * 2 / 3) < gapAt(key),
              qPrintable(u"%1 against %2"_qs.arg(gapAt(key - reach * 2 / 3)).arg(gapAt(key))));
+}
+
+// A leg drawn as one straight stroke has no corner for its knee; the recogniser guesses the
+// knee along the stroke and weighs it nothing. The leg must still show straight from the view
+// it was drawn from, its bend turned into the depth the drawing cannot show, as far as a hip
+// turns a leg: seen from half way between the front and the side, it can; from the side,
+// where the knee would have to point sideways, it turns no further than kMostSwivel.
+void TestPoseWarp::straightDrawnLimbShowsStraight()
+{
+    LOAD(walk, kWalk);
+    const HumanoidMap map = *HumanoidMap::detect(walk);
+    const int hip = map.joint(S::LeftHip), knee = map.joint(S::LeftKnee),
+              ankle = map.joint(S::LeftAnkle);
+    const double height = test::motionBodyHeight(walk);
+    // How far the knee shows off the line from hip to ankle, seen from `view`, in heights.
+    auto offLine = [&](const Motion &m, int f, const DrawingFit &view) {
+        const std::vector<Eigen::Vector3d> p = worldPositions(m, f);
+        const Eigen::Vector2d a = view.project(p[size_t(hip)]), b = view.project(p[size_t(ankle)]);
+        const Eigen::Vector2d k = view.project(p[size_t(knee)]);
+        const Eigen::Vector2d along = (b - a).normalized();
+        return std::abs((k - a).x() * along.y() - (k - a).y() * along.x()) / height;
+    };
+    // The frame whose left knee bends most.
+    const std::array<LegJoints, 2> legs = legsOf(map);
+    const Eigen::Vector3d bend = kneeBendsOf(walk, legs)[0];
+    int key = 60;
+    for (int f = 60; f < 160; ++f)
+        if (hingeAngle(walk, f, legs[0], bend) > hingeAngle(walk, key, legs[0], bend))
+            key = f;
+    const double side = std::numbers::pi / 2 - bodyHeading(stickAt(walk, map, key));
+    for (const double yaw : {side - std::numbers::pi / 4, side}) {
+        DrawnPose drawing = drawingOf(stickAt(walk, map, key), yaw, 0);
+        const double before =
+            offLine(walk, key, DrawingFit::best({stickAt(walk, map, key)}, {drawing}));
+        QVERIFY2(before > 0.05, qPrintable(QString::number(before)));
+        // Drawn straight from the pelvis to where the ankle is: the knee guessed half way.
+        drawing.joints[size_t(toIndex(S::LeftKnee))] =
+            0.5 * (drawing.at(S::Pelvis) + drawing.at(S::LeftAnkle));
+        drawing.weights[size_t(toIndex(S::LeftKnee))] = DrawnPose::kGuessed;
+
+        Result<PoseWarp::Warped> warped = PoseWarp::warped(walk, map, {key}, {drawing}, 1.0);
+        QVERIFY2(warped.ok(), qPrintable(warped.error()));
+        const double after = offLine(warped->motion, key, warped->fit);
+        qInfo("frame %d, %.0f deg from the side: the knee %.4f heights off the line as "
+              "captured, %.4f as warped",
+              key, (side - yaw) * 180 / std::numbers::pi, before, after);
+        if (yaw != side)
+            QVERIFY2(after < 0.01, qPrintable(QString::number(after)));
+        else // the knee turned by no more than kMostSwivel out of the picture
+            QVERIFY2(after > 0.9 * std::cos(PoseWarp::kMostSwivel) * before && after < before,
+                     qPrintable(u"%1 against %2"_qs.arg(after).arg(before)));
+        // It bends as much as it did: only the way it bends turned.
+        const double was = hingeAngle(walk, key, legs[0], bend);
+        const double now = hingeAngle(warped->motion, key, legs[0], bend);
+        QVERIFY2(std::abs(now - was) < 2 * std::numbers::pi / 180,
+                 qPrintable(u"%1 against %2 rad"_qs.arg(now).arg(was)));
+    }
 }
 
 void TestPoseWarp::followZeroIsTheClip()

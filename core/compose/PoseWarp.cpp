@@ -87,6 +87,36 @@ void aim(Poser &poser, const DrawingFit &view, int joint, const Vector3d &tip,
     poser.turn(joint, Quaterniond::FromTwoVectors(tip - pivot, aimed(view, pivot, tip, target)));
 }
 
+// Turns a limb about the line from its root to its end, which keeps where the end is and how
+// far the limb bends, until its middle joint shows `across` to the side of that line (signed,
+// to the left of the line from root to end, in world units): how a limb drawn too straight for
+// a corner still tells where its bend shows. Of the two turns that do so the smaller, and no
+// more than kMostSwivel.
+void swivel(Poser &poser, const DrawingFit &view, int root, int middle, int end, double across)
+{
+    const Vector3d base = poser.at(root);
+    const Vector3d axis = (poser.at(end) - base).normalized();
+    const Vector2d line = view.project(poser.at(end)) - view.project(base);
+    if (!axis.allFinite() || line.norm() < 1e-9)
+        return;
+    const Vector2d left = Vector2d(-line.y(), line.x()).normalized();
+    Vector3d side = left.x() * view.right + left.y() * view.up;
+    side = (side - side.dot(axis) * axis).normalized();
+    const Vector3d other = axis.cross(side);
+    Vector3d bend = poser.at(middle) - base;
+    bend -= bend.dot(axis) * axis;
+    const double radius = bend.norm();
+    if (radius < 1e-9 || !side.allFinite())
+        return;
+    const double now = std::atan2(bend.dot(other), bend.dot(side));
+    const double wanted = std::acos(std::clamp(across / radius, -1.0, 1.0));
+    auto turnTo = [&](double angle) { return std::remainder(angle - now, 2 * std::numbers::pi); };
+    const double a = turnTo(wanted), b = turnTo(-wanted);
+    const double turn = std::clamp(std::abs(a) <= std::abs(b) ? a : b, -PoseWarp::kMostSwivel,
+                                   PoseWarp::kMostSwivel);
+    poser.turn(root, Quaterniond(Eigen::AngleAxisd(turn, axis)));
+}
+
 // The joints between the pelvis and the neck, lowest first: the spine a drawn trunk bends.
 std::vector<int> spineOf(const Skeleton &skeleton, const HumanoidMap &map)
 {
@@ -155,9 +185,20 @@ void bend(Poser &poser, const HumanoidMap &map, const std::vector<int> &spine,
             if (drawn(limb[2]))
                 aim(poser, view, middle, poser.at(end), target(limb[2], limb[1]));
         } else if (drawn(limb[2])) {
-            // An elbow or knee placed by proportion says nothing of the bend: the limb turns
-            // whole, as the clip bends it, to point its end where it is drawn.
+            // A limb drawn too straight for its elbow or knee to be read says nothing of how
+            // far it bends: it turns whole, as the clip bends it, to point its end where it is
+            // drawn. Where the recogniser put the middle joint still says on which side of
+            // the line, and how far, the bend shows (the limb's shown length for the drawn
+            // one's): most often, that it hardly shows, the bend being in the depth.
             aim(poser, view, root, poser.at(end), target(limb[2], limb[3]));
+            const Vector2d from = drawing.at(limb[3]), line = drawing.at(limb[2]) - from;
+            const double shownLength =
+                (view.project(poser.at(end)) - view.project(poser.at(root))).norm();
+            if (line.norm() > 1e-9) {
+                const Vector2d left = Vector2d(-line.y(), line.x()) / line.norm();
+                swivel(poser, view, root, middle, end,
+                       (drawing.at(limb[1]) - from).dot(left) / line.norm() * shownLength);
+            }
         }
     }
 }

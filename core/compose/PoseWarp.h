@@ -50,6 +50,12 @@ public:
     // The share of the clip's own fastest joint speed that a fade may add.
     static constexpr double kFadeSpeedShare = 0.5;
 
+    // A limb drawn too straight for its middle joint to be read turns about the line from its
+    // root to its end until its bend shows as the drawing has it, but no further than this
+    // (radians): about as far as a hip or shoulder turns the limb in and out, so that a knee
+    // does not end up pointing sideways.
+    static constexpr double kMostSwivel = 60 * std::numbers::pi / 180;
+
     // Below this bend (radians) a knee the warp straightens eases towards straight rather than
     // bending backwards.
     static constexpr double kLeastBend = 3 * std::numbers::pi / 180;
