@@ -101,7 +101,7 @@ add_library(motionsketch_core STATIC
     graph/GraphJson.h graph/GraphJson.cpp
     graph/AutoComposer.h graph/AutoComposer.cpp
     graph/OutputSegments.h graph/OutputSegments.cpp
-    i18n/Translations.h i18n/Translations.cpp
+    i18n/PhraseBreaks.h i18n/PhraseBreaks.cpp i18n/Translations.h i18n/Translations.cpp
     project/Project.h project/Project.cpp
     project/Storyboard.h project/Storyboard.cpp
     project/ProjectDocument.h project/ProjectDocument.cpp

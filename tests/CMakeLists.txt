@@ -110,6 +110,11 @@ set_tests_properties(translations_complete PROPERTIES TIMEOUT 60
 qt_add_resources(test_mainwindow test_mainwindow_translations PREFIX /i18n
     BASE ${CMAKE_BINARY_DIR}/app FILES ${MOTIONSKETCH_QM_FILES})
 add_dependencies(test_mainwindow motionsketch_lrelease)
+# Japanese wrapped between phrases, in the translations the app embeds.
+motionsketch_test(test_phrasebreaks LIBS Qt6::Gui)
+qt_add_resources(test_phrasebreaks test_phrasebreaks_translations PREFIX /i18n
+    BASE ${CMAKE_BINARY_DIR}/app FILES ${MOTIONSKETCH_QM_FILES})
+add_dependencies(test_phrasebreaks motionsketch_lrelease)
 # The screenshot shows the window as the app starts it: English with its plural forms.
 qt_add_resources(test_appshell test_appshell_translations PREFIX /i18n
     BASE ${CMAKE_BINARY_DIR}/app FILES ${MOTIONSKETCH_QM_FILES})
