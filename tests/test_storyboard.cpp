@@ -11,6 +11,8 @@
 
 #include <QSignalSpy>
 #include <QTest>
+#include <QToolBar>
+#include <QToolButton>
 #include <QUndoGroup>
 #include <QUndoStack>
 
@@ -75,6 +77,7 @@ private slots:
     void theCurrentCardShowsItsDrawingAtOnce();
     void closeKeyframesGetCardsOfTheirOwn();
     void undoStepsSayThemselvesAgain();
+    void aNarrowPanelKeepsEveryTool();
 };
 
 void TestStoryboard::keyframesSitAtTheirTimes()
@@ -301,6 +304,39 @@ void TestStoryboard::undoStepsSayThemselvesAgain()
     const_cast<QUndoCommand *>(stack.command(0))->setText(u"renamed"_qs);
     TranslatedCommand::retranslate(&stack);
     QCOMPARE(stack.text(0), u"renamed"_qs);
+}
+
+// The drawing tools do not fit a narrow panel (nor every language's words): they used to set
+// its least width, and a window with less room cut the last ones off. What does not fit now
+// waits behind the toolbar's » button.
+void TestStoryboard::aNarrowPanelKeepsEveryTool()
+{
+    StoryboardPanel panel;
+    auto *tools = panel.findChild<QToolBar *>(u"drawingTools"_qs);
+    QVERIFY(tools);
+    const int allTools = tools->sizeHint().width();
+    QVERIFY2(panel.minimumSizeHint().width() < allTools,
+             qPrintable(u"%1 against %2"_qs.arg(panel.minimumSizeHint().width()).arg(allTools)));
+    const int narrowest = panel.minimumSizeHint().width();
+    panel.resize(narrowest, 500);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QCOMPARE(panel.width(), narrowest);
+    int shown = 0;
+    for (QAction *action : tools->actions())
+        if (QWidget *button = tools->widgetForAction(action); button && button->isVisible())
+            ++shown;
+    QVERIFY2(shown < tools->actions().size(), qPrintable(QString::number(shown)));
+    // Every tool is still there, and the » button that shows the others.
+    for (const char *name :
+         {"Draw", "Erase", "Adjust joints", "Left-limb pen", "Clear drawing", "Any limb"}) {
+        bool found = false;
+        for (QAction *action : tools->actions())
+            found = found || action->text() == QString::fromLatin1(name);
+        QVERIFY2(found, name);
+    }
+    auto *more = tools->findChild<QToolButton *>(u"qt_toolbar_ext_button"_qs);
+    QVERIFY(more && more->isVisible());
 }
 
 QTEST_MAIN(TestStoryboard)

@@ -13,6 +13,7 @@
 #include <QMenu>
 #include <QMimeData>
 #include <QSignalBlocker>
+#include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -54,25 +55,24 @@ StoryboardPanel::StoryboardPanel(QWidget *parent)
     bar->addWidget(m_time);
     bar->addWidget(m_newSegment);
     retranslateUi();
-    // The drawing tools get their own row, so the panel stays narrow beside the viewer.
-    auto *tools = new QHBoxLayout;
-    for (QAction *a : {m_canvas->drawAction(), m_canvas->eraseAction(), m_canvas->jointsAction(),
-                       m_canvas->leftPenAction(), m_canvas->clearAction()}) {
-        auto *b = new QToolButton(this);
-        b->setDefaultAction(a);
-        tools->addWidget(b);
-    }
-    auto *any = new QToolButton(this);
-    any->setDefaultAction(m_canvas->anyLimbsMenu()->menuAction());
-    any->setPopupMode(QToolButton::InstantPopup);
-    tools->addWidget(any);
-    tools->addStretch(1);
+    // The drawing tools get their own row, so the panel stays narrow beside the viewer; a
+    // toolbar, so that in a panel narrower still (or in a longer language) the tools that do
+    // not fit are behind its » button rather than cut off.
+    auto *tools = new QToolBar(this);
+    tools->setObjectName(u"drawingTools"_qs);
+    tools->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    tools->addActions({m_canvas->drawAction(), m_canvas->eraseAction(), m_canvas->jointsAction(),
+                       m_canvas->leftPenAction(), m_canvas->clearAction()});
+    tools->addAction(m_canvas->anyLimbsMenu()->menuAction());
+    if (auto *any = qobject_cast<QToolButton *>(
+            tools->widgetForAction(m_canvas->anyLimbsMenu()->menuAction())))
+        any->setPopupMode(QToolButton::InstantPopup);
 
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(m_strip);
     layout->addLayout(bar);
-    layout->addLayout(tools);
+    layout->addWidget(tools);
     layout->addWidget(m_canvas, 1);
 
     connect(m_strip, &KeyframeTimeline::currentChanged, this, &StoryboardPanel::setCurrentKeyframe);

@@ -147,6 +147,9 @@ MainWindow::MainWindow(QWidget *parent)
 
     // The belt (and the docks tabbed with it) a strip under the 3D view, which keeps the height.
     resizeDocks({beltDock}, {190}, Qt::Vertical);
+    // The storyboard as wide as its drawing tools, which a narrower panel hides behind ».
+    if (auto *storyboardDock = findChild<QDockWidget *>(u"storyboard"_qs))
+        resizeDocks({storyboardDock}, {m_storyboard->sizeHint().width()}, Qt::Horizontal);
     m_layout->restore();
     statusBar()->showMessage(tr("Open a motion database (File ▸ Open Database), then draw a "
                                 "stick figure in the storyboard or drop a clip's pose on it"));
