@@ -29,6 +29,7 @@
 #include "gui/MainWindow.h"
 #include "gui/ProjectController.h"
 #include "gui/RecentDatabases.h"
+#include "gui/SegmentChoiceModel.h"
 #include "gui/SettingsDialog.h"
 #include "gui/ShortcutsDialog.h"
 #include "gui/SketchSearch.h"
@@ -81,6 +82,7 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QStyleOptionComboBox>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -149,6 +151,7 @@ private slots:
     void quitAfterEndsEvenAnOpenDialog();
     void theReadingsComplaintGoesWhenItNoLongerHolds();
     void resultsFollowTheSegmentBeingDrawn();
+    void theSegmentChoiceShowsWhole();
     void aGraphEditKeepsThePlayhead();
     void clickingTheChosenClipAgainShowsItAgain();
     void theNodeGraphIsFramedWhenFirstShown();
@@ -333,14 +336,15 @@ void TestMainWindow::sketchIsSearchedPerSegment()
     const QString punchTop = results->index(0, SearchResultsModel::Name).data().toString();
     qInfo("segment 2, first result: %s", qPrintable(punchTop.section(u'\n', 0, 0)));
     QVERIFY2(punchTop.contains(u"_punch_"_qs), qPrintable(punchTop));
-    // Each segment's entry says how many clips match and names the best, so that segment 2's
-    // results are seen without opening it...
+    // Each segment's entry in the list the box opens says how many clips match and names the
+    // best, so that segment 2's results are seen without choosing it...
     for (int segment = 0; segment < 2; ++segment) {
         QTRY_VERIFY_WITH_TIMEOUT(!window.segments()->results(segment).empty(), 20000);
         const std::vector<SearchResult> &found = window.segments()->results(segment);
         const QString best =
             QFileInfo(window.database()->motion(found.front().motion).path).completeBaseName();
-        const QString text = segments->itemText(segment);
+        const QString text =
+            segments->itemData(segment, SegmentChoiceModel::kWithBestRole).toString();
         QVERIFY2(text.contains(best) && text.contains(QString::number(found.size())),
                  qPrintable(text));
     }
@@ -2195,6 +2199,44 @@ void TestMainWindow::resultsFollowTheSegmentBeingDrawn()
     QTRY_COMPARE_WITH_TIMEOUT(window.segments()->rowCount(), 3, 20000);
     QCOMPARE(segment->currentIndex(), 1);
     QCOMPARE(board->currentKeyframe(), 2);
+}
+
+// The closed segment box says which segment and how many clips match it, which fits the dock;
+// the list it opens and its tooltip add each segment's best clip (once cut off as "best wa").
+void TestMainWindow::theSegmentChoiceShowsWhole()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(demoWithResults(window));
+    QComboBox *segment = window.segmentChoice();
+    QStyleOptionComboBox option;
+    option.initFrom(segment);
+    option.editable = false;
+    const QRect field = segment->style()->subControlRect(QStyle::CC_ComboBox, &option,
+                                                         QStyle::SC_ComboBoxEditField, segment);
+    // ("20 clips", or the source text's "20 clip(s)" where no test installed the English
+    // translation before.)
+    QVERIFY2(
+        segment->currentText().startsWith(u"Segment 1: keyframes 1\u20133 \u00b7 20 clip"_qs) &&
+            !segment->currentText().contains(u"best"_qs),
+        qPrintable(segment->currentText()));
+    QVERIFY2(segment->fontMetrics().horizontalAdvance(segment->currentText()) <= field.width(),
+             qPrintable(u"%1 px of text in %2"_qs
+                            .arg(segment->fontMetrics().horizontalAdvance(segment->currentText()))
+                            .arg(field.width())));
+    const QString best = window.resultsModel()
+                             ->index(0, SearchResultsModel::Name)
+                             .data()
+                             .toString()
+                             .section(u'\n', 0, 0);
+    QVERIFY2(segment->toolTip().endsWith(u", best "_qs + best),
+             qPrintable(segment->toolTip() + u" / "_qs + best));
+    // The list it opens shows the best clip of each segment.
+    QStyleOptionViewItem row;
+    row.initFrom(segment->view());
+    QAbstractItemDelegate *delegate = segment->view()->itemDelegate();
+    QVERIFY(delegate->sizeHint(row, segment->model()->index(0, 0)).width() >
+            segment->fontMetrics().horizontalAdvance(segment->currentText()));
 }
 
 // Trimming the composition while it plays keeps it playing where it was, rather than stopping

@@ -20,6 +20,13 @@
             <numerusform>%1 · %n clips, best %2</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1 · %n clip(s)</source>
+        <translation>
+            <numerusform>%1 · %n clip</numerusform>
+            <numerusform>%1 · %n clips</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>TimeWarp</name>

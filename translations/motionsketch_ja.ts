@@ -1833,6 +1833,12 @@ export options (convert, compose, export):
             <numerusform>%1 · クリップ %n 個、最良: %2</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1 · %n clip(s)</source>
+        <translation>
+            <numerusform>%1 · クリップ %n 個</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>SketchFile</name>

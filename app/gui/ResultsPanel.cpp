@@ -9,10 +9,29 @@
 #include <QAbstractItemView>
 #include <QComboBox>
 #include <QSignalBlocker>
+#include <QStyledItemDelegate>
 #include <QToolButton>
 #include <QVBoxLayout>
 
 namespace ms {
+
+namespace {
+
+// The combo box's list shows each segment with its best clip, the closed box without.
+class WithBestClipDelegate : public QStyledItemDelegate
+{
+public:
+    using QStyledItemDelegate::QStyledItemDelegate;
+
+protected:
+    void initStyleOption(QStyleOptionViewItem *option, const QModelIndex &index) const override
+    {
+        QStyledItemDelegate::initStyleOption(option, index);
+        option->text = index.data(SegmentChoiceModel::kWithBestRole).toString();
+    }
+};
+
+} // namespace
 
 ResultsPanel::ResultsPanel(SegmentsModel *segments, QWidget *parent)
     : QWidget(parent), m_segments(segments),
@@ -22,7 +41,8 @@ ResultsPanel::ResultsPanel(SegmentsModel *segments, QWidget *parent)
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     m_segmentChoice->setModel(m_segmentTitles);
-    // The titles name the best clip: the list's width sets the dock's, not the longest title.
+    m_segmentChoice->setItemDelegate(new WithBestClipDelegate(m_segmentChoice));
+    // The list's width sets the dock's, not the longest title.
     m_segmentChoice->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     m_segmentChoice->setMinimumContentsLength(16);
     // ...but as wide as the panel, so that the title shows whole where there is room.
@@ -34,9 +54,13 @@ ResultsPanel::ResultsPanel(SegmentsModel *segments, QWidget *parent)
     // a longer one is elided there and whole in the row's tooltip.
     m_list->setMinimumWidth(300);
     connect(m_segmentChoice, &QComboBox::currentIndexChanged, this, &ResultsPanel::showSegment);
-    // A title elided in a narrow dock is whole in its tooltip.
-    connect(m_segmentChoice, &QComboBox::currentTextChanged, m_segmentChoice,
-            &QComboBox::setToolTip);
+    // A title elided in a narrow dock is whole in its tooltip, with its best clip.
+    auto wholeTitle = [this] {
+        m_segmentChoice->setToolTip(
+            m_segmentChoice->currentData(SegmentChoiceModel::kWithBestRole).toString());
+    };
+    connect(m_segmentChoice, &QComboBox::currentIndexChanged, this, wholeTitle);
+    connect(m_segmentTitles, &QAbstractItemModel::dataChanged, this, wholeTitle);
     retranslateUi();
 }
 

@@ -21,11 +21,14 @@ void SegmentChoiceModel::setDatabase(std::shared_ptr<const MotionDatabase> datab
 
 QVariant SegmentChoiceModel::data(const QModelIndex &index, int role) const
 {
-    const QVariant title = QIdentityProxyModel::data(index, role);
+    const bool withBest = role == kWithBestRole || role == Qt::ToolTipRole;
+    const QVariant title = QIdentityProxyModel::data(index, withBest ? Qt::DisplayRole : role);
     const std::vector<SearchResult> &results = m_segments->results(index.row());
-    if (role != Qt::DisplayRole || results.empty() || !m_database ||
+    if ((role != Qt::DisplayRole && !withBest) || results.empty() || !m_database ||
         results.front().motion >= m_database->motionCount())
         return title;
+    if (!withBest)
+        return tr("%1 · %n clip(s)", nullptr, int(results.size())).arg(title.toString());
     return tr("%1 · %n clip(s), best %2", nullptr, int(results.size()))
         .arg(title.toString(),
              QFileInfo(m_database->motion(results.front().motion).path).completeBaseName());
@@ -34,7 +37,8 @@ QVariant SegmentChoiceModel::data(const QModelIndex &index, int role) const
 void SegmentChoiceModel::refreshText()
 {
     if (rowCount() > 0)
-        emit dataChanged(index(0, 0), index(rowCount() - 1, 0), {Qt::DisplayRole});
+        emit dataChanged(index(0, 0), index(rowCount() - 1, 0),
+                         {Qt::DisplayRole, Qt::ToolTipRole, kWithBestRole});
 }
 
 } // namespace ms
