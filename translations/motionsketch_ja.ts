@@ -109,7 +109,7 @@
     </message>
     <message>
         <source>more than %1 joint-frames</source>
-        <translation>関節×フレームが %1 を超えています</translation>
+        <translation>関節数×フレーム数が %1 を超えています</translation>
     </message>
     <message>
         <source>bone values before the first frame number</source>
@@ -121,7 +121,7 @@
     </message>
     <message>
         <source>%1 appears twice in one frame</source>
-        <translation>%1 が 1 フレームに 2 回現れます</translation>
+        <translation>%1 が同じフレーム内で重複しています</translation>
     </message>
     <message>
         <source>%1 is not a finite number</source>
@@ -211,7 +211,7 @@
     </message>
     <message>
         <source>%1: this is not %2 (its content does not say so)</source>
-        <translation>%1: %2ではありません (内容がそうなっていません)</translation>
+        <translation>%1: %2ではありません (内容がその形式になっていません)</translation>
     </message>
     <message>
         <source>a binary glTF file</source>
@@ -289,7 +289,7 @@
     </message>
     <message>
         <source>expected &quot;%1&quot;, found &quot;%2&quot;</source>
-        <translation>&quot;%1&quot; があるはずの場所に &quot;%2&quot; があります</translation>
+        <translation>&quot;%1&quot; が必要ですが、&quot;%2&quot; があります</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a number</source>
@@ -313,7 +313,7 @@
     </message>
     <message>
         <source>joint &quot;%1&quot; has %2 channels</source>
-        <translation>関節 &quot;%1&quot; のチャンネル数が %2 です</translation>
+        <translation>関節「%1」のチャンネル数 %2 は不正です</translation>
     </message>
     <message>
         <source>unknown channel &quot;%1&quot;</source>
@@ -329,7 +329,7 @@
     </message>
     <message>
         <source>unexpected &quot;%1&quot; in joint &quot;%2&quot;</source>
-        <translation>関節 &quot;%2&quot; に予期しない &quot;%1&quot; があります</translation>
+        <translation>関節「%2」に予期しない &quot;%1&quot; があります</translation>
     </message>
     <message>
         <source>not a BVH file: %1</source>
@@ -349,11 +349,11 @@
     </message>
     <message>
         <source>%1 frames of %2 s would last %3 hours</source>
-        <translation>%2 秒のフレームが %1 個では %3 時間になってしまいます</translation>
+        <translation>フレーム時間 %2 秒で %1 フレームだと %3 時間になります</translation>
     </message>
     <message>
         <source>the header declares %1 frames but the file is too short for them</source>
-        <translation>ヘッダーには %1 フレームとありますが、ファイルがそれより短くなっています</translation>
+        <translation>ヘッダーでは %1 フレームと宣言されていますが、ファイルにはその分のデータがありません</translation>
     </message>
     <message>
         <source>frame %1 of %2: %3</source>
@@ -380,7 +380,7 @@
     </message>
     <message>
         <source>BVH holds one skeleton; this motion has several roots</source>
-        <translation>BVH に入るスケルトンは 1 つですが、このモーションにはルートが複数あります</translation>
+        <translation>BVH に格納できるスケルトンは 1 つだけですが、このモーションにはルートが複数あります</translation>
     </message>
 </context>
 <context>
@@ -399,11 +399,11 @@
     </message>
     <message>
         <source>%1 is a catalog of another version: index the folder again</source>
-        <translation>%1 は別のバージョンのカタログです。フォルダーをもう一度インデックスしてください</translation>
+        <translation>%1 は別のバージョンのカタログです。フォルダーのインデックスを作成し直してください</translation>
     </message>
     <message>
         <source>%1 was indexed by a newer MotionSketch</source>
-        <translation>%1 は新しいバージョンの MotionSketch でインデックスされています</translation>
+        <translation>%1 は新しいバージョンの MotionSketch でインデックスが作成されています</translation>
     </message>
     <message>
         <source>cannot replace %1</source>
@@ -418,7 +418,7 @@
     </message>
     <message>
         <source>%1 has no frame %2 to take as its reference pose (it has %3, counted from 0)</source>
-        <translation>%1 には基準ポーズにするフレーム %2 がありません (フレーム数 %3、0 から数えます)</translation>
+        <translation>%1 には基準ポーズにするフレーム %2 がありません (フレーム数 %3、0 始まり)</translation>
     </message>
 </context>
 <context>
@@ -440,7 +440,7 @@
     <message>
         <source>  then a blend of %1 frames%2: largest jump %3 (the clips&apos; own largest step %4, a hard cut&apos;s %5), foot sliding %6 per frame
 </source>
-        <translation>  続いて %1 フレームのブレンド%2: 最大の跳び %3 (クリップ自体の最大の動き %4、単純なカットでは %5)、足の滑り 1 フレームあたり %6
+        <translation>  続いて %1 フレームのブレンド%2: 最大の飛び %3 (クリップ自体のフレーム間の最大変化 %4、単純なカットなら %5)、足の滑り 1 フレームあたり %6
 </translation>
     </message>
     <message>
@@ -540,7 +540,7 @@
     <message>
         <source>%1 ms to recognise and %2 ms to lift per keyframe
 </source>
-        <translation>キーフレームあたり 認識 %1 ms、3D 化 %2 ms
+        <translation>キーフレームあたり: 認識 %1 ms、3D 化 %2 ms
 </translation>
     </message>
     <message>
@@ -601,27 +601,27 @@
     </message>
     <message>
         <source>--take needs a value</source>
-        <translation>--take に値がありません</translation>
+        <translation>--take には値が必要です</translation>
     </message>
     <message>
         <source>--frames takes a range FIRST-LAST or FIRST- (got &quot;%1&quot;)</source>
-        <translation>--frames には範囲 FIRST-LAST か FIRST- を指定します (指定値 &quot;%1&quot;)</translation>
+        <translation>--frames には範囲 FIRST-LAST か FIRST- を指定してください (指定値: &quot;%1&quot;)</translation>
     </message>
     <message>
         <source>--up takes y or z (got &quot;%1&quot;)</source>
-        <translation>--up には y か z を指定します (指定値 &quot;%1&quot;)</translation>
+        <translation>--up には y か z を指定してください (指定値: &quot;%1&quot;)</translation>
     </message>
     <message>
         <source>--root takes keep, origin or in-place (got &quot;%1&quot;)</source>
-        <translation>--root には keep、origin、in-place のいずれかを指定します (指定値 &quot;%1&quot;)</translation>
+        <translation>--root には keep、origin、in-place のいずれかを指定してください (指定値: &quot;%1&quot;)</translation>
     </message>
     <message>
         <source>--root-bone goes with --root in-place</source>
-        <translation>--root-bone は --root in-place と一緒に使います</translation>
+        <translation>--root-bone は --root in-place と併用してください</translation>
     </message>
     <message>
         <source>--out needs a value</source>
-        <translation>--out に値がありません</translation>
+        <translation>--out には値が必要です</translation>
     </message>
     <message>
         <source>usage: export PROJECT.msproj --out OUT.(bvh|fbx|glb) [--rig CHARACTER] [--fps N] [--frames FIRST-LAST] [--units cm|m] [--up y|z] [--root keep|origin|in-place [--root-bone]]</source>
@@ -629,7 +629,7 @@
     </message>
     <message>
         <source>export takes PROJECT.msproj and --out OUT (and the export options)</source>
-        <translation>export には PROJECT.msproj と --out OUT (と書き出しオプション) を指定します</translation>
+        <translation>export には PROJECT.msproj と --out OUT を指定してください (書き出しオプションも指定できます)</translation>
     </message>
     <message>
         <source>%1: its database folder %2 is not there</source>
@@ -653,19 +653,19 @@
     </message>
     <message>
         <source>--units takes cm, m or as-is (got &quot;%1&quot;)</source>
-        <translation>--units には cm、m、as-is のいずれかを指定します (指定値 &quot;%1&quot;)</translation>
+        <translation>--units には cm、m、as-is のいずれかを指定してください (指定値: &quot;%1&quot;)</translation>
     </message>
     <message>
         <source>warning: --units has no effect on glTF, which is always in metres</source>
-        <translation>警告: glTF は常にメートル単位のため --units は効きません</translation>
+        <translation>警告: glTF は常にメートル単位のため、--units は無視されます</translation>
     </message>
     <message>
         <source>warning: --up z has no effect on %1 (only FBX declares its up axis)</source>
-        <translation>警告: %1 には --up z は効きません (上方向の軸を宣言するのは FBX だけです)</translation>
+        <translation>警告: %1 では --up z は無視されます (上方向の軸を宣言できるのは FBX だけです)</translation>
     </message>
     <message>
         <source>--rig-frame takes a frame of the rig file, from 0 (got &quot;%1&quot;)</source>
-        <translation>--rig-frame にはリグファイルのフレームを 0 から指定します (指定値 &quot;%1&quot;)</translation>
+        <translation>--rig-frame にはリグファイルのフレーム番号を 0 始まりで指定してください (指定値: &quot;%1&quot;)</translation>
     </message>
     <message>
         <source>  reference pose: %1
@@ -695,7 +695,7 @@
     </message>
     <message>
         <source>--fps takes a frame rate from 1 to 1000 (got &quot;%1&quot;)</source>
-        <translation>--fps には 1 から 1000 までのフレームレートを指定します (指定: &quot;%1&quot;)</translation>
+        <translation>--fps には 1 から 1000 までのフレームレートを指定してください (指定値: &quot;%1&quot;)</translation>
     </message>
     <message>
         <source>%1: the sketch has no keyframes to read</source>
@@ -703,7 +703,7 @@
     </message>
     <message>
         <source>--follow-drawing takes a number from 0 to 1 (got &quot;%1&quot;)</source>
-        <translation>--follow-drawing には 0 から 1 の数値を指定します (指定: &quot;%1&quot;)</translation>
+        <translation>--follow-drawing には 0 から 1 までの数値を指定してください (指定値: &quot;%1&quot;)</translation>
     </message>
     <message>
         <source>  --rig CHARACTER        put the motion on this rig (FBX, glTF, BVH, DAE)
@@ -721,14 +721,16 @@
 </source>
         <translation>  --rig CHARACTER        モーションをこのリグに載せる (FBX、glTF、BVH、DAE)
   --rig-frame N          リグの基準ポーズとするフレーム (指定しなければ
-                         最初のフレームかレストポーズのうち T/A ポーズの方)
+                         最初のフレームかレストポーズ、つまり T/A ポーズ)
   --fps N                このフレームレートにリサンプル
   --frames FIRST-LAST    この範囲のフレームだけを書き出す
   --units cm|m|as-is     長さの単位 (BVH、FBX。glTF は常にメートル)
   --up y|z               上方向の軸 (FBX)
   --root keep|origin|in-place
-                         ルートを収録のまま、原点から、またはその場で
-  --root-bone            --root in-place と一緒に: 移動をルートジョイントに残す
+                         ルートを収録のまま (keep)、原点から開始 (origin)、
+                         またはその場 (in-place)
+  --root-bone            --root in-place と併用: 移動量を
+                         ルートボーンに残す
 </translation>
     </message>
     <message>
@@ -813,20 +815,21 @@ export options (convert, compose, export):
   --top K                セグメントごとに順位付けるクリップ数 (既定 10)
   --spans N              クリップごとに挙げる一致区間の数 (既定 1)
   --exclude PATH         データベースのファイルを除外 (複数回指定可)
-  --catalog FILE         フォルダー自身のもの以外に使うインデックス
+  --catalog FILE         使用するインデックス (フォルダー内のもの以外の場合)
 
-合成オプション (と --top (既定 5)、--exclude、--catalog):
+合成オプション (--top (既定 5)、--exclude、--catalog も使用可):
   --transition-weight W  つなぎ目の滑らかさを検索コストに対してどれだけ
                          重視するか (既定 1)
   --margin SECONDS       ブレンド用に一致区間を前後に広げる秒数
                          (既定 0.5)
   --whole-actions on|off
-                         各クリップをさらに最大 1 秒、ひと続きの歩みや
-                         動作の始まりと終わりまで広げる (既定 on)
+                         各クリップをさらに最大 1 秒、一歩や身ぶりの
+                         始まりと終わりまで広げる (既定 on)
   --follow-drawing F     各キーフレームのポーズを絵に近づける度合い。
                          0 (収録のまま) から 1 (既定)
   --follow-timing on|off
-                         キーフレームをスケッチの時刻に再生する (既定 on)
+                         キーフレームをスケッチで指定した時刻に再生する
+                         (既定 on)
   --project OUT.msproj   合成をプロジェクトとしても保存
 
 書き出しオプション (convert、compose、export):
@@ -842,12 +845,12 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>%1 takes on or off (got &quot;%2&quot;)</source>
-        <translation>%1 には on か off を指定します (指定: &quot;%2&quot;)</translation>
+        <translation>%1 には on か off を指定してください (指定値: &quot;%2&quot;)</translation>
     </message>
     <message>
         <source>partial figure: %1
 </source>
-        <translation>部分的な人物: %1
+        <translation>部分的な棒人間: %1
 </translation>
     </message>
 </context>
@@ -870,7 +873,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>export options: frames %1-%2 are no range</source>
-        <translation>書き出しオプション: フレーム %1-%2 は範囲になっていません</translation>
+        <translation>書き出しオプション: フレーム %1-%2 は正しい範囲ではありません</translation>
     </message>
     <message>
         <source>export options: unknown units, up axis or root motion</source>
@@ -1043,15 +1046,15 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Follow timing (1 on, 0 off)</source>
-        <translation>タイミングに従う (1 オン、0 オフ)</translation>
+        <translation>タイミングに追従 (1 オン、0 オフ)</translation>
     </message>
     <message>
         <source>Frames before the first key</source>
-        <translation>最初のキーの前のフレーム数</translation>
+        <translation>最初のキーより前のフレーム数</translation>
     </message>
     <message>
         <source>Follow drawing</source>
-        <translation>絵に従う</translation>
+        <translation>絵に追従</translation>
     </message>
     <message>
         <source>Drawn poses</source>
@@ -1059,7 +1062,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Sketch keyframes (from 0)</source>
-        <translation>スケッチのキーフレーム (0 から)</translation>
+        <translation>スケッチのキーフレーム (0 始まり)</translation>
     </message>
 </context>
 <context>
@@ -1082,15 +1085,15 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>a humanoid map names %1 joints, not %2</source>
-        <translation>人型マップの関節は %1 個で、%2 個ではありません</translation>
+        <translation>人型マップで指定された関節は %1 個です (%2 個必要です)</translation>
     </message>
     <message>
         <source>the skeleton has no joint &quot;%1&quot;</source>
-        <translation>スケルトンに関節 &quot;%1&quot; がありません</translation>
+        <translation>スケルトンに関節「%1」がありません</translation>
     </message>
     <message>
         <source>%1 joints are too few for a body</source>
-        <translation>関節 %1 個では体になりません</translation>
+        <translation>関節 %1 個では体を構成できません</translation>
     </message>
     <message>
         <source>every joint sits at the same place</source>
@@ -1098,7 +1101,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>%1 long limbs meet at &quot;%2&quot;</source>
-        <translation>長い手足 %1 本が &quot;%2&quot; に集まっています</translation>
+        <translation>長い手足 %1 本が「%2」に集まっています</translation>
     </message>
     <message>
         <source>no pelvis with two legs below a chest with two arms and a head</source>
@@ -1121,11 +1124,11 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>%1: not a humanoid map (no &quot;format&quot;: &quot;%2&quot; and &quot;joints&quot;)</source>
-        <translation>%1: 人型の対応付けファイルではありません (&quot;format&quot;: &quot;%2&quot; と &quot;joints&quot; がありません)</translation>
+        <translation>%1: 人型マップのファイルではありません (&quot;format&quot;: &quot;%2&quot; と &quot;joints&quot; がありません)</translation>
     </message>
     <message>
         <source>%1: &quot;%2&quot; is not one of the body&apos;s joints (Head, Neck, Pelvis, LeftShoulder, ... RightAnkle)</source>
-        <translation>%1: &quot;%2&quot; は体の関節 (Head、Neck、Pelvis、LeftShoulder … RightAnkle) のどれでもありません</translation>
+        <translation>%1: 「%2」は体の関節 (Head、Neck、Pelvis、LeftShoulder … RightAnkle) のどれでもありません</translation>
     </message>
     <message>
         <source>%1: %2 is not given a joint name</source>
@@ -1155,7 +1158,7 @@ export options (convert, compose, export):
     <name>MotionDatabase</name>
     <message>
         <source>%1 is not indexed yet (no %2)</source>
-        <translation>%1 はまだインデックスされていません (%2 がありません)</translation>
+        <translation>%1 はまだインデックスが作成されていません (%2 がありません)</translation>
     </message>
     <message>
         <source>cannot make the folder %1 for the catalog</source>
@@ -1245,11 +1248,11 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>from</source>
-        <translation>接続元</translation>
+        <translation>ブレンド元</translation>
     </message>
     <message>
         <source>into</source>
-        <translation>接続先</translation>
+        <translation>ブレンド先</translation>
     </message>
     <message>
         <source>clip %1</source>
@@ -1297,23 +1300,23 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>the output of %1 does not fit input &quot;%2&quot; of %3</source>
-        <translation>%1 の出力は %3 の入力 &quot;%2&quot; に合いません</translation>
+        <translation>%1 の出力は %3 の入力「%2」に接続できません</translation>
     </message>
     <message>
         <source>input &quot;%1&quot; of %2 is already fed by node %3</source>
-        <translation>%2 の入力 &quot;%1&quot; にはすでにノード %3 がつながっています</translation>
+        <translation>%2 の入力「%1」にはすでにノード %3 が接続されています</translation>
     </message>
     <message>
         <source>connecting %1 to %2 would make a cycle</source>
-        <translation>%1 を %2 につなぐと循環ができてしまいます</translation>
+        <translation>%1 を %2 に接続すると循環ができてしまいます</translation>
     </message>
     <message>
         <source>node %1 does not feed input %2 of node %3</source>
-        <translation>ノード %1 はノード %3 の入力 %2 につながっていません</translation>
+        <translation>ノード %1 はノード %3 の入力 %2 に接続されていません</translation>
     </message>
     <message>
         <source>input &quot;%1&quot; is not connected</source>
-        <translation>入力 &quot;%1&quot; が接続されていません</translation>
+        <translation>入力「%1」が接続されていません</translation>
     </message>
     <message>
         <source>the graph has no Output node</source>
@@ -1321,7 +1324,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>no clip chosen</source>
-        <translation>クリップが選ばれていません</translation>
+        <translation>クリップが選択されていません</translation>
     </message>
     <message>
         <source>clips cannot be read here (no loader)</source>
@@ -1333,7 +1336,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>%1 inputs need %2 blend lengths, not %3</source>
-        <translation>入力 %1 個にはブレンド長が %2 個必要です (%3 個ではありません)</translation>
+        <translation>入力 %1 個にはブレンドの長さが %2 個必要です (%3 個あります)</translation>
     </message>
     <message>
         <source>unknown node kind</source>
@@ -1341,7 +1344,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>%1 leaves the database folder by &quot;..&quot;; a clip outside it is named by its own absolute path</source>
-        <translation>%1 は「..」でデータベースフォルダーの外に出ます。フォルダー外のクリップは、それ自身の絶対パスで指定してください</translation>
+        <translation>%1 は「..」でデータベースフォルダーの外に出ています。フォルダー外のクリップは絶対パスで指定してください</translation>
     </message>
     <message>
         <source>node %1 has not been evaluated</source>
@@ -1349,19 +1352,19 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>the graph&apos;s results would take more than %1 MB of memory; a graph this large is not evaluated</source>
-        <translation>グラフの結果が %1 MB を超えるメモリを使うため、この大きさのグラフは評価しません</translation>
+        <translation>グラフの結果に %1 MB を超えるメモリが必要になるため、評価しません</translation>
     </message>
     <message>
         <source>a Warp retimes one clip as captured: put it right after a Clip (or a Cut or Mirror of one)</source>
-        <translation>ワープは収録どおりの 1 つのクリップのタイミングを変えます: クリップ (またはそのカットかミラー) の直後に置いてください</translation>
+        <translation>ワープは収録されたままのクリップ 1 つのタイミングを変更します。クリップ (またはそのカットかミラー) の直後に置いてください</translation>
     </message>
     <message>
         <source>%1 keys need as many times, not %2</source>
-        <translation>%1 個のキーには同じ数の時刻が必要です (%2 個ではなく)</translation>
+        <translation>キーが %1 個なので、時刻も同じ数だけ必要です (%2 個あります)</translation>
     </message>
     <message>
         <source>keyframe %1 (frame %2 of the clip) is trimmed away</source>
-        <translation>キーフレーム %1 (クリップのフレーム %2) はトリムで切り落とされています</translation>
+        <translation>キーフレーム %1 (クリップのフレーム %2) はトリミングで範囲外になっています</translation>
     </message>
     <message>
         <source>key %1 does not come after key %2</source>
@@ -1377,7 +1380,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>%1 keys need %2 numbers of drawings, not %3</source>
-        <translation>%1 個のキーには描いたポーズの数値が %2 個必要です (%3 個ではなく)</translation>
+        <translation>キー %1 個には描いたポーズの数値が %2 個必要です (%3 個あります)</translation>
     </message>
     <message>
         <source>the drawing of key %1 is not a drawn pose</source>
@@ -1385,7 +1388,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>the drawn poses are not followed: %1</source>
-        <translation>描いたポーズには合わせていません: %1</translation>
+        <translation>描いたポーズに追従していません: %1</translation>
     </message>
 </context>
 <context>
@@ -1444,7 +1447,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>its path is not valid UTF-8 (� stands for the bytes that are not), so it cannot be opened: rename it</source>
-        <translation>パスが正しい UTF-8 ではないため開けません (� は読めないバイトを表します): 名前を変えてください</translation>
+        <translation>パスが正しい UTF-8 ではないため開けません (� は読めないバイトを表します)。名前を変更してください</translation>
     </message>
 </context>
 <context>
@@ -1470,7 +1473,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>%1 clips need %2 transitions, not %3</source>
-        <translation>クリップ %1 個には %3 個ではなく %2 個のブレンドが必要です</translation>
+        <translation>クリップ %1 個にはブレンドが %2 個必要です (%3 個あります)</translation>
     </message>
     <message>
         <source>the blend into clip %1 needs %2 frames but clip %3 has only %4 left after its own blend in</source>
@@ -1496,11 +1499,11 @@ export options (convert, compose, export):
     <name>NodeItem</name>
     <message>
         <source>end</source>
-        <translation>終端</translation>
+        <translation>最後</translation>
     </message>
     <message>
         <source>Evaluates: %1</source>
-        <translation>評価済み: %1</translation>
+        <translation>評価結果: %1</translation>
     </message>
     <message>
         <source>Not evaluated yet</source>
@@ -1508,7 +1511,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>no clip chosen</source>
-        <translation>クリップが選ばれていません</translation>
+        <translation>クリップが選択されていません</translation>
     </message>
     <message>
         <source>frames %1–%2</source>
@@ -1537,7 +1540,7 @@ export options (convert, compose, export):
     <message numerus="yes">
         <source>%n keyframe(s) on the sketch&apos;s times</source>
         <translation>
-            <numerusform>キーフレーム %n 個をスケッチの時刻に</numerusform>
+            <numerusform>キーフレーム %n 個をスケッチの時刻に合わせる</numerusform>
         </translation>
     </message>
     <message>
@@ -1546,7 +1549,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>follows the drawing %1%</source>
-        <translation>絵に %1% 従う</translation>
+        <translation>絵に %1% 追従</translation>
     </message>
     <message>
         <source>%1 · %2</source>
@@ -1575,7 +1578,7 @@ export options (convert, compose, export):
     <name>ProjectFile</name>
     <message>
         <source>%1: &quot;%2&quot; is not a text</source>
-        <translation>%1: &quot;%2&quot; はテキストではありません</translation>
+        <translation>%1: &quot;%2&quot; は文字列ではありません</translation>
     </message>
     <message>
         <source>%1: &quot;%2&quot; is %3 characters long (at most %4)</source>
@@ -1631,7 +1634,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>%1, match %2: not a pair of a keyframe and a frame number</source>
-        <translation>%1、対応 %2: キーフレームとフレーム番号の組ではありません</translation>
+        <translation>%1、一致 %2: キーフレームとフレーム番号の組ではありません</translation>
     </message>
     <message>
         <source>&quot;segments&quot; is not a list</source>
@@ -1647,7 +1650,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>%1, chosen result</source>
-        <translation>%1、選んだ結果</translation>
+        <translation>%1、選択した結果</translation>
     </message>
     <message>
         <source>%1: &quot;results&quot; is not a list</source>
@@ -1667,7 +1670,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>ui: current segment %1 does not exist (the sketch has %2, numbered from 0)</source>
-        <translation>ui: 現在のセグメント %1 がありません (スケッチのセグメントは %2 個、0 から番号付け)</translation>
+        <translation>ui: 現在のセグメント %1 がありません (スケッチのセグメントは %2 個、0 始まり)</translation>
     </message>
     <message>
         <source>ui: the playhead frame is not a whole number of at least 0</source>
@@ -1822,7 +1825,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>cannot retarget &quot;%1&quot;: its legs have no length</source>
-        <translation>「%1」をリターゲットできません: 脚の長さがありません</translation>
+        <translation>「%1」をリターゲットできません: 脚の長さが 0 です</translation>
     </message>
 </context>
 <context>
@@ -1844,7 +1847,7 @@ export options (convert, compose, export):
     <name>SketchFile</name>
     <message>
         <source>line %1, column %2 (offset %3)</source>
-        <translation>%1 行 %2 列 (オフセット %3)</translation>
+        <translation>%1 行目、%2 列目 (オフセット %3)</translation>
     </message>
     <message>
         <source>not JSON: %1: %2 is not a finite number</source>
@@ -1884,7 +1887,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>not text</source>
-        <translation>テキストではありません</translation>
+        <translation>文字列以外の値</translation>
     </message>
     <message>
         <source>not a MotionSketch sketch: &quot;format&quot; is %1, not &quot;%2&quot;</source>
@@ -1932,7 +1935,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>(not text)</source>
-        <translation>(テキストではありません)</translation>
+        <translation>(文字列以外の値)</translation>
     </message>
     <message>
         <source>%1: no &quot;points&quot; list</source>
@@ -1948,7 +1951,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>keyframe %1, joints: unknown joint &quot;%2&quot;</source>
-        <translation>キーフレーム %1、joints: 不明な関節 &quot;%2&quot;</translation>
+        <translation>キーフレーム %1、joints: 不明な関節「%2」</translation>
     </message>
     <message>
         <source>%1: not an array of 2 numbers</source>
@@ -1996,11 +1999,11 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>segment %1: keyframe %2 does not exist (the sketch has %3 keyframes, numbered from 0)</source>
-        <translation>セグメント %1: キーフレーム %2 がありません (スケッチのキーフレームは %3 個、0 から番号付け)</translation>
+        <translation>セグメント %1: キーフレーム %2 がありません (スケッチのキーフレームは %3 個、0 始まり)</translation>
     </message>
     <message>
         <source>segment %1: keyframe %2 appears twice</source>
-        <translation>セグメント %1: キーフレーム %2 が 2 回現れます</translation>
+        <translation>セグメント %1: キーフレーム %2 が重複しています</translation>
     </message>
     <message>
         <source>segment %1: keyframe %2 is already in segment %3</source>
@@ -2064,18 +2067,18 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>keyframe %1, any: unknown limb &quot;%2&quot; (left_arm, right_arm or legs)</source>
-        <translation>キーフレーム %1, any: 不明な手足 &quot;%2&quot; (left_arm, right_arm, legs のいずれか)</translation>
+        <translation>キーフレーム %1、any: 不明な手足 &quot;%2&quot; (left_arm、right_arm、legs のいずれか)</translation>
     </message>
     <message>
         <source>not a name</source>
-        <translation>名前ではありません</translation>
+        <translation>名前以外の値</translation>
     </message>
 </context>
 <context>
     <name>SketchQuery</name>
     <message>
         <source>no example pose to lift the figure with</source>
-        <translation>人物を 3D にするための例のポーズがありません</translation>
+        <translation>棒人間を 3D 化するための例のポーズがありません</translation>
     </message>
     <message>
         <source>segment %1: no keyframe could be read (%2)</source>
@@ -2150,11 +2153,11 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>strokes are left over: draw one stick figure per keyframe</source>
-        <translation>線が余っています: キーフレームごとに棒人間を 1 体描いてください</translation>
+        <translation>ストロークが余っています: キーフレームごとに棒人間を 1 体描いてください</translation>
     </message>
     <message>
         <source>the strokes hardly make a stick figure</source>
-        <translation>線が棒人間の形になっていません</translation>
+        <translation>ストロークがほとんど棒人間の形になっていません</translation>
     </message>
     <message>
         <source>upper body only, the legs are not searched</source>
@@ -2205,7 +2208,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Move keyframe in time</source>
-        <translation>キーフレームの時間を移動</translation>
+        <translation>キーフレームの時刻を移動</translation>
     </message>
     <message>
         <source>Start a segment</source>
@@ -2220,7 +2223,7 @@ export options (convert, compose, export):
     <name>TimeWarp</name>
     <message>
         <source>%1 keyframes need as many times, not %2</source>
-        <translation>%1 個のキーフレームには同じ数の時刻が必要です (%2 個ではなく)</translation>
+        <translation>キーフレームが %1 個なので、時刻も同じ数だけ必要です (%2 個あります)</translation>
     </message>
     <message>
         <source>there are no frames to retime</source>
@@ -2228,11 +2231,11 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>the speeds allowed, %1x to %2x, are no range</source>
-        <translation>許される速さ %1 倍から %2 倍は範囲になっていません</translation>
+        <translation>許容する速度 %1 倍〜%2 倍が正しい範囲になっていません</translation>
     </message>
     <message>
         <source>keyframe %1 is outside the clip (frame %2 at %3)</source>
-        <translation>キーフレーム %1 がクリップの外にあります (%3 にフレーム %2)</translation>
+        <translation>キーフレーム %1 がクリップの外にあります (フレーム %2、時刻 %3)</translation>
     </message>
     <message>
         <source>keyframe %1 does not come after keyframe %2</source>
@@ -2240,11 +2243,11 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>%1 frames need %2 speed limits, not %3</source>
-        <translation>%1 フレームには速さの上限が %2 個必要ですが、%3 個あります</translation>
+        <translation>%1 フレームには速度の上限が %2 個必要ですが、%3 個あります</translation>
     </message>
     <message>
         <source>the speed limit of frame %1 is no number</source>
-        <translation>フレーム %1 の速さの上限が不正な数値です</translation>
+        <translation>フレーム %1 の速度の上限が不正な数値です</translation>
     </message>
     <message numerus="yes">
         <source>keyframe %1 plays %n frame(s) late</source>
@@ -2375,7 +2378,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Remove Missing Files</source>
-        <translation>見つからないファイルを外す</translation>
+        <translation>見つからないファイルを削除</translation>
     </message>
     <message>
         <source>Clear Menu</source>
@@ -2487,7 +2490,7 @@ export options (convert, compose, export):
     <message numerus="yes">
         <source>Composed %1 (%n frames); Edit ▸ Undo brings back the graph before</source>
         <translation>
-            <numerusform>%1 を合成しました (%n フレーム)。編集 ▸ 元に戻す で前のグラフに戻せます</numerusform>
+            <numerusform>%1 を合成しました (%n フレーム)。「編集 ▸ 元に戻す」で前のグラフに戻せます</numerusform>
         </translation>
     </message>
     <message>
@@ -2504,7 +2507,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Segment %1 now uses %2 (result %3) and the motion is composed again; Edit ▸ Undo brings back the graph before</source>
-        <translation>セグメント %1 は %2 (結果 %3) を使い、モーションを合成し直しました。編集 ▸ 元に戻す で前のグラフに戻せます</translation>
+        <translation>セグメント %1 に %2 (結果 %3) を使い、モーションを合成し直しました。「編集 ▸ 元に戻す」で前のグラフに戻せます</translation>
     </message>
     <message>
         <source>Nothing to compose: open a database and draw a sketch</source>
@@ -2549,7 +2552,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>The node graph no longer matches the sketch; it stays as it is until Compose ▸ Generate Motion</source>
-        <translation>ノードグラフはスケッチと一致しなくなりました。合成 ▸ モーションを生成 を実行するまでそのまま残ります</translation>
+        <translation>ノードグラフはスケッチと一致しなくなりました。「合成 ▸ モーションを生成」を実行するまでそのまま残ります</translation>
     </message>
     <message>
         <source>Choose a Character</source>
@@ -2569,7 +2572,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Map the Joints…</source>
-        <translation>関節を対応付ける…</translation>
+        <translation>関節の対応付け…</translation>
     </message>
 </context>
 <context>
@@ -2791,11 +2794,11 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>FBX up axis:</source>
-        <translation>FBX の上方向:</translation>
+        <translation>FBX の上方向の軸:</translation>
     </message>
     <message>
         <source>Export</source>
-        <translation>書き出す</translation>
+        <translation>書き出し</translation>
     </message>
     <message>
         <source>FBX (*.fbx);;BVH (*.bvh);;glTF binary (*.glb)</source>
@@ -2864,7 +2867,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Choose which of the rig&apos;s joints plays each joint of the body. The choice is saved beside the rig and used whenever it is.</source>
-        <translation>体の各関節をリグのどの関節が受け持つかを選びます。選んだ内容はリグの隣に保存され、以後リグを使うたびに使われます。</translation>
+        <translation>体の各関節をリグのどの関節が受け持つかを選びます。選んだ内容はリグの隣に保存され、以後このリグを使うたびに適用されます。</translation>
     </message>
     <message>
         <source>Choose a joint for %1.</source>
@@ -2875,7 +2878,7 @@ export options (convert, compose, export):
     <name>ms::KeyframeTimeline</name>
     <message>
         <source>The keyframes on the sketch&apos;s timeline: click one to draw it, drag it sideways to change when it happens (Shift: without snapping)</source>
-        <translation>スケッチのタイムライン上のキーフレーム。クリックで描画、左右にドラッグでタイミングを変更 (Shift: スナップなし)</translation>
+        <translation>スケッチのタイムライン上のキーフレーム。クリックするとそのキーフレームに描け、左右にドラッグすると時刻を変更できます (Shift: スナップなし)</translation>
     </message>
     <message>
         <source>%1 s</source>
@@ -3038,7 +3041,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>composed</source>
-        <translation>合成</translation>
+        <translation>合成結果</translation>
     </message>
     <message>
         <source>Composed motion</source>
@@ -3086,7 +3089,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Recent C&amp;haracters</source>
-        <translation>最近のキャラクター(&amp;H)</translation>
+        <translation>最近使ったキャラクター(&amp;H)</translation>
     </message>
     <message>
         <source>This file cannot be found</source>
@@ -3098,11 +3101,11 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>%1 is no longer there; it is removed from the recent characters.</source>
-        <translation>%1 はもうありません。最近のキャラクターから外します。</translation>
+        <translation>%1 はもうありません。最近使ったキャラクターから削除します。</translation>
     </message>
     <message>
         <source>Remove Missing Files</source>
-        <translation>見つからないファイルを外す</translation>
+        <translation>見つからないファイルを削除</translation>
     </message>
     <message>
         <source>&amp;Without a Character</source>
@@ -3237,7 +3240,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Reconnect nodes</source>
-        <translation>ノードをつなぎ直す</translation>
+        <translation>ノードを再接続</translation>
     </message>
     <message>
         <source>%1 frames, %2 s</source>
@@ -3315,7 +3318,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>&quot;%1&quot; is not a whole number</source>
-        <translation>&quot;%1&quot; は整数ではありません</translation>
+        <translation>「%1」は整数ではありません</translation>
     </message>
     <message>
         <source>%1 node #%2</source>
@@ -3372,7 +3375,7 @@ export options (convert, compose, export):
     <message numerus="yes">
         <source>%n drawn pose(s), from the sketch</source>
         <translation>
-            <numerusform>スケッチから描いたポーズ %n 個</numerusform>
+            <numerusform>描いたポーズ %n 個 (スケッチから)</numerusform>
         </translation>
     </message>
 </context>
@@ -3412,7 +3415,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Stop evaluating the graph; edits start it again</source>
-        <translation>グラフの評価を停止します（編集すると再開します）</translation>
+        <translation>グラフの評価を停止します。編集すると再開します</translation>
     </message>
     <message>
         <source>Evaluate the graph again</source>
@@ -3420,7 +3423,7 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Evaluating the graph… %1 of %2 nodes</source>
-        <translation>グラフを評価中… %2 ノード中 %1</translation>
+        <translation>グラフを評価中… ノード %2 個中 %1 個</translation>
     </message>
     <message>
         <source>Evaluating the graph…</source>
@@ -3428,11 +3431,11 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Not evaluated: the output is not up to date with the graph</source>
-        <translation>未評価: 出力はグラフの最新の状態ではありません</translation>
+        <translation>未評価: 出力にグラフの最新の状態が反映されていません</translation>
     </message>
     <message>
         <source>Follow &amp;Drawing</source>
-        <translation>絵に従う(&amp;D)</translation>
+        <translation>絵に追従(&amp;D)</translation>
     </message>
     <message>
         <source>0% (as captured)</source>
@@ -3448,18 +3451,18 @@ export options (convert, compose, export):
     </message>
     <message>
         <source>Follow &amp;Timing</source>
-        <translation>タイミングに従う(&amp;T)</translation>
+        <translation>タイミングに追従(&amp;T)</translation>
     </message>
 </context>
 <context>
     <name>ms::PoseWarp</name>
     <message>
         <source>%1 keys need as many drawings, not %2</source>
-        <translation>%1 個のキーには同じ数の絵が必要です (%2 個ではなく)</translation>
+        <translation>キーが %1 個なので、絵も同じ数だけ必要です (%2 個あります)</translation>
     </message>
     <message>
         <source>key %1 (frame %2) is not a later frame of the clip</source>
-        <translation>キー %1 (フレーム %2) がクリップの後のフレームになっていません</translation>
+        <translation>キー %1 (フレーム %2) がクリップ内で前のキーより後のフレームになっていません</translation>
     </message>
 </context>
 <context>
@@ -3714,7 +3717,7 @@ cost %4 · frames %5</source>
     </message>
     <message>
         <source>From 0 (as files and the search JSON count)</source>
-        <translation>0 から (ファイルや検索 JSON と同じ)</translation>
+        <translation>0 始まり (ファイルや検索 JSON と同じ)</translation>
     </message>
     <message>
         <source>From 1</source>
@@ -3742,7 +3745,7 @@ cost %4 · frames %5</source>
     </message>
     <message>
         <source>Number frames:</source>
-        <translation>フレーム番号:</translation>
+        <translation>フレーム番号の付け方:</translation>
     </message>
     <message>
         <source>Language:</source>
@@ -3799,7 +3802,7 @@ cost %4 · frames %5</source>
     </message>
     <message>
         <source>Draw / erase / move joints</source>
-        <translation>描く / 消す / 関節を動かす</translation>
+        <translation>ペン / 消しゴム / 関節を調整</translation>
     </message>
     <message>
         <source>B / E / J</source>
@@ -3807,7 +3810,7 @@ cost %4 · frames %5</source>
     </message>
     <message>
         <source>Left-limb pen</source>
-        <translation>左手足ペン</translation>
+        <translation>左手足用ペン</translation>
     </message>
     <message>
         <source>L</source>
@@ -3949,7 +3952,7 @@ cost %4 · frames %5</source>
     </message>
     <message>
         <source>Draw</source>
-        <translation>描く</translation>
+        <translation>ペン</translation>
     </message>
     <message>
         <source>Draw strokes</source>
@@ -3973,7 +3976,7 @@ cost %4 · frames %5</source>
     </message>
     <message>
         <source>Left-limb pen</source>
-        <translation>左手足ペン</translation>
+        <translation>左手足用ペン</translation>
     </message>
     <message>
         <source>Draw the figure&apos;s left arm and leg with this pen, so that left and right are known</source>
@@ -3993,7 +3996,7 @@ cost %4 · frames %5</source>
     </message>
     <message>
         <source>Joints placed by hand: reset joints to read the drawing again</source>
-        <translation>関節は手で置かれています。絵を読み取り直すには関節をリセットしてください</translation>
+        <translation>関節は手で配置されています。絵を読み取り直すには「関節をリセット」を使ってください</translation>
     </message>
     <message>
         <source>Not read as a stick figure: %1</source>
@@ -4009,11 +4012,11 @@ cost %4 · frames %5</source>
     </message>
     <message>
         <source>Any limb</source>
-        <translation>任意の手足</translation>
+        <translation>手足を問わない</translation>
     </message>
     <message>
         <source>Limbs the search leaves out, drawn or not: whatever they do matches</source>
-        <translation>検索で考慮しない手足 (描いていてもいなくても): どんな動きでも一致します</translation>
+        <translation>検索で考慮しない手足です。描いたかどうかに関係なく、どんな動きでも一致とみなします</translation>
     </message>
     <message>
         <source>Left arm (blue)</source>
@@ -4029,11 +4032,11 @@ cost %4 · frames %5</source>
     </message>
     <message>
         <source>Partial figure: %1</source>
-        <translation>部分的な人物: %1</translation>
+        <translation>部分的な棒人間: %1</translation>
     </message>
     <message>
         <source>Mark limbs as any</source>
-        <translation>手足を任意にする</translation>
+        <translation>問わない手足を設定</translation>
     </message>
 </context>
 <context>
@@ -4161,7 +4164,7 @@ cost %4 · frames %5</source>
     </message>
     <message>
         <source>Start a new segment at this keyframe: each segment is searched on its own (walk… then punch)</source>
-        <translation>このキーフレームから新しいセグメントを始めます。セグメントはそれぞれ別に検索されます (歩く… それからパンチ)</translation>
+        <translation>このキーフレームから新しいセグメントを始めます。セグメントはそれぞれ別に検索されます (歩いて… それからパンチ、のように)</translation>
     </message>
     <message>
         <source>Add keyframe</source>
