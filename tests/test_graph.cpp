@@ -3,18 +3,24 @@
 // directly, on Bandai Namco and CMU clips.
 
 #include "TestData.h"
+#include "TestPoses.h"
 #include "compose/MotionCut.h"
 #include "compose/MotionMirror.h"
 #include "compose/MotionSequence.h"
 #include "compose/MotionSpeed.h"
+#include "compose/TimeWarp.h"
+#include "compose/TransitionQuality.h"
 #include "graph/ClipLoader.h"
 #include "graph/GraphJson.h"
 #include "graph/MotionGraph.h"
 #include "graph/OutputSegments.h"
+#include "humanoid/HumanoidMap.h"
 #include "io/MotionFile.h"
+#include "motion/ForwardKinematics.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QThread>
@@ -94,6 +100,7 @@ private slots:
     void jsonProblemsAreNamed();
     void clipCacheReadsEachFileOnce();
     void aLongChainIsWalkedWithoutRecursion();
+    void aWarpGivesWayRatherThanOutrunItsClip();
 
 private:
     FakeLibrary m_library;
@@ -525,6 +532,68 @@ void TestGraph::aLongChainIsWalkedWithoutRecursion()
     worker->start();
     QVERIFY(worker->wait(300000));
     QVERIFY2(ok, qPrintable(why));
+}
+
+// A boxer standing still before the punch, two keys seven frames apart, the second drawn as
+// the punch's reach: no timing the Warp may play (at half the clip's speed at most) moves the
+// fist out that far without it outrunning the fastest the standing clip moves. The Warp
+// follows those drawings less, says so, and no joint moves faster than in the clip (or than
+// the Warp barely bent); the fist still goes some of the way.
+void TestGraph::aWarpGivesWayRatherThanOutrunItsClip()
+{
+    const QString name = QFileInfo(kPunch).fileName();
+    if (!m_library.motions.contains(name))
+        QSKIP("needs the motion data");
+    const Motion &punch = m_library.motions[name];
+    const HumanoidMap map = *HumanoidMap::detect(punch);
+    auto stick = [&](const Motion &m, int f) { return map.stickPose(worldPositions(m, f)); };
+    auto wrist = [](const StickPose &p) {
+        return (p[size_t(toIndex(StickJoint::RightWrist))] - p[size_t(toIndex(StickJoint::Neck))])
+            .norm();
+    };
+    int reach = 0;
+    for (int f = 0; f < punch.frameCount(); ++f)
+        if (wrist(stick(punch, f)) > wrist(stick(punch, reach)))
+            reach = f;
+    QList<double> drawings;
+    for (const int frame : {5, reach})
+        test::drawnExactly(stick(punch, frame), 1.2, 0.1, true).appendTo(drawings);
+    MotionGraph graph(m_library.loader());
+    const int clip =
+        add(graph, NodeKind::Clip, {{u"path"_qs, name}, {u"in"_qs, 0}, {u"out"_qs, 18}});
+    const int warp = add(graph, NodeKind::Warp,
+                         {{u"keys"_qs, QVariant::fromValue(QList<int>{5, 12})},
+                          {u"times"_qs, QVariant::fromValue(QList<int>{0, 7})},
+                          {u"timing"_qs, 1},
+                          {u"follow"_qs, 1.0},
+                          {u"drawings"_qs, QVariant::fromValue(drawings)}});
+    wire(graph, clip, warp);
+    // The same Warp barely bent: holding the standing boxer's planted feet moves him a little
+    // faster than he moves himself, which no giving way of the drawings can slow.
+    QVariantMap parameters = graph.node(warp)->parameters;
+    parameters.insert(u"follow"_qs, 1e-6);
+    const int barely = add(graph, NodeKind::Warp, parameters);
+    wire(graph, clip, barely);
+    const GraphEvaluation standing = graph.evaluate(clip);
+    const GraphEvaluation played = graph.evaluate(warp);
+    const GraphEvaluation unbent = graph.evaluate(barely);
+    QVERIFY2(standing.ok() && played.ok() && unbent.ok(), qPrintable(played.error));
+    const Motion &out = played.result->motion;
+    const double peak =
+        std::max(largestStep(standing.result->motion), 1.05 * largestStep(unbent.result->motion));
+    QVERIFY2(largestStep(out) <= peak * (1 + TimeMap::kOverPeak),
+             qPrintable(u"%1 against %2"_qs.arg(largestStep(out)).arg(peak)));
+    const QStringList gaveWay = played.result->notes.filter(
+        QRegularExpression(u"^keyframe 2 follows its drawing \\d+%: closer"_qs));
+    QVERIFY2(!gaveWay.isEmpty(), qPrintable(played.result->notes.join(u'\n')));
+    qInfo("%s", qPrintable(played.result->notes.join(u"; "_qs)));
+    // The fist still goes out some of the way.
+    const double was = wrist(stick(standing.result->motion, 12));
+    const double now = wrist(stick(out, played.result->keyFrames.at(1)));
+    qInfo("the fist %.1f from the neck, %.1f as drawn, %.1f as played", was,
+          wrist(stick(punch, reach)), now);
+    QVERIFY2(now > was + 0.1 * (wrist(stick(punch, reach)) - was),
+             qPrintable(u"%1 against %2"_qs.arg(now).arg(was)));
 }
 
 QTEST_GUILESS_MAIN(TestGraph)

@@ -1390,6 +1390,10 @@ export options (convert, compose, export):
         <source>the drawn poses are not followed: %1</source>
         <translation>描いたポーズに追従していません: %1</translation>
     </message>
+    <message>
+        <source>keyframe %1 follows its drawing %2%: closer, a joint would move faster than it ever does in its clip</source>
+        <translation>キーフレーム %1 は絵に %2% 追従します: それ以上近づけると、関節がクリップ中のどの動きよりも速く動くためです</translation>
+    </message>
 </context>
 <context>
     <name>MotionIndexer</name>

@@ -267,8 +267,16 @@ Result<PoseWarp::Warped> PoseWarp::warped(const Motion &clip, const HumanoidMap 
                                           const std::vector<int> &keys,
                                           const std::vector<DrawnPose> &drawings, double follow)
 {
+    return warped(clip, map, keys, drawings, std::vector<double>(keys.size(), follow));
+}
+
+Result<PoseWarp::Warped> PoseWarp::warped(const Motion &clip, const HumanoidMap &map,
+                                          const std::vector<int> &keys,
+                                          const std::vector<DrawnPose> &drawings,
+                                          const std::vector<double> &follows)
+{
     using R = Result<Warped>;
-    if (keys.size() != drawings.size())
+    if (keys.size() != drawings.size() || keys.size() != follows.size())
         return R::failure(
             Tr::tr("%1 keys need as many drawings, not %2").arg(keys.size()).arg(drawings.size()));
     for (size_t i = 0; i < keys.size(); ++i)
@@ -282,8 +290,10 @@ Result<PoseWarp::Warped> PoseWarp::warped(const Motion &clip, const HumanoidMap 
     for (const int key : keys)
         poses.push_back(map.stickPose(worldPositions(clip, key)));
     out.fit = DrawingFit::best(poses, drawings);
-    follow = std::clamp(follow, 0.0, 1.0);
-    if (follow <= 0 || keys.empty())
+    std::vector<double> follow;
+    for (const double f : follows)
+        follow.push_back(std::clamp(f, 0.0, 1.0));
+    if (keys.empty() || *std::max_element(follow.begin(), follow.end()) <= 0)
         return out;
 
     // Each key's offsets: per joint, the turn in its parent's frame, as a rotation vector.
@@ -317,7 +327,7 @@ Result<PoseWarp::Warped> PoseWarp::warped(const Motion &clip, const HumanoidMap 
         for (int j = 0; j < joints; ++j) {
             const Quaterniond turn =
                 poser.pose().rotation(0, j) * clip.rotation(keys[i], j).conjugate();
-            offsets[i][size_t(j)] = follow * rotationVector(turn);
+            offsets[i][size_t(j)] = follow[i] * rotationVector(turn);
             out.largestChange =
                 std::max(out.largestChange, offsets[i][size_t(j)].norm() * 180 / std::numbers::pi);
             followed.rotation(0, j) =

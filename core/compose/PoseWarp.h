@@ -39,6 +39,12 @@ public:
     static Result<Warped> warped(const Motion &clip, const HumanoidMap &map,
                                  const std::vector<int> &keys,
                                  const std::vector<DrawnPose> &drawings, double follow);
+    // The same with a follow of its own for each key (how a Warp gives way where following a
+    // drawing fully would move a joint faster than the clip ever does).
+    static Result<Warped> warped(const Motion &clip, const HumanoidMap &map,
+                                 const std::vector<int> &keys,
+                                 const std::vector<DrawnPose> &drawings,
+                                 const std::vector<double> &follows);
 
     // How far about a key its change reaches at least, and at most; keys closer than their
     // reaches carry the change from one to the next rather than fade out in between.

@@ -205,7 +205,7 @@ Result<TimeMap> TimeMap::belowPeak(const std::vector<double> &keys,
         if (round < kRounds) {
             const std::vector<double> steps = largestSteps(now);
             for (size_t u = 0; u < steps.size(); ++u) {
-                if (steps[u] <= peak * (1 + 1e-3))
+                if (steps[u] <= peak * (1 + kOverPeak))
                     continue;
                 const double from = map->input(double(u)), to = map->input(double(u + 1));
                 const double slower = (to - from) * peak / steps[u];

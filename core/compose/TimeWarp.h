@@ -25,6 +25,8 @@ public:
     // The speeds a Warp plays a stretch at, at most half and twice its clip's own.
     static constexpr double kSlowest = 0.5;
     static constexpr double kFastest = 2.0;
+    // A step this share over the peak (belowPeak) counts as at it: the cubic's rounding.
+    static constexpr double kOverPeak = 1e-3;
 
     // keys: strictly increasing input frames within [0, inputFrames - 1]; times: the output
     // frame each should play at, increasing. slowest/fastest: input frames per output frame.

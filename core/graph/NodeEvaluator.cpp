@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace ms {
 
@@ -160,6 +161,16 @@ R speedNode(const ComposedMotion &input, double factor)
     return out;
 }
 
+// Where following the drawings fully would move a joint faster than its clip ever does, the
+// two keys about that move follow theirs less, round by round: to between these shares a
+// round, for so many rounds at most.
+constexpr double kMostGivenWay = 0.5, kLeastGivenWay = 0.95;
+constexpr int kGiveWayRounds = 16;
+// (What the Warp makes of its clip barely bent, and how much faster than that giving way
+// leaves a joint: bent less and less, it comes near that only slowly.)
+constexpr double kBarely = 1e-6;
+constexpr double kBarelyMargin = 0.05;
+
 // Plays the sketched keyframes' poses at their times: keys are frames of the source clip, so
 // trimming the clip under the Warp keeps them on the same poses.
 R warpNode(const GraphNode &node, const ComposedMotion &input)
@@ -208,39 +219,111 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
     }
     ComposedMotion out = input;
     out.notes = notes;
-    const double follow = node.doubleParameter(u"follow"_qs);
+    const double follow = std::clamp(node.doubleParameter(u"follow"_qs), 0.0, 1.0);
+    const bool timed = node.intParameter(u"timing"_qs) != 0 && !inClip.empty();
+    const double peak = largestStep(input.motion);
+    std::optional<HumanoidMap> body;
     if (follow > 0 && !drawings.empty()) {
-        const Result<HumanoidMap> map = HumanoidMap::detect(input.motion);
-        if (!map) {
+        Result<HumanoidMap> map = HumanoidMap::detect(input.motion);
+        if (map)
+            body = std::move(*map);
+        else
             out.notes << Tr::tr("the drawn poses are not followed: %1").arg(map.error());
-        } else {
-            const std::vector<int> poseKeys(inClip.begin(), inClip.end());
-            Result<PoseWarp::Warped> warped =
-                PoseWarp::warped(input.motion, *map, poseKeys, drawings, follow);
-            if (!warped)
-                return R::failure(warped.error());
-            out.motion = std::move(warped->motion);
-            out.poseChange = warped->largestChange;
-        }
     }
-    if (node.intParameter(u"timing"_qs) == 0 || inClip.empty()) {
+    const std::vector<int> poseKeys(inClip.begin(), inClip.end());
+    // Bent, then retimed so that no joint moves faster than the fastest it does in the clip as
+    // it came in: the bent poses' own moves count, so a large change the drawings ask for
+    // between close keys takes the time it needs rather than snapping.
+    struct Played
+    {
+        Motion motion;
+        std::optional<TimeMap> timing;
+        double change = 0;
+    };
+    auto play = [&](const std::vector<double> &follows) -> Result<Played> {
+        Played p;
+        Motion bent = input.motion;
+        if (body) {
+            Result<PoseWarp::Warped> warped =
+                PoseWarp::warped(input.motion, *body, poseKeys, drawings, follows);
+            if (!warped)
+                return Result<Played>::failure(warped.error());
+            bent = std::move(warped->motion);
+            p.change = warped->largestChange;
+        }
+        if (!timed) {
+            p.motion = std::move(bent);
+            return p;
+        }
+        Result<TimeMap> map = TimeMap::belowPeak(inClip, at, node.intParameter(u"head"_qs), bent,
+                                                 peak, &p.motion, keyNumbers);
+        if (!map)
+            return Result<Played>::failure(map.error());
+        if (double(map->outputFrames()) * input.motion.jointCount() > double(Motion::kMaxSamples))
+            return Result<Played>::failure(Tr::tr("retimed, the clip would be too long"));
+        p.timing = std::move(*map);
+        return p;
+    };
+    std::vector<double> follows(poseKeys.size(), follow);
+    Result<Played> played = play(follows);
+    if (!played)
+        return R::failure(played.error());
+    // Where even the slowest timing cannot keep a joint below that, the two keys about its
+    // fastest move follow their drawings less, round by round, and a note says so: down to the
+    // clip's fastest, or to near what the Warp makes of it barely bent (holding planted feet
+    // can itself move a clip that hardly moves faster than it does), whichever is faster.
+    std::optional<double> floor, ceiling;
+    for (int round = 0; body && round < kGiveWayRounds; ++round) {
+        const std::vector<double> steps = largestSteps(played->motion);
+        const auto fastest = std::max_element(steps.begin(), steps.end());
+        if (fastest == steps.end() || *fastest <= peak * (1 + TimeMap::kOverPeak))
+            break;
+        if (!floor) {
+            const Result<Played> barely = play(std::vector<double>(follows.size(), kBarely));
+            if (!barely)
+                return R::failure(barely.error());
+            floor = largestStep(barely->motion);
+            ceiling = std::max(peak, (1 + kBarelyMargin) * *floor);
+        }
+        if (*fastest <= *ceiling * (1 + TimeMap::kOverPeak))
+            break;
+        // The keys on either side of the fastest step, in the clip's frames.
+        const double u = double(fastest - steps.begin()) + 0.5;
+        const double x = played->timing ? played->timing->input(u) : u;
+        const auto after = std::upper_bound(inClip.begin(), inClip.end(), x);
+        // Each by as much as takes the bend's share of that step down to what is allowed, as
+        // though that share grew with the follow: a joint just too fast costs the drawing
+        // little. At most by half a round, and at least by a twentieth.
+        const double less =
+            std::clamp(std::min((*ceiling - *floor) / std::max(*fastest - *floor, 1e-12),
+                                std::pow(*ceiling / *fastest, 2)),
+                       kMostGivenWay, kLeastGivenWay);
+        for (const auto key : {after - 1, after})
+            if (key >= inClip.begin() && key < inClip.end())
+                follows[size_t(key - inClip.begin())] *= less;
+        played = play(follows);
+        if (!played)
+            return R::failure(played.error());
+    }
+    out.poseChange = played->change;
+    for (size_t i = 0; i < follows.size(); ++i)
+        if (follows[i] < follow * (1 - 1e-9))
+            out.notes << Tr::tr("keyframe %1 follows its drawing %2%: closer, a joint would move "
+                                "faster than it ever does in its clip")
+                             .arg(keyNumbers[i])
+                             .arg(std::lround(100 * follows[i]));
+    out.motion = std::move(played->motion);
+    if (!played->timing) {
         // As captured: the poses play where the clip has them.
         for (const double frame : inClip)
             out.keyFrames.push_back(int(frame));
         return out;
     }
-    // Sped up, no joint moves faster than the fastest it does in the clip as it came in: the
-    // bent poses' own moves count, so a large change the drawings ask for between close keys
-    // takes the time it needs rather than snapping.
-    Motion retimed;
-    Result<TimeMap> map = TimeMap::belowPeak(inClip, at, node.intParameter(u"head"_qs), out.motion,
-                                             largestStep(input.motion), &retimed, keyNumbers);
-    if (!map)
-        return R::failure(map.error());
-    if (double(map->outputFrames()) * input.motion.jointCount() > double(Motion::kMaxSamples))
-        return R::failure(Tr::tr("retimed, the clip would be too long"));
-    out.motion = std::move(retimed);
+    const std::optional<TimeMap> &map = played->timing;
+    // (The marks moved as the frames did; the notes are the Warp's own and the input's.)
+    const QStringList said = out.notes;
     remapMarks(out, input, [&](int f) { return int(std::lround(map->output(f))); });
+    out.notes = said;
     out.keyFrames.clear();
     for (const double t : map->keyTimes())
         out.keyFrames.push_back(std::min(int(std::lround(t)), out.motion.frameCount() - 1));
