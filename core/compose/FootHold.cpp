@@ -18,6 +18,14 @@ void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
                     const std::vector<int> &keys, const std::function<double(int)> &weight,
                     int first, int last)
 {
+    hold(bent, clip, map, keys, weight, first, last, kneeBendsOf(clip, legsOf(map)),
+         largestStep(clip));
+}
+
+void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
+                    const std::vector<int> &keys, const std::function<double(int)> &weight,
+                    int first, int last, const std::array<Vector3d, 2> &bends, double peak)
+{
     const std::array<std::vector<bool>, 2> planted = FootContact::plantedFeet(clip);
     if (planted[0].empty() || last < first)
         return;
@@ -25,8 +33,6 @@ void FootHold::hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
     const int fade = std::max(2, int(std::lround(kEdgeSeconds * clip.fps())));
     const int release = std::max(2, int(std::lround(kReleaseSeconds * clip.fps())));
     const std::array<LegJoints, 2> legs = legsOf(map);
-    const std::array<Vector3d, 2> bends = kneeBendsOf(clip, legs);
-    const double peak = largestStep(clip);
     // The frames a smoothstep needs to move a foot `distance` no faster than kFadeSpeedShare of
     // the clip's fastest joint (its steepest step is 1.5 times the mean).
     auto framesFor = [peak](double distance) {

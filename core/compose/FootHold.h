@@ -3,6 +3,9 @@
 #include "humanoid/HumanoidMap.h"
 #include "motion/Motion.h"
 
+#include <Eigen/Core>
+
+#include <array>
 #include <functional>
 #include <vector>
 
@@ -29,6 +32,12 @@ public:
     static void hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
                      const std::vector<int> &keys, const std::function<double(int)> &weight,
                      int first, int last);
+    // The same given what the caller already knows of the clip: the way each knee bends
+    // (kneeBendsOf) and its fastest step (largestStep).
+    static void hold(Motion &bent, const Motion &clip, const HumanoidMap &map,
+                     const std::vector<int> &keys, const std::function<double(int)> &weight,
+                     int first, int last, const std::array<Eigen::Vector3d, 2> &kneeBends,
+                     double peak);
 
     // The hold fades in and out over this at the ends of the bend (where the bend fades to
     // nothing; not where it runs off the clip's end).

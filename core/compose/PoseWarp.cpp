@@ -384,10 +384,14 @@ Result<PoseWarp::Warped> PoseWarp::warped(const Motion &clip, const HumanoidMap 
     const std::array<LegJoints, 2> legs = legsOf(map);
     const std::array<Vector3d, 2> knees = kneeBendsOf(clip, legs);
     // (A knee folded up past itself, as in the clip, stays folded.)
+    std::vector<std::array<double, 2>> clipBends(size_t(last - first + 1));
+    for (int f = first; f <= last; ++f)
+        for (size_t side = 0; side < 2; ++side)
+            clipBends[size_t(f - first)][side] = hingeAngle(clip, f, legs[side], knees[side]);
     auto kneesForward = [&](double least) {
         for (int f = first; f <= last; ++f)
             for (size_t side = 0; side < 2; ++side)
-                if (const double clipBend = hingeAngle(clip, f, legs[side], knees[side]);
+                if (const double clipBend = clipBends[size_t(f - first)][side];
                     !std::isnan(clipBend))
                     keepHingeBendingForward(out.motion, f, legs[side], knees[side], least, least,
                                             clipBend);
@@ -403,7 +407,7 @@ Result<PoseWarp::Warped> PoseWarp::warped(const Motion &clip, const HumanoidMap 
                 sum += std::abs(w);
             return sum;
         },
-        first, last);
+        first, last, knees, fastest);
     // (Only just bent: the hold straightens a leg to reach, and easing that back to a few
     // degrees would lift the foot it holds.)
     kneesForward(kLeastBend / 8);
