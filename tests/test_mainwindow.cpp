@@ -965,24 +965,29 @@ void TestMainWindow::languageSwitchesAtOnce()
         dialog.accept();
     }
     QCOMPARE(AppSettings::language(), u"ja"_qs);
-    // As the app's window has it: Japanese kept whole between phrases (PhraseBreaks).
-    Translations::setWrappedByPhrase(true);
     Translations::apply(AppSettings::language()); // what showSettings() does after accept
     QCoreApplication::processEvents();            // LanguageChange is posted
-    const auto ja = [](const QString &text) { return PhraseBreaks::keptWhole(text); };
-    QCOMPARE(menuTitles().constFirst(), ja(u"ファイル(&F)"_qs));
-    QVERIFY(menuTitles().contains(ja(u"ストーリーボード(&S)"_qs)));
-    QCOMPARE(dockTitle(u"storyboard"_qs), ja(u"ストーリーボード"_qs));
-    QCOMPARE(dockTitle(u"database"_qs), ja(u"データベース"_qs));
-    QVERIFY(hasButton(ja(u"複製"_qs)));
-    QCOMPARE(window.browser()->filterField()->placeholderText(), ja(u"クリップを絞り込み"_qs));
+    QCOMPARE(menuTitles().constFirst(), u"ファイル(&F)"_qs);
+    QVERIFY(menuTitles().contains(u"ストーリーボード(&S)"_qs));
+    QCOMPARE(dockTitle(u"storyboard"_qs), u"ストーリーボード"_qs);
+    QCOMPARE(dockTitle(u"database"_qs), u"データベース"_qs);
+    QVERIFY(hasButton(u"複製"_qs));
+    QCOMPARE(window.browser()->filterField()->placeholderText(), u"クリップを絞り込み"_qs);
     QCOMPARE(QLocale().language(), QLocale::Japanese);
     // Qt's own strings come from qtbase_ja (Debian's qt6-translations-l10n).
     QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), u"キャンセル"_qs);
     // The history says what it holds in the language now, older steps and macros too.
-    QCOMPARE(history->undoText(), ja(u"キーフレームを複製"_qs));
-    QCOMPARE(history->command(history->count() - 2)->text(), ja(u"セグメントを開始"_qs));
-    QVERIFY2(undoAction().contains(ja(u"キーフレームを複製"_qs)), qPrintable(undoAction()));
+    QCOMPARE(history->undoText(), u"キーフレームを複製"_qs);
+    QCOMPARE(history->command(history->count() - 2)->text(), u"セグメントを開始"_qs);
+    QVERIFY2(undoAction().contains(u"キーフレームを複製"_qs), qPrintable(undoAction()));
+    // A wrapped label's Japanese wraps between its phrases (PhraseBreaks), not inside a word.
+    bool phrased = false;
+    for (const QLabel *label : window.findChildren<QLabel *>())
+        phrased =
+            phrased || (label->wordWrap() && label->text().contains(PhraseBreaks::kWordJoiner) &&
+                        PhraseBreaks::plain(label->text()) ==
+                            u"ノードを選ぶとパラメーターを編集できます。"_qs);
+    QVERIFY(phrased);
 
     Translations::apply(u"en"_qs);
     QCoreApplication::processEvents();
@@ -993,7 +998,6 @@ void TestMainWindow::languageSwitchesAtOnce()
     QCOMPARE(history->command(history->count() - 2)->text(), u"Start a segment"_qs);
     QCOMPARE(QLocale().language(), QLocale::English);
     AppSettings::setLanguage(QString());
-    Translations::setWrappedByPhrase(false);
 }
 
 namespace {
@@ -2235,8 +2239,9 @@ void TestMainWindow::theSegmentChoiceShowsWhole()
     QStyleOptionViewItem row;
     row.initFrom(segment->view());
     QAbstractItemDelegate *delegate = segment->view()->itemDelegate();
-    QVERIFY(delegate->sizeHint(row, segment->model()->index(0, 0)).width() >
-            segment->fontMetrics().horizontalAdvance(segment->currentText()));
+    QVERIFY(delegate->sizeHint(row, segment->model()->index(0, 0)).width() >=
+            segment->view()->fontMetrics().horizontalAdvance(segment->currentText() +
+                                                             u", best "_qs + best));
 }
 
 // Trimming the composition while it plays keeps it playing where it was, rather than stopping

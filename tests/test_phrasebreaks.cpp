@@ -1,6 +1,5 @@
 // Japanese wrapped between phrases, not inside words (issue 24): where PhraseBreaks lets a line
-// of Japanese break, how a wrapped label then lays it out, and that only the window's text gets
-// it.
+// of Japanese break, how a wrapped label then lays it out, and that only what is shown gets it.
 
 #include "i18n/PhraseBreaks.h"
 #include "i18n/Translations.h"
@@ -60,7 +59,7 @@ private slots:
     void phrasesEndAfterTheirKana();
     void longPhrasesStillBreak();
     void labelsWrapBetweenPhrases();
-    void onlyTheWindowsTextIsKeptWhole();
+    void onlyWhatIsShownIsKeptWhole();
 };
 
 void TestPhraseBreaks::phrasesEndAfterTheirKana_data()
@@ -126,20 +125,19 @@ void TestPhraseBreaks::labelsWrapBetweenPhrases()
     QVERIFY(brokeInsideAWord);
 }
 
-void TestPhraseBreaks::onlyTheWindowsTextIsKeptWhole()
+void TestPhraseBreaks::onlyWhatIsShownIsKeptWhole()
 {
     const char *source = "Select a node to edit its parameters.";
     Translations::apply(u"ja"_qs);
+    // What the program says stays plain (a file, a name, the command line get no joiners)...
     const QString plain = QCoreApplication::translate("ms::NodeInspector", source);
     QCOMPARE(plain, u"ノードを選ぶとパラメーターを編集できます。"_qs);
-    Translations::setWrappedByPhrase(true);
-    const QString kept = QCoreApplication::translate("ms::NodeInspector", source);
-    QCOMPARE(kept, PhraseBreaks::keptWhole(plain));
-    QVERIFY(kept.contains(PhraseBreaks::kWordJoiner));
-    // English is as written.
+    // ...and what a wrapped label shows keeps its phrases whole, in Japanese only.
+    QCOMPARE(PhraseBreaks::wrapped(plain), PhraseBreaks::keptWhole(plain));
+    QVERIFY(PhraseBreaks::wrapped(plain).contains(PhraseBreaks::kWordJoiner));
     Translations::apply(u"en"_qs);
+    QCOMPARE(PhraseBreaks::wrapped(plain), plain);
     QCOMPARE(QCoreApplication::translate("ms::NodeInspector", source), QString::fromLatin1(source));
-    Translations::setWrappedByPhrase(false);
 }
 
 QTEST_MAIN(TestPhraseBreaks)

@@ -1,5 +1,7 @@
 #include "NodeInspector.h"
 
+#include "i18n/PhraseBreaks.h"
+
 #include "GraphCommands.h"
 #include "NodeItem.h"
 #include "compose/DrawnPose.h"
@@ -171,7 +173,8 @@ QWidget *NodeInspector::makeField(const ParameterSpec &spec)
                 bool ok = false;
                 values << part.toInt(&ok);
                 if (!ok) {
-                    m_problem->setText(tr("\"%1\" is not a whole number").arg(part));
+                    m_problem->setText(
+                        PhraseBreaks::wrapped(tr("\"%1\" is not a whole number").arg(part)));
                     return;
                 }
             }
@@ -192,7 +195,7 @@ void NodeInspector::changeEvent(QEvent *event)
 {
     // The form's labels and texts are made with the node: make them again.
     if (event->type() == QEvent::LanguageChange) {
-        m_placeholder->setText(tr("Select a node to edit its parameters."));
+        m_placeholder->setText(PhraseBreaks::wrapped(tr("Select a node to edit its parameters.")));
         rebuild();
     }
     QWidget::changeEvent(event);
@@ -259,21 +262,23 @@ void NodeInspector::showEvaluation()
         return;
     const GraphEvaluation result = m_graph->lastEvaluation(m_node);
     if (m_graph->outdatedNodes().contains(m_node)) {
-        m_subtitle->setText(m_evaluator && m_evaluator->isBusy() ? tr("Being evaluated\u2026")
-                                                                 : tr("Not evaluated"));
+        m_subtitle->setText(PhraseBreaks::wrapped(m_evaluator && m_evaluator->isBusy()
+                                                      ? tr("Being evaluated\u2026")
+                                                      : tr("Not evaluated")));
     } else if (result.ok()) {
         const Motion &motion = result.result->motion;
-        m_subtitle->setText(tr("Makes %1 frames (%2 s at %3 fps)")
-                                .arg(motion.frameCount())
-                                .arg(motion.frameCount() / std::max(1.0, motion.fps()), 0, 'f', 2)
-                                .arg(motion.fps()));
-        if (!m_problem->text().startsWith(tr("Refused: ")))
+        m_subtitle->setText(PhraseBreaks::wrapped(
+            tr("Makes %1 frames (%2 s at %3 fps)")
+                .arg(motion.frameCount())
+                .arg(motion.frameCount() / std::max(1.0, motion.fps()), 0, 'f', 2)
+                .arg(motion.fps())));
+        if (!PhraseBreaks::plain(m_problem->text()).startsWith(tr("Refused: ")))
             m_problem->clear();
     } else {
-        m_subtitle->setText(result.errorNode == m_node
-                                ? tr("Does not evaluate")
-                                : tr("Waits on node %1").arg(result.errorNode));
-        m_problem->setText(result.error);
+        m_subtitle->setText(PhraseBreaks::wrapped(
+            result.errorNode == m_node ? tr("Does not evaluate")
+                                       : tr("Waits on node %1").arg(result.errorNode)));
+        m_problem->setText(PhraseBreaks::wrapped(result.error));
     }
 }
 
@@ -285,7 +290,7 @@ void NodeInspector::edit(const QString &name, const QVariant &value, bool mergea
     if (Status status = pushGraphCommand(m_stack, std::make_unique<SetParameterCommand>(
                                                       m_graph, m_node, name, value, mergeable));
         !status) {
-        m_problem->setText(tr("Refused: %1").arg(status.error()));
+        m_problem->setText(PhraseBreaks::wrapped(tr("Refused: %1").arg(status.error())));
         emit statusMessage(status.error());
         refresh();
     }

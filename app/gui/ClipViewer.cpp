@@ -1,5 +1,7 @@
 #include "gui/ClipViewer.h"
 
+#include "i18n/PhraseBreaks.h"
+
 #include "MotionBeltWidget.h"
 #include "OrbitCamera.h"
 #include "SkeletonViewFactory.h"
@@ -107,7 +109,8 @@ bool ClipViewer::open(const QString &path, int take)
     if (!loaded) {
         emit statusMessage(loaded.error(), 0);
         if (isVisible())
-            QMessageBox::warning(this, tr("Cannot open motion"), loaded.error());
+            QMessageBox::warning(this, tr("Cannot open motion"),
+                                 PhraseBreaks::wrapped(loaded.error()));
     }
     return loaded.ok();
 }
@@ -213,7 +216,7 @@ void ClipViewer::exportMotion()
     if (path.isEmpty())
         return;
     if (const Status saved = MotionFile::save(*m_motion, path); !saved) {
-        QMessageBox::warning(this, tr("Export failed"), saved.error());
+        QMessageBox::warning(this, tr("Export failed"), PhraseBreaks::wrapped(saved.error()));
     } else {
         ExportDialog::rememberPlace(path);
         emit statusMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);

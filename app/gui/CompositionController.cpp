@@ -1,5 +1,7 @@
 #include "gui/CompositionController.h"
 
+#include "i18n/PhraseBreaks.h"
+
 #include "ClipListView.h"
 #include "database/MotionDatabase.h"
 #include "graph/AutoComposer.h"
@@ -235,7 +237,8 @@ bool CompositionController::compose(std::map<int, SearchResult> pins,
     if (!made) {
         emit statusMessage(made.error());
         if (m_window->isVisible())
-            QMessageBox::warning(m_window, tr("Cannot compose"), made.error());
+            QMessageBox::warning(m_window, tr("Cannot compose"),
+                                 PhraseBreaks::wrapped(made.error()));
         return false;
     }
     // A pinned segment had one candidate: its place is its rank among the segment's results.

@@ -1,5 +1,7 @@
 #include "gui/CompositionDocks.h"
 
+#include "i18n/PhraseBreaks.h"
+
 #include "GraphCommands.h"
 #include "NodeEditor.h"
 #include "NodeEditorPanel.h"
@@ -134,8 +136,9 @@ QWidget *CompositionDocks::withNotice(QWidget *widget)
 void CompositionDocks::updateNotices()
 {
     for (const auto &[notice, label] : m_notices) {
-        label->setText(tr("This graph was composed for an earlier sketch: it no longer matches "
-                          "the storyboard. Your edits stay until you generate again."));
+        label->setText(PhraseBreaks::wrapped(
+            tr("This graph was composed for an earlier sketch: it no longer matches "
+               "the storyboard. Your edits stay until you generate again.")));
         notice->findChild<QPushButton *>()->setText(tr("Generate Again"));
         notice->setVisible(m_stale);
     }
@@ -358,11 +361,12 @@ void CompositionDocks::useCharacter(const QString &path)
         // A rig whose names and shape do not tell can still be mapped by hand.
         const Result<Motion> rig = MotionFile::loadFirst(path);
         if (!rig) {
-            QMessageBox::warning(window, tr("Not a character"), character.error());
+            QMessageBox::warning(window, tr("Not a character"),
+                                 PhraseBreaks::wrapped(character.error()));
             return;
         }
-        QMessageBox question(QMessageBox::Warning, tr("Not a character"), character.error(),
-                             QMessageBox::Cancel, window);
+        QMessageBox question(QMessageBox::Warning, tr("Not a character"),
+                             PhraseBreaks::wrapped(character.error()), QMessageBox::Cancel, window);
         QPushButton *map = question.addButton(tr("Map the Joints…"), QMessageBox::AcceptRole);
         question.exec();
         if (question.clickedButton() != map)
@@ -372,7 +376,8 @@ void CompositionDocks::useCharacter(const QString &path)
             return;
         character = Character::load(path);
         if (!character) {
-            QMessageBox::warning(window, tr("Not a character"), character.error());
+            QMessageBox::warning(window, tr("Not a character"),
+                                 PhraseBreaks::wrapped(character.error()));
             return;
         }
     }
@@ -467,7 +472,7 @@ void CompositionDocks::exportOutput()
     const QString path = QDir::fromNativeSeparators(dialog.path());
     if (const Status written = writeOutput(path, dialog.options()); !written) {
         emit statusMessage(written.error());
-        QMessageBox::warning(window, tr("Export failed"), written.error());
+        QMessageBox::warning(window, tr("Export failed"), PhraseBreaks::wrapped(written.error()));
         return;
     }
     ExportDialog::remember(dialog.options(), path);

@@ -1,5 +1,7 @@
 #include "gui/DatabaseController.h"
 
+#include "i18n/PhraseBreaks.h"
+
 #include "database/Catalog.h"
 #include "database/MotionDatabase.h"
 #include "database/ShippedCatalog.h"
@@ -47,12 +49,14 @@ bool DatabaseController::open(const QString &folder)
     m_chosen = true;
     const Result<IndexSummary> indexed = FolderIndexing::run(folder, m_window);
     if (!indexed) {
-        QMessageBox::warning(m_window, tr("Cannot index the folder"), indexed.error());
+        QMessageBox::warning(m_window, tr("Cannot index the folder"),
+                             PhraseBreaks::wrapped(indexed.error()));
         return false;
     }
     Result<MotionDatabase> db = MotionDatabase::open(folder, indexed->catalogPath);
     if (!db) {
-        QMessageBox::warning(m_window, tr("Cannot open the database"), db.error());
+        QMessageBox::warning(m_window, tr("Cannot open the database"),
+                             PhraseBreaks::wrapped(db.error()));
         return false;
     }
     set(std::make_shared<const MotionDatabase>(std::move(*db)));
@@ -122,7 +126,8 @@ bool DatabaseController::relabel()
         return open(folder); // indexed with other settings: index it again, labels too
     Result<MotionDatabase> db = MotionDatabase::open(folder);
     if (!db) {
-        QMessageBox::warning(m_window, tr("Cannot open the database"), db.error());
+        QMessageBox::warning(m_window, tr("Cannot open the database"),
+                             PhraseBreaks::wrapped(db.error()));
         return false;
     }
     set(std::make_shared<const MotionDatabase>(std::move(*db)));

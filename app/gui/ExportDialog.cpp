@@ -1,5 +1,7 @@
 #include "gui/ExportDialog.h"
 
+#include "i18n/PhraseBreaks.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -92,7 +94,8 @@ ExportDialog::ExportDialog(int frames, double fps, const QString &name, QWidget 
         if (QFileInfo::exists(path()) &&
             QMessageBox::question(
                 this, tr("Replace the file?"),
-                tr("%1 exists. Replace it?").arg(QDir::toNativeSeparators(path()))) !=
+                PhraseBreaks::wrapped(
+                    tr("%1 exists. Replace it?").arg(QDir::toNativeSeparators(path())))) !=
                 QMessageBox::Yes)
             return;
         accept();
@@ -199,7 +202,8 @@ void ExportDialog::updateEnabled()
     m_rootBone->setEnabled(RootMotion(m_root->currentData().toInt()) == RootMotion::InPlace);
     m_units->setEnabled(!metersOnly);
     m_up->setEnabled(ExportOptions::upAxisAppliesTo(suffix));
-    m_unitNote->setText(metersOnly ? tr("glTF is always in metres.") : QString());
+    m_unitNote->setText(metersOnly ? PhraseBreaks::wrapped(tr("glTF is always in metres."))
+                                   : QString());
     m_unitNote->setVisible(metersOnly);
 }
 

@@ -1,5 +1,7 @@
 #include "gui/JointMappingDialog.h"
 
+#include "i18n/PhraseBreaks.h"
+
 #include "compose/Character.h"
 #include "humanoid/HumanoidMap.h"
 #include "humanoid/HumanoidMapFile.h"
@@ -18,9 +20,10 @@ JointMappingDialog::JointMappingDialog(const Motion &rig, const QString &rigPath
     : QDialog(parent), m_rig(rig), m_rigPath(rigPath), m_problem(new QLabel(this))
 {
     setWindowTitle(tr("Map the Joints of %1").arg(QFileInfo(rigPath).fileName()));
-    auto *intro = new QLabel(tr("Choose which of the rig's joints plays each joint of the body. "
-                                "The choice is saved beside the rig and used whenever it is."),
-                             this);
+    auto *intro = new QLabel(
+        PhraseBreaks::wrapped(tr("Choose which of the rig's joints plays each joint of the body. "
+                                 "The choice is saved beside the rig and used whenever it is.")),
+        this);
     intro->setWordWrap(true);
     auto *form = new QFormLayout;
     QStringList names{QString()};
@@ -41,7 +44,7 @@ JointMappingDialog::JointMappingDialog(const Motion &rig, const QString &rigPath
         if (save(&why))
             accept();
         else
-            m_problem->setText(why);
+            m_problem->setText(PhraseBreaks::wrapped(why));
     });
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     auto *layout = new QVBoxLayout(this);
@@ -79,7 +82,7 @@ void JointMappingDialog::check()
         if (const Result<HumanoidMap> map = HumanoidMap::fromJointNames(m_rig.skeleton(), names);
             !map)
             problem = map.error();
-    m_problem->setText(problem);
+    m_problem->setText(PhraseBreaks::wrapped(problem));
 }
 
 bool JointMappingDialog::save(QString *why)

@@ -1,5 +1,7 @@
 #include "gui/ProjectController.h"
 
+#include "i18n/PhraseBreaks.h"
+
 #include "database/MotionDatabase.h"
 #include "graph/AutoComposer.h"
 #include "gui/CompositionController.h"
@@ -255,10 +257,11 @@ bool ProjectController::maybeSave()
 {
     if (!isModified())
         return true;
-    QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
-                    tr("%1 has changes that are not saved.").arg(displayName()),
-                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, m_parts.window);
-    box.setInformativeText(tr("Save them before closing the project?"));
+    QMessageBox box(
+        QMessageBox::Warning, tr("Unsaved changes"),
+        PhraseBreaks::wrapped(tr("%1 has changes that are not saved.").arg(displayName())),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, m_parts.window);
+    box.setInformativeText(PhraseBreaks::wrapped(tr("Save them before closing the project?")));
     box.setDefaultButton(QMessageBox::Save);
     switch (box.exec()) {
     case QMessageBox::Save:
@@ -293,7 +296,8 @@ bool ProjectController::openProject(const QString &path)
     if (!opened) {
         emit statusMessage(opened.error());
         if (m_parts.window->isVisible())
-            QMessageBox::warning(m_parts.window, tr("Cannot open project"), opened.error());
+            QMessageBox::warning(m_parts.window, tr("Cannot open project"),
+                                 PhraseBreaks::wrapped(opened.error()));
         return false;
     }
     load(std::move(*opened), false);
@@ -308,9 +312,10 @@ void ProjectController::load(OpenedProject opened, bool restored)
     if (!opened.missingDatabase.isEmpty()) {
         QMessageBox::information(
             m_parts.window, tr("Database moved"),
-            tr("The project's motion database is no longer at %1. Choose the folder it is in "
-               "now.")
-                .arg(QDir::toNativeSeparators(opened.missingDatabase)));
+            PhraseBreaks::wrapped(
+                tr("The project's motion database is no longer at %1. Choose the folder it is in "
+                   "now.")
+                    .arg(QDir::toNativeSeparators(opened.missingDatabase))));
         const QString folder =
             QFileDialog::getExistingDirectory(m_parts.window, tr("Where Is the Database?"));
         if (!folder.isEmpty())
@@ -388,7 +393,8 @@ bool ProjectController::saveTo(const QString &path)
     if (const Status written = ProjectFile::write(project(), path); !written) {
         emit statusMessage(written.error());
         if (m_parts.window->isVisible())
-            QMessageBox::warning(m_parts.window, tr("Cannot save project"), written.error());
+            QMessageBox::warning(m_parts.window, tr("Cannot save project"),
+                                 PhraseBreaks::wrapped(written.error()));
         return false;
     }
     markSaved(path);
@@ -427,10 +433,12 @@ bool ProjectController::offerRecovery()
                                  ? tr("an untitled project")
                                  : QDir::toNativeSeparators(entry.projectPath);
         QMessageBox box(QMessageBox::Question, tr("Restore Project"),
-                        tr("MotionSketch closed unexpectedly while %1 was open.").arg(name),
+                        PhraseBreaks::wrapped(
+                            tr("MotionSketch closed unexpectedly while %1 was open.").arg(name)),
                         QMessageBox::NoButton, m_parts.window);
-        box.setInformativeText(tr("Restore the changes autosaved at %1, or discard them?")
-                                   .arg(QLocale().toString(entry.savedAt, QLocale::ShortFormat)));
+        box.setInformativeText(PhraseBreaks::wrapped(
+            tr("Restore the changes autosaved at %1, or discard them?")
+                .arg(QLocale().toString(entry.savedAt, QLocale::ShortFormat))));
         QPushButton *restoreButton = box.addButton(tr("Restore"), QMessageBox::AcceptRole);
         box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
         box.setDefaultButton(restoreButton);
@@ -449,7 +457,8 @@ bool ProjectController::restore(const RecoveryEntry &entry)
     if (!opened) {
         emit statusMessage(opened.error());
         if (m_parts.window->isVisible())
-            QMessageBox::warning(m_parts.window, tr("Cannot restore project"), opened.error());
+            QMessageBox::warning(m_parts.window, tr("Cannot restore project"),
+                                 PhraseBreaks::wrapped(opened.error()));
         return false;
     }
     load(std::move(*opened), true);

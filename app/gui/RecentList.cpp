@@ -1,5 +1,7 @@
 #include "gui/RecentList.h"
 
+#include "i18n/PhraseBreaks.h"
+
 #include <QAction>
 #include <QDir>
 #include <QFileInfo>
@@ -66,7 +68,8 @@ void fillRecentMenu(QMenu *menu, const RecentList &recent, const RecentMenuTexts
                 open(path);
                 return;
             }
-            QMessageBox::information(dialogParent, texts.goneTitle, texts.goneText.arg(shown));
+            QMessageBox::information(dialogParent, texts.goneTitle,
+                                     PhraseBreaks::wrapped(texts.goneText.arg(shown)));
             recent.remove(path);
             refill();
         });

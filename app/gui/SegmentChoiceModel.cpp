@@ -23,6 +23,8 @@ QVariant SegmentChoiceModel::data(const QModelIndex &index, int role) const
 {
     const bool withBest = role == kWithBestRole || role == Qt::ToolTipRole;
     const QVariant title = QIdentityProxyModel::data(index, withBest ? Qt::DisplayRole : role);
+    if (!index.isValid() || index.row() >= m_segments->rowCount())
+        return title;
     const std::vector<SearchResult> &results = m_segments->results(index.row());
     if ((role != Qt::DisplayRole && !withBest) || results.empty() || !m_database ||
         results.front().motion >= m_database->motionCount())

@@ -1,5 +1,7 @@
 #include "gui/SettingsDialog.h"
 
+#include "i18n/PhraseBreaks.h"
+
 #include "database/LabelSuggestion.h"
 #include "database/MotionDatabase.h"
 #include "gui/AppSettings.h"
@@ -78,7 +80,8 @@ void SettingsDialog::updateLabelPreview()
     const DatabaseLabels::Preview preview =
         DatabaseLabels::preview(m_labelPattern->text(), *m_database);
     if (!preview.error.isEmpty()) {
-        m_labelPreview->setText(tr("Not a valid pattern: %1").arg(preview.error));
+        m_labelPreview->setText(
+            PhraseBreaks::wrapped(tr("Not a valid pattern: %1").arg(preview.error)));
         m_labelPreview->setStyleSheet(u"color: #b3261e"_qs);
         return;
     }
@@ -87,7 +90,7 @@ void SettingsDialog::updateLabelPreview()
         tr("%L1 of %Ln file(s) get a label", nullptr, preview.total).arg(preview.labeled);
     if (!preview.exampleName.isEmpty())
         text += tr(" (%1 → %2)").arg(preview.exampleName, preview.exampleLabel);
-    m_labelPreview->setText(text);
+    m_labelPreview->setText(PhraseBreaks::wrapped(text));
 }
 
 void SettingsDialog::accept()

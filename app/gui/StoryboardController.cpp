@@ -1,5 +1,7 @@
 #include "gui/StoryboardController.h"
 
+#include "i18n/PhraseBreaks.h"
+
 #include "SketchCanvas.h"
 #include "StoryboardPanel.h"
 #include "gui/SketchSearch.h"
@@ -34,7 +36,8 @@ bool StoryboardController::openSketch(const QString &path)
     if (!sketch) {
         emit statusMessage(sketch.error(), 0);
         if (m_window->isVisible())
-            QMessageBox::warning(m_window, tr("Cannot open sketch"), sketch.error());
+            QMessageBox::warning(m_window, tr("Cannot open sketch"),
+                                 PhraseBreaks::wrapped(sketch.error()));
         return false;
     }
     m_storyboard->setSketch(*sketch);
@@ -48,7 +51,8 @@ bool StoryboardController::usePose(const FrameReference &frame)
     if (!pose) {
         emit statusMessage(pose.error(), 0);
         if (m_window->isVisible())
-            QMessageBox::warning(m_window, tr("Cannot use this pose"), pose.error());
+            QMessageBox::warning(m_window, tr("Cannot use this pose"),
+                                 PhraseBreaks::wrapped(pose.error()));
         return false;
     }
     const QString name = QFileInfo(frame.motion).completeBaseName();
@@ -88,7 +92,8 @@ void StoryboardController::saveSketch()
     if (path.isEmpty())
         return;
     if (const Status saved = SketchFile::write(m_storyboard->sketch(), path); !saved)
-        QMessageBox::warning(m_window, tr("Cannot save sketch"), saved.error());
+        QMessageBox::warning(m_window, tr("Cannot save sketch"),
+                             PhraseBreaks::wrapped(saved.error()));
     else
         emit statusMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
 }

@@ -44,9 +44,6 @@ int main(int argc, char *argv[])
         QStringLiteral("ms"));
     parser.addOption(autosaveMs);
     parser.process(app);
-    // From here on the text is the window's: Japanese wraps between phrases. (--help above
-    // went to a terminal.)
-    ms::Translations::setWrappedByPhrase(true);
 
     // A smoke test's end: out of every event loop, the main one and any dialog's (an error or
     // a question about unsaved changes would wait for ever with no one to answer it). Set

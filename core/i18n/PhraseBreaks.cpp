@@ -1,5 +1,7 @@
 #include "i18n/PhraseBreaks.h"
 
+#include <QLocale>
+
 namespace ms {
 
 namespace {
@@ -54,6 +56,11 @@ QString PhraseBreaks::keptWhole(const QString &text)
         out += kWordJoiner;
     }
     return out;
+}
+
+QString PhraseBreaks::wrapped(const QString &text)
+{
+    return QLocale().language() == QLocale::Japanese ? keptWhole(text) : text;
 }
 
 QString PhraseBreaks::plain(QString text)

@@ -24,6 +24,10 @@ public:
     static QString keptWhole(const QString &text);
     // The text without them: what it says, for comparing and copying.
     static QString plain(QString text);
+    // Text for a label or a message that wraps, in the language now shown (QLocale's
+    // default, which Translations::apply sets): kept whole where it is Japanese. Only for
+    // showing: the joiners are not to reach a file, a name or the command line.
+    static QString wrapped(const QString &text);
 };
 
 } // namespace ms

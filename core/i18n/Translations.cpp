@@ -1,7 +1,5 @@
 #include "i18n/Translations.h"
 
-#include "i18n/PhraseBreaks.h"
-
 #include <QCoreApplication>
 #include <QLibraryInfo>
 #include <QTranslator>
@@ -10,30 +8,11 @@ namespace ms {
 
 namespace {
 
-bool wrappedByPhrase = false;
-
-// The program's own translations, in Japanese with its phrases kept whole where the window
-// wraps text (PhraseBreaks).
-class ProgramTranslator : public QTranslator
-{
-public:
-    QString translate(const char *context, const char *sourceText,
-                      const char *disambiguation = nullptr, int n = -1) const override
-    {
-        const QString text = QTranslator::translate(context, sourceText, disambiguation, n);
-        return m_japanese && wrappedByPhrase ? PhraseBreaks::keptWhole(text) : text;
-    }
-    void setJapanese(bool japanese) { m_japanese = japanese; }
-
-private:
-    bool m_japanese = false;
-};
-
 // One pair for the process: apply() replaces their contents, so a switch of language leaves
 // no older translator installed in front of the new one.
-ProgramTranslator &appTranslator()
+QTranslator &appTranslator()
 {
-    static ProgramTranslator translator;
+    static QTranslator translator;
     return translator;
 }
 
@@ -58,17 +37,11 @@ QLocale Translations::apply(const QString &language)
             locale = QLocale(QLocale::English);
     }
     QLocale::setDefault(locale);
-    appTranslator().setJapanese(locale.language() == QLocale::Japanese);
     QCoreApplication::installTranslator(&appTranslator());
     if (qtTranslator().load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
                             QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
         QCoreApplication::installTranslator(&qtTranslator());
     return locale;
-}
-
-void Translations::setWrappedByPhrase(bool on)
-{
-    wrappedByPhrase = on;
 }
 
 QStringList Translations::available()

@@ -16,10 +16,6 @@ public:
     // once. Also makes the language QLocale's default, so numbers and dates match the text.
     // Returns the locale now in use.
     static QLocale apply(const QString &language);
-    // Whether the program's Japanese is made for wrapped text: with its phrases kept whole
-    // (PhraseBreaks), as the window wants them; off for the command line, whose terminal wraps
-    // lines its own way and whose words scripts read. Applies to text translated from then on.
-    static void setWrappedByPhrase(bool on);
     // The languages the program has, as codes for apply().
     static QStringList available();
     // A language's name in itself ("English", "日本語"): what a menu of languages shows, so that
