@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace ms {
@@ -170,6 +171,8 @@ constexpr int kGiveWayRounds = 16;
 // leaves a joint: bent less and less, it comes near that only slowly.)
 constexpr double kBarely = 1e-6;
 constexpr double kBarelyMargin = 0.05;
+// A round that slows the fastest step by less than this share ends the giving way.
+constexpr double kLeastGain = 0.005;
 
 // Plays the sketched keyframes' poses at their times: keys are frames of the source clip, so
 // trimming the clip under the Warp keeps them on the same poses.
@@ -273,11 +276,15 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
     // clip's fastest, or to near what the Warp makes of it barely bent (holding planted feet
     // can itself move a clip that hardly moves faster than it does), whichever is faster.
     std::optional<double> floor, ceiling;
-    for (int round = 0; body && round < kGiveWayRounds; ++round) {
+    double before = std::numeric_limits<double>::infinity();
+    for (int round = 0; body && timed && round < kGiveWayRounds; ++round) {
         const std::vector<double> steps = largestSteps(played->motion);
         const auto fastest = std::max_element(steps.begin(), steps.end());
-        if (fastest == steps.end() || *fastest <= peak * (1 + TimeMap::kOverPeak))
+        // (Stopped too where following less no longer slows it: not the drawings' doing.)
+        if (fastest == steps.end() || *fastest <= peak * (1 + TimeMap::kOverPeak) ||
+            *fastest > before * (1 - kLeastGain))
             break;
+        before = *fastest;
         if (!floor) {
             const Result<Played> barely = play(std::vector<double>(follows.size(), kBarely));
             if (!barely)
@@ -290,7 +297,8 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
         // The keys on either side of the fastest step, in the clip's frames.
         const double u = double(fastest - steps.begin()) + 0.5;
         const double x = played->timing ? played->timing->input(u) : u;
-        const auto after = std::upper_bound(inClip.begin(), inClip.end(), x);
+        const size_t after =
+            size_t(std::upper_bound(inClip.begin(), inClip.end(), x) - inClip.begin());
         // Each by as much as takes the bend's share of that step down to what is allowed, as
         // though that share grew with the follow: a joint just too fast costs the drawing
         // little. At most by half a round, and at least by a twentieth.
@@ -298,9 +306,9 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
             std::clamp(std::min((*ceiling - *floor) / std::max(*fastest - *floor, 1e-12),
                                 std::pow(*ceiling / *fastest, 2)),
                        kMostGivenWay, kLeastGivenWay);
-        for (const auto key : {after - 1, after})
-            if (key >= inClip.begin() && key < inClip.end())
-                follows[size_t(key - inClip.begin())] *= less;
+        for (size_t key = after > 0 ? after - 1 : 0; key <= after && key < follows.size(); ++key)
+            if (drawings[key].drawn())
+                follows[key] *= less;
         played = play(follows);
         if (!played)
             return R::failure(played.error());
