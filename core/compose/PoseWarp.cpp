@@ -91,7 +91,7 @@ void aim(Poser &poser, const DrawingFit &view, int joint, const Vector3d &tip,
 // far the limb bends, until its middle joint shows `across` to the side of that line (signed,
 // to the left of the line from root to end, in world units): how a limb drawn too straight for
 // a corner still tells where its bend shows. Of the two turns that do so the smaller, and no
-// more than kMostSwivel.
+// more than kMostSwivel; the end joint keeps its way in the world.
 void swivel(Poser &poser, const DrawingFit &view, int root, int middle, int end, double across)
 {
     const Vector3d base = poser.at(root);
@@ -114,7 +114,10 @@ void swivel(Poser &poser, const DrawingFit &view, int root, int middle, int end,
     const double a = turnTo(wanted), b = turnTo(-wanted);
     const double turn = std::clamp(std::abs(a) <= std::abs(b) ? a : b, -PoseWarp::kMostSwivel,
                                    PoseWarp::kMostSwivel);
-    poser.turn(root, Quaterniond(Eigen::AngleAxisd(turn, axis)));
+    const Quaterniond q(Eigen::AngleAxisd(turn, axis));
+    poser.turn(root, q);
+    // The hand or foot keeps the way it faces: the turn is the limb's, not the toes' or fingers'.
+    poser.turn(end, q.conjugate());
 }
 
 // The joints between the pelvis and the neck, lowest first: the spine a drawn trunk bends.
