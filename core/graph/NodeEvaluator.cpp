@@ -66,7 +66,6 @@ void remapMarks(ComposedMotion &composed, const ComposedMotion &source, Map map)
     for (const int key : source.keyFrames)
         if (const int f = map(key); f >= 0 && f < frames)
             composed.keyFrames.push_back(f);
-    composed.notes = source.notes;
 }
 
 int lastFrame(int requested, const Motion &motion)
@@ -82,6 +81,7 @@ R cutNode(const ComposedMotion &input, int first, int last)
         return R::failure(part.error());
     ComposedMotion out = single(std::move(*part));
     remapMarks(out, input, [first](int f) { return f - first; });
+    out.notes = input.notes;
     out.sourceFrame = input.sourceFrame >= 0 ? input.sourceFrame + first : -1;
     return out;
 }
@@ -159,6 +159,7 @@ R speedNode(const ComposedMotion &input, double factor)
         return R::failure(fast.error());
     ComposedMotion out = single(std::move(*fast));
     remapMarks(out, input, [factor](int f) { return int(std::lround(f / factor)); });
+    out.notes = input.notes;
     return out;
 }
 
@@ -295,8 +296,7 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
         if (*fastest <= *ceiling * (1 + TimeMap::kOverPeak))
             break;
         // The keys on either side of the fastest step, in the clip's frames.
-        const double u = double(fastest - steps.begin()) + 0.5;
-        const double x = played->timing ? played->timing->input(u) : u;
+        const double x = played->timing->input(double(fastest - steps.begin()) + 0.5);
         const size_t after =
             size_t(std::upper_bound(inClip.begin(), inClip.end(), x) - inClip.begin());
         // Each by as much as takes the bend's share of that step down to what is allowed, as
@@ -328,10 +328,7 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
         return out;
     }
     const std::optional<TimeMap> &map = played->timing;
-    // (The marks moved as the frames did; the notes are the Warp's own and the input's.)
-    const QStringList said = out.notes;
     remapMarks(out, input, [&](int f) { return int(std::lround(map->output(f))); });
-    out.notes = said;
     out.keyFrames.clear();
     for (const double t : map->keyTimes())
         out.keyFrames.push_back(std::min(int(std::lround(t)), out.motion.frameCount() - 1));
