@@ -748,7 +748,7 @@ void TestSketchFile::handDrawnSketches()
         }
     }
     QVERIFY(figures >= 19);
-    QCOMPARE(notFigures, 4);
+    QCOMPARE(notFigures, 6);
 }
 
 // A named pipe given as the sketch (a script's mistake) would be waited on for ever.

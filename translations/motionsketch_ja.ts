@@ -2195,6 +2195,10 @@ export options (convert, compose, export):
         <source>%1 is not searched</source>
         <translation>%1は検索しません</translation>
     </message>
+    <message>
+        <source>without a head the strokes hardly make a stick figure: draw the head</source>
+        <translation>頭がないと、ストロークがほとんど棒人間の形になっていません。頭を描いてください</translation>
+    </message>
 </context>
 <context>
     <name>StoryboardCommand</name>

@@ -81,6 +81,14 @@ struct RecognitionWeights
     double refusedReading = 1.05;
     double mostUnexplained = 0.3;
     double mostUnexplainedByAPart = 0.1; // a partial figure's (limbs not drawn)
+    // The most a reading without a drawn head may cost. A head is most of what tells a stick
+    // figure from other lines; without one, lines that join as a body's would (a house: the
+    // door for legs, the roof for arms) read well enough unless the body must fit closely.
+    // Midway between the costliest headless figure read right (0.18: test_recognizer's
+    // made-up and Bandai poses, 145 drawn without a head) and the cheapest house, random
+    // lines or scribble of the refusal table taken for one (0.64), both in the default hand;
+    // the headless readings it refuses there besides were all misread.
+    double refusedHeadless = 0.4;
 
     // A hanging arm along the trunk, in trunk lengths from the neck (elbow 0.25, wrist 0.42 body
     // heights below the shoulder, trunk 0.32).

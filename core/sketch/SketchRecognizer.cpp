@@ -96,11 +96,14 @@ bool partial(const FigureFit::Candidate &c)
 // Whether a reading is no figure: too costly, or leaving ink over. Ink drawn over the figure's
 // own lines again (a line gone over) is no ink left over, and costs nothing here. A partial
 // reading may leave less: ink beside a figure read without a limb is most likely that limb.
-bool refused(const FigureFit::Candidate &c, const RecognitionWeights &w)
+// Besides: what else the reading costs (taking a less head-like line for the head, or none).
+bool refused(const FigureFit::Candidate &c, bool headDrawn, const RecognitionWeights &w,
+             double besides = 0)
 {
+    const double cost = c.cost + besides - w.unexplainedInk * c.retraced;
     return c.cost > w.worstReading ||
            c.unexplained > (partial(c) ? w.mostUnexplainedByAPart : w.mostUnexplained) ||
-           c.cost - w.unexplainedInk * c.retraced > w.refusedReading;
+           cost > (headDrawn ? w.refusedReading : w.refusedHeadless);
 }
 
 // The reading kept over the heads tried, and what is said when it is no figure.
@@ -141,11 +144,11 @@ void readWithHead(const Drawing &drawing, const HeadFinder &heads, const HeadCho
         r.figure ? r.figure->cost + weights.headLikenessCost * (likeliest - choice.likeness) : 0;
     if (chosen.reading) {
         const std::optional<FigureFit::Candidate> &kept = chosen.reading->figure;
-        const bool keptRefused = kept && refused(*kept, weights);
+        const bool keptRefused = kept && refused(*kept, bool(chosen.head), weights);
         // A refused reading gives way to any that is not, or that costs less.
-        if (!(r.figure &&
-              (!kept || score < chosen.score ||
-               (keptRefused && (!refused(*r.figure, weights) || r.figure->cost < kept->cost)))))
+        if (!(r.figure && (!kept || score < chosen.score ||
+                           (keptRefused && (!refused(*r.figure, bool(choice.head), weights) ||
+                                            r.figure->cost < kept->cost)))))
             return;
     }
     chosen.score = score;
@@ -242,7 +245,8 @@ Result<RecognizedFigure> SketchRecognizer::recognize(const std::vector<Stroke> &
     // a body.
     if (choices.front().head && chosen.reading &&
         (!chosen.reading->figure || chosen.reading->figure->cost > weights.poorReading ||
-         refused(*chosen.reading->figure, weights) || partial(*chosen.reading->figure)))
+         refused(*chosen.reading->figure, bool(chosen.head), weights) ||
+         partial(*chosen.reading->figure)))
         readWithHead(drawing, heads, {}, choices.front().likeness, weights, chosen);
 
     // A reading this poor (an arm taken for a leg, most of the ink unexplained) is no
@@ -254,9 +258,13 @@ Result<RecognizedFigure> SketchRecognizer::recognize(const std::vector<Stroke> &
     if (read.unexplained > weights.mostUnexplained)
         return R::failure(Tr::tr("strokes are left over: draw one stick figure per keyframe"));
     // A partial reading this poor is a figure with a limb too few ("no second leg found").
-    if (refused(read, weights))
+    // Read without a head, it answers for the head-like loop it took for a limb too.
+    if (refused(read, bool(chosen.head), weights, chosen.score - read.cost))
         return R::failure(partial(read) ? chosen.reason
-                                        : Tr::tr("the strokes hardly make a stick figure"));
+                          : chosen.head || choices.front().head
+                              ? Tr::tr("the strokes hardly make a stick figure")
+                              : Tr::tr("without a head the strokes hardly make a stick figure: "
+                                       "draw the head"));
     RecognizedFigure figure = JointPlacement(*chosen.reading->graph, drawing.scale, weights)
                                   .place(*chosen.reading->figure, chosen.head);
     figure.facing = chosen.facing;
