@@ -278,6 +278,15 @@ void FigureFit::readWithTrunk(int neckNode, const Branch &trunkBranch,
                 continue;
             }
             limbs = 4;
+            // Two branches under a head may be the neck line and the one arm drawn: read both
+            // as arms, the arm's hand would end on the head.
+            if (m_head && up.size() == 2)
+                for (int n = 0; n < 2; ++n) {
+                    Candidate c = body;
+                    c.neck = up[size_t(n)];
+                    c.arms = {up[size_t(1 - n)]};
+                    consider(std::move(c), trunk, total, best);
+                }
             // Which branch at the neck is the neck line (none, or one), which two the arms.
             for (int n = -1; n < int(up.size()); ++n)
                 for (int x = 0; x < int(up.size()); ++x)
