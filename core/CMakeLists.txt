@@ -74,6 +74,7 @@ add_library(motionsketch_core STATIC
     compose/PoseWarp.h compose/PoseWarp.cpp
     compose/Retarget.h compose/Retarget.cpp
     compose/RootMotion.h compose/RootMotion.cpp
+    compose/RouteBend.h compose/RouteBend.cpp
     compose/ReferencePose.h compose/ReferencePose.cpp
     compose/Character.h compose/Character.cpp
     compose/TransitionQuality.h compose/TransitionQuality.cpp

@@ -1,0 +1,45 @@
+#pragma once
+
+#include "motion/Motion.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace ms {
+
+// A route drawn on the floor (issue 25's Floor Plan): points in metres, x and z of the
+// output's own floor, y up. The motion's pelvis is to travel over these very points.
+using FloorRoute = std::vector<Eigen::Vector2d>;
+
+// Bends a clip's travel onto a route: the clip walks the way the route goes instead of the way
+// the capture went. The clip's path over the floor (its pelvis, smoothed over a step so the
+// sway of the steps stays its own) is laid along the route by arc length: each frame is turned
+// about the vertical and slid so that its place on the path lands on the route's point as far
+// along, facing along it (the route's corners rounded over kCornerMetres, the turn spread over
+// the frames that pass them). A planted foot turns with its frame about the pelvis, a little
+// each frame: on the demo walk bent round a right angle that slides it 0.11 cm a frame, and
+// locking the feet (FootLock) made it worse (0.22: the ankle it pins rolls off the heel). The
+// clip's own length says how far along the route it goes; past the route's end it goes on
+// along the route's last direction.
+class RouteBend
+{
+public:
+    static Motion bent(const Motion &clip, const FloorRoute &route);
+
+    // How far the pelvis's path over the floor strays from the route: root mean square and
+    // largest, in metres, over the frames whose place along the route is within it.
+    struct Deviation
+    {
+        double rms = 0, most = 0;
+        int frames = 0;
+    };
+    static Deviation deviation(const Motion &motion, const FloorRoute &route);
+
+    // The step's sway is taken out of the clip's path over this (the Gaussian's deviation).
+    static constexpr double kPathSmoothingSeconds = 0.4;
+    // A corner of the route is walked as a curve this far either side of it.
+    static constexpr double kCornerMetres = 0.5;
+};
+
+} // namespace ms

@@ -1,0 +1,150 @@
+// A clip's travel bent onto a route drawn on the floor (issue 25): the walk goes the way the
+// route goes, from its start and facing along it, its planted feet still planted.
+
+#include "TestData.h"
+#include "compose/MotionAlign.h"
+#include "compose/RouteBend.h"
+#include "compose/TransitionQuality.h"
+#include "demo/DemoPerformances.h"
+#include "io/MotionFile.h"
+#include "motion/Units.h"
+
+#include <QTest>
+
+#include <cmath>
+#include <numbers>
+
+using namespace ms;
+using Eigen::Vector2d;
+
+namespace {
+
+// Degrees between two headings.
+double degreesApart(double a, double b)
+{
+    return std::abs(std::remainder(a - b, 2 * std::numbers::pi)) * 180 / std::numbers::pi;
+}
+
+// How far the clip's pelvis travels over the floor, in metres.
+double travelled(const Motion &m)
+{
+    const PlacementReader reader(m);
+    const Eigen::Vector3d a = reader.at(m, 0).position,
+                          b = reader.at(m, m.frameCount() - 1).position;
+    return (b - a).norm() * lengthUnitOf(m).meters;
+}
+
+// The bend turns the whole body, and each planted foot with it: the feet the clip plants must
+// stay planted, sliding no more than half a centimetre a frame more than in the clip.
+bool slidesLittle(const Motion &bent, const Motion &clip)
+{
+    const double cm = 0.01 / lengthUnitOf(clip).meters;
+    const double sliding = measureTransition(bent, 0, bent.frameCount() - 1).footSlidingPerFrame;
+    const double own = measureTransition(clip, 0, clip.frameCount() - 1).footSlidingPerFrame;
+    qInfo("planted feet slide %.3f cm per frame (the clip's own %.3f)", sliding / cm, own / cm);
+    return sliding <= own + 0.5 * cm;
+}
+
+} // namespace
+
+class TestRoute : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void aStraightRouteGivesAStraightWalk();
+    void aCornerIsWalkedRound();
+    void aCaptureFollowsAnSCurve();
+    void aRouteDrawnTheOtherWayEndsElsewhere();
+    void aRouteOfOnePointLeavesTheClip();
+};
+
+void TestRoute::aStraightRouteGivesAStraightWalk()
+{
+    const Motion walk = DemoPerformances::perform(u"walk"_qs, u"normal"_qs);
+    QVERIFY(walk.frameCount() > 0);
+    QVERIFY2(travelled(walk) > 1.5, qPrintable(QString::number(travelled(walk))));
+    // Along +X from (1, 2), whichever way the capture went.
+    const FloorRoute route{{1, 2}, {21, 2}};
+    const Motion bent = RouteBend::bent(walk, route);
+    const RouteBend::Deviation d = RouteBend::deviation(bent, route);
+    qInfo("straight route: %d frames, deviation rms %.3f m, largest %.3f m (unbent %.3f m)",
+          d.frames, d.rms, d.most, RouteBend::deviation(walk, route).rms);
+    QVERIFY(d.frames > walk.frameCount() / 2);
+    QVERIFY2(d.rms <= 0.15 && d.most <= 0.4, qPrintable(QString::number(d.most)));
+    const PlacementReader reader(bent);
+    const Placement start = reader.at(bent, 0), end = reader.at(bent, bent.frameCount() - 1);
+    const double meters = lengthUnitOf(bent).meters;
+    QVERIFY2((Vector2d(start.position.x(), start.position.z()) * meters - route[0]).norm() < 0.15,
+             qPrintable(QString::number(start.position.x() * meters)));
+    QVERIFY(end.position.x() * meters > 1 + 0.8 * travelled(walk));
+    QVERIFY2(degreesApart(start.heading, std::numbers::pi / 2) < 15,
+             qPrintable(QString::number(start.heading)));
+    QVERIFY(slidesLittle(bent, walk));
+}
+
+void TestRoute::aCornerIsWalkedRound()
+{
+    const Motion walk = DemoPerformances::perform(u"walk"_qs, u"normal"_qs);
+    const double length = travelled(walk);
+    // A right angle a third of the way: +X, then +Z.
+    const FloorRoute route{{0, 0}, {length / 3, 0}, {length / 3, 10}};
+    const Motion bent = RouteBend::bent(walk, route);
+    const RouteBend::Deviation d = RouteBend::deviation(bent, route);
+    qInfo("corner: %d frames, deviation rms %.3f m, largest %.3f m", d.frames, d.rms, d.most);
+    QVERIFY2(d.rms <= 0.15 && d.most <= 0.4, qPrintable(QString::number(d.most)));
+    const PlacementReader reader(bent);
+    QVERIFY(degreesApart(reader.at(bent, 0).heading, std::numbers::pi / 2) < 15);
+    const double last = reader.at(bent, bent.frameCount() - 1).heading;
+    QVERIFY2(degreesApart(last, 0) < 15, qPrintable(QString::number(last)));
+    QVERIFY(slidesLittle(bent, walk));
+}
+
+// A captured walk, which sways and wanders as people do, along an S curve 2 m either side.
+void TestRoute::aCaptureFollowsAnSCurve()
+{
+    QString path;
+    for (const QString &file : test::bandaiFiles())
+        if (file.endsWith(u"dataset-1_walk_normal_001.bvh"_qs))
+            path = file;
+    if (path.isEmpty())
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    const Result<Motion> walk = MotionFile::loadFirst(path);
+    QVERIFY2(walk.ok(), qPrintable(walk.error()));
+    FloorRoute route;
+    for (int k = 0; k <= 60; ++k)
+        route.push_back({0.25 * k, 2 * std::sin(0.25 * k * 2 * std::numbers::pi / 10)});
+    const Motion bent = RouteBend::bent(*walk, route);
+    const RouteBend::Deviation d = RouteBend::deviation(bent, route);
+    qInfo("S curve: %.1f m walked, %d frames, deviation rms %.3f m, largest %.3f m",
+          travelled(*walk), d.frames, d.rms, d.most);
+    QVERIFY(d.frames > walk->frameCount() / 2);
+    QVERIFY2(d.rms <= 0.15 && d.most <= 0.4, qPrintable(QString::number(d.most)));
+    QVERIFY(slidesLittle(bent, *walk));
+}
+
+void TestRoute::aRouteDrawnTheOtherWayEndsElsewhere()
+{
+    const Motion walk = DemoPerformances::perform(u"walk"_qs, u"normal"_qs);
+    const Motion there = RouteBend::bent(walk, {{0, 0}, {0, 20}});
+    const Motion back = RouteBend::bent(walk, {{0, 20}, {0, 0}});
+    const PlacementReader a(there), b(back);
+    const double meters = lengthUnitOf(walk).meters;
+    const double end = a.at(there, there.frameCount() - 1).position.z() * meters;
+    const double endBack = b.at(back, back.frameCount() - 1).position.z() * meters;
+    QVERIFY2(std::abs(end - (20 - endBack)) < 0.1, qPrintable(u"%1 %2"_qs.arg(end).arg(endBack)));
+    QVERIFY(degreesApart(a.at(there, 10).heading, b.at(back, 10).heading) > 165);
+}
+
+void TestRoute::aRouteOfOnePointLeavesTheClip()
+{
+    const Motion walk = DemoPerformances::perform(u"walk"_qs, u"normal"_qs);
+    const Motion same = RouteBend::bent(walk, {{1, 1}, {1, 1}});
+    QCOMPARE(same.frameCount(), walk.frameCount());
+    for (int f = 0; f < walk.frameCount(); f += 7)
+        QVERIFY(same.rootTranslation(f).isApprox(walk.rootTranslation(f)));
+    QCOMPARE(RouteBend::deviation(walk, {{1, 1}}).frames, 0);
+}
+
+QTEST_GUILESS_MAIN(TestRoute)
+#include "test_route.moc"
