@@ -2,6 +2,8 @@
 
 #include "CliRun.h"
 #include "TestData.h"
+#include "compose/MotionAlign.h"
+#include "compose/RouteBend.h"
 #include "database/Catalog.h"
 #include "database/MotionDatabase.h"
 #include "humanoid/HumanoidMap.h"
@@ -47,6 +49,7 @@ private slots:
     void recognizeBrokenSketch();
     void searchBySketch();
     void composeOptions();
+    void composeFollowsAPath();
     void composeAcrossSkeletons();
     void convertOntoARig();
     void exportAnEditedProject();
@@ -453,6 +456,56 @@ void TestCli::searchBySketch()
 // data needed) the margin widens the clips around their matched spans, whole actions widen
 // them further to where the body is quietest, and a heavy λ trades search cost for smoother
 // junctions.
+// A route drawn on the floor in the sketch file: the composed walk -> punch travels it, from its
+// first point and along it, where without it the motion goes where its clips went.
+void TestCli::composeFollowsAPath()
+{
+    const QString library = m_dir.filePath(u"demo"_qs);
+    const QString catalog = m_dir.filePath(u"demo.sqlite"_qs);
+    QVERIFY(cli({u"demo-library"_qs, library}).status == 0);
+    QVERIFY(cli({u"index"_qs, u"--db"_qs, library, u"--catalog"_qs, catalog}).status == 0);
+    QFile sample(sketchFile("walk_then_punch.json"));
+    QVERIFY(sample.open(QIODevice::ReadOnly));
+    QJsonObject sketch = QJsonDocument::fromJson(sample.readAll()).object();
+    const FloorRoute route{{2, -1}, {12, -1}};
+    sketch[u"path"_qs] = QJsonObject{
+        {u"units"_qs, u"m"_qs}, {u"points"_qs, QJsonArray{QJsonArray{2, -1}, QJsonArray{12, -1}}}};
+    const QString routed = m_dir.filePath(u"routed.json"_qs);
+    QFile file(routed);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(QJsonDocument(sketch).toJson());
+    file.close();
+    const QString out = m_dir.filePath(u"routed.bvh"_qs), plain = m_dir.filePath(u"plain.bvh"_qs);
+    const Run r = cli({u"--json"_qs, u"compose"_qs, u"--db"_qs, library, u"--catalog"_qs, catalog,
+                       u"--sketch"_qs, routed, u"--out"_qs, out});
+    QVERIFY2(r.status == 0, r.err.constData());
+    const QJsonObject path = QJsonDocument::fromJson(r.out).object()[u"path"_qs].toObject();
+    qInfo("along the route: deviation rms %.3f m, largest %.3f m, %d frames on it",
+          path[u"deviation_rms"_qs].toDouble(), path[u"deviation_max"_qs].toDouble(),
+          path[u"frames_on_route"_qs].toInt());
+    QCOMPARE(path[u"route_length"_qs].toDouble(), 10.0);
+    QVERIFY(path[u"frames_on_route"_qs].toInt() > 0);
+    QVERIFY(path[u"deviation_rms"_qs].toDouble() <= 0.15);
+    QVERIFY(path[u"deviation_max"_qs].toDouble() <= 0.4);
+    // What the file holds, read back: on the route from its first point; without the path the
+    // same composition starts elsewhere.
+    QVERIFY(cli({u"compose"_qs, u"--db"_qs, library, u"--catalog"_qs, catalog, u"--sketch"_qs,
+                 sketchFile("walk_then_punch.json"), u"--out"_qs, plain})
+                .status == 0);
+    for (const auto &[name, near] : {std::pair{out, true}, std::pair{plain, false}}) {
+        const Result<Motion> m = MotionFile::loadFirst(name);
+        QVERIFY2(m.ok(), qPrintable(m.error()));
+        const RouteBend::Deviation d = RouteBend::deviation(*m, route);
+        const Eigen::Vector3d start =
+            PlacementReader(*m).at(*m, 0).position * lengthUnitOf(*m).meters;
+        const double off = (Eigen::Vector2d(start.x(), start.z()) - route[0]).norm();
+        qInfo("%s: starts %.2f m from the route's start, deviation rms %.2f m",
+              qPrintable(QFileInfo(name).fileName()), off, d.rms);
+        QCOMPARE(off < 0.2, near);
+        QCOMPARE(d.rms <= 0.15, near);
+    }
+}
+
 void TestCli::composeOptions()
 {
     const QString library = m_dir.filePath(u"demo"_qs);

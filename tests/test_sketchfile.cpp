@@ -96,6 +96,8 @@ Sketch sample()
     k3.time = 2.5;
     s.keyframes = {k0, k1, k2, k3};
     s.segments = {{0, 1}, {3, 2}};
+    s.path.points = {{0, 0}, {2.5, 0}, {2.5, -4.125}};
+    s.path.pins = {{3, 0.85}, {0, 0}};
     return s;
 }
 
@@ -114,6 +116,8 @@ QString difference(const Sketch &a, const Sketch &b)
         return u"keyframe count"_qs;
     if (a.segments != b.segments)
         return u"segments"_qs;
+    if (a.path != b.path)
+        return u"path"_qs;
     for (size_t k = 0; k < a.keyframes.size(); ++k) {
         const SketchKeyframe &x = a.keyframes[k], &y = b.keyframes[k];
         const QString where = u"keyframe %1"_qs.arg(k);
@@ -220,6 +224,10 @@ void TestSketchFile::roundTrip()
     QVERIFY2(json.contains("[-999999.5,999999.99],[0,0]"), json.constData());
     QVERIFY(json.contains(R"({"pen":"left","points")"));
     QVERIFY(json.contains(R"("segments":[[0,1],[3,2]])"));
+    QVERIFY2(
+        json.contains(
+            R"("path":{"units":"m","points":[[0,0],[2.5,0],[2.5,-4.125]],"pins":[{"keyframe":3,"at":0.85},{"keyframe":0,"at":0}]})"),
+        json.constData());
     QVERIFY2(json.contains(R"("any":["right_arm","legs"])"), json.constData());
     QCOMPARE(json.count("\"any\""), 1); // only where a limb is marked
     // Full joints when the shoulders and hips have width, the 11 sketch joints otherwise.
@@ -452,6 +460,30 @@ void TestSketchFile::invalidFilesNameTheProblem_data()
         {u"segment 1: keyframe 1 is already in segment 0"_qs});
     row("keyframe twice in a segment", withKeyframes(three, R"(,"segments":[[0,0]])"),
         {u"segment 0: keyframe 0 appears twice"_qs});
+    row("path not an object", withKeyframes(three, R"(,"path":[[0,0],[1,0]])"),
+        {u"\"path\" is not an object"_qs});
+    row("path without points", withKeyframes(three, R"(,"path":{"units":"m"})"),
+        {u"path: no \"points\" list"_qs});
+    row("path of one point", withKeyframes(three, R"(,"path":{"points":[[0,0]]})"),
+        {u"path: a route needs at least two points"_qs});
+    row("path in feet", withKeyframes(three, R"(,"path":{"units":"ft","points":[[0,0],[1,0]]})"),
+        {u"path: units must be \"m\""_qs});
+    row("path point not a pair", withKeyframes(three, R"(,"path":{"points":[[0,0],[1]]})"),
+        {u"path: point 1 is not [x, z]"_qs});
+    row("path point far away", withKeyframes(three, R"(,"path":{"points":[[0,0],[1e6,0]]})"),
+        {u"path: point 1 is more than 10000 m"_qs});
+    row("pin on no keyframe",
+        withKeyframes(three, R"(,"path":{"points":[[0,0],[1,0]],"pins":[{"keyframe":3,"at":1}]})"),
+        {u"path: a pin names no keyframe of the sketch (it has 3"_qs});
+    row("pin past the route",
+        withKeyframes(three,
+                      R"(,"path":{"points":[[0,0],[1,0]],"pins":[{"keyframe":2,"at":1.5}]})"),
+        {u"path: keyframe 2's pin is not at 0..1"_qs});
+    row("keyframe pinned twice",
+        withKeyframes(
+            three,
+            R"(,"path":{"points":[[0,0],[1,0]],"pins":[{"keyframe":1,"at":0},{"keyframe":1,"at":1}]})"),
+        {u"path: keyframe 1 is pinned twice"_qs});
     row("deeply nested", withKeyframes("", ",\"x\":" + QByteArray(5000, '[')), {u"not JSON"_qs});
 }
 

@@ -853,6 +853,14 @@ export options (convert, compose, export):
         <translation>部分的な棒人間: %1
 </translation>
     </message>
+    <message>
+        <source>the sketch&apos;s path says where the motion goes: it is not moved to the origin</source>
+        <translation>スケッチの経路がモーションの行き先を決めるため、原点へは移動しません</translation>
+    </message>
+    <message>
+        <source>the path&apos;s pins are kept in the sketch but not yet placed: the keyframes play where the route takes them</source>
+        <translation>経路のピンはスケッチに保存されますが、まだ配置には使われません。キーフレームは経路上の到達位置で再生されます</translation>
+    </message>
 </context>
 <context>
     <name>DemoLibrary</name>
@@ -2076,6 +2084,50 @@ export options (convert, compose, export):
     <message>
         <source>not a name</source>
         <translation>名前以外の値</translation>
+    </message>
+    <message>
+        <source>&quot;path&quot; is not an object with &quot;points&quot;</source>
+        <translation>&quot;path&quot; が &quot;points&quot; を持つオブジェクトではありません</translation>
+    </message>
+    <message>
+        <source>path: units must be &quot;m&quot; (metres on the output&apos;s floor)</source>
+        <translation>path: units は &quot;m&quot;(出力の床面上のメートル)でなければなりません</translation>
+    </message>
+    <message>
+        <source>path: no &quot;points&quot; list</source>
+        <translation>path: &quot;points&quot; のリストがありません</translation>
+    </message>
+    <message>
+        <source>path: a route needs at least two points</source>
+        <translation>path: 経路には少なくとも 2 点が必要です</translation>
+    </message>
+    <message>
+        <source>path: %1 points, a route holds at most %2</source>
+        <translation>path: %1 点あります。経路は最大 %2 点までです</translation>
+    </message>
+    <message>
+        <source>path: point %1 is not [x, z]</source>
+        <translation>path: 点 %1 が [x, z] ではありません</translation>
+    </message>
+    <message>
+        <source>path: point %1 is more than %2 m from the origin</source>
+        <translation>path: 点 %1 が原点から %2 m 以上離れています</translation>
+    </message>
+    <message>
+        <source>path: &quot;pins&quot; is not a list</source>
+        <translation>path: &quot;pins&quot; がリストではありません</translation>
+    </message>
+    <message>
+        <source>path: a pin names no keyframe of the sketch (it has %1, numbered from 0)</source>
+        <translation>path: ピンがスケッチのキーフレームを指していません(キーフレームは %1 個、0 から番号付け)</translation>
+    </message>
+    <message>
+        <source>path: keyframe %1&apos;s pin is not at 0..1 of the route</source>
+        <translation>path: キーフレーム %1 のピンが経路の 0..1 の範囲にありません</translation>
+    </message>
+    <message>
+        <source>path: keyframe %1 is pinned twice</source>
+        <translation>path: キーフレーム %1 が二度ピン留めされています</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,7 @@
 #include "cli/DeliveryOptions.h"
 #include "cli/SketchInput.h"
 
+#include "compose/RouteBend.h"
 #include "database/MotionDatabase.h"
 #include "graph/AutoComposer.h"
 #include "io/LibraryPath.h"
@@ -161,6 +162,27 @@ int Cli::compose(const QStringList &arguments)
         err() << "motionsketch-cli: " << note << Qt::endl;
     Motion motion = composition->motion->motion;
     motion.setName(QFileInfo(outPath).completeBaseName());
+    // A route drawn on the floor: the motion travels it, where the route says, in the file's
+    // own floor coordinates (so not moved to the origin after).
+    const Result<Sketch> drawn = SketchFile::read(sketch);
+    if (!drawn)
+        return fail(drawn.error());
+    const FloorPath &route = drawn->path;
+    if (!route.empty()) {
+        motion = RouteBend::bent(motion, route.points);
+        if (delivery.file.root == RootMotion::Origin) {
+            delivery.file.root = RootMotion::Keep;
+            err() << "motionsketch-cli: "
+                  << Tr::tr("the sketch's path says where the motion goes: "
+                            "it is not moved to the origin")
+                  << Qt::endl;
+        }
+        if (!route.pins.empty())
+            err() << "motionsketch-cli: "
+                  << Tr::tr("the path's pins are kept in the sketch but not yet placed: the "
+                            "keyframes play where the route takes them")
+                  << Qt::endl;
+    }
     // What the export options made of it (frame rate, range, root) is what is reported written.
     Motion written;
     if (const Status saved = MotionFile::save(motion, outPath, delivery.file, &written); !saved)
@@ -168,11 +190,8 @@ int Cli::compose(const QStringList &arguments)
     if (!projectPath.isEmpty()) {
         // What the app's "Generate" leaves: the sketch, each segment's results and choice, the
         // graph, the database; opened in the app it plays the motion just written.
-        const Result<Sketch> drawing = SketchFile::read(sketch);
-        if (!drawing)
-            return fail(drawing.error());
         Project project;
-        project.setSketch(*drawing);
+        project.setSketch(*drawn);
         project.setDatabase(db->folder(), catalog);
         for (size_t s = 0; s < results.size(); ++s)
             project.setResults(int(s), *db, results[s]);
@@ -208,6 +227,17 @@ int Cli::compose(const QStringList &arguments)
                 if (s < input->segments.size() && q >= 0 && q < int(input->segments[s].size()))
                     keyframeFrames[input->segments[s][size_t(q)]] = frame;
         o[u"keyframe_frames"_qs] = keyframeFrames;
+        if (!route.empty()) {
+            // How far the written motion's pelvis strays from the route, in metres.
+            const RouteBend::Deviation d = RouteBend::deviation(written, route.points);
+            double length = 0;
+            for (size_t i = 1; i < route.points.size(); ++i)
+                length += (route.points[i] - route.points[i - 1]).norm();
+            o[u"path"_qs] = QJsonObject{{u"deviation_rms"_qs, d.rms},
+                                        {u"deviation_max"_qs, d.most},
+                                        {u"frames_on_route"_qs, d.frames},
+                                        {u"route_length"_qs, length}};
+        }
         o[u"follow_timing"_qs] = options.followTiming;
         o[u"follow_drawing"_qs] = options.followDrawing;
         o[u"output"_qs] = outPath;

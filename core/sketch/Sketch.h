@@ -81,12 +81,29 @@ struct SketchKeyframe
     AnyLimbs anyLimbs;
 };
 
+// Where the motion goes over the floor (issue 25): the route drawn on a floor plan, in metres,
+// x and z of the output's own floor (y up), and keyframes pinned to points along it.
+struct FloorPath
+{
+    struct Pin
+    {
+        int keyframe = 0;
+        double at = 0; // 0..1 of the route's length
+        bool operator==(const Pin &) const = default;
+    };
+    std::vector<Eigen::Vector2d> points;
+    std::vector<Pin> pins;
+    bool empty() const { return points.empty(); }
+    bool operator==(const FloorPath &) const = default;
+};
+
 // A storyboard of keyframe drawings (DESIGN.md, "Sketch file").
 struct Sketch
 {
     double canvasWidth = 400;
     double canvasHeight = 400;
     std::vector<SketchKeyframe> keyframes;
+    FloorPath path;
     // Keyframe indices searched as separate queries; empty means one segment of everything.
     std::vector<std::vector<int>> segments;
 

@@ -203,6 +203,27 @@ QByteArray SketchFile::toJson(const Sketch &sketch)
         }
         out.append(']');
     }
+    if (!sketch.path.empty()) {
+        out.append(",\n\"path\":{\"units\":\"m\",\"points\":[");
+        for (size_t i = 0; i < sketch.path.points.size(); ++i) {
+            if (i > 0)
+                out.append(',');
+            out.append('[' + QByteArray::number(sketch.path.points[i].x(), 'g', 10) + ',' +
+                       QByteArray::number(sketch.path.points[i].y(), 'g', 10) + ']');
+        }
+        out.append(']');
+        if (!sketch.path.pins.empty()) {
+            out.append(",\"pins\":[");
+            for (size_t i = 0; i < sketch.path.pins.size(); ++i) {
+                if (i > 0)
+                    out.append(',');
+                out.append("{\"keyframe\":" + QByteArray::number(sketch.path.pins[i].keyframe) +
+                           ",\"at\":" + QByteArray::number(sketch.path.pins[i].at, 'g', 10) + '}');
+            }
+            out.append(']');
+        }
+        out.append('}');
+    }
     out.append("}\n");
     return out;
 }

@@ -19,6 +19,10 @@ public:
     static constexpr int kMaxPoints = 1'000'000; // in the whole sketch
     // A storyboard has a few dozen; searching 1,000 took 35 s, 256 take 4 s (Bandai set 1).
     static constexpr int kMaxKeyframes = 256;
+    // A floor route's points, and how far from the origin they may be (metres): a stage, not
+    // a map.
+    static constexpr int kMaxPathPoints = 100'000;
+    static constexpr double kFarthestPathPoint = 10'000;
 
     static Result<Sketch> read(const QString &path);
     // name is used in messages (the file name, or "clipboard").

@@ -384,6 +384,62 @@ bool SketchParser::readSegments(const QJsonValue &value)
     return true;
 }
 
+// "path": {"points": [[x, z], ...], "units": "m", "pins": [{"keyframe": k, "at": t}]}.
+bool SketchParser::readPath(const QJsonValue &value)
+{
+    if (value.isUndefined())
+        return true;
+    if (!value.isObject())
+        return fail(Tr::tr("\"path\" is not an object with \"points\""));
+    const QJsonObject path = value.toObject();
+    const QJsonValue units = path.value(u"units"_qs);
+    if (!units.isUndefined() && units.toString() != u"m"_qs)
+        return fail(Tr::tr("path: units must be \"m\" (metres on the output's floor)"));
+    const QJsonValue points = path.value(u"points"_qs);
+    if (!points.isArray())
+        return fail(Tr::tr("path: no \"points\" list"));
+    const QJsonArray list = points.toArray();
+    if (list.size() < 2)
+        return fail(Tr::tr("path: a route needs at least two points"));
+    if (list.size() > SketchFile::kMaxPathPoints)
+        return fail(Tr::tr("path: %1 points, a route holds at most %2")
+                        .arg(list.size())
+                        .arg(SketchFile::kMaxPathPoints));
+    FloorPath out;
+    for (qsizetype i = 0; i < list.size(); ++i) {
+        const QJsonArray xz = list.at(i).toArray();
+        if (!list.at(i).isArray() || xz.size() != 2 || !xz.at(0).isDouble() || !xz.at(1).isDouble())
+            return fail(Tr::tr("path: point %1 is not [x, z]").arg(i));
+        const Eigen::Vector2d p(xz.at(0).toDouble(), xz.at(1).toDouble());
+        if (!p.allFinite() || p.cwiseAbs().maxCoeff() > SketchFile::kFarthestPathPoint)
+            return fail(Tr::tr("path: point %1 is more than %2 m from the origin")
+                            .arg(i)
+                            .arg(SketchFile::kFarthestPathPoint));
+        out.points.push_back(p);
+    }
+    const QJsonValue pins = path.value(u"pins"_qs);
+    if (!pins.isUndefined() && !pins.isArray())
+        return fail(Tr::tr("path: \"pins\" is not a list"));
+    const int keyframes = int(m_sketch.keyframes.size());
+    for (const QJsonValue &entry : pins.toArray()) {
+        const QJsonObject pin = entry.toObject();
+        const double k = pin.value(u"keyframe"_qs).toDouble(-1);
+        const double at = pin.value(u"at"_qs).toDouble(-1);
+        if (!entry.isObject() || k != std::floor(k) || k < 0 || k >= keyframes)
+            return fail(Tr::tr("path: a pin names no keyframe of the sketch (it has %1, "
+                               "numbered from 0)")
+                            .arg(keyframes));
+        if (!(at >= 0 && at <= 1))
+            return fail(Tr::tr("path: keyframe %1's pin is not at 0..1 of the route").arg(int(k)));
+        for (const FloorPath::Pin &earlier : out.pins)
+            if (earlier.keyframe == int(k))
+                return fail(Tr::tr("path: keyframe %1 is pinned twice").arg(int(k)));
+        out.pins.push_back({int(k), at});
+    }
+    m_sketch.path = std::move(out);
+    return true;
+}
+
 Result<Sketch> SketchParser::run(const QByteArray &json)
 {
     if (json.size() > SketchFile::kMaxBytes)
@@ -424,7 +480,7 @@ Result<Sketch> SketchParser::run(const QByteArray &json)
     for (qsizetype k = 0; k < array.size(); ++k)
         if (!readKeyframe(array.at(k), int(k), m_sketch.keyframes[size_t(k)]))
             return Result<Sketch>::failure(m_error);
-    if (!readSegments(root.value(u"segments"_qs)))
+    if (!readSegments(root.value(u"segments"_qs)) || !readPath(root.value(u"path"_qs)))
         return Result<Sketch>::failure(m_error);
     return std::move(m_sketch);
 }

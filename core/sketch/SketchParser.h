@@ -31,6 +31,7 @@ private:
     bool readJoints(const QJsonValue &value, int keyframe, SketchJoints &joints);
     bool readAnyLimbs(const QJsonValue &value, int keyframe, AnyLimbs &any);
     bool readSegments(const QJsonValue &value);
+    bool readPath(const QJsonValue &value);
     bool coordinate(double v, const Location &at);
 
     Sketch m_sketch;
