@@ -7,6 +7,9 @@
 #include <QDir>
 #include <QString>
 
+#include <algorithm>
+#include <vector>
+
 // The unpacked ../shared/data folder for a benchmark: its first argument, else
 // $MOTIONSKETCH_DATA, else ~/.cache/motionsketch-data.
 inline QString benchDataRoot(int argc, char *argv[])
@@ -31,3 +34,16 @@ inline ms::Result<ms::MotionDatabase> indexedBandai(const QString &folder, const
         return ms::Result<ms::MotionDatabase>::failure(indexed.error());
     return ms::MotionDatabase::open(folder, catalog);
 }
+
+namespace bench {
+
+// The middle value (the upper one of an even count); 0 for none.
+inline double median(std::vector<double> v)
+{
+    if (v.empty())
+        return 0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+} // namespace bench

@@ -44,3 +44,8 @@ target_link_libraries(bench_follow PRIVATE motionsketch_core motionsketch_warnin
 # Run: build/benchmarks/bench_window [DATA_DIR] [FIGURES]
 add_executable(bench_window bench_window.cpp)
 target_link_libraries(bench_window PRIVATE motionsketch_gui Qt6::Test motionsketch_warnings)
+
+# Issue 25's routes: Bandai walks and runs bent onto routes drawn on the floor.
+# Run: build/benchmarks/bench_route [DATA_DIR]
+add_executable(bench_route bench_route.cpp)
+target_link_libraries(bench_route PRIVATE motionsketch_core motionsketch_warnings)

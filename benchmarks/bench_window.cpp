@@ -43,16 +43,9 @@
 #include <random>
 
 using namespace ms;
+using bench::median;
 
 namespace {
-
-double median(std::vector<double> v)
-{
-    if (v.empty())
-        return 0;
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
 
 double worst(const std::vector<double> &v)
 {
