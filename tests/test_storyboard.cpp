@@ -69,6 +69,7 @@ private slots:
     void dragPastANeighborReorders();
     void clickPicksTheKeyframe();
     void aFilesOwnSegmentsAreKept();
+    void pinsOnTheRouteFollowTheirKeyframes();
     void segmentStartMovedFirstIsKept();
     void oneHistoryWalksBackEveryEdit();
     void removedKeyframeComesBackWithItsHistory();
@@ -207,6 +208,34 @@ void TestStoryboard::aFilesOwnSegmentsAreKept()
     drag(t, t->cardRect(0).center(), QPointF(t->xForTime(0.8), from.y())); // past keyframe 2
     // Keyframe 0 is now second, keyframe 1 first: {0, 2} becomes {1, 2}, {1, 3, 4} {0, 3, 4}.
     QCOMPARE(panel.sketch().segments, (std::vector<std::vector<int>>{{1, 2}, {0, 3, 4}}));
+}
+
+// A floor route's pins name keyframes by number: as keyframes are removed, put back and moved
+// in time, each pin stays on its own keyframe, and what is saved reads back.
+void TestStoryboard::pinsOnTheRouteFollowTheirKeyframes()
+{
+    Storyboard board;
+    Sketch sketch;
+    for (const double time : {0.0, 0.5, 1.0})
+        sketch.keyframes.push_back({time, {}, {}, {}});
+    sketch.path.points = {{0, 0}, {4, 0}};
+    sketch.path.pins = {{2, 1.0}, {0, 0.25}};
+    board.reset(sketch);
+    using Pins = std::vector<FloorPath::Pin>;
+    QCOMPARE(board.sketch().path.pins, (Pins{{2, 1.0}, {0, 0.25}}));
+    const int first = board.keyAt(0), second = board.keyAt(1);
+    const SketchKeyframe middle = board.keyframe(1);
+    board.removeKeyframe(1);
+    QCOMPARE(board.sketch().path.pins, (Pins{{1, 1.0}, {0, 0.25}}));
+    board.insertKeyframe(1, middle, second, false); // the removal undone
+    QCOMPARE(board.sketch().path.pins, (Pins{{2, 1.0}, {0, 0.25}}));
+    board.setTime(first, 2.0); // the first keyframe now plays last
+    QCOMPARE(board.sketch().path.pins, (Pins{{1, 1.0}, {2, 0.25}}));
+    board.removeKeyframe(2); // a pinned keyframe gone takes its pin with it
+    QCOMPARE(board.sketch().path.pins, (Pins{{1, 1.0}}));
+    const Result<Sketch> back = SketchFile::parse(SketchFile::toJson(board.sketch()));
+    QVERIFY2(back.ok(), qPrintable(back.error()));
+    QCOMPARE(back->path, board.sketch().path);
 }
 
 void TestStoryboard::segmentStartMovedFirstIsKept()

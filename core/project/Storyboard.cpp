@@ -28,6 +28,10 @@ void Storyboard::reset(Sketch sketch)
     m_keys.clear();
     for (size_t k = 0; k < m_sketch.keyframes.size(); ++k)
         m_keys.push_back(m_nextKey++);
+    m_pins.clear();
+    for (const FloorPath::Pin &pin : m_sketch.path.pins)
+        if (pin.keyframe >= 0 && pin.keyframe < size())
+            m_pins.push_back({m_keys[size_t(pin.keyframe)], pin.at});
     // Segments that follow each other from the first keyframe become segment starts; other
     // layouts (a file's own) are kept as they are until the user changes them.
     m_segmentStarts.assign(m_sketch.keyframes.size(), 0);
@@ -109,6 +113,10 @@ void Storyboard::updateSegments()
 
 void Storyboard::laidOut(int focus)
 {
+    m_sketch.path.pins.clear();
+    for (const auto &[key, at] : m_pins)
+        if (const int index = indexOf(key); index >= 0)
+            m_sketch.path.pins.push_back({index, at});
     emit layoutChanged(std::clamp(focus, 0, size() - 1));
     emit changed();
 }

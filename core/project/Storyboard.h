@@ -89,6 +89,9 @@ private:
     std::vector<char> m_segmentStarts;
     bool m_ownSegmentLayout = false;
     int m_nextKey = 0;
+    // The floor route's pins by keyframe key, so that they stay with their keyframes as these
+    // are added, removed and moved in time (and come back with a removal undone).
+    std::vector<std::pair<int, double>> m_pins;
 };
 
 } // namespace ms
