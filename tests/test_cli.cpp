@@ -504,6 +504,33 @@ void TestCli::composeFollowsAPath()
         QCOMPARE(off < 0.2, near);
         QCOMPARE(d.rms <= 0.15, near);
     }
+
+    // The punch (the last keyframe) pinned at 85% of the route: its pose stands there, where
+    // unpinned it stood a walk's length from the start.
+    const auto pinDistance = [&](const QJsonArray &pins) {
+        QJsonObject pinned = sketch;
+        QJsonObject withPins = pinned[u"path"_qs].toObject();
+        withPins[u"pins"_qs] = pins;
+        pinned[u"path"_qs] = withPins;
+        QFile f(m_dir.filePath(u"pinned.json"_qs));
+        if (!f.open(QIODevice::WriteOnly))
+            return -1.0;
+        f.write(QJsonDocument(pinned).toJson());
+        f.close();
+        const Run run = cli({u"--json"_qs, u"compose"_qs, u"--db"_qs, library, u"--catalog"_qs,
+                             catalog, u"--sketch"_qs, f.fileName(), u"--out"_qs, out});
+        if (run.status != 0)
+            qWarning("%s", run.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(run.out).object();
+        const int frame = o[u"keyframe_frames"_qs][4].toInt(-1);
+        const Result<Motion> m = MotionFile::loadFirst(out);
+        return m ? RouteBend::distanceFromPin(*m, frame, route, 8.5) : -1.0;
+    };
+    const double pinned = pinDistance({QJsonObject{{u"keyframe"_qs, 4}, {u"at"_qs, 0.85}}});
+    const double unpinned = pinDistance({});
+    qInfo("the punch stands %.2f m from its pin (%.2f m unpinned)", pinned, unpinned);
+    QVERIFY(pinned >= 0 && pinned <= 0.2);
+    QVERIFY(unpinned > 1);
 }
 
 void TestCli::composeOptions()

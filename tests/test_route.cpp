@@ -56,6 +56,7 @@ private slots:
     void aCornerIsWalkedRound();
     void aCaptureFollowsAnSCurve();
     void aRouteDrawnTheOtherWayEndsElsewhere();
+    void pinnedFramesStandAtTheirPins();
     void aRouteOfOnePointLeavesTheClip();
 };
 
@@ -134,6 +135,25 @@ void TestRoute::aRouteDrawnTheOtherWayEndsElsewhere()
     const double endBack = b.at(back, back.frameCount() - 1).position.z() * meters;
     QVERIFY2(std::abs(end - (20 - endBack)) < 0.1, qPrintable(u"%1 %2"_qs.arg(end).arg(endBack)));
     QVERIFY(degreesApart(a.at(there, 10).heading, b.at(back, 10).heading) > 165);
+}
+
+// One pin slides the walk along the route to it, at its own pace; two stretch it between them.
+void TestRoute::pinnedFramesStandAtTheirPins()
+{
+    const Motion walk = DemoPerformances::perform(u"walk"_qs, u"normal"_qs);
+    const FloorRoute route{{0, 0}, {0, 30}};
+    const int last = walk.frameCount() - 1;
+    const Motion one = RouteBend::bent(walk, route, {{last / 2, 12}});
+    QVERIFY2(RouteBend::distanceFromPin(one, last / 2, route, 12) < 0.05,
+             qPrintable(QString::number(RouteBend::distanceFromPin(one, last / 2, route, 12))));
+    QVERIFY(slidesLittle(one, walk));
+    const double own = travelled(walk);
+    const Motion two = RouteBend::bent(walk, route, {{0, 1}, {last, 1 + 1.2 * own}});
+    QVERIFY(RouteBend::distanceFromPin(two, 0, route, 1) < 0.05);
+    QVERIFY(RouteBend::distanceFromPin(two, last, route, 1 + 1.2 * own) < 0.05);
+    // A pin farther back along the route than the one before it is left out.
+    const Motion back = RouteBend::bent(walk, route, {{0, 5}, {last, 2}});
+    QVERIFY(RouteBend::distanceFromPin(back, 0, route, 5) < 0.05);
 }
 
 void TestRoute::aRouteOfOnePointLeavesTheClip()

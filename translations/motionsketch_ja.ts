@@ -857,10 +857,6 @@ export options (convert, compose, export):
         <source>the sketch&apos;s path says where the motion goes: it is not moved to the origin</source>
         <translation>スケッチの経路がモーションの行き先を決めるため、原点へは移動しません</translation>
     </message>
-    <message>
-        <source>the path&apos;s pins are kept in the sketch but not yet placed: the keyframes play where the route takes them</source>
-        <translation>経路のピンはスケッチに保存されますが、まだ配置には使われません。キーフレームは経路上の到達位置で再生されます</translation>
-    </message>
 </context>
 <context>
     <name>DemoLibrary</name>

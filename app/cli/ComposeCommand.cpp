@@ -18,6 +18,7 @@
 #include <QJsonArray>
 
 #include <cmath>
+#include <map>
 
 namespace ms {
 
@@ -168,20 +169,28 @@ int Cli::compose(const QStringList &arguments)
     if (!drawn)
         return fail(drawn.error());
     const FloorPath &route = drawn->path;
+    // Where each sketch keyframe's pose plays in the output.
+    std::map<int, int> frameOfKeyframe;
+    for (size_t s = 0; s < composition->segments.size(); ++s)
+        for (const auto &[q, frame] : composition->segments[s].keyFrames)
+            if (s < input->segments.size() && q >= 0 && q < int(input->segments[s].size()))
+                frameOfKeyframe[input->segments[s][size_t(q)]] = frame;
+    double routeLength = 0;
+    for (size_t i = 1; i < route.points.size(); ++i)
+        routeLength += (route.points[i] - route.points[i - 1]).norm();
+    std::vector<RouteBend::Pin> pins;
+    for (const FloorPath::Pin &pin : route.pins)
+        if (const auto it = frameOfKeyframe.find(pin.keyframe); it != frameOfKeyframe.end())
+            pins.push_back({it->second, pin.at * routeLength});
     if (!route.empty()) {
-        motion = RouteBend::bent(motion, route.points);
+        motion = RouteBend::bent(motion, route.points, pins);
         if (delivery.file.root == RootMotion::Origin) {
             delivery.file.root = RootMotion::Keep;
             err() << "motionsketch-cli: "
-                  << Tr::tr("the sketch's path says where the motion goes: "
-                            "it is not moved to the origin")
+                  << Tr::tr("the sketch's path says where the motion goes: it is not moved to "
+                            "the origin")
                   << Qt::endl;
         }
-        if (!route.pins.empty())
-            err() << "motionsketch-cli: "
-                  << Tr::tr("the path's pins are kept in the sketch but not yet placed: the "
-                            "keyframes play where the route takes them")
-                  << Qt::endl;
     }
     // What the export options made of it (frame rate, range, root) is what is reported written.
     Motion written;
@@ -230,13 +239,23 @@ int Cli::compose(const QStringList &arguments)
         if (!route.empty()) {
             // How far the written motion's pelvis strays from the route, in metres.
             const RouteBend::Deviation d = RouteBend::deviation(written, route.points);
-            double length = 0;
-            for (size_t i = 1; i < route.points.size(); ++i)
-                length += (route.points[i] - route.points[i - 1]).norm();
+            // Each pinned keyframe: how far its pose stands from its pin, in metres.
+            QJsonArray pinned;
+            for (const FloorPath::Pin &pin : route.pins) {
+                const auto it = frameOfKeyframe.find(pin.keyframe);
+                QJsonObject p{{u"keyframe"_qs, pin.keyframe}, {u"at"_qs, pin.at}};
+                p[u"distance"_qs] =
+                    it == frameOfKeyframe.end()
+                        ? QJsonValue()
+                        : QJsonValue(RouteBend::distanceFromPin(motion, it->second, route.points,
+                                                                pin.at * routeLength));
+                pinned.append(p);
+            }
             o[u"path"_qs] = QJsonObject{{u"deviation_rms"_qs, d.rms},
                                         {u"deviation_max"_qs, d.most},
                                         {u"frames_on_route"_qs, d.frames},
-                                        {u"route_length"_qs, length}};
+                                        {u"route_length"_qs, routeLength},
+                                        {u"pins"_qs, pinned}};
         }
         o[u"follow_timing"_qs] = options.followTiming;
         o[u"follow_drawing"_qs] = options.followDrawing;

@@ -104,6 +104,11 @@ double wrapped(double angle)
 
 Motion RouteBend::bent(const Motion &clip, const FloorRoute &route)
 {
+    return bent(clip, route, {});
+}
+
+Motion RouteBend::bent(const Motion &clip, const FloorRoute &route, std::vector<Pin> pins)
+{
     const int frames = clip.frameCount();
     const double meters = lengthUnitOf(clip).meters;
     std::vector<Vector2d> inUnits;
@@ -147,10 +152,42 @@ Motion RouteBend::bent(const Motion &clip, const FloorRoute &route)
     std::vector<double> along(static_cast<size_t>(frames), 0.0);
     for (int f = 1; f < frames; ++f)
         along[size_t(f)] = along[size_t(f - 1)] + (path[size_t(f)] - path[size_t(f - 1)]).norm();
+    const double travelled = along.back();
+    // Pinned frames: how far along the route each frame goes, through the pins (in frame
+    // order, each on a frame of the clip and no farther back along the route than the one
+    // before), at the clip's own pace before the first and after the last.
+    std::erase_if(pins, [&](const Pin &p) { return p.frame < 0 || p.frame >= frames; });
+    std::stable_sort(pins.begin(), pins.end(),
+                     [](const Pin &a, const Pin &b) { return a.frame < b.frame; });
+    std::vector<std::pair<int, double>> through; // frame, route length in units
+    for (const Pin &p : pins)
+        if (through.empty() ||
+            (p.frame > through.back().first && p.at / meters >= through.back().second))
+            through.push_back({p.frame, p.at / meters});
+    if (!through.empty()) {
+        std::vector<double> onRoute(along.size());
+        for (int f = 0; f < frames; ++f) {
+            const double s = along[size_t(f)];
+            size_t i = 0;
+            while (i + 1 < through.size() && through[i + 1].first <= f)
+                ++i;
+            const auto [f0, r0] = through[i];
+            if (f <= f0 || i + 1 == through.size()) {
+                onRoute[size_t(f)] = r0 + s - along[size_t(f0)];
+            } else {
+                const auto [f1, r1] = through[i + 1];
+                const double span = along[size_t(f1)] - along[size_t(f0)];
+                const double t =
+                    span > 1e-9 ? (s - along[size_t(f0)]) / span : double(f - f0) / (f1 - f0);
+                onRoute[size_t(f)] = r0 + t * (r1 - r0);
+            }
+        }
+        along = std::move(onRoute);
+    }
 
     // Which way the clip travels at each frame; where it stands still, the way it last went
     // (or, never moving, the way the body first faces).
-    const double still = 1e-4 * std::max(1.0, along.back());
+    const double still = 1e-4 * std::max(1.0, travelled);
     std::vector<double> travelling(static_cast<size_t>(frames), reader.at(clip, 0).heading);
     bool known = false;
     for (int f = 0; f < frames; ++f) {
@@ -210,6 +247,17 @@ RouteBend::Deviation RouteBend::deviation(const Motion &motion, const FloorRoute
     }
     d.rms = d.frames > 0 ? std::sqrt(squares / d.frames) : 0;
     return d;
+}
+
+double RouteBend::distanceFromPin(const Motion &motion, int frame, const FloorRoute &route,
+                                  double at)
+{
+    const Polyline line(route);
+    if (!line.usable() || frame < 0 || frame >= motion.frameCount())
+        return 0;
+    const Vector3d p =
+        PlacementReader(motion).at(motion, frame).position * lengthUnitOf(motion).meters;
+    return (Vector2d(p.x(), p.z()) - line.at(at)).norm();
 }
 
 } // namespace ms

@@ -26,6 +26,17 @@ class RouteBend
 {
 public:
     static Motion bent(const Motion &clip, const FloorRoute &route);
+    // A frame whose pose is to stand at a point of the route: `at` metres along it.
+    struct Pin
+    {
+        int frame = 0;
+        double at = 0;
+    };
+    // The same with frames pinned to points of the route: one pin slides the whole walk along
+    // the route until its frame stands there; between two pins the walk is stretched or
+    // squeezed along the route to reach both (its feet then slide by as much), beyond the
+    // first and last it goes on at its own pace. Pins out of frame order are left out.
+    static Motion bent(const Motion &clip, const FloorRoute &route, std::vector<Pin> pins);
 
     // How far the pelvis's path over the floor strays from the route: root mean square and
     // largest, in metres, over the frames whose place along the route is within it.
@@ -35,6 +46,9 @@ public:
         int frames = 0;
     };
     static Deviation deviation(const Motion &motion, const FloorRoute &route);
+    // How far frame's pelvis stands from the route's point `at` metres along it, in metres.
+    static double distanceFromPin(const Motion &motion, int frame, const FloorRoute &route,
+                                  double at);
 
     // The step's sway is taken out of the clip's path over this (the Gaussian's deviation).
     static constexpr double kPathSmoothingSeconds = 0.4;
