@@ -49,14 +49,6 @@ std::vector<Route> routes()
     return {straight, s, square, spiral};
 }
 
-double lengthOf(const FloorRoute &route)
-{
-    double length = 0;
-    for (size_t i = 1; i < route.size(); ++i)
-        length += (route[i] - route[i - 1]).norm();
-    return length;
-}
-
 } // namespace
 
 int main(int argc, char *argv[])
@@ -110,7 +102,7 @@ int main(int argc, char *argv[])
     }
     std::printf("\ncovered: the share of a clip's frames whose pelvis is on the route (not past "
                 "its end; route lengths %.0f, %.0f, %.0f and %.0f m).\n",
-                lengthOf(routes()[0].points), lengthOf(routes()[1].points),
-                lengthOf(routes()[2].points), lengthOf(routes()[3].points));
+                RouteBend::lengthOf(routes()[0].points), RouteBend::lengthOf(routes()[1].points),
+                RouteBend::lengthOf(routes()[2].points), RouteBend::lengthOf(routes()[3].points));
     return 0;
 }

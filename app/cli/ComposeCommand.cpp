@@ -9,7 +9,6 @@
 #include "io/MotionFile.h"
 #include "project/ProjectFile.h"
 #include "search/SearchEngine.h"
-#include "sketch/SketchFile.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -165,19 +164,14 @@ int Cli::compose(const QStringList &arguments)
     motion.setName(QFileInfo(outPath).completeBaseName());
     // A route drawn on the floor: the motion travels it, where the route says, in the file's
     // own floor coordinates (so not moved to the origin after).
-    const Result<Sketch> drawn = SketchFile::read(sketch);
-    if (!drawn)
-        return fail(drawn.error());
-    const FloorPath &route = drawn->path;
-    // Where each sketch keyframe's pose plays in the output.
+    const FloorPath &route = input->sketch.path;
+    // Where each sketch keyframe's pose plays in the output (pins, keyframe_frames).
     std::map<int, int> frameOfKeyframe;
     for (size_t s = 0; s < composition->segments.size(); ++s)
         for (const auto &[q, frame] : composition->segments[s].keyFrames)
             if (s < input->segments.size() && q >= 0 && q < int(input->segments[s].size()))
                 frameOfKeyframe[input->segments[s][size_t(q)]] = frame;
-    double routeLength = 0;
-    for (size_t i = 1; i < route.points.size(); ++i)
-        routeLength += (route.points[i] - route.points[i - 1]).norm();
+    const double routeLength = RouteBend::lengthOf(route.points);
     std::vector<RouteBend::Pin> pins;
     for (const FloorPath::Pin &pin : route.pins)
         if (const auto it = frameOfKeyframe.find(pin.keyframe); it != frameOfKeyframe.end())
@@ -200,7 +194,7 @@ int Cli::compose(const QStringList &arguments)
         // What the app's "Generate" leaves: the sketch, each segment's results and choice, the
         // graph, the database; opened in the app it plays the motion just written.
         Project project;
-        project.setSketch(*drawn);
+        project.setSketch(input->sketch);
         project.setDatabase(db->folder(), catalog);
         for (size_t s = 0; s < results.size(); ++s)
             project.setResults(int(s), *db, results[s]);
@@ -229,12 +223,11 @@ int Cli::compose(const QStringList &arguments)
         o[u"segments"_qs] = segments;
         // Where each sketch keyframe's pose plays in the output (null: left out or unmatched).
         QJsonArray keyframeFrames;
-        for (int k = 0; k < input->keyframeCount; ++k)
-            keyframeFrames.append(QJsonValue::Null);
-        for (size_t s = 0; s < composition->segments.size(); ++s)
-            for (const auto &[q, frame] : composition->segments[s].keyFrames)
-                if (s < input->segments.size() && q >= 0 && q < int(input->segments[s].size()))
-                    keyframeFrames[input->segments[s][size_t(q)]] = frame;
+        for (int k = 0; k < input->keyframeCount; ++k) {
+            const auto it = frameOfKeyframe.find(k);
+            keyframeFrames.append(it == frameOfKeyframe.end() ? QJsonValue()
+                                                              : QJsonValue(it->second));
+        }
         o[u"keyframe_frames"_qs] = keyframeFrames;
         if (!route.empty()) {
             // How far the written motion's pelvis strays from the route, in metres.

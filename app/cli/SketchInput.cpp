@@ -35,6 +35,7 @@ Result<SketchInput> SketchInput::read(const QString &path, const MotionDatabase 
     input.queries = std::move(*queries);
     input.keyframeCount = int(drawing->keyframes.size());
     input.segments = SketchQuery::readKeyframes(*drawing, readings);
+    input.sketch = std::move(*drawing);
     return input;
 }
 

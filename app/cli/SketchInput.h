@@ -2,6 +2,7 @@
 
 #include "Result.h"
 #include "search/Query.h"
+#include "sketch/Sketch.h"
 
 #include <QString>
 #include <QTextStream>
@@ -19,6 +20,7 @@ struct SketchInput
     std::vector<Query> queries;
     std::vector<std::vector<int>> segments; // the keyframes each query searched
     int keyframeCount = 0;                  // the sketch's, read or not
+    Sketch sketch;                          // as the file has it
 
     static Result<SketchInput> read(const QString &path, const MotionDatabase &database,
                                     QTextStream &log);

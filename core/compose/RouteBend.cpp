@@ -249,6 +249,12 @@ RouteBend::Deviation RouteBend::deviation(const Motion &motion, const FloorRoute
     return d;
 }
 
+double RouteBend::lengthOf(const FloorRoute &route)
+{
+    const Polyline line(route);
+    return line.usable() ? line.length() : 0;
+}
+
 double RouteBend::distanceFromPin(const Motion &motion, int frame, const FloorRoute &route,
                                   double at)
 {

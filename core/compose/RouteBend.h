@@ -46,6 +46,8 @@ public:
         int frames = 0;
     };
     static Deviation deviation(const Motion &motion, const FloorRoute &route);
+    // The route's length in metres.
+    static double lengthOf(const FloorRoute &route);
     // How far frame's pelvis stands from the route's point `at` metres along it, in metres.
     static double distanceFromPin(const Motion &motion, int frame, const FloorRoute &route,
                                   double at);
