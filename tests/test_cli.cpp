@@ -263,6 +263,13 @@ QString sketchFile(const char *name)
     return QStringLiteral(MOTIONSKETCH_SOURCE_DIR "/tests/data/sketches/") +
            QString::fromLatin1(name);
 }
+
+// A file's bytes (empty when it cannot be read).
+QByteArray contentsOf(const QString &path)
+{
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
 } // namespace
 
 void TestCli::recognizeFigure()
@@ -476,9 +483,17 @@ void TestCli::composeFollowsAPath()
     file.write(QJsonDocument(sketch).toJson());
     file.close();
     const QString out = m_dir.filePath(u"routed.bvh"_qs), plain = m_dir.filePath(u"plain.bvh"_qs);
+    const QString project = m_dir.filePath(u"routed.msproj"_qs);
     const Run r = cli({u"--json"_qs, u"compose"_qs, u"--db"_qs, library, u"--catalog"_qs, catalog,
-                       u"--sketch"_qs, routed, u"--out"_qs, out});
+                       u"--sketch"_qs, routed, u"--out"_qs, out, u"--project"_qs, project});
     QVERIFY2(r.status == 0, r.err.constData());
+    // The route is the project's too: its graph bends the motion (a Route node), so that the
+    // project exports the very file compose wrote.
+    const QString exported = m_dir.filePath(u"routed-exported.bvh"_qs);
+    const Run e = cli({u"export"_qs, project, u"--out"_qs, exported});
+    QVERIFY2(e.status == 0, e.err.constData());
+    QVERIFY(!contentsOf(out).isEmpty());
+    QCOMPARE(contentsOf(exported), contentsOf(out));
     const QJsonObject path = QJsonDocument::fromJson(r.out).object()[u"path"_qs].toObject();
     qInfo("along the route: deviation rms %.3f m, largest %.3f m, %d frames on it",
           path[u"deviation_rms"_qs].toDouble(), path[u"deviation_max"_qs].toDouble(),
@@ -838,9 +853,8 @@ void TestCli::exportAnEditedProject()
     const QString same = m_dir.filePath(u"exported-same.bvh"_qs);
     const Run plain = cli({u"export"_qs, projectPath, u"--out"_qs, same});
     QVERIFY2(plain.status == 0, plain.err.constData());
-    QFile a(composed), b(same);
-    QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
-    QCOMPARE(a.readAll(), b.readAll());
+    QVERIFY(!contentsOf(composed).isEmpty());
+    QCOMPARE(contentsOf(same), contentsOf(composed));
 
     // Trim the first clip by 10 frames, as the Output timeline does, and export again.
     Result<OpenedProject> opened = ProjectFile::read(projectPath);

@@ -8,6 +8,7 @@
 #include "compose/MotionMirror.h"
 #include "compose/MotionSequence.h"
 #include "compose/MotionSpeed.h"
+#include "compose/RouteBend.h"
 #include "compose/TimeWarp.h"
 #include "compose/TransitionQuality.h"
 #include "graph/ClipLoader.h"
@@ -101,6 +102,7 @@ private slots:
     void clipCacheReadsEachFileOnce();
     void aLongChainIsWalkedWithoutRecursion();
     void aWarpGivesWayRatherThanOutrunItsClip();
+    void aRouteNodeWalksTheRoute();
 
 private:
     FakeLibrary m_library;
@@ -589,11 +591,77 @@ void TestGraph::aWarpGivesWayRatherThanOutrunItsClip()
     qInfo("%s", qPrintable(played.result->notes.join(u"; "_qs)));
     // The fist still goes out some of the way.
     const double was = wrist(stick(standing.result->motion, 12));
-    const double now = wrist(stick(out, played.result->keyFrames.at(1)));
+    const double now = wrist(stick(out, played.result->keyFrames.at(1).frame));
     qInfo("the fist %.1f from the neck, %.1f as drawn, %.1f as played", was,
           wrist(stick(punch, reach)), now);
     QVERIFY2(now > was + 0.1 * (wrist(stick(punch, reach)) - was),
              qPrintable(u"%1 against %2"_qs.arg(now).arg(was)));
+}
+
+// A walk through a Route node travels the route with its pinned keyframe at its pin, and what
+// cannot be a route is refused on the node.
+void TestGraph::aRouteNodeWalksTheRoute()
+{
+    MotionGraph graph(m_library.loader());
+    const int clip = add(graph, NodeKind::Clip, {{u"path"_qs, QFileInfo(kWalk).fileName()}});
+    const int warp = add(graph, NodeKind::Warp,
+                         {{u"keys"_qs, QVariantList{20, 80}},
+                          {u"times"_qs, QVariantList{0, 60}},
+                          {u"keyframes"_qs, QVariantList{0, 3}}});
+    const FloorRoute route{{1, 2}, {7, 2}};
+    const int bend = add(graph, NodeKind::Route,
+                         {{u"points"_qs, QVariantList{1, 2, 7, 2}},
+                          {u"keyframes"_qs, QVariantList{3}},
+                          {u"at"_qs, QVariantList{0.5}}});
+    const int output = add(graph, NodeKind::Output);
+    wire(graph, clip, warp);
+    wire(graph, warp, bend);
+    wire(graph, bend, output);
+    const GraphEvaluation e = graph.evaluate();
+    QVERIFY2(e.ok(), qPrintable(e.error));
+    const ComposedMotion &out = *e.result;
+    QCOMPARE(out.keyFrames.size(), size_t(2));
+    QCOMPARE(out.keyFrames[1].keyframe, 3);
+    const RouteBend::Deviation d = RouteBend::deviation(out.motion, route);
+    const double pin = RouteBend::distanceFromPin(out.motion, out.keyFrames[1].frame, route, 3);
+    qInfo("deviation rms %.3f m, largest %.3f m; keyframe 4 %.3f m from its pin", d.rms, d.most,
+          pin);
+    QVERIFY(d.frames > 0 && d.rms <= 0.15 && d.most <= 0.4);
+    QVERIFY(pin <= 0.2);
+    // Only the root moves: the marks and the pose about the root stay the Warp's.
+    const GraphEvaluation warped = graph.lastEvaluation(warp);
+    QCOMPARE(out.keyFrames, warped.result->keyFrames);
+    QCOMPARE(out.motion.frameCount(), warped.result->motion.frameCount());
+    QVERIFY(out.motion.rotation(40, 5).isApprox(warped.result->motion.rotation(40, 5), 1e-9));
+
+    // A keyframe that does not play is said, not silently dropped.
+    QVERIFY(graph.setParameter(bend, u"keyframes"_qs, QVariantList{7}));
+    const GraphEvaluation missing = graph.evaluate();
+    QVERIFY2(missing.ok(), qPrintable(missing.error));
+    QVERIFY2(!missing.result->notes.filter(u"keyframe 8 is pinned to the route"_qs).isEmpty(),
+             qPrintable(missing.result->notes.join(u'\n')));
+
+    // What is no route: refused where it is set, or on the node that has it.
+    const Status far = graph.setParameter(bend, u"at"_qs, QVariantList{1.5});
+    QVERIFY2(!far && far.error().contains(u"at most 1"_qs), qPrintable(far.error()));
+    QVERIFY(graph.setParameter(bend, u"at"_qs, QVariantList{0.5, 0.7}));
+    GraphEvaluation bad = graph.evaluate();
+    QVERIFY(!bad.ok() && bad.errorNode == bend);
+    QVERIFY2(bad.error.contains(u"1 pinned keyframes need as many places"_qs),
+             qPrintable(bad.error));
+    QVERIFY(graph.setParameter(bend, u"at"_qs, QVariantList{0.5}));
+    QVERIFY(graph.setParameter(bend, u"points"_qs, QVariantList{1, 2, 7}));
+    bad = graph.evaluate();
+    QVERIFY2(!bad.ok() && bad.error.contains(u"even count"_qs), qPrintable(bad.error));
+    QVERIFY(graph.setParameter(bend, u"points"_qs, QVariantList{}));
+    bad = graph.evaluate();
+    QVERIFY2(!bad.ok() && bad.error.contains(u"no points"_qs), qPrintable(bad.error));
+
+    // And it is kept in a project's graph as it is.
+    QVERIFY(graph.setParameter(bend, u"points"_qs, QVariantList{1, 2, 7, 2.5}));
+    const Result<MotionGraph> back = GraphJson::read(GraphJson::write(graph));
+    QVERIFY2(back.ok(), qPrintable(back.error()));
+    QCOMPARE(back->node(bend)->parameters, graph.node(bend)->parameters);
 }
 
 QTEST_GUILESS_MAIN(TestGraph)

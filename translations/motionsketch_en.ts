@@ -10,6 +10,13 @@
             <numerusform>%n keyframes on the sketch&apos;s times</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n keyframe(s) pinned</source>
+        <translation>
+            <numerusform>%n keyframe pinned</numerusform>
+            <numerusform>%n keyframes pinned</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>SegmentChoiceModel</name>
@@ -96,6 +103,13 @@
         <translation>
             <numerusform>%n drawn pose, from the sketch</numerusform>
             <numerusform>%n drawn poses, from the sketch</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n point(s), %1 m long, from the sketch&apos;s floor plan</source>
+        <translation>
+            <numerusform>%n point, %1 m long, from the sketch&apos;s floor plan</numerusform>
+            <numerusform>%n points, %1 m long, from the sketch&apos;s floor plan</numerusform>
         </translation>
     </message>
 </context>

@@ -1068,6 +1068,22 @@ export options (convert, compose, export):
         <source>Sketch keyframes (from 0)</source>
         <translation>スケッチのキーフレーム (0 始まり)</translation>
     </message>
+    <message>
+        <source>Route</source>
+        <translation>ルート</translation>
+    </message>
+    <message>
+        <source>Pinned keyframes (from 0)</source>
+        <translation>固定したキーフレーム(0 から)</translation>
+    </message>
+    <message>
+        <source>Route on the floor</source>
+        <translation>床上のルート</translation>
+    </message>
+    <message>
+        <source>Pins along the route</source>
+        <translation>ルート上のピン位置</translation>
+    </message>
 </context>
 <context>
     <name>HumanoidMap</name>
@@ -1398,6 +1414,26 @@ export options (convert, compose, export):
         <source>keyframe %1 follows its drawing %2%: closer, a joint would move faster than it ever does in its clip</source>
         <translation>キーフレーム %1 は絵に %2% 追従します: それ以上近づけると、関節がクリップ中のどの動きよりも速く動くためです</translation>
     </message>
+    <message>
+        <source>the route has no points: draw it on the floor plan</source>
+        <translation>ルートに点がありません。フロアプランに描いてください</translation>
+    </message>
+    <message>
+        <source>a route&apos;s points are x and z each, so an even count of numbers, not %1</source>
+        <translation>ルートの点は x と z の組なので、数の個数は偶数でなければなりません(%1 個ではなく)</translation>
+    </message>
+    <message>
+        <source>%1 pinned keyframes need as many places along the route, not %2</source>
+        <translation>固定した %1 個のキーフレームには同じ数のルート上の位置が必要です(%2 個ではなく)</translation>
+    </message>
+    <message>
+        <source>keyframe %1 is pinned to the route, but its pose does not play in the motion</source>
+        <translation>キーフレーム %1 はルートに固定されていますが、そのポーズはモーションに現れません</translation>
+    </message>
+    <message>
+        <source>the keyframes pinned to the route play in another order than their pins lie along it: a later one goes where the walk takes it</source>
+        <translation>ルートに固定したキーフレームの再生順がルート上のピンの並びと異なります。後のものは歩きの進むところに置かれます</translation>
+    </message>
 </context>
 <context>
     <name>MotionIndexer</name>
@@ -1562,6 +1598,20 @@ export options (convert, compose, export):
     <message>
         <source>%1 · %2</source>
         <translation>%1 · %2</translation>
+    </message>
+    <message>
+        <source>no route drawn</source>
+        <translation>ルートが描かれていません</translation>
+    </message>
+    <message>
+        <source>%1 m on the floor</source>
+        <translation>床上 %1 m</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n keyframe(s) pinned</source>
+        <translation>
+            <numerusform>%n 個のキーフレームを固定</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -3433,6 +3483,24 @@ export options (convert, compose, export):
         <translation>
             <numerusform>描いたポーズ %n 個 (スケッチから)</numerusform>
         </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n point(s), %1 m long, from the sketch&apos;s floor plan</source>
+        <translation>
+            <numerusform>%n 点、長さ %1 m(スケッチのフロアプランから)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1%</source>
+        <translation>%1%</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>なし</translation>
+    </message>
+    <message>
+        <source>whole numbers, e.g. 0, 3</source>
+        <translation>整数(例: 0, 3)</translation>
     </message>
 </context>
 <context>

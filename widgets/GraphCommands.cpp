@@ -91,6 +91,8 @@ QString nodeKindTitle(NodeKind kind)
         return GraphCommand::tr("Speed");
     case NodeKind::Warp:
         return GraphCommand::tr("Warp");
+    case NodeKind::Route:
+        return GraphCommand::tr("Route");
     case NodeKind::Output:
         return GraphCommand::tr("Output");
     }
@@ -250,7 +252,12 @@ QString parameterTitle(NodeKind kind, const QString &name)
     if (name == u"drawings")
         return GraphCommand::tr("Drawn poses");
     if (name == u"keyframes")
-        return GraphCommand::tr("Sketch keyframes (from 0)");
+        return kind == NodeKind::Route ? GraphCommand::tr("Pinned keyframes (from 0)")
+                                       : GraphCommand::tr("Sketch keyframes (from 0)");
+    if (name == u"points")
+        return GraphCommand::tr("Route on the floor");
+    if (name == u"at")
+        return GraphCommand::tr("Pins along the route");
     return name;
 }
 

@@ -5,6 +5,7 @@
 #include "GraphCommands.h"
 #include "NodeItem.h"
 #include "compose/DrawnPose.h"
+#include "compose/RouteBend.h"
 #include "graph/GraphEvaluator.h"
 
 #include <QDir>
@@ -36,6 +37,25 @@ QString listText(const QList<int> &values)
     for (const int v : values)
         parts << QString::number(v);
     return parts.join(u", "_qs);
+}
+
+// What a list of numbers from the sketch holds, in the words of what it is.
+QString numbersText(const QString &name, const QList<double> &numbers)
+{
+    if (name == u"points") {
+        const FloorRoute route = RouteBend::fromNumbers(numbers);
+        return NodeInspector::tr("%n point(s), %1 m long, from the sketch's floor plan", "",
+                                 int(route.size()))
+            .arg(RouteBend::lengthOf(route), 0, 'f', 2);
+    }
+    if (name == u"at") {
+        QStringList parts;
+        for (const double at : numbers)
+            parts << NodeInspector::tr("%1%").arg(std::lround(100 * at));
+        return parts.isEmpty() ? NodeInspector::tr("none") : parts.join(u", "_qs);
+    }
+    return NodeInspector::tr("%n drawn pose(s), from the sketch", "",
+                             int(numbers.size() / DrawnPose::kNumbers));
 }
 
 } // namespace
@@ -164,7 +184,8 @@ QWidget *NodeInspector::makeField(const ParameterSpec &spec)
     }
     case ParameterType::IntList: {
         auto *line = new QLineEdit(m_form);
-        line->setPlaceholderText(tr("frames per junction, e.g. 10, 12"));
+        line->setPlaceholderText(name == u"blends" ? tr("frames per junction, e.g. 10, 12")
+                                                   : tr("whole numbers, e.g. 0, 3"));
         connect(line, &QLineEdit::editingFinished, this, [this, name, line] {
             QList<int> values;
             const QStringList parts =
@@ -185,7 +206,7 @@ QWidget *NodeInspector::makeField(const ParameterSpec &spec)
         return line;
     }
     case ParameterType::DoubleList:
-        // What the sketch gave (a Warp's drawn poses): shown, changed by drawing again.
+        // What the sketch gave (a Warp's drawn poses, a route): shown, changed by drawing again.
         return new QLabel(m_form);
     }
     return nullptr;
@@ -243,8 +264,7 @@ void NodeInspector::refresh()
                               ? int(std::lround(value.toDouble() * 100))
                               : value.toInt());
         else if (auto *label = qobject_cast<QLabel *>(*it))
-            label->setText(tr("%n drawn pose(s), from the sketch", "",
-                              int(value.value<QList<double>>().size() / DrawnPose::kNumbers)));
+            label->setText(numbersText(it.key(), value.value<QList<double>>()));
         else if (auto *real = qobject_cast<QDoubleSpinBox *>(*it))
             real->setValue(value.toDouble());
         else if (auto *line = qobject_cast<QLineEdit *>(*it))

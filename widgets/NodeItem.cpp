@@ -1,6 +1,7 @@
 #include "NodeItem.h"
 
 #include "GraphCommands.h"
+#include "compose/RouteBend.h"
 
 #include <QFileInfo>
 #include <QGraphicsScene>
@@ -96,6 +97,8 @@ QColor nodeKindColor(NodeKind kind)
         return {204, 90, 150};
     case NodeKind::Warp:
         return {190, 120, 60};
+    case NodeKind::Route:
+        return {96, 150, 60};
     case NodeKind::Output:
         return {90, 98, 112};
     }
@@ -181,6 +184,13 @@ QStringList NodeItem::summary() const
             lines << tr("follows the drawing %1%")
                          .arg(std::lround(100 * n.doubleParameter(u"follow"_qs)));
         return lines;
+    }
+    case NodeKind::Route: {
+        const FloorRoute route = RouteBend::fromNumbers(n.doubleListParameter(u"points"_qs));
+        if (route.empty())
+            return {tr("no route drawn")};
+        return {tr("%1 m on the floor").arg(RouteBend::lengthOf(route), 0, 'f', 1),
+                tr("%n keyframe(s) pinned", "", int(n.intListParameter(u"keyframes"_qs).size()))};
     }
     case NodeKind::Output:
         return {};

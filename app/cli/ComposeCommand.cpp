@@ -152,6 +152,17 @@ int Cli::compose(const QStringList &arguments)
         options.drawings.push_back(query.drawings());
     }
     options.sketchKeyframes = input->segments;
+    // A route drawn on the floor: the motion travels it, where the route says, in the file's
+    // own floor coordinates (so not moved to the origin after).
+    const FloorPath &route = input->sketch.path;
+    options.route = route;
+    if (!route.empty() && delivery.file.root == RootMotion::Origin) {
+        delivery.file.root = RootMotion::Keep;
+        err() << "motionsketch-cli: "
+              << Tr::tr("the sketch's path says where the motion goes: it is not moved to "
+                        "the origin")
+              << Qt::endl;
+    }
     const double searchMs = timer.nsecsElapsed() * 1e-6;
     ClipCache clips(db->folder());
     Result<Composition> composition = AutoComposer::compose(*db, results, clips.loader(), options);
@@ -162,30 +173,12 @@ int Cli::compose(const QStringList &arguments)
         err() << "motionsketch-cli: " << note << Qt::endl;
     Motion motion = composition->motion->motion;
     motion.setName(QFileInfo(outPath).completeBaseName());
-    // A route drawn on the floor: the motion travels it, where the route says, in the file's
-    // own floor coordinates (so not moved to the origin after).
-    const FloorPath &route = input->sketch.path;
     // Where each sketch keyframe's pose plays in the output (pins, keyframe_frames).
     std::map<int, int> frameOfKeyframe;
-    for (size_t s = 0; s < composition->segments.size(); ++s)
-        for (const auto &[q, frame] : composition->segments[s].keyFrames)
-            if (s < input->segments.size() && q >= 0 && q < int(input->segments[s].size()))
-                frameOfKeyframe[input->segments[s][size_t(q)]] = frame;
+    for (const PlacedKeyframe &placed : composition->motion->keyFrames)
+        if (placed.keyframe >= 0)
+            frameOfKeyframe[placed.keyframe] = placed.frame;
     const double routeLength = RouteBend::lengthOf(route.points);
-    std::vector<RouteBend::Pin> pins;
-    for (const FloorPath::Pin &pin : route.pins)
-        if (const auto it = frameOfKeyframe.find(pin.keyframe); it != frameOfKeyframe.end())
-            pins.push_back({it->second, pin.at * routeLength});
-    if (!route.empty()) {
-        motion = RouteBend::bent(motion, route.points, pins);
-        if (delivery.file.root == RootMotion::Origin) {
-            delivery.file.root = RootMotion::Keep;
-            err() << "motionsketch-cli: "
-                  << Tr::tr("the sketch's path says where the motion goes: it is not moved to "
-                            "the origin")
-                  << Qt::endl;
-        }
-    }
     // What the export options made of it (frame rate, range, root) is what is reported written.
     Motion written;
     if (const Status saved = MotionFile::save(motion, outPath, delivery.file, &written); !saved)

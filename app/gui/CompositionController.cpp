@@ -232,6 +232,8 @@ bool CompositionController::compose(std::map<int, SearchResult> pins,
         options.drawings = m_sketch->drawings();
     if (m_sketch && m_sketch->readKeyframes().size() == candidates.size())
         options.sketchKeyframes = m_sketch->readKeyframes();
+    if (m_sketch)
+        options.route = m_sketch->readSketch().path;
     Result<Composition> made =
         AutoComposer::compose(*m_database, candidates, m_docks->clipLoader(), options);
     if (!made) {

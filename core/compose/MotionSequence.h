@@ -17,15 +17,24 @@ struct Transition
     int length = 0;
 };
 
+// Where a sketched keyframe's pose plays: the output frame, and which keyframe of the sketch
+// it is (from 0; -1 when the Warp that placed it was not told).
+struct PlacedKeyframe
+{
+    int frame = 0;
+    int keyframe = -1;
+    bool operator==(const PlacedKeyframe &) const = default;
+};
+
 // A sequence of clips played as one motion, with what the timeline needs to mark it.
 struct ComposedMotion
 {
     Motion motion;
     std::vector<int> clipStarts;         // the output frame where each clip's first frame plays
     std::vector<Transition> transitions; // between clip i and clip i + 1
-    // The output frame where each sketched keyframe's pose plays (Warp nodes place them), in
-    // the order the graph plays them.
-    std::vector<int> keyFrames;
+    // Where each sketched keyframe's pose plays (Warp nodes place them), in the order the graph
+    // plays them.
+    std::vector<PlacedKeyframe> keyFrames;
     // The frame of the source file that frame 0 plays, while the motion is one clip's frames as
     // they are (a Clip, cut or mirrored); -1 once retimed or joined.
     int sourceFrame = -1;

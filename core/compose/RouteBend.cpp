@@ -255,6 +255,22 @@ double RouteBend::lengthOf(const FloorRoute &route)
     return line.usable() ? line.length() : 0;
 }
 
+FloorRoute RouteBend::fromNumbers(const QList<double> &xz)
+{
+    FloorRoute route;
+    for (qsizetype i = 0; i + 1 < xz.size(); i += 2)
+        route.emplace_back(xz[i], xz[i + 1]);
+    return route;
+}
+
+QList<double> RouteBend::toNumbers(const FloorRoute &route)
+{
+    QList<double> xz;
+    for (const Eigen::Vector2d &p : route)
+        xz << p.x() << p.y();
+    return xz;
+}
+
 double RouteBend::distanceFromPin(const Motion &motion, int frame, const FloorRoute &route,
                                   double at)
 {

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include <QList>
+
 #include <vector>
 
 namespace ms {
@@ -48,6 +50,10 @@ public:
     static Deviation deviation(const Motion &motion, const FloorRoute &route);
     // The route's length in metres.
     static double lengthOf(const FloorRoute &route);
+    // The route as a Route node keeps it, x0, z0, x1, z1, ... (an odd last number is left out),
+    // and back.
+    static FloorRoute fromNumbers(const QList<double> &xz);
+    static QList<double> toNumbers(const FloorRoute &route);
     // How far frame's pelvis stands from the route's point `at` metres along it, in metres.
     static double distanceFromPin(const Motion &motion, int frame, const FloorRoute &route,
                                   double at);

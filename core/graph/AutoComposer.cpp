@@ -4,6 +4,7 @@
 #include "analysis/MotionAnalysis.h"
 #include "compose/MotionBlend.h"
 #include "compose/MotionCut.h"
+#include "compose/RouteBend.h"
 #include "compose/TimeWarp.h"
 #include "database/MotionDatabase.h"
 #include "graph/GraphJson.h"
@@ -327,7 +328,7 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
         character = chosenSkeleton ? *chosenSkeleton : *ownSkeleton;
     }
     const ClipLoader plays = character == *ownSkeleton ? loader : loaderOnto(files, character);
-    Composition out{MotionGraph(plays), {}, {}, 0, 0, nullptr, character};
+    Composition out{MotionGraph(plays), 0, {}, {}, 0, 0, nullptr, character};
     QList<int> blends;
     int available = 0;
     // With the sketch's times, output frames are counted so that the first segment's first
@@ -457,17 +458,32 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
     };
 
     const double middle = 70.0 * (segments - 1);
-    const int output = *out.graph.addNode(NodeKind::Output, QPointF(560, middle));
-    if (segments == 1) {
-        out.graph.connect({player(0), output, 0});
-    } else {
-        const int join = *out.graph.addNode(
+    const bool routed = !options.route.empty();
+    const int output = *out.graph.addNode(NodeKind::Output, QPointF(routed ? 700 : 560, middle));
+    int played = player(0);
+    if (segments > 1) {
+        played = *out.graph.addNode(
             NodeKind::Concatenate, QPointF(300, middle),
             {{u"inputs"_qs, segments}, {u"blends"_qs, QVariant::fromValue(blends)}});
         for (int s = 0; s < segments; ++s)
-            out.graph.connect({player(s), join, s});
-        out.graph.connect({join, output, 0});
+            out.graph.connect({player(s), played, s});
     }
+    if (routed) {
+        QList<int> pinned;
+        QList<double> at;
+        for (const FloorPath::Pin &pin : options.route.pins) {
+            pinned << pin.keyframe;
+            at << pin.at;
+        }
+        out.routeNode = *out.graph.addNode(
+            NodeKind::Route, QPointF(segments > 1 ? 450 : 300, middle),
+            {{u"points"_qs, QVariant::fromValue(RouteBend::toNumbers(options.route.points))},
+             {u"keyframes"_qs, QVariant::fromValue(pinned)},
+             {u"at"_qs, QVariant::fromValue(at)}});
+        out.graph.connect({played, out.routeNode, 0});
+        played = out.routeNode;
+    }
+    out.graph.connect({played, output, 0});
     const GraphEvaluation evaluated = out.graph.evaluate();
     if (!evaluated.ok())
         return R::failure(evaluated.error);
@@ -477,7 +493,7 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
     for (size_t s = 0; s < plans.size(); ++s)
         for (const int q : plans[s].queries)
             if (next < out.motion->keyFrames.size())
-                out.segments[s].keyFrames.emplace_back(q, out.motion->keyFrames[next++]);
+                out.segments[s].keyFrames.emplace_back(q, out.motion->keyFrames[next++].frame);
     const std::vector<TransitionQuality> quality = transitionQuality(*out.motion);
     for (size_t j = 0; j < out.junctions.size() && j < quality.size(); ++j) {
         out.junctions[j].quality = quality[j];

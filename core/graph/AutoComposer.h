@@ -7,6 +7,7 @@
 #include "compose/TransitionQuality.h"
 #include "graph/MotionGraph.h"
 #include "search/SearchEngine.h"
+#include "sketch/Sketch.h"
 
 #include <QJsonObject>
 
@@ -49,6 +50,10 @@ struct AutoComposeOptions
     // The sketch keyframe (from 0) of each query keyframe, per segment: a Warp keeps them, so
     // that a keyframe drawn again after Generate bends its clip anew (CompositionDocks).
     std::vector<std::vector<int>> sketchKeyframes;
+    // The route drawn on the floor (Sketch::path): a Route node before the Output makes the
+    // motion travel it, each pinned keyframe's pose at its point (keyframes as sketchKeyframes
+    // count them). Empty: the motion goes where its clips go.
+    FloorPath route;
 };
 
 // The clip chosen for one segment.
@@ -82,7 +87,10 @@ struct JunctionChoice
 
 struct Composition
 {
-    MotionGraph graph; // Clips -> Concatenate (with two or more segments) -> Output
+    // Clips (each through its Warp) -> Concatenate (with two or more segments) -> Route (with
+    // a route) -> Output
+    MotionGraph graph;
+    int routeNode = 0; // 0: none
     std::vector<SegmentChoice> segments;
     std::vector<JunctionChoice> junctions;
     double searchCost = 0;                        // summed over the chosen candidates

@@ -24,7 +24,8 @@ constexpr KindInfo kKinds[] = {
     {NodeKind::Clip, u"clip"},     {NodeKind::Cut, u"cut"},
     {NodeKind::Blend, u"blend"},   {NodeKind::Concatenate, u"concatenate"},
     {NodeKind::Mirror, u"mirror"}, {NodeKind::Speed, u"speed"},
-    {NodeKind::Warp, u"warp"},     {NodeKind::Output, u"output"},
+    {NodeKind::Warp, u"warp"},     {NodeKind::Route, u"route"},
+    {NodeKind::Output, u"output"},
 };
 
 // A finite number given as a number (text that reads as one is not).
@@ -115,6 +116,7 @@ std::vector<NodeKind> allNodeKinds()
 
 const std::vector<ParameterSpec> &parameterSpecs(NodeKind kind)
 {
+    constexpr double kNoBound = -std::numeric_limits<double>::infinity();
     using T = ParameterType;
     // label: what the clip is (the database's label), shown on its card; nothing reads it.
     static const std::vector<ParameterSpec> clip = {{u"path"_qs, T::String, QString(), 0},
@@ -135,8 +137,12 @@ const std::vector<ParameterSpec> &parameterSpecs(NodeKind kind)
         {u"timing"_qs, T::Int, 1, 0},
         {u"head"_qs, T::Int, -1, -1},
         {u"follow"_qs, T::Double, 0.0, 0, 1},
-        {u"drawings"_qs, T::DoubleList, QVariant::fromValue(QList<double>()), 0},
+        {u"drawings"_qs, T::DoubleList, QVariant::fromValue(QList<double>()), kNoBound},
         {u"keyframes"_qs, T::IntList, QVariant::fromValue(QList<int>()), 0}};
+    static const std::vector<ParameterSpec> route = {
+        {u"points"_qs, T::DoubleList, QVariant::fromValue(QList<double>()), kNoBound},
+        {u"keyframes"_qs, T::IntList, QVariant::fromValue(QList<int>()), 0},
+        {u"at"_qs, T::DoubleList, QVariant::fromValue(QList<double>()), 0, 1}};
     static const std::vector<ParameterSpec> none;
     switch (kind) {
     case NodeKind::Clip:
@@ -151,6 +157,8 @@ const std::vector<ParameterSpec> &parameterSpecs(NodeKind kind)
         return speed;
     case NodeKind::Warp:
         return warp;
+    case NodeKind::Route:
+        return route;
     default:
         return none;
     }
@@ -209,6 +217,10 @@ std::optional<QVariant> normalizedParameter(NodeKind kind, const QString &name,
             const std::optional<double> d = realNumber(item);
             if (!d)
                 return refuse(message("\"%1\" must be a list of numbers"));
+            if (*d < spec->minimum)
+                return refuse(tooSmall);
+            if (*d > spec->maximum)
+                return refuse(Tr::tr("\"%1\" must be at most %2").arg(name).arg(spec->maximum));
             list << *d;
         }
         return QVariant::fromValue(list);

@@ -12,7 +12,7 @@
 
 namespace ms {
 
-enum class NodeKind { Clip, Cut, Blend, Concatenate, Mirror, Speed, Warp, Output };
+enum class NodeKind { Clip, Cut, Blend, Concatenate, Mirror, Speed, Warp, Route, Output };
 
 // What travels along an edge. Only motions do for now; ports carry a type so that parameter
 // inputs (a blend length driven by another node) can come without changing the graph's rules.
@@ -73,7 +73,9 @@ std::vector<NodeKind> allNodeKinds();
 // first key, its frames stretched to fill them; -1: as captured), follow (0..1: how far the
 // poses at the keys are bent towards the drawings) and drawings (DrawnPose::kNumbers numbers
 // per key, as the sketch drew it) and keyframes (the sketch keyframe, from 0, each key shows:
-// a new drawing of it is followed at once).
+// a new drawing of it is followed at once). Route: points (the route on the floor, x0, z0, x1,
+// z1, ... in metres), keyframes (sketch keyframes, from 0, pinned to points of it) and at (for
+// each, where along the route, 0..1 of its length).
 // Mirror and Output have none.
 const std::vector<ParameterSpec> &parameterSpecs(NodeKind kind);
 const ParameterSpec *parameterSpec(NodeKind kind, const QString &name);

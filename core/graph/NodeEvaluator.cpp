@@ -5,6 +5,7 @@
 #include "compose/MotionMirror.h"
 #include "compose/MotionSpeed.h"
 #include "compose/PoseWarp.h"
+#include "compose/RouteBend.h"
 #include "compose/TimeWarp.h"
 #include "compose/TransitionQuality.h"
 
@@ -44,8 +45,8 @@ void addMarks(ComposedMotion &into, const ComposedMotion &part, int offset)
         into.clipStarts.push_back(part.clipStarts[i] + offset);
     for (const Transition &t : part.transitions)
         into.transitions.push_back({t.start + offset, t.length});
-    for (const int key : part.keyFrames)
-        into.keyFrames.push_back(key + offset);
+    for (const PlacedKeyframe &key : part.keyFrames)
+        into.keyFrames.push_back({key.frame + offset, key.keyframe});
 }
 
 // Marks mapped through frame f -> map(f), dropping what falls outside [0, frames).
@@ -63,9 +64,9 @@ void remapMarks(ComposedMotion &composed, const ComposedMotion &source, Map map)
             composed.transitions.push_back({start, std::min(end, frames) - start});
     }
     composed.keyFrames.clear();
-    for (const int key : source.keyFrames)
-        if (const int f = map(key); f >= 0 && f < frames)
-            composed.keyFrames.push_back(f);
+    for (const PlacedKeyframe &key : source.keyFrames)
+        if (const int f = map(key.frame); f >= 0 && f < frames)
+            composed.keyFrames.push_back({f, key.keyframe});
 }
 
 int lastFrame(int requested, const Motion &motion)
@@ -196,7 +197,7 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
     // The sketch's keyframe each key is, 1 up, for the notes (else the key's own place).
     const QList<int> sketched = node.intListParameter(u"keyframes"_qs);
     std::vector<double> inClip, at;
-    std::vector<int> keyNumbers;
+    std::vector<int> keyNumbers, keyframes; // 1 up for notes; the sketch's, from 0, or -1
     std::vector<DrawnPose> drawings;
     QStringList notes = input.notes;
     const int frames = input.motion.frameCount();
@@ -214,6 +215,7 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
         inClip.push_back(frame);
         at.push_back(times[i]);
         keyNumbers.push_back(number);
+        keyframes.push_back(sketched.size() == keys.size() ? sketched[i] : -1);
         if (numbers.isEmpty())
             continue;
         const std::optional<DrawnPose> drawing = DrawnPose::read(numbers, i * DrawnPose::kNumbers);
@@ -323,16 +325,62 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
     out.motion = std::move(played->motion);
     if (!played->timing) {
         // As captured: the poses play where the clip has them.
-        for (const double frame : inClip)
-            out.keyFrames.push_back(int(frame));
+        for (size_t i = 0; i < inClip.size(); ++i)
+            out.keyFrames.push_back({int(inClip[i]), keyframes[i]});
         return out;
     }
     const std::optional<TimeMap> &map = played->timing;
     remapMarks(out, input, [&](int f) { return int(std::lround(map->output(f))); });
     out.keyFrames.clear();
-    for (const double t : map->keyTimes())
-        out.keyFrames.push_back(std::min(int(std::lround(t)), out.motion.frameCount() - 1));
+    const std::vector<double> &placed = map->keyTimes();
+    for (size_t i = 0; i < placed.size() && i < keyframes.size(); ++i)
+        out.keyFrames.push_back(
+            {std::min(int(std::lround(placed[i])), out.motion.frameCount() - 1), keyframes[i]});
     out.notes += map->notes();
+    out.sourceFrame = -1;
+    return out;
+}
+
+// Bends the motion's travel onto the route, its pinned keyframes at their points. Only the root
+// moves (turned and slid over the floor), so every mark stays on its frame.
+R routeNode(const GraphNode &node, const ComposedMotion &input)
+{
+    const QList<double> numbers = node.doubleListParameter(u"points"_qs);
+    if (numbers.isEmpty())
+        return R::failure(Tr::tr("the route has no points: draw it on the floor plan"));
+    if (numbers.size() % 2 != 0)
+        return R::failure(Tr::tr("a route's points are x and z each, so an even count of numbers, "
+                                 "not %1")
+                              .arg(numbers.size()));
+    const QList<int> pinned = node.intListParameter(u"keyframes"_qs);
+    const QList<double> at = node.doubleListParameter(u"at"_qs);
+    if (pinned.size() != at.size())
+        return R::failure(Tr::tr("%1 pinned keyframes need as many places along the route, not %2")
+                              .arg(pinned.size())
+                              .arg(at.size()));
+    const FloorRoute route = RouteBend::fromNumbers(numbers);
+    const double length = RouteBend::lengthOf(route);
+    ComposedMotion out = input;
+    std::vector<RouteBend::Pin> pins;
+    for (qsizetype i = 0; i < pinned.size(); ++i) {
+        const auto placed =
+            std::find_if(input.keyFrames.begin(), input.keyFrames.end(),
+                         [k = pinned[i]](const PlacedKeyframe &key) { return key.keyframe == k; });
+        if (placed == input.keyFrames.end())
+            out.notes << Tr::tr("keyframe %1 is pinned to the route, but its pose does not play "
+                                "in the motion")
+                             .arg(pinned[i] + 1);
+        else
+            pins.push_back({placed->frame, at[i] * length});
+    }
+    std::sort(pins.begin(), pins.end(),
+              [](const RouteBend::Pin &a, const RouteBend::Pin &b) { return a.frame < b.frame; });
+    // (RouteBend leaves out a pin that would walk the motion back.)
+    if (std::adjacent_find(pins.begin(), pins.end(),
+                           [](const auto &a, const auto &b) { return b.at < a.at; }) != pins.end())
+        out.notes << Tr::tr("the keyframes pinned to the route play in another order than their "
+                            "pins lie along it: a later one goes where the walk takes it");
+    out.motion = RouteBend::bent(input.motion, route, std::move(pins));
     out.sourceFrame = -1;
     return out;
 }
@@ -364,6 +412,8 @@ Result<ComposedMotion> evaluateNode(const GraphNode &node,
         return warpNode(node, *inputs[0]);
     case NodeKind::Speed:
         return speedNode(*inputs[0], node.doubleParameter(u"factor"_qs));
+    case NodeKind::Route:
+        return routeNode(node, *inputs[0]);
     case NodeKind::Output:
         return *inputs[0];
     }

@@ -120,6 +120,7 @@ std::optional<OutputSegments> segmentsOf(const MotionGraph &graph, const GraphNo
         return warped;
     }
     case NodeKind::Mirror:
+    case NodeKind::Route:
     case NodeKind::Output:
         inputs[0].frames = frames;
         return inputs[0];
