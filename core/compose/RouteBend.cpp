@@ -56,21 +56,46 @@ public:
         const Vector2d chord = at(s + radius) - at(s - radius);
         return chord.norm() > 1e-12 ? Vector2d(chord.normalized()) : direction(segmentAt(s));
     }
-    // The closest point's distance, and whether the point lies past the route's end.
-    std::pair<double, bool> distance(const Vector2d &p) const
+    // The closest point of the route within [first, last] metres along it: how far it is, how
+    // far along the route, and whether the point lies past the route's end.
+    struct Closest
     {
-        double best = 1e300;
+        double distance = 1e300, along = 0;
         bool past = false;
+    };
+    Closest closest(const Vector2d &p, double first = -1e300, double last = 1e300) const
+    {
+        first = std::min(first, length());
+        Closest best;
         for (size_t i = 0; i + 1 < m_points.size(); ++i) {
+            const double lo = std::max(m_lengths[i], first), hi = std::min(m_lengths[i + 1], last);
+            if (lo > hi)
+                continue;
             const Vector2d d = m_points[i + 1] - m_points[i];
             const double t = (p - m_points[i]).dot(d) / d.squaredNorm();
-            const double dist = (p - (m_points[i] + std::clamp(t, 0.0, 1.0) * d)).norm();
-            if (dist < best) {
-                best = dist;
-                past = i + 2 == m_points.size() && t > 1;
+            const double along = std::clamp(m_lengths[i] + t * d.norm(), lo, hi);
+            const double dist = (p - at(along)).norm();
+            // (Of points as close, the first along the route.)
+            if (dist < best.distance - 1e-9) {
+                best.distance = dist;
+                best.along = along;
+                best.past = i + 2 == m_points.size() && t > 1 && hi >= length();
             }
         }
-        return {best, past};
+        return best;
+    }
+    // The same for each of a path's points in turn, each looked for near where the one before
+    // was found: a route that passes a place twice (a square walked round and on) is placed
+    // where it is walked then.
+    std::vector<Closest> followed(const std::vector<Vector2d> &path, double back,
+                                  double ahead) const
+    {
+        std::vector<Closest> out;
+        for (const Vector2d &p : path)
+            out.push_back(out.empty()
+                              ? closest(p)
+                              : closest(p, out.back().along - back, out.back().along + ahead));
+        return out;
     }
 
 private:
@@ -121,38 +146,11 @@ Motion RouteBend::bent(const Motion &clip, const FloorRoute &route, std::vector<
     // The clip's path over the floor, the steps' sway smoothed out, and how far along it each
     // frame is.
     const PlacementReader reader(clip);
-    std::vector<Vector2d> placed(static_cast<size_t>(frames));
-    for (int f = 0; f < frames; ++f) {
-        const Vector3d p = reader.at(clip, f).position;
-        placed[size_t(f)] = {p.x(), p.z()};
-    }
-    const double sigma = std::max(1.0, kPathSmoothingSeconds * clip.fps());
-    const int reach = int(std::ceil(3 * sigma));
-    // (Beyond the clip's ends the path is its reflection through the end: a walk's path stays
-    // on the walk's line there instead of being pulled back towards its middle.)
-    auto placedAt = [&](int g) -> Vector2d {
-        const int last = frames - 1;
-        if (g < 0)
-            return 2 * placed[0] - placed[size_t(std::min(last, -g))];
-        if (g > last)
-            return 2 * placed[size_t(last)] - placed[size_t(std::max(0, 2 * last - g))];
-        return placed[size_t(g)];
-    };
-    std::vector<Vector2d> path(static_cast<size_t>(frames));
-    for (int f = 0; f < frames; ++f) {
-        Vector2d sum = Vector2d::Zero();
-        double total = 0;
-        for (int g = f - reach; g <= f + reach; ++g) {
-            const double w = std::exp(-0.5 * (g - f) * (g - f) / (sigma * sigma));
-            sum += w * placedAt(g);
-            total += w;
-        }
-        path[size_t(f)] = sum / total;
-    }
+    const std::vector<Vector2d> path = floorPath(clip);
     std::vector<double> along(static_cast<size_t>(frames), 0.0);
     for (int f = 1; f < frames; ++f)
         along[size_t(f)] = along[size_t(f - 1)] + (path[size_t(f)] - path[size_t(f - 1)]).norm();
-    const double travelled = along.back();
+    const double walked = along.back();
     // Pinned frames: how far along the route each frame goes, through the pins (in frame
     // order, each on a frame of the clip and no farther back along the route than the one
     // before), at the clip's own pace before the first and after the last.
@@ -187,7 +185,7 @@ Motion RouteBend::bent(const Motion &clip, const FloorRoute &route, std::vector<
 
     // Which way the clip travels at each frame; where it stands still, the way it last went
     // (or, never moving, the way the body first faces).
-    const double still = 1e-4 * std::max(1.0, travelled);
+    const double still = 1e-4 * std::max(1.0, walked);
     std::vector<double> travelling(static_cast<size_t>(frames), reader.at(clip, 0).heading);
     bool known = false;
     for (int f = 0; f < frames; ++f) {
@@ -227,6 +225,51 @@ Motion RouteBend::bent(const Motion &clip, const FloorRoute &route, std::vector<
     return out;
 }
 
+std::vector<Vector2d> RouteBend::floorPath(const Motion &clip)
+{
+    const int frames = clip.frameCount();
+    const PlacementReader reader(clip);
+    std::vector<Vector2d> placed(static_cast<size_t>(frames));
+    for (int f = 0; f < frames; ++f) {
+        const Vector3d p = reader.at(clip, f).position;
+        placed[size_t(f)] = {p.x(), p.z()};
+    }
+    const double sigma = std::max(1.0, kPathSmoothingSeconds * clip.fps());
+    const int reach = int(std::ceil(3 * sigma));
+    // (Beyond the clip's ends the path is its reflection through the end: a walk's path stays
+    // on the walk's line there instead of being pulled back towards its middle.)
+    auto placedAt = [&](int g) -> Vector2d {
+        const int last = frames - 1;
+        if (g < 0)
+            return 2 * placed[0] - placed[size_t(std::min(last, -g))];
+        if (g > last)
+            return 2 * placed[size_t(last)] - placed[size_t(std::max(0, 2 * last - g))];
+        return placed[size_t(g)];
+    };
+    std::vector<Vector2d> path(static_cast<size_t>(frames));
+    for (int f = 0; f < frames; ++f) {
+        Vector2d sum = Vector2d::Zero();
+        double total = 0;
+        for (int g = f - reach; g <= f + reach; ++g) {
+            const double w = std::exp(-0.5 * (g - f) * (g - f) / (sigma * sigma));
+            sum += w * placedAt(g);
+            total += w;
+        }
+        path[size_t(f)] = sum / total;
+    }
+    return path;
+}
+
+std::vector<double> RouteBend::travelled(const Motion &clip)
+{
+    const std::vector<Vector2d> path = floorPath(clip);
+    const double meters = lengthUnitOf(clip).meters;
+    std::vector<double> along(path.size(), 0.0);
+    for (size_t f = 1; f < path.size(); ++f)
+        along[f] = along[f - 1] + (path[f] - path[f - 1]).norm() * meters;
+    return along;
+}
+
 RouteBend::Deviation RouteBend::deviation(const Motion &motion, const FloorRoute &route)
 {
     const Polyline line(route);
@@ -235,14 +278,20 @@ RouteBend::Deviation RouteBend::deviation(const Motion &motion, const FloorRoute
         return d;
     const double meters = lengthUnitOf(motion).meters;
     const PlacementReader reader(motion);
-    double squares = 0;
+    std::vector<Vector2d> path;
     for (int f = 0; f < motion.frameCount(); ++f) {
         const Vector3d p = reader.at(motion, f).position * meters;
-        const auto [distance, past] = line.distance({p.x(), p.z()});
-        if (past)
+        path.emplace_back(p.x(), p.z());
+    }
+    // (Frame by frame the pelvis goes a few centimetres: looked for within a metre back and
+    // two ahead, it is not taken for a later pass of the route over the same place.)
+    double squares = 0;
+    for (const Polyline::Closest &at : line.followed(path, 1, 2)) {
+        d.reached = std::max(d.reached, at.along);
+        if (at.past)
             continue;
-        squares += distance * distance;
-        d.most = std::max(d.most, distance);
+        squares += at.distance * at.distance;
+        d.most = std::max(d.most, at.distance);
         ++d.frames;
     }
     d.rms = d.frames > 0 ? std::sqrt(squares / d.frames) : 0;

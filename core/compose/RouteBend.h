@@ -46,8 +46,14 @@ public:
     {
         double rms = 0, most = 0;
         int frames = 0;
+        double reached = 0; // how far along the route the motion gets, in metres
     };
     static Deviation deviation(const Motion &motion, const FloorRoute &route);
+    // The clip's path over the floor (x, z of its pelvis, in its own units), the steps' sway
+    // smoothed out over kPathSmoothingSeconds: what is laid along a route.
+    static std::vector<Eigen::Vector2d> floorPath(const Motion &clip);
+    // How far along that path each frame is, in metres from the first.
+    static std::vector<double> travelled(const Motion &clip);
     // The route's length in metres.
     static double lengthOf(const FloorRoute &route);
     // The route as a Route node keeps it, x0, z0, x1, z1, ... (an odd last number is left out),
