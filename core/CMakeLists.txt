@@ -75,6 +75,7 @@ add_library(motionsketch_core STATIC
     compose/Retarget.h compose/Retarget.cpp
     compose/RootMotion.h compose/RootMotion.cpp
     compose/RouteBend.h compose/RouteBend.cpp
+    compose/WalkCycle.h compose/WalkCycle.cpp
     compose/ReferencePose.h compose/ReferencePose.cpp
     compose/Character.h compose/Character.cpp
     compose/TransitionQuality.h compose/TransitionQuality.cpp

@@ -1,10 +1,12 @@
 // A clip's travel bent onto a route drawn on the floor (issue 25): the walk goes the way the
-// route goes, from its start and facing along it, its planted feet still planted.
+// route goes, from its start and facing along it, its planted feet still planted; and a walk
+// goes on along its own cycle for as far as a route needs.
 
 #include "TestData.h"
 #include "compose/MotionAlign.h"
 #include "compose/RouteBend.h"
 #include "compose/TransitionQuality.h"
+#include "compose/WalkCycle.h"
 #include "demo/DemoPerformances.h"
 #include "io/MotionFile.h"
 #include "motion/Units.h"
@@ -58,6 +60,9 @@ private slots:
     void aRouteDrawnTheOtherWayEndsElsewhere();
     void pinnedFramesStandAtTheirPins();
     void aRouteOfOnePointLeavesTheClip();
+    void aWalkGoesOnAlongItsOwnCycle();
+    void aClipStandingStillHasNoCycle();
+    void aCaptureWalksASquareRoundAndOn();
 };
 
 void TestRoute::aStraightRouteGivesAStraightWalk()
@@ -164,6 +169,84 @@ void TestRoute::aRouteOfOnePointLeavesTheClip()
     for (int f = 0; f < walk.frameCount(); f += 7)
         QVERIFY(same.rootTranslation(f).isApprox(walk.rootTranslation(f)));
     QCOMPARE(RouteBend::deviation(walk, {{1, 1}}).frames, 0);
+}
+
+void TestRoute::aWalkGoesOnAlongItsOwnCycle()
+{
+    const Motion walk = DemoPerformances::perform(u"walk"_qs, u"normal"_qs);
+    const std::optional<WalkCycle::Cycle> cycle = WalkCycle::find(walk);
+    QVERIFY(cycle);
+    qInfo("cycle: frames %d to %d of %d, %.2f m, cost %.3f", cycle->from, cycle->to,
+          walk.frameCount(), cycle->metres, cycle->cost.total());
+    const int times = 4;
+    const Result<Motion> on = WalkCycle::repeated(walk, *cycle, times);
+    QVERIFY2(on.ok(), qPrintable(on.error()));
+    QCOMPARE(on->frameCount(), walk.frameCount() + times * (cycle->to - cycle->from));
+    // Up to the first jump back, far enough from it to be untouched, the clip as it was.
+    const int spread = int(std::lround(WalkCycle::kSpreadSeconds * walk.fps()));
+    for (int f = 0; f < cycle->to - spread; ++f)
+        for (int j = 0; j < walk.jointCount(); ++j)
+            QVERIFY(on->rotation(f, j).isApprox(walk.rotation(f, j), 1e-12));
+    // Further by what the cycles travel; no joint faster than in the clip, the feet planted.
+    const double further = RouteBend::travelled(*on).back() - RouteBend::travelled(walk).back();
+    qInfo("%d cycles more: %.2f m further (%.2f m a cycle); fastest joint %.3f of the clip's",
+          times, further, cycle->metres, largestStep(*on) / largestStep(walk));
+    QVERIFY(std::abs(further - times * cycle->metres) < 0.15 * times * cycle->metres);
+    QVERIFY(largestStep(*on) <= 1.03 * largestStep(walk));
+    QVERIFY(slidesLittle(*on, walk));
+    QCOMPARE(WalkCycle::timesFor(*cycle, 3.5 * cycle->metres), 4);
+    QCOMPARE(WalkCycle::timesFor(*cycle, 0), 0);
+
+    // So a route four times the clip's travel is walked to its end.
+    const double length = 4 * RouteBend::travelled(walk).back();
+    const FloorRoute route{{0, 0}, {length, 0}};
+    const int more = WalkCycle::timesFor(*cycle, length - RouteBend::travelled(walk).back());
+    const Motion bent = RouteBend::bent(*WalkCycle::repeated(walk, *cycle, more), route);
+    const RouteBend::Deviation d = RouteBend::deviation(bent, route);
+    const RouteBend::Deviation once = RouteBend::deviation(RouteBend::bent(walk, route), route);
+    qInfo("a %.1f m route: %.1f m of it walked (%.1f m as captured), rms %.3f m", length, d.reached,
+          once.reached, d.rms);
+    QVERIFY(d.reached >= 0.97 * length && once.reached < 0.5 * length);
+    QVERIFY(d.rms <= 0.15 && d.most <= 0.4);
+}
+
+void TestRoute::aClipStandingStillHasNoCycle()
+{
+    const Motion walk = DemoPerformances::perform(u"walk"_qs, u"normal"_qs);
+    Motion still(walk.skeleton(), walk.fps(), 0);
+    for (int f = 0; f < 90; ++f)
+        still.appendFrame(walk, 10);
+    QVERIFY(!WalkCycle::find(still));
+    // Nor is a cycle that is not the clip's taken.
+    QVERIFY(!WalkCycle::repeated(walk, {40, 20, {}, 1}, 2));
+    QVERIFY(!WalkCycle::repeated(walk, {10, walk.frameCount(), {}, 1}, 2));
+}
+
+void TestRoute::aCaptureWalksASquareRoundAndOn()
+{
+    QString path;
+    for (const QString &file : test::bandaiFiles())
+        if (file.endsWith(u"dataset-1_walk_normal_001.bvh"_qs))
+            path = file;
+    if (path.isEmpty())
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    const Result<Motion> walk = MotionFile::loadFirst(path);
+    QVERIFY2(walk.ok(), qPrintable(walk.error()));
+    // Round a 4 m square and on along its first side again: the route passes its start twice.
+    const FloorRoute route{{0, 0}, {4, 0}, {4, 4}, {0, 4}, {0, 0}, {4, 0}};
+    const std::optional<WalkCycle::Cycle> cycle = WalkCycle::find(*walk);
+    QVERIFY(cycle);
+    const int more = WalkCycle::timesFor(*cycle, RouteBend::lengthOf(route) -
+                                                     RouteBend::travelled(*walk).back());
+    const Result<Motion> on = WalkCycle::repeated(*walk, *cycle, more);
+    QVERIFY2(on.ok(), qPrintable(on.error()));
+    const Motion bent = RouteBend::bent(*on, route);
+    const RouteBend::Deviation d = RouteBend::deviation(bent, route);
+    qInfo("square: %d cycles more, %.1f of %.0f m walked, rms %.3f m, largest %.3f m", more,
+          d.reached, RouteBend::lengthOf(route), d.rms, d.most);
+    QVERIFY(d.reached >= 19);
+    QVERIFY(d.rms <= 0.15 && d.most <= 0.4);
+    QVERIFY(slidesLittle(bent, *walk));
 }
 
 QTEST_GUILESS_MAIN(TestRoute)

@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace ms {
 
 // How a body is moving at one frame, as the body sees it (BodyFrame.h): lengths in body
@@ -21,6 +23,8 @@ struct BodyState
 // The state at a frame, its velocities from that frame's step out of the previous one (or,
 // at frame 0, into the next). A motion without a humanoid shape has none.
 Result<BodyState> bodyStateAt(const Motion &motion, int frame);
+// The same for every frame, the motion's joints placed once per frame.
+Result<std::vector<BodyState>> bodyStates(const Motion &motion);
 
 // What a junction from a body in state `end` to one in state `start` costs: the mean
 // distance between their joints (body heights) and the mean difference of their velocities
