@@ -499,6 +499,9 @@ void TestCli::composeFollowsAPath()
           path[u"deviation_rms"_qs].toDouble(), path[u"deviation_max"_qs].toDouble(),
           path[u"frames_on_route"_qs].toInt());
     QCOMPARE(path[u"route_length"_qs].toDouble(), 10.0);
+    // The demo walk travels half of it: it walks on along its own cycle to the end.
+    QVERIFY2(path[u"reached"_qs].toDouble() >= 9.75, r.out.constData());
+    QVERIFY2(r.err.contains("the walk goes on"), r.err.constData());
     QVERIFY(path[u"frames_on_route"_qs].toInt() > 0);
     QVERIFY(path[u"deviation_rms"_qs].toDouble() <= 0.15);
     QVERIFY(path[u"deviation_max"_qs].toDouble() <= 0.4);

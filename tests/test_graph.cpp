@@ -634,6 +634,33 @@ void TestGraph::aRouteNodeWalksTheRoute()
     QCOMPARE(out.motion.frameCount(), warped.result->motion.frameCount());
     QVERIFY(out.motion.rotation(40, 5).isApprox(warped.result->motion.rotation(40, 5), 1e-9));
 
+    // A route longer than the walk: it walks on along its own cycle to the end (or, asked
+    // not to, stops where its clip does), and the output timeline's clip plays for as long.
+    const FloorRoute longer{{1, 2}, {21, 2}};
+    QVERIFY(graph.setParameter(bend, u"points"_qs, QVariantList{1, 2, 21, 2}));
+    const GraphEvaluation on = graph.evaluate();
+    QVERIFY2(on.ok(), qPrintable(on.error));
+    const RouteBend::Deviation walked = RouteBend::deviation(on.result->motion, longer);
+    QVERIFY(graph.setParameter(bend, u"walk"_qs, 0));
+    const GraphEvaluation off = graph.evaluate();
+    QVERIFY2(off.ok(), qPrintable(off.error));
+    const RouteBend::Deviation stopped = RouteBend::deviation(off.result->motion, longer);
+    qInfo("20 m: walked on %.1f m (%d frames more), rms %.3f m; as captured %.1f m", walked.reached,
+          on.result->walkedOn.length, walked.rms, stopped.reached);
+    QVERIFY(walked.reached >= 19.75 && walked.rms <= 0.15 && walked.most <= 0.4);
+    QVERIFY(stopped.reached < 16); // (slid along by the pin at 10 m)
+    QCOMPARE(on.result->motion.frameCount(),
+             off.result->motion.frameCount() + on.result->walkedOn.length);
+    QVERIFY(!on.result->notes.filter(u"the walk goes on"_qs).isEmpty());
+    QVERIFY(graph.setParameter(bend, u"walk"_qs, 1));
+    QVERIFY(graph.evaluate().ok());
+    const std::optional<OutputSegments> timeline = outputSegments(graph);
+    QVERIFY(timeline);
+    QCOMPARE(timeline->frames, on.result->motion.frameCount());
+    QCOMPARE(timeline->segments.back().end, timeline->frames);
+    QVERIFY(!graph.setParameter(bend, u"walk"_qs, 2));
+    QVERIFY(graph.setParameter(bend, u"points"_qs, QVariantList{1, 2, 7, 2}));
+
     // A keyframe that does not play is said, not silently dropped.
     QVERIFY(graph.setParameter(bend, u"keyframes"_qs, QVariantList{7}));
     const GraphEvaluation missing = graph.evaluate();

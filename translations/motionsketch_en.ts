@@ -2,6 +2,16 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en" sourcelanguage="en">
 <context>
+    <name>MotionGraph</name>
+    <message numerus="yes">
+        <source>the walk goes on %n more cycle(s) (%1 s) to reach the route&apos;s end: what follows it plays that much later</source>
+        <translation>
+            <numerusform>the walk goes on %n more cycle (%1 s) to reach the route&apos;s end: what follows it plays that much later</numerusform>
+            <numerusform>the walk goes on %n more cycles (%1 s) to reach the route&apos;s end: what follows it plays that much later</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>NodeItem</name>
     <message numerus="yes">
         <source>%n keyframe(s) on the sketch&apos;s times</source>

@@ -1084,6 +1084,10 @@ export options (convert, compose, export):
         <source>Pins along the route</source>
         <translation>ルート上のピン位置</translation>
     </message>
+    <message>
+        <source>Walk on to the end (1 on, 0 off)</source>
+        <translation>終わりまで歩き続ける(1 オン、0 オフ)</translation>
+    </message>
 </context>
 <context>
     <name>HumanoidMap</name>
@@ -1433,6 +1437,20 @@ export options (convert, compose, export):
     <message>
         <source>the keyframes pinned to the route play in another order than their pins lie along it: a later one goes where the walk takes it</source>
         <translation>ルートに固定したキーフレームの再生順がルート上のピンの並びと異なります。後のものは歩きの進むところに置かれます</translation>
+    </message>
+    <message>
+        <source>the motion has no walk or run that could go on: it covers %1 m of the route&apos;s %2 m</source>
+        <translation>続けられる歩きや走りがモーションにありません。ルート %2 m のうち %1 m だけ進みます</translation>
+    </message>
+    <message numerus="yes">
+        <source>the walk goes on %n more cycle(s) (%1 s) to reach the route&apos;s end: what follows it plays that much later</source>
+        <translation>
+            <numerusform>ルートの終わりまで歩きをさらに %n サイクル(%1 秒)続けます。その後の動きはその分遅れて再生されます</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the route is longer than %1 minutes of walking: it is walked only that far</source>
+        <translation>ルートが %1 分の歩きより長いため、そこまでしか歩きません</translation>
     </message>
 </context>
 <context>
@@ -2385,6 +2403,17 @@ export options (convert, compose, export):
     <message>
         <source>%1 has no frame %2 to join at</source>
         <translation>%1 につなぎ目のフレーム %2 がありません</translation>
+    </message>
+    <message>
+        <source>%1 has fewer than two frames</source>
+        <translation>%1 のフレームが 2 つ未満です</translation>
+    </message>
+</context>
+<context>
+    <name>WalkCycle</name>
+    <message>
+        <source>frames %1 to %2 are no cycle of a clip of %3 frames</source>
+        <translation>フレーム %1 から %2 は %3 フレームのクリップのサイクルではありません</translation>
     </message>
 </context>
 <context>

@@ -258,6 +258,8 @@ QString parameterTitle(NodeKind kind, const QString &name)
         return GraphCommand::tr("Route on the floor");
     if (name == u"at")
         return GraphCommand::tr("Pins along the route");
+    if (name == u"walk")
+        return GraphCommand::tr("Walk on to the end (1 on, 0 off)");
     return name;
 }
 

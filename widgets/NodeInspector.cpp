@@ -132,7 +132,7 @@ QWidget *NodeInspector::makeField(const ParameterSpec &spec)
     switch (spec.type) {
     case ParameterType::Int: {
         auto *box = new QSpinBox(m_form);
-        box->setRange(int(spec.minimum), kLargestFrame);
+        box->setRange(int(spec.minimum), int(std::min<double>(spec.maximum, kLargestFrame)));
         if (spec.minimum < 0)
             box->setSpecialValueText(name == u"head" ? tr("as captured") : tr("last frame"));
         box->setKeyboardTracking(false);

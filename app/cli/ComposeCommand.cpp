@@ -237,11 +237,10 @@ int Cli::compose(const QStringList &arguments)
                                                                 pin.at * routeLength));
                 pinned.append(p);
             }
-            o[u"path"_qs] = QJsonObject{{u"deviation_rms"_qs, d.rms},
-                                        {u"deviation_max"_qs, d.most},
-                                        {u"frames_on_route"_qs, d.frames},
-                                        {u"route_length"_qs, routeLength},
-                                        {u"pins"_qs, pinned}};
+            o[u"path"_qs] =
+                QJsonObject{{u"deviation_rms"_qs, d.rms},      {u"deviation_max"_qs, d.most},
+                            {u"frames_on_route"_qs, d.frames}, {u"reached"_qs, d.reached},
+                            {u"route_length"_qs, routeLength}, {u"pins"_qs, pinned}};
         }
         o[u"follow_timing"_qs] = options.followTiming;
         o[u"follow_drawing"_qs] = options.followDrawing;

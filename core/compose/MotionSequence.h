@@ -40,6 +40,9 @@ struct ComposedMotion
     int sourceFrame = -1;
     // The largest turn of a joint a Warp made to follow the drawn poses, in degrees.
     double poseChange = 0;
+    // The frames a Route added by walking on along the motion's own cycle to the route's end,
+    // from output frame start (length 0: none).
+    Transition walkedOn;
     // What the composition could not do as asked (a keyframe the speed bound kept off its time).
     QStringList notes;
 };

@@ -142,7 +142,8 @@ const std::vector<ParameterSpec> &parameterSpecs(NodeKind kind)
     static const std::vector<ParameterSpec> route = {
         {u"points"_qs, T::DoubleList, QVariant::fromValue(QList<double>()), kNoBound},
         {u"keyframes"_qs, T::IntList, QVariant::fromValue(QList<int>()), 0},
-        {u"at"_qs, T::DoubleList, QVariant::fromValue(QList<double>()), 0, 1}};
+        {u"at"_qs, T::DoubleList, QVariant::fromValue(QList<double>()), 0, 1},
+        {u"walk"_qs, T::Int, 1, 0, 1}};
     static const std::vector<ParameterSpec> none;
     switch (kind) {
     case NodeKind::Clip:
@@ -196,6 +197,8 @@ std::optional<QVariant> normalizedParameter(NodeKind kind, const QString &name,
             return refuse(message("\"%1\" must be a whole number"));
         if (*n < spec->minimum)
             return refuse(tooSmall);
+        if (*n > spec->maximum)
+            return refuse(Tr::tr("\"%1\" must be at most %2").arg(name).arg(spec->maximum));
         return QVariant(*n);
     }
     case ParameterType::Double: {

@@ -75,7 +75,8 @@ std::vector<NodeKind> allNodeKinds();
 // per key, as the sketch drew it) and keyframes (the sketch keyframe, from 0, each key shows:
 // a new drawing of it is followed at once). Route: points (the route on the floor, x0, z0, x1,
 // z1, ... in metres), keyframes (sketch keyframes, from 0, pinned to points of it) and at (for
-// each, where along the route, 0..1 of its length).
+// each, where along the route, 0..1 of its length) and walk (1: a motion that would stop short
+// of the route's end walks on along its own cycle, 0: it goes as far as it goes).
 // Mirror and Output have none.
 const std::vector<ParameterSpec> &parameterSpecs(NodeKind kind);
 const ParameterSpec *parameterSpec(NodeKind kind, const QString &name);

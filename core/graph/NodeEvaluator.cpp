@@ -8,6 +8,7 @@
 #include "compose/RouteBend.h"
 #include "compose/TimeWarp.h"
 #include "compose/TransitionQuality.h"
+#include "compose/WalkCycle.h"
 
 #include <QCoreApplication>
 
@@ -341,7 +342,53 @@ R warpNode(const GraphNode &node, const ComposedMotion &input)
     return out;
 }
 
-// Bends the motion's travel onto the route, its pinned keyframes at their points. Only the root
+// A route is taken as walked to its end when the motion gets this close to it.
+constexpr double kNearEnoughMetres = 0.25;
+// Walking on stops at this much motion, however long the route.
+constexpr double kLongestWalkSeconds = 600;
+
+// The motion going on along its own walk or run cycle (WalkCycle) until it travels `metres`;
+// the marks after the cycle come as many frames later.
+R walkedOn(const ComposedMotion &input, double metres)
+{
+    const Motion &motion = input.motion;
+    const double travels = motion.frameCount() > 0 ? RouteBend::travelled(motion).back() : 0;
+    if (metres - travels <= kNearEnoughMetres)
+        return input;
+    const std::optional<WalkCycle::Cycle> cycle = WalkCycle::find(motion);
+    ComposedMotion out = input;
+    if (!cycle) {
+        out.notes << Tr::tr("the motion has no walk or run that could go on: it covers %1 m of the "
+                            "route's %2 m")
+                         .arg(travels, 0, 'f', 1)
+                         .arg(metres, 0, 'f', 1);
+        return out;
+    }
+    const int period = cycle->to - cycle->from;
+    const int most = std::max(0, (int(kLongestWalkSeconds * motion.fps()) - motion.frameCount()) /
+                                     std::max(1, period));
+    const int wanted = WalkCycle::timesFor(*cycle, metres - travels);
+    const int times = std::min(wanted, most);
+    Result<Motion> on = WalkCycle::repeated(motion, *cycle, times);
+    if (!on)
+        return R::failure(on.error());
+    const int added = times * period;
+    out.motion = std::move(*on);
+    remapMarks(out, input, [&](int f) { return f >= cycle->to ? f + added : f; });
+    out.walkedOn = {cycle->to, added};
+    out.notes << Tr::tr("the walk goes on %n more cycle(s) (%1 s) to reach the route's end: what "
+                        "follows it plays that much later",
+                        "", times)
+                     .arg(added / motion.fps(), 0, 'f', 1);
+    if (times < wanted)
+        out.notes << Tr::tr("the route is longer than %1 minutes of walking: it is walked only "
+                            "that far")
+                         .arg(kLongestWalkSeconds / 60);
+    return out;
+}
+
+// Bends the motion's travel onto the route, its pinned keyframes at their points, walking on
+// first where the motion would not reach the route's end. Only the root
 // moves (turned and slid over the floor), so every mark stays on its frame.
 R routeNode(const GraphNode &node, const ComposedMotion &input)
 {
@@ -361,12 +408,18 @@ R routeNode(const GraphNode &node, const ComposedMotion &input)
     const FloorRoute route = RouteBend::fromNumbers(numbers);
     const double length = RouteBend::lengthOf(route);
     ComposedMotion out = input;
+    if (node.intParameter(u"walk"_qs) != 0) {
+        const Result<ComposedMotion> on = walkedOn(input, length);
+        if (!on)
+            return on;
+        out = *on;
+    }
     std::vector<RouteBend::Pin> pins;
     for (qsizetype i = 0; i < pinned.size(); ++i) {
         const auto placed =
-            std::find_if(input.keyFrames.begin(), input.keyFrames.end(),
+            std::find_if(out.keyFrames.begin(), out.keyFrames.end(),
                          [k = pinned[i]](const PlacedKeyframe &key) { return key.keyframe == k; });
-        if (placed == input.keyFrames.end())
+        if (placed == out.keyFrames.end())
             out.notes << Tr::tr("keyframe %1 is pinned to the route, but its pose does not play "
                                 "in the motion")
                              .arg(pinned[i] + 1);
@@ -380,7 +433,7 @@ R routeNode(const GraphNode &node, const ComposedMotion &input)
                            [](const auto &a, const auto &b) { return b.at < a.at; }) != pins.end())
         out.notes << Tr::tr("the keyframes pinned to the route play in another order than their "
                             "pins lie along it: a later one goes where the walk takes it");
-    out.motion = RouteBend::bent(input.motion, route, std::move(pins));
+    out.motion = RouteBend::bent(out.motion, route, std::move(pins));
     out.sourceFrame = -1;
     return out;
 }

@@ -119,8 +119,23 @@ std::optional<OutputSegments> segmentsOf(const MotionGraph &graph, const GraphNo
             s.warpNode = id;
         return warped;
     }
+    case NodeKind::Route: {
+        // Walked on: what plays after the repeated cycle comes that much later, and the clip
+        // that walks plays for as much longer.
+        const Transition on = evaluation.result->walkedOn;
+        for (OutputSegment &s : inputs[0].segments) {
+            if (s.start >= on.start)
+                s.start += on.length;
+            if (s.end > on.start)
+                s.end += on.length;
+        }
+        for (OutputBlend &b : inputs[0].blends)
+            if (b.start >= on.start)
+                b.start += on.length;
+        inputs[0].frames = frames;
+        return inputs[0];
+    }
     case NodeKind::Mirror:
-    case NodeKind::Route:
     case NodeKind::Output:
         inputs[0].frames = frames;
         return inputs[0];
