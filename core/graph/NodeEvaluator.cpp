@@ -347,28 +347,41 @@ constexpr double kNearEnoughMetres = 0.25;
 // Walking on stops at this much motion, however long the route.
 constexpr double kLongestWalkSeconds = 600;
 
-// The motion going on along its own walk or run cycle (WalkCycle) until it travels `metres`;
-// the marks after the cycle come as many frames later.
-R walkedOn(const ComposedMotion &input, double metres)
+// The motion going on along its own walk or run cycle (WalkCycle): until the first pinned
+// keyframe after the cycle comes as near its pin as whole cycles bring it, or, with none, until
+// the motion travels the route's `length`. The marks after the cycle come as many frames later.
+R walkedOn(const ComposedMotion &input, double length, const std::vector<RouteBend::Pin> &pins)
 {
     const Motion &motion = input.motion;
-    const double travels = motion.frameCount() > 0 ? RouteBend::travelled(motion).back() : 0;
-    if (metres - travels <= kNearEnoughMetres)
+    if (motion.frameCount() < 2)
         return input;
+    const std::vector<double> along = RouteBend::travelled(motion);
     const std::optional<WalkCycle::Cycle> cycle = WalkCycle::find(motion);
+    const auto pin =
+        cycle ? std::find_if(pins.begin(), pins.end(),
+                             [&](const RouteBend::Pin &p) { return p.frame >= cycle->to; })
+              : pins.end();
+    const double short_ =
+        pin != pins.end() ? pin->at - along[size_t(pin->frame)] : length - along.back();
+    if (short_ <= kNearEnoughMetres)
+        return input;
     ComposedMotion out = input;
     if (!cycle) {
         out.notes << Tr::tr("the motion has no walk or run that could go on: it covers %1 m of the "
                             "route's %2 m")
-                         .arg(travels, 0, 'f', 1)
-                         .arg(metres, 0, 'f', 1);
+                         .arg(along.back(), 0, 'f', 1)
+                         .arg(length, 0, 'f', 1);
         return out;
     }
     const int period = cycle->to - cycle->from;
     const int most = std::max(0, (int(kLongestWalkSeconds * motion.fps()) - motion.frameCount()) /
                                      std::max(1, period));
-    const int wanted = WalkCycle::timesFor(*cycle, metres - travels);
+    // To a pin as near as whole cycles go (the stretch to it then least); to the end, past it.
+    const int wanted = pin != pins.end() ? int(std::lround(short_ / cycle->metres))
+                                         : WalkCycle::timesFor(*cycle, short_);
     const int times = std::min(wanted, most);
+    if (times <= 0)
+        return input;
     Result<Motion> on = WalkCycle::repeated(motion, *cycle, times);
     if (!on)
         return R::failure(on.error());
@@ -387,9 +400,31 @@ R walkedOn(const ComposedMotion &input, double metres)
     return out;
 }
 
-// Bends the motion's travel onto the route, its pinned keyframes at their points, walking on
-// first where the motion would not reach the route's end. Only the root
-// moves (turned and slid over the floor), so every mark stays on its frame.
+// Where the pinned keyframes play in `motion` and where along the route they are to stand, by
+// frame; a keyframe not played is said.
+std::vector<RouteBend::Pin> pinsOf(const ComposedMotion &motion, const QList<int> &pinned,
+                                   const QList<double> &at, double length, QStringList *notes)
+{
+    std::vector<RouteBend::Pin> pins;
+    for (qsizetype i = 0; i < pinned.size(); ++i) {
+        const auto placed =
+            std::find_if(motion.keyFrames.begin(), motion.keyFrames.end(),
+                         [k = pinned[i]](const PlacedKeyframe &key) { return key.keyframe == k; });
+        if (placed != motion.keyFrames.end())
+            pins.push_back({placed->frame, at[i] * length});
+        else if (notes)
+            *notes << Tr::tr("keyframe %1 is pinned to the route, but its pose does not play "
+                             "in the motion")
+                          .arg(pinned[i] + 1);
+    }
+    std::sort(pins.begin(), pins.end(),
+              [](const RouteBend::Pin &a, const RouteBend::Pin &b) { return a.frame < b.frame; });
+    return pins;
+}
+
+// Bends the motion's travel onto the route from its start, its pinned keyframes at their
+// points, walking on first where the motion would not get there. Only the root moves (turned
+// and slid over the floor), so every mark stays on its frame.
 R routeNode(const GraphNode &node, const ComposedMotion &input)
 {
     const QList<double> numbers = node.doubleListParameter(u"points"_qs);
@@ -409,30 +444,21 @@ R routeNode(const GraphNode &node, const ComposedMotion &input)
     const double length = RouteBend::lengthOf(route);
     ComposedMotion out = input;
     if (node.intParameter(u"walk"_qs) != 0) {
-        const Result<ComposedMotion> on = walkedOn(input, length);
+        const Result<ComposedMotion> on =
+            walkedOn(input, length, pinsOf(input, pinned, at, length, nullptr));
         if (!on)
             return on;
         out = *on;
     }
-    std::vector<RouteBend::Pin> pins;
-    for (qsizetype i = 0; i < pinned.size(); ++i) {
-        const auto placed =
-            std::find_if(out.keyFrames.begin(), out.keyFrames.end(),
-                         [k = pinned[i]](const PlacedKeyframe &key) { return key.keyframe == k; });
-        if (placed == out.keyFrames.end())
-            out.notes << Tr::tr("keyframe %1 is pinned to the route, but its pose does not play "
-                                "in the motion")
-                             .arg(pinned[i] + 1);
-        else
-            pins.push_back({placed->frame, at[i] * length});
-    }
-    std::sort(pins.begin(), pins.end(),
-              [](const RouteBend::Pin &a, const RouteBend::Pin &b) { return a.frame < b.frame; });
+    std::vector<RouteBend::Pin> pins = pinsOf(out, pinned, at, length, &out.notes);
     // (RouteBend leaves out a pin that would walk the motion back.)
     if (std::adjacent_find(pins.begin(), pins.end(),
                            [](const auto &a, const auto &b) { return b.at < a.at; }) != pins.end())
         out.notes << Tr::tr("the keyframes pinned to the route play in another order than their "
                             "pins lie along it: a later one goes where the walk takes it");
+    // With pins the motion still starts where the route does: it is stretched to the first.
+    if (!pins.empty() && pins.front().frame > 0)
+        pins.insert(pins.begin(), RouteBend::Pin{0, 0});
     out.motion = RouteBend::bent(out.motion, route, std::move(pins));
     out.sourceFrame = -1;
     return out;
