@@ -2,6 +2,7 @@
 
 #include "ClipListView.h"
 #include "DatabaseBrowser.h"
+#include "FloorPlanView.h"
 #include "MotionBeltDelegate.h"
 #include "MotionBeltWidget.h"
 #include "NodeEditor.h"
@@ -15,6 +16,8 @@
 #include "TestData.h"
 #include "TimelineTrack.h"
 #include "compose/Character.h"
+#include "compose/MotionAlign.h"
+#include "compose/RouteBend.h"
 #include "database/Catalog.h"
 #include "database/MotionDatabase.h"
 #include "database/MotionIndexer.h"
@@ -45,6 +48,7 @@
 #include "models/SearchResultsModel.h"
 #include "models/SegmentsModel.h"
 #include "motion/ForwardKinematics.h"
+#include "motion/Units.h"
 #include "playback/Playback.h"
 #include "project/ProjectDocument.h"
 #include "project/ProjectFile.h"
@@ -127,6 +131,7 @@ private slots:
     void clipExportsStayOutOfTheLibrary();
     void welcomeSearchesTheSampleOverTheDemo();
     void generateComposesAndExports();
+    void aRouteDrawnOnTheFloorPlanIsWalked();
     void theCompositionPlaysOnTheCharacter();
     void jointsOfARigAreMappedByHand();
     void languageSwitchesAtOnce();
@@ -601,7 +606,7 @@ void TestMainWindow::viewMenuTogglesDocksAndLayoutIsRestored()
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         const QList<QDockWidget *> docks = window.findChildren<QDockWidget *>();
-        QCOMPARE(docks.size(), 6);
+        QCOMPARE(docks.size(), 7);
         const QList<QAction *> listed = window.viewMenu()->actions();
         for (QDockWidget *dock : docks) {
             QVERIFY2(listed.contains(dock->toggleViewAction()), qPrintable(dock->windowTitle()));
@@ -811,6 +816,95 @@ void TestMainWindow::generateComposesAndExports()
     const Result<Motion> back = MotionFile::loadFirst(path);
     QVERIFY2(back.ok(), qPrintable(back.error()));
     QCOMPARE(back->frameCount(), window.motion()->frameCount());
+}
+
+// Issue 25 in the window: a route dragged on the Floor Plan and the punch pinned near its end
+// by a click, both undoable; Generate walks the composition along it (walking on past its
+// clip's end), and the plan draws where the pelvis went.
+void TestMainWindow::aRouteDrawnOnTheFloorPlanIsWalked()
+{
+    MainWindow window;
+    window.show();
+    QVERIFY(window.openDemo(true));
+    QTRY_VERIFY_WITH_TIMEOUT(window.segments()->rowCount() == 2 &&
+                                 !window.segments()->results(0).empty() &&
+                                 !window.segments()->results(1).empty(),
+                             20000);
+    auto *dock = window.findChild<QDockWidget *>(u"floorPlan"_qs);
+    QVERIFY(dock);
+    dock->show();
+    dock->raise();
+    FloorPlanView *plan = window.floorPlan();
+    QTRY_VERIFY(plan->isVisible() && plan->width() > 100);
+    const Storyboard *board = window.document()->storyboard();
+    QVERIFY(board->sketch().path.empty());
+
+    // Dragged from (0, 0) to (10, 0), as a hand does, a point at a time.
+    QTest::mousePress(plan, Qt::LeftButton, {}, plan->toScreen({0, 0}).toPoint());
+    for (int i = 1; i <= 40; ++i) {
+        QMouseEvent move(QEvent::MouseMove, plan->toScreen({0.25 * i, 0}),
+                         plan->mapToGlobal(plan->toScreen({0.25 * i, 0})), Qt::NoButton,
+                         Qt::LeftButton, {});
+        QCoreApplication::sendEvent(plan, &move);
+    }
+    QTest::mouseRelease(plan, Qt::LeftButton, {}, plan->toScreen({10, 0}).toPoint());
+    const FloorRoute drawn = board->sketch().path.points;
+    QVERIFY(drawn.size() >= 2);
+    qInfo("drawn: %zu points, %.2f m", drawn.size(), RouteBend::lengthOf(drawn));
+    QVERIFY(drawn.front().norm() < 0.3 && (drawn.back() - Eigen::Vector2d(10, 0)).norm() < 0.3);
+    QVERIFY(std::abs(RouteBend::lengthOf(drawn) - 10) < 0.5);
+
+    // The punch (the last keyframe) pinned by a click near the route's end.
+    const int punch = board->size() - 1;
+    window.storyboard()->setCurrentKeyframe(punch);
+    QTest::mouseClick(plan, Qt::LeftButton, {},
+                      plan->toScreen(RouteBend::pointAt(drawn, 8.5)).toPoint());
+    QCOMPARE(board->sketch().path.pins.size(), size_t(1));
+    QCOMPARE(board->sketch().path.pins[0].keyframe, punch);
+    const double at = board->sketch().path.pins[0].at;
+    QVERIFY2(std::abs(at * RouteBend::lengthOf(drawn) - 8.5) < 0.3,
+             qPrintable(QString::number(at)));
+    // Both on the document's one history.
+    QUndoStack *history = window.compositionDocks()->undoStack();
+    history->undo();
+    QVERIFY(board->sketch().path.pins.empty());
+    history->undo();
+    QVERIFY(board->sketch().path.empty());
+    history->redo();
+    history->redo();
+    QCOMPARE(board->sketch().path.points, drawn);
+    QCOMPARE(board->sketch().path.pins.size(), size_t(1));
+    // A click on the keyframe's own pin takes it off; undone, it is back.
+    QTest::mouseClick(plan, Qt::LeftButton, {},
+                      plan->toScreen(RouteBend::pointAt(drawn, at * 10)).toPoint());
+    QVERIFY(board->sketch().path.pins.empty());
+    history->undo();
+    QCOMPARE(board->sketch().path.pins.size(), size_t(1));
+
+    QVERIFY(window.generate());
+    QVERIFY(settled(window));
+    const Composition *c = window.composition();
+    QVERIFY(c && c->routeNode > 0);
+    const Motion &walked = *window.motion();
+    const RouteBend::Deviation d = RouteBend::deviation(walked, drawn);
+    int punchFrame = -1;
+    for (const PlacedKeyframe &k : c->motion->keyFrames)
+        if (k.keyframe == punch)
+            punchFrame = k.frame;
+    const double fromPin =
+        RouteBend::distanceFromPin(walked, punchFrame, drawn, at * RouteBend::lengthOf(drawn));
+    const Eigen::Vector3d start =
+        PlacementReader(walked).at(walked, 0).position * lengthUnitOf(walked).meters;
+    qInfo("starts %.2f m from the route's start, walks %.1f m of it at %.3f m rms; the punch "
+          "%.2f m from its pin",
+          Eigen::Vector2d(start.x(), start.z()).norm(), d.reached, d.rms, fromPin);
+    // From the route's start, walking on past its clip's end (it travels 5 m) to the punch at
+    // its pin.
+    QVERIFY(Eigen::Vector2d(start.x(), start.z()).norm() < 0.2);
+    QVERIFY(d.reached >= 8.3 && d.rms <= 0.15 && d.most <= 0.4);
+    QVERIFY(punchFrame >= 0 && fromPin <= 0.2);
+    QVERIFY(!c->motion->notes.filter(u"the walk goes on"_qs).isEmpty());
+    QCOMPARE(int(plan->walkedPath().size()), walked.frameCount());
 }
 
 // File ▸ Character: the composition is put on the chosen rig (its skeleton in the 3D view and

@@ -2342,6 +2342,22 @@ export options (convert, compose, export):
         <source>Join the segment before</source>
         <translation>前のセグメントに結合</translation>
     </message>
+    <message>
+        <source>Clear the route</source>
+        <translation>ルートを消す</translation>
+    </message>
+    <message>
+        <source>Draw the route</source>
+        <translation>ルートを描く</translation>
+    </message>
+    <message>
+        <source>Pin the keyframe to the route</source>
+        <translation>キーフレームをルートに固定</translation>
+    </message>
+    <message>
+        <source>Unpin the keyframe</source>
+        <translation>キーフレームの固定を外す</translation>
+    </message>
 </context>
 <context>
     <name>TimeWarp</name>
@@ -2852,6 +2868,10 @@ export options (convert, compose, export):
         <source>Motion Belt</source>
         <translation>モーションベルト</translation>
     </message>
+    <message>
+        <source>Floor Plan</source>
+        <translation>フロアプラン</translation>
+    </message>
 </context>
 <context>
     <name>ms::ExportDialog</name>
@@ -2950,6 +2970,37 @@ export options (convert, compose, export):
     <message>
         <source>%1 exists. Replace it?</source>
         <translation>%1 はすでにあります。置き換えますか?</translation>
+    </message>
+</context>
+<context>
+    <name>ms::FloorPlanView</name>
+    <message>
+        <source>Drag to draw the route the character walks; click the route to pin the current keyframe there</source>
+        <translation>ドラッグでキャラクターが歩くルートを描きます。ルートをクリックすると現在のキーフレームをそこに固定します</translation>
+    </message>
+    <message>
+        <source>origin</source>
+        <translation>原点</translation>
+    </message>
+    <message>
+        <source>x →   z ↓   grid 1 m</source>
+        <translation>x →   z ↓   グリッド 1 m</translation>
+    </message>
+    <message>
+        <source>start</source>
+        <translation>スタート</translation>
+    </message>
+    <message>
+        <source>Drag to draw the route the character walks, from where it starts. Then click the route to pin the current keyframe there.</source>
+        <translation>キャラクターが歩くルートをスタート地点からドラッグで描いてください。次にルートをクリックすると、現在のキーフレームをそこに固定します。</translation>
+    </message>
+    <message>
+        <source>Unpin keyframe %1</source>
+        <translation>キーフレーム %1 の固定を外す</translation>
+    </message>
+    <message>
+        <source>Clear the route</source>
+        <translation>ルートを消す</translation>
     </message>
 </context>
 <context>

@@ -5,6 +5,7 @@ add_library(motionsketch_widgets STATIC
     StickFigureOverlay.h StickFigureOverlay.cpp
     SketchCanvas.h SketchCanvas.cpp
     StoryboardPanel.h StoryboardPanel.cpp
+    FloorPlanView.h FloorPlanView.cpp
     KeyframeTimeline.h KeyframeTimeline.cpp
     MotionBeltDelegate.h MotionBeltDelegate.cpp
     MotionBeltPainter.h MotionBeltPainter.cpp

@@ -229,4 +229,48 @@ void SegmentStartCommand::undo()
         storyboard()->setSegmentStart(key(), !m_starts);
 }
 
+RouteCommand::RouteCommand(Storyboard *storyboard, std::vector<Eigen::Vector2d> after)
+    : StoryboardCommand(storyboard, -1,
+                        [cleared = after.empty()] {
+                            return cleared ? StoryboardCommand::tr("Clear the route")
+                                           : StoryboardCommand::tr("Draw the route");
+                        }),
+      m_before(storyboard->sketch().path.points), m_after(std::move(after))
+{
+}
+
+void RouteCommand::redo()
+{
+    if (storyboard())
+        storyboard()->setRoute(m_after);
+}
+
+void RouteCommand::undo()
+{
+    if (storyboard())
+        storyboard()->setRoute(m_before);
+}
+
+PinCommand::PinCommand(Storyboard *storyboard, int key, std::optional<double> at)
+    : StoryboardCommand(storyboard, key,
+                        [pins = at.has_value()] {
+                            return pins ? StoryboardCommand::tr("Pin the keyframe to the route")
+                                        : StoryboardCommand::tr("Unpin the keyframe");
+                        }),
+      m_before(storyboard->pinOf(key)), m_after(at)
+{
+}
+
+void PinCommand::redo()
+{
+    if (storyboard())
+        storyboard()->setPin(key(), m_after);
+}
+
+void PinCommand::undo()
+{
+    if (storyboard())
+        storyboard()->setPin(key(), m_before);
+}
+
 } // namespace ms

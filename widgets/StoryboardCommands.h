@@ -152,4 +152,28 @@ private:
     bool m_starts;
 };
 
+// The route drawn on the floor plan, drawn anew or cleared (no points).
+class RouteCommand : public StoryboardCommand
+{
+public:
+    RouteCommand(Storyboard *storyboard, std::vector<Eigen::Vector2d> after);
+    void redo() override;
+    void undo() override;
+
+private:
+    std::vector<Eigen::Vector2d> m_before, m_after;
+};
+
+// A keyframe pinned to a point of the route, moved along it, or unpinned (nullopt).
+class PinCommand : public StoryboardCommand
+{
+public:
+    PinCommand(Storyboard *storyboard, int key, std::optional<double> at);
+    void redo() override;
+    void undo() override;
+
+private:
+    std::optional<double> m_before, m_after;
+};
+
 } // namespace ms

@@ -232,8 +232,8 @@ bool CompositionController::compose(std::map<int, SearchResult> pins,
         options.drawings = m_sketch->drawings();
     if (m_sketch && m_sketch->readKeyframes().size() == candidates.size())
         options.sketchKeyframes = m_sketch->readKeyframes();
-    if (m_sketch)
-        options.route = m_sketch->readSketch().path;
+    // The route as it is now on the floor plan (it needs no reading).
+    options.route = m_document->storyboard()->sketch().path;
     Result<Composition> made =
         AutoComposer::compose(*m_database, candidates, m_docks->clipLoader(), options);
     if (!made) {

@@ -4,6 +4,7 @@
 
 #include "ClipListView.h"
 #include "DatabaseBrowser.h"
+#include "FloorPlanView.h"
 #include "GlSkeletonViewport.h"
 #include "MotionBeltWidget.h"
 #include "OutputTimeline.h"
@@ -117,10 +118,13 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_compositionDocks, &CompositionDocks::outputEdited, this,
             [this](const std::shared_ptr<const ComposedMotion> &output) {
                 const bool fromStart = std::exchange(m_playComposedFromStart, false);
-                if (!output)
+                if (!output) {
+                    m_floorPlan->setWalkedPath({});
                     return;
+                }
                 auto motion = std::make_shared<Motion>(output->motion);
                 motion->setName(tr("composed"));
+                m_floorPlan->setWalkedBy(*motion);
                 // An edit of the composition shown keeps its playhead and playing; a new
                 // composition plays from the start (composed).
                 Playback *playback = m_viewer->playback();
@@ -200,6 +204,16 @@ void MainWindow::createDocks()
         m_layout->add(QT_TRANSLATE_NOOP("ms::DockLayout", "Database"), QStringLiteral("database"),
                       m_browser, Qt::RightDockWidgetArea);
     tabifyDockWidget(resultsDock, browser);
+    // The route the motion walks, drawn on the floor seen from above, with the sketch's edits.
+    m_floorPlan = new FloorPlanView(this);
+    m_floorPlan->setStoryboard(m_document->storyboard());
+    m_floorPlan->setUndoStack(m_history);
+    m_floorPlan->setCurrentKeyframe(m_storyboard->currentKeyframe());
+    connect(m_storyboard, &StoryboardPanel::currentKeyframeChanged, m_floorPlan,
+            &FloorPlanView::setCurrentKeyframe);
+    tabifyDockWidget(resultsDock, m_layout->add(QT_TRANSLATE_NOOP("ms::DockLayout", "Floor Plan"),
+                                                QStringLiteral("floorPlan"), m_floorPlan,
+                                                Qt::RightDockWidgetArea));
     resultsDock->raise();
     // The shown clip's Motion Belt under the 3D view, its playhead the player's.
     m_layout->add(QT_TRANSLATE_NOOP("ms::DockLayout", "Motion Belt"), QStringLiteral("motionBelt"),

@@ -39,6 +39,7 @@ class SegmentsModel;
 class SkeletonViewport;
 class SketchSearch;
 class ProjectDocument;
+class FloorPlanView;
 class StoryboardPanel;
 class TransportBar;
 struct SearchResult;
@@ -94,6 +95,8 @@ public:
     bool relabelDatabase() { return m_databases->relabel(); }
 
     StoryboardPanel *storyboard() const { return m_storyboard; }
+    // The route on the floor and the composed motion's path over it.
+    FloorPlanView *floorPlan() const { return m_floorPlan; }
     ClipListView *results() const { return m_resultsPanel->list(); }
     SearchResultsModel *resultsModel() const { return m_resultsPanel->model(); }
     SegmentsModel *segments() const { return m_segments; }
@@ -151,6 +154,7 @@ private:
     ProjectController *m_projects = nullptr;
     QMenu *m_viewMenu = nullptr;
     StoryboardPanel *m_storyboard;
+    FloorPlanView *m_floorPlan = nullptr;
     SegmentsModel *m_segments;
     ResultsPanel *m_resultsPanel;
     SketchSearch *m_sketchSearch;

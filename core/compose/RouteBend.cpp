@@ -304,6 +304,20 @@ double RouteBend::lengthOf(const FloorRoute &route)
     return line.usable() ? line.length() : 0;
 }
 
+Vector2d RouteBend::pointAt(const FloorRoute &route, double at)
+{
+    const Polyline line(route);
+    if (!line.usable())
+        return route.empty() ? Vector2d::Zero() : route.front();
+    return line.at(at);
+}
+
+double RouteBend::closestAlong(const FloorRoute &route, const Vector2d &point)
+{
+    const Polyline line(route);
+    return line.usable() ? line.closest(point).along : 0;
+}
+
 FloorRoute RouteBend::fromNumbers(const QList<double> &xz)
 {
     FloorRoute route;

@@ -56,6 +56,11 @@ public:
     static std::vector<double> travelled(const Motion &clip);
     // The route's length in metres.
     static double lengthOf(const FloorRoute &route);
+    // The route's point `at` metres along it (on past its ends in their directions), and how
+    // far along it the route comes closest to `point`; a route of fewer than two points has
+    // its one point (or the origin) and 0.
+    static Eigen::Vector2d pointAt(const FloorRoute &route, double at);
+    static double closestAlong(const FloorRoute &route, const Eigen::Vector2d &point);
     // The route as a Route node keeps it, x0, z0, x1, z1, ... (an odd last number is left out),
     // and back.
     static FloorRoute fromNumbers(const QList<double> &xz);

@@ -111,14 +111,46 @@ void Storyboard::updateSegments()
     }
 }
 
-void Storyboard::laidOut(int focus)
+void Storyboard::placePins()
 {
     m_sketch.path.pins.clear();
     for (const auto &[key, at] : m_pins)
         if (const int index = indexOf(key); index >= 0)
             m_sketch.path.pins.push_back({index, at});
+}
+
+void Storyboard::laidOut(int focus)
+{
+    placePins();
     emit layoutChanged(std::clamp(focus, 0, size() - 1));
     emit changed();
+}
+
+void Storyboard::setRoute(std::vector<Eigen::Vector2d> points)
+{
+    if (points == m_sketch.path.points)
+        return;
+    m_sketch.path.points = std::move(points);
+    emit routeChanged();
+    emit changed();
+}
+
+void Storyboard::setPin(int key, std::optional<double> at)
+{
+    std::erase_if(m_pins, [key](const auto &pin) { return pin.first == key; });
+    if (at)
+        m_pins.push_back({key, std::clamp(*at, 0.0, 1.0)});
+    placePins();
+    emit routeChanged();
+    emit changed();
+}
+
+std::optional<double> Storyboard::pinOf(int key) const
+{
+    for (const auto &[k, at] : m_pins)
+        if (k == key)
+            return at;
+    return std::nullopt;
 }
 
 void Storyboard::insertKeyframe(int index, SketchKeyframe keyframe, int key, bool startsSegment,

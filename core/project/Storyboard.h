@@ -68,11 +68,20 @@ public:
     void setTime(int key, double time);
     void setSegmentStart(int key, bool starts);
 
+    // Edits of the route on the floor (Sketch::path); each is followed by routeChanged(). A new
+    // route keeps the pins where they are along it (as shares of its length).
+    void setRoute(std::vector<Eigen::Vector2d> points);
+    // The keyframe with the key pinned `at` (0..1) along the route, or unpinned (nullopt).
+    void setPin(int key, std::optional<double> at);
+    std::optional<double> pinOf(int key) const;
+
 signals:
     void drawingChanged(int index);
     // Keyframes added, removed, moved in time, or a segment start changed; focus is the index
     // of the keyframe the edit was about (where a removed one was), for the views to show.
     void layoutChanged(int focus);
+    // The route or its pins changed.
+    void routeChanged();
     // After every edit above (not reset): the sketch is not what it was.
     void changed();
     // reset() put another storyboard in place.
@@ -83,6 +92,8 @@ private:
     void updateSegments();
     void editDrawing(int key, const auto &change);
     void laidOut(int focus);
+    // The sketch's pins from m_pins, by the keyframes' places now.
+    void placePins();
 
     Sketch m_sketch;
     std::vector<int> m_keys;

@@ -1,0 +1,290 @@
+#include "FloorPlanView.h"
+
+#include "StoryboardCommands.h"
+#include "compose/MotionAlign.h"
+#include "compose/RouteBend.h"
+#include "motion/Units.h"
+#include "project/Storyboard.h"
+
+#include <QContextMenuEvent>
+#include <QMenu>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QUndoStack>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ms {
+
+using Eigen::Vector2d;
+
+namespace {
+
+// A drawn route keeps a point every this many metres, and a drag shorter than this is a click.
+constexpr double kStepMetres = 0.1;
+constexpr double kShortestRouteMetres = 0.3;
+// A click this close to the route (or a pin) is on it.
+constexpr double kReachPixels = 10;
+// The plan shows at least this many metres across.
+constexpr double kLeastSpanMetres = 10;
+
+const QColor kRoute(214, 120, 40);
+const QColor kWalked(59, 125, 216);
+const QColor kPin(190, 60, 60);
+
+} // namespace
+
+FloorPlanView::FloorPlanView(QWidget *parent) : QWidget(parent)
+{
+    setMinimumSize(160, 160);
+    retranslate();
+}
+
+void FloorPlanView::retranslate()
+{
+    setToolTip(tr("Drag to draw the route the character walks; click the route to pin the "
+                  "current keyframe there"));
+}
+
+void FloorPlanView::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslate(); // (what is painted is translated as it is painted)
+    QWidget::changeEvent(event);
+}
+
+void FloorPlanView::setStoryboard(Storyboard *storyboard)
+{
+    if (m_storyboard)
+        disconnect(m_storyboard, nullptr, this, nullptr);
+    m_storyboard = storyboard;
+    if (storyboard) {
+        auto refresh = [this] {
+            fit();
+            update();
+        };
+        connect(storyboard, &Storyboard::routeChanged, this, refresh);
+        connect(storyboard, &Storyboard::wasReset, this, refresh);
+        connect(storyboard, &Storyboard::layoutChanged, this, refresh);
+    }
+    fit();
+    update();
+}
+
+void FloorPlanView::setCurrentKeyframe(int index)
+{
+    m_current = index;
+    update();
+}
+
+void FloorPlanView::setWalkedPath(std::vector<Vector2d> path)
+{
+    m_walked = std::move(path);
+    fit();
+    update();
+}
+
+void FloorPlanView::setWalkedBy(const Motion &motion)
+{
+    const PlacementReader reader(motion);
+    const double meters = lengthUnitOf(motion).meters;
+    std::vector<Vector2d> path;
+    for (int f = 0; f < motion.frameCount(); ++f) {
+        const Eigen::Vector3d p = reader.at(motion, f).position * meters;
+        path.emplace_back(p.x(), p.z());
+    }
+    setWalkedPath(std::move(path));
+}
+
+QPointF FloorPlanView::toScreen(const Vector2d &floor) const
+{
+    const Vector2d d = (floor - m_centre) * m_scale;
+    return {width() / 2.0 + d.x(), height() / 2.0 + d.y()};
+}
+
+Vector2d FloorPlanView::toFloor(const QPointF &screen) const
+{
+    return m_centre + Vector2d(screen.x() - width() / 2.0, screen.y() - height() / 2.0) / m_scale;
+}
+
+void FloorPlanView::fit()
+{
+    if (m_pressed)
+        return;
+    Vector2d low = Vector2d::Zero(), high = Vector2d::Zero();
+    auto take = [&](const std::vector<Vector2d> &points) {
+        for (const Vector2d &p : points) {
+            low = low.cwiseMin(p);
+            high = high.cwiseMax(p);
+        }
+    };
+    if (m_storyboard)
+        take(m_storyboard->sketch().path.points);
+    take(m_walked);
+    const Vector2d span = (high - low).cwiseMax(Vector2d(kLeastSpanMetres, kLeastSpanMetres));
+    m_centre = (low + high) / 2;
+    const double margin = 24;
+    m_scale = std::max(
+        1.0, std::min((width() - 2 * margin) / span.x(), (height() - 2 * margin) / span.y()));
+}
+
+void FloorPlanView::resizeEvent(QResizeEvent *event)
+{
+    fit();
+    QWidget::resizeEvent(event);
+}
+
+void FloorPlanView::paintGrid(QPainter &painter) const
+{
+    const Vector2d a = toFloor({0, 0}), b = toFloor(QPointF(width(), height()));
+    const QColor minor = palette().color(QPalette::Mid), major = palette().color(QPalette::Dark);
+    for (int axis = 0; axis < 2; ++axis)
+        for (double m = std::floor(a[axis]); m <= b[axis]; m += 1) {
+            const bool five = std::lround(m) % 5 == 0;
+            painter.setPen(QPen(five ? major : minor, m == 0 ? 2 : 1));
+            const QPointF from = axis == 0 ? toScreen({m, a.y()}) : toScreen({a.x(), m});
+            const QPointF to = axis == 0 ? toScreen({m, b.y()}) : toScreen({b.x(), m});
+            painter.drawLine(from, to);
+        }
+    painter.setPen(palette().color(QPalette::WindowText));
+    painter.drawText(toScreen({0, 0}) + QPointF(4, -4), tr("origin"));
+    painter.drawText(QRectF(rect()).adjusted(6, 4, -6, -4), Qt::AlignRight | Qt::AlignBottom,
+                     tr("x \u2192   z \u2193   grid 1 m"));
+}
+
+void FloorPlanView::paintPins(QPainter &painter) const
+{
+    const FloorPath &path = m_storyboard->sketch().path;
+    const double length = RouteBend::lengthOf(path.points);
+    QFont font = painter.font();
+    font.setBold(true);
+    painter.setFont(font);
+    for (const FloorPath::Pin &pin : path.pins) {
+        const QPointF at = toScreen(RouteBend::pointAt(path.points, pin.at * length));
+        const bool current = pin.keyframe == m_current;
+        painter.setPen(QPen(Qt::white, 2));
+        painter.setBrush(current ? kPin : kPin.lighter(140));
+        painter.drawEllipse(at, 9, 9);
+        painter.drawText(QRectF(at - QPointF(9, 9), QSizeF(18, 18)), Qt::AlignCenter,
+                         QString::number(pin.keyframe + 1));
+    }
+}
+
+void FloorPlanView::paintEvent(QPaintEvent *)
+{
+    QPainter painter(this);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.fillRect(rect(), palette().color(QPalette::Base));
+    paintGrid(painter);
+    auto polyline = [&](const std::vector<Vector2d> &points, const QPen &pen) {
+        QPainterPath line;
+        for (size_t i = 0; i < points.size(); ++i)
+            i == 0 ? line.moveTo(toScreen(points[i])) : line.lineTo(toScreen(points[i]));
+        painter.setPen(pen);
+        painter.setBrush(Qt::NoBrush);
+        painter.drawPath(line);
+    };
+    const std::vector<Vector2d> route =
+        m_pressed ? m_drawing
+                  : (m_storyboard ? m_storyboard->sketch().path.points : std::vector<Vector2d>());
+    polyline(m_walked, QPen(kWalked, 1.5));
+    polyline(route, QPen(kRoute, 3, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    if (!route.empty()) {
+        // Where the character starts.
+        painter.setPen(QPen(Qt::white, 2));
+        painter.setBrush(kRoute);
+        painter.drawEllipse(toScreen(route.front()), 6, 6);
+        painter.setPen(palette().color(QPalette::WindowText));
+        painter.drawText(toScreen(route.front()) + QPointF(9, -6), tr("start"));
+    }
+    if (m_storyboard && !m_pressed)
+        paintPins(painter);
+    if (route.empty()) {
+        painter.setPen(palette().color(QPalette::PlaceholderText));
+        painter.drawText(QRectF(rect()).adjusted(12, 12, -12, -12),
+                         Qt::AlignCenter | Qt::TextWordWrap,
+                         tr("Drag to draw the route the character walks, from where it starts. "
+                            "Then click the route to pin the current keyframe there."));
+    }
+}
+
+void FloorPlanView::mousePressEvent(QMouseEvent *event)
+{
+    if (event->button() != Qt::LeftButton || !m_storyboard)
+        return QWidget::mousePressEvent(event);
+    m_pressed = true;
+    m_drawing = {toFloor(event->position())};
+    update();
+}
+
+void FloorPlanView::mouseMoveEvent(QMouseEvent *event)
+{
+    if (!m_pressed)
+        return QWidget::mouseMoveEvent(event);
+    const Vector2d at = toFloor(event->position());
+    if ((at - m_drawing.back()).norm() >= kStepMetres)
+        m_drawing.push_back(at);
+    update();
+}
+
+void FloorPlanView::mouseReleaseEvent(QMouseEvent *event)
+{
+    if (!m_pressed || event->button() != Qt::LeftButton)
+        return QWidget::mouseReleaseEvent(event);
+    m_pressed = false;
+    std::vector<Vector2d> drawn = std::move(m_drawing);
+    m_drawing.clear();
+    const Vector2d last = toFloor(event->position());
+    if ((last - drawn.back()).norm() > 1e-6)
+        drawn.push_back(last);
+    const double length = RouteBend::lengthOf(drawn);
+    if (length >= kShortestRouteMetres && length * m_scale > 2 * kReachPixels)
+        StoryboardCommand::apply(m_stack, new RouteCommand(m_storyboard, std::move(drawn)));
+    else
+        click(event->position());
+    fit();
+    update();
+}
+
+void FloorPlanView::click(const QPointF &at)
+{
+    const FloorPath &path = m_storyboard->sketch().path;
+    if (path.points.size() < 2 || m_current < 0 || m_current >= m_storyboard->size())
+        return;
+    const int key = m_storyboard->keyAt(m_current);
+    const double length = RouteBend::lengthOf(path.points);
+    // On the current keyframe's own pin: unpinned.
+    if (const std::optional<double> pinned = m_storyboard->pinOf(key);
+        pinned &&
+        QLineF(at, toScreen(RouteBend::pointAt(path.points, *pinned * length))).length() <=
+            kReachPixels) {
+        StoryboardCommand::apply(m_stack, new PinCommand(m_storyboard, key, std::nullopt));
+        return;
+    }
+    const double along = RouteBend::closestAlong(path.points, toFloor(at));
+    if (QLineF(at, toScreen(RouteBend::pointAt(path.points, along))).length() > kReachPixels)
+        return;
+    StoryboardCommand::apply(m_stack, new PinCommand(m_storyboard, key, along / length));
+}
+
+void FloorPlanView::contextMenuEvent(QContextMenuEvent *event)
+{
+    if (!m_storyboard || m_storyboard->sketch().path.empty())
+        return;
+    QMenu menu(this);
+    const bool current = m_current >= 0 && m_current < m_storyboard->size();
+    const int key = current ? m_storyboard->keyAt(m_current) : -1;
+    if (current && m_storyboard->pinOf(key))
+        connect(menu.addAction(tr("Unpin keyframe %1").arg(m_current + 1)), &QAction::triggered,
+                this, [this, key] {
+                    StoryboardCommand::apply(m_stack,
+                                             new PinCommand(m_storyboard, key, std::nullopt));
+                });
+    connect(menu.addAction(tr("Clear the route")), &QAction::triggered, this,
+            [this] { StoryboardCommand::apply(m_stack, new RouteCommand(m_storyboard, {})); });
+    menu.exec(event->globalPos());
+}
+
+} // namespace ms

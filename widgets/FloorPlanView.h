@@ -1,0 +1,73 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <QPointer>
+#include <QWidget>
+
+#include <vector>
+
+class QUndoStack;
+
+namespace ms {
+
+class Motion;
+class Storyboard;
+
+// The floor seen from above (issue 25's Floor Plan): metres, x to the right and z down the
+// screen, as a Y-up scene is seen from over it. It shows the storyboard's route, where its
+// keyframes are pinned along it, and the path the composed motion's pelvis walks. A drag draws
+// the route anew; a click on the route pins the current keyframe there (a click on its pin
+// again unpins it); the context menu clears the route or unpins. Every edit is a command on the
+// storyboard's undo history, so it is undone with the drawings'.
+class FloorPlanView : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit FloorPlanView(QWidget *parent = nullptr);
+
+    void setStoryboard(Storyboard *storyboard);
+    void setUndoStack(QUndoStack *stack) { m_stack = stack; }
+    // The keyframe (by index) a click pins.
+    void setCurrentKeyframe(int index);
+    // Where the composed motion's pelvis goes over the floor, in metres (empty: nothing shown).
+    void setWalkedPath(std::vector<Eigen::Vector2d> path);
+    // The same read off a motion (its pelvis, in its own units made metres).
+    void setWalkedBy(const Motion &motion);
+    const std::vector<Eigen::Vector2d> &walkedPath() const { return m_walked; }
+
+    // Screen and floor, for tests that draw on the plan as a user does.
+    QPointF toScreen(const Eigen::Vector2d &floor) const;
+    Eigen::Vector2d toFloor(const QPointF &screen) const;
+
+    QSize sizeHint() const override { return {320, 320}; }
+
+protected:
+    void paintEvent(QPaintEvent *event) override;
+    void mousePressEvent(QMouseEvent *event) override;
+    void mouseMoveEvent(QMouseEvent *event) override;
+    void mouseReleaseEvent(QMouseEvent *event) override;
+    void contextMenuEvent(QContextMenuEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
+    void changeEvent(QEvent *event) override;
+
+private:
+    void retranslate();
+    // Frames the route, the walked path and the origin, unless a drag is under way.
+    void fit();
+    void click(const QPointF &at);
+    void paintGrid(QPainter &painter) const;
+    void paintPins(QPainter &painter) const;
+
+    QPointer<Storyboard> m_storyboard;
+    QUndoStack *m_stack = nullptr;
+    int m_current = 0;
+    std::vector<Eigen::Vector2d> m_walked;
+    std::vector<Eigen::Vector2d> m_drawing; // the route being drawn
+    bool m_pressed = false;
+    // The view: the floor point at the widget's centre and pixels per metre.
+    Eigen::Vector2d m_centre = Eigen::Vector2d::Zero();
+    double m_scale = 20;
+};
+
+} // namespace ms
