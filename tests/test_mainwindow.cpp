@@ -108,6 +108,17 @@ bool settled(MainWindow &window)
     return QTest::qWaitFor([evaluator] { return !evaluator->isBusy(); }, 20000);
 }
 
+// Until the demo sample's two segments (walk, then punch) both have results.
+bool bothSegmentsFound(MainWindow &window)
+{
+    return QTest::qWaitFor(
+        [&] {
+            return window.segments()->rowCount() == 2 && !window.segments()->results(0).empty() &&
+                   !window.segments()->results(1).empty();
+        },
+        20000);
+}
+
 } // namespace
 
 class TestMainWindow : public QObject
@@ -789,10 +800,7 @@ void TestMainWindow::generateComposesAndExports()
     MainWindow window;
     window.show();
     QVERIFY(window.openDemo(true));
-    QTRY_VERIFY_WITH_TIMEOUT(window.segments()->rowCount() == 2 &&
-                                 !window.segments()->results(0).empty() &&
-                                 !window.segments()->results(1).empty(),
-                             20000);
+    QVERIFY(bothSegmentsFound(window));
     QVERIFY(window.generate());
     QVERIFY(settled(window));
     const Composition *c = window.composition();
@@ -826,10 +834,7 @@ void TestMainWindow::aRouteDrawnOnTheFloorPlanIsWalked()
     MainWindow window;
     window.show();
     QVERIFY(window.openDemo(true));
-    QTRY_VERIFY_WITH_TIMEOUT(window.segments()->rowCount() == 2 &&
-                                 !window.segments()->results(0).empty() &&
-                                 !window.segments()->results(1).empty(),
-                             20000);
+    QVERIFY(bothSegmentsFound(window));
     auto *dock = window.findChild<QDockWidget *>(u"floorPlan"_qs);
     QVERIFY(dock);
     dock->show();
@@ -915,10 +920,7 @@ void TestMainWindow::theCompositionPlaysOnTheCharacter()
     MainWindow window;
     window.show();
     QVERIFY(window.openDemo(true));
-    QTRY_VERIFY_WITH_TIMEOUT(window.segments()->rowCount() == 2 &&
-                                 !window.segments()->results(0).empty() &&
-                                 !window.segments()->results(1).empty(),
-                             20000);
+    QVERIFY(bothSegmentsFound(window));
     QVERIFY(window.generate());
     QVERIFY(settled(window));
     const int ownJoints = window.motion()->jointCount();
