@@ -3,6 +3,8 @@
 #include "ClipListView.h"
 #include "DatabaseBrowser.h"
 #include "FloorPlanView.h"
+#include "GlSkeletonView.h"
+#include "GlSkeletonViewport.h"
 #include "MotionBeltDelegate.h"
 #include "MotionBeltWidget.h"
 #include "NodeEditor.h"
@@ -910,6 +912,15 @@ void TestMainWindow::aRouteDrawnOnTheFloorPlanIsWalked()
     QVERIFY(punchFrame >= 0 && fromPin <= 0.2);
     QVERIFY(!c->motion->notes.filter(u"the walk goes on"_qs).isEmpty());
     QCOMPARE(int(plan->walkedPath().size()), walked.frameCount());
+    // And on the 3D view's floor, in the motion's own units.
+    if (auto *gl = qobject_cast<GlSkeletonViewport *>(window.view())) {
+        const std::vector<Eigen::Vector2d> &shown = gl->glView()->floorRoute();
+        QCOMPARE(shown.size(), drawn.size());
+        QVERIFY((shown.back() * lengthUnitOf(walked).meters - drawn.back()).norm() < 1e-9);
+        if (qEnvironmentVariableIsSet("MOTIONSKETCH_SCREENSHOTS"))
+            window.grab().save(qEnvironmentVariable("MOTIONSKETCH_SCREENSHOTS") +
+                               u"/floor-plan.png"_qs);
+    }
 }
 
 // File ▸ Character: the composition is put on the chosen rig (its skeleton in the 3D view and

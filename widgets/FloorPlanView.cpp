@@ -149,7 +149,7 @@ void FloorPlanView::paintGrid(QPainter &painter) const
             painter.drawLine(from, to);
         }
     painter.setPen(palette().color(QPalette::WindowText));
-    painter.drawText(toScreen({0, 0}) + QPointF(4, -4), tr("origin"));
+    painter.drawText(toScreen({0, 0}) + QPointF(4, 16), tr("origin")); // ("start" goes above)
     painter.drawText(QRectF(rect()).adjusted(6, 4, -6, -4), Qt::AlignRight | Qt::AlignBottom,
                      tr("x \u2192   z \u2193   grid 1 m"));
 }

@@ -200,6 +200,38 @@ void GlSkeletonRenderer::drawFloor(const Eigen::Matrix4f &viewProjection,
     glDisable(GL_BLEND);
 }
 
+void GlSkeletonRenderer::drawFloorPath(const Eigen::Matrix4f &viewProjection,
+                                       const SkeletonFigure &figure,
+                                       const std::vector<Eigen::Vector2d> &path,
+                                       const QColor &color)
+{
+    if (path.size() < 2)
+        return;
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    m_quadVao.bind();
+    m_disc.bind();
+    setMatrix(this, m_disc, "u_viewProjection", viewProjection);
+    // A dot every few centimetres of a body's height, so the line reads at any zoom.
+    const double step = 0.03 * figure.bodyHeight(), radius = 0.012 * figure.bodyHeight();
+    double carried = 0;
+    for (size_t i = 1; i < path.size(); ++i) {
+        const Eigen::Vector2d from = path[i - 1], to = path[i];
+        const double length = (to - from).norm();
+        for (double s = carried; s < length; s += step) {
+            const Eigen::Vector2d at = from + (to - from) * (s / length);
+            drawDisc({at.x(), figure.floor(), at.y()}, radius, radius, color, false);
+        }
+        carried = std::fmod(carried - length, step);
+        if (carried < 0)
+            carried += step;
+    }
+    m_disc.release();
+    m_quadVao.release();
+    glDisable(GL_BLEND);
+}
+
 void GlSkeletonRenderer::drawDisc(const Eigen::Vector3d &center, double radiusX, double radiusZ,
                                   const QColor &color, bool ring)
 {

@@ -6,6 +6,8 @@
 #include <QOpenGLShaderProgram>
 #include <QOpenGLVertexArrayObject>
 
+#include <vector>
+
 class QColor;
 
 namespace ms {
@@ -31,6 +33,9 @@ public:
     // shadows: the figure is posed, and its shadow and foot spots are drawn.
     void drawFloor(const Eigen::Matrix4f &viewProjection, const SkeletonFigure &figure, bool grid,
                    bool shadows);
+    // A path over the floor (x, z in the figure's units) as a line of dots on it.
+    void drawFloorPath(const Eigen::Matrix4f &viewProjection, const SkeletonFigure &figure,
+                       const std::vector<Eigen::Vector2d> &path, const QColor &color);
     void drawFigure(const Eigen::Matrix4f &viewProjection, const OrbitCamera &camera,
                     const SkeletonFigure &figure);
 

@@ -84,8 +84,18 @@ QSurfaceFormat GlSkeletonView::surfaceFormat()
     return format;
 }
 
+void GlSkeletonView::setFloorPaths(std::vector<Eigen::Vector2d> route,
+                                   std::vector<Eigen::Vector2d> walked)
+{
+    m_route = std::move(route);
+    m_walked = std::move(walked);
+    update();
+}
+
 void GlSkeletonView::setMotion(std::shared_ptr<const Motion> motion)
 {
+    m_route.clear();
+    m_walked.clear();
     m_motion = std::move(motion);
     m_frame = 0;
     m_figure.analyze(m_motion.get());
@@ -226,6 +236,10 @@ void GlSkeletonView::paintGL()
         m_camera.projectionMatrix(double(width()) / std::max(1, height())) * m_camera.viewMatrix();
     const bool posed = m_motion && !m_figure.pose().positions.empty();
     m_glRenderer.drawFloor(m_viewProjection, m_figure, m_showGrid, posed);
+    if (posed) {
+        m_glRenderer.drawFloorPath(m_viewProjection, m_figure, m_walked, QColor(90, 150, 235, 200));
+        m_glRenderer.drawFloorPath(m_viewProjection, m_figure, m_route, QColor(235, 140, 50, 220));
+    }
     if (posed)
         m_glRenderer.drawFigure(m_viewProjection, m_camera, m_figure);
     drawOverlay();

@@ -44,6 +44,9 @@ public:
 
     bool followRoot() const { return m_follow; }
     bool gridVisible() const { return m_showGrid; }
+    // The route and the pelvis's path on the floor (SkeletonViewport::setFloorPaths).
+    void setFloorPaths(std::vector<Eigen::Vector2d> route, std::vector<Eigen::Vector2d> walked);
+    const std::vector<Eigen::Vector2d> &floorRoute() const { return m_route; }
     void setGridVisible(bool visible);
     double floorHeight() const { return m_figure.floor(); }
     double bodyHeight() const { return m_figure.bodyHeight(); }
@@ -99,6 +102,7 @@ private:
     bool m_follow = true;
     bool m_autoFramed = true; // the user has not moved the camera since it was framed
     bool m_showGrid = true;
+    std::vector<Eigen::Vector2d> m_route, m_walked;
     QPoint m_lastMouse;
     QAction *m_followAction = nullptr;
 

@@ -29,6 +29,12 @@ GlSkeletonViewport::GlSkeletonViewport(QWidget *parent)
     connect(m_sideBySideAction, &QAction::toggled, this, &GlSkeletonViewport::setSideBySide);
 }
 
+void GlSkeletonViewport::setFloorPaths(std::vector<Eigen::Vector2d> route,
+                                       std::vector<Eigen::Vector2d> walked)
+{
+    m_view->setFloorPaths(std::move(route), std::move(walked));
+}
+
 void GlSkeletonViewport::setMotion(std::shared_ptr<const Motion> motion)
 {
     // A comparison belongs to the motion it was matched in.

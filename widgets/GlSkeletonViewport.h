@@ -32,6 +32,9 @@ public:
     OrbitCamera camera() const override;
     void setCamera(const OrbitCamera &camera) override;
 
+    void setFloorPaths(std::vector<Eigen::Vector2d> route,
+                       std::vector<Eigen::Vector2d> walked) override;
+
     bool supportsComparison() const override { return true; }
     // A new comparison (or none) for the shown motion; shown at once in side-by-side mode.
     void setComparison(std::optional<SketchComparison> comparison) override;

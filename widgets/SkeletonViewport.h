@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 class QAction;
 
@@ -37,6 +38,16 @@ public:
     // preview) instead of framing the motion afresh.
     virtual OrbitCamera camera() const = 0;
     virtual void setCamera(const OrbitCamera &camera) = 0;
+
+    // Paths drawn on the floor under the shown motion, x and z in its own units: the route it
+    // is to walk and where its pelvis goes (cleared by setMotion). Views that cannot draw them
+    // ignore them.
+    virtual void setFloorPaths(std::vector<Eigen::Vector2d> route,
+                               std::vector<Eigen::Vector2d> walked)
+    {
+        (void)route;
+        (void)walked;
+    }
 
     // Side by side with a keyframe sketch; views that cannot show it ignore it.
     virtual bool supportsComparison() const { return false; }

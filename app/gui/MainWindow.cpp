@@ -33,8 +33,10 @@
 #include "models/SearchResultsModel.h"
 #include "models/SegmentsModel.h"
 #include "motion/Motion.h"
+#include "motion/Units.h"
 #include "playback/Playback.h"
 #include "project/ProjectDocument.h"
+#include "project/Storyboard.h"
 
 #include <QAction>
 #include <QCloseEvent>
@@ -134,6 +136,14 @@ MainWindow::MainWindow(QWidget *parent)
                 const bool playing = playback->isPlaying();
                 m_viewer->showMotion(motion, tr("Composed motion"));
                 m_composedShown = m_viewer->motion();
+                // On the 3D view's floor too: the route, and where the pelvis goes over it.
+                const double meters = lengthUnitOf(*motion).meters;
+                std::vector<Eigen::Vector2d> route, walked;
+                for (const Eigen::Vector2d &p : m_document->storyboard()->sketch().path.points)
+                    route.push_back(p / meters);
+                for (const Eigen::Vector2d &p : m_floorPlan->walkedPath())
+                    walked.push_back(p / meters);
+                m_viewer->view()->setFloorPaths(std::move(route), std::move(walked));
                 m_viewer->showBeltOf(m_viewer->motion(), QString());
                 if (fromStart) {
                     if (database())
