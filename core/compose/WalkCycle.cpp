@@ -1,5 +1,6 @@
 #include "compose/WalkCycle.h"
 
+#include "compose/MotionAlign.h"
 #include "compose/MotionCut.h"
 #include "compose/RouteBend.h"
 
@@ -11,17 +12,17 @@
 
 namespace ms {
 
-std::optional<WalkCycle::Cycle> WalkCycle::find(const Motion &clip, int after)
+std::optional<WalkCycle::Cycle> WalkCycle::find(const Motion &clip, int first, int last)
 {
     const Result<std::vector<BodyState>> states = bodyStates(clip);
     if (!states)
         return std::nullopt;
     const std::vector<double> along = RouteBend::travelled(clip);
-    const int frames = clip.frameCount();
+    const int frames = last < 0 ? clip.frameCount() : std::min(last + 1, clip.frameCount());
     const int shortest = std::max(2, int(std::lround(kShortestSeconds * clip.fps())));
     const int longest = int(std::lround(kLongestSeconds * clip.fps()));
     std::optional<Cycle> best;
-    for (int from = std::max(1, after); from + shortest < frames; ++from)
+    for (int from = std::max(1, first); from + shortest < frames; ++from)
         for (int to = from + shortest; to <= from + longest && to < frames; ++to) {
             const double metres = along[size_t(to)] - along[size_t(from)];
             if (metres < kLeastMetres)
@@ -45,7 +46,7 @@ Result<Motion> WalkCycle::repeated(const Motion &clip, const Cycle &cycle, int t
 {
     using R = Result<Motion>;
     const int frames = clip.frameCount();
-    if (cycle.from < 0 || cycle.to <= cycle.from || cycle.to >= frames)
+    if (cycle.from < 0 || cycle.to <= cycle.from || cycle.to < 2 || cycle.to >= frames)
         return R::failure(QCoreApplication::translate(
                               "WalkCycle", "frames %1 to %2 are no cycle of a clip of %3 frames")
                               .arg(cycle.from)
@@ -54,21 +55,27 @@ Result<Motion> WalkCycle::repeated(const Motion &clip, const Cycle &cycle, int t
     if (times <= 0)
         return clip;
     // The first pass up to the jump, each repetition from `from` to the same place, and the
-    // rest of the clip from `from` on, each cut straight into the next.
-    const Result<Motion> first = cut(clip, 0, cycle.to - 1);
+    // rest of the clip from `from` on, each cut straight into the next: its first frame one
+    // step of the last one's pace on from where that stands. (Appended in place: a route of
+    // minutes repeats the cycle hundreds of times.)
     const Result<Motion> again = cut(clip, cycle.from, cycle.to - 1);
     const Result<Motion> rest = cut(clip, cycle.from, frames - 1);
-    if (!first || !again || !rest)
-        return R::failure(!first ? first.error() : !again ? again.error() : rest.error());
-    std::vector<Motion> pieces{*first};
-    for (int i = 1; i < times; ++i)
-        pieces.push_back(*again);
-    pieces.push_back(*rest);
-    const Result<ComposedMotion> joined =
-        concatenated(pieces, std::vector<int>(pieces.size() - 1, 0));
-    if (!joined)
-        return R::failure(joined.error());
-    Motion out = joined->motion;
+    const Result<Motion> firstPass = cut(clip, 0, cycle.to - 1);
+    if (!firstPass || !again || !rest)
+        return R::failure(!firstPass ? firstPass.error() : !again ? again.error() : rest.error());
+    Motion out = *firstPass;
+    const PlacementReader reader(clip);
+    std::vector<int> cuts;
+    for (int i = 0; i < times; ++i) {
+        const Motion &piece = i + 1 < times ? *again : *rest;
+        const int end = out.frameCount() - 1;
+        const Placement last = reader.at(out, end);
+        const Placement next = last.advanced(reader.at(out, end - 1).stepTo(last));
+        const Motion placed = aligned(piece, 0, next);
+        cuts.push_back(out.frameCount());
+        for (int f = 0; f < placed.frameCount(); ++f)
+            out.appendFrame(placed, f);
+    }
     out.setName(clip.name());
     // At each jump back the pose frame `to` would have had becomes frame `from`'s: that
     // difference of each joint's turn is spread over the frames either side of the cut (half
@@ -80,8 +87,7 @@ Result<Motion> WalkCycle::repeated(const Motion &clip, const Cycle &cycle, int t
         change[size_t(j)] =
             (clip.rotation(cycle.to, j) * clip.rotation(cycle.from, j).conjugate()).normalized();
     const Eigen::Quaterniond none = Eigen::Quaterniond::Identity();
-    for (size_t c = 1; c < joined->clipStarts.size(); ++c) {
-        const int cut = joined->clipStarts[c];
+    for (const int cut : cuts) {
         for (int k = -spread; k < spread; ++k) {
             const int f = cut + k;
             if (f < 0 || f >= out.frameCount())

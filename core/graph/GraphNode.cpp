@@ -1,5 +1,7 @@
 #include "graph/GraphNode.h"
 
+#include "sketch/SketchFile.h"
+
 #include <QCoreApplication>
 
 #include <cmath>
@@ -140,7 +142,8 @@ const std::vector<ParameterSpec> &parameterSpecs(NodeKind kind)
         {u"drawings"_qs, T::DoubleList, QVariant::fromValue(QList<double>()), kNoBound},
         {u"keyframes"_qs, T::IntList, QVariant::fromValue(QList<int>()), 0}};
     static const std::vector<ParameterSpec> route = {
-        {u"points"_qs, T::DoubleList, QVariant::fromValue(QList<double>()), kNoBound},
+        {u"points"_qs, T::DoubleList, QVariant::fromValue(QList<double>()),
+         -SketchFile::kFarthestPathPoint, SketchFile::kFarthestPathPoint},
         {u"keyframes"_qs, T::IntList, QVariant::fromValue(QList<int>()), 0},
         {u"at"_qs, T::DoubleList, QVariant::fromValue(QList<double>()), 0, 1},
         {u"walk"_qs, T::Int, 1, 0, 1}};

@@ -56,6 +56,7 @@ void remapMarks(ComposedMotion &composed, const ComposedMotion &source, Map map)
 {
     const int frames = composed.motion.frameCount();
     composed.clipStarts = {0};
+    composed.transitions.clear();
     for (size_t i = 1; i < source.clipStarts.size(); ++i)
         if (const int f = map(source.clipStarts[i]); f > 0 && f < frames)
             composed.clipStarts.push_back(f);
@@ -356,14 +357,27 @@ R walkedOn(const ComposedMotion &input, double length, const std::vector<RouteBe
     if (motion.frameCount() < 2)
         return input;
     const std::vector<double> along = RouteBend::travelled(motion);
-    const std::optional<WalkCycle::Cycle> cycle = WalkCycle::find(motion);
+    if (pins.empty() && length - along.back() <= kNearEnoughMetres)
+        return input;
+    // The cycle is one clip's own: between the blends that join the clips, never across one.
+    std::optional<WalkCycle::Cycle> cycle;
+    int first = 0;
+    std::vector<Transition> blends = input.transitions;
+    blends.push_back({motion.frameCount(), 0});
+    for (const Transition &blend : blends) {
+        const std::optional<WalkCycle::Cycle> found =
+            WalkCycle::find(motion, first, blend.start - 1);
+        if (found && (!cycle || found->cost.total() < cycle->cost.total()))
+            cycle = found;
+        first = blend.start + blend.length;
+    }
     const auto pin =
         cycle ? std::find_if(pins.begin(), pins.end(),
                              [&](const RouteBend::Pin &p) { return p.frame >= cycle->to; })
               : pins.end();
-    const double short_ =
+    const double stillToWalk =
         pin != pins.end() ? pin->at - along[size_t(pin->frame)] : length - along.back();
-    if (short_ <= kNearEnoughMetres)
+    if (stillToWalk <= kNearEnoughMetres)
         return input;
     ComposedMotion out = input;
     if (!cycle) {
@@ -374,26 +388,27 @@ R walkedOn(const ComposedMotion &input, double length, const std::vector<RouteBe
         return out;
     }
     const int period = cycle->to - cycle->from;
-    const int most = std::max(0, (int(kLongestWalkSeconds * motion.fps()) - motion.frameCount()) /
-                                     std::max(1, period));
+    const double most =
+        std::max(0.0, (kLongestWalkSeconds * motion.fps() - motion.frameCount()) / period);
     // To a pin as near as whole cycles go (the stretch to it then least); to the end, past it.
-    const int wanted = pin != pins.end() ? int(std::lround(short_ / cycle->metres))
-                                         : WalkCycle::timesFor(*cycle, short_);
-    const int times = std::min(wanted, most);
-    if (times <= 0)
+    const double wanted = pin != pins.end() ? std::round(stillToWalk / cycle->metres)
+                                            : std::ceil(stillToWalk / cycle->metres - 1e-9);
+    const int times = int(std::min(wanted, std::floor(most)));
+    if (times <= 0 && wanted <= most)
         return input;
-    Result<Motion> on = WalkCycle::repeated(motion, *cycle, times);
+    Result<Motion> on = WalkCycle::repeated(motion, *cycle, std::max(0, times));
     if (!on)
         return R::failure(on.error());
-    const int added = times * period;
+    const int added = std::max(0, times) * period;
     out.motion = std::move(*on);
     remapMarks(out, input, [&](int f) { return f >= cycle->to ? f + added : f; });
     out.walkedOn = {cycle->to, added};
-    out.notes << Tr::tr("the walk goes on %n more cycle(s) (%1 s) to reach the route's end: what "
-                        "follows it plays that much later",
-                        "", times)
-                     .arg(added / motion.fps(), 0, 'f', 1);
-    if (times < wanted)
+    if (times > 0)
+        out.notes << Tr::tr("the walk goes on %n more cycle(s) (%1 s) to reach the route's end: "
+                            "what follows it plays that much later",
+                            "", times)
+                         .arg(added / motion.fps(), 0, 'f', 1);
+    if (wanted > most)
         out.notes << Tr::tr("the route is longer than %1 minutes of walking: it is walked only "
                             "that far")
                          .arg(kLongestWalkSeconds / 60);
@@ -442,10 +457,12 @@ R routeNode(const GraphNode &node, const ComposedMotion &input)
                               .arg(at.size()));
     const FloorRoute route = RouteBend::fromNumbers(numbers);
     const double length = RouteBend::lengthOf(route);
+    // (What an earlier Route walked on is by now frames like any other.)
     ComposedMotion out = input;
+    out.walkedOn = {};
     if (node.intParameter(u"walk"_qs) != 0) {
         const Result<ComposedMotion> on =
-            walkedOn(input, length, pinsOf(input, pinned, at, length, nullptr));
+            walkedOn(out, length, pinsOf(out, pinned, at, length, nullptr));
         if (!on)
             return on;
         out = *on;
