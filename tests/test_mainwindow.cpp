@@ -857,6 +857,10 @@ void TestMainWindow::aRouteDrawnOnTheFloorPlanIsWalked()
     QTest::mouseRelease(plan, Qt::LeftButton, {}, plan->toScreen({10, 0}).toPoint());
     const FloorRoute drawn = board->sketch().path.points;
     QVERIFY(drawn.size() >= 2);
+    // The route is no query: drawing it searched nothing again.
+    QSignalSpy searched(window.sketchSearch(), &SketchSearch::resultsReady);
+    QTest::qWait(300);
+    QCOMPARE(searched.count(), 0);
     qInfo("drawn: %zu points, %.2f m", drawn.size(), RouteBend::lengthOf(drawn));
     QVERIFY(drawn.front().norm() < 0.3 && (drawn.back() - Eigen::Vector2d(10, 0)).norm() < 0.3);
     QVERIFY(std::abs(RouteBend::lengthOf(drawn) - 10) < 0.5);

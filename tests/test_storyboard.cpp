@@ -5,6 +5,7 @@
 
 #include "KeyframeTimeline.h"
 #include "SketchCanvas.h"
+#include "StoryboardCommands.h"
 #include "StoryboardPanel.h"
 #include "project/Storyboard.h"
 #include "sketch/SketchFile.h"
@@ -70,6 +71,7 @@ private slots:
     void clickPicksTheKeyframe();
     void aFilesOwnSegmentsAreKept();
     void pinsOnTheRouteFollowTheirKeyframes();
+    void aRouteClearedTakesItsPinsAndUndoBringsBoth();
     void segmentStartMovedFirstIsKept();
     void oneHistoryWalksBackEveryEdit();
     void removedKeyframeComesBackWithItsHistory();
@@ -236,6 +238,33 @@ void TestStoryboard::pinsOnTheRouteFollowTheirKeyframes()
     const Result<Sketch> back = SketchFile::parse(SketchFile::toJson(board.sketch()));
     QVERIFY2(back.ok(), qPrintable(back.error()));
     QCOMPARE(back->path, board.sketch().path);
+}
+
+// The floor plan's edits: a route drawn anew keeps its pins along it, one cleared takes them
+// with it (no pin is left where nothing can unpin it), and undo brings back both.
+void TestStoryboard::aRouteClearedTakesItsPinsAndUndoBringsBoth()
+{
+    Storyboard board;
+    board.reset(sample());
+    QUndoStack stack;
+    const std::vector<Eigen::Vector2d> route{{0, 0}, {10, 0}};
+    stack.push(new RouteCommand(&board, route));
+    const int punch = board.keyAt(board.size() - 1);
+    stack.push(new PinCommand(&board, punch, 0.85));
+    QCOMPARE(board.sketch().path.pins.size(), size_t(1));
+    stack.push(new RouteCommand(&board, {{0, 0}, {0, 5}}));
+    QCOMPARE(board.pinOf(punch), std::optional<double>(0.85));
+    stack.push(new RouteCommand(&board, {}));
+    QVERIFY(board.sketch().path.empty());
+    QVERIFY(board.sketch().path.pins.empty() && !board.pinOf(punch));
+    stack.undo();
+    QCOMPARE(board.sketch().path.points.size(), size_t(2));
+    QCOMPARE(board.pinOf(punch), std::optional<double>(0.85));
+    stack.undo();
+    QCOMPARE(board.sketch().path.points, route);
+    // A share that is no number is no pin.
+    board.setPin(punch, std::numeric_limits<double>::quiet_NaN());
+    QCOMPARE(board.pinOf(punch), std::optional<double>(0.85));
 }
 
 void TestStoryboard::segmentStartMovedFirstIsKept()

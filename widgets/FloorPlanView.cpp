@@ -7,6 +7,7 @@
 #include "project/Storyboard.h"
 
 #include <QContextMenuEvent>
+#include <QKeyEvent>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
@@ -39,6 +40,7 @@ const QColor kPin(190, 60, 60);
 FloorPlanView::FloorPlanView(QWidget *parent) : QWidget(parent)
 {
     setMinimumSize(160, 160);
+    setFocusPolicy(Qt::ClickFocus);
     retranslate();
 }
 
@@ -50,8 +52,10 @@ void FloorPlanView::retranslate()
 
 void FloorPlanView::changeEvent(QEvent *event)
 {
-    if (event->type() == QEvent::LanguageChange)
-        retranslate(); // (what is painted is translated as it is painted)
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+        update(); // what is painted is translated as it is painted
+    }
     QWidget::changeEvent(event);
 }
 
@@ -82,7 +86,11 @@ void FloorPlanView::setCurrentKeyframe(int index)
 void FloorPlanView::setWalkedPath(std::vector<Vector2d> path)
 {
     m_walked = std::move(path);
-    fit();
+    // Framed again only when it leaves the view: a trim of the composition keeps the plan still.
+    const QRectF shown = QRectF(rect()).adjusted(8, 8, -8, -8);
+    if (std::any_of(m_walked.begin(), m_walked.end(),
+                    [&](const Vector2d &p) { return !shown.contains(toScreen(p)); }))
+        fit();
     update();
 }
 
@@ -186,9 +194,11 @@ void FloorPlanView::paintEvent(QPaintEvent *)
         painter.setBrush(Qt::NoBrush);
         painter.drawPath(line);
     };
+    // (A press that has not yet moved as far as a drag may still be a click on the route.)
+    const bool drawing = m_pressed && RouteBend::lengthOf(m_drawing) * m_scale > 2 * kReachPixels;
     const std::vector<Vector2d> route =
-        m_pressed ? m_drawing
-                  : (m_storyboard ? m_storyboard->sketch().path.points : std::vector<Vector2d>());
+        drawing ? m_drawing
+                : (m_storyboard ? m_storyboard->sketch().path.points : std::vector<Vector2d>());
     polyline(m_walked, QPen(kWalked, 1.5));
     polyline(route, QPen(kRoute, 3, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     if (!route.empty()) {
@@ -199,7 +209,7 @@ void FloorPlanView::paintEvent(QPaintEvent *)
         painter.setPen(palette().color(QPalette::WindowText));
         painter.drawText(toScreen(route.front()) + QPointF(9, -6), tr("start"));
     }
-    if (m_storyboard && !m_pressed)
+    if (m_storyboard && !drawing)
         paintPins(painter);
     if (route.empty()) {
         painter.setPen(palette().color(QPalette::PlaceholderText));
@@ -255,6 +265,8 @@ void FloorPlanView::click(const QPointF &at)
         return;
     const int key = m_storyboard->keyAt(m_current);
     const double length = RouteBend::lengthOf(path.points);
+    if (length <= 1e-9)
+        return; // (a route of one place, as a file may give: nowhere along it to pin)
     // On the current keyframe's own pin: unpinned.
     if (const std::optional<double> pinned = m_storyboard->pinOf(key);
         pinned &&
@@ -269,8 +281,32 @@ void FloorPlanView::click(const QPointF &at)
     StoryboardCommand::apply(m_stack, new PinCommand(m_storyboard, key, along / length));
 }
 
+void FloorPlanView::cancelDrawing()
+{
+    m_pressed = false;
+    m_drawing.clear();
+    fit();
+    update();
+}
+
+void FloorPlanView::keyPressEvent(QKeyEvent *event)
+{
+    if (event->key() == Qt::Key_Escape && m_pressed)
+        return cancelDrawing();
+    QWidget::keyPressEvent(event);
+}
+
+void FloorPlanView::focusOutEvent(QFocusEvent *event)
+{
+    if (m_pressed)
+        cancelDrawing();
+    QWidget::focusOutEvent(event);
+}
+
 void FloorPlanView::contextMenuEvent(QContextMenuEvent *event)
 {
+    if (m_pressed)
+        cancelDrawing();
     if (!m_storyboard || m_storyboard->sketch().path.empty())
         return;
     QMenu menu(this);

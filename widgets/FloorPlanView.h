@@ -18,8 +18,8 @@ class Storyboard;
 // screen, as a Y-up scene is seen from over it. It shows the storyboard's route, where its
 // keyframes are pinned along it, and the path the composed motion's pelvis walks. A drag draws
 // the route anew; a click on the route pins the current keyframe there (a click on its pin
-// again unpins it); the context menu clears the route or unpins. Every edit is a command on the
-// storyboard's undo history, so it is undone with the drawings'.
+// again unpins it); the context menu clears the route or unpins; Esc drops a drag under way. Every
+// edit is a command on the storyboard's undo history, so it is undone with the drawings'.
 class FloorPlanView : public QWidget
 {
     Q_OBJECT
@@ -50,9 +50,12 @@ protected:
     void contextMenuEvent(QContextMenuEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
     void changeEvent(QEvent *event) override;
+    void keyPressEvent(QKeyEvent *event) override; // Esc: the drag drawn so far is dropped
+    void focusOutEvent(QFocusEvent *event) override;
 
 private:
     void retranslate();
+    void cancelDrawing();
     // Frames the route, the walked path and the origin, unless a drag is under way.
     void fit();
     void click(const QPointF &at);

@@ -235,20 +235,29 @@ RouteCommand::RouteCommand(Storyboard *storyboard, std::vector<Eigen::Vector2d> 
                             return cleared ? StoryboardCommand::tr("Clear the route")
                                            : StoryboardCommand::tr("Draw the route");
                         }),
-      m_before(storyboard->sketch().path.points), m_after(std::move(after))
+      m_after(std::move(after))
 {
+    if (storyboard) {
+        m_before = storyboard->sketch().path.points;
+        m_pinsBefore = storyboard->pinsByKey();
+    }
 }
 
 void RouteCommand::redo()
 {
-    if (storyboard())
-        storyboard()->setRoute(m_after);
+    if (!storyboard())
+        return;
+    storyboard()->setRoute(m_after);
+    if (m_after.empty())
+        storyboard()->setPinsByKey({});
 }
 
 void RouteCommand::undo()
 {
-    if (storyboard())
-        storyboard()->setRoute(m_before);
+    if (!storyboard())
+        return;
+    storyboard()->setRoute(m_before);
+    storyboard()->setPinsByKey(m_pinsBefore);
 }
 
 PinCommand::PinCommand(Storyboard *storyboard, int key, std::optional<double> at)
@@ -257,7 +266,7 @@ PinCommand::PinCommand(Storyboard *storyboard, int key, std::optional<double> at
                             return pins ? StoryboardCommand::tr("Pin the keyframe to the route")
                                         : StoryboardCommand::tr("Unpin the keyframe");
                         }),
-      m_before(storyboard->pinOf(key)), m_after(at)
+      m_before(storyboard ? storyboard->pinOf(key) : std::nullopt), m_after(at)
 {
 }
 

@@ -152,7 +152,8 @@ private:
     bool m_starts;
 };
 
-// The route drawn on the floor plan, drawn anew or cleared (no points).
+// The route drawn on the floor plan, drawn anew (its pins kept where they are along it) or
+// cleared with its pins.
 class RouteCommand : public StoryboardCommand
 {
 public:
@@ -162,6 +163,7 @@ public:
 
 private:
     std::vector<Eigen::Vector2d> m_before, m_after;
+    std::vector<std::pair<int, double>> m_pinsBefore;
 };
 
 // A keyframe pinned to a point of the route, moved along it, or unpinned (nullopt).

@@ -12,6 +12,7 @@
 #include "SkeletonViewport.h"
 #include "StoryboardPanel.h"
 #include "TranslatedCommand.h"
+#include "compose/RouteBend.h"
 #include "database/MotionDatabase.h"
 #include "demo/DemoLibrary.h"
 #include "gui/AppSettings.h"
@@ -136,11 +137,16 @@ MainWindow::MainWindow(QWidget *parent)
                 const bool playing = playback->isPlaying();
                 m_viewer->showMotion(motion, tr("Composed motion"));
                 m_composedShown = m_viewer->motion();
-                // On the 3D view's floor too: the route, and where the pelvis goes over it.
+                // On the 3D view's floor too: the route the graph walks (a Route node's, which
+                // the floor plan may have changed since), and where the pelvis goes over it.
                 const double meters = lengthUnitOf(*motion).meters;
                 std::vector<Eigen::Vector2d> route, walked;
-                for (const Eigen::Vector2d &p : m_document->storyboard()->sketch().path.points)
-                    route.push_back(p / meters);
+                if (const MotionGraph *graph = m_document->graph())
+                    for (const GraphNode &node : graph->nodes())
+                        if (node.kind == NodeKind::Route)
+                            for (const Eigen::Vector2d &p :
+                                 RouteBend::fromNumbers(node.doubleListParameter(u"points"_qs)))
+                                route.push_back(p / meters);
                 for (const Eigen::Vector2d &p : m_floorPlan->walkedPath())
                     walked.push_back(p / meters);
                 m_viewer->view()->setFloorPaths(std::move(route), std::move(walked));

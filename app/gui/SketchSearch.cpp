@@ -61,7 +61,11 @@ void SketchSearch::setDatabase(std::shared_ptr<const MotionDatabase> database)
 
 void SketchSearch::sketchChanged(const Sketch &sketch)
 {
+    // The route on the floor is no query: moving it or its pins searches nothing again.
+    const bool sameQueries = !m_segments.empty() && SketchQuery::sameQueries(sketch, m_sketch);
     m_sketch = sketch;
+    if (sameQueries)
+        return;
     // Read at once, unless a reading is under way: then once it is in, so that a drag that
     // changes the sketch on every mouse move is read as fast as readings come, never queued.
     if (m_reading.isRunning())

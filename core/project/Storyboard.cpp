@@ -1,6 +1,7 @@
 #include "project/Storyboard.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ms {
 
@@ -137,9 +138,19 @@ void Storyboard::setRoute(std::vector<Eigen::Vector2d> points)
 
 void Storyboard::setPin(int key, std::optional<double> at)
 {
+    if (at && !std::isfinite(*at))
+        return;
     std::erase_if(m_pins, [key](const auto &pin) { return pin.first == key; });
     if (at)
         m_pins.push_back({key, std::clamp(*at, 0.0, 1.0)});
+    placePins();
+    emit routeChanged();
+    emit changed();
+}
+
+void Storyboard::setPinsByKey(std::vector<std::pair<int, double>> pins)
+{
+    m_pins = std::move(pins);
     placePins();
     emit routeChanged();
     emit changed();

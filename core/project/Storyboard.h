@@ -74,6 +74,9 @@ public:
     // The keyframe with the key pinned `at` (0..1) along the route, or unpinned (nullopt).
     void setPin(int key, std::optional<double> at);
     std::optional<double> pinOf(int key) const;
+    // Every pin as (keyframe key, share along the route), and all of them set at once.
+    const std::vector<std::pair<int, double>> &pinsByKey() const { return m_pins; }
+    void setPinsByKey(std::vector<std::pair<int, double>> pins);
 
 signals:
     void drawingChanged(int index);

@@ -90,9 +90,7 @@ SketchQuery::readKeyframes(const Sketch &sketch, const std::vector<KeyframeReadi
     return out;
 }
 
-namespace {
-
-bool sameDrawing(const SketchKeyframe &a, const SketchKeyframe &b)
+bool SketchQuery::sameDrawing(const SketchKeyframe &a, const SketchKeyframe &b)
 {
     if (a.joints.has_value() != b.joints.has_value() || a.strokes.size() != b.strokes.size() ||
         a.anyLimbs != b.anyLimbs)
@@ -112,7 +110,17 @@ bool sameDrawing(const SketchKeyframe &a, const SketchKeyframe &b)
     return true;
 }
 
-} // namespace
+bool SketchQuery::sameQueries(const Sketch &a, const Sketch &b)
+{
+    if (a.keyframes.size() != b.keyframes.size() || a.segments != b.segments ||
+        a.canvasWidth != b.canvasWidth || a.canvasHeight != b.canvasHeight)
+        return false;
+    for (size_t k = 0; k < a.keyframes.size(); ++k)
+        if (a.keyframes[k].time != b.keyframes[k].time ||
+            !sameDrawing(a.keyframes[k], b.keyframes[k]))
+            return false;
+    return true;
+}
 
 Result<std::vector<Query>> SketchQuery::queries(const Sketch &sketch, const PoseLifter &lifter,
                                                 const SketchQueryOptions &options,

@@ -56,6 +56,12 @@ public:
     static std::vector<std::vector<int>>
     readKeyframes(const Sketch &sketch, const std::vector<KeyframeReading> &readings);
 
+    // Whether a keyframe is drawn exactly as another (strokes, placed joints, "any" limbs).
+    static bool sameDrawing(const SketchKeyframe &a, const SketchKeyframe &b);
+    // Whether two sketches ask the same searches: their keyframes drawn alike at the same
+    // times, in the same segments (the route on the floor is no part of a query).
+    static bool sameQueries(const Sketch &a, const Sketch &b);
+
     // earlier: readings to take for keyframes drawn as one of its keyframes was (the same
     // options and lifter assumed).
     static Result<std::vector<Query>> queries(const Sketch &sketch, const PoseLifter &lifter,
