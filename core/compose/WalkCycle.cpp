@@ -12,26 +12,28 @@
 
 namespace ms {
 
-std::optional<WalkCycle::Cycle> WalkCycle::find(const Motion &clip, int first, int last)
+std::optional<WalkCycle::Cycle> WalkCycle::find(const Motion &clip, const std::vector<Span> &spans)
 {
     const Result<std::vector<BodyState>> states = bodyStates(clip);
     if (!states)
         return std::nullopt;
     const std::vector<double> along = RouteBend::travelled(clip);
-    const int frames = last < 0 ? clip.frameCount() : std::min(last + 1, clip.frameCount());
     const int shortest = std::max(2, int(std::lround(kShortestSeconds * clip.fps())));
     const int longest = int(std::lround(kLongestSeconds * clip.fps()));
     std::optional<Cycle> best;
-    for (int from = std::max(1, first); from + shortest < frames; ++from)
-        for (int to = from + shortest; to <= from + longest && to < frames; ++to) {
-            const double metres = along[size_t(to)] - along[size_t(from)];
-            if (metres < kLeastMetres)
-                continue;
-            const TransitionCost cost =
-                transitionCost((*states)[size_t(to)], (*states)[size_t(from)]);
-            if (cost.total() <= kMostCost && (!best || cost.total() < best->cost.total()))
-                best = Cycle{from, to, cost, metres};
-        }
+    for (const auto &[first, last] : spans) {
+        const int frames = last < 0 ? clip.frameCount() : std::min(last + 1, clip.frameCount());
+        for (int from = std::max(1, first); from + shortest < frames; ++from)
+            for (int to = from + shortest; to <= from + longest && to < frames; ++to) {
+                const double metres = along[size_t(to)] - along[size_t(from)];
+                if (metres < kLeastMetres)
+                    continue;
+                const TransitionCost cost =
+                    transitionCost((*states)[size_t(to)], (*states)[size_t(from)]);
+                if (cost.total() <= kMostCost && (!best || cost.total() < best->cost.total()))
+                    best = Cycle{from, to, cost, metres};
+            }
+    }
     return best;
 }
 

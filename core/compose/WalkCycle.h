@@ -6,6 +6,8 @@
 #include "motion/Motion.h"
 
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace ms {
 
@@ -28,10 +30,13 @@ public:
         TransitionCost cost;
         double metres = 0; // how far one cycle travels
     };
-    // The best-matching cycle of the clip within frames first..last (-1: the last frame) that
-    // travels, lasts kShortestSeconds..kLongestSeconds and costs at most kMostCost; none when
-    // the clip stands still or has no such cycle. (Frame 0 has no step into it to match.)
-    static std::optional<Cycle> find(const Motion &clip, int first = 0, int last = -1);
+    // The best-matching cycle of the clip that travels, lasts
+    // kShortestSeconds..kLongestSeconds and costs at most kMostCost, within one of the spans of
+    // frames (first, last; last -1: the clip's last frame); none when the clip stands still or has
+    // no such cycle. (Frame 0 has no step into it to match.)
+    using Span = std::pair<int, int>;
+    static std::optional<Cycle> find(const Motion &clip,
+                                     const std::vector<Span> &spans = {{0, -1}});
 
     // The clip with the cycle played `times` more times after its first pass: frames up to
     // cycle.to stay where they are, the rest come `times` cycles later.

@@ -360,17 +360,14 @@ R walkedOn(const ComposedMotion &input, double length, const std::vector<RouteBe
     if (pins.empty() && length - along.back() <= kNearEnoughMetres)
         return input;
     // The cycle is one clip's own: between the blends that join the clips, never across one.
-    std::optional<WalkCycle::Cycle> cycle;
+    std::vector<WalkCycle::Span> clips;
     int first = 0;
-    std::vector<Transition> blends = input.transitions;
-    blends.push_back({motion.frameCount(), 0});
-    for (const Transition &blend : blends) {
-        const std::optional<WalkCycle::Cycle> found =
-            WalkCycle::find(motion, first, blend.start - 1);
-        if (found && (!cycle || found->cost.total() < cycle->cost.total()))
-            cycle = found;
+    for (const Transition &blend : input.transitions) {
+        clips.push_back({first, blend.start - 1});
         first = blend.start + blend.length;
     }
+    clips.push_back({first, -1});
+    const std::optional<WalkCycle::Cycle> cycle = WalkCycle::find(motion, clips);
     const auto pin =
         cycle ? std::find_if(pins.begin(), pins.end(),
                              [&](const RouteBend::Pin &p) { return p.frame >= cycle->to; })
