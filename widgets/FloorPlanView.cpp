@@ -1,9 +1,7 @@
 #include "FloorPlanView.h"
 
 #include "StoryboardCommands.h"
-#include "compose/MotionAlign.h"
 #include "compose/RouteBend.h"
-#include "motion/Units.h"
 #include "project/Storyboard.h"
 
 #include <QContextMenuEvent>
@@ -92,18 +90,6 @@ void FloorPlanView::setWalkedPath(std::vector<Vector2d> path)
                     [&](const Vector2d &p) { return !shown.contains(toScreen(p)); }))
         fit();
     update();
-}
-
-void FloorPlanView::setWalkedBy(const Motion &motion)
-{
-    const PlacementReader reader(motion);
-    const double meters = lengthUnitOf(motion).meters;
-    std::vector<Vector2d> path;
-    for (int f = 0; f < motion.frameCount(); ++f) {
-        const Eigen::Vector3d p = reader.at(motion, f).position * meters;
-        path.emplace_back(p.x(), p.z());
-    }
-    setWalkedPath(std::move(path));
 }
 
 QPointF FloorPlanView::toScreen(const Vector2d &floor) const

@@ -11,7 +11,6 @@ class QUndoStack;
 
 namespace ms {
 
-class Motion;
 class Storyboard;
 
 // The floor seen from above (issue 25's Floor Plan): metres, x to the right and z down the
@@ -30,10 +29,9 @@ public:
     void setUndoStack(QUndoStack *stack) { m_stack = stack; }
     // The keyframe (by index) a click pins.
     void setCurrentKeyframe(int index);
-    // Where the composed motion's pelvis goes over the floor, in metres (empty: nothing shown).
+    // Where the composed motion's pelvis goes over the floor, in metres (RouteBend::pelvisPath;
+    // empty: nothing shown).
     void setWalkedPath(std::vector<Eigen::Vector2d> path);
-    // The same read off a motion (its pelvis, in its own units made metres).
-    void setWalkedBy(const Motion &motion);
     const std::vector<Eigen::Vector2d> &walkedPath() const { return m_walked; }
 
     // Screen and floor, for tests that draw on the plan as a user does.

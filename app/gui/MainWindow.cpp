@@ -127,7 +127,7 @@ MainWindow::MainWindow(QWidget *parent)
                 }
                 auto motion = std::make_shared<Motion>(output->motion);
                 motion->setName(tr("composed"));
-                m_floorPlan->setWalkedBy(*motion);
+                m_floorPlan->setWalkedPath(RouteBend::pelvisPath(*motion));
                 // An edit of the composition shown keeps its playhead and playing; a new
                 // composition plays from the start (composed).
                 Playback *playback = m_viewer->playback();

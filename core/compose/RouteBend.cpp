@@ -260,6 +260,18 @@ std::vector<Vector2d> RouteBend::floorPath(const Motion &clip)
     return path;
 }
 
+std::vector<Vector2d> RouteBend::pelvisPath(const Motion &motion)
+{
+    const double meters = lengthUnitOf(motion).meters;
+    const PlacementReader reader(motion);
+    std::vector<Vector2d> path;
+    for (int f = 0; f < motion.frameCount(); ++f) {
+        const Vector3d p = reader.at(motion, f).position * meters;
+        path.emplace_back(p.x(), p.z());
+    }
+    return path;
+}
+
 std::vector<double> RouteBend::travelled(const Motion &clip)
 {
     const std::vector<Vector2d> path = floorPath(clip);
@@ -276,13 +288,7 @@ RouteBend::Deviation RouteBend::deviation(const Motion &motion, const FloorRoute
     Deviation d;
     if (!line.usable() || motion.frameCount() == 0)
         return d;
-    const double meters = lengthUnitOf(motion).meters;
-    const PlacementReader reader(motion);
-    std::vector<Vector2d> path;
-    for (int f = 0; f < motion.frameCount(); ++f) {
-        const Vector3d p = reader.at(motion, f).position * meters;
-        path.emplace_back(p.x(), p.z());
-    }
+    const std::vector<Vector2d> path = pelvisPath(motion);
     // (Frame by frame the pelvis goes a few centimetres: looked for within a metre back and
     // two ahead, it is not taken for a later pass of the route over the same place.)
     double squares = 0;

@@ -52,7 +52,10 @@ public:
     // The clip's path over the floor (x, z of its pelvis, in its own units), the steps' sway
     // smoothed out over kPathSmoothingSeconds: what is laid along a route.
     static std::vector<Eigen::Vector2d> floorPath(const Motion &clip);
-    // How far along that path each frame is, in metres from the first.
+    // Where the motion's pelvis stands over the floor at each frame, x and z in metres, as it
+    // is (what is measured against a route, and drawn over it).
+    static std::vector<Eigen::Vector2d> pelvisPath(const Motion &motion);
+    // How far along the smoothed floor path each frame is, in metres from the first.
     static std::vector<double> travelled(const Motion &clip);
     // The route's length in metres.
     static double lengthOf(const FloorRoute &route);
