@@ -21,6 +21,9 @@ using Eigen::Vector2d;
 
 namespace {
 
+const QString kBandaiWalk = u"bandai-namco/dataset/Bandai-Namco-Research-Motiondataset-1/data/"
+                            u"dataset-1_walk_normal_001.bvh"_qs;
+
 // Degrees between two headings.
 double degreesApart(double a, double b)
 {
@@ -109,12 +112,8 @@ void TestRoute::aCornerIsWalkedRound()
 // A captured walk, which sways and wanders as people do, along an S curve 2 m either side.
 void TestRoute::aCaptureFollowsAnSCurve()
 {
-    QString path;
-    for (const QString &file : test::bandaiFiles())
-        if (file.endsWith(u"dataset-1_walk_normal_001.bvh"_qs))
-            path = file;
-    if (path.isEmpty())
-        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    const QString path = test::dataFile(kBandaiWalk);
+    MS_REQUIRE_DATA(path);
     const Result<Motion> walk = MotionFile::loadFirst(path);
     QVERIFY2(walk.ok(), qPrintable(walk.error()));
     FloorRoute route;
@@ -224,12 +223,8 @@ void TestRoute::aClipStandingStillHasNoCycle()
 
 void TestRoute::aCaptureWalksASquareRoundAndOn()
 {
-    QString path;
-    for (const QString &file : test::bandaiFiles())
-        if (file.endsWith(u"dataset-1_walk_normal_001.bvh"_qs))
-            path = file;
-    if (path.isEmpty())
-        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    const QString path = test::dataFile(kBandaiWalk);
+    MS_REQUIRE_DATA(path);
     const Result<Motion> walk = MotionFile::loadFirst(path);
     QVERIFY2(walk.ok(), qPrintable(walk.error()));
     // Round a 4 m square and on along its first side again: the route passes its start twice.
