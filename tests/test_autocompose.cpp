@@ -68,6 +68,7 @@ class TestAutoCompose : public QObject
 private slots:
     void initTestCase();
     void dynamicProgrammingFindsTheCheapestPath();
+    void aRouteIsWalkedBeforeTheOutput();
     void skeletonsMeetOnOneCharacter();
     void theEditIsTheSameOnEveryCharacter();
     void overlappingSpansAreAvoided();
@@ -498,6 +499,31 @@ void TestAutoCompose::composeCommandErrors()
         QVERIFY(r.out.isEmpty());
     }
     QVERIFY(!QFileInfo::exists(out));
+}
+
+// A sketch's route becomes a Route node feeding the Output; one the node cannot take (a point
+// beyond 10 km) is refused with the reason, not composed without it.
+void TestAutoCompose::aRouteIsWalkedBeforeTheOutput()
+{
+    QVERIFY(m_database);
+    ClipCache files(m_database->folder());
+    AutoComposeOptions routed;
+    routed.route.points = {{0, 0}, {10, 0}};
+    const Result<Composition> c =
+        AutoComposer::compose(*m_database, m_sketchResults, files.loader(), routed);
+    QVERIFY2(c.ok(), qPrintable(c.error()));
+    QVERIFY(c->routeNode > 0);
+    const std::optional<int> output = c->graph.outputNode();
+    QVERIFY(output);
+    bool feeds = false;
+    for (const GraphEdge &e : c->graph.edges())
+        feeds = feeds || (e.from == c->routeNode && e.to == *output);
+    QVERIFY(feeds);
+    routed.route.points = {{0, 0}, {20'000, 0}};
+    const Result<Composition> far =
+        AutoComposer::compose(*m_database, m_sketchResults, files.loader(), routed);
+    QVERIFY(!far);
+    QVERIFY2(far.error().contains(u"points"_qs), qPrintable(far.error()));
 }
 
 // Generate on the sketch's timing (issue 22, time warping): a Warp after each clip plays the

@@ -475,11 +475,15 @@ Result<Composition> AutoComposer::compose(const MotionDatabase &database,
             pinned << pin.keyframe;
             at << pin.at;
         }
-        out.routeNode = *out.graph.addNode(
+        // (A route the node refuses, a point beyond 10 km or a pin past its end, is said.)
+        const Result<int> route = out.graph.addNode(
             NodeKind::Route, QPointF(segments > 1 ? 450 : 300, middle),
             {{u"points"_qs, QVariant::fromValue(RouteBend::toNumbers(options.route.points))},
              {u"keyframes"_qs, QVariant::fromValue(pinned)},
              {u"at"_qs, QVariant::fromValue(at)}});
+        if (!route)
+            return R::failure(route.error());
+        out.routeNode = *route;
         out.graph.connect({played, out.routeNode, 0});
         played = out.routeNode;
     }
