@@ -28,6 +28,7 @@ add_library(motionsketch_core STATIC
     analysis/PoseFeatures.h analysis/PoseFeatures.cpp
     analysis/KeyframeExtractor.h analysis/KeyframeExtractor.cpp
     analysis/MotionAnalysis.h analysis/MotionAnalysis.cpp
+    analysis/JointPaths.h analysis/JointPaths.cpp
     database/Catalog.h database/Catalog.cpp
     database/LabelRule.h database/LabelRule.cpp
     database/LabelSuggestion.h database/LabelSuggestion.cpp

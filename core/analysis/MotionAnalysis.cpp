@@ -9,7 +9,7 @@
 namespace ms {
 
 std::vector<StickPose> bodyFramePoses(const Motion &motion, const HumanoidMap &map,
-                                      std::vector<float> *headings)
+                                      std::vector<float> *headings, JointPaths *paths)
 {
     std::vector<StickPose> world;
     world.reserve(motion.frameCount());
@@ -28,6 +28,8 @@ std::vector<StickPose> bodyFramePoses(const Motion &motion, const HumanoidMap &m
         std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
         height = heights[heights.size() / 2];
     }
+    if (paths)
+        *paths = JointPaths::of(world, motion.fps(), height);
     std::vector<StickPose> body;
     body.reserve(world.size());
     for (const StickPose &p : world) {
@@ -50,7 +52,7 @@ Result<MotionSummary> analyzeMotion(const Motion &motion, const KeyframeParamete
     summary.skeletonSignature = motion.skeleton().signature();
     summary.humanoidMap = map->jointNames(motion.skeleton());
     std::vector<float> headings;
-    const std::vector<StickPose> poses = bodyFramePoses(motion, *map, &headings);
+    const std::vector<StickPose> poses = bodyFramePoses(motion, *map, &headings, &summary.paths);
     summary.keyframes = extractKeyframes(poses, motion.fps(), parameters);
     for (int k : summary.keyframes) {
         summary.features.push_back(poseFeatures(poses[k]));

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "Result.h"
+#include "analysis/JointPaths.h"
 #include "analysis/KeyframeExtractor.h"
 #include "analysis/PoseFeatures.h"
 #include "motion/Motion.h"
@@ -28,6 +29,9 @@ struct MotionSummary
     // towards +x): what the body frame takes out, and what a storyboard drawn from one camera
     // still shows, as a figure turning from drawing to drawing.
     std::vector<float> headings;
+    // Where the hands, feet and pelvis go between the keyframes: what a drawn trail is
+    // compared with.
+    JointPaths paths;
 };
 
 // Maps the motion onto the stick figure, extracts its keyframes and their features. Fails
@@ -36,8 +40,10 @@ Result<MotionSummary> analyzeMotion(const Motion &motion,
                                     const KeyframeParameters &parameters = {});
 
 // Body-frame stick poses of every frame of a mapped motion; with headings, each frame's
-// heading (as MotionSummary::headings has it) is appended there.
+// heading (as MotionSummary::headings has it) is appended there; with paths, the trail joints'
+// paths over the floor are kept there.
 std::vector<StickPose> bodyFramePoses(const Motion &motion, const class HumanoidMap &map,
-                                      std::vector<float> *headings = nullptr);
+                                      std::vector<float> *headings = nullptr,
+                                      JointPaths *paths = nullptr);
 
 } // namespace ms

@@ -75,6 +75,9 @@ bool isSound(const Catalog::MotionRecord &r)
     if (!LibraryPath::staysInside(r.path) || m.features.size() != n || m.poses.size() != n ||
         m.headings.size() != n || m.frames <= 0 || !std::isfinite(m.fps) || m.fps <= 0)
         return false;
+    for (const float value : m.paths.values())
+        if (!std::isfinite(value))
+            return false;
     for (size_t k = 0; k < n; ++k) {
         if (m.keyframes[k] < 0 || m.keyframes[k] >= m.frames || !std::isfinite(m.headings[k]))
             return false;
@@ -191,7 +194,8 @@ Status Catalog::open(const QString &path)
         "REFERENCES "
         "files(id) ON DELETE CASCADE, take INTEGER, name TEXT, label TEXT, frames INTEGER, fps "
         "REAL, "
-        "signature TEXT, humanoid TEXT, keyframes BLOB, features BLOB, poses BLOB, headings BLOB)",
+        "signature TEXT, humanoid TEXT, keyframes BLOB, features BLOB, poses BLOB, headings BLOB, "
+        "paths BLOB)",
         "CREATE INDEX IF NOT EXISTS motions_file ON motions(file_id)",
     };
     for (const char *statement : schema)
@@ -304,8 +308,8 @@ Status Catalog::storeFile(const QString &path, const FileRecord &file,
     const qint64 fileId = q.lastInsertId().toLongLong();
     QSqlQuery m(db);
     m.prepare(u"INSERT INTO motions(file_id, take, name, label, frames, fps, signature, humanoid, "
-              u"keyframes, features, poses, headings) "
-              "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_qs);
+              u"keyframes, features, poses, headings, paths) "
+              "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"_qs);
     for (const MotionRecord &r : motions) {
         m.addBindValue(fileId);
         m.addBindValue(r.take);
@@ -319,6 +323,7 @@ Status Catalog::storeFile(const QString &path, const FileRecord &file,
         m.addBindValue(blobOf(r.summary.features));
         m.addBindValue(poseBlob(r.summary.poses));
         m.addBindValue(blobOf(r.summary.headings));
+        m.addBindValue(blobOf(r.summary.paths.values()));
         if (!m.exec())
             return Status::failure(m.lastError().text());
     }
@@ -333,7 +338,7 @@ std::vector<Catalog::MotionRecord> Catalog::motions(QSet<QString> *unsound) cons
     q.exec(
         u"SELECT f.path, m.take, m.name, m.label, m.frames, m.fps, m.signature, m.humanoid, "
         u"m.keyframes, "
-        "m.features, m.poses, m.headings FROM motions m JOIN files f ON f.id = m.file_id ORDER BY f.path, m.take"_qs);
+        "m.features, m.poses, m.headings, m.paths FROM motions m JOIN files f ON f.id = m.file_id ORDER BY f.path, m.take"_qs);
     while (q.next()) {
         MotionRecord r;
         r.path = q.value(0).toString();
@@ -348,6 +353,7 @@ std::vector<Catalog::MotionRecord> Catalog::motions(QSet<QString> *unsound) cons
         r.summary.features = valuesFrom<FeatureVector>(q.value(9).toByteArray());
         r.summary.poses = posesFrom(q.value(10).toByteArray());
         r.summary.headings = valuesFrom<float>(q.value(11).toByteArray());
+        r.summary.paths = JointPaths::fromValues(valuesFrom<float>(q.value(12).toByteArray()));
         // Skipped rather than misread; the indexer reads such a file again.
         if (!isSound(r)) {
             if (unsound)

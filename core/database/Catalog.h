@@ -42,7 +42,8 @@ public:
     Catalog &operator=(const Catalog &) = delete;
 
     // 2: keyframe poses stored beside the features. 3: and the body's heading at each keyframe.
-    static constexpr int kVersion = 3;
+    // 4: and the paths of the joints a trail is drawn from (JointPaths).
+    static constexpr int kVersion = 4;
 
     // Opens (creating if absent) the catalog at path. Fails for a file that exists but is not
     // a sound catalog of this version; recreate() then replaces it. A file that is not one

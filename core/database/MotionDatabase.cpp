@@ -82,6 +82,7 @@ Result<MotionDatabase> MotionDatabase::open(const QString &folder, const QString
                                   {float(joint.x()), float(joint.y()), float(joint.z())});
         db.m_headings.insert(db.m_headings.end(), r.summary.headings.begin(),
                              r.summary.headings.end());
+        db.m_paths.push_back(std::move(r.summary.paths));
         db.m_motions.push_back(std::move(m));
     }
     // A stopped index run may not have stored the normaliser yet: derive it from what is here.
@@ -112,6 +113,7 @@ MotionDatabase MotionDatabase::fromMemory(std::vector<DatabaseMotion> motions,
     if (size_t(row) * kFeatureCount != features.size())
         throw std::invalid_argument(
             "MotionDatabase::fromMemory: features do not match the keyframes");
+    db.m_paths.resize(motions.size());
     db.m_motions = std::move(motions);
     db.m_features = std::move(features);
     db.m_normalizer = normalizer;

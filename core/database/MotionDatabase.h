@@ -1,6 +1,7 @@
 #pragma once
 
 #include "Result.h"
+#include "analysis/JointPaths.h"
 #include "analysis/PoseFeatures.h"
 
 #include <QString>
@@ -85,6 +86,8 @@ public:
     // The keyframe's pose in the body frame of another keyframe of its motion: turned by the
     // heading between them, as one camera in the scene saw both.
     StickPose keyframePose(int row, int referenceRow) const;
+    // Where the trail joints of a motion go (JointPaths); empty for databases made fromMemory.
+    const JointPaths &jointPaths(int motion) const { return m_paths[size_t(motion)]; }
     int motionOfKeyframe(int row) const;
     const FeatureNormalizer &normalizer() const { return m_normalizer; }
     int indexOf(const QString &path, int take = 0) const;
@@ -103,6 +106,7 @@ private:
     std::vector<int> m_frames;
     std::vector<float> m_poses; // kStickJointCount x 3 per keyframe
     std::vector<float> m_headings;
+    std::vector<JointPaths> m_paths; // one per motion
     FeatureNormalizer m_normalizer;
 };
 
