@@ -92,6 +92,8 @@ Sketch sample()
     k2.time = 2;
     k2.strokes.push_back({{point(-999999.5, 999999.99), point(0.001, -0.004)}, Pen::Body});
     k2.anyLimbs.rightArm = k2.anyLimbs.legs = true;
+    k2.trails = {{StickJoint::RightWrist, {{120.25, 80}, {160, 70.5}, {200, 90}}},
+                 {StickJoint::Pelvis, {{100, 200}, {300, 210}}}};
     SketchKeyframe k3; // nothing drawn yet
     k3.time = 2.5;
     s.keyframes = {k0, k1, k2, k3};
@@ -129,6 +131,16 @@ QString difference(const Sketch &a, const Sketch &b)
             return where + u" joints present"_qs;
         if (x.anyLimbs != y.anyLimbs)
             return where + u" any limbs"_qs;
+        if (x.trails.size() != y.trails.size())
+            return where + u" trail count"_qs;
+        for (size_t t = 0; t < x.trails.size(); ++t) {
+            if (x.trails[t].joint != y.trails[t].joint ||
+                x.trails[t].points.size() != y.trails[t].points.size())
+                return where + u" trail %1"_qs.arg(t);
+            for (size_t i = 0; i < x.trails[t].points.size(); ++i)
+                if (!nearPoint(x.trails[t].points[i], y.trails[t].points[i]))
+                    return where + u" trail %1 point %2"_qs.arg(t).arg(i);
+        }
         if (x.joints)
             for (int j = 0; j < kStickJointCount; ++j)
                 if (!nearPoint((*x.joints)[size_t(j)], (*y.joints)[size_t(j)]))
@@ -230,6 +242,11 @@ void TestSketchFile::roundTrip()
         json.constData());
     QVERIFY2(json.contains(R"("any":["right_arm","legs"])"), json.constData());
     QCOMPARE(json.count("\"any\""), 1); // only where a limb is marked
+    QVERIFY2(
+        json.contains(
+            R"("trails":[{"joint":"RightWrist","points":[[120.25,80],[160,70.5],[200,90]]},{"joint":"Pelvis","points":[[100,200],[300,210]]}])"),
+        json.constData());
+    QCOMPARE(json.count("\"trails\""), 1); // only where a trail is drawn
     // Full joints when the shoulders and hips have width, the 11 sketch joints otherwise.
     QCOMPARE(json.count("\"LeftShoulder\""), 1);
     QCOMPARE(json.count("\"Head\""), 2);
@@ -484,6 +501,25 @@ void TestSketchFile::invalidFilesNameTheProblem_data()
             three,
             R"(,"path":{"points":[[0,0],[1,0]],"pins":[{"keyframe":1,"at":0},{"keyframe":1,"at":1}]})"),
         {u"path: keyframe 1 is pinned twice"_qs});
+    row("trails not a list", withKeyframes(R"({"strokes":[],"trails":{}})"),
+        {u"keyframe 0: \"trails\" is not a list"_qs});
+    row("trail from a knee",
+        withKeyframes(R"({"strokes":[],"trails":[{"joint":"LeftKnee","points":[[0,0],[1,1]]}]})"),
+        {u"keyframe 0, trail 0: \"LeftKnee\" is no joint a trail is drawn from"_qs});
+    row("trail of one point",
+        withKeyframes(R"({"strokes":[],"trails":[{"joint":"Pelvis","points":[[0,0]]}]})"),
+        {u"keyframe 0, trail 0: no \"points\" list of at least two points"_qs});
+    row("two trails of a joint",
+        withKeyframes(R"({"strokes":[],"trails":[{"joint":"Pelvis","points":[[0,0],[1,1]]},)"
+                      R"({"joint":"Pelvis","points":[[0,0],[2,2]]}]})"),
+        {u"keyframe 0, trail 1: a second trail of Pelvis"_qs});
+    row("trail point not a pair",
+        withKeyframes(R"({"strokes":[],"trails":[{"joint":"LeftAnkle","points":[[0,0],[1]]}]})"),
+        {u"keyframe 0, trail 0, point 1: not an array of 2 numbers"_qs});
+    row("trail point far away",
+        withKeyframes(
+            R"({"strokes":[],"trails":[{"joint":"LeftAnkle","points":[[0,0],[1e9,0]]}]})"),
+        {u"keyframe 0, trail 0, point 1: coordinate"_qs, u"out of range"_qs});
     row("deeply nested", withKeyframes("", ",\"x\":" + QByteArray(5000, '[')), {u"not JSON"_qs});
 }
 

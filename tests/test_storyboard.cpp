@@ -219,7 +219,7 @@ void TestStoryboard::pinsOnTheRouteFollowTheirKeyframes()
     Storyboard board;
     Sketch sketch;
     for (const double time : {0.0, 0.5, 1.0})
-        sketch.keyframes.push_back({time, {}, {}, {}});
+        sketch.keyframes.push_back({time, {}, {}, {}, {}});
     sketch.path.points = {{0, 0}, {4, 0}};
     sketch.path.pins = {{2, 1.0}, {0, 0.25}};
     board.reset(sketch);

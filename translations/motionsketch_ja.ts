@@ -2193,6 +2193,34 @@ export options (convert, compose, export):
         <source>path: keyframe %1 is pinned twice</source>
         <translation>path: キーフレーム %1 が二度ピン留めされています</translation>
     </message>
+    <message>
+        <source>keyframe %1, trail %2, point %3</source>
+        <translation>キーフレーム %1、軌跡 %2、点 %3</translation>
+    </message>
+    <message>
+        <source>keyframe %1, trail %2</source>
+        <translation>キーフレーム %1、軌跡 %2</translation>
+    </message>
+    <message>
+        <source>keyframe %1: &quot;trails&quot; is not a list</source>
+        <translation>キーフレーム %1: &quot;trails&quot; がリストではありません</translation>
+    </message>
+    <message>
+        <source>%1: not an object with &quot;joint&quot; and &quot;points&quot;</source>
+        <translation>%1: &quot;joint&quot; と &quot;points&quot; を持つオブジェクトではありません</translation>
+    </message>
+    <message>
+        <source>%1: &quot;%2&quot; is no joint a trail is drawn from (Pelvis, LeftWrist, RightWrist, LeftAnkle or RightAnkle)</source>
+        <translation>%1: &quot;%2&quot; は軌跡を描ける関節ではありません (Pelvis、LeftWrist、RightWrist、LeftAnkle、RightAnkle のいずれか)</translation>
+    </message>
+    <message>
+        <source>%1: a second trail of %2</source>
+        <translation>%1: %2 の軌跡が 2 本目です</translation>
+    </message>
+    <message>
+        <source>%1: no &quot;points&quot; list of at least two points</source>
+        <translation>%1: 2 点以上の &quot;points&quot; リストがありません</translation>
+    </message>
 </context>
 <context>
     <name>SketchQuery</name>
@@ -4241,6 +4269,30 @@ cost %4 · frames %5</source>
     <message>
         <source>Mark limbs as any</source>
         <translation>問わない手足を設定</translation>
+    </message>
+    <message>
+        <source>Trail</source>
+        <translation>軌跡</translation>
+    </message>
+    <message>
+        <source>Draw how a hand, a foot or the pelvis moves: start the stroke on that joint and draw the way it goes (a walk&apos;s route, a hand&apos;s sweep)</source>
+        <translation>手・足・骨盤の動きを描きます: その関節からストロークを始め、動く方向へ描いてください (歩く道筋、手の振り)</translation>
+    </message>
+    <message>
+        <source>A trail starts on a hand, a foot or the pelvis: draw it from one of them</source>
+        <translation>軌跡は手・足・骨盤から始まります: そのどれかから描いてください</translation>
+    </message>
+    <message>
+        <source>Draw the figure first: a trail leaves one of its hands, feet or its pelvis</source>
+        <translation>先に人物を描いてください: 軌跡はその手・足・骨盤から出ます</translation>
+    </message>
+    <message>
+        <source>Draw trail of %1</source>
+        <translation>%1 の軌跡を描く</translation>
+    </message>
+    <message>
+        <source>Erase trail of %1</source>
+        <translation>%1 の軌跡を消す</translation>
     </message>
 </context>
 <context>

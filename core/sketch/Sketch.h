@@ -1,5 +1,6 @@
 #pragma once
 
+#include "analysis/JointPaths.h"
 #include "humanoid/StickFigure.h"
 
 #include <Eigen/Core>
@@ -71,6 +72,17 @@ struct AnyLimbs
     bool operator==(const AnyLimbs &) const = default;
 };
 
+// A motion trail (issue 25): how one joint moves around the keyframe's moment, drawn in the
+// keyframe's view as the line the joint travels along, in the direction it goes. Where the
+// drawn joint sits along it tells what is past and what is to come: a trail drawn on from the
+// hand is where the hand goes next. Joints: kTrailJoints.
+struct Trail
+{
+    StickJoint joint = StickJoint::RightWrist;
+    std::vector<Eigen::Vector2d> points; // canvas pixels, y down, in the order travelled
+    bool operator==(const Trail &) const = default;
+};
+
 struct SketchKeyframe
 {
     double time = 0; // seconds on the sketch timeline
@@ -79,6 +91,7 @@ struct SketchKeyframe
     // the search uses, and the strokes are only the picture.
     std::optional<SketchJoints> joints;
     AnyLimbs anyLimbs;
+    std::vector<Trail> trails; // at most one per joint
 };
 
 // Where the motion goes over the floor (issue 25): the route drawn on a floor plan, in metres,

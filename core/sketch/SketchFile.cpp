@@ -185,6 +185,22 @@ QByteArray SketchFile::toJson(const Sketch &sketch)
                     limbs << '"' + QByteArray(name) + '"';
             out.append(",\n \"any\":[" + limbs.join(',') + ']');
         }
+        if (!keyframe.trails.empty()) {
+            out.append(",\n \"trails\":[");
+            for (size_t t = 0; t < keyframe.trails.size(); ++t) {
+                const Trail &trail = keyframe.trails[t];
+                out.append(t == 0 ? "{\"joint\":\"" : ",{\"joint\":\"");
+                out.append(stickJointName(trail.joint).toUtf8());
+                out.append("\",\"points\":[");
+                for (size_t i = 0; i < trail.points.size(); ++i) {
+                    if (i > 0)
+                        out.append(',');
+                    appendXY(out, trail.points[i]);
+                }
+                out.append("]}");
+            }
+            out.append(']');
+        }
         out.append('}');
     }
     out.append("]");

@@ -98,10 +98,15 @@ struct SketchParser::Location
     int keyframe = -1;
     int stroke = -1;
     int point = -1;
+    int trail = -1;
     QString joint;
 
     QString text() const
     {
+        if (trail >= 0 && point >= 0)
+            return Tr::tr("keyframe %1, trail %2, point %3").arg(keyframe).arg(trail).arg(point);
+        if (trail >= 0)
+            return Tr::tr("keyframe %1, trail %2").arg(keyframe).arg(trail);
         if (!joint.isEmpty())
             return Tr::tr("keyframe %1, joint %2").arg(keyframe).arg(joint);
         if (point >= 0)
@@ -310,7 +315,57 @@ bool SketchParser::readKeyframe(const QJsonValue &value, int index, SketchKeyfra
         if (!readJoints(joints, index, *keyframe.joints))
             return false;
     }
-    return readAnyLimbs(object.value(u"any"_qs), index, keyframe.anyLimbs);
+    return readAnyLimbs(object.value(u"any"_qs), index, keyframe.anyLimbs) &&
+           readTrails(object.value(u"trails"_qs), index, keyframe.trails);
+}
+
+// "trails": [{"joint": "RightWrist", "points": [[x, y], ...]}, ...], at most one per joint.
+bool SketchParser::readTrails(const QJsonValue &value, int keyframe, std::vector<Trail> &trails)
+{
+    if (value.isUndefined())
+        return true;
+    if (!value.isArray())
+        return fail(Tr::tr("keyframe %1: \"trails\" is not a list").arg(keyframe));
+    const QJsonArray list = value.toArray();
+    for (qsizetype t = 0; t < list.size(); ++t) {
+        Location at(keyframe);
+        at.trail = int(t);
+        if (!list.at(t).isObject())
+            return fail(Tr::tr("%1: not an object with \"joint\" and \"points\"").arg(at.text()));
+        const QJsonObject object = list.at(t).toObject();
+        const QString name = object.value(u"joint"_qs).toString();
+        Trail trail;
+        int index = -1;
+        for (const StickJoint joint : kTrailJoints)
+            if (stickJointName(joint) == name) {
+                trail.joint = joint;
+                index = trailJointIndex(joint);
+            }
+        if (index < 0)
+            return fail(Tr::tr("%1: \"%2\" is no joint a trail is drawn from (Pelvis, LeftWrist, "
+                               "RightWrist, LeftAnkle or RightAnkle)")
+                            .arg(at.text(), name.left(40)));
+        for (const Trail &earlier : trails)
+            if (earlier.joint == trail.joint)
+                return fail(Tr::tr("%1: a second trail of %2").arg(at.text(), name));
+        const QJsonValue points = object.value(u"points"_qs);
+        if (!points.isArray() || points.toArray().size() < 2)
+            return fail(Tr::tr("%1: no \"points\" list of at least two points").arg(at.text()));
+        const QJsonArray array = points.toArray();
+        for (qsizetype i = 0; i < array.size(); ++i) {
+            at.point = int(i);
+            const QJsonArray xy = array.at(i).toArray();
+            if (!array.at(i).isArray() || xy.size() != 2 || !xy.at(0).isDouble() ||
+                !xy.at(1).isDouble())
+                return fail(Tr::tr("%1: not an array of 2 numbers").arg(at.text()));
+            const Eigen::Vector2d p(xy.at(0).toDouble(), xy.at(1).toDouble());
+            if (!coordinate(p.x(), at) || !coordinate(p.y(), at))
+                return false;
+            trail.points.push_back(p);
+        }
+        trails.push_back(std::move(trail));
+    }
+    return true;
 }
 
 bool SketchParser::readAnyLimbs(const QJsonValue &value, int keyframe, AnyLimbs &any)

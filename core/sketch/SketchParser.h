@@ -30,6 +30,7 @@ private:
     bool readPoint(const QJsonValue &value, const Location &at, StrokePoint &point);
     bool readJoints(const QJsonValue &value, int keyframe, SketchJoints &joints);
     bool readAnyLimbs(const QJsonValue &value, int keyframe, AnyLimbs &any);
+    bool readTrails(const QJsonValue &value, int keyframe, std::vector<Trail> &trails);
     bool readSegments(const QJsonValue &value);
     bool readPath(const QJsonValue &value);
     bool coordinate(double v, const Location &at);
