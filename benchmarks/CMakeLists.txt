@@ -49,3 +49,8 @@ target_link_libraries(bench_window PRIVATE motionsketch_gui Qt6::Test motionsket
 # Run: build/benchmarks/bench_route [DATA_DIR]
 add_executable(bench_route bench_route.cpp)
 target_link_libraries(bench_route PRIVATE motionsketch_core motionsketch_warnings)
+
+# Issue 25's motion trails: retrieval with and without a trail drawn on the query.
+# Run: build/benchmarks/bench_trails [DATA_DIR] [QUERIES_PER_CLASS]
+add_executable(bench_trails bench_trails.cpp)
+target_link_libraries(bench_trails PRIVATE motionsketch_core motionsketch_warnings)

@@ -59,6 +59,7 @@ add_library(motionsketch_core STATIC
     sketch/PoseLifter.h sketch/PoseLifter.cpp
     sketch/DrawingView.h sketch/DrawingView.cpp
     sketch/ViewAgreement.h sketch/ViewAgreement.cpp
+    sketch/TrailAgreement.h sketch/TrailAgreement.cpp
     sketch/SketchQuery.h sketch/SketchQuery.cpp
     demo/Puppet.h demo/Puppet.cpp
     demo/DemoPerformances.h demo/DemoPerformances.cpp

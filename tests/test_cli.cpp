@@ -12,6 +12,8 @@
 #include "motion/ForwardKinematics.h"
 #include "motion/Units.h"
 #include "project/ProjectFile.h"
+#include "sketch/SketchFile.h"
+#include "sketch/SketchRecognizer.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -439,6 +441,35 @@ void TestCli::searchBySketch()
         // Which clips come first is being tuned; for now the report shows them.
         qInfo("segment %d top 5: %s", int(s) + 1, qPrintable(top.join(u", "_qs)));
     }
+    QVERIFY2(!r.out.contains("trail_cost"), "no trail drawn, no trail cost");
+
+    // A trail drawn from the walker's pelvis: every result says how far it strays from it.
+    Result<Sketch> walk = SketchFile::read(sketchFile("walk_then_punch.json"));
+    QVERIFY2(walk.ok(), qPrintable(walk.error()));
+    const Result<RecognizedFigure> walker = SketchRecognizer::recognize(walk->keyframes[0].strokes);
+    QVERIFY2(walker.ok(), qPrintable(walker.error()));
+    const Eigen::Vector2d pelvis = walker->joints[toIndex(StickJoint::Pelvis)];
+    walk->keyframes[0].trails.push_back(
+        {StickJoint::Pelvis,
+         {pelvis, pelvis + Eigen::Vector2d(60, 4), pelvis + Eigen::Vector2d(120, 12)}});
+    const QString trailed = m_dir.filePath(u"walk_with_trail.json"_qs);
+    QVERIFY(SketchFile::write(*walk, trailed).ok());
+    const Run withTrail = cli({u"search"_qs, u"--db"_qs, bandai, u"--catalog"_qs, catalog,
+                               u"--sketch"_qs, trailed, u"--json"_qs, u"--top"_qs, u"10"_qs});
+    QVERIFY2(withTrail.status == 0, withTrail.err.constData());
+    const QJsonArray trailSegments =
+        QJsonDocument::fromJson(withTrail.out).object()[u"segments"_qs].toArray();
+    QCOMPARE(trailSegments.size(), 2);
+    for (const QJsonValue &x : trailSegments[0][u"results"_qs].toArray()) {
+        const double cost = x[u"trail_cost"_qs].toDouble(-1);
+        QVERIFY2(cost >= 0 && cost <= 4, withTrail.out.constData());
+    }
+    // The punch's segment has no trail.
+    for (const QJsonValue &x : trailSegments[1][u"results"_qs].toArray())
+        QVERIFY(!x.toObject().contains(u"trail_cost"_qs));
+    const Run shown = cli({u"search"_qs, u"--db"_qs, bandai, u"--catalog"_qs, catalog,
+                           u"--sketch"_qs, trailed, u"--top"_qs, u"3"_qs});
+    QVERIFY2(shown.status == 0 && shown.out.contains("  trail "), shown.out.constData());
 
     // With the database the recogniser's figures get ranked 3D readings.
     const Run lifted = cli({u"recognize"_qs, u"--sketch"_qs, sketchFile("walk_then_punch.json"),

@@ -95,10 +95,16 @@ int Cli::search(const QStringList &arguments)
             out() << QCoreApplication::translate("Cli", "segment %1:\n").arg(k + 1);
         for (const QJsonValue &v : segmentsJson[k].toObject()[u"results"_qs].toArray()) {
             const QJsonObject r = v.toObject();
-            out() << QStringLiteral("%1. %2  cost %3  frames %4-%5%6\n")
+            // The trail cost only when trails were drawn: most queries have none.
+            const QString trail =
+                r.contains(u"trail_cost"_qs)
+                    ? QStringLiteral("  trail %1").arg(r[u"trail_cost"_qs].toDouble(), 0, 'f', 3)
+                    : QString();
+            out() << QStringLiteral("%1. %2  cost %3%4  frames %5-%6%7\n")
                          .arg(r[u"rank"_qs].toInt(), 2)
                          .arg(r[u"path"_qs].toString())
                          .arg(r[u"cost"_qs].toDouble(), 0, 'f', 4)
+                         .arg(trail)
                          .arg(r[u"start_frame"_qs].toInt())
                          .arg(r[u"end_frame"_qs].toInt())
                          .arg(r.contains(u"label"_qs) ? u"  ["_qs + r[u"label"_qs].toString() + u']'

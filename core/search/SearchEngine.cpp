@@ -234,6 +234,8 @@ QJsonArray SearchEngine::toJson(const MotionDatabase &db, const std::vector<Sear
             o[u"label"_qs] = m.label;
         if (m.take > 0)
             o[u"take"_qs] = m.take;
+        if (r.trailCost >= 0)
+            o[u"trail_cost"_qs] = r.trailCost;
         list.append(o);
     }
     return list;

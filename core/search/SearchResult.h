@@ -13,6 +13,9 @@ struct SearchResult
     double cost = 0;
     int startFrame = 0, endFrame = 0;         // the matched span
     std::vector<std::pair<int, int>> matches; // (query keyframe, frame)
+    // How far the motion strays from the trails drawn on the query (TrailAgreement, 0..4,
+    // already weighed into cost); < 0 when none was drawn or the result was not looked at.
+    double trailCost = -1;
 
     // The same clip and matched span, whatever the cost: a choice found again among results.
     bool sameSpan(const SearchResult &other) const

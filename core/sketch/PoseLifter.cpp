@@ -45,18 +45,26 @@ std::vector<std::array<int, kStickJointCount>>
 PoseLifter::sideReadings(const RecognizedFigure &figure)
 {
     std::vector<std::array<int, kStickJointCount>> out;
+    for (const auto &[arms, legs] : sideSwaps(figure)) {
+        std::array<int, kStickJointCount> map;
+        for (int j = 0; j < kStickJointCount; ++j)
+            map[j] = toIndex(readingOf(static_cast<StickJoint>(j), arms, legs));
+        out.push_back(map);
+    }
+    return out;
+}
+
+std::vector<std::pair<bool, bool>> PoseLifter::sideSwaps(const RecognizedFigure &figure)
+{
+    std::vector<std::pair<bool, bool>> out;
     // Limbs not drawn look alike whichever side they are taken for.
     const bool bothArmsMissing = figure.missing[size_t(at(StickJoint::LeftWrist))] &&
                                  figure.missing[size_t(at(StickJoint::RightWrist))];
     const bool bothLegsMissing = figure.missing[size_t(at(StickJoint::LeftAnkle))] &&
                                  figure.missing[size_t(at(StickJoint::RightAnkle))];
     for (int arms = 0; arms < (figure.armSidesKnown || bothArmsMissing ? 1 : 2); ++arms)
-        for (int legs = 0; legs < (figure.legSidesKnown || bothLegsMissing ? 1 : 2); ++legs) {
-            std::array<int, kStickJointCount> map;
-            for (int j = 0; j < kStickJointCount; ++j)
-                map[j] = toIndex(readingOf(static_cast<StickJoint>(j), arms, legs));
-            out.push_back(map);
-        }
+        for (int legs = 0; legs < (figure.legSidesKnown || bothLegsMissing ? 1 : 2); ++legs)
+            out.emplace_back(arms == 1, legs == 1);
     return out;
 }
 

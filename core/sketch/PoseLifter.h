@@ -50,6 +50,8 @@ public:
     // For each of those readings, those joints (indices into kSketchJoints): a fit takes their
     // share out of the projection's norm too. None for a whole figure.
     static std::vector<std::vector<int>> sideHiddenJoints(const RecognizedFigure &figure);
+    // For each of those readings, whether it swaps the drawn arms and the drawn legs.
+    static std::vector<std::pair<bool, bool>> sideSwaps(const RecognizedFigure &figure);
 
     int exampleCount() const { return int(m_examples.size()); }
 

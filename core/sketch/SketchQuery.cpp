@@ -1,5 +1,6 @@
 #include "sketch/SketchQuery.h"
 
+#include "sketch/TrailAgreement.h"
 #include "sketch/ViewAgreement.h"
 
 #include <QCoreApplication>
@@ -117,6 +118,7 @@ bool SketchQuery::sameQueries(const Sketch &a, const Sketch &b)
         return false;
     for (size_t k = 0; k < a.keyframes.size(); ++k)
         if (a.keyframes[k].time != b.keyframes[k].time ||
+            a.keyframes[k].trails != b.keyframes[k].trails ||
             !sameDrawing(a.keyframes[k], b.keyframes[k]))
             return false;
     return true;
@@ -154,7 +156,11 @@ Result<std::vector<Query>> SketchQuery::queries(const Sketch &sketch, const Pose
         Query query;
         std::vector<RecognizedFigure> figures;
         std::vector<double> floors;
+        std::vector<std::vector<Trail>> trails;
+        bool anyTrail = false;
         for (const int k : read[s]) {
+            trails.push_back(sketch.keyframes[size_t(k)].trails);
+            anyTrail = anyTrail || !trails.back().empty();
             query.keyframes.push_back({sketch.keyframes[size_t(k)].time, all[size_t(k)].hypotheses,
                                        all[size_t(k)].drawnPose()});
             figures.push_back(*all[size_t(k)].figure);
@@ -175,12 +181,29 @@ Result<std::vector<Query>> SketchQuery::queries(const Sketch &sketch, const Pose
                                   .arg(s + 1)
                                   .arg(why));
         }
-        if (options.lift && options.viewAgreement)
-            query.rescore = [agreement = std::make_shared<const ViewAgreement>(figures, floors)](
-                                const MotionDatabase &database,
-                                std::vector<SearchResult> &results) {
-                agreement->rescore(database, results);
+        if (options.lift && options.viewAgreement) {
+            std::shared_ptr<const TrailAgreement> trailAgreement;
+            if (anyTrail && options.trails)
+                trailAgreement = std::make_shared<const TrailAgreement>(trails, figures);
+            // A trail is drawn looking down on where the body goes (a route seen from below
+            // the floor is drawn by no one), and only that tells a turn to the left from its
+            // mirror image, a turn to the right seen from below (bench_trails).
+            query.rescore = [agreement = std::make_shared<const ViewAgreement>(
+                                 figures, floors, trailAgreement != nullptr),
+                             trailAgreement](const MotionDatabase &database,
+                                             std::vector<SearchResult> &results) {
+                const std::vector<ViewAgreement::Judgement> judged =
+                    agreement->judge(database, results);
+                for (size_t i = 0; i < results.size(); ++i) {
+                    results[i].cost += ViewAgreement::kWeight * judged[i].cost;
+                    if (trailAgreement && !trailAgreement->empty()) {
+                        results[i].trailCost =
+                            trailAgreement->cost(database, results[i], judged[i].seen);
+                        results[i].cost += TrailAgreement::kWeight * results[i].trailCost;
+                    }
+                }
             };
+        }
         queries.push_back(std::move(query));
     }
     if (readings)

@@ -30,6 +30,7 @@ struct SketchQueryOptions
     bool lift = true;          // false: 2D features of the flat drawing (the benchmark's baseline)
     int excludeMotion = -1;    // keep this motion's poses out of the lifter (leave-one-out)
     bool viewAgreement = true; // re-rank the best results by ViewAgreement (lifted queries)
+    bool trails = true;        // ... and by the trails drawn (TrailAgreement), with it
 };
 
 // Readings made of a sketch before: a keyframe drawn exactly so again need not be read again
@@ -56,10 +57,12 @@ public:
     static std::vector<std::vector<int>>
     readKeyframes(const Sketch &sketch, const std::vector<KeyframeReading> &readings);
 
-    // Whether a keyframe is drawn exactly as another (strokes, placed joints, "any" limbs).
+    // Whether a keyframe's figure is drawn exactly as another's (strokes, placed joints, "any"
+    // limbs): read alike, whatever trails it has.
     static bool sameDrawing(const SketchKeyframe &a, const SketchKeyframe &b);
     // Whether two sketches ask the same searches: their keyframes drawn alike at the same
-    // times, in the same segments (the route on the floor is no part of a query).
+    // times with the same trails, in the same segments (the route on the floor is no part of a
+    // query).
     static bool sameQueries(const Sketch &a, const Sketch &b);
 
     // earlier: readings to take for keyframes drawn as one of its keyframes was (the same

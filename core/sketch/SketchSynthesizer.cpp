@@ -372,6 +372,32 @@ Stroke SketchSynthesizer::drawLine(const std::vector<Eigen::Vector2d> &vertices,
     return hand.line({vertices, false, false});
 }
 
+Trail SketchSynthesizer::drawTrail(StickJoint joint, const std::vector<Eigen::Vector3d> &path,
+                                   const SketchCamera &camera, const SynthesisedKeyframe &figure)
+{
+    // Where the figure was put and how large (draw() may place it smaller or off centre).
+    StickPose points;
+    points.fill(Eigen::Vector3d::Zero());
+    const SketchJoints plain = projected(points, camera, 0);
+    const Vec2 pelvis = figure.joints[toIndex(S::Pelvis)];
+    const double scale =
+        camera.figureHeight != 0 ? figure.figureHeight / std::abs(camera.figureHeight) : 1;
+    Trail trail;
+    trail.joint = joint;
+    PlannedLine line{{}, false, false};
+    for (const Eigen::Vector3d &p : path) {
+        points[toIndex(S::Neck)] = p; // any joint but the head (which projected() moves)
+        const Vec2 at = projected(points, camera, 0)[toIndex(S::Neck)];
+        line.vertices.push_back(pelvis + scale * (at - plain[toIndex(S::Pelvis)]));
+    }
+    if (line.vertices.size() < 2)
+        return trail;
+    Hand hand(m_random, m_style, figure.figureHeight);
+    for (const StrokePoint &point : hand.line(line).points)
+        trail.points.push_back(point.position);
+    return trail;
+}
+
 Stroke SketchSynthesizer::drawLoop(const Eigen::Vector2d &centre, double radius, double size)
 {
     Hand hand(m_random, m_style, size);

@@ -90,6 +90,12 @@ public:
     SynthesisedKeyframe draw(const StickPose &bodyPose, const SketchCamera &camera,
                              LimbsLeftOut leftOut = {});
 
+    // A motion trail of joint as this hand draws it (issue 25): path, the points the joint
+    // passes through in order, in the frame of the pose draw() drew as `figure` (pelvis at the
+    // origin), projected as that figure was placed on the canvas.
+    Trail drawTrail(StickJoint joint, const std::vector<Eigen::Vector3d> &path,
+                    const SketchCamera &camera, const SynthesisedKeyframe &figure);
+
     // A line through `vertices` and a closed loop, by the same hand, for drawings that are no
     // figure (a house, a letter, a scribble); size: the drawing's height in pixels, to which
     // the hand's imperfections are in proportion.

@@ -14,6 +14,12 @@ using Eigen::Vector3d;
 
 namespace {
 
+const std::vector<DrawingView> &viewsFromAbove()
+{
+    static const std::vector<DrawingView> all = DrawingView::ring(48, {0.0, 0.17, 0.35, 0.52});
+    return all;
+}
+
 const std::vector<DrawingView> &views()
 {
     // Finer than the lifter's: only a few poses are compared here, and the view is the point.
@@ -34,7 +40,8 @@ int rowOfFrame(const DatabaseMotion &motion, int frame)
 } // namespace
 
 ViewAgreement::ViewAgreement(const std::vector<RecognizedFigure> &drawings,
-                             const std::vector<double> &floors)
+                             const std::vector<double> &floors, bool fromAbove)
+    : m_fromAbove(fromAbove)
 {
     for (size_t i = 0; i < drawings.size(); ++i)
         m_floors.push_back(std::max(kMinFloor, i < floors.size() ? floors[i] : 0.0));
@@ -42,8 +49,9 @@ ViewAgreement::ViewAgreement(const std::vector<RecognizedFigure> &drawings,
         std::vector<Drawing> readings;
         const std::vector<PoseLifter::SideDrawing> sides = PoseLifter::sideDrawings(figure);
         const std::vector<std::vector<int>> hidden = PoseLifter::sideHiddenJoints(figure);
+        const std::vector<std::pair<bool, bool>> swaps = PoseLifter::sideSwaps(figure);
         for (size_t r = 0; r < sides.size(); ++r) {
-            Drawing d{sides[r], hidden[r]};
+            Drawing d{sides[r], hidden[r], swaps[r].first, swaps[r].second};
             double norm = 0;
             for (const Vector2d &p : d.joints)
                 norm += p.squaredNorm();
@@ -79,6 +87,7 @@ ViewAgreement::Fits ViewAgreement::fits(const MotionDatabase &database,
         const std::vector<Drawing> *readings;
         std::array<Vector3d, kSketchJointCount> pose; // pelvis at the origin
         double floor;
+        Seen seen;
     };
     std::vector<Matched> matched;
     std::vector<bool> inResult(m_drawings.size(), false);
@@ -95,7 +104,10 @@ ViewAgreement::Fits ViewAgreement::fits(const MotionDatabase &database,
         if (firstRow < 0)
             firstRow = row;
         const StickPose pose = asDrawn(database.keyframePose(row, firstRow));
-        Matched m{&m_drawings[size_t(keyframe)], {}, m_floors[size_t(keyframe)]};
+        Matched m{&m_drawings[size_t(keyframe)], {}, m_floors[size_t(keyframe)], {}};
+        m.seen.keyframe = keyframe;
+        m.seen.frame = frame;
+        m.seen.referenceRow = firstRow;
         for (int k = 0; k < kSketchJointCount; ++k)
             m.pose[k] = pose[toIndex(kSketchJoints[k])] - pose[toIndex(StickJoint::Pelvis)];
         matched.push_back(m);
@@ -104,11 +116,16 @@ ViewAgreement::Fits ViewAgreement::fits(const MotionDatabase &database,
     for (size_t i = 0; i < m_drawings.size(); ++i)
         if (!inResult[i])
             unmatched += kUnmatched / m_floors[i];
-    const std::vector<DrawingView> &ring = views();
+    const std::vector<DrawingView> &ring = m_fromAbove ? viewsFromAbove() : views();
     std::vector<double> together(ring.size(), 0.0);
+    // The reading each keyframe is best seen under from each view.
+    std::vector<std::vector<int>> readingFrom(matched.size(), std::vector<int>(ring.size(), 0));
+    Fits out;
     double apart = 0;
-    for (const Matched &m : matched) {
+    for (size_t i = 0; i < matched.size(); ++i) {
+        const Matched &m = matched[i];
         double alone = 1e30;
+        Seen best = m.seen;
         for (size_t v = 0; v < ring.size(); ++v) {
             const DrawingView &view = ring[v];
             std::array<Vector2d, kSketchJointCount> projected;
@@ -119,7 +136,8 @@ ViewAgreement::Fits ViewAgreement::fits(const MotionDatabase &database,
             }
             // 1 - cos^2 of the angle between drawing and projection, as the lifter measures.
             double residual = 1;
-            for (const Drawing &d : *m.readings) {
+            for (size_t r = 0; r < m.readings->size(); ++r) {
+                const Drawing &d = (*m.readings)[r];
                 double norm = total;
                 for (const int k : d.hidden)
                     norm -= projected[size_t(k)].squaredNorm();
@@ -128,19 +146,39 @@ ViewAgreement::Fits ViewAgreement::fits(const MotionDatabase &database,
                 double dot = 0;
                 for (int k = 0; k < kSketchJointCount; ++k)
                     dot += d.joints[k].dot(projected[k]);
-                if (dot > 0)
-                    residual = std::min(residual, 1 - dot * dot / norm);
+                if (dot > 0 && 1 - dot * dot / norm < residual) {
+                    residual = 1 - dot * dot / norm;
+                    readingFrom[i][v] = int(r);
+                }
             }
             // In units of the drawing's own floor: a rough drawing, which no pose fits well,
             // says less about which pose it is than a neat one.
             together[v] += residual / m.floor;
-            alone = std::min(alone, residual / m.floor);
+            if (residual / m.floor < alone) {
+                alone = residual / m.floor;
+                best.view = view;
+                best.swapArms = (*m.readings)[size_t(readingFrom[i][v])].swapArms;
+                best.swapLegs = (*m.readings)[size_t(readingFrom[i][v])].swapLegs;
+            }
         }
         apart += alone;
+        out.seenInEach.push_back(best);
     }
     const double keyframes = double(m_drawings.size());
-    const double one = matched.empty() ? 0 : *std::min_element(together.begin(), together.end());
-    return {(one + unmatched) / keyframes, (apart + unmatched) / keyframes};
+    const auto oneView = std::min_element(together.begin(), together.end());
+    const double one = matched.empty() ? 0 : *oneView;
+    for (size_t i = 0; i < matched.size(); ++i) {
+        Seen seen = matched[i].seen;
+        const size_t v = size_t(oneView - together.begin());
+        const Drawing &d = (*matched[i].readings)[size_t(readingFrom[i][v])];
+        seen.view = ring[v];
+        seen.swapArms = d.swapArms;
+        seen.swapLegs = d.swapLegs;
+        out.seenInOne.push_back(seen);
+    }
+    out.oneView = (one + unmatched) / keyframes;
+    out.eachView = (apart + unmatched) / keyframes;
+    return out;
 }
 
 bool ViewAgreement::drawnFromOneView(const std::vector<Fits> &best)
@@ -153,8 +191,8 @@ bool ViewAgreement::drawnFromOneView(const std::vector<Fits> &best)
     return closest <= kCutRatio;
 }
 
-void ViewAgreement::rescore(const MotionDatabase &database,
-                            std::vector<SearchResult> &results) const
+std::vector<ViewAgreement::Judgement>
+ViewAgreement::judge(const MotionDatabase &database, const std::vector<SearchResult> &results) const
 {
     std::vector<Fits> all;
     for (const SearchResult &r : results)
@@ -165,8 +203,19 @@ void ViewAgreement::rescore(const MotionDatabase &database,
     const std::vector<Fits> best(all.begin(),
                                  all.begin() + std::min<ptrdiff_t>(ptrdiff_t(all.size()), kJudges));
     const bool oneView = drawnFromOneView(best);
+    std::vector<Judgement> judged;
+    for (Fits &f : all)
+        judged.push_back(oneView ? Judgement{f.oneView, std::move(f.seenInOne)}
+                                 : Judgement{f.eachView, std::move(f.seenInEach)});
+    return judged;
+}
+
+void ViewAgreement::rescore(const MotionDatabase &database,
+                            std::vector<SearchResult> &results) const
+{
+    const std::vector<Judgement> judged = judge(database, results);
     for (size_t i = 0; i < results.size(); ++i)
-        results[i].cost += kWeight * (oneView ? all[i].oneView : all[i].eachView);
+        results[i].cost += kWeight * judged[i].cost;
 }
 
 } // namespace ms

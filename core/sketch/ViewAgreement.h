@@ -1,6 +1,7 @@
 #pragma once
 
 #include "search/SearchResult.h"
+#include "sketch/DrawingView.h"
 #include "sketch/Sketch.h"
 #include "sketch/SketchRecognizer.h"
 
@@ -32,7 +33,10 @@ class ViewAgreement
 public:
     // drawings[i]: query keyframe i's figure; floors[i]: the least residual any database pose
     // seen from any view reaches on it (the lifter's best fit), the drawing's own roughness.
-    ViewAgreement(const std::vector<RecognizedFigure> &drawings, const std::vector<double> &floors);
+    // fromAbove: only views from above or level are considered (a query with trails: an
+    // orthographic drawing seen from below is the mirror image of one seen from above).
+    ViewAgreement(const std::vector<RecognizedFigure> &drawings, const std::vector<double> &floors,
+                  bool fromAbove = false);
 
     // Mean over the query keyframes of the shape residual (0..1) of each drawing against its
     // matched pose, divided by the drawing's floor, all seen from the one view that explains
@@ -43,13 +47,32 @@ public:
     // cuts to another camera between keyframes.
     double costFromEachView(const MotionDatabase &database, const SearchResult &result) const;
 
-    // Adds kWeight times cost() to each result's cost (Query::rescore), or costFromEachView()
-    // when the best kJudges results say the drawings were made from several cameras.
+    // How one query keyframe's matched pose is seen: from which view and under which
+    // left/right reading of its drawing (what a trail drawn from a joint is compared in).
+    struct Seen
+    {
+        int keyframe = -1;     // in the query
+        int frame = 0;         // the matched frame of the result's motion
+        int referenceRow = -1; // the keyframe whose body frame the scene is turned to
+        DrawingView view;
+        bool swapArms = false, swapLegs = false;
+    };
+    struct Judgement
+    {
+        double cost = 0;        // cost() or costFromEachView()
+        std::vector<Seen> seen; // each matched keyframe, as that cost saw it
+    };
+    // For each result, cost() with its views, or costFromEachView() when the best kJudges
+    // results say the drawings were made from several cameras.
+    std::vector<Judgement> judge(const MotionDatabase &database,
+                                 const std::vector<SearchResult> &results) const;
+    // Adds kWeight times the judged cost to each result's cost (Query::rescore).
     void rescore(const MotionDatabase &database, std::vector<SearchResult> &results) const;
 
     struct Fits
     {
         double oneView = 0, eachView = 0;
+        std::vector<Seen> seenInOne, seenInEach;
     };
     // Whether results that fit as `best` do were drawn from one camera: one of them fits one
     // view for all its keyframes no more than kCutRatio times worse than a view each. (A
@@ -85,9 +108,11 @@ private:
     {
         std::array<Eigen::Vector2d, kSketchJointCount> joints;
         std::vector<int> hidden;
+        bool swapArms = false, swapLegs = false;
     };
     std::vector<std::vector<Drawing>> m_drawings;
     std::vector<double> m_floors;
+    bool m_fromAbove = false;
 };
 
 } // namespace ms

@@ -1,0 +1,147 @@
+#include "sketch/TrailAgreement.h"
+
+#include "database/MotionDatabase.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ms {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+namespace {
+
+// The share of the polyline's length before the point of it nearest to p.
+double shareBefore(const std::vector<Vector2d> &line, const Vector2d &p)
+{
+    double length = 0, best = 1e300, before = 0;
+    for (size_t i = 0; i + 1 < line.size(); ++i) {
+        const Vector2d a = line[i], d = line[i + 1] - line[i];
+        const double segment = d.norm();
+        const double t =
+            segment > 0 ? std::clamp((p - a).dot(d) / (segment * segment), 0.0, 1.0) : 0.0;
+        const double distance = (a + t * d - p).squaredNorm();
+        if (distance < best) {
+            best = distance;
+            before = length + t * segment;
+        }
+        length += segment;
+    }
+    return length > 0 ? before / length : 0.0;
+}
+
+} // namespace
+
+std::vector<Vector2d> TrailAgreement::shape(const std::vector<Vector2d> &line, double leastSpread)
+{
+    if (line.size() < 2)
+        return {};
+    std::vector<double> along{0};
+    for (size_t i = 1; i < line.size(); ++i)
+        along.push_back(along.back() + (line[i] - line[i - 1]).norm());
+    std::vector<Vector2d> out;
+    size_t segment = 0;
+    for (int k = 0; k < kPoints; ++k) {
+        const double s = along.back() * k / (kPoints - 1);
+        while (segment + 2 < line.size() && along[segment + 1] < s)
+            ++segment;
+        const double span = along[segment + 1] - along[segment];
+        const double t = span > 0 ? std::clamp((s - along[segment]) / span, 0.0, 1.0) : 0.0;
+        out.push_back((1 - t) * line[segment] + t * line[segment + 1]);
+    }
+    Vector2d centre = Vector2d::Zero();
+    for (const Vector2d &p : out)
+        centre += p;
+    centre /= double(out.size());
+    double spread = 0;
+    for (Vector2d &p : out) {
+        p -= centre;
+        spread += p.squaredNorm();
+    }
+    spread = std::max(std::sqrt(spread / double(out.size())), leastSpread);
+    for (Vector2d &p : out)
+        p /= spread;
+    return out;
+}
+
+TrailAgreement::TrailAgreement(const std::vector<std::vector<Trail>> &trails,
+                               const std::vector<RecognizedFigure> &figures)
+{
+    for (size_t k = 0; k < trails.size() && k < figures.size(); ++k) {
+        const RecognizedFigure &figure = figures[k];
+        for (const Trail &trail : trails[k]) {
+            if (trailJointIndex(trail.joint) < 0 || trail.points.size() < 2)
+                continue;
+            std::vector<Vector2d> upward;
+            for (const Vector2d &p : trail.points)
+                upward.emplace_back(p.x(), -p.y());
+            DrawnTrail drawn;
+            drawn.keyframe = int(k);
+            drawn.joint = trail.joint;
+            drawn.shape = shape(upward, kLeastSpread * std::max(1.0, figure.figureHeight));
+            // A joint the figure does not draw (a partial figure's) has no place on its trail:
+            // the trail is taken as where it goes.
+            const size_t joint = size_t(toIndex(trail.joint));
+            drawn.before =
+                figure.missing[joint] ? 0.0 : shareBefore(trail.points, figure.joints[joint]);
+            m_trails.push_back(std::move(drawn));
+        }
+    }
+}
+
+double TrailAgreement::cost(const MotionDatabase &database, const SearchResult &result,
+                            const std::vector<ViewAgreement::Seen> &seen) const
+{
+    if (m_trails.empty())
+        return 0;
+    double total = 0;
+    for (const DrawnTrail &trail : m_trails) {
+        const auto it = std::find_if(seen.begin(), seen.end(), [&](const ViewAgreement::Seen &s) {
+            return s.keyframe == trail.keyframe;
+        });
+        total += it == seen.end() ? kUnmatched : costOf(database, result, trail, *it);
+    }
+    return total / double(m_trails.size());
+}
+
+double TrailAgreement::costOf(const MotionDatabase &database, const SearchResult &result,
+                              const DrawnTrail &trail, const ViewAgreement::Seen &seen) const
+{
+    const JointPaths &paths = database.jointPaths(result.motion);
+    const int joint = trailJointIndex(readingOf(trail.joint, seen.swapArms, seen.swapLegs));
+    if (paths.empty() || joint < 0 || seen.referenceRow < 0)
+        return kUnmatched;
+    // The scene as the matched poses stand in it: the world turned by the heading of the
+    // keyframe whose body frame ViewAgreement judged in (MotionDatabase::keyframePose).
+    const double heading = database.keyframeHeading(seen.referenceRow);
+    const Vector3d left(std::cos(heading), 0, -std::sin(heading));
+    const Vector3d forward(std::sin(heading), 0, std::cos(heading));
+    const double fps = database.motion(result.motion).fps;
+    const double now = seen.frame / fps;
+    // How long the trail lasts is not drawn: each of kSpans, and up to where the result
+    // matched the next keyframe (a trail drawn on a keyframe often leads to the next one).
+    std::vector<double> spans(std::begin(kSpans), std::end(kSpans));
+    for (const auto &[keyframe, frame] : result.matches)
+        if (keyframe == trail.keyframe + 1 && frame > seen.frame)
+            spans.push_back(std::min(kLongestSpan, (frame - seen.frame) / fps));
+    double best = 4;
+    for (const double span : spans) {
+        std::vector<Vector2d> line;
+        constexpr int kSteps = 2 * kPoints;
+        for (int i = 0; i <= kSteps; ++i) {
+            const double t = now + span * (double(i) / kSteps - trail.before);
+            const Vector3d world = paths.at(t, joint);
+            const Vector3d scene(left.dot(world), world.y(), forward.dot(world));
+            line.emplace_back(seen.view.right.dot(scene), seen.view.up.dot(scene));
+        }
+        const std::vector<Vector2d> path = shape(line, kLeastSpread);
+        double distance = 0;
+        for (int k = 0; k < kPoints; ++k)
+            distance += (path[size_t(k)] - trail.shape[size_t(k)]).squaredNorm();
+        best = std::min(best, distance / kPoints);
+    }
+    return best;
+}
+
+} // namespace ms

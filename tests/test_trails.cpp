@@ -1,0 +1,233 @@
+// Motion trails (issue 25): the shape a drawn trail is compared by, and a trail drawn on a
+// walk's keyframe telling a turn to the left from a turn to the right, which the poses alone
+// do not.
+
+#include "TestData.h"
+#include "analysis/JointPaths.h"
+#include "database/MotionDatabase.h"
+#include "database/MotionIndexer.h"
+#include "search/SearchEngine.h"
+#include "sketch/SketchQuery.h"
+#include "sketch/SketchSynthesizer.h"
+#include "sketch/TrailAgreement.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+using namespace ms;
+
+class TestTrails : public QObject
+{
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void aShapeIsFreeOfPlaceAndSizeButNotOfDirection();
+    void everyMotionKeepsItsJointPaths();
+    void aTrailDrawnTheOtherWayRoundChangesTheRanking();
+
+private:
+    struct Ranking
+    {
+        int sameTurn = 0;        // results in the top 5 that turn as the source does
+        double sameTurnCost = 0; // mean trail cost of those results among the top 10
+        bool allHaveTrailCost = true;
+    };
+    // The source's keyframes at a third and two thirds of it, drawn from a camera looking
+    // down; with a trail of the pelvis from the first to the second (reversed: drawn from its
+    // end), or none.
+    Ranking ranked(int source, std::optional<bool> reversed);
+
+    QTemporaryDir m_dir;
+    std::optional<MotionDatabase> m_db;
+    std::unique_ptr<PoseLifter> m_lifter;
+};
+
+void TestTrails::initTestCase()
+{
+    QStringList turns[2];
+    for (const QString &file : test::bandaiFiles()) {
+        const QString name = QFileInfo(file).fileName();
+        if (name.startsWith(u"dataset-2_walk-turn-left_"_qs))
+            turns[0] << file;
+        else if (name.startsWith(u"dataset-2_walk-turn-right_"_qs))
+            turns[1] << file;
+    }
+    if (turns[0].isEmpty() || turns[1].isEmpty())
+        return;
+    const QString folder = m_dir.filePath(u"library"_qs);
+    QVERIFY(QDir().mkpath(folder));
+    // Ten of each, from every style the captures have.
+    for (const QStringList &files : turns)
+        for (qsizetype i = 0; i < 10; ++i) {
+            const QString &file = files[i * files.size() / 10];
+            QVERIFY(QFile::copy(file, folder + u'/' + QFileInfo(file).fileName()));
+        }
+    IndexOptions options;
+    options.labelPattern = u"^dataset-\\d+_(?<label>[^_]+)_"_qs;
+    const Result<IndexSummary> indexed = MotionIndexer::index(folder, options);
+    QVERIFY2(indexed.ok(), qPrintable(indexed.error()));
+    Result<MotionDatabase> db = MotionDatabase::open(folder);
+    QVERIFY2(db.ok(), qPrintable(db.error()));
+    QCOMPARE(db->motionCount(), 20);
+    m_db = std::move(*db);
+    m_lifter = std::make_unique<PoseLifter>(*m_db);
+}
+
+// A trail is compared by its shape: wherever it is drawn and however large, but in the
+// direction it was drawn.
+void TestTrails::aShapeIsFreeOfPlaceAndSizeButNotOfDirection()
+{
+    std::vector<Eigen::Vector2d> arc, moved, reversed;
+    for (int i = 0; i <= 20; ++i) {
+        const double a = std::numbers::pi * i / 20;
+        arc.emplace_back(std::cos(a), std::sin(a));
+        moved.emplace_back(300 + 80 * std::cos(a), 40 + 80 * std::sin(a));
+    }
+    reversed.assign(arc.rbegin(), arc.rend());
+    const auto distance = [](const std::vector<Eigen::Vector2d> &a,
+                             const std::vector<Eigen::Vector2d> &b) {
+        const std::vector<Eigen::Vector2d> p = TrailAgreement::shape(a, 1e-3);
+        const std::vector<Eigen::Vector2d> q = TrailAgreement::shape(b, 1e-3);
+        double d = 0;
+        for (size_t k = 0; k < p.size(); ++k)
+            d += (p[k] - q[k]).squaredNorm();
+        return d / double(p.size());
+    };
+    QCOMPARE(TrailAgreement::shape(arc, 1e-3).size(), size_t(TrailAgreement::kPoints));
+    QVERIFY(distance(arc, moved) < 1e-9);
+    QVERIFY2(distance(arc, reversed) > 1.0, qPrintable(QString::number(distance(arc, reversed))));
+    // A joint that hardly moves is a point, not a trail blown up to any size.
+    std::vector<Eigen::Vector2d> still;
+    for (int i = 0; i <= 20; ++i)
+        still.emplace_back(1e-4 * std::cos(i), 1e-4 * std::sin(i));
+    for (const Eigen::Vector2d &p : TrailAgreement::shape(still, 0.05))
+        QVERIFY(p.norm() < 0.01);
+    QVERIFY(TrailAgreement::shape({{1, 1}}, 0.05).empty());
+}
+
+// The index keeps where the hands, feet and pelvis of every motion go, at JointPaths::kRate:
+// a walk's pelvis travels, its start at the origin.
+void TestTrails::everyMotionKeepsItsJointPaths()
+{
+    if (!m_db)
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    for (int i = 0; i < m_db->motionCount(); ++i) {
+        const DatabaseMotion &m = m_db->motion(i);
+        const JointPaths &paths = m_db->jointPaths(i);
+        QCOMPARE(paths.sampleCount(),
+                 int(std::floor((m.frames - 1) / m.fps * JointPaths::kRate)) + 1);
+        QVERIFY(paths.at(0, 0).norm() < 1e-6);
+        const Eigen::Vector3d end = paths.at(1e9, 0);
+        QVERIFY2(Eigen::Vector2d(end.x(), end.z()).norm() > 1.0,
+                 qPrintable(m.name)); // more than a body height walked
+    }
+}
+
+TestTrails::Ranking TestTrails::ranked(int source, std::optional<bool> reversed)
+{
+    const DatabaseMotion &m = m_db->motion(source);
+    const JointPaths &paths = m_db->jointPaths(source);
+    SketchCamera camera;
+    camera.yaw = 0.7;
+    camera.pitch = 20 * std::numbers::pi / 180;
+    SketchSynthesizer hand(quint32(40 + source));
+    const int n = int(m.keyframes.size());
+    const int rows[2] = {m.firstKeyframe + n / 3, m.firstKeyframe + 2 * n / 3};
+    Sketch sketch;
+    for (int c = 0; c < 2; ++c) {
+        SketchKeyframe keyframe;
+        keyframe.time = m.keyframes[size_t(rows[c] - m.firstKeyframe)] / m.fps;
+        const SynthesisedKeyframe drawn = hand.draw(m_db->keyframePose(rows[c], rows[0]), camera);
+        keyframe.strokes = drawn.strokes;
+        if (c == 0 && reversed) {
+            const double t0 = keyframe.time;
+            const double t1 = m.keyframes[size_t(rows[1] - m.firstKeyframe)] / m.fps;
+            const double heading = m_db->keyframeHeading(rows[0]);
+            const Eigen::Vector3d left(std::cos(heading), 0, -std::sin(heading));
+            const Eigen::Vector3d forward(std::sin(heading), 0, std::cos(heading));
+            std::vector<Eigen::Vector3d> path;
+            for (int i = 0; i <= 24; ++i) {
+                const Eigen::Vector3d d = paths.at(t0 + (t1 - t0) * i / 24, 0) - paths.at(t0, 0);
+                path.emplace_back(left.dot(d), d.y(), forward.dot(d));
+            }
+            Trail trail = hand.drawTrail(StickJoint::Pelvis, path, camera, drawn);
+            if (*reversed)
+                std::reverse(trail.points.begin(), trail.points.end());
+            keyframe.trails.push_back(trail);
+        }
+        sketch.keyframes.push_back(keyframe);
+    }
+    SketchQueryOptions read;
+    read.excludeMotion = source;
+    const Result<std::vector<Query>> queries = SketchQuery::queries(sketch, *m_lifter, read);
+    Ranking out;
+    if (!queries) {
+        qWarning("%s", qPrintable(queries.error()));
+        return out;
+    }
+    SearchOptions options;
+    options.exclude = {m.path};
+    options.top = 10;
+    const std::vector<SearchResult> results =
+        SearchEngine::search(*m_db, queries->front(), options);
+    int same = 0;
+    for (size_t r = 0; r < results.size(); ++r) {
+        const bool sameTurn = m_db->motion(results[r].motion).label == m.label;
+        out.allHaveTrailCost =
+            out.allHaveTrailCost && (results[r].trailCost >= 0) == bool(reversed);
+        if (r < 5 && sameTurn)
+            ++out.sameTurn;
+        if (sameTurn) {
+            out.sameTurnCost += results[r].trailCost;
+            ++same;
+        }
+    }
+    out.sameTurnCost /= std::max(1, same);
+    return out;
+}
+
+// Drawn as it went, the pelvis's trail brings the clips that turn the same way up; drawn the
+// other way round, it is the route of a turn the other way travelled backwards, and those
+// clips fall.
+void TestTrails::aTrailDrawnTheOtherWayRoundChangesTheRanking()
+{
+    if (!m_db)
+        QSKIP("motion data not found: run ../shared/data/unpack.sh or set MOTIONSKETCH_DATA");
+    int poseOnly = 0, withTrail = 0, reversed = 0, sources = 0;
+    double costAsDrawn = 0, costReversed = 0;
+    for (int source = 0; source < m_db->motionCount(); source += 3) {
+        const Ranking none = ranked(source, std::nullopt);
+        const Ranking asDrawn = ranked(source, false);
+        const Ranking backwards = ranked(source, true);
+        QVERIFY(none.allHaveTrailCost && asDrawn.allHaveTrailCost && backwards.allHaveTrailCost);
+        poseOnly += none.sameTurn;
+        withTrail += asDrawn.sameTurn;
+        reversed += backwards.sameTurn;
+        costAsDrawn += asDrawn.sameTurnCost;
+        costReversed += backwards.sameTurnCost;
+        ++sources;
+    }
+    const QString report = u"%1 sources, of their top 5 turning the same way: pose only %2, with "
+                           u"the trail %3, reversed %4; trail cost of those %5 as drawn, %6 "
+                           u"reversed"_qs.arg(sources)
+                               .arg(poseOnly)
+                               .arg(withTrail)
+                               .arg(reversed)
+                               .arg(costAsDrawn / sources, 0, 'f', 3)
+                               .arg(costReversed / sources, 0, 'f', 3);
+    qInfo("%s", qPrintable(report));
+    // 7 sources: pose only 15, with the trail 16, reversed 13; trail costs 0.454 and 2.403.
+    QVERIFY2(withTrail >= poseOnly, qPrintable(report));
+    QVERIFY2(reversed < withTrail, qPrintable(report));
+    QVERIFY2(costReversed > 2 * costAsDrawn, qPrintable(report));
+}
+
+QTEST_GUILESS_MAIN(TestTrails)
+#include "test_trails.moc"
