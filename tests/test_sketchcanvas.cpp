@@ -418,6 +418,85 @@ private slots:
         m_canvas->setStoryboard(nullptr); // before the storyboard goes
     }
 
+    // The trail tool: a stroke from a hand says how that hand moves. It is no stroke of the
+    // figure (the reading stays), one undo step; a second trail of the hand replaces the first,
+    // the eraser takes it, clear takes it with the drawing; one drawn far from the figure is
+    // refused with a reason.
+    void aTrailLeavesTheJointItStartsOn()
+    {
+        drawFigure();
+        QVERIFY(m_canvas->recognition().ok());
+        const SketchJoints joints = m_canvas->recognition()->joints;
+        const size_t strokes = m_canvas->keyframe().strokes.size();
+        const int steps = m_stack->count();
+        m_canvas->trailAction()->trigger();
+        QCOMPARE(m_canvas->tool(), SketchCanvas::Tool::Trail);
+        // From a few pixels off the right wrist, sweeping out and up.
+        const Vec2 wrist = joint(joints, S::RightWrist);
+        std::vector<Vec2> sweep;
+        for (int i = 0; i <= 12; ++i)
+            sweep.push_back(wrist + Vec2(4 + 6 * i, -3 - 0.4 * i * i));
+        drag(sweep);
+        QCOMPARE(m_stack->count(), steps + 1);
+        QCOMPARE(m_canvas->keyframe().strokes.size(), strokes);
+        QCOMPARE(m_canvas->keyframe().trails.size(), size_t(1));
+        const Trail &trail = m_canvas->keyframe().trails[0];
+        QCOMPARE(trail.joint, S::RightWrist);
+        QVERIFY((trail.points.front() - sweep.front()).norm() < 1);
+        QVERIFY((trail.points.back() - sweep.back()).norm() < 1);
+        QVERIFY(m_canvas->recognition().ok());
+        QVERIFY(m_stack->undoText().contains(u"trail"_qs));
+
+        // Again from the same hand, the other way: it replaces the first.
+        drag(std::vector<Vec2>(sweep.begin(), sweep.begin() + 6));
+        QCOMPARE(m_canvas->keyframe().trails.size(), size_t(1));
+        QCOMPARE(m_canvas->keyframe().trails[0].points.size(), size_t(6));
+        // From the pelvis: a second trail.
+        const Vec2 pelvis = joint(joints, S::Pelvis);
+        drag({pelvis, pelvis + Vec2(30, 2), pelvis + Vec2(60, 8), pelvis + Vec2(90, 20)});
+        QCOMPARE(m_canvas->keyframe().trails.size(), size_t(2));
+        QCOMPARE(m_canvas->keyframe().trails[1].joint, S::Pelvis);
+
+        // Far from every joint: nothing is added, and the canvas says why.
+        const int before = m_stack->count();
+        drag({{20, 380}, {60, 380}, {100, 375}});
+        QCOMPARE(m_stack->count(), before);
+        QVERIFY2(m_canvas->statusText().contains(u"hand, a foot or the pelvis"_qs),
+                 qPrintable(m_canvas->statusText()));
+
+        // The eraser takes the trail under it, not the stroke beneath.
+        m_canvas->setTool(SketchCanvas::Tool::Erase);
+        QVERIFY(m_canvas->statusText().contains(u"hand, a foot"_qs)); // until the next gesture
+        click(pelvis + Vec2(60, 8), Qt::LeftButton);
+        QVERIFY(m_canvas->statusText().isEmpty());
+        QCOMPARE(m_canvas->keyframe().trails.size(), size_t(1));
+        QCOMPARE(m_canvas->keyframe().strokes.size(), strokes);
+        m_stack->undo();
+        QCOMPARE(m_canvas->keyframe().trails.size(), size_t(2));
+
+        // Clear takes the trails with the strokes; undo brings all back.
+        m_canvas->clearAction()->trigger();
+        QVERIFY(m_canvas->keyframe().trails.empty() && m_canvas->keyframe().strokes.empty());
+        m_stack->undo();
+        QCOMPARE(m_canvas->keyframe().trails.size(), size_t(2));
+        // Back to before the first trail.
+        while (m_stack->count() > steps && m_stack->canUndo() && m_stack->index() > steps)
+            m_stack->undo();
+        QVERIFY(m_canvas->keyframe().trails.empty());
+        QCOMPARE(m_canvas->keyframe().strokes.size(), strokes);
+    }
+
+    // Without a figure read there is no joint for a trail to leave.
+    void aTrailNeedsAFigure()
+    {
+        m_canvas->setTool(SketchCanvas::Tool::Trail);
+        drag({{100, 100}, {150, 110}, {200, 130}});
+        QVERIFY(m_canvas->keyframe().trails.empty());
+        QCOMPARE(m_stack->count(), 0);
+        QVERIFY2(m_canvas->statusText().contains(u"Draw the figure first"_qs),
+                 qPrintable(m_canvas->statusText()));
+    }
+
     void withoutAStackEditsStillApply()
     {
         m_canvas->setUndoStack(nullptr);

@@ -2,6 +2,8 @@
 add_library(motionsketch_widgets STATIC
     SkeletonView.h SkeletonView.cpp
     StrokesItem.h StrokesItem.cpp
+    TrailsItem.h TrailsItem.cpp
+    TrailPainter.h TrailPainter.cpp
     StickFigureOverlay.h StickFigureOverlay.cpp
     SketchCanvas.h SketchCanvas.cpp
     StoryboardPanel.h StoryboardPanel.cpp

@@ -1,5 +1,7 @@
 #include "KeyframeTimeline.h"
 
+#include "TrailPainter.h"
+
 #include <QLocale>
 #include <QMouseEvent>
 #include <QPainter>
@@ -244,10 +246,16 @@ void KeyframeTimeline::paintEvent(QPaintEvent *)
         painter.drawRoundedRect(card, 4, 4);
         // The drawing, scaled into the card.
         QRectF ink;
+        const auto include = [&ink](const Eigen::Vector2d &p) {
+            ink = ink.isNull() ? QRectF(p.x(), p.y(), 1e-3, 1e-3)
+                               : ink.united(QRectF(p.x(), p.y(), 1e-3, 1e-3));
+        };
         for (const Stroke &s : m_keyframes[size_t(k)].strokes)
             for (const StrokePoint &p : s.points)
-                ink = ink.isNull() ? QRectF(p.position.x(), p.position.y(), 1e-3, 1e-3)
-                                   : ink.united(QRectF(p.position.x(), p.position.y(), 1e-3, 1e-3));
+                include(p.position);
+        for (const Trail &t : m_keyframes[size_t(k)].trails)
+            for (const Eigen::Vector2d &p : t.points)
+                include(p);
         if (!ink.isNull()) {
             const QRectF inner = card.adjusted(4, 4, -4, -12);
             const double scale = std::min(inner.width() / std::max(1.0, ink.width()),
@@ -265,6 +273,7 @@ void KeyframeTimeline::paintEvent(QPaintEvent *)
                            : path.lineTo(s.points[i].position.x(), s.points[i].position.y());
                 painter.drawPath(path);
             }
+            TrailPainter::paint(painter, m_keyframes[size_t(k)].trails, 1.2 / scale);
             painter.restore();
         }
         // Cards are paper whatever the theme: their number in the ink's colour.

@@ -3,6 +3,7 @@
 #include "StickFigureOverlay.h"
 #include "StoryboardCommands.h"
 #include "StrokesItem.h"
+#include "TrailsItem.h"
 #include "project/Storyboard.h"
 #include "sketch/Ink.h"
 
@@ -28,6 +29,10 @@ namespace {
 constexpr double kMinPointDistance = 1.5; // scene pixels: closer points add only noise
 constexpr double kSheetMargin = 8;        // scene pixels of desk around the sheet
 constexpr double kEraseRadius = 8;        // viewport pixels: the eraser's reach
+// How far from a hand, a foot or the pelvis a trail may start, in figure heights (at least
+// kTrailReachPixels): a quick stroke seldom starts exactly on the joint.
+constexpr double kTrailReach = 0.15;
+constexpr double kTrailReachPixels = 20;
 
 QPointF toQt(const Eigen::Vector2d &p)
 {
@@ -55,7 +60,12 @@ SketchCanvas::SketchCanvas(QWidget *parent)
     m_onionItem = new StrokesItem(true, 0);
     m_strokesItem = new StrokesItem(false, 1);
     m_liveItem = new StrokesItem(false, 2);
-    for (QGraphicsItem *item : {m_onionItem, m_strokesItem, m_liveItem})
+    m_trailsItem = new TrailsItem(3);
+    m_liveTrailItem = new TrailsItem(4);
+    for (QGraphicsItem *item :
+         {static_cast<QGraphicsItem *>(m_onionItem), static_cast<QGraphicsItem *>(m_strokesItem),
+          static_cast<QGraphicsItem *>(m_liveItem), static_cast<QGraphicsItem *>(m_trailsItem),
+          static_cast<QGraphicsItem *>(m_liveTrailItem)})
         scene->addItem(item);
     setScene(scene);
     setRenderHint(QPainter::Antialiasing);
@@ -76,10 +86,11 @@ SketchCanvas::SketchCanvas(QWidget *parent)
     m_drawAction = makeAction(Qt::Key_B);
     m_eraseAction = makeAction(Qt::Key_E);
     m_jointsAction = makeAction(Qt::Key_J);
+    m_trailAction = makeAction(Qt::Key_T);
     auto *tools = new QActionGroup(this);
     for (auto [action, tool] :
          {std::pair{m_drawAction, Tool::Draw}, std::pair{m_eraseAction, Tool::Erase},
-          std::pair{m_jointsAction, Tool::Joints}}) {
+          std::pair{m_jointsAction, Tool::Joints}, std::pair{m_trailAction, Tool::Trail}}) {
         action->setCheckable(true);
         tools->addAction(action);
         connect(action, &QAction::triggered, this, [this, t = tool] { setTool(t); });
@@ -110,6 +121,10 @@ void SketchCanvas::retranslateUi()
     m_eraseAction->setToolTip(tr("Erase the stroke under the cursor (also: right button)"));
     m_jointsAction->setText(tr("Adjust joints"));
     m_jointsAction->setToolTip(tr("Drag a recognised joint into place"));
+    m_trailAction->setText(tr("Trail"));
+    m_trailAction->setToolTip(
+        tr("Draw how a hand, a foot or the pelvis moves: start the stroke on that joint and draw "
+           "the way it goes (a walk's route, a hand's sweep)"));
     m_leftPenAction->setText(tr("Left-limb pen"));
     m_leftPenAction->setToolTip(
         tr("Draw the figure's left arm and leg with this pen, so that left and right are known"));
@@ -170,6 +185,7 @@ void SketchCanvas::dropGesture()
     m_gesture = Gesture::None;
     m_live = {};
     m_liveItem->setStrokes({});
+    m_liveTrailItem->setTrails({});
     m_dragJoint = -1;
 }
 
@@ -196,6 +212,8 @@ std::optional<SketchJoints> SketchCanvas::shownJoints() const
 
 QString SketchCanvas::statusText() const
 {
+    if (!m_trailRefusal.isEmpty())
+        return m_trailRefusal;
     if (keyframe().joints)
         return tr("Joints placed by hand: reset joints to read the drawing again");
     if (!keyframe().strokes.empty() && !m_recognition)
@@ -217,13 +235,14 @@ void SketchCanvas::setTool(Tool tool)
     if (tool == m_tool)
         return;
     m_tool = tool;
-    (tool == Tool::Draw    ? m_drawAction
-     : tool == Tool::Erase ? m_eraseAction
-                           : m_jointsAction)
+    (tool == Tool::Draw     ? m_drawAction
+     : tool == Tool::Erase  ? m_eraseAction
+     : tool == Tool::Joints ? m_jointsAction
+                            : m_trailAction)
         ->setChecked(true);
-    viewport()->setCursor(tool == Tool::Draw    ? Qt::CrossCursor
+    viewport()->setCursor(tool == Tool::Joints  ? Qt::OpenHandCursor
                           : tool == Tool::Erase ? Qt::PointingHandCursor
-                                                : Qt::OpenHandCursor);
+                                                : Qt::CrossCursor);
     viewport()->update(); // labels show with the joints tool
     emit toolChanged(tool);
 }
@@ -239,7 +258,7 @@ void SketchCanvas::setLeftPen(bool left)
 
 void SketchCanvas::clear()
 {
-    if (!keyframe().strokes.empty() || keyframe().joints)
+    if (!keyframe().strokes.empty() || keyframe().joints || !keyframe().trails.empty())
         push(new SetDrawingCommand(m_storyboard, m_key,
                                    [] { return StoryboardCommand::tr("Clear drawing"); }, {}));
 }
@@ -284,7 +303,8 @@ void SketchCanvas::refresh()
                               std::pair{m_anyLegs, shown.anyLimbs.legs}})
         action->setChecked(on); // triggered, not toggled, makes the edit: no loop
     m_strokesItem->setStrokes(shown.strokes);
-    m_clearAction->setEnabled(!shown.strokes.empty() || shown.joints);
+    m_trailsItem->setTrails(shown.trails);
+    m_clearAction->setEnabled(!shown.strokes.empty() || shown.joints || !shown.trails.empty());
     m_resetJointsAction->setEnabled(shown.joints.has_value());
     viewport()->update();
 }
@@ -342,6 +362,10 @@ void SketchCanvas::press(const QSinglePointEvent &event, bool erase)
     if (m_gesture != Gesture::None)
         return; // a second button during a gesture
     m_gestureButton = event.button();
+    if (!m_trailRefusal.isEmpty()) {
+        m_trailRefusal.clear();
+        viewport()->update();
+    }
     if (erase || m_tool == Tool::Erase) {
         m_gesture = Gesture::Erase;
         eraseAt(toScene(event.position()));
@@ -354,7 +378,8 @@ void SketchCanvas::press(const QSinglePointEvent &event, bool erase)
         }
     } else {
         m_gesture = Gesture::Draw;
-        m_live = Stroke{{}, m_leftPen ? Pen::Left : Pen::Body};
+        m_liveIsTrail = m_tool == Tool::Trail;
+        m_live = Stroke{{}, m_leftPen && !m_liveIsTrail ? Pen::Left : Pen::Body};
         m_liveStart = event.timestamp();
         addPoint(event);
     }
@@ -388,7 +413,12 @@ void SketchCanvas::release(const QSinglePointEvent &event)
             addPoint(event);
         Stroke stroke = std::exchange(m_live, {});
         m_liveItem->setStrokes({});
-        if (stroke.points.size() >= 2) // a tap is not a stroke
+        m_liveTrailItem->setTrails({});
+        if (stroke.points.size() < 2) // a tap is not a stroke
+            return;
+        if (m_liveIsTrail)
+            addTrail(stroke);
+        else
             push(new AddStrokeCommand(m_storyboard, m_key, std::move(stroke)));
     } else if (gesture == Gesture::DragJoint) {
         viewport()->setCursor(Qt::OpenHandCursor);
@@ -430,7 +460,73 @@ void SketchCanvas::addPoint(const QSinglePointEvent &event)
     point.time = m_live.points.empty() ? 0 : std::max(time, m_live.points.back().time);
     point.pressure = pressureOf(event);
     m_live.points.push_back(point);
-    m_liveItem->setStrokes({m_live});
+    if (m_liveIsTrail) {
+        Trail trail;
+        for (const StrokePoint &drawn : m_live.points)
+            trail.points.push_back(drawn.position);
+        m_liveTrailItem->setTrails({trail});
+    } else {
+        m_liveItem->setStrokes({m_live});
+    }
+}
+
+int SketchCanvas::trailJointOf(const std::vector<Eigen::Vector2d> &points) const
+{
+    const std::optional<SketchJoints> joints = shownJoints();
+    if (!joints || points.empty())
+        return -1;
+    const double height = sketchFigureHeight(*joints);
+    const double reach = std::max(kTrailReachPixels, kTrailReach * height);
+    const bool placed = keyframe().joints.has_value();
+    const auto nearest = [&](const auto &distanceTo) {
+        int best = -1;
+        double closest = reach;
+        for (const StickJoint joint : kTrailJoints) {
+            const size_t j = size_t(toIndex(joint));
+            if (!placed && m_recognition && m_recognition->missing[j])
+                continue; // a limb not drawn has no hand to leave
+            const double d = distanceTo((*joints)[j]);
+            if (d <= closest)
+                closest = d, best = toIndex(joint);
+        }
+        return best;
+    };
+    const int first =
+        nearest([&](const Eigen::Vector2d &j) { return (j - points.front()).norm(); });
+    if (first >= 0)
+        return first;
+    return nearest([&](const Eigen::Vector2d &j) {
+        double d = 1e300;
+        for (const Eigen::Vector2d &p : points)
+            d = std::min(d, (j - p).norm());
+        return d;
+    });
+}
+
+void SketchCanvas::addTrail(const Stroke &stroke)
+{
+    Trail trail;
+    for (const StrokePoint &p : stroke.points)
+        trail.points.push_back(p.position);
+    const int joint = trailJointOf(trail.points);
+    if (joint < 0) {
+        m_trailRefusal = shownJoints()
+                             ? tr("A trail starts on a hand, a foot or the pelvis: draw it from "
+                                  "one of them")
+                             : tr("Draw the figure first: a trail leaves one of its hands, feet "
+                                  "or its pelvis");
+        viewport()->update();
+        return;
+    }
+    trail.joint = static_cast<StickJoint>(joint);
+    std::vector<Trail> trails = keyframe().trails;
+    // One trail per joint: a new one replaces the old.
+    std::erase_if(trails, [&](const Trail &t) { return t.joint == trail.joint; });
+    trails.push_back(std::move(trail));
+    push(new SetTrailsCommand(
+        m_storyboard, m_key,
+        [joint] { return tr("Draw trail of %1").arg(StickFigureOverlay::jointName(joint)); },
+        std::move(trails)));
 }
 
 void SketchCanvas::eraseAt(QPointF scenePos)
@@ -448,8 +544,28 @@ void SketchCanvas::eraseAt(QPointF scenePos)
                 best = d, hit = s;
         }
     }
-    if (hit >= 0)
+    // A trail lies on top of the strokes: it wins a tie.
+    const std::vector<Trail> &trails = keyframe().trails;
+    int trailHit = -1;
+    for (int t = 0; t < int(trails.size()); ++t) {
+        const auto &points = trails[size_t(t)].points;
+        for (size_t i = 0; i + 1 < points.size(); ++i)
+            if (const double d =
+                    std::sqrt(ink::squaredDistanceToSegment(p, points[i], points[i + 1]));
+                d <= best)
+                best = d, trailHit = t;
+    }
+    if (trailHit >= 0) {
+        std::vector<Trail> after = trails;
+        const int joint = toIndex(after[size_t(trailHit)].joint);
+        after.erase(after.begin() + trailHit);
+        push(new SetTrailsCommand(
+            m_storyboard, m_key,
+            [joint] { return tr("Erase trail of %1").arg(StickFigureOverlay::jointName(joint)); },
+            std::move(after)));
+    } else if (hit >= 0) {
         push(new EraseStrokeCommand(m_storyboard, m_key, hit));
+    }
 }
 
 int SketchCanvas::jointAt(QPointF viewportPos) const

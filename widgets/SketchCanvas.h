@@ -36,7 +36,9 @@ class SketchCanvas : public QGraphicsView
 {
     Q_OBJECT
 public:
-    enum class Tool { Draw, Erase, Joints };
+    // Trail: a stroke that starts on (or passes) a hand, a foot or the pelvis of the figure
+    // read says how that joint moves around this keyframe (Trail).
+    enum class Tool { Draw, Erase, Joints, Trail };
     Q_ENUM(Tool)
 
     explicit SketchCanvas(QWidget *parent = nullptr);
@@ -75,10 +77,11 @@ public:
     QString guessText() const;
 
     // Ready-made actions for toolbars and menus; their shortcuts work while the canvas has
-    // focus (B draw, E erase, J joints, L left-limb pen).
+    // focus (B draw, E erase, J joints, T trail, L left-limb pen).
     QAction *drawAction() const { return m_drawAction; }
     QAction *eraseAction() const { return m_eraseAction; }
     QAction *jointsAction() const { return m_jointsAction; }
+    QAction *trailAction() const { return m_trailAction; }
     QAction *leftPenAction() const { return m_leftPenAction; }
     QAction *clearAction() const { return m_clearAction; }
     QAction *resetJointsAction() const { return m_resetJointsAction; }
@@ -128,6 +131,10 @@ private:
     void addPoint(const QSinglePointEvent &event);
     void eraseAt(QPointF scenePos);
     int jointAt(QPointF viewportPos) const;
+    // The trail joint (kTrailJoints) a trail drawn through points leaves: the one nearest its
+    // first point, else the one it passes nearest, within reach of the figure; -1 for none.
+    int trailJointOf(const std::vector<Eigen::Vector2d> &points) const;
+    void addTrail(const Stroke &stroke);
     QPointF toScene(QPointF viewportPos) const;
 
     Storyboard *m_ownStoryboard;
@@ -141,17 +148,22 @@ private:
     Gesture m_gesture = Gesture::None;
     Qt::MouseButton m_gestureButton = Qt::NoButton; // the button whose release ends it
     Stroke m_live;                                  // the stroke being drawn
-    quint64 m_liveStart = 0;                        // event timestamp of its first point
-    int m_dragJoint = -1;                           // StickJoint index being dragged
-    QPointF m_dragPos;                              // where it is, scene coordinates
+    bool m_liveIsTrail = false;                     // ... with the trail tool
+    QString m_trailRefusal;  // why the last trail drawn was not taken, until the next gesture
+    quint64 m_liveStart = 0; // event timestamp of its first point
+    int m_dragJoint = -1;    // StickJoint index being dragged
+    QPointF m_dragPos;       // where it is, scene coordinates
 
     StrokesItem *m_onionItem = nullptr;
     StrokesItem *m_strokesItem = nullptr;
     StrokesItem *m_liveItem = nullptr;
+    class TrailsItem *m_trailsItem = nullptr;
+    class TrailsItem *m_liveTrailItem = nullptr;
 
     QAction *m_drawAction = nullptr;
     QAction *m_eraseAction = nullptr;
     QAction *m_jointsAction = nullptr;
+    QAction *m_trailAction = nullptr;
     QAction *m_leftPenAction = nullptr;
     QAction *m_clearAction = nullptr;
     QAction *m_resetJointsAction = nullptr;

@@ -86,13 +86,13 @@ SetDrawingCommand::SetDrawingCommand(Storyboard *storyboard, int key, Text text,
 void SetDrawingCommand::redo()
 {
     if (storyboard())
-        storyboard()->setDrawing(key(), m_after.strokes, m_after.joints);
+        storyboard()->setDrawing(key(), m_after.strokes, m_after.joints, m_after.trails);
 }
 
 void SetDrawingCommand::undo()
 {
     if (storyboard())
-        storyboard()->setDrawing(key(), m_before.strokes, m_before.joints);
+        storyboard()->setDrawing(key(), m_before.strokes, m_before.joints, m_before.trails);
 }
 
 SetJointsCommand::SetJointsCommand(Storyboard *storyboard, int key, Text text,
@@ -142,6 +142,26 @@ void SetAnyLimbsCommand::undo()
 {
     if (storyboard())
         storyboard()->setAnyLimbs(key(), m_before);
+}
+
+SetTrailsCommand::SetTrailsCommand(Storyboard *storyboard, int key, Text text,
+                                   std::vector<Trail> after)
+    : StoryboardCommand(storyboard, key, std::move(text)), m_after(std::move(after))
+{
+    if (const SketchKeyframe *k = keyframeOf(storyboard, key))
+        m_before = k->trails;
+}
+
+void SetTrailsCommand::redo()
+{
+    if (storyboard())
+        storyboard()->setTrails(key(), m_after);
+}
+
+void SetTrailsCommand::undo()
+{
+    if (storyboard())
+        storyboard()->setTrails(key(), m_before);
 }
 
 KeyframeCommand::KeyframeCommand(Storyboard *storyboard, int index, SketchKeyframe keyframe,

@@ -60,8 +60,8 @@ private:
     Stroke m_stroke;
 };
 
-// Strokes and placed joints replaced together: the drawing cleared, or a clip's pose dropped
-// on the keyframe.
+// Strokes, placed joints and trails replaced together: the drawing cleared, or a clip's pose
+// dropped on the keyframe.
 class SetDrawingCommand : public StoryboardCommand
 {
 public:
@@ -100,6 +100,18 @@ public:
 
 private:
     AnyLimbs m_before, m_after;
+};
+
+// The keyframe's motion trails, one drawn, replaced or erased.
+class SetTrailsCommand : public StoryboardCommand
+{
+public:
+    SetTrailsCommand(Storyboard *storyboard, int key, Text text, std::vector<Trail> after);
+    void redo() override;
+    void undo() override;
+
+private:
+    std::vector<Trail> m_before, m_after;
 };
 
 // A keyframe added (or duplicated) at index, or removed from it, with its drawing, time, key and

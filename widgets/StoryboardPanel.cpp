@@ -62,7 +62,8 @@ StoryboardPanel::StoryboardPanel(QWidget *parent)
     tools->setObjectName(u"drawingTools"_qs);
     tools->setToolButtonStyle(Qt::ToolButtonTextOnly);
     tools->addActions({m_canvas->drawAction(), m_canvas->eraseAction(), m_canvas->jointsAction(),
-                       m_canvas->leftPenAction(), m_canvas->clearAction()});
+                       m_canvas->trailAction(), m_canvas->leftPenAction(),
+                       m_canvas->clearAction()});
     tools->addAction(m_canvas->anyLimbsMenu()->menuAction());
     if (auto *any = qobject_cast<QToolButton *>(
             tools->widgetForAction(m_canvas->anyLimbsMenu()->menuAction())))

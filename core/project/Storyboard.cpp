@@ -89,12 +89,18 @@ void Storyboard::setAnyLimbs(int key, AnyLimbs limbs)
     editDrawing(key, [&](SketchKeyframe &k) { k.anyLimbs = limbs; });
 }
 
+void Storyboard::setTrails(int key, std::vector<Trail> trails)
+{
+    editDrawing(key, [&](SketchKeyframe &k) { k.trails = std::move(trails); });
+}
+
 void Storyboard::setDrawing(int key, std::vector<Stroke> strokes,
-                            std::optional<SketchJoints> joints)
+                            std::optional<SketchJoints> joints, std::vector<Trail> trails)
 {
     editDrawing(key, [&](SketchKeyframe &k) {
         k.strokes = std::move(strokes);
         k.joints = std::move(joints);
+        k.trails = std::move(trails);
     });
 }
 

@@ -50,8 +50,10 @@ public:
     void removeStroke(int key, int index);
     void setJoints(int key, std::optional<SketchJoints> joints);
     void setAnyLimbs(int key, AnyLimbs limbs);
-    // Strokes and placed joints together; the keyframe's time stays.
-    void setDrawing(int key, std::vector<Stroke> strokes, std::optional<SketchJoints> joints);
+    void setTrails(int key, std::vector<Trail> trails);
+    // Strokes, placed joints and trails together; the keyframe's time stays.
+    void setDrawing(int key, std::vector<Stroke> strokes, std::optional<SketchJoints> joints,
+                    std::vector<Trail> trails);
 
     // Edits of the storyboard's layout; each is followed by layoutChanged().
     // keyframe put at index (clamped), with its key and whether a segment starts there. In a
