@@ -46,8 +46,9 @@ public:
     // A path shorter than this (in body heights, its spread about its centre) is a joint
     // standing still, not a tiny trail: it is not blown up to the drawing's size.
     static constexpr double kLeastSpread = 0.05;
-    // Against search costs of about 0.3-0.6. bench_trails' P@10 in the default hand: 0.870
-    // at 0.1, 0.865 at 0.2, 0.864 at 0.3 (pose only 0.846); the second hand was not looked at.
+    // Against search costs of about 0.3-0.6. bench_trails' P@10 in the default hand, on an
+    // earlier draw of its queries: 0.870 at 0.1, 0.865 at 0.2, 0.864 at 0.3 (pose only 0.846);
+    // the second hand was not looked at.
     static constexpr double kWeight = 0.1;
 
     // A polyline resampled to kPoints points evenly along its length, centred on their mean and
