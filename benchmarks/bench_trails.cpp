@@ -6,7 +6,9 @@
 // the query's camera (looking down 5-30 degrees) and drawn by the same hand: the pelvis for a body
 // that travels, else the hand or foot that moves most. Prints P@10 (strict labels) per class and
 // overall, pose only against with trails, per drawing family (the second hand is held out of all
-// tuning), the same with each trail drawn the wrong way round, and the median query time of each.
+// tuning), the same with each trail drawn the wrong way round, and the median query time of
+// each; beside pose only, pose only judged from the views a query with trails is (above or
+// level only).
 //   bench_trails [DATA_DIR] [QUERIES_PER_CLASS]
 
 #include "BenchData.h"
@@ -41,8 +43,11 @@ const QStringList kClasses = {u"walk"_qs,
                               u"raise-up-right-hand"_qs,
                               u"raise-up-both-hands"_qs};
 
-enum Mode { PoseOnly, WithTrails, Reversed, ModeCount };
-const char *kModeNames[] = {"pose only", "with trails", "trails reversed"};
+// Pose only with views from above: what a query with trails is judged by, without its trails
+// (the cameras all look down, so that alone may help).
+enum Mode { PoseOnly, PoseFromAbove, WithTrails, Reversed, ModeCount };
+const char *kModeNames[] = {"pose only", "pose only, views from above", "with trails",
+                            "trails reversed"};
 
 // The joint an animator would draw a trail from over [t0, t1]: the pelvis when the body
 // travels, else the joint that moves most about the pelvis.
@@ -159,7 +164,8 @@ int main(int argc, char *argv[])
                         std::reverse(t.points.begin(), t.points.end());
                 SketchQueryOptions read;
                 read.excludeMotion = queries[qi];
-                read.trails = mode != PoseOnly;
+                read.trails = mode == WithTrails || mode == Reversed;
+                read.viewsFromAbove = mode == PoseFromAbove;
                 QElapsedTimer timer;
                 timer.start();
                 const Result<std::vector<Query>> query = SketchQuery::queries(asked, lifter, read);
@@ -176,27 +182,29 @@ int main(int argc, char *argv[])
     std::printf("Trails drawn from:");
     for (auto it = jointsDrawn.begin(); it != jointsDrawn.end(); ++it)
         std::printf(" %s %d", qPrintable(it.key()), it.value());
-    std::printf(
-        "\n\nP@10, strict labels\n\n| class | family | %s | %s | %s |\n|---|---|---|---|---|\n",
-        kModeNames[0], kModeNames[1], kModeNames[2]);
+    std::printf("\n\nP@10, strict labels\n\n| class | family |");
+    for (const char *mode : kModeNames)
+        std::printf(" %s |", mode);
+    std::printf("\n|---|---|%s\n", QByteArray("---|").repeated(ModeCount).constData());
+    const auto row = [](const QString &label, const char *family, const RankingScores *s) {
+        std::printf("| %s | %s |", qPrintable(label), family);
+        for (int m = 0; m < ModeCount; ++m)
+            std::printf(" %.3f |", s[m].p10 / std::max(1, s[m].queries));
+        std::printf("\n");
+    };
     for (int f = 0; f < 2; ++f) {
         for (const QString &label : kClasses) {
-            const RankingScores *s[ModeCount] = {&scores[f][PoseOnly][label],
-                                                 &scores[f][WithTrails][label],
-                                                 &scores[f][Reversed][label]};
-            if (s[0]->queries == 0)
-                continue;
-            std::printf("| %s | %s | %.3f | %.3f | %.3f |\n", qPrintable(label), familyNames[f],
-                        s[0]->p10 / s[0]->queries, s[1]->p10 / s[1]->queries,
-                        s[2]->p10 / s[2]->queries);
+            RankingScores s[ModeCount];
+            for (int m = 0; m < ModeCount; ++m)
+                s[m] = scores[f][m].value(label);
+            if (s[0].queries > 0)
+                row(label, familyNames[f], s);
         }
-        std::printf("| **all** | %s | %.3f | %.3f | %.3f |\n", familyNames[f],
-                    overall[f][PoseOnly].p10 / overall[f][PoseOnly].queries,
-                    overall[f][WithTrails].p10 / overall[f][WithTrails].queries,
-                    overall[f][Reversed].p10 / overall[f][Reversed].queries);
+        row(u"**all**"_qs, familyNames[f], overall[f]);
     }
-    std::printf("\nMedian time to read and search a query: %.1f ms pose only, %.1f ms with "
-                "trails\n",
-                bench::median(times[PoseOnly]), bench::median(times[WithTrails]));
+    std::printf("\nMedian time to read and search a query:");
+    for (int m = 0; m < ModeCount; ++m)
+        std::printf("%s %.1f ms %s", m ? "," : "", bench::median(times[m]), kModeNames[m]);
+    std::printf("\n");
     return 0;
 }

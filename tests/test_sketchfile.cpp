@@ -255,6 +255,19 @@ void TestSketchFile::roundTrip()
     QVERIFY(!json.contains("e+") && !json.contains("e-"));
     QVERIFY(QJsonDocument::fromJson(json).isObject());
 
+    // Trails the reader would refuse (made in code) are not written: too short, from a knee,
+    // a second of a joint.
+    Sketch odd;
+    odd.keyframes.resize(1);
+    odd.keyframes[0].trails = {{StickJoint::Pelvis, {{1, 1}}},
+                               {StickJoint::LeftKnee, {{1, 1}, {2, 2}}},
+                               {StickJoint::LeftWrist, {{1, 1}, {2, 2}}},
+                               {StickJoint::LeftWrist, {{5, 5}, {6, 6}}}};
+    const Result<Sketch> oddBack = SketchFile::parse(SketchFile::toJson(odd));
+    QVERIFY2(oddBack.ok(), qPrintable(oddBack.error()));
+    QCOMPARE(oddBack->keyframes[0].trails.size(), size_t(1));
+    QCOMPARE(oddBack->keyframes[0].trails[0].points[0], Eigen::Vector2d(1, 1));
+
     // An empty sketch is a valid file too (a new document saved before drawing).
     const Result<Sketch> empty = SketchFile::parse(SketchFile::toJson(Sketch{}));
     QVERIFY2(empty.ok(), qPrintable(empty.error()));

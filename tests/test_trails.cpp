@@ -29,6 +29,7 @@ class TestTrails : public QObject
 private slots:
     void initTestCase();
     void aShapeIsFreeOfPlaceAndSizeButNotOfDirection();
+    void aTrailStaysWithTheHandItWasDrawnFrom();
     void everyMotionKeepsItsJointPaths();
     void aTrailDrawnTheOtherWayRoundChangesTheRanking();
 
@@ -110,6 +111,31 @@ void TestTrails::aShapeIsFreeOfPlaceAndSizeButNotOfDirection()
     for (const Eigen::Vector2d &p : TrailAgreement::shape(still, 0.05))
         QVERIFY(p.norm() < 0.01);
     QVERIFY(TrailAgreement::shape({{1, 1}}, 0.05).empty());
+}
+
+// Which drawn arm is "right" is the reading's guess: when it changes after a trail was drawn
+// from a hand (an arm drawn on, a limb redrawn), the trail stays with the hand it starts on.
+void TestTrails::aTrailStaysWithTheHandItWasDrawnFrom()
+{
+    RecognizedFigure figure;
+    figure.joints.fill(Eigen::Vector2d(200, 200));
+    figure.joints[toIndex(StickJoint::LeftWrist)] = {120, 150};
+    figure.joints[toIndex(StickJoint::RightWrist)] = {280, 150};
+    figure.joints[toIndex(StickJoint::LeftAnkle)] = {170, 380};
+    figure.joints[toIndex(StickJoint::RightAnkle)] = {230, 380};
+    figure.figureHeight = 300;
+    const std::vector<Trail> trails = {
+        {StickJoint::LeftWrist, {{282, 148}, {320, 120}, {340, 80}}}, // starts on the right one
+        {StickJoint::RightAnkle, {{232, 382}, {260, 380}}},           // on its own
+        {StickJoint::Pelvis, {{200, 200}, {260, 210}}},
+        {StickJoint::LeftKnee, {{0, 0}, {1, 1}}}, // no trail joint: left out
+    };
+    const TrailAgreement agreement({trails}, {figure});
+    const std::vector<StickJoint> joints = agreement.joints();
+    QCOMPARE(joints.size(), size_t(3));
+    QCOMPARE(joints[0], StickJoint::RightWrist);
+    QCOMPARE(joints[1], StickJoint::RightAnkle);
+    QCOMPARE(joints[2], StickJoint::Pelvis);
 }
 
 // The index keeps where the hands, feet and pelvis of every motion go, at JointPaths::kRate:

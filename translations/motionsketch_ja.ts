@@ -2221,6 +2221,10 @@ export options (convert, compose, export):
         <source>%1: no &quot;points&quot; list of at least two points</source>
         <translation>%1: 2 点以上の &quot;points&quot; リストがありません</translation>
     </message>
+    <message>
+        <source>%1: the trails hold more than %2 points</source>
+        <translation>%1: 軌跡の点が %2 個を超えています</translation>
+    </message>
 </context>
 <context>
     <name>SketchQuery</name>
@@ -3029,6 +3033,14 @@ export options (convert, compose, export):
     <message>
         <source>Clear the route</source>
         <translation>ルートを消す</translation>
+    </message>
+    <message>
+        <source>Drag to draw the route the character walks; click the route to pin the current keyframe there, drag a pin to move it. The wheel zooms, the middle button pans, Home frames the route</source>
+        <translation>ドラッグでキャラクターが歩くルートを描きます。ルートをクリックすると現在のキーフレームをそこに固定し、ピンをドラッグすると動かせます。ホイールで拡大縮小、中ボタンで移動、Home でルート全体を表示します</translation>
+    </message>
+    <message>
+        <source>Frame the route</source>
+        <translation>ルート全体を表示</translation>
     </message>
 </context>
 <context>

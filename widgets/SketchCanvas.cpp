@@ -176,6 +176,7 @@ Storyboard *SketchCanvas::storyboard() const
 void SketchCanvas::showKeyframe(int key)
 {
     dropGesture(); // a half-drawn stroke belonged to the keyframe shown before
+    m_trailRefusal.clear();
     m_key = key;
     refresh();
 }
@@ -295,6 +296,7 @@ void SketchCanvas::refresh()
 {
     // About 0.2 ms for a figure: cheap enough to read the drawing after every edit.
     const SketchKeyframe &shown = keyframe();
+    m_trailRefusal.clear(); // an edit, its undo or another keyframe: said of another drawing
     m_recognition = SketchRecognizer::recognize(shown.strokes);
     if (m_recognition)
         m_recognition->leaveOut(shown.anyLimbs);
@@ -629,7 +631,7 @@ void SketchCanvas::drawForeground(QPainter *painter, const QRectF &)
         painter->drawText(sheet, Qt::AlignTop | Qt::AlignHCenter | Qt::TextWordWrap,
                           tr("Draw a stick figure: head, body, arms and legs"));
     }
-    const bool refused = !keyframe().joints && !m_recognition;
+    const bool refused = (!keyframe().joints && !m_recognition) || !m_trailRefusal.isEmpty();
     painter->setPen(refused ? QColor(190, 40, 30) : QColor(70, 90, 140));
     painter->drawText(sheet, Qt::AlignTop | Qt::AlignHCenter | Qt::TextWordWrap, statusText());
     painter->setPen(QColor(120, 120, 126));

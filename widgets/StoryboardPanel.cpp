@@ -128,7 +128,7 @@ void StoryboardPanel::insertKeyframe(const SketchKeyframe &drawing,
 {
     const SketchKeyframe &current = m_board->keyframe(m_current);
     TranslatedCommand::beginMacro(m_stack, undoText);
-    if (!current.strokes.empty() || current.joints)
+    if (!current.strokes.empty() || current.joints || !current.trails.empty())
         addKeyframe(); // and makes it the current one
     push(new SetDrawingCommand(m_board, m_board->keyAt(m_current), undoText, drawing));
     TranslatedCommand::endMacro(m_stack);

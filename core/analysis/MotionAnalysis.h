@@ -41,7 +41,7 @@ Result<MotionSummary> analyzeMotion(const Motion &motion,
 
 // Body-frame stick poses of every frame of a mapped motion; with headings, each frame's
 // heading (as MotionSummary::headings has it) is appended there; with paths, the trail joints'
-// paths over the floor are kept there.
+// paths through the scene are kept there.
 std::vector<StickPose> bodyFramePoses(const Motion &motion, const class HumanoidMap &map,
                                       std::vector<float> *headings = nullptr,
                                       JointPaths *paths = nullptr);

@@ -13,7 +13,8 @@ namespace ms {
 struct DrawingView
 {
     double yaw = 0, pitch = 0;
-    Eigen::Vector3d right, up, toward;
+    Eigen::Vector3d right = Eigen::Vector3d::Zero(), up = Eigen::Vector3d::Zero(),
+                    toward = Eigen::Vector3d::Zero();
 
     static DrawingView at(double yaw, double pitch);
     // yaws views evenly around the figure at each pitch.

@@ -8,6 +8,8 @@
 #include <QFileInfo>
 #include <QSaveFile>
 
+#include <algorithm>
+
 #include <charconv>
 #include <cmath>
 #include <string_view>
@@ -185,17 +187,24 @@ QByteArray SketchFile::toJson(const Sketch &sketch)
                     limbs << '"' + QByteArray(name) + '"';
             out.append(",\n \"any\":[" + limbs.join(',') + ']');
         }
-        if (!keyframe.trails.empty()) {
+        // Only what the reader takes: a trail of at least two points from a joint trails are
+        // drawn from, the first of each joint (one made in code need not be so).
+        std::vector<const Trail *> trails;
+        for (const Trail &trail : keyframe.trails)
+            if (trail.points.size() >= 2 && trailJointIndex(trail.joint) >= 0 &&
+                std::none_of(trails.begin(), trails.end(),
+                             [&](const Trail *t) { return t->joint == trail.joint; }))
+                trails.push_back(&trail);
+        if (!trails.empty()) {
             out.append(",\n \"trails\":[");
-            for (size_t t = 0; t < keyframe.trails.size(); ++t) {
-                const Trail &trail = keyframe.trails[t];
+            for (size_t t = 0; t < trails.size(); ++t) {
                 out.append(t == 0 ? "{\"joint\":\"" : ",{\"joint\":\"");
-                out.append(stickJointName(trail.joint).toUtf8());
+                out.append(stickJointName(trails[t]->joint).toUtf8());
                 out.append("\",\"points\":[");
-                for (size_t i = 0; i < trail.points.size(); ++i) {
+                for (size_t i = 0; i < trails[t]->points.size(); ++i) {
                     if (i > 0)
                         out.append(',');
-                    appendXY(out, trail.points[i]);
+                    appendXY(out, trails[t]->points[i]);
                 }
                 out.append("]}");
             }

@@ -352,6 +352,12 @@ bool SketchParser::readTrails(const QJsonValue &value, int keyframe, std::vector
         if (!points.isArray() || points.toArray().size() < 2)
             return fail(Tr::tr("%1: no \"points\" list of at least two points").arg(at.text()));
         const QJsonArray array = points.toArray();
+        // The trails may hold as many points as the strokes (SketchCensus bounds those).
+        m_trailPoints += array.size();
+        if (m_trailPoints > SketchFile::kMaxPoints)
+            return fail(Tr::tr("%1: the trails hold more than %2 points")
+                            .arg(at.text())
+                            .arg(SketchFile::kMaxPoints));
         for (qsizetype i = 0; i < array.size(); ++i) {
             at.point = int(i);
             const QJsonArray xy = array.at(i).toArray();

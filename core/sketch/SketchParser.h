@@ -37,6 +37,7 @@ private:
 
     Sketch m_sketch;
     QString m_error;
+    qint64 m_trailPoints = 0;
 };
 
 } // namespace ms

@@ -185,18 +185,21 @@ Result<std::vector<Query>> SketchQuery::queries(const Sketch &sketch, const Pose
             std::shared_ptr<const TrailAgreement> trailAgreement;
             if (anyTrail && options.trails)
                 trailAgreement = std::make_shared<const TrailAgreement>(trails, figures);
+            if (trailAgreement && trailAgreement->empty())
+                trailAgreement.reset();
             // A trail is drawn looking down on where the body goes (a route seen from below
             // the floor is drawn by no one), and only that tells a turn to the left from its
             // mirror image, a turn to the right seen from below (bench_trails).
-            query.rescore = [agreement = std::make_shared<const ViewAgreement>(
-                                 figures, floors, trailAgreement != nullptr),
+            const bool fromAbove = options.viewsFromAbove || trailAgreement;
+            query.rescore = [agreement =
+                                 std::make_shared<const ViewAgreement>(figures, floors, fromAbove),
                              trailAgreement](const MotionDatabase &database,
                                              std::vector<SearchResult> &results) {
                 const std::vector<ViewAgreement::Judgement> judged =
                     agreement->judge(database, results);
                 for (size_t i = 0; i < results.size(); ++i) {
                     results[i].cost += ViewAgreement::kWeight * judged[i].cost;
-                    if (trailAgreement && !trailAgreement->empty()) {
+                    if (trailAgreement) {
                         results[i].trailCost =
                             trailAgreement->cost(database, results[i], judged[i].seen);
                         results[i].cost += TrailAgreement::kWeight * results[i].trailCost;

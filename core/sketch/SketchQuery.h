@@ -31,6 +31,9 @@ struct SketchQueryOptions
     int excludeMotion = -1;    // keep this motion's poses out of the lifter (leave-one-out)
     bool viewAgreement = true; // re-rank the best results by ViewAgreement (lifted queries)
     bool trails = true;        // ... and by the trails drawn (TrailAgreement), with it
+    // Views from above or level only, as a query with trails is always judged (a benchmark's
+    // baseline for trails).
+    bool viewsFromAbove = false;
 };
 
 // Readings made of a sketch before: a keyframe drawn exactly so again need not be read again

@@ -79,15 +79,34 @@ TrailAgreement::TrailAgreement(const std::vector<std::vector<Trail>> &trails,
             DrawnTrail drawn;
             drawn.keyframe = int(k);
             drawn.joint = trail.joint;
+            // Which drawn limb of a pair is "left" is the reading's guess and may change as the
+            // figure is drawn on; the trail leaves the one its start is nearer, as the canvas
+            // attached it.
+            const StickJoint other = mirrored(trail.joint);
+            const auto from = [&](StickJoint j) {
+                return figure.missing[size_t(toIndex(j))]
+                           ? 1e300
+                           : (figure.joints[size_t(toIndex(j))] - trail.points.front()).norm();
+            };
+            if (other != trail.joint && from(other) < from(trail.joint))
+                drawn.joint = other;
             drawn.shape = shape(upward, kLeastSpread * std::max(1.0, figure.figureHeight));
             // A joint the figure does not draw (a partial figure's) has no place on its trail:
             // the trail is taken as where it goes.
-            const size_t joint = size_t(toIndex(trail.joint));
+            const size_t joint = size_t(toIndex(drawn.joint));
             drawn.before =
                 figure.missing[joint] ? 0.0 : shareBefore(trail.points, figure.joints[joint]);
             m_trails.push_back(std::move(drawn));
         }
     }
+}
+
+std::vector<StickJoint> TrailAgreement::joints() const
+{
+    std::vector<StickJoint> out;
+    for (const DrawnTrail &trail : m_trails)
+        out.push_back(trail.joint);
+    return out;
 }
 
 double TrailAgreement::cost(const MotionDatabase &database, const SearchResult &result,

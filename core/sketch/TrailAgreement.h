@@ -30,6 +30,10 @@ public:
                    const std::vector<RecognizedFigure> &figures);
 
     bool empty() const { return m_trails.empty(); }
+    // The joint each trail is compared by, in the order drawn: its own, or the other of its
+    // pair when the trail starts nearer that (the reading's left and right may have swapped
+    // since the trail was drawn).
+    std::vector<StickJoint> joints() const;
 
     // Mean over the drawn trails of the squared distance (0..4, 0 the same shape, 4 the same
     // line travelled the other way) between each trail and its joint's path, the best of

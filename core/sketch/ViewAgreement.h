@@ -34,7 +34,8 @@ public:
     // drawings[i]: query keyframe i's figure; floors[i]: the least residual any database pose
     // seen from any view reaches on it (the lifter's best fit), the drawing's own roughness.
     // fromAbove: only views from above or level are considered (a query with trails: an
-    // orthographic drawing seen from below is the mirror image of one seen from above).
+    // orthographic drawing seen from below is the mirror image of one seen from above and
+    // from the other side, the scene turned half round).
     ViewAgreement(const std::vector<RecognizedFigure> &drawings, const std::vector<double> &floors,
                   bool fromAbove = false);
 
