@@ -11,6 +11,7 @@
 #include <QPainter>
 #include <QPainterPath>
 #include <QUndoStack>
+#include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
@@ -26,8 +27,10 @@ constexpr double kStepMetres = 0.1;
 constexpr double kShortestRouteMetres = 0.3;
 // A click this close to the route (or a pin) is on it.
 constexpr double kReachPixels = 10;
-// The plan shows at least this many metres across.
+// The plan shows at least this many metres across when it frames the route.
 constexpr double kLeastSpanMetres = 10;
+// Zooming stays between a room's detail and a city block.
+constexpr double kLeastScale = 1, kGreatestScale = 2000; // pixels per metre
 
 const QColor kRoute(214, 120, 40);
 const QColor kWalked(59, 125, 216);
@@ -45,7 +48,8 @@ FloorPlanView::FloorPlanView(QWidget *parent) : QWidget(parent)
 void FloorPlanView::retranslate()
 {
     setToolTip(tr("Drag to draw the route the character walks; click the route to pin the "
-                  "current keyframe there"));
+                  "current keyframe there, drag a pin to move it. The wheel zooms, the middle "
+                  "button pans, Home frames the route"));
 }
 
 void FloorPlanView::changeEvent(QEvent *event)
@@ -68,7 +72,11 @@ void FloorPlanView::setStoryboard(Storyboard *storyboard)
             update();
         };
         connect(storyboard, &Storyboard::routeChanged, this, refresh);
-        connect(storyboard, &Storyboard::wasReset, this, refresh);
+        // Another document: framed afresh, whatever the last one's view was.
+        connect(storyboard, &Storyboard::wasReset, this, [this] {
+            fit(true);
+            update();
+        });
         connect(storyboard, &Storyboard::layoutChanged, this, refresh);
     }
     fit();
@@ -103,9 +111,11 @@ Vector2d FloorPlanView::toFloor(const QPointF &screen) const
     return m_centre + Vector2d(screen.x() - width() / 2.0, screen.y() - height() / 2.0) / m_scale;
 }
 
-void FloorPlanView::fit()
+void FloorPlanView::fit(bool force)
 {
-    if (m_pressed)
+    if (force)
+        m_viewedByUser = false;
+    if (m_pressed || m_draggedPin >= 0 || m_viewedByUser)
         return;
     Vector2d low = Vector2d::Zero(), high = Vector2d::Zero();
     auto take = [&](const std::vector<Vector2d> &points) {
@@ -122,6 +132,44 @@ void FloorPlanView::fit()
     const double margin = 24;
     m_scale = std::max(
         1.0, std::min((width() - 2 * margin) / span.x(), (height() - 2 * margin) / span.y()));
+}
+
+int FloorPlanView::pinAt(const QPointF &at) const
+{
+    if (!m_storyboard)
+        return -1;
+    const FloorPath &path = m_storyboard->sketch().path;
+    const double length = RouteBend::lengthOf(path.points);
+    if (path.points.size() < 2 || length <= 1e-9)
+        return -1;
+    // The current keyframe's pin first: it is drawn on top of the others.
+    int best = -1;
+    double closest = kReachPixels;
+    for (const auto &[key, along] : m_storyboard->pinsByKey()) {
+        const double d =
+            QLineF(at, toScreen(RouteBend::pointAt(path.points, along * length))).length();
+        const bool current = m_storyboard->indexOf(key) == m_current;
+        if (d < closest || (current && d <= kReachPixels)) {
+            closest = current ? 0 : d;
+            best = key;
+        }
+    }
+    return best;
+}
+
+void FloorPlanView::wheelEvent(QWheelEvent *event)
+{
+    const double steps = event->angleDelta().y() / 120.0;
+    if (steps == 0)
+        return QWidget::wheelEvent(event);
+    // About the cursor: the floor point under it stays under it.
+    const QPointF at = event->position();
+    const Vector2d under = toFloor(at);
+    m_scale = std::clamp(m_scale * std::pow(1.2, steps), kLeastScale, kGreatestScale);
+    m_centre = under - Vector2d(at.x() - width() / 2.0, at.y() - height() / 2.0) / m_scale;
+    m_viewedByUser = true;
+    event->accept();
+    update();
 }
 
 void FloorPlanView::resizeEvent(QResizeEvent *event)
@@ -156,7 +204,10 @@ void FloorPlanView::paintPins(QPainter &painter) const
     font.setBold(true);
     painter.setFont(font);
     for (const FloorPath::Pin &pin : path.pins) {
-        const QPointF at = toScreen(RouteBend::pointAt(path.points, pin.at * length));
+        const bool dragged =
+            m_draggedPin >= 0 && m_storyboard->indexOf(m_draggedPin) == pin.keyframe;
+        const QPointF at =
+            toScreen(RouteBend::pointAt(path.points, (dragged ? m_draggedAt : pin.at) * length));
         const bool current = pin.keyframe == m_current;
         painter.setPen(QPen(Qt::white, 2));
         painter.setBrush(current ? kPin : kPin.lighter(140));
@@ -208,8 +259,20 @@ void FloorPlanView::paintEvent(QPaintEvent *)
 
 void FloorPlanView::mousePressEvent(QMouseEvent *event)
 {
+    if (event->button() == Qt::MiddleButton) {
+        m_panning = true;
+        m_panFrom = event->position();
+        setCursor(Qt::ClosedHandCursor);
+        return;
+    }
     if (event->button() != Qt::LeftButton || !m_storyboard)
         return QWidget::mousePressEvent(event);
+    if (const int key = pinAt(event->position()); key >= 0) {
+        m_draggedPin = key;
+        m_draggedAt = m_storyboard->pinOf(key).value_or(0);
+        m_pinMoved = false;
+        return;
+    }
     m_pressed = true;
     m_drawing = {toFloor(event->position())};
     update();
@@ -217,6 +280,23 @@ void FloorPlanView::mousePressEvent(QMouseEvent *event)
 
 void FloorPlanView::mouseMoveEvent(QMouseEvent *event)
 {
+    if (m_panning) {
+        const QPointF d = event->position() - m_panFrom;
+        m_panFrom = event->position();
+        m_centre -= Vector2d(d.x(), d.y()) / m_scale;
+        m_viewedByUser = true;
+        update();
+        return;
+    }
+    if (m_draggedPin >= 0) {
+        const FloorPath &path = m_storyboard->sketch().path;
+        const double length = RouteBend::lengthOf(path.points);
+        const double at = RouteBend::closestAlong(path.points, toFloor(event->position())) / length;
+        m_pinMoved = m_pinMoved || std::abs(at - m_draggedAt) * length * m_scale > 2;
+        m_draggedAt = at;
+        update();
+        return;
+    }
     if (!m_pressed)
         return QWidget::mouseMoveEvent(event);
     const Vector2d at = toFloor(event->position());
@@ -227,6 +307,20 @@ void FloorPlanView::mouseMoveEvent(QMouseEvent *event)
 
 void FloorPlanView::mouseReleaseEvent(QMouseEvent *event)
 {
+    if (m_panning && event->button() == Qt::MiddleButton) {
+        m_panning = false;
+        unsetCursor();
+        return;
+    }
+    if (m_draggedPin >= 0 && event->button() == Qt::LeftButton) {
+        const int key = std::exchange(m_draggedPin, -1);
+        if (m_pinMoved)
+            StoryboardCommand::apply(m_stack, new PinCommand(m_storyboard, key, m_draggedAt));
+        else
+            click(event->position()); // a click on a pin: as on the route there
+        update();
+        return;
+    }
     if (!m_pressed || event->button() != Qt::LeftButton)
         return QWidget::mouseReleaseEvent(event);
     m_pressed = false;
@@ -270,6 +364,7 @@ void FloorPlanView::click(const QPointF &at)
 void FloorPlanView::cancelDrawing()
 {
     m_pressed = false;
+    m_draggedPin = -1;
     m_drawing.clear();
     fit();
     update();
@@ -277,25 +372,34 @@ void FloorPlanView::cancelDrawing()
 
 void FloorPlanView::keyPressEvent(QKeyEvent *event)
 {
-    if (event->key() == Qt::Key_Escape && m_pressed)
+    if (event->key() == Qt::Key_Escape && (m_pressed || m_draggedPin >= 0))
         return cancelDrawing();
+    if (event->key() == Qt::Key_Home) {
+        fit(true);
+        update();
+        return;
+    }
     QWidget::keyPressEvent(event);
 }
 
 void FloorPlanView::focusOutEvent(QFocusEvent *event)
 {
-    if (m_pressed)
+    if (m_pressed || m_draggedPin >= 0)
         cancelDrawing();
     QWidget::focusOutEvent(event);
 }
 
 void FloorPlanView::contextMenuEvent(QContextMenuEvent *event)
 {
-    if (m_pressed)
+    if (m_pressed || m_draggedPin >= 0)
         cancelDrawing();
     if (!m_storyboard || m_storyboard->sketch().path.empty())
         return;
     QMenu menu(this);
+    connect(menu.addAction(tr("Frame the route")), &QAction::triggered, this, [this] {
+        fit(true);
+        update();
+    });
     const bool current = m_current >= 0 && m_current < m_storyboard->size();
     const int key = current ? m_storyboard->keyAt(m_current) : -1;
     if (current && m_storyboard->pinOf(key))

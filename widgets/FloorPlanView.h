@@ -17,8 +17,10 @@ class Storyboard;
 // screen, as a Y-up scene is seen from over it. It shows the storyboard's route, where its
 // keyframes are pinned along it, and the path the composed motion's pelvis walks. A drag draws
 // the route anew; a click on the route pins the current keyframe there (a click on its pin
-// again unpins it); the context menu clears the route or unpins; Esc drops a drag under way. Every
-// edit is a command on the storyboard's undo history, so it is undone with the drawings'.
+// again unpins it), a pin dragged slides along the route; the context menu clears the route or
+// unpins; Esc drops a drag under way. Every edit is a command on the storyboard's undo history,
+// so it is undone with the drawings'. The view frames the route and the walked path until the
+// wheel zooms it (about the cursor) or the middle button pans it; Home frames them again.
 class FloorPlanView : public QWidget
 {
     Q_OBJECT
@@ -48,14 +50,18 @@ protected:
     void contextMenuEvent(QContextMenuEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
     void changeEvent(QEvent *event) override;
+    void wheelEvent(QWheelEvent *event) override;
     void keyPressEvent(QKeyEvent *event) override; // Esc: the drag drawn so far is dropped
     void focusOutEvent(QFocusEvent *event) override;
 
 private:
     void retranslate();
     void cancelDrawing();
-    // Frames the route, the walked path and the origin, unless a drag is under way.
-    void fit();
+    // Frames the route, the walked path and the origin, unless a drag is under way or the
+    // user has zoomed or panned (force: whatever they did, Home).
+    void fit(bool force = false);
+    // The key of the keyframe whose pin is under the screen point, or -1.
+    int pinAt(const QPointF &at) const;
     void click(const QPointF &at);
     void paintGrid(QPainter &painter) const;
     void paintPins(QPainter &painter) const;
@@ -66,6 +72,12 @@ private:
     std::vector<Eigen::Vector2d> m_walked;
     std::vector<Eigen::Vector2d> m_drawing; // the route being drawn
     bool m_pressed = false;
+    int m_draggedPin = -1;       // the key of the keyframe whose pin is being dragged
+    double m_draggedAt = 0;      // where along the route (0..1) it is now
+    bool m_pinMoved = false;     // ... and whether it has left where it was
+    bool m_panning = false;      // the middle button is held
+    QPointF m_panFrom;           // where it was last
+    bool m_viewedByUser = false; // zoomed or panned: the route's edits do not reframe
     // The view: the floor point at the widget's centre and pixels per metre.
     Eigen::Vector2d m_centre = Eigen::Vector2d::Zero();
     double m_scale = 20;
