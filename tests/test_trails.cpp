@@ -104,12 +104,38 @@ void TestTrails::aShapeIsFreeOfPlaceAndSizeButNotOfDirection()
     QCOMPARE(TrailAgreement::shape(arc, 1e-3).size(), size_t(TrailAgreement::kPoints));
     QVERIFY(distance(arc, moved) < 1e-9);
     QVERIFY2(distance(arc, reversed) > 1.0, qPrintable(QString::number(distance(arc, reversed))));
+    // Compared elastically: the same line gone along at another pace is the same shape, and
+    // it is still the wrong way round reversed.
+    const std::vector<Eigen::Vector2d> a = TrailAgreement::shape(arc, 1e-3);
+    std::vector<Eigen::Vector2d> uneven;
+    for (int i = 0; i <= 20; ++i) {
+        const double t = std::pow(i / 20.0, 2); // slow at first, then fast
+        uneven.emplace_back(std::cos(std::numbers::pi * t), std::sin(std::numbers::pi * t));
+    }
+    QCOMPARE(TrailAgreement::distance(a, a), 0.0);
+    QVERIFY(TrailAgreement::distance(a, TrailAgreement::shape(uneven, 1e-3)) < 0.01);
+    QVERIFY(TrailAgreement::distance(a, TrailAgreement::shape(reversed, 1e-3)) > 0.5);
+    // Two sweeps against three of a back-and-forth: closer elastically than point for point.
+    std::vector<Eigen::Vector2d> two, three;
+    for (int i = 0; i <= 60; ++i) {
+        two.emplace_back(std::sin(2 * std::numbers::pi * i / 60.0), 0.1 * i / 60.0);
+        three.emplace_back(std::sin(3 * std::numbers::pi * i / 60.0), 0.1 * i / 60.0);
+    }
+    const std::vector<Eigen::Vector2d> p = TrailAgreement::shape(two, 1e-3);
+    const std::vector<Eigen::Vector2d> q = TrailAgreement::shape(three, 1e-3);
+    double pointForPoint = 0;
+    for (size_t k = 0; k < p.size(); ++k)
+        pointForPoint += (p[k] - q[k]).squaredNorm();
+    pointForPoint /= double(p.size());
+    QVERIFY2(
+        TrailAgreement::distance(p, q) < 0.5 * pointForPoint,
+        qPrintable(u"%1 against %2"_qs.arg(TrailAgreement::distance(p, q)).arg(pointForPoint)));
     // A joint that hardly moves is a point, not a trail blown up to any size.
     std::vector<Eigen::Vector2d> still;
     for (int i = 0; i <= 20; ++i)
         still.emplace_back(1e-4 * std::cos(i), 1e-4 * std::sin(i));
-    for (const Eigen::Vector2d &p : TrailAgreement::shape(still, 0.05))
-        QVERIFY(p.norm() < 0.01);
+    for (const Eigen::Vector2d &point : TrailAgreement::shape(still, 0.05))
+        QVERIFY(point.norm() < 0.01);
     QVERIFY(TrailAgreement::shape({{1, 1}}, 0.05).empty());
 }
 
@@ -249,7 +275,7 @@ void TestTrails::aTrailDrawnTheOtherWayRoundChangesTheRanking()
                                .arg(costAsDrawn / sources, 0, 'f', 3)
                                .arg(costReversed / sources, 0, 'f', 3);
     qInfo("%s", qPrintable(report));
-    // 7 sources: pose only 15, with the trail 16, reversed 13; trail costs 0.454 and 2.403.
+    // 7 sources: pose only 15, with the trail 16, reversed 13; trail costs 0.33 and 1.91.
     QVERIFY2(withTrail >= poseOnly, qPrintable(report));
     QVERIFY2(reversed < withTrail, qPrintable(report));
     QVERIFY2(costReversed > 2 * costAsDrawn, qPrintable(report));

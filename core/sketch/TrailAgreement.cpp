@@ -33,6 +33,28 @@ double shareBefore(const std::vector<Vector2d> &line, const Vector2d &p)
 
 } // namespace
 
+double TrailAgreement::distance(const std::vector<Vector2d> &a, const std::vector<Vector2d> &b)
+{
+    if (a.empty() || b.empty())
+        return 4;
+    // Symmetric dynamic time warping: each point of one shape is matched to one or more of the
+    // other's in order, a diagonal step counted twice so that no path is cheaper for being
+    // short. A hand's sweep drawn at its own pace, or a back-and-forth of another count, lines
+    // up with the path where point-for-point comparison pairs the wrong phases.
+    const size_t n = a.size(), m = b.size();
+    std::vector<double> previous(m + 1, 1e300), current(m + 1, 1e300);
+    previous[0] = 0;
+    for (size_t i = 1; i <= n; ++i) {
+        current[0] = 1e300;
+        for (size_t j = 1; j <= m; ++j) {
+            const double d = (a[i - 1] - b[j - 1]).squaredNorm();
+            current[j] = std::min({previous[j] + d, current[j - 1] + d, previous[j - 1] + 2 * d});
+        }
+        std::swap(previous, current);
+    }
+    return previous[m] / double(n + m);
+}
+
 std::vector<Vector2d> TrailAgreement::shape(const std::vector<Vector2d> &line, double leastSpread)
 {
     if (line.size() < 2)
@@ -155,10 +177,7 @@ double TrailAgreement::costOf(const MotionDatabase &database, const SearchResult
             line.emplace_back(seen.view.right.dot(scene), seen.view.up.dot(scene));
         }
         const std::vector<Vector2d> path = shape(line, kLeastSpread);
-        double distance = 0;
-        for (int k = 0; k < kPoints; ++k)
-            distance += (path[size_t(k)] - trail.shape[size_t(k)]).squaredNorm();
-        best = std::min(best, distance / kPoints);
+        best = std::min(best, distance(path, trail.shape));
     }
     return best;
 }

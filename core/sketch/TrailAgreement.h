@@ -18,8 +18,9 @@ class MotionDatabase;
 // as the drawing is. Each trail is compared with the joint's path over the matched moment,
 // turned into the scene as one camera saw it and projected with the view ViewAgreement found
 // for that keyframe (and under its left/right reading), both centred, scaled to unit size and
-// resampled along their length: a shape compared in its direction of travel, wherever it is
-// drawn and however large. Poses alone cannot tell a walk turning left from one turning right,
+// resampled along their length, then lined up in order as elastically as fits best: a shape
+// compared in its direction of travel, wherever it is drawn, however large and at whatever
+// pace along it. Poses alone cannot tell a walk turning left from one turning right,
 // nor a wave from a hand raised.
 class TrailAgreement
 {
@@ -35,9 +36,9 @@ public:
     // since the trail was drawn).
     std::vector<StickJoint> joints() const;
 
-    // Mean over the drawn trails of the squared distance (0..4, 0 the same shape, 4 the same
-    // line travelled the other way) between each trail and its joint's path, the best of
-    // kSpans for how long the trail lasts. A trail on a keyframe the result left unmatched
+    // Mean over the drawn trails of distance() (0..4, 0 the same shape, 4 the same line
+    // travelled the other way) between each trail and its joint's path, the best of kSpans
+    // for how long the trail lasts. A trail on a keyframe the result left unmatched
     // counts as kUnmatched.
     double cost(const MotionDatabase &database, const SearchResult &result,
                 const std::vector<ViewAgreement::Seen> &seen) const;
@@ -50,16 +51,21 @@ public:
     // A path shorter than this (in body heights, its spread about its centre) is a joint
     // standing still, not a tiny trail: it is not blown up to the drawing's size.
     static constexpr double kLeastSpread = 0.05;
-    // Against search costs of about 0.3-0.6. bench_trails' P@10 in the default hand, on an
-    // earlier draw of its queries: 0.870 at 0.1, 0.865 at 0.2, 0.864 at 0.3 (pose only 0.846);
-    // the second hand was not looked at.
-    static constexpr double kWeight = 0.1;
+    // Against search costs of about 0.3-0.6. bench_trails' P@10 in the default hand (pose only
+    // from the same views 0.863): 0.868 at 0.1, 0.869 at 0.2, where a trail drawn the wrong way
+    // round costs more (0.841 and 0.797); point for point instead of elastic, 0.864 at 0.1.
+    // The second hand was not looked at.
+    static constexpr double kWeight = 0.2;
 
     // A polyline resampled to kPoints points evenly along its length, centred on their mean and
     // divided by their spread (root mean square distance from the centre) or by leastSpread,
     // whichever is larger. Empty for fewer than two points.
     static std::vector<Eigen::Vector2d> shape(const std::vector<Eigen::Vector2d> &line,
                                               double leastSpread);
+    // How far apart two shapes are (0..4): the mean squared distance of their points, lined up
+    // in order along both as elastically as fits best.
+    static double distance(const std::vector<Eigen::Vector2d> &a,
+                           const std::vector<Eigen::Vector2d> &b);
 
 private:
     struct DrawnTrail
