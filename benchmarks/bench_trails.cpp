@@ -136,16 +136,9 @@ int main(int argc, char *argv[])
                     const double t1 =
                         std::clamp(source.keyframes[size_t(next)] / source.fps, t0 + 0.3, t0 + 2.5);
                     const int joint = trailJointOf(paths, t0, t1);
-                    const double heading = db->keyframeHeading(row);
-                    const Eigen::Vector3d left(std::cos(heading), 0, -std::sin(heading));
-                    const Eigen::Vector3d forward(std::sin(heading), 0, std::cos(heading));
-                    const Eigen::Vector3d pelvis = paths.at(t0, 0);
-                    std::vector<Eigen::Vector3d> path;
-                    for (int i = 0; i <= 24; ++i) {
-                        const Eigen::Vector3d d = paths.at(t0 + (t1 - t0) * i / 24, joint) - pelvis;
-                        path.emplace_back(left.dot(d), d.y(), forward.dot(d));
-                    }
-                    const Trail trail = hand.drawTrail(kTrailJoints[joint], path, camera, drawn);
+                    const Trail trail = hand.drawTrail(
+                        kTrailJoints[joint],
+                        paths.seenFrom(t0, t1, joint, 24, db->keyframeHeading(row)), camera, drawn);
                     if (trail.points.size() >= 2)
                         keyframe.trails.push_back(trail);
                     if (f == 0)

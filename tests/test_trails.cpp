@@ -201,15 +201,10 @@ TestTrails::Ranking TestTrails::ranked(int source, std::optional<bool> reversed)
         if (c == 0 && reversed) {
             const double t0 = keyframe.time;
             const double t1 = m.keyframes[size_t(rows[1] - m.firstKeyframe)] / m.fps;
-            const double heading = m_db->keyframeHeading(rows[0]);
-            const Eigen::Vector3d left(std::cos(heading), 0, -std::sin(heading));
-            const Eigen::Vector3d forward(std::sin(heading), 0, std::cos(heading));
-            std::vector<Eigen::Vector3d> path;
-            for (int i = 0; i <= 24; ++i) {
-                const Eigen::Vector3d d = paths.at(t0 + (t1 - t0) * i / 24, 0) - paths.at(t0, 0);
-                path.emplace_back(left.dot(d), d.y(), forward.dot(d));
-            }
-            Trail trail = hand.drawTrail(StickJoint::Pelvis, path, camera, drawn);
+            Trail trail = hand.drawTrail(StickJoint::Pelvis,
+                                         paths.seenFrom(t0, t1, trailJointIndex(StickJoint::Pelvis),
+                                                        24, m_db->keyframeHeading(rows[0])),
+                                         camera, drawn);
             if (*reversed)
                 std::reverse(trail.points.begin(), trail.points.end());
             keyframe.trails.push_back(trail);

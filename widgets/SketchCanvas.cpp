@@ -39,6 +39,15 @@ QPointF toQt(const Eigen::Vector2d &p)
     return {p.x(), p.y()};
 }
 
+// A stroke drawn with the trail tool, as a trail (its joint still to be found).
+Trail trailOf(const Stroke &stroke)
+{
+    Trail trail;
+    for (const StrokePoint &p : stroke.points)
+        trail.points.push_back(p.position);
+    return trail;
+}
+
 // A tablet's pressure, or -1 for a device without it (a mouse reports 1 while pressed).
 double pressureOf(const QSinglePointEvent &event)
 {
@@ -463,10 +472,7 @@ void SketchCanvas::addPoint(const QSinglePointEvent &event)
     point.pressure = pressureOf(event);
     m_live.points.push_back(point);
     if (m_liveIsTrail) {
-        Trail trail;
-        for (const StrokePoint &drawn : m_live.points)
-            trail.points.push_back(drawn.position);
-        m_liveTrailItem->setTrails({trail});
+        m_liveTrailItem->setTrails({trailOf(m_live)});
     } else {
         m_liveItem->setStrokes({m_live});
     }
@@ -507,9 +513,7 @@ int SketchCanvas::trailJointOf(const std::vector<Eigen::Vector2d> &points) const
 
 void SketchCanvas::addTrail(const Stroke &stroke)
 {
-    Trail trail;
-    for (const StrokePoint &p : stroke.points)
-        trail.points.push_back(p.position);
+    Trail trail = trailOf(stroke);
     const int joint = trailJointOf(trail.points);
     if (joint < 0) {
         m_trailRefusal = shownJoints()

@@ -39,6 +39,11 @@ StickPose turned(const StickPose &bodyPose, double angle)
     return out;
 }
 
+Eigen::Vector3d turned(const Eigen::Vector3d &point, double angle)
+{
+    return Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()) * point;
+}
+
 StickPose toBodyFrame(const StickPose &world, double height)
 {
     const Eigen::Vector3d forward = bodyForward(world);

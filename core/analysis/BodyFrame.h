@@ -23,5 +23,8 @@ double bodyHeading(const StickPose &world);
 // counts) about the vertical through the pelvis: two keyframes of a motion, each in its own
 // body frame, are put back into one frame by turning the second by the heading between them.
 StickPose turned(const StickPose &bodyPose, double angle);
+// One point turned so: angle -heading takes a world direction into the body frame of a body
+// with that heading.
+Eigen::Vector3d turned(const Eigen::Vector3d &point, double angle);
 
 } // namespace ms

@@ -1,5 +1,7 @@
 #include "analysis/JointPaths.h"
 
+#include "analysis/BodyFrame.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -64,6 +66,16 @@ Eigen::Vector3d JointPaths::at(double t, int trailJoint) const
     const int i1 = std::min(i0 + 1, n - 1);
     const double w = s - i0;
     return (1 - w) * sample(i0, trailJoint) + w * sample(i1, trailJoint);
+}
+
+std::vector<Eigen::Vector3d> JointPaths::seenFrom(double t0, double t1, int trailJoint, int steps,
+                                                  double heading) const
+{
+    std::vector<Eigen::Vector3d> path;
+    const Eigen::Vector3d pelvis = at(t0, trailJointIndex(StickJoint::Pelvis));
+    for (int i = 0; i <= steps; ++i)
+        path.push_back(turned(at(t0 + (t1 - t0) * i / steps, trailJoint) - pelvis, -heading));
+    return path;
 }
 
 } // namespace ms

@@ -38,6 +38,12 @@ public:
     // trailJoint: an index into kTrailJoints; the position at time t (seconds), linearly
     // between samples, held at the ends.
     Eigen::Vector3d at(double t, int trailJoint) const;
+    // The joint's path from t0 to t1 in `steps` equal steps (steps + 1 points), as a body
+    // with `heading` (MotionSummary::headings) sees it: from the pelvis where it is at t0, in
+    // that body's frame (x left, y up, z forward), in body heights. What a trail drawn on a
+    // keyframe with that heading is compared with.
+    std::vector<Eigen::Vector3d> seenFrom(double t0, double t1, int trailJoint, int steps,
+                                          double heading) const;
 
 private:
     Eigen::Vector3d sample(int i, int trailJoint) const;

@@ -157,10 +157,8 @@ Result<std::vector<Query>> SketchQuery::queries(const Sketch &sketch, const Pose
         std::vector<RecognizedFigure> figures;
         std::vector<double> floors;
         std::vector<std::vector<Trail>> trails;
-        bool anyTrail = false;
         for (const int k : read[s]) {
             trails.push_back(sketch.keyframes[size_t(k)].trails);
-            anyTrail = anyTrail || !trails.back().empty();
             query.keyframes.push_back({sketch.keyframes[size_t(k)].time, all[size_t(k)].hypotheses,
                                        all[size_t(k)].drawnPose()});
             figures.push_back(*all[size_t(k)].figure);
@@ -183,10 +181,10 @@ Result<std::vector<Query>> SketchQuery::queries(const Sketch &sketch, const Pose
         }
         if (options.lift && options.viewAgreement) {
             std::shared_ptr<const TrailAgreement> trailAgreement;
-            if (anyTrail && options.trails)
+            if (options.trails)
                 trailAgreement = std::make_shared<const TrailAgreement>(trails, figures);
             if (trailAgreement && trailAgreement->empty())
-                trailAgreement.reset();
+                trailAgreement.reset(); // no trail drawn (that it could take)
             // A trail is drawn looking down on where the body goes (a route seen from below
             // the floor is drawn by no one), and only that tells a turn to the left from its
             // mirror image, a turn to the right seen from below (bench_trails).

@@ -156,8 +156,6 @@ double TrailAgreement::costOf(const MotionDatabase &database, const SearchResult
     // The scene as the matched poses stand in it: the world turned by the heading of the
     // keyframe whose body frame ViewAgreement judged in (MotionDatabase::keyframePose).
     const double heading = database.keyframeHeading(seen.referenceRow);
-    const Vector3d left(std::cos(heading), 0, -std::sin(heading));
-    const Vector3d forward(std::sin(heading), 0, std::cos(heading));
     const double fps = database.motion(result.motion).fps;
     const double now = seen.frame / fps;
     // How long the trail lasts is not drawn: each of kSpans, and up to where the result
@@ -169,13 +167,9 @@ double TrailAgreement::costOf(const MotionDatabase &database, const SearchResult
     double best = 4;
     for (const double span : spans) {
         std::vector<Vector2d> line;
-        constexpr int kSteps = 2 * kPoints;
-        for (int i = 0; i <= kSteps; ++i) {
-            const double t = now + span * (double(i) / kSteps - trail.before);
-            const Vector3d world = paths.at(t, joint);
-            const Vector3d scene(left.dot(world), world.y(), forward.dot(world));
+        const double from = now - span * trail.before;
+        for (const Vector3d &scene : paths.seenFrom(from, from + span, joint, 2 * kPoints, heading))
             line.emplace_back(seen.view.right.dot(scene), seen.view.up.dot(scene));
-        }
         const std::vector<Vector2d> path = shape(line, kLeastSpread);
         best = std::min(best, distance(path, trail.shape));
     }

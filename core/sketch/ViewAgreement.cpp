@@ -14,12 +14,6 @@ using Eigen::Vector3d;
 
 namespace {
 
-const std::vector<DrawingView> &viewsFromAbove()
-{
-    static const std::vector<DrawingView> all = DrawingView::ring(48, {0.0, 0.17, 0.35, 0.52});
-    return all;
-}
-
 const std::vector<DrawingView> &views()
 {
     // Finer than the lifter's: only a few poses are compared here, and the view is the point.
@@ -27,6 +21,19 @@ const std::vector<DrawingView> &views()
     static const std::vector<DrawingView> all =
         DrawingView::ring(48, {-0.35, -0.17, 0.0, 0.17, 0.35, 0.52});
     return all;
+}
+
+// Those of views() from above or level.
+const std::vector<DrawingView> &viewsFromAbove()
+{
+    static const std::vector<DrawingView> above = [] {
+        std::vector<DrawingView> out;
+        for (const DrawingView &view : views())
+            if (view.pitch >= 0)
+                out.push_back(view);
+        return out;
+    }();
+    return above;
 }
 
 int rowOfFrame(const DatabaseMotion &motion, int frame)
@@ -120,12 +127,20 @@ ViewAgreement::Fits ViewAgreement::fits(const MotionDatabase &database,
     std::vector<double> together(ring.size(), 0.0);
     // The reading each keyframe is best seen under from each view.
     std::vector<std::vector<int>> readingFrom(matched.size(), std::vector<int>(ring.size(), 0));
+    const auto seenFrom = [&](size_t i, size_t v) {
+        Seen seen = matched[i].seen;
+        const Drawing &d = (*matched[i].readings)[size_t(readingFrom[i][v])];
+        seen.view = ring[v];
+        seen.swapArms = d.swapArms;
+        seen.swapLegs = d.swapLegs;
+        return seen;
+    };
     Fits out;
     double apart = 0;
     for (size_t i = 0; i < matched.size(); ++i) {
         const Matched &m = matched[i];
         double alone = 1e30;
-        Seen best = m.seen;
+        size_t best = 0;
         for (size_t v = 0; v < ring.size(); ++v) {
             const DrawingView &view = ring[v];
             std::array<Vector2d, kSketchJointCount> projected;
@@ -156,26 +171,17 @@ ViewAgreement::Fits ViewAgreement::fits(const MotionDatabase &database,
             together[v] += residual / m.floor;
             if (residual / m.floor < alone) {
                 alone = residual / m.floor;
-                best.view = view;
-                best.swapArms = (*m.readings)[size_t(readingFrom[i][v])].swapArms;
-                best.swapLegs = (*m.readings)[size_t(readingFrom[i][v])].swapLegs;
+                best = v;
             }
         }
         apart += alone;
-        out.seenInEach.push_back(best);
+        out.seenInEach.push_back(seenFrom(i, best));
     }
     const double keyframes = double(m_drawings.size());
     const auto oneView = std::min_element(together.begin(), together.end());
     const double one = matched.empty() ? 0 : *oneView;
-    for (size_t i = 0; i < matched.size(); ++i) {
-        Seen seen = matched[i].seen;
-        const size_t v = size_t(oneView - together.begin());
-        const Drawing &d = (*matched[i].readings)[size_t(readingFrom[i][v])];
-        seen.view = ring[v];
-        seen.swapArms = d.swapArms;
-        seen.swapLegs = d.swapLegs;
-        out.seenInOne.push_back(seen);
-    }
+    for (size_t i = 0; i < matched.size(); ++i)
+        out.seenInOne.push_back(seenFrom(i, size_t(oneView - together.begin())));
     out.oneView = (one + unmatched) / keyframes;
     out.eachView = (apart + unmatched) / keyframes;
     return out;
